@@ -1,0 +1,163 @@
+//! Validated mesh types for spdeshape: [`TriMesh`] (triangle surfaces), [`TetMesh`]
+//! (tetrahedral volumes) and [`PointCloud`], over `f64` coordinates, with named
+//! per-vertex and per-element [`Fields`] that travel with the mesh through I/O.
+//!
+//! # Invariants checked at construction
+//! Every constructor checks, and returns a [`MeshError`] naming the offending vertex or
+//! element when it fails:
+//! * every coordinate is finite;
+//! * every element index is `< n_vertices` (and the vertex count fits in `u32`);
+//! * no element repeats a vertex index.
+//!
+//! Degenerate elements (area or volume `<= rel * h^d`, `h` the element's longest edge,
+//! `rel = Tolerances::degenerate_relative`) and inverted tetrahedra (negative signed volume)
+//! are found and put in a [`BuildInfo`]. The [`Policy`] chosen by the caller decides what
+//! happens to them: `Report` keeps them and lists them, `Strict` fails, `Repair` flips inverted
+//! tets (swapping their last two indices) and lists each flip. Vertices are never dropped or
+//! reordered.
+//!
+//! # Conventions
+//! * A vertex is a row `[x, y, z]`; `vertices()` is `#V by 3`, `faces()` is `#F by 3`,
+//!   `tets()` is `#T by 4`, all indices 0-based.
+//! * Signed tet volume `V_t = det[x_b - x_a, x_c - x_a, x_d - x_a] / 6`; a tet is
+//!   positively oriented when `V_t > 0`. Its outward faces are then
+//!   `(b,c,d), (a,d,c), (a,b,d), (a,c,b)` ([`TET_FACES`]).
+//! * A triangle `(a,b,c)` has normal `(x_b - x_a) x (x_c - x_a)` (counter-clockwise seen from
+//!   the side the normal points to).
+#![doc(html_no_source)]
+
+mod error;
+mod fields;
+mod geometry;
+mod points;
+mod tet;
+mod topology;
+mod tri;
+
+pub use error::MeshError;
+pub use fields::{Field, FieldValues, Fields, Metadata};
+pub use geometry::{bounding_box, BoundingBox};
+pub use points::PointCloud;
+pub use tet::{BoundaryComponent, BoundarySurface, TetMesh, TetTopology, TET_FACES};
+pub use topology::{Adjacency, Components};
+pub use tri::{TriMesh, TriTopology};
+
+/// A point or vector in R^3.
+pub type Point = [f64; 3];
+
+/// What construction does with degenerate and inverted elements.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
+pub enum Policy {
+    /// Keep every element as given; list degenerate and inverted ones in [`BuildInfo`].
+    #[default]
+    Report,
+    /// Fail with [`MeshError::Degenerate`] or [`MeshError::Inverted`] on the first one.
+    Strict,
+    /// Flip inverted tetrahedra (swap their last two indices) and list each flip in
+    /// [`BuildInfo::flipped`]; degenerate elements cannot be repaired and are listed.
+    Repair,
+}
+
+/// Named tolerances used by construction.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Tolerances {
+    /// An element is degenerate when its area (volume) is at most
+    /// `degenerate_relative * h^2` (`h^3`), `h` its longest edge. Default `1e-12`.
+    /// A zero-length longest edge (all corners coincide) is always degenerate.
+    pub degenerate_relative: f64,
+}
+
+impl Default for Tolerances {
+    fn default() -> Self {
+        Tolerances {
+            degenerate_relative: 1e-12,
+        }
+    }
+}
+
+/// Options for checked construction.
+#[derive(Copy, Clone, Debug, Default, PartialEq)]
+pub struct BuildOptions {
+    /// What to do with degenerate and inverted elements.
+    pub policy: Policy,
+    /// Thresholds for "degenerate".
+    pub tolerances: Tolerances,
+}
+
+impl BuildOptions {
+    /// Options with the given policy and default tolerances.
+    pub fn with_policy(policy: Policy) -> Self {
+        BuildOptions {
+            policy,
+            tolerances: Tolerances::default(),
+        }
+    }
+}
+
+/// What construction found and did. Element indices are 0-based positions in the input.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct BuildInfo {
+    /// Elements with (near) zero area or volume, in increasing order.
+    pub degenerate: Vec<usize>,
+    /// Tetrahedra with negative signed volume as given (before any repair).
+    pub inverted: Vec<usize>,
+    /// Tetrahedra whose last two indices were swapped by [`Policy::Repair`].
+    pub flipped: Vec<usize>,
+}
+
+impl BuildInfo {
+    /// True when nothing was found.
+    pub fn is_clean(&self) -> bool {
+        self.degenerate.is_empty() && self.inverted.is_empty() && self.flipped.is_empty()
+    }
+}
+
+/// Checks the vertex array: count fits `u32`, every coordinate finite.
+pub(crate) fn check_vertices(vertices: &[Point]) -> Result<(), MeshError> {
+    if vertices.len() > u32::MAX as usize {
+        return Err(MeshError::TooManyVertices {
+            count: vertices.len(),
+        });
+    }
+    for (i, v) in vertices.iter().enumerate() {
+        if !(v[0].is_finite() && v[1].is_finite() && v[2].is_finite()) {
+            return Err(MeshError::NonFinite {
+                vertex: i,
+                coords: *v,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Checks that an element's indices are in range and distinct.
+pub(crate) fn check_element<const N: usize>(
+    kind: &'static str,
+    element: usize,
+    idx: &[u32; N],
+    n_vertices: usize,
+) -> Result<(), MeshError> {
+    for (corner, &i) in idx.iter().enumerate() {
+        if i as usize >= n_vertices {
+            return Err(MeshError::IndexOutOfRange {
+                kind,
+                element,
+                corner,
+                index: i as u64,
+                n_vertices,
+            });
+        }
+    }
+    for a in 0..N {
+        for b in a + 1..N {
+            if idx[a] == idx[b] {
+                return Err(MeshError::RepeatedIndex {
+                    kind,
+                    element,
+                    indices: idx.to_vec(),
+                });
+            }
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,201 @@
+//! Shared topology building blocks: compressed adjacency lists and connected components.
+
+/// A compressed adjacency list (CSR): the neighbours of item `i` are
+/// `indices[offsets[i]..offsets[i + 1]]`, sorted increasingly, without repeats.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Adjacency {
+    /// `#items + 1` offsets into `indices`.
+    pub offsets: Vec<usize>,
+    /// Concatenated neighbour lists.
+    pub indices: Vec<u32>,
+}
+
+impl Adjacency {
+    /// Number of items.
+    pub fn len(&self) -> usize {
+        self.offsets.len().saturating_sub(1)
+    }
+    /// No items.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    /// Neighbours of item `i`.
+    pub fn neighbours(&self, i: usize) -> &[u32] {
+        &self.indices[self.offsets[i]..self.offsets[i + 1]]
+    }
+
+    /// Builds the symmetric adjacency of `n` items from undirected pairs (each pair given once
+    /// or more; self pairs ignored).
+    pub(crate) fn from_pairs(n: usize, pairs: impl Iterator<Item = (u32, u32)> + Clone) -> Self {
+        let mut count = vec![0usize; n + 1];
+        for (a, b) in pairs.clone() {
+            if a != b {
+                count[a as usize + 1] += 1;
+                count[b as usize + 1] += 1;
+            }
+        }
+        for i in 0..n {
+            count[i + 1] += count[i];
+        }
+        let mut fill = count.clone();
+        let mut indices = vec![0u32; count[n]];
+        for (a, b) in pairs {
+            if a != b {
+                indices[fill[a as usize]] = b;
+                fill[a as usize] += 1;
+                indices[fill[b as usize]] = a;
+                fill[b as usize] += 1;
+            }
+        }
+        // Sort and deduplicate each list, then compact.
+        let mut offsets = Vec::with_capacity(n + 1);
+        offsets.push(0);
+        let mut out = 0usize;
+        for i in 0..n {
+            let (s, e) = (count[i], count[i + 1]);
+            indices[s..e].sort_unstable();
+            let mut last = None;
+            for k in s..e {
+                let v = indices[k];
+                if last != Some(v) {
+                    indices[out] = v;
+                    out += 1;
+                    last = Some(v);
+                }
+            }
+            offsets.push(out);
+        }
+        indices.truncate(out);
+        Adjacency { offsets, indices }
+    }
+}
+
+/// Connected components of the vertices that elements reference.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Components {
+    /// Per vertex: its component (`0..count`), or `None` for a vertex no element uses.
+    pub labels: Vec<Option<u32>>,
+    /// Number of components (unreferenced vertices are not counted).
+    pub count: usize,
+    /// Number of vertices no element uses.
+    pub unreferenced: usize,
+}
+
+/// Disjoint-set forest with path halving and union by size.
+pub(crate) struct UnionFind {
+    parent: Vec<u32>,
+    size: Vec<u32>,
+}
+
+impl UnionFind {
+    pub(crate) fn new(n: usize) -> Self {
+        UnionFind {
+            parent: (0..n as u32).collect(),
+            size: vec![1; n],
+        }
+    }
+    pub(crate) fn find(&mut self, mut x: u32) -> u32 {
+        while self.parent[x as usize] != x {
+            let p = self.parent[x as usize];
+            self.parent[x as usize] = self.parent[p as usize];
+            x = self.parent[x as usize];
+        }
+        x
+    }
+    pub(crate) fn union(&mut self, a: u32, b: u32) {
+        let (mut ra, mut rb) = (self.find(a), self.find(b));
+        if ra == rb {
+            return;
+        }
+        if self.size[ra as usize] < self.size[rb as usize] {
+            std::mem::swap(&mut ra, &mut rb);
+        }
+        self.parent[rb as usize] = ra;
+        self.size[ra as usize] += self.size[rb as usize];
+    }
+}
+
+/// Components of `n` vertices joined by elements (each element's vertices are connected).
+/// Labels are numbered in order of each component's lowest vertex.
+pub(crate) fn vertex_components<const N: usize>(n: usize, elements: &[[u32; N]]) -> Components {
+    let mut uf = UnionFind::new(n);
+    let mut used = vec![false; n];
+    for e in elements {
+        for &v in e {
+            used[v as usize] = true;
+        }
+        for k in 1..N {
+            uf.union(e[0], e[k]);
+        }
+    }
+    let mut root_label = vec![u32::MAX; n];
+    let mut labels = vec![None; n];
+    let mut count = 0usize;
+    let mut unreferenced = 0usize;
+    for v in 0..n {
+        if !used[v] {
+            unreferenced += 1;
+            continue;
+        }
+        let r = uf.find(v as u32) as usize;
+        if root_label[r] == u32::MAX {
+            root_label[r] = count as u32;
+            count += 1;
+        }
+        labels[v] = Some(root_label[r]);
+    }
+    Components {
+        labels,
+        count,
+        unreferenced,
+    }
+}
+
+/// Key of an undirected edge.
+#[inline]
+pub(crate) fn edge_key(a: u32, b: u32) -> u64 {
+    let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+    ((lo as u64) << 32) | hi as u64
+}
+
+#[inline]
+pub(crate) fn key_edge(k: u64) -> [u32; 2] {
+    [(k >> 32) as u32, k as u32]
+}
+
+/// Unique undirected edges of a set of elements, sorted by `(lo, hi)`.
+pub(crate) fn unique_edges<const N: usize>(elements: &[[u32; N]]) -> Vec<[u32; 2]> {
+    let mut keys = Vec::with_capacity(elements.len() * N * (N - 1) / 2);
+    for e in elements {
+        for a in 0..N {
+            for b in a + 1..N {
+                keys.push(edge_key(e[a], e[b]));
+            }
+        }
+    }
+    keys.sort_unstable();
+    keys.dedup();
+    keys.into_iter().map(key_edge).collect()
+}
+
+/// Vertex -> incident elements, as CSR (`offsets` of length `n + 1`).
+pub(crate) fn vertex_elements<const N: usize>(n: usize, elements: &[[u32; N]]) -> Adjacency {
+    let mut offsets = vec![0usize; n + 1];
+    for e in elements {
+        for &v in e {
+            offsets[v as usize + 1] += 1;
+        }
+    }
+    for i in 0..n {
+        offsets[i + 1] += offsets[i];
+    }
+    let mut fill = offsets.clone();
+    let mut indices = vec![0u32; offsets[n]];
+    for (t, e) in elements.iter().enumerate() {
+        for &v in e {
+            indices[fill[v as usize]] = t as u32;
+            fill[v as usize] += 1;
+        }
+    }
+    Adjacency { offsets, indices }
+}
