@@ -1,1 +1,214 @@
-fn main(){}
+//! `spdeshape`: the command-line tool. Glue only: arguments are parsed here, the work is
+//! done by the library crates (see ARCHITECTURE.md).
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{bail, Context, Result};
+use clap::{Args, Parser, Subcommand};
+use spdeshape_io::{Data, Encoding, Format, ReadOptions, WriteOptions};
+use spdeshape_mesh::{BuildOptions, Policy};
+
+mod info;
+
+#[derive(Parser)]
+#[command(name = "spdeshape", version, about = "Shape analysis by solving PDEs on triangle surfaces, tetrahedral volumes and point clouds")]
+struct Cli {
+    /// Print nothing but errors.
+    #[arg(long, short, global = true)]
+    quiet: bool,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Describe mesh, point-cloud or field files: counts, size, topology, defects, fields.
+    Info {
+        /// Files to describe.
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+        /// One JSON object per file (a JSON array), for machines.
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        read: ReadArgs,
+    },
+    /// Convert between formats, keeping fields where the target format can hold them.
+    Convert {
+        /// Input file.
+        input: PathBuf,
+        /// Output file (written atomically: a temporary file, then a rename).
+        output: PathBuf,
+        #[command(flatten)]
+        read: ReadArgs,
+        /// Output format (default: from the output file name).
+        #[arg(long, value_name = "FORMAT")]
+        to: Option<String>,
+        /// Text or binary output, for formats that have both.
+        #[arg(long, value_enum, default_value = "default")]
+        encoding: EncodingArg,
+        /// Flip inverted tetrahedra before writing (each flip is reported).
+        #[arg(long)]
+        repair: bool,
+    },
+    /// List the formats spdeshape reads and writes.
+    Formats,
+}
+
+#[derive(Args)]
+struct ReadArgs {
+    /// Input format (default: from the file name, else from its first bytes). One of:
+    /// off obj ply stl vtk vtu mesh tetgen fs-surf fs-curv gifti xyz npy tsv.
+    #[arg(long, value_name = "FORMAT")]
+    from: Option<String>,
+    /// STL: merge corners with identical coordinates into one vertex.
+    #[arg(long)]
+    weld: bool,
+}
+
+#[derive(Copy, Clone, clap::ValueEnum)]
+enum EncodingArg {
+    Default,
+    Ascii,
+    Binary,
+    BigEndian,
+}
+
+fn parse_format(name: &Option<String>) -> Result<Option<Format>> {
+    match name {
+        None => Ok(None),
+        Some(n) => match Format::from_name(n) {
+            Some(f) => Ok(Some(f)),
+            None => bail!(
+                "unknown format \"{n}\"; use one of: {}",
+                Format::names().collect::<Vec<_>>().join(", ")
+            ),
+        },
+    }
+}
+
+fn read_options(r: &ReadArgs, policy: Policy) -> Result<ReadOptions> {
+    Ok(ReadOptions {
+        format: parse_format(&r.from)?,
+        weld: r.weld,
+        build: BuildOptions::with_policy(policy),
+    })
+}
+
+fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Info { files, json, read } => {
+            let opts = read_options(&read, Policy::Report)?;
+            let mut reports = Vec::new();
+            for f in &files {
+                let loaded = spdeshape_io::read(f, &opts)?;
+                reports.push(info::Report::new(f, &loaded));
+            }
+            let stdout = std::io::stdout();
+            let mut out = stdout.lock();
+            if json {
+                serde_json::to_writer_pretty(&mut out, &reports)?;
+                writeln!(out)?;
+            } else {
+                for r in &reports {
+                    r.print(&mut out)?;
+                }
+            }
+        }
+        Command::Convert { input, output, read, to, encoding, repair } => {
+            let opts = read_options(&read, if repair { Policy::Repair } else { Policy::Report })?;
+            let loaded = spdeshape_io::read(&input, &opts)?;
+            let target = match parse_format(&to)? {
+                Some(f) => f,
+                None => Format::from_path(&output).with_context(|| {
+                    format!("cannot tell the output format from \"{}\"; pass --to FORMAT", output.display())
+                })?,
+            };
+            let dropped = dropped_fields(&loaded.data, target);
+            let wopts = WriteOptions {
+                format: Some(target),
+                encoding: match encoding {
+                    EncodingArg::Default => Encoding::Default,
+                    EncodingArg::Ascii => Encoding::Ascii,
+                    EncodingArg::Binary => Encoding::Binary,
+                    EncodingArg::BigEndian => Encoding::BinaryBigEndian,
+                },
+            };
+            spdeshape_io::write(&output, &loaded.data, &wopts)?;
+            if !cli.quiet {
+                for n in &loaded.info.notes {
+                    eprintln!("note: {}: {n}", input.display());
+                }
+                if !loaded.info.build.flipped.is_empty() {
+                    eprintln!("note: flipped {} inverted tetrahedra", loaded.info.build.flipped.len());
+                }
+                if !dropped.is_empty() {
+                    eprintln!(
+                        "warning: {} cannot hold the fields {}; they were not written",
+                        target.name(),
+                        dropped.join(", ")
+                    );
+                }
+            }
+        }
+        Command::Formats => {
+            println!("{}", FORMATS_TABLE);
+        }
+    }
+    Ok(())
+}
+
+/// The fields a target format cannot store.
+fn dropped_fields(data: &Data, target: Format) -> Vec<String> {
+    let keeps_points = matches!(
+        target,
+        Format::Ply | Format::Vtk | Format::Vtu | Format::Gifti | Format::Tsv | Format::Npy | Format::FreeSurferCurv
+    );
+    let mut out = Vec::new();
+    for f in data.point_fields() {
+        let kept = keeps_points
+            || (target == Format::Medit && f.name == "medit:ref")
+            || (target == Format::TetGen && f.name.starts_with("tetgen:"))
+            || (target == Format::Xyz && f.name == "normals");
+        if !kept {
+            out.push(format!("\"{}\"", f.name));
+        }
+    }
+    out
+}
+
+const FORMATS_TABLE: &str = "\
+name     extensions                              read  write  holds
+off      .off                                    yes   yes    triangles, points
+obj      .obj                                    yes   yes    triangles, points
+ply      .ply                                    yes   yes    triangles, points, per-vertex/face scalars
+stl      .stl                                    yes   yes    triangles
+vtk      .vtk                                    yes   yes    triangles, tets, point/cell data
+vtu      .vtu                                    yes   yes    triangles, tets, point/cell data
+mesh     .mesh (MEDIT)                           yes   yes    triangles or tets, references
+tetgen   .node .ele .face                        yes   yes    tets, markers, attributes
+fs-surf  lh.pial lh.white .inflated .sphere ...  yes   yes    triangles, volume-geometry footer
+fs-curv  lh.thickness lh.curv lh.sulc ...        yes   yes    one per-vertex scalar
+gifti    .gii .surf.gii .shape.gii .gii.gz       yes   yes    triangles, per-vertex arrays
+xyz      .xyz .pts                               yes   yes    points (+ normals)
+npy      .npy                                    yes   yes    one per-vertex field
+tsv      .tsv                                    yes   yes    per-vertex fields";
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            // A closed pipe (`spdeshape info x | head`) is not an error.
+            if let Some(io) = e.downcast_ref::<std::io::Error>() {
+                if io.kind() == std::io::ErrorKind::BrokenPipe {
+                    return ExitCode::SUCCESS;
+                }
+            }
+            let msg = format!("{e:#}").replace('\n', " ");
+            eprintln!("error: {msg}");
+            ExitCode::FAILURE
+        }
+    }
+}

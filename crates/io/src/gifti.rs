@@ -1,0 +1,469 @@
+//! GIFTI (`.gii`, `.surf.gii`, `.shape.gii`, `.func.gii`, `.label.gii`; `.gii.gz` is looked
+//! through). Encodings ASCII, Base64Binary, GZipBase64Binary (a zlib stream, as the standard
+//! says; a gzip stream is accepted too) and ExternalFileBinary; row- and column-major;
+//! FLOAT32, FLOAT64, INT8/16/32/64, UINT8/16/32.
+//!
+//! A POINTSET array gives the vertices, a TRIANGLE array the faces, every other array with
+//! one row per vertex a per-vertex field (named by its `Name` metadata). Without a POINTSET
+//! the file is read as fields only. Metadata are kept under `gifti:` keys.
+//!
+//! Writing: coordinates and fields as FLOAT32 when every value is exactly a float32 (so a
+//! file read from float32 data is written back bit for bit), FLOAT64 otherwise; faces and
+//! integer fields as INT32.
+use std::io::Read;
+use std::path::Path;
+
+use base64::Engine;
+
+use crate::cursor::{parse_f64, Bytes, Endian};
+use crate::error::{Error, ErrorKind, Location, Result};
+use crate::xml::{escape, parse as parse_xml, Node};
+use crate::{parts, Data, Encoding, Raw};
+use spdeshape_mesh::{Field, Fields, FieldValues, Metadata};
+
+pub(crate) enum Parsed {
+    Mesh(Raw),
+    Fields(Vec<Field>),
+}
+
+#[derive(Copy, Clone, PartialEq)]
+enum Ty {
+    U8,
+    I8,
+    I16,
+    U16,
+    I32,
+    U32,
+    I64,
+    F32,
+    F64,
+}
+
+impl Ty {
+    fn parse(s: &str) -> Option<Ty> {
+        Some(match s {
+            "NIFTI_TYPE_UINT8" => Ty::U8,
+            "NIFTI_TYPE_INT8" => Ty::I8,
+            "NIFTI_TYPE_INT16" => Ty::I16,
+            "NIFTI_TYPE_UINT16" => Ty::U16,
+            "NIFTI_TYPE_INT32" => Ty::I32,
+            "NIFTI_TYPE_UINT32" => Ty::U32,
+            "NIFTI_TYPE_INT64" => Ty::I64,
+            "NIFTI_TYPE_FLOAT32" => Ty::F32,
+            "NIFTI_TYPE_FLOAT64" => Ty::F64,
+            _ => return None,
+        })
+    }
+    fn size(self) -> usize {
+        match self {
+            Ty::U8 | Ty::I8 => 1,
+            Ty::I16 | Ty::U16 => 2,
+            Ty::I32 | Ty::U32 | Ty::F32 => 4,
+            Ty::I64 | Ty::F64 => 8,
+        }
+    }
+    fn is_int(self) -> bool {
+        !matches!(self, Ty::F32 | Ty::F64)
+    }
+}
+
+struct Array {
+    intent: String,
+    dims: Vec<usize>,
+    values: Vec<f64>,
+    ty: Ty,
+    meta: Vec<(String, String)>,
+    node_offset: u64,
+}
+
+fn metadata(node: Option<&Node>) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    if let Some(md) = node {
+        for e in md.children_named("MD") {
+            let n = e.child("Name").map(|n| n.text.trim().to_string()).unwrap_or_default();
+            let v = e.child("Value").map(|n| n.text.trim().to_string()).unwrap_or_default();
+            if !n.is_empty() {
+                out.push((n, v));
+            }
+        }
+    }
+    out
+}
+
+fn attr<'a>(n: &'a Node, key: &str) -> Result<&'a str> {
+    n.attr(key).ok_or_else(|| Error::syntax(n.loc(), format!("a DataArray attribute {key}"), "none"))
+}
+
+fn read_array(n: &Node, path: Option<&Path>) -> Result<Array> {
+    let loc = n.loc();
+    let intent = n.attr("Intent").unwrap_or("NIFTI_INTENT_NONE").to_string();
+    let ty_s = attr(n, "DataType")?;
+    let ty = Ty::parse(ty_s).ok_or_else(|| Error::at(ErrorKind::UnknownEncoding(format!("GIFTI DataType {ty_s:?}")), loc))?;
+    let ndim: usize = attr(n, "Dimensionality")?.trim().parse().map_err(|_| Error::syntax(loc, "a Dimensionality", n.attr("Dimensionality").unwrap_or("")))?;
+    if !(1..=6).contains(&ndim) {
+        return Err(Error::syntax(loc, "Dimensionality between 1 and 6", format!("{ndim}")));
+    }
+    let mut dims = Vec::new();
+    for k in 0..ndim {
+        let s = attr(n, &format!("Dim{k}"))?;
+        dims.push(s.trim().parse::<usize>().map_err(|_| Error::syntax(loc, format!("a size Dim{k}"), s))?);
+    }
+    let count = dims.iter().try_fold(1usize, |a, &d| a.checked_mul(d)).ok_or_else(|| Error::at(ErrorKind::CountTooLarge { what: "array values".into(), count: u64::MAX, max: 0 }, loc))?;
+    let encoding = attr(n, "Encoding")?;
+    let endian = match n.attr("Endian").unwrap_or("LittleEndian") {
+        "BigEndian" => Endian::Big,
+        "LittleEndian" => Endian::Little,
+        other => return Err(Error::at(ErrorKind::UnknownEncoding(format!("GIFTI Endian {other:?}")), loc)),
+    };
+    let text = n.child("Data").map(|d| d.text.as_str()).unwrap_or("");
+    let dloc = n.child("Data").map(|d| d.loc()).unwrap_or(loc);
+    let values: Vec<f64> = match encoding {
+        "ASCII" => {
+            let toks: Vec<&str> = text.split_ascii_whitespace().collect();
+            if toks.len() != count {
+                return Err(Error::at(ErrorKind::Syntax { expected: format!("{count} values (the product of the Dims)"), found: format!("{} values", toks.len()) }, dloc));
+            }
+            toks.iter()
+                .map(|t| parse_f64(t).ok_or_else(|| Error::syntax(dloc, "a number", crate::cursor::quote(t))))
+                .collect::<Result<_>>()?
+        }
+        "Base64Binary" | "GZipBase64Binary" | "ExternalFileBinary" => {
+            let bytes: Vec<u8> = if encoding == "ExternalFileBinary" {
+                let name = attr(n, "ExternalFileName")?;
+                let offset: u64 = n.attr("ExternalFileOffset").unwrap_or("0").trim().parse().unwrap_or(0);
+                let Some(p) = path else {
+                    return Err(Error::at(ErrorKind::Unsupported("ExternalFileBinary data can only be read from a file on disk".into()), loc));
+                };
+                let ext = p.parent().unwrap_or(Path::new(".")).join(name);
+                let all = std::fs::read(&ext).map_err(|e| Error::at(ErrorKind::Io(format!("the external data file {}: {e}", ext.display())), loc))?;
+                let start = usize::try_from(offset).unwrap_or(usize::MAX).min(all.len());
+                let want = count.saturating_mul(ty.size());
+                if all.len() - start < want {
+                    return Err(Error::at(ErrorKind::Truncated { what: format!("the external data in {} ({want} bytes from offset {offset})", ext.display()) }, loc));
+                }
+                all[start..start + want].to_vec()
+            } else {
+                let clean: Vec<u8> = text.bytes().filter(|c| !c.is_ascii_whitespace()).collect();
+                let decoded = base64::engine::general_purpose::STANDARD
+                    .decode(&clean)
+                    .map_err(|e| Error::at(ErrorKind::UnknownEncoding(format!("the base64 data is damaged ({e})")), dloc))?;
+                if encoding == "GZipBase64Binary" {
+                    let mut out = Vec::new();
+                    let limit = (count as u64).saturating_mul(ty.size() as u64) + 1;
+                    let r: std::io::Result<usize> = if decoded.starts_with(&[0x1f, 0x8b]) {
+                        flate2::read::GzDecoder::new(&decoded[..]).take(limit).read_to_end(&mut out)
+                    } else {
+                        flate2::read::ZlibDecoder::new(&decoded[..]).take(limit).read_to_end(&mut out)
+                    };
+                    r.map_err(|e| Error::at(ErrorKind::UnknownEncoding(format!("the zlib data is damaged ({e})")), dloc))?;
+                    out
+                } else {
+                    decoded
+                }
+            };
+            let mut c = Bytes::new(&bytes);
+            if bytes.len() != count.saturating_mul(ty.size()) {
+                return Err(Error::at(
+                    ErrorKind::Syntax { expected: format!("{count} values of {} bytes (the product of the Dims)", ty.size()), found: format!("{} bytes of data", bytes.len()) },
+                    dloc,
+                ));
+            }
+            let mut v = Vec::with_capacity(count);
+            for _ in 0..count {
+                let w = "array data";
+                v.push(match ty {
+                    Ty::U8 => c.u8(w)? as f64,
+                    Ty::I8 => c.u8(w)? as i8 as f64,
+                    Ty::I16 => crate::cursor::read_i16(&mut c, endian, w)? as f64,
+                    Ty::U16 => crate::cursor::read_u16(&mut c, endian, w)? as f64,
+                    Ty::I32 => crate::cursor::read_i32(&mut c, endian, w)? as f64,
+                    Ty::U32 => crate::cursor::read_u32(&mut c, endian, w)? as f64,
+                    Ty::I64 => crate::cursor::read_i64(&mut c, endian, w)? as f64,
+                    Ty::F32 => crate::cursor::read_f32(&mut c, endian, w)? as f64,
+                    Ty::F64 => crate::cursor::read_f64(&mut c, endian, w)?,
+                });
+            }
+            v
+        }
+        other => return Err(Error::at(ErrorKind::UnknownEncoding(format!("GIFTI Encoding {other:?}; expected ASCII, Base64Binary, GZipBase64Binary or ExternalFileBinary")), loc)),
+    };
+    // Column-major 2-D arrays are transposed to row-major.
+    let values = match n.attr("ArrayIndexingOrder").unwrap_or("RowMajorOrder") {
+        "RowMajorOrder" => values,
+        "ColumnMajorOrder" if dims.len() == 2 => {
+            let (r, c) = (dims[0], dims[1]);
+            let mut out = vec![0.0; values.len()];
+            for i in 0..r {
+                for j in 0..c {
+                    out[i * c + j] = values[j * r + i];
+                }
+            }
+            out
+        }
+        "ColumnMajorOrder" if dims.len() == 1 => values,
+        other => return Err(Error::at(ErrorKind::UnknownEncoding(format!("ArrayIndexingOrder {other:?} for {} dimensions", dims.len())), loc)),
+    };
+    let mut meta = metadata(n.child("MetaData"));
+    if let Some(cs) = n.child("CoordinateSystemTransformMatrix") {
+        for k in ["DataSpace", "TransformedSpace", "MatrixData"] {
+            if let Some(x) = cs.child(k) {
+                meta.push((format!("transform:{k}"), x.text.split_ascii_whitespace().collect::<Vec<_>>().join(" ")));
+            }
+        }
+    }
+    Ok(Array { intent, dims, values, ty, meta, node_offset: n.offset })
+}
+
+pub(crate) fn parse(bytes: &[u8], path: Option<&Path>) -> Result<Parsed> {
+    let root = parse_xml(bytes)?;
+    if root.name != "GIFTI" {
+        return Err(Error::syntax(root.loc(), "a <GIFTI> root element", format!("<{}>", root.name)));
+    }
+    let mut md = Metadata::new();
+    for (k, v) in metadata(root.child("MetaData")) {
+        md.insert(format!("gifti:{k}"), v);
+    }
+    let arrays: Vec<Array> = root.children_named("DataArray").map(|n| read_array(n, path)).collect::<Result<_>>()?;
+    let mut raw = Raw::default();
+    let points = arrays.iter().position(|a| a.intent == "NIFTI_INTENT_POINTSET");
+    if let Some(p) = points {
+        let a = &arrays[p];
+        if a.dims.len() != 2 || a.dims[1] != 3 {
+            return Err(Error::at(ErrorKind::Syntax { expected: "a POINTSET of #V by 3".into(), found: format!("dims {:?}", a.dims) }, Location::Byte(a.node_offset)));
+        }
+        raw.vertices = a.values.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
+        if let Some(i) = raw.vertices.iter().position(|v| !v.iter().all(|x| x.is_finite())) {
+            return Err(Error::at(ErrorKind::NonFinite { what: format!("vertex {i}") }, Location::Byte(a.node_offset)));
+        }
+        for (k, v) in &a.meta {
+            md.insert(format!("gifti:pointset:{k}"), v.clone());
+        }
+    }
+    let nv = raw.vertices.len();
+    let mut fields = Vec::new();
+    for (i, a) in arrays.iter().enumerate() {
+        if Some(i) == points {
+            continue;
+        }
+        let loc = Location::Byte(a.node_offset);
+        if a.intent == "NIFTI_INTENT_TRIANGLE" {
+            if a.dims.len() != 2 || a.dims[1] != 3 {
+                return Err(Error::at(ErrorKind::Syntax { expected: "a TRIANGLE array of #F by 3".into(), found: format!("dims {:?}", a.dims) }, loc));
+            }
+            for (f, c) in a.values.chunks_exact(3).enumerate() {
+                let mut t = [0u32; 3];
+                for k in 0..3 {
+                    t[k] = crate::cursor::to_index(c[k] as i64, nv, || format!("triangle {f} corner {k}"), loc)?;
+                }
+                raw.tris.push(t);
+            }
+            continue;
+        }
+        let name = a.meta.iter().find(|(k, _)| k == "Name").map(|(_, v)| v.clone()).unwrap_or_else(|| format!("array{i}"));
+        let rows = a.dims[0];
+        let dim = a.dims[1..].iter().product::<usize>();
+        let mut f = if dim == 1 { Field::scalar(name, a.values.clone()) } else { Field::vector(name, dim, a.values.clone()) };
+        f.integer = a.ty.is_int() || a.intent == "NIFTI_INTENT_LABEL";
+        if points.is_some() && rows != nv {
+            raw.notes.push(format!("array {i} ({}) has {rows} rows, not one per vertex ({nv}); not kept", a.intent));
+            continue;
+        }
+        fields.push(f);
+    }
+    if points.is_none() {
+        if !raw.tris.is_empty() {
+            return Err(Error::unsupported("the GIFTI file has triangles but no POINTSET array; give the coordinates too"));
+        }
+        return Ok(Parsed::Fields(fields));
+    }
+    raw.point_fields = fields;
+    raw.metadata = md;
+    Ok(Parsed::Mesh(raw))
+}
+
+fn md_xml(entries: &[(String, String)], indent: &str) -> String {
+    let mut s = format!("{indent}<MetaData>\n");
+    for (k, v) in entries {
+        s.push_str(&format!("{indent}  <MD><Name><![CDATA[{}]]></Name><Value><![CDATA[{}]]></Value></MD>\n", cdata(k), cdata(v)));
+    }
+    s.push_str(&format!("{indent}</MetaData>\n"));
+    s
+}
+
+fn cdata(s: &str) -> String {
+    s.replace("]]>", "]]]]><![CDATA[>")
+}
+
+struct Out<'a> {
+    intent: &'a str,
+    dims: Vec<usize>,
+    data: OutData<'a>,
+    meta: Vec<(String, String)>,
+    transform: Option<[String; 3]>,
+}
+
+enum OutData<'a> {
+    F(Vec<f64>),
+    FRef(&'a [f64]),
+    I(Vec<i32>),
+}
+
+fn encode_array(a: &Out<'_>, encoding: Encoding) -> String {
+    let vals_f: Option<&[f64]> = match &a.data {
+        OutData::F(v) => Some(v),
+        OutData::FRef(v) => Some(v),
+        OutData::I(_) => None,
+    };
+    let f32_exact = vals_f.map(|v| v.iter().all(|&x| (x as f32) as f64 == x || x.is_nan())).unwrap_or(false);
+    let ty = match (&a.data, f32_exact) {
+        (OutData::I(_), _) => "NIFTI_TYPE_INT32",
+        (_, true) => "NIFTI_TYPE_FLOAT32",
+        _ => "NIFTI_TYPE_FLOAT64",
+    };
+    let enc = match encoding {
+        Encoding::Ascii => "ASCII",
+        Encoding::Binary | Encoding::BinaryBigEndian => "Base64Binary",
+        Encoding::Default => "GZipBase64Binary",
+    };
+    let mut s = format!(
+        "  <DataArray Intent=\"{}\" DataType=\"{ty}\" ArrayIndexingOrder=\"RowMajorOrder\" Dimensionality=\"{}\"",
+        a.intent,
+        a.dims.len()
+    );
+    for (k, d) in a.dims.iter().enumerate() {
+        s.push_str(&format!(" Dim{k}=\"{d}\""));
+    }
+    s.push_str(&format!(" Encoding=\"{enc}\" Endian=\"LittleEndian\" ExternalFileName=\"\" ExternalFileOffset=\"\">\n"));
+    s.push_str(&md_xml(&a.meta, "    "));
+    if let Some([ds, ts, m]) = &a.transform {
+        s.push_str(&format!(
+            "    <CoordinateSystemTransformMatrix>\n      <DataSpace><![CDATA[{}]]></DataSpace>\n      <TransformedSpace><![CDATA[{}]]></TransformedSpace>\n      <MatrixData>{}</MatrixData>\n    </CoordinateSystemTransformMatrix>\n",
+            cdata(ds), cdata(ts), escape(m)
+        ));
+    }
+    s.push_str("    <Data>");
+    if enc == "ASCII" {
+        let mut t = String::new();
+        match &a.data {
+            OutData::I(v) => {
+                for (i, x) in v.iter().enumerate() {
+                    t.push_str(&x.to_string());
+                    t.push(if (i + 1) % a.dims.get(1).copied().unwrap_or(1) == 0 { '\n' } else { ' ' });
+                }
+            }
+            _ => {
+                let v = vals_f.unwrap_or(&[]);
+                for (i, x) in v.iter().enumerate() {
+                    if f32_exact {
+                        t.push_str(&format!("{:?}", *x as f32));
+                    } else {
+                        crate::fmt_f64(*x, &mut t);
+                    }
+                    t.push(if (i + 1) % a.dims.get(1).copied().unwrap_or(1) == 0 { '\n' } else { ' ' });
+                }
+            }
+        }
+        s.push_str(&t);
+    } else {
+        let mut raw = Vec::new();
+        match &a.data {
+            OutData::I(v) => v.iter().for_each(|x| raw.extend_from_slice(&x.to_le_bytes())),
+            _ => {
+                for x in vals_f.unwrap_or(&[]) {
+                    if f32_exact {
+                        raw.extend_from_slice(&(*x as f32).to_le_bytes());
+                    } else {
+                        raw.extend_from_slice(&x.to_le_bytes());
+                    }
+                }
+            }
+        }
+        if enc == "GZipBase64Binary" {
+            use std::io::Write;
+            let mut z = flate2::write::ZlibEncoder::new(Vec::new(), flate2::Compression::default());
+            let _ = z.write_all(&raw);
+            raw = z.finish().unwrap_or_default();
+        }
+        s.push_str(&base64::engine::general_purpose::STANDARD.encode(&raw));
+    }
+    s.push_str("</Data>\n  </DataArray>\n");
+    s
+}
+
+fn field_arrays(fields: &Fields) -> Vec<Out<'_>> {
+    fields
+        .iter()
+        .map(|f| {
+            let rows = f.values.rows();
+            let d = f.values.dim();
+            let dims = if d == 1 { vec![rows] } else { vec![rows, d] };
+            let data = if f.integer && f.values.as_slice().iter().all(|x| x.fract() == 0.0 && x.abs() < 2.1e9) {
+                OutData::I(f.values.as_slice().iter().map(|&x| x as i32).collect())
+            } else {
+                OutData::FRef(f.values.as_slice())
+            };
+            let intent = match (&f.values, matches!(data, OutData::I(_))) {
+                (FieldValues::Vector { .. }, _) => "NIFTI_INTENT_VECTOR",
+                (_, true) => "NIFTI_INTENT_LABEL",
+                _ => "NIFTI_INTENT_SHAPE",
+            };
+            Out { intent, dims, data, meta: vec![("Name".into(), f.name.clone())], transform: None }
+        })
+        .collect()
+}
+
+pub(crate) fn write(data: &Data, encoding: Encoding) -> Result<Vec<u8>> {
+    let mut arrays: Vec<Out<'_>> = Vec::new();
+    let mut file_md = Vec::new();
+    if let Data::Tet(_) = data {
+        return Err(Error::cannot_hold("GIFTI cannot store tetrahedra; write a tetrahedral mesh as .vtu, .vtk, .mesh or TetGen .node/.ele"));
+    }
+    if let Some(md) = data.metadata() {
+        let (v, f, _) = parts(data);
+        let mut pmeta = Vec::new();
+        let mut transform: Option<[String; 3]> = None;
+        for (k, val) in md {
+            if let Some(rest) = k.strip_prefix("gifti:pointset:") {
+                if let Some(t) = rest.strip_prefix("transform:") {
+                    let tr = transform.get_or_insert_with(|| ["NIFTI_XFORM_UNKNOWN".into(), "NIFTI_XFORM_UNKNOWN".into(), "1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1".into()]);
+                    match t {
+                        "DataSpace" => tr[0] = val.clone(),
+                        "TransformedSpace" => tr[1] = val.clone(),
+                        "MatrixData" => tr[2] = val.clone(),
+                        _ => {}
+                    }
+                } else {
+                    pmeta.push((rest.to_string(), val.clone()));
+                }
+            } else if let Some(rest) = k.strip_prefix("gifti:") {
+                file_md.push((rest.to_string(), val.clone()));
+            }
+        }
+        arrays.push(Out {
+            intent: "NIFTI_INTENT_POINTSET",
+            dims: vec![v.len(), 3],
+            data: OutData::F(v.iter().flatten().copied().collect()),
+            meta: pmeta,
+            transform: Some(transform.unwrap_or_else(|| ["NIFTI_XFORM_UNKNOWN".into(), "NIFTI_XFORM_UNKNOWN".into(), "1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1".into()])),
+        });
+        if !f.is_empty() {
+            arrays.push(Out {
+                intent: "NIFTI_INTENT_TRIANGLE",
+                dims: vec![f.len(), 3],
+                data: OutData::I(f.iter().flatten().map(|&i| i as i32).collect()),
+                meta: Vec::new(),
+                transform: None,
+            });
+        }
+    }
+    arrays.extend(field_arrays(data.point_fields()));
+    let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!DOCTYPE GIFTI SYSTEM \"http://www.nitrc.org/frs/download.php/115/gifti.dtd\">\n");
+    s.push_str(&format!("<GIFTI Version=\"1.0\" NumberOfDataArrays=\"{}\">\n", arrays.len()));
+    s.push_str(&md_xml(&file_md, "  "));
+    s.push_str("  <LabelTable/>\n");
+    for a in &arrays {
+        s.push_str(&encode_array(a, encoding));
+    }
+    s.push_str("</GIFTI>\n");
+    Ok(s.into_bytes())
+}
