@@ -109,10 +109,17 @@ fn read_array(n: &Node, path: Option<&Path>) -> Result<Array> {
         dims.push(s.trim().parse::<usize>().map_err(|_| Error::syntax(loc, format!("a size Dim{k}"), s))?);
     }
     let count = dims.iter().try_fold(1usize, |a, &d| a.checked_mul(d)).ok_or_else(|| Error::at(ErrorKind::CountTooLarge { what: "array values".into(), count: u64::MAX, max: 0 }, loc))?;
-    let encoding = attr(n, "Encoding")?;
+    let encoding = match attr(n, "Encoding")? {
+        // Aliases written by some older gifticlib versions.
+        "GIFTI_ENCODING_ASCII" => "ASCII",
+        "GIFTI_ENCODING_B64BIN" => "Base64Binary",
+        "GIFTI_ENCODING_B64GZ" => "GZipBase64Binary",
+        "GIFTI_ENCODING_EXTBIN" => "ExternalFileBinary",
+        other => other,
+    };
     let endian = match n.attr("Endian").unwrap_or("LittleEndian") {
-        "BigEndian" => Endian::Big,
-        "LittleEndian" => Endian::Little,
+        "BigEndian" | "GIFTI_ENDIAN_BIG" => Endian::Big,
+        "LittleEndian" | "GIFTI_ENDIAN_LITTLE" => Endian::Little,
         other => return Err(Error::at(ErrorKind::UnknownEncoding(format!("GIFTI Endian {other:?}")), loc)),
     };
     let text = n.child("Data").map(|d| d.text.as_str()).unwrap_or("");
@@ -123,8 +130,13 @@ fn read_array(n: &Node, path: Option<&Path>) -> Result<Array> {
             if toks.len() != count {
                 return Err(Error::at(ErrorKind::Syntax { expected: format!("{count} values (the product of the Dims)"), found: format!("{} values", toks.len()) }, dloc));
             }
+            // Text of a FLOAT32 array is rounded to float32, as every GIFTI reader does.
             toks.iter()
-                .map(|t| parse_f64(t).ok_or_else(|| Error::syntax(dloc, "a number", crate::cursor::quote(t))))
+                .map(|t| {
+                    parse_f64(t)
+                        .map(|x| if ty == Ty::F32 { x as f32 as f64 } else { x })
+                        .ok_or_else(|| Error::syntax(dloc, "a number", crate::cursor::quote(t)))
+                })
                 .collect::<Result<_>>()?
         }
         "Base64Binary" | "GZipBase64Binary" | "ExternalFileBinary" => {
@@ -189,8 +201,8 @@ fn read_array(n: &Node, path: Option<&Path>) -> Result<Array> {
     };
     // Column-major 2-D arrays are transposed to row-major.
     let values = match n.attr("ArrayIndexingOrder").unwrap_or("RowMajorOrder") {
-        "RowMajorOrder" => values,
-        "ColumnMajorOrder" if dims.len() == 2 => {
+        "RowMajorOrder" | "GIFTI_IND_ORD_ROW_MAJOR" => values,
+        "ColumnMajorOrder" | "GIFTI_IND_ORD_COL_MAJOR" if dims.len() == 2 => {
             let (r, c) = (dims[0], dims[1]);
             let mut out = vec![0.0; values.len()];
             for i in 0..r {
@@ -200,7 +212,7 @@ fn read_array(n: &Node, path: Option<&Path>) -> Result<Array> {
             }
             out
         }
-        "ColumnMajorOrder" if dims.len() == 1 => values,
+        "ColumnMajorOrder" | "GIFTI_IND_ORD_COL_MAJOR" if dims.len() == 1 => values,
         other => return Err(Error::at(ErrorKind::UnknownEncoding(format!("ArrayIndexingOrder {other:?} for {} dimensions", dims.len())), loc)),
     };
     let mut meta = metadata(n.child("MetaData"));
