@@ -172,7 +172,7 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
     for el in &elements {
         // Smallest record: one byte (binary) or two bytes (text) per scalar and list count.
         let min: usize = el.props.iter().map(|p| p.list.unwrap_or(p.ty).size()).sum();
-        reader.check(el.count, el.props.len(), min, &el.name, el.line)?;
+        reader.check(el.count, el.props.len(), min, &format!("\"{}\" elements", el.name), el.line)?;
         let is_vertex = el.name == "vertex";
         let is_face = el.name == "face";
         let index_prop = el.props.iter().position(|p| p.list.is_some() && (p.name == "vertex_indices" || p.name == "vertex_index"));
@@ -200,7 +200,8 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                             return Err(Error::at(ErrorKind::Syntax { expected: "a list length".into(), found: format!("{n}") }, reader.loc()));
                         }
                         let n = n as usize;
-                        reader.check(n, 1, p.ty.size(), &p.name, 0)?;
+                        // No pre-check: values are read one by one (a short file stops
+                        // with a truncation error) into a reused buffer.
                         list.clear();
                         for _ in 0..n {
                             list.push(reader.value(p.ty, &el.name, r, &p.name)?);
