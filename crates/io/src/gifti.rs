@@ -250,6 +250,7 @@ pub(crate) fn parse(bytes: &[u8], path: Option<&Path>) -> Result<Parsed> {
         for (k, v) in &a.meta {
             md.insert(format!("gifti:pointset:{k}"), v.clone());
         }
+        volgeom_to_freesurfer(&a.meta, &mut md);
     }
     let nv = raw.vertices.len();
     let mut fields = Vec::new();
@@ -451,6 +452,7 @@ pub(crate) fn write(data: &Data, encoding: Encoding) -> Result<Vec<u8>> {
                 file_md.push((rest.to_string(), val.clone()));
             }
         }
+        freesurfer_to_volgeom(md, &mut pmeta);
         arrays.push(Out {
             intent: "NIFTI_INTENT_POINTSET",
             dims: vec![v.len(), 3],
@@ -478,4 +480,56 @@ pub(crate) fn write(data: &Data, encoding: Encoding) -> Result<Vec<u8>> {
     }
     s.push_str("</GIFTI>\n");
     Ok(s.into_bytes())
+}
+
+/// FreeSurfer's `mris_convert` stores the surface's volume geometry in the POINTSET metadata
+/// as `VolGeom*` entries; these map onto the `freesurfer:*` footer keys (groups of three
+/// numbers), so a GIFTI from FreeSurfer converts to `lh.pial` with its `cras`, and back.
+const VOLGEOM: [(&str, [&str; 3]); 5] = [
+    ("voxelsize", ["VolGeomXsize", "VolGeomYsize", "VolGeomZsize"]),
+    ("xras", ["VolGeomX_R", "VolGeomX_A", "VolGeomX_S"]),
+    ("yras", ["VolGeomY_R", "VolGeomY_A", "VolGeomY_S"]),
+    ("zras", ["VolGeomZ_R", "VolGeomZ_A", "VolGeomZ_S"]),
+    ("cras", ["VolGeomC_R", "VolGeomC_A", "VolGeomC_S"]),
+];
+const VOLUME: [&str; 3] = ["VolGeomWidth", "VolGeomHeight", "VolGeomDepth"];
+
+fn volgeom_to_freesurfer(meta: &[(String, String)], md: &mut Metadata) {
+    let get = |k: &str| meta.iter().find(|(n, _)| n == k).map(|(_, v)| v.trim().to_string());
+    let triple = |keys: &[&str; 3]| -> Option<String> {
+        let v: Option<Vec<String>> = keys.iter().map(|k| get(k)).collect();
+        v.map(|v| v.join(" "))
+    };
+    if md.contains_key("freesurfer:cras") || get("VolGeomC_R").is_none() {
+        return;
+    }
+    for (key, names) in VOLGEOM {
+        if let Some(t) = triple(&names) {
+            md.insert(format!("freesurfer:{key}"), t);
+        }
+    }
+    if let Some(t) = triple(&VOLUME) {
+        md.insert("freesurfer:volume".into(), t);
+    }
+    md.insert("freesurfer:valid".into(), "1  # volume info valid".into());
+}
+
+fn freesurfer_to_volgeom(md: &Metadata, pmeta: &mut Vec<(String, String)>) {
+    if !md.get("freesurfer:valid").is_some_and(|v| v.trim_start().starts_with('1')) {
+        return;
+    }
+    let mut set = |k: &str, v: &str| match pmeta.iter_mut().find(|(n, _)| n == k) {
+        Some(slot) => slot.1 = v.to_string(),
+        None => pmeta.push((k.to_string(), v.to_string())),
+    };
+    for (key, names) in VOLGEOM.iter().copied().chain([("volume", VOLUME)]) {
+        if let Some(v) = md.get(&format!("freesurfer:{key}")) {
+            let parts: Vec<&str> = v.split_ascii_whitespace().collect();
+            if parts.len() == 3 {
+                for (n, p) in names.iter().zip(parts) {
+                    set(n, p);
+                }
+            }
+        }
+    }
 }

@@ -298,7 +298,9 @@ fn find(h: &[u8], n: &[u8]) -> Option<usize> {
 
 fn data_array(s: &mut String, name: &str, ty: &str, nc: usize, vals: &[f64], int: bool, encoding: Encoding) {
     let fmt = if encoding == Encoding::Ascii { "ascii" } else { "binary" };
-    s.push_str(&format!("        <DataArray type=\"{ty}\" Name=\"{}\" NumberOfComponents=\"{nc}\" format=\"{fmt}\">\n", escape(name)));
+    // Scalars carry no NumberOfComponents, as VTK writes them (meshio then reads a 1-D array).
+    let comps = if nc == 1 { String::new() } else { format!(" NumberOfComponents=\"{nc}\"") };
+    s.push_str(&format!("        <DataArray type=\"{ty}\" Name=\"{}\"{comps} format=\"{fmt}\">\n", escape(name)));
     if fmt == "ascii" {
         s.push_str("          ");
         for (i, x) in vals.iter().enumerate() {

@@ -1,0 +1,165 @@
+//! End-to-end tests of the `spdeshape` binary, through one small harness.
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn data(p: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/data").join(p)
+}
+
+fn run(args: &[&dyn AsRef<std::ffi::OsStr>]) -> Output {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_spdeshape"));
+    for a in args {
+        c.arg(a);
+    }
+    c.output().expect("run spdeshape")
+}
+
+fn ok(out: &Output) -> String {
+    assert!(out.status.success(), "failed: {}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8(out.stdout.clone()).unwrap()
+}
+
+/// A failure prints exactly one line, starting with "error:".
+fn err(out: &Output) -> String {
+    assert!(!out.status.success(), "should have failed");
+    let e = String::from_utf8(out.stderr.clone()).unwrap();
+    assert_eq!(e.lines().count(), 1, "one line: {e}");
+    assert!(e.starts_with("error: "), "{e}");
+    e
+}
+
+fn json(out: &Output) -> serde_json::Value {
+    serde_json::from_str(&ok(out)).unwrap()
+}
+
+#[test]
+fn info_text_reports_counts_and_topology() {
+    let s = ok(&run(&[&"info", &data("fsaverage5/pial_left.gii.gz")]));
+    for want in ["kind          triangle mesh", "vertices      10242", "triangles     20480", "euler         2", "genus         0", "boundary      closed", "orientation   consistent"] {
+        assert!(s.contains(want), "missing {want:?} in\n{s}");
+    }
+}
+
+#[test]
+fn info_json_many_files() {
+    let v = json(&run(&[&"info", &"--json", &data("cgal/cheese.off"), &data("cgal/bones.off"), &data("cgal_tet/sphere_demo.mesh"), &data("fsaverage5/thick_left.gii.gz")]));
+    let a = v.as_array().unwrap();
+    assert_eq!(a.len(), 4);
+    assert_eq!(a[0]["topology"]["genus"], 133);
+    assert_eq!(a[0]["topology"]["euler_characteristic"], -264);
+    assert_eq!(a[1]["topology"]["components"], 26);
+    assert_eq!(a[2]["kind"], "tetrahedral mesh");
+    assert_eq!(a[2]["tetrahedra"], 1130);
+    assert_eq!(a[2]["topology"]["boundary_components"].as_array().unwrap().len(), 1);
+    assert_eq!(a[3]["kind"], "per-vertex fields");
+    assert_eq!(a[3]["vertices"], 10242);
+    // Defects are counted and listed.
+    let d = json(&run(&[&"info", &"--json", &data("cgal/degtri_sliding.off")]));
+    assert!(d[0]["degenerate_elements"].as_u64().unwrap() > 0);
+}
+
+#[test]
+fn convert_keeps_fields_and_counts() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("tetra.vtu");
+    ok(&run(&[&"convert", &data("cgal/colored_tetra.ply"), &out]));
+    let v = json(&run(&[&"info", &"--json", &out]));
+    let names: Vec<&str> = v[0]["point_fields"].as_array().unwrap().iter().map(|f| f["name"].as_str().unwrap()).collect();
+    for n in ["nx", "ny", "nz", "red", "green", "blue", "id"] {
+        assert!(names.contains(&n), "{n} missing from {names:?}");
+    }
+    assert_eq!(v[0]["triangles"], 4);
+    // Surface to FreeSurfer and back: the same vertices (float32) and faces.
+    let fs = dir.path().join("lh.pial");
+    ok(&run(&[&"convert", &data("fsaverage5/pial_left.gii.gz"), &fs]));
+    let back = dir.path().join("back.gii");
+    ok(&run(&[&"convert", &fs, &back, &"--encoding", &"ascii"]));
+    let (a, b) = (json(&run(&[&"info", &"--json", &data("fsaverage5/pial_left.gii.gz")])), json(&run(&[&"info", &"--json", &back])));
+    assert_eq!(a[0]["bounding_box"], b[0]["bounding_box"]);
+    assert_eq!(a[0]["area"], b[0]["area"]);
+    // The FreeSurfer footer is always written (invalid here: fsaverage5's GIFTI has no
+    // volume geometry); a valid one travels through GIFTI as VolGeom* metadata.
+    let f = json(&run(&[&"info", &"--json", &fs]));
+    assert_eq!(f[0]["metadata"]["freesurfer:cras"], "0 0 0");
+    let valid = dir.path().join("valid.mesh.gii");
+    std::fs::write(dir.path().join("valid.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n").unwrap();
+    ok(&run(&[&"convert", &dir.path().join("valid.off"), &dir.path().join("v.white")]));
+    // Replace the footer lines (ASCII after the binary part) with a valid geometry.
+    let surf = std::fs::read(dir.path().join("v.white")).unwrap();
+    let at = surf.windows(5).position(|w| w == b"valid").unwrap();
+    let mut edited = surf[..at].to_vec();
+    edited.extend_from_slice(b"valid = 1  # volume info valid\nfilename = T1.mgz\nvolume = 256 256 256\nvoxelsize = 1 1 1\nxras   = -1 0 0\nyras   = 0 0 -1\nzras   = 0 1 0\ncras   = 1.5 -2 3\n");
+    std::fs::write(dir.path().join("v.white"), &edited).unwrap();
+    ok(&run(&[&"convert", &dir.path().join("v.white"), &valid]));
+    let g = json(&run(&[&"info", &"--json", &valid]));
+    assert_eq!(g[0]["metadata"]["gifti:pointset:VolGeomC_A"], "-2");
+    let again = dir.path().join("again.white");
+    ok(&run(&[&"convert", &valid, &again]));
+    let h = json(&run(&[&"info", &"--json", &again]));
+    assert_eq!(h[0]["metadata"]["freesurfer:cras"], "1.5 -2 3");
+}
+
+#[test]
+fn convert_warns_about_fields_it_cannot_write() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("tetra.off");
+    let o = run(&[&"convert", &data("cgal/colored_tetra.ply"), &out]);
+    ok(&o);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("warning: off cannot hold the fields"), "{e}");
+    let q = run(&[&"--quiet", &"convert", &data("cgal/colored_tetra.ply"), &dir.path().join("q.off")]);
+    ok(&q);
+    assert!(q.stderr.is_empty());
+}
+
+fn no_output(dir: &Path) {
+    let left: Vec<_> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert!(left.is_empty(), "left behind: {left:?}");
+}
+
+#[test]
+fn errors_are_one_line_and_leave_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    // A tet mesh cannot be an OFF file.
+    let e = err(&run(&[&"convert", &data("cgal_tet/sphere_demo.mesh"), &dir.path().join("x.off")]));
+    assert!(e.contains("cannot store tetrahedra"), "{e}");
+    no_output(dir.path());
+    // A malformed input names the file and the line.
+    let e = err(&run(&[&"convert", &data("malformed/off_index.off"), &dir.path().join("x.ply")]));
+    assert!(e.contains("off_index.off: line 6:"), "{e}");
+    no_output(dir.path());
+    // A missing file.
+    let e = err(&run(&[&"info", &dir.path().join("nope.off")]));
+    assert!(e.contains("nope.off"), "{e}");
+    // An unknown format name.
+    let e = err(&run(&[&"convert", &data("cgal/bones.off"), &dir.path().join("x.abc"), &"--to", &"abc"]));
+    assert!(e.contains("unknown format \"abc\""), "{e}");
+    // No extension to tell the output format by.
+    let e = err(&run(&[&"convert", &data("cgal/bones.off"), &dir.path().join("x")]));
+    assert!(e.contains("--to"), "{e}");
+    no_output(dir.path());
+}
+
+#[test]
+fn repair_flips_inverted_tets() {
+    let dir = tempfile::tempdir().unwrap();
+    let src = dir.path().join("inv.mesh");
+    std::fs::write(&src, "MeshVersionFormatted 1\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\nTetrahedra\n1\n1 3 2 4 0\nEnd\n").unwrap();
+    let v = json(&run(&[&"info", &"--json", &src]));
+    assert_eq!(v[0]["inverted_tetrahedra"], 1);
+    let out = dir.path().join("fixed.vtu");
+    let o = run(&[&"convert", &src, &out, &"--repair"]);
+    ok(&o);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("flipped 1 inverted tetrahedra"));
+    let v = json(&run(&[&"info", &"--json", &out]));
+    assert_eq!(v[0]["inverted_tetrahedra"], 0);
+    assert!((v[0]["volume"].as_f64().unwrap() - 1.0 / 6.0).abs() < 1e-15);
+}
+
+#[test]
+fn formats_lists_every_format() {
+    let s = ok(&run(&[&"formats"]));
+    for n in ["off", "obj", "ply", "stl", "vtk", "vtu", "mesh", "tetgen", "fs-surf", "fs-curv", "gifti", "xyz", "npy", "tsv"] {
+        assert!(s.lines().any(|l| l.starts_with(n)), "{n}");
+    }
+}

@@ -1,0 +1,39 @@
+"""Reads files written by spdeshape with the tools people use (meshio, nibabel, numpy) and
+prints what they see as JSON, for crates/cli/tests/interop.rs to compare.
+
+usage: check.py KIND PATH   (KIND: meshio | gifti | fs-surf | fs-curv | npy)
+"""
+import json, sys
+
+kind, path = sys.argv[1], sys.argv[2]
+out = {}
+if kind == "meshio":
+    import meshio
+    m = meshio.read(path)
+    out["points"] = m.points.tolist()
+    out["cells"] = [[c.type, c.data.tolist()] for c in m.cells]
+    out["point_data"] = {k: v.tolist() for k, v in m.point_data.items()}
+    out["cell_data"] = {k: [a.tolist() for a in v] for k, v in m.cell_data.items()}
+elif kind == "gifti":
+    import nibabel as nib
+    img = nib.load(path)
+    out["arrays"] = [
+        {"intent": nib.nifti1.intent_codes.label[d.intent], "dtype": str(d.data.dtype),
+         "data": d.data.tolist(), "meta": dict(d.meta)}
+        for d in img.darrays
+    ]
+elif kind == "fs-surf":
+    from nibabel.freesurfer import read_geometry
+    coords, faces, info = read_geometry(path, read_metadata=True)
+    out["points"] = coords.tolist()
+    out["faces"] = faces.tolist()
+    out["volume_info"] = {k: (v.tolist() if hasattr(v, "tolist") else v) for k, v in info.items()}
+elif kind == "fs-curv":
+    from nibabel.freesurfer import read_morph_data
+    out["values"] = read_morph_data(path).tolist()
+elif kind == "npy":
+    import numpy as np
+    a = np.load(path)
+    out["dtype"] = str(a.dtype)
+    out["values"] = a.tolist()
+print(json.dumps(out))
