@@ -81,11 +81,25 @@ pub struct Report {
 fn fields(f: &Fields) -> Vec<FieldInfo> {
     f.iter()
         .map(|x| {
-            let v = x.values.as_slice().iter().copied().filter(|v| v.is_finite());
+            let v = x
+                .values
+                .as_slice()
+                .iter()
+                .copied()
+                .filter(|v| v.is_finite());
             let (min, max) = v.fold((None, None), |(lo, hi): (Option<f64>, Option<f64>), y| {
-                (Some(lo.map_or(y, |l| l.min(y))), Some(hi.map_or(y, |h| h.max(y))))
+                (
+                    Some(lo.map_or(y, |l| l.min(y))),
+                    Some(hi.map_or(y, |h| h.max(y))),
+                )
             });
-            FieldInfo { name: x.name.clone(), components: x.values.dim(), integer: x.integer, min, max }
+            FieldInfo {
+                name: x.name.clone(),
+                components: x.values.dim(),
+                integer: x.integer,
+                min,
+                max,
+            }
         })
         .collect()
 }
@@ -95,7 +109,10 @@ impl Report {
         let info = &loaded.info;
         let mut r = Report {
             file: path.display().to_string(),
-            format: info.format.map(|f| f.name().to_string()).unwrap_or_default(),
+            format: info
+                .format
+                .map(|f| f.name().to_string())
+                .unwrap_or_default(),
             kind: loaded.data.kind_name(),
             vertices: loaded.data.vertices().map(|v| v.len()).unwrap_or(0),
             triangles: None,
@@ -145,10 +162,21 @@ impl Report {
                     components: t.components.count,
                     unreferenced_vertices: t.components.unreferenced,
                     euler_characteristic: t.euler_characteristic,
-                    boundary_loops: Some(t.boundary_loops(m.n_vertices()).iter().map(|l| l.len()).collect()),
+                    boundary_loops: Some(
+                        t.boundary_loops(m.n_vertices())
+                            .iter()
+                            .map(|l| l.len())
+                            .collect(),
+                    ),
                     boundary_triangles: Some(t.boundary.triangles.len()),
                     boundary_vertices: Some(t.boundary.vertices.len()),
-                    boundary_components: Some(t.boundary.components.iter().map(|c| c.enclosed_volume).collect()),
+                    boundary_components: Some(
+                        t.boundary
+                            .components
+                            .iter()
+                            .map(|c| c.enclosed_volume)
+                            .collect(),
+                    ),
                     non_manifold_faces: Some(t.non_manifold_faces.len()),
                     inconsistent_faces: Some(t.inconsistent_faces.len()),
                     ..Default::default()
@@ -164,7 +192,11 @@ impl Report {
         writeln!(o, "{}", self.file)?;
         writeln!(o, "  format        {}", self.format)?;
         writeln!(o, "  kind          {}", self.kind)?;
-        let rows = if self.kind == "per-vertex fields" { "rows" } else { "vertices" };
+        let rows = if self.kind == "per-vertex fields" {
+            "rows"
+        } else {
+            "vertices"
+        };
         writeln!(o, "  {rows:<13} {}", self.vertices)?;
         if let Some(n) = self.triangles {
             writeln!(o, "  triangles     {n}")?;
@@ -173,7 +205,11 @@ impl Report {
             writeln!(o, "  tetrahedra    {n}")?;
         }
         if let Some([lo, hi]) = self.bounding_box {
-            writeln!(o, "  bounding box  [{:.6}, {:.6}, {:.6}] .. [{:.6}, {:.6}, {:.6}]", lo[0], lo[1], lo[2], hi[0], hi[1], hi[2])?;
+            writeln!(
+                o,
+                "  bounding box  [{:.6}, {:.6}, {:.6}] .. [{:.6}, {:.6}, {:.6}]",
+                lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]
+            )?;
         }
         if let Some(a) = self.area {
             writeln!(o, "  area          {a:.10}")?;
@@ -184,7 +220,11 @@ impl Report {
         if let Some(t) = &self.topology {
             writeln!(o, "  components    {}", t.components)?;
             if t.unreferenced_vertices > 0 {
-                writeln!(o, "  unreferenced  {} vertices used by no element", t.unreferenced_vertices)?;
+                writeln!(
+                    o,
+                    "  unreferenced  {} vertices used by no element",
+                    t.unreferenced_vertices
+                )?;
             }
             writeln!(o, "  euler         {}", t.euler_characteristic)?;
             if let Some(g) = t.genus {
@@ -195,39 +235,84 @@ impl Report {
                     writeln!(o, "  boundary      closed")?;
                 } else {
                     let shown: Vec<String> = l.iter().take(LIST).map(|x| x.to_string()).collect();
-                    writeln!(o, "  boundary      {} loops (lengths {}{})", l.len(), shown.join(", "), if l.len() > LIST { ", ..." } else { "" })?;
+                    writeln!(
+                        o,
+                        "  boundary      {} loops (lengths {}{})",
+                        l.len(),
+                        shown.join(", "),
+                        if l.len() > LIST { ", ..." } else { "" }
+                    )?;
                 }
             }
             if let (Some(e), Some(v)) = (t.non_manifold_edges, t.non_manifold_vertices) {
                 writeln!(o, "  non-manifold  {e} edges, {v} vertices")?;
             }
             if let (Some(c), Some(e)) = (t.consistently_oriented, t.inconsistent_edges) {
-                writeln!(o, "  orientation   {}", if c { "consistent".to_string() } else { format!("inconsistent ({e} edges)") })?;
+                writeln!(
+                    o,
+                    "  orientation   {}",
+                    if c {
+                        "consistent".to_string()
+                    } else {
+                        format!("inconsistent ({e} edges)")
+                    }
+                )?;
             }
             if let (Some(bt), Some(bv)) = (t.boundary_triangles, t.boundary_vertices) {
                 writeln!(o, "  boundary      {bt} triangles, {bv} vertices")?;
             }
             if let Some(c) = &t.boundary_components {
-                let s: Vec<String> = c.iter().take(LIST).map(|v| format!("{}{:.6}", if *v > 0.0 { "outer " } else { "cavity " }, v.abs())).collect();
+                let s: Vec<String> = c
+                    .iter()
+                    .take(LIST)
+                    .map(|v| {
+                        format!(
+                            "{}{:.6}",
+                            if *v > 0.0 { "outer " } else { "cavity " },
+                            v.abs()
+                        )
+                    })
+                    .collect();
                 writeln!(o, "  surfaces      {} ({})", c.len(), s.join(", "))?;
             }
             if let (Some(n), Some(i)) = (t.non_manifold_faces, t.inconsistent_faces) {
-                writeln!(o, "  faces         {n} shared by 3+ tets, {i} inconsistently oriented")?;
+                writeln!(
+                    o,
+                    "  faces         {n} shared by 3+ tets, {i} inconsistently oriented"
+                )?;
             }
         }
         if self.degenerate_elements > 0 {
-            writeln!(o, "  degenerate    {} elements (first: {:?})", self.degenerate_elements, self.degenerate_first)?;
+            writeln!(
+                o,
+                "  degenerate    {} elements (first: {:?})",
+                self.degenerate_elements, self.degenerate_first
+            )?;
         }
         if self.inverted_tetrahedra > 0 {
-            writeln!(o, "  inverted      {} tetrahedra (first: {:?})", self.inverted_tetrahedra, self.inverted_first)?;
+            writeln!(
+                o,
+                "  inverted      {} tetrahedra (first: {:?})",
+                self.inverted_tetrahedra, self.inverted_first
+            )?;
         }
-        for (label, fs) in [("point field", &self.point_fields), ("element field", &self.element_fields)] {
+        for (label, fs) in [
+            ("point field", &self.point_fields),
+            ("element field", &self.element_fields),
+        ] {
             for f in fs {
                 let range = match (f.min, f.max) {
                     (Some(a), Some(b)) => format!(" range [{a}, {b}]"),
                     _ => String::new(),
                 };
-                writeln!(o, "  {label:<13} {} ({} component{}{}){range}", f.name, f.components, if f.components == 1 { "" } else { "s" }, if f.integer { ", integer" } else { "" })?;
+                writeln!(
+                    o,
+                    "  {label:<13} {} ({} component{}{}){range}",
+                    f.name,
+                    f.components,
+                    if f.components == 1 { "" } else { "s" },
+                    if f.integer { ", integer" } else { "" }
+                )?;
             }
         }
         for (k, v) in &self.metadata {

@@ -12,7 +12,11 @@ use spdeshape_mesh::{BuildOptions, Policy};
 mod info;
 
 #[derive(Parser)]
-#[command(name = "spdeshape", version, about = "Shape analysis by solving PDEs on triangle surfaces, tetrahedral volumes and point clouds")]
+#[command(
+    name = "spdeshape",
+    version,
+    about = "Shape analysis by solving PDEs on triangle surfaces, tetrahedral volumes and point clouds"
+)]
 struct Cli {
     /// Print nothing but errors.
     #[arg(long, short, global = true)]
@@ -116,13 +120,30 @@ fn run(cli: Cli) -> Result<()> {
                 }
             }
         }
-        Command::Convert { input, output, read, to, encoding, repair } => {
-            let opts = read_options(&read, if repair { Policy::Repair } else { Policy::Report })?;
+        Command::Convert {
+            input,
+            output,
+            read,
+            to,
+            encoding,
+            repair,
+        } => {
+            let opts = read_options(
+                &read,
+                if repair {
+                    Policy::Repair
+                } else {
+                    Policy::Report
+                },
+            )?;
             let loaded = spdeshape_io::read(&input, &opts)?;
             let target = match parse_format(&to)? {
                 Some(f) => f,
                 None => Format::from_path(&output).with_context(|| {
-                    format!("cannot tell the output format from \"{}\"; pass --to FORMAT", output.display())
+                    format!(
+                        "cannot tell the output format from \"{}\"; pass --to FORMAT",
+                        output.display()
+                    )
                 })?,
             };
             let dropped = dropped_fields(&loaded.data, target);
@@ -141,7 +162,10 @@ fn run(cli: Cli) -> Result<()> {
                     eprintln!("note: {}: {n}", input.display());
                 }
                 if !loaded.info.build.flipped.is_empty() {
-                    eprintln!("note: flipped {} inverted tetrahedra", loaded.info.build.flipped.len());
+                    eprintln!(
+                        "note: flipped {} inverted tetrahedra",
+                        loaded.info.build.flipped.len()
+                    );
                 }
                 if !dropped.is_empty() {
                     eprintln!(
@@ -163,7 +187,13 @@ fn run(cli: Cli) -> Result<()> {
 fn dropped_fields(data: &Data, target: Format) -> Vec<String> {
     let keeps_points = matches!(
         target,
-        Format::Ply | Format::Vtk | Format::Vtu | Format::Gifti | Format::Tsv | Format::Npy | Format::FreeSurferCurv
+        Format::Ply
+            | Format::Vtk
+            | Format::Vtu
+            | Format::Gifti
+            | Format::Tsv
+            | Format::Npy
+            | Format::FreeSurferCurv
     );
     let mut out = Vec::new();
     for f in data.point_fields() {

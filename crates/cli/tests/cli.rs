@@ -3,7 +3,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn data(p: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/data").join(p)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../tests/data")
+        .join(p)
 }
 
 fn run(args: &[&dyn AsRef<std::ffi::OsStr>]) -> Output {
@@ -15,7 +17,11 @@ fn run(args: &[&dyn AsRef<std::ffi::OsStr>]) -> Output {
 }
 
 fn ok(out: &Output) -> String {
-    assert!(out.status.success(), "failed: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     String::from_utf8(out.stdout.clone()).unwrap()
 }
 
@@ -35,14 +41,29 @@ fn json(out: &Output) -> serde_json::Value {
 #[test]
 fn info_text_reports_counts_and_topology() {
     let s = ok(&run(&[&"info", &data("fsaverage5/pial_left.gii.gz")]));
-    for want in ["kind          triangle mesh", "vertices      10242", "triangles     20480", "euler         2", "genus         0", "boundary      closed", "orientation   consistent"] {
+    for want in [
+        "kind          triangle mesh",
+        "vertices      10242",
+        "triangles     20480",
+        "euler         2",
+        "genus         0",
+        "boundary      closed",
+        "orientation   consistent",
+    ] {
         assert!(s.contains(want), "missing {want:?} in\n{s}");
     }
 }
 
 #[test]
 fn info_json_many_files() {
-    let v = json(&run(&[&"info", &"--json", &data("cgal/cheese.off"), &data("cgal/bones.off"), &data("cgal_tet/sphere_demo.mesh"), &data("fsaverage5/thick_left.gii.gz")]));
+    let v = json(&run(&[
+        &"info",
+        &"--json",
+        &data("cgal/cheese.off"),
+        &data("cgal/bones.off"),
+        &data("cgal_tet/sphere_demo.mesh"),
+        &data("fsaverage5/thick_left.gii.gz"),
+    ]));
     let a = v.as_array().unwrap();
     assert_eq!(a.len(), 4);
     assert_eq!(a[0]["topology"]["genus"], 133);
@@ -50,11 +71,21 @@ fn info_json_many_files() {
     assert_eq!(a[1]["topology"]["components"], 26);
     assert_eq!(a[2]["kind"], "tetrahedral mesh");
     assert_eq!(a[2]["tetrahedra"], 1130);
-    assert_eq!(a[2]["topology"]["boundary_components"].as_array().unwrap().len(), 1);
+    assert_eq!(
+        a[2]["topology"]["boundary_components"]
+            .as_array()
+            .unwrap()
+            .len(),
+        1
+    );
     assert_eq!(a[3]["kind"], "per-vertex fields");
     assert_eq!(a[3]["vertices"], 10242);
     // Defects are counted and listed.
-    let d = json(&run(&[&"info", &"--json", &data("cgal/degtri_sliding.off")]));
+    let d = json(&run(&[
+        &"info",
+        &"--json",
+        &data("cgal/degtri_sliding.off"),
+    ]));
     assert!(d[0]["degenerate_elements"].as_u64().unwrap() > 0);
 }
 
@@ -64,17 +95,33 @@ fn convert_keeps_fields_and_counts() {
     let out = dir.path().join("tetra.vtu");
     ok(&run(&[&"convert", &data("cgal/colored_tetra.ply"), &out]));
     let v = json(&run(&[&"info", &"--json", &out]));
-    let names: Vec<&str> = v[0]["point_fields"].as_array().unwrap().iter().map(|f| f["name"].as_str().unwrap()).collect();
+    let names: Vec<&str> = v[0]["point_fields"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["name"].as_str().unwrap())
+        .collect();
     for n in ["nx", "ny", "nz", "red", "green", "blue", "id"] {
         assert!(names.contains(&n), "{n} missing from {names:?}");
     }
     assert_eq!(v[0]["triangles"], 4);
     // Surface to FreeSurfer and back: the same vertices (float32) and faces.
     let fs = dir.path().join("lh.pial");
-    ok(&run(&[&"convert", &data("fsaverage5/pial_left.gii.gz"), &fs]));
+    ok(&run(&[
+        &"convert",
+        &data("fsaverage5/pial_left.gii.gz"),
+        &fs,
+    ]));
     let back = dir.path().join("back.gii");
     ok(&run(&[&"convert", &fs, &back, &"--encoding", &"ascii"]));
-    let (a, b) = (json(&run(&[&"info", &"--json", &data("fsaverage5/pial_left.gii.gz")])), json(&run(&[&"info", &"--json", &back])));
+    let (a, b) = (
+        json(&run(&[
+            &"info",
+            &"--json",
+            &data("fsaverage5/pial_left.gii.gz"),
+        ])),
+        json(&run(&[&"info", &"--json", &back])),
+    );
     assert_eq!(a[0]["bounding_box"], b[0]["bounding_box"]);
     assert_eq!(a[0]["area"], b[0]["area"]);
     // The FreeSurfer footer is always written (invalid here: fsaverage5's GIFTI has no
@@ -82,8 +129,16 @@ fn convert_keeps_fields_and_counts() {
     let f = json(&run(&[&"info", &"--json", &fs]));
     assert_eq!(f[0]["metadata"]["freesurfer:cras"], "0 0 0");
     let valid = dir.path().join("valid.mesh.gii");
-    std::fs::write(dir.path().join("valid.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n").unwrap();
-    ok(&run(&[&"convert", &dir.path().join("valid.off"), &dir.path().join("v.white")]));
+    std::fs::write(
+        dir.path().join("valid.off"),
+        "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+    )
+    .unwrap();
+    ok(&run(&[
+        &"convert",
+        &dir.path().join("valid.off"),
+        &dir.path().join("v.white"),
+    ]));
     // Replace the footer lines (ASCII after the binary part) with a valid geometry.
     let surf = std::fs::read(dir.path().join("v.white")).unwrap();
     let at = surf.windows(5).position(|w| w == b"valid").unwrap();
@@ -107,13 +162,21 @@ fn convert_warns_about_fields_it_cannot_write() {
     ok(&o);
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(e.contains("warning: off cannot hold the fields"), "{e}");
-    let q = run(&[&"--quiet", &"convert", &data("cgal/colored_tetra.ply"), &dir.path().join("q.off")]);
+    let q = run(&[
+        &"--quiet",
+        &"convert",
+        &data("cgal/colored_tetra.ply"),
+        &dir.path().join("q.off"),
+    ]);
     ok(&q);
     assert!(q.stderr.is_empty());
 }
 
 fn no_output(dir: &Path) {
-    let left: Vec<_> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    let left: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
     assert!(left.is_empty(), "left behind: {left:?}");
 }
 
@@ -121,21 +184,39 @@ fn no_output(dir: &Path) {
 fn errors_are_one_line_and_leave_nothing() {
     let dir = tempfile::tempdir().unwrap();
     // A tet mesh cannot be an OFF file.
-    let e = err(&run(&[&"convert", &data("cgal_tet/sphere_demo.mesh"), &dir.path().join("x.off")]));
+    let e = err(&run(&[
+        &"convert",
+        &data("cgal_tet/sphere_demo.mesh"),
+        &dir.path().join("x.off"),
+    ]));
     assert!(e.contains("cannot store tetrahedra"), "{e}");
     no_output(dir.path());
     // A malformed input names the file and the line.
-    let e = err(&run(&[&"convert", &data("malformed/off_index.off"), &dir.path().join("x.ply")]));
+    let e = err(&run(&[
+        &"convert",
+        &data("malformed/off_index.off"),
+        &dir.path().join("x.ply"),
+    ]));
     assert!(e.contains("off_index.off: line 6:"), "{e}");
     no_output(dir.path());
     // A missing file.
     let e = err(&run(&[&"info", &dir.path().join("nope.off")]));
     assert!(e.contains("nope.off"), "{e}");
     // An unknown format name.
-    let e = err(&run(&[&"convert", &data("cgal/bones.off"), &dir.path().join("x.abc"), &"--to", &"abc"]));
+    let e = err(&run(&[
+        &"convert",
+        &data("cgal/bones.off"),
+        &dir.path().join("x.abc"),
+        &"--to",
+        &"abc",
+    ]));
     assert!(e.contains("unknown format \"abc\""), "{e}");
     // No extension to tell the output format by.
-    let e = err(&run(&[&"convert", &data("cgal/bones.off"), &dir.path().join("x")]));
+    let e = err(&run(&[
+        &"convert",
+        &data("cgal/bones.off"),
+        &dir.path().join("x"),
+    ]));
     assert!(e.contains("--to"), "{e}");
     no_output(dir.path());
 }
@@ -159,7 +240,10 @@ fn repair_flips_inverted_tets() {
 #[test]
 fn formats_lists_every_format() {
     let s = ok(&run(&[&"formats"]));
-    for n in ["off", "obj", "ply", "stl", "vtk", "vtu", "mesh", "tetgen", "fs-surf", "fs-curv", "gifti", "xyz", "npy", "tsv"] {
+    for n in [
+        "off", "obj", "ply", "stl", "vtk", "vtu", "mesh", "tetgen", "fs-surf", "fs-curv", "gifti",
+        "xyz", "npy", "tsv",
+    ] {
         assert!(s.lines().any(|l| l.starts_with(n)), "{n}");
     }
 }

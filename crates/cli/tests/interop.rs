@@ -35,12 +35,23 @@ fn check(kind: &str, path: &Path) -> Value {
         .arg(path)
         .output()
         .expect("run python");
-    assert!(out.status.success(), "{kind} {}: {}", path.display(), String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{kind} {}: {}",
+        path.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
 fn convert(input: &Path, output: &Path, extra: &[&str]) {
-    let o = Command::new(env!("CARGO_BIN_EXE_spdeshape")).arg("convert").arg(input).arg(output).args(extra).output().unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_spdeshape"))
+        .arg("convert")
+        .arg(input)
+        .arg(output)
+        .args(extra)
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
 
@@ -49,10 +60,18 @@ fn ours(p: &Path) -> Data {
 }
 
 fn points(v: &Value) -> Vec<[f64; 3]> {
-    v.as_array().unwrap().iter().map(|p| {
-        let p = p.as_array().unwrap();
-        [p[0].as_f64().unwrap(), p[1].as_f64().unwrap(), p[2].as_f64().unwrap()]
-    }).collect()
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|p| {
+            let p = p.as_array().unwrap();
+            [
+                p[0].as_f64().unwrap(),
+                p[1].as_f64().unwrap(),
+                p[2].as_f64().unwrap(),
+            ]
+        })
+        .collect()
 }
 
 /// Compares without dumping thousands of numbers on failure.
@@ -71,7 +90,11 @@ fn data(p: &str) -> PathBuf {
 fn meshio_reads_our_vtu_vtk_and_ply() {
     let dir = tempfile::tempdir().unwrap();
     // A tet mesh with point and cell fields.
-    for (name, enc) in [("ball.vtu", "binary"), ("ball_ascii.vtu", "ascii"), ("ball.vtk", "default")] {
+    for (name, enc) in [
+        ("ball.vtu", "binary"),
+        ("ball_ascii.vtu", "ascii"),
+        ("ball.vtk", "default"),
+    ] {
         let p = dir.path().join(name);
         convert(&data("cgal_tet/sphere_demo.mesh"), &p, &["--encoding", enc]);
         let Data::Tet(m) = ours(&p) else { panic!() };
@@ -79,32 +102,70 @@ fn meshio_reads_our_vtu_vtk_and_ply() {
         same(&points(&v["points"]), m.vertices(), name);
         let cells = &v["cells"][0];
         assert_eq!(cells[0], "tetra", "{name}");
-        let tets: Vec<[u32; 4]> = cells[1].as_array().unwrap().iter().map(|t| {
-            let t = t.as_array().unwrap();
-            [0, 1, 2, 3].map(|k| t[k].as_u64().unwrap() as u32)
-        }).collect();
+        let tets: Vec<[u32; 4]> = cells[1]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|t| {
+                let t = t.as_array().unwrap();
+                [0, 1, 2, 3].map(|k| t[k].as_u64().unwrap() as u32)
+            })
+            .collect();
         same(&tets, m.tets(), name);
-        let refs: Vec<f64> = v["point_data"]["medit:ref"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
-        same(&refs, m.point_fields().get("medit:ref").unwrap().values.as_slice(), name);
+        let refs: Vec<f64> = v["point_data"]["medit:ref"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        same(
+            &refs,
+            m.point_fields().get("medit:ref").unwrap().values.as_slice(),
+            name,
+        );
         assert!(v["cell_data"]["medit:ref"].is_array(), "{name}");
     }
     // A triangle surface with per-vertex scalars, binary and ascii PLY. (meshio 5.3 cannot
     // read binary PLY faces that carry scalar properties after the index list, so the
     // per-face fields of colored_tetra.ply are checked in ascii only.)
-    let Data::Tri(src) = ours(&data("cgal/colored_tetra.ply")) else { panic!() };
-    let mut plain = spdeshape_mesh::TriMesh::new(src.vertices().to_vec(), src.faces().to_vec()).unwrap();
+    let Data::Tri(src) = ours(&data("cgal/colored_tetra.ply")) else {
+        panic!()
+    };
+    let mut plain =
+        spdeshape_mesh::TriMesh::new(src.vertices().to_vec(), src.faces().to_vec()).unwrap();
     for f in src.point_fields() {
         plain.point_fields_mut().insert(f.clone()).unwrap();
     }
-    for (enc, mesh) in [(Encoding::Binary, &plain), (Encoding::BinaryBigEndian, &plain), (Encoding::Ascii, &src)] {
+    for (enc, mesh) in [
+        (Encoding::Binary, &plain),
+        (Encoding::BinaryBigEndian, &plain),
+        (Encoding::Ascii, &src),
+    ] {
         let p = dir.path().join(format!("tetra_{enc:?}.ply"));
-        write(&p, &Data::Tri(mesh.clone()), &WriteOptions { format: None, encoding: enc }).unwrap();
+        write(
+            &p,
+            &Data::Tri(mesh.clone()),
+            &WriteOptions {
+                format: None,
+                encoding: enc,
+            },
+        )
+        .unwrap();
         let v = check("meshio", &p);
         same(&points(&v["points"]), mesh.vertices(), "ply points");
         assert_eq!(v["cells"][0][0], "triangle");
         assert_eq!(v["cells"][0][1].as_array().unwrap().len(), 4);
-        let red: Vec<f64> = v["point_data"]["red"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
-        same(&red, mesh.point_fields().get("red").unwrap().values.as_slice(), "red");
+        let red: Vec<f64> = v["point_data"]["red"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        same(
+            &red,
+            mesh.point_fields().get("red").unwrap().values.as_slice(),
+            "red",
+        );
         if enc == Encoding::Ascii {
             let lab = &v["cell_data"]["label"][0];
             assert_eq!(lab.as_array().unwrap().len(), 4, "per-face field");
@@ -116,26 +177,40 @@ fn meshio_reads_our_vtu_vtk_and_ply() {
 fn nibabel_reads_our_gifti_and_freesurfer() {
     let dir = tempfile::tempdir().unwrap();
     // fsaverage5 pial: float32 data written back as FLOAT32, in each encoding.
-    let Data::Tri(src) = ours(&data("fsaverage5/pial_left.gii.gz")) else { panic!() };
+    let Data::Tri(src) = ours(&data("fsaverage5/pial_left.gii.gz")) else {
+        panic!()
+    };
     for enc in ["default", "binary", "ascii"] {
         let p = dir.path().join(format!("pial_{enc}.surf.gii"));
-        convert(&data("fsaverage5/pial_left.gii.gz"), &p, &["--encoding", enc]);
+        convert(
+            &data("fsaverage5/pial_left.gii.gz"),
+            &p,
+            &["--encoding", enc],
+        );
         let v = check("gifti", &p);
         let arrays = v["arrays"].as_array().unwrap();
         assert_eq!(arrays[0]["intent"], "pointset");
         assert_eq!(arrays[0]["dtype"], "float32");
         same(&points(&arrays[0]["data"]), src.vertices(), enc);
-        assert_eq!(arrays[0]["meta"]["AnatomicalStructurePrimary"], "CortexLeft");
+        assert_eq!(
+            arrays[0]["meta"]["AnatomicalStructurePrimary"],
+            "CortexLeft"
+        );
         assert_eq!(arrays[1]["intent"], "triangle");
         assert_eq!(arrays[1]["data"].as_array().unwrap().len(), 20480);
-        assert_eq!(arrays[1]["data"][7][2].as_u64().unwrap() as u32, src.faces()[7][2]);
+        assert_eq!(
+            arrays[1]["data"][7][2].as_u64().unwrap() as u32,
+            src.faces()[7][2]
+        );
     }
     // Double-precision coordinates stay double (FLOAT64) and a per-vertex field follows.
     let p = dir.path().join("bones.gii");
     convert(&data("cgal/bones.off"), &p, &[]);
     let v = check("gifti", &p);
     assert_eq!(v["arrays"][0]["dtype"], "float64");
-    let Data::Tri(b) = ours(&data("cgal/bones.off")) else { panic!() };
+    let Data::Tri(b) = ours(&data("cgal/bones.off")) else {
+        panic!()
+    };
     same(&points(&v["arrays"][0]["data"]), b.vertices(), "bones");
     // A shape file: thickness as per-vertex data.
     let p = dir.path().join("thick.shape.gii");
@@ -154,9 +229,20 @@ fn nibabel_reads_our_gifti_and_freesurfer() {
     let c = dir.path().join("lh.thickness");
     convert(&data("fsaverage5/thick_left.gii.gz"), &c, &[]);
     let v = check("fs-curv", &c);
-    let Data::Fields(t) = ours(&data("fsaverage5/thick_left.gii.gz")) else { panic!() };
-    let theirs: Vec<f64> = v["values"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
-    same(&theirs, t.iter().next().unwrap().values.as_slice(), "thickness");
+    let Data::Fields(t) = ours(&data("fsaverage5/thick_left.gii.gz")) else {
+        panic!()
+    };
+    let theirs: Vec<f64> = v["values"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    same(
+        &theirs,
+        t.iter().next().unwrap().values.as_slice(),
+        "thickness",
+    );
     // And the footer's cras survives a trip through nibabel's own writer's format: ours back.
     let Data::Tri(fs) = ours(&p) else { panic!() };
     assert_eq!(fs.metadata.get("freesurfer:cras").unwrap(), "0 0 0");
@@ -169,7 +255,18 @@ fn numpy_reads_our_npy() {
     convert(&data("fsaverage5/thick_left.gii.gz"), &p, &[]);
     let v = check("npy", &p);
     assert_eq!(v["dtype"], "float64");
-    let Data::Fields(t) = ours(&data("fsaverage5/thick_left.gii.gz")) else { panic!() };
-    let theirs: Vec<f64> = v["values"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
-    same(&theirs, t.iter().next().unwrap().values.as_slice(), "thickness");
+    let Data::Fields(t) = ours(&data("fsaverage5/thick_left.gii.gz")) else {
+        panic!()
+    };
+    let theirs: Vec<f64> = v["values"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    same(
+        &theirs,
+        t.iter().next().unwrap().values.as_slice(),
+        "thickness",
+    );
 }

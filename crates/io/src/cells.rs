@@ -21,7 +21,14 @@ pub(crate) struct Cells {
     pub conn: Vec<u32>,
 }
 
-const HEX_FACES: [[usize; 4]; 6] = [[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [1, 2, 6, 5], [2, 3, 7, 6], [3, 0, 4, 7]];
+const HEX_FACES: [[usize; 4]; 6] = [
+    [0, 3, 2, 1],
+    [4, 5, 6, 7],
+    [0, 1, 5, 4],
+    [1, 2, 6, 5],
+    [2, 3, 7, 6],
+    [3, 0, 4, 7],
+];
 
 fn type_name(t: u8) -> &'static str {
     match t {
@@ -67,15 +74,21 @@ pub(crate) fn convert(raw: &mut Raw, cells: &Cells, cell_fields: Vec<Field>) -> 
             }
             6 => {
                 if v.len() < 3 {
-                    return Err(Error::unsupported(format!("cell {c} is a triangle strip with fewer than 3 points")));
+                    return Err(Error::unsupported(format!(
+                        "cell {c} is a triangle strip with fewer than 3 points"
+                    )));
                 }
                 for i in 0..v.len() - 2 {
-                    raw.tris.push(if i % 2 == 0 { [v[i], v[i + 1], v[i + 2]] } else { [v[i + 1], v[i], v[i + 2]] });
+                    raw.tris.push(if i % 2 == 0 {
+                        [v[i], v[i + 1], v[i + 2]]
+                    } else {
+                        [v[i + 1], v[i], v[i + 2]]
+                    });
                     tri_src.push(c as u32);
                 }
                 split_polys += 1;
             }
-            7 | 8 | 9 => {
+            7..=9 => {
                 let poly: Vec<u32> = match t {
                     8 => {
                         need(4)?;
@@ -88,7 +101,9 @@ pub(crate) fn convert(raw: &mut Raw, cells: &Cells, cell_fields: Vec<Field>) -> 
                     _ => v.to_vec(),
                 };
                 if poly.len() < 3 {
-                    return Err(Error::unsupported(format!("cell {c} is a polygon with fewer than 3 points")));
+                    return Err(Error::unsupported(format!(
+                        "cell {c} is a polygon with fewer than 3 points"
+                    )));
                 }
                 for i in 1..poly.len() - 1 {
                     raw.tris.push([poly[0], poly[i], poly[i + 1]]);
@@ -107,7 +122,10 @@ pub(crate) fn convert(raw: &mut Raw, cells: &Cells, cell_fields: Vec<Field>) -> 
                 let (corners, faces): (Vec<u32>, Vec<Vec<usize>>) = match t {
                     11 => {
                         need(8)?;
-                        (vec![v[0], v[1], v[3], v[2], v[4], v[5], v[7], v[6]], HEX_FACES.iter().map(|f| f.to_vec()).collect())
+                        (
+                            vec![v[0], v[1], v[3], v[2], v[4], v[5], v[7], v[6]],
+                            HEX_FACES.iter().map(|f| f.to_vec()).collect(),
+                        )
                     }
                     12 => {
                         need(8)?;
@@ -115,15 +133,35 @@ pub(crate) fn convert(raw: &mut Raw, cells: &Cells, cell_fields: Vec<Field>) -> 
                     }
                     13 => {
                         need(6)?;
-                        (v.to_vec(), vec![vec![0, 1, 2], vec![3, 5, 4], vec![0, 3, 4, 1], vec![1, 4, 5, 2], vec![2, 5, 3, 0]])
+                        (
+                            v.to_vec(),
+                            vec![
+                                vec![0, 1, 2],
+                                vec![3, 5, 4],
+                                vec![0, 3, 4, 1],
+                                vec![1, 4, 5, 2],
+                                vec![2, 5, 3, 0],
+                            ],
+                        )
                     }
                     _ => {
                         need(5)?;
-                        (v.to_vec(), vec![vec![0, 3, 2, 1], vec![0, 1, 4], vec![1, 2, 4], vec![2, 3, 4], vec![3, 0, 4]])
+                        (
+                            v.to_vec(),
+                            vec![
+                                vec![0, 3, 2, 1],
+                                vec![0, 1, 4],
+                                vec![1, 2, 4],
+                                vec![2, 3, 4],
+                                vec![3, 0, 4],
+                            ],
+                        )
                     }
                 };
                 if corners.iter().any(|&i| i as usize >= n_in) {
-                    return Err(Error::unsupported(format!("cell {c} refers to a vertex beyond the {n_in} points")));
+                    return Err(Error::unsupported(format!(
+                        "cell {c} refers to a vertex beyond the {n_in} points"
+                    )));
                 }
                 let centre = (n_in + added.len()) as u32;
                 added.push(corners.clone());
@@ -151,16 +189,18 @@ pub(crate) fn convert(raw: &mut Raw, cells: &Cells, cell_fields: Vec<Field>) -> 
             1..=4 => ignored += 1,
             other => {
                 return Err(Error::unsupported(format!(
-                    "cell {c} has VTK type {other} ({}), which spdeshape does not read; convert it to \
+                "cell {c} has VTK type {other} ({}), which spdeshape does not read; convert it to \
                      triangles or tetrahedra first",
-                    type_name(other)
-                )))
+                type_name(other)
+            )))
             }
         }
     }
     // Append the added vertices and extend the point fields.
     if !added.is_empty() {
-        let mean = |ids: &[u32], x: &dyn Fn(usize) -> f64| ids.iter().map(|&i| x(i as usize)).sum::<f64>() / ids.len() as f64;
+        let mean = |ids: &[u32], x: &dyn Fn(usize) -> f64| {
+            ids.iter().map(|&i| x(i as usize)).sum::<f64>() / ids.len() as f64
+        };
         let verts = raw.vertices.clone();
         for ids in &added {
             let p: Point = [0, 1, 2].map(|k| mean(ids, &|i| verts[i][k]));
@@ -187,7 +227,8 @@ pub(crate) fn convert(raw: &mut Raw, cells: &Cells, cell_fields: Vec<Field>) -> 
             let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
             let w = [cc[0] - a[0], cc[1] - a[1], cc[2] - a[2]];
             let z = [d[0] - a[0], d[1] - a[1], d[2] - a[2]];
-            let det = u[0] * (w[1] * z[2] - w[2] * z[1]) - u[1] * (w[0] * z[2] - w[2] * z[0]) + u[2] * (w[0] * z[1] - w[1] * z[0]);
+            let det = u[0] * (w[1] * z[2] - w[2] * z[1]) - u[1] * (w[0] * z[2] - w[2] * z[0])
+                + u[2] * (w[0] * z[1] - w[1] * z[0]);
             if det < 0.0 && (t[3] as usize) >= n_in {
                 t.swap(0, 1);
             }
@@ -199,10 +240,13 @@ pub(crate) fn convert(raw: &mut Raw, cells: &Cells, cell_fields: Vec<Field>) -> 
         ));
     }
     if split_polys > 0 {
-        raw.notes.push(format!("{split_polys} quads/polygons/strips were split into triangles"));
+        raw.notes.push(format!(
+            "{split_polys} quads/polygons/strips were split into triangles"
+        ));
     }
     if ignored > 0 {
-        raw.notes.push(format!("{ignored} vertex or line cells were not kept"));
+        raw.notes
+            .push(format!("{ignored} vertex or line cells were not kept"));
     }
     for f in cell_fields {
         if f.values.rows() != n_cells {
@@ -215,8 +259,19 @@ pub(crate) fn convert(raw: &mut Raw, cells: &Cells, cell_fields: Vec<Field>) -> 
         let gather = |src: &[u32]| {
             let d = f.values.dim();
             let s = f.values.as_slice();
-            let data: Vec<f64> = src.iter().flat_map(|&c| s[c as usize * d..(c as usize + 1) * d].iter().copied()).collect();
-            Field { name: f.name.clone(), values: if d == 1 { FieldValues::Scalar(data) } else { FieldValues::Vector { dim: d, data } }, integer: f.integer }
+            let data: Vec<f64> = src
+                .iter()
+                .flat_map(|&c| s[c as usize * d..(c as usize + 1) * d].iter().copied())
+                .collect();
+            Field {
+                name: f.name.clone(),
+                values: if d == 1 {
+                    FieldValues::Scalar(data)
+                } else {
+                    FieldValues::Vector { dim: d, data }
+                },
+                integer: f.integer,
+            }
         };
         if !tri_src.is_empty() {
             raw.tri_fields.push(gather(&tri_src));

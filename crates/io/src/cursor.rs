@@ -26,7 +26,7 @@ impl<'a> Text<'a> {
         }
     }
     /// Line of the last token returned (1-based).
-    pub(crate) fn line(&self) -> usize {
+    pub(crate) fn last_line(&self) -> usize {
         self.tok_line
     }
     pub(crate) fn loc(&self) -> Location {
@@ -81,8 +81,9 @@ impl<'a> Text<'a> {
     /// Next token, or a truncation error naming `what`.
     pub(crate) fn token(&mut self, what: &str) -> Result<&'a str> {
         match self.next_bytes() {
-            Some(b) => std::str::from_utf8(b)
-                .map_err(|_| Error::syntax(self.loc(), what.to_string(), "bytes that are not text")),
+            Some(b) => std::str::from_utf8(b).map_err(|_| {
+                Error::syntax(self.loc(), what.to_string(), "bytes that are not text")
+            }),
             None => Err(Error::line(
                 self.line,
                 ErrorKind::Truncated {
@@ -102,7 +103,8 @@ impl<'a> Text<'a> {
     }
     pub(crate) fn f64(&mut self, what: &str) -> Result<f64> {
         let t = self.token(what)?;
-        parse_f64(t).ok_or_else(|| Error::syntax(self.loc(), format!("a number ({what})"), quote(t)))
+        parse_f64(t)
+            .ok_or_else(|| Error::syntax(self.loc(), format!("a number ({what})"), quote(t)))
     }
     /// A finite number (coordinates).
     pub(crate) fn finite(&mut self, what: &str) -> Result<f64> {
@@ -127,8 +129,13 @@ impl<'a> Text<'a> {
     }
     pub(crate) fn count(&mut self, what: &str) -> Result<usize> {
         let t = self.token(what)?;
-        t.parse::<usize>()
-            .map_err(|_| Error::syntax(self.loc(), format!("a non-negative count ({what})"), quote(t)))
+        t.parse::<usize>().map_err(|_| {
+            Error::syntax(
+                self.loc(),
+                format!("a non-negative count ({what})"),
+                quote(t),
+            )
+        })
     }
     /// Checks that `count` records of at least `min_tokens` tokens each fit in the bytes left
     /// (a token and its separator take at least two bytes).
@@ -282,7 +289,12 @@ rd!(read_f32, f32, 4);
 rd!(read_f64, f64, 8);
 
 /// Converts an index read from a file to `u32`, checking its range.
-pub(crate) fn to_index(i: i64, n_vertices: usize, what: impl FnOnce() -> String, loc: Location) -> Result<u32> {
+pub(crate) fn to_index(
+    i: i64,
+    n_vertices: usize,
+    what: impl FnOnce() -> String,
+    loc: Location,
+) -> Result<u32> {
     if i < 0 || i as u64 >= n_vertices as u64 {
         return Err(Error::at(
             ErrorKind::IndexOutOfRange {

@@ -139,7 +139,11 @@ impl Error {
     pub(crate) fn byte(offset: u64, kind: ErrorKind) -> Self {
         Self::at(kind, Location::Byte(offset))
     }
-    pub(crate) fn syntax(loc: Location, expected: impl Into<String>, found: impl Into<String>) -> Self {
+    pub(crate) fn syntax(
+        loc: Location,
+        expected: impl Into<String>,
+        found: impl Into<String>,
+    ) -> Self {
         Self::at(
             ErrorKind::Syntax {
                 expected: expected.into(),

@@ -52,17 +52,39 @@ pub(crate) const NAMES: &[(Format, &str)] = &[
 ];
 
 const FS_SURFACES: &[&str] = &[
-    "pial", "white", "orig", "inflated", "sphere", "smoothwm", "qsphere", "midthickness",
-    "graymid", "reg", "nofix", "surf",
+    "pial",
+    "white",
+    "orig",
+    "inflated",
+    "sphere",
+    "smoothwm",
+    "qsphere",
+    "midthickness",
+    "graymid",
+    "reg",
+    "nofix",
+    "surf",
 ];
 const FS_CURVS: &[&str] = &[
-    "thickness", "curv", "sulc", "area", "volume", "jacobian_white", "avg_curv", "h", "k",
+    "thickness",
+    "curv",
+    "sulc",
+    "area",
+    "volume",
+    "jacobian_white",
+    "avg_curv",
+    "h",
+    "k",
 ];
 
 impl Format {
     /// The format's short name (as accepted by `--from`/`--to`).
     pub fn name(&self) -> &'static str {
-        NAMES.iter().find(|(f, _)| f == self).map(|(_, n)| *n).unwrap_or("?")
+        NAMES
+            .iter()
+            .find(|(f, _)| f == self)
+            .map(|(_, n)| *n)
+            .unwrap_or("?")
     }
     /// Parses a short name (case-insensitive); also accepts common extensions.
     pub fn from_name(name: &str) -> Option<Self> {
@@ -149,12 +171,27 @@ mod tests {
         for (f, n) in NAMES {
             assert_eq!(Format::from_name(n), Some(*f));
         }
-        assert_eq!(Format::from_path("lh.pial".as_ref()), Some(Format::FreeSurferSurface));
-        assert_eq!(Format::from_path("rh.thickness".as_ref()), Some(Format::FreeSurferCurv));
-        assert_eq!(Format::from_path("a/b/pial_left.gii.gz".as_ref()), Some(Format::Gifti));
-        assert_eq!(Format::from_path("x.SURF.GII".as_ref()), Some(Format::Gifti));
+        assert_eq!(
+            Format::from_path("lh.pial".as_ref()),
+            Some(Format::FreeSurferSurface)
+        );
+        assert_eq!(
+            Format::from_path("rh.thickness".as_ref()),
+            Some(Format::FreeSurferCurv)
+        );
+        assert_eq!(
+            Format::from_path("a/b/pial_left.gii.gz".as_ref()),
+            Some(Format::Gifti)
+        );
+        assert_eq!(
+            Format::from_path("x.SURF.GII".as_ref()),
+            Some(Format::Gifti)
+        );
         assert_eq!(Format::from_path("mesh.ele".as_ref()), Some(Format::TetGen));
         assert_eq!(Format::from_path("noext".as_ref()), None);
-        assert_eq!(Format::sniff(&[0xff, 0xff, 0xfe, 0]), Some(Format::FreeSurferSurface));
+        assert_eq!(
+            Format::sniff(&[0xff, 0xff, 0xfe, 0]),
+            Some(Format::FreeSurferSurface)
+        );
     }
 }

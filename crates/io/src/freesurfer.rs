@@ -14,31 +14,73 @@ use crate::{parts, Data, Raw};
 use spdeshape_mesh::{Field, FieldValues};
 
 const E: Endian = Endian::Big;
-const KEYS: [&str; 8] = ["valid", "filename", "volume", "voxelsize", "xras", "yras", "zras", "cras"];
+const KEYS: [&str; 8] = [
+    "valid",
+    "filename",
+    "volume",
+    "voxelsize",
+    "xras",
+    "yras",
+    "zras",
+    "cras",
+];
 
 pub(crate) fn parse_surface(bytes: &[u8]) -> Result<Raw> {
     if !bytes.starts_with(&[0xff, 0xff, 0xfe]) {
         if bytes.starts_with(&[0xff, 0xff, 0xff]) {
-            return Err(Error::byte(0, ErrorKind::Syntax { expected: "a FreeSurfer surface (magic FF FF FE)".into(), found: "a FreeSurfer curv file (magic FF FF FF); read it as per-vertex data".into() }));
+            return Err(Error::byte(
+                0,
+                ErrorKind::Syntax {
+                    expected: "a FreeSurfer surface (magic FF FF FE)".into(),
+                    found: "a FreeSurfer curv file (magic FF FF FF); read it as per-vertex data"
+                        .into(),
+                },
+            ));
         }
-        return Err(Error::byte(0, ErrorKind::Syntax { expected: "the FreeSurfer triangle-surface magic FF FF FE".into(), found: format!("{:02X?}", &bytes[..bytes.len().min(3)]) }));
+        return Err(Error::byte(
+            0,
+            ErrorKind::Syntax {
+                expected: "the FreeSurfer triangle-surface magic FF FF FE".into(),
+                found: format!("{:02X?}", &bytes[..bytes.len().min(3)]),
+            },
+        ));
     }
     let end = bytes[3..]
         .windows(2)
         .position(|w| w == b"\n\n")
         .map(|p| p + 3)
-        .ok_or_else(|| Error::byte(3, ErrorKind::Truncated { what: "the \"created by\" line (it must end with two newlines)".into() }))?;
+        .ok_or_else(|| {
+            Error::byte(
+                3,
+                ErrorKind::Truncated {
+                    what: "the \"created by\" line (it must end with two newlines)".into(),
+                },
+            )
+        })?;
     let mut raw = Raw::default();
-    raw.metadata.insert("freesurfer:created_by".into(), String::from_utf8_lossy(&bytes[3..end]).trim().to_string());
+    raw.metadata.insert(
+        "freesurfer:created_by".into(),
+        String::from_utf8_lossy(&bytes[3..end]).trim().to_string(),
+    );
     let mut c = Bytes::at(bytes, end + 2);
     let nv = read_i32(&mut c, E, "the vertex count")?;
     let nf = read_i32(&mut c, E, "the face count")?;
     if nv < 0 || nf < 0 {
-        return Err(Error::byte(end as u64 + 2, ErrorKind::Syntax { expected: "non-negative vertex and face counts".into(), found: format!("{nv} and {nf}") }));
+        return Err(Error::byte(
+            end as u64 + 2,
+            ErrorKind::Syntax {
+                expected: "non-negative vertex and face counts".into(),
+                found: format!("{nv} and {nf}"),
+            },
+        ));
     }
     let (nv, nf) = (nv as usize, nf as usize);
     c.check_count(nv as u64, 12, "vertices")?;
-    c.check_count(nv as u64 * 12 + nf as u64 * 12, 1, "bytes of vertices and faces")?;
+    c.check_count(
+        nv as u64 * 12 + nf as u64 * 12,
+        1,
+        "bytes of vertices and faces",
+    )?;
     raw.vertices.reserve(nv);
     for i in 0..nv {
         let at = c.pos() as u64;
@@ -48,7 +90,12 @@ pub(crate) fn parse_surface(bytes: &[u8]) -> Result<Raw> {
             read_f32(&mut c, E, "a vertex")? as f64,
         ];
         if !p.iter().all(|x| x.is_finite()) {
-            return Err(Error::byte(at, ErrorKind::NonFinite { what: format!("vertex {i}") }));
+            return Err(Error::byte(
+                at,
+                ErrorKind::NonFinite {
+                    what: format!("vertex {i}"),
+                },
+            ));
         }
         raw.vertices.push(p);
     }
@@ -68,7 +115,8 @@ pub(crate) fn parse_surface(bytes: &[u8]) -> Result<Raw> {
         let mut tag = read_i32(&mut c, E, "the footer tag")?;
         if tag == 2 && c.remaining() >= 8 {
             let real_ras = read_i32(&mut c, E, "useRealRAS")?;
-            raw.metadata.insert("freesurfer:useRealRAS".into(), real_ras.to_string());
+            raw.metadata
+                .insert("freesurfer:useRealRAS".into(), real_ras.to_string());
             tag = read_i32(&mut c, E, "the footer tag")?;
         }
         if tag == 20 {
@@ -77,14 +125,31 @@ pub(crate) fn parse_surface(bytes: &[u8]) -> Result<Raw> {
             for key in KEYS {
                 let line = lines.next().unwrap_or(b"");
                 let line = String::from_utf8_lossy(line);
-                let (k, v) = line.split_once('=').ok_or_else(|| Error::byte(at, ErrorKind::Syntax { expected: format!("the footer line \"{key} = ...\""), found: crate::cursor::quote(&line) }))?;
+                let (k, v) = line.split_once('=').ok_or_else(|| {
+                    Error::byte(
+                        at,
+                        ErrorKind::Syntax {
+                            expected: format!("the footer line \"{key} = ...\""),
+                            found: crate::cursor::quote(&line),
+                        },
+                    )
+                })?;
                 if k.trim() != key && !(key == "cras" && k.trim() == "c_ras") {
-                    return Err(Error::byte(at, ErrorKind::Syntax { expected: format!("the footer key {key}"), found: crate::cursor::quote(k.trim()) }));
+                    return Err(Error::byte(
+                        at,
+                        ErrorKind::Syntax {
+                            expected: format!("the footer key {key}"),
+                            found: crate::cursor::quote(k.trim()),
+                        },
+                    ));
                 }
-                raw.metadata.insert(format!("freesurfer:{key}"), v.trim().to_string());
+                raw.metadata
+                    .insert(format!("freesurfer:{key}"), v.trim().to_string());
             }
         } else {
-            raw.notes.push(format!("unknown data after the faces (tag {tag}) was not read"));
+            raw.notes.push(format!(
+                "unknown data after the faces (tag {tag}) was not read"
+            ));
         }
     }
     Ok(raw)
@@ -102,7 +167,11 @@ pub(crate) fn write_surface(data: &Data) -> Result<Vec<u8>> {
     };
     let (v, f, _) = parts(data);
     let mut out = vec![0xff, 0xff, 0xfe];
-    let created = m.metadata.get("freesurfer:created_by").cloned().unwrap_or_else(|| "created by spdeshape".into());
+    let created = m
+        .metadata
+        .get("freesurfer:created_by")
+        .cloned()
+        .unwrap_or_else(|| "created by spdeshape".into());
     out.extend_from_slice(created.replace('\n', " ").as_bytes());
     out.extend_from_slice(b"\n\n");
     out.extend_from_slice(&(v.len() as i32).to_be_bytes());
@@ -117,13 +186,30 @@ pub(crate) fn write_surface(data: &Data) -> Result<Vec<u8>> {
             out.extend_from_slice(&(i as i32).to_be_bytes());
         }
     }
-    let real_ras: i32 = m.metadata.get("freesurfer:useRealRAS").and_then(|s| s.parse().ok()).unwrap_or(0);
+    let real_ras: i32 = m
+        .metadata
+        .get("freesurfer:useRealRAS")
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
     for tag in [2, real_ras, 20] {
         out.extend_from_slice(&tag.to_be_bytes());
     }
-    let defaults = ["0  # volume info invalid", "", "0 0 0", "1 1 1", "-1 0 0", "0 0 -1", "0 1 0", "0 0 0"];
+    let defaults = [
+        "0  # volume info invalid",
+        "",
+        "0 0 0",
+        "1 1 1",
+        "-1 0 0",
+        "0 0 -1",
+        "0 1 0",
+        "0 0 0",
+    ];
     for (key, default) in KEYS.iter().zip(defaults) {
-        let val = m.metadata.get(&format!("freesurfer:{key}")).map(|s| s.as_str()).unwrap_or(default);
+        let val = m
+            .metadata
+            .get(&format!("freesurfer:{key}"))
+            .map(|s| s.as_str())
+            .unwrap_or(default);
         out.extend_from_slice(format!("{key:<6} = {val}\n").as_bytes());
     }
     Ok(out)
@@ -131,14 +217,28 @@ pub(crate) fn write_surface(data: &Data) -> Result<Vec<u8>> {
 
 pub(crate) fn parse_curv(bytes: &[u8]) -> Result<Vec<Field>> {
     if !bytes.starts_with(&[0xff, 0xff, 0xff]) {
-        return Err(Error::byte(0, ErrorKind::Syntax { expected: "the FreeSurfer curv magic FF FF FF (old-format curv files are not supported)".into(), found: format!("{:02X?}", &bytes[..bytes.len().min(3)]) }));
+        return Err(Error::byte(
+            0,
+            ErrorKind::Syntax {
+                expected:
+                    "the FreeSurfer curv magic FF FF FF (old-format curv files are not supported)"
+                        .into(),
+                found: format!("{:02X?}", &bytes[..bytes.len().min(3)]),
+            },
+        ));
     }
     let mut c = Bytes::at(bytes, 3);
     let nv = read_i32(&mut c, E, "the vertex count")?;
     let _nf = read_i32(&mut c, E, "the face count")?;
     let per = read_i32(&mut c, E, "the values per vertex")?;
     if nv < 0 || per != 1 {
-        return Err(Error::byte(3, ErrorKind::Syntax { expected: "a non-negative vertex count and 1 value per vertex".into(), found: format!("{nv} vertices, {per} values per vertex") }));
+        return Err(Error::byte(
+            3,
+            ErrorKind::Syntax {
+                expected: "a non-negative vertex count and 1 value per vertex".into(),
+                found: format!("{nv} vertices, {per} values per vertex"),
+            },
+        ));
     }
     c.check_count(nv as u64, 4, "values")?;
     let mut v = Vec::with_capacity(nv as usize);
@@ -149,7 +249,11 @@ pub(crate) fn parse_curv(bytes: &[u8]) -> Result<Vec<Field>> {
 }
 
 pub(crate) fn write_curv(data: &Data) -> Result<Vec<u8>> {
-    let scalars: Vec<&Field> = data.point_fields().iter().filter(|f| matches!(f.values, FieldValues::Scalar(_))).collect();
+    let scalars: Vec<&Field> = data
+        .point_fields()
+        .iter()
+        .filter(|f| matches!(f.values, FieldValues::Scalar(_)))
+        .collect();
     let [field] = scalars.as_slice() else {
         return Err(Error::cannot_hold(format!(
             "a FreeSurfer curv file holds exactly one per-vertex scalar, but this data has {}; pick one field",

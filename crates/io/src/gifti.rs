@@ -19,7 +19,7 @@ use crate::cursor::{parse_f64, Bytes, Endian};
 use crate::error::{Error, ErrorKind, Location, Result};
 use crate::xml::{escape, parse as parse_xml, Node};
 use crate::{parts, Data, Encoding, Raw};
-use spdeshape_mesh::{Field, Fields, FieldValues, Metadata};
+use spdeshape_mesh::{Field, FieldValues, Fields, Metadata};
 
 pub(crate) enum Parsed {
     Mesh(Raw),
@@ -80,8 +80,14 @@ fn metadata(node: Option<&Node>) -> Vec<(String, String)> {
     let mut out = Vec::new();
     if let Some(md) = node {
         for e in md.children_named("MD") {
-            let n = e.child("Name").map(|n| n.text.trim().to_string()).unwrap_or_default();
-            let v = e.child("Value").map(|n| n.text.trim().to_string()).unwrap_or_default();
+            let n = e
+                .child("Name")
+                .map(|n| n.text.trim().to_string())
+                .unwrap_or_default();
+            let v = e
+                .child("Value")
+                .map(|n| n.text.trim().to_string())
+                .unwrap_or_default();
             if !n.is_empty() {
                 out.push((n, v));
             }
@@ -91,24 +97,56 @@ fn metadata(node: Option<&Node>) -> Vec<(String, String)> {
 }
 
 fn attr<'a>(n: &'a Node, key: &str) -> Result<&'a str> {
-    n.attr(key).ok_or_else(|| Error::syntax(n.loc(), format!("a DataArray attribute {key}"), "none"))
+    n.attr(key)
+        .ok_or_else(|| Error::syntax(n.loc(), format!("a DataArray attribute {key}"), "none"))
 }
 
 fn read_array(n: &Node, path: Option<&Path>) -> Result<Array> {
     let loc = n.loc();
     let intent = n.attr("Intent").unwrap_or("NIFTI_INTENT_NONE").to_string();
     let ty_s = attr(n, "DataType")?;
-    let ty = Ty::parse(ty_s).ok_or_else(|| Error::at(ErrorKind::UnknownEncoding(format!("GIFTI DataType {ty_s:?}")), loc))?;
-    let ndim: usize = attr(n, "Dimensionality")?.trim().parse().map_err(|_| Error::syntax(loc, "a Dimensionality", n.attr("Dimensionality").unwrap_or("")))?;
+    let ty = Ty::parse(ty_s).ok_or_else(|| {
+        Error::at(
+            ErrorKind::UnknownEncoding(format!("GIFTI DataType {ty_s:?}")),
+            loc,
+        )
+    })?;
+    let ndim: usize = attr(n, "Dimensionality")?.trim().parse().map_err(|_| {
+        Error::syntax(
+            loc,
+            "a Dimensionality",
+            n.attr("Dimensionality").unwrap_or(""),
+        )
+    })?;
     if !(1..=6).contains(&ndim) {
-        return Err(Error::syntax(loc, "Dimensionality between 1 and 6", format!("{ndim}")));
+        return Err(Error::syntax(
+            loc,
+            "Dimensionality between 1 and 6",
+            format!("{ndim}"),
+        ));
     }
     let mut dims = Vec::new();
     for k in 0..ndim {
         let s = attr(n, &format!("Dim{k}"))?;
-        dims.push(s.trim().parse::<usize>().map_err(|_| Error::syntax(loc, format!("a size Dim{k}"), s))?);
+        dims.push(
+            s.trim()
+                .parse::<usize>()
+                .map_err(|_| Error::syntax(loc, format!("a size Dim{k}"), s))?,
+        );
     }
-    let count = dims.iter().try_fold(1usize, |a, &d| a.checked_mul(d)).ok_or_else(|| Error::at(ErrorKind::CountTooLarge { what: "array values".into(), count: u64::MAX, max: 0 }, loc))?;
+    let count = dims
+        .iter()
+        .try_fold(1usize, |a, &d| a.checked_mul(d))
+        .ok_or_else(|| {
+            Error::at(
+                ErrorKind::CountTooLarge {
+                    what: "array values".into(),
+                    count: u64::MAX,
+                    max: 0,
+                },
+                loc,
+            )
+        })?;
     let encoding = match attr(n, "Encoding")? {
         // Aliases written by some older gifticlib versions.
         "GIFTI_ENCODING_ASCII" => "ASCII",
@@ -120,7 +158,12 @@ fn read_array(n: &Node, path: Option<&Path>) -> Result<Array> {
     let endian = match n.attr("Endian").unwrap_or("LittleEndian") {
         "BigEndian" | "GIFTI_ENDIAN_BIG" => Endian::Big,
         "LittleEndian" | "GIFTI_ENDIAN_LITTLE" => Endian::Little,
-        other => return Err(Error::at(ErrorKind::UnknownEncoding(format!("GIFTI Endian {other:?}")), loc)),
+        other => {
+            return Err(Error::at(
+                ErrorKind::UnknownEncoding(format!("GIFTI Endian {other:?}")),
+                loc,
+            ))
+        }
     };
     let text = n.child("Data").map(|d| d.text.as_str()).unwrap_or("");
     let dloc = n.child("Data").map(|d| d.loc()).unwrap_or(loc);
@@ -213,39 +256,88 @@ fn read_array(n: &Node, path: Option<&Path>) -> Result<Array> {
             out
         }
         "ColumnMajorOrder" | "GIFTI_IND_ORD_COL_MAJOR" if dims.len() == 1 => values,
-        other => return Err(Error::at(ErrorKind::UnknownEncoding(format!("ArrayIndexingOrder {other:?} for {} dimensions", dims.len())), loc)),
+        other => {
+            return Err(Error::at(
+                ErrorKind::UnknownEncoding(format!(
+                    "ArrayIndexingOrder {other:?} for {} dimensions",
+                    dims.len()
+                )),
+                loc,
+            ))
+        }
     };
     let mut meta = metadata(n.child("MetaData"));
     if let Some(cs) = n.child("CoordinateSystemTransformMatrix") {
         for k in ["DataSpace", "TransformedSpace", "MatrixData"] {
             if let Some(x) = cs.child(k) {
-                meta.push((format!("transform:{k}"), x.text.split_ascii_whitespace().collect::<Vec<_>>().join(" ")));
+                meta.push((
+                    format!("transform:{k}"),
+                    x.text
+                        .split_ascii_whitespace()
+                        .collect::<Vec<_>>()
+                        .join(" "),
+                ));
             }
         }
     }
-    Ok(Array { intent, dims, values, ty, meta, node_offset: n.offset })
+    Ok(Array {
+        intent,
+        dims,
+        values,
+        ty,
+        meta,
+        node_offset: n.offset,
+    })
 }
 
 pub(crate) fn parse(bytes: &[u8], path: Option<&Path>) -> Result<Parsed> {
     let root = parse_xml(bytes)?;
     if root.name != "GIFTI" {
-        return Err(Error::syntax(root.loc(), "a <GIFTI> root element", format!("<{}>", root.name)));
+        return Err(Error::syntax(
+            root.loc(),
+            "a <GIFTI> root element",
+            format!("<{}>", root.name),
+        ));
     }
     let mut md = Metadata::new();
     for (k, v) in metadata(root.child("MetaData")) {
         md.insert(format!("gifti:{k}"), v);
     }
-    let arrays: Vec<Array> = root.children_named("DataArray").map(|n| read_array(n, path)).collect::<Result<_>>()?;
+    let arrays: Vec<Array> = root
+        .children_named("DataArray")
+        .map(|n| read_array(n, path))
+        .collect::<Result<_>>()?;
     let mut raw = Raw::default();
-    let points = arrays.iter().position(|a| a.intent == "NIFTI_INTENT_POINTSET");
+    let points = arrays
+        .iter()
+        .position(|a| a.intent == "NIFTI_INTENT_POINTSET");
     if let Some(p) = points {
         let a = &arrays[p];
         if a.dims.len() != 2 || a.dims[1] != 3 {
-            return Err(Error::at(ErrorKind::Syntax { expected: "a POINTSET of #V by 3".into(), found: format!("dims {:?}", a.dims) }, Location::Byte(a.node_offset)));
+            return Err(Error::at(
+                ErrorKind::Syntax {
+                    expected: "a POINTSET of #V by 3".into(),
+                    found: format!("dims {:?}", a.dims),
+                },
+                Location::Byte(a.node_offset),
+            ));
         }
-        raw.vertices = a.values.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
-        if let Some(i) = raw.vertices.iter().position(|v| !v.iter().all(|x| x.is_finite())) {
-            return Err(Error::at(ErrorKind::NonFinite { what: format!("vertex {i}") }, Location::Byte(a.node_offset)));
+        raw.vertices = a
+            .values
+            .chunks_exact(3)
+            .map(|c| [c[0], c[1], c[2]])
+            .collect();
+        if let Some(i) = raw
+            .vertices
+            .iter()
+            .position(|v| !v.iter().all(|x| x.is_finite()))
+        {
+            return Err(Error::at(
+                ErrorKind::NonFinite {
+                    what: format!("vertex {i}"),
+                },
+                Location::Byte(a.node_offset),
+            ));
         }
         for (k, v) in &a.meta {
             md.insert(format!("gifti:pointset:{k}"), v.clone());
@@ -261,31 +353,56 @@ pub(crate) fn parse(bytes: &[u8], path: Option<&Path>) -> Result<Parsed> {
         let loc = Location::Byte(a.node_offset);
         if a.intent == "NIFTI_INTENT_TRIANGLE" {
             if a.dims.len() != 2 || a.dims[1] != 3 {
-                return Err(Error::at(ErrorKind::Syntax { expected: "a TRIANGLE array of #F by 3".into(), found: format!("dims {:?}", a.dims) }, loc));
+                return Err(Error::at(
+                    ErrorKind::Syntax {
+                        expected: "a TRIANGLE array of #F by 3".into(),
+                        found: format!("dims {:?}", a.dims),
+                    },
+                    loc,
+                ));
             }
             for (f, c) in a.values.chunks_exact(3).enumerate() {
                 let mut t = [0u32; 3];
                 for k in 0..3 {
-                    t[k] = crate::cursor::to_index(c[k] as i64, nv, || format!("triangle {f} corner {k}"), loc)?;
+                    t[k] = crate::cursor::to_index(
+                        c[k] as i64,
+                        nv,
+                        || format!("triangle {f} corner {k}"),
+                        loc,
+                    )?;
                 }
                 raw.tris.push(t);
             }
             continue;
         }
-        let name = a.meta.iter().find(|(k, _)| k == "Name").map(|(_, v)| v.clone()).unwrap_or_else(|| format!("array{i}"));
+        let name = a
+            .meta
+            .iter()
+            .find(|(k, _)| k == "Name")
+            .map(|(_, v)| v.clone())
+            .unwrap_or_else(|| format!("array{i}"));
         let rows = a.dims[0];
         let dim = a.dims[1..].iter().product::<usize>();
-        let mut f = if dim == 1 { Field::scalar(name, a.values.clone()) } else { Field::vector(name, dim, a.values.clone()) };
+        let mut f = if dim == 1 {
+            Field::scalar(name, a.values.clone())
+        } else {
+            Field::vector(name, dim, a.values.clone())
+        };
         f.integer = a.ty.is_int() || a.intent == "NIFTI_INTENT_LABEL";
         if points.is_some() && rows != nv {
-            raw.notes.push(format!("array {i} ({}) has {rows} rows, not one per vertex ({nv}); not kept", a.intent));
+            raw.notes.push(format!(
+                "array {i} ({}) has {rows} rows, not one per vertex ({nv}); not kept",
+                a.intent
+            ));
             continue;
         }
         fields.push(f);
     }
     if points.is_none() {
         if !raw.tris.is_empty() {
-            return Err(Error::unsupported("the GIFTI file has triangles but no POINTSET array; give the coordinates too"));
+            return Err(Error::unsupported(
+                "the GIFTI file has triangles but no POINTSET array; give the coordinates too",
+            ));
         }
         return Ok(Parsed::Fields(fields));
     }
@@ -297,7 +414,11 @@ pub(crate) fn parse(bytes: &[u8], path: Option<&Path>) -> Result<Parsed> {
 fn md_xml(entries: &[(String, String)], indent: &str) -> String {
     let mut s = format!("{indent}<MetaData>\n");
     for (k, v) in entries {
-        s.push_str(&format!("{indent}  <MD><Name><![CDATA[{}]]></Name><Value><![CDATA[{}]]></Value></MD>\n", cdata(k), cdata(v)));
+        s.push_str(&format!(
+            "{indent}  <MD><Name><![CDATA[{}]]></Name><Value><![CDATA[{}]]></Value></MD>\n",
+            cdata(k),
+            cdata(v)
+        ));
     }
     s.push_str(&format!("{indent}</MetaData>\n"));
     s
@@ -327,7 +448,9 @@ fn encode_array(a: &Out<'_>, encoding: Encoding) -> String {
         OutData::FRef(v) => Some(v),
         OutData::I(_) => None,
     };
-    let f32_exact = vals_f.map(|v| v.iter().all(|&x| (x as f32) as f64 == x || x.is_nan())).unwrap_or(false);
+    let f32_exact = vals_f
+        .map(|v| v.iter().all(|&x| (x as f32) as f64 == x || x.is_nan()))
+        .unwrap_or(false);
     let ty = match (&a.data, f32_exact) {
         (OutData::I(_), _) => "NIFTI_TYPE_INT32",
         (_, true) => "NIFTI_TYPE_FLOAT32",
@@ -361,7 +484,11 @@ fn encode_array(a: &Out<'_>, encoding: Encoding) -> String {
             OutData::I(v) => {
                 for (i, x) in v.iter().enumerate() {
                     t.push_str(&x.to_string());
-                    t.push(if (i + 1) % a.dims.get(1).copied().unwrap_or(1) == 0 { '\n' } else { ' ' });
+                    t.push(if (i + 1) % a.dims.get(1).copied().unwrap_or(1) == 0 {
+                        '\n'
+                    } else {
+                        ' '
+                    });
                 }
             }
             _ => {
@@ -372,7 +499,11 @@ fn encode_array(a: &Out<'_>, encoding: Encoding) -> String {
                     } else {
                         crate::fmt_f64(*x, &mut t);
                     }
-                    t.push(if (i + 1) % a.dims.get(1).copied().unwrap_or(1) == 0 { '\n' } else { ' ' });
+                    t.push(if (i + 1) % a.dims.get(1).copied().unwrap_or(1) == 0 {
+                        '\n'
+                    } else {
+                        ' '
+                    });
                 }
             }
         }
@@ -380,7 +511,9 @@ fn encode_array(a: &Out<'_>, encoding: Encoding) -> String {
     } else {
         let mut raw = Vec::new();
         match &a.data {
-            OutData::I(v) => v.iter().for_each(|x| raw.extend_from_slice(&x.to_le_bytes())),
+            OutData::I(v) => v
+                .iter()
+                .for_each(|x| raw.extend_from_slice(&x.to_le_bytes())),
             _ => {
                 for x in vals_f.unwrap_or(&[]) {
                     if f32_exact {
@@ -410,7 +543,12 @@ fn field_arrays(fields: &Fields) -> Vec<Out<'_>> {
             let rows = f.values.rows();
             let d = f.values.dim();
             let dims = if d == 1 { vec![rows] } else { vec![rows, d] };
-            let data = if f.integer && f.values.as_slice().iter().all(|x| x.fract() == 0.0 && x.abs() < 2.1e9) {
+            let data = if f.integer
+                && f.values
+                    .as_slice()
+                    .iter()
+                    .all(|x| x.fract() == 0.0 && x.abs() < 2.1e9)
+            {
                 OutData::I(f.values.as_slice().iter().map(|&x| x as i32).collect())
             } else {
                 OutData::FRef(f.values.as_slice())
@@ -420,7 +558,13 @@ fn field_arrays(fields: &Fields) -> Vec<Out<'_>> {
                 (_, true) => "NIFTI_INTENT_LABEL",
                 _ => "NIFTI_INTENT_SHAPE",
             };
-            Out { intent, dims, data, meta: vec![("Name".into(), f.name.clone())], transform: None }
+            Out {
+                intent,
+                dims,
+                data,
+                meta: vec![("Name".into(), f.name.clone())],
+                transform: None,
+            }
         })
         .collect()
 }
@@ -438,7 +582,13 @@ pub(crate) fn write(data: &Data, encoding: Encoding) -> Result<Vec<u8>> {
         for (k, val) in md {
             if let Some(rest) = k.strip_prefix("gifti:pointset:") {
                 if let Some(t) = rest.strip_prefix("transform:") {
-                    let tr = transform.get_or_insert_with(|| ["NIFTI_XFORM_UNKNOWN".into(), "NIFTI_XFORM_UNKNOWN".into(), "1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1".into()]);
+                    let tr = transform.get_or_insert_with(|| {
+                        [
+                            "NIFTI_XFORM_UNKNOWN".into(),
+                            "NIFTI_XFORM_UNKNOWN".into(),
+                            "1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1".into(),
+                        ]
+                    });
                     match t {
                         "DataSpace" => tr[0] = val.clone(),
                         "TransformedSpace" => tr[1] = val.clone(),
@@ -458,7 +608,13 @@ pub(crate) fn write(data: &Data, encoding: Encoding) -> Result<Vec<u8>> {
             dims: vec![v.len(), 3],
             data: OutData::F(v.iter().flatten().copied().collect()),
             meta: pmeta,
-            transform: Some(transform.unwrap_or_else(|| ["NIFTI_XFORM_UNKNOWN".into(), "NIFTI_XFORM_UNKNOWN".into(), "1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1".into()])),
+            transform: Some(transform.unwrap_or_else(|| {
+                [
+                    "NIFTI_XFORM_UNKNOWN".into(),
+                    "NIFTI_XFORM_UNKNOWN".into(),
+                    "1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1".into(),
+                ]
+            })),
         });
         if !f.is_empty() {
             arrays.push(Out {
@@ -472,7 +628,10 @@ pub(crate) fn write(data: &Data, encoding: Encoding) -> Result<Vec<u8>> {
     }
     arrays.extend(field_arrays(data.point_fields()));
     let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!DOCTYPE GIFTI SYSTEM \"http://www.nitrc.org/frs/download.php/115/gifti.dtd\">\n");
-    s.push_str(&format!("<GIFTI Version=\"1.0\" NumberOfDataArrays=\"{}\">\n", arrays.len()));
+    s.push_str(&format!(
+        "<GIFTI Version=\"1.0\" NumberOfDataArrays=\"{}\">\n",
+        arrays.len()
+    ));
     s.push_str(&md_xml(&file_md, "  "));
     s.push_str("  <LabelTable/>\n");
     for a in &arrays {
@@ -486,7 +645,10 @@ pub(crate) fn write(data: &Data, encoding: Encoding) -> Result<Vec<u8>> {
 /// as `VolGeom*` entries; these map onto the `freesurfer:*` footer keys (groups of three
 /// numbers), so a GIFTI from FreeSurfer converts to `lh.pial` with its `cras`, and back.
 const VOLGEOM: [(&str, [&str; 3]); 5] = [
-    ("voxelsize", ["VolGeomXsize", "VolGeomYsize", "VolGeomZsize"]),
+    (
+        "voxelsize",
+        ["VolGeomXsize", "VolGeomYsize", "VolGeomZsize"],
+    ),
     ("xras", ["VolGeomX_R", "VolGeomX_A", "VolGeomX_S"]),
     ("yras", ["VolGeomY_R", "VolGeomY_A", "VolGeomY_S"]),
     ("zras", ["VolGeomZ_R", "VolGeomZ_A", "VolGeomZ_S"]),
@@ -495,7 +657,11 @@ const VOLGEOM: [(&str, [&str; 3]); 5] = [
 const VOLUME: [&str; 3] = ["VolGeomWidth", "VolGeomHeight", "VolGeomDepth"];
 
 fn volgeom_to_freesurfer(meta: &[(String, String)], md: &mut Metadata) {
-    let get = |k: &str| meta.iter().find(|(n, _)| n == k).map(|(_, v)| v.trim().to_string());
+    let get = |k: &str| {
+        meta.iter()
+            .find(|(n, _)| n == k)
+            .map(|(_, v)| v.trim().to_string())
+    };
     let triple = |keys: &[&str; 3]| -> Option<String> {
         let v: Option<Vec<String>> = keys.iter().map(|k| get(k)).collect();
         v.map(|v| v.join(" "))
@@ -515,7 +681,10 @@ fn volgeom_to_freesurfer(meta: &[(String, String)], md: &mut Metadata) {
 }
 
 fn freesurfer_to_volgeom(md: &Metadata, pmeta: &mut Vec<(String, String)>) {
-    if !md.get("freesurfer:valid").is_some_and(|v| v.trim_start().starts_with('1')) {
+    if !md
+        .get("freesurfer:valid")
+        .is_some_and(|v| v.trim_start().starts_with('1'))
+    {
         return;
     }
     let mut set = |k: &str, v: &str| match pmeta.iter_mut().find(|(n, _)| n == k) {

@@ -196,7 +196,12 @@ pub fn parse(bytes: &[u8], format: Format, options: &ReadOptions) -> Result<Load
     parse_inner(bytes, format, options, None)
 }
 
-fn parse_inner(bytes: &[u8], format: Format, options: &ReadOptions, path: Option<&Path>) -> Result<Loaded> {
+fn parse_inner(
+    bytes: &[u8],
+    format: Format,
+    options: &ReadOptions,
+    path: Option<&Path>,
+) -> Result<Loaded> {
     let unzipped;
     let bytes = if bytes.starts_with(&[0x1f, 0x8b]) {
         unzipped = gunzip(bytes)?;
@@ -216,7 +221,12 @@ fn parse_inner(bytes: &[u8], format: Format, options: &ReadOptions, path: Option
         Format::FreeSurferSurface => freesurfer::parse_surface(bytes)?,
         Format::FreeSurferCurv => {
             let mut f = freesurfer::parse_curv(bytes)?;
-            if let Some(name) = path.and_then(|p| p.file_name()).and_then(|n| n.to_str()).and_then(|n| n.rsplit_once('.')).map(|(_, e)| e) {
+            if let Some(name) = path
+                .and_then(|p| p.file_name())
+                .and_then(|n| n.to_str())
+                .and_then(|n| n.rsplit_once('.'))
+                .map(|(_, e)| e)
+            {
                 f[0].name = name.to_string();
             }
             return fields_only(f, format);
@@ -290,7 +300,12 @@ pub fn write(path: &Path, data: &Data, options: &WriteOptions) -> Result<()> {
 }
 
 /// Encodes `data` as `format`: the files to write and their bytes (TetGen writes several).
-fn encode(path: &Path, data: &Data, format: Format, options: &WriteOptions) -> Result<Vec<(PathBuf, Vec<u8>)>> {
+fn encode(
+    path: &Path,
+    data: &Data,
+    format: Format,
+    options: &WriteOptions,
+) -> Result<Vec<(PathBuf, Vec<u8>)>> {
     let one = |b: Vec<u8>| Ok(vec![(path.to_path_buf(), b)]);
     let gz = path
         .file_name()
@@ -310,7 +325,8 @@ fn encode(path: &Path, data: &Data, format: Format, options: &WriteOptions) -> R
         Format::Gifti => {
             let b = gifti::write(data, options.encoding)?;
             if gz {
-                let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::default());
+                let mut enc =
+                    flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::default());
                 enc.write_all(&b).map_err(Error::io)?;
                 one(enc.finish().map_err(Error::io)?)
             } else {

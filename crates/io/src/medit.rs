@@ -31,8 +31,7 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
     let mut raw = Raw::default();
     let (mut vref, mut tref, mut eref) = (Vec::new(), Vec::new(), Vec::new());
     let mut seen_version = false;
-    loop {
-        let Some(kw) = t.next_bytes() else { break };
+    while let Some(kw) = t.next_bytes() {
         let kw = String::from_utf8_lossy(kw).to_string();
         match kw.as_str() {
             "MeshVersionFormatted" => {
@@ -42,7 +41,10 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
             "Dimension" => {
                 let d = t.int("the dimension")?;
                 if d != 3 {
-                    return Err(Error::unsupported(format!("MEDIT dimension {d} at line {}; only 3-D meshes are read", t.line())));
+                    return Err(Error::unsupported(format!(
+                        "MEDIT dimension {d} at line {}; only 3-D meshes are read",
+                        t.last_line()
+                    )));
                 }
             }
             "Vertices" => {
@@ -50,7 +52,8 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                 t.check_count(n, 4, "vertices")?;
                 raw.vertices.reserve(n);
                 for i in 0..n {
-                    raw.vertices.push(t.point(&format!("vertex {i} coordinate"))?);
+                    raw.vertices
+                        .push(t.point(&format!("vertex {i} coordinate"))?);
                     vref.push(t.int(&format!("vertex {i} reference"))? as f64);
                 }
             }
@@ -63,7 +66,12 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                     let mut idx = [0u32; 4];
                     for (c, slot) in idx.iter_mut().take(k).enumerate() {
                         let i = t.int(&format!("{kw} {e} corner {c}"))?;
-                        *slot = to_index(i - 1, nv, || format!("{kw} {e} corner {c} (1-based {i})"), t.loc())?;
+                        *slot = to_index(
+                            i - 1,
+                            nv,
+                            || format!("{kw} {e} corner {c} (1-based {i})"),
+                            t.loc(),
+                        )?;
                     }
                     let r = t.int(&format!("{kw} {e} reference"))? as f64;
                     if k == 3 {
@@ -78,7 +86,11 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
             "End" => break,
             other => {
                 let Some((_, per)) = SKIP.iter().find(|(k, _)| *k == other) else {
-                    return Err(Error::syntax(t.loc(), "a MEDIT keyword (Vertices, Triangles, Tetrahedra, End, ...)", quote(other)));
+                    return Err(Error::syntax(
+                        t.loc(),
+                        "a MEDIT keyword (Vertices, Triangles, Tetrahedra, End, ...)",
+                        quote(other),
+                    ));
                 };
                 if *per == 0 {
                     t.rest_of_line();
@@ -89,16 +101,24 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                 for _ in 0..n * per {
                     t.f64(other)?;
                 }
-                raw.notes.push(format!("MEDIT section {other} ({n} records) was not kept"));
+                raw.notes
+                    .push(format!("MEDIT section {other} ({n} records) was not kept"));
             }
         }
     }
     if !seen_version {
-        return Err(Error::syntax(crate::error::Location::Line(1), "MeshVersionFormatted", "none"));
+        return Err(Error::syntax(
+            crate::error::Location::Line(1),
+            "MeshVersionFormatted",
+            "none",
+        ));
     }
-    raw.point_fields.push(Field::scalar("medit:ref", vref).integer());
-    raw.tri_fields.push(Field::scalar("medit:ref", tref).integer());
-    raw.tet_fields.push(Field::scalar("medit:ref", eref).integer());
+    raw.point_fields
+        .push(Field::scalar("medit:ref", vref).integer());
+    raw.tri_fields
+        .push(Field::scalar("medit:ref", tref).integer());
+    raw.tet_fields
+        .push(Field::scalar("medit:ref", eref).integer());
     Ok(raw)
 }
 
@@ -106,7 +126,9 @@ pub(crate) fn write(data: &Data) -> Result<Vec<u8>> {
     need_vertices(data, "MEDIT")?;
     let (v, f, t) = parts(data);
     let refs = |fs: Option<&spdeshape_mesh::Fields>, i: usize| -> i64 {
-        fs.and_then(|x| x.get("medit:ref")).map(|x| x.values.as_slice()[i] as i64).unwrap_or(0)
+        fs.and_then(|x| x.get("medit:ref"))
+            .map(|x| x.values.as_slice()[i] as i64)
+            .unwrap_or(0)
     };
     let pf = Some(data.point_fields());
     let ef = element_fields(data);
@@ -122,13 +144,26 @@ pub(crate) fn write(data: &Data) -> Result<Vec<u8>> {
     if !f.is_empty() {
         s.push_str(&format!("Triangles\n{}\n", f.len()));
         for (i, e) in f.iter().enumerate() {
-            s.push_str(&format!("{} {} {} {}\n", e[0] + 1, e[1] + 1, e[2] + 1, refs(ef, i)));
+            s.push_str(&format!(
+                "{} {} {} {}\n",
+                e[0] + 1,
+                e[1] + 1,
+                e[2] + 1,
+                refs(ef, i)
+            ));
         }
     }
     if !t.is_empty() {
         s.push_str(&format!("Tetrahedra\n{}\n", t.len()));
         for (i, e) in t.iter().enumerate() {
-            s.push_str(&format!("{} {} {} {} {}\n", e[0] + 1, e[1] + 1, e[2] + 1, e[3] + 1, refs(ef, i)));
+            s.push_str(&format!(
+                "{} {} {} {} {}\n",
+                e[0] + 1,
+                e[1] + 1,
+                e[2] + 1,
+                e[3] + 1,
+                refs(ef, i)
+            ));
         }
     }
     s.push_str("End\n");

@@ -2,14 +2,22 @@
 //! `f4 f8 i1 i2 i4 i8 u1 u2 u4 u8 b1`, either byte order, C or Fortran order. Written as
 //! `<f8`, or `<i8` for integer fields, in C order. A hand parser: the header is a tiny
 //! Python literal, and the shape must be checked against the file size before allocating.
-use crate::cursor::{read_f32, read_f64, read_i16, read_i32, read_i64, read_u16, read_u32, read_u64, Bytes, Endian};
+use crate::cursor::{
+    read_f32, read_f64, read_i16, read_i32, read_i64, read_u16, read_u32, read_u64, Bytes, Endian,
+};
 use crate::error::{Error, ErrorKind, Location, Result};
 use crate::Data;
 use spdeshape_mesh::{Field, FieldValues};
 
 pub(crate) fn parse(bytes: &[u8]) -> Result<Field> {
     if !bytes.starts_with(b"\x93NUMPY") {
-        return Err(Error::byte(0, ErrorKind::Syntax { expected: "the .npy magic \\x93NUMPY".into(), found: "other bytes".into() }));
+        return Err(Error::byte(
+            0,
+            ErrorKind::Syntax {
+                expected: "the .npy magic \\x93NUMPY".into(),
+                found: "other bytes".into(),
+            },
+        ));
     }
     let mut c = Bytes::at(bytes, 6);
     let major = c.u8("the version")?;
@@ -17,29 +25,61 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Field> {
     let hlen = match major {
         1 => read_u16(&mut c, Endian::Little, "the header length")? as usize,
         2 | 3 => read_u32(&mut c, Endian::Little, "the header length")? as usize,
-        v => return Err(Error::byte(6, ErrorKind::UnknownEncoding(format!(".npy version {v}")))),
+        v => {
+            return Err(Error::byte(
+                6,
+                ErrorKind::UnknownEncoding(format!(".npy version {v}")),
+            ))
+        }
     };
     let hstart = c.pos();
     let header = c.take(hlen, "the header")?;
-    let header = std::str::from_utf8(header).map_err(|_| Error::syntax(Location::Byte(hstart as u64), "a text header", "other bytes"))?;
+    let header = std::str::from_utf8(header).map_err(|_| {
+        Error::syntax(
+            Location::Byte(hstart as u64),
+            "a text header",
+            "other bytes",
+        )
+    })?;
     let get = |key: &str| -> Option<&str> {
         let k = header.find(&format!("'{key}'"))?;
-        Some(header[k + key.len() + 2..].trim_start().strip_prefix(':')?.trim_start())
+        Some(
+            header[k + key.len() + 2..]
+                .trim_start()
+                .strip_prefix(':')?
+                .trim_start(),
+        )
     };
     let loc = Location::Byte(hstart as u64);
-    let descr = get("descr").and_then(|s| s.strip_prefix('\'')).and_then(|s| s.split('\'').next()).ok_or_else(|| Error::syntax(loc, "a 'descr' entry", crate::cursor::quote(header)))?;
-    let fortran = get("fortran_order").map(|s| s.starts_with("True")).unwrap_or(false);
-    let shape_s = get("shape").and_then(|s| s.strip_prefix('(')).and_then(|s| s.split(')').next()).ok_or_else(|| Error::syntax(loc, "a 'shape' entry", crate::cursor::quote(header)))?;
+    let descr = get("descr")
+        .and_then(|s| s.strip_prefix('\''))
+        .and_then(|s| s.split('\'').next())
+        .ok_or_else(|| Error::syntax(loc, "a 'descr' entry", crate::cursor::quote(header)))?;
+    let fortran = get("fortran_order")
+        .map(|s| s.starts_with("True"))
+        .unwrap_or(false);
+    let shape_s = get("shape")
+        .and_then(|s| s.strip_prefix('('))
+        .and_then(|s| s.split(')').next())
+        .ok_or_else(|| Error::syntax(loc, "a 'shape' entry", crate::cursor::quote(header)))?;
     let shape: Vec<usize> = shape_s
         .split(',')
         .map(|x| x.trim())
         .filter(|x| !x.is_empty())
-        .map(|x| x.trim_end_matches('L').parse::<usize>().map_err(|_| Error::syntax(loc, "an integer shape", crate::cursor::quote(x))))
+        .map(|x| {
+            x.trim_end_matches('L')
+                .parse::<usize>()
+                .map_err(|_| Error::syntax(loc, "an integer shape", crate::cursor::quote(x)))
+        })
         .collect::<Result<_>>()?;
     let (rows, dim) = match shape.as_slice() {
         [n] => (*n, 1),
         [n, d] => (*n, *d),
-        other => return Err(Error::unsupported(format!("a .npy field must be 1-D (#V) or 2-D (#V by d), but the shape is {other:?}"))),
+        other => {
+            return Err(Error::unsupported(format!(
+                "a .npy field must be 1-D (#V) or 2-D (#V by d), but the shape is {other:?}"
+            )))
+        }
     };
     let (endian, kind, size) = {
         let b = descr.as_bytes();
@@ -52,11 +92,28 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Field> {
         let size: usize = rest[kind.len_utf8()..].parse().unwrap_or(0);
         (e, kind, size)
     };
-    let supported = matches!((kind, size), ('f', 4 | 8) | ('i', 1 | 2 | 4 | 8) | ('u', 1 | 2 | 4 | 8) | ('b', 1));
+    let supported = matches!(
+        (kind, size),
+        ('f', 4 | 8) | ('i', 1 | 2 | 4 | 8) | ('u', 1 | 2 | 4 | 8) | ('b', 1)
+    );
     if !supported {
-        return Err(Error::at(ErrorKind::UnknownEncoding(format!(".npy dtype {descr:?}; use float32/64 or an integer type")), loc));
+        return Err(Error::at(
+            ErrorKind::UnknownEncoding(format!(
+                ".npy dtype {descr:?}; use float32/64 or an integer type"
+            )),
+            loc,
+        ));
     }
-    let count = rows.checked_mul(dim).ok_or_else(|| Error::at(ErrorKind::CountTooLarge { what: "values".into(), count: u64::MAX, max: 0 }, loc))?;
+    let count = rows.checked_mul(dim).ok_or_else(|| {
+        Error::at(
+            ErrorKind::CountTooLarge {
+                what: "values".into(),
+                count: u64::MAX,
+                max: 0,
+            },
+            loc,
+        )
+    })?;
     c.check_count(count as u64, size as u64, "values")?;
     let mut v = Vec::with_capacity(count);
     for _ in 0..count {
@@ -83,7 +140,11 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Field> {
         }
         v = t;
     }
-    let mut f = if shape.len() == 1 { Field::scalar("values", v) } else { Field::vector("values", dim, v) };
+    let mut f = if shape.len() == 1 {
+        Field::scalar("values", v)
+    } else {
+        Field::vector("values", dim, v)
+    };
     f.integer = kind != 'f';
     Ok(f)
 }

@@ -23,13 +23,23 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                 let mut p = [0.0; 3];
                 for (k, c) in p.iter_mut().enumerate() {
                     let tok = it.next().ok_or_else(|| {
-                        Error::line(ln, ErrorKind::Truncated { what: format!("vertex {} coordinate {k}", raw.vertices.len()) })
+                        Error::line(
+                            ln,
+                            ErrorKind::Truncated {
+                                what: format!("vertex {} coordinate {k}", raw.vertices.len()),
+                            },
+                        )
                     })?;
                     *c = parse_f64(tok).ok_or_else(|| {
                         Error::syntax(Location::Line(ln), "a vertex coordinate", quote(tok))
                     })?;
                     if !c.is_finite() {
-                        return Err(Error::line(ln, ErrorKind::NonFinite { what: format!("vertex {} coordinate {k}", raw.vertices.len()) }));
+                        return Err(Error::line(
+                            ln,
+                            ErrorKind::NonFinite {
+                                what: format!("vertex {} coordinate {k}", raw.vertices.len()),
+                            },
+                        ));
                     }
                 }
                 raw.vertices.push(p);
@@ -53,8 +63,19 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
         idx.clear();
         for (c, &i) in f.iter().enumerate() {
             // 1-based; negative counts back from the vertices defined so far.
-            let z = if i > 0 { i - 1 } else if i < 0 { seen as i64 + i } else { -1 };
-            idx.push(to_index(z, nv, || format!("face {fi} corner {c} (OBJ index {i})"), Location::Line(ln))?);
+            let z = if i > 0 {
+                i - 1
+            } else if i < 0 {
+                seen as i64 + i
+            } else {
+                -1
+            };
+            idx.push(to_index(
+                z,
+                nv,
+                || format!("face {fi} corner {c} (OBJ index {i})"),
+                Location::Line(ln),
+            )?);
         }
         fan(&idx, &mut raw.tris, &mut polygons, &mut skipped);
     }

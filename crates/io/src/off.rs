@@ -21,7 +21,11 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
             .map_err(|_| Error::syntax(t.loc(), "\"OFF\" or a vertex count", quote(first)))?;
         (true, n)
     };
-    let nv = if nv_tok_consumed { nv } else { t.count("the vertex count")? };
+    let nv = if nv_tok_consumed {
+        nv
+    } else {
+        t.count("the vertex count")?
+    };
     let nf = t.count("the face count")?;
     let _ne = t.count("the edge count")?;
     t.skip_line();

@@ -1,7 +1,10 @@
 //! PLY (ASCII, binary little- and big-endian). Vertex `x y z` plus every other scalar vertex
 //! property as a per-vertex field; faces from the `vertex_indices` (or `vertex_index`) list,
 //! fan-split; other scalar face properties as per-face fields. Other elements are skipped.
-use crate::cursor::{quote, read_f32, read_f64, read_i16, read_i32, read_u16, read_u32, to_index, Bytes, Endian, Text};
+use crate::cursor::{
+    quote, read_f32, read_f64, read_i16, read_i32, read_u16, read_u32, to_index, Bytes, Endian,
+    Text,
+};
 use crate::error::{Error, ErrorKind, Location, Result};
 use crate::off::{fan, note_polygons};
 use crate::{element_fields, need_vertices, parts, Data, Encoding, Raw};
@@ -84,12 +87,27 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
     let mut elements: Vec<Element> = Vec::new();
     let mut metadata_comments = Vec::new();
     loop {
-        let end = bytes[pos..].iter().position(|&c| c == b'\n').map(|e| pos + e).ok_or_else(|| {
-            Error::line(ln + 1, ErrorKind::Truncated { what: "the PLY header (no end_header line)".into() })
-        })?;
+        let end = bytes[pos..]
+            .iter()
+            .position(|&c| c == b'\n')
+            .map(|e| pos + e)
+            .ok_or_else(|| {
+                Error::line(
+                    ln + 1,
+                    ErrorKind::Truncated {
+                        what: "the PLY header (no end_header line)".into(),
+                    },
+                )
+            })?;
         ln += 1;
         let line = std::str::from_utf8(&bytes[pos..end])
-            .map_err(|_| Error::syntax(Location::Line(ln), "a header line", "bytes that are not text"))?
+            .map_err(|_| {
+                Error::syntax(
+                    Location::Line(ln),
+                    "a header line",
+                    "bytes that are not text",
+                )
+            })?
             .trim_end_matches('\r');
         pos = end + 1;
         let toks: Vec<&str> = line.split_ascii_whitespace().collect();
@@ -158,7 +176,8 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
     let enc = enc.ok_or_else(|| Error::syntax(Location::Line(2), "a format line", "none"))?;
     let mut raw = Raw::default();
     if !metadata_comments.is_empty() {
-        raw.metadata.insert("ply:comments".into(), metadata_comments.join("\n"));
+        raw.metadata
+            .insert("ply:comments".into(), metadata_comments.join("\n"));
     }
     let body = &bytes[pos..];
     let mut reader = match enc {
@@ -172,16 +191,38 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
     for el in &elements {
         // Smallest record: one byte (binary) or two bytes (text) per scalar and list count.
         let min: usize = el.props.iter().map(|p| p.list.unwrap_or(p.ty).size()).sum();
-        reader.check(el.count, el.props.len(), min, &format!("\"{}\" elements", el.name), el.line)?;
+        reader.check(
+            el.count,
+            el.props.len(),
+            min,
+            &format!("\"{}\" elements", el.name),
+            el.line,
+        )?;
         let is_vertex = el.name == "vertex";
         let is_face = el.name == "face";
-        let index_prop = el.props.iter().position(|p| p.list.is_some() && (p.name == "vertex_indices" || p.name == "vertex_index"));
-        let mut cols: Vec<Vec<f64>> = el.props.iter().map(|p| if p.list.is_none() && (is_vertex || is_face) { Vec::with_capacity(el.count) } else { Vec::new() }).collect();
+        let index_prop = el.props.iter().position(|p| {
+            p.list.is_some() && (p.name == "vertex_indices" || p.name == "vertex_index")
+        });
+        let mut cols: Vec<Vec<f64>> = el
+            .props
+            .iter()
+            .map(|p| {
+                if p.list.is_none() && (is_vertex || is_face) {
+                    Vec::with_capacity(el.count)
+                } else {
+                    Vec::new()
+                }
+            })
+            .collect();
         if is_vertex {
             nv = el.count;
             for xyz in ["x", "y", "z"] {
                 if !el.props.iter().any(|p| p.name == xyz && p.list.is_none()) {
-                    return Err(Error::syntax(Location::Line(el.line), format!("a vertex property \"{xyz}\""), "none"));
+                    return Err(Error::syntax(
+                        Location::Line(el.line),
+                        format!("a vertex property \"{xyz}\""),
+                        "none",
+                    ));
                 }
             }
         }
@@ -197,7 +238,13 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                     Some(ct) => {
                         let n = reader.value(ct, &el.name, r, &p.name)?;
                         if !(0.0..=1e9).contains(&n) {
-                            return Err(Error::at(ErrorKind::Syntax { expected: "a list length".into(), found: format!("{n}") }, reader.loc()));
+                            return Err(Error::at(
+                                ErrorKind::Syntax {
+                                    expected: "a list length".into(),
+                                    found: format!("{n}"),
+                                },
+                                reader.loc(),
+                            ));
                         }
                         let n = n as usize;
                         // No pre-check: values are read one by one (a short file stops
@@ -210,9 +257,20 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                             corners.clear();
                             for (c, &i) in list.iter().enumerate() {
                                 if i.fract() != 0.0 {
-                                    return Err(Error::at(ErrorKind::Syntax { expected: "an integer vertex index".into(), found: format!("{i}") }, reader.loc()));
+                                    return Err(Error::at(
+                                        ErrorKind::Syntax {
+                                            expected: "an integer vertex index".into(),
+                                            found: format!("{i}"),
+                                        },
+                                        reader.loc(),
+                                    ));
                                 }
-                                corners.push(to_index(i as i64, nv, || format!("face {r} corner {c}"), reader.loc())?);
+                                corners.push(to_index(
+                                    i as i64,
+                                    nv,
+                                    || format!("face {r} corner {c}"),
+                                    reader.loc(),
+                                )?);
                             }
                             fan(&corners, &mut raw.tris, &mut polygons, &mut skipped);
                         }
@@ -221,12 +279,21 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
             }
         }
         if is_vertex {
-            let col = |n: &str| el.props.iter().position(|p| p.name == n && p.list.is_none()).unwrap_or(0);
+            let col = |n: &str| {
+                el.props
+                    .iter()
+                    .position(|p| p.name == n && p.list.is_none())
+                    .unwrap_or(0)
+            };
             let (ix, iy, iz) = (col("x"), col("y"), col("z"));
-            raw.vertices = (0..el.count).map(|r| [cols[ix][r], cols[iy][r], cols[iz][r]]).collect();
+            raw.vertices = (0..el.count)
+                .map(|r| [cols[ix][r], cols[iy][r], cols[iz][r]])
+                .collect();
             for (r, v) in raw.vertices.iter().enumerate() {
                 if !v.iter().all(|c| c.is_finite()) {
-                    return Err(Error::new(ErrorKind::NonFinite { what: format!("vertex {r} coordinate") }));
+                    return Err(Error::new(ErrorKind::NonFinite {
+                        what: format!("vertex {r} coordinate"),
+                    }));
                 }
             }
             for (k, p) in el.props.iter().enumerate() {
@@ -259,11 +326,18 @@ enum Reader<'a> {
 impl Reader<'_> {
     fn loc(&self) -> Location {
         match self {
-            Reader::Ascii(t, l0) => Location::Line(t.line() + l0),
+            Reader::Ascii(t, l0) => Location::Line(t.last_line() + l0),
             Reader::Bin(b, _, off) => Location::Byte((b.pos() + off) as u64),
         }
     }
-    fn check(&self, count: usize, tokens: usize, min_bytes: usize, what: &str, line: usize) -> Result<()> {
+    fn check(
+        &self,
+        count: usize,
+        tokens: usize,
+        min_bytes: usize,
+        what: &str,
+        line: usize,
+    ) -> Result<()> {
         let r = match self {
             Reader::Ascii(t, _) => t.check_count(count, tokens.max(1), what),
             Reader::Bin(b, _, _) => b.check_count(count as u64, min_bytes as u64, what),
@@ -288,10 +362,11 @@ impl Reader<'_> {
             }
             Reader::Bin(b, e, off) => {
                 let at = b.pos() + *off;
-                ty.read(b, *e, &format!("{el} {row} property {prop}")).map_err(|mut err| {
-                    err.location = Some(Location::Byte(at as u64));
-                    err
-                })
+                ty.read(b, *e, &format!("{el} {row} property {prop}"))
+                    .map_err(|mut err| {
+                        err.location = Some(Location::Byte(at as u64));
+                        err
+                    })
             }
         }
     }
@@ -316,13 +391,17 @@ pub(crate) fn write(data: &Data, encoding: Encoding) -> Result<Vec<u8>> {
         for c in 0..d {
             let name = match &fld.values {
                 FieldValues::Scalar(_) => fld.name.clone(),
-                FieldValues::Vector { .. } if fld.name == "normals" && d == 3 => ["nx", "ny", "nz"][c].to_string(),
+                FieldValues::Vector { .. } if fld.name == "normals" && d == 3 => {
+                    ["nx", "ny", "nz"][c].to_string()
+                }
                 FieldValues::Vector { .. } => format!("{}_{c}", fld.name),
             };
             vcols.push((sanitize(&name), fld.values.as_slice(), d, c, fld.integer));
         }
     }
-    let fcols: Vec<&Field> = element_fields(data).map(|e| e.iter().filter(|f| f.values.dim() == 1).collect()).unwrap_or_default();
+    let fcols: Vec<&Field> = element_fields(data)
+        .map(|e| e.iter().filter(|f| f.values.dim() == 1).collect())
+        .unwrap_or_default();
     let mut h = String::from("ply\n");
     h.push_str(match endian {
         None => "format ascii 1.0\n",
@@ -330,14 +409,27 @@ pub(crate) fn write(data: &Data, encoding: Encoding) -> Result<Vec<u8>> {
         Some(Endian::Big) => "format binary_big_endian 1.0\n",
     });
     h.push_str("comment written by spdeshape\n");
-    h.push_str(&format!("element vertex {}\nproperty double x\nproperty double y\nproperty double z\n", v.len()));
+    h.push_str(&format!(
+        "element vertex {}\nproperty double x\nproperty double y\nproperty double z\n",
+        v.len()
+    ));
     for (name, _, _, _, int) in &vcols {
-        h.push_str(&format!("property {} {name}\n", if *int { "int" } else { "double" }));
+        h.push_str(&format!(
+            "property {} {name}\n",
+            if *int { "int" } else { "double" }
+        ));
     }
     if !f.is_empty() {
-        h.push_str(&format!("element face {}\nproperty list uchar int vertex_indices\n", f.len()));
+        h.push_str(&format!(
+            "element face {}\nproperty list uchar int vertex_indices\n",
+            f.len()
+        ));
         for fld in &fcols {
-            h.push_str(&format!("property {} {}\n", if fld.integer { "int" } else { "double" }, sanitize(&fld.name)));
+            h.push_str(&format!(
+                "property {} {}\n",
+                if fld.integer { "int" } else { "double" },
+                sanitize(&fld.name)
+            ));
         }
     }
     h.push_str("end_header\n");
@@ -379,8 +471,20 @@ pub(crate) fn write(data: &Data, encoding: Encoding) -> Result<Vec<u8>> {
             out.extend_from_slice(s.as_bytes());
         }
         Some(e) => {
-            let f64b = |x: f64| if e == Endian::Little { x.to_le_bytes() } else { x.to_be_bytes() };
-            let i32b = |x: i32| if e == Endian::Little { x.to_le_bytes() } else { x.to_be_bytes() };
+            let f64b = |x: f64| {
+                if e == Endian::Little {
+                    x.to_le_bytes()
+                } else {
+                    x.to_be_bytes()
+                }
+            };
+            let i32b = |x: i32| {
+                if e == Endian::Little {
+                    x.to_le_bytes()
+                } else {
+                    x.to_be_bytes()
+                }
+            };
             for (i, p) in v.iter().enumerate() {
                 for x in p {
                     out.extend_from_slice(&f64b(*x));
@@ -415,5 +519,7 @@ pub(crate) fn write(data: &Data, encoding: Encoding) -> Result<Vec<u8>> {
 
 /// PLY property names cannot contain whitespace.
 fn sanitize(name: &str) -> String {
-    name.chars().map(|c| if c.is_whitespace() { '_' } else { c }).collect()
+    name.chars()
+        .map(|c| if c.is_whitespace() { '_' } else { c })
+        .collect()
 }

@@ -14,7 +14,10 @@ pub(crate) fn parse(bytes: &[u8], weld: bool) -> Result<Raw> {
         let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as u64;
         84 + 50 * n == bytes.len() as u64
     };
-    let text_start = bytes.iter().position(|c| !c.is_ascii_whitespace()).unwrap_or(0);
+    let text_start = bytes
+        .iter()
+        .position(|c| !c.is_ascii_whitespace())
+        .unwrap_or(0);
     let corners = if binary_size {
         parse_binary(bytes)?
     } else if bytes[text_start..].starts_with(b"solid") {
@@ -23,10 +26,19 @@ pub(crate) fn parse(bytes: &[u8], weld: bool) -> Result<Raw> {
         let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as u64;
         return Err(Error::byte(
             80,
-            ErrorKind::CountTooLarge { what: "binary STL facets".into(), count: n, max: (bytes.len() as u64 - 84) / 50 },
+            ErrorKind::CountTooLarge {
+                what: "binary STL facets".into(),
+                count: n,
+                max: (bytes.len() as u64 - 84) / 50,
+            },
         ));
     } else {
-        return Err(Error::byte(0, ErrorKind::Truncated { what: "the binary STL header (84 bytes)".into() }));
+        return Err(Error::byte(
+            0,
+            ErrorKind::Truncated {
+                what: "the binary STL header (84 bytes)".into(),
+            },
+        ));
     };
     let mut raw = Raw::default();
     if weld {
@@ -49,9 +61,15 @@ pub(crate) fn parse(bytes: &[u8], weld: bool) -> Result<Raw> {
                 raw.tris.push(tri);
             }
         }
-        raw.notes.push(format!("welded {} facet corners into {} vertices", corners.len(), raw.vertices.len()));
+        raw.notes.push(format!(
+            "welded {} facet corners into {} vertices",
+            corners.len(),
+            raw.vertices.len()
+        ));
     } else {
-        raw.tris = (0..corners.len() as u32 / 3).map(|f| [3 * f, 3 * f + 1, 3 * f + 2]).collect();
+        raw.tris = (0..corners.len() as u32 / 3)
+            .map(|f| [3 * f, 3 * f + 1, 3 * f + 2])
+            .collect();
         raw.vertices = corners;
     }
     Ok(raw)
@@ -71,7 +89,12 @@ fn parse_binary(bytes: &[u8]) -> Result<Vec<Point>> {
                 *x = read_f32(&mut c, Endian::Little, "a facet corner")? as f64;
             }
             if !p.iter().all(|x| x.is_finite()) {
-                return Err(Error::byte(at, ErrorKind::NonFinite { what: format!("facet {f} corner {k}") }));
+                return Err(Error::byte(
+                    at,
+                    ErrorKind::NonFinite {
+                        what: format!("facet {f} corner {k}"),
+                    },
+                ));
             }
             out.push(p);
         }
@@ -88,7 +111,12 @@ fn parse_ascii(bytes: &[u8]) -> Result<Vec<Point>> {
     let mut f = 0usize;
     loop {
         let Some(tok) = t.next_bytes() else {
-            return Err(Error::line(t.line(), ErrorKind::Truncated { what: "the STL solid (no endsolid)".into() }));
+            return Err(Error::line(
+                t.last_line(),
+                ErrorKind::Truncated {
+                    what: "the STL solid (no endsolid)".into(),
+                },
+            ));
         };
         match tok {
             b"endsolid" => break,
@@ -105,7 +133,11 @@ fn parse_ascii(bytes: &[u8]) -> Result<Vec<Point>> {
                 f += 1;
             }
             other => {
-                return Err(Error::syntax(t.loc(), "\"facet\" or \"endsolid\"", quote(&String::from_utf8_lossy(other))))
+                return Err(Error::syntax(
+                    t.loc(),
+                    "\"facet\" or \"endsolid\"",
+                    quote(&String::from_utf8_lossy(other)),
+                ))
             }
         }
     }
@@ -115,7 +147,11 @@ fn parse_ascii(bytes: &[u8]) -> Result<Vec<Point>> {
 fn expect(t: &mut Text<'_>, word: &str) -> Result<()> {
     let tok = t.token(word)?;
     if tok != word {
-        return Err(Error::syntax(Location::Line(t.line()), format!("\"{word}\""), quote(tok)));
+        return Err(Error::syntax(
+            Location::Line(t.last_line()),
+            format!("\"{word}\""),
+            quote(tok),
+        ));
     }
     Ok(())
 }
@@ -123,23 +159,36 @@ fn expect(t: &mut Text<'_>, word: &str) -> Result<()> {
 fn normal(a: &Point, b: &Point, c: &Point) -> Point {
     let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
     let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-    let n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+    let n = [
+        u[1] * v[2] - u[2] * v[1],
+        u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0],
+    ];
     let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
-    if l > 0.0 { [n[0] / l, n[1] / l, n[2] / l] } else { [0.0; 3] }
+    if l > 0.0 {
+        [n[0] / l, n[1] / l, n[2] / l]
+    } else {
+        [0.0; 3]
+    }
 }
 
 pub(crate) fn write(data: &Data, encoding: Encoding) -> Result<Vec<u8>> {
     no_tets(data, "STL")?;
     let (v, f, _) = parts(data);
     if f.is_empty() {
-        return Err(Error::cannot_hold("STL stores triangles only and this data has none; write points as .xyz or .ply"));
+        return Err(Error::cannot_hold(
+            "STL stores triangles only and this data has none; write points as .xyz or .ply",
+        ));
     }
     if encoding == Encoding::Ascii {
         let mut s = String::from("solid spdeshape\n");
         for t in f {
             let (a, b, c) = (&v[t[0] as usize], &v[t[1] as usize], &v[t[2] as usize]);
             let n = normal(a, b, c);
-            s.push_str(&format!("facet normal {:?} {:?} {:?}\n outer loop\n", n[0], n[1], n[2]));
+            s.push_str(&format!(
+                "facet normal {:?} {:?} {:?}\n outer loop\n",
+                n[0], n[1], n[2]
+            ));
             for p in [a, b, c] {
                 s.push_str("  vertex ");
                 fmt_f64(p[0], &mut s);

@@ -15,7 +15,11 @@ fn sibling(path: &Path, ext: &str) -> PathBuf {
 }
 
 pub(crate) fn parse(bytes: &[u8], path: Option<&Path>) -> Result<Raw> {
-    let ext = path.and_then(|p| p.extension()).and_then(|e| e.to_str()).unwrap_or("node").to_ascii_lowercase();
+    let ext = path
+        .and_then(|p| p.extension())
+        .and_then(|e| e.to_str())
+        .unwrap_or("node")
+        .to_ascii_lowercase();
     let load = |e: &str| -> Result<Option<Vec<u8>>> {
         match path {
             Some(p) if e != ext => {
@@ -33,7 +37,8 @@ pub(crate) fn parse(bytes: &[u8], path: Option<&Path>) -> Result<Raw> {
     let node = load("node")?.ok_or_else(|| {
         Error::new(ErrorKind::Io(format!(
             "the TetGen node file {} is missing; .ele and .face files need it",
-            path.map(|p| sibling(p, "node").display().to_string()).unwrap_or_default()
+            path.map(|p| sibling(p, "node").display().to_string())
+                .unwrap_or_default()
         )))
     })?;
     fn with<T>(path: Option<&Path>, e: &str, r: Result<T>) -> Result<T> {
@@ -56,7 +61,9 @@ fn parse_node(b: &[u8]) -> Result<(Raw, i64)> {
     let n = t.count("the node count")?;
     let dim = t.int("the dimension")?;
     if dim != 3 {
-        return Err(Error::unsupported(format!("TetGen node dimension {dim}; only 3 is read")));
+        return Err(Error::unsupported(format!(
+            "TetGen node dimension {dim}; only 3 is read"
+        )));
     }
     let na = t.count("the attribute count")?;
     let nb = t.count("the boundary-marker flag")?;
@@ -70,10 +77,22 @@ fn parse_node(b: &[u8]) -> Result<(Raw, i64)> {
         if i == 0 {
             base = id;
             if id != 0 && id != 1 {
-                return Err(Error::line(t.line(), ErrorKind::Syntax { expected: "a first node index of 0 or 1".into(), found: id.to_string() }));
+                return Err(Error::line(
+                    t.last_line(),
+                    ErrorKind::Syntax {
+                        expected: "a first node index of 0 or 1".into(),
+                        found: id.to_string(),
+                    },
+                ));
             }
         } else if id != base + i as i64 {
-            return Err(Error::line(t.line(), ErrorKind::Syntax { expected: format!("node index {}", base + i as i64), found: id.to_string() }));
+            return Err(Error::line(
+                t.last_line(),
+                ErrorKind::Syntax {
+                    expected: format!("node index {}", base + i as i64),
+                    found: id.to_string(),
+                },
+            ));
         }
         raw.vertices.push(t.point(&format!("node {i} coordinate"))?);
         for a in attrs.iter_mut() {
@@ -84,12 +103,15 @@ fn parse_node(b: &[u8]) -> Result<(Raw, i64)> {
         }
     }
     for (k, a) in attrs.into_iter().enumerate() {
-        raw.point_fields.push(Field::scalar(format!("tetgen:attr{k}"), a));
+        raw.point_fields
+            .push(Field::scalar(format!("tetgen:attr{k}"), a));
     }
     if nb > 0 {
-        raw.point_fields.push(Field::scalar("tetgen:marker", markers).integer());
+        raw.point_fields
+            .push(Field::scalar("tetgen:marker", markers).integer());
     }
-    raw.metadata.insert("tetgen:first_index".into(), base.to_string());
+    raw.metadata
+        .insert("tetgen:first_index".into(), base.to_string());
     Ok((raw, base))
 }
 
@@ -98,7 +120,13 @@ fn parse_ele(b: &[u8], base: i64, raw: &mut Raw) -> Result<()> {
     let n = t.count("the tet count")?;
     let npt = t.count("the nodes per tet")?;
     if npt != 4 && npt != 10 {
-        return Err(Error::line(t.line(), ErrorKind::Syntax { expected: "4 or 10 nodes per tetrahedron".into(), found: npt.to_string() }));
+        return Err(Error::line(
+            t.last_line(),
+            ErrorKind::Syntax {
+                expected: "4 or 10 nodes per tetrahedron".into(),
+                found: npt.to_string(),
+            },
+        ));
     }
     let na = t.count("the attribute count")?;
     t.check_count(n, 1 + npt + na, "tetrahedra")?;
@@ -107,9 +135,15 @@ fn parse_ele(b: &[u8], base: i64, raw: &mut Raw) -> Result<()> {
     for e in 0..n {
         t.int(&format!("tet {e} index"))?;
         let mut idx = [0u32; 4];
+        #[allow(clippy::needless_range_loop)] // corners past the 4th are read and dropped
         for c in 0..npt {
             let i = t.int(&format!("tet {e} corner {c}"))?;
-            let z = to_index(i - base, nv, || format!("tet {e} corner {c} (file index {i})"), t.loc())?;
+            let z = to_index(
+                i - base,
+                nv,
+                || format!("tet {e} corner {c} (file index {i})"),
+                t.loc(),
+            )?;
             if c < 4 {
                 idx[c] = z;
             }
@@ -120,10 +154,12 @@ fn parse_ele(b: &[u8], base: i64, raw: &mut Raw) -> Result<()> {
         }
     }
     if npt == 10 {
-        raw.notes.push("quadratic (10-node) tets were read as linear tets on their corners".into());
+        raw.notes
+            .push("quadratic (10-node) tets were read as linear tets on their corners".into());
     }
     for (k, a) in attrs.into_iter().enumerate() {
-        raw.tet_fields.push(Field::scalar(format!("tetgen:attr{k}"), a));
+        raw.tet_fields
+            .push(Field::scalar(format!("tetgen:attr{k}"), a));
     }
     Ok(())
 }
@@ -140,7 +176,12 @@ fn parse_face(b: &[u8], base: i64, raw: &mut Raw) -> Result<()> {
         let mut idx = [0u32; 3];
         for (c, slot) in idx.iter_mut().enumerate() {
             let i = t.int(&format!("face {f} corner {c}"))?;
-            *slot = to_index(i - base, nv, || format!("face {f} corner {c} (file index {i})"), t.loc())?;
+            *slot = to_index(
+                i - base,
+                nv,
+                || format!("face {f} corner {c} (file index {i})"),
+                t.loc(),
+            )?;
         }
         raw.tris.push(idx);
         if nb > 0 {
@@ -148,7 +189,8 @@ fn parse_face(b: &[u8], base: i64, raw: &mut Raw) -> Result<()> {
         }
     }
     if nb > 0 {
-        raw.tri_fields.push(Field::scalar("tetgen:marker", markers).integer());
+        raw.tri_fields
+            .push(Field::scalar("tetgen:marker", markers).integer());
     }
     Ok(())
 }
@@ -157,9 +199,17 @@ pub(crate) fn write(path: &Path, data: &Data) -> Result<Vec<(PathBuf, Vec<u8>)>>
     need_vertices(data, "TetGen")?;
     let (v, f, t) = parts(data);
     let pf = data.point_fields();
-    let attrs: Vec<&Field> = pf.iter().filter(|x| x.name.starts_with("tetgen:attr") && x.values.dim() == 1).collect();
+    let attrs: Vec<&Field> = pf
+        .iter()
+        .filter(|x| x.name.starts_with("tetgen:attr") && x.values.dim() == 1)
+        .collect();
     let marker = pf.get("tetgen:marker").filter(|x| x.values.dim() == 1);
-    let mut s = format!("# written by spdeshape\n{} 3 {} {}\n", v.len(), attrs.len(), marker.is_some() as u8);
+    let mut s = format!(
+        "# written by spdeshape\n{} 3 {} {}\n",
+        v.len(),
+        attrs.len(),
+        marker.is_some() as u8
+    );
     for (i, p) in v.iter().enumerate() {
         s.push_str(&i.to_string());
         for x in p {
@@ -178,7 +228,13 @@ pub(crate) fn write(path: &Path, data: &Data) -> Result<Vec<(PathBuf, Vec<u8>)>>
     let mut out = vec![(path.with_extension("node"), s.into_bytes())];
     let ef = element_fields(data);
     if !t.is_empty() {
-        let ta: Vec<&Field> = ef.map(|e| e.iter().filter(|x| x.name.starts_with("tetgen:attr") && x.values.dim() == 1).collect()).unwrap_or_default();
+        let ta: Vec<&Field> = ef
+            .map(|e| {
+                e.iter()
+                    .filter(|x| x.name.starts_with("tetgen:attr") && x.values.dim() == 1)
+                    .collect()
+            })
+            .unwrap_or_default();
         let mut s = format!("# written by spdeshape\n{} 4 {}\n", t.len(), ta.len());
         for (i, e) in t.iter().enumerate() {
             s.push_str(&format!("{i} {} {} {} {}", e[0], e[1], e[2], e[3]));
@@ -191,7 +247,11 @@ pub(crate) fn write(path: &Path, data: &Data) -> Result<Vec<(PathBuf, Vec<u8>)>>
         out.push((path.with_extension("ele"), s.into_bytes()));
     } else if !f.is_empty() {
         let m = ef.and_then(|e| e.get("tetgen:marker"));
-        let mut s = format!("# written by spdeshape\n{} {}\n", f.len(), m.is_some() as u8);
+        let mut s = format!(
+            "# written by spdeshape\n{} {}\n",
+            f.len(),
+            m.is_some() as u8
+        );
         for (i, e) in f.iter().enumerate() {
             s.push_str(&format!("{i} {} {} {}", e[0], e[1], e[2]));
             if let Some(m) = m {

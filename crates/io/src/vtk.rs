@@ -3,7 +3,10 @@
 //! NORMALS and FIELD arrays. Written as ASCII version 4.2 unstructured grids with all
 //! fields as FIELD arrays.
 use crate::cells::{convert, Cells};
-use crate::cursor::{quote, read_f32, read_f64, read_i16, read_i32, read_i64, read_u16, read_u32, read_u64, Bytes, Endian, Text};
+use crate::cursor::{
+    quote, read_f32, read_f64, read_i16, read_i32, read_i64, read_u16, read_u32, read_u64, Bytes,
+    Endian, Text,
+};
 use crate::error::{Error, ErrorKind, Location, Result};
 use crate::{element_fields, fmt_f64, need_vertices, parts, Data, Raw};
 use spdeshape_mesh::Field;
@@ -20,7 +23,8 @@ fn type_size(ty: &str) -> Option<usize> {
         "unsigned_char" | "char" | "vtktypeint8" | "vtktypeuint8" => 1,
         "unsigned_short" | "short" | "vtktypeint16" | "vtktypeuint16" => 2,
         "unsigned_int" | "int" | "float" | "vtktypeint32" | "vtktypeuint32" | "vtktypefloat32" => 4,
-        "unsigned_long" | "long" | "double" | "vtktypeint64" | "vtktypeuint64" | "vtktypefloat64" | "vtkIdType" => 8,
+        "unsigned_long" | "long" | "double" | "vtktypeint64" | "vtktypeuint64"
+        | "vtktypefloat64" | "vtkIdType" => 8,
         _ => return None,
     })
 }
@@ -32,7 +36,12 @@ fn is_int_type(ty: &str) -> bool {
 impl<'a> Reader<'a> {
     /// Reads `n` values of VTK type `ty`.
     fn values(&mut self, n: usize, ty: &str, what: &str) -> Result<Vec<f64>> {
-        let size = type_size(ty).ok_or_else(|| Error::at(ErrorKind::UnknownEncoding(format!("VTK data type \"{ty}\"")), self.t.loc()))?;
+        let size = type_size(ty).ok_or_else(|| {
+            Error::at(
+                ErrorKind::UnknownEncoding(format!("VTK data type \"{ty}\"")),
+                self.t.loc(),
+            )
+        })?;
         if !self.binary {
             self.t.check_count(n, 1, what)?;
             let mut out = Vec::with_capacity(n);
@@ -53,11 +62,17 @@ impl<'a> Reader<'a> {
                 ("double" | "vtktypefloat64", _) => read_f64(&mut c, e, what)?,
                 (_, 1) if ty.starts_with("unsigned") || ty.ends_with("uint8") => c.u8(what)? as f64,
                 (_, 1) => c.u8(what)? as i8 as f64,
-                (_, 2) if ty.starts_with("unsigned") || ty.ends_with("uint16") => read_u16(&mut c, e, what)? as f64,
+                (_, 2) if ty.starts_with("unsigned") || ty.ends_with("uint16") => {
+                    read_u16(&mut c, e, what)? as f64
+                }
                 (_, 2) => read_i16(&mut c, e, what)? as f64,
-                (_, 4) if ty.starts_with("unsigned") || ty.ends_with("uint32") => read_u32(&mut c, e, what)? as f64,
+                (_, 4) if ty.starts_with("unsigned") || ty.ends_with("uint32") => {
+                    read_u32(&mut c, e, what)? as f64
+                }
                 (_, 4) => read_i32(&mut c, e, what)? as f64,
-                (_, _) if ty.starts_with("unsigned") || ty.ends_with("uint64") => read_u64(&mut c, e, what)? as f64,
+                (_, _) if ty.starts_with("unsigned") || ty.ends_with("uint64") => {
+                    read_u64(&mut c, e, what)? as f64
+                }
                 _ => read_i64(&mut c, e, what)? as f64,
             };
             out.push(x);
@@ -72,7 +87,14 @@ fn ints(v: &[f64], n_points: usize, what: &str, loc: Location) -> Result<Vec<u32
         .enumerate()
         .map(|(k, &x)| {
             if x.fract() != 0.0 || x < 0.0 || x >= n_points as f64 {
-                Err(Error::at(ErrorKind::IndexOutOfRange { what: format!("{what} entry {k}"), index: x as i64, n_vertices: n_points }, loc))
+                Err(Error::at(
+                    ErrorKind::IndexOutOfRange {
+                        what: format!("{what} entry {k}"),
+                        index: x as i64,
+                        n_vertices: n_points,
+                    },
+                    loc,
+                ))
             } else {
                 Ok(x as u32)
             }
@@ -85,14 +107,29 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
     let mut lines = bytes.splitn(4, |&c| c == b'\n');
     let l1 = lines.next().unwrap_or(b"");
     if !l1.starts_with(b"# vtk DataFile") {
-        return Err(Error::syntax(Location::Line(1), "\"# vtk DataFile Version x.x\"", quote(&String::from_utf8_lossy(l1))));
+        return Err(Error::syntax(
+            Location::Line(1),
+            "\"# vtk DataFile Version x.x\"",
+            quote(&String::from_utf8_lossy(l1)),
+        ));
     }
-    let title = String::from_utf8_lossy(lines.next().unwrap_or(b"")).trim().to_string();
-    let l3 = String::from_utf8_lossy(lines.next().unwrap_or(b"")).trim().to_ascii_uppercase();
+    let title = String::from_utf8_lossy(lines.next().unwrap_or(b""))
+        .trim()
+        .to_string();
+    let l3 = String::from_utf8_lossy(lines.next().unwrap_or(b""))
+        .trim()
+        .to_ascii_uppercase();
     let binary = match l3.as_str() {
         "ASCII" => false,
         "BINARY" => true,
-        other => return Err(Error::at(ErrorKind::UnknownEncoding(format!("VTK file type {other:?}; expected ASCII or BINARY")), Location::Line(3))),
+        other => {
+            return Err(Error::at(
+                ErrorKind::UnknownEncoding(format!(
+                    "VTK file type {other:?}; expected ASCII or BINARY"
+                )),
+                Location::Line(3),
+            ))
+        }
     };
     let mut t = Text::new(bytes, false);
     // Skip the three header lines.
@@ -104,7 +141,11 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
     if !title.is_empty() {
         raw.metadata.insert("vtk:title".into(), title);
     }
-    let mut cells = Cells { types: Vec::new(), offsets: vec![0], conn: Vec::new() };
+    let mut cells = Cells {
+        types: Vec::new(),
+        offsets: vec![0],
+        conn: Vec::new(),
+    };
     let mut poly_cells: Vec<(u8, Vec<u32>)> = Vec::new();
     let mut cell_fields: Vec<Field> = Vec::new();
     let mut section: Option<bool> = None; // Some(true) point data, Some(false) cell data
@@ -117,7 +158,12 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
             "DATASET" => {
                 dataset = r.t.token("the dataset type")?.to_ascii_uppercase();
                 if dataset != "UNSTRUCTURED_GRID" && dataset != "POLYDATA" {
-                    return Err(Error::at(ErrorKind::Unsupported(format!("VTK dataset {dataset}; spdeshape reads UNSTRUCTURED_GRID and POLYDATA")), loc));
+                    return Err(Error::at(
+                        ErrorKind::Unsupported(format!(
+                            "VTK dataset {dataset}; spdeshape reads UNSTRUCTURED_GRID and POLYDATA"
+                        )),
+                        loc,
+                    ));
                 }
             }
             "POINTS" => {
@@ -125,14 +171,27 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                 let ty = r.t.token("the point data type")?.to_string();
                 let v = r.values(3 * n_points, &ty, "POINTS")?;
                 raw.vertices = v.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
-                if let Some(i) = raw.vertices.iter().position(|p| !p.iter().all(|x| x.is_finite())) {
-                    return Err(Error::at(ErrorKind::NonFinite { what: format!("point {i}") }, loc));
+                if let Some(i) = raw
+                    .vertices
+                    .iter()
+                    .position(|p| !p.iter().all(|x| x.is_finite()))
+                {
+                    return Err(Error::at(
+                        ErrorKind::NonFinite {
+                            what: format!("point {i}"),
+                        },
+                        loc,
+                    ));
                 }
             }
             "CELLS" => {
                 let a = r.t.count("the cell count")?;
                 let b = r.t.count("the cell list size")?;
-                if r.t.peek().map(|p| p.eq_ignore_ascii_case(b"OFFSETS")).unwrap_or(false) {
+                if r.t
+                    .peek()
+                    .map(|p| p.eq_ignore_ascii_case(b"OFFSETS"))
+                    .unwrap_or(false)
+                {
                     // Version 5.x: OFFSETS (a values) and CONNECTIVITY (b values).
                     r.t.next_bytes();
                     let ty = r.t.token("the offsets type")?.to_string();
@@ -144,17 +203,43 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                     let ty = r.t.token("the connectivity type")?.to_string();
                     let conn = r.values(b, &ty, "CONNECTIVITY")?;
                     cells.conn = ints(&conn, n_points, "CONNECTIVITY", loc)?;
-                    cells.offsets = ints(&off, b + 1, "OFFSETS", loc)?.into_iter().map(|x| x as usize).collect();
-                    if cells.offsets.first() != Some(&0) || cells.offsets.windows(2).any(|w| w[0] > w[1]) || cells.offsets.last() != Some(&b) {
-                        return Err(Error::syntax(loc, "increasing OFFSETS from 0 to the connectivity size", "others"));
+                    cells.offsets = ints(&off, b + 1, "OFFSETS", loc)?
+                        .into_iter()
+                        .map(|x| x as usize)
+                        .collect();
+                    if cells.offsets.first() != Some(&0)
+                        || cells.offsets.windows(2).any(|w| w[0] > w[1])
+                        || cells.offsets.last() != Some(&b)
+                    {
+                        return Err(Error::syntax(
+                            loc,
+                            "increasing OFFSETS from 0 to the connectivity size",
+                            "others",
+                        ));
                     }
                 } else {
                     let v = r.values(b, if binary { "int" } else { "double" }, "CELLS")?;
                     let mut k = 0usize;
                     for c in 0..a {
-                        let n = *v.get(k).ok_or_else(|| Error::at(ErrorKind::Truncated { what: format!("cell {c}") }, loc))? as usize;
-                        let ids = v.get(k + 1..k + 1 + n).ok_or_else(|| Error::at(ErrorKind::Truncated { what: format!("cell {c}") }, loc))?;
-                        cells.conn.extend(ints(ids, n_points, &format!("cell {c}"), loc)?);
+                        let n = *v.get(k).ok_or_else(|| {
+                            Error::at(
+                                ErrorKind::Truncated {
+                                    what: format!("cell {c}"),
+                                },
+                                loc,
+                            )
+                        })? as usize;
+                        let ids = v.get(k + 1..k + 1 + n).ok_or_else(|| {
+                            Error::at(
+                                ErrorKind::Truncated {
+                                    what: format!("cell {c}"),
+                                },
+                                loc,
+                            )
+                        })?;
+                        cells
+                            .conn
+                            .extend(ints(ids, n_points, &format!("cell {c}"), loc)?);
                         cells.offsets.push(cells.conn.len());
                         k += 1 + n;
                     }
@@ -168,12 +253,31 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
             "POLYGONS" | "TRIANGLE_STRIPS" | "VERTICES" | "LINES" => {
                 let a = r.t.count("the cell count")?;
                 let b = r.t.count("the cell list size")?;
-                let ty = match kw.as_str() { "POLYGONS" => 7, "TRIANGLE_STRIPS" => 6, "VERTICES" => 2, _ => 4 };
+                let ty = match kw.as_str() {
+                    "POLYGONS" => 7,
+                    "TRIANGLE_STRIPS" => 6,
+                    "VERTICES" => 2,
+                    _ => 4,
+                };
                 let v = r.values(b, if binary { "int" } else { "double" }, &kw)?;
                 let mut k = 0usize;
                 for c in 0..a {
-                    let n = *v.get(k).ok_or_else(|| Error::at(ErrorKind::Truncated { what: format!("{kw} cell {c}") }, loc))? as usize;
-                    let ids = v.get(k + 1..k + 1 + n).ok_or_else(|| Error::at(ErrorKind::Truncated { what: format!("{kw} cell {c}") }, loc))?;
+                    let n = *v.get(k).ok_or_else(|| {
+                        Error::at(
+                            ErrorKind::Truncated {
+                                what: format!("{kw} cell {c}"),
+                            },
+                            loc,
+                        )
+                    })? as usize;
+                    let ids = v.get(k + 1..k + 1 + n).ok_or_else(|| {
+                        Error::at(
+                            ErrorKind::Truncated {
+                                what: format!("{kw} cell {c}"),
+                            },
+                            loc,
+                        )
+                    })?;
                     poly_cells.push((ty, ints(ids, n_points, &format!("{kw} cell {c}"), loc)?));
                     k += 1 + n;
                 }
@@ -182,18 +286,40 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                 r.t.count("the data count")?;
                 section = Some(kw == "POINT_DATA");
             }
-            "SCALARS" | "VECTORS" | "NORMALS" | "FIELD" | "COLOR_SCALARS" | "TEXTURE_COORDINATES" | "TENSORS" => {
+            "SCALARS"
+            | "VECTORS"
+            | "NORMALS"
+            | "FIELD"
+            | "COLOR_SCALARS"
+            | "TEXTURE_COORDINATES"
+            | "TENSORS" => {
                 let Some(point) = section else {
-                    return Err(Error::syntax(loc, "POINT_DATA or CELL_DATA before data arrays", quote(&kw)));
+                    return Err(Error::syntax(
+                        loc,
+                        "POINT_DATA or CELL_DATA before data arrays",
+                        quote(&kw),
+                    ));
                 };
-                let rows = if point { n_points } else { cells.types.len() + poly_cells.len() };
+                let rows = if point {
+                    n_points
+                } else {
+                    cells.types.len() + poly_cells.len()
+                };
                 let mut arrays = Vec::new();
                 match kw.as_str() {
                     "SCALARS" => {
                         let name = r.t.token("the array name")?.to_string();
                         let ty = r.t.token("the data type")?.to_string();
-                        let rest = String::from_utf8_lossy(r.t.rest_of_line()).trim().to_string();
-                        let ncomp = if rest.is_empty() { 1 } else { rest.parse::<usize>().map_err(|_| Error::syntax(loc, "a component count", quote(&rest)))? };
+                        let rest = String::from_utf8_lossy(r.t.rest_of_line())
+                            .trim()
+                            .to_string();
+                        let ncomp = if rest.is_empty() {
+                            1
+                        } else {
+                            rest.parse::<usize>().map_err(|_| {
+                                Error::syntax(loc, "a component count", quote(&rest))
+                            })?
+                        };
                         if r.t.peek() == Some(b"LOOKUP_TABLE") {
                             r.t.next_bytes();
                             r.t.token("the lookup table name")?;
@@ -227,8 +353,18 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                         // COLOR_SCALARS name n | TEXTURE_COORDINATES name dim type | TENSORS name type
                         let name = r.t.token("the array name")?.to_string();
                         let (ncomp, ty) = match kw.as_str() {
-                            "COLOR_SCALARS" => (r.t.count("the component count")?, if binary { "unsigned_char".to_string() } else { "float".to_string() }),
-                            "TEXTURE_COORDINATES" => (r.t.count("the dimension")?, r.t.token("the data type")?.to_string()),
+                            "COLOR_SCALARS" => (
+                                r.t.count("the component count")?,
+                                if binary {
+                                    "unsigned_char".to_string()
+                                } else {
+                                    "float".to_string()
+                                },
+                            ),
+                            "TEXTURE_COORDINATES" => (
+                                r.t.count("the dimension")?,
+                                r.t.token("the data type")?.to_string(),
+                            ),
                             _ => (9, r.t.token("the data type")?.to_string()),
                         };
                         let v = r.values(rows * ncomp, &ty, &name)?;
@@ -236,7 +372,11 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                     }
                 }
                 for (name, ncomp, v, int) in arrays {
-                    let mut f = if ncomp == 1 { Field::scalar(name, v) } else { Field::vector(name, ncomp, v) };
+                    let mut f = if ncomp == 1 {
+                        Field::scalar(name, v)
+                    } else {
+                        Field::vector(name, ncomp, v)
+                    };
                     f.integer = int;
                     if point {
                         raw.point_fields.push(f);
@@ -258,7 +398,11 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
             "LOOKUP_TABLE" => {
                 r.t.token("the table name")?;
                 let n = r.t.count("the table size")?;
-                r.values(4 * n, if binary { "unsigned_char" } else { "float" }, "LOOKUP_TABLE")?;
+                r.values(
+                    4 * n,
+                    if binary { "unsigned_char" } else { "float" },
+                    "LOOKUP_TABLE",
+                )?;
             }
             _ => return Err(Error::syntax(loc, "a VTK keyword", quote(&kw))),
         }
@@ -267,7 +411,11 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
         return Err(Error::syntax(Location::Line(4), "a DATASET line", "none"));
     }
     if cells.types.len() + 1 != cells.offsets.len() {
-        return Err(Error::syntax(Location::Line(4), format!("{} CELL_TYPES (one per cell)", cells.offsets.len() - 1), format!("{}", cells.types.len())));
+        return Err(Error::syntax(
+            Location::Line(4),
+            format!("{} CELL_TYPES (one per cell)", cells.offsets.len() - 1),
+            format!("{}", cells.types.len()),
+        ));
     }
     for (ty, ids) in poly_cells {
         cells.types.push(ty);
@@ -276,7 +424,11 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
     }
     for f in &raw.point_fields {
         if f.values.rows() != n_points {
-            return Err(Error::syntax(Location::Line(4), format!("{n_points} rows in point array \"{}\"", f.name), format!("{}", f.values.rows())));
+            return Err(Error::syntax(
+                Location::Line(4),
+                format!("{n_points} rows in point array \"{}\"", f.name),
+                format!("{}", f.values.rows()),
+            ));
         }
     }
     convert(&mut raw, &cells, cell_fields)?;
@@ -285,7 +437,9 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
 
 /// Array names in legacy VTK cannot contain whitespace.
 fn name(s: &str) -> String {
-    s.chars().map(|c| if c.is_whitespace() { '_' } else { c }).collect()
+    s.chars()
+        .map(|c| if c.is_whitespace() { '_' } else { c })
+        .collect()
 }
 
 fn write_fields(s: &mut String, fields: &spdeshape_mesh::Fields) {

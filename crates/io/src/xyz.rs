@@ -19,20 +19,34 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
             continue;
         }
         if toks.len() != 3 && toks.len() != 6 {
-            return Err(Error::syntax(Location::Line(ln), "3 (x y z) or 6 (x y z nx ny nz) numbers", format!("{} values", toks.len())));
+            return Err(Error::syntax(
+                Location::Line(ln),
+                "3 (x y z) or 6 (x y z nx ny nz) numbers",
+                format!("{} values", toks.len()),
+            ));
         }
         match cols {
             None => cols = Some(toks.len()),
             Some(c) if c != toks.len() => {
-                return Err(Error::syntax(Location::Line(ln), format!("{c} values like the lines before"), format!("{} values", toks.len())))
+                return Err(Error::syntax(
+                    Location::Line(ln),
+                    format!("{c} values like the lines before"),
+                    format!("{} values", toks.len()),
+                ))
             }
             _ => {}
         }
         let mut vals = [0.0; 6];
         for (k, tok) in toks.iter().enumerate() {
-            vals[k] = parse_f64(tok).ok_or_else(|| Error::syntax(Location::Line(ln), "a number", quote(tok)))?;
+            vals[k] = parse_f64(tok)
+                .ok_or_else(|| Error::syntax(Location::Line(ln), "a number", quote(tok)))?;
             if !vals[k].is_finite() {
-                return Err(Error::line(ln, ErrorKind::NonFinite { what: format!("point {} value {k}", raw.vertices.len()) }));
+                return Err(Error::line(
+                    ln,
+                    ErrorKind::NonFinite {
+                        what: format!("point {} value {k}", raw.vertices.len()),
+                    },
+                ));
             }
         }
         raw.vertices.push([vals[0], vals[1], vals[2]]);
@@ -49,10 +63,13 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
 pub(crate) fn write(data: &Data) -> Result<Vec<u8>> {
     need_vertices(data, "XYZ")?;
     let (v, _, _) = parts(data);
-    let normals = data.point_fields().get("normals").and_then(|f| match &f.values {
-        FieldValues::Vector { dim: 3, data } => Some(data),
-        _ => None,
-    });
+    let normals = data
+        .point_fields()
+        .get("normals")
+        .and_then(|f| match &f.values {
+            FieldValues::Vector { dim: 3, data } => Some(data),
+            _ => None,
+        });
     let mut s = String::with_capacity(v.len() * 60);
     for (i, p) in v.iter().enumerate() {
         fmt_f64(p[0], &mut s);

@@ -28,14 +28,19 @@ fn every_malformed_file_gives_its_error() {
             Err(e) => e.to_string(),
         };
         let ok = text.contains(file)
-            && (loc == "-" || text.contains(&format!("{loc}")))
+            && (loc == "-" || text.contains(&loc.to_string()))
             && text.contains(msg)
             && !text.contains('\n');
         if !ok {
             bad.push(format!("{file}: expected [{loc}] \"{msg}\" in: {text}"));
         }
     }
-    assert!(bad.is_empty(), "{} of {n} cases failed:\n{}", bad.len(), bad.join("\n"));
+    assert!(
+        bad.is_empty(),
+        "{} of {n} cases failed:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
     assert!(n >= 50, "corpus has {n} cases");
 }
 
@@ -43,7 +48,10 @@ fn every_malformed_file_gives_its_error() {
 struct Lcg(u64);
 impl Lcg {
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         self.0 >> 33
     }
 }
@@ -73,7 +81,9 @@ fn mutated_fixtures_never_panic() {
         let bytes = if bytes.starts_with(&[0x1f, 0x8b]) {
             use std::io::Read;
             let mut out = Vec::new();
-            flate2::read::GzDecoder::new(&bytes[..]).read_to_end(&mut out).unwrap();
+            flate2::read::GzDecoder::new(&bytes[..])
+                .read_to_end(&mut out)
+                .unwrap();
             out
         } else {
             bytes
@@ -96,7 +106,10 @@ fn mutated_fixtures_never_panic() {
         }
     }
     // Most truncations must be caught (not all mutations make a file invalid).
-    assert!(errors * 3 > total, "{errors} of {total} mutated files were refused");
+    assert!(
+        errors * 3 > total,
+        "{errors} of {total} mutated files were refused"
+    );
 }
 
 #[test]
@@ -104,14 +117,38 @@ fn generated_freesurfer_and_vtu_mutations_never_panic() {
     use spdeshape_io::{write, Data, Encoding, WriteOptions};
     use spdeshape_mesh::{Field, TetMesh};
     let dir = tempfile::tempdir().unwrap();
-    let v = vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let v = vec![
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+    ];
     let mut t = TetMesh::new(v, vec![[0, 1, 2, 3]]).unwrap();
-    t.point_fields_mut().insert(Field::scalar("h", vec![0.0, 1.0, 2.0, 3.0])).unwrap();
+    t.point_fields_mut()
+        .insert(Field::scalar("h", vec![0.0, 1.0, 2.0, 3.0]))
+        .unwrap();
     let mut rng = Lcg(7);
-    for (name, fmt, enc) in [("t.vtu", Format::Vtu, Encoding::Binary), ("t.vtu", Format::Vtu, Encoding::Ascii), ("t.vtk", Format::Vtk, Encoding::Default), ("t.npy", Format::Npy, Encoding::Default)] {
+    for (name, fmt, enc) in [
+        ("t.vtu", Format::Vtu, Encoding::Binary),
+        ("t.vtu", Format::Vtu, Encoding::Ascii),
+        ("t.vtk", Format::Vtk, Encoding::Default),
+        ("t.npy", Format::Npy, Encoding::Default),
+    ] {
         let p = dir.path().join(name);
-        let data = if fmt == Format::Npy { Data::Fields(t.point_fields().clone()) } else { Data::Tet(t.clone()) };
-        write(&p, &data, &WriteOptions { format: None, encoding: enc }).unwrap();
+        let data = if fmt == Format::Npy {
+            Data::Fields(t.point_fields().clone())
+        } else {
+            Data::Tet(t.clone())
+        };
+        write(
+            &p,
+            &data,
+            &WriteOptions {
+                format: None,
+                encoding: enc,
+            },
+        )
+        .unwrap();
         let bytes = std::fs::read(&p).unwrap();
         for cut in 0..bytes.len() {
             let _ = parse(&bytes[..cut], fmt, &ReadOptions::default());

@@ -40,7 +40,9 @@ pub enum MeshError {
         n_vertices: usize,
     },
     /// An element uses the same vertex twice.
-    #[error("{kind} {element} uses a vertex twice ({indices:?}); remove the element or fix its indices")]
+    #[error(
+        "{kind} {element} uses a vertex twice ({indices:?}); remove the element or fix its indices"
+    )]
     RepeatedIndex {
         /// "triangle" or "tetrahedron".
         kind: &'static str,

@@ -77,9 +77,9 @@ pub fn bounding_box(points: &[Point]) -> Option<BoundingBox> {
         max: *first,
     };
     for p in points {
-        for k in 0..3 {
-            b.min[k] = b.min[k].min(p[k]);
-            b.max[k] = b.max[k].max(p[k]);
+        for ((lo, hi), x) in b.min.iter_mut().zip(b.max.iter_mut()).zip(p) {
+            *lo = lo.min(*x);
+            *hi = hi.max(*x);
         }
     }
     Some(b)

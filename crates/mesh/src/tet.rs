@@ -333,8 +333,8 @@ impl TetTopology {
             })
             .collect();
         let n_edges = mesh.edges().len();
-        let euler_characteristic = mesh.n_vertices() as i64 - n_edges as i64 + n_faces as i64
-            - tets.len() as i64;
+        let euler_characteristic =
+            mesh.n_vertices() as i64 - n_edges as i64 + n_faces as i64 - tets.len() as i64;
         TetTopology {
             n_edges,
             n_faces,
@@ -408,7 +408,11 @@ mod tests {
         for k in 0..=n {
             for j in 0..=n {
                 for i in 0..=n {
-                    v.push([i as f64 / n as f64, j as f64 / n as f64, k as f64 / n as f64]);
+                    v.push([
+                        i as f64 / n as f64,
+                        j as f64 / n as f64,
+                        k as f64 / n as f64,
+                    ]);
                 }
             }
         }
@@ -458,7 +462,12 @@ mod tests {
 
     #[test]
     fn repair_flips_inverted_and_reports() {
-        let v = vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let v = vec![
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ];
         let e = TetMesh::with_options(
             v.clone(),
             vec![[0, 2, 1, 3]],
@@ -483,15 +492,25 @@ mod tests {
 
     #[test]
     fn flat_tet_is_degenerate() {
-        let v = vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 0.0]];
-        let (_, info) = TetMesh::with_options(v, vec![[0, 1, 2, 3]], &BuildOptions::default())
-            .unwrap();
+        let v = vec![
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [1.0, 1.0, 0.0],
+        ];
+        let (_, info) =
+            TetMesh::with_options(v, vec![[0, 1, 2, 3]], &BuildOptions::default()).unwrap();
         assert_eq!(info.degenerate, vec![0]);
     }
 
     #[test]
     fn inverted_tet_boundary_encloses_negative_volume() {
-        let v = vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let v = vec![
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ];
         let m = TetMesh::new(v, vec![[0, 2, 1, 3]]).unwrap();
         let t = m.topology();
         assert!((t.boundary.components[0].enclosed_volume + 1.0 / 6.0).abs() < 1e-15);
@@ -500,7 +519,12 @@ mod tests {
 
     #[test]
     fn tet_faces_point_outward() {
-        let x = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let x = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ];
         let c = [0.25, 0.25, 0.25];
         for f in TET_FACES {
             let (a, b, cc) = (&x[f[0]], &x[f[1]], &x[f[2]]);

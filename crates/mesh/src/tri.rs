@@ -281,7 +281,9 @@ impl TriTopology {
     /// components and `b` border loops; `None` otherwise or when there are unreferenced
     /// vertices (they would count as extra components).
     pub fn genus(&self) -> Option<i64> {
-        if !self.is_manifold() || !self.is_consistently_oriented() || self.components.unreferenced > 0
+        if !self.is_manifold()
+            || !self.is_consistently_oriented()
+            || self.components.unreferenced > 0
         {
             return None;
         }
@@ -365,7 +367,10 @@ fn non_manifold_vertices(mesh: &TriMesh) -> Vec<u32> {
         }
         for k in 1..pairs.len() {
             if pairs[k].0 == pairs[k - 1].0 {
-                let (a, b) = (find(&mut parent, pairs[k].1), find(&mut parent, pairs[k - 1].1));
+                let (a, b) = (
+                    find(&mut parent, pairs[k].1),
+                    find(&mut parent, pairs[k - 1].1),
+                );
                 parent[a as usize] = b;
             }
         }
@@ -471,7 +476,15 @@ mod tests {
     fn invalid_input_is_rejected_with_the_element() {
         let v = vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
         let e = TriMesh::new(v.clone(), vec![[0, 1, 3]]).unwrap_err();
-        assert!(matches!(e, MeshError::IndexOutOfRange { element: 0, corner: 2, index: 3, .. }));
+        assert!(matches!(
+            e,
+            MeshError::IndexOutOfRange {
+                element: 0,
+                corner: 2,
+                index: 3,
+                ..
+            }
+        ));
         let e = TriMesh::new(v.clone(), vec![[0, 1, 1]]).unwrap_err();
         assert!(matches!(e, MeshError::RepeatedIndex { element: 0, .. }));
         let mut bad = v.clone();
@@ -483,11 +496,18 @@ mod tests {
 
     #[test]
     fn degenerate_faces_reported_or_rejected() {
-        let v = vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+        let v = vec![
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [2.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+        ];
         let f = vec![[0, 1, 3], [0, 1, 2]];
-        let (_, info) = TriMesh::with_options(v.clone(), f.clone(), &BuildOptions::default()).unwrap();
+        let (_, info) =
+            TriMesh::with_options(v.clone(), f.clone(), &BuildOptions::default()).unwrap();
         assert_eq!(info.degenerate, vec![1]);
-        let e = TriMesh::with_options(v, f, &BuildOptions::with_policy(Policy::Strict)).unwrap_err();
+        let e =
+            TriMesh::with_options(v, f, &BuildOptions::with_policy(Policy::Strict)).unwrap_err();
         assert!(matches!(e, MeshError::Degenerate { element: 1, .. }));
     }
 
@@ -497,7 +517,10 @@ mod tests {
         // Eight equilateral triangles with side sqrt(2).
         let a = 8.0 * 3f64.sqrt() / 4.0 * 2.0;
         assert!((m.total_area() - a).abs() < 1e-14);
-        assert!(m.edge_lengths().iter().all(|l| (l - 2f64.sqrt()).abs() < 1e-15));
+        assert!(m
+            .edge_lengths()
+            .iter()
+            .all(|l| (l - 2f64.sqrt()).abs() < 1e-15));
         let b = m.bounding_box().unwrap();
         assert_eq!(b.min, [-1.0; 3]);
         assert_eq!(b.max, [1.0; 3]);
