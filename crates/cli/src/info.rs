@@ -28,6 +28,8 @@ pub struct Topology {
     #[serde(skip_serializing_if = "Option::is_none")]
     closed: Option<bool>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    boundary_edges: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     boundary_loops: Option<Vec<usize>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     non_manifold_edges: Option<usize>,
@@ -144,6 +146,7 @@ impl Report {
                     euler_characteristic: t.euler_characteristic,
                     genus: t.genus(),
                     closed: Some(t.is_closed()),
+                    boundary_edges: Some(t.boundary_halfedges.len()),
                     boundary_loops: Some(t.boundary_loops.iter().map(|l| l.len()).collect()),
                     non_manifold_edges: Some(t.non_manifold_edges.len()),
                     non_manifold_vertices: Some(t.non_manifold_vertices.len()),
@@ -154,6 +157,13 @@ impl Report {
             }
             Data::Tet(m) => {
                 let t = m.topology();
+                // Manifoldness of the boundary surface (pinched boundaries show up here).
+                let b = spdeshape_mesh::TriMesh::new(
+                    m.vertices().to_vec(),
+                    t.boundary.triangles.clone(),
+                )
+                .map(|s| s.topology())
+                .ok();
                 r.tetrahedra = Some(m.n_tets());
                 r.bounding_box = bbox(m.bounding_box());
                 r.volume = Some(m.total_volume());
@@ -168,6 +178,8 @@ impl Report {
                             .map(|l| l.len())
                             .collect(),
                     ),
+                    non_manifold_edges: b.as_ref().map(|b| b.non_manifold_edges.len()),
+                    non_manifold_vertices: b.as_ref().map(|b| b.non_manifold_vertices.len()),
                     boundary_triangles: Some(t.boundary.triangles.len()),
                     boundary_vertices: Some(t.boundary.vertices.len()),
                     boundary_components: Some(
@@ -235,9 +247,13 @@ impl Report {
                     writeln!(o, "  boundary      closed")?;
                 } else {
                     let shown: Vec<String> = l.iter().take(LIST).map(|x| x.to_string()).collect();
+                    let edges = t
+                        .boundary_edges
+                        .map(|e| format!("{e} edges, "))
+                        .unwrap_or_default();
                     writeln!(
                         o,
-                        "  boundary      {} loops (lengths {}{})",
+                        "  boundary      {edges}{} loops (lengths {}{})",
                         l.len(),
                         shown.join(", "),
                         if l.len() > LIST { ", ..." } else { "" }

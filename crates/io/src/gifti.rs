@@ -365,7 +365,7 @@ pub(crate) fn parse(bytes: &[u8], path: Option<&Path>) -> Result<Parsed> {
                 let mut t = [0u32; 3];
                 for k in 0..3 {
                     t[k] = crate::cursor::to_index(
-                        c[k] as i64,
+                        if c[k].fract() == 0.0 { c[k] as i64 } else { -1 },
                         nv,
                         || format!("triangle {f} corner {k}"),
                         loc,

@@ -67,7 +67,7 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                     for (c, slot) in idx.iter_mut().take(k).enumerate() {
                         let i = t.int(&format!("{kw} {e} corner {c}"))?;
                         *slot = to_index(
-                            i - 1,
+                            i.saturating_sub(1),
                             nv,
                             || format!("{kw} {e} corner {c} (1-based {i})"),
                             t.loc(),

@@ -89,7 +89,10 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Field> {
             _ => (Endian::Little, descr),
         };
         let kind = rest.chars().next().unwrap_or('?');
-        let size: usize = rest[kind.len_utf8()..].parse().unwrap_or(0);
+        let size: usize = rest
+            .get(kind.len_utf8()..)
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(0);
         (e, kind, size)
     };
     let supported = matches!(

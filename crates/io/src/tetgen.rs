@@ -56,6 +56,11 @@ pub(crate) fn parse(bytes: &[u8], path: Option<&Path>) -> Result<Raw> {
     Ok(raw)
 }
 
+/// An attribute count must fit the bytes left (each attribute is a token of the first row).
+fn check_attrs(t: &Text<'_>, na: usize) -> Result<()> {
+    t.check_count(na, 1, "attributes per row")
+}
+
 fn parse_node(b: &[u8]) -> Result<(Raw, i64)> {
     let mut t = Text::new(b, true);
     let n = t.count("the node count")?;
@@ -67,6 +72,7 @@ fn parse_node(b: &[u8]) -> Result<(Raw, i64)> {
     }
     let na = t.count("the attribute count")?;
     let nb = t.count("the boundary-marker flag")?;
+    check_attrs(&t, na)?;
     t.check_count(n, 4 + na + nb.min(1), "nodes")?;
     let mut raw = Raw::default();
     let mut attrs = vec![Vec::with_capacity(n); na];
@@ -129,6 +135,7 @@ fn parse_ele(b: &[u8], base: i64, raw: &mut Raw) -> Result<()> {
         ));
     }
     let na = t.count("the attribute count")?;
+    check_attrs(&t, na)?;
     t.check_count(n, 1 + npt + na, "tetrahedra")?;
     let nv = raw.vertices.len();
     let mut attrs = vec![Vec::with_capacity(n); na];
@@ -139,7 +146,7 @@ fn parse_ele(b: &[u8], base: i64, raw: &mut Raw) -> Result<()> {
         for c in 0..npt {
             let i = t.int(&format!("tet {e} corner {c}"))?;
             let z = to_index(
-                i - base,
+                i.saturating_sub(base),
                 nv,
                 || format!("tet {e} corner {c} (file index {i})"),
                 t.loc(),
@@ -177,7 +184,7 @@ fn parse_face(b: &[u8], base: i64, raw: &mut Raw) -> Result<()> {
         for (c, slot) in idx.iter_mut().enumerate() {
             let i = t.int(&format!("face {f} corner {c}"))?;
             *slot = to_index(
-                i - base,
+                i.saturating_sub(base),
                 nv,
                 || format!("face {f} corner {c} (file index {i})"),
                 t.loc(),

@@ -82,6 +82,20 @@ impl<'a> Reader<'a> {
     }
 }
 
+/// `a * b` as a value count, or an error when it overflows.
+fn mul(a: usize, b: usize, what: &str, loc: Location) -> Result<usize> {
+    a.checked_mul(b).ok_or_else(|| {
+        Error::at(
+            ErrorKind::CountTooLarge {
+                what: what.to_string(),
+                count: u64::MAX,
+                max: 0,
+            },
+            loc,
+        )
+    })
+}
+
 fn ints(v: &[f64], n_points: usize, what: &str, loc: Location) -> Result<Vec<u32>> {
     v.iter()
         .enumerate()
@@ -169,7 +183,7 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
             "POINTS" => {
                 n_points = r.t.count("the point count")?;
                 let ty = r.t.token("the point data type")?.to_string();
-                let v = r.values(3 * n_points, &ty, "POINTS")?;
+                let v = r.values(mul(3, n_points, "POINTS", loc)?, &ty, "POINTS")?;
                 raw.vertices = v.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
                 if let Some(i) = raw
                     .vertices
@@ -229,7 +243,7 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                                 loc,
                             )
                         })? as usize;
-                        let ids = v.get(k + 1..k + 1 + n).ok_or_else(|| {
+                        let ids = v.get(k + 1..(k + 1).saturating_add(n)).ok_or_else(|| {
                             Error::at(
                                 ErrorKind::Truncated {
                                     what: format!("cell {c}"),
@@ -248,7 +262,23 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
             "CELL_TYPES" => {
                 let n = r.t.count("the cell type count")?;
                 let v = r.values(n, "int", "CELL_TYPES")?;
-                cells.types = v.iter().map(|&x| x as u8).collect();
+                cells.types = v
+                    .iter()
+                    .enumerate()
+                    .map(|(c, &x)| {
+                        if x.fract() == 0.0 && (0.0..=255.0).contains(&x) {
+                            Ok(x as u8)
+                        } else {
+                            Err(Error::at(
+                                ErrorKind::Syntax {
+                                    expected: format!("a VTK cell type (0-255) for cell {c}"),
+                                    found: format!("{x}"),
+                                },
+                                loc,
+                            ))
+                        }
+                    })
+                    .collect::<Result<_>>()?;
             }
             "POLYGONS" | "TRIANGLE_STRIPS" | "VERTICES" | "LINES" => {
                 let a = r.t.count("the cell count")?;
@@ -270,7 +300,7 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                             loc,
                         )
                     })? as usize;
-                    let ids = v.get(k + 1..k + 1 + n).ok_or_else(|| {
+                    let ids = v.get(k + 1..(k + 1).saturating_add(n)).ok_or_else(|| {
                         Error::at(
                             ErrorKind::Truncated {
                                 what: format!("{kw} cell {c}"),
@@ -324,13 +354,13 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                             r.t.next_bytes();
                             r.t.token("the lookup table name")?;
                         }
-                        let v = r.values(rows * ncomp, &ty, &name)?;
+                        let v = r.values(mul(rows, ncomp, &name, loc)?, &ty, &name)?;
                         arrays.push((name, ncomp, v, is_int_type(&ty)));
                     }
                     "VECTORS" | "NORMALS" => {
                         let name = r.t.token("the array name")?.to_string();
                         let ty = r.t.token("the data type")?.to_string();
-                        let v = r.values(rows * 3, &ty, &name)?;
+                        let v = r.values(mul(rows, 3, &name, loc)?, &ty, &name)?;
                         arrays.push((name, 3, v, is_int_type(&ty)));
                     }
                     "FIELD" => {
@@ -367,7 +397,7 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                             ),
                             _ => (9, r.t.token("the data type")?.to_string()),
                         };
-                        let v = r.values(rows * ncomp, &ty, &name)?;
+                        let v = r.values(mul(rows, ncomp, &name, loc)?, &ty, &name)?;
                         arrays.push((name, ncomp, v, false));
                     }
                 }
@@ -399,7 +429,7 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
                 r.t.token("the table name")?;
                 let n = r.t.count("the table size")?;
                 r.values(
-                    4 * n,
+                    mul(4, n, "LOOKUP_TABLE", r.t.loc())?,
                     if binary { "unsigned_char" } else { "float" },
                     "LOOKUP_TABLE",
                 )?;

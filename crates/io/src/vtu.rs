@@ -126,7 +126,9 @@ impl Ctx<'_> {
         let total: u64 = if nblocks == 0 {
             0
         } else {
-            block * (nblocks - 1) + if last == 0 { block } else { last }
+            block
+                .saturating_mul(nblocks - 1)
+                .saturating_add(if last == 0 { block } else { last })
         };
         if total > (want as u64).saturating_mul(2) + 64 {
             return Err(Error::at(

@@ -3,6 +3,7 @@ use crate::geometry::{
 };
 use crate::topology::{unique_edges, vertex_components, vertex_elements, Adjacency, Components};
 use crate::tri::walk_loops;
+use crate::TriMesh;
 use crate::{
     check_element, check_vertices, BuildInfo, BuildOptions, Fields, MeshError, Metadata, Point,
     Policy,
@@ -192,7 +193,47 @@ impl TetMesh {
     pub fn components(&self) -> Components {
         vertex_components(self.vertices.len(), &self.tets)
     }
-    /// Topology: faces, tet adjacency, boundary surface, Euler characteristic.
+    /// Tets sharing a face with each tet (CSR, `#T` lists); `O(k^2)` for a face shared by
+    /// `k > 2` tets (invalid, but possible in a broken file), so [`TetMesh::topology`] does
+    /// not build it.
+    pub fn tet_adjacency(&self) -> Adjacency {
+        let mut faces: Vec<([u32; 3], u32)> = Vec::with_capacity(self.tets.len() * 4);
+        for (ti, t) in self.tets.iter().enumerate() {
+            for fc in TET_FACES {
+                faces.push((sort3([t[fc[0]], t[fc[1]], t[fc[2]]]).0, ti as u32));
+            }
+        }
+        faces.sort_unstable();
+        let mut pairs = Vec::new();
+        let mut i = 0;
+        while i < faces.len() {
+            let mut j = i;
+            while j < faces.len() && faces[j].0 == faces[i].0 {
+                j += 1;
+            }
+            for a in i..j {
+                for b in a + 1..j {
+                    pairs.push((faces[a].1, faces[b].1));
+                }
+            }
+            i = j;
+        }
+        Adjacency::from_pairs(self.tets.len(), pairs.iter().copied())
+    }
+
+    /// The boundary surface as a triangle mesh over all of this mesh's vertices (so vertex
+    /// ids are shared; interior vertices are unreferenced), outward oriented for positively
+    /// oriented tets.
+    ///
+    /// # Errors
+    /// None in practice (the triangles come from valid tets); the `Result` passes on the
+    /// mesh crate's checks.
+    pub fn boundary_mesh(&self) -> Result<TriMesh, MeshError> {
+        let t = self.topology();
+        TriMesh::new(self.vertices.clone(), t.boundary.triangles)
+    }
+
+    /// Topology: faces, boundary surface, Euler characteristic.
     pub fn topology(&self) -> TetTopology {
         TetTopology::new(self)
     }
@@ -232,8 +273,6 @@ pub struct TetTopology {
     pub n_edges: usize,
     /// Number of unique triangular faces.
     pub n_faces: usize,
-    /// Tets sharing a face with each tet (CSR, `#T` lists).
-    pub tet_adjacency: Adjacency,
     /// Faces shared by three or more tets (sorted vertex triples): invalid in a conforming mesh.
     pub non_manifold_faces: Vec<[u32; 3]>,
     /// Interior faces whose two tets induce the same orientation on them (an inverted
@@ -263,7 +302,6 @@ impl TetTopology {
         }
         faces.sort_unstable();
         let mut n_faces = 0;
-        let mut pairs = Vec::new();
         let mut non_manifold_faces = Vec::new();
         let mut inconsistent_faces = Vec::new();
         let mut triangles = Vec::new();
@@ -284,23 +322,14 @@ impl TetTopology {
                     tet_of.push(ti);
                 }
                 2 => {
-                    pairs.push((faces[i].1, faces[i + 1].1));
                     if faces[i].3 == faces[i + 1].3 {
                         inconsistent_faces.push(faces[i].0);
                     }
                 }
-                _ => {
-                    non_manifold_faces.push(faces[i].0);
-                    for a in i..j {
-                        for b in a + 1..j {
-                            pairs.push((faces[a].1, faces[b].1));
-                        }
-                    }
-                }
+                _ => non_manifold_faces.push(faces[i].0),
             }
             i = j;
         }
-        let tet_adjacency = Adjacency::from_pairs(tets.len(), pairs.iter().copied());
         let mut bverts: Vec<u32> = triangles.iter().flatten().copied().collect();
         bverts.sort_unstable();
         bverts.dedup();
@@ -338,7 +367,6 @@ impl TetTopology {
         TetTopology {
             n_edges,
             n_faces,
-            tet_adjacency,
             non_manifold_faces,
             inconsistent_faces,
             boundary: BoundarySurface {
@@ -458,6 +486,20 @@ mod tests {
         assert!(t.boundary_loops(m.n_vertices()).is_empty());
         // Boundary vertices: all but the 2x2x2 interior ones.
         assert_eq!(t.boundary.vertices.len(), 64 - 8);
+        // Interior tets have four neighbours; the boundary is a closed manifold sphere.
+        let adj = m.tet_adjacency();
+        assert!((0..m.n_tets()).all(|i| adj.neighbours(i).len() <= 4));
+        assert_eq!(
+            adj.indices.len(),
+            2 * (t.n_faces - t.boundary.triangles.len())
+        );
+        let b = m.boundary_mesh().unwrap().topology();
+        assert!(b.is_closed() && b.is_manifold() && b.is_consistently_oriented());
+        assert_eq!(
+            b.euler_characteristic - 8,
+            2,
+            "8 interior vertices are unreferenced"
+        );
     }
 
     #[test]

@@ -168,6 +168,34 @@ impl TriMesh {
     pub fn components(&self) -> Components {
         vertex_components(self.vertices.len(), &self.faces)
     }
+    /// Faces sharing an edge with each face (CSR, `#F` lists). An edge with `k` faces links
+    /// each to the other `k - 1`, so a non-manifold edge costs `O(k^2)`; [`TriMesh::topology`]
+    /// does not build this, so reporting on a messy file stays linear.
+    pub fn face_adjacency(&self) -> Adjacency {
+        let mut half: Vec<(u64, u32)> = Vec::with_capacity(self.faces.len() * 3);
+        for (fi, f) in self.faces.iter().enumerate() {
+            for k in 0..3 {
+                half.push((edge_key(f[k], f[(k + 1) % 3]), fi as u32));
+            }
+        }
+        half.sort_unstable();
+        let mut pairs = Vec::new();
+        let mut i = 0;
+        while i < half.len() {
+            let mut j = i;
+            while j < half.len() && half[j].0 == half[i].0 {
+                j += 1;
+            }
+            for a in i..j {
+                for b in a + 1..j {
+                    pairs.push((half[a].1, half[b].1));
+                }
+            }
+            i = j;
+        }
+        Adjacency::from_pairs(self.faces.len(), pairs.iter().copied())
+    }
+
     /// All topological facts at once (one sort of the half-edges).
     pub fn topology(&self) -> TriTopology {
         TriTopology::new(self)
@@ -182,8 +210,6 @@ pub struct TriTopology {
     pub edges: Vec<[u32; 2]>,
     /// Number of faces on each edge, parallel to `edges`.
     pub edge_face_count: Vec<u32>,
-    /// Faces sharing an edge with each face (CSR, `#F` lists).
-    pub face_adjacency: Adjacency,
     /// Border half-edges `(a, b)` directed as they appear in their face.
     pub boundary_halfedges: Vec<[u32; 2]>,
     /// Border loops: vertex sequences, each closed (last vertex connects to the first).
@@ -220,7 +246,6 @@ impl TriTopology {
         let mut boundary_halfedges = Vec::new();
         let mut non_manifold_edges = Vec::new();
         let mut inconsistent_edges = Vec::new();
-        let mut face_pairs: Vec<(u32, u32)> = Vec::new();
         let mut i = 0;
         while i < half.len() {
             let mut j = i;
@@ -239,14 +264,8 @@ impl TriTopology {
                 }
                 _ => non_manifold_edges.push(e),
             }
-            for a in i..j {
-                for b in a + 1..j {
-                    face_pairs.push((half[a].1, half[b].1));
-                }
-            }
             i = j;
         }
-        let face_adjacency = Adjacency::from_pairs(faces.len(), face_pairs.iter().copied());
         let boundary_loops = walk_loops(n, &boundary_halfedges);
         let non_manifold_vertices = non_manifold_vertices(mesh);
         let components = mesh.components();
@@ -254,7 +273,6 @@ impl TriTopology {
         TriTopology {
             edges,
             edge_face_count,
-            face_adjacency,
             boundary_halfedges,
             boundary_loops,
             non_manifold_edges,
@@ -418,7 +436,7 @@ mod tests {
         assert!(t.is_closed() && t.is_manifold() && t.is_consistently_oriented());
         assert_eq!(t.genus(), Some(0));
         assert_eq!(t.components.count, 1);
-        assert!(t.face_adjacency.neighbours(0).len() == 3);
+        assert_eq!(octahedron().face_adjacency().neighbours(0), &[1, 3, 4]);
     }
 
     #[test]
@@ -470,6 +488,22 @@ mod tests {
         ];
         let m = TriMesh::new(v, vec![[0, 1, 2], [1, 0, 3], [0, 1, 4]]).unwrap();
         assert_eq!(m.topology().non_manifold_edges, vec![[0, 1]]);
+    }
+
+    #[test]
+    fn an_edge_with_many_faces_is_reported_in_linear_time() {
+        // 20000 faces on edge (0, 1): the topology report must not go quadratic.
+        let n = 20000;
+        let mut v = vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]];
+        let mut f = Vec::new();
+        for i in 0..n {
+            let a = i as f64 * 2.0 * std::f64::consts::PI / n as f64;
+            v.push([0.5, a.cos(), a.sin()]);
+            f.push([0, 1, 2 + i as u32]);
+        }
+        let t = TriMesh::new(v, f).unwrap().topology();
+        assert_eq!(t.non_manifold_edges, vec![[0, 1]]);
+        assert_eq!(t.boundary_halfedges.len(), 2 * n);
     }
 
     #[test]
