@@ -30,6 +30,7 @@ mod error;
 mod fields;
 mod geometry;
 mod points;
+pub mod shapes;
 mod tet;
 mod topology;
 mod tri;

@@ -1,0 +1,351 @@
+use faer::sparse::{SparseColMat, SymbolicSparseColMat};
+use rayon::prelude::*;
+use spdeshape_mesh::{Point, TetMesh, TriMesh};
+
+use crate::FemError;
+
+/// Which mass matrix to assemble (SPEC §1.1, §1.2, §1.4).
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
+pub enum MassKind {
+    /// Galerkin P1 mass: tets `|V|/10` diagonal, `|V|/20` off; triangles `A/6`, `A/12`.
+    /// Total mass = volume (area). The default.
+    #[default]
+    Consistent,
+    /// Row-summed (diagonal) mass: `|V|/4` (`A/3`) to each vertex of each element; the
+    /// `D` of the thesis's baseline operator `D⁻¹S`.
+    Lumped,
+    /// Thesis Eq. 4.5 taken literally (tets only): lumped diagonal `|V|/4` on top of the
+    /// consistent off-diagonals `|V|/20`, i.e. `M_c + 0.6 M_L` per tet. SPD but its total is
+    /// `1.6 |Ω|`: not a Galerkin mass matrix. For reproducing the thesis only.
+    ThesisEq4_5,
+    /// Thesis Eq. 4.14 / Appendix A "barycentric" mass, per-tet reading (tets only):
+    /// diagonal `|V|/20`, off-diagonal `|V|/168`; total `19/70 |Ω|`. SPD, not a Galerkin mass
+    /// matrix; inflates eigenvalues about 3.7x. For reproducing the thesis only.
+    ThesisEq4_14,
+}
+
+impl MassKind {
+    /// Name as used on the command line.
+    pub fn name(&self) -> &'static str {
+        match self {
+            MassKind::Consistent => "consistent",
+            MassKind::Lumped => "lumped",
+            MassKind::ThesisEq4_5 => "thesis-eq4.5",
+            MassKind::ThesisEq4_14 => "thesis-eq4.14",
+        }
+    }
+    /// Parses a command-line name.
+    pub fn from_name(s: &str) -> Option<Self> {
+        [MassKind::Consistent, MassKind::Lumped, MassKind::ThesisEq4_5, MassKind::ThesisEq4_14]
+            .into_iter()
+            .find(|m| m.name() == s)
+    }
+    /// (diagonal, off-diagonal) entries of the element mass matrix per unit measure.
+    fn element(self, dim: usize) -> (f64, f64) {
+        match (self, dim) {
+            (MassKind::Consistent, 3) => (1.0 / 10.0, 1.0 / 20.0),
+            (MassKind::Consistent, _) => (1.0 / 6.0, 1.0 / 12.0),
+            (MassKind::Lumped, 3) => (1.0 / 4.0, 0.0),
+            (MassKind::Lumped, _) => (1.0 / 3.0, 0.0),
+            (MassKind::ThesisEq4_5, _) => (1.0 / 4.0, 1.0 / 20.0),
+            (MassKind::ThesisEq4_14, _) => (1.0 / 20.0, 1.0 / 168.0),
+        }
+    }
+}
+
+/// Assembly parameters.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct FemParams {
+    /// Mass matrix variant.
+    pub mass: MassKind,
+    /// Multiplies the stiffness. `1.0` is the P1 constant (1/6 for tets). The thesis's Eqs.
+    /// 4.1/4.13 use 1/12, i.e. `0.5` here, which halves every eigenvalue (SPEC §1.4.1).
+    pub stiffness_scale: f64,
+    /// An element is degenerate (skipped and counted) when its measure is at most
+    /// `degenerate_relative * h^d`, `h` its longest edge. Default `1e-12`.
+    pub degenerate_relative: f64,
+}
+
+impl Default for FemParams {
+    fn default() -> Self {
+        FemParams {
+            mass: MassKind::Consistent,
+            stiffness_scale: 1.0,
+            degenerate_relative: 1e-12,
+        }
+    }
+}
+
+/// What assembly found.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FemInfo {
+    /// 2 for triangles, 3 for tets.
+    pub dim: usize,
+    /// Number of elements.
+    pub n_elements: usize,
+    /// Elements skipped as degenerate.
+    pub degenerate_elements: usize,
+    /// The first (up to 10) degenerate element ids.
+    pub first_degenerate: Vec<usize>,
+    /// Sum of element areas (volumes) that were assembled.
+    pub measure: f64,
+}
+
+/// Stiffness and mass matrices of a mesh.
+#[derive(Clone, Debug)]
+pub struct FemOperators {
+    /// `K`, `#V by #V`, symmetric PSD, `K·1 = 0`.
+    pub stiffness: SparseColMat<usize, f64>,
+    /// `M`, `#V by #V`, symmetric positive (semi)definite; zero rows for unused vertices.
+    pub mass: SparseColMat<usize, f64>,
+    /// Which mass.
+    pub mass_kind: MassKind,
+    /// What assembly found.
+    pub info: FemInfo,
+}
+
+#[inline]
+fn sub(a: &Point, b: &Point) -> Point {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+#[inline]
+fn cross(a: &Point, b: &Point) -> Point {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+}
+#[inline]
+fn dot(a: &Point, b: &Point) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// Tet element stiffness `|V| ∇λ_i·∇λ_j` (unscaled) and volume; `None` when degenerate.
+#[inline]
+pub(crate) fn tet_element(x: [&Point; 4], rel: f64) -> Option<([[f64; 4]; 4], f64)> {
+    let (a, b, c) = (sub(x[1], x[0]), sub(x[2], x[0]), sub(x[3], x[0]));
+    let det = dot(&a, &cross(&b, &c));
+    let mut h2: f64 = 0.0;
+    for i in 0..4 {
+        for j in i + 1..4 {
+            let e = sub(x[i], x[j]);
+            h2 = h2.max(dot(&e, &e));
+        }
+    }
+    let vol = det.abs() / 6.0;
+    if h2 == 0.0 || vol <= rel * h2 * h2.sqrt() {
+        return None;
+    }
+    // Rows of the inverse Jacobian: ∇λ_1 = (b×c)/det, ∇λ_2 = (c×a)/det, ∇λ_3 = (a×b)/det.
+    let g1 = cross(&b, &c).map(|v| v / det);
+    let g2 = cross(&c, &a).map(|v| v / det);
+    let g3 = cross(&a, &b).map(|v| v / det);
+    let g0 = [-(g1[0] + g2[0] + g3[0]), -(g1[1] + g2[1] + g3[1]), -(g1[2] + g2[2] + g3[2])];
+    let g = [g0, g1, g2, g3];
+    let mut k = [[0.0; 4]; 4];
+    for i in 0..4 {
+        for j in i + 1..4 {
+            let v = vol * dot(&g[i], &g[j]);
+            k[i][j] = v;
+            k[j][i] = v;
+        }
+    }
+    // Diagonal from the off-diagonals so every element row sums to exactly zero.
+    for i in 0..4 {
+        k[i][i] = -(0..4).filter(|&j| j != i).map(|j| k[i][j]).sum::<f64>();
+    }
+    Some((k, vol))
+}
+
+/// Triangle element stiffness (cotangent form) and area; `None` when degenerate.
+#[inline]
+pub(crate) fn tri_element(x: [&Point; 3], rel: f64) -> Option<([[f64; 3]; 3], f64)> {
+    let n = cross(&sub(x[1], x[0]), &sub(x[2], x[0]));
+    let twice = dot(&n, &n).sqrt();
+    let mut h2: f64 = 0.0;
+    for i in 0..3 {
+        let e = sub(x[i], x[(i + 1) % 3]);
+        h2 = h2.max(dot(&e, &e));
+    }
+    let area = 0.5 * twice;
+    if h2 == 0.0 || area <= rel * h2 {
+        return None;
+    }
+    let mut k = [[0.0; 3]; 3];
+    for c in 0..3 {
+        // cot of the angle at corner c, between edges to the other two corners.
+        let (i, j) = ((c + 1) % 3, (c + 2) % 3);
+        let (u, v) = (sub(x[i], x[c]), sub(x[j], x[c]));
+        let cot = dot(&u, &v) / twice;
+        k[i][j] = -0.5 * cot;
+        k[j][i] = -0.5 * cot;
+    }
+    for i in 0..3 {
+        k[i][i] = -(0..3).filter(|&j| j != i).map(|j| k[i][j]).sum::<f64>();
+    }
+    Some((k, area))
+}
+
+/// The symmetric pattern: each column holds the diagonal and the vertex's neighbours,
+/// sorted. Returns (col_ptr, row_idx).
+fn pattern(n: usize, adjacency: &spdeshape_mesh::Adjacency) -> (Vec<usize>, Vec<usize>) {
+    let mut col_ptr = Vec::with_capacity(n + 1);
+    let mut row_idx = Vec::with_capacity(adjacency.indices.len() + n);
+    col_ptr.push(0);
+    for j in 0..n {
+        let nb = adjacency.neighbours(j);
+        let split = nb.partition_point(|&i| (i as usize) < j);
+        row_idx.extend(nb[..split].iter().map(|&i| i as usize));
+        row_idx.push(j);
+        row_idx.extend(nb[split..].iter().map(|&i| i as usize));
+        col_ptr.push(row_idx.len());
+    }
+    (col_ptr, row_idx)
+}
+
+/// Generic assembly over elements of `N` vertices: each worker scatters into its own value
+/// arrays (one pass, no per-entry allocation), then the arrays are summed.
+fn assemble_generic<const N: usize>(
+    vertices: &[Point],
+    elements: &[[u32; N]],
+    adjacency: spdeshape_mesh::Adjacency,
+    params: &FemParams,
+    element: impl Fn([&Point; N], f64) -> Option<([[f64; N]; N], f64)> + Sync,
+) -> Result<FemOperators, FemError> {
+    if elements.is_empty() {
+        return Err(FemError::Empty);
+    }
+    if !(params.stiffness_scale.is_finite() && params.stiffness_scale > 0.0) {
+        return Err(FemError::Parameter(format!("stiffness_scale must be positive, got {}", params.stiffness_scale)));
+    }
+    let dim = N - 1;
+    if dim == 2 && matches!(params.mass, MassKind::ThesisEq4_5 | MassKind::ThesisEq4_14) {
+        return Err(FemError::TetOnlyMass(params.mass.name()));
+    }
+    let n = vertices.len();
+    let (col_ptr, row_idx) = pattern(n, &adjacency);
+    let nnz = row_idx.len();
+    let (md, mo) = params.mass.element(dim);
+    let threads = rayon::current_num_threads().max(1);
+    let chunk = elements.len().div_ceil(threads);
+    let find = |i: usize, j: usize| -> usize {
+        let col = &row_idx[col_ptr[j]..col_ptr[j + 1]];
+        col_ptr[j] + col.partition_point(|&r| r < i)
+    };
+    struct Part {
+        k: Vec<f64>,
+        m: Vec<f64>,
+        degenerate: Vec<usize>,
+        measure: f64,
+    }
+    let parts: Vec<Part> = elements
+        .par_chunks(chunk.max(1))
+        .enumerate()
+        .map(|(c, els)| {
+            let mut p = Part { k: vec![0.0; nnz], m: vec![0.0; nnz], degenerate: Vec::new(), measure: 0.0 };
+            for (e, el) in els.iter().enumerate() {
+                let x: [&Point; N] = std::array::from_fn(|a| &vertices[el[a] as usize]);
+                let Some((ke, meas)) = element(x, params.degenerate_relative) else {
+                    p.degenerate.push(c * chunk + e);
+                    continue;
+                };
+                p.measure += meas;
+                for a in 0..N {
+                    for b in 0..N {
+                        let pos = find(el[a] as usize, el[b] as usize);
+                        p.k[pos] += params.stiffness_scale * ke[a][b];
+                        p.m[pos] += meas * if a == b { md } else { mo };
+                    }
+                }
+            }
+            p
+        })
+        .collect();
+    let mut parts = parts.into_iter();
+    let mut total = parts.next().ok_or(FemError::Empty)?;
+    for p in parts {
+        total.k.iter_mut().zip(&p.k).for_each(|(a, b)| *a += b);
+        total.m.iter_mut().zip(&p.m).for_each(|(a, b)| *a += b);
+        total.degenerate.extend(p.degenerate);
+        total.measure += p.measure;
+    }
+    let symbolic = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+    let stiffness = SparseColMat::new(symbolic.clone(), total.k);
+    let mass = SparseColMat::new(symbolic, total.m);
+    Ok(FemOperators {
+        stiffness,
+        mass,
+        mass_kind: params.mass,
+        info: FemInfo {
+            dim,
+            n_elements: elements.len(),
+            degenerate_elements: total.degenerate.len(),
+            first_degenerate: total.degenerate.iter().take(10).copied().collect(),
+            measure: total.measure,
+        },
+    })
+}
+
+/// Assembles `K` and `M` on a triangle surface.
+///
+/// # Errors
+/// [`FemError::Empty`] without faces; [`FemError::TetOnlyMass`] for a thesis mass;
+/// [`FemError::Parameter`] for a non-positive stiffness scale.
+///
+/// # Example
+/// ```
+/// use spdeshape_mesh::TriMesh;
+/// let m = TriMesh::new(vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], vec![[0, 1, 2]]).unwrap();
+/// let ops = spdeshape_fem::assemble_tri(&m, &Default::default()).unwrap();
+/// // The right angle at vertex 0 has cot 0: no coupling between vertices 1 and 2.
+/// assert_eq!(ops.stiffness.get(1, 2), Some(&0.0));
+/// assert!((ops.info.measure - 0.5).abs() < 1e-15);
+/// ```
+pub fn assemble_tri(mesh: &TriMesh, params: &FemParams) -> Result<FemOperators, FemError> {
+    assemble_generic(mesh.vertices(), mesh.faces(), mesh.vertex_adjacency(), params, tri_element)
+}
+
+/// Assembles `K` and `M` on a tetrahedral mesh (either orientation of each tet).
+///
+/// # Errors
+/// [`FemError::Empty`] without tets; [`FemError::Parameter`] for a bad stiffness scale.
+pub fn assemble_tet(mesh: &TetMesh, params: &FemParams) -> Result<FemOperators, FemError> {
+    assemble_generic(mesh.vertices(), mesh.tets(), mesh.vertex_adjacency(), params, tet_element)
+}
+
+/// Assembles operators for whichever mesh is given.
+///
+/// # Errors
+/// As [`assemble_tri`] / [`assemble_tet`].
+pub fn assemble(mesh: MeshRef<'_>, params: &FemParams) -> Result<FemOperators, FemError> {
+    match mesh {
+        MeshRef::Tri(m) => assemble_tri(m, params),
+        MeshRef::Tet(m) => assemble_tet(m, params),
+    }
+}
+
+/// A borrowed triangle or tet mesh.
+#[derive(Copy, Clone, Debug)]
+pub enum MeshRef<'a> {
+    /// A surface.
+    Tri(&'a TriMesh),
+    /// A volume.
+    Tet(&'a TetMesh),
+}
+
+/// The thesis's baseline operator `D⁻¹ K` (G. Wang & Y. Wang 2017; thesis Eqs. 4.18-4.19),
+/// `D` the row sums of the mass matrix (for [`MassKind::Lumped`], its diagonal `|V|/4`).
+/// Not symmetric; rows of vertices with zero mass are left zero.
+pub fn lumped_laplacian(ops: &FemOperators) -> SparseColMat<usize, f64> {
+    let n = ops.mass.nrows();
+    let mut d = vec![0.0; n];
+    let ms = ops.mass.symbolic();
+    for j in 0..n {
+        for p in ms.col_ptr()[j]..ms.col_ptr()[j + 1] {
+            d[ms.row_idx()[p]] += ops.mass.val()[p];
+        }
+    }
+    let mut out = ops.stiffness.clone();
+    let rows: Vec<usize> = out.symbolic().row_idx().to_vec();
+    for (v, i) in out.val_mut().iter_mut().zip(rows) {
+        *v = if d[i] > 0.0 { *v / d[i] } else { 0.0 };
+    }
+    out
+}
