@@ -1,1 +1,312 @@
-pub fn x(){}
+//! The smallest eigenpairs of `K φ = λ M φ` and the linear solves everything else needs.
+//!
+//! * [`smallest_eigenpairs`]: the `k` smallest eigenvalues `0 = λ_0 <= λ_1 <= ...` with
+//!   `M`-orthonormal eigenvectors (`Φᵀ M Φ = I`), by shift-invert thick-restart block
+//!   Lanczos on a METIS-ordered supernodal Cholesky factorization of `K − σM` (σ < 0).
+//!   Small problems (`n <= 400`) are solved densely. Every pair's residual
+//!   `‖Kφ − λMφ‖ / (max(λ, 1) ‖Mφ‖)` is reported in [`EigenInfo`].
+//! * [`Factorization`]: a reusable sparse Cholesky (`A = Pᵀ L Lᵀ P`).
+//! * [`DirichletSolver`]: `K_II h_I = −K_IB h_B` for values given on a vertex set, one
+//!   factorization for any number of right-hand sides.
+//! * [`ShiftedSolver`]: `(a M + b K) x = r`, e.g. `(M + tK)` of the heat method.
+//!
+//! Conventions follow `spdeshape-fem`: `K` symmetric PSD with `K·1 = 0`, `M` SPD.
+#![doc(html_no_source)]
+
+mod dirichlet;
+mod factor;
+mod lanczos;
+mod ordering;
+
+use std::time::Instant;
+
+pub use dirichlet::{DirichletSolver, ShiftedSolver};
+pub use factor::{FactorInfo, Factorization};
+use faer::sparse::SparseColMat;
+use faer::{Mat, Par, Side};
+use spdeshape_fem::FemOperators;
+
+/// Why a solve failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SpectrumError {
+    /// More eigenpairs than the mesh has vertices.
+    #[error("{k} eigenpairs were asked for but the mesh has only {n} vertices; ask for at most {n}")]
+    TooManyEigenpairs {
+        /// Requested.
+        k: usize,
+        /// Matrix order.
+        n: usize,
+    },
+    /// A parameter out of range.
+    #[error("invalid parameter: {0}")]
+    Parameter(String),
+    /// A vertex with zero mass (no element uses it) makes `M` singular.
+    #[error("vertex {0} has zero mass (no element uses it); remove unreferenced vertices before solving")]
+    ZeroMass(usize),
+    /// The matrix to factor is not positive definite.
+    #[error("the matrix is not positive definite ({0}); check that sigma is negative and, for Dirichlet problems, that every connected component has a fixed vertex")]
+    NotPositiveDefinite(String),
+    /// Ordering or factorization failed (memory, sizes).
+    #[error("factorization failed: {0}")]
+    Factorization(String),
+    /// The iteration stopped before every pair converged.
+    #[error("the eigensolver did not converge: {0}")]
+    NoConvergence(String),
+    /// Inconsistent inputs.
+    #[error("{0}")]
+    Shape(String),
+}
+
+/// Eigensolver parameters. `Default` gives `k = 50`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EigenParams {
+    /// Number of eigenpairs (including `λ_0 = 0`).
+    pub k: usize,
+    /// Shift; `None` = `−0.01 |Ω|^(−2/d)` (`|Ω| = 1ᵀM1`, `d` the mesh dimension), which is
+    /// negative, scales like the eigenvalues and lies well below `λ_1` for ordinary shapes.
+    pub sigma: Option<f64>,
+    /// Lanczos block size (vectors per operator application); `0` = 8.
+    pub block: usize,
+    /// Basis size; `None` = `max(2k, k + 3·block)` rounded up to a multiple of the block.
+    pub basis: Option<usize>,
+    /// Convergence: `‖A y − θ y‖ <= tol·θ` for the shift-inverted operator.
+    pub tol: f64,
+    /// Restarts before giving up.
+    pub max_restarts: usize,
+    /// Seed of the start block.
+    pub seed: u64,
+    /// Threads for factorization and dense kernels.
+    pub par: Par,
+}
+
+impl Default for EigenParams {
+    fn default() -> Self {
+        EigenParams {
+            k: 50,
+            sigma: None,
+            block: 0,
+            basis: None,
+            tol: 1e-10,
+            max_restarts: 300,
+            seed: 42,
+            par: Par::rayon(0),
+        }
+    }
+}
+
+/// Eigenpairs, ascending.
+#[derive(Clone, Debug)]
+pub struct Spectrum {
+    /// `k` eigenvalues, ascending.
+    pub values: Vec<f64>,
+    /// `#V by k`, column `i` the eigenvector of `values[i]`, `M`-orthonormal.
+    pub vectors: Mat<f64>,
+}
+
+/// What the eigensolver did.
+#[derive(Clone, Debug, Default)]
+pub struct EigenInfo {
+    /// `"lanczos"` or `"dense"`.
+    pub method: &'static str,
+    /// The shift used.
+    pub sigma: f64,
+    /// Block size and basis size.
+    pub block: usize,
+    /// Basis size.
+    pub basis: usize,
+    /// Factorization sizes and timings (Lanczos only).
+    pub factor: FactorInfo,
+    /// Seconds in the iteration and the final extraction.
+    pub eigensolve_seconds: f64,
+    /// Thick restarts.
+    pub restarts: usize,
+    /// Block operator applications.
+    pub block_applications: usize,
+    /// Single-vector solves done (`block_applications · block` + the final extraction).
+    pub solves: usize,
+    /// `‖Kφ − λMφ‖ / (max(λ, 1) ‖Mφ‖)` per pair.
+    pub residuals: Vec<f64>,
+    /// Largest of `residuals`.
+    pub max_residual: f64,
+    /// `max_ij |φ_iᵀ M φ_j − δ_ij|`.
+    pub orthonormality_error: f64,
+    /// Eigenvalues below `1e-6 |Ω|^(−2/d)`: the number of connected components.
+    pub zero_eigenvalues: usize,
+    /// Every pair met the tolerance.
+    pub converged: bool,
+}
+
+fn matvec(a: &SparseColMat<usize, f64>, x: &[f64], y: &mut [f64]) {
+    let s = a.symbolic();
+    y.iter_mut().for_each(|v| *v = 0.0);
+    for j in 0..a.ncols() {
+        let xj = x[j];
+        for p in s.col_ptr()[j]..s.col_ptr()[j + 1] {
+            y[s.row_idx()[p]] += a.val()[p] * xj;
+        }
+    }
+}
+
+/// `a·M + b·K` on the shared pattern of the two matrices (as `spdeshape-fem` builds them).
+pub(crate) fn combine(m: &SparseColMat<usize, f64>, k: &SparseColMat<usize, f64>, a: f64, b: f64) -> Result<SparseColMat<usize, f64>, SpectrumError> {
+    if m.symbolic().col_ptr() != k.symbolic().col_ptr() || m.symbolic().row_idx() != k.symbolic().row_idx() {
+        return Err(SpectrumError::Shape("K and M must share one sparsity pattern (build both with spdeshape-fem)".into()));
+    }
+    let mut out = k.clone();
+    for (o, (x, y)) in out.val_mut().iter_mut().zip(m.val().iter().zip(k.val())) {
+        *o = a * x + b * y;
+    }
+    Ok(out)
+}
+
+/// The `k` smallest eigenpairs of `K φ = λ M φ` for operators from `spdeshape-fem`.
+/// `progress(converged, k)` is called as pairs converge.
+///
+/// # Errors
+/// [`SpectrumError::TooManyEigenpairs`] when `k > #V`; [`SpectrumError::ZeroMass`] for
+/// unreferenced vertices; [`SpectrumError::NoConvergence`] when the restarts run out (the
+/// message gives the residuals reached).
+pub fn smallest_eigenpairs(ops: &FemOperators, params: &EigenParams, progress: &mut dyn FnMut(usize, usize)) -> Result<(Spectrum, EigenInfo), SpectrumError> {
+    let (kmat, mmat) = (&ops.stiffness, &ops.mass);
+    let n = kmat.nrows();
+    let k = params.k;
+    if k == 0 {
+        return Err(SpectrumError::Parameter("k must be at least 1".into()));
+    }
+    if k > n {
+        return Err(SpectrumError::TooManyEigenpairs { k, n });
+    }
+    if !(params.tol > 0.0 && params.tol < 1.0) {
+        return Err(SpectrumError::Parameter(format!("tol must be in (0, 1), got {}", params.tol)));
+    }
+    // Zero mass rows come from vertices no element uses.
+    let ms = mmat.symbolic();
+    for j in 0..n {
+        let diag = (ms.col_ptr()[j]..ms.col_ptr()[j + 1]).find(|&p| ms.row_idx()[p] == j).map(|p| mmat.val()[p]).unwrap_or(0.0);
+        if diag <= 0.0 {
+            return Err(SpectrumError::ZeroMass(j));
+        }
+    }
+    let total: f64 = mmat.val().iter().sum();
+    let d = ops.info.dim.max(1) as f64;
+    let unit = total.abs().powf(-2.0 / d);
+    let sigma = params.sigma.unwrap_or(-0.01 * unit);
+    if !(sigma.is_finite() && sigma < 0.0) {
+        return Err(SpectrumError::Parameter(format!("sigma must be negative (K − σM must be positive definite), got {sigma}")));
+    }
+    let t0 = Instant::now();
+    let mut info = EigenInfo { sigma, ..Default::default() };
+    let (values, vectors) = if n <= 400 {
+        info.method = "dense";
+        dense_eigenpairs(kmat, mmat, k)?
+    } else {
+        info.method = "lanczos";
+        let block = if params.block == 0 { 8 } else { params.block };
+        let basis = params.basis.unwrap_or_else(|| (2 * k).max(k + 3 * block).div_ceil(block) * block);
+        if basis < k + 2 * block || basis % block != 0 || basis + block > n {
+            return Err(SpectrumError::Parameter(format!(
+                "basis {basis} must be a multiple of the block {block}, at least k + 2·block = {} and at most #V − block = {}",
+                k + 2 * block,
+                n.saturating_sub(block)
+            )));
+        }
+        info.block = block;
+        info.basis = basis;
+        let shifted = combine(mmat, kmat, -sigma, 1.0)?;
+        let factor = Factorization::new(&shifted, params.par)?;
+        info.factor = factor.info.clone();
+        let t1 = Instant::now();
+        let (perm, iperm) = factor.perms();
+        let mp = factor::permute(mmat, perm, iperm);
+        let op = lanczos::Operator { factor: &factor, mass: &mp, par: params.par };
+        let lp = lanczos::LanczosParams { k, block, basis, tol: params.tol, max_restarts: params.max_restarts, seed: params.seed };
+        let out = lanczos::run(&op, &lp, progress)?;
+        info.restarts = out.restarts;
+        info.block_applications = out.block_applications;
+        info.solves = out.block_applications * block + k;
+        info.converged = out.converged;
+        // φ = Pᵀ L⁻ᵀ y.
+        let mut y = out.y;
+        factor.lt_solve(y.as_mut());
+        let mut phi = Mat::<f64>::zeros(n, k);
+        for j in 0..k {
+            for old in 0..n {
+                phi[(old, j)] = y[(iperm[old], j)];
+            }
+        }
+        info.eigensolve_seconds = t1.elapsed().as_secs_f64();
+        let _ = t0;
+        (out.theta.iter().map(|t| sigma + 1.0 / t).collect::<Vec<f64>>(), phi)
+    };
+    // Rayleigh quotients, M-normalization, residuals, ascending order.
+    let mut pairs: Vec<(f64, Vec<f64>)> = Vec::with_capacity(k);
+    let (mut kx, mut mx) = (vec![0.0; n], vec![0.0; n]);
+    for (j, _) in values.iter().enumerate() {
+        let mut x: Vec<f64> = (0..n).map(|i| vectors[(i, j)]).collect();
+        matvec(mmat, &x, &mut mx);
+        let xm: f64 = x.iter().zip(&mx).map(|(a, b)| a * b).sum();
+        let s = 1.0 / xm.sqrt();
+        x.iter_mut().for_each(|v| *v *= s);
+        matvec(kmat, &x, &mut kx);
+        let lam: f64 = x.iter().zip(&kx).map(|(a, b)| a * b).sum();
+        pairs.push((lam, x));
+    }
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut out = Mat::<f64>::zeros(n, k);
+    let mut vals = Vec::with_capacity(k);
+    for (j, (lam, x)) in pairs.iter().enumerate() {
+        matvec(kmat, x, &mut kx);
+        matvec(mmat, x, &mut mx);
+        let r: f64 = kx.iter().zip(&mx).map(|(a, b)| (a - lam * b).powi(2)).sum::<f64>().sqrt();
+        let nm: f64 = mx.iter().map(|v| v * v).sum::<f64>().sqrt();
+        info.residuals.push(r / (lam.max(1.0) * nm));
+        vals.push(*lam);
+        for i in 0..n {
+            out[(i, j)] = x[i];
+        }
+    }
+    info.max_residual = info.residuals.iter().copied().fold(0.0, f64::max);
+    // M-orthonormality check (k·k dot products with M).
+    let mut err: f64 = 0.0;
+    let cols: Vec<Vec<f64>> = (0..k).map(|j| (0..n).map(|i| out[(i, j)]).collect()).collect();
+    for i in 0..k {
+        matvec(mmat, &cols[i], &mut mx);
+        for j in i..k {
+            let g: f64 = cols[j].iter().zip(&mx).map(|(a, b)| a * b).sum();
+            err = err.max((g - if i == j { 1.0 } else { 0.0 }).abs());
+        }
+    }
+    info.orthonormality_error = err;
+    info.zero_eigenvalues = vals.iter().filter(|&&l| l.abs() <= 1e-6 * unit).count();
+    if info.method == "dense" {
+        info.converged = true;
+    }
+    if !info.converged {
+        return Err(SpectrumError::NoConvergence(format!(
+            "{} restarts; largest residual {:.2e}; raise max_restarts or the basis size",
+            info.restarts, info.max_residual
+        )));
+    }
+    Ok((Spectrum { values: vals, vectors: out }, info))
+}
+
+/// Dense generalized eigenproblem (small meshes, and the independent check in tests):
+/// `M = L Lᵀ`, eigen of `L⁻¹ K L⁻ᵀ`, `φ = L⁻ᵀ y`.
+pub fn dense_eigenpairs(kmat: &SparseColMat<usize, f64>, mmat: &SparseColMat<usize, f64>, k: usize) -> Result<(Vec<f64>, Mat<f64>), SpectrumError> {
+    let n = kmat.nrows();
+    let kd = kmat.to_dense();
+    let md = mmat.to_dense();
+    let llt = md.llt(Side::Lower).map_err(|e| SpectrumError::NotPositiveDefinite(format!("mass matrix: {e:?}")))?;
+    let l = llt.L().to_owned();
+    let mut x = kd.clone();
+    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l.as_ref(), x.as_mut(), Par::Seq);
+    let mut c = x.transpose().to_owned();
+    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l.as_ref(), c.as_mut(), Par::Seq);
+    let eig = c.self_adjoint_eigen(Side::Lower).map_err(|e| SpectrumError::NoConvergence(format!("dense eigen: {e:?}")))?;
+    let mut y = eig.U().subcols(0, k).to_owned();
+    faer::linalg::triangular_solve::solve_upper_triangular_in_place(l.transpose(), y.as_mut(), Par::Seq);
+    let s = eig.S().column_vector();
+    let _ = n;
+    Ok(((0..k).map(|i| s[i]).collect(), y))
+}

@@ -1,0 +1,167 @@
+//! Linear solves on one factorization: the Dirichlet problem and `(a M + b K) x = r`.
+use faer::sparse::{SparseColMat, SymbolicSparseColMat};
+use faer::{Mat, MatRef, Par};
+
+use crate::{combine, Factorization, SpectrumError};
+
+/// Solves `K_II h_I = −K_IB h_B` (SPEC §2, thesis Eqs. 4.2-4.3 corrected): the harmonic
+/// extension of values given on the vertex set `B`. The factorization of `K_II` is kept, so
+/// any number of boundary data can be solved for.
+pub struct DirichletSolver {
+    n: usize,
+    boundary: Vec<usize>,
+    /// Interior position of each vertex (`usize::MAX` on the boundary).
+    pos: Vec<usize>,
+    interior: Vec<usize>,
+    kmat: SparseColMat<usize, f64>,
+    factor: Factorization,
+}
+
+impl DirichletSolver {
+    /// Factors `K_II` for the fixed vertices `boundary` (any order, no repeats).
+    ///
+    /// # Errors
+    /// [`SpectrumError::Shape`] for out-of-range or repeated vertices, or no interior left;
+    /// [`SpectrumError::NotPositiveDefinite`] when some connected component has no fixed
+    /// vertex (its `K_II` block is singular).
+    pub fn new(stiffness: &SparseColMat<usize, f64>, boundary: &[usize], par: Par) -> Result<Self, SpectrumError> {
+        let n = stiffness.nrows();
+        let mut pos = vec![0usize; n];
+        for &b in boundary {
+            if b >= n {
+                return Err(SpectrumError::Shape(format!("fixed vertex {b} is out of range (the mesh has {n} vertices)")));
+            }
+            if pos[b] == usize::MAX {
+                return Err(SpectrumError::Shape(format!("fixed vertex {b} is listed twice")));
+            }
+            pos[b] = usize::MAX;
+        }
+        if boundary.is_empty() {
+            return Err(SpectrumError::Shape("no fixed vertices: the Dirichlet problem needs at least one".into()));
+        }
+        let mut interior = Vec::with_capacity(n - boundary.len());
+        for (v, p) in pos.iter_mut().enumerate() {
+            if *p != usize::MAX {
+                *p = interior.len();
+                interior.push(v);
+            }
+        }
+        if interior.is_empty() {
+            return Err(SpectrumError::Shape("every vertex is fixed: nothing to solve".into()));
+        }
+        // K_II as its own CSC matrix.
+        let s = stiffness.symbolic();
+        let mut col_ptr = vec![0usize];
+        let mut rows = Vec::new();
+        let mut vals = Vec::new();
+        for &j in &interior {
+            for p in s.col_ptr()[j]..s.col_ptr()[j + 1] {
+                let i = s.row_idx()[p];
+                if pos[i] != usize::MAX {
+                    rows.push(pos[i]);
+                    vals.push(stiffness.val()[p]);
+                }
+            }
+            col_ptr.push(rows.len());
+        }
+        let ni = interior.len();
+        let kii = SparseColMat::new(SymbolicSparseColMat::new_checked(ni, ni, col_ptr, None, rows), vals);
+        let factor = Factorization::new(&kii, par)?;
+        Ok(DirichletSolver { n, boundary: boundary.to_vec(), pos, interior, kmat: stiffness.clone(), factor })
+    }
+
+    /// The fixed vertices, in the order their values are expected.
+    pub fn boundary(&self) -> &[usize] {
+        &self.boundary
+    }
+
+    /// Solves for several boundary data at once: `values` is `#B by r` (row `i` for
+    /// `boundary()[i]`); returns `#V by r` with the fixed values in place.
+    pub fn solve_many(&self, values: MatRef<'_, f64>) -> Result<Mat<f64>, SpectrumError> {
+        let nb = self.boundary.len();
+        if values.nrows() != nb {
+            return Err(SpectrumError::Shape(format!("{} boundary values given for {nb} fixed vertices", values.nrows())));
+        }
+        let r = values.ncols();
+        let ni = self.interior.len();
+        let mut rhs = Mat::<f64>::zeros(ni, r);
+        let s = self.kmat.symbolic();
+        for (bi, &j) in self.boundary.iter().enumerate() {
+            for p in s.col_ptr()[j]..s.col_ptr()[j + 1] {
+                let i = s.row_idx()[p];
+                let pi = self.pos[i];
+                if pi != usize::MAX {
+                    let kij = self.kmat.val()[p];
+                    for c in 0..r {
+                        rhs[(pi, c)] -= kij * values[(bi, c)];
+                    }
+                }
+            }
+        }
+        let x = self.factor.solve(rhs.as_ref());
+        let mut out = Mat::<f64>::zeros(self.n, r);
+        for (pi, &v) in self.interior.iter().enumerate() {
+            for c in 0..r {
+                out[(v, c)] = x[(pi, c)];
+            }
+        }
+        for (bi, &v) in self.boundary.iter().enumerate() {
+            for c in 0..r {
+                out[(v, c)] = values[(bi, c)];
+            }
+        }
+        Ok(out)
+    }
+
+    /// Solves for one boundary datum (`values[i]` at `boundary()[i]`); returns `#V` values.
+    pub fn solve(&self, values: &[f64]) -> Result<Vec<f64>, SpectrumError> {
+        let m = Mat::<f64>::from_fn(values.len(), 1, |i, _| values[i]);
+        let x = self.solve_many(m.as_ref())?;
+        Ok((0..self.n).map(|i| x[(i, 0)]).collect())
+    }
+
+    /// The factorization's sizes and timings.
+    pub fn factor_info(&self) -> &crate::FactorInfo {
+        &self.factor.info
+    }
+}
+
+/// Solves `(a M + b K) x = r` with one factorization; `a = 1, b = t` is the backward Euler
+/// heat step of the heat method (SPEC §10).
+pub struct ShiftedSolver {
+    factor: Factorization,
+}
+
+impl ShiftedSolver {
+    /// Factors `a M + b K` (`a > 0`, `b >= 0`, so it is positive definite).
+    ///
+    /// # Errors
+    /// [`SpectrumError::Parameter`] for other coefficients; factorization errors.
+    pub fn new(mass: &SparseColMat<usize, f64>, stiffness: &SparseColMat<usize, f64>, a: f64, b: f64, par: Par) -> Result<Self, SpectrumError> {
+        if !(a > 0.0 && b >= 0.0 && a.is_finite() && b.is_finite()) {
+            return Err(SpectrumError::Parameter(format!("need a > 0 and b >= 0 for a·M + b·K, got a = {a}, b = {b}")));
+        }
+        let mat = combine(mass, stiffness, a, b)?;
+        Ok(ShiftedSolver { factor: Factorization::new(&mat, par)? })
+    }
+
+    /// Solves for every column of `rhs` (`#V by r`).
+    pub fn solve_many(&self, rhs: MatRef<'_, f64>) -> Result<Mat<f64>, SpectrumError> {
+        if rhs.nrows() != self.factor.n() {
+            return Err(SpectrumError::Shape(format!("right-hand side has {} rows, the matrix {}", rhs.nrows(), self.factor.n())));
+        }
+        Ok(self.factor.solve(rhs))
+    }
+
+    /// Solves for one right-hand side.
+    pub fn solve(&self, rhs: &[f64]) -> Result<Vec<f64>, SpectrumError> {
+        let m = Mat::<f64>::from_fn(rhs.len(), 1, |i, _| rhs[i]);
+        let x = self.solve_many(m.as_ref())?;
+        Ok((0..rhs.len()).map(|i| x[(i, 0)]).collect())
+    }
+
+    /// The factorization's sizes and timings.
+    pub fn factor_info(&self) -> &crate::FactorInfo {
+        &self.factor.info
+    }
+}

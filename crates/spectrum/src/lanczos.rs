@@ -1,0 +1,251 @@
+//! Thick-restart block Lanczos for the largest eigenvalues of the symmetric operator
+//! `A = L⁻¹ (P M Pᵀ) L⁻ᵀ`, `P (K − σM) Pᵀ = L Lᵀ`. Its eigenvalues are `μ = 1/(λ − σ)`,
+//! so its largest are the `λ` nearest above `σ`; eigenvectors map back by `φ = Pᵀ L⁻ᵀ y`.
+//!
+//! Written here because no Rust crate does sparse generalized shift-invert (CRATES.md), and
+//! faer's Krylov–Schur reorthogonalizes one column at a time. Here each step applies the
+//! operator to a block of `b` vectors at once (multi-right-hand-side triangular solves) and
+//! reorthogonalizes the block against the whole basis with two matrix products (block
+//! classical Gram–Schmidt, twice), so nearly all the work is gemm or blocked solves.
+//!
+//! With full reorthogonalization `A V = V H + Q R Eᵀ` holds for the basis `V` (`n by m`),
+//! the projected matrix `H = Vᵀ A V` (kept explicitly, so the arrow shape after a restart
+//! needs no special case), the next block `Q` and its coupling `R`. The residual of the
+//! Ritz pair `(θ, V y)` is `‖R (Eᵀ y)‖`. A restart keeps the best `p` Ritz vectors
+//! (`V ← V Y_p`, `H ← diag θ_p`) and continues from `Q`.
+use faer::linalg::matmul::matmul;
+use faer::reborrow::*;
+use faer::{Accum, Mat, MatMut, MatRef, Par, Side};
+
+use crate::factor::{gemm_tn, spmm, Factorization};
+use crate::SpectrumError;
+
+/// What the iteration did.
+#[derive(Clone, Debug)]
+pub(crate) struct LanczosOut {
+    pub theta: Vec<f64>,
+    /// `n by k` Ritz vectors of `A` (permuted space).
+    pub y: Mat<f64>,
+    pub restarts: usize,
+    pub block_applications: usize,
+    pub converged: bool,
+}
+
+/// A small deterministic generator for start vectors.
+pub(crate) struct Lcg(pub u64);
+impl Lcg {
+    pub(crate) fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+}
+
+pub(crate) struct Operator<'a> {
+    pub factor: &'a Factorization,
+    /// `P M Pᵀ`.
+    pub mass: &'a faer::sparse::SparseColMat<usize, f64>,
+    pub par: Par,
+}
+
+impl Operator<'_> {
+    /// `w = L⁻¹ Mp L⁻ᵀ x`.
+    fn apply(&self, x: MatRef<'_, f64>, mut w: MatMut<'_, f64>) {
+        let mut t = x.to_owned();
+        self.factor.lt_solve(t.as_mut());
+        spmm(self.mass, t.as_ref(), w.rb_mut(), self.par);
+        self.factor.l_solve(w);
+    }
+}
+
+/// Orthogonalizes the columns of `w` against `v` (twice) and returns the coefficients.
+fn orthogonalize(v: MatRef<'_, f64>, mut w: MatMut<'_, f64>, par: Par) -> Mat<f64> {
+    let mut c = gemm_tn(v, w.rb(), par);
+    matmul(w.rb_mut(), Accum::Add, v, c.as_ref(), -1.0, par);
+    let c2 = gemm_tn(v, w.rb(), par);
+    matmul(w.rb_mut(), Accum::Add, v, c2.as_ref(), -1.0, par);
+    c += &c2;
+    c
+}
+
+/// Orthonormalizes the block `w` in place (against `v` already done); returns `R` with
+/// `w_in = Q R`. Columns that have collapsed (rank deficiency, invariant subspace found) are
+/// replaced by random directions orthogonal to `v` and the rest, with a zero row in `R`.
+fn block_qr(v: MatRef<'_, f64>, mut w: MatMut<'_, f64>, scale: f64, rng: &mut Lcg, par: Par) -> Mat<f64> {
+    let b = w.ncols();
+    let n = w.nrows();
+    let mut r = Mat::<f64>::zeros(b, b);
+    // Modified Gram–Schmidt inside the block, twice, with column-wise normalization.
+    for j in 0..b {
+        for _pass in 0..2 {
+            for i in 0..j {
+                let d = (0..n).map(|k| w[(k, i)] * w[(k, j)]).sum::<f64>();
+                for k in 0..n {
+                    let wi = w[(k, i)];
+                    w[(k, j)] -= d * wi;
+                }
+                r[(i, j)] += d;
+            }
+        }
+        let nrm = (0..n).map(|k| w[(k, j)] * w[(k, j)]).sum::<f64>().sqrt();
+        if nrm > 1e-12 * scale.max(f64::MIN_POSITIVE) {
+            r[(j, j)] = nrm;
+            for k in 0..n {
+                w[(k, j)] /= nrm;
+            }
+        } else {
+            // Replace by a random direction orthogonal to v and to the columns before it.
+            for i in 0..b {
+                r[(j, i)] = 0.0;
+            }
+            for k in 0..n {
+                w[(k, j)] = rng.next();
+            }
+            for _ in 0..2 {
+                let mut col = w.rb_mut().subcols_mut(j, 1);
+                let c = gemm_tn(v, col.rb(), par);
+                matmul(col.rb_mut(), Accum::Add, v, c.as_ref(), -1.0, par);
+                for i in 0..j {
+                    let d = (0..n).map(|k| w[(k, i)] * w[(k, j)]).sum::<f64>();
+                    for k in 0..n {
+                        let wi = w[(k, i)];
+                        w[(k, j)] -= d * wi;
+                    }
+                }
+            }
+            let nrm = (0..n).map(|k| w[(k, j)] * w[(k, j)]).sum::<f64>().sqrt();
+            for k in 0..n {
+                w[(k, j)] /= nrm;
+            }
+        }
+    }
+    r
+}
+
+/// Parameters of the iteration.
+pub(crate) struct LanczosParams {
+    pub k: usize,
+    pub block: usize,
+    pub basis: usize,
+    pub tol: f64,
+    pub max_restarts: usize,
+    pub seed: u64,
+}
+
+/// Runs thick-restart block Lanczos; `progress(converged, wanted)` is called after each
+/// Rayleigh–Ritz step.
+pub(crate) fn run(op: &Operator<'_>, p: &LanczosParams, progress: &mut dyn FnMut(usize, usize)) -> Result<LanczosOut, SpectrumError> {
+    let n = op.factor.n();
+    let b = p.block;
+    let m = p.basis;
+    let k = p.k;
+    let par = op.par;
+    let mut rng = Lcg(p.seed);
+    let mut v = Mat::<f64>::zeros(n, m + b);
+    let mut h = Mat::<f64>::zeros(m + b, m + b);
+    for j in 0..b {
+        for i in 0..n {
+            v[(i, j)] = rng.next();
+        }
+    }
+    {
+        let empty = Mat::<f64>::zeros(n, 0);
+        block_qr(empty.as_ref(), v.as_mut().subcols_mut(0, b), 1.0, &mut rng, par);
+    }
+    let mut cur = 0usize; // columns whose images are in H
+    let mut out = LanczosOut { theta: Vec::new(), y: Mat::zeros(0, 0), restarts: 0, block_applications: 0, converged: false };
+    let mut scale = 0.0f64;
+    loop {
+        while cur + b <= m {
+            let x = v.as_ref().subcols(cur, b).to_owned();
+            let mut w = Mat::<f64>::zeros(n, b);
+            op.apply(x.as_ref(), w.as_mut());
+            out.block_applications += 1;
+            let basis = v.as_ref().subcols(0, cur + b);
+            let c = orthogonalize(basis, w.as_mut(), par);
+            for i in 0..cur + b {
+                for j in 0..b {
+                    h[(i, cur + j)] = c[(i, j)];
+                    h[(cur + j, i)] = c[(i, j)];
+                }
+            }
+            // Symmetrize the diagonal block.
+            for i in 0..b {
+                for j in 0..i {
+                    let s = 0.5 * (h[(cur + i, cur + j)] + h[(cur + j, cur + i)]);
+                    h[(cur + i, cur + j)] = s;
+                    h[(cur + j, cur + i)] = s;
+                }
+            }
+            for i in 0..b {
+                scale = scale.max(h[(cur + i, cur + i)].abs());
+            }
+            let r = block_qr(basis, w.as_mut(), scale, &mut rng, par);
+            v.as_mut().subcols_mut(cur + b, b).copy_from(w.as_ref());
+            for i in 0..b {
+                for j in 0..b {
+                    h[(cur + b + i, cur + j)] = r[(i, j)];
+                    h[(cur + j, cur + b + i)] = r[(i, j)];
+                }
+            }
+            cur += b;
+        }
+        // Rayleigh–Ritz on H[0..m, 0..m].
+        let hm = h.as_ref().submatrix(0, 0, m, m).to_owned();
+        let eig = hm.self_adjoint_eigen(Side::Lower).map_err(|e| SpectrumError::NoConvergence(format!("projected eigenproblem: {e:?}")))?;
+        let s = eig.S().column_vector();
+        let u = eig.U();
+        // Descending order of θ.
+        let order: Vec<usize> = (0..m).rev().collect();
+        let r = h.as_ref().submatrix(m, m - b, b, b).to_owned();
+        let mut done = 0;
+        for &i in order.iter().take(k) {
+            let y_last = u.submatrix(m - b, i, b, 1);
+            let mut ry = Mat::<f64>::zeros(b, 1);
+            matmul(ry.as_mut(), Accum::Replace, r.as_ref(), y_last, 1.0, par);
+            let nrm = (0..b).map(|q| ry[(q, 0)] * ry[(q, 0)]).sum::<f64>().sqrt();
+            if nrm <= p.tol * s[i].abs() {
+                done += 1;
+            }
+        }
+        progress(done, k);
+        let converged = done == k;
+        if converged || out.restarts >= p.max_restarts {
+            let mut ysel = Mat::<f64>::zeros(m, k);
+            for (c, &i) in order.iter().take(k).enumerate() {
+                ysel.as_mut().col_mut(c).copy_from(u.col(i));
+            }
+            let mut y = Mat::<f64>::zeros(n, k);
+            matmul(y.as_mut(), Accum::Replace, v.as_ref().subcols(0, m), ysel.as_ref(), 1.0, par);
+            out.theta = order.iter().take(k).map(|&i| s[i]).collect();
+            out.y = y;
+            out.converged = converged;
+            return Ok(out);
+        }
+        // Thick restart: keep the best `keep` Ritz vectors.
+        let keep = ((m + k) / 2).min(m - 2 * b).max(k.min(m - 2 * b));
+        let mut ysel = Mat::<f64>::zeros(m, keep);
+        for (c, &i) in order.iter().take(keep).enumerate() {
+            ysel.as_mut().col_mut(c).copy_from(u.col(i));
+        }
+        let mut vk = Mat::<f64>::zeros(n, keep);
+        matmul(vk.as_mut(), Accum::Replace, v.as_ref().subcols(0, m), ysel.as_ref(), 1.0, par);
+        let q = v.as_ref().subcols(m, b).to_owned();
+        // Coupling of the next block to the kept vectors: R (Eᵀ Y_keep).
+        let mut coup = Mat::<f64>::zeros(b, keep);
+        matmul(coup.as_mut(), Accum::Replace, r.as_ref(), ysel.as_ref().subrows(m - b, b), 1.0, par);
+        v.as_mut().subcols_mut(0, keep).copy_from(vk.as_ref());
+        v.as_mut().subcols_mut(keep, b).copy_from(q.as_ref());
+        h.fill(0.0);
+        for (c, &i) in order.iter().take(keep).enumerate() {
+            h[(c, c)] = s[i];
+        }
+        for i in 0..b {
+            for j in 0..keep {
+                h[(keep + i, j)] = coup[(i, j)];
+                h[(j, keep + i)] = coup[(i, j)];
+            }
+        }
+        cur = keep;
+        out.restarts += 1;
+    }
+}

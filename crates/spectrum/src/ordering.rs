@@ -1,0 +1,69 @@
+//! Fill-reducing ordering by METIS nested dissection (`METIS_NodeND`).
+//!
+//! METIS is the measured best ordering here (CRATES.md: nnz(L) 75M against AMD's 137M on the
+//! 149k-vertex tet cube, numeric factorization 6 s against 25-33 s). No maintained Rust crate
+//! exposes `METIS_NodeND` safely, so this module is the one place with `unsafe`: a single
+//! FFI call on buffers whose sizes are checked right before it.
+use faer::sparse::SparseColMat;
+
+use crate::SpectrumError;
+
+/// `perm[new] = old` for the symmetric matrix `a` (its off-diagonal pattern is the graph).
+pub(crate) fn nested_dissection(a: &SparseColMat<usize, f64>) -> Result<Vec<usize>, SpectrumError> {
+    let n = a.nrows();
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    let s = a.symbolic();
+    let too_big = || SpectrumError::Factorization(format!("the graph of {n} vertices is too large for METIS's 32-bit indices"));
+    let mut xadj: Vec<i32> = Vec::with_capacity(n + 1);
+    let mut adjncy: Vec<i32> = Vec::with_capacity(s.row_idx().len());
+    xadj.push(0);
+    for j in 0..n {
+        for &i in &s.row_idx()[s.col_ptr()[j]..s.col_ptr()[j + 1]] {
+            if i != j {
+                adjncy.push(i32::try_from(i).map_err(|_| too_big())?);
+            }
+        }
+        xadj.push(i32::try_from(adjncy.len()).map_err(|_| too_big())?);
+    }
+    let mut nv = i32::try_from(n).map_err(|_| too_big())?;
+    let mut options = vec![0i32; metis_sys::METIS_NOPTIONS as usize];
+    let mut perm = vec![0i32; n];
+    let mut iperm = vec![0i32; n];
+    // A graph without edges (a diagonal matrix) needs no ordering; METIS also rejects it.
+    if adjncy.is_empty() {
+        return Ok((0..n).collect());
+    }
+    assert_eq!(xadj.len(), n + 1);
+    #[allow(unsafe_code)]
+    // SAFETY: every pointer refers to a live buffer of the size METIS expects: xadj n+1,
+    // adjncy xadj[n], options METIS_NOPTIONS, perm and iperm n; vwgt may be null. METIS
+    // writes only to options (defaults), perm and iperm.
+    let status = unsafe {
+        metis_sys::METIS_SetDefaultOptions(options.as_mut_ptr());
+        options[metis_sys::moptions_et_METIS_OPTION_NUMBERING as usize] = 0;
+        metis_sys::METIS_NodeND(
+            &mut nv,
+            xadj.as_mut_ptr(),
+            adjncy.as_mut_ptr(),
+            std::ptr::null_mut(),
+            options.as_mut_ptr(),
+            perm.as_mut_ptr(),
+            iperm.as_mut_ptr(),
+        )
+    };
+    if status != metis_sys::rstatus_et_METIS_OK {
+        return Err(SpectrumError::Factorization(format!("METIS_NodeND failed with status {status}")));
+    }
+    let out: Vec<usize> = perm.iter().map(|&p| p as usize).collect();
+    // Check it is a permutation before anyone relies on it.
+    let mut seen = vec![false; n];
+    for &p in &out {
+        if p >= n || seen[p] {
+            return Err(SpectrumError::Factorization("METIS returned an invalid permutation".into()));
+        }
+        seen[p] = true;
+    }
+    Ok(out)
+}
