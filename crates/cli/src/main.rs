@@ -10,6 +10,7 @@ use spdeshape_io::{Data, Encoding, Format, ReadOptions, WriteOptions};
 use spdeshape_mesh::{BuildOptions, Policy};
 
 mod info;
+mod spectrum;
 
 #[derive(Parser)]
 #[command(
@@ -56,8 +57,69 @@ enum Command {
         #[arg(long)]
         repair: bool,
     },
+    /// The smallest Laplace-Beltrami eigenpairs K phi = lambda M phi of a triangle or tet mesh.
+    ///
+    /// Writes OUT.tsv (index, eigenvalue, residual) and OUT.npy (#V by k eigenvectors,
+    /// M-orthonormal); with --fields, a mesh file with the eigenvectors as point data
+    /// phi_00, phi_01, ...
+    Spectrum {
+        /// Mesh file.
+        mesh: PathBuf,
+        /// Number of eigenpairs (including lambda_0 = 0).
+        #[arg(short, default_value_t = 50)]
+        k: usize,
+        /// Mass matrix: consistent, lumped, thesis-eq4.5, thesis-eq4.14 (the last two: tets only).
+        #[arg(long, default_value = "consistent")]
+        mass: String,
+        /// Shift (negative); default -0.01 |Omega|^(-2/d).
+        #[arg(long, allow_hyphen_values = true)]
+        sigma: Option<f64>,
+        /// Stiffness scale: 1 is the P1 constant; 0.5 reproduces the thesis's 1/12 (halves every eigenvalue).
+        #[arg(long, default_value_t = 1.0)]
+        stiffness_scale: f64,
+        /// Output stem: OUT.tsv and OUT.npy.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Also write the mesh with the eigenvectors as point data (any mesh format with fields, e.g. .vtu).
+        #[arg(long)]
+        fields: Option<PathBuf>,
+    },
+    /// Benchmarks (not tests): print timings and figures.
+    Bench {
+        #[command(subcommand)]
+        what: BenchCommand,
+    },
     /// List the formats spdeshape reads and writes.
     Formats,
+}
+
+#[derive(Subcommand)]
+enum BenchCommand {
+    /// Spectrum of the Kuhn cube (cells^3 cubes, 6 tets each) and of optional surfaces:
+    /// assembly, ordering, factorization and eigensolve times, peak memory, max residual.
+    Spectrum {
+        /// Cubes per side (52 gives 148,877 vertices and 843,648 tets).
+        #[arg(long, default_value_t = 52)]
+        cells: usize,
+        /// Eigenpairs.
+        #[arg(short, default_value_t = 50)]
+        k: usize,
+        /// Mesh files to run too (e.g. bench-data/pycortex_S1/pia_lh.gii).
+        #[arg(long)]
+        surface: Vec<PathBuf>,
+        /// Skip the cube (run only the given surfaces).
+        #[arg(long)]
+        no_cube: bool,
+        /// Lanczos block size (0 = default).
+        #[arg(long, default_value_t = 0)]
+        block: usize,
+        /// Lanczos basis size (default from k and the block).
+        #[arg(long)]
+        basis: Option<usize>,
+        /// Convergence tolerance of the Lanczos iteration (default 1e-10).
+        #[arg(long)]
+        tol: Option<f64>,
+    },
 }
 
 #[derive(Args)]
@@ -175,6 +237,12 @@ fn run(cli: Cli) -> Result<()> {
                     );
                 }
             }
+        }
+        Command::Spectrum { mesh, k, mass, sigma, stiffness_scale, output, fields } => {
+            spectrum::run(spectrum::SpectrumArgs { input: mesh, k, mass, sigma, stiffness_scale, output, fields, quiet: cli.quiet })?;
+        }
+        Command::Bench { what: BenchCommand::Spectrum { cells, k, surface, no_cube, block, basis, tol } } => {
+            spectrum::bench(cells, k, &surface, no_cube, block, basis, tol)?;
         }
         Command::Formats => {
             println!("{}", FORMATS_TABLE);

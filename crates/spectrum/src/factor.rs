@@ -156,13 +156,13 @@ impl Factorization {
     /// In the permuted space: `x <- L⁻¹ x`.
     pub(crate) fn l_solve(&self, x: MatMut<'_, f64>) {
         let mut mem = self.scratch(x.ncols());
-        self.supernodal().l_solve_with_conj(Conj::No, x, self.par, MemStack::new(&mut mem));
+        self.supernodal().l_solve_with_conj(Conj::No, x, Par::Seq, MemStack::new(&mut mem));
     }
 
     /// In the permuted space: `x <- L⁻ᵀ x`.
     pub(crate) fn lt_solve(&self, x: MatMut<'_, f64>) {
         let mut mem = self.scratch(x.ncols());
-        self.supernodal().l_transpose_solve_with_conj(Conj::No, x, self.par, MemStack::new(&mut mem));
+        self.supernodal().l_transpose_solve_with_conj(Conj::No, x, Par::Seq, MemStack::new(&mut mem));
     }
 
     /// Old-to-new and new-to-old index maps.

@@ -29,6 +29,10 @@ pub(crate) struct LanczosOut {
     pub restarts: usize,
     pub block_applications: usize,
     pub converged: bool,
+    /// Seconds in operator applications, block orthogonalization and in-block QR.
+    pub t_apply: f64,
+    pub t_orth: f64,
+    pub t_qr: f64,
 }
 
 /// A small deterministic generator for start vectors.
@@ -48,13 +52,28 @@ pub(crate) struct Operator<'a> {
 }
 
 impl Operator<'_> {
-    /// `w = L⁻¹ Mp L⁻ᵀ x`.
+    /// `w = L⁻¹ Mp L⁻ᵀ x`. The triangular solves run sequentially inside (faer's
+    /// per-supernode parallelism costs more than it gains here, measured), on column groups
+    /// in parallel, one group per thread.
     fn apply(&self, x: MatRef<'_, f64>, mut w: MatMut<'_, f64>) {
         let mut t = x.to_owned();
-        self.factor.lt_solve(t.as_mut());
+        let groups = rayon::current_num_threads().clamp(1, t.ncols().max(1));
+        for_groups(t.as_mut(), groups, &|m| self.factor.lt_solve(m));
         spmm(self.mass, t.as_ref(), w.rb_mut(), self.par);
-        self.factor.l_solve(w);
+        for_groups(w, groups, &|m| self.factor.l_solve(m));
     }
+}
+
+/// Runs `f` on `groups` column blocks of `x` in parallel.
+fn for_groups(x: MatMut<'_, f64>, groups: usize, f: &(dyn Fn(MatMut<'_, f64>) + Sync)) {
+    let c = x.ncols();
+    if groups <= 1 || c < 2 {
+        f(x);
+        return;
+    }
+    let half = c / 2;
+    let (a, b) = x.split_at_col_mut(half);
+    rayon::join(|| for_groups(a, groups / 2, f), || for_groups(b, groups - groups / 2, f));
 }
 
 /// Orthogonalizes the columns of `w` against `v` (twice) and returns the coefficients.
@@ -152,16 +171,20 @@ pub(crate) fn run(op: &Operator<'_>, p: &LanczosParams, progress: &mut dyn FnMut
         block_qr(empty.as_ref(), v.as_mut().subcols_mut(0, b), 1.0, &mut rng, par);
     }
     let mut cur = 0usize; // columns whose images are in H
-    let mut out = LanczosOut { theta: Vec::new(), y: Mat::zeros(0, 0), restarts: 0, block_applications: 0, converged: false };
+    let mut out = LanczosOut { theta: Vec::new(), y: Mat::zeros(0, 0), restarts: 0, block_applications: 0, converged: false, t_apply: 0.0, t_orth: 0.0, t_qr: 0.0 };
     let mut scale = 0.0f64;
     loop {
         while cur + b <= m {
             let x = v.as_ref().subcols(cur, b).to_owned();
             let mut w = Mat::<f64>::zeros(n, b);
+            let t = std::time::Instant::now();
             op.apply(x.as_ref(), w.as_mut());
+            out.t_apply += t.elapsed().as_secs_f64();
             out.block_applications += 1;
+            let t = std::time::Instant::now();
             let basis = v.as_ref().subcols(0, cur + b);
             let c = orthogonalize(basis, w.as_mut(), par);
+            out.t_orth += t.elapsed().as_secs_f64();
             for i in 0..cur + b {
                 for j in 0..b {
                     h[(i, cur + j)] = c[(i, j)];
@@ -179,7 +202,9 @@ pub(crate) fn run(op: &Operator<'_>, p: &LanczosParams, progress: &mut dyn FnMut
             for i in 0..b {
                 scale = scale.max(h[(cur + i, cur + i)].abs());
             }
+            let t = std::time::Instant::now();
             let r = block_qr(basis, w.as_mut(), scale, &mut rng, par);
+            out.t_qr += t.elapsed().as_secs_f64();
             v.as_mut().subcols_mut(cur + b, b).copy_from(w.as_ref());
             for i in 0..b {
                 for j in 0..b {
@@ -189,17 +214,18 @@ pub(crate) fn run(op: &Operator<'_>, p: &LanczosParams, progress: &mut dyn FnMut
             }
             cur += b;
         }
-        // Rayleigh–Ritz on H[0..m, 0..m].
-        let hm = h.as_ref().submatrix(0, 0, m, m).to_owned();
+        // Rayleigh–Ritz on the current basis H[0..ms, 0..ms] (ms <= m after a restart).
+        let ms = cur;
+        let hm = h.as_ref().submatrix(0, 0, ms, ms).to_owned();
         let eig = hm.self_adjoint_eigen(Side::Lower).map_err(|e| SpectrumError::NoConvergence(format!("projected eigenproblem: {e:?}")))?;
         let s = eig.S().column_vector();
         let u = eig.U();
         // Descending order of θ.
-        let order: Vec<usize> = (0..m).rev().collect();
-        let r = h.as_ref().submatrix(m, m - b, b, b).to_owned();
+        let order: Vec<usize> = (0..ms).rev().collect();
+        let r = h.as_ref().submatrix(ms, ms - b, b, b).to_owned();
         let mut done = 0;
         for &i in order.iter().take(k) {
-            let y_last = u.submatrix(m - b, i, b, 1);
+            let y_last = u.submatrix(ms - b, i, b, 1);
             let mut ry = Mat::<f64>::zeros(b, 1);
             matmul(ry.as_mut(), Accum::Replace, r.as_ref(), y_last, 1.0, par);
             let nrm = (0..b).map(|q| ry[(q, 0)] * ry[(q, 0)]).sum::<f64>().sqrt();
@@ -210,29 +236,31 @@ pub(crate) fn run(op: &Operator<'_>, p: &LanczosParams, progress: &mut dyn FnMut
         progress(done, k);
         let converged = done == k;
         if converged || out.restarts >= p.max_restarts {
-            let mut ysel = Mat::<f64>::zeros(m, k);
+            let mut ysel = Mat::<f64>::zeros(ms, k);
             for (c, &i) in order.iter().take(k).enumerate() {
                 ysel.as_mut().col_mut(c).copy_from(u.col(i));
             }
             let mut y = Mat::<f64>::zeros(n, k);
-            matmul(y.as_mut(), Accum::Replace, v.as_ref().subcols(0, m), ysel.as_ref(), 1.0, par);
+            matmul(y.as_mut(), Accum::Replace, v.as_ref().subcols(0, ms), ysel.as_ref(), 1.0, par);
             out.theta = order.iter().take(k).map(|&i| s[i]).collect();
             out.y = y;
             out.converged = converged;
             return Ok(out);
         }
-        // Thick restart: keep the best `keep` Ritz vectors.
-        let keep = ((m + k) / 2).min(m - 2 * b).max(k.min(m - 2 * b));
-        let mut ysel = Mat::<f64>::zeros(m, keep);
+        // Thick restart: keep the best `keep` Ritz vectors, leaving room for a whole number
+        // of blocks.
+        let target = ((m + k) / 2).min(m - 2 * b);
+        let keep = m - b * (m - target).div_ceil(b);
+        let mut ysel = Mat::<f64>::zeros(ms, keep);
         for (c, &i) in order.iter().take(keep).enumerate() {
             ysel.as_mut().col_mut(c).copy_from(u.col(i));
         }
         let mut vk = Mat::<f64>::zeros(n, keep);
-        matmul(vk.as_mut(), Accum::Replace, v.as_ref().subcols(0, m), ysel.as_ref(), 1.0, par);
-        let q = v.as_ref().subcols(m, b).to_owned();
+        matmul(vk.as_mut(), Accum::Replace, v.as_ref().subcols(0, ms), ysel.as_ref(), 1.0, par);
+        let q = v.as_ref().subcols(ms, b).to_owned();
         // Coupling of the next block to the kept vectors: R (Eᵀ Y_keep).
         let mut coup = Mat::<f64>::zeros(b, keep);
-        matmul(coup.as_mut(), Accum::Replace, r.as_ref(), ysel.as_ref().subrows(m - b, b), 1.0, par);
+        matmul(coup.as_mut(), Accum::Replace, r.as_ref(), ysel.as_ref().subrows(ms - b, b), 1.0, par);
         v.as_mut().subcols_mut(0, keep).copy_from(vk.as_ref());
         v.as_mut().subcols_mut(keep, b).copy_from(q.as_ref());
         h.fill(0.0);

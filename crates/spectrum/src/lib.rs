@@ -121,6 +121,10 @@ pub struct EigenInfo {
     pub eigensolve_seconds: f64,
     /// Thick restarts.
     pub restarts: usize,
+    /// Seconds applying the shift-inverted operator (triangular solves and `M` products).
+    pub apply_seconds: f64,
+    /// Seconds reorthogonalizing.
+    pub orthogonalize_seconds: f64,
     /// Block operator applications.
     pub block_applications: usize,
     /// Single-vector solves done (`block_applications · block` + the final extraction).
@@ -223,6 +227,8 @@ pub fn smallest_eigenpairs(ops: &FemOperators, params: &EigenParams, progress: &
         let lp = lanczos::LanczosParams { k, block, basis, tol: params.tol, max_restarts: params.max_restarts, seed: params.seed };
         let out = lanczos::run(&op, &lp, progress)?;
         info.restarts = out.restarts;
+        info.apply_seconds = out.t_apply;
+        info.orthogonalize_seconds = out.t_orth + out.t_qr;
         info.block_applications = out.block_applications;
         info.solves = out.block_applications * block + k;
         info.converged = out.converged;

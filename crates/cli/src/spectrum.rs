@@ -1,0 +1,179 @@
+//! `spdeshape spectrum` and `spdeshape bench spectrum`.
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{bail, Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use spdeshape_fem::{assemble_tet, assemble_tri, FemOperators, FemParams, MassKind};
+use spdeshape_io::{Data, Encoding, ReadOptions, WriteOptions};
+use spdeshape_mesh::{shapes, Field, Fields};
+use spdeshape_spectrum::{smallest_eigenpairs, EigenInfo, EigenParams, Spectrum};
+
+/// Progress bar on a terminal, nothing when piped or quiet.
+pub fn progress_bar(quiet: bool, len: u64, msg: &str) -> ProgressBar {
+    if quiet || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let pb = ProgressBar::new(len);
+    pb.set_style(ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} {elapsed}").unwrap_or_else(|_| ProgressStyle::default_bar()));
+    pb.set_message(msg.to_string());
+    pb
+}
+
+/// Assembles the operators of a triangle or tet mesh.
+pub fn operators(data: &Data, params: &FemParams) -> Result<FemOperators> {
+    Ok(match data {
+        Data::Tri(m) => assemble_tri(m, params)?,
+        Data::Tet(m) => assemble_tet(m, params)?,
+        other => bail!("the spectrum needs a triangle or tetrahedral mesh, but the file holds a {}", other.kind_name()),
+    })
+}
+
+/// Options of `spdeshape spectrum`.
+pub struct SpectrumArgs {
+    pub input: PathBuf,
+    pub k: usize,
+    pub mass: String,
+    pub sigma: Option<f64>,
+    pub stiffness_scale: f64,
+    pub output: PathBuf,
+    pub fields: Option<PathBuf>,
+    pub quiet: bool,
+}
+
+fn stem(out: &Path) -> PathBuf {
+    match out.extension().and_then(|e| e.to_str()) {
+        Some("tsv") | Some("npy") => out.with_extension(""),
+        _ => out.to_path_buf(),
+    }
+}
+
+pub fn run(a: SpectrumArgs) -> Result<()> {
+    let mass = MassKind::from_name(&a.mass).with_context(|| format!("unknown mass \"{}\"; use consistent, lumped, thesis-eq4.5 or thesis-eq4.14", a.mass))?;
+    let loaded = spdeshape_io::read(&a.input, &ReadOptions::default())?;
+    let ops = operators(&loaded.data, &FemParams { mass, stiffness_scale: a.stiffness_scale, ..Default::default() })
+        .with_context(|| format!("{}", a.input.display()))?;
+    if ops.info.degenerate_elements > 0 && !a.quiet {
+        eprintln!("warning: {} degenerate elements were skipped (first: {:?})", ops.info.degenerate_elements, ops.info.first_degenerate);
+    }
+    let pb = progress_bar(a.quiet, a.k as u64, "eigenpairs");
+    let params = EigenParams { k: a.k, sigma: a.sigma, ..Default::default() };
+    let (spec, info) = smallest_eigenpairs(&ops, &params, &mut |done, _| pb.set_position(done as u64))
+        .with_context(|| format!("{}", a.input.display()))?;
+    pb.finish_and_clear();
+    let base = stem(&a.output);
+    write_spectrum(&base, &spec, &info)?;
+    if let Some(f) = &a.fields {
+        let mut data = loaded.data.clone();
+        let fields = match &mut data {
+            Data::Tri(m) => m.point_fields_mut(),
+            Data::Tet(m) => m.point_fields_mut(),
+            _ => unreachable!("checked by operators()"),
+        };
+        let width = format!("{}", a.k.saturating_sub(1)).len();
+        for j in 0..spec.values.len() {
+            let col: Vec<f64> = (0..spec.vectors.nrows()).map(|i| spec.vectors[(i, j)]).collect();
+            fields.insert(Field::scalar(format!("phi_{j:0width$}"), col))?;
+        }
+        spdeshape_io::write(f, &data, &WriteOptions::default())?;
+    }
+    if !a.quiet {
+        eprintln!(
+            "{} eigenpairs of {} ({} mass): lambda_1 = {:.6e}, max residual {:.1e}, {} zero eigenvalue(s){}",
+            spec.values.len(),
+            a.input.display(),
+            mass.name(),
+            spec.values.get(1).copied().unwrap_or(f64::NAN),
+            info.max_residual,
+            info.zero_eigenvalues,
+            if info.zero_eigenvalues > 1 { " (the mesh has that many connected components)" } else { "" }
+        );
+    }
+    Ok(())
+}
+
+/// Writes `BASE.tsv` (index, eigenvalue, residual) and `BASE.npy` (`#V by k`).
+pub fn write_spectrum(base: &Path, spec: &Spectrum, info: &EigenInfo) -> Result<()> {
+    let k = spec.values.len();
+    let mut table = Fields::new(k, false);
+    table.insert(Field::scalar("index", (0..k).map(|i| i as f64).collect()).integer())?;
+    table.insert(Field::scalar("eigenvalue", spec.values.clone()))?;
+    table.insert(Field::scalar("residual", info.residuals.clone()))?;
+    let tsv = base.with_extension("tsv");
+    spdeshape_io::write(&tsv, &Data::Fields(table), &WriteOptions { format: None, encoding: Encoding::Default })?;
+    let n = spec.vectors.nrows();
+    let mut data = Vec::with_capacity(n * k);
+    for i in 0..n {
+        for j in 0..k {
+            data.push(spec.vectors[(i, j)]);
+        }
+    }
+    let mut vecs = Fields::new(n, true);
+    vecs.insert(if k == 1 { Field::scalar("eigenvectors", data) } else { Field::vector("eigenvectors", k, data) })?;
+    spdeshape_io::write(&base.with_extension("npy"), &Data::Fields(vecs), &WriteOptions::default())?;
+    Ok(())
+}
+
+/// Peak resident memory of this process (Linux `VmHWM`), in MiB.
+pub fn peak_mib() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = s.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb / 1024.0)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn report(name: &str, n: usize, elements: usize, assembly: f64, k: usize, info: &EigenInfo, total: f64, values: &[f64]) {
+    println!("{name}");
+    println!("  vertices            {n}");
+    println!("  elements            {elements}");
+    println!("  eigenpairs          {k} (method {}, block {}, basis {})", info.method, info.block, info.basis);
+    println!("  assembly            {assembly:.3} s");
+    println!("  ordering (METIS)    {:.3} s", info.factor.ordering_seconds);
+    println!("  symbolic            {:.3} s", info.factor.symbolic_seconds);
+    println!("  factorization       {:.3} s   nnz(L) = {}", info.factor.numeric_seconds, info.factor.nnz_l);
+    println!("  eigensolve          {:.3} s   ({} restarts, {} block applications, {} vector solves)", info.eigensolve_seconds, info.restarts, info.block_applications, info.solves);
+    println!("    of which solves   {:.3} s, reorthogonalization {:.3} s", info.apply_seconds, info.orthogonalize_seconds);
+    println!("  total (wall)        {total:.3} s");
+    println!("  max residual        {:.2e}", info.max_residual);
+    println!("  M-orthonormality    {:.2e}", info.orthonormality_error);
+    if let Some(p) = peak_mib() {
+        println!("  peak memory         {p:.0} MiB (process high-water mark so far)");
+    }
+    let shown: Vec<String> = values.iter().take(6).map(|v| format!("{v:.6}")).collect();
+    println!("  first eigenvalues   {}", shown.join(", "));
+}
+
+/// `spdeshape bench spectrum`: the Kuhn cube of `cells^3` cubes and optional surfaces.
+pub fn bench(cells: usize, k: usize, surfaces: &[PathBuf], skip_cube: bool, block: usize, basis: Option<usize>, tol: Option<f64>) -> Result<()> {
+    let mut params = EigenParams { k, block, basis, ..Default::default() };
+    if let Some(t) = tol {
+        params.tol = t;
+    }
+    if !skip_cube {
+        let t = Instant::now();
+        let cube = shapes::kuhn_box([cells; 3], [1.0; 3]);
+        let t_mesh = t.elapsed().as_secs_f64();
+        let t0 = Instant::now();
+        let ops = assemble_tet(&cube, &FemParams::default())?;
+        let assembly = t0.elapsed().as_secs_f64();
+        let (spec, info) = smallest_eigenpairs(&ops, &params, &mut |_, _| {})?;
+        let total = t0.elapsed().as_secs_f64();
+        report(&format!("Kuhn cube {cells}^3 (unit cube; mesh built in {t_mesh:.2} s)"), cube.n_vertices(), cube.n_tets(), assembly, k, &info, total, &spec.values);
+        // The unit cube's Neumann spectrum: pi^2 (p^2 + q^2 + r^2).
+        let pi2 = std::f64::consts::PI.powi(2);
+        println!("  exact               0, {pi2:.6} (x3), {:.6} (x3), {:.6}", 2.0 * pi2, 3.0 * pi2);
+    }
+    for s in surfaces {
+        let loaded = spdeshape_io::read(s, &ReadOptions::default())?;
+        let t0 = Instant::now();
+        let ops = operators(&loaded.data, &FemParams::default())?;
+        let assembly = t0.elapsed().as_secs_f64();
+        let (spec, info) = smallest_eigenpairs(&ops, &params, &mut |_, _| {})?;
+        let total = t0.elapsed().as_secs_f64();
+        let n = loaded.data.vertices().map(|v| v.len()).unwrap_or(0);
+        report(&s.display().to_string(), n, ops.info.n_elements, assembly, k, &info, total, &spec.values);
+    }
+    Ok(())
+}
