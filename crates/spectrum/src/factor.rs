@@ -5,14 +5,16 @@ use std::time::Instant;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::matmul::matmul;
 use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, supernodal::SupernodalLltRef, CholeskySymbolicParams, SymbolicCholesky,
+    factorize_symbolic_cholesky,
+    supernodal::{SupernodalLltRef, SymbolicSupernodalCholesky},
+    CholeskySymbolicParams, SymbolicCholesky,
     SymbolicCholeskyRaw, SymmetricOrdering,
 };
 use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::reborrow::*;
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
-use faer::{Accum, Conj, Mat, MatMut, MatRef, Par, Side};
+use faer::{Accum, Mat, MatMut, MatRef, Par, Side};
 
 use crate::ordering::nested_dissection;
 use crate::SpectrumError;
@@ -42,7 +44,7 @@ pub struct Factorization {
     iperm: Vec<usize>,
     symbolic: SymbolicCholesky<usize>,
     values: Vec<f64>,
-    par: Par,
+    plan: SolvePlan,
     /// Sizes and timings.
     pub info: FactorInfo,
 }
@@ -120,12 +122,16 @@ impl Factorization {
             .map_err(|e| SpectrumError::NotPositiveDefinite(format!("{e:?}")))?;
         let numeric_seconds = t2.elapsed().as_secs_f64();
         let nnz_l = symbolic.len_val();
+        let plan = match symbolic.raw() {
+            SymbolicCholeskyRaw::Supernodal(s) => SolvePlan::new(s),
+            SymbolicCholeskyRaw::Simplicial(_) => SolvePlan::sequential(0),
+        };
         Ok(Factorization {
             perm,
             iperm,
             symbolic,
             values,
-            par,
+            plan,
             info: FactorInfo {
                 n,
                 nnz_a: a.val().len(),
@@ -149,22 +155,44 @@ impl Factorization {
         }
     }
 
-    fn scratch(&self, ncols: usize) -> MemBuffer {
-        MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(ncols, self.par))
+    /// In the permuted space: `x <- L⁻¹ x` (forward substitution).
+    ///
+    /// Each supernode is processed sequentially (faer's internal parallelism costs more than
+    /// it gains on these many small supernodes, measured); the two largest independent
+    /// subtrees of the elimination tree run on two threads instead.
+    pub(crate) fn l_solve(&self, mut x: MatMut<'_, f64>) {
+        let l = self.supernodal();
+        let p = &self.plan;
+        if !p.parallel {
+            forward(&l, &p.all, x);
+            return;
+        }
+        let orig = x.to_owned();
+        let (mut xa, mut xb) = (orig.clone(), orig.clone());
+        rayon::join(|| forward(&l, &p.bins[0], xa.as_mut()), || forward(&l, &p.bins[1], xb.as_mut()));
+        merge(x.rb_mut(), &orig, &xa, &xb, &p.row_owner, p.chain_start);
+        forward(&l, &p.chain, x);
     }
 
-    /// In the permuted space: `x <- L⁻¹ x`.
-    pub(crate) fn l_solve(&self, x: MatMut<'_, f64>) {
-        let mut mem = self.scratch(x.ncols());
-        self.supernodal().l_solve_with_conj(Conj::No, x, Par::Seq, MemStack::new(&mut mem));
+    /// In the permuted space: `x <- L⁻ᵀ x` (backward substitution), parallel as above.
+    pub(crate) fn lt_solve(&self, mut x: MatMut<'_, f64>) {
+        let l = self.supernodal();
+        let p = &self.plan;
+        if !p.parallel {
+            backward(&l, &p.all, x);
+            return;
+        }
+        backward(&l, &p.chain, x.rb_mut());
+        let orig = x.to_owned();
+        let (mut xa, mut xb) = (orig.clone(), orig);
+        rayon::join(|| backward(&l, &p.bins[0], xa.as_mut()), || backward(&l, &p.bins[1], xb.as_mut()));
+        for j in 0..x.ncols() {
+            let (a, b) = (xa.col_as_slice(j), xb.col_as_slice(j));
+            for i in 0..p.chain_start {
+                x[(i, j)] = if p.row_owner[i] == 0 { a[i] } else { b[i] };
+            }
+        }
     }
-
-    /// In the permuted space: `x <- L⁻ᵀ x`.
-    pub(crate) fn lt_solve(&self, x: MatMut<'_, f64>) {
-        let mut mem = self.scratch(x.ncols());
-        self.supernodal().l_transpose_solve_with_conj(Conj::No, x, Par::Seq, MemStack::new(&mut mem));
-    }
-
     /// Old-to-new and new-to-old index maps.
     pub(crate) fn perms(&self) -> (&[usize], &[usize]) {
         (&self.perm, &self.iperm)
@@ -188,6 +216,215 @@ impl Factorization {
             }
         }
         out
+    }
+}
+
+/// Which supernodes each thread solves.
+struct SolvePlan {
+    parallel: bool,
+    /// Every supernode, ascending.
+    all: Vec<usize>,
+    /// Two sets of independent subtrees, ascending.
+    bins: [Vec<usize>; 2],
+    /// The supernodes above the branching point (ancestors of both bins), ascending.
+    chain: Vec<usize>,
+    /// First column of the chain; rows below it belong to one bin.
+    chain_start: usize,
+    /// Bin of each row below `chain_start`.
+    row_owner: Vec<u8>,
+}
+
+impl SolvePlan {
+    fn sequential(ns: usize) -> Self {
+        SolvePlan {
+            parallel: false,
+            all: (0..ns).collect(),
+            bins: [Vec::new(), Vec::new()],
+            chain: Vec::new(),
+            chain_start: 0,
+            row_owner: Vec::new(),
+        }
+    }
+
+    fn new(s: &SymbolicSupernodalCholesky<usize>) -> Self {
+        let ns = s.n_supernodes();
+        let begin = s.supernode_begin();
+        let end = s.supernode_end();
+        let mut plan = Self::sequential(ns);
+        if ns < 64 || rayon::current_num_threads() < 2 {
+            return plan;
+        }
+        // Parent of each supernode: the one holding its first off-diagonal row.
+        let owner_of_col = |c: usize| begin.partition_point(|&b| b <= c) - 1;
+        let mut parent = vec![usize::MAX; ns];
+        let mut weight = vec![0f64; ns];
+        let mut children: Vec<Vec<usize>> = vec![Vec::new(); ns];
+        for k in 0..ns {
+            let pat = s.supernode(k).pattern();
+            let size = end[k] - begin[k];
+            weight[k] = (size * (size + pat.len())) as f64;
+            if let Some(&r) = pat.first() {
+                parent[k] = owner_of_col(r);
+                children[parent[k]].push(k);
+            }
+        }
+        // Subtree weights (children come before their parents).
+        let mut sub = weight.clone();
+        for k in 0..ns {
+            if parent[k] != usize::MAX {
+                let w = sub[k];
+                sub[parent[k]] += w;
+            }
+        }
+        let total: f64 = (0..ns).filter(|&k| parent[k] == usize::MAX).map(|k| sub[k]).sum();
+        // Walk down from a single root through single-child nodes: that chain is shared.
+        let mut chain = Vec::new();
+        let mut tops: Vec<usize> = (0..ns).filter(|&k| parent[k] == usize::MAX).collect();
+        while tops.len() == 1 {
+            let t = tops[0];
+            chain.push(t);
+            tops = children[t].clone();
+        }
+        if tops.len() < 2 {
+            return plan;
+        }
+        // Heaviest subtrees first, each to the lighter bin.
+        tops.sort_by(|a, b| sub[*b].total_cmp(&sub[*a]));
+        let mut bin_of = vec![u8::MAX; ns];
+        let mut load = [0f64; 2];
+        for &t in &tops {
+            let b = usize::from(load[0] > load[1]);
+            load[b] += sub[t];
+            bin_of[t] = b as u8;
+        }
+        if load[0].min(load[1]) < 0.1 * total {
+            return plan; // too unbalanced to gain
+        }
+        chain.sort_unstable();
+        // The chain must be the last supernodes (ancestors come after descendants).
+        if chain.iter().enumerate().any(|(i, &c)| c != ns - chain.len() + i) {
+            return plan;
+        }
+        for k in (0..ns).rev() {
+            if bin_of[k] == u8::MAX && parent[k] != usize::MAX && chain.binary_search(&k).is_err() {
+                bin_of[k] = bin_of[parent[k]];
+            }
+        }
+        let chain_start = chain.first().map(|&c| begin[c]).unwrap_or(s.nrows());
+        let mut row_owner = vec![0u8; chain_start];
+        let mut bins = [Vec::new(), Vec::new()];
+        for k in 0..ns {
+            if bin_of[k] <= 1 {
+                bins[bin_of[k] as usize].push(k);
+                for r in begin[k]..end[k] {
+                    row_owner[r] = bin_of[k];
+                }
+            }
+        }
+        plan.parallel = true;
+        plan.bins = bins;
+        plan.chain = chain;
+        plan.chain_start = chain_start;
+        plan.row_owner = row_owner;
+        plan
+    }
+}
+
+/// Forward substitution over the given supernodes (ascending).
+fn forward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut<'_, f64>) {
+    let r = x.ncols();
+    let maxp = nodes.iter().map(|&k| l.supernode(k).pattern().len()).max().unwrap_or(0);
+    let mut work = Mat::<f64>::zeros(maxp, r);
+    for &k in nodes {
+        let sn = l.supernode(k);
+        let ls = sn.val();
+        let size = ls.ncols();
+        let (top, bot) = ls.split_at_row(size);
+        let start = sn.start();
+        let mut xt = x.rb_mut().subrows_mut(start, size);
+        faer::linalg::triangular_solve::solve_lower_triangular_in_place(top, xt.rb_mut(), Par::Seq);
+        let pat = sn.pattern();
+        if pat.is_empty() {
+            continue;
+        }
+        let mut tmp = work.as_mut().subrows_mut(0, pat.len());
+        matmul(tmp.rb_mut(), Accum::Replace, bot, xt.rb(), 1.0, Par::Seq);
+        for j in 0..r {
+            let t = tmp.rb().col(j);
+            let t = t.try_as_col_major().expect("owned workspace columns are contiguous").as_slice();
+            match x.rb_mut().col_mut(j).try_as_col_major_mut() {
+                Some(xj) => {
+                    let xj = xj.as_slice_mut();
+                    for (&i, &v) in pat.iter().zip(t) {
+                        xj[i] -= v;
+                    }
+                }
+                None => {
+                    for (&i, &v) in pat.iter().zip(t) {
+                        x[(i, j)] -= v;
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Backward substitution over the given supernodes (visited in descending order).
+fn backward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut<'_, f64>) {
+    let r = x.ncols();
+    let maxp = nodes.iter().map(|&k| l.supernode(k).pattern().len()).max().unwrap_or(0);
+    let mut work = Mat::<f64>::zeros(maxp, r);
+    for &k in nodes.iter().rev() {
+        let sn = l.supernode(k);
+        let ls = sn.val();
+        let size = ls.ncols();
+        let (top, bot) = ls.split_at_row(size);
+        let start = sn.start();
+        let pat = sn.pattern();
+        if !pat.is_empty() {
+            let mut tmp = work.as_mut().subrows_mut(0, pat.len());
+            for j in 0..r {
+                let xj = x.rb().col(j);
+                let t = tmp.rb_mut().col_mut(j).try_as_col_major_mut().expect("owned workspace columns are contiguous").as_slice_mut();
+                match xj.try_as_col_major() {
+                    Some(xs) => {
+                        let xs = xs.as_slice();
+                        for (tv, &i) in t.iter_mut().zip(pat) {
+                            *tv = xs[i];
+                        }
+                    }
+                    None => {
+                        for (tv, &i) in t.iter_mut().zip(pat) {
+                            *tv = xj[i];
+                        }
+                    }
+                }
+            }
+            let xt = x.rb_mut().subrows_mut(start, size);
+            matmul(xt, Accum::Add, bot.transpose(), tmp.rb(), -1.0, Par::Seq);
+        }
+        let xt = x.rb_mut().subrows_mut(start, size);
+        faer::linalg::triangular_solve::solve_upper_triangular_in_place(top.transpose(), xt, Par::Seq);
+    }
+}
+
+/// After the parallel forward pass: rows of each bin from its copy, chain rows with both
+/// bins' updates (`xa + xb - x`).
+fn merge(mut x: MatMut<'_, f64>, orig: &Mat<f64>, xa: &Mat<f64>, xb: &Mat<f64>, owner: &[u8], chain_start: usize) {
+    let n = x.nrows();
+    for j in 0..x.ncols() {
+        let (o, a, b) = (orig.col_as_slice(j), xa.col_as_slice(j), xb.col_as_slice(j));
+        for i in 0..n {
+            x[(i, j)] = if i < chain_start {
+                if owner[i] == 0 {
+                    a[i]
+                } else {
+                    b[i]
+                }
+            } else {
+                a[i] + b[i] - o[i]
+            };
+        }
     }
 }
 

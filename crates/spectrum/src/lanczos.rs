@@ -77,9 +77,19 @@ fn for_groups(x: MatMut<'_, f64>, groups: usize, f: &(dyn Fn(MatMut<'_, f64>) + 
 }
 
 /// Orthogonalizes the columns of `w` against `v` (twice) and returns the coefficients.
+///
+/// The second pass is skipped when no column lost more than 30% of its norm in the first
+/// (the Daniel–Gragg–Kaufman–Stewart criterion): then one pass is already orthogonal to
+/// working precision.
 fn orthogonalize(v: MatRef<'_, f64>, mut w: MatMut<'_, f64>, par: Par) -> Mat<f64> {
+    let norms = |w: MatRef<'_, f64>| -> Vec<f64> { (0..w.ncols()).map(|j| w.col(j).norm_l2()).collect() };
+    let before = norms(w.rb());
     let mut c = gemm_tn(v, w.rb(), par);
     matmul(w.rb_mut(), Accum::Add, v, c.as_ref(), -1.0, par);
+    let after = norms(w.rb());
+    if before.iter().zip(&after).all(|(b, a)| *a > 0.7 * b) {
+        return c;
+    }
     let c2 = gemm_tn(v, w.rb(), par);
     matmul(w.rb_mut(), Accum::Add, v, c2.as_ref(), -1.0, par);
     c += &c2;

@@ -141,17 +141,6 @@ pub struct EigenInfo {
     pub converged: bool,
 }
 
-fn matvec(a: &SparseColMat<usize, f64>, x: &[f64], y: &mut [f64]) {
-    let s = a.symbolic();
-    y.iter_mut().for_each(|v| *v = 0.0);
-    for j in 0..a.ncols() {
-        let xj = x[j];
-        for p in s.col_ptr()[j]..s.col_ptr()[j + 1] {
-            y[s.row_idx()[p]] += a.val()[p] * xj;
-        }
-    }
-}
-
 /// `a·M + b·K` on the shared pattern of the two matrices (as `spdeshape-fem` builds them).
 pub(crate) fn combine(m: &SparseColMat<usize, f64>, k: &SparseColMat<usize, f64>, a: f64, b: f64) -> Result<SparseColMat<usize, f64>, SpectrumError> {
     if m.symbolic().col_ptr() != k.symbolic().col_ptr() || m.symbolic().row_idx() != k.symbolic().row_idx() {
@@ -201,7 +190,7 @@ pub fn smallest_eigenpairs(ops: &FemOperators, params: &EigenParams, progress: &
     }
     let t0 = Instant::now();
     let mut info = EigenInfo { sigma, ..Default::default() };
-    let (values, vectors) = if n <= 400 {
+    let (_values, vectors) = if n <= 400 {
         info.method = "dense";
         dense_eigenpairs(kmat, mmat, k)?
     } else {
@@ -245,42 +234,39 @@ pub fn smallest_eigenpairs(ops: &FemOperators, params: &EigenParams, progress: &
         let _ = t0;
         (out.theta.iter().map(|t| sigma + 1.0 / t).collect::<Vec<f64>>(), phi)
     };
-    // Rayleigh quotients, M-normalization, residuals, ascending order.
-    let mut pairs: Vec<(f64, Vec<f64>)> = Vec::with_capacity(k);
-    let (mut kx, mut mx) = (vec![0.0; n], vec![0.0; n]);
-    for (j, _) in values.iter().enumerate() {
-        let mut x: Vec<f64> = (0..n).map(|i| vectors[(i, j)]).collect();
-        matvec(mmat, &x, &mut mx);
-        let xm: f64 = x.iter().zip(&mx).map(|(a, b)| a * b).sum();
+    // Rayleigh quotients, M-normalization, residuals, ascending order (block products).
+    let par = params.par;
+    let mut phi = vectors;
+    let mut mphi = Mat::<f64>::zeros(n, k);
+    factor::spmm(mmat, phi.as_ref(), mphi.as_mut(), par);
+    for j in 0..k {
+        let xm: f64 = phi.col(j).transpose() * mphi.col(j);
         let s = 1.0 / xm.sqrt();
-        x.iter_mut().for_each(|v| *v *= s);
-        matvec(kmat, &x, &mut kx);
-        let lam: f64 = x.iter().zip(&kx).map(|(a, b)| a * b).sum();
-        pairs.push((lam, x));
+        phi.col_mut(j).iter_mut().for_each(|v| *v *= s);
+        mphi.col_mut(j).iter_mut().for_each(|v| *v *= s);
     }
-    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut kphi = Mat::<f64>::zeros(n, k);
+    factor::spmm(kmat, phi.as_ref(), kphi.as_mut(), par);
+    let mut order: Vec<(f64, usize)> = (0..k).map(|j| (phi.col(j).transpose() * kphi.col(j), j)).collect();
+    order.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut out = Mat::<f64>::zeros(n, k);
     let mut vals = Vec::with_capacity(k);
-    for (j, (lam, x)) in pairs.iter().enumerate() {
-        matvec(kmat, x, &mut kx);
-        matvec(mmat, x, &mut mx);
-        let r: f64 = kx.iter().zip(&mx).map(|(a, b)| (a - lam * b).powi(2)).sum::<f64>().sqrt();
-        let nm: f64 = mx.iter().map(|v| v * v).sum::<f64>().sqrt();
+    for (c, &(lam, j)) in order.iter().enumerate() {
+        let r: f64 = (0..n).map(|i| (kphi[(i, j)] - lam * mphi[(i, j)]).powi(2)).sum::<f64>().sqrt();
+        let nm = mphi.col(j).norm_l2();
         info.residuals.push(r / (lam.max(1.0) * nm));
-        vals.push(*lam);
-        for i in 0..n {
-            out[(i, j)] = x[i];
-        }
+        vals.push(lam);
+        out.col_mut(c).copy_from(phi.col(j));
     }
     info.max_residual = info.residuals.iter().copied().fold(0.0, f64::max);
-    // M-orthonormality check (k·k dot products with M).
+    // M-orthonormality: max |ΦᵀMΦ − I|.
+    let mut mout = Mat::<f64>::zeros(n, k);
+    factor::spmm(mmat, out.as_ref(), mout.as_mut(), par);
+    let g = factor::gemm_tn(out.as_ref(), mout.as_ref(), par);
     let mut err: f64 = 0.0;
-    let cols: Vec<Vec<f64>> = (0..k).map(|j| (0..n).map(|i| out[(i, j)]).collect()).collect();
     for i in 0..k {
-        matvec(mmat, &cols[i], &mut mx);
-        for j in i..k {
-            let g: f64 = cols[j].iter().zip(&mx).map(|(a, b)| a * b).sum();
-            err = err.max((g - if i == j { 1.0 } else { 0.0 }).abs());
+        for j in 0..k {
+            err = err.max((g[(i, j)] - if i == j { 1.0 } else { 0.0 }).abs());
         }
     }
     info.orthonormality_error = err;
