@@ -238,10 +238,38 @@ fn run(cli: Cli) -> Result<()> {
                 }
             }
         }
-        Command::Spectrum { mesh, k, mass, sigma, stiffness_scale, output, fields } => {
-            spectrum::run(spectrum::SpectrumArgs { input: mesh, k, mass, sigma, stiffness_scale, output, fields, quiet: cli.quiet })?;
+        Command::Spectrum {
+            mesh,
+            k,
+            mass,
+            sigma,
+            stiffness_scale,
+            output,
+            fields,
+        } => {
+            spectrum::run(spectrum::SpectrumArgs {
+                input: mesh,
+                k,
+                mass,
+                sigma,
+                stiffness_scale,
+                output,
+                fields,
+                quiet: cli.quiet,
+            })?;
         }
-        Command::Bench { what: BenchCommand::Spectrum { cells, k, surface, no_cube, block, basis, tol } } => {
+        Command::Bench {
+            what:
+                BenchCommand::Spectrum {
+                    cells,
+                    k,
+                    surface,
+                    no_cube,
+                    block,
+                    basis,
+                    tol,
+                },
+        } => {
             spectrum::bench(cells, k, &surface, no_cube, block, basis, tol)?;
         }
         Command::Formats => {

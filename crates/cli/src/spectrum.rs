@@ -16,7 +16,10 @@ pub fn progress_bar(quiet: bool, len: u64, msg: &str) -> ProgressBar {
         return ProgressBar::hidden();
     }
     let pb = ProgressBar::new(len);
-    pb.set_style(ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} {elapsed}").unwrap_or_else(|_| ProgressStyle::default_bar()));
+    pb.set_style(
+        ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} {elapsed}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
     pb.set_message(msg.to_string());
     pb
 }
@@ -26,7 +29,10 @@ pub fn operators(data: &Data, params: &FemParams) -> Result<FemOperators> {
     Ok(match data {
         Data::Tri(m) => assemble_tri(m, params)?,
         Data::Tet(m) => assemble_tet(m, params)?,
-        other => bail!("the spectrum needs a triangle or tetrahedral mesh, but the file holds a {}", other.kind_name()),
+        other => bail!(
+            "the spectrum needs a triangle or tetrahedral mesh, but the file holds a {}",
+            other.kind_name()
+        ),
     })
 }
 
@@ -50,17 +56,37 @@ fn stem(out: &Path) -> PathBuf {
 }
 
 pub fn run(a: SpectrumArgs) -> Result<()> {
-    let mass = MassKind::from_name(&a.mass).with_context(|| format!("unknown mass \"{}\"; use consistent, lumped, thesis-eq4.5 or thesis-eq4.14", a.mass))?;
+    let mass = MassKind::from_name(&a.mass).with_context(|| {
+        format!(
+            "unknown mass \"{}\"; use consistent, lumped, thesis-eq4.5 or thesis-eq4.14",
+            a.mass
+        )
+    })?;
     let loaded = spdeshape_io::read(&a.input, &ReadOptions::default())?;
-    let ops = operators(&loaded.data, &FemParams { mass, stiffness_scale: a.stiffness_scale, ..Default::default() })
-        .with_context(|| format!("{}", a.input.display()))?;
+    let ops = operators(
+        &loaded.data,
+        &FemParams {
+            mass,
+            stiffness_scale: a.stiffness_scale,
+            ..Default::default()
+        },
+    )
+    .with_context(|| format!("{}", a.input.display()))?;
     if ops.info.degenerate_elements > 0 && !a.quiet {
-        eprintln!("warning: {} degenerate elements were skipped (first: {:?})", ops.info.degenerate_elements, ops.info.first_degenerate);
+        eprintln!(
+            "warning: {} degenerate elements were skipped (first: {:?})",
+            ops.info.degenerate_elements, ops.info.first_degenerate
+        );
     }
     let pb = progress_bar(a.quiet, a.k as u64, "eigenpairs");
-    let params = EigenParams { k: a.k, sigma: a.sigma, ..Default::default() };
-    let (spec, info) = smallest_eigenpairs(&ops, &params, &mut |done, _| pb.set_position(done as u64))
-        .with_context(|| format!("{}", a.input.display()))?;
+    let params = EigenParams {
+        k: a.k,
+        sigma: a.sigma,
+        ..Default::default()
+    };
+    let (spec, info) =
+        smallest_eigenpairs(&ops, &params, &mut |done, _| pb.set_position(done as u64))
+            .with_context(|| format!("{}", a.input.display()))?;
     pb.finish_and_clear();
     let base = stem(&a.output);
     write_spectrum(&base, &spec, &info)?;
@@ -73,7 +99,9 @@ pub fn run(a: SpectrumArgs) -> Result<()> {
         };
         let width = format!("{}", a.k.saturating_sub(1)).len();
         for j in 0..spec.values.len() {
-            let col: Vec<f64> = (0..spec.vectors.nrows()).map(|i| spec.vectors[(i, j)]).collect();
+            let col: Vec<f64> = (0..spec.vectors.nrows())
+                .map(|i| spec.vectors[(i, j)])
+                .collect();
             fields.insert(Field::scalar(format!("phi_{j:0width$}"), col))?;
         }
         spdeshape_io::write(f, &data, &WriteOptions::default())?;
@@ -101,7 +129,14 @@ pub fn write_spectrum(base: &Path, spec: &Spectrum, info: &EigenInfo) -> Result<
     table.insert(Field::scalar("eigenvalue", spec.values.clone()))?;
     table.insert(Field::scalar("residual", info.residuals.clone()))?;
     let tsv = base.with_extension("tsv");
-    spdeshape_io::write(&tsv, &Data::Fields(table), &WriteOptions { format: None, encoding: Encoding::Default })?;
+    spdeshape_io::write(
+        &tsv,
+        &Data::Fields(table),
+        &WriteOptions {
+            format: None,
+            encoding: Encoding::Default,
+        },
+    )?;
     let n = spec.vectors.nrows();
     let mut data = Vec::with_capacity(n * k);
     for i in 0..n {
@@ -110,8 +145,16 @@ pub fn write_spectrum(base: &Path, spec: &Spectrum, info: &EigenInfo) -> Result<
         }
     }
     let mut vecs = Fields::new(n, true);
-    vecs.insert(if k == 1 { Field::scalar("eigenvectors", data) } else { Field::vector("eigenvectors", k, data) })?;
-    spdeshape_io::write(&base.with_extension("npy"), &Data::Fields(vecs), &WriteOptions::default())?;
+    vecs.insert(if k == 1 {
+        Field::scalar("eigenvectors", data)
+    } else {
+        Field::vector("eigenvectors", k, data)
+    })?;
+    spdeshape_io::write(
+        &base.with_extension("npy"),
+        &Data::Fields(vecs),
+        &WriteOptions::default(),
+    )?;
     Ok(())
 }
 
@@ -124,17 +167,44 @@ pub fn peak_mib() -> Option<f64> {
 }
 
 #[allow(clippy::too_many_arguments)]
-fn report(name: &str, n: usize, elements: usize, assembly: f64, k: usize, info: &EigenInfo, total: f64, values: &[f64]) {
+fn report(
+    name: &str,
+    n: usize,
+    elements: usize,
+    assembly: f64,
+    k: usize,
+    info: &EigenInfo,
+    total: f64,
+    values: &[f64],
+) {
     println!("{name}");
     println!("  vertices            {n}");
     println!("  elements            {elements}");
-    println!("  eigenpairs          {k} (method {}, block {}, basis {})", info.method, info.block, info.basis);
+    println!(
+        "  eigenpairs          {k} (method {}, block {}, basis {})",
+        info.method, info.block, info.basis
+    );
     println!("  assembly            {assembly:.3} s");
-    println!("  ordering (METIS)    {:.3} s", info.factor.ordering_seconds);
-    println!("  symbolic            {:.3} s", info.factor.symbolic_seconds);
-    println!("  factorization       {:.3} s   nnz(L) = {}", info.factor.numeric_seconds, info.factor.nnz_l);
-    println!("  eigensolve          {:.3} s   ({} restarts, {} block applications, {} vector solves)", info.eigensolve_seconds, info.restarts, info.block_applications, info.solves);
-    println!("    of which solves   {:.3} s, reorthogonalization {:.3} s", info.apply_seconds, info.orthogonalize_seconds);
+    println!(
+        "  ordering (METIS)    {:.3} s",
+        info.factor.ordering_seconds
+    );
+    println!(
+        "  symbolic            {:.3} s",
+        info.factor.symbolic_seconds
+    );
+    println!(
+        "  factorization       {:.3} s   nnz(L) = {}",
+        info.factor.numeric_seconds, info.factor.nnz_l
+    );
+    println!(
+        "  eigensolve          {:.3} s   ({} restarts, {} block applications, {} vector solves)",
+        info.eigensolve_seconds, info.restarts, info.block_applications, info.solves
+    );
+    println!(
+        "    of which solves   {:.3} s, reorthogonalization {:.3} s",
+        info.apply_seconds, info.orthogonalize_seconds
+    );
     println!("  total (wall)        {total:.3} s");
     println!("  max residual        {:.2e}", info.max_residual);
     println!("  M-orthonormality    {:.2e}", info.orthonormality_error);
@@ -146,8 +216,21 @@ fn report(name: &str, n: usize, elements: usize, assembly: f64, k: usize, info: 
 }
 
 /// `spdeshape bench spectrum`: the Kuhn cube of `cells^3` cubes and optional surfaces.
-pub fn bench(cells: usize, k: usize, surfaces: &[PathBuf], skip_cube: bool, block: usize, basis: Option<usize>, tol: Option<f64>) -> Result<()> {
-    let mut params = EigenParams { k, block, basis, ..Default::default() };
+pub fn bench(
+    cells: usize,
+    k: usize,
+    surfaces: &[PathBuf],
+    skip_cube: bool,
+    block: usize,
+    basis: Option<usize>,
+    tol: Option<f64>,
+) -> Result<()> {
+    let mut params = EigenParams {
+        k,
+        block,
+        basis,
+        ..Default::default()
+    };
     if let Some(t) = tol {
         params.tol = t;
     }
@@ -160,10 +243,23 @@ pub fn bench(cells: usize, k: usize, surfaces: &[PathBuf], skip_cube: bool, bloc
         let assembly = t0.elapsed().as_secs_f64();
         let (spec, info) = smallest_eigenpairs(&ops, &params, &mut |_, _| {})?;
         let total = t0.elapsed().as_secs_f64();
-        report(&format!("Kuhn cube {cells}^3 (unit cube; mesh built in {t_mesh:.2} s)"), cube.n_vertices(), cube.n_tets(), assembly, k, &info, total, &spec.values);
+        report(
+            &format!("Kuhn cube {cells}^3 (unit cube; mesh built in {t_mesh:.2} s)"),
+            cube.n_vertices(),
+            cube.n_tets(),
+            assembly,
+            k,
+            &info,
+            total,
+            &spec.values,
+        );
         // The unit cube's Neumann spectrum: pi^2 (p^2 + q^2 + r^2).
         let pi2 = std::f64::consts::PI.powi(2);
-        println!("  exact               0, {pi2:.6} (x3), {:.6} (x3), {:.6}", 2.0 * pi2, 3.0 * pi2);
+        println!(
+            "  exact               0, {pi2:.6} (x3), {:.6} (x3), {:.6}",
+            2.0 * pi2,
+            3.0 * pi2
+        );
     }
     for s in surfaces {
         let loaded = spdeshape_io::read(s, &ReadOptions::default())?;
@@ -173,7 +269,16 @@ pub fn bench(cells: usize, k: usize, surfaces: &[PathBuf], skip_cube: bool, bloc
         let (spec, info) = smallest_eigenpairs(&ops, &params, &mut |_, _| {})?;
         let total = t0.elapsed().as_secs_f64();
         let n = loaded.data.vertices().map(|v| v.len()).unwrap_or(0);
-        report(&s.display().to_string(), n, ops.info.n_elements, assembly, k, &info, total, &spec.values);
+        report(
+            &s.display().to_string(),
+            n,
+            ops.info.n_elements,
+            assembly,
+            k,
+            &info,
+            total,
+            &spec.values,
+        );
     }
     Ok(())
 }

@@ -36,9 +36,14 @@ impl MassKind {
     }
     /// Parses a command-line name.
     pub fn from_name(s: &str) -> Option<Self> {
-        [MassKind::Consistent, MassKind::Lumped, MassKind::ThesisEq4_5, MassKind::ThesisEq4_14]
-            .into_iter()
-            .find(|m| m.name() == s)
+        [
+            MassKind::Consistent,
+            MassKind::Lumped,
+            MassKind::ThesisEq4_5,
+            MassKind::ThesisEq4_14,
+        ]
+        .into_iter()
+        .find(|m| m.name() == s)
     }
     /// (diagonal, off-diagonal) entries of the element mass matrix per unit measure.
     fn element(self, dim: usize) -> (f64, f64) {
@@ -110,7 +115,11 @@ fn sub(a: &Point, b: &Point) -> Point {
 }
 #[inline]
 fn cross(a: &Point, b: &Point) -> Point {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 #[inline]
 fn dot(a: &Point, b: &Point) -> f64 {
@@ -137,7 +146,11 @@ pub(crate) fn tet_element(x: [&Point; 4], rel: f64) -> Option<([[f64; 4]; 4], f6
     let g1 = cross(&b, &c).map(|v| v / det);
     let g2 = cross(&c, &a).map(|v| v / det);
     let g3 = cross(&a, &b).map(|v| v / det);
-    let g0 = [-(g1[0] + g2[0] + g3[0]), -(g1[1] + g2[1] + g3[1]), -(g1[2] + g2[2] + g3[2])];
+    let g0 = [
+        -(g1[0] + g2[0] + g3[0]),
+        -(g1[1] + g2[1] + g3[1]),
+        -(g1[2] + g2[2] + g3[2]),
+    ];
     let g = [g0, g1, g2, g3];
     let mut k = [[0.0; 4]; 4];
     for i in 0..4 {
@@ -213,7 +226,10 @@ fn assemble_generic<const N: usize>(
         return Err(FemError::Empty);
     }
     if !(params.stiffness_scale.is_finite() && params.stiffness_scale > 0.0) {
-        return Err(FemError::Parameter(format!("stiffness_scale must be positive, got {}", params.stiffness_scale)));
+        return Err(FemError::Parameter(format!(
+            "stiffness_scale must be positive, got {}",
+            params.stiffness_scale
+        )));
     }
     let dim = N - 1;
     if dim == 2 && matches!(params.mass, MassKind::ThesisEq4_5 | MassKind::ThesisEq4_14) {
@@ -239,7 +255,12 @@ fn assemble_generic<const N: usize>(
         .par_chunks(chunk.max(1))
         .enumerate()
         .map(|(c, els)| {
-            let mut p = Part { k: vec![0.0; nnz], m: vec![0.0; nnz], degenerate: Vec::new(), measure: 0.0 };
+            let mut p = Part {
+                k: vec![0.0; nnz],
+                m: vec![0.0; nnz],
+                degenerate: Vec::new(),
+                measure: 0.0,
+            };
             for (e, el) in els.iter().enumerate() {
                 let x: [&Point; N] = std::array::from_fn(|a| &vertices[el[a] as usize]);
                 let Some((ke, meas)) = element(x, params.degenerate_relative) else {
@@ -299,7 +320,13 @@ fn assemble_generic<const N: usize>(
 /// assert!((ops.info.measure - 0.5).abs() < 1e-15);
 /// ```
 pub fn assemble_tri(mesh: &TriMesh, params: &FemParams) -> Result<FemOperators, FemError> {
-    assemble_generic(mesh.vertices(), mesh.faces(), mesh.vertex_adjacency(), params, tri_element)
+    assemble_generic(
+        mesh.vertices(),
+        mesh.faces(),
+        mesh.vertex_adjacency(),
+        params,
+        tri_element,
+    )
 }
 
 /// Assembles `K` and `M` on a tetrahedral mesh (either orientation of each tet).
@@ -307,7 +334,13 @@ pub fn assemble_tri(mesh: &TriMesh, params: &FemParams) -> Result<FemOperators, 
 /// # Errors
 /// [`FemError::Empty`] without tets; [`FemError::Parameter`] for a bad stiffness scale.
 pub fn assemble_tet(mesh: &TetMesh, params: &FemParams) -> Result<FemOperators, FemError> {
-    assemble_generic(mesh.vertices(), mesh.tets(), mesh.vertex_adjacency(), params, tet_element)
+    assemble_generic(
+        mesh.vertices(),
+        mesh.tets(),
+        mesh.vertex_adjacency(),
+        params,
+        tet_element,
+    )
 }
 
 /// Assembles operators for whichever mesh is given.
@@ -348,4 +381,52 @@ pub fn lumped_laplacian(ops: &FemOperators) -> SparseColMat<usize, f64> {
         *v = if d[i] > 0.0 { *v / d[i] } else { 0.0 };
     }
     out
+}
+
+/// The operators restricted to a vertex subset (rows and columns `keep`, in that order):
+/// with `keep` the interior vertices this gives the Dirichlet (zero boundary value)
+/// eigenproblem `K_II φ = λ M_II φ`.
+///
+/// # Errors
+/// [`FemError::Parameter`] for an out-of-range or repeated vertex.
+pub fn restrict(ops: &FemOperators, keep: &[usize]) -> Result<FemOperators, FemError> {
+    let n = ops.stiffness.nrows();
+    let mut pos = vec![usize::MAX; n];
+    for (p, &v) in keep.iter().enumerate() {
+        if v >= n || pos[v] != usize::MAX {
+            return Err(FemError::Parameter(format!(
+                "vertex {v} is out of range or repeated in the subset"
+            )));
+        }
+        pos[v] = p;
+    }
+    let sub = |a: &SparseColMat<usize, f64>| {
+        let s = a.symbolic();
+        let mut col_ptr = vec![0usize];
+        let mut rows = Vec::new();
+        let mut vals = Vec::new();
+        for &j in keep {
+            let mut col: Vec<(usize, f64)> = (s.col_ptr()[j]..s.col_ptr()[j + 1])
+                .filter(|&p| pos[s.row_idx()[p]] != usize::MAX)
+                .map(|p| (pos[s.row_idx()[p]], a.val()[p]))
+                .collect();
+            col.sort_unstable_by_key(|e| e.0);
+            for (r, v) in col {
+                rows.push(r);
+                vals.push(v);
+            }
+            col_ptr.push(rows.len());
+        }
+        let m = keep.len();
+        SparseColMat::new(
+            SymbolicSparseColMat::new_checked(m, m, col_ptr, None, rows),
+            vals,
+        )
+    };
+    Ok(FemOperators {
+        stiffness: sub(&ops.stiffness),
+        mass: sub(&ops.mass),
+        mass_kind: ops.mass_kind,
+        info: ops.info.clone(),
+    })
 }

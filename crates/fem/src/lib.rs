@@ -24,7 +24,8 @@
 mod assemble;
 
 pub use assemble::{
-    assemble, assemble_tet, assemble_tri, lumped_laplacian, FemInfo, FemOperators, FemParams, MassKind, MeshRef,
+    assemble, assemble_tet, assemble_tri, lumped_laplacian, restrict, FemInfo, FemOperators,
+    FemParams, MassKind, MeshRef,
 };
 
 /// Why operators could not be built.

@@ -29,7 +29,10 @@ fn dense(a: &SparseColMat<usize, f64>) -> Vec<Vec<f64>> {
 struct Lcg(u64);
 impl Lcg {
     fn f(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (self.0 >> 11) as f64 / (1u64 << 53) as f64
     }
 }
@@ -43,7 +46,11 @@ fn jittered_box() -> TetMesh {
         .iter()
         .map(|p| {
             let interior = p.iter().all(|&x| x > 1e-9 && x < 1.0 - 1e-9);
-            if interior { p.map(|x| x + 0.05 * (rng.f() - 0.5)) } else { *p }
+            if interior {
+                p.map(|x| x + 0.05 * (rng.f() - 0.5))
+            } else {
+                *p
+            }
         })
         .collect();
     TetMesh::new(v, b.tets().to_vec()).unwrap()
@@ -66,7 +73,9 @@ fn symmetric_rows_sum_to_zero_positive_diagonal() {
     }
     let tri = assemble_tri(&shapes::icosphere(2, 1.0), &FemParams::default()).unwrap();
     let ones = vec![1.0; tri.stiffness.nrows()];
-    assert!(matvec(&tri.stiffness, &ones).iter().all(|x| x.abs() < 1e-13));
+    assert!(matvec(&tri.stiffness, &ones)
+        .iter()
+        .all(|x| x.abs() < 1e-13));
 }
 
 #[test]
@@ -74,7 +83,11 @@ fn patch_test_affine_functions_are_harmonic() {
     // (K f)_i = 0 at interior vertices for every affine f (SPEC §1.4 test a).
     let m = jittered_box();
     let ops = assemble_tet(&m, &FemParams::default()).unwrap();
-    let f: Vec<f64> = m.vertices().iter().map(|p| 0.3 + 2.0 * p[0] - 1.5 * p[1] + 0.7 * p[2]).collect();
+    let f: Vec<f64> = m
+        .vertices()
+        .iter()
+        .map(|p| 0.3 + 2.0 * p[0] - 1.5 * p[1] + 0.7 * p[2])
+        .collect();
     let kf = matvec(&ops.stiffness, &f);
     let boundary = m.topology().boundary.vertices;
     for (i, v) in kf.iter().enumerate() {
@@ -84,7 +97,11 @@ fn patch_test_affine_functions_are_harmonic() {
     }
     let d = shapes::disk(6, 1.0);
     let ops = assemble_tri(&d, &FemParams::default()).unwrap();
-    let f: Vec<f64> = d.vertices().iter().map(|p| 1.0 - p[0] + 3.0 * p[1]).collect();
+    let f: Vec<f64> = d
+        .vertices()
+        .iter()
+        .map(|p| 1.0 - p[0] + 3.0 * p[1])
+        .collect();
     let kf = matvec(&ops.stiffness, &f);
     let border: Vec<u32> = d.topology().boundary_loops.concat();
     for (i, v) in kf.iter().enumerate() {
@@ -99,18 +116,48 @@ fn total_mass_of_each_variant() {
     // SPEC §1.4 test b and the documented totals of the thesis variants.
     let m = jittered_box();
     let vol = m.total_volume();
-    for (kind, factor) in [(MassKind::Consistent, 1.0), (MassKind::Lumped, 1.0), (MassKind::ThesisEq4_5, 1.6), (MassKind::ThesisEq4_14, 19.0 / 70.0)] {
-        let ops = assemble_tet(&m, &FemParams { mass: kind, ..Default::default() }).unwrap();
+    for (kind, factor) in [
+        (MassKind::Consistent, 1.0),
+        (MassKind::Lumped, 1.0),
+        (MassKind::ThesisEq4_5, 1.6),
+        (MassKind::ThesisEq4_14, 19.0 / 70.0),
+    ] {
+        let ops = assemble_tet(
+            &m,
+            &FemParams {
+                mass: kind,
+                ..Default::default()
+            },
+        )
+        .unwrap();
         let total: f64 = ops.mass.val().iter().sum();
-        assert!((total - factor * vol).abs() < 1e-13, "{kind:?}: {total} vs {}", factor * vol);
+        assert!(
+            (total - factor * vol).abs() < 1e-13,
+            "{kind:?}: {total} vs {}",
+            factor * vol
+        );
     }
     let s = shapes::icosphere(2, 1.0);
     for kind in [MassKind::Consistent, MassKind::Lumped] {
-        let ops = assemble_tri(&s, &FemParams { mass: kind, ..Default::default() }).unwrap();
+        let ops = assemble_tri(
+            &s,
+            &FemParams {
+                mass: kind,
+                ..Default::default()
+            },
+        )
+        .unwrap();
         let total: f64 = ops.mass.val().iter().sum();
         assert!((total - s.total_area()).abs() < 1e-12);
     }
-    let e = assemble_tri(&s, &FemParams { mass: MassKind::ThesisEq4_14, ..Default::default() }).unwrap_err();
+    let e = assemble_tri(
+        &s,
+        &FemParams {
+            mass: MassKind::ThesisEq4_14,
+            ..Default::default()
+        },
+    )
+    .unwrap_err();
     assert!(matches!(e, FemError::TetOnlyMass("thesis-eq4.14")));
 }
 
@@ -139,7 +186,11 @@ fn tet_stiffness_is_the_cotangent_of_the_opposite_dihedral_angle() {
                 let cos = dot(pi, pj) / (dot(pi, pi) * dot(pj, pj)).sqrt();
                 let theta = cos.clamp(-1.0, 1.0).acos();
                 let want = -dot(e, e).sqrt() / (6.0 * theta.tan());
-                assert!((k[i][j] - want).abs() < 1e-9 * want.abs().max(1.0), "{} vs {want}", k[i][j]);
+                assert!(
+                    (k[i][j] - want).abs() < 1e-9 * want.abs().max(1.0),
+                    "{} vs {want}",
+                    k[i][j]
+                );
             }
         }
     }
@@ -163,18 +214,30 @@ fn triangle_cotangent_equals_gradient_inner_product() {
         // Gradients of barycentric coordinates in the plane: ∇λ_i = n × e_i / (2A).
         let n = {
             let (a, b) = (sub(v[1], v[0]), sub(v[2], v[0]));
-            [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+            [
+                a[1] * b[2] - a[2] * b[1],
+                a[2] * b[0] - a[0] * b[2],
+                a[0] * b[1] - a[1] * b[0],
+            ]
         };
         let twice = dot(n, n).sqrt();
         let g = |i: usize| {
             let e = sub(v[(i + 2) % 3], v[(i + 1) % 3]); // edge opposite i
-            let c = [n[1] * e[2] - n[2] * e[1], n[2] * e[0] - n[0] * e[2], n[0] * e[1] - n[1] * e[0]];
+            let c = [
+                n[1] * e[2] - n[2] * e[1],
+                n[2] * e[0] - n[0] * e[2],
+                n[0] * e[1] - n[1] * e[0],
+            ];
             c.map(|x| x / (twice * twice))
         };
         for i in 0..3 {
             for j in 0..3 {
                 let want = 0.5 * twice * dot(g(i), g(j));
-                assert!((k[i][j] - want).abs() < 1e-10 * want.abs().max(1.0), "({i},{j}) {} vs {want}", k[i][j]);
+                assert!(
+                    (k[i][j] - want).abs() < 1e-10 * want.abs().max(1.0),
+                    "({i},{j}) {} vs {want}",
+                    k[i][j]
+                );
             }
         }
     }
@@ -185,8 +248,15 @@ fn scaling_laws() {
     // K -> beta^(d-2) K, M -> beta^d M.
     let m = jittered_box();
     let beta = 2.5;
-    let scaled = TetMesh::new(m.vertices().iter().map(|p| p.map(|x| beta * x)).collect(), m.tets().to_vec()).unwrap();
-    let (a, b) = (assemble_tet(&m, &FemParams::default()).unwrap(), assemble_tet(&scaled, &FemParams::default()).unwrap());
+    let scaled = TetMesh::new(
+        m.vertices().iter().map(|p| p.map(|x| beta * x)).collect(),
+        m.tets().to_vec(),
+    )
+    .unwrap();
+    let (a, b) = (
+        assemble_tet(&m, &FemParams::default()).unwrap(),
+        assemble_tet(&scaled, &FemParams::default()).unwrap(),
+    );
     for (x, y) in a.stiffness.val().iter().zip(b.stiffness.val()) {
         assert!((x * beta - y).abs() < 1e-12 * y.abs().max(1.0));
     }
@@ -194,10 +264,20 @@ fn scaling_laws() {
         assert!((x * beta.powi(3) - y).abs() < 1e-12 * y.abs().max(1e-3));
     }
     let s = shapes::icosphere(2, 1.0);
-    let s2 = TriMesh::new(s.vertices().iter().map(|p| p.map(|x| beta * x)).collect(), s.faces().to_vec()).unwrap();
-    let (a, b) = (assemble_tri(&s, &FemParams::default()).unwrap(), assemble_tri(&s2, &FemParams::default()).unwrap());
+    let s2 = TriMesh::new(
+        s.vertices().iter().map(|p| p.map(|x| beta * x)).collect(),
+        s.faces().to_vec(),
+    )
+    .unwrap();
+    let (a, b) = (
+        assemble_tri(&s, &FemParams::default()).unwrap(),
+        assemble_tri(&s2, &FemParams::default()).unwrap(),
+    );
     for (x, y) in a.stiffness.val().iter().zip(b.stiffness.val()) {
-        assert!((x - y).abs() < 1e-12 * y.abs().max(1.0), "surface stiffness is scale invariant");
+        assert!(
+            (x - y).abs() < 1e-12 * y.abs().max(1.0),
+            "surface stiffness is scale invariant"
+        );
     }
 }
 
@@ -205,7 +285,15 @@ fn scaling_laws() {
 fn thesis_stiffness_scale_and_lumped_operator() {
     let m = jittered_box();
     let a = assemble_tet(&m, &FemParams::default()).unwrap();
-    let half = assemble_tet(&m, &FemParams { stiffness_scale: 0.5, mass: MassKind::Lumped, ..Default::default() }).unwrap();
+    let half = assemble_tet(
+        &m,
+        &FemParams {
+            stiffness_scale: 0.5,
+            mass: MassKind::Lumped,
+            ..Default::default()
+        },
+    )
+    .unwrap();
     for (x, y) in a.stiffness.val().iter().zip(half.stiffness.val()) {
         assert_eq!(0.5 * x, *y);
     }
@@ -219,7 +307,13 @@ fn thesis_stiffness_scale_and_lumped_operator() {
 
 #[test]
 fn degenerate_elements_are_counted_not_hidden() {
-    let v = vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 1.0, 0.0]];
+    let v = vec![
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [1.0, 1.0, 0.0],
+    ];
     // Tet 1 is flat (all four corners in z = 0).
     let m = TetMesh::new(v, vec![[0, 1, 2, 3], [0, 1, 2, 4]]).unwrap();
     let ops = assemble_tet(&m, &FemParams::default()).unwrap();

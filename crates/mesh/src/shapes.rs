@@ -65,9 +65,13 @@ pub fn ball(n: usize, r: f64) -> TetMesh {
             }
         })
         .collect();
-    TetMesh::with_options(v, cube.tets().to_vec(), &BuildOptions::with_policy(Policy::Repair))
-        .expect("the mapped cube is valid")
-        .0
+    TetMesh::with_options(
+        v,
+        cube.tets().to_vec(),
+        &BuildOptions::with_policy(Policy::Repair),
+    )
+    .expect("the mapped cube is valid")
+    .0
 }
 
 /// An icosphere of radius `r`: the icosahedron with each triangle split into 4, `level`
@@ -75,15 +79,40 @@ pub fn ball(n: usize, r: f64) -> TetMesh {
 pub fn icosphere(level: usize, r: f64) -> TriMesh {
     let t = (1.0 + 5f64.sqrt()) / 2.0;
     let mut v: Vec<Point> = vec![
-        [-1.0, t, 0.0], [1.0, t, 0.0], [-1.0, -t, 0.0], [1.0, -t, 0.0],
-        [0.0, -1.0, t], [0.0, 1.0, t], [0.0, -1.0, -t], [0.0, 1.0, -t],
-        [t, 0.0, -1.0], [t, 0.0, 1.0], [-t, 0.0, -1.0], [-t, 0.0, 1.0],
+        [-1.0, t, 0.0],
+        [1.0, t, 0.0],
+        [-1.0, -t, 0.0],
+        [1.0, -t, 0.0],
+        [0.0, -1.0, t],
+        [0.0, 1.0, t],
+        [0.0, -1.0, -t],
+        [0.0, 1.0, -t],
+        [t, 0.0, -1.0],
+        [t, 0.0, 1.0],
+        [-t, 0.0, -1.0],
+        [-t, 0.0, 1.0],
     ];
     let mut f: Vec<[u32; 3]> = vec![
-        [0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11],
-        [1, 5, 9], [5, 11, 4], [11, 10, 2], [10, 7, 6], [7, 1, 8],
-        [3, 9, 4], [3, 4, 2], [3, 2, 6], [3, 6, 8], [3, 8, 9],
-        [4, 9, 5], [2, 4, 11], [6, 2, 10], [8, 6, 7], [9, 8, 1],
+        [0, 11, 5],
+        [0, 5, 1],
+        [0, 1, 7],
+        [0, 7, 10],
+        [0, 10, 11],
+        [1, 5, 9],
+        [5, 11, 4],
+        [11, 10, 2],
+        [10, 7, 6],
+        [7, 1, 8],
+        [3, 9, 4],
+        [3, 4, 2],
+        [3, 2, 6],
+        [3, 6, 8],
+        [3, 8, 9],
+        [4, 9, 5],
+        [2, 4, 11],
+        [6, 2, 10],
+        [8, 6, 7],
+        [9, 8, 1],
     ];
     let norm = |p: Point| {
         let l = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
@@ -99,7 +128,11 @@ pub fn icosphere(level: usize, r: f64) -> TriMesh {
             let key = (a.min(b), a.max(b));
             *mid.entry(key).or_insert_with(|| {
                 let (p, q) = (v[a as usize], v[b as usize]);
-                v.push(norm([(p[0] + q[0]) / 2.0, (p[1] + q[1]) / 2.0, (p[2] + q[2]) / 2.0]));
+                v.push(norm([
+                    (p[0] + q[0]) / 2.0,
+                    (p[1] + q[1]) / 2.0,
+                    (p[2] + q[2]) / 2.0,
+                ]));
                 (v.len() - 1) as u32
             })
         };
@@ -125,7 +158,11 @@ pub fn rectangle(n: [usize; 2], size: [f64; 2]) -> TriMesh {
     let mut v = Vec::new();
     for j in 0..=ny {
         for i in 0..=nx {
-            v.push([size[0] * i as f64 / nx as f64, size[1] * j as f64 / ny as f64, 0.0]);
+            v.push([
+                size[0] * i as f64 / nx as f64,
+                size[1] * j as f64 / ny as f64,
+                0.0,
+            ]);
         }
     }
     let mut f = Vec::new();

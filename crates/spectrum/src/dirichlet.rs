@@ -24,20 +24,30 @@ impl DirichletSolver {
     /// [`SpectrumError::Shape`] for out-of-range or repeated vertices, or no interior left;
     /// [`SpectrumError::NotPositiveDefinite`] when some connected component has no fixed
     /// vertex (its `K_II` block is singular).
-    pub fn new(stiffness: &SparseColMat<usize, f64>, boundary: &[usize], par: Par) -> Result<Self, SpectrumError> {
+    pub fn new(
+        stiffness: &SparseColMat<usize, f64>,
+        boundary: &[usize],
+        par: Par,
+    ) -> Result<Self, SpectrumError> {
         let n = stiffness.nrows();
         let mut pos = vec![0usize; n];
         for &b in boundary {
             if b >= n {
-                return Err(SpectrumError::Shape(format!("fixed vertex {b} is out of range (the mesh has {n} vertices)")));
+                return Err(SpectrumError::Shape(format!(
+                    "fixed vertex {b} is out of range (the mesh has {n} vertices)"
+                )));
             }
             if pos[b] == usize::MAX {
-                return Err(SpectrumError::Shape(format!("fixed vertex {b} is listed twice")));
+                return Err(SpectrumError::Shape(format!(
+                    "fixed vertex {b} is listed twice"
+                )));
             }
             pos[b] = usize::MAX;
         }
         if boundary.is_empty() {
-            return Err(SpectrumError::Shape("no fixed vertices: the Dirichlet problem needs at least one".into()));
+            return Err(SpectrumError::Shape(
+                "no fixed vertices: the Dirichlet problem needs at least one".into(),
+            ));
         }
         let mut interior = Vec::with_capacity(n - boundary.len());
         for (v, p) in pos.iter_mut().enumerate() {
@@ -47,7 +57,9 @@ impl DirichletSolver {
             }
         }
         if interior.is_empty() {
-            return Err(SpectrumError::Shape("every vertex is fixed: nothing to solve".into()));
+            return Err(SpectrumError::Shape(
+                "every vertex is fixed: nothing to solve".into(),
+            ));
         }
         // K_II as its own CSC matrix.
         let s = stiffness.symbolic();
@@ -65,9 +77,19 @@ impl DirichletSolver {
             col_ptr.push(rows.len());
         }
         let ni = interior.len();
-        let kii = SparseColMat::new(SymbolicSparseColMat::new_checked(ni, ni, col_ptr, None, rows), vals);
+        let kii = SparseColMat::new(
+            SymbolicSparseColMat::new_checked(ni, ni, col_ptr, None, rows),
+            vals,
+        );
         let factor = Factorization::new(&kii, par)?;
-        Ok(DirichletSolver { n, boundary: boundary.to_vec(), pos, interior, kmat: stiffness.clone(), factor })
+        Ok(DirichletSolver {
+            n,
+            boundary: boundary.to_vec(),
+            pos,
+            interior,
+            kmat: stiffness.clone(),
+            factor,
+        })
     }
 
     /// The fixed vertices, in the order their values are expected.
@@ -80,7 +102,10 @@ impl DirichletSolver {
     pub fn solve_many(&self, values: MatRef<'_, f64>) -> Result<Mat<f64>, SpectrumError> {
         let nb = self.boundary.len();
         if values.nrows() != nb {
-            return Err(SpectrumError::Shape(format!("{} boundary values given for {nb} fixed vertices", values.nrows())));
+            return Err(SpectrumError::Shape(format!(
+                "{} boundary values given for {nb} fixed vertices",
+                values.nrows()
+            )));
         }
         let r = values.ncols();
         let ni = self.interior.len();
@@ -137,18 +162,32 @@ impl ShiftedSolver {
     ///
     /// # Errors
     /// [`SpectrumError::Parameter`] for other coefficients; factorization errors.
-    pub fn new(mass: &SparseColMat<usize, f64>, stiffness: &SparseColMat<usize, f64>, a: f64, b: f64, par: Par) -> Result<Self, SpectrumError> {
+    pub fn new(
+        mass: &SparseColMat<usize, f64>,
+        stiffness: &SparseColMat<usize, f64>,
+        a: f64,
+        b: f64,
+        par: Par,
+    ) -> Result<Self, SpectrumError> {
         if !(a > 0.0 && b >= 0.0 && a.is_finite() && b.is_finite()) {
-            return Err(SpectrumError::Parameter(format!("need a > 0 and b >= 0 for a·M + b·K, got a = {a}, b = {b}")));
+            return Err(SpectrumError::Parameter(format!(
+                "need a > 0 and b >= 0 for a·M + b·K, got a = {a}, b = {b}"
+            )));
         }
         let mat = combine(mass, stiffness, a, b)?;
-        Ok(ShiftedSolver { factor: Factorization::new(&mat, par)? })
+        Ok(ShiftedSolver {
+            factor: Factorization::new(&mat, par)?,
+        })
     }
 
     /// Solves for every column of `rhs` (`#V by r`).
     pub fn solve_many(&self, rhs: MatRef<'_, f64>) -> Result<Mat<f64>, SpectrumError> {
         if rhs.nrows() != self.factor.n() {
-            return Err(SpectrumError::Shape(format!("right-hand side has {} rows, the matrix {}", rhs.nrows(), self.factor.n())));
+            return Err(SpectrumError::Shape(format!(
+                "right-hand side has {} rows, the matrix {}",
+                rhs.nrows(),
+                self.factor.n()
+            )));
         }
         Ok(self.factor.solve(rhs))
     }

@@ -3,15 +3,14 @@
 use std::time::Instant;
 
 use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::linalg::matmul::matmul;
+use faer::reborrow::*;
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky,
     supernodal::{SupernodalLltRef, SymbolicSupernodalCholesky},
-    CholeskySymbolicParams, SymbolicCholesky,
-    SymbolicCholeskyRaw, SymmetricOrdering,
+    CholeskySymbolicParams, SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
 };
-use faer::linalg::cholesky::llt::factor::LltRegularization;
-use faer::reborrow::*;
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use faer::{Accum, Mat, MatMut, MatRef, Par, Side};
@@ -50,7 +49,11 @@ pub struct Factorization {
 }
 
 /// `P A Pᵀ` (both triangles), given `perm[new] = old` and `iperm[old] = new`.
-pub(crate) fn permute(a: &SparseColMat<usize, f64>, perm: &[usize], iperm: &[usize]) -> SparseColMat<usize, f64> {
+pub(crate) fn permute(
+    a: &SparseColMat<usize, f64>,
+    perm: &[usize],
+    iperm: &[usize],
+) -> SparseColMat<usize, f64> {
     let n = a.nrows();
     let s = a.symbolic();
     let (cp, ri, v) = (s.col_ptr(), s.row_idx(), a.val());
@@ -103,12 +106,19 @@ impl Factorization {
         let symbolic_seconds = t1.elapsed().as_secs_f64();
         let t2 = Instant::now();
         let mut values = Vec::new();
-        values
-            .try_reserve_exact(symbolic.len_val())
-            .map_err(|_| SpectrumError::Factorization(format!("cannot allocate {} factor entries", symbolic.len_val())))?;
+        values.try_reserve_exact(symbolic.len_val()).map_err(|_| {
+            SpectrumError::Factorization(format!(
+                "cannot allocate {} factor entries",
+                symbolic.len_val()
+            ))
+        })?;
         values.resize(symbolic.len_val(), 0.0);
-        let mut mem = MemBuffer::try_new(symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()))
-            .map_err(|_| SpectrumError::Factorization("cannot allocate the factorization workspace".into()))?;
+        let mut mem = MemBuffer::try_new(
+            symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()),
+        )
+        .map_err(|_| {
+            SpectrumError::Factorization("cannot allocate the factorization workspace".into())
+        })?;
         symbolic
             .factorize_numeric_llt(
                 &mut values,
@@ -151,7 +161,9 @@ impl Factorization {
     fn supernodal(&self) -> SupernodalLltRef<'_, usize, f64> {
         match self.symbolic.raw() {
             SymbolicCholeskyRaw::Supernodal(s) => SupernodalLltRef::new(s, &self.values),
-            SymbolicCholeskyRaw::Simplicial(_) => unreachable!("supernodal factorization is forced"),
+            SymbolicCholeskyRaw::Simplicial(_) => {
+                unreachable!("supernodal factorization is forced")
+            }
         }
     }
 
@@ -169,7 +181,10 @@ impl Factorization {
         }
         let orig = x.to_owned();
         let (mut xa, mut xb) = (orig.clone(), orig.clone());
-        rayon::join(|| forward(&l, &p.bins[0], xa.as_mut()), || forward(&l, &p.bins[1], xb.as_mut()));
+        rayon::join(
+            || forward(&l, &p.bins[0], xa.as_mut()),
+            || forward(&l, &p.bins[1], xb.as_mut()),
+        );
         merge(x.rb_mut(), &orig, &xa, &xb, &p.row_owner, p.chain_start);
         forward(&l, &p.chain, x);
     }
@@ -185,7 +200,10 @@ impl Factorization {
         backward(&l, &p.chain, x.rb_mut());
         let orig = x.to_owned();
         let (mut xa, mut xb) = (orig.clone(), orig);
-        rayon::join(|| backward(&l, &p.bins[0], xa.as_mut()), || backward(&l, &p.bins[1], xb.as_mut()));
+        rayon::join(
+            || backward(&l, &p.bins[0], xa.as_mut()),
+            || backward(&l, &p.bins[1], xb.as_mut()),
+        );
         for j in 0..x.ncols() {
             let (a, b) = (xa.col_as_slice(j), xb.col_as_slice(j));
             for i in 0..p.chain_start {
@@ -276,7 +294,10 @@ impl SolvePlan {
                 sub[parent[k]] += w;
             }
         }
-        let total: f64 = (0..ns).filter(|&k| parent[k] == usize::MAX).map(|k| sub[k]).sum();
+        let total: f64 = (0..ns)
+            .filter(|&k| parent[k] == usize::MAX)
+            .map(|k| sub[k])
+            .sum();
         // Walk down from a single root through single-child nodes: that chain is shared.
         let mut chain = Vec::new();
         let mut tops: Vec<usize> = (0..ns).filter(|&k| parent[k] == usize::MAX).collect();
@@ -302,7 +323,11 @@ impl SolvePlan {
         }
         chain.sort_unstable();
         // The chain must be the last supernodes (ancestors come after descendants).
-        if chain.iter().enumerate().any(|(i, &c)| c != ns - chain.len() + i) {
+        if chain
+            .iter()
+            .enumerate()
+            .any(|(i, &c)| c != ns - chain.len() + i)
+        {
             return plan;
         }
         for k in (0..ns).rev() {
@@ -333,7 +358,11 @@ impl SolvePlan {
 /// Forward substitution over the given supernodes (ascending).
 fn forward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut<'_, f64>) {
     let r = x.ncols();
-    let maxp = nodes.iter().map(|&k| l.supernode(k).pattern().len()).max().unwrap_or(0);
+    let maxp = nodes
+        .iter()
+        .map(|&k| l.supernode(k).pattern().len())
+        .max()
+        .unwrap_or(0);
     let mut work = Mat::<f64>::zeros(maxp, r);
     for &k in nodes {
         let sn = l.supernode(k);
@@ -351,7 +380,10 @@ fn forward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut<
         matmul(tmp.rb_mut(), Accum::Replace, bot, xt.rb(), 1.0, Par::Seq);
         for j in 0..r {
             let t = tmp.rb().col(j);
-            let t = t.try_as_col_major().expect("owned workspace columns are contiguous").as_slice();
+            let t = t
+                .try_as_col_major()
+                .expect("owned workspace columns are contiguous")
+                .as_slice();
             match x.rb_mut().col_mut(j).try_as_col_major_mut() {
                 Some(xj) => {
                     let xj = xj.as_slice_mut();
@@ -372,7 +404,11 @@ fn forward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut<
 /// Backward substitution over the given supernodes (visited in descending order).
 fn backward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut<'_, f64>) {
     let r = x.ncols();
-    let maxp = nodes.iter().map(|&k| l.supernode(k).pattern().len()).max().unwrap_or(0);
+    let maxp = nodes
+        .iter()
+        .map(|&k| l.supernode(k).pattern().len())
+        .max()
+        .unwrap_or(0);
     let mut work = Mat::<f64>::zeros(maxp, r);
     for &k in nodes.iter().rev() {
         let sn = l.supernode(k);
@@ -385,7 +421,12 @@ fn backward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut
             let mut tmp = work.as_mut().subrows_mut(0, pat.len());
             for j in 0..r {
                 let xj = x.rb().col(j);
-                let t = tmp.rb_mut().col_mut(j).try_as_col_major_mut().expect("owned workspace columns are contiguous").as_slice_mut();
+                let t = tmp
+                    .rb_mut()
+                    .col_mut(j)
+                    .try_as_col_major_mut()
+                    .expect("owned workspace columns are contiguous")
+                    .as_slice_mut();
                 match xj.try_as_col_major() {
                     Some(xs) => {
                         let xs = xs.as_slice();
@@ -404,13 +445,24 @@ fn backward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut
             matmul(xt, Accum::Add, bot.transpose(), tmp.rb(), -1.0, Par::Seq);
         }
         let xt = x.rb_mut().subrows_mut(start, size);
-        faer::linalg::triangular_solve::solve_upper_triangular_in_place(top.transpose(), xt, Par::Seq);
+        faer::linalg::triangular_solve::solve_upper_triangular_in_place(
+            top.transpose(),
+            xt,
+            Par::Seq,
+        );
     }
 }
 
 /// After the parallel forward pass: rows of each bin from its copy, chain rows with both
 /// bins' updates (`xa + xb - x`).
-fn merge(mut x: MatMut<'_, f64>, orig: &Mat<f64>, xa: &Mat<f64>, xb: &Mat<f64>, owner: &[u8], chain_start: usize) {
+fn merge(
+    mut x: MatMut<'_, f64>,
+    orig: &Mat<f64>,
+    xa: &Mat<f64>,
+    xb: &Mat<f64>,
+    owner: &[u8],
+    chain_start: usize,
+) {
     let n = x.nrows();
     for j in 0..x.ncols() {
         let (o, a, b) = (orig.col_as_slice(j), xa.col_as_slice(j), xb.col_as_slice(j));
@@ -429,8 +481,20 @@ fn merge(mut x: MatMut<'_, f64>, orig: &Mat<f64>, xa: &Mat<f64>, xb: &Mat<f64>, 
 }
 
 /// `y = A x` for a sparse `A` and dense `x` (several columns).
-pub(crate) fn spmm(a: &SparseColMat<usize, f64>, x: MatRef<'_, f64>, mut y: MatMut<'_, f64>, par: Par) {
-    faer::sparse::linalg::matmul::sparse_dense_matmul(y.rb_mut(), Accum::Replace, a.as_ref(), x, 1.0, par);
+pub(crate) fn spmm(
+    a: &SparseColMat<usize, f64>,
+    x: MatRef<'_, f64>,
+    mut y: MatMut<'_, f64>,
+    par: Par,
+) {
+    faer::sparse::linalg::matmul::sparse_dense_matmul(
+        y.rb_mut(),
+        Accum::Replace,
+        a.as_ref(),
+        x,
+        1.0,
+        par,
+    );
 }
 
 /// `c = aᵀ b` (dense).

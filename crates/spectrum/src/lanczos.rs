@@ -39,7 +39,10 @@ pub(crate) struct LanczosOut {
 pub(crate) struct Lcg(pub u64);
 impl Lcg {
     pub(crate) fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
     }
 }
@@ -73,7 +76,10 @@ fn for_groups(x: MatMut<'_, f64>, groups: usize, f: &(dyn Fn(MatMut<'_, f64>) + 
     }
     let half = c / 2;
     let (a, b) = x.split_at_col_mut(half);
-    rayon::join(|| for_groups(a, groups / 2, f), || for_groups(b, groups - groups / 2, f));
+    rayon::join(
+        || for_groups(a, groups / 2, f),
+        || for_groups(b, groups - groups / 2, f),
+    );
 }
 
 /// Orthogonalizes the columns of `w` against `v` (twice) and returns the coefficients.
@@ -82,7 +88,8 @@ fn for_groups(x: MatMut<'_, f64>, groups: usize, f: &(dyn Fn(MatMut<'_, f64>) + 
 /// (the Daniel–Gragg–Kaufman–Stewart criterion): then one pass is already orthogonal to
 /// working precision.
 fn orthogonalize(v: MatRef<'_, f64>, mut w: MatMut<'_, f64>, par: Par) -> Mat<f64> {
-    let norms = |w: MatRef<'_, f64>| -> Vec<f64> { (0..w.ncols()).map(|j| w.col(j).norm_l2()).collect() };
+    let norms =
+        |w: MatRef<'_, f64>| -> Vec<f64> { (0..w.ncols()).map(|j| w.col(j).norm_l2()).collect() };
     let before = norms(w.rb());
     let mut c = gemm_tn(v, w.rb(), par);
     matmul(w.rb_mut(), Accum::Add, v, c.as_ref(), -1.0, par);
@@ -99,7 +106,13 @@ fn orthogonalize(v: MatRef<'_, f64>, mut w: MatMut<'_, f64>, par: Par) -> Mat<f6
 /// Orthonormalizes the block `w` in place (against `v` already done); returns `R` with
 /// `w_in = Q R`. Columns that have collapsed (rank deficiency, invariant subspace found) are
 /// replaced by random directions orthogonal to `v` and the rest, with a zero row in `R`.
-fn block_qr(v: MatRef<'_, f64>, mut w: MatMut<'_, f64>, scale: f64, rng: &mut Lcg, par: Par) -> Mat<f64> {
+fn block_qr(
+    v: MatRef<'_, f64>,
+    mut w: MatMut<'_, f64>,
+    scale: f64,
+    rng: &mut Lcg,
+    par: Par,
+) -> Mat<f64> {
     let b = w.ncols();
     let n = w.nrows();
     let mut r = Mat::<f64>::zeros(b, b);
@@ -162,7 +175,11 @@ pub(crate) struct LanczosParams {
 
 /// Runs thick-restart block Lanczos; `progress(converged, wanted)` is called after each
 /// Rayleigh–Ritz step.
-pub(crate) fn run(op: &Operator<'_>, p: &LanczosParams, progress: &mut dyn FnMut(usize, usize)) -> Result<LanczosOut, SpectrumError> {
+pub(crate) fn run(
+    op: &Operator<'_>,
+    p: &LanczosParams,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<LanczosOut, SpectrumError> {
     let n = op.factor.n();
     let b = p.block;
     let m = p.basis;
@@ -178,10 +195,25 @@ pub(crate) fn run(op: &Operator<'_>, p: &LanczosParams, progress: &mut dyn FnMut
     }
     {
         let empty = Mat::<f64>::zeros(n, 0);
-        block_qr(empty.as_ref(), v.as_mut().subcols_mut(0, b), 1.0, &mut rng, par);
+        block_qr(
+            empty.as_ref(),
+            v.as_mut().subcols_mut(0, b),
+            1.0,
+            &mut rng,
+            par,
+        );
     }
     let mut cur = 0usize; // columns whose images are in H
-    let mut out = LanczosOut { theta: Vec::new(), y: Mat::zeros(0, 0), restarts: 0, block_applications: 0, converged: false, t_apply: 0.0, t_orth: 0.0, t_qr: 0.0 };
+    let mut out = LanczosOut {
+        theta: Vec::new(),
+        y: Mat::zeros(0, 0),
+        restarts: 0,
+        block_applications: 0,
+        converged: false,
+        t_apply: 0.0,
+        t_orth: 0.0,
+        t_qr: 0.0,
+    };
     let mut scale = 0.0f64;
     loop {
         while cur + b <= m {
@@ -227,7 +259,9 @@ pub(crate) fn run(op: &Operator<'_>, p: &LanczosParams, progress: &mut dyn FnMut
         // Rayleigh–Ritz on the current basis H[0..ms, 0..ms] (ms <= m after a restart).
         let ms = cur;
         let hm = h.as_ref().submatrix(0, 0, ms, ms).to_owned();
-        let eig = hm.self_adjoint_eigen(Side::Lower).map_err(|e| SpectrumError::NoConvergence(format!("projected eigenproblem: {e:?}")))?;
+        let eig = hm
+            .self_adjoint_eigen(Side::Lower)
+            .map_err(|e| SpectrumError::NoConvergence(format!("projected eigenproblem: {e:?}")))?;
         let s = eig.S().column_vector();
         let u = eig.U();
         // Descending order of θ.
@@ -251,7 +285,14 @@ pub(crate) fn run(op: &Operator<'_>, p: &LanczosParams, progress: &mut dyn FnMut
                 ysel.as_mut().col_mut(c).copy_from(u.col(i));
             }
             let mut y = Mat::<f64>::zeros(n, k);
-            matmul(y.as_mut(), Accum::Replace, v.as_ref().subcols(0, ms), ysel.as_ref(), 1.0, par);
+            matmul(
+                y.as_mut(),
+                Accum::Replace,
+                v.as_ref().subcols(0, ms),
+                ysel.as_ref(),
+                1.0,
+                par,
+            );
             out.theta = order.iter().take(k).map(|&i| s[i]).collect();
             out.y = y;
             out.converged = converged;
@@ -266,11 +307,25 @@ pub(crate) fn run(op: &Operator<'_>, p: &LanczosParams, progress: &mut dyn FnMut
             ysel.as_mut().col_mut(c).copy_from(u.col(i));
         }
         let mut vk = Mat::<f64>::zeros(n, keep);
-        matmul(vk.as_mut(), Accum::Replace, v.as_ref().subcols(0, ms), ysel.as_ref(), 1.0, par);
+        matmul(
+            vk.as_mut(),
+            Accum::Replace,
+            v.as_ref().subcols(0, ms),
+            ysel.as_ref(),
+            1.0,
+            par,
+        );
         let q = v.as_ref().subcols(ms, b).to_owned();
         // Coupling of the next block to the kept vectors: R (Eᵀ Y_keep).
         let mut coup = Mat::<f64>::zeros(b, keep);
-        matmul(coup.as_mut(), Accum::Replace, r.as_ref(), ysel.as_ref().subrows(ms - b, b), 1.0, par);
+        matmul(
+            coup.as_mut(),
+            Accum::Replace,
+            r.as_ref(),
+            ysel.as_ref().subrows(ms - b, b),
+            1.0,
+            par,
+        );
         v.as_mut().subcols_mut(0, keep).copy_from(vk.as_ref());
         v.as_mut().subcols_mut(keep, b).copy_from(q.as_ref());
         h.fill(0.0);

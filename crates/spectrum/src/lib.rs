@@ -31,7 +31,9 @@ use spdeshape_fem::FemOperators;
 #[non_exhaustive]
 pub enum SpectrumError {
     /// More eigenpairs than the mesh has vertices.
-    #[error("{k} eigenpairs were asked for but the mesh has only {n} vertices; ask for at most {n}")]
+    #[error(
+        "{k} eigenpairs were asked for but the mesh has only {n} vertices; ask for at most {n}"
+    )]
     TooManyEigenpairs {
         /// Requested.
         k: usize,
@@ -74,6 +76,9 @@ pub struct EigenParams {
     pub tol: f64,
     /// Restarts before giving up.
     pub max_restarts: usize,
+    /// Largest acceptable residual `‖Kφ − λMφ‖ / (max(λ, 1) ‖Mφ‖)`; when the iteration
+    /// converges above it, it runs again with a 100x tighter `tol` (down to 1e-14).
+    pub residual_target: f64,
     /// Seed of the start block.
     pub seed: u64,
     /// Threads for factorization and dense kernels.
@@ -89,6 +94,7 @@ impl Default for EigenParams {
             basis: None,
             tol: 1e-10,
             max_restarts: 300,
+            residual_target: 1e-9,
             seed: 42,
             par: Par::rayon(0),
         }
@@ -142,9 +148,18 @@ pub struct EigenInfo {
 }
 
 /// `a·M + b·K` on the shared pattern of the two matrices (as `spdeshape-fem` builds them).
-pub(crate) fn combine(m: &SparseColMat<usize, f64>, k: &SparseColMat<usize, f64>, a: f64, b: f64) -> Result<SparseColMat<usize, f64>, SpectrumError> {
-    if m.symbolic().col_ptr() != k.symbolic().col_ptr() || m.symbolic().row_idx() != k.symbolic().row_idx() {
-        return Err(SpectrumError::Shape("K and M must share one sparsity pattern (build both with spdeshape-fem)".into()));
+pub(crate) fn combine(
+    m: &SparseColMat<usize, f64>,
+    k: &SparseColMat<usize, f64>,
+    a: f64,
+    b: f64,
+) -> Result<SparseColMat<usize, f64>, SpectrumError> {
+    if m.symbolic().col_ptr() != k.symbolic().col_ptr()
+        || m.symbolic().row_idx() != k.symbolic().row_idx()
+    {
+        return Err(SpectrumError::Shape(
+            "K and M must share one sparsity pattern (build both with spdeshape-fem)".into(),
+        ));
     }
     let mut out = k.clone();
     for (o, (x, y)) in out.val_mut().iter_mut().zip(m.val().iter().zip(k.val())) {
@@ -160,7 +175,11 @@ pub(crate) fn combine(m: &SparseColMat<usize, f64>, k: &SparseColMat<usize, f64>
 /// [`SpectrumError::TooManyEigenpairs`] when `k > #V`; [`SpectrumError::ZeroMass`] for
 /// unreferenced vertices; [`SpectrumError::NoConvergence`] when the restarts run out (the
 /// message gives the residuals reached).
-pub fn smallest_eigenpairs(ops: &FemOperators, params: &EigenParams, progress: &mut dyn FnMut(usize, usize)) -> Result<(Spectrum, EigenInfo), SpectrumError> {
+pub fn smallest_eigenpairs(
+    ops: &FemOperators,
+    params: &EigenParams,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<(Spectrum, EigenInfo), SpectrumError> {
     let (kmat, mmat) = (&ops.stiffness, &ops.mass);
     let n = kmat.nrows();
     let k = params.k;
@@ -171,12 +190,18 @@ pub fn smallest_eigenpairs(ops: &FemOperators, params: &EigenParams, progress: &
         return Err(SpectrumError::TooManyEigenpairs { k, n });
     }
     if !(params.tol > 0.0 && params.tol < 1.0) {
-        return Err(SpectrumError::Parameter(format!("tol must be in (0, 1), got {}", params.tol)));
+        return Err(SpectrumError::Parameter(format!(
+            "tol must be in (0, 1), got {}",
+            params.tol
+        )));
     }
     // Zero mass rows come from vertices no element uses.
     let ms = mmat.symbolic();
     for j in 0..n {
-        let diag = (ms.col_ptr()[j]..ms.col_ptr()[j + 1]).find(|&p| ms.row_idx()[p] == j).map(|p| mmat.val()[p]).unwrap_or(0.0);
+        let diag = (ms.col_ptr()[j]..ms.col_ptr()[j + 1])
+            .find(|&p| ms.row_idx()[p] == j)
+            .map(|p| mmat.val()[p])
+            .unwrap_or(0.0);
         if diag <= 0.0 {
             return Err(SpectrumError::ZeroMass(j));
         }
@@ -186,17 +211,26 @@ pub fn smallest_eigenpairs(ops: &FemOperators, params: &EigenParams, progress: &
     let unit = total.abs().powf(-2.0 / d);
     let sigma = params.sigma.unwrap_or(-0.01 * unit);
     if !(sigma.is_finite() && sigma < 0.0) {
-        return Err(SpectrumError::Parameter(format!("sigma must be negative (K − σM must be positive definite), got {sigma}")));
+        return Err(SpectrumError::Parameter(format!(
+            "sigma must be negative (K − σM must be positive definite), got {sigma}"
+        )));
     }
-    let t0 = Instant::now();
-    let mut info = EigenInfo { sigma, ..Default::default() };
-    let (_values, vectors) = if n <= 400 {
+    let mut info = EigenInfo {
+        sigma,
+        ..Default::default()
+    };
+    let par = params.par;
+    let result = if n <= 400 {
         info.method = "dense";
-        dense_eigenpairs(kmat, mmat, k)?
+        info.converged = true;
+        let (_, vectors) = dense_eigenpairs(kmat, mmat, k)?;
+        finish(kmat, mmat, vectors, par)
     } else {
         info.method = "lanczos";
         let block = if params.block == 0 { 8 } else { params.block };
-        let basis = params.basis.unwrap_or_else(|| (2 * k).max(k + 3 * block).div_ceil(block) * block);
+        let basis = params
+            .basis
+            .unwrap_or_else(|| (2 * k).max(k + 3 * block).div_ceil(block) * block);
         if basis < k + 2 * block || basis % block != 0 || basis + block > n {
             return Err(SpectrumError::Parameter(format!(
                 "basis {basis} must be a multiple of the block {block}, at least k + 2·block = {} and at most #V − block = {}",
@@ -207,36 +241,105 @@ pub fn smallest_eigenpairs(ops: &FemOperators, params: &EigenParams, progress: &
         info.block = block;
         info.basis = basis;
         let shifted = combine(mmat, kmat, -sigma, 1.0)?;
-        let factor = Factorization::new(&shifted, params.par)?;
+        let factor = Factorization::new(&shifted, par)?;
         info.factor = factor.info.clone();
         let t1 = Instant::now();
         let (perm, iperm) = factor.perms();
         let mp = factor::permute(mmat, perm, iperm);
-        let op = lanczos::Operator { factor: &factor, mass: &mp, par: params.par };
-        let lp = lanczos::LanczosParams { k, block, basis, tol: params.tol, max_restarts: params.max_restarts, seed: params.seed };
-        let out = lanczos::run(&op, &lp, progress)?;
-        info.restarts = out.restarts;
-        info.apply_seconds = out.t_apply;
-        info.orthogonalize_seconds = out.t_orth + out.t_qr;
-        info.block_applications = out.block_applications;
-        info.solves = out.block_applications * block + k;
-        info.converged = out.converged;
-        // φ = Pᵀ L⁻ᵀ y.
-        let mut y = out.y;
-        factor.lt_solve(y.as_mut());
-        let mut phi = Mat::<f64>::zeros(n, k);
-        for j in 0..k {
-            for old in 0..n {
-                phi[(old, j)] = y[(iperm[old], j)];
+        let op = lanczos::Operator {
+            factor: &factor,
+            mass: &mp,
+            par,
+        };
+        // The operator tolerance bounds the generalized residual only up to the factor's
+        // conditioning; when the true residuals miss the target, iterate again tighter.
+        let mut tol = params.tol;
+        loop {
+            let lp = lanczos::LanczosParams {
+                k,
+                block,
+                basis,
+                tol,
+                max_restarts: params.max_restarts,
+                seed: params.seed,
+            };
+            let out = lanczos::run(&op, &lp, progress)?;
+            info.restarts += out.restarts;
+            info.apply_seconds += out.t_apply;
+            info.orthogonalize_seconds += out.t_orth + out.t_qr;
+            info.block_applications += out.block_applications;
+            info.solves += out.block_applications * block + k;
+            info.converged = out.converged;
+            // φ = Pᵀ L⁻ᵀ y.
+            let mut y = out.y;
+            factor.lt_solve(y.as_mut());
+            let mut phi = Mat::<f64>::zeros(n, k);
+            for j in 0..k {
+                for old in 0..n {
+                    phi[(old, j)] = y[(iperm[old], j)];
+                }
             }
+            let r = finish(kmat, mmat, phi, par);
+            // Null pairs are left out of the retry decision: their residual is measured
+            // against an absolute floor (max(λ, 1)) and stays at rounding level on meshes
+            // whose eigenvalues are far above 1.
+            let worst = r
+                .values
+                .iter()
+                .zip(&r.residuals)
+                .filter(|(l, _)| l.abs() > 1e-6 * unit)
+                .map(|(_, x)| *x)
+                .fold(0.0, f64::max);
+            if worst <= params.residual_target || tol <= 1e-14 || !out.converged {
+                info.eigensolve_seconds = t1.elapsed().as_secs_f64();
+                break r;
+            }
+            tol *= 1e-2;
         }
-        info.eigensolve_seconds = t1.elapsed().as_secs_f64();
-        let _ = t0;
-        (out.theta.iter().map(|t| sigma + 1.0 / t).collect::<Vec<f64>>(), phi)
     };
-    // Rayleigh quotients, M-normalization, residuals, ascending order (block products).
-    let par = params.par;
-    let mut phi = vectors;
+    let Finished {
+        values: vals,
+        vectors: out,
+        residuals,
+        max_residual,
+        orthonormality_error,
+    } = result;
+    info.residuals = residuals;
+    info.max_residual = max_residual;
+    info.orthonormality_error = orthonormality_error;
+    info.zero_eigenvalues = vals.iter().filter(|&&l| l.abs() <= 1e-6 * unit).count();
+    if !info.converged {
+        return Err(SpectrumError::NoConvergence(format!(
+            "{} restarts; largest residual {:.2e}; raise max_restarts or the basis size",
+            info.restarts, info.max_residual
+        )));
+    }
+    Ok((
+        Spectrum {
+            values: vals,
+            vectors: out,
+        },
+        info,
+    ))
+}
+
+struct Finished {
+    values: Vec<f64>,
+    vectors: Mat<f64>,
+    residuals: Vec<f64>,
+    max_residual: f64,
+    orthonormality_error: f64,
+}
+
+/// Rayleigh quotients, `M`-normalization, ascending order, residuals and the
+/// `M`-orthonormality error, with block sparse products.
+fn finish(
+    kmat: &SparseColMat<usize, f64>,
+    mmat: &SparseColMat<usize, f64>,
+    mut phi: Mat<f64>,
+    par: Par,
+) -> Finished {
+    let (n, k) = (phi.nrows(), phi.ncols());
     let mut mphi = Mat::<f64>::zeros(n, k);
     factor::spmm(mmat, phi.as_ref(), mphi.as_mut(), par);
     for j in 0..k {
@@ -247,19 +350,24 @@ pub fn smallest_eigenpairs(ops: &FemOperators, params: &EigenParams, progress: &
     }
     let mut kphi = Mat::<f64>::zeros(n, k);
     factor::spmm(kmat, phi.as_ref(), kphi.as_mut(), par);
-    let mut order: Vec<(f64, usize)> = (0..k).map(|j| (phi.col(j).transpose() * kphi.col(j), j)).collect();
+    let mut order: Vec<(f64, usize)> = (0..k)
+        .map(|j| (phi.col(j).transpose() * kphi.col(j), j))
+        .collect();
     order.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut out = Mat::<f64>::zeros(n, k);
-    let mut vals = Vec::with_capacity(k);
+    let mut values = Vec::with_capacity(k);
+    let mut residuals = Vec::with_capacity(k);
     for (c, &(lam, j)) in order.iter().enumerate() {
-        let r: f64 = (0..n).map(|i| (kphi[(i, j)] - lam * mphi[(i, j)]).powi(2)).sum::<f64>().sqrt();
+        let r: f64 = (0..n)
+            .map(|i| (kphi[(i, j)] - lam * mphi[(i, j)]).powi(2))
+            .sum::<f64>()
+            .sqrt();
         let nm = mphi.col(j).norm_l2();
-        info.residuals.push(r / (lam.max(1.0) * nm));
-        vals.push(lam);
+        residuals.push(r / (lam.max(1.0) * nm));
+        values.push(lam);
         out.col_mut(c).copy_from(phi.col(j));
     }
-    info.max_residual = info.residuals.iter().copied().fold(0.0, f64::max);
-    // M-orthonormality: max |ΦᵀMΦ − I|.
+    let max_residual = residuals.iter().copied().fold(0.0, f64::max);
     let mut mout = Mat::<f64>::zeros(n, k);
     factor::spmm(mmat, out.as_ref(), mout.as_mut(), par);
     let g = factor::gemm_tn(out.as_ref(), mout.as_ref(), par);
@@ -269,35 +377,50 @@ pub fn smallest_eigenpairs(ops: &FemOperators, params: &EigenParams, progress: &
             err = err.max((g[(i, j)] - if i == j { 1.0 } else { 0.0 }).abs());
         }
     }
-    info.orthonormality_error = err;
-    info.zero_eigenvalues = vals.iter().filter(|&&l| l.abs() <= 1e-6 * unit).count();
-    if info.method == "dense" {
-        info.converged = true;
+    Finished {
+        values,
+        vectors: out,
+        residuals,
+        max_residual,
+        orthonormality_error: err,
     }
-    if !info.converged {
-        return Err(SpectrumError::NoConvergence(format!(
-            "{} restarts; largest residual {:.2e}; raise max_restarts or the basis size",
-            info.restarts, info.max_residual
-        )));
-    }
-    Ok((Spectrum { values: vals, vectors: out }, info))
 }
 
 /// Dense generalized eigenproblem (small meshes, and the independent check in tests):
 /// `M = L Lᵀ`, eigen of `L⁻¹ K L⁻ᵀ`, `φ = L⁻ᵀ y`.
-pub fn dense_eigenpairs(kmat: &SparseColMat<usize, f64>, mmat: &SparseColMat<usize, f64>, k: usize) -> Result<(Vec<f64>, Mat<f64>), SpectrumError> {
+pub fn dense_eigenpairs(
+    kmat: &SparseColMat<usize, f64>,
+    mmat: &SparseColMat<usize, f64>,
+    k: usize,
+) -> Result<(Vec<f64>, Mat<f64>), SpectrumError> {
     let n = kmat.nrows();
     let kd = kmat.to_dense();
     let md = mmat.to_dense();
-    let llt = md.llt(Side::Lower).map_err(|e| SpectrumError::NotPositiveDefinite(format!("mass matrix: {e:?}")))?;
+    let llt = md
+        .llt(Side::Lower)
+        .map_err(|e| SpectrumError::NotPositiveDefinite(format!("mass matrix: {e:?}")))?;
     let l = llt.L().to_owned();
     let mut x = kd.clone();
-    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l.as_ref(), x.as_mut(), Par::Seq);
+    faer::linalg::triangular_solve::solve_lower_triangular_in_place(
+        l.as_ref(),
+        x.as_mut(),
+        Par::Seq,
+    );
     let mut c = x.transpose().to_owned();
-    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l.as_ref(), c.as_mut(), Par::Seq);
-    let eig = c.self_adjoint_eigen(Side::Lower).map_err(|e| SpectrumError::NoConvergence(format!("dense eigen: {e:?}")))?;
+    faer::linalg::triangular_solve::solve_lower_triangular_in_place(
+        l.as_ref(),
+        c.as_mut(),
+        Par::Seq,
+    );
+    let eig = c
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|e| SpectrumError::NoConvergence(format!("dense eigen: {e:?}")))?;
     let mut y = eig.U().subcols(0, k).to_owned();
-    faer::linalg::triangular_solve::solve_upper_triangular_in_place(l.transpose(), y.as_mut(), Par::Seq);
+    faer::linalg::triangular_solve::solve_upper_triangular_in_place(
+        l.transpose(),
+        y.as_mut(),
+        Par::Seq,
+    );
     let s = eig.S().column_vector();
     let _ = n;
     Ok(((0..k).map(|i| s[i]).collect(), y))

@@ -15,7 +15,11 @@ pub(crate) fn nested_dissection(a: &SparseColMat<usize, f64>) -> Result<Vec<usiz
         return Ok(Vec::new());
     }
     let s = a.symbolic();
-    let too_big = || SpectrumError::Factorization(format!("the graph of {n} vertices is too large for METIS's 32-bit indices"));
+    let too_big = || {
+        SpectrumError::Factorization(format!(
+            "the graph of {n} vertices is too large for METIS's 32-bit indices"
+        ))
+    };
     let mut xadj: Vec<i32> = Vec::with_capacity(n + 1);
     let mut adjncy: Vec<i32> = Vec::with_capacity(s.row_idx().len());
     xadj.push(0);
@@ -54,14 +58,18 @@ pub(crate) fn nested_dissection(a: &SparseColMat<usize, f64>) -> Result<Vec<usiz
         )
     };
     if status != metis_sys::rstatus_et_METIS_OK {
-        return Err(SpectrumError::Factorization(format!("METIS_NodeND failed with status {status}")));
+        return Err(SpectrumError::Factorization(format!(
+            "METIS_NodeND failed with status {status}"
+        )));
     }
     let out: Vec<usize> = perm.iter().map(|&p| p as usize).collect();
     // Check it is a permutation before anyone relies on it.
     let mut seen = vec![false; n];
     for &p in &out {
         if p >= n || seen[p] {
-            return Err(SpectrumError::Factorization("METIS returned an invalid permutation".into()));
+            return Err(SpectrumError::Factorization(
+                "METIS returned an invalid permutation".into(),
+            ));
         }
         seen[p] = true;
     }
