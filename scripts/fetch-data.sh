@@ -10,7 +10,7 @@ mkdir -p "$out"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 if [ ! -f "$out/pycortex_S1/pia_lh.gii" ]; then
-  python3 -m pip download --quiet --no-deps --no-binary :all: -d "$tmp" pycortex==1.4.0
+  python3 -m pip download --quiet --no-deps -d "$tmp" pycortex==1.4.0   # source distribution only
   tar xzf "$tmp"/pycortex-1.4.0.tar.gz -C "$tmp" pycortex-1.4.0/filestore/db/S1/surfaces
   mkdir -p "$out/pycortex_S1"
   cp "$tmp"/pycortex-1.4.0/filestore/db/S1/surfaces/{pia_lh,wm_lh,pia_rh,wm_rh}.gii "$out/pycortex_S1/"

@@ -55,31 +55,13 @@ pub(crate) struct Operator<'a> {
 }
 
 impl Operator<'_> {
-    /// `w = L⁻¹ Mp L⁻ᵀ x`. The triangular solves run sequentially inside (faer's
-    /// per-supernode parallelism costs more than it gains here, measured), on column groups
-    /// in parallel, one group per thread.
+    /// `w = L⁻¹ Mp L⁻ᵀ x` (the solves parallelize internally over the elimination tree).
     fn apply(&self, x: MatRef<'_, f64>, mut w: MatMut<'_, f64>) {
         let mut t = x.to_owned();
-        let groups = rayon::current_num_threads().clamp(1, t.ncols().max(1));
-        for_groups(t.as_mut(), groups, &|m| self.factor.lt_solve(m));
+        self.factor.lt_solve(t.as_mut());
         spmm(self.mass, t.as_ref(), w.rb_mut(), self.par);
-        for_groups(w, groups, &|m| self.factor.l_solve(m));
+        self.factor.l_solve(w);
     }
-}
-
-/// Runs `f` on `groups` column blocks of `x` in parallel.
-fn for_groups(x: MatMut<'_, f64>, groups: usize, f: &(dyn Fn(MatMut<'_, f64>) + Sync)) {
-    let c = x.ncols();
-    if groups <= 1 || c < 2 {
-        f(x);
-        return;
-    }
-    let half = c / 2;
-    let (a, b) = x.split_at_col_mut(half);
-    rayon::join(
-        || for_groups(a, groups / 2, f),
-        || for_groups(b, groups - groups / 2, f),
-    );
 }
 
 /// Orthogonalizes the columns of `w` against `v` (twice) and returns the coefficients.
