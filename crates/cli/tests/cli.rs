@@ -250,9 +250,20 @@ fn formats_lists_every_format() {
 
 fn npy_shape(path: &Path) -> Vec<usize> {
     let b = std::fs::read(path).unwrap();
-    let h = String::from_utf8_lossy(&b[10..(10 + u16::from_le_bytes([b[8], b[9]]) as usize)]).to_string();
-    let s = h.split("'shape': (").nth(1).unwrap().split(')').next().unwrap().to_string();
-    s.split(',').filter(|x| !x.trim().is_empty()).map(|x| x.trim().parse().unwrap()).collect()
+    let h = String::from_utf8_lossy(&b[10..(10 + u16::from_le_bytes([b[8], b[9]]) as usize)])
+        .to_string();
+    let s = h
+        .split("'shape': (")
+        .nth(1)
+        .unwrap()
+        .split(')')
+        .next()
+        .unwrap()
+        .to_string();
+    s.split(',')
+        .filter(|x| !x.trim().is_empty())
+        .map(|x| x.trim().parse().unwrap())
+        .collect()
 }
 
 #[test]
@@ -260,10 +271,23 @@ fn spectrum_writes_values_vectors_and_fields() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("pial");
     let fields = dir.path().join("pial_modes.vtu");
-    let o = run(&[&"spectrum", &data("fsaverage5/pial_left.gii.gz"), &"-k", &"12", &"-o", &out, &"--fields", &fields]);
+    let o = run(&[
+        &"spectrum",
+        &data("fsaverage5/pial_left.gii.gz"),
+        &"-k",
+        &"12",
+        &"-o",
+        &out,
+        &"--fields",
+        &fields,
+    ]);
     ok(&o);
     let tsv = std::fs::read_to_string(dir.path().join("pial.tsv")).unwrap();
-    let rows: Vec<Vec<f64>> = tsv.lines().skip(1).map(|l| l.split('\t').map(|x| x.parse().unwrap()).collect()).collect();
+    let rows: Vec<Vec<f64>> = tsv
+        .lines()
+        .skip(1)
+        .map(|l| l.split('\t').map(|x| x.parse().unwrap()).collect())
+        .collect();
     assert_eq!(tsv.lines().next().unwrap(), "index\teigenvalue\tresidual");
     assert_eq!(rows.len(), 12);
     assert!(rows[0][1].abs() < 1e-8, "lambda_0 = {}", rows[0][1]);
@@ -271,13 +295,28 @@ fn spectrum_writes_values_vectors_and_fields() {
     assert!(rows.iter().all(|r| r[2] < 1e-8), "residuals");
     assert_eq!(npy_shape(&dir.path().join("pial.npy")), vec![10242, 12]);
     let v = json(&run(&[&"info", &"--json", &fields]));
-    let names: Vec<&str> = v[0]["point_fields"].as_array().unwrap().iter().map(|f| f["name"].as_str().unwrap()).collect();
+    let names: Vec<&str> = v[0]["point_fields"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["name"].as_str().unwrap())
+        .collect();
     assert_eq!(names.len(), 12);
     assert_eq!(names[0], "phi_00");
     assert!(String::from_utf8_lossy(&o.stderr).contains("12 eigenpairs"));
     // A tet mesh with the lumped mass (dense path for 355 vertices).
     let t = dir.path().join("ball.tsv");
-    ok(&run(&[&"--quiet", &"spectrum", &data("cgal_tet/sphere_demo.mesh"), &"-k", &"5", &"--mass", &"lumped", &"-o", &t]));
+    ok(&run(&[
+        &"--quiet",
+        &"spectrum",
+        &data("cgal_tet/sphere_demo.mesh"),
+        &"-k",
+        &"5",
+        &"--mass",
+        &"lumped",
+        &"-o",
+        &t,
+    ]));
     assert_eq!(std::fs::read_to_string(&t).unwrap().lines().count(), 6);
 }
 
@@ -285,13 +324,37 @@ fn spectrum_writes_values_vectors_and_fields() {
 fn spectrum_errors_are_clear() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("x");
-    let e = err(&run(&[&"spectrum", &data("cgal_tet/sphere_demo.mesh"), &"-k", &"400", &"-o", &out]));
-    assert!(e.contains("400 eigenpairs were asked for but the mesh has only 355 vertices"), "{e}");
+    let e = err(&run(&[
+        &"spectrum",
+        &data("cgal_tet/sphere_demo.mesh"),
+        &"-k",
+        &"400",
+        &"-o",
+        &out,
+    ]));
+    assert!(
+        e.contains("400 eigenpairs were asked for but the mesh has only 355 vertices"),
+        "{e}"
+    );
     let e = err(&run(&[&"spectrum", &data("cgal/kitten.xyz"), &"-o", &out]));
     assert!(e.contains("point cloud"), "{e}");
-    let e = err(&run(&[&"spectrum", &data("cgal/bones.off"), &"--mass", &"thesis-eq4.14", &"-o", &out]));
+    let e = err(&run(&[
+        &"spectrum",
+        &data("cgal/bones.off"),
+        &"--mass",
+        &"thesis-eq4.14",
+        &"-o",
+        &out,
+    ]));
     assert!(e.contains("tetrahedral meshes only"), "{e}");
-    let e = err(&run(&[&"spectrum", &data("cgal/bones.off"), &"--mass", &"heavy", &"-o", &out]));
+    let e = err(&run(&[
+        &"spectrum",
+        &data("cgal/bones.off"),
+        &"--mass",
+        &"heavy",
+        &"-o",
+        &out,
+    ]));
     assert!(e.contains("unknown mass"), "{e}");
     no_output(dir.path());
 }
