@@ -468,6 +468,15 @@ pub(crate) fn no_tets(data: &Data, format: &str) -> Result<()> {
     Ok(())
 }
 
+/// Formats `x y z`, each so it reads back to the same value.
+pub(crate) fn fmt_point(p: &Point, out: &mut String) {
+    fmt_f64(p[0], out);
+    out.push(' ');
+    fmt_f64(p[1], out);
+    out.push(' ');
+    fmt_f64(p[2], out);
+}
+
 /// Formats a float so it reads back to the same value (shortest round-trip form).
 pub(crate) fn fmt_f64(x: f64, out: &mut String) {
     use std::fmt::Write as _;

@@ -4,7 +4,7 @@ use crate::cursor::{parse_f64, quote, to_index};
 use crate::error::Location;
 use crate::error::{Error, ErrorKind, Result};
 use crate::off::{fan, note_polygons};
-use crate::{fmt_f64, no_tets, parts, Data, Raw};
+use crate::{fmt_point, no_tets, parts, Data, Raw};
 
 pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
     let mut raw = Raw::default();
@@ -90,11 +90,7 @@ pub(crate) fn write(data: &Data) -> Result<Vec<u8>> {
     s.push_str("# written by spdeshape\n");
     for p in v {
         s.push_str("v ");
-        fmt_f64(p[0], &mut s);
-        s.push(' ');
-        fmt_f64(p[1], &mut s);
-        s.push(' ');
-        fmt_f64(p[2], &mut s);
+        fmt_point(p, &mut s);
         s.push('\n');
     }
     for t in f {

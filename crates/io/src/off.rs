@@ -2,7 +2,7 @@
 //! `k i_1 .. i_k`. Extra columns (colours, normals) are skipped; polygons are fan-split.
 use crate::cursor::{quote, to_index, Text};
 use crate::error::{Error, Result};
-use crate::{fmt_f64, no_tets, parts, Data, Raw};
+use crate::{fmt_point, no_tets, parts, Data, Raw};
 
 pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
     let mut t = Text::new(bytes, true);
@@ -90,11 +90,7 @@ pub(crate) fn write(data: &Data) -> Result<Vec<u8>> {
     let mut s = String::with_capacity(v.len() * 60 + f.len() * 24);
     s.push_str(&format!("OFF\n{} {} 0\n", v.len(), f.len()));
     for p in v {
-        fmt_f64(p[0], &mut s);
-        s.push(' ');
-        fmt_f64(p[1], &mut s);
-        s.push(' ');
-        fmt_f64(p[2], &mut s);
+        fmt_point(p, &mut s);
         s.push('\n');
     }
     for t in f {

@@ -6,7 +6,7 @@ use std::collections::HashMap;
 
 use crate::cursor::{quote, read_f32, read_u32, Bytes, Endian, Text};
 use crate::error::{Error, ErrorKind, Location, Result};
-use crate::{fmt_f64, no_tets, parts, Data, Encoding, Raw};
+use crate::{fmt_point, no_tets, parts, Data, Encoding, Raw};
 use spdeshape_mesh::Point;
 
 pub(crate) fn parse(bytes: &[u8], weld: bool) -> Result<Raw> {
@@ -191,11 +191,7 @@ pub(crate) fn write(data: &Data, encoding: Encoding) -> Result<Vec<u8>> {
             ));
             for p in [a, b, c] {
                 s.push_str("  vertex ");
-                fmt_f64(p[0], &mut s);
-                s.push(' ');
-                fmt_f64(p[1], &mut s);
-                s.push(' ');
-                fmt_f64(p[2], &mut s);
+                fmt_point(p, &mut s);
                 s.push('\n');
             }
             s.push_str(" endloop\nendfacet\n");

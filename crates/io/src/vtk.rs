@@ -8,7 +8,7 @@ use crate::cursor::{
     Endian, Text,
 };
 use crate::error::{Error, ErrorKind, Location, Result};
-use crate::{element_fields, fmt_f64, need_vertices, parts, Data, Raw};
+use crate::{element_fields, fmt_f64, fmt_point, need_vertices, parts, Data, Raw};
 use spdeshape_mesh::Field;
 
 struct Reader<'a> {
@@ -496,11 +496,7 @@ pub(crate) fn write(data: &Data) -> Result<Vec<u8>> {
     s.push_str("# vtk DataFile Version 4.2\nspdeshape\nASCII\nDATASET UNSTRUCTURED_GRID\n");
     s.push_str(&format!("POINTS {} double\n", v.len()));
     for p in v {
-        fmt_f64(p[0], &mut s);
-        s.push(' ');
-        fmt_f64(p[1], &mut s);
-        s.push(' ');
-        fmt_f64(p[2], &mut s);
+        fmt_point(p, &mut s);
         s.push('\n');
     }
     let (nc, size, ty) = if !t.is_empty() {

@@ -2,7 +2,7 @@
 use crate::cursor::{parse_f64, quote};
 use crate::error::Location;
 use crate::error::{Error, ErrorKind, Result};
-use crate::{fmt_f64, need_vertices, parts, Data, Raw};
+use crate::{fmt_f64, fmt_point, need_vertices, parts, Data, Raw};
 use spdeshape_mesh::{Field, FieldValues};
 
 pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
@@ -72,11 +72,7 @@ pub(crate) fn write(data: &Data) -> Result<Vec<u8>> {
         });
     let mut s = String::with_capacity(v.len() * 60);
     for (i, p) in v.iter().enumerate() {
-        fmt_f64(p[0], &mut s);
-        s.push(' ');
-        fmt_f64(p[1], &mut s);
-        s.push(' ');
-        fmt_f64(p[2], &mut s);
+        fmt_point(p, &mut s);
         if let Some(n) = normals {
             for k in 0..3 {
                 s.push(' ');
