@@ -44,7 +44,7 @@ pub enum SpectrumError {
     #[error("invalid parameter: {0}")]
     Parameter(String),
     /// A vertex with zero mass (no element uses it) makes `M` singular.
-    #[error("vertex {0} has zero mass (no element uses it); remove unreferenced vertices before solving")]
+    #[error("vertex {0} has zero mass (no element, or only degenerate ones, uses it); remove such vertices before solving")]
     ZeroMass(usize),
     /// The matrix to factor is not positive definite.
     #[error("the matrix is not positive definite ({0}); check that sigma is negative and, for Dirichlet problems, that every connected component has a fixed vertex")]
@@ -220,17 +220,19 @@ pub fn smallest_eigenpairs(
         ..Default::default()
     };
     let par = params.par;
-    let result = if n <= 400 {
+    let block = if params.block == 0 { 8 } else { params.block };
+    let basis = params
+        .basis
+        .unwrap_or_else(|| (2 * k).max(k + 3 * block).div_ceil(block) * block);
+    // Small problems, and k so close to #V that no Krylov basis fits, are solved densely.
+    let dense = n <= 400 || (params.basis.is_none() && basis + block > n && n <= 5000);
+    let result = if dense {
         info.method = "dense";
         info.converged = true;
         let (_, vectors) = dense_eigenpairs(kmat, mmat, k)?;
         finish(kmat, mmat, vectors, par)
     } else {
         info.method = "lanczos";
-        let block = if params.block == 0 { 8 } else { params.block };
-        let basis = params
-            .basis
-            .unwrap_or_else(|| (2 * k).max(k + 3 * block).div_ceil(block) * block);
         if basis < k + 2 * block || basis % block != 0 || basis + block > n {
             return Err(SpectrumError::Parameter(format!(
                 "basis {basis} must be a multiple of the block {block}, at least k + 2·block = {} and at most #V − block = {}",

@@ -368,6 +368,10 @@ fn disconnected_meshes_and_bad_requests() {
     assert!(
         (s.values[7.min(s.values.len() - 1)] / (PI * PI) - 1.0).abs() < 0.03 || s.values.len() < 8
     );
+    // k close to #V: solved densely rather than refused.
+    let mid = tri_ops(&shapes::icosphere(3, 1.0));
+    let (s, info) = solve(&mid, 640);
+    assert_eq!((info.method, s.values.len()), ("dense", 640));
     // Too many eigenpairs.
     let small = tri_ops(&shapes::icosphere(1, 1.0));
     let e = smallest_eigenpairs(
