@@ -1,7 +1,9 @@
 """Reads files written by spdeshape with the tools people use (meshio, nibabel, numpy) and
 prints what they see as JSON, for crates/cli/tests/interop.rs to compare.
 
-usage: check.py KIND PATH   (KIND: meshio | gifti | fs-surf | fs-curv | npy)
+usage: check.py KIND PATH [OUT]   (KIND: meshio | meshio-rewrite | gifti | fs-surf | fs-curv | npy)
+meshio-rewrite reads PATH with meshio and writes OUT with meshio's defaults (for VTU:
+binary, zlib-compressed), so that spdeshape's reading of meshio's output is tested too.
 """
 import json, sys
 
@@ -14,6 +16,11 @@ if kind == "meshio":
     out["cells"] = [[c.type, c.data.tolist()] for c in m.cells]
     out["point_data"] = {k: v.tolist() for k, v in m.point_data.items()}
     out["cell_data"] = {k: [a.tolist() for a in v] for k, v in m.cell_data.items()}
+elif kind == "meshio-rewrite":
+    import meshio
+    m = meshio.read(path)
+    meshio.write(sys.argv[3], m)
+    out["written"] = sys.argv[3]
 elif kind == "gifti":
     import nibabel as nib
     img = nib.load(path)

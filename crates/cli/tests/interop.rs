@@ -29,10 +29,15 @@ fn python() -> PathBuf {
 }
 
 fn check(kind: &str, path: &Path) -> Value {
+    check_args(kind, path, &[])
+}
+
+fn check_args(kind: &str, path: &Path, extra: &[&Path]) -> Value {
     let out = Command::new(python())
         .arg(root().join("tests/interop/check.py"))
         .arg(kind)
         .arg(path)
+        .args(extra)
         .output()
         .expect("run python");
     assert!(
@@ -169,6 +174,47 @@ fn meshio_reads_our_vtu_vtk_and_ply() {
         if enc == Encoding::Ascii {
             let lab = &v["cell_data"]["label"][0];
             assert_eq!(lab.as_array().unwrap().len(), 4, "per-face field");
+        }
+    }
+}
+
+#[test]
+fn we_read_what_meshio_writes() {
+    // meshio's VTU default is inline binary with zlib compression; its VTK is binary legacy.
+    let dir = tempfile::tempdir().unwrap();
+    let src = dir.path().join("ball.vtu");
+    convert(&data("cgal_tet/sphere_demo.mesh"), &src, &[]);
+    let Data::Tet(m) = ours(&src) else { panic!() };
+    for name in ["meshio.vtu", "meshio.vtk", "meshio.ply"] {
+        let out = dir.path().join(name);
+        let src = if name.ends_with("ply") {
+            data("pyvista/pyvista_ant.ply")
+        } else {
+            src.clone()
+        };
+        check_args("meshio-rewrite", &src, &[&out]);
+        match ours(&out) {
+            Data::Tet(back) => {
+                same(back.vertices(), m.vertices(), name);
+                same(back.tets(), m.tets(), name);
+                same(
+                    back.point_fields()
+                        .get("medit:ref")
+                        .unwrap()
+                        .values
+                        .as_slice(),
+                    m.point_fields().get("medit:ref").unwrap().values.as_slice(),
+                    name,
+                );
+            }
+            Data::Tri(back) => {
+                let Data::Tri(orig) = ours(&data("pyvista/pyvista_ant.ply")) else {
+                    panic!()
+                };
+                same(back.vertices(), orig.vertices(), name);
+                same(back.faces(), orig.faces(), name);
+            }
+            other => panic!("{name}: {}", other.kind_name()),
         }
     }
 }

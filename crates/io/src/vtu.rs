@@ -167,7 +167,21 @@ impl Ctx<'_> {
             .collect();
         if !self.zlib {
             let hlen = 4 * self.header_size().div_ceil(3);
-            if clean.len() >= hlen && clean[..hlen].contains(&b'=') {
+            // Header and data encoded apart: the header's base64 is padded. (A tiny array
+            // encoded together with its header fits the same padded length: then the
+            // decoded bytes hold exactly header + data.)
+            let tiny_joint = |h: &[u8]| -> bool {
+                let hs = self.header_size();
+                h.len() > hs
+                    && self
+                        .read_uint(&mut Bytes::new(h))
+                        .map(|n| h.len() as u64 == hs as u64 + n)
+                        .unwrap_or(false)
+            };
+            if clean.len() >= hlen
+                && clean[..hlen].contains(&b'=')
+                && !tiny_joint(&b64(&clean[..hlen], loc)?)
+            {
                 let h = b64(&clean[..hlen], loc)?;
                 let n = self.read_uint(&mut Bytes::new(&h))?;
                 let data = b64(&clean[hlen..], loc)?;
@@ -211,6 +225,55 @@ impl Ctx<'_> {
         joined.truncate((3 + nblocks) * hs);
         joined.extend(b64(&clean[hlen..], loc)?);
         self.raw_block(&mut Bytes::new(&joined), want, loc)
+    }
+
+    /// Length in characters of the base64 block (header and data) at the start of `text`.
+    fn base64_len(&self, text: &[u8], loc: Location) -> Result<usize> {
+        let hs = self.header_size();
+        let enc = |bytes: usize| 4 * bytes.div_ceil(3);
+        let short = || {
+            Error::at(
+                ErrorKind::Truncated {
+                    what: "appended base64 data".into(),
+                },
+                loc,
+            )
+        };
+        let len = if !self.zlib {
+            let hlen = enc(hs);
+            let head = text.get(..hlen).ok_or_else(short)?;
+            let decoded = b64(head, loc)?;
+            let n = self.read_uint(&mut Bytes::new(&decoded))? as usize;
+            if head.contains(&b'=') && decoded.len() == hs + n {
+                hlen // a tiny array encoded together with its header
+            } else if head.contains(&b'=') {
+                hlen.saturating_add(enc(n))
+            } else {
+                let n = self.read_uint(&mut Bytes::new(&b64(head, loc)?))? as usize;
+                enc(hs.saturating_add(n))
+            }
+        } else {
+            let first = b64(text.get(..enc(3 * hs)).ok_or_else(short)?, loc)?;
+            let nblocks = self.read_uint(&mut Bytes::new(&first))? as usize;
+            if nblocks > text.len() {
+                return Err(short());
+            }
+            let hlen = enc((3 + nblocks) * hs);
+            let head = b64(text.get(..hlen).ok_or_else(short)?, loc)?;
+            let mut c = Bytes::new(&head);
+            let mut total = 0usize;
+            for i in 0..3 + nblocks {
+                let v = self.read_uint(&mut c)? as usize;
+                if i >= 3 {
+                    total = total.saturating_add(v);
+                }
+            }
+            hlen.saturating_add(enc(total))
+        };
+        if len > text.len() {
+            return Err(short());
+        }
+        Ok(len)
     }
 
     fn array(&self, n: &Node, count: usize) -> Result<Vec<f64>> {
@@ -266,9 +329,15 @@ impl Ctx<'_> {
                     ));
                 }
                 let data = if base64 {
-                    let rest = &app[off..];
-                    let end = rest.iter().position(|&c| c == b'<').unwrap_or(rest.len());
-                    self.base64_block(&rest[..end], count * size, loc)?
+                    // Arrays follow each other without a separator: take exactly this one.
+                    let rest: Vec<u8> = app[off..]
+                        .iter()
+                        .copied()
+                        .take_while(|&c| c != b'<')
+                        .filter(|c| !c.is_ascii_whitespace())
+                        .collect();
+                    let len = self.base64_len(&rest, loc)?;
+                    self.base64_block(&rest[..len], count * size, loc)?
                 } else {
                     self.raw_block(&mut Bytes::at(app, off), count * size, loc)?
                 };

@@ -489,3 +489,156 @@ fn writing_is_deterministic_and_atomic() {
     .unwrap();
     assert_eq!(as_tri(back.data).vertices(), tri_mesh().vertices());
 }
+
+/// A triangle (3 points, 1 cell) as VTU with the given DataArray bodies.
+fn vtu_doc(
+    attrs: &str,
+    points: &str,
+    conn: &str,
+    offs: &str,
+    types: &str,
+    fmt: &str,
+    appended: &[u8],
+) -> Vec<u8> {
+    let mut s = format!(
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\"{attrs}>\n<UnstructuredGrid><Piece NumberOfPoints=\"3\" NumberOfCells=\"1\">\n\
+         <Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"{fmt}\" {points}</DataArray></Points>\n\
+         <Cells><DataArray type=\"Int64\" Name=\"connectivity\" format=\"{fmt}\" {conn}</DataArray>\n\
+         <DataArray type=\"Int64\" Name=\"offsets\" format=\"{fmt}\" {offs}</DataArray>\n\
+         <DataArray type=\"UInt8\" Name=\"types\" format=\"{fmt}\" {types}</DataArray></Cells>\n\
+         </Piece></UnstructuredGrid>\n"
+    )
+    .into_bytes();
+    if !appended.is_empty() {
+        s.extend_from_slice(appended);
+    }
+    s.extend_from_slice(b"</VTKFile>\n");
+    s
+}
+
+fn le_f64(v: &[f64]) -> Vec<u8> {
+    v.iter().flat_map(|x| x.to_le_bytes()).collect()
+}
+fn le_i64(v: &[i64]) -> Vec<u8> {
+    v.iter().flat_map(|x| x.to_le_bytes()).collect()
+}
+
+#[test]
+fn vtu_appended_raw_base64_and_zlib_are_read() {
+    use base64::Engine;
+    let b64 = |b: &[u8]| base64::engine::general_purpose::STANDARD.encode(b);
+    let pts = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.25, 1.0 / 3.0, 0.0];
+    let arrays: Vec<Vec<u8>> = vec![le_f64(&pts), le_i64(&[0, 1, 2]), le_i64(&[3]), vec![5u8]];
+    let check = |bytes: &[u8], what: &str| {
+        let got = spdeshape_io::parse(bytes, Format::Vtu, &ReadOptions::default())
+            .unwrap_or_else(|e| panic!("{what}: {e}"));
+        let m = as_tri(got.data);
+        assert_eq!(m.faces(), &[[0, 1, 2]], "{what}");
+        assert_eq!(m.vertices()[2], [0.25, 1.0 / 3.0, 0.0], "{what}");
+    };
+    // Appended raw, UInt64 headers.
+    let mut app = b"<AppendedData encoding=\"raw\">_".to_vec();
+    let mut offsets = Vec::new();
+    let mut pos = 0usize;
+    for a in &arrays {
+        offsets.push(pos);
+        app.extend_from_slice(&(a.len() as u64).to_le_bytes());
+        app.extend_from_slice(a);
+        pos += 8 + a.len();
+    }
+    app.extend_from_slice(b"</AppendedData>\n");
+    let o = |i: usize| format!("offset=\"{}\">", offsets[i]);
+    check(
+        &vtu_doc(
+            " header_type=\"UInt64\"",
+            &o(0),
+            &o(1),
+            &o(2),
+            &o(3),
+            "appended",
+            &app,
+        ),
+        "appended raw",
+    );
+    // Appended base64, UInt32 headers, header and data encoded apart.
+    let mut text = String::new();
+    let mut offs = Vec::new();
+    for a in &arrays {
+        offs.push(text.len());
+        text.push_str(&b64(&(a.len() as u32).to_le_bytes()));
+        text.push_str(&b64(a));
+    }
+    let app = format!("<AppendedData encoding=\"base64\">_{text}</AppendedData>\n").into_bytes();
+    let o = |i: usize| format!("offset=\"{}\">", offs[i]);
+    check(
+        &vtu_doc("", &o(0), &o(1), &o(2), &o(3), "appended", &app),
+        "appended base64",
+    );
+    // Inline binary, zlib-compressed, one block per array (VTK's layout).
+    let z = |a: &[u8]| {
+        use std::io::Write;
+        let mut e = flate2::write::ZlibEncoder::new(Vec::new(), flate2::Compression::default());
+        e.write_all(a).unwrap();
+        let c = e.finish().unwrap();
+        let mut head = Vec::new();
+        for x in [1u32, a.len() as u32, a.len() as u32, c.len() as u32] {
+            head.extend_from_slice(&x.to_le_bytes());
+        }
+        format!(">{}{}", b64(&head), b64(&c))
+    };
+    let doc = vtu_doc(
+        " compressor=\"vtkZLibDataCompressor\"",
+        &z(&arrays[0]),
+        &z(&arrays[1]),
+        &z(&arrays[2]),
+        &z(&arrays[3]),
+        "binary",
+        b"",
+    );
+    check(&doc, "zlib inline");
+    // Inline binary with header and data encoded together.
+    let joint = |a: &[u8]| {
+        let mut v = (a.len() as u32).to_le_bytes().to_vec();
+        v.extend_from_slice(a);
+        format!(">{}", b64(&v))
+    };
+    let doc = vtu_doc(
+        "",
+        &joint(&arrays[0]),
+        &joint(&arrays[1]),
+        &joint(&arrays[2]),
+        &joint(&arrays[3]),
+        "binary",
+        b"",
+    );
+    check(&doc, "binary joint");
+}
+
+#[test]
+fn gifti_column_major_and_uint8() {
+    // A 4 x 3 POINTSET stored column-major, triangles row-major, a UINT8 label array.
+    let doc = r#"<?xml version="1.0" encoding="UTF-8"?>
+<GIFTI Version="1.0" NumberOfDataArrays="3">
+<DataArray Intent="NIFTI_INTENT_POINTSET" DataType="NIFTI_TYPE_FLOAT32" ArrayIndexingOrder="ColumnMajorOrder" Dimensionality="2" Dim0="4" Dim1="3" Encoding="ASCII" Endian="LittleEndian"><Data>0 1 0 0  0 0 1 0  0 0 0 1</Data></DataArray>
+<DataArray Intent="NIFTI_INTENT_TRIANGLE" DataType="NIFTI_TYPE_INT32" ArrayIndexingOrder="RowMajorOrder" Dimensionality="2" Dim0="4" Dim1="3" Encoding="ASCII" Endian="LittleEndian"><Data>0 2 1 0 1 3 0 3 2 1 2 3</Data></DataArray>
+<DataArray Intent="NIFTI_INTENT_LABEL" DataType="NIFTI_TYPE_UINT8" ArrayIndexingOrder="RowMajorOrder" Dimensionality="1" Dim0="4" Encoding="ASCII" Endian="LittleEndian"><MetaData><MD><Name>Name</Name><Value>lab</Value></MD></MetaData><Data>7 0 255 3</Data></DataArray>
+</GIFTI>"#;
+    let m = as_tri(
+        spdeshape_io::parse(doc.as_bytes(), Format::Gifti, &ReadOptions::default())
+            .unwrap()
+            .data,
+    );
+    assert_eq!(
+        m.vertices(),
+        &[
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0]
+        ]
+    );
+    assert_eq!(m.topology().euler_characteristic, 2);
+    let lab = m.point_fields().get("lab").unwrap();
+    assert!(lab.integer);
+    assert_eq!(lab.values.as_slice(), &[7.0, 0.0, 255.0, 3.0]);
+}
