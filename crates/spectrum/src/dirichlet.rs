@@ -100,6 +100,17 @@ impl DirichletSolver {
     /// Solves for several boundary data at once: `values` is `#B by r` (row `i` for
     /// `boundary()[i]`); returns `#V by r` with the fixed values in place.
     pub fn solve_many(&self, values: MatRef<'_, f64>) -> Result<Mat<f64>, SpectrumError> {
+        self.solve_many_with_load(values, None)
+    }
+
+    /// As [`DirichletSolver::solve_many`] with a load: solves `K_II h_I = f_I − K_IB h_B`
+    /// for `load` (`#V by r`; rows of fixed vertices are ignored), e.g. the Poisson step of
+    /// the heat method with one pinned vertex.
+    pub fn solve_many_with_load(
+        &self,
+        values: MatRef<'_, f64>,
+        load: Option<MatRef<'_, f64>>,
+    ) -> Result<Mat<f64>, SpectrumError> {
         let nb = self.boundary.len();
         if values.nrows() != nb {
             return Err(SpectrumError::Shape(format!(
@@ -110,6 +121,21 @@ impl DirichletSolver {
         let r = values.ncols();
         let ni = self.interior.len();
         let mut rhs = Mat::<f64>::zeros(ni, r);
+        if let Some(f) = load {
+            if f.nrows() != self.n || f.ncols() != r {
+                return Err(SpectrumError::Shape(format!(
+                    "load is {} by {}, expected {} by {r}",
+                    f.nrows(),
+                    f.ncols(),
+                    self.n
+                )));
+            }
+            for (pi, &v) in self.interior.iter().enumerate() {
+                for c in 0..r {
+                    rhs[(pi, c)] = f[(v, c)];
+                }
+            }
+        }
         let s = self.kmat.symbolic();
         for (bi, &j) in self.boundary.iter().enumerate() {
             for p in s.col_ptr()[j]..s.col_ptr()[j + 1] {

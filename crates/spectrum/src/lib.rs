@@ -396,8 +396,21 @@ pub fn dense_eigenpairs(
     k: usize,
 ) -> Result<(Vec<f64>, Mat<f64>), SpectrumError> {
     let n = kmat.nrows();
-    let kd = kmat.to_dense();
-    let md = mmat.to_dense();
+    // Work at unit scale (mean diagonals 1): the dense eigensolver's accuracy was measured to
+    // degrade on meshes far from unit size (residuals 1e-7 at 1e-3 scale without this).
+    let mean_diag = |a: &SparseColMat<usize, f64>| {
+        let d = a.to_dense();
+        ((0..n).map(|i| d[(i, i)].abs()).sum::<f64>() / n as f64).max(f64::MIN_POSITIVE)
+    };
+    let (ks, ms) = (mean_diag(kmat), mean_diag(mmat));
+    let mut kd = kmat.to_dense();
+    let mut md = mmat.to_dense();
+    for j in 0..n {
+        for i in 0..n {
+            kd[(i, j)] /= ks;
+            md[(i, j)] /= ms;
+        }
+    }
     let llt = md
         .llt(Side::Lower)
         .map_err(|e| SpectrumError::NotPositiveDefinite(format!("mass matrix: {e:?}")))?;
@@ -424,6 +437,11 @@ pub fn dense_eigenpairs(
         Par::Seq,
     );
     let s = eig.S().column_vector();
-    let _ = n;
-    Ok(((0..k).map(|i| s[i]).collect(), y))
+    let scale = 1.0 / ms.sqrt();
+    for j in 0..k {
+        for i in 0..n {
+            y[(i, j)] *= scale;
+        }
+    }
+    Ok(((0..k).map(|i| s[i] * ks / ms).collect(), y))
 }

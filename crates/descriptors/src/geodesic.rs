@@ -1,0 +1,249 @@
+//! Geodesic distance by the heat method (Crane, Weischedel, Wardetzky 2013; SPEC §10) on
+//! triangle and tetrahedral meshes, with both factorizations kept for any number of sources.
+use faer::{Mat, Par};
+use spdeshape_fem::{assemble_tet, assemble_tri, FemParams, MassKind};
+use spdeshape_mesh::{Point, TetMesh, TriMesh};
+use spdeshape_spectrum::{DirichletSolver, ShiftedSolver};
+
+use crate::DescriptorError;
+
+/// Per-element data: vertex ids, measure and barycentric gradients.
+struct Element {
+    v: Vec<usize>,
+    measure: f64,
+    grad: Vec<Point>,
+}
+
+/// A heat-method distance solver: `(M_L + tK)` and `K` (one vertex of each component
+/// pinned) factored once; each source set then costs two solves.
+pub struct HeatGeodesics {
+    n: usize,
+    heat: ShiftedSolver,
+    poisson: DirichletSolver,
+    elements: Vec<Element>,
+    component: Vec<usize>,
+    /// Heat time `t = m · h̄²`.
+    pub time: f64,
+}
+
+fn sub(a: &Point, b: &Point) -> Point {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+fn dot(a: &Point, b: &Point) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+fn cross(a: &Point, b: &Point) -> Point {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+impl HeatGeodesics {
+    /// Prepares distances on a triangle surface; `m` scales the heat time `t = m h̄²`
+    /// (SPEC default 1).
+    ///
+    /// # Errors
+    /// Assembly or factorization failures ([`DescriptorError`]).
+    pub fn for_tri(mesh: &TriMesh, m: f64) -> Result<Self, DescriptorError> {
+        let x = mesh.vertices();
+        let mut elements = Vec::with_capacity(mesh.n_faces());
+        for f in mesh.faces() {
+            let p = [&x[f[0] as usize], &x[f[1] as usize], &x[f[2] as usize]];
+            let nf = cross(&sub(p[1], p[0]), &sub(p[2], p[0]));
+            let twice = dot(&nf, &nf).sqrt();
+            if twice == 0.0 {
+                continue;
+            }
+            let nu = nf.map(|c| c / twice);
+            // ∇λ_a = n × e_a / (2A), e_a the edge opposite a, counter-clockwise.
+            let grad = (0..3)
+                .map(|a| cross(&nu, &sub(p[(a + 2) % 3], p[(a + 1) % 3])).map(|c| c / twice))
+                .collect();
+            elements.push(Element {
+                v: f.iter().map(|&i| i as usize).collect(),
+                measure: 0.5 * twice,
+                grad,
+            });
+        }
+        let ops = assemble_tri(
+            mesh,
+            &FemParams {
+                mass: MassKind::Lumped,
+                ..Default::default()
+            },
+        )?;
+        let comps = mesh.components();
+        Self::build(
+            mesh.n_vertices(),
+            &mesh.edge_lengths(),
+            ops,
+            elements,
+            comps.labels,
+            m,
+        )
+    }
+
+    /// Prepares distances inside a tetrahedral mesh.
+    ///
+    /// # Errors
+    /// As [`HeatGeodesics::for_tri`].
+    pub fn for_tet(mesh: &TetMesh, m: f64) -> Result<Self, DescriptorError> {
+        let x = mesh.vertices();
+        let mut elements = Vec::with_capacity(mesh.n_tets());
+        for t in mesh.tets() {
+            let p = [
+                &x[t[0] as usize],
+                &x[t[1] as usize],
+                &x[t[2] as usize],
+                &x[t[3] as usize],
+            ];
+            let (a, b, c) = (sub(p[1], p[0]), sub(p[2], p[0]), sub(p[3], p[0]));
+            let det = dot(&a, &cross(&b, &c));
+            if det == 0.0 {
+                continue;
+            }
+            let g1 = cross(&b, &c).map(|v| v / det);
+            let g2 = cross(&c, &a).map(|v| v / det);
+            let g3 = cross(&a, &b).map(|v| v / det);
+            let g0 = [
+                -(g1[0] + g2[0] + g3[0]),
+                -(g1[1] + g2[1] + g3[1]),
+                -(g1[2] + g2[2] + g3[2]),
+            ];
+            elements.push(Element {
+                v: t.iter().map(|&i| i as usize).collect(),
+                measure: det.abs() / 6.0,
+                grad: vec![g0, g1, g2, g3],
+            });
+        }
+        let ops = assemble_tet(
+            mesh,
+            &FemParams {
+                mass: MassKind::Lumped,
+                ..Default::default()
+            },
+        )?;
+        let comps = mesh.components();
+        Self::build(
+            mesh.n_vertices(),
+            &mesh.edge_lengths(),
+            ops,
+            elements,
+            comps.labels,
+            m,
+        )
+    }
+
+    fn build(
+        n: usize,
+        edges: &[f64],
+        ops: spdeshape_fem::FemOperators,
+        elements: Vec<Element>,
+        labels: Vec<Option<u32>>,
+        m: f64,
+    ) -> Result<Self, DescriptorError> {
+        if !(m > 0.0 && m.is_finite()) {
+            return Err(DescriptorError::Parameter(format!(
+                "the heat time factor must be positive, got {m}"
+            )));
+        }
+        let hbar = edges.iter().sum::<f64>() / edges.len().max(1) as f64;
+        let time = m * hbar * hbar;
+        let heat = ShiftedSolver::new(&ops.mass, &ops.stiffness, 1.0, time, Par::rayon(0))?;
+        // Pin the first vertex of every component (K is singular once per component).
+        let mut seen = std::collections::HashSet::new();
+        let mut pins = Vec::new();
+        let mut component = vec![usize::MAX; n];
+        for (v, l) in labels.iter().enumerate() {
+            match l {
+                Some(c) => {
+                    component[v] = *c as usize;
+                    if seen.insert(*c) {
+                        pins.push(v);
+                    }
+                }
+                None => {
+                    return Err(DescriptorError::Parameter(format!(
+                        "vertex {v} is used by no element; remove unreferenced vertices"
+                    )))
+                }
+            }
+        }
+        let poisson = DirichletSolver::new(&ops.stiffness, &pins, Par::rayon(0))?;
+        Ok(HeatGeodesics {
+            n,
+            heat,
+            poisson,
+            elements,
+            component,
+            time,
+        })
+    }
+
+    /// Distance from the vertex set `sources` to every vertex (`#V`); vertices in components
+    /// without a source get `+∞`.
+    ///
+    /// # Errors
+    /// [`DescriptorError::Parameter`] for an empty or out-of-range source set.
+    pub fn distance(&self, sources: &[usize]) -> Result<Vec<f64>, DescriptorError> {
+        if sources.is_empty() || sources.iter().any(|&s| s >= self.n) {
+            return Err(DescriptorError::Parameter(format!(
+                "sources must be non-empty vertex ids below {}",
+                self.n
+            )));
+        }
+        // 1. Heat step (M_L + tK) u = δ.
+        let mut delta = vec![0.0; self.n];
+        for &s in sources {
+            delta[s] = 1.0;
+        }
+        let u = self.heat.solve(&delta)?;
+        // 2-3. Normalized negative gradient per element, integrated divergence.
+        let mut b = Mat::<f64>::zeros(self.n, 1);
+        for e in &self.elements {
+            let mut g = [0.0; 3];
+            for (a, &v) in e.v.iter().enumerate() {
+                for q in 0..3 {
+                    g[q] += u[v] * e.grad[a][q];
+                }
+            }
+            let norm = dot(&g, &g).sqrt();
+            if norm == 0.0 {
+                continue;
+            }
+            let xe = g.map(|c| -c / norm);
+            for (a, &v) in e.v.iter().enumerate() {
+                b[(v, 0)] += e.measure * dot(&xe, &e.grad[a]);
+            }
+        }
+        // 4. Poisson step K φ = b with the pins at 0, then shift each component so that
+        //    its smallest value over the sources is 0.
+        let pins = Mat::<f64>::zeros(self.poisson.boundary().len(), 1);
+        let phi = self
+            .poisson
+            .solve_many_with_load(pins.as_ref(), Some(b.as_ref()))?;
+        let mut shift = std::collections::HashMap::new();
+        for &s in sources {
+            let c = self.component[s];
+            let e = shift.entry(c).or_insert(f64::INFINITY);
+            *e = f64::min(*e, phi[(s, 0)]);
+        }
+        Ok((0..self.n)
+            .map(|v| match shift.get(&self.component[v]) {
+                Some(m) => phi[(v, 0)] - m,
+                None => f64::INFINITY,
+            })
+            .collect())
+    }
+
+    /// The vertices within geodesic distance `radius` of `source` (including it), sorted.
+    ///
+    /// # Errors
+    /// As [`HeatGeodesics::distance`].
+    pub fn ball(&self, source: usize, radius: f64) -> Result<Vec<usize>, DescriptorError> {
+        let d = self.distance(&[source])?;
+        Ok((0..self.n).filter(|&v| d[v] <= radius).collect())
+    }
+}

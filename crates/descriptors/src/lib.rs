@@ -1,0 +1,40 @@
+//! Shape descriptors (SPEC §4, §8.6, §10). Spectral ones are pure functions of a
+//! [`spdeshape_spectrum::Spectrum`] (`M`-orthonormal eigenpairs); they never solve an
+//! eigenproblem themselves.
+//!
+//! * [`hks`], [`sihks`], [`wks`], [`siwks`]: heat and wave kernel signatures, `#V by T`.
+//!   The null eigenpairs (the constant mode of each component) are dropped.
+//! * [`curvatures`]: Meyer et al. Gaussian, mean and principal curvatures of a triangle
+//!   surface (for a tet mesh, pass `TetMesh::boundary_mesh()`).
+//! * [`HeatGeodesics`]: geodesic distance by the heat method on triangles and tets, both
+//!   factorizations kept for many sources; geodesic balls.
+//!
+//! Status: the SIWKS distance map and the heat-flow entropy of the descriptors issue are not
+//! built yet.
+#![doc(html_no_source)]
+
+mod curvature;
+mod geodesic;
+mod spectral;
+
+pub use curvature::{curvatures, z_score, Curvatures};
+pub use geodesic::HeatGeodesics;
+pub use spectral::{hks, sihks, siwks, wks, Descriptor, SihksParams, SiwksNorm, WksParams};
+
+/// Why a descriptor could not be computed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum DescriptorError {
+    /// Fewer than two non-null eigenpairs.
+    #[error("descriptors need at least 2 non-zero eigenpairs, the spectrum has {0}; compute more eigenpairs")]
+    TooFewEigenpairs(usize),
+    /// A parameter out of range.
+    #[error("invalid parameter: {0}")]
+    Parameter(String),
+    /// Assembling the operators failed.
+    #[error(transparent)]
+    Fem(#[from] spdeshape_fem::FemError),
+    /// A solve failed.
+    #[error(transparent)]
+    Solve(#[from] spdeshape_spectrum::SpectrumError),
+}

@@ -1,0 +1,260 @@
+//! Heat and wave kernel signatures (SPEC §4), pure functions of a [`Spectrum`].
+use faer::linalg::matmul::matmul;
+use faer::{Accum, Mat, Par};
+use spdeshape_spectrum::Spectrum;
+
+use crate::DescriptorError;
+
+/// A per-vertex descriptor: `values` is `#V by T`, column `j` for `grid[j]` (a time, an
+/// energy or a frequency index).
+#[derive(Clone, Debug)]
+pub struct Descriptor {
+    /// `#V by T`.
+    pub values: Mat<f64>,
+    /// The sampling grid, `T` values.
+    pub grid: Vec<f64>,
+}
+
+/// The non-null eigenpairs used by every descriptor: eigenvalues above
+/// `1e-10 · λ_max` (the constant mode of each connected component is dropped, SPEC §4).
+/// Returns `(λ, Φ²)` with `Φ²` the `#V by K` squared eigenvectors.
+fn used(spec: &Spectrum) -> Result<(Vec<f64>, Mat<f64>), DescriptorError> {
+    let lmax = spec.values.iter().copied().fold(0.0, f64::max);
+    let keep: Vec<usize> = (0..spec.values.len())
+        .filter(|&i| spec.values[i] > 1e-10 * lmax)
+        .collect();
+    if keep.len() < 2 {
+        return Err(DescriptorError::TooFewEigenpairs(keep.len()));
+    }
+    let n = spec.vectors.nrows();
+    let phi2 = Mat::<f64>::from_fn(n, keep.len(), |i, j| spec.vectors[(i, keep[j])].powi(2));
+    Ok((keep.iter().map(|&i| spec.values[i]).collect(), phi2))
+}
+
+/// `n` points from `a` to `b` inclusive, spaced evenly in log scale.
+fn logspace(a: f64, b: f64, n: usize) -> Vec<f64> {
+    let (la, lb) = (a.ln(), b.ln());
+    (0..n)
+        .map(|i| (la + (lb - la) * i as f64 / (n.max(2) - 1) as f64).exp())
+        .collect()
+}
+
+/// `out = Φ² W` (`#V by K` times `K by T`).
+fn apply(phi2: &Mat<f64>, w: &Mat<f64>) -> Mat<f64> {
+    let mut out = Mat::<f64>::zeros(phi2.nrows(), w.ncols());
+    matmul(
+        out.as_mut(),
+        Accum::Replace,
+        phi2.as_ref(),
+        w.as_ref(),
+        1.0,
+        Par::rayon(0),
+    );
+    out
+}
+
+/// Heat kernel signature `HKS(x, t) = Σ_k e^{−λ_k t} φ_k(x)²` (Sun, Ovsjanikov, Guibas 2009)
+/// at `n_times` times spaced logarithmically in `[4 ln10 / λ_K, 4 ln10 / λ_1]` (SPEC §4.1).
+///
+/// # Errors
+/// [`DescriptorError::TooFewEigenpairs`] with fewer than two non-null pairs.
+pub fn hks(spec: &Spectrum, n_times: usize) -> Result<Descriptor, DescriptorError> {
+    let (lam, phi2) = used(spec)?;
+    let k = lam.len();
+    let c = 4.0 * 10f64.ln();
+    let times = logspace(c / lam[k - 1], c / lam[0], n_times);
+    let w = Mat::<f64>::from_fn(k, times.len(), |i, j| (-lam[i] * times[j]).exp());
+    Ok(Descriptor {
+        values: apply(&phi2, &w),
+        grid: times,
+    })
+}
+
+/// Parameters of the scale-invariant HKS (SPEC §4.2 decision).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SihksParams {
+    /// Time base: `t = α^τ`. Default 2.
+    pub alpha: f64,
+    /// Step in `τ`. Default 1/16.
+    pub dtau: f64,
+    /// Number of DFT magnitudes kept, from DC. Default 6.
+    pub n_freq: usize,
+    /// Extra `log_α` units added on each side of `[4 ln10/λ_K, 4 ln10/λ_1]`. Default 2.
+    pub extend: f64,
+}
+
+impl Default for SihksParams {
+    fn default() -> Self {
+        SihksParams {
+            alpha: 2.0,
+            dtau: 1.0 / 16.0,
+            n_freq: 6,
+            extend: 2.0,
+        }
+    }
+}
+
+/// Scale-invariant HKS (Bronstein & Kokkinos 2010): the DFT magnitude over `τ` of the
+/// analytic log-derivative `d log h / dτ = −ln α · Σ tλ e^{−λt} φ² / Σ e^{−λt} φ²`, sampled
+/// on `t = α^τ` over a window defined by the spectrum (so a scaling shifts the samples
+/// exactly). `grid` holds the frequency indices `0..n_freq`.
+///
+/// # Errors
+/// [`DescriptorError::TooFewEigenpairs`]; [`DescriptorError::Parameter`] for a bad `α`,
+/// step or frequency count.
+pub fn sihks(spec: &Spectrum, p: &SihksParams) -> Result<Descriptor, DescriptorError> {
+    if !(p.alpha > 1.0 && p.dtau > 0.0 && p.n_freq >= 1 && p.extend >= 0.0) {
+        return Err(DescriptorError::Parameter(format!(
+            "SIHKS needs alpha > 1, dtau > 0, n_freq >= 1, extend >= 0; got {p:?}"
+        )));
+    }
+    let (lam, phi2) = used(spec)?;
+    let k = lam.len();
+    let c = 4.0 * 10f64.ln();
+    let la = p.alpha.ln();
+    let tau0 = (c / lam[k - 1]).ln() / la - p.extend;
+    let tau1 = (c / lam[0]).ln() / la + p.extend;
+    let nt = ((tau1 - tau0) / p.dtau).floor() as usize + 1;
+    if p.n_freq > nt {
+        return Err(DescriptorError::Parameter(format!(
+            "n_freq {} exceeds the {nt} time samples",
+            p.n_freq
+        )));
+    }
+    // Rescale by e^{λ_1 t} (cancels in the ratio) to avoid underflow at large t.
+    let times: Vec<f64> = (0..nt)
+        .map(|i| p.alpha.powf(tau0 + i as f64 * p.dtau))
+        .collect();
+    let w0 = Mat::<f64>::from_fn(k, nt, |i, j| (-(lam[i] - lam[0]) * times[j]).exp());
+    let w1 = Mat::<f64>::from_fn(k, nt, |i, j| {
+        lam[i] * times[j] * (-(lam[i] - lam[0]) * times[j]).exp()
+    });
+    let (h0, h1) = (apply(&phi2, &w0), apply(&phi2, &w1));
+    let n = phi2.nrows();
+    let mut out = Mat::<f64>::zeros(n, p.n_freq);
+    let mut d = vec![0.0; nt];
+    for v in 0..n {
+        for j in 0..nt {
+            d[j] = -la * h1[(v, j)] / h0[(v, j)].max(f64::MIN_POSITIVE);
+        }
+        for f in 0..p.n_freq {
+            let (mut re, mut im) = (0.0, 0.0);
+            for (j, x) in d.iter().enumerate() {
+                let a = -2.0 * std::f64::consts::PI * (f * j) as f64 / nt as f64;
+                re += x * a.cos();
+                im += x * a.sin();
+            }
+            out[(v, f)] = (re * re + im * im).sqrt();
+        }
+    }
+    Ok(Descriptor {
+        values: out,
+        grid: (0..p.n_freq).map(|f| f as f64).collect(),
+    })
+}
+
+/// Normalization of the SIWKS (SPEC §4.4).
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
+pub enum SiwksNorm {
+    /// `λ_K^{−d/2}`: scale invariant on surfaces (d = 2) and volumes (d = 3). The default.
+    #[default]
+    LambdaPow,
+    /// The total mass `|Ω| = 1ᵀM1` (scales as `β^d`), independent of a single eigenvalue.
+    Volume,
+    /// The thesis's `1/λ_K` (Eq. 4.16): invariant on surfaces only, `∝ β^{−1}` on tets.
+    Thesis,
+}
+
+/// Wave-kernel parameters (SPEC §4.3 decision).
+#[derive(Clone, Debug, PartialEq)]
+pub struct WksParams {
+    /// Number of energies `e = linspace(log λ_1, log λ_K, N_e)`. Default 100.
+    pub n_energies: usize,
+    /// `σ = variance · δ`, `δ` the energy step. Default 6 (the official code; the paper says 7).
+    pub variance: f64,
+}
+
+impl Default for WksParams {
+    fn default() -> Self {
+        WksParams {
+            n_energies: 100,
+            variance: 6.0,
+        }
+    }
+}
+
+fn wks_weights(lam: &[f64], p: &WksParams) -> Result<(Vec<f64>, Mat<f64>), DescriptorError> {
+    if p.n_energies < 2 || !(p.variance > 0.0) {
+        return Err(DescriptorError::Parameter(format!(
+            "WKS needs at least 2 energies and a positive variance; got {p:?}"
+        )));
+    }
+    let k = lam.len();
+    let (e0, e1) = (lam[0].ln(), lam[k - 1].ln());
+    let ne = p.n_energies;
+    let e: Vec<f64> = (0..ne)
+        .map(|i| e0 + (e1 - e0) * i as f64 / (ne - 1) as f64)
+        .collect();
+    let sigma = p.variance * (e[1] - e[0]);
+    let mut w = Mat::<f64>::from_fn(k, ne, |i, j| {
+        (-(e[j] - lam[i].ln()).powi(2) / (2.0 * sigma * sigma)).exp()
+    });
+    for j in 0..ne {
+        let s: f64 = (0..k).map(|i| w[(i, j)]).sum();
+        for i in 0..k {
+            w[(i, j)] /= s;
+        }
+    }
+    Ok((e, w))
+}
+
+/// Wave kernel signature `WKS(x, e) = Σ_k φ_k(x)² g_k(e) / Σ_k g_k(e)`,
+/// `g_k(e) = exp(−(e − log λ_k)² / (2σ²))` (Aubry, Schlickewei, Cremers 2011). `grid` holds
+/// the log-energies.
+///
+/// # Errors
+/// [`DescriptorError::TooFewEigenpairs`]; [`DescriptorError::Parameter`].
+pub fn wks(spec: &Spectrum, p: &WksParams) -> Result<Descriptor, DescriptorError> {
+    let (lam, phi2) = used(spec)?;
+    let (e, w) = wks_weights(&lam, p)?;
+    Ok(Descriptor {
+        values: apply(&phi2, &w),
+        grid: e,
+    })
+}
+
+/// The thesis's scale-invariant WKS with the dimension-correct normalization by default:
+/// `SIWKS_d(x, e) = N · WKS(x, e)`, `N = λ_K^{−d/2}` ([`SiwksNorm::LambdaPow`]), `|Ω|` or the
+/// thesis's `1/λ_K`. `dim` is 2 for surfaces, 3 for tets; `total_mass` is `1ᵀM1` (used by
+/// [`SiwksNorm::Volume`]).
+///
+/// # Errors
+/// As [`wks`], and [`DescriptorError::Parameter`] for a dimension other than 2 or 3.
+pub fn siwks(
+    spec: &Spectrum,
+    dim: usize,
+    total_mass: f64,
+    norm: SiwksNorm,
+    p: &WksParams,
+) -> Result<Descriptor, DescriptorError> {
+    if dim != 2 && dim != 3 {
+        return Err(DescriptorError::Parameter(format!(
+            "dimension must be 2 or 3, got {dim}"
+        )));
+    }
+    let (lam, phi2) = used(spec)?;
+    let (e, w) = wks_weights(&lam, p)?;
+    let lk = lam[lam.len() - 1];
+    let factor = match norm {
+        SiwksNorm::LambdaPow => lk.powf(-(dim as f64) / 2.0),
+        SiwksNorm::Volume => total_mass,
+        SiwksNorm::Thesis => 1.0 / lk,
+    };
+    let mut values = apply(&phi2, &w);
+    for j in 0..values.ncols() {
+        for i in 0..values.nrows() {
+            values[(i, j)] *= factor;
+        }
+    }
+    Ok(Descriptor { values, grid: e })
+}

@@ -1,0 +1,376 @@
+//! Descriptors: invariances, closed forms, cross-checks, heat-method distances.
+use std::path::PathBuf;
+
+use faer::Mat;
+use spdeshape_descriptors::{
+    curvatures, hks, sihks, siwks, wks, HeatGeodesics, SihksParams, SiwksNorm, WksParams,
+};
+use spdeshape_fem::{assemble_tet, assemble_tri, FemOperators, FemParams};
+use spdeshape_io::{read, Data, ReadOptions};
+use spdeshape_mesh::{shapes, Point, TetMesh, TriMesh};
+use spdeshape_spectrum::{dense_eigenpairs, smallest_eigenpairs, EigenParams, Spectrum};
+
+fn spectrum(ops: &FemOperators, k: usize) -> Spectrum {
+    smallest_eigenpairs(
+        ops,
+        &EigenParams {
+            k,
+            ..Default::default()
+        },
+        &mut |_, _| {},
+    )
+    .unwrap()
+    .0
+}
+
+fn cow() -> TriMesh {
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/cgal/cow.off");
+    match read(&p, &ReadOptions::default()).unwrap().data {
+        Data::Tri(m) => m,
+        _ => panic!(),
+    }
+}
+
+/// A box whose interior vertices are jittered: no symmetry, simple eigenvalues.
+fn jittered_box() -> TetMesh {
+    let b = shapes::kuhn_box([6, 5, 7], [1.0, 0.9, 1.2]);
+    let mut s = 7u64;
+    let mut r = || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let v: Vec<Point> = b
+        .vertices()
+        .iter()
+        .map(|p| {
+            let inner = p[0] > 1e-9
+                && p[0] < 1.0 - 1e-9
+                && p[1] > 1e-9
+                && p[1] < 0.9 - 1e-9
+                && p[2] > 1e-9
+                && p[2] < 1.2 - 1e-9;
+            if inner {
+                p.map(|x| x + 0.04 * r())
+            } else {
+                *p
+            }
+        })
+        .collect();
+    TetMesh::new(v, b.tets().to_vec()).unwrap()
+}
+
+fn rotate(p: &Point, beta: f64) -> Point {
+    let (c, s) = (0.6f64.cos(), 0.6f64.sin());
+    [
+        beta * (c * p[0] - s * p[1]) + 3.0,
+        beta * (s * p[0] + c * p[1]) - 1.0,
+        beta * p[2] + 0.5,
+    ]
+}
+
+fn max_rel(a: &Mat<f64>, b: &Mat<f64>) -> f64 {
+    let scale = (0..a.nrows())
+        .flat_map(|i| (0..a.ncols()).map(move |j| (i, j)))
+        .map(|(i, j)| a[(i, j)].abs())
+        .fold(0.0, f64::max);
+    (0..a.nrows())
+        .flat_map(|i| (0..a.ncols()).map(move |j| (i, j)))
+        .map(|(i, j)| (a[(i, j)] - b[(i, j)]).abs())
+        .fold(0.0, f64::max)
+        / scale
+}
+
+#[test]
+fn sihks_and_siwks_are_scale_invariant_on_surfaces_and_volumes() {
+    let k = 30;
+    let base = cow();
+    let s0 = spectrum(&assemble_tri(&base, &FemParams::default()).unwrap(), k);
+    let a0 = base.total_area();
+    let (h0, w0) = (
+        sihks(&s0, &SihksParams::default()).unwrap(),
+        siwks(&s0, 2, a0, SiwksNorm::LambdaPow, &WksParams::default()).unwrap(),
+    );
+    for beta in [2.0, 1e-3] {
+        // Scaled and rotated copies of the cow are the same shape.
+        let m = TriMesh::new(
+            base.vertices().iter().map(|p| rotate(p, beta)).collect(),
+            base.faces().to_vec(),
+        )
+        .unwrap();
+        let s = spectrum(&assemble_tri(&m, &FemParams::default()).unwrap(), k);
+        let h = sihks(&s, &SihksParams::default()).unwrap();
+        let w = siwks(
+            &s,
+            2,
+            m.total_area(),
+            SiwksNorm::LambdaPow,
+            &WksParams::default(),
+        )
+        .unwrap();
+        assert!(
+            max_rel(&h0.values, &h.values) < 1e-9,
+            "SIHKS surface beta {beta}: {:e}",
+            max_rel(&h0.values, &h.values)
+        );
+        assert!(
+            max_rel(&w0.values, &w.values) < 1e-9,
+            "SIWKS surface beta {beta}: {:e}",
+            max_rel(&w0.values, &w.values)
+        );
+        let t = siwks(
+            &s,
+            2,
+            m.total_area(),
+            SiwksNorm::Thesis,
+            &WksParams::default(),
+        )
+        .unwrap();
+        let t0 = siwks(&s0, 2, a0, SiwksNorm::Thesis, &WksParams::default()).unwrap();
+        assert!(
+            max_rel(&t0.values, &t.values) < 1e-9,
+            "thesis SIWKS is invariant on surfaces"
+        );
+    }
+    // Tets: the dimension-correct normalization is invariant, the thesis's scales as 1/beta.
+    let tb = jittered_box();
+    let ops = assemble_tet(&tb, &FemParams::default()).unwrap();
+    let s0 = spectrum(&ops, k);
+    let v0 = tb.total_volume();
+    let w0 = siwks(&s0, 3, v0, SiwksNorm::LambdaPow, &WksParams::default()).unwrap();
+    let vol0 = siwks(&s0, 3, v0, SiwksNorm::Volume, &WksParams::default()).unwrap();
+    let t0 = siwks(&s0, 3, v0, SiwksNorm::Thesis, &WksParams::default()).unwrap();
+    let h0 = sihks(&s0, &SihksParams::default()).unwrap();
+    for beta in [2.0, 1e-3] {
+        let m = TetMesh::new(
+            tb.vertices().iter().map(|p| rotate(p, beta)).collect(),
+            tb.tets().to_vec(),
+        )
+        .unwrap();
+        let s = spectrum(&assemble_tet(&m, &FemParams::default()).unwrap(), k);
+        let w = siwks(
+            &s,
+            3,
+            m.total_volume(),
+            SiwksNorm::LambdaPow,
+            &WksParams::default(),
+        )
+        .unwrap();
+        let vol = siwks(
+            &s,
+            3,
+            m.total_volume(),
+            SiwksNorm::Volume,
+            &WksParams::default(),
+        )
+        .unwrap();
+        let h = sihks(&s, &SihksParams::default()).unwrap();
+        assert!(
+            max_rel(&w0.values, &w.values) < 1e-9,
+            "SIWKS tet beta {beta}: {:e}",
+            max_rel(&w0.values, &w.values)
+        );
+        assert!(
+            max_rel(&vol0.values, &vol.values) < 1e-9,
+            "volume-normalized SIWKS tet beta {beta}"
+        );
+        assert!(
+            max_rel(&h0.values, &h.values) < 1e-9,
+            "SIHKS tet beta {beta}: {:e}",
+            max_rel(&h0.values, &h.values)
+        );
+        let t = siwks(
+            &s,
+            3,
+            m.total_volume(),
+            SiwksNorm::Thesis,
+            &WksParams::default(),
+        )
+        .unwrap();
+        let ratio = t.values[(5, 10)] / t0.values[(5, 10)];
+        assert!(
+            (ratio * beta - 1.0).abs() < 1e-6,
+            "thesis SIWKS on tets scales as 1/beta: ratio {ratio} at beta {beta}"
+        );
+    }
+}
+
+#[test]
+fn descriptors_follow_a_vertex_permutation() {
+    let base = cow();
+    let n = base.n_vertices();
+    let perm: Vec<usize> = (0..n).map(|i| (i * 1009) % n).collect(); // 1009 is prime to 2904
+    let mut v = vec![[0.0; 3]; n];
+    for (old, &new) in perm.iter().enumerate() {
+        v[new] = base.vertices()[old];
+    }
+    let f: Vec<[u32; 3]> = base
+        .faces()
+        .iter()
+        .map(|t| t.map(|i| perm[i as usize] as u32))
+        .collect();
+    let pm = TriMesh::new(v, f).unwrap();
+    let (s0, s1) = (
+        spectrum(&assemble_tri(&base, &FemParams::default()).unwrap(), 20),
+        spectrum(&assemble_tri(&pm, &FemParams::default()).unwrap(), 20),
+    );
+    let (a, b) = (hks(&s0, 50).unwrap(), hks(&s1, 50).unwrap());
+    let (c, d) = (
+        wks(&s0, &WksParams::default()).unwrap(),
+        wks(&s1, &WksParams::default()).unwrap(),
+    );
+    for old in 0..n {
+        for j in 0..50 {
+            assert!(
+                (a.values[(old, j)] - b.values[(perm[old], j)]).abs()
+                    < 1e-8 * a.values[(old, j)].abs().max(1e-12)
+            );
+        }
+        for j in 0..100 {
+            assert!(
+                (c.values[(old, j)] - d.values[(perm[old], j)]).abs()
+                    < 1e-7 * c.values[(old, j)].abs().max(1e-9)
+            );
+        }
+    }
+}
+
+#[test]
+fn hks_and_wks_match_a_direct_dense_computation() {
+    let m = shapes::icosphere(2, 1.0);
+    let mut v = m.vertices().to_vec();
+    v[3] = v[3].map(|x| 1.1 * x); // break the symmetry a little
+    let m = TriMesh::new(v, m.faces().to_vec()).unwrap();
+    let ops = assemble_tri(&m, &FemParams::default()).unwrap();
+    let k = 20;
+    let s = spectrum(&ops, k);
+    let (lam, phi) = dense_eigenpairs(&ops.stiffness, &ops.mass, k).unwrap();
+    let h = hks(&s, 10).unwrap();
+    let w = wks(
+        &s,
+        &WksParams {
+            n_energies: 12,
+            variance: 6.0,
+        },
+    )
+    .unwrap();
+    let e = &w.grid;
+    let sigma = 6.0 * (e[1] - e[0]);
+    // Normalize the dense eigenvectors in M and form the sums by hand, dropping lambda_0.
+    for vtx in [0usize, 7, 100] {
+        for (j, &t) in h.grid.iter().enumerate() {
+            let want: f64 = (1..k)
+                .map(|i| (-lam[i] * t).exp() * phi[(vtx, i)].powi(2))
+                .sum();
+            assert!(
+                (h.values[(vtx, j)] - want).abs() < 1e-9 * want,
+                "HKS {vtx} {j}"
+            );
+        }
+        for (j, &en) in e.iter().enumerate() {
+            let g: Vec<f64> = (1..k)
+                .map(|i| (-(en - lam[i].ln()).powi(2) / (2.0 * sigma * sigma)).exp())
+                .collect();
+            let want: f64 = (1..k)
+                .map(|i| g[i - 1] * phi[(vtx, i)].powi(2))
+                .sum::<f64>()
+                / g.iter().sum::<f64>();
+            assert!(
+                (w.values[(vtx, j)] - want).abs() < 1e-9 * want,
+                "WKS {vtx} {j}"
+            );
+        }
+    }
+}
+
+#[test]
+fn sphere_curvature_and_constant_hks() {
+    // K = 1/R^2, H = 1/R, errors falling at second order under refinement.
+    let r = 2.0;
+    let err = |level: usize| {
+        let c = curvatures(&shapes::icosphere(level, r));
+        let ek = c
+            .gaussian
+            .iter()
+            .map(|k| (k - 1.0 / (r * r)).abs())
+            .fold(0.0, f64::max);
+        let eh = c
+            .mean
+            .iter()
+            .map(|h| (h - 1.0 / r).abs())
+            .fold(0.0, f64::max);
+        (ek, eh)
+    };
+    let (a, b) = (err(3), err(4));
+    assert!(
+        b.0 < 2e-3 / (r * r) && b.1 < 2e-3 / r,
+        "level 4 errors {b:?}"
+    );
+    assert!(
+        a.1 / b.1 > 3.0,
+        "mean curvature convergence {:.2}",
+        a.1 / b.1
+    );
+    let c = curvatures(&shapes::icosphere(3, r));
+    assert!(c.k1.iter().zip(&c.k2).all(|(a, b)| a >= b));
+    // HKS is (nearly) constant over the sphere at every time.
+    let s = spectrum(
+        &assemble_tri(&shapes::icosphere(4, 1.0), &FemParams::default()).unwrap(),
+        36,
+    );
+    let h = hks(&s, 20).unwrap();
+    for j in 0..20 {
+        let col: Vec<f64> = (0..h.values.nrows()).map(|i| h.values[(i, j)]).collect();
+        let mean = col.iter().sum::<f64>() / col.len() as f64;
+        let spread = col.iter().map(|x| (x - mean).abs()).fold(0.0, f64::max) / mean;
+        assert!(spread < 0.02, "time {j}: relative spread {spread}");
+    }
+}
+
+#[test]
+fn heat_method_distances_converge() {
+    // Sphere: great-circle distance from vertex 0.
+    let serr = |level: usize| {
+        let m = shapes::icosphere(level, 1.0);
+        let g = HeatGeodesics::for_tri(&m, 1.0).unwrap();
+        let d = g.distance(&[0]).unwrap();
+        let x0 = m.vertices()[0];
+        let e: f64 = m
+            .vertices()
+            .iter()
+            .zip(&d)
+            .map(|(p, di)| {
+                let c = (p[0] * x0[0] + p[1] * x0[1] + p[2] * x0[2]).clamp(-1.0, 1.0);
+                (di - c.acos()).abs()
+            })
+            .sum::<f64>()
+            / m.n_vertices() as f64;
+        assert_eq!(d[0], 0.0);
+        e
+    };
+    let (a, b) = (serr(3), serr(4));
+    assert!(b < 0.02 && b < a, "sphere mean errors {a} {b}");
+    // Tet cube: Euclidean distance from a corner (SPEC §10: mean error 0.022 at h = 1/12).
+    let terr = |n: usize| {
+        let m = shapes::kuhn_box([n, n, n], [1.0; 3]);
+        let g = HeatGeodesics::for_tet(&m, 1.0).unwrap();
+        let d = g.distance(&[0]).unwrap();
+        m.vertices()
+            .iter()
+            .zip(&d)
+            .map(|(p, di)| (di - (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt()).abs())
+            .sum::<f64>()
+            / m.n_vertices() as f64
+    };
+    let (e8, e12) = (terr(8), terr(12));
+    assert!(e12 < 0.03 && e12 < e8, "cube mean errors {e8} {e12}");
+    // Several sources, reused factorization, geodesic balls.
+    let m = shapes::icosphere(3, 1.0);
+    let g = HeatGeodesics::for_tri(&m, 1.0).unwrap();
+    let d2 = g.distance(&[0, 5]).unwrap();
+    assert_eq!(d2[0].min(d2[5]), 0.0);
+    let ball = g.ball(0, 0.3).unwrap();
+    assert!(ball.contains(&0) && ball.len() > 5 && ball.len() < m.n_vertices() / 4);
+    assert!(g.distance(&[]).is_err());
+}
