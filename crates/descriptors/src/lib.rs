@@ -8,17 +8,18 @@
 //!   surface (for a tet mesh, pass `TetMesh::boundary_mesh()`).
 //! * [`HeatGeodesics`]: geodesic distance by the heat method on triangles and tets, both
 //!   factorizations kept for many sources; geodesic balls.
-//!
-//! Status: the SIWKS distance map and the heat-flow entropy of the descriptors issue are not
-//! built yet.
+//! * [`union_knn`], [`siwks_distance_map`] (thesis Eq. 4.17, sparse, symmetric) and
+//!   [`heat_flow_entropy`] (thesis Eq. 5.7).
 #![doc(html_no_source)]
 
 mod curvature;
 mod geodesic;
+mod neighbours;
 mod spectral;
 
 pub use curvature::{curvatures, z_score, Curvatures};
 pub use geodesic::HeatGeodesics;
+pub use neighbours::{heat_flow_entropy, siwks_distance_map, union_knn};
 pub use spectral::{hks, sihks, siwks, wks, Descriptor, SihksParams, SiwksNorm, WksParams};
 
 /// Why a descriptor could not be computed.

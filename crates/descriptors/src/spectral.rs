@@ -184,7 +184,7 @@ impl Default for WksParams {
 }
 
 fn wks_weights(lam: &[f64], p: &WksParams) -> Result<(Vec<f64>, Mat<f64>), DescriptorError> {
-    if p.n_energies < 2 || !(p.variance > 0.0) {
+    if p.n_energies < 2 || p.variance.is_nan() || p.variance <= 0.0 {
         return Err(DescriptorError::Parameter(format!(
             "WKS needs at least 2 energies and a positive variance; got {p:?}"
         )));

@@ -374,3 +374,95 @@ fn heat_method_distances_converge() {
     assert!(ball.contains(&0) && ball.len() > 5 && ball.len() < m.n_vertices() / 4);
     assert!(g.distance(&[]).is_err());
 }
+
+#[test]
+fn union_knn_matches_brute_force_and_distance_map_is_a_symmetric_canberra() {
+    use spdeshape_descriptors::{siwks_distance_map, union_knn};
+    let m = cow();
+    let pts = m.vertices();
+    let k = 8;
+    let g = union_knn(pts, k).unwrap();
+    // Brute force on a few vertices: the k nearest (by squared distance) are in the list.
+    for i in [0usize, 17, 1234, 2903] {
+        let mut d: Vec<(f64, usize)> = (0..pts.len())
+            .filter(|&j| j != i)
+            .map(|j| {
+                let q = pts[j];
+                ((0..3).map(|c| (q[c] - pts[i][c]).powi(2)).sum::<f64>(), j)
+            })
+            .collect();
+        d.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for &(_, j) in &d[..k - 1] {
+            assert!(
+                g[i].binary_search(&(j as u32)).is_ok(),
+                "{j} is among the {k} nearest of {i}"
+            );
+        }
+        assert!(!g[i].contains(&(i as u32)));
+    }
+    let s0 = spectrum(&assemble_tri(&m, &FemParams::default()).unwrap(), 30);
+    let w = siwks(
+        &s0,
+        2,
+        m.total_area(),
+        SiwksNorm::LambdaPow,
+        &WksParams::default(),
+    )
+    .unwrap();
+    let s = siwks_distance_map(pts, &w, k).unwrap();
+    let d = s.to_dense();
+    let ne = w.values.ncols() as f64;
+    for i in 0..pts.len() {
+        assert_eq!(d[(i, i)], 0.0);
+        for &j in &g[i] {
+            let j = j as usize;
+            assert_eq!(d[(i, j)], d[(j, i)], "symmetric");
+            assert!(d[(i, j)] >= 0.0 && d[(i, j)] <= ne);
+        }
+    }
+    // Canberra is invariant to a common factor: the thesis normalization gives the same map.
+    let wt = siwks(
+        &s0,
+        2,
+        m.total_area(),
+        SiwksNorm::Thesis,
+        &WksParams::default(),
+    )
+    .unwrap();
+    let st = siwks_distance_map(pts, &wt, k).unwrap();
+    for (a, b) in s.val().iter().zip(st.val()) {
+        assert!((a - b).abs() < 1e-12 * a.abs().max(1e-12));
+    }
+    // And one value by hand.
+    let (i, j) = (17usize, g[17][0] as usize);
+    let want: f64 = (0..w.values.ncols())
+        .map(|e| {
+            let (a, b) = (w.values[(i, e)], w.values[(j, e)]);
+            (a - b).abs() / (a + b)
+        })
+        .sum();
+    assert!((d[(i, j)] - want).abs() < 1e-12 * want);
+}
+
+#[test]
+fn heat_flow_entropy_bounds_and_cases() {
+    use spdeshape_descriptors::heat_flow_entropy;
+    let m = shapes::icosphere(2, 1.0);
+    let adj = m.vertex_adjacency();
+    // Equal drops to every neighbour of vertex 0: ln(deg); constant field: 0.
+    let mut h = vec![1.0; m.n_vertices()];
+    h[0] = 0.0;
+    let e = heat_flow_entropy(&adj, &h).unwrap();
+    assert!((e[0] - (adj.neighbours(0).len() as f64).ln()).abs() < 1e-14);
+    assert_eq!(
+        heat_flow_entropy(&adj, &vec![2.0; m.n_vertices()]).unwrap(),
+        vec![0.0; m.n_vertices()]
+    );
+    // A smooth field: every value within [0, ln deg].
+    let h: Vec<f64> = m.vertices().iter().map(|p| p[2] + 0.3 * p[0]).collect();
+    let e = heat_flow_entropy(&adj, &h).unwrap();
+    for (i, x) in e.iter().enumerate() {
+        assert!(*x >= 0.0 && *x <= (adj.neighbours(i).len() as f64).ln() + 1e-12);
+    }
+    assert!(heat_flow_entropy(&adj, &h[1..]).is_err());
+}

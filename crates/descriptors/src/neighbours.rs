@@ -1,0 +1,153 @@
+//! The union k-nearest-neighbour graph, the SIWKS distance map (thesis Eq. 4.17, SPEC §5.1)
+//! and the heat-flow entropy (thesis Eq. 5.7, SPEC §5.2).
+use std::num::NonZero;
+
+use faer::sparse::{SparseColMat, SymbolicSparseColMat};
+use kiddo::{ImmutableKdTree, SquaredEuclidean};
+use rayon::prelude::*;
+use spdeshape_mesh::{Adjacency, Point};
+
+use crate::{Descriptor, DescriptorError};
+
+/// The union (symmetrized) Euclidean k-NN graph: `j ∈ N(i)` iff `j` is among the `k` nearest
+/// of `i` or `i` among the `k` nearest of `j`, self excluded (SPEC §0). Sorted lists.
+///
+/// # Errors
+/// [`DescriptorError::Parameter`] for `k = 0` or `k >= #points`.
+pub fn union_knn(points: &[Point], k: usize) -> Result<Vec<Vec<u32>>, DescriptorError> {
+    let n = points.len();
+    if k == 0 || k >= n {
+        return Err(DescriptorError::Parameter(format!(
+            "k must be between 1 and #points - 1 = {}, got {k}",
+            n.saturating_sub(1)
+        )));
+    }
+    let tree: ImmutableKdTree<f64, 3> = ImmutableKdTree::new_from_slice(points)
+        .map_err(|e| DescriptorError::Parameter(format!("k-d tree: {e:?}")))?;
+    let want = NonZero::new(k + 1).expect("k + 1 > 0");
+    let near: Vec<Vec<u32>> = points
+        .par_iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let mut v: Vec<u32> = tree
+                .query(p)
+                .nearest_n::<SquaredEuclidean<f64>>(want)
+                .execute()
+                .into_iter()
+                .map(|r| r.item as u32)
+                .filter(|&j| j as usize != i)
+                .collect();
+            v.truncate(k);
+            v
+        })
+        .collect();
+    let mut out: Vec<Vec<u32>> = near.clone();
+    for (i, list) in near.iter().enumerate() {
+        for &j in list {
+            out[j as usize].push(i as u32);
+        }
+    }
+    out.par_iter_mut().for_each(|l| {
+        l.sort_unstable();
+        l.dedup();
+    });
+    Ok(out)
+}
+
+/// The SIWKS distance map `S_ij = Σ_e |W_i(e) − W_j(e)| / (W_i(e) + W_j(e))` (Canberra) for
+/// `j` in the union k-NN graph of `points`, zero elsewhere and on the diagonal; `#V by #V`,
+/// symmetric, rows sorted. Terms with `W_i(e) + W_j(e) = 0` count 0.
+///
+/// # Errors
+/// [`DescriptorError::Parameter`] when the descriptor and the points disagree in size, or
+/// for a bad `k`.
+pub fn siwks_distance_map(
+    points: &[Point],
+    w: &Descriptor,
+    k: usize,
+) -> Result<SparseColMat<usize, f64>, DescriptorError> {
+    let n = points.len();
+    if w.values.nrows() != n {
+        return Err(DescriptorError::Parameter(format!(
+            "the descriptor has {} rows for {n} points",
+            w.values.nrows()
+        )));
+    }
+    let graph = union_knn(points, k)?;
+    let ne = w.values.ncols();
+    // Row-major copy for cache-friendly pair distances.
+    let rows: Vec<f64> = (0..n)
+        .flat_map(|i| (0..ne).map(move |e| (i, e)))
+        .map(|(i, e)| w.values[(i, e)])
+        .collect();
+    let vals: Vec<Vec<f64>> = graph
+        .par_iter()
+        .enumerate()
+        .map(|(i, list)| {
+            let wi = &rows[i * ne..(i + 1) * ne];
+            list.iter()
+                .map(|&j| {
+                    let wj = &rows[j as usize * ne..(j as usize + 1) * ne];
+                    wi.iter()
+                        .zip(wj)
+                        .map(|(a, b)| {
+                            if a + b != 0.0 {
+                                (a - b).abs() / (a + b)
+                            } else {
+                                0.0
+                            }
+                        })
+                        .sum()
+                })
+                .collect()
+        })
+        .collect();
+    let mut col_ptr = Vec::with_capacity(n + 1);
+    col_ptr.push(0usize);
+    let mut row_idx = Vec::new();
+    let mut values = Vec::new();
+    for (list, v) in graph.iter().zip(vals) {
+        row_idx.extend(list.iter().map(|&j| j as usize));
+        values.extend(v);
+        col_ptr.push(row_idx.len());
+    }
+    Ok(SparseColMat::new(
+        SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx),
+        values,
+    ))
+}
+
+/// Heat-flow entropy `HFE(i) = −Σ_j p_ij ln p_ij`, `p_ij = |h_j − h_i| / Σ_j' |h_j' − h_i|`
+/// over the mesh neighbours of `i` (`0 ln 0 = 0`; 0 when the denominator is 0). Values lie in
+/// `[0, ln deg(i)]`.
+///
+/// # Errors
+/// [`DescriptorError::Parameter`] when `h` and the adjacency disagree in size.
+pub fn heat_flow_entropy(adjacency: &Adjacency, h: &[f64]) -> Result<Vec<f64>, DescriptorError> {
+    if adjacency.len() != h.len() {
+        return Err(DescriptorError::Parameter(format!(
+            "{} values for {} vertices",
+            h.len(),
+            adjacency.len()
+        )));
+    }
+    Ok((0..h.len())
+        .map(|i| {
+            let nb = adjacency.neighbours(i);
+            let total: f64 = nb.iter().map(|&j| (h[j as usize] - h[i]).abs()).sum();
+            if total == 0.0 {
+                return 0.0;
+            }
+            -nb.iter()
+                .map(|&j| {
+                    let p = (h[j as usize] - h[i]).abs() / total;
+                    if p > 0.0 {
+                        p * p.ln()
+                    } else {
+                        0.0
+                    }
+                })
+                .sum::<f64>()
+        })
+        .collect())
+}
