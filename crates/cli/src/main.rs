@@ -9,6 +9,7 @@ use clap::{Args, Parser, Subcommand};
 use spdeshape_io::{Data, Encoding, Format, ReadOptions, WriteOptions};
 use spdeshape_mesh::{BuildOptions, Policy};
 
+mod describe;
 mod info;
 mod spectrum;
 
@@ -84,6 +85,58 @@ enum Command {
         #[arg(long)]
         fields: Option<PathBuf>,
     },
+    /// Per-vertex descriptors: HKS, SIHKS, WKS, SIWKS (from the k smallest eigenpairs) and
+    /// curvatures (of the surface, or of a tet mesh's boundary). Without a descriptor flag,
+    /// all of them. OUT.vtu (or any mesh format with fields) gets the mesh with the fields;
+    /// .npy/.tsv/.shape.gii get the fields only.
+    Describe {
+        /// Mesh file.
+        mesh: PathBuf,
+        /// Eigenpairs for the spectral descriptors.
+        #[arg(short, default_value_t = 50)]
+        k: usize,
+        /// Heat kernel signature (100 log-spaced times).
+        #[arg(long)]
+        hks: bool,
+        /// Scale-invariant HKS (6 DFT magnitudes).
+        #[arg(long)]
+        sihks: bool,
+        /// Wave kernel signature.
+        #[arg(long)]
+        wks: bool,
+        /// Scale-invariant WKS (the thesis's SIWKS, dimension-correct by default).
+        #[arg(long)]
+        siwks: bool,
+        /// Gaussian, mean and principal curvatures.
+        #[arg(long)]
+        curvature: bool,
+        /// SIWKS normalization: lambda (lambda_K^(-d/2)), volume (|Omega|) or thesis (1/lambda_K).
+        #[arg(long, default_value = "lambda")]
+        siwks_norm: String,
+        /// Energies of WKS/SIWKS.
+        #[arg(long, default_value_t = 100)]
+        energies: usize,
+        /// Times of HKS.
+        #[arg(long, default_value_t = 100)]
+        times: usize,
+        /// Output file.
+        #[arg(short, long)]
+        output: PathBuf,
+    },
+    /// Geodesic distance from source vertices by the heat method (triangles or tets).
+    Geodesic {
+        /// Mesh file.
+        mesh: PathBuf,
+        /// Source vertex (0-based); repeat for several.
+        #[arg(long = "source", required = true)]
+        sources: Vec<usize>,
+        /// Heat time factor m in t = m * (mean edge length)^2.
+        #[arg(long, default_value_t = 1.0)]
+        time_factor: f64,
+        /// Output file (mesh with a "distance" field, or .npy/.tsv/.shape.gii).
+        #[arg(short, long)]
+        output: PathBuf,
+    },
     /// Benchmarks (not tests): print timings and figures.
     Bench {
         #[command(subcommand)]
@@ -95,6 +148,28 @@ enum Command {
 
 #[derive(Subcommand)]
 enum BenchCommand {
+    /// SIWKS and the SIWKS distance map from a 50-pair spectrum (on --surface, or the cube),
+    /// and heat-method geodesics on the Kuhn cube (setup, first and further sources).
+    Descriptors {
+        /// Cubes per side of the Kuhn cube (52 gives 148,877 vertices).
+        #[arg(long, default_value_t = 52)]
+        cells: usize,
+        /// Mesh for SIWKS and the distance map (default: the cube).
+        #[arg(long)]
+        surface: Option<PathBuf>,
+        /// Eigenpairs.
+        #[arg(short, default_value_t = 50)]
+        k: usize,
+        /// SIWKS energies.
+        #[arg(long, default_value_t = 100)]
+        energies: usize,
+        /// Neighbours of the distance map.
+        #[arg(long, default_value_t = 20)]
+        knn: usize,
+        /// Further geodesic sources to time.
+        #[arg(long, default_value_t = 5)]
+        sources: usize,
+    },
     /// Spectrum of the Kuhn cube (cells^3 cubes, 6 tets each) and of optional surfaces:
     /// assembly, ordering, factorization and eigensolve times, peak memory, max residual.
     Spectrum {
@@ -257,6 +332,55 @@ fn run(cli: Cli) -> Result<()> {
                 fields,
                 quiet: cli.quiet,
             })?;
+        }
+        Command::Describe {
+            mesh,
+            k,
+            hks,
+            sihks,
+            wks,
+            siwks,
+            curvature,
+            siwks_norm,
+            energies,
+            times,
+            output,
+        } => {
+            describe::describe(describe::DescribeArgs {
+                input: mesh,
+                output,
+                k,
+                hks,
+                sihks,
+                wks,
+                siwks,
+                curvature,
+                siwks_norm,
+                energies,
+                times,
+                quiet: cli.quiet,
+            })?;
+        }
+        Command::Geodesic {
+            mesh,
+            sources,
+            time_factor,
+            output,
+        } => {
+            describe::geodesic(&mesh, &sources, time_factor, &output)?;
+        }
+        Command::Bench {
+            what:
+                BenchCommand::Descriptors {
+                    cells,
+                    surface,
+                    k,
+                    energies,
+                    knn,
+                    sources,
+                },
+        } => {
+            describe::bench(cells, surface.as_deref(), k, energies, knn, sources)?;
         }
         Command::Bench {
             what:

@@ -358,3 +358,75 @@ fn spectrum_errors_are_clear() {
     assert!(e.contains("unknown mass"), "{e}");
     no_output(dir.path());
 }
+
+#[test]
+fn describe_and_geodesic_write_fields() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("d.vtu");
+    ok(&run(&[
+        &"describe",
+        &data("fsaverage5/pial_left.gii.gz"),
+        &"-k",
+        &"20",
+        &"--siwks",
+        &"--curvature",
+        &"-o",
+        &out,
+    ]));
+    let v = json(&run(&[&"info", &"--json", &out]));
+    let f: Vec<(String, u64)> = v[0]["point_fields"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| {
+            (
+                f["name"].as_str().unwrap().to_string(),
+                f["components"].as_u64().unwrap(),
+            )
+        })
+        .collect();
+    assert!(f.contains(&("siwks".to_string(), 100)), "{f:?}");
+    assert!(f.iter().any(|(n, _)| n == "mean_curvature"));
+    assert!(!f.iter().any(|(n, _)| n == "hks"), "only what was asked");
+    // Fields only to .npy; a tet mesh's curvature comes from its boundary.
+    let npy = dir.path().join("c.npy");
+    let e = err(&run(&[
+        &"describe",
+        &data("cgal_tet/sphere_demo.mesh"),
+        &"--curvature",
+        &"-o",
+        &npy,
+    ]));
+    assert!(e.contains("one per-vertex field"), "{e}");
+    let tsv = dir.path().join("c.tsv");
+    ok(&run(&[
+        &"describe",
+        &data("cgal_tet/sphere_demo.mesh"),
+        &"--curvature",
+        &"-o",
+        &tsv,
+    ]));
+    assert_eq!(std::fs::read_to_string(&tsv).unwrap().lines().count(), 356);
+    // Geodesic distance from two sources.
+    let g = dir.path().join("g.npy");
+    ok(&run(&[
+        &"geodesic",
+        &data("fsaverage5/pial_left.gii.gz"),
+        &"--source",
+        &"0",
+        &"--source",
+        &"5000",
+        &"-o",
+        &g,
+    ]));
+    assert_eq!(npy_shape(&g), vec![10242]);
+    let e = err(&run(&[
+        &"geodesic",
+        &data("fsaverage5/pial_left.gii.gz"),
+        &"--source",
+        &"99999",
+        &"-o",
+        &g,
+    ]));
+    assert!(e.contains("sources must be"), "{e}");
+}

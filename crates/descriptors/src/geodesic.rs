@@ -3,7 +3,7 @@
 use faer::{Mat, Par};
 use spdeshape_fem::{assemble_tet, assemble_tri, FemParams, MassKind};
 use spdeshape_mesh::{Point, TetMesh, TriMesh};
-use spdeshape_spectrum::{DirichletSolver, ShiftedSolver};
+use spdeshape_spectrum::ShiftedSolver;
 
 use crate::DescriptorError;
 
@@ -14,12 +14,14 @@ struct Element {
     grad: Vec<Point>,
 }
 
-/// A heat-method distance solver: `(M_L + tK)` and `K` (one vertex of each component
-/// pinned) factored once; each source set then costs two solves.
+/// A heat-method distance solver: `(M_L + tK)` and `(K + εM_L)` factored once (the second
+/// reuses the first's ordering and symbolic analysis; `ε = 1e-10 tr(K)/tr(M_L)` only
+/// perturbs the near-constant mode, which the final shift removes); each source set then
+/// costs two solves.
 pub struct HeatGeodesics {
     n: usize,
     heat: ShiftedSolver,
-    poisson: DirichletSolver,
+    poisson: ShiftedSolver,
     elements: Vec<Element>,
     component: Vec<usize>,
     /// Heat time `t = m · h̄²`.
@@ -151,19 +153,10 @@ impl HeatGeodesics {
         }
         let hbar = edges.iter().sum::<f64>() / edges.len().max(1) as f64;
         let time = m * hbar * hbar;
-        let heat = ShiftedSolver::new(&ops.mass, &ops.stiffness, 1.0, time, Par::rayon(0))?;
-        // Pin the first vertex of every component (K is singular once per component).
-        let mut seen = std::collections::HashSet::new();
-        let mut pins = Vec::new();
         let mut component = vec![usize::MAX; n];
         for (v, l) in labels.iter().enumerate() {
             match l {
-                Some(c) => {
-                    component[v] = *c as usize;
-                    if seen.insert(*c) {
-                        pins.push(v);
-                    }
-                }
+                Some(c) => component[v] = *c as usize,
                 None => {
                     return Err(DescriptorError::Parameter(format!(
                         "vertex {v} is used by no element; remove unreferenced vertices"
@@ -171,7 +164,22 @@ impl HeatGeodesics {
                 }
             }
         }
-        let poisson = DirichletSolver::new(&ops.stiffness, &pins, Par::rayon(0))?;
+        let heat = ShiftedSolver::new(&ops.mass, &ops.stiffness, 1.0, time, Par::rayon(0))?;
+        let trace = |a: &faer::sparse::SparseColMat<usize, f64>| -> f64 {
+            let s = a.symbolic();
+            let mut t = 0.0;
+            for j in 0..a.ncols() {
+                for p in s.col_ptr()[j]..s.col_ptr()[j + 1] {
+                    if s.row_idx()[p] == j {
+                        t += a.val()[p];
+                    }
+                }
+            }
+            t
+        };
+        // (K + εM) shares the pattern of (M + tK): only a numeric factorization more.
+        let eps = 1e-10 * trace(&ops.stiffness) / trace(&ops.mass);
+        let poisson = heat.with_coefficients(&ops.mass, &ops.stiffness, eps, 1.0, Par::rayon(0))?;
         Ok(HeatGeodesics {
             n,
             heat,
@@ -218,12 +226,9 @@ impl HeatGeodesics {
                 b[(v, 0)] += e.measure * dot(&xe, &e.grad[a]);
             }
         }
-        // 4. Poisson step K φ = b with the pins at 0, then shift each component so that
-        //    its smallest value over the sources is 0.
-        let pins = Mat::<f64>::zeros(self.poisson.boundary().len(), 1);
-        let phi = self
-            .poisson
-            .solve_many_with_load(pins.as_ref(), Some(b.as_ref()))?;
+        // 4. Poisson step (K + εM) φ = b, then shift each component so that its smallest
+        //    value over the sources is 0 (which also removes the ε-sized constant mode).
+        let phi = self.poisson.solve_many(b.as_ref())?;
         let mut shift = std::collections::HashMap::new();
         for &s in sources {
             let c = self.component[s];

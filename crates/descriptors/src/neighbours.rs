@@ -34,7 +34,7 @@ pub fn union_knn(points: &[Point], k: usize) -> Result<Vec<Vec<u32>>, Descriptor
                 .nearest_n::<SquaredEuclidean<f64>>(want)
                 .execute()
                 .into_iter()
-                .map(|r| r.item as u32)
+                .map(|r| r.item)
                 .filter(|&j| j as usize != i)
                 .collect();
             v.truncate(k);

@@ -356,6 +356,17 @@ fn write_atomic(outputs: &[(PathBuf, Vec<u8>)]) -> Result<()> {
         tmp.write_all(bytes)
             .and_then(|_| tmp.as_file().sync_all())
             .map_err(|e| Error::io(e).with_path(path))?;
+        // Temporary files are created private (0600); give the output the permissions of the
+        // file it replaces, or the usual 0644 for a new one.
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            let mode = std::fs::metadata(path)
+                .map(|m| m.permissions().mode() & 0o7777)
+                .unwrap_or(0o644);
+            std::fs::set_permissions(tmp.path(), std::fs::Permissions::from_mode(mode))
+                .map_err(|e| Error::io(e).with_path(path))?;
+        }
         temps.push((tmp, path));
     }
     for (tmp, path) in temps {

@@ -459,6 +459,17 @@ fn writing_is_deterministic_and_atomic() {
         .filter(|n| n.to_string_lossy().ends_with(".tmp"))
         .collect();
     assert!(left.is_empty(), "{left:?}");
+    // Outputs are readable like any other file (not the 0600 of a temporary file).
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let mode = std::fs::metadata(d.path().join("a.off"))
+            .unwrap()
+            .permissions()
+            .mode()
+            & 0o777;
+        assert_eq!(mode, 0o644);
+    }
     // Writing into a missing directory names the file.
     let e = write(
         &d.path().join("no/such/dir/m.off"),

@@ -206,6 +206,30 @@ impl ShiftedSolver {
         })
     }
 
+    /// The same kind of solver for other coefficients `a M + b K` (`a > 0`, `b >= 0`) on the
+    /// same matrices' pattern, reusing the ordering and symbolic analysis.
+    ///
+    /// # Errors
+    /// As [`ShiftedSolver::new`].
+    pub fn with_coefficients(
+        &self,
+        mass: &SparseColMat<usize, f64>,
+        stiffness: &SparseColMat<usize, f64>,
+        a: f64,
+        b: f64,
+        par: Par,
+    ) -> Result<Self, SpectrumError> {
+        if !(a > 0.0 && b >= 0.0 && a.is_finite() && b.is_finite()) {
+            return Err(SpectrumError::Parameter(format!(
+                "need a > 0 and b >= 0 for a·M + b·K, got a = {a}, b = {b}"
+            )));
+        }
+        let mat = combine(mass, stiffness, a, b)?;
+        Ok(ShiftedSolver {
+            factor: self.factor.refactor(&mat, par)?,
+        })
+    }
+
     /// Solves for every column of `rhs` (`#V by r`).
     pub fn solve_many(&self, rhs: MatRef<'_, f64>) -> Result<Mat<f64>, SpectrumError> {
         if rhs.nrows() != self.factor.n() {

@@ -1,5 +1,6 @@
 //! Sparse Cholesky `A = Pᵀ L Lᵀ P` of a symmetric positive definite matrix, with a METIS
 //! nested-dissection ordering and faer's supernodal numeric factorization.
+use std::sync::Arc;
 use std::time::Instant;
 
 use faer::dyn_stack::{MemBuffer, MemStack};
@@ -38,12 +39,12 @@ pub struct FactorInfo {
 /// A Cholesky factorization kept for many solves ("factor once, solve many").
 pub struct Factorization {
     /// `perm[new] = old`.
-    perm: Vec<usize>,
+    perm: Arc<Vec<usize>>,
     /// `iperm[old] = new`.
-    iperm: Vec<usize>,
-    symbolic: SymbolicCholesky<usize>,
+    iperm: Arc<Vec<usize>>,
+    symbolic: Arc<SymbolicCholesky<usize>>,
     values: Vec<f64>,
-    plan: SolvePlan,
+    plan: Arc<SolvePlan>,
     /// Sizes and timings.
     pub info: FactorInfo,
 }
@@ -105,31 +106,7 @@ impl Factorization {
         .map_err(|e| SpectrumError::Factorization(format!("{e:?}")))?;
         let symbolic_seconds = t1.elapsed().as_secs_f64();
         let t2 = Instant::now();
-        let mut values = Vec::new();
-        values.try_reserve_exact(symbolic.len_val()).map_err(|_| {
-            SpectrumError::Factorization(format!(
-                "cannot allocate {} factor entries",
-                symbolic.len_val()
-            ))
-        })?;
-        values.resize(symbolic.len_val(), 0.0);
-        let mut mem = MemBuffer::try_new(
-            symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()),
-        )
-        .map_err(|_| {
-            SpectrumError::Factorization("cannot allocate the factorization workspace".into())
-        })?;
-        symbolic
-            .factorize_numeric_llt(
-                &mut values,
-                b.as_ref(),
-                Side::Lower,
-                LltRegularization::default(),
-                par,
-                MemStack::new(&mut mem),
-                Default::default(),
-            )
-            .map_err(|e| SpectrumError::NotPositiveDefinite(format!("{e:?}")))?;
+        let values = numeric(&symbolic, &b, par)?;
         let numeric_seconds = t2.elapsed().as_secs_f64();
         let nnz_l = symbolic.len_val();
         let plan = match symbolic.raw() {
@@ -137,11 +114,11 @@ impl Factorization {
             SymbolicCholeskyRaw::Simplicial(_) => SolvePlan::sequential(0),
         };
         Ok(Factorization {
-            perm,
-            iperm,
-            symbolic,
+            perm: Arc::new(perm),
+            iperm: Arc::new(iperm),
+            symbolic: Arc::new(symbolic),
             values,
-            plan,
+            plan: Arc::new(plan),
             info: FactorInfo {
                 n,
                 nnz_a: a.val().len(),
@@ -150,6 +127,34 @@ impl Factorization {
                 symbolic_seconds,
                 numeric_seconds,
             },
+        })
+    }
+
+    /// Factors another matrix with the same sparsity pattern, reusing this one's ordering,
+    /// symbolic analysis and solve plan (only the numeric factorization is redone).
+    ///
+    /// # Errors
+    /// [`SpectrumError::Shape`] for a different pattern size; as [`Factorization::new`].
+    pub fn refactor(&self, a: &SparseColMat<usize, f64>, par: Par) -> Result<Self, SpectrumError> {
+        if a.nrows() != self.n() || a.val().len() != self.info.nnz_a {
+            return Err(SpectrumError::Shape(
+                "refactor needs a matrix with the same sparsity pattern".into(),
+            ));
+        }
+        let t = Instant::now();
+        let b = permute(a, &self.perm, &self.iperm);
+        let values = numeric(&self.symbolic, &b, par)?;
+        let mut info = self.info.clone();
+        info.ordering_seconds = 0.0;
+        info.symbolic_seconds = 0.0;
+        info.numeric_seconds = t.elapsed().as_secs_f64();
+        Ok(Factorization {
+            perm: self.perm.clone(),
+            iperm: self.iperm.clone(),
+            symbolic: self.symbolic.clone(),
+            values,
+            plan: self.plan.clone(),
+            info,
         })
     }
 
@@ -235,6 +240,39 @@ impl Factorization {
         }
         out
     }
+}
+
+/// Numeric LLᵀ of the permuted matrix `b` on a symbolic analysis.
+fn numeric(
+    symbolic: &SymbolicCholesky<usize>,
+    b: &SparseColMat<usize, f64>,
+    par: Par,
+) -> Result<Vec<f64>, SpectrumError> {
+    let mut values = Vec::new();
+    values.try_reserve_exact(symbolic.len_val()).map_err(|_| {
+        SpectrumError::Factorization(format!(
+            "cannot allocate {} factor entries",
+            symbolic.len_val()
+        ))
+    })?;
+    values.resize(symbolic.len_val(), 0.0);
+    let mut mem =
+        MemBuffer::try_new(symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()))
+            .map_err(|_| {
+                SpectrumError::Factorization("cannot allocate the factorization workspace".into())
+            })?;
+    symbolic
+        .factorize_numeric_llt(
+            &mut values,
+            b.as_ref(),
+            Side::Lower,
+            LltRegularization::default(),
+            par,
+            MemStack::new(&mut mem),
+            Default::default(),
+        )
+        .map_err(|e| SpectrumError::NotPositiveDefinite(format!("{e:?}")))?;
+    Ok(values)
 }
 
 /// Which supernodes each thread solves.

@@ -1,0 +1,244 @@
+//! `spdeshape describe`, `spdeshape geodesic` and `spdeshape bench descriptors`.
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{bail, Context, Result};
+use spdeshape_descriptors::{
+    curvatures, hks, sihks, siwks, siwks_distance_map, wks, Descriptor, HeatGeodesics, SihksParams,
+    SiwksNorm, WksParams,
+};
+use spdeshape_fem::FemParams;
+use spdeshape_io::{Data, Format, ReadOptions, WriteOptions};
+use spdeshape_mesh::{shapes, Field, Fields};
+use spdeshape_spectrum::{smallest_eigenpairs, EigenParams};
+
+use crate::spectrum::{operators, progress_bar};
+
+/// Which descriptors to compute.
+pub struct DescribeArgs {
+    pub input: PathBuf,
+    pub output: PathBuf,
+    pub k: usize,
+    pub hks: bool,
+    pub sihks: bool,
+    pub wks: bool,
+    pub siwks: bool,
+    pub curvature: bool,
+    pub siwks_norm: String,
+    pub energies: usize,
+    pub times: usize,
+    pub quiet: bool,
+}
+
+fn field(name: &str, d: &Descriptor) -> Field {
+    let (n, t) = (d.values.nrows(), d.values.ncols());
+    let data: Vec<f64> = (0..n)
+        .flat_map(|i| (0..t).map(move |j| (i, j)))
+        .map(|(i, j)| d.values[(i, j)])
+        .collect();
+    if t == 1 {
+        Field::scalar(name, data)
+    } else {
+        Field::vector(name, t, data)
+    }
+}
+
+/// Fields-only outputs (`.npy`, `.tsv`, GIFTI shape files, FreeSurfer curv) get only the
+/// fields; every other format gets the mesh with the fields.
+fn fields_only(path: &Path) -> bool {
+    let name = path
+        .file_name()
+        .and_then(|n| n.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase();
+    matches!(
+        Format::from_path(path),
+        Some(Format::Npy | Format::Tsv | Format::FreeSurferCurv)
+    ) || name.ends_with(".shape.gii")
+        || name.ends_with(".func.gii")
+}
+
+fn write_fields(data: &Data, new: Vec<Field>, out: &Path) -> Result<()> {
+    if fields_only(out) {
+        let rows = new.first().map(|f| f.values.rows()).unwrap_or(0);
+        let mut fs = Fields::new(rows, true);
+        for f in new {
+            fs.insert(f)?;
+        }
+        spdeshape_io::write(out, &Data::Fields(fs), &WriteOptions::default())?;
+    } else {
+        let mut d = data.clone();
+        let fs = match &mut d {
+            Data::Tri(m) => m.point_fields_mut(),
+            Data::Tet(m) => m.point_fields_mut(),
+            _ => bail!("descriptors need a triangle or tetrahedral mesh"),
+        };
+        for f in new {
+            fs.insert(f)?;
+        }
+        spdeshape_io::write(out, &d, &WriteOptions::default())?;
+    }
+    Ok(())
+}
+
+pub fn describe(a: DescribeArgs) -> Result<()> {
+    let loaded = spdeshape_io::read(&a.input, &ReadOptions::default())?;
+    let norm = match a.siwks_norm.as_str() {
+        "lambda" => SiwksNorm::LambdaPow,
+        "volume" => SiwksNorm::Volume,
+        "thesis" => SiwksNorm::Thesis,
+        other => bail!("unknown SIWKS normalization \"{other}\"; use lambda, volume or thesis"),
+    };
+    let all = !(a.hks || a.sihks || a.wks || a.siwks || a.curvature);
+    let ops = operators(&loaded.data, &FemParams::default())
+        .with_context(|| a.input.display().to_string())?;
+    let mut out = Vec::new();
+    if all || a.hks || a.sihks || a.wks || a.siwks {
+        let pb = progress_bar(a.quiet, a.k as u64, "eigenpairs");
+        let (spec, _) = smallest_eigenpairs(
+            &ops,
+            &EigenParams {
+                k: a.k,
+                ..Default::default()
+            },
+            &mut |d, _| pb.set_position(d as u64),
+        )
+        .with_context(|| a.input.display().to_string())?;
+        pb.finish_and_clear();
+        let wp = WksParams {
+            n_energies: a.energies,
+            ..Default::default()
+        };
+        if all || a.hks {
+            out.push(field("hks", &hks(&spec, a.times)?));
+        }
+        if all || a.sihks {
+            out.push(field("sihks", &sihks(&spec, &SihksParams::default())?));
+        }
+        if all || a.wks {
+            out.push(field("wks", &wks(&spec, &wp)?));
+        }
+        if all || a.siwks {
+            out.push(field(
+                "siwks",
+                &siwks(&spec, ops.info.dim, ops.info.measure, norm, &wp)?,
+            ));
+        }
+    }
+    if all || a.curvature {
+        let surface = match &loaded.data {
+            Data::Tri(m) => m.clone(),
+            Data::Tet(m) => m.boundary_mesh()?,
+            _ => unreachable!("operators() accepted the mesh"),
+        };
+        let c = curvatures(&surface);
+        out.push(Field::scalar("gaussian_curvature", c.gaussian));
+        out.push(Field::scalar("mean_curvature", c.mean));
+        out.push(Field::scalar("k1", c.k1));
+        out.push(Field::scalar("k2", c.k2));
+    }
+    write_fields(&loaded.data, out, &a.output)
+}
+
+pub fn geodesic(input: &Path, sources: &[usize], m: f64, output: &Path) -> Result<()> {
+    let loaded = spdeshape_io::read(input, &ReadOptions::default())?;
+    let g = match &loaded.data {
+        Data::Tri(mesh) => HeatGeodesics::for_tri(mesh, m)?,
+        Data::Tet(mesh) => HeatGeodesics::for_tet(mesh, m)?,
+        other => bail!(
+            "geodesic distances need a triangle or tetrahedral mesh, but {} holds a {}",
+            input.display(),
+            other.kind_name()
+        ),
+    };
+    let d = g
+        .distance(sources)
+        .with_context(|| input.display().to_string())?;
+    write_fields(&loaded.data, vec![Field::scalar("distance", d)], output)
+}
+
+/// `spdeshape bench descriptors`: SIWKS and the distance map on a surface (or the cube's
+/// vertices), heat-method geodesics on the Kuhn cube.
+pub fn bench(
+    cells: usize,
+    surface: Option<&Path>,
+    k: usize,
+    energies: usize,
+    knn: usize,
+    sources: usize,
+) -> Result<()> {
+    let (name, data) = match surface {
+        Some(p) => (
+            p.display().to_string(),
+            spdeshape_io::read(p, &ReadOptions::default())?.data,
+        ),
+        None => (
+            format!("Kuhn cube {cells}^3"),
+            Data::Tet(shapes::kuhn_box([cells; 3], [1.0; 3])),
+        ),
+    };
+    let ops = operators(&data, &FemParams::default())?;
+    let t = Instant::now();
+    let (spec, _) = smallest_eigenpairs(
+        &ops,
+        &EigenParams {
+            k,
+            ..Default::default()
+        },
+        &mut |_, _| {},
+    )?;
+    let t_spec = t.elapsed().as_secs_f64();
+    let pts = data.vertices().unwrap_or(&[]).to_vec();
+    println!(
+        "{name}: {} vertices, spectrum of {k} pairs in {t_spec:.2} s (not counted below)",
+        pts.len()
+    );
+    let t = Instant::now();
+    let w = siwks(
+        &spec,
+        ops.info.dim,
+        ops.info.measure,
+        SiwksNorm::LambdaPow,
+        &WksParams {
+            n_energies: energies,
+            ..Default::default()
+        },
+    )?;
+    println!(
+        "  SIWKS, {energies} energies      {:.3} s",
+        t.elapsed().as_secs_f64()
+    );
+    let t = Instant::now();
+    let s = siwks_distance_map(&pts, &w, knn)?;
+    println!(
+        "  distance map, k = {knn}      {:.3} s   ({} non-zeros)",
+        t.elapsed().as_secs_f64(),
+        s.val().len()
+    );
+    let cube = shapes::kuhn_box([cells; 3], [1.0; 3]);
+    let t = Instant::now();
+    let g = HeatGeodesics::for_tet(&cube, 1.0)?;
+    let setup = t.elapsed().as_secs_f64();
+    let t = Instant::now();
+    let _ = g.distance(&[0])?;
+    let first = t.elapsed().as_secs_f64();
+    println!(
+        "  heat geodesics on the Kuhn cube {cells}^3 ({} vertices)",
+        cube.n_vertices()
+    );
+    println!("    factorizations            {setup:.3} s");
+    println!(
+        "    first source              {first:.3} s   (setup + first: {:.3} s)",
+        setup + first
+    );
+    let t = Instant::now();
+    let n = cube.n_vertices();
+    for s in 1..=sources {
+        let _ = g.distance(&[(s * 7919) % n])?;
+    }
+    println!(
+        "    each further source       {:.3} s   (mean of {sources})",
+        t.elapsed().as_secs_f64() / sources.max(1) as f64
+    );
+    Ok(())
+}
