@@ -237,6 +237,41 @@ fn descriptors_follow_a_vertex_permutation() {
 }
 
 #[test]
+fn curvature_is_invariant_to_rigid_motion_and_follows_permutation() {
+    let base = cow();
+    let c0 = curvatures(&base);
+    let moved = TriMesh::new(
+        base.vertices().iter().map(|p| rotate(p, 1.0)).collect(),
+        base.faces().to_vec(),
+    )
+    .unwrap();
+    let c1 = curvatures(&moved);
+    for i in 0..base.n_vertices() {
+        for (a, b) in [(c0.gaussian[i], c1.gaussian[i]), (c0.mean[i], c1.mean[i])] {
+            assert!(
+                (a - b).abs() < 1e-9 * a.abs().max(1.0),
+                "vertex {i}: {a} vs {b}"
+            );
+        }
+    }
+    let n = base.n_vertices();
+    let perm: Vec<usize> = (0..n).map(|i| (i * 1009) % n).collect();
+    let mut v = vec![[0.0; 3]; n];
+    for (old, &new) in perm.iter().enumerate() {
+        v[new] = base.vertices()[old];
+    }
+    let f: Vec<[u32; 3]> = base
+        .faces()
+        .iter()
+        .map(|t| t.map(|i| perm[i as usize] as u32))
+        .collect();
+    let cp = curvatures(&TriMesh::new(v, f).unwrap());
+    for old in 0..n {
+        assert!((c0.mean[old] - cp.mean[perm[old]]).abs() < 1e-12 * c0.mean[old].abs().max(1.0));
+    }
+}
+
+#[test]
 fn hks_and_wks_match_a_direct_dense_computation() {
     let m = shapes::icosphere(2, 1.0);
     let mut v = m.vertices().to_vec();
@@ -312,6 +347,11 @@ fn sphere_curvature_and_constant_hks() {
         "mean curvature convergence {:.2}",
         a.1 / b.1
     );
+    assert!(
+        a.0 / b.0 > 3.0,
+        "Gaussian curvature convergence {:.2}",
+        a.0 / b.0
+    );
     let c = curvatures(&shapes::icosphere(3, r));
     assert!(c.k1.iter().zip(&c.k2).all(|(a, b)| a >= b));
     // HKS is (nearly) constant over the sphere at every time.
@@ -365,6 +405,25 @@ fn heat_method_distances_converge() {
     };
     let (e8, e12) = (terr(8), terr(12));
     assert!(e12 < 0.03 && e12 < e8, "cube mean errors {e8} {e12}");
+    // Tet ball: Euclidean distance from the centre vertex.
+    let berr = |n: usize| {
+        let m = shapes::ball(n, 1.0);
+        let c = m
+            .vertices()
+            .iter()
+            .position(|p| p.iter().all(|x| x.abs() < 1e-12))
+            .unwrap();
+        let g = HeatGeodesics::for_tet(&m, 1.0).unwrap();
+        let d = g.distance(&[c]).unwrap();
+        m.vertices()
+            .iter()
+            .zip(&d)
+            .map(|(p, di)| (di - (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt()).abs())
+            .sum::<f64>()
+            / m.n_vertices() as f64
+    };
+    let (b6, b12) = (berr(6), berr(12));
+    assert!(b12 < b6 && b12 < 0.05, "ball mean errors {b6} {b12}");
     // Several sources, reused factorization, geodesic balls.
     let m = shapes::icosphere(3, 1.0);
     let g = HeatGeodesics::for_tri(&m, 1.0).unwrap();
