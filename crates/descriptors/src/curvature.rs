@@ -1,5 +1,6 @@
 //! Discrete curvatures of a triangle surface (Meyer, Desbrun, Schröder, Barr 2003; SPEC §8.6).
-use spdeshape_mesh::{Point, TriMesh};
+use spdeshape_mesh::vec3::{cross, dot, sub};
+use spdeshape_mesh::TriMesh;
 
 /// Per-vertex curvatures, `#V` each. Vertices that no face uses get NaN.
 #[derive(Clone, Debug)]
@@ -15,20 +16,6 @@ pub struct Curvatures {
     pub k1: Vec<f64>,
     /// See `k1`.
     pub k2: Vec<f64>,
-}
-
-fn sub(a: &Point, b: &Point) -> Point {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn dot(a: &Point, b: &Point) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn cross(a: &Point, b: &Point) -> Point {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 /// Computes the curvatures of `mesh` (orientation taken from its faces).

@@ -1,7 +1,10 @@
 //! Geodesic distance by the heat method (Crane, Weischedel, Wardetzky 2013; SPEC §10) on
 //! triangle and tetrahedral meshes, with both factorizations kept for any number of sources.
 use faer::{Mat, Par};
-use spdeshape_fem::{assemble_tet, assemble_tri, FemParams, MassKind};
+use spdeshape_fem::{
+    assemble_tet, assemble_tri, tet_gradients, tri_gradients, FemParams, MassKind,
+};
+use spdeshape_mesh::vec3::dot;
 use spdeshape_mesh::{Point, TetMesh, TriMesh};
 use spdeshape_spectrum::ShiftedSolver;
 
@@ -28,20 +31,6 @@ pub struct HeatGeodesics {
     pub time: f64,
 }
 
-fn sub(a: &Point, b: &Point) -> Point {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn dot(a: &Point, b: &Point) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn cross(a: &Point, b: &Point) -> Point {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
 impl HeatGeodesics {
     /// Prepares distances on a triangle surface; `m` scales the heat time `t = m h̄²`
     /// (SPEC default 1).
@@ -53,21 +42,13 @@ impl HeatGeodesics {
         let mut elements = Vec::with_capacity(mesh.n_faces());
         for f in mesh.faces() {
             let p = [&x[f[0] as usize], &x[f[1] as usize], &x[f[2] as usize]];
-            let nf = cross(&sub(p[1], p[0]), &sub(p[2], p[0]));
-            let twice = dot(&nf, &nf).sqrt();
-            if twice == 0.0 {
-                continue;
+            if let Some((g, area)) = tri_gradients(p) {
+                elements.push(Element {
+                    v: f.iter().map(|&i| i as usize).collect(),
+                    measure: area,
+                    grad: g.to_vec(),
+                });
             }
-            let nu = nf.map(|c| c / twice);
-            // ∇λ_a = n × e_a / (2A), e_a the edge opposite a, counter-clockwise.
-            let grad = (0..3)
-                .map(|a| cross(&nu, &sub(p[(a + 2) % 3], p[(a + 1) % 3])).map(|c| c / twice))
-                .collect();
-            elements.push(Element {
-                v: f.iter().map(|&i| i as usize).collect(),
-                measure: 0.5 * twice,
-                grad,
-            });
         }
         let ops = assemble_tri(
             mesh,
@@ -101,24 +82,13 @@ impl HeatGeodesics {
                 &x[t[2] as usize],
                 &x[t[3] as usize],
             ];
-            let (a, b, c) = (sub(p[1], p[0]), sub(p[2], p[0]), sub(p[3], p[0]));
-            let det = dot(&a, &cross(&b, &c));
-            if det == 0.0 {
-                continue;
+            if let Some((g, vol)) = tet_gradients(p) {
+                elements.push(Element {
+                    v: t.iter().map(|&i| i as usize).collect(),
+                    measure: vol,
+                    grad: g.to_vec(),
+                });
             }
-            let g1 = cross(&b, &c).map(|v| v / det);
-            let g2 = cross(&c, &a).map(|v| v / det);
-            let g3 = cross(&a, &b).map(|v| v / det);
-            let g0 = [
-                -(g1[0] + g2[0] + g3[0]),
-                -(g1[1] + g2[1] + g3[1]),
-                -(g1[2] + g2[2] + g3[2]),
-            ];
-            elements.push(Element {
-                v: t.iter().map(|&i| i as usize).collect(),
-                measure: det.abs() / 6.0,
-                grad: vec![g0, g1, g2, g3],
-            });
         }
         let ops = assemble_tet(
             mesh,

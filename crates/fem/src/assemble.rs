@@ -1,5 +1,6 @@
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use rayon::prelude::*;
+use spdeshape_mesh::vec3::{cross, dot, sub};
 use spdeshape_mesh::{Point, TetMesh, TriMesh};
 
 use crate::FemError;
@@ -109,21 +110,40 @@ pub struct FemOperators {
     pub info: FemInfo,
 }
 
-#[inline]
-fn sub(a: &Point, b: &Point) -> Point {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+/// Gradients of the four barycentric coordinates of a tet and its (unsigned) volume;
+/// `None` for a zero determinant. `∇λ_1..3` are the rows of the inverse Jacobian
+/// `[x_1−x_0, x_2−x_0, x_3−x_0]⁻¹` and `∇λ_0 = −(∇λ_1 + ∇λ_2 + ∇λ_3)`.
+pub fn tet_gradients(x: [&Point; 4]) -> Option<([Point; 4], f64)> {
+    let (a, b, c) = (sub(x[1], x[0]), sub(x[2], x[0]), sub(x[3], x[0]));
+    let det = dot(&a, &cross(&b, &c));
+    if det == 0.0 || !det.is_finite() {
+        return None;
+    }
+    let g1 = cross(&b, &c).map(|v| v / det);
+    let g2 = cross(&c, &a).map(|v| v / det);
+    let g3 = cross(&a, &b).map(|v| v / det);
+    let g0 = [
+        -(g1[0] + g2[0] + g3[0]),
+        -(g1[1] + g2[1] + g3[1]),
+        -(g1[2] + g2[2] + g3[2]),
+    ];
+    Some(([g0, g1, g2, g3], det.abs() / 6.0))
 }
-#[inline]
-fn cross(a: &Point, b: &Point) -> Point {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-#[inline]
-fn dot(a: &Point, b: &Point) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+/// Gradients of the three barycentric coordinates of a triangle (in its plane) and its
+/// area; `None` for a zero area. `∇λ_a = n × e_a / (2A)`, `e_a` the edge opposite `a`
+/// oriented counter-clockwise, `n` the unit normal.
+pub fn tri_gradients(x: [&Point; 3]) -> Option<([Point; 3], f64)> {
+    let nf = cross(&sub(x[1], x[0]), &sub(x[2], x[0]));
+    let twice = dot(&nf, &nf).sqrt();
+    if twice == 0.0 || !twice.is_finite() {
+        return None;
+    }
+    let nu = nf.map(|c| c / twice);
+    let g = std::array::from_fn(|a| {
+        cross(&nu, &sub(x[(a + 2) % 3], x[(a + 1) % 3])).map(|c| c / twice)
+    });
+    Some((g, 0.5 * twice))
 }
 
 /// Tet element stiffness `|V| ∇λ_i·∇λ_j` (unscaled) and volume; `None` when degenerate.
@@ -142,16 +162,7 @@ pub(crate) fn tet_element(x: [&Point; 4], rel: f64) -> Option<([[f64; 4]; 4], f6
     if h2 == 0.0 || vol <= rel * h2 * h2.sqrt() {
         return None;
     }
-    // Rows of the inverse Jacobian: ∇λ_1 = (b×c)/det, ∇λ_2 = (c×a)/det, ∇λ_3 = (a×b)/det.
-    let g1 = cross(&b, &c).map(|v| v / det);
-    let g2 = cross(&c, &a).map(|v| v / det);
-    let g3 = cross(&a, &b).map(|v| v / det);
-    let g0 = [
-        -(g1[0] + g2[0] + g3[0]),
-        -(g1[1] + g2[1] + g3[1]),
-        -(g1[2] + g2[2] + g3[2]),
-    ];
-    let g = [g0, g1, g2, g3];
+    let g = tet_gradients(x)?.0;
     let mut k = [[0.0; 4]; 4];
     for i in 0..4 {
         for j in i + 1..4 {

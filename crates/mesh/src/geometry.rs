@@ -1,28 +1,34 @@
-//! Small vector helpers and element measures (shared by all mesh types).
+//! Small vector helpers and element measures (shared by all mesh types, and re-exported as
+//! [`crate::vec3`] for the crates above).
 use crate::Point;
 
+/// `a − b`.
 #[inline]
-pub(crate) fn sub(a: &Point, b: &Point) -> Point {
+pub fn sub(a: &Point, b: &Point) -> Point {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
+/// `a × b`.
 #[inline]
-pub(crate) fn cross(a: &Point, b: &Point) -> Point {
+pub fn cross(a: &Point, b: &Point) -> Point {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
         a[0] * b[1] - a[1] * b[0],
     ]
 }
+/// `a · b`.
 #[inline]
-pub(crate) fn dot(a: &Point, b: &Point) -> f64 {
+pub fn dot(a: &Point, b: &Point) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
+/// `‖a‖`.
 #[inline]
-pub(crate) fn norm(a: &Point) -> f64 {
+pub fn norm(a: &Point) -> f64 {
     dot(a, a).sqrt()
 }
+/// `‖a − b‖`.
 #[inline]
-pub(crate) fn dist(a: &Point, b: &Point) -> f64 {
+pub fn dist(a: &Point, b: &Point) -> f64 {
     norm(&sub(a, b))
 }
 

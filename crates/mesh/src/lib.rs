@@ -38,6 +38,11 @@ mod tri;
 pub use error::MeshError;
 pub use fields::{Field, FieldValues, Fields, Metadata};
 pub use geometry::{bounding_box, BoundingBox};
+
+/// Vector helpers on [`Point`]s.
+pub mod vec3 {
+    pub use crate::geometry::{cross, dist, dot, norm, sub};
+}
 pub use points::PointCloud;
 pub use tet::{BoundaryComponent, BoundarySurface, TetMesh, TetTopology, TET_FACES};
 pub use topology::{Adjacency, Components};
