@@ -64,17 +64,28 @@ impl Operator<'_> {
     }
 }
 
-/// Orthogonalizes the columns of `w` against `v` (twice) and returns the coefficients.
+/// Orthogonalizes the columns of `w` against `v` and returns the coefficients `vᵀ w_in`.
 ///
-/// The second pass is skipped when no column lost more than 30% of its norm in the first
-/// (the Daniel–Gragg–Kaufman–Stewart criterion): then one pass is already orthogonal to
-/// working precision.
-fn orthogonalize(v: MatRef<'_, f64>, mut w: MatMut<'_, f64>, par: Par) -> Mat<f64> {
-    let norms =
-        |w: MatRef<'_, f64>| -> Vec<f64> { (0..w.ncols()).map(|j| w.col(j).norm_l2()).collect() };
+/// First the last `local` columns of `v` (the current and previous blocks, which carry
+/// nearly all of a Lanczos vector's components) are projected out cheaply; then one pass
+/// against all of `v`. A second full pass follows only when that pass removed more than 30%
+/// of some column's norm (the Daniel–Gragg–Kaufman–Stewart criterion), so orthogonality is
+/// kept to working precision while usually paying for a single full pass.
+fn orthogonalize(v: MatRef<'_, f64>, mut w: MatMut<'_, f64>, local: usize, par: Par) -> Mat<f64> {
+    let norms = |w: MatRef<'_, f64>| -> Vec<f64> { (0..w.ncols()).map(|j| w.col(j).norm_l2()).collect() };
+    let m = v.ncols();
+    let local = local.min(m);
+    let vl = v.subcols(m - local, local);
+    let cl = gemm_tn(vl, w.rb(), par);
+    matmul(w.rb_mut(), Accum::Add, vl, cl.as_ref(), -1.0, par);
     let before = norms(w.rb());
     let mut c = gemm_tn(v, w.rb(), par);
     matmul(w.rb_mut(), Accum::Add, v, c.as_ref(), -1.0, par);
+    for i in 0..local {
+        for j in 0..c.ncols() {
+            c[(m - local + i, j)] += cl[(i, j)];
+        }
+    }
     let after = norms(w.rb());
     if before.iter().zip(&after).all(|(b, a)| *a > 0.7 * b) {
         return c;
@@ -207,7 +218,7 @@ pub(crate) fn run(
             out.block_applications += 1;
             let t = std::time::Instant::now();
             let basis = v.as_ref().subcols(0, cur + b);
-            let c = orthogonalize(basis, w.as_mut(), par);
+            let c = orthogonalize(basis, w.as_mut(), 2 * b, par);
             out.t_orth += t.elapsed().as_secs_f64();
             for i in 0..cur + b {
                 for j in 0..b {
