@@ -72,7 +72,8 @@ impl Operator<'_> {
 /// of some column's norm (the Daniel–Gragg–Kaufman–Stewart criterion), so orthogonality is
 /// kept to working precision while usually paying for a single full pass.
 fn orthogonalize(v: MatRef<'_, f64>, mut w: MatMut<'_, f64>, local: usize, par: Par) -> Mat<f64> {
-    let norms = |w: MatRef<'_, f64>| -> Vec<f64> { (0..w.ncols()).map(|j| w.col(j).norm_l2()).collect() };
+    let norms =
+        |w: MatRef<'_, f64>| -> Vec<f64> { (0..w.ncols()).map(|j| w.col(j).norm_l2()).collect() };
     let m = v.ncols();
     let local = local.min(m);
     let vl = v.subcols(m - local, local);
