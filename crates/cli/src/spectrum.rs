@@ -121,6 +121,11 @@ pub fn run(a: SpectrumArgs) -> Result<()> {
     Ok(())
 }
 
+/// `BASE.ext`, appended (so `lh.pial.spectrum` gives `lh.pial.spectrum.tsv`).
+fn with_suffix(base: &Path, ext: &str) -> PathBuf {
+    PathBuf::from(format!("{}.{ext}", base.display()))
+}
+
 /// Writes `BASE.tsv` (index, eigenvalue, residual) and `BASE.npy` (`#V by k`).
 pub fn write_spectrum(base: &Path, spec: &Spectrum, info: &EigenInfo) -> Result<()> {
     let k = spec.values.len();
@@ -128,7 +133,7 @@ pub fn write_spectrum(base: &Path, spec: &Spectrum, info: &EigenInfo) -> Result<
     table.insert(Field::scalar("index", (0..k).map(|i| i as f64).collect()).integer())?;
     table.insert(Field::scalar("eigenvalue", spec.values.clone()))?;
     table.insert(Field::scalar("residual", info.residuals.clone()))?;
-    let tsv = base.with_extension("tsv");
+    let tsv = with_suffix(base, "tsv");
     spdeshape_io::write(
         &tsv,
         &Data::Fields(table),
@@ -151,7 +156,7 @@ pub fn write_spectrum(base: &Path, spec: &Spectrum, info: &EigenInfo) -> Result<
         Field::vector("eigenvectors", k, data)
     })?;
     spdeshape_io::write(
-        &base.with_extension("npy"),
+        &with_suffix(base, "npy"),
         &Data::Fields(vecs),
         &WriteOptions::default(),
     )?;

@@ -430,3 +430,31 @@ fn describe_and_geodesic_write_fields() {
     ]));
     assert!(e.contains("sources must be"), "{e}");
 }
+
+#[test]
+fn spectrum_output_stem_keeps_dots() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("lh.pial.spectrum");
+    ok(&run(&[
+        &"--quiet",
+        &"spectrum",
+        &data("cgal_tet/sphere_demo.mesh"),
+        &"-k",
+        &"3",
+        &"-o",
+        &out,
+    ]));
+    assert!(dir.path().join("lh.pial.spectrum.tsv").exists());
+    assert!(dir.path().join("lh.pial.spectrum.npy").exists());
+    let tsv = dir.path().join("x.tsv");
+    ok(&run(&[
+        &"--quiet",
+        &"spectrum",
+        &data("cgal_tet/sphere_demo.mesh"),
+        &"-k",
+        &"3",
+        &"-o",
+        &tsv,
+    ]));
+    assert!(dir.path().join("x.tsv").exists() && dir.path().join("x.npy").exists());
+}
