@@ -31,6 +31,31 @@ pub struct HeatGeodesics {
     pub time: f64,
 }
 
+fn lumped() -> FemParams {
+    FemParams {
+        mass: MassKind::Lumped,
+        ..Default::default()
+    }
+}
+
+/// `fem::tri_gradients` or `fem::tet_gradients`.
+type GradientsFn<const N: usize> = fn([&Point; N]) -> Option<([Point; N], f64)>;
+
+/// Vertex ids, measure and barycentric gradients of every non-degenerate element.
+fn elements<const N: usize>(x: &[Point], cells: &[[u32; N]], grad: GradientsFn<N>) -> Vec<Element> {
+    cells
+        .iter()
+        .filter_map(|c| {
+            let (g, measure) = grad(std::array::from_fn(|a| &x[c[a] as usize]))?;
+            Some(Element {
+                v: c.iter().map(|&i| i as usize).collect(),
+                measure,
+                grad: g.to_vec(),
+            })
+        })
+        .collect()
+}
+
 impl HeatGeodesics {
     /// Prepares distances on a triangle surface; `m` scales the heat time `t = m h̄²`
     /// (SPEC default 1).
@@ -38,32 +63,14 @@ impl HeatGeodesics {
     /// # Errors
     /// Assembly or factorization failures ([`DescriptorError`]).
     pub fn for_tri(mesh: &TriMesh, m: f64) -> Result<Self, DescriptorError> {
-        let x = mesh.vertices();
-        let mut elements = Vec::with_capacity(mesh.n_faces());
-        for f in mesh.faces() {
-            let p = [&x[f[0] as usize], &x[f[1] as usize], &x[f[2] as usize]];
-            if let Some((g, area)) = tri_gradients(p) {
-                elements.push(Element {
-                    v: f.iter().map(|&i| i as usize).collect(),
-                    measure: area,
-                    grad: g.to_vec(),
-                });
-            }
-        }
-        let ops = assemble_tri(
-            mesh,
-            &FemParams {
-                mass: MassKind::Lumped,
-                ..Default::default()
-            },
-        )?;
-        let comps = mesh.components();
+        let ops = assemble_tri(mesh, &lumped())?;
+        let elements = elements(mesh.vertices(), mesh.faces(), tri_gradients);
         Self::build(
             mesh.n_vertices(),
             &mesh.edge_lengths(),
             ops,
             elements,
-            comps.labels,
+            mesh.components().labels,
             m,
         )
     }
@@ -73,37 +80,14 @@ impl HeatGeodesics {
     /// # Errors
     /// As [`HeatGeodesics::for_tri`].
     pub fn for_tet(mesh: &TetMesh, m: f64) -> Result<Self, DescriptorError> {
-        let x = mesh.vertices();
-        let mut elements = Vec::with_capacity(mesh.n_tets());
-        for t in mesh.tets() {
-            let p = [
-                &x[t[0] as usize],
-                &x[t[1] as usize],
-                &x[t[2] as usize],
-                &x[t[3] as usize],
-            ];
-            if let Some((g, vol)) = tet_gradients(p) {
-                elements.push(Element {
-                    v: t.iter().map(|&i| i as usize).collect(),
-                    measure: vol,
-                    grad: g.to_vec(),
-                });
-            }
-        }
-        let ops = assemble_tet(
-            mesh,
-            &FemParams {
-                mass: MassKind::Lumped,
-                ..Default::default()
-            },
-        )?;
-        let comps = mesh.components();
+        let ops = assemble_tet(mesh, &lumped())?;
+        let elements = elements(mesh.vertices(), mesh.tets(), tet_gradients);
         Self::build(
             mesh.n_vertices(),
             &mesh.edge_lengths(),
             ops,
             elements,
-            comps.labels,
+            mesh.components().labels,
             m,
         )
     }

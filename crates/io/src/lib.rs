@@ -479,6 +479,14 @@ pub(crate) fn no_tets(data: &Data, format: &str) -> Result<()> {
     Ok(())
 }
 
+/// A name with whitespace replaced by `_` (PLY property and legacy VTK array names are
+/// single tokens).
+pub(crate) fn no_whitespace(name: &str) -> String {
+    name.chars()
+        .map(|c| if c.is_whitespace() { '_' } else { c })
+        .collect()
+}
+
 /// Formats `x y z`, each so it reads back to the same value.
 pub(crate) fn fmt_point(p: &Point, out: &mut String) {
     fmt_f64(p[0], out);

@@ -396,7 +396,13 @@ pub(crate) fn write(data: &Data, encoding: Encoding) -> Result<Vec<u8>> {
                 }
                 FieldValues::Vector { .. } => format!("{}_{c}", fld.name),
             };
-            vcols.push((sanitize(&name), fld.values.as_slice(), d, c, fld.integer));
+            vcols.push((
+                crate::no_whitespace(&name),
+                fld.values.as_slice(),
+                d,
+                c,
+                fld.integer,
+            ));
         }
     }
     let fcols: Vec<&Field> = element_fields(data)
@@ -428,7 +434,7 @@ pub(crate) fn write(data: &Data, encoding: Encoding) -> Result<Vec<u8>> {
             h.push_str(&format!(
                 "property {} {}\n",
                 if fld.integer { "int" } else { "double" },
-                sanitize(&fld.name)
+                crate::no_whitespace(&fld.name)
             ));
         }
     }
@@ -515,11 +521,4 @@ pub(crate) fn write(data: &Data, encoding: Encoding) -> Result<Vec<u8>> {
         }
     }
     Ok(out)
-}
-
-/// PLY property names cannot contain whitespace.
-fn sanitize(name: &str) -> String {
-    name.chars()
-        .map(|c| if c.is_whitespace() { '_' } else { c })
-        .collect()
 }

@@ -465,19 +465,16 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
     Ok(raw)
 }
 
-/// Array names in legacy VTK cannot contain whitespace.
-fn name(s: &str) -> String {
-    s.chars()
-        .map(|c| if c.is_whitespace() { '_' } else { c })
-        .collect()
-}
-
 fn write_fields(s: &mut String, fields: &spdeshape_mesh::Fields) {
     s.push_str(&format!("FIELD FieldData {}\n", fields.len()));
     for f in fields {
         let d = f.values.dim();
         let ty = if f.integer { "int" } else { "double" };
-        s.push_str(&format!("{} {d} {} {ty}\n", name(&f.name), f.values.rows()));
+        s.push_str(&format!(
+            "{} {d} {} {ty}\n",
+            crate::no_whitespace(&f.name),
+            f.values.rows()
+        ));
         for (i, x) in f.values.as_slice().iter().enumerate() {
             if f.integer {
                 s.push_str(&format!("{}", *x as i64));

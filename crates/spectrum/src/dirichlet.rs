@@ -100,17 +100,6 @@ impl DirichletSolver {
     /// Solves for several boundary data at once: `values` is `#B by r` (row `i` for
     /// `boundary()[i]`); returns `#V by r` with the fixed values in place.
     pub fn solve_many(&self, values: MatRef<'_, f64>) -> Result<Mat<f64>, SpectrumError> {
-        self.solve_many_with_load(values, None)
-    }
-
-    /// As [`DirichletSolver::solve_many`] with a load: solves `K_II h_I = f_I − K_IB h_B`
-    /// for `load` (`#V by r`; rows of fixed vertices are ignored), e.g. the Poisson step of
-    /// the heat method with one pinned vertex.
-    pub fn solve_many_with_load(
-        &self,
-        values: MatRef<'_, f64>,
-        load: Option<MatRef<'_, f64>>,
-    ) -> Result<Mat<f64>, SpectrumError> {
         let nb = self.boundary.len();
         if values.nrows() != nb {
             return Err(SpectrumError::Shape(format!(
@@ -121,21 +110,6 @@ impl DirichletSolver {
         let r = values.ncols();
         let ni = self.interior.len();
         let mut rhs = Mat::<f64>::zeros(ni, r);
-        if let Some(f) = load {
-            if f.nrows() != self.n || f.ncols() != r {
-                return Err(SpectrumError::Shape(format!(
-                    "load is {} by {}, expected {} by {r}",
-                    f.nrows(),
-                    f.ncols(),
-                    self.n
-                )));
-            }
-            for (pi, &v) in self.interior.iter().enumerate() {
-                for c in 0..r {
-                    rhs[(pi, c)] = f[(v, c)];
-                }
-            }
-        }
         let s = self.kmat.symbolic();
         for (bi, &j) in self.boundary.iter().enumerate() {
             for p in s.col_ptr()[j]..s.col_ptr()[j + 1] {
@@ -183,6 +157,21 @@ pub struct ShiftedSolver {
     factor: Factorization,
 }
 
+/// `a M + b K` after checking `a > 0`, `b >= 0` (so it is positive definite).
+fn shifted(
+    mass: &SparseColMat<usize, f64>,
+    stiffness: &SparseColMat<usize, f64>,
+    a: f64,
+    b: f64,
+) -> Result<SparseColMat<usize, f64>, SpectrumError> {
+    if !(a > 0.0 && b >= 0.0 && a.is_finite() && b.is_finite()) {
+        return Err(SpectrumError::Parameter(format!(
+            "need a > 0 and b >= 0 for a·M + b·K, got a = {a}, b = {b}"
+        )));
+    }
+    combine(mass, stiffness, a, b)
+}
+
 impl ShiftedSolver {
     /// Factors `a M + b K` (`a > 0`, `b >= 0`, so it is positive definite).
     ///
@@ -195,12 +184,7 @@ impl ShiftedSolver {
         b: f64,
         par: Par,
     ) -> Result<Self, SpectrumError> {
-        if !(a > 0.0 && b >= 0.0 && a.is_finite() && b.is_finite()) {
-            return Err(SpectrumError::Parameter(format!(
-                "need a > 0 and b >= 0 for a·M + b·K, got a = {a}, b = {b}"
-            )));
-        }
-        let mat = combine(mass, stiffness, a, b)?;
+        let mat = shifted(mass, stiffness, a, b)?;
         Ok(ShiftedSolver {
             factor: Factorization::new(&mat, par)?,
         })
@@ -219,12 +203,7 @@ impl ShiftedSolver {
         b: f64,
         par: Par,
     ) -> Result<Self, SpectrumError> {
-        if !(a > 0.0 && b >= 0.0 && a.is_finite() && b.is_finite()) {
-            return Err(SpectrumError::Parameter(format!(
-                "need a > 0 and b >= 0 for a·M + b·K, got a = {a}, b = {b}"
-            )));
-        }
-        let mat = combine(mass, stiffness, a, b)?;
+        let mat = shifted(mass, stiffness, a, b)?;
         Ok(ShiftedSolver {
             factor: self.factor.refactor(&mat, par)?,
         })

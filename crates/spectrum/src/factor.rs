@@ -393,15 +393,20 @@ impl SolvePlan {
     }
 }
 
-/// Forward substitution over the given supernodes (ascending).
-fn forward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut<'_, f64>) {
-    let r = x.ncols();
+/// One reusable `max pattern length by r` buffer for the off-diagonal block products.
+fn workspace(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], r: usize) -> Mat<f64> {
     let maxp = nodes
         .iter()
         .map(|&k| l.supernode(k).pattern().len())
         .max()
         .unwrap_or(0);
-    let mut work = Mat::<f64>::zeros(maxp, r);
+    Mat::<f64>::zeros(maxp, r)
+}
+
+/// Forward substitution over the given supernodes (ascending).
+fn forward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut<'_, f64>) {
+    let r = x.ncols();
+    let mut work = workspace(l, nodes, r);
     for &k in nodes {
         let sn = l.supernode(k);
         let ls = sn.val();
@@ -417,23 +422,8 @@ fn forward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut<
         let mut tmp = work.as_mut().subrows_mut(0, pat.len());
         matmul(tmp.rb_mut(), Accum::Replace, bot, xt.rb(), 1.0, Par::Seq);
         for j in 0..r {
-            let t = tmp.rb().col(j);
-            let t = t
-                .try_as_col_major()
-                .expect("owned workspace columns are contiguous")
-                .as_slice();
-            match x.rb_mut().col_mut(j).try_as_col_major_mut() {
-                Some(xj) => {
-                    let xj = xj.as_slice_mut();
-                    for (&i, &v) in pat.iter().zip(t) {
-                        xj[i] -= v;
-                    }
-                }
-                None => {
-                    for (&i, &v) in pat.iter().zip(t) {
-                        x[(i, j)] -= v;
-                    }
-                }
+            for (idx, &i) in pat.iter().enumerate() {
+                x[(i, j)] -= tmp[(idx, j)];
             }
         }
     }
@@ -442,12 +432,7 @@ fn forward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut<
 /// Backward substitution over the given supernodes (visited in descending order).
 fn backward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut<'_, f64>) {
     let r = x.ncols();
-    let maxp = nodes
-        .iter()
-        .map(|&k| l.supernode(k).pattern().len())
-        .max()
-        .unwrap_or(0);
-    let mut work = Mat::<f64>::zeros(maxp, r);
+    let mut work = workspace(l, nodes, r);
     for &k in nodes.iter().rev() {
         let sn = l.supernode(k);
         let ls = sn.val();
@@ -458,25 +443,8 @@ fn backward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut
         if !pat.is_empty() {
             let mut tmp = work.as_mut().subrows_mut(0, pat.len());
             for j in 0..r {
-                let xj = x.rb().col(j);
-                let t = tmp
-                    .rb_mut()
-                    .col_mut(j)
-                    .try_as_col_major_mut()
-                    .expect("owned workspace columns are contiguous")
-                    .as_slice_mut();
-                match xj.try_as_col_major() {
-                    Some(xs) => {
-                        let xs = xs.as_slice();
-                        for (tv, &i) in t.iter_mut().zip(pat) {
-                            *tv = xs[i];
-                        }
-                    }
-                    None => {
-                        for (tv, &i) in t.iter_mut().zip(pat) {
-                            *tv = xj[i];
-                        }
-                    }
+                for (idx, &i) in pat.iter().enumerate() {
+                    tmp[(idx, j)] = x[(i, j)];
                 }
             }
             let xt = x.rb_mut().subrows_mut(start, size);
