@@ -227,6 +227,11 @@ pub fn bench(
         cube.n_vertices()
     );
     println!("    factorizations            {setup:.3} s");
+    let [fh, fp] = g.factor_infos();
+    println!(
+        "      ordering {:.3} s, symbolic {:.3} s, numeric heat {:.3} s, numeric Poisson {:.3} s, nnz(L) {}",
+        fh.ordering_seconds, fh.symbolic_seconds, fh.numeric_seconds, fp.numeric_seconds, fh.nnz_l
+    );
     println!(
         "    first source              {first:.3} s   (setup + first: {:.3} s)",
         setup + first

@@ -144,6 +144,12 @@ impl HeatGeodesics {
         })
     }
 
+    /// The factorizations of the heat step `(M_L + tK)` and of the Poisson step `(K + εM)`:
+    /// sizes and timings (the second reuses the first's ordering and symbolic analysis).
+    pub fn factor_infos(&self) -> [&spdeshape_spectrum::FactorInfo; 2] {
+        [self.heat.factor_info(), self.poisson.factor_info()]
+    }
+
     /// Distance from the vertex set `sources` to every vertex (`#V`); vertices in components
     /// without a source get `+∞`.
     ///
