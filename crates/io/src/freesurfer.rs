@@ -9,7 +9,7 @@
 //! scanner RAS, survives a round trip); writing always emits a footer, with FreeSurfer's
 //! invalid default geometry (`valid = 0`) when none is known.
 use crate::cursor::{read_f32, read_i32, to_index, Bytes, Endian};
-use crate::error::{Error, ErrorKind, Result};
+use crate::error::{Error, ErrorKind, Location, Result};
 use crate::{parts, Data, Raw};
 use spdeshape_mesh::{Field, FieldValues};
 
@@ -273,4 +273,87 @@ pub(crate) fn write_curv(data: &Data) -> Result<Vec<u8>> {
         out.extend_from_slice(&(*x as f32).to_be_bytes());
     }
     Ok(out)
+}
+
+/// Parses a FreeSurfer ASCII label (`#!ascii label ...`, a count line, then one
+/// `vertex x y z value` line per vertex): the 0-based vertex indices, in file order.
+pub(crate) fn parse_label(bytes: &[u8]) -> Result<Vec<u32>> {
+    let text = std::str::from_utf8(bytes).map_err(|e| {
+        Error::byte(
+            e.valid_up_to() as u64,
+            ErrorKind::Syntax {
+                expected: "an ASCII FreeSurfer label".into(),
+                found: "bytes that are not text".into(),
+            },
+        )
+    })?;
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim_start().starts_with('#') && !l.trim().is_empty());
+    let (ln, head) = lines.next().ok_or_else(|| {
+        Error::new(ErrorKind::Truncated {
+            what: "the vertex count line".into(),
+        })
+    })?;
+    let count: u64 = head.trim().parse().map_err(|_| {
+        Error::syntax(
+            Location::Line(ln + 1),
+            "the number of label vertices",
+            head.trim(),
+        )
+    })?;
+    // A label line has at least 9 bytes ("0 0 0 0 0").
+    let max = (bytes.len() / 9) as u64;
+    if count > max {
+        return Err(Error::line(
+            ln + 1,
+            ErrorKind::CountTooLarge {
+                what: "label vertices".into(),
+                count,
+                max,
+            },
+        ));
+    }
+    let mut out = Vec::with_capacity(count as usize);
+    for (i, l) in lines.by_ref().take(count as usize) {
+        let t: Vec<&str> = l.split_whitespace().collect();
+        if t.len() < 5 {
+            return Err(Error::syntax(
+                Location::Line(i + 1),
+                "'vertex x y z value'",
+                l.trim(),
+            ));
+        }
+        let v: u32 = t[0].parse().map_err(|_| {
+            Error::syntax(Location::Line(i + 1), "a non-negative vertex number", t[0])
+        })?;
+        out.push(v);
+    }
+    if out.len() as u64 != count {
+        return Err(Error::new(ErrorKind::Truncated {
+            what: format!("the label: {} of {count} vertex lines", out.len()),
+        }));
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod label_tests {
+    use super::parse_label;
+
+    #[test]
+    fn label_reads_and_rejects() {
+        let ok = b"#!ascii label  , from subject fsaverage5 vox2ras=TkReg\n3\n5  1.0 2.0 3.0 0.000\n7 0 0 0 0\n9 0 0 0 1\n";
+        assert_eq!(parse_label(ok).unwrap(), vec![5, 7, 9]);
+        let short = b"#!ascii label\n2\n5 1 2 3 0\n";
+        assert!(parse_label(short)
+            .unwrap_err()
+            .to_string()
+            .contains("1 of 2"));
+        let huge = b"#!ascii label\n99999999\n5 1 2 3 0\n";
+        assert!(parse_label(huge).is_err());
+        let bad = b"#!ascii label\n1\n-5 1 2 3 0\n";
+        assert!(parse_label(bad).unwrap_err().to_string().contains("line 3"));
+    }
 }

@@ -186,6 +186,25 @@ pub fn read(path: &Path, options: &ReadOptions) -> Result<Loaded> {
     parse_inner(&bytes, format, options, Some(path)).map_err(|e| e.with_path(path))
 }
 
+/// Reads a FreeSurfer ASCII label file (`lh.cortex.label`): its 0-based vertex numbers, in
+/// file order (the coordinates and values in it are not used).
+///
+/// # Errors
+/// An [`Error`] with the file and line: not text, a bad count (checked against the file
+/// size before allocating), a malformed or missing vertex line.
+pub fn read_label(path: &Path) -> Result<Vec<u32>> {
+    let bytes = std::fs::read(path).map_err(|e| Error::io(e).with_path(path))?;
+    parse_label(&bytes).map_err(|e| e.with_path(path))
+}
+
+/// [`read_label`] on bytes in memory.
+///
+/// # Errors
+/// As [`read_label`], without the path.
+pub fn parse_label(bytes: &[u8]) -> Result<Vec<u32>> {
+    freesurfer::parse_label(bytes)
+}
+
 /// Parses bytes already in memory as `format` (what the fuzz targets call). TetGen `.ele`
 /// files need their `.node` file and GIFTI external data needs its file: both are found
 /// only through [`read`].

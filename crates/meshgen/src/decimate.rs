@@ -1,0 +1,306 @@
+//! Paired decimation: the same half-edge collapses on the pial and the white surface, so
+//! they keep one triangulation and vertex `i` of one still matches vertex `i` of the other.
+//!
+//! A half-edge collapse `u -> v` removes `u` and keeps `v` where it is, so every vertex
+//! that survives is an input vertex at its input position (its index does not change; the
+//! removed ones are simply no longer used). The cost is the sum over both surfaces of the
+//! quadric error (Garland and Heckbert 1997) of `u`'s and `v`'s accumulated planes at `v`.
+//! A collapse is refused when it would join cortex to medial wall, break the link
+//! condition (the surface stays a closed manifold), or flip or nearly flatten a triangle on
+//! either surface.
+
+use crate::pair::SurfacePair;
+use crate::MeshgenError;
+use spdeshape_mesh::{vec3, Point};
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+/// What decimation did.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct DecimateReport {
+    /// Faces before.
+    pub faces_before: usize,
+    /// Faces after.
+    pub faces_after: usize,
+    /// Vertices removed (collapsed into a neighbour).
+    pub vertices_removed: usize,
+    /// Largest collapse cost accepted (sum of both surfaces' quadric errors, length²).
+    pub max_cost: f64,
+}
+
+#[derive(Clone, Copy, Default)]
+struct Quadric([f64; 10]);
+
+impl Quadric {
+    fn plane(a: &Point, b: &Point, c: &Point) -> Quadric {
+        let n = vec3::cross(&vec3::sub(b, a), &vec3::sub(c, a));
+        let l = vec3::norm(&n);
+        if l == 0.0 {
+            return Quadric::default();
+        }
+        let w = 0.5 * l; // area weight
+        let u = [n[0] / l, n[1] / l, n[2] / l];
+        let d = -vec3::dot(&u, a);
+        Quadric([
+            w * u[0] * u[0],
+            w * u[0] * u[1],
+            w * u[0] * u[2],
+            w * u[0] * d,
+            w * u[1] * u[1],
+            w * u[1] * u[2],
+            w * u[1] * d,
+            w * u[2] * u[2],
+            w * u[2] * d,
+            w * d * d,
+        ])
+    }
+    fn add(&mut self, o: &Quadric) {
+        for k in 0..10 {
+            self.0[k] += o.0[k];
+        }
+    }
+    fn eval(&self, x: &Point) -> f64 {
+        let q = &self.0;
+        let (a, b, c) = (x[0], x[1], x[2]);
+        (q[0] * a * a + q[4] * b * b + q[7] * c * c)
+            + 2.0 * (q[1] * a * b + q[2] * a * c + q[5] * b * c)
+            + 2.0 * (q[3] * a + q[6] * b + q[8] * c)
+            + q[9]
+    }
+}
+
+struct Candidate {
+    cost: f64,
+    u: u32,
+    v: u32,
+    stamp: (u32, u32),
+}
+impl PartialEq for Candidate {
+    fn eq(&self, o: &Self) -> bool {
+        self.cmp(o) == Ordering::Equal
+    }
+}
+impl Eq for Candidate {}
+impl PartialOrd for Candidate {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Candidate {
+    fn cmp(&self, o: &Self) -> Ordering {
+        // Min-heap on cost, ties by the lower (u, v).
+        o.cost
+            .total_cmp(&self.cost)
+            .then_with(|| (o.u, o.v).cmp(&(self.u, self.v)))
+    }
+}
+
+/// Smallest allowed triangle quality `4√3·area / Σ edge²` (1 for equilateral) after a
+/// collapse, on either surface, unless the triangle was already worse.
+const MIN_QUALITY: f64 = 0.1;
+
+fn quality(a: &Point, b: &Point, c: &Point) -> (Point, f64) {
+    let n = vec3::cross(&vec3::sub(b, a), &vec3::sub(c, a));
+    let s = vec3::dot(&vec3::sub(b, a), &vec3::sub(b, a))
+        + vec3::dot(&vec3::sub(c, b), &vec3::sub(c, b))
+        + vec3::dot(&vec3::sub(a, c), &vec3::sub(a, c));
+    let q = if s > 0.0 {
+        2.0 * 3f64.sqrt() * vec3::norm(&n) / s
+    } else {
+        0.0
+    };
+    (n, q)
+}
+
+/// Decimates both surfaces to at most `target` faces (or as close as valid collapses
+/// allow). Returns the pair (same vertex arrays, fewer faces; removed vertices are unused),
+/// the cortex mask with removed vertices set to `false`, and a report.
+///
+/// # Errors
+/// [`MeshgenError::Parameter`] for a target below 4 faces.
+pub fn decimate(
+    pair: &SurfacePair,
+    cortex: &[bool],
+    target: usize,
+) -> Result<(SurfacePair, Vec<bool>, DecimateReport), MeshgenError> {
+    if target < 4 {
+        return Err(MeshgenError::Parameter(format!(
+            "the decimation target must be at least 4 faces, got {target}"
+        )));
+    }
+    let n = pair.n_vertices();
+    let mut faces = pair.faces.clone();
+    let mut alive_face = vec![true; faces.len()];
+    let mut alive = vec![false; n];
+    let mut vf: Vec<Vec<u32>> = vec![Vec::new(); n];
+    for (i, f) in faces.iter().enumerate() {
+        for &v in f {
+            vf[v as usize].push(i as u32);
+            alive[v as usize] = true;
+        }
+    }
+    let xs = [&pair.pial, &pair.white];
+    let mut q = [vec![Quadric::default(); n], vec![Quadric::default(); n]];
+    for f in &faces {
+        for s in 0..2 {
+            let x = xs[s];
+            let pq = Quadric::plane(&x[f[0] as usize], &x[f[1] as usize], &x[f[2] as usize]);
+            for &v in f {
+                q[s][v as usize].add(&pq);
+            }
+        }
+    }
+    let mut stamp = vec![0u32; n];
+    let cost = |q: &[Vec<Quadric>; 2], u: usize, v: usize| -> f64 {
+        let mut c = 0.0;
+        for s in 0..2 {
+            let mut m = q[s][u];
+            m.add(&q[s][v]);
+            c += m.eval(&xs[s][v]).max(0.0);
+        }
+        c
+    };
+    let neighbours = |vf: &[Vec<u32>], faces: &[[u32; 3]], v: usize| -> Vec<u32> {
+        let mut nb: Vec<u32> = vf[v]
+            .iter()
+            .flat_map(|&f| faces[f as usize])
+            .filter(|&w| w as usize != v)
+            .collect();
+        nb.sort_unstable();
+        nb.dedup();
+        nb
+    };
+    let mut heap = BinaryHeap::new();
+    for u in 0..n {
+        if !alive[u] {
+            continue;
+        }
+        for v in neighbours(&vf, &faces, u) {
+            if cortex[u] == cortex[v as usize] {
+                heap.push(Candidate {
+                    cost: cost(&q, u, v as usize),
+                    u: u as u32,
+                    v,
+                    stamp: (0, 0),
+                });
+            }
+        }
+    }
+    let mut nfaces = faces.len();
+    let mut removed = 0usize;
+    let mut max_cost: f64 = 0.0;
+    while nfaces > target {
+        let Some(c) = heap.pop() else { break };
+        let (u, v) = (c.u as usize, c.v as usize);
+        if !alive[u] || !alive[v] || c.stamp != (stamp[u], stamp[v]) {
+            continue;
+        }
+        // Link condition: u and v share exactly the two vertices opposite their edge.
+        let nu = neighbours(&vf, &faces, u);
+        let nv = neighbours(&vf, &faces, v);
+        if nu.binary_search(&(v as u32)).is_err() {
+            continue;
+        }
+        let common = nu.iter().filter(|w| nv.binary_search(w).is_ok()).count();
+        let shared: Vec<u32> = vf[u]
+            .iter()
+            .copied()
+            .filter(|&f| faces[f as usize].contains(&(v as u32)))
+            .collect();
+        if common != 2 || shared.len() != 2 || nu.len() < 3 || nv.len() < 3 {
+            continue;
+        }
+        // No flipped or flattened triangle on either surface.
+        let mut ok = true;
+        'faces: for &f in &vf[u] {
+            let t = faces[f as usize];
+            if t.contains(&(v as u32)) {
+                continue;
+            }
+            for x in xs {
+                let p = |w: u32| x[w as usize];
+                let (n0, q0) = quality(&p(t[0]), &p(t[1]), &p(t[2]));
+                let m = t.map(|w| if w as usize == u { v as u32 } else { w });
+                let (n1, q1) = quality(&p(m[0]), &p(m[1]), &p(m[2]));
+                if vec3::dot(&n0, &n1) <= 0.0 || q1 < MIN_QUALITY.min(q0) {
+                    ok = false;
+                    break 'faces;
+                }
+            }
+        }
+        if !ok {
+            continue;
+        }
+        // Collapse.
+        for &f in &shared {
+            alive_face[f as usize] = false;
+            for &w in &faces[f as usize] {
+                vf[w as usize].retain(|&g| g != f);
+            }
+        }
+        let moved: Vec<u32> = vf[u].clone();
+        for &f in &moved {
+            for w in faces[f as usize].iter_mut() {
+                if *w as usize == u {
+                    *w = v as u32;
+                }
+            }
+            vf[v].push(f);
+        }
+        vf[u].clear();
+        alive[u] = false;
+        for s in 0..2 {
+            let qu = q[s][u];
+            q[s][v].add(&qu);
+        }
+        nfaces -= 2;
+        removed += 1;
+        max_cost = max_cost.max(c.cost);
+        stamp[v] += 1;
+        let ring = neighbours(&vf, &faces, v);
+        for &w in &ring {
+            stamp[w as usize] += 1;
+        }
+        for &a in ring.iter().chain(std::iter::once(&(v as u32))) {
+            let a = a as usize;
+            for b in neighbours(&vf, &faces, a) {
+                let b = b as usize;
+                if cortex[a] == cortex[b] {
+                    for (x, y) in [(a, b), (b, a)] {
+                        heap.push(Candidate {
+                            cost: cost(&q, x, y),
+                            u: x as u32,
+                            v: y as u32,
+                            stamp: (stamp[x], stamp[y]),
+                        });
+                    }
+                }
+            }
+        }
+    }
+    let before = faces.len();
+    let kept: Vec<[u32; 3]> = faces
+        .iter()
+        .zip(&alive_face)
+        .filter(|(_, &a)| a)
+        .map(|(f, _)| *f)
+        .collect();
+    let mut c2 = cortex.to_vec();
+    for v in 0..n {
+        if !alive[v] {
+            c2[v] = false;
+        }
+    }
+    let out = SurfacePair {
+        pial: pair.pial.clone(),
+        white: pair.white.clone(),
+        faces: kept,
+    };
+    let rep = DecimateReport {
+        faces_before: before,
+        faces_after: out.faces.len(),
+        vertices_removed: removed,
+        max_cost,
+    };
+    Ok((out, c2, rep))
+}

@@ -1,0 +1,349 @@
+//! Gray-matter tetrahedral meshes from a pial and a white surface (thesis chapter 3,
+//! SPEC §12: the authors' pipeline).
+//!
+//! 1. [`SurfacePair::new`] checks the two surfaces correspond vertex by vertex and are
+//!    closed; the cortex mask is given or found ([`SurfacePair::auto_cortex`]: the medial
+//!    wall is where pial and white coincide).
+//! 2. Optional paired decimation ([`decimate::decimate`]) to a face count, collapsing the
+//!    same edges on both surfaces so they keep corresponding.
+//! 3. [`Shell::build`] cuts the medial wall from both surfaces and stitches the cut loops
+//!    with a band: one closed, outward-oriented surface.
+//! 4. [`repair::repair`] finds every intersecting face pair of that surface exactly
+//!    ([`intersect::self_intersections`]: a bounding-box tree and Shewchuk's predicates,
+//!    shared vertices and edges handled), moves white vertices inwards and pial vertices
+//!    outwards along their normals, smooths locally, and checks again, up to 3 rounds.
+//! 5. A [`Tetrahedralizer`] (TetGen, in the AGPL crate `spdeshape-tetgen`) fills the
+//!    surface; [`tetra::check`] verifies the result (no inverted or flat tet, the boundary
+//!    is the surface, the volume is the enclosed volume) and labels it.
+//!
+//! Units are the surfaces' (mm for FreeSurfer). Every length default follows the authors
+//! (0.5 mm push, 0.8 mm³ maximum volume, radius-edge 1.2).
+
+mod bvh;
+pub mod decimate;
+mod error;
+pub mod intersect;
+pub mod pair;
+pub mod predicates;
+pub mod repair;
+pub mod shell;
+pub mod tetra;
+
+pub use error::MeshgenError;
+pub use pair::{Side, SurfacePair};
+pub use repair::{DefectCounts, RepairParams, RoundReport};
+pub use shell::Shell;
+pub use tetra::{Plc, TetParams, Tetrahedralization, Tetrahedralizer};
+
+use spdeshape_mesh::{Field, TetMesh, TriMesh};
+use std::time::Instant;
+
+/// Where the cortex mask comes from.
+#[derive(Clone, Debug)]
+pub enum CortexMask {
+    /// The vertices where pial and white are more than `wall_tol` apart (default
+    /// `1e-3` times the mean pial edge length).
+    Auto {
+        /// Distance at or below which a vertex belongs to the medial wall; `None` for the
+        /// default.
+        wall_tol: Option<f64>,
+    },
+    /// A per-vertex mask (`true` = cortex) and a description of its source for the report.
+    Given(Vec<bool>, String),
+}
+
+/// All settings of [`generate`].
+#[derive(Clone, Debug, Default)]
+pub struct GmParams {
+    /// Decimate both surfaces to about this many faces each, first (the thesis: 120,000).
+    pub target_faces: Option<usize>,
+    /// Repair settings.
+    pub repair: RepairParams,
+    /// Tetrahedralization settings.
+    pub tet: TetParams,
+}
+
+impl Default for CortexMask {
+    fn default() -> Self {
+        CortexMask::Auto { wall_tol: None }
+    }
+}
+
+/// Counts of the cortex mask.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct MaskReport {
+    /// "auto (pial = white within 0.0031)", or the mask file.
+    pub source: String,
+    /// Cortex vertices.
+    pub cortex: usize,
+    /// Medial-wall (masked out) vertices.
+    pub medial: usize,
+    /// Border vertices taken out of the cortex so the cut loops are simple.
+    pub unpinched: usize,
+}
+
+/// What [`generate`] did, for the JSON report.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct GmReport {
+    /// Vertices of each input surface.
+    pub input_vertices: usize,
+    /// Triangles of each input surface.
+    pub input_faces: usize,
+    /// The cortex mask.
+    pub mask: MaskReport,
+    /// Decimation, when asked for.
+    pub decimation: Option<decimate::DecimateReport>,
+    /// Shell vertices (pial and white).
+    pub shell_vertices: usize,
+    /// Shell triangles: pial, white, band.
+    pub shell_faces: [usize; 3],
+    /// Closed band loops.
+    pub band_loops: usize,
+    /// Cortex vertices that no kept triangle uses (not in the mesh; listed in warnings).
+    pub dropped_cortex: usize,
+    /// Defects before any repair.
+    pub defects_initial: DefectCounts,
+    /// One entry per repair round.
+    pub rounds: Vec<RoundReport>,
+    /// Pial vertices moved by the repair, and the largest move.
+    pub pial_moved: (usize, f64),
+    /// White vertices moved by the repair, and the largest move.
+    pub white_moved: (usize, f64),
+    /// The tetrahedralizer used.
+    pub tetrahedralizer: String,
+    /// Its settings.
+    pub tet_params: TetParams,
+    /// Output vertices.
+    pub vertices: usize,
+    /// Of which added inside by the tetrahedralizer.
+    pub steiner_points: usize,
+    /// Output tets.
+    pub tets: usize,
+    /// Boundary faces by label: pial, white, band.
+    pub boundary_faces: [usize; 3],
+    /// Gray-matter volume (sum of tets; equals the enclosed volume).
+    pub volume: f64,
+    /// Seconds per stage, in order.
+    pub seconds: Vec<(String, f64)>,
+    /// Anything a user should know.
+    pub warnings: Vec<String>,
+}
+
+/// Makes the gray-matter tet mesh of a pial and white surface pair.
+///
+/// Output point fields: `source_surface` (1 pial, 2 white, 0 added inside),
+/// `source_vertex` (index in the input surfaces, -1 for added points), `boundary` (0 inside,
+/// 1 pial, 2 white, 3 on a medial-band loop), `moved` (distance the repair moved the
+/// vertex). Tet fields: `region` (1, gray matter) and `face_labels` (4 per tet, face `i`
+/// opposite corner `i` as in [`spdeshape_mesh::TET_FACES`]: 0 inside, 1 pial, 2 white,
+/// 3 medial band). `progress` is told each stage's name as it starts.
+///
+/// # Errors
+/// Any [`MeshgenError`]: mismatched or open surfaces, a mask that removes everything,
+/// defects left after every round, a failed or invalid tetrahedralization.
+pub fn generate(
+    pial: &TriMesh,
+    white: &TriMesh,
+    mask: &CortexMask,
+    params: &GmParams,
+    tetrahedralizer: &dyn Tetrahedralizer,
+    progress: &mut dyn FnMut(&str),
+) -> Result<(TetMesh, GmReport), MeshgenError> {
+    let mut seconds = Vec::new();
+    let mut warnings = Vec::new();
+    let mut clock = Instant::now();
+    let mut lap = |name: &str, seconds: &mut Vec<(String, f64)>| {
+        seconds.push((name.to_string(), clock.elapsed().as_secs_f64()));
+        clock = Instant::now();
+    };
+    progress("checking the surfaces");
+    let mut pair = SurfacePair::new(pial, white)?;
+    let (input_vertices, input_faces) = (pair.n_vertices(), pair.faces.len());
+    let (cortex, source) = match mask {
+        CortexMask::Auto { wall_tol } => {
+            let tol = wall_tol.unwrap_or(1e-3 * pair.mean_edge());
+            if !(tol >= 0.0 && tol.is_finite()) {
+                return Err(MeshgenError::Parameter(format!(
+                    "the medial-wall tolerance must be finite and >= 0, got {tol}"
+                )));
+            }
+            (
+                pair.auto_cortex(tol),
+                format!("auto (pial and white within {tol:.3e} are medial wall)"),
+            )
+        }
+        CortexMask::Given(m, s) => {
+            if m.len() != pair.n_vertices() {
+                return Err(MeshgenError::Mask(format!(
+                    "{s} has {} entries but the surfaces have {} vertices",
+                    m.len(),
+                    pair.n_vertices()
+                )));
+            }
+            (m.clone(), s.clone())
+        }
+    };
+    lap("check", &mut seconds);
+    let mut cortex = cortex;
+    let mut decimation = None;
+    if let Some(target) = params.target_faces {
+        progress("decimating");
+        let (p2, c2, rep) = decimate::decimate(&pair, &cortex, target)?;
+        if rep.faces_after > target {
+            warnings.push(format!(
+                "decimation stopped at {} faces, above the target {target}: no further collapse keeps both surfaces valid",
+                rep.faces_after
+            ));
+        }
+        pair = p2;
+        cortex = c2;
+        decimation = Some(rep);
+        lap("decimate", &mut seconds);
+    }
+    progress("cutting the medial wall");
+    let shell = Shell::build(&pair, &cortex)?;
+    let n_cortex = cortex.iter().filter(|&&c| c).count();
+    let in_shell_cortex = shell.n_vertices() / 2;
+    let unpinched = n_cortex - in_shell_cortex - shell.dropped_cortex.len();
+    if !shell.dropped_cortex.is_empty() {
+        let list: Vec<String> = shell
+            .dropped_cortex
+            .iter()
+            .take(10)
+            .map(|v| v.to_string())
+            .collect();
+        warnings.push(format!(
+            "{} cortex vertices have no triangle inside the cortex and are left out of the mesh (first: {})",
+            shell.dropped_cortex.len(),
+            list.join(", ")
+        ));
+    }
+    lap("cut and stitch", &mut seconds);
+    progress("finding and repairing intersections");
+    let outcome = repair::repair(&mut pair, &shell, &params.repair);
+    lap("repair", &mut seconds);
+    if outcome.remaining.pairs > 0 {
+        let (f, g) = outcome.remaining_pairs[0];
+        let name = |face: u32| {
+            let v = shell.faces[face as usize][0];
+            let (s, i) = shell.source[v as usize];
+            format!(
+                "{} face of vertex {i}",
+                match shell.labels[face as usize] {
+                    shell::BAND => "medial band",
+                    _ if s == Side::Pial => "pial",
+                    _ => "white",
+                }
+            )
+        };
+        return Err(MeshgenError::Unrepaired {
+            remaining: outcome.remaining.pairs,
+            rounds: outcome.rounds.len(),
+            first: format!("{} against {}", name(f), name(g)),
+        });
+    }
+    let points = shell.positions(&pair);
+    let holes = tetra::hole_points(&points, &shell.faces);
+    let plc = Plc {
+        points,
+        faces: shell.faces.clone(),
+        markers: shell.labels.clone(),
+        holes,
+    };
+    progress("tetrahedralizing");
+    let raw = tetrahedralizer.tetrahedralize(&plc, &params.tet)?;
+    lap("tetrahedralize", &mut seconds);
+    progress("checking the tetrahedra");
+    let checked = tetra::check(&plc, raw, params.tet.preserve_boundary)?;
+    let nv = checked.points.len();
+    let ns = shell.n_vertices();
+    let mut surf = vec![0.0; nv];
+    let mut srcv = vec![-1.0; nv];
+    let mut boundary = vec![0.0; nv];
+    let mut moved = vec![0.0; nv];
+    for (i, &(s, v)) in shell.source.iter().enumerate() {
+        surf[i] = s as u8 as f64;
+        srcv[i] = v as f64;
+        boundary[i] = s as u8 as f64;
+        moved[i] = match s {
+            Side::Pial => outcome.pial_moved[v as usize],
+            Side::White => outcome.white_moved[v as usize],
+        };
+    }
+    for (f, &l) in shell.faces.iter().zip(&shell.labels) {
+        if l == shell::BAND {
+            for &v in f {
+                boundary[v as usize] = shell::BAND as f64;
+            }
+        }
+    }
+    let mut boundary_faces = [0usize; 3];
+    for fl in &checked.face_labels {
+        for &l in fl {
+            if (1..=3).contains(&l) {
+                boundary_faces[l as usize - 1] += 1;
+            }
+        }
+    }
+    let ntets = checked.tets.len();
+    let labels: Vec<f64> = checked
+        .face_labels
+        .iter()
+        .flat_map(|l| l.iter().map(|&x| x as f64))
+        .collect();
+    let (volume, points, tets) = (checked.volume, checked.points, checked.tets);
+    let mut mesh = TetMesh::new(points, tets)?;
+    let pf = mesh.point_fields_mut();
+    pf.insert(Field::scalar("source_surface", surf).integer())?;
+    pf.insert(Field::scalar("source_vertex", srcv).integer())?;
+    pf.insert(Field::scalar("boundary", boundary).integer())?;
+    pf.insert(Field::scalar("moved", moved))?;
+    let cf = mesh.cell_fields_mut();
+    cf.insert(Field::scalar("region", vec![1.0; ntets]).integer())?;
+    cf.insert(Field::vector("face_labels", 4, labels).integer())?;
+    lap("check tets", &mut seconds);
+    let count_max = |m: &[f64]| {
+        (
+            m.iter().filter(|&&d| d > 0.0).count(),
+            m.iter().copied().fold(0.0, f64::max),
+        )
+    };
+    let band_faces = shell.labels.iter().filter(|&&l| l == shell::BAND).count();
+    let report = GmReport {
+        input_vertices,
+        input_faces,
+        mask: MaskReport {
+            source,
+            cortex: n_cortex,
+            medial: cortex.len() - n_cortex,
+            unpinched,
+        },
+        decimation,
+        shell_vertices: ns,
+        shell_faces: [
+            (shell.faces.len() - band_faces) / 2,
+            (shell.faces.len() - band_faces) / 2,
+            band_faces,
+        ],
+        band_loops: shell.loops,
+        dropped_cortex: shell.dropped_cortex.len(),
+        defects_initial: outcome
+            .rounds
+            .first()
+            .map(|r| r.found.clone())
+            .unwrap_or_default(),
+        rounds: outcome.rounds,
+        pial_moved: count_max(&outcome.pial_moved),
+        white_moved: count_max(&outcome.white_moved),
+        tetrahedralizer: tetrahedralizer.name(),
+        tet_params: params.tet.clone(),
+        vertices: nv,
+        steiner_points: nv - ns,
+        tets: ntets,
+        boundary_faces,
+        volume,
+        seconds,
+        warnings,
+    };
+    Ok((mesh, report))
+}

@@ -1,0 +1,257 @@
+//! Find and repair defects of the shell: self-intersections of each surface, crossings
+//! between them (white outside pial), and contacts with the medial band.
+
+use crate::intersect::self_intersections;
+use crate::pair::{vertex_normals, Side, SurfacePair};
+use crate::shell::{Shell, BAND};
+use spdeshape_mesh::{vec3, Point};
+
+/// Repair settings. Lengths are in the surfaces' units (mm for FreeSurfer).
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct RepairParams {
+    /// Rounds of detect, move, smooth (the authors' pipeline: 3).
+    pub rounds: usize,
+    /// How far a marked vertex moves along its normal per round (white inwards, pial
+    /// outwards; the authors use 0.5 mm).
+    pub push: f64,
+    /// Rings of neighbours around a defect's vertices that move with them.
+    pub rings: usize,
+    /// Laplacian smoothing passes over the moved vertices after each push (step 1/2).
+    pub smooth: usize,
+}
+
+impl Default for RepairParams {
+    fn default() -> Self {
+        RepairParams {
+            rounds: 3,
+            push: 0.5,
+            rings: 1,
+            smooth: 3,
+        }
+    }
+}
+
+/// Defects found by one detection pass, by kind of face pair.
+#[derive(Clone, Debug, Default, serde::Serialize)]
+pub struct DefectCounts {
+    /// Intersecting face pairs in all.
+    pub pairs: usize,
+    /// Pial face against pial face.
+    pub pial_pial: usize,
+    /// White face against white face.
+    pub white_white: usize,
+    /// Pial against white (white outside pial).
+    pub pial_white: usize,
+    /// Any pair with a medial-band face.
+    pub band: usize,
+    /// Surface vertices touched by a defect, pial and white counted apart.
+    pub vertices: usize,
+}
+
+/// What one repair round did.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct RoundReport {
+    /// Defects found at the start of the round.
+    pub found: DefectCounts,
+    /// Pial vertices moved in this round.
+    pub pial_moved: usize,
+    /// White vertices moved in this round.
+    pub white_moved: usize,
+}
+
+/// Per-vertex defect marks of one detection pass (`#V` each).
+#[derive(Clone, Debug)]
+pub struct DefectMap {
+    /// Number of intersecting face pairs touching each pial vertex.
+    pub pial: Vec<u32>,
+    /// The same for the white vertices.
+    pub white: Vec<u32>,
+}
+
+/// Detects the intersecting face pairs of `shell` at the pair's current positions.
+pub fn detect(pair: &SurfacePair, shell: &Shell) -> (Vec<(u32, u32)>, DefectCounts, DefectMap) {
+    let pos = shell.positions(pair);
+    let hits = self_intersections(&pos, &shell.faces);
+    let n = pair.n_vertices();
+    let mut map = DefectMap {
+        pial: vec![0; n],
+        white: vec![0; n],
+    };
+    let mut c = DefectCounts {
+        pairs: hits.len(),
+        ..Default::default()
+    };
+    for &(f, g) in &hits {
+        let (lf, lg) = (shell.labels[f as usize], shell.labels[g as usize]);
+        if lf == BAND || lg == BAND {
+            c.band += 1;
+        } else if lf != lg {
+            c.pial_white += 1;
+        } else if lf == Side::Pial as u8 {
+            c.pial_pial += 1;
+        } else {
+            c.white_white += 1;
+        }
+        for face in [f, g] {
+            for &v in &shell.faces[face as usize] {
+                let (s, i) = shell.source[v as usize];
+                match s {
+                    Side::Pial => map.pial[i as usize] += 1,
+                    Side::White => map.white[i as usize] += 1,
+                }
+            }
+        }
+    }
+    c.vertices = map
+        .pial
+        .iter()
+        .chain(&map.white)
+        .filter(|&&k| k > 0)
+        .count();
+    (hits, c, map)
+}
+
+/// The outcome of [`repair`].
+#[derive(Clone, Debug)]
+pub struct RepairOutcome {
+    /// One report per round run (a last detection that found nothing ends the loop).
+    pub rounds: Vec<RoundReport>,
+    /// Defects left after the last round (zero when repaired).
+    pub remaining: DefectCounts,
+    /// The remaining pairs, as shell face indices.
+    pub remaining_pairs: Vec<(u32, u32)>,
+    /// How far each pial vertex ended up from where it started (`#V`).
+    pub pial_moved: Vec<f64>,
+    /// The same for the white vertices.
+    pub white_moved: Vec<f64>,
+    /// Defect marks of the first detection (before any repair).
+    pub initial: DefectMap,
+}
+
+/// Detect, move and smooth, up to `params.rounds` times. Marked vertices are those of the
+/// intersecting faces plus `params.rings` rings of neighbours on their surface (only shell
+/// vertices move). Pial ones move `push` outwards along the vertex normal, white ones
+/// inwards; each moved neighbourhood is then smoothed (`smooth` passes of
+/// `x <- x + (mean of neighbours - x) / 2`, neighbours outside the set fixed).
+pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> RepairOutcome {
+    let n = pair.n_vertices();
+    let start_p = pair.pial.clone();
+    let start_w = pair.white.clone();
+    let adj = adjacency(n, &pair.faces);
+    let mut in_shell = vec![false; n];
+    for &(_, v) in &shell.source {
+        in_shell[v as usize] = true;
+    }
+    let mut rounds = Vec::new();
+    let (mut hits, mut found, initial) = detect(pair, shell);
+    let mut map = initial.clone();
+    for _ in 0..params.rounds {
+        if hits.is_empty() {
+            break;
+        }
+        let mut moved = [0usize; 2];
+        for (k, side) in [Side::Pial, Side::White].into_iter().enumerate() {
+            let marks = if side == Side::Pial {
+                &map.pial
+            } else {
+                &map.white
+            };
+            let mut set: Vec<bool> = marks.iter().map(|&m| m > 0).collect();
+            for _ in 0..params.rings {
+                let grow: Vec<usize> = (0..n)
+                    .filter(|&v| !set[v] && adj[v].iter().any(|&u| set[u as usize]))
+                    .collect();
+                for v in grow {
+                    set[v] = true;
+                }
+            }
+            for v in 0..n {
+                set[v] &= in_shell[v];
+            }
+            let ids: Vec<usize> = (0..n).filter(|&v| set[v]).collect();
+            if ids.is_empty() {
+                continue;
+            }
+            moved[k] = ids.len();
+            let x = match side {
+                Side::Pial => &mut pair.pial,
+                Side::White => &mut pair.white,
+            };
+            let normals = vertex_normals(x, &pair.faces);
+            let sign = if side == Side::Pial { 1.0 } else { -1.0 };
+            for &v in &ids {
+                for c in 0..3 {
+                    x[v][c] += sign * params.push * normals[v][c];
+                }
+            }
+            smooth(x, &adj, &ids, &set, params.smooth);
+        }
+        rounds.push(RoundReport {
+            found: found.clone(),
+            pial_moved: moved[0],
+            white_moved: moved[1],
+        });
+        let d = detect(pair, shell);
+        hits = d.0;
+        found = d.1;
+        map = d.2;
+    }
+    let dist = |a: &[Point], b: &[Point]| -> Vec<f64> {
+        a.iter().zip(b).map(|(p, q)| vec3::dist(p, q)).collect()
+    };
+    RepairOutcome {
+        rounds,
+        remaining: found,
+        remaining_pairs: hits,
+        pial_moved: dist(&pair.pial, &start_p),
+        white_moved: dist(&pair.white, &start_w),
+        initial,
+    }
+}
+
+fn smooth(x: &mut [Point], adj: &[Vec<u32>], ids: &[usize], set: &[bool], passes: usize) {
+    let _ = set;
+    for _ in 0..passes {
+        let next: Vec<Point> = ids
+            .iter()
+            .map(|&v| {
+                let nb = &adj[v];
+                if nb.is_empty() {
+                    return x[v];
+                }
+                let mut m = [0.0; 3];
+                for &u in nb {
+                    for c in 0..3 {
+                        m[c] += x[u as usize][c];
+                    }
+                }
+                let k = nb.len() as f64;
+                [
+                    0.5 * (x[v][0] + m[0] / k),
+                    0.5 * (x[v][1] + m[1] / k),
+                    0.5 * (x[v][2] + m[2] / k),
+                ]
+            })
+            .collect();
+        for (&v, p) in ids.iter().zip(next) {
+            x[v] = p;
+        }
+    }
+}
+
+/// Sorted vertex neighbours of a triangulation.
+pub(crate) fn adjacency(n: usize, faces: &[[u32; 3]]) -> Vec<Vec<u32>> {
+    let mut adj = vec![Vec::new(); n];
+    for f in faces {
+        for k in 0..3 {
+            let (a, b) = (f[k], f[(k + 1) % 3]);
+            adj[a as usize].push(b);
+            adj[b as usize].push(a);
+        }
+    }
+    for a in &mut adj {
+        a.sort_unstable();
+        a.dedup();
+    }
+    adj
+}

@@ -1,0 +1,280 @@
+//! TetGen (Hang Si, AGPL-3.0) as a [`Tetrahedralizer`] for `spdeshape-meshgen`.
+//!
+//! This crate is licensed AGPL-3.0-or-later because it exists to integrate TetGen; it is
+//! kept apart, behind the `tetgen` feature of the `spdeshape` binary, so that everything
+//! else stays MIT OR Apache-2.0. It does not link TetGen: it writes the surface as a
+//! `.poly` file, runs the TetGen 1.5 executable (Debian's package `tetgen`) in a child
+//! process with a time limit, and reads back `.node` and `.ele`. A crash or abort of
+//! TetGen (which it does on some bad inputs) therefore ends only the child, and becomes an
+//! error naming what TetGen printed.
+//!
+//! Switches: `-p` (a PLC), `-q<radius-edge>`, `-a<max volume>`, `-Y` (no point added on the
+//! surface, so the boundary stays the input triangles), `-z` (0-based), `-Q` (quiet).
+
+use spdeshape_mesh::Point;
+use spdeshape_meshgen::{MeshgenError, Plc, TetParams, Tetrahedralization, Tetrahedralizer};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// The TetGen executable, run once per surface in a fresh temporary folder.
+#[derive(Clone, Debug)]
+pub struct TetgenExe {
+    /// Program to run: `tetgen` on the `PATH` by default, or `SPDESHAPE_TETGEN`.
+    pub program: PathBuf,
+}
+
+impl Default for TetgenExe {
+    fn default() -> Self {
+        TetgenExe {
+            program: std::env::var_os("SPDESHAPE_TETGEN")
+                .map(PathBuf::from)
+                .unwrap_or_else(|| PathBuf::from("tetgen")),
+        }
+    }
+}
+
+fn err(s: String) -> MeshgenError {
+    MeshgenError::Tetrahedralize(s)
+}
+
+impl TetgenExe {
+    /// The switches for `params` (without the file name).
+    pub fn switches(params: &TetParams) -> Result<String, MeshgenError> {
+        if !(params.radius_edge.is_finite() && params.radius_edge >= 1.0) {
+            return Err(MeshgenError::Parameter(format!(
+                "the radius-edge bound must be at least 1 (TetGen may not terminate below that), got {}",
+                params.radius_edge
+            )));
+        }
+        let mut s = format!("-pq{}", params.radius_edge);
+        if let Some(a) = params.max_volume {
+            if !(a.is_finite() && a > 0.0) {
+                return Err(MeshgenError::Parameter(format!(
+                    "the maximum tet volume must be positive, got {a}"
+                )));
+            }
+            write!(s, "a{a}").expect("write to a String");
+        }
+        if params.preserve_boundary {
+            s.push('Y');
+        }
+        s.push_str("zQ");
+        Ok(s)
+    }
+}
+
+/// Writes the `.poly` file TetGen reads: 0-based nodes with 17 significant digits (exact
+/// for `f64`), one triangle facet per face with its marker, the hole points, no regions.
+pub fn write_poly(plc: &Plc, path: &Path) -> std::io::Result<()> {
+    let mut s = String::with_capacity(64 * (plc.points.len() + plc.faces.len()));
+    let _ = writeln!(
+        s,
+        "# spdeshape gray-matter surface\n{} 3 0 0",
+        plc.points.len()
+    );
+    for (i, p) in plc.points.iter().enumerate() {
+        let _ = writeln!(s, "{i} {:.17e} {:.17e} {:.17e}", p[0], p[1], p[2]);
+    }
+    let _ = writeln!(s, "{} 1", plc.faces.len());
+    for (f, m) in plc.faces.iter().zip(&plc.markers) {
+        let _ = writeln!(s, "1 0 {m}\n3 {} {} {}", f[0], f[1], f[2]);
+    }
+    let _ = writeln!(s, "{}", plc.holes.len());
+    for (i, h) in plc.holes.iter().enumerate() {
+        let _ = writeln!(s, "{i} {:.17e} {:.17e} {:.17e}", h[0], h[1], h[2]);
+    }
+    let _ = writeln!(s, "0");
+    std::fs::write(path, s)
+}
+
+/// Data lines of a TetGen file: comments (`#`) and blank lines skipped.
+fn data_lines(text: &str) -> impl Iterator<Item = (usize, Vec<&str>)> {
+    text.lines().enumerate().filter_map(|(i, l)| {
+        let l = l.split('#').next().unwrap_or("");
+        let t: Vec<&str> = l.split_whitespace().collect();
+        (!t.is_empty()).then_some((i + 1, t))
+    })
+}
+
+fn parse_num<T: std::str::FromStr>(s: &str, file: &Path, line: usize) -> Result<T, MeshgenError> {
+    s.parse().map_err(|_| {
+        err(format!(
+            "{}:{line}: '{s}' is not a number (TetGen's output is damaged)",
+            file.display()
+        ))
+    })
+}
+
+/// Reads TetGen's 0-based `.node` file.
+pub fn read_node(path: &Path) -> Result<Vec<Point>, MeshgenError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| err(format!("cannot read {}: {e}", path.display())))?;
+    let mut lines = data_lines(&text);
+    let (l, head) = lines
+        .next()
+        .ok_or_else(|| err(format!("{} is empty", path.display())))?;
+    let n: usize = parse_num(head[0], path, l)?;
+    if n > text.len() / 8 {
+        return Err(err(format!(
+            "{}:{l}: header says {n} points, more than the file can hold",
+            path.display()
+        )));
+    }
+    let mut pts = Vec::with_capacity(n);
+    for (l, t) in lines.take(n) {
+        if t.len() < 4 {
+            return Err(err(format!(
+                "{}:{l}: a point needs an index and 3 coordinates",
+                path.display()
+            )));
+        }
+        let idx: usize = parse_num(t[0], path, l)?;
+        if idx != pts.len() {
+            return Err(err(format!(
+                "{}:{l}: point {idx} out of order",
+                path.display()
+            )));
+        }
+        pts.push([
+            parse_num(t[1], path, l)?,
+            parse_num(t[2], path, l)?,
+            parse_num(t[3], path, l)?,
+        ]);
+    }
+    if pts.len() != n {
+        return Err(err(format!(
+            "{} has {} of its {n} points",
+            path.display(),
+            pts.len()
+        )));
+    }
+    Ok(pts)
+}
+
+/// Reads TetGen's 0-based `.ele` file (4-node tets).
+pub fn read_ele(path: &Path) -> Result<Vec<[u32; 4]>, MeshgenError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| err(format!("cannot read {}: {e}", path.display())))?;
+    let mut lines = data_lines(&text);
+    let (l, head) = lines
+        .next()
+        .ok_or_else(|| err(format!("{} is empty", path.display())))?;
+    let n: usize = parse_num(head[0], path, l)?;
+    let per: usize = parse_num(head.get(1).copied().unwrap_or("4"), path, l)?;
+    if per != 4 {
+        return Err(err(format!(
+            "{}:{l}: {per}-node tets; only linear (4-node) ones are used",
+            path.display()
+        )));
+    }
+    if n > text.len() / 8 {
+        return Err(err(format!(
+            "{}:{l}: header says {n} tets, more than the file can hold",
+            path.display()
+        )));
+    }
+    let mut tets = Vec::with_capacity(n);
+    for (l, t) in lines.take(n) {
+        if t.len() < 5 {
+            return Err(err(format!(
+                "{}:{l}: a tet needs an index and 4 corners",
+                path.display()
+            )));
+        }
+        tets.push([
+            parse_num(t[1], path, l)?,
+            parse_num(t[2], path, l)?,
+            parse_num(t[3], path, l)?,
+            parse_num(t[4], path, l)?,
+        ]);
+    }
+    if tets.len() != n {
+        return Err(err(format!(
+            "{} has {} of its {n} tets",
+            path.display(),
+            tets.len()
+        )));
+    }
+    Ok(tets)
+}
+
+impl Tetrahedralizer for TetgenExe {
+    fn name(&self) -> String {
+        format!("TetGen executable {}", self.program.display())
+    }
+
+    fn tetrahedralize(
+        &self,
+        plc: &Plc,
+        params: &TetParams,
+    ) -> Result<Tetrahedralization, MeshgenError> {
+        let switches = Self::switches(params)?;
+        let dir =
+            tempfile::tempdir().map_err(|e| err(format!("cannot make a temporary folder: {e}")))?;
+        let poly = dir.path().join("gm.poly");
+        write_poly(plc, &poly).map_err(|e| err(format!("cannot write {}: {e}", poly.display())))?;
+        let log = dir.path().join("tetgen.log");
+        let logf = std::fs::File::create(&log)
+            .map_err(|e| err(format!("cannot write {}: {e}", log.display())))?;
+        let mut child = Command::new(&self.program)
+            .arg(&switches)
+            .arg(&poly)
+            .current_dir(dir.path())
+            .stdin(Stdio::null())
+            .stdout(logf.try_clone().map_err(|e| err(e.to_string()))?)
+            .stderr(logf)
+            .spawn()
+            .map_err(|e| {
+                err(format!(
+                    "cannot run '{}': {e}; install TetGen 1.5 (Debian: apt-get install tetgen) or set SPDESHAPE_TETGEN to its path",
+                    self.program.display()
+                ))
+            })?;
+        let start = Instant::now();
+        let limit = Duration::from_secs_f64(params.time_limit.max(0.0));
+        let status = loop {
+            match child.try_wait() {
+                Ok(Some(s)) => break s,
+                Ok(None) if start.elapsed() > limit => {
+                    let _ = child.kill();
+                    let _ = child.wait();
+                    return Err(err(format!(
+                        "TetGen did not finish within {} s and was stopped; raise the time limit or --max-volume",
+                        params.time_limit
+                    )));
+                }
+                Ok(None) => std::thread::sleep(Duration::from_millis(20)),
+                Err(e) => return Err(err(format!("waiting for TetGen: {e}"))),
+            }
+        };
+        let said = std::fs::read_to_string(&log).unwrap_or_default();
+        let tail: Vec<&str> = said
+            .lines()
+            .rev()
+            .filter(|l| !l.trim().is_empty())
+            .take(3)
+            .collect();
+        let tail = tail.into_iter().rev().collect::<Vec<_>>().join(" / ");
+        if !status.success() {
+            return Err(err(format!(
+                "TetGen {switches} failed ({status}): {}",
+                if tail.is_empty() {
+                    "it printed nothing"
+                } else {
+                    &tail
+                }
+            )));
+        }
+        let node = dir.path().join("gm.1.node");
+        let ele = dir.path().join("gm.1.ele");
+        if !node.exists() || !ele.exists() {
+            return Err(err(format!("TetGen {switches} wrote no mesh: {tail}")));
+        }
+        Ok(Tetrahedralization {
+            points: read_node(&node)?,
+            tets: read_ele(&ele)?,
+        })
+    }
+}
