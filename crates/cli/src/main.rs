@@ -10,6 +10,7 @@ use spdeshape_io::{Data, Encoding, Format, ReadOptions, WriteOptions};
 use spdeshape_mesh::{BuildOptions, Policy};
 
 mod describe;
+mod gm;
 mod info;
 mod spectrum;
 
@@ -136,6 +137,54 @@ enum Command {
         /// Output file (mesh with a "distance" field, or .npy/.tsv/.shape.gii).
         #[arg(short, long)]
         output: PathBuf,
+    },
+    /// Gray-matter tetrahedral mesh from a pial and a white surface: find and repair
+    /// intersections, close the medial wall, tetrahedralize (TetGen; needs the `tetgen`
+    /// build feature). Writes the mesh with point fields source_surface, source_vertex,
+    /// boundary, moved and tet fields region, face_labels, and a JSON report.
+    GmMesh {
+        /// Pial surface (FreeSurfer, GIFTI, any surface format).
+        #[arg(long)]
+        pial: PathBuf,
+        /// White surface, vertex-corresponding to the pial one.
+        #[arg(long)]
+        white: PathBuf,
+        /// Cortex mask: a FreeSurfer .label (listed vertices are cortex) or a per-vertex
+        /// file (non-zero is cortex). Default: vertices where pial and white coincide are
+        /// the medial wall.
+        #[arg(long)]
+        mask: Option<PathBuf>,
+        /// Distance at or below which pial and white count as coinciding (default 0.25
+        /// times the mean pial edge length; groups under a tenth of the largest stay cortex).
+        #[arg(long)]
+        wall_tol: Option<f64>,
+        /// Decimate both surfaces to this many faces each first (the thesis: 120000).
+        #[arg(long)]
+        faces: Option<usize>,
+        /// Maximum tet volume (mm^3 for FreeSurfer input); 0 for no bound.
+        #[arg(long, default_value_t = 0.8)]
+        max_volume: f64,
+        /// Radius-edge ratio bound of TetGen's quality refinement.
+        #[arg(long, default_value_t = 1.2)]
+        radius_edge: f64,
+        /// Repair rounds.
+        #[arg(long, default_value_t = 3)]
+        rounds: usize,
+        /// Distance a marked vertex moves along its normal per round (white in, pial out).
+        #[arg(long, default_value_t = 0.5)]
+        push: f64,
+        /// Seconds TetGen may run before it is stopped.
+        #[arg(long, default_value_t = 1800.0)]
+        time_limit: f64,
+        /// TetGen executable (default: `tetgen` on the PATH, or $SPDESHAPE_TETGEN).
+        #[arg(long)]
+        tetgen: Option<PathBuf>,
+        /// Output tet mesh (.vtu keeps every field).
+        #[arg(short, long)]
+        output: PathBuf,
+        /// JSON report (default: the output name with .json).
+        #[arg(long)]
+        report: Option<PathBuf>,
     },
     /// Benchmarks (not tests): print timings and figures.
     Bench {
@@ -368,6 +417,38 @@ fn run(cli: Cli) -> Result<()> {
             output,
         } => {
             describe::geodesic(&mesh, &sources, time_factor, &output)?;
+        }
+        Command::GmMesh {
+            pial,
+            white,
+            mask,
+            wall_tol,
+            faces,
+            max_volume,
+            radius_edge,
+            rounds,
+            push,
+            time_limit,
+            tetgen,
+            output,
+            report,
+        } => {
+            gm::gm_mesh(gm::GmArgs {
+                pial,
+                white,
+                mask,
+                wall_tol,
+                faces,
+                max_volume,
+                radius_edge,
+                rounds,
+                push,
+                time_limit,
+                tetgen,
+                output,
+                report,
+                quiet: cli.quiet,
+            })?;
         }
         Command::Bench {
             what:

@@ -318,6 +318,14 @@ pub fn write(path: &Path, data: &Data, options: &WriteOptions) -> Result<()> {
     write_atomic(&outputs)
 }
 
+/// Writes raw bytes (a JSON report, say) atomically, like [`write`].
+///
+/// # Errors
+/// I/O errors, naming the file.
+pub fn write_bytes(path: &Path, bytes: &[u8]) -> Result<()> {
+    write_atomic(&[(path.to_path_buf(), bytes.to_vec())])
+}
+
 /// Encodes `data` as `format`: the files to write and their bytes (TetGen writes several).
 fn encode(
     path: &Path,

@@ -41,8 +41,8 @@ use std::time::Instant;
 /// Where the cortex mask comes from.
 #[derive(Clone, Debug)]
 pub enum CortexMask {
-    /// The vertices where pial and white are more than `wall_tol` apart (default
-    /// `1e-3` times the mean pial edge length).
+    /// [`SurfacePair::auto_cortex`] with `wall_tol` (default
+    /// [`SurfacePair::default_wall_tol`], a quarter of the mean pial edge length).
     Auto {
         /// Distance at or below which a vertex belongs to the medial wall; `None` for the
         /// default.
@@ -161,7 +161,7 @@ pub fn generate(
     let (input_vertices, input_faces) = (pair.n_vertices(), pair.faces.len());
     let (cortex, source) = match mask {
         CortexMask::Auto { wall_tol } => {
-            let tol = wall_tol.unwrap_or(1e-3 * pair.mean_edge());
+            let tol = wall_tol.unwrap_or_else(|| pair.default_wall_tol());
             if !(tol >= 0.0 && tol.is_finite()) {
                 return Err(MeshgenError::Parameter(format!(
                     "the medial-wall tolerance must be finite and >= 0, got {tol}"
@@ -169,7 +169,7 @@ pub fn generate(
             }
             (
                 pair.auto_cortex(tol),
-                format!("auto (pial and white within {tol:.3e} are medial wall)"),
+                format!("auto (groups of vertices where pial and white are within {tol:.4} are medial wall)"),
             )
         }
         CortexMask::Given(m, s) => {

@@ -93,14 +93,54 @@ impl SurfacePair {
         s / (3 * self.faces.len()).max(1) as f64
     }
 
-    /// The default cortex mask: `true` where pial and white are more than `tol` apart.
-    /// The vertices where they coincide (within `tol`) are the medial wall.
+    /// The default cortex mask (`true` = cortex). The medial wall is where pial and white
+    /// coincide or nearly so: the edge-connected groups of vertices at most `tol` apart,
+    /// keeping only groups of at least a tenth of the largest one's size, so that an
+    /// isolated spot of thin cortex elsewhere stays cortex.
     pub fn auto_cortex(&self, tol: f64) -> Vec<bool> {
-        self.pial
+        let n = self.n_vertices();
+        let near: Vec<bool> = self
+            .pial
             .iter()
             .zip(&self.white)
-            .map(|(p, w)| vec3::dist(p, w) > tol)
+            .map(|(p, w)| vec3::dist(p, w) <= tol)
+            .collect();
+        let mut parent: Vec<usize> = (0..n).collect();
+        fn find(p: &mut [usize], mut x: usize) -> usize {
+            while p[x] != x {
+                p[x] = p[p[x]];
+                x = p[x];
+            }
+            x
+        }
+        for f in &self.faces {
+            for k in 0..3 {
+                let (a, b) = (f[k] as usize, f[(k + 1) % 3] as usize);
+                if near[a] && near[b] {
+                    let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
+                    if ra != rb {
+                        parent[ra.max(rb)] = ra.min(rb);
+                    }
+                }
+            }
+        }
+        let mut size = vec![0usize; n];
+        for v in 0..n {
+            if near[v] {
+                let r = find(&mut parent, v);
+                size[r] += 1;
+            }
+        }
+        let largest = size.iter().copied().max().unwrap_or(0);
+        (0..n)
+            .map(|v| !(near[v] && 10 * size[find(&mut parent, v)] >= largest))
             .collect()
+    }
+
+    /// The default medial-wall tolerance: a quarter of the mean pial edge length (on
+    /// fsaverage5 and pycortex S1 this finds the medial wall as one group of vertices).
+    pub fn default_wall_tol(&self) -> f64 {
+        0.25 * self.mean_edge()
     }
 }
 
@@ -134,7 +174,7 @@ fn check_closed(name: &'static str, m: &TriMesh) -> Result<(), MeshgenError> {
         )));
     }
     let vol = signed_volume(m.vertices(), m.faces());
-    if !(vol > 0.0) {
+    if vol.is_nan() || vol <= 0.0 {
         return Err(err(format!(
             "it encloses a non-positive volume ({vol:e}): its normals point inwards; reverse the triangles"
         )));

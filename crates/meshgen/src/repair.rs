@@ -26,7 +26,7 @@ impl Default for RepairParams {
             rounds: 3,
             push: 0.5,
             rings: 1,
-            smooth: 3,
+            smooth: 5,
         }
     }
 }
@@ -66,6 +66,12 @@ pub struct DefectMap {
     pub pial: Vec<u32>,
     /// The same for the white vertices.
     pub white: Vec<u32>,
+    /// Direction votes per pial vertex: +1 outwards for each crossing with the white
+    /// surface or the band, -1 inwards for each pial self-intersection.
+    pub pial_vote: Vec<i32>,
+    /// Direction votes per white vertex: -1 inwards for each crossing, +1 outwards for each
+    /// white self-intersection.
+    pub white_vote: Vec<i32>,
 }
 
 /// Detects the intersecting face pairs of `shell` at the pair's current positions.
@@ -76,6 +82,8 @@ pub fn detect(pair: &SurfacePair, shell: &Shell) -> (Vec<(u32, u32)>, DefectCoun
     let mut map = DefectMap {
         pial: vec![0; n],
         white: vec![0; n],
+        pial_vote: vec![0; n],
+        white_vote: vec![0; n],
     };
     let mut c = DefectCounts {
         pairs: hits.len(),
@@ -92,12 +100,22 @@ pub fn detect(pair: &SurfacePair, shell: &Shell) -> (Vec<(u32, u32)>, DefectCoun
         } else {
             c.white_white += 1;
         }
+        // A self-intersection of one surface (sulcal banks of the pial surface touching,
+        // gyral blades of the white surface touching) is undone by moving that surface
+        // towards the other; a crossing by moving them apart.
+        let own = lf == lg && lf != BAND;
         for face in [f, g] {
             for &v in &shell.faces[face as usize] {
                 let (s, i) = shell.source[v as usize];
                 match s {
-                    Side::Pial => map.pial[i as usize] += 1,
-                    Side::White => map.white[i as usize] += 1,
+                    Side::Pial => {
+                        map.pial[i as usize] += 1;
+                        map.pial_vote[i as usize] += if own { -1 } else { 1 };
+                    }
+                    Side::White => {
+                        map.white[i as usize] += 1;
+                        map.white_vote[i as usize] += if own { 1 } else { -1 };
+                    }
                 }
             }
         }
@@ -130,8 +148,12 @@ pub struct RepairOutcome {
 
 /// Detect, move and smooth, up to `params.rounds` times. Marked vertices are those of the
 /// intersecting faces plus `params.rings` rings of neighbours on their surface (only shell
-/// vertices move). Pial ones move `push` outwards along the vertex normal, white ones
-/// inwards; each moved neighbourhood is then smoothed (`smooth` passes of
+/// vertices move). For a crossing (white outside pial, or a band contact) pial vertices
+/// move `push` outwards along the vertex normal and white ones inwards, as the authors do;
+/// for a self-intersection of one surface that surface moves towards the other (pial
+/// inwards where sulcal banks touch, white outwards where gyral blades touch), since
+/// moving it outwards would push the touching banks further into each other. A vertex in
+/// both kinds moves by the sign of its votes. Each moved neighbourhood is then smoothed (`smooth` passes of
 /// `x <- x + (mean of neighbours - x) / 2`, neighbours outside the set fixed).
 pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> RepairOutcome {
     let n = pair.n_vertices();
@@ -151,18 +173,32 @@ pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> R
         }
         let mut moved = [0usize; 2];
         for (k, side) in [Side::Pial, Side::White].into_iter().enumerate() {
-            let marks = if side == Side::Pial {
-                &map.pial
+            let (marks, votes) = if side == Side::Pial {
+                (&map.pial, &map.pial_vote)
             } else {
-                &map.white
+                (&map.white, &map.white_vote)
             };
             let mut set: Vec<bool> = marks.iter().map(|&m| m > 0).collect();
+            // Direction per vertex (+1 along the outward normal): the sign of its votes;
+            // a ring vertex takes the sign of its marked neighbours' total.
+            let mut dir: Vec<f64> = votes
+                .iter()
+                .map(|&v| match v.signum() {
+                    0 => 0.0,
+                    s => s as f64,
+                })
+                .collect();
             for _ in 0..params.rings {
-                let grow: Vec<usize> = (0..n)
+                let grow: Vec<(usize, f64)> = (0..n)
                     .filter(|&v| !set[v] && adj[v].iter().any(|&u| set[u as usize]))
+                    .map(|v| {
+                        let t: f64 = adj[v].iter().map(|&u| dir[u as usize]).sum();
+                        (v, t.signum())
+                    })
                     .collect();
-                for v in grow {
+                for (v, d) in grow {
                     set[v] = true;
+                    dir[v] = d;
                 }
             }
             for v in 0..n {
@@ -178,13 +214,12 @@ pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> R
                 Side::White => &mut pair.white,
             };
             let normals = vertex_normals(x, &pair.faces);
-            let sign = if side == Side::Pial { 1.0 } else { -1.0 };
             for &v in &ids {
                 for c in 0..3 {
-                    x[v][c] += sign * params.push * normals[v][c];
+                    x[v][c] += dir[v] * params.push * normals[v][c];
                 }
             }
-            smooth(x, &adj, &ids, &set, params.smooth);
+            smooth(x, &adj, &ids, params.smooth);
         }
         rounds.push(RoundReport {
             found: found.clone(),
@@ -209,8 +244,7 @@ pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> R
     }
 }
 
-fn smooth(x: &mut [Point], adj: &[Vec<u32>], ids: &[usize], set: &[bool], passes: usize) {
-    let _ = set;
+fn smooth(x: &mut [Point], adj: &[Vec<u32>], ids: &[usize], passes: usize) {
     for _ in 0..passes {
         let next: Vec<Point> = ids
             .iter()

@@ -25,7 +25,9 @@ pub struct Shell {
     pub labels: Vec<u8>,
     /// Number of band loops (closed cut curves).
     pub loops: usize,
-    /// Surface vertices marked cortex that no kept triangle uses (left out, and counted).
+    /// Surface vertices marked cortex that are left out (and counted): those no kept
+    /// triangle uses, and those of small cortex islands (pieces with under a tenth of the
+    /// largest piece's triangles).
     pub dropped_cortex: Vec<u32>,
 }
 
@@ -45,10 +47,24 @@ impl Shell {
             )));
         }
         let mut cortex = cortex.to_vec();
+        let mut islanded = Vec::new();
         let (kept, border) = loop {
             let kept: Vec<usize> = (0..pair.faces.len())
                 .filter(|&f| pair.faces[f].iter().all(|&v| cortex[v as usize]))
                 .collect();
+            // Small islands of cortex (inside the medial wall, say) would become tiny
+            // closed pieces of their own, often inside out: drop pieces with less than a
+            // tenth of the largest piece's triangles (their vertices are reported).
+            let islands = small_pieces(n, &pair.faces, &kept);
+            if !islands.is_empty() {
+                for v in islands {
+                    if cortex[v as usize] {
+                        cortex[v as usize] = false;
+                        islanded.push(v);
+                    }
+                }
+                continue;
+            }
             if kept.is_empty() {
                 return Err(MeshgenError::Mask(
                     "it removes every triangle (no triangle has all three vertices in the cortex); check the mask, or the --wall-tol of the automatic one"
@@ -90,10 +106,12 @@ impl Shell {
                 used[v as usize] = true;
             }
         }
-        let dropped_cortex: Vec<u32> = (0..n)
+        let mut dropped_cortex: Vec<u32> = (0..n)
             .filter(|&v| cortex[v] && !used[v])
             .map(|v| v as u32)
             .collect();
+        dropped_cortex.extend(islanded);
+        dropped_cortex.sort_unstable();
         let mut index = vec![u32::MAX; n];
         let mut source = Vec::new();
         for v in 0..n {
@@ -165,4 +183,41 @@ impl Shell {
     pub fn n_vertices(&self) -> usize {
         self.source.len()
     }
+}
+
+/// Vertices of the vertex-connected pieces of `kept` faces with fewer than a tenth of the
+/// largest piece's faces.
+fn small_pieces(n: usize, faces: &[[u32; 3]], kept: &[usize]) -> Vec<u32> {
+    let mut parent: Vec<u32> = (0..n as u32).collect();
+    fn find(p: &mut [u32], mut x: u32) -> u32 {
+        while p[x as usize] != x {
+            p[x as usize] = p[p[x as usize] as usize];
+            x = p[x as usize];
+        }
+        x
+    }
+    for &f in kept {
+        let t = faces[f];
+        for k in 1..3 {
+            let (a, b) = (find(&mut parent, t[0]), find(&mut parent, t[k]));
+            if a != b {
+                parent[a.max(b) as usize] = a.min(b);
+            }
+        }
+    }
+    let mut count: HashMap<u32, usize> = HashMap::new();
+    for &f in kept {
+        *count.entry(find(&mut parent, faces[f][0])).or_default() += 1;
+    }
+    let largest = count.values().copied().max().unwrap_or(0);
+    let mut out = Vec::new();
+    for &f in kept {
+        let r = find(&mut parent, faces[f][0]);
+        if 10 * count[&r] < largest {
+            out.extend_from_slice(&faces[f]);
+        }
+    }
+    out.sort_unstable();
+    out.dedup();
+    out
 }

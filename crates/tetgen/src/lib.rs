@@ -211,8 +211,13 @@ impl Tetrahedralizer for TetgenExe {
         params: &TetParams,
     ) -> Result<Tetrahedralization, MeshgenError> {
         let switches = Self::switches(params)?;
-        let dir =
+        let mut dir =
             tempfile::tempdir().map_err(|e| err(format!("cannot make a temporary folder: {e}")))?;
+        // For debugging TetGen on a given surface: keep its folder (.poly, output, log).
+        if std::env::var_os("SPDESHAPE_TETGEN_KEEP").is_some() {
+            dir.disable_cleanup(true);
+            eprintln!("TetGen folder kept: {}", dir.path().display());
+        }
         let poly = dir.path().join("gm.poly");
         write_poly(plc, &poly).map_err(|e| err(format!("cannot write {}: {e}", poly.display())))?;
         let log = dir.path().join("tetgen.log");

@@ -1,16 +1,25 @@
-//! End-to-end gray-matter meshing with the TetGen executable.
+//! End-to-end gray-matter meshing with the TetGen executable: synthetic shells with known
+//! volumes and defects, fsaverage5 both hemispheres, and bad input.
 
-use spdeshape_mesh::{shapes::icosphere, TriMesh};
-use spdeshape_meshgen::{generate, CortexMask, GmParams, MeshgenError, TetParams};
+use spdeshape_mesh::{shapes::icosphere, FieldValues, TetMesh, TriMesh};
+use spdeshape_meshgen::pair::signed_volume;
+use spdeshape_meshgen::{
+    generate, CortexMask, GmParams, GmReport, MeshgenError, RepairParams, TetParams,
+};
 use spdeshape_tetgen::TetgenExe;
 
-fn scaled(m: &TriMesh, r: f64) -> TriMesh {
-    let v = m
-        .vertices()
-        .iter()
-        .map(|p| [r * p[0], r * p[1], r * p[2]])
-        .collect();
+fn with_vertices(m: &TriMesh, v: Vec<[f64; 3]>) -> TriMesh {
     TriMesh::new(v, m.faces().to_vec()).unwrap()
+}
+
+fn scaled(m: &TriMesh, r: f64) -> TriMesh {
+    with_vertices(
+        m,
+        m.vertices()
+            .iter()
+            .map(|p| [r * p[0], r * p[1], r * p[2]])
+            .collect(),
+    )
 }
 
 fn params(max_volume: f64) -> GmParams {
@@ -23,31 +32,196 @@ fn params(max_volume: f64) -> GmParams {
     }
 }
 
+fn run(pial: &TriMesh, white: &TriMesh, p: &GmParams) -> Result<(TetMesh, GmReport), MeshgenError> {
+    generate(
+        pial,
+        white,
+        &CortexMask::default(),
+        p,
+        &TetgenExe::default(),
+        &mut |_| {},
+    )
+}
+
+fn field<'a>(m: &'a TetMesh, name: &str, cells: bool) -> &'a [f64] {
+    let f = if cells {
+        m.cell_fields()
+    } else {
+        m.point_fields()
+    };
+    match &f
+        .get(name)
+        .unwrap_or_else(|| panic!("no field {name}"))
+        .values
+    {
+        FieldValues::Scalar(v) => v,
+        FieldValues::Vector { data, .. } => data,
+    }
+}
+
+/// Every invariant a gray-matter mesh must satisfy, checked from the output alone: tets
+/// positive; the surface points keep their source's position (moved ones by `moved`);
+/// the boundary faces are exactly the labelled faces and their vertices carry the side.
+fn check_mesh(mesh: &TetMesh, rep: &GmReport, pial: &TriMesh, white: &TriMesh) {
+    assert!(
+        mesh.signed_volumes().iter().all(|&v| v > 0.0),
+        "inverted or flat tet"
+    );
+    assert!((mesh.total_volume() - rep.volume).abs() <= 1e-9 * rep.volume);
+    let surf = field(mesh, "source_surface", false);
+    let src = field(mesh, "source_vertex", false);
+    let moved = field(mesh, "moved", false);
+    let boundary = field(mesh, "boundary", false);
+    let mut n_surface = 0;
+    for i in 0..mesh.n_vertices() {
+        let s = surf[i] as u8;
+        if s == 0 {
+            assert_eq!(src[i], -1.0);
+            assert_eq!(boundary[i], 0.0);
+            continue;
+        }
+        n_surface += 1;
+        let v = src[i] as usize;
+        let orig = if s == 1 {
+            pial.vertices()[v]
+        } else {
+            white.vertices()[v]
+        };
+        let d = spdeshape_mesh::vec3::dist(&orig, &mesh.vertices()[i]);
+        assert!(
+            (d - moved[i]).abs() <= 1e-9 * (1.0 + d),
+            "vertex {i}: moved {d} but field says {}",
+            moved[i]
+        );
+        assert!(boundary[i] == s as f64 || boundary[i] == 3.0);
+    }
+    assert_eq!(n_surface, rep.shell_vertices);
+    // Boundary faces: exactly the labelled ones; each labelled pial face has pial vertices.
+    let labels = field(mesh, "face_labels", true);
+    let topo = mesh.topology();
+    let n_boundary: usize = topo.boundary.triangles.len();
+    let labelled = labels.iter().filter(|&&l| l > 0.0).count();
+    assert_eq!(n_boundary, labelled);
+    assert_eq!(labelled, rep.shell_faces.iter().sum::<usize>());
+    for (t, tet) in mesh.tets().iter().enumerate() {
+        for (k, fc) in spdeshape_mesh::TET_FACES.iter().enumerate() {
+            let l = labels[4 * t + k];
+            if l == 1.0 || l == 2.0 {
+                for &c in fc {
+                    assert_eq!(surf[tet[c] as usize], l, "tet {t} face {k}");
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn nested_spheres_fill_the_exact_shell_volume() {
     let s = icosphere(3, 1.0);
     let (pial, white) = (scaled(&s, 1.0), scaled(&s, 0.5));
-    let (mesh, rep) = generate(
-        &pial,
-        &white,
-        &CortexMask::default(),
-        &params(1e-3),
-        &TetgenExe::default(),
-        &mut |_| {},
-    )
-    .unwrap();
-    let vp = spdeshape_meshgen::pair::signed_volume(pial.vertices(), pial.faces());
-    let vw = spdeshape_meshgen::pair::signed_volume(white.vertices(), white.faces());
+    let (mesh, rep) = run(&pial, &white, &params(1e-3)).unwrap();
+    let vp = signed_volume(pial.vertices(), pial.faces());
+    let vw = signed_volume(white.vertices(), white.faces());
     assert!(
         (rep.volume - (vp - vw)).abs() < 1e-12 * vp,
         "{} vs {}",
         rep.volume,
         vp - vw
     );
-    assert!((mesh.total_volume() - (vp - vw)).abs() < 1e-9 * vp);
-    assert_eq!(rep.rounds.len(), 0);
+    assert!(rep.rounds.is_empty());
     assert_eq!(rep.boundary_faces, [s.n_faces(), s.n_faces(), 0]);
-    eprintln!("{rep:#?}");
+    assert_eq!(rep.band_loops, 0);
+    assert!(
+        rep.steiner_points > 0,
+        "the volume bound adds interior points"
+    );
+    check_mesh(&mesh, &rep, &pial, &white);
+    // Boundary preserved: two boundary components (outer and inner sphere).
+    assert_eq!(mesh.topology().boundary.components.len(), 2);
+}
+
+#[test]
+fn a_dent_pushed_through_the_pial_surface_is_repaired() {
+    let s = icosphere(3, 1.0);
+    let pial = s.clone();
+    // White at r = 0.6, with a cap of vertices pushed out to r = 1.08: through the pial.
+    let v: Vec<[f64; 3]> = s
+        .vertices()
+        .iter()
+        .map(|p| {
+            let r = if p[2] > 0.93 { 1.08 } else { 0.6 };
+            [r * p[0], r * p[1], r * p[2]]
+        })
+        .collect();
+    let white = with_vertices(&s, v);
+    let p = GmParams {
+        repair: RepairParams {
+            push: 0.1,
+            ..RepairParams::default()
+        },
+        ..params(1e-3)
+    };
+    let (mesh, rep) = run(&pial, &white, &p).unwrap();
+    assert!(
+        rep.defects_initial.pial_white > 0,
+        "{:?}",
+        rep.defects_initial
+    );
+    assert!(
+        !rep.rounds.is_empty() && rep.rounds.len() <= 3,
+        "{} rounds",
+        rep.rounds.len()
+    );
+    assert!(rep.white_moved.0 > 0 && rep.pial_moved.0 > 0);
+    check_mesh(&mesh, &rep, &pial, &white);
+    // Without repair rounds the same input is refused, naming the defect.
+    let none = GmParams {
+        repair: RepairParams {
+            rounds: 0,
+            ..RepairParams::default()
+        },
+        ..params(1e-3)
+    };
+    let e = run(&pial, &white, &none).unwrap_err();
+    assert!(matches!(e, MeshgenError::Unrepaired { .. }), "{e}");
+    assert!(e.to_string().contains("against"), "{e}");
+}
+
+#[test]
+fn touching_surfaces_are_cut_and_stitched_with_a_band() {
+    let s = icosphere(3, 1.0);
+    let pial = s.clone();
+    // White = pial on a cap (a medial wall), r = 0.6 elsewhere, blended in between.
+    let v: Vec<[f64; 3]> = s
+        .vertices()
+        .iter()
+        .map(|p| {
+            let r = if p[2] > 0.8 {
+                1.0
+            } else if p[2] > 0.5 {
+                0.6 + 0.4 * (p[2] - 0.5) / 0.3
+            } else {
+                0.6
+            };
+            [r * p[0], r * p[1], r * p[2]]
+        })
+        .collect();
+    let white = with_vertices(&s, v);
+    let (mesh, rep) = run(&pial, &white, &params(1e-3)).unwrap();
+    // The wall: every vertex of the cap, and the blend's vertices within the automatic
+    // tolerance (a quarter of the mean edge) of it, nothing below the blend.
+    let cap = s.vertices().iter().filter(|p| p[2] > 0.8).count();
+    let blend = s.vertices().iter().filter(|p| p[2] > 0.5).count();
+    assert!(
+        rep.mask.medial >= cap && rep.mask.medial < blend,
+        "{}",
+        rep.mask.medial
+    );
+    assert_eq!(rep.band_loops, 1);
+    assert!(rep.shell_faces[2] > 0 && rep.boundary_faces[2] == rep.shell_faces[2]);
+    check_mesh(&mesh, &rep, &pial, &white);
+    // One closed boundary: pial, band and white form a single component.
+    assert_eq!(mesh.topology().boundary.components.len(), 1);
 }
 
 fn fixture(p: &str) -> TriMesh {
@@ -68,20 +242,130 @@ fn fsaverage5_both_hemispheres() {
     for h in ["left", "right"] {
         let pial = fixture(&format!("fsaverage5/pial_{h}.gii.gz"));
         let white = fixture(&format!("fsaverage5/white_{h}.gii.gz"));
-        let t = std::time::Instant::now();
-        let r = generate(
-            &pial,
+        let (mesh, rep) = run(&pial, &white, &params(8.0)).unwrap_or_else(|e| panic!("{h}: {e}"));
+        eprintln!(
+            "fsaverage5 {h}: medial {} vertices, {} defects, {} rounds, {} tets, volume {:.0} mm^3, {} loops",
+            rep.mask.medial,
+            rep.defects_initial.pairs,
+            rep.rounds.len(),
+            rep.tets,
+            rep.volume,
+            rep.band_loops
+        );
+        // The medial wall: the 276 (left) and 312 (right) exactly coinciding vertices and
+        // the nearly coinciding ones next to them, as one group.
+        assert!((276..700).contains(&rep.mask.medial), "{}", rep.mask.medial);
+        assert!(rep.rounds.len() <= 3);
+        check_mesh(&mesh, &rep, &pial, &white);
+        // The gray-matter volume is the volume between the surfaces (pial minus white
+        // enclosed volume) up to the medial cut and the repairs: within 5 %.
+        let between = signed_volume(pial.vertices(), pial.faces())
+            - signed_volume(white.vertices(), white.faces());
+        assert!(
+            (rep.volume / between - 1.0).abs() < 0.05,
+            "{} vs {between}",
+            rep.volume
+        );
+    }
+}
+
+#[test]
+fn decimated_fsaverage5_keeps_the_correspondence() {
+    let pial = fixture("fsaverage5/pial_left.gii.gz");
+    let white = fixture("fsaverage5/white_left.gii.gz");
+    let p = GmParams {
+        target_faces: Some(12_000),
+        ..params(8.0)
+    };
+    let (mesh, rep) = run(&pial, &white, &p).unwrap();
+    let d = rep.decimation.as_ref().unwrap();
+    assert!(d.faces_after <= 12_000 && d.faces_after > 11_000, "{d:?}");
+    assert_eq!(d.faces_before - d.faces_after, 2 * d.vertices_removed);
+    check_mesh(&mesh, &rep, &pial, &white);
+}
+
+#[test]
+fn bad_input_gives_clear_errors() {
+    let s = icosphere(2, 1.0);
+    let small = icosphere(1, 0.5);
+    let e = run(&s, &small, &params(1e-2)).unwrap_err();
+    assert!(e.to_string().contains("162 vertices, white 42"), "{e}");
+    // An open surface.
+    let open = TriMesh::new(s.vertices().to_vec(), s.faces()[1..].to_vec()).unwrap();
+    let e = run(&open, &open, &params(1e-2)).unwrap_err();
+    assert!(
+        matches!(e, MeshgenError::NotClosed { .. }) && e.to_string().contains("open"),
+        "{e}"
+    );
+    // Inside-out surfaces.
+    let flipped = TriMesh::new(
+        s.vertices().to_vec(),
+        s.faces().iter().map(|f| [f[0], f[2], f[1]]).collect(),
+    )
+    .unwrap();
+    let e = run(&flipped, &scaled(&flipped, 0.5), &params(1e-2)).unwrap_err();
+    assert!(e.to_string().contains("inwards"), "{e}");
+    // A mask that removes everything.
+    let e = generate(
+        &s,
+        &scaled(&s, 0.5),
+        &CortexMask::Given(vec![false; s.n_vertices()], "mask.npy".into()),
+        &params(1e-2),
+        &TetgenExe::default(),
+        &mut |_| {},
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("removes every triangle"), "{e}");
+    // TetGen missing, failing, or too slow.
+    let white = scaled(&s, 0.5);
+    for (program, want) in [("/nonexistent/tetgen", "cannot run"), ("false", "failed")] {
+        let t = TetgenExe {
+            program: program.into(),
+        };
+        let e = generate(
+            &s,
             &white,
             &CortexMask::default(),
-            &params(8.0),
-            &TetgenExe::default(),
-            &mut |s| eprintln!("{h}: {s}"),
-        );
-        let (mesh, rep) = match r {
-            Ok(x) => x,
-            Err(e) => panic!("{h}: {e}"),
-        };
-        eprintln!("{h}: {:.1} s {rep:#?}", t.elapsed().as_secs_f64());
-        let _ = mesh;
+            &params(1e-2),
+            &t,
+            &mut |_| {},
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains(want), "{program}: {e}");
     }
+    let dir = tempfile::tempdir().unwrap();
+    let slow = dir.path().join("slow-tetgen");
+    std::fs::write(&slow, "#!/bin/sh\nsleep 30\n").unwrap();
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(&slow, std::fs::Permissions::from_mode(0o755)).unwrap();
+    }
+    let mut p = params(1e-2);
+    p.tet.time_limit = 0.5;
+    let t0 = std::time::Instant::now();
+    let e = generate(
+        &s,
+        &white,
+        &CortexMask::default(),
+        &p,
+        &TetgenExe { program: slow },
+        &mut |_| {},
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("did not finish"), "{e}");
+    assert!(t0.elapsed().as_secs_f64() < 10.0);
+    // A program that "succeeds" without writing a mesh.
+    let e = generate(
+        &s,
+        &white,
+        &CortexMask::default(),
+        &params(1e-2),
+        &TetgenExe {
+            program: "true".into(),
+        },
+        &mut |_| {},
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("wrote no mesh"), "{e}");
 }
