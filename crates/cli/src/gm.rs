@@ -183,3 +183,68 @@ pub fn gm_mesh(a: GmArgs) -> Result<()> {
     }
     Ok(())
 }
+
+/// `spdeshape bench gm-mesh`: one meshing run with each stage's time.
+pub fn bench(pial: &Path, white: &Path, max_volume: f64, faces: Option<usize>) -> Result<()> {
+    let tet = tetrahedralizer(None)?;
+    let t = std::time::Instant::now();
+    let (p, w) = (surface(pial)?, surface(white)?);
+    let read = t.elapsed().as_secs_f64();
+    let params = GmParams {
+        target_faces: faces,
+        tet: TetParams {
+            max_volume: (max_volume > 0.0).then_some(max_volume),
+            ..TetParams::default()
+        },
+        ..GmParams::default()
+    };
+    let t = std::time::Instant::now();
+    let (mesh, r) = spdeshape_meshgen::generate(
+        &p,
+        &w,
+        &CortexMask::Auto { wall_tol: None },
+        &params,
+        tet.as_ref(),
+        &mut |_| {},
+    )?;
+    let total = t.elapsed().as_secs_f64();
+    println!(
+        "{} + {}: {} vertices, {} faces per surface; read in {read:.2} s",
+        pial.display(),
+        white.display(),
+        r.input_vertices,
+        r.input_faces
+    );
+    println!(
+        "  medial wall {} vertices, {} band loops, {} cortex vertices left out",
+        r.mask.medial, r.band_loops, r.dropped_cortex
+    );
+    for (i, round) in r.rounds.iter().enumerate() {
+        println!(
+            "  round {}: {} intersecting pairs (pial-pial {}, white-white {}, pial-white {}, band {}), moved {} pial and {} white vertices",
+            i + 1,
+            round.found.pairs,
+            round.found.pial_pial,
+            round.found.white_white,
+            round.found.pial_white,
+            round.found.band,
+            round.pial_moved,
+            round.white_moved
+        );
+    }
+    println!(
+        "  largest move: pial {:.3}, white {:.3}",
+        r.pial_moved.1, r.white_moved.1
+    );
+    for (stage, s) in &r.seconds {
+        println!("  {stage:<16} {s:8.2} s");
+    }
+    println!(
+        "  total            {total:8.2} s: {} vertices ({} added), {} tets, volume {:.1}",
+        mesh.n_vertices(),
+        r.steiner_points,
+        mesh.n_tets(),
+        r.volume
+    );
+    Ok(())
+}

@@ -244,6 +244,22 @@ enum BenchCommand {
         #[arg(long)]
         tol: Option<f64>,
     },
+    /// Gray-matter meshing of a pial/white pair (default: pycortex S1 left from
+    /// scripts/fetch-data.sh): time of each stage, defects per round, counts.
+    GmMesh {
+        /// Pial surface.
+        #[arg(long, default_value = "bench-data/pycortex_S1/pia_lh.gii")]
+        pial: PathBuf,
+        /// White surface.
+        #[arg(long, default_value = "bench-data/pycortex_S1/wm_lh.gii")]
+        white: PathBuf,
+        /// Maximum tet volume.
+        #[arg(long, default_value_t = 0.8)]
+        max_volume: f64,
+        /// Decimate to this many faces per surface first.
+        #[arg(long)]
+        faces: Option<usize>,
+    },
 }
 
 #[derive(Args)]
@@ -476,6 +492,17 @@ fn run(cli: Cli) -> Result<()> {
                 },
         } => {
             spectrum::bench(cells, k, &surface, no_cube, block, basis, tol)?;
+        }
+        Command::Bench {
+            what:
+                BenchCommand::GmMesh {
+                    pial,
+                    white,
+                    max_volume,
+                    faces,
+                },
+        } => {
+            gm::bench(&pial, &white, max_volume, faces)?;
         }
         Command::Formats => {
             println!("{}", FORMATS_TABLE);

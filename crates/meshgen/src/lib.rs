@@ -185,6 +185,8 @@ pub fn generate(
     };
     lap("check", &mut seconds);
     let mut cortex = cortex;
+    // Mask counts are of the input (decimation then takes removed vertices out).
+    let input_cortex = cortex.iter().filter(|&&c| c).count();
     let mut decimation = None;
     if let Some(target) = params.target_faces {
         progress("decimating");
@@ -314,8 +316,8 @@ pub fn generate(
         input_faces,
         mask: MaskReport {
             source,
-            cortex: n_cortex,
-            medial: cortex.len() - n_cortex,
+            cortex: input_cortex,
+            medial: cortex.len() - input_cortex,
             unpinched,
         },
         decimation,

@@ -59,6 +59,23 @@ impl SurfacePair {
         for (name, m) in [("pial", pial), ("white", white)] {
             check_closed(name, m)?;
         }
+        // Corresponding vertices lie a cortical thickness apart; surfaces of different
+        // hemispheres or subjects put them far apart.
+        let mut d: Vec<f64> = pial
+            .vertices()
+            .iter()
+            .zip(white.vertices())
+            .map(|(p, w)| vec3::dist(p, w))
+            .collect();
+        let mid = d.len() / 2;
+        d.select_nth_unstable_by(mid, f64::total_cmp);
+        let size = pial.bounding_box().map(|b| b.diagonal()).unwrap_or(0.0);
+        if d[mid] > 0.1 * size {
+            return Err(MeshgenError::Mismatch(format!(
+                "corresponding vertices are {:.4} apart (median), more than a tenth of the surface's size {size:.4}",
+                d[mid]
+            )));
+        }
         Ok(SurfacePair {
             pial: pial.vertices().to_vec(),
             white: white.vertices().to_vec(),

@@ -3,6 +3,7 @@
 
 use crate::predicates::orient;
 use crate::MeshgenError;
+use rayon::slice::ParallelSliceMut;
 use spdeshape_mesh::{vec3, Point, TET_FACES};
 use std::collections::HashMap;
 
@@ -118,8 +119,8 @@ pub fn check(
     for i in 0..np {
         if vec3::dist(&points[i], &plc.points[i]) > 1e-12 * scale {
             return Err(bad(format!(
-                "output point {i} is at {:?}, but surface point {i} is at {:?}: the surface points were renumbered or moved",
-                points[i], plc.points[i]
+                "surface point {i} at {:?} is not output point {i} (at {:?}): the tetrahedralizer dropped or moved surface points; TetGen drops the points of a surface piece outside the meshed region, so check that the white surface lies inside the pial one",
+                plc.points[i], points[i]
             )));
         }
         points[i] = plc.points[i];
@@ -139,42 +140,55 @@ pub fn check(
             _ => {}
         }
     }
-    // Boundary faces of the tets: faces seen once.
+    // Boundary faces of the tets: faces seen once (sorted, so the scan is linear).
     let key = |a: u32, b: u32, c: u32| {
         let mut k = [a, b, c];
         k.sort_unstable();
         k
     };
-    let mut count: HashMap<[u32; 3], (u32, u32, u8)> = HashMap::with_capacity(tets.len() * 2);
+    let mut all: Vec<([u32; 3], u32, u8)> = Vec::with_capacity(4 * tets.len());
     for (t, tet) in tets.iter().enumerate() {
         for (i, fc) in TET_FACES.iter().enumerate() {
-            let k = key(tet[fc[0]], tet[fc[1]], tet[fc[2]]);
-            let e = count.entry(k).or_insert((0, t as u32, i as u8));
-            e.0 += 1;
-            if e.0 > 2 {
-                return Err(bad(format!("face {k:?} belongs to three or more tets")));
-            }
+            all.push((key(tet[fc[0]], tet[fc[1]], tet[fc[2]]), t as u32, i as u8));
         }
     }
-    let mut want: HashMap<[u32; 3], u8> = HashMap::with_capacity(plc.faces.len());
-    for (f, &m) in plc.faces.iter().zip(&plc.markers) {
-        want.insert(key(f[0], f[1], f[2]), m);
-    }
+    all.par_sort_unstable();
+    let mut want: Vec<([u32; 3], u8)> = plc
+        .faces
+        .iter()
+        .zip(&plc.markers)
+        .map(|(f, &m)| (key(f[0], f[1], f[2]), m))
+        .collect();
+    want.par_sort_unstable();
     let mut face_labels = vec![[0u8; 4]; tets.len()];
     let mut boundary = 0usize;
-    for (k, &(c, t, i)) in &count {
-        if c == 1 {
+    let mut i = 0;
+    while i < all.len() {
+        let mut j = i + 1;
+        while j < all.len() && all[j].0 == all[i].0 {
+            j += 1;
+        }
+        if j - i > 2 {
+            return Err(bad(format!(
+                "face {:?} belongs to {} tets",
+                all[i].0,
+                j - i
+            )));
+        }
+        if j - i == 1 {
+            let (k, t, f) = all[i];
             boundary += 1;
-            match want.get(k) {
-                Some(&m) => face_labels[t as usize][i as usize] = m,
-                None if preserve_boundary => {
+            match want.binary_search_by(|w| w.0.cmp(&k)) {
+                Ok(p) => face_labels[t as usize][f as usize] = want[p].1,
+                Err(_) if preserve_boundary => {
                     return Err(bad(format!(
                         "boundary face {k:?} of tet {t} is not a surface triangle: the boundary was not preserved"
                     )))
                 }
-                None => {}
+                Err(_) => {}
             }
         }
+        i = j;
     }
     if preserve_boundary && boundary != plc.faces.len() {
         return Err(bad(format!(

@@ -1,0 +1,226 @@
+//! `spdeshape gm-mesh` end to end (needs the `tetgen` feature and a TetGen executable;
+//! `.ci/run` installs Debian's).
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn data(p: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../tests/data")
+        .join(p)
+}
+
+fn run(args: &[&dyn AsRef<std::ffi::OsStr>]) -> Output {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_spdeshape"));
+    for a in args {
+        c.arg(a);
+    }
+    c.output().expect("run spdeshape")
+}
+
+/// A failure prints exactly one line, starting with "error:".
+fn err(out: &Output) -> String {
+    assert!(!out.status.success(), "should have failed");
+    let e = String::from_utf8(out.stderr.clone()).unwrap();
+    assert_eq!(e.lines().count(), 1, "one line: {e}");
+    assert!(e.starts_with("error: "), "{e}");
+    e
+}
+
+fn no_files(dir: &Path) {
+    let left: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .collect();
+    assert!(left.is_empty(), "left behind: {left:?}");
+}
+
+#[cfg(not(feature = "tetgen"))]
+#[test]
+fn without_the_feature_gm_mesh_says_how_to_get_it() {
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("gm.vtu");
+    let e = err(&run(&[
+        &"gm-mesh",
+        &"--pial",
+        &data("fsaverage5/pial_right.gii.gz"),
+        &"--white",
+        &data("fsaverage5/white_right.gii.gz"),
+        &"-o",
+        &out,
+    ]));
+    assert!(e.contains("--features tetgen"), "{e}");
+    no_files(d.path());
+}
+
+#[cfg(feature = "tetgen")]
+mod with_tetgen {
+    use super::*;
+    use spdeshape_io::{read, Data, ReadOptions};
+
+    fn gm(extra: &[&dyn AsRef<std::ffi::OsStr>], out: &Path) -> Output {
+        let pial = data("fsaverage5/pial_right.gii.gz");
+        let white = data("fsaverage5/white_right.gii.gz");
+        let mut a: Vec<&dyn AsRef<std::ffi::OsStr>> = vec![
+            &"gm-mesh",
+            &"--pial",
+            &pial,
+            &"--white",
+            &white,
+            &"--max-volume",
+            &"8",
+            &"-o",
+            &out,
+        ];
+        a.extend_from_slice(extra);
+        run(&a)
+    }
+
+    #[test]
+    fn fsaverage5_right_writes_the_mesh_and_the_report() {
+        let d = tempfile::tempdir().unwrap();
+        let out = d.path().join("rh.gm.vtu");
+        let o = gm(&[], &out);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let report: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(d.path().join("rh.gm.json")).unwrap()).unwrap();
+        let m = match read(&out, &ReadOptions::default()).unwrap().data {
+            Data::Tet(m) => m,
+            other => panic!("{}", other.kind_name()),
+        };
+        assert_eq!(report["tets"].as_u64().unwrap() as usize, m.n_tets());
+        assert_eq!(
+            report["vertices"].as_u64().unwrap() as usize,
+            m.n_vertices()
+        );
+        assert!(
+            (report["volume"].as_f64().unwrap() - m.total_volume()).abs() < 1e-6 * m.total_volume()
+        );
+        for f in ["source_surface", "source_vertex", "boundary", "moved"] {
+            assert!(m.point_fields().get(f).is_some(), "{f}");
+        }
+        for f in ["region", "face_labels"] {
+            assert!(m.cell_fields().get(f).is_some(), "{f}");
+        }
+        assert_eq!(report["input_vertices"], 10242);
+        assert!(report["seconds"].as_array().unwrap().len() >= 5);
+    }
+
+    #[test]
+    fn a_label_mask_and_a_per_vertex_mask_are_used() {
+        let d = tempfile::tempdir().unwrap();
+        // Cortex = every vertex where pial and white differ at all (the exact wall).
+        let load = |p: &str| match read(&data(p), &ReadOptions::default()).unwrap().data {
+            Data::Tri(m) => m,
+            _ => panic!(),
+        };
+        let (p, w) = (
+            load("fsaverage5/pial_right.gii.gz"),
+            load("fsaverage5/white_right.gii.gz"),
+        );
+        let cortex: Vec<usize> = (0..p.n_vertices())
+            .filter(|&i| p.vertices()[i] != w.vertices()[i])
+            .collect();
+        let mut label = format!(
+            "#!ascii label  , from subject fsaverage5\n{}\n",
+            cortex.len()
+        );
+        for &i in &cortex {
+            let x = p.vertices()[i];
+            label.push_str(&format!(
+                "{i}  {:.3}  {:.3}  {:.3} 0.0000000000\n",
+                x[0], x[1], x[2]
+            ));
+        }
+        let lpath = d.path().join("rh.cortex.label");
+        std::fs::write(&lpath, label).unwrap();
+        let out = d.path().join("a.vtu");
+        let o = gm(&[&"--mask", &lpath], &out);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let r: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(d.path().join("a.json")).unwrap()).unwrap();
+        assert_eq!(
+            r["mask"]["medial"].as_u64().unwrap() as usize,
+            p.n_vertices() - cortex.len()
+        );
+        assert!(r["mask"]["source"]
+            .as_str()
+            .unwrap()
+            .ends_with("rh.cortex.label"));
+        // The same mask as a per-vertex .npy (non-zero = cortex) gives the same mesh size.
+        let mut vals = vec![0.0; p.n_vertices()];
+        for &i in &cortex {
+            vals[i] = 1.0;
+        }
+        let mut fs = spdeshape_mesh::Fields::new(vals.len(), true);
+        fs.insert(spdeshape_mesh::Field::scalar("mask", vals))
+            .unwrap();
+        let npy = d.path().join("mask.npy");
+        spdeshape_io::write(&npy, &Data::Fields(fs), &Default::default()).unwrap();
+        let out2 = d.path().join("b.vtu");
+        let o = gm(&[&"--mask", &npy], &out2);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let r2: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(d.path().join("b.json")).unwrap()).unwrap();
+        assert_eq!(r2["tets"], r["tets"]);
+        // A label naming a vertex that does not exist.
+        std::fs::write(&lpath, "#!ascii label\n1\n99999 0 0 0 0\n").unwrap();
+        let out3 = d.path().join("c.vtu");
+        let e = err(&gm(&[&"--mask", &lpath], &out3));
+        assert!(e.contains("vertex 99999"), "{e}");
+        assert!(!out3.exists());
+    }
+
+    #[test]
+    fn bad_input_fails_with_one_line_and_no_output() {
+        let d = tempfile::tempdir().unwrap();
+        let outdir = d.path().join("out");
+        std::fs::create_dir(&outdir).unwrap();
+        let out = outdir.join("gm.vtu");
+        // Different vertex counts.
+        let e = err(&run(&[
+            &"gm-mesh",
+            &"--pial",
+            &data("fsaverage5/pial_right.gii.gz"),
+            &"--white",
+            &data("fsaverage5/white_left.gii.gz"),
+            &"-o",
+            &out,
+        ]));
+        assert!(e.contains("do not correspond"), "{e}");
+        // A surface with a NaN.
+        let nan = d.path().join("nan.off");
+        std::fs::write(
+            &nan,
+            "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\nnan 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n",
+        )
+        .unwrap();
+        let e = err(&run(&[
+            &"gm-mesh", &"--pial", &nan, &"--white", &nan, &"-o", &out,
+        ]));
+        assert!(
+            e.contains("nan.off") && e.contains("line 6") && e.contains("not a finite number"),
+            "{e}"
+        );
+        // An open surface.
+        let open = d.path().join("open.off");
+        std::fs::write(
+            &open,
+            "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n",
+        )
+        .unwrap();
+        let e = err(&run(&[
+            &"gm-mesh", &"--pial", &open, &"--white", &open, &"-o", &out,
+        ]));
+        assert!(e.contains("open"), "{e}");
+        // A mask that removes everything.
+        let empty = d.path().join("none.label");
+        std::fs::write(&empty, "#!ascii label\n0\n").unwrap();
+        let e = err(&gm(&[&"--mask", &empty], &out));
+        assert!(e.contains("removes every triangle"), "{e}");
+        // TetGen failing.
+        let e = err(&gm(&[&"--tetgen", &"false"], &out));
+        assert!(e.contains("TetGen") && e.contains("failed"), "{e}");
+        no_files(&outdir);
+    }
+}
