@@ -6,14 +6,18 @@
 //! removed ones are simply no longer used). The cost is the sum over both surfaces of the
 //! quadric error (Garland and Heckbert 1997) of `u`'s and `v`'s accumulated planes at `v`.
 //! A collapse is refused when it would join cortex to medial wall, break the link
-//! condition (the surface stays a closed manifold), or flip or nearly flatten a triangle on
-//! either surface.
+//! condition (the surface stays a closed manifold), flip or nearly flatten a triangle on
+//! either surface, or make a cortex triangle intersect another (of its own surface or of the
+//! other one; exact test, faces found through a grid): decimating an intersection-free pair
+//! leaves it intersection-free.
 
 use crate::pair::SurfacePair;
+use crate::predicates::triangles_intersect;
 use crate::MeshgenError;
 use spdeshape_mesh::{vec3, Point};
 use std::cmp::Ordering;
-use std::collections::BinaryHeap;
+use std::collections::{BinaryHeap, HashMap};
+use std::hash::{BuildHasherDefault, Hasher};
 
 /// What decimation did.
 #[derive(Clone, Debug, serde::Serialize)]
@@ -95,6 +99,99 @@ impl Ord for Candidate {
     }
 }
 
+/// A uniform grid of face boxes, one per surface, updated as faces change: the
+/// neighbourhood query of the no-intersection test. Stale entries (a face that has since
+/// moved) are harmless: candidates are always tested at their current geometry.
+struct Grid {
+    cell: f64,
+    map: HashMap<(i32, i32, i32), Vec<u32>, BuildHasherDefault<CellHasher>>,
+}
+
+/// A multiply-rotate hash for grid cells (std's SipHash costs more than the rest of the
+/// lookup; the keys are not attacker-controlled).
+#[derive(Default)]
+struct CellHasher(u64);
+
+impl Hasher for CellHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(b as u64);
+        }
+    }
+    fn write_i32(&mut self, i: i32) {
+        self.write_u64(i as u32 as u64);
+    }
+    fn write_u64(&mut self, i: u64) {
+        self.0 = (self.0.rotate_left(5) ^ i).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+}
+
+impl Grid {
+    fn cells(&self, t: [&Point; 3]) -> impl Iterator<Item = (i32, i32, i32)> {
+        let mut lo = [i32::MAX; 3];
+        let mut hi = [i32::MIN; 3];
+        for p in t {
+            for k in 0..3 {
+                let c = (p[k] / self.cell).floor() as i32;
+                lo[k] = lo[k].min(c);
+                hi[k] = hi[k].max(c);
+            }
+        }
+        (lo[0]..=hi[0]).flat_map(move |x| {
+            (lo[1]..=hi[1]).flat_map(move |y| (lo[2]..=hi[2]).map(move |z| (x, y, z)))
+        })
+    }
+    fn insert(&mut self, f: u32, t: [&Point; 3]) {
+        let cells: Vec<_> = self.cells(t).collect();
+        for c in cells {
+            self.map.entry(c).or_default().push(f);
+        }
+    }
+    fn near(&self, t: [&Point; 3], out: &mut Vec<u32>) {
+        out.clear();
+        for c in self.cells(t) {
+            if let Some(v) = self.map.get(&c) {
+                out.extend_from_slice(v);
+            }
+        }
+        out.sort_unstable();
+        out.dedup();
+    }
+}
+
+fn tri<'a>(x: &'a [Point], f: &[u32; 3]) -> [&'a Point; 3] {
+    [&x[f[0] as usize], &x[f[1] as usize], &x[f[2] as usize]]
+}
+
+fn boxes_overlap(a: [&Point; 3], b: [&Point; 3]) -> bool {
+    (0..3).all(|k| {
+        let (alo, ahi) = (
+            a[0][k].min(a[1][k]).min(a[2][k]),
+            a[0][k].max(a[1][k]).max(a[2][k]),
+        );
+        let (blo, bhi) = (
+            b[0][k].min(b[1][k]).min(b[2][k]),
+            b[0][k].max(b[1][k]).max(b[2][k]),
+        );
+        alo <= bhi && blo <= ahi
+    })
+}
+
+fn shared_of(a: &[u32; 3], b: &[u32; 3]) -> Vec<(usize, usize)> {
+    let mut s = Vec::new();
+    for i in 0..3 {
+        for j in 0..3 {
+            if a[i] == b[j] {
+                s.push((i, j));
+            }
+        }
+    }
+    s
+}
+
 /// Smallest allowed triangle quality `4√3·area / Σ edge²` (1 for equilateral) after a
 /// collapse, on either surface, unless the triangle was already worse.
 const MIN_QUALITY: f64 = 0.1;
@@ -150,6 +247,27 @@ pub fn decimate(
             }
         }
     }
+    // Grids of the all-cortex faces (the only ones that reach the mesh), cell = 2 mean edges.
+    let all_cortex = |f: &[u32; 3]| f.iter().all(|&v| cortex[v as usize]);
+    let cell = 2.0 * pair.mean_edge().max(f64::MIN_POSITIVE);
+    let mut grids = [
+        Grid {
+            cell,
+            map: HashMap::default(),
+        },
+        Grid {
+            cell,
+            map: HashMap::default(),
+        },
+    ];
+    for (i, f) in faces.iter().enumerate() {
+        if all_cortex(f) {
+            for s in 0..2 {
+                grids[s].insert(i as u32, tri(xs[s], f));
+            }
+        }
+    }
+    let mut cand = Vec::new();
     let mut stamp = vec![0u32; n];
     let cost = |q: &[Vec<Quadric>; 2], u: usize, v: usize| -> f64 {
         let mut c = 0.0;
@@ -171,6 +289,7 @@ pub fn decimate(
         nb
     };
     let mut heap = BinaryHeap::new();
+    let mut blocked = vec![false; n];
     for u in 0..n {
         if !alive[u] {
             continue;
@@ -208,6 +327,7 @@ pub fn decimate(
             .filter(|&f| faces[f as usize].contains(&(v as u32)))
             .collect();
         if common != 2 || shared.len() != 2 || nu.len() < 3 || nv.len() < 3 {
+            blocked[u] = true;
             continue;
         }
         // No flipped or flattened triangle on either surface.
@@ -228,7 +348,68 @@ pub fn decimate(
                 }
             }
         }
+        // No new intersection: each changed all-cortex face against the all-cortex faces
+        // near it, on its own surface and on the other one.
+        if ok {
+            let changed: Vec<(u32, [u32; 3])> = vf[u]
+                .iter()
+                .filter(|&&f| !faces[f as usize].contains(&(v as u32)))
+                .map(|&f| {
+                    (
+                        f,
+                        faces[f as usize].map(|w| if w as usize == u { v as u32 } else { w }),
+                    )
+                })
+                .filter(|(_, m)| all_cortex(m))
+                .collect();
+            let current = |g: u32| -> [u32; 3] {
+                changed
+                    .iter()
+                    .find(|(f, _)| *f == g)
+                    .map(|(_, m)| *m)
+                    .unwrap_or(faces[g as usize])
+            };
+            'check: for &(f, m) in &changed {
+                for s in 0..2 {
+                    let tm = tri(xs[s], &m);
+                    for o in 0..2 {
+                        grids[o].near(tm, &mut cand);
+                        for &g in &cand {
+                            if !alive_face[g as usize] || shared.contains(&g) || (o == s && g == f)
+                            {
+                                continue;
+                            }
+                            let gf = current(g);
+                            if !all_cortex(&gf) {
+                                continue;
+                            }
+                            let tg = tri(xs[o], &gf);
+                            if !boxes_overlap(tm, tg) {
+                                continue;
+                            }
+                            let sh = if o == s {
+                                shared_of(&m, &gf)
+                            } else {
+                                Vec::new()
+                            };
+                            if triangles_intersect(tm, tg, &sh) {
+                                ok = false;
+                                break 'check;
+                            }
+                        }
+                    }
+                }
+            }
+            if ok {
+                for (f, m) in &changed {
+                    for s in 0..2 {
+                        grids[s].insert(*f, tri(xs[s], m));
+                    }
+                }
+            }
+        }
         if !ok {
+            blocked[u] = true;
             continue;
         }
         // Collapse.
@@ -256,27 +437,35 @@ pub fn decimate(
         nfaces -= 2;
         removed += 1;
         max_cost = max_cost.max(c.cost);
+        // Only v's quadric changed: the candidates on v's edges are renewed; other edges
+        // keep their cost, and those of ring vertices whose collapses were refused (their
+        // neighbourhood has just changed) are offered again.
         stamp[v] += 1;
         let ring = neighbours(&vf, &faces, v);
+        let push = |heap: &mut BinaryHeap<Candidate>, x: usize, y: usize, stamp: &[u32]| {
+            if cortex[x] == cortex[y] {
+                heap.push(Candidate {
+                    cost: cost(&q, x, y),
+                    u: x as u32,
+                    v: y as u32,
+                    stamp: (stamp[x], stamp[y]),
+                });
+            }
+        };
         for &w in &ring {
-            stamp[w as usize] += 1;
-        }
-        for &a in ring.iter().chain(std::iter::once(&(v as u32))) {
-            let a = a as usize;
-            for b in neighbours(&vf, &faces, a) {
-                let b = b as usize;
-                if cortex[a] == cortex[b] {
-                    for (x, y) in [(a, b), (b, a)] {
-                        heap.push(Candidate {
-                            cost: cost(&q, x, y),
-                            u: x as u32,
-                            v: y as u32,
-                            stamp: (stamp[x], stamp[y]),
-                        });
+            let w = w as usize;
+            push(&mut heap, v, w, &stamp);
+            push(&mut heap, w, v, &stamp);
+            if blocked[w] {
+                blocked[w] = false;
+                for x in neighbours(&vf, &faces, w) {
+                    if x as usize != v {
+                        push(&mut heap, w, x as usize, &stamp);
                     }
                 }
             }
         }
+        blocked[v] = false;
     }
     let before = faces.len();
     let kept: Vec<[u32; 3]> = faces

@@ -70,9 +70,9 @@ impl SurfacePair {
         let mid = d.len() / 2;
         d.select_nth_unstable_by(mid, f64::total_cmp);
         let size = pial.bounding_box().map(|b| b.diagonal()).unwrap_or(0.0);
-        if d[mid] > 0.1 * size {
+        if d[mid] > 0.25 * size {
             return Err(MeshgenError::Mismatch(format!(
-                "corresponding vertices are {:.4} apart (median), more than a tenth of the surface's size {size:.4}",
+                "corresponding vertices are {:.4} apart (median), more than a quarter of the surface's size {size:.4}",
                 d[mid]
             )));
         }
