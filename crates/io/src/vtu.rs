@@ -572,6 +572,41 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
             cells.types.len() - nc,
         );
     }
+    // Metadata: FieldData arrays. Ours are UInt8 arrays of the value's UTF-8 bytes; other
+    // arrays (a TimeValue, say) are kept as their numbers separated by spaces.
+    if let Some(fd) = grid.child("FieldData") {
+        for a in fd.children_named("DataArray") {
+            let Some(name) = a.attr("Name") else { continue };
+            let n: usize = a
+                .attr("NumberOfTuples")
+                .and_then(|t| t.trim().parse().ok())
+                .unwrap_or(0)
+                * a.attr("NumberOfComponents")
+                    .and_then(|t| t.trim().parse::<usize>().ok())
+                    .unwrap_or(1);
+            if n > bytes.len() {
+                return Err(Error::at(
+                    ErrorKind::CountTooLarge {
+                        what: format!("values of field-data array {name:?}"),
+                        count: n as u64,
+                        max: bytes.len() as u64,
+                    },
+                    a.loc(),
+                ));
+            }
+            let vals = ctx.array(a, n)?;
+            let value = if a.attr("type") == Some("UInt8") {
+                let b: Vec<u8> = vals.iter().map(|&x| x as u8).collect();
+                String::from_utf8_lossy(&b).into_owned()
+            } else {
+                vals.iter()
+                    .map(|x| x.to_string())
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            };
+            raw.metadata.insert(name.to_string(), value);
+        }
+    }
     convert(&mut raw, &cells, cell_fields)?;
     Ok(raw)
 }
@@ -688,6 +723,19 @@ pub(crate) fn write(data: &Data, encoding: Encoding) -> Result<Vec<u8>> {
     };
     let nc = conn.len() / k;
     let mut s = String::from("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n");
+    if let Some(md) = data.metadata().filter(|m| !m.is_empty()) {
+        s.push_str("    <FieldData>\n");
+        for (k, v) in md {
+            let codes: Vec<String> = v.bytes().map(|b| b.to_string()).collect();
+            s.push_str(&format!(
+                "      <DataArray type=\"UInt8\" Name=\"{}\" NumberOfTuples=\"{}\" format=\"ascii\">{}</DataArray>\n",
+                crate::xml::escape(k),
+                codes.len(),
+                codes.join(" ")
+            ));
+        }
+        s.push_str("    </FieldData>\n");
+    }
     s.push_str(&format!(
         "    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{nc}\">\n",
         v.len()

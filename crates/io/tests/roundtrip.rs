@@ -653,3 +653,20 @@ fn gifti_column_major_and_uint8() {
     assert!(lab.integer);
     assert_eq!(lab.values.as_slice(), &[7.0, 0.0, 255.0, 3.0]);
 }
+
+#[test]
+fn vtu_keeps_metadata_as_field_data() {
+    let mut m = tet_mesh();
+    m.metadata
+        .insert("spdeshape:input_vertices".into(), "10242".into());
+    m.metadata
+        .insert("note <&>".into(), "ünïcode & \"quotes\"".into());
+    let d = dir();
+    for enc in [Encoding::Ascii, Encoding::Default] {
+        let back = match rt(&Data::Tet(m.clone()), &d.path().join("m.vtu"), enc) {
+            Data::Tet(t) => t,
+            other => panic!("{}", other.kind_name()),
+        };
+        assert_eq!(back.metadata, m.metadata);
+    }
+}

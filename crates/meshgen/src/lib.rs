@@ -136,7 +136,8 @@ pub struct GmReport {
 /// 1 pial, 2 white, 3 on a medial-band loop), `moved` (distance the repair moved the
 /// vertex). Tet fields: `region` (1, gray matter) and `face_labels` (4 per tet, face `i`
 /// opposite corner `i` as in [`spdeshape_mesh::TET_FACES`]: 0 inside, 1 pial, 2 white,
-/// 3 medial band). `progress` is told each stage's name as it starts.
+/// 3 medial band). Metadata `spdeshape:input_vertices` holds the input surfaces' vertex
+/// count. `progress` is told each stage's name as it starts.
 ///
 /// # Errors
 /// Any [`MeshgenError`]: mismatched or open surfaces, a mask that removes everything,
@@ -295,6 +296,13 @@ pub fn generate(
         .collect();
     let (volume, points, tets) = (checked.volume, checked.points, checked.tets);
     let mut mesh = TetMesh::new(points, tets)?;
+    // What later steps need to map results back to the input surfaces.
+    mesh.metadata.insert(
+        "spdeshape:input_vertices".into(),
+        input_vertices.to_string(),
+    );
+    mesh.metadata
+        .insert("spdeshape:mesh".into(), "gray-matter".into());
     let pf = mesh.point_fields_mut();
     pf.insert(Field::scalar("source_surface", surf).integer())?;
     pf.insert(Field::scalar("source_vertex", srcv).integer())?;
