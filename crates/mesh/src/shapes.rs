@@ -256,3 +256,49 @@ mod tests {
         assert!(bt.inconsistent_faces.is_empty());
     }
 }
+
+/// The spherical shell `r_in <= |x| <= r_out`: the icosphere of `level` extruded radially
+/// in `layers` equal layers of prisms, each prism split into 3 tets by the global vertex
+/// order (so neighbouring prisms agree on their shared quads). Layer `l` (0 = inner) holds
+/// vertices `l·V .. (l+1)·V` with `V = 10·4^level + 2`. Point field `source_surface`:
+/// 2 on the inner sphere ("white"), 1 on the outer ("pial"), 0 between, as
+/// `spdeshape gm-mesh` labels a gray-matter mesh.
+///
+/// # Panics
+/// If `layers` is zero or the radii are not `0 < r_in < r_out` (a programming error).
+pub fn spherical_shell(level: usize, layers: usize, r_in: f64, r_out: f64) -> TetMesh {
+    assert!(layers > 0 && 0.0 < r_in && r_in < r_out);
+    let s = icosphere(level, 1.0);
+    let nv = s.n_vertices();
+    let mut v = Vec::with_capacity(nv * (layers + 1));
+    for l in 0..=layers {
+        let r = r_in + (r_out - r_in) * l as f64 / layers as f64;
+        v.extend(s.vertices().iter().map(|p| [r * p[0], r * p[1], r * p[2]]));
+    }
+    let mut t = Vec::with_capacity(3 * layers * s.n_faces());
+    for l in 0..layers {
+        let (lo, hi) = ((l * nv) as u32, ((l + 1) * nv) as u32);
+        for f in s.faces() {
+            let mut f = *f;
+            f.sort_unstable();
+            let [a, b, c] = f;
+            t.push([a + lo, b + lo, c + lo, a + hi]);
+            t.push([b + lo, c + lo, a + hi, b + hi]);
+            t.push([c + lo, a + hi, b + hi, c + hi]);
+        }
+    }
+    let mut m = TetMesh::with_options(v, t, &BuildOptions::with_policy(Policy::Repair))
+        .expect("a shell mesh is valid")
+        .0;
+    let labels: Vec<f64> = (0..nv * (layers + 1))
+        .map(|i| match i / nv {
+            0 => 2.0,
+            l if l == layers => 1.0,
+            _ => 0.0,
+        })
+        .collect();
+    m.point_fields_mut()
+        .insert(crate::Field::scalar("source_surface", labels).integer())
+        .expect("one label per vertex");
+    m
+}

@@ -1,0 +1,181 @@
+//! The FreeSurfer-style thickness baseline (Fischl and Dale 2000; SPEC §2.2): at each
+//! vertex, the distance to the closest point of the *other* surface, and per input vertex
+//! the mean of its pial-to-white and white-to-pial distances, capped (5 mm by default).
+
+use crate::{GrayMatter, Label, ThicknessError};
+use kiddo::{ImmutableKdTree, SquaredEuclidean};
+use rayon::prelude::*;
+use spdeshape_mesh::{vec3, Point, TET_FACES};
+use std::num::NonZero;
+
+/// A triangle soup with exact closest-point queries.
+pub struct Soup {
+    vertices: Vec<Point>,
+    faces: Vec<[u32; 3]>,
+    vertex_faces: Vec<Vec<u32>>,
+    tree: ImmutableKdTree<f64, 3>,
+    ids: Vec<u32>,
+    max_edge: f64,
+}
+
+impl Soup {
+    /// A soup of `faces` on `vertices` (unused vertices are fine).
+    ///
+    /// # Errors
+    /// [`ThicknessError::Labels`] for a soup without faces.
+    pub fn new(vertices: Vec<Point>, faces: Vec<[u32; 3]>) -> Result<Self, ThicknessError> {
+        let mut vertex_faces = vec![Vec::new(); vertices.len()];
+        let mut max_edge: f64 = 0.0;
+        for (i, f) in faces.iter().enumerate() {
+            for k in 0..3 {
+                vertex_faces[f[k] as usize].push(i as u32);
+                max_edge = max_edge.max(vec3::dist(
+                    &vertices[f[k] as usize],
+                    &vertices[f[(k + 1) % 3] as usize],
+                ));
+            }
+        }
+        // Only vertices of the soup go into the tree (others would answer queries).
+        let ids: Vec<u32> = (0..vertices.len() as u32)
+            .filter(|&i| !vertex_faces[i as usize].is_empty())
+            .collect();
+        if ids.is_empty() {
+            return Err(ThicknessError::Labels(
+                "a surface of the gray-matter mesh has no boundary triangle".into(),
+            ));
+        }
+        let pts: Vec<Point> = ids.iter().map(|&i| vertices[i as usize]).collect();
+        let tree = ImmutableKdTree::new_from_slice(&pts).map_err(|e| {
+            ThicknessError::Parameter(format!("cannot build the k-d tree of the surface: {e:?}"))
+        })?;
+        Ok(Soup {
+            vertices,
+            faces,
+            vertex_faces,
+            tree,
+            ids,
+            max_edge,
+        })
+    }
+
+    /// Distance from `q` to the closest point of the soup. Exact: candidate triangles are
+    /// those around the nearest vertices, and the candidate set grows until the farthest
+    /// vertex examined is beyond the best distance plus the longest edge (no triangle
+    /// further away can be closer).
+    pub fn distance(&self, q: &Point) -> f64 {
+        let mut k = 16usize;
+        loop {
+            let near = self
+                .tree
+                .query(q)
+                .nearest_n::<SquaredEuclidean<f64>>(NonZero::new(k).expect("k > 0"))
+                .execute();
+            let mut best = f64::INFINITY;
+            let mut far: f64 = 0.0;
+            for nn in &near {
+                far = far.max(nn.distance.sqrt());
+                for &f in &self.vertex_faces[self.ids[nn.item as usize] as usize] {
+                    let t = self.faces[f as usize];
+                    let d = point_triangle(
+                        q,
+                        &self.vertices[t[0] as usize],
+                        &self.vertices[t[1] as usize],
+                        &self.vertices[t[2] as usize],
+                    );
+                    best = best.min(d);
+                }
+            }
+            if far >= best + self.max_edge || k >= self.ids.len() {
+                return best;
+            }
+            k *= 4;
+        }
+    }
+}
+
+/// Distance from `p` to triangle `a b c` (closest-point regions, Ericson 2005 §5.1.5).
+pub fn point_triangle(p: &Point, a: &Point, b: &Point, c: &Point) -> f64 {
+    let ab = vec3::sub(b, a);
+    let ac = vec3::sub(c, a);
+    let ap = vec3::sub(p, a);
+    let d1 = vec3::dot(&ab, &ap);
+    let d2 = vec3::dot(&ac, &ap);
+    if d1 <= 0.0 && d2 <= 0.0 {
+        return vec3::dist(p, a);
+    }
+    let bp = vec3::sub(p, b);
+    let d3 = vec3::dot(&ab, &bp);
+    let d4 = vec3::dot(&ac, &bp);
+    if d3 >= 0.0 && d4 <= d3 {
+        return vec3::dist(p, b);
+    }
+    let vc = d1 * d4 - d3 * d2;
+    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
+        let v = d1 / (d1 - d3);
+        return vec3::dist(p, &[a[0] + v * ab[0], a[1] + v * ab[1], a[2] + v * ab[2]]);
+    }
+    let cp = vec3::sub(p, c);
+    let d5 = vec3::dot(&ab, &cp);
+    let d6 = vec3::dot(&ac, &cp);
+    if d6 >= 0.0 && d5 <= d6 {
+        return vec3::dist(p, c);
+    }
+    let vb = d5 * d2 - d1 * d6;
+    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
+        let w = d2 / (d2 - d6);
+        return vec3::dist(p, &[a[0] + w * ac[0], a[1] + w * ac[1], a[2] + w * ac[2]]);
+    }
+    let va = d3 * d6 - d5 * d4;
+    if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
+        let w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+        let bc = vec3::sub(c, b);
+        return vec3::dist(p, &[b[0] + w * bc[0], b[1] + w * bc[1], b[2] + w * bc[2]]);
+    }
+    let denom = 1.0 / (va + vb + vc);
+    let v = vb * denom;
+    let w = vc * denom;
+    let q = [
+        a[0] + ab[0] * v + ac[0] * w,
+        a[1] + ab[1] * v + ac[1] * w,
+        a[2] + ab[2] * v + ac[2] * w,
+    ];
+    vec3::dist(p, &q)
+}
+
+/// The boundary triangles of one side of a gray-matter mesh (all three corners on it).
+pub fn side_faces(gm: &GrayMatter<'_>, side: Label) -> Vec<[u32; 3]> {
+    let tets = gm.mesh.tets();
+    let mut out = Vec::new();
+    for (t, nb) in gm.neighbours.iter().enumerate() {
+        for i in 0..4 {
+            if nb[i] == u32::MAX && gm.face_label(t, i) == side {
+                out.push(TET_FACES[i].map(|c| tets[t][c]));
+            }
+        }
+    }
+    out
+}
+
+/// Per vertex of `from`: the distance to the other surface (capped at `cap`), as
+/// `(vertex, distance)` in vertex order.
+///
+/// # Errors
+/// [`ThicknessError::Labels`] when the other surface has no boundary triangle.
+pub fn closest_point(
+    gm: &GrayMatter<'_>,
+    from: Label,
+    cap: f64,
+) -> Result<Vec<(u32, f64)>, ThicknessError> {
+    let other = if from == Label::Pial {
+        Label::White
+    } else {
+        Label::Pial
+    };
+    let soup = Soup::new(gm.mesh.vertices().to_vec(), side_faces(gm, other))?;
+    let v = gm.mesh.vertices();
+    Ok(gm
+        .vertices_of(from)
+        .par_iter()
+        .map(|&i| (i as u32, soup.distance(&v[i]).min(cap)))
+        .collect())
+}

@@ -1,0 +1,223 @@
+//! Stochastic coordinate coding (Lin, Li, Sun, Lai, Davidson, Fan, Ye, arXiv:1407.8147;
+//! SPEC §3.3) on plain matrices:
+//! `min_{D,Z} Σ_i ½‖x_i − D z_i‖² + λ‖z_i‖₁` subject to `‖d_j‖₂ = 1`.
+//!
+//! Written here: no Rust crate implements SCC (linfa has no online sparse coding).
+
+use crate::ThicknessError;
+use faer::{Mat, MatRef};
+use rand::seq::SliceRandom;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// How the learning rates `η_j = 1/A_j` accumulate `A_j += z_ij²`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Hessian {
+    /// Over all epochs (the paper; default).
+    Cumulative,
+    /// `A` restarts each epoch from the previous epoch's accumulation (the reference C++
+    /// code's one-epoch window).
+    Window,
+}
+
+/// SCC settings; defaults are the reference code's.
+#[derive(Clone, Debug)]
+pub struct SccParams {
+    /// Sparsity weight λ (0.13).
+    pub lambda: f64,
+    /// Coordinate-descent passes per sample: one over all atoms, then `layers − 1` over
+    /// the support (3).
+    pub layers: usize,
+    /// Passes over the samples (10).
+    pub epochs: usize,
+    /// Dictionary atoms `K`.
+    pub atoms: usize,
+    /// Seed of the initial atom choice and the coordinate permutations.
+    pub seed: u64,
+    /// Learning-rate accumulation.
+    pub hessian: Hessian,
+    /// Non-negative mode: no mean subtraction; codes and atoms clamped at 0.
+    pub nonneg: bool,
+    /// Centre and scale each sample to unit norm first (the reference code does).
+    pub preprocess: bool,
+}
+
+impl Default for SccParams {
+    fn default() -> Self {
+        SccParams {
+            lambda: 0.13,
+            layers: 3,
+            epochs: 10,
+            atoms: 40,
+            seed: 0,
+            hessian: Hessian::Cumulative,
+            nonneg: false,
+            preprocess: true,
+        }
+    }
+}
+
+/// What SCC learned.
+#[derive(Clone, Debug)]
+pub struct SccResult {
+    /// `p by K`, unit-norm columns.
+    pub dictionary: Mat<f64>,
+    /// `K by n` sparse codes (dense storage).
+    pub codes: Mat<f64>,
+    /// The objective after each epoch.
+    pub objective: Vec<f64>,
+    /// The samples as coded (`p by n`, after preprocessing).
+    pub samples: Mat<f64>,
+}
+
+fn soft(a: f64, l: f64, nonneg: bool) -> f64 {
+    let s = a.signum() * (a.abs() - l).max(0.0);
+    if nonneg {
+        s.max(0.0)
+    } else {
+        s
+    }
+}
+
+/// The objective `Σ_i ½‖x_i − D z_i‖² + λ‖z_i‖₁`.
+pub fn objective(x: MatRef<'_, f64>, d: MatRef<'_, f64>, z: MatRef<'_, f64>, lambda: f64) -> f64 {
+    let r = d * z - x;
+    let mut o = 0.0;
+    for j in 0..r.ncols() {
+        for i in 0..r.nrows() {
+            o += 0.5 * r[(i, j)] * r[(i, j)];
+        }
+    }
+    for j in 0..z.ncols() {
+        for i in 0..z.nrows() {
+            o += lambda * z[(i, j)].abs();
+        }
+    }
+    o
+}
+
+/// Learns a dictionary and codes for the columns of `x` (`p by n`).
+///
+/// # Errors
+/// [`ThicknessError::Parameter`] for no samples, zero atoms or a negative λ.
+pub fn scc(x: MatRef<'_, f64>, params: &SccParams) -> Result<SccResult, ThicknessError> {
+    let (p, n) = (x.nrows(), x.ncols());
+    let k = params.atoms;
+    if n == 0 || p == 0 || k == 0 || !(params.lambda >= 0.0) || params.layers == 0 {
+        return Err(ThicknessError::Parameter(format!(
+            "SCC needs samples, atoms >= 1, layers >= 1 and lambda >= 0 (got {p} by {n}, {k} atoms, {} layers, lambda {})",
+            params.layers, params.lambda
+        )));
+    }
+    let mut xs = x.to_owned();
+    if params.preprocess {
+        for j in 0..n {
+            if !params.nonneg {
+                let m = (0..p).map(|i| xs[(i, j)]).sum::<f64>() / p as f64;
+                for i in 0..p {
+                    xs[(i, j)] -= m;
+                }
+            }
+            let l = (0..p).map(|i| xs[(i, j)] * xs[(i, j)]).sum::<f64>().sqrt();
+            if l > 0.0 {
+                for i in 0..p {
+                    xs[(i, j)] /= l;
+                }
+            }
+        }
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
+    let mut d = Mat::<f64>::zeros(p, k);
+    for a in 0..k {
+        let j = rng.random_range(0..n);
+        for i in 0..p {
+            d[(i, a)] = xs[(i, j)];
+        }
+    }
+    let normalize = |d: &mut Mat<f64>, a: usize| {
+        let l = (0..p).map(|i| d[(i, a)] * d[(i, a)]).sum::<f64>().sqrt();
+        if l > 0.0 {
+            for i in 0..p {
+                d[(i, a)] /= l;
+            }
+        }
+    };
+    for a in 0..k {
+        normalize(&mut d, a);
+    }
+    let mut z = Mat::<f64>::zeros(k, n);
+    let mut acc = vec![0.0; k];
+    let mut prev = vec![0.0; k];
+    let mut order: Vec<usize> = (0..k).collect();
+    let mut objective_per_epoch = Vec::with_capacity(params.epochs);
+    let mut r = vec![0.0; p];
+    for _ in 0..params.epochs {
+        if params.hessian == Hessian::Window {
+            let last = acc.clone();
+            acc = prev.clone();
+            prev = last;
+        }
+        for s in 0..n {
+            // r = D z - x
+            for i in 0..p {
+                r[i] = -xs[(i, s)];
+            }
+            for a in 0..k {
+                let za = z[(a, s)];
+                if za != 0.0 {
+                    for i in 0..p {
+                        r[i] += za * d[(i, a)];
+                    }
+                }
+            }
+            let pass = |atoms: &[usize], z: &mut Mat<f64>, r: &mut [f64]| {
+                for &a in atoms {
+                    let g: f64 = (0..p).map(|i| d[(i, a)] * r[i]).sum();
+                    let old = z[(a, s)];
+                    let new = soft(old - g, params.lambda, params.nonneg);
+                    if new != old {
+                        for i in 0..p {
+                            r[i] += (new - old) * d[(i, a)];
+                        }
+                        z[(a, s)] = new;
+                    }
+                }
+            };
+            order.shuffle(&mut rng);
+            pass(&order, &mut z, &mut r);
+            for _ in 1..params.layers {
+                let mut support: Vec<usize> = (0..k).filter(|&a| z[(a, s)] != 0.0).collect();
+                support.shuffle(&mut rng);
+                pass(&support, &mut z, &mut r);
+            }
+            // Dictionary step on the support, learning rate 1/A_j.
+            for a in 0..k {
+                let za = z[(a, s)];
+                if za == 0.0 {
+                    continue;
+                }
+                acc[a] += za * za;
+                let eta = 1.0 / acc[a];
+                for i in 0..p {
+                    d[(i, a)] -= eta * za * r[i];
+                    if params.nonneg && d[(i, a)] < 0.0 {
+                        d[(i, a)] = 0.0;
+                    }
+                }
+                normalize(&mut d, a);
+            }
+        }
+        objective_per_epoch.push(objective(
+            xs.as_ref(),
+            d.as_ref(),
+            z.as_ref(),
+            params.lambda,
+        ));
+    }
+    Ok(SccResult {
+        dictionary: d,
+        codes: z,
+        objective: objective_per_epoch,
+        samples: xs,
+    })
+}

@@ -1,0 +1,380 @@
+//! Thickness from heat-flow trajectories (SPEC §2.2): streamlines through the tets and the
+//! thesis's edge walk on the vertex graph.
+
+use crate::{GrayMatter, HeatField, Label};
+use rayon::prelude::*;
+use spdeshape_mesh::{vec3, Point};
+
+/// How a trajectory is traced.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// RK4 on `u = ∓∇h/|∇h|` (∇h interpolated from the vertex gradients), step `0.1 h̄`,
+    /// walking tet to tet, ending where the path leaves through a face of the other surface
+    /// (Jones et al. 2000). A failed streamline falls back to the edge walk.
+    Streamline,
+    /// The thesis's edge walk: from vertex to the neighbour of best `score` with a lower
+    /// (ascending: higher) temperature, summing edge lengths. A stuck walk falls back to the
+    /// streamline.
+    EdgeWalk(Score),
+}
+
+/// Edge-walk scores (SPEC §2.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Score {
+    /// `h_m − h_n` (the thesis's flux with k = 1; default).
+    Drop,
+    /// `(h_m − h_n)/ℓ_mn`.
+    Gradient,
+}
+
+/// How a trajectory ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Outcome {
+    /// Traced by the requested method.
+    Ok,
+    /// The requested method failed and the other one succeeded.
+    Fallback,
+    /// Both failed; the length is NaN.
+    Failed,
+}
+
+/// One trajectory from a boundary vertex to the other surface.
+#[derive(Clone, Copy, Debug)]
+pub struct Trajectory {
+    /// Start vertex.
+    pub start: u32,
+    /// Path length (the thickness at the start vertex); NaN when it failed.
+    pub length: f64,
+    /// End point on the other surface.
+    pub end: Point,
+    /// The tet holding the end point and its barycentric coordinates there (so any P1
+    /// field, an eigenvector say, can be evaluated at the end point).
+    pub end_tet: u32,
+    /// Barycentric coordinates of `end` in `end_tet`.
+    pub end_bary: [f64; 4],
+    /// Which method produced it.
+    pub outcome: Outcome,
+}
+
+/// Traces from every vertex of `from` (pial: descending to white; white: ascending to
+/// pial), in parallel.
+pub fn trace_all(
+    gm: &GrayMatter<'_>,
+    heat: &HeatField,
+    from: Label,
+    method: Method,
+) -> Vec<Trajectory> {
+    let starts = gm.vertices_of(from);
+    starts
+        .par_iter()
+        .map(|&s| trace(gm, heat, s, method))
+        .collect()
+}
+
+/// Traces one trajectory from boundary vertex `s`.
+pub fn trace(gm: &GrayMatter<'_>, heat: &HeatField, s: usize, method: Method) -> Trajectory {
+    let first = match method {
+        Method::Streamline => streamline(gm, heat, s),
+        Method::EdgeWalk(score) => edge_walk(gm, heat, s, score),
+    };
+    if let Some(t) = first {
+        return t;
+    }
+    let second = match method {
+        Method::Streamline => edge_walk(gm, heat, s, Score::Drop),
+        Method::EdgeWalk(_) => streamline(gm, heat, s),
+    };
+    match second {
+        Some(mut t) => {
+            t.outcome = Outcome::Fallback;
+            t
+        }
+        None => Trajectory {
+            start: s as u32,
+            length: f64::NAN,
+            end: gm.mesh.vertices()[s],
+            end_tet: u32::MAX,
+            end_bary: [f64::NAN; 4],
+            outcome: Outcome::Failed,
+        },
+    }
+}
+
+fn target_of(gm: &GrayMatter<'_>, s: usize) -> (Label, f64) {
+    match gm.labels[s] {
+        Label::Pial => (Label::White, -1.0),
+        _ => (Label::Pial, 1.0),
+    }
+}
+
+/// A tet holding vertex `v` at corner index.
+fn corner(gm: &GrayMatter<'_>, t: usize, v: usize) -> [f64; 4] {
+    let tet = gm.mesh.tets()[t];
+    let mut b = [0.0; 4];
+    for k in 0..4 {
+        if tet[k] as usize == v {
+            b[k] = 1.0;
+        }
+    }
+    b
+}
+
+fn edge_walk(gm: &GrayMatter<'_>, heat: &HeatField, s: usize, score: Score) -> Option<Trajectory> {
+    let (target, sign) = target_of(gm, s);
+    let v = gm.mesh.vertices();
+    let adj = &gm.vertex_tets;
+    let h = &heat.h;
+    let mut m = s;
+    let mut length = 0.0;
+    for _ in 0..100_000 {
+        if gm.labels[m] == target {
+            let t = adj.neighbours(m)[0] as usize;
+            return Some(Trajectory {
+                start: s as u32,
+                length,
+                end: v[m],
+                end_tet: t as u32,
+                end_bary: corner(gm, t, m),
+                outcome: Outcome::Ok,
+            });
+        }
+        // Neighbours through the incident tets.
+        let mut best: Option<(f64, usize)> = None;
+        for &t in adj.neighbours(m) {
+            for &n in &gm.mesh.tets()[t as usize] {
+                let n = n as usize;
+                if n == m {
+                    continue;
+                }
+                let d = sign * (h[n] - h[m]);
+                if d <= 0.0 {
+                    continue;
+                }
+                let sc = match score {
+                    Score::Drop => d,
+                    Score::Gradient => d / vec3::dist(&v[m], &v[n]),
+                };
+                if best.is_none_or(|(b, j)| sc > b || (sc == b && n < j)) {
+                    best = Some((sc, n));
+                }
+            }
+        }
+        let (_, n) = best?;
+        length += vec3::dist(&v[m], &v[n]);
+        m = n;
+    }
+    None
+}
+
+/// Walks from tet `t` (holding `x`) along the segment to `y`: `Ok(tet holding y)`, or the
+/// boundary face crossed first with the crossing point.
+enum Walk {
+    Inside(usize),
+    Exit { tet: usize, face: usize, s: f64 },
+    Lost,
+}
+
+fn walk(gm: &GrayMatter<'_>, mut t: usize, x: &Point, y: &Point) -> Walk {
+    let mut prev = usize::MAX;
+    for _ in 0..1000 {
+        let bx = gm.barycentric(t, x);
+        let by = gm.barycentric(t, y);
+        if by.iter().all(|&b| b >= -1e-12) {
+            return Walk::Inside(t);
+        }
+        // Leave through the face whose coordinate reaches 0 first along x -> y.
+        let mut best = (f64::INFINITY, usize::MAX);
+        for i in 0..4 {
+            if by[i] < -1e-12 {
+                // Already outside through this face (round-off at x): leave at once.
+                let s = if bx[i] > by[i] {
+                    (bx[i] / (bx[i] - by[i])).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                if s < best.0 {
+                    best = (s, i);
+                }
+            }
+        }
+        let (s, face) = best;
+        if face == usize::MAX {
+            return Walk::Lost;
+        }
+        let next = gm.neighbours[t][face];
+        if next == u32::MAX {
+            return Walk::Exit { tet: t, face, s };
+        }
+        let next = next as usize;
+        if next == prev {
+            // Numerical ping-pong across a face: accept the point in this tet.
+            return Walk::Inside(t);
+        }
+        prev = t;
+        t = next;
+    }
+    Walk::Lost
+}
+
+/// The unit direction field at `x` in tet `t` (sign +1 ascends h, -1 descends).
+fn direction(
+    gm: &GrayMatter<'_>,
+    heat: &HeatField,
+    t: usize,
+    x: &Point,
+    sign: f64,
+) -> Option<Point> {
+    let b = gm.barycentric(t, x);
+    let tet = gm.mesh.tets()[t];
+    let mut g = [0.0; 3];
+    for k in 0..4 {
+        let vg = heat.vertex_gradient[tet[k] as usize];
+        for c in 0..3 {
+            g[c] += b[k] * vg[c];
+        }
+    }
+    let mut l = vec3::norm(&g);
+    if !(l > 0.0) {
+        g = heat.tet_gradient[t];
+        l = vec3::norm(&g);
+        if !(l > 0.0) {
+            return None;
+        }
+    }
+    Some([sign * g[0] / l, sign * g[1] / l, sign * g[2] / l])
+}
+
+fn add(x: &Point, d: &Point, s: f64) -> Point {
+    [x[0] + s * d[0], x[1] + s * d[1], x[2] + s * d[2]]
+}
+
+fn streamline(gm: &GrayMatter<'_>, heat: &HeatField, s: usize) -> Option<Trajectory> {
+    let (target, sign) = target_of(gm, s);
+    let v = gm.mesh.vertices();
+    let step = 0.1 * gm.mean_edge;
+    // Start: the vertex gradient points into the domain; find the incident tet holding a
+    // point a little along it.
+    let g = heat.vertex_gradient[s];
+    let gl = vec3::norm(&g);
+    if !(gl > 0.0) {
+        return None;
+    }
+    let d0 = [sign * g[0] / gl, sign * g[1] / gl, sign * g[2] / gl];
+    let mut x = v[s];
+    let probe = add(&x, &d0, 1e-3 * step);
+    let mut t = usize::MAX;
+    for &c in gm.vertex_tets.neighbours(s) {
+        if gm
+            .barycentric(c as usize, &probe)
+            .iter()
+            .all(|&b| b >= -1e-9)
+        {
+            t = c as usize;
+            break;
+        }
+    }
+    if t == usize::MAX {
+        return None;
+    }
+    let mut length = 0.0;
+    // The outward normal of a boundary face (not the target) the path last ran into: the
+    // flux is tangent to a natural boundary, so the path slides along it.
+    let mut wall: Option<Point> = None;
+    for _ in 0..10_000 {
+        // RK4 stages, each located by walking from the current tet.
+        let k1 = direction(gm, heat, t, &x, sign)?;
+        let stage = |y: Point| -> Option<Point> {
+            match walk(gm, t, &x, &y) {
+                Walk::Inside(u) => direction(gm, heat, u, &y, sign),
+                _ => None,
+            }
+        };
+        let y = match (|| {
+            let k2 = stage(add(&x, &k1, 0.5 * step))?;
+            let k3 = stage(add(&x, &k2, 0.5 * step))?;
+            let k4 = stage(add(&x, &k3, step))?;
+            let mut d = [0.0; 3];
+            for c in 0..3 {
+                d[c] = (k1[c] + 2.0 * k2[c] + 2.0 * k3[c] + k4[c]) / 6.0;
+            }
+            Some(add(&x, &d, step))
+        })() {
+            Some(y) => y,
+            // Near the boundary a stage can fall outside: an Euler step instead.
+            None => add(&x, &k1, step),
+        };
+        let y = match wall {
+            Some(n) => {
+                let d = vec3::sub(&y, &x);
+                let out = vec3::dot(&d, &n);
+                if out > 0.0 {
+                    add(&y, &n, -out)
+                } else {
+                    y
+                }
+            }
+            None => y,
+        };
+        match walk(gm, t, &x, &y) {
+            Walk::Inside(u) => {
+                length += vec3::dist(&x, &y);
+                x = y;
+                t = u;
+                wall = None;
+            }
+            Walk::Exit { tet, face, s: f } => {
+                let p = [
+                    x[0] + f * (y[0] - x[0]),
+                    x[1] + f * (y[1] - x[1]),
+                    x[2] + f * (y[2] - x[2]),
+                ];
+                if gm.face_label(tet, face) != target {
+                    // Reached the target anyway (at an edge shared with a target face)?
+                    let hp = interpolate(gm, &heat.h, tet, &p);
+                    let reached = if sign < 0.0 {
+                        hp <= 1e-9
+                    } else {
+                        hp >= 1.0 - 1e-9
+                    };
+                    if !reached {
+                        length += vec3::dist(&x, &p);
+                        x = p;
+                        t = tet;
+                        wall = Some(outward_normal(gm, tet, face)?);
+                        continue;
+                    }
+                }
+                length += vec3::dist(&x, &p);
+                let mut b = gm.barycentric(tet, &p);
+                b[face] = 0.0;
+                let sum: f64 = b.iter().map(|z| z.max(0.0)).sum();
+                let b = b.map(|z| z.max(0.0) / sum);
+                return Some(Trajectory {
+                    start: s as u32,
+                    length,
+                    end: p,
+                    end_tet: tet as u32,
+                    end_bary: b,
+                    outcome: Outcome::Ok,
+                });
+            }
+            Walk::Lost => return None,
+        }
+    }
+    None
+}
+
+fn interpolate(gm: &GrayMatter<'_>, f: &[f64], t: usize, x: &Point) -> f64 {
+    let b = gm.barycentric(t, x);
+    let tet = gm.mesh.tets()[t];
+    (0..4).map(|k| b[k] * f[tet[k] as usize]).sum()
+}
+
+/// Unit outward normal of face `face` (opposite corner `face`) of tet `t`.
+fn outward_normal(gm: &GrayMatter<'_>, t: usize, face: usize) -> Option<Point> {
+    let tet = gm.mesh.tets()[t];
+    let v = gm.mesh.vertices();
+    let (g, _) = spdeshape_fem::tet_gradients(tet.map(|i| &v[i as usize]))?;
+    let l = vec3::norm(&g[face]);
+    (l > 0.0).then(|| [-g[face][0] / l, -g[face][1] / l, -g[face][2] / l])
+}

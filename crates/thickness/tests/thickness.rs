@@ -1,0 +1,299 @@
+//! Heat field and thickness against closed forms (concentric spheres, a slab), tHFS and
+//! SCC properties.
+
+use faer::Mat;
+use spdeshape_mesh::shapes::{kuhn_box, spherical_shell};
+use spdeshape_mesh::{vec3, TetMesh};
+use spdeshape_thickness::closest::closest_point;
+use spdeshape_thickness::scc::{scc, SccParams};
+use spdeshape_thickness::thfs::{thfs, vector_form, ThfsParams};
+use spdeshape_thickness::trace::{trace_all, Method, Outcome, Score};
+use spdeshape_thickness::{heat_field, GrayMatter, Label};
+
+const R1: f64 = 0.5;
+const R2: f64 = 1.0;
+
+fn exact_h(r: f64) -> f64 {
+    (1.0 / r - 1.0 / R1) / (1.0 / R2 - 1.0 / R1)
+}
+
+/// Max heat error at the vertices, and the max relative error of the streamline thickness
+/// from both surfaces.
+fn shell_errors(level: usize, layers: usize) -> (f64, f64, f64) {
+    let mesh = spherical_shell(level, layers, R1, R2);
+    let gm = GrayMatter::new(&mesh).unwrap();
+    let heat = heat_field(&gm).unwrap();
+    let mut eh: f64 = 0.0;
+    for (p, &h) in mesh.vertices().iter().zip(&heat.h) {
+        eh = eh.max((h - exact_h(vec3::norm(p))).abs());
+    }
+    let mut et: f64 = 0.0;
+    for side in [Label::Pial, Label::White] {
+        let tr = trace_all(&gm, &heat, side, Method::Streamline);
+        assert_eq!(tr.len(), gm.vertices_of(side).len());
+        for t in &tr {
+            assert_eq!(t.outcome, Outcome::Ok, "vertex {}", t.start);
+            et = et.max((t.length - (R2 - R1)).abs() / (R2 - R1));
+            // The end point is on the other sphere.
+            let want = if side == Label::Pial { R1 } else { R2 };
+            assert!((vec3::norm(&t.end) - want).abs() < 0.01 * want);
+        }
+    }
+    let walk = trace_all(&gm, &heat, Label::Pial, Method::EdgeWalk(Score::Drop));
+    let mean_walk = walk.iter().map(|t| t.length).sum::<f64>() / walk.len() as f64;
+    (eh, et, mean_walk / (R2 - R1))
+}
+
+#[test]
+fn concentric_spheres_heat_and_streamline_thickness_converge() {
+    let (h_coarse, t_coarse, w_coarse) = shell_errors(3, 4);
+    let (h_fine, t_fine, w_fine) = shell_errors(4, 8);
+    eprintln!(
+        "shell: heat error {h_coarse:.2e} -> {h_fine:.2e}, streamline thickness error {t_coarse:.2e} -> {t_fine:.2e}, edge-walk overestimate x{w_coarse:.3} -> x{w_fine:.3}"
+    );
+    assert!(h_fine < h_coarse && h_fine < 0.01, "{h_coarse} {h_fine}");
+    assert!(t_fine < t_coarse, "{t_coarse} {t_fine}");
+    assert!(t_fine < 0.01, "every streamline within 1%: {t_fine}");
+    // The edge walk zig-zags: never shorter than the radial distance.
+    assert!(w_fine >= 1.0 && w_coarse >= 1.0);
+}
+
+#[test]
+fn closest_point_baseline_on_spheres() {
+    let mesh = spherical_shell(4, 4, R1, R2);
+    let gm = GrayMatter::new(&mesh).unwrap();
+    for side in [Label::Pial, Label::White] {
+        let d = closest_point(&gm, side, 5.0).unwrap();
+        for (_, x) in d {
+            // The inscribed polyhedra are within the chord sag of the spheres.
+            assert!((x - 0.5).abs() < 0.01, "{x}");
+        }
+    }
+    // The cap truncates.
+    let d = closest_point(&gm, Label::Pial, 0.25).unwrap();
+    assert!(d.iter().all(|&(_, x)| x == 0.25));
+}
+
+fn slab() -> TetMesh {
+    let mut m = kuhn_box([4, 5, 6], [2.0, 1.5, 1.0]);
+    let labels: Vec<f64> = m
+        .vertices()
+        .iter()
+        .map(|p| {
+            if p[2] == 0.0 {
+                2.0
+            } else if p[2] == 1.0 {
+                1.0
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    m.point_fields_mut()
+        .insert(spdeshape_mesh::Field::scalar("source_surface", labels))
+        .unwrap();
+    m
+}
+
+#[test]
+fn slab_thickness_is_exact() {
+    let m = slab();
+    let gm = GrayMatter::new(&m).unwrap();
+    let heat = heat_field(&gm).unwrap();
+    for (p, &h) in m.vertices().iter().zip(&heat.h) {
+        assert!((h - p[2]).abs() < 1e-12, "P1 reproduces the linear field");
+    }
+    for g in heat.flux() {
+        assert!((g[2] + 1.0).abs() < 1e-10 && g[0].abs() < 1e-10 && g[1].abs() < 1e-10);
+    }
+    for side in [Label::Pial, Label::White] {
+        for t in trace_all(&gm, &heat, side, Method::Streamline) {
+            assert_eq!(
+                t.outcome,
+                Outcome::Ok,
+                "{side:?} start {} at {:?}",
+                t.start,
+                m.vertices()[t.start as usize]
+            );
+            assert!((t.length - 1.0).abs() < 1e-9, "{}", t.length);
+        }
+        for t in trace_all(&gm, &heat, side, Method::EdgeWalk(Score::Drop)) {
+            assert!(t.length >= 1.0 - 1e-12);
+        }
+    }
+    let d = closest_point(&gm, Label::Pial, 5.0).unwrap();
+    assert!(d.iter().all(|&(_, x)| (x - 1.0).abs() < 1e-12));
+}
+
+#[test]
+fn missing_labels_are_a_clear_error() {
+    let m = kuhn_box([2, 2, 2], [1.0; 3]);
+    let e = GrayMatter::new(&m).err().unwrap().to_string();
+    assert!(e.contains("source_surface") && e.contains("gm-mesh"), "{e}");
+}
+
+#[test]
+fn thfs_is_the_heat_kernel_between_trajectory_ends() {
+    let mesh = spherical_shell(2, 3, R1, R2);
+    let gm = GrayMatter::new(&mesh).unwrap();
+    let heat = heat_field(&gm).unwrap();
+    let pairs = trace_all(&gm, &heat, Label::Pial, Method::EdgeWalk(Score::Drop));
+    let ops = spdeshape_fem::assemble_tet(&mesh, &Default::default()).unwrap();
+    let (spec, _) = spdeshape_spectrum::smallest_eigenpairs(
+        &ops,
+        &spdeshape_spectrum::EigenParams {
+            k: 20,
+            ..Default::default()
+        },
+        &mut |_, _| {},
+    )
+    .unwrap();
+    let params = ThfsParams::default();
+    let (f, times) = thfs(&spec, &mesh, &pairs, &params).unwrap();
+    assert_eq!((f.nrows(), f.ncols()), (pairs.len(), 25));
+    let lmax = spec.values[19];
+    assert!((times[0] - 2.5 / lmax).abs() < 1e-15 && (times[24] - 25.0 * 2.5 / lmax).abs() < 1e-12);
+    // Edge-walk ends are vertices: the kernel is a plain sum over the modes (mode 0,
+    // the constant, excluded).
+    let end_vertex = |p: &spdeshape_thickness::trace::Trajectory| {
+        let tet = mesh.tets()[p.end_tet as usize];
+        tet[(0..4).find(|&k| p.end_bary[k] == 1.0).unwrap()] as usize
+    };
+    for (r, p) in pairs.iter().enumerate().step_by(7) {
+        let y = end_vertex(p);
+        for (s, &t) in times.iter().enumerate() {
+            let want: f64 = (1..20)
+                .map(|n| {
+                    (-spec.values[n] * t).exp()
+                        * spec.vectors[(p.start as usize, n)]
+                        * spec.vectors[(y, n)]
+                })
+                .sum();
+            assert!((f[(r, s)] - want).abs() < 1e-12 * (1.0 + want.abs()));
+        }
+    }
+    let v = vector_form(&f, 2).unwrap();
+    assert_eq!(v.len(), 50);
+    let (a, b) = v.split_at(25);
+    let dot: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
+    let na: f64 = a.iter().map(|x| x * x).sum();
+    assert!(dot.abs() < 1e-10 && (na - 1.0).abs() < 1e-10);
+    for axis in [a, b] {
+        let big = axis
+            .iter()
+            .copied()
+            .fold(0.0f64, |m, x| if x.abs() > m.abs() { x } else { m });
+        assert!(big > 0.0, "largest entry positive");
+    }
+}
+
+#[test]
+fn vector_form_recovers_planted_axes() {
+    // Rows = c1 u + c2 w with orthonormal u, w and var(c1) > var(c2).
+    let p = 25;
+    let u: Vec<f64> = (0..p).map(|i| ((i + 1) as f64).sin()).collect();
+    let nu = u.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let u: Vec<f64> = u.iter().map(|x| x / nu).collect();
+    let w0: Vec<f64> = (0..p).map(|i| ((2 * i + 3) as f64).cos()).collect();
+    let d: f64 = w0.iter().zip(&u).map(|(a, b)| a * b).sum();
+    let w: Vec<f64> = w0.iter().zip(&u).map(|(a, b)| a - d * b).collect();
+    let nw = w.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let w: Vec<f64> = w.iter().map(|x| x / nw).collect();
+    let f = Mat::<f64>::from_fn(200, p, |r, j| {
+        let c1 = 3.0 * ((r as f64) * 0.37).sin();
+        let c2 = ((r as f64) * 1.91).cos();
+        c1 * u[j] + c2 * w[j] + 5.0
+    });
+    let v = vector_form(&f, 2).unwrap();
+    let cos1: f64 = v[..p].iter().zip(&u).map(|(a, b)| a * b).sum();
+    let cos2: f64 = v[p..].iter().zip(&w).map(|(a, b)| a * b).sum();
+    assert!(cos1.abs() > 0.999 && cos2.abs() > 0.999, "{cos1} {cos2}");
+}
+
+fn planted(p: usize, k: usize, n: usize, seed: u64) -> (Mat<f64>, Mat<f64>) {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut d = Mat::<f64>::from_fn(p, k, |_, _| rng.random_range(-1.0..1.0));
+    for a in 0..k {
+        let l = (0..p).map(|i| d[(i, a)] * d[(i, a)]).sum::<f64>().sqrt();
+        for i in 0..p {
+            d[(i, a)] /= l;
+        }
+    }
+    let mut x = Mat::<f64>::zeros(p, n);
+    for j in 0..n {
+        for _ in 0..2 {
+            let a = rng.random_range(0..k);
+            let c = rng.random_range(0.5..1.5) * if rng.random_bool(0.5) { 1.0 } else { -1.0 };
+            for i in 0..p {
+                x[(i, j)] += c * d[(i, a)];
+            }
+        }
+    }
+    (d, x)
+}
+
+#[test]
+fn scc_objective_decreases_codes_are_sparse_and_reconstruct() {
+    let (_, x) = planted(16, 24, 3000, 7);
+    let params = SccParams {
+        atoms: 24,
+        epochs: 10,
+        preprocess: false,
+        ..SccParams::default()
+    };
+    let r = scc(x.as_ref(), &params).unwrap();
+    let o = &r.objective;
+    eprintln!("SCC objective by epoch: {o:?}");
+    assert!(o.last().unwrap() < &(0.5 * o[0]) || o.windows(2).all(|w| w[1] <= w[0] * 1.0001));
+    assert!(o.last().unwrap() < o.first().unwrap());
+    let nnz = (0..r.codes.ncols())
+        .map(|j| (0..24).filter(|&a| r.codes[(a, j)] != 0.0).count())
+        .sum::<usize>() as f64
+        / r.codes.ncols() as f64;
+    assert!(nnz < 6.0, "mean support {nnz}");
+    let rec = &r.dictionary * &r.codes - &x;
+    let rel = rec.norm_l2() / x.norm_l2();
+    eprintln!("SCC: mean support {nnz:.2}, relative reconstruction error {rel:.3}");
+    assert!(rel < 0.2, "{rel}");
+    // Deterministic: same seed, same result; another seed, another dictionary.
+    let again = scc(x.as_ref(), &params).unwrap();
+    assert_eq!(again.dictionary, r.dictionary);
+    assert_eq!(again.codes, r.codes);
+    let other = scc(
+        x.as_ref(),
+        &SccParams {
+            seed: 1,
+            ..params.clone()
+        },
+    )
+    .unwrap();
+    assert_ne!(other.dictionary, r.dictionary);
+    // Atoms stay unit norm.
+    for a in 0..24 {
+        let l = (0..16)
+            .map(|i| r.dictionary[(i, a)].powi(2))
+            .sum::<f64>()
+            .sqrt();
+        assert!((l - 1.0).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn grouped_thfs_features_have_the_documented_shape() {
+    let subjects: Vec<Vec<f64>> = (0..12)
+        .map(|s| (0..50).map(|i| ((s * 50 + i) as f64 * 0.1).sin()).collect())
+        .collect();
+    let (feats, res) = spdeshape_thickness::thfs::grouped(&subjects, &Default::default()).unwrap();
+    assert_eq!(feats.len(), 12);
+    assert!(feats.iter().all(|f| f.len() == 5 * 40));
+    assert_eq!((res.dictionary.nrows(), res.dictionary.ncols()), (10, 40));
+    assert!(spdeshape_thickness::thfs::grouped(
+        &subjects[..1]
+            .iter()
+            .map(|s| s[..48].to_vec())
+            .collect::<Vec<_>>(),
+        &Default::default()
+    )
+    .is_err());
+}
