@@ -13,6 +13,7 @@ mod describe;
 mod gm;
 mod info;
 mod spectrum;
+mod thick;
 
 #[derive(Parser)]
 #[command(
@@ -186,6 +187,64 @@ enum Command {
         #[arg(long)]
         report: Option<PathBuf>,
     },
+    /// Cortical thickness on a gray-matter tet mesh (from gm-mesh) from the steady heat
+    /// field (pial 1, white 0): streamlines (default), the thesis's edge walk, or the
+    /// FreeSurfer-style closest-point baseline. A .gii, curv (lh.thickness), .npy or .tsv
+    /// output gets one value per input-surface vertex (mean of its pial and white starts;
+    /// 0 on the medial wall); a mesh output (.vtu) gets the mesh with point fields heat,
+    /// thickness_METHOD and trajectory_end (where each trajectory reached the other
+    /// surface) and tet fields heat_gradient and heat_flux.
+    Thickness {
+        /// Gray-matter tet mesh.
+        mesh: PathBuf,
+        /// streamline, edge-walk or closest-point.
+        #[arg(long, default_value = "streamline")]
+        method: String,
+        /// Edge-walk score: drop (h_m - h_n, the thesis) or gradient ((h_m - h_n)/length).
+        #[arg(long, default_value = "drop")]
+        score: String,
+        /// Start trajectories from both surfaces, or only pial or white.
+        #[arg(long, default_value = "both")]
+        from: String,
+        /// Cap of the closest-point distances (FreeSurfer: 5 mm).
+        #[arg(long, default_value_t = 5.0)]
+        cap: f64,
+        /// Output file.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Also write the mesh with the fields (with a per-vertex output).
+        #[arg(long)]
+        fields: Option<PathBuf>,
+    },
+    /// The tetrahedral heat-flow signature: the heat kernel between each pial vertex and
+    /// the end of its trajectory on the white surface at 25 times t_s = t0 + s*dt,
+    /// dt = dt_factor/lambda_max (SPEC 3.1). Writes #pairs by steps (.npy); --vector writes
+    /// the first 2 principal axes (2 x steps values).
+    Thfs {
+        /// Gray-matter tet mesh.
+        mesh: PathBuf,
+        /// Eigenpairs (the constant one is skipped).
+        #[arg(short, default_value_t = 50)]
+        k: usize,
+        /// Times.
+        #[arg(long, default_value_t = 25)]
+        steps: usize,
+        /// First time t0.
+        #[arg(long, default_value_t = 0.0)]
+        t0: f64,
+        /// dt = dt_factor / lambda_max (the thesis: 2/0.8 = 2.5).
+        #[arg(long, default_value_t = 2.5)]
+        dt_factor: f64,
+        /// Trajectories: streamline or edge-walk.
+        #[arg(long, default_value = "streamline")]
+        method: String,
+        /// Output (.npy or .tsv).
+        #[arg(short, long)]
+        output: PathBuf,
+        /// The vector form (PCA axes) to this file too.
+        #[arg(long)]
+        vector: Option<PathBuf>,
+    },
     /// Benchmarks (not tests): print timings and figures.
     Bench {
         #[command(subcommand)]
@@ -243,6 +302,12 @@ enum BenchCommand {
         /// Convergence tolerance of the Lanczos iteration (default 1e-10).
         #[arg(long)]
         tol: Option<f64>,
+    },
+    /// Heat field and trajectories from every boundary vertex of a gray-matter mesh.
+    Thickness {
+        /// The mesh (make it with gm-mesh from the fetched pycortex S1 surfaces).
+        #[arg(long, default_value = "bench-data/pycortex_S1/lh.gm.vtu")]
+        mesh: PathBuf,
     },
     /// Gray-matter meshing of a pial/white pair (default: pycortex S1 left from
     /// scripts/fetch-data.sh): time of each stage, defects per round, counts.
@@ -503,6 +568,53 @@ fn run(cli: Cli) -> Result<()> {
                 },
         } => {
             gm::bench(&pial, &white, max_volume, faces)?;
+        }
+        Command::Thickness {
+            mesh,
+            method,
+            score,
+            from,
+            cap,
+            output,
+            fields,
+        } => {
+            thick::thickness(thick::ThicknessArgs {
+                mesh,
+                method,
+                score,
+                from,
+                cap,
+                output,
+                fields,
+                quiet: cli.quiet,
+            })?;
+        }
+        Command::Thfs {
+            mesh,
+            k,
+            steps,
+            t0,
+            dt_factor,
+            method,
+            output,
+            vector,
+        } => {
+            thick::thfs_cmd(thick::ThfsArgs {
+                mesh,
+                k,
+                steps,
+                t0,
+                dt_factor,
+                method,
+                output,
+                vector,
+                quiet: cli.quiet,
+            })?;
+        }
+        Command::Bench {
+            what: BenchCommand::Thickness { mesh },
+        } => {
+            thick::bench(&mesh)?;
         }
         Command::Formats => {
             println!("{}", FORMATS_TABLE);

@@ -224,3 +224,137 @@ mod with_tetgen {
         no_files(&outdir);
     }
 }
+
+#[cfg(feature = "tetgen")]
+mod thickness {
+    use super::*;
+
+    fn gii(p: &Path) -> Vec<f64> {
+        match spdeshape_io::read(p, &Default::default()).unwrap().data {
+            spdeshape_io::Data::Fields(f) => f.iter().next().unwrap().values.as_slice().to_vec(),
+            other => panic!("{}", other.kind_name()),
+        }
+    }
+
+    fn pearson(a: &[f64], b: &[f64]) -> f64 {
+        let n = a.len() as f64;
+        let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
+        let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
+        for (x, y) in a.iter().zip(b) {
+            sab += (x - ma) * (y - mb);
+            saa += (x - ma) * (x - ma);
+            sbb += (y - mb) * (y - mb);
+        }
+        sab / (saa * sbb).sqrt()
+    }
+
+    /// fsaverage5, both hemispheres, medial wall excluded: each method against
+    /// FreeSurfer's thickness (Pearson r and mean absolute error printed); the streamline
+    /// method must reach r >= 0.85.
+    #[test]
+    fn fsaverage5_thickness_against_freesurfer() {
+        let d = tempfile::tempdir().unwrap();
+        for h in ["left", "right"] {
+            let gm = d.path().join(format!("{h}.gm.vtu"));
+            let o = run(&[
+                &"gm-mesh",
+                &"--pial",
+                &data(&format!("fsaverage5/pial_{h}.gii.gz")),
+                &"--white",
+                &data(&format!("fsaverage5/white_{h}.gii.gz")),
+                &"-o",
+                &gm,
+                &"-q",
+            ]);
+            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+            let fs = gii(&data(&format!("fsaverage5/thick_{h}.gii.gz")));
+            for method in ["streamline", "edge-walk", "closest-point"] {
+                let out = d.path().join(format!("{h}.{method}.shape.gii"));
+                let o = run(&[&"thickness", &gm, &"--method", &method, &"-o", &out, &"-q"]);
+                assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+                let t = gii(&out);
+                assert_eq!(t.len(), fs.len());
+                // Cortex: FreeSurfer measured it and it is in our mesh.
+                let keep: Vec<usize> = (0..t.len())
+                    .filter(|&i| fs[i] > 0.0 && t[i] > 0.0)
+                    .collect();
+                assert!(keep.len() > 9000, "{}", keep.len());
+                let a: Vec<f64> = keep.iter().map(|&i| t[i]).collect();
+                let b: Vec<f64> = keep.iter().map(|&i| fs[i]).collect();
+                let r = pearson(&a, &b);
+                let mae =
+                    a.iter().zip(&b).map(|(x, y)| (x - y).abs()).sum::<f64>() / a.len() as f64;
+                eprintln!("fsaverage5 {h} {method}: Pearson r = {r:.3}, MAE = {mae:.3} mm over {} vertices", a.len());
+                if method == "streamline" {
+                    assert!(r >= 0.85, "{h}: r = {r}");
+                }
+                assert!(r > 0.5, "{h} {method}: r = {r}");
+            }
+            // A mesh output carries the heat field and the flux.
+            let vtu = d.path().join(format!("{h}.fields.vtu"));
+            let o = run(&[&"thickness", &gm, &"-o", &vtu, &"-q"]);
+            assert!(o.status.success());
+            let m = match spdeshape_io::read(&vtu, &Default::default()).unwrap().data {
+                spdeshape_io::Data::Tet(m) => m,
+                _ => panic!(),
+            };
+            let heat = m.point_fields().get("heat").unwrap().values.as_slice();
+            assert!(heat
+                .iter()
+                .all(|&x| (-1e-9..=1.0 + 1e-9).contains(&x) || x.is_nan()));
+            assert!(m.cell_fields().get("heat_flux").is_some());
+        }
+    }
+
+    #[test]
+    fn thfs_writes_the_matrix_and_the_vector() {
+        let d = tempfile::tempdir().unwrap();
+        let gm = d.path().join("gm.vtu");
+        let o = run(&[
+            &"gm-mesh",
+            &"--pial",
+            &data("fsaverage5/pial_right.gii.gz"),
+            &"--white",
+            &data("fsaverage5/white_right.gii.gz"),
+            &"--max-volume",
+            &"20",
+            &"-o",
+            &gm,
+            &"-q",
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let out = d.path().join("thfs.npy");
+        let vec = d.path().join("thfs.vector.npy");
+        let o = run(&[
+            &"thfs",
+            &gm,
+            &"-k",
+            &"20",
+            &"-o",
+            &out,
+            &"--vector",
+            &vec,
+            &"-q",
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let f = match spdeshape_io::read(&out, &Default::default()).unwrap().data {
+            spdeshape_io::Data::Fields(f) => f,
+            _ => panic!(),
+        };
+        let col = f.iter().next().unwrap();
+        assert_eq!(col.values.dim(), 25);
+        assert!(col.values.rows() > 9000);
+        assert!(col.values.as_slice().iter().all(|x| x.is_finite()));
+        let v = gii(&vec);
+        assert_eq!(v.len(), 50);
+        // Bad input: a surface is not a gray-matter mesh.
+        let e = err(&run(&[
+            &"thfs",
+            &data("fsaverage5/pial_right.gii.gz"),
+            &"-o",
+            &d.path().join("x.npy"),
+        ]));
+        assert!(e.contains("tet mesh"), "{e}");
+        assert!(!d.path().join("x.npy").exists());
+    }
+}

@@ -262,20 +262,28 @@ fn assemble_generic<const N: usize>(
         degenerate: Vec<usize>,
         measure: f64,
     }
-    let parts: Vec<Part> = elements
+    // Visit elements by their smallest vertex: consecutive elements then write to nearby
+    // columns, which matters for meshes numbered without locality (TetGen's Steiner
+    // points). The sum does not depend on the order beyond round-off.
+    let mut order: Vec<u32> = (0..elements.len() as u32).collect();
+    order.par_sort_unstable_by_key(|&e| {
+        let el = &elements[e as usize];
+        (el.iter().copied().min().unwrap_or(0), e)
+    });
+    let parts: Vec<Part> = order
         .par_chunks(chunk.max(1))
-        .enumerate()
-        .map(|(c, els)| {
+        .map(|ids| {
             let mut p = Part {
                 k: vec![0.0; nnz],
                 m: vec![0.0; nnz],
                 degenerate: Vec::new(),
                 measure: 0.0,
             };
-            for (e, el) in els.iter().enumerate() {
+            for &e in ids {
+                let el = &elements[e as usize];
                 let x: [&Point; N] = std::array::from_fn(|a| &vertices[el[a] as usize]);
                 let Some((ke, meas)) = element(x, params.degenerate_relative) else {
-                    p.degenerate.push(c * chunk + e);
+                    p.degenerate.push(e as usize);
                     continue;
                 };
                 p.measure += meas;
@@ -298,6 +306,7 @@ fn assemble_generic<const N: usize>(
         total.degenerate.extend(p.degenerate);
         total.measure += p.measure;
     }
+    total.degenerate.sort_unstable();
     let symbolic = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
     let stiffness = SparseColMat::new(symbolic.clone(), total.k);
     let mass = SparseColMat::new(symbolic, total.m);

@@ -220,43 +220,6 @@ pub fn disk(rings: usize, r: f64) -> TriMesh {
     TriMesh::new(v, f).expect("a disk mesh is valid")
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn shapes_have_the_right_topology_and_measure() {
-        let b = kuhn_box([3, 2, 4], [1.0, 2.0, 3.0]);
-        assert_eq!(b.n_tets(), 6 * 24);
-        assert!((b.total_volume() - 6.0).abs() < 1e-12);
-        assert!(b.signed_volumes().iter().all(|&v| v > 0.0));
-        assert!(b.topology().inconsistent_faces.is_empty());
-        let s = icosphere(3, 2.0);
-        assert_eq!(s.n_vertices(), 10 * 64 + 2);
-        let t = s.topology();
-        assert!(t.is_closed() && t.is_manifold() && t.is_consistently_oriented());
-        assert_eq!(t.euler_characteristic, 2);
-        let area = 4.0 * std::f64::consts::PI * 4.0;
-        assert!((s.total_area() / area - 1.0).abs() < 0.01);
-        let d = disk(8, 1.0);
-        let t = d.topology();
-        assert_eq!(t.boundary_loops.len(), 1);
-        assert_eq!(t.euler_characteristic, 1);
-        assert!(t.is_consistently_oriented());
-        assert!((d.total_area() / std::f64::consts::PI - 1.0).abs() < 0.03);
-        let r = rectangle([4, 3], [2.0, 1.5]);
-        assert!((r.total_area() - 3.0).abs() < 1e-12);
-        assert_eq!(r.topology().euler_characteristic, 1);
-        let ball = ball(6, 1.0);
-        assert!(ball.signed_volumes().iter().all(|&v| v > 0.0));
-        let vol = 4.0 / 3.0 * std::f64::consts::PI;
-        assert!((ball.total_volume() / vol - 1.0).abs() < 0.1);
-        let bt = ball.topology();
-        assert_eq!(bt.boundary.components.len(), 1);
-        assert!(bt.inconsistent_faces.is_empty());
-    }
-}
-
 /// The spherical shell `r_in <= |x| <= r_out`: the icosphere of `level` extruded radially
 /// in `layers` equal layers of prisms, each prism split into 3 tets by the global vertex
 /// order (so neighbouring prisms agree on their shared quads). Layer `l` (0 = inner) holds
@@ -301,4 +264,41 @@ pub fn spherical_shell(level: usize, layers: usize, r_in: f64, r_out: f64) -> Te
         .insert(crate::Field::scalar("source_surface", labels).integer())
         .expect("one label per vertex");
     m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shapes_have_the_right_topology_and_measure() {
+        let b = kuhn_box([3, 2, 4], [1.0, 2.0, 3.0]);
+        assert_eq!(b.n_tets(), 6 * 24);
+        assert!((b.total_volume() - 6.0).abs() < 1e-12);
+        assert!(b.signed_volumes().iter().all(|&v| v > 0.0));
+        assert!(b.topology().inconsistent_faces.is_empty());
+        let s = icosphere(3, 2.0);
+        assert_eq!(s.n_vertices(), 10 * 64 + 2);
+        let t = s.topology();
+        assert!(t.is_closed() && t.is_manifold() && t.is_consistently_oriented());
+        assert_eq!(t.euler_characteristic, 2);
+        let area = 4.0 * std::f64::consts::PI * 4.0;
+        assert!((s.total_area() / area - 1.0).abs() < 0.01);
+        let d = disk(8, 1.0);
+        let t = d.topology();
+        assert_eq!(t.boundary_loops.len(), 1);
+        assert_eq!(t.euler_characteristic, 1);
+        assert!(t.is_consistently_oriented());
+        assert!((d.total_area() / std::f64::consts::PI - 1.0).abs() < 0.03);
+        let r = rectangle([4, 3], [2.0, 1.5]);
+        assert!((r.total_area() - 3.0).abs() < 1e-12);
+        assert_eq!(r.topology().euler_characteristic, 1);
+        let ball = ball(6, 1.0);
+        assert!(ball.signed_volumes().iter().all(|&v| v > 0.0));
+        let vol = 4.0 / 3.0 * std::f64::consts::PI;
+        assert!((ball.total_volume() / vol - 1.0).abs() < 0.1);
+        let bt = ball.topology();
+        assert_eq!(bt.boundary.components.len(), 1);
+        assert!(bt.inconsistent_faces.is_empty());
+    }
 }

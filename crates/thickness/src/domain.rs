@@ -29,7 +29,7 @@ pub struct GrayMatter<'a> {
     pub neighbours: Vec<[u32; 4]>,
     /// Tets around each vertex.
     pub vertex_tets: Adjacency,
-    /// Mean edge length.
+    /// Mean edge length over the tets' six edges.
     pub mean_edge: f64,
 }
 
@@ -122,8 +122,22 @@ impl<'a> GrayMatter<'a> {
                 i += 1;
             }
         }
-        let lengths = mesh.edge_lengths();
-        let mean_edge = lengths.iter().sum::<f64>() / lengths.len().max(1) as f64;
+        // The length scale: the mean over the tets' six edges (interior edges count once
+        // per tet; cheaper than finding the unique edges, and as good a scale).
+        let v = mesh.vertices();
+        let total: f64 = tets
+            .iter()
+            .map(|t| {
+                let mut s = 0.0;
+                for a in 0..4 {
+                    for b in a + 1..4 {
+                        s += vec3::dist(&v[t[a] as usize], &v[t[b] as usize]);
+                    }
+                }
+                s
+            })
+            .sum();
+        let mean_edge = total / (6 * tets.len()).max(1) as f64;
         Ok(GrayMatter {
             mesh,
             labels,

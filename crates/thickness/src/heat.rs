@@ -13,9 +13,13 @@ pub struct HeatField {
     pub tet_gradient: Vec<Point>,
     /// `#V`: the volume-weighted mean of the incident tets' gradients.
     pub vertex_gradient: Vec<Point>,
-    /// Seconds to factor `K_II`.
+    /// Gradients below this are round-off (1e-9 times the mean tet gradient).
+    pub tiny_gradient: f64,
+    /// Seconds to assemble `K`.
+    pub assemble_seconds: f64,
+    /// Seconds to restrict and factor `K_II`.
     pub factor_seconds: f64,
-    /// Seconds to assemble and solve the rest.
+    /// Seconds to solve and compute the gradients.
     pub solve_seconds: f64,
 }
 
@@ -39,6 +43,7 @@ impl HeatField {
 pub fn heat_field(gm: &GrayMatter<'_>) -> Result<HeatField, ThicknessError> {
     let t0 = std::time::Instant::now();
     let ops = assemble_tet(gm.mesh, &FemParams::default())?;
+    let assemble_seconds = t0.elapsed().as_secs_f64();
     let fixed: Vec<usize> = (0..gm.labels.len())
         .filter(|&v| gm.labels[v] != Label::Interior)
         .collect();
@@ -55,6 +60,7 @@ pub fn heat_field(gm: &GrayMatter<'_>) -> Result<HeatField, ThicknessError> {
     let t1 = std::time::Instant::now();
     let solver = DirichletSolver::new(&ops.stiffness, &fixed, Par::rayon(0))?;
     let factor_seconds = t1.elapsed().as_secs_f64();
+    let t2 = std::time::Instant::now();
     let h = solver.solve(&values)?;
     let v = gm.mesh.vertices();
     let n = v.len();
@@ -91,11 +97,42 @@ pub fn heat_field(gm: &GrayMatter<'_>) -> Result<HeatField, ThicknessError> {
             }
         }
     }
+    // A vertex whose tets all lie on one surface (a flat cap of boundary vertices) has no
+    // gradient of its own: it takes the mean of its neighbours' (up to 3 rings).
+    let norm = |g: &[f64; 3]| (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
+    let mean = tet_gradient.iter().map(norm).sum::<f64>() / tet_gradient.len().max(1) as f64;
+    // "No gradient" is round-off: far below the mean gradient.
+    let tiny = 1e-9 * mean;
+    for _ in 0..3 {
+        let zero: Vec<usize> = (0..n).filter(|&i| norm(&vg[i]) <= tiny).collect();
+        if zero.is_empty() {
+            break;
+        }
+        let fill: Vec<(usize, [f64; 3])> = zero
+            .iter()
+            .map(|&i| {
+                let mut m = [0.0; 3];
+                for &t in gm.vertex_tets.neighbours(i) {
+                    for &j in &gm.mesh.tets()[t as usize] {
+                        for k in 0..3 {
+                            m[k] += vg[j as usize][k];
+                        }
+                    }
+                }
+                (i, m)
+            })
+            .collect();
+        for (i, m) in fill {
+            vg[i] = m;
+        }
+    }
     Ok(HeatField {
         h,
         tet_gradient,
         vertex_gradient: vg,
+        tiny_gradient: tiny,
+        assemble_seconds,
         factor_seconds,
-        solve_seconds: t0.elapsed().as_secs_f64() - factor_seconds,
+        solve_seconds: t2.elapsed().as_secs_f64(),
     })
 }

@@ -241,6 +241,9 @@ fn direction(
             return None;
         }
     }
+    if l < heat.tiny_gradient {
+        return None;
+    }
     Some([sign * g[0] / l, sign * g[1] / l, sign * g[2] / l])
 }
 
@@ -256,11 +259,11 @@ fn streamline(gm: &GrayMatter<'_>, heat: &HeatField, s: usize) -> Option<Traject
     // point a little along it.
     let g = heat.vertex_gradient[s];
     let gl = vec3::norm(&g);
-    if !(gl > 0.0) {
+    if !(gl > heat.tiny_gradient) {
         return None;
     }
     let d0 = [sign * g[0] / gl, sign * g[1] / gl, sign * g[2] / gl];
-    let mut x = v[s];
+    let x = v[s];
     let probe = add(&x, &d0, 1e-3 * step);
     let mut t = usize::MAX;
     for &c in gm.vertex_tets.neighbours(s) {
@@ -274,18 +277,43 @@ fn streamline(gm: &GrayMatter<'_>, heat: &HeatField, s: usize) -> Option<Traject
         }
     }
     if t == usize::MAX {
-        return None;
+        // A thin cap of tets around the vertex that the gradient direction misses: start
+        // in the incident tet whose centroid lies most along it.
+        let tets = gm.mesh.tets();
+        let mut best = f64::NEG_INFINITY;
+        for &c in gm.vertex_tets.neighbours(s) {
+            let tet = tets[c as usize];
+            let mut m = [0.0; 3];
+            for &i in &tet {
+                for k in 0..3 {
+                    m[k] += 0.25 * v[i as usize][k];
+                }
+            }
+            let dir = vec3::sub(&m, &x);
+            let cos = vec3::dot(&dir, &d0) / vec3::norm(&dir).max(f64::MIN_POSITIVE);
+            if cos > best {
+                best = cos;
+                t = c as usize;
+            }
+        }
+        if t == usize::MAX {
+            return None;
+        }
     }
+    let mut x = x;
     let mut length = 0.0;
     // The outward normal of a boundary face (not the target) the path last ran into: the
     // flux is tangent to a natural boundary, so the path slides along it.
     let mut wall: Option<Point> = None;
+    let mut last = d0;
     for _ in 0..10_000 {
-        // RK4 stages, each located by walking from the current tet.
-        let k1 = direction(gm, heat, t, &x, sign)?;
+        // RK4 stages, each located by walking from the current tet. Where the field
+        // vanishes (a tet with all corners on one surface) the path keeps its direction.
+        let k1 = direction(gm, heat, t, &x, sign).unwrap_or(last);
+        last = k1;
         let stage = |y: Point| -> Option<Point> {
             match walk(gm, t, &x, &y) {
-                Walk::Inside(u) => direction(gm, heat, u, &y, sign),
+                Walk::Inside(u) => Some(direction(gm, heat, u, &y, sign).unwrap_or(k1)),
                 _ => None,
             }
         };

@@ -1,0 +1,334 @@
+//! `spdeshape thickness`, `spdeshape thfs` and `spdeshape bench thickness`.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{bail, Context, Result};
+use spdeshape_io::{Data, Format, ReadOptions, WriteOptions};
+use spdeshape_mesh::{Field, Fields, TetMesh};
+use spdeshape_spectrum::{smallest_eigenpairs, EigenParams};
+use spdeshape_thickness::closest::closest_point;
+use spdeshape_thickness::thfs::{thfs, vector_form, ThfsParams};
+use spdeshape_thickness::trace::{trace_all, Method, Outcome, Score, Trajectory};
+use spdeshape_thickness::{heat_field, GrayMatter, HeatField, Label};
+
+use crate::spectrum::progress_bar;
+
+fn tet_mesh(path: &Path) -> Result<TetMesh> {
+    match spdeshape_io::read(path, &ReadOptions::default())?.data {
+        Data::Tet(m) => Ok(m),
+        other => bail!(
+            "{}: thickness needs a gray-matter tet mesh (from `spdeshape gm-mesh`), found a {}",
+            path.display(),
+            other.kind_name()
+        ),
+    }
+}
+
+/// Per-input-vertex outputs: formats that hold per-vertex values only.
+fn per_input_format(path: &Path) -> bool {
+    matches!(
+        Format::from_path(path),
+        Some(Format::Npy | Format::Tsv | Format::FreeSurferCurv | Format::Gifti)
+    )
+}
+
+fn method_of(method: &str, score: &str) -> Result<Option<Method>> {
+    let score = match score {
+        "drop" => Score::Drop,
+        "gradient" => Score::Gradient,
+        other => bail!("unknown edge-walk score \"{other}\"; use drop or gradient"),
+    };
+    Ok(match method {
+        "streamline" => Some(Method::Streamline),
+        "edge-walk" => Some(Method::EdgeWalk(score)),
+        "closest-point" => None,
+        other => bail!(
+            "unknown thickness method \"{other}\"; use streamline, edge-walk or closest-point"
+        ),
+    })
+}
+
+fn sides(from: &str) -> Result<Vec<Label>> {
+    Ok(match from {
+        "both" => vec![Label::Pial, Label::White],
+        "pial" => vec![Label::Pial],
+        "white" => vec![Label::White],
+        other => bail!("unknown --from \"{other}\"; use both, pial or white"),
+    })
+}
+
+/// What `compute` found.
+struct Computed {
+    /// `(vertex, thickness)` for the chosen sides.
+    values: Vec<(u32, f64)>,
+    /// `(vertex, end point)` of each trajectory (not for closest-point).
+    ends: Vec<(u32, [f64; 3])>,
+    fallback: usize,
+    failed: usize,
+}
+
+/// Thickness per mesh vertex for the chosen sides, the trajectory end points, and the
+/// counts of fallbacks and failures.
+fn compute(
+    gm: &GrayMatter<'_>,
+    heat: &HeatField,
+    method: Option<Method>,
+    from: &[Label],
+    cap: f64,
+) -> Result<Computed> {
+    let mut values = Vec::new();
+    let mut ends = Vec::new();
+    let (mut fallback, mut failed) = (0, 0);
+    for &side in from {
+        match method {
+            Some(m) => {
+                for t in trace_all(gm, heat, side, m) {
+                    match t.outcome {
+                        Outcome::Fallback => fallback += 1,
+                        Outcome::Failed => failed += 1,
+                        Outcome::Ok => {}
+                    }
+                    values.push((t.start, t.length));
+                    ends.push((t.start, t.end));
+                }
+            }
+            None => values.extend(closest_point(gm, side, cap)?),
+        }
+    }
+    Ok(Computed {
+        values,
+        ends,
+        fallback,
+        failed,
+    })
+}
+
+/// Options of `spdeshape thickness`.
+pub struct ThicknessArgs {
+    pub mesh: PathBuf,
+    pub method: String,
+    pub score: String,
+    pub from: String,
+    pub cap: f64,
+    pub output: PathBuf,
+    pub fields: Option<PathBuf>,
+    pub quiet: bool,
+}
+
+pub fn thickness(a: ThicknessArgs) -> Result<()> {
+    let method = method_of(&a.method, &a.score)?;
+    let from = sides(&a.from)?;
+    if !(a.cap > 0.0) {
+        bail!("--cap must be positive, got {}", a.cap);
+    }
+    let mesh = tet_mesh(&a.mesh)?;
+    let gm = GrayMatter::new(&mesh).with_context(|| a.mesh.display().to_string())?;
+    let pb = progress_bar(a.quiet, 2, "heat field and trajectories");
+    let heat = heat_field(&gm).with_context(|| a.mesh.display().to_string())?;
+    pb.inc(1);
+    let Computed {
+        values,
+        ends,
+        fallback,
+        failed,
+    } = compute(&gm, &heat, method, &from, a.cap)?;
+    pb.finish_and_clear();
+    let mut mesh_out = None;
+    if a.fields.is_some() || !per_input_format(&a.output) {
+        let mut m = mesh.clone();
+        let mut t = vec![f64::NAN; m.n_vertices()];
+        for &(v, x) in &values {
+            t[v as usize] = x;
+        }
+        let pf = m.point_fields_mut();
+        pf.insert(Field::scalar("heat", heat.h.clone()))?;
+        pf.insert(Field::scalar(format!("thickness_{}", a.method), t))?;
+        if !ends.is_empty() {
+            let mut e = vec![f64::NAN; 3 * m.n_vertices()];
+            for &(v, p) in &ends {
+                e[3 * v as usize..3 * v as usize + 3].copy_from_slice(&p);
+            }
+            m.point_fields_mut()
+                .insert(Field::vector("trajectory_end", 3, e))?;
+        }
+        let cf = m.cell_fields_mut();
+        cf.insert(Field::vector(
+            "heat_gradient",
+            3,
+            heat.tet_gradient.iter().flatten().copied().collect(),
+        ))?;
+        cf.insert(Field::vector(
+            "heat_flux",
+            3,
+            heat.flux().iter().flatten().copied().collect(),
+        ))?;
+        mesh_out = Some(m);
+    }
+    // Write the per-input file and the mesh file; the mesh goes last so a failure in the
+    // first leaves neither.
+    if per_input_format(&a.output) {
+        if gm.input_vertices == 0 {
+            bail!(
+                "{}: the mesh does not say which input vertices its vertices come from (no source_vertex field); write a .vtu instead",
+                a.mesh.display()
+            );
+        }
+        let per = gm.per_input(&values);
+        let mut fs = Fields::new(per.len(), true);
+        fs.insert(Field::scalar("thickness", per))?;
+        spdeshape_io::write(&a.output, &Data::Fields(fs), &WriteOptions::default())?;
+    }
+    if let Some(m) = mesh_out {
+        let path = a.fields.as_ref().unwrap_or(&a.output);
+        spdeshape_io::write(path, &Data::Tet(m), &WriteOptions::default())?;
+    }
+    if !a.quiet {
+        let finite: Vec<f64> = values
+            .iter()
+            .map(|v| v.1)
+            .filter(|x| x.is_finite())
+            .collect();
+        let mean = finite.iter().sum::<f64>() / finite.len().max(1) as f64;
+        println!(
+            "{}: {} thickness at {} boundary vertices, mean {mean:.4}; {fallback} by the fallback method, {failed} failed",
+            a.output.display(),
+            a.method,
+            values.len()
+        );
+    }
+    Ok(())
+}
+
+/// Options of `spdeshape thfs`.
+pub struct ThfsArgs {
+    pub mesh: PathBuf,
+    pub k: usize,
+    pub steps: usize,
+    pub t0: f64,
+    pub dt_factor: f64,
+    pub method: String,
+    pub output: PathBuf,
+    pub vector: Option<PathBuf>,
+    pub quiet: bool,
+}
+
+pub fn thfs_cmd(a: ThfsArgs) -> Result<()> {
+    let Some(method) = method_of(&a.method, "drop")? else {
+        bail!("the tHFS needs trajectories: --method streamline or edge-walk");
+    };
+    let mesh = tet_mesh(&a.mesh)?;
+    let gm = GrayMatter::new(&mesh).with_context(|| a.mesh.display().to_string())?;
+    let heat = heat_field(&gm)?;
+    let pairs: Vec<Trajectory> = trace_all(&gm, &heat, Label::Pial, method);
+    let ops = spdeshape_fem::assemble_tet(&mesh, &Default::default())?;
+    let pb = progress_bar(a.quiet, a.k as u64, "eigenpairs");
+    let (spec, _) = smallest_eigenpairs(
+        &ops,
+        &EigenParams {
+            k: a.k,
+            ..Default::default()
+        },
+        &mut |done, _| pb.set_position(done as u64),
+    )?;
+    pb.finish_and_clear();
+    let params = ThfsParams {
+        steps: a.steps,
+        t0: a.t0,
+        dt_factor: a.dt_factor,
+        ..ThfsParams::default()
+    };
+    let (f, times) = thfs(&spec, &mesh, &pairs, &params)?;
+    let rows = f.nrows();
+    let mut data = Vec::with_capacity(rows * f.ncols());
+    for i in 0..rows {
+        for j in 0..f.ncols() {
+            data.push(f[(i, j)]);
+        }
+    }
+    let vector = match &a.vector {
+        Some(_) => Some(vector_form(&f, 2)?),
+        None => None,
+    };
+    let mut fs = Fields::new(rows, true);
+    fs.insert(Field::vector("thfs", f.ncols(), data))?;
+    spdeshape_io::write(&a.output, &Data::Fields(fs), &WriteOptions::default())?;
+    if let (Some(p), Some(v)) = (&a.vector, vector) {
+        let mut fs = Fields::new(v.len(), true);
+        fs.insert(Field::scalar("thfs_vector", v))?;
+        spdeshape_io::write(p, &Data::Fields(fs), &WriteOptions::default())?;
+    }
+    if !a.quiet {
+        println!(
+            "{}: tHFS of {rows} trajectory pairs at {} times ({:.4e} .. {:.4e}) from {} eigenpairs",
+            a.output.display(),
+            times.len(),
+            times[0],
+            times[times.len() - 1],
+            a.k
+        );
+    }
+    Ok(())
+}
+
+/// `spdeshape bench thickness`: heat solve and trajectories from every boundary vertex.
+pub fn bench(mesh_path: &Path) -> Result<()> {
+    if !mesh_path.exists() {
+        bail!(
+            "{} does not exist; make it first: spdeshape gm-mesh --pial bench-data/pycortex_S1/pia_lh.gii --white bench-data/pycortex_S1/wm_lh.gii -o {}",
+            mesh_path.display(),
+            mesh_path.display()
+        );
+    }
+    let t = Instant::now();
+    let mesh = tet_mesh(mesh_path)?;
+    println!(
+        "{}: {} vertices, {} tets (read in {:.2} s)",
+        mesh_path.display(),
+        mesh.n_vertices(),
+        mesh.n_tets(),
+        t.elapsed().as_secs_f64()
+    );
+    let t0 = Instant::now();
+    let gm = GrayMatter::new(&mesh)?;
+    let t_setup = t0.elapsed().as_secs_f64();
+    let t = Instant::now();
+    let heat = heat_field(&gm)?;
+    let t_heat = t.elapsed().as_secs_f64();
+    println!("  neighbours and labels  {t_setup:7.2} s");
+    println!(
+        "  heat field             {t_heat:7.2} s  (assemble K {:.2} s, restrict and factor K_II {:.2} s, solve and gradients {:.2} s)",
+        heat.assemble_seconds, heat.factor_seconds, heat.solve_seconds
+    );
+    let mut traj = 0.0;
+    for (side, name) in [(Label::Pial, "pial"), (Label::White, "white")] {
+        for (m, mname) in [
+            (Method::Streamline, "streamline"),
+            (Method::EdgeWalk(Score::Drop), "edge walk"),
+        ] {
+            let t = Instant::now();
+            let tr = trace_all(&gm, &heat, side, m);
+            let s = t.elapsed().as_secs_f64();
+            if m == Method::Streamline {
+                traj += s;
+            }
+            let fb = tr.iter().filter(|t| t.outcome == Outcome::Fallback).count();
+            let fail = tr.iter().filter(|t| t.outcome == Outcome::Failed).count();
+            let mean = tr
+                .iter()
+                .map(|t| t.length)
+                .filter(|x| x.is_finite())
+                .sum::<f64>()
+                / tr.len().max(1) as f64;
+            println!(
+                "  {mname:<10} from {name:<5} {s:7.2} s  ({} starts, mean {mean:.3}, {fb} fallbacks, {fail} failed)",
+                tr.len()
+            );
+        }
+    }
+    println!(
+        "  heat + streamlines from all boundary vertices: {:.2} s",
+        t_setup + t_heat + traj
+    );
+    Ok(())
+}
