@@ -142,7 +142,7 @@ enum Command {
     /// Gray-matter tetrahedral mesh from a pial and a white surface: find and repair
     /// intersections, close the medial wall, tetrahedralize (TetGen; needs the `tetgen`
     /// build feature). Writes the mesh with point fields source_surface, source_vertex,
-    /// boundary, moved and tet fields region, face_labels, and a JSON report.
+    /// boundary, moved, defects and tet fields region, face_labels, and a JSON report.
     GmMesh {
         /// Pial surface (FreeSurfer, GIFTI, any surface format).
         #[arg(long)]

@@ -96,7 +96,13 @@ mod with_tetgen {
         assert!(
             (report["volume"].as_f64().unwrap() - m.total_volume()).abs() < 1e-6 * m.total_volume()
         );
-        for f in ["source_surface", "source_vertex", "boundary", "moved"] {
+        for f in [
+            "source_surface",
+            "source_vertex",
+            "boundary",
+            "moved",
+            "defects",
+        ] {
             assert!(m.point_fields().get(f).is_some(), "{f}");
         }
         for f in ["region", "face_labels"] {

@@ -134,7 +134,7 @@ pub struct GmReport {
 /// Output point fields: `source_surface` (1 pial, 2 white, 0 added inside),
 /// `source_vertex` (index in the input surfaces, -1 for added points), `boundary` (0 inside,
 /// 1 pial, 2 white, 3 on a medial-band loop), `moved` (distance the repair moved the
-/// vertex). Tet fields: `region` (1, gray matter) and `face_labels` (4 per tet, face `i`
+/// vertex), `defects` (intersecting face pairs touching the vertex before any repair). Tet fields: `region` (1, gray matter) and `face_labels` (4 per tet, face `i`
 /// opposite corner `i` as in [`spdeshape_mesh::TET_FACES`]: 0 inside, 1 pial, 2 white,
 /// 3 medial band). Metadata `spdeshape:input_vertices` holds the input surfaces' vertex
 /// count. `progress` is told each stage's name as it starts.
@@ -264,13 +264,20 @@ pub fn generate(
     let mut srcv = vec![-1.0; nv];
     let mut boundary = vec![0.0; nv];
     let mut moved = vec![0.0; nv];
+    let mut defects = vec![0.0; nv];
     for (i, &(s, v)) in shell.source.iter().enumerate() {
         surf[i] = s as u8 as f64;
         srcv[i] = v as f64;
         boundary[i] = s as u8 as f64;
-        moved[i] = match s {
-            Side::Pial => outcome.pial_moved[v as usize],
-            Side::White => outcome.white_moved[v as usize],
+        (moved[i], defects[i]) = match s {
+            Side::Pial => (
+                outcome.pial_moved[v as usize],
+                outcome.initial.pial[v as usize] as f64,
+            ),
+            Side::White => (
+                outcome.white_moved[v as usize],
+                outcome.initial.white[v as usize] as f64,
+            ),
         };
     }
     for (f, &l) in shell.faces.iter().zip(&shell.labels) {
@@ -308,6 +315,7 @@ pub fn generate(
     pf.insert(Field::scalar("source_vertex", srcv).integer())?;
     pf.insert(Field::scalar("boundary", boundary).integer())?;
     pf.insert(Field::scalar("moved", moved))?;
+    pf.insert(Field::scalar("defects", defects).integer())?;
     let cf = mesh.cell_fields_mut();
     cf.insert(Field::scalar("region", vec![1.0; ntets]).integer())?;
     cf.insert(Field::vector("face_labels", 4, labels).integer())?;

@@ -96,6 +96,9 @@ fn check_mesh(mesh: &TetMesh, rep: &GmReport, pial: &TriMesh, white: &TriMesh) {
         assert!(boundary[i] == s as f64 || boundary[i] == 3.0);
     }
     assert_eq!(n_surface, rep.shell_vertices);
+    // Per-vertex defect marks: each intersecting pair marks the 6 corners of its faces.
+    let marks: f64 = field(mesh, "defects", false).iter().sum();
+    assert_eq!(marks as usize, 6 * rep.defects_initial.pairs);
     // Boundary faces: exactly the labelled ones; each labelled pial face has pial vertices.
     let labels = field(mesh, "face_labels", true);
     let topo = mesh.topology();
