@@ -1,0 +1,296 @@
+//! Greedy selection by maximal posterior variance = partial pivoted Cholesky (SPEC §6.3).
+
+use crate::{Kernel, LandmarkError};
+use std::time::Instant;
+
+/// When to stop, and the jitter.
+#[derive(Clone, Debug)]
+pub struct GreedyParams {
+    /// Landmarks to select at most.
+    pub count: usize,
+    /// Stop when the largest residual variance is at most `tol · max diag(K)` (the
+    /// numerical rank; default 1e-10).
+    pub tol: f64,
+    /// Stop when the largest residual variance falls to this absolute value (default 0:
+    /// off).
+    pub min_variance: f64,
+    /// Jitter added to the diagonal, relative to its mean (default 1e-10).
+    pub jitter: f64,
+    /// Keep the Cholesky columns in the result.
+    pub keep_columns: bool,
+}
+
+impl Default for GreedyParams {
+    fn default() -> Self {
+        GreedyParams {
+            count: 200,
+            tol: 1e-10,
+            min_variance: 0.0,
+            jitter: 1e-10,
+            keep_columns: false,
+        }
+    }
+}
+
+/// The result of [`greedy`].
+#[derive(Clone, Debug)]
+pub struct Selection {
+    /// The landmarks, in the order chosen.
+    pub landmarks: Vec<u32>,
+    /// The posterior variance of each landmark when it was chosen (the pivots; it never
+    /// increases).
+    pub variances: Vec<f64>,
+    /// The posterior variance of every point after the last step (`n`; the saliency map).
+    pub residual: Vec<f64>,
+    /// The columns of `L` (`n by m`, `L Lᵀ = K(:,S) K(S,S)⁻¹ K(S,:)`), sparse, when kept.
+    pub columns: Vec<Vec<(u32, f64)>>,
+    /// Seconds of each step.
+    pub step_seconds: Vec<f64>,
+    /// Why selection stopped: "count", "tolerance" or "exhausted".
+    pub stopped: &'static str,
+}
+
+/// An indexed binary max-heap on `(value, lowest index first)`.
+struct Heap {
+    key: Vec<f64>,
+    heap: Vec<u32>,
+    pos: Vec<u32>,
+}
+
+const NONE: u32 = u32::MAX;
+
+impl Heap {
+    fn new(key: Vec<f64>) -> Self {
+        let n = key.len();
+        let mut h = Heap {
+            key,
+            heap: (0..n as u32).collect(),
+            pos: (0..n as u32).collect(),
+        };
+        for i in (0..n / 2).rev() {
+            h.down(i);
+        }
+        h
+    }
+    fn better(&self, a: u32, b: u32) -> bool {
+        let (ka, kb) = (self.key[a as usize], self.key[b as usize]);
+        ka > kb || (ka == kb && a < b)
+    }
+    fn swap(&mut self, i: usize, j: usize) {
+        self.heap.swap(i, j);
+        self.pos[self.heap[i] as usize] = i as u32;
+        self.pos[self.heap[j] as usize] = j as u32;
+    }
+    fn up(&mut self, mut i: usize) {
+        while i > 0 {
+            let p = (i - 1) / 2;
+            if self.better(self.heap[i], self.heap[p]) {
+                self.swap(i, p);
+                i = p;
+            } else {
+                break;
+            }
+        }
+    }
+    fn down(&mut self, mut i: usize) {
+        loop {
+            let (l, r) = (2 * i + 1, 2 * i + 2);
+            let mut b = i;
+            if l < self.heap.len() && self.better(self.heap[l], self.heap[b]) {
+                b = l;
+            }
+            if r < self.heap.len() && self.better(self.heap[r], self.heap[b]) {
+                b = r;
+            }
+            if b == i {
+                break;
+            }
+            self.swap(i, b);
+            i = b;
+        }
+    }
+    fn top(&self) -> Option<u32> {
+        self.heap.first().copied()
+    }
+    fn pop(&mut self) -> Option<u32> {
+        let t = self.top()?;
+        let last = self.heap.len() - 1;
+        self.swap(0, last);
+        self.heap.pop();
+        self.pos[t as usize] = NONE;
+        if !self.heap.is_empty() {
+            self.down(0);
+        }
+        Some(t)
+    }
+    fn set(&mut self, i: u32, v: f64) {
+        let p = self.pos[i as usize];
+        let old = self.key[i as usize];
+        self.key[i as usize] = v;
+        if p == NONE {
+            return;
+        }
+        if v > old {
+            self.up(p as usize);
+        } else {
+            self.down(p as usize);
+        }
+    }
+}
+
+/// Selects landmarks one at a time, each the point of largest posterior variance given
+/// those before (ties: the lowest index). Step `m`: `p = argmax d`,
+/// `ℓ = (K(:,p) − L(:,1:m−1) L(p,1:m−1)ᵀ)/√d_p`, `d ← d − ℓ²`. Only the entries of `ℓ`
+/// that can be non-zero are formed: `K(:,p)`'s support and the columns of earlier pivots
+/// with `L(p,j) ≠ 0`; `d` sits in an indexed max-heap updated only there.
+///
+/// # Errors
+/// [`LandmarkError::Parameter`] for an empty kernel or a negative tolerance.
+pub fn greedy(kernel: &dyn Kernel, params: &GreedyParams) -> Result<Selection, LandmarkError> {
+    let n = kernel.n();
+    if n == 0 || !(params.tol >= 0.0) || !(params.jitter >= 0.0) {
+        return Err(LandmarkError::Parameter(format!(
+            "greedy selection needs points and tolerances >= 0 (n = {n}, tol = {}, jitter = {})",
+            params.tol, params.jitter
+        )));
+    }
+    let mut d = kernel.diag();
+    let mean = d.iter().sum::<f64>() / n as f64;
+    let jitter = params.jitter * mean.abs();
+    for x in &mut d {
+        *x += jitter;
+    }
+    let dmax = d.iter().copied().fold(0.0, f64::max);
+    let mut heap = Heap::new(d);
+    // L: sparse columns, and per row the (column, value) pairs.
+    let mut cols: Vec<Vec<(u32, f64)>> = Vec::new();
+    let mut rows: Vec<Vec<(u32, f64)>> = vec![Vec::new(); n];
+    let mut work = vec![0.0; n];
+    let mut acc = vec![0.0; n];
+    let mut touched: Vec<u32> = Vec::new();
+    let mut kcol = Vec::new();
+    let mut sel = Selection {
+        landmarks: Vec::new(),
+        variances: Vec::new(),
+        residual: Vec::new(),
+        columns: Vec::new(),
+        step_seconds: Vec::new(),
+        stopped: "count",
+    };
+    let count = params.count.min(n);
+    while sel.landmarks.len() < count {
+        let t = Instant::now();
+        let Some(p) = heap.top() else {
+            sel.stopped = "exhausted";
+            break;
+        };
+        let dp = heap.key[p as usize];
+        if !(dp > params.tol * dmax) || dp <= params.min_variance {
+            sel.stopped = "tolerance";
+            break;
+        }
+        heap.pop();
+        kernel.column(p as usize, &mut kcol, &mut work);
+        for &(i, v) in &kcol {
+            if acc[i as usize] == 0.0 {
+                touched.push(i);
+            }
+            acc[i as usize] += v;
+        }
+        for &(j, lpj) in &rows[p as usize] {
+            for &(i, lij) in &cols[j as usize] {
+                if acc[i as usize] == 0.0 {
+                    touched.push(i);
+                }
+                acc[i as usize] -= lij * lpj;
+            }
+        }
+        touched.sort_unstable();
+        touched.dedup();
+        let s = dp.sqrt();
+        let m = cols.len() as u32;
+        let mut col = Vec::with_capacity(touched.len());
+        for &i in &touched {
+            let v = if i == p { s } else { acc[i as usize] / s };
+            acc[i as usize] = 0.0;
+            if v == 0.0 {
+                continue;
+            }
+            col.push((i, v));
+            rows[i as usize].push((m, v));
+            if i != p {
+                let nd = heap.key[i as usize] - v * v;
+                heap.set(i, nd);
+            }
+        }
+        touched.clear();
+        heap.key[p as usize] = 0.0;
+        cols.push(col);
+        sel.landmarks.push(p);
+        sel.variances.push(dp);
+        sel.step_seconds.push(t.elapsed().as_secs_f64());
+    }
+    if sel.landmarks.len() == n {
+        sel.stopped = "exhausted";
+    }
+    sel.residual = heap.key.clone();
+    for &p in &sel.landmarks {
+        sel.residual[p as usize] = 0.0;
+    }
+    if params.keep_columns {
+        sel.columns = cols;
+    }
+    Ok(sel)
+}
+
+/// The reference: the same greedy on the dense kernel with the posterior variance
+/// `K(x,x) − K(x,S) K(S,S)⁻¹ K(S,x)` recomputed from scratch each step (`O(n m³)`), for
+/// tests on small meshes.
+pub fn dense_greedy(k: &[Vec<f64>], count: usize, jitter: f64, tol: f64) -> (Vec<u32>, Vec<f64>) {
+    let n = k.len();
+    let mean = (0..n).map(|i| k[i][i]).sum::<f64>() / n as f64;
+    let j = jitter * mean.abs();
+    let kk = |a: usize, b: usize| k[a][b] + if a == b { j } else { 0.0 };
+    let dmax = (0..n).map(|i| kk(i, i)).fold(0.0, f64::max);
+    let mut s: Vec<usize> = Vec::new();
+    let mut vars = Vec::new();
+    for _ in 0..count.min(n) {
+        // Cholesky of K(S,S).
+        let m = s.len();
+        let mut l = vec![vec![0.0; m]; m];
+        for a in 0..m {
+            for b in 0..=a {
+                let mut v = kk(s[a], s[b]);
+                for c in 0..b {
+                    v -= l[a][c] * l[b][c];
+                }
+                l[a][b] = if a == b { v.sqrt() } else { v / l[b][b] };
+            }
+        }
+        let mut best = (f64::NEG_INFINITY, usize::MAX);
+        for x in 0..n {
+            if s.contains(&x) {
+                continue;
+            }
+            // z = L⁻¹ K(S,x); variance = K(x,x) − zᵀz.
+            let mut z = vec![0.0; m];
+            for a in 0..m {
+                let mut v = kk(s[a], x);
+                for c in 0..a {
+                    v -= l[a][c] * z[c];
+                }
+                z[a] = v / l[a][a];
+            }
+            let var = kk(x, x) - z.iter().map(|v| v * v).sum::<f64>();
+            if var > best.0 {
+                best = (var, x);
+            }
+        }
+        if !(best.0 > tol * dmax) {
+            break;
+        }
+        s.push(best.1);
+        vars.push(best.0);
+    }
+    (s.into_iter().map(|x| x as u32).collect(), vars)
+}

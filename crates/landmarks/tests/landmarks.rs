@@ -1,0 +1,241 @@
+//! The sparse greedy engine against the dense reference for every kernel, PSD of the
+//! feature maps (and the indefinite PPD base), determinism, rigid-motion invariance and
+//! point clouds.
+
+use faer::Mat;
+use spdeshape_landmarks::kernels::{
+    curvature_weight, gao, mgp, normalize, twt, Base, Neighbours, Weight,
+};
+use spdeshape_landmarks::{dense_greedy, greedy, FeatureMap, GreedyParams, Kernel};
+use spdeshape_mesh::{shapes::icosphere, Point, TriMesh};
+
+/// An icosphere with a deterministic bump field, so no two vertices tie.
+fn surface() -> TriMesh {
+    let s = icosphere(2, 1.0);
+    let v: Vec<Point> = s
+        .vertices()
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let r = 1.0 + 0.15 * ((i * 7919 % 97) as f64 / 97.0) + 0.3 * p[2] * p[0];
+            [r * p[0], 0.8 * r * p[1], r * p[2]]
+        })
+        .collect();
+    TriMesh::new(v, s.faces().to_vec()).unwrap()
+}
+
+fn vertex_areas(m: &TriMesh) -> Vec<f64> {
+    let mut a = vec![0.0; m.n_vertices()];
+    for (f, ar) in m.faces().iter().zip(m.face_areas()) {
+        for &v in f {
+            a[v as usize] += ar / 3.0;
+        }
+    }
+    a
+}
+
+fn kernels(m: &TriMesh) -> Vec<(&'static str, FeatureMap)> {
+    let mut pts = m.vertices().to_vec();
+    normalize(&mut pts, m.total_area(), 2);
+    let nb = Neighbours::knn(&pts, 12).unwrap();
+    let rbar = nb.mean_distance();
+    let mut out = vec![];
+    for (name, base) in [
+        ("ppd", Base::PpdCode),
+        ("ppd-thesis", Base::PpdThesis { frequencies: 5 }),
+        ("ppd-physical", Base::PpdPhysical { r_min: 0.5 * rbar }),
+        ("rbf", Base::Rbf { ell: rbar }),
+        ("matern", Base::Matern52 { ell: rbar }),
+        ("periodic", Base::Periodic),
+        ("sm", Base::SpectralMixture { r_bar: rbar }),
+    ] {
+        out.push((name, twt(&nb, &base, Weight::AbsRowSum).unwrap()));
+    }
+    let scaled = TriMesh::new(pts.clone(), m.faces().to_vec()).unwrap();
+    let area = vertex_areas(&scaled);
+    let edges = scaled.edge_lengths();
+    let eps = edges.iter().sum::<f64>() / edges.len() as f64 / 5.0;
+    out.push(("hk", gao(&nb, &pts, eps, area.clone()).unwrap()));
+    let c = spdeshape_descriptors::curvatures(&scaled);
+    let w = curvature_weight(&area, &c.gaussian, &c.mean);
+    let omega: Vec<f64> = area.iter().zip(&w).map(|(a, w)| a * w).collect();
+    out.push(("wgp", gao(&nb, &pts, eps, omega).unwrap()));
+    // M-GP on a synthetic descriptor: rows of a Canberra-like map and a positive entropy.
+    let s_rows: Vec<Vec<(u32, f64)>> = nb
+        .union
+        .iter()
+        .enumerate()
+        .map(|(i, l)| {
+            l.iter()
+                .map(|&(j, _)| {
+                    let (a, b) = (pts[i][2] + 2.0, pts[j as usize][2] + 2.0);
+                    (j, (a - b).abs() / (a + b))
+                })
+                .collect()
+        })
+        .collect();
+    let hfe: Vec<f64> = pts.iter().map(|p| 1.0 + p[0] * p[0]).collect();
+    out.push(("mgp", mgp(&s_rows, &hfe).unwrap()));
+    out
+}
+
+#[test]
+fn sparse_engine_matches_the_dense_greedy_for_every_kernel() {
+    let m = surface();
+    for (name, k) in kernels(&m) {
+        let sel = greedy(
+            &k,
+            &GreedyParams {
+                count: 60,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let dense = k.dense();
+        let (order, vars) = dense_greedy(&dense, 60, 1e-10, 1e-10);
+        assert_eq!(sel.landmarks, order, "{name}");
+        let vmax = vars[0];
+        for (a, b) in sel.variances.iter().zip(&vars) {
+            assert!((a - b).abs() <= 1e-10 * vmax, "{name}: {a} vs {b}");
+        }
+        // Variances never increase; the residual at the landmarks is 0.
+        assert!(
+            sel.variances
+                .windows(2)
+                .all(|w| w[1] <= w[0] * (1.0 + 1e-12)),
+            "{name}"
+        );
+        assert!(sel
+            .landmarks
+            .iter()
+            .all(|&p| sel.residual[p as usize] == 0.0));
+    }
+}
+
+fn min_max_eig(k: &[Vec<f64>]) -> (f64, f64) {
+    let n = k.len();
+    let a = Mat::<f64>::from_fn(n, n, |i, j| 0.5 * (k[i][j] + k[j][i]));
+    let e = a.self_adjoint_eigenvalues(faer::Side::Lower).unwrap();
+    (e[0], e[n - 1])
+}
+
+#[test]
+fn every_feature_map_is_psd_but_the_ppd_base_is_not() {
+    let m = surface();
+    for (name, k) in kernels(&m) {
+        let (lo, hi) = min_max_eig(&k.dense());
+        assert!(lo >= -1e-10 * hi, "{name}: {lo} vs {hi}");
+    }
+    // The PPD base T itself (zero diagonal, union KNN support) is indefinite.
+    let mut pts = m.vertices().to_vec();
+    normalize(&mut pts, m.total_area(), 2);
+    let nb = Neighbours::knn(&pts, 12).unwrap();
+    let n = pts.len();
+    let mut t = vec![vec![0.0; n]; n];
+    for (i, l) in nb.union.iter().enumerate() {
+        for &(j, r) in l {
+            t[i][j as usize] = Base::PpdCode.eval(r);
+        }
+    }
+    let (lo, hi) = min_max_eig(&t);
+    eprintln!("PPD base T: eigenvalues in [{lo:.4}, {hi:.4}]");
+    assert!(lo < -1e-3 * hi, "T should be indefinite: {lo} {hi}");
+    // With the code's signed-mean weight K = TWT need not be PSD; with |T| row sums it is.
+    let k = twt(&nb, &Base::PpdCode, Weight::SignedMean).unwrap();
+    assert_eq!(k.n(), n);
+}
+
+#[test]
+fn selection_is_deterministic_and_invariant_to_rigid_motion() {
+    let m = surface();
+    let run = |pts: Vec<Point>| {
+        let mut p = pts;
+        normalize(&mut p, m.total_area(), 2);
+        let nb = Neighbours::knn(&p, 12).unwrap();
+        let k = twt(&nb, &Base::PpdCode, Weight::AbsRowSum).unwrap();
+        greedy(
+            &k,
+            &GreedyParams {
+                count: 50,
+                ..Default::default()
+            },
+        )
+        .unwrap()
+    };
+    let a = run(m.vertices().to_vec());
+    let b = run(m.vertices().to_vec());
+    assert_eq!(a.landmarks, b.landmarks);
+    assert_eq!(a.variances, b.variances);
+    let (c, s) = (0.6f64.cos(), 0.6f64.sin());
+    let moved: Vec<Point> = m
+        .vertices()
+        .iter()
+        .map(|p| {
+            [
+                c * p[0] - s * p[1] + 3.0,
+                s * p[0] + c * p[1] - 1.0,
+                p[2] + 7.5,
+            ]
+        })
+        .collect();
+    let r = run(moved);
+    assert_eq!(a.landmarks, r.landmarks);
+    for (x, y) in a.variances.iter().zip(&r.variances) {
+        assert!((x - y).abs() < 1e-9 * a.variances[0]);
+    }
+}
+
+#[test]
+fn stops_at_the_numerical_rank_and_at_a_variance_threshold() {
+    // A rank-2 feature map: two patches over 10 points.
+    let rows = vec![
+        (0..5).map(|j| (j as u32, 1.0)).collect(),
+        (5..10).map(|j| (j as u32, 1.0 + j as f64)).collect(),
+    ];
+    let k = FeatureMap::new(10, rows, vec![1.0, 2.0]).unwrap();
+    let sel = greedy(
+        &k,
+        &GreedyParams {
+            count: 10,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(sel.landmarks.len(), 2);
+    assert_eq!(sel.stopped, "tolerance");
+    let sel = greedy(
+        &k,
+        &GreedyParams {
+            count: 10,
+            min_variance: 1e6,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!(sel.landmarks.is_empty());
+}
+
+#[test]
+fn point_clouds_need_no_connectivity() {
+    let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../tests/data/cgal/kitten.xyz");
+    let pts = match spdeshape_io::read(&path, &Default::default()).unwrap().data {
+        spdeshape_io::Data::Points(p) => p.points().to_vec(),
+        other => panic!("{}", other.kind_name()),
+    };
+    let nb = Neighbours::knn(&pts, 20).unwrap();
+    let k = twt(&nb, &Base::PpdCode, Weight::AbsRowSum).unwrap();
+    let sel = greedy(
+        &k,
+        &GreedyParams {
+            count: 100,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(sel.landmarks.len(), 100);
+    let mut u = sel.landmarks.clone();
+    u.sort_unstable();
+    u.dedup();
+    assert_eq!(u.len(), 100);
+}
