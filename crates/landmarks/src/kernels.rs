@@ -49,7 +49,7 @@ impl Neighbours {
                     .execute()
                     .into_iter()
                     .filter(|r| r.item as usize != i)
-                    .map(|r| (r.item as u32, vec3::dist(p, &points[r.item as usize])))
+                    .map(|r| (r.item, vec3::dist(p, &points[r.item as usize])))
                     .collect();
                 v.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
                 v.truncate(k);
