@@ -3,6 +3,7 @@
 # the package registries only (PyPI and Debian), following shared/data/README.md.
 #   bench-data/pycortex_S1/{pia_lh,wm_lh}.gii   pycortex 1.4.0 demo subject S1 (BSD-2)
 #   bench-data/fsaverage5/*.gii.gz              nilearn 0.14.1 (FreeSurfer's fsaverage5)
+#   bench-data/cgal/*.off                       Debian libcgal-demo 5.5.1 demo meshes (CC0-1.0)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=bench-data
@@ -20,5 +21,11 @@ if [ ! -f "$out/fsaverage5/pial_left.gii.gz" ]; then
   mkdir -p "$out/fsaverage5"
   python3 -m zipfile -e "$tmp"/nilearn-0.14.1-*.whl "$tmp/nilearn"
   cp "$tmp"/nilearn/nilearn/datasets/data/fsaverage5/* "$out/fsaverage5/"
+fi
+if [ ! -f "$out/cgal/fandisk_large.off" ]; then
+  (cd "$tmp" && apt-get download libcgal-demo >/dev/null 2>&1 && dpkg-deb -x libcgal-demo_*.deb deb \
+    && tar xzf deb/usr/share/doc/libcgal-dev/data.tar.gz data/meshes)
+  mkdir -p "$out/cgal"
+  cp "$tmp"/data/meshes/*.off "$out/cgal/"
 fi
 ls -l "$out"/*

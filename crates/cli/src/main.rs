@@ -12,6 +12,7 @@ use spdeshape_mesh::{BuildOptions, Policy};
 mod describe;
 mod gm;
 mod info;
+mod lmk;
 mod spectrum;
 mod thick;
 
@@ -245,6 +246,40 @@ enum Command {
         #[arg(long)]
         vector: Option<PathBuf>,
     },
+    /// Gaussian-process landmarks by maximal posterior variance (pivoted Cholesky) with a
+    /// feature-map kernel K = Psi^T diag(w) Psi: ppd (periodic potential diffusion, SPEC 7),
+    /// mgp (SIWKS distance map and heat-flow entropy; gray-matter tet meshes), hk and wgp
+    /// (Gao et al.; wgp weighs by curvature, surfaces only), and the baselines sm, periodic,
+    /// rbf, matern (feature-map mode). Writes OUT.tsv (order, vertex, variance); --fields
+    /// writes the mesh with saliency (posterior variance), prior_variance, landmark_order.
+    Landmarks {
+        /// Triangle mesh, tet mesh or point cloud.
+        mesh: PathBuf,
+        /// ppd, mgp, hk, wgp, sm, periodic, rbf or matern.
+        #[arg(long, default_value = "ppd")]
+        method: String,
+        /// Landmarks to select.
+        #[arg(short, default_value_t = 200)]
+        n: usize,
+        /// Euclidean neighbours B (default 50; hk 100, wgp 500).
+        #[arg(long)]
+        neighbours: Option<usize>,
+        /// PPD variant: code (the authors' MICCAI 2020 code), thesis (Eq. 5.30 literal), physical.
+        #[arg(long, default_value = "code")]
+        ppd_variant: String,
+        /// W of K = TWT: abs (row sums of |T|, PSD) or signed-mean (the code's).
+        #[arg(long, default_value = "abs")]
+        weight: String,
+        /// Centre and scale to unit area/volume (default: yes for surfaces, no otherwise).
+        #[arg(long)]
+        normalize: Option<bool>,
+        /// Output table (.tsv).
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Mesh with the saliency fields.
+        #[arg(long)]
+        fields: Option<PathBuf>,
+    },
     /// Benchmarks (not tests): print timings and figures.
     Bench {
         #[command(subcommand)]
@@ -302,6 +337,25 @@ enum BenchCommand {
         /// Convergence tolerance of the Lanczos iteration (default 1e-10).
         #[arg(long)]
         tol: Option<f64>,
+    },
+    /// PPD landmarks on a gray-matter tet mesh and on a 15k-vertex surface, with the time
+    /// per step at 1, 100, 1000 and 5000 landmarks.
+    Landmarks {
+        /// The tet mesh (see bench thickness).
+        #[arg(long, default_value = "bench-data/pycortex_S1/lh.gm.vtu")]
+        mesh: PathBuf,
+        /// The surface (CGAL's fandisk_large, 15,843 vertices, from scripts/fetch-data.sh).
+        #[arg(long, default_value = "bench-data/cgal/fandisk_large.off")]
+        surface: PathBuf,
+        /// Landmarks on the tet mesh.
+        #[arg(long, default_value_t = 5000)]
+        n: usize,
+        /// Landmarks on the surface.
+        #[arg(long, default_value_t = 200)]
+        surface_n: usize,
+        /// Neighbours B on the tet mesh (the authors' autism tets: 200).
+        #[arg(long, default_value_t = 200)]
+        neighbours: usize,
     },
     /// Heat field and trajectories from every boundary vertex of a gray-matter mesh.
     Thickness {
@@ -615,6 +669,42 @@ fn run(cli: Cli) -> Result<()> {
             what: BenchCommand::Thickness { mesh },
         } => {
             thick::bench(&mesh)?;
+        }
+        Command::Landmarks {
+            mesh,
+            method,
+            n,
+            neighbours,
+            ppd_variant,
+            weight,
+            normalize,
+            output,
+            fields,
+        } => {
+            lmk::landmarks(lmk::LandmarkArgs {
+                mesh,
+                method,
+                count: n,
+                neighbours,
+                ppd_variant,
+                weight,
+                normalize,
+                output,
+                fields,
+                quiet: cli.quiet,
+            })?;
+        }
+        Command::Bench {
+            what:
+                BenchCommand::Landmarks {
+                    mesh,
+                    surface,
+                    n,
+                    surface_n,
+                    neighbours,
+                },
+        } => {
+            lmk::bench(&mesh, &surface, n, surface_n, neighbours)?;
         }
         Command::Formats => {
             println!("{}", FORMATS_TABLE);

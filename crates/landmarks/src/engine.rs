@@ -18,6 +18,10 @@ pub struct GreedyParams {
     pub jitter: f64,
     /// Keep the Cholesky columns in the result.
     pub keep_columns: bool,
+    /// Entries of a new column `ℓ` with `|ℓ_i| <= drop · √d_p` are dropped (default 1e-9:
+    /// each changes a variance by at most `1e-18 · d_p`). Without it, fill spreads through
+    /// overlapping supports and a step's cost grows with the landmark count.
+    pub drop: f64,
 }
 
 impl Default for GreedyParams {
@@ -28,6 +32,7 @@ impl Default for GreedyParams {
             min_variance: 0.0,
             jitter: 1e-10,
             keep_columns: false,
+            drop: 1e-9,
         }
     }
 }
@@ -213,7 +218,7 @@ pub fn greedy(kernel: &dyn Kernel, params: &GreedyParams) -> Result<Selection, L
         for &i in &touched {
             let v = if i == p { s } else { acc[i as usize] / s };
             acc[i as usize] = 0.0;
-            if v == 0.0 {
+            if v == 0.0 || (i != p && v.abs() <= params.drop * s) {
                 continue;
             }
             col.push((i, v));
