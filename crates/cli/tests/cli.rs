@@ -458,3 +458,75 @@ fn spectrum_output_stem_keeps_dots() {
     ]));
     assert!(dir.path().join("x.tsv").exists() && dir.path().join("x.npy").exists());
 }
+
+#[test]
+fn landmarks_every_method_on_a_surface() {
+    let d = tempfile::tempdir().unwrap();
+    let cow = data("cgal/cow.off");
+    for method in ["ppd", "hk", "wgp", "sm", "periodic", "rbf", "matern"] {
+        let out = d.path().join(format!("{method}.tsv"));
+        let fields = d.path().join(format!("{method}.vtu"));
+        ok(&run(&[
+            &"landmarks",
+            &cow,
+            &"--method",
+            &method,
+            &"-n",
+            &"50",
+            &"-o",
+            &out,
+            &"--fields",
+            &fields,
+            &"-q",
+        ]));
+        let t = match spdeshape_io::read(&out, &Default::default()).unwrap().data {
+            spdeshape_io::Data::Fields(f) => f,
+            other => panic!("{}", other.kind_name()),
+        };
+        let v = t.get("vertex").unwrap().values.as_slice().to_vec();
+        assert_eq!(v.len(), 50, "{method}");
+        let mut u = v.clone();
+        u.sort_by(f64::total_cmp);
+        u.dedup();
+        assert_eq!(u.len(), 50, "{method}: distinct landmarks");
+        let var = t.get("variance").unwrap().values.as_slice();
+        assert!(
+            var.windows(2).all(|w| w[1] <= w[0] * (1.0 + 1e-12)),
+            "{method}"
+        );
+        let m = match spdeshape_io::read(&fields, &Default::default())
+            .unwrap()
+            .data
+        {
+            spdeshape_io::Data::Tri(m) => m,
+            _ => panic!(),
+        };
+        let sal = m.point_fields().get("saliency").unwrap().values.as_slice();
+        for &x in &v {
+            assert_eq!(
+                sal[x as usize], 0.0,
+                "{method}: a landmark has no variance left"
+            );
+        }
+    }
+    let bad = d.path().join("bad.tsv");
+    let e = err(&run(&[
+        &"landmarks",
+        &cow,
+        &"--method",
+        &"nope",
+        &"-o",
+        &bad,
+    ]));
+    assert!(e.contains("unknown landmark method"), "{e}");
+    let e = err(&run(&[
+        &"landmarks",
+        &cow,
+        &"--method",
+        &"mgp",
+        &"-o",
+        &bad,
+    ]));
+    assert!(e.contains("tet mesh"), "{e}");
+    assert!(!bad.exists());
+}

@@ -353,6 +353,36 @@ mod thickness {
         assert!(col.values.as_slice().iter().all(|x| x.is_finite()));
         let v = gii(&vec);
         assert_eq!(v.len(), 50);
+        // M-GP landmarks on the same gray-matter mesh (SIWKS distance map and heat-flow
+        // entropy), with PPD for comparison.
+        for method in ["mgp", "ppd"] {
+            let lm = d.path().join(format!("{method}.tsv"));
+            let o = run(&[
+                &"landmarks",
+                &gm,
+                &"--method",
+                &method,
+                &"-n",
+                &"100",
+                &"-o",
+                &lm,
+                &"-q",
+            ]);
+            assert!(
+                o.status.success(),
+                "{method}: {}",
+                String::from_utf8_lossy(&o.stderr)
+            );
+            let t = match spdeshape_io::read(&lm, &Default::default()).unwrap().data {
+                spdeshape_io::Data::Fields(f) => f,
+                _ => panic!(),
+            };
+            let mut v = t.get("vertex").unwrap().values.as_slice().to_vec();
+            assert_eq!(v.len(), 100, "{method}");
+            v.sort_by(f64::total_cmp);
+            v.dedup();
+            assert_eq!(v.len(), 100, "{method}");
+        }
         // Bad input: a surface is not a gray-matter mesh.
         let e = err(&run(&[
             &"thfs",
