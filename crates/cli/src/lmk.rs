@@ -186,6 +186,36 @@ fn write_selection(path: &Path, sel: &Selection) -> Result<()> {
 
 pub fn landmarks(a: LandmarkArgs) -> Result<()> {
     let loaded = spdeshape_io::read(&a.mesh, &ReadOptions::default())?;
+    if a.method == "saliency" {
+        let Data::Tri(m) = &loaded.data else {
+            bail!("{}: mesh saliency needs a triangle mesh", a.mesh.display());
+        };
+        let s = spdeshape_landmarks::saliency::mesh_saliency(m, &Default::default())?;
+        let lm = spdeshape_landmarks::saliency::saliency_landmarks(&s, a.count);
+        let sel = Selection {
+            variances: lm.iter().map(|&v| s[v as usize]).collect(),
+            landmarks: lm,
+            residual: s.clone(),
+            columns: Vec::new(),
+            step_seconds: Vec::new(),
+            stopped: "count",
+        };
+        if let Some(f) = &a.fields {
+            let mut m2 = m.clone();
+            m2.point_fields_mut()
+                .insert(Field::scalar("mesh_saliency", s))?;
+            spdeshape_io::write(f, &Data::Tri(m2), &WriteOptions::default())?;
+        }
+        write_selection(&a.output, &sel)?;
+        if !a.quiet {
+            println!(
+                "{}: {} mesh-saliency landmarks",
+                a.output.display(),
+                sel.landmarks.len()
+            );
+        }
+        return Ok(());
+    }
     let k = build_kernel(
         &loaded.data,
         &a.method,
@@ -282,6 +312,183 @@ pub fn bench(
                 println!("  step {i:>5}: {:8.1} µs", 1e6 * at(i - 1));
             }
         }
+    }
+    Ok(())
+}
+
+/// Selects `count` landmarks by `method` (a GP kernel, or `saliency`).
+fn select(data: &Data, method: &str, count: usize, neighbours: Option<usize>) -> Result<Vec<u32>> {
+    if method == "saliency" {
+        let Data::Tri(m) = data else {
+            bail!("mesh saliency needs a triangle mesh");
+        };
+        let s = spdeshape_landmarks::saliency::mesh_saliency(m, &Default::default())?;
+        return Ok(spdeshape_landmarks::saliency::saliency_landmarks(&s, count));
+    }
+    let k = build_kernel(data, method, neighbours, "code", "abs", None)?;
+    Ok(greedy(
+        &k,
+        &GreedyParams {
+            count,
+            ..Default::default()
+        },
+    )?
+    .landmarks)
+}
+
+/// Options of `spdeshape ac`.
+pub struct AcArgs {
+    pub mesh: PathBuf,
+    pub methods: String,
+    pub count: usize,
+    pub neighbours: Option<usize>,
+    pub output: PathBuf,
+    pub table: Option<PathBuf>,
+    pub quiet: bool,
+}
+
+/// `spdeshape ac`: the accumulated-curvature curve of each method's selection, with the
+/// greedy-by-curvature reference, as TSV and PNG.
+pub fn ac(a: AcArgs) -> Result<()> {
+    let loaded = spdeshape_io::read(&a.mesh, &ReadOptions::default())?;
+    let Data::Tri(mesh) = &loaded.data else {
+        bail!(
+            "{}: the AC curve needs a triangle mesh (it sums surface curvatures)",
+            a.mesh.display()
+        );
+    };
+    let score = spdeshape_landmarks::saliency::ac_score(mesh);
+    let count = a.count.min(mesh.n_vertices());
+    let mut curves: Vec<(String, Vec<f64>)> = vec![(
+        "max (by curvature)".into(),
+        spdeshape_landmarks::saliency::ac_curve(
+            &score,
+            &spdeshape_landmarks::saliency::ac_reference(&score, count),
+        ),
+    )];
+    for method in a
+        .methods
+        .split(',')
+        .map(str::trim)
+        .filter(|m| !m.is_empty())
+    {
+        let lm = select(&loaded.data, method, count, a.neighbours)
+            .with_context(|| format!("{} with {method}", a.mesh.display()))?;
+        curves.push((
+            method.to_string(),
+            spdeshape_landmarks::saliency::ac_curve(&score, &lm),
+        ));
+    }
+    // Table: k, then one column per curve.
+    let rows = curves.iter().map(|c| c.1.len()).max().unwrap_or(0);
+    let mut fs = Fields::new(rows, false);
+    fs.insert(Field::scalar("k", (1..=rows).map(|k| k as f64).collect()).integer())?;
+    for (name, c) in &curves {
+        let mut v = c.clone();
+        v.resize(rows, f64::NAN);
+        fs.insert(Field::scalar(name.replace(' ', "_"), v))?;
+    }
+    let table = a
+        .table
+        .clone()
+        .unwrap_or_else(|| a.output.with_extension("tsv"));
+    spdeshape_io::write(&table, &Data::Fields(fs), &WriteOptions::default())?;
+    let name = a
+        .mesh
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    plot(&a.output, &name, &curves)?;
+    if !a.quiet {
+        for (name, c) in &curves {
+            println!(
+                "{name:<20} AC at {}: {:.4}",
+                c.len(),
+                c.last().copied().unwrap_or(f64::NAN)
+            );
+        }
+        println!("{} and {}", a.output.display(), table.display());
+    }
+    Ok(())
+}
+
+/// Draws the curves into a PNG (written to a temporary file, then renamed into place).
+fn plot(path: &Path, title: &str, curves: &[(String, Vec<f64>)]) -> Result<()> {
+    use plotters::prelude::*;
+    static FONT: std::sync::Once = std::sync::Once::new();
+    FONT.call_once(|| {
+        // DejaVu Sans, embedded: no system fonts needed.
+        let _ = plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            dejavu::sans::regular(),
+        );
+    });
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let tmp = tempfile::Builder::new()
+        .prefix(".spdeshape-")
+        .suffix(".png")
+        .tempfile_in(&dir)?;
+    let tmp_path = tmp.path().to_path_buf();
+    {
+        let n = curves.iter().map(|c| c.1.len()).max().unwrap_or(1).max(2);
+        let (lo, hi) = curves
+            .iter()
+            .flat_map(|c| c.1.iter().copied().filter(|x| x.is_finite()))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+                (a.min(x), b.max(x))
+            });
+        let (lo, hi) = if lo < hi { (lo, hi) } else { (0.0, 1.0) };
+        let root = BitMapBackend::new(&tmp_path, (900, 600)).into_drawing_area();
+        let err = |e: &dyn std::fmt::Display| anyhow::anyhow!("drawing {}: {e}", path.display());
+        root.fill(&WHITE).map_err(|e| err(&e))?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                format!("Accumulated curvature: {title}"),
+                ("sans-serif", 20),
+            )
+            .margin(15)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(1f64..n as f64, lo..hi + 0.02 * (hi - lo))
+            .map_err(|e| err(&e))?;
+        chart
+            .configure_mesh()
+            .x_desc("landmarks")
+            .y_desc("AC = ln sum(|z GC| + |z MC|)")
+            .draw()
+            .map_err(|e| err(&e))?;
+        for (i, (name, c)) in curves.iter().enumerate() {
+            let color = Palette99::pick(i).to_rgba();
+            chart
+                .draw_series(LineSeries::new(
+                    c.iter().enumerate().map(|(k, &y)| ((k + 1) as f64, y)),
+                    color.stroke_width(2),
+                ))
+                .map_err(|e| err(&e))?
+                .label(name.as_str())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                });
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::LowerRight)
+            .draw()
+            .map_err(|e| err(&e))?;
+        root.present().map_err(|e| err(&e))?;
+    }
+    tmp.persist(path)
+        .map_err(|e| anyhow::anyhow!("cannot write {}: {}", path.display(), e.error))?;
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o644))?;
     }
     Ok(())
 }

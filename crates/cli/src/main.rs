@@ -250,12 +250,13 @@ enum Command {
     /// feature-map kernel K = Psi^T diag(w) Psi: ppd (periodic potential diffusion, SPEC 7),
     /// mgp (SIWKS distance map and heat-flow entropy; gray-matter tet meshes), hk and wgp
     /// (Gao et al.; wgp weighs by curvature, surfaces only), and the baselines sm, periodic,
-    /// rbf, matern (feature-map mode). Writes OUT.tsv (order, vertex, variance); --fields
+    /// rbf, matern (feature-map mode), and saliency (mesh saliency, Lee et al. 2005: the
+    /// most salient vertices, no update). Writes OUT.tsv (order, vertex, variance); --fields
     /// writes the mesh with saliency (posterior variance), prior_variance, landmark_order.
     Landmarks {
         /// Triangle mesh, tet mesh or point cloud.
         mesh: PathBuf,
-        /// ppd, mgp, hk, wgp, sm, periodic, rbf or matern.
+        /// ppd, mgp, hk, wgp, sm, periodic, rbf, matern or saliency.
         #[arg(long, default_value = "ppd")]
         method: String,
         /// Landmarks to select.
@@ -279,6 +280,28 @@ enum Command {
         /// Mesh with the saliency fields.
         #[arg(long)]
         fields: Option<PathBuf>,
+    },
+    /// The accumulated-curvature (AC) curve of each method's landmarks on a surface, with
+    /// the greedy-by-curvature reference ("max"): AC_k = ln sum_{j<=k} (|z GC| + |z MC|)
+    /// (SPEC 8.7). Writes a PNG plot and a TSV table (default: the PNG name with .tsv).
+    Ac {
+        /// Triangle mesh.
+        mesh: PathBuf,
+        /// Comma-separated methods: any of landmarks' methods, and saliency.
+        #[arg(long, default_value = "ppd,wgp,hk,sm,periodic,saliency")]
+        methods: String,
+        /// Landmarks per method.
+        #[arg(short, default_value_t = 200)]
+        n: usize,
+        /// Neighbours B of the GP kernels.
+        #[arg(long)]
+        neighbours: Option<usize>,
+        /// PNG plot.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// TSV table.
+        #[arg(long)]
+        table: Option<PathBuf>,
     },
     /// Benchmarks (not tests): print timings and figures.
     Bench {
@@ -705,6 +728,24 @@ fn run(cli: Cli) -> Result<()> {
                 },
         } => {
             lmk::bench(&mesh, &surface, n, surface_n, neighbours)?;
+        }
+        Command::Ac {
+            mesh,
+            methods,
+            n,
+            neighbours,
+            output,
+            table,
+        } => {
+            lmk::ac(lmk::AcArgs {
+                mesh,
+                methods,
+                count: n,
+                neighbours,
+                output,
+                table,
+                quiet: cli.quiet,
+            })?;
         }
         Command::Formats => {
             println!("{}", FORMATS_TABLE);

@@ -530,3 +530,53 @@ fn landmarks_every_method_on_a_surface() {
     assert!(e.contains("tet mesh"), "{e}");
     assert!(!bad.exists());
 }
+
+#[test]
+fn ac_writes_a_png_and_a_table_bounded_by_the_reference() {
+    let d = tempfile::tempdir().unwrap();
+    let png = d.path().join("ac.png");
+    ok(&run(&[
+        &"ac",
+        &data("cgal/cow.off"),
+        &"--methods",
+        &"ppd,hk,saliency",
+        &"-n",
+        &"40",
+        &"-o",
+        &png,
+        &"-q",
+    ]));
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    let t = match spdeshape_io::read(&d.path().join("ac.tsv"), &Default::default())
+        .unwrap()
+        .data
+    {
+        spdeshape_io::Data::Fields(f) => f,
+        other => panic!("{}", other.kind_name()),
+    };
+    let reference = t
+        .get("max_(by_curvature)")
+        .unwrap()
+        .values
+        .as_slice()
+        .to_vec();
+    assert_eq!(reference.len(), 40);
+    for m in ["ppd", "hk", "saliency"] {
+        let c = t.get(m).unwrap().values.as_slice();
+        assert!(
+            c.iter().zip(&reference).all(|(a, b)| a <= &(b + 1e-12)),
+            "{m}"
+        );
+    }
+    // A tet mesh has no surface curvature to accumulate: one line, no files.
+    let out = d.path().join("tet.png");
+    let e = err(&run(&[
+        &"ac",
+        &data("cgal_tet/sphere_demo.mesh"),
+        &"-o",
+        &out,
+    ]));
+    assert!(e.contains("triangle mesh"), "{e}");
+    assert!(!out.exists() && !d.path().join("tet.tsv").exists());
+}

@@ -239,3 +239,53 @@ fn point_clouds_need_no_connectivity() {
     u.dedup();
     assert_eq!(u.len(), 100);
 }
+
+#[test]
+fn saliency_peaks_at_a_bump() {
+    use spdeshape_landmarks::saliency::{mesh_saliency, saliency_landmarks};
+    let s = icosphere(4, 1.0);
+    // A bump at the north pole: the most salient vertices sit around it.
+    let v: Vec<Point> = s
+        .vertices()
+        .iter()
+        .map(|p| {
+            let cap = if p[2] > 0.0 { 1.0 } else { 0.0 };
+            let r = 1.0 + 0.3 * cap * (-(p[0] * p[0] + p[1] * p[1]) / 0.02).exp();
+            [r * p[0], r * p[1], r * p[2]]
+        })
+        .collect();
+    let bump = TriMesh::new(v, s.faces().to_vec()).unwrap();
+    let sal = mesh_saliency(&bump, &Default::default()).unwrap();
+    let top = saliency_landmarks(&sal, 10);
+    for &t in &top {
+        let p = bump.vertices()[t as usize];
+        assert!(
+            p[2] > 0.8,
+            "salient vertex {t} at {p:?} is far from the bump"
+        );
+    }
+}
+
+#[test]
+fn ac_reference_bounds_every_selection() {
+    use spdeshape_landmarks::saliency::{ac_curve, ac_reference, ac_score};
+    let m = surface();
+    let score = ac_score(&m);
+    let reference = ac_curve(&score, &ac_reference(&score, 60));
+    for (name, k) in kernels(&m) {
+        let sel = greedy(
+            &k,
+            &GreedyParams {
+                count: 60,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let c = ac_curve(&score, &sel.landmarks);
+        // AC only grows, and no selection beats taking the largest scores first.
+        assert!(c.windows(2).all(|w| w[1] >= w[0]), "{name}");
+        for (a, b) in c.iter().zip(&reference) {
+            assert!(a <= &(b + 1e-12), "{name}: {a} > {b}");
+        }
+    }
+}

@@ -1,0 +1,184 @@
+//! Mesh saliency (Lee, Varshney, Jacobs, SIGGRAPH 2005; SPEC §8.5) and the
+//! accumulated-curvature curve (thesis §5.3.2.1; SPEC §8.7).
+
+use crate::LandmarkError;
+use kiddo::{ImmutableKdTree, SquaredEuclidean};
+use rayon::prelude::*;
+use spdeshape_descriptors::{curvatures, z_score};
+use spdeshape_mesh::{vec3, TriMesh};
+
+/// Mesh saliency settings.
+#[derive(Clone, Debug)]
+pub struct SaliencyParams {
+    /// `ε` as a fraction of the bounding-box diagonal (0.3 %).
+    pub eps_fraction: f64,
+    /// Scales `σ_i = s ε` (2, 3, 4, 5, 6).
+    pub scales: Vec<f64>,
+}
+
+impl Default for SaliencyParams {
+    fn default() -> Self {
+        SaliencyParams {
+            eps_fraction: 0.003,
+            scales: vec![2.0, 3.0, 4.0, 5.0, 6.0],
+        }
+    }
+}
+
+/// Per-vertex mesh saliency: the Meyer mean curvature `C`, its Gaussian-weighted averages
+/// `G(v,σ)` over the Euclidean ball of radius `2σ`, per scale `S_i = |G(v,σ_i) −
+/// G(v,2σ_i)|` normalized to [0,1] and multiplied by `(1 − m̄_i)²` (`m̄_i` the mean of the
+/// local maxima over the one-ring, the global one excluded), summed over the scales.
+///
+/// # Errors
+/// [`LandmarkError::Parameter`] for an empty mesh or bad parameters.
+pub fn mesh_saliency(mesh: &TriMesh, params: &SaliencyParams) -> Result<Vec<f64>, LandmarkError> {
+    let n = mesh.n_vertices();
+    let bb = mesh
+        .bounding_box()
+        .ok_or_else(|| LandmarkError::Parameter("saliency of an empty mesh".into()))?;
+    if !(params.eps_fraction > 0.0) || params.scales.is_empty() {
+        return Err(LandmarkError::Parameter(
+            "saliency needs eps_fraction > 0 and at least one scale".into(),
+        ));
+    }
+    let eps = params.eps_fraction * bb.diagonal();
+    let c = curvatures(mesh).mean;
+    let pts = mesh.vertices();
+    let tree: ImmutableKdTree<f64, 3> = ImmutableKdTree::new_from_slice(pts)
+        .map_err(|e| LandmarkError::Parameter(format!("k-d tree: {e:?}")))?;
+    // All the sigmas needed: σ_i and 2σ_i.
+    let mut sigmas: Vec<f64> = Vec::new();
+    for &s in &params.scales {
+        sigmas.push(s * eps);
+        sigmas.push(2.0 * s * eps);
+    }
+    let rmax = 2.0 * sigmas.iter().copied().fold(0.0, f64::max);
+    // For each vertex, one radius query at the largest radius, then every sigma from it.
+    let g: Vec<Vec<f64>> = pts
+        .par_iter()
+        .map(|p| {
+            let near = tree
+                .query(p)
+                .within::<SquaredEuclidean<f64>>(rmax * rmax)
+                .unsorted()
+                .execute();
+            sigmas
+                .iter()
+                .map(|&s| {
+                    let (mut num, mut den) = (0.0, 0.0);
+                    for r in &near {
+                        let d2 = r.distance;
+                        if d2 < 4.0 * s * s {
+                            let w = (-d2 / (2.0 * s * s)).exp();
+                            num += w * c[r.item as usize];
+                            den += w;
+                        }
+                    }
+                    if den > 0.0 {
+                        num / den
+                    } else {
+                        0.0
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let adj = mesh.vertex_adjacency();
+    let mut total = vec![0.0; n];
+    for i in 0..params.scales.len() {
+        let mut s: Vec<f64> = (0..n)
+            .map(|v| (g[v][2 * i] - g[v][2 * i + 1]).abs())
+            .collect();
+        let (lo, hi) = s
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+        let span = hi - lo;
+        for x in &mut s {
+            *x = if span > 0.0 { (*x - lo) / span } else { 0.0 };
+        }
+        // Local maxima over the one-ring, the global maximum excluded.
+        let gmax = (0..n)
+            .max_by(|&a, &b| s[a].total_cmp(&s[b]).then(b.cmp(&a)))
+            .unwrap_or(0);
+        let locals: Vec<f64> = (0..n)
+            .filter(|&v| v != gmax)
+            .filter(|&v| {
+                let nb = adj.neighbours(v);
+                !nb.is_empty() && nb.iter().all(|&u| s[v] > s[u as usize])
+            })
+            .map(|v| s[v])
+            .collect();
+        let mbar = if locals.is_empty() {
+            0.0
+        } else {
+            locals.iter().sum::<f64>() / locals.len() as f64
+        };
+        let f = (1.0 - mbar) * (1.0 - mbar);
+        for v in 0..n {
+            total[v] += f * s[v];
+        }
+    }
+    Ok(total)
+}
+
+/// The mesh-saliency landmarks: the `count` most salient vertices, most salient first
+/// (ties: lowest index); no update after a selection (SPEC §8.5).
+pub fn saliency_landmarks(saliency: &[f64], count: usize) -> Vec<u32> {
+    let mut idx: Vec<u32> = (0..saliency.len() as u32).collect();
+    idx.sort_by(|&a, &b| {
+        saliency[b as usize]
+            .total_cmp(&saliency[a as usize])
+            .then(a.cmp(&b))
+    });
+    idx.truncate(count);
+    idx
+}
+
+/// The per-vertex AC score `|z(GC)| + |z(MC)|` (Meyer Gaussian and mean curvature, each
+/// z-scored over the mesh).
+pub fn ac_score(mesh: &TriMesh) -> Vec<f64> {
+    let c = curvatures(mesh);
+    let zg = z_score(&c.gaussian);
+    let zm = z_score(&c.mean);
+    zg.iter().zip(&zm).map(|(a, b)| a.abs() + b.abs()).collect()
+}
+
+/// The AC curve of an ordered selection: `AC_κ = ln Σ_{k<=κ} score(v^k)`, κ = 1..m.
+pub fn ac_curve(score: &[f64], landmarks: &[u32]) -> Vec<f64> {
+    let mut s = 0.0;
+    landmarks
+        .iter()
+        .map(|&v| {
+            s += score[v as usize];
+            s.ln()
+        })
+        .collect()
+}
+
+/// The reference ("max") selection: vertices by decreasing score.
+pub fn ac_reference(score: &[f64], count: usize) -> Vec<u32> {
+    saliency_landmarks(score, count)
+}
+
+/// The mean distance from each landmark to its nearest other landmark (how well a
+/// selection scatters), or 0 for fewer than two.
+pub fn mean_spacing(mesh: &TriMesh, landmarks: &[u32]) -> f64 {
+    if landmarks.len() < 2 {
+        return 0.0;
+    }
+    let p = mesh.vertices();
+    let s: f64 = landmarks
+        .iter()
+        .map(|&a| {
+            landmarks
+                .iter()
+                .filter(|&&b| b != a)
+                .map(|&b| vec3::dist(&p[a as usize], &p[b as usize]))
+                .fold(f64::INFINITY, f64::min)
+        })
+        .sum();
+    s / landmarks.len() as f64
+}
