@@ -14,6 +14,7 @@ mod gm;
 mod info;
 mod lmk;
 mod spectrum;
+mod subject;
 mod thick;
 
 #[derive(Parser)]
@@ -302,6 +303,42 @@ enum Command {
         /// TSV table.
         #[arg(long)]
         table: Option<PathBuf>,
+    },
+    /// The one-subject pipeline: gray-matter mesh, spectrum, heat field and thickness,
+    /// tHFS, SIWKS and landmarks, all under OUTDIR, with summary.json (what ran, how long,
+    /// every warning). A stage whose outputs exist with the same settings and inputs is not
+    /// run again. Needs the tetgen build feature for the mesh stage.
+    Subject {
+        /// Pial surface.
+        #[arg(long)]
+        pial: PathBuf,
+        /// White surface.
+        #[arg(long)]
+        white: PathBuf,
+        /// Cortex mask (FreeSurfer .label or per-vertex file).
+        #[arg(long)]
+        mask: Option<PathBuf>,
+        /// Decimate both surfaces to this many faces first.
+        #[arg(long)]
+        faces: Option<usize>,
+        /// Maximum tet volume.
+        #[arg(long, default_value_t = 0.8)]
+        max_volume: f64,
+        /// Eigenpairs.
+        #[arg(short, default_value_t = 50)]
+        k: usize,
+        /// Landmarks.
+        #[arg(long, default_value_t = 200)]
+        landmarks: usize,
+        /// Landmark method (see `landmarks`).
+        #[arg(long, default_value = "ppd")]
+        method: String,
+        /// Landmark neighbours B.
+        #[arg(long)]
+        neighbours: Option<usize>,
+        /// Output folder.
+        #[arg(short, long)]
+        output: PathBuf,
     },
     /// Benchmarks (not tests): print timings and figures.
     Bench {
@@ -744,6 +781,32 @@ fn run(cli: Cli) -> Result<()> {
                 neighbours,
                 output,
                 table,
+                quiet: cli.quiet,
+            })?;
+        }
+        Command::Subject {
+            pial,
+            white,
+            mask,
+            faces,
+            max_volume,
+            k,
+            landmarks,
+            method,
+            neighbours,
+            output,
+        } => {
+            subject::subject(subject::SubjectArgs {
+                pial,
+                white,
+                mask,
+                faces,
+                max_volume,
+                k,
+                landmarks,
+                method,
+                neighbours,
+                outdir: output,
                 quiet: cli.quiet,
             })?;
         }

@@ -394,3 +394,72 @@ mod thickness {
         assert!(!d.path().join("x.npy").exists());
     }
 }
+
+#[cfg(feature = "tetgen")]
+#[test]
+fn subject_pipeline_runs_once_and_skips_what_is_done() {
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("lh");
+    let args = |k: &'static str| -> Vec<std::ffi::OsString> {
+        vec![
+            "subject".into(),
+            "--pial".into(),
+            data("fsaverage5/pial_left.gii.gz").into(),
+            "--white".into(),
+            data("fsaverage5/white_left.gii.gz").into(),
+            "--max-volume".into(),
+            "20".into(),
+            "-k".into(),
+            k.into(),
+            "--landmarks".into(),
+            "50".into(),
+            "-o".into(),
+            out.clone().into(),
+            "-q".into(),
+        ]
+    };
+    let go = |k: &'static str| {
+        let a = args(k);
+        let refs: Vec<&dyn AsRef<std::ffi::OsStr>> =
+            a.iter().map(|x| x as &dyn AsRef<std::ffi::OsStr>).collect();
+        let o = run(&refs);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let s: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+        s["stages"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| {
+                (
+                    x["stage"].as_str().unwrap().to_string(),
+                    x["status"].as_str().unwrap() == "ran",
+                )
+            })
+            .collect::<Vec<_>>()
+    };
+    let first = go("20");
+    assert!(first.iter().all(|s| s.1), "{first:?}");
+    for f in [
+        "gm.vtu",
+        "gm.json",
+        "spectrum.tsv",
+        "spectrum.npy",
+        "thickness.shape.gii",
+        "thickness.vtu",
+        "thfs.npy",
+        "thfs.vector.npy",
+        "siwks.npy",
+        "landmarks.tsv",
+        "saliency.vtu",
+        "summary.json",
+    ] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    let again = go("20");
+    assert!(again.iter().all(|s| !s.1), "{again:?}");
+    // A new k reruns the spectrum and what depends on it, nothing else.
+    let k = go("15");
+    let ran: Vec<&str> = k.iter().filter(|s| s.1).map(|s| s.0.as_str()).collect();
+    assert_eq!(ran, ["spectrum", "thfs", "siwks"]);
+}
