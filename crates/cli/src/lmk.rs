@@ -8,7 +8,7 @@ use spdeshape_io::{Data, ReadOptions, WriteOptions};
 use spdeshape_landmarks::kernels::{
     curvature_weight, gao, mgp, normalize, twt, Base, Neighbours, Weight,
 };
-use spdeshape_landmarks::{greedy, FeatureMap, GreedyParams, Kernel, Selection};
+use spdeshape_landmarks::{greedy, GreedyParams, Kernel, Selection};
 use spdeshape_mesh::{Field, Fields, Point};
 
 /// Options of `spdeshape landmarks`.
@@ -20,6 +20,7 @@ pub struct LandmarkArgs {
     pub ppd_variant: String,
     pub weight: String,
     pub normalize: Option<bool>,
+    pub direct: bool,
     pub output: PathBuf,
     pub fields: Option<PathBuf>,
     pub quiet: bool,
@@ -60,7 +61,8 @@ pub fn build_kernel(
     ppd_variant: &str,
     weight: &str,
     unit: Option<bool>,
-) -> Result<FeatureMap> {
+    direct: bool,
+) -> Result<Box<dyn Kernel>> {
     let mut pts: Vec<Point> = data
         .vertices()
         .context("landmarks need a mesh or a point cloud")?
@@ -106,7 +108,23 @@ pub fn build_kernel(
         _ => None,
     };
     if let Some(base) = base {
-        return Ok(twt(&nb, &base, weight)?);
+        if direct {
+            if method == "ppd" {
+                bail!("direct mode is for the baselines (sm, periodic, rbf, matern); the PPD base T is not PSD, use K = TWT");
+            }
+            let k = spdeshape_landmarks::kernels::Direct::new(&nb, &base);
+            if k.shift > 0.0 {
+                eprintln!(
+                    "note: the truncated {method} kernel is indefinite (smallest eigenvalue about {:.4e}); its diagonal was raised by {:.4e}",
+                    k.lambda_min, k.shift
+                );
+            }
+            return Ok(Box::new(k));
+        }
+        return Ok(Box::new(twt(&nb, &base, weight)?));
+    }
+    if direct {
+        bail!("direct mode is for the baselines sm, periodic, rbf and matern");
     }
     let area: Vec<f64> = vertex_measure(data)
         .iter()
@@ -121,7 +139,7 @@ pub fn build_kernel(
         scale * e.iter().sum::<f64>() / e.len().max(1) as f64 / 5.0
     };
     match method {
-        "hk" => Ok(gao(&nb, &pts, eps, area)?),
+        "hk" => Ok(Box::new(gao(&nb, &pts, eps, area)?)),
         "wgp" => {
             let Data::Tri(m) = data else {
                 bail!("wgp weighs by surface curvature: it needs a triangle mesh");
@@ -129,7 +147,12 @@ pub fn build_kernel(
             let scaled = spdeshape_mesh::TriMesh::new(pts.clone(), m.faces().to_vec())?;
             let c = spdeshape_descriptors::curvatures(&scaled);
             let w = curvature_weight(&area, &c.gaussian, &c.mean);
-            Ok(gao(&nb, &pts, eps, area.iter().zip(&w).map(|(a, w)| a * w).collect())?)
+            Ok(Box::new(gao(
+                &nb,
+                &pts,
+                eps,
+                area.iter().zip(&w).map(|(a, w)| a * w).collect(),
+            )?))
         }
         "mgp" => {
             let Data::Tet(m) = data else {
@@ -164,7 +187,7 @@ pub fn build_kernel(
                         .collect()
                 })
                 .collect();
-            Ok(mgp(&rows, &hfe)?)
+            Ok(Box::new(mgp(&rows, &hfe)?))
         }
         other => bail!(
             "unknown landmark method \"{other}\"; use ppd, mgp, hk, wgp, sm, periodic, rbf or matern"
@@ -223,11 +246,12 @@ pub fn landmarks(a: LandmarkArgs) -> Result<()> {
         &a.ppd_variant,
         &a.weight,
         a.normalize,
+        a.direct,
     )
     .with_context(|| a.mesh.display().to_string())?;
     let prior = k.diag();
     let sel = greedy(
-        &k,
+        k.as_ref(),
         &GreedyParams {
             count: a.count,
             ..Default::default()
@@ -284,11 +308,11 @@ pub fn bench(
         let data = spdeshape_io::read(path, &ReadOptions::default())?.data;
         let n = data.vertices().map_or(0, |v| v.len());
         let t = Instant::now();
-        let k = build_kernel(&data, "ppd", Some(bb), "code", "abs", None)?;
+        let k = build_kernel(&data, "ppd", Some(bb), "code", "abs", None, false)?;
         let t_kernel = t.elapsed().as_secs_f64();
         let t = Instant::now();
         let sel = greedy(
-            &k,
+            k.as_ref(),
             &GreedyParams {
                 count,
                 ..Default::default()
@@ -325,9 +349,9 @@ fn select(data: &Data, method: &str, count: usize, neighbours: Option<usize>) ->
         let s = spdeshape_landmarks::saliency::mesh_saliency(m, &Default::default())?;
         return Ok(spdeshape_landmarks::saliency::saliency_landmarks(&s, count));
     }
-    let k = build_kernel(data, method, neighbours, "code", "abs", None)?;
+    let k = build_kernel(data, method, neighbours, "code", "abs", None, false)?;
     Ok(greedy(
-        &k,
+        k.as_ref(),
         &GreedyParams {
             count,
             ..Default::default()

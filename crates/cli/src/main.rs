@@ -275,6 +275,11 @@ enum Command {
         /// Centre and scale to unit area/volume (default: yes for surfaces, no otherwise).
         #[arg(long)]
         normalize: Option<bool>,
+        /// Baselines (sm, periodic, rbf, matern) evaluated directly, K_ij = k(r_ij) on the
+        /// neighbour graph, instead of K = TWT (the diagonal is raised if truncation made it
+        /// indefinite, and a note says by how much).
+        #[arg(long)]
+        direct: bool,
         /// Output table (.tsv).
         #[arg(short, long)]
         output: PathBuf,
@@ -738,6 +743,7 @@ fn run(cli: Cli) -> Result<()> {
             ppd_variant,
             weight,
             normalize,
+            direct,
             output,
             fields,
         } => {
@@ -749,6 +755,7 @@ fn run(cli: Cli) -> Result<()> {
                 ppd_variant,
                 weight,
                 normalize,
+                direct,
                 output,
                 fields,
                 quiet: cli.quiet,

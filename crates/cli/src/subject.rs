@@ -374,6 +374,7 @@ pub fn subject(a: SubjectArgs) -> Result<()> {
             ppd_variant: "code".into(),
             weight: "abs".into(),
             normalize: None,
+            direct: false,
             output: lm_path.clone(),
             fields: Some(sal_path.clone()),
             quiet: true,

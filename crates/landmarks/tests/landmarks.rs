@@ -289,3 +289,43 @@ fn ac_reference_bounds_every_selection() {
         }
     }
 }
+
+#[test]
+fn direct_mode_is_psd_after_its_shift_and_matches_the_dense_greedy() {
+    use spdeshape_landmarks::kernels::Direct;
+    let m = surface();
+    let mut pts = m.vertices().to_vec();
+    normalize(&mut pts, m.total_area(), 2);
+    let nb = Neighbours::knn(&pts, 12).unwrap();
+    let rbar = nb.mean_distance();
+    for base in [
+        Base::Rbf { ell: rbar },
+        Base::Matern52 { ell: rbar },
+        Base::Periodic,
+        Base::SpectralMixture { r_bar: rbar },
+    ] {
+        let k = Direct::new(&nb, &base);
+        let n = k.n();
+        let mut dense = vec![vec![0.0; n]; n];
+        let mut col = Vec::new();
+        let mut work = vec![0.0; n];
+        for p in 0..n {
+            k.column(p, &mut col, &mut work);
+            for &(i, v) in &col {
+                dense[i as usize][p] = v;
+            }
+        }
+        let (lo, hi) = min_max_eig(&dense);
+        assert!(lo >= -1e-10 * hi, "{base:?}: {lo}");
+        let sel = greedy(
+            &k,
+            &GreedyParams {
+                count: 40,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let (order, _) = dense_greedy(&dense, 40, 1e-10, 1e-10);
+        assert_eq!(sel.landmarks, order, "{base:?}");
+    }
+}
