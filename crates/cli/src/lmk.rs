@@ -21,6 +21,7 @@ pub struct LandmarkArgs {
     pub weight: String,
     pub normalize: Option<bool>,
     pub direct: bool,
+    pub geodesic: bool,
     pub output: PathBuf,
     pub fields: Option<PathBuf>,
     pub quiet: bool,
@@ -62,6 +63,7 @@ pub fn build_kernel(
     weight: &str,
     unit: Option<bool>,
     direct: bool,
+    geodesic: bool,
 ) -> Result<Box<dyn Kernel>> {
     let mut pts: Vec<Point> = data
         .vertices()
@@ -87,7 +89,24 @@ pub fn build_kernel(
         _ => 50,
     };
     let b = neighbours.unwrap_or(default_b).min(n.saturating_sub(1));
-    let nb = Neighbours::knn(&pts, b)?;
+    let nb = if geodesic {
+        use spdeshape_landmarks::kernels::MeshRef;
+        match data {
+            Data::Tri(m) => {
+                let scaled = spdeshape_mesh::TriMesh::new(pts.clone(), m.faces().to_vec())?;
+                Neighbours::geodesic(MeshRef::Tri(&scaled), b)?
+            }
+            Data::Tet(m) => {
+                let scaled = spdeshape_mesh::TetMesh::new(pts.clone(), m.tets().to_vec())?;
+                Neighbours::geodesic(MeshRef::Tet(&scaled), b)?
+            }
+            _ => {
+                bail!("geodesic neighbourhoods need a mesh; a point cloud has Euclidean ones only")
+            }
+        }
+    } else {
+        Neighbours::knn(&pts, b)?
+    };
     let rbar = nb.mean_distance();
     let weight = match weight {
         "abs" => Weight::AbsRowSum,
@@ -247,6 +266,7 @@ pub fn landmarks(a: LandmarkArgs) -> Result<()> {
         &a.weight,
         a.normalize,
         a.direct,
+        a.geodesic,
     )
     .with_context(|| a.mesh.display().to_string())?;
     let prior = k.diag();
@@ -308,7 +328,7 @@ pub fn bench(
         let data = spdeshape_io::read(path, &ReadOptions::default())?.data;
         let n = data.vertices().map_or(0, |v| v.len());
         let t = Instant::now();
-        let k = build_kernel(&data, "ppd", Some(bb), "code", "abs", None, false)?;
+        let k = build_kernel(&data, "ppd", Some(bb), "code", "abs", None, false, false)?;
         let t_kernel = t.elapsed().as_secs_f64();
         let t = Instant::now();
         let sel = greedy(
@@ -349,7 +369,7 @@ fn select(data: &Data, method: &str, count: usize, neighbours: Option<usize>) ->
         let s = spdeshape_landmarks::saliency::mesh_saliency(m, &Default::default())?;
         return Ok(spdeshape_landmarks::saliency::saliency_landmarks(&s, count));
     }
-    let k = build_kernel(data, method, neighbours, "code", "abs", None, false)?;
+    let k = build_kernel(data, method, neighbours, "code", "abs", None, false, false)?;
     Ok(greedy(
         k.as_ref(),
         &GreedyParams {

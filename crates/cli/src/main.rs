@@ -280,6 +280,10 @@ enum Command {
         /// indefinite, and a note says by how much).
         #[arg(long)]
         direct: bool,
+        /// Neighbourhoods are geodesic balls (heat method, run locally per vertex; radius the
+        /// B-th Euclidean neighbour's) instead of Euclidean k-nearest neighbours.
+        #[arg(long)]
+        geodesic: bool,
         /// Output table (.tsv).
         #[arg(short, long)]
         output: PathBuf,
@@ -744,6 +748,7 @@ fn run(cli: Cli) -> Result<()> {
             weight,
             normalize,
             direct,
+            geodesic,
             output,
             fields,
         } => {
@@ -756,6 +761,7 @@ fn run(cli: Cli) -> Result<()> {
                 weight,
                 normalize,
                 direct,
+                geodesic,
                 output,
                 fields,
                 quiet: cli.quiet,

@@ -375,6 +375,7 @@ pub fn subject(a: SubjectArgs) -> Result<()> {
             weight: "abs".into(),
             normalize: None,
             direct: false,
+            geodesic: false,
             output: lm_path.clone(),
             fields: Some(sal_path.clone()),
             quiet: true,

@@ -450,3 +450,115 @@ impl crate::Kernel for Direct {
         out.extend_from_slice(&self.rows[p]);
     }
 }
+
+/// The mesh a geodesic neighbourhood is measured on.
+#[derive(Clone, Copy, Debug)]
+pub enum MeshRef<'a> {
+    /// A surface.
+    Tri(&'a spdeshape_mesh::TriMesh),
+    /// A volume.
+    Tet(&'a spdeshape_mesh::TetMesh),
+}
+
+impl Neighbours {
+    /// Geodesic balls by the heat method (SPEC §10, §7.5 `neighbors = geodesic_ball`): for
+    /// each vertex `v`, the radius `R_v` of its `k`-th Euclidean neighbour, and the vertices
+    /// within geodesic distance `R_v`. The heat method runs locally (SPEC §10): on the
+    /// elements of the Euclidean ball of radius `R_v` grown by 3 rings (a geodesic ball lies
+    /// inside the Euclidean one), so each vertex costs a small factorization. Distances are the heat-method ones; the union graph
+    /// symmetrizes as for [`Neighbours::knn`].
+    ///
+    /// # Errors
+    /// [`LandmarkError::Parameter`] for a bad `k`; a failed local heat method.
+    pub fn geodesic(mesh: MeshRef<'_>, k: usize) -> Result<Self, LandmarkError> {
+        let (points, elems): (&[Point], Vec<Vec<u32>>) = match mesh {
+            MeshRef::Tri(m) => (m.vertices(), m.faces().iter().map(|f| f.to_vec()).collect()),
+            MeshRef::Tet(m) => (m.vertices(), m.tets().iter().map(|t| t.to_vec()).collect()),
+        };
+        let n = points.len();
+        let euclid = Neighbours::knn(points, k)?;
+        let mut vert_elems: Vec<Vec<u32>> = vec![Vec::new(); n];
+        for (e, el) in elems.iter().enumerate() {
+            for &v in el {
+                vert_elems[v as usize].push(e as u32);
+            }
+        }
+        let directed: Result<Vec<Vec<(u32, f64)>>, LandmarkError> = (0..n)
+            .into_par_iter()
+            .map(|v| {
+                let r = euclid.directed[v].last().map_or(0.0, |e| e.1);
+                // Patch: the Euclidean ball (the k nearest), grown by 3 rings.
+                let mut inside: std::collections::BTreeSet<u32> =
+                    euclid.directed[v].iter().map(|e| e.0).collect();
+                inside.insert(v as u32);
+                for _ in 0..3 {
+                    let grow: Vec<u32> = inside
+                        .iter()
+                        .flat_map(|&u| vert_elems[u as usize].iter())
+                        .flat_map(|&e| elems[e as usize].iter().copied())
+                        .collect();
+                    inside.extend(grow);
+                }
+                let ids: Vec<u32> = inside.into_iter().collect();
+                let local = |g: u32| ids.binary_search(&g).ok();
+                let mut sub_elems: Vec<Vec<u32>> = Vec::new();
+                let mut seen = std::collections::BTreeSet::new();
+                for &u in &ids {
+                    for &e in &vert_elems[u as usize] {
+                        if seen.insert(e) {
+                            let el = &elems[e as usize];
+                            if let Some(l) = el
+                                .iter()
+                                .map(|&g| local(g).map(|x| x as u32))
+                                .collect::<Option<Vec<u32>>>()
+                            {
+                                sub_elems.push(l);
+                            }
+                        }
+                    }
+                }
+                let sub_pts: Vec<Point> = ids.iter().map(|&g| points[g as usize]).collect();
+                let src = local(v as u32).expect("v is in its patch");
+                let geo = match mesh {
+                    MeshRef::Tri(_) => {
+                        let f: Vec<[u32; 3]> =
+                            sub_elems.iter().map(|e| [e[0], e[1], e[2]]).collect();
+                        let m = spdeshape_mesh::TriMesh::new(sub_pts, f).map_err(|e| {
+                            LandmarkError::Parameter(format!("patch of vertex {v}: {e}"))
+                        })?;
+                        spdeshape_descriptors::HeatGeodesics::for_tri(&m, 1.0)?
+                    }
+                    MeshRef::Tet(_) => {
+                        let t: Vec<[u32; 4]> =
+                            sub_elems.iter().map(|e| [e[0], e[1], e[2], e[3]]).collect();
+                        let m = spdeshape_mesh::TetMesh::new(sub_pts, t).map_err(|e| {
+                            LandmarkError::Parameter(format!("patch of vertex {v}: {e}"))
+                        })?;
+                        spdeshape_descriptors::HeatGeodesics::for_tet(&m, 1.0)?
+                    }
+                };
+                let d = geo.distance(&[src])?;
+                let mut ball: Vec<(u32, f64)> = ids
+                    .iter()
+                    .zip(&d)
+                    .filter(|&(&g, &dist)| g as usize != v && dist <= r)
+                    .map(|(&g, &dist)| (g, dist))
+                    .collect();
+                ball.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
+                Ok(ball)
+            })
+            .collect();
+        let directed = directed?;
+        let mut union: Vec<Vec<(u32, f64)>> = directed.clone();
+        for (i, l) in directed.iter().enumerate() {
+            for &(j, d) in l {
+                union[j as usize].push((i as u32, d));
+            }
+        }
+        union.par_iter_mut().for_each(|l| {
+            l.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
+            l.dedup_by_key(|e| e.0);
+        });
+        Ok(Neighbours { directed, union })
+    }
+}

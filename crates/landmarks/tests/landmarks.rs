@@ -329,3 +329,62 @@ fn direct_mode_is_psd_after_its_shift_and_matches_the_dense_greedy() {
         assert_eq!(sel.landmarks, order, "{base:?}");
     }
 }
+
+#[test]
+fn geodesic_balls_follow_the_surface_not_the_air() {
+    use spdeshape_landmarks::kernels::MeshRef;
+    // A strip folded into a U: the two legs are 0.1 apart in space, far apart on the surface.
+    let flat = spdeshape_mesh::shapes::rectangle([60, 6], [3.0 + std::f64::consts::PI * 0.05, 0.3]);
+    let v: Vec<Point> = flat
+        .vertices()
+        .iter()
+        .map(|p| {
+            let (x, y) = (p[0], p[1]);
+            if x <= 1.5 {
+                [x, y, 0.0]
+            } else if x <= 1.5 + std::f64::consts::PI * 0.05 {
+                let a = (x - 1.5) / 0.05;
+                [1.5 + 0.05 * a.sin(), y, 0.05 - 0.05 * a.cos()]
+            } else {
+                [1.5 - (x - 1.5 - std::f64::consts::PI * 0.05), y, 0.1]
+            }
+        })
+        .collect();
+    let u = TriMesh::new(v, flat.faces().to_vec()).unwrap();
+    let k = 30;
+    let e = Neighbours::knn(u.vertices(), k).unwrap();
+    let g = Neighbours::geodesic(MeshRef::Tri(&u), k).unwrap();
+    let side = |i: u32| u.vertices()[i as usize][2] < 0.05;
+    // A vertex on the lower leg, far from the bend: its Euclidean neighbours include the
+    // upper leg; its geodesic ball does not.
+    let p = (0..u.n_vertices())
+        .find(|&i| {
+            let q = u.vertices()[i];
+            (q[0] - 0.7).abs() < 0.03 && (q[1] - 0.15).abs() < 0.03 && q[2] == 0.0
+        })
+        .unwrap();
+    assert!(e.directed[p].iter().any(|&(j, _)| !side(j)));
+    assert!(!g.directed[p].is_empty());
+    assert!(
+        g.directed[p].iter().all(|&(j, _)| side(j)),
+        "{:?}",
+        g.directed[p]
+    );
+    // Geodesic distances are at least the Euclidean ones, up to the heat method's error
+    // next to the source (about 20 % two edges away on this coarse strip).
+    for &(j, d) in &g.directed[p] {
+        let de = spdeshape_mesh::vec3::dist(&u.vertices()[p], &u.vertices()[j as usize]);
+        assert!(d >= 0.75 * de, "{d} < {de}");
+    }
+    // The kernels accept them.
+    let kk = twt(&g, &Base::PpdCode, Weight::AbsRowSum).unwrap();
+    let sel = greedy(
+        &kk,
+        &GreedyParams {
+            count: 20,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(sel.landmarks.len(), 20);
+}
