@@ -54,17 +54,44 @@ fn vertex_measure(data: &Data) -> Vec<f64> {
     }
 }
 
-/// Builds the kernel of `method` on `data`.
-pub fn build_kernel(
-    data: &Data,
-    method: &str,
-    neighbours: Option<usize>,
-    ppd_variant: &str,
-    weight: &str,
-    unit: Option<bool>,
-    direct: bool,
-    geodesic: bool,
-) -> Result<Box<dyn Kernel>> {
+/// How to build a kernel (the landmarks options).
+#[derive(Clone, Copy)]
+pub struct KernelOptions<'a> {
+    pub method: &'a str,
+    pub neighbours: Option<usize>,
+    pub ppd_variant: &'a str,
+    pub weight: &'a str,
+    pub unit: Option<bool>,
+    pub direct: bool,
+    pub geodesic: bool,
+}
+
+impl<'a> KernelOptions<'a> {
+    /// The defaults for `method` with `neighbours`.
+    pub fn of(method: &'a str, neighbours: Option<usize>) -> Self {
+        KernelOptions {
+            method,
+            neighbours,
+            ppd_variant: "code",
+            weight: "abs",
+            unit: None,
+            direct: false,
+            geodesic: false,
+        }
+    }
+}
+
+/// Builds the kernel of `o.method` on `data`.
+pub fn build_kernel(data: &Data, o: &KernelOptions<'_>) -> Result<Box<dyn Kernel>> {
+    let KernelOptions {
+        method,
+        neighbours,
+        ppd_variant,
+        weight,
+        unit,
+        direct,
+        geodesic,
+    } = *o;
     let mut pts: Vec<Point> = data
         .vertices()
         .context("landmarks need a mesh or a point cloud")?
@@ -260,13 +287,15 @@ pub fn landmarks(a: LandmarkArgs) -> Result<()> {
     }
     let k = build_kernel(
         &loaded.data,
-        &a.method,
-        a.neighbours,
-        &a.ppd_variant,
-        &a.weight,
-        a.normalize,
-        a.direct,
-        a.geodesic,
+        &KernelOptions {
+            method: &a.method,
+            neighbours: a.neighbours,
+            ppd_variant: &a.ppd_variant,
+            weight: &a.weight,
+            unit: a.normalize,
+            direct: a.direct,
+            geodesic: a.geodesic,
+        },
     )
     .with_context(|| a.mesh.display().to_string())?;
     let prior = k.diag();
@@ -328,7 +357,7 @@ pub fn bench(
         let data = spdeshape_io::read(path, &ReadOptions::default())?.data;
         let n = data.vertices().map_or(0, |v| v.len());
         let t = Instant::now();
-        let k = build_kernel(&data, "ppd", Some(bb), "code", "abs", None, false, false)?;
+        let k = build_kernel(&data, &KernelOptions::of("ppd", Some(bb)))?;
         let t_kernel = t.elapsed().as_secs_f64();
         let t = Instant::now();
         let sel = greedy(
@@ -369,7 +398,7 @@ fn select(data: &Data, method: &str, count: usize, neighbours: Option<usize>) ->
         let s = spdeshape_landmarks::saliency::mesh_saliency(m, &Default::default())?;
         return Ok(spdeshape_landmarks::saliency::saliency_landmarks(&s, count));
     }
-    let k = build_kernel(data, method, neighbours, "code", "abs", None, false, false)?;
+    let k = build_kernel(data, &KernelOptions::of(method, neighbours))?;
     Ok(greedy(
         k.as_ref(),
         &GreedyParams {
