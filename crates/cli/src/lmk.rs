@@ -364,6 +364,7 @@ pub fn bench(
             k.as_ref(),
             &GreedyParams {
                 count,
+                keep_columns: true,
                 ..Default::default()
             },
         )?;
@@ -385,6 +386,15 @@ pub fn bench(
                 println!("  step {i:>5}: {:8.1} µs", 1e6 * at(i - 1));
             }
         }
+        let nnz = |r: std::ops::Range<usize>| {
+            let c = &sel.columns[r.start.min(sel.columns.len())..r.end.min(sel.columns.len())];
+            c.iter().map(|x| x.len()).sum::<usize>() as f64 / c.len().max(1) as f64
+        };
+        println!(
+            "  entries per Cholesky column: {:.0} (first 100 landmarks), {:.0} (last 100)",
+            nnz(0..100),
+            nnz(sel.columns.len().saturating_sub(100)..sel.columns.len())
+        );
     }
     Ok(())
 }
