@@ -22,6 +22,7 @@ pub struct LandmarkArgs {
     pub normalize: Option<bool>,
     pub direct: bool,
     pub geodesic: bool,
+    pub drop: f64,
     pub output: PathBuf,
     pub fields: Option<PathBuf>,
     pub quiet: bool,
@@ -299,10 +300,14 @@ pub fn landmarks(a: LandmarkArgs) -> Result<()> {
     )
     .with_context(|| a.mesh.display().to_string())?;
     let prior = k.diag();
+    if !(a.drop >= 0.0 && a.drop < 1.0) {
+        bail!("--drop must be in [0, 1), got {}", a.drop);
+    }
     let sel = greedy(
         k.as_ref(),
         &GreedyParams {
             count: a.count,
+            drop: a.drop,
             ..Default::default()
         },
     )?;
@@ -346,6 +351,7 @@ pub fn bench(
     tet_count: usize,
     surface_count: usize,
     b: usize,
+    drop: f64,
 ) -> Result<()> {
     for (path, count, bb) in [(surface, surface_count, 50), (tet, tet_count, b)] {
         if !path.exists() {
@@ -365,6 +371,7 @@ pub fn bench(
             &GreedyParams {
                 count,
                 keep_columns: true,
+                drop,
                 ..Default::default()
             },
         )?;

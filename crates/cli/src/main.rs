@@ -284,6 +284,11 @@ enum Command {
         /// B-th Euclidean neighbour's) instead of Euclidean k-nearest neighbours.
         #[arg(long)]
         geodesic: bool,
+        /// Drop new Cholesky entries below this fraction of the pivot. The default 1e-9
+        /// keeps the dense greedy's order and variances (1e-10); 1e-4 keeps late steps
+        /// nearly as fast as early ones (variances to about 1e-5 of the first in the tests).
+        #[arg(long, default_value_t = 1e-9)]
+        drop: f64,
         /// Output table (.tsv).
         #[arg(short, long)]
         output: PathBuf,
@@ -425,6 +430,9 @@ enum BenchCommand {
         /// Neighbours B on the tet mesh (the authors' autism tets: 200).
         #[arg(long, default_value_t = 200)]
         neighbours: usize,
+        /// Drop tolerance of the Cholesky columns (see `landmarks --drop`).
+        #[arg(long, default_value_t = 1e-9)]
+        drop: f64,
     },
     /// Heat field and trajectories from every boundary vertex of a gray-matter mesh.
     Thickness {
@@ -749,6 +757,7 @@ fn run(cli: Cli) -> Result<()> {
             normalize,
             direct,
             geodesic,
+            drop,
             output,
             fields,
         } => {
@@ -762,6 +771,7 @@ fn run(cli: Cli) -> Result<()> {
                 normalize,
                 direct,
                 geodesic,
+                drop,
                 output,
                 fields,
                 quiet: cli.quiet,
@@ -775,9 +785,10 @@ fn run(cli: Cli) -> Result<()> {
                     n,
                     surface_n,
                     neighbours,
+                    drop,
                 },
         } => {
-            lmk::bench(&mesh, &surface, n, surface_n, neighbours)?;
+            lmk::bench(&mesh, &surface, n, surface_n, neighbours, drop)?;
         }
         Command::Ac {
             mesh,

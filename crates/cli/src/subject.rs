@@ -376,6 +376,7 @@ pub fn subject(a: SubjectArgs) -> Result<()> {
             normalize: None,
             direct: false,
             geodesic: false,
+            drop: 1e-9,
             output: lm_path.clone(),
             fields: Some(sal_path.clone()),
             quiet: true,

@@ -388,3 +388,47 @@ fn geodesic_balls_follow_the_surface_not_the_air() {
     .unwrap();
     assert_eq!(sel.landmarks.len(), 20);
 }
+
+#[test]
+fn a_larger_drop_tolerance_stays_close_to_the_exact_greedy() {
+    let m = surface();
+    for (name, k) in kernels(&m) {
+        let exact = greedy(
+            &k,
+            &GreedyParams {
+                count: 60,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let loose = greedy(
+            &k,
+            &GreedyParams {
+                count: 60,
+                drop: 1e-4,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        // Dropped entries perturb later columns too; here the order is unchanged and the
+        // variances agree to 1e-4 of the first (measured: 2e-6 to 2e-5).
+        let same = exact
+            .landmarks
+            .iter()
+            .zip(&loose.landmarks)
+            .take_while(|(a, b)| a == b)
+            .count();
+        let worst = exact
+            .variances
+            .iter()
+            .zip(&loose.variances)
+            .take(same)
+            .map(|(a, b)| (a - b).abs() / exact.variances[0])
+            .fold(0.0f64, f64::max);
+        eprintln!(
+            "{name}: drop 1e-4 keeps the order for {same} of 60, variances within {worst:.1e}"
+        );
+        assert_eq!(same, 60, "{name}: the order changed");
+        assert!(worst <= 1e-4, "{name}: {worst}");
+    }
+}
