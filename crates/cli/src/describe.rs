@@ -30,17 +30,22 @@ pub struct DescribeArgs {
     pub quiet: bool,
 }
 
-fn field(name: &str, d: &Descriptor) -> Field {
-    let (n, t) = (d.values.nrows(), d.values.ncols());
+/// A `rows by t` matrix as a per-row field (row-major; a scalar field when `t = 1`).
+pub fn matrix_field(name: &str, m: &faer::Mat<f64>) -> Field {
+    let (n, t) = (m.nrows(), m.ncols());
     let data: Vec<f64> = (0..n)
         .flat_map(|i| (0..t).map(move |j| (i, j)))
-        .map(|(i, j)| d.values[(i, j)])
+        .map(|(i, j)| m[(i, j)])
         .collect();
     if t == 1 {
         Field::scalar(name, data)
     } else {
         Field::vector(name, t, data)
     }
+}
+
+fn field(name: &str, d: &Descriptor) -> Field {
+    matrix_field(name, &d.values)
 }
 
 /// Fields-only outputs (`.npy`, `.tsv`, GIFTI shape files, FreeSurfer curv) get only the

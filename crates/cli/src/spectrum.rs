@@ -142,19 +142,8 @@ pub fn write_spectrum(base: &Path, spec: &Spectrum, info: &EigenInfo) -> Result<
             encoding: Encoding::Default,
         },
     )?;
-    let n = spec.vectors.nrows();
-    let mut data = Vec::with_capacity(n * k);
-    for i in 0..n {
-        for j in 0..k {
-            data.push(spec.vectors[(i, j)]);
-        }
-    }
-    let mut vecs = Fields::new(n, true);
-    vecs.insert(if k == 1 {
-        Field::scalar("eigenvectors", data)
-    } else {
-        Field::vector("eigenvectors", k, data)
-    })?;
+    let mut vecs = Fields::new(spec.vectors.nrows(), true);
+    vecs.insert(crate::describe::matrix_field("eigenvectors", &spec.vectors))?;
     spdeshape_io::write(
         &with_suffix(base, "npy"),
         &Data::Fields(vecs),

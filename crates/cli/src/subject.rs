@@ -293,14 +293,8 @@ pub fn subject(a: SubjectArgs) -> Result<()> {
             let t = Instant::now();
             let (f, _) = spdeshape_thickness::thfs::thfs(&spec, &mesh, &pial, &Default::default())?;
             let v = spdeshape_thickness::thfs::vector_form(&f, 2)?;
-            let mut data = Vec::with_capacity(f.nrows() * f.ncols());
-            for i in 0..f.nrows() {
-                for j in 0..f.ncols() {
-                    data.push(f[(i, j)]);
-                }
-            }
             let mut fs = Fields::new(f.nrows(), true);
-            fs.insert(Field::vector("thfs", f.ncols(), data))?;
+            fs.insert(crate::describe::matrix_field("thfs", &f))?;
             spdeshape_io::write(&thfs_path, &Data::Fields(fs), &WriteOptions::default())?;
             let mut fs = Fields::new(v.len(), true);
             fs.insert(Field::scalar("thfs_vector", v))?;
@@ -339,15 +333,9 @@ pub fn subject(a: SubjectArgs) -> Result<()> {
             spdeshape_descriptors::SiwksNorm::LambdaPow,
             &Default::default(),
         )?;
-        let (rows, cols) = (w.values.nrows(), w.values.ncols());
-        let mut data = Vec::with_capacity(rows * cols);
-        for i in 0..rows {
-            for j in 0..cols {
-                data.push(w.values[(i, j)]);
-            }
-        }
-        let mut fs = Fields::new(rows, true);
-        fs.insert(Field::vector("siwks", cols, data))?;
+        let cols = w.values.ncols();
+        let mut fs = Fields::new(w.values.nrows(), true);
+        fs.insert(crate::describe::matrix_field("siwks", &w.values))?;
         spdeshape_io::write(&siwks_path, &Data::Fields(fs), &WriteOptions::default())?;
         st.record(
             "siwks",

@@ -240,18 +240,12 @@ pub fn thfs_cmd(a: ThfsArgs) -> Result<()> {
     };
     let (f, times) = thfs(&spec, &mesh, &pairs, &params)?;
     let rows = f.nrows();
-    let mut data = Vec::with_capacity(rows * f.ncols());
-    for i in 0..rows {
-        for j in 0..f.ncols() {
-            data.push(f[(i, j)]);
-        }
-    }
     let vector = match &a.vector {
         Some(_) => Some(vector_form(&f, 2)?),
         None => None,
     };
     let mut fs = Fields::new(rows, true);
-    fs.insert(Field::vector("thfs", f.ncols(), data))?;
+    fs.insert(crate::describe::matrix_field("thfs", &f))?;
     spdeshape_io::write(&a.output, &Data::Fields(fs), &WriteOptions::default())?;
     if let (Some(p), Some(v)) = (&a.vector, vector) {
         let mut fs = Fields::new(v.len(), true);

@@ -1,38 +1,9 @@
 //! End-to-end tests of the `spdeshape` binary, through one small harness.
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+use std::process::Output;
 
-fn data(p: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../tests/data")
-        .join(p)
-}
-
-fn run(args: &[&dyn AsRef<std::ffi::OsStr>]) -> Output {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_spdeshape"));
-    for a in args {
-        c.arg(a);
-    }
-    c.output().expect("run spdeshape")
-}
-
-fn ok(out: &Output) -> String {
-    assert!(
-        out.status.success(),
-        "failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout.clone()).unwrap()
-}
-
-/// A failure prints exactly one line, starting with "error:".
-fn err(out: &Output) -> String {
-    assert!(!out.status.success(), "should have failed");
-    let e = String::from_utf8(out.stderr.clone()).unwrap();
-    assert_eq!(e.lines().count(), 1, "one line: {e}");
-    assert!(e.starts_with("error: "), "{e}");
-    e
-}
+mod common;
+use common::{data, err, ok, run};
 
 fn json(out: &Output) -> serde_json::Value {
     serde_json::from_str(&ok(out)).unwrap()

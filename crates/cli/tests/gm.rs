@@ -1,30 +1,11 @@
 //! `spdeshape gm-mesh` end to end (needs the `tetgen` feature and a TetGen executable;
 //! `.ci/run` installs Debian's).
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+#[cfg(feature = "tetgen")]
+use std::process::Output;
 
-fn data(p: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../tests/data")
-        .join(p)
-}
-
-fn run(args: &[&dyn AsRef<std::ffi::OsStr>]) -> Output {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_spdeshape"));
-    for a in args {
-        c.arg(a);
-    }
-    c.output().expect("run spdeshape")
-}
-
-/// A failure prints exactly one line, starting with "error:".
-fn err(out: &Output) -> String {
-    assert!(!out.status.success(), "should have failed");
-    let e = String::from_utf8(out.stderr.clone()).unwrap();
-    assert_eq!(e.lines().count(), 1, "one line: {e}");
-    assert!(e.starts_with("error: "), "{e}");
-    e
-}
+mod common;
+use common::{data, err, run};
 
 fn no_files(dir: &Path) {
     let left: Vec<_> = std::fs::read_dir(dir)
