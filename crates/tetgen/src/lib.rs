@@ -11,7 +11,6 @@
 //! Switches: `-p` (a PLC), `-q<radius-edge>`, `-a<max volume>`, `-Y` (no point added on the
 //! surface, so the boundary stays the input triangles), `-z` (0-based), `-Q` (quiet).
 
-use spdeshape_mesh::Point;
 use spdeshape_meshgen::{MeshgenError, Plc, TetParams, Tetrahedralization, Tetrahedralizer};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -89,115 +88,21 @@ pub fn write_poly(plc: &Plc, path: &Path) -> std::io::Result<()> {
     std::fs::write(path, s)
 }
 
-/// Data lines of a TetGen file: comments (`#`) and blank lines skipped.
-fn data_lines(text: &str) -> impl Iterator<Item = (usize, Vec<&str>)> {
-    text.lines().enumerate().filter_map(|(i, l)| {
-        let l = l.split('#').next().unwrap_or("");
-        let t: Vec<&str> = l.split_whitespace().collect();
-        (!t.is_empty()).then_some((i + 1, t))
-    })
-}
-
-fn parse_num<T: std::str::FromStr>(s: &str, file: &Path, line: usize) -> Result<T, MeshgenError> {
-    s.parse().map_err(|_| {
-        err(format!(
-            "{}:{line}: '{s}' is not a number (TetGen's output is damaged)",
-            file.display()
-        ))
-    })
-}
-
-/// Reads TetGen's 0-based `.node` file.
-pub fn read_node(path: &Path) -> Result<Vec<Point>, MeshgenError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| err(format!("cannot read {}: {e}", path.display())))?;
-    let mut lines = data_lines(&text);
-    let (l, head) = lines
-        .next()
-        .ok_or_else(|| err(format!("{} is empty", path.display())))?;
-    let n: usize = parse_num(head[0], path, l)?;
-    if n > text.len() / 8 {
-        return Err(err(format!(
-            "{}:{l}: header says {n} points, more than the file can hold",
-            path.display()
-        )));
+/// Reads TetGen's output (`.ele` and its `.node`) with spdeshape-io's TetGen reader.
+fn read_output(ele: &Path) -> Result<Tetrahedralization, MeshgenError> {
+    let loaded = spdeshape_io::read(ele, &spdeshape_io::ReadOptions::default())
+        .map_err(|e| err(format!("TetGen's output does not read back: {e}")))?;
+    match loaded.data {
+        spdeshape_io::Data::Tet(m) => Ok(Tetrahedralization {
+            points: m.vertices().to_vec(),
+            tets: m.tets().to_vec(),
+        }),
+        other => Err(err(format!(
+            "TetGen's output {} holds a {}, not tets",
+            ele.display(),
+            other.kind_name()
+        ))),
     }
-    let mut pts = Vec::with_capacity(n);
-    for (l, t) in lines.take(n) {
-        if t.len() < 4 {
-            return Err(err(format!(
-                "{}:{l}: a point needs an index and 3 coordinates",
-                path.display()
-            )));
-        }
-        let idx: usize = parse_num(t[0], path, l)?;
-        if idx != pts.len() {
-            return Err(err(format!(
-                "{}:{l}: point {idx} out of order",
-                path.display()
-            )));
-        }
-        pts.push([
-            parse_num(t[1], path, l)?,
-            parse_num(t[2], path, l)?,
-            parse_num(t[3], path, l)?,
-        ]);
-    }
-    if pts.len() != n {
-        return Err(err(format!(
-            "{} has {} of its {n} points",
-            path.display(),
-            pts.len()
-        )));
-    }
-    Ok(pts)
-}
-
-/// Reads TetGen's 0-based `.ele` file (4-node tets).
-pub fn read_ele(path: &Path) -> Result<Vec<[u32; 4]>, MeshgenError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| err(format!("cannot read {}: {e}", path.display())))?;
-    let mut lines = data_lines(&text);
-    let (l, head) = lines
-        .next()
-        .ok_or_else(|| err(format!("{} is empty", path.display())))?;
-    let n: usize = parse_num(head[0], path, l)?;
-    let per: usize = parse_num(head.get(1).copied().unwrap_or("4"), path, l)?;
-    if per != 4 {
-        return Err(err(format!(
-            "{}:{l}: {per}-node tets; only linear (4-node) ones are used",
-            path.display()
-        )));
-    }
-    if n > text.len() / 8 {
-        return Err(err(format!(
-            "{}:{l}: header says {n} tets, more than the file can hold",
-            path.display()
-        )));
-    }
-    let mut tets = Vec::with_capacity(n);
-    for (l, t) in lines.take(n) {
-        if t.len() < 5 {
-            return Err(err(format!(
-                "{}:{l}: a tet needs an index and 4 corners",
-                path.display()
-            )));
-        }
-        tets.push([
-            parse_num(t[1], path, l)?,
-            parse_num(t[2], path, l)?,
-            parse_num(t[3], path, l)?,
-            parse_num(t[4], path, l)?,
-        ]);
-    }
-    if tets.len() != n {
-        return Err(err(format!(
-            "{} has {} of its {n} tets",
-            path.display(),
-            tets.len()
-        )));
-    }
-    Ok(tets)
 }
 
 impl Tetrahedralizer for TetgenExe {
@@ -277,9 +182,6 @@ impl Tetrahedralizer for TetgenExe {
         if !node.exists() || !ele.exists() {
             return Err(err(format!("TetGen {switches} wrote no mesh: {tail}")));
         }
-        Ok(Tetrahedralization {
-            points: read_node(&node)?,
-            tets: read_ele(&ele)?,
-        })
+        read_output(&ele)
     }
 }
