@@ -206,9 +206,9 @@ pub fn build_kernel(data: &Data, o: &KernelOptions<'_>) -> Result<Box<dyn Kernel
                 bail!("mgp needs a gray-matter tet mesh (its heat-flow entropy comes from the pial/white heat field)");
             };
             let gm = spdeshape_thickness::GrayMatter::new(m)?;
-            let heat = spdeshape_thickness::heat_field(&gm)?;
-            let hfe = spdeshape_descriptors::heat_flow_entropy(&m.vertex_adjacency(), &heat.h)?;
             let ops = spdeshape_fem::assemble_tet(m, &Default::default())?;
+            let heat = spdeshape_thickness::heat_field_with(&gm, &ops.stiffness)?;
+            let hfe = spdeshape_descriptors::heat_flow_entropy(&m.vertex_adjacency(), &heat.h)?;
             let (spec, _) = spdeshape_spectrum::smallest_eigenpairs(
                 &ops,
                 &spdeshape_spectrum::EigenParams {

@@ -12,7 +12,7 @@ use spdeshape_io::{Data, ReadOptions, WriteOptions};
 use spdeshape_mesh::{Field, Fields, TetMesh};
 use spdeshape_spectrum::{smallest_eigenpairs, EigenParams, Spectrum};
 use spdeshape_thickness::trace::{trace_all, Method};
-use spdeshape_thickness::{heat_field, GrayMatter, Label};
+use spdeshape_thickness::{heat_field_with, GrayMatter, Label};
 
 /// Options of `spdeshape subject`.
 pub struct SubjectArgs {
@@ -241,83 +241,73 @@ pub fn subject(a: SubjectArgs) -> Result<()> {
     let prev_t = st.done("thickness", &key_t, &[&thick, &thick_mesh]);
     let prev_f = st.done("thfs", &key_f, &[&thfs_path, &thfs_vec]);
     let (need_t, need_f) = (prev_t.is_none(), prev_f.is_none());
-    if need_t || need_f {
+    // The trajectories serve both stages; trace them only if one of them runs.
+    let traced = if need_t || need_f {
         let t = Instant::now();
         let gm = GrayMatter::new(&mesh)?;
-        let heat = heat_field(&gm)?;
+        let heat = heat_field_with(&gm, &ops.stiffness)?;
         let pial = trace_all(&gm, &heat, Label::Pial, Method::Streamline);
         let white = trace_all(&gm, &heat, Label::White, Method::Streamline);
-        let t_traj = t.elapsed().as_secs_f64();
-        if need_t {
-            let values: Vec<(u32, f64)> = pial
-                .iter()
-                .chain(&white)
-                .map(|t| (t.start, t.length))
-                .collect();
-            let failed = values.iter().filter(|v| !v.1.is_finite()).count();
-            if failed > 0 {
-                warnings.push(format!("thickness: {failed} trajectories failed both ways (NaN, left out of the per-vertex mean)"));
-            }
-            let per = gm.per_input(&values);
-            let mut fs = Fields::new(per.len(), true);
-            fs.insert(Field::scalar("thickness", per.clone()))?;
-            spdeshape_io::write(&thick, &Data::Fields(fs), &WriteOptions::default())?;
-            let mut m = mesh.clone();
-            let mut tv = vec![f64::NAN; m.n_vertices()];
-            for &(v, x) in &values {
-                tv[v as usize] = x;
-            }
-            m.point_fields_mut()
-                .insert(Field::scalar("heat", heat.h.clone()))?;
-            m.point_fields_mut()
-                .insert(Field::scalar("thickness", tv))?;
-            spdeshape_io::write(&thick_mesh, &Data::Tet(m), &WriteOptions::default())?;
-            let cortex: Vec<f64> = per.iter().copied().filter(|&x| x > 0.0).collect();
-            st.record(
-                "thickness",
-                key_t,
-                t_traj,
-                true,
-                json!({ "method": "streamline", "mean": cortex.iter().sum::<f64>() / cortex.len().max(1) as f64, "failed": failed }),
-            )?;
-        } else {
-            st.record(
-                "thickness",
-                key_t,
-                0.0,
-                false,
-                prev_t.unwrap_or(Value::Null),
-            )?;
-        }
-        if need_f {
-            let t = Instant::now();
-            let (f, _) = spdeshape_thickness::thfs::thfs(&spec, &mesh, &pial, &Default::default())?;
-            let v = spdeshape_thickness::thfs::vector_form(&f, 2)?;
-            let mut fs = Fields::new(f.nrows(), true);
-            fs.insert(crate::describe::matrix_field("thfs", &f))?;
-            spdeshape_io::write(&thfs_path, &Data::Fields(fs), &WriteOptions::default())?;
-            let mut fs = Fields::new(v.len(), true);
-            fs.insert(Field::scalar("thfs_vector", v))?;
-            spdeshape_io::write(&thfs_vec, &Data::Fields(fs), &WriteOptions::default())?;
-            st.record(
-                "thfs",
-                key_f,
-                t.elapsed().as_secs_f64() + if need_t { 0.0 } else { t_traj },
-                true,
-                json!({ "pairs": f.nrows(), "steps": f.ncols() }),
-            )?;
-        } else {
-            st.record("thfs", key_f, 0.0, false, prev_f.unwrap_or(Value::Null))?;
-        }
+        Some((gm, heat, pial, white, t.elapsed().as_secs_f64()))
     } else {
+        None
+    };
+    if let Some(prev) = prev_t {
+        st.record("thickness", key_t, 0.0, false, prev)?;
+    } else if let Some((gm, heat, pial, white, t_traj)) = &traced {
+        let t_traj = *t_traj;
+        let values: Vec<(u32, f64)> = pial
+            .iter()
+            .chain(white.iter())
+            .map(|t| (t.start, t.length))
+            .collect();
+        let failed = values.iter().filter(|v| !v.1.is_finite()).count();
+        if failed > 0 {
+            warnings.push(format!("thickness: {failed} trajectories failed both ways (NaN, left out of the per-vertex mean)"));
+        }
+        let per = gm.per_input(&values);
+        let mut fs = Fields::new(per.len(), true);
+        fs.insert(Field::scalar("thickness", per.clone()))?;
+        spdeshape_io::write(&thick, &Data::Fields(fs), &WriteOptions::default())?;
+        let mut m = mesh.clone();
+        let mut tv = vec![f64::NAN; m.n_vertices()];
+        for &(v, x) in &values {
+            tv[v as usize] = x;
+        }
+        m.point_fields_mut()
+            .insert(Field::scalar("heat", heat.h.clone()))?;
+        m.point_fields_mut()
+            .insert(Field::scalar("thickness", tv))?;
+        spdeshape_io::write(&thick_mesh, &Data::Tet(m), &WriteOptions::default())?;
+        let cortex: Vec<f64> = per.iter().copied().filter(|&x| x > 0.0).collect();
+        let mean = cortex.iter().sum::<f64>() / cortex.len().max(1) as f64;
         st.record(
             "thickness",
             key_t,
-            0.0,
-            false,
-            prev_t.unwrap_or(Value::Null),
+            t_traj,
+            true,
+            json!({ "method": "streamline", "mean": mean, "failed": failed }),
         )?;
-        st.record("thfs", key_f, 0.0, false, prev_f.unwrap_or(Value::Null))?;
+    }
+    if let Some(prev) = prev_f {
+        st.record("thfs", key_f, 0.0, false, prev)?;
+    } else if let Some((_, _, pial, _, t_traj)) = &traced {
+        let t = Instant::now();
+        let (f, _) = spdeshape_thickness::thfs::thfs(&spec, &mesh, pial, &Default::default())?;
+        let v = spdeshape_thickness::thfs::vector_form(&f, 2)?;
+        let mut fs = Fields::new(f.nrows(), true);
+        fs.insert(crate::describe::matrix_field("thfs", &f))?;
+        spdeshape_io::write(&thfs_path, &Data::Fields(fs), &WriteOptions::default())?;
+        let mut fs = Fields::new(v.len(), true);
+        fs.insert(Field::scalar("thfs_vector", v))?;
+        spdeshape_io::write(&thfs_vec, &Data::Fields(fs), &WriteOptions::default())?;
+        st.record(
+            "thfs",
+            key_f,
+            t.elapsed().as_secs_f64() + if need_t { 0.0 } else { *t_traj },
+            true,
+            json!({ "pairs": f.nrows(), "steps": f.ncols() }),
+        )?;
     }
     // 5. SIWKS.
     let siwks_path = a.outdir.join("siwks.npy");

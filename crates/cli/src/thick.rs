@@ -219,9 +219,9 @@ pub fn thfs_cmd(a: ThfsArgs) -> Result<()> {
     };
     let mesh = tet_mesh(&a.mesh)?;
     let gm = GrayMatter::new(&mesh).with_context(|| a.mesh.display().to_string())?;
-    let heat = heat_field(&gm)?;
-    let pairs: Vec<Trajectory> = trace_all(&gm, &heat, Label::Pial, method);
     let ops = spdeshape_fem::assemble_tet(&mesh, &Default::default())?;
+    let heat = spdeshape_thickness::heat_field_with(&gm, &ops.stiffness)?;
+    let pairs: Vec<Trajectory> = trace_all(&gm, &heat, Label::Pial, method);
     let pb = progress_bar(a.quiet, a.k as u64, "eigenpairs");
     let (spec, _) = smallest_eigenpairs(
         &ops,

@@ -44,6 +44,28 @@ pub fn heat_field(gm: &GrayMatter<'_>) -> Result<HeatField, ThicknessError> {
     let t0 = std::time::Instant::now();
     let ops = assemble_tet(gm.mesh, &FemParams::default())?;
     let assemble_seconds = t0.elapsed().as_secs_f64();
+    let mut heat = heat_field_with(gm, &ops.stiffness)?;
+    heat.assemble_seconds = assemble_seconds;
+    Ok(heat)
+}
+
+/// [`heat_field`] with the P1 stiffness `K` (`#V by #V`) already assembled, for callers
+/// that need the operators for something else too (a spectrum, say).
+///
+/// # Errors
+/// As [`heat_field`]; [`ThicknessError::Parameter`] when `K` does not fit the mesh.
+pub fn heat_field_with(
+    gm: &GrayMatter<'_>,
+    stiffness: &faer::sparse::SparseColMat<usize, f64>,
+) -> Result<HeatField, ThicknessError> {
+    if stiffness.nrows() != gm.labels.len() {
+        return Err(ThicknessError::Parameter(format!(
+            "the stiffness matrix has {} rows for {} vertices",
+            stiffness.nrows(),
+            gm.labels.len()
+        )));
+    }
+    let assemble_seconds = 0.0; // the caller assembled K
     let fixed: Vec<usize> = (0..gm.labels.len())
         .filter(|&v| gm.labels[v] != Label::Interior)
         .collect();
@@ -58,7 +80,7 @@ pub fn heat_field(gm: &GrayMatter<'_>) -> Result<HeatField, ThicknessError> {
         })
         .collect();
     let t1 = std::time::Instant::now();
-    let solver = DirichletSolver::new(&ops.stiffness, &fixed, Par::rayon(0))?;
+    let solver = DirichletSolver::new(stiffness, &fixed, Par::rayon(0))?;
     let factor_seconds = t1.elapsed().as_secs_f64();
     let t2 = std::time::Instant::now();
     let h = solver.solve(&values)?;

@@ -23,4 +23,4 @@ pub mod trace;
 
 pub use domain::{GrayMatter, Label};
 pub use error::ThicknessError;
-pub use heat::{heat_field, HeatField};
+pub use heat::{heat_field, heat_field_with, HeatField};
