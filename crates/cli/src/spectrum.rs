@@ -196,8 +196,8 @@ fn report(
         info.eigensolve_seconds, info.restarts, info.block_applications, info.solves
     );
     println!(
-        "    of which solves   {:.3} s, reorthogonalization {:.3} s",
-        info.apply_seconds, info.orthogonalize_seconds
+        "    of which solves   {:.3} s, reorthogonalization {:.3} s, in-block QR {:.3} s",
+        info.apply_seconds, info.orthogonalize_seconds, info.qr_seconds
     );
     println!("  total (wall)        {total:.3} s");
     println!("  max residual        {:.2e}", info.max_residual);

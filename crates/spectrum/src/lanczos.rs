@@ -110,24 +110,26 @@ fn block_qr(
     let b = w.ncols();
     let n = w.nrows();
     let mut r = Mat::<f64>::zeros(b, b);
-    // Modified Gram–Schmidt inside the block, twice, with column-wise normalization.
+    // Classical Gram–Schmidt of each column against the ones before it, twice, as two
+    // matrix–vector products per pass (vectorized), then column-wise normalization.
     for j in 0..b {
         for _pass in 0..2 {
+            if j == 0 {
+                break;
+            }
+            let (done, mut rest) = w.rb_mut().split_at_col_mut(j);
+            let mut col = rest.rb_mut().subcols_mut(0, 1);
+            let d = gemm_tn(done.rb(), col.rb(), Par::Seq);
+            matmul(col.rb_mut(), Accum::Add, done.rb(), d.as_ref(), -1.0, Par::Seq);
             for i in 0..j {
-                let d = (0..n).map(|k| w[(k, i)] * w[(k, j)]).sum::<f64>();
-                for k in 0..n {
-                    let wi = w[(k, i)];
-                    w[(k, j)] -= d * wi;
-                }
-                r[(i, j)] += d;
+                r[(i, j)] += d[(i, 0)];
             }
         }
-        let nrm = (0..n).map(|k| w[(k, j)] * w[(k, j)]).sum::<f64>().sqrt();
+        let nrm = w.rb().col(j).norm_l2();
         if nrm > 1e-12 * scale.max(f64::MIN_POSITIVE) {
             r[(j, j)] = nrm;
-            for k in 0..n {
-                w[(k, j)] /= nrm;
-            }
+            let inv = 1.0 / nrm;
+            w.rb_mut().col_mut(j).iter_mut().for_each(|x| *x *= inv);
         } else {
             // Replace by a random direction orthogonal to v and to the columns before it.
             for i in 0..b {
@@ -140,18 +142,16 @@ fn block_qr(
                 let mut col = w.rb_mut().subcols_mut(j, 1);
                 let c = gemm_tn(v, col.rb(), par);
                 matmul(col.rb_mut(), Accum::Add, v, c.as_ref(), -1.0, par);
-                for i in 0..j {
-                    let d = (0..n).map(|k| w[(k, i)] * w[(k, j)]).sum::<f64>();
-                    for k in 0..n {
-                        let wi = w[(k, i)];
-                        w[(k, j)] -= d * wi;
-                    }
+                if j > 0 {
+                    let (done, mut rest) = w.rb_mut().split_at_col_mut(j);
+                    let mut col = rest.rb_mut().subcols_mut(0, 1);
+                    let d = gemm_tn(done.rb(), col.rb(), Par::Seq);
+                    matmul(col.rb_mut(), Accum::Add, done.rb(), d.as_ref(), -1.0, Par::Seq);
                 }
             }
-            let nrm = (0..n).map(|k| w[(k, j)] * w[(k, j)]).sum::<f64>().sqrt();
-            for k in 0..n {
-                w[(k, j)] /= nrm;
-            }
+            let nrm = w.rb().col(j).norm_l2();
+            let inv = 1.0 / nrm;
+            w.rb_mut().col_mut(j).iter_mut().for_each(|x| *x *= inv);
         }
     }
     r

@@ -70,7 +70,9 @@ pub struct EigenParams {
     pub sigma: Option<f64>,
     /// Lanczos block size (vectors per operator application); `0` = 8.
     pub block: usize,
-    /// Basis size; `None` = `max(2k, k + 3·block)` rounded up to a multiple of the block.
+    /// Basis size; `None` = `max(min(3k, 2k + 100), k + 3·block)` rounded up to a multiple
+    /// of the block (3k rather than 2k: on the 52³ cube, k = 50, it cut the solves from 346
+    /// to 314 and the restarts from 6 to 2).
     pub basis: Option<usize>,
     /// Convergence: `‖A y − θ y‖ <= tol·θ` for the shift-inverted operator.
     pub tol: f64,
@@ -129,8 +131,10 @@ pub struct EigenInfo {
     pub restarts: usize,
     /// Seconds applying the shift-inverted operator (triangular solves and `M` products).
     pub apply_seconds: f64,
-    /// Seconds reorthogonalizing.
+    /// Seconds reorthogonalizing against the basis (block Gram–Schmidt).
     pub orthogonalize_seconds: f64,
+    /// Seconds orthonormalizing inside each new block.
+    pub qr_seconds: f64,
     /// Block operator applications.
     pub block_applications: usize,
     /// Single-vector solves done (`block_applications · block` + the final extraction).
@@ -223,7 +227,7 @@ pub fn smallest_eigenpairs(
     let block = if params.block == 0 { 8 } else { params.block };
     let basis = params
         .basis
-        .unwrap_or_else(|| (2 * k).max(k + 3 * block).div_ceil(block) * block);
+        .unwrap_or_else(|| (3 * k).min(2 * k + 100).max(k + 3 * block).div_ceil(block) * block);
     // Small problems, and k so close to #V that no Krylov basis fits, are solved densely.
     let dense = n <= 400 || (params.basis.is_none() && basis + block > n && n <= 5000);
     let result = if dense {
@@ -268,7 +272,8 @@ pub fn smallest_eigenpairs(
             let out = lanczos::run(&op, &lp, progress)?;
             info.restarts += out.restarts;
             info.apply_seconds += out.t_apply;
-            info.orthogonalize_seconds += out.t_orth + out.t_qr;
+            info.orthogonalize_seconds += out.t_orth;
+            info.qr_seconds += out.t_qr;
             info.block_applications += out.block_applications;
             info.solves += out.block_applications * block + k;
             info.converged = out.converged;

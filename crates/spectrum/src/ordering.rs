@@ -2,6 +2,11 @@
 //!
 //! METIS is the measured best ordering here (CRATES.md: nnz(L) 75M against AMD's 137M on the
 //! 149k-vertex tet cube, numeric factorization 6 s against 25-33 s). No maintained Rust crate
+//! Measured on the 52³ Kuhn cube (148,877 vertices): default options 1.1 s, nnz(L) 89.9M;
+//! no option did better (`NSEPS=3` 89.6M in twice the time, `CTYPE=RM` 95.8M, `UFACTOR=1`
+//! 94.2M, seeds 89.1M-90.2M). A coordinate nested dissection took 0.03 s for 92.4M on the
+//! cube but 66.8M against METIS's 14.3M on a folded gray-matter mesh (pycortex S1, 156k
+//! vertices), so METIS stays the only ordering. No maintained Rust crate
 //! exposes `METIS_NodeND` safely, so this module is the one place with `unsafe`: a single
 //! FFI call on buffers whose sizes are checked right before it.
 use faer::sparse::SparseColMat;
