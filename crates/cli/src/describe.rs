@@ -234,7 +234,7 @@ pub fn bench(
     println!("    factorizations            {setup:.3} s");
     let [fh, fp] = g.factor_infos();
     println!(
-        "      ordering {:.3} s, symbolic {:.3} s, numeric heat {:.3} s, numeric Poisson {:.3} s, nnz(L) {}",
+        "      ordering {:.3} s, symbolic {:.3} s, numeric heat {:.3} s and Poisson {:.3} s side by side, nnz(L) {}",
         fh.ordering_seconds, fh.symbolic_seconds, fh.numeric_seconds, fp.numeric_seconds, fh.nnz_l
     );
     println!(

@@ -1,5 +1,6 @@
 //! Geodesic distance by the heat method (Crane, Weischedel, Wardetzky 2013; SPEC §10) on
 //! triangle and tetrahedral meshes, with both factorizations kept for any number of sources.
+use faer::sparse::SparseColMat;
 use faer::{Mat, Par};
 use spdeshape_fem::{
     assemble_tet, assemble_tri, tet_gradients, tri_gradients, FemParams, MassKind,
@@ -10,22 +11,31 @@ use spdeshape_spectrum::ShiftedSolver;
 
 use crate::DescriptorError;
 
-/// Per-element data: vertex ids, measure and barycentric gradients.
-struct Element {
+/// Every non-degenerate element, flat: `arity` vertex ids, one measure and `arity`
+/// barycentric gradients each (one allocation per array, not per element).
+struct Elements {
+    arity: usize,
     v: Vec<usize>,
-    measure: f64,
+    measure: Vec<f64>,
     grad: Vec<Point>,
 }
 
-/// A heat-method distance solver: `(M_L + tK)` and `(K + εM_L)` factored once (the second
-/// reuses the first's ordering and symbolic analysis; `ε = 1e-10 tr(K)/tr(M_L)` only
-/// perturbs the near-constant mode, which the final shift removes); each source set then
-/// costs two solves.
+/// A heat-method distance solver: `(M_L + tK)` and `(K + εM_L)` factored once, with one
+/// ordering and symbolic analysis and the two numeric factorizations side by side
+/// (`ε = 1e-10 tr(K)/tr(M_L)` only perturbs the near-constant mode, which the final shift
+/// removes); each source set then costs two solves.
+///
+/// Both steps are direct solves on purpose. The heat step's solution decays like
+/// `exp(−d/√t)`, and the method needs the *direction* of its gradient far from the source,
+/// where `u` is 1e-20 and below. A Cholesky solve of this M-matrix keeps those values to
+/// relative accuracy; conjugate gradients (tried: Jacobi-preconditioned, relative residual
+/// 1e-12) only to absolute accuracy, and the distance error then grew under refinement on
+/// the sphere (mean error 0.023 → 0.052) instead of shrinking.
 pub struct HeatGeodesics {
     n: usize,
     heat: ShiftedSolver,
     poisson: ShiftedSolver,
-    elements: Vec<Element>,
+    elements: Elements,
     component: Vec<usize>,
     /// Heat time `t = m · h̄²`.
     pub time: f64,
@@ -42,18 +52,21 @@ fn lumped() -> FemParams {
 type GradientsFn<const N: usize> = fn([&Point; N]) -> Option<([Point; N], f64)>;
 
 /// Vertex ids, measure and barycentric gradients of every non-degenerate element.
-fn elements<const N: usize>(x: &[Point], cells: &[[u32; N]], grad: GradientsFn<N>) -> Vec<Element> {
-    cells
-        .iter()
-        .filter_map(|c| {
-            let (g, measure) = grad(std::array::from_fn(|a| &x[c[a] as usize]))?;
-            Some(Element {
-                v: c.iter().map(|&i| i as usize).collect(),
-                measure,
-                grad: g.to_vec(),
-            })
-        })
-        .collect()
+fn elements<const N: usize>(x: &[Point], cells: &[[u32; N]], grad: GradientsFn<N>) -> Elements {
+    let mut e = Elements {
+        arity: N,
+        v: Vec::with_capacity(N * cells.len()),
+        measure: Vec::with_capacity(cells.len()),
+        grad: Vec::with_capacity(N * cells.len()),
+    };
+    for c in cells {
+        if let Some((g, measure)) = grad(std::array::from_fn(|a| &x[c[a] as usize])) {
+            e.v.extend(c.iter().map(|&i| i as usize));
+            e.measure.push(measure);
+            e.grad.extend_from_slice(&g);
+        }
+    }
+    e
 }
 
 impl HeatGeodesics {
@@ -64,15 +77,13 @@ impl HeatGeodesics {
     /// Assembly or factorization failures ([`DescriptorError`]).
     pub fn for_tri(mesh: &TriMesh, m: f64) -> Result<Self, DescriptorError> {
         let ops = assemble_tri(mesh, &lumped())?;
-        let elements = elements(mesh.vertices(), mesh.faces(), tri_gradients);
-        Self::build(
-            mesh.n_vertices(),
-            &mesh.edge_lengths(),
-            ops,
-            elements,
-            mesh.components().labels,
-            m,
-        )
+        Self::build(mesh.n_vertices(), ops, m, || {
+            (
+                elements(mesh.vertices(), mesh.faces(), tri_gradients),
+                mesh.edge_lengths(),
+                mesh.components().labels,
+            )
+        })
     }
 
     /// Prepares distances inside a tetrahedral mesh.
@@ -81,30 +92,42 @@ impl HeatGeodesics {
     /// As [`HeatGeodesics::for_tri`].
     pub fn for_tet(mesh: &TetMesh, m: f64) -> Result<Self, DescriptorError> {
         let ops = assemble_tet(mesh, &lumped())?;
-        let elements = elements(mesh.vertices(), mesh.tets(), tet_gradients);
-        Self::build(
-            mesh.n_vertices(),
-            &mesh.edge_lengths(),
-            ops,
-            elements,
-            mesh.components().labels,
-            m,
-        )
+        Self::build(mesh.n_vertices(), ops, m, || {
+            (
+                elements(mesh.vertices(), mesh.tets(), tet_gradients),
+                mesh.edge_lengths(),
+                mesh.components().labels,
+            )
+        })
     }
 
+    /// Gathers the elements, edge lengths and component labels (`side`), then factors both
+    /// matrices.
     fn build(
         n: usize,
-        edges: &[f64],
         ops: spdeshape_fem::FemOperators,
-        elements: Vec<Element>,
-        labels: Vec<Option<u32>>,
         m: f64,
+        side: impl FnOnce() -> (Elements, Vec<f64>, Vec<Option<u32>>),
     ) -> Result<Self, DescriptorError> {
         if !(m > 0.0 && m.is_finite()) {
             return Err(DescriptorError::Parameter(format!(
                 "the heat time factor must be positive, got {m}"
             )));
         }
+        let trace = |a: &SparseColMat<usize, f64>| -> f64 {
+            let s = a.symbolic();
+            let mut t = 0.0;
+            for j in 0..a.ncols() {
+                for p in s.col_ptr()[j]..s.col_ptr()[j + 1] {
+                    if s.row_idx()[p] == j {
+                        t += a.val()[p];
+                    }
+                }
+            }
+            t
+        };
+        let eps = 1e-10 * trace(&ops.stiffness) / trace(&ops.mass);
+        let (elements, edges, labels) = side();
         let hbar = edges.iter().sum::<f64>() / edges.len().max(1) as f64;
         let time = m * hbar * hbar;
         let mut component = vec![usize::MAX; n];
@@ -118,22 +141,14 @@ impl HeatGeodesics {
                 }
             }
         }
-        let heat = ShiftedSolver::new(&ops.mass, &ops.stiffness, 1.0, time, Par::rayon(0))?;
-        let trace = |a: &faer::sparse::SparseColMat<usize, f64>| -> f64 {
-            let s = a.symbolic();
-            let mut t = 0.0;
-            for j in 0..a.ncols() {
-                for p in s.col_ptr()[j]..s.col_ptr()[j + 1] {
-                    if s.row_idx()[p] == j {
-                        t += a.val()[p];
-                    }
-                }
-            }
-            t
-        };
-        // (K + εM) shares the pattern of (M + tK): only a numeric factorization more.
-        let eps = 1e-10 * trace(&ops.stiffness) / trace(&ops.mass);
-        let poisson = heat.with_coefficients(&ops.mass, &ops.stiffness, eps, 1.0, Par::rayon(0))?;
+        let mut solvers = ShiftedSolver::new_many(
+            &ops.mass,
+            &ops.stiffness,
+            &[(1.0, time), (eps, 1.0)],
+            Par::rayon(0),
+        )?;
+        let poisson = solvers.pop().expect("two solvers");
+        let heat = solvers.pop().expect("two solvers");
         Ok(HeatGeodesics {
             n,
             heat,
@@ -145,7 +160,7 @@ impl HeatGeodesics {
     }
 
     /// The factorizations of the heat step `(M_L + tK)` and of the Poisson step `(K + εM)`:
-    /// sizes and timings (the second reuses the first's ordering and symbolic analysis).
+    /// sizes and timings (the ordering and symbolic analysis are counted in the first).
     pub fn factor_infos(&self) -> [&spdeshape_spectrum::FactorInfo; 2] {
         [self.heat.factor_info(), self.poisson.factor_info()]
     }
@@ -170,11 +185,14 @@ impl HeatGeodesics {
         let u = self.heat.solve(&delta)?;
         // 2-3. Normalized negative gradient per element, integrated divergence.
         let mut b = Mat::<f64>::zeros(self.n, 1);
-        for e in &self.elements {
+        let e = &self.elements;
+        let na = e.arity;
+        for (i, &measure) in e.measure.iter().enumerate() {
+            let (vs, gs) = (&e.v[na * i..na * (i + 1)], &e.grad[na * i..na * (i + 1)]);
             let mut g = [0.0; 3];
-            for (a, &v) in e.v.iter().enumerate() {
+            for (&v, ga) in vs.iter().zip(gs) {
                 for q in 0..3 {
-                    g[q] += u[v] * e.grad[a][q];
+                    g[q] += u[v] * ga[q];
                 }
             }
             let norm = dot(&g, &g).sqrt();
@@ -182,8 +200,8 @@ impl HeatGeodesics {
                 continue;
             }
             let xe = g.map(|c| -c / norm);
-            for (a, &v) in e.v.iter().enumerate() {
-                b[(v, 0)] += e.measure * dot(&xe, &e.grad[a]);
+            for (&v, ga) in vs.iter().zip(gs) {
+                b[(v, 0)] += measure * dot(&xe, ga);
             }
         }
         // 4. Poisson step (K + εM) φ = b, then shift each component so that its smallest

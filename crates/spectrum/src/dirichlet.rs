@@ -190,6 +190,29 @@ impl ShiftedSolver {
         })
     }
 
+    /// Solvers for several coefficient pairs `a_i M + b_i K` at once: one ordering and one
+    /// symbolic analysis, the numeric factorizations side by side
+    /// ([`Factorization::new_many`]).
+    ///
+    /// # Errors
+    /// As [`ShiftedSolver::new`].
+    pub fn new_many(
+        mass: &SparseColMat<usize, f64>,
+        stiffness: &SparseColMat<usize, f64>,
+        coefficients: &[(f64, f64)],
+        par: Par,
+    ) -> Result<Vec<Self>, SpectrumError> {
+        let mats = coefficients
+            .iter()
+            .map(|&(a, b)| shifted(mass, stiffness, a, b))
+            .collect::<Result<Vec<_>, _>>()?;
+        let refs: Vec<&SparseColMat<usize, f64>> = mats.iter().collect();
+        Ok(Factorization::new_many(&refs, par)?
+            .into_iter()
+            .map(|factor| ShiftedSolver { factor })
+            .collect())
+    }
+
     /// The same kind of solver for other coefficients `a M + b K` (`a > 0`, `b >= 0`) on the
     /// same matrices' pattern, reusing the ordering and symbolic analysis.
     ///

@@ -84,6 +84,36 @@ impl Factorization {
     /// [`SpectrumError::NotPositiveDefinite`] when a pivot is not positive;
     /// [`SpectrumError::Factorization`] when faer fails (out of memory).
     pub fn new(a: &SparseColMat<usize, f64>, par: Par) -> Result<Self, SpectrumError> {
+        let mut v = Self::new_many(&[a], par)?;
+        Ok(v.remove(0))
+    }
+
+    /// Factors several matrices that share one sparsity pattern (that of `mats[0]`): one
+    /// ordering and one symbolic analysis, then the numeric factorizations **side by side**,
+    /// each on one thread, when there are at least as many matrices as threads.
+    ///
+    /// faer's parallel numeric factorization gained only 1.2x on 2 cores on the 52³ cube
+    /// (4.2 s sequential, 3.4 s on 2 threads), so two sequential factorizations at once
+    /// finish sooner than two parallel ones in turn.
+    ///
+    /// # Errors
+    /// [`SpectrumError::Shape`] for an empty list or a different pattern size; as
+    /// [`Factorization::new`].
+    pub fn new_many(
+        mats: &[&SparseColMat<usize, f64>],
+        par: Par,
+    ) -> Result<Vec<Self>, SpectrumError> {
+        let Some(a) = mats.first() else {
+            return Err(SpectrumError::Shape("no matrix to factor".into()));
+        };
+        if mats
+            .iter()
+            .any(|m| m.nrows() != a.nrows() || m.val().len() != a.val().len())
+        {
+            return Err(SpectrumError::Shape(
+                "matrices factored together need the same sparsity pattern".into(),
+            ));
+        }
         let n = a.nrows();
         let t0 = Instant::now();
         let perm = nested_dissection(a)?;
@@ -105,29 +135,55 @@ impl Factorization {
         )
         .map_err(|e| SpectrumError::Factorization(format!("{e:?}")))?;
         let symbolic_seconds = t1.elapsed().as_secs_f64();
-        let t2 = Instant::now();
-        let values = numeric(&symbolic, &b, par)?;
-        let numeric_seconds = t2.elapsed().as_secs_f64();
+        let side_by_side = mats.len() > 1 && mats.len() >= rayon::current_num_threads();
+        let inner = if side_by_side { Par::Seq } else { par };
+        // Each numeric factorization with its own wall time.
+        let one = |m: &SparseColMat<usize, f64>, pre: Option<SparseColMat<usize, f64>>| {
+            let t = Instant::now();
+            let pm = pre.unwrap_or_else(|| permute(m, &perm, &iperm));
+            numeric(&symbolic, &pm, inner).map(|v| (v, t.elapsed().as_secs_f64()))
+        };
+        let results: Vec<Result<(Vec<f64>, f64), SpectrumError>> = if side_by_side {
+            use rayon::prelude::*;
+            let mut first = Some(b);
+            let pre: Vec<Option<SparseColMat<usize, f64>>> =
+                mats.iter().map(|_| first.take()).collect();
+            mats.par_iter()
+                .zip(pre.into_par_iter())
+                .map(|(m, p)| one(m, p))
+                .collect()
+        } else {
+            let mut first = Some(b);
+            mats.iter().map(|m| one(m, first.take())).collect()
+        };
         let nnz_l = symbolic.len_val();
-        let plan = match symbolic.raw() {
+        let plan = Arc::new(match symbolic.raw() {
             SymbolicCholeskyRaw::Supernodal(s) => SolvePlan::new(s),
             SymbolicCholeskyRaw::Simplicial(_) => SolvePlan::sequential(0),
-        };
-        Ok(Factorization {
-            perm: Arc::new(perm),
-            iperm: Arc::new(iperm),
-            symbolic: Arc::new(symbolic),
-            values,
-            plan: Arc::new(plan),
-            info: FactorInfo {
-                n,
-                nnz_a: a.val().len(),
-                nnz_l,
-                ordering_seconds,
-                symbolic_seconds,
-                numeric_seconds,
-            },
-        })
+        });
+        let (perm, iperm, symbolic) = (Arc::new(perm), Arc::new(iperm), Arc::new(symbolic));
+        results
+            .into_iter()
+            .enumerate()
+            .map(|(i, r)| {
+                let (values, numeric_seconds) = r?;
+                Ok(Factorization {
+                    perm: perm.clone(),
+                    iperm: iperm.clone(),
+                    symbolic: symbolic.clone(),
+                    values,
+                    plan: plan.clone(),
+                    info: FactorInfo {
+                        n,
+                        nnz_a: mats[i].val().len(),
+                        nnz_l,
+                        ordering_seconds: if i == 0 { ordering_seconds } else { 0.0 },
+                        symbolic_seconds: if i == 0 { symbolic_seconds } else { 0.0 },
+                        numeric_seconds,
+                    },
+                })
+            })
+            .collect()
     }
 
     /// Factors another matrix with the same sparsity pattern, reusing this one's ordering,

@@ -120,7 +120,14 @@ fn block_qr(
             let (done, mut rest) = w.rb_mut().split_at_col_mut(j);
             let mut col = rest.rb_mut().subcols_mut(0, 1);
             let d = gemm_tn(done.rb(), col.rb(), Par::Seq);
-            matmul(col.rb_mut(), Accum::Add, done.rb(), d.as_ref(), -1.0, Par::Seq);
+            matmul(
+                col.rb_mut(),
+                Accum::Add,
+                done.rb(),
+                d.as_ref(),
+                -1.0,
+                Par::Seq,
+            );
             for i in 0..j {
                 r[(i, j)] += d[(i, 0)];
             }
@@ -146,7 +153,14 @@ fn block_qr(
                     let (done, mut rest) = w.rb_mut().split_at_col_mut(j);
                     let mut col = rest.rb_mut().subcols_mut(0, 1);
                     let d = gemm_tn(done.rb(), col.rb(), Par::Seq);
-                    matmul(col.rb_mut(), Accum::Add, done.rb(), d.as_ref(), -1.0, Par::Seq);
+                    matmul(
+                        col.rb_mut(),
+                        Accum::Add,
+                        done.rb(),
+                        d.as_ref(),
+                        -1.0,
+                        Par::Seq,
+                    );
                 }
             }
             let nrm = w.rb().col(j).norm_l2();

@@ -282,8 +282,9 @@ pub fn smallest_eigenpairs(
             factor.lt_solve(y.as_mut());
             let mut phi = Mat::<f64>::zeros(n, k);
             for j in 0..k {
-                for old in 0..n {
-                    phi[(old, j)] = y[(iperm[old], j)];
+                let (src, dst) = (y.col_as_slice(j), phi.col_as_slice_mut(j));
+                for (d, &p) in dst.iter_mut().zip(iperm.iter()) {
+                    *d = src[p];
                 }
             }
             let r = finish(kmat, mmat, phi, par);
@@ -362,21 +363,25 @@ fn finish(
         .collect();
     order.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut out = Mat::<f64>::zeros(n, k);
+    let mut mout = Mat::<f64>::zeros(n, k);
     let mut values = Vec::with_capacity(k);
     let mut residuals = Vec::with_capacity(k);
     for (c, &(lam, j)) in order.iter().enumerate() {
-        let r: f64 = (0..n)
-            .map(|i| (kphi[(i, j)] - lam * mphi[(i, j)]).powi(2))
+        let (kc, mc) = (kphi.col_as_slice(j), mphi.col_as_slice(j));
+        let r = kc
+            .iter()
+            .zip(mc)
+            .map(|(a, b)| (a - lam * b).powi(2))
             .sum::<f64>()
             .sqrt();
         let nm = mphi.col(j).norm_l2();
         residuals.push(r / (lam.max(1.0) * nm));
         values.push(lam);
         out.col_mut(c).copy_from(phi.col(j));
+        // M·out is M·phi reordered: no third sparse product.
+        mout.col_mut(c).copy_from(mphi.col(j));
     }
     let max_residual = residuals.iter().copied().fold(0.0, f64::max);
-    let mut mout = Mat::<f64>::zeros(n, k);
-    factor::spmm(mmat, out.as_ref(), mout.as_mut(), par);
     let g = factor::gemm_tn(out.as_ref(), mout.as_ref(), par);
     let mut err: f64 = 0.0;
     for i in 0..k {

@@ -130,3 +130,50 @@ fn shifted_solver_heat_step() {
         Err(SpectrumError::Parameter(_))
     ));
 }
+
+#[test]
+fn solvers_factored_side_by_side_equal_separate_ones() {
+    // One ordering, numeric factorizations in parallel: each solver must give the same
+    // solution as one built alone (same ordering, so to rounding of the solve).
+    let m = shapes::kuhn_box([7, 6, 5], [1.0, 2.0, 0.5]);
+    let ops = assemble_tet(&m, &FemParams::default()).unwrap();
+    let coefs = [(1.0, 0.01), (0.5, 1.0), (2.0, 3.0)];
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    let many = pool
+        .install(|| ShiftedSolver::new_many(&ops.mass, &ops.stiffness, &coefs, faer::Par::rayon(0)))
+        .unwrap();
+    assert_eq!(many.len(), 3);
+    let n = m.n_vertices();
+    let r: Vec<f64> = (0..n)
+        .map(|i| ((i * 53 % 97) as f64 / 97.0) - 0.4)
+        .collect();
+    for (s, &(a, b)) in many.iter().zip(&coefs) {
+        let alone = ShiftedSolver::new(&ops.mass, &ops.stiffness, a, b, faer::Par::Seq).unwrap();
+        let (x, y) = (s.solve(&r).unwrap(), alone.solve(&r).unwrap());
+        let scale = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let diff = x
+            .iter()
+            .zip(&y)
+            .fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
+        assert!(diff <= 1e-12 * scale, "a = {a}, b = {b}: differ by {diff}");
+    }
+    // Only the first carries the ordering time; all share nnz(L).
+    assert!(many[1].factor_info().ordering_seconds == 0.0);
+    assert_eq!(many[0].factor_info().nnz_l, many[2].factor_info().nnz_l);
+    assert!(matches!(
+        ShiftedSolver::new_many(
+            &ops.mass,
+            &ops.stiffness,
+            &[(1.0, 1.0), (-1.0, 1.0)],
+            faer::Par::Seq
+        ),
+        Err(SpectrumError::Parameter(_))
+    ));
+    assert!(matches!(
+        spdeshape_spectrum::Factorization::new_many(&[], faer::Par::Seq),
+        Err(SpectrumError::Shape(_))
+    ));
+}
