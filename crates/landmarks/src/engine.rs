@@ -55,7 +55,10 @@ pub struct Selection {
     pub stopped: &'static str,
 }
 
-/// An indexed binary max-heap on `(value, lowest index first)`.
+/// A binary max-heap on `(key, lowest index first)`, used lazily: posterior variances only
+/// decrease, so each key is an upper bound of its variance, refreshed only when its entry
+/// reaches the top. A step then costs `O(log n)` per stale entry met at the top instead of
+/// a decrease-key for every entry of the new column.
 struct Heap {
     key: Vec<f64>,
     heap: Vec<u32>,
@@ -85,17 +88,6 @@ impl Heap {
         self.heap.swap(i, j);
         self.pos[self.heap[i] as usize] = i as u32;
         self.pos[self.heap[j] as usize] = j as u32;
-    }
-    fn up(&mut self, mut i: usize) {
-        while i > 0 {
-            let p = (i - 1) / 2;
-            if self.better(self.heap[i], self.heap[p]) {
-                self.swap(i, p);
-                i = p;
-            } else {
-                break;
-            }
-        }
     }
     fn down(&mut self, mut i: usize) {
         loop {
@@ -128,18 +120,11 @@ impl Heap {
         }
         Some(t)
     }
-    fn set(&mut self, i: u32, v: f64) {
-        let p = self.pos[i as usize];
-        let old = self.key[i as usize];
-        self.key[i as usize] = v;
-        if p == NONE {
-            return;
-        }
-        if v > old {
-            self.up(p as usize);
-        } else {
-            self.down(p as usize);
-        }
+    /// Lowers the key of the top entry to `v` (`v <=` its key) and restores the heap.
+    fn lower_top(&mut self, v: f64) {
+        let t = self.heap[0];
+        self.key[t as usize] = v;
+        self.down(0);
     }
 }
 
@@ -147,7 +132,9 @@ impl Heap {
 /// those before (ties: the lowest index). Step `m`: `p = argmax d`,
 /// `ℓ = (K(:,p) − L(:,1:m−1) L(p,1:m−1)ᵀ)/√d_p`, `d ← d − ℓ²`. Only the entries of `ℓ`
 /// that can be non-zero are formed: `K(:,p)`'s support and the columns of earlier pivots
-/// with `L(p,j) ≠ 0`; `d` sits in an indexed max-heap updated only there.
+/// with `L(p,j) ≠ 0`. `d` is updated there; the max-heap holds upper bounds of `d` and is
+/// corrected only at its top (lazy greedy), which selects exactly the same pivot: when the
+/// top's bound equals its variance, no other point can beat it, ties included.
 ///
 /// # Errors
 /// [`LandmarkError::Parameter`] for an empty kernel or a negative tolerance.
@@ -166,7 +153,7 @@ pub fn greedy(kernel: &dyn Kernel, params: &GreedyParams) -> Result<Selection, L
         *x += jitter;
     }
     let dmax = d.iter().copied().fold(0.0, f64::max);
-    let mut heap = Heap::new(d);
+    let mut heap = Heap::new(d.clone());
     // L: sparse columns, and per row the (column, value) pairs.
     let mut cols: Vec<Vec<(u32, f64)>> = Vec::new();
     let mut rows: Vec<Vec<(u32, f64)>> = vec![Vec::new(); n];
@@ -185,11 +172,22 @@ pub fn greedy(kernel: &dyn Kernel, params: &GreedyParams) -> Result<Selection, L
     let count = params.count.min(n);
     while sel.landmarks.len() < count {
         let t = Instant::now();
-        let Some(p) = heap.top() else {
+        // Refresh stale bounds at the top until the top is exact.
+        let p = loop {
+            let Some(p) = heap.top() else {
+                break None;
+            };
+            let exact = d[p as usize];
+            if heap.key[p as usize] == exact {
+                break Some(p);
+            }
+            heap.lower_top(exact);
+        };
+        let Some(p) = p else {
             sel.stopped = "exhausted";
             break;
         };
-        let dp = heap.key[p as usize];
+        let dp = d[p as usize];
         if !(dp > params.tol * dmax) || dp <= params.min_variance {
             sel.stopped = "tolerance";
             break;
@@ -210,8 +208,8 @@ pub fn greedy(kernel: &dyn Kernel, params: &GreedyParams) -> Result<Selection, L
                 acc[i as usize] -= lij * lpj;
             }
         }
-        touched.sort_unstable();
-        touched.dedup();
+        // `touched` holds each index once, in first-touch order (deterministic); columns are
+        // sorted only when returned.
         let s = dp.sqrt();
         let m = cols.len() as u32;
         let mut col = Vec::with_capacity(touched.len());
@@ -224,12 +222,11 @@ pub fn greedy(kernel: &dyn Kernel, params: &GreedyParams) -> Result<Selection, L
             col.push((i, v));
             rows[i as usize].push((m, v));
             if i != p {
-                let nd = heap.key[i as usize] - v * v;
-                heap.set(i, nd);
+                d[i as usize] -= v * v;
             }
         }
         touched.clear();
-        heap.key[p as usize] = 0.0;
+        d[p as usize] = 0.0;
         cols.push(col);
         sel.landmarks.push(p);
         sel.variances.push(dp);
@@ -238,11 +235,14 @@ pub fn greedy(kernel: &dyn Kernel, params: &GreedyParams) -> Result<Selection, L
     if sel.landmarks.len() == n {
         sel.stopped = "exhausted";
     }
-    sel.residual = heap.key.clone();
+    sel.residual = d;
     for &p in &sel.landmarks {
         sel.residual[p as usize] = 0.0;
     }
     if params.keep_columns {
+        for c in &mut cols {
+            c.sort_unstable_by_key(|e| e.0);
+        }
         sel.columns = cols;
     }
     Ok(sel)
