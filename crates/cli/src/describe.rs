@@ -145,11 +145,17 @@ pub fn describe(a: DescribeArgs) -> Result<()> {
     write_fields(&loaded.data, out, &a.output)
 }
 
-pub fn geodesic(input: &Path, sources: &[usize], m: f64, output: &Path) -> Result<()> {
+pub fn geodesic(
+    input: &Path,
+    sources: &[usize],
+    m: f64,
+    boundary: spdeshape_descriptors::HeatBoundary,
+    output: &Path,
+) -> Result<()> {
     let loaded = spdeshape_io::read(input, &ReadOptions::default())?;
     let g = match &loaded.data {
-        Data::Tri(mesh) => HeatGeodesics::for_tri(mesh, m)?,
-        Data::Tet(mesh) => HeatGeodesics::for_tet(mesh, m)?,
+        Data::Tri(mesh) => HeatGeodesics::for_tri_with(mesh, m, boundary)?,
+        Data::Tet(mesh) => HeatGeodesics::for_tet_with(mesh, m, boundary)?,
         other => bail!(
             "geodesic distances need a triangle or tetrahedral mesh, but {} holds a {}",
             input.display(),

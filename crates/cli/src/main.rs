@@ -137,6 +137,11 @@ enum Command {
         /// Heat time factor m in t = m * (mean edge length)^2.
         #[arg(long, default_value_t = 1.0)]
         time_factor: f64,
+        /// Heat-step boundary condition on meshes with boundary: neumann, or average (the
+        /// mean of the Neumann and Dirichlet solutions, Crane et al.; more accurate near
+        /// the boundary, one factorization more).
+        #[arg(long, value_enum, default_value = "neumann")]
+        boundary: BoundaryArg,
         /// Output file (mesh with a "distance" field, or .npy/.tsv/.shape.gii).
         #[arg(short, long)]
         output: PathBuf,
@@ -470,6 +475,12 @@ struct ReadArgs {
 }
 
 #[derive(Copy, Clone, clap::ValueEnum)]
+enum BoundaryArg {
+    Neumann,
+    Average,
+}
+
+#[derive(Copy, Clone, clap::ValueEnum)]
 enum EncodingArg {
     Default,
     Ascii,
@@ -626,9 +637,14 @@ fn run(cli: Cli) -> Result<()> {
             mesh,
             sources,
             time_factor,
+            boundary,
             output,
         } => {
-            describe::geodesic(&mesh, &sources, time_factor, &output)?;
+            let b = match boundary {
+                BoundaryArg::Neumann => spdeshape_descriptors::HeatBoundary::Neumann,
+                BoundaryArg::Average => spdeshape_descriptors::HeatBoundary::Average,
+            };
+            describe::geodesic(&mesh, &sources, time_factor, b, &output)?;
         }
         Command::GmMesh {
             pial,

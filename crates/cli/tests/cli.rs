@@ -400,6 +400,26 @@ fn describe_and_geodesic_write_fields() {
         &g,
     ]));
     assert!(e.contains("sources must be"), "{e}");
+    // On a surface with a border the heat step's boundary condition matters (vertex 8 is
+    // interior; from a border source u_D = 0 and the average changes nothing).
+    let (gn, ga) = (dir.path().join("gn.npy"), dir.path().join("ga.npy"));
+    for (b, out) in [("neumann", &gn), ("average", &ga)] {
+        ok(&run(&[
+            &"geodesic",
+            &data("cgal/mesh_with_border.off"),
+            &"--source",
+            &"8",
+            &"--boundary",
+            &b,
+            &"-o",
+            out,
+        ]));
+    }
+    assert_eq!(npy_shape(&gn), npy_shape(&ga));
+    assert!(
+        std::fs::read(&gn).unwrap() != std::fs::read(&ga).unwrap(),
+        "--boundary average gave the Neumann distances"
+    );
 }
 
 #[test]

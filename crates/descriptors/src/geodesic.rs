@@ -7,7 +7,7 @@ use spdeshape_fem::{
 };
 use spdeshape_mesh::vec3::dot;
 use spdeshape_mesh::{Point, TetMesh, TriMesh};
-use spdeshape_spectrum::ShiftedSolver;
+use spdeshape_spectrum::{DirichletSolver, ShiftedSolver};
 
 use crate::DescriptorError;
 
@@ -34,11 +34,26 @@ struct Elements {
 pub struct HeatGeodesics {
     n: usize,
     heat: ShiftedSolver,
+    /// `(M_L + tK)_II` with `u = 0` on the boundary, for [`HeatBoundary::Average`].
+    heat_dirichlet: Option<DirichletSolver>,
     poisson: ShiftedSolver,
     elements: Elements,
     component: Vec<usize>,
     /// Heat time `t = m · h̄²`.
     pub time: f64,
+}
+
+/// Boundary condition of the heat step (SPEC §10).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum HeatBoundary {
+    /// Natural (zero-flux) boundary: the default.
+    #[default]
+    Neumann,
+    /// Crane et al.'s recommendation for meshes with boundary: `u = ½(u_N + u_D)`, the mean
+    /// of the Neumann solution and the Dirichlet one (`u_D = 0` on boundary vertices). Costs
+    /// a third factorization, of the interior block; on a closed mesh it equals `Neumann`,
+    /// and so does it for sources on the boundary (there `u_D = 0`).
+    Average,
 }
 
 fn lumped() -> FemParams {
@@ -76,8 +91,34 @@ impl HeatGeodesics {
     /// # Errors
     /// Assembly or factorization failures ([`DescriptorError`]).
     pub fn for_tri(mesh: &TriMesh, m: f64) -> Result<Self, DescriptorError> {
+        Self::for_tri_with(mesh, m, HeatBoundary::Neumann)
+    }
+
+    /// As [`HeatGeodesics::for_tri`], with a choice of heat-step boundary condition.
+    ///
+    /// # Errors
+    /// As [`HeatGeodesics::for_tri`].
+    pub fn for_tri_with(
+        mesh: &TriMesh,
+        m: f64,
+        boundary: HeatBoundary,
+    ) -> Result<Self, DescriptorError> {
         let ops = assemble_tri(mesh, &lumped())?;
-        Self::build(mesh.n_vertices(), ops, m, || {
+        let fixed = match boundary {
+            HeatBoundary::Neumann => Vec::new(),
+            HeatBoundary::Average => {
+                let mut b: Vec<usize> = mesh
+                    .topology()
+                    .boundary_halfedges
+                    .iter()
+                    .flat_map(|e| [e[0] as usize, e[1] as usize])
+                    .collect();
+                b.sort_unstable();
+                b.dedup();
+                b
+            }
+        };
+        Self::build(mesh.n_vertices(), ops, m, &fixed, || {
             (
                 elements(mesh.vertices(), mesh.faces(), tri_gradients),
                 mesh.edge_lengths(),
@@ -91,8 +132,31 @@ impl HeatGeodesics {
     /// # Errors
     /// As [`HeatGeodesics::for_tri`].
     pub fn for_tet(mesh: &TetMesh, m: f64) -> Result<Self, DescriptorError> {
+        Self::for_tet_with(mesh, m, HeatBoundary::Neumann)
+    }
+
+    /// As [`HeatGeodesics::for_tet`], with a choice of heat-step boundary condition (the
+    /// boundary is the mesh's boundary surface).
+    ///
+    /// # Errors
+    /// As [`HeatGeodesics::for_tri`].
+    pub fn for_tet_with(
+        mesh: &TetMesh,
+        m: f64,
+        boundary: HeatBoundary,
+    ) -> Result<Self, DescriptorError> {
         let ops = assemble_tet(mesh, &lumped())?;
-        Self::build(mesh.n_vertices(), ops, m, || {
+        let fixed = match boundary {
+            HeatBoundary::Neumann => Vec::new(),
+            HeatBoundary::Average => mesh
+                .topology()
+                .boundary
+                .vertices
+                .iter()
+                .map(|&v| v as usize)
+                .collect(),
+        };
+        Self::build(mesh.n_vertices(), ops, m, &fixed, || {
             (
                 elements(mesh.vertices(), mesh.tets(), tet_gradients),
                 mesh.edge_lengths(),
@@ -107,6 +171,7 @@ impl HeatGeodesics {
         n: usize,
         ops: spdeshape_fem::FemOperators,
         m: f64,
+        fixed: &[usize],
         side: impl FnOnce() -> (Elements, Vec<f64>, Vec<Option<u32>>),
     ) -> Result<Self, DescriptorError> {
         if !(m > 0.0 && m.is_finite()) {
@@ -149,9 +214,18 @@ impl HeatGeodesics {
         )?;
         let poisson = solvers.pop().expect("two solvers");
         let heat = solvers.pop().expect("two solvers");
+        // A closed mesh has no boundary: Average is Neumann. With every vertex on the
+        // boundary u_D = 0, and ½u_N has the same gradient directions as u_N.
+        let heat_dirichlet = if fixed.is_empty() || fixed.len() == n {
+            None
+        } else {
+            let a = spdeshape_spectrum::combine(&ops.mass, &ops.stiffness, 1.0, time)?;
+            Some(DirichletSolver::new(&a, fixed, Par::rayon(0))?)
+        };
         Ok(HeatGeodesics {
             n,
             heat,
+            heat_dirichlet,
             poisson,
             elements,
             component,
@@ -182,7 +256,13 @@ impl HeatGeodesics {
         for &s in sources {
             delta[s] = 1.0;
         }
-        let u = self.heat.solve(&delta)?;
+        let mut u = self.heat.solve(&delta)?;
+        if let Some(dir) = &self.heat_dirichlet {
+            let ud = dir.solve_zero_boundary(&delta)?;
+            for (a, b) in u.iter_mut().zip(&ud) {
+                *a = 0.5 * (*a + b);
+            }
+        }
         // 2-3. Normalized negative gradient per element, integrated divergence.
         let mut b = Mat::<f64>::zeros(self.n, 1);
         let e = &self.elements;

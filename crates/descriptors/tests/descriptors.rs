@@ -3,7 +3,8 @@ use std::path::PathBuf;
 
 use faer::Mat;
 use spdeshape_descriptors::{
-    curvatures, hks, sihks, siwks, wks, HeatGeodesics, SihksParams, SiwksNorm, WksParams,
+    curvatures, hks, sihks, siwks, wks, HeatBoundary, HeatGeodesics, SihksParams, SiwksNorm,
+    WksParams,
 };
 use spdeshape_fem::{assemble_tet, assemble_tri, FemOperators, FemParams};
 use spdeshape_io::{read, Data, ReadOptions};
@@ -524,4 +525,77 @@ fn heat_flow_entropy_bounds_and_cases() {
         assert!(*x >= 0.0 && *x <= (adj.neighbours(i).len() as f64).ln() + 1e-12);
     }
     assert!(heat_flow_entropy(&adj, &h[1..]).is_err());
+}
+
+#[test]
+fn heat_method_boundary_average_beats_neumann_near_boundaries() {
+    // Flat square, source at an interior vertex: the true distance is Euclidean. The Neumann
+    // heat step bends isolines to meet the border at right angles; Crane et al.'s average
+    // of the Neumann and Dirichlet solutions (SPEC §10) removes most of that.
+    let err = |n: usize, b: HeatBoundary| {
+        let m = shapes::rectangle([n, n], [1.0, 1.0]);
+        let s = m
+            .vertices()
+            .iter()
+            .position(|p| (p[0] - 0.25).abs() < 1e-9 && (p[1] - 0.5).abs() < 1e-9)
+            .expect("grid vertex at (0.25, 0.5)");
+        let g = HeatGeodesics::for_tri_with(&m, 1.0, b).unwrap();
+        let d = g.distance(&[s]).unwrap();
+        let x0 = m.vertices()[s];
+        assert_eq!(d[s], 0.0);
+        m.vertices()
+            .iter()
+            .zip(&d)
+            .map(|(p, di)| (di - ((p[0] - x0[0]).powi(2) + (p[1] - x0[1]).powi(2)).sqrt()).abs())
+            .sum::<f64>()
+            / m.n_vertices() as f64
+    };
+    let (n16, a16) = (
+        err(16, HeatBoundary::Neumann),
+        err(16, HeatBoundary::Average),
+    );
+    let (n32, a32) = (
+        err(32, HeatBoundary::Neumann),
+        err(32, HeatBoundary::Average),
+    );
+    assert!(
+        a16 < n16 && a32 < n32,
+        "average {a16} {a32}, neumann {n16} {n32}"
+    );
+    assert!(a32 < a16, "average does not converge: {a16} {a32}");
+    // Tet cube, source at the centre: the same ordering.
+    let terr = |b: HeatBoundary| {
+        let m = shapes::kuhn_box([10, 10, 10], [1.0; 3]);
+        let c = m
+            .vertices()
+            .iter()
+            .position(|p| p.iter().all(|x| (x - 0.5).abs() < 1e-9))
+            .unwrap();
+        let d = HeatGeodesics::for_tet_with(&m, 1.0, b)
+            .unwrap()
+            .distance(&[c])
+            .unwrap();
+        m.vertices()
+            .iter()
+            .zip(&d)
+            .map(|(p, di)| {
+                (di - ((p[0] - 0.5).powi(2) + (p[1] - 0.5).powi(2) + (p[2] - 0.5).powi(2)).sqrt())
+                    .abs()
+            })
+            .sum::<f64>()
+            / m.n_vertices() as f64
+    };
+    let (tn, ta) = (terr(HeatBoundary::Neumann), terr(HeatBoundary::Average));
+    assert!(ta < tn, "tet cube: average {ta}, neumann {tn}");
+    // A closed surface has no boundary: the two are the same computation.
+    let m = shapes::icosphere(2, 1.0);
+    let dn = HeatGeodesics::for_tri_with(&m, 1.0, HeatBoundary::Neumann)
+        .unwrap()
+        .distance(&[3])
+        .unwrap();
+    let da = HeatGeodesics::for_tri_with(&m, 1.0, HeatBoundary::Average)
+        .unwrap()
+        .distance(&[3])
+        .unwrap();
+    assert_eq!(dn, da);
 }

@@ -138,6 +138,30 @@ impl DirichletSolver {
         Ok(out)
     }
 
+    /// Solves `A_II x_I = f_I` with `x = 0` on the fixed vertices (the matrix given to
+    /// [`DirichletSolver::new`] in the role of `A`): `f` has `#V` entries, those on fixed
+    /// vertices are ignored; returns `#V` values, zero on the fixed vertices. With
+    /// `A = M_L + tK` this is the Dirichlet heat step of the heat method (SPEC §10).
+    ///
+    /// # Errors
+    /// [`SpectrumError::Shape`] when `f` does not have `#V` entries.
+    pub fn solve_zero_boundary(&self, f: &[f64]) -> Result<Vec<f64>, SpectrumError> {
+        if f.len() != self.n {
+            return Err(SpectrumError::Shape(format!(
+                "right-hand side has {} entries, the mesh {} vertices",
+                f.len(),
+                self.n
+            )));
+        }
+        let rhs = Mat::<f64>::from_fn(self.interior.len(), 1, |i, _| f[self.interior[i]]);
+        let x = self.factor.solve(rhs.as_ref());
+        let mut out = vec![0.0; self.n];
+        for (pi, &v) in self.interior.iter().enumerate() {
+            out[v] = x[(pi, 0)];
+        }
+        Ok(out)
+    }
+
     /// Solves for one boundary datum (`values[i]` at `boundary()[i]`); returns `#V` values.
     pub fn solve(&self, values: &[f64]) -> Result<Vec<f64>, SpectrumError> {
         let m = Mat::<f64>::from_fn(values.len(), 1, |i, _| values[i]);

@@ -152,7 +152,10 @@ pub struct EigenInfo {
 }
 
 /// `a·M + b·K` on the shared pattern of the two matrices (as `spdeshape-fem` builds them).
-pub(crate) fn combine(
+///
+/// # Errors
+/// [`SpectrumError::Shape`] when the two matrices differ in size or pattern.
+pub fn combine(
     m: &SparseColMat<usize, f64>,
     k: &SparseColMat<usize, f64>,
     a: f64,
