@@ -234,6 +234,13 @@ impl Factorization {
     /// it gains on these many small supernodes, measured); the two largest independent
     /// subtrees of the elimination tree run on two threads instead.
     pub(crate) fn l_solve(&self, mut x: MatMut<'_, f64>) {
+        if x.row_stride() != 1 {
+            // The kernels below index contiguous columns.
+            let mut c = x.to_owned();
+            self.l_solve(c.as_mut());
+            x.copy_from(&c);
+            return;
+        }
         let l = self.supernodal();
         let p = &self.plan;
         if !p.parallel {
@@ -252,6 +259,12 @@ impl Factorization {
 
     /// In the permuted space: `x <- L⁻ᵀ x` (backward substitution), parallel as above.
     pub(crate) fn lt_solve(&self, mut x: MatMut<'_, f64>) {
+        if x.row_stride() != 1 {
+            let mut c = x.to_owned();
+            self.lt_solve(c.as_mut());
+            x.copy_from(&c);
+            return;
+        }
         let l = self.supernodal();
         let p = &self.plan;
         if !p.parallel {
@@ -459,6 +472,23 @@ fn workspace(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], r: usize) ->
     Mat::<f64>::zeros(maxp, r)
 }
 
+/// Column `j` of a matrix with contiguous columns (every matrix here is a `Mat` or a row
+/// range of one).
+fn col_slice<'a>(m: MatRef<'a, f64>, j: usize) -> &'a [f64] {
+    m.col(j)
+        .try_as_col_major()
+        .expect("dense columns are contiguous")
+        .as_slice()
+}
+
+/// Mutable column `j` (as [`col_slice`]).
+fn col_slice_mut<'a>(m: MatMut<'a, f64>, j: usize) -> &'a mut [f64] {
+    m.col_mut(j)
+        .try_as_col_major_mut()
+        .expect("dense columns are contiguous")
+        .as_slice_mut()
+}
+
 /// Forward substitution over the given supernodes (ascending).
 fn forward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut<'_, f64>) {
     let r = x.ncols();
@@ -478,8 +508,10 @@ fn forward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut<
         let mut tmp = work.as_mut().subrows_mut(0, pat.len());
         matmul(tmp.rb_mut(), Accum::Replace, bot, xt.rb(), 1.0, Par::Seq);
         for j in 0..r {
-            for (idx, &i) in pat.iter().enumerate() {
-                x[(i, j)] -= tmp[(idx, j)];
+            let t = col_slice(tmp.rb(), j);
+            let xc = col_slice_mut(x.rb_mut(), j);
+            for (&i, &v) in pat.iter().zip(t) {
+                xc[i] -= v;
             }
         }
     }
@@ -499,8 +531,10 @@ fn backward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut
         if !pat.is_empty() {
             let mut tmp = work.as_mut().subrows_mut(0, pat.len());
             for j in 0..r {
-                for (idx, &i) in pat.iter().enumerate() {
-                    tmp[(idx, j)] = x[(i, j)];
+                let xc = col_slice(x.rb(), j);
+                let t = col_slice_mut(tmp.rb_mut(), j);
+                for (o, &i) in t.iter_mut().zip(pat) {
+                    *o = xc[i];
                 }
             }
             let xt = x.rb_mut().subrows_mut(start, size);
@@ -542,21 +576,68 @@ fn merge(
     }
 }
 
-/// `y = A x` for a sparse `A` and dense `x` (several columns).
-pub(crate) fn spmm(
-    a: &SparseColMat<usize, f64>,
-    x: MatRef<'_, f64>,
-    mut y: MatMut<'_, f64>,
-    par: Par,
-) {
-    faer::sparse::linalg::matmul::sparse_dense_matmul(
-        y.rb_mut(),
-        Accum::Replace,
-        a.as_ref(),
-        x,
-        1.0,
-        par,
-    );
+/// `y = A x` for a sparse **symmetric** `A` (both triangles stored) and a dense `x` of a
+/// few columns (`n by r`).
+///
+/// Written here because faer's general product scatters column by column, which on a
+/// METIS-permuted mass matrix took 28 ms for 8 columns on the 52³ cube (12% of an operator
+/// application). Since `A = Aᵀ`, row `c` of `y` is the gather `Σ_p A[p, c] x[p, :]` over
+/// column `c`: rows split across threads without conflicts, and with `x` copied to
+/// row-major order each gathered row of `x` is one contiguous run of `r` values.
+pub(crate) fn sym_spmm(a: &SparseColMat<usize, f64>, x: MatRef<'_, f64>, mut y: MatMut<'_, f64>) {
+    use rayon::prelude::*;
+    let (n, r) = (x.nrows(), x.ncols());
+    debug_assert_eq!((a.nrows(), a.ncols()), (n, n));
+    debug_assert_eq!((y.nrows(), y.ncols()), (n, r));
+    if r == 0 || n == 0 {
+        return;
+    }
+    let mut xr = vec![0.0; n * r];
+    for j in 0..r {
+        match x.col(j).try_as_col_major() {
+            Some(col) => {
+                for (i, &v) in col.as_slice().iter().enumerate() {
+                    xr[i * r + j] = v;
+                }
+            }
+            None => {
+                for i in 0..n {
+                    xr[i * r + j] = x[(i, j)];
+                }
+            }
+        }
+    }
+    let s = a.symbolic();
+    let (cp, ri, v) = (s.col_ptr(), s.row_idx(), a.val());
+    let mut yr = vec![0.0; n * r];
+    const ROWS: usize = 2048;
+    yr.par_chunks_mut(ROWS * r)
+        .enumerate()
+        .for_each(|(ci, out)| {
+            for (i, acc) in out.chunks_exact_mut(r).enumerate() {
+                let c = ci * ROWS + i;
+                for p in cp[c]..cp[c + 1] {
+                    let (val, src) = (v[p], &xr[ri[p] * r..ri[p] * r + r]);
+                    for (a, b) in acc.iter_mut().zip(src) {
+                        *a += val * b;
+                    }
+                }
+            }
+        });
+    for j in 0..r {
+        match y.rb_mut().col_mut(j).try_as_col_major_mut() {
+            Some(col) => {
+                for (i, o) in col.as_slice_mut().iter_mut().enumerate() {
+                    *o = yr[i * r + j];
+                }
+            }
+            None => {
+                for i in 0..n {
+                    y[(i, j)] = yr[i * r + j];
+                }
+            }
+        }
+    }
 }
 
 /// `c = aᵀ b` (dense).
@@ -564,4 +645,46 @@ pub(crate) fn gemm_tn(a: MatRef<'_, f64>, b: MatRef<'_, f64>, par: Par) -> Mat<f
     let mut c = Mat::<f64>::zeros(a.ncols(), b.ncols());
     matmul(c.as_mut(), Accum::Replace, a.transpose(), b, 1.0, par);
     c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn symmetric_product_equals_faers_general_one() {
+        // The permuted mass and stiffness matrices of a small tet box, 1, 3 and 8 columns,
+        // contiguous and strided (a transposed view) inputs.
+        let m = spdeshape_mesh::shapes::kuhn_box([5, 4, 3], [1.0, 0.7, 0.4]);
+        let ops = spdeshape_fem::assemble_tet(&m, &Default::default()).unwrap();
+        let n = m.n_vertices();
+        let perm: Vec<usize> = (0..n).map(|i| (i * 37) % n).collect();
+        let mut iperm = vec![0; n];
+        for (new, &old) in perm.iter().enumerate() {
+            iperm[old] = new;
+        }
+        assert!(n % 37 != 0);
+        for a in [&ops.mass, &ops.stiffness] {
+            let a = permute(a, &perm, &iperm);
+            for r in [1, 3, 8] {
+                let x = Mat::<f64>::from_fn(n, r, |i, j| ((i * 7 + j * 11) % 13) as f64 - 6.0);
+                let xt = x.transpose().to_owned();
+                for input in [x.as_ref(), xt.transpose()] {
+                    let mut want = Mat::<f64>::zeros(n, r);
+                    faer::sparse::linalg::matmul::sparse_dense_matmul(
+                        want.as_mut(),
+                        Accum::Replace,
+                        a.as_ref(),
+                        input,
+                        1.0,
+                        Par::Seq,
+                    );
+                    let mut got = Mat::<f64>::zeros(n, r);
+                    sym_spmm(&a, input, got.as_mut());
+                    let scale = want.norm_max().max(1.0);
+                    assert!((&got - &want).norm_max() <= 1e-13 * scale);
+                }
+            }
+        }
+    }
 }

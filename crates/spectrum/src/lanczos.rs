@@ -17,7 +17,7 @@ use faer::linalg::matmul::matmul;
 use faer::reborrow::*;
 use faer::{Accum, Mat, MatMut, MatRef, Par, Side};
 
-use crate::factor::{gemm_tn, spmm, Factorization};
+use crate::factor::{gemm_tn, sym_spmm, Factorization};
 use crate::SpectrumError;
 
 /// What the iteration did.
@@ -49,7 +49,7 @@ impl Lcg {
 
 pub(crate) struct Operator<'a> {
     pub factor: &'a Factorization,
-    /// `P M Pᵀ`.
+    /// `P M Pᵀ` (symmetric, both triangles).
     pub mass: &'a faer::sparse::SparseColMat<usize, f64>,
     pub par: Par,
 }
@@ -59,7 +59,7 @@ impl Operator<'_> {
     fn apply(&self, x: MatRef<'_, f64>, mut w: MatMut<'_, f64>) {
         let mut t = x.to_owned();
         self.factor.lt_solve(t.as_mut());
-        spmm(self.mass, t.as_ref(), w.rb_mut(), self.par);
+        sym_spmm(self.mass, t.as_ref(), w.rb_mut());
         self.factor.l_solve(w);
     }
 }

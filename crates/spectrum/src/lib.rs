@@ -352,7 +352,7 @@ fn finish(
 ) -> Finished {
     let (n, k) = (phi.nrows(), phi.ncols());
     let mut mphi = Mat::<f64>::zeros(n, k);
-    factor::spmm(mmat, phi.as_ref(), mphi.as_mut(), par);
+    factor::sym_spmm(mmat, phi.as_ref(), mphi.as_mut());
     for j in 0..k {
         let xm: f64 = phi.col(j).transpose() * mphi.col(j);
         let s = 1.0 / xm.sqrt();
@@ -360,7 +360,7 @@ fn finish(
         mphi.col_mut(j).iter_mut().for_each(|v| *v *= s);
     }
     let mut kphi = Mat::<f64>::zeros(n, k);
-    factor::spmm(kmat, phi.as_ref(), kphi.as_mut(), par);
+    factor::sym_spmm(kmat, phi.as_ref(), kphi.as_mut());
     let mut order: Vec<(f64, usize)> = (0..k)
         .map(|j| (phi.col(j).transpose() * kphi.col(j), j))
         .collect();
