@@ -165,14 +165,14 @@ impl HeatGeodesics {
         })
     }
 
-    /// Gathers the elements, edge lengths and component labels (`side`), then factors both
-    /// matrices.
+    /// Orders the pattern while `side` gathers the elements, edge lengths and component
+    /// labels, then factors both matrices.
     fn build(
         n: usize,
         ops: spdeshape_fem::FemOperators,
         m: f64,
         fixed: &[usize],
-        side: impl FnOnce() -> (Elements, Vec<f64>, Vec<Option<u32>>),
+        side: impl FnOnce() -> (Elements, Vec<f64>, Vec<Option<u32>>) + Send,
     ) -> Result<Self, DescriptorError> {
         if !(m > 0.0 && m.is_finite()) {
             return Err(DescriptorError::Parameter(format!(
@@ -192,7 +192,12 @@ impl HeatGeodesics {
             t
         };
         let eps = 1e-10 * trace(&ops.stiffness) / trace(&ops.mass);
-        let (elements, edges, labels) = side();
+        // METIS is single-threaded: gather the elements, edge lengths (for t) and
+        // components on the other core meanwhile; then both numeric factorizations side by
+        // side.
+        let (analysis, (elements, edges, labels)) =
+            rayon::join(|| spdeshape_spectrum::Analysis::new(&ops.stiffness), side);
+        let analysis = analysis?;
         let hbar = edges.iter().sum::<f64>() / edges.len().max(1) as f64;
         let time = m * hbar * hbar;
         let mut component = vec![usize::MAX; n];
@@ -206,7 +211,8 @@ impl HeatGeodesics {
                 }
             }
         }
-        let mut solvers = ShiftedSolver::new_many(
+        let mut solvers = ShiftedSolver::new_many_on(
+            &analysis,
             &ops.mass,
             &ops.stiffness,
             &[(1.0, time), (eps, 1.0)],

@@ -2,7 +2,7 @@
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use faer::{Mat, MatRef, Par};
 
-use crate::{combine, Factorization, SpectrumError};
+use crate::{combine, Analysis, Factorization, SpectrumError};
 
 /// Solves `K_II h_I = −K_IB h_B` (SPEC §2, thesis Eqs. 4.2-4.3 corrected): the harmonic
 /// extension of values given on the vertex set `B`. The factorization of `K_II` is kept, so
@@ -188,12 +188,17 @@ fn shifted(
     a: f64,
     b: f64,
 ) -> Result<SparseColMat<usize, f64>, SpectrumError> {
+    check_coefficients(a, b)?;
+    combine(mass, stiffness, a, b)
+}
+
+fn check_coefficients(a: f64, b: f64) -> Result<(), SpectrumError> {
     if !(a > 0.0 && b >= 0.0 && a.is_finite() && b.is_finite()) {
         return Err(SpectrumError::Parameter(format!(
             "need a > 0 and b >= 0 for a·M + b·K, got a = {a}, b = {b}"
         )));
     }
-    combine(mass, stiffness, a, b)
+    Ok(())
 }
 
 impl ShiftedSolver {
@@ -226,12 +231,38 @@ impl ShiftedSolver {
         coefficients: &[(f64, f64)],
         par: Par,
     ) -> Result<Vec<Self>, SpectrumError> {
+        // Reject bad coefficients before paying for the ordering.
+        for &(a, b) in coefficients {
+            check_coefficients(a, b)?;
+        }
+        Self::new_many_on(
+            &Analysis::new(stiffness)?,
+            mass,
+            stiffness,
+            coefficients,
+            par,
+        )
+    }
+
+    /// As [`ShiftedSolver::new_many`] on an [`Analysis`] made beforehand (of the shared
+    /// pattern of `M` and `K`), e.g. while other set-up work ran beside it.
+    ///
+    /// # Errors
+    /// As [`ShiftedSolver::new`].
+    pub fn new_many_on(
+        analysis: &Analysis,
+        mass: &SparseColMat<usize, f64>,
+        stiffness: &SparseColMat<usize, f64>,
+        coefficients: &[(f64, f64)],
+        par: Par,
+    ) -> Result<Vec<Self>, SpectrumError> {
         let mats = coefficients
             .iter()
             .map(|&(a, b)| shifted(mass, stiffness, a, b))
             .collect::<Result<Vec<_>, _>>()?;
         let refs: Vec<&SparseColMat<usize, f64>> = mats.iter().collect();
-        Ok(Factorization::new_many(&refs, par)?
+        Ok(analysis
+            .factor_many(&refs, par)?
             .into_iter()
             .map(|factor| ShiftedSolver { factor })
             .collect())

@@ -77,6 +77,131 @@ pub(crate) fn permute(
     SparseColMat::new(sym, vals)
 }
 
+/// A METIS ordering and faer's symbolic analysis of one sparsity pattern, for numeric
+/// factorizations of any matrices with that pattern (e.g. `M + tK` and `K + εM`).
+pub struct Analysis {
+    perm: Arc<Vec<usize>>,
+    iperm: Arc<Vec<usize>>,
+    symbolic: Arc<SymbolicCholesky<usize>>,
+    plan: Arc<SolvePlan>,
+    nnz_a: usize,
+    ordering_seconds: f64,
+    symbolic_seconds: f64,
+}
+
+impl Analysis {
+    /// Orders and analyses the pattern of the symmetric `a` (both triangles; values unused).
+    ///
+    /// # Errors
+    /// [`SpectrumError::Factorization`] when METIS or faer fails.
+    pub fn new(a: &SparseColMat<usize, f64>) -> Result<Self, SpectrumError> {
+        let n = a.nrows();
+        let t0 = Instant::now();
+        let perm = nested_dissection(a)?;
+        let mut iperm = vec![0usize; n];
+        for (new, &old) in perm.iter().enumerate() {
+            iperm[old] = new;
+        }
+        let ordering_seconds = t0.elapsed().as_secs_f64();
+        let b = permute(a, &perm, &iperm);
+        let t1 = Instant::now();
+        // Supernode relaxation was measured not to matter here (faer's default and four
+        // looser settings: numeric 3.82-3.88 s sequential, 2.60-2.95 s on 2 threads, within
+        // the noise).
+        let symbolic = factorize_symbolic_cholesky(
+            b.symbolic(),
+            Side::Lower,
+            SymmetricOrdering::Identity,
+            CholeskySymbolicParams {
+                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
+                ..Default::default()
+            },
+        )
+        .map_err(|e| SpectrumError::Factorization(format!("{e:?}")))?;
+        let symbolic_seconds = t1.elapsed().as_secs_f64();
+        let plan = match symbolic.raw() {
+            SymbolicCholeskyRaw::Supernodal(s) => SolvePlan::new(s),
+            SymbolicCholeskyRaw::Simplicial(_) => SolvePlan::sequential(0),
+        };
+        Ok(Analysis {
+            perm: Arc::new(perm),
+            iperm: Arc::new(iperm),
+            symbolic: Arc::new(symbolic),
+            plan: Arc::new(plan),
+            nnz_a: a.val().len(),
+            ordering_seconds,
+            symbolic_seconds,
+        })
+    }
+
+    /// Matrix order.
+    pub fn n(&self) -> usize {
+        self.perm.len()
+    }
+
+    /// Numeric factorizations of `mats` (each with this pattern), **side by side**, each on
+    /// one thread, when there are at least as many matrices as threads; in turn with `par`
+    /// otherwise. The first result's [`FactorInfo`] carries the ordering and symbolic times.
+    ///
+    /// faer's parallel numeric factorization gained only 1.2-1.4x on 2 cores on the 52³
+    /// cube (3.9-4.2 s sequential, 2.7-3.4 s on 2 threads), so two sequential
+    /// factorizations at once finish sooner than two parallel ones in turn.
+    ///
+    /// # Errors
+    /// [`SpectrumError::Shape`] for a matrix of another pattern size;
+    /// [`SpectrumError::NotPositiveDefinite`] when a pivot is not positive.
+    pub fn factor_many(
+        &self,
+        mats: &[&SparseColMat<usize, f64>],
+        par: Par,
+    ) -> Result<Vec<Factorization>, SpectrumError> {
+        if mats
+            .iter()
+            .any(|m| m.nrows() != self.n() || m.val().len() != self.nnz_a)
+        {
+            return Err(SpectrumError::Shape(
+                "matrices factored together need the same sparsity pattern".into(),
+            ));
+        }
+        let side_by_side = mats.len() > 1 && mats.len() >= rayon::current_num_threads();
+        let inner = if side_by_side { Par::Seq } else { par };
+        let one = |m: &&SparseColMat<usize, f64>| {
+            let t = Instant::now();
+            let pm = permute(m, &self.perm, &self.iperm);
+            numeric(&self.symbolic, &pm, inner).map(|v| (v, t.elapsed().as_secs_f64()))
+        };
+        let results: Vec<Result<(Vec<f64>, f64), SpectrumError>> = if side_by_side {
+            use rayon::prelude::*;
+            mats.par_iter().map(one).collect()
+        } else {
+            mats.iter().map(one).collect()
+        };
+        let nnz_l = self.symbolic.len_val();
+        results
+            .into_iter()
+            .enumerate()
+            .map(|(i, r)| {
+                let (values, numeric_seconds) = r?;
+                Ok(Factorization {
+                    perm: self.perm.clone(),
+                    iperm: self.iperm.clone(),
+                    symbolic: self.symbolic.clone(),
+                    values,
+                    plan: self.plan.clone(),
+                    info: FactorInfo {
+                        n: self.n(),
+                        nnz_a: self.nnz_a,
+                        nnz_l,
+                        ordering_seconds: if i == 0 { self.ordering_seconds } else { 0.0 },
+                        symbolic_seconds: if i == 0 { self.symbolic_seconds } else { 0.0 },
+                        numeric_seconds,
+                    },
+                })
+            })
+            .collect()
+    }
+}
+
 impl Factorization {
     /// Factors the symmetric positive definite `a` (both triangles stored).
     ///
@@ -89,12 +214,7 @@ impl Factorization {
     }
 
     /// Factors several matrices that share one sparsity pattern (that of `mats[0]`): one
-    /// ordering and one symbolic analysis, then the numeric factorizations **side by side**,
-    /// each on one thread, when there are at least as many matrices as threads.
-    ///
-    /// faer's parallel numeric factorization gained only 1.2x on 2 cores on the 52³ cube
-    /// (4.2 s sequential, 3.4 s on 2 threads), so two sequential factorizations at once
-    /// finish sooner than two parallel ones in turn.
+    /// [`Analysis`], then [`Analysis::factor_many`].
     ///
     /// # Errors
     /// [`SpectrumError::Shape`] for an empty list or a different pattern size; as
@@ -106,84 +226,7 @@ impl Factorization {
         let Some(a) = mats.first() else {
             return Err(SpectrumError::Shape("no matrix to factor".into()));
         };
-        if mats
-            .iter()
-            .any(|m| m.nrows() != a.nrows() || m.val().len() != a.val().len())
-        {
-            return Err(SpectrumError::Shape(
-                "matrices factored together need the same sparsity pattern".into(),
-            ));
-        }
-        let n = a.nrows();
-        let t0 = Instant::now();
-        let perm = nested_dissection(a)?;
-        let mut iperm = vec![0usize; n];
-        for (new, &old) in perm.iter().enumerate() {
-            iperm[old] = new;
-        }
-        let ordering_seconds = t0.elapsed().as_secs_f64();
-        let b = permute(a, &perm, &iperm);
-        let t1 = Instant::now();
-        let symbolic = factorize_symbolic_cholesky(
-            b.symbolic(),
-            Side::Lower,
-            SymmetricOrdering::Identity,
-            CholeskySymbolicParams {
-                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
-                ..Default::default()
-            },
-        )
-        .map_err(|e| SpectrumError::Factorization(format!("{e:?}")))?;
-        let symbolic_seconds = t1.elapsed().as_secs_f64();
-        let side_by_side = mats.len() > 1 && mats.len() >= rayon::current_num_threads();
-        let inner = if side_by_side { Par::Seq } else { par };
-        // Each numeric factorization with its own wall time.
-        let one = |m: &SparseColMat<usize, f64>, pre: Option<SparseColMat<usize, f64>>| {
-            let t = Instant::now();
-            let pm = pre.unwrap_or_else(|| permute(m, &perm, &iperm));
-            numeric(&symbolic, &pm, inner).map(|v| (v, t.elapsed().as_secs_f64()))
-        };
-        let results: Vec<Result<(Vec<f64>, f64), SpectrumError>> = if side_by_side {
-            use rayon::prelude::*;
-            let mut first = Some(b);
-            let pre: Vec<Option<SparseColMat<usize, f64>>> =
-                mats.iter().map(|_| first.take()).collect();
-            mats.par_iter()
-                .zip(pre.into_par_iter())
-                .map(|(m, p)| one(m, p))
-                .collect()
-        } else {
-            let mut first = Some(b);
-            mats.iter().map(|m| one(m, first.take())).collect()
-        };
-        let nnz_l = symbolic.len_val();
-        let plan = Arc::new(match symbolic.raw() {
-            SymbolicCholeskyRaw::Supernodal(s) => SolvePlan::new(s),
-            SymbolicCholeskyRaw::Simplicial(_) => SolvePlan::sequential(0),
-        });
-        let (perm, iperm, symbolic) = (Arc::new(perm), Arc::new(iperm), Arc::new(symbolic));
-        results
-            .into_iter()
-            .enumerate()
-            .map(|(i, r)| {
-                let (values, numeric_seconds) = r?;
-                Ok(Factorization {
-                    perm: perm.clone(),
-                    iperm: iperm.clone(),
-                    symbolic: symbolic.clone(),
-                    values,
-                    plan: plan.clone(),
-                    info: FactorInfo {
-                        n,
-                        nnz_a: mats[i].val().len(),
-                        nnz_l,
-                        ordering_seconds: if i == 0 { ordering_seconds } else { 0.0 },
-                        symbolic_seconds: if i == 0 { symbolic_seconds } else { 0.0 },
-                        numeric_seconds,
-                    },
-                })
-            })
-            .collect()
+        Analysis::new(a)?.factor_many(mats, par)
     }
 
     /// Factors another matrix with the same sparsity pattern, reusing this one's ordering,

@@ -21,7 +21,7 @@ mod ordering;
 use std::time::Instant;
 
 pub use dirichlet::{DirichletSolver, ShiftedSolver};
-pub use factor::{FactorInfo, Factorization};
+pub use factor::{Analysis, FactorInfo, Factorization};
 use faer::sparse::SparseColMat;
 use faer::{Mat, Par, Side};
 use spdeshape_fem::FemOperators;
