@@ -159,6 +159,9 @@ pub fn greedy(kernel: &dyn Kernel, params: &GreedyParams) -> Result<Selection, L
     let mut rows: Vec<Vec<(u32, f64)>> = vec![Vec::new(); n];
     let mut work = vec![0.0; n];
     let mut acc = vec![0.0; n];
+    // `stamp[i] == step + 1` when `i` is already in `touched` this step (a sum that passes
+    // through exactly 0 must not list `i` twice).
+    let mut stamp = vec![0u32; n];
     let mut touched: Vec<u32> = Vec::new();
     let mut kcol = Vec::new();
     let mut sel = Selection {
@@ -193,16 +196,19 @@ pub fn greedy(kernel: &dyn Kernel, params: &GreedyParams) -> Result<Selection, L
             break;
         }
         heap.pop();
+        let step = sel.landmarks.len() as u32 + 1;
         kernel.column(p as usize, &mut kcol, &mut work);
         for &(i, v) in &kcol {
-            if acc[i as usize] == 0.0 {
+            if stamp[i as usize] != step {
+                stamp[i as usize] = step;
                 touched.push(i);
             }
             acc[i as usize] += v;
         }
         for &(j, lpj) in &rows[p as usize] {
             for &(i, lij) in &cols[j as usize] {
-                if acc[i as usize] == 0.0 {
+                if stamp[i as usize] != step {
+                    stamp[i as usize] = step;
                     touched.push(i);
                 }
                 acc[i as usize] -= lij * lpj;
