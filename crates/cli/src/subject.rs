@@ -198,13 +198,21 @@ pub fn subject(a: SubjectArgs) -> Result<()> {
     let (spec_tsv, spec_npy) = (a.outdir.join("spectrum.tsv"), a.outdir.join("spectrum.npy"));
     let key = json!({ "mesh": gm_key, "k": a.k });
     let mut spectrum: Option<Spectrum> = None;
-    let ops = spdeshape_fem::assemble_tet(&mesh, &Default::default())?;
+    // The operators are assembled on first need: a rerun whose stages are all done skips it.
+    let ops_cell = std::cell::OnceCell::new();
+    let ops = || -> Result<&spdeshape_fem::FemOperators> {
+        if let Some(o) = ops_cell.get() {
+            return Ok(o);
+        }
+        let o = spdeshape_fem::assemble_tet(&mesh, &Default::default())?;
+        Ok(ops_cell.get_or_init(|| o))
+    };
     if let Some(prev) = st.done("spectrum", &key, &[&spec_tsv, &spec_npy]) {
         st.record("spectrum", key, 0.0, false, prev)?;
     } else {
         let t = Instant::now();
         let (spec, info) = smallest_eigenpairs(
-            &ops,
+            ops()?,
             &EigenParams {
                 k: a.k,
                 ..Default::default()
@@ -245,7 +253,7 @@ pub fn subject(a: SubjectArgs) -> Result<()> {
     let traced = if need_t || need_f {
         let t = Instant::now();
         let gm = GrayMatter::new(&mesh)?;
-        let heat = heat_field_with(&gm, &ops.stiffness)?;
+        let heat = heat_field_with(&gm, &ops()?.stiffness)?;
         let pial = trace_all(&gm, &heat, Label::Pial, Method::Streamline);
         let white = trace_all(&gm, &heat, Label::White, Method::Streamline);
         Some((gm, heat, pial, white, t.elapsed().as_secs_f64()))
@@ -319,7 +327,7 @@ pub fn subject(a: SubjectArgs) -> Result<()> {
         let w = spdeshape_descriptors::siwks(
             &spec,
             3,
-            ops.info.measure,
+            ops()?.info.measure,
             spdeshape_descriptors::SiwksNorm::LambdaPow,
             &Default::default(),
         )?;
