@@ -156,7 +156,12 @@ pub fn greedy(kernel: &dyn Kernel, params: &GreedyParams) -> Result<Selection, L
     let mut heap = Heap::new(d.clone());
     // L: sparse columns, and per row the (column, value) pairs.
     let mut cols: Vec<Vec<(u32, f64)>> = Vec::new();
-    let mut rows: Vec<Vec<(u32, f64)>> = vec![Vec::new(); n];
+    // Rows of L as singly linked lists in one arena (`(next, column, value)`, newest first):
+    // a push is O(1) with no reallocation. Per-vertex `Vec`s spent as long growing (malloc,
+    // realloc, memmove) as the accumulation itself at 5,000 landmarks on S1.
+    let mut row_head = vec![NONE; n];
+    let mut arena: Vec<(u32, u32, f64)> = Vec::new();
+    let mut row_p: Vec<(u32, f64)> = Vec::new();
     let mut work = vec![0.0; n];
     let mut acc = vec![0.0; n];
     // `stamp[i] == step + 1` when `i` is already in `touched` this step (a sum that passes
@@ -205,7 +210,16 @@ pub fn greedy(kernel: &dyn Kernel, params: &GreedyParams) -> Result<Selection, L
             }
             acc[i as usize] += v;
         }
-        for &(j, lpj) in &rows[p as usize] {
+        // Row p in ascending column order (the summation order of every earlier version).
+        row_p.clear();
+        let mut e = row_head[p as usize];
+        while e != NONE {
+            let (next, j, v) = arena[e as usize];
+            row_p.push((j, v));
+            e = next;
+        }
+        row_p.reverse();
+        for &(j, lpj) in &row_p {
             for &(i, lij) in &cols[j as usize] {
                 if stamp[i as usize] != step {
                     stamp[i as usize] = step;
@@ -218,6 +232,11 @@ pub fn greedy(kernel: &dyn Kernel, params: &GreedyParams) -> Result<Selection, L
         // sorted only when returned.
         let s = dp.sqrt();
         let m = cols.len() as u32;
+        if arena.len() + touched.len() >= NONE as usize {
+            return Err(LandmarkError::Parameter(format!(
+                "the Cholesky factor outgrew 2^32 entries at landmark {m}; ask for fewer landmarks or raise the drop tolerance"
+            )));
+        }
         let mut col = Vec::with_capacity(touched.len());
         for &i in &touched {
             let v = if i == p { s } else { acc[i as usize] / s };
@@ -226,7 +245,8 @@ pub fn greedy(kernel: &dyn Kernel, params: &GreedyParams) -> Result<Selection, L
                 continue;
             }
             col.push((i, v));
-            rows[i as usize].push((m, v));
+            arena.push((row_head[i as usize], m, v));
+            row_head[i as usize] = (arena.len() - 1) as u32;
             if i != p {
                 d[i as usize] -= v * v;
             }
