@@ -268,25 +268,6 @@ impl ShiftedSolver {
             .collect())
     }
 
-    /// The same kind of solver for other coefficients `a M + b K` (`a > 0`, `b >= 0`) on the
-    /// same matrices' pattern, reusing the ordering and symbolic analysis.
-    ///
-    /// # Errors
-    /// As [`ShiftedSolver::new`].
-    pub fn with_coefficients(
-        &self,
-        mass: &SparseColMat<usize, f64>,
-        stiffness: &SparseColMat<usize, f64>,
-        a: f64,
-        b: f64,
-        par: Par,
-    ) -> Result<Self, SpectrumError> {
-        let mat = shifted(mass, stiffness, a, b)?;
-        Ok(ShiftedSolver {
-            factor: self.factor.refactor(&mat, par)?,
-        })
-    }
-
     /// Solves for every column of `rhs` (`#V by r`).
     pub fn solve_many(&self, rhs: MatRef<'_, f64>) -> Result<Mat<f64>, SpectrumError> {
         if rhs.nrows() != self.factor.n() {

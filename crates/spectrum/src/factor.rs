@@ -229,34 +229,6 @@ impl Factorization {
         Analysis::new(a)?.factor_many(mats, par)
     }
 
-    /// Factors another matrix with the same sparsity pattern, reusing this one's ordering,
-    /// symbolic analysis and solve plan (only the numeric factorization is redone).
-    ///
-    /// # Errors
-    /// [`SpectrumError::Shape`] for a different pattern size; as [`Factorization::new`].
-    pub fn refactor(&self, a: &SparseColMat<usize, f64>, par: Par) -> Result<Self, SpectrumError> {
-        if a.nrows() != self.n() || a.val().len() != self.info.nnz_a {
-            return Err(SpectrumError::Shape(
-                "refactor needs a matrix with the same sparsity pattern".into(),
-            ));
-        }
-        let t = Instant::now();
-        let b = permute(a, &self.perm, &self.iperm);
-        let values = numeric(&self.symbolic, &b, par)?;
-        let mut info = self.info.clone();
-        info.ordering_seconds = 0.0;
-        info.symbolic_seconds = 0.0;
-        info.numeric_seconds = t.elapsed().as_secs_f64();
-        Ok(Factorization {
-            perm: self.perm.clone(),
-            iperm: self.iperm.clone(),
-            symbolic: self.symbolic.clone(),
-            values,
-            plan: self.plan.clone(),
-            info,
-        })
-    }
-
     /// Matrix order.
     pub fn n(&self) -> usize {
         self.perm.len()

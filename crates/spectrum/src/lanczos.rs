@@ -97,6 +97,23 @@ fn orthogonalize(v: MatRef<'_, f64>, mut w: MatMut<'_, f64>, local: usize, par: 
     c
 }
 
+/// Removes from column `j` of `w` its components along columns `0..j` (orthonormal), as two
+/// matrix–vector products; returns the coefficients (`j by 1`).
+fn project_out_previous(mut w: MatMut<'_, f64>, j: usize) -> Mat<f64> {
+    let (done, mut rest) = w.rb_mut().split_at_col_mut(j);
+    let mut col = rest.rb_mut().subcols_mut(0, 1);
+    let d = gemm_tn(done.rb(), col.rb(), Par::Seq);
+    matmul(
+        col.rb_mut(),
+        Accum::Add,
+        done.rb(),
+        d.as_ref(),
+        -1.0,
+        Par::Seq,
+    );
+    d
+}
+
 /// Orthonormalizes the block `w` in place (against `v` already done); returns `R` with
 /// `w_in = Q R`. Columns that have collapsed (rank deficiency, invariant subspace found) are
 /// replaced by random directions orthogonal to `v` and the rest, with a zero row in `R`.
@@ -114,20 +131,7 @@ fn block_qr(
     // matrix–vector products per pass (vectorized), then column-wise normalization.
     for j in 0..b {
         for _pass in 0..2 {
-            if j == 0 {
-                break;
-            }
-            let (done, mut rest) = w.rb_mut().split_at_col_mut(j);
-            let mut col = rest.rb_mut().subcols_mut(0, 1);
-            let d = gemm_tn(done.rb(), col.rb(), Par::Seq);
-            matmul(
-                col.rb_mut(),
-                Accum::Add,
-                done.rb(),
-                d.as_ref(),
-                -1.0,
-                Par::Seq,
-            );
+            let d = project_out_previous(w.rb_mut(), j);
             for i in 0..j {
                 r[(i, j)] += d[(i, 0)];
             }
@@ -149,19 +153,7 @@ fn block_qr(
                 let mut col = w.rb_mut().subcols_mut(j, 1);
                 let c = gemm_tn(v, col.rb(), par);
                 matmul(col.rb_mut(), Accum::Add, v, c.as_ref(), -1.0, par);
-                if j > 0 {
-                    let (done, mut rest) = w.rb_mut().split_at_col_mut(j);
-                    let mut col = rest.rb_mut().subcols_mut(0, 1);
-                    let d = gemm_tn(done.rb(), col.rb(), Par::Seq);
-                    matmul(
-                        col.rb_mut(),
-                        Accum::Add,
-                        done.rb(),
-                        d.as_ref(),
-                        -1.0,
-                        Par::Seq,
-                    );
-                }
+                project_out_previous(w.rb_mut(), j);
             }
             let nrm = w.rb().col(j).norm_l2();
             let inv = 1.0 / nrm;
