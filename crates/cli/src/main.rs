@@ -407,6 +407,10 @@ enum BenchCommand {
         /// Skip the cube (run only the given surfaces).
         #[arg(long)]
         no_cube: bool,
+        /// Also a unit ball: the Kuhn cube of BALL^3 cubes mapped radially onto it (36 gives
+        /// 50,653 vertices, LaPy's ball had 48,269).
+        #[arg(long)]
+        ball: Option<usize>,
         /// Lanczos block size (0 = default).
         #[arg(long, default_value_t = 0)]
         block: usize,
@@ -698,12 +702,13 @@ fn run(cli: Cli) -> Result<()> {
                     k,
                     surface,
                     no_cube,
+                    ball,
                     block,
                     basis,
                     tol,
                 },
         } => {
-            spectrum::bench(cells, k, &surface, no_cube, block, basis, tol)?;
+            spectrum::bench(cells, k, &surface, no_cube, ball, block, basis, tol)?;
         }
         Command::Bench {
             what:

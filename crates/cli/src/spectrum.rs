@@ -209,12 +209,15 @@ fn report(
     println!("  first eigenvalues   {}", shown.join(", "));
 }
 
-/// `spdeshape bench spectrum`: the Kuhn cube of `cells^3` cubes and optional surfaces.
+/// `spdeshape bench spectrum`: the Kuhn cube of `cells^3` cubes, an optional ball and
+/// optional surfaces.
+#[allow(clippy::too_many_arguments)]
 pub fn bench(
     cells: usize,
     k: usize,
     surfaces: &[PathBuf],
     skip_cube: bool,
+    ball: Option<usize>,
     block: usize,
     basis: Option<usize>,
     tol: Option<f64>,
@@ -254,6 +257,28 @@ pub fn bench(
             2.0 * pi2,
             3.0 * pi2
         );
+    }
+    if let Some(nb) = ball {
+        let t = Instant::now();
+        let b = shapes::ball(nb, 1.0);
+        let t_mesh = t.elapsed().as_secs_f64();
+        let t0 = Instant::now();
+        let ops = assemble_tet(&b, &FemParams::default())?;
+        let assembly = t0.elapsed().as_secs_f64();
+        let (spec, info) = smallest_eigenpairs(&ops, &params, &mut |_, _| {})?;
+        let total = t0.elapsed().as_secs_f64();
+        report(
+            &format!("unit ball from the Kuhn cube {nb}^3 (mesh built in {t_mesh:.2} s)"),
+            b.n_vertices(),
+            b.n_tets(),
+            assembly,
+            k,
+            &info,
+            total,
+            &spec.values,
+        );
+        // Neumann: squares of the zeros of j_l'; the first non-zero is a'_11 = 2.0816 (x3).
+        println!("  exact               0, 4.332959 (x3: the square of a'_11 = 2.081576, the first zero of j_1')");
     }
     for s in surfaces {
         let loaded = spdeshape_io::read(s, &ReadOptions::default())?;
