@@ -7,7 +7,7 @@ use anyhow::{bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use spdeshape_fem::{assemble_tet, assemble_tri, FemOperators, FemParams, MassKind};
 use spdeshape_io::{Data, Encoding, ReadOptions, WriteOptions};
-use spdeshape_mesh::{shapes, Field, Fields};
+use spdeshape_mesh::{shapes, Field, Fields, TetMesh};
 use spdeshape_spectrum::{smallest_eigenpairs, EigenInfo, EigenParams, Spectrum};
 
 /// Progress bar on a terminal, nothing when piped or quiet.
@@ -231,25 +231,32 @@ pub fn bench(
     if let Some(t) = tol {
         params.tol = t;
     }
-    if !skip_cube {
+    // Build a generated tet mesh, assemble, solve, report.
+    let run = |name: &str, build: &dyn Fn() -> TetMesh| -> Result<()> {
         let t = Instant::now();
-        let cube = shapes::kuhn_box([cells; 3], [1.0; 3]);
+        let mesh = build();
         let t_mesh = t.elapsed().as_secs_f64();
         let t0 = Instant::now();
-        let ops = assemble_tet(&cube, &FemParams::default())?;
+        let ops = assemble_tet(&mesh, &FemParams::default())?;
         let assembly = t0.elapsed().as_secs_f64();
         let (spec, info) = smallest_eigenpairs(&ops, &params, &mut |_, _| {})?;
         let total = t0.elapsed().as_secs_f64();
         report(
-            &format!("Kuhn cube {cells}^3 (unit cube; mesh built in {t_mesh:.2} s)"),
-            cube.n_vertices(),
-            cube.n_tets(),
+            &format!("{name} (mesh built in {t_mesh:.2} s)"),
+            mesh.n_vertices(),
+            mesh.n_tets(),
             assembly,
             k,
             &info,
             total,
             &spec.values,
         );
+        Ok(())
+    };
+    if !skip_cube {
+        run(&format!("Kuhn cube {cells}^3 (unit cube)"), &|| {
+            shapes::kuhn_box([cells; 3], [1.0; 3])
+        })?;
         // The unit cube's Neumann spectrum: pi^2 (p^2 + q^2 + r^2).
         let pi2 = std::f64::consts::PI.powi(2);
         println!(
@@ -259,25 +266,10 @@ pub fn bench(
         );
     }
     if let Some(nb) = ball {
-        let t = Instant::now();
-        let b = shapes::ball(nb, 1.0);
-        let t_mesh = t.elapsed().as_secs_f64();
-        let t0 = Instant::now();
-        let ops = assemble_tet(&b, &FemParams::default())?;
-        let assembly = t0.elapsed().as_secs_f64();
-        let (spec, info) = smallest_eigenpairs(&ops, &params, &mut |_, _| {})?;
-        let total = t0.elapsed().as_secs_f64();
-        report(
-            &format!("unit ball from the Kuhn cube {nb}^3 (mesh built in {t_mesh:.2} s)"),
-            b.n_vertices(),
-            b.n_tets(),
-            assembly,
-            k,
-            &info,
-            total,
-            &spec.values,
-        );
-        // Neumann: squares of the zeros of j_l'; the first non-zero is a'_11 = 2.0816 (x3).
+        run(&format!("unit ball from the Kuhn cube {nb}^3"), &|| {
+            shapes::ball(nb, 1.0)
+        })?;
+        // Neumann: squares of the zeros of j_l'; the first non-zero is a'_11 (x3).
         println!("  exact               0, 4.332959 (x3: the square of a'_11 = 2.081576, the first zero of j_1')");
     }
     for s in surfaces {
