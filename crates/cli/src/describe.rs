@@ -12,7 +12,7 @@ use spdeshape_io::{Data, Format, ReadOptions, WriteOptions};
 use spdeshape_mesh::{shapes, Field, Fields};
 use spdeshape_spectrum::{smallest_eigenpairs, EigenParams};
 
-use crate::spectrum::{operators, progress_bar};
+use crate::spectrum::operators;
 
 /// Which descriptors to compute.
 pub struct DescribeArgs {
@@ -99,17 +99,8 @@ pub fn describe(a: DescribeArgs) -> Result<()> {
         .with_context(|| a.input.display().to_string())?;
     let mut out = Vec::new();
     if all || a.hks || a.sihks || a.wks || a.siwks {
-        let pb = progress_bar(a.quiet, a.k as u64, "eigenpairs");
-        let (spec, _) = smallest_eigenpairs(
-            &ops,
-            &EigenParams {
-                k: a.k,
-                ..Default::default()
-            },
-            &mut |d, _| pb.set_position(d as u64),
-        )
-        .with_context(|| a.input.display().to_string())?;
-        pb.finish_and_clear();
+        let spec = crate::spectrum::eigenpairs_with_progress(&ops, a.k, a.quiet)
+            .with_context(|| a.input.display().to_string())?;
         let wp = WksParams {
             n_energies: a.energies,
             ..Default::default()

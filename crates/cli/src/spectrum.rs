@@ -11,6 +11,21 @@ use spdeshape_mesh::{shapes, Field, Fields, TetMesh};
 use spdeshape_spectrum::{smallest_eigenpairs, EigenInfo, EigenParams, Spectrum};
 
 /// Progress bar on a terminal, nothing when piped or quiet.
+/// The `k` smallest eigenpairs with the default solver settings, a progress bar on a terminal.
+pub fn eigenpairs_with_progress(ops: &FemOperators, k: usize, quiet: bool) -> Result<Spectrum> {
+    let pb = progress_bar(quiet, k as u64, "eigenpairs");
+    let (spec, _) = smallest_eigenpairs(
+        ops,
+        &EigenParams {
+            k,
+            ..Default::default()
+        },
+        &mut |done, _| pb.set_position(done as u64),
+    )?;
+    pb.finish_and_clear();
+    Ok(spec)
+}
+
 pub fn progress_bar(quiet: bool, len: u64, msg: &str) -> ProgressBar {
     if quiet || !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();

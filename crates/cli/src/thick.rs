@@ -6,7 +6,6 @@ use std::time::Instant;
 use anyhow::{bail, Context, Result};
 use spdeshape_io::{Data, Format, ReadOptions, WriteOptions};
 use spdeshape_mesh::{Field, Fields, TetMesh};
-use spdeshape_spectrum::{smallest_eigenpairs, EigenParams};
 use spdeshape_thickness::closest::closest_point;
 use spdeshape_thickness::thfs::{thfs, vector_form, ThfsParams};
 use spdeshape_thickness::trace::{trace_all, Method, Outcome, Score, Trajectory};
@@ -222,16 +221,7 @@ pub fn thfs_cmd(a: ThfsArgs) -> Result<()> {
     let ops = spdeshape_fem::assemble_tet(&mesh, &Default::default())?;
     let heat = spdeshape_thickness::heat_field_with(&gm, &ops.stiffness)?;
     let pairs: Vec<Trajectory> = trace_all(&gm, &heat, Label::Pial, method);
-    let pb = progress_bar(a.quiet, a.k as u64, "eigenpairs");
-    let (spec, _) = smallest_eigenpairs(
-        &ops,
-        &EigenParams {
-            k: a.k,
-            ..Default::default()
-        },
-        &mut |done, _| pb.set_position(done as u64),
-    )?;
-    pb.finish_and_clear();
+    let spec = crate::spectrum::eigenpairs_with_progress(&ops, a.k, a.quiet)?;
     let params = ThfsParams {
         steps: a.steps,
         t0: a.t0,
