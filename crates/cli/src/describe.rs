@@ -139,14 +139,13 @@ pub fn describe(a: DescribeArgs) -> Result<()> {
 pub fn geodesic(
     input: &Path,
     sources: &[usize],
-    m: f64,
-    boundary: spdeshape_descriptors::HeatBoundary,
+    params: &spdeshape_descriptors::GeodesicParams,
     output: &Path,
 ) -> Result<()> {
     let loaded = spdeshape_io::read(input, &ReadOptions::default())?;
     let g = match &loaded.data {
-        Data::Tri(mesh) => HeatGeodesics::for_tri_with(mesh, m, boundary)?,
-        Data::Tet(mesh) => HeatGeodesics::for_tet_with(mesh, m, boundary)?,
+        Data::Tri(mesh) => HeatGeodesics::for_tri_with(mesh, params)?,
+        Data::Tet(mesh) => HeatGeodesics::for_tet_with(mesh, params)?,
         other => bail!(
             "geodesic distances need a triangle or tetrahedral mesh, but {} holds a {}",
             input.display(),
@@ -159,15 +158,14 @@ pub fn geodesic(
     write_fields(&loaded.data, vec![Field::scalar("distance", d)], output)
 }
 
-/// `spdeshape bench descriptors`: SIWKS and the distance map on a surface (or the cube's
-/// vertices), heat-method geodesics on the Kuhn cube.
-pub fn bench(
+/// `spdeshape bench descriptors`, first part: SIWKS and the distance map on a surface (or
+/// the cube's vertices) from a `k`-pair spectrum.
+pub fn bench_siwks(
     cells: usize,
     surface: Option<&Path>,
     k: usize,
     energies: usize,
     knn: usize,
-    sources: usize,
 ) -> Result<()> {
     let (name, data) = match surface {
         Some(p) => (
@@ -217,18 +215,31 @@ pub fn bench(
         t.elapsed().as_secs_f64(),
         s.val().len()
     );
+    Ok(())
+}
+
+/// `spdeshape bench descriptors`, second part: heat-method geodesics on the Kuhn cube.
+pub fn bench_geodesics(
+    cells: usize,
+    sources: usize,
+    precision: spdeshape_descriptors::GeodesicPrecision,
+) -> Result<()> {
     let cube = shapes::kuhn_box([cells; 3], [1.0; 3]);
+    let params = spdeshape_descriptors::GeodesicParams {
+        precision,
+        ..Default::default()
+    };
     let t = Instant::now();
-    let g = HeatGeodesics::for_tet(&cube, 1.0)?;
+    let g = HeatGeodesics::for_tet_with(&cube, &params)?;
     let setup = t.elapsed().as_secs_f64();
     let t = Instant::now();
-    let _ = g.distance(&[0])?;
+    let (_, info) = g.distance_with_info(&[0])?;
     let first = t.elapsed().as_secs_f64();
     println!(
-        "  heat geodesics on the Kuhn cube {cells}^3 ({} vertices)",
+        "  heat geodesics on the Kuhn cube {cells}^3 ({} vertices), {precision:?} precision",
         cube.n_vertices()
     );
-    println!("    factorizations            {setup:.3} s");
+    println!("    assembly + factorizations {setup:.3} s");
     let [fh, fp] = g.factor_infos();
     println!(
         "      ordering {:.3} s, symbolic {:.3} s, numeric heat {:.3} s and Poisson {:.3} s side by side, nnz(L) {}",
@@ -238,14 +249,29 @@ pub fn bench(
         "    first source              {first:.3} s   (setup + first: {:.3} s)",
         setup + first
     );
+    let show = |name: &str, r: &spdeshape_spectrum::RefineInfo| {
+        println!(
+            "      {name}: {} factor applications, componentwise backward error {:.1e}{}",
+            r.solves,
+            r.backward_error,
+            if r.fell_back {
+                ", fell back to f64"
+            } else {
+                ""
+            }
+        );
+    };
+    show("heat step   ", &info.heat);
+    show("Poisson step", &info.poisson);
     let t = Instant::now();
     let n = cube.n_vertices();
     for s in 1..=sources {
         let _ = g.distance(&[(s * 7919) % n])?;
     }
     println!(
-        "    each further source       {:.3} s   (mean of {sources})",
-        t.elapsed().as_secs_f64() / sources.max(1) as f64
+        "    each further source       {:.3} s   (mean of {sources}; f64 fallbacks {:?})",
+        t.elapsed().as_secs_f64() / sources.max(1) as f64,
+        g.fallbacks()
     );
     Ok(())
 }

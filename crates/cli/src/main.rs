@@ -142,6 +142,11 @@ enum Command {
         /// the boundary, one factorization more).
         #[arg(long, value_enum, default_value = "neumann")]
         boundary: BoundaryArg,
+        /// Factorization precision: mixed (f32 factors, every solve refined to an f64
+        /// componentwise backward error of 1e-14; faster set-up) or double (f64 factors;
+        /// cheaper per source when there are many).
+        #[arg(long, value_enum, default_value = "mixed")]
+        precision: PrecisionArg,
         /// Output file (mesh with a "distance" field, or .npy/.tsv/.shape.gii).
         #[arg(short, long)]
         output: PathBuf,
@@ -391,6 +396,12 @@ enum BenchCommand {
         /// Further geodesic sources to time.
         #[arg(long, default_value_t = 5)]
         sources: usize,
+        /// Geodesic factorization precision (see `geodesic --precision`).
+        #[arg(long, value_enum, default_value = "mixed")]
+        precision: PrecisionArg,
+        /// Only the geodesics (skip the spectrum, SIWKS and the distance map).
+        #[arg(long)]
+        geodesics_only: bool,
     },
     /// Spectrum of the Kuhn cube (cells^3 cubes, 6 tets each) and of optional surfaces:
     /// assembly, ordering, factorization and eigensolve times, peak memory, max residual.
@@ -476,6 +487,21 @@ struct ReadArgs {
     /// STL: merge corners with identical coordinates into one vertex.
     #[arg(long)]
     weld: bool,
+}
+
+#[derive(Copy, Clone, clap::ValueEnum)]
+enum PrecisionArg {
+    Mixed,
+    Double,
+}
+
+impl From<PrecisionArg> for spdeshape_descriptors::GeodesicPrecision {
+    fn from(p: PrecisionArg) -> Self {
+        match p {
+            PrecisionArg::Mixed => Self::Mixed,
+            PrecisionArg::Double => Self::Double,
+        }
+    }
 }
 
 #[derive(Copy, Clone, clap::ValueEnum)]
@@ -642,13 +668,18 @@ fn run(cli: Cli) -> Result<()> {
             sources,
             time_factor,
             boundary,
+            precision,
             output,
         } => {
-            let b = match boundary {
-                BoundaryArg::Neumann => spdeshape_descriptors::HeatBoundary::Neumann,
-                BoundaryArg::Average => spdeshape_descriptors::HeatBoundary::Average,
+            let params = spdeshape_descriptors::GeodesicParams {
+                m: time_factor,
+                boundary: match boundary {
+                    BoundaryArg::Neumann => spdeshape_descriptors::HeatBoundary::Neumann,
+                    BoundaryArg::Average => spdeshape_descriptors::HeatBoundary::Average,
+                },
+                precision: precision.into(),
             };
-            describe::geodesic(&mesh, &sources, time_factor, b, &output)?;
+            describe::geodesic(&mesh, &sources, &params, &output)?;
         }
         Command::GmMesh {
             pial,
@@ -691,9 +722,14 @@ fn run(cli: Cli) -> Result<()> {
                     energies,
                     knn,
                     sources,
+                    precision,
+                    geodesics_only,
                 },
         } => {
-            describe::bench(cells, surface.as_deref(), k, energies, knn, sources)?;
+            if !geodesics_only {
+                describe::bench_siwks(cells, surface.as_deref(), k, energies, knn)?;
+            }
+            describe::bench_geodesics(cells, sources, precision.into())?;
         }
         Command::Bench {
             what:

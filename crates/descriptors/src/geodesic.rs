@@ -1,13 +1,15 @@
 //! Geodesic distance by the heat method (Crane, Weischedel, Wardetzky 2013; SPEC §10) on
 //! triangle and tetrahedral meshes, with both factorizations kept for any number of sources.
 use faer::sparse::SparseColMat;
-use faer::{Mat, Par};
+use faer::Par;
 use spdeshape_fem::{
     assemble_tet, assemble_tri, tet_gradients, tri_gradients, FemParams, MassKind,
 };
 use spdeshape_mesh::vec3::dot;
 use spdeshape_mesh::{Point, TetMesh, TriMesh};
-use spdeshape_spectrum::{DirichletSolver, ShiftedSolver};
+use spdeshape_spectrum::{
+    DirichletSolver, Precision, RefineInfo, RefineParams, RefinedSolver, Refinement,
+};
 
 use crate::DescriptorError;
 
@@ -20,27 +22,77 @@ struct Elements {
     grad: Vec<Point>,
 }
 
-/// A heat-method distance solver: `(M_L + tK)` and `(K + εM_L)` factored once, with one
-/// ordering and symbolic analysis and the two numeric factorizations side by side
-/// (`ε = 1e-10 tr(K)/tr(M_L)` only perturbs the near-constant mode, which the final shift
-/// removes); each source set then costs two solves.
+/// A heat-method distance solver: the heat matrix `(M_L + tK)` and the Poisson matrix
+/// `(K + εM_L)` factored once, with one ordering and symbolic analysis and the two numeric
+/// factorizations side by side (`ε = 1e-10 tr(K)/tr(M_L)` only perturbs the near-constant
+/// mode, which the final shift removes); each source set then costs a few solves.
 ///
-/// Both steps are direct solves on purpose. The heat step's solution decays like
+/// Both steps use direct factorizations on purpose. The heat step's solution decays like
 /// `exp(−d/√t)`, and the method needs the *direction* of its gradient far from the source,
-/// where `u` is 1e-20 and below. A Cholesky solve of this M-matrix keeps those values to
-/// relative accuracy; conjugate gradients (tried: Jacobi-preconditioned, relative residual
-/// 1e-12) only to absolute accuracy, and the distance error then grew under refinement on
-/// the sphere (mean error 0.023 → 0.052) instead of shrinking.
+/// where `u` is 1e-20 and below. A Cholesky solve keeps those values to relative accuracy;
+/// conjugate gradients with a Jacobi preconditioner (tried, relative residual 1e-12) only
+/// to absolute accuracy, and the distance error then grew under refinement on the sphere
+/// (mean error 0.023 → 0.052) instead of shrinking.
+///
+/// With [`GeodesicPrecision::Mixed`] (the default) the factorizations are computed in
+/// `f32` (1.6-1.8x faster) and every solve is refined against the `f64` matrices until its
+/// componentwise backward error is 1e-14 ([`RefinedSolver`]): iterative refinement for the
+/// heat step, conjugate gradients for the Poisson step (whose `f32` factor is of
+/// `K + 1e-6 tr(K)/tr(M_L)·M_L`, positive definite in `f32`). Componentwise means each
+/// vertex's `u` to relative accuracy, far field included; a solve that does not converge
+/// falls back to an `f64` factorization.
 pub struct HeatGeodesics {
     n: usize,
-    heat: ShiftedSolver,
+    heat: RefinedSolver,
     /// `(M_L + tK)_II` with `u = 0` on the boundary, for [`HeatBoundary::Average`].
     heat_dirichlet: Option<DirichletSolver>,
-    poisson: ShiftedSolver,
+    poisson: RefinedSolver,
     elements: Elements,
     component: Vec<usize>,
     /// Heat time `t = m · h̄²`.
     pub time: f64,
+}
+
+/// How [`HeatGeodesics`] factors its two matrices.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum GeodesicPrecision {
+    /// `f32` factorizations refined to `f64` backward error 1e-14 per solve: the faster
+    /// set-up (5 to 7 factor applications per source).
+    #[default]
+    Mixed,
+    /// `f64` factorizations, one direct solve per step: slower set-up, cheaper sources
+    /// (two factor applications per source).
+    Double,
+}
+
+/// Parameters of [`HeatGeodesics`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GeodesicParams {
+    /// Heat time factor: `t = m · h̄²` with `h̄` the mean edge length (SPEC default 1).
+    pub m: f64,
+    /// Heat-step boundary condition.
+    pub boundary: HeatBoundary,
+    /// Factorization precision.
+    pub precision: GeodesicPrecision,
+}
+
+impl Default for GeodesicParams {
+    fn default() -> Self {
+        GeodesicParams {
+            m: 1.0,
+            boundary: HeatBoundary::Neumann,
+            precision: GeodesicPrecision::Mixed,
+        }
+    }
+}
+
+/// What the last [`HeatGeodesics::distance_with_info`] call's solves did.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct GeodesicInfo {
+    /// The heat step.
+    pub heat: RefineInfo,
+    /// The Poisson step.
+    pub poisson: RefineInfo,
 }
 
 /// Boundary condition of the heat step (SPEC §10).
@@ -61,6 +113,27 @@ fn lumped() -> FemParams {
         mass: MassKind::Lumped,
         ..Default::default()
     }
+}
+
+/// What [`HeatGeodesics::build`] gathers beside the ordering: operators, elements, edge
+/// lengths, component labels.
+type Side = (
+    spdeshape_fem::FemOperators,
+    Elements,
+    Vec<f64>,
+    Vec<Option<u32>>,
+);
+
+/// The diagonal of a sparse matrix (`#V`).
+fn diagonal(a: &SparseColMat<usize, f64>) -> Vec<f64> {
+    let s = a.symbolic();
+    (0..a.ncols())
+        .map(|j| {
+            (s.col_ptr()[j]..s.col_ptr()[j + 1])
+                .find(|&p| s.row_idx()[p] == j)
+                .map_or(0.0, |p| a.val()[p])
+        })
+        .collect()
 }
 
 /// `fem::tri_gradients` or `fem::tet_gradients`.
@@ -91,20 +164,21 @@ impl HeatGeodesics {
     /// # Errors
     /// Assembly or factorization failures ([`DescriptorError`]).
     pub fn for_tri(mesh: &TriMesh, m: f64) -> Result<Self, DescriptorError> {
-        Self::for_tri_with(mesh, m, HeatBoundary::Neumann)
+        Self::for_tri_with(
+            mesh,
+            &GeodesicParams {
+                m,
+                ..Default::default()
+            },
+        )
     }
 
-    /// As [`HeatGeodesics::for_tri`], with a choice of heat-step boundary condition.
+    /// As [`HeatGeodesics::for_tri`], with every parameter (boundary condition, precision).
     ///
     /// # Errors
     /// As [`HeatGeodesics::for_tri`].
-    pub fn for_tri_with(
-        mesh: &TriMesh,
-        m: f64,
-        boundary: HeatBoundary,
-    ) -> Result<Self, DescriptorError> {
-        let ops = assemble_tri(mesh, &lumped())?;
-        let fixed = match boundary {
+    pub fn for_tri_with(mesh: &TriMesh, params: &GeodesicParams) -> Result<Self, DescriptorError> {
+        let fixed = match params.boundary {
             HeatBoundary::Neumann => Vec::new(),
             HeatBoundary::Average => {
                 let mut b: Vec<usize> = mesh
@@ -118,13 +192,20 @@ impl HeatGeodesics {
                 b
             }
         };
-        Self::build(mesh.n_vertices(), ops, m, &fixed, || {
-            (
-                elements(mesh.vertices(), mesh.faces(), tri_gradients),
-                mesh.edge_lengths(),
-                mesh.components().labels,
-            )
-        })
+        Self::build(
+            mesh.n_vertices(),
+            mesh.vertex_adjacency(),
+            params,
+            &fixed,
+            || {
+                Ok((
+                    assemble_tri(mesh, &lumped())?,
+                    elements(mesh.vertices(), mesh.faces(), tri_gradients),
+                    mesh.edge_lengths(),
+                    mesh.components().labels,
+                ))
+            },
+        )
     }
 
     /// Prepares distances inside a tetrahedral mesh.
@@ -132,21 +213,22 @@ impl HeatGeodesics {
     /// # Errors
     /// As [`HeatGeodesics::for_tri`].
     pub fn for_tet(mesh: &TetMesh, m: f64) -> Result<Self, DescriptorError> {
-        Self::for_tet_with(mesh, m, HeatBoundary::Neumann)
+        Self::for_tet_with(
+            mesh,
+            &GeodesicParams {
+                m,
+                ..Default::default()
+            },
+        )
     }
 
-    /// As [`HeatGeodesics::for_tet`], with a choice of heat-step boundary condition (the
-    /// boundary is the mesh's boundary surface).
+    /// As [`HeatGeodesics::for_tet`], with every parameter (the boundary of the heat step
+    /// is the mesh's boundary surface).
     ///
     /// # Errors
     /// As [`HeatGeodesics::for_tri`].
-    pub fn for_tet_with(
-        mesh: &TetMesh,
-        m: f64,
-        boundary: HeatBoundary,
-    ) -> Result<Self, DescriptorError> {
-        let ops = assemble_tet(mesh, &lumped())?;
-        let fixed = match boundary {
+    pub fn for_tet_with(mesh: &TetMesh, params: &GeodesicParams) -> Result<Self, DescriptorError> {
+        let fixed = match params.boundary {
             HeatBoundary::Neumann => Vec::new(),
             HeatBoundary::Average => mesh
                 .topology()
@@ -156,24 +238,32 @@ impl HeatGeodesics {
                 .map(|&v| v as usize)
                 .collect(),
         };
-        Self::build(mesh.n_vertices(), ops, m, &fixed, || {
-            (
-                elements(mesh.vertices(), mesh.tets(), tet_gradients),
-                mesh.edge_lengths(),
-                mesh.components().labels,
-            )
-        })
+        Self::build(
+            mesh.n_vertices(),
+            mesh.vertex_adjacency(),
+            params,
+            &fixed,
+            || {
+                Ok((
+                    assemble_tet(mesh, &lumped())?,
+                    elements(mesh.vertices(), mesh.tets(), tet_gradients),
+                    mesh.edge_lengths(),
+                    mesh.components().labels,
+                ))
+            },
+        )
     }
 
-    /// Orders the pattern while `side` gathers the elements, edge lengths and component
-    /// labels, then factors both matrices.
+    /// Orders the mesh graph while `side` assembles the operators and gathers the
+    /// elements, edge lengths and component labels, then factors both matrices.
     fn build(
         n: usize,
-        ops: spdeshape_fem::FemOperators,
-        m: f64,
+        adjacency: spdeshape_mesh::Adjacency,
+        params: &GeodesicParams,
         fixed: &[usize],
-        side: impl FnOnce() -> (Elements, Vec<f64>, Vec<Option<u32>>) + Send,
+        side: impl FnOnce() -> Result<Side, DescriptorError> + Send,
     ) -> Result<Self, DescriptorError> {
+        let m = params.m;
         if !(m > 0.0 && m.is_finite()) {
             return Err(DescriptorError::Parameter(format!(
                 "the heat time factor must be positive, got {m}"
@@ -191,13 +281,17 @@ impl HeatGeodesics {
             }
             t
         };
-        let eps = 1e-10 * trace(&ops.stiffness) / trace(&ops.mass);
-        // METIS is single-threaded: gather the elements, edge lengths (for t) and
-        // components on the other core meanwhile; then both numeric factorizations side by
-        // side.
-        let (analysis, (elements, edges, labels)) =
-            rayon::join(|| spdeshape_spectrum::Analysis::new(&ops.stiffness), side);
-        let analysis = analysis?;
+        // METIS (single-threaded, on the mesh graph: the matrices' off-diagonal pattern)
+        // runs while the other core assembles and gathers the elements, edge lengths (for
+        // t) and components; then both numeric factorizations side by side.
+        let (ordering, side) = rayon::join(
+            || spdeshape_spectrum::Ordering::of_graph(&adjacency.offsets, &adjacency.indices),
+            side,
+        );
+        let (ops, elements, edges, labels) = side?;
+        let analysis = spdeshape_spectrum::Analysis::with_ordering(&ops.stiffness, ordering?)?;
+        let ratio = trace(&ops.stiffness) / trace(&ops.mass);
+        let eps = 1e-10 * ratio;
         let hbar = edges.iter().sum::<f64>() / edges.len().max(1) as f64;
         let time = m * hbar * hbar;
         let mut component = vec![usize::MAX; n];
@@ -211,15 +305,69 @@ impl HeatGeodesics {
                 }
             }
         }
-        let mut solvers = ShiftedSolver::new_many_on(
-            &analysis,
-            &ops.mass,
-            &ops.stiffness,
-            &[(1.0, time), (eps, 1.0)],
-            Par::rayon(0),
-        )?;
-        let poisson = solvers.pop().expect("two solvers");
-        let heat = solvers.pop().expect("two solvers");
+        let comb = |a, b| spdeshape_spectrum::combine(&ops.mass, &ops.stiffness, a, b);
+        let heat_a = comb(1.0, time)?;
+        let poisson_a = comb(eps, 1.0)?;
+        let exact = |heat_a, poisson_a| -> Result<_, DescriptorError> {
+            let mut f = analysis.factor_many(&[&heat_a, &poisson_a], Par::rayon(0))?;
+            let direct = RefineParams {
+                tol: f64::INFINITY,
+                max_solves: 1,
+            };
+            let fp = f.pop().expect("two factors");
+            let fh = f.pop().expect("two factors");
+            Ok((
+                RefinedSolver::new(heat_a, fh, Refinement::Iterative, analysis.clone(), direct)?,
+                RefinedSolver::new(
+                    poisson_a,
+                    fp,
+                    Refinement::Iterative,
+                    analysis.clone(),
+                    direct,
+                )?,
+            ))
+        };
+        let (heat, poisson) = match params.precision {
+            GeodesicPrecision::Double => exact(heat_a, poisson_a)?,
+            GeodesicPrecision::Mixed => {
+                // 1e-6 tr(K)/tr(M) keeps K + ε'M positive definite under f32 rounding of K
+                // (whose row sums are 0 only to ~6e-8 |K_ii|); ε = 1e-10 relative fails.
+                let poisson_32 = comb(1e-6 * ratio, 1.0)?;
+                match analysis.factor_many_with(
+                    &[&heat_a, &poisson_32],
+                    Par::rayon(0),
+                    Precision::Single,
+                ) {
+                    Ok(mut f) => {
+                        let fp = f.pop().expect("two factors");
+                        let fh = f.pop().expect("two factors");
+                        let p = RefineParams::default();
+                        (
+                            RefinedSolver::new(
+                                heat_a,
+                                fh,
+                                Refinement::Iterative,
+                                analysis.clone(),
+                                p,
+                            )?,
+                            RefinedSolver::new(
+                                poisson_a,
+                                fp,
+                                Refinement::ConjugateGradient,
+                                analysis.clone(),
+                                p,
+                            )?
+                            .with_deflation(component.clone(), diagonal(&ops.mass))?,
+                        )
+                    }
+                    // Not positive definite in f32 (a badly shaped mesh): f64 after all.
+                    Err(spdeshape_spectrum::SpectrumError::NotPositiveDefinite(_)) => {
+                        exact(heat_a, poisson_a)?
+                    }
+                    Err(e) => return Err(e.into()),
+                }
+            }
+        };
         // A closed mesh has no boundary: Average is Neumann. With every vertex on the
         // boundary u_D = 0, and ½u_N has the same gradient directions as u_N.
         let heat_dirichlet = if fixed.is_empty() || fixed.len() == n {
@@ -251,6 +399,23 @@ impl HeatGeodesics {
     /// # Errors
     /// [`DescriptorError::Parameter`] for an empty or out-of-range source set.
     pub fn distance(&self, sources: &[usize]) -> Result<Vec<f64>, DescriptorError> {
+        self.distance_with_info(sources).map(|d| d.0)
+    }
+
+    /// How many solves fell back to an `f64` factorization (heat, Poisson) so far: 0 unless
+    /// mixed-precision refinement failed to converge.
+    pub fn fallbacks(&self) -> [usize; 2] {
+        [self.heat.fallbacks(), self.poisson.fallbacks()]
+    }
+
+    /// As [`HeatGeodesics::distance`], with what the two solves did.
+    ///
+    /// # Errors
+    /// As [`HeatGeodesics::distance`].
+    pub fn distance_with_info(
+        &self,
+        sources: &[usize],
+    ) -> Result<(Vec<f64>, GeodesicInfo), DescriptorError> {
         if sources.is_empty() || sources.iter().any(|&s| s >= self.n) {
             return Err(DescriptorError::Parameter(format!(
                 "sources must be non-empty vertex ids below {}",
@@ -262,7 +427,7 @@ impl HeatGeodesics {
         for &s in sources {
             delta[s] = 1.0;
         }
-        let mut u = self.heat.solve(&delta)?;
+        let (mut u, heat_info) = self.heat.solve(&delta)?;
         if let Some(dir) = &self.heat_dirichlet {
             let ud = dir.solve_zero_boundary(&delta)?;
             for (a, b) in u.iter_mut().zip(&ud) {
@@ -270,7 +435,7 @@ impl HeatGeodesics {
             }
         }
         // 2-3. Normalized negative gradient per element, integrated divergence.
-        let mut b = Mat::<f64>::zeros(self.n, 1);
+        let mut b = vec![0.0; self.n];
         let e = &self.elements;
         let na = e.arity;
         for (i, &measure) in e.measure.iter().enumerate() {
@@ -287,24 +452,31 @@ impl HeatGeodesics {
             }
             let xe = g.map(|c| -c / norm);
             for (&v, ga) in vs.iter().zip(gs) {
-                b[(v, 0)] += measure * dot(&xe, ga);
+                b[v] += measure * dot(&xe, ga);
             }
         }
         // 4. Poisson step (K + εM) φ = b, then shift each component so that its smallest
         //    value over the sources is 0 (which also removes the ε-sized constant mode).
-        let phi = self.poisson.solve_many(b.as_ref())?;
+        let (phi, poisson_info) = self.poisson.solve(&b)?;
         let mut shift = std::collections::HashMap::new();
         for &s in sources {
             let c = self.component[s];
             let e = shift.entry(c).or_insert(f64::INFINITY);
-            *e = f64::min(*e, phi[(s, 0)]);
+            *e = f64::min(*e, phi[s]);
         }
-        Ok((0..self.n)
+        let d = (0..self.n)
             .map(|v| match shift.get(&self.component[v]) {
-                Some(m) => phi[(v, 0)] - m,
+                Some(m) => phi[v] - m,
                 None => f64::INFINITY,
             })
-            .collect())
+            .collect();
+        Ok((
+            d,
+            GeodesicInfo {
+                heat: heat_info,
+                poisson: poisson_info,
+            },
+        ))
     }
 
     /// The vertices within geodesic distance `radius` of `source` (including it), sorted.

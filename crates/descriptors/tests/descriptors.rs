@@ -11,6 +11,14 @@ use spdeshape_io::{read, Data, ReadOptions};
 use spdeshape_mesh::{shapes, Point, TetMesh, TriMesh};
 use spdeshape_spectrum::{dense_eigenpairs, smallest_eigenpairs, EigenParams, Spectrum};
 
+/// Default geodesic parameters with the boundary condition `b`.
+fn bc(b: HeatBoundary) -> spdeshape_descriptors::GeodesicParams {
+    spdeshape_descriptors::GeodesicParams {
+        boundary: b,
+        ..Default::default()
+    }
+}
+
 fn spectrum(ops: &FemOperators, k: usize) -> Spectrum {
     smallest_eigenpairs(
         ops,
@@ -539,7 +547,7 @@ fn heat_method_boundary_average_beats_neumann_near_boundaries() {
             .iter()
             .position(|p| (p[0] - 0.25).abs() < 1e-9 && (p[1] - 0.5).abs() < 1e-9)
             .expect("grid vertex at (0.25, 0.5)");
-        let g = HeatGeodesics::for_tri_with(&m, 1.0, b).unwrap();
+        let g = HeatGeodesics::for_tri_with(&m, &bc(b)).unwrap();
         let d = g.distance(&[s]).unwrap();
         let x0 = m.vertices()[s];
         assert_eq!(d[s], 0.0);
@@ -571,7 +579,7 @@ fn heat_method_boundary_average_beats_neumann_near_boundaries() {
             .iter()
             .position(|p| p.iter().all(|x| (x - 0.5).abs() < 1e-9))
             .unwrap();
-        let d = HeatGeodesics::for_tet_with(&m, 1.0, b)
+        let d = HeatGeodesics::for_tet_with(&m, &bc(b))
             .unwrap()
             .distance(&[c])
             .unwrap();
@@ -589,13 +597,103 @@ fn heat_method_boundary_average_beats_neumann_near_boundaries() {
     assert!(ta < tn, "tet cube: average {ta}, neumann {tn}");
     // A closed surface has no boundary: the two are the same computation.
     let m = shapes::icosphere(2, 1.0);
-    let dn = HeatGeodesics::for_tri_with(&m, 1.0, HeatBoundary::Neumann)
+    let dn = HeatGeodesics::for_tri_with(&m, &bc(HeatBoundary::Neumann))
         .unwrap()
         .distance(&[3])
         .unwrap();
-    let da = HeatGeodesics::for_tri_with(&m, 1.0, HeatBoundary::Average)
+    let da = HeatGeodesics::for_tri_with(&m, &bc(HeatBoundary::Average))
         .unwrap()
         .distance(&[3])
         .unwrap();
     assert_eq!(dn, da);
+}
+
+#[test]
+fn heat_method_mixed_precision_equals_double_precision() {
+    use spdeshape_descriptors::{GeodesicParams, GeodesicPrecision};
+    let params = |precision| GeodesicParams {
+        precision,
+        ..Default::default()
+    };
+    let (mixed, double) = (
+        params(GeodesicPrecision::Mixed),
+        params(GeodesicPrecision::Double),
+    );
+    // max |d_mixed − d_double| relative to the largest finite distance.
+    let agree = |a: &[f64], b: &[f64]| -> f64 {
+        let scale = b
+            .iter()
+            .filter(|x| x.is_finite())
+            .fold(0.0f64, |m, x| m.max(*x));
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| {
+                if x.is_finite() || y.is_finite() {
+                    (x - y).abs() / scale
+                } else {
+                    0.0
+                }
+            })
+            .fold(0.0, f64::max)
+    };
+    // A sphere, and two disjoint spheres (two constant modes to deflate; the far one
+    // unreachable).
+    let s = shapes::icosphere(4, 1.0);
+    let mut v = s.vertices().to_vec();
+    let mut f = s.faces().to_vec();
+    let nv = v.len() as u32;
+    v.extend(s.vertices().iter().map(|p| [p[0] + 3.0, p[1], p[2]]));
+    f.extend(s.faces().iter().map(|t| t.map(|i| i + nv)));
+    let two = spdeshape_mesh::TriMesh::new(v, f).unwrap();
+    for (m, sources) in [(&s, vec![0usize]), (&two, vec![7, 100])] {
+        let gm = HeatGeodesics::for_tri_with(m, &mixed).unwrap();
+        let gd = HeatGeodesics::for_tri_with(m, &double).unwrap();
+        let (dm, info) = gm.distance_with_info(&sources).unwrap();
+        let dd = gd.distance(&sources).unwrap();
+        assert!(agree(&dm, &dd) < 1e-10, "{}", agree(&dm, &dd));
+        assert!(!info.heat.fell_back && !info.poisson.fell_back, "{info:?}");
+        assert!(info.heat.backward_error <= 1e-14 && info.poisson.backward_error <= 1e-14);
+        assert_eq!(gm.fallbacks(), [0, 0]);
+        assert_eq!(
+            gm.factor_infos()[0].precision,
+            spdeshape_spectrum::Precision::Single
+        );
+        assert_eq!(
+            gd.factor_infos()[0].precision,
+            spdeshape_spectrum::Precision::Double
+        );
+    }
+    let (dm, dd) = (
+        HeatGeodesics::for_tri_with(&two, &mixed)
+            .unwrap()
+            .distance(&[3])
+            .unwrap(),
+        HeatGeodesics::for_tri_with(&two, &double)
+            .unwrap()
+            .distance(&[3])
+            .unwrap(),
+    );
+    assert!(dm[nv as usize..].iter().all(|x| x.is_infinite()));
+    assert!(dd[nv as usize..].iter().all(|x| x.is_infinite()));
+    // Tets: a box from a corner and a ball from its centre, with the Average boundary too.
+    let cube = shapes::kuhn_box([12, 12, 12], [1.0; 3]);
+    let ball = shapes::ball(10, 1.0);
+    for m in [&cube, &ball] {
+        for boundary in [HeatBoundary::Neumann, HeatBoundary::Average] {
+            let p = |precision| GeodesicParams {
+                precision,
+                boundary,
+                ..Default::default()
+            };
+            let dm = HeatGeodesics::for_tet_with(m, &p(GeodesicPrecision::Mixed))
+                .unwrap()
+                .distance(&[5])
+                .unwrap();
+            let dd = HeatGeodesics::for_tet_with(m, &p(GeodesicPrecision::Double))
+                .unwrap()
+                .distance(&[5])
+                .unwrap();
+            assert!(agree(&dm, &dd) < 1e-10, "{boundary:?}: {}", agree(&dm, &dd));
+        }
+    }
 }

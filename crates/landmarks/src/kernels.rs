@@ -526,7 +526,7 @@ impl Neighbours {
                         let m = spdeshape_mesh::TriMesh::new(sub_pts, f).map_err(|e| {
                             LandmarkError::Parameter(format!("patch of vertex {v}: {e}"))
                         })?;
-                        spdeshape_descriptors::HeatGeodesics::for_tri(&m, 1.0)?
+                        spdeshape_descriptors::HeatGeodesics::for_tri_with(&m, &patch_geodesics())?
                     }
                     MeshRef::Tet(_) => {
                         let t: Vec<[u32; 4]> =
@@ -534,7 +534,7 @@ impl Neighbours {
                         let m = spdeshape_mesh::TetMesh::new(sub_pts, t).map_err(|e| {
                             LandmarkError::Parameter(format!("patch of vertex {v}: {e}"))
                         })?;
-                        spdeshape_descriptors::HeatGeodesics::for_tet(&m, 1.0)?
+                        spdeshape_descriptors::HeatGeodesics::for_tet_with(&m, &patch_geodesics())?
                     }
                 };
                 let d = geo.distance(&[src])?;
@@ -560,5 +560,15 @@ impl Neighbours {
             l.dedup_by_key(|e| e.0);
         });
         Ok(Neighbours { directed, union })
+    }
+}
+
+/// Heat-method parameters for the small per-vertex patches of geodesic neighbourhoods:
+/// `f64` factorizations, since each patch serves one source (mixed precision pays off only
+/// on large meshes, where it shortens the factorization).
+fn patch_geodesics() -> spdeshape_descriptors::GeodesicParams {
+    spdeshape_descriptors::GeodesicParams {
+        precision: spdeshape_descriptors::GeodesicPrecision::Double,
+        ..Default::default()
     }
 }

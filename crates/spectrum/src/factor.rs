@@ -34,6 +34,22 @@ pub struct FactorInfo {
     pub symbolic_seconds: f64,
     /// Seconds of the numeric factorization.
     pub numeric_seconds: f64,
+    /// Precision the numeric factorization ran in.
+    pub precision: Precision,
+}
+
+/// Arithmetic of a numeric factorization. The factor is always *stored* and *applied* in
+/// `f64`; `Single` only computes it in `f32` (faer's kernels then do twice the flops per
+/// cycle: 2.2 s against 3.4 s on the 52³ cube, 2 threads), for callers that refine the
+/// solution against the `f64` matrix ([`crate::RefinedSolver`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Precision {
+    /// `f64` throughout: a solve is accurate to rounding.
+    #[default]
+    Double,
+    /// `f32` factorization, widened to `f64`: a solve has relative errors near 1e-6 and
+    /// needs refinement.
+    Single,
 }
 
 /// A Cholesky factorization kept for many solves ("factor once, solve many").
@@ -43,10 +59,18 @@ pub struct Factorization {
     /// `iperm[old] = new`.
     iperm: Arc<Vec<usize>>,
     symbolic: Arc<SymbolicCholesky<usize>>,
-    values: Vec<f64>,
+    values: Values,
     plan: Arc<SolvePlan>,
     /// Sizes and timings.
     pub info: FactorInfo,
+}
+
+/// The factor's entries in faer's supernodal layout.
+enum Values {
+    Double(Vec<f64>),
+    /// Computed and stored in `f32`, applied in `f64` arithmetic: a solve reads half the
+    /// bytes (the solves are memory-bound).
+    Single(Vec<f32>),
 }
 
 /// `P A Pᵀ` (both triangles), given `perm[new] = old` and `iperm[old] = new`.
@@ -77,8 +101,57 @@ pub(crate) fn permute(
     SparseColMat::new(sym, vals)
 }
 
+/// A METIS nested-dissection ordering (`perm[new] = old`) and the seconds it took.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ordering {
+    perm: Vec<usize>,
+    seconds: f64,
+}
+
+impl Ordering {
+    fn from_parts(perm: Vec<usize>, seconds: f64) -> Self {
+        Ordering { perm, seconds }
+    }
+
+    /// METIS ordering of the graph with `offsets.len() - 1` vertices whose neighbours of
+    /// `j` are `indices[offsets[j]..offsets[j + 1]]` (a mesh's vertex adjacency, which is
+    /// the off-diagonal pattern of its FEM matrices).
+    ///
+    /// # Errors
+    /// [`SpectrumError::Shape`] for offsets that do not index `indices` or a neighbour out
+    /// of range; [`SpectrumError::Factorization`] when METIS fails.
+    pub fn of_graph(offsets: &[usize], indices: &[u32]) -> Result<Self, SpectrumError> {
+        let n = offsets.len().saturating_sub(1);
+        if offsets.first().is_some_and(|&o| o != 0)
+            || offsets.windows(2).any(|w| w[0] > w[1])
+            || offsets.last().is_some_and(|&o| o != indices.len())
+        {
+            return Err(SpectrumError::Shape(
+                "graph offsets must rise from 0 to the number of neighbour entries".into(),
+            ));
+        }
+        let t = Instant::now();
+        let perm = crate::ordering::graph_nested_dissection(n, |j| {
+            indices[offsets[j]..offsets[j + 1]]
+                .iter()
+                .map(|&i| i as usize)
+        })?;
+        Ok(Ordering {
+            perm,
+            seconds: t.elapsed().as_secs_f64(),
+        })
+    }
+
+    /// `perm[new] = old`.
+    pub fn perm(&self) -> &[usize] {
+        &self.perm
+    }
+}
+
 /// A METIS ordering and faer's symbolic analysis of one sparsity pattern, for numeric
 /// factorizations of any matrices with that pattern (e.g. `M + tK` and `K + εM`).
+/// Cloning shares the analysis.
+#[derive(Clone)]
 pub struct Analysis {
     perm: Arc<Vec<usize>>,
     iperm: Arc<Vec<usize>>,
@@ -95,14 +168,41 @@ impl Analysis {
     /// # Errors
     /// [`SpectrumError::Factorization`] when METIS or faer fails.
     pub fn new(a: &SparseColMat<usize, f64>) -> Result<Self, SpectrumError> {
-        let n = a.nrows();
         let t0 = Instant::now();
         let perm = nested_dissection(a)?;
-        let mut iperm = vec![0usize; n];
+        Self::with_ordering(a, Ordering::from_parts(perm, t0.elapsed().as_secs_f64()))
+    }
+
+    /// Analyses the pattern of `a` under an ordering computed beforehand (e.g. from the
+    /// mesh graph by [`Ordering::of_graph`] while the matrix was being assembled).
+    ///
+    /// # Errors
+    /// [`SpectrumError::Shape`] when the ordering is not a permutation of `0..n`;
+    /// [`SpectrumError::Factorization`] when faer fails.
+    pub fn with_ordering(
+        a: &SparseColMat<usize, f64>,
+        ordering: Ordering,
+    ) -> Result<Self, SpectrumError> {
+        let n = a.nrows();
+        let Ordering {
+            perm,
+            seconds: ordering_seconds,
+        } = ordering;
+        if perm.len() != n {
+            return Err(SpectrumError::Shape(format!(
+                "an ordering of {} vertices for a matrix of order {n}",
+                perm.len()
+            )));
+        }
+        let mut iperm = vec![usize::MAX; n];
         for (new, &old) in perm.iter().enumerate() {
+            if old >= n || iperm[old] != usize::MAX {
+                return Err(SpectrumError::Shape(format!(
+                    "the ordering is not a permutation (entry {new} is {old})"
+                )));
+            }
             iperm[old] = new;
         }
-        let ordering_seconds = t0.elapsed().as_secs_f64();
         let b = permute(a, &perm, &iperm);
         let t1 = Instant::now();
         // Supernode relaxation was measured not to matter here (faer's default and four
@@ -155,6 +255,21 @@ impl Analysis {
         mats: &[&SparseColMat<usize, f64>],
         par: Par,
     ) -> Result<Vec<Factorization>, SpectrumError> {
+        self.factor_many_with(mats, par, Precision::Double)
+    }
+
+    /// As [`Analysis::factor_many`], computing each factor in `precision`.
+    ///
+    /// # Errors
+    /// As [`Analysis::factor_many`]; with `Single`, a matrix that is positive definite in
+    /// `f64` can still fail in `f32` when its smallest eigenvalue is below `f32` rounding
+    /// of its entries ([`SpectrumError::NotPositiveDefinite`]).
+    pub fn factor_many_with(
+        &self,
+        mats: &[&SparseColMat<usize, f64>],
+        par: Par,
+        precision: Precision,
+    ) -> Result<Vec<Factorization>, SpectrumError> {
         if mats
             .iter()
             .any(|m| m.nrows() != self.n() || m.val().len() != self.nnz_a)
@@ -168,9 +283,13 @@ impl Analysis {
         let one = |m: &&SparseColMat<usize, f64>| {
             let t = Instant::now();
             let pm = permute(m, &self.perm, &self.iperm);
-            numeric(&self.symbolic, &pm, inner).map(|v| (v, t.elapsed().as_secs_f64()))
+            match precision {
+                Precision::Double => numeric(&self.symbolic, &pm, inner).map(Values::Double),
+                Precision::Single => numeric_single(&self.symbolic, &pm, inner).map(Values::Single),
+            }
+            .map(|v| (v, t.elapsed().as_secs_f64()))
         };
-        let results: Vec<Result<(Vec<f64>, f64), SpectrumError>> = if side_by_side {
+        let results: Vec<Result<(Values, f64), SpectrumError>> = if side_by_side {
             use rayon::prelude::*;
             mats.par_iter().map(one).collect()
         } else {
@@ -195,6 +314,7 @@ impl Analysis {
                         ordering_seconds: if i == 0 { self.ordering_seconds } else { 0.0 },
                         symbolic_seconds: if i == 0 { self.symbolic_seconds } else { 0.0 },
                         numeric_seconds,
+                        precision,
                     },
                 })
             })
@@ -234,12 +354,28 @@ impl Factorization {
         self.perm.len()
     }
 
-    fn supernodal(&self) -> SupernodalLltRef<'_, usize, f64> {
+    fn raw(&self) -> &SymbolicSupernodalCholesky<usize> {
         match self.symbolic.raw() {
-            SymbolicCholeskyRaw::Supernodal(s) => SupernodalLltRef::new(s, &self.values),
+            SymbolicCholeskyRaw::Supernodal(s) => s,
             SymbolicCholeskyRaw::Simplicial(_) => {
                 unreachable!("supernodal factorization is forced")
             }
+        }
+    }
+
+    /// Forward substitution over `nodes`, in the precision the factor is stored in.
+    fn forward_on(&self, nodes: &[usize], x: MatMut<'_, f64>) {
+        match &self.values {
+            Values::Double(v) => forward(&SupernodalLltRef::new(self.raw(), v), nodes, x),
+            Values::Single(v) => forward_single(&SupernodalLltRef::new(self.raw(), v), nodes, x),
+        }
+    }
+
+    /// Backward substitution over `nodes`.
+    fn backward_on(&self, nodes: &[usize], x: MatMut<'_, f64>) {
+        match &self.values {
+            Values::Double(v) => backward(&SupernodalLltRef::new(self.raw(), v), nodes, x),
+            Values::Single(v) => backward_single(&SupernodalLltRef::new(self.raw(), v), nodes, x),
         }
     }
 
@@ -256,20 +392,19 @@ impl Factorization {
             x.copy_from(&c);
             return;
         }
-        let l = self.supernodal();
         let p = &self.plan;
         if !p.parallel {
-            forward(&l, &p.all, x);
+            self.forward_on(&p.all, x);
             return;
         }
         let orig = x.to_owned();
         let (mut xa, mut xb) = (orig.clone(), orig.clone());
         rayon::join(
-            || forward(&l, &p.bins[0], xa.as_mut()),
-            || forward(&l, &p.bins[1], xb.as_mut()),
+            || self.forward_on(&p.bins[0], xa.as_mut()),
+            || self.forward_on(&p.bins[1], xb.as_mut()),
         );
         merge(x.rb_mut(), &orig, &xa, &xb, &p.row_owner, p.chain_start);
-        forward(&l, &p.chain, x);
+        self.forward_on(&p.chain, x);
     }
 
     /// In the permuted space: `x <- L⁻ᵀ x` (backward substitution), parallel as above.
@@ -280,18 +415,17 @@ impl Factorization {
             x.copy_from(&c);
             return;
         }
-        let l = self.supernodal();
         let p = &self.plan;
         if !p.parallel {
-            backward(&l, &p.all, x);
+            self.backward_on(&p.all, x);
             return;
         }
-        backward(&l, &p.chain, x.rb_mut());
+        self.backward_on(&p.chain, x.rb_mut());
         let orig = x.to_owned();
         let (mut xa, mut xb) = (orig.clone(), orig);
         rayon::join(
-            || backward(&l, &p.bins[0], xa.as_mut()),
-            || backward(&l, &p.bins[1], xb.as_mut()),
+            || self.backward_on(&p.bins[0], xa.as_mut()),
+            || self.backward_on(&p.bins[1], xb.as_mut()),
         );
         for j in 0..x.ncols() {
             let (a, b) = (xa.col_as_slice(j), xb.col_as_slice(j));
@@ -324,6 +458,41 @@ impl Factorization {
         }
         out
     }
+}
+
+/// Numeric LLᵀ of the permuted matrix `b` computed in `f32`.
+fn numeric_single(
+    symbolic: &SymbolicCholesky<usize>,
+    b: &SparseColMat<usize, f64>,
+    par: Par,
+) -> Result<Vec<f32>, SpectrumError> {
+    let len = symbolic.len_val();
+    let alloc_err =
+        || SpectrumError::Factorization(format!("cannot allocate {len} factor entries"));
+    let mut single: Vec<f32> = Vec::new();
+    single.try_reserve_exact(len).map_err(|_| alloc_err())?;
+    single.resize(len, 0.0);
+    let b32 = SparseColMat::new(
+        b.symbolic().to_owned().map_err(|_| alloc_err())?,
+        b.val().iter().map(|&x| x as f32).collect::<Vec<f32>>(),
+    );
+    let mut mem =
+        MemBuffer::try_new(symbolic.factorize_numeric_llt_scratch::<f32>(par, Default::default()))
+            .map_err(|_| {
+                SpectrumError::Factorization("cannot allocate the factorization workspace".into())
+            })?;
+    symbolic
+        .factorize_numeric_llt(
+            &mut single,
+            b32.as_ref(),
+            Side::Lower,
+            LltRegularization::default(),
+            par,
+            MemStack::new(&mut mem),
+            Default::default(),
+        )
+        .map_err(|e| SpectrumError::NotPositiveDefinite(format!("{e:?} (in f32)")))?;
+    Ok(single)
 }
 
 /// Numeric LLᵀ of the permuted matrix `b` on a symbolic analysis.
@@ -564,6 +733,114 @@ fn backward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut
     }
 }
 
+/// `Σ a_i b_i` of an `f32` and an `f64` slice in `f64`, with 32 partial sums so that the
+/// compiler vectorizes it (a single running sum forces sequential adds), compiled for
+/// AVX-512 and AVX2 and picked at run time (`multiversion`): the kernels of the `f32`
+/// solves are written here because faer has no mixed-precision products.
+#[multiversion::multiversion(targets("x86_64+avx512f+avx512vl", "x86_64+avx2+fma"))]
+fn dot_single(a: &[f32], b: &[f64]) -> f64 {
+    const W: usize = 32;
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0f64; W];
+    let (ac, bc) = (a.chunks_exact(W), b.chunks_exact(W));
+    let (ar, br) = (ac.remainder(), bc.remainder());
+    for (x, y) in ac.zip(bc) {
+        for q in 0..W {
+            acc[q] += f64::from(x[q]) * y[q];
+        }
+    }
+    let mut s = acc.iter().sum::<f64>();
+    for (x, y) in ar.iter().zip(br) {
+        s += f64::from(*x) * y;
+    }
+    s
+}
+
+/// `y ← y − v a` for an `f32` slice `a`, in `f64` (multiversioned as [`dot_single`]).
+#[multiversion::multiversion(targets("x86_64+avx512f+avx512vl", "x86_64+avx2+fma"))]
+fn axpy_single(y: &mut [f64], a: &[f32], v: f64) {
+    for (y, &a) in y.iter_mut().zip(a) {
+        *y -= f64::from(a) * v;
+    }
+}
+
+/// Forward substitution with an `f32` factor in `f64` arithmetic: each supernode's
+/// columns (diagonal block and off-diagonal rows, contiguous in faer's layout) are read
+/// once per right-hand side, as `y ← y − L[:, c] x_c` updates.
+fn forward_single(l: &SupernodalLltRef<'_, usize, f32>, nodes: &[usize], mut x: MatMut<'_, f64>) {
+    let maxp = nodes
+        .iter()
+        .map(|&k| l.supernode(k).pattern().len())
+        .max()
+        .unwrap_or(0);
+    let mut tmp = vec![0.0f64; maxp];
+    for j in 0..x.ncols() {
+        let xc = col_slice_mut(x.rb_mut(), j);
+        for &k in nodes {
+            let sn = l.supernode(k);
+            let ls = sn.val();
+            let size = ls.ncols();
+            let start = sn.start();
+            let pat = sn.pattern();
+            let t = &mut tmp[..pat.len()];
+            t.fill(0.0);
+            let xs = &mut xc[start..start + size];
+            for c in 0..size {
+                let col = ls
+                    .col(c)
+                    .try_as_col_major()
+                    .expect("supernode columns are contiguous")
+                    .as_slice();
+                let v = xs[c] / f64::from(col[c]);
+                xs[c] = v;
+                axpy_single(&mut xs[c + 1..], &col[c + 1..size], v);
+                axpy_single(t, &col[size..], v);
+            }
+            for (&i, &v) in pat.iter().zip(t.iter()) {
+                xc[i] += v;
+            }
+        }
+    }
+}
+
+/// Backward substitution with an `f32` factor in `f64` arithmetic (columns as dot
+/// products, last supernode first).
+fn backward_single(l: &SupernodalLltRef<'_, usize, f32>, nodes: &[usize], mut x: MatMut<'_, f64>) {
+    let maxp = nodes
+        .iter()
+        .map(|&k| l.supernode(k).pattern().len())
+        .max()
+        .unwrap_or(0);
+    let mut tmp = vec![0.0f64; maxp];
+    for j in 0..x.ncols() {
+        let xc = col_slice_mut(x.rb_mut(), j);
+        for &k in nodes.iter().rev() {
+            let sn = l.supernode(k);
+            let ls = sn.val();
+            let size = ls.ncols();
+            let start = sn.start();
+            let pat = sn.pattern();
+            let t = &mut tmp[..pat.len()];
+            for (o, &i) in t.iter_mut().zip(pat) {
+                *o = xc[i];
+            }
+            let xs = &mut xc[start..start + size];
+            for c in (0..size).rev() {
+                let col = ls
+                    .col(c)
+                    .try_as_col_major()
+                    .expect("supernode columns are contiguous")
+                    .as_slice();
+                let s = xs[c]
+                    - dot_single(&col[c + 1..size], &xs[c + 1..])
+                    - dot_single(&col[size..], t);
+                xs[c] = s / f64::from(col[c]);
+            }
+        }
+    }
+}
+
 /// After the parallel forward pass: rows of each bin from its copy, chain rows with both
 /// bins' updates (`xa + xb - x`).
 fn merge(
@@ -665,6 +942,41 @@ pub(crate) fn gemm_tn(a: MatRef<'_, f64>, b: MatRef<'_, f64>, par: Par) -> Mat<f
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn single_precision_kernels_equal_double_kernels_on_the_same_factor() {
+        // The f32 factor widened to f64 and applied by the f64 kernels must give what the
+        // mixed kernels give from the f32 values: only the summation order differs.
+        let m = spdeshape_mesh::shapes::kuhn_box([14, 15, 16], [1.0, 1.1, 1.2]);
+        let ops = spdeshape_fem::assemble_tet(&m, &Default::default()).unwrap();
+        let a = crate::combine(&ops.mass, &ops.stiffness, 1.0, 0.01).unwrap();
+        let an = Analysis::new(&a).unwrap();
+        let single = an
+            .factor_many_with(&[&a], Par::Seq, Precision::Single)
+            .unwrap()
+            .remove(0);
+        let Values::Single(v) = &single.values else {
+            panic!("single precision stores f32")
+        };
+        let widened = Factorization {
+            perm: single.perm.clone(),
+            iperm: single.iperm.clone(),
+            symbolic: single.symbolic.clone(),
+            values: Values::Double(v.iter().map(|&x| f64::from(x)).collect()),
+            plan: single.plan.clone(),
+            info: single.info.clone(),
+        };
+        let n = a.nrows();
+        let b = Mat::<f64>::from_fn(n, 3, |i, j| ((i * 13 + j * 7) % 17) as f64 - 8.0);
+        let (x1, x2) = (single.solve(b.as_ref()), widened.solve(b.as_ref()));
+        let scale = x2.norm_max();
+        assert!((&x1 - &x2).norm_max() <= 1e-13 * scale);
+        // And both solve A x = b to f32 accuracy.
+        let mut ax = Mat::<f64>::zeros(n, 3);
+        sym_spmm(&a, x1.as_ref(), ax.as_mut());
+        let res = (&ax - &b).norm_max() / b.norm_max();
+        assert!(res < 1e-4 && res > 1e-12, "relative residual {res:e}");
+    }
 
     #[test]
     fn symmetric_product_equals_faers_general_one() {

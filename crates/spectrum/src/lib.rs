@@ -17,13 +17,15 @@ mod dirichlet;
 mod factor;
 mod lanczos;
 mod ordering;
+mod refine;
 
 use std::time::Instant;
 
 pub use dirichlet::{DirichletSolver, ShiftedSolver};
-pub use factor::{Analysis, FactorInfo, Factorization};
+pub use factor::{Analysis, FactorInfo, Factorization, Ordering, Precision};
 use faer::sparse::SparseColMat;
 use faer::{Mat, Par, Side};
+pub use refine::{RefineInfo, RefineParams, RefinedSolver, Refinement};
 use spdeshape_fem::FemOperators;
 
 /// Why a solve failed.

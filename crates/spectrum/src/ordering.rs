@@ -15,21 +15,40 @@ use crate::SpectrumError;
 
 /// `perm[new] = old` for the symmetric matrix `a` (its off-diagonal pattern is the graph).
 pub(crate) fn nested_dissection(a: &SparseColMat<usize, f64>) -> Result<Vec<usize>, SpectrumError> {
-    let n = a.nrows();
+    let s = a.symbolic();
+    let (cp, ri) = (s.col_ptr(), s.row_idx());
+    graph_nested_dissection(a.nrows(), |j| {
+        ri[cp[j]..cp[j + 1]]
+            .iter()
+            .copied()
+            .filter(move |&i| i != j)
+    })
+}
+
+/// `perm[new] = old` for the graph of `n` vertices whose neighbours of `j` are
+/// `neighbours(j)` (symmetric; self loops are skipped).
+pub(crate) fn graph_nested_dissection<I: Iterator<Item = usize>>(
+    n: usize,
+    neighbours: impl Fn(usize) -> I,
+) -> Result<Vec<usize>, SpectrumError> {
     if n == 0 {
         return Ok(Vec::new());
     }
-    let s = a.symbolic();
     let too_big = || {
         SpectrumError::Factorization(format!(
             "the graph of {n} vertices is too large for METIS's 32-bit indices"
         ))
     };
     let mut xadj: Vec<i32> = Vec::with_capacity(n + 1);
-    let mut adjncy: Vec<i32> = Vec::with_capacity(s.row_idx().len());
+    let mut adjncy: Vec<i32> = Vec::new();
     xadj.push(0);
     for j in 0..n {
-        for &i in &s.row_idx()[s.col_ptr()[j]..s.col_ptr()[j + 1]] {
+        for i in neighbours(j) {
+            if i >= n {
+                return Err(SpectrumError::Shape(format!(
+                    "graph vertex {j} has neighbour {i}, beyond the {n} vertices"
+                )));
+            }
             if i != j {
                 adjncy.push(i32::try_from(i).map_err(|_| too_big())?);
             }

@@ -177,3 +177,192 @@ fn solvers_factored_side_by_side_equal_separate_ones() {
         Err(SpectrumError::Shape(_))
     ));
 }
+
+/// `M_L + tK` (t = h²) and `K + εM_L` of a Kuhn box, lumped mass, as the heat method
+/// builds them.
+fn heat_and_poisson(cells: usize) -> (spdeshape_fem::FemOperators, f64) {
+    let m = shapes::kuhn_box([cells, cells + 1, cells + 2], [1.0, 1.1, 1.2]);
+    let ops = assemble_tet(
+        &m,
+        &FemParams {
+            mass: spdeshape_fem::MassKind::Lumped,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let h = 1.0 / cells as f64;
+    (ops, h * h)
+}
+
+/// Componentwise `max |a_i − b_i| / |b_i|`.
+fn max_rel(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| {
+            if *y == 0.0 {
+                x.abs()
+            } else {
+                ((x - y) / y).abs()
+            }
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn single_precision_factor_refined_matches_double_to_relative_accuracy_in_the_far_field() {
+    use spdeshape_spectrum::{
+        combine, Analysis, Precision, RefineParams, RefinedSolver, Refinement,
+    };
+    let (ops, t) = heat_and_poisson(14);
+    let a = combine(&ops.mass, &ops.stiffness, 1.0, t).unwrap();
+    let n = a.nrows();
+    let an = Analysis::new(&a).unwrap();
+    let double = an.factor_many(&[&a], faer::Par::Seq).unwrap().remove(0);
+    let single = an
+        .factor_many_with(&[&a], faer::Par::Seq, Precision::Single)
+        .unwrap()
+        .remove(0);
+    assert_eq!(single.info.precision, Precision::Single);
+    let mut delta = vec![0.0; n];
+    delta[0] = 1.0;
+    let want = double.solve(faer::MatRef::from_column_major_slice(&delta, n, 1));
+    let want = want.col_as_slice(0);
+    // The heat step spans many orders of magnitude: relative accuracy is the point.
+    let (lo, hi) = want
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(l, h), &x| (l.min(x), h.max(x)));
+    assert!(lo > 0.0 && hi / lo > 1e8, "range {lo:e}..{hi:e}");
+    // Unrefined, the f32 factor is good to ~1e-5 relative, everywhere.
+    let raw = single.solve(faer::MatRef::from_column_major_slice(&delta, n, 1));
+    let e_raw = max_rel(raw.col_as_slice(0), want);
+    assert!(e_raw < 1e-3 && e_raw > 1e-9, "unrefined error {e_raw:e}");
+    let solver = RefinedSolver::new(
+        a.clone(),
+        single,
+        Refinement::Iterative,
+        an.clone(),
+        RefineParams::default(),
+    )
+    .unwrap();
+    let (x, info) = solver.solve(&delta).unwrap();
+    assert!(!info.fell_back && info.backward_error <= 1e-14, "{info:?}");
+    assert!(info.solves >= 2 && info.solves <= 5, "{info:?}");
+    let e = max_rel(&x, want);
+    assert!(e < 1e-12, "refined error {e:e} (unrefined {e_raw:e})");
+    assert_eq!(solver.fallbacks(), 0);
+
+    // An unreachable tolerance falls back to a direct f64 solve, once per call.
+    let single = an
+        .factor_many_with(&[&a], faer::Par::Seq, Precision::Single)
+        .unwrap()
+        .remove(0);
+    let strict = RefinedSolver::new(
+        a,
+        single,
+        Refinement::Iterative,
+        an,
+        RefineParams {
+            tol: 0.0,
+            max_solves: 3,
+        },
+    )
+    .unwrap();
+    let (x, info) = strict.solve(&delta).unwrap();
+    assert!(info.fell_back && info.solves <= 3, "{info:?}");
+    assert!(max_rel(&x, want) < 1e-14);
+    let _ = strict.solve(&delta).unwrap();
+    assert_eq!(strict.fallbacks(), 2);
+    assert!(strict.solve(&delta[1..]).is_err());
+    let mut bad = delta.clone();
+    bad[3] = f64::NAN;
+    assert!(strict.solve(&bad).is_err());
+}
+
+#[test]
+fn deflated_cg_solves_the_poisson_step_with_a_shifted_single_precision_factor() {
+    use spdeshape_spectrum::{
+        combine, Analysis, Precision, RefineParams, RefinedSolver, Refinement,
+    };
+    let (ops, _) = heat_and_poisson(12);
+    let n = ops.stiffness.nrows();
+    let diag = |a: &faer::sparse::SparseColMat<usize, f64>| -> Vec<f64> {
+        (0..n)
+            .map(|j| {
+                let s = a.symbolic();
+                (s.col_ptr()[j]..s.col_ptr()[j + 1])
+                    .find(|&p| s.row_idx()[p] == j)
+                    .map_or(0.0, |p| a.val()[p])
+            })
+            .collect()
+    };
+    let (kd, md) = (diag(&ops.stiffness), diag(&ops.mass));
+    let ratio = kd.iter().sum::<f64>() / md.iter().sum::<f64>();
+    let p = combine(&ops.mass, &ops.stiffness, 1e-10 * ratio, 1.0).unwrap();
+    let p32 = combine(&ops.mass, &ops.stiffness, 1e-6 * ratio, 1.0).unwrap();
+    let an = Analysis::new(&p).unwrap();
+    let exact = an.factor_many(&[&p], faer::Par::Seq).unwrap().remove(0);
+    let approx = an
+        .factor_many_with(&[&p32], faer::Par::Seq, Precision::Single)
+        .unwrap()
+        .remove(0);
+    // A right-hand side of zero sum, like the heat method's divergence.
+    let mut b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 101) as f64 - 50.0).collect();
+    let mean = b.iter().sum::<f64>() / n as f64;
+    b.iter_mut().for_each(|x| *x -= mean);
+    let want = exact.solve(faer::MatRef::from_column_major_slice(&b, n, 1));
+    let remove_mean = |x: &[f64]| -> Vec<f64> {
+        let m = x.iter().zip(&md).map(|(a, w)| a * w).sum::<f64>() / md.iter().sum::<f64>();
+        x.iter().map(|a| a - m).collect()
+    };
+    let want = remove_mean(want.col_as_slice(0));
+    let scale = want.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let solver = RefinedSolver::new(
+        p,
+        approx,
+        Refinement::ConjugateGradient,
+        an,
+        RefineParams::default(),
+    )
+    .unwrap()
+    .with_deflation(vec![0; n], md.clone())
+    .unwrap();
+    let (x, info) = solver.solve(&b).unwrap();
+    assert!(!info.fell_back && info.backward_error <= 1e-14, "{info:?}");
+    assert!(info.solves <= 6, "{info:?}");
+    let got = remove_mean(&x);
+    let err = got
+        .iter()
+        .zip(&want)
+        .fold(0.0f64, |a, (g, w)| a.max((g - w).abs()));
+    assert!(err <= 1e-11 * scale, "error {err:e} of {scale:e}");
+}
+
+#[test]
+fn graph_orderings_are_checked() {
+    use spdeshape_spectrum::{combine, Analysis, Ordering};
+    let (ops, t) = heat_and_poisson(4);
+    let a = combine(&ops.mass, &ops.stiffness, 1.0, t).unwrap();
+    let n = a.nrows();
+    // The matrix's own off-diagonal graph orders like the matrix.
+    let s = a.symbolic();
+    let mut offsets = vec![0];
+    let mut indices = Vec::new();
+    for j in 0..n {
+        for &i in &s.row_idx()[s.col_ptr()[j]..s.col_ptr()[j + 1]] {
+            if i != j {
+                indices.push(i as u32);
+            }
+        }
+        offsets.push(indices.len());
+    }
+    let o = Ordering::of_graph(&offsets, &indices).unwrap();
+    let mut seen = o.perm().to_vec();
+    seen.sort_unstable();
+    assert_eq!(seen, (0..n).collect::<Vec<_>>());
+    assert!(Analysis::with_ordering(&a, o.clone()).is_ok());
+    // Bad graphs and orderings are errors, not panics.
+    assert!(Ordering::of_graph(&[0, 5], &[1]).is_err());
+    assert!(Ordering::of_graph(&[0, 1, 2], &[1, 7]).is_err());
+    let two = Ordering::of_graph(&[0, 1, 2], &[1, 0]).unwrap();
+    assert!(Analysis::with_ordering(&a, two).is_err());
+}
