@@ -391,6 +391,39 @@ fn describe_and_geodesic_write_fields() {
         &g,
     ]));
     assert_eq!(npy_shape(&g), vec![10242]);
+    // Mixed (default) and double precision agree far beyond the method's accuracy.
+    let read = |p: &std::path::Path| -> Vec<f64> {
+        std::fs::read_to_string(p)
+            .unwrap()
+            .lines()
+            .filter_map(|l| l.trim().parse::<f64>().ok())
+            .collect()
+    };
+    let (tm, td) = (dir.path().join("gm.tsv"), dir.path().join("gd.tsv"));
+    for (p, out) in [("mixed", &tm), ("double", &td)] {
+        ok(&run(&[
+            &"geodesic",
+            &data("fsaverage5/pial_left.gii.gz"),
+            &"--source",
+            &"0",
+            &"--precision",
+            &p,
+            &"-o",
+            out,
+        ]));
+    }
+    let (dm, dd) = (read(&tm), read(&td));
+    assert_eq!((dm.len(), dd.len()), (10242, 10242));
+    let scale = dd.iter().fold(0.0f64, |a, x| a.max(*x));
+    assert!(scale > 100.0, "fsaverage5 pial spans ~200 mm, got {scale}");
+    let worst = dm
+        .iter()
+        .zip(&dd)
+        .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+    assert!(
+        worst <= 1e-10 * scale,
+        "mixed vs double: {worst:e} of {scale}"
+    );
     let e = err(&run(&[
         &"geodesic",
         &data("fsaverage5/pial_left.gii.gz"),

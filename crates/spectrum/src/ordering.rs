@@ -64,6 +64,15 @@ pub(crate) fn graph_nested_dissection<I: Iterator<Item = usize>>(
         return Ok((0..n).collect());
     }
     assert_eq!(xadj.len(), n + 1);
+    // METIS is not safe to run twice at once: GKlib's random generator is a process-wide
+    // global (reseeded at every call, so serialized calls are deterministic), and each
+    // call swaps the process-wide SIGABRT/SIGTERM handlers in and out. Callers do run it
+    // concurrently (one heat-method patch per vertex for geodesic neighbourhoods), so
+    // every call takes this lock. A poisoned lock only means another ordering panicked.
+    static METIS: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _serial = METIS
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
     #[allow(unsafe_code)]
     // SAFETY: every pointer refers to a live buffer of the size METIS expects: xadj n+1,
     // adjncy xadj[n], options METIS_NOPTIONS, perm and iperm n; vwgt may be null. METIS

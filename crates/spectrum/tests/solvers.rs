@@ -366,3 +366,33 @@ fn graph_orderings_are_checked() {
     let two = Ordering::of_graph(&[0, 1, 2], &[1, 0]).unwrap();
     assert!(Analysis::with_ordering(&a, two).is_err());
 }
+
+#[test]
+fn concurrent_orderings_are_deterministic() {
+    // METIS's random generator is process-wide; orderings computed on several threads at
+    // once (as the per-vertex geodesic patches do) must still equal a lone one.
+    use spdeshape_spectrum::Ordering;
+    let (ops, _) = heat_and_poisson(13);
+    let a = &ops.stiffness;
+    let s = a.symbolic();
+    let mut offsets = vec![0];
+    let mut indices = Vec::new();
+    for j in 0..a.nrows() {
+        for &i in &s.row_idx()[s.col_ptr()[j]..s.col_ptr()[j + 1]] {
+            if i != j {
+                indices.push(i as u32);
+            }
+        }
+        offsets.push(indices.len());
+    }
+    let alone = Ordering::of_graph(&offsets, &indices).unwrap();
+    let together: Vec<Ordering> = std::thread::scope(|sc| {
+        let hs: Vec<_> = (0..6)
+            .map(|_| sc.spawn(|| Ordering::of_graph(&offsets, &indices).unwrap()))
+            .collect();
+        hs.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    for o in &together {
+        assert_eq!(o.perm(), alone.perm());
+    }
+}
