@@ -273,5 +273,8 @@ pub fn bench_geodesics(
         t.elapsed().as_secs_f64() / sources.max(1) as f64,
         g.fallbacks()
     );
+    if let Some(mib) = crate::spectrum::peak_mib() {
+        println!("    peak memory               {:.2} GB", mib / 1024.0);
+    }
     Ok(())
 }

@@ -364,18 +364,22 @@ impl Factorization {
     }
 
     /// Forward substitution over `nodes`, in the precision the factor is stored in.
-    fn forward_on(&self, nodes: &[usize], x: MatMut<'_, f64>) {
+    fn forward_on(&self, nodes: &[usize], x: MatMut<'_, f64>, wide: bool) {
         match &self.values {
-            Values::Double(v) => forward(&SupernodalLltRef::new(self.raw(), v), nodes, x),
-            Values::Single(v) => forward_single(&SupernodalLltRef::new(self.raw(), v), nodes, x),
+            Values::Double(v) => forward(&SupernodalLltRef::new(self.raw(), v), nodes, x, wide),
+            Values::Single(v) => {
+                forward_single(&SupernodalLltRef::new(self.raw(), v), nodes, x, wide)
+            }
         }
     }
 
     /// Backward substitution over `nodes`.
-    fn backward_on(&self, nodes: &[usize], x: MatMut<'_, f64>) {
+    fn backward_on(&self, nodes: &[usize], x: MatMut<'_, f64>, wide: bool) {
         match &self.values {
-            Values::Double(v) => backward(&SupernodalLltRef::new(self.raw(), v), nodes, x),
-            Values::Single(v) => backward_single(&SupernodalLltRef::new(self.raw(), v), nodes, x),
+            Values::Double(v) => backward(&SupernodalLltRef::new(self.raw(), v), nodes, x, wide),
+            Values::Single(v) => {
+                backward_single(&SupernodalLltRef::new(self.raw(), v), nodes, x, wide)
+            }
         }
     }
 
@@ -394,17 +398,17 @@ impl Factorization {
         }
         let p = &self.plan;
         if !p.parallel {
-            self.forward_on(&p.all, x);
+            self.forward_on(&p.all, x, false);
             return;
         }
         let orig = x.to_owned();
         let (mut xa, mut xb) = (orig.clone(), orig.clone());
         rayon::join(
-            || self.forward_on(&p.bins[0], xa.as_mut()),
-            || self.forward_on(&p.bins[1], xb.as_mut()),
+            || self.forward_on(&p.bins[0], xa.as_mut(), false),
+            || self.forward_on(&p.bins[1], xb.as_mut(), false),
         );
         merge(x.rb_mut(), &orig, &xa, &xb, &p.row_owner, p.chain_start);
-        self.forward_on(&p.chain, x);
+        self.forward_on(&p.chain, x, true);
     }
 
     /// In the permuted space: `x <- L⁻ᵀ x` (backward substitution), parallel as above.
@@ -417,15 +421,15 @@ impl Factorization {
         }
         let p = &self.plan;
         if !p.parallel {
-            self.backward_on(&p.all, x);
+            self.backward_on(&p.all, x, false);
             return;
         }
-        self.backward_on(&p.chain, x.rb_mut());
+        self.backward_on(&p.chain, x.rb_mut(), true);
         let orig = x.to_owned();
         let (mut xa, mut xb) = (orig.clone(), orig);
         rayon::join(
-            || self.backward_on(&p.bins[0], xa.as_mut()),
-            || self.backward_on(&p.bins[1], xb.as_mut()),
+            || self.backward_on(&p.bins[0], xa.as_mut(), false),
+            || self.backward_on(&p.bins[1], xb.as_mut(), false),
         );
         for j in 0..x.ncols() {
             let (a, b) = (xa.col_as_slice(j), xb.col_as_slice(j));
@@ -646,6 +650,102 @@ impl SolvePlan {
     }
 }
 
+/// Both threads for one supernode (faer's own parallelism, or the panel kernels of the
+/// `f32` solves): only on the chain above the two parallel subtrees (`wide`, when the
+/// other thread is idle) and only for blocks of at least `WIDE_MIN` entries, where it pays
+/// (on small blocks it costs more than it gains).
+fn par_for(wide: bool, nrows: usize, ncols: usize) -> Par {
+    if wide && nrows * ncols >= wide_min() && rayon::current_num_threads() >= 2 {
+        Par::rayon(2)
+    } else {
+        Par::Seq
+    }
+}
+
+/// `WIDE_MIN`: 2^20 entries (8 MB in f64) and up, measured on the 52³ cube: the block
+/// solves of the eigensolve took 5.7-5.8 s against 6.2-6.7 s without, and a threshold of
+/// 2^18 gained less (6.0-6.5 s). Tests lower it to reach the wide kernels on small meshes.
+static WIDE_MIN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(1 << 20);
+
+fn wide_min() -> usize {
+    WIDE_MIN.load(std::sync::atomic::Ordering::Relaxed)
+}
+
+/// Columns per panel of [`forward_single_wide`] and [`backward_single_wide`].
+const PANEL: usize = 128;
+
+/// [`forward_single`] on one large supernode with both threads: `y` holds the supernode's
+/// rows (`x` on its columns, then zeros for its pattern rows); per panel of `PANEL`
+/// columns the triangle is solved on one thread, then the rows below the panel are
+/// updated by the panel, split in two halves.
+fn forward_single_wide(ls: MatRef<'_, f32>, y: &mut [f64]) {
+    let (nrows, size) = (ls.nrows(), ls.ncols());
+    let col = |c: usize| -> &[f32] {
+        ls.col(c)
+            .try_as_col_major()
+            .expect("supernode columns are contiguous")
+            .as_slice()
+    };
+    let mut c0 = 0;
+    while c0 < size {
+        let c1 = (c0 + PANEL).min(size);
+        for c in c0..c1 {
+            let l = col(c);
+            let v = y[c] / f64::from(l[c]);
+            y[c] = v;
+            axpy_single(&mut y[c + 1..c1], &l[c + 1..c1], v);
+        }
+        let (head, rest) = y.split_at_mut(c1);
+        let xp = &head[c0..c1];
+        let mid = rest.len() / 2;
+        let (ra, rb) = rest.split_at_mut(mid);
+        let update = |part: &mut [f64], from: usize| {
+            for (k, &v) in xp.iter().enumerate() {
+                let l = col(c0 + k);
+                axpy_single(part, &l[c1 + from..c1 + from + part.len()], v);
+            }
+        };
+        rayon::join(|| update(ra, 0), || update(rb, mid));
+        c0 = c1;
+    }
+    debug_assert_eq!(y.len(), nrows);
+}
+
+/// [`backward_single`] on one large supernode with both threads: per panel (last first)
+/// the dot products with the rows below it (already final) are split between the threads
+/// by column, then the triangle is solved on one thread.
+fn backward_single_wide(ls: MatRef<'_, f32>, y: &mut [f64]) {
+    let size = ls.ncols();
+    let col = |c: usize| -> &[f32] {
+        ls.col(c)
+            .try_as_col_major()
+            .expect("supernode columns are contiguous")
+            .as_slice()
+    };
+    let mut c1 = size;
+    let mut s = vec![0.0f64; PANEL];
+    while c1 > 0 {
+        let c0 = c1.saturating_sub(PANEL);
+        {
+            let below = &y[c1..];
+            let w = c1 - c0;
+            let (sa, sb) = s[..w].split_at_mut(w / 2);
+            let dots = |out: &mut [f64], first: usize| {
+                for (k, o) in out.iter_mut().enumerate() {
+                    *o = dot_single(&col(first + k)[c1..], below);
+                }
+            };
+            rayon::join(|| dots(sa, c0), || dots(sb, c0 + w / 2));
+        }
+        for c in (c0..c1).rev() {
+            let l = col(c);
+            let v = y[c] - s[c - c0] - dot_single(&l[c + 1..c1], &y[c + 1..c1]);
+            y[c] = v / f64::from(l[c]);
+        }
+        c1 = c0;
+    }
+}
+
 /// One reusable `max pattern length by r` buffer for the off-diagonal block products.
 fn workspace(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], r: usize) -> Mat<f64> {
     let maxp = nodes
@@ -674,7 +774,12 @@ fn col_slice_mut<'a>(m: MatMut<'a, f64>, j: usize) -> &'a mut [f64] {
 }
 
 /// Forward substitution over the given supernodes (ascending).
-fn forward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut<'_, f64>) {
+fn forward(
+    l: &SupernodalLltRef<'_, usize, f64>,
+    nodes: &[usize],
+    mut x: MatMut<'_, f64>,
+    wide: bool,
+) {
     let r = x.ncols();
     let mut work = workspace(l, nodes, r);
     for &k in nodes {
@@ -683,14 +788,15 @@ fn forward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut<
         let size = ls.ncols();
         let (top, bot) = ls.split_at_row(size);
         let start = sn.start();
+        let par = par_for(wide, ls.nrows(), size);
         let mut xt = x.rb_mut().subrows_mut(start, size);
-        faer::linalg::triangular_solve::solve_lower_triangular_in_place(top, xt.rb_mut(), Par::Seq);
+        faer::linalg::triangular_solve::solve_lower_triangular_in_place(top, xt.rb_mut(), par);
         let pat = sn.pattern();
         if pat.is_empty() {
             continue;
         }
         let mut tmp = work.as_mut().subrows_mut(0, pat.len());
-        matmul(tmp.rb_mut(), Accum::Replace, bot, xt.rb(), 1.0, Par::Seq);
+        matmul(tmp.rb_mut(), Accum::Replace, bot, xt.rb(), 1.0, par);
         for j in 0..r {
             let t = col_slice(tmp.rb(), j);
             let xc = col_slice_mut(x.rb_mut(), j);
@@ -702,7 +808,12 @@ fn forward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut<
 }
 
 /// Backward substitution over the given supernodes (visited in descending order).
-fn backward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut<'_, f64>) {
+fn backward(
+    l: &SupernodalLltRef<'_, usize, f64>,
+    nodes: &[usize],
+    mut x: MatMut<'_, f64>,
+    wide: bool,
+) {
     let r = x.ncols();
     let mut work = workspace(l, nodes, r);
     for &k in nodes.iter().rev() {
@@ -711,6 +822,7 @@ fn backward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut
         let size = ls.ncols();
         let (top, bot) = ls.split_at_row(size);
         let start = sn.start();
+        let par = par_for(wide, ls.nrows(), size);
         let pat = sn.pattern();
         if !pat.is_empty() {
             let mut tmp = work.as_mut().subrows_mut(0, pat.len());
@@ -722,14 +834,10 @@ fn backward(l: &SupernodalLltRef<'_, usize, f64>, nodes: &[usize], mut x: MatMut
                 }
             }
             let xt = x.rb_mut().subrows_mut(start, size);
-            matmul(xt, Accum::Add, bot.transpose(), tmp.rb(), -1.0, Par::Seq);
+            matmul(xt, Accum::Add, bot.transpose(), tmp.rb(), -1.0, par);
         }
         let xt = x.rb_mut().subrows_mut(start, size);
-        faer::linalg::triangular_solve::solve_upper_triangular_in_place(
-            top.transpose(),
-            xt,
-            Par::Seq,
-        );
+        faer::linalg::triangular_solve::solve_upper_triangular_in_place(top.transpose(), xt, par);
     }
 }
 
@@ -750,8 +858,17 @@ fn dot_single(a: &[f32], b: &[f64]) -> f64 {
             acc[q] += f64::from(x[q]) * y[q];
         }
     }
-    let mut s = acc.iter().sum::<f64>();
-    for (x, y) in ar.iter().zip(br) {
+    // Short columns (most supernodes) end here: an 8-wide step before the scalar tail.
+    let mut acc8 = [0.0f64; 8];
+    let (ac8, bc8) = (ar.chunks_exact(8), br.chunks_exact(8));
+    let (ar8, br8) = (ac8.remainder(), bc8.remainder());
+    for (x, y) in ac8.zip(bc8) {
+        for q in 0..8 {
+            acc8[q] += f64::from(x[q]) * y[q];
+        }
+    }
+    let mut s = acc.iter().sum::<f64>() + acc8.iter().sum::<f64>();
+    for (x, y) in ar8.iter().zip(br8) {
         s += f64::from(*x) * y;
     }
     s
@@ -768,7 +885,12 @@ fn axpy_single(y: &mut [f64], a: &[f32], v: f64) {
 /// Forward substitution with an `f32` factor in `f64` arithmetic: each supernode's
 /// columns (diagonal block and off-diagonal rows, contiguous in faer's layout) are read
 /// once per right-hand side, as `y ← y − L[:, c] x_c` updates.
-fn forward_single(l: &SupernodalLltRef<'_, usize, f32>, nodes: &[usize], mut x: MatMut<'_, f64>) {
+fn forward_single(
+    l: &SupernodalLltRef<'_, usize, f32>,
+    nodes: &[usize],
+    mut x: MatMut<'_, f64>,
+    wide: bool,
+) {
     let maxp = nodes
         .iter()
         .map(|&k| l.supernode(k).pattern().len())
@@ -783,6 +905,16 @@ fn forward_single(l: &SupernodalLltRef<'_, usize, f32>, nodes: &[usize], mut x: 
             let size = ls.ncols();
             let start = sn.start();
             let pat = sn.pattern();
+            if par_for(wide, ls.nrows(), size) != Par::Seq {
+                let mut y = vec![0.0f64; ls.nrows()];
+                y[..size].copy_from_slice(&xc[start..start + size]);
+                forward_single_wide(ls, &mut y);
+                xc[start..start + size].copy_from_slice(&y[..size]);
+                for (&i, &v) in pat.iter().zip(&y[size..]) {
+                    xc[i] += v;
+                }
+                continue;
+            }
             let t = &mut tmp[..pat.len()];
             t.fill(0.0);
             let xs = &mut xc[start..start + size];
@@ -806,13 +938,24 @@ fn forward_single(l: &SupernodalLltRef<'_, usize, f32>, nodes: &[usize], mut x: 
 
 /// Backward substitution with an `f32` factor in `f64` arithmetic (columns as dot
 /// products, last supernode first).
-fn backward_single(l: &SupernodalLltRef<'_, usize, f32>, nodes: &[usize], mut x: MatMut<'_, f64>) {
+fn backward_single(
+    l: &SupernodalLltRef<'_, usize, f32>,
+    nodes: &[usize],
+    mut x: MatMut<'_, f64>,
+    wide: bool,
+) {
     let maxp = nodes
         .iter()
         .map(|&k| l.supernode(k).pattern().len())
         .max()
         .unwrap_or(0);
     let mut tmp = vec![0.0f64; maxp];
+    let maxs = nodes
+        .iter()
+        .map(|&k| l.supernode(k).val().ncols())
+        .max()
+        .unwrap_or(0);
+    let mut sbuf = vec![0.0f64; maxs];
     for j in 0..x.ncols() {
         let xc = col_slice_mut(x.rb_mut(), j);
         for &k in nodes.iter().rev() {
@@ -821,21 +964,37 @@ fn backward_single(l: &SupernodalLltRef<'_, usize, f32>, nodes: &[usize], mut x:
             let size = ls.ncols();
             let start = sn.start();
             let pat = sn.pattern();
+            if par_for(wide, ls.nrows(), size) != Par::Seq {
+                let mut y = vec![0.0f64; ls.nrows()];
+                y[..size].copy_from_slice(&xc[start..start + size]);
+                for (o, &i) in y[size..].iter_mut().zip(pat) {
+                    *o = xc[i];
+                }
+                backward_single_wide(ls, &mut y);
+                xc[start..start + size].copy_from_slice(&y[..size]);
+                continue;
+            }
             let t = &mut tmp[..pat.len()];
             for (o, &i) in t.iter_mut().zip(pat) {
                 *o = xc[i];
             }
-            let xs = &mut xc[start..start + size];
-            for c in (0..size).rev() {
-                let col = ls
-                    .col(c)
+            let col = |c: usize| -> &[f32] {
+                ls.col(c)
                     .try_as_col_major()
                     .expect("supernode columns are contiguous")
-                    .as_slice();
-                let s = xs[c]
-                    - dot_single(&col[c + 1..size], &xs[c + 1..])
-                    - dot_single(&col[size..], t);
-                xs[c] = s / f64::from(col[c]);
+                    .as_slice()
+            };
+            // The pattern rows first, columns in memory order (they do not depend on each
+            // other), then the triangle from the last column back.
+            let s = &mut sbuf[..size];
+            for (c, o) in s.iter_mut().enumerate() {
+                *o = dot_single(&col(c)[size..], t);
+            }
+            let xs = &mut xc[start..start + size];
+            for c in (0..size).rev() {
+                let l = col(c);
+                let v = xs[c] - s[c] - dot_single(&l[c + 1..size], &xs[c + 1..]);
+                xs[c] = v / f64::from(l[c]);
             }
         }
     }
@@ -971,6 +1130,16 @@ mod tests {
         let (x1, x2) = (single.solve(b.as_ref()), widened.solve(b.as_ref()));
         let scale = x2.norm_max();
         assert!((&x1 - &x2).norm_max() <= 1e-13 * scale);
+        // The same with every chain supernode on the wide (two-thread) kernels, which the
+        // default threshold reserves for supernodes of 2^20 entries and more.
+        if rayon::current_num_threads() >= 2 {
+            assert!(single.plan.parallel && !single.plan.chain.is_empty());
+        }
+        let saved = WIDE_MIN.swap(1, std::sync::atomic::Ordering::Relaxed);
+        let (w1, w2) = (single.solve(b.as_ref()), widened.solve(b.as_ref()));
+        WIDE_MIN.store(saved, std::sync::atomic::Ordering::Relaxed);
+        assert!((&w1 - &x1).norm_max() <= 1e-13 * scale);
+        assert!((&w2 - &x2).norm_max() <= 1e-13 * scale);
         // And both solve A x = b to f32 accuracy.
         let mut ax = Mat::<f64>::zeros(n, 3);
         sym_spmm(&a, x1.as_ref(), ax.as_mut());
