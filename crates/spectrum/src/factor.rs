@@ -671,6 +671,23 @@ fn wide_min() -> usize {
     WIDE_MIN.load(std::sync::atomic::Ordering::Relaxed)
 }
 
+/// Column `c` of a supernode's `f32` block (faer stores the columns contiguously).
+fn column<'a>(ls: MatRef<'a, f32>, c: usize) -> &'a [f32] {
+    ls.col(c)
+        .try_as_col_major()
+        .expect("supernode columns are contiguous")
+        .as_slice()
+}
+
+/// The largest `f(supernode)` over `nodes` (buffer sizes of the `f32` kernels).
+fn max_over(
+    l: &SupernodalLltRef<'_, usize, f32>,
+    nodes: &[usize],
+    f: impl Fn(faer::sparse::linalg::cholesky::supernodal::SupernodeRef<'_, usize, f32>) -> usize,
+) -> usize {
+    nodes.iter().map(|&k| f(l.supernode(k))).max().unwrap_or(0)
+}
+
 /// Columns per panel of [`forward_single_wide`] and [`backward_single_wide`].
 const PANEL: usize = 128;
 
@@ -680,12 +697,7 @@ const PANEL: usize = 128;
 /// updated by the panel, split in two halves.
 fn forward_single_wide(ls: MatRef<'_, f32>, y: &mut [f64]) {
     let (nrows, size) = (ls.nrows(), ls.ncols());
-    let col = |c: usize| -> &[f32] {
-        ls.col(c)
-            .try_as_col_major()
-            .expect("supernode columns are contiguous")
-            .as_slice()
-    };
+    let col = |c: usize| column(ls, c);
     let mut c0 = 0;
     while c0 < size {
         let c1 = (c0 + PANEL).min(size);
@@ -716,12 +728,7 @@ fn forward_single_wide(ls: MatRef<'_, f32>, y: &mut [f64]) {
 /// by column, then the triangle is solved on one thread.
 fn backward_single_wide(ls: MatRef<'_, f32>, y: &mut [f64]) {
     let size = ls.ncols();
-    let col = |c: usize| -> &[f32] {
-        ls.col(c)
-            .try_as_col_major()
-            .expect("supernode columns are contiguous")
-            .as_slice()
-    };
+    let col = |c: usize| column(ls, c);
     let mut c1 = size;
     let mut s = vec![0.0f64; PANEL];
     while c1 > 0 {
@@ -891,12 +898,7 @@ fn forward_single(
     mut x: MatMut<'_, f64>,
     wide: bool,
 ) {
-    let maxp = nodes
-        .iter()
-        .map(|&k| l.supernode(k).pattern().len())
-        .max()
-        .unwrap_or(0);
-    let mut tmp = vec![0.0f64; maxp];
+    let mut tmp = vec![0.0f64; max_over(l, nodes, |sn| sn.pattern().len())];
     for j in 0..x.ncols() {
         let xc = col_slice_mut(x.rb_mut(), j);
         for &k in nodes {
@@ -919,11 +921,7 @@ fn forward_single(
             t.fill(0.0);
             let xs = &mut xc[start..start + size];
             for c in 0..size {
-                let col = ls
-                    .col(c)
-                    .try_as_col_major()
-                    .expect("supernode columns are contiguous")
-                    .as_slice();
+                let col = column(ls, c);
                 let v = xs[c] / f64::from(col[c]);
                 xs[c] = v;
                 axpy_single(&mut xs[c + 1..], &col[c + 1..size], v);
@@ -944,18 +942,8 @@ fn backward_single(
     mut x: MatMut<'_, f64>,
     wide: bool,
 ) {
-    let maxp = nodes
-        .iter()
-        .map(|&k| l.supernode(k).pattern().len())
-        .max()
-        .unwrap_or(0);
-    let mut tmp = vec![0.0f64; maxp];
-    let maxs = nodes
-        .iter()
-        .map(|&k| l.supernode(k).val().ncols())
-        .max()
-        .unwrap_or(0);
-    let mut sbuf = vec![0.0f64; maxs];
+    let mut tmp = vec![0.0f64; max_over(l, nodes, |sn| sn.pattern().len())];
+    let mut sbuf = vec![0.0f64; max_over(l, nodes, |sn| sn.val().ncols())];
     for j in 0..x.ncols() {
         let xc = col_slice_mut(x.rb_mut(), j);
         for &k in nodes.iter().rev() {
@@ -978,12 +966,7 @@ fn backward_single(
             for (o, &i) in t.iter_mut().zip(pat) {
                 *o = xc[i];
             }
-            let col = |c: usize| -> &[f32] {
-                ls.col(c)
-                    .try_as_col_major()
-                    .expect("supernode columns are contiguous")
-                    .as_slice()
-            };
+            let col = |c: usize| column(ls, c);
             // The pattern rows first, columns in memory order (they do not depend on each
             // other), then the triangle from the last column back.
             let s = &mut sbuf[..size];
