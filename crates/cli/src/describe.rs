@@ -221,26 +221,51 @@ pub fn bench_siwks(
 /// `spdeshape bench descriptors`, second part: heat-method geodesics on the Kuhn cube.
 pub fn bench_geodesics(
     cells: usize,
+    mesh: Option<&Path>,
     sources: usize,
     precision: spdeshape_descriptors::GeodesicPrecision,
 ) -> Result<()> {
-    let cube = shapes::kuhn_box([cells; 3], [1.0; 3]);
+    let (name, data) = match mesh {
+        Some(p) => (
+            p.display().to_string(),
+            spdeshape_io::read(p, &ReadOptions::default())?.data,
+        ),
+        None => (
+            format!("the Kuhn cube {cells}^3"),
+            Data::Tet(shapes::kuhn_box([cells; 3], [1.0; 3])),
+        ),
+    };
     let params = spdeshape_descriptors::GeodesicParams {
         precision,
         ..Default::default()
     };
     let t = Instant::now();
-    let g = HeatGeodesics::for_tet_with(&cube, &params)?;
+    let g = match &data {
+        Data::Tri(m) => HeatGeodesics::for_tri_with(m, &params)?,
+        Data::Tet(m) => HeatGeodesics::for_tet_with(m, &params)?,
+        other => bail!(
+            "geodesics need a triangle or tetrahedral mesh, but {name} holds a {}",
+            other.kind_name()
+        ),
+    };
     let setup = t.elapsed().as_secs_f64();
+    let n = data.vertices().map_or(0, <[_]>::len);
     let t = Instant::now();
     let (_, info) = g.distance_with_info(&[0])?;
     let first = t.elapsed().as_secs_f64();
+    let [fh, _] = g.factor_infos();
     println!(
-        "  heat geodesics on the Kuhn cube {cells}^3 ({} vertices), {precision:?} precision",
-        cube.n_vertices()
+        "  heat geodesics on {name} ({n} vertices), {precision:?} precision: factors in {:?}",
+        fh.precision
     );
     println!("    assembly + factorizations {setup:.3} s");
     let [fh, fp] = g.factor_infos();
+    println!(
+        "      {:.3e} multiply-adds per factorization, {:.0} per factor entry (auto picks f32 from {})",
+        fh.flops,
+        fh.flops / fh.nnz_l as f64,
+        spdeshape_descriptors::MIXED_MIN_DENSITY
+    );
     println!(
         "      ordering {:.3} s, symbolic {:.3} s, numeric heat {:.3} s and Poisson {:.3} s side by side, nnz(L) {}",
         fh.ordering_seconds, fh.symbolic_seconds, fh.numeric_seconds, fp.numeric_seconds, fh.nnz_l
@@ -264,7 +289,6 @@ pub fn bench_geodesics(
     show("heat step   ", &info.heat);
     show("Poisson step", &info.poisson);
     let t = Instant::now();
-    let n = cube.n_vertices();
     for s in 1..=sources {
         let _ = g.distance(&[(s * 7919) % n])?;
     }

@@ -143,9 +143,10 @@ enum Command {
         #[arg(long, value_enum, default_value = "neumann")]
         boundary: BoundaryArg,
         /// Factorization precision: mixed (f32 factors, every solve refined to an f64
-        /// componentwise backward error of 1e-14; faster set-up) or double (f64 factors;
-        /// cheaper per source when there are many).
-        #[arg(long, value_enum, default_value = "mixed")]
+        /// componentwise backward error of 1e-14; faster set-up on solid meshes), double
+        /// (f64 factors; cheaper per source), or auto (mixed where the factorization is
+        /// dominated by large dense blocks, as on solid 3D meshes).
+        #[arg(long, value_enum, default_value = "auto")]
         precision: PrecisionArg,
         /// Output file (mesh with a "distance" field, or .npy/.tsv/.shape.gii).
         #[arg(short, long)]
@@ -397,11 +398,14 @@ enum BenchCommand {
         #[arg(long, default_value_t = 5)]
         sources: usize,
         /// Geodesic factorization precision (see `geodesic --precision`).
-        #[arg(long, value_enum, default_value = "mixed")]
+        #[arg(long, value_enum, default_value = "auto")]
         precision: PrecisionArg,
         /// Only the geodesics (skip the spectrum, SIWKS and the distance map).
         #[arg(long)]
         geodesics_only: bool,
+        /// Mesh for the geodesics (default: the cube).
+        #[arg(long)]
+        geodesic_mesh: Option<PathBuf>,
     },
     /// Spectrum of the Kuhn cube (cells^3 cubes, 6 tets each) and of optional surfaces:
     /// assembly, ordering, factorization and eigensolve times, peak memory, max residual.
@@ -491,6 +495,7 @@ struct ReadArgs {
 
 #[derive(Copy, Clone, clap::ValueEnum)]
 enum PrecisionArg {
+    Auto,
     Mixed,
     Double,
 }
@@ -498,6 +503,7 @@ enum PrecisionArg {
 impl From<PrecisionArg> for spdeshape_descriptors::GeodesicPrecision {
     fn from(p: PrecisionArg) -> Self {
         match p {
+            PrecisionArg::Auto => Self::Auto,
             PrecisionArg::Mixed => Self::Mixed,
             PrecisionArg::Double => Self::Double,
         }
@@ -724,12 +730,13 @@ fn run(cli: Cli) -> Result<()> {
                     sources,
                     precision,
                     geodesics_only,
+                    geodesic_mesh,
                 },
         } => {
             if !geodesics_only {
                 describe::bench_siwks(cells, surface.as_deref(), k, energies, knn)?;
             }
-            describe::bench_geodesics(cells, sources, precision.into())?;
+            describe::bench_geodesics(cells, geodesic_mesh.as_deref(), sources, precision.into())?;
         }
         Command::Bench {
             what:

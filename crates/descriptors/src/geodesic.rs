@@ -34,7 +34,8 @@ struct Elements {
 /// to absolute accuracy, and the distance error then grew under refinement on the sphere
 /// (mean error 0.023 → 0.052) instead of shrinking.
 ///
-/// With [`GeodesicPrecision::Mixed`] (the default) the factorizations are computed in
+/// With [`GeodesicPrecision::Mixed`] (chosen by the default `Auto` on solid 3D meshes,
+/// whose factorizations are dominated by large dense blocks) the factorizations are computed in
 /// `f32` (1.6-1.8x faster) and every solve is refined against the `f64` matrices until its
 /// componentwise backward error is 1e-14 ([`RefinedSolver`]): iterative refinement for the
 /// heat step, conjugate gradients for the Poisson step (whose `f32` factor is of
@@ -56,14 +57,26 @@ pub struct HeatGeodesics {
 /// How [`HeatGeodesics`] factors its two matrices.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum GeodesicPrecision {
-    /// `f32` factorizations refined to `f64` backward error 1e-14 per solve: the faster
-    /// set-up (5 to 7 factor applications per source).
+    /// `Mixed` when the factorization is dominated by large dense supernodes (operation
+    /// count per factor entry `flops / nnz(L)` of at least [`MIXED_MIN_DENSITY`], as on
+    /// solid 3D meshes: 1,550 on the 52³ cube), `Double` otherwise (thin or folded meshes,
+    /// surfaces: the `f32` factorization is then no faster, measured on pycortex S1's gray
+    /// matter, and mixed precision only adds factor applications per source).
     #[default]
+    Auto,
+    /// `f32` factorizations refined to `f64` backward error 1e-14 per solve: the faster
+    /// set-up on solid meshes (7 to 9 factor applications per source).
     Mixed,
     /// `f64` factorizations, one direct solve per step: slower set-up, cheaper sources
     /// (two factor applications per source).
     Double,
 }
+
+/// Operation count per factor entry from which [`GeodesicPrecision::Auto`] chooses mixed
+/// precision: where `f32` pays, the dense supernodes dominate. 52³ Kuhn cube: 1,550
+/// (`f32` numeric 2.3-2.6 s against 4.4-5.0 s for `f64`, side by side); pycortex S1 gray
+/// matter (156,528 vertices): see the README (no gain).
+pub const MIXED_MIN_DENSITY: f64 = 500.0;
 
 /// Parameters of [`HeatGeodesics`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -81,7 +94,7 @@ impl Default for GeodesicParams {
         GeodesicParams {
             m: 1.0,
             boundary: HeatBoundary::Neumann,
-            precision: GeodesicPrecision::Mixed,
+            precision: GeodesicPrecision::Auto,
         }
     }
 }
@@ -327,8 +340,17 @@ impl HeatGeodesics {
                 )?,
             ))
         };
-        let (heat, poisson) = match params.precision {
-            GeodesicPrecision::Double => exact(heat_a, poisson_a)?,
+        let precision = match params.precision {
+            GeodesicPrecision::Auto
+                if analysis.flops() >= MIXED_MIN_DENSITY * analysis.nnz_l() as f64 =>
+            {
+                GeodesicPrecision::Mixed
+            }
+            GeodesicPrecision::Auto => GeodesicPrecision::Double,
+            p => p,
+        };
+        let (heat, poisson) = match precision {
+            GeodesicPrecision::Double | GeodesicPrecision::Auto => exact(heat_a, poisson_a)?,
             GeodesicPrecision::Mixed => {
                 // 1e-6 tr(K)/tr(M) keeps K + ε'M positive definite under f32 rounding of K
                 // (whose row sums are 0 only to ~6e-8 |K_ii|); ε = 1e-10 relative fails.

@@ -18,7 +18,9 @@ mod neighbours;
 mod spectral;
 
 pub use curvature::{curvatures, z_score, Curvatures};
-pub use geodesic::{GeodesicInfo, GeodesicParams, GeodesicPrecision, HeatBoundary, HeatGeodesics};
+pub use geodesic::{
+    GeodesicInfo, GeodesicParams, GeodesicPrecision, HeatBoundary, HeatGeodesics, MIXED_MIN_DENSITY,
+};
 pub use neighbours::{heat_flow_entropy, siwks_distance_map, union_knn};
 pub use spectral::{hks, sihks, siwks, wks, Descriptor, SihksParams, SiwksNorm, WksParams};
 

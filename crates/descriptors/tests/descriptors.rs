@@ -697,3 +697,43 @@ fn heat_method_mixed_precision_equals_double_precision() {
         }
     }
 }
+
+#[test]
+fn heat_method_auto_precision_picks_f32_only_for_dense_factorizations() {
+    // Auto chooses f32 factors when the operation count per factor entry reaches
+    // MIXED_MIN_DENSITY: a surface and a small box stay f64, a 30³ box (566 per entry)
+    // goes mixed, and both give the same distances as the explicit choices.
+    use spdeshape_descriptors::{GeodesicParams, GeodesicPrecision, MIXED_MIN_DENSITY};
+    use spdeshape_spectrum::Precision;
+    let auto = GeodesicParams::default();
+    assert_eq!(auto.precision, GeodesicPrecision::Auto);
+    let sphere = HeatGeodesics::for_tri_with(&shapes::icosphere(4, 1.0), &auto).unwrap();
+    let info = sphere.factor_infos()[0];
+    assert_eq!(info.precision, Precision::Double);
+    assert!(info.flops < MIXED_MIN_DENSITY * info.nnz_l as f64);
+    let small = HeatGeodesics::for_tet_with(&shapes::kuhn_box([12; 3], [1.0; 3]), &auto).unwrap();
+    assert_eq!(small.factor_infos()[0].precision, Precision::Double);
+    let cube = shapes::kuhn_box([30; 3], [1.0; 3]);
+    let big = HeatGeodesics::for_tet_with(&cube, &auto).unwrap();
+    let info = big.factor_infos()[0];
+    assert_eq!(info.precision, Precision::Single);
+    assert!(info.flops >= MIXED_MIN_DENSITY * info.nnz_l as f64);
+    let double = HeatGeodesics::for_tet_with(
+        &cube,
+        &GeodesicParams {
+            precision: GeodesicPrecision::Double,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let (a, b) = (
+        big.distance(&[17]).unwrap(),
+        double.distance(&[17]).unwrap(),
+    );
+    let scale = b.iter().fold(0.0f64, |m, x| m.max(*x));
+    let worst = a
+        .iter()
+        .zip(&b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+    assert!(worst < 1e-10 * scale, "{worst:e} of {scale}");
+}

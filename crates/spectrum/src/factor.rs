@@ -36,6 +36,8 @@ pub struct FactorInfo {
     pub numeric_seconds: f64,
     /// Precision the numeric factorization ran in.
     pub precision: Precision,
+    /// Multiply-adds of the numeric factorization ([`Analysis::flops`]).
+    pub flops: f64,
 }
 
 /// Arithmetic of a numeric factorization. The factor is always *stored* and *applied* in
@@ -239,6 +241,28 @@ impl Analysis {
         self.perm.len()
     }
 
+    /// Non-zeros of the factor `L`.
+    pub fn nnz_l(&self) -> usize {
+        self.symbolic.len_val()
+    }
+
+    /// Multiply-adds of a numeric factorization, `Σ_j c_j²` over the columns `j` of `L`
+    /// with `c_j` non-zeros (the usual Cholesky operation count).
+    pub fn flops(&self) -> f64 {
+        match self.symbolic.raw() {
+            SymbolicCholeskyRaw::Supernodal(sn) => {
+                let (b, e) = (sn.supernode_begin(), sn.supernode_end());
+                (0..sn.n_supernodes())
+                    .map(|k| {
+                        let (w, r) = (e[k] - b[k], sn.supernode(k).pattern().len());
+                        (0..w).map(|i| ((w - i + r) as f64).powi(2)).sum::<f64>()
+                    })
+                    .sum()
+            }
+            SymbolicCholeskyRaw::Simplicial(_) => f64::NAN,
+        }
+    }
+
     /// Numeric factorizations of `mats` (each with this pattern), **side by side**, each on
     /// one thread, when there are at least as many matrices as threads; in turn with `par`
     /// otherwise. The first result's [`FactorInfo`] carries the ordering and symbolic times.
@@ -315,6 +339,7 @@ impl Analysis {
                         symbolic_seconds: if i == 0 { self.symbolic_seconds } else { 0.0 },
                         numeric_seconds,
                         precision,
+                        flops: self.flops(),
                     },
                 })
             })
