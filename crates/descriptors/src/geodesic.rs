@@ -75,7 +75,8 @@ pub enum GeodesicPrecision {
 /// Operation count per factor entry from which [`GeodesicPrecision::Auto`] chooses mixed
 /// precision: where `f32` pays, the dense supernodes dominate. 52³ Kuhn cube: 1,550
 /// (`f32` numeric 2.3-2.6 s against 4.4-5.0 s for `f64`, side by side); pycortex S1 gray
-/// matter (156,528 vertices): see the README (no gain).
+/// matter (156,528 vertices): 236, and `f32` numeric 0.41-0.64 s against 0.44-0.60 s (no
+/// gain, while each source needed 9 factor applications instead of 2).
 pub const MIXED_MIN_DENSITY: f64 = 500.0;
 
 /// Parameters of [`HeatGeodesics`].
