@@ -75,6 +75,36 @@ enum Values {
     Single(Vec<f32>),
 }
 
+/// `P A Pᵀ` as [`permute`], and for each of its entries the index of the entry of `a` it
+/// holds.
+fn permute_with_map(
+    a: &SparseColMat<usize, f64>,
+    perm: &[usize],
+    iperm: &[usize],
+) -> (SparseColMat<usize, f64>, Vec<usize>) {
+    let n = a.nrows();
+    let s = a.symbolic();
+    let (cp, ri) = (s.col_ptr(), s.row_idx());
+    let mut col_ptr = Vec::with_capacity(n + 1);
+    let mut rows = Vec::with_capacity(ri.len());
+    let mut from = Vec::with_capacity(ri.len());
+    col_ptr.push(0);
+    let mut buf: Vec<(usize, usize)> = Vec::new();
+    for &old in perm.iter() {
+        buf.clear();
+        buf.extend((cp[old]..cp[old + 1]).map(|p| (iperm[ri[p]], p)));
+        buf.sort_unstable_by_key(|e| e.0);
+        for &(r, p) in &buf {
+            rows.push(r);
+            from.push(p);
+        }
+        col_ptr.push(rows.len());
+    }
+    let vals = from.iter().map(|&p| a.val()[p]).collect();
+    let sym = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, rows);
+    (SparseColMat::new(sym, vals), from)
+}
+
 /// `P A Pᵀ` (both triangles), given `perm[new] = old` and `iperm[old] = new`.
 pub(crate) fn permute(
     a: &SparseColMat<usize, f64>,
@@ -160,6 +190,12 @@ pub struct Analysis {
     symbolic: Arc<SymbolicCholesky<usize>>,
     plan: Arc<SolvePlan>,
     nnz_a: usize,
+    /// The input pattern (column pointers, row indices), to check factored matrices.
+    pattern: Arc<(Vec<usize>, Vec<usize>)>,
+    /// The permuted pattern and, for each of its entries, the input entry it comes from:
+    /// permuting a matrix of this pattern is then one gather of its values.
+    permuted: Arc<SymbolicSparseColMat<usize>>,
+    gather: Arc<Vec<usize>>,
     ordering_seconds: f64,
     symbolic_seconds: f64,
 }
@@ -205,7 +241,7 @@ impl Analysis {
             }
             iperm[old] = new;
         }
-        let b = permute(a, &perm, &iperm);
+        let (b, gather) = permute_with_map(a, &perm, &iperm);
         let t1 = Instant::now();
         // Supernode relaxation was measured not to matter here (faer's default and four
         // looser settings: numeric 3.82-3.88 s sequential, 2.60-2.95 s on 2 threads, within
@@ -231,6 +267,14 @@ impl Analysis {
             symbolic: Arc::new(symbolic),
             plan: Arc::new(plan),
             nnz_a: a.val().len(),
+            pattern: Arc::new((
+                a.symbolic().col_ptr().to_vec(),
+                a.symbolic().row_idx().to_vec(),
+            )),
+            permuted: Arc::new(b.symbolic().to_owned().map_err(|_| {
+                SpectrumError::Factorization("cannot allocate the permuted pattern".into())
+            })?),
+            gather: Arc::new(gather),
             ordering_seconds,
             symbolic_seconds,
         })
@@ -294,19 +338,25 @@ impl Analysis {
         par: Par,
         precision: Precision,
     ) -> Result<Vec<Factorization>, SpectrumError> {
-        if mats
-            .iter()
-            .any(|m| m.nrows() != self.n() || m.val().len() != self.nnz_a)
-        {
+        let same = |m: &SparseColMat<usize, f64>| {
+            let s = m.symbolic();
+            m.nrows() == self.n()
+                && m.val().len() == self.nnz_a
+                && s.col_nnz().is_none()
+                && s.col_ptr() == self.pattern.0.as_slice()
+                && s.row_idx() == self.pattern.1.as_slice()
+        };
+        if !mats.iter().all(|m| same(m)) {
             return Err(SpectrumError::Shape(
-                "matrices factored together need the same sparsity pattern".into(),
+                "matrices factored together need the sparsity pattern of the analysis".into(),
             ));
         }
         let side_by_side = mats.len() > 1 && mats.len() >= rayon::current_num_threads();
         let inner = if side_by_side { Par::Seq } else { par };
         let one = |m: &&SparseColMat<usize, f64>| {
             let t = Instant::now();
-            let pm = permute(m, &self.perm, &self.iperm);
+            let vals: Vec<f64> = self.gather.iter().map(|&p| m.val()[p]).collect();
+            let pm = SparseColMat::new((*self.permuted).clone(), vals);
             match precision {
                 Precision::Double => numeric(&self.symbolic, &pm, inner).map(Values::Double),
                 Precision::Single => numeric_single(&self.symbolic, &pm, inner).map(Values::Single),

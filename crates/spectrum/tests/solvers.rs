@@ -396,3 +396,37 @@ fn concurrent_orderings_are_deterministic() {
         assert_eq!(o.perm(), alone.perm());
     }
 }
+
+#[test]
+fn factor_many_rejects_another_pattern_of_the_same_size() {
+    // The analysis permutes values by a stored map, so a matrix with as many entries but a
+    // different pattern must be refused, not factored with the wrong structure.
+    use spdeshape_spectrum::{combine, Analysis};
+    let (ops, t) = heat_and_poisson(4);
+    let a = combine(&ops.mass, &ops.stiffness, 1.0, t).unwrap();
+    let an = Analysis::new(&a).unwrap();
+    assert!(an.factor_many(&[&a], faer::Par::Seq).is_ok());
+    let n = a.nrows();
+    // The same count of entries, one moved: drop (1, 0)/(0, 1) and add a far pair.
+    let s = a.symbolic();
+    let mut trip = Vec::new();
+    for j in 0..n {
+        for p in s.col_ptr()[j]..s.col_ptr()[j + 1] {
+            let i = s.row_idx()[p];
+            if (i, j) != (1, 0) && (i, j) != (0, 1) {
+                trip.push(faer::sparse::Triplet::new(i, j, a.val()[p]));
+            }
+        }
+    }
+    let far = n - 1;
+    assert!(s.row_idx()[s.col_ptr()[0]..s.col_ptr()[1]].contains(&1));
+    assert!(!s.row_idx()[s.col_ptr()[0]..s.col_ptr()[1]].contains(&far));
+    trip.push(faer::sparse::Triplet::new(far, 0, -1e-3));
+    trip.push(faer::sparse::Triplet::new(0, far, -1e-3));
+    let b = faer::sparse::SparseColMat::try_new_from_triplets(n, n, &trip).unwrap();
+    assert_eq!(b.val().len(), a.val().len());
+    assert!(matches!(
+        an.factor_many(&[&b], faer::Par::Seq),
+        Err(spdeshape_spectrum::SpectrumError::Shape(_))
+    ));
+}
