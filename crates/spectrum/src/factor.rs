@@ -545,33 +545,13 @@ fn numeric_single(
     b: &SparseColMat<usize, f64>,
     par: Par,
 ) -> Result<Vec<f32>, SpectrumError> {
-    let len = symbolic.len_val();
-    let alloc_err =
-        || SpectrumError::Factorization(format!("cannot allocate {len} factor entries"));
-    let mut single: Vec<f32> = Vec::new();
-    single.try_reserve_exact(len).map_err(|_| alloc_err())?;
-    single.resize(len, 0.0);
     let b32 = SparseColMat::new(
-        b.symbolic().to_owned().map_err(|_| alloc_err())?,
+        b.symbolic()
+            .to_owned()
+            .map_err(|_| SpectrumError::Factorization("cannot allocate the f32 matrix".into()))?,
         b.val().iter().map(|&x| x as f32).collect::<Vec<f32>>(),
     );
-    let mut mem =
-        MemBuffer::try_new(symbolic.factorize_numeric_llt_scratch::<f32>(par, Default::default()))
-            .map_err(|_| {
-                SpectrumError::Factorization("cannot allocate the factorization workspace".into())
-            })?;
-    symbolic
-        .factorize_numeric_llt(
-            &mut single,
-            b32.as_ref(),
-            Side::Lower,
-            LltRegularization::default(),
-            par,
-            MemStack::new(&mut mem),
-            Default::default(),
-        )
-        .map_err(|e| SpectrumError::NotPositiveDefinite(format!("{e:?} (in f32)")))?;
-    Ok(single)
+    numeric_in(symbolic, &b32, par, 0.0f32, " (in f32)")
 }
 
 /// Numeric LLᵀ of the permuted matrix `b` on a symbolic analysis.
@@ -580,16 +560,26 @@ fn numeric(
     b: &SparseColMat<usize, f64>,
     par: Par,
 ) -> Result<Vec<f64>, SpectrumError> {
+    numeric_in(symbolic, b, par, 0.0f64, "")
+}
+
+/// faer's supernodal numeric LLᵀ in the precision of `T` (`zero` fills the factor first;
+/// `what` is appended to a not-positive-definite error).
+fn numeric_in<T: faer::traits::ComplexField + Copy>(
+    symbolic: &SymbolicCholesky<usize>,
+    b: &SparseColMat<usize, T>,
+    par: Par,
+    zero: T,
+    what: &str,
+) -> Result<Vec<T>, SpectrumError> {
+    let len = symbolic.len_val();
     let mut values = Vec::new();
-    values.try_reserve_exact(symbolic.len_val()).map_err(|_| {
-        SpectrumError::Factorization(format!(
-            "cannot allocate {} factor entries",
-            symbolic.len_val()
-        ))
+    values.try_reserve_exact(len).map_err(|_| {
+        SpectrumError::Factorization(format!("cannot allocate {len} factor entries"))
     })?;
-    values.resize(symbolic.len_val(), 0.0);
+    values.resize(len, zero);
     let mut mem =
-        MemBuffer::try_new(symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()))
+        MemBuffer::try_new(symbolic.factorize_numeric_llt_scratch::<T>(par, Default::default()))
             .map_err(|_| {
                 SpectrumError::Factorization("cannot allocate the factorization workspace".into())
             })?;
@@ -603,7 +593,7 @@ fn numeric(
             MemStack::new(&mut mem),
             Default::default(),
         )
-        .map_err(|e| SpectrumError::NotPositiveDefinite(format!("{e:?}")))?;
+        .map_err(|e| SpectrumError::NotPositiveDefinite(format!("{e:?}{what}")))?;
     Ok(values)
 }
 
