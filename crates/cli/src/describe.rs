@@ -143,19 +143,41 @@ pub fn geodesic(
     output: &Path,
 ) -> Result<()> {
     let loaded = spdeshape_io::read(input, &ReadOptions::default())?;
-    let g = match &loaded.data {
-        Data::Tri(mesh) => HeatGeodesics::for_tri_with(mesh, params)?,
-        Data::Tet(mesh) => HeatGeodesics::for_tet_with(mesh, params)?,
-        other => bail!(
-            "geodesic distances need a triangle or tetrahedral mesh, but {} holds a {}",
-            input.display(),
-            other.kind_name()
-        ),
-    };
+    let g = heat_geodesics(&loaded.data, &input.display().to_string(), params)?;
     let d = g
         .distance(sources)
         .with_context(|| input.display().to_string())?;
     write_fields(&loaded.data, vec![Field::scalar("distance", d)], output)
+}
+
+/// The heat-method solver for a triangle or tet mesh read from `name`.
+fn heat_geodesics(
+    data: &Data,
+    name: &str,
+    params: &spdeshape_descriptors::GeodesicParams,
+) -> Result<HeatGeodesics> {
+    Ok(match data {
+        Data::Tri(mesh) => HeatGeodesics::for_tri_with(mesh, params)?,
+        Data::Tet(mesh) => HeatGeodesics::for_tet_with(mesh, params)?,
+        other => bail!(
+            "geodesic distances need a triangle or tetrahedral mesh, but {name} holds a {}",
+            other.kind_name()
+        ),
+    })
+}
+
+/// The mesh at `path` with its name, or the `cells`³ Kuhn cube (benchmarks).
+fn mesh_or_cube(path: Option<&Path>, cells: usize) -> Result<(String, Data)> {
+    Ok(match path {
+        Some(p) => (
+            p.display().to_string(),
+            spdeshape_io::read(p, &ReadOptions::default())?.data,
+        ),
+        None => (
+            format!("the Kuhn cube {cells}^3"),
+            Data::Tet(shapes::kuhn_box([cells; 3], [1.0; 3])),
+        ),
+    })
 }
 
 /// `spdeshape bench descriptors`, first part: SIWKS and the distance map on a surface (or
@@ -167,16 +189,7 @@ pub fn bench_siwks(
     energies: usize,
     knn: usize,
 ) -> Result<()> {
-    let (name, data) = match surface {
-        Some(p) => (
-            p.display().to_string(),
-            spdeshape_io::read(p, &ReadOptions::default())?.data,
-        ),
-        None => (
-            format!("Kuhn cube {cells}^3"),
-            Data::Tet(shapes::kuhn_box([cells; 3], [1.0; 3])),
-        ),
-    };
+    let (name, data) = mesh_or_cube(surface, cells)?;
     let ops = operators(&data, &FemParams::default())?;
     let t = Instant::now();
     let (spec, _) = smallest_eigenpairs(
@@ -225,29 +238,13 @@ pub fn bench_geodesics(
     sources: usize,
     precision: spdeshape_descriptors::GeodesicPrecision,
 ) -> Result<()> {
-    let (name, data) = match mesh {
-        Some(p) => (
-            p.display().to_string(),
-            spdeshape_io::read(p, &ReadOptions::default())?.data,
-        ),
-        None => (
-            format!("the Kuhn cube {cells}^3"),
-            Data::Tet(shapes::kuhn_box([cells; 3], [1.0; 3])),
-        ),
-    };
+    let (name, data) = mesh_or_cube(mesh, cells)?;
     let params = spdeshape_descriptors::GeodesicParams {
         precision,
         ..Default::default()
     };
     let t = Instant::now();
-    let g = match &data {
-        Data::Tri(m) => HeatGeodesics::for_tri_with(m, &params)?,
-        Data::Tet(m) => HeatGeodesics::for_tet_with(m, &params)?,
-        other => bail!(
-            "geodesics need a triangle or tetrahedral mesh, but {name} holds a {}",
-            other.kind_name()
-        ),
-    };
+    let g = heat_geodesics(&data, &name, &params)?;
     let setup = t.elapsed().as_secs_f64();
     let n = data.vertices().map_or(0, <[_]>::len);
     let t = Instant::now();

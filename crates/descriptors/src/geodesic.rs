@@ -283,18 +283,6 @@ impl HeatGeodesics {
                 "the heat time factor must be positive, got {m}"
             )));
         }
-        let trace = |a: &SparseColMat<usize, f64>| -> f64 {
-            let s = a.symbolic();
-            let mut t = 0.0;
-            for j in 0..a.ncols() {
-                for p in s.col_ptr()[j]..s.col_ptr()[j + 1] {
-                    if s.row_idx()[p] == j {
-                        t += a.val()[p];
-                    }
-                }
-            }
-            t
-        };
         // METIS (single-threaded, on the mesh graph: the matrices' off-diagonal pattern)
         // runs while the other core assembles and gathers the elements, edge lengths (for
         // t) and components; then both numeric factorizations side by side.
@@ -304,7 +292,8 @@ impl HeatGeodesics {
         );
         let (ops, elements, edges, labels) = side?;
         let analysis = spdeshape_spectrum::Analysis::with_ordering(&ops.stiffness, ordering?)?;
-        let ratio = trace(&ops.stiffness) / trace(&ops.mass);
+        let mass_diag = diagonal(&ops.mass);
+        let ratio = diagonal(&ops.stiffness).iter().sum::<f64>() / mass_diag.iter().sum::<f64>();
         let eps = 1e-10 * ratio;
         let hbar = edges.iter().sum::<f64>() / edges.len().max(1) as f64;
         let time = m * hbar * hbar;
@@ -322,12 +311,16 @@ impl HeatGeodesics {
         let comb = |a, b| spdeshape_spectrum::combine(&ops.mass, &ops.stiffness, a, b);
         let heat_a = comb(1.0, time)?;
         let poisson_a = comb(eps, 1.0)?;
+        // A closed mesh has no boundary: Average is Neumann. With every vertex on the
+        // boundary u_D = 0, and ½u_N has the same gradient directions as u_N.
+        let heat_dirichlet = if fixed.is_empty() || fixed.len() == n {
+            None
+        } else {
+            Some(DirichletSolver::new(&heat_a, fixed, Par::rayon(0))?)
+        };
         let exact = |heat_a, poisson_a| -> Result<_, DescriptorError> {
             let mut f = analysis.factor_many(&[&heat_a, &poisson_a], Par::rayon(0))?;
-            let direct = RefineParams {
-                tol: f64::INFINITY,
-                max_solves: 1,
-            };
+            let direct = RefineParams::direct();
             let fp = f.pop().expect("two factors");
             let fh = f.pop().expect("two factors");
             Ok((
@@ -380,7 +373,7 @@ impl HeatGeodesics {
                                 analysis.clone(),
                                 p,
                             )?
-                            .with_deflation(component.clone(), diagonal(&ops.mass))?,
+                            .with_deflation(component.clone(), mass_diag)?,
                         )
                     }
                     // Not positive definite in f32 (a badly shaped mesh): f64 after all.
@@ -390,14 +383,6 @@ impl HeatGeodesics {
                     Err(e) => return Err(e.into()),
                 }
             }
-        };
-        // A closed mesh has no boundary: Average is Neumann. With every vertex on the
-        // boundary u_D = 0, and ½u_N has the same gradient directions as u_N.
-        let heat_dirichlet = if fixed.is_empty() || fixed.len() == n {
-            None
-        } else {
-            let a = spdeshape_spectrum::combine(&ops.mass, &ops.stiffness, 1.0, time)?;
-            Some(DirichletSolver::new(&a, fixed, Par::rayon(0))?)
         };
         Ok(HeatGeodesics {
             n,

@@ -40,17 +40,18 @@ pub struct FactorInfo {
     pub flops: f64,
 }
 
-/// Arithmetic of a numeric factorization. The factor is always *stored* and *applied* in
-/// `f64`; `Single` only computes it in `f32` (faer's kernels then do twice the flops per
-/// cycle: 2.2 s against 3.4 s on the 52³ cube, 2 threads), for callers that refine the
-/// solution against the `f64` matrix ([`crate::RefinedSolver`]).
+/// Arithmetic of a numeric factorization. Solves always run in `f64` arithmetic; `Single`
+/// computes and stores the factor in `f32` (faer's kernels then do twice the flops per
+/// cycle: 2.2 s against 3.4 s on the 52³ cube, 2 threads, and a solve reads half the
+/// bytes), for callers that refine the solution against the `f64` matrix
+/// ([`crate::RefinedSolver`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Precision {
     /// `f64` throughout: a solve is accurate to rounding.
     #[default]
     Double,
-    /// `f32` factorization, widened to `f64`: a solve has relative errors near 1e-6 and
-    /// needs refinement.
+    /// `f32` factor, applied in `f64`: a solve has relative errors near 1e-6 and needs
+    /// refinement.
     Single,
 }
 
@@ -75,8 +76,8 @@ enum Values {
     Single(Vec<f32>),
 }
 
-/// `P A Pᵀ` as [`permute`], and for each of its entries the index of the entry of `a` it
-/// holds.
+/// `P A Pᵀ` (both triangles), and for each of its entries the index of the entry of `a`
+/// it holds.
 fn permute_with_map(
     a: &SparseColMat<usize, f64>,
     perm: &[usize],
@@ -111,26 +112,7 @@ pub(crate) fn permute(
     perm: &[usize],
     iperm: &[usize],
 ) -> SparseColMat<usize, f64> {
-    let n = a.nrows();
-    let s = a.symbolic();
-    let (cp, ri, v) = (s.col_ptr(), s.row_idx(), a.val());
-    let mut col_ptr = Vec::with_capacity(n + 1);
-    let mut rows = Vec::with_capacity(ri.len());
-    let mut vals = Vec::with_capacity(ri.len());
-    col_ptr.push(0);
-    let mut buf: Vec<(usize, f64)> = Vec::new();
-    for &old in perm.iter() {
-        buf.clear();
-        buf.extend((cp[old]..cp[old + 1]).map(|p| (iperm[ri[p]], v[p])));
-        buf.sort_unstable_by_key(|e| e.0);
-        for &(r, x) in &buf {
-            rows.push(r);
-            vals.push(x);
-        }
-        col_ptr.push(rows.len());
-    }
-    let sym = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, rows);
-    SparseColMat::new(sym, vals)
+    permute_with_map(a, perm, iperm).0
 }
 
 /// A METIS nested-dissection ordering (`perm[new] = old`) and the seconds it took.
@@ -189,7 +171,8 @@ pub struct Analysis {
     iperm: Arc<Vec<usize>>,
     symbolic: Arc<SymbolicCholesky<usize>>,
     plan: Arc<SolvePlan>,
-    nnz_a: usize,
+    /// Multiply-adds of a numeric factorization ([`Analysis::flops`]).
+    flops: f64,
     /// The input pattern (column pointers, row indices), to check factored matrices.
     pattern: Arc<(Vec<usize>, Vec<usize>)>,
     /// The permuted pattern and, for each of its entries, the input entry it comes from:
@@ -257,6 +240,7 @@ impl Analysis {
         )
         .map_err(|e| SpectrumError::Factorization(format!("{e:?}")))?;
         let symbolic_seconds = t1.elapsed().as_secs_f64();
+        let flops = supernodal_flops(&symbolic);
         let plan = match symbolic.raw() {
             SymbolicCholeskyRaw::Supernodal(s) => SolvePlan::new(s),
             SymbolicCholeskyRaw::Simplicial(_) => SolvePlan::sequential(0),
@@ -266,7 +250,7 @@ impl Analysis {
             iperm: Arc::new(iperm),
             symbolic: Arc::new(symbolic),
             plan: Arc::new(plan),
-            nnz_a: a.val().len(),
+            flops,
             pattern: Arc::new((
                 a.symbolic().col_ptr().to_vec(),
                 a.symbolic().row_idx().to_vec(),
@@ -293,18 +277,12 @@ impl Analysis {
     /// Multiply-adds of a numeric factorization, `Σ_j c_j²` over the columns `j` of `L`
     /// with `c_j` non-zeros (the usual Cholesky operation count).
     pub fn flops(&self) -> f64 {
-        match self.symbolic.raw() {
-            SymbolicCholeskyRaw::Supernodal(sn) => {
-                let (b, e) = (sn.supernode_begin(), sn.supernode_end());
-                (0..sn.n_supernodes())
-                    .map(|k| {
-                        let (w, r) = (e[k] - b[k], sn.supernode(k).pattern().len());
-                        (0..w).map(|i| ((w - i + r) as f64).powi(2)).sum::<f64>()
-                    })
-                    .sum()
-            }
-            SymbolicCholeskyRaw::Simplicial(_) => f64::NAN,
-        }
+        self.flops
+    }
+
+    /// Non-zeros of the input pattern (both triangles).
+    fn nnz_a(&self) -> usize {
+        self.pattern.1.len()
     }
 
     /// Numeric factorizations of `mats` (each with this pattern), **side by side**, each on
@@ -341,7 +319,7 @@ impl Analysis {
         let same = |m: &SparseColMat<usize, f64>| {
             let s = m.symbolic();
             m.nrows() == self.n()
-                && m.val().len() == self.nnz_a
+                && m.val().len() == self.nnz_a()
                 && s.col_nnz().is_none()
                 && s.col_ptr() == self.pattern.0.as_slice()
                 && s.row_idx() == self.pattern.1.as_slice()
@@ -355,11 +333,20 @@ impl Analysis {
         let inner = if side_by_side { Par::Seq } else { par };
         let one = |m: &&SparseColMat<usize, f64>| {
             let t = Instant::now();
-            let vals: Vec<f64> = self.gather.iter().map(|&p| m.val()[p]).collect();
-            let pm = SparseColMat::new((*self.permuted).clone(), vals);
+            // Permuting is one gather, straight into the precision of the factorization.
+            let pattern = (*self.permuted).clone();
+            let v = m.val();
             match precision {
-                Precision::Double => numeric(&self.symbolic, &pm, inner).map(Values::Double),
-                Precision::Single => numeric_single(&self.symbolic, &pm, inner).map(Values::Single),
+                Precision::Double => {
+                    let pm =
+                        SparseColMat::new(pattern, self.gather.iter().map(|&p| v[p]).collect());
+                    numeric(&self.symbolic, &pm, inner, 0.0f64, "").map(Values::Double)
+                }
+                Precision::Single => {
+                    let vals = self.gather.iter().map(|&p| v[p] as f32).collect();
+                    let pm = SparseColMat::new(pattern, vals);
+                    numeric(&self.symbolic, &pm, inner, 0.0f32, " (in f32)").map(Values::Single)
+                }
             }
             .map(|v| (v, t.elapsed().as_secs_f64()))
         };
@@ -383,13 +370,13 @@ impl Analysis {
                     plan: self.plan.clone(),
                     info: FactorInfo {
                         n: self.n(),
-                        nnz_a: self.nnz_a,
+                        nnz_a: self.nnz_a(),
                         nnz_l,
                         ordering_seconds: if i == 0 { self.ordering_seconds } else { 0.0 },
                         symbolic_seconds: if i == 0 { self.symbolic_seconds } else { 0.0 },
                         numeric_seconds,
                         precision,
-                        flops: self.flops(),
+                        flops: self.flops,
                     },
                 })
             })
@@ -539,33 +526,26 @@ impl Factorization {
     }
 }
 
-/// Numeric LLᵀ of the permuted matrix `b` computed in `f32`.
-fn numeric_single(
-    symbolic: &SymbolicCholesky<usize>,
-    b: &SparseColMat<usize, f64>,
-    par: Par,
-) -> Result<Vec<f32>, SpectrumError> {
-    let b32 = SparseColMat::new(
-        b.symbolic()
-            .to_owned()
-            .map_err(|_| SpectrumError::Factorization("cannot allocate the f32 matrix".into()))?,
-        b.val().iter().map(|&x| x as f32).collect::<Vec<f32>>(),
-    );
-    numeric_in(symbolic, &b32, par, 0.0f32, " (in f32)")
+/// `Σ_j c_j²` over the columns of a supernodal factor (NaN for a simplicial one, which is
+/// never made here).
+fn supernodal_flops(symbolic: &SymbolicCholesky<usize>) -> f64 {
+    match symbolic.raw() {
+        SymbolicCholeskyRaw::Supernodal(sn) => {
+            let (b, e) = (sn.supernode_begin(), sn.supernode_end());
+            (0..sn.n_supernodes())
+                .map(|k| {
+                    let (w, r) = (e[k] - b[k], sn.supernode(k).pattern().len());
+                    (0..w).map(|i| ((w - i + r) as f64).powi(2)).sum::<f64>()
+                })
+                .sum()
+        }
+        SymbolicCholeskyRaw::Simplicial(_) => f64::NAN,
+    }
 }
 
-/// Numeric LLᵀ of the permuted matrix `b` on a symbolic analysis.
-fn numeric(
-    symbolic: &SymbolicCholesky<usize>,
-    b: &SparseColMat<usize, f64>,
-    par: Par,
-) -> Result<Vec<f64>, SpectrumError> {
-    numeric_in(symbolic, b, par, 0.0f64, "")
-}
-
-/// faer's supernodal numeric LLᵀ in the precision of `T` (`zero` fills the factor first;
-/// `what` is appended to a not-positive-definite error).
-fn numeric_in<T: faer::traits::ComplexField + Copy>(
+/// faer's supernodal numeric LLᵀ of the permuted matrix `b`, in the precision of `T`
+/// (`zero` fills the factor first; `what` is appended to a not-positive-definite error).
+fn numeric<T: faer::traits::ComplexField + Copy>(
     symbolic: &SymbolicCholesky<usize>,
     b: &SparseColMat<usize, T>,
     par: Par,
@@ -761,7 +741,7 @@ const PANEL: usize = 128;
 /// columns the triangle is solved on one thread, then the rows below the panel are
 /// updated by the panel, split in two halves.
 fn forward_single_wide(ls: MatRef<'_, f32>, y: &mut [f64]) {
-    let (nrows, size) = (ls.nrows(), ls.ncols());
+    let size = ls.ncols();
     let col = |c: usize| column(ls, c);
     let mut c0 = 0;
     while c0 < size {
@@ -785,7 +765,6 @@ fn forward_single_wide(ls: MatRef<'_, f32>, y: &mut [f64]) {
         rayon::join(|| update(ra, 0), || update(rb, mid));
         c0 = c1;
     }
-    debug_assert_eq!(y.len(), nrows);
 }
 
 /// [`backward_single`] on one large supernode with both threads: per panel (last first)

@@ -39,6 +39,17 @@ pub struct RefineParams {
     pub max_solves: usize,
 }
 
+impl RefineParams {
+    /// No refinement: the factor is taken as exact (one application per solve, the
+    /// backward error still reported). For a factorization in [`crate::Precision::Double`].
+    pub fn direct() -> Self {
+        RefineParams {
+            tol: f64::INFINITY,
+            max_solves: 1,
+        }
+    }
+}
+
 impl Default for RefineParams {
     fn default() -> Self {
         RefineParams {
@@ -304,20 +315,25 @@ impl RefinedSolver {
                         .sum()
                 };
                 let mut x = vec![0.0; n];
-                let mut r = b.to_vec();
-                let (_, mut omega) = self.residual(&x, b);
-                if omega <= self.params.tol {
-                    return done(x, 0, omega);
+                // From x = 0 the residual is b, and ω = 1 unless b = 0.
+                if b.iter().all(|&v| v == 0.0) {
+                    return done(x, 0, 0.0);
                 }
+                let mut r = b.to_vec();
                 let mut z = self.apply(&r);
                 self.deflate(&mut z);
                 let mut solves = 1;
                 let mut p = z.clone();
                 let mut rz = dot(&r, &z);
-                let mut best = omega;
+                let mut best = 1.0;
                 let mut since_best = 0;
                 loop {
-                    let ap = self.spmv(&p);
+                    let mut ap = vec![0.0; n];
+                    crate::factor::sym_spmm(
+                        &self.a,
+                        MatRef::from_column_major_slice(&p, n, 1),
+                        faer::MatMut::from_column_major_slice_mut(&mut ap, n, 1),
+                    );
                     let pap = dot(&p, &ap);
                     if !(pap > 0.0) || !rz.is_finite() {
                         return self.fallback(b, solves);
@@ -329,7 +345,7 @@ impl RefinedSolver {
                     // The true residual each step (not the recurrence), so ω is honest.
                     let (rn, w) = self.residual(&x, b);
                     r = rn;
-                    omega = w;
+                    let omega = w;
                     if omega <= self.params.tol {
                         return done(x, solves, omega);
                     }
@@ -354,16 +370,5 @@ impl RefinedSolver {
                 }
             }
         }
-    }
-
-    /// `A x` by rows (symmetric storage).
-    fn spmv(&self, x: &[f64]) -> Vec<f64> {
-        let s = self.a.symbolic();
-        let (cp, ri, v) = (s.col_ptr(), s.row_idx(), self.a.val());
-        (0..x.len())
-            .into_par_iter()
-            .with_min_len(4096)
-            .map(|i| (cp[i]..cp[i + 1]).map(|p| v[p] * x[ri[p]]).sum())
-            .collect()
     }
 }
