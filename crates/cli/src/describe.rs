@@ -3,6 +3,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
+use clap::Args;
 use spdeshape_descriptors::{
     curvatures, hks, sihks, siwks, siwks_distance_map, wks, Descriptor, HeatGeodesics, SihksParams,
     SiwksNorm, WksParams,
@@ -12,40 +13,122 @@ use spdeshape_io::{Data, Format, ReadOptions, WriteOptions};
 use spdeshape_mesh::{shapes, Field, Fields};
 use spdeshape_spectrum::{smallest_eigenpairs, EigenParams};
 
+use crate::args::{BoundaryArg, PrecisionArg, SiwksNormArg};
+
 use crate::spectrum::operators;
 
-/// Which descriptors to compute.
+/// Options of `spdeshape describe`.
+#[derive(Args)]
 pub struct DescribeArgs {
-    pub input: PathBuf,
-    pub output: PathBuf,
-    pub k: usize,
-    pub hks: bool,
-    pub sihks: bool,
-    pub wks: bool,
-    pub siwks: bool,
-    pub curvature: bool,
-    pub siwks_norm: String,
-    pub energies: usize,
-    pub times: usize,
-    pub quiet: bool,
+    /// Mesh file.
+    #[arg(value_name = "MESH")]
+    input: PathBuf,
+    /// Eigenpairs for the spectral descriptors.
+    #[arg(short, default_value_t = 50)]
+    k: usize,
+    /// Heat kernel signature (TIMES log-spaced times).
+    #[arg(long)]
+    hks: bool,
+    /// Scale-invariant HKS (6 DFT magnitudes).
+    #[arg(long)]
+    sihks: bool,
+    /// Wave kernel signature.
+    #[arg(long)]
+    wks: bool,
+    /// Scale-invariant WKS (the thesis's SIWKS, dimension-correct by default).
+    #[arg(long)]
+    siwks: bool,
+    /// Gaussian, mean and principal curvatures.
+    #[arg(long)]
+    curvature: bool,
+    /// SIWKS normalization.
+    #[arg(long, value_enum, default_value = "lambda")]
+    siwks_norm: SiwksNormArg,
+    /// Energies of WKS/SIWKS.
+    #[arg(long, default_value_t = 100)]
+    energies: usize,
+    /// Times of HKS.
+    #[arg(long, default_value_t = 100)]
+    times: usize,
+    /// Output file.
+    #[arg(short, long)]
+    output: PathBuf,
 }
 
-/// A `rows by t` matrix as a per-row field (row-major; a scalar field when `t = 1`).
-pub fn matrix_field(name: &str, m: &faer::Mat<f64>) -> Field {
-    let (n, t) = (m.nrows(), m.ncols());
-    let data: Vec<f64> = (0..n)
-        .flat_map(|i| (0..t).map(move |j| (i, j)))
-        .map(|(i, j)| m[(i, j)])
-        .collect();
-    if t == 1 {
-        Field::scalar(name, data)
-    } else {
-        Field::vector(name, t, data)
+/// Options of `spdeshape geodesic`.
+#[derive(Args)]
+pub struct GeodesicArgs {
+    /// Mesh file.
+    mesh: PathBuf,
+    /// Source vertex (0-based); repeat for several.
+    #[arg(long = "source", required = true)]
+    sources: Vec<usize>,
+    /// Heat time factor m in t = m * (mean edge length)^2.
+    #[arg(long, default_value_t = 1.0)]
+    time_factor: f64,
+    /// Heat-step boundary condition on meshes with boundary: neumann, or average (the
+    /// mean of the Neumann and Dirichlet solutions, Crane et al.; more accurate near
+    /// the boundary, one factorization more).
+    #[arg(long, value_enum, default_value = "neumann")]
+    boundary: BoundaryArg,
+    /// Factorization precision: mixed (f32 factors, every solve refined to an f64
+    /// componentwise backward error of 1e-14; faster set-up on solid meshes), double
+    /// (f64 factors; cheaper per source), or auto (mixed where the factorization is
+    /// dominated by large dense blocks, as on solid 3D meshes).
+    #[arg(long, value_enum, default_value = "auto")]
+    precision: PrecisionArg,
+    /// Output file (mesh with a "distance" field, or .npy/.tsv/.shape.gii).
+    #[arg(short, long)]
+    output: PathBuf,
+}
+
+/// Options of `spdeshape bench descriptors`.
+#[derive(Args)]
+pub struct BenchDescriptorsArgs {
+    /// Cubes per side of the Kuhn cube (52 gives 148,877 vertices).
+    #[arg(long, default_value_t = 52)]
+    cells: usize,
+    /// Mesh for SIWKS and the distance map (default: the cube).
+    #[arg(long)]
+    surface: Option<PathBuf>,
+    /// Eigenpairs.
+    #[arg(short, default_value_t = 50)]
+    k: usize,
+    /// SIWKS energies.
+    #[arg(long, default_value_t = 100)]
+    energies: usize,
+    /// Neighbours of the distance map.
+    #[arg(long, default_value_t = 20)]
+    knn: usize,
+    /// Further geodesic sources to time.
+    #[arg(long, default_value_t = 5)]
+    sources: usize,
+    /// Geodesic factorization precision (see `geodesic --precision`).
+    #[arg(long, value_enum, default_value = "auto")]
+    precision: PrecisionArg,
+    /// Only the geodesics (skip the spectrum, SIWKS and the distance map).
+    #[arg(long)]
+    geodesics_only: bool,
+    /// Mesh for the geodesics (default: the cube).
+    #[arg(long)]
+    geodesic_mesh: Option<PathBuf>,
+}
+
+/// `spdeshape bench descriptors`.
+pub fn bench(a: BenchDescriptorsArgs) -> Result<()> {
+    if !a.geodesics_only {
+        bench_siwks(a.cells, a.surface.as_deref(), a.k, a.energies, a.knn)?;
     }
+    bench_geodesics(
+        a.cells,
+        a.geodesic_mesh.as_deref(),
+        a.sources,
+        a.precision.into(),
+    )
 }
 
 fn field(name: &str, d: &Descriptor) -> Field {
-    matrix_field(name, &d.values)
+    spdeshape_spectrum::store::matrix_field(name, &d.values)
 }
 
 /// Fields-only outputs (`.npy`, `.tsv`, GIFTI shape files, FreeSurfer curv) get only the
@@ -86,20 +169,16 @@ fn write_fields(data: &Data, new: Vec<Field>, out: &Path) -> Result<()> {
     Ok(())
 }
 
-pub fn describe(a: DescribeArgs) -> Result<()> {
+/// `spdeshape describe`.
+pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
     let loaded = spdeshape_io::read(&a.input, &ReadOptions::default())?;
-    let norm = match a.siwks_norm.as_str() {
-        "lambda" => SiwksNorm::LambdaPow,
-        "volume" => SiwksNorm::Volume,
-        "thesis" => SiwksNorm::Thesis,
-        other => bail!("unknown SIWKS normalization \"{other}\"; use lambda, volume or thesis"),
-    };
+    let norm: SiwksNorm = a.siwks_norm.into();
     let all = !(a.hks || a.sihks || a.wks || a.siwks || a.curvature);
     let ops = operators(&loaded.data, &FemParams::default())
         .with_context(|| a.input.display().to_string())?;
     let mut out = Vec::new();
     if all || a.hks || a.sihks || a.wks || a.siwks {
-        let spec = crate::spectrum::eigenpairs_with_progress(&ops, a.k, a.quiet)
+        let spec = crate::spectrum::eigenpairs_with_progress(&ops, a.k, quiet)
             .with_context(|| a.input.display().to_string())?;
         let wp = WksParams {
             n_energies: a.energies,
@@ -136,18 +215,19 @@ pub fn describe(a: DescribeArgs) -> Result<()> {
     write_fields(&loaded.data, out, &a.output)
 }
 
-pub fn geodesic(
-    input: &Path,
-    sources: &[usize],
-    params: &spdeshape_descriptors::GeodesicParams,
-    output: &Path,
-) -> Result<()> {
-    let loaded = spdeshape_io::read(input, &ReadOptions::default())?;
-    let g = heat_geodesics(&loaded.data, &input.display().to_string(), params)?;
+/// `spdeshape geodesic`.
+pub fn geodesic(a: GeodesicArgs) -> Result<()> {
+    let params = spdeshape_descriptors::GeodesicParams {
+        m: a.time_factor,
+        boundary: a.boundary.into(),
+        precision: a.precision.into(),
+    };
+    let loaded = spdeshape_io::read(&a.mesh, &ReadOptions::default())?;
+    let g = heat_geodesics(&loaded.data, &a.mesh.display().to_string(), &params)?;
     let d = g
-        .distance(sources)
-        .with_context(|| input.display().to_string())?;
-    write_fields(&loaded.data, vec![Field::scalar("distance", d)], output)
+        .distance(&a.sources)
+        .with_context(|| a.mesh.display().to_string())?;
+    write_fields(&loaded.data, vec![Field::scalar("distance", d)], &a.output)
 }
 
 /// The heat-method solver for a triangle or tet mesh read from `name`.
@@ -182,7 +262,7 @@ fn mesh_or_cube(path: Option<&Path>, cells: usize) -> Result<(String, Data)> {
 
 /// `spdeshape bench descriptors`, first part: SIWKS and the distance map on a surface (or
 /// the cube's vertices) from a `k`-pair spectrum.
-pub fn bench_siwks(
+fn bench_siwks(
     cells: usize,
     surface: Option<&Path>,
     k: usize,
@@ -232,7 +312,7 @@ pub fn bench_siwks(
 }
 
 /// `spdeshape bench descriptors`, second part: heat-method geodesics on the Kuhn cube.
-pub fn bench_geodesics(
+fn bench_geodesics(
     cells: usize,
     mesh: Option<&Path>,
     sources: usize,

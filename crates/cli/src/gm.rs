@@ -1,170 +1,130 @@
-//! `spdeshape gm-mesh`: the gray-matter tet mesh of a pial and a white surface.
+//! `spdeshape gm-mesh` and `spdeshape bench gm-mesh`: options parsed into
+//! [`spdeshape_pipeline::GmSettings`]; the work is `spdeshape_pipeline::gray_matter`.
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use anyhow::{bail, Context, Result};
+use anyhow::Result;
+use clap::Args;
 use indicatif::ProgressBar;
-use spdeshape_io::{Data, ReadOptions, WriteOptions};
-use spdeshape_meshgen::{CortexMask, GmParams, RepairParams, TetParams, Tetrahedralizer};
+use spdeshape_meshgen::{CortexMask, GmParams, TetParams};
+use spdeshape_pipeline::gm::{report_path, write_gray_matter};
+use spdeshape_pipeline::{gray_matter, read_surface, GmSettings};
+
+/// A pial and a white surface (`gm-mesh`, `subject`).
+#[derive(Args)]
+pub struct SurfacePair {
+    /// Pial surface (FreeSurfer, GIFTI, any surface format).
+    #[arg(long)]
+    pub pial: PathBuf,
+    /// White surface, vertex-corresponding to the pial one.
+    #[arg(long)]
+    pub white: PathBuf,
+}
 
 /// Options of `spdeshape gm-mesh`.
-pub struct GmArgs {
-    pub pial: PathBuf,
-    pub white: PathBuf,
-    pub mask: Option<PathBuf>,
-    pub wall_tol: Option<f64>,
-    pub faces: Option<usize>,
-    pub max_volume: f64,
-    pub radius_edge: f64,
-    pub rounds: usize,
-    pub push: f64,
-    pub time_limit: f64,
-    pub tetgen: Option<PathBuf>,
-    pub output: PathBuf,
-    pub report: Option<PathBuf>,
-    pub quiet: bool,
+#[derive(Args)]
+pub struct GmMeshArgs {
+    #[command(flatten)]
+    surfaces: SurfacePair,
+    #[command(flatten)]
+    mesh: GmOptions,
+    /// Output tet mesh (.vtu keeps every field).
+    #[arg(short, long)]
+    output: PathBuf,
+    /// JSON report (default: the output name with .json).
+    #[arg(long)]
+    report: Option<PathBuf>,
 }
 
-fn surface(path: &Path) -> Result<spdeshape_mesh::TriMesh> {
-    match spdeshape_io::read(path, &ReadOptions::default())?.data {
-        Data::Tri(m) => Ok(m),
-        other => bail!(
-            "{}: expected a triangle surface, found a {}",
-            path.display(),
-            other.kind_name()
-        ),
-    }
+/// The meshing options `gm-mesh` and `subject` share.
+#[derive(Args)]
+pub struct GmOptions {
+    /// Cortex mask: a FreeSurfer .label (listed vertices are cortex) or a per-vertex
+    /// file (non-zero is cortex). Default: vertices where pial and white coincide are
+    /// the medial wall.
+    #[arg(long)]
+    mask: Option<PathBuf>,
+    /// Distance at or below which pial and white count as coinciding (default 0.25
+    /// times the mean pial edge length; groups under a tenth of the largest stay cortex).
+    #[arg(long)]
+    wall_tol: Option<f64>,
+    /// Decimate both surfaces to this many faces each first (the thesis: 120000).
+    #[arg(long)]
+    faces: Option<usize>,
+    /// Maximum tet volume (mm^3 for FreeSurfer input); 0 for no bound.
+    #[arg(long, default_value_t = 0.8)]
+    max_volume: f64,
+    /// Radius-edge ratio bound of TetGen's quality refinement.
+    #[arg(long, default_value_t = 1.2)]
+    radius_edge: f64,
+    /// Repair rounds.
+    #[arg(long, default_value_t = 3)]
+    rounds: usize,
+    /// Distance a marked vertex moves along its normal per round (white in, pial out).
+    #[arg(long, default_value_t = 0.5)]
+    push: f64,
+    /// Seconds TetGen may run before it is stopped.
+    #[arg(long, default_value_t = 1800.0)]
+    time_limit: f64,
+    /// TetGen executable (default: $SPDESHAPE_TETGEN, else `tetgen` on the PATH; Debian:
+    /// `apt-get install tetgen`).
+    #[arg(long)]
+    tetgen: Option<PathBuf>,
 }
 
-/// The cortex mask from a FreeSurfer label (the vertices listed are cortex) or from any
-/// per-vertex file (non-zero is cortex).
-fn mask(path: &Path, n: usize) -> Result<CortexMask> {
-    let name = path.display().to_string();
-    let is_label = path
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("label"));
-    let m = if is_label {
-        let ids = spdeshape_io::read_label(path)?;
-        let mut m = vec![false; n];
-        for (i, &v) in ids.iter().enumerate() {
-            if v as usize >= n {
-                bail!(
-                    "{name}: entry {} names vertex {v}, but the surfaces have {n} vertices; is the label of this subject and hemisphere?",
-                    i + 1
-                );
-            }
-            m[v as usize] = true;
+impl GmOptions {
+    /// The pipeline's settings.
+    pub fn settings(&self) -> GmSettings {
+        GmSettings {
+            mask: self.mask.clone(),
+            wall_tol: self.wall_tol,
+            faces: self.faces,
+            max_volume: (self.max_volume > 0.0).then_some(self.max_volume),
+            radius_edge: self.radius_edge,
+            rounds: self.rounds,
+            push: self.push,
+            time_limit: self.time_limit,
+            tetgen: self.tetgen.clone(),
         }
-        m
-    } else {
-        let data = spdeshape_io::read(path, &ReadOptions::default())?.data;
-        let f = data
-            .point_fields()
-            .iter()
-            .next()
-            .with_context(|| format!("{name} holds no per-vertex values to use as a mask"))?;
-        let vals = f.values.as_slice();
-        if f.values.rows() != n || f.values.dim() != 1 {
-            bail!(
-                "{name}: the mask has {} rows of {} values; it needs one value for each of the {n} vertices",
-                f.values.rows(),
-                f.values.dim()
-            );
-        }
-        vals.iter().map(|&x| x != 0.0).collect()
-    };
-    Ok(CortexMask::Given(m, name))
-}
-
-#[cfg(feature = "tetgen")]
-fn tetrahedralizer(program: Option<PathBuf>) -> Result<Box<dyn Tetrahedralizer>> {
-    let mut t = spdeshape_tetgen::TetgenExe::default();
-    if let Some(p) = program {
-        t.program = p;
     }
-    Ok(Box::new(t))
 }
 
-#[cfg(not(feature = "tetgen"))]
-fn tetrahedralizer(_program: Option<PathBuf>) -> Result<Box<dyn Tetrahedralizer>> {
-    bail!(
-        "this spdeshape was built without TetGen; rebuild with `cargo build --release --features tetgen` (TetGen is AGPL-3.0, so that binary is too), or mesh elsewhere and pass the tet mesh (VTU, MEDIT, TetGen files) to the other commands"
-    )
+/// Options of `spdeshape bench gm-mesh`.
+#[derive(Args)]
+pub struct BenchGmArgs {
+    /// Pial surface.
+    #[arg(long, default_value = "bench-data/pycortex_S1/pia_lh.gii")]
+    pial: PathBuf,
+    /// White surface.
+    #[arg(long, default_value = "bench-data/pycortex_S1/wm_lh.gii")]
+    white: PathBuf,
+    /// Maximum tet volume.
+    #[arg(long, default_value_t = 0.8)]
+    max_volume: f64,
+    /// Decimate to this many faces per surface first.
+    #[arg(long)]
+    faces: Option<usize>,
 }
 
-/// The report path: `--report`, or the output with its extension replaced by `.json`.
-fn report_path(a: &GmArgs) -> PathBuf {
-    a.report.clone().unwrap_or_else(|| {
-        let name = a
-            .output
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        let stem = name.split('.').next().unwrap_or("gm").to_string();
-        let stem = if name.split('.').count() > 2 {
-            // lh.gm.vtu -> lh.gm.json
-            name.rsplit_once('.')
-                .map(|(s, _)| s.to_string())
-                .unwrap_or(stem)
-        } else {
-            stem
-        };
-        a.output.with_file_name(format!("{stem}.json"))
-    })
-}
-
-pub fn gm_mesh(a: GmArgs) -> Result<()> {
-    let tet = tetrahedralizer(a.tetgen.clone())?;
-    let pial = surface(&a.pial)?;
-    let white = surface(&a.white)?;
-    let cortex = match &a.mask {
-        Some(p) => mask(p, pial.n_vertices())?,
-        None => CortexMask::Auto {
-            wall_tol: a.wall_tol,
-        },
-    };
-    let params = GmParams {
-        target_faces: a.faces,
-        repair: RepairParams {
-            rounds: a.rounds,
-            push: a.push,
-            ..RepairParams::default()
-        },
-        tet: TetParams {
-            radius_edge: a.radius_edge,
-            max_volume: (a.max_volume > 0.0).then_some(a.max_volume),
-            preserve_boundary: true,
-            time_limit: a.time_limit,
-        },
-    };
-    if !(a.push.is_finite() && a.push >= 0.0) {
-        bail!("--push must be a finite distance >= 0, got {}", a.push);
-    }
-    let pb = if a.quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
+/// `spdeshape gm-mesh`.
+pub fn run(a: GmMeshArgs, quiet: bool) -> Result<()> {
+    let settings = a.mesh.settings();
+    let pb = if quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
         ProgressBar::hidden()
     } else {
         let pb = ProgressBar::new_spinner();
         pb.enable_steady_tick(Duration::from_millis(120));
         pb
     };
-    let res =
-        spdeshape_meshgen::generate(&pial, &white, &cortex, &params, tet.as_ref(), &mut |s| {
-            pb.set_message(s.to_string())
-        });
+    let res = gray_matter(&a.surfaces.pial, &a.surfaces.white, &settings, &mut |s| {
+        pb.set_message(s.to_string())
+    });
     pb.finish_and_clear();
-    let (mesh, report) = res.with_context(|| {
-        format!(
-            "gray-matter mesh of {} and {}",
-            a.pial.display(),
-            a.white.display()
-        )
-    })?;
-    let json = serde_json::to_vec_pretty(&report)?;
-    let rpath = report_path(&a);
-    spdeshape_io::write(&a.output, &Data::Tet(mesh), &WriteOptions::default())?;
-    spdeshape_io::write_bytes(&rpath, &json)?;
-    if !a.quiet {
+    let (mesh, report) = res?;
+    let rpath = a.report.clone().unwrap_or_else(|| report_path(&a.output));
+    write_gray_matter(mesh, &report, &a.output, &rpath)?;
+    if !quiet {
         println!(
             "{}: {} vertices ({} added inside), {} tets, volume {:.6}; {} repair rounds, {} pial and {} white vertices moved; report {}",
             a.output.display(),
@@ -185,10 +145,12 @@ pub fn gm_mesh(a: GmArgs) -> Result<()> {
 }
 
 /// `spdeshape bench gm-mesh`: one meshing run with each stage's time.
-pub fn bench(pial: &Path, white: &Path, max_volume: f64, faces: Option<usize>) -> Result<()> {
-    let tet = tetrahedralizer(None)?;
+pub fn bench(a: BenchGmArgs) -> Result<()> {
+    let (pial, white, max_volume, faces): (&Path, &Path, f64, Option<usize>) =
+        (&a.pial, &a.white, a.max_volume, a.faces);
+    let tet = GmSettings::default().tetgen()?;
     let t = std::time::Instant::now();
-    let (p, w) = (surface(pial)?, surface(white)?);
+    let (p, w) = (read_surface(pial)?, read_surface(white)?);
     let read = t.elapsed().as_secs_f64();
     let params = GmParams {
         target_faces: faces,
@@ -204,7 +166,7 @@ pub fn bench(pial: &Path, white: &Path, max_volume: f64, faces: Option<usize>) -
         &w,
         &CortexMask::Auto { wall_tol: None },
         &params,
-        tet.as_ref(),
+        &tet,
         &mut |_| {},
     )?;
     let total = t.elapsed().as_secs_f64();

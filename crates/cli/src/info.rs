@@ -1,10 +1,48 @@
 //! The `info` report: what a file holds, measured by the mesh crate.
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
+use anyhow::Result;
+use clap::Args;
 use serde::Serialize;
 use spdeshape_io::{Data, Loaded};
-use spdeshape_mesh::Fields;
+use spdeshape_mesh::{Fields, Policy};
+
+use crate::args::ReadArgs;
+
+/// Options of `spdeshape info`.
+#[derive(Args)]
+pub struct InfoArgs {
+    /// Files to describe.
+    #[arg(required = true)]
+    files: Vec<PathBuf>,
+    /// One JSON object per file (a JSON array), for machines.
+    #[arg(long)]
+    json: bool,
+    #[command(flatten)]
+    read: ReadArgs,
+}
+
+/// `spdeshape info`: the report of each file on stdout.
+pub fn run(a: InfoArgs) -> Result<()> {
+    let opts = a.read.options(Policy::Report);
+    let mut reports = Vec::new();
+    for f in &a.files {
+        let loaded = spdeshape_io::read(f, &opts)?;
+        reports.push(Report::new(f, &loaded));
+    }
+    let stdout = std::io::stdout();
+    let mut out = stdout.lock();
+    if a.json {
+        serde_json::to_writer_pretty(&mut out, &reports)?;
+        writeln!(out)?;
+    } else {
+        for r in &reports {
+            r.print(&mut out)?;
+        }
+    }
+    Ok(())
+}
 
 /// How many element ids to list for each kind of defect.
 const LIST: usize = 10;

@@ -1,377 +1,209 @@
-//! `spdeshape landmarks` and `spdeshape bench landmarks`.
+//! `spdeshape landmarks`, `spdeshape ac` and `spdeshape bench landmarks`: options parsed
+//! into a [`KernelSpec`]; the work is `spdeshape_landmarks::select`.
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
+use clap::Args;
 use spdeshape_io::{Data, ReadOptions, WriteOptions};
-use spdeshape_landmarks::kernels::{
-    curvature_weight, gao, mgp, normalize, twt, Base, Neighbours, Weight,
-};
-use spdeshape_landmarks::{greedy, GreedyParams, Kernel, Selection};
-use spdeshape_mesh::{Field, Fields, Point};
+use spdeshape_landmarks::{build_kernel, greedy, select, GreedyParams, KernelSpec, Method};
+use spdeshape_mesh::{Field, Fields};
+use spdeshape_pipeline::{landmark_fields, write_selection};
+
+use crate::args::{MethodArg, PpdVariantArg, WeightArg};
 
 /// Options of `spdeshape landmarks`.
-pub struct LandmarkArgs {
-    pub mesh: PathBuf,
-    pub method: String,
-    pub count: usize,
-    pub neighbours: Option<usize>,
-    pub ppd_variant: String,
-    pub weight: String,
-    pub normalize: Option<bool>,
-    pub direct: bool,
-    pub geodesic: bool,
-    pub drop: f64,
-    pub output: PathBuf,
-    pub fields: Option<PathBuf>,
-    pub quiet: bool,
+#[derive(Args)]
+pub struct LandmarksArgs {
+    /// Triangle mesh, tet mesh or point cloud.
+    mesh: PathBuf,
+    /// Landmark method.
+    #[arg(long, value_enum, default_value = "ppd")]
+    method: MethodArg,
+    /// Landmarks to select.
+    #[arg(short, default_value_t = 200)]
+    n: usize,
+    /// Euclidean neighbours B (default 50; hk 100, wgp 500).
+    #[arg(long)]
+    neighbours: Option<usize>,
+    /// PPD variant: code (the authors' MICCAI 2020 code), thesis (Eq. 5.30 literal), physical.
+    #[arg(long, value_enum, default_value = "code")]
+    ppd_variant: PpdVariantArg,
+    /// W of K = TWT: abs (row sums of |T|, PSD) or signed-mean (the code's).
+    #[arg(long, value_enum, default_value = "abs")]
+    weight: WeightArg,
+    /// Centre and scale to unit area/volume (default: yes for surfaces, no otherwise).
+    #[arg(long)]
+    normalize: Option<bool>,
+    /// Baselines (sm, periodic, rbf, matern) evaluated directly, K_ij = k(r_ij) on the
+    /// neighbour graph, instead of K = TWT (the diagonal is raised if truncation made it
+    /// indefinite, and a note says by how much).
+    #[arg(long)]
+    direct: bool,
+    /// Neighbourhoods are geodesic balls (heat method, run locally per vertex; radius the
+    /// B-th Euclidean neighbour's) instead of Euclidean k-nearest neighbours.
+    #[arg(long)]
+    geodesic: bool,
+    /// Drop new Cholesky entries below this fraction of the pivot. The default 1e-9
+    /// keeps the dense greedy's order and variances (1e-10); 1e-4 keeps late steps
+    /// nearly as fast as early ones (variances to about 1e-5 of the first in the tests).
+    #[arg(long, default_value_t = 1e-9)]
+    drop: f64,
+    /// Output table (.tsv).
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Mesh with the saliency fields.
+    #[arg(long)]
+    fields: Option<PathBuf>,
 }
 
-/// Vertex measures (lumped): a third of the incident triangle areas, a quarter of the
-/// incident tet volumes, or `1/N` for a point cloud.
-fn vertex_measure(data: &Data) -> Vec<f64> {
-    match data {
-        Data::Tri(m) => {
-            let mut a = vec![0.0; m.n_vertices()];
-            for (f, ar) in m.faces().iter().zip(m.face_areas()) {
-                for &v in f {
-                    a[v as usize] += ar / 3.0;
-                }
-            }
-            a
-        }
-        Data::Tet(m) => {
-            let mut a = vec![0.0; m.n_vertices()];
-            for (t, vol) in m.tets().iter().zip(m.signed_volumes()) {
-                for &v in t {
-                    a[v as usize] += vol.abs() / 4.0;
-                }
-            }
-            a
-        }
-        Data::Points(p) => vec![1.0 / p.n_points().max(1) as f64; p.n_points()],
-        _ => Vec::new(),
-    }
-}
-
-/// How to build a kernel (the landmarks options).
-#[derive(Clone, Copy)]
-pub struct KernelOptions<'a> {
-    pub method: &'a str,
-    pub neighbours: Option<usize>,
-    pub ppd_variant: &'a str,
-    pub weight: &'a str,
-    pub unit: Option<bool>,
-    pub direct: bool,
-    pub geodesic: bool,
-}
-
-impl<'a> KernelOptions<'a> {
-    /// The defaults for `method` with `neighbours`.
-    pub fn of(method: &'a str, neighbours: Option<usize>) -> Self {
-        KernelOptions {
-            method,
-            neighbours,
-            ppd_variant: "code",
-            weight: "abs",
-            unit: None,
-            direct: false,
-            geodesic: false,
+impl LandmarksArgs {
+    fn spec(&self) -> KernelSpec {
+        KernelSpec {
+            method: self.method.into(),
+            neighbours: self.neighbours,
+            ppd_variant: self.ppd_variant.into(),
+            weight: self.weight.into(),
+            normalize: self.normalize,
+            direct: self.direct,
+            geodesic: self.geodesic,
+            ..KernelSpec::new(self.method.into())
         }
     }
 }
 
-/// Builds the kernel of `o.method` on `data`.
-pub fn build_kernel(data: &Data, o: &KernelOptions<'_>) -> Result<Box<dyn Kernel>> {
-    let KernelOptions {
-        method,
-        neighbours,
-        ppd_variant,
-        weight,
-        unit,
-        direct,
-        geodesic,
-    } = *o;
-    let mut pts: Vec<Point> = data
-        .vertices()
-        .context("landmarks need a mesh or a point cloud")?
-        .to_vec();
-    let n = pts.len();
-    // Surfaces are centred and scaled to unit area (the authors' code); tets and point
-    // clouds keep their units unless asked.
-    let (measure, dim) = match data {
-        Data::Tri(m) => (m.total_area(), 2),
-        Data::Tet(m) => (m.total_volume(), 3),
-        _ => (0.0, 3),
-    };
-    let unit = unit.unwrap_or(matches!(data, Data::Tri(_)));
-    let scale = if unit && measure > 0.0 {
-        normalize(&mut pts, measure, dim)
-    } else {
-        1.0
-    };
-    let default_b = match method {
-        "hk" => 100,
-        "wgp" => 500,
-        _ => 50,
-    };
-    let b = neighbours.unwrap_or(default_b).min(n.saturating_sub(1));
-    let nb = if geodesic {
-        use spdeshape_landmarks::kernels::MeshRef;
-        match data {
-            Data::Tri(m) => {
-                let scaled = spdeshape_mesh::TriMesh::new(pts.clone(), m.faces().to_vec())?;
-                Neighbours::geodesic(MeshRef::Tri(&scaled), b)?
-            }
-            Data::Tet(m) => {
-                let scaled = spdeshape_mesh::TetMesh::new(pts.clone(), m.tets().to_vec())?;
-                Neighbours::geodesic(MeshRef::Tet(&scaled), b)?
-            }
-            _ => {
-                bail!("geodesic neighbourhoods need a mesh; a point cloud has Euclidean ones only")
-            }
-        }
-    } else {
-        Neighbours::knn(&pts, b)?
-    };
-    let rbar = nb.mean_distance();
-    let weight = match weight {
-        "abs" => Weight::AbsRowSum,
-        "signed-mean" => Weight::SignedMean,
-        other => bail!("unknown --weight \"{other}\"; use abs or signed-mean"),
-    };
-    let base = match method {
-        "ppd" => match ppd_variant {
-            "code" => Some(Base::PpdCode),
-            "thesis" => Some(Base::PpdThesis { frequencies: 5 }),
-            "physical" => Some(Base::PpdPhysical { r_min: 0.5 * rbar }),
-            other => bail!("unknown --ppd-variant \"{other}\"; use code, thesis or physical"),
-        },
-        "rbf" => Some(Base::Rbf { ell: rbar }),
-        "matern" => Some(Base::Matern52 { ell: rbar }),
-        "periodic" => Some(Base::Periodic),
-        "sm" => Some(Base::SpectralMixture { r_bar: rbar }),
-        _ => None,
-    };
-    if let Some(base) = base {
-        if direct {
-            if method == "ppd" {
-                bail!("direct mode is for the baselines (sm, periodic, rbf, matern); the PPD base T is not PSD, use K = TWT");
-            }
-            let k = spdeshape_landmarks::kernels::Direct::new(&nb, &base);
-            if k.shift > 0.0 {
-                eprintln!(
-                    "note: the truncated {method} kernel is indefinite (smallest eigenvalue about {:.4e}); its diagonal was raised by {:.4e}",
-                    k.lambda_min, k.shift
-                );
-            }
-            return Ok(Box::new(k));
-        }
-        return Ok(Box::new(twt(&nb, &base, weight)?));
-    }
-    if direct {
-        bail!("direct mode is for the baselines sm, periodic, rbf and matern");
-    }
-    let area: Vec<f64> = vertex_measure(data)
-        .iter()
-        .map(|a| a * scale.powi(dim as i32))
-        .collect();
-    let eps = {
-        let e: Vec<f64> = match data {
-            Data::Tri(m) => m.edge_lengths(),
-            Data::Tet(m) => m.edge_lengths(),
-            _ => nb.directed.iter().map(|l| l[0].1 / scale).collect(),
-        };
-        scale * e.iter().sum::<f64>() / e.len().max(1) as f64 / 5.0
-    };
-    match method {
-        "hk" => Ok(Box::new(gao(&nb, &pts, eps, area)?)),
-        "wgp" => {
-            let Data::Tri(m) = data else {
-                bail!("wgp weighs by surface curvature: it needs a triangle mesh");
-            };
-            let scaled = spdeshape_mesh::TriMesh::new(pts.clone(), m.faces().to_vec())?;
-            let c = spdeshape_descriptors::curvatures(&scaled);
-            let w = curvature_weight(&area, &c.gaussian, &c.mean);
-            Ok(Box::new(gao(
-                &nb,
-                &pts,
-                eps,
-                area.iter().zip(&w).map(|(a, w)| a * w).collect(),
-            )?))
-        }
-        "mgp" => {
-            let Data::Tet(m) = data else {
-                bail!("mgp needs a gray-matter tet mesh (its heat-flow entropy comes from the pial/white heat field)");
-            };
-            let gm = spdeshape_thickness::GrayMatter::new(m)?;
-            let ops = spdeshape_fem::assemble_tet(m, &Default::default())?;
-            let heat = spdeshape_thickness::heat_field_with(&gm, &ops.stiffness)?;
-            let hfe = spdeshape_descriptors::heat_flow_entropy(&m.vertex_adjacency(), &heat.h)?;
-            let (spec, _) = spdeshape_spectrum::smallest_eigenpairs(
-                &ops,
-                &spdeshape_spectrum::EigenParams {
-                    k: 50,
-                    ..Default::default()
-                },
-                &mut |_, _| {},
-            )?;
-            let w = spdeshape_descriptors::siwks(
-                &spec,
-                3,
-                ops.info.measure,
-                spdeshape_descriptors::SiwksNorm::LambdaPow,
-                &Default::default(),
-            )?;
-            let s = spdeshape_descriptors::siwks_distance_map(m.vertices(), &w, b)?;
-            let sym = s.symbolic();
-            let rows: Vec<Vec<(u32, f64)>> = (0..n)
-                .map(|j| {
-                    (sym.col_ptr()[j]..sym.col_ptr()[j + 1])
-                        .filter(|&p| sym.row_idx()[p] != j)
-                        .map(|p| (sym.row_idx()[p] as u32, s.val()[p]))
-                        .collect()
-                })
-                .collect();
-            Ok(Box::new(mgp(&rows, &hfe)?))
-        }
-        other => bail!(
-            "unknown landmark method \"{other}\"; use ppd, mgp, hk, wgp, sm, periodic, rbf or matern"
-        ),
-    }
+/// Options of `spdeshape ac`.
+#[derive(Args)]
+pub struct AcArgs {
+    /// Triangle mesh.
+    mesh: PathBuf,
+    /// Comma-separated methods.
+    #[arg(
+        long,
+        value_enum,
+        value_delimiter = ',',
+        default_value = "ppd,wgp,hk,sm,periodic,saliency"
+    )]
+    methods: Vec<MethodArg>,
+    /// Landmarks per method.
+    #[arg(short, default_value_t = 200)]
+    n: usize,
+    /// Neighbours B of the GP kernels.
+    #[arg(long)]
+    neighbours: Option<usize>,
+    /// PNG plot.
+    #[arg(short, long)]
+    output: PathBuf,
+    /// TSV table.
+    #[arg(long)]
+    table: Option<PathBuf>,
 }
 
-fn write_selection(path: &Path, sel: &Selection) -> Result<()> {
-    let m = sel.landmarks.len();
-    let mut fs = Fields::new(m, false);
-    fs.insert(Field::scalar("order", (0..m).map(|i| i as f64).collect()).integer())?;
-    fs.insert(
-        Field::scalar("vertex", sel.landmarks.iter().map(|&v| v as f64).collect()).integer(),
-    )?;
-    fs.insert(Field::scalar("variance", sel.variances.clone()))?;
-    spdeshape_io::write(path, &Data::Fields(fs), &WriteOptions::default())?;
-    Ok(())
+/// Options of `spdeshape bench landmarks`.
+#[derive(Args)]
+pub struct BenchLandmarksArgs {
+    /// The tet mesh (see bench thickness).
+    #[arg(long, default_value = "bench-data/pycortex_S1/lh.gm.vtu")]
+    mesh: PathBuf,
+    /// The surface (CGAL's fandisk_large, 15,843 vertices, from scripts/fetch-data.sh).
+    #[arg(long, default_value = "bench-data/cgal/fandisk_large.off")]
+    surface: PathBuf,
+    /// Landmarks on the tet mesh.
+    #[arg(long, default_value_t = 5000)]
+    n: usize,
+    /// Landmarks on the surface.
+    #[arg(long, default_value_t = 200)]
+    surface_n: usize,
+    /// Neighbours B on the tet mesh (the authors' autism tets: 200).
+    #[arg(long, default_value_t = 200)]
+    neighbours: usize,
+    /// Drop tolerance of the Cholesky columns (see `landmarks --drop`).
+    #[arg(long, default_value_t = 1e-9)]
+    drop: f64,
 }
 
-pub fn landmarks(a: LandmarkArgs) -> Result<()> {
+/// `spdeshape landmarks`.
+pub fn landmarks(a: LandmarksArgs, quiet: bool) -> Result<()> {
     let loaded = spdeshape_io::read(&a.mesh, &ReadOptions::default())?;
-    if a.method == "saliency" {
-        let Data::Tri(m) = &loaded.data else {
-            bail!("{}: mesh saliency needs a triangle mesh", a.mesh.display());
-        };
-        let s = spdeshape_landmarks::saliency::mesh_saliency(m, &Default::default())?;
-        let lm = spdeshape_landmarks::saliency::saliency_landmarks(&s, a.count);
-        let sel = Selection {
-            variances: lm.iter().map(|&v| s[v as usize]).collect(),
-            landmarks: lm,
-            residual: s.clone(),
-            columns: Vec::new(),
-            step_seconds: Vec::new(),
-            stopped: "count",
-        };
-        if let Some(f) = &a.fields {
-            let mut m2 = m.clone();
-            m2.point_fields_mut()
-                .insert(Field::scalar("mesh_saliency", s))?;
-            spdeshape_io::write(f, &Data::Tri(m2), &WriteOptions::default())?;
+    let shape = loaded.data.shape().with_context(|| {
+        format!(
+            "{}: landmarks need a mesh or a point cloud, the file holds {}",
+            a.mesh.display(),
+            loaded.data.kind_name()
+        )
+    })?;
+    let spec = a.spec();
+    let lm = select(
+        shape,
+        &spec,
+        &GreedyParams {
+            count: a.n,
+            drop: a.drop,
+            ..Default::default()
+        },
+    )
+    .with_context(|| a.mesh.display().to_string())?;
+    if !quiet {
+        for n in &lm.notes {
+            eprintln!("note: {n}");
         }
-        write_selection(&a.output, &sel)?;
-        if !a.quiet {
+    }
+    if let Some(f) = &a.fields {
+        let d = landmark_fields(loaded.data.clone(), &lm)?;
+        spdeshape_io::write(f, &d, &WriteOptions::default())?;
+    }
+    write_selection(&a.output, &lm.selection)?;
+    if !quiet {
+        let sel = &lm.selection;
+        if spec.method == Method::Saliency {
             println!(
                 "{}: {} mesh-saliency landmarks",
                 a.output.display(),
                 sel.landmarks.len()
             );
+        } else {
+            println!(
+                "{}: {} {} landmarks (stopped by {}), first variance {:.4e}, last {:.4e}",
+                a.output.display(),
+                sel.landmarks.len(),
+                spec.method,
+                sel.stopped,
+                sel.variances.first().copied().unwrap_or(0.0),
+                sel.variances.last().copied().unwrap_or(0.0)
+            );
         }
-        return Ok(());
-    }
-    let k = build_kernel(
-        &loaded.data,
-        &KernelOptions {
-            method: &a.method,
-            neighbours: a.neighbours,
-            ppd_variant: &a.ppd_variant,
-            weight: &a.weight,
-            unit: a.normalize,
-            direct: a.direct,
-            geodesic: a.geodesic,
-        },
-    )
-    .with_context(|| a.mesh.display().to_string())?;
-    let prior = k.diag();
-    if !(a.drop >= 0.0 && a.drop < 1.0) {
-        bail!("--drop must be in [0, 1), got {}", a.drop);
-    }
-    let sel = greedy(
-        k.as_ref(),
-        &GreedyParams {
-            count: a.count,
-            drop: a.drop,
-            ..Default::default()
-        },
-    )?;
-    if let Some(f) = &a.fields {
-        let mut d = loaded.data.clone();
-        let n = prior.len();
-        let mut order = vec![-1.0; n];
-        for (i, &v) in sel.landmarks.iter().enumerate() {
-            order[v as usize] = i as f64;
-        }
-        let pf = match &mut d {
-            Data::Tri(m) => m.point_fields_mut(),
-            Data::Tet(m) => m.point_fields_mut(),
-            Data::Points(p) => p.point_fields_mut(),
-            _ => bail!("--fields needs a mesh or point cloud"),
-        };
-        pf.insert(Field::scalar("saliency", sel.residual.clone()))?;
-        pf.insert(Field::scalar("prior_variance", prior))?;
-        pf.insert(Field::scalar("landmark_order", order).integer())?;
-        spdeshape_io::write(f, &d, &WriteOptions::default())?;
-    }
-    write_selection(&a.output, &sel)?;
-    if !a.quiet {
-        println!(
-            "{}: {} {} landmarks (stopped by {}), first variance {:.4e}, last {:.4e}",
-            a.output.display(),
-            sel.landmarks.len(),
-            a.method,
-            sel.stopped,
-            sel.variances.first().copied().unwrap_or(0.0),
-            sel.variances.last().copied().unwrap_or(0.0)
-        );
     }
     Ok(())
 }
 
 /// `spdeshape bench landmarks`: PPD on a tet mesh and on a surface, with the time per step.
-pub fn bench(
-    tet: &Path,
-    surface: &Path,
-    tet_count: usize,
-    surface_count: usize,
-    b: usize,
-    drop: f64,
-) -> Result<()> {
-    for (path, count, bb) in [(surface, surface_count, 50), (tet, tet_count, b)] {
+pub fn bench(a: BenchLandmarksArgs) -> Result<()> {
+    for (path, count, bb) in [(&a.surface, a.surface_n, 50), (&a.mesh, a.n, a.neighbours)] {
         if !path.exists() {
             bail!(
-                "{} does not exist; see the README's Speed section to make it",
+                "{} does not exist; see docs/benchmarks.md to make it",
                 path.display()
             );
         }
         let data = spdeshape_io::read(path, &ReadOptions::default())?.data;
-        let n = data.vertices().map_or(0, |v| v.len());
+        let shape = data
+            .shape()
+            .with_context(|| format!("{} holds no mesh", path.display()))?;
+        let n = shape.vertices().len();
         let t = Instant::now();
-        let k = build_kernel(&data, &KernelOptions::of("ppd", Some(bb)))?;
+        let k = build_kernel(
+            shape,
+            &KernelSpec::new(Method::Ppd).with_neighbours(Some(bb)),
+        )?;
         let t_kernel = t.elapsed().as_secs_f64();
         let t = Instant::now();
         let sel = greedy(
-            k.as_ref(),
+            k.kernel.as_ref(),
             &GreedyParams {
                 count,
                 keep_columns: true,
-                drop,
+                drop: a.drop,
                 ..Default::default()
             },
         )?;
@@ -406,40 +238,10 @@ pub fn bench(
     Ok(())
 }
 
-/// Selects `count` landmarks by `method` (a GP kernel, or `saliency`).
-fn select(data: &Data, method: &str, count: usize, neighbours: Option<usize>) -> Result<Vec<u32>> {
-    if method == "saliency" {
-        let Data::Tri(m) = data else {
-            bail!("mesh saliency needs a triangle mesh");
-        };
-        let s = spdeshape_landmarks::saliency::mesh_saliency(m, &Default::default())?;
-        return Ok(spdeshape_landmarks::saliency::saliency_landmarks(&s, count));
-    }
-    let k = build_kernel(data, &KernelOptions::of(method, neighbours))?;
-    Ok(greedy(
-        k.as_ref(),
-        &GreedyParams {
-            count,
-            ..Default::default()
-        },
-    )?
-    .landmarks)
-}
-
-/// Options of `spdeshape ac`.
-pub struct AcArgs {
-    pub mesh: PathBuf,
-    pub methods: String,
-    pub count: usize,
-    pub neighbours: Option<usize>,
-    pub output: PathBuf,
-    pub table: Option<PathBuf>,
-    pub quiet: bool,
-}
-
 /// `spdeshape ac`: the accumulated-curvature curve of each method's selection, with the
 /// greedy-by-curvature reference, as TSV and PNG.
-pub fn ac(a: AcArgs) -> Result<()> {
+pub fn ac(a: AcArgs, quiet: bool) -> Result<()> {
+    use spdeshape_landmarks::saliency::{ac_curve, ac_reference, ac_score};
     let loaded = spdeshape_io::read(&a.mesh, &ReadOptions::default())?;
     let Data::Tri(mesh) = &loaded.data else {
         bail!(
@@ -447,26 +249,26 @@ pub fn ac(a: AcArgs) -> Result<()> {
             a.mesh.display()
         );
     };
-    let score = spdeshape_landmarks::saliency::ac_score(mesh);
-    let count = a.count.min(mesh.n_vertices());
+    let score = ac_score(mesh);
+    let count = a.n.min(mesh.n_vertices());
     let mut curves: Vec<(String, Vec<f64>)> = vec![(
         "max (by curvature)".into(),
-        spdeshape_landmarks::saliency::ac_curve(
-            &score,
-            &spdeshape_landmarks::saliency::ac_reference(&score, count),
-        ),
+        ac_curve(&score, &ac_reference(&score, count)),
     )];
-    for method in a
-        .methods
-        .split(',')
-        .map(str::trim)
-        .filter(|m| !m.is_empty())
-    {
-        let lm = select(&loaded.data, method, count, a.neighbours)
-            .with_context(|| format!("{} with {method}", a.mesh.display()))?;
+    for &method in &a.methods {
+        let method: Method = method.into();
+        let lm = select(
+            spdeshape_mesh::ShapeRef::Tri(mesh),
+            &KernelSpec::new(method).with_neighbours(a.neighbours),
+            &GreedyParams {
+                count,
+                ..Default::default()
+            },
+        )
+        .with_context(|| format!("{} with {method}", a.mesh.display()))?;
         curves.push((
-            method.to_string(),
-            spdeshape_landmarks::saliency::ac_curve(&score, &lm),
+            method.name().to_string(),
+            ac_curve(&score, &lm.selection.landmarks),
         ));
     }
     // Table: k, then one column per curve.
@@ -489,7 +291,7 @@ pub fn ac(a: AcArgs) -> Result<()> {
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
     plot(&a.output, &name, &curves)?;
-    if !a.quiet {
+    if !quiet {
         for (name, c) in &curves {
             println!(
                 "{name:<20} AC at {}: {:.4}",

@@ -1,16 +1,20 @@
 //! `spdeshape spectrum` and `spdeshape bench spectrum`.
 use std::io::IsTerminal;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
+use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use spdeshape_fem::{assemble_tet, assemble_tri, FemOperators, FemParams, MassKind};
-use spdeshape_io::{Data, Encoding, ReadOptions, WriteOptions};
-use spdeshape_mesh::{shapes, Field, Fields, TetMesh};
-use spdeshape_spectrum::{smallest_eigenpairs, EigenInfo, EigenParams, Spectrum};
+use spdeshape_io::{Data, ReadOptions, WriteOptions};
+use spdeshape_mesh::{shapes, Field, TetMesh};
+use spdeshape_spectrum::{
+    smallest_eigenpairs, write_spectrum, EigenInfo, EigenParams, Spectrum, SpectrumHeader,
+};
 
-/// Progress bar on a terminal, nothing when piped or quiet.
+use crate::args::MassArg;
+
 /// The `k` smallest eigenpairs with the default solver settings, a progress bar on a terminal.
 pub fn eigenpairs_with_progress(ops: &FemOperators, k: usize, quiet: bool) -> Result<Spectrum> {
     let pb = progress_bar(quiet, k as u64, "eigenpairs");
@@ -26,6 +30,7 @@ pub fn eigenpairs_with_progress(ops: &FemOperators, k: usize, quiet: bool) -> Re
     Ok(spec)
 }
 
+/// Progress bar on a terminal, nothing when piped or quiet.
 pub fn progress_bar(quiet: bool, len: u64, msg: &str) -> ProgressBar {
     if quiet || !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();
@@ -52,48 +57,78 @@ pub fn operators(data: &Data, params: &FemParams) -> Result<FemOperators> {
 }
 
 /// Options of `spdeshape spectrum`.
+#[derive(Args)]
 pub struct SpectrumArgs {
-    pub input: PathBuf,
-    pub k: usize,
-    pub mass: String,
-    pub sigma: Option<f64>,
-    pub stiffness_scale: f64,
-    pub output: PathBuf,
-    pub fields: Option<PathBuf>,
-    pub quiet: bool,
+    /// Mesh file.
+    #[arg(value_name = "MESH")]
+    input: PathBuf,
+    /// Number of eigenpairs (including lambda_0 = 0).
+    #[arg(short, default_value_t = 50)]
+    k: usize,
+    /// Mass matrix (the thesis-* ones: tets only, for reproducing the thesis).
+    #[arg(long, value_enum, default_value = "consistent")]
+    mass: MassArg,
+    /// Shift (negative); default -0.01 |Omega|^(-2/d).
+    #[arg(long, allow_hyphen_values = true)]
+    sigma: Option<f64>,
+    /// Stiffness scale: 1 is the P1 constant; 0.5 reproduces the thesis's 1/12 (halves every eigenvalue).
+    #[arg(long, default_value_t = 1.0)]
+    stiffness_scale: f64,
+    /// Output base name: OUT.tsv, OUT.npy and OUT.json.
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Also write the mesh with the eigenvectors as point data (any mesh format with fields, e.g. .vtu).
+    #[arg(long)]
+    fields: Option<PathBuf>,
 }
 
-fn stem(out: &Path) -> PathBuf {
-    match out.extension().and_then(|e| e.to_str()) {
-        Some("tsv") | Some("npy") => out.with_extension(""),
-        _ => out.to_path_buf(),
-    }
+/// Options of `spdeshape bench spectrum`.
+#[derive(Args)]
+pub struct BenchSpectrumArgs {
+    /// Cubes per side (52 gives 148,877 vertices and 843,648 tets).
+    #[arg(long, default_value_t = 52)]
+    cells: usize,
+    /// Eigenpairs.
+    #[arg(short, default_value_t = 50)]
+    k: usize,
+    /// Mesh files to run too (e.g. bench-data/pycortex_S1/pia_lh.gii).
+    #[arg(long)]
+    surface: Vec<PathBuf>,
+    /// Skip the cube (run only the given surfaces).
+    #[arg(long)]
+    no_cube: bool,
+    /// Also a unit ball: the Kuhn cube of BALL^3 cubes mapped radially onto it (36 gives
+    /// 50,653 vertices, LaPy's ball had 48,269).
+    #[arg(long)]
+    ball: Option<usize>,
+    /// Lanczos block size (0 = default).
+    #[arg(long, default_value_t = 0)]
+    block: usize,
+    /// Lanczos basis size (default from k and the block).
+    #[arg(long)]
+    basis: Option<usize>,
+    /// Convergence tolerance of the Lanczos iteration (default 1e-10).
+    #[arg(long)]
+    tol: Option<f64>,
 }
 
-pub fn run(a: SpectrumArgs) -> Result<()> {
-    let mass = MassKind::from_name(&a.mass).with_context(|| {
-        format!(
-            "unknown mass \"{}\"; use consistent, lumped, thesis-eq4.5 or thesis-eq4.14",
-            a.mass
-        )
-    })?;
+/// `spdeshape spectrum`.
+pub fn run(a: SpectrumArgs, quiet: bool) -> Result<()> {
+    let mass: MassKind = a.mass.into();
     let loaded = spdeshape_io::read(&a.input, &ReadOptions::default())?;
-    let ops = operators(
-        &loaded.data,
-        &FemParams {
-            mass,
-            stiffness_scale: a.stiffness_scale,
-            ..Default::default()
-        },
-    )
-    .with_context(|| format!("{}", a.input.display()))?;
-    if ops.info.degenerate_elements > 0 && !a.quiet {
+    let fem = FemParams {
+        mass,
+        stiffness_scale: a.stiffness_scale,
+        ..Default::default()
+    };
+    let ops = operators(&loaded.data, &fem).with_context(|| format!("{}", a.input.display()))?;
+    if ops.info.degenerate_elements > 0 && !quiet {
         eprintln!(
             "warning: {} degenerate elements were skipped (first: {:?})",
             ops.info.degenerate_elements, ops.info.first_degenerate
         );
     }
-    let pb = progress_bar(a.quiet, a.k as u64, "eigenpairs");
+    let pb = progress_bar(quiet, a.k as u64, "eigenpairs");
     let params = EigenParams {
         k: a.k,
         sigma: a.sigma,
@@ -103,8 +138,10 @@ pub fn run(a: SpectrumArgs) -> Result<()> {
         smallest_eigenpairs(&ops, &params, &mut |done, _| pb.set_position(done as u64))
             .with_context(|| format!("{}", a.input.display()))?;
     pb.finish_and_clear();
-    let base = stem(&a.output);
-    write_spectrum(&base, &spec, &info)?;
+    let base = spdeshape_spectrum::store::base_of(&a.output);
+    let mesh = loaded.data.mesh().context("checked by operators()")?;
+    let header = SpectrumHeader::new(mesh, &fem, &spec, &info);
+    write_spectrum(&base, &spec, &info.residuals, &header)?;
     if let Some(f) = &a.fields {
         let mut data = loaded.data.clone();
         let fields = match &mut data {
@@ -121,7 +158,7 @@ pub fn run(a: SpectrumArgs) -> Result<()> {
         }
         spdeshape_io::write(f, &data, &WriteOptions::default())?;
     }
-    if !a.quiet {
+    if !quiet {
         eprintln!(
             "{} eigenpairs of {} ({} mass): lambda_1 = {:.6e}, max residual {:.1e}, {} zero eigenvalue(s){}",
             spec.values.len(),
@@ -133,37 +170,6 @@ pub fn run(a: SpectrumArgs) -> Result<()> {
             if info.zero_eigenvalues > 1 { " (the mesh has that many connected components)" } else { "" }
         );
     }
-    Ok(())
-}
-
-/// `BASE.ext`, appended (so `lh.pial.spectrum` gives `lh.pial.spectrum.tsv`).
-fn with_suffix(base: &Path, ext: &str) -> PathBuf {
-    PathBuf::from(format!("{}.{ext}", base.display()))
-}
-
-/// Writes `BASE.tsv` (index, eigenvalue, residual) and `BASE.npy` (`#V by k`).
-pub fn write_spectrum(base: &Path, spec: &Spectrum, info: &EigenInfo) -> Result<()> {
-    let k = spec.values.len();
-    let mut table = Fields::new(k, false);
-    table.insert(Field::scalar("index", (0..k).map(|i| i as f64).collect()).integer())?;
-    table.insert(Field::scalar("eigenvalue", spec.values.clone()))?;
-    table.insert(Field::scalar("residual", info.residuals.clone()))?;
-    let tsv = with_suffix(base, "tsv");
-    spdeshape_io::write(
-        &tsv,
-        &Data::Fields(table),
-        &WriteOptions {
-            format: None,
-            encoding: Encoding::Default,
-        },
-    )?;
-    let mut vecs = Fields::new(spec.vectors.nrows(), true);
-    vecs.insert(crate::describe::matrix_field("eigenvectors", &spec.vectors))?;
-    spdeshape_io::write(
-        &with_suffix(base, "npy"),
-        &Data::Fields(vecs),
-        &WriteOptions::default(),
-    )?;
     Ok(())
 }
 
@@ -226,17 +232,17 @@ fn report(
 
 /// `spdeshape bench spectrum`: the Kuhn cube of `cells^3` cubes, an optional ball and
 /// optional surfaces.
-#[allow(clippy::too_many_arguments)]
-pub fn bench(
-    cells: usize,
-    k: usize,
-    surfaces: &[PathBuf],
-    skip_cube: bool,
-    ball: Option<usize>,
-    block: usize,
-    basis: Option<usize>,
-    tol: Option<f64>,
-) -> Result<()> {
+pub fn bench(a: BenchSpectrumArgs) -> Result<()> {
+    let BenchSpectrumArgs {
+        cells,
+        k,
+        surface: surfaces,
+        no_cube: skip_cube,
+        ball,
+        block,
+        basis,
+        tol,
+    } = a;
     let mut params = EigenParams {
         k,
         block,
@@ -287,7 +293,7 @@ pub fn bench(
         // Neumann: squares of the zeros of j_l'; the first non-zero is a'_11 (x3).
         println!("  exact               0, 4.332959 (x3: the square of a'_11 = 2.081576, the first zero of j_1')");
     }
-    for s in surfaces {
+    for s in &surfaces {
         let loaded = spdeshape_io::read(s, &ReadOptions::default())?;
         let t0 = Instant::now();
         let ops = operators(&loaded.data, &FemParams::default())?;

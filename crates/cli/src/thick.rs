@@ -4,6 +4,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
+use clap::Args;
 use spdeshape_io::{Data, Format, ReadOptions, WriteOptions};
 use spdeshape_mesh::{Field, Fields, TetMesh};
 use spdeshape_thickness::closest::closest_point;
@@ -11,6 +12,7 @@ use spdeshape_thickness::thfs::{thfs, vector_form, ThfsParams};
 use spdeshape_thickness::trace::{trace_all, Method, Outcome, Score, Trajectory};
 use spdeshape_thickness::{heat_field, GrayMatter, HeatField, Label};
 
+use crate::args::{ScoreArg, SideArg, ThicknessMethodArg, TrajectoryArg};
 use crate::spectrum::progress_bar;
 
 fn tet_mesh(path: &Path) -> Result<TetMesh> {
@@ -32,29 +34,30 @@ fn per_input_format(path: &Path) -> bool {
     )
 }
 
-fn method_of(method: &str, score: &str) -> Result<Option<Method>> {
-    let score = match score {
-        "drop" => Score::Drop,
-        "gradient" => Score::Gradient,
-        other => bail!("unknown edge-walk score \"{other}\"; use drop or gradient"),
-    };
-    Ok(match method {
-        "streamline" => Some(Method::Streamline),
-        "edge-walk" => Some(Method::EdgeWalk(score)),
-        "closest-point" => None,
-        other => bail!(
-            "unknown thickness method \"{other}\"; use streamline, edge-walk or closest-point"
-        ),
-    })
+/// The name of a thickness method in field names and messages.
+fn method_name(m: ThicknessMethodArg) -> &'static str {
+    match m {
+        ThicknessMethodArg::Streamline => "streamline",
+        ThicknessMethodArg::EdgeWalk => "edge-walk",
+        ThicknessMethodArg::ClosestPoint => "closest-point",
+    }
 }
 
-fn sides(from: &str) -> Result<Vec<Label>> {
-    Ok(match from {
-        "both" => vec![Label::Pial, Label::White],
-        "pial" => vec![Label::Pial],
-        "white" => vec![Label::White],
-        other => bail!("unknown --from \"{other}\"; use both, pial or white"),
-    })
+/// The trajectory method (`None` for the closest-point baseline).
+fn method_of(method: ThicknessMethodArg, score: ScoreArg) -> Option<Method> {
+    match method {
+        ThicknessMethodArg::Streamline => Some(Method::Streamline),
+        ThicknessMethodArg::EdgeWalk => Some(Method::EdgeWalk(score.into())),
+        ThicknessMethodArg::ClosestPoint => None,
+    }
+}
+
+fn sides(from: SideArg) -> Vec<Label> {
+    match from {
+        SideArg::Both => vec![Label::Pial, Label::White],
+        SideArg::Pial => vec![Label::Pial],
+        SideArg::White => vec![Label::White],
+    }
 }
 
 /// What `compute` found.
@@ -104,26 +107,40 @@ fn compute(
 }
 
 /// Options of `spdeshape thickness`.
+#[derive(Args)]
 pub struct ThicknessArgs {
-    pub mesh: PathBuf,
-    pub method: String,
-    pub score: String,
-    pub from: String,
-    pub cap: f64,
-    pub output: PathBuf,
-    pub fields: Option<PathBuf>,
-    pub quiet: bool,
+    /// Gray-matter tet mesh.
+    mesh: PathBuf,
+    /// How to measure.
+    #[arg(long, value_enum, default_value = "streamline")]
+    method: ThicknessMethodArg,
+    /// Edge-walk score: drop (h_m - h_n, the thesis) or gradient ((h_m - h_n)/length).
+    #[arg(long, value_enum, default_value = "drop")]
+    score: ScoreArg,
+    /// Start trajectories from both surfaces, or only pial or white.
+    #[arg(long, value_enum, default_value = "both")]
+    from: SideArg,
+    /// Cap of the closest-point distances (FreeSurfer: 5 mm).
+    #[arg(long, default_value_t = 5.0)]
+    cap: f64,
+    /// Output file.
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Also write the mesh with the fields (with a per-vertex output).
+    #[arg(long)]
+    fields: Option<PathBuf>,
 }
 
-pub fn thickness(a: ThicknessArgs) -> Result<()> {
-    let method = method_of(&a.method, &a.score)?;
-    let from = sides(&a.from)?;
+/// `spdeshape thickness`.
+pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
+    let method = method_of(a.method, a.score);
+    let from = sides(a.from);
     if !(a.cap > 0.0) {
         bail!("--cap must be positive, got {}", a.cap);
     }
     let mesh = tet_mesh(&a.mesh)?;
     let gm = GrayMatter::new(&mesh).with_context(|| a.mesh.display().to_string())?;
-    let pb = progress_bar(a.quiet, 2, "heat field and trajectories");
+    let pb = progress_bar(quiet, 2, "heat field and trajectories");
     let heat = heat_field(&gm).with_context(|| a.mesh.display().to_string())?;
     pb.inc(1);
     let Computed {
@@ -142,7 +159,10 @@ pub fn thickness(a: ThicknessArgs) -> Result<()> {
         }
         let pf = m.point_fields_mut();
         pf.insert(Field::scalar("heat", heat.h.clone()))?;
-        pf.insert(Field::scalar(format!("thickness_{}", a.method), t))?;
+        pf.insert(Field::scalar(
+            format!("thickness_{}", method_name(a.method)),
+            t,
+        ))?;
         if !ends.is_empty() {
             let mut e = vec![f64::NAN; 3 * m.n_vertices()];
             for &(v, p) in &ends {
@@ -182,7 +202,7 @@ pub fn thickness(a: ThicknessArgs) -> Result<()> {
         let path = a.fields.as_ref().unwrap_or(&a.output);
         spdeshape_io::write(path, &Data::Tet(m), &WriteOptions::default())?;
     }
-    if !a.quiet {
+    if !quiet {
         let finite: Vec<f64> = values
             .iter()
             .map(|v| v.1)
@@ -192,7 +212,7 @@ pub fn thickness(a: ThicknessArgs) -> Result<()> {
         println!(
             "{}: {} thickness at {} boundary vertices, mean {mean:.4}; {fallback} by the fallback method, {failed} failed",
             a.output.display(),
-            a.method,
+            method_name(a.method),
             values.len()
         );
     }
@@ -200,28 +220,50 @@ pub fn thickness(a: ThicknessArgs) -> Result<()> {
 }
 
 /// Options of `spdeshape thfs`.
+#[derive(Args)]
 pub struct ThfsArgs {
-    pub mesh: PathBuf,
-    pub k: usize,
-    pub steps: usize,
-    pub t0: f64,
-    pub dt_factor: f64,
-    pub method: String,
-    pub output: PathBuf,
-    pub vector: Option<PathBuf>,
-    pub quiet: bool,
+    /// Gray-matter tet mesh.
+    mesh: PathBuf,
+    /// Eigenpairs (the constant one is skipped).
+    #[arg(short, default_value_t = 50)]
+    k: usize,
+    /// Times.
+    #[arg(long, default_value_t = 25)]
+    steps: usize,
+    /// First time t0.
+    #[arg(long, default_value_t = 0.0)]
+    t0: f64,
+    /// dt = dt_factor / lambda_max (the thesis: 2/0.8 = 2.5).
+    #[arg(long, default_value_t = 2.5)]
+    dt_factor: f64,
+    /// Trajectories.
+    #[arg(long, value_enum, default_value = "streamline")]
+    method: TrajectoryArg,
+    /// Output (.npy or .tsv).
+    #[arg(short, long)]
+    output: PathBuf,
+    /// The vector form (PCA axes) to this file too.
+    #[arg(long)]
+    vector: Option<PathBuf>,
 }
 
-pub fn thfs_cmd(a: ThfsArgs) -> Result<()> {
-    let Some(method) = method_of(&a.method, "drop")? else {
-        bail!("the tHFS needs trajectories: --method streamline or edge-walk");
-    };
+/// Options of `spdeshape bench thickness`.
+#[derive(Args)]
+pub struct BenchThicknessArgs {
+    /// The mesh (make it with gm-mesh from the fetched pycortex S1 surfaces).
+    #[arg(long, default_value = "bench-data/pycortex_S1/lh.gm.vtu")]
+    mesh: PathBuf,
+}
+
+/// `spdeshape thfs`.
+pub fn thfs_cmd(a: ThfsArgs, quiet: bool) -> Result<()> {
+    let method: Method = a.method.into();
     let mesh = tet_mesh(&a.mesh)?;
     let gm = GrayMatter::new(&mesh).with_context(|| a.mesh.display().to_string())?;
     let ops = spdeshape_fem::assemble_tet(&mesh, &Default::default())?;
     let heat = spdeshape_thickness::heat_field_with(&gm, &ops.stiffness)?;
     let pairs: Vec<Trajectory> = trace_all(&gm, &heat, Label::Pial, method);
-    let spec = crate::spectrum::eigenpairs_with_progress(&ops, a.k, a.quiet)?;
+    let spec = crate::spectrum::eigenpairs_with_progress(&ops, a.k, quiet)?;
     let params = ThfsParams {
         steps: a.steps,
         t0: a.t0,
@@ -235,14 +277,14 @@ pub fn thfs_cmd(a: ThfsArgs) -> Result<()> {
         None => None,
     };
     let mut fs = Fields::new(rows, true);
-    fs.insert(crate::describe::matrix_field("thfs", &f))?;
+    fs.insert(spdeshape_spectrum::store::matrix_field("thfs", &f))?;
     spdeshape_io::write(&a.output, &Data::Fields(fs), &WriteOptions::default())?;
     if let (Some(p), Some(v)) = (&a.vector, vector) {
         let mut fs = Fields::new(v.len(), true);
         fs.insert(Field::scalar("thfs_vector", v))?;
         spdeshape_io::write(p, &Data::Fields(fs), &WriteOptions::default())?;
     }
-    if !a.quiet {
+    if !quiet {
         println!(
             "{}: tHFS of {rows} trajectory pairs at {} times ({:.4e} .. {:.4e}) from {} eigenpairs",
             a.output.display(),
@@ -256,7 +298,8 @@ pub fn thfs_cmd(a: ThfsArgs) -> Result<()> {
 }
 
 /// `spdeshape bench thickness`: heat solve and trajectories from every boundary vertex.
-pub fn bench(mesh_path: &Path) -> Result<()> {
+pub fn bench(a: BenchThicknessArgs) -> Result<()> {
+    let mesh_path: &Path = &a.mesh;
     if !mesh_path.exists() {
         bail!(
             "{} does not exist; make it first: spdeshape gm-mesh --pial bench-data/pycortex_S1/pia_lh.gii --white bench-data/pycortex_S1/wm_lh.gii -o {}",

@@ -181,7 +181,10 @@ fn errors_are_one_line_and_leave_nothing() {
         &"--to",
         &"abc",
     ]));
-    assert!(e.contains("unknown format \"abc\""), "{e}");
+    assert!(
+        e.contains("invalid value 'abc'") && e.contains("fs-surf"),
+        "{e}"
+    );
     // No extension to tell the output format by.
     let e = err(&run(&[
         &"convert",
@@ -215,7 +218,7 @@ fn formats_lists_every_format() {
         "off", "obj", "ply", "stl", "vtk", "vtu", "mesh", "tetgen", "fs-surf", "fs-curv", "gifti",
         "xyz", "npy", "tsv",
     ] {
-        assert!(s.lines().any(|l| l.starts_with(n)), "{n}");
+        assert!(s.lines().any(|l| l.starts_with(&format!("| {n} |"))), "{n}");
     }
 }
 
@@ -326,7 +329,10 @@ fn spectrum_errors_are_clear() {
         &"-o",
         &out,
     ]));
-    assert!(e.contains("unknown mass"), "{e}");
+    assert!(
+        e.contains("invalid value 'heavy'") && e.contains("thesis-eq4.5"),
+        "{e}"
+    );
     no_output(dir.path());
 }
 
@@ -542,7 +548,10 @@ fn landmarks_every_method_on_a_surface() {
         &"-o",
         &bad,
     ]));
-    assert!(e.contains("unknown landmark method"), "{e}");
+    assert!(
+        e.contains("invalid value 'nope'") && e.contains("saliency"),
+        "{e}"
+    );
     let e = err(&run(&[
         &"landmarks",
         &cow,

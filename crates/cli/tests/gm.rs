@@ -1,7 +1,5 @@
-//! `spdeshape gm-mesh` end to end (needs the `tetgen` feature and a TetGen executable;
-//! `.ci/run` installs Debian's).
+//! `spdeshape gm-mesh` end to end (needs a TetGen executable; `.ci/run` installs Debian's).
 use std::path::Path;
-#[cfg(feature = "tetgen")]
 use std::process::Output;
 
 mod common;
@@ -16,25 +14,42 @@ fn no_files(dir: &Path) {
     assert!(left.is_empty(), "left behind: {left:?}");
 }
 
-#[cfg(not(feature = "tetgen"))]
 #[test]
-fn without_the_feature_gm_mesh_says_how_to_get_it() {
+fn without_tetgen_gm_mesh_and_subject_fail_at_once_saying_how_to_install_it() {
     let d = tempfile::tempdir().unwrap();
     let out = d.path().join("gm.vtu");
+    // The surfaces do not exist either: the TetGen check comes before any reading.
+    let missing = d.path().join("missing.gii");
     let e = err(&run(&[
         &"gm-mesh",
+        &"--pial",
+        &missing,
+        &"--white",
+        &missing,
+        &"--tetgen",
+        &"/nonexistent/tetgen",
+        &"-o",
+        &out,
+    ]));
+    assert!(e.contains("apt-get install tetgen"), "{e}");
+    assert_eq!(e.lines().count(), 1, "{e}");
+    no_files(d.path());
+    let sub = d.path().join("subject");
+    let e = err(&run(&[
+        &"subject",
         &"--pial",
         &data("fsaverage5/pial_right.gii.gz"),
         &"--white",
         &data("fsaverage5/white_right.gii.gz"),
+        &"--tetgen",
+        &"spdeshape-no-such-tetgen",
         &"-o",
-        &out,
+        &sub,
     ]));
-    assert!(e.contains("--features tetgen"), "{e}");
-    no_files(d.path());
+    assert!(e.contains("apt-get install tetgen"), "{e}");
+    assert!(!sub.join("gm.vtu").exists());
 }
 
-#[cfg(feature = "tetgen")]
 mod with_tetgen {
     use super::*;
     use spdeshape_io::{read, Data, ReadOptions};
@@ -212,7 +227,6 @@ mod with_tetgen {
     }
 }
 
-#[cfg(feature = "tetgen")]
 mod thickness {
     use super::*;
 
@@ -376,7 +390,6 @@ mod thickness {
     }
 }
 
-#[cfg(feature = "tetgen")]
 #[test]
 fn subject_pipeline_runs_once_and_skips_what_is_done() {
     let d = tempfile::tempdir().unwrap();
@@ -426,6 +439,7 @@ fn subject_pipeline_runs_once_and_skips_what_is_done() {
         "gm.json",
         "spectrum.tsv",
         "spectrum.npy",
+        "spectrum.json",
         "thickness.shape.gii",
         "thickness.vtu",
         "thfs.npy",

@@ -1,4 +1,4 @@
-//! Discrete curvatures of a triangle surface (Meyer, Desbrun, Schröder, Barr 2003; SPEC §8.6).
+//! Discrete curvatures of a triangle surface (Meyer, Desbrun, Schröder, Barr 2003; docs/math.md §8).
 use spdeshape_mesh::vec3::{cross, dot, sub};
 use spdeshape_mesh::TriMesh;
 
@@ -107,7 +107,7 @@ pub fn curvatures(mesh: &TriMesh) -> Curvatures {
     out
 }
 
-/// Z-scores `v` over its finite entries (the normalization of SPEC §8.7); non-finite
+/// Z-scores `v` over its finite entries (the normalization of docs/math.md §8); non-finite
 /// entries stay as they are.
 pub fn z_score(v: &[f64]) -> Vec<f64> {
     let f: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();

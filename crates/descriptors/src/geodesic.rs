@@ -1,4 +1,4 @@
-//! Geodesic distance by the heat method (Crane, Weischedel, Wardetzky 2013; SPEC §10) on
+//! Geodesic distance by the heat method (Crane, Weischedel, Wardetzky 2013; docs/math.md §10) on
 //! triangle and tetrahedral meshes, with both factorizations kept for any number of sources.
 use faer::sparse::SparseColMat;
 use faer::Par;
@@ -82,7 +82,7 @@ pub const MIXED_MIN_DENSITY: f64 = 500.0;
 /// Parameters of [`HeatGeodesics`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GeodesicParams {
-    /// Heat time factor: `t = m · h̄²` with `h̄` the mean edge length (SPEC default 1).
+    /// Heat time factor: `t = m · h̄²` with `h̄` the mean edge length (default 1, docs/math.md).
     pub m: f64,
     /// Heat-step boundary condition.
     pub boundary: HeatBoundary,
@@ -109,7 +109,7 @@ pub struct GeodesicInfo {
     pub poisson: RefineInfo,
 }
 
-/// Boundary condition of the heat step (SPEC §10).
+/// Boundary condition of the heat step (docs/math.md §10).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum HeatBoundary {
     /// Natural (zero-flux) boundary: the default.
@@ -173,7 +173,7 @@ fn elements<const N: usize>(x: &[Point], cells: &[[u32; N]], grad: GradientsFn<N
 
 impl HeatGeodesics {
     /// Prepares distances on a triangle surface; `m` scales the heat time `t = m h̄²`
-    /// (SPEC default 1).
+    /// (default 1, docs/math.md).
     ///
     /// # Errors
     /// Assembly or factorization failures ([`DescriptorError`]).

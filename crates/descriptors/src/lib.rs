@@ -1,4 +1,4 @@
-//! Shape descriptors (SPEC §4, §8.6, §10). Spectral ones are pure functions of a
+//! Shape descriptors (docs/math.md §4, §10). Spectral ones are pure functions of a
 //! [`spdeshape_spectrum::Spectrum`] (`M`-orthonormal eigenpairs); they never solve an
 //! eigenproblem themselves.
 //!

@@ -1,5 +1,5 @@
-//! The union k-nearest-neighbour graph, the SIWKS distance map (thesis Eq. 4.17, SPEC §5.1)
-//! and the heat-flow entropy (thesis Eq. 5.7, SPEC §5.2).
+//! The union k-nearest-neighbour graph, the SIWKS distance map (thesis Eq. 4.17, docs/math.md §5)
+//! and the heat-flow entropy (thesis Eq. 5.7, docs/math.md §5).
 use std::num::NonZero;
 
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
@@ -10,7 +10,7 @@ use spdeshape_mesh::{Adjacency, Point};
 use crate::{Descriptor, DescriptorError};
 
 /// The union (symmetrized) Euclidean k-NN graph: `j ∈ N(i)` iff `j` is among the `k` nearest
-/// of `i` or `i` among the `k` nearest of `j`, self excluded (SPEC §0). Sorted lists.
+/// of `i` or `i` among the `k` nearest of `j`, self excluded (docs/math.md §0). Sorted lists.
 ///
 /// # Errors
 /// [`DescriptorError::Parameter`] for `k = 0` or `k >= #points`.

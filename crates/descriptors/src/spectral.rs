@@ -1,4 +1,4 @@
-//! Heat and wave kernel signatures (SPEC §4), pure functions of a [`Spectrum`].
+//! Heat and wave kernel signatures (docs/math.md §4), pure functions of a [`Spectrum`].
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, Par};
 use spdeshape_spectrum::Spectrum;
@@ -16,7 +16,7 @@ pub struct Descriptor {
 }
 
 /// The non-null eigenpairs used by every descriptor: eigenvalues above
-/// `1e-10 · λ_max` (the constant mode of each connected component is dropped, SPEC §4).
+/// `1e-10 · λ_max` (the constant mode of each connected component is dropped, docs/math.md §4).
 /// Returns `(λ, Φ²)` with `Φ²` the `#V by K` squared eigenvectors.
 fn used(spec: &Spectrum) -> Result<(Vec<f64>, Mat<f64>), DescriptorError> {
     let lmax = spec.values.iter().copied().fold(0.0, f64::max);
@@ -54,7 +54,7 @@ fn apply(phi2: &Mat<f64>, w: &Mat<f64>) -> Mat<f64> {
 }
 
 /// Heat kernel signature `HKS(x, t) = Σ_k e^{−λ_k t} φ_k(x)²` (Sun, Ovsjanikov, Guibas 2009)
-/// at `n_times` times spaced logarithmically in `[4 ln10 / λ_K, 4 ln10 / λ_1]` (SPEC §4.1).
+/// at `n_times` times spaced logarithmically in `[4 ln10 / λ_K, 4 ln10 / λ_1]` (docs/math.md §4).
 ///
 /// # Errors
 /// [`DescriptorError::TooFewEigenpairs`] with fewer than two non-null pairs.
@@ -70,7 +70,7 @@ pub fn hks(spec: &Spectrum, n_times: usize) -> Result<Descriptor, DescriptorErro
     })
 }
 
-/// Parameters of the scale-invariant HKS (SPEC §4.2 decision).
+/// Parameters of the scale-invariant HKS (docs/math.md §4 decision).
 #[derive(Clone, Debug, PartialEq)]
 pub struct SihksParams {
     /// Time base: `t = α^τ`. Default 2.
@@ -153,7 +153,7 @@ pub fn sihks(spec: &Spectrum, p: &SihksParams) -> Result<Descriptor, DescriptorE
     })
 }
 
-/// Normalization of the SIWKS (SPEC §4.4).
+/// Normalization of the SIWKS (docs/math.md §4).
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
 pub enum SiwksNorm {
     /// `λ_K^{−d/2}`: scale invariant on surfaces (d = 2) and volumes (d = 3). The default.
@@ -165,7 +165,7 @@ pub enum SiwksNorm {
     Thesis,
 }
 
-/// Wave-kernel parameters (SPEC §4.3 decision).
+/// Wave-kernel parameters (docs/math.md §4 decision).
 #[derive(Clone, Debug, PartialEq)]
 pub struct WksParams {
     /// Number of energies `e = linspace(log λ_1, log λ_K, N_e)`. Default 100.

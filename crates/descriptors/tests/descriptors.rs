@@ -400,7 +400,7 @@ fn heat_method_distances_converge() {
     };
     let (a, b) = (serr(3), serr(4));
     assert!(b < 0.02 && b < a, "sphere mean errors {a} {b}");
-    // Tet cube: Euclidean distance from a corner (SPEC §10: mean error 0.022 at h = 1/12).
+    // Tet cube: Euclidean distance from a corner (docs/math.md §10: mean error 0.022 at h = 1/12).
     let terr = |n: usize| {
         let m = shapes::kuhn_box([n, n, n], [1.0; 3]);
         let g = HeatGeodesics::for_tet(&m, 1.0).unwrap();
@@ -539,7 +539,7 @@ fn heat_flow_entropy_bounds_and_cases() {
 fn heat_method_boundary_average_beats_neumann_near_boundaries() {
     // Flat square, source at an interior vertex: the true distance is Euclidean. The Neumann
     // heat step bends isolines to meet the border at right angles; Crane et al.'s average
-    // of the Neumann and Dirichlet solutions (SPEC §10) removes most of that.
+    // of the Neumann and Dirichlet solutions (docs/math.md §10) removes most of that.
     let err = |n: usize, b: HeatBoundary| {
         let m = shapes::rectangle([n, n], [1.0, 1.0]);
         let s = m

@@ -5,7 +5,7 @@ use spdeshape_mesh::{Point, TetMesh, TriMesh};
 
 use crate::FemError;
 
-/// Which mass matrix to assemble (SPEC §1.1, §1.2, §1.4).
+/// Which mass matrix to assemble (docs/math.md §1).
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
 pub enum MassKind {
     /// Galerkin P1 mass: tets `|V|/10` diagonal, `|V|/20` off; triangles `A/6`, `A/12`.
@@ -65,7 +65,7 @@ pub struct FemParams {
     /// Mass matrix variant.
     pub mass: MassKind,
     /// Multiplies the stiffness. `1.0` is the P1 constant (1/6 for tets). The thesis's Eqs.
-    /// 4.1/4.13 use 1/12, i.e. `0.5` here, which halves every eigenvalue (SPEC §1.4.1).
+    /// 4.1/4.13 use 1/12, i.e. `0.5` here, which halves every eigenvalue (docs/math.md §1).
     pub stiffness_scale: f64,
     /// An element is degenerate (skipped and counted) when its measure is at most
     /// `degenerate_relative * h^d`, `h` its longest edge. Default `1e-12`.
@@ -374,14 +374,7 @@ pub fn assemble(mesh: MeshRef<'_>, params: &FemParams) -> Result<FemOperators, F
     }
 }
 
-/// A borrowed triangle or tet mesh.
-#[derive(Copy, Clone, Debug)]
-pub enum MeshRef<'a> {
-    /// A surface.
-    Tri(&'a TriMesh),
-    /// A volume.
-    Tet(&'a TetMesh),
-}
+pub use spdeshape_mesh::MeshRef;
 
 /// The thesis's baseline operator `D⁻¹ K` (G. Wang & Y. Wang 2017; thesis Eqs. 4.18-4.19),
 /// `D` the row sums of the mass matrix (for [`MassKind::Lumped`], its diagonal `|V|/4`).

@@ -1,4 +1,4 @@
-//! P1 finite-element operators on triangle surfaces and tetrahedral volumes (SPEC §0-§1).
+//! P1 finite-element operators on triangle surfaces and tetrahedral volumes (docs/math.md §0-§1).
 //!
 //! # Conventions
 //! * **Stiffness** `K` is symmetric positive semidefinite: `K_ij = ∫ ∇φ_i · ∇φ_j` for the P1
@@ -10,7 +10,7 @@
 //!     `θ_kl` the dihedral angle there; computed as `|V| ∇λ_i · ∇λ_j`, the same number.
 //! * **Mass** `M` is symmetric positive definite ([`MassKind`]): consistent
 //!   (`|V|/20 (1 + δ_ij)`, triangles `A/12 (1 + δ_ij)`), lumped (`|V|/4`, `A/3`), and the two
-//!   thesis variants SPEC §1.4 describes, for tetrahedra only.
+//!   thesis variants docs/math.md §1 describes, for tetrahedra only.
 //! * The generalized eigenproblem is `K φ = λ M φ`; `Δ ≈ -M⁻¹K`.
 //!
 //! Matrices are `#V by #V` `faer::sparse::SparseColMat<usize, f64>` with both triangles
@@ -33,7 +33,7 @@ pub use assemble::{
 #[non_exhaustive]
 pub enum FemError {
     /// A mass variant that exists only for tetrahedra was asked for a surface.
-    #[error("the mass matrix {0} is defined for tetrahedral meshes only (SPEC §1.4); use consistent or lumped on surfaces")]
+    #[error("the mass matrix {0} is defined for tetrahedral meshes only (docs/math.md §1); use consistent or lumped on surfaces")]
     TetOnlyMass(&'static str),
     /// A parameter out of range.
     #[error("invalid parameter: {0}")]

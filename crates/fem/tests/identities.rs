@@ -1,4 +1,4 @@
-//! Identities the P1 operators must satisfy (SPEC §1.4 tests a, b, e and more).
+//! Identities the P1 operators must satisfy (docs/math.md §1 tests a, b, e and more).
 use faer::sparse::SparseColMat;
 use spdeshape_fem::{assemble_tet, assemble_tri, lumped_laplacian, FemError, FemParams, MassKind};
 use spdeshape_mesh::{shapes, Point, TetMesh, TriMesh};
@@ -80,7 +80,7 @@ fn symmetric_rows_sum_to_zero_positive_diagonal() {
 
 #[test]
 fn patch_test_affine_functions_are_harmonic() {
-    // (K f)_i = 0 at interior vertices for every affine f (SPEC §1.4 test a).
+    // (K f)_i = 0 at interior vertices for every affine f (docs/math.md §1 test a).
     let m = jittered_box();
     let ops = assemble_tet(&m, &FemParams::default()).unwrap();
     let f: Vec<f64> = m
@@ -113,7 +113,7 @@ fn patch_test_affine_functions_are_harmonic() {
 
 #[test]
 fn total_mass_of_each_variant() {
-    // SPEC §1.4 test b and the documented totals of the thesis variants.
+    // docs/math.md §1 test b and the documented totals of the thesis variants.
     let m = jittered_box();
     let vol = m.total_volume();
     for (kind, factor) in [
@@ -163,7 +163,7 @@ fn total_mass_of_each_variant() {
 
 #[test]
 fn tet_stiffness_is_the_cotangent_of_the_opposite_dihedral_angle() {
-    // K_ij = -(1/6) l_kl cot(theta_kl) for random tets (SPEC §1.1), against an independent
+    // K_ij = -(1/6) l_kl cot(theta_kl) for random tets (docs/math.md §1), against an independent
     // computation of the dihedral angle from face normals.
     let mut rng = Lcg(11);
     for _ in 0..50 {
@@ -205,7 +205,7 @@ fn dot(a: Point, b: Point) -> f64 {
 
 #[test]
 fn triangle_cotangent_equals_gradient_inner_product() {
-    // SPEC §1.4 test e: -½ cot γ_k = A ∇λ_i·∇λ_j, with gradients from the 2-D Jacobian.
+    // docs/math.md §1 test e: -½ cot γ_k = A ∇λ_i·∇λ_j, with gradients from the 2-D Jacobian.
     let mut rng = Lcg(5);
     for _ in 0..50 {
         let v: Vec<Point> = (0..3).map(|_| [rng.f(), rng.f(), rng.f()]).collect();

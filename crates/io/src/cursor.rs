@@ -3,7 +3,7 @@
 //!
 //! Written by hand because every parser must report the line or byte of a fault and check
 //! header counts against the bytes left before allocating, which the format crates on
-//! crates.io (tobj, ply-rs-bw, stl_io, vtkio, neuroformats) do not do (see CRATES.md).
+//! crates.io (tobj, ply-rs-bw, stl_io, vtkio, neuroformats) do not do: no byte offsets in errors, no header counts checked against the file size.
 use crate::error::{Error, ErrorKind, Location, Result};
 
 /// Whitespace-separated tokens with `#`-comments (optional) and line tracking.

@@ -77,7 +77,145 @@ const FS_CURVS: &[&str] = &[
     "k",
 ];
 
+/// What one format is: its files and what it holds (one row of `spdeshape formats`).
+struct Capabilities {
+    files: &'static str,
+    holds: &'static str,
+    /// Keeps every per-vertex field (else only those [`Format::keeps_point_field`] names).
+    point_fields: bool,
+}
+
 impl Format {
+    /// Every format, in the order `spdeshape formats` lists them.
+    pub const ALL: [Format; 14] = [
+        Format::Off,
+        Format::Obj,
+        Format::Ply,
+        Format::Stl,
+        Format::Vtk,
+        Format::Vtu,
+        Format::Medit,
+        Format::TetGen,
+        Format::FreeSurferSurface,
+        Format::FreeSurferCurv,
+        Format::Gifti,
+        Format::Xyz,
+        Format::Npy,
+        Format::Tsv,
+    ];
+
+    fn capabilities(&self) -> Capabilities {
+        let c = |files, holds, point_fields| Capabilities {
+            files,
+            holds,
+            point_fields,
+        };
+        match self {
+            Format::Off => c(
+                "`.off`",
+                "triangles (polygons fan-split on read), points",
+                false,
+            ),
+            Format::Obj => c("`.obj`", "triangles (polygons fan-split), points", false),
+            Format::Ply => c(
+                "`.ply` ascii, binary LE, binary BE",
+                "triangles, points, per-vertex and per-face scalars",
+                true,
+            ),
+            Format::Stl => c(
+                "`.stl` ascii, binary",
+                "triangles (one vertex per corner, or --weld to merge identical corners)",
+                false,
+            ),
+            Format::Vtk => c(
+                "`.vtk` legacy ascii/binary",
+                "triangles, tets, point and cell data",
+                true,
+            ),
+            Format::Vtu => c(
+                "`.vtu` ascii, base64, appended raw/base64, zlib",
+                "triangles, tets, point and cell data",
+                true,
+            ),
+            Format::Medit => c(
+                "MEDIT `.mesh`",
+                "triangles or tets, references as `medit:ref`",
+                false,
+            ),
+            Format::TetGen => c(
+                "`.node` `.ele` `.face`",
+                "tets or triangles, markers, attributes",
+                false,
+            ),
+            Format::FreeSurferSurface => c(
+                "`lh.pial`, `lh.white`, `.inflated`, `.sphere`, ...",
+                "triangles (float32), volume-geometry footer as `freesurfer:*`",
+                false,
+            ),
+            Format::FreeSurferCurv => c(
+                "`lh.thickness`, `lh.curv`, `lh.sulc`, ...",
+                "one per-vertex scalar (float32)",
+                true,
+            ),
+            Format::Gifti => c(
+                "`.gii`, `.surf.gii`, `.shape.gii`, `.gii.gz`",
+                "triangles, per-vertex arrays (ASCII, Base64, GZip, external; float32/64, ints)",
+                true,
+            ),
+            Format::Xyz => c("`.xyz`, `.pts`", "points, optional normals", false),
+            Format::Npy => c("`.npy`", "one per-vertex field, `#V` or `#V by d`", true),
+            Format::Tsv => c("`.tsv`", "per-vertex fields, one column each", true),
+        }
+    }
+
+    /// The files of this format, for people (`.ply` ascii, binary LE, ...).
+    pub fn files(&self) -> &'static str {
+        self.capabilities().files
+    }
+
+    /// What a file of this format holds, for people.
+    pub fn holds(&self) -> &'static str {
+        self.capabilities().holds
+    }
+
+    /// Whether [`crate::write`] in this format stores the per-vertex field `name`. Formats
+    /// without general fields still keep their own (`medit:ref`, `tetgen:*`, the normals of
+    /// `.xyz`).
+    pub fn keeps_point_field(&self, name: &str) -> bool {
+        self.capabilities().point_fields
+            || match self {
+                Format::Medit => name == "medit:ref",
+                Format::TetGen => name.starts_with("tetgen:"),
+                Format::Xyz => name == "normals",
+                _ => false,
+            }
+    }
+
+    /// The per-vertex fields of `data` that writing it in this format loses, in order.
+    pub fn dropped_point_fields(&self, data: &crate::Data) -> Vec<String> {
+        data.point_fields()
+            .iter()
+            .filter(|f| !self.keeps_point_field(&f.name))
+            .map(|f| f.name.clone())
+            .collect()
+    }
+
+    /// The table of every format as Markdown: name, files, read, write, what it holds
+    /// (what `spdeshape formats` prints and docs/formats.md holds).
+    pub fn table() -> String {
+        let mut s =
+            String::from("| name | files | read | write | holds |\n|---|---|---|---|---|\n");
+        for f in Self::ALL {
+            s.push_str(&format!(
+                "| {} | {} | yes | yes | {} |\n",
+                f.name(),
+                f.files(),
+                f.holds()
+            ));
+        }
+        s
+    }
+
     /// The format's short name (as accepted by `--from`/`--to`).
     pub fn name(&self) -> &'static str {
         NAMES
@@ -193,5 +331,25 @@ mod tests {
             Format::sniff(&[0xff, 0xff, 0xfe, 0]),
             Some(Format::FreeSurferSurface)
         );
+    }
+
+    #[test]
+    fn every_format_is_listed_once_with_its_name() {
+        assert_eq!(Format::ALL.len(), NAMES.len());
+        for (f, n) in NAMES {
+            assert_eq!(Format::ALL.iter().filter(|g| *g == f).count(), 1);
+            assert!(Format::table().contains(&format!("| {n} |")), "{n}");
+        }
+    }
+
+    #[test]
+    fn field_capabilities() {
+        assert!(Format::Vtu.keeps_point_field("anything"));
+        assert!(!Format::Off.keeps_point_field("thickness"));
+        assert!(Format::Medit.keeps_point_field("medit:ref"));
+        assert!(!Format::Medit.keeps_point_field("thickness"));
+        assert!(Format::TetGen.keeps_point_field("tetgen:marker"));
+        assert!(Format::Xyz.keeps_point_field("normals"));
+        assert!(!Format::Stl.keeps_point_field("normals"));
     }
 }

@@ -86,6 +86,30 @@ impl Data {
             Data::Fields(_) => None,
         }
     }
+    /// The shape, unless this holds fields only.
+    pub fn shape(&self) -> Option<spdeshape_mesh::ShapeRef<'_>> {
+        use spdeshape_mesh::ShapeRef;
+        match self {
+            Data::Tri(m) => Some(ShapeRef::Tri(m)),
+            Data::Tet(m) => Some(ShapeRef::Tet(m)),
+            Data::Points(p) => Some(ShapeRef::Points(p)),
+            Data::Fields(_) => None,
+        }
+    }
+    /// The mesh, if this is a triangle or tet mesh.
+    pub fn mesh(&self) -> Option<spdeshape_mesh::MeshRef<'_>> {
+        self.shape().and_then(|s| s.mesh())
+    }
+    /// The per-vertex fields, mutable (`None` for [`Data::Fields`], whose fields have no
+    /// shape to stay with).
+    pub fn point_fields_mut(&mut self) -> Option<&mut Fields> {
+        match self {
+            Data::Tri(m) => Some(m.point_fields_mut()),
+            Data::Tet(m) => Some(m.point_fields_mut()),
+            Data::Points(p) => Some(p.point_fields_mut()),
+            Data::Fields(_) => None,
+        }
+    }
     /// The per-vertex fields.
     pub fn point_fields(&self) -> &Fields {
         match self {

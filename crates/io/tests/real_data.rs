@@ -1,4 +1,4 @@
-//! Reading real files (fixtures in `tests/data`, copied from shared/data with attribution):
+//! Reading real files (fixtures in `tests/data`, copied from the project's data collection, with attribution in tests/data/README.md):
 //! known counts, topology and values.
 use std::path::PathBuf;
 

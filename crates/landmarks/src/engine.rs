@@ -1,4 +1,4 @@
-//! Greedy selection by maximal posterior variance = partial pivoted Cholesky (SPEC §6.3).
+//! Greedy selection by maximal posterior variance = partial pivoted Cholesky (docs/math.md §6).
 
 use crate::{Kernel, LandmarkError};
 use std::time::Instant;
@@ -137,9 +137,16 @@ impl Heap {
 /// top's bound equals its variance, no other point can beat it, ties included.
 ///
 /// # Errors
-/// [`LandmarkError::Parameter`] for an empty kernel or a negative tolerance.
+/// [`LandmarkError::Parameter`] for an empty kernel, a negative tolerance or a drop
+/// tolerance outside `[0, 1)`.
 pub fn greedy(kernel: &dyn Kernel, params: &GreedyParams) -> Result<Selection, LandmarkError> {
     let n = kernel.n();
+    if !(params.drop >= 0.0 && params.drop < 1.0) {
+        return Err(LandmarkError::Parameter(format!(
+            "the drop tolerance must be in [0, 1), got {}",
+            params.drop
+        )));
+    }
     if n == 0 || !(params.tol >= 0.0) || !(params.jitter >= 0.0) {
         return Err(LandmarkError::Parameter(format!(
             "greedy selection needs points and tolerances >= 0 (n = {n}, tol = {}, jitter = {})",

@@ -1,4 +1,4 @@
-//! Kernels in feature-map form `K = Ψᵀ diag(ω) Ψ` (SPEC §6.2).
+//! Kernels in feature-map form `K = Ψᵀ diag(ω) Ψ` (docs/math.md §6).
 
 use crate::LandmarkError;
 

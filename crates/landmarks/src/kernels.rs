@@ -1,7 +1,7 @@
-//! The kernels of SPEC §5.3, §6.1, §7 and §8.1-§8.4, each as a [`FeatureMap`].
+//! The kernels of docs/math.md §5, §6, §7 and §8, each as a [`FeatureMap`].
 //!
 //! Neighbourhoods are Euclidean k-nearest neighbours (self excluded, ties by index) made
-//! symmetric by union, as SPEC §7.5 decides; distances are Euclidean.
+//! symmetric by union, as docs/math.md §7 decides; distances are Euclidean.
 
 use crate::{FeatureMap, LandmarkError};
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
@@ -83,7 +83,7 @@ impl Neighbours {
 /// A radial base function `f(r)` for `T_vu = f(r_vu)`.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Base {
-    /// PPD variant A (the authors' MICCAI 2020 code; SPEC §7.2A, the default):
+    /// PPD variant A (the authors' MICCAI 2020 code; docs/math.md §7, the default):
     /// `(1/4π) Σ_{n=1}^{5} e^{−k_n r} cos(k_n r + α_n)`, `k_n = √(0.2πn)`,
     /// `α_n = linspace(0, π/2, 5)`.
     PpdCode,
@@ -96,10 +96,10 @@ pub enum Base {
     /// PPD variant C (physically consistent, ours): `Σ_n e^{−k_n r} cos(k_n r − α_n) /
     /// (4π max(r, r_min))`.
     PpdPhysical {
-        /// `r_min`; SPEC: half the mean neighbour distance.
+        /// `r_min`; docs/math.md: half the mean neighbour distance.
         r_min: f64,
     },
-    /// RBF `exp(−r²/(2ℓ²))` (SPEC §8.4).
+    /// RBF `exp(−r²/(2ℓ²))` (docs/math.md §8).
     Rbf {
         /// Length scale ℓ (default: the mean neighbour distance).
         ell: f64,
@@ -110,9 +110,9 @@ pub enum Base {
         ell: f64,
     },
     /// The authors' P-GP (`GetGPLmk_periodic.m`): `Σ_{n=1}^{5} exp(cos(k_n r))`, i.e. the
-    /// periodic kernel with `ℓ = 1`, `p = 2π/k_n` (SPEC §8.3), summed.
+    /// periodic kernel with `ℓ = 1`, `p = 2π/k_n` (docs/math.md §8), summed.
     Periodic,
-    /// Spectral mixture on the scalar distance (SPEC §8.2):
+    /// Spectral mixture on the scalar distance (docs/math.md §8):
     /// `Σ_q w_q exp(−2π² r² v_q) cos(2π r μ_q)`, `Q = 5`, `w_q = 1/Q`, `μ_q = q/(Q r̄)`,
     /// `v_q = 1/(2π r̄)²`.
     SpectralMixture {
@@ -187,7 +187,7 @@ impl Base {
     }
 }
 
-/// The weight rule of `K = T W T` (SPEC §7.5).
+/// The weight rule of `K = T W T` (docs/math.md §7).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Weight {
     /// `W_v = Σ_u |T_vu|` (the thesis; keeps K PSD; default).
@@ -198,7 +198,7 @@ pub enum Weight {
 }
 
 /// `K = T W T` with `T_vu = f(r_vu)` on the union neighbour graph, zero diagonal (PPD and
-/// the baselines in feature-map mode, SPEC §7.5, §8).
+/// the baselines in feature-map mode, docs/math.md §7, §8).
 ///
 /// # Errors
 /// [`LandmarkError::Parameter`] when the neighbour lists do not fit `n`.
@@ -223,7 +223,7 @@ pub fn twt(nb: &Neighbours, base: &Base, weight: Weight) -> Result<FeatureMap, L
     FeatureMap::new(n, rows, w)
 }
 
-/// Gao et al.'s heat-kernel map `K = Φ diag(ω) Φ` (SPEC §6.1, §8.1a):
+/// Gao et al.'s heat-kernel map `K = Φ diag(ω) Φ` (docs/math.md §6a):
 /// `Φ_ij = exp(−‖x_i − x_j‖²/ε)` for `j ∈ KNN(i) ∪ {i}`, then `Φ ← (Φ + Φᵀ)/2`;
 /// `ω = area · weight`. HK-GP uses `weight = 1`; W-GP the curvature weight
 /// ([`curvature_weight`]).
@@ -270,7 +270,7 @@ pub fn gao(
     FeatureMap::new(n, rows, omega)
 }
 
-/// The W-GP curvature weight (SPEC §6.1, the paper's λ = 1/2):
+/// The W-GP curvature weight (docs/math.md §6, the paper's λ = 1/2):
 /// `w = ½|κ|/Σ_u a_u|κ_u| + ½|H|/Σ_u a_u|H_u|`.
 pub fn curvature_weight(area: &[f64], gaussian: &[f64], mean: &[f64]) -> Vec<f64> {
     let sk: f64 = area.iter().zip(gaussian).map(|(a, k)| a * k.abs()).sum();
@@ -285,7 +285,7 @@ pub fn curvature_weight(area: &[f64], gaussian: &[f64], mean: &[f64]) -> Vec<f64
         .collect()
 }
 
-/// M-GP (SPEC §5.3): `K = S_wᵀ H S_w` with `S_w` the SIWKS distance map `s` (rows as
+/// M-GP (docs/math.md §5): `K = S_wᵀ H S_w` with `S_w` the SIWKS distance map `s` (rows as
 /// `(column, value)` lists) centred over each row's support and `H = diag(hfe)`.
 ///
 /// # Errors
@@ -332,7 +332,7 @@ pub fn normalize(points: &mut [Point], measure: f64, dim: usize) -> f64 {
 }
 
 /// A kernel evaluated directly, `K_ij = f(r_ij)` on the union neighbour graph and
-/// `K_ii = f(0) + shift` (SPEC §8 "direct" mode for the baselines). Truncating a kernel to a
+/// `K_ii = f(0) + shift` (docs/math.md §8 "direct" mode for the baselines). Truncating a kernel to a
 /// neighbour graph can make it indefinite; then `shift = 1.01·|λ_min|`, with `λ_min`
 /// estimated by 150 steps of Lanczos (fully reorthogonalized, deterministic start): the
 /// smallest Ritz value is never below `λ_min`, so the 1 % margin covers what Lanczos has
@@ -451,19 +451,12 @@ impl crate::Kernel for Direct {
     }
 }
 
-/// The mesh a geodesic neighbourhood is measured on.
-#[derive(Clone, Copy, Debug)]
-pub enum MeshRef<'a> {
-    /// A surface.
-    Tri(&'a spdeshape_mesh::TriMesh),
-    /// A volume.
-    Tet(&'a spdeshape_mesh::TetMesh),
-}
+pub use spdeshape_mesh::MeshRef;
 
 impl Neighbours {
-    /// Geodesic balls by the heat method (SPEC §10, §7.5 `neighbors = geodesic_ball`): for
+    /// Geodesic balls by the heat method (docs/math.md §10 `neighbors = geodesic_ball`): for
     /// each vertex `v`, the radius `R_v` of its `k`-th Euclidean neighbour, and the vertices
-    /// within geodesic distance `R_v`. The heat method runs locally (SPEC §10): on the
+    /// within geodesic distance `R_v`. The heat method runs locally (docs/math.md §10): on the
     /// elements of the Euclidean ball of radius `R_v` grown by 3 rings (a geodesic ball lies
     /// inside the Euclidean one), so each vertex costs a small factorization. Distances are the heat-method ones; the union graph
     /// symmetrizes as for [`Neighbours::knn`].

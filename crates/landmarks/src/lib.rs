@@ -1,13 +1,15 @@
-//! Gaussian-process landmarking (thesis chapter 5; SPEC §5.3-§8).
+//! Gaussian-process landmarking (thesis chapter 5; docs/math.md §5-§8).
 //!
 //! * [`greedy`]: selection by maximal posterior variance, which is partial pivoted
-//!   Cholesky (SPEC §6.3): it touches only `diag(K)` and the selected columns, keeps `L`
+//!   Cholesky (docs/math.md §6): it touches only `diag(K)` and the selected columns, keeps `L`
 //!   as sparse columns with a row index, and keeps the residual variances in an indexed
 //!   max-heap, so a step costs what its neighbourhood costs.
 //! * [`FeatureMap`]: every kernel here is `K = Ψᵀ diag(ω) Ψ` with a sparse, local `Ψ`
-//!   (SPEC §6.2), PSD whenever `ω >= 0`; [`kernels`] builds Ψ and ω for PPD (variants A, B,
-//!   C of SPEC §7.2), the baselines RBF, Matérn, periodic and spectral mixture in
+//!   (docs/math.md §6), PSD whenever `ω >= 0`; [`kernels`] builds Ψ and ω for PPD (variants A, B,
+//!   C of docs/math.md §7), the baselines RBF, Matérn, periodic and spectral mixture in
 //!   feature-map mode, and Gao et al.'s heat-kernel `ΦΛΦ` (HK-GP, W-GP), and M-GP.
+//! * [`spec`]: kernels by name ([`KernelSpec`], [`build_kernel`], [`select`]), with the
+//!   documented defaults, for the CLI, the pipeline and the Python package.
 //! * [`saliency`]: mesh saliency (the classical baseline) and the accumulated-curvature
 //!   (AC) curve that compares selections.
 
@@ -16,7 +18,9 @@ mod error;
 mod feature;
 pub mod kernels;
 pub mod saliency;
+pub mod spec;
 
 pub use engine::{dense_greedy, greedy, GreedyParams, Selection};
 pub use error::LandmarkError;
 pub use feature::{FeatureMap, Kernel};
+pub use spec::{build_kernel, select, BuiltKernel, KernelSpec, Landmarks, Method, PpdVariant};

@@ -1,5 +1,5 @@
-//! Mesh saliency (Lee, Varshney, Jacobs, SIGGRAPH 2005; SPEC §8.5) and the
-//! accumulated-curvature curve (thesis §5.3.2.1; SPEC §8.7).
+//! Mesh saliency (Lee, Varshney, Jacobs, SIGGRAPH 2005; docs/math.md §8) and the
+//! accumulated-curvature curve (thesis §5.3.2.1; docs/math.md §8).
 
 use crate::LandmarkError;
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
@@ -125,7 +125,7 @@ pub fn mesh_saliency(mesh: &TriMesh, params: &SaliencyParams) -> Result<Vec<f64>
 }
 
 /// The mesh-saliency landmarks: the `count` most salient vertices, most salient first
-/// (ties: lowest index); no update after a selection (SPEC §8.5).
+/// (ties: lowest index); no update after a selection (docs/math.md §8).
 pub fn saliency_landmarks(saliency: &[f64], count: usize) -> Vec<u32> {
     let mut idx: Vec<u32> = (0..saliency.len() as u32).collect();
     idx.sort_by(|&a, &b| {

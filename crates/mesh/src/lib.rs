@@ -30,6 +30,7 @@ mod error;
 mod fields;
 mod geometry;
 mod points;
+#[cfg(feature = "fixtures")]
 pub mod shapes;
 mod tet;
 mod topology;
@@ -166,4 +167,135 @@ pub(crate) fn check_element<const N: usize>(
         }
     }
     Ok(())
+}
+
+/// A borrowed triangle or tet mesh: what the operators and the heat method work on.
+#[derive(Copy, Clone, Debug)]
+pub enum MeshRef<'a> {
+    /// A surface.
+    Tri(&'a TriMesh),
+    /// A volume.
+    Tet(&'a TetMesh),
+}
+
+impl MeshRef<'_> {
+    /// The vertices, `#V by 3`.
+    pub fn vertices(&self) -> &[Point] {
+        match self {
+            MeshRef::Tri(m) => m.vertices(),
+            MeshRef::Tet(m) => m.vertices(),
+        }
+    }
+    /// Intrinsic dimension: 2 for a surface, 3 for a volume.
+    pub fn dim(&self) -> usize {
+        match self {
+            MeshRef::Tri(_) => 2,
+            MeshRef::Tet(_) => 3,
+        }
+    }
+
+    /// A fingerprint of the geometry: 64-bit FNV-1a over the kind, the vertex count, the
+    /// coordinates' bits and the element indices, as 16 hex digits. Equal meshes give equal
+    /// fingerprints; any moved vertex or changed element changes it (up to hash collisions).
+    /// Fields and metadata do not enter. Used to tie stored results to the mesh they came
+    /// from.
+    pub fn fingerprint(&self) -> String {
+        // FNV-1a by hand: a dozen lines, stable across versions and platforms (std's
+        // hasher is not guaranteed to be), and no dependency for it.
+        const OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+        const PRIME: u64 = 0x0000_0100_0000_01b3;
+        let mut h = OFFSET;
+        let mut eat = |bytes: &[u8]| {
+            for &b in bytes {
+                h = (h ^ b as u64).wrapping_mul(PRIME);
+            }
+        };
+        eat(&[self.dim() as u8]);
+        eat(&(self.vertices().len() as u64).to_le_bytes());
+        for p in self.vertices() {
+            for x in p {
+                eat(&x.to_bits().to_le_bytes());
+            }
+        }
+        match self {
+            MeshRef::Tri(m) => m
+                .faces()
+                .iter()
+                .flatten()
+                .for_each(|i| eat(&i.to_le_bytes())),
+            MeshRef::Tet(m) => m
+                .tets()
+                .iter()
+                .flatten()
+                .for_each(|i| eat(&i.to_le_bytes())),
+        }
+        format!("{h:016x}")
+    }
+}
+
+/// A borrowed triangle mesh, tet mesh or point cloud: what landmarks are selected on.
+#[derive(Copy, Clone, Debug)]
+pub enum ShapeRef<'a> {
+    /// A surface.
+    Tri(&'a TriMesh),
+    /// A volume.
+    Tet(&'a TetMesh),
+    /// Points without elements.
+    Points(&'a PointCloud),
+}
+
+impl<'a> ShapeRef<'a> {
+    /// The vertices (points), `#V by 3`.
+    pub fn vertices(&self) -> &'a [Point] {
+        match self {
+            ShapeRef::Tri(m) => m.vertices(),
+            ShapeRef::Tet(m) => m.vertices(),
+            ShapeRef::Points(p) => p.points(),
+        }
+    }
+    /// The mesh, unless this is a point cloud.
+    pub fn mesh(&self) -> Option<MeshRef<'a>> {
+        match *self {
+            ShapeRef::Tri(m) => Some(MeshRef::Tri(m)),
+            ShapeRef::Tet(m) => Some(MeshRef::Tet(m)),
+            ShapeRef::Points(_) => None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod ref_tests {
+    use super::*;
+
+    #[test]
+    fn fingerprints_follow_the_geometry_only() {
+        let v = vec![
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ];
+        let a = TetMesh::new(v.clone(), vec![[0, 1, 2, 3]]).unwrap();
+        let mut b = a.clone();
+        b.point_fields_mut()
+            .insert(Field::scalar("x", vec![1.0; 4]))
+            .unwrap();
+        assert_eq!(
+            MeshRef::Tet(&a).fingerprint(),
+            MeshRef::Tet(&b).fingerprint()
+        );
+        let mut w = v.clone();
+        w[3][2] = 1.0 + f64::EPSILON;
+        let c = TetMesh::new(w, vec![[0, 1, 2, 3]]).unwrap();
+        assert_ne!(
+            MeshRef::Tet(&a).fingerprint(),
+            MeshRef::Tet(&c).fingerprint()
+        );
+        let t = TriMesh::new(v, vec![[0, 1, 2]]).unwrap();
+        assert_eq!(MeshRef::Tri(&t).fingerprint().len(), 16);
+        assert_ne!(
+            MeshRef::Tri(&t).fingerprint(),
+            MeshRef::Tet(&a).fingerprint()
+        );
+    }
 }

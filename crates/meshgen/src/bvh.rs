@@ -2,7 +2,7 @@
 //!
 //! Written here rather than taken from parry3d: the one query we need (all overlapping
 //! pairs of one soup, filtered by our exact test at the leaves) is 100 lines, while parry3d
-//! adds minutes of build and a large dependency tree (measured in CRATES.md) and its exact
+//! adds minutes of build and a large dependency tree (measured: about 225 s of build with the rest) and its exact
 //! triangle-triangle test, the part that matters, is not public.
 
 use spdeshape_mesh::Point;

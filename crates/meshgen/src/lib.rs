@@ -1,5 +1,5 @@
 //! Gray-matter tetrahedral meshes from a pial and a white surface (thesis chapter 3,
-//! SPEC §12: the authors' pipeline).
+//! docs/math.md §12: the authors' pipeline).
 //!
 //! 1. [`SurfacePair::new`] checks the two surfaces correspond vertex by vertex and are
 //!    closed; the cortex mask is given or found ([`SurfacePair::auto_cortex`]: the medial

@@ -4,7 +4,7 @@ use faer::{Mat, MatRef, Par};
 
 use crate::{combine, Analysis, Factorization, SpectrumError};
 
-/// Solves `K_II h_I = −K_IB h_B` (SPEC §2, thesis Eqs. 4.2-4.3 corrected): the harmonic
+/// Solves `K_II h_I = −K_IB h_B` (docs/math.md §2, thesis Eqs. 4.2-4.3 corrected): the harmonic
 /// extension of values given on the vertex set `B`. The factorization of `K_II` is kept, so
 /// any number of boundary data can be solved for.
 pub struct DirichletSolver {
@@ -141,7 +141,7 @@ impl DirichletSolver {
     /// Solves `A_II x_I = f_I` with `x = 0` on the fixed vertices (the matrix given to
     /// [`DirichletSolver::new`] in the role of `A`): `f` has `#V` entries, those on fixed
     /// vertices are ignored; returns `#V` values, zero on the fixed vertices. With
-    /// `A = M_L + tK` this is the Dirichlet heat step of the heat method (SPEC §10).
+    /// `A = M_L + tK` this is the Dirichlet heat step of the heat method (docs/math.md §10).
     ///
     /// # Errors
     /// [`SpectrumError::Shape`] when `f` does not have `#V` entries.
@@ -176,7 +176,7 @@ impl DirichletSolver {
 }
 
 /// Solves `(a M + b K) x = r` with one factorization; `a = 1, b = t` is the backward Euler
-/// heat step of the heat method (SPEC §10).
+/// heat step of the heat method (docs/math.md §10).
 pub struct ShiftedSolver {
     factor: Factorization,
 }

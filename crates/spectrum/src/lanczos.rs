@@ -2,7 +2,7 @@
 //! `A = L⁻¹ (P M Pᵀ) L⁻ᵀ`, `P (K − σM) Pᵀ = L Lᵀ`. Its eigenvalues are `μ = 1/(λ − σ)`,
 //! so its largest are the `λ` nearest above `σ`; eigenvectors map back by `φ = Pᵀ L⁻ᵀ y`.
 //!
-//! Written here because no Rust crate does sparse generalized shift-invert (CRATES.md), and
+//! Written here because no Rust crate does sparse generalized shift-invert (linfa-linalg's lobpcg has no B matrix, arpack-ng's wrapper is complex non-symmetric only), and
 //! faer's Krylov–Schur reorthogonalizes one column at a time. Here each step applies the
 //! operator to a block of `b` vectors at once (multi-right-hand-side triangular solves) and
 //! reorthogonalizes the block against the whole basis with two matrix products (block

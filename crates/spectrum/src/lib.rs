@@ -25,8 +25,10 @@ pub use dirichlet::{DirichletSolver, ShiftedSolver};
 pub use factor::{Analysis, FactorInfo, Factorization, Ordering, Precision};
 use faer::sparse::SparseColMat;
 use faer::{Mat, Par, Side};
+pub mod store;
 pub use refine::{RefineInfo, RefineParams, RefinedSolver, Refinement};
 use spdeshape_fem::FemOperators;
+pub use store::{read_spectrum, write_spectrum, SpectrumHeader};
 
 /// Why a solve failed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -60,6 +62,9 @@ pub enum SpectrumError {
     /// Inconsistent inputs.
     #[error("{0}")]
     Shape(String),
+    /// A spectrum file could not be written or read back (the message names the file).
+    #[error("{0}")]
+    File(String),
 }
 
 /// Eigensolver parameters. `Default` gives `k = 50`.

@@ -1,6 +1,6 @@
 //! Fill-reducing ordering by METIS nested dissection (`METIS_NodeND`).
 //!
-//! METIS is the measured best ordering here (CRATES.md: nnz(L) 75M against AMD's 137M on the
+//! METIS is the measured best ordering here (measured on the 52³ cube: nnz(L) 75M against AMD's 137M on the
 //! 149k-vertex tet cube, numeric factorization 6 s against 25-33 s). No maintained Rust crate
 //! Measured on the 52³ Kuhn cube (148,877 vertices): default options 1.1 s, nnz(L) 89.9M;
 //! no option did better (`NSEPS=3` 89.6M in twice the time, `CTYPE=RM` 95.8M, `UFACTOR=1`

@@ -1,12 +1,13 @@
 //! TetGen (Hang Si, AGPL-3.0) as a [`Tetrahedralizer`] for `spdeshape-meshgen`.
 //!
-//! This crate is licensed AGPL-3.0-or-later because it exists to integrate TetGen; it is
-//! kept apart, behind the `tetgen` feature of the `spdeshape` binary, so that everything
-//! else stays MIT OR Apache-2.0. It does not link TetGen: it writes the surface as a
-//! `.poly` file, runs the TetGen 1.5 executable (Debian's package `tetgen`) in a child
-//! process with a time limit, and reads back `.node` and `.ele`. A crash or abort of
-//! TetGen (which it does on some bad inputs) therefore ends only the child, and becomes an
-//! error naming what TetGen printed.
+//! This crate does not link TetGen and contains none of its code: it writes the surface as
+//! a `.poly` file, runs the TetGen 1.5 executable (an AGPL-3.0 program the user installs,
+//! e.g. Debian's package `tetgen`) as a separate process with a time limit, and reads back
+//! `.node` and `.ele`. Running a separate program does not make this crate a derivative of
+//! it, so the crate is MIT OR Apache-2.0 like the rest of spdeshape. A crash or abort of
+//! TetGen (which it does on some bad inputs) ends only the child, and becomes an error
+//! naming what TetGen printed. [`TetgenExe::locate`] checks that the program exists before
+//! any work is done.
 //!
 //! Switches: `-p` (a PLC), `-q<radius-edge>`, `-a<max volume>`, `-Y` (no point added on the
 //! surface, so the boundary stays the input triangles), `-z` (0-based), `-Q` (quiet).
@@ -31,6 +32,58 @@ impl Default for TetgenExe {
                 .map(PathBuf::from)
                 .unwrap_or_else(|| PathBuf::from("tetgen")),
         }
+    }
+}
+
+/// How to install TetGen, for error messages.
+pub const INSTALL_HINT: &str = "install TetGen 1.5 (Debian/Ubuntu: `sudo apt-get install tetgen`; elsewhere build it from https://wias-berlin.de/software/tetgen/), or pass its path with --tetgen or the SPDESHAPE_TETGEN variable";
+
+impl TetgenExe {
+    /// The executable this will run: `program` itself when it names a path (it contains a
+    /// `/`), else the first executable file of that name in the `PATH`'s folders. Fails with
+    /// a message saying how to install TetGen when there is none, so a caller can check
+    /// before doing any work.
+    pub fn locate(&self) -> Result<PathBuf, MeshgenError> {
+        let is_exe = |p: &Path| -> bool {
+            let Ok(m) = std::fs::metadata(p) else {
+                return false;
+            };
+            #[cfg(unix)]
+            {
+                use std::os::unix::fs::PermissionsExt;
+                m.is_file() && m.permissions().mode() & 0o111 != 0
+            }
+            #[cfg(not(unix))]
+            {
+                m.is_file()
+            }
+        };
+        let prog = &self.program;
+        if prog.components().count() > 1 || prog.is_absolute() {
+            return if is_exe(prog) {
+                Ok(prog.clone())
+            } else {
+                Err(MeshgenError::Tetrahedralize(format!(
+                    "TetGen was not found at '{}' (no executable file there); {INSTALL_HINT}",
+                    prog.display()
+                )))
+            };
+        }
+        let path = std::env::var_os("PATH").unwrap_or_default();
+        for dir in std::env::split_paths(&path) {
+            let cand = dir.join(prog);
+            if is_exe(&cand) {
+                return Ok(cand);
+            }
+            #[cfg(windows)]
+            if is_exe(&cand.with_extension("exe")) {
+                return Ok(cand.with_extension("exe"));
+            }
+        }
+        Err(MeshgenError::Tetrahedralize(format!(
+            "TetGen is not installed: no '{}' on the PATH; {INSTALL_HINT}",
+            prog.display()
+        )))
     }
 }
 
@@ -138,7 +191,7 @@ impl Tetrahedralizer for TetgenExe {
             .spawn()
             .map_err(|e| {
                 err(format!(
-                    "cannot run '{}': {e}; install TetGen 1.5 (Debian: apt-get install tetgen) or set SPDESHAPE_TETGEN to its path",
+                    "cannot run '{}': {e}; {INSTALL_HINT}",
                     self.program.display()
                 ))
             })?;
@@ -183,5 +236,36 @@ impl Tetrahedralizer for TetgenExe {
             return Err(err(format!("TetGen {switches} wrote no mesh: {tail}")));
         }
         read_output(&ele)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn locate_finds_programs_on_the_path_and_names_the_fix_otherwise() {
+        let sh = TetgenExe {
+            program: PathBuf::from("sh"),
+        };
+        let found = sh.locate().expect("sh is on every Unix PATH");
+        assert!(found.is_absolute() && found.ends_with("sh"), "{found:?}");
+        for missing in ["/nonexistent/tetgen", "spdeshape-no-such-program"] {
+            let e = TetgenExe {
+                program: PathBuf::from(missing),
+            }
+            .locate()
+            .unwrap_err()
+            .to_string();
+            assert!(e.contains("apt-get install tetgen"), "{e}");
+            assert!(e.contains(missing), "{e}");
+        }
+        // A folder is not a program.
+        let e = TetgenExe {
+            program: std::env::temp_dir(),
+        }
+        .locate()
+        .unwrap_err();
+        assert!(e.to_string().contains("no executable file"), "{e}");
     }
 }

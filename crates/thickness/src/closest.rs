@@ -1,4 +1,4 @@
-//! The FreeSurfer-style thickness baseline (Fischl and Dale 2000; SPEC §2.2): at each
+//! The FreeSurfer-style thickness baseline (Fischl and Dale 2000; docs/math.md §2): at each
 //! vertex, the distance to the closest point of the *other* surface, and per input vertex
 //! the mean of its pial-to-white and white-to-pial distances, capped (5 mm by default).
 

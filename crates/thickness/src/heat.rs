@@ -4,7 +4,7 @@ use spdeshape_fem::{assemble_tet, tet_gradients, FemParams};
 use spdeshape_mesh::Point;
 use spdeshape_spectrum::DirichletSolver;
 
-/// The steady heat field of a gray-matter mesh (SPEC §2.1).
+/// The steady heat field of a gray-matter mesh (docs/math.md §2).
 #[derive(Clone, Debug)]
 pub struct HeatField {
     /// `#V`: 1 on the pial surface, 0 on the white, harmonic inside (`K_II h_I = −K_IP·1`).
@@ -34,7 +34,7 @@ impl HeatField {
 }
 
 /// Solves the Dirichlet problem: pial vertices 1, white vertices 0, natural boundary on the
-/// rest (the medial band), with the P1 stiffness `K` (SPEC §1) and a sparse Cholesky of
+/// rest (the medial band), with the P1 stiffness `K` (docs/math.md §1) and a sparse Cholesky of
 /// `K_II`.
 ///
 /// # Errors

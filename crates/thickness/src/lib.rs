@@ -1,5 +1,5 @@
 //! Cortical thickness and the tetrahedral heat-flow signature (thesis §4.1.1, §4.1.3;
-//! SPEC §2, §3).
+//! docs/math.md §2, §3).
 //!
 //! * [`GrayMatter`]: a tet mesh whose boundary vertices are labelled pial (1) or white (2),
 //!   as `spdeshape gm-mesh` writes it (point field `source_surface`).

@@ -1,5 +1,5 @@
 //! Stochastic coordinate coding (Lin, Li, Sun, Lai, Davidson, Fan, Ye, arXiv:1407.8147;
-//! SPEC §3.3) on plain matrices:
+//! docs/math.md §3) on plain matrices:
 //! `min_{D,Z} Σ_i ½‖x_i − D z_i‖² + λ‖z_i‖₁` subject to `‖d_j‖₂ = 1`.
 //!
 //! Written here: no Rust crate implements SCC (linfa has no online sparse coding).

@@ -1,4 +1,4 @@
-//! The tetrahedral heat-flow signature (SPEC §3.1-§3.4).
+//! The tetrahedral heat-flow signature (docs/math.md §3).
 
 use crate::scc::{scc, SccParams, SccResult};
 use crate::trace::Trajectory;
@@ -9,13 +9,13 @@ use spdeshape_spectrum::Spectrum;
 /// Time sampling of the tHFS.
 #[derive(Clone, Debug)]
 pub struct ThfsParams {
-    /// Number of times `N_t` (SPEC: 25).
+    /// Number of times `N_t` (docs/math.md: 25).
     pub steps: usize,
-    /// First time `t_0` (SPEC default 0).
+    /// First time `t_0` (default 0, docs/math.md).
     pub t0: f64,
     /// `δt = dt_factor / λ_max`; the thesis's literal `2/(0.8 λ_max)` is `dt_factor = 2.5`.
     pub dt_factor: f64,
-    /// Skip the constant eigenpair(s) (`λ ≈ 0`; SPEC default true).
+    /// Skip the constant eigenpair(s) (`λ ≈ 0`; default true, docs/math.md §3).
     pub skip_null: bool,
 }
 
@@ -86,7 +86,7 @@ pub fn thfs(
     Ok((f, times))
 }
 
-/// The vector form (SPEC §3.2): the first `axes` principal axes of the rows of `f`
+/// The vector form (docs/math.md §3): the first `axes` principal axes of the rows of `f`
 /// (columns centred), concatenated (`axes·N_t` values); each axis's sign makes its
 /// largest-magnitude entry positive (MATLAB's `pca` convention).
 ///
@@ -127,7 +127,7 @@ pub fn vector_form(f: &Mat<f64>, axes: usize) -> Result<Vec<f64>, ThicknessError
     Ok(out)
 }
 
-/// Settings of the grouped tHFS (SPEC §3.4).
+/// Settings of the grouped tHFS (docs/math.md §3).
 #[derive(Clone, Debug)]
 pub struct GroupedParams {
     /// Segments per subject vector (default 5).

@@ -1,4 +1,4 @@
-//! Thickness from heat-flow trajectories (SPEC §2.2): streamlines through the tets and the
+//! Thickness from heat-flow trajectories (docs/math.md §2): streamlines through the tets and the
 //! thesis's edge walk on the vertex graph.
 
 use crate::{GrayMatter, HeatField, Label};
@@ -18,7 +18,7 @@ pub enum Method {
     EdgeWalk(Score),
 }
 
-/// Edge-walk scores (SPEC §2.2).
+/// Edge-walk scores (docs/math.md §2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Score {
     /// `h_m − h_n` (the thesis's flux with k = 1; default).

@@ -1,0 +1,237 @@
+//! Options shared by several commands, and every enumerated option as a `ValueEnum`
+//! mapped onto the library's own type.
+
+use clap::builder::PossibleValue;
+use clap::{Args, ValueEnum};
+use spdeshape_io::{Format, ReadOptions};
+use spdeshape_mesh::{BuildOptions, Policy};
+
+/// A file format on the command line (`--from`, `--to`): the names of
+/// [`Format::name`].
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct FormatArg(pub Format);
+
+const FORMATS: [FormatArg; 14] = {
+    let a = Format::ALL;
+    [
+        FormatArg(a[0]),
+        FormatArg(a[1]),
+        FormatArg(a[2]),
+        FormatArg(a[3]),
+        FormatArg(a[4]),
+        FormatArg(a[5]),
+        FormatArg(a[6]),
+        FormatArg(a[7]),
+        FormatArg(a[8]),
+        FormatArg(a[9]),
+        FormatArg(a[10]),
+        FormatArg(a[11]),
+        FormatArg(a[12]),
+        FormatArg(a[13]),
+    ]
+};
+
+impl ValueEnum for FormatArg {
+    fn value_variants<'a>() -> &'a [Self] {
+        &FORMATS
+    }
+    fn to_possible_value(&self) -> Option<PossibleValue> {
+        Some(PossibleValue::new(self.0.name()))
+    }
+}
+
+/// How to read input files.
+#[derive(Args, Clone, Debug)]
+pub struct ReadArgs {
+    /// Input format (default: from the file name, else from its first bytes).
+    #[arg(long, value_name = "FORMAT", value_enum)]
+    pub from: Option<FormatArg>,
+    /// STL: merge corners with identical coordinates into one vertex.
+    #[arg(long)]
+    pub weld: bool,
+}
+
+impl ReadArgs {
+    /// The reader's options with mesh-building `policy`.
+    pub fn options(&self, policy: Policy) -> ReadOptions {
+        ReadOptions {
+            format: self.from.map(|f| f.0),
+            weld: self.weld,
+            build: BuildOptions::with_policy(policy),
+        }
+    }
+}
+
+/// Declares a `ValueEnum` that maps one to one onto a library enum.
+macro_rules! value_enum {
+    ($(#[$m:meta])* $name:ident => $target:ty { $($(#[$vm:meta])* $v:ident = $t:expr),+ $(,)? }) => {
+        $(#[$m])*
+        #[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+        pub enum $name { $($(#[$vm])* $v),+ }
+        impl From<$name> for $target {
+            fn from(a: $name) -> Self {
+                match a { $($name::$v => $t),+ }
+            }
+        }
+    };
+}
+
+value_enum!(
+    /// Text or binary output.
+    EncodingArg => spdeshape_io::Encoding {
+        /// The format's usual encoding.
+        Default = spdeshape_io::Encoding::Default,
+        /// Text.
+        Ascii = spdeshape_io::Encoding::Ascii,
+        /// Binary, little-endian.
+        Binary = spdeshape_io::Encoding::Binary,
+        /// Binary, big-endian (PLY).
+        BigEndian = spdeshape_io::Encoding::BinaryBigEndian,
+    }
+);
+
+value_enum!(
+    /// The mass matrix.
+    MassArg => spdeshape_fem::MassKind {
+        /// Galerkin P1 mass.
+        Consistent = spdeshape_fem::MassKind::Consistent,
+        /// Row sums on the diagonal.
+        Lumped = spdeshape_fem::MassKind::Lumped,
+        /// The thesis's Eq. 4.5 (tets only; for reproducing the thesis).
+        #[value(name = "thesis-eq4.5")]
+        ThesisEq45 = spdeshape_fem::MassKind::ThesisEq4_5,
+        /// The thesis's Eq. 4.14 (tets only; for reproducing the thesis).
+        #[value(name = "thesis-eq4.14")]
+        ThesisEq414 = spdeshape_fem::MassKind::ThesisEq4_14,
+    }
+);
+
+value_enum!(
+    /// SIWKS normalization.
+    SiwksNormArg => spdeshape_descriptors::SiwksNorm {
+        /// `λ_K^(−d/2)`: scale invariant in any dimension (default).
+        Lambda = spdeshape_descriptors::SiwksNorm::LambdaPow,
+        /// The measure `|Ω|`.
+        Volume = spdeshape_descriptors::SiwksNorm::Volume,
+        /// The thesis's `1/λ_K` (scale invariant on surfaces only).
+        Thesis = spdeshape_descriptors::SiwksNorm::Thesis,
+    }
+);
+
+value_enum!(
+    /// Heat-step boundary condition of the heat method.
+    BoundaryArg => spdeshape_descriptors::HeatBoundary {
+        /// Neumann (default).
+        Neumann = spdeshape_descriptors::HeatBoundary::Neumann,
+        /// Mean of the Neumann and Dirichlet solutions (Crane et al.).
+        Average = spdeshape_descriptors::HeatBoundary::Average,
+    }
+);
+
+value_enum!(
+    /// Factorization precision of the heat method.
+    PrecisionArg => spdeshape_descriptors::GeodesicPrecision {
+        /// Mixed where the factorization is dominated by large dense blocks.
+        Auto = spdeshape_descriptors::GeodesicPrecision::Auto,
+        /// `f32` factors refined to an `f64` componentwise backward error of 1e-14.
+        Mixed = spdeshape_descriptors::GeodesicPrecision::Mixed,
+        /// `f64` factors.
+        Double = spdeshape_descriptors::GeodesicPrecision::Double,
+    }
+);
+
+value_enum!(
+    /// Edge-walk score.
+    ScoreArg => spdeshape_thickness::trace::Score {
+        /// `h_m − h_n` (the thesis).
+        Drop = spdeshape_thickness::trace::Score::Drop,
+        /// `(h_m − h_n) / length`.
+        Gradient = spdeshape_thickness::trace::Score::Gradient,
+    }
+);
+
+/// How thickness is measured.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ThicknessMethodArg {
+    /// RK4 streamlines of the heat gradient (falls back to the edge walk).
+    Streamline,
+    /// The thesis's edge walk.
+    EdgeWalk,
+    /// The FreeSurfer-style closest-point baseline.
+    ClosestPoint,
+}
+
+/// How trajectories are traced (tHFS).
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum TrajectoryArg {
+    /// RK4 streamlines of the heat gradient.
+    Streamline,
+    /// The thesis's edge walk (drop score).
+    EdgeWalk,
+}
+
+impl From<TrajectoryArg> for spdeshape_thickness::trace::Method {
+    fn from(a: TrajectoryArg) -> Self {
+        match a {
+            TrajectoryArg::Streamline => Self::Streamline,
+            TrajectoryArg::EdgeWalk => Self::EdgeWalk(spdeshape_thickness::trace::Score::Drop),
+        }
+    }
+}
+
+/// Which surface trajectories start from.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SideArg {
+    /// Pial and white.
+    Both,
+    /// Pial only.
+    Pial,
+    /// White only.
+    White,
+}
+
+value_enum!(
+    /// Landmark method.
+    MethodArg => spdeshape_landmarks::Method {
+        /// Periodic potential diffusion (default).
+        Ppd = spdeshape_landmarks::Method::Ppd,
+        /// SIWKS distance map and heat-flow entropy (gray-matter tet meshes).
+        Mgp = spdeshape_landmarks::Method::Mgp,
+        /// Gao et al.'s heat-kernel map.
+        Hk = spdeshape_landmarks::Method::Hk,
+        /// Gao et al.'s curvature-weighted map (surfaces).
+        Wgp = spdeshape_landmarks::Method::Wgp,
+        /// Spectral mixture baseline.
+        Sm = spdeshape_landmarks::Method::Sm,
+        /// Periodic baseline.
+        Periodic = spdeshape_landmarks::Method::Periodic,
+        /// RBF baseline.
+        Rbf = spdeshape_landmarks::Method::Rbf,
+        /// Matérn 5/2 baseline.
+        Matern = spdeshape_landmarks::Method::Matern,
+        /// Mesh saliency (Lee et al. 2005), no GP.
+        Saliency = spdeshape_landmarks::Method::Saliency,
+    }
+);
+
+value_enum!(
+    /// PPD base function.
+    PpdVariantArg => spdeshape_landmarks::PpdVariant {
+        /// The authors' MICCAI 2020 code (default).
+        Code = spdeshape_landmarks::PpdVariant::Code,
+        /// The thesis's Eq. 5.30 read literally.
+        Thesis = spdeshape_landmarks::PpdVariant::Thesis,
+        /// Physically consistent.
+        Physical = spdeshape_landmarks::PpdVariant::Physical,
+    }
+);
+
+value_enum!(
+    /// The weight `W` of `K = T W T`.
+    WeightArg => spdeshape_landmarks::kernels::Weight {
+        /// Row sums of `|T|` (PSD; default).
+        Abs = spdeshape_landmarks::kernels::Weight::AbsRowSum,
+        /// The signed mean of the directed row (the authors' code).
+        SignedMean = spdeshape_landmarks::kernels::Weight::SignedMean,
+    }
+);

@@ -1,0 +1,34 @@
+//! `spdeshape bench ...`: benchmarks that print timings (never run by the tests).
+
+use anyhow::Result;
+use clap::Subcommand;
+
+/// What to benchmark.
+#[derive(Subcommand)]
+pub enum BenchCommand {
+    /// SIWKS and the SIWKS distance map from a 50-pair spectrum (on --surface, or the cube),
+    /// and heat-method geodesics on the Kuhn cube (setup, first and further sources).
+    Descriptors(crate::describe::BenchDescriptorsArgs),
+    /// Spectrum of the Kuhn cube (cells^3 cubes, 6 tets each) and of optional surfaces:
+    /// assembly, ordering, factorization and eigensolve times, peak memory, max residual.
+    Spectrum(crate::spectrum::BenchSpectrumArgs),
+    /// PPD landmarks on a gray-matter tet mesh and on a 15k-vertex surface, with the time
+    /// per step at 1, 100, 1000 and 5000 landmarks.
+    Landmarks(crate::lmk::BenchLandmarksArgs),
+    /// Heat field and trajectories from every boundary vertex of a gray-matter mesh.
+    Thickness(crate::thick::BenchThicknessArgs),
+    /// Gray-matter meshing of a pial/white pair (default: pycortex S1 left from
+    /// scripts/fetch-data.sh): time of each stage, defects per round, counts.
+    GmMesh(crate::gm::BenchGmArgs),
+}
+
+/// Runs one benchmark.
+pub fn run(what: BenchCommand) -> Result<()> {
+    match what {
+        BenchCommand::Descriptors(a) => crate::describe::bench(a),
+        BenchCommand::Spectrum(a) => crate::spectrum::bench(a),
+        BenchCommand::Landmarks(a) => crate::lmk::bench(a),
+        BenchCommand::Thickness(a) => crate::thick::bench(a),
+        BenchCommand::GmMesh(a) => crate::gm::bench(a),
+    }
+}

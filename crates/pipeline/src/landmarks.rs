@@ -1,0 +1,53 @@
+//! Landmark outputs: the selection table and the per-vertex fields.
+
+use std::path::Path;
+
+use spdeshape_io::{Data, WriteOptions};
+use spdeshape_landmarks::{Landmarks, Selection};
+use spdeshape_mesh::{Field, Fields};
+
+use crate::PipelineError;
+
+/// Writes the selection as a table (`.tsv`): `order` (0-based), `vertex`, `variance` (the
+/// posterior variance at selection, or the saliency for mesh saliency).
+///
+/// # Errors
+/// The writer's error.
+pub fn write_selection(path: &Path, sel: &Selection) -> Result<(), PipelineError> {
+    let m = sel.landmarks.len();
+    let mut fs = Fields::new(m, false);
+    fs.insert(Field::scalar("order", (0..m).map(|i| i as f64).collect()).integer())?;
+    fs.insert(
+        Field::scalar("vertex", sel.landmarks.iter().map(|&v| v as f64).collect()).integer(),
+    )?;
+    fs.insert(Field::scalar("variance", sel.variances.clone()))?;
+    spdeshape_io::write(path, &Data::Fields(fs), &WriteOptions::default())?;
+    Ok(())
+}
+
+/// `data` with the landmark fields added: for a GP method `saliency` (the posterior
+/// variance after the selection), `prior_variance` (`diag K`) and `landmark_order` (the
+/// 0-based order, −1 elsewhere); for mesh saliency `mesh_saliency`.
+///
+/// # Errors
+/// [`PipelineError::Setting`] when `data` holds no shape, or its vertex count differs.
+pub fn landmark_fields(mut data: Data, lm: &Landmarks) -> Result<Data, PipelineError> {
+    let n = lm.selection.residual.len();
+    let pf = data.point_fields_mut().ok_or_else(|| {
+        PipelineError::Setting("landmark fields need a mesh or a point cloud".into())
+    })?;
+    if let Some(s) = &lm.mesh_saliency {
+        pf.insert(Field::scalar("mesh_saliency", s.clone()))?;
+        return Ok(data);
+    }
+    let mut order = vec![-1.0; n];
+    for (i, &v) in lm.selection.landmarks.iter().enumerate() {
+        order[v as usize] = i as f64;
+    }
+    pf.insert(Field::scalar("saliency", lm.selection.residual.clone()))?;
+    if let Some(p) = &lm.prior {
+        pf.insert(Field::scalar("prior_variance", p.clone()))?;
+    }
+    pf.insert(Field::scalar("landmark_order", order).integer())?;
+    Ok(data)
+}

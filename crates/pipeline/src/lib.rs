@@ -1,0 +1,21 @@
+//! Whole analyses as a library, for the `spdeshape` binary, a cohort runner, a workflow
+//! engine and the Python package alike.
+//!
+//! * [`gm`]: the gray-matter tet mesh of a pial/white pair from files ([`GmSettings`],
+//!   [`gray_matter`]); TetGen is located before any work ([`GmSettings::tetgen`]).
+//! * [`subject`]: the resumable one-subject pipeline ([`SubjectSettings`],
+//!   [`run_subject`]): mesh, spectrum, heat field and thickness, tHFS, SIWKS, landmarks,
+//!   each stage with a record so that a rerun skips what is done, and a [`Summary`].
+//! * [`landmarks`]: the landmark table and fields that `landmarks` and `subject` write.
+//!
+//! Errors are [`PipelineError`]: each names the file or stage and what to change.
+
+mod error;
+pub mod gm;
+pub mod landmarks;
+pub mod subject;
+
+pub use error::PipelineError;
+pub use gm::{gray_matter, read_mask, read_surface, read_tet, GmSettings};
+pub use landmarks::{landmark_fields, write_selection};
+pub use subject::{run_subject, StageRecord, SubjectOutputs, SubjectSettings, Summary};

@@ -1,0 +1,479 @@
+//! The one-subject pipeline: gray-matter mesh → spectrum → heat field and thickness → tHFS
+//! → SIWKS → landmarks, every output under one folder.
+//!
+//! Each stage writes its files, then a record `.stages/STAGE.json` holding its key (its
+//! settings and the size and modification time of its inputs) and its details. A stage
+//! whose record has the same key and whose outputs all exist is skipped, so rerunning after
+//! a failure or a change redoes only what is affected. [`run_subject`] writes
+//! `summary.json` (what ran, how long, every warning) at the end and returns the same
+//! [`Summary`].
+
+use std::cell::OnceCell;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use serde::Serialize;
+use serde_json::{json, Value};
+use spdeshape_fem::{FemOperators, FemParams};
+use spdeshape_io::{Data, WriteOptions};
+use spdeshape_landmarks::{GreedyParams, KernelSpec, Method};
+use spdeshape_mesh::{Field, Fields, MeshRef, TetMesh};
+use spdeshape_spectrum::store::{matrix_field, path_with};
+use spdeshape_spectrum::{smallest_eigenpairs, EigenParams, Spectrum, SpectrumHeader};
+use spdeshape_thickness::trace::{trace_all, Method as TraceMethod};
+use spdeshape_thickness::{heat_field_with, GrayMatter, Label};
+
+use crate::error::file_err;
+use crate::gm::{gray_matter, read_tet, write_gray_matter, GmSettings};
+use crate::landmarks::{landmark_fields, write_selection};
+use crate::PipelineError;
+
+/// Settings of [`run_subject`]. [`SubjectSettings::new`] gives the documented defaults.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SubjectSettings {
+    /// Pial surface (FreeSurfer, GIFTI, any surface format).
+    pub pial: PathBuf,
+    /// White surface, vertex-corresponding to the pial one.
+    pub white: PathBuf,
+    /// Output folder.
+    pub outdir: PathBuf,
+    /// Gray-matter meshing.
+    pub gm: GmSettings,
+    /// Eigenpairs of the spectrum, including `λ₀` (50).
+    pub eigenpairs: usize,
+    /// tHFS times (25).
+    pub thfs_steps: usize,
+    /// SIWKS energies (100).
+    pub siwks_energies: usize,
+    /// Landmarks (200).
+    pub landmarks: usize,
+    /// The landmark kernel (PPD with its defaults).
+    pub kernel: KernelSpec,
+}
+
+impl SubjectSettings {
+    /// The defaults for a pial/white pair and an output folder.
+    pub fn new(pial: PathBuf, white: PathBuf, outdir: PathBuf) -> Self {
+        SubjectSettings {
+            pial,
+            white,
+            outdir,
+            gm: GmSettings::default(),
+            eigenpairs: 50,
+            thfs_steps: 25,
+            siwks_energies: 100,
+            landmarks: 200,
+            kernel: KernelSpec::new(Method::Ppd),
+        }
+    }
+
+    /// The files every stage writes, in the output folder.
+    pub fn outputs(&self) -> SubjectOutputs {
+        let o = |n: &str| self.outdir.join(n);
+        SubjectOutputs {
+            gm: o("gm.vtu"),
+            gm_report: o("gm.json"),
+            spectrum: o("spectrum"),
+            thickness: o("thickness.shape.gii"),
+            thickness_mesh: o("thickness.vtu"),
+            thfs: o("thfs.npy"),
+            thfs_vector: o("thfs.vector.npy"),
+            siwks: o("siwks.npy"),
+            landmarks: o("landmarks.tsv"),
+            saliency: o("saliency.vtu"),
+            summary: o("summary.json"),
+        }
+    }
+}
+
+/// Where [`run_subject`] writes.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SubjectOutputs {
+    /// Gray-matter tet mesh with its labels.
+    pub gm: PathBuf,
+    /// Meshing report.
+    pub gm_report: PathBuf,
+    /// Spectrum base name: `spectrum.tsv`, `spectrum.npy`, `spectrum.json`.
+    pub spectrum: PathBuf,
+    /// Thickness per input-surface vertex (0 on the medial wall).
+    pub thickness: PathBuf,
+    /// The tet mesh with `heat` and `thickness` point fields.
+    pub thickness_mesh: PathBuf,
+    /// tHFS, pairs by steps.
+    pub thfs: PathBuf,
+    /// tHFS vector form (2 principal axes).
+    pub thfs_vector: PathBuf,
+    /// SIWKS, vertices by energies.
+    pub siwks: PathBuf,
+    /// Landmarks: order, vertex, variance.
+    pub landmarks: PathBuf,
+    /// The mesh with the saliency fields.
+    pub saliency: PathBuf,
+    /// The summary.
+    pub summary: PathBuf,
+}
+
+/// One stage in the summary.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StageRecord {
+    /// Stage name.
+    pub stage: &'static str,
+    /// Whether it ran now (`false`: done before with the same key, skipped).
+    pub ran: bool,
+    /// `"ran"` or `"skipped (done before)"`.
+    pub status: &'static str,
+    /// Seconds it took, when it ran.
+    pub seconds: Option<f64>,
+    /// What it reported (counts, residuals, means).
+    pub details: Value,
+}
+
+/// What [`run_subject`] did (also written as `summary.json`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    /// Pial input.
+    pub pial: PathBuf,
+    /// White input.
+    pub white: PathBuf,
+    /// Output folder.
+    pub outdir: PathBuf,
+    /// The stages in order.
+    pub stages: Vec<StageRecord>,
+    /// Seconds in all.
+    pub seconds: f64,
+    /// Every warning, prefixed by its stage.
+    pub warnings: Vec<String>,
+}
+
+/// The key part of an input file: its path, size and modification time.
+fn fingerprint(p: &Path) -> Value {
+    match std::fs::metadata(p) {
+        Ok(m) => json!({
+            "path": p.display().to_string(),
+            "bytes": m.len(),
+            "modified": m.modified().ok().and_then(|t| t.duration_since(std::time::UNIX_EPOCH).ok()).map(|d| d.as_nanos() as f64),
+        }),
+        Err(_) => json!({ "path": p.display().to_string(), "missing": true }),
+    }
+}
+
+struct Stages<'a> {
+    dir: PathBuf,
+    records: Vec<StageRecord>,
+    observer: &'a mut dyn FnMut(&StageRecord),
+}
+
+impl Stages<'_> {
+    fn record_path(&self, name: &str) -> PathBuf {
+        self.dir.join(".stages").join(format!("{name}.json"))
+    }
+
+    /// The stored details of `name` when it is done: its record matches `key` and all
+    /// `outputs` exist.
+    fn done(&self, name: &str, key: &Value, outputs: &[&Path]) -> Option<Value> {
+        let text = std::fs::read_to_string(self.record_path(name)).ok()?;
+        let v = serde_json::from_str::<Value>(&text).ok()?;
+        (v.get("key") == Some(key) && outputs.iter().all(|o| o.exists()))
+            .then(|| v.get("extra").cloned().unwrap_or(Value::Null))
+    }
+
+    fn skipped(&mut self, stage: &'static str, details: Value) {
+        self.push(StageRecord {
+            stage,
+            status: "skipped (done before)",
+            ran: false,
+            seconds: None,
+            details,
+        });
+    }
+
+    fn ran(
+        &mut self,
+        stage: &'static str,
+        key: Value,
+        seconds: f64,
+        details: Value,
+    ) -> Result<(), PipelineError> {
+        let body =
+            serde_json::to_vec_pretty(&json!({ "key": key, "seconds": seconds, "extra": details }))
+                .map_err(|e| file_err(&self.record_path(stage), e))?;
+        spdeshape_io::write_bytes(&self.record_path(stage), &body)?;
+        self.push(StageRecord {
+            stage,
+            status: "ran",
+            ran: true,
+            seconds: Some(seconds),
+            details,
+        });
+        Ok(())
+    }
+
+    fn push(&mut self, r: StageRecord) {
+        (self.observer)(&r);
+        self.records.push(r);
+    }
+}
+
+fn write_fields(path: &Path, field: Field) -> Result<(), PipelineError> {
+    let mut fs = Fields::new(field.values.rows(), true);
+    fs.insert(field)?;
+    spdeshape_io::write(path, &Data::Fields(fs), &WriteOptions::default())?;
+    Ok(())
+}
+
+/// Runs the one-subject pipeline of `s`, skipping stages done before with the same key.
+/// `observer` hears each stage as it finishes or is skipped.
+///
+/// # Errors
+/// The first failing stage's error, as [`PipelineError::Stage`]; the outputs of the stages
+/// before it stay, so a rerun resumes there.
+pub fn run_subject(
+    s: &SubjectSettings,
+    observer: &mut dyn FnMut(&StageRecord),
+) -> Result<Summary, PipelineError> {
+    if s.eigenpairs < 2 || s.thfs_steps == 0 || s.siwks_energies == 0 {
+        return Err(PipelineError::Setting(format!(
+            "the subject pipeline needs at least 2 eigenpairs, 1 tHFS step and 1 SIWKS energy (got {}, {}, {})",
+            s.eigenpairs, s.thfs_steps, s.siwks_energies
+        )));
+    }
+    let out = s.outputs();
+    let stages_dir = s.outdir.join(".stages");
+    std::fs::create_dir_all(&stages_dir).map_err(|e| file_err(&stages_dir, e))?;
+    let mut st = Stages {
+        dir: s.outdir.clone(),
+        records: Vec::new(),
+        observer,
+    };
+    let mut warnings: Vec<String> = Vec::new();
+    let t_all = Instant::now();
+
+    // 1. Gray-matter mesh (TetGen is located before anything is read, so a missing TetGen
+    // fails at once; a folder whose mesh is done needs no TetGen).
+    let key = json!({
+        "pial": fingerprint(&s.pial), "white": fingerprint(&s.white),
+        "mask": s.gm.mask.as_deref().map(fingerprint), "faces": s.gm.faces,
+        "max_volume": s.gm.max_volume, "radius_edge": s.gm.radius_edge, "rounds": s.gm.rounds,
+        "push": s.gm.push, "wall_tol": s.gm.wall_tol,
+    });
+    if let Some(prev) = st.done("gm-mesh", &key, &[&out.gm, &out.gm_report]) {
+        st.skipped("gm-mesh", prev);
+    } else {
+        let t = Instant::now();
+        let (mesh, rep) = gray_matter(&s.pial, &s.white, &s.gm, &mut |_| {})
+            .map_err(|e| e.in_stage("gm-mesh"))?;
+        write_gray_matter(mesh, &rep, &out.gm, &out.gm_report)?;
+        let gm_warnings: Vec<String> = rep
+            .warnings
+            .iter()
+            .map(|w| format!("gm-mesh: {w}"))
+            .collect();
+        warnings.extend(gm_warnings.iter().cloned());
+        st.ran(
+            "gm-mesh",
+            key,
+            t.elapsed().as_secs_f64(),
+            json!({ "vertices": rep.vertices, "tets": rep.tets, "volume": rep.volume,
+                    "repair_rounds": rep.rounds.len(), "warnings": gm_warnings }),
+        )?;
+    }
+    let gm_key = fingerprint(&out.gm);
+    let mesh = read_tet(&out.gm)?;
+
+    // The operators are assembled on first need: a rerun whose stages are all done skips it.
+    let ops_cell: OnceCell<FemOperators> = OnceCell::new();
+    let ops = || -> Result<&FemOperators, PipelineError> {
+        if let Some(o) = ops_cell.get() {
+            return Ok(o);
+        }
+        let o = spdeshape_fem::assemble_tet(&mesh, &FemParams::default())?;
+        Ok(ops_cell.get_or_init(|| o))
+    };
+
+    // 2. Spectrum.
+    let spec_files = [
+        path_with(&out.spectrum, "tsv"),
+        path_with(&out.spectrum, "npy"),
+        path_with(&out.spectrum, "json"),
+    ];
+    let key = json!({ "mesh": gm_key, "k": s.eigenpairs });
+    let spec_refs: Vec<&Path> = spec_files.iter().map(|p| p.as_path()).collect();
+    let spec: Spectrum = if let Some(prev) = st.done("spectrum", &key, &spec_refs) {
+        st.skipped("spectrum", prev);
+        spdeshape_spectrum::read_spectrum(&out.spectrum, Some(MeshRef::Tet(&mesh)))
+            .map_err(|e| PipelineError::from(e).in_stage("spectrum"))?
+            .0
+    } else {
+        let t = Instant::now();
+        let (spec, info) = smallest_eigenpairs(
+            ops()?,
+            &EigenParams {
+                k: s.eigenpairs,
+                ..Default::default()
+            },
+            &mut |_, _| {},
+        )
+        .map_err(|e| PipelineError::from(e).in_stage("spectrum"))?;
+        let header = SpectrumHeader::new(MeshRef::Tet(&mesh), &FemParams::default(), &spec, &info);
+        spdeshape_spectrum::write_spectrum(&out.spectrum, &spec, &info.residuals, &header)?;
+        if info.zero_eigenvalues > 1 {
+            warnings.push(format!(
+                "spectrum: {} zero eigenvalues: the mesh has that many pieces",
+                info.zero_eigenvalues
+            ));
+        }
+        st.ran(
+            "spectrum",
+            key,
+            t.elapsed().as_secs_f64(),
+            json!({ "k": s.eigenpairs, "max_residual": info.max_residual, "lambda_max": spec.values.last() }),
+        )?;
+        spec
+    };
+    let spec_key = fingerprint(&spec_files[1]);
+
+    // 3. Heat field and thickness; 4. tHFS (both need the trajectories).
+    let key_t = json!({ "mesh": gm_key });
+    let key_f = json!({ "mesh": gm_key, "spectrum": spec_key, "steps": s.thfs_steps });
+    let prev_t = st.done("thickness", &key_t, &[&out.thickness, &out.thickness_mesh]);
+    let prev_f = st.done("thfs", &key_f, &[&out.thfs, &out.thfs_vector]);
+    let need_t = prev_t.is_none();
+    // The trajectories serve both stages; trace them only if one of them runs.
+    let traced = if prev_t.is_none() || prev_f.is_none() {
+        let t = Instant::now();
+        let gm =
+            GrayMatter::new(&mesh).map_err(|e| PipelineError::from(e).in_stage("thickness"))?;
+        let heat = heat_field_with(&gm, &ops()?.stiffness)
+            .map_err(|e| PipelineError::from(e).in_stage("thickness"))?;
+        let pial = trace_all(&gm, &heat, Label::Pial, TraceMethod::Streamline);
+        let white = trace_all(&gm, &heat, Label::White, TraceMethod::Streamline);
+        Some((gm, heat, pial, white, t.elapsed().as_secs_f64()))
+    } else {
+        None
+    };
+    match (prev_t, &traced) {
+        (Some(prev), _) => st.skipped("thickness", prev),
+        (None, Some((gm, heat, pial, white, t_traj))) => {
+            let values: Vec<(u32, f64)> = pial
+                .iter()
+                .chain(white.iter())
+                .map(|t| (t.start, t.length))
+                .collect();
+            let failed = values.iter().filter(|v| !v.1.is_finite()).count();
+            if failed > 0 {
+                warnings.push(format!("thickness: {failed} trajectories failed both ways (NaN, left out of the per-vertex mean)"));
+            }
+            let per = gm.per_input(&values);
+            write_fields(&out.thickness, Field::scalar("thickness", per.clone()))?;
+            let mut m: TetMesh = mesh.clone();
+            let mut tv = vec![f64::NAN; m.n_vertices()];
+            for &(v, x) in &values {
+                tv[v as usize] = x;
+            }
+            m.point_fields_mut()
+                .insert(Field::scalar("heat", heat.h.clone()))?;
+            m.point_fields_mut()
+                .insert(Field::scalar("thickness", tv))?;
+            spdeshape_io::write(&out.thickness_mesh, &Data::Tet(m), &WriteOptions::default())?;
+            let cortex: Vec<f64> = per.iter().copied().filter(|&x| x > 0.0).collect();
+            let mean = cortex.iter().sum::<f64>() / cortex.len().max(1) as f64;
+            st.ran(
+                "thickness",
+                key_t,
+                *t_traj,
+                json!({ "method": "streamline", "mean": mean, "failed": failed }),
+            )?;
+        }
+        (None, None) => unreachable!("traced when thickness is needed"),
+    }
+    match (prev_f, &traced) {
+        (Some(prev), _) => st.skipped("thfs", prev),
+        (None, Some((_, _, pial, _, t_traj))) => {
+            let t = Instant::now();
+            let params = spdeshape_thickness::thfs::ThfsParams {
+                steps: s.thfs_steps,
+                ..Default::default()
+            };
+            let (f, _) = spdeshape_thickness::thfs::thfs(&spec, &mesh, pial, &params)
+                .map_err(|e| PipelineError::from(e).in_stage("thfs"))?;
+            let v = spdeshape_thickness::thfs::vector_form(&f, 2)
+                .map_err(|e| PipelineError::from(e).in_stage("thfs"))?;
+            write_fields(&out.thfs, matrix_field("thfs", &f))?;
+            write_fields(&out.thfs_vector, Field::scalar("thfs_vector", v))?;
+            st.ran(
+                "thfs",
+                key_f,
+                t.elapsed().as_secs_f64() + if need_t { 0.0 } else { *t_traj },
+                json!({ "pairs": f.nrows(), "steps": f.ncols() }),
+            )?;
+        }
+        (None, None) => unreachable!("traced when tHFS is needed"),
+    }
+
+    // 5. SIWKS.
+    let key = json!({ "mesh": gm_key, "spectrum": spec_key, "energies": s.siwks_energies });
+    if let Some(prev) = st.done("siwks", &key, &[&out.siwks]) {
+        st.skipped("siwks", prev);
+    } else {
+        let t = Instant::now();
+        let w = spdeshape_descriptors::siwks(
+            &spec,
+            3,
+            ops()?.info.measure,
+            spdeshape_descriptors::SiwksNorm::LambdaPow,
+            &spdeshape_descriptors::WksParams {
+                n_energies: s.siwks_energies,
+                ..Default::default()
+            },
+        )
+        .map_err(|e| PipelineError::from(e).in_stage("siwks"))?;
+        let cols = w.values.ncols();
+        write_fields(&out.siwks, matrix_field("siwks", &w.values))?;
+        st.ran(
+            "siwks",
+            key,
+            t.elapsed().as_secs_f64(),
+            json!({ "energies": cols }),
+        )?;
+    }
+
+    // 6. Landmarks.
+    let key = json!({ "mesh": gm_key, "method": s.kernel.method.name(), "n": s.landmarks,
+                      "kernel": format!("{:?}", s.kernel) });
+    if let Some(prev) = st.done("landmarks", &key, &[&out.landmarks, &out.saliency]) {
+        st.skipped("landmarks", prev);
+    } else {
+        let t = Instant::now();
+        let shape = spdeshape_mesh::ShapeRef::Tet(&mesh);
+        let lm = spdeshape_landmarks::select(
+            shape,
+            &s.kernel,
+            &GreedyParams {
+                count: s.landmarks,
+                ..Default::default()
+            },
+        )
+        .map_err(|e| PipelineError::from(e).in_stage("landmarks"))?;
+        warnings.extend(lm.notes.iter().map(|n| format!("landmarks: {n}")));
+        let data = landmark_fields(Data::Tet(mesh.clone()), &lm)?;
+        spdeshape_io::write(&out.saliency, &data, &WriteOptions::default())?;
+        write_selection(&out.landmarks, &lm.selection)?;
+        st.ran(
+            "landmarks",
+            key,
+            t.elapsed().as_secs_f64(),
+            json!({ "method": s.kernel.method.name(), "count": lm.selection.landmarks.len() }),
+        )?;
+    }
+    let summary = Summary {
+        pial: s.pial.clone(),
+        white: s.white.clone(),
+        outdir: s.outdir.clone(),
+        stages: st.records,
+        seconds: t_all.elapsed().as_secs_f64(),
+        warnings,
+    };
+    let body = serde_json::to_vec_pretty(&summary).map_err(|e| file_err(&out.summary, e))?;
+    spdeshape_io::write_bytes(&out.summary, &body)?;
+    Ok(summary)
+}
