@@ -21,7 +21,7 @@ pub use curvature::{curvatures, z_score, Curvatures};
 pub use geodesic::{
     GeodesicInfo, GeodesicParams, GeodesicPrecision, HeatBoundary, HeatGeodesics, MIXED_MIN_DENSITY,
 };
-pub use neighbours::{heat_flow_entropy, siwks_distance_map, union_knn};
+pub use neighbours::{heat_flow_entropy, knn_graph, siwks_distance_map, union_knn, KnnGraph};
 pub use spectral::{hks, sihks, siwks, wks, Descriptor, SihksParams, SiwksNorm, WksParams};
 
 /// Why a descriptor could not be computed.

@@ -5,53 +5,92 @@ use std::num::NonZero;
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
 use rayon::prelude::*;
-use spdeshape_mesh::{Adjacency, Point};
+use spdeshape_mesh::{vec3, Adjacency, Point};
 
 use crate::{Descriptor, DescriptorError};
 
-/// The union (symmetrized) Euclidean k-NN graph: `j ∈ N(i)` iff `j` is among the `k` nearest
-/// of `i` or `i` among the `k` nearest of `j`, self excluded (docs/math.md §0). Sorted lists.
+/// Directed and union Euclidean k-nearest-neighbour lists with distances (docs/math.md §0).
+#[derive(Clone, Debug, PartialEq)]
+pub struct KnnGraph {
+    /// Per point, its `k` nearest other points `(index, distance)`, nearest first; points at
+    /// equal distance by lowest index, also at the `k`-th distance.
+    pub directed: Vec<Vec<(u32, f64)>>,
+    /// The union graph (`j ∈ N(i)` iff `i` is among `j`'s or `j` among `i`'s nearest),
+    /// rows sorted by index.
+    pub union: Vec<Vec<(u32, f64)>>,
+}
+
+/// The `k` nearest other points of every point (self excluded), ties by lowest index, and
+/// their union graph. The k-d tree (kiddo) is asked for a few more than `k`, and for more
+/// again while the last one returned is as near as the `k`-th, so a tie at the `k`-th
+/// distance never depends on the tree's order.
 ///
 /// # Errors
-/// [`DescriptorError::Parameter`] for `k = 0` or `k >= #points`.
-pub fn union_knn(points: &[Point], k: usize) -> Result<Vec<Vec<u32>>, DescriptorError> {
+/// [`DescriptorError::Parameter`] unless `1 <= k < #points`.
+pub fn knn_graph(points: &[Point], k: usize) -> Result<KnnGraph, DescriptorError> {
     let n = points.len();
     if k == 0 || k >= n {
         return Err(DescriptorError::Parameter(format!(
-            "k must be between 1 and #points - 1 = {}, got {k}",
+            "the neighbour count must be between 1 and #points - 1 = {}, got {k}",
             n.saturating_sub(1)
         )));
     }
     let tree: ImmutableKdTree<f64, 3> = ImmutableKdTree::new_from_slice(points)
         .map_err(|e| DescriptorError::Parameter(format!("k-d tree: {e:?}")))?;
-    let want = NonZero::new(k + 1).expect("k + 1 > 0");
-    let near: Vec<Vec<u32>> = points
+    let directed: Vec<Vec<(u32, f64)>> = points
         .par_iter()
         .enumerate()
         .map(|(i, p)| {
-            let mut v: Vec<u32> = tree
-                .query(p)
-                .nearest_n::<SquaredEuclidean<f64>>(want)
-                .execute()
-                .into_iter()
-                .map(|r| r.item)
-                .filter(|&j| j as usize != i)
-                .collect();
-            v.truncate(k);
-            v
+            let mut want = (k + 5).min(n);
+            loop {
+                let got = tree
+                    .query(p)
+                    .nearest_n::<SquaredEuclidean<f64>>(NonZero::new(want).expect("want > 0"))
+                    .execute();
+                let mut v: Vec<(u32, f64)> = got
+                    .iter()
+                    .filter(|r| r.item as usize != i)
+                    .map(|r| (r.item, r.distance))
+                    .collect();
+                v.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
+                let last = got.iter().map(|r| r.distance).fold(0.0, f64::max);
+                let kth = v.get(k - 1).map_or(f64::INFINITY, |e| e.1);
+                if want >= n || last > kth {
+                    v.truncate(k);
+                    return v
+                        .into_iter()
+                        .map(|(j, _)| (j, vec3::dist(p, &points[j as usize])))
+                        .collect();
+                }
+                want = (2 * want).min(n);
+            }
         })
         .collect();
-    let mut out: Vec<Vec<u32>> = near.clone();
-    for (i, list) in near.iter().enumerate() {
-        for &j in list {
-            out[j as usize].push(i as u32);
+    let mut union: Vec<Vec<(u32, f64)>> = directed.clone();
+    for (i, l) in directed.iter().enumerate() {
+        for &(j, d) in l {
+            union[j as usize].push((i as u32, d));
         }
     }
-    out.par_iter_mut().for_each(|l| {
-        l.sort_unstable();
-        l.dedup();
+    union.par_iter_mut().for_each(|l| {
+        l.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        l.dedup_by_key(|e| e.0);
     });
-    Ok(out)
+    Ok(KnnGraph { directed, union })
+}
+
+/// The union (symmetrized) Euclidean k-NN graph of [`knn_graph`] without the distances:
+/// `j ∈ N(i)` iff `j` is among the `k` nearest of `i` or `i` among the `k` nearest of `j`,
+/// self excluded, ties by lowest index. Sorted lists.
+///
+/// # Errors
+/// [`DescriptorError::Parameter`] for `k = 0` or `k >= #points`.
+pub fn union_knn(points: &[Point], k: usize) -> Result<Vec<Vec<u32>>, DescriptorError> {
+    Ok(knn_graph(points, k)?
+        .union
+        .into_iter()
+        .map(|l| l.into_iter().map(|e| e.0).collect())
+        .collect())
 }
 
 /// The SIWKS distance map `S_ij = Σ_e |W_i(e) − W_j(e)| / (W_i(e) + W_j(e))` (Canberra) for

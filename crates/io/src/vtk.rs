@@ -116,8 +116,8 @@ fn ints(v: &[f64], n_points: usize, what: &str, loc: Location) -> Result<Vec<u32
         .collect()
 }
 
-pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
-    // Line 1: version, line 2: title, line 3: ASCII|BINARY.
+/// Lines 1-3: the version line, the title and ASCII|BINARY. Returns `(title, binary)`.
+fn header(bytes: &[u8]) -> Result<(String, bool)> {
     let mut lines = bytes.splitn(4, |&c| c == b'\n');
     let l1 = lines.next().unwrap_or(b"");
     if !l1.starts_with(b"# vtk DataFile") {
@@ -145,176 +145,360 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
             ))
         }
     };
+    Ok((title, binary))
+}
+
+/// `a` lists of the legacy form `n id_1 .. id_n` packed in `v`, each id checked against
+/// `n_points`; `what` names them in errors (`cell 3`, `POLYGONS cell 3`).
+fn counted_lists(
+    v: &[f64],
+    a: usize,
+    n_points: usize,
+    what: &str,
+    loc: Location,
+) -> Result<Vec<Vec<u32>>> {
+    let truncated = |c: usize| {
+        Error::at(
+            ErrorKind::Truncated {
+                what: format!("{what}{c}"),
+            },
+            loc,
+        )
+    };
+    let mut out = Vec::with_capacity(a.min(v.len()));
+    let mut k = 0usize;
+    for c in 0..a {
+        let n = *v.get(k).ok_or_else(|| truncated(c))? as usize;
+        let ids = v
+            .get(k + 1..(k + 1).saturating_add(n))
+            .ok_or_else(|| truncated(c))?;
+        out.push(ints(ids, n_points, &format!("{what}{c}"), loc)?);
+        k += 1 + n;
+    }
+    Ok(out)
+}
+
+/// The state of a parse: what the sections read so far hold.
+struct Parser<'a> {
+    r: Reader<'a>,
+    raw: Raw,
+    cells: Cells,
+    poly_cells: Vec<(u8, Vec<u32>)>,
+    cell_fields: Vec<Field>,
+    /// `Some(true)` inside POINT_DATA, `Some(false)` inside CELL_DATA.
+    section: Option<bool>,
+    n_points: usize,
+    dataset: String,
+}
+
+impl Parser<'_> {
+    fn dataset(&mut self, loc: Location) -> Result<()> {
+        self.dataset = self.r.t.token("the dataset type")?.to_ascii_uppercase();
+        if self.dataset != "UNSTRUCTURED_GRID" && self.dataset != "POLYDATA" {
+            return Err(Error::at(
+                ErrorKind::Unsupported(format!(
+                    "VTK dataset {}; spdeshape reads UNSTRUCTURED_GRID and POLYDATA",
+                    self.dataset
+                )),
+                loc,
+            ));
+        }
+        Ok(())
+    }
+
+    fn points(&mut self, loc: Location) -> Result<()> {
+        let r = &mut self.r;
+        self.n_points = r.t.count("the point count")?;
+        let ty = r.t.token("the point data type")?.to_string();
+        let v = r.values(mul(3, self.n_points, "POINTS", loc)?, &ty, "POINTS")?;
+        self.raw.vertices = v.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
+        if let Some(i) = self
+            .raw
+            .vertices
+            .iter()
+            .position(|p| !p.iter().all(|x| x.is_finite()))
+        {
+            return Err(Error::at(
+                ErrorKind::NonFinite {
+                    what: format!("point {i}"),
+                },
+                loc,
+            ));
+        }
+        Ok(())
+    }
+
+    /// CELLS: the legacy counted lists, or version 5's OFFSETS and CONNECTIVITY.
+    fn cells(&mut self, loc: Location) -> Result<()> {
+        let (r, n_points) = (&mut self.r, self.n_points);
+        let a = r.t.count("the cell count")?;
+        let b = r.t.count("the cell list size")?;
+        let v5 =
+            r.t.peek()
+                .map(|p| p.eq_ignore_ascii_case(b"OFFSETS"))
+                .unwrap_or(false);
+        if !v5 {
+            let ty = if r.binary { "int" } else { "double" };
+            let v = r.values(b, ty, "CELLS")?;
+            for ids in counted_lists(&v, a, n_points, "cell ", loc)? {
+                self.cells.conn.extend(ids);
+                self.cells.offsets.push(self.cells.conn.len());
+            }
+            return Ok(());
+        }
+        r.t.next_bytes();
+        let ty = r.t.token("the offsets type")?.to_string();
+        let off = r.values(a, &ty, "OFFSETS")?;
+        let kw2 = r.t.token("CONNECTIVITY")?;
+        if !kw2.eq_ignore_ascii_case("CONNECTIVITY") {
+            return Err(Error::syntax(r.t.loc(), "CONNECTIVITY", quote(kw2)));
+        }
+        let ty = r.t.token("the connectivity type")?.to_string();
+        let conn = r.values(b, &ty, "CONNECTIVITY")?;
+        self.cells.conn = ints(&conn, n_points, "CONNECTIVITY", loc)?;
+        self.cells.offsets = ints(&off, b + 1, "OFFSETS", loc)?
+            .into_iter()
+            .map(|x| x as usize)
+            .collect();
+        let o = &self.cells.offsets;
+        if o.first() != Some(&0) || o.windows(2).any(|w| w[0] > w[1]) || o.last() != Some(&b) {
+            return Err(Error::syntax(
+                loc,
+                "increasing OFFSETS from 0 to the connectivity size",
+                "others",
+            ));
+        }
+        Ok(())
+    }
+
+    fn cell_types(&mut self, loc: Location) -> Result<()> {
+        let n = self.r.t.count("the cell type count")?;
+        let v = self.r.values(n, "int", "CELL_TYPES")?;
+        self.cells.types = v
+            .iter()
+            .enumerate()
+            .map(|(c, &x)| {
+                if x.fract() == 0.0 && (0.0..=255.0).contains(&x) {
+                    Ok(x as u8)
+                } else {
+                    Err(Error::at(
+                        ErrorKind::Syntax {
+                            expected: format!("a VTK cell type (0-255) for cell {c}"),
+                            found: format!("{x}"),
+                        },
+                        loc,
+                    ))
+                }
+            })
+            .collect::<Result<_>>()?;
+        Ok(())
+    }
+
+    /// POLYGONS, TRIANGLE_STRIPS, VERTICES, LINES (POLYDATA).
+    fn poly(&mut self, kw: &str, loc: Location) -> Result<()> {
+        let a = self.r.t.count("the cell count")?;
+        let b = self.r.t.count("the cell list size")?;
+        let ty = match kw {
+            "POLYGONS" => 7,
+            "TRIANGLE_STRIPS" => 6,
+            "VERTICES" => 2,
+            _ => 4,
+        };
+        let vt = if self.r.binary { "int" } else { "double" };
+        let v = self.r.values(b, vt, kw)?;
+        for ids in counted_lists(&v, a, self.n_points, &format!("{kw} cell "), loc)? {
+            self.poly_cells.push((ty, ids));
+        }
+        Ok(())
+    }
+
+    /// SCALARS, VECTORS, NORMALS, FIELD, COLOR_SCALARS, TEXTURE_COORDINATES, TENSORS.
+    fn arrays(&mut self, kw: &str, loc: Location) -> Result<()> {
+        let Some(point) = self.section else {
+            return Err(Error::syntax(
+                loc,
+                "POINT_DATA or CELL_DATA before data arrays",
+                quote(kw),
+            ));
+        };
+        let rows = if point {
+            self.n_points
+        } else {
+            self.cells.types.len() + self.poly_cells.len()
+        };
+        let r = &mut self.r;
+        let mut arrays = Vec::new();
+        match kw {
+            "SCALARS" => {
+                let name = r.t.token("the array name")?.to_string();
+                let ty = r.t.token("the data type")?.to_string();
+                let rest = String::from_utf8_lossy(r.t.rest_of_line())
+                    .trim()
+                    .to_string();
+                let ncomp = if rest.is_empty() {
+                    1
+                } else {
+                    rest.parse::<usize>()
+                        .map_err(|_| Error::syntax(loc, "a component count", quote(&rest)))?
+                };
+                if r.t.peek() == Some(b"LOOKUP_TABLE") {
+                    r.t.next_bytes();
+                    r.t.token("the lookup table name")?;
+                }
+                let v = r.values(mul(rows, ncomp, &name, loc)?, &ty, &name)?;
+                arrays.push((name, ncomp, v, is_int_type(&ty)));
+            }
+            "VECTORS" | "NORMALS" => {
+                let name = r.t.token("the array name")?.to_string();
+                let ty = r.t.token("the data type")?.to_string();
+                let v = r.values(mul(rows, 3, &name, loc)?, &ty, &name)?;
+                arrays.push((name, 3, v, is_int_type(&ty)));
+            }
+            "FIELD" => {
+                r.t.token("the field name")?;
+                let k = r.t.count("the array count")?;
+                for _ in 0..k {
+                    let name = r.t.token("the array name")?.to_string();
+                    let ncomp = r.t.count("the component count")?;
+                    let ntup = r.t.count("the tuple count")?;
+                    let ty = r.t.token("the data type")?.to_string();
+                    let v = r.values(ncomp.saturating_mul(ntup), &ty, &name)?;
+                    if ntup == rows && ncomp > 0 {
+                        arrays.push((name, ncomp, v, is_int_type(&ty)));
+                    } else {
+                        self.raw.notes.push(format!(
+                            "FIELD array \"{name}\" has {ntup} tuples, not one per {}; not kept",
+                            if point { "point" } else { "cell" }
+                        ));
+                    }
+                }
+            }
+            _ => {
+                // COLOR_SCALARS name n | TEXTURE_COORDINATES name dim type | TENSORS name type
+                let name = r.t.token("the array name")?.to_string();
+                let (ncomp, ty) = match kw {
+                    "COLOR_SCALARS" => (
+                        r.t.count("the component count")?,
+                        if r.binary { "unsigned_char" } else { "float" }.to_string(),
+                    ),
+                    "TEXTURE_COORDINATES" => (
+                        r.t.count("the dimension")?,
+                        r.t.token("the data type")?.to_string(),
+                    ),
+                    _ => (9, r.t.token("the data type")?.to_string()),
+                };
+                let v = r.values(mul(rows, ncomp, &name, loc)?, &ty, &name)?;
+                arrays.push((name, ncomp, v, false));
+            }
+        }
+        for (name, ncomp, v, int) in arrays {
+            let mut f = if ncomp == 1 {
+                Field::scalar(name, v)
+            } else {
+                Field::vector(name, ncomp, v)
+            };
+            f.integer = int;
+            if point {
+                self.raw.point_fields.push(f);
+            } else {
+                self.cell_fields.push(f);
+            }
+        }
+        Ok(())
+    }
+
+    /// METADATA: skipped, up to the next blank line.
+    fn skip_metadata(&mut self) {
+        self.r.t.rest_of_line();
+        while self.r.t.position() < self.r.bytes.len() {
+            let line = self.r.t.rest_of_line();
+            if line.iter().all(|c| c.is_ascii_whitespace()) {
+                break;
+            }
+        }
+    }
+
+    /// LOOKUP_TABLE name n: read and dropped.
+    fn lookup_table(&mut self) -> Result<()> {
+        self.r.t.token("the table name")?;
+        let n = self.r.t.count("the table size")?;
+        let ty = if self.r.binary {
+            "unsigned_char"
+        } else {
+            "float"
+        };
+        let count = mul(4, n, "LOOKUP_TABLE", self.r.t.loc())?;
+        self.r.values(count, ty, "LOOKUP_TABLE")?;
+        Ok(())
+    }
+
+    /// The checks that need the whole file, then the cells as triangles or tets.
+    fn finish(mut self) -> Result<Raw> {
+        if self.dataset.is_empty() {
+            return Err(Error::syntax(Location::Line(4), "a DATASET line", "none"));
+        }
+        let cells = &mut self.cells;
+        if cells.types.len() + 1 != cells.offsets.len() {
+            return Err(Error::syntax(
+                Location::Line(4),
+                format!("{} CELL_TYPES (one per cell)", cells.offsets.len() - 1),
+                format!("{}", cells.types.len()),
+            ));
+        }
+        for (ty, ids) in self.poly_cells {
+            cells.types.push(ty);
+            cells.conn.extend(ids);
+            cells.offsets.push(cells.conn.len());
+        }
+        for f in &self.raw.point_fields {
+            if f.values.rows() != self.n_points {
+                return Err(Error::syntax(
+                    Location::Line(4),
+                    format!("{} rows in point array \"{}\"", self.n_points, f.name),
+                    format!("{}", f.values.rows()),
+                ));
+            }
+        }
+        convert(&mut self.raw, &self.cells, self.cell_fields)?;
+        Ok(self.raw)
+    }
+}
+
+pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
+    let (title, binary) = header(bytes)?;
     let mut t = Text::new(bytes, false);
-    // Skip the three header lines.
     for _ in 0..3 {
         t.skip_line();
     }
-    let mut r = Reader { t, bytes, binary };
-    let mut raw = Raw::default();
-    if !title.is_empty() {
-        raw.metadata.insert("vtk:title".into(), title);
-    }
-    let mut cells = Cells {
-        types: Vec::new(),
-        offsets: vec![0],
-        conn: Vec::new(),
+    let mut p = Parser {
+        r: Reader { t, bytes, binary },
+        raw: Raw::default(),
+        cells: Cells {
+            types: Vec::new(),
+            offsets: vec![0],
+            conn: Vec::new(),
+        },
+        poly_cells: Vec::new(),
+        cell_fields: Vec::new(),
+        section: None,
+        n_points: 0,
+        dataset: String::new(),
     };
-    let mut poly_cells: Vec<(u8, Vec<u32>)> = Vec::new();
-    let mut cell_fields: Vec<Field> = Vec::new();
-    let mut section: Option<bool> = None; // Some(true) point data, Some(false) cell data
-    let mut n_points = 0usize;
-    let mut dataset = String::new();
-    while let Some(tok) = r.t.next_bytes() {
+    if !title.is_empty() {
+        p.raw.metadata.insert("vtk:title".into(), title);
+    }
+    while let Some(tok) = p.r.t.next_bytes() {
         let kw = String::from_utf8_lossy(tok).to_ascii_uppercase();
-        let loc = r.t.loc();
+        let loc = p.r.t.loc();
         match kw.as_str() {
-            "DATASET" => {
-                dataset = r.t.token("the dataset type")?.to_ascii_uppercase();
-                if dataset != "UNSTRUCTURED_GRID" && dataset != "POLYDATA" {
-                    return Err(Error::at(
-                        ErrorKind::Unsupported(format!(
-                            "VTK dataset {dataset}; spdeshape reads UNSTRUCTURED_GRID and POLYDATA"
-                        )),
-                        loc,
-                    ));
-                }
-            }
-            "POINTS" => {
-                n_points = r.t.count("the point count")?;
-                let ty = r.t.token("the point data type")?.to_string();
-                let v = r.values(mul(3, n_points, "POINTS", loc)?, &ty, "POINTS")?;
-                raw.vertices = v.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
-                if let Some(i) = raw
-                    .vertices
-                    .iter()
-                    .position(|p| !p.iter().all(|x| x.is_finite()))
-                {
-                    return Err(Error::at(
-                        ErrorKind::NonFinite {
-                            what: format!("point {i}"),
-                        },
-                        loc,
-                    ));
-                }
-            }
-            "CELLS" => {
-                let a = r.t.count("the cell count")?;
-                let b = r.t.count("the cell list size")?;
-                if r.t
-                    .peek()
-                    .map(|p| p.eq_ignore_ascii_case(b"OFFSETS"))
-                    .unwrap_or(false)
-                {
-                    // Version 5.x: OFFSETS (a values) and CONNECTIVITY (b values).
-                    r.t.next_bytes();
-                    let ty = r.t.token("the offsets type")?.to_string();
-                    let off = r.values(a, &ty, "OFFSETS")?;
-                    let kw2 = r.t.token("CONNECTIVITY")?;
-                    if !kw2.eq_ignore_ascii_case("CONNECTIVITY") {
-                        return Err(Error::syntax(r.t.loc(), "CONNECTIVITY", quote(kw2)));
-                    }
-                    let ty = r.t.token("the connectivity type")?.to_string();
-                    let conn = r.values(b, &ty, "CONNECTIVITY")?;
-                    cells.conn = ints(&conn, n_points, "CONNECTIVITY", loc)?;
-                    cells.offsets = ints(&off, b + 1, "OFFSETS", loc)?
-                        .into_iter()
-                        .map(|x| x as usize)
-                        .collect();
-                    if cells.offsets.first() != Some(&0)
-                        || cells.offsets.windows(2).any(|w| w[0] > w[1])
-                        || cells.offsets.last() != Some(&b)
-                    {
-                        return Err(Error::syntax(
-                            loc,
-                            "increasing OFFSETS from 0 to the connectivity size",
-                            "others",
-                        ));
-                    }
-                } else {
-                    let v = r.values(b, if binary { "int" } else { "double" }, "CELLS")?;
-                    let mut k = 0usize;
-                    for c in 0..a {
-                        let n = *v.get(k).ok_or_else(|| {
-                            Error::at(
-                                ErrorKind::Truncated {
-                                    what: format!("cell {c}"),
-                                },
-                                loc,
-                            )
-                        })? as usize;
-                        let ids = v.get(k + 1..(k + 1).saturating_add(n)).ok_or_else(|| {
-                            Error::at(
-                                ErrorKind::Truncated {
-                                    what: format!("cell {c}"),
-                                },
-                                loc,
-                            )
-                        })?;
-                        cells
-                            .conn
-                            .extend(ints(ids, n_points, &format!("cell {c}"), loc)?);
-                        cells.offsets.push(cells.conn.len());
-                        k += 1 + n;
-                    }
-                }
-            }
-            "CELL_TYPES" => {
-                let n = r.t.count("the cell type count")?;
-                let v = r.values(n, "int", "CELL_TYPES")?;
-                cells.types = v
-                    .iter()
-                    .enumerate()
-                    .map(|(c, &x)| {
-                        if x.fract() == 0.0 && (0.0..=255.0).contains(&x) {
-                            Ok(x as u8)
-                        } else {
-                            Err(Error::at(
-                                ErrorKind::Syntax {
-                                    expected: format!("a VTK cell type (0-255) for cell {c}"),
-                                    found: format!("{x}"),
-                                },
-                                loc,
-                            ))
-                        }
-                    })
-                    .collect::<Result<_>>()?;
-            }
-            "POLYGONS" | "TRIANGLE_STRIPS" | "VERTICES" | "LINES" => {
-                let a = r.t.count("the cell count")?;
-                let b = r.t.count("the cell list size")?;
-                let ty = match kw.as_str() {
-                    "POLYGONS" => 7,
-                    "TRIANGLE_STRIPS" => 6,
-                    "VERTICES" => 2,
-                    _ => 4,
-                };
-                let v = r.values(b, if binary { "int" } else { "double" }, &kw)?;
-                let mut k = 0usize;
-                for c in 0..a {
-                    let n = *v.get(k).ok_or_else(|| {
-                        Error::at(
-                            ErrorKind::Truncated {
-                                what: format!("{kw} cell {c}"),
-                            },
-                            loc,
-                        )
-                    })? as usize;
-                    let ids = v.get(k + 1..(k + 1).saturating_add(n)).ok_or_else(|| {
-                        Error::at(
-                            ErrorKind::Truncated {
-                                what: format!("{kw} cell {c}"),
-                            },
-                            loc,
-                        )
-                    })?;
-                    poly_cells.push((ty, ints(ids, n_points, &format!("{kw} cell {c}"), loc)?));
-                    k += 1 + n;
-                }
-            }
+            "DATASET" => p.dataset(loc)?,
+            "POINTS" => p.points(loc)?,
+            "CELLS" => p.cells(loc)?,
+            "CELL_TYPES" => p.cell_types(loc)?,
+            "POLYGONS" | "TRIANGLE_STRIPS" | "VERTICES" | "LINES" => p.poly(&kw, loc)?,
             "POINT_DATA" | "CELL_DATA" => {
-                r.t.count("the data count")?;
-                section = Some(kw == "POINT_DATA");
+                p.r.t.count("the data count")?;
+                p.section = Some(kw == "POINT_DATA");
             }
             "SCALARS"
             | "VECTORS"
@@ -322,147 +506,13 @@ pub(crate) fn parse(bytes: &[u8]) -> Result<Raw> {
             | "FIELD"
             | "COLOR_SCALARS"
             | "TEXTURE_COORDINATES"
-            | "TENSORS" => {
-                let Some(point) = section else {
-                    return Err(Error::syntax(
-                        loc,
-                        "POINT_DATA or CELL_DATA before data arrays",
-                        quote(&kw),
-                    ));
-                };
-                let rows = if point {
-                    n_points
-                } else {
-                    cells.types.len() + poly_cells.len()
-                };
-                let mut arrays = Vec::new();
-                match kw.as_str() {
-                    "SCALARS" => {
-                        let name = r.t.token("the array name")?.to_string();
-                        let ty = r.t.token("the data type")?.to_string();
-                        let rest = String::from_utf8_lossy(r.t.rest_of_line())
-                            .trim()
-                            .to_string();
-                        let ncomp = if rest.is_empty() {
-                            1
-                        } else {
-                            rest.parse::<usize>().map_err(|_| {
-                                Error::syntax(loc, "a component count", quote(&rest))
-                            })?
-                        };
-                        if r.t.peek() == Some(b"LOOKUP_TABLE") {
-                            r.t.next_bytes();
-                            r.t.token("the lookup table name")?;
-                        }
-                        let v = r.values(mul(rows, ncomp, &name, loc)?, &ty, &name)?;
-                        arrays.push((name, ncomp, v, is_int_type(&ty)));
-                    }
-                    "VECTORS" | "NORMALS" => {
-                        let name = r.t.token("the array name")?.to_string();
-                        let ty = r.t.token("the data type")?.to_string();
-                        let v = r.values(mul(rows, 3, &name, loc)?, &ty, &name)?;
-                        arrays.push((name, 3, v, is_int_type(&ty)));
-                    }
-                    "FIELD" => {
-                        r.t.token("the field name")?;
-                        let k = r.t.count("the array count")?;
-                        for _ in 0..k {
-                            let name = r.t.token("the array name")?.to_string();
-                            let ncomp = r.t.count("the component count")?;
-                            let ntup = r.t.count("the tuple count")?;
-                            let ty = r.t.token("the data type")?.to_string();
-                            let v = r.values(ncomp.saturating_mul(ntup), &ty, &name)?;
-                            if ntup == rows && ncomp > 0 {
-                                arrays.push((name, ncomp, v, is_int_type(&ty)));
-                            } else {
-                                raw.notes.push(format!("FIELD array \"{name}\" has {ntup} tuples, not one per {}; not kept", if point { "point" } else { "cell" }));
-                            }
-                        }
-                    }
-                    _ => {
-                        // COLOR_SCALARS name n | TEXTURE_COORDINATES name dim type | TENSORS name type
-                        let name = r.t.token("the array name")?.to_string();
-                        let (ncomp, ty) = match kw.as_str() {
-                            "COLOR_SCALARS" => (
-                                r.t.count("the component count")?,
-                                if binary {
-                                    "unsigned_char".to_string()
-                                } else {
-                                    "float".to_string()
-                                },
-                            ),
-                            "TEXTURE_COORDINATES" => (
-                                r.t.count("the dimension")?,
-                                r.t.token("the data type")?.to_string(),
-                            ),
-                            _ => (9, r.t.token("the data type")?.to_string()),
-                        };
-                        let v = r.values(mul(rows, ncomp, &name, loc)?, &ty, &name)?;
-                        arrays.push((name, ncomp, v, false));
-                    }
-                }
-                for (name, ncomp, v, int) in arrays {
-                    let mut f = if ncomp == 1 {
-                        Field::scalar(name, v)
-                    } else {
-                        Field::vector(name, ncomp, v)
-                    };
-                    f.integer = int;
-                    if point {
-                        raw.point_fields.push(f);
-                    } else {
-                        cell_fields.push(f);
-                    }
-                }
-            }
-            "METADATA" => {
-                // Skip the block: lines up to the next blank one.
-                r.t.rest_of_line();
-                while r.t.position() < bytes.len() {
-                    let line = r.t.rest_of_line();
-                    if line.iter().all(|c| c.is_ascii_whitespace()) {
-                        break;
-                    }
-                }
-            }
-            "LOOKUP_TABLE" => {
-                r.t.token("the table name")?;
-                let n = r.t.count("the table size")?;
-                r.values(
-                    mul(4, n, "LOOKUP_TABLE", r.t.loc())?,
-                    if binary { "unsigned_char" } else { "float" },
-                    "LOOKUP_TABLE",
-                )?;
-            }
+            | "TENSORS" => p.arrays(&kw, loc)?,
+            "METADATA" => p.skip_metadata(),
+            "LOOKUP_TABLE" => p.lookup_table()?,
             _ => return Err(Error::syntax(loc, "a VTK keyword", quote(&kw))),
         }
     }
-    if dataset.is_empty() {
-        return Err(Error::syntax(Location::Line(4), "a DATASET line", "none"));
-    }
-    if cells.types.len() + 1 != cells.offsets.len() {
-        return Err(Error::syntax(
-            Location::Line(4),
-            format!("{} CELL_TYPES (one per cell)", cells.offsets.len() - 1),
-            format!("{}", cells.types.len()),
-        ));
-    }
-    for (ty, ids) in poly_cells {
-        cells.types.push(ty);
-        cells.conn.extend(ids);
-        cells.offsets.push(cells.conn.len());
-    }
-    for f in &raw.point_fields {
-        if f.values.rows() != n_points {
-            return Err(Error::syntax(
-                Location::Line(4),
-                format!("{n_points} rows in point array \"{}\"", f.name),
-                format!("{}", f.values.rows()),
-            ));
-        }
-    }
-    convert(&mut raw, &cells, cell_fields)?;
-    Ok(raw)
+    p.finish()
 }
 
 fn write_fields(s: &mut String, fields: &spdeshape_mesh::Fields) {

@@ -4,11 +4,9 @@
 //! symmetric by union, as docs/math.md §7 decides; distances are Euclidean.
 
 use crate::{FeatureMap, LandmarkError};
-use kiddo::{ImmutableKdTree, SquaredEuclidean};
 use rayon::prelude::*;
-use spdeshape_mesh::{vec3, Point};
+use spdeshape_mesh::Point;
 use std::f64::consts::PI;
-use std::num::NonZero;
 
 /// Directed and union k-nearest-neighbour lists with distances.
 #[derive(Clone, Debug)]
@@ -27,46 +25,14 @@ impl Neighbours {
     /// # Errors
     /// [`LandmarkError::Parameter`] unless `1 <= k < #points`.
     pub fn knn(points: &[Point], k: usize) -> Result<Self, LandmarkError> {
-        let n = points.len();
-        if k == 0 || k >= n {
-            return Err(LandmarkError::Parameter(format!(
-                "the neighbour count must be between 1 and #points - 1 = {}, got {k}",
-                n.saturating_sub(1)
-            )));
-        }
-        let tree: ImmutableKdTree<f64, 3> = ImmutableKdTree::new_from_slice(points)
-            .map_err(|e| LandmarkError::Parameter(format!("k-d tree: {e:?}")))?;
-        // One more than k to drop the point itself, and a few more so ties at the k-th
-        // distance are broken by index rather than by the tree.
-        let want = NonZero::new((k + 4).min(n)).expect("positive");
-        let directed: Vec<Vec<(u32, f64)>> = points
-            .par_iter()
-            .enumerate()
-            .map(|(i, p)| {
-                let mut v: Vec<(u32, f64)> = tree
-                    .query(p)
-                    .nearest_n::<SquaredEuclidean<f64>>(want)
-                    .execute()
-                    .into_iter()
-                    .filter(|r| r.item as usize != i)
-                    .map(|r| (r.item, vec3::dist(p, &points[r.item as usize])))
-                    .collect();
-                v.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
-                v.truncate(k);
-                v
-            })
-            .collect();
-        let mut union: Vec<Vec<(u32, f64)>> = directed.clone();
-        for (i, l) in directed.iter().enumerate() {
-            for &(j, d) in l {
-                union[j as usize].push((i as u32, d));
-            }
-        }
-        union.par_iter_mut().for_each(|l| {
-            l.sort_by_key(|e| e.0);
-            l.dedup_by_key(|e| e.0);
-        });
-        Ok(Neighbours { directed, union })
+        let g = spdeshape_descriptors::knn_graph(points, k).map_err(|e| match e {
+            spdeshape_descriptors::DescriptorError::Parameter(m) => LandmarkError::Parameter(m),
+            other => LandmarkError::Descriptor(other),
+        })?;
+        Ok(Neighbours {
+            directed: g.directed,
+            union: g.union,
+        })
     }
 
     /// Mean distance over the directed lists (the length scale of the baselines).
