@@ -43,13 +43,8 @@ fn cow() -> TriMesh {
 /// A box whose interior vertices are jittered: no symmetry, simple eigenvalues.
 fn jittered_box() -> TetMesh {
     let b = shapes::kuhn_box([6, 5, 7], [1.0, 0.9, 1.2]);
-    let mut s = 7u64;
-    let mut r = || {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-    };
+    let mut rng = spdeshape_testkit::rng(7);
+    let mut r = || spdeshape_testkit::Rng::random::<f64>(&mut rng) - 0.5;
     let v: Vec<Point> = b
         .vertices()
         .iter()
@@ -736,4 +731,44 @@ fn heat_method_auto_precision_picks_f32_only_for_dense_factorizations() {
         .zip(&b)
         .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
     assert!(worst < 1e-10 * scale, "{worst:e} of {scale}");
+}
+
+#[test]
+fn knn_ties_go_to_the_lowest_index_even_at_the_kth_distance() {
+    // A lattice has many equal distances: every point's k nearest must be exactly the
+    // brute-force list sorted by (distance, index), whatever order the k-d tree returns.
+    let mut pts: Vec<Point> = Vec::new();
+    for i in 0..7 {
+        for j in 0..6 {
+            for l in 0..3 {
+                pts.push([i as f64, j as f64 * 1.0, l as f64]);
+            }
+        }
+    }
+    // Shuffle the numbering deterministically so index order is not lattice order.
+    let mut rng = spdeshape_testkit::rng(11);
+    for i in (1..pts.len()).rev() {
+        let j = spdeshape_testkit::Rng::random_range(&mut rng, 0..=i);
+        pts.swap(i, j);
+    }
+    for k in [1, 2, 5, 6, 9, 18] {
+        let g = spdeshape_descriptors::knn_graph(&pts, k).unwrap();
+        for (i, p) in pts.iter().enumerate() {
+            let mut all: Vec<(u32, f64)> = pts
+                .iter()
+                .enumerate()
+                .filter(|&(j, _)| j != i)
+                .map(|(j, q)| (j as u32, spdeshape_mesh::vec3::dist(p, q)))
+                .collect();
+            all.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
+            all.truncate(k);
+            assert_eq!(g.directed[i], all, "point {i}, k = {k}");
+        }
+        // The union graph is symmetric.
+        for (i, l) in g.union.iter().enumerate() {
+            for &(j, _) in l {
+                assert!(g.union[j as usize].iter().any(|e| e.0 as usize == i));
+            }
+        }
+    }
 }

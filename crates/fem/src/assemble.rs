@@ -67,9 +67,11 @@ pub struct FemParams {
     /// Multiplies the stiffness. `1.0` is the P1 constant (1/6 for tets). The thesis's Eqs.
     /// 4.1/4.13 use 1/12, i.e. `0.5` here, which halves every eigenvalue (docs/math.md §1).
     pub stiffness_scale: f64,
-    /// An element is degenerate (skipped and counted) when its measure is at most
-    /// `degenerate_relative * h^d`, `h` its longest edge. Default `1e-12`.
-    pub degenerate_relative: f64,
+    /// When an element is degenerate (skipped and counted): the mesh crate's
+    /// [`Tolerances`](spdeshape_mesh::Tolerances), measure at most
+    /// `degenerate_relative * h^d`, `h` its longest edge (default `1e-12`), so assembly and
+    /// mesh construction agree on which elements are degenerate.
+    pub tolerances: spdeshape_mesh::Tolerances,
 }
 
 impl Default for FemParams {
@@ -77,7 +79,7 @@ impl Default for FemParams {
         FemParams {
             mass: MassKind::Consistent,
             stiffness_scale: 1.0,
-            degenerate_relative: 1e-12,
+            tolerances: spdeshape_mesh::Tolerances::default(),
         }
     }
 }
@@ -282,7 +284,7 @@ fn assemble_generic<const N: usize>(
             for &e in ids {
                 let el = &elements[e as usize];
                 let x: [&Point; N] = std::array::from_fn(|a| &vertices[el[a] as usize]);
-                let Some((ke, meas)) = element(x, params.degenerate_relative) else {
+                let Some((ke, meas)) = element(x, params.tolerances.degenerate_relative) else {
                     p.degenerate.push(e as usize);
                     continue;
                 };

@@ -25,29 +25,19 @@ fn dense(a: &SparseColMat<usize, f64>) -> Vec<Vec<f64>> {
     d
 }
 
-/// A small deterministic generator.
-struct Lcg(u64);
-impl Lcg {
-    fn f(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+use spdeshape_testkit::{rng, Rng};
 
 /// The box with interior vertices jittered (so the test is not about a regular grid).
 fn jittered_box() -> TetMesh {
     let b = shapes::kuhn_box([4, 4, 4], [1.0, 1.0, 1.0]);
-    let mut rng = Lcg(3);
+    let mut rng = rng(3);
     let v: Vec<Point> = b
         .vertices()
         .iter()
         .map(|p| {
             let interior = p.iter().all(|&x| x > 1e-9 && x < 1.0 - 1e-9);
             if interior {
-                p.map(|x| x + 0.05 * (rng.f() - 0.5))
+                p.map(|x| x + 0.05 * (rng.random::<f64>() - 0.5))
             } else {
                 *p
             }
@@ -165,9 +155,17 @@ fn total_mass_of_each_variant() {
 fn tet_stiffness_is_the_cotangent_of_the_opposite_dihedral_angle() {
     // K_ij = -(1/6) l_kl cot(theta_kl) for random tets (docs/math.md §1), against an independent
     // computation of the dihedral angle from face normals.
-    let mut rng = Lcg(11);
+    let mut rng = rng(11);
     for _ in 0..50 {
-        let v: Vec<Point> = (0..4).map(|_| [rng.f(), rng.f(), rng.f()]).collect();
+        let v: Vec<Point> = (0..4)
+            .map(|_| {
+                [
+                    rng.random::<f64>(),
+                    rng.random::<f64>(),
+                    rng.random::<f64>(),
+                ]
+            })
+            .collect();
         let m = TetMesh::new(v.clone(), vec![[0, 1, 2, 3]]).unwrap();
         let ops = assemble_tet(&m, &FemParams::default()).unwrap();
         let k = dense(&ops.stiffness);
@@ -206,9 +204,17 @@ fn dot(a: Point, b: Point) -> f64 {
 #[test]
 fn triangle_cotangent_equals_gradient_inner_product() {
     // docs/math.md §1 test e: -½ cot γ_k = A ∇λ_i·∇λ_j, with gradients from the 2-D Jacobian.
-    let mut rng = Lcg(5);
+    let mut rng = rng(5);
     for _ in 0..50 {
-        let v: Vec<Point> = (0..3).map(|_| [rng.f(), rng.f(), rng.f()]).collect();
+        let v: Vec<Point> = (0..3)
+            .map(|_| {
+                [
+                    rng.random::<f64>(),
+                    rng.random::<f64>(),
+                    rng.random::<f64>(),
+                ]
+            })
+            .collect();
         let m = TriMesh::new(v.clone(), vec![[0, 1, 2]]).unwrap();
         let k = dense(&assemble_tri(&m, &FemParams::default()).unwrap().stiffness);
         // Gradients of barycentric coordinates in the plane: ∇λ_i = n × e_i / (2A).

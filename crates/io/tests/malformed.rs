@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use spdeshape_io::{parse, read, Format, ReadOptions};
 
 fn data_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/data")
+    spdeshape_testkit::data("")
 }
 
 #[test]
@@ -44,17 +44,7 @@ fn every_malformed_file_gives_its_error() {
     assert!(n >= 50, "corpus has {n} cases");
 }
 
-/// A small deterministic generator (no test depends on its quality).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> u64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        self.0 >> 33
-    }
-}
+use spdeshape_testkit::{rng, Rng};
 
 #[test]
 fn mutated_fixtures_never_panic() {
@@ -72,7 +62,7 @@ fn mutated_fixtures_never_panic() {
         ("fsaverage5/thick_left.gii.gz", Format::Gifti),
         ("cgal/kitten.xyz", Format::Xyz),
     ];
-    let mut rng = Lcg(42);
+    let mut rng = rng(42);
     let mut errors = 0usize;
     let mut total = 0usize;
     for (name, fmt) in cases {
@@ -91,12 +81,12 @@ fn mutated_fixtures_never_panic() {
         for k in 0..40 {
             let mut b = bytes.clone();
             if k % 2 == 0 {
-                let cut = (rng.next() as usize) % b.len();
+                let cut = (rng.random::<u32>() as usize) % b.len();
                 b.truncate(cut);
             } else {
                 for _ in 0..1 + k % 5 {
-                    let at = (rng.next() as usize) % b.len();
-                    b[at] = rng.next() as u8;
+                    let at = (rng.random::<u32>() as usize) % b.len();
+                    b[at] = rng.random::<u32>() as u8;
                 }
             }
             total += 1;
@@ -127,7 +117,7 @@ fn generated_freesurfer_and_vtu_mutations_never_panic() {
     t.point_fields_mut()
         .insert(Field::scalar("h", vec![0.0, 1.0, 2.0, 3.0]))
         .unwrap();
-    let mut rng = Lcg(7);
+    let mut rng = rng(7);
     for (name, fmt, enc) in [
         ("t.vtu", Format::Vtu, Encoding::Binary),
         ("t.vtu", Format::Vtu, Encoding::Ascii),
@@ -155,8 +145,8 @@ fn generated_freesurfer_and_vtu_mutations_never_panic() {
         }
         for _ in 0..200 {
             let mut b = bytes.clone();
-            let at = (rng.next() as usize) % b.len();
-            b[at] = rng.next() as u8;
+            let at = (rng.random::<u32>() as usize) % b.len();
+            b[at] = rng.random::<u32>() as u8;
             let _ = parse(&b, fmt, &ReadOptions::default());
         }
     }

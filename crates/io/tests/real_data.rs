@@ -1,14 +1,9 @@
 //! Reading real files (fixtures in `tests/data`, copied from the project's data collection, with attribution in tests/data/README.md):
 //! known counts, topology and values.
-use std::path::PathBuf;
 
 use spdeshape_io::{read, Data, ErrorKind, Format, Location, ReadOptions};
 
-fn fixture(p: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../tests/data")
-        .join(p)
-}
+use spdeshape_testkit::data as fixture;
 
 fn load(p: &str) -> spdeshape_io::Loaded {
     read(&fixture(p), &ReadOptions::default()).unwrap_or_else(|e| panic!("{p}: {e}"))

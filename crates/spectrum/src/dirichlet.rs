@@ -2,7 +2,7 @@
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use faer::{Mat, MatRef, Par};
 
-use crate::{combine, Analysis, Factorization, SpectrumError};
+use crate::{Factorization, SpectrumError};
 
 /// Solves `K_II h_I = −K_IB h_B` (docs/math.md §2, thesis Eqs. 4.2-4.3 corrected): the harmonic
 /// extension of values given on the vertex set `B`. The factorization of `K_II` is kept, so
@@ -167,124 +167,6 @@ impl DirichletSolver {
         let m = Mat::<f64>::from_fn(values.len(), 1, |i, _| values[i]);
         let x = self.solve_many(m.as_ref())?;
         Ok((0..self.n).map(|i| x[(i, 0)]).collect())
-    }
-
-    /// The factorization's sizes and timings.
-    pub fn factor_info(&self) -> &crate::FactorInfo {
-        &self.factor.info
-    }
-}
-
-/// Solves `(a M + b K) x = r` with one factorization; `a = 1, b = t` is the backward Euler
-/// heat step of the heat method (docs/math.md §10).
-pub struct ShiftedSolver {
-    factor: Factorization,
-}
-
-/// `a M + b K` after checking `a > 0`, `b >= 0` (so it is positive definite).
-fn shifted(
-    mass: &SparseColMat<usize, f64>,
-    stiffness: &SparseColMat<usize, f64>,
-    a: f64,
-    b: f64,
-) -> Result<SparseColMat<usize, f64>, SpectrumError> {
-    check_coefficients(a, b)?;
-    combine(mass, stiffness, a, b)
-}
-
-fn check_coefficients(a: f64, b: f64) -> Result<(), SpectrumError> {
-    if !(a > 0.0 && b >= 0.0 && a.is_finite() && b.is_finite()) {
-        return Err(SpectrumError::Parameter(format!(
-            "need a > 0 and b >= 0 for a·M + b·K, got a = {a}, b = {b}"
-        )));
-    }
-    Ok(())
-}
-
-impl ShiftedSolver {
-    /// Factors `a M + b K` (`a > 0`, `b >= 0`, so it is positive definite).
-    ///
-    /// # Errors
-    /// [`SpectrumError::Parameter`] for other coefficients; factorization errors.
-    pub fn new(
-        mass: &SparseColMat<usize, f64>,
-        stiffness: &SparseColMat<usize, f64>,
-        a: f64,
-        b: f64,
-        par: Par,
-    ) -> Result<Self, SpectrumError> {
-        let mat = shifted(mass, stiffness, a, b)?;
-        Ok(ShiftedSolver {
-            factor: Factorization::new(&mat, par)?,
-        })
-    }
-
-    /// Solvers for several coefficient pairs `a_i M + b_i K` at once: one ordering and one
-    /// symbolic analysis, the numeric factorizations side by side
-    /// ([`Factorization::new_many`]).
-    ///
-    /// # Errors
-    /// As [`ShiftedSolver::new`].
-    pub fn new_many(
-        mass: &SparseColMat<usize, f64>,
-        stiffness: &SparseColMat<usize, f64>,
-        coefficients: &[(f64, f64)],
-        par: Par,
-    ) -> Result<Vec<Self>, SpectrumError> {
-        // Reject bad coefficients before paying for the ordering.
-        for &(a, b) in coefficients {
-            check_coefficients(a, b)?;
-        }
-        Self::new_many_on(
-            &Analysis::new(stiffness)?,
-            mass,
-            stiffness,
-            coefficients,
-            par,
-        )
-    }
-
-    /// As [`ShiftedSolver::new_many`] on an [`Analysis`] made beforehand (of the shared
-    /// pattern of `M` and `K`), e.g. while other set-up work ran beside it.
-    ///
-    /// # Errors
-    /// As [`ShiftedSolver::new`].
-    pub fn new_many_on(
-        analysis: &Analysis,
-        mass: &SparseColMat<usize, f64>,
-        stiffness: &SparseColMat<usize, f64>,
-        coefficients: &[(f64, f64)],
-        par: Par,
-    ) -> Result<Vec<Self>, SpectrumError> {
-        let mats = coefficients
-            .iter()
-            .map(|&(a, b)| shifted(mass, stiffness, a, b))
-            .collect::<Result<Vec<_>, _>>()?;
-        let refs: Vec<&SparseColMat<usize, f64>> = mats.iter().collect();
-        Ok(analysis
-            .factor_many(&refs, par)?
-            .into_iter()
-            .map(|factor| ShiftedSolver { factor })
-            .collect())
-    }
-
-    /// Solves for every column of `rhs` (`#V by r`).
-    pub fn solve_many(&self, rhs: MatRef<'_, f64>) -> Result<Mat<f64>, SpectrumError> {
-        if rhs.nrows() != self.factor.n() {
-            return Err(SpectrumError::Shape(format!(
-                "right-hand side has {} rows, the matrix {}",
-                rhs.nrows(),
-                self.factor.n()
-            )));
-        }
-        Ok(self.factor.solve(rhs))
-    }
-
-    /// Solves for one right-hand side.
-    pub fn solve(&self, rhs: &[f64]) -> Result<Vec<f64>, SpectrumError> {
-        let m = Mat::<f64>::from_fn(rhs.len(), 1, |i, _| rhs[i]);
-        let x = self.solve_many(m.as_ref())?;
-        Ok((0..rhs.len()).map(|i| x[(i, 0)]).collect())
     }
 
     /// The factorization's sizes and timings.

@@ -35,16 +35,13 @@ pub(crate) struct LanczosOut {
     pub t_qr: f64,
 }
 
-/// A small deterministic generator for start vectors.
-pub(crate) struct Lcg(pub u64);
-impl Lcg {
-    pub(crate) fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
+/// The seeded generator of start vectors (ChaCha8, as everywhere in spdeshape).
+pub(crate) type Rng = rand_chacha::ChaCha8Rng;
+
+/// A uniform number in `[-1, 1)`.
+fn uniform(rng: &mut Rng) -> f64 {
+    use rand::Rng as _;
+    rng.random::<f64>() * 2.0 - 1.0
 }
 
 pub(crate) struct Operator<'a> {
@@ -121,7 +118,7 @@ fn block_qr(
     v: MatRef<'_, f64>,
     mut w: MatMut<'_, f64>,
     scale: f64,
-    rng: &mut Lcg,
+    rng: &mut Rng,
     par: Par,
 ) -> Mat<f64> {
     let b = w.ncols();
@@ -147,7 +144,7 @@ fn block_qr(
                 r[(j, i)] = 0.0;
             }
             for k in 0..n {
-                w[(k, j)] = rng.next();
+                w[(k, j)] = uniform(rng);
             }
             for _ in 0..2 {
                 let mut col = w.rb_mut().subcols_mut(j, 1);
@@ -185,12 +182,12 @@ pub(crate) fn run(
     let m = p.basis;
     let k = p.k;
     let par = op.par;
-    let mut rng = Lcg(p.seed);
+    let mut rng = <Rng as rand::SeedableRng>::seed_from_u64(p.seed);
     let mut v = Mat::<f64>::zeros(n, m + b);
     let mut h = Mat::<f64>::zeros(m + b, m + b);
     for j in 0..b {
         for i in 0..n {
-            v[(i, j)] = rng.next();
+            v[(i, j)] = uniform(&mut rng);
         }
     }
     {

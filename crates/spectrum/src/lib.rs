@@ -8,7 +8,8 @@
 //! * [`Factorization`]: a reusable sparse Cholesky (`A = Pᵀ L Lᵀ P`).
 //! * [`DirichletSolver`]: `K_II h_I = −K_IB h_B` for values given on a vertex set, one
 //!   factorization for any number of right-hand sides.
-//! * [`ShiftedSolver`]: `(a M + b K) x = r`, e.g. `(M + tK)` of the heat method.
+//! * [`combine`]: `a M + b K` on the shared pattern, to factor with [`Factorization`] (the
+//!   heat method's `M_L + tK`).
 //!
 //! Conventions follow `spdeshape-fem`: `K` symmetric PSD with `K·1 = 0`, `M` SPD.
 #![doc(html_no_source)]
@@ -21,7 +22,7 @@ mod refine;
 
 use std::time::Instant;
 
-pub use dirichlet::{DirichletSolver, ShiftedSolver};
+pub use dirichlet::DirichletSolver;
 pub use factor::{Analysis, FactorInfo, Factorization, Ordering, Precision};
 use faer::sparse::SparseColMat;
 use faer::{Mat, Par, Side};

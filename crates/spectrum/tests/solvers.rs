@@ -2,7 +2,18 @@
 use faer::Mat;
 use spdeshape_fem::{assemble_tet, FemParams};
 use spdeshape_mesh::shapes;
-use spdeshape_spectrum::{DirichletSolver, ShiftedSolver, SpectrumError};
+use spdeshape_spectrum::{combine, DirichletSolver, Factorization, SpectrumError};
+
+/// `a M + b K`, factored.
+fn shifted(ops: &spdeshape_fem::FemOperators, a: f64, b: f64, par: faer::Par) -> Factorization {
+    Factorization::new(&combine(&ops.mass, &ops.stiffness, a, b).unwrap(), par).unwrap()
+}
+
+/// One right-hand side through a factorization.
+fn solve(f: &Factorization, r: &[f64]) -> Vec<f64> {
+    let x = f.solve(Mat::<f64>::from_fn(r.len(), 1, |i, _| r[i]).as_ref());
+    (0..r.len()).map(|i| x[(i, 0)]).collect()
+}
 
 #[test]
 fn dirichlet_reproduces_linear_functions_for_many_right_hand_sides() {
@@ -79,12 +90,12 @@ fn dirichlet_errors() {
 }
 
 #[test]
-fn shifted_solver_heat_step() {
+fn heat_step_factorization() {
     // (M + tK) x = M 1 has the solution x = 1 because K 1 = 0.
     let m = shapes::kuhn_box([6, 6, 6], [1.0; 3]);
     let ops = assemble_tet(&m, &FemParams::default()).unwrap();
     let t = 0.37;
-    let s = ShiftedSolver::new(&ops.mass, &ops.stiffness, 1.0, t, faer::Par::Seq).unwrap();
+    let s = shifted(&ops, 1.0, t, faer::Par::Seq);
     let n = m.n_vertices();
     let ones = Mat::<f64>::from_fn(n, 1, |_, _| 1.0);
     let mut rhs = Mat::<f64>::zeros(n, 1);
@@ -96,7 +107,7 @@ fn shifted_solver_heat_step() {
         1.0,
         faer::Par::Seq,
     );
-    let x = s.solve_many(rhs.as_ref()).unwrap();
+    let x = s.solve(rhs.as_ref());
     for i in 0..n {
         assert!((x[(i, 0)] - 1.0).abs() < 1e-12);
     }
@@ -104,7 +115,7 @@ fn shifted_solver_heat_step() {
     let r: Vec<f64> = (0..n)
         .map(|i| ((i * 37 % 101) as f64 / 101.0) - 0.5)
         .collect();
-    let x = s.solve(&r).unwrap();
+    let x = solve(&s, &r);
     let xm = Mat::<f64>::from_fn(n, 1, |i, _| x[i]);
     let mut y = Mat::<f64>::zeros(n, 1);
     faer::sparse::linalg::matmul::sparse_dense_matmul(
@@ -125,10 +136,6 @@ fn shifted_solver_heat_step() {
     );
     let err = (0..n).map(|i| (y[(i, 0)] - r[i]).abs()).fold(0.0, f64::max);
     assert!(err < 1e-12, "residual {err}");
-    assert!(matches!(
-        ShiftedSolver::new(&ops.mass, &ops.stiffness, 0.0, 1.0, faer::Par::Seq),
-        Err(SpectrumError::Parameter(_))
-    ));
 }
 
 #[test]
@@ -142,8 +149,13 @@ fn solvers_factored_side_by_side_equal_separate_ones() {
         .num_threads(2)
         .build()
         .unwrap();
+    let mats: Vec<_> = coefs
+        .iter()
+        .map(|&(a, b)| combine(&ops.mass, &ops.stiffness, a, b).unwrap())
+        .collect();
+    let refs: Vec<_> = mats.iter().collect();
     let many = pool
-        .install(|| ShiftedSolver::new_many(&ops.mass, &ops.stiffness, &coefs, faer::Par::rayon(0)))
+        .install(|| Factorization::new_many(&refs, faer::Par::rayon(0)))
         .unwrap();
     assert_eq!(many.len(), 3);
     let n = m.n_vertices();
@@ -151,8 +163,8 @@ fn solvers_factored_side_by_side_equal_separate_ones() {
         .map(|i| ((i * 53 % 97) as f64 / 97.0) - 0.4)
         .collect();
     for (s, &(a, b)) in many.iter().zip(&coefs) {
-        let alone = ShiftedSolver::new(&ops.mass, &ops.stiffness, a, b, faer::Par::Seq).unwrap();
-        let (x, y) = (s.solve(&r).unwrap(), alone.solve(&r).unwrap());
+        let alone = shifted(&ops, a, b, faer::Par::Seq);
+        let (x, y) = (solve(s, &r), solve(&alone, &r));
         let scale = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let diff = x
             .iter()
@@ -161,17 +173,8 @@ fn solvers_factored_side_by_side_equal_separate_ones() {
         assert!(diff <= 1e-12 * scale, "a = {a}, b = {b}: differ by {diff}");
     }
     // Only the first carries the ordering time; all share nnz(L).
-    assert!(many[1].factor_info().ordering_seconds == 0.0);
-    assert_eq!(many[0].factor_info().nnz_l, many[2].factor_info().nnz_l);
-    assert!(matches!(
-        ShiftedSolver::new_many(
-            &ops.mass,
-            &ops.stiffness,
-            &[(1.0, 1.0), (-1.0, 1.0)],
-            faer::Par::Seq
-        ),
-        Err(SpectrumError::Parameter(_))
-    ));
+    assert!(many[1].info.ordering_seconds == 0.0);
+    assert_eq!(many[0].info.nnz_l, many[2].info.nnz_l);
     assert!(matches!(
         spdeshape_spectrum::Factorization::new_many(&[], faer::Par::Seq),
         Err(SpectrumError::Shape(_))

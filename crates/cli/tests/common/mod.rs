@@ -1,15 +1,9 @@
 //! The harness shared by the binary's end-to-end tests.
 #![allow(dead_code)] // each test file uses its own subset
 
-use std::path::PathBuf;
 use std::process::{Command, Output};
 
-/// A fixture under `tests/data`.
-pub fn data(p: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../tests/data")
-        .join(p)
-}
+pub use spdeshape_testkit::data;
 
 /// Runs the `spdeshape` binary.
 pub fn run(args: &[&dyn AsRef<std::ffi::OsStr>]) -> Output {
