@@ -10,14 +10,13 @@
 //!   end point on the other surface.
 //! * [`closest`]: the FreeSurfer-style baseline (mean closest-point distance between the
 //!   surfaces).
-//! * [`thfs`]: the single tHFS, its vector form and the grouped tHFS; [`scc`]: stochastic
-//!   coordinate coding on plain matrices.
+//! * [`thfs`]: the single tHFS and its vector form (the grouped tHFS and SCC are in
+//!   `spdeshape-learn`).
 
 pub mod closest;
 mod domain;
 mod error;
 mod heat;
-pub mod scc;
 pub mod thfs;
 pub mod trace;
 

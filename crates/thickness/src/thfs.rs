@@ -1,6 +1,5 @@
 //! The tetrahedral heat-flow signature (docs/math.md §3).
 
-use crate::scc::{scc, SccParams, SccResult};
 use crate::trace::Trajectory;
 use crate::ThicknessError;
 use faer::Mat;
@@ -125,65 +124,4 @@ pub fn vector_form(f: &Mat<f64>, axes: usize) -> Result<Vec<f64>, ThicknessError
         out.extend(v);
     }
     Ok(out)
-}
-
-/// Settings of the grouped tHFS (docs/math.md §3).
-#[derive(Clone, Debug)]
-pub struct GroupedParams {
-    /// Segments per subject vector (default 5).
-    pub segments: usize,
-    /// Dictionary atoms (default 4 × the segment length).
-    pub atoms: Option<usize>,
-    /// SCC settings.
-    pub scc: SccParams,
-}
-
-impl Default for GroupedParams {
-    fn default() -> Self {
-        GroupedParams {
-            segments: 5,
-            atoms: None,
-            scc: SccParams::default(),
-        }
-    }
-}
-
-/// The grouped tHFS: each subject vector (all of one length `P`) is cut into `segments`
-/// contiguous pieces; every (subject, piece) is an SCC sample; the subject's feature is the
-/// concatenation of its pieces' sparse codes (`segments × atoms` values). Returns the
-/// features (one row per subject) and the SCC result.
-///
-/// # Errors
-/// [`ThicknessError::Parameter`] for unequal lengths or a length not divisible by
-/// `segments`; SCC's own errors.
-pub fn grouped(
-    subjects: &[Vec<f64>],
-    params: &GroupedParams,
-) -> Result<(Vec<Vec<f64>>, SccResult), ThicknessError> {
-    let p = subjects.first().map_or(0, |s| s.len());
-    let q = params.segments;
-    if q == 0 || p == 0 || p % q != 0 || subjects.iter().any(|s| s.len() != p) {
-        return Err(ThicknessError::Parameter(format!(
-            "grouped tHFS needs subject vectors of one length divisible by {q} segments"
-        )));
-    }
-    let len = p / q;
-    let atoms = params.atoms.unwrap_or(4 * len);
-    let samples = Mat::<f64>::from_fn(len, subjects.len() * q, |i, j| {
-        subjects[j / q][(j % q) * len + i]
-    });
-    let mut sp = params.scc.clone();
-    sp.atoms = atoms;
-    let res = scc(samples.as_ref(), &sp)?;
-    let feats = (0..subjects.len())
-        .map(|s| {
-            let mut f = Vec::with_capacity(q * atoms);
-            for g in 0..q {
-                let col = s * q + g;
-                f.extend((0..atoms).map(|a| res.codes[(a, col)]));
-            }
-            f
-        })
-        .collect();
-    Ok((feats, res))
 }

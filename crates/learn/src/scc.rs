@@ -4,7 +4,7 @@
 //!
 //! Written here: no Rust crate implements SCC (linfa has no online sparse coding).
 
-use crate::ThicknessError;
+use crate::LearnError;
 use faer::{Mat, MatRef};
 use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
@@ -99,12 +99,12 @@ pub fn objective(x: MatRef<'_, f64>, d: MatRef<'_, f64>, z: MatRef<'_, f64>, lam
 /// Learns a dictionary and codes for the columns of `x` (`p by n`).
 ///
 /// # Errors
-/// [`ThicknessError::Parameter`] for no samples, zero atoms or a negative λ.
-pub fn scc(x: MatRef<'_, f64>, params: &SccParams) -> Result<SccResult, ThicknessError> {
+/// [`LearnError::Parameter`] for no samples, zero atoms or a negative λ.
+pub fn scc(x: MatRef<'_, f64>, params: &SccParams) -> Result<SccResult, LearnError> {
     let (p, n) = (x.nrows(), x.ncols());
     let k = params.atoms;
     if n == 0 || p == 0 || k == 0 || !(params.lambda >= 0.0) || params.layers == 0 {
-        return Err(ThicknessError::Parameter(format!(
+        return Err(LearnError::Parameter(format!(
             "SCC needs samples, atoms >= 1, layers >= 1 and lambda >= 0 (got {p} by {n}, {k} atoms, {} layers, lambda {})",
             params.layers, params.lambda
         )));

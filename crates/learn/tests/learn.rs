@@ -1,0 +1,91 @@
+//! SCC and the grouped tHFS on planted data.
+use faer::Mat;
+use spdeshape_learn::{scc, SccParams};
+use spdeshape_testkit::Rng;
+
+fn planted(p: usize, k: usize, n: usize, seed: u64) -> (Mat<f64>, Mat<f64>) {
+    let mut rng = spdeshape_testkit::rng(seed);
+    let mut d = Mat::<f64>::from_fn(p, k, |_, _| rng.random_range(-1.0..1.0));
+    for a in 0..k {
+        let l = (0..p).map(|i| d[(i, a)] * d[(i, a)]).sum::<f64>().sqrt();
+        for i in 0..p {
+            d[(i, a)] /= l;
+        }
+    }
+    let mut x = Mat::<f64>::zeros(p, n);
+    for j in 0..n {
+        for _ in 0..2 {
+            let a = rng.random_range(0..k);
+            let c = rng.random_range(0.5..1.5) * if rng.random_bool(0.5) { 1.0 } else { -1.0 };
+            for i in 0..p {
+                x[(i, j)] += c * d[(i, a)];
+            }
+        }
+    }
+    (d, x)
+}
+
+#[test]
+fn scc_objective_decreases_codes_are_sparse_and_reconstruct() {
+    let (_, x) = planted(16, 24, 3000, 7);
+    let params = SccParams {
+        atoms: 24,
+        epochs: 10,
+        preprocess: false,
+        ..SccParams::default()
+    };
+    let r = scc(x.as_ref(), &params).unwrap();
+    let o = &r.objective;
+    eprintln!("SCC objective by epoch: {o:?}");
+    assert!(o.last().unwrap() < &(0.5 * o[0]) || o.windows(2).all(|w| w[1] <= w[0] * 1.0001));
+    assert!(o.last().unwrap() < o.first().unwrap());
+    let nnz = (0..r.codes.ncols())
+        .map(|j| (0..24).filter(|&a| r.codes[(a, j)] != 0.0).count())
+        .sum::<usize>() as f64
+        / r.codes.ncols() as f64;
+    assert!(nnz < 6.0, "mean support {nnz}");
+    let rec = &r.dictionary * &r.codes - &x;
+    let rel = rec.norm_l2() / x.norm_l2();
+    eprintln!("SCC: mean support {nnz:.2}, relative reconstruction error {rel:.3}");
+    assert!(rel < 0.2, "{rel}");
+    // Deterministic: same seed, same result; another seed, another dictionary.
+    let again = scc(x.as_ref(), &params).unwrap();
+    assert_eq!(again.dictionary, r.dictionary);
+    assert_eq!(again.codes, r.codes);
+    let other = scc(
+        x.as_ref(),
+        &SccParams {
+            seed: 1,
+            ..params.clone()
+        },
+    )
+    .unwrap();
+    assert_ne!(other.dictionary, r.dictionary);
+    // Atoms stay unit norm.
+    for a in 0..24 {
+        let l = (0..16)
+            .map(|i| r.dictionary[(i, a)].powi(2))
+            .sum::<f64>()
+            .sqrt();
+        assert!((l - 1.0).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn grouped_thfs_features_have_the_documented_shape() {
+    let subjects: Vec<Vec<f64>> = (0..12)
+        .map(|s| (0..50).map(|i| ((s * 50 + i) as f64 * 0.1).sin()).collect())
+        .collect();
+    let (feats, res) = spdeshape_learn::grouped(&subjects, &Default::default()).unwrap();
+    assert_eq!(feats.len(), 12);
+    assert!(feats.iter().all(|f| f.len() == 5 * 40));
+    assert_eq!((res.dictionary.nrows(), res.dictionary.ncols()), (10, 40));
+    assert!(spdeshape_learn::grouped(
+        &subjects[..1]
+            .iter()
+            .map(|s| s[..48].to_vec())
+            .collect::<Vec<_>>(),
+        &Default::default()
+    )
+    .is_err());
+}
