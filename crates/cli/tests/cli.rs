@@ -1,4 +1,6 @@
 //! End-to-end tests of the `spdeshape` binary, through one small harness.
+//!
+//! Over 600 lines on purpose: the command-line end-to-end tests in one binary (one build, one harness); each test is independent.
 use std::path::Path;
 use std::process::Output;
 

@@ -1,4 +1,6 @@
 //! Descriptors: invariances, closed forms, cross-checks, heat-method distances.
+//!
+//! Over 600 lines on purpose: the descriptors' closed-form and identity tests in one test binary (one build); each test is independent.
 use std::path::PathBuf;
 
 use faer::Mat;

@@ -1,4 +1,6 @@
 //! Write then read every format and encoding; compare what the format can hold.
+//!
+//! Over 600 lines on purpose: every format's round trips in one test binary (one build); each test is independent.
 use std::path::{Path, PathBuf};
 
 use spdeshape_io::{read, write, Data, Encoding, Format, ReadOptions, WriteOptions};

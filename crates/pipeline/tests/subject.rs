@@ -1,0 +1,87 @@
+//! The one-subject pipeline through the library (needs a TetGen executable; `.ci/run`
+//! installs Debian's).
+use spdeshape_landmarks::{KernelSpec, Method};
+use spdeshape_mesh::MeshRef;
+use spdeshape_pipeline::{read_tet, run_subject, StageRecord, SubjectSettings};
+use spdeshape_testkit::data;
+
+fn settings(out: &std::path::Path) -> SubjectSettings {
+    let mut s = SubjectSettings::new(
+        data("fsaverage5/pial_right.gii.gz"),
+        data("fsaverage5/white_right.gii.gz"),
+        out.to_path_buf(),
+    );
+    s.gm.max_volume = Some(20.0);
+    s.eigenpairs = 12;
+    s.landmarks = 20;
+    s
+}
+
+fn ran(stages: &[StageRecord]) -> Vec<&'static str> {
+    stages.iter().filter(|r| r.ran).map(|r| r.stage).collect()
+}
+
+#[test]
+fn run_subject_resumes_and_reruns_only_what_a_change_affects() {
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("rh");
+    let s = settings(&out);
+    let mut heard = Vec::new();
+    let first = run_subject(&s, &mut |r| heard.push(r.stage)).unwrap();
+    let all = [
+        "gm-mesh",
+        "spectrum",
+        "thickness",
+        "thfs",
+        "siwks",
+        "landmarks",
+    ];
+    assert_eq!(ran(&first.stages), all);
+    assert_eq!(heard, all, "the observer hears every stage in order");
+    // The stored spectrum belongs to the stored mesh, and reads back with its header.
+    let mesh = read_tet(&s.outputs().gm).unwrap();
+    let (spec, header) =
+        spdeshape_spectrum::read_spectrum(&s.outputs().spectrum, Some(MeshRef::Tet(&mesh)))
+            .unwrap();
+    assert_eq!((header.k, spec.values.len()), (12, 12));
+    assert_eq!(header.mass, "consistent");
+    assert!(spec.values[0].abs() < 1e-8 && spec.values[1] > 0.0);
+    // The summary on disk is the one returned.
+    let disk: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(s.outputs().summary).unwrap()).unwrap();
+    assert_eq!(disk["stages"].as_array().unwrap().len(), 6);
+    // Nothing changed: nothing runs.
+    let again = run_subject(&s, &mut |_| {}).unwrap();
+    assert!(ran(&again.stages).is_empty(), "{:?}", ran(&again.stages));
+    // Another landmark kernel: only the landmarks run.
+    let mut t = s.clone();
+    t.kernel = KernelSpec::new(Method::Rbf).with_neighbours(Some(30));
+    let k = run_subject(&t, &mut |_| {}).unwrap();
+    assert_eq!(ran(&k.stages), ["landmarks"]);
+    // Fewer SIWKS energies: only SIWKS.
+    let mut u = t.clone();
+    u.siwks_energies = 20;
+    assert_eq!(
+        ran(&run_subject(&u, &mut |_| {}).unwrap().stages),
+        ["siwks"]
+    );
+}
+
+#[test]
+fn bad_settings_and_missing_tetgen_fail_before_any_output() {
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("rh");
+    let mut s = settings(&out);
+    s.eigenpairs = 1;
+    let e = run_subject(&s, &mut |_| {}).unwrap_err().to_string();
+    assert!(e.contains("at least 2 eigenpairs"), "{e}");
+    assert!(!out.exists());
+    let mut s = settings(&out);
+    s.gm.tetgen = Some("/nonexistent/tetgen".into());
+    let e = run_subject(&s, &mut |_| {}).unwrap_err().to_string();
+    assert!(
+        e.starts_with("gm-mesh: ") && e.contains("apt-get install tetgen"),
+        "{e}"
+    );
+    assert!(!s.outputs().gm.exists());
+}

@@ -1,0 +1,84 @@
+//! Unit tests of the factorization and its solves.
+use super::*;
+
+#[test]
+fn single_precision_kernels_equal_double_kernels_on_the_same_factor() {
+    // The f32 factor widened to f64 and applied by the f64 kernels must give what the
+    // mixed kernels give from the f32 values: only the summation order differs.
+    let m = spdeshape_mesh::shapes::kuhn_box([14, 15, 16], [1.0, 1.1, 1.2]);
+    let ops = spdeshape_fem::assemble_tet(&m, &Default::default()).unwrap();
+    let a = crate::combine(&ops.mass, &ops.stiffness, 1.0, 0.01).unwrap();
+    let an = Analysis::new(&a).unwrap();
+    let single = an
+        .factor_many_with(&[&a], Par::Seq, Precision::Single)
+        .unwrap()
+        .remove(0);
+    let Values::Single(v) = &single.values else {
+        panic!("single precision stores f32")
+    };
+    let widened = Factorization {
+        perm: single.perm.clone(),
+        iperm: single.iperm.clone(),
+        symbolic: single.symbolic.clone(),
+        values: Values::Double(v.iter().map(|&x| f64::from(x)).collect()),
+        plan: single.plan.clone(),
+        info: single.info.clone(),
+    };
+    let n = a.nrows();
+    let b = Mat::<f64>::from_fn(n, 3, |i, j| ((i * 13 + j * 7) % 17) as f64 - 8.0);
+    let (x1, x2) = (single.solve(b.as_ref()), widened.solve(b.as_ref()));
+    let scale = x2.norm_max();
+    assert!((&x1 - &x2).norm_max() <= 1e-13 * scale);
+    // The same with every chain supernode on the wide (two-thread) kernels, which the
+    // default threshold reserves for supernodes of 2^20 entries and more.
+    if rayon::current_num_threads() >= 2 {
+        assert!(single.plan.parallel && !single.plan.chain.is_empty());
+    }
+    let saved = WIDE_MIN.swap(1, std::sync::atomic::Ordering::Relaxed);
+    let (w1, w2) = (single.solve(b.as_ref()), widened.solve(b.as_ref()));
+    WIDE_MIN.store(saved, std::sync::atomic::Ordering::Relaxed);
+    assert!((&w1 - &x1).norm_max() <= 1e-13 * scale);
+    assert!((&w2 - &x2).norm_max() <= 1e-13 * scale);
+    // And both solve A x = b to f32 accuracy.
+    let mut ax = Mat::<f64>::zeros(n, 3);
+    sym_spmm(&a, x1.as_ref(), ax.as_mut());
+    let res = (&ax - &b).norm_max() / b.norm_max();
+    assert!(res < 1e-4 && res > 1e-12, "relative residual {res:e}");
+}
+
+#[test]
+fn symmetric_product_equals_faers_general_one() {
+    // The permuted mass and stiffness matrices of a small tet box, 1, 3 and 8 columns,
+    // contiguous and strided (a transposed view) inputs.
+    let m = spdeshape_mesh::shapes::kuhn_box([5, 4, 3], [1.0, 0.7, 0.4]);
+    let ops = spdeshape_fem::assemble_tet(&m, &Default::default()).unwrap();
+    let n = m.n_vertices();
+    let perm: Vec<usize> = (0..n).map(|i| (i * 37) % n).collect();
+    let mut iperm = vec![0; n];
+    for (new, &old) in perm.iter().enumerate() {
+        iperm[old] = new;
+    }
+    assert!(n % 37 != 0);
+    for a in [&ops.mass, &ops.stiffness] {
+        let a = permute(a, &perm, &iperm);
+        for r in [1, 3, 8] {
+            let x = Mat::<f64>::from_fn(n, r, |i, j| ((i * 7 + j * 11) % 13) as f64 - 6.0);
+            let xt = x.transpose().to_owned();
+            for input in [x.as_ref(), xt.transpose()] {
+                let mut want = Mat::<f64>::zeros(n, r);
+                faer::sparse::linalg::matmul::sparse_dense_matmul(
+                    want.as_mut(),
+                    Accum::Replace,
+                    a.as_ref(),
+                    input,
+                    1.0,
+                    Par::Seq,
+                );
+                let mut got = Mat::<f64>::zeros(n, r);
+                sym_spmm(&a, input, got.as_mut());
+                let scale = want.norm_max().max(1.0);
+                assert!((&got - &want).norm_max() <= 1e-13 * scale);
+            }
+        }
+    }
+}
