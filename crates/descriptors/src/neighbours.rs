@@ -66,17 +66,26 @@ pub fn knn_graph(points: &[Point], k: usize) -> Result<KnnGraph, DescriptorError
             }
         })
         .collect();
-    let mut union: Vec<Vec<(u32, f64)>> = directed.clone();
-    for (i, l) in directed.iter().enumerate() {
-        for &(j, d) in l {
-            union[j as usize].push((i as u32, d));
+    Ok(KnnGraph::from_directed(directed))
+}
+
+impl KnnGraph {
+    /// The graph of directed neighbour lists (each sorted nearest first) and their union:
+    /// `j ∈ union[i]` iff `j ∈ directed[i]` or `i ∈ directed[j]`, rows sorted by index, the
+    /// distance of the first list that has the pair (they agree for a symmetric distance).
+    pub fn from_directed(directed: Vec<Vec<(u32, f64)>>) -> Self {
+        let mut union: Vec<Vec<(u32, f64)>> = directed.clone();
+        for (i, l) in directed.iter().enumerate() {
+            for &(j, d) in l {
+                union[j as usize].push((i as u32, d));
+            }
         }
+        union.par_iter_mut().for_each(|l| {
+            l.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
+            l.dedup_by_key(|e| e.0);
+        });
+        KnnGraph { directed, union }
     }
-    union.par_iter_mut().for_each(|l| {
-        l.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
-        l.dedup_by_key(|e| e.0);
-    });
-    Ok(KnnGraph { directed, union })
 }
 
 /// The union (symmetrized) Euclidean k-NN graph of [`knn_graph`] without the distances:

@@ -507,18 +507,11 @@ impl Neighbours {
                 Ok(ball)
             })
             .collect();
-        let directed = directed?;
-        let mut union: Vec<Vec<(u32, f64)>> = directed.clone();
-        for (i, l) in directed.iter().enumerate() {
-            for &(j, d) in l {
-                union[j as usize].push((i as u32, d));
-            }
-        }
-        union.par_iter_mut().for_each(|l| {
-            l.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
-            l.dedup_by_key(|e| e.0);
-        });
-        Ok(Neighbours { directed, union })
+        let g = spdeshape_descriptors::KnnGraph::from_directed(directed?);
+        Ok(Neighbours {
+            directed: g.directed,
+            union: g.union,
+        })
     }
 }
 
