@@ -13,10 +13,12 @@
 //! * [`saliency`]: mesh saliency (the classical baseline) and the accumulated-curvature
 //!   (AC) curve that compares selections.
 
+mod direct;
 mod engine;
 mod error;
 mod feature;
 pub mod kernels;
+mod neighbours;
 pub mod saliency;
 pub mod spec;
 
