@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fetches the large real inputs used by benchmarks into bench-data/ (not committed), from
-# the package registries only (PyPI and Debian), following shared/data/README.md.
+# the package registries only (PyPI and Debian); the steps are in tests/data/README.md.
 #   bench-data/pycortex_S1/{pia_lh,wm_lh}.gii   pycortex 1.4.0 demo subject S1 (BSD-2)
 #   bench-data/fsaverage5/*.gii.gz              nilearn 0.14.1 (FreeSurfer's fsaverage5)
 #   bench-data/cgal/*.off                       Debian libcgal-demo 5.5.1 demo meshes (CC0-1.0)
