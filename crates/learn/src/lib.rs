@@ -6,7 +6,7 @@ pub mod grouped;
 pub mod scc;
 
 pub use grouped::{grouped, GroupedParams};
-pub use scc::{scc, SccParams, SccResult};
+pub use scc::{scc, Hessian, Rates, SccParams, SccResult};
 
 /// Why a learning step failed; each says what to change.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -15,9 +15,53 @@ use rand_chacha::ChaCha8Rng;
 pub enum Hessian {
     /// Over all epochs (the paper; default).
     Cumulative,
-    /// `A` restarts each epoch from the previous epoch's accumulation (the reference C++
-    /// code's one-epoch window).
+    /// Each epoch starts `A` from the previous epoch's own sum of `z²` only (the reference
+    /// C++ code's one-epoch window), then accumulates on it.
     Window,
+}
+
+/// The learning-rate denominators `A_j` of the dictionary step, per atom, under a
+/// [`Hessian`] rule. Epoch `e` starts at `0` (first epoch), then at the cumulative sum
+/// `A_1 + .. + A_{e−1}` ([`Hessian::Cumulative`]) or at `A_{e−1}` alone
+/// ([`Hessian::Window`]), `A_e` being the sum of `z²` added during epoch `e`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rates {
+    rule: Hessian,
+    /// The current denominators.
+    acc: Vec<f64>,
+    /// The sums added in the current epoch.
+    epoch: Vec<f64>,
+}
+
+impl Rates {
+    /// All zero, for `atoms` atoms.
+    pub fn new(rule: Hessian, atoms: usize) -> Self {
+        Rates {
+            rule,
+            acc: vec![0.0; atoms],
+            epoch: vec![0.0; atoms],
+        }
+    }
+
+    /// Call at the start of every epoch.
+    pub fn start_epoch(&mut self) {
+        if self.rule == Hessian::Window {
+            self.acc.copy_from_slice(&self.epoch);
+        }
+        self.epoch.iter_mut().for_each(|x| *x = 0.0);
+    }
+
+    /// Adds `z²` for atom `a` and returns its learning rate `1/A_a`.
+    pub fn add(&mut self, a: usize, z: f64) -> f64 {
+        self.acc[a] += z * z;
+        self.epoch[a] += z * z;
+        1.0 / self.acc[a]
+    }
+
+    /// The current denominators `A_j`.
+    pub fn denominators(&self) -> &[f64] {
+        &self.acc
+    }
 }
 
 /// SCC settings; defaults are the reference code's.
@@ -146,17 +190,12 @@ pub fn scc(x: MatRef<'_, f64>, params: &SccParams) -> Result<SccResult, LearnErr
         normalize(&mut d, a);
     }
     let mut z = Mat::<f64>::zeros(k, n);
-    let mut acc = vec![0.0; k];
-    let mut prev = vec![0.0; k];
+    let mut rates = Rates::new(params.hessian, k);
     let mut order: Vec<usize> = (0..k).collect();
     let mut objective_per_epoch = Vec::with_capacity(params.epochs);
     let mut r = vec![0.0; p];
     for _ in 0..params.epochs {
-        if params.hessian == Hessian::Window {
-            let last = acc.clone();
-            acc = prev.clone();
-            prev = last;
-        }
+        rates.start_epoch();
         for s in 0..n {
             // r = D z - x
             for i in 0..p {
@@ -196,8 +235,7 @@ pub fn scc(x: MatRef<'_, f64>, params: &SccParams) -> Result<SccResult, LearnErr
                 if za == 0.0 {
                     continue;
                 }
-                acc[a] += za * za;
-                let eta = 1.0 / acc[a];
+                let eta = rates.add(a, za);
                 for i in 0..p {
                     d[(i, a)] -= eta * za * r[i];
                     if params.nonneg && d[(i, a)] < 0.0 {
@@ -220,4 +258,36 @@ pub fn scc(x: MatRef<'_, f64>, params: &SccParams) -> Result<SccResult, LearnErr
         objective: objective_per_epoch,
         samples: xs,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Three epochs by hand: atom 0 gets z = 1, 2 in epoch 1 (A_1 = 5), z = 3 in epoch 2
+    /// (A_2 = 9), z = 1 in epoch 3 (A_3 = 1).
+    fn three_epochs(rule: Hessian) -> (Vec<f64>, Vec<f64>) {
+        let mut r = Rates::new(rule, 1);
+        let (mut starts, mut etas) = (Vec::new(), Vec::new());
+        for zs in [&[1.0, 2.0][..], &[3.0], &[1.0]] {
+            r.start_epoch();
+            starts.push(r.denominators()[0]);
+            for &z in zs {
+                etas.push(r.add(0, z));
+            }
+        }
+        (starts, etas)
+    }
+
+    #[test]
+    fn window_starts_each_epoch_from_the_previous_epochs_sum_only() {
+        let (starts, etas) = three_epochs(Hessian::Window);
+        // Epoch starts: 0, A_1 = 5, A_2 = 9.
+        assert_eq!(starts, [0.0, 5.0, 9.0]);
+        // Rates: 1/1, 1/(1+4); 1/(5+9); 1/(9+1).
+        assert_eq!(etas, [1.0, 1.0 / 5.0, 1.0 / 14.0, 1.0 / 10.0]);
+        let (starts, etas) = three_epochs(Hessian::Cumulative);
+        assert_eq!(starts, [0.0, 5.0, 14.0]);
+        assert_eq!(etas, [1.0, 1.0 / 5.0, 1.0 / 14.0, 1.0 / 15.0]);
+    }
 }

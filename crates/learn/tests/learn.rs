@@ -89,3 +89,62 @@ fn grouped_thfs_features_have_the_documented_shape() {
     )
     .is_err());
 }
+
+/// SCC with one atom and one coordinate pass, written out plainly: the code of a sample is
+/// `soft(d·x, λ)` (the atom has unit norm), the residual `r = d z − x`, the atom steps
+/// `d ← d − z r / A` and is renormalized, `A` accumulating `z²` over all epochs.
+fn reference_one_atom(x: &Mat<f64>, lambda: f64, epochs: usize, seed: u64) -> (Vec<f64>, Vec<f64>) {
+    use rand::SeedableRng;
+    let (p, n) = (x.nrows(), x.ncols());
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let j0 = rng.random_range(0..n);
+    let norm = |v: &mut Vec<f64>| {
+        let l = v.iter().map(|a| a * a).sum::<f64>().sqrt();
+        v.iter_mut().for_each(|a| *a /= l);
+    };
+    let mut d: Vec<f64> = (0..p).map(|i| x[(i, j0)]).collect();
+    norm(&mut d);
+    let mut z = vec![0.0; n];
+    let mut a = 0.0;
+    for _ in 0..epochs {
+        for s in 0..n {
+            let dx: f64 = (0..p).map(|i| d[i] * x[(i, s)]).sum();
+            z[s] = dx.signum() * (dx.abs() - lambda).max(0.0);
+            if z[s] != 0.0 {
+                let r: Vec<f64> = (0..p).map(|i| d[i] * z[s] - x[(i, s)]).collect();
+                a += z[s] * z[s];
+                for i in 0..p {
+                    d[i] -= z[s] * r[i] / a;
+                }
+                norm(&mut d);
+            }
+        }
+    }
+    (d, z)
+}
+
+#[test]
+fn scc_matches_a_plain_reference_on_a_small_problem() {
+    let mut rng = spdeshape_testkit::rng(5);
+    let x = Mat::<f64>::from_fn(6, 40, |_, _| rng.random_range(-1.0..1.0));
+    let params = SccParams {
+        atoms: 1,
+        layers: 1,
+        epochs: 3,
+        lambda: 0.1,
+        preprocess: false,
+        seed: 9,
+        ..SccParams::default()
+    };
+    let r = scc(x.as_ref(), &params).unwrap();
+    let (d, z) = reference_one_atom(&x, 0.1, 3, 9);
+    for i in 0..6 {
+        assert!(
+            (r.dictionary[(i, 0)] - d[i]).abs() < 1e-12,
+            "atom entry {i}"
+        );
+    }
+    for s in 0..40 {
+        assert!((r.codes[(0, s)] - z[s]).abs() < 1e-12, "code {s}");
+    }
+}
