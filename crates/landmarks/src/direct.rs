@@ -1,23 +1,67 @@
 //! Direct mode of the radial baselines: `K_ij = k(r_ij)` on the neighbour graph, with the
 //! diagonal raised when truncation made it indefinite (docs/math.md §8). The smallest
-//! eigenvalue comes from a short fully reorthogonalized Lanczos run on the sparse rows:
-//! this matrix is standard (no mass matrix, no shift-invert), which `spdeshape-spectrum`'s
-//! solver is not built for.
+//! eigenvalue is estimated by a short fully reorthogonalized Lanczos run on the sparse rows
+//! (this matrix is standard: no mass matrix, no shift-invert, which `spdeshape-spectrum`'s
+//! eigensolver is not built for), and the shift is then *certified*: a sparse Cholesky
+//! factorization of `K + shift·I` must succeed, which proves it positive definite.
 use crate::kernels::{Base, Neighbours};
+use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 
 /// A kernel evaluated directly, `K_ij = f(r_ij)` on the union neighbour graph and
-/// `K_ii = f(0) + shift` (docs/math.md §8 "direct" mode for the baselines). Truncating a kernel to a
-/// neighbour graph can make it indefinite; then `shift = 1.01·|λ_min|`, with `λ_min`
-/// estimated by 150 steps of Lanczos (fully reorthogonalized, deterministic start): the
-/// smallest Ritz value is never below `λ_min`, so the 1 % margin covers what Lanczos has
-/// not yet converged, and the greedy's tolerance stops at any round-off remainder.
+/// `K_ii = f(0) + shift` (docs/math.md §8 "direct" mode for the baselines). Truncating a
+/// kernel to a neighbour graph can make it indefinite. A Ritz value only bounds `λ_min`
+/// from above, so it is not trusted alone: the shift is the smallest of
+/// `1.01·|θ|, 1.1·|θ|, 2·|θ|` (`θ` the smallest Ritz value after 150 Lanczos steps) for
+/// which `K + shift·I` has a Cholesky factorization (so is positive definite), and the
+/// Gershgorin bound `max(0, −min_i (K_ii − Σ_{j≠i} |K_ij|))` (always sufficient) if none
+/// has. A kernel whose own factorization succeeds gets no shift.
 #[derive(Clone, Debug)]
 pub struct Direct {
     rows: Vec<Vec<(u32, f64)>>,
-    /// The diagonal shift added (0 when the truncated kernel was PSD).
+    /// The diagonal shift added (0 when the truncated kernel was positive definite).
     pub shift: f64,
-    /// The estimated smallest eigenvalue before the shift.
+    /// The smallest Ritz value found before the shift (an upper bound of `λ_min`).
     pub lambda_min: f64,
+    /// How the shift was proven sufficient: `"cholesky"` or `"gershgorin"`.
+    pub certified_by: &'static str,
+}
+
+/// Whether `rows + shift·I` (symmetric, rows sorted, diagonal present) is positive
+/// definite: the sparse Cholesky factorization of `rows + (shift − ε)·I` succeeds, with
+/// `ε = 1e-12 · max |K_ii|`, so a matrix that is only semidefinite (a zero pivot) fails.
+fn positive_definite(rows: &[Vec<(u32, f64)>], shift: f64) -> bool {
+    let n = rows.len();
+    let eps = 1e-12
+        * rows
+            .iter()
+            .enumerate()
+            .flat_map(|(i, r)| r.iter().filter(move |e| e.0 as usize == i))
+            .fold(0.0f64, |m, e| m.max(e.1.abs()));
+    let shift = shift - eps;
+    let mut col_ptr = Vec::with_capacity(n + 1);
+    col_ptr.push(0usize);
+    let (mut idx, mut val) = (Vec::new(), Vec::new());
+    for (i, r) in rows.iter().enumerate() {
+        for &(j, v) in r {
+            idx.push(j as usize);
+            val.push(if j as usize == i { v + shift } else { v });
+        }
+        col_ptr.push(idx.len());
+    }
+    let sym = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, idx);
+    spdeshape_spectrum::Factorization::new(&SparseColMat::new(sym, val), faer::Par::Seq).is_ok()
+}
+
+/// The Gershgorin lower bound of the smallest eigenvalue: `min_i (K_ii − Σ_{j≠i} |K_ij|)`.
+fn gershgorin(rows: &[Vec<(u32, f64)>]) -> f64 {
+    rows.iter()
+        .enumerate()
+        .map(|(i, r)| {
+            r.iter()
+                .map(|&(j, v)| if j as usize == i { v } else { -v.abs() })
+                .sum::<f64>()
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// Smallest Ritz value of the symmetric sparse matrix `rows` after up to `steps` Lanczos
@@ -85,10 +129,16 @@ impl Direct {
             })
             .collect();
         let lambda_min = smallest_ritz(&rows, 150);
-        let shift = if lambda_min < 0.0 {
-            -1.01 * lambda_min
+        let (shift, certified_by) = if positive_definite(&rows, 0.0) {
+            (0.0, "cholesky")
         } else {
-            0.0
+            let theta = lambda_min.min(0.0).abs();
+            [1.01, 1.1, 2.0]
+                .iter()
+                .map(|f| f * theta)
+                .find(|&s| s > 0.0 && positive_definite(&rows, s))
+                .map(|s| (s, "cholesky"))
+                .unwrap_or(((-gershgorin(&rows)).max(0.0), "gershgorin"))
         };
         if shift > 0.0 {
             for (i, r) in rows.iter_mut().enumerate() {
@@ -103,6 +153,7 @@ impl Direct {
             rows,
             shift,
             lambda_min,
+            certified_by,
         }
     }
 }
@@ -122,5 +173,22 @@ impl crate::Kernel for Direct {
         // Symmetric: column p is row p.
         out.clear();
         out.extend_from_slice(&self.rows[p]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gershgorin_and_the_cholesky_certificate() {
+        // [[1, 2], [2, 1]]: eigenvalues 3 and −1; Gershgorin gives 1 − 2 = −1 (tight).
+        let rows = vec![vec![(0, 1.0), (1, 2.0)], vec![(0, 2.0), (1, 1.0)]];
+        assert_eq!(gershgorin(&rows), -1.0);
+        assert!(!positive_definite(&rows, 0.0));
+        assert!(!positive_definite(&rows, 1.0)); // singular, not definite
+        assert!(!positive_definite(&rows, 1.0 - 1e-6));
+        assert!(positive_definite(&rows, 1.0 + 1e-9));
+        assert!(positive_definite(&rows, -gershgorin(&rows) + 1e-9));
     }
 }

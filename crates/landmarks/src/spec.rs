@@ -270,8 +270,8 @@ pub fn build_kernel(shape: ShapeRef<'_>, spec: &KernelSpec) -> Result<BuiltKerne
             let k = Direct::new(&nb, &base);
             if k.shift > 0.0 {
                 notes.push(format!(
-                    "the truncated {method} kernel is indefinite (smallest eigenvalue about {:.4e}); its diagonal was raised by {:.4e}",
-                    k.lambda_min, k.shift
+                    "the truncated {method} kernel is indefinite (smallest Ritz value {:.4e}); its diagonal was raised by {:.4e}, and the shifted kernel is positive definite (checked by {})",
+                    k.lambda_min, k.shift, k.certified_by
                 ));
             }
             Box::new(k)

@@ -298,6 +298,7 @@ fn direct_mode_is_psd_after_its_shift_and_matches_the_dense_greedy() {
     normalize(&mut pts, m.total_area(), 2);
     let nb = Neighbours::knn(&pts, 12).unwrap();
     let rbar = nb.mean_distance();
+    let mut indefinite = 0;
     for base in [
         Base::Rbf { ell: rbar },
         Base::Matern52 { ell: rbar },
@@ -317,6 +318,16 @@ fn direct_mode_is_psd_after_its_shift_and_matches_the_dense_greedy() {
         }
         let (lo, hi) = min_max_eig(&dense);
         assert!(lo >= -1e-10 * hi, "{base:?}: {lo}");
+        // The shift is certified: the shifted kernel is positive definite, and a kernel
+        // that was indefinite before got at least its smallest eigenvalue back.
+        let unshifted = lo - k.shift;
+        if unshifted < 0.0 {
+            assert!(k.shift > -unshifted && lo > 0.0, "{base:?}: {unshifted} {}", k.shift);
+            assert_eq!(k.certified_by, "cholesky", "{base:?}");
+            indefinite += 1;
+        } else {
+            assert_eq!(k.shift, 0.0, "{base:?}");
+        }
         let sel = greedy(
             &k,
             &GreedyParams {
@@ -327,7 +338,9 @@ fn direct_mode_is_psd_after_its_shift_and_matches_the_dense_greedy() {
         .unwrap();
         let (order, _) = dense_greedy(&dense, 40, 1e-10, 1e-10);
         assert_eq!(sel.landmarks, order, "{base:?}");
+        assert!(sel.variances.iter().all(|&v| v > 0.0), "{base:?}");
     }
+    assert!(indefinite > 0, "no truncated kernel was indefinite: the test tests nothing");
 }
 
 #[test]
