@@ -322,7 +322,11 @@ fn direct_mode_is_psd_after_its_shift_and_matches_the_dense_greedy() {
         // that was indefinite before got at least its smallest eigenvalue back.
         let unshifted = lo - k.shift;
         if unshifted < 0.0 {
-            assert!(k.shift > -unshifted && lo > 0.0, "{base:?}: {unshifted} {}", k.shift);
+            assert!(
+                k.shift > -unshifted && lo > 0.0,
+                "{base:?}: {unshifted} {}",
+                k.shift
+            );
             assert_eq!(k.certified_by, "cholesky", "{base:?}");
             indefinite += 1;
         } else {
@@ -340,7 +344,10 @@ fn direct_mode_is_psd_after_its_shift_and_matches_the_dense_greedy() {
         assert_eq!(sel.landmarks, order, "{base:?}");
         assert!(sel.variances.iter().all(|&v| v > 0.0), "{base:?}");
     }
-    assert!(indefinite > 0, "no truncated kernel was indefinite: the test tests nothing");
+    assert!(
+        indefinite > 0,
+        "no truncated kernel was indefinite: the test tests nothing"
+    );
 }
 
 #[test]
