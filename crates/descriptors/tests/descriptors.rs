@@ -774,3 +774,102 @@ fn knn_ties_go_to_the_lowest_index_even_at_the_kth_distance() {
         }
     }
 }
+
+/// A hand-made spectrum: λ = 0 (dropped), 1, 2.5, 5 on three vertices, with eigenvector
+/// entries chosen freely (the descriptors only use φ²).
+fn toy_spectrum() -> Spectrum {
+    let values = vec![0.0, 1.0, 2.5, 5.0];
+    let phi = [
+        [0.5, 0.9, -0.2, 0.4],
+        [0.5, -0.3, 0.7, 0.1],
+        [0.5, 0.1, 0.3, -0.8],
+    ];
+    Spectrum {
+        values,
+        vectors: Mat::<f64>::from_fn(3, 4, |i, j| phi[i][j]),
+    }
+}
+
+#[test]
+fn hks_and_wks_grids_and_values_follow_their_definitions() {
+    let spec = toy_spectrum();
+    let lam = [1.0, 2.5, 5.0];
+    let phi2 = |v: usize, k: usize| spec.vectors[(v, k + 1)].powi(2);
+    let c = 4.0 * 10f64.ln();
+    let h = hks(&spec, 7).unwrap();
+    // Times: 7 log-spaced from 4 ln 10/λ_K to 4 ln 10/λ_1, ends included.
+    assert!((h.grid[0] - c / 5.0).abs() < 1e-12 && (h.grid[6] - c).abs() < 1e-12);
+    let ratio = h.grid[1] / h.grid[0];
+    assert!(h
+        .grid
+        .windows(2)
+        .all(|w| (w[1] / w[0] - ratio).abs() < 1e-12));
+    for v in 0..3 {
+        for (j, &t) in h.grid.iter().enumerate() {
+            let want: f64 = (0..3).map(|k| (-lam[k] * t).exp() * phi2(v, k)).sum();
+            assert!((h.values[(v, j)] - want).abs() < 1e-14, "HKS {v} {j}");
+        }
+    }
+    let p = WksParams {
+        n_energies: 5,
+        variance: 6.0,
+    };
+    let w = wks(&spec, &p).unwrap();
+    // Energies: 5 inclusive from ln λ_1 = 0 to ln λ_K = ln 5; σ = 6 δ, δ = ln 5 / 4.
+    assert!(w.grid[0].abs() < 1e-15 && (w.grid[4] - 5f64.ln()).abs() < 1e-15);
+    let sigma = 6.0 * 5f64.ln() / 4.0;
+    for v in 0..3 {
+        for (j, &e) in w.grid.iter().enumerate() {
+            let g: Vec<f64> = lam
+                .iter()
+                .map(|l: &f64| (-(e - l.ln()).powi(2) / (2.0 * sigma * sigma)).exp())
+                .collect();
+            let want = (0..3).map(|k| phi2(v, k) * g[k]).sum::<f64>() / g.iter().sum::<f64>();
+            assert!((w.values[(v, j)] - want).abs() < 1e-14, "WKS {v} {j}");
+        }
+    }
+}
+
+#[test]
+fn sihks_equals_an_independent_finite_difference_computation() {
+    // |DFT| over τ of d log h/dτ on t = 2^τ, τ from log2(4 ln10/λ_K) − 2 in steps of 1/16
+    // to log2(4 ln10/λ_1) + 2; the derivative here by central differences of log h itself.
+    let spec = toy_spectrum();
+    let lam = [1.0, 2.5, 5.0];
+    let p = SihksParams::default();
+    let s = sihks(&spec, &p).unwrap();
+    let c = 4.0 * 10f64.ln();
+    let tau0 = (c / 5.0).log2() - 2.0;
+    let tau1 = c.log2() + 2.0;
+    let nt = ((tau1 - tau0) / p.dtau).floor() as usize + 1;
+    for v in 0..3 {
+        let logh = |tau: f64| -> f64 {
+            let t = 2f64.powf(tau);
+            (0..3)
+                .map(|k| (-lam[k] * t).exp() * spec.vectors[(v, k + 1)].powi(2))
+                .sum::<f64>()
+                .ln()
+        };
+        let hstep = 1e-5;
+        let d: Vec<f64> = (0..nt)
+            .map(|j| {
+                let tau = tau0 + j as f64 * p.dtau;
+                (logh(tau + hstep) - logh(tau - hstep)) / (2.0 * hstep)
+            })
+            .collect();
+        for f in 0..p.n_freq {
+            let (mut re, mut im) = (0.0f64, 0.0f64);
+            for (j, x) in d.iter().enumerate() {
+                let a = 2.0 * std::f64::consts::PI * (f * j) as f64 / nt as f64;
+                re += x * a.cos();
+                im -= x * a.sin();
+            }
+            let want = re.hypot(im);
+            let got = s.values[(v, f)];
+            assert!(
+                (got - want).abs() < 1e-6 * (1.0 + want),
+                "vertex {v}, frequency {f}: {got} against {want}"
+            );
+        }
+    }
+}
