@@ -431,3 +431,47 @@ fn thesis_stiffness_scale_halves_every_eigenvalue() {
         assert!((b.values[i] - 0.5 * a.values[i]).abs() < 1e-9 * a.values[i]);
     }
 }
+
+#[test]
+fn consistent_mass_bounds_from_above_and_lumped_mass_converges_at_second_order() {
+    // Conforming P1 with the consistent mass is a Rayleigh-Ritz method: every discrete
+    // eigenvalue is an upper bound of the exact one (λ_1 = π² on the unit cube, λ_4 = 2π²).
+    // The lumped mass gives no bound but converges at the same second order.
+    let with = |n: usize, mass: spdeshape_fem::MassKind| {
+        let m = shapes::kuhn_box([n, n, n], [1.0; 3]);
+        let ops = assemble_tet(
+            &m,
+            &FemParams {
+                mass,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        solve(&ops, 5).0.values
+    };
+    let pi2 = PI * PI;
+    for n in [3, 6, 12] {
+        let c = with(n, spdeshape_fem::MassKind::Consistent);
+        for (i, exact) in [(1, pi2), (2, pi2), (3, pi2), (4, 2.0 * pi2)] {
+            assert!(c[i] >= exact, "n = {n}: λ_{i} = {} below {exact}", c[i]);
+        }
+    }
+    let err = |n: usize| (with(n, spdeshape_fem::MassKind::Lumped)[1] - pi2).abs();
+    let (e4, e8, e16) = (err(4), err(8), err(16));
+    let (r1, r2) = (e4 / e8, e8 / e16);
+    assert!(
+        r1 > 2.5 && r2 > 3.2 && r2 < 5.0,
+        "lumped convergence ratios {r1:.2}, {r2:.2} (errors {e4:.2e} {e8:.2e} {e16:.2e})"
+    );
+    // The thesis's masses are the consistent and lumped ones mixed, with totals 1.6 |Ω|
+    // (Eq. 4.5) and 19/70 |Ω| (Eq. 4.14): their eigenvalues times that total converge to
+    // the exact ones.
+    for (mass, total) in [
+        (spdeshape_fem::MassKind::ThesisEq4_5, 1.6),
+        (spdeshape_fem::MassKind::ThesisEq4_14, 19.0 / 70.0),
+    ] {
+        let e = |n: usize| (total * with(n, mass)[1] - pi2).abs();
+        let (a, b) = (e(6), e(12));
+        assert!(b < a && b < 0.02 * pi2, "{mass:?}: errors {a:.3e} {b:.3e}");
+    }
+}
