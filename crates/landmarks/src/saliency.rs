@@ -14,6 +14,9 @@ pub struct SaliencyParams {
     pub eps_fraction: f64,
     /// Scales `σ_i = s ε` (2, 3, 4, 5, 6).
     pub scales: Vec<f64>,
+    /// The local-maximum window of the suppression, in rings (1: a vertex greater than
+    /// all its one-ring neighbours, the paper's and the default).
+    pub window_rings: usize,
 }
 
 impl Default for SaliencyParams {
@@ -21,14 +24,37 @@ impl Default for SaliencyParams {
         SaliencyParams {
             eps_fraction: 0.003,
             scales: vec![2.0, 3.0, 4.0, 5.0, 6.0],
+            window_rings: 1,
         }
     }
 }
 
+/// The vertices within `rings` rings of `v` (itself excluded), sorted.
+fn ring_window(adj: &spdeshape_mesh::Adjacency, v: usize, rings: usize) -> Vec<u32> {
+    let mut seen = vec![v as u32];
+    let mut front = vec![v as u32];
+    for _ in 0..rings {
+        let mut next = Vec::new();
+        for &u in &front {
+            for &w in adj.neighbours(u as usize) {
+                if !seen.contains(&w) {
+                    seen.push(w);
+                    next.push(w);
+                }
+            }
+        }
+        front = next;
+    }
+    seen.retain(|&u| u as usize != v);
+    seen.sort_unstable();
+    seen
+}
+
 /// Per-vertex mesh saliency: the Meyer mean curvature `C`, its Gaussian-weighted averages
 /// `G(v,σ)` over the Euclidean ball of radius `2σ`, per scale `S_i = |G(v,σ_i) −
-/// G(v,2σ_i)|` normalized to [0,1] and multiplied by `(1 − m̄_i)²` (`m̄_i` the mean of the
-/// local maxima over the one-ring, the global one excluded), summed over the scales.
+/// G(v,2σ_i)|` divided by its maximum (so in [0,1], the maximum 1) and multiplied by
+/// `(1 − m̄_i)²` (`m̄_i` the mean of the local maxima over a window of
+/// [`SaliencyParams::window_rings`] rings, the global one excluded), summed over the scales.
 ///
 /// # Errors
 /// [`LandmarkError::Parameter`] for an empty mesh or bad parameters.
@@ -37,9 +63,10 @@ pub fn mesh_saliency(mesh: &TriMesh, params: &SaliencyParams) -> Result<Vec<f64>
     let bb = mesh
         .bounding_box()
         .ok_or_else(|| LandmarkError::Parameter("saliency of an empty mesh".into()))?;
-    if !(params.eps_fraction > 0.0) || params.scales.is_empty() {
+    if !(params.eps_fraction > 0.0) || params.scales.is_empty() || params.window_rings == 0 {
         return Err(LandmarkError::Parameter(
-            "saliency needs eps_fraction > 0 and at least one scale".into(),
+            "saliency needs eps_fraction > 0, at least one scale and a window of at least one ring"
+                .into(),
         ));
     }
     let eps = params.eps_fraction * bb.diagonal();
@@ -90,23 +117,23 @@ pub fn mesh_saliency(mesh: &TriMesh, params: &SaliencyParams) -> Result<Vec<f64>
         let mut s: Vec<f64> = (0..n)
             .map(|v| (g[v][2 * i] - g[v][2 * i + 1]).abs())
             .collect();
-        let (lo, hi) = s
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
-                (a.min(x), b.max(x))
-            });
-        let span = hi - lo;
+        // S_i ≥ 0: dividing by the maximum puts it in [0, 1] with the maximum at 1.
+        let hi = s.iter().copied().fold(0.0, f64::max);
         for x in &mut s {
-            *x = if span > 0.0 { (*x - lo) / span } else { 0.0 };
+            *x = if hi > 0.0 { *x / hi } else { 0.0 };
         }
-        // Local maxima over the one-ring, the global maximum excluded.
+        // Local maxima over the window, the global maximum excluded.
         let gmax = (0..n)
             .max_by(|&a, &b| s[a].total_cmp(&s[b]).then(b.cmp(&a)))
             .unwrap_or(0);
         let locals: Vec<f64> = (0..n)
             .filter(|&v| v != gmax)
             .filter(|&v| {
-                let nb = adj.neighbours(v);
+                let nb = if params.window_rings == 1 {
+                    adj.neighbours(v).to_vec()
+                } else {
+                    ring_window(&adj, v, params.window_rings)
+                };
                 !nb.is_empty() && nb.iter().all(|&u| s[v] > s[u as usize])
             })
             .map(|v| s[v])

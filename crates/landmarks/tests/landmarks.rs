@@ -452,3 +452,61 @@ fn a_larger_drop_tolerance_stays_close_to_the_exact_greedy() {
         assert!(worst <= 1e-4, "{name}: {worst}");
     }
 }
+
+#[test]
+fn mesh_saliency_finds_the_one_bump_on_a_sphere() {
+    use spdeshape_landmarks::saliency::{mesh_saliency, saliency_landmarks, SaliencyParams};
+    // A unit sphere with one smooth bump of angular width w around a direction that is
+    // not a mesh symmetry axis: the most salient vertices lie on the bump's rim and cap,
+    // within about 3w of its centre, and none on the far side.
+    let s = spdeshape_mesh::shapes::icosphere(5, 1.0);
+    let unit = |p: &[f64; 3]| {
+        let l = spdeshape_mesh::vec3::norm(p);
+        [p[0] / l, p[1] / l, p[2] / l]
+    };
+    let c = unit(&[0.3, 0.5, 0.81]);
+    let w = 0.12;
+    let v: Vec<[f64; 3]> = s
+        .vertices()
+        .iter()
+        .map(|p| {
+            let th = spdeshape_mesh::vec3::dot(p, &c).clamp(-1.0, 1.0).acos();
+            let r = 1.0 + 0.08 * (-th * th / (2.0 * w * w)).exp();
+            [p[0] * r, p[1] * r, p[2] * r]
+        })
+        .collect();
+    let m = spdeshape_mesh::TriMesh::new(v, s.faces().to_vec()).unwrap();
+    for rings in [1, 2] {
+        let sal = mesh_saliency(
+            &m,
+            &SaliencyParams {
+                window_rings: rings,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let top = saliency_landmarks(&sal, 20);
+        for &t in &top {
+            let p = unit(&m.vertices()[t as usize]);
+            let th = spdeshape_mesh::vec3::dot(&p, &c).clamp(-1.0, 1.0).acos();
+            assert!(
+                th < 3.0 * w,
+                "rings {rings}: vertex {t} at {th:.3} rad from the bump"
+            );
+        }
+        // Far from the bump the sphere is featureless: its saliency is a small fraction.
+        let far: f64 = (0..m.n_vertices())
+            .filter(|&i| spdeshape_mesh::vec3::dot(&m.vertices()[i], &c) < 0.0)
+            .map(|i| sal[i])
+            .fold(0.0, f64::max);
+        assert!(far < 0.2 * sal[top[0] as usize], "rings {rings}: far {far}");
+    }
+    assert!(mesh_saliency(
+        &m,
+        &SaliencyParams {
+            window_rings: 0,
+            ..Default::default()
+        }
+    )
+    .is_err());
+}
