@@ -29,8 +29,12 @@ pub struct GrayMatter<'a> {
     pub neighbours: Vec<[u32; 4]>,
     /// Tets around each vertex.
     pub vertex_tets: Adjacency,
-    /// Mean edge length over the tets' six edges.
+    /// Mean length of the mesh's edges, each edge once (`h̄`).
     pub mean_edge: f64,
+    /// Tets with a pial and a white vertex (an edge straight across the gray matter, as in
+    /// thin cortex meshed without interior points). Allowed: the heat problem is well
+    /// posed with them; the count is for reports.
+    pub bridging_tets: usize,
 }
 
 fn field<'m>(mesh: &'m TetMesh, name: &str) -> Option<&'m [f64]> {
@@ -46,8 +50,8 @@ impl<'a> GrayMatter<'a> {
     ///
     /// # Errors
     /// [`ThicknessError::Labels`] when the field is missing, or there are no pial or no
-    /// white vertices, or a tet joins the two surfaces directly (every vertex of it on the
-    /// boundary is fine; a tet is not: see [`GrayMatter::with_labels`]).
+    /// white vertices. Tets that join the two surfaces directly are allowed and counted in
+    /// [`GrayMatter::bridging_tets`].
     pub fn new(mesh: &'a TetMesh) -> Result<Self, ThicknessError> {
         let s = field(mesh, "source_surface").ok_or_else(|| {
             ThicknessError::Labels(
@@ -122,22 +126,17 @@ impl<'a> GrayMatter<'a> {
                 i += 1;
             }
         }
-        // The length scale: the mean over the tets' six edges (interior edges count once
-        // per tet; cheaper than finding the unique edges, and as good a scale).
-        let v = mesh.vertices();
-        let total: f64 = tets
+        // The length scale h̄: the mean over the unique edges (counting an edge once per tet
+        // would weight interior edges by their valence).
+        let lengths = mesh.edge_lengths();
+        let mean_edge = lengths.iter().sum::<f64>() / lengths.len().max(1) as f64;
+        let bridging_tets = tets
             .iter()
-            .map(|t| {
-                let mut s = 0.0;
-                for a in 0..4 {
-                    for b in a + 1..4 {
-                        s += vec3::dist(&v[t[a] as usize], &v[t[b] as usize]);
-                    }
-                }
-                s
+            .filter(|t| {
+                let has = |l: Label| t.iter().any(|&v| labels[v as usize] == l);
+                has(Label::Pial) && has(Label::White)
             })
-            .sum();
-        let mean_edge = total / (6 * tets.len()).max(1) as f64;
+            .count();
         Ok(GrayMatter {
             mesh,
             labels,
@@ -146,6 +145,7 @@ impl<'a> GrayMatter<'a> {
             neighbours,
             vertex_tets: mesh.vertex_tets(),
             mean_edge,
+            bridging_tets,
         })
     }
 

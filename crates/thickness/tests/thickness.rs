@@ -208,3 +208,24 @@ fn vector_form_recovers_planted_axes() {
     let cos2: f64 = v[p..].iter().zip(&w).map(|(a, b)| a * b).sum();
     assert!(cos1.abs() > 0.999 && cos2.abs() > 0.999, "{cos1} {cos2}");
 }
+
+#[test]
+fn mean_edge_counts_each_edge_once_and_bridging_tets_are_allowed() {
+    use spdeshape_thickness::{GrayMatter, Label};
+    // The unit cube as 6 Kuhn tets: 12 cube edges (1), 6 face diagonals (√2) and the body
+    // diagonal (√3), each once; every tet holds the body diagonal from the white bottom
+    // corner to the pial top corner, so all 6 join the two surfaces.
+    let m = spdeshape_mesh::shapes::kuhn_box([1, 1, 1], [1.0; 3]);
+    let labels: Vec<Label> = m
+        .vertices()
+        .iter()
+        .map(|p| match p[2] {
+            z if z == 0.0 => Label::White,
+            _ => Label::Pial,
+        })
+        .collect();
+    let g = GrayMatter::with_labels(&m, labels).unwrap();
+    let want = (12.0 + 6.0 * 2f64.sqrt() + 3f64.sqrt()) / 19.0;
+    assert!((g.mean_edge - want).abs() < 1e-15, "{} against {want}", g.mean_edge);
+    assert_eq!(g.bridging_tets, 6);
+}
