@@ -11,7 +11,7 @@ use spdeshape_descriptors::{
 use spdeshape_fem::FemParams;
 use spdeshape_io::{Data, Format, ReadOptions, WriteOptions};
 use spdeshape_mesh::{shapes, Field, Fields};
-use spdeshape_spectrum::{smallest_eigenpairs, EigenParams};
+use spdeshape_spectrum::{eigenpairs_beyond_null, EigenParams};
 
 use crate::args::{BoundaryArg, PrecisionArg, SiwksNormArg};
 
@@ -23,7 +23,8 @@ pub struct DescribeArgs {
     /// Mesh file.
     #[arg(value_name = "MESH")]
     input: PathBuf,
-    /// Eigenpairs for the spectral descriptors.
+    /// Non-null eigenpairs for the spectral descriptors (K of docs/math.md §4; SIWKS's 50.
+    /// HKS and WKS as the original papers use them want K = 300: pass -k 300).
     #[arg(short, default_value_t = 50)]
     k: usize,
     /// Heat kernel signature (TIMES log-spaced times).
@@ -91,7 +92,7 @@ pub struct BenchDescriptorsArgs {
     /// Mesh for SIWKS and the distance map (default: the cube).
     #[arg(long)]
     surface: Option<PathBuf>,
-    /// Eigenpairs.
+    /// Non-null eigenpairs.
     #[arg(short, default_value_t = 50)]
     k: usize,
     /// SIWKS energies.
@@ -272,14 +273,7 @@ fn bench_siwks(
     let (name, data) = mesh_or_cube(surface, cells)?;
     let ops = operators(&data, &FemParams::default())?;
     let t = Instant::now();
-    let (spec, _) = smallest_eigenpairs(
-        &ops,
-        &EigenParams {
-            k,
-            ..Default::default()
-        },
-        &mut |_, _| {},
-    )?;
+    let (spec, _) = eigenpairs_beyond_null(&ops, k, &EigenParams::default(), &mut |_, _| {})?;
     let t_spec = t.elapsed().as_secs_f64();
     let pts = data.vertices().unwrap_or(&[]).to_vec();
     println!(

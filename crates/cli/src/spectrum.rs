@@ -10,22 +10,18 @@ use spdeshape_fem::{assemble_tet, assemble_tri, FemOperators, FemParams, MassKin
 use spdeshape_io::{Data, ReadOptions, WriteOptions};
 use spdeshape_mesh::{shapes, Field, TetMesh};
 use spdeshape_spectrum::{
-    smallest_eigenpairs, write_spectrum, EigenInfo, EigenParams, Spectrum, SpectrumHeader,
+    eigenpairs_beyond_null, write_spectrum, EigenInfo, EigenParams, Spectrum, SpectrumHeader,
 };
 
 use crate::args::MassArg;
 
-/// The `k` smallest eigenpairs with the default solver settings, a progress bar on a terminal.
+/// The `k` smallest non-null eigenpairs (with the null ones before them) with the default
+/// solver settings, a progress bar on a terminal.
 pub fn eigenpairs_with_progress(ops: &FemOperators, k: usize, quiet: bool) -> Result<Spectrum> {
     let pb = progress_bar(quiet, k as u64, "eigenpairs");
-    let (spec, _) = smallest_eigenpairs(
-        ops,
-        &EigenParams {
-            k,
-            ..Default::default()
-        },
-        &mut |done, _| pb.set_position(done as u64),
-    )?;
+    let (spec, _) = eigenpairs_beyond_null(ops, k, &EigenParams::default(), &mut |done, _| {
+        pb.set_position(done as u64)
+    })?;
     pb.finish_and_clear();
     Ok(spec)
 }
@@ -62,7 +58,8 @@ pub struct SpectrumArgs {
     /// Mesh file.
     #[arg(value_name = "MESH")]
     input: PathBuf,
-    /// Number of eigenpairs (including lambda_0 = 0).
+    /// Non-null eigenpairs; the null ones (lambda = 0, one per connected component) are
+    /// written before them.
     #[arg(short, default_value_t = 50)]
     k: usize,
     /// Mass matrix (the thesis-* ones: tets only, for reproducing the thesis).
@@ -88,7 +85,7 @@ pub struct BenchSpectrumArgs {
     /// Cubes per side (52 gives 148,877 vertices and 843,648 tets).
     #[arg(long, default_value_t = 52)]
     cells: usize,
-    /// Eigenpairs.
+    /// Non-null eigenpairs.
     #[arg(short, default_value_t = 50)]
     k: usize,
     /// Mesh files to run too (e.g. bench-data/pycortex_S1/pia_lh.gii).
@@ -130,13 +127,13 @@ pub fn run(a: SpectrumArgs, quiet: bool) -> Result<()> {
     }
     let pb = progress_bar(quiet, a.k as u64, "eigenpairs");
     let params = EigenParams {
-        k: a.k,
         sigma: a.sigma,
         ..Default::default()
     };
-    let (spec, info) =
-        smallest_eigenpairs(&ops, &params, &mut |done, _| pb.set_position(done as u64))
-            .with_context(|| format!("{}", a.input.display()))?;
+    let (spec, info) = eigenpairs_beyond_null(&ops, a.k, &params, &mut |done, _| {
+        pb.set_position(done as u64)
+    })
+    .with_context(|| format!("{}", a.input.display()))?;
     pb.finish_and_clear();
     let base = spdeshape_spectrum::store::base_of(&a.output);
     let mesh = loaded.data.mesh().context("checked by operators()")?;
@@ -160,11 +157,12 @@ pub fn run(a: SpectrumArgs, quiet: bool) -> Result<()> {
     }
     if !quiet {
         eprintln!(
-            "{} eigenpairs of {} ({} mass): lambda_1 = {:.6e}, max residual {:.1e}, {} zero eigenvalue(s){}",
-            spec.values.len(),
+            "{} non-null eigenpairs of {} ({} mass) and {} null one(s): first non-null lambda = {:.6e}, max residual {:.1e}, {} zero eigenvalue(s){}",
+            spec.values.len() - info.zero_eigenvalues.min(spec.values.len()),
             a.input.display(),
             mass.name(),
-            spec.values.get(1).copied().unwrap_or(f64::NAN),
+            info.zero_eigenvalues,
+            spec.values.get(info.zero_eigenvalues).copied().unwrap_or(f64::NAN),
             info.max_residual,
             info.zero_eigenvalues,
             if info.zero_eigenvalues > 1 { " (the mesh has that many connected components)" } else { "" }
@@ -244,7 +242,6 @@ pub fn bench(a: BenchSpectrumArgs) -> Result<()> {
         tol,
     } = a;
     let mut params = EigenParams {
-        k,
         block,
         basis,
         ..Default::default()
@@ -260,7 +257,7 @@ pub fn bench(a: BenchSpectrumArgs) -> Result<()> {
         let t0 = Instant::now();
         let ops = assemble_tet(&mesh, &FemParams::default())?;
         let assembly = t0.elapsed().as_secs_f64();
-        let (spec, info) = smallest_eigenpairs(&ops, &params, &mut |_, _| {})?;
+        let (spec, info) = eigenpairs_beyond_null(&ops, k, &params, &mut |_, _| {})?;
         let total = t0.elapsed().as_secs_f64();
         report(
             &format!("{name} (mesh built in {t_mesh:.2} s)"),
@@ -298,7 +295,7 @@ pub fn bench(a: BenchSpectrumArgs) -> Result<()> {
         let t0 = Instant::now();
         let ops = operators(&loaded.data, &FemParams::default())?;
         let assembly = t0.elapsed().as_secs_f64();
-        let (spec, info) = smallest_eigenpairs(&ops, &params, &mut |_, _| {})?;
+        let (spec, info) = eigenpairs_beyond_null(&ops, k, &params, &mut |_, _| {})?;
         let total = t0.elapsed().as_secs_f64();
         let n = loaded.data.vertices().map(|v| v.len()).unwrap_or(0);
         report(

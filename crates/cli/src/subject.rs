@@ -18,7 +18,7 @@ pub struct SubjectArgs {
     surfaces: SurfacePair,
     #[command(flatten)]
     mesh: GmOptions,
-    /// Eigenpairs (including lambda_0 = 0).
+    /// Non-null eigenpairs (the null one comes with them).
     #[arg(short, default_value_t = 50)]
     k: usize,
     /// Landmarks.

@@ -224,7 +224,7 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
 pub struct ThfsArgs {
     /// Gray-matter tet mesh.
     mesh: PathBuf,
-    /// Eigenpairs (the constant one is skipped).
+    /// Non-null eigenpairs (the constant one is not counted and not used).
     #[arg(short, default_value_t = 50)]
     k: usize,
     /// Times.
@@ -286,7 +286,7 @@ pub fn thfs_cmd(a: ThfsArgs, quiet: bool) -> Result<()> {
     }
     if !quiet {
         println!(
-            "{}: tHFS of {rows} trajectory pairs at {} times ({:.4e} .. {:.4e}) from {} eigenpairs",
+            "{}: tHFS of {rows} trajectory pairs at {} times ({:.4e} .. {:.4e}) from {} non-null eigenpairs",
             a.output.display(),
             times.len(),
             times[0],

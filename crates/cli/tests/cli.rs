@@ -265,11 +265,13 @@ fn spectrum_writes_values_vectors_and_fields() {
         .map(|l| l.split('\t').map(|x| x.parse().unwrap()).collect())
         .collect();
     assert_eq!(tsv.lines().next().unwrap(), "index\teigenvalue\tresidual");
-    assert_eq!(rows.len(), 12);
+    // -k counts the non-null pairs; the null one of this connected surface comes first.
+    assert_eq!(rows.len(), 13);
     assert!(rows[0][1].abs() < 1e-8, "lambda_0 = {}", rows[0][1]);
+    assert!(rows[1][1] > 1e-6, "lambda_1 = {}", rows[1][1]);
     assert!(rows.windows(2).all(|w| w[0][1] <= w[1][1]), "ascending");
     assert!(rows.iter().all(|r| r[2] < 1e-8), "residuals");
-    assert_eq!(npy_shape(&dir.path().join("pial.npy")), vec![10242, 12]);
+    assert_eq!(npy_shape(&dir.path().join("pial.npy")), vec![10242, 13]);
     let v = json(&run(&[&"info", &"--json", &fields]));
     let names: Vec<&str> = v[0]["point_fields"]
         .as_array()
@@ -277,9 +279,13 @@ fn spectrum_writes_values_vectors_and_fields() {
         .iter()
         .map(|f| f["name"].as_str().unwrap())
         .collect();
-    assert_eq!(names.len(), 12);
+    assert_eq!(names.len(), 13);
     assert_eq!(names[0], "phi_00");
-    assert!(String::from_utf8_lossy(&o.stderr).contains("12 eigenpairs"));
+    let said = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        said.contains("12 non-null eigenpairs") && said.contains("1 null"),
+        "{said}"
+    );
     // A tet mesh with the lumped mass (dense path for 355 vertices).
     let t = dir.path().join("ball.tsv");
     ok(&run(&[
@@ -293,7 +299,7 @@ fn spectrum_writes_values_vectors_and_fields() {
         &"-o",
         &t,
     ]));
-    assert_eq!(std::fs::read_to_string(&t).unwrap().lines().count(), 6);
+    assert_eq!(std::fs::read_to_string(&t).unwrap().lines().count(), 7);
 }
 
 #[test]
@@ -309,7 +315,8 @@ fn spectrum_errors_are_clear() {
         &out,
     ]));
     assert!(
-        e.contains("400 eigenpairs were asked for but the mesh has only 355 vertices"),
+        e.contains("400 non-null eigenpairs were asked for but the mesh has only 355 vertices")
+            && e.contains("at most 354"),
         "{e}"
     );
     let e = err(&run(&[&"spectrum", &data("cgal/kitten.xyz"), &"-o", &out]));

@@ -125,7 +125,7 @@ pub struct KernelSpec {
     pub direct: bool,
     /// Geodesic neighbourhoods (heat method, per vertex) instead of Euclidean k-NN.
     pub geodesic: bool,
-    /// M-GP: the non-null eigenpairs behind its SIWKS (50).
+    /// M-GP: the non-null eigenpairs behind its SIWKS (50, docs/math.md §5).
     pub mgp_eigenpairs: usize,
 }
 
@@ -322,7 +322,7 @@ pub fn build_kernel(shape: ShapeRef<'_>, spec: &KernelSpec) -> Result<BuiltKerne
     Ok(BuiltKernel { kernel, notes })
 }
 
-/// The M-GP chain on a gray-matter tet mesh: assembly, heat field, `k` eigenpairs, SIWKS
+/// The M-GP chain on a gray-matter tet mesh: assembly, heat field, `k` non-null eigenpairs, SIWKS
 /// (dimension-correct normalization), the SIWKS distance map on `b` neighbours and the
 /// heat-flow entropy.
 fn mgp_kernel(m: &TetMesh, b: usize, k: usize) -> Result<crate::FeatureMap, LandmarkError> {
@@ -331,12 +331,10 @@ fn mgp_kernel(m: &TetMesh, b: usize, k: usize) -> Result<crate::FeatureMap, Land
     let ops = spdeshape_fem::assemble_tet(m, &Default::default()).map_err(|e| up(&e))?;
     let heat = spdeshape_thickness::heat_field_with(&gm, &ops.stiffness).map_err(|e| up(&e))?;
     let hfe = spdeshape_descriptors::heat_flow_entropy(&m.vertex_adjacency(), &heat.h)?;
-    let (spec, _) = spdeshape_spectrum::smallest_eigenpairs(
+    let (spec, _) = spdeshape_spectrum::eigenpairs_beyond_null(
         &ops,
-        &spdeshape_spectrum::EigenParams {
-            k,
-            ..Default::default()
-        },
+        k,
+        &spdeshape_spectrum::EigenParams::default(),
         &mut |_, _| {},
     )
     .map_err(|e| up(&e))?;

@@ -19,7 +19,7 @@ use spdeshape_io::{Data, WriteOptions};
 use spdeshape_landmarks::{GreedyParams, KernelSpec, Method};
 use spdeshape_mesh::{Field, Fields, MeshRef, TetMesh};
 use spdeshape_spectrum::store::{matrix_field, path_with};
-use spdeshape_spectrum::{smallest_eigenpairs, EigenParams, Spectrum, SpectrumHeader};
+use spdeshape_spectrum::{eigenpairs_beyond_null, EigenParams, Spectrum, SpectrumHeader};
 use spdeshape_thickness::trace::{trace_all, Method as TraceMethod};
 use spdeshape_thickness::{heat_field_with, GrayMatter, Label};
 
@@ -39,7 +39,7 @@ pub struct SubjectSettings {
     pub outdir: PathBuf,
     /// Gray-matter meshing.
     pub gm: GmSettings,
-    /// Eigenpairs of the spectrum, including `λ₀` (50).
+    /// Non-null eigenpairs of the spectrum (50); the null ones are stored before them.
     pub eigenpairs: usize,
     /// tHFS times (25).
     pub thfs_steps: usize,
@@ -233,7 +233,7 @@ pub fn run_subject(
 ) -> Result<Summary, PipelineError> {
     if s.eigenpairs < 2 || s.thfs_steps == 0 || s.siwks_energies == 0 {
         return Err(PipelineError::Setting(format!(
-            "the subject pipeline needs at least 2 eigenpairs, 1 tHFS step and 1 SIWKS energy (got {}, {}, {})",
+            "the subject pipeline needs at least 2 non-null eigenpairs, 1 tHFS step and 1 SIWKS energy (got {}, {}, {})",
             s.eigenpairs, s.thfs_steps, s.siwks_energies
         )));
     }
@@ -305,12 +305,10 @@ pub fn run_subject(
             .0
     } else {
         let t = Instant::now();
-        let (spec, info) = smallest_eigenpairs(
+        let (spec, info) = eigenpairs_beyond_null(
             ops()?,
-            &EigenParams {
-                k: s.eigenpairs,
-                ..Default::default()
-            },
+            s.eigenpairs,
+            &EigenParams::default(),
             &mut |_, _| {},
         )
         .map_err(|e| PipelineError::from(e).in_stage("spectrum"))?;
@@ -326,7 +324,7 @@ pub fn run_subject(
             "spectrum",
             key,
             t.elapsed().as_secs_f64(),
-            json!({ "k": s.eigenpairs, "max_residual": info.max_residual, "lambda_max": spec.values.last() }),
+            json!({ "non_null_eigenpairs": s.eigenpairs, "null_eigenpairs": info.zero_eigenvalues, "max_residual": info.max_residual, "lambda_max": spec.values.last() }),
         )?;
         spec
     };

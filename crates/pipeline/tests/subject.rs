@@ -43,7 +43,8 @@ fn run_subject_resumes_and_reruns_only_what_a_change_affects() {
     let (spec, header) =
         spdeshape_spectrum::read_spectrum(&s.outputs().spectrum, Some(MeshRef::Tet(&mesh)))
             .unwrap();
-    assert_eq!((header.k, spec.values.len()), (12, 12));
+    // 12 non-null pairs and the one null pair of a connected mesh.
+    assert_eq!((header.k, spec.values.len()), (13, 13));
     assert_eq!(header.mass, "consistent");
     assert!(spec.values[0].abs() < 1e-8 && spec.values[1] > 0.0);
     // The summary on disk is the one returned.
@@ -74,7 +75,7 @@ fn bad_settings_and_missing_tetgen_fail_before_any_output() {
     let mut s = settings(&out);
     s.eigenpairs = 1;
     let e = run_subject(&s, &mut |_| {}).unwrap_err().to_string();
-    assert!(e.contains("at least 2 eigenpairs"), "{e}");
+    assert!(e.contains("at least 2 non-null eigenpairs"), "{e}");
     assert!(!out.exists());
     let mut s = settings(&out);
     s.gm.tetgen = Some("/nonexistent/tetgen".into());

@@ -183,6 +183,65 @@ pub fn combine(
     Ok(out)
 }
 
+/// Connected components of the graph of a sparse matrix's pattern (`i ~ j` when `A_ij` is
+/// stored): for an assembled stiffness matrix, the mesh's components, each of which has
+/// one null (constant) eigenpair.
+pub fn pattern_components(a: &SparseColMat<usize, f64>) -> usize {
+    // Union-find with path halving: a dozen lines, no dependency for it.
+    let n = a.nrows();
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn root(p: &mut [usize], mut i: usize) -> usize {
+        while p[i] != i {
+            p[i] = p[p[i]];
+            i = p[i];
+        }
+        i
+    }
+    let s = a.symbolic();
+    for j in 0..n {
+        for &i in &s.row_idx()[s.col_ptr()[j]..s.col_ptr()[j + 1]] {
+            let (ri, rj) = (root(&mut parent, i), root(&mut parent, j));
+            if ri != rj {
+                parent[ri.max(rj)] = ri.min(rj);
+            }
+        }
+    }
+    (0..n).filter(|&i| root(&mut parent, i) == i).count()
+}
+
+/// The `non_null` smallest eigenpairs above the null ones, with the null pairs before
+/// them: solves for `non_null + c` pairs, `c` the [`pattern_components`] of `K` (one
+/// constant mode per connected component). This is what every `-k` of the command line
+/// counts (docs/math.md §0); `params.k` is ignored.
+///
+/// # Errors
+/// As [`smallest_eigenpairs`]; [`SpectrumError::Parameter`] for `non_null = 0`.
+pub fn eigenpairs_beyond_null(
+    ops: &FemOperators,
+    non_null: usize,
+    params: &EigenParams,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<(Spectrum, EigenInfo), SpectrumError> {
+    if non_null == 0 {
+        return Err(SpectrumError::Parameter(
+            "at least one non-null eigenpair is needed".into(),
+        ));
+    }
+    let c = pattern_components(&ops.stiffness);
+    let n = ops.stiffness.nrows();
+    if non_null + c > n {
+        return Err(SpectrumError::Parameter(format!(
+            "{non_null} non-null eigenpairs were asked for but the mesh has only {n} vertices in {c} connected component(s); ask for at most {}",
+            n.saturating_sub(c)
+        )));
+    }
+    let p = EigenParams {
+        k: non_null + c,
+        ..params.clone()
+    };
+    smallest_eigenpairs(ops, &p, progress)
+}
+
 /// The `k` smallest eigenpairs of `K φ = λ M φ` for operators from `spdeshape-fem`.
 /// `progress(converged, k)` is called as pairs converge.
 ///

@@ -475,3 +475,29 @@ fn consistent_mass_bounds_from_above_and_lumped_mass_converges_at_second_order()
         assert!(b < a && b < 0.02 * pi2, "{mass:?}: errors {a:.3e} {b:.3e}");
     }
 }
+
+#[test]
+fn k_counts_the_non_null_pairs_one_null_pair_per_component() {
+    use spdeshape_spectrum::{eigenpairs_beyond_null, pattern_components};
+    // Two disjoint unit spheres: two null pairs, then λ = 2 six times (l = 1 on each).
+    let a = shapes::icosphere(2, 1.0);
+    let n = a.n_vertices() as u32;
+    let mut v = a.vertices().to_vec();
+    v.extend(a.vertices().iter().map(|p| [p[0] + 5.0, p[1], p[2]]));
+    let mut f = a.faces().to_vec();
+    f.extend(a.faces().iter().map(|t| [t[0] + n, t[1] + n, t[2] + n]));
+    let two = TriMesh::new(v, f).unwrap();
+    let ops = tri_ops(&two);
+    assert_eq!(pattern_components(&ops.stiffness), 2);
+    assert_eq!(pattern_components(&tri_ops(&a).stiffness), 1);
+    let (s, info) =
+        eigenpairs_beyond_null(&ops, 6, &EigenParams::default(), &mut |_, _| {}).unwrap();
+    assert_eq!(s.values.len(), 8);
+    assert_eq!(info.zero_eigenvalues, 2);
+    assert!(
+        s.values[2..].iter().all(|&l| (l - 2.0).abs() < 0.05),
+        "{:?}",
+        s.values
+    );
+    assert!(eigenpairs_beyond_null(&ops, 0, &EigenParams::default(), &mut |_, _| {}).is_err());
+}

@@ -220,12 +220,16 @@ fn mean_edge_counts_each_edge_once_and_bridging_tets_are_allowed() {
         .vertices()
         .iter()
         .map(|p| match p[2] {
-            z if z == 0.0 => Label::White,
+            0.0 => Label::White,
             _ => Label::Pial,
         })
         .collect();
     let g = GrayMatter::with_labels(&m, labels).unwrap();
     let want = (12.0 + 6.0 * 2f64.sqrt() + 3f64.sqrt()) / 19.0;
-    assert!((g.mean_edge - want).abs() < 1e-15, "{} against {want}", g.mean_edge);
+    assert!(
+        (g.mean_edge - want).abs() < 1e-15,
+        "{} against {want}",
+        g.mean_edge
+    );
     assert_eq!(g.bridging_tets, 6);
 }
