@@ -66,6 +66,8 @@ struct Computed {
     values: Vec<(u32, f64)>,
     /// `(vertex, end point)` of each trajectory (not for closest-point).
     ends: Vec<(u32, [f64; 3])>,
+    /// `(vertex, outcome)` of each trajectory (not for closest-point).
+    outcomes: Vec<(u32, Outcome)>,
     fallback: usize,
     failed: usize,
 }
@@ -82,6 +84,7 @@ fn compute(
     let mut values = Vec::new();
     let mut ends = Vec::new();
     let (mut fallback, mut failed) = (0, 0);
+    let mut outcomes = Vec::new();
     for &side in from {
         match method {
             Some(m) => {
@@ -93,6 +96,7 @@ fn compute(
                     }
                     values.push((t.start, t.length));
                     ends.push((t.start, t.end));
+                    outcomes.push((t.start, t.outcome));
                 }
             }
             None => values.extend(closest_point(gm, side, cap)?),
@@ -101,6 +105,7 @@ fn compute(
     Ok(Computed {
         values,
         ends,
+        outcomes,
         fallback,
         failed,
     })
@@ -146,6 +151,7 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
     let Computed {
         values,
         ends,
+        outcomes,
         fallback,
         failed,
     } = compute(&gm, &heat, method, &from, a.cap)?;
@@ -170,6 +176,12 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
             }
             m.point_fields_mut()
                 .insert(Field::vector("trajectory_end", 3, e))?;
+            let mut o = vec![f64::NAN; m.n_vertices()];
+            for &(v, oc) in &outcomes {
+                o[v as usize] = oc.code();
+            }
+            m.point_fields_mut()
+                .insert(Field::scalar("trajectory_outcome", o))?;
         }
         let cf = m.cell_fields_mut();
         cf.insert(Field::vector(

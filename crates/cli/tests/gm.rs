@@ -304,6 +304,22 @@ mod thickness {
                 .iter()
                 .all(|&x| (-1e-9..=1.0 + 1e-9).contains(&x) || x.is_nan()));
             assert!(m.cell_fields().get("heat_flux").is_some());
+            // Every boundary vertex says which estimator its thickness came from: 0 the
+            // streamline, 1 the edge-walk fallback, 2 failed; interior vertices NaN.
+            let oc = m.point_fields().get("trajectory_outcome").unwrap();
+            let oc = oc.values.as_slice();
+            let th = m.point_fields().get("thickness_streamline").unwrap();
+            let th = th.values.as_slice();
+            for (i, (&o, &t)) in oc.iter().zip(th).enumerate() {
+                assert_eq!(o.is_nan(), t.is_nan() && o.is_nan(), "vertex {i}");
+                assert!(
+                    o.is_nan() || [0.0, 1.0, 2.0].contains(&o),
+                    "vertex {i}: {o}"
+                );
+                assert_eq!(o == 2.0, !o.is_nan() && t.is_nan(), "vertex {i}");
+            }
+            let streamlines = oc.iter().filter(|&&o| o == 0.0).count();
+            assert!(streamlines > 9000, "{streamlines}");
         }
     }
 

@@ -358,6 +358,14 @@ pub fn run_subject(
                 .map(|t| (t.start, t.length))
                 .collect();
             let failed = values.iter().filter(|v| !v.1.is_finite()).count();
+            let fallback = pial
+                .iter()
+                .chain(white.iter())
+                .filter(|t| t.outcome == spdeshape_thickness::trace::Outcome::Fallback)
+                .count();
+            if fallback > 0 {
+                warnings.push(format!("thickness: {fallback} streamlines failed and were replaced by the edge walk (point field trajectory_outcome = 1 in thickness.vtu)"));
+            }
             if failed > 0 {
                 warnings.push(format!("thickness: {failed} trajectories failed both ways (NaN, left out of the per-vertex mean)"));
             }
@@ -379,7 +387,8 @@ pub fn run_subject(
                 "thickness",
                 key_t,
                 *t_traj,
-                json!({ "method": "streamline", "mean": mean, "failed": failed }),
+                json!({ "method": "streamline", "fallback_method": "edge-walk", "mean": mean,
+                        "fallback": fallback, "failed": failed }),
             )?;
         }
         (None, None) => unreachable!("traced when thickness is needed"),

@@ -38,6 +38,19 @@ pub enum Outcome {
     Failed,
 }
 
+impl Outcome {
+    /// The code written to the `trajectory_outcome` point field: 0 traced by the requested
+    /// method, 1 by the fallback method, 2 failed (so no output mixes the two estimators
+    /// without saying where).
+    pub fn code(&self) -> f64 {
+        match self {
+            Outcome::Ok => 0.0,
+            Outcome::Fallback => 1.0,
+            Outcome::Failed => 2.0,
+        }
+    }
+}
+
 /// One trajectory from a boundary vertex to the other surface.
 #[derive(Clone, Copy, Debug)]
 pub struct Trajectory {
