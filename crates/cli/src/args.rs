@@ -209,6 +209,8 @@ value_enum!(
         Rbf = spdeshape_landmarks::Method::Rbf,
         /// Matérn 5/2 baseline.
         Matern = spdeshape_landmarks::Method::Matern,
+        /// Matérn 3/2 baseline.
+        Matern32 = spdeshape_landmarks::Method::Matern32,
         /// Mesh saliency (Lee et al. 2005), no GP.
         Saliency = spdeshape_landmarks::Method::Saliency,
     }

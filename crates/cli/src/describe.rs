@@ -48,6 +48,10 @@ pub struct DescribeArgs {
     /// Energies of WKS/SIWKS.
     #[arg(long, default_value_t = 100)]
     energies: usize,
+    /// WKS/SIWKS band width: sigma = WKS_VARIANCE times the energy step (6, the official
+    /// code; the WKS paper says 7).
+    #[arg(long, default_value_t = 6.0)]
+    wks_variance: f64,
     /// Times of HKS.
     #[arg(long, default_value_t = 100)]
     times: usize,
@@ -183,7 +187,7 @@ pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
             .with_context(|| a.input.display().to_string())?;
         let wp = WksParams {
             n_energies: a.energies,
-            ..Default::default()
+            variance: a.wks_variance,
         };
         if all || a.hks {
             out.push(field("hks", &hks(&spec, a.times)?));

@@ -36,7 +36,7 @@ pub struct LandmarksArgs {
     /// Centre and scale to unit area/volume (default: yes for surfaces, no otherwise).
     #[arg(long)]
     normalize: Option<bool>,
-    /// Baselines (sm, periodic, rbf, matern) evaluated directly, K_ij = k(r_ij) on the
+    /// Baselines (sm, periodic, rbf, matern, matern32) evaluated directly, K_ij = k(r_ij) on the
     /// neighbour graph, instead of K = TWT (the diagonal is raised if truncation made it
     /// indefinite, and a note says by how much).
     #[arg(long)]

@@ -34,6 +34,11 @@ pub enum Base {
         /// Length scale ℓ (default: the mean neighbour distance).
         ell: f64,
     },
+    /// Matérn ν = 3/2: `(1 + √3 r/ℓ) e^{−√3 r/ℓ}`.
+    Matern32 {
+        /// Length scale `ℓ`.
+        ell: f64,
+    },
     /// Matérn ν = 5/2: `(1 + √5 r/ℓ + 5r²/(3ℓ²)) e^{−√5 r/ℓ}`.
     Matern52 {
         /// Length scale ℓ.
@@ -98,6 +103,10 @@ impl Base {
                     / (4.0 * PI * r.max(*r_min))
             }
             Base::Rbf { ell } => (-(r * r) / (2.0 * ell * ell)).exp(),
+            Base::Matern32 { ell } => {
+                let a = 3f64.sqrt() * r / ell;
+                (1.0 + a) * (-a).exp()
+            }
             Base::Matern52 { ell } => {
                 let a = 5f64.sqrt() * r / ell;
                 (1.0 + a + a * a / 3.0) * (-a).exp()

@@ -30,13 +30,15 @@ pub enum Method {
     Rbf,
     /// Matérn 5/2 baseline.
     Matern,
+    /// Matérn 3/2 baseline.
+    Matern32,
     /// Mesh saliency (Lee et al. 2005): the most salient vertices, no GP update.
     Saliency,
 }
 
 impl Method {
     /// Every method, in the order the documentation lists them.
-    pub const ALL: [Method; 9] = [
+    pub const ALL: [Method; 10] = [
         Method::Ppd,
         Method::Mgp,
         Method::Hk,
@@ -45,6 +47,7 @@ impl Method {
         Method::Periodic,
         Method::Rbf,
         Method::Matern,
+        Method::Matern32,
         Method::Saliency,
     ];
 
@@ -59,6 +62,7 @@ impl Method {
             Method::Periodic => "periodic",
             Method::Rbf => "rbf",
             Method::Matern => "matern",
+            Method::Matern32 => "matern32",
             Method::Saliency => "saliency",
         }
     }
@@ -82,7 +86,7 @@ impl Method {
     pub fn is_baseline(&self) -> bool {
         matches!(
             self,
-            Method::Sm | Method::Periodic | Method::Rbf | Method::Matern
+            Method::Sm | Method::Periodic | Method::Rbf | Method::Matern | Method::Matern32
         )
     }
 }
@@ -209,9 +213,9 @@ pub fn build_kernel(shape: ShapeRef<'_>, spec: &KernelSpec) -> Result<BuiltKerne
     }
     if spec.direct && !method.is_baseline() {
         return Err(param(if method == Method::Ppd {
-            "direct mode is for the baselines (sm, periodic, rbf, matern); the PPD base T is not PSD, use K = TWT"
+            "direct mode is for the baselines (sm, periodic, rbf, matern, matern32); the PPD base T is not PSD, use K = TWT"
         } else {
-            "direct mode is for the baselines sm, periodic, rbf and matern"
+            "direct mode is for the baselines sm, periodic, rbf, matern and matern32"
         }));
     }
     let mut pts: Vec<Point> = shape.vertices().to_vec();
@@ -260,6 +264,7 @@ pub fn build_kernel(shape: ShapeRef<'_>, spec: &KernelSpec) -> Result<BuiltKerne
         }),
         Method::Rbf => Some(Base::Rbf { ell: rbar }),
         Method::Matern => Some(Base::Matern52 { ell: rbar }),
+        Method::Matern32 => Some(Base::Matern32 { ell: rbar }),
         Method::Periodic => Some(Base::Periodic),
         Method::Sm => Some(Base::SpectralMixture { r_bar: rbar }),
         _ => None,

@@ -72,6 +72,12 @@ fn base_functions_follow_their_formulas() {
             (1.0 + s5 * r / l + 5.0 * r * r / (3.0 * l * l)) * (-s5 * r / l).exp(),
             "Matérn 5/2",
         );
+        let s3 = 3f64.sqrt();
+        close(
+            Base::Matern32 { ell: l }.eval(r),
+            (1.0 + s3 * r / l) * (-s3 * r / l).exp(),
+            "Matérn 3/2",
+        );
         // Periodic: exp(cos(k_n r)) summed over the five k_n (ℓ = 1, p = 2π/k_n, up to
         // the factor e).
         let p: f64 = (1..=5)

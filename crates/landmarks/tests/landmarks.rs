@@ -302,6 +302,7 @@ fn direct_mode_is_psd_after_its_shift_and_matches_the_dense_greedy() {
     for base in [
         Base::Rbf { ell: rbar },
         Base::Matern52 { ell: rbar },
+        Base::Matern32 { ell: rbar },
         Base::Periodic,
         Base::SpectralMixture { r_bar: rbar },
     ] {

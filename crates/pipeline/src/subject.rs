@@ -139,6 +139,11 @@ pub struct Summary {
     pub outdir: PathBuf,
     /// The stages in order.
     pub stages: Vec<StageRecord>,
+    /// Every setting the outputs depend on: the mesh settings, the operators (mass,
+    /// stiffness scale), the non-null eigenpairs K, the tHFS steps, the SIWKS normalization
+    /// and energies, the landmark kernel (method, neighbourhood size B, PPD variant, weight
+    /// rule, normalization, direct and geodesic modes).
+    pub settings: Value,
     /// Seconds in all.
     pub seconds: f64,
     /// Every warning, prefixed by its stage.
@@ -472,10 +477,32 @@ pub fn run_subject(
             json!({ "method": s.kernel.method.name(), "count": lm.selection.landmarks.len() }),
         )?;
     }
+    let k = &s.kernel;
+    let settings = json!({
+        "gm_mesh": serde_json::to_value(&s.gm).unwrap_or(Value::Null),
+        "mass": FemParams::default().mass.name(),
+        "stiffness_scale": FemParams::default().stiffness_scale,
+        "non_null_eigenpairs": s.eigenpairs,
+        "thfs_steps": s.thfs_steps,
+        "trajectories": "streamline, edge-walk fallback",
+        "siwks_norm": "lambda_K^(-d/2)",
+        "siwks_energies": s.siwks_energies,
+        "landmarks": {
+            "count": s.landmarks,
+            "method": k.method.name(),
+            "neighbours": k.neighbours.unwrap_or(k.method.default_neighbours()),
+            "ppd_variant": format!("{:?}", k.ppd_variant),
+            "weight": format!("{:?}", k.weight),
+            "normalize": k.normalize,
+            "direct": k.direct,
+            "geodesic": k.geodesic,
+        },
+    });
     let summary = Summary {
         pial: s.pial.clone(),
         white: s.white.clone(),
         outdir: s.outdir.clone(),
+        settings,
         stages: st.records,
         seconds: t_all.elapsed().as_secs_f64(),
         warnings,

@@ -51,6 +51,14 @@ fn run_subject_resumes_and_reruns_only_what_a_change_affects() {
     let disk: serde_json::Value =
         serde_json::from_slice(&std::fs::read(s.outputs().summary).unwrap()).unwrap();
     assert_eq!(disk["stages"].as_array().unwrap().len(), 6);
+    // The settings the outputs depend on are recorded.
+    let set = &disk["settings"];
+    assert_eq!(set["mass"], "consistent");
+    assert_eq!(set["non_null_eigenpairs"], 12);
+    assert_eq!(set["landmarks"]["method"], "ppd");
+    assert_eq!(set["landmarks"]["neighbours"], 50);
+    assert_eq!(set["landmarks"]["weight"], "AbsRowSum");
+    assert_eq!(set["gm_mesh"]["max_volume"], 20.0);
     // Nothing changed: nothing runs.
     let again = run_subject(&s, &mut |_| {}).unwrap();
     assert!(ran(&again.stages).is_empty(), "{:?}", ran(&again.stages));
