@@ -237,3 +237,14 @@ value_enum!(
         SignedMean = spdeshape_landmarks::kernels::Weight::SignedMean,
     }
 );
+
+/// HKS normalization.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum HksNormArg {
+    /// As it is.
+    None,
+    /// Divided by the heat trace (the paper's scaled HKS).
+    Trace,
+    /// Divided by the mass-weighted total (the authors' ComputeHKS.m).
+    Mass,
+}

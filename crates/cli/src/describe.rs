@@ -5,15 +5,15 @@ use std::time::Instant;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use spdeshape_descriptors::{
-    curvatures, hks, sihks, siwks, siwks_distance_map, wks, Descriptor, HeatGeodesics, SihksParams,
-    SiwksNorm, WksParams,
+    curvatures, hks_normalized, sihks, siwks, siwks_distance_map, wks, Descriptor, HeatGeodesics,
+    HksNorm, SihksParams, SiwksNorm, WksParams,
 };
 use spdeshape_fem::FemParams;
 use spdeshape_io::{Data, Format, ReadOptions, WriteOptions};
 use spdeshape_mesh::{shapes, Field, Fields};
 use spdeshape_spectrum::{eigenpairs_beyond_null, EigenParams};
 
-use crate::args::{BoundaryArg, PrecisionArg, SiwksNormArg};
+use crate::args::{BoundaryArg, HksNormArg, PrecisionArg, SiwksNormArg};
 
 use crate::spectrum::operators;
 
@@ -55,6 +55,9 @@ pub struct DescribeArgs {
     /// Times of HKS.
     #[arg(long, default_value_t = 100)]
     times: usize,
+    /// HKS normalization at each time: none, trace (the scaled HKS) or mass.
+    #[arg(long, value_enum, default_value = "none")]
+    hks_norm: HksNormArg,
     /// Output file.
     #[arg(short, long)]
     output: PathBuf,
@@ -174,6 +177,19 @@ fn write_fields(data: &Data, new: Vec<Field>, out: &Path) -> Result<()> {
     Ok(())
 }
 
+/// Row sums of the mass matrix (lumped vertex masses).
+fn lumped_mass(ops: &spdeshape_fem::FemOperators) -> Vec<f64> {
+    let m = &ops.mass;
+    let s = m.symbolic();
+    let mut out = vec![0.0; m.nrows()];
+    for j in 0..m.ncols() {
+        for p in s.col_ptr()[j]..s.col_ptr()[j + 1] {
+            out[s.row_idx()[p]] += m.val()[p];
+        }
+    }
+    out
+}
+
 /// `spdeshape describe`.
 pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
     let loaded = spdeshape_io::read(&a.input, &ReadOptions::default())?;
@@ -190,7 +206,12 @@ pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
             variance: a.wks_variance,
         };
         if all || a.hks {
-            out.push(field("hks", &hks(&spec, a.times)?));
+            let norm = match a.hks_norm {
+                HksNormArg::None => HksNorm::None,
+                HksNormArg::Trace => HksNorm::HeatTrace,
+                HksNormArg::Mass => HksNorm::Mass(lumped_mass(&ops)),
+            };
+            out.push(field("hks", &hks_normalized(&spec, a.times, &norm)?));
         }
         if all || a.sihks {
             out.push(field("sihks", &sihks(&spec, &SihksParams::default())?));

@@ -22,7 +22,9 @@ pub use geodesic::{
     GeodesicInfo, GeodesicParams, GeodesicPrecision, HeatBoundary, HeatGeodesics, MIXED_MIN_DENSITY,
 };
 pub use neighbours::{heat_flow_entropy, knn_graph, siwks_distance_map, union_knn, KnnGraph};
-pub use spectral::{hks, sihks, siwks, wks, Descriptor, SihksParams, SiwksNorm, WksParams};
+pub use spectral::{
+    hks, hks_normalized, sihks, siwks, wks, Descriptor, HksNorm, SihksParams, SiwksNorm, WksParams,
+};
 
 /// Why a descriptor could not be computed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

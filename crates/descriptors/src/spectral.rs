@@ -70,6 +70,59 @@ pub fn hks(spec: &Spectrum, n_times: usize) -> Result<Descriptor, DescriptorErro
     })
 }
 
+/// Normalization of the HKS at each time (docs/math.md §4).
+#[derive(Clone, Debug, PartialEq, Default)]
+pub enum HksNorm {
+    /// `HKS(x, t)` as it is (default).
+    #[default]
+    None,
+    /// The paper's scaled HKS: divided by the heat trace `Σ_k e^{−λ_k t}` (non-null pairs).
+    HeatTrace,
+    /// Divided by `Σ_v m_v HKS(v, t)`, `m` the lumped vertex masses (`#V`), as in the
+    /// authors' `ComputeHKS.m`.
+    Mass(Vec<f64>),
+}
+
+/// [`hks`] normalized by `norm` at each time.
+///
+/// # Errors
+/// As [`hks`]; [`DescriptorError::Parameter`] for masses of the wrong length.
+pub fn hks_normalized(
+    spec: &Spectrum,
+    n_times: usize,
+    norm: &HksNorm,
+) -> Result<Descriptor, DescriptorError> {
+    let mut d = hks(spec, n_times)?;
+    let (n, t) = (d.values.nrows(), d.values.ncols());
+    let scale: Vec<f64> = match norm {
+        HksNorm::None => return Ok(d),
+        HksNorm::HeatTrace => {
+            let (lam, _) = used(spec)?;
+            d.grid
+                .iter()
+                .map(|&time| lam.iter().map(|l| (-l * time).exp()).sum())
+                .collect()
+        }
+        HksNorm::Mass(m) => {
+            if m.len() != n {
+                return Err(DescriptorError::Parameter(format!(
+                    "{} vertex masses for {n} vertices",
+                    m.len()
+                )));
+            }
+            (0..t)
+                .map(|j| (0..n).map(|v| m[v] * d.values[(v, j)]).sum())
+                .collect()
+        }
+    };
+    for j in 0..t {
+        for v in 0..n {
+            d.values[(v, j)] /= scale[j];
+        }
+    }
+    Ok(d)
+}
+
 /// Parameters of the scale-invariant HKS (docs/math.md §4 decision).
 #[derive(Clone, Debug, PartialEq)]
 pub struct SihksParams {

@@ -873,3 +873,28 @@ fn sihks_equals_an_independent_finite_difference_computation() {
         }
     }
 }
+
+#[test]
+fn scaled_and_mass_normalized_hks() {
+    use spdeshape_descriptors::{hks_normalized, HksNorm};
+    let spec = toy_spectrum();
+    let lam = [1.0, 2.5, 5.0];
+    let raw = hks(&spec, 5).unwrap();
+    let scaled = hks_normalized(&spec, 5, &HksNorm::HeatTrace).unwrap();
+    for (j, &t) in raw.grid.iter().enumerate() {
+        let trace: f64 = lam.iter().map(|l: &f64| (-l * t).exp()).sum();
+        for v in 0..3 {
+            let want = raw.values[(v, j)] / trace;
+            assert!((scaled.values[(v, j)] - want).abs() < 1e-15, "{v} {j}");
+        }
+    }
+    let m = vec![0.2, 0.5, 0.3];
+    let by_mass = hks_normalized(&spec, 5, &HksNorm::Mass(m.clone())).unwrap();
+    for j in 0..5 {
+        let total: f64 = (0..3).map(|v| m[v] * by_mass.values[(v, j)]).sum();
+        assert!((total - 1.0).abs() < 1e-14, "time {j}: {total}");
+    }
+    assert!(hks_normalized(&spec, 5, &HksNorm::Mass(vec![1.0])).is_err());
+    let same = hks_normalized(&spec, 5, &HksNorm::None).unwrap();
+    assert_eq!(same.values, raw.values);
+}
