@@ -390,6 +390,20 @@ mod thickness {
             };
             let mut v = t.get("vertex").unwrap().values.as_slice().to_vec();
             assert_eq!(v.len(), 100, "{method}");
+            if method == "mgp" {
+                // M-GP never selects the medial wall (boundary = 3 in the gm-mesh fields).
+                let mesh = match spdeshape_io::read(&gm, &Default::default()).unwrap().data {
+                    spdeshape_io::Data::Tet(m) => m,
+                    _ => panic!(),
+                };
+                let b = mesh.point_fields().get("boundary").unwrap();
+                let b = b.values.as_slice();
+                assert!(b.iter().any(|&x| x == 3.0), "the mesh has a medial band");
+                assert!(
+                    v.iter().all(|&x| b[x as usize] != 3.0),
+                    "a wall vertex was chosen"
+                );
+            }
             v.sort_by(f64::total_cmp);
             v.dedup();
             assert_eq!(v.len(), 100, "{method}");

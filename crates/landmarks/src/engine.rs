@@ -22,6 +22,10 @@ pub struct GreedyParams {
     /// each changes a variance by at most `1e-18 · d_p`). Without it, fill spreads through
     /// overlapping supports and a step's cost grows with the landmark count.
     pub drop: f64,
+    /// Points never to select (`n` flags, `true` = excluded), e.g. the medial wall; their
+    /// posterior variances are still updated and reported. `None`: every point may be
+    /// chosen.
+    pub exclude: Option<Vec<bool>>,
 }
 
 impl Default for GreedyParams {
@@ -33,6 +37,7 @@ impl Default for GreedyParams {
             jitter: 1e-10,
             keep_columns: false,
             drop: 1e-9,
+            exclude: None,
         }
     }
 }
@@ -147,6 +152,14 @@ pub fn greedy(kernel: &dyn Kernel, params: &GreedyParams) -> Result<Selection, L
             params.drop
         )));
     }
+    if let Some(x) = &params.exclude {
+        if x.len() != n {
+            return Err(LandmarkError::Parameter(format!(
+                "the exclusion mask has {} entries for {n} points",
+                x.len()
+            )));
+        }
+    }
     if n == 0 || !(params.tol >= 0.0) || !(params.jitter >= 0.0) {
         return Err(LandmarkError::Parameter(format!(
             "greedy selection needs points and tolerances >= 0 (n = {n}, tol = {}, jitter = {})",
@@ -192,6 +205,10 @@ pub fn greedy(kernel: &dyn Kernel, params: &GreedyParams) -> Result<Selection, L
             let Some(p) = heap.top() else {
                 break None;
             };
+            if params.exclude.as_ref().is_some_and(|x| x[p as usize]) {
+                heap.pop();
+                continue;
+            }
             let exact = d[p as usize];
             if heap.key[p as usize] == exact {
                 break Some(p);

@@ -131,6 +131,9 @@ pub struct KernelSpec {
     pub geodesic: bool,
     /// M-GP: the non-null eigenpairs behind its SIWKS (50, docs/math.md §5).
     pub mgp_eigenpairs: usize,
+    /// M-GP: never select medial-wall vertices (point field `boundary` = 3, as `gm-mesh`
+    /// writes it; docs/math.md §5). Default true.
+    pub mgp_mask_medial_wall: bool,
 }
 
 impl KernelSpec {
@@ -145,6 +148,7 @@ impl KernelSpec {
             direct: false,
             geodesic: false,
             mgp_eigenpairs: 50,
+            mgp_mask_medial_wall: true,
         }
     }
 
@@ -407,7 +411,23 @@ pub fn select(
     }
     let built = build_kernel(shape, spec)?;
     let prior = built.kernel.diag();
-    let selection = greedy(built.kernel.as_ref(), params)?;
+    let mut params = params.clone();
+    if let (Method::Mgp, true, ShapeRef::Tet(m)) = (spec.method, spec.mgp_mask_medial_wall, shape) {
+        if let Some(b) = m.point_fields().get("boundary") {
+            let wall: Vec<bool> = b.values.as_slice().iter().map(|&x| x == 3.0).collect();
+            if wall.len() == m.n_vertices() && wall.iter().any(|&w| w) {
+                let mut x = params
+                    .exclude
+                    .take()
+                    .unwrap_or_else(|| vec![false; wall.len()]);
+                for (e, w) in x.iter_mut().zip(&wall) {
+                    *e |= *w;
+                }
+                params.exclude = Some(x);
+            }
+        }
+    }
+    let selection = greedy(built.kernel.as_ref(), &params)?;
     Ok(Landmarks {
         selection,
         prior: Some(prior),

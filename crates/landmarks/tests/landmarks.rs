@@ -511,3 +511,42 @@ fn mesh_saliency_finds_the_one_bump_on_a_sphere() {
     )
     .is_err());
 }
+
+#[test]
+fn excluded_points_are_never_chosen_and_the_rest_is_the_greedy_of_the_submatrix() {
+    // Excluded points do not condition anything (they are never selected), so the masked
+    // selection equals the plain greedy on the principal submatrix of the candidates.
+    let m = surface();
+    let mut pts = m.vertices().to_vec();
+    normalize(&mut pts, m.total_area(), 2);
+    let nb = Neighbours::knn(&pts, 12).unwrap();
+    let k = twt(&nb, &Base::PpdCode, Weight::AbsRowSum).unwrap();
+    let dense = k.dense();
+    let n = dense.len();
+    let exclude: Vec<bool> = (0..n).map(|i| i % 3 == 0).collect();
+    let sel = greedy(
+        &k,
+        &GreedyParams {
+            count: 30,
+            jitter: 0.0,
+            exclude: Some(exclude.clone()),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!(sel.landmarks.iter().all(|&v| !exclude[v as usize]));
+    let cand: Vec<usize> = (0..n).filter(|&i| !exclude[i]).collect();
+    let sub: Vec<Vec<f64>> = cand
+        .iter()
+        .map(|&i| cand.iter().map(|&j| dense[i][j]).collect())
+        .collect();
+    let (order, _) = dense_greedy(&sub, 30, 0.0, 1e-10);
+    let mapped: Vec<u32> = order.iter().map(|&i| cand[i as usize] as u32).collect();
+    assert_eq!(sel.landmarks, mapped);
+    // A mask of the wrong length is refused.
+    let bad = GreedyParams {
+        exclude: Some(vec![false; n - 1]),
+        ..Default::default()
+    };
+    assert!(greedy(&k, &bad).is_err());
+}
