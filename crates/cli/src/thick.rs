@@ -79,7 +79,6 @@ fn compute(
     heat: &HeatField,
     method: Option<Method>,
     from: &[Label],
-    cap: f64,
 ) -> Result<Computed> {
     let mut values = Vec::new();
     let mut ends = Vec::new();
@@ -99,7 +98,8 @@ fn compute(
                     outcomes.push((t.start, t.outcome));
                 }
             }
-            None => values.extend(closest_point(gm, side, cap)?),
+            // Uncapped here: FreeSurfer truncates the mean of both directions.
+            None => values.extend(closest_point(gm, side, f64::INFINITY)?),
         }
     }
     Ok(Computed {
@@ -154,14 +154,15 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
         outcomes,
         fallback,
         failed,
-    } = compute(&gm, &heat, method, &from, a.cap)?;
+    } = compute(&gm, &heat, method, &from)?;
     pb.finish_and_clear();
     let mut mesh_out = None;
     if a.fields.is_some() || !per_input_format(&a.output) {
         let mut m = mesh.clone();
         let mut t = vec![f64::NAN; m.n_vertices()];
         for &(v, x) in &values {
-            t[v as usize] = x;
+            // The mesh field is one direction per vertex; the cap applies to it as such.
+            t[v as usize] = if method.is_none() { x.min(a.cap) } else { x };
         }
         let pf = m.point_fields_mut();
         pf.insert(Field::scalar("heat", heat.h.clone()))?;
@@ -205,7 +206,11 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
                 a.mesh.display()
             );
         }
-        let per = gm.per_input(&values);
+        let mut per = gm.per_input(&values);
+        if method.is_none() {
+            // The closest-point thickness is the mean of both directions, then capped.
+            per.iter_mut().for_each(|x| *x = x.min(a.cap));
+        }
         let mut fs = Fields::new(per.len(), true);
         fs.insert(Field::scalar("thickness", per))?;
         spdeshape_io::write(&a.output, &Data::Fields(fs), &WriteOptions::default())?;
@@ -217,7 +222,13 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
     if !quiet {
         let finite: Vec<f64> = values
             .iter()
-            .map(|v| v.1)
+            .map(|v| {
+                if method.is_none() {
+                    v.1.min(a.cap)
+                } else {
+                    v.1
+                }
+            })
             .filter(|x| x.is_finite())
             .collect();
         let mean = finite.iter().sum::<f64>() / finite.len().max(1) as f64;

@@ -179,3 +179,25 @@ pub fn closest_point(
         .map(|&i| (i as u32, soup.distance(&v[i]).min(cap)))
         .collect())
 }
+
+/// The FreeSurfer-style thickness per input-surface vertex (docs/math.md §2):
+/// `min(cap, ½[dist(w_v, Pial) + dist(p_v, White)])`, the cap applied to the mean of the
+/// two directions (as `mris_thickness` truncates the thickness), not to each direction;
+/// 0 where the vertex has no copy in the mesh (the medial wall).
+///
+/// # Errors
+/// As [`closest_point`]; [`ThicknessError::Parameter`] for a cap that is not positive.
+pub fn closest_point_thickness(gm: &GrayMatter<'_>, cap: f64) -> Result<Vec<f64>, ThicknessError> {
+    if !(cap > 0.0) {
+        return Err(ThicknessError::Parameter(format!(
+            "the thickness cap must be positive, got {cap}"
+        )));
+    }
+    let mut values = closest_point(gm, Label::Pial, f64::INFINITY)?;
+    values.extend(closest_point(gm, Label::White, f64::INFINITY)?);
+    Ok(gm
+        .per_input(&values)
+        .into_iter()
+        .map(|x| x.min(cap))
+        .collect())
+}

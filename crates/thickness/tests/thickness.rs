@@ -233,3 +233,70 @@ fn mean_edge_counts_each_edge_once_and_bridging_tets_are_allowed() {
     );
     assert_eq!(g.bridging_tets, 6);
 }
+
+#[test]
+fn the_closest_point_cap_applies_to_the_mean_of_both_directions() {
+    use spdeshape_thickness::closest::closest_point_thickness;
+    // A wedge: white z = 0, pial z = 1 + x over x ∈ [0, 2]. A white vertex is
+    // (1 + x)/√2 from the pial plane (when the foot of the perpendicular lies on it), a
+    // pial vertex 1 + x above the white plane. Input vertex (i, j) has a pial and a white
+    // copy; interior vertices have none.
+    let (nx, ny, nz) = (8, 3, 4);
+    let mut m = kuhn_box([nx, ny, nz], [2.0, 1.0, 1.0]);
+    let v: Vec<[f64; 3]> = m
+        .vertices()
+        .iter()
+        .map(|p| [p[0], p[1], p[2] * (1.0 + p[0])])
+        .collect();
+    let t = m.tets().to_vec();
+    m = TetMesh::new(v, t).unwrap();
+    let (mut label, mut source) = (Vec::new(), Vec::new());
+    for p in m.vertices() {
+        let top = (p[2] - (1.0 + p[0])).abs() < 1e-12;
+        let bottom = p[2] == 0.0;
+        let id = ((p[0] / 2.0 * nx as f64).round() as usize) * (ny + 1)
+            + (p[1] * ny as f64).round() as usize;
+        label.push(if top {
+            1.0
+        } else if bottom {
+            2.0
+        } else {
+            0.0
+        });
+        source.push(if top || bottom { id as f64 } else { -1.0 });
+    }
+    let pf = m.point_fields_mut();
+    pf.insert(spdeshape_mesh::Field::scalar("source_surface", label))
+        .unwrap();
+    pf.insert(spdeshape_mesh::Field::scalar("source_vertex", source))
+        .unwrap();
+    let gm = GrayMatter::new(&m).unwrap();
+    assert_eq!(gm.input_vertices, (nx + 1) * (ny + 1));
+    let cap = 2.8;
+    let th = closest_point_thickness(&gm, cap).unwrap();
+    // At x = 1.75 (i = 7): pial 2.75 ≤ cap, white 2.75/√2; at x = 2 (i = 8) the pial
+    // distance 3 is over the cap but the mean is not, so the mean stays.
+    for i in [7usize, 8] {
+        let x = 2.0 * i as f64 / nx as f64;
+        let want = (1.0 + x) * (1.0 + 1.0 / 2f64.sqrt()) / 2.0;
+        for j in 0..=ny {
+            let got = th[i * (ny + 1) + j];
+            assert!(
+                (got - want.min(cap)).abs() < 1e-9,
+                "i {i} j {j}: {got} against {want}"
+            );
+        }
+    }
+    let x = 2.0;
+    let capped_first = (3f64.min(cap) + (1.0 + x) / 2f64.sqrt()) / 2.0;
+    assert!(
+        (th[8 * (ny + 1)] - capped_first).abs() > 0.05,
+        "the cap went per direction"
+    );
+    // A tiny cap caps everything.
+    assert!(closest_point_thickness(&gm, 0.5)
+        .unwrap()
+        .iter()
+        .all(|&x| x == 0.5));
+    assert!(closest_point_thickness(&gm, 0.0).is_err());
+}
