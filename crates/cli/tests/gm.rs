@@ -398,7 +398,7 @@ mod thickness {
                 };
                 let b = mesh.point_fields().get("boundary").unwrap();
                 let b = b.values.as_slice();
-                assert!(b.iter().any(|&x| x == 3.0), "the mesh has a medial band");
+                assert!(b.contains(&3.0), "the mesh has a medial band");
                 assert!(
                     v.iter().all(|&x| b[x as usize] != 3.0),
                     "a wall vertex was chosen"
