@@ -248,3 +248,13 @@ pub enum HksNormArg {
     /// Divided by the mass-weighted total (the authors' ComputeHKS.m).
     Mass,
 }
+
+value_enum!(
+    /// The W-GP weight.
+    WgpWeightArg => spdeshape_landmarks::WgpWeight {
+        /// Half Gaussian, half mean curvature (the paper; default).
+        Curvature = spdeshape_landmarks::WgpWeight::Curvature,
+        /// Surface variation over 10 neighbours (the released code).
+        SurfaceVariation = spdeshape_landmarks::WgpWeight::SurfaceVariation,
+    }
+);

@@ -11,7 +11,7 @@ use spdeshape_landmarks::{build_kernel, greedy, select, GreedyParams, KernelSpec
 use spdeshape_mesh::{Field, Fields};
 use spdeshape_pipeline::{landmark_fields, write_selection};
 
-use crate::args::{MethodArg, PpdVariantArg, WeightArg};
+use crate::args::{MethodArg, PpdVariantArg, WeightArg, WgpWeightArg};
 
 /// Options of `spdeshape landmarks`.
 #[derive(Args)]
@@ -33,6 +33,9 @@ pub struct LandmarksArgs {
     /// W of K = TWT: abs (row sums of |T|, PSD) or signed-mean (the code's).
     #[arg(long, value_enum, default_value = "abs")]
     weight: WeightArg,
+    /// W-GP weight: curvature (the paper) or surface-variation (the released code).
+    #[arg(long, value_enum, default_value = "curvature")]
+    wgp_weight: WgpWeightArg,
     /// Centre and scale to unit area/volume (default: yes for surfaces, no otherwise).
     #[arg(long)]
     normalize: Option<bool>,
@@ -68,6 +71,7 @@ impl LandmarksArgs {
             normalize: self.normalize,
             direct: self.direct,
             geodesic: self.geodesic,
+            wgp_weight: self.wgp_weight.into(),
             ..KernelSpec::new(self.method.into())
         }
     }

@@ -224,6 +224,48 @@ pub fn curvature_weight(area: &[f64], gaussian: &[f64], mean: &[f64]) -> Vec<f64
         .collect()
 }
 
+/// Pauly's surface variation per point: `c_v = λ_min / (λ_1 + λ_2 + λ_3)` of the covariance
+/// of `v` and its `k` nearest neighbours (the released W-GP code's weight, `k = 10`;
+/// docs/math.md §6). 0 on a plane, at most 1/3 (isotropic scatter).
+///
+/// # Errors
+/// [`LandmarkError::Parameter`] for a bad `k`.
+pub fn surface_variation(points: &[Point], k: usize) -> Result<Vec<f64>, LandmarkError> {
+    let nb = Neighbours::knn(points, k)?;
+    Ok(nb
+        .directed
+        .par_iter()
+        .enumerate()
+        .map(|(v, l)| {
+            let idx: Vec<usize> = std::iter::once(v)
+                .chain(l.iter().map(|e| e.0 as usize))
+                .collect();
+            let m = idx.len() as f64;
+            let mut mean = [0.0; 3];
+            for &i in &idx {
+                for a in 0..3 {
+                    mean[a] += points[i][a] / m;
+                }
+            }
+            let c = faer::Mat::<f64>::from_fn(3, 3, |a, b| {
+                idx.iter()
+                    .map(|&i| (points[i][a] - mean[a]) * (points[i][b] - mean[b]))
+                    .sum::<f64>()
+                    / m
+            });
+            let e = c
+                .self_adjoint_eigenvalues(faer::Side::Lower)
+                .unwrap_or_else(|_| vec![0.0; 3]);
+            let total: f64 = e.iter().sum();
+            if total > 0.0 {
+                e[0].max(0.0) / total
+            } else {
+                0.0
+            }
+        })
+        .collect())
+}
+
 /// M-GP (docs/math.md §5): `K = S_wᵀ H S_w` with `S_w` the SIWKS distance map `s` (rows as
 /// `(column, value)` lists) centred over each row's support and `H = diag(hfe)`.
 ///

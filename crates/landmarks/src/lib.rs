@@ -25,4 +25,6 @@ pub mod spec;
 pub use engine::{dense_greedy, greedy, GreedyParams, Selection};
 pub use error::LandmarkError;
 pub use feature::{FeatureMap, Kernel};
-pub use spec::{build_kernel, select, BuiltKernel, KernelSpec, Landmarks, Method, PpdVariant};
+pub use spec::{
+    build_kernel, select, BuiltKernel, KernelSpec, Landmarks, Method, PpdVariant, WgpWeight,
+};

@@ -6,7 +6,7 @@
 //! a `KernelSpec`.
 
 use crate::kernels::{
-    curvature_weight, gao, mgp, normalize, twt, Base, Direct, Neighbours, Weight,
+    curvature_weight, gao, mgp, normalize, surface_variation, twt, Base, Direct, Neighbours, Weight,
 };
 use crate::{greedy, GreedyParams, Kernel, LandmarkError, Selection};
 use spdeshape_mesh::{MeshRef, Point, ShapeRef, TetMesh, TriMesh};
@@ -109,6 +109,16 @@ pub enum PpdVariant {
     Physical,
 }
 
+/// The W-GP weight (docs/math.md §6).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum WgpWeight {
+    /// The paper's `½|κ|/Σa|κ| + ½|H|/Σa|H|` (Meyer curvatures; default).
+    #[default]
+    Curvature,
+    /// The released code's surface variation over 10 neighbours, `a_v c_v / Σ_u c_u`.
+    SurfaceVariation,
+}
+
 /// How to build a landmark kernel. [`KernelSpec::new`] gives the documented defaults.
 #[derive(Clone, Debug, PartialEq)]
 pub struct KernelSpec {
@@ -129,6 +139,8 @@ pub struct KernelSpec {
     pub direct: bool,
     /// Geodesic neighbourhoods (heat method, per vertex) instead of Euclidean k-NN.
     pub geodesic: bool,
+    /// W-GP: the weight (curvature by default).
+    pub wgp_weight: WgpWeight,
     /// M-GP: the non-null eigenpairs behind its SIWKS (50, docs/math.md §5).
     pub mgp_eigenpairs: usize,
     /// M-GP: never select medial-wall vertices (point field `boundary` = 3, as `gm-mesh`
@@ -147,6 +159,7 @@ impl KernelSpec {
             normalize: None,
             direct: false,
             geodesic: false,
+            wgp_weight: WgpWeight::Curvature,
             mgp_eigenpairs: 50,
             mgp_mask_medial_wall: true,
         }
@@ -309,16 +322,24 @@ pub fn build_kernel(shape: ShapeRef<'_>, spec: &KernelSpec) -> Result<BuiltKerne
                     "wgp weighs by surface curvature: it needs a triangle mesh",
                 ));
             };
-            let scaled =
-                TriMesh::new(pts.clone(), m.faces().to_vec()).map_err(|e| param(e.to_string()))?;
-            let c = spdeshape_descriptors::curvatures(&scaled);
-            let w = curvature_weight(&area, &c.gaussian, &c.mean);
-            Box::new(gao(
-                &nb,
-                &pts,
-                eps,
-                area.iter().zip(&w).map(|(a, w)| a * w).collect(),
-            )?)
+            let omega: Vec<f64> = match spec.wgp_weight {
+                WgpWeight::Curvature => {
+                    let scaled = TriMesh::new(pts.clone(), m.faces().to_vec())
+                        .map_err(|e| param(e.to_string()))?;
+                    let c = spdeshape_descriptors::curvatures(&scaled);
+                    let w = curvature_weight(&area, &c.gaussian, &c.mean);
+                    area.iter().zip(&w).map(|(a, w)| a * w).collect()
+                }
+                WgpWeight::SurfaceVariation => {
+                    let c = surface_variation(&pts, 10.min(n.saturating_sub(1)))?;
+                    let total: f64 = c.iter().sum();
+                    if !(total > 0.0) {
+                        return Err(param("the surface variation is zero everywhere (a flat surface): use --wgp-weight curvature or another method"));
+                    }
+                    area.iter().zip(&c).map(|(a, c)| a * c / total).collect()
+                }
+            };
+            Box::new(gao(&nb, &pts, eps, omega)?)
         }
         Method::Mgp => {
             let ShapeRef::Tet(m) = shape else {

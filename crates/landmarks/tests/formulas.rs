@@ -226,3 +226,28 @@ fn mgp_centres_each_row_of_s_over_its_support() {
         close(row.iter().sum::<f64>(), 0.0, &format!("row {a} sum"));
     }
 }
+
+#[test]
+fn surface_variation_is_zero_on_a_plane_and_a_third_for_isotropic_scatter() {
+    use spdeshape_landmarks::kernels::surface_variation;
+    // A tilted plane: every neighbourhood is flat.
+    let plane: Vec<[f64; 3]> = (0..100)
+        .map(|i| {
+            let (x, y) = ((i % 10) as f64, (i / 10) as f64 * 1.3);
+            [x, y, 0.5 * x - 0.2 * y]
+        })
+        .collect();
+    let c = surface_variation(&plane, 10).unwrap();
+    assert!(c.iter().all(|&x| x.abs() < 1e-12), "{c:?}");
+    // The 8 corners of a cube around its centre: covariance ∝ I, so λ_min/Σλ = 1/3.
+    let mut cube: Vec<[f64; 3]> = vec![[0.0; 3]];
+    for i in 0..8 {
+        cube.push([
+            if i & 1 == 0 { -1.0 } else { 1.0 },
+            if i & 2 == 0 { -1.0 } else { 1.0 },
+            if i & 4 == 0 { -1.0 } else { 1.0 },
+        ]);
+    }
+    let c = surface_variation(&cube, 8).unwrap();
+    assert!((c[0] - 1.0 / 3.0).abs() < 1e-12, "{}", c[0]);
+}

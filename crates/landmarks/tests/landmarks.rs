@@ -550,3 +550,24 @@ fn excluded_points_are_never_chosen_and_the_rest_is_the_greedy_of_the_submatrix(
     };
     assert!(greedy(&k, &bad).is_err());
 }
+
+#[test]
+fn wgp_surface_variation_weight() {
+    use spdeshape_landmarks::{select, KernelSpec, Method, WgpWeight};
+    use spdeshape_mesh::ShapeRef;
+    let m = surface();
+    let params = GreedyParams {
+        count: 20,
+        ..Default::default()
+    };
+    let curv = select(ShapeRef::Tri(&m), &KernelSpec::new(Method::Wgp), &params).unwrap();
+    let mut spec = KernelSpec::new(Method::Wgp);
+    spec.wgp_weight = WgpWeight::SurfaceVariation;
+    let sv = select(ShapeRef::Tri(&m), &spec, &params).unwrap();
+    assert_eq!(sv.selection.landmarks.len(), 20);
+    assert_ne!(sv.selection.landmarks, curv.selection.landmarks);
+    // A flat sheet has no surface variation: refused with a way out.
+    let flat = spdeshape_mesh::shapes::rectangle([10, 10], [1.0, 1.0]);
+    let e = select(ShapeRef::Tri(&flat), &spec, &params).err().unwrap();
+    assert!(e.to_string().contains("--wgp-weight curvature"), "{e}");
+}
