@@ -147,6 +147,8 @@ value_enum!(
         Drop = spdeshape_thickness::trace::Score::Drop,
         /// `(h_m − h_n) / length`.
         Gradient = spdeshape_thickness::trace::Score::Gradient,
+        /// `w_mn (h_m − h_n)`, the cotangent-weighted flux through the edge.
+        Flux = spdeshape_thickness::trace::Score::Flux,
     }
 );
 

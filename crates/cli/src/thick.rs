@@ -119,7 +119,8 @@ pub struct ThicknessArgs {
     /// How to measure.
     #[arg(long, value_enum, default_value = "streamline")]
     method: ThicknessMethodArg,
-    /// Edge-walk score: drop (h_m - h_n, the thesis) or gradient ((h_m - h_n)/length).
+    /// Edge-walk score: drop (h_m - h_n, the thesis), gradient ((h_m - h_n)/length) or
+    /// flux (w_mn (h_m - h_n), w the cotangent weight).
     #[arg(long, value_enum, default_value = "drop")]
     score: ScoreArg,
     /// Start trajectories from both surfaces, or only pial or white.

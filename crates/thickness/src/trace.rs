@@ -25,6 +25,34 @@ pub enum Score {
     Drop,
     /// `(h_m − h_n)/ℓ_mn`.
     Gradient,
+    /// `w_mn (h_m − h_n)`, `w_mn = −K_mn` the cotangent weight of the edge: the heat that
+    /// flows through it in the P1 discretization (docs/math.md §2).
+    Flux,
+}
+
+/// The cotangent weight `w_mn = −K_mn = −Σ_{t ∋ m,n} V_t ∇λ_m·∇λ_n` of the edge `mn` (0
+/// when `m` and `n` share no tet): the score of [`Score::Flux`].
+pub fn cotangent_weight(gm: &GrayMatter<'_>, m: usize, n: usize) -> f64 {
+    edge_weight(gm, gm.vertex_tets.neighbours(m), m, n)
+}
+
+/// [`cotangent_weight`] with the tets around `m` (`tets_of_m`) given.
+fn edge_weight(gm: &GrayMatter<'_>, tets_of_m: &[u32], m: usize, n: usize) -> f64 {
+    let v = gm.mesh.vertices();
+    let mut k = 0.0;
+    for &t in tets_of_m {
+        let tet = gm.mesh.tets()[t as usize];
+        let (Some(a), Some(b)) = (
+            tet.iter().position(|&x| x as usize == m),
+            tet.iter().position(|&x| x as usize == n),
+        ) else {
+            continue;
+        };
+        if let Some((g, vol)) = spdeshape_fem::tet_gradients(tet.map(|i| &v[i as usize])) {
+            k += vol * vec3::dot(&g[a], &g[b]);
+        }
+    }
+    -k
 }
 
 /// How a trajectory ended.
@@ -166,6 +194,7 @@ fn edge_walk(gm: &GrayMatter<'_>, heat: &HeatField, s: usize, score: Score) -> O
                 let sc = match score {
                     Score::Drop => d,
                     Score::Gradient => d / vec3::dist(&v[m], &v[n]),
+                    Score::Flux => d * edge_weight(gm, adj.neighbours(m), m, n),
                 };
                 if best.is_none_or(|(b, j)| sc > b || (sc == b && n < j)) {
                     best = Some((sc, n));

@@ -116,8 +116,11 @@ fn slab_thickness_is_exact() {
             );
             assert!((t.length - 1.0).abs() < 1e-9, "{}", t.length);
         }
-        for t in trace_all(&gm, &heat, side, Method::EdgeWalk(Score::Drop)) {
-            assert!(t.length >= 1.0 - 1e-12);
+        for score in [Score::Drop, Score::Gradient, Score::Flux] {
+            for t in trace_all(&gm, &heat, side, Method::EdgeWalk(score)) {
+                assert!(t.length >= 1.0 - 1e-12, "{score:?}");
+                assert_ne!(t.outcome, Outcome::Failed, "{score:?}");
+            }
         }
     }
     let d = closest_point(&gm, Label::Pial, 5.0).unwrap();
@@ -299,4 +302,32 @@ fn the_closest_point_cap_applies_to_the_mean_of_both_directions() {
         .iter()
         .all(|&x| x == 0.5));
     assert!(closest_point_thickness(&gm, 0.0).is_err());
+}
+
+#[test]
+fn the_flux_score_uses_the_cotangent_weights_of_k() {
+    use spdeshape_thickness::trace::cotangent_weight;
+    let m = slab();
+    let gm = GrayMatter::new(&m).unwrap();
+    let ops = spdeshape_fem::assemble_tet(&m, &Default::default()).unwrap();
+    let k = &ops.stiffness;
+    let s = k.symbolic();
+    let mut checked = 0;
+    for j in 0..m.n_vertices() {
+        for p in s.col_ptr()[j]..s.col_ptr()[j + 1] {
+            let i = s.row_idx()[p];
+            if i != j {
+                let w = cotangent_weight(&gm, i, j);
+                assert!(
+                    (w + k.val()[p]).abs() < 1e-14,
+                    "edge {i}-{j}: {w} against {}",
+                    -k.val()[p]
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 1000);
+    // Vertices with no common tet have no weight.
+    assert_eq!(cotangent_weight(&gm, 0, m.n_vertices() - 1), 0.0);
 }
