@@ -260,3 +260,26 @@ value_enum!(
         SurfaceVariation = spdeshape_landmarks::WgpWeight::SurfaceVariation,
     }
 );
+
+/// The operators' options shared by `spectrum`, `describe`, `thfs` and `landmarks`.
+#[derive(Args, Clone, Debug)]
+pub struct FemArgs {
+    /// Mass matrix (the thesis-* ones: tets only, for reproducing the thesis).
+    #[arg(long, value_enum, default_value = "consistent")]
+    pub mass: MassArg,
+    /// Stiffness scale: 1 is the P1 constant; 0.5 reproduces the thesis's 1/12 (halves
+    /// every eigenvalue).
+    #[arg(long, default_value_t = 1.0)]
+    pub stiffness_scale: f64,
+}
+
+impl FemArgs {
+    /// The assembly parameters.
+    pub fn params(&self) -> spdeshape_fem::FemParams {
+        spdeshape_fem::FemParams {
+            mass: self.mass.into(),
+            stiffness_scale: self.stiffness_scale,
+            ..Default::default()
+        }
+    }
+}

@@ -13,7 +13,7 @@ use spdeshape_io::{Data, Format, ReadOptions, WriteOptions};
 use spdeshape_mesh::{shapes, Field, Fields};
 use spdeshape_spectrum::{eigenpairs_beyond_null, EigenParams};
 
-use crate::args::{BoundaryArg, HksNormArg, PrecisionArg, SiwksNormArg};
+use crate::args::{BoundaryArg, FemArgs, HksNormArg, PrecisionArg, SiwksNormArg};
 
 use crate::spectrum::operators;
 
@@ -58,6 +58,8 @@ pub struct DescribeArgs {
     /// HKS normalization at each time: none, trace (the scaled HKS) or mass.
     #[arg(long, value_enum, default_value = "none")]
     hks_norm: HksNormArg,
+    #[command(flatten)]
+    fem: FemArgs,
     /// Output file.
     #[arg(short, long)]
     output: PathBuf,
@@ -154,7 +156,18 @@ fn fields_only(path: &Path) -> bool {
         || name.ends_with(".func.gii")
 }
 
+/// Writes the new fields: alone to a fields-only format, else with the mesh, whose metadata
+/// then records `settings` as `spdeshape:KEY` entries (what the fields depend on).
 fn write_fields(data: &Data, new: Vec<Field>, out: &Path) -> Result<()> {
+    write_fields_with(data, new, out, &[])
+}
+
+fn write_fields_with(
+    data: &Data,
+    new: Vec<Field>,
+    out: &Path,
+    settings: &[(&str, String)],
+) -> Result<()> {
     if fields_only(out) {
         let rows = new.first().map(|f| f.values.rows()).unwrap_or(0);
         let mut fs = Fields::new(rows, true);
@@ -171,6 +184,11 @@ fn write_fields(data: &Data, new: Vec<Field>, out: &Path) -> Result<()> {
         };
         for f in new {
             fs.insert(f)?;
+        }
+        if let Some(md) = d.metadata_mut() {
+            for (k, v) in settings {
+                md.insert(format!("spdeshape:{k}"), v.clone());
+            }
         }
         spdeshape_io::write(out, &d, &WriteOptions::default())?;
     }
@@ -195,8 +213,8 @@ pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
     let loaded = spdeshape_io::read(&a.input, &ReadOptions::default())?;
     let norm: SiwksNorm = a.siwks_norm.into();
     let all = !(a.hks || a.sihks || a.wks || a.siwks || a.curvature);
-    let ops = operators(&loaded.data, &FemParams::default())
-        .with_context(|| a.input.display().to_string())?;
+    let ops =
+        operators(&loaded.data, &a.fem.params()).with_context(|| a.input.display().to_string())?;
     let mut out = Vec::new();
     if all || a.hks || a.sihks || a.wks || a.siwks {
         let spec = crate::spectrum::eigenpairs_with_progress(&ops, a.k, quiet)
@@ -238,7 +256,18 @@ pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
         out.push(Field::scalar("k1", c.k1));
         out.push(Field::scalar("k2", c.k2));
     }
-    write_fields(&loaded.data, out, &a.output)
+    let fem = a.fem.params();
+    let settings = [
+        ("mass", fem.mass.name().to_string()),
+        ("stiffness_scale", fem.stiffness_scale.to_string()),
+        ("non_null_eigenpairs", a.k.to_string()),
+        ("siwks_norm", format!("{:?}", SiwksNorm::from(a.siwks_norm))),
+        ("energies", a.energies.to_string()),
+        ("wks_variance", a.wks_variance.to_string()),
+        ("times", a.times.to_string()),
+        ("hks_norm", format!("{:?}", a.hks_norm)),
+    ];
+    write_fields_with(&loaded.data, out, &a.output, &settings)
 }
 
 /// `spdeshape geodesic`.

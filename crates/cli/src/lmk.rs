@@ -11,7 +11,7 @@ use spdeshape_landmarks::{build_kernel, greedy, select, GreedyParams, KernelSpec
 use spdeshape_mesh::{Field, Fields};
 use spdeshape_pipeline::{landmark_fields, write_selection};
 
-use crate::args::{MethodArg, PpdVariantArg, WeightArg, WgpWeightArg};
+use crate::args::{FemArgs, MethodArg, PpdVariantArg, WeightArg, WgpWeightArg};
 
 /// Options of `spdeshape landmarks`.
 #[derive(Args)]
@@ -33,6 +33,9 @@ pub struct LandmarksArgs {
     /// W of K = TWT: abs (row sums of |T|, PSD) or signed-mean (the code's).
     #[arg(long, value_enum, default_value = "abs")]
     weight: WeightArg,
+    /// M-GP's operators (the other methods assemble none).
+    #[command(flatten)]
+    fem: FemArgs,
     /// W-GP weight: curvature (the paper) or surface-variation (the released code).
     #[arg(long, value_enum, default_value = "curvature")]
     wgp_weight: WgpWeightArg,
@@ -72,6 +75,7 @@ impl LandmarksArgs {
             direct: self.direct,
             geodesic: self.geodesic,
             wgp_weight: self.wgp_weight.into(),
+            mgp_fem: self.fem.params(),
             ..KernelSpec::new(self.method.into())
         }
     }
@@ -154,7 +158,22 @@ pub fn landmarks(a: LandmarksArgs, quiet: bool) -> Result<()> {
         }
     }
     if let Some(f) = &a.fields {
-        let d = landmark_fields(loaded.data.clone(), &lm)?;
+        let mut d = landmark_fields(loaded.data.clone(), &lm)?;
+        if let Some(md) = d.metadata_mut() {
+            let b = spec.neighbours.unwrap_or(spec.method.default_neighbours());
+            for (k, v) in [
+                ("landmark_method", spec.method.name().to_string()),
+                ("neighbours", b.to_string()),
+                ("ppd_variant", format!("{:?}", spec.ppd_variant)),
+                ("weight", format!("{:?}", spec.weight)),
+                ("normalize", format!("{:?}", spec.normalize)),
+                ("direct", spec.direct.to_string()),
+                ("geodesic", spec.geodesic.to_string()),
+                ("drop", a.drop.to_string()),
+            ] {
+                md.insert(format!("spdeshape:{k}"), v);
+            }
+        }
         spdeshape_io::write(f, &d, &WriteOptions::default())?;
     }
     write_selection(&a.output, &lm.selection)?;

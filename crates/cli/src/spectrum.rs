@@ -13,7 +13,7 @@ use spdeshape_spectrum::{
     eigenpairs_beyond_null, write_spectrum, EigenInfo, EigenParams, Spectrum, SpectrumHeader,
 };
 
-use crate::args::MassArg;
+use crate::args::FemArgs;
 
 /// The `k` smallest non-null eigenpairs (with the null ones before them) with the default
 /// solver settings, a progress bar on a terminal.
@@ -62,15 +62,11 @@ pub struct SpectrumArgs {
     /// written before them.
     #[arg(short, default_value_t = 50)]
     k: usize,
-    /// Mass matrix (the thesis-* ones: tets only, for reproducing the thesis).
-    #[arg(long, value_enum, default_value = "consistent")]
-    mass: MassArg,
+    #[command(flatten)]
+    fem: FemArgs,
     /// Shift (negative); default -0.01 |Omega|^(-2/d).
     #[arg(long, allow_hyphen_values = true)]
     sigma: Option<f64>,
-    /// Stiffness scale: 1 is the P1 constant; 0.5 reproduces the thesis's 1/12 (halves every eigenvalue).
-    #[arg(long, default_value_t = 1.0)]
-    stiffness_scale: f64,
     /// Output base name: OUT.tsv, OUT.npy and OUT.json.
     #[arg(short, long)]
     output: PathBuf,
@@ -111,13 +107,9 @@ pub struct BenchSpectrumArgs {
 
 /// `spdeshape spectrum`.
 pub fn run(a: SpectrumArgs, quiet: bool) -> Result<()> {
-    let mass: MassKind = a.mass.into();
+    let fem = a.fem.params();
+    let mass: MassKind = fem.mass;
     let loaded = spdeshape_io::read(&a.input, &ReadOptions::default())?;
-    let fem = FemParams {
-        mass,
-        stiffness_scale: a.stiffness_scale,
-        ..Default::default()
-    };
     let ops = operators(&loaded.data, &fem).with_context(|| format!("{}", a.input.display()))?;
     if ops.info.degenerate_elements > 0 && !quiet {
         eprintln!(

@@ -12,7 +12,7 @@ use spdeshape_thickness::thfs::{thfs, vector_form, ThfsParams};
 use spdeshape_thickness::trace::{trace_all, Method, Outcome, Score, Trajectory};
 use spdeshape_thickness::{heat_field, GrayMatter, HeatField, Label};
 
-use crate::args::{ScoreArg, SideArg, ThicknessMethodArg, TrajectoryArg};
+use crate::args::{FemArgs, ScoreArg, SideArg, ThicknessMethodArg, TrajectoryArg};
 use crate::spectrum::progress_bar;
 
 fn tet_mesh(path: &Path) -> Result<TetMesh> {
@@ -263,6 +263,8 @@ pub struct ThfsArgs {
     /// Trajectories.
     #[arg(long, value_enum, default_value = "streamline")]
     method: TrajectoryArg,
+    #[command(flatten)]
+    fem: FemArgs,
     /// Output (.npy or .tsv).
     #[arg(short, long)]
     output: PathBuf,
@@ -284,7 +286,7 @@ pub fn thfs_cmd(a: ThfsArgs, quiet: bool) -> Result<()> {
     let method: Method = a.method.into();
     let mesh = tet_mesh(&a.mesh)?;
     let gm = GrayMatter::new(&mesh).with_context(|| a.mesh.display().to_string())?;
-    let ops = spdeshape_fem::assemble_tet(&mesh, &Default::default())?;
+    let ops = spdeshape_fem::assemble_tet(&mesh, &a.fem.params())?;
     let heat = spdeshape_thickness::heat_field_with(&gm, &ops.stiffness)?;
     let pairs: Vec<Trajectory> = trace_all(&gm, &heat, Label::Pial, method);
     let spec = crate::spectrum::eigenpairs_with_progress(&ops, a.k, quiet)?;

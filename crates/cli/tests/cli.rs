@@ -360,6 +360,11 @@ fn describe_and_geodesic_write_fields() {
         &out,
     ]));
     let v = json(&run(&[&"info", &"--json", &out]));
+    // The settings the descriptors depend on travel with them.
+    let md = &v[0]["metadata"];
+    assert_eq!(md["spdeshape:mass"], "consistent", "{md}");
+    assert_eq!(md["spdeshape:non_null_eigenpairs"], "20", "{md}");
+    assert_eq!(md["spdeshape:siwks_norm"], "LambdaPow", "{md}");
     let f: Vec<(String, u64)> = v[0]["point_fields"]
         .as_array()
         .unwrap()

@@ -119,6 +119,15 @@ impl Data {
             Data::Fields(f) => f,
         }
     }
+    /// Metadata, mutable (`None` for [`Data::Fields`]).
+    pub fn metadata_mut(&mut self) -> Option<&mut Metadata> {
+        match self {
+            Data::Tri(m) => Some(&mut m.metadata),
+            Data::Tet(m) => Some(&mut m.metadata),
+            Data::Points(p) => Some(&mut p.metadata),
+            Data::Fields(_) => None,
+        }
+    }
     /// Metadata (empty for [`Data::Fields`]).
     pub fn metadata(&self) -> Option<&Metadata> {
         match self {

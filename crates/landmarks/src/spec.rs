@@ -143,6 +143,8 @@ pub struct KernelSpec {
     pub wgp_weight: WgpWeight,
     /// M-GP: the non-null eigenpairs behind its SIWKS (50, docs/math.md §5).
     pub mgp_eigenpairs: usize,
+    /// M-GP: the operators' assembly (mass, stiffness scale; the P1 defaults).
+    pub mgp_fem: spdeshape_fem::FemParams,
     /// M-GP: never select medial-wall vertices (point field `boundary` = 3, as `gm-mesh`
     /// writes it; docs/math.md §5). Default true.
     pub mgp_mask_medial_wall: bool,
@@ -161,6 +163,7 @@ impl KernelSpec {
             geodesic: false,
             wgp_weight: WgpWeight::Curvature,
             mgp_eigenpairs: 50,
+            mgp_fem: spdeshape_fem::FemParams::default(),
             mgp_mask_medial_wall: true,
         }
     }
@@ -345,7 +348,7 @@ pub fn build_kernel(shape: ShapeRef<'_>, spec: &KernelSpec) -> Result<BuiltKerne
             let ShapeRef::Tet(m) = shape else {
                 return Err(param("mgp needs a gray-matter tet mesh (its heat-flow entropy comes from the pial/white heat field)"));
             };
-            Box::new(mgp_kernel(m, b, spec.mgp_eigenpairs)?)
+            Box::new(mgp_kernel(m, b, spec.mgp_eigenpairs, &spec.mgp_fem)?)
         }
         _ => unreachable!("the bases and saliency were handled above"),
     };
@@ -355,10 +358,15 @@ pub fn build_kernel(shape: ShapeRef<'_>, spec: &KernelSpec) -> Result<BuiltKerne
 /// The M-GP chain on a gray-matter tet mesh: assembly, heat field, `k` non-null eigenpairs, SIWKS
 /// (dimension-correct normalization), the SIWKS distance map on `b` neighbours and the
 /// heat-flow entropy.
-fn mgp_kernel(m: &TetMesh, b: usize, k: usize) -> Result<crate::FeatureMap, LandmarkError> {
+fn mgp_kernel(
+    m: &TetMesh,
+    b: usize,
+    k: usize,
+    fem: &spdeshape_fem::FemParams,
+) -> Result<crate::FeatureMap, LandmarkError> {
     let up = |e: &dyn std::fmt::Display| param(format!("M-GP: {e}"));
     let gm = spdeshape_thickness::GrayMatter::new(m).map_err(|e| up(&e))?;
-    let ops = spdeshape_fem::assemble_tet(m, &Default::default()).map_err(|e| up(&e))?;
+    let ops = spdeshape_fem::assemble_tet(m, fem).map_err(|e| up(&e))?;
     let heat = spdeshape_thickness::heat_field_with(&gm, &ops.stiffness).map_err(|e| up(&e))?;
     let hfe = spdeshape_descriptors::heat_flow_entropy(&m.vertex_adjacency(), &heat.h)?;
     let (spec, _) = spdeshape_spectrum::eigenpairs_beyond_null(
