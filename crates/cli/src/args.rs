@@ -201,6 +201,8 @@ value_enum!(
         Mgp = spdeshape_landmarks::Method::Mgp,
         /// Gao et al.'s heat-kernel map.
         Hk = spdeshape_landmarks::Method::Hk,
+        /// The spectral heat kernel from 300 non-null eigenpairs (triangle or tet meshes).
+        HkSpectral = spdeshape_landmarks::Method::HkSpectral,
         /// Gao et al.'s curvature-weighted map (surfaces).
         Wgp = spdeshape_landmarks::Method::Wgp,
         /// Spectral mixture baseline.

@@ -507,7 +507,17 @@ fn spectrum_output_stem_keeps_dots() {
 fn landmarks_every_method_on_a_surface() {
     let d = tempfile::tempdir().unwrap();
     let cow = data("cgal/cow.off");
-    for method in ["ppd", "hk", "wgp", "sm", "periodic", "rbf", "matern"] {
+    for method in [
+        "ppd",
+        "hk",
+        "hk-spectral",
+        "wgp",
+        "sm",
+        "periodic",
+        "rbf",
+        "matern",
+        "matern32",
+    ] {
         let out = d.path().join(format!("{method}.tsv"));
         let fields = d.path().join(format!("{method}.vtu"));
         ok(&run(&[

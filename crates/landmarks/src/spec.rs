@@ -20,6 +20,9 @@ pub enum Method {
     Mgp,
     /// HK-GP, Gao et al.'s heat-kernel map.
     Hk,
+    /// The spectral heat kernel `Σ_i e^{−λ_i t} φ_i φ_iᵀ` (docs/math.md §8), triangle or
+    /// tet meshes.
+    HkSpectral,
     /// W-GP, Gao et al.'s map weighted by surface curvature (surfaces only).
     Wgp,
     /// Spectral mixture baseline (feature-map mode, or direct).
@@ -38,10 +41,11 @@ pub enum Method {
 
 impl Method {
     /// Every method, in the order the documentation lists them.
-    pub const ALL: [Method; 10] = [
+    pub const ALL: [Method; 11] = [
         Method::Ppd,
         Method::Mgp,
         Method::Hk,
+        Method::HkSpectral,
         Method::Wgp,
         Method::Sm,
         Method::Periodic,
@@ -57,6 +61,7 @@ impl Method {
             Method::Ppd => "ppd",
             Method::Mgp => "mgp",
             Method::Hk => "hk",
+            Method::HkSpectral => "hk-spectral",
             Method::Wgp => "wgp",
             Method::Sm => "sm",
             Method::Periodic => "periodic",
@@ -143,8 +148,14 @@ pub struct KernelSpec {
     pub wgp_weight: WgpWeight,
     /// M-GP: the non-null eigenpairs behind its SIWKS (50, docs/math.md §5).
     pub mgp_eigenpairs: usize,
-    /// M-GP: the operators' assembly (mass, stiffness scale; the P1 defaults).
+    /// M-GP and the spectral heat kernel: the operators' assembly (mass, stiffness scale;
+    /// the P1 defaults).
     pub mgp_fem: spdeshape_fem::FemParams,
+    /// Spectral heat kernel: the non-null eigenpairs `K` (300).
+    pub hk_eigenpairs: usize,
+    /// Spectral heat kernel: `t = factor · 4 ln 10 / λ_K` (1; the truncation then weighs the
+    /// `K`-th mode by 10⁻⁴).
+    pub hk_time_factor: f64,
     /// M-GP: never select medial-wall vertices (point field `boundary` = 3, as `gm-mesh`
     /// writes it; docs/math.md §5). Default true.
     pub mgp_mask_medial_wall: bool,
@@ -164,6 +175,8 @@ impl KernelSpec {
             wgp_weight: WgpWeight::Curvature,
             mgp_eigenpairs: 50,
             mgp_fem: spdeshape_fem::FemParams::default(),
+            hk_eigenpairs: 300,
+            hk_time_factor: 1.0,
             mgp_mask_medial_wall: true,
         }
     }
@@ -237,6 +250,16 @@ pub fn build_kernel(shape: ShapeRef<'_>, spec: &KernelSpec) -> Result<BuiltKerne
         } else {
             "direct mode is for the baselines sm, periodic, rbf, matern and matern32"
         }));
+    }
+    if method == Method::HkSpectral {
+        let mesh = shape.mesh().ok_or_else(|| {
+            param("the spectral heat kernel needs a triangle or tet mesh, not a point cloud")
+        })?;
+        let kernel = spectral_heat_kernel(mesh, spec)?;
+        return Ok(BuiltKernel {
+            kernel: Box::new(kernel),
+            notes: Vec::new(),
+        });
     }
     let mut pts: Vec<Point> = shape.vertices().to_vec();
     let n = pts.len();
@@ -350,7 +373,7 @@ pub fn build_kernel(shape: ShapeRef<'_>, spec: &KernelSpec) -> Result<BuiltKerne
             };
             Box::new(mgp_kernel(m, b, spec.mgp_eigenpairs, &spec.mgp_fem)?)
         }
-        _ => unreachable!("the bases and saliency were handled above"),
+        _ => unreachable!("the bases, the spectral heat kernel and saliency were handled above"),
     };
     Ok(BuiltKernel { kernel, notes })
 }
@@ -394,6 +417,41 @@ fn mgp_kernel(
         })
         .collect();
     mgp(&rows, &hfe)
+}
+
+/// The spectral heat kernel `K = Σ_i e^{−λ_i t} φ_i φ_iᵀ` over the null and the first `K`
+/// non-null eigenpairs (M-orthonormal), `t = factor · 4 ln 10 / λ_K`, as a feature map with
+/// the eigenvectors as (dense) rows: PSD of rank `K + c`, `diag K = HKS(·, t)`.
+fn spectral_heat_kernel(
+    mesh: MeshRef<'_>,
+    spec: &KernelSpec,
+) -> Result<crate::FeatureMap, LandmarkError> {
+    if !(spec.hk_time_factor > 0.0) || spec.hk_eigenpairs == 0 {
+        return Err(param(format!(
+            "the spectral heat kernel needs eigenpairs >= 1 and a positive time factor, got {} and {}",
+            spec.hk_eigenpairs, spec.hk_time_factor
+        )));
+    }
+    let up = |e: &dyn std::fmt::Display| param(format!("spectral heat kernel: {e}"));
+    let ops = spdeshape_fem::assemble(mesh, &spec.mgp_fem).map_err(|e| up(&e))?;
+    let n = ops.stiffness.nrows();
+    let k = spec
+        .hk_eigenpairs
+        .min(n.saturating_sub(spdeshape_spectrum::pattern_components(&ops.stiffness)));
+    let (eig, _) = spdeshape_spectrum::eigenpairs_beyond_null(
+        &ops,
+        k.max(1),
+        &spdeshape_spectrum::EigenParams::default(),
+        &mut |_, _| {},
+    )
+    .map_err(|e| up(&e))?;
+    let lmax = eig.values.iter().copied().fold(0.0, f64::max);
+    let t = spec.hk_time_factor * 4.0 * 10f64.ln() / lmax;
+    let rows: Vec<Vec<(u32, f64)>> = (0..eig.values.len())
+        .map(|i| (0..n).map(|v| (v as u32, eig.vectors[(v, i)])).collect())
+        .collect();
+    let w: Vec<f64> = eig.values.iter().map(|l| (-l.max(0.0) * t).exp()).collect();
+    crate::FeatureMap::new(n, rows, w)
 }
 
 /// Landmarks of one method, with what the outputs need.

@@ -251,3 +251,40 @@ fn surface_variation_is_zero_on_a_plane_and_a_third_for_isotropic_scatter() {
     let c = surface_variation(&cube, 8).unwrap();
     assert!((c[0] - 1.0 / 3.0).abs() < 1e-12, "{}", c[0]);
 }
+
+#[test]
+fn spectral_heat_kernel_is_the_truncated_eigen_expansion() {
+    use spdeshape_landmarks::{build_kernel, KernelSpec, Method};
+    use spdeshape_mesh::{shapes, MeshRef, ShapeRef};
+    let m = shapes::icosphere(2, 1.0);
+    let mut spec = KernelSpec::new(Method::HkSpectral);
+    spec.hk_eigenpairs = 15;
+    let k = build_kernel(ShapeRef::Tri(&m), &spec).unwrap();
+    let got = dense_of(k.kernel.as_ref());
+    // Independently: the same 16 pairs (1 null + 15), t = 4 ln 10 / λ_15.
+    let ops =
+        spdeshape_fem::assemble(MeshRef::Tri(&m), &spdeshape_fem::FemParams::default()).unwrap();
+    let (s, _) = spdeshape_spectrum::smallest_eigenpairs(
+        &ops,
+        &spdeshape_spectrum::EigenParams {
+            k: 16,
+            ..Default::default()
+        },
+        &mut |_, _| {},
+    )
+    .unwrap();
+    let t = 4.0 * 10f64.ln() / s.values[15];
+    let n = m.n_vertices();
+    for (a, b) in [(0, 0), (0, 5), (7, 40), (100, 100), (3, n - 1)] {
+        let want: f64 = (0..16)
+            .map(|i| (-s.values[i].max(0.0) * t).exp() * s.vectors[(a, i)] * s.vectors[(b, i)])
+            .sum();
+        assert!(
+            (got[a][b] - want).abs() < 1e-10 * (1.0 + want.abs()),
+            "K[{a}][{b}]"
+        );
+    }
+    // A point cloud has no spectrum.
+    let pc = spdeshape_mesh::PointCloud::new(m.vertices().to_vec()).unwrap();
+    assert!(build_kernel(ShapeRef::Points(&pc), &spec).is_err());
+}
