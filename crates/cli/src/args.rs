@@ -161,6 +161,8 @@ pub enum ThicknessMethodArg {
     EdgeWalk,
     /// The FreeSurfer-style closest-point baseline.
     ClosestPoint,
+    /// Yezzi and Prince's Eulerian lengths L0 + L1 on the same heat field (no tracing).
+    Eulerian,
 }
 
 /// How trajectories are traced (tHFS).

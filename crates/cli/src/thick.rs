@@ -40,15 +40,17 @@ fn method_name(m: ThicknessMethodArg) -> &'static str {
         ThicknessMethodArg::Streamline => "streamline",
         ThicknessMethodArg::EdgeWalk => "edge-walk",
         ThicknessMethodArg::ClosestPoint => "closest-point",
+        ThicknessMethodArg::Eulerian => "eulerian",
     }
 }
 
-/// The trajectory method (`None` for the closest-point baseline).
+/// The trajectory method (`None` for the closest-point baseline and the Eulerian lengths,
+/// which trace nothing).
 fn method_of(method: ThicknessMethodArg, score: ScoreArg) -> Option<Method> {
     match method {
         ThicknessMethodArg::Streamline => Some(Method::Streamline),
         ThicknessMethodArg::EdgeWalk => Some(Method::EdgeWalk(score.into())),
-        ThicknessMethodArg::ClosestPoint => None,
+        ThicknessMethodArg::ClosestPoint | ThicknessMethodArg::Eulerian => None,
     }
 }
 
@@ -77,6 +79,7 @@ struct Computed {
 fn compute(
     gm: &GrayMatter<'_>,
     heat: &HeatField,
+    kind: ThicknessMethodArg,
     method: Option<Method>,
     from: &[Label],
 ) -> Result<Computed> {
@@ -84,6 +87,20 @@ fn compute(
     let mut ends = Vec::new();
     let (mut fallback, mut failed) = (0, 0);
     let mut outcomes = Vec::new();
+    if kind == ThicknessMethodArg::Eulerian {
+        let e = spdeshape_thickness::eulerian::eulerian(gm, heat);
+        for &side in from {
+            values.extend(e.of_side(gm, side));
+        }
+        failed = values.iter().filter(|v| !v.1.is_finite()).count();
+        return Ok(Computed {
+            values,
+            ends,
+            outcomes,
+            fallback: e.fallbacks,
+            failed,
+        });
+    }
     for &side in from {
         match method {
             Some(m) => {
@@ -140,6 +157,7 @@ pub struct ThicknessArgs {
 /// `spdeshape thickness`.
 pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
     let method = method_of(a.method, a.score);
+    let closest = a.method == ThicknessMethodArg::ClosestPoint;
     let from = sides(a.from);
     if !(a.cap > 0.0) {
         bail!("--cap must be positive, got {}", a.cap);
@@ -155,7 +173,7 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
         outcomes,
         fallback,
         failed,
-    } = compute(&gm, &heat, method, &from)?;
+    } = compute(&gm, &heat, a.method, method, &from)?;
     pb.finish_and_clear();
     let mut mesh_out = None;
     if a.fields.is_some() || !per_input_format(&a.output) {
@@ -163,7 +181,7 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
         let mut t = vec![f64::NAN; m.n_vertices()];
         for &(v, x) in &values {
             // The mesh field is one direction per vertex; the cap applies to it as such.
-            t[v as usize] = if method.is_none() { x.min(a.cap) } else { x };
+            t[v as usize] = if closest { x.min(a.cap) } else { x };
         }
         let pf = m.point_fields_mut();
         pf.insert(Field::scalar("heat", heat.h.clone()))?;
@@ -208,7 +226,7 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
             );
         }
         let mut per = gm.per_input(&values);
-        if method.is_none() {
+        if closest {
             // The closest-point thickness is the mean of both directions, then capped.
             per.iter_mut().for_each(|x| *x = x.min(a.cap));
         }

@@ -269,7 +269,7 @@ mod thickness {
             ]);
             assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
             let fs = gii(&data(&format!("fsaverage5/thick_{h}.gii.gz")));
-            for method in ["streamline", "edge-walk", "closest-point"] {
+            for method in ["streamline", "edge-walk", "closest-point", "eulerian"] {
                 let out = d.path().join(format!("{h}.{method}.shape.gii"));
                 let o = run(&[&"thickness", &gm, &"--method", &method, &"-o", &out, &"-q"]);
                 assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -286,8 +286,8 @@ mod thickness {
                 let mae =
                     a.iter().zip(&b).map(|(x, y)| (x - y).abs()).sum::<f64>() / a.len() as f64;
                 eprintln!("fsaverage5 {h} {method}: Pearson r = {r:.3}, MAE = {mae:.3} mm over {} vertices", a.len());
-                if method == "streamline" {
-                    assert!(r >= 0.85, "{h}: r = {r}");
+                if method == "streamline" || method == "eulerian" {
+                    assert!(r >= 0.85, "{h} {method}: r = {r}");
                 }
                 assert!(r > 0.5, "{h} {method}: r = {r}");
             }

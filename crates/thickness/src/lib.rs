@@ -8,6 +8,8 @@
 //! * [`trace`]: thickness from heat-flow trajectories, by streamline (RK4 on the
 //!   interpolated direction field, the default) or by the thesis's edge walk; each keeps the
 //!   end point on the other surface.
+//! * [`eulerian`]: Yezzi and Prince's Eulerian thickness `L0 + L1` by upwind sweeps on
+//!   the same heat field.
 //! * [`closest`]: the FreeSurfer-style baseline (mean closest-point distance between the
 //!   surfaces).
 //! * [`thfs`]: the single tHFS and its vector form (the grouped tHFS and SCC are in
@@ -16,6 +18,7 @@
 pub mod closest;
 mod domain;
 mod error;
+pub mod eulerian;
 mod heat;
 pub mod thfs;
 pub mod trace;

@@ -331,3 +331,48 @@ fn the_flux_score_uses_the_cotangent_weights_of_k() {
     // Vertices with no common tet have no weight.
     assert_eq!(cotangent_weight(&gm, 0, m.n_vertices() - 1), 0.0);
 }
+
+#[test]
+fn eulerian_thickness_on_the_concentric_spheres_and_the_slab() {
+    use spdeshape_thickness::eulerian::eulerian;
+    // Radial field lines: L0 + L1 = the shell's thickness at every vertex, converging
+    // under refinement; on the slab (straight vertical lines) exact.
+    let err = |level: usize, layers: usize| {
+        let mesh = spherical_shell(level, layers, R1, R2);
+        let gm = GrayMatter::new(&mesh).unwrap();
+        let heat = heat_field(&gm).unwrap();
+        let e = eulerian(&gm, &heat);
+        let th = e.thickness();
+        assert!(th.iter().all(|x| x.is_finite()));
+        // L0 is the distance from the white sphere along the radius.
+        let l0: f64 = mesh
+            .vertices()
+            .iter()
+            .zip(&e.l0)
+            .map(|(p, &l)| (l - (vec3::norm(p) - R1)).abs())
+            .fold(0.0, f64::max);
+        let worst = th
+            .iter()
+            .map(|t| (t - (R2 - R1)).abs() / (R2 - R1))
+            .fold(0.0, f64::max);
+        (worst, l0, e.fallbacks)
+    };
+    let (coarse, l0c, _) = err(3, 4);
+    let (fine, l0f, fb) = err(4, 8);
+    eprintln!("Eulerian shell: thickness error {coarse:.3e} -> {fine:.3e}, L0 error {l0c:.3e} -> {l0f:.3e}, {fb} fallbacks");
+    assert!(fine < coarse && fine < 0.05, "{coarse} {fine}");
+    assert!(l0f < l0c, "{l0c} {l0f}");
+    let nv = spherical_shell(4, 8, R1, R2).n_vertices();
+    assert!(fb * 100 < nv, "{fb} fallbacks for {nv} vertices");
+    let m = slab();
+    let gm = GrayMatter::new(&m).unwrap();
+    let heat = heat_field(&gm).unwrap();
+    let e = eulerian(&gm, &heat);
+    for (p, (&a, &b)) in m.vertices().iter().zip(e.l0.iter().zip(&e.l1)) {
+        assert!(
+            (a - p[2]).abs() < 1e-9 && (b - (1.0 - p[2])).abs() < 1e-9,
+            "{p:?}: {a} {b}"
+        );
+    }
+    assert_eq!(e.fallbacks, 0);
+}
