@@ -175,6 +175,9 @@ fn write_fields_with(
             fs.insert(f)?;
         }
         spdeshape_io::write(out, &Data::Fields(fs), &WriteOptions::default())?;
+        if !settings.is_empty() {
+            spdeshape_pipeline::sidecar::write(out, "describe", settings)?;
+        }
     } else {
         let mut d = data.clone();
         let fs = match &mut d {

@@ -233,6 +233,25 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
         let mut fs = Fields::new(per.len(), true);
         fs.insert(Field::scalar("thickness", per))?;
         spdeshape_io::write(&a.output, &Data::Fields(fs), &WriteOptions::default())?;
+        let mut settings = vec![
+            ("method", method_name(a.method).to_string()),
+            ("from", format!("{:?}", a.from)),
+            (
+                "per_input_vertex",
+                "mean of the pial and white starts".to_string(),
+            ),
+        ];
+        match a.method {
+            ThicknessMethodArg::EdgeWalk => settings.push(("score", format!("{:?}", a.score))),
+            ThicknessMethodArg::Streamline => {
+                settings.push(("fallback", "edge-walk (drop)".into()));
+                settings.push(("fallbacks", fallback.to_string()));
+            }
+            ThicknessMethodArg::ClosestPoint => settings.push(("cap", a.cap.to_string())),
+            ThicknessMethodArg::Eulerian => settings.push(("fallbacks", fallback.to_string())),
+        }
+        settings.push(("failed", failed.to_string()));
+        spdeshape_pipeline::sidecar::write(&a.output, "thickness", &settings)?;
     }
     if let Some(m) = mesh_out {
         let path = a.fields.as_ref().unwrap_or(&a.output);
@@ -323,10 +342,22 @@ pub fn thfs_cmd(a: ThfsArgs, quiet: bool) -> Result<()> {
     let mut fs = Fields::new(rows, true);
     fs.insert(spdeshape_spectrum::store::matrix_field("thfs", &f))?;
     spdeshape_io::write(&a.output, &Data::Fields(fs), &WriteOptions::default())?;
+    let fem = a.fem.params();
+    let settings = [
+        ("mass", fem.mass.name().to_string()),
+        ("stiffness_scale", fem.stiffness_scale.to_string()),
+        ("non_null_eigenpairs", a.k.to_string()),
+        ("steps", a.steps.to_string()),
+        ("t0", a.t0.to_string()),
+        ("dt_factor", a.dt_factor.to_string()),
+        ("trajectories", format!("{:?} from pial", a.method)),
+    ];
+    spdeshape_pipeline::sidecar::write(&a.output, "thfs", &settings)?;
     if let (Some(p), Some(v)) = (&a.vector, vector) {
         let mut fs = Fields::new(v.len(), true);
         fs.insert(Field::scalar("thfs_vector", v))?;
         spdeshape_io::write(p, &Data::Fields(fs), &WriteOptions::default())?;
+        spdeshape_pipeline::sidecar::write(p, "thfs --vector", &settings)?;
     }
     if !quiet {
         println!(

@@ -275,6 +275,10 @@ mod thickness {
                 assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
                 let t = gii(&out);
                 assert_eq!(t.len(), fs.len());
+                let side = d.path().join(format!("{h}.{method}.settings.json"));
+                let side: serde_json::Value =
+                    serde_json::from_slice(&std::fs::read(side).unwrap()).unwrap();
+                assert_eq!(side["method"], method, "{side}");
                 // Cortex: FreeSurfer measured it and it is in our mesh.
                 let keep: Vec<usize> = (0..t.len())
                     .filter(|&i| fs[i] > 0.0 && t[i] > 0.0)
@@ -364,6 +368,12 @@ mod thickness {
         assert!(col.values.as_slice().iter().all(|x| x.is_finite()));
         let v = gii(&vec);
         assert_eq!(v.len(), 50);
+        // The settings the matrix depends on sit beside it.
+        let side: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(d.path().join("thfs.settings.json")).unwrap())
+                .unwrap();
+        assert_eq!(side["non_null_eigenpairs"], "20", "{side}");
+        assert_eq!(side["mass"], "consistent", "{side}");
         // M-GP landmarks on the same gray-matter mesh (SIWKS distance map and heat-flow
         // entropy), with PPD for comparison.
         for method in ["mgp", "ppd"] {

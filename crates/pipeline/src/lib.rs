@@ -7,12 +7,14 @@
 //!   [`run_subject`]): mesh, spectrum, heat field and thickness, tHFS, SIWKS, landmarks,
 //!   each stage with a record so that a rerun skips what is done, and a [`Summary`].
 //! * [`landmarks`]: the landmark table and fields that `landmarks` and `subject` write.
+//! * [`sidecar`]: the settings beside a fields-only output (`thfs.npy` → `thfs.settings.json`).
 //!
 //! Errors are [`PipelineError`]: each names the file or stage and what to change.
 
 mod error;
 pub mod gm;
 pub mod landmarks;
+pub mod sidecar;
 pub mod subject;
 
 pub use error::PipelineError;

@@ -376,6 +376,16 @@ pub fn run_subject(
             }
             let per = gm.per_input(&values);
             write_fields(&out.thickness, Field::scalar("thickness", per.clone()))?;
+            crate::sidecar::write(
+                &out.thickness,
+                "subject",
+                &[
+                    ("method", "streamline from both surfaces".into()),
+                    ("fallback", "edge-walk (drop)".into()),
+                    ("fallbacks", fallback.to_string()),
+                    ("failed", failed.to_string()),
+                ],
+            )?;
             let mut m: TetMesh = mesh.clone();
             let mut tv = vec![f64::NAN; m.n_vertices()];
             for &(v, x) in &values {
@@ -412,6 +422,15 @@ pub fn run_subject(
                 .map_err(|e| PipelineError::from(e).in_stage("thfs"))?;
             write_fields(&out.thfs, matrix_field("thfs", &f))?;
             write_fields(&out.thfs_vector, Field::scalar("thfs_vector", v))?;
+            let set = [
+                ("mass", FemParams::default().mass.name().to_string()),
+                ("non_null_eigenpairs", s.eigenpairs.to_string()),
+                ("steps", s.thfs_steps.to_string()),
+                ("dt_factor", params.dt_factor.to_string()),
+                ("trajectories", "streamline from pial".to_string()),
+            ];
+            crate::sidecar::write(&out.thfs, "subject", &set)?;
+            crate::sidecar::write(&out.thfs_vector, "subject", &set)?;
             st.ran(
                 "thfs",
                 key_f,
@@ -441,6 +460,16 @@ pub fn run_subject(
         .map_err(|e| PipelineError::from(e).in_stage("siwks"))?;
         let cols = w.values.ncols();
         write_fields(&out.siwks, matrix_field("siwks", &w.values))?;
+        crate::sidecar::write(
+            &out.siwks,
+            "subject",
+            &[
+                ("mass", FemParams::default().mass.name().to_string()),
+                ("non_null_eigenpairs", s.eigenpairs.to_string()),
+                ("siwks_norm", "lambda_K^(-d/2)".into()),
+                ("energies", s.siwks_energies.to_string()),
+            ],
+        )?;
         st.ran(
             "siwks",
             key,

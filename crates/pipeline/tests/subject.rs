@@ -47,6 +47,16 @@ fn run_subject_resumes_and_reruns_only_what_a_change_affects() {
     assert_eq!((header.k, spec.values.len()), (13, 13));
     assert_eq!(header.mass, "consistent");
     assert!(spec.values[0].abs() < 1e-8 && spec.values[1] > 0.0);
+    // Fields-only outputs have their settings beside them.
+    for (f, key, want) in [
+        ("siwks.settings.json", "energies", "100"),
+        ("thfs.settings.json", "non_null_eigenpairs", "12"),
+        ("thickness.settings.json", "fallback", "edge-walk (drop)"),
+    ] {
+        let v: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(out.join(f)).unwrap()).unwrap();
+        assert_eq!(v[key], want, "{f}: {v}");
+    }
     // The summary on disk is the one returned.
     let disk: serde_json::Value =
         serde_json::from_slice(&std::fs::read(s.outputs().summary).unwrap()).unwrap();
