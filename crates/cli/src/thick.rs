@@ -232,6 +232,28 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
         }
         let mut fs = Fields::new(per.len(), true);
         fs.insert(Field::scalar("thickness", per))?;
+        // Where the file holds more than one array (GIFTI, TSV), the estimator behind each
+        // value: the largest outcome code of the vertex's starts (0 the requested method,
+        // 1 a fallback, 2 a failure); NaN where nothing was traced.
+        let many = matches!(
+            Format::from_path(&a.output),
+            Some(Format::Gifti | Format::Tsv)
+        );
+        if many && !outcomes.is_empty() {
+            let mut oc = vec![f64::NAN; gm.input_vertices];
+            for &(v, o) in &outcomes {
+                let s = gm.source[v as usize];
+                if s >= 0 && (s as usize) < oc.len() {
+                    let c = &mut oc[s as usize];
+                    *c = if c.is_nan() {
+                        o.code()
+                    } else {
+                        c.max(o.code())
+                    };
+                }
+            }
+            fs.insert(Field::scalar("thickness_outcome", oc))?;
+        }
         spdeshape_io::write(&a.output, &Data::Fields(fs), &WriteOptions::default())?;
         let mut settings = vec![
             ("method", method_name(a.method).to_string()),

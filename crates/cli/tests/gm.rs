@@ -279,6 +279,18 @@ mod thickness {
                 let side: serde_json::Value =
                     serde_json::from_slice(&std::fs::read(side).unwrap()).unwrap();
                 assert_eq!(side["method"], method, "{side}");
+                // Traced methods say per input vertex which estimator gave the value.
+                let f = match spdeshape_io::read(&out, &Default::default()).unwrap().data {
+                    spdeshape_io::Data::Fields(f) => f,
+                    _ => panic!(),
+                };
+                let traced = method == "streamline" || method == "edge-walk";
+                assert_eq!(f.get("thickness_outcome").is_some(), traced, "{method}");
+                if let Some(o) = f.get("thickness_outcome") {
+                    let o = o.values.as_slice();
+                    assert!(o.iter().all(|x| x.is_nan() || [0.0, 1.0, 2.0].contains(x)));
+                    assert!(o.iter().filter(|&&x| x == 0.0).count() > 9000, "{method}");
+                }
                 // Cortex: FreeSurfer measured it and it is in our mesh.
                 let keep: Vec<usize> = (0..t.len())
                     .filter(|&i| fs[i] > 0.0 && t[i] > 0.0)
