@@ -222,6 +222,14 @@ pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
     if all || a.hks || a.sihks || a.wks || a.siwks {
         let spec = crate::spectrum::eigenpairs_with_progress(&ops, a.k, quiet)
             .with_context(|| a.input.display().to_string())?;
+        if !quiet {
+            let null = spec.values.len().saturating_sub(a.k);
+            eprintln!(
+                "{}: descriptors from {} non-null eigenpairs ({null} null pair(s) skipped, one per connected component)",
+                a.input.display(),
+                a.k
+            );
+        }
         let wp = WksParams {
             n_energies: a.energies,
             variance: a.wks_variance,

@@ -349,7 +349,7 @@ fn spectrum_errors_are_clear() {
 fn describe_and_geodesic_write_fields() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("d.vtu");
-    ok(&run(&[
+    let o = run(&[
         &"describe",
         &data("fsaverage5/pial_left.gii.gz"),
         &"-k",
@@ -358,7 +358,13 @@ fn describe_and_geodesic_write_fields() {
         &"--curvature",
         &"-o",
         &out,
-    ]));
+    ]);
+    ok(&o);
+    let said = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        said.contains("from 20 non-null eigenpairs (1 null"),
+        "{said}"
+    );
     let v = json(&run(&[&"info", &"--json", &out]));
     // The settings the descriptors depend on travel with them.
     let md = &v[0]["metadata"];
