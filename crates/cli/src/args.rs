@@ -11,25 +11,9 @@ use spdeshape_mesh::{BuildOptions, Policy};
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub struct FormatArg(pub Format);
 
-const FORMATS: [FormatArg; 14] = {
-    let a = Format::ALL;
-    [
-        FormatArg(a[0]),
-        FormatArg(a[1]),
-        FormatArg(a[2]),
-        FormatArg(a[3]),
-        FormatArg(a[4]),
-        FormatArg(a[5]),
-        FormatArg(a[6]),
-        FormatArg(a[7]),
-        FormatArg(a[8]),
-        FormatArg(a[9]),
-        FormatArg(a[10]),
-        FormatArg(a[11]),
-        FormatArg(a[12]),
-        FormatArg(a[13]),
-    ]
-};
+/// Every format, in `Format::ALL` order.
+static FORMATS: std::sync::LazyLock<Vec<FormatArg>> =
+    std::sync::LazyLock::new(|| Format::ALL.iter().map(|&f| FormatArg(f)).collect());
 
 impl ValueEnum for FormatArg {
     fn value_variants<'a>() -> &'a [Self] {

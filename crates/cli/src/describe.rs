@@ -198,19 +198,6 @@ fn write_fields_with(
     Ok(())
 }
 
-/// Row sums of the mass matrix (lumped vertex masses).
-fn lumped_mass(ops: &spdeshape_fem::FemOperators) -> Vec<f64> {
-    let m = &ops.mass;
-    let s = m.symbolic();
-    let mut out = vec![0.0; m.nrows()];
-    for j in 0..m.ncols() {
-        for p in s.col_ptr()[j]..s.col_ptr()[j + 1] {
-            out[s.row_idx()[p]] += m.val()[p];
-        }
-    }
-    out
-}
-
 /// `spdeshape describe`.
 pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
     let loaded = spdeshape_io::read(&a.input, &ReadOptions::default())?;
@@ -238,7 +225,7 @@ pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
             let norm = match a.hks_norm {
                 HksNormArg::None => HksNorm::None,
                 HksNormArg::Trace => HksNorm::HeatTrace,
-                HksNormArg::Mass => HksNorm::Mass(lumped_mass(&ops)),
+                HksNormArg::Mass => HksNorm::Mass(spdeshape_fem::row_sums(&ops.mass)),
             };
             out.push(field("hks", &hks_normalized(&spec, a.times, &norm)?));
         }

@@ -5,7 +5,7 @@ use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use spdeshape_io::{Data, Format, ReadOptions, WriteOptions};
+use spdeshape_io::{Data, Format, WriteOptions};
 use spdeshape_mesh::{Field, Fields, TetMesh};
 use spdeshape_thickness::closest::closest_point;
 use spdeshape_thickness::thfs::{thfs, vector_form, ThfsParams};
@@ -16,14 +16,7 @@ use crate::args::{FemArgs, ScoreArg, SideArg, ThicknessMethodArg, TrajectoryArg}
 use crate::spectrum::progress_bar;
 
 fn tet_mesh(path: &Path) -> Result<TetMesh> {
-    match spdeshape_io::read(path, &ReadOptions::default())?.data {
-        Data::Tet(m) => Ok(m),
-        other => bail!(
-            "{}: thickness needs a gray-matter tet mesh (from `spdeshape gm-mesh`), found a {}",
-            path.display(),
-            other.kind_name()
-        ),
-    }
+    Ok(spdeshape_pipeline::read_tet(path)?)
 }
 
 /// Per-input-vertex outputs: formats that hold per-vertex values only.
@@ -225,11 +218,11 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
                 a.mesh.display()
             );
         }
-        let mut per = gm.per_input(&values);
-        if closest {
-            // The closest-point thickness is the mean of both directions, then capped.
-            per.iter_mut().for_each(|x| *x = x.min(a.cap));
-        }
+        let per = if closest {
+            spdeshape_thickness::closest::capped_mean(&gm, &values, a.cap)
+        } else {
+            gm.per_input(&values)
+        };
         let mut fs = Fields::new(per.len(), true);
         fs.insert(Field::scalar("thickness", per))?;
         // Where the file holds more than one array (GIFTI, TSV), the estimator behind each

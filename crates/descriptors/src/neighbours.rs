@@ -41,11 +41,12 @@ pub fn knn_graph(points: &[Point], k: usize) -> Result<KnnGraph, DescriptorError
         .par_iter()
         .enumerate()
         .map(|(i, p)| {
-            let mut want = (k + 5).min(n);
+            // `want >= 2`: `1 <= k < n` was checked above.
+            let mut want = NonZero::new((k + 5).min(n)).unwrap_or(NonZero::<usize>::MIN);
             loop {
                 let got = tree
                     .query(p)
-                    .nearest_n::<SquaredEuclidean<f64>>(NonZero::new(want).expect("want > 0"))
+                    .nearest_n::<SquaredEuclidean<f64>>(want)
                     .execute();
                 let mut v: Vec<(u32, f64)> = got
                     .iter()
@@ -55,14 +56,14 @@ pub fn knn_graph(points: &[Point], k: usize) -> Result<KnnGraph, DescriptorError
                 v.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
                 let last = got.iter().map(|r| r.distance).fold(0.0, f64::max);
                 let kth = v.get(k - 1).map_or(f64::INFINITY, |e| e.1);
-                if want >= n || last > kth {
+                if want.get() >= n || last > kth {
                     v.truncate(k);
                     return v
                         .into_iter()
                         .map(|(j, _)| (j, vec3::dist(p, &points[j as usize])))
                         .collect();
                 }
-                want = (2 * want).min(n);
+                want = NonZero::new((2 * want.get()).min(n)).unwrap_or(want);
             }
         })
         .collect();

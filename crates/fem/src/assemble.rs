@@ -378,18 +378,23 @@ pub fn assemble(mesh: MeshRef<'_>, params: &FemParams) -> Result<FemOperators, F
 
 pub use spdeshape_mesh::MeshRef;
 
+/// The row sums of a sparse matrix (`#rows`): of the mass matrix, the lumped vertex masses.
+pub fn row_sums(a: &SparseColMat<usize, f64>) -> Vec<f64> {
+    let mut d = vec![0.0; a.nrows()];
+    let s = a.symbolic();
+    for j in 0..a.ncols() {
+        for p in s.col_ptr()[j]..s.col_ptr()[j + 1] {
+            d[s.row_idx()[p]] += a.val()[p];
+        }
+    }
+    d
+}
+
 /// The thesis's baseline operator `D⁻¹ K` (G. Wang & Y. Wang 2017; thesis Eqs. 4.18-4.19),
 /// `D` the row sums of the mass matrix (for [`MassKind::Lumped`], its diagonal `|V|/4`).
 /// Not symmetric; rows of vertices with zero mass are left zero.
 pub fn lumped_laplacian(ops: &FemOperators) -> SparseColMat<usize, f64> {
-    let n = ops.mass.nrows();
-    let mut d = vec![0.0; n];
-    let ms = ops.mass.symbolic();
-    for j in 0..n {
-        for p in ms.col_ptr()[j]..ms.col_ptr()[j + 1] {
-            d[ms.row_idx()[p]] += ops.mass.val()[p];
-        }
-    }
+    let d = row_sums(&ops.mass);
     let mut out = ops.stiffness.clone();
     let rows: Vec<usize> = out.symbolic().row_idx().to_vec();
     for (v, i) in out.val_mut().iter_mut().zip(rows) {

@@ -24,8 +24,8 @@
 mod assemble;
 
 pub use assemble::{
-    assemble, assemble_tet, assemble_tri, lumped_laplacian, restrict, tet_gradients, tri_gradients,
-    FemInfo, FemOperators, FemParams, MassKind, MeshRef,
+    assemble, assemble_tet, assemble_tri, lumped_laplacian, restrict, row_sums, tet_gradients,
+    tri_gradients, FemInfo, FemOperators, FemParams, MassKind, MeshRef,
 };
 
 /// Why operators could not be built.

@@ -79,12 +79,7 @@ impl Data {
     }
     /// The vertex positions, if any.
     pub fn vertices(&self) -> Option<&[Point]> {
-        match self {
-            Data::Tri(m) => Some(m.vertices()),
-            Data::Tet(m) => Some(m.vertices()),
-            Data::Points(p) => Some(p.points()),
-            Data::Fields(_) => None,
-        }
+        self.shape().map(|s| s.vertices())
     }
     /// The shape, unless this holds fields only.
     pub fn shape(&self) -> Option<spdeshape_mesh::ShapeRef<'_>> {

@@ -26,30 +26,60 @@ pub struct Direct {
     pub certified_by: &'static str,
 }
 
-/// Whether `rows + shift·I` (symmetric, rows sorted, diagonal present) is positive
-/// definite: the sparse Cholesky factorization of `rows + (shift − ε)·I` succeeds, with
-/// `ε = 1e-12 · max |K_ii|`, so a matrix that is only semidefinite (a zero pivot) fails.
-fn positive_definite(rows: &[Vec<(u32, f64)>], shift: f64) -> bool {
-    let n = rows.len();
-    let eps = 1e-12
-        * rows
-            .iter()
-            .enumerate()
-            .flat_map(|(i, r)| r.iter().filter(move |e| e.0 as usize == i))
-            .fold(0.0f64, |m, e| m.max(e.1.abs()));
-    let shift = shift - eps;
-    let mut col_ptr = Vec::with_capacity(n + 1);
-    col_ptr.push(0usize);
-    let (mut idx, mut val) = (Vec::new(), Vec::new());
-    for (i, r) in rows.iter().enumerate() {
-        for &(j, v) in r {
-            idx.push(j as usize);
-            val.push(if j as usize == i { v + shift } else { v });
+/// Proves `rows + shift·I` (symmetric, rows sorted, diagonal present) positive definite
+/// for candidate shifts: the sparse Cholesky factorization of `rows + (shift − ε)·I` must
+/// succeed, `ε = 1e-12 · max |K_ii|`, so a matrix that is only semidefinite (a zero pivot)
+/// fails. The ordering and symbolic analysis are done once, on the first check; each shift
+/// costs one numeric factorization.
+struct Certifier {
+    pattern: SymbolicSparseColMat<usize>,
+    values: Vec<f64>,
+    /// Positions of the diagonal entries in `values`.
+    diagonal: Vec<usize>,
+    eps: f64,
+    analysis: Option<Option<spdeshape_spectrum::Analysis>>,
+}
+
+impl Certifier {
+    fn new(rows: &[Vec<(u32, f64)>]) -> Self {
+        let n = rows.len();
+        let mut col_ptr = Vec::with_capacity(n + 1);
+        col_ptr.push(0usize);
+        let (mut idx, mut values, mut diagonal) = (Vec::new(), Vec::new(), Vec::new());
+        for (i, r) in rows.iter().enumerate() {
+            for &(j, v) in r {
+                if j as usize == i {
+                    diagonal.push(values.len());
+                }
+                idx.push(j as usize);
+                values.push(v);
+            }
+            col_ptr.push(idx.len());
         }
-        col_ptr.push(idx.len());
+        let eps = 1e-12 * diagonal.iter().fold(0.0f64, |m, &p| m.max(values[p].abs()));
+        Certifier {
+            pattern: SymbolicSparseColMat::new_checked(n, n, col_ptr, None, idx),
+            values,
+            diagonal,
+            eps,
+            analysis: None,
+        }
     }
-    let sym = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, idx);
-    spdeshape_spectrum::Factorization::new(&SparseColMat::new(sym, val), faer::Par::Seq).is_ok()
+
+    fn positive_definite(&mut self, shift: f64) -> bool {
+        let mut v = self.values.clone();
+        for &p in &self.diagonal {
+            v[p] += shift - self.eps;
+        }
+        let mat = SparseColMat::new(self.pattern.clone(), v);
+        let analysis = self
+            .analysis
+            .get_or_insert_with(|| spdeshape_spectrum::Analysis::new(&mat).ok());
+        match analysis {
+            Some(a) => a.factor_many(&[&mat], faer::Par::Seq).is_ok(),
+            None => false,
+        }
+    }
 }
 
 /// The Gershgorin lower bound of the smallest eigenvalue: `min_i (K_ii − Σ_{j≠i} |K_ij|)`.
@@ -129,14 +159,15 @@ impl Direct {
             })
             .collect();
         let lambda_min = smallest_ritz(&rows, 150);
-        let (shift, certified_by) = if positive_definite(&rows, 0.0) {
+        let mut cert = Certifier::new(&rows);
+        let (shift, certified_by) = if cert.positive_definite(0.0) {
             (0.0, "cholesky")
         } else {
             let theta = lambda_min.min(0.0).abs();
             [1.01, 1.1, 2.0]
                 .iter()
                 .map(|f| f * theta)
-                .find(|&s| s > 0.0 && positive_definite(&rows, s))
+                .find(|&s| s > 0.0 && cert.positive_definite(s))
                 .map(|s| (s, "cholesky"))
                 .unwrap_or(((-gershgorin(&rows)).max(0.0), "gershgorin"))
         };
@@ -185,10 +216,11 @@ mod tests {
         // [[1, 2], [2, 1]]: eigenvalues 3 and −1; Gershgorin gives 1 − 2 = −1 (tight).
         let rows = vec![vec![(0, 1.0), (1, 2.0)], vec![(0, 2.0), (1, 1.0)]];
         assert_eq!(gershgorin(&rows), -1.0);
-        assert!(!positive_definite(&rows, 0.0));
-        assert!(!positive_definite(&rows, 1.0)); // singular, not definite
-        assert!(!positive_definite(&rows, 1.0 - 1e-6));
-        assert!(positive_definite(&rows, 1.0 + 1e-9));
-        assert!(positive_definite(&rows, -gershgorin(&rows) + 1e-9));
+        let mut c = Certifier::new(&rows);
+        assert!(!c.positive_definite(0.0));
+        assert!(!c.positive_definite(1.0)); // singular, not definite
+        assert!(!c.positive_definite(1.0 - 1e-6));
+        assert!(c.positive_definite(1.0 + 1e-9));
+        assert!(c.positive_definite(-gershgorin(&rows) + 1e-9));
     }
 }

@@ -14,6 +14,21 @@ pub trait Kernel: Sync {
     fn column(&self, p: usize, out: &mut Vec<(u32, f64)>, work: &mut [f64]);
 }
 
+/// Any kernel as a dense `n by n` matrix, column by column (tests and small meshes only).
+pub fn dense(kernel: &dyn Kernel) -> Vec<Vec<f64>> {
+    let n = kernel.n();
+    let mut k = vec![vec![0.0; n]; n];
+    let mut work = vec![0.0; n];
+    let mut col = Vec::new();
+    for p in 0..n {
+        kernel.column(p, &mut col, &mut work);
+        for &(i, v) in &col {
+            k[i as usize][p] = v;
+        }
+    }
+    k
+}
+
 /// `K = Ψᵀ diag(ω) Ψ` with `Ψ` an `m by n` sparse matrix (rows are local "patches") and
 /// weights `ω` (`m`). Both orientations of Ψ are kept, so `diag(K)_i = Σ_m ω_m Ψ_mi²` and
 /// `K(:,p) = Ψᵀ(ω ⊙ Ψ(:,p))` cost what the patches through `p` cost.
@@ -115,16 +130,7 @@ impl FeatureMap {
 
     /// The dense matrix (tests and small meshes only).
     pub fn dense(&self) -> Vec<Vec<f64>> {
-        let mut k = vec![vec![0.0; self.n]; self.n];
-        let mut work = vec![0.0; self.n];
-        let mut col = Vec::new();
-        for p in 0..self.n {
-            self.column(p, &mut col, &mut work);
-            for &(i, v) in &col {
-                k[i as usize][p] = v;
-            }
-        }
-        k
+        dense(self)
     }
 }
 

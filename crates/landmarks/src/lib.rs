@@ -24,7 +24,7 @@ pub mod spec;
 
 pub use engine::{dense_greedy, greedy, GreedyParams, Selection};
 pub use error::LandmarkError;
-pub use feature::{FeatureMap, Kernel};
+pub use feature::{dense, FeatureMap, Kernel};
 pub use spec::{
     build_kernel, select, BuiltKernel, KernelSpec, Landmarks, Method, PpdVariant, WgpWeight,
 };

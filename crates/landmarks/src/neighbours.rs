@@ -103,7 +103,9 @@ impl Neighbours {
                     }
                 }
                 let sub_pts: Vec<Point> = ids.iter().map(|&g| points[g as usize]).collect();
-                let src = local(v as u32).expect("v is in its patch");
+                let src = local(v as u32).ok_or_else(|| {
+                    LandmarkError::Parameter(format!("vertex {v} is missing from its own patch"))
+                })?;
                 let geo = match mesh {
                     MeshRef::Tri(_) => {
                         let f: Vec<[u32; 3]> =

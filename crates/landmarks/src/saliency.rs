@@ -129,10 +129,12 @@ pub fn mesh_saliency(mesh: &TriMesh, params: &SaliencyParams) -> Result<Vec<f64>
         let locals: Vec<f64> = (0..n)
             .filter(|&v| v != gmax)
             .filter(|&v| {
-                let nb = if params.window_rings == 1 {
-                    adj.neighbours(v).to_vec()
+                let wider;
+                let nb: &[u32] = if params.window_rings == 1 {
+                    adj.neighbours(v)
                 } else {
-                    ring_window(&adj, v, params.window_rings)
+                    wider = ring_window(&adj, v, params.window_rings);
+                    &wider
                 };
                 !nb.is_empty() && nb.iter().all(|&u| s[v] > s[u as usize])
             })

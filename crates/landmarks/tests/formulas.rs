@@ -5,7 +5,6 @@
 use std::f64::consts::PI;
 
 use spdeshape_landmarks::kernels::{gao, mgp, twt, Base, Neighbours, Weight};
-use spdeshape_landmarks::Kernel;
 
 fn close(a: f64, b: f64, what: &str) {
     assert!(
@@ -115,18 +114,7 @@ fn line() -> (Vec<[f64; 3]>, Neighbours) {
     (pts, nb)
 }
 
-fn dense_of(k: &dyn Kernel) -> Vec<Vec<f64>> {
-    let n = k.n();
-    let mut out = vec![vec![0.0; n]; n];
-    let (mut col, mut work) = (Vec::new(), vec![0.0; n]);
-    for p in 0..n {
-        k.column(p, &mut col, &mut work);
-        for &(i, v) in &col {
-            out[i as usize][p] = v;
-        }
-    }
-    out
-}
+use spdeshape_landmarks::dense as dense_of;
 
 /// `A diag(w) B` for small dense matrices.
 fn adb(a: &[Vec<f64>], w: &[f64], b: &[Vec<f64>]) -> Vec<Vec<f64>> {

@@ -307,16 +307,7 @@ fn direct_mode_is_psd_after_its_shift_and_matches_the_dense_greedy() {
         Base::SpectralMixture { r_bar: rbar },
     ] {
         let k = Direct::new(&nb, &base);
-        let n = k.n();
-        let mut dense = vec![vec![0.0; n]; n];
-        let mut col = Vec::new();
-        let mut work = vec![0.0; n];
-        for p in 0..n {
-            k.column(p, &mut col, &mut work);
-            for &(i, v) in &col {
-                dense[i as usize][p] = v;
-            }
-        }
+        let dense = spdeshape_landmarks::dense(&k);
         let (lo, hi) = min_max_eig(&dense);
         assert!(lo >= -1e-10 * hi, "{base:?}: {lo}");
         // The shift is certified: the shifted kernel is positive definite, and a kernel

@@ -95,32 +95,46 @@ impl GmSettings {
     }
 }
 
+/// Reads `path` and takes what `pick` accepts; anything else is an [`PipelineError::Input`]
+/// saying `want` and what the file holds.
+fn read_as<T>(
+    path: &Path,
+    want: &str,
+    pick: impl FnOnce(Data) -> Option<T>,
+) -> Result<T, PipelineError> {
+    let data = spdeshape_io::read(path, &ReadOptions::default())?.data;
+    let kind = data.kind_name();
+    pick(data).ok_or_else(|| PipelineError::Input {
+        path: path.into(),
+        message: format!("expected {want}, found a {kind}"),
+    })
+}
+
 /// Reads a triangle surface.
 ///
 /// # Errors
 /// The reader's error, or [`PipelineError::Input`] when the file holds something else.
 pub fn read_surface(path: &Path) -> Result<TriMesh, PipelineError> {
-    match spdeshape_io::read(path, &ReadOptions::default())?.data {
-        Data::Tri(m) => Ok(m),
-        other => Err(PipelineError::Input {
-            path: path.into(),
-            message: format!("expected a triangle surface, found a {}", other.kind_name()),
-        }),
-    }
+    read_as(path, "a triangle surface", |d| match d {
+        Data::Tri(m) => Some(m),
+        _ => None,
+    })
 }
 
-/// Reads a tet mesh.
+/// Reads a tet mesh (a gray-matter one as `gm-mesh` writes it, for the thickness, tHFS and
+/// M-GP).
 ///
 /// # Errors
 /// The reader's error, or [`PipelineError::Input`] when the file holds something else.
 pub fn read_tet(path: &Path) -> Result<TetMesh, PipelineError> {
-    match spdeshape_io::read(path, &ReadOptions::default())?.data {
-        Data::Tet(m) => Ok(m),
-        other => Err(PipelineError::Input {
-            path: path.into(),
-            message: format!("expected a tet mesh, found a {}", other.kind_name()),
-        }),
-    }
+    read_as(
+        path,
+        "a tet mesh (make a gray-matter one with `spdeshape gm-mesh`)",
+        |d| match d {
+            Data::Tet(m) => Some(m),
+            _ => None,
+        },
+    )
 }
 
 /// The cortex mask of `n` vertices from a FreeSurfer label (the vertices listed are
@@ -214,7 +228,8 @@ pub fn report_path(output: &Path) -> PathBuf {
     output.with_file_name(format!("{stem}.json"))
 }
 
-/// Writes the mesh and its JSON report (each atomically).
+/// Writes the mesh and its JSON report (each atomically) and gives the mesh back, so a
+/// caller that goes on with it need not read it again.
 ///
 /// # Errors
 /// The writer's error.
@@ -223,12 +238,16 @@ pub fn write_gray_matter(
     report: &GmReport,
     output: &Path,
     report_file: &Path,
-) -> Result<(), PipelineError> {
+) -> Result<TetMesh, PipelineError> {
     let json =
         serde_json::to_vec_pretty(report).map_err(|e| crate::error::file_err(report_file, e))?;
-    spdeshape_io::write(output, &Data::Tet(mesh), &WriteOptions::default())?;
+    let data = Data::Tet(mesh);
+    spdeshape_io::write(output, &data, &WriteOptions::default())?;
     spdeshape_io::write_bytes(report_file, &json)?;
-    Ok(())
+    let Data::Tet(mesh) = data else {
+        unreachable!("built as a tet mesh above")
+    };
+    Ok(mesh)
 }
 
 #[cfg(test)]

@@ -261,13 +261,14 @@ pub fn run_subject(
         "max_volume": s.gm.max_volume, "radius_edge": s.gm.radius_edge, "rounds": s.gm.rounds,
         "push": s.gm.push, "wall_tol": s.gm.wall_tol,
     });
+    let mut fresh: Option<TetMesh> = None;
     if let Some(prev) = st.done("gm-mesh", &key, &[&out.gm, &out.gm_report]) {
         st.skipped("gm-mesh", prev);
     } else {
         let t = Instant::now();
         let (mesh, rep) = gray_matter(&s.pial, &s.white, &s.gm, &mut |_| {})
             .map_err(|e| e.in_stage("gm-mesh"))?;
-        write_gray_matter(mesh, &rep, &out.gm, &out.gm_report)?;
+        fresh = Some(write_gray_matter(mesh, &rep, &out.gm, &out.gm_report)?);
         let gm_warnings: Vec<String> = rep
             .warnings
             .iter()
@@ -283,7 +284,12 @@ pub fn run_subject(
         )?;
     }
     let gm_key = fingerprint(&out.gm);
-    let mesh = read_tet(&out.gm)?;
+    // The mesh just made is the one written (VTU stores f64 exactly); read it only when the
+    // stage was done before.
+    let mesh = match fresh {
+        Some(m) => m,
+        None => read_tet(&out.gm)?,
+    };
 
     // The operators are assembled on first need: a rerun whose stages are all done skips it.
     let ops_cell: OnceCell<FemOperators> = OnceCell::new();

@@ -126,7 +126,6 @@ pub fn write_spectrum(
             ),
         ));
     }
-    let fields = |f: Fields| -> Data { Data::Fields(f) };
     let mut table = Fields::new(k, false);
     let ins = |t: &mut Fields, f: Field| t.insert(f).map_err(|e| file_err(base, e));
     ins(
@@ -139,9 +138,9 @@ pub fn write_spectrum(
     ins(&mut vecs, matrix_field("eigenvectors", &spec.vectors))?;
     let w = WriteOptions::default();
     let tsv = path_with(base, "tsv");
-    spdeshape_io::write(&tsv, &fields(table), &w).map_err(|e| file_err(&tsv, e))?;
+    spdeshape_io::write(&tsv, &Data::Fields(table), &w).map_err(|e| file_err(&tsv, e))?;
     let npy = path_with(base, "npy");
-    spdeshape_io::write(&npy, &fields(vecs), &w).map_err(|e| file_err(&npy, e))?;
+    spdeshape_io::write(&npy, &Data::Fields(vecs), &w).map_err(|e| file_err(&npy, e))?;
     let json = path_with(base, "json");
     let body = serde_json::to_vec_pretty(header).map_err(|e| file_err(&json, e))?;
     spdeshape_io::write_bytes(&json, &body).map_err(|e| file_err(&json, e))?;

@@ -195,9 +195,15 @@ pub fn closest_point_thickness(gm: &GrayMatter<'_>, cap: f64) -> Result<Vec<f64>
     }
     let mut values = closest_point(gm, Label::Pial, f64::INFINITY)?;
     values.extend(closest_point(gm, Label::White, f64::INFINITY)?);
-    Ok(gm
-        .per_input(&values)
+    Ok(capped_mean(gm, &values, cap))
+}
+
+/// The per-input mean of uncapped one-direction distances `values` (from
+/// [`closest_point`] with an infinite cap), then truncated at `cap`: the rule of
+/// [`closest_point_thickness`], for a caller that has the distances already.
+pub fn capped_mean(gm: &GrayMatter<'_>, values: &[(u32, f64)], cap: f64) -> Vec<f64> {
+    gm.per_input(values)
         .into_iter()
         .map(|x| x.min(cap))
-        .collect())
+        .collect()
 }
