@@ -330,25 +330,8 @@ pub fn ac(a: AcArgs, quiet: bool) -> Result<()> {
 /// Draws the curves into a PNG (written to a temporary file, then renamed into place).
 fn plot(path: &Path, title: &str, curves: &[(String, Vec<f64>)]) -> Result<()> {
     use plotters::prelude::*;
-    static FONT: std::sync::Once = std::sync::Once::new();
-    FONT.call_once(|| {
-        // DejaVu Sans, embedded: no system fonts needed.
-        let _ = plotters::style::register_font(
-            "sans-serif",
-            FontStyle::Normal,
-            dejavu::sans::regular(),
-        );
-    });
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let tmp = tempfile::Builder::new()
-        .prefix(".spdeshape-")
-        .suffix(".png")
-        .tempfile_in(&dir)?;
-    let tmp_path = tmp.path().to_path_buf();
-    {
+    crate::plot::write_png(path, (900, 600), |root| {
+        let err = crate::plot::err(path);
         let n = curves.iter().map(|c| c.1.len()).max().unwrap_or(1).max(2);
         let (lo, hi) = curves
             .iter()
@@ -357,10 +340,7 @@ fn plot(path: &Path, title: &str, curves: &[(String, Vec<f64>)]) -> Result<()> {
                 (a.min(x), b.max(x))
             });
         let (lo, hi) = if lo < hi { (lo, hi) } else { (0.0, 1.0) };
-        let root = BitMapBackend::new(&tmp_path, (900, 600)).into_drawing_area();
-        let err = |e: &dyn std::fmt::Display| anyhow::anyhow!("drawing {}: {e}", path.display());
-        root.fill(&WHITE).map_err(|e| err(&e))?;
-        let mut chart = ChartBuilder::on(&root)
+        let mut chart = ChartBuilder::on(root)
             .caption(
                 format!("Accumulated curvature: {title}"),
                 ("sans-serif", 20),
@@ -396,14 +376,6 @@ fn plot(path: &Path, title: &str, curves: &[(String, Vec<f64>)]) -> Result<()> {
             .position(SeriesLabelPosition::LowerRight)
             .draw()
             .map_err(|e| err(&e))?;
-        root.present().map_err(|e| err(&e))?;
-    }
-    tmp.persist(path)
-        .map_err(|e| anyhow::anyhow!("cannot write {}: {}", path.display(), e.error))?;
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o644))?;
-    }
-    Ok(())
+        Ok(())
+    })
 }

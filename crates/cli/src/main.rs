@@ -8,11 +8,13 @@ use clap::{Parser, Subcommand};
 
 mod args;
 mod bench;
+mod cohort;
 mod convert;
 mod describe;
 mod gm;
 mod info;
 mod lmk;
+mod plot;
 mod spectrum;
 mod subject;
 mod thick;
@@ -83,6 +85,16 @@ enum Command {
     /// every warning). A stage whose outputs exist with the same settings and inputs is not
     /// run again. The mesh stage runs the TetGen program.
     Subject(subject::SubjectArgs),
+    /// Cohorts: run every subject of a manifest, summarize, classify.
+    Cohort {
+        #[command(subcommand)]
+        what: cohort::CohortCommand,
+    },
+    /// Simulated data with a known answer.
+    Simulate {
+        #[command(subcommand)]
+        what: cohort::SimulateCommand,
+    },
     /// Benchmarks (not tests): print timings and figures.
     Bench {
         #[command(subcommand)]
@@ -106,6 +118,8 @@ fn run(cli: Cli) -> Result<()> {
         Command::Landmarks(a) => lmk::landmarks(a, quiet),
         Command::Ac(a) => lmk::ac(a, quiet),
         Command::Subject(a) => subject::run(a, quiet),
+        Command::Cohort { what } => cohort::run(what, quiet),
+        Command::Simulate { what } => cohort::simulate(what, quiet),
         Command::Bench { what } => bench::run(what),
         Command::Formats => {
             print!("{}", spdeshape_io::Format::table());
@@ -116,7 +130,7 @@ fn run(cli: Cli) -> Result<()> {
 
 /// A clap error as the one line every error is: the message, then the possible values or
 /// tip clap adds, without the usage block.
-fn one_line(e: &clap::Error) -> String {
+pub(crate) fn one_line(e: &clap::Error) -> String {
     let text = e.render().to_string();
     let mut parts: Vec<String> = Vec::new();
     let mut in_usage = false;

@@ -1,11 +1,26 @@
-//! Learning on shape features (thesis §4.1.3; docs/math.md §3): stochastic coordinate
-//! coding ([`scc`]) and the grouped tHFS built on it ([`grouped`]). Classifiers and
-//! cross-validation come here next.
+//! Learning on shape features (docs/math.md §3, §11): PCA by an exact thin SVD ([`pca`]),
+//! per-shape feature vectors from per-landmark matrices ([`features`]), SVM and AdaBoost
+//! ([`classify`]), cross-validated evaluation with every step fitted inside the training folds
+//! ([`cv`]), stochastic coordinate coding ([`scc`]) and the grouped tHFS built on it
+//! ([`grouped`]).
+//!
+//! Arrays: samples are rows (`n by p` faer matrices); binary labels are `bool` with `true`
+//! the positive class; multi-class labels are `usize` class indices.
 
+pub mod classify;
+pub mod cv;
+pub mod features;
 pub mod grouped;
+pub mod pca;
 pub mod scc;
 
-pub use grouped::{grouped, GroupedParams};
+pub use classify::{Classifier, Model, SvmKernel};
+pub use cv::{
+    auc, cross_validate, one_vs_one, roc, Confusion, CvParams, CvReport, Metrics, Recipe, Tune,
+};
+pub use features::{shape_feature, Mode};
+pub use grouped::{GroupedModel, GroupedParams, Pooling};
+pub use pca::{pca, Pca};
 pub use scc::{scc, Hessian, Rates, SccParams, SccResult};
 
 /// Why a learning step failed; each says what to change.
@@ -15,4 +30,7 @@ pub enum LearnError {
     /// A parameter is out of range, or the data have the wrong shape.
     #[error("invalid parameter: {0}")]
     Parameter(String),
+    /// A numerical step failed (a decomposition did not converge, the solver failed).
+    #[error("numerical failure: {0}")]
+    Numerical(String),
 }

@@ -140,6 +140,72 @@ pub fn objective(x: MatRef<'_, f64>, d: MatRef<'_, f64>, z: MatRef<'_, f64>, lam
     o
 }
 
+/// The reference code's sample preprocessing: subtract the mean (not in non-negative mode),
+/// then scale to unit ℓ₂ norm (a zero vector stays zero).
+pub fn preprocess(x: &mut [f64], nonneg: bool) {
+    let p = x.len() as f64;
+    if !nonneg {
+        let m = x.iter().sum::<f64>() / p;
+        x.iter_mut().for_each(|v| *v -= m);
+    }
+    let l = x.iter().map(|v| v * v).sum::<f64>().sqrt();
+    if l > 0.0 {
+        x.iter_mut().for_each(|v| *v /= l);
+    }
+}
+
+const MAX_PASSES: usize = 1_000;
+const KKT_TOL: f64 = 1e-8;
+
+/// The sparse code of one sample `x` (length `p`, preprocessed as in training when
+/// `params.preprocess`) under a fixed dictionary `d` (`p by K`, unit-norm columns): the lasso
+/// `min_z ½‖x − D z‖² + λ‖z‖₁` (codes `>= 0` in non-negative mode) by cyclic coordinate descent
+/// from `z = 0` in atom order, until the optimality conditions hold to `1e-8` (samples have
+/// unit norm) or 1,000 passes: on very coherent dictionaries (smooth tHFS curves give them)
+/// coordinate descent converges slowly and the lasso optimum is not unique, so the cap makes
+/// the code a fixed, deterministic function of the sample and the dictionary. This codes
+/// samples a dictionary has not seen (test folds) and, for the same features, the training
+/// samples too.
+pub fn encode(d: MatRef<'_, f64>, x: &[f64], params: &SccParams) -> Vec<f64> {
+    let (p, k) = (d.nrows(), d.ncols());
+    let mut x_pre: Vec<f64> = x.to_vec();
+    if params.preprocess {
+        preprocess(&mut x_pre, params.nonneg);
+    }
+    let mut r: Vec<f64> = x_pre.iter().map(|v| -v).collect(); // r = D z − x with z = 0
+    let mut z = vec![0.0; k];
+    for _ in 0..MAX_PASSES {
+        for a in 0..k {
+            let g: f64 = (0..p).map(|i| d[(i, a)] * r[i]).sum();
+            let new = soft(z[a] - g, params.lambda, params.nonneg);
+            let delta = new - z[a];
+            if delta != 0.0 {
+                for i in 0..p {
+                    r[i] += delta * d[(i, a)];
+                }
+                z[a] = new;
+            }
+        }
+        // Optimality: −d_aᵀr ∈ λ ∂|z_a| (and −d_aᵀr <= λ at z_a = 0 in non-negative mode).
+        let violation = (0..k)
+            .map(|a| {
+                let c = -(0..p).map(|i| d[(i, a)] * r[i]).sum::<f64>();
+                if z[a] != 0.0 {
+                    (c - params.lambda * z[a].signum()).abs()
+                } else if params.nonneg {
+                    (c - params.lambda).max(0.0)
+                } else {
+                    (c.abs() - params.lambda).max(0.0)
+                }
+            })
+            .fold(0.0f64, f64::max);
+        if violation <= KKT_TOL {
+            break;
+        }
+    }
+    z
+}
+
 /// Learns a dictionary and codes for the columns of `x` (`p by n`).
 ///
 /// # Errors
@@ -156,17 +222,10 @@ pub fn scc(x: MatRef<'_, f64>, params: &SccParams) -> Result<SccResult, LearnErr
     let mut xs = x.to_owned();
     if params.preprocess {
         for j in 0..n {
-            if !params.nonneg {
-                let m = (0..p).map(|i| xs[(i, j)]).sum::<f64>() / p as f64;
-                for i in 0..p {
-                    xs[(i, j)] -= m;
-                }
-            }
-            let l = (0..p).map(|i| xs[(i, j)] * xs[(i, j)]).sum::<f64>().sqrt();
-            if l > 0.0 {
-                for i in 0..p {
-                    xs[(i, j)] /= l;
-                }
+            let mut col: Vec<f64> = (0..p).map(|i| xs[(i, j)]).collect();
+            preprocess(&mut col, params.nonneg);
+            for (i, v) in col.into_iter().enumerate() {
+                xs[(i, j)] = v;
             }
         }
     }

@@ -72,22 +72,60 @@ fn scc_objective_decreases_codes_are_sparse_and_reconstruct() {
 }
 
 #[test]
-fn grouped_thfs_features_have_the_documented_shape() {
-    let subjects: Vec<Vec<f64>> = (0..12)
-        .map(|s| (0..50).map(|i| ((s * 50 + i) as f64 * 0.1).sin()).collect())
-        .collect();
-    let (feats, res) = spdeshape_learn::grouped(&subjects, &Default::default()).unwrap();
-    assert_eq!(feats.len(), 12);
-    assert!(feats.iter().all(|f| f.len() == 5 * 40));
-    assert_eq!((res.dictionary.nrows(), res.dictionary.ncols()), (10, 40));
-    assert!(spdeshape_learn::grouped(
-        &subjects[..1]
-            .iter()
-            .map(|s| s[..48].to_vec())
-            .collect::<Vec<_>>(),
-        &Default::default()
+fn grouped_thfs_features_have_the_documented_shape_and_code_unseen_subjects() {
+    use spdeshape_learn::{GroupedModel, GroupedParams, Pooling};
+    let rows = Mat::<f64>::from_fn(12, 50, |s, i| ((s * 50 + i) as f64 * 0.1).sin());
+    let model = GroupedModel::fit(rows.as_ref(), &GroupedParams::default()).unwrap();
+    assert_eq!(
+        (model.dictionary.nrows(), model.dictionary.ncols()),
+        (10, 40)
+    );
+    let feats = model.transform(rows.as_ref()).unwrap();
+    assert_eq!((feats.nrows(), feats.ncols()), (12, 5 * 40));
+    // Coding a sample a dictionary has not seen solves the lasso: its optimality (KKT)
+    // conditions |d_aᵀ(x − Dz)| <= λ, with equality and z_a's sign on the support, hold for
+    // random unit atoms.
+    let mut rng = spdeshape_testkit::rng(11);
+    let (p, k) = (10, 15);
+    let mut d = Mat::<f64>::from_fn(p, k, |_, _| rng.random_range(-1.0..1.0));
+    for a in 0..k {
+        let n = (0..p).map(|i| d[(i, a)] * d[(i, a)]).sum::<f64>().sqrt();
+        for i in 0..p {
+            d[(i, a)] /= n;
+        }
+    }
+    let params = spdeshape_learn::SccParams::default();
+    let x: Vec<f64> = (0..p).map(|_| rng.random_range(-1.0..1.0)).collect();
+    let z = spdeshape_learn::scc::encode(d.as_ref(), &x, &params);
+    let mut xs = x.clone();
+    spdeshape_learn::scc::preprocess(&mut xs, false);
+    assert!(z.iter().any(|&v| v != 0.0) && z.contains(&0.0));
+    for a in 0..k {
+        let mut corr = 0.0;
+        for i in 0..p {
+            let dz: f64 = (0..k).map(|b| d[(i, b)] * z[b]).sum();
+            corr += d[(i, a)] * (xs[i] - dz);
+        }
+        if z[a] != 0.0 {
+            assert!(
+                (corr - params.lambda * z[a].signum()).abs() < 1e-8,
+                "atom {a}: {corr}"
+            );
+        } else {
+            assert!(corr.abs() <= params.lambda + 1e-8, "atom {a}: {corr}");
+        }
+    }
+    let max = GroupedModel::fit(
+        rows.as_ref(),
+        &GroupedParams {
+            pooling: Pooling::Max,
+            ..Default::default()
+        },
     )
-    .is_err());
+    .unwrap();
+    assert_eq!(max.transform(rows.as_ref()).unwrap().ncols(), 40);
+    assert!(GroupedModel::fit(rows.as_ref().subcols(0, 48), &GroupedParams::default()).is_err());
+    assert!(model.transform(rows.as_ref().subcols(0, 40)).is_err());
 }
 
 /// SCC with one atom and one coordinate pass, written out plainly: the code of a sample is

@@ -156,6 +156,29 @@ impl TetMesh {
     pub fn total_volume(&self) -> f64 {
         self.signed_volumes().iter().map(|v| v.abs()).sum()
     }
+    /// The mean-ratio quality of each tet, `#T`: `q = 6√2 |V| / ℓ_rms³` with `ℓ_rms` the root
+    /// mean square of its six edge lengths; 1 for the regular tet, 0 for a flat one, scale
+    /// invariant.
+    pub fn qualities(&self) -> Vec<f64> {
+        self.tets
+            .iter()
+            .map(|t| {
+                let p = t.map(|i| self.vertices[i as usize]);
+                let v = tet_signed_volume(&p[0], &p[1], &p[2], &p[3]).abs();
+                let pairs = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
+                let l2 = pairs
+                    .iter()
+                    .map(|&(a, b)| dist(&p[a], &p[b]).powi(2))
+                    .sum::<f64>()
+                    / 6.0;
+                if l2 > 0.0 {
+                    6.0 * std::f64::consts::SQRT_2 * v / l2.powf(1.5)
+                } else {
+                    0.0
+                }
+            })
+            .collect()
+    }
     /// Unique undirected edges `(lo, hi)`, sorted.
     pub fn edges(&self) -> Vec<[u32; 2]> {
         unique_edges(&self.tets)
@@ -428,6 +451,26 @@ fn sort3(mut t: [u32; 3]) -> ([u32; 3], bool) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn mean_ratio_quality_of_the_regular_and_the_kuhn_tet() {
+        // Alternate corners of a cube: the regular tet, q = 1 at any scale.
+        let reg = TetMesh::new(
+            vec![
+                [0.0, 0.0, 0.0],
+                [3.0, 3.0, 0.0],
+                [3.0, 0.0, 3.0],
+                [0.0, 3.0, 3.0],
+            ],
+            vec![[0, 1, 2, 3]],
+        )
+        .unwrap();
+        assert!((reg.qualities()[0] - 1.0).abs() < 1e-14);
+        // A Kuhn tet: edges 1, 1, 1, √2, √2, √3, volume 1/6: q = √2 / (5/3)^{3/2}.
+        let q = kuhn_cube(2).qualities();
+        let want = std::f64::consts::SQRT_2 / (5.0f64 / 3.0).powf(1.5);
+        assert!(q.iter().all(|x| (x - want).abs() < 1e-12), "{:?}", &q[..3]);
+    }
 
     /// The unit cube split into 6 tets around its main diagonal (Kuhn), `n` cells a side.
     fn kuhn_cube(n: usize) -> TetMesh {

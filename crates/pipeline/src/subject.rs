@@ -268,7 +268,9 @@ pub fn run_subject(
         let t = Instant::now();
         let (mesh, rep) = gray_matter(&s.pial, &s.white, &s.gm, &mut |_| {})
             .map_err(|e| e.in_stage("gm-mesh"))?;
-        fresh = Some(write_gray_matter(mesh, &rep, &out.gm, &out.gm_report)?);
+        let written = write_gray_matter(mesh, &rep, &out.gm, &out.gm_report)?;
+        let min_quality = written.qualities().into_iter().reduce(f64::min);
+        fresh = Some(written);
         let gm_warnings: Vec<String> = rep
             .warnings
             .iter()
@@ -280,7 +282,8 @@ pub fn run_subject(
             key,
             t.elapsed().as_secs_f64(),
             json!({ "vertices": rep.vertices, "tets": rep.tets, "volume": rep.volume,
-                    "repair_rounds": rep.rounds.len(), "warnings": gm_warnings }),
+                    "repair_rounds": rep.rounds.len(), "min_quality": min_quality,
+                    "warnings": gm_warnings }),
         )?;
     }
     let gm_key = fingerprint(&out.gm);

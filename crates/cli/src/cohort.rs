@@ -1,0 +1,540 @@
+//! `spdeshape cohort run|summarize|classify` and `spdeshape simulate cohort`: options and
+//! printing; the work is in `spdeshape-cohort`.
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+use anyhow::{bail, Context, Result};
+use clap::{Args, Subcommand, ValueEnum};
+use spdeshape_cohort::{
+    classify, run_cohort, simulate_cohort, summarize, thickness_t, ClassifyReport,
+    ClassifySettings, Event, FeatureKind, Manifest, SimulateSettings, Subject, SubjectRunner,
+};
+use spdeshape_learn::{Classifier, CvParams, Mode, SvmKernel};
+
+/// `spdeshape cohort ...`.
+#[derive(Subcommand)]
+pub enum CohortCommand {
+    /// Run every subject of a manifest (TSV with id, pial, white, optional mask and label, any
+    /// other column kept) through `spdeshape subject`, each in its own process and folder
+    /// DIR/subjects/ID, `--jobs` at a time. Resumable: a rerun skips finished subjects and
+    /// finished stages. A failing subject is recorded and the rest go on; the exit status is
+    /// non-zero if any failed. Writes DIR/cohort.tsv and DIR/cohort.json (status, time, QC).
+    Run(RunArgs),
+    /// Write DIR/cohort.tsv and DIR/cohort.json from the subject folders alone (after a
+    /// workflow engine ran `spdeshape subject` per subject).
+    Summarize(SummarizeArgs),
+    /// Classify the finished subjects of a cohort folder by repeated stratified k-fold CV and
+    /// write REPORT.tsv, REPORT.json and REPORT.png (ROC curves; accuracy against landmarks).
+    Classify(ClassifyArgs),
+}
+
+/// `spdeshape simulate ...`.
+#[derive(Subcommand)]
+pub enum SimulateCommand {
+    /// A cohort with a known answer from one pial/white pair: N subjects per group, each a
+    /// smooth random deformation of the anatomy; the first group's cortex thinned in a region
+    /// (pial moved towards white). Writes the surfaces, manifest.tsv (for `cohort run`),
+    /// region.npy (the true thinning weights) and simulate.json.
+    Cohort(SimulateArgs),
+}
+
+#[derive(Args)]
+pub struct RunArgs {
+    /// The manifest (tab-separated, header row).
+    manifest: PathBuf,
+    /// Cohort folder.
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Subjects run at the same time.
+    #[arg(long, default_value_t = 1)]
+    jobs: usize,
+    /// Options for every subject, after `--`, as `spdeshape subject` takes them (e.g.
+    /// `-- --faces 120000 -k 50`); the surfaces, mask and folder come from the manifest.
+    #[arg(last = true)]
+    subject_options: Vec<String>,
+}
+
+#[derive(Args)]
+pub struct SummarizeArgs {
+    /// The manifest.
+    manifest: PathBuf,
+    /// Cohort folder.
+    #[arg(short, long)]
+    output: PathBuf,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum FeatureArg {
+    Thfs,
+    Thickness,
+    Siwks,
+    Wks,
+    Sihks,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum ClassifierArg {
+    /// Linear SVM, C = 1 (the thesis's, MATLAB fitcsvm's defaults).
+    Svm,
+    /// RBF SVM, C = 1, gamma = 1 / (p Var X).
+    SvmRbf,
+    /// AdaBoost, 100 decision stumps, learning rate 1.
+    Adaboost,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum ModeArg {
+    PcaAxes,
+    PcaCov,
+    Concat,
+}
+
+#[derive(Args)]
+pub struct ClassifyArgs {
+    /// Cohort folder (with cohort.json).
+    dir: PathBuf,
+    /// Feature kinds, comma-separated.
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "siwks")]
+    features: Vec<FeatureArg>,
+    /// Landmark counts, comma-separated (thickness: template vertices, 0 = all; thfs: unused).
+    #[arg(long, value_delimiter = ',', default_value = "200")]
+    landmarks: Vec<usize>,
+    /// Classifiers, comma-separated; default: adaboost for thfs, svm for the others.
+    #[arg(long, value_enum, value_delimiter = ',')]
+    classifier: Vec<ClassifierArg>,
+    /// Groups by label, comma-separated; the first of each pair is the positive class (name the
+    /// more impaired group first). Three or more: every pair, one-vs-one.
+    #[arg(long, value_delimiter = ',', required = true)]
+    groups: Vec<String>,
+    /// Folds.
+    #[arg(long, default_value_t = 10)]
+    folds: usize,
+    /// Repetitions of the k-fold CV (mean ± std over them).
+    #[arg(long, default_value_t = 10)]
+    repeats: usize,
+    /// Seed of the fold assignment.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Plain (MATLAB cvpartition-like) folds instead of stratified ones.
+    #[arg(long)]
+    no_stratify: bool,
+    /// How a landmark matrix becomes one vector.
+    #[arg(long, value_enum, default_value = "pca-axes")]
+    mode: ModeArg,
+    /// z-score the features (inside the training folds).
+    #[arg(long)]
+    standardize: bool,
+    /// Choose hyperparameters by an inner 5-fold CV on each training set.
+    #[arg(long)]
+    tune: bool,
+    /// Report base name: writes BASE.tsv, BASE.json, BASE.png.
+    #[arg(short, long)]
+    output: PathBuf,
+}
+
+#[derive(Args)]
+pub struct SimulateArgs {
+    /// Template pial surface.
+    #[arg(long)]
+    pial: PathBuf,
+    /// Template white surface.
+    #[arg(long)]
+    white: PathBuf,
+    /// Output folder.
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Group labels, comma-separated; the first is thinned.
+    #[arg(long, value_delimiter = ',', default_value = "AD,CU")]
+    groups: Vec<String>,
+    /// Subjects per group.
+    #[arg(long, default_value_t = 20)]
+    per_group: usize,
+    /// Thickness fraction removed at the region centre.
+    #[arg(long, default_value_t = 0.3)]
+    effect: f64,
+    /// Per-subject relative spread of the effect.
+    #[arg(long, default_value_t = 0.2)]
+    spread: f64,
+    /// Region centre vertex (default: the lowest cortex vertex, inferior temporal).
+    #[arg(long)]
+    center: Option<usize>,
+    /// Region radius (mm).
+    #[arg(long, default_value_t = 20.0)]
+    radius: f64,
+    /// Deformation amplitude (mm).
+    #[arg(long, default_value_t = 1.5)]
+    amplitude: f64,
+    /// Deformation wavelength (mm).
+    #[arg(long, default_value_t = 80.0)]
+    wavelength: f64,
+    /// Seed.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+}
+
+/// Runs each subject as `spdeshape subject` in a child process: a crash, an abort or a kill
+/// (out of memory) of one subject is that subject's failure, not the cohort's.
+struct ChildProcess {
+    exe: PathBuf,
+    options: Vec<String>,
+}
+
+impl SubjectRunner for ChildProcess {
+    fn run(&self, s: &Subject, outdir: &Path) -> Result<(), String> {
+        let mut c = Command::new(&self.exe);
+        c.arg("--quiet")
+            .arg("subject")
+            .arg("--pial")
+            .arg(&s.pial)
+            .arg("--white")
+            .arg(&s.white);
+        if let Some(m) = &s.mask {
+            c.arg("--mask").arg(m);
+        }
+        c.arg("-o").arg(outdir).args(&self.options);
+        let out = c
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .output()
+            .map_err(|e| format!("cannot start {}: {e}", self.exe.display()))?;
+        if out.status.success() {
+            return Ok(());
+        }
+        let text = String::from_utf8_lossy(&out.stderr);
+        let last = text
+            .lines()
+            .rev()
+            .find(|l| !l.trim().is_empty())
+            .map(|l| l.trim().trim_start_matches("error: ").to_string());
+        #[cfg(unix)]
+        {
+            use std::os::unix::process::ExitStatusExt;
+            if let Some(sig) = out.status.signal() {
+                return Err(format!(
+                    "the subject process was killed by signal {sig}{}",
+                    if sig == 9 {
+                        " (out of memory, or killed by hand)"
+                    } else {
+                        ""
+                    }
+                ));
+            }
+        }
+        Err(last.unwrap_or_else(|| format!("the subject process exited with {}", out.status)))
+    }
+    fn settings(&self) -> String {
+        self.options.join(" ")
+    }
+}
+
+/// `spdeshape cohort ...`.
+pub fn run(cmd: CohortCommand, quiet: bool) -> Result<()> {
+    match cmd {
+        CohortCommand::Run(a) => run_cmd(a, quiet),
+        CohortCommand::Summarize(a) => {
+            let m = Manifest::read(&a.manifest)?;
+            let s = summarize(&m, &a.output)?;
+            report_status(&s, &a.output, quiet)
+        }
+        CohortCommand::Classify(a) => classify_cmd(a, quiet),
+    }
+}
+
+fn run_cmd(a: RunArgs, quiet: bool) -> Result<()> {
+    let manifest = Manifest::read(&a.manifest)?;
+    for o in &a.subject_options {
+        if ["--pial", "--white", "--mask", "-o", "--output"].contains(&o.as_str()) {
+            bail!("{o} comes from the manifest; leave it out of the subject options after --");
+        }
+    }
+    // The subject options are checked once, before any subject runs.
+    let mut probe = vec![
+        "spdeshape",
+        "subject",
+        "--pial",
+        "p",
+        "--white",
+        "w",
+        "-o",
+        "o",
+    ];
+    probe.extend(a.subject_options.iter().map(String::as_str));
+    if let Err(e) = <crate::Cli as clap::Parser>::try_parse_from(&probe) {
+        bail!(
+            "subject options after --: {}",
+            crate::one_line(&e).trim_start_matches("error: ")
+        );
+    }
+    let runner = ChildProcess {
+        exe: std::env::current_exe().context("cannot find the spdeshape executable")?,
+        options: a.subject_options.clone(),
+    };
+    let n = manifest.subjects.len();
+    let pb = crate::spectrum::progress_bar(quiet, n as u64, "subjects");
+    let summary = run_cohort(&manifest, &a.output, &runner, a.jobs, &|e| match e {
+        Event::Start { id } => pb.set_message(format!("running {id}")),
+        Event::Done {
+            id,
+            ok,
+            skipped,
+            seconds,
+        } => {
+            pb.inc(1);
+            let what = match (ok, skipped) {
+                (true, true) => "done before, skipped".to_string(),
+                (true, false) => format!("done in {seconds:.1} s"),
+                (false, _) => format!("FAILED after {seconds:.1} s"),
+            };
+            pb.println(format!("  {id:<16} {what}"));
+        }
+    })?;
+    pb.finish_and_clear();
+    report_status(&summary, &a.output, quiet)
+}
+
+fn report_status(s: &spdeshape_cohort::CohortSummary, dir: &Path, quiet: bool) -> Result<()> {
+    let bad = s.unfinished();
+    let table = dir.join("cohort.tsv");
+    if !bad.is_empty() {
+        let first: Vec<String> = bad
+            .iter()
+            .take(3)
+            .map(|r| {
+                format!(
+                    "{}: {}",
+                    r.id,
+                    r.error.clone().unwrap_or_else(|| r.status.clone())
+                )
+            })
+            .collect();
+        bail!(
+            "{} of {} subjects did not finish ({}{}); see {}",
+            bad.len(),
+            s.rows.len(),
+            first.join("; "),
+            if bad.len() > 3 { "; ..." } else { "" },
+            table.display()
+        );
+    }
+    if !quiet {
+        println!("{} subjects done; {}", s.rows.len(), table.display());
+    }
+    Ok(())
+}
+
+fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
+    let features = a
+        .features
+        .iter()
+        .map(|f| match f {
+            FeatureArg::Thfs => FeatureKind::Thfs,
+            FeatureArg::Thickness => FeatureKind::Thickness,
+            FeatureArg::Siwks => FeatureKind::Siwks,
+            FeatureArg::Wks => FeatureKind::Wks,
+            FeatureArg::Sihks => FeatureKind::Sihks,
+        })
+        .collect();
+    let mut s = ClassifySettings::new(features, a.groups.clone());
+    s.landmarks = a.landmarks.clone();
+    s.classifiers = a
+        .classifier
+        .iter()
+        .map(|c| match c {
+            ClassifierArg::Svm => Classifier::LINEAR_SVM,
+            ClassifierArg::SvmRbf => Classifier::Svm {
+                kernel: SvmKernel::Rbf { gamma: None },
+                c: 1.0,
+            },
+            ClassifierArg::Adaboost => Classifier::ADABOOST,
+        })
+        .collect();
+    s.mode = match a.mode {
+        ModeArg::PcaAxes => Mode::PcaAxes,
+        ModeArg::PcaCov => Mode::PcaCov,
+        ModeArg::Concat => Mode::Concat,
+    };
+    s.cv = CvParams {
+        folds: a.folds,
+        repeats: a.repeats,
+        seed: a.seed,
+        stratified: !a.no_stratify,
+    };
+    s.standardize = a.standardize;
+    s.tune = a.tune;
+    let report = classify(&a.dir, &s)?;
+    report.write(&a.output)?;
+    let png = spdeshape_cohort::classify::with_ext(&a.output, "png");
+    plot_report(&png, &report)?;
+    let mut written = vec![
+        spdeshape_cohort::classify::with_ext(&a.output, "tsv"),
+        spdeshape_cohort::classify::with_ext(&a.output, "json"),
+        png,
+    ];
+    if s.features.contains(&FeatureKind::Thickness) {
+        let t = thickness_t(&a.dir, &a.groups[0], &a.groups[1])?;
+        let path = spdeshape_cohort::classify::with_ext(&a.output, "thickness_t.npy");
+        let mut fs = spdeshape_mesh::Fields::new(t.len(), false);
+        fs.insert(spdeshape_mesh::Field::scalar("thickness_t", t))?;
+        spdeshape_io::write(&path, &spdeshape_io::Data::Fields(fs), &Default::default())?;
+        written.push(path);
+    }
+    if !quiet {
+        for r in &report.rows {
+            println!(
+                "  {:<9} {:>5} {}-{}  ACC {:.3} ± {:.3}  SEN {:.3}  SPE {:.3}  AUC {:.3}  ({})",
+                r.features,
+                r.landmarks,
+                r.positive,
+                r.negative,
+                r.acc.0,
+                r.acc.1,
+                r.sen.0,
+                r.spe.0,
+                r.auc.0,
+                r.recipe
+            );
+        }
+        for (id, why) in &report.excluded {
+            println!("  left out {id}: {why}");
+        }
+        let names: Vec<String> = written.iter().map(|p| p.display().to_string()).collect();
+        println!("{}", names.join(", "));
+    }
+    Ok(())
+}
+
+/// Left: the ROC curve of each row (first repetition). Right: accuracy (mean ± std) against
+/// the landmark count, one line per feature kind, classifier and pair.
+fn plot_report(path: &Path, r: &ClassifyReport) -> Result<()> {
+    use plotters::prelude::*;
+    crate::plot::write_png(path, (1400, 600), |root| {
+        let err = crate::plot::err(path);
+        let (left, right) = root.split_horizontally(700);
+        let mut roc = ChartBuilder::on(&left)
+            .caption(
+                "ROC (first repetition, out-of-fold scores)",
+                ("sans-serif", 18),
+            )
+            .margin(15)
+            .x_label_area_size(40)
+            .y_label_area_size(50)
+            .build_cartesian_2d(0f64..1f64, 0f64..1f64)
+            .map_err(|e| err(&e))?;
+        roc.configure_mesh()
+            .x_desc("false positive rate")
+            .y_desc("true positive rate")
+            .draw()
+            .map_err(|e| err(&e))?;
+        roc.draw_series(LineSeries::new([(0.0, 0.0), (1.0, 1.0)], BLACK.mix(0.3)))
+            .map_err(|e| err(&e))?;
+        for (i, row) in r.rows.iter().enumerate() {
+            let color = Palette99::pick(i).to_rgba();
+            roc.draw_series(LineSeries::new(
+                row.roc.iter().copied(),
+                color.stroke_width(2),
+            ))
+            .map_err(|e| err(&e))?
+            .label(format!(
+                "{} {} {}-{} AUC {:.2}",
+                row.features, row.landmarks, row.positive, row.negative, row.auc.0
+            ))
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+            });
+        }
+        roc.configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::LowerRight)
+            .draw()
+            .map_err(|e| err(&e))?;
+        let lmax = r.rows.iter().map(|x| x.landmarks).max().unwrap_or(1).max(1) as f64;
+        let mut acc = ChartBuilder::on(&right)
+            .caption(
+                "Accuracy against landmarks (mean ± std over repetitions)",
+                ("sans-serif", 18),
+            )
+            .margin(15)
+            .x_label_area_size(40)
+            .y_label_area_size(50)
+            .build_cartesian_2d(0f64..lmax * 1.05, 0f64..1.02f64)
+            .map_err(|e| err(&e))?;
+        acc.configure_mesh()
+            .x_desc("landmarks (0 = all vertices)")
+            .y_desc("accuracy")
+            .draw()
+            .map_err(|e| err(&e))?;
+        let mut keys: Vec<(String, String)> = Vec::new();
+        for row in &r.rows {
+            let k = (
+                row.features.to_string(),
+                format!("{} {}-{}", row.recipe, row.positive, row.negative),
+            );
+            if !keys.contains(&k) {
+                keys.push(k);
+            }
+        }
+        for (i, k) in keys.iter().enumerate() {
+            let color = Palette99::pick(i).to_rgba();
+            let pts: Vec<(f64, f64, f64)> = r
+                .rows
+                .iter()
+                .filter(|row| {
+                    row.features == k.0
+                        && format!("{} {}-{}", row.recipe, row.positive, row.negative) == k.1
+                })
+                .map(|row| (row.landmarks as f64, row.acc.0, row.acc.1))
+                .collect();
+            acc.draw_series(LineSeries::new(
+                pts.iter().map(|p| (p.0, p.1)),
+                color.stroke_width(2),
+            ))
+            .map_err(|e| err(&e))?
+            .label(format!("{}: {}", k.0, k.1))
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+            });
+            acc.draw_series(pts.iter().map(|p| {
+                ErrorBar::new_vertical(p.0, p.1 - p.2, p.1, p.1 + p.2, color.stroke_width(1), 8)
+            }))
+            .map_err(|e| err(&e))?;
+            acc.draw_series(
+                pts.iter()
+                    .map(|p| Circle::new((p.0, p.1), 4, color.filled())),
+            )
+            .map_err(|e| err(&e))?;
+        }
+        acc.configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::LowerRight)
+            .draw()
+            .map_err(|e| err(&e))?;
+        Ok(())
+    })
+}
+
+/// `spdeshape simulate ...`.
+pub fn simulate(cmd: SimulateCommand, quiet: bool) -> Result<()> {
+    let SimulateCommand::Cohort(a) = cmd;
+    let mut s = SimulateSettings::new(a.pial, a.white, a.output);
+    s.groups = a.groups;
+    s.per_group = a.per_group;
+    s.effect = a.effect;
+    s.spread = a.spread;
+    s.center = a.center;
+    s.radius = a.radius;
+    s.amplitude = a.amplitude;
+    s.wavelength = a.wavelength;
+    s.seed = a.seed;
+    let m = simulate_cohort(&s)?;
+    if !quiet {
+        println!(
+            "{} subjects; manifest {}",
+            s.per_group * s.groups.len(),
+            m.display()
+        );
+    }
+    Ok(())
+}

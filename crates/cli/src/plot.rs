@@ -1,0 +1,55 @@
+//! PNG pictures with plotters: the embedded font, and the write through a temporary file
+//! renamed into place (no partial picture is ever left).
+use std::path::{Path, PathBuf};
+
+use anyhow::Result;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// The drawing area of a bitmap picture.
+pub type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
+
+/// Turns a plotters error into one line naming the picture.
+pub fn err(path: &Path) -> impl Fn(&dyn std::fmt::Display) -> anyhow::Error + '_ {
+    move |e| anyhow::anyhow!("drawing {}: {e}", path.display())
+}
+
+/// Draws a `size` picture with `draw` and writes it to `path` atomically.
+pub fn write_png(
+    path: &Path,
+    size: (u32, u32),
+    draw: impl FnOnce(&Area) -> Result<()>,
+) -> Result<()> {
+    static FONT: std::sync::Once = std::sync::Once::new();
+    FONT.call_once(|| {
+        // DejaVu Sans, embedded: no system fonts needed.
+        let _ = plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            dejavu::sans::regular(),
+        );
+    });
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let tmp = tempfile::Builder::new()
+        .prefix(".spdeshape-")
+        .suffix(".png")
+        .tempfile_in(&dir)?;
+    let tmp_path = tmp.path().to_path_buf();
+    {
+        let root = BitMapBackend::new(&tmp_path, size).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| err(path)(&e))?;
+        draw(&root)?;
+        root.present().map_err(|e| err(path)(&e))?;
+    }
+    tmp.persist(path)
+        .map_err(|e| anyhow::anyhow!("cannot write {}: {}", path.display(), e.error))?;
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o644))?;
+    }
+    Ok(())
+}

@@ -1,0 +1,246 @@
+//! Per-subject feature vectors from a subject folder (docs/cohorts.md, docs/math.md §11.2).
+//!
+//! * `thfs`: the tHFS vector form (`thfs.vector.npy`, 2 principal axes × 25 steps); the
+//!   classification recipe codes it by the grouped tHFS, fitted inside the training folds.
+//! * `siwks`: `siwks.npy` at the subject's first `N` landmarks (`landmarks.tsv`), an `N by E`
+//!   matrix, made one vector by [`shape_feature`] (`pca_axes` by default).
+//! * `wks`, `sihks`: computed from the stored spectrum at the first `N` landmarks (WKS with 100
+//!   energies and SIHKS with its defaults, docs/math.md §4), then as `siwks`.
+//! * `thickness`: `thickness.shape.gii` on the input surface, which must be a common template
+//!   (the same vertex count and correspondence for all subjects, as FreeSurfer's resampled
+//!   surfaces and simulated cohorts are): all cortex vertices, or `N` template vertices chosen
+//!   by farthest-point sampling (see [`template_vertices`]).
+use std::path::Path;
+
+use faer::Mat;
+use spdeshape_descriptors::{sihks, wks, SihksParams, WksParams};
+use spdeshape_io::ReadOptions;
+use spdeshape_learn::{shape_feature, Mode};
+use spdeshape_spectrum::Spectrum;
+
+use crate::CohortError;
+
+/// Which per-subject feature.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum FeatureKind {
+    /// The tHFS vector form (grouped tHFS in the recipe).
+    Thfs,
+    /// Thickness on the common template.
+    Thickness,
+    /// SIWKS at landmarks.
+    Siwks,
+    /// WKS at landmarks.
+    Wks,
+    /// SIHKS at landmarks.
+    Sihks,
+}
+
+impl FeatureKind {
+    /// The name in reports and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            FeatureKind::Thfs => "thfs",
+            FeatureKind::Thickness => "thickness",
+            FeatureKind::Siwks => "siwks",
+            FeatureKind::Wks => "wks",
+            FeatureKind::Sihks => "sihks",
+        }
+    }
+    /// Whether the feature is sampled at the subject's own landmarks.
+    pub fn uses_landmarks(self) -> bool {
+        matches!(
+            self,
+            FeatureKind::Siwks | FeatureKind::Wks | FeatureKind::Sihks
+        )
+    }
+}
+
+fn read_matrix(path: &Path) -> Result<Mat<f64>, CohortError> {
+    let data = spdeshape_io::read(path, &ReadOptions::default())?.data;
+    let f = data
+        .point_fields()
+        .iter()
+        .next()
+        .ok_or_else(|| CohortError::File {
+            path: path.into(),
+            message: "holds no values".into(),
+        })?;
+    let (n, d) = (f.values.rows(), f.values.dim());
+    let v = f.values.as_slice();
+    Ok(Mat::from_fn(n, d, |i, j| v[i * d + j]))
+}
+
+/// The subject's landmark vertices, in selection order (`landmarks.tsv`).
+///
+/// # Errors
+/// An unreadable file or one without a `vertex` column.
+pub fn read_landmarks(dir: &Path) -> Result<Vec<usize>, CohortError> {
+    let p = dir.join("landmarks.tsv");
+    let data = spdeshape_io::read(&p, &ReadOptions::default())?.data;
+    let f = data
+        .point_fields()
+        .get("vertex")
+        .ok_or_else(|| CohortError::File {
+            path: p.clone(),
+            message: "has no vertex column".into(),
+        })?;
+    Ok(f.values.as_slice().iter().map(|&v| v as usize).collect())
+}
+
+/// Per-vertex thickness of the subject's input surface (`thickness.shape.gii`; 0 on the
+/// medial wall).
+///
+/// # Errors
+/// An unreadable file.
+pub fn read_thickness(dir: &Path) -> Result<Vec<f64>, CohortError> {
+    let m = read_matrix(&dir.join("thickness.shape.gii"))?;
+    Ok((0..m.nrows()).map(|i| m[(i, 0)]).collect())
+}
+
+/// The first `n` landmarks, or all `rows` vertices for `n = 0` (the "Global" baseline).
+fn first(dir: &Path, n: usize, rows: usize) -> Result<Vec<usize>, CohortError> {
+    if n == 0 {
+        return Ok((0..rows).collect());
+    }
+    let lm = read_landmarks(dir)?;
+    if lm.len() < n {
+        return Err(CohortError::Setting(format!(
+            "{} holds {} landmarks but {n} were asked for; ask for at most {} or rerun the subjects with more (`subject --landmarks`)",
+            dir.join("landmarks.tsv").display(),
+            lm.len(),
+            lm.len()
+        )));
+    }
+    Ok(lm[..n].to_vec())
+}
+
+/// The feature vector of the subject folder `dir`. `landmarks` is `N` for the landmark
+/// features (0: all vertices, the "Global" baseline); `template` the template vertices for
+/// thickness (`None`: all vertices).
+///
+/// # Errors
+/// Missing or unreadable files, too few landmarks, a landmark outside the mesh.
+pub fn subject_feature(
+    dir: &Path,
+    kind: FeatureKind,
+    landmarks: usize,
+    mode: Mode,
+    template: Option<&[usize]>,
+) -> Result<Vec<f64>, CohortError> {
+    let at = |m: &Mat<f64>, rows: &[usize], what: &Path| -> Result<Mat<f64>, CohortError> {
+        if let Some(&bad) = rows.iter().find(|&&r| r >= m.nrows()) {
+            return Err(CohortError::File {
+                path: what.into(),
+                message: format!("landmark vertex {bad} is outside its {} rows; was the subject recomputed without its landmarks?", m.nrows()),
+            });
+        }
+        Ok(Mat::from_fn(rows.len(), m.ncols(), |i, j| m[(rows[i], j)]))
+    };
+    match kind {
+        FeatureKind::Thfs => {
+            let m = read_matrix(&dir.join("thfs.vector.npy"))?;
+            Ok((0..m.nrows())
+                .flat_map(|i| (0..m.ncols()).map(move |j| (i, j)))
+                .map(|(i, j)| m[(i, j)])
+                .collect())
+        }
+        FeatureKind::Thickness => {
+            let t = read_thickness(dir)?;
+            Ok(match template {
+                None => t,
+                Some(v) => v
+                    .iter()
+                    .map(|&i| t.get(i).copied().unwrap_or(f64::NAN))
+                    .collect(),
+            })
+        }
+        FeatureKind::Siwks => {
+            let p = dir.join("siwks.npy");
+            let all = read_matrix(&p)?;
+            let rows = first(dir, landmarks, all.nrows())?;
+            let m = at(&all, &rows, &p)?;
+            Ok(shape_feature(m.as_ref(), mode)?)
+        }
+        FeatureKind::Wks | FeatureKind::Sihks => {
+            let base = dir.join("spectrum");
+            let (spec, _) = spdeshape_spectrum::read_spectrum(&base, None)
+                .map_err(|e| CohortError::Setting(e.to_string()))?;
+            let rows = first(dir, landmarks, spec.vectors.nrows())?;
+            let sub = Spectrum {
+                values: spec.values.clone(),
+                vectors: at(&spec.vectors, &rows, &base)?,
+            };
+            let d = if kind == FeatureKind::Wks {
+                wks(
+                    &sub,
+                    &WksParams {
+                        n_energies: 100,
+                        ..Default::default()
+                    },
+                )
+            } else {
+                sihks(&sub, &SihksParams::default())
+            }
+            .map_err(|e| CohortError::Setting(format!("{}: {e}", base.display())))?;
+            Ok(shape_feature(d.values.as_ref(), mode)?)
+        }
+    }
+}
+
+/// `n` template vertices by farthest-point sampling on `points` restricted to `cortex`
+/// (Euclidean; the first is the cortex vertex farthest from the cortex centroid, ties to the
+/// lowest index). Deterministic and label-free, so choosing them before cross-validation
+/// leaks nothing.
+pub fn template_vertices(points: &[[f64; 3]], cortex: &[bool], n: usize) -> Vec<usize> {
+    let idx: Vec<usize> = (0..points.len()).filter(|&i| cortex[i]).collect();
+    if idx.is_empty() || n == 0 {
+        return Vec::new();
+    }
+    let c = idx.iter().fold([0.0; 3], |a, &i| {
+        [
+            a[0] + points[i][0],
+            a[1] + points[i][1],
+            a[2] + points[i][2],
+        ]
+    });
+    let c = c.map(|x| x / idx.len() as f64);
+    let d2 = |a: &[f64; 3], b: &[f64; 3]| (0..3).map(|k| (a[k] - b[k]).powi(2)).sum::<f64>();
+    let argmax = |dist: &[f64]| {
+        let mut best = 0;
+        for k in 1..dist.len() {
+            if dist[k] > dist[best] {
+                best = k;
+            }
+        }
+        best
+    };
+    let mut dist: Vec<f64> = idx.iter().map(|&i| d2(&points[i], &c)).collect();
+    let mut out = Vec::with_capacity(n.min(idx.len()));
+    let mut k = argmax(&dist);
+    dist.iter_mut().for_each(|d| *d = f64::INFINITY);
+    while out.len() < n.min(idx.len()) {
+        out.push(idx[k]);
+        for (j, &i) in idx.iter().enumerate() {
+            dist[j] = dist[j].min(d2(&points[i], &points[idx[k]]));
+        }
+        k = argmax(&dist);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn farthest_points_on_a_segment_halve_the_gaps() {
+        let pts: Vec<[f64; 3]> = (0..=8).map(|i| [i as f64, 0.0, 0.0]).collect();
+        let all = vec![true; 9];
+        // Centroid 4: both ends tie, the lowest index (0) first; then 8, then 4, then 2, 6.
+        assert_eq!(template_vertices(&pts, &all, 5), [0, 8, 4, 2, 6]);
+        let mut some = all.clone();
+        some[0] = false;
+        assert_eq!(template_vertices(&pts, &some, 2), [8, 1]);
+        assert_eq!(template_vertices(&pts, &all, 20).len(), 9);
+    }
+}

@@ -1,0 +1,201 @@
+//! The cohort manifest: a tab-separated table with a header row, one subject per row.
+//!
+//! Required columns `id`, `pial`, `white`; optional `mask` and `label`; any other column is
+//! kept and copied into the cohort summary. Relative paths are relative to the manifest's
+//! folder. Ids are unique and made of letters, digits, `-`, `_` and `.` (they name folders).
+//! Blank lines and lines starting with `#` are skipped.
+use std::path::{Path, PathBuf};
+
+use crate::CohortError;
+
+/// One subject of a manifest.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Subject {
+    /// The subject's id (a folder name).
+    pub id: String,
+    /// Pial surface.
+    pub pial: PathBuf,
+    /// White surface.
+    pub white: PathBuf,
+    /// Cortex mask, if given.
+    pub mask: Option<PathBuf>,
+    /// Group label (e.g. `AD`, `CU`), if given.
+    pub label: Option<String>,
+    /// Every other column, in manifest order.
+    pub extra: Vec<(String, String)>,
+}
+
+/// A parsed manifest.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Manifest {
+    /// The file it was read from.
+    pub path: PathBuf,
+    /// The names of the extra columns, in order.
+    pub extra_columns: Vec<String>,
+    /// The subjects, in file order.
+    pub subjects: Vec<Subject>,
+}
+
+impl Manifest {
+    /// Reads and checks a manifest.
+    ///
+    /// # Errors
+    /// [`CohortError::Manifest`] naming the file and line: no header, a missing required
+    /// column, a row with another column count, an empty or duplicate or unsafe id, an
+    /// empty path.
+    pub fn read(path: &Path) -> Result<Manifest, CohortError> {
+        let text = std::fs::read_to_string(path).map_err(|e| CohortError::Manifest {
+            path: path.into(),
+            line: 0,
+            message: format!("cannot read it: {e}"),
+        })?;
+        Self::parse(&text, path)
+    }
+
+    /// Parses manifest text; relative paths resolve against `path`'s folder.
+    ///
+    /// # Errors
+    /// As [`Manifest::read`].
+    pub fn parse(text: &str, path: &Path) -> Result<Manifest, CohortError> {
+        let err = |line: usize, message: String| CohortError::Manifest {
+            path: path.into(),
+            line,
+            message,
+        };
+        let base = path.parent().unwrap_or(Path::new("."));
+        let mut lines = text
+            .lines()
+            .enumerate()
+            .map(|(i, l)| (i + 1, l.trim_end_matches('\r')))
+            .filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
+        let (hline, header) = lines.next().ok_or_else(|| {
+            err(
+                0,
+                "is empty; it needs a header row with id, pial and white".into(),
+            )
+        })?;
+        let cols: Vec<String> = header.split('\t').map(|c| c.trim().to_string()).collect();
+        let find = |name: &str| cols.iter().position(|c| c == name);
+        let (Some(ci), Some(cp), Some(cw)) = (find("id"), find("pial"), find("white")) else {
+            return Err(err(
+                hline,
+                format!(
+                    "the header ({}) must name the columns id, pial and white, separated by tabs",
+                    cols.join(", ")
+                ),
+            ));
+        };
+        let (cm, cl) = (find("mask"), find("label"));
+        let extra_idx: Vec<usize> = (0..cols.len())
+            .filter(|&i| ![Some(ci), Some(cp), Some(cw), cm, cl].contains(&Some(i)))
+            .collect();
+        let resolve = |s: &str| {
+            let p = Path::new(s);
+            if p.is_absolute() {
+                p.to_path_buf()
+            } else {
+                base.join(p)
+            }
+        };
+        let mut subjects: Vec<Subject> = Vec::new();
+        for (ln, line) in lines {
+            let f: Vec<&str> = line.split('\t').map(str::trim).collect();
+            if f.len() != cols.len() {
+                return Err(err(
+                    ln,
+                    format!(
+                        "has {} tab-separated fields but the header has {}",
+                        f.len(),
+                        cols.len()
+                    ),
+                ));
+            }
+            let id = f[ci];
+            if id.is_empty()
+                || id.starts_with('.')
+                || !id
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c))
+            {
+                return Err(err(
+                    ln,
+                    format!("id {id:?} must be non-empty, not start with '.', and use only letters, digits, '-', '_' and '.'"),
+                ));
+            }
+            if subjects.iter().any(|s| s.id == id) {
+                return Err(err(
+                    ln,
+                    format!("id {id} appears twice; ids must be unique"),
+                ));
+            }
+            for (name, c) in [("pial", cp), ("white", cw)] {
+                if f[c].is_empty() {
+                    return Err(err(ln, format!("subject {id} has an empty {name} path")));
+                }
+            }
+            let opt = |c: Option<usize>| c.map(|c| f[c]).filter(|v| !v.is_empty());
+            subjects.push(Subject {
+                id: id.to_string(),
+                pial: resolve(f[cp]),
+                white: resolve(f[cw]),
+                mask: opt(cm).map(resolve),
+                label: opt(cl).map(str::to_string),
+                extra: extra_idx
+                    .iter()
+                    .map(|&i| (cols[i].clone(), f[i].to_string()))
+                    .collect(),
+            });
+        }
+        if subjects.is_empty() {
+            return Err(err(hline, "has a header but no subjects".into()));
+        }
+        Ok(Manifest {
+            path: path.into(),
+            extra_columns: extra_idx.iter().map(|&i| cols[i].clone()).collect(),
+            subjects,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn columns_in_any_order_extra_columns_kept_relative_paths_resolved() {
+        let text = "# a cohort\nlabel\tid\twhite\tage\tpial\nAD\ts1\tw1.gii\t71\t/abs/p1.gii\n\nCU\ts2\tw2.gii\t68\tp2.gii\n";
+        let m = Manifest::parse(text, Path::new("/data/c/cohort.tsv")).unwrap();
+        assert_eq!(m.extra_columns, ["age"]);
+        assert_eq!(m.subjects.len(), 2);
+        let s = &m.subjects[0];
+        assert_eq!((s.id.as_str(), s.label.as_deref()), ("s1", Some("AD")));
+        assert_eq!(s.pial, Path::new("/abs/p1.gii"));
+        assert_eq!(s.white, Path::new("/data/c/w1.gii"));
+        assert_eq!(s.extra, [("age".to_string(), "71".to_string())]);
+        assert_eq!(m.subjects[1].pial, Path::new("/data/c/p2.gii"));
+    }
+
+    #[test]
+    fn errors_name_the_line_and_the_fix() {
+        let p = Path::new("c.tsv");
+        for (text, want) in [
+            ("", "header row"),
+            ("id\tpial\n", "must name the columns id, pial and white"),
+            (
+                "id\tpial\twhite\ns1\tp\n",
+                "line 2: has 2 tab-separated fields",
+            ),
+            (
+                "id\tpial\twhite\ns1\tp\tw\ns1\tp\tw\n",
+                "line 3: id s1 appears twice",
+            ),
+            ("id\tpial\twhite\n../x\tp\tw\n", "only letters"),
+            ("id\tpial\twhite\ns1\t\tw\n", "empty pial path"),
+            ("id\tpial\twhite\n", "no subjects"),
+        ] {
+            let e = Manifest::parse(text, p).unwrap_err().to_string();
+            assert!(e.contains(want), "{text:?}: {e}");
+            assert!(e.contains("c.tsv"), "{e}");
+        }
+    }
+}

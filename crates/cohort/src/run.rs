@@ -1,0 +1,357 @@
+//! The cohort runner: every subject of a manifest through a [`SubjectRunner`] into
+//! `DIR/subjects/ID/`, `jobs` at a time, a status record per subject, and the cohort summary.
+//!
+//! Resuming: a subject whose status record says done, with the same runner settings and the
+//! same inputs (size and modification time), and whose `summary.json` exists, is skipped; any
+//! other subject is run again, and the subject pipeline itself skips the stages it finished
+//! before. A failing subject (its error, a panic, a killed process) is recorded and the others
+//! go on; [`run_cohort`] returns the summary and the caller decides the exit status.
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+use std::time::{Instant, UNIX_EPOCH};
+
+use serde::{Deserialize, Serialize};
+use spdeshape_pipeline::{run_subject, SubjectSettings};
+
+use crate::manifest::{Manifest, Subject};
+use crate::qc::{subject_qc, Qc};
+use crate::{file_err, write_atomic, CohortError};
+
+/// Runs one subject. Implementations: [`InProcess`] (the library pipeline in this process) and
+/// the command-line tool's child-process runner (a crash or kill of one subject cannot take
+/// the cohort down).
+pub trait SubjectRunner: Sync {
+    /// Runs `subject` into `outdir`; the error is one line.
+    ///
+    /// # Errors
+    /// The subject's failure, as a message.
+    fn run(&self, subject: &Subject, outdir: &Path) -> Result<(), String>;
+    /// The settings the outputs depend on, recorded in each status: a change reruns the
+    /// subject (whose own stage records then decide what to redo).
+    fn settings(&self) -> String;
+}
+
+/// The library pipeline ([`run_subject`]) in this process, with `template`'s settings (its
+/// surfaces, mask and output folder are replaced by each subject's).
+#[derive(Clone, Debug)]
+pub struct InProcess {
+    /// Settings shared by all subjects.
+    pub template: SubjectSettings,
+}
+
+impl SubjectRunner for InProcess {
+    fn run(&self, subject: &Subject, outdir: &Path) -> Result<(), String> {
+        let mut s = self.template.clone();
+        s.pial = subject.pial.clone();
+        s.white = subject.white.clone();
+        s.outdir = outdir.to_path_buf();
+        s.gm.mask = subject.mask.clone();
+        run_subject(&s, &mut |_| {})
+            .map(|_| ())
+            .map_err(|e| e.to_string())
+    }
+    fn settings(&self) -> String {
+        let mut s = self.template.clone();
+        s.pial = PathBuf::new();
+        s.white = PathBuf::new();
+        s.outdir = PathBuf::new();
+        s.gm.mask = None;
+        format!("{s:?}")
+    }
+}
+
+/// What the runner reports as it goes.
+#[derive(Clone, Debug)]
+pub enum Event<'a> {
+    /// A subject starts.
+    Start {
+        /// Its id.
+        id: &'a str,
+    },
+    /// A subject ended (or was skipped as done).
+    Done {
+        /// Its id.
+        id: &'a str,
+        /// Whether it succeeded.
+        ok: bool,
+        /// Whether it was skipped as finished before.
+        skipped: bool,
+        /// Seconds it took (0 when skipped).
+        seconds: f64,
+    },
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct Status {
+    id: String,
+    status: String,
+    seconds: f64,
+    error: Option<String>,
+    settings: String,
+    inputs: Vec<(String, u64, u64)>,
+}
+
+/// One subject in the cohort summary.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CohortRow {
+    /// Id.
+    pub id: String,
+    /// Group label from the manifest.
+    pub label: Option<String>,
+    /// `done`, `failed` or `missing` (never run).
+    pub status: String,
+    /// Seconds of its last run.
+    pub seconds: f64,
+    /// The error of a failed subject.
+    pub error: Option<String>,
+    /// QC figures of a finished subject.
+    pub qc: Qc,
+    /// The manifest's other columns.
+    pub extra: Vec<(String, String)>,
+}
+
+/// The cohort summary, also written as `DIR/cohort.tsv` and `DIR/cohort.json`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CohortSummary {
+    /// The manifest.
+    pub manifest: PathBuf,
+    /// The cohort folder.
+    pub outdir: PathBuf,
+    /// One row per manifest subject, in manifest order.
+    pub rows: Vec<CohortRow>,
+}
+
+impl CohortSummary {
+    /// Subjects that did not finish (failed or never run).
+    pub fn unfinished(&self) -> Vec<&CohortRow> {
+        self.rows.iter().filter(|r| r.status != "done").collect()
+    }
+    /// The folder of subject `id`.
+    pub fn subject_dir(&self, id: &str) -> PathBuf {
+        subject_dir(&self.outdir, id)
+    }
+    /// Reads `DIR/cohort.json`.
+    ///
+    /// # Errors
+    /// [`CohortError::File`] if it is missing or not a cohort summary.
+    pub fn read(outdir: &Path) -> Result<Self, CohortError> {
+        let p = outdir.join("cohort.json");
+        let bytes = std::fs::read(&p).map_err(|e| {
+            file_err(
+                &p,
+                format!(
+                    "{e}; run `spdeshape cohort run` (or `cohort summarize`) on this folder first"
+                ),
+            )
+        })?;
+        serde_json::from_slice(&bytes)
+            .map_err(|e| file_err(&p, format!("not a cohort summary: {e}")))
+    }
+}
+
+/// `DIR/subjects/ID`.
+pub fn subject_dir(outdir: &Path, id: &str) -> PathBuf {
+    outdir.join("subjects").join(id)
+}
+
+fn status_path(outdir: &Path, id: &str) -> PathBuf {
+    outdir.join("status").join(format!("{id}.json"))
+}
+
+fn inputs(s: &Subject) -> Vec<(String, u64, u64)> {
+    [Some(&s.pial), Some(&s.white), s.mask.as_ref()]
+        .into_iter()
+        .flatten()
+        .map(|p| {
+            let (size, mtime) = std::fs::metadata(p)
+                .map(|m| {
+                    let t = m
+                        .modified()
+                        .ok()
+                        .and_then(|t| t.duration_since(UNIX_EPOCH).ok());
+                    (m.len(), t.map_or(0, |d| d.as_nanos() as u64))
+                })
+                .unwrap_or((0, 0));
+            (p.display().to_string(), size, mtime)
+        })
+        .collect()
+}
+
+fn read_status(outdir: &Path, id: &str) -> Option<Status> {
+    serde_json::from_slice(&std::fs::read(status_path(outdir, id)).ok()?).ok()
+}
+
+/// Runs every subject of `manifest` into `outdir` with `jobs` subjects at a time, then writes
+/// and returns the summary ([`summarize`]).
+///
+/// # Errors
+/// [`CohortError::File`] when the cohort folder cannot be created or written (before any
+/// subject runs) or the summary cannot be written. Subject failures are not errors: they are
+/// in the summary.
+pub fn run_cohort(
+    manifest: &Manifest,
+    outdir: &Path,
+    runner: &dyn SubjectRunner,
+    jobs: usize,
+    observer: &(dyn Fn(&Event) + Sync),
+) -> Result<CohortSummary, CohortError> {
+    if jobs == 0 {
+        return Err(CohortError::Setting("--jobs must be at least 1".into()));
+    }
+    for d in [outdir.join("subjects"), outdir.join("status")] {
+        std::fs::create_dir_all(&d)
+            .map_err(|e| file_err(&d, format!("cannot create the cohort folder: {e}")))?;
+    }
+    // Fail now, not after hours of work, if the folder is not writable.
+    write_atomic(&outdir.join("status").join(".writable"), b"")?;
+    let settings = runner.settings();
+    let next = AtomicUsize::new(0);
+    let first_error: Mutex<Option<CohortError>> = Mutex::new(None);
+    let work = || loop {
+        let i = next.fetch_add(1, Ordering::SeqCst);
+        let Some(s) = manifest.subjects.get(i) else {
+            break;
+        };
+        let dir = subject_dir(outdir, &s.id);
+        let inp = inputs(s);
+        let done = read_status(outdir, &s.id)
+            .is_some_and(|st| st.status == "done" && st.settings == settings && st.inputs == inp)
+            && dir.join("summary.json").is_file();
+        if done {
+            observer(&Event::Done {
+                id: &s.id,
+                ok: true,
+                skipped: true,
+                seconds: 0.0,
+            });
+            continue;
+        }
+        observer(&Event::Start { id: &s.id });
+        let t = Instant::now();
+        let res = std::fs::create_dir_all(&dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))
+            .and_then(|_| {
+                std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| runner.run(s, &dir)))
+                    .unwrap_or_else(|p| {
+                        let msg = p
+                            .downcast_ref::<String>()
+                            .cloned()
+                            .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
+                            .unwrap_or_default();
+                        Err(format!("the subject pipeline panicked: {msg}"))
+                    })
+            });
+        let seconds = t.elapsed().as_secs_f64();
+        let st = Status {
+            id: s.id.clone(),
+            status: if res.is_ok() { "done" } else { "failed" }.into(),
+            seconds,
+            error: res.as_ref().err().map(|e| e.replace('\n', " ")),
+            settings: settings.clone(),
+            inputs: inp,
+        };
+        let bytes = serde_json::to_vec_pretty(&st).unwrap_or_default();
+        if let Err(e) = write_atomic(&status_path(outdir, &s.id), &bytes) {
+            first_error
+                .lock()
+                .unwrap_or_else(|p| p.into_inner())
+                .get_or_insert(e);
+        }
+        observer(&Event::Done {
+            id: &s.id,
+            ok: res.is_ok(),
+            skipped: false,
+            seconds,
+        });
+    };
+    std::thread::scope(|sc| {
+        for _ in 0..jobs.min(manifest.subjects.len()) {
+            sc.spawn(work);
+        }
+    });
+    if let Some(e) = first_error.into_inner().unwrap_or_else(|p| p.into_inner()) {
+        return Err(e);
+    }
+    summarize(manifest, outdir)
+}
+
+/// The cohort summary of `outdir` for `manifest`, from the status records and the subject
+/// folders (a folder with `summary.json` and no failed status counts as done, so folders
+/// filled by `spdeshape subject` under a workflow engine summarize too); writes
+/// `DIR/cohort.tsv` and `DIR/cohort.json`.
+///
+/// # Errors
+/// [`CohortError::File`] when the summary cannot be written.
+pub fn summarize(manifest: &Manifest, outdir: &Path) -> Result<CohortSummary, CohortError> {
+    let rows: Vec<CohortRow> = manifest
+        .subjects
+        .iter()
+        .map(|s| {
+            let dir = subject_dir(outdir, &s.id);
+            let st = read_status(outdir, &s.id);
+            let finished = dir.join("summary.json").is_file();
+            let (status, seconds, error) = match st {
+                Some(st) if st.status == "failed" => ("failed", st.seconds, st.error),
+                Some(st) if finished => ("done", st.seconds, None),
+                None if finished => ("done", summary_seconds(&dir), None),
+                _ => ("missing", 0.0, None),
+            };
+            CohortRow {
+                id: s.id.clone(),
+                label: s.label.clone(),
+                status: status.into(),
+                seconds,
+                error,
+                qc: if status == "done" {
+                    subject_qc(&dir)
+                } else {
+                    Qc::default()
+                },
+                extra: s.extra.clone(),
+            }
+        })
+        .collect();
+    let summary = CohortSummary {
+        manifest: manifest.path.clone(),
+        outdir: outdir.to_path_buf(),
+        rows,
+    };
+    write_atomic(
+        &outdir.join("cohort.json"),
+        &serde_json::to_vec_pretty(&summary).unwrap_or_default(),
+    )?;
+    let mut tsv = String::from("id\tlabel\tstatus\tseconds\terror");
+    for c in Qc::COLUMNS
+        .iter()
+        .map(|c| c.to_string())
+        .chain(manifest.extra_columns.iter().cloned())
+    {
+        tsv.push('\t');
+        tsv.push_str(&c);
+    }
+    tsv.push('\n');
+    for r in &summary.rows {
+        let mut cells = vec![
+            r.id.clone(),
+            r.label.clone().unwrap_or_default(),
+            r.status.clone(),
+            format!("{:.3}", r.seconds),
+            r.error.clone().unwrap_or_default().replace('\t', " "),
+        ];
+        cells.extend(r.qc.cells());
+        cells.extend(r.extra.iter().map(|(_, v)| v.clone()));
+        tsv.push_str(&cells.join("\t"));
+        tsv.push('\n');
+    }
+    write_atomic(&outdir.join("cohort.tsv"), tsv.as_bytes())?;
+    Ok(summary)
+}
+
+fn summary_seconds(dir: &Path) -> f64 {
+    std::fs::read(dir.join("summary.json"))
+        .ok()
+        .and_then(|b| serde_json::from_slice::<serde_json::Value>(&b).ok())
+        .and_then(|v| v["seconds"].as_f64())
+        .unwrap_or(0.0)
+}

@@ -1,0 +1,697 @@
+//! Cross-validated evaluation (docs/math.md §11.1): a [`Recipe`] of fitted steps (grouped
+//! tHFS dictionary, standardisation, PCA, classifier, hyperparameters by inner CV), every one
+//! learned on the training folds only; stratified k-fold with a fixed seed, repeated; pooled
+//! confusion matrices; ACC, SEN, SPE, both class recalls, AUC; one-vs-one over class pairs.
+//!
+//! Conventions: `true` labels are the positive class. SEN is the positive class's recall
+//! `TP/(TP+FN)`, SPE the negative class's `TN/(TN+FP)`. MATLAB's `classperf` treats the first
+//! (smallest) label as positive; with the patients labelled 1 its "sensitivity" is our SPE and
+//! its "specificity" our SEN ([`Metrics::matlab`]).
+use faer::{Mat, MatRef};
+use rand::seq::SliceRandom;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+
+use crate::classify::{Classifier, Model, SvmKernel};
+use crate::grouped::{GroupedModel, GroupedParams};
+use crate::pca::{pca, Pca};
+use crate::LearnError;
+
+/// Hyperparameter search by an inner stratified k-fold CV on each training set.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Tune {
+    /// Inner folds (5).
+    pub folds: usize,
+}
+
+impl Default for Tune {
+    fn default() -> Self {
+        Tune { folds: 5 }
+    }
+}
+
+/// The steps fitted on a training set, in the order they apply.
+#[derive(Clone, Debug)]
+pub struct Recipe {
+    /// The grouped tHFS (rows are subject tHFS vectors): dictionary learned on the training
+    /// rows, all rows coded under it.
+    pub grouped: Option<GroupedParams>,
+    /// z-score each column with the training mean and standard deviation (a constant column
+    /// is centred only).
+    pub standardize: bool,
+    /// Keep the first `k` principal components of the training rows (`k` is capped at the
+    /// training rows minus one).
+    pub pca: Option<usize>,
+    /// The classifier.
+    pub classifier: Classifier,
+    /// Choose the classifier's hyperparameters by inner CV: SVM `C ∈ {0.01, 0.1, 1, 10, 100}`
+    /// (and for RBF `γ ∈ γ₀·{0.1, 1, 10}` with `γ₀` the data-scaled default); AdaBoost
+    /// rounds `∈ {25, 50, 100, 200}`. The best inner accuracy wins; ties go to the first.
+    pub tune: Option<Tune>,
+}
+
+impl Recipe {
+    /// A recipe of the classifier alone.
+    pub fn new(classifier: Classifier) -> Self {
+        Recipe {
+            grouped: None,
+            standardize: false,
+            pca: None,
+            classifier,
+            tune: None,
+        }
+    }
+
+    /// One line for reports.
+    pub fn describe(&self) -> String {
+        let mut s = Vec::new();
+        if self.grouped.is_some() {
+            s.push("grouped-thfs".to_string());
+        }
+        if self.standardize {
+            s.push("standardize".into());
+        }
+        if let Some(k) = self.pca {
+            s.push(format!("pca({k})"));
+        }
+        s.push(self.classifier.describe());
+        if let Some(t) = &self.tune {
+            s.push(format!("tuned by inner {}-fold CV", t.folds));
+        }
+        s.join(" + ")
+    }
+
+    /// Fits every step on `x` (`n by p`), `y`.
+    ///
+    /// # Errors
+    /// The steps' own errors ([`LearnError`]).
+    pub fn fit(&self, x: MatRef<'_, f64>, y: &[bool], seed: u64) -> Result<Fitted, LearnError> {
+        let grouped = match &self.grouped {
+            Some(g) => Some(GroupedModel::fit(x, g)?),
+            None => None,
+        };
+        let mut cur = match &grouped {
+            Some(g) => g.transform(x)?,
+            None => x.to_owned(),
+        };
+        let scale = if self.standardize {
+            let s = Scale::fit(cur.as_ref());
+            cur = s.apply(cur.as_ref());
+            Some(s)
+        } else {
+            None
+        };
+        let pca_step = match self.pca {
+            Some(k) => {
+                let p = pca(cur.as_ref())?;
+                let k = k
+                    .min(cur.nrows().saturating_sub(1))
+                    .min(p.axes.ncols())
+                    .max(1);
+                cur = p.transform(cur.as_ref(), k)?;
+                Some((p, k))
+            }
+            None => None,
+        };
+        let classifier = match &self.tune {
+            Some(t) => tune(cur.as_ref(), y, self.classifier, t, seed)?,
+            None => self.classifier,
+        };
+        let model = classifier.fit(cur.as_ref(), y)?;
+        Ok(Fitted {
+            grouped,
+            scale,
+            pca: pca_step,
+            classifier,
+            model,
+        })
+    }
+}
+
+#[derive(Clone, Debug)]
+struct Scale {
+    mean: Vec<f64>,
+    sd: Vec<f64>,
+}
+
+impl Scale {
+    fn fit(x: MatRef<'_, f64>) -> Self {
+        let (n, p) = (x.nrows(), x.ncols());
+        let mean: Vec<f64> = (0..p)
+            .map(|j| (0..n).map(|i| x[(i, j)]).sum::<f64>() / n as f64)
+            .collect();
+        let sd = (0..p)
+            .map(|j| {
+                let v = (0..n).map(|i| (x[(i, j)] - mean[j]).powi(2)).sum::<f64>()
+                    / (n.max(2) - 1) as f64;
+                if v > 0.0 {
+                    v.sqrt()
+                } else {
+                    1.0
+                }
+            })
+            .collect();
+        Scale { mean, sd }
+    }
+    fn apply(&self, x: MatRef<'_, f64>) -> Mat<f64> {
+        Mat::from_fn(x.nrows(), x.ncols(), |i, j| {
+            (x[(i, j)] - self.mean[j]) / self.sd[j]
+        })
+    }
+}
+
+/// A recipe fitted on one training set.
+#[derive(Clone, Debug)]
+pub struct Fitted {
+    grouped: Option<GroupedModel>,
+    scale: Option<Scale>,
+    pca: Option<(Pca, usize)>,
+    /// The classifier with the hyperparameters used (the tuned ones when tuning).
+    pub classifier: Classifier,
+    model: Model,
+}
+
+impl Fitted {
+    /// Scores of the rows of `x` (`>= 0` predicts positive).
+    ///
+    /// # Errors
+    /// [`LearnError::Parameter`] when `x` has another column count than the training data.
+    pub fn scores(&self, x: MatRef<'_, f64>) -> Result<Vec<f64>, LearnError> {
+        let mut cur = match &self.grouped {
+            Some(g) => g.transform(x)?,
+            None => x.to_owned(),
+        };
+        if let Some(s) = &self.scale {
+            if s.mean.len() != cur.ncols() {
+                return Err(LearnError::Parameter(format!(
+                    "the model was fitted on {} features, these rows have {}",
+                    s.mean.len(),
+                    cur.ncols()
+                )));
+            }
+            cur = s.apply(cur.as_ref());
+        }
+        if let Some((p, k)) = &self.pca {
+            cur = p.transform(cur.as_ref(), *k)?;
+        }
+        Ok(self.model.scores(cur.as_ref()))
+    }
+}
+
+fn tune(
+    x: MatRef<'_, f64>,
+    y: &[bool],
+    base: Classifier,
+    t: &Tune,
+    seed: u64,
+) -> Result<Classifier, LearnError> {
+    let grid: Vec<Classifier> = match base {
+        Classifier::Svm { kernel, .. } => {
+            let cs = [0.01, 0.1, 1.0, 10.0, 100.0];
+            match kernel {
+                SvmKernel::Linear => cs.iter().map(|&c| Classifier::Svm { kernel, c }).collect(),
+                SvmKernel::Rbf { gamma } => {
+                    let g0 = gamma.unwrap_or_else(|| crate::classify::scale_gamma(x));
+                    cs.iter()
+                        .flat_map(|&c| {
+                            [0.1, 1.0, 10.0].map(|f| Classifier::Svm {
+                                kernel: SvmKernel::Rbf {
+                                    gamma: Some(g0 * f),
+                                },
+                                c,
+                            })
+                        })
+                        .collect()
+                }
+            }
+        }
+        Classifier::AdaBoost { learning_rate, .. } => [25, 50, 100, 200]
+            .iter()
+            .map(|&rounds| Classifier::AdaBoost {
+                rounds,
+                learning_rate,
+            })
+            .collect(),
+    };
+    let folds = stratified_folds(y, t.folds, true, seed ^ 0x5eed_7e57)?;
+    let mut best = (f64::NEG_INFINITY, base);
+    for cand in grid {
+        let mut correct = 0usize;
+        for f in 0..t.folds {
+            let (tr, te) = split(&folds, f);
+            if te.is_empty() {
+                continue;
+            }
+            let (xtr, ytr) = (rows(x, &tr), pick(y, &tr));
+            let m = cand.fit(xtr.as_ref(), &ytr)?;
+            let s = m.scores(rows(x, &te).as_ref());
+            correct += te
+                .iter()
+                .zip(&s)
+                .filter(|(&i, &s)| (s >= 0.0) == y[i])
+                .count();
+        }
+        let acc = correct as f64 / y.len() as f64;
+        if acc > best.0 {
+            best = (acc, cand);
+        }
+    }
+    Ok(best.1)
+}
+
+/// Fold ids (`0..k`) for the labels `y`. Stratified: each class's samples, shuffled by a
+/// ChaCha8 generator seeded with `seed`, are dealt to the folds in turn, the second class
+/// continuing where the first stopped, so fold sizes differ by at most one and each class is
+/// spread evenly. Not stratified: all samples shuffled and dealt.
+///
+/// # Errors
+/// [`LearnError::Parameter`] for `k < 2` or more folds than samples.
+pub fn stratified_folds(
+    y: &[bool],
+    k: usize,
+    stratified: bool,
+    seed: u64,
+) -> Result<Vec<usize>, LearnError> {
+    let n = y.len();
+    if k < 2 || k > n {
+        return Err(LearnError::Parameter(format!(
+            "{k}-fold cross-validation needs 2 <= folds <= samples ({n})"
+        )));
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut fold = vec![0usize; n];
+    let mut next = 0usize;
+    let groups: Vec<Vec<usize>> = if stratified {
+        vec![
+            (0..n).filter(|&i| y[i]).collect(),
+            (0..n).filter(|&i| !y[i]).collect(),
+        ]
+    } else {
+        vec![(0..n).collect()]
+    };
+    for mut g in groups {
+        g.shuffle(&mut rng);
+        for i in g {
+            fold[i] = next;
+            next = (next + 1) % k;
+        }
+    }
+    Ok(fold)
+}
+
+fn split(folds: &[usize], f: usize) -> (Vec<usize>, Vec<usize>) {
+    let tr = (0..folds.len()).filter(|&i| folds[i] != f).collect();
+    let te = (0..folds.len()).filter(|&i| folds[i] == f).collect();
+    (tr, te)
+}
+
+fn rows(x: MatRef<'_, f64>, idx: &[usize]) -> Mat<f64> {
+    Mat::from_fn(idx.len(), x.ncols(), |i, j| x[(idx[i], j)])
+}
+
+fn pick<T: Copy>(v: &[T], idx: &[usize]) -> Vec<T> {
+    idx.iter().map(|&i| v[i]).collect()
+}
+
+/// Cross-validation settings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CvParams {
+    /// Folds (10).
+    pub folds: usize,
+    /// Repetitions with different fold assignments (10): repetition `r` uses seed `seed + r`.
+    pub repeats: usize,
+    /// Seed (0).
+    pub seed: u64,
+    /// Stratified folds (true; MATLAB's `cvpartition` is not).
+    pub stratified: bool,
+}
+
+impl Default for CvParams {
+    fn default() -> Self {
+        CvParams {
+            folds: 10,
+            repeats: 10,
+            seed: 0,
+            stratified: true,
+        }
+    }
+}
+
+/// A confusion matrix (positive = `true`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct Confusion {
+    /// Positives predicted positive.
+    pub tp: usize,
+    /// Positives predicted negative.
+    pub fn_: usize,
+    /// Negatives predicted negative.
+    pub tn: usize,
+    /// Negatives predicted positive.
+    pub fp: usize,
+}
+
+impl Confusion {
+    /// From labels and scores (`>= 0` predicts positive).
+    pub fn from_scores(y: &[bool], s: &[f64]) -> Self {
+        let mut c = Confusion::default();
+        for (&t, &v) in y.iter().zip(s) {
+            match (t, v >= 0.0) {
+                (true, true) => c.tp += 1,
+                (true, false) => c.fn_ += 1,
+                (false, false) => c.tn += 1,
+                (false, true) => c.fp += 1,
+            }
+        }
+        c
+    }
+    fn add(&mut self, o: &Confusion) {
+        self.tp += o.tp;
+        self.fn_ += o.fn_;
+        self.tn += o.tn;
+        self.fp += o.fp;
+    }
+}
+
+/// Rates of one evaluation.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct Metrics {
+    /// `(TP + TN) / n`.
+    pub acc: f64,
+    /// Positive-class recall `TP / (TP + FN)` (NaN with no positives).
+    pub sen: f64,
+    /// Negative-class recall `TN / (TN + FP)` (NaN with no negatives).
+    pub spe: f64,
+    /// Area under the ROC curve of the out-of-fold scores (ties count ½).
+    pub auc: f64,
+}
+
+impl Metrics {
+    /// From a confusion matrix and the AUC.
+    pub fn new(c: &Confusion, auc: f64) -> Self {
+        let n = (c.tp + c.fn_ + c.tn + c.fp) as f64;
+        Metrics {
+            acc: (c.tp + c.tn) as f64 / n,
+            sen: c.tp as f64 / (c.tp + c.fn_) as f64,
+            spe: c.tn as f64 / (c.tn + c.fp) as f64,
+            auc,
+        }
+    }
+    /// MATLAB `classperf`'s default (first label positive, patients labelled 1):
+    /// `(sensitivity, specificity) = (SPE, SEN)` in our convention.
+    pub fn matlab(&self) -> (f64, f64) {
+        (self.spe, self.sen)
+    }
+}
+
+/// The area under the ROC curve: the Mann-Whitney probability that a positive scores above
+/// a negative, ties counting ½ (NaN with one class only).
+pub fn auc(y: &[bool], s: &[f64]) -> f64 {
+    let mut idx: Vec<usize> = (0..y.len()).collect();
+    idx.sort_by(|&a, &b| s[a].total_cmp(&s[b]));
+    // Mid-ranks over ties.
+    let mut rank = vec![0.0; y.len()];
+    let mut i = 0;
+    while i < idx.len() {
+        let mut j = i;
+        while j + 1 < idx.len() && s[idx[j + 1]] == s[idx[i]] {
+            j += 1;
+        }
+        let r = (i + j) as f64 / 2.0 + 1.0;
+        for k in i..=j {
+            rank[idx[k]] = r;
+        }
+        i = j + 1;
+    }
+    let np = y.iter().filter(|&&b| b).count() as f64;
+    let nn = y.len() as f64 - np;
+    let rp: f64 = (0..y.len()).filter(|&i| y[i]).map(|i| rank[i]).sum();
+    (rp - np * (np + 1.0) / 2.0) / (np * nn)
+}
+
+/// The ROC curve: `(false positive rate, true positive rate)` from `(0, 0)` to `(1, 1)`, one
+/// point per distinct score threshold, highest first.
+pub fn roc(y: &[bool], s: &[f64]) -> Vec<(f64, f64)> {
+    let mut idx: Vec<usize> = (0..y.len()).collect();
+    idx.sort_by(|&a, &b| s[b].total_cmp(&s[a]));
+    let np = y.iter().filter(|&&b| b).count().max(1) as f64;
+    let nn = (y.len() - y.iter().filter(|&&b| b).count()).max(1) as f64;
+    let (mut tp, mut fp) = (0.0, 0.0);
+    let mut out = vec![(0.0, 0.0)];
+    for (k, &i) in idx.iter().enumerate() {
+        if y[i] {
+            tp += 1.0;
+        } else {
+            fp += 1.0;
+        }
+        if idx.get(k + 1).is_none_or(|&j| s[j] != s[i]) {
+            out.push((fp / nn, tp / np));
+        }
+    }
+    out
+}
+
+/// One repetition of k-fold CV.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Repeat {
+    /// Pooled over the folds.
+    pub confusion: Confusion,
+    /// Its rates.
+    pub metrics: Metrics,
+    /// Out-of-fold score of every sample.
+    pub scores: Vec<f64>,
+    /// The classifier each fold used (the tuned one when tuning).
+    pub chosen: Vec<String>,
+}
+
+/// Repeated k-fold CV of one recipe.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct CvReport {
+    /// The recipe, described.
+    pub recipe: String,
+    /// Samples, positives.
+    pub n: usize,
+    /// Positive samples.
+    pub positives: usize,
+    /// Every repetition.
+    pub repeats: Vec<Repeat>,
+    /// Mean over repetitions.
+    pub mean: Metrics,
+    /// Sample standard deviation over repetitions (0 for one).
+    pub std: Metrics,
+    /// The confusion matrices of all repetitions summed.
+    pub pooled: Confusion,
+}
+
+/// A fold's test rows, their scores and the classifier used.
+type FoldResult = Result<(Vec<usize>, Vec<f64>, String), LearnError>;
+
+/// Repeated (stratified) k-fold CV of `recipe` on the rows of `x` (`n by p`) with labels `y`:
+/// each fold's steps fitted on the other folds only; folds run in parallel, results in fold
+/// order (deterministic for a seed).
+///
+/// # Errors
+/// [`LearnError::Parameter`] for a class with fewer than 2 samples or bad settings; the
+/// steps' errors.
+pub fn cross_validate(
+    x: MatRef<'_, f64>,
+    y: &[bool],
+    recipe: &Recipe,
+    cv: &CvParams,
+) -> Result<CvReport, LearnError> {
+    let n = y.len();
+    if x.nrows() != n {
+        return Err(LearnError::Parameter(format!(
+            "{} feature rows but {n} labels",
+            x.nrows()
+        )));
+    }
+    let positives = y.iter().filter(|&&b| b).count();
+    if positives < 2 || n - positives < 2 {
+        return Err(LearnError::Parameter(format!(
+            "cross-validation needs at least 2 samples of each class ({positives} positive, {} negative)",
+            n - positives
+        )));
+    }
+    if cv.repeats == 0 {
+        return Err(LearnError::Parameter(
+            "cross-validation needs at least 1 repetition".into(),
+        ));
+    }
+    let mut repeats = Vec::with_capacity(cv.repeats);
+    for r in 0..cv.repeats {
+        let seed = cv.seed.wrapping_add(r as u64);
+        let folds = stratified_folds(y, cv.folds, cv.stratified, seed)?;
+        let per_fold: Vec<FoldResult> = (0..cv.folds)
+            .into_par_iter()
+            .map(|f| {
+                let (tr, te) = split(&folds, f);
+                if te.is_empty() {
+                    return Ok((te, Vec::new(), String::new()));
+                }
+                let fit = recipe.fit(
+                    rows(x, &tr).as_ref(),
+                    &pick(y, &tr),
+                    seed.wrapping_mul(31).wrapping_add(f as u64),
+                )?;
+                let s = fit.scores(rows(x, &te).as_ref())?;
+                Ok((te, s, fit.classifier.describe()))
+            })
+            .collect();
+        let mut scores = vec![f64::NAN; n];
+        let mut chosen = Vec::with_capacity(cv.folds);
+        for res in per_fold {
+            let (te, s, c) = res?;
+            for (i, v) in te.into_iter().zip(s) {
+                scores[i] = v;
+            }
+            chosen.push(c);
+        }
+        let confusion = Confusion::from_scores(y, &scores);
+        let metrics = Metrics::new(&confusion, auc(y, &scores));
+        repeats.push(Repeat {
+            confusion,
+            metrics,
+            scores,
+            chosen,
+        });
+    }
+    let stat = |f: &dyn Fn(&Metrics) -> f64| {
+        let v: Vec<f64> = repeats.iter().map(|r| f(&r.metrics)).collect();
+        let m = v.iter().sum::<f64>() / v.len() as f64;
+        let s = if v.len() > 1 {
+            (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64).sqrt()
+        } else {
+            0.0
+        };
+        (m, s)
+    };
+    let (acc, sen, spe, au) = (
+        stat(&|m| m.acc),
+        stat(&|m| m.sen),
+        stat(&|m| m.spe),
+        stat(&|m| m.auc),
+    );
+    let mut pooled = Confusion::default();
+    for r in &repeats {
+        pooled.add(&r.confusion);
+    }
+    Ok(CvReport {
+        recipe: recipe.describe(),
+        n,
+        positives,
+        mean: Metrics {
+            acc: acc.0,
+            sen: sen.0,
+            spe: spe.0,
+            auc: au.0,
+        },
+        std: Metrics {
+            acc: acc.1,
+            sen: sen.1,
+            spe: spe.1,
+            auc: au.1,
+        },
+        repeats,
+        pooled,
+    })
+}
+
+/// One binary problem of [`one_vs_one`].
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct PairReport {
+    /// The positive class `p` (the smaller index).
+    pub positive: usize,
+    /// The negative class `q > p`.
+    pub negative: usize,
+    /// Its cross-validation.
+    pub report: CvReport,
+}
+
+/// All `C(K, 2)` one-vs-one problems over the classes `0..K` of `labels` (SPEC §11.1, the pose
+/// problems): for each pair `p < q`, the samples of those two classes with `p` positive, cross-
+/// validated as [`cross_validate`]. Returns the pairs in order `(0,1), (0,2), …` and their mean
+/// metrics.
+///
+/// # Errors
+/// As [`cross_validate`], for any pair.
+pub fn one_vs_one(
+    x: MatRef<'_, f64>,
+    labels: &[usize],
+    recipe: &Recipe,
+    cv: &CvParams,
+) -> Result<(Vec<PairReport>, Metrics), LearnError> {
+    let k = labels.iter().copied().max().map_or(0, |m| m + 1);
+    let mut out = Vec::new();
+    for p in 0..k {
+        for q in p + 1..k {
+            let idx: Vec<usize> = (0..labels.len())
+                .filter(|&i| labels[i] == p || labels[i] == q)
+                .collect();
+            let y: Vec<bool> = idx.iter().map(|&i| labels[i] == p).collect();
+            let report = cross_validate(rows(x, &idx).as_ref(), &y, recipe, cv)?;
+            out.push(PairReport {
+                positive: p,
+                negative: q,
+                report,
+            });
+        }
+    }
+    let m = out.len().max(1) as f64;
+    let mean = Metrics {
+        acc: out.iter().map(|r| r.report.mean.acc).sum::<f64>() / m,
+        sen: out.iter().map(|r| r.report.mean.sen).sum::<f64>() / m,
+        spe: out.iter().map(|r| r.report.mean.spe).sum::<f64>() / m,
+        auc: out.iter().map(|r| r.report.mean.auc).sum::<f64>() / m,
+    };
+    Ok((out, mean))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn folds_are_stratified_balanced_and_seeded() {
+        let y: Vec<bool> = (0..23).map(|i| i < 9).collect();
+        let f = stratified_folds(&y, 5, true, 3).unwrap();
+        for k in 0..5 {
+            let size = f.iter().filter(|&&g| g == k).count();
+            let pos = (0..23).filter(|&i| f[i] == k && y[i]).count();
+            assert!((4..=5).contains(&size), "fold {k} has {size}");
+            assert!((1..=2).contains(&pos), "fold {k} has {pos} positives");
+        }
+        assert_eq!(f, stratified_folds(&y, 5, true, 3).unwrap());
+        assert_ne!(f, stratified_folds(&y, 5, true, 4).unwrap());
+        assert!(stratified_folds(&y, 1, true, 0).is_err());
+    }
+
+    #[test]
+    fn auc_is_the_mann_whitney_probability() {
+        // Positives 3, 1; negatives 2, 0, 1: pairs (3>2,3>0,3>1) + (1>0, 1=1 half) = 4.5 of 6.
+        let y = [true, true, false, false, false];
+        let s = [3.0, 1.0, 2.0, 0.0, 1.0];
+        assert!((auc(&y, &s) - 4.5 / 6.0).abs() < 1e-15);
+        // The trapezoid area under the ROC curve agrees.
+        let r = roc(&y, &s);
+        let area: f64 = r
+            .windows(2)
+            .map(|w| (w[1].0 - w[0].0) * (w[1].1 + w[0].1) / 2.0)
+            .sum();
+        assert!((area - 4.5 / 6.0).abs() < 1e-15);
+        assert_eq!(*r.last().unwrap(), (1.0, 1.0));
+    }
+
+    #[test]
+    fn metrics_follow_the_stated_convention() {
+        let c = Confusion {
+            tp: 8,
+            fn_: 2,
+            tn: 6,
+            fp: 4,
+        };
+        let m = Metrics::new(&c, 0.5);
+        assert_eq!((m.acc, m.sen, m.spe), (0.7, 0.8, 0.6));
+        assert_eq!(m.matlab(), (0.6, 0.8));
+    }
+}

@@ -1,0 +1,171 @@
+//! Cross-validation: known answers (separable classes, no signal), no leakage, the
+//! one-vs-one problems, determinism.
+use faer::Mat;
+use spdeshape_learn::{
+    cross_validate, one_vs_one, Classifier, CvParams, GroupedParams, Recipe, SvmKernel, Tune,
+};
+use spdeshape_testkit::Rng;
+
+/// `n` samples, `p` features, uniform noise in [−1, 1]; the first `informative` features of
+/// the positives shifted by `shift`.
+fn data(n: usize, p: usize, informative: usize, shift: f64, seed: u64) -> (Mat<f64>, Vec<bool>) {
+    let mut r = spdeshape_testkit::rng(seed);
+    let y: Vec<bool> = (0..n).map(|i| i % 3 == 0).collect();
+    let x = Mat::from_fn(n, p, |i, j| {
+        let v: f64 = r.random_range(-1.0..1.0);
+        if y[i] && j < informative {
+            v + shift
+        } else {
+            v
+        }
+    });
+    (x, y)
+}
+
+fn quick() -> CvParams {
+    CvParams {
+        folds: 5,
+        repeats: 3,
+        ..Default::default()
+    }
+}
+
+#[test]
+fn a_strong_effect_is_found_by_every_classifier() {
+    let (x, y) = data(60, 30, 5, 2.5, 1);
+    for c in [
+        Classifier::LINEAR_SVM,
+        Classifier::Svm {
+            kernel: SvmKernel::Rbf { gamma: None },
+            c: 1.0,
+        },
+        Classifier::ADABOOST,
+    ] {
+        let r = cross_validate(x.as_ref(), &y, &Recipe::new(c), &quick()).unwrap();
+        assert!(r.mean.acc >= 0.9, "{}: {:?}", c.describe(), r.mean);
+        assert!(r.mean.auc >= 0.95, "{}: {:?}", c.describe(), r.mean);
+        assert_eq!(r.positives, 20);
+        // The pooled matrix counts every sample once per repetition.
+        let p = r.pooled;
+        assert_eq!(p.tp + p.fn_ + p.tn + p.fp, 3 * 60);
+        assert_eq!(p.tp + p.fn_, 3 * 20);
+    }
+}
+
+#[test]
+fn no_signal_gives_chance_even_with_every_fitted_step_and_tuning() {
+    // Labels carry no information. If scaling, PCA or the hyperparameter search saw the test
+    // folds, the best-of-grid accuracy would be biased upwards; fitted inside the training
+    // folds, the out-of-fold accuracy of the 1/3 vs 2/3 problem stays at the majority-class
+    // rate or below. The bound is 3 binomial standard deviations of one repetition.
+    let n = 120;
+    let (x, _) = data(n, 20, 0, 0.0, 2);
+    let mut r = spdeshape_testkit::rng(3);
+    let mut y: Vec<bool> = (0..n).map(|i| i < n / 3).collect();
+    for i in (1..n).rev() {
+        y.swap(i, r.random_range(0..=i));
+    }
+    let recipe = Recipe {
+        standardize: true,
+        pca: Some(5),
+        tune: Some(Tune::default()),
+        ..Recipe::new(Classifier::LINEAR_SVM)
+    };
+    let cv = CvParams {
+        repeats: 2,
+        ..quick()
+    };
+    let rep = cross_validate(x.as_ref(), &y, &recipe, &cv).unwrap();
+    let bound = 3.0 * (0.25f64 / n as f64).sqrt();
+    // AUC is the threshold-free view: 0.5 for no signal.
+    assert!((rep.mean.auc - 0.5).abs() < bound, "{:?}", rep.mean);
+    assert!(rep.mean.acc < 2.0 / 3.0 + bound, "{:?}", rep.mean);
+    // The folds' chosen C values are recorded.
+    assert!(rep.repeats[0]
+        .chosen
+        .iter()
+        .all(|c| c.starts_with("svm(linear")));
+}
+
+#[test]
+fn the_grouped_thfs_separates_decay_rates_with_the_dictionary_learned_per_fold() {
+    // tHFS-like curves: e^{−a t} with a subject-specific rate, larger for the positives.
+    let mut r = spdeshape_testkit::rng(4);
+    let y: Vec<bool> = (0..40).map(|i| i % 2 == 0).collect();
+    let x = Mat::from_fn(40, 50, |i, j| {
+        let a = if y[i] { 3.0 } else { 1.0 };
+        (-a * (j % 25) as f64 / 25.0).exp() * if j < 25 { 1.0 } else { 0.5 }
+            + 0.01 * r.random_range(-1.0..1.0)
+    });
+    let recipe = Recipe {
+        grouped: Some(GroupedParams::default()),
+        ..Recipe::new(Classifier::ADABOOST)
+    };
+    let rep = cross_validate(
+        x.as_ref(),
+        &y,
+        &recipe,
+        &CvParams {
+            folds: 5,
+            repeats: 1,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!(rep.mean.acc >= 0.9, "{:?}", rep.mean);
+    assert!(rep.recipe.starts_with("grouped-thfs"));
+}
+
+#[test]
+fn results_are_a_function_of_the_seed() {
+    let (x, y) = data(40, 10, 2, 0.7, 5);
+    let recipe = Recipe::new(Classifier::LINEAR_SVM);
+    let a = cross_validate(x.as_ref(), &y, &recipe, &quick()).unwrap();
+    let b = cross_validate(x.as_ref(), &y, &recipe, &quick()).unwrap();
+    assert_eq!(a.repeats[0].scores, b.repeats[0].scores);
+    assert_eq!(a.pooled, b.pooled);
+    let c = cross_validate(x.as_ref(), &y, &recipe, &CvParams { seed: 9, ..quick() }).unwrap();
+    assert_ne!(a.repeats[0].scores, c.repeats[0].scores);
+    // Repetitions use different folds: their scores differ.
+    assert_ne!(a.repeats[0].scores, a.repeats[1].scores);
+}
+
+#[test]
+fn one_vs_one_covers_every_pair_with_the_smaller_class_positive() {
+    // Three classes, each shifted along its own feature.
+    let mut r = spdeshape_testkit::rng(6);
+    let labels: Vec<usize> = (0..45).map(|i| i % 3).collect();
+    let x = Mat::from_fn(45, 6, |i, j| {
+        r.random_range(-1.0..1.0) + if j == labels[i] { 3.0 } else { 0.0 }
+    });
+    let (pairs, mean) = one_vs_one(
+        x.as_ref(),
+        &labels,
+        &Recipe::new(Classifier::LINEAR_SVM),
+        &quick(),
+    )
+    .unwrap();
+    let got: Vec<(usize, usize)> = pairs.iter().map(|p| (p.positive, p.negative)).collect();
+    assert_eq!(got, [(0, 1), (0, 2), (1, 2)]);
+    assert!(pairs
+        .iter()
+        .all(|p| p.report.n == 30 && p.report.positives == 15));
+    assert!(mean.acc > 0.9, "{mean:?}");
+}
+
+#[test]
+fn too_few_samples_of_a_class_is_a_clear_error() {
+    let (x, mut y) = data(10, 3, 0, 0.0, 7);
+    y.iter_mut().enumerate().for_each(|(i, v)| *v = i == 0);
+    let e = cross_validate(
+        x.as_ref(),
+        &y,
+        &Recipe::new(Classifier::LINEAR_SVM),
+        &quick(),
+    )
+    .unwrap_err();
+    assert!(
+        e.to_string().contains("at least 2 samples of each class"),
+        "{e}"
+    );
+}
