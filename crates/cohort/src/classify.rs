@@ -52,7 +52,8 @@ impl ClassifySettings {
     }
 }
 
-/// One evaluated setting.
+/// One evaluated setting: a pair of groups, or (with three or more groups) the mean over all
+/// pairs (`positive = "mean"`, standard deviations NaN, no ROC).
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct ResultRow {
     /// Feature kind.
@@ -238,8 +239,9 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
                     classifier: c,
                     tune: s.tune.then(Tune::default),
                 };
-                let (pairs, _) = one_vs_one(x.as_ref(), &labels, &recipe, &s.cv)?;
-                for p in pairs {
+                let (pairs, mean) = one_vs_one(x.as_ref(), &labels, &recipe, &s.cv)?;
+                let first_row = rows.len();
+                for p in &pairs {
                     let r = &p.report;
                     let ys: Vec<bool> = labels
                         .iter()
@@ -262,6 +264,34 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
                         matlab_sen_spe: r.mean.matlab(),
                         pooled: [r.pooled.tp, r.pooled.fn_, r.pooled.tn, r.pooled.fp],
                         roc: spdeshape_learn::roc(&ys, &r.repeats[0].scores),
+                    });
+                }
+                if pairs.len() > 1 {
+                    // The mean over the one-vs-one problems (SPEC §11.1, Table 6).
+                    let pooled = rows[first_row..].iter().fold([0; 4], |a, r| {
+                        [
+                            a[0] + r.pooled[0],
+                            a[1] + r.pooled[1],
+                            a[2] + r.pooled[2],
+                            a[3] + r.pooled[3],
+                        ]
+                    });
+                    rows.push(ResultRow {
+                        features: kind.name(),
+                        landmarks: n_lm,
+                        recipe: recipe.describe(),
+                        positive: "mean".into(),
+                        negative: format!("{} pairs", pairs.len()),
+                        n: labels.len(),
+                        positives: 0,
+                        feature_len: len,
+                        acc: (mean.acc, f64::NAN),
+                        sen: (mean.sen, f64::NAN),
+                        spe: (mean.spe, f64::NAN),
+                        auc: (mean.auc, f64::NAN),
+                        matlab_sen_spe: mean.matlab(),
+                        pooled,
+                        roc: Vec::new(),
                     });
                 }
             }

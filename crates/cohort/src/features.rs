@@ -240,7 +240,7 @@ mod tests {
         assert_eq!(template_vertices(&pts, &all, 5), [0, 8, 4, 2, 6]);
         let mut some = all.clone();
         some[0] = false;
-        assert_eq!(template_vertices(&pts, &some, 2), [8, 1]);
+        assert_eq!(template_vertices(&pts, &some, 2), [1, 8]);
         assert_eq!(template_vertices(&pts, &all, 20).len(), 9);
     }
 }

@@ -24,13 +24,14 @@ pub enum PipelineError {
         /// The system's message.
         message: String,
     },
-    /// A stage failed; `source` says why.
-    #[error("{stage}: {source}")]
+    /// A stage failed; `error` says why. (Not an error `source`: the message already holds
+    /// it, and a source would print it twice in a cause chain.)
+    #[error("{stage}: {error}")]
     Stage {
         /// The stage (`gm-mesh`, `spectrum`, ...).
         stage: &'static str,
         /// The failure.
-        source: Box<PipelineError>,
+        error: Box<PipelineError>,
     },
     /// Reading or writing a mesh or field file.
     #[error(transparent)]
@@ -63,7 +64,7 @@ impl PipelineError {
     pub fn in_stage(self, stage: &'static str) -> Self {
         PipelineError::Stage {
             stage,
-            source: Box::new(self),
+            error: Box::new(self),
         }
     }
 }

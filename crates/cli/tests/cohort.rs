@@ -1,0 +1,366 @@
+//! `spdeshape simulate cohort`, `cohort run|summarize|classify` and the Snakemake workflow,
+//! as a user runs them: faults recorded, a killed run resumed to identical results, the
+//! workflow run locally and dry-run on Slurm. Needs TetGen (`.ci/run` installs Debian's) and,
+//! for the workflow, Snakemake in `target/pyenv` (`.ci/run` installs it) or
+//! `$SPDESHAPE_SNAKEMAKE`.
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use spdeshape_testkit::data;
+
+const SUBJECT_OPTIONS: [&str; 6] = ["--max-volume", "20", "-k", "12", "--landmarks", "20"];
+
+fn exe() -> &'static str {
+    env!("CARGO_BIN_EXE_spdeshape")
+}
+
+fn run(args: &[&str]) -> Output {
+    Command::new(exe()).args(args).output().unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn simulate(dir: &Path, per_group: usize) -> PathBuf {
+    let o = run(&[
+        "-q",
+        "simulate",
+        "cohort",
+        "--pial",
+        data("fsaverage5/pial_right.gii.gz").to_str().unwrap(),
+        "--white",
+        data("fsaverage5/white_right.gii.gz").to_str().unwrap(),
+        "-o",
+        dir.to_str().unwrap(),
+        "--per-group",
+        &per_group.to_string(),
+        "--effect",
+        "0.4",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    dir.join("manifest.tsv")
+}
+
+fn cohort_run(manifest: &Path, out: &Path, jobs: usize) -> Command {
+    let mut c = Command::new(exe());
+    c.args(["-q", "cohort", "run"])
+        .arg(manifest)
+        .arg("-o")
+        .arg(out)
+        .args(["--jobs", &jobs.to_string(), "--"])
+        .args(SUBJECT_OPTIONS);
+    c
+}
+
+#[test]
+fn failing_subjects_are_recorded_the_rest_finish_and_the_exit_says_so() {
+    let d = tempfile::tempdir().unwrap();
+    let truncated = d.path().join("truncated.gii");
+    let full = std::fs::read(data("fsaverage5/pial_right.gii.gz")).unwrap();
+    std::fs::write(&truncated, &full[..full.len() / 2]).unwrap();
+    let manifest = d.path().join("cohort.tsv");
+    std::fs::write(
+        &manifest,
+        format!(
+            "id\tpial\twhite\tlabel\tsite\ngood\t{}\t{}\tCU\tA\ncorrupt\t{}\t{}\tAD\tB\nmismatched\t{}\t{}\tAD\tC\n",
+            data("fsaverage5/pial_right.gii.gz").display(),
+            data("fsaverage5/white_right.gii.gz").display(),
+            truncated.display(),
+            data("fsaverage5/white_right.gii.gz").display(),
+            data("fsaverage5/pial_left.gii.gz").display(),
+            data("fsaverage5/white_right.gii.gz").display(),
+        ),
+    )
+    .unwrap();
+    let out = d.path().join("c");
+    let o = cohort_run(&manifest, &out, 2).output().unwrap();
+    assert!(!o.status.success());
+    let err = stderr(&o);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.starts_with("error: 2 of 3 subjects did not finish (corrupt: "),
+        "{err}"
+    );
+    let tsv = std::fs::read_to_string(out.join("cohort.tsv")).unwrap();
+    let rows: Vec<Vec<&str>> = tsv.lines().map(|l| l.split('\t').collect()).collect();
+    assert_eq!(rows[0][..5], ["id", "label", "status", "seconds", "error"]);
+    assert_eq!(*rows[0].last().unwrap(), "site");
+    assert_eq!(
+        (rows[1][2], rows[2][2], rows[3][2]),
+        ("done", "failed", "failed")
+    );
+    assert!(rows[2][4].contains("truncated.gii"), "{}", rows[2][4]);
+    assert!(rows[3][4].contains("do not correspond"), "{}", rows[3][4]);
+    assert_eq!(*rows[3].last().unwrap(), "C");
+    // The good subject's QC figures are filled in and its outputs are complete.
+    assert!(rows[1][5].parse::<u64>().unwrap() > 10_000);
+    assert!(out.join("subjects/good/landmarks.tsv").is_file());
+}
+
+#[test]
+fn bad_options_and_an_unwritable_folder_fail_before_any_work() {
+    let d = tempfile::tempdir().unwrap();
+    let manifest = d.path().join("m.tsv");
+    std::fs::write(&manifest, "id\tpial\twhite\ns1\tp.gii\tw.gii\n").unwrap();
+    let file = d.path().join("a_file");
+    std::fs::write(&file, "x").unwrap();
+    for (args, want) in [
+        (vec!["--bogus"], "subject options after --"),
+        (vec!["--pial", "x"], "comes from the manifest"),
+    ] {
+        let mut c = Command::new(exe());
+        c.args(["cohort", "run"])
+            .arg(&manifest)
+            .arg("-o")
+            .arg(d.path().join("o"))
+            .arg("--")
+            .args(&args);
+        let o = c.output().unwrap();
+        assert!(!o.status.success());
+        assert!(
+            stderr(&o).contains(want) && stderr(&o).lines().count() == 1,
+            "{}",
+            stderr(&o)
+        );
+        assert!(!d.path().join("o").exists());
+    }
+    let o = Command::new(exe())
+        .args(["cohort", "run"])
+        .arg(&manifest)
+        .arg("-o")
+        .arg(file.join("sub"))
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("cannot create the cohort folder"),
+        "{}",
+        stderr(&o)
+    );
+    // A malformed manifest names its line.
+    std::fs::write(&manifest, "id\tpial\twhite\ns1\tp.gii\n").unwrap();
+    let o = Command::new(exe())
+        .args(["cohort", "run"])
+        .arg(&manifest)
+        .arg("-o")
+        .arg(d.path().join("o"))
+        .output()
+        .unwrap();
+    assert!(
+        stderr(&o).contains("m.tsv: line 2: has 2 tab-separated fields"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+fn files(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    // Every subject output (not timing records) as bytes, sorted by path.
+    let mut out = Vec::new();
+    for e in std::fs::read_dir(dir.join("subjects")).unwrap() {
+        let sd = e.unwrap().path();
+        for f in [
+            "gm.vtu",
+            "spectrum.npy",
+            "thickness.shape.gii",
+            "thfs.npy",
+            "siwks.npy",
+            "landmarks.tsv",
+            "saliency.vtu",
+        ] {
+            let p = sd.join(f);
+            out.push((
+                p.strip_prefix(dir).unwrap().display().to_string(),
+                std::fs::read(&p).unwrap(),
+            ));
+        }
+    }
+    out.sort();
+    out
+}
+
+#[cfg(unix)]
+#[test]
+fn a_killed_run_resumes_to_the_same_results_without_redoing_finished_subjects() {
+    use std::os::unix::process::CommandExt;
+    let d = tempfile::tempdir().unwrap();
+    let manifest = simulate(&d.path().join("sim"), 2);
+    // A clean run for reference.
+    let clean = d.path().join("clean");
+    let o = cohort_run(&manifest, &clean, 2).output().unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    // The same cohort, one subject at a time, killed (with its child) once the first subject
+    // has finished.
+    let out = d.path().join("killed");
+    let mut child = cohort_run(&manifest, &out, 1)
+        .process_group(0)
+        .spawn()
+        .unwrap();
+    let first = out.join("status/AD01.json");
+    let t0 = std::time::Instant::now();
+    while !first.exists() {
+        assert!(
+            t0.elapsed().as_secs() < 300,
+            "the first subject never finished"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    let pgid = child.id().to_string();
+    let killed = Command::new("kill")
+        .args(["-s", "KILL", "--", &format!("-{pgid}")])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let _ = child.wait();
+    assert!(
+        !out.join("cohort.tsv").exists(),
+        "the killed run wrote no summary"
+    );
+    let stamp = std::fs::metadata(&first).unwrap().modified().unwrap();
+    let summary_stamp = std::fs::metadata(out.join("subjects/AD01/summary.json"))
+        .unwrap()
+        .modified()
+        .unwrap();
+    let o = cohort_run(&manifest, &out, 2).output().unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    // The finished subject was not run again.
+    assert_eq!(
+        std::fs::metadata(&first).unwrap().modified().unwrap(),
+        stamp
+    );
+    assert_eq!(
+        std::fs::metadata(out.join("subjects/AD01/summary.json"))
+            .unwrap()
+            .modified()
+            .unwrap(),
+        summary_stamp
+    );
+    // Identical outputs, byte for byte.
+    assert_eq!(files(&clean), files(&out));
+    let status = |dir: &Path| {
+        std::fs::read_to_string(dir.join("cohort.tsv"))
+            .unwrap()
+            .lines()
+            .map(|l| l.split('\t').take(3).collect::<Vec<_>>().join("\t"))
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(status(&clean), status(&out));
+    // The classification of the two folders is the same report.
+    let classify = |dir: &Path| {
+        let o = run(&[
+            "-q",
+            "cohort",
+            "classify",
+            dir.to_str().unwrap(),
+            "--features",
+            "thickness,siwks",
+            "--landmarks",
+            "0,10",
+            "--groups",
+            "AD,CU",
+            "--folds",
+            "2",
+            "--repeats",
+            "2",
+            "-o",
+            dir.join("report").to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        for ext in ["json", "png", "thickness_t.npy"] {
+            assert!(dir.join(format!("report.{ext}")).is_file(), "{ext}");
+        }
+        std::fs::read_to_string(dir.join("report.tsv")).unwrap()
+    };
+    let report = classify(&clean);
+    assert_eq!(report, classify(&out));
+    assert_eq!(report.lines().count(), 5, "{report}");
+}
+
+fn snakemake() -> PathBuf {
+    if let Ok(p) = std::env::var("SPDESHAPE_SNAKEMAKE") {
+        return PathBuf::from(p);
+    }
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/pyenv/bin/snakemake");
+    assert!(
+        p.exists(),
+        "no Snakemake for the workflow test: run `bash .ci/run` once (it installs Snakemake and \
+         its Slurm plugin into target/pyenv) or set SPDESHAPE_SNAKEMAKE"
+    );
+    p
+}
+
+#[test]
+fn the_snakemake_workflow_runs_locally_and_dry_runs_on_slurm() {
+    let smk = snakemake();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let d = tempfile::tempdir().unwrap();
+    let manifest = simulate(&d.path().join("sim"), 2);
+    let out = d.path().join("results");
+    let cfg = d.path().join("cohort.yaml");
+    std::fs::write(
+        &cfg,
+        format!(
+            "manifest: {}\noutput: {}\nspdeshape: {}\nsubject_options: \"{}\"\nclassify_options: \"--features thickness --landmarks 0 --groups AD,CU --folds 2 --repeats 1\"\n",
+            manifest.display(),
+            out.display(),
+            exe(),
+            SUBJECT_OPTIONS.join(" ")
+        ),
+    )
+    .unwrap();
+    let snake = |profile: &str, extra: &[&str]| {
+        Command::new(&smk)
+            .arg("-s")
+            .arg(root.join("workflow/Snakefile"))
+            .arg("--configfile")
+            .arg(&cfg)
+            .arg("--profile")
+            .arg(root.join("workflow/profiles").join(profile))
+            .args(["--cores", "2"])
+            .args(extra)
+            .current_dir(d.path())
+            .output()
+            .unwrap()
+    };
+    let o = snake("local", &[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let tsv = std::fs::read_to_string(out.join("cohort.tsv")).unwrap();
+    assert_eq!(
+        tsv.lines().filter(|l| l.contains("\tdone\t")).count(),
+        4,
+        "{tsv}"
+    );
+    let report = std::fs::read_to_string(out.join("report.tsv")).unwrap();
+    assert!(
+        report.lines().nth(1).unwrap().starts_with("thickness\t0\t"),
+        "{report}"
+    );
+    assert!(out.join("report.png").is_file());
+    // Nothing to redo.
+    let o = snake("local", &[]);
+    assert!(
+        o.status.success() && stderr(&o).contains("Nothing to be done"),
+        "{}",
+        stderr(&o)
+    );
+    // The Slurm profile plans one job per subject and the cohort job, submitting nothing.
+    let o = snake(
+        "slurm",
+        &[
+            "-n",
+            "--config",
+            &format!("output={}", d.path().join("slurm").display()),
+        ],
+    );
+    let text = format!("{}{}", String::from_utf8_lossy(&o.stdout), stderr(&o));
+    assert!(o.status.success(), "{text}");
+    assert!(text.contains("This was a dry-run"), "{text}");
+    assert!(
+        text.lines()
+            .any(|l| l.trim_start().starts_with("subject") && l.trim_end().ends_with('4')),
+        "{text}"
+    );
+    assert!(text.contains("slurm_partition=your_partition"), "{text}");
+    assert!(!d.path().join("slurm").join("cohort.tsv").exists());
+}

@@ -1,0 +1,244 @@
+//! Cohorts with a known answer: simulated from fsaverage5, run through the library pipeline
+//! (needs a TetGen executable; `.ci/run` installs Debian's), classified.
+use std::path::Path;
+
+use spdeshape_cohort::{
+    classify, read_region, run_cohort, simulate_cohort, summarize, thickness_t, ClassifySettings,
+    Event, FeatureKind, InProcess, Manifest, SimulateSettings,
+};
+use spdeshape_learn::CvParams;
+use spdeshape_pipeline::SubjectSettings;
+use spdeshape_testkit::data;
+
+fn sim(dir: &Path, per_group: usize, effect: f64) -> std::path::PathBuf {
+    let mut s = SimulateSettings::new(
+        data("fsaverage5/pial_right.gii.gz"),
+        data("fsaverage5/white_right.gii.gz"),
+        dir.to_path_buf(),
+    );
+    s.per_group = per_group;
+    s.effect = effect;
+    simulate_cohort(&s).unwrap()
+}
+
+/// A cohort folder without the pipeline: each simulated subject's `thickness.shape.gii` is
+/// the pial-white distance per vertex (what the thinning changes), plus a `summary.json`.
+fn proxy_cohort(sim_dir: &Path, manifest: &Path, out: &Path) -> Manifest {
+    let m = Manifest::read(manifest).unwrap();
+    for s in &m.subjects {
+        let p =
+            spdeshape_pipeline::read_surface(&sim_dir.join(format!("{}.pial.gii", s.id))).unwrap();
+        let w =
+            spdeshape_pipeline::read_surface(&sim_dir.join(format!("{}.white.gii", s.id))).unwrap();
+        let t: Vec<f64> = p
+            .vertices()
+            .iter()
+            .zip(w.vertices())
+            .map(|(a, b)| (0..3).map(|k| (a[k] - b[k]).powi(2)).sum::<f64>().sqrt())
+            .collect();
+        let d = spdeshape_cohort::subject_dir(out, &s.id);
+        std::fs::create_dir_all(&d).unwrap();
+        let mut fs = spdeshape_mesh::Fields::new(t.len(), false);
+        fs.insert(spdeshape_mesh::Field::scalar("thickness", t))
+            .unwrap();
+        spdeshape_io::write(
+            &d.join("thickness.shape.gii"),
+            &spdeshape_io::Data::Fields(fs),
+            &Default::default(),
+        )
+        .unwrap();
+        std::fs::write(d.join("summary.json"), "{\"seconds\": 0}").unwrap();
+    }
+    summarize(&m, out).unwrap();
+    m
+}
+
+fn thickness_settings(folds: usize, repeats: usize) -> ClassifySettings {
+    let mut s = ClassifySettings::new(vec![FeatureKind::Thickness], vec!["AD".into(), "CU".into()]);
+    s.landmarks = vec![0];
+    s.cv = CvParams {
+        folds,
+        repeats,
+        ..Default::default()
+    };
+    s
+}
+
+#[test]
+fn a_strong_thinning_is_classified_and_no_effect_is_at_chance() {
+    for (effect, seed_dir) in [(0.4, "strong"), (0.0, "none")] {
+        let d = tempfile::tempdir().unwrap();
+        let simd = d.path().join(seed_dir);
+        let manifest = sim(&simd, 20, effect);
+        let out = d.path().join("cohort");
+        proxy_cohort(&simd, &manifest, &out);
+        let r = classify(&out, &thickness_settings(5, 5)).unwrap();
+        let row = &r.rows[0];
+        assert_eq!(
+            (row.n, row.positives, row.positive.as_str()),
+            (40, 20, "AD")
+        );
+        // Binomial bound: 3 standard deviations of one repetition's accuracy at p = 1/2.
+        let bound = 3.0 * (0.25f64 / 40.0).sqrt();
+        if effect > 0.0 {
+            assert!(row.acc.0 >= 0.9 && row.auc.0 >= 0.95, "{row:?}");
+        } else {
+            assert!((row.acc.0 - 0.5).abs() < bound, "{:?}", row.acc);
+            assert!((row.auc.0 - 0.5).abs() < bound, "{:?}", row.auc);
+        }
+    }
+}
+
+#[test]
+fn simulated_cohort_through_the_pipeline_finds_the_thinned_region_and_resumes() {
+    let d = tempfile::tempdir().unwrap();
+    let simd = d.path().join("sim");
+    let manifest = Manifest::read(&sim(&simd, 4, 0.5)).unwrap();
+    let out = d.path().join("cohort");
+    let mut template = SubjectSettings::new("".into(), "".into(), "".into());
+    template.gm.max_volume = Some(20.0);
+    template.eigenpairs = 12;
+    template.landmarks = 20;
+    let runner = InProcess { template };
+    let summary = run_cohort(&manifest, &out, &runner, 2, &|_| {}).unwrap();
+    assert!(
+        summary.unfinished().is_empty(),
+        "{:?}",
+        summary.unfinished()
+    );
+    for r in &summary.rows {
+        let q = &r.qc;
+        assert!(
+            q.tets.unwrap() > 10_000 && q.min_quality.unwrap() > 0.0,
+            "{q:?}"
+        );
+        assert!(q.max_residual.unwrap() < 1e-8, "{q:?}");
+        let (lo, mean, hi) = (
+            q.thickness_min.unwrap(),
+            q.thickness_mean.unwrap(),
+            q.thickness_max.unwrap(),
+        );
+        assert!(
+            0.0 < lo && lo < mean && mean < hi && (1.5..3.5).contains(&mean),
+            "{q:?}"
+        );
+        assert_eq!(r.extra[0].0, "effect");
+    }
+    // The thickness t-map (AD minus CU) is most negative inside the thinned region.
+    let t = thickness_t(&out, "AD", "CU").unwrap();
+    let w = read_region(&simd).unwrap();
+    let mut order: Vec<usize> = (0..t.len()).filter(|&v| t[v].is_finite()).collect();
+    order.sort_by(|&a, &b| t[a].total_cmp(&t[b]));
+    let top = &order[..100];
+    let inside = top.iter().filter(|&&v| w[v] > 0.1).count();
+    let share = w.iter().filter(|&&x| x > 0.1).count() as f64 / w.len() as f64;
+    assert!(inside >= 80, "{inside} of the 100 most thinned vertices are in the region ({share:.3} of all vertices are)");
+    // Classification of the real pipeline's thickness.
+    let r = classify(&out, &thickness_settings(4, 2)).unwrap();
+    assert!(r.rows[0].acc.0 >= 0.75, "{:?}", r.rows[0]);
+    // A rerun skips every subject and writes the same summary.
+    let before = std::fs::read(out.join("cohort.json")).unwrap();
+    let skipped = std::sync::atomic::AtomicUsize::new(0);
+    run_cohort(&manifest, &out, &runner, 2, &|e| {
+        if let Event::Done { skipped: true, .. } = e {
+            skipped.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+        }
+    })
+    .unwrap();
+    assert_eq!(skipped.into_inner(), 8);
+    assert_eq!(before, std::fs::read(out.join("cohort.json")).unwrap());
+}
+
+#[test]
+fn a_bad_subject_is_recorded_and_the_others_finish() {
+    let d = tempfile::tempdir().unwrap();
+    let bad = d.path().join("bad.gii");
+    std::fs::write(&bad, b"<?xml version=\"1.0\"?><GIFTI").unwrap();
+    let text = format!(
+        "id\tpial\twhite\tlabel\nok\t{}\t{}\tCU\nbroken\t{}\t{}\tAD\nmissing\t/nonexistent/p.gii\t/nonexistent/w.gii\tAD\n",
+        data("fsaverage5/pial_right.gii.gz").display(),
+        data("fsaverage5/white_right.gii.gz").display(),
+        bad.display(),
+        bad.display()
+    );
+    let mpath = d.path().join("m.tsv");
+    std::fs::write(&mpath, text).unwrap();
+    let m = Manifest::read(&mpath).unwrap();
+    let mut template = SubjectSettings::new("".into(), "".into(), "".into());
+    template.gm.max_volume = Some(20.0);
+    template.eigenpairs = 6;
+    template.landmarks = 5;
+    let out = d.path().join("c");
+    let s = run_cohort(&m, &out, &InProcess { template }, 3, &|_| {}).unwrap();
+    let status: Vec<&str> = s.rows.iter().map(|r| r.status.as_str()).collect();
+    assert_eq!(status, ["done", "failed", "failed"]);
+    assert!(
+        s.rows[1].error.as_deref().unwrap().contains("bad.gii"),
+        "{:?}",
+        s.rows[1].error
+    );
+    assert!(
+        s.rows[2]
+            .error
+            .as_deref()
+            .unwrap()
+            .contains("/nonexistent/p.gii"),
+        "{:?}",
+        s.rows[2].error
+    );
+    let tsv = std::fs::read_to_string(out.join("cohort.tsv")).unwrap();
+    assert_eq!(tsv.lines().count(), 4);
+    assert!(tsv
+        .lines()
+        .nth(2)
+        .unwrap()
+        .starts_with("broken\tAD\tfailed\t"));
+    // Classification needs two finished subjects per group.
+    let e = classify(&out, &thickness_settings(2, 1))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("group AD has 0 finished subjects"), "{e}");
+}
+
+#[test]
+fn three_groups_give_every_pair_and_their_mean() {
+    let d = tempfile::tempdir().unwrap();
+    let simd = d.path().join("sim");
+    let mut s = SimulateSettings::new(
+        data("fsaverage5/pial_right.gii.gz"),
+        data("fsaverage5/white_right.gii.gz"),
+        simd.clone(),
+    );
+    s.groups = vec!["AD".into(), "MCI".into(), "CU".into()];
+    s.per_group = 8;
+    s.effect = 0.4;
+    let manifest = simulate_cohort(&s).unwrap();
+    let out = d.path().join("cohort");
+    proxy_cohort(&simd, &manifest, &out);
+    let mut cs = thickness_settings(4, 2);
+    cs.groups = s.groups.clone();
+    let r = classify(&out, &cs).unwrap();
+    let pairs: Vec<(&str, &str)> = r
+        .rows
+        .iter()
+        .map(|r| (r.positive.as_str(), r.negative.as_str()))
+        .collect();
+    assert_eq!(
+        pairs,
+        [
+            ("AD", "MCI"),
+            ("AD", "CU"),
+            ("MCI", "CU"),
+            ("mean", "3 pairs")
+        ]
+    );
+    // Only AD is thinned: AD separates from both, MCI and CU do not separate.
+    assert!(
+        r.rows[0].acc.0 > 0.85 && r.rows[1].acc.0 > 0.85,
+        "{:?}",
+        &r.rows[..2]
+    );
+    assert!(r.rows[2].auc.0 < 0.85, "{:?}", r.rows[2]);
+    let mean = (r.rows[0].acc.0 + r.rows[1].acc.0 + r.rows[2].acc.0) / 3.0;
+    assert!((r.rows[3].acc.0 - mean).abs() < 1e-12);
+}
