@@ -20,6 +20,12 @@ pub enum BenchCommand {
     /// Gray-matter meshing of a pial/white pair (default: pycortex S1 left from
     /// scripts/fetch-data.sh): time of each stage, defects per round, counts.
     GmMesh(crate::gm::BenchGmArgs),
+    /// Repeated 10-fold CV of linear SVM and AdaBoost on synthetic features (default 500
+    /// subjects x 5,000 features, 10 repetitions).
+    Classify(crate::cohort::BenchClassifyArgs),
+    /// A simulated cohort (default 2 x 20 subjects from fsaverage5) through `cohort run` and
+    /// `cohort classify`: per-subject and total times, the thesis's Tables 2-5 in form.
+    Cohort(crate::cohort::BenchCohortArgs),
 }
 
 /// Runs one benchmark.
@@ -30,5 +36,7 @@ pub fn run(what: BenchCommand) -> Result<()> {
         BenchCommand::Landmarks(a) => crate::lmk::bench(a),
         BenchCommand::Thickness(a) => crate::thick::bench(a),
         BenchCommand::GmMesh(a) => crate::gm::bench(a),
+        BenchCommand::Classify(a) => crate::cohort::bench_classify(a),
+        BenchCommand::Cohort(a) => crate::cohort::bench_cohort(a),
     }
 }

@@ -538,3 +538,170 @@ pub fn simulate(cmd: SimulateCommand, quiet: bool) -> Result<()> {
     }
     Ok(())
 }
+
+#[derive(Args)]
+pub struct BenchClassifyArgs {
+    /// Subjects (half positive).
+    #[arg(long, default_value_t = 500)]
+    subjects: usize,
+    /// Features per subject.
+    #[arg(long, default_value_t = 5000)]
+    features: usize,
+    /// Folds.
+    #[arg(long, default_value_t = 10)]
+    folds: usize,
+    /// Repetitions.
+    #[arg(long, default_value_t = 10)]
+    repeats: usize,
+}
+
+/// `spdeshape bench classify`: repeated k-fold CV on synthetic features (uniform noise, the
+/// positives shifted by 0.3 in 1% of the features), linear SVM and AdaBoost.
+pub fn bench_classify(a: BenchClassifyArgs) -> Result<()> {
+    use rand::{Rng, SeedableRng};
+    let mut r = rand_chacha::ChaCha8Rng::seed_from_u64(0);
+    let y: Vec<bool> = (0..a.subjects).map(|i| i % 2 == 0).collect();
+    let informative = (a.features / 100).max(1);
+    let x = faer::Mat::<f64>::from_fn(a.subjects, a.features, |i, j| {
+        r.random_range(-1.0..1.0) + if y[i] && j < informative { 0.3 } else { 0.0 }
+    });
+    let cv = CvParams {
+        folds: a.folds,
+        repeats: a.repeats,
+        ..Default::default()
+    };
+    println!(
+        "{} subjects x {} features, {} x {}-fold stratified CV, {} threads",
+        a.subjects,
+        a.features,
+        a.repeats,
+        a.folds,
+        rayon_threads()
+    );
+    for c in [Classifier::LINEAR_SVM, Classifier::ADABOOST] {
+        let t = std::time::Instant::now();
+        let rep =
+            spdeshape_learn::cross_validate(x.as_ref(), &y, &spdeshape_learn::Recipe::new(c), &cv)?;
+        println!(
+            "  {:<55} {:8.2} s   ACC {:.3} ± {:.3}  AUC {:.3}",
+            c.describe(),
+            t.elapsed().as_secs_f64(),
+            rep.mean.acc,
+            rep.std.acc,
+            rep.mean.auc
+        );
+    }
+    Ok(())
+}
+
+fn rayon_threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+#[derive(Args)]
+pub struct BenchCohortArgs {
+    /// Template pial surface.
+    #[arg(long, default_value = "tests/data/fsaverage5/pial_left.gii.gz")]
+    pial: PathBuf,
+    /// Template white surface.
+    #[arg(long, default_value = "tests/data/fsaverage5/white_left.gii.gz")]
+    white: PathBuf,
+    /// Subjects per group (AD thinned, CU not).
+    #[arg(long, default_value_t = 20)]
+    per_group: usize,
+    /// Thinning at the region centre.
+    #[arg(long, default_value_t = 0.3)]
+    effect: f64,
+    /// Subjects at a time.
+    #[arg(long, default_value_t = 2)]
+    jobs: usize,
+    /// Cohort folder (kept; default: a temporary folder).
+    #[arg(short, long)]
+    output: Option<PathBuf>,
+    /// Options for every subject after `--` (default: the subject defaults).
+    #[arg(last = true)]
+    subject_options: Vec<String>,
+}
+
+/// `spdeshape bench cohort`: simulate, `cohort run`, `cohort classify`; per-subject and total
+/// times, and the thesis's Tables 2-5 in form on the simulated cohort.
+pub fn bench_cohort(a: BenchCohortArgs) -> Result<()> {
+    let tmp = tempfile::tempdir()?;
+    let dir = a.output.clone().unwrap_or_else(|| tmp.path().to_path_buf());
+    let t_all = std::time::Instant::now();
+    let mut s = SimulateSettings::new(a.pial.clone(), a.white.clone(), dir.join("sim"));
+    s.per_group = a.per_group;
+    s.effect = a.effect;
+    let manifest = Manifest::read(&simulate_cohort(&s)?)?;
+    let t_sim = t_all.elapsed().as_secs_f64();
+    let runner = ChildProcess {
+        exe: std::env::current_exe().context("cannot find the spdeshape executable")?,
+        options: a.subject_options.clone(),
+    };
+    let out = dir.join("cohort");
+    let t = std::time::Instant::now();
+    let summary = run_cohort(&manifest, &out, &runner, a.jobs, &|_| {})?;
+    let t_run = t.elapsed().as_secs_f64();
+    println!(
+        "{} subjects from {} ({} vertices per surface), --jobs {}, subject options [{}]",
+        summary.rows.len(),
+        a.pial.display(),
+        summary
+            .rows
+            .first()
+            .and_then(|_| spdeshape_pipeline::read_surface(&a.pial).ok())
+            .map_or(0, |m| m.n_vertices()),
+        a.jobs,
+        a.subject_options.join(" ")
+    );
+    println!("\n| subject | status | seconds | vertices | tets |\n|---|---|---|---|---|");
+    for r in &summary.rows {
+        println!(
+            "| {} | {} | {:.1} | {} | {} |",
+            r.id,
+            r.status,
+            r.seconds,
+            r.qc.vertices.unwrap_or(0),
+            r.qc.tets.unwrap_or(0)
+        );
+    }
+    let times: Vec<f64> = summary.rows.iter().map(|r| r.seconds).collect();
+    let mean = times.iter().sum::<f64>() / times.len().max(1) as f64;
+    let t = std::time::Instant::now();
+    let groups = vec!["AD".to_string(), "CU".to_string()];
+    let table = |features: Vec<FeatureKind>, landmarks: Vec<usize>| -> Result<ClassifyReport> {
+        let mut cs = ClassifySettings::new(features, groups.clone());
+        cs.landmarks = landmarks;
+        Ok(classify(&out, &cs)?)
+    };
+    let tables = [
+        (
+            "Tables 2-3 in form: tHFS (grouped, AdaBoost) and thickness (linear SVM, all vertices)",
+            table(vec![FeatureKind::Thfs, FeatureKind::Thickness], vec![0])?,
+        ),
+        (
+            "Table 4 in form: SIWKS at PPD landmarks (linear SVM, pca_axes); 0 = Full",
+            table(vec![FeatureKind::Siwks], vec![0, 100, 150, 200])?,
+        ),
+        (
+            "Table 5 in form: WKS at PPD landmarks (linear SVM, pca_axes); 0 = Global",
+            table(vec![FeatureKind::Wks], vec![0, 50, 100, 200])?,
+        ),
+    ];
+    let t_classify = t.elapsed().as_secs_f64();
+    for (title, rep) in &tables {
+        println!("\n{title}\n\n| features | landmarks | ACC | SEN (AD) | SPE (CU) | AUC |\n|---|---|---|---|---|---|");
+        for r in &rep.rows {
+            println!(
+                "| {} | {} | {:.3} ± {:.3} | {:.3} | {:.3} | {:.3} |",
+                r.features, r.landmarks, r.acc.0, r.acc.1, r.sen.0, r.spe.0, r.auc.0
+            );
+        }
+    }
+    println!(
+        "\nsimulate {t_sim:.1} s; cohort run {t_run:.1} s ({mean:.1} s per subject, {} done); cohort classify (3 tables, 10 x 10-fold) {t_classify:.1} s; total {:.1} s",
+        summary.rows.iter().filter(|r| r.status == "done").count(),
+        t_all.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
