@@ -67,6 +67,8 @@ pub struct SummarizeArgs {
 enum FeatureArg {
     Thfs,
     Thickness,
+    /// The per-vertex file named by --field, on the common template.
+    Field,
     Siwks,
     Wks,
     Sihks,
@@ -80,6 +82,12 @@ enum ClassifierArg {
     SvmRbf,
     /// AdaBoost, 100 decision stumps, learning rate 1.
     Adaboost,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum PoolingArg {
+    Concat,
+    Max,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -127,6 +135,12 @@ pub struct ClassifyArgs {
     /// Choose hyperparameters by an inner 5-fold CV on each training set.
     #[arg(long)]
     tune: bool,
+    /// Grouped-tHFS pooling: the segment codes concatenated, or the largest |code| per atom.
+    #[arg(long, value_enum, default_value = "concat")]
+    pooling: PoolingArg,
+    /// For `--features field`: a per-vertex file in every subject folder (e.g. curv.shape.gii).
+    #[arg(long)]
+    field: Option<String>,
     /// Report base name: writes BASE.tsv, BASE.json, BASE.png.
     #[arg(short, long)]
     output: PathBuf,
@@ -330,6 +344,7 @@ fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
         .map(|f| match f {
             FeatureArg::Thfs => FeatureKind::Thfs,
             FeatureArg::Thickness => FeatureKind::Thickness,
+            FeatureArg::Field => FeatureKind::Field,
             FeatureArg::Siwks => FeatureKind::Siwks,
             FeatureArg::Wks => FeatureKind::Wks,
             FeatureArg::Sihks => FeatureKind::Sihks,
@@ -362,6 +377,11 @@ fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
     };
     s.standardize = a.standardize;
     s.tune = a.tune;
+    s.pooling = match a.pooling {
+        PoolingArg::Concat => spdeshape_learn::Pooling::Concat,
+        PoolingArg::Max => spdeshape_learn::Pooling::Max,
+    };
+    s.field = a.field.clone();
     let report = classify(&a.dir, &s)?;
     report.write(&a.output)?;
     let png = spdeshape_cohort::classify::with_ext(&a.output, "png");

@@ -74,12 +74,22 @@ fn failing_subjects_are_recorded_the_rest_finish_and_the_exit_says_so() {
     )
     .unwrap();
     let out = d.path().join("c");
+    // A subject whose output folder cannot be made (a file is in the way).
+    let mut text = std::fs::read_to_string(&manifest).unwrap();
+    text.push_str(&format!(
+        "blocked\t{}\t{}\tCU\tD\n",
+        data("fsaverage5/pial_right.gii.gz").display(),
+        data("fsaverage5/white_right.gii.gz").display()
+    ));
+    std::fs::write(&manifest, text).unwrap();
+    std::fs::create_dir_all(out.join("subjects")).unwrap();
+    std::fs::write(out.join("subjects/blocked"), "in the way").unwrap();
     let o = cohort_run(&manifest, &out, 2).output().unwrap();
     assert!(!o.status.success());
     let err = stderr(&o);
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(
-        err.starts_with("error: 2 of 3 subjects did not finish (corrupt: "),
+        err.starts_with("error: 3 of 4 subjects did not finish (corrupt: "),
         "{err}"
     );
     let tsv = std::fs::read_to_string(out.join("cohort.tsv")).unwrap();
@@ -93,6 +103,8 @@ fn failing_subjects_are_recorded_the_rest_finish_and_the_exit_says_so() {
     assert!(rows[2][4].contains("truncated.gii"), "{}", rows[2][4]);
     assert!(rows[3][4].contains("do not correspond"), "{}", rows[3][4]);
     assert_eq!(*rows[3].last().unwrap(), "C");
+    assert_eq!(rows[4][2], "failed");
+    assert!(rows[4][4].contains("cannot create"), "{}", rows[4][4]);
     // The good subject's QC figures are filled in and its outputs are complete.
     assert!(rows[1][5].parse::<u64>().unwrap() > 10_000);
     assert!(out.join("subjects/good/landmarks.tsv").is_file());

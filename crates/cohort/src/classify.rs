@@ -5,7 +5,9 @@
 use std::path::Path;
 
 use faer::Mat;
-use spdeshape_learn::{one_vs_one, Classifier, CvParams, GroupedParams, Mode, Recipe, Tune};
+use spdeshape_learn::{
+    one_vs_one, Classifier, CvParams, GroupedParams, Mode, Pooling, Recipe, Tune,
+};
 
 use crate::features::{read_thickness, subject_feature, template_vertices, FeatureKind};
 use crate::run::CohortSummary;
@@ -33,6 +35,10 @@ pub struct ClassifySettings {
     pub standardize: bool,
     /// Hyperparameters by inner CV.
     pub tune: bool,
+    /// Pooling of the grouped-tHFS codes (`thfs`).
+    pub pooling: Pooling,
+    /// The per-vertex file of [`FeatureKind::Field`] in each subject folder.
+    pub field: Option<String>,
 }
 
 impl ClassifySettings {
@@ -48,6 +54,8 @@ impl ClassifySettings {
             cv: CvParams::default(),
             standardize: false,
             tune: false,
+            pooling: Pooling::Concat,
+            field: None,
         }
     }
 }
@@ -197,14 +205,24 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
             s.landmarks.clone()
         };
         for &n_lm in &counts {
-            let template = if kind == FeatureKind::Thickness && n_lm > 0 {
+            let on_template = matches!(kind, FeatureKind::Thickness | FeatureKind::Field);
+            let template = if on_template && n_lm > 0 {
                 Some(thickness_template(&summary, &dirs[0], &members[0].0, n_lm)?)
             } else {
                 None
             };
             let feats: Vec<Vec<f64>> = dirs
                 .iter()
-                .map(|d| subject_feature(d, kind, n_lm, s.mode, template.as_deref()))
+                .map(|d| {
+                    subject_feature(
+                        d,
+                        kind,
+                        n_lm,
+                        s.mode,
+                        template.as_deref(),
+                        s.field.as_deref(),
+                    )
+                })
                 .collect::<Result<_, _>>()?;
             let len = feats[0].len();
             if let Some((i, f)) = feats.iter().enumerate().find(|(_, f)| f.len() != len) {
@@ -214,8 +232,8 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
                     members[i].0,
                     f.len(),
                     members[0].0,
-                    if kind == FeatureKind::Thickness {
-                        "thickness needs subjects on a common template (resample to fsaverage first)"
+                    if on_template {
+                        "per-vertex features need subjects on a common template (resample to fsaverage first)"
                     } else {
                         "recompute the subjects with the same settings"
                     }
@@ -233,7 +251,10 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
             };
             for c in classifiers {
                 let recipe = Recipe {
-                    grouped: (kind == FeatureKind::Thfs).then(GroupedParams::default),
+                    grouped: (kind == FeatureKind::Thfs).then(|| GroupedParams {
+                        pooling: s.pooling,
+                        ..Default::default()
+                    }),
                     standardize: s.standardize,
                     pca: None,
                     classifier: c,
@@ -300,6 +321,7 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
     let settings = serde_json::json!({
         "folds": s.cv.folds, "repeats": s.cv.repeats, "seed": s.cv.seed, "stratified": s.cv.stratified,
         "mode": s.mode.name(), "groups": s.groups, "standardize": s.standardize, "tune": s.tune,
+        "pooling": format!("{:?}", s.pooling), "field": s.field,
         "positive_class": "the first group of each pair; SEN is its recall, SPE the other group's",
         "matlab_convention": "matlab_sen_spe swaps them (classperf's first label, the control group labelled 0, positive)",
         "fitted_inside_folds": "grouped tHFS dictionary, scaling, hyperparameters",

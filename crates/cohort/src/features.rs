@@ -10,6 +10,8 @@
 //!   (the same vertex count and correspondence for all subjects, as FreeSurfer's resampled
 //!   surfaces and simulated cohorts are): all cortex vertices, or `N` template vertices chosen
 //!   by farthest-point sampling (see [`template_vertices`]).
+//! * `field`: the same for any per-vertex file the subject folders hold (curvature, a
+//!   thickness of another method, ...).
 use std::path::Path;
 
 use faer::Mat;
@@ -27,6 +29,9 @@ pub enum FeatureKind {
     Thfs,
     /// Thickness on the common template.
     Thickness,
+    /// Any per-vertex file of the subject folders (named by `ClassifySettings::field`) on the
+    /// common template, like thickness.
+    Field,
     /// SIWKS at landmarks.
     Siwks,
     /// WKS at landmarks.
@@ -41,6 +46,7 @@ impl FeatureKind {
         match self {
             FeatureKind::Thfs => "thfs",
             FeatureKind::Thickness => "thickness",
+            FeatureKind::Field => "field",
             FeatureKind::Siwks => "siwks",
             FeatureKind::Wks => "wks",
             FeatureKind::Sihks => "sihks",
@@ -93,7 +99,15 @@ pub fn read_landmarks(dir: &Path) -> Result<Vec<usize>, CohortError> {
 /// # Errors
 /// An unreadable file.
 pub fn read_thickness(dir: &Path) -> Result<Vec<f64>, CohortError> {
-    let m = read_matrix(&dir.join("thickness.shape.gii"))?;
+    read_field(dir, "thickness.shape.gii")
+}
+
+/// The first column of the per-vertex file `name` (any fields format) in `dir`.
+///
+/// # Errors
+/// An unreadable file.
+pub fn read_field(dir: &Path, name: &str) -> Result<Vec<f64>, CohortError> {
+    let m = read_matrix(&dir.join(name))?;
     Ok((0..m.nrows()).map(|i| m[(i, 0)]).collect())
 }
 
@@ -116,7 +130,7 @@ fn first(dir: &Path, n: usize, rows: usize) -> Result<Vec<usize>, CohortError> {
 
 /// The feature vector of the subject folder `dir`. `landmarks` is `N` for the landmark
 /// features (0: all vertices, the "Global" baseline); `template` the template vertices for
-/// thickness (`None`: all vertices).
+/// thickness and fields (`None`: all vertices); `field` the file of [`FeatureKind::Field`].
 ///
 /// # Errors
 /// Missing or unreadable files, too few landmarks, a landmark outside the mesh.
@@ -126,6 +140,7 @@ pub fn subject_feature(
     landmarks: usize,
     mode: Mode,
     template: Option<&[usize]>,
+    field: Option<&str>,
 ) -> Result<Vec<f64>, CohortError> {
     let at = |m: &Mat<f64>, rows: &[usize], what: &Path| -> Result<Mat<f64>, CohortError> {
         if let Some(&bad) = rows.iter().find(|&&r| r >= m.nrows()) {
@@ -144,8 +159,16 @@ pub fn subject_feature(
                 .map(|(i, j)| m[(i, j)])
                 .collect())
         }
-        FeatureKind::Thickness => {
-            let t = read_thickness(dir)?;
+        FeatureKind::Thickness | FeatureKind::Field => {
+            let t = match (kind, field) {
+                (FeatureKind::Thickness, _) => read_thickness(dir)?,
+                (_, Some(f)) => read_field(dir, f)?,
+                (_, None) => {
+                    return Err(CohortError::Setting(
+                        "the field feature needs the name of a per-vertex file in the subject folders (--field)".into(),
+                    ))
+                }
+            };
             Ok(match template {
                 None => t,
                 Some(v) => v

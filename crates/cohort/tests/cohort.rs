@@ -82,6 +82,12 @@ fn a_strong_thinning_is_classified_and_no_effect_is_at_chance() {
         let bound = 3.0 * (0.25f64 / 40.0).sqrt();
         if effect > 0.0 {
             assert!(row.acc.0 >= 0.9 && row.auc.0 >= 0.95, "{row:?}");
+            // Any per-vertex file works the same way; thickness by its file name is the same.
+            let mut fs = thickness_settings(5, 5);
+            fs.features = vec![FeatureKind::Field];
+            fs.field = Some("thickness.shape.gii".into());
+            let f = classify(&out, &fs).unwrap();
+            assert_eq!((f.rows[0].features, f.rows[0].acc), ("field", row.acc));
         } else {
             assert!((row.acc.0 - 0.5).abs() < bound, "{:?}", row.acc);
             assert!((row.auc.0 - 0.5).abs() < bound, "{:?}", row.auc);
