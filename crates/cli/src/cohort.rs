@@ -80,8 +80,11 @@ enum ClassifierArg {
     Svm,
     /// RBF SVM, C = 1, gamma = 1 / (p Var X).
     SvmRbf,
-    /// AdaBoost, 100 decision stumps, learning rate 1.
+    /// AdaBoost, 100 decision stumps split by Gini impurity (MATLAB's and scikit-learn's
+    /// default), learning rate 1.
     Adaboost,
+    /// AdaBoost with stumps of least weighted error (the textbook weak learner).
+    AdaboostError,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -362,6 +365,11 @@ fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
                 c: 1.0,
             },
             ClassifierArg::Adaboost => Classifier::ADABOOST,
+            ClassifierArg::AdaboostError => Classifier::AdaBoost {
+                rounds: 100,
+                learning_rate: 1.0,
+                split: spdeshape_learn::Split::Error,
+            },
         })
         .collect();
     s.mode = match a.mode {

@@ -196,7 +196,11 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
         }
     }
     let labels: Vec<usize> = members.iter().map(|m| m.1).collect();
-    let dirs: Vec<std::path::PathBuf> = members.iter().map(|m| summary.subject_dir(&m.0)).collect();
+    // The folder given, not the one recorded: the cohort may have moved or been run elsewhere.
+    let dirs: Vec<std::path::PathBuf> = members
+        .iter()
+        .map(|m| crate::subject_dir(dir, &m.0))
+        .collect();
     let mut rows = Vec::new();
     for &kind in &s.features {
         let counts: Vec<usize> = if kind == FeatureKind::Thfs {
@@ -379,7 +383,7 @@ pub fn thickness_t(dir: &Path, positive: &str, negative: &str) -> Result<Vec<f64
     let (members, _) = members(&summary, &groups);
     let mut data: [Vec<Vec<f64>>; 2] = [Vec::new(), Vec::new()];
     for (id, g) in &members {
-        data[*g].push(read_thickness(&summary.subject_dir(id))?);
+        data[*g].push(read_thickness(&crate::subject_dir(dir, id))?);
     }
     let n = data[0].first().or(data[1].first()).map_or(0, |v| v.len());
     if data.iter().flatten().any(|v| v.len() != n) || data.iter().any(|d| d.len() < 2) {

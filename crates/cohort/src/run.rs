@@ -116,7 +116,7 @@ pub struct CohortRow {
 pub struct CohortSummary {
     /// The manifest.
     pub manifest: PathBuf,
-    /// The cohort folder.
+    /// The cohort folder when the summary was written.
     pub outdir: PathBuf,
     /// One row per manifest subject, in manifest order.
     pub rows: Vec<CohortRow>,
@@ -126,10 +126,6 @@ impl CohortSummary {
     /// Subjects that did not finish (failed or never run).
     pub fn unfinished(&self) -> Vec<&CohortRow> {
         self.rows.iter().filter(|r| r.status != "done").collect()
-    }
-    /// The folder of subject `id`.
-    pub fn subject_dir(&self, id: &str) -> PathBuf {
-        subject_dir(&self.outdir, id)
     }
     /// Reads `DIR/cohort.json`.
     ///
@@ -313,8 +309,9 @@ pub fn summarize(manifest: &Manifest, outdir: &Path) -> Result<CohortSummary, Co
         })
         .collect();
     let summary = CohortSummary {
-        manifest: manifest.path.clone(),
-        outdir: outdir.to_path_buf(),
+        // Absolute, so the summary is usable from any working directory.
+        manifest: std::path::absolute(&manifest.path).unwrap_or_else(|_| manifest.path.clone()),
+        outdir: std::path::absolute(outdir).unwrap_or_else(|_| outdir.to_path_buf()),
         rows,
     };
     write_atomic(

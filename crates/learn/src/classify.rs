@@ -44,6 +44,8 @@ pub enum Classifier {
         rounds: usize,
         /// Learning rate ν (1).
         learning_rate: f64,
+        /// How each stump's split is chosen (Gini).
+        split: Split,
     },
 }
 
@@ -57,6 +59,7 @@ impl Classifier {
     pub const ADABOOST: Classifier = Classifier::AdaBoost {
         rounds: 100,
         learning_rate: 1.0,
+        split: Split::Gini,
     };
 
     /// A short description for reports, e.g. `svm(linear, C=1)`.
@@ -76,8 +79,13 @@ impl Classifier {
             Classifier::AdaBoost {
                 rounds,
                 learning_rate,
+                split,
             } => {
-                format!("adaboost(stumps, rounds={rounds}, learning_rate={learning_rate})")
+                let sp = match split {
+                    Split::Gini => "gini",
+                    Split::Error => "error",
+                };
+                format!("adaboost(stumps by {sp}, rounds={rounds}, learning_rate={learning_rate})")
             }
         }
     }
@@ -124,13 +132,20 @@ impl Classifier {
             Classifier::AdaBoost {
                 rounds,
                 learning_rate,
+                split,
             } => {
                 if rounds == 0 || !(learning_rate > 0.0) || !learning_rate.is_finite() {
                     return Err(LearnError::Parameter(format!(
                         "AdaBoost needs rounds >= 1 and a positive learning rate (got {rounds}, {learning_rate})"
                     )));
                 }
-                Ok(Model::AdaBoost(fit_adaboost(x, y, rounds, learning_rate)))
+                Ok(Model::AdaBoost(fit_adaboost(
+                    x,
+                    y,
+                    rounds,
+                    learning_rate,
+                    split,
+                )))
             }
         }
     }
@@ -267,25 +282,39 @@ impl SvmModel {
     }
 }
 
-/// A decision stump: `h(x) = s` if `x_f > θ`, else `−s`.
+/// A decision stump: `h(x) = right` if `x_f > θ`, else `left` (each ±1).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Stump {
     /// Feature index.
     pub feature: usize,
     /// Threshold θ (a midpoint between two training values).
     pub threshold: f64,
-    /// Sign `s` (±1).
-    pub sign: f64,
+    /// Prediction at or below θ (±1).
+    pub left: f64,
+    /// Prediction above θ (±1).
+    pub right: f64,
 }
 
 impl Stump {
     fn predict(&self, v: f64) -> f64 {
         if v > self.threshold {
-            self.sign
+            self.right
         } else {
-            -self.sign
+            self.left
         }
     }
+}
+
+/// How a stump's split is chosen each round.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Split {
+    /// The split of least weighted Gini impurity, each side predicting its weighted majority:
+    /// a depth-1 classification tree, MATLAB `fitcensemble`'s and scikit-learn's AdaBoost
+    /// default (the default here).
+    Gini,
+    /// The split and sign of least weighted misclassification error (Freund and Schapire's
+    /// textbook stump).
+    Error,
 }
 
 /// A fitted AdaBoost ensemble.
@@ -303,7 +332,13 @@ pub struct AdaBoostModel {
 /// Above this the weighted error counts as 0 (α is then finite: ln(1e10) ν).
 const MIN_ERROR: f64 = 1e-10;
 
-fn fit_adaboost(x: MatRef<'_, f64>, y: &[bool], rounds: usize, lr: f64) -> AdaBoostModel {
+fn fit_adaboost(
+    x: MatRef<'_, f64>,
+    y: &[bool],
+    rounds: usize,
+    lr: f64,
+    split: Split,
+) -> AdaBoostModel {
     let (n, p) = (x.nrows(), x.ncols());
     let t: Vec<f64> = y.iter().map(|&b| if b { 1.0 } else { -1.0 }).collect();
     // Each feature's samples sorted by value, once: (order, sorted values).
@@ -323,40 +358,68 @@ fn fit_adaboost(x: MatRef<'_, f64>, y: &[bool], rounds: usize, lr: f64) -> AdaBo
     let mut w = vec![1.0 / n as f64; n];
     let mut stumps = Vec::with_capacity(rounds);
     for _ in 0..rounds {
-        let tw: Vec<f64> = t.iter().zip(&w).map(|(a, b)| a * b).collect();
-        let neg: f64 = t
+        // (weight, weight if positive) per sample, gathered together in the scans.
+        let ww: Vec<[f64; 2]> = t
             .iter()
             .zip(&w)
-            .filter(|(ti, _)| **ti < 0.0)
-            .map(|(_, wi)| wi)
-            .sum();
+            .map(|(&ti, &wi)| [wi, if ti > 0.0 { wi } else { 0.0 }])
+            .collect();
         let total: f64 = w.iter().sum();
-        // Best stump: minimise the weighted error over features, thresholds and signs; ties go
-        // to the lowest feature, then the lowest threshold.
+        let pos: f64 = ww.iter().map(|v| v[1]).sum();
+        // Best split by the criterion; ties go to the lowest feature, then the lowest threshold.
         let best = (0..p)
             .into_par_iter()
-            .map(|f| best_stump(f, &sorted[f].0, &sorted[f].1, &tw, neg, total))
+            .map(|f| best_split(split, &sorted[f].0, &sorted[f].1, &ww, pos, total))
+            .enumerate()
+            .map(|(f, (score, k, lp, l))| (score, f, k, lp, l))
             .reduce(
-                || {
-                    (
-                        f64::INFINITY,
-                        Stump {
-                            feature: usize::MAX,
-                            threshold: 0.0,
-                            sign: 1.0,
-                        },
-                    )
-                },
+                || (f64::INFINITY, usize::MAX, 0, 0.0, 0.0),
                 |a, b| {
-                    if b.0 < a.0 || (b.0 == a.0 && b.1.feature < a.1.feature) {
+                    if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) {
                         b
                     } else {
                         a
                     }
                 },
             );
-        let (err, stump) = best;
-        if stump.feature == usize::MAX || err >= 0.5 {
+        let (_, f, k, lp, l) = best;
+        if f == usize::MAX {
+            break;
+        }
+        let vals = &sorted[f].1;
+        let threshold = match k {
+            usize::MAX => vals[0] - 1.0,
+            k if k + 1 < n => 0.5 * (vals[k] + vals[k + 1]),
+            k => vals[k] + 1.0,
+        };
+        let (r, rp) = (total - l, pos - lp);
+        let (left, right) = match split {
+            // Each side's weighted majority (ties: negative).
+            Split::Gini => (
+                if lp > l - lp { 1.0 } else { -1.0 },
+                if rp > r - rp { 1.0 } else { -1.0 },
+            ),
+            // The sign of least error: +1 above θ when that errs less.
+            Split::Error => {
+                if (l - lp) + rp >= lp + (r - rp) {
+                    (-1.0, 1.0)
+                } else {
+                    (1.0, -1.0)
+                }
+            }
+        };
+        let stump = Stump {
+            feature: f,
+            threshold,
+            left,
+            right,
+        };
+        let err: f64 = (0..n)
+            .filter(|&i| stump.predict(x[(i, f)]) != t[i])
+            .map(|i| w[i])
+            .sum::<f64>()
+            / total;
+        if err >= 0.5 {
             break;
         }
         let e = err.max(MIN_ERROR);
@@ -365,73 +428,59 @@ fn fit_adaboost(x: MatRef<'_, f64>, y: &[bool], rounds: usize, lr: f64) -> AdaBo
         if err <= MIN_ERROR {
             break;
         }
-        let mut total = 0.0;
+        let mut sum = 0.0;
         for i in 0..n {
-            if stump.predict(x[(i, stump.feature)]) != t[i] {
+            if stump.predict(x[(i, f)]) != t[i] {
                 w[i] *= alpha.exp();
             }
-            total += w[i];
+            sum += w[i];
         }
         for wi in &mut w {
-            *wi /= total;
+            *wi /= sum;
         }
     }
     AdaBoostModel { stumps }
 }
 
-/// The stump on feature `f` with the least weighted error: one scan over its sorted values
-/// (`order`, `vals`), with `tw = t ⊙ w` (signed weights), `neg` the weight of the negatives
-/// and `total` all weight.
-fn best_stump(
-    f: usize,
+/// The best split of one feature: one scan over its sorted values (`order`, `vals`) with
+/// `ww[i] = [w_i, w_i·[y_i positive]]`, `pos` the positive weight and `total` all weight.
+/// Returns the criterion's value, the last sorted position at or below the threshold
+/// (`usize::MAX`: below every value, no split), and the positive and total weight there.
+/// Gini: `Σ_sides W_s·2 p_s (1 − p_s)` (the weighted impurity, halved is the same argmin);
+/// error: `min(e, total − e)` with `e` the weight misclassified by "+1 above θ".
+fn best_split(
+    split: Split,
     order: &[u32],
     vals: &[f64],
-    tw: &[f64],
-    neg: f64,
+    ww: &[[f64; 2]],
+    pos: f64,
     total: f64,
-) -> (f64, Stump) {
-    // With the threshold below every value, sign +1 predicts +1 everywhere: error = weight of
-    // the negatives. Moving the threshold past a sample flips its prediction to −1: a positive
-    // adds its weight to the error, a negative removes it.
-    let pick = |e: f64| {
-        if e <= total - e {
-            (e, 1.0)
-        } else {
-            (total - e, -1.0)
+) -> (f64, usize, f64, f64) {
+    let n = vals.len();
+    let score = |l: f64, lp: f64| -> f64 {
+        let (r, rp) = (total - l, pos - lp);
+        match split {
+            Split::Gini => {
+                let side = |a: f64, ap: f64| if a > 0.0 { ap * (a - ap) / a } else { 0.0 };
+                side(l, lp) + side(r, rp)
+            }
+            Split::Error => {
+                // "+1 above θ" errs on the positives at or below it and the negatives above.
+                let e = lp + (r - rp);
+                e.min(total - e)
+            }
         }
     };
-    let mut err_plus = neg;
-    let (e0, s0) = pick(err_plus);
-    let mut best = (
-        e0,
-        Stump {
-            feature: f,
-            threshold: vals[0] - 1.0,
-            sign: s0,
-        },
-    );
-    let n = vals.len();
+    let (mut l, mut lp) = (0.0, 0.0);
+    let mut best = (score(0.0, 0.0), usize::MAX, 0.0, 0.0);
     for k in 0..n {
-        err_plus += tw[order[k] as usize];
-        let v = vals[k];
-        if k + 1 < n && vals[k + 1] == v {
-            continue; // a threshold cannot separate equal values
-        }
-        let (e, sign) = pick(err_plus);
-        if e < best.0 - 1e-15 {
-            let threshold = if k + 1 < n {
-                0.5 * (v + vals[k + 1])
-            } else {
-                v + 1.0
-            };
-            best = (
-                e,
-                Stump {
-                    feature: f,
-                    threshold,
-                    sign,
-                },
-            );
+        let v = ww[order[k] as usize];
+        l += v[0];
+        lp += v[1];
+        // A threshold cannot separate equal values; the comparison is rarely true.
+        let sc = score(l, lp);
+        if sc < best.0 - 1e-15 && (k + 1 == n || vals[k + 1] != vals[k]) {
+            best = (sc, k, lp, l);
         }
     }
     best
@@ -541,18 +590,67 @@ mod tests {
         let v = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0];
         let y = [false, false, false, true, false, true, true, true];
         let x = Mat::from_fn(8, 1, |i, _| v[i]);
-        let Model::AdaBoost(a) = Classifier::AdaBoost {
-            rounds: 1,
-            learning_rate: 1.0,
+        // Both criteria: splits at 2.5 and 4.5 tie (Gini 0.1 each, one error each); the lower
+        // threshold wins; −1 below, +1 above; error 1/8 gives α = ln 7.
+        for split in [Split::Gini, Split::Error] {
+            let Model::AdaBoost(a) = Classifier::AdaBoost {
+                rounds: 1,
+                learning_rate: 1.0,
+                split,
+            }
+            .fit(x.as_ref(), &y)
+            .unwrap() else {
+                unreachable!()
+            };
+            let (s, alpha) = a.stumps[0];
+            assert_eq!(
+                (s.threshold, s.left, s.right),
+                (2.5, -1.0, 1.0),
+                "{split:?}: {s:?}"
+            );
+            assert!((alpha - (7.0f64).ln()).abs() < 1e-12);
         }
-        .fit(x.as_ref(), &y)
-        .unwrap() else {
-            unreachable!()
+        // Where they differ: 0..9 with positives {0, 1, 2, 4}. Splitting at 2.5 or at 4.5
+        // errs once either way (error ties, the lower threshold wins); Gini is 1·6/7 at 2.5
+        // and 4·1/5 = 0.8 at 4.5, so Gini takes 4.5.
+        let y2 = [
+            true, true, true, false, true, false, false, false, false, false,
+        ];
+        let x2 = Mat::from_fn(10, 1, |i, _| i as f64);
+        let first = |split| {
+            let c = Classifier::AdaBoost {
+                rounds: 1,
+                learning_rate: 1.0,
+                split,
+            };
+            let Model::AdaBoost(m) = c.fit(x2.as_ref(), &y2).unwrap() else {
+                unreachable!()
+            };
+            m.stumps[0].0
         };
-        let (s, alpha) = a.stumps[0];
-        assert_eq!(s.sign, 1.0);
-        assert!(s.threshold == 2.5 || s.threshold == 4.5, "{s:?}");
-        assert!((alpha - (7.0f64).ln()).abs() < 1e-12);
+        assert_eq!(first(Split::Gini).threshold, 4.5);
+        assert_eq!(first(Split::Error).threshold, 2.5);
+        assert_eq!(
+            (first(Split::Gini).left, first(Split::Gini).right),
+            (1.0, -1.0)
+        );
+    }
+
+    #[test]
+    fn constant_features_give_finite_scores_and_no_panic() {
+        let x = Mat::<f64>::zeros(6, 3);
+        let y = [true, false, true, false, true, false];
+        for c in [
+            Classifier::LINEAR_SVM,
+            Classifier::Svm {
+                kernel: SvmKernel::Rbf { gamma: None },
+                c: 1.0,
+            },
+            Classifier::ADABOOST,
+        ] {
+            let s = c.fit(x.as_ref(), &y).unwrap().scores(x.as_ref());
+            assert!(s.iter().all(|v| v.is_finite()), "{}: {s:?}", c.describe());
+        }
     }
 
     #[test]

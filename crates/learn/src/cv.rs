@@ -226,11 +226,16 @@ fn tune(
                 }
             }
         }
-        Classifier::AdaBoost { learning_rate, .. } => [25, 50, 100, 200]
+        Classifier::AdaBoost {
+            learning_rate,
+            split,
+            ..
+        } => [25, 50, 100, 200]
             .iter()
             .map(|&rounds| Classifier::AdaBoost {
                 rounds,
                 learning_rate,
+                split,
             })
             .collect(),
     };

@@ -14,7 +14,7 @@ pub mod grouped;
 pub mod pca;
 pub mod scc;
 
-pub use classify::{Classifier, Model, SvmKernel};
+pub use classify::{Classifier, Model, Split, SvmKernel};
 pub use cv::{
     auc, cross_validate, one_vs_one, roc, Confusion, CvParams, CvReport, Metrics, Recipe, Tune,
 };
