@@ -135,6 +135,9 @@ pub struct ClassifyArgs {
     /// z-score the features (inside the training folds).
     #[arg(long)]
     standardize: bool,
+    /// Keep K principal components of the features (fitted inside the training folds).
+    #[arg(long, value_name = "K")]
+    pca: Option<usize>,
     /// Choose hyperparameters by an inner 5-fold CV on each training set.
     #[arg(long)]
     tune: bool,
@@ -384,6 +387,7 @@ fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
         stratified: !a.no_stratify,
     };
     s.standardize = a.standardize;
+    s.pca = a.pca;
     s.tune = a.tune;
     s.pooling = match a.pooling {
         PoolingArg::Concat => spdeshape_learn::Pooling::Concat,

@@ -33,6 +33,8 @@ pub struct ClassifySettings {
     pub cv: CvParams,
     /// z-score features inside the folds.
     pub standardize: bool,
+    /// Keep this many principal components, fitted inside the folds.
+    pub pca: Option<usize>,
     /// Hyperparameters by inner CV.
     pub tune: bool,
     /// Pooling of the grouped-tHFS codes (`thfs`).
@@ -53,6 +55,7 @@ impl ClassifySettings {
             groups,
             cv: CvParams::default(),
             standardize: false,
+            pca: None,
             tune: false,
             pooling: Pooling::Concat,
             field: None,
@@ -260,7 +263,7 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
                         ..Default::default()
                     }),
                     standardize: s.standardize,
-                    pca: None,
+                    pca: s.pca,
                     classifier: c,
                     tune: s.tune.then(Tune::default),
                 };
@@ -325,10 +328,10 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
     let settings = serde_json::json!({
         "folds": s.cv.folds, "repeats": s.cv.repeats, "seed": s.cv.seed, "stratified": s.cv.stratified,
         "mode": s.mode.name(), "groups": s.groups, "standardize": s.standardize, "tune": s.tune,
-        "pooling": format!("{:?}", s.pooling), "field": s.field,
+        "pooling": format!("{:?}", s.pooling), "field": s.field, "pca": s.pca,
         "positive_class": "the first group of each pair; SEN is its recall, SPE the other group's",
         "matlab_convention": "matlab_sen_spe swaps them (classperf's first label, the control group labelled 0, positive)",
-        "fitted_inside_folds": "grouped tHFS dictionary, scaling, hyperparameters",
+        "fitted_inside_folds": "grouped tHFS dictionary, scaling, PCA, hyperparameters",
         "landmarks_for_thickness": "template vertices by farthest-point sampling on the first finished subject's pial surface (label-free); 0 = all vertices",
     });
     Ok(ClassifyReport {
