@@ -249,6 +249,11 @@ fn tune(
                 continue;
             }
             let (xtr, ytr) = (rows(x, &tr), pick(y, &tr));
+            if ytr.iter().all(|&b| b) || !ytr.iter().any(|&b| b) {
+                // A class too small to appear in this inner training set: the fold's
+                // samples count as wrong for every candidate alike.
+                continue;
+            }
             let m = cand.fit(xtr.as_ref(), &ytr)?;
             let s = m.scores(rows(x, &te).as_ref());
             correct += te
@@ -685,6 +690,31 @@ mod tests {
             .sum();
         assert!((area - 4.5 / 6.0).abs() < 1e-15);
         assert_eq!(*r.last().unwrap(), (1.0, 1.0));
+    }
+
+    #[test]
+    fn tuning_copes_with_a_class_too_small_for_the_inner_folds() {
+        // 2 positives, 2 outer folds: each training set holds one positive, so one inner
+        // fold's training part has none.
+        let y: Vec<bool> = (0..12).map(|i| i < 2).collect();
+        let x = Mat::from_fn(12, 2, |i, j| {
+            if y[i] && j == 0 {
+                3.0
+            } else {
+                (i * 7 % 5) as f64 * 0.1
+            }
+        });
+        let recipe = Recipe {
+            tune: Some(Tune::default()),
+            ..Recipe::new(Classifier::LINEAR_SVM)
+        };
+        let cv = CvParams {
+            folds: 2,
+            repeats: 1,
+            ..Default::default()
+        };
+        let r = cross_validate(x.as_ref(), &y, &recipe, &cv).unwrap();
+        assert_eq!(r.repeats[0].chosen.len(), 2);
     }
 
     #[test]
