@@ -271,3 +271,65 @@ impl FemArgs {
         }
     }
 }
+
+value_enum!(
+    /// A per-subject feature of `cohort classify`.
+    FeatureArg => spdeshape_cohort::FeatureKind {
+        /// The tHFS vector form, coded by the grouped tHFS.
+        Thfs = spdeshape_cohort::FeatureKind::Thfs,
+        /// Thickness on the common template.
+        Thickness = spdeshape_cohort::FeatureKind::Thickness,
+        /// The per-vertex file named by --field, on the common template.
+        Field = spdeshape_cohort::FeatureKind::Field,
+        /// SIWKS at the landmarks.
+        Siwks = spdeshape_cohort::FeatureKind::Siwks,
+        /// WKS at the landmarks.
+        Wks = spdeshape_cohort::FeatureKind::Wks,
+        /// SIHKS at the landmarks.
+        Sihks = spdeshape_cohort::FeatureKind::Sihks,
+    }
+);
+
+value_enum!(
+    /// A classifier of `cohort classify`.
+    ClassifierArg => spdeshape_learn::Classifier {
+        /// Linear SVM, C = 1 (the thesis's, MATLAB fitcsvm's defaults).
+        Svm = spdeshape_learn::Classifier::LINEAR_SVM,
+        /// RBF SVM, C = 1, gamma = 1 / (p Var X).
+        SvmRbf = spdeshape_learn::Classifier::Svm {
+            kernel: spdeshape_learn::SvmKernel::Rbf { gamma: None },
+            c: 1.0,
+        },
+        /// AdaBoost, 100 decision stumps split by Gini impurity (MATLAB's and scikit-learn's
+        /// default), learning rate 1.
+        Adaboost = spdeshape_learn::Classifier::ADABOOST,
+        /// AdaBoost with stumps of least weighted error (the textbook weak learner).
+        AdaboostError = spdeshape_learn::Classifier::AdaBoost {
+            rounds: 100,
+            learning_rate: 1.0,
+            split: spdeshape_learn::Split::Error,
+        },
+    }
+);
+
+value_enum!(
+    /// How a landmark matrix becomes one vector.
+    ModeArg => spdeshape_learn::Mode {
+        /// Principal axes, sign-fixed, flattened.
+        PcaAxes = spdeshape_learn::Mode::PcaAxes,
+        /// The covariance's scaled upper triangle.
+        PcaCov = spdeshape_learn::Mode::PcaCov,
+        /// The rows in landmark order.
+        Concat = spdeshape_learn::Mode::Concat,
+    }
+);
+
+value_enum!(
+    /// Pooling of the grouped-tHFS codes.
+    PoolingArg => spdeshape_learn::Pooling {
+        /// The segment codes concatenated.
+        Concat = spdeshape_learn::Pooling::Concat,
+        /// The largest |code| per atom.
+        Max = spdeshape_learn::Pooling::Max,
+    }
+);

@@ -4,12 +4,14 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
 use anyhow::{bail, Context, Result};
-use clap::{Args, Subcommand, ValueEnum};
+use clap::{Args, Subcommand};
 use spdeshape_cohort::{
     classify, run_cohort, simulate_cohort, summarize, thickness_t, ClassifyReport,
     ClassifySettings, Event, FeatureKind, Manifest, SimulateSettings, Subject, SubjectRunner,
 };
-use spdeshape_learn::{Classifier, CvParams, Mode, SvmKernel};
+use spdeshape_learn::{Classifier, CvParams};
+
+use crate::args::{ClassifierArg, FeatureArg, ModeArg, PoolingArg};
 
 /// `spdeshape cohort ...`.
 #[derive(Subcommand)]
@@ -61,43 +63,6 @@ pub struct SummarizeArgs {
     /// Cohort folder.
     #[arg(short, long)]
     output: PathBuf,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum FeatureArg {
-    Thfs,
-    Thickness,
-    /// The per-vertex file named by --field, on the common template.
-    Field,
-    Siwks,
-    Wks,
-    Sihks,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum ClassifierArg {
-    /// Linear SVM, C = 1 (the thesis's, MATLAB fitcsvm's defaults).
-    Svm,
-    /// RBF SVM, C = 1, gamma = 1 / (p Var X).
-    SvmRbf,
-    /// AdaBoost, 100 decision stumps split by Gini impurity (MATLAB's and scikit-learn's
-    /// default), learning rate 1.
-    Adaboost,
-    /// AdaBoost with stumps of least weighted error (the textbook weak learner).
-    AdaboostError,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum PoolingArg {
-    Concat,
-    Max,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum ModeArg {
-    PcaAxes,
-    PcaCov,
-    Concat,
 }
 
 #[derive(Args)]
@@ -344,42 +309,10 @@ fn report_status(s: &spdeshape_cohort::CohortSummary, dir: &Path, quiet: bool) -
 }
 
 fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
-    let features = a
-        .features
-        .iter()
-        .map(|f| match f {
-            FeatureArg::Thfs => FeatureKind::Thfs,
-            FeatureArg::Thickness => FeatureKind::Thickness,
-            FeatureArg::Field => FeatureKind::Field,
-            FeatureArg::Siwks => FeatureKind::Siwks,
-            FeatureArg::Wks => FeatureKind::Wks,
-            FeatureArg::Sihks => FeatureKind::Sihks,
-        })
-        .collect();
-    let mut s = ClassifySettings::new(features, a.groups.clone());
+    let mut s = ClassifySettings::new(a.features.iter().map(|&f| f.into()).collect(), a.groups.clone());
     s.landmarks = a.landmarks.clone();
-    s.classifiers = a
-        .classifier
-        .iter()
-        .map(|c| match c {
-            ClassifierArg::Svm => Classifier::LINEAR_SVM,
-            ClassifierArg::SvmRbf => Classifier::Svm {
-                kernel: SvmKernel::Rbf { gamma: None },
-                c: 1.0,
-            },
-            ClassifierArg::Adaboost => Classifier::ADABOOST,
-            ClassifierArg::AdaboostError => Classifier::AdaBoost {
-                rounds: 100,
-                learning_rate: 1.0,
-                split: spdeshape_learn::Split::Error,
-            },
-        })
-        .collect();
-    s.mode = match a.mode {
-        ModeArg::PcaAxes => Mode::PcaAxes,
-        ModeArg::PcaCov => Mode::PcaCov,
-        ModeArg::Concat => Mode::Concat,
-    };
+    s.classifiers = a.classifier.iter().map(|&c| c.into()).collect();
+    s.mode = a.mode.into();
     s.cv = CvParams {
         folds: a.folds,
         repeats: a.repeats,
@@ -389,10 +322,7 @@ fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
     s.standardize = a.standardize;
     s.pca = a.pca;
     s.tune = a.tune;
-    s.pooling = match a.pooling {
-        PoolingArg::Concat => spdeshape_learn::Pooling::Concat,
-        PoolingArg::Max => spdeshape_learn::Pooling::Max,
-    };
+    s.pooling = a.pooling.into();
     s.field = a.field.clone();
     let report = classify(&a.dir, &s)?;
     report.write(&a.output)?;
