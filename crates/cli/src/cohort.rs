@@ -229,7 +229,8 @@ pub fn run(cmd: CohortCommand, quiet: bool) -> Result<()> {
 fn run_cmd(a: RunArgs, quiet: bool) -> Result<()> {
     let manifest = Manifest::read(&a.manifest)?;
     for o in &a.subject_options {
-        if ["--pial", "--white", "--mask", "-o", "--output"].contains(&o.as_str()) {
+        let name = o.split('=').next().unwrap_or(o);
+        if ["--pial", "--white", "--mask", "-o", "--output"].contains(&name) {
             bail!("{o} comes from the manifest; leave it out of the subject options after --");
         }
     }
@@ -309,7 +310,10 @@ fn report_status(s: &spdeshape_cohort::CohortSummary, dir: &Path, quiet: bool) -
 }
 
 fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
-    let mut s = ClassifySettings::new(a.features.iter().map(|&f| f.into()).collect(), a.groups.clone());
+    let mut s = ClassifySettings::new(
+        a.features.iter().map(|&f| f.into()).collect(),
+        a.groups.clone(),
+    );
     s.landmarks = a.landmarks.clone();
     s.classifiers = a.classifier.iter().map(|&c| c.into()).collect();
     s.mode = a.mode.into();
@@ -326,16 +330,16 @@ fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
     s.field = a.field.clone();
     let report = classify(&a.dir, &s)?;
     report.write(&a.output)?;
-    let png = spdeshape_cohort::classify::with_ext(&a.output, "png");
+    let png = spdeshape_spectrum::store::path_with(&a.output, "png");
     plot_report(&png, &report)?;
     let mut written = vec![
-        spdeshape_cohort::classify::with_ext(&a.output, "tsv"),
-        spdeshape_cohort::classify::with_ext(&a.output, "json"),
+        spdeshape_spectrum::store::path_with(&a.output, "tsv"),
+        spdeshape_spectrum::store::path_with(&a.output, "json"),
         png,
     ];
     if s.features.contains(&FeatureKind::Thickness) {
         let t = thickness_t(&a.dir, &a.groups[0], &a.groups[1])?;
-        let path = spdeshape_cohort::classify::with_ext(&a.output, "thickness_t.npy");
+        let path = spdeshape_spectrum::store::path_with(&a.output, "thickness_t.npy");
         let mut fs = spdeshape_mesh::Fields::new(t.len(), false);
         fs.insert(spdeshape_mesh::Field::scalar("thickness_t", t))?;
         spdeshape_io::write(&path, &spdeshape_io::Data::Fields(fs), &Default::default())?;

@@ -9,7 +9,9 @@ use spdeshape_learn::{
     one_vs_one, Classifier, CvParams, GroupedParams, Mode, Pooling, Recipe, Tune,
 };
 
-use crate::features::{read_thickness, subject_feature, template_vertices, FeatureKind};
+use spdeshape_spectrum::store::path_with;
+
+use crate::features::{read_thickness, subject_features, template_vertices, FeatureKind};
 use crate::run::CohortSummary;
 use crate::CohortError;
 
@@ -131,20 +133,12 @@ impl ClassifyReport {
     /// # Errors
     /// Write errors.
     pub fn write(&self, base: &Path) -> Result<(), CohortError> {
-        crate::write_atomic(&with_ext(base, "tsv"), self.tsv().as_bytes())?;
+        crate::write_atomic(&path_with(base, "tsv"), self.tsv().as_bytes())?;
         crate::write_atomic(
-            &with_ext(base, "json"),
+            &path_with(base, "json"),
             &serde_json::to_vec_pretty(self).unwrap_or_default(),
         )
     }
-}
-
-/// `base` with `.ext` appended to its name.
-pub fn with_ext(base: &Path, ext: &str) -> std::path::PathBuf {
-    let mut s = base.as_os_str().to_owned();
-    s.push(".");
-    s.push(ext);
-    s.into()
 }
 
 /// A subject id and its group index.
@@ -211,26 +205,35 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
         } else {
             s.landmarks.clone()
         };
-        for &n_lm in &counts {
-            let on_template = matches!(kind, FeatureKind::Thickness | FeatureKind::Field);
-            let template = if on_template && n_lm > 0 {
-                Some(thickness_template(&summary, &dirs[0], &members[0].0, n_lm)?)
-            } else {
-                None
-            };
-            let feats: Vec<Vec<f64>> = dirs
-                .iter()
-                .map(|d| {
-                    subject_feature(
-                        d,
-                        kind,
-                        n_lm,
-                        s.mode,
-                        template.as_deref(),
-                        s.field.as_deref(),
-                    )
-                })
-                .collect::<Result<_, _>>()?;
+        // Each subject's files are read once for all landmark counts; the template (a
+        // farthest-point order, whose prefixes are the smaller samples) is made once.
+        let on_template = matches!(kind, FeatureKind::Thickness | FeatureKind::Field);
+        let longest = counts.iter().copied().max().unwrap_or(0);
+        let template = if on_template && longest > 0 {
+            Some(thickness_template(
+                &summary,
+                &dirs[0],
+                &members[0].0,
+                longest,
+            )?)
+        } else {
+            None
+        };
+        let per_subject: Vec<Vec<Vec<f64>>> = dirs
+            .iter()
+            .map(|d| {
+                subject_features(
+                    d,
+                    kind,
+                    &counts,
+                    s.mode,
+                    template.as_deref(),
+                    s.field.as_deref(),
+                )
+            })
+            .collect::<Result<_, _>>()?;
+        for (ci, &n_lm) in counts.iter().enumerate() {
+            let feats: Vec<&Vec<f64>> = per_subject.iter().map(|f| &f[ci]).collect();
             let len = feats[0].len();
             if let Some((i, f)) = feats.iter().enumerate().find(|(_, f)| f.len() != len) {
                 return Err(CohortError::Setting(format!(

@@ -111,12 +111,12 @@ pub fn read_field(dir: &Path, name: &str) -> Result<Vec<f64>, CohortError> {
     Ok((0..m.nrows()).map(|i| m[(i, 0)]).collect())
 }
 
-/// The first `n` landmarks, or all `rows` vertices for `n = 0` (the "Global" baseline).
-fn first(dir: &Path, n: usize, rows: usize) -> Result<Vec<usize>, CohortError> {
+/// The first `n` of the landmarks `lm`, or all `rows` vertices for `n = 0` (the "Global"
+/// baseline).
+fn first(dir: &Path, lm: &[usize], n: usize, rows: usize) -> Result<Vec<usize>, CohortError> {
     if n == 0 {
         return Ok((0..rows).collect());
     }
-    let lm = read_landmarks(dir)?;
     if lm.len() < n {
         return Err(CohortError::Setting(format!(
             "{} holds {} landmarks but {n} were asked for; ask for at most {} or rerun the subjects with more (`subject --landmarks`)",
@@ -128,20 +128,21 @@ fn first(dir: &Path, n: usize, rows: usize) -> Result<Vec<usize>, CohortError> {
     Ok(lm[..n].to_vec())
 }
 
-/// The feature vector of the subject folder `dir`. `landmarks` is `N` for the landmark
-/// features (0: all vertices, the "Global" baseline); `template` the template vertices for
-/// thickness and fields (`None`: all vertices); `field` the file of [`FeatureKind::Field`].
+/// The feature vectors of the subject folder `dir`, one per landmark count in `counts`, from
+/// one read of its files. A count is `N` for the landmark features (0: all vertices, the
+/// "Global" baseline) and for thickness and fields the first `N` of `template` (0: all
+/// vertices); `field` is the file of [`FeatureKind::Field`].
 ///
 /// # Errors
 /// Missing or unreadable files, too few landmarks, a landmark outside the mesh.
-pub fn subject_feature(
+pub fn subject_features(
     dir: &Path,
     kind: FeatureKind,
-    landmarks: usize,
+    counts: &[usize],
     mode: Mode,
     template: Option<&[usize]>,
     field: Option<&str>,
-) -> Result<Vec<f64>, CohortError> {
+) -> Result<Vec<Vec<f64>>, CohortError> {
     let at = |m: &Mat<f64>, rows: &[usize], what: &Path| -> Result<Mat<f64>, CohortError> {
         if let Some(&bad) = rows.iter().find(|&&r| r >= m.nrows()) {
             return Err(CohortError::File {
@@ -151,13 +152,19 @@ pub fn subject_feature(
         }
         Ok(Mat::from_fn(rows.len(), m.ncols(), |i, j| m[(rows[i], j)]))
     };
+    let lm = if kind.uses_landmarks() && counts.iter().any(|&n| n > 0) {
+        read_landmarks(dir)?
+    } else {
+        Vec::new()
+    };
     match kind {
         FeatureKind::Thfs => {
             let m = read_matrix(&dir.join("thfs.vector.npy"))?;
-            Ok((0..m.nrows())
+            let v: Vec<f64> = (0..m.nrows())
                 .flat_map(|i| (0..m.ncols()).map(move |j| (i, j)))
                 .map(|(i, j)| m[(i, j)])
-                .collect())
+                .collect();
+            Ok(counts.iter().map(|_| v.clone()).collect())
         }
         FeatureKind::Thickness | FeatureKind::Field => {
             let t = match (kind, field) {
@@ -169,28 +176,44 @@ pub fn subject_feature(
                     ))
                 }
             };
-            Ok(match template {
-                None => t,
-                Some(v) => v
-                    .iter()
-                    .map(|&i| t.get(i).copied().unwrap_or(f64::NAN))
-                    .collect(),
-            })
+            Ok(counts
+                .iter()
+                .map(|&n| match template {
+                    Some(v) if n > 0 => v[..n.min(v.len())]
+                        .iter()
+                        .map(|&i| t.get(i).copied().unwrap_or(f64::NAN))
+                        .collect(),
+                    _ => t.clone(),
+                })
+                .collect())
         }
         FeatureKind::Siwks => {
             let p = dir.join("siwks.npy");
             let all = read_matrix(&p)?;
-            let rows = first(dir, landmarks, all.nrows())?;
-            let m = at(&all, &rows, &p)?;
-            Ok(shape_feature(m.as_ref(), mode)?)
+            counts
+                .iter()
+                .map(|&n| {
+                    let m = at(&all, &first(dir, &lm, n, all.nrows())?, &p)?;
+                    Ok(shape_feature(m.as_ref(), mode)?)
+                })
+                .collect()
         }
         FeatureKind::Wks | FeatureKind::Sihks => {
             let base = dir.join("spectrum");
             let (spec, _) = spdeshape_spectrum::read_spectrum(&base, None)
                 .map_err(|e| CohortError::Setting(e.to_string()))?;
-            let rows = first(dir, landmarks, spec.vectors.nrows())?;
+            // The descriptor once, on every vertex a count needs: all of them if one count
+            // is 0, else the longest landmark prefix; each count then takes its rows.
+            let nv = spec.vectors.nrows();
+            let all = counts.contains(&0);
+            let longest = counts.iter().copied().max().unwrap_or(0);
+            let rows = if all {
+                (0..nv).collect()
+            } else {
+                first(dir, &lm, longest, nv)?
+            };
             let sub = Spectrum {
-                values: spec.values.clone(),
+                values: spec.values,
                 vectors: at(&spec.vectors, &rows, &base)?,
             };
             let d = if kind == FeatureKind::Wks {
@@ -205,7 +228,19 @@ pub fn subject_feature(
                 sihks(&sub, &SihksParams::default())
             }
             .map_err(|e| CohortError::Setting(format!("{}: {e}", base.display())))?;
-            Ok(shape_feature(d.values.as_ref(), mode)?)
+            counts
+                .iter()
+                .map(|&n| {
+                    let r: Vec<usize> = match (n, all) {
+                        (0, _) => (0..d.values.nrows()).collect(),
+                        // Rows of `d` are vertices when all were computed, else the prefix.
+                        (n, true) => first(dir, &lm, n, nv)?,
+                        (n, false) => (0..n).collect(),
+                    };
+                    let m = at(&d.values, &r, &base)?;
+                    Ok(shape_feature(m.as_ref(), mode)?)
+                })
+                .collect()
         }
     }
 }

@@ -199,9 +199,8 @@ impl Model {
 /// problem: with thousands of features per subject, the difference is the whole cost.
 #[derive(Clone, Debug)]
 pub struct SvmModel {
-    train: Mat<f64>,
-    /// `W Λ^{−1/2}` (`n by r`).
-    proj: Mat<f64>,
+    /// `(W Λ^{−1/2})ᵀ X` (`r by p`): a row `x` maps to `z = map · x`.
+    map: Mat<f64>,
     gamma: Option<f64>,
     svm: Svm<f64, bool>,
 }
@@ -252,8 +251,7 @@ fn fit_svm(
         .fit(&data)
         .map_err(|e| LearnError::Numerical(format!("the SVM solver failed: {e}")))?;
     Ok(SvmModel {
-        train: x.to_owned(),
-        proj,
+        map: proj.transpose() * x,
         gamma,
         svm,
     })
@@ -262,8 +260,7 @@ fn fit_svm(
 impl SvmModel {
     /// Decision values `f(x) = Σ_i α_i y_i k(x_i, x) − ρ`, one per row of `x`.
     pub fn scores(&self, x: MatRef<'_, f64>) -> Vec<f64> {
-        let kx = &self.train * x.transpose(); // n by m
-        let z = self.proj.transpose() * &kx; // r by m
+        let z = &self.map * x.transpose(); // r by m
         (0..x.nrows())
             .map(|j| {
                 let zj = Array1::from_iter((0..z.nrows()).map(|k| z[(k, j)]));
@@ -414,11 +411,8 @@ fn fit_adaboost(
             left,
             right,
         };
-        let err: f64 = (0..n)
-            .filter(|&i| stump.predict(x[(i, f)]) != t[i])
-            .map(|i| w[i])
-            .sum::<f64>()
-            / total;
+        let miss: Vec<bool> = (0..n).map(|i| stump.predict(x[(i, f)]) != t[i]).collect();
+        let err: f64 = (0..n).filter(|&i| miss[i]).map(|i| w[i]).sum::<f64>() / total;
         if err >= 0.5 {
             break;
         }
@@ -430,7 +424,7 @@ fn fit_adaboost(
         }
         let mut sum = 0.0;
         for i in 0..n {
-            if stump.predict(x[(i, f)]) != t[i] {
+            if miss[i] {
                 w[i] *= alpha.exp();
             }
             sum += w[i];

@@ -240,31 +240,31 @@ fn tune(
             .collect(),
     };
     let folds = stratified_folds(y, t.folds, true, seed ^ 0x5eed_7e57)?;
-    let mut best = (f64::NEG_INFINITY, base);
-    for cand in grid {
-        let mut correct = 0usize;
-        for f in 0..t.folds {
-            let (tr, te) = split(&folds, f);
-            if te.is_empty() {
-                continue;
-            }
-            let (xtr, ytr) = (rows(x, &tr), pick(y, &tr));
-            if ytr.iter().all(|&b| b) || !ytr.iter().any(|&b| b) {
-                // A class too small to appear in this inner training set: the fold's
-                // samples count as wrong for every candidate alike.
-                continue;
-            }
-            let m = cand.fit(xtr.as_ref(), &ytr)?;
-            let s = m.scores(rows(x, &te).as_ref());
-            correct += te
+    // Each inner fold's rows are taken once and every candidate fits on them.
+    let mut correct = vec![0usize; grid.len()];
+    for f in 0..t.folds {
+        let (tr, te) = split(&folds, f);
+        let ytr = pick(y, &tr);
+        if te.is_empty() || ytr.iter().all(|&b| b) || !ytr.iter().any(|&b| b) {
+            // A class too small to appear in this inner training set: the fold's samples
+            // count as wrong for every candidate alike.
+            continue;
+        }
+        let (xtr, xte) = (rows(x, &tr), rows(x, &te));
+        for (c, cand) in grid.iter().enumerate() {
+            let s = cand.fit(xtr.as_ref(), &ytr)?.scores(xte.as_ref());
+            correct[c] += te
                 .iter()
                 .zip(&s)
                 .filter(|(&i, &s)| (s >= 0.0) == y[i])
                 .count();
         }
-        let acc = correct as f64 / y.len() as f64;
-        if acc > best.0 {
-            best = (acc, cand);
+    }
+    // The best inner accuracy; ties go to the first candidate.
+    let mut best = (0usize, base);
+    for (c, cand) in grid.into_iter().enumerate() {
+        if c == 0 || correct[c] > best.0 {
+            best = (correct[c], cand);
         }
     }
     Ok(best.1)

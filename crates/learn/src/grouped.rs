@@ -1,7 +1,7 @@
 //! The grouped tHFS (docs/math.md §3): subject vectors cut into segments, a dictionary
 //! learned by SCC over all (subject, segment) samples of the training subjects, every
 //! subject's segments coded under that dictionary.
-use crate::scc::{encode, scc, SccParams, SccResult};
+use crate::scc::{encode, scc, SccParams};
 use crate::LearnError;
 use faer::{Mat, MatRef};
 
@@ -45,8 +45,8 @@ pub struct GroupedModel {
     pub dictionary: Mat<f64>,
     /// The settings it was learned with (`scc.atoms` resolved).
     pub params: GroupedParams,
-    /// What SCC returned (objective per epoch, training codes).
-    pub scc: SccResult,
+    /// SCC's objective after each epoch.
+    pub objective: Vec<f64>,
 }
 
 impl GroupedModel {
@@ -68,9 +68,9 @@ impl GroupedModel {
         p.atoms = Some(p.scc.atoms);
         let res = scc(samples.as_ref(), &p.scc)?;
         Ok(GroupedModel {
-            dictionary: res.dictionary.clone(),
+            dictionary: res.dictionary,
             params: p,
-            scc: res,
+            objective: res.objective,
         })
     }
 
