@@ -7,10 +7,10 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 use spdeshape_io::{Data, Format, WriteOptions};
 use spdeshape_mesh::{Field, Fields, TetMesh};
-use spdeshape_thickness::closest::closest_point;
+use spdeshape_pipeline::{Thickness, ThicknessMethod};
 use spdeshape_thickness::thfs::{thfs, vector_form, ThfsParams};
 use spdeshape_thickness::trace::{trace_all, Method, Outcome, Score, Trajectory};
-use spdeshape_thickness::{heat_field, GrayMatter, HeatField, Label};
+use spdeshape_thickness::{heat_field, GrayMatter, Label};
 
 use crate::args::{FemArgs, ScoreArg, SideArg, ThicknessMethodArg, TrajectoryArg};
 use crate::spectrum::progress_bar;
@@ -27,23 +27,13 @@ fn per_input_format(path: &Path) -> bool {
     )
 }
 
-/// The name of a thickness method in field names and messages.
-fn method_name(m: ThicknessMethodArg) -> &'static str {
-    match m {
-        ThicknessMethodArg::Streamline => "streamline",
-        ThicknessMethodArg::EdgeWalk => "edge-walk",
-        ThicknessMethodArg::ClosestPoint => "closest-point",
-        ThicknessMethodArg::Eulerian => "eulerian",
-    }
-}
-
-/// The trajectory method (`None` for the closest-point baseline and the Eulerian lengths,
-/// which trace nothing).
-fn method_of(method: ThicknessMethodArg, score: ScoreArg) -> Option<Method> {
+/// The library's method for the method and score options.
+fn method_of(method: ThicknessMethodArg, score: ScoreArg) -> ThicknessMethod {
     match method {
-        ThicknessMethodArg::Streamline => Some(Method::Streamline),
-        ThicknessMethodArg::EdgeWalk => Some(Method::EdgeWalk(score.into())),
-        ThicknessMethodArg::ClosestPoint | ThicknessMethodArg::Eulerian => None,
+        ThicknessMethodArg::Streamline => ThicknessMethod::Streamline,
+        ThicknessMethodArg::EdgeWalk => ThicknessMethod::EdgeWalk(score.into()),
+        ThicknessMethodArg::ClosestPoint => ThicknessMethod::ClosestPoint,
+        ThicknessMethodArg::Eulerian => ThicknessMethod::Eulerian,
     }
 }
 
@@ -53,72 +43,6 @@ fn sides(from: SideArg) -> Vec<Label> {
         SideArg::Pial => vec![Label::Pial],
         SideArg::White => vec![Label::White],
     }
-}
-
-/// What `compute` found.
-struct Computed {
-    /// `(vertex, thickness)` for the chosen sides.
-    values: Vec<(u32, f64)>,
-    /// `(vertex, end point)` of each trajectory (not for closest-point).
-    ends: Vec<(u32, [f64; 3])>,
-    /// `(vertex, outcome)` of each trajectory (not for closest-point).
-    outcomes: Vec<(u32, Outcome)>,
-    fallback: usize,
-    failed: usize,
-}
-
-/// Thickness per mesh vertex for the chosen sides, the trajectory end points, and the
-/// counts of fallbacks and failures.
-fn compute(
-    gm: &GrayMatter<'_>,
-    heat: &HeatField,
-    kind: ThicknessMethodArg,
-    method: Option<Method>,
-    from: &[Label],
-) -> Result<Computed> {
-    let mut values = Vec::new();
-    let mut ends = Vec::new();
-    let (mut fallback, mut failed) = (0, 0);
-    let mut outcomes = Vec::new();
-    if kind == ThicknessMethodArg::Eulerian {
-        let e = spdeshape_thickness::eulerian::eulerian(gm, heat);
-        for &side in from {
-            values.extend(e.of_side(gm, side));
-        }
-        failed = values.iter().filter(|v| !v.1.is_finite()).count();
-        return Ok(Computed {
-            values,
-            ends,
-            outcomes,
-            fallback: e.fallbacks,
-            failed,
-        });
-    }
-    for &side in from {
-        match method {
-            Some(m) => {
-                for t in trace_all(gm, heat, side, m) {
-                    match t.outcome {
-                        Outcome::Fallback => fallback += 1,
-                        Outcome::Failed => failed += 1,
-                        Outcome::Ok => {}
-                    }
-                    values.push((t.start, t.length));
-                    ends.push((t.start, t.end));
-                    outcomes.push((t.start, t.outcome));
-                }
-            }
-            // Uncapped here: FreeSurfer truncates the mean of both directions.
-            None => values.extend(closest_point(gm, side, f64::INFINITY)?),
-        }
-    }
-    Ok(Computed {
-        values,
-        ends,
-        outcomes,
-        fallback,
-        failed,
-    })
 }
 
 /// Options of `spdeshape thickness`.
@@ -150,7 +74,6 @@ pub struct ThicknessArgs {
 /// `spdeshape thickness`.
 pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
     let method = method_of(a.method, a.score);
-    let closest = a.method == ThicknessMethodArg::ClosestPoint;
     let from = sides(a.from);
     if !(a.cap > 0.0) {
         bail!("--cap must be positive, got {}", a.cap);
@@ -160,37 +83,33 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
     let pb = progress_bar(quiet, 2, "heat field and trajectories");
     let heat = heat_field(&gm).with_context(|| a.mesh.display().to_string())?;
     pb.inc(1);
-    let Computed {
+    let th = spdeshape_pipeline::thickness::thickness(&gm, &heat, method, &from)?;
+    let Thickness {
         values,
         ends,
         outcomes,
         fallback,
         failed,
-    } = compute(&gm, &heat, a.method, method, &from)?;
+    } = &th;
+    let (fallback, failed) = (*fallback, *failed);
     pb.finish_and_clear();
     let mut mesh_out = None;
     if a.fields.is_some() || !per_input_format(&a.output) {
         let mut m = mesh.clone();
-        let mut t = vec![f64::NAN; m.n_vertices()];
-        for &(v, x) in &values {
-            // The mesh field is one direction per vertex; the cap applies to it as such.
-            t[v as usize] = if closest { x.min(a.cap) } else { x };
-        }
+        // The mesh field is one direction per vertex; the cap applies to it as such.
+        let t = th.per_mesh_vertex(m.n_vertices(), method, a.cap);
         let pf = m.point_fields_mut();
         pf.insert(Field::scalar("heat", heat.h.clone()))?;
-        pf.insert(Field::scalar(
-            format!("thickness_{}", method_name(a.method)),
-            t,
-        ))?;
+        pf.insert(Field::scalar(format!("thickness_{}", method.name()), t))?;
         if !ends.is_empty() {
             let mut e = vec![f64::NAN; 3 * m.n_vertices()];
-            for &(v, p) in &ends {
+            for &(v, p) in ends {
                 e[3 * v as usize..3 * v as usize + 3].copy_from_slice(&p);
             }
             m.point_fields_mut()
                 .insert(Field::vector("trajectory_end", 3, e))?;
             let mut o = vec![f64::NAN; m.n_vertices()];
-            for &(v, oc) in &outcomes {
+            for &(v, oc) in outcomes {
                 o[v as usize] = oc.code();
             }
             m.point_fields_mut()
@@ -218,11 +137,7 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
                 a.mesh.display()
             );
         }
-        let per = if closest {
-            spdeshape_thickness::closest::capped_mean(&gm, &values, a.cap)
-        } else {
-            gm.per_input(&values)
-        };
+        let per = th.per_input_vertex(&gm, method, a.cap);
         let mut fs = Fields::new(per.len(), true);
         fs.insert(Field::scalar("thickness", per))?;
         // Where the file holds more than one array (GIFTI, TSV), the estimator behind each
@@ -234,7 +149,7 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
         );
         if many && !outcomes.is_empty() {
             let mut oc = vec![f64::NAN; gm.input_vertices];
-            for &(v, o) in &outcomes {
+            for &(v, o) in outcomes {
                 let s = gm.source[v as usize];
                 if s >= 0 && (s as usize) < oc.len() {
                     let c = &mut oc[s as usize];
@@ -249,7 +164,7 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
         }
         spdeshape_io::write(&a.output, &Data::Fields(fs), &WriteOptions::default())?;
         let mut settings = vec![
-            ("method", method_name(a.method).to_string()),
+            ("method", method.name().to_string()),
             ("from", format!("{:?}", a.from)),
             (
                 "per_input_vertex",
@@ -276,7 +191,7 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
         let finite: Vec<f64> = values
             .iter()
             .map(|v| {
-                if method.is_none() {
+                if method.trajectory().is_none() {
                     v.1.min(a.cap)
                 } else {
                     v.1
@@ -288,7 +203,7 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
         println!(
             "{}: {} thickness at {} boundary vertices, mean {mean:.4}; {fallback} by the fallback method, {failed} failed",
             a.output.display(),
-            method_name(a.method),
+            method.name(),
             values.len()
         );
     }

@@ -213,6 +213,25 @@ pub fn gray_matter(
     })
 }
 
+/// [`gray_matter`] of surfaces already in memory (the Python package's entry), with the
+/// cortex mask given directly; `settings.mask` is not read.
+///
+/// # Errors
+/// TetGen missing, a bad setting, or a failed meshing stage ([`PipelineError::Meshgen`]).
+pub fn gray_matter_of(
+    pial: &TriMesh,
+    white: &TriMesh,
+    cortex: &CortexMask,
+    settings: &GmSettings,
+    progress: &mut dyn FnMut(&str),
+) -> Result<(TetMesh, GmReport), PipelineError> {
+    let tet = settings.tetgen()?;
+    let params = settings.params()?;
+    Ok(spdeshape_meshgen::generate(
+        pial, white, cortex, &params, &tet, progress,
+    )?)
+}
+
 /// The default report path of a mesh output: the output with its last extension replaced
 /// by `.json` (`lh.gm.vtu` gives `lh.gm.json`, `gm.vtu` gives `gm.json`).
 pub fn report_path(output: &Path) -> PathBuf {

@@ -6,6 +6,7 @@
 //! * [`subject`]: the resumable one-subject pipeline ([`SubjectSettings`],
 //!   [`run_subject`]): mesh, spectrum, heat field and thickness, tHFS, SIWKS, landmarks,
 //!   each stage with a record so that a rerun skips what is done, and a [`Summary`].
+//! * [`thickness`]: thickness by any of the four estimators ([`ThicknessMethod`]).
 //! * [`landmarks`]: the landmark table and fields that `landmarks` and `subject` write.
 //! * [`sidecar`]: the settings beside a fields-only output (`thfs.npy` → `thfs.settings.json`).
 //!
@@ -16,8 +17,10 @@ pub mod gm;
 pub mod landmarks;
 pub mod sidecar;
 pub mod subject;
+pub mod thickness;
 
 pub use error::PipelineError;
-pub use gm::{gray_matter, read_mask, read_surface, read_tet, GmSettings};
+pub use gm::{gray_matter, gray_matter_of, read_mask, read_surface, read_tet, GmSettings};
 pub use landmarks::{landmark_fields, write_selection};
 pub use subject::{run_subject, StageRecord, SubjectOutputs, SubjectSettings, Summary};
+pub use thickness::{Thickness, ThicknessMethod};

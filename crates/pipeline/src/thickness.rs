@@ -1,0 +1,139 @@
+//! Cortical thickness of a gray-matter tet mesh by any of the four estimators, in one call
+//! shared by `spdeshape thickness` and the Python package (docs/math.md §2).
+use spdeshape_thickness::closest::{capped_mean, closest_point};
+use spdeshape_thickness::eulerian::eulerian;
+use spdeshape_thickness::trace::{trace_all, Method, Outcome, Score};
+use spdeshape_thickness::{GrayMatter, HeatField, Label};
+
+use crate::PipelineError;
+
+/// How thickness is measured.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum ThicknessMethod {
+    /// RK4 streamlines of the heat gradient, falling back to the edge walk (drop score).
+    Streamline,
+    /// The thesis's edge walk with the given score.
+    EdgeWalk(Score),
+    /// The FreeSurfer-style closest-point baseline (no heat field needed, no trajectories).
+    ClosestPoint,
+    /// Yezzi and Prince's Eulerian lengths `L0 + L1` on the heat field (no tracing).
+    Eulerian,
+}
+
+impl ThicknessMethod {
+    /// The name used in field names, settings and messages: `streamline`, `edge-walk`,
+    /// `closest-point`, `eulerian`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            ThicknessMethod::Streamline => "streamline",
+            ThicknessMethod::EdgeWalk(_) => "edge-walk",
+            ThicknessMethod::ClosestPoint => "closest-point",
+            ThicknessMethod::Eulerian => "eulerian",
+        }
+    }
+
+    /// The trajectory method, `None` for the two estimators that trace nothing.
+    pub fn trajectory(&self) -> Option<Method> {
+        match *self {
+            ThicknessMethod::Streamline => Some(Method::Streamline),
+            ThicknessMethod::EdgeWalk(s) => Some(Method::EdgeWalk(s)),
+            ThicknessMethod::ClosestPoint | ThicknessMethod::Eulerian => None,
+        }
+    }
+}
+
+/// Thickness at the boundary vertices of the chosen sides.
+#[derive(Clone, Debug, Default)]
+pub struct Thickness {
+    /// `(mesh vertex, thickness)`, uncapped, in the order of the sides asked for.
+    pub values: Vec<(u32, f64)>,
+    /// `(mesh vertex, end point)` of each trajectory (empty for the untraced estimators).
+    pub ends: Vec<(u32, [f64; 3])>,
+    /// `(mesh vertex, outcome)` of each trajectory (empty for the untraced estimators).
+    pub outcomes: Vec<(u32, Outcome)>,
+    /// Values by the fallback method (trajectories) or the fallback sweep (Eulerian).
+    pub fallback: usize,
+    /// Values that could not be measured (non-finite or failed trajectories).
+    pub failed: usize,
+}
+
+/// Thickness of `gm` by `method` from the vertices of each side in `from` (pial starts
+/// descend to white, white starts ascend to pial). `heat` is the Dirichlet heat field of
+/// `gm` (unused by the closest-point baseline).
+///
+/// # Errors
+/// [`PipelineError::Thickness`] when a side has no boundary triangle (closest point).
+pub fn thickness(
+    gm: &GrayMatter<'_>,
+    heat: &HeatField,
+    method: ThicknessMethod,
+    from: &[Label],
+) -> Result<Thickness, PipelineError> {
+    let mut out = Thickness::default();
+    match method {
+        ThicknessMethod::Eulerian => {
+            let e = eulerian(gm, heat);
+            for &side in from {
+                out.values.extend(e.of_side(gm, side));
+            }
+            out.fallback = e.fallbacks;
+        }
+        // Uncapped here: FreeSurfer caps the mean of both directions (`per_input`).
+        ThicknessMethod::ClosestPoint => {
+            for &side in from {
+                out.values.extend(closest_point(gm, side, f64::INFINITY)?);
+            }
+        }
+        ThicknessMethod::Streamline | ThicknessMethod::EdgeWalk(_) => {
+            let m = method.trajectory().unwrap_or(Method::Streamline);
+            for &side in from {
+                for t in trace_all(gm, heat, side, m) {
+                    match t.outcome {
+                        Outcome::Fallback => out.fallback += 1,
+                        Outcome::Failed => out.failed += 1,
+                        Outcome::Ok => {}
+                    }
+                    out.values.push((t.start, t.length));
+                    out.ends.push((t.start, t.end));
+                    out.outcomes.push((t.start, t.outcome));
+                }
+            }
+        }
+    }
+    if out.outcomes.is_empty() {
+        out.failed = out.values.iter().filter(|v| !v.1.is_finite()).count();
+    }
+    Ok(out)
+}
+
+impl Thickness {
+    /// One value per mesh vertex (`n` of them), NaN where nothing was measured; the
+    /// closest-point distances capped at `cap` one direction at a time.
+    pub fn per_mesh_vertex(&self, n: usize, method: ThicknessMethod, cap: f64) -> Vec<f64> {
+        let mut t = vec![f64::NAN; n];
+        for &(v, x) in &self.values {
+            t[v as usize] = if method == ThicknessMethod::ClosestPoint {
+                x.min(cap)
+            } else {
+                x
+            };
+        }
+        t
+    }
+
+    /// One value per vertex of the input surfaces (`gm.input_vertices` of them): the mean of
+    /// the pial and white starts of each input vertex; for the closest-point baseline the
+    /// mean capped at `cap` (FreeSurfer's rule). 0 on the medial wall.
+    pub fn per_input_vertex(
+        &self,
+        gm: &GrayMatter<'_>,
+        method: ThicknessMethod,
+        cap: f64,
+    ) -> Vec<f64> {
+        if method == ThicknessMethod::ClosestPoint {
+            capped_mean(gm, &self.values, cap)
+        } else {
+            gm.per_input(&self.values)
+        }
+    }
+}

@@ -1,0 +1,85 @@
+"""spdeshape: shape analysis by PDEs on meshes, numpy in and numpy out.
+
+Laplace-Beltrami spectra, heat and wave kernel signatures, heat-method geodesics, cortical
+thickness from a heat field, tHFS, GP landmarks, classifiers and the whole subject pipeline,
+on triangle surfaces, tetrahedral volumes and point clouds. The work is done by the Rust
+crates of spdeshape (the GIL is released while it runs); the reference is docs/python.md.
+
+    >>> import spdeshape as sd
+    >>> mesh = sd.read("lh.pial")
+    >>> evals, evecs = sd.eigenpairs(mesh, 50)
+    >>> values, energies = sd.siwks(evals, evecs, dim=2)
+"""
+
+from ._core import __version__
+from .analysis import (
+    curvatures,
+    eigenpairs,
+    geodesic,
+    gm_mesh,
+    heat_field,
+    hks,
+    landmarks,
+    operators,
+    sihks,
+    siwks,
+    siwks_distance,
+    subject,
+    thfs,
+    thickness,
+    wks,
+)
+from .errors import Error, FileError, MeshError, MeshingError, ParameterError, SolverError
+from .learn import ShapeDescriptor, cross_validate, fit_scores, pca, shape_feature
+from .mesh import (
+    Mesh,
+    from_gifti,
+    from_lapy,
+    from_trimesh,
+    read,
+    to_gifti,
+    to_lapy,
+    to_trimesh,
+    write,
+    write_fields,
+)
+
+__all__ = [
+    "__version__",
+    "Mesh",
+    "read",
+    "write",
+    "write_fields",
+    "from_gifti",
+    "to_gifti",
+    "from_trimesh",
+    "to_trimesh",
+    "from_lapy",
+    "to_lapy",
+    "operators",
+    "eigenpairs",
+    "hks",
+    "sihks",
+    "wks",
+    "siwks",
+    "siwks_distance",
+    "geodesic",
+    "curvatures",
+    "heat_field",
+    "thickness",
+    "thfs",
+    "landmarks",
+    "gm_mesh",
+    "subject",
+    "pca",
+    "shape_feature",
+    "cross_validate",
+    "fit_scores",
+    "ShapeDescriptor",
+    "Error",
+    "FileError",
+    "MeshError",
+    "ParameterError",
+    "SolverError",
+    "MeshingError",
+]
