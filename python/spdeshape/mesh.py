@@ -200,14 +200,17 @@ def from_gifti(img: Any) -> Mesh:
 
 
 def to_gifti(mesh: Mesh) -> Any:
-    """A nibabel ``GiftiImage`` of a triangle mesh (coordinates kept in float64, faces int32)
-    with its scalar point fields as further data arrays."""
+    """A nibabel ``GiftiImage`` of a triangle mesh (coordinates float32 and faces int32, the
+    types the GIFTI standard allows, as FreeSurfer writes them) with its scalar point fields
+    as further data arrays."""
     import nibabel as nib
 
     if mesh.faces is None:
         raise ParameterError("to_gifti needs a triangle mesh")
     arrays = [
-        nib.gifti.GiftiDataArray(mesh.vertices, intent="NIFTI_INTENT_POINTSET", datatype="NIFTI_TYPE_FLOAT64"),
+        nib.gifti.GiftiDataArray(
+            mesh.vertices.astype(np.float32), intent="NIFTI_INTENT_POINTSET", datatype="NIFTI_TYPE_FLOAT32"
+        ),
         nib.gifti.GiftiDataArray(
             mesh.faces.astype(np.int32), intent="NIFTI_INTENT_TRIANGLE", datatype="NIFTI_TYPE_INT32"
         ),

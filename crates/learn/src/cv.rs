@@ -353,7 +353,8 @@ impl Default for CvParams {
 pub struct Confusion {
     /// Positives predicted positive.
     pub tp: usize,
-    /// Positives predicted negative.
+    /// Positives predicted negative (`fn` in JSON; `fn` is a Rust keyword).
+    #[serde(rename = "fn")]
     pub fn_: usize,
     /// Negatives predicted negative.
     pub tn: usize,

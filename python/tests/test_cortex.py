@@ -1,0 +1,85 @@
+"""Gray-matter meshing, heat field, thickness against FreeSurfer, tHFS and the subject
+pipeline, on the fsaverage5 hemisphere (TetGen needed)."""
+
+import json
+
+import numpy as np
+import pytest
+
+import spdeshape as sd
+from conftest import needs_tetgen
+
+pytestmark = needs_tetgen
+
+
+@pytest.fixture(scope="module")
+def gray_matter(data):
+    d = data / "fsaverage5"
+    return sd.gm_mesh(d / "pial_left.gii.gz", d / "white_left.gii.gz")
+
+
+def test_gm_mesh_from_paths_and_from_meshes_agree(gray_matter, data):
+    gm, report = gray_matter
+    assert gm.kind == "tetrahedral"
+    assert report["input_vertices"] == 10242
+    labels = gm.point_fields["source_surface"]
+    assert set(np.unique(labels)) >= {1, 2}
+    d = data / "fsaverage5"
+    again, _ = sd.gm_mesh(sd.read(d / "pial_left.gii.gz"), sd.read(d / "white_left.gii.gz"))
+    np.testing.assert_array_equal(again.vertices, gm.vertices)
+    np.testing.assert_array_equal(again.tets, gm.tets)
+
+
+def test_heat_field_meets_its_boundary_values(gray_matter):
+    gm, _ = gray_matter
+    h = sd.heat_field(gm)
+    s = gm.point_fields["source_surface"]
+    assert np.all(h["h"][s == 1] == 1) and np.all(h["h"][s == 2] == 0)
+    assert h["h"].min() >= -1e-12 and h["h"].max() <= 1 + 1e-12
+    assert h["tet_gradient"].shape == (gm.tets.shape[0], 3)
+    np.testing.assert_array_equal(h["flux"], -h["tet_gradient"])
+
+
+def test_thickness_follows_freesurfer(gray_matter, data):
+    gm, _ = gray_matter
+    t = sd.thickness(gm)
+    fs = next(iter(sd.read(data / "fsaverage5" / "thick_left.gii.gz").values()))
+    p = t["per_input"]
+    assert p.shape == fs.shape == (10242,)
+    cortex = (p > 0) & (fs > 0)
+    assert cortex.sum() > 9000
+    # FreeSurfer's own estimator differs; the two maps must still agree closely
+    assert np.corrcoef(p[cortex], fs[cortex])[0, 1] > 0.85
+    assert abs(p[cortex].mean() - fs[cortex].mean()) < 0.15 * fs[cortex].mean()
+    assert t["failed"] < 0.01 * cortex.sum()
+    closest = sd.thickness(gm, method="closest-point", cap=5.0)["per_input"]
+    assert closest[cortex].max() <= 5.0
+    with pytest.raises(sd.ParameterError, match="method"):
+        sd.thickness(gm, method="laplace")
+
+
+def test_thfs_rows_follow_the_pial_starts(gray_matter):
+    gm, _ = gray_matter
+    f, times, starts, vec = sd.thfs(gm, k=10, steps=5, vector=True)
+    s = gm.point_fields["source_surface"]
+    assert f.shape == (starts.shape[0], 5) and times.shape == (5,)
+    assert np.all(s[starts] == 1) and np.all(np.diff(times) > 0)
+    assert vec.shape == (10,)  # two PCA axes of the 5 times
+
+
+def test_a_tet_mesh_without_labels_is_a_mesh_error(data):
+    ball = sd.read(data / "cgal_tet" / "sphere_demo.mesh")
+    with pytest.raises(sd.MeshError, match="source_surface"):
+        sd.thickness(ball)
+
+
+def test_subject_pipeline_writes_and_resumes(tmp_path, data):
+    d = data / "fsaverage5"
+    out = tmp_path / "lh"
+    s = sd.subject(d / "pial_left.gii.gz", d / "white_left.gii.gz", out, eigenpairs=10, landmarks=20)
+    assert all(st["ran"] for st in s["stages"])
+    assert json.loads((out / "summary.json").read_text())["stages"][0]["stage"] == s["stages"][0]["stage"]
+    again = sd.subject(d / "pial_left.gii.gz", d / "white_left.gii.gz", out, eigenpairs=10, landmarks=20)
+    assert not any(st["ran"] for st in again["stages"])
+    with pytest.raises(sd.FileError, match="missing.gii"):
+        sd.subject(tmp_path / "missing.gii", d / "white_left.gii.gz", tmp_path / "x")
