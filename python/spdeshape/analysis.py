@@ -4,7 +4,7 @@ and the subject pipeline. Formulas and defaults: the spdeshape docs (docs/math.m
 from __future__ import annotations
 
 import os
-from typing import Any, Dict, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, Literal, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
 
@@ -64,6 +64,34 @@ def operators(mesh: Mesh, mass: str = "consistent", stiffness_scale: float = 1.0
     k, m, _info = _core.operators(mesh, mass, stiffness_scale)
     n = mesh.n_vertices
     return _csc(k, n), _csc(m, n)
+
+
+@overload
+def eigenpairs(
+    mesh: Mesh,
+    k: int = ...,
+    *,
+    mass: str = ...,
+    stiffness_scale: float = ...,
+    sigma: Optional[float] = ...,
+    tol: float = ...,
+    seed: int = ...,
+    progress: bool = ...,
+    return_info: Literal[False] = ...,
+) -> Tuple[np.ndarray, np.ndarray]: ...
+@overload
+def eigenpairs(
+    mesh: Mesh,
+    k: int = ...,
+    *,
+    mass: str = ...,
+    stiffness_scale: float = ...,
+    sigma: Optional[float] = ...,
+    tol: float = ...,
+    seed: int = ...,
+    progress: bool = ...,
+    return_info: Literal[True],
+) -> Tuple[np.ndarray, np.ndarray, Dict[str, Any]]: ...
 
 
 def eigenpairs(
@@ -191,7 +219,10 @@ def geodesic(
     """Geodesic distance ``(n,)`` from the ``sources`` (vertex indices) by the heat method
     (Crane et al. 2013), ``t = time_factor · h̄²``, on a triangle or tet mesh.
     ``boundary="average"`` is Crane et al.'s mean of the Neumann and Dirichlet heat."""
-    src = [int(sources)] if np.isscalar(sources) else [int(s) for s in sources]
+    if isinstance(sources, (int, np.integer)):
+        src = [int(sources)]
+    else:
+        src = [int(s) for s in sources]
     return _core.geodesic(mesh, src, time_factor, boundary, precision)
 
 

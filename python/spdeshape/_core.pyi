@@ -1,0 +1,126 @@
+"""Type stubs of the native module. The documented API is the package itself
+(``spdeshape.read``, ``spdeshape.eigenpairs``, ...); these are its building blocks."""
+
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+from numpy.typing import NDArray
+
+F64 = NDArray[np.float64]
+I64 = NDArray[np.int64]
+Csc = Tuple[F64, I64, I64]  # (data, indices, indptr) of scipy.sparse.csc_matrix
+
+__version__: str
+
+def read(path: str) -> Dict[str, Any]: ...
+def write(path: str, mesh: Any) -> None: ...
+def write_fields(path: str, fields: Dict[str, F64]) -> None: ...
+def operators(mesh: Any, mass: str = "consistent", stiffness_scale: float = 1.0) -> Tuple[Csc, Csc, Dict[str, Any]]: ...
+def eigenpairs(
+    mesh: Any,
+    k: int,
+    mass: str = "consistent",
+    stiffness_scale: float = 1.0,
+    sigma: Optional[float] = None,
+    tol: float = 1e-10,
+    seed: int = 42,
+    progress: bool = False,
+) -> Tuple[F64, F64, Dict[str, Any]]: ...
+def hks(evals: F64, evecs: F64, times: int = 100, norm: str = "none", masses: Optional[F64] = None) -> Tuple[F64, F64]: ...
+def sihks(
+    evals: F64, evecs: F64, alpha: float = 2.0, dtau: float = 0.0625, n_freq: int = 6, extend: float = 2.0
+) -> Tuple[F64, F64]: ...
+def wks(evals: F64, evecs: F64, energies: int = 100, variance: float = 6.0) -> Tuple[F64, F64]: ...
+def siwks(
+    evals: F64,
+    evecs: F64,
+    dim: int,
+    total_mass: float = ...,
+    norm: str = "lambda",
+    energies: int = 100,
+    variance: float = 6.0,
+) -> Tuple[F64, F64]: ...
+def siwks_distance(vertices: F64, values: F64, knn: int = 20) -> Csc: ...
+def geodesic(
+    mesh: Any, sources: Sequence[int], time_factor: float = 1.0, boundary: str = "neumann", precision: str = "auto"
+) -> F64: ...
+def curvatures(mesh: Any) -> Dict[str, F64]: ...
+def heat_field(mesh: Any) -> Dict[str, F64]: ...
+def thickness(
+    mesh: Any, method: str = "streamline", score: str = "drop", sides: str = "both", cap: float = 5.0
+) -> Dict[str, Any]: ...
+def thfs(
+    mesh: Any,
+    k: int = 50,
+    steps: int = 25,
+    t0: float = 0.0,
+    dt_factor: float = 2.5,
+    trajectories: str = "streamline",
+    mass: str = "consistent",
+    stiffness_scale: float = 1.0,
+    vector: bool = False,
+    progress: bool = False,
+) -> Tuple[F64, F64, I64, Optional[F64]]: ...
+def gm_mesh(
+    pial: Any,
+    white: Any,
+    mask: Any = None,
+    wall_tol: Optional[float] = None,
+    faces: Optional[int] = None,
+    max_volume: Optional[float] = 0.8,
+    radius_edge: float = 1.2,
+    rounds: int = 3,
+    push: float = 0.5,
+    time_limit: float = 1800.0,
+    tetgen: Optional[str] = None,
+    progress: bool = False,
+) -> Tuple[Dict[str, Any], Dict[str, Any]]: ...
+def subject(
+    pial: str,
+    white: str,
+    outdir: str,
+    eigenpairs: int = 50,
+    thfs_steps: int = 25,
+    siwks_energies: int = 100,
+    landmarks: int = 200,
+    method: str = "ppd",
+    mask: Optional[str] = None,
+    faces: Optional[int] = None,
+    max_volume: Optional[float] = 0.8,
+    tetgen: Optional[str] = None,
+    progress: bool = False,
+) -> Dict[str, Any]: ...
+def landmarks(
+    mesh: Any,
+    method: str = "ppd",
+    n: int = 200,
+    neighbours: Optional[int] = None,
+    ppd_variant: str = "code",
+    weight: str = "abs",
+    normalize: Optional[bool] = None,
+    direct: bool = False,
+    geodesic: bool = False,
+    wgp_weight: str = "curvature",
+    drop: float = 1e-9,
+    mass: str = "consistent",
+) -> Dict[str, Any]: ...
+def pca(x: F64) -> Tuple[F64, F64, F64, F64]: ...
+def shape_feature(f: F64, mode: str = "pca_axes") -> F64: ...
+def cross_validate(
+    x: F64,
+    y: Any,
+    classifier: str = "linear-svm",
+    c: float = 1.0,
+    gamma: Optional[float] = None,
+    rounds: int = 100,
+    standardize: bool = False,
+    pca: Optional[int] = None,
+    tune: bool = False,
+    folds: int = 10,
+    repeats: int = 10,
+    seed: int = 0,
+    stratified: bool = True,
+) -> Dict[str, Any]: ...
+def fit_scores(
+    x: F64, y: Any, x_test: F64, classifier: str = "linear-svm", c: float = 1.0, gamma: Optional[float] = None, rounds: int = 100
+) -> F64: ...
