@@ -4,6 +4,7 @@ LaPy."""
 from __future__ import annotations
 
 import os
+import warnings
 from typing import Any, Dict, Optional, Union
 
 import numpy as np
@@ -162,10 +163,16 @@ def read(path: PathLike) -> Union[Mesh, Fields]:
     Returns a :class:`Mesh` for a mesh or point-cloud file, and a dict of per-vertex arrays
     for a file of fields only (curvature, ``.shape.gii``, ``.npy``, ``.tsv``).
 
+    What reading changed (polygons split into triangles, cells converted) is reported as a
+    ``UserWarning`` per change, naming the file; vertices are never merged, dropped or
+    reordered.
+
     Raises:
         FileError: the file is missing or malformed; the message gives the line or byte.
     """
     d = _core.read(os.fspath(path))
+    for note in d["notes"]:
+        warnings.warn(f"{os.fspath(path)}: {note}", UserWarning, stacklevel=2)
     if d["kind"] == "fields":
         return dict(d["point_fields"])
     return Mesh._from_dict(d)

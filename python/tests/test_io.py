@@ -132,3 +132,9 @@ def test_mesh_checks_its_invariants():
     bad = sd.Mesh(np.eye(3), faces=[[0, 0, 1]])
     with pytest.raises(sd.MeshError, match="0"):
         sd.operators(bad)
+
+
+def test_what_reading_changed_is_a_warning(data):
+    with pytest.warns(UserWarning, match="P.off: 23 polygons .* split"):
+        m = sd.read(data / "cgal" / "P.off")
+    assert m.kind == "triangle"

@@ -16,7 +16,7 @@ use crate::error::{parameter, IntoPy};
 pub fn read<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyDict>> {
     let loaded = py.detach(|| spdeshape_io::read(&path, &ReadOptions::default()).py())?;
     let d = data_dict(py, &loaded.data)?;
-    d.set_item("format", loaded.info.format.map(|f| format!("{f:?}")))?;
+    d.set_item("format", loaded.info.format.map(|f| f.name()))?;
     d.set_item("notes", loaded.info.notes)?;
     Ok(d)
 }
