@@ -29,6 +29,7 @@ from .analysis import (
     thickness,
     wks,
 )
+from .cohort import cohort_classify, cohort_run, cohort_summary, simulate_cohort
 from .errors import Error, FileError, MeshError, MeshingError, ParameterError, SolverError
 from .learn import ShapeDescriptor, cross_validate, fit_scores, pca, shape_feature
 from .mesh import (
@@ -44,42 +45,10 @@ from .mesh import (
     write_fields,
 )
 
-__all__ = [
-    "__version__",
-    "Mesh",
-    "read",
-    "write",
-    "write_fields",
-    "from_gifti",
-    "to_gifti",
-    "from_trimesh",
-    "to_trimesh",
-    "from_lapy",
-    "to_lapy",
-    "operators",
-    "eigenpairs",
-    "hks",
-    "sihks",
-    "wks",
-    "siwks",
-    "siwks_distance",
-    "geodesic",
-    "curvatures",
-    "heat_field",
-    "thickness",
-    "thfs",
-    "landmarks",
-    "gm_mesh",
-    "subject",
-    "pca",
-    "shape_feature",
-    "cross_validate",
-    "fit_scores",
-    "ShapeDescriptor",
-    "Error",
-    "FileError",
-    "MeshError",
-    "ParameterError",
-    "SolverError",
-    "MeshingError",
-]
+from . import analysis as _analysis
+from . import cohort as _cohort
+from . import errors as _errors
+from . import learn as _learn
+from . import mesh as _mesh
+
+__all__ = ["__version__", *_mesh.__all__, *_analysis.__all__, *_learn.__all__, *_cohort.__all__, *_errors.__all__]

@@ -124,3 +124,37 @@ def cross_validate(
 def fit_scores(
     x: F64, y: Any, x_test: F64, classifier: str = "linear-svm", c: float = 1.0, gamma: Optional[float] = None, rounds: int = 100
 ) -> F64: ...
+def cohort_run(
+    manifest: str,
+    outdir: str,
+    jobs: int = 1,
+    eigenpairs: int = 50,
+    thfs_steps: int = 25,
+    siwks_energies: int = 100,
+    landmarks: int = 200,
+    method: str = "ppd",
+    faces: Optional[int] = None,
+    max_volume: Optional[float] = 0.8,
+    tetgen: Optional[str] = None,
+    progress: bool = False,
+) -> Dict[str, Any]: ...
+def cohort_summary(manifest: str, outdir: str) -> Dict[str, Any]: ...
+def cohort_classify(
+    outdir: str,
+    groups: List[str],
+    features: List[str] = ...,
+    landmarks: List[int] = ...,
+    classifiers: List[str] = ...,
+    mode: str = "pca_axes",
+    folds: int = 10,
+    repeats: int = 10,
+    seed: int = 0,
+    standardize: bool = False,
+    pca: Optional[int] = None,
+    tune: bool = False,
+    pooling: str = "concat",
+    field: Optional[str] = None,
+) -> Dict[str, Any]: ...
+def simulate_cohort(
+    pial: str, white: str, outdir: str, groups: List[str] = ..., per_group: int = 20, effect: float = 0.3, seed: int = 0
+) -> str: ...

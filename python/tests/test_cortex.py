@@ -83,3 +83,19 @@ def test_subject_pipeline_writes_and_resumes(tmp_path, data):
     assert not any(st["ran"] for st in again["stages"])
     with pytest.raises(sd.FileError, match="missing.gii"):
         sd.subject(tmp_path / "missing.gii", d / "white_left.gii.gz", tmp_path / "x")
+
+
+def test_a_simulated_cohort_runs_and_its_effect_is_found(tmp_path, data):
+    d = data / "fsaverage5"
+    manifest = sd.simulate_cohort(d / "pial_left.gii.gz", d / "white_left.gii.gz", tmp_path / "sim", per_group=4)
+    out = tmp_path / "out"
+    s = sd.cohort_run(manifest, out, jobs=2, eigenpairs=10, landmarks=20)
+    assert [r["status"] for r in s["rows"]] == ["done"] * 8
+    assert sd.cohort_summary(manifest, out)["rows"] == s["rows"]
+    r = sd.cohort_classify(out, ["AD", "CU"], features=["thickness"], landmarks=[0], folds=4, repeats=2)
+    (row,) = r["rows"]
+    assert row["n"] == 8 and row["positives"] == 4
+    # the AD group is thinned by 30 % in a region: the linear SVM finds it
+    assert row["acc"][0] >= 0.75
+    with pytest.raises(sd.Error, match="XX"):
+        sd.cohort_classify(out, ["AD", "XX"], features=["thickness"], landmarks=[0])

@@ -159,6 +159,20 @@ impl Classify for spdeshape_meshgen::MeshgenError {
     }
 }
 
+impl Classify for spdeshape_cohort::CohortError {
+    fn kind(&self) -> Kind {
+        use spdeshape_cohort::CohortError as E;
+        match self {
+            E::Manifest { .. } | E::File { .. } => Kind::File,
+            E::Setting(_) => Kind::Parameter,
+            E::Learn(e) => e.kind(),
+            E::Io(e) => e.kind(),
+            E::Pipeline(e) => e.kind(),
+            _ => Kind::Solver,
+        }
+    }
+}
+
 impl Classify for PipelineError {
     fn kind(&self) -> Kind {
         match self {

@@ -5,6 +5,7 @@
 //! scikit-learn transformer; docs/python.md is the reference.
 use pyo3::prelude::*;
 
+mod cohort;
 mod convert;
 mod cortex;
 mod error;
@@ -39,5 +40,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(shape::shape_feature, m)?)?;
     m.add_function(wrap_pyfunction!(shape::cross_validate, m)?)?;
     m.add_function(wrap_pyfunction!(shape::fit_scores, m)?)?;
+    m.add_function(wrap_pyfunction!(cohort::cohort_run, m)?)?;
+    m.add_function(wrap_pyfunction!(cohort::cohort_summary, m)?)?;
+    m.add_function(wrap_pyfunction!(cohort::cohort_classify, m)?)?;
+    m.add_function(wrap_pyfunction!(cohort::simulate_cohort, m)?)?;
     Ok(())
 }

@@ -134,6 +134,18 @@ pub fn pca<'py>(py: Python<'py>, x: &Bound<'py, PyAny>) -> PyResult<Bound<'py, P
         .into_any())
 }
 
+/// The per-shape feature mode of a name.
+pub fn mode_of(name: &str) -> PyResult<Mode> {
+    match name {
+        "pca_axes" => Ok(Mode::PcaAxes),
+        "pca_cov" => Ok(Mode::PcaCov),
+        "concat" => Ok(Mode::Concat),
+        o => Err(parameter(format!(
+            "mode {o:?} is not \"pca_axes\", \"pca_cov\" or \"concat\""
+        ))),
+    }
+}
+
 /// One shape's feature vector from its `(landmarks, descriptor)` matrix.
 #[pyfunction]
 #[pyo3(signature = (f, mode="pca_axes"))]
@@ -142,16 +154,7 @@ pub fn shape_feature<'py>(
     f: &Bound<'py, PyAny>,
     mode: &str,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let mode = match mode {
-        "pca_axes" => Mode::PcaAxes,
-        "pca_cov" => Mode::PcaCov,
-        "concat" => Mode::Concat,
-        o => {
-            return Err(parameter(format!(
-                "mode {o:?} is not \"pca_axes\", \"pca_cov\" or \"concat\""
-            )))
-        }
-    };
+    let mode = mode_of(mode)?;
     let f = mat_of(f, "f")?;
     let v = feature_of(f.as_ref(), mode).py()?;
     Ok(PyArray1::from_vec(py, v).into_any())

@@ -1,0 +1,175 @@
+//! Whole cohorts: run every subject of a manifest in this process, summarize, classify
+//! (docs/cohorts.md).
+use std::path::PathBuf;
+
+use pyo3::prelude::*;
+
+use spdeshape_cohort::{
+    classify, run_cohort, summarize, ClassifySettings, FeatureKind, InProcess, Manifest,
+};
+use spdeshape_learn::{CvParams, Pooling};
+use spdeshape_pipeline::SubjectSettings;
+
+use crate::convert::json;
+use crate::error::{parameter, IntoPy};
+use crate::progress;
+use crate::shape::{classifier, mode_of};
+
+/// Runs every subject of the manifest into `outdir` (`jobs` at a time, finished subjects
+/// skipped) with the subject pipeline's settings; the cohort summary as a dict.
+#[pyfunction]
+#[pyo3(signature = (manifest, outdir, jobs=1, eigenpairs=50, thfs_steps=25, siwks_energies=100, landmarks=200, method="ppd", faces=None, max_volume=Some(0.8), tetgen=None, progress=false))]
+#[allow(clippy::too_many_arguments)]
+pub fn cohort_run<'py>(
+    py: Python<'py>,
+    manifest: PathBuf,
+    outdir: PathBuf,
+    jobs: usize,
+    eigenpairs: usize,
+    thfs_steps: usize,
+    siwks_energies: usize,
+    landmarks: usize,
+    method: &str,
+    faces: Option<usize>,
+    max_volume: Option<f64>,
+    tetgen: Option<PathBuf>,
+    progress: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    let m = spdeshape_landmarks::Method::from_name(method)
+        .ok_or_else(|| parameter(format!("{method:?} is not a landmark method")))?;
+    let mf = Manifest::read(&manifest).py()?;
+    let mut t = SubjectSettings::new(PathBuf::new(), PathBuf::new(), PathBuf::new());
+    t.eigenpairs = eigenpairs;
+    t.thfs_steps = thfs_steps;
+    t.siwks_energies = siwks_energies;
+    t.landmarks = landmarks;
+    t.kernel = spdeshape_landmarks::KernelSpec::new(m);
+    t.gm.faces = faces;
+    t.gm.max_volume = max_volume;
+    t.gm.tetgen = tetgen;
+    let runner = InProcess { template: t };
+    let n = mf.subjects.len() as u64;
+    let summary = py.detach(|| {
+        let pb = progress::bar(progress, n, "subjects");
+        let r = run_cohort(&mf, &outdir, &runner, jobs, &|e| {
+            if let spdeshape_cohort::Event::Done { .. } = e {
+                pb.inc(1)
+            }
+        })
+        .py();
+        pb.finish_and_clear();
+        r
+    })?;
+    json(py, &summary)
+}
+
+/// The cohort summary of a cohort folder (status, times, errors and QC of every subject).
+#[pyfunction]
+pub fn cohort_summary<'py>(
+    py: Python<'py>,
+    manifest: PathBuf,
+    outdir: PathBuf,
+) -> PyResult<Bound<'py, PyAny>> {
+    let mf = Manifest::read(&manifest).py()?;
+    let s = py.detach(|| summarize(&mf, &outdir).py())?;
+    json(py, &s)
+}
+
+fn feature(name: &str) -> PyResult<FeatureKind> {
+    [
+        FeatureKind::Thfs,
+        FeatureKind::Thickness,
+        FeatureKind::Field,
+        FeatureKind::Siwks,
+        FeatureKind::Wks,
+        FeatureKind::Sihks,
+    ]
+    .into_iter()
+    .find(|f| f.name() == name)
+    .ok_or_else(|| {
+        parameter(format!(
+            "feature {name:?} is not one of thfs, thickness, field, siwks, wks, sihks"
+        ))
+    })
+}
+
+/// Classifies the subjects of a cohort folder by group: the report (every feature, landmark
+/// count and classifier; mean ± std of ACC, SEN, SPE, AUC) as a dict.
+#[pyfunction]
+#[pyo3(signature = (outdir, groups, features=vec!["thfs".to_string()], landmarks=vec![200], classifiers=Vec::new(), mode="pca_axes", folds=10, repeats=10, seed=0, standardize=false, pca=None, tune=false, pooling="concat", field=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn cohort_classify<'py>(
+    py: Python<'py>,
+    outdir: PathBuf,
+    groups: Vec<String>,
+    features: Vec<String>,
+    landmarks: Vec<usize>,
+    classifiers: Vec<String>,
+    mode: &str,
+    folds: usize,
+    repeats: usize,
+    seed: u64,
+    standardize: bool,
+    pca: Option<usize>,
+    tune: bool,
+    pooling: &str,
+    field: Option<String>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let mut s = ClassifySettings::new(
+        features
+            .iter()
+            .map(|f| feature(f))
+            .collect::<PyResult<_>>()?,
+        groups,
+    );
+    s.landmarks = landmarks;
+    s.classifiers = classifiers
+        .iter()
+        .map(|c| classifier(c, 1.0, None, 100))
+        .collect::<PyResult<_>>()?;
+    s.mode = mode_of(mode)?;
+    s.cv = CvParams {
+        folds,
+        repeats,
+        seed,
+        ..CvParams::default()
+    };
+    s.standardize = standardize;
+    s.pca = pca;
+    s.tune = tune;
+    s.pooling = match pooling {
+        "concat" => Pooling::Concat,
+        "max" => Pooling::Max,
+        o => {
+            return Err(parameter(format!(
+                "pooling {o:?} is not \"concat\" or \"max\""
+            )))
+        }
+    };
+    s.field = field;
+    let r = py.detach(|| classify(&outdir, &s).py())?;
+    json(py, &r)
+}
+
+/// Writes a simulated cohort (deformed copies of a template pair, the positive group thinned
+/// by `effect` in a region); returns the manifest's path.
+#[pyfunction]
+#[pyo3(signature = (pial, white, outdir, groups=vec!["AD".to_string(), "CU".to_string()], per_group=20, effect=0.3, seed=0))]
+#[allow(clippy::too_many_arguments)]
+pub fn simulate_cohort(
+    py: Python<'_>,
+    pial: PathBuf,
+    white: PathBuf,
+    outdir: PathBuf,
+    groups: Vec<String>,
+    per_group: usize,
+    effect: f64,
+    seed: u64,
+) -> PyResult<PathBuf> {
+    let mut s = spdeshape_cohort::SimulateSettings::new(pial, white, outdir);
+    s.groups = groups;
+    s.per_group = per_group;
+    s.effect = effect;
+    s.seed = seed;
+    py.detach(|| spdeshape_cohort::simulate_cohort(&s).py())
+}
