@@ -68,7 +68,8 @@ def test_thfs_rows_follow_the_pial_starts(gray_matter):
 
 
 def test_a_tet_mesh_without_labels_is_a_mesh_error(data):
-    ball = sd.read(data / "cgal_tet" / "sphere_demo.mesh")
+    with pytest.warns(UserWarning, match="boundary faces"):
+        ball = sd.read(data / "cgal_tet" / "sphere_demo.mesh")
     with pytest.raises(sd.MeshError, match="source_surface"):
         sd.thickness(ball)
 

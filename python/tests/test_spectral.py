@@ -28,7 +28,8 @@ def test_eigenvalues_equal_lapy_on_a_surface(cow):
 
 
 def test_eigenvalues_equal_lapy_on_a_tet_mesh(data):
-    ball = sd.read(data / "cgal_tet" / "sphere_tetremesh.mesh")
+    with pytest.warns(UserWarning, match="boundary faces"):
+        ball = sd.read(data / "cgal_tet" / "sphere_tetremesh.mesh")
     assert ball.kind == "tetrahedral"
     evals, _ = sd.eigenpairs(ball, 12)
     le, _ = lapy.Solver(sd.to_lapy(ball)).eigs(k=12)
@@ -151,3 +152,20 @@ def test_the_gil_is_released_during_long_work():
     # a held GIL would leave the counter one tick per switch interval at most
     assert len(during) > 0.2 * (end - start) / 0.001 * 0.1
     assert max(np.diff([start] + during + [end])) < 0.5 * (end - start)
+
+
+def test_bad_descriptor_settings_are_errors_not_crashes(cow):
+    evals, evecs = sd.eigenpairs(cow, 6)
+    with pytest.raises(sd.ParameterError, match="dtau"):
+        sd.sihks(evals, evecs, dtau=1e-9)  # would need 6e9 time samples
+    with pytest.raises(sd.ParameterError, match="time"):
+        sd.hks(evals, evecs, times=0)
+    with pytest.raises(sd.ParameterError, match="energies"):
+        sd.wks(evals, evecs, energies=1)
+    with pytest.raises(sd.ParameterError, match="finite"):
+        sd.hks(evals * np.nan, evecs)
+    with pytest.raises(sd.ParameterError, match="dimension"):
+        sd.siwks(evals, evecs, dim=4)
+    strings = sd.Mesh(cow.vertices, faces=cow.faces, point_fields={"s": np.array(["x"] * cow.n_vertices)})
+    with pytest.raises(sd.ParameterError, match="numbers"):
+        sd.operators(strings)

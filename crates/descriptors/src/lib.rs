@@ -24,6 +24,7 @@ pub use geodesic::{
 pub use neighbours::{heat_flow_entropy, knn_graph, siwks_distance_map, union_knn, KnnGraph};
 pub use spectral::{
     hks, hks_normalized, sihks, siwks, wks, Descriptor, HksNorm, SihksParams, SiwksNorm, WksParams,
+    SIHKS_MAX_SAMPLES,
 };
 
 /// Why a descriptor could not be computed.

@@ -57,8 +57,14 @@ fn apply(phi2: &Mat<f64>, w: &Mat<f64>) -> Mat<f64> {
 /// at `n_times` times spaced logarithmically in `[4 ln10 / λ_K, 4 ln10 / λ_1]` (docs/math.md §4).
 ///
 /// # Errors
-/// [`DescriptorError::TooFewEigenpairs`] with fewer than two non-null pairs.
+/// [`DescriptorError::TooFewEigenpairs`] with fewer than two non-null pairs;
+/// [`DescriptorError::Parameter`] for no times.
 pub fn hks(spec: &Spectrum, n_times: usize) -> Result<Descriptor, DescriptorError> {
+    if n_times == 0 {
+        return Err(DescriptorError::Parameter(
+            "HKS needs at least one time".into(),
+        ));
+    }
     let (lam, phi2) = used(spec)?;
     let k = lam.len();
     let c = 4.0 * 10f64.ln();
@@ -147,6 +153,10 @@ impl Default for SihksParams {
     }
 }
 
+/// Most time samples [`sihks`] takes (each costs two `#V`-long columns): the default
+/// `dtau = 1/16` needs `16 (log2(λ_K/λ_1) + 2·extend)`, a few hundred.
+pub const SIHKS_MAX_SAMPLES: usize = 4096;
+
 /// Scale-invariant HKS (Bronstein & Kokkinos 2010): the DFT magnitude over `τ` of the
 /// analytic log-derivative `d log h / dτ = −ln α · Σ tλ e^{−λt} φ² / Σ e^{−λt} φ²`, sampled
 /// on `t = α^τ` over a window defined by the spectrum (so a scaling shifts the samples
@@ -167,7 +177,14 @@ pub fn sihks(spec: &Spectrum, p: &SihksParams) -> Result<Descriptor, DescriptorE
     let la = p.alpha.ln();
     let tau0 = (c / lam[k - 1]).ln() / la - p.extend;
     let tau1 = (c / lam[0]).ln() / la + p.extend;
-    let nt = ((tau1 - tau0) / p.dtau).floor() as usize + 1;
+    let span = ((tau1 - tau0) / p.dtau).floor();
+    if !(span < SIHKS_MAX_SAMPLES as f64) {
+        return Err(DescriptorError::Parameter(format!(
+            "SIHKS with dtau = {} needs {span} time samples over the spectrum's window, more than {SIHKS_MAX_SAMPLES}; use a larger dtau (the default is 1/16)",
+            p.dtau
+        )));
+    }
+    let nt = span as usize + 1;
     if p.n_freq > nt {
         return Err(DescriptorError::Parameter(format!(
             "n_freq {} exceeds the {nt} time samples",

@@ -898,3 +898,23 @@ fn scaled_and_mass_normalized_hks() {
     let same = hks_normalized(&spec, 5, &HksNorm::None).unwrap();
     assert_eq!(same.values, raw.values);
 }
+
+#[test]
+fn sihks_refuses_a_step_that_needs_too_many_samples() {
+    // toy spectrum: λ from 1 to 5, so the window spans log2(5) + 4 ≈ 6.3 units of τ; a step
+    // of 1e-9 would need 6e9 samples (two #V-long columns each).
+    let spec = toy_spectrum();
+    let p = SihksParams {
+        dtau: 1e-9,
+        ..SihksParams::default()
+    };
+    let e = sihks(&spec, &p).unwrap_err().to_string();
+    assert!(e.contains("dtau") && e.contains("larger"), "{e}");
+    // the largest step count allowed still works
+    let w = 4.0 + 5f64.log2();
+    let ok = SihksParams {
+        dtau: w / (spdeshape_descriptors::SIHKS_MAX_SAMPLES as f64 - 10.0),
+        ..SihksParams::default()
+    };
+    assert_eq!(sihks(&spec, &ok).unwrap().values.ncols(), 6);
+}

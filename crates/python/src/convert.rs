@@ -124,7 +124,8 @@ fn fields(d: &Bound<'_, PyAny>, rows: usize, per_vertex: bool, what: &str) -> Py
             .extract::<bool>()?;
         let arr = np
             .getattr("ascontiguousarray")?
-            .call1((&v, np.getattr("float64")?))?;
+            .call1((&v, np.getattr("float64")?))
+            .map_err(|_| parameter(format!("{what}[{name:?}] must hold numbers")))?;
         let ndim: usize = arr.getattr("ndim")?.extract()?;
         let field = match ndim {
             1 => Field::scalar(name.clone(), vector(&arr, &format!("{what}[{name:?}]"))?),

@@ -337,7 +337,12 @@ pub fn geodesic<'py>(
         let g = match &data {
             Data::Tri(m) => HeatGeodesics::for_tri_with(m, &params),
             Data::Tet(m) => HeatGeodesics::for_tet_with(m, &params),
-            _ => unreachable!("checked by fem_mesh"),
+            other => {
+                return Err(parameter(format!(
+                    "geodesic needs a triangle or tetrahedral mesh, got a {}",
+                    other.kind_name()
+                )))
+            }
         }
         .py()?;
         g.distance(&src).py()
