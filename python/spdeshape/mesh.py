@@ -178,9 +178,19 @@ def read(path: PathLike) -> Union[Mesh, Fields]:
     return Mesh._from_dict(d)
 
 
-def write(path: PathLike, mesh: Mesh) -> None:
-    """Writes ``mesh`` with its fields, in the format told by the file name; the file is
-    written to a temporary name and renamed, so a failure leaves none."""
+def write(path: PathLike, mesh: Mesh, fields: Optional[Fields] = None) -> None:
+    """Writes ``mesh`` with its point fields and ``fields`` (more per-vertex arrays, by
+    name; they win over the mesh's own of the same name), in the format told by the file
+    name. The file is written to a temporary name and renamed, so a failure leaves none."""
+    if fields:
+        mesh = Mesh(
+            mesh.vertices,
+            faces=mesh.faces,
+            tets=mesh.tets,
+            point_fields={**mesh.point_fields, **fields},
+            cell_fields=mesh.cell_fields,
+            metadata=mesh.metadata,
+        )
     _core.write(os.fspath(path), mesh)
 
 

@@ -138,3 +138,16 @@ def test_what_reading_changed_is_a_warning(data):
     with pytest.warns(UserWarning, match="P.off: 23 polygons .* split"):
         m = sd.read(data / "cgal" / "P.off")
     assert m.kind == "triangle"
+
+
+def test_write_with_extra_fields_and_lapy_round_trip(tmp_path, cow, data):
+    sd.write(tmp_path / "cow.vtu", cow, fields={"z": cow.vertices[:, 2]})
+    assert "z" not in cow.point_fields
+    np.testing.assert_array_equal(sd.read(tmp_path / "cow.vtu").point_fields["z"], cow.vertices[:, 2])
+    with pytest.warns(UserWarning, match="boundary faces"):
+        ball = sd.read(data / "cgal_tet" / "sphere_tetremesh.mesh")
+    for m in (cow, ball):
+        back = sd.from_lapy(sd.to_lapy(m))
+        assert back.kind == m.kind
+        np.testing.assert_array_equal(back.vertices, m.vertices)
+        np.testing.assert_array_equal(back.cells, m.cells)
