@@ -333,3 +333,35 @@ value_enum!(
         Max = spdeshape_learn::Pooling::Max,
     }
 );
+
+value_enum!(
+    /// A colour map.
+    ColormapArg => spdeshape_render::Colormap {
+        /// Perceptually uniform, dark blue to yellow.
+        Viridis = spdeshape_render::Colormap::Viridis,
+        /// Perceptually uniform, black to light yellow.
+        Magma = spdeshape_render::Colormap::Magma,
+        /// Diverging blue-grey-red, for signed fields.
+        Coolwarm = spdeshape_render::Colormap::Coolwarm,
+        /// Black to white.
+        Gray = spdeshape_render::Colormap::Gray,
+    }
+);
+
+value_enum!(
+    /// A named view (RAS coordinates).
+    ViewArg => spdeshape_render::View {
+        /// From outside the hemisphere (the side of the mesh's centroid).
+        Lateral = spdeshape_render::View::Lateral,
+        /// From the midline.
+        Medial = spdeshape_render::View::Medial,
+        /// From anterior (+y).
+        Front = spdeshape_render::View::Front,
+        /// From posterior (-y).
+        Back = spdeshape_render::View::Back,
+        /// From above (+z), anterior up.
+        Top = spdeshape_render::View::Top,
+        /// From below (-z), anterior up.
+        Bottom = spdeshape_render::View::Bottom,
+    }
+);

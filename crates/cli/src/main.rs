@@ -15,6 +15,7 @@ mod gm;
 mod info;
 mod lmk;
 mod plot;
+mod render;
 mod spectrum;
 mod subject;
 mod thick;
@@ -85,6 +86,11 @@ enum Command {
     /// every warning). A stage whose outputs exist with the same settings and inputs is not
     /// run again. The mesh stage runs the TetGen program.
     Subject(subject::SubjectArgs),
+    /// A PNG picture of a mesh coloured by a field, without a GPU or a display: a surface,
+    /// the boundary of a tet mesh, or a tet mesh cut by a plane with the field on the
+    /// section; a colour bar with the field's name, landmarks as spheres coloured by order
+    /// (red first, yellow last). The same input gives the same bytes.
+    Render(render::RenderArgs),
     /// Cohorts: run every subject of a manifest, summarize, classify.
     Cohort {
         #[command(subcommand)]
@@ -118,6 +124,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Landmarks(a) => lmk::landmarks(a, quiet),
         Command::Ac(a) => lmk::ac(a, quiet),
         Command::Subject(a) => subject::run(a, quiet),
+        Command::Render(a) => render::run(a, quiet),
         Command::Cohort { what } => cohort::run(what, quiet),
         Command::Simulate { what } => cohort::simulate(what, quiet),
         Command::Bench { what } => bench::run(what),

@@ -20,15 +20,7 @@ pub fn write_png(
     size: (u32, u32),
     draw: impl FnOnce(&Area) -> Result<()>,
 ) -> Result<()> {
-    static FONT: std::sync::Once = std::sync::Once::new();
-    FONT.call_once(|| {
-        // DejaVu Sans, embedded: no system fonts needed.
-        let _ = plotters::style::register_font(
-            "sans-serif",
-            FontStyle::Normal,
-            dejavu::sans::regular(),
-        );
-    });
+    spdeshape_render::register_font();
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => PathBuf::from("."),
