@@ -91,6 +91,10 @@ enum Command {
     /// section; a colour bar with the field's name, landmarks as spheres coloured by order
     /// (red first, yellow last). The same input gives the same bytes.
     Render(render::RenderArgs),
+    /// One self-contained HTML file to look at a mesh in a browser (no network needed): its
+    /// fields (selector, colour map, range), landmarks, a movable cutting plane for tet
+    /// meshes, and picking (click a vertex: its index and values). three.js is bundled in.
+    View(render::ViewArgs),
     /// Cohorts: run every subject of a manifest, summarize, classify.
     Cohort {
         #[command(subcommand)]
@@ -125,6 +129,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Ac(a) => lmk::ac(a, quiet),
         Command::Subject(a) => subject::run(a, quiet),
         Command::Render(a) => render::run(a, quiet),
+        Command::View(a) => render::view(a, quiet),
         Command::Cohort { what } => cohort::run(what, quiet),
         Command::Simulate { what } => cohort::simulate(what, quiet),
         Command::Bench { what } => bench::run(what),

@@ -330,3 +330,66 @@ pub fn run(a: RenderArgs, quiet: bool) -> Result<()> {
     }
     Ok(())
 }
+
+/// Options of `spdeshape view`.
+#[derive(Args)]
+pub struct ViewArgs {
+    #[command(flatten)]
+    show: ShowArgs,
+    /// Output HTML file.
+    #[arg(short, long)]
+    output: PathBuf,
+}
+
+/// `spdeshape view`.
+pub fn view(a: ViewArgs, quiet: bool) -> Result<()> {
+    let shown = load(&a.show)?;
+    let mut fields = Vec::new();
+    for f in shown.data.point_fields().iter() {
+        let name = match f.values {
+            FieldValues::Scalar(_) => f.name.clone(),
+            FieldValues::Vector { .. } => format!("{} (magnitude)", f.name),
+        };
+        fields.push((name, scalar_field(&shown.data, &f.name, &a.show.mesh)?));
+    }
+    let (vertices, triangles, tets) = match &shown.data {
+        Data::Tri(m) => (m.vertices(), m.faces().to_vec(), None),
+        Data::Tet(m) => (
+            m.vertices(),
+            m.topology().boundary.triangles,
+            Some(m.tets()),
+        ),
+        _ => unreachable!("checked by load"),
+    };
+    let title = a
+        .show
+        .mesh
+        .file_name()
+        .map(|s| s.to_string_lossy().to_string())
+        .unwrap_or_default();
+    let page = spdeshape_render::html::viewer_html(&spdeshape_render::html::ViewerInput {
+        title,
+        vertices,
+        triangles: &triangles,
+        tets,
+        fields,
+        landmarks: &shown.landmarks,
+    })
+    .with_context(|| a.show.mesh.display().to_string())?;
+    spdeshape_render::write_atomic(&a.output, page.as_bytes())?;
+    if !quiet {
+        println!(
+            "{}: viewer of {} ({:.1} MB, {} fields{})",
+            a.output.display(),
+            a.show.mesh.display(),
+            page.len() as f64 / 1e6,
+            shown.data.point_fields().len(),
+            if shown.landmarks.is_empty() {
+                String::new()
+            } else {
+                format!(", {} landmarks", shown.landmarks.len())
+            }
+        );
+    }
+    Ok(())
+}

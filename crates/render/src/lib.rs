@@ -8,6 +8,7 @@
 //!   coloured by their order (red first, yellow last).
 //! * [`encode_png`] and [`write_png`]: the picture as PNG bytes (the same input gives the
 //!   same bytes), written to a temporary file and renamed.
+//! * [`html`]: the self-contained HTML viewer (three.js bundled in).
 //!
 //! Coordinates are the mesh's (RAS for FreeSurfer surfaces: x right, y anterior, z up).
 use std::path::{Path, PathBuf};
@@ -18,6 +19,7 @@ use spdeshape_mesh::{Point, TetMesh, TriMesh};
 
 pub mod colormap;
 pub mod cut;
+pub mod html;
 pub mod raster;
 
 pub use colormap::Colormap;
