@@ -330,12 +330,15 @@ fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
     s.field = a.field.clone();
     let report = classify(&a.dir, &s)?;
     report.write(&a.output)?;
+    let summary = spdeshape_cohort::CohortSummary::read(&a.dir)?;
+    spdeshape_cohort::report::write_cohort_report(&a.dir, &summary, Some(&report))?;
     let png = spdeshape_spectrum::store::path_with(&a.output, "png");
     plot_report(&png, &report)?;
     let mut written = vec![
         spdeshape_spectrum::store::path_with(&a.output, "tsv"),
         spdeshape_spectrum::store::path_with(&a.output, "json"),
         png,
+        a.dir.join("report.html"),
     ];
     if s.features.contains(&FeatureKind::Thickness) {
         let t = thickness_t(&a.dir, &a.groups[0], &a.groups[1])?;

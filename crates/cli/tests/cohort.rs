@@ -108,6 +108,10 @@ fn failing_subjects_are_recorded_the_rest_finish_and_the_exit_says_so() {
     // The good subject's QC figures are filled in and its outputs are complete.
     assert!(rows[1][5].parse::<u64>().unwrap() > 10_000);
     assert!(out.join("subjects/good/landmarks.tsv").is_file());
+    // The cohort page shows the same: one row per subject, the failures with their errors.
+    let page = std::fs::read_to_string(out.join("report.html")).unwrap();
+    assert_eq!(page.matches("<td>failed</td>").count(), 3);
+    assert!(page.contains("truncated.gii") && page.contains("subjects/good/report.html"));
 }
 
 #[test]
@@ -282,6 +286,21 @@ fn a_killed_run_resumes_to_the_same_results_without_redoing_finished_subjects() 
         for ext in ["json", "png", "thickness_t.npy"] {
             assert!(dir.join(format!("report.{ext}")).is_file(), "{ext}");
         }
+        // the cohort page: every subject linked to its own report, then the four results
+        let page = std::fs::read_to_string(dir.join("report.html")).unwrap();
+        let results = &page[page
+            .find("<h2>Classification</h2>")
+            .expect("results on the page")..];
+        assert_eq!(results.matches("<tr><td>").count(), 4, "{results}");
+        assert!(results.contains("<td>thickness</td>") && results.contains("<td>siwks</td>"));
+        let links = page.matches("/report.html\">").count();
+        assert_eq!(
+            links,
+            page[..page.find("<h2>Classification</h2>").unwrap()]
+                .matches("<td>done</td>")
+                .count()
+        );
+        assert!(links >= 4, "{links} subject links");
         std::fs::read_to_string(dir.join("report.tsv")).unwrap()
     };
     let report = classify(&clean);

@@ -13,6 +13,7 @@ pub mod classify;
 pub mod features;
 pub mod manifest;
 pub mod qc;
+pub mod report;
 pub mod run;
 pub mod simulate;
 

@@ -318,6 +318,7 @@ pub fn summarize(manifest: &Manifest, outdir: &Path) -> Result<CohortSummary, Co
         &outdir.join("cohort.json"),
         &serde_json::to_vec_pretty(&summary).unwrap_or_default(),
     )?;
+    crate::report::write_cohort_report(outdir, &summary, None)?;
     let mut tsv = String::from("id\tlabel\tstatus\tseconds\terror");
     for c in Qc::COLUMNS
         .iter()

@@ -8,6 +8,7 @@
 //!   each stage with a record so that a rerun skips what is done, and a [`Summary`].
 //! * [`thickness`]: thickness by any of the four estimators ([`ThicknessMethod`]).
 //! * [`landmarks`]: the landmark table and fields that `landmarks` and `subject` write.
+//! * [`report`]: the subject's `report.html` (stages, warnings, pictures).
 //! * [`sidecar`]: the settings beside a fields-only output (`thfs.npy` → `thfs.settings.json`).
 //!
 //! Errors are [`PipelineError`]: each names the file or stage and what to change.
@@ -15,6 +16,7 @@
 mod error;
 pub mod gm;
 pub mod landmarks;
+pub mod report;
 pub mod sidecar;
 pub mod subject;
 pub mod thickness;

@@ -82,6 +82,7 @@ impl SubjectSettings {
             landmarks: o("landmarks.tsv"),
             saliency: o("saliency.vtu"),
             summary: o("summary.json"),
+            report: o("report.html"),
         }
     }
 }
@@ -111,6 +112,8 @@ pub struct SubjectOutputs {
     pub saliency: PathBuf,
     /// The summary.
     pub summary: PathBuf,
+    /// The report page (stages, warnings, pictures).
+    pub report: PathBuf,
 }
 
 /// One stage in the summary.
@@ -536,7 +539,7 @@ pub fn run_subject(
             "geodesic": k.geodesic,
         },
     });
-    let summary = Summary {
+    let mut summary = Summary {
         pial: s.pial.clone(),
         white: s.white.clone(),
         outdir: s.outdir.clone(),
@@ -545,6 +548,9 @@ pub fn run_subject(
         seconds: t_all.elapsed().as_secs_f64(),
         warnings,
     };
+    if let Err(e) = crate::report::write_subject_report(&summary, &out, &out.report) {
+        summary.warnings.push(e.to_string());
+    }
     let body = serde_json::to_vec_pretty(&summary).map_err(|e| file_err(&out.summary, e))?;
     spdeshape_io::write_bytes(&out.summary, &body)?;
     Ok(summary)

@@ -69,6 +69,36 @@ fn run_subject_resumes_and_reruns_only_what_a_change_affects() {
     assert_eq!(set["landmarks"]["neighbours"], 50);
     assert_eq!(set["landmarks"]["weight"], "AbsRowSum");
     assert_eq!(set["gm_mesh"]["max_volume"], 20.0);
+    // The report: every stage, every warning, the six pictures, no failure.
+    let page = std::fs::read_to_string(s.outputs().report).unwrap();
+    for stage in all {
+        assert!(
+            page.contains(&format!("<td>{stage}</td>")),
+            "{stage} missing from the report"
+        );
+    }
+    for w in &first.warnings {
+        assert!(page.contains(
+            &w.replace('&', "&amp;")
+                .replace('<', "&lt;")
+                .replace('>', "&gt;")
+                .replace('"', "&quot;")
+        ));
+    }
+    assert_eq!(
+        page.matches("<img ").count(),
+        6,
+        "gm cut, thickness x2, tHFS, landmarks, AC"
+    );
+    assert!(
+        !page.contains("Pictures stopped"),
+        "{}",
+        &page[page.find("Pictures stopped").unwrap_or(0)..][..200.min(page.len())]
+    );
+    assert!(
+        page.contains("data:image/png;base64,iVBORw0KGgo"),
+        "PNG pictures embedded"
+    );
     // Nothing changed: nothing runs.
     let again = run_subject(&s, &mut |_| {}).unwrap();
     assert!(ran(&again.stages).is_empty(), "{:?}", ran(&again.stages));

@@ -147,7 +147,12 @@ pub fn cohort_classify<'py>(
         }
     };
     s.field = field;
-    let r = py.detach(|| classify(&outdir, &s).py())?;
+    let r = py.detach(|| {
+        let r = classify(&outdir, &s).py()?;
+        let summary = spdeshape_cohort::CohortSummary::read(&outdir).py()?;
+        spdeshape_cohort::report::write_cohort_report(&outdir, &summary, Some(&r)).py()?;
+        PyResult::Ok(r)
+    })?;
     json(py, &r)
 }
 
