@@ -26,6 +26,9 @@ pub enum BenchCommand {
     /// A simulated cohort (default 2 x 20 subjects from fsaverage5) through `cohort run` and
     /// `cohort classify`: per-subject and total times, the thesis's Tables 2-5 in form.
     Cohort(crate::cohort::BenchCohortArgs),
+    /// A 1600x1200 picture of a surface (default pycortex S1's pial) and its viewer page:
+    /// render and PNG times, page size, time to open in headless Chromium.
+    Render(crate::render::BenchRenderArgs),
 }
 
 /// Runs one benchmark.
@@ -38,5 +41,6 @@ pub fn run(what: BenchCommand) -> Result<()> {
         BenchCommand::GmMesh(a) => crate::gm::bench(a),
         BenchCommand::Classify(a) => crate::cohort::bench_classify(a),
         BenchCommand::Cohort(a) => crate::cohort::bench_cohort(a),
+        BenchCommand::Render(a) => crate::render::bench(a),
     }
 }
