@@ -35,18 +35,13 @@ pub fn cohort_run<'py>(
     tetgen: Option<PathBuf>,
     progress: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let m = spdeshape_landmarks::Method::from_name(method)
-        .ok_or_else(|| parameter(format!("{method:?} is not a landmark method")))?;
+    let t = crate::cortex::subject_settings(
+        SubjectSettings::new(PathBuf::new(), PathBuf::new(), PathBuf::new()),
+        (eigenpairs, thfs_steps, siwks_energies, landmarks),
+        method,
+        (faces, max_volume, tetgen),
+    )?;
     let mf = Manifest::read(&manifest).py()?;
-    let mut t = SubjectSettings::new(PathBuf::new(), PathBuf::new(), PathBuf::new());
-    t.eigenpairs = eigenpairs;
-    t.thfs_steps = thfs_steps;
-    t.siwks_energies = siwks_energies;
-    t.landmarks = landmarks;
-    t.kernel = spdeshape_landmarks::KernelSpec::new(m);
-    t.gm.faces = faces;
-    t.gm.max_volume = max_volume;
-    t.gm.tetgen = tetgen;
     let runner = InProcess { template: t };
     let n = mf.subjects.len() as u64;
     let summary = py.detach(|| {

@@ -282,6 +282,22 @@ pub fn gm_mesh<'py>(
     Ok((d, json(py, &report)?).into_pyobject(py)?.into_any())
 }
 
+/// `s` with the pipeline's counts (eigenpairs, tHFS steps, SIWKS energies, landmarks), the
+/// landmark method and the meshing settings (faces, maximum volume, TetGen) from Python.
+pub fn subject_settings(
+    mut s: SubjectSettings,
+    counts: (usize, usize, usize, usize),
+    method: &str,
+    gm: (Option<usize>, Option<f64>, Option<PathBuf>),
+) -> PyResult<SubjectSettings> {
+    let m = spdeshape_landmarks::Method::from_name(method)
+        .ok_or_else(|| parameter(format!("{method:?} is not a landmark method")))?;
+    (s.eigenpairs, s.thfs_steps, s.siwks_energies, s.landmarks) = counts;
+    s.kernel = spdeshape_landmarks::KernelSpec::new(m);
+    (s.gm.faces, s.gm.max_volume, s.gm.tetgen) = gm;
+    Ok(s)
+}
+
 /// The whole subject pipeline into `outdir` (resumable); the summary as a dict.
 #[pyfunction]
 #[pyo3(signature = (pial, white, outdir, eigenpairs=50, thfs_steps=25, siwks_energies=100, landmarks=200, method="ppd", mask=None, faces=None, max_volume=Some(0.8), tetgen=None, progress=false))]
@@ -302,18 +318,13 @@ pub fn subject<'py>(
     tetgen: Option<PathBuf>,
     progress: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let m = spdeshape_landmarks::Method::from_name(method)
-        .ok_or_else(|| parameter(format!("{method:?} is not a landmark method")))?;
-    let mut s = SubjectSettings::new(pial, white, outdir);
-    s.eigenpairs = eigenpairs;
-    s.thfs_steps = thfs_steps;
-    s.siwks_energies = siwks_energies;
-    s.landmarks = landmarks;
-    s.kernel = spdeshape_landmarks::KernelSpec::new(m);
+    let mut s = subject_settings(
+        SubjectSettings::new(pial, white, outdir),
+        (eigenpairs, thfs_steps, siwks_energies, landmarks),
+        method,
+        (faces, max_volume, tetgen),
+    )?;
     s.gm.mask = mask;
-    s.gm.faces = faces;
-    s.gm.max_volume = max_volume;
-    s.gm.tetgen = tetgen;
     let summary = py.detach(|| {
         let pb = progress::spinner(progress, "subject");
         let r = run_subject(&s, &mut |rec| pb.set_message(rec.stage.to_string())).py();
