@@ -32,6 +32,7 @@ from .analysis import (
 from .cohort import cohort_classify, cohort_run, cohort_summary, simulate_cohort
 from .errors import Error, FileError, MeshError, MeshingError, ParameterError, SolverError
 from .learn import ShapeDescriptor, cross_validate, fit_scores, pca, shape_feature
+from .picture import render, view
 from .mesh import (
     Mesh,
     from_gifti,
@@ -50,5 +51,6 @@ from . import cohort as _cohort
 from . import errors as _errors
 from . import learn as _learn
 from . import mesh as _mesh
+from . import picture as _picture
 
-__all__ = ["__version__", *_mesh.__all__, *_analysis.__all__, *_learn.__all__, *_cohort.__all__, *_errors.__all__]
+__all__ = ["__version__", *_mesh.__all__, *_analysis.__all__, *_learn.__all__, *_cohort.__all__, *_picture.__all__, *_errors.__all__]

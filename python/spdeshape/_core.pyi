@@ -158,3 +158,19 @@ def cohort_classify(
 def simulate_cohort(
     pial: str, white: str, outdir: str, groups: List[str] = ..., per_group: int = 20, effect: float = 0.3, seed: int = 0
 ) -> str: ...
+def render(
+    mesh: Any,
+    values: Optional[F64] = None,
+    field_name: Optional[str] = None,
+    units: Optional[str] = None,
+    landmarks: Optional[List[int]] = None,
+    view: str = "lateral",
+    camera: Optional[Tuple[float, float]] = None,
+    cut: Optional[Tuple[Tuple[float, float, float], Tuple[float, float, float]]] = None,
+    section_only: bool = False,
+    colormap: str = "viridis",
+    range: Optional[Tuple[float, float]] = None,
+    size: Tuple[int, int] = (1600, 1200),
+    output: Optional[str] = None,
+) -> NDArray[np.uint8]: ...
+def view(mesh: Any, output: str, landmarks: Optional[List[int]] = None, title: Optional[str] = None) -> None: ...

@@ -10,6 +10,7 @@ mod convert;
 mod cortex;
 mod error;
 mod io;
+mod picture;
 mod progress;
 mod shape;
 mod spectral;
@@ -44,5 +45,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(cohort::cohort_summary, m)?)?;
     m.add_function(wrap_pyfunction!(cohort::cohort_classify, m)?)?;
     m.add_function(wrap_pyfunction!(cohort::simulate_cohort, m)?)?;
+    m.add_function(wrap_pyfunction!(picture::render, m)?)?;
+    m.add_function(wrap_pyfunction!(picture::view, m)?)?;
     Ok(())
 }
