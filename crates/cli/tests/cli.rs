@@ -643,3 +643,24 @@ fn ac_writes_a_png_and_a_table_bounded_by_the_reference() {
     assert!(e.contains("triangle mesh"), "{e}");
     assert!(!out.exists() && !d.path().join("tet.tsv").exists());
 }
+
+#[test]
+fn a_flat_tet_is_named_in_the_users_terms_when_the_heat_method_fails() {
+    // a tet and a flat one on its bottom face: vertex 4 belongs to the flat tet only
+    let d = tempfile::tempdir().unwrap();
+    let mesh = d.path().join("flat.mesh");
+    std::fs::write(
+        &mesh,
+        "MeshVersionFormatted 2\nDimension 3\nVertices\n5\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n0.3 0.3 0 0\nTetrahedra\n2\n1 2 3 4 0\n1 2 3 5 0\nEnd\n",
+    )
+    .unwrap();
+    let out = d.path().join("g.npy");
+    let e = err(&run(&[&"geodesic", &mesh, &"--source", &"0", &"-o", &out]));
+    assert!(e.contains("heat method's matrix M + tK"), "{e}");
+    assert!(e.contains("at vertex 4") && e.contains("degenerate"), "{e}");
+    assert!(
+        !e.contains("NonPositivePivot") && !e.contains("sigma"),
+        "{e}"
+    );
+    assert!(!out.exists());
+}

@@ -79,6 +79,9 @@ pub enum GeodesicPrecision {
 /// gain, while each source needed 9 factor applications instead of 2).
 pub const MIXED_MIN_DENSITY: f64 = 500.0;
 
+/// What to check when a heat-method matrix is not positive definite.
+const HEAT_HINT: &str = "look for degenerate or repeated elements at that vertex (`spdeshape info` lists them); one heat time serves the whole mesh, so parts of very different sizes are not yet supported";
+
 /// Parameters of [`HeatGeodesics`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GeodesicParams {
@@ -308,6 +311,9 @@ impl HeatGeodesics {
                 }
             }
         }
+        let matrices = format!(
+            "the heat method's matrix M + tK (t = {time:.4e}) or its Poisson matrix K + {eps:.1e}·M"
+        );
         let comb = |a, b| spdeshape_spectrum::combine(&ops.mass, &ops.stiffness, a, b);
         let heat_a = comb(1.0, time)?;
         let poisson_a = comb(eps, 1.0)?;
@@ -316,10 +322,19 @@ impl HeatGeodesics {
         let heat_dirichlet = if fixed.is_empty() || fixed.len() == n {
             None
         } else {
-            Some(DirichletSolver::new(&heat_a, fixed, Par::rayon(0))?)
+            Some(
+                DirichletSolver::new(&heat_a, fixed, Par::rayon(0)).map_err(|e| {
+                    e.in_matrix(
+                        "the heat method's Dirichlet matrix M + tK (boundary fixed)",
+                        HEAT_HINT,
+                    )
+                })?,
+            )
         };
         let exact = |heat_a, poisson_a| -> Result<_, DescriptorError> {
-            let mut f = analysis.factor_many(&[&heat_a, &poisson_a], Par::rayon(0))?;
+            let mut f = analysis
+                .factor_many(&[&heat_a, &poisson_a], Par::rayon(0))
+                .map_err(|e| e.in_matrix(&matrices, HEAT_HINT))?;
             let direct = RefineParams::direct();
             let fp = f.pop().expect("two factors");
             let fh = f.pop().expect("two factors");
@@ -377,9 +392,7 @@ impl HeatGeodesics {
                         )
                     }
                     // Not positive definite in f32 (a badly shaped mesh): f64 after all.
-                    Err(spdeshape_spectrum::SpectrumError::NotPositiveDefinite(_)) => {
-                        exact(heat_a, poisson_a)?
-                    }
+                    Err(e) if e.is_not_positive_definite() => exact(heat_a, poisson_a)?,
                     Err(e) => return Err(e.into()),
                 }
             }

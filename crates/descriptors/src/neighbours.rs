@@ -35,8 +35,9 @@ pub fn knn_graph(points: &[Point], k: usize) -> Result<KnnGraph, DescriptorError
             n.saturating_sub(1)
         )));
     }
-    let tree: ImmutableKdTree<f64, 3> = ImmutableKdTree::new_from_slice(points)
-        .map_err(|e| DescriptorError::Parameter(format!("k-d tree: {e:?}")))?;
+    let tree: ImmutableKdTree<f64, 3> = ImmutableKdTree::new_from_slice(points).map_err(|e| {
+        DescriptorError::Parameter(format!("cannot build the k-d tree of the {n} points: {e}"))
+    })?;
     let directed: Vec<Vec<(u32, f64)>> = points
         .par_iter()
         .enumerate()

@@ -72,8 +72,9 @@ pub fn mesh_saliency(mesh: &TriMesh, params: &SaliencyParams) -> Result<Vec<f64>
     let eps = params.eps_fraction * bb.diagonal();
     let c = curvatures(mesh).mean;
     let pts = mesh.vertices();
-    let tree: ImmutableKdTree<f64, 3> = ImmutableKdTree::new_from_slice(pts)
-        .map_err(|e| LandmarkError::Parameter(format!("k-d tree: {e:?}")))?;
+    let tree: ImmutableKdTree<f64, 3> = ImmutableKdTree::new_from_slice(pts).map_err(|e| {
+        LandmarkError::Parameter(format!("cannot build the k-d tree of the vertices: {e}"))
+    })?;
     // All the sigmas needed: σ_i and 2σ_i.
     let mut sigmas: Vec<f64> = Vec::new();
     for &s in &params.scales {

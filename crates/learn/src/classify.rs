@@ -215,9 +215,9 @@ fn fit_svm(
 ) -> Result<SvmModel, LearnError> {
     let n = x.nrows();
     let g = x * x.transpose();
-    let eig = g.self_adjoint_eigen(faer::Side::Lower).map_err(|e| {
+    let eig = g.self_adjoint_eigen(faer::Side::Lower).map_err(|_| {
         LearnError::Numerical(format!(
-            "the eigendecomposition of the {n} by {n} Gram matrix failed ({e:?})"
+            "the eigendecomposition of the {n} by {n} Gram matrix did not converge"
         ))
     })?;
     let lam = eig.S().column_vector();

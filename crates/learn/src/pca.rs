@@ -40,10 +40,8 @@ pub fn pca(x: MatRef<'_, f64>) -> Result<Pca, LearnError> {
         .map(|j| (0..n).map(|i| x[(i, j)]).sum::<f64>() / n as f64)
         .collect();
     let c = Mat::<f64>::from_fn(n, p, |i, j| x[(i, j)] - mean[j]);
-    let svd = c.thin_svd().map_err(|e| {
-        LearnError::Numerical(format!(
-            "the SVD of the {n} by {p} data did not converge ({e:?})"
-        ))
+    let svd = c.thin_svd().map_err(|_| {
+        LearnError::Numerical(format!("the SVD of the {n} by {p} data did not converge"))
     })?;
     let s = svd.S().column_vector();
     let v = svd.V();

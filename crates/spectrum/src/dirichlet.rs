@@ -81,7 +81,12 @@ impl DirichletSolver {
             SymbolicSparseColMat::new_checked(ni, ni, col_ptr, None, rows),
             vals,
         );
-        let factor = Factorization::new(&kii, par)?;
+        let factor = Factorization::new(&kii, par).map_err(|e| {
+            e.renumber(&interior).in_matrix(
+                "the matrix of the free vertices",
+                "every connected component needs a fixed (Dirichlet) vertex, and no element may be degenerate",
+            )
+        })?;
         Ok(DirichletSolver {
             n,
             boundary: boundary.to_vec(),

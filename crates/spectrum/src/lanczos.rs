@@ -256,9 +256,11 @@ pub(crate) fn run(
         // Rayleigh–Ritz on the current basis H[0..ms, 0..ms] (ms <= m after a restart).
         let ms = cur;
         let hm = h.as_ref().submatrix(0, 0, ms, ms).to_owned();
-        let eig = hm
-            .self_adjoint_eigen(Side::Lower)
-            .map_err(|e| SpectrumError::NoConvergence(format!("projected eigenproblem: {e:?}")))?;
+        let eig = hm.self_adjoint_eigen(Side::Lower).map_err(|_| {
+            SpectrumError::NoConvergence(
+                "the projected (Rayleigh-Ritz) eigenproblem did not converge".into(),
+            )
+        })?;
         let s = eig.S().column_vector();
         let u = eig.U();
         // Descending order of θ.

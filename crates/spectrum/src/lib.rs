@@ -52,8 +52,22 @@ pub enum SpectrumError {
     #[error("vertex {0} has zero mass (no element, or only degenerate ones, uses it); remove such vertices before solving")]
     ZeroMass(usize),
     /// The matrix to factor is not positive definite.
-    #[error("the matrix is not positive definite ({0}); check that sigma is negative and, for Dirichlet problems, that every connected component has a fixed vertex")]
+    #[error("{0}")]
     NotPositiveDefinite(String),
+    /// The Cholesky factorization met a pivot that is not positive: `matrix` names the
+    /// matrix in the user's terms, `vertex` the row (in the caller's vertex numbering, see
+    /// [`SpectrumError::renumber`]), `hint` what to check ([`SpectrumError::in_matrix`]).
+    #[error("{matrix} is not positive definite: the elimination met a pivot that is not positive at vertex {vertex}{}{}", if *single { " (in f32)" } else { "" }, if hint.is_empty() { String::new() } else { format!("; {hint}") })]
+    NonPositivePivot {
+        /// The matrix, as the caller names it.
+        matrix: String,
+        /// The row whose pivot failed.
+        vertex: usize,
+        /// The factorization was in `f32`.
+        single: bool,
+        /// What to check.
+        hint: String,
+    },
     /// Ordering or factorization failed (memory, sizes).
     #[error("factorization failed: {0}")]
     Factorization(String),
@@ -66,6 +80,52 @@ pub enum SpectrumError {
     /// A spectrum file could not be written or read back (the message names the file).
     #[error("{0}")]
     File(String),
+}
+
+impl SpectrumError {
+    /// A not-positive-definite error as the failure of the caller's `matrix` (its name in
+    /// the user's terms, e.g. `K − σM`), with `hint` saying what to check; other errors
+    /// unchanged.
+    pub fn in_matrix(self, matrix: &str, hint: &str) -> Self {
+        match self {
+            SpectrumError::NonPositivePivot { vertex, single, .. } => {
+                SpectrumError::NonPositivePivot {
+                    matrix: matrix.to_string(),
+                    vertex,
+                    single,
+                    hint: hint.to_string(),
+                }
+            }
+            other => other,
+        }
+    }
+
+    /// A failed pivot's row renumbered through `rows` (`rows[i]` is the caller's vertex of
+    /// row `i`, as for a submatrix); other errors unchanged.
+    pub fn renumber(self, rows: &[usize]) -> Self {
+        match self {
+            SpectrumError::NonPositivePivot {
+                matrix,
+                vertex,
+                single,
+                hint,
+            } => SpectrumError::NonPositivePivot {
+                vertex: rows.get(vertex).copied().unwrap_or(vertex),
+                matrix,
+                single,
+                hint,
+            },
+            other => other,
+        }
+    }
+
+    /// The factorization failed for want of positive definiteness (either variant).
+    pub fn is_not_positive_definite(&self) -> bool {
+        matches!(
+            self,
+            SpectrumError::NotPositiveDefinite(_) | SpectrumError::NonPositivePivot { .. }
+        )
+    }
 }
 
 /// Eigensolver parameters. `Default` gives `k = 50`.
@@ -317,7 +377,19 @@ pub fn smallest_eigenpairs(
         info.block = block;
         info.basis = basis;
         let shifted = combine(mmat, kmat, -sigma, 1.0)?;
-        let factor = Factorization::new(&shifted, par)?;
+        let factor = Factorization::new(&shifted, par).map_err(|e| {
+            if params.sigma.is_some() {
+                e.in_matrix(
+                    &format!("K − σM with the given σ = {sigma:.4e}"),
+                    "σ must be negative (below the smallest eigenvalue, 0)",
+                )
+            } else {
+                e.in_matrix(
+                    &format!("K − σM (σ = {sigma:.4e}, the default −0.01·|Ω|^(−2/d))"),
+                    "look for degenerate or repeated elements at that vertex (`spdeshape info` lists them)",
+                )
+            }
+        })?;
         info.factor = factor.info.clone();
         let t1 = Instant::now();
         let (perm, iperm) = factor.perms();
@@ -493,7 +565,11 @@ pub fn dense_eigenpairs(
     }
     let llt = md
         .llt(Side::Lower)
-        .map_err(|e| SpectrumError::NotPositiveDefinite(format!("mass matrix: {e:?}")))?;
+        .map_err(|_| {
+            SpectrumError::NotPositiveDefinite(
+                "the mass matrix is not positive definite; look for degenerate elements or unused vertices".into(),
+            )
+        })?;
     let l = llt.L().to_owned();
     let mut x = kd.clone();
     faer::linalg::triangular_solve::solve_lower_triangular_in_place(
@@ -507,9 +583,9 @@ pub fn dense_eigenpairs(
         c.as_mut(),
         Par::Seq,
     );
-    let eig = c
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|e| SpectrumError::NoConvergence(format!("dense eigen: {e:?}")))?;
+    let eig = c.self_adjoint_eigen(Side::Lower).map_err(|_| {
+        SpectrumError::NoConvergence("the dense eigensolver did not converge".into())
+    })?;
     let mut y = eig.U().subcols(0, k).to_owned();
     faer::linalg::triangular_solve::solve_upper_triangular_in_place(
         l.transpose(),

@@ -46,7 +46,7 @@ impl Soup {
         }
         let pts: Vec<Point> = ids.iter().map(|&i| vertices[i as usize]).collect();
         let tree = ImmutableKdTree::new_from_slice(&pts).map_err(|e| {
-            ThicknessError::Parameter(format!("cannot build the k-d tree of the surface: {e:?}"))
+            ThicknessError::Parameter(format!("cannot build the k-d tree of the surface: {e}"))
         })?;
         Ok(Soup {
             vertices,

@@ -103,9 +103,11 @@ pub fn vector_form(f: &Mat<f64>, axes: usize) -> Result<Vec<f64>, ThicknessError
         .collect();
     let c = Mat::<f64>::from_fn(n, p, |i, j| f[(i, j)] - mean[j]);
     let cov = c.transpose() * &c;
-    let eig = cov
-        .self_adjoint_eigen(faer::Side::Lower)
-        .map_err(|e| ThicknessError::Parameter(format!("eigen decomposition failed: {e:?}")))?;
+    let eig = cov.self_adjoint_eigen(faer::Side::Lower).map_err(|_| {
+        ThicknessError::Parameter(
+            "the eigendecomposition of the tHFS covariance did not converge".into(),
+        )
+    })?;
     // Ascending eigenvalues: the principal axes are the last columns.
     let u = eig.U();
     let mut out = Vec::with_capacity(axes * p);

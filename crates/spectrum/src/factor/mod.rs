@@ -251,7 +251,7 @@ impl Analysis {
                 ..Default::default()
             },
         )
-        .map_err(|e| SpectrumError::Factorization(format!("{e:?}")))?;
+        .map_err(|e| SpectrumError::Factorization(e.to_string()))?;
         let symbolic_seconds = t1.elapsed().as_secs_f64();
         let flops = supernodal_flops(&symbolic);
         let plan = match symbolic.raw() {
@@ -353,12 +353,14 @@ impl Analysis {
                 Precision::Double => {
                     let pm =
                         SparseColMat::new(pattern, self.gather.iter().map(|&p| v[p]).collect());
-                    numeric(&self.symbolic, &pm, inner, 0.0f64, "").map(Values::Double)
+                    numeric(&self.symbolic, &pm, &self.perm, inner, 0.0f64, false)
+                        .map(Values::Double)
                 }
                 Precision::Single => {
                     let vals = self.gather.iter().map(|&p| v[p] as f32).collect();
                     let pm = SparseColMat::new(pattern, vals);
-                    numeric(&self.symbolic, &pm, inner, 0.0f32, " (in f32)").map(Values::Single)
+                    numeric(&self.symbolic, &pm, &self.perm, inner, 0.0f32, true)
+                        .map(Values::Single)
                 }
             }
             .map(|v| (v, t.elapsed().as_secs_f64()))
@@ -557,13 +559,14 @@ fn supernodal_flops(symbolic: &SymbolicCholesky<usize>) -> f64 {
 }
 
 /// faer's supernodal numeric LLᵀ of the permuted matrix `b`, in the precision of `T`
-/// (`zero` fills the factor first; `what` is appended to a not-positive-definite error).
+/// (`zero` fills the factor first; `single` says the values are `f32`, for the error).
 fn numeric<T: faer::traits::ComplexField + Copy>(
     symbolic: &SymbolicCholesky<usize>,
     b: &SparseColMat<usize, T>,
+    perm: &[usize],
     par: Par,
     zero: T,
-    what: &str,
+    single: bool,
 ) -> Result<Vec<T>, SpectrumError> {
     let len = symbolic.len_val();
     let mut values = Vec::new();
@@ -586,7 +589,16 @@ fn numeric<T: faer::traits::ComplexField + Copy>(
             MemStack::new(&mut mem),
             Default::default(),
         )
-        .map_err(|e| SpectrumError::NotPositiveDefinite(format!("{e:?}{what}")))?;
+        .map_err(|e| {
+            let faer::linalg::solvers::LltError::NonPositivePivot { index } = e;
+            // `perm[new] = old`: the failing pivot's row in the matrix's own numbering
+            SpectrumError::NonPositivePivot {
+                matrix: "the matrix".into(),
+                vertex: perm.get(index).copied().unwrap_or(index),
+                single,
+                hint: String::new(),
+            }
+        })?;
     Ok(values)
 }
 

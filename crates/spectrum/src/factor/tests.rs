@@ -82,3 +82,46 @@ fn symmetric_product_equals_faers_general_one() {
         }
     }
 }
+
+#[test]
+fn a_pivot_that_is_not_positive_names_the_vertex_in_the_callers_numbering() {
+    use faer::sparse::{SparseColMat, Triplet};
+    // diag(2, 3, -1, 4) with a coupling: vertex 2 is where positive definiteness fails,
+    // whatever order the factorization eliminates in
+    let t = [
+        Triplet::new(0, 0, 2.0),
+        Triplet::new(1, 1, 3.0),
+        Triplet::new(2, 2, -1.0),
+        Triplet::new(3, 3, 4.0),
+        Triplet::new(0, 1, 0.5),
+        Triplet::new(1, 0, 0.5),
+    ];
+    let a = SparseColMat::<usize, f64>::try_new_from_triplets(4, 4, &t).unwrap();
+    let e = crate::Factorization::new(&a, faer::Par::Seq)
+        .err()
+        .expect("not positive definite");
+    assert!(e.is_not_positive_definite());
+    match &e {
+        crate::SpectrumError::NonPositivePivot { vertex, single, .. } => {
+            assert_eq!((*vertex, *single), (2, false))
+        }
+        other => panic!("{other:?}"),
+    }
+    // as the matrix of a submatrix's rows 10..14, named and with a hint
+    let named = e
+        .renumber(&[10, 11, 12, 13])
+        .in_matrix("the test matrix", "check row 12");
+    let m = named.to_string();
+    assert!(
+        m.starts_with("the test matrix is not positive definite"),
+        "{m}"
+    );
+    assert!(
+        m.contains("at vertex 12") && m.ends_with("; check row 12"),
+        "{m}"
+    );
+    assert!(
+        !m.contains("NonPositivePivot") && !m.contains("sigma"),
+        "{m}"
+    );
+}
