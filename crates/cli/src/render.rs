@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use spdeshape_io::{Data, ReadOptions};
-use spdeshape_mesh::{FieldValues, Point};
+use spdeshape_mesh::Point;
 use spdeshape_render::{render, Colormap, Plane, RenderSettings, Scene, View};
 
 use crate::args::{ColormapArg, ViewArg};
@@ -129,7 +129,7 @@ pub fn load(a: &ShowArgs) -> Result<Shown> {
         }
     }
     let landmarks = match &a.landmarks {
-        Some(p) => read_landmarks(p, n)?,
+        Some(p) => spdeshape_pipeline::read_selection(p, n)?,
         None => Vec::new(),
     };
     Ok(Shown {
@@ -137,33 +137,6 @@ pub fn load(a: &ShowArgs) -> Result<Shown> {
         landmarks,
         extra,
     })
-}
-
-/// The `vertex` column of a landmark table, each checked against `n` vertices.
-fn read_landmarks(path: &Path, n: usize) -> Result<Vec<usize>> {
-    let d = spdeshape_io::read(path, &ReadOptions::default())?.data;
-    let col = d.point_fields().get("vertex").with_context(|| {
-        format!(
-            "{}: no vertex column (write it with `spdeshape landmarks`)",
-            path.display()
-        )
-    })?;
-    col.values
-        .as_slice()
-        .iter()
-        .enumerate()
-        .map(|(row, &v)| {
-            if v >= 0.0 && v.fract() == 0.0 && (v as usize) < n {
-                Ok(v as usize)
-            } else {
-                bail!(
-                    "{}: row {}: landmark vertex {v} is not a vertex of the mesh ({n} vertices, 0-based)",
-                    path.display(),
-                    row + 1
-                )
-            }
-        })
-        .collect()
 }
 
 /// A scalar point field by name (a vector field's magnitude).
@@ -184,13 +157,7 @@ pub fn scalar_field(data: &Data, name: &str, mesh: &Path) -> Result<Vec<f64>> {
             }
         )
     })?;
-    Ok(match &f.values {
-        FieldValues::Scalar(v) => v.clone(),
-        FieldValues::Vector { dim, data } => data
-            .chunks(*dim)
-            .map(|c| c.iter().map(|x| x * x).sum::<f64>().sqrt())
-            .collect(),
-    })
+    Ok(spdeshape_render::html::scalar_values(f))
 }
 
 fn plane(a: &RenderArgs, data: &Data) -> Result<Option<Plane>> {
@@ -344,37 +311,17 @@ pub struct ViewArgs {
 /// `spdeshape view`.
 pub fn view(a: ViewArgs, quiet: bool) -> Result<()> {
     let shown = load(&a.show)?;
-    let mut fields = Vec::new();
-    for f in shown.data.point_fields().iter() {
-        let name = match f.values {
-            FieldValues::Scalar(_) => f.name.clone(),
-            FieldValues::Vector { .. } => format!("{} (magnitude)", f.name),
-        };
-        fields.push((name, scalar_field(&shown.data, &f.name, &a.show.mesh)?));
-    }
-    let (vertices, triangles, tets) = match &shown.data {
-        Data::Tri(m) => (m.vertices(), m.faces().to_vec(), None),
-        Data::Tet(m) => (
-            m.vertices(),
-            m.topology().boundary.triangles,
-            Some(m.tets()),
-        ),
-        _ => unreachable!("checked by load"),
-    };
     let title = a
         .show
         .mesh
         .file_name()
         .map(|s| s.to_string_lossy().to_string())
         .unwrap_or_default();
-    let page = spdeshape_render::html::viewer_html(&spdeshape_render::html::ViewerInput {
-        title,
-        vertices,
-        triangles: &triangles,
-        tets,
-        fields,
-        landmarks: &shown.landmarks,
-    })
+    let page = match &shown.data {
+        Data::Tri(m) => spdeshape_render::html::tri_page(m, &shown.landmarks, title),
+        Data::Tet(m) => spdeshape_render::html::tet_page(m, &shown.landmarks, title),
+        _ => unreachable!("checked by load"),
+    }
     .with_context(|| a.show.mesh.display().to_string())?;
     spdeshape_render::write_atomic(&a.output, page.as_bytes())?;
     if !quiet {

@@ -79,18 +79,13 @@ fn read_matrix(path: &Path) -> Result<Mat<f64>, CohortError> {
 /// The subject's landmark vertices, in selection order (`landmarks.tsv`).
 ///
 /// # Errors
-/// An unreadable file or one without a `vertex` column.
+/// An unreadable file, one without a `vertex` column, or a value that is not a vertex
+/// index (each is checked against the subject's rows where they are used).
 pub fn read_landmarks(dir: &Path) -> Result<Vec<usize>, CohortError> {
-    let p = dir.join("landmarks.tsv");
-    let data = spdeshape_io::read(&p, &ReadOptions::default())?.data;
-    let f = data
-        .point_fields()
-        .get("vertex")
-        .ok_or_else(|| CohortError::File {
-            path: p.clone(),
-            message: "has no vertex column".into(),
-        })?;
-    Ok(f.values.as_slice().iter().map(|&v| v as usize).collect())
+    Ok(spdeshape_pipeline::read_selection(
+        &dir.join("landmarks.tsv"),
+        usize::MAX,
+    )?)
 }
 
 /// Per-vertex thickness of the subject's input surface (`thickness.shape.gii`; 0 on the

@@ -25,6 +25,41 @@ pub fn write_selection(path: &Path, sel: &Selection) -> Result<(), PipelineError
     Ok(())
 }
 
+/// The landmark vertices of a selection table written by [`write_selection`] (its
+/// `vertex` column), in order, each checked to be a vertex index below `n`.
+///
+/// # Errors
+/// An unreadable file, no `vertex` column, or a value that is not a vertex of the mesh
+/// (the message names the row).
+pub fn read_selection(path: &Path, n: usize) -> Result<Vec<usize>, PipelineError> {
+    let data = spdeshape_io::read(path, &spdeshape_io::ReadOptions::default())?.data;
+    let col = data
+        .point_fields()
+        .get("vertex")
+        .ok_or_else(|| PipelineError::Input {
+            path: path.into(),
+            message: "no vertex column (write it with `spdeshape landmarks`)".into(),
+        })?;
+    col.values
+        .as_slice()
+        .iter()
+        .enumerate()
+        .map(|(row, &v)| {
+            if v >= 0.0 && v.fract() == 0.0 && v < n as f64 {
+                Ok(v as usize)
+            } else {
+                Err(PipelineError::Input {
+                    path: path.into(),
+                    message: format!(
+                        "row {}: landmark vertex {v} is not a vertex of the mesh ({n} vertices, 0-based)",
+                        row + 1
+                    ),
+                })
+            }
+        })
+        .collect()
+}
+
 /// `data` with the landmark fields added: for a GP method `saliency` (the posterior
 /// variance after the selection), `prior_variance` (`diag K`) and `landmark_order` (the
 /// 0-based order, −1 elsewhere); for mesh saliency `mesh_saliency`.

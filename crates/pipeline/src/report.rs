@@ -8,7 +8,7 @@ use base64::Engine;
 use plotters::prelude::*;
 use spdeshape_io::{Data, ReadOptions};
 use spdeshape_landmarks::saliency::{ac_curve, ac_reference, ac_score};
-use spdeshape_mesh::{FieldValues, TetMesh, TriMesh};
+use spdeshape_mesh::{FieldValues, Fields, TetMesh, TriMesh};
 use spdeshape_render::{render, Frame, Plane, RenderSettings, Scene, View};
 
 use crate::subject::{SubjectOutputs, Summary};
@@ -110,9 +110,10 @@ pub fn chart(
     Ok(frame)
 }
 
-fn field(data: &Data, name: &str) -> Option<Vec<f64>> {
-    match &data.point_fields().get(name)?.values {
-        FieldValues::Scalar(v) => Some(v.clone()),
+/// A scalar point field's values (borrowed: the meshes here are large).
+fn field<'a>(fields: &'a Fields, name: &str) -> Option<&'a [f64]> {
+    match &fields.get(name)?.values {
+        FieldValues::Scalar(v) => Some(v),
         FieldValues::Vector { .. } => None,
     }
 }
@@ -143,8 +144,8 @@ fn pictures(
     let Data::Tet(gm) = read(&out.thickness_mesh)? else {
         return Err(perr("thickness.vtu", "not a tet mesh"));
     };
-    let heat = field(&Data::Tet(gm.clone()), "heat")
-        .ok_or_else(|| perr("thickness.vtu", "no heat field"))?;
+    let heat =
+        field(gm.point_fields(), "heat").ok_or_else(|| perr("thickness.vtu", "no heat field"))?;
     let (lo, hi) = gm
         .vertices()
         .iter()
@@ -157,7 +158,7 @@ fn pictures(
     };
     html.push_str("<h2>Gray matter</h2>\n");
     let scene =
-        Scene::of_tet(&gm, Some(&heat), Some(plane), false).map_err(|e| perr("gm cut", e))?;
+        Scene::of_tet(&gm, Some(heat), Some(plane), false).map_err(|e| perr("gm cut", e))?;
     html.push_str(&draw(
         &scene,
         &settings("heat", None, None),
@@ -167,7 +168,8 @@ fn pictures(
     let Data::Tri(pial) = read(&summary.pial)? else {
         return Err(perr("pial", "not a triangle surface"));
     };
-    let thick = field(&read(&out.thickness)?, "thickness")
+    let thick_file = read(&out.thickness)?;
+    let thick = field(thick_file.point_fields(), "thickness")
         .ok_or_else(|| perr("thickness", "no thickness field"))?;
     let shown: Vec<f64> = thick
         .iter()
@@ -195,12 +197,12 @@ fn pictures(
     html.push_str("<h2>tHFS</h2>\n");
     html.push_str(&thfs_figure(&out.thfs)?);
     // Landmarks on the gray-matter boundary, and their AC curve on the pial surface.
-    let lm = landmark_vertices(&out.landmarks)?;
+    let lm = crate::read_selection(&out.landmarks, gm.n_vertices())?;
     html.push_str("<h2>Landmarks</h2>\n");
     let sal = read(&out.saliency)?;
-    let prior = field(&sal, "prior_variance").or_else(|| field(&sal, "saliency"));
-    let scene =
-        Scene::of_tet(&gm, prior.as_deref(), None, false).map_err(|e| perr("landmarks", e))?;
+    let prior = field(sal.point_fields(), "prior_variance")
+        .or_else(|| field(sal.point_fields(), "saliency"));
+    let scene = Scene::of_tet(&gm, prior, None, false).map_err(|e| perr("landmarks", e))?;
     let mut s = settings("prior variance", None, None);
     s.landmarks = lm.iter().map(|&i| gm.vertices()[i]).collect();
     html.push_str(&draw(
@@ -254,20 +256,10 @@ fn thfs_figure(path: &Path) -> Result<String, PipelineError> {
     )
 }
 
-fn landmark_vertices(path: &Path) -> Result<Vec<usize>, PipelineError> {
-    let d = read(path)?;
-    let f = d
-        .point_fields()
-        .get("vertex")
-        .ok_or_else(|| perr("landmarks.tsv", "no vertex column"))?;
-    Ok(f.values.as_slice().iter().map(|&v| v as usize).collect())
-}
-
 fn ac_figure(gm: &TetMesh, pial: &TriMesh, lm: &[usize]) -> Result<String, PipelineError> {
-    let data = Data::Tet(gm.clone());
     let (Some(src), Some(side)) = (
-        field(&data, "source_vertex"),
-        field(&data, "source_surface"),
+        field(gm.point_fields(), "source_vertex"),
+        field(gm.point_fields(), "source_surface"),
     ) else {
         return Ok(
             "<p>No AC curve: the mesh does not say which pial vertex each vertex comes from.</p>\n"

@@ -112,7 +112,7 @@ pub struct SubjectOutputs {
     pub saliency: PathBuf,
     /// The summary.
     pub summary: PathBuf,
-    /// The report page (stages, warnings, pictures).
+    /// The report page (stages, warnings, pictures), redrawn when a stage ran.
     pub report: PathBuf,
 }
 
@@ -548,8 +548,13 @@ pub fn run_subject(
         seconds: t_all.elapsed().as_secs_f64(),
         warnings,
     };
-    if let Err(e) = crate::report::write_subject_report(&summary, &out, &out.report) {
-        summary.warnings.push(e.to_string());
+    // The report reads every output again and draws five pictures: redone only when a
+    // stage ran (or the page is missing), not on a rerun that skipped everything.
+    let stale = summary.stages.iter().any(|r| r.ran) || !out.report.exists();
+    if stale {
+        if let Err(e) = crate::report::write_subject_report(&summary, &out, &out.report) {
+            summary.warnings.push(e.to_string());
+        }
     }
     let body = serde_json::to_vec_pretty(&summary).map_err(|e| file_err(&out.summary, e))?;
     spdeshape_io::write_bytes(&out.summary, &body)?;

@@ -70,34 +70,29 @@ pub fn thickness(
     from: &[Label],
 ) -> Result<Thickness, PipelineError> {
     let mut out = Thickness::default();
-    match method {
-        ThicknessMethod::Eulerian => {
-            let e = eulerian(gm, heat);
-            for &side in from {
-                out.values.extend(e.of_side(gm, side));
-            }
-            out.fallback = e.fallbacks;
-        }
-        // Uncapped here: FreeSurfer caps the mean of both directions (`per_input`).
-        ThicknessMethod::ClosestPoint => {
-            for &side in from {
-                out.values.extend(closest_point(gm, side, f64::INFINITY)?);
-            }
-        }
-        ThicknessMethod::Streamline | ThicknessMethod::EdgeWalk(_) => {
-            let m = method.trajectory().unwrap_or(Method::Streamline);
-            for &side in from {
-                for t in trace_all(gm, heat, side, m) {
-                    match t.outcome {
-                        Outcome::Fallback => out.fallback += 1,
-                        Outcome::Failed => out.failed += 1,
-                        Outcome::Ok => {}
-                    }
-                    out.values.push((t.start, t.length));
-                    out.ends.push((t.start, t.end));
-                    out.outcomes.push((t.start, t.outcome));
+    if let Some(m) = method.trajectory() {
+        for &side in from {
+            for t in trace_all(gm, heat, side, m) {
+                match t.outcome {
+                    Outcome::Fallback => out.fallback += 1,
+                    Outcome::Failed => out.failed += 1,
+                    Outcome::Ok => {}
                 }
+                out.values.push((t.start, t.length));
+                out.ends.push((t.start, t.end));
+                out.outcomes.push((t.start, t.outcome));
             }
+        }
+    } else if method == ThicknessMethod::Eulerian {
+        let e = eulerian(gm, heat);
+        for &side in from {
+            out.values.extend(e.of_side(gm, side));
+        }
+        out.fallback = e.fallbacks;
+    } else {
+        // Uncapped here: FreeSurfer caps the mean of both directions (`per_input_vertex`).
+        for &side in from {
+            out.values.extend(closest_point(gm, side, f64::INFINITY)?);
         }
     }
     if out.outcomes.is_empty() {

@@ -99,9 +99,20 @@ fn run_subject_resumes_and_reruns_only_what_a_change_affects() {
         page.contains("data:image/png;base64,iVBORw0KGgo"),
         "PNG pictures embedded"
     );
-    // Nothing changed: nothing runs.
+    // Nothing changed: nothing runs, and the report is not redrawn.
+    let before = std::fs::metadata(s.outputs().report)
+        .unwrap()
+        .modified()
+        .unwrap();
     let again = run_subject(&s, &mut |_| {}).unwrap();
     assert!(ran(&again.stages).is_empty(), "{:?}", ran(&again.stages));
+    assert_eq!(
+        std::fs::metadata(s.outputs().report)
+            .unwrap()
+            .modified()
+            .unwrap(),
+        before
+    );
     // Another landmark kernel: only the landmarks run.
     let mut t = s.clone();
     t.kernel = KernelSpec::new(Method::Rbf).with_neighbours(Some(30));

@@ -43,6 +43,16 @@ pub fn matrix(a: &Bound<'_, PyAny>, what: &str) -> PyResult<(usize, usize, Vec<f
     Ok((r, c, arr.as_array().iter().copied().collect()))
 }
 
+/// A 2-D float64 array as a faer matrix, in one copy (any memory layout).
+pub fn mat_in(a: &Bound<'_, PyAny>, what: &str) -> PyResult<faer::Mat<f64>> {
+    let arr: PyReadonlyArray2<'_, f64> = a
+        .extract()
+        .map_err(|_| parameter(format!("{what} must be a 2-D float64 array")))?;
+    let v = arr.as_array();
+    let (r, c) = v.dim();
+    Ok(faer::Mat::from_fn(r, c, |i, j| v[[i, j]]))
+}
+
 /// A float64 vector.
 pub fn vector(a: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
     let arr: PyReadonlyArray1<'_, f64> = a

@@ -192,31 +192,6 @@ pub fn thfs<'py>(
     Ok(out.into_pyobject(py)?.into_any())
 }
 
-/// Gray-matter meshing settings from the Python arguments.
-#[allow(clippy::too_many_arguments)]
-pub fn gm_settings(
-    wall_tol: Option<f64>,
-    faces: Option<usize>,
-    max_volume: Option<f64>,
-    radius_edge: f64,
-    rounds: usize,
-    push: f64,
-    time_limit: f64,
-    tetgen: Option<PathBuf>,
-) -> GmSettings {
-    GmSettings {
-        mask: None,
-        wall_tol,
-        faces,
-        max_volume,
-        radius_edge,
-        rounds,
-        push,
-        time_limit,
-        tetgen,
-    }
-}
-
 /// `(mesh dict, report)`: the gray-matter tet mesh of a pial/white pair (TetGen in a child
 /// process). `mask` is None (automatic medial wall), a path (FreeSurfer `.label` or a
 /// per-vertex file) or a boolean array (true = cortex).
@@ -259,7 +234,8 @@ pub fn gm_mesh<'py>(
             }
         }
     };
-    let s = gm_settings(
+    let s = GmSettings {
+        mask: None, // the mask is `cortex`, read above
         wall_tol,
         faces,
         max_volume,
@@ -268,7 +244,7 @@ pub fn gm_mesh<'py>(
         push,
         time_limit,
         tetgen,
-    );
+    };
     let (mesh, report) = py.detach(|| {
         let pb = progress::spinner(progress, "gray-matter mesh");
         let r = gray_matter_of(&p, &w, &cortex, &s, &mut |stage| {

@@ -110,7 +110,7 @@ impl Classify for DescriptorError {
             DescriptorError::Parameter(_) | DescriptorError::TooFewEigenpairs(_) => Kind::Parameter,
             DescriptorError::Fem(e) => e.kind(),
             DescriptorError::Solve(e) => e.kind(),
-            #[allow(unreachable_patterns)]
+            // the enum is non-exhaustive
             _ => Kind::Solver,
         }
     }
@@ -123,7 +123,7 @@ impl Classify for ThicknessError {
             ThicknessError::Parameter(_) => Kind::Parameter,
             ThicknessError::Fem(e) => e.kind(),
             ThicknessError::Spectrum(e) => e.kind(),
-            #[allow(unreachable_patterns)]
+            // the enum is non-exhaustive
             _ => Kind::Solver,
         }
     }
@@ -134,7 +134,7 @@ impl Classify for LandmarkError {
         match self {
             LandmarkError::Parameter(_) => Kind::Parameter,
             LandmarkError::Descriptor(e) => e.kind(),
-            #[allow(unreachable_patterns)]
+            // the enum is non-exhaustive
             _ => Kind::Solver,
         }
     }
@@ -169,6 +169,15 @@ impl Classify for spdeshape_cohort::CohortError {
             E::Io(e) => e.kind(),
             E::Pipeline(e) => e.kind(),
             _ => Kind::Solver,
+        }
+    }
+}
+
+impl Classify for spdeshape_render::RenderError {
+    fn kind(&self) -> Kind {
+        match self {
+            spdeshape_render::RenderError::File { .. } => Kind::File,
+            _ => Kind::Parameter,
         }
     }
 }

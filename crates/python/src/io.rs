@@ -10,13 +10,12 @@ use spdeshape_mesh::{Field, Fields};
 use crate::convert::{data_dict, mesh_of, vector};
 use crate::error::{parameter, IntoPy};
 
-/// Reads a file: the dict the Python `Mesh` is built from, plus `format` and `notes`
+/// Reads a file: the dict the Python `Mesh` is built from, plus `notes`
 /// (what reading changed: polygons split, cells converted).
 #[pyfunction]
 pub fn read<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyDict>> {
     let loaded = py.detach(|| spdeshape_io::read(&path, &ReadOptions::default()).py())?;
     let d = data_dict(py, &loaded.data)?;
-    d.set_item("format", loaded.info.format.map(|f| f.name()))?;
     d.set_item("notes", loaded.info.notes)?;
     Ok(d)
 }

@@ -9,14 +9,7 @@ use spdeshape_io::Data;
 use spdeshape_render::{render as draw, Colormap, Plane, RenderSettings, Scene, View};
 
 use crate::convert::{indices, mesh_of, vector};
-use crate::error::{parameter, py_err, Kind};
-
-fn render_err(e: spdeshape_render::RenderError) -> PyErr {
-    match e {
-        spdeshape_render::RenderError::File { .. } => py_err(Kind::File, e.to_string()),
-        _ => parameter(e.to_string()),
-    }
-}
+use crate::error::{parameter, IntoPy};
 
 /// The picture as a `(height, width, 3) uint8` array; written as PNG to `output` too when given.
 #[pyfunction]
@@ -71,7 +64,7 @@ pub fn render<'py>(
             )))
         }
     }
-    .map_err(render_err)?;
+    .py()?;
     let s = RenderSettings {
         width: size.0,
         height: size.1,
@@ -83,9 +76,9 @@ pub fn render<'py>(
         landmarks: lm.iter().map(|&i| verts[i]).collect(),
     };
     let frame = py.detach(|| {
-        let r = draw(&scene, &s).map_err(render_err)?;
+        let r = draw(&scene, &s).py()?;
         if let Some(path) = &output {
-            spdeshape_render::write_png(path, &r.frame).map_err(render_err)?;
+            spdeshape_render::write_png(path, &r.frame).py()?;
         }
         PyResult::Ok(r.frame)
     })?;
@@ -108,35 +101,18 @@ pub fn view(
     let data = mesh_of(mesh)?;
     let n = data.vertices().map_or(0, |v| v.len());
     let lm = indices(&landmarks.unwrap_or_default(), n, "landmark")?;
-    let fields: Vec<(String, Vec<f64>)> = data
-        .point_fields()
-        .iter()
-        .filter(|f| f.values.dim() == 1)
-        .map(|f| (f.name.clone(), f.values.as_slice().to_vec()))
-        .collect();
-    let (vertices, triangles, tets) = match &data {
-        Data::Tri(m) => (m.vertices(), m.faces().to_vec(), None),
-        Data::Tet(m) => (
-            m.vertices(),
-            m.topology().boundary.triangles,
-            Some(m.tets()),
-        ),
+    let title = title.unwrap_or_else(|| "spdeshape".into());
+    let page = match &data {
+        Data::Tri(m) => spdeshape_render::html::tri_page(m, &lm, title),
+        Data::Tet(m) => spdeshape_render::html::tet_page(m, &lm, title),
         other => {
             return Err(parameter(format!(
                 "view needs a triangle or tet mesh, got a {}",
                 other.kind_name()
             )))
         }
-    };
-    let page = spdeshape_render::html::viewer_html(&spdeshape_render::html::ViewerInput {
-        title: title.unwrap_or_else(|| "spdeshape".into()),
-        vertices,
-        triangles: &triangles,
-        tets,
-        fields,
-        landmarks: &lm,
-    })
-    .map_err(render_err)?;
-    py.detach(|| spdeshape_render::write_atomic(&output, page.as_bytes()).map_err(render_err))?;
+    }
+    .py()?;
+    py.detach(|| spdeshape_render::write_atomic(&output, page.as_bytes()).py())?;
     Ok(())
 }

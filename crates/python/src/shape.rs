@@ -1,6 +1,5 @@
 //! Landmarks and learning: GP landmarks and saliency (docs/math.md §5-§8), PCA, per-shape
 //! features, classifiers and cross-validation (docs/math.md §11).
-use faer::Mat;
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -11,7 +10,7 @@ use spdeshape_learn::{
     Mode, Recipe, Split, SvmKernel, Tune,
 };
 
-use crate::convert::{json, mat, matrix, mesh_of};
+use crate::convert::{json, mat, mat_in, mesh_of};
 use crate::error::{parameter, IntoPy};
 use crate::spectral::fem_params;
 
@@ -114,15 +113,10 @@ pub fn landmarks<'py>(
     Ok(d)
 }
 
-fn mat_of(a: &Bound<'_, PyAny>, what: &str) -> PyResult<Mat<f64>> {
-    let (r, c, data) = matrix(a, what)?;
-    Ok(Mat::from_fn(r, c, |i, j| data[i * c + j]))
-}
-
 /// PCA of the rows: `(mean (p,), axes (p, r), explained_variance (r,), explained_ratio (r,))`.
 #[pyfunction]
 pub fn pca<'py>(py: Python<'py>, x: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    let x = mat_of(x, "x")?;
+    let x = mat_in(x, "x")?;
     let p = py.detach(|| pca_of(x.as_ref()).py())?;
     Ok((
         PyArray1::from_vec(py, p.mean),
@@ -155,7 +149,7 @@ pub fn shape_feature<'py>(
     mode: &str,
 ) -> PyResult<Bound<'py, PyAny>> {
     let mode = mode_of(mode)?;
-    let f = mat_of(f, "f")?;
+    let f = mat_in(f, "f")?;
     let v = feature_of(f.as_ref(), mode).py()?;
     Ok(PyArray1::from_vec(py, v).into_any())
 }
@@ -213,7 +207,7 @@ pub fn cross_validate<'py>(
     seed: u64,
     stratified: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let x = mat_of(x, "x")?;
+    let x = mat_in(x, "x")?;
     let y = labels(y)?;
     let recipe = Recipe {
         standardize,
@@ -246,8 +240,8 @@ pub fn fit_scores<'py>(
     gamma: Option<f64>,
     rounds: usize,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let x = mat_of(x, "x")?;
-    let t = mat_of(x_test, "x_test")?;
+    let x = mat_in(x, "x")?;
+    let t = mat_in(x_test, "x_test")?;
     if t.ncols() != x.ncols() {
         return Err(parameter(format!(
             "x_test has {} columns, x has {}",

@@ -3,7 +3,6 @@
 use std::time::Instant;
 
 use faer::sparse::SparseColMat;
-use faer::Mat;
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -17,7 +16,7 @@ use spdeshape_fem::{assemble_tet, assemble_tri, FemOperators, FemParams, MassKin
 use spdeshape_io::Data;
 use spdeshape_spectrum::{smallest_eigenpairs, EigenParams, Spectrum};
 
-use crate::convert::{fem_mesh, indices, mat, matrix, points, tri_mesh, vector};
+use crate::convert::{fem_mesh, indices, mat, mat_in, points, tri_mesh, vector};
 use crate::error::{parameter, IntoPy};
 use crate::progress;
 
@@ -143,20 +142,19 @@ pub fn eigenpairs<'py>(
 /// A spectrum from Python's `(values (k,), vectors (n, k))`.
 fn spectrum(values: &Bound<'_, PyAny>, vectors: &Bound<'_, PyAny>) -> PyResult<Spectrum> {
     let v = vector(values, "evals")?;
-    let (n, k, data) = matrix(vectors, "evecs")?;
-    if k != v.len() {
+    let vectors = mat_in(vectors, "evecs")?;
+    if vectors.ncols() != v.len() {
         return Err(parameter(format!(
-            "evecs has {k} columns for {} eigenvalues",
+            "evecs has {} columns for {} eigenvalues",
+            vectors.ncols(),
             v.len()
         )));
     }
-    if v.iter().chain(data.iter()).any(|x| !x.is_finite()) {
+    let finite = (0..vectors.ncols()).all(|j| vectors.col(j).iter().all(|x| x.is_finite()));
+    if !finite || v.iter().any(|x| !x.is_finite()) {
         return Err(parameter("evals and evecs must be finite"));
     }
-    Ok(Spectrum {
-        values: v,
-        vectors: Mat::from_fn(n, k, |i, j| data[i * k + j]),
-    })
+    Ok(Spectrum { values: v, vectors })
 }
 
 fn descriptor<'py>(py: Python<'py>, d: &Descriptor) -> PyResult<Bound<'py, PyAny>> {
@@ -285,10 +283,10 @@ pub fn siwks_distance<'py>(
     knn: usize,
 ) -> PyResult<Bound<'py, PyAny>> {
     let pts = points(vertices, "vertices")?;
-    let (n, e, data) = matrix(values, "siwks")?;
+    let values = mat_in(values, "siwks")?;
     let d = Descriptor {
-        values: Mat::from_fn(n, e, |i, j| data[i * e + j]),
-        grid: (0..e).map(|j| j as f64).collect(),
+        grid: (0..values.ncols()).map(|j| j as f64).collect(),
+        values,
     };
     let s = py.detach(|| siwks_distance_map(&pts, &d, knn).py())?;
     csc(py, &s)

@@ -3,7 +3,7 @@
 //! (`viewer/src/main.js` with three.js, bundled by `scripts/build-viewer.sh` into
 //! `assets/viewer.js`). Opening it needs no network and no server.
 use base64::Engine;
-use spdeshape_mesh::Point;
+use spdeshape_mesh::{Field, FieldValues, Fields, Point, TetMesh, TriMesh};
 
 use crate::RenderError;
 
@@ -26,6 +26,63 @@ pub struct ViewerInput<'a> {
     pub fields: Vec<(String, Vec<f64>)>,
     /// Landmark vertices, in order.
     pub landmarks: &'a [usize],
+}
+
+/// A field's values as one number per row: itself for a scalar, the magnitude for a vector.
+pub fn scalar_values(field: &Field) -> Vec<f64> {
+    match &field.values {
+        FieldValues::Scalar(v) => v.clone(),
+        FieldValues::Vector { dim, data } => data
+            .chunks(*dim)
+            .map(|c| c.iter().map(|x| x * x).sum::<f64>().sqrt())
+            .collect(),
+    }
+}
+
+/// Every point field by name, vectors as their magnitude (`NAME (magnitude)`).
+fn field_list(fields: &Fields) -> Vec<(String, Vec<f64>)> {
+    fields
+        .iter()
+        .map(|f| {
+            let name = match f.values {
+                FieldValues::Scalar(_) => f.name.clone(),
+                FieldValues::Vector { .. } => format!("{} (magnitude)", f.name),
+            };
+            (name, scalar_values(f))
+        })
+        .collect()
+}
+
+/// The viewer page of a triangle surface with its point fields and `landmarks`.
+///
+/// # Errors
+/// As [`viewer_html`].
+pub fn tri_page(mesh: &TriMesh, landmarks: &[usize], title: String) -> Result<String, RenderError> {
+    viewer_html(&ViewerInput {
+        title,
+        vertices: mesh.vertices(),
+        triangles: mesh.faces(),
+        tets: None,
+        fields: field_list(mesh.point_fields()),
+        landmarks,
+    })
+}
+
+/// The viewer page of a tet mesh (its boundary drawn, its tets for the cutting plane) with
+/// its point fields and `landmarks`.
+///
+/// # Errors
+/// As [`viewer_html`].
+pub fn tet_page(mesh: &TetMesh, landmarks: &[usize], title: String) -> Result<String, RenderError> {
+    let boundary = mesh.topology().boundary.triangles;
+    viewer_html(&ViewerInput {
+        title,
+        vertices: mesh.vertices(),
+        triangles: &boundary,
+        tets: Some(mesh.tets()),
+        fields: field_list(mesh.point_fields()),
+        landmarks,
+    })
 }
 
 fn b64<T: Copy, const N: usize>(
@@ -90,22 +147,11 @@ pub fn viewer_html(v: &ViewerInput<'_>) -> Result<String, RenderError> {
     }
     let mut fields = Vec::new();
     for (name, values) in &v.fields {
-        if values.len() != n {
-            return p(format!(
-                "field {name:?} has {} values for {n} vertices",
-                values.len()
-            ));
-        }
-        if let Some(i) = values.iter().position(|x| x.is_infinite()) {
-            return p(format!("field {name:?} is infinite at vertex {i}"));
-        }
+        crate::check_field(&format!("field {name:?}"), values, n)?;
         let finite = values.iter().copied().filter(|x| x.is_finite());
         let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
             (a.min(x), b.max(x))
         });
-        if !(lo <= hi) {
-            return p(format!("field {name:?} is NaN at every vertex"));
-        }
         fields.push(serde_json::json!({
             "name": name,
             "min": lo,

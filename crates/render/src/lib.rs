@@ -122,30 +122,39 @@ pub struct Scene {
     pub values: Vec<f64>,
     /// The cut plane, when the scene is a section.
     pub cut: Option<Plane>,
+    /// With a cut, the first vertex of the section (the vertices from it on lie on the
+    /// plane); unused otherwise.
+    pub section_start: usize,
 }
 
-fn check_values(values: Option<&[f64]>, n: usize) -> Result<Vec<f64>, RenderError> {
-    let Some(v) = values else {
-        return Ok(Vec::new());
-    };
+/// Checks a per-vertex field of `what` (`the field`, `field "t"`): one value per vertex,
+/// none infinite, not NaN everywhere (partly NaN is drawn grey).
+pub(crate) fn check_field(what: &str, v: &[f64], n: usize) -> Result<(), RenderError> {
     if v.len() != n {
         return Err(RenderError::Parameter(format!(
-            "the field has {} values for {n} vertices; give one value per vertex",
+            "{what} has {} values for {n} vertices; give one value per vertex",
             v.len()
         )));
     }
     if let Some(i) = v.iter().position(|x| x.is_infinite()) {
         return Err(RenderError::Parameter(format!(
-            "the field is infinite at vertex {i} ({}); clip it or pass --range",
+            "{what} is infinite at vertex {i} ({}); clip it or pass --range",
             v[i]
         )));
     }
     if !v.is_empty() && v.iter().all(|x| x.is_nan()) {
-        return Err(RenderError::Parameter(
-            "the field is NaN at every vertex: nothing to colour".into(),
-        ));
+        return Err(RenderError::Parameter(format!(
+            "{what} is NaN at every vertex: nothing to colour"
+        )));
     }
-    Ok(v.to_vec())
+    Ok(())
+}
+
+fn check_values(values: Option<&[f64]>, n: usize) -> Result<Vec<f64>, RenderError> {
+    match values {
+        Some(v) => check_field("the field", v, n).map(|_| v.to_vec()),
+        None => Ok(Vec::new()),
+    }
 }
 
 impl Scene {
@@ -159,6 +168,7 @@ impl Scene {
             vertices: mesh.vertices().to_vec(),
             triangles: mesh.faces().to_vec(),
             cut: None,
+            section_start: 0,
         })
     }
 
@@ -182,6 +192,7 @@ impl Scene {
                 triangles: boundary,
                 values: v,
                 cut: None,
+                section_start: 0,
             });
         };
         if !(plane.normal.iter().any(|&x| x != 0.0)
@@ -207,6 +218,7 @@ impl Scene {
             triangles: Vec::new(),
             values: if v.is_empty() { Vec::new() } else { v },
             cut: Some(plane),
+            section_start: mesh.n_vertices(),
         };
         if !section_only {
             let side = |i: u32| {
@@ -450,26 +462,14 @@ pub fn render(scene: &Scene, s: &RenderSettings) -> Result<Rendered, RenderError
             0.92 * (s.width as f64 / (du + 2.0 * margin)).min(plot_h as f64 / (dv + 2.0 * margin));
     }
     let mut frame = Frame::new(s.width, s.height);
-    let normals = if let Some(p) = &scene.cut {
-        // sections are flat; the rest keeps its smooth normals
-        let mut n = raster::vertex_normals(&scene.vertices, &scene.triangles);
+    let mut normals = raster::vertex_normals(&scene.vertices, &scene.triangles);
+    if let Some(p) = &scene.cut {
+        // the section is flat: its corners (from `section_start` on) take the plane's normal
         let pn = raster::normalize(p.normal);
-        for t in &scene.triangles {
-            let [a, b, c] = t.map(|i| scene.vertices[i as usize]);
-            let on = [a, b, c].iter().all(|q| {
-                ((0..3).map(|k| (q[k] - p.point[k]) * pn[k]).sum::<f64>()).abs()
-                    <= 1e-9 * diag.max(1e-300)
-            });
-            if on {
-                for &i in t {
-                    n[i as usize] = pn;
-                }
-            }
+        for n in &mut normals[scene.section_start.min(scene.vertices.len())..] {
+            *n = pn;
         }
-        n
-    } else {
-        raster::vertex_normals(&scene.vertices, &scene.triangles)
-    };
+    }
     let surface = raster::Surface {
         vertices: &scene.vertices,
         triangles: &scene.triangles,
