@@ -39,7 +39,8 @@ pub struct LandmarksArgs {
     /// W-GP weight: curvature (the paper) or surface-variation (the released code).
     #[arg(long, value_enum, default_value = "curvature")]
     wgp_weight: WgpWeightArg,
-    /// Centre and scale to unit area/volume (default: yes for surfaces, no otherwise).
+    /// Centre and scale to unit area (surfaces), unit volume (tets) or the RMS radius of the
+    /// unit-area sphere (point clouds); default: yes for surfaces, no otherwise.
     #[arg(long)]
     normalize: Option<bool>,
     /// Baselines (sm, periodic, rbf, matern, matern32) evaluated directly, K_ij = k(r_ij) on the

@@ -27,6 +27,11 @@ struct Elements {
 /// factorizations side by side (`ε = 1e-10 tr(K)/tr(M_L)` only perturbs the near-constant
 /// mode, which the final shift removes); each source set then costs a few solves.
 ///
+/// Both `t` and `ε` are set per connected component, from that component's own edge
+/// lengths and traces (`M_L + T K` and `K + E M_L` with `T`, `E` constant on each
+/// component: still symmetric, since `K` and `M_L` couple no two components), so parts of
+/// very different sizes are each solved at their own scale.
+///
 /// Both steps use direct factorizations on purpose. The heat step's solution decays like
 /// `exp(−d/√t)`, and the method needs the *direction* of its gradient far from the source,
 /// where `u` is 1e-20 and below. A Cholesky solve keeps those values to relative accuracy;
@@ -50,8 +55,9 @@ pub struct HeatGeodesics {
     poisson: RefinedSolver,
     elements: Elements,
     component: Vec<usize>,
-    /// Heat time `t = m · h̄²`.
-    pub time: f64,
+    /// Heat time of each connected component, `t_c = m · h̄_c²` (`h̄_c` the mean edge
+    /// length of component `c`, numbered as `TriMesh::components`).
+    pub times: Vec<f64>,
 }
 
 /// How [`HeatGeodesics`] factors its two matrices.
@@ -80,7 +86,8 @@ pub enum GeodesicPrecision {
 pub const MIXED_MIN_DENSITY: f64 = 500.0;
 
 /// What to check when a heat-method matrix is not positive definite.
-const HEAT_HINT: &str = "look for degenerate or repeated elements at that vertex (`spdeshape info` lists them); one heat time serves the whole mesh, so parts of very different sizes are not yet supported";
+const HEAT_HINT: &str =
+    "look for degenerate or repeated elements at that vertex (`spdeshape info` lists them)";
 
 /// Parameters of [`HeatGeodesics`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -132,14 +139,26 @@ fn lumped() -> FemParams {
     }
 }
 
-/// What [`HeatGeodesics::build`] gathers beside the ordering: operators, elements, edge
-/// lengths, component labels.
+/// What [`HeatGeodesics::build`] gathers beside the ordering: operators, elements, edges
+/// (first vertex, length), component labels.
 type Side = (
     spdeshape_fem::FemOperators,
     Elements,
-    Vec<f64>,
+    Vec<(usize, f64)>,
     Vec<Option<u32>>,
 );
+
+/// Each edge's first vertex and length.
+fn edge_list(x: &[Point], edges: &[[u32; 2]]) -> Vec<(usize, f64)> {
+    edges
+        .iter()
+        .map(|e| {
+            let (a, b) = (&x[e[0] as usize], &x[e[1] as usize]);
+            let d = [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+            (e[0] as usize, dot(&d, &d).sqrt())
+        })
+        .collect()
+}
 
 /// The diagonal of a sparse matrix (`#V`).
 fn diagonal(a: &SparseColMat<usize, f64>) -> Vec<f64> {
@@ -218,7 +237,7 @@ impl HeatGeodesics {
                 Ok((
                     assemble_tri(mesh, &lumped())?,
                     elements(mesh.vertices(), mesh.faces(), tri_gradients),
-                    mesh.edge_lengths(),
+                    edge_list(mesh.vertices(), &mesh.edges()),
                     mesh.components().labels,
                 ))
             },
@@ -264,7 +283,7 @@ impl HeatGeodesics {
                 Ok((
                     assemble_tet(mesh, &lumped())?,
                     elements(mesh.vertices(), mesh.tets(), tet_gradients),
-                    mesh.edge_lengths(),
+                    edge_list(mesh.vertices(), &mesh.edges()),
                     mesh.components().labels,
                 ))
             },
@@ -296,10 +315,7 @@ impl HeatGeodesics {
         let (ops, elements, edges, labels) = side?;
         let analysis = spdeshape_spectrum::Analysis::with_ordering(&ops.stiffness, ordering?)?;
         let mass_diag = diagonal(&ops.mass);
-        let ratio = diagonal(&ops.stiffness).iter().sum::<f64>() / mass_diag.iter().sum::<f64>();
-        let eps = 1e-10 * ratio;
-        let hbar = edges.iter().sum::<f64>() / edges.len().max(1) as f64;
-        let time = m * hbar * hbar;
+        let stiff_diag = diagonal(&ops.stiffness);
         let mut component = vec![usize::MAX; n];
         for (v, l) in labels.iter().enumerate() {
             match l {
@@ -311,12 +327,60 @@ impl HeatGeodesics {
                 }
             }
         }
+        let count = component.iter().map(|&c| c + 1).max().unwrap_or(0);
+        // Per component: tr(K_c)/tr(M_c) for ε, and the mean edge length for t (each edge
+        // belongs to its first vertex's component).
+        let (mut tk, mut tm) = (vec![0.0; count], vec![0.0; count]);
+        for v in 0..n {
+            tk[component[v]] += stiff_diag[v];
+            tm[component[v]] += mass_diag[v];
+        }
+        let ratio: Vec<f64> = tk.iter().zip(&tm).map(|(k, m)| k / m).collect();
+        let (mut len, mut edges_of) = (vec![0.0; count], vec![0usize; count]);
+        for &(e, l) in &edges {
+            len[component[e]] += l;
+            edges_of[component[e]] += 1;
+        }
+        let times: Vec<f64> = len
+            .iter()
+            .zip(&edges_of)
+            .map(|(&l, &c)| {
+                let h = l / c.max(1) as f64;
+                m * h * h
+            })
+            .collect();
+        let eps: Vec<f64> = ratio.iter().map(|r| 1e-10 * r).collect();
+        let range = |x: &[f64]| {
+            let (lo, hi) = x
+                .iter()
+                .fold((f64::INFINITY, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
+            if count > 1 && lo != hi {
+                format!("{lo:.4e} to {hi:.4e} over {count} components")
+            } else {
+                format!("{hi:.4e}")
+            }
+        };
         let matrices = format!(
-            "the heat method's matrix M + tK (t = {time:.4e}) or its Poisson matrix K + {eps:.1e}·M"
+            "the heat method's matrix M + tK (t = {}) or its Poisson matrix K + εM (ε = {})",
+            range(&times),
+            range(&eps)
         );
-        let comb = |a, b| spdeshape_spectrum::combine(&ops.mass, &ops.stiffness, a, b);
-        let heat_a = comb(1.0, time)?;
-        let poisson_a = comb(eps, 1.0)?;
+        // a_v M + b_v K, the weights constant per component (so the result is symmetric).
+        let comb = |a: &dyn Fn(usize) -> f64, b: &dyn Fn(usize) -> f64| {
+            let mut out = spdeshape_spectrum::combine(&ops.mass, &ops.stiffness, 1.0, 1.0)?;
+            let sym = ops.stiffness.symbolic();
+            let (kv, mv) = (ops.stiffness.val(), ops.mass.val());
+            let vals = out.val_mut();
+            for j in 0..n {
+                let (wa, wb) = (a(component[j]), b(component[j]));
+                for p in sym.col_ptr()[j]..sym.col_ptr()[j + 1] {
+                    vals[p] = wa * mv[p] + wb * kv[p];
+                }
+            }
+            Ok::<_, spdeshape_spectrum::SpectrumError>(out)
+        };
+        let heat_a = comb(&|_| 1.0, &|c| times[c])?;
+        let poisson_a = comb(&|c| eps[c], &|_| 1.0)?;
         // A closed mesh has no boundary: Average is Neumann. With every vertex on the
         // boundary u_D = 0, and ½u_N has the same gradient directions as u_N.
         let heat_dirichlet = if fixed.is_empty() || fixed.len() == n {
@@ -363,7 +427,7 @@ impl HeatGeodesics {
             GeodesicPrecision::Mixed => {
                 // 1e-6 tr(K)/tr(M) keeps K + ε'M positive definite under f32 rounding of K
                 // (whose row sums are 0 only to ~6e-8 |K_ii|); ε = 1e-10 relative fails.
-                let poisson_32 = comb(1e-6 * ratio, 1.0)?;
+                let poisson_32 = comb(&|c| 1e-6 * ratio[c], &|_| 1.0)?;
                 match analysis.factor_many_with(
                     &[&heat_a, &poisson_32],
                     Par::rayon(0),
@@ -404,7 +468,7 @@ impl HeatGeodesics {
             poisson,
             elements,
             component,
-            time,
+            times,
         })
     }
 

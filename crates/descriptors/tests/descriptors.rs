@@ -284,7 +284,9 @@ fn hks_and_wks_match_a_direct_dense_computation() {
     v[3] = v[3].map(|x| 1.1 * x); // break the symmetry a little
     let m = TriMesh::new(v, m.faces().to_vec()).unwrap();
     let ops = assemble_tri(&m, &FemParams::default()).unwrap();
-    let k = 20;
+    // k = 1 + 3 + 5 + 7: whole clusters of the sphere's nearly multiple eigenvalues, so the
+    // sums do not depend on which basis of a cluster either solver returns.
+    let k = 16;
     let s = spectrum(&ops, k);
     let (lam, phi) = dense_eigenpairs(&ops.stiffness, &ops.mass, k).unwrap();
     let h = hks(&s, 10).unwrap();

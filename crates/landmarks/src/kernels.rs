@@ -289,6 +289,35 @@ pub fn mgp(s_rows: &[Vec<(u32, f64)>], hfe: &[f64]) -> Result<FeatureMap, Landma
     FeatureMap::new(n, rows, hfe.to_vec())
 }
 
+/// Centres `points` and scales them so that their RMS distance from the centroid is
+/// `1/√(4π)`, that of the unit-area sphere (the surfaces' normalisation, for points that
+/// have no area); returns the scale used (1 for coincident points).
+pub fn normalize_points(points: &mut [Point]) -> f64 {
+    let n = points.len().max(1) as f64;
+    let mut c = [0.0; 3];
+    for p in points.iter() {
+        for k in 0..3 {
+            c[k] += p[k] / n;
+        }
+    }
+    let ms: f64 = points
+        .iter()
+        .map(|p| (0..3).map(|k| (p[k] - c[k]).powi(2)).sum::<f64>())
+        .sum::<f64>()
+        / n;
+    let s = if ms > 0.0 {
+        1.0 / (4.0 * std::f64::consts::PI * ms).sqrt()
+    } else {
+        1.0
+    };
+    for p in points.iter_mut() {
+        for k in 0..3 {
+            p[k] = (p[k] - c[k]) * s;
+        }
+    }
+    s
+}
+
 /// Centres `points` and scales them to unit total `measure` (area for surfaces:
 /// `scale = 1/√area`; volume for tets: `1/∛volume`); returns the scale used.
 pub fn normalize(points: &mut [Point], measure: f64, dim: usize) -> f64 {

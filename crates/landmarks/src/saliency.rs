@@ -115,18 +115,32 @@ pub fn mesh_saliency(mesh: &TriMesh, params: &SaliencyParams) -> Result<Vec<f64>
     let adj = mesh.vertex_adjacency();
     let mut total = vec![0.0; n];
     for i in 0..params.scales.len() {
+        // A difference at rounding level (a vertex alone within both radii, whose two
+        // weighted means are its own curvature) is zero: normalised by the maximum below,
+        // rounding noise would otherwise become saliency, and differ with the mesh's scale.
         let mut s: Vec<f64> = (0..n)
-            .map(|v| (g[v][2 * i] - g[v][2 * i + 1]).abs())
+            .map(|v| {
+                let (a, b) = (g[v][2 * i], g[v][2 * i + 1]);
+                let d = (a - b).abs();
+                if d > 1e-12 * a.abs().max(b.abs()) {
+                    d
+                } else {
+                    0.0
+                }
+            })
             .collect();
         // S_i ≥ 0: dividing by the maximum puts it in [0, 1] with the maximum at 1.
         let hi = s.iter().copied().fold(0.0, f64::max);
         for x in &mut s {
             *x = if hi > 0.0 { *x / hi } else { 0.0 };
         }
-        // Local maxima over the window, the global maximum excluded.
-        let gmax = (0..n)
-            .max_by(|&a, &b| s[a].total_cmp(&s[b]).then(b.cmp(&a)))
-            .unwrap_or(0);
+        // Local maxima over the window, the global maximum excluded. Values within a
+        // relative 1e-12 of each other are ties (vertices that see only each other get the
+        // same value up to rounding), so neither beats the other and the global maximum is
+        // the lowest index among the tied: the choice must not depend on rounding.
+        let above = |a: f64, b: f64| a > b + 1e-12 * a.abs().max(b.abs());
+        let top = s.iter().copied().fold(0.0, f64::max);
+        let gmax = (0..n).find(|&v| !above(top, s[v])).unwrap_or(0);
         let locals: Vec<f64> = (0..n)
             .filter(|&v| v != gmax)
             .filter(|&v| {
@@ -137,7 +151,7 @@ pub fn mesh_saliency(mesh: &TriMesh, params: &SaliencyParams) -> Result<Vec<f64>
                     wider = ring_window(&adj, v, params.window_rings);
                     &wider
                 };
-                !nb.is_empty() && nb.iter().all(|&u| s[v] > s[u as usize])
+                !nb.is_empty() && nb.iter().all(|&u| above(s[v], s[u as usize]))
             })
             .map(|v| s[v])
             .collect();

@@ -6,7 +6,8 @@
 //! a `KernelSpec`.
 
 use crate::kernels::{
-    curvature_weight, gao, mgp, normalize, surface_variation, twt, Base, Direct, Neighbours, Weight,
+    curvature_weight, gao, mgp, normalize, normalize_points, surface_variation, twt, Base, Direct,
+    Neighbours, Weight,
 };
 use crate::{greedy, GreedyParams, Kernel, LandmarkError, Selection};
 use spdeshape_mesh::{MeshRef, Point, ShapeRef, TetMesh, TriMesh};
@@ -136,8 +137,12 @@ pub struct KernelSpec {
     pub ppd_variant: PpdVariant,
     /// Weight rule of `K = T W T` (PPD and baselines in feature-map mode).
     pub weight: Weight,
-    /// Centre and scale to unit area (surfaces) or volume; `None`: surfaces yes (the
-    /// authors' code), tet meshes and point clouds no.
+    /// Centre and scale to unit area (surfaces) or volume (tet meshes), or, for point
+    /// clouds, to the RMS radius `1/√(4π)` of the unit-area sphere; `None`: surfaces yes
+    /// (the authors' code), tet meshes and point clouds no (raw units, as the authors use
+    /// tet meshes: the PPD wavenumbers `k_n` are absolute, so PPD is scale-free only with
+    /// normalisation; the radial baselines are scale-free either way, their length scale
+    /// being the mean neighbour distance).
     pub normalize: Option<bool>,
     /// Baselines evaluated directly, `K_ij = k(r_ij)` on the neighbour graph, instead of
     /// `K = T W T`.
@@ -269,10 +274,10 @@ pub fn build_kernel(shape: ShapeRef<'_>, spec: &KernelSpec) -> Result<BuiltKerne
         ShapeRef::Points(_) => (0.0, 3),
     };
     let unit = spec.normalize.unwrap_or(matches!(shape, ShapeRef::Tri(_)));
-    let scale = if unit && measure > 0.0 {
-        normalize(&mut pts, measure, dim)
-    } else {
-        1.0
+    let scale = match shape {
+        ShapeRef::Points(_) if unit => normalize_points(&mut pts),
+        _ if unit && measure > 0.0 => normalize(&mut pts, measure, dim),
+        _ => 1.0,
     };
     let b = spec
         .neighbours

@@ -562,3 +562,99 @@ fn wgp_surface_variation_weight() {
     let e = select(ShapeRef::Tri(&flat), &spec, &params).err().unwrap();
     assert!(e.to_string().contains("--wgp-weight curvature"), "{e}");
 }
+
+#[test]
+fn every_method_picks_the_same_landmarks_from_1e_minus_6_to_1e6() {
+    use spdeshape_landmarks::{select, KernelSpec, Method};
+    use spdeshape_mesh::{shapes::spherical_shell, PointCloud, ShapeRef, TetMesh};
+    let scaled = |m: &TriMesh, s: f64| {
+        let v = m.vertices().iter().map(|p| p.map(|x| x * s)).collect();
+        TriMesh::new(v, m.faces().to_vec()).unwrap()
+    };
+    let params = GreedyParams {
+        count: 12,
+        ..Default::default()
+    };
+    let unit = surface();
+    // A gray-matter-like shell without the sphere's symmetry (whose ties would make the
+    // order rounding-dependent): bent by a smooth field and jittered, labels kept.
+    let round = spherical_shell(2, 2, 0.5, 1.0);
+    let bent = |s: f64| {
+        let v = round
+            .vertices()
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let jitter = 0.03 * ((i * 7919 % 97) as f64 / 97.0);
+                let f = s * (1.0 + 0.2 * p[0] * p[2] + 0.1 * p[1] + jitter);
+                [f * p[0], 0.8 * f * p[1], f * p[2]]
+            })
+            .collect();
+        let mut m = TetMesh::new(v, round.tets().to_vec()).unwrap();
+        *m.point_fields_mut() = round.point_fields().clone();
+        m
+    };
+    for method in Method::ALL {
+        let pick = |s: f64| {
+            let spec = KernelSpec::new(method);
+            let tri = scaled(&unit, s);
+            let shell = bent(s);
+            let shape = match method {
+                Method::Mgp => ShapeRef::Tet(&shell),
+                _ => ShapeRef::Tri(&tri),
+            };
+            let l = select(shape, &spec, &params).unwrap();
+            (l.selection.landmarks, l.selection.variances)
+        };
+        let (want, var) = pick(1.0);
+        assert_eq!(want.len(), 12, "{method}");
+        for e in [-6, 6] {
+            let s = 10f64.powi(e);
+            let (got, v) = pick(s);
+            assert_eq!(got, want, "{method} at scale {s:e}");
+            // The posterior variances are dimensionless (normalised kernels) or scale
+            // with the kernel: compare them relative to the first.
+            for (a, b) in var.iter().zip(&v) {
+                let (a, b) = (a / var[0], b / v[0]);
+                assert!(
+                    (a - b).abs() < 1e-6 * a.abs().max(1e-12),
+                    "{method} at {s:e}: {a} vs {b}"
+                );
+            }
+        }
+    }
+    // Point clouds and tet meshes: the radial baselines are scale-free in raw units (their
+    // length is the mean neighbour distance); PPD, whose wavenumbers are absolute, is
+    // scale-free once normalised, and in raw units (its default there, as the authors use
+    // it) it is not.
+    let cloud = |s: f64| PointCloud::new(scaled(&unit, s).vertices().to_vec()).unwrap();
+    let picks = |spec: &KernelSpec, s: f64, tet: bool| {
+        let (c, t) = (cloud(s), bent(s));
+        let shape = if tet {
+            ShapeRef::Tet(&t)
+        } else {
+            ShapeRef::Points(&c)
+        };
+        select(shape, spec, &params).unwrap().selection.landmarks
+    };
+    for tet in [false, true] {
+        for (method, normalize) in [
+            (Method::Rbf, None),
+            (Method::Matern, None),
+            (Method::Ppd, Some(true)),
+        ] {
+            let mut spec = KernelSpec::new(method);
+            spec.normalize = normalize;
+            let want = picks(&spec, 1.0, tet);
+            for s in [1e-6, 1e6] {
+                assert_eq!(
+                    picks(&spec, s, tet),
+                    want,
+                    "{method} (tets: {tet}) at {s:e}"
+                );
+            }
+        }
+        let raw = KernelSpec::new(Method::Ppd);
+        assert_ne!(picks(&raw, 1e-6, tet), picks(&raw, 1.0, tet), "tets: {tet}");
+    }
+}

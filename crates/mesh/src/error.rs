@@ -22,6 +22,31 @@ pub enum MeshError {
         /// Its coordinates as read.
         coords: Point,
     },
+    /// A coordinate so large that the fourth powers of lengths (squared areas, the
+    /// volumes' cofactors) overflow `f64`; see [`crate::MAX_COORDINATE`].
+    #[error(
+        "vertex {vertex} has the coordinate {value:e}, beyond ±{:e}: the squared areas and volumes computed from it would overflow double precision; rescale the mesh (for instance to millimetres)",
+        crate::MAX_COORDINATE
+    )]
+    CoordinateOverflow {
+        /// 0-based vertex index.
+        vertex: usize,
+        /// The coordinate.
+        value: f64,
+    },
+    /// A mesh so small that the fourth powers of its lengths underflow `f64`; see
+    /// [`crate::MIN_EXTENT`].
+    #[error(
+        "the mesh spans only {extent:e} (the largest side of its bounding box), below {:e}: the squared areas and volumes of its elements would underflow double precision; rescale the mesh (for instance to millimetres)",
+        crate::MIN_EXTENT
+    )]
+    ExtentUnderflow {
+        /// The largest side of the bounding box.
+        extent: f64,
+    },
+    /// A repair could not be carried out (bad tolerance, index failure).
+    #[error("repair: {0}")]
+    Repair(String),
     /// An element refers to a vertex that does not exist.
     #[error(
         "{kind} {element} corner {corner} refers to vertex {index}, but there are only \

@@ -30,6 +30,7 @@ mod error;
 mod fields;
 mod geometry;
 mod points;
+pub mod repair;
 #[cfg(feature = "fixtures")]
 pub mod shapes;
 mod tet;
@@ -126,6 +127,7 @@ pub(crate) fn check_vertices(vertices: &[Point]) -> Result<(), MeshError> {
             count: vertices.len(),
         });
     }
+    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
     for (i, v) in vertices.iter().enumerate() {
         if !(v[0].is_finite() && v[1].is_finite() && v[2].is_finite()) {
             return Err(MeshError::NonFinite {
@@ -133,9 +135,33 @@ pub(crate) fn check_vertices(vertices: &[Point]) -> Result<(), MeshError> {
                 coords: *v,
             });
         }
+        for a in 0..3 {
+            if v[a].abs() > MAX_COORDINATE {
+                return Err(MeshError::CoordinateOverflow {
+                    vertex: i,
+                    value: v[a],
+                });
+            }
+            lo[a] = lo[a].min(v[a]);
+            hi[a] = hi[a].max(v[a]);
+        }
+    }
+    let extent = (0..3).map(|a| hi[a] - lo[a]).fold(0.0, f64::max);
+    if extent > 0.0 && extent < MIN_EXTENT {
+        return Err(MeshError::ExtentUnderflow { extent });
     }
     Ok(())
 }
+
+/// The largest coordinate magnitude a mesh may have: `1e70`, so that the fourth powers
+/// of lengths that areas and volumes form (`|a × b|²`, cofactors of the tet Jacobian)
+/// stay below `f64::MAX ≈ 1.8e308`.
+pub const MAX_COORDINATE: f64 = 1e70;
+
+/// The smallest nonzero extent (largest side of the bounding box) a mesh may have:
+/// `1e-70`, so that those fourth powers stay above the smallest normal `f64`, `2.2e-308`.
+/// A mesh of a single point (extent zero) is allowed.
+pub const MIN_EXTENT: f64 = 1e-70;
 
 /// Checks that an element's indices are in range and distinct.
 pub(crate) fn check_element<const N: usize>(

@@ -526,6 +526,21 @@ mod tests {
         let e = TriMesh::new(bad, vec![]).unwrap_err();
         assert!(matches!(e, MeshError::NonFinite { vertex: 1, .. }));
         assert!(e.to_string().contains("vertex 1"));
+        // Scale: 1e300 would overflow the squared areas, 1e-300 underflow them; 1e±60
+        // (far beyond physical units) still builds.
+        let at = |s: f64| v.iter().map(|p| p.map(|x| x * s)).collect::<Vec<_>>();
+        let e = TriMesh::new(at(1e300), vec![[0, 1, 2]]).unwrap_err();
+        assert!(
+            matches!(e, MeshError::CoordinateOverflow { vertex: 1, .. }),
+            "{e}"
+        );
+        assert!(e.to_string().contains("rescale"), "{e}");
+        let e = TriMesh::new(at(1e-300), vec![[0, 1, 2]]).unwrap_err();
+        assert!(matches!(e, MeshError::ExtentUnderflow { .. }), "{e}");
+        for s in [1e60, 1e-60] {
+            let m = TriMesh::new(at(s), vec![[0, 1, 2]]).unwrap();
+            assert!(m.face_areas()[0] > 0.0, "{s:e}");
+        }
     }
 
     #[test]

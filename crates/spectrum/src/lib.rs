@@ -4,7 +4,9 @@
 //!   `M`-orthonormal eigenvectors (`Φᵀ M Φ = I`), by shift-invert thick-restart block
 //!   Lanczos on a METIS-ordered supernodal Cholesky factorization of `K − σM` (σ < 0).
 //!   Small problems (`n <= 400`) are solved densely. Every pair's residual
-//!   `‖Kφ − λMφ‖ / (max(λ, 1) ‖Mφ‖)` is reported in [`EigenInfo`].
+//!   `‖Kφ − λMφ‖ / (max(λ, u) ‖Mφ‖)`, `u = |Ω|^(−2/d)` the unit of the eigenvalues (of
+//!   the pair's component), is reported in [`EigenInfo`]; it does not change when the mesh
+//!   is scaled. Each connected component is solved on its own, in its own units.
 //! * [`Factorization`]: a reusable sparse Cholesky (`A = Pᵀ L Lᵀ P`).
 //! * [`DirichletSolver`]: `K_II h_I = −K_IB h_B` for values given on a vertex set, one
 //!   factorization for any number of right-hand sides.
@@ -146,7 +148,7 @@ pub struct EigenParams {
     pub tol: f64,
     /// Restarts before giving up.
     pub max_restarts: usize,
-    /// Largest acceptable residual `‖Kφ − λMφ‖ / (max(λ, 1) ‖Mφ‖)`; when the iteration
+    /// Largest acceptable residual `‖Kφ − λMφ‖ / (max(λ, u) ‖Mφ‖)` (`u = |Ω|^(−2/d)`); when the iteration
     /// converges above it, it runs again with a 100x tighter `tol` (down to 1e-14).
     pub residual_target: f64,
     /// Seed of the start block.
@@ -207,7 +209,7 @@ pub struct EigenInfo {
     pub block_applications: usize,
     /// Single-vector solves done (`block_applications · block` + the final extraction).
     pub solves: usize,
-    /// `‖Kφ − λMφ‖ / (max(λ, 1) ‖Mφ‖)` per pair.
+    /// `‖Kφ − λMφ‖ / (max(λ, u) ‖Mφ‖)` (`u = |Ω|^(−2/d)`) per pair.
     pub residuals: Vec<f64>,
     /// Largest of `residuals`.
     pub max_residual: f64,
@@ -247,6 +249,12 @@ pub fn combine(
 /// stored): for an assembled stiffness matrix, the mesh's components, each of which has
 /// one null (constant) eigenpair.
 pub fn pattern_components(a: &SparseColMat<usize, f64>) -> usize {
+    component_labels(a).1
+}
+
+/// Each row's component of the pattern's graph, numbered `0..count` in order of their
+/// lowest row, and `count`.
+fn component_labels(a: &SparseColMat<usize, f64>) -> (Vec<usize>, usize) {
     // Union-find with path halving: a dozen lines, no dependency for it.
     let n = a.nrows();
     let mut parent: Vec<usize> = (0..n).collect();
@@ -266,7 +274,159 @@ pub fn pattern_components(a: &SparseColMat<usize, f64>) -> usize {
             }
         }
     }
-    (0..n).filter(|&i| root(&mut parent, i) == i).count()
+    // Roots are the lowest row of their component, so labels follow first appearance.
+    let mut label = vec![usize::MAX; n];
+    let mut count = 0;
+    for i in 0..n {
+        let r = root(&mut parent, i);
+        if label[r] == usize::MAX {
+            label[r] = count;
+            count += 1;
+        }
+        label[i] = label[r];
+    }
+    (label, count)
+}
+
+/// Several components: each is solved on its own ([`connected`], in its own units, so
+/// parts of very different sizes are each solved at their own scale) and the pairs merged,
+/// null pairs first, then ascending. A component is first asked for its share of the `k`
+/// pairs by Weyl's law (the count below `Λ` grows like `|Ω_c| Λ^(d/2)`, so the share is its
+/// fraction of the measure, with a margin); while a component's largest computed
+/// eigenvalue is at or below the merged `k`-th one, more may hide there, and its count is
+/// doubled (up to its vertices). The merge is therefore exact: the result is the `k`
+/// smallest of the whole spectrum.
+fn by_component(
+    ops: &FemOperators,
+    labels: &[usize],
+    count: usize,
+    params: &EigenParams,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<(Spectrum, EigenInfo), SpectrumError> {
+    let (n, k) = (labels.len(), params.k);
+    let mut members: Vec<Vec<usize>> = vec![Vec::new(); count];
+    for (v, &c) in labels.iter().enumerate() {
+        members[c].push(v);
+    }
+    let ms = ops.mass.symbolic();
+    let mut measure = vec![0.0f64; count];
+    for j in 0..n {
+        let col: f64 = ops.mass.val()[ms.col_ptr()[j]..ms.col_ptr()[j + 1]]
+            .iter()
+            .sum();
+        measure[labels[j]] += col;
+    }
+    let total: f64 = measure.iter().sum();
+    let mut want: Vec<usize> = (0..count)
+        .map(|c| {
+            let share = (1.25 * k as f64 * measure[c] / total).ceil() as usize;
+            (share + 3).min(members[c].len())
+        })
+        .collect();
+    let mut solved: Vec<Option<(Spectrum, EigenInfo, f64)>> = vec![None; count];
+    loop {
+        for c in 0..count {
+            if solved[c]
+                .as_ref()
+                .is_some_and(|s| s.0.values.len() == want[c])
+            {
+                continue;
+            }
+            let sub = spdeshape_fem::restrict(ops, &members[c])
+                .map_err(|e| SpectrumError::Shape(e.to_string()))?;
+            let p = EigenParams {
+                k: want[c],
+                ..params.clone()
+            };
+            let (spec, info) =
+                connected(&sub, &p, &mut |_, _| {}).map_err(|e| e.renumber(&members[c]))?;
+            let (unit, _) = units(&sub)?;
+            solved[c] = Some((spec, info, unit));
+            let done: usize = solved.iter().flatten().map(|s| s.0.values.len()).sum();
+            progress(done.min(k), k);
+        }
+        let merged = merge_order(&solved);
+        let cut = merged.get(k - 1).map_or(f64::INFINITY, |m| m.2);
+        let mut again = false;
+        for c in 0..count {
+            let Some((spec, _, _)) = &solved[c] else {
+                continue;
+            };
+            let largest = spec.values.last().copied().unwrap_or(f64::NEG_INFINITY);
+            if want[c] < members[c].len() && largest <= cut {
+                want[c] = (2 * want[c]).min(members[c].len());
+                again = true;
+            }
+        }
+        if !again {
+            let mut values = Vec::with_capacity(k);
+            let mut vectors = Mat::<f64>::zeros(n, k);
+            let mut info = EigenInfo {
+                converged: true,
+                method: "dense",
+                ..Default::default()
+            };
+            let largest = (0..count)
+                .max_by(|&a, &b| measure[a].total_cmp(&measure[b]))
+                .unwrap_or(0);
+            for (c, s) in solved.iter().enumerate() {
+                let Some((_, ci, _)) = s else { continue };
+                if ci.method == "lanczos" {
+                    info.method = "lanczos";
+                }
+                if c == largest {
+                    info.sigma = ci.sigma;
+                    info.block = ci.block;
+                    info.basis = ci.basis;
+                    info.factor = ci.factor.clone();
+                }
+                info.eigensolve_seconds += ci.eigensolve_seconds;
+                info.restarts += ci.restarts;
+                info.apply_seconds += ci.apply_seconds;
+                info.orthogonalize_seconds += ci.orthogonalize_seconds;
+                info.qr_seconds += ci.qr_seconds;
+                info.block_applications += ci.block_applications;
+                info.solves += ci.solves;
+                info.orthonormality_error = info.orthonormality_error.max(ci.orthonormality_error);
+            }
+            for (col, &(null, c, value, i)) in merged.iter().take(k).enumerate() {
+                let Some((spec, ci, _)) = &solved[c] else {
+                    continue;
+                };
+                values.push(value);
+                info.residuals.push(ci.residuals[i]);
+                info.zero_eigenvalues += usize::from(null);
+                for (r, &v) in members[c].iter().enumerate() {
+                    vectors[(v, col)] = spec.vectors[(r, i)];
+                }
+            }
+            info.max_residual = info.residuals.iter().copied().fold(0.0, f64::max);
+            return Ok((Spectrum { values, vectors }, info));
+        }
+    }
+}
+
+/// Every computed pair as `(null, component, λ, index)`, null pairs (`|λ| <= 1e-6 u_c`, in
+/// their own component's units) first, then by eigenvalue, ties by component and index.
+fn merge_order(solved: &[Option<(Spectrum, EigenInfo, f64)>]) -> Vec<(bool, usize, f64, usize)> {
+    let mut all: Vec<(bool, usize, f64, usize)> = solved
+        .iter()
+        .enumerate()
+        .filter_map(|(c, s)| s.as_ref().map(|s| (c, s)))
+        .flat_map(|(c, (spec, _, unit))| {
+            spec.values
+                .iter()
+                .enumerate()
+                .map(move |(i, &l)| (l.abs() <= 1e-6 * unit, c, l, i))
+        })
+        .collect();
+    all.sort_by(|a, b| {
+        b.0.cmp(&a.0)
+            .then(a.2.total_cmp(&b.2))
+            .then(a.1.cmp(&b.1))
+            .then(a.3.cmp(&b.3))
+    });
+    all
 }
 
 /// The `non_null` smallest eigenpairs above the null ones, with the null pairs before
@@ -340,17 +500,60 @@ pub fn smallest_eigenpairs(
             return Err(SpectrumError::ZeroMass(j));
         }
     }
-    let total: f64 = mmat.val().iter().sum();
+    let (labels, count) = component_labels(kmat);
+    if count == 1 {
+        connected(ops, params, progress)
+    } else {
+        by_component(ops, &labels, count, params, progress)
+    }
+}
+
+/// `a` with every stored value multiplied by `s`.
+fn scaled(a: &SparseColMat<usize, f64>, s: f64) -> SparseColMat<usize, f64> {
+    let mut out = a.clone();
+    out.val_mut().iter_mut().for_each(|v| *v *= s);
+    out
+}
+
+/// The scale of a connected problem: `u = |Ω|^(−2/d)` (`|Ω| = 1ᵀM1`), the unit of its
+/// eigenvalues, and `c = |Ω|/#V`, the mean mass of a vertex.
+fn units(ops: &FemOperators) -> Result<(f64, f64), SpectrumError> {
+    let total: f64 = ops.mass.val().iter().sum();
     let d = ops.info.dim.max(1) as f64;
     let unit = total.abs().powf(-2.0 / d);
-    let sigma = params.sigma.unwrap_or(-0.01 * unit);
+    let c = total / ops.mass.nrows().max(1) as f64;
+    if !(unit.is_finite() && unit > 0.0 && c.is_finite() && c > 0.0) {
+        return Err(SpectrumError::Parameter(format!(
+            "the mesh's measure {total:e} is not a positive finite number; rescale the coordinates"
+        )));
+    }
+    Ok((unit, c))
+}
+
+/// One connected problem, solved in scale-normalised units (docs/math.md §3): the solver
+/// works on `M̂ = M/c` and `K̂ = K/(u c)` ([`units`]), whose eigenvalues `λ̂ = λ/u` and
+/// `M̂`-orthonormal vectors `φ̂ = √c φ` do not depend on the mesh's size; the shift, the
+/// tolerances and the null threshold are set in those units, and the results are mapped
+/// back before they are returned.
+fn connected(
+    ops: &FemOperators,
+    params: &EigenParams,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<(Spectrum, EigenInfo), SpectrumError> {
+    let (n, k) = (ops.stiffness.nrows(), params.k);
+    let (unit, c) = units(ops)?;
+    let khat = scaled(&ops.stiffness, 1.0 / (unit * c));
+    let mhat = scaled(&ops.mass, 1.0 / c);
+    let (kmat, mmat) = (&khat, &mhat);
+    let sigma = params.sigma.map_or(-0.01, |s| s / unit);
     if !(sigma.is_finite() && sigma < 0.0) {
         return Err(SpectrumError::Parameter(format!(
-            "sigma must be negative (K − σM must be positive definite), got {sigma}"
+            "sigma must be negative (K − σM must be positive definite), got {}",
+            sigma * unit
         )));
     }
     let mut info = EigenInfo {
-        sigma,
+        sigma: sigma * unit,
         ..Default::default()
     };
     let par = params.par;
@@ -380,12 +583,15 @@ pub fn smallest_eigenpairs(
         let factor = Factorization::new(&shifted, par).map_err(|e| {
             if params.sigma.is_some() {
                 e.in_matrix(
-                    &format!("K − σM with the given σ = {sigma:.4e}"),
+                    &format!("K − σM with the given σ = {:.4e}", sigma * unit),
                     "σ must be negative (below the smallest eigenvalue, 0)",
                 )
             } else {
                 e.in_matrix(
-                    &format!("K − σM (σ = {sigma:.4e}, the default −0.01·|Ω|^(−2/d))"),
+                    &format!(
+                        "K − σM (σ = {:.4e}, the default −0.01·|Ω|^(−2/d))",
+                        sigma * unit
+                    ),
                     "look for degenerate or repeated elements at that vertex (`spdeshape info` lists them)",
                 )
             }
@@ -401,7 +607,10 @@ pub fn smallest_eigenpairs(
         };
         // The operator tolerance bounds the generalized residual only up to the factor's
         // conditioning; when the true residuals miss the target, iterate again tighter.
+        // A tighter pass that does not converge (rounding sets a floor) leaves the last
+        // converged result standing.
         let mut tol = params.tol;
+        let mut last: Option<Finished> = None;
         loop {
             let lp = lanczos::LanczosParams {
                 k,
@@ -418,6 +627,12 @@ pub fn smallest_eigenpairs(
             info.qr_seconds += out.t_qr;
             info.block_applications += out.block_applications;
             info.solves += out.block_applications * block + k;
+            if !out.converged {
+                if let Some(r) = last.take() {
+                    info.eigensolve_seconds = t1.elapsed().as_secs_f64();
+                    break r;
+                }
+            }
             info.converged = out.converged;
             // φ = Pᵀ L⁻ᵀ y.
             let mut y = out.y;
@@ -431,13 +646,12 @@ pub fn smallest_eigenpairs(
             }
             let r = finish(kmat, mmat, phi, par);
             // Null pairs are left out of the retry decision: their residual is measured
-            // against an absolute floor (max(λ, 1)) and stays at rounding level on meshes
-            // whose eigenvalues are far above 1.
+            // against the floor max(λ̂, 1) and stays at rounding level.
             let worst = r
                 .values
                 .iter()
                 .zip(&r.residuals)
-                .filter(|(l, _)| l.abs() > 1e-6 * unit)
+                .filter(|(l, _)| l.abs() > 1e-6)
                 .map(|(_, x)| *x)
                 .fold(0.0, f64::max);
             if worst <= params.residual_target || tol <= 1e-14 || !out.converged {
@@ -445,11 +659,12 @@ pub fn smallest_eigenpairs(
                 break r;
             }
             tol *= 1e-2;
+            last = Some(r);
         }
     };
     let Finished {
-        values: vals,
-        vectors: out,
+        values: mut vals,
+        vectors: mut out,
         residuals,
         max_residual,
         orthonormality_error,
@@ -457,7 +672,12 @@ pub fn smallest_eigenpairs(
     info.residuals = residuals;
     info.max_residual = max_residual;
     info.orthonormality_error = orthonormality_error;
-    info.zero_eigenvalues = vals.iter().filter(|&&l| l.abs() <= 1e-6 * unit).count();
+    info.zero_eigenvalues = vals.iter().filter(|&&l| l.abs() <= 1e-6).count();
+    vals.iter_mut().for_each(|l| *l *= unit);
+    let back = 1.0 / c.sqrt();
+    for j in 0..k {
+        out.col_mut(j).iter_mut().for_each(|v| *v *= back);
+    }
     if !info.converged {
         return Err(SpectrumError::NoConvergence(format!(
             "{} restarts; largest residual {:.2e}; raise max_restarts or the basis size",

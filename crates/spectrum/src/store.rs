@@ -1,7 +1,7 @@
 //! Spectrum files: the one reader and writer of a stored [`Spectrum`].
 //!
 //! A spectrum with base name `BASE` is three files:
-//! * `BASE.tsv`: columns `index`, `eigenvalue`, `residual` (`‖Kφ − λMφ‖ / (max(λ,1) ‖Mφ‖)`),
+//! * `BASE.tsv`: columns `index`, `eigenvalue`, `residual` (`‖Kφ − λMφ‖ / (max(λ,u) ‖Mφ‖), u = |Ω|^(−2/d)`),
 //!   one row per pair, ascending;
 //! * `BASE.npy`: the `#V by k` eigenvectors (`f64`, row-major), `M`-orthonormal;
 //! * `BASE.json`: the header ([`SpectrumHeader`]): format name and version, the mass

@@ -19,13 +19,8 @@ fn solve(ops: &FemOperators, k: usize) -> (Spectrum, EigenInfo) {
         &mut |_, _| {},
     )
     .unwrap();
-    // The residual ‖Kφ − λMφ‖ / (max(λ, 1) ‖Mφ‖) of a null pair is measured against the
-    // absolute floor 1, so it is checked only for meshes of ordinary size.
-    let floor_ok = |i: usize| s.values[i] > 1e-6 || s.values.last().copied().unwrap_or(0.0) < 1e4;
-    let worst = (0..k)
-        .filter(|&i| floor_ok(i))
-        .map(|i| info.residuals[i])
-        .fold(0.0, f64::max);
+    // The residual ‖Kφ − λMφ‖ / (max(λ, u) ‖Mφ‖) is scale-free, null pairs included.
+    let worst = info.residuals.iter().copied().fold(0.0, f64::max);
     assert!(
         worst < 1e-8,
         "max residual {:e} ({:?})",

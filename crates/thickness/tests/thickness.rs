@@ -376,3 +376,38 @@ fn eulerian_thickness_on_the_concentric_spheres_and_the_slab() {
     }
     assert_eq!(e.fallbacks, 0);
 }
+
+#[test]
+fn every_estimator_scales_with_the_mesh_from_1e_minus_6_to_1e6() {
+    use spdeshape_thickness::eulerian::eulerian;
+    // Per scale: the heat field (dimensionless) and the streamline, edge-walk, Eulerian and
+    // closest-point thickness from the pial side, divided by the scale.
+    let run = |s: f64| {
+        let mesh = spherical_shell(3, 3, R1 * s, R2 * s);
+        let gm = GrayMatter::new(&mesh).unwrap();
+        let heat = heat_field(&gm).unwrap();
+        let mut out = vec![heat.h.clone()];
+        for m in [Method::Streamline, Method::EdgeWalk(Score::Drop)] {
+            let tr = trace_all(&gm, &heat, Label::Pial, m);
+            out.push(tr.iter().map(|t| t.length / s).collect());
+        }
+        let e = eulerian(&gm, &heat).of_side(&gm, Label::Pial);
+        out.push(e.iter().map(|&(_, x)| x / s).collect());
+        let c = closest_point(&gm, Label::Pial, 5.0 * s).unwrap();
+        out.push(c.iter().map(|&(_, x)| x / s).collect());
+        out
+    };
+    let reference = run(1.0);
+    for e in [-6, -3, 3, 6] {
+        let s = 10f64.powi(e);
+        for (k, (a, b)) in reference.iter().zip(run(s)).enumerate() {
+            assert_eq!(a.len(), b.len());
+            let err = a
+                .iter()
+                .zip(&b)
+                .map(|(x, y)| (x - y).abs())
+                .fold(0.0, f64::max);
+            assert!(err < 1e-9, "scale {s:e}, output {k}: {err:e}");
+        }
+    }
+}
