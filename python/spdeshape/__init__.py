@@ -39,6 +39,7 @@ from .mesh import (
     from_lapy,
     from_trimesh,
     read,
+    repair,
     to_gifti,
     to_lapy,
     to_trimesh,

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import os
 import warnings
-from typing import Any, Dict, Optional, Union
+from typing import Any, Dict, Optional, Tuple, Union
 
 import numpy as np
 
@@ -15,6 +15,7 @@ from .errors import MeshError, ParameterError
 __all__ = [
     "Mesh",
     "read",
+    "repair",
     "write",
     "write_fields",
     "from_gifti",
@@ -176,6 +177,28 @@ def read(path: PathLike) -> Union[Mesh, Fields]:
     if d["kind"] == "fields":
         return dict(d["point_fields"])
     return Mesh._from_dict(d)
+
+
+def repair(mesh: Mesh, weld_tolerance: float = 1e-9, orient: bool = True) -> Tuple[Mesh, Dict[str, Any]]:
+    """Repairs a triangle or tet mesh, as the command line's ``--repair``: welds vertices
+    closer than ``weld_tolerance`` times the bounding-box diagonal (0: bit-identical only),
+    drops zero-area (zero-volume), collapsed and repeated elements and the vertices only
+    they used, drops unused vertices, and with ``orient`` orients triangles consistently
+    (closed surfaces outward) and flips inverted tets. Kept vertices keep their order;
+    fields follow.
+
+    Returns ``(repaired, report)``: ``report["vertex_map"]`` is an ``(n_input,)`` int64
+    array of each input vertex's vertex in ``repaired`` (-1 for dropped), so per-vertex
+    results map back with ``values[report["vertex_map"]]``; the other keys list every
+    change in input numbering (``welded`` as ``(vertex, into, distance)``,
+    ``dropped_elements`` as ``(element, reason)``, ``dropped_vertices``, ``flipped``,
+    ``orientation_conflicts``) and ``summary`` says it in lines.
+
+    Raises:
+        MeshError: a point cloud, or a tolerance that is negative or not finite.
+    """
+    d, report = _core.repair(mesh, weld_tolerance, orient)
+    return Mesh._from_dict(d), report
 
 
 def write(path: PathLike, mesh: Mesh, fields: Optional[Fields] = None) -> None:

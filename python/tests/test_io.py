@@ -151,3 +151,34 @@ def test_write_with_extra_fields_and_lapy_round_trip(tmp_path, cow, data):
         assert back.kind == m.kind
         np.testing.assert_array_equal(back.vertices, m.vertices)
         np.testing.assert_array_equal(back.cells, m.cells)
+
+
+def test_repair_welds_a_trimesh_soup_and_maps_values_back():
+    # trimesh's own icosphere, unwelded (every face its own corners): trimesh's merge is
+    # the independent reference for which corners belong together.
+    tm = trimesh.creation.icosphere(subdivisions=2)
+    soup = tm.vertices[tm.faces.reshape(-1)]
+    faces = np.arange(len(soup)).reshape(-1, 3)
+    m = sd.Mesh(soup, faces=faces, point_fields={"x": soup[:, 0].copy()})
+    fixed, report = sd.repair(m)
+    assert fixed.n_vertices == len(tm.vertices)
+    assert len(fixed.faces) == len(tm.faces)
+    vm = report["vertex_map"]
+    assert vm.dtype == np.int64 and vm.shape == (len(soup),) and vm.min() >= 0
+    # Per-vertex results on the repaired mesh map back to the input's corners.
+    np.testing.assert_allclose(fixed.vertices[vm], soup, atol=1e-12)
+    np.testing.assert_array_equal(fixed.point_fields["x"][vm], soup[:, 0])
+    assert len(report["welded"]) == len(soup) - len(tm.vertices)
+    # A closed surface faces outward: its signed volume is trimesh's.
+    out = trimesh.Trimesh(fixed.vertices, fixed.faces, process=False)
+    assert out.is_winding_consistent and out.volume == pytest.approx(tm.volume, rel=1e-12)
+
+
+def test_repair_refuses_a_point_cloud_and_a_bad_tolerance():
+    pts = sd.Mesh(np.random.default_rng(0).normal(size=(10, 3)))
+    with pytest.raises(sd.MeshError, match="point clouds"):
+        sd.repair(pts)
+    tm = trimesh.creation.box()
+    box = sd.Mesh(tm.vertices, faces=tm.faces)
+    with pytest.raises(sd.MeshError, match="weld tolerance"):
+        sd.repair(box, weld_tolerance=-1.0)

@@ -3,7 +3,7 @@
 
 use clap::builder::PossibleValue;
 use clap::{Args, ValueEnum};
-use spdeshape_io::{Format, ReadOptions};
+use spdeshape_io::{Data, Format, ReadOptions};
 use spdeshape_mesh::{BuildOptions, Policy};
 
 /// A file format on the command line (`--from`, `--to`): the names of
@@ -43,6 +43,131 @@ impl ReadArgs {
             weld: self.weld,
             build: BuildOptions::with_policy(policy),
         }
+    }
+}
+
+/// `--repair`: mesh repair before a command's work, every change reported.
+#[derive(Args, Clone, Debug)]
+pub struct RepairArgs {
+    /// Repair the mesh first: weld vertices closer than --weld-tolerance, drop zero-area
+    /// (zero-volume), collapsed and repeated elements and the vertices only they used, drop
+    /// unused vertices, orient consistently (closed surfaces outward, inverted tets
+    /// flipped). Prints what changed; beside the output writes OUT.vertex_map.tsv (input
+    /// vertex, output vertex or -1) and OUT.repair.tsv (each change). Per-vertex outputs
+    /// are on the repaired mesh.
+    #[arg(long)]
+    pub repair: bool,
+    /// With --repair: the weld distance as a fraction of the bounding-box diagonal (0: only
+    /// bit-identical coordinates).
+    #[arg(
+        long,
+        value_name = "FRACTION",
+        default_value_t = 1e-9,
+        requires = "repair"
+    )]
+    pub weld_tolerance: f64,
+}
+
+/// What [`RepairArgs::apply`] did, to be written beside the output once it exists.
+pub struct Repaired(Option<(spdeshape_mesh::repair::RepairReport, &'static str)>);
+
+impl RepairArgs {
+    /// Repairs `data` when `--repair` was given; other data is returned unchanged. What
+    /// changed is printed by [`Repaired::write`], once the command's output exists (so a
+    /// failure stays one line).
+    ///
+    /// # Errors
+    /// `--repair` on data that is not a mesh; repair failures.
+    pub fn apply(&self, data: Data) -> anyhow::Result<(Data, Repaired)> {
+        use spdeshape_mesh::repair::{repair_tet, repair_tri, RepairOptions};
+        if !self.repair {
+            return Ok((data, Repaired(None)));
+        }
+        let options = RepairOptions {
+            weld_tolerance: self.weld_tolerance,
+            orient: true,
+        };
+        let (data, report, element) = match data {
+            Data::Tri(m) => {
+                let (r, rep) = repair_tri(&m, &options)?;
+                (Data::Tri(r), rep, "triangle")
+            }
+            Data::Tet(m) => {
+                let (r, rep) = repair_tet(&m, &options)?;
+                (Data::Tet(r), rep, "tetrahedron")
+            }
+            other => anyhow::bail!(
+                "--repair works on triangle and tet meshes; this input is a {}",
+                other.kind_name()
+            ),
+        };
+        Ok((data, Repaired(Some((report, element)))))
+    }
+}
+
+impl Repaired {
+    /// One line per kind of change (empty without `--repair` or when nothing changed).
+    pub fn summary(&self) -> Vec<String> {
+        self.0
+            .as_ref()
+            .map(|(r, e)| r.summary(e))
+            .unwrap_or_default()
+    }
+
+    /// The repaired mesh's vertex of input vertex `v` (`v` itself without `--repair`).
+    ///
+    /// # Errors
+    /// `v` was dropped by the repair, or is out of range.
+    pub fn vertex(&self, v: usize) -> anyhow::Result<usize> {
+        let Some((report, _)) = &self.0 else {
+            return Ok(v);
+        };
+        match report.vertex_map.get(v) {
+            Some(Some(j)) => Ok(*j as usize),
+            Some(None) => anyhow::bail!(
+                "vertex {v} was dropped by --repair (no kept element uses it); choose another vertex"
+            ),
+            None => anyhow::bail!(
+                "vertex {v} is out of range: the mesh has {} vertices",
+                report.vertex_map.len()
+            ),
+        }
+    }
+
+    /// Writes `OUT.vertex_map.tsv` and `OUT.repair.tsv` beside `out` (its extension
+    /// replaced), atomically, and prints one line per kind of change unless `quiet`;
+    /// nothing without `--repair`.
+    ///
+    /// # Errors
+    /// I/O errors, naming the file.
+    pub fn write(&self, out: &std::path::Path, quiet: bool) -> anyhow::Result<()> {
+        let Some((report, element)) = &self.0 else {
+            return Ok(());
+        };
+        let stem = out.with_extension("");
+        let name = |suffix: &str| {
+            let mut s = stem.clone().into_os_string();
+            s.push(suffix);
+            std::path::PathBuf::from(s)
+        };
+        let (map, changes) = (name(".vertex_map.tsv"), name(".repair.tsv"));
+        spdeshape_io::write_bytes(&map, report.vertex_map_tsv().as_bytes())?;
+        spdeshape_io::write_bytes(&changes, report.to_tsv(element).as_bytes())?;
+        if !quiet {
+            let lines = report.summary(element);
+            if lines.is_empty() {
+                eprintln!("repair: nothing to repair");
+            }
+            for l in lines {
+                eprintln!("repair: {l}");
+            }
+            eprintln!(
+                "repair: vertex map in {}, each change in {}",
+                map.display(),
+                changes.display()
+            );
+        }
+        Ok(())
     }
 }
 

@@ -6,7 +6,7 @@ use clap::Args;
 use spdeshape_io::{Format, WriteOptions};
 use spdeshape_mesh::Policy;
 
-use crate::args::{EncodingArg, FormatArg, ReadArgs};
+use crate::args::{EncodingArg, FormatArg, ReadArgs, RepairArgs};
 
 /// Options of `spdeshape convert`.
 #[derive(Args)]
@@ -17,24 +17,20 @@ pub struct ConvertArgs {
     output: PathBuf,
     #[command(flatten)]
     read: ReadArgs,
+    #[command(flatten)]
+    repair: RepairArgs,
     /// Output format (default: from the output file name).
     #[arg(long, value_name = "FORMAT", value_enum)]
     to: Option<FormatArg>,
     /// Text or binary output, for formats that have both.
     #[arg(long, value_enum, default_value = "default")]
     encoding: EncodingArg,
-    /// Flip inverted tetrahedra before writing (each flip is reported).
-    #[arg(long)]
-    repair: bool,
 }
 
 pub fn run(a: ConvertArgs, quiet: bool) -> Result<()> {
-    let policy = if a.repair {
-        Policy::Repair
-    } else {
-        Policy::Report
-    };
-    let loaded = spdeshape_io::read(&a.input, &a.read.options(policy))?;
+    let mut loaded = spdeshape_io::read(&a.input, &a.read.options(Policy::Report))?;
+    let repaired;
+    (loaded.data, repaired) = a.repair.apply(loaded.data)?;
     let target = match a.to {
         Some(f) => f.0,
         None => Format::from_path(&a.output).with_context(|| {
@@ -54,12 +50,6 @@ pub fn run(a: ConvertArgs, quiet: bool) -> Result<()> {
         for n in &loaded.info.notes {
             eprintln!("note: {}: {n}", a.input.display());
         }
-        if !loaded.info.build.flipped.is_empty() {
-            eprintln!(
-                "note: flipped {} inverted tetrahedra",
-                loaded.info.build.flipped.len()
-            );
-        }
         if !dropped.is_empty() {
             let names: Vec<String> = dropped.iter().map(|n| format!("\"{n}\"")).collect();
             eprintln!(
@@ -69,5 +59,5 @@ pub fn run(a: ConvertArgs, quiet: bool) -> Result<()> {
             );
         }
     }
-    Ok(())
+    repaired.write(&a.output, quiet)
 }

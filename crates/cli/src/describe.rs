@@ -13,7 +13,7 @@ use spdeshape_io::{Data, Format, ReadOptions, WriteOptions};
 use spdeshape_mesh::{shapes, Field, Fields};
 use spdeshape_spectrum::{eigenpairs_beyond_null, EigenParams};
 
-use crate::args::{BoundaryArg, FemArgs, HksNormArg, PrecisionArg, SiwksNormArg};
+use crate::args::{BoundaryArg, FemArgs, HksNormArg, PrecisionArg, RepairArgs, SiwksNormArg};
 
 use crate::spectrum::operators;
 
@@ -23,6 +23,8 @@ pub struct DescribeArgs {
     /// Mesh file.
     #[arg(value_name = "MESH")]
     input: PathBuf,
+    #[command(flatten)]
+    repair: RepairArgs,
     /// Non-null eigenpairs for the spectral descriptors (K of docs/math.md §4; SIWKS's 50.
     /// HKS and WKS as the original papers use them want K = 300: pass -k 300).
     #[arg(short, default_value_t = 50)]
@@ -70,6 +72,8 @@ pub struct DescribeArgs {
 pub struct GeodesicArgs {
     /// Mesh file.
     mesh: PathBuf,
+    #[command(flatten)]
+    repair: RepairArgs,
     /// Source vertex (0-based); repeat for several.
     #[arg(long = "source", required = true)]
     sources: Vec<usize>,
@@ -200,7 +204,9 @@ fn write_fields_with(
 
 /// `spdeshape describe`.
 pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
-    let loaded = spdeshape_io::read(&a.input, &ReadOptions::default())?;
+    let mut loaded = spdeshape_io::read(&a.input, &ReadOptions::default())?;
+    let repaired;
+    (loaded.data, repaired) = a.repair.apply(loaded.data)?;
     let norm: SiwksNorm = a.siwks_norm.into();
     let all = !(a.hks || a.sihks || a.wks || a.siwks || a.curvature);
     let ops =
@@ -265,22 +271,31 @@ pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
         ("times", a.times.to_string()),
         ("hks_norm", format!("{:?}", a.hks_norm)),
     ];
-    write_fields_with(&loaded.data, out, &a.output, &settings)
+    write_fields_with(&loaded.data, out, &a.output, &settings)?;
+    repaired.write(&a.output, quiet)
 }
 
 /// `spdeshape geodesic`.
-pub fn geodesic(a: GeodesicArgs) -> Result<()> {
+pub fn geodesic(a: GeodesicArgs, quiet: bool) -> Result<()> {
     let params = spdeshape_descriptors::GeodesicParams {
         m: a.time_factor,
         boundary: a.boundary.into(),
         precision: a.precision.into(),
     };
-    let loaded = spdeshape_io::read(&a.mesh, &ReadOptions::default())?;
+    let mut loaded = spdeshape_io::read(&a.mesh, &ReadOptions::default())?;
+    let repaired;
+    (loaded.data, repaired) = a.repair.apply(loaded.data)?;
+    let sources = a
+        .sources
+        .iter()
+        .map(|&s| repaired.vertex(s))
+        .collect::<Result<Vec<_>>>()?;
     let g = heat_geodesics(&loaded.data, &a.mesh.display().to_string(), &params)?;
     let d = g
-        .distance(&a.sources)
+        .distance(&sources)
         .with_context(|| a.mesh.display().to_string())?;
-    write_fields(&loaded.data, vec![Field::scalar("distance", d)], &a.output)
+    write_fields(&loaded.data, vec![Field::scalar("distance", d)], &a.output)?;
+    repaired.write(&a.output, quiet)
 }
 
 /// The heat-method solver for a triangle or tet mesh read from `name`.

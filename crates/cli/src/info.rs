@@ -2,13 +2,13 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use clap::Args;
 use serde::Serialize;
 use spdeshape_io::{Data, Loaded};
 use spdeshape_mesh::{Fields, Policy};
 
-use crate::args::ReadArgs;
+use crate::args::{ReadArgs, RepairArgs};
 
 /// Options of `spdeshape info`.
 #[derive(Args)]
@@ -21,6 +21,17 @@ pub struct InfoArgs {
     json: bool,
     #[command(flatten)]
     read: ReadArgs,
+    /// Also say what `--repair` would change in each mesh (nothing is written).
+    #[arg(long)]
+    repair: bool,
+    /// With --repair: the weld distance as a fraction of the bounding-box diagonal.
+    #[arg(
+        long,
+        value_name = "FRACTION",
+        default_value_t = 1e-9,
+        requires = "repair"
+    )]
+    weld_tolerance: f64,
 }
 
 /// `spdeshape info`: the report of each file on stdout.
@@ -29,7 +40,18 @@ pub fn run(a: InfoArgs) -> Result<()> {
     let mut reports = Vec::new();
     for f in &a.files {
         let loaded = spdeshape_io::read(f, &opts)?;
-        reports.push(Report::new(f, &loaded));
+        let mut report = Report::new(f, &loaded);
+        if a.repair && matches!(loaded.data, Data::Tri(_) | Data::Tet(_)) {
+            let repair = RepairArgs {
+                repair: true,
+                weld_tolerance: a.weld_tolerance,
+            };
+            let (_, done) = repair
+                .apply(loaded.data)
+                .with_context(|| f.display().to_string())?;
+            report.repair = Some(done.summary());
+        }
+        reports.push(report);
     }
     let stdout = std::io::stdout();
     let mut out = stdout.lock();
@@ -116,6 +138,9 @@ pub struct Report {
     element_fields: Vec<FieldInfo>,
     metadata: std::collections::BTreeMap<String, String>,
     notes: Vec<String>,
+    /// With `--repair`: what it would change, one line per kind (nothing is written).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    repair: Option<Vec<String>>,
 }
 
 fn fields(f: &Fields) -> Vec<FieldInfo> {
@@ -169,6 +194,7 @@ impl Report {
             element_fields: Vec::new(),
             metadata: loaded.data.metadata().cloned().unwrap_or_default(),
             notes: info.notes.clone(),
+            repair: None,
         };
         let bbox = |b: Option<spdeshape_mesh::BoundingBox>| b.map(|b| [b.min, b.max]);
         match &loaded.data {
@@ -375,6 +401,14 @@ impl Report {
         }
         for n in &self.notes {
             writeln!(o, "  note          {n}")?;
+        }
+        if let Some(r) = &self.repair {
+            if r.is_empty() {
+                writeln!(o, "  repair        nothing to repair")?;
+            }
+            for l in r {
+                writeln!(o, "  repair        {l}")?;
+            }
         }
         Ok(())
     }

@@ -11,13 +11,15 @@ use spdeshape_landmarks::{build_kernel, greedy, select, GreedyParams, KernelSpec
 use spdeshape_mesh::{Field, Fields};
 use spdeshape_pipeline::{landmark_fields, write_selection};
 
-use crate::args::{FemArgs, MethodArg, PpdVariantArg, WeightArg, WgpWeightArg};
+use crate::args::{FemArgs, MethodArg, PpdVariantArg, RepairArgs, WeightArg, WgpWeightArg};
 
 /// Options of `spdeshape landmarks`.
 #[derive(Args)]
 pub struct LandmarksArgs {
     /// Triangle mesh, tet mesh or point cloud.
     mesh: PathBuf,
+    #[command(flatten)]
+    repair: RepairArgs,
     /// Landmark method.
     #[arg(long, value_enum, default_value = "ppd")]
     method: MethodArg,
@@ -87,6 +89,8 @@ impl LandmarksArgs {
 pub struct AcArgs {
     /// Triangle mesh.
     mesh: PathBuf,
+    #[command(flatten)]
+    repair: RepairArgs,
     /// Comma-separated methods.
     #[arg(
         long,
@@ -134,7 +138,9 @@ pub struct BenchLandmarksArgs {
 
 /// `spdeshape landmarks`.
 pub fn landmarks(a: LandmarksArgs, quiet: bool) -> Result<()> {
-    let loaded = spdeshape_io::read(&a.mesh, &ReadOptions::default())?;
+    let mut loaded = spdeshape_io::read(&a.mesh, &ReadOptions::default())?;
+    let repaired;
+    (loaded.data, repaired) = a.repair.apply(loaded.data)?;
     let shape = loaded.data.shape().with_context(|| {
         format!(
             "{}: landmarks need a mesh or a point cloud, the file holds {}",
@@ -198,7 +204,7 @@ pub fn landmarks(a: LandmarksArgs, quiet: bool) -> Result<()> {
             );
         }
     }
-    Ok(())
+    repaired.write(&a.output, quiet)
 }
 
 /// `spdeshape bench landmarks`: PPD on a tet mesh and on a surface, with the time per step.
@@ -266,7 +272,9 @@ pub fn bench(a: BenchLandmarksArgs) -> Result<()> {
 /// greedy-by-curvature reference, as TSV and PNG.
 pub fn ac(a: AcArgs, quiet: bool) -> Result<()> {
     use spdeshape_landmarks::saliency::{ac_curve, ac_reference, ac_score};
-    let loaded = spdeshape_io::read(&a.mesh, &ReadOptions::default())?;
+    let mut loaded = spdeshape_io::read(&a.mesh, &ReadOptions::default())?;
+    let repaired;
+    (loaded.data, repaired) = a.repair.apply(loaded.data)?;
     let Data::Tri(mesh) = &loaded.data else {
         bail!(
             "{}: the AC curve needs a triangle mesh (it sums surface curvatures)",
@@ -325,7 +333,7 @@ pub fn ac(a: AcArgs, quiet: bool) -> Result<()> {
         }
         println!("{} and {}", a.output.display(), table.display());
     }
-    Ok(())
+    repaired.write(&a.output, quiet)
 }
 
 /// Draws the curves into a PNG (written to a temporary file, then renamed into place).

@@ -121,7 +121,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Convert(a) => convert::run(a, quiet),
         Command::Spectrum(a) => spectrum::run(a, quiet),
         Command::Describe(a) => describe::run(a, quiet),
-        Command::Geodesic(a) => describe::geodesic(a),
+        Command::Geodesic(a) => describe::geodesic(a, quiet),
         Command::GmMesh(a) => gm::run(a, quiet),
         Command::Thickness(a) => thick::thickness(a, quiet),
         Command::Thfs(a) => thick::thfs_cmd(a, quiet),

@@ -13,7 +13,7 @@ use spdeshape_spectrum::{
     eigenpairs_beyond_null, write_spectrum, EigenInfo, EigenParams, Spectrum, SpectrumHeader,
 };
 
-use crate::args::FemArgs;
+use crate::args::{FemArgs, RepairArgs};
 
 /// The `k` smallest non-null eigenpairs (with the null ones before them) with the default
 /// solver settings, a progress bar on a terminal.
@@ -58,6 +58,8 @@ pub struct SpectrumArgs {
     /// Mesh file.
     #[arg(value_name = "MESH")]
     input: PathBuf,
+    #[command(flatten)]
+    repair: RepairArgs,
     /// Non-null eigenpairs; the null ones (lambda = 0, one per connected component) are
     /// written before them.
     #[arg(short, default_value_t = 50)]
@@ -109,14 +111,10 @@ pub struct BenchSpectrumArgs {
 pub fn run(a: SpectrumArgs, quiet: bool) -> Result<()> {
     let fem = a.fem.params();
     let mass: MassKind = fem.mass;
-    let loaded = spdeshape_io::read(&a.input, &ReadOptions::default())?;
+    let mut loaded = spdeshape_io::read(&a.input, &ReadOptions::default())?;
+    let repaired;
+    (loaded.data, repaired) = a.repair.apply(loaded.data)?;
     let ops = operators(&loaded.data, &fem).with_context(|| format!("{}", a.input.display()))?;
-    if ops.info.degenerate_elements > 0 && !quiet {
-        eprintln!(
-            "warning: {} degenerate elements were skipped (first: {:?})",
-            ops.info.degenerate_elements, ops.info.first_degenerate
-        );
-    }
     let pb = progress_bar(quiet, a.k as u64, "eigenpairs");
     let params = EigenParams {
         sigma: a.sigma,
@@ -148,6 +146,13 @@ pub fn run(a: SpectrumArgs, quiet: bool) -> Result<()> {
         spdeshape_io::write(f, &data, &WriteOptions::default())?;
     }
     if !quiet {
+        // After the solve, so that a failure stays one line.
+        if ops.info.degenerate_elements > 0 {
+            eprintln!(
+                "warning: {} degenerate elements were skipped (first: {:?}); --repair drops them",
+                ops.info.degenerate_elements, ops.info.first_degenerate
+            );
+        }
         eprintln!(
             "{} non-null eigenpairs of {} ({} mass) and {} null one(s): first non-null lambda = {:.6e}, max residual {:.1e}, {} zero eigenvalue(s){}",
             spec.values.len() - info.zero_eigenvalues.min(spec.values.len()),
@@ -160,7 +165,7 @@ pub fn run(a: SpectrumArgs, quiet: bool) -> Result<()> {
             if info.zero_eigenvalues > 1 { " (the mesh has that many connected components)" } else { "" }
         );
     }
-    Ok(())
+    repaired.write(&a.output, quiet)
 }
 
 /// Peak resident memory of this process (Linux `VmHWM`), in MiB.

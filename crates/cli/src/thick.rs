@@ -12,11 +12,22 @@ use spdeshape_thickness::thfs::{thfs, vector_form, ThfsParams};
 use spdeshape_thickness::trace::{trace_all, Method, Outcome, Score, Trajectory};
 use spdeshape_thickness::{heat_field, GrayMatter, Label};
 
-use crate::args::{FemArgs, ScoreArg, SideArg, ThicknessMethodArg, TrajectoryArg};
+use crate::args::{
+    FemArgs, RepairArgs, Repaired, ScoreArg, SideArg, ThicknessMethodArg, TrajectoryArg,
+};
 use crate::spectrum::progress_bar;
 
 fn tet_mesh(path: &Path) -> Result<TetMesh> {
     Ok(spdeshape_pipeline::read_tet(path)?)
+}
+
+/// The gray-matter mesh, repaired when `--repair` was given.
+fn repaired_tet(path: &Path, repair: &RepairArgs) -> Result<(TetMesh, Repaired)> {
+    let (data, repaired) = repair.apply(Data::Tet(tet_mesh(path)?))?;
+    let Data::Tet(mesh) = data else {
+        unreachable!("a tet mesh repairs into a tet mesh")
+    };
+    Ok((mesh, repaired))
 }
 
 /// Per-input-vertex outputs: formats that hold per-vertex values only.
@@ -50,6 +61,8 @@ fn sides(from: SideArg) -> Vec<Label> {
 pub struct ThicknessArgs {
     /// Gray-matter tet mesh.
     mesh: PathBuf,
+    #[command(flatten)]
+    repair: RepairArgs,
     /// How to measure.
     #[arg(long, value_enum, default_value = "streamline")]
     method: ThicknessMethodArg,
@@ -78,7 +91,7 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
     if !(a.cap > 0.0) {
         bail!("--cap must be positive, got {}", a.cap);
     }
-    let mesh = tet_mesh(&a.mesh)?;
+    let (mesh, repaired) = repaired_tet(&a.mesh, &a.repair)?;
     let gm = GrayMatter::new(&mesh).with_context(|| a.mesh.display().to_string())?;
     let pb = progress_bar(quiet, 2, "heat field and trajectories");
     let heat = heat_field(&gm).with_context(|| a.mesh.display().to_string())?;
@@ -207,7 +220,7 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
             values.len()
         );
     }
-    Ok(())
+    repaired.write(&a.output, quiet)
 }
 
 /// Options of `spdeshape thfs`.
@@ -215,6 +228,8 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
 pub struct ThfsArgs {
     /// Gray-matter tet mesh.
     mesh: PathBuf,
+    #[command(flatten)]
+    repair: RepairArgs,
     /// Non-null eigenpairs (the constant one is not counted and not used).
     #[arg(short, default_value_t = 50)]
     k: usize,
@@ -251,7 +266,7 @@ pub struct BenchThicknessArgs {
 /// `spdeshape thfs`.
 pub fn thfs_cmd(a: ThfsArgs, quiet: bool) -> Result<()> {
     let method: Method = a.method.into();
-    let mesh = tet_mesh(&a.mesh)?;
+    let (mesh, repaired) = repaired_tet(&a.mesh, &a.repair)?;
     let gm = GrayMatter::new(&mesh).with_context(|| a.mesh.display().to_string())?;
     let ops = spdeshape_fem::assemble_tet(&mesh, &a.fem.params())?;
     let heat = spdeshape_thickness::heat_field_with(&gm, &ops.stiffness)?;
@@ -299,7 +314,7 @@ pub fn thfs_cmd(a: ThfsArgs, quiet: bool) -> Result<()> {
             a.k
         );
     }
-    Ok(())
+    repaired.write(&a.output, quiet)
 }
 
 /// `spdeshape bench thickness`: heat solve and trajectories from every boundary vertex.

@@ -207,7 +207,19 @@ fn repair_flips_inverted_tets() {
     let out = dir.path().join("fixed.vtu");
     let o = run(&[&"convert", &src, &out, &"--repair"]);
     ok(&o);
-    assert!(String::from_utf8_lossy(&o.stderr).contains("flipped 1 inverted tetrahedra"));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        e.contains("reversed the orientation of 1 tetrahedra (first: 0)"),
+        "{e}"
+    );
+    // The changes and the vertex map are beside the output.
+    let changes = std::fs::read_to_string(dir.path().join("fixed.repair.tsv")).unwrap();
+    assert_eq!(
+        changes,
+        "kind\tindex\taction\tdetail\ntetrahedron\t0\treversed\torientation\n"
+    );
+    let map = std::fs::read_to_string(dir.path().join("fixed.vertex_map.tsv")).unwrap();
+    assert_eq!(map, "input_vertex\toutput_vertex\n0\t0\n1\t1\n2\t2\n3\t3\n");
     let v = json(&run(&[&"info", &"--json", &out]));
     assert_eq!(v[0]["inverted_tetrahedra"], 0);
     assert!((v[0]["volume"].as_f64().unwrap() - 1.0 / 6.0).abs() < 1e-15);
@@ -663,4 +675,109 @@ fn a_flat_tet_is_named_in_the_users_terms_when_the_heat_method_fails() {
         "{e}"
     );
     assert!(!out.exists());
+}
+
+/// An octahedron with a vertex (6) on the midpoint of edge 0-2 used only by the flat
+/// triangle (0, 2, 6), and a copy of vertex 4 (7) used by face 0 instead of 4.
+fn defective_octahedron(dir: &Path) -> std::path::PathBuf {
+    let p = dir.join("defects.off");
+    std::fs::write(
+        &p,
+        "OFF\n8 9 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n0.5 0.5 0\n0 0 1\n\
+         3 0 2 7\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n3 0 2 6\n",
+    )
+    .unwrap();
+    p
+}
+
+#[test]
+fn repair_makes_a_defective_mesh_usable_and_maps_its_vertices() {
+    let dir = tempfile::tempdir().unwrap();
+    let src = defective_octahedron(dir.path());
+    // Without --repair: a clear error that names the vertex and the way out.
+    let e = err(&run(&[
+        &"spectrum",
+        &src,
+        &"-k",
+        &"3",
+        &"-o",
+        &dir.path().join("a"),
+    ]));
+    assert!(
+        e.contains("vertex 6 has zero mass") && e.contains("--repair"),
+        "{e}"
+    );
+    // info --repair says what would change and writes nothing.
+    let v = json(&run(&[&"info", &"--json", &"--repair", &src]));
+    let lines: Vec<String> = v[0]["repair"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| l.as_str().unwrap().to_string())
+        .collect();
+    assert_eq!(lines.len(), 3, "{lines:?}");
+    assert!(lines[0].starts_with("welded 1 vertices") && lines[0].contains("7→4"));
+    assert!(lines[1].contains("8 (zero area or volume)"));
+    assert!(lines[2].contains("first: 6"));
+    // spectrum --repair: the octahedron's spectrum, with the vertex map beside it.
+    let base = dir.path().join("s");
+    let o = run(&[&"spectrum", &src, &"-k", &"3", &"-o", &base, &"--repair"]);
+    ok(&o);
+    let tsv = std::fs::read_to_string(dir.path().join("s.tsv")).unwrap();
+    let lambda: Vec<f64> = tsv
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.starts_with("index"))
+        .map(|l| l.split('\t').nth(1).unwrap().parse().unwrap())
+        .collect();
+    // P1 on the octahedron: λ_1 = 4 (multiplicity 3) for the consistent mass of edge √2.
+    assert!(
+        lambda[1..]
+            .iter()
+            .all(|l| (l - lambda[1]).abs() < 1e-10 * l),
+        "{lambda:?}"
+    );
+    let map = std::fs::read_to_string(dir.path().join("s.vertex_map.tsv")).unwrap();
+    let rows: Vec<&str> = map.lines().skip(1).collect();
+    assert_eq!(
+        rows,
+        ["0\t0", "1\t1", "2\t2", "3\t3", "4\t4", "5\t5", "6\t-1", "7\t4"]
+    );
+    let changes = std::fs::read_to_string(dir.path().join("s.repair.tsv")).unwrap();
+    assert_eq!(changes.lines().count(), 4, "{changes}");
+    // geodesic --repair takes sources in the input numbering and refuses a dropped one.
+    let out = dir.path().join("d.vtk");
+    ok(&run(&[
+        &"geodesic",
+        &src,
+        &"--source",
+        &"7",
+        &"-o",
+        &out,
+        &"--repair",
+    ]));
+    assert!(dir.path().join("d.vertex_map.tsv").exists());
+    let out2 = dir.path().join("e.vtk");
+    let e = err(&run(&[
+        &"geodesic",
+        &src,
+        &"--source",
+        &"6",
+        &"-o",
+        &out2,
+        &"--repair",
+    ]));
+    assert!(e.contains("vertex 6 was dropped by --repair"), "{e}");
+    assert!(!out2.exists() && !dir.path().join("e.vertex_map.tsv").exists());
+    // landmarks --repair runs on the repaired mesh.
+    let lm = dir.path().join("l.tsv");
+    ok(&run(&[
+        &"landmarks",
+        &src,
+        &"-n",
+        &"3",
+        &"-o",
+        &lm,
+        &"--repair",
+    ]));
+    assert!(dir.path().join("l.vertex_map.tsv").exists());
 }

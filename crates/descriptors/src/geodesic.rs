@@ -315,6 +315,11 @@ impl HeatGeodesics {
         let (ops, elements, edges, labels) = side?;
         let analysis = spdeshape_spectrum::Analysis::with_ordering(&ops.stiffness, ordering?)?;
         let mass_diag = diagonal(&ops.mass);
+        // A vertex that only degenerate elements use has no mass: name it before the
+        // factorization fails on it.
+        if let Some(v) = mass_diag.iter().position(|&m| !(m > 0.0)) {
+            return Err(spdeshape_spectrum::SpectrumError::ZeroMass(v).into());
+        }
         let stiff_diag = diagonal(&ops.stiffness);
         let mut component = vec![usize::MAX; n];
         for (v, l) in labels.iter().enumerate() {

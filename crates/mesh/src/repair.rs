@@ -89,6 +89,11 @@ impl RepairReport {
             let ids: Vec<String> = v.take(10).map(|x| x.to_string()).collect();
             ids.join(", ")
         }
+        let plural = if element == "tetrahedron" {
+            "tetrahedra".to_string()
+        } else {
+            format!("{element}s")
+        };
         let mut out = Vec::new();
         if !self.welded.is_empty() {
             out.push(format!(
@@ -100,7 +105,7 @@ impl RepairReport {
         }
         if !self.dropped_elements.is_empty() {
             out.push(format!(
-                "dropped {} {element}s (first: {})",
+                "dropped {} {plural} (first: {})",
                 self.dropped_elements.len(),
                 first(
                     self.dropped_elements
@@ -118,14 +123,14 @@ impl RepairReport {
         }
         if !self.flipped.is_empty() {
             out.push(format!(
-                "reversed the orientation of {} {element}s (first: {})",
+                "reversed the orientation of {} {plural} (first: {})",
                 self.flipped.len(),
                 first(self.flipped.iter())
             ));
         }
         if !self.orientation_conflicts.is_empty() {
             out.push(format!(
-                "{} {element}s could not be oriented consistently (a non-orientable part; first: {})",
+                "{} {plural} could not be oriented consistently (a non-orientable part; first: {})",
                 self.orientation_conflicts.len(),
                 first(self.orientation_conflicts.iter())
             ));

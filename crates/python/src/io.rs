@@ -20,6 +20,66 @@ pub fn read<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyDict>>
     Ok(d)
 }
 
+/// Repairs a mesh (`spdeshape --repair`, `spdeshape_mesh::repair`): the repaired mesh's
+/// dict and a report: `vertex_map` (input vertex → output vertex, -1 for dropped), the
+/// welds, dropped elements and vertices, flipped elements and orientation conflicts, and
+/// `summary` (one line per kind of change).
+#[pyfunction]
+#[pyo3(signature = (mesh, weld_tolerance = 1e-9, orient = true))]
+pub fn repair<'py>(
+    py: Python<'py>,
+    mesh: &Bound<'py, PyAny>,
+    weld_tolerance: f64,
+    orient: bool,
+) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyDict>)> {
+    use spdeshape_mesh::repair::{repair_tet, repair_tri, RepairOptions};
+    let data = mesh_of(mesh)?;
+    let options = RepairOptions {
+        weld_tolerance,
+        orient,
+    };
+    let (data, report, element) = py
+        .detach(|| match data {
+            Data::Tri(m) => repair_tri(&m, &options).map(|(m, r)| (Data::Tri(m), r, "triangle")),
+            Data::Tet(m) => repair_tet(&m, &options).map(|(m, r)| (Data::Tet(m), r, "tetrahedron")),
+            _ => Err(spdeshape_mesh::MeshError::Repair(
+                "repair works on triangle and tet meshes, not point clouds".into(),
+            )),
+        })
+        .py()?;
+    let r = PyDict::new(py);
+    let map: Vec<i64> = report
+        .vertex_map
+        .iter()
+        .map(|m| m.map_or(-1, i64::from))
+        .collect();
+    r.set_item("vertex_map", numpy::PyArray1::from_vec(py, map))?;
+    r.set_item(
+        "welded",
+        report
+            .welded
+            .iter()
+            .map(|w| (w.0, w.1, w.2))
+            .collect::<Vec<_>>(),
+    )?;
+    r.set_item(
+        "dropped_elements",
+        report
+            .dropped_elements
+            .iter()
+            .map(|(e, why)| (*e, why.to_string()))
+            .collect::<Vec<_>>(),
+    )?;
+    r.set_item("dropped_vertices", report.dropped_vertices.clone())?;
+    r.set_item("flipped", report.flipped.clone())?;
+    r.set_item(
+        "orientation_conflicts",
+        report.orientation_conflicts.clone(),
+    )?;
+    r.set_item("summary", report.summary(element))?;
+    Ok((data_dict(py, &data)?, r))
+}
+
 /// Writes a `Mesh` (with its fields) to `path`, the format told by the file name; written to
 /// a temporary file and renamed, so a failure leaves no partial file.
 #[pyfunction]

@@ -51,7 +51,7 @@ pub enum SpectrumError {
     #[error("invalid parameter: {0}")]
     Parameter(String),
     /// A vertex with zero mass (no element uses it) makes `M` singular.
-    #[error("vertex {0} has zero mass (no element, or only degenerate ones, uses it); remove such vertices before solving")]
+    #[error("vertex {0} has zero mass (no element, or only degenerate ones, uses it); remove such vertices and elements before solving (`--repair` does)")]
     ZeroMass(usize),
     /// The matrix to factor is not positive definite.
     #[error("{0}")]
