@@ -668,8 +668,9 @@ fn a_flat_tet_is_named_in_the_users_terms_when_the_heat_method_fails() {
     .unwrap();
     let out = d.path().join("g.npy");
     let e = err(&run(&[&"geodesic", &mesh, &"--source", &"0", &"-o", &out]));
-    assert!(e.contains("heat method's matrix M + tK"), "{e}");
-    assert!(e.contains("at vertex 4") && e.contains("degenerate"), "{e}");
+    // Found by checking before the factorization: the vertex only a flat tet uses.
+    assert!(e.contains("vertex 4 has zero mass"), "{e}");
+    assert!(e.contains("degenerate") && e.contains("--repair"), "{e}");
     assert!(
         !e.contains("NonPositivePivot") && !e.contains("sigma"),
         "{e}"
