@@ -3,7 +3,7 @@
 //! the library crates (see ARCHITECTURE.md). This file only dispatches.
 use std::process::ExitCode;
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 
 mod args;
@@ -27,6 +27,14 @@ pub struct Cli {
     /// Print nothing but errors.
     #[arg(long, short, global = true)]
     quiet: bool,
+    /// Refuse, at once and with a clear error, any large allocation estimated above SIZE
+    /// (a number of bytes with K, M, G or T, e.g. 8G); default: the memory the machine has
+    /// available.
+    #[arg(long, global = true, value_name = "SIZE")]
+    max_memory: Option<String>,
+    /// Print each memory estimate as it is checked.
+    #[arg(long, global = true)]
+    verbose: bool,
     #[command(subcommand)]
     command: Command,
 }
@@ -116,6 +124,21 @@ enum Command {
 
 fn run(cli: Cli) -> Result<()> {
     let quiet = cli.quiet;
+    use spdeshape_spectrum::memory;
+    if let Some(s) = &cli.max_memory {
+        memory::set_limit(Some(memory::parse_size(s).context("--max-memory")?));
+    }
+    if cli.verbose {
+        memory::set_observer(Some(Box::new(|e: &memory::Estimate<'_>| {
+            eprintln!(
+                "memory: {}: about {} (limit {} by {})",
+                e.what,
+                memory::human(e.bytes),
+                e.limit.map_or("unknown".into(), memory::human),
+                e.by
+            );
+        })));
+    }
     match cli.command {
         Command::Info(a) => info::run(a),
         Command::Convert(a) => convert::run(a, quiet),

@@ -782,3 +782,58 @@ fn repair_makes_a_defective_mesh_usable_and_maps_its_vertices() {
     ]));
     assert!(dir.path().join("l.vertex_map.tsv").exists());
 }
+
+#[test]
+fn an_absurd_k_is_refused_at_once_with_the_estimate() {
+    let dir = tempfile::tempdir().unwrap();
+    let bunny = data("cgal/bunny00.ply.gz");
+    let out = dir.path().join("s");
+    // 37,706 vertices, k = 30,000: 9 GB of eigenvectors alone, refused before any
+    // factorization or iteration (the estimate comes first), with the estimate named.
+    let e = err(&run(&[
+        &"spectrum",
+        &bunny,
+        &"-k",
+        &"30000",
+        &"-o",
+        &out,
+        &"--max-memory",
+        &"1G",
+    ]));
+    assert!(
+        e.contains("30001 eigenvectors of 37706 vertices needs about 8.4 GiB"),
+        "{e}"
+    );
+    assert!(e.contains("--max-memory (1.0 GiB)"), "{e}");
+    assert!(!dir.path().join("s.npy").exists() && !dir.path().join("s.tsv").exists());
+    // --verbose prints each estimate; a sensible k passes under the same limit.
+    let o = run(&[
+        &"spectrum",
+        &bunny,
+        &"-k",
+        &"3",
+        &"-o",
+        &out,
+        &"--max-memory",
+        &"1G",
+        &"--verbose",
+    ]);
+    let log = ok(&o);
+    let log = format!("{log}{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        log.contains("memory: 4 eigenvectors of 37706 vertices"),
+        "{log}"
+    );
+    assert!(log.contains("Cholesky factor"), "{log}");
+    assert!(log.contains("(limit 1.0 GiB by --max-memory)"), "{log}");
+    // A limit that cannot be read is a one-line error.
+    let e = err(&run(&[
+        &"spectrum",
+        &bunny,
+        &"-o",
+        &out,
+        &"--max-memory",
+        &"lots",
+    ]));
+    assert!(e.contains("cannot read the size \"lots\""), "{e}");
+}

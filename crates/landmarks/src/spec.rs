@@ -452,6 +452,14 @@ fn spectral_heat_kernel(
     .map_err(|e| up(&e))?;
     let lmax = eig.values.iter().copied().fold(0.0, f64::max);
     let t = spec.hk_time_factor * 4.0 * 10f64.ln() / lmax;
+    spdeshape_spectrum::memory::reserve(
+        &format!(
+            "the spectral heat kernel's {} dense rows of {n}",
+            eig.values.len()
+        ),
+        spdeshape_spectrum::memory::bytes_of(eig.values.len() as u128 * n as u128, 16),
+    )
+    .map_err(|e| up(&e))?;
     let rows: Vec<Vec<(u32, f64)>> = (0..eig.values.len())
         .map(|i| (0..n).map(|v| (v as u32, eig.vectors[(v, i)])).collect())
         .collect();

@@ -19,6 +19,7 @@
 mod dirichlet;
 mod factor;
 mod lanczos;
+pub mod memory;
 mod ordering;
 mod refine;
 
@@ -69,6 +70,18 @@ pub enum SpectrumError {
         single: bool,
         /// What to check.
         hint: String,
+    },
+    /// An allocation would exceed the memory limit ([`memory::reserve`]).
+    #[error("{what} needs about {needed}, more than {by} ({limit}); ask for less, or raise the limit with --max-memory")]
+    Memory {
+        /// What was to be allocated.
+        what: String,
+        /// Its estimated size, human-readable.
+        needed: String,
+        /// The limit, human-readable.
+        limit: String,
+        /// Where the limit comes from.
+        by: &'static str,
     },
     /// Ordering or factorization failed (memory, sizes).
     #[error("factorization failed: {0}")]
@@ -500,6 +513,11 @@ pub fn smallest_eigenpairs(
             return Err(SpectrumError::ZeroMass(j));
         }
     }
+    // The eigenvectors alone, before anything else is spent on an absurd k.
+    memory::reserve(
+        &format!("{k} eigenvectors of {n} vertices"),
+        memory::bytes_of(n as u128 * k as u128, 8),
+    )?;
     let (labels, count) = component_labels(kmat);
     if count == 1 {
         connected(ops, params, progress)
@@ -563,6 +581,22 @@ fn connected(
         .unwrap_or_else(|| (3 * k).min(2 * k + 100).max(k + 3 * block).div_ceil(block) * block);
     // Small problems, and k so close to #V that no Krylov basis fits, are solved densely.
     let dense = n <= 400 || (params.basis.is_none() && basis + block > n && n <= 5000);
+    if dense {
+        // K, M, their factor and the projected matrix with its eigenvectors.
+        memory::reserve(
+            &format!("the dense eigenproblem of {n} vertices"),
+            memory::bytes_of(5 * n as u128 * n as u128, 8),
+        )?;
+    } else {
+        // The basis with the next block, and five n × k arrays in the final extraction.
+        memory::reserve(
+            &format!("the Lanczos basis of {basis} vectors and {k} eigenvectors for {n} vertices"),
+            memory::bytes_of(
+                n as u128 * (basis as u128 + 2 * block as u128 + 5 * k as u128),
+                8,
+            ),
+        )?;
+    }
     let result = if dense {
         info.method = "dense";
         info.converged = true;

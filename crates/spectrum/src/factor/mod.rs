@@ -342,6 +342,18 @@ impl Analysis {
                 "matrices factored together need the sparsity pattern of the analysis".into(),
             ));
         }
+        let width = match precision {
+            Precision::Double => 8,
+            Precision::Single => 4,
+        };
+        crate::memory::reserve(
+            &format!(
+                "{} Cholesky factor(s) of {} nonzeros each",
+                mats.len(),
+                self.symbolic.len_val()
+            ),
+            crate::memory::bytes_of(mats.len() as u128 * self.symbolic.len_val() as u128, width),
+        )?;
         let side_by_side = mats.len() > 1 && mats.len() >= rayon::current_num_threads();
         let inner = if side_by_side { Par::Seq } else { par };
         let one = |m: &&SparseColMat<usize, f64>| {
