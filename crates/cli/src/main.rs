@@ -185,7 +185,31 @@ pub(crate) fn one_line(e: &clap::Error) -> String {
     format!("error: {}", parts.join("; "))
 }
 
+/// SIGINT, SIGTERM and SIGHUP end the process cleanly: every temporary file and folder is
+/// removed and TetGen stopped ([`spdeshape_io::cleanup::interrupt`]); outputs are either
+/// complete or absent; the exit status is 128 + the signal, with one line on stderr.
+fn handle_signals() {
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+    let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP]) else {
+        return;
+    };
+    std::thread::spawn(move || {
+        if let Some(sig) = signals.forever().next() {
+            let name = match sig {
+                SIGINT => "SIGINT",
+                SIGTERM => "SIGTERM",
+                _ => "SIGHUP",
+            };
+            spdeshape_io::cleanup::interrupt(
+                128 + sig,
+                &format!("error: interrupted by {name}; no partial output was left"),
+            );
+        }
+    });
+}
+
 fn main() -> ExitCode {
+    handle_signals();
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {

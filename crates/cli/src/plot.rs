@@ -1,6 +1,6 @@
 //! PNG pictures with plotters: the embedded font, and the write through a temporary file
 //! renamed into place (no partial picture is ever left).
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use anyhow::Result;
 use plotters::coord::Shift;
@@ -21,14 +21,10 @@ pub fn write_png(
     draw: impl FnOnce(&Area) -> Result<()>,
 ) -> Result<()> {
     spdeshape_render::register_font();
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let tmp = tempfile::Builder::new()
-        .prefix(".spdeshape-")
-        .suffix(".png")
-        .tempfile_in(&dir)?;
+    // The bitmap backend writes by name: a registered temporary (removed if anything fails
+    // or the process is interrupted), then one rename.
+    let tmp = spdeshape_io::cleanup::TempFile::beside(path, ".png")
+        .map_err(|e| anyhow::anyhow!("cannot write {}: {e}", path.display()))?;
     let tmp_path = tmp.path().to_path_buf();
     {
         let root = BitMapBackend::new(&tmp_path, size).into_drawing_area();
@@ -36,8 +32,8 @@ pub fn write_png(
         draw(&root)?;
         root.present().map_err(|e| err(path)(&e))?;
     }
-    tmp.persist(path)
-        .map_err(|e| anyhow::anyhow!("cannot write {}: {}", path.display(), e.error))?;
+    spdeshape_io::cleanup::persist_all(vec![(tmp, path.to_path_buf())])
+        .map_err(|(e, p)| anyhow::anyhow!("cannot write {}: {e}", p.display()))?;
     #[cfg(unix)]
     {
         use std::os::unix::fs::PermissionsExt;

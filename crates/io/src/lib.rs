@@ -26,6 +26,7 @@
 #![doc(html_no_source)]
 
 mod cells;
+pub mod cleanup;
 mod cursor;
 mod error;
 mod format;
@@ -336,14 +337,35 @@ fn gunzip(bytes: &[u8]) -> Result<Vec<u8>> {
 /// [`ErrorKind::CannotHold`] when the format cannot store this kind of data (a tet mesh as
 /// OFF, say); I/O errors name the file.
 pub fn write(path: &Path, data: &Data, options: &WriteOptions) -> Result<()> {
+    write_atomic(&files_of(path, data, options)?)
+}
+
+/// What [`write`] would write, as `(path, bytes)` pairs (TetGen's format has several
+/// files), for [`write_all`].
+///
+/// # Errors
+/// As [`write`], without I/O.
+pub fn files_of(
+    path: &Path,
+    data: &Data,
+    options: &WriteOptions,
+) -> Result<Vec<(PathBuf, Vec<u8>)>> {
     let format = match options.format {
         Some(f) => f,
         None => Format::from_path(path).ok_or_else(|| {
             Error::new(ErrorKind::UnknownFormat(format!("\"{}\"", path.display()))).with_path(path)
         })?,
     };
-    let outputs = encode(path, data, format, options).map_err(|e| e.with_path(path))?;
-    write_atomic(&outputs)
+    encode(path, data, format, options).map_err(|e| e.with_path(path))
+}
+
+/// Writes several files as one output: each to a temporary, then all renamed under one
+/// lock, so a failure or an interruption leaves all of them or none (of the new ones).
+///
+/// # Errors
+/// I/O errors, naming the file.
+pub fn write_all(files: &[(PathBuf, Vec<u8>)]) -> Result<()> {
+    write_atomic(files)
 }
 
 /// Writes raw bytes (a JSON report, say) atomically, like [`write`].
@@ -394,25 +416,22 @@ fn encode(
     }
 }
 
-/// Writes every file to a temporary sibling, then renames them all into place, so a
-/// failure leaves no partial output.
+/// Writes every file to a temporary sibling, then renames them all into place under one
+/// lock ([`cleanup::persist_all`]), so a failure or an interruption leaves no partial output.
+///
+/// `SPDESHAPE_PAUSE_BEFORE_RENAME_MS` (for the interruption tests) waits that long between
+/// writing the temporaries and renaming them.
 fn write_atomic(outputs: &[(PathBuf, Vec<u8>)]) -> Result<()> {
     let mut temps = Vec::with_capacity(outputs.len());
     for (path, bytes) in outputs {
-        let dir = match path.parent() {
-            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-            _ => PathBuf::from("."),
-        };
-        let mut tmp = tempfile::Builder::new()
-            .prefix(".spdeshape-")
-            .suffix(".tmp")
-            .tempfile_in(&dir)
+        let mut tmp =
+            cleanup::TempFile::beside(path, ".tmp").map_err(|e| Error::io(e).with_path(path))?;
+        let file = tmp.file();
+        file.write_all(bytes)
+            .and_then(|_| file.sync_all())
             .map_err(|e| Error::io(e).with_path(path))?;
-        tmp.write_all(bytes)
-            .and_then(|_| tmp.as_file().sync_all())
-            .map_err(|e| Error::io(e).with_path(path))?;
-        // Temporary files are created private (0600); give the output the permissions of the
-        // file it replaces, or the usual 0644 for a new one.
+        // Give the output the permissions of the file it replaces, or the usual 0644 for a
+        // new one.
         #[cfg(unix)]
         {
             use std::os::unix::fs::PermissionsExt;
@@ -422,13 +441,15 @@ fn write_atomic(outputs: &[(PathBuf, Vec<u8>)]) -> Result<()> {
             std::fs::set_permissions(tmp.path(), std::fs::Permissions::from_mode(mode))
                 .map_err(|e| Error::io(e).with_path(path))?;
         }
-        temps.push((tmp, path));
+        temps.push((tmp, path.clone()));
     }
-    for (tmp, path) in temps {
-        tmp.persist(path)
-            .map_err(|e| Error::io(e.error).with_path(path))?;
+    if let Some(ms) = std::env::var("SPDESHAPE_PAUSE_BEFORE_RENAME_MS")
+        .ok()
+        .and_then(|v| v.parse::<u64>().ok())
+    {
+        std::thread::sleep(std::time::Duration::from_millis(ms));
     }
-    Ok(())
+    cleanup::persist_all(temps).map_err(|(e, path)| Error::io(e).with_path(&path))
 }
 
 /// What a parser produced, before the mesh is built.

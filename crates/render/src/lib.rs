@@ -582,29 +582,13 @@ pub fn encode_png(frame: &Frame) -> Result<Vec<u8>, RenderError> {
 }
 
 /// Writes `bytes` to `path` through a temporary file in the same folder, renamed into
-/// place: no partial file is ever left.
+/// place ([`spdeshape_io::write_bytes`]): no partial file is ever left, even when the
+/// process is interrupted.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RenderError> {
-    let ferr = |e: &dyn std::fmt::Display| RenderError::File {
+    spdeshape_io::write_bytes(path, bytes).map_err(|e| RenderError::File {
         path: path.to_path_buf(),
-        message: e.to_string(),
-    };
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".spdeshape-")
-        .tempfile_in(&dir)
-        .map_err(|e| ferr(&e))?;
-    std::io::Write::write_all(&mut tmp, bytes).map_err(|e| ferr(&e))?;
-    tmp.persist(path).map_err(|e| ferr(&e.error))?;
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o644))
-            .map_err(|e| ferr(&e))?;
-    }
-    Ok(())
+        message: e.kind.to_string(),
+    })
 }
 
 /// Writes the frame as a PNG file, atomically.

@@ -102,7 +102,7 @@ fn file_err(path: &Path, what: impl std::fmt::Display) -> SpectrumError {
     SpectrumError::File(format!("{}: {what}", path.display()))
 }
 
-/// Writes `BASE.tsv`, `BASE.npy` and `BASE.json` (each atomically).
+/// Writes `BASE.tsv`, `BASE.npy` and `BASE.json`, atomically as a set.
 ///
 /// # Errors
 /// [`SpectrumError::File`] when a file cannot be written, or when `header` does not
@@ -138,13 +138,17 @@ pub fn write_spectrum(
     ins(&mut vecs, matrix_field("eigenvectors", &spec.vectors))?;
     let w = WriteOptions::default();
     let tsv = path_with(base, "tsv");
-    spdeshape_io::write(&tsv, &Data::Fields(table), &w).map_err(|e| file_err(&tsv, e))?;
+    let mut files =
+        spdeshape_io::files_of(&tsv, &Data::Fields(table), &w).map_err(|e| file_err(&tsv, e))?;
     let npy = path_with(base, "npy");
-    spdeshape_io::write(&npy, &Data::Fields(vecs), &w).map_err(|e| file_err(&npy, e))?;
+    files.extend(
+        spdeshape_io::files_of(&npy, &Data::Fields(vecs), &w).map_err(|e| file_err(&npy, e))?,
+    );
     let json = path_with(base, "json");
     let body = serde_json::to_vec_pretty(header).map_err(|e| file_err(&json, e))?;
-    spdeshape_io::write_bytes(&json, &body).map_err(|e| file_err(&json, e))?;
-    Ok(())
+    files.push((json, body));
+    // One output: the three files appear together or not at all.
+    spdeshape_io::write_all(&files).map_err(|e| file_err(base, e))
 }
 
 /// Reads a spectrum written by [`write_spectrum`]. With `mesh`, also checks that it was

@@ -169,11 +169,12 @@ impl Tetrahedralizer for TetgenExe {
         params: &TetParams,
     ) -> Result<Tetrahedralization, MeshgenError> {
         let switches = Self::switches(params)?;
-        let mut dir =
-            tempfile::tempdir().map_err(|e| err(format!("cannot make a temporary folder: {e}")))?;
+        // Registered, so that an interrupted run removes it (and stops TetGen).
+        let mut dir = spdeshape_io::cleanup::TempDir::new()
+            .map_err(|e| err(format!("cannot make a temporary folder: {e}")))?;
         // For debugging TetGen on a given surface: keep its folder (.poly, output, log).
         if std::env::var_os("SPDESHAPE_TETGEN_KEEP").is_some() {
-            dir.disable_cleanup(true);
+            dir.keep();
             eprintln!("TetGen folder kept: {}", dir.path().display());
         }
         let poly = dir.path().join("gm.poly");
@@ -181,20 +182,21 @@ impl Tetrahedralizer for TetgenExe {
         let log = dir.path().join("tetgen.log");
         let logf = std::fs::File::create(&log)
             .map_err(|e| err(format!("cannot write {}: {e}", log.display())))?;
-        let mut child = Command::new(&self.program)
-            .arg(&switches)
-            .arg(&poly)
-            .current_dir(dir.path())
-            .stdin(Stdio::null())
-            .stdout(logf.try_clone().map_err(|e| err(e.to_string()))?)
-            .stderr(logf)
-            .spawn()
-            .map_err(|e| {
-                err(format!(
-                    "cannot run '{}': {e}; {INSTALL_HINT}",
-                    self.program.display()
-                ))
-            })?;
+        let (mut child, _registered) = spdeshape_io::cleanup::spawn(
+            Command::new(&self.program)
+                .arg(&switches)
+                .arg(&poly)
+                .current_dir(dir.path())
+                .stdin(Stdio::null())
+                .stdout(logf.try_clone().map_err(|e| err(e.to_string()))?)
+                .stderr(logf),
+        )
+        .map_err(|e| {
+            err(format!(
+                "cannot run '{}': {e}; {INSTALL_HINT}",
+                self.program.display()
+            ))
+        })?;
         let start = Instant::now();
         let limit = Duration::from_secs_f64(params.time_limit.max(0.0));
         let status = loop {
