@@ -40,6 +40,7 @@ from .mesh import (
     from_trimesh,
     read,
     repair,
+    set_max_memory,
     to_gifti,
     to_lapy,
     to_trimesh,

@@ -16,6 +16,7 @@ __all__ = [
     "Mesh",
     "read",
     "repair",
+    "set_max_memory",
     "write",
     "write_fields",
     "from_gifti",
@@ -199,6 +200,14 @@ def repair(mesh: Mesh, weld_tolerance: float = 1e-9, orient: bool = True) -> Tup
     """
     d, report = _core.repair(mesh, weld_tolerance, orient)
     return Mesh._from_dict(d), report
+
+
+def set_max_memory(size: Optional[Union[int, str]] = None) -> None:
+    """Refuses, at once and with a ``ParameterError`` that names what and how much, any
+    large allocation (eigenvectors, the Lanczos basis, Cholesky factors, neighbour lists)
+    estimated above ``size``: bytes, or text such as ``"8G"`` or ``"512M"``. ``None`` (the
+    default) limits to the memory the machine has available. As ``spdeshape --max-memory``."""
+    _core.set_max_memory(size)
 
 
 def write(path: PathLike, mesh: Mesh, fields: Optional[Fields] = None) -> None:

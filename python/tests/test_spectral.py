@@ -169,3 +169,18 @@ def test_bad_descriptor_settings_are_errors_not_crashes(cow):
     strings = sd.Mesh(cow.vertices, faces=cow.faces, point_fields={"s": np.array(["x"] * cow.n_vertices)})
     with pytest.raises(sd.ParameterError, match="numbers"):
         sd.operators(strings)
+
+
+def test_a_memory_limit_refuses_an_absurd_request_at_once():
+    m = icosphere(4)  # 2,562 vertices
+    sd.set_max_memory("1M")
+    try:
+        # 2,000 eigenvectors alone are 41 MB: refused before any factorization.
+        with pytest.raises(sd.ParameterError, match="eigenvectors of 2562 vertices needs about"):
+            sd.eigenpairs(m, 2000)
+        with pytest.raises(sd.ParameterError, match="cannot read the size"):
+            sd.set_max_memory("lots")
+    finally:
+        sd.set_max_memory(None)
+    values, _ = sd.eigenpairs(m, 3)
+    assert len(values) == 3  # k pairs, the null one included

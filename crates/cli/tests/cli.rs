@@ -837,3 +837,102 @@ fn an_absurd_k_is_refused_at_once_with_the_estimate() {
     ]));
     assert!(e.contains("cannot read the size \"lots\""), "{e}");
 }
+
+/// An octahedron (radius `r`, centre `x`) as OFF lines, its vertices numbered from `base`.
+fn octahedron_off(r: f64, x: f64, base: usize) -> (Vec<String>, Vec<String>) {
+    let v = [
+        [r, 0.0, 0.0],
+        [-r, 0.0, 0.0],
+        [0.0, r, 0.0],
+        [0.0, -r, 0.0],
+        [0.0, 0.0, r],
+        [0.0, 0.0, -r],
+    ];
+    let f = [
+        [0, 2, 4],
+        [2, 1, 4],
+        [1, 3, 4],
+        [3, 0, 4],
+        [2, 0, 5],
+        [1, 2, 5],
+        [3, 1, 5],
+        [0, 3, 5],
+    ];
+    (
+        v.iter()
+            .map(|p| format!("{:e} {:e} {:e}", p[0] + x, p[1], p[2]))
+            .collect(),
+        f.iter()
+            .map(|t| format!("3 {} {} {}", t[0] + base, t[1] + base, t[2] + base))
+            .collect(),
+    )
+}
+
+#[test]
+fn the_issue_table_rows_give_results_or_specific_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    // Two components, one at 1e-4 the size of the other: both commands succeed, and the
+    // spectrum's residuals are at rounding level.
+    let (mut v, mut f) = octahedron_off(1.0, 0.0, 0);
+    let (v2, f2) = octahedron_off(1e-4, 5.0, 6);
+    v.extend(v2);
+    f.extend(f2);
+    let two = dir.path().join("two.off");
+    std::fs::write(
+        &two,
+        format!("OFF\n12 16 0\n{}\n{}\n", v.join("\n"), f.join("\n")),
+    )
+    .unwrap();
+    let base = dir.path().join("two");
+    ok(&run(&[
+        &"spectrum",
+        &two,
+        &"-k",
+        &"3",
+        &"-o",
+        &base,
+        &"--quiet",
+    ]));
+    let tsv = std::fs::read_to_string(dir.path().join("two.tsv")).unwrap();
+    for l in tsv
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.starts_with("index"))
+    {
+        let r: f64 = l.split('\t').nth(2).unwrap().parse().unwrap();
+        assert!(r < 1e-10, "{l}");
+    }
+    let d = dir.path().join("d.tsv");
+    ok(&run(&[
+        &"geodesic",
+        &two,
+        &"--source",
+        &"0",
+        &"--source",
+        &"6",
+        &"-o",
+        &d,
+    ]));
+    // Coordinates at 1e300 or 1e-300: refused when read, with the reason.
+    for (s, why) in [(1e300, "overflow"), (1e-300, "underflow")] {
+        let (v, f) = octahedron_off(s, 0.0, 0);
+        let p = dir.path().join("scaled.off");
+        std::fs::write(
+            &p,
+            format!("OFF\n6 8 0\n{}\n{}\n", v.join("\n"), f.join("\n")),
+        )
+        .unwrap();
+        for cmd in ["spectrum", "geodesic"] {
+            let out = dir.path().join("x.tsv");
+            let e = if cmd == "spectrum" {
+                err(&run(&[&cmd, &p, &"-k", &"1", &"-o", &out]))
+            } else {
+                err(&run(&[&cmd, &p, &"--source", &"0", &"-o", &out]))
+            };
+            assert!(
+                e.contains(why) && e.contains("rescale"),
+                "{cmd} at {s:e}: {e}"
+            );
+            assert!(!out.exists());
+        }
+    }
+}

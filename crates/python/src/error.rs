@@ -97,7 +97,8 @@ impl Classify for SpectrumError {
         match self {
             SpectrumError::Parameter(_)
             | SpectrumError::TooManyEigenpairs { .. }
-            | SpectrumError::Shape(_) => Kind::Parameter,
+            | SpectrumError::Shape(_)
+            | SpectrumError::Memory { .. } => Kind::Parameter,
             SpectrumError::ZeroMass(_) => Kind::Mesh,
             _ => Kind::Solver,
         }

@@ -80,6 +80,27 @@ pub fn repair<'py>(
     Ok((data_dict(py, &data)?, r))
 }
 
+/// The limit of every large allocation (`spdeshape --max-memory`): bytes, or text such
+/// as `"8G"`; `None` restores the default, the memory the machine has available.
+#[pyfunction]
+#[pyo3(signature = (size = None))]
+pub fn set_max_memory(size: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
+    let bytes = match size {
+        None => None,
+        Some(s) => match s.extract::<u64>() {
+            Ok(n) if n > 0 => Some(n),
+            _ => {
+                let t: String = s.extract().map_err(|_| {
+                    parameter("the size must be a positive number of bytes or text such as \"8G\"")
+                })?;
+                Some(spdeshape_spectrum::memory::parse_size(&t).py()?)
+            }
+        },
+    };
+    spdeshape_spectrum::memory::set_limit(bytes);
+    Ok(())
+}
+
 /// Writes a `Mesh` (with its fields) to `path`, the format told by the file name; written to
 /// a temporary file and renamed, so a failure leaves no partial file.
 #[pyfunction]
