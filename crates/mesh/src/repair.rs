@@ -525,27 +525,7 @@ mod tests {
     use super::*;
     use crate::Field;
 
-    fn octahedron() -> (Vec<Point>, Vec<[u32; 3]>) {
-        let v = vec![
-            [1.0, 0.0, 0.0],
-            [-1.0, 0.0, 0.0],
-            [0.0, 1.0, 0.0],
-            [0.0, -1.0, 0.0],
-            [0.0, 0.0, 1.0],
-            [0.0, 0.0, -1.0],
-        ];
-        let f = vec![
-            [0, 2, 4],
-            [2, 1, 4],
-            [1, 3, 4],
-            [3, 0, 4],
-            [2, 0, 5],
-            [1, 2, 5],
-            [3, 1, 5],
-            [0, 3, 5],
-        ];
-        (v, f)
-    }
+    use crate::tri::tests::octahedron_arrays as octahedron;
 
     fn signed_volume(m: &TriMesh) -> f64 {
         let v = m.vertices();

@@ -403,10 +403,11 @@ fn non_manifold_vertices(mesh: &TriMesh) -> Vec<u32> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn octahedron() -> TriMesh {
+    /// The regular octahedron with outward faces: the arrays, shared with the repair tests.
+    pub(crate) fn octahedron_arrays() -> (Vec<Point>, Vec<[u32; 3]>) {
         let v = vec![
             [1.0, 0.0, 0.0],
             [-1.0, 0.0, 0.0],
@@ -425,6 +426,11 @@ mod tests {
             [3, 1, 5],
             [0, 3, 5],
         ];
+        (v, f)
+    }
+
+    fn octahedron() -> TriMesh {
+        let (v, f) = octahedron_arrays();
         TriMesh::new(v, f).unwrap()
     }
 
