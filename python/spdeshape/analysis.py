@@ -116,7 +116,9 @@ def eigenpairs(
     Returns:
         ``evals (k,)`` ascending, ``evecs (n, k)`` M-orthonormal columns (Fortran order), and
         with ``return_info`` a dict: residuals, shift, restarts, ``rust_seconds`` (assembly and
-        solve) and ``convert_seconds`` (arrays in and out).
+        solve), ``convert_seconds`` (arrays in and out) and ``certificates`` (one dict per
+        component solved by Lanczos: ``count`` eigenvalues below ``shift`` by Sylvester's law
+        of inertia, ``computed`` of them found, ``recovered``, ``holds``, ``seconds``).
     """
     if k < 1:
         raise ParameterError(f"k must be at least 1, got {k}")

@@ -25,6 +25,11 @@ def test_eigenvalues_equal_lapy_on_a_surface(cow):
     _, m = sd.operators(cow)
     d = np.abs(np.einsum("ij,ij->j", evecs, m @ lv))
     assert np.abs(d[1:] - 1).max() < 1e-6
+    # the inertia certificate: 20 eigenvalues below the shift, all of them computed
+    _, _, info = sd.eigenpairs(cow, 20, return_info=True)
+    (c,) = info["certificates"]
+    assert c["holds"] and c["count"] == c["computed"] == 20
+    assert evals[19] < c["shift"] < le[19] * (1 + 1e-5)
 
 
 def test_eigenvalues_equal_lapy_on_a_tet_mesh(data):

@@ -75,6 +75,11 @@ pub struct SpectrumArgs {
     /// Also write the mesh with the eigenvectors as point data (any mesh format with fields, e.g. .vtu).
     #[arg(long)]
     fields: Option<PathBuf>,
+    /// Certify that no eigenvalue was missed: count the eigenvalues below a shift between
+    /// lambda_k and lambda_(k+1) by Sylvester's law of inertia (one LDL^T factorization)
+    /// and find any missed pairs; recorded in OUT.json.
+    #[arg(long, default_value_t = true, action = clap::ArgAction::Set)]
+    certify: bool,
 }
 
 /// Options of `spdeshape bench spectrum`.
@@ -105,6 +110,9 @@ pub struct BenchSpectrumArgs {
     /// Convergence tolerance of the Lanczos iteration (default 1e-10).
     #[arg(long)]
     tol: Option<f64>,
+    /// The inertia certificate (as `spectrum --certify`).
+    #[arg(long, default_value_t = true, action = clap::ArgAction::Set)]
+    certify: bool,
 }
 
 /// `spdeshape spectrum`.
@@ -118,6 +126,7 @@ pub fn run(a: SpectrumArgs, quiet: bool) -> Result<()> {
     let pb = progress_bar(quiet, a.k as u64, "eigenpairs");
     let params = EigenParams {
         sigma: a.sigma,
+        certify: a.certify,
         ..Default::default()
     };
     let (spec, info) = eigenpairs_beyond_null(&ops, a.k, &params, &mut |done, _| {
@@ -164,8 +173,34 @@ pub fn run(a: SpectrumArgs, quiet: bool) -> Result<()> {
             info.zero_eigenvalues,
             if info.zero_eigenvalues > 1 { " (the mesh has that many connected components)" } else { "" }
         );
+        if let Some(line) = certificate_line(&info) {
+            eprintln!("{line}");
+        }
     }
     repaired.write(&a.output, quiet)
+}
+
+/// One line on the inertia certificates of a solve, `None` when none was made.
+pub fn certificate_line(info: &EigenInfo) -> Option<String> {
+    let c = &info.certificates;
+    if c.is_empty() {
+        return None;
+    }
+    let (count, computed): (usize, usize) = c
+        .iter()
+        .fold((0, 0), |(a, b), x| (a + x.count, b + x.computed));
+    let recovered: usize = c.iter().map(|x| x.recovered).sum();
+    let seconds: f64 = c.iter().map(|x| x.seconds).sum();
+    let shift = if c.len() == 1 {
+        format!("below sigma' = {:.6e}", c[0].shift)
+    } else {
+        format!("below each of {} components' shifts", c.len())
+    };
+    Some(format!(
+        "certificate: {count} eigenvalues {shift} by Sylvester's law of inertia, {computed} computed there{}{} ({seconds:.2} s)",
+        if c.iter().all(|x| x.holds()) { ": none missed" } else { ": SOME MISSED" },
+        if recovered > 0 { format!("; {recovered} pair(s) the first iteration had missed were recovered") } else { String::new() }
+    ))
 }
 
 /// Peak resident memory of this process (Linux `VmHWM`), in MiB.
@@ -174,6 +209,64 @@ pub fn peak_mib() -> Option<f64> {
     let line = s.lines().find(|l| l.starts_with("VmHWM:"))?;
     let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
     Some(kb / 1024.0)
+}
+
+/// What this machine can do, measured when `bench spectrum` starts: the read bandwidth of
+/// all cores summing a 512 MiB array (best of 3) and the `f64` matrix-product rate of
+/// faer on 2048 × 2048 (best of 2). The eigensolve's parts are compared with them.
+struct Limits {
+    /// Bytes per second.
+    bandwidth: f64,
+    /// Floating-point operations per second.
+    flops: f64,
+}
+
+impl Limits {
+    fn measure() -> Limits {
+        let n = 1usize << 26;
+        let data: Vec<f64> = (0..n).map(|i| (i % 7) as f64).collect();
+        let threads = std::thread::available_parallelism().map_or(1, |t| t.get());
+        let mut best = f64::INFINITY;
+        let mut sink = 0.0;
+        for _ in 0..3 {
+            let t = Instant::now();
+            let parts: Vec<f64> = std::thread::scope(|s| {
+                let handles: Vec<_> = data
+                    .chunks(n.div_ceil(threads))
+                    .map(|c| s.spawn(move || c.iter().sum::<f64>()))
+                    .collect();
+                handles
+                    .into_iter()
+                    .map(|h| h.join().unwrap_or(0.0))
+                    .collect()
+            });
+            best = best.min(t.elapsed().as_secs_f64());
+            sink += parts.iter().sum::<f64>();
+        }
+        let bandwidth = (n * 8) as f64 / best;
+        let m = 2048;
+        let a = faer::Mat::<f64>::from_fn(m, m, |i, j| ((i * 31 + j * 17) % 13) as f64);
+        let mut c = faer::Mat::<f64>::zeros(m, m);
+        let mut best_mm = f64::INFINITY;
+        for _ in 0..2 {
+            let t = Instant::now();
+            faer::linalg::matmul::matmul(
+                c.as_mut(),
+                faer::Accum::Replace,
+                a.as_ref(),
+                a.as_ref(),
+                1.0,
+                faer::Par::rayon(0),
+            );
+            best_mm = best_mm.min(t.elapsed().as_secs_f64());
+        }
+        sink += c[(0, 0)];
+        std::hint::black_box(sink);
+        Limits {
+            bandwidth,
+            flops: 2.0 * (m as f64).powi(3) / best_mm,
+        }
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -186,6 +279,7 @@ fn report(
     info: &EigenInfo,
     total: f64,
     values: &[f64],
+    limits: &Limits,
 ) {
     println!("{name}");
     println!("  vertices            {n}");
@@ -212,12 +306,58 @@ fn report(
         info.eigensolve_seconds, info.restarts, info.block_applications, info.solves
     );
     println!(
-        "    of which solves   {:.3} s, reorthogonalization {:.3} s, in-block QR {:.3} s",
-        info.apply_seconds, info.orthogonalize_seconds, info.qr_seconds
+        "    of which solves   {:.3} s, reorthogonalization {:.3} s, in-block QR {:.3} s, Rayleigh-Ritz and restarts {:.3} s, residuals {:.3} s ({} pass(es))",
+        info.apply_seconds,
+        info.orthogonalize_seconds,
+        info.qr_seconds,
+        info.ritz_seconds,
+        info.finish_seconds,
+        info.passes
     );
+    // What bounds the two largest parts: the solves stream the factor (forward and
+    // backward, 8 bytes an entry) once per block; the reorthogonalization's products
+    // stream the basis and do 4 n c b flops a pass.
+    let gb = 1e9;
+    let moved = 2.0 * 8.0 * info.factor.nnz_l as f64 * info.block_applications as f64;
+    if info.apply_seconds > 0.0 {
+        println!(
+            "  solves vs memory    {:.1} GB of factor in {:.3} s = {:.1} GB/s; the machine reads {:.1} GB/s: bound {:.3} s ({:.0}% of it reached)",
+            moved / gb,
+            info.apply_seconds,
+            moved / gb / info.apply_seconds,
+            limits.bandwidth / gb,
+            moved / limits.bandwidth,
+            100.0 * moved / limits.bandwidth / info.apply_seconds
+        );
+    }
+    if info.orthogonalize_seconds > 0.0 {
+        let bound = (info.orthogonalize_flops / limits.flops)
+            .max(info.orthogonalize_bytes / limits.bandwidth);
+        println!(
+            "  reorth. vs machine  {:.1} GFlop and {:.1} GB of basis in {:.3} s = {:.1} GFlop/s; the machine does {:.1} GFlop/s: bound {:.3} s ({:.0}% of it reached)",
+            info.orthogonalize_flops / gb,
+            info.orthogonalize_bytes / gb,
+            info.orthogonalize_seconds,
+            info.orthogonalize_flops / gb / info.orthogonalize_seconds,
+            limits.flops / gb,
+            bound,
+            100.0 * bound / info.orthogonalize_seconds
+        );
+    }
     println!("  total (wall)        {total:.3} s");
     println!("  max residual        {:.2e}", info.max_residual);
     println!("  M-orthonormality    {:.2e}", info.orthonormality_error);
+    if let Some(c) = info.certificates.first() {
+        println!(
+            "  certificate         {:.3} s   {} eigenvalues below {:.6e}, {} computed{} ({:.0}% of the total)",
+            c.seconds,
+            c.count,
+            c.shift,
+            c.computed,
+            if c.recovered > 0 { format!(", {} recovered", c.recovered) } else { String::new() },
+            100.0 * c.seconds / total.max(1e-12)
+        );
+    }
     if let Some(p) = peak_mib() {
         println!("  peak memory         {p:.0} MiB (process high-water mark so far)");
     }
@@ -237,12 +377,20 @@ pub fn bench(a: BenchSpectrumArgs) -> Result<()> {
         block,
         basis,
         tol,
+        certify,
     } = a;
     let mut params = EigenParams {
         block,
         basis,
+        certify,
         ..Default::default()
     };
+    let limits = Limits::measure();
+    println!(
+        "machine: reads {:.1} GB/s (all cores), f64 matrix products {:.1} GFlop/s",
+        limits.bandwidth / 1e9,
+        limits.flops / 1e9
+    );
     if let Some(t) = tol {
         params.tol = t;
     }
@@ -265,6 +413,7 @@ pub fn bench(a: BenchSpectrumArgs) -> Result<()> {
             &info,
             total,
             &spec.values,
+            &limits,
         );
         Ok(())
     };
@@ -304,6 +453,7 @@ pub fn bench(a: BenchSpectrumArgs) -> Result<()> {
             &info,
             total,
             &spec.values,
+            &limits,
         );
     }
     Ok(())

@@ -298,6 +298,43 @@ fn spectrum_writes_values_vectors_and_fields() {
         said.contains("12 non-null eigenpairs") && said.contains("1 null"),
         "{said}"
     );
+    // The inertia certificate: 13 eigenvalues below the shift, 13 computed, in the
+    // header too.
+    assert!(
+        said.contains("certificate: 13 eigenvalues below sigma'")
+            && said.contains("13 computed there: none missed"),
+        "{said}"
+    );
+    let header: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("pial.json")).unwrap())
+            .unwrap();
+    let c = &header["certificates"][0];
+    assert_eq!(
+        (c["count"].as_u64(), c["computed"].as_u64()),
+        (Some(13), Some(13))
+    );
+    let lambda = |i: usize| rows[i][1];
+    let shift = c["shift"].as_f64().unwrap();
+    assert!(
+        shift > lambda(12),
+        "{shift} above lambda_12 = {}",
+        lambda(12)
+    );
+    // --certify false leaves it out.
+    let out2 = dir.path().join("plain");
+    ok(&run(&[
+        &"--quiet",
+        &"spectrum",
+        &data("fsaverage5/pial_left.gii.gz"),
+        &"-k",
+        &"3",
+        &"-o",
+        &out2,
+        &"--certify",
+        &"false",
+    ]));
+    let h2 = std::fs::read_to_string(dir.path().join("plain.json")).unwrap();
+    assert!(!h2.contains("certificates"), "{h2}");
     // A tet mesh with the lumped mass (dense path for 355 vertices).
     let t = dir.path().join("ball.tsv");
     ok(&run(&[

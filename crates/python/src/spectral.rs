@@ -134,6 +134,18 @@ pub fn eigenpairs<'py>(
     d.set_item("converged", info.converged)?;
     d.set_item("restarts", info.restarts)?;
     d.set_item("solves", info.solves)?;
+    let certs = pyo3::types::PyList::empty(py);
+    for c in &info.certificates {
+        let e = PyDict::new(py);
+        e.set_item("shift", c.shift)?;
+        e.set_item("count", c.count)?;
+        e.set_item("computed", c.computed)?;
+        e.set_item("recovered", c.recovered)?;
+        e.set_item("seconds", c.seconds)?;
+        e.set_item("holds", c.holds())?;
+        certs.append(e)?;
+    }
+    d.set_item("certificates", certs)?;
     d.set_item("rust_seconds", rust_seconds)?;
     d.set_item("convert_seconds", convert_in + t1.elapsed().as_secs_f64())?;
     Ok((values, vectors, d).into_pyobject(py)?.into_any())

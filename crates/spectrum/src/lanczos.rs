@@ -29,10 +29,19 @@ pub(crate) struct LanczosOut {
     pub restarts: usize,
     pub block_applications: usize,
     pub converged: bool,
+    /// The `(k+1)`-th largest Ritz value of the last Rayleigh–Ritz step (`0` when the
+    /// basis held only `k`): by interlacing a lower bound of `μ_{k+1}`, so `σ + 1/θ` is
+    /// an upper bound of the next eigenvalue `λ_{k+1}` of the pencil.
+    pub next_theta: f64,
     /// Seconds in operator applications, block orthogonalization and in-block QR.
     pub t_apply: f64,
     pub t_orth: f64,
     pub t_qr: f64,
+    /// Seconds in Rayleigh–Ritz steps, restarts (`V Y_p`) and the Ritz vectors' extraction.
+    pub t_ritz: f64,
+    /// Multiply-adds ×2 and bytes of the basis read by the full reorthogonalization passes.
+    pub orth_flops: f64,
+    pub orth_bytes: f64,
 }
 
 /// The seeded generator of start vectors (ChaCha8, as everywhere in spdeshape).
@@ -68,7 +77,13 @@ impl Operator<'_> {
 /// against all of `v`. A second full pass follows only when that pass removed more than 30%
 /// of some column's norm (the Daniel–Gragg–Kaufman–Stewart criterion), so orthogonality is
 /// kept to working precision while usually paying for a single full pass.
-fn orthogonalize(v: MatRef<'_, f64>, mut w: MatMut<'_, f64>, local: usize, par: Par) -> Mat<f64> {
+fn orthogonalize(
+    v: MatRef<'_, f64>,
+    mut w: MatMut<'_, f64>,
+    local: usize,
+    par: Par,
+    passes: &mut usize,
+) -> Mat<f64> {
     let norms =
         |w: MatRef<'_, f64>| -> Vec<f64> { (0..w.ncols()).map(|j| w.col(j).norm_l2()).collect() };
     let m = v.ncols();
@@ -85,9 +100,11 @@ fn orthogonalize(v: MatRef<'_, f64>, mut w: MatMut<'_, f64>, local: usize, par: 
         }
     }
     let after = norms(w.rb());
+    *passes += 1;
     if before.iter().zip(&after).all(|(b, a)| *a > 0.7 * b) {
         return c;
     }
+    *passes += 1;
     let c2 = gemm_tn(v, w.rb(), par);
     matmul(w.rb_mut(), Accum::Add, v, c2.as_ref(), -1.0, par);
     c += &c2;
@@ -170,11 +187,37 @@ pub(crate) struct LanczosParams {
     pub seed: u64,
 }
 
+/// The columns of `y` orthonormalized (block classical Gram–Schmidt, twice); collapsed
+/// columns become random directions orthogonal to the rest.
+pub(crate) fn orthonormalize(mut y: Mat<f64>, par: Par) -> Mat<f64> {
+    let mut rng = <Rng as rand::SeedableRng>::seed_from_u64(0);
+    let empty = Mat::<f64>::zeros(y.nrows(), 0);
+    let scale = (0..y.ncols())
+        .map(|j| y.col(j).norm_l2())
+        .fold(0.0, f64::max);
+    block_qr(empty.as_ref(), y.as_mut(), scale, &mut rng, par);
+    y
+}
+
+/// `w ← w − Y (Yᵀ w)`, twice, for orthonormal `y` (no-op when `y` has no columns).
+fn deflate(y: MatRef<'_, f64>, mut w: MatMut<'_, f64>, par: Par) {
+    if y.ncols() == 0 {
+        return;
+    }
+    for _ in 0..2 {
+        let c = gemm_tn(y, w.rb(), par);
+        matmul(w.rb_mut(), Accum::Add, y, c.as_ref(), -1.0, par);
+    }
+}
+
 /// Runs thick-restart block Lanczos; `progress(converged, wanted)` is called after each
-/// Rayleigh–Ritz step.
+/// Rayleigh–Ritz step. `locked` (`n by j`, orthonormal, possibly empty) holds eigenvectors
+/// already found: every block is kept orthogonal to them, so the iteration finds the next
+/// ones (deflation).
 pub(crate) fn run(
     op: &Operator<'_>,
     p: &LanczosParams,
+    locked: MatRef<'_, f64>,
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<LanczosOut, SpectrumError> {
     let n = op.factor.n();
@@ -190,6 +233,7 @@ pub(crate) fn run(
             v[(i, j)] = uniform(&mut rng);
         }
     }
+    deflate(locked, v.as_mut().subcols_mut(0, b), par);
     {
         let empty = Mat::<f64>::zeros(n, 0);
         block_qr(
@@ -207,9 +251,13 @@ pub(crate) fn run(
         restarts: 0,
         block_applications: 0,
         converged: false,
+        next_theta: 0.0,
         t_apply: 0.0,
         t_orth: 0.0,
         t_qr: 0.0,
+        t_ritz: 0.0,
+        orth_flops: 0.0,
+        orth_bytes: 0.0,
     };
     let mut scale = 0.0f64;
     loop {
@@ -221,8 +269,13 @@ pub(crate) fn run(
             out.t_apply += t.elapsed().as_secs_f64();
             out.block_applications += 1;
             let t = std::time::Instant::now();
+            deflate(locked, w.as_mut(), par);
             let basis = v.as_ref().subcols(0, cur + b);
-            let c = orthogonalize(basis, w.as_mut(), 2 * b, par);
+            let mut passes = 0;
+            let c = orthogonalize(basis, w.as_mut(), 2 * b, par, &mut passes);
+            // Each full pass is two n × (cur + b) × b products, reading the basis twice.
+            out.orth_flops += passes as f64 * 4.0 * (n * (cur + b) * b) as f64;
+            out.orth_bytes += passes as f64 * 16.0 * (n * (cur + b)) as f64;
             out.t_orth += t.elapsed().as_secs_f64();
             for i in 0..cur + b {
                 for j in 0..b {
@@ -254,6 +307,7 @@ pub(crate) fn run(
             cur += b;
         }
         // Rayleigh–Ritz on the current basis H[0..ms, 0..ms] (ms <= m after a restart).
+        let t_ritz = std::time::Instant::now();
         let ms = cur;
         let hm = h.as_ref().submatrix(0, 0, ms, ms).to_owned();
         let eig = hm.self_adjoint_eigen(Side::Lower).map_err(|_| {
@@ -293,8 +347,10 @@ pub(crate) fn run(
                 par,
             );
             out.theta = order.iter().take(k).map(|&i| s[i]).collect();
+            out.next_theta = order.get(k).map_or(0.0, |&i| s[i]);
             out.y = y;
             out.converged = converged;
+            out.t_ritz += t_ritz.elapsed().as_secs_f64();
             return Ok(out);
         }
         // Thick restart: keep the best `keep` Ritz vectors, leaving room for a whole number
@@ -339,5 +395,6 @@ pub(crate) fn run(
         }
         cur = keep;
         out.restarts += 1;
+        out.t_ritz += t_ritz.elapsed().as_secs_f64();
     }
 }

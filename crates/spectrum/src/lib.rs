@@ -26,7 +26,7 @@ mod refine;
 use std::time::Instant;
 
 pub use dirichlet::DirichletSolver;
-pub use factor::{Analysis, FactorInfo, Factorization, Ordering, Precision};
+pub use factor::{Analysis, FactorInfo, Factorization, Inertia, Ordering, Precision};
 use faer::sparse::SparseColMat;
 use faer::{Mat, Par, Side};
 pub mod store;
@@ -168,6 +168,17 @@ pub struct EigenParams {
     pub seed: u64,
     /// Threads for factorization and dense kernels.
     pub par: Par,
+    /// Certify that no eigenvalue was missed ([`Certificate`]: Sylvester's law of inertia
+    /// on `K − σ'M`, σ' between `λ_k` and `λ_{k+1}`), recovering missed pairs by
+    /// deflated Lanczos when the count disagrees. Lanczos path only; the dense path
+    /// computes the whole spectrum.
+    pub certify: bool,
+    /// Directions the Lanczos iteration is kept away from (`#V by j`, the mesh's vertex
+    /// numbering; `None` for none), to make it miss eigenpairs on purpose and see the
+    /// certificate catch them: every block is deflated against `L⁻¹ P M X`, the
+    /// operator's images of `X`, which for eigenvectors `X` excludes exactly them. The
+    /// certificate's recovery does not apply it.
+    pub exclude: Option<Mat<f64>>,
 }
 
 impl Default for EigenParams {
@@ -182,6 +193,8 @@ impl Default for EigenParams {
             residual_target: 1e-9,
             seed: 42,
             par: Par::rayon(0),
+            certify: true,
+            exclude: None,
         }
     }
 }
@@ -212,12 +225,24 @@ pub struct EigenInfo {
     pub eigensolve_seconds: f64,
     /// Thick restarts.
     pub restarts: usize,
+    /// Lanczos passes: 1, plus one per tighter retry when the residuals missed
+    /// `residual_target`.
+    pub passes: usize,
     /// Seconds applying the shift-inverted operator (triangular solves and `M` products).
     pub apply_seconds: f64,
     /// Seconds reorthogonalizing against the basis (block Gram–Schmidt).
     pub orthogonalize_seconds: f64,
     /// Seconds orthonormalizing inside each new block.
     pub qr_seconds: f64,
+    /// Seconds in Rayleigh–Ritz steps, thick restarts and the Ritz vectors' extraction.
+    pub ritz_seconds: f64,
+    /// Floating-point operations of the full reorthogonalization passes (`4 n c b` per
+    /// pass against `c` basis vectors), and the bytes of basis they read (`16 n c`).
+    pub orthogonalize_flops: f64,
+    /// See [`EigenInfo::orthogonalize_flops`].
+    pub orthogonalize_bytes: f64,
+    /// Seconds mapping vectors back, Rayleigh quotients and residuals (`K φ`, `M φ`).
+    pub finish_seconds: f64,
     /// Block operator applications.
     pub block_applications: usize,
     /// Single-vector solves done (`block_applications · block` + the final extraction).
@@ -232,6 +257,38 @@ pub struct EigenInfo {
     pub zero_eigenvalues: usize,
     /// Every pair met the tolerance.
     pub converged: bool,
+    /// The inertia certificates, one per connected component solved by Lanczos (empty
+    /// when `certify` is off or every component was solved densely).
+    pub certificates: Vec<Certificate>,
+}
+
+/// A certificate that no eigenvalue was missed: the `L D Lᵀ` factorization of
+/// `K − σ'M` (no pivoting, the solver's ordering) has exactly `count` negative pivots,
+/// which by Sylvester's law of inertia is the number of eigenvalues of `K φ = λ M φ`
+/// below `σ'`. It holds when that equals `computed`, the eigenvalues the solver found
+/// below `σ'`; then the reported pairs are the smallest ones, none skipped. The shift
+/// `σ'` lies between the computed `λ_k` and the solver's upper bound of `λ_{k+1}`.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Certificate {
+    /// The shift `σ'` (the mesh's units).
+    pub shift: f64,
+    /// Negative pivots of `L D Lᵀ = K − σ'M`: eigenvalues below `σ'`.
+    pub count: usize,
+    /// Computed eigenvalues below `σ'` (after any recovery).
+    pub computed: usize,
+    /// Eigenvalues below `λ_k` that the first iteration had missed and the recovery found
+    /// (ties with `λ_k`, a multiple eigenvalue across the `k`-th, are not counted: any `k`
+    /// of a tie are the `k` smallest).
+    pub recovered: usize,
+    /// Seconds of the inertia factorization(s) and the recovery.
+    pub seconds: f64,
+}
+
+impl Certificate {
+    /// The count agrees: no eigenvalue below `σ'` was missed.
+    pub fn holds(&self) -> bool {
+        self.count == self.computed
+    }
 }
 
 /// `a·M + b·K` on the shared pattern of the two matrices (as `spdeshape-fem` builds them).
@@ -395,12 +452,18 @@ fn by_component(
                 }
                 info.eigensolve_seconds += ci.eigensolve_seconds;
                 info.restarts += ci.restarts;
+                info.passes = info.passes.max(ci.passes);
                 info.apply_seconds += ci.apply_seconds;
                 info.orthogonalize_seconds += ci.orthogonalize_seconds;
                 info.qr_seconds += ci.qr_seconds;
+                info.ritz_seconds += ci.ritz_seconds;
+                info.orthogonalize_flops += ci.orthogonalize_flops;
+                info.orthogonalize_bytes += ci.orthogonalize_bytes;
+                info.finish_seconds += ci.finish_seconds;
                 info.block_applications += ci.block_applications;
                 info.solves += ci.solves;
                 info.orthonormality_error = info.orthonormality_error.max(ci.orthonormality_error);
+                info.certificates.extend(ci.certificates.iter().cloned());
             }
             for (col, &(null, c, value, i)) in merged.iter().take(k).enumerate() {
                 let Some((spec, ci, _)) = &solved[c] else {
@@ -548,7 +611,7 @@ fn units(ops: &FemOperators) -> Result<(f64, f64), SpectrumError> {
     Ok((unit, c))
 }
 
-/// One connected problem, solved in scale-normalised units (docs/math.md §3): the solver
+/// One connected problem, solved in scale-normalised units (docs/math.md §13): the solver
 /// works on `M̂ = M/c` and `K̂ = K/(u c)` ([`units`]), whose eigenvalues `λ̂ = λ/u` and
 /// `M̂`-orthonormal vectors `φ̂ = √c φ` do not depend on the mesh's size; the shift, the
 /// tolerances and the null threshold are set in those units, and the results are mapped
@@ -614,22 +677,26 @@ fn connected(
         info.block = block;
         info.basis = basis;
         let shifted = combine(mmat, kmat, -sigma, 1.0)?;
-        let factor = Factorization::new(&shifted, par).map_err(|e| {
-            if params.sigma.is_some() {
-                e.in_matrix(
-                    &format!("K − σM with the given σ = {:.4e}", sigma * unit),
-                    "σ must be negative (below the smallest eigenvalue, 0)",
-                )
-            } else {
-                e.in_matrix(
-                    &format!(
-                        "K − σM (σ = {:.4e}, the default −0.01·|Ω|^(−2/d))",
-                        sigma * unit
-                    ),
-                    "look for degenerate or repeated elements at that vertex (`spdeshape info` lists them)",
-                )
-            }
-        })?;
+        let analysis = Analysis::new(&shifted)?;
+        let factor = analysis
+            .factor_many(&[&shifted], par)
+            .map_err(|e| {
+                if params.sigma.is_some() {
+                    e.in_matrix(
+                        &format!("K − σM with the given σ = {:.4e}", sigma * unit),
+                        "σ must be negative (below the smallest eigenvalue, 0)",
+                    )
+                } else {
+                    e.in_matrix(
+                        &format!(
+                            "K − σM (σ = {:.4e}, the default −0.01·|Ω|^(−2/d))",
+                            sigma * unit
+                        ),
+                        "look for degenerate or repeated elements at that vertex (`spdeshape info` lists them)",
+                    )
+                }
+            })?
+            .remove(0);
         info.factor = factor.info.clone();
         let t1 = Instant::now();
         let (perm, iperm) = factor.perms();
@@ -639,13 +706,36 @@ fn connected(
             mass: &mp,
             par,
         };
+        let excluded = match &params.exclude {
+            None => Mat::<f64>::zeros(n, 0),
+            Some(x) if x.nrows() == n && x.ncols() < n => {
+                let j = x.ncols();
+                let mut px = Mat::<f64>::zeros(n, j);
+                for c in 0..j {
+                    for (new, &old) in perm.iter().enumerate() {
+                        px[(new, c)] = x[(old, c)];
+                    }
+                }
+                let mut y = Mat::<f64>::zeros(n, j);
+                factor::sym_spmm(&mp, px.as_ref(), y.as_mut());
+                factor.l_solve(y.as_mut());
+                lanczos::orthonormalize(y, par)
+            }
+            Some(x) => {
+                return Err(SpectrumError::Parameter(format!(
+                    "the excluded directions are {} by {}; they must be #V = {n} by fewer than #V",
+                    x.nrows(),
+                    x.ncols()
+                )))
+            }
+        };
         // The operator tolerance bounds the generalized residual only up to the factor's
         // conditioning; when the true residuals miss the target, iterate again tighter.
         // A tighter pass that does not converge (rounding sets a floor) leaves the last
         // converged result standing.
         let mut tol = params.tol;
-        let mut last: Option<Finished> = None;
-        loop {
+        let mut last: Option<(Finished, Mat<f64>, f64)> = None;
+        let (r, y, next_theta) = loop {
             let lp = lanczos::LanczosParams {
                 k,
                 block,
@@ -654,31 +744,26 @@ fn connected(
                 max_restarts: params.max_restarts,
                 seed: params.seed,
             };
-            let out = lanczos::run(&op, &lp, progress)?;
+            let out = lanczos::run(&op, &lp, excluded.as_ref(), progress)?;
+            info.passes += 1;
             info.restarts += out.restarts;
             info.apply_seconds += out.t_apply;
             info.orthogonalize_seconds += out.t_orth;
             info.qr_seconds += out.t_qr;
+            info.ritz_seconds += out.t_ritz;
+            info.orthogonalize_flops += out.orth_flops;
+            info.orthogonalize_bytes += out.orth_bytes;
             info.block_applications += out.block_applications;
             info.solves += out.block_applications * block + k;
             if !out.converged {
                 if let Some(r) = last.take() {
-                    info.eigensolve_seconds = t1.elapsed().as_secs_f64();
                     break r;
                 }
             }
             info.converged = out.converged;
-            // φ = Pᵀ L⁻ᵀ y.
-            let mut y = out.y;
-            factor.lt_solve(y.as_mut());
-            let mut phi = Mat::<f64>::zeros(n, k);
-            for j in 0..k {
-                let (src, dst) = (y.col_as_slice(j), phi.col_as_slice_mut(j));
-                for (d, &p) in dst.iter_mut().zip(iperm.iter()) {
-                    *d = src[p];
-                }
-            }
-            let r = finish(kmat, mmat, phi, par);
+            let tf = Instant::now();
+            let r = finish(kmat, mmat, to_mesh_space(&factor, &out.y), par);
+            info.finish_seconds += tf.elapsed().as_secs_f64();
             // Null pairs are left out of the retry decision: their residual is measured
             // against the floor max(λ̂, 1) and stays at rounding level.
             let worst = r
@@ -689,12 +774,36 @@ fn connected(
                 .map(|(_, x)| *x)
                 .fold(0.0, f64::max);
             if worst <= params.residual_target || tol <= 1e-14 || !out.converged {
-                info.eigensolve_seconds = t1.elapsed().as_secs_f64();
-                break r;
+                break (r, out.y, out.next_theta);
             }
             tol *= 1e-2;
-            last = Some(r);
-        }
+            last = Some((r, out.y, out.next_theta));
+        };
+        let r = if params.certify && info.converged {
+            let upper = if next_theta > 0.0 {
+                sigma + 1.0 / next_theta
+            } else {
+                f64::INFINITY
+            };
+            let ctx = CertifyContext {
+                analysis: &analysis,
+                op: &op,
+                kmat,
+                mmat,
+                k,
+                block,
+                tol,
+                params,
+            };
+            let (r, mut cert) = certify(&ctx, r, y, upper, &mut info)?;
+            cert.shift *= unit;
+            info.certificates.push(cert);
+            r
+        } else {
+            r
+        };
+        info.eigensolve_seconds = t1.elapsed().as_secs_f64();
+        r
     };
     let Finished {
         values: mut vals,
@@ -727,12 +836,199 @@ fn connected(
     ))
 }
 
+/// `φ = Pᵀ L⁻ᵀ y` for Lanczos vectors `y` (`n by j`, the operator's space).
+fn to_mesh_space(factor: &Factorization, y: &Mat<f64>) -> Mat<f64> {
+    let (n, j) = (y.nrows(), y.ncols());
+    let mut y = y.clone();
+    factor.lt_solve(y.as_mut());
+    let iperm = factor.perms().1;
+    let mut phi = Mat::<f64>::zeros(n, j);
+    for c in 0..j {
+        let (src, dst) = (y.col_as_slice(c), phi.col_as_slice_mut(c));
+        for (d, &p) in dst.iter_mut().zip(iperm.iter()) {
+            *d = src[p];
+        }
+    }
+    phi
+}
+
+/// What [`certify`] works with (normalised units).
+struct CertifyContext<'a> {
+    analysis: &'a Analysis,
+    op: &'a lanczos::Operator<'a>,
+    kmat: &'a SparseColMat<usize, f64>,
+    mmat: &'a SparseColMat<usize, f64>,
+    k: usize,
+    block: usize,
+    tol: f64,
+    params: &'a EigenParams,
+}
+
+/// Rounds of deflated Lanczos the recovery may run before it gives up.
+const RECOVERY_ROUNDS: usize = 4;
+
+/// The inertia certificate ([`Certificate`], docs/math.md §13) of the `k` pairs `r` found
+/// from Lanczos vectors `y`, with `upper` an upper bound of `λ_{k+1}` (all in normalised
+/// units), and their recovery when it fails.
+///
+/// The shift is `σ' = λ_k + (upper − λ_k)/2`, kept between `1e-8` and `1e-6` of `λ_k`
+/// above it: beyond rounding and the Lanczos error in `λ_k`, and below nearly every
+/// neighbour (an eigenvalue equal to `λ_k`, a multiple one across the `k`-th, is counted
+/// and found by the recovery, and is not a miss). When the count `ν` of eigenvalues below `σ'`
+/// exceeds the computed ones, the missed `ν − computed` are found by Lanczos deflated
+/// against every vector held (a fresh seeded start), the pool is re-finished, and the `k`
+/// smallest of it are returned; the count is then checked again against the pool.
+fn certify(
+    c: &CertifyContext<'_>,
+    r: Finished,
+    y: Mat<f64>,
+    upper: f64,
+    info: &mut EigenInfo,
+) -> Result<(Finished, Certificate), SpectrumError> {
+    let t = Instant::now();
+    let k = c.k;
+    let lam_k = r.values[k - 1];
+    let scale = lam_k.abs().max(1.0);
+    // Just above λ_k: far beyond its rounding and Lanczos error (1e-10 relative), close
+    // enough that an unconverged neighbour rarely falls below it.
+    let mut shift = lam_k + (0.5 * (upper - lam_k)).clamp(1e-8 * scale, 1e-6 * scale);
+    // Eigenvalues that appear below λ_k (minus its error) after recovery were missed;
+    // ties with λ_k found by it (a multiple eigenvalue across the k-th) were not.
+    let strictly_below = |f: &Finished| {
+        f.values
+            .iter()
+            .filter(|&&l| l < lam_k - 1e-8 * scale)
+            .count()
+    };
+    let before = strictly_below(&r);
+    // A zero pivot means the shift sits on an eigenvalue (or a singular leading block):
+    // move it a little and count again.
+    let mut count = None;
+    for _ in 0..3 {
+        let a = combine(c.mmat, c.kmat, -shift, 1.0)?;
+        match c.analysis.inertia(&a, c.params.par) {
+            Ok((inertia, _)) => {
+                count = Some(inertia.negative);
+                break;
+            }
+            Err(SpectrumError::Factorization(_)) => shift += 1e-6 * shift.abs().max(1.0),
+            Err(e) => return Err(e),
+        }
+    }
+    let Some(count) = count else {
+        return Err(SpectrumError::Factorization(format!(
+            "the inertia count of K − σ'M met zero pivots at three shifts near {shift:.6e} (normalised units)"
+        )));
+    };
+    let below = |f: &Finished| f.values.iter().filter(|&&l| l < shift).count();
+    let mut pool = y;
+    let mut r = r;
+    let mut round = 0;
+    while below(&r) < count {
+        if round == RECOVERY_ROUNDS {
+            return Err(SpectrumError::NoConvergence(format!(
+                "the inertia count (Sylvester's law) finds {count} eigenvalues below {:.6e}, the solver only {} after {RECOVERY_ROUNDS} rounds of deflated Lanczos; try another --seed or a larger basis",
+                shift, below(&r)
+            )));
+        }
+        round += 1;
+        let want = (count - below(&r)).min(pool.nrows() - pool.ncols());
+        let basis = (3 * want)
+            .min(2 * want + 100)
+            .max(want + 3 * c.block)
+            .div_ceil(c.block)
+            * c.block;
+        if want == 0 || basis + c.block + pool.ncols() > pool.nrows() {
+            break;
+        }
+        let lp = lanczos::LanczosParams {
+            k: want,
+            block: c.block,
+            basis,
+            tol: c.tol,
+            max_restarts: c.params.max_restarts,
+            seed: c
+                .params
+                .seed
+                .wrapping_add(0x9e37_79b9_7f4a_7c15u64.wrapping_mul(round as u64)),
+        };
+        let out = lanczos::run(c.op, &lp, pool.as_ref(), &mut |_, _| {})?;
+        info.restarts += out.restarts;
+        info.apply_seconds += out.t_apply;
+        info.orthogonalize_seconds += out.t_orth;
+        info.qr_seconds += out.t_qr;
+        info.ritz_seconds += out.t_ritz;
+        info.orthogonalize_flops += out.orth_flops;
+        info.orthogonalize_bytes += out.orth_bytes;
+        info.block_applications += out.block_applications;
+        info.solves += out.block_applications * c.block + want;
+        if !out.converged {
+            return Err(SpectrumError::NoConvergence(format!(
+                "the inertia count finds {count} eigenvalues below {shift:.6e} (normalised units) but only {} were computed, and the deflated Lanczos that looks for the rest did not converge",
+                below(&r)
+            )));
+        }
+        let mut grown = Mat::<f64>::zeros(pool.nrows(), pool.ncols() + want);
+        grown
+            .as_mut()
+            .subcols_mut(0, pool.ncols())
+            .copy_from(pool.as_ref());
+        grown
+            .as_mut()
+            .subcols_mut(pool.ncols(), want)
+            .copy_from(out.y.as_ref());
+        pool = grown;
+        r = finish(
+            c.kmat,
+            c.mmat,
+            to_mesh_space(c.op.factor, &pool),
+            c.params.par,
+        );
+    }
+    let recovered = strictly_below(&r).saturating_sub(before);
+    let computed = below(&r);
+    if computed > count {
+        return Err(SpectrumError::NoConvergence(format!(
+            "the inertia count (Sylvester's law) finds {count} eigenvalues below {shift:.6e} (normalised units) but {computed} were computed there: some computed pairs are not accurate; tighten --tol"
+        )));
+    }
+    let r = r.truncate(k);
+    Ok((
+        r,
+        Certificate {
+            shift,
+            count,
+            computed,
+            recovered,
+            seconds: t.elapsed().as_secs_f64(),
+        },
+    ))
+}
+
 struct Finished {
     values: Vec<f64>,
     vectors: Mat<f64>,
     residuals: Vec<f64>,
     max_residual: f64,
     orthonormality_error: f64,
+}
+
+impl Finished {
+    /// The first `k` pairs (the smallest); the orthonormality error of the larger set
+    /// bounds theirs.
+    fn truncate(self, k: usize) -> Finished {
+        if self.values.len() <= k {
+            return self;
+        }
+        let residuals: Vec<f64> = self.residuals[..k].to_vec();
+        Finished {
+            values: self.values[..k].to_vec(),
+            vectors: self.vectors.subcols(0, k).to_owned(),
+            max_residual: residuals.iter().copied().fold(0.0, f64::max),
+            residuals,
+            orthonormality_error: self.orthonormality_error,
+        }
+    }
 }
 
 /// Rayleigh quotients, `M`-normalization, ascending order, residuals and the

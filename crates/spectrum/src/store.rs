@@ -50,6 +50,11 @@ pub struct SpectrumHeader {
     pub max_residual: f64,
     /// Fingerprint of the mesh.
     pub mesh_fingerprint: String,
+    /// The inertia certificates of the solve ([`crate::Certificate`]), one per connected
+    /// component solved by Lanczos; absent when none was made (dense solve, or
+    /// `--certify false`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub certificates: Vec<crate::Certificate>,
 }
 
 impl SpectrumHeader {
@@ -66,6 +71,7 @@ impl SpectrumHeader {
             zero_eigenvalues: info.zero_eigenvalues,
             max_residual: info.max_residual,
             mesh_fingerprint: mesh.fingerprint(),
+            certificates: info.certificates.clone(),
         }
     }
 }

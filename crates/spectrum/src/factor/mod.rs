@@ -411,6 +411,110 @@ impl Analysis {
     }
 }
 
+/// The inertia of a symmetric matrix: how many eigenvalues are negative, zero and positive
+/// (Sylvester's law of inertia: the signs of `D` in any `A = L D Lᵀ`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Inertia {
+    /// Negative pivots: eigenvalues below zero.
+    pub negative: usize,
+    /// Positive pivots.
+    pub positive: usize,
+}
+
+impl Analysis {
+    /// The inertia of the symmetric, possibly indefinite `a` (this analysis's pattern),
+    /// from faer's supernodal `L D Lᵀ` without pivoting under this ordering, and the
+    /// seconds it took.
+    ///
+    /// Used with `a = K − σM` it counts the eigenvalues of `K φ = λ M φ` below `σ` (the
+    /// Sturm-sequence check of structural eigensolvers; `M` positive definite). Without
+    /// pivoting the elimination can meet an exact zero pivot (a shift that sits on an
+    /// eigenvalue, or a singular leading block): that is an error, and the caller moves
+    /// the shift.
+    ///
+    /// # Errors
+    /// [`SpectrumError::Factorization`] at a zero pivot (naming its row);
+    /// [`SpectrumError::Shape`] for a matrix of another pattern;
+    /// [`SpectrumError::Memory`] / [`SpectrumError::Factorization`] when the factor does
+    /// not fit.
+    pub fn inertia(
+        &self,
+        a: &SparseColMat<usize, f64>,
+        par: Par,
+    ) -> Result<(Inertia, f64), SpectrumError> {
+        use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
+        let t = Instant::now();
+        let s = a.symbolic();
+        if !(a.nrows() == self.n()
+            && a.val().len() == self.nnz_a()
+            && s.col_nnz().is_none()
+            && s.col_ptr() == self.pattern.0.as_slice()
+            && s.row_idx() == self.pattern.1.as_slice())
+        {
+            return Err(SpectrumError::Shape(
+                "the matrix of an inertia count needs the sparsity pattern of the analysis".into(),
+            ));
+        }
+        let len = self.symbolic.len_val();
+        crate::memory::reserve(
+            &format!("an LDLᵀ factor of {len} nonzeros (the inertia count)"),
+            crate::memory::bytes_of(len as u128, 8),
+        )?;
+        let pm = SparseColMat::new(
+            (*self.permuted).clone(),
+            self.gather.iter().map(|&p| a.val()[p]).collect(),
+        );
+        let mut values = Vec::new();
+        values.try_reserve_exact(len).map_err(|_| {
+            SpectrumError::Factorization(format!("cannot allocate {len} factor entries"))
+        })?;
+        values.resize(len, 0.0f64);
+        let mut mem = MemBuffer::try_new(
+            self.symbolic
+                .factorize_numeric_ldlt_scratch::<f64>(par, Default::default()),
+        )
+        .map_err(|_| {
+            SpectrumError::Factorization("cannot allocate the factorization workspace".into())
+        })?;
+        let mut inertia = Inertia::default();
+        self.symbolic
+            .factorize_numeric_ldlt(
+                &mut values,
+                pm.as_ref(),
+                Side::Lower,
+                LdltRegularization::default(),
+                par,
+                MemStack::new(&mut mem),
+                Default::default(),
+            )
+            .map_err(|e| {
+                let faer::linalg::cholesky::ldlt::factor::LdltError::ZeroPivot { index } = e;
+                SpectrumError::Factorization(format!(
+                    "the LDLᵀ elimination met a zero pivot at vertex {}",
+                    self.perm.get(index).copied().unwrap_or(index)
+                ))
+            })?;
+        // D sits on the diagonal of each supernode's leading block (unit L below it).
+        let SymbolicCholeskyRaw::Supernodal(sn) = self.symbolic.raw() else {
+            unreachable!("supernodal factorization is forced")
+        };
+        let ldlt = faer::sparse::linalg::cholesky::supernodal::SupernodalLdltRef::new(sn, &values);
+        for k in 0..sn.n_supernodes() {
+            let node = ldlt.supernode(k);
+            let m = node.val();
+            for i in 0..m.ncols() {
+                let d = m[(i, i)];
+                if d < 0.0 {
+                    inertia.negative += 1;
+                } else {
+                    inertia.positive += 1;
+                }
+            }
+        }
+        Ok((inertia, t.elapsed().as_secs_f64()))
+    }
+}
+
 impl Factorization {
     /// Factors the symmetric positive definite `a` (both triangles stored).
     ///
