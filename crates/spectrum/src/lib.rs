@@ -27,6 +27,7 @@ use std::time::Instant;
 
 pub use dirichlet::DirichletSolver;
 pub use factor::{Analysis, FactorInfo, Factorization, Inertia, Ordering, Precision};
+use faer::reborrow::*;
 use faer::sparse::SparseColMat;
 use faer::{Mat, Par, Side};
 pub mod store;
@@ -785,9 +786,14 @@ fn connected(
             } else {
                 f64::INFINITY
             };
+            // The shift-invert factor goes before the count's factor is made (two factors
+            // of 90M entries at once doubled the peak on the 52³ cube); the recovery, rarely
+            // needed, makes it again.
+            drop(factor);
             let ctx = CertifyContext {
                 analysis: &analysis,
-                op: &op,
+                shifted: &shifted,
+                mass: &mp,
                 kmat,
                 mmat,
                 k,
@@ -855,7 +861,9 @@ fn to_mesh_space(factor: &Factorization, y: &Mat<f64>) -> Mat<f64> {
 /// What [`certify`] works with (normalised units).
 struct CertifyContext<'a> {
     analysis: &'a Analysis,
-    op: &'a lanczos::Operator<'a>,
+    /// `K − σM` and `P M Pᵀ`, to rebuild the shift-invert operator for a recovery.
+    shifted: &'a SparseColMat<usize, f64>,
+    mass: &'a SparseColMat<usize, f64>,
     kmat: &'a SparseColMat<usize, f64>,
     mmat: &'a SparseColMat<usize, f64>,
     k: usize,
@@ -921,6 +929,15 @@ fn certify(
         )));
     };
     let below = |f: &Finished| f.values.iter().filter(|&&l| l < shift).count();
+    let factor = if below(&r) < count {
+        Some(
+            c.analysis
+                .factor_many(&[c.shifted], c.params.par)?
+                .remove(0),
+        )
+    } else {
+        None
+    };
     let mut pool = y;
     let mut r = r;
     let mut round = 0;
@@ -952,7 +969,13 @@ fn certify(
                 .seed
                 .wrapping_add(0x9e37_79b9_7f4a_7c15u64.wrapping_mul(round as u64)),
         };
-        let out = lanczos::run(c.op, &lp, pool.as_ref(), &mut |_, _| {})?;
+        let Some(factor) = &factor else { break };
+        let op = lanczos::Operator {
+            factor,
+            mass: c.mass,
+            par: c.params.par,
+        };
+        let out = lanczos::run(&op, &lp, pool.as_ref(), &mut |_, _| {})?;
         info.restarts += out.restarts;
         info.apply_seconds += out.t_apply;
         info.orthogonalize_seconds += out.t_orth;
@@ -978,12 +1001,7 @@ fn certify(
             .subcols_mut(pool.ncols(), want)
             .copy_from(out.y.as_ref());
         pool = grown;
-        r = finish(
-            c.kmat,
-            c.mmat,
-            to_mesh_space(c.op.factor, &pool),
-            c.params.par,
-        );
+        r = finish(c.kmat, c.mmat, to_mesh_space(factor, &pool), c.params.par);
     }
     let recovered = strictly_below(&r).saturating_sub(before);
     let computed = below(&r);
@@ -1032,7 +1050,10 @@ impl Finished {
 }
 
 /// Rayleigh quotients, `M`-normalization, ascending order, residuals and the
-/// `M`-orthonormality error, with block sparse products.
+/// `M`-orthonormality error, with block sparse products on [`FINISH_CHUNK`] columns at a
+/// time, so that beside `phi` only `n × FINISH_CHUNK` arrays are held (the `n × k` arrays
+/// of `Mφ` and `Kφ` set the eigensolve's peak memory before: 5 of them, 320 MB for 50
+/// pairs on a 156k-vertex mesh).
 fn finish(
     kmat: &SparseColMat<usize, f64>,
     mmat: &SparseColMat<usize, f64>,
@@ -1040,55 +1061,87 @@ fn finish(
     par: Par,
 ) -> Finished {
     let (n, k) = (phi.nrows(), phi.ncols());
-    let mut mphi = Mat::<f64>::zeros(n, k);
-    factor::sym_spmm(mmat, phi.as_ref(), mphi.as_mut());
-    for j in 0..k {
-        let xm: f64 = phi.col(j).transpose() * mphi.col(j);
-        let s = 1.0 / xm.sqrt();
-        phi.col_mut(j).iter_mut().for_each(|v| *v *= s);
-        mphi.col_mut(j).iter_mut().for_each(|v| *v *= s);
+    let w = FINISH_CHUNK.min(k.max(1));
+    let mut mc = Mat::<f64>::zeros(n, w);
+    let mut kc = Mat::<f64>::zeros(n, w);
+    let mut lam = vec![0.0; k];
+    let mut res = vec![0.0; k];
+    let mut gram = Mat::<f64>::zeros(k, k);
+    for c0 in (0..k).step_by(w) {
+        let c1 = (c0 + w).min(k);
+        let m = c1 - c0;
+        let (mut mcv, mut kcv) = (mc.as_mut().subcols_mut(0, m), kc.as_mut().subcols_mut(0, m));
+        factor::sym_spmm(mmat, phi.as_ref().subcols(c0, m), mcv.rb_mut());
+        for j in 0..m {
+            let xm: f64 = phi.col(c0 + j).transpose() * mcv.rb().col(j);
+            let s = 1.0 / xm.sqrt();
+            phi.col_mut(c0 + j).iter_mut().for_each(|v| *v *= s);
+            mcv.rb_mut().col_mut(j).iter_mut().for_each(|v| *v *= s);
+        }
+        factor::sym_spmm(kmat, phi.as_ref().subcols(c0, m), kcv.rb_mut());
+        for j in 0..m {
+            let l: f64 = phi.col(c0 + j).transpose() * kcv.rb().col(j);
+            let (kv, mv) = (kcv.rb().col(j), mcv.rb().col(j));
+            let r = (0..n)
+                .map(|i| (kv[i] - l * mv[i]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            lam[c0 + j] = l;
+            res[c0 + j] = r / (l.max(1.0) * mv.norm_l2());
+        }
+        // Columns c0..c1 of Φᵀ M Φ; the columns after them are normalized later, so
+        // their rows are filled from the symmetric entries when their turn comes.
+        let g = factor::gemm_tn(phi.as_ref().subcols(0, c1), mcv.rb(), par);
+        for i in 0..c1 {
+            for j in 0..m {
+                gram[(i, c0 + j)] = g[(i, j)];
+                gram[(c0 + j, i)] = g[(i, j)];
+            }
+        }
     }
-    let mut kphi = Mat::<f64>::zeros(n, k);
-    factor::sym_spmm(kmat, phi.as_ref(), kphi.as_mut());
-    let mut order: Vec<(f64, usize)> = (0..k)
-        .map(|j| (phi.col(j).transpose() * kphi.col(j), j))
-        .collect();
-    order.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut out = Mat::<f64>::zeros(n, k);
-    let mut mout = Mat::<f64>::zeros(n, k);
-    let mut values = Vec::with_capacity(k);
-    let mut residuals = Vec::with_capacity(k);
-    for (c, &(lam, j)) in order.iter().enumerate() {
-        let (kc, mc) = (kphi.col_as_slice(j), mphi.col_as_slice(j));
-        let r = kc
-            .iter()
-            .zip(mc)
-            .map(|(a, b)| (a - lam * b).powi(2))
-            .sum::<f64>()
-            .sqrt();
-        let nm = mphi.col(j).norm_l2();
-        residuals.push(r / (lam.max(1.0) * nm));
-        values.push(lam);
-        out.col_mut(c).copy_from(phi.col(j));
-        // M·out is M·phi reordered: no third sparse product.
-        mout.col_mut(c).copy_from(mphi.col(j));
-    }
-    let max_residual = residuals.iter().copied().fold(0.0, f64::max);
-    let g = factor::gemm_tn(out.as_ref(), mout.as_ref(), par);
     let mut err: f64 = 0.0;
     for i in 0..k {
         for j in 0..k {
-            err = err.max((g[(i, j)] - if i == j { 1.0 } else { 0.0 }).abs());
+            err = err.max((gram[(i, j)] - if i == j { 1.0 } else { 0.0 }).abs());
         }
     }
+    let mut order: Vec<usize> = (0..k).collect();
+    order.sort_by(|&a, &b| lam[a].total_cmp(&lam[b]));
+    // Columns into ascending order in place: follow each cycle of the permutation.
+    let mut placed = vec![false; k];
+    for start in 0..k {
+        if placed[start] {
+            continue;
+        }
+        let mut dst = start;
+        loop {
+            placed[dst] = true;
+            let src = order[dst];
+            if src == start {
+                break;
+            }
+            for i in 0..n {
+                let t = phi[(i, dst)];
+                phi[(i, dst)] = phi[(i, src)];
+                phi[(i, src)] = t;
+            }
+            dst = src;
+        }
+    }
+    let values: Vec<f64> = order.iter().map(|&j| lam[j]).collect();
+    let residuals: Vec<f64> = order.iter().map(|&j| res[j]).collect();
+    let max_residual = residuals.iter().copied().fold(0.0, f64::max);
     Finished {
         values,
-        vectors: out,
+        vectors: phi,
         residuals,
         max_residual,
         orthonormality_error: err,
     }
 }
+
+/// Columns per block of [`finish`]'s sparse products.
+const FINISH_CHUNK: usize = 16;
 
 /// Dense generalized eigenproblem (small meshes, and the independent check in tests):
 /// `M = L Lᵀ`, eigen of `L⁻¹ K L⁻ᵀ`, `φ = L⁻ᵀ y`.
