@@ -263,6 +263,21 @@ pub struct EigenInfo {
     pub certificates: Vec<Certificate>,
 }
 
+impl EigenInfo {
+    /// Adds one Lanczos run's counts and timings (blocks of `block`, `k` pairs extracted).
+    fn add_run(&mut self, out: &lanczos::LanczosOut, block: usize, k: usize) {
+        self.restarts += out.restarts;
+        self.apply_seconds += out.t_apply;
+        self.orthogonalize_seconds += out.t_orth;
+        self.qr_seconds += out.t_qr;
+        self.ritz_seconds += out.t_ritz;
+        self.orthogonalize_flops += out.orth_flops;
+        self.orthogonalize_bytes += out.orth_bytes;
+        self.block_applications += out.block_applications;
+        self.solves += out.block_applications * block + k;
+    }
+}
+
 /// A certificate that no eigenvalue was missed: the `L D Lᵀ` factorization of
 /// `K − σ'M` (no pivoting, the solver's ordering) has exactly `count` negative pivots,
 /// which by Sylvester's law of inertia is the number of eigenvalues of `K φ = λ M φ`
@@ -747,15 +762,7 @@ fn connected(
             };
             let out = lanczos::run(&op, &lp, excluded.as_ref(), progress)?;
             info.passes += 1;
-            info.restarts += out.restarts;
-            info.apply_seconds += out.t_apply;
-            info.orthogonalize_seconds += out.t_orth;
-            info.qr_seconds += out.t_qr;
-            info.ritz_seconds += out.t_ritz;
-            info.orthogonalize_flops += out.orth_flops;
-            info.orthogonalize_bytes += out.orth_bytes;
-            info.block_applications += out.block_applications;
-            info.solves += out.block_applications * block + k;
+            info.add_run(&out, block, k);
             if !out.converged {
                 if let Some(r) = last.take() {
                     break r;
@@ -976,15 +983,7 @@ fn certify(
             par: c.params.par,
         };
         let out = lanczos::run(&op, &lp, pool.as_ref(), &mut |_, _| {})?;
-        info.restarts += out.restarts;
-        info.apply_seconds += out.t_apply;
-        info.orthogonalize_seconds += out.t_orth;
-        info.qr_seconds += out.t_qr;
-        info.ritz_seconds += out.t_ritz;
-        info.orthogonalize_flops += out.orth_flops;
-        info.orthogonalize_bytes += out.orth_bytes;
-        info.block_applications += out.block_applications;
-        info.solves += out.block_applications * c.block + want;
+        info.add_run(&out, c.block, want);
         if !out.converged {
             return Err(SpectrumError::NoConvergence(format!(
                 "the inertia count finds {count} eigenvalues below {shift:.6e} (normalised units) but only {} were computed, and the deflated Lanczos that looks for the rest did not converge",
