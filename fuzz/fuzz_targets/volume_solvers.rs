@@ -1,8 +1,8 @@
 #![no_main]
 //! Random small tet meshes with random pial/white labels (degenerate, duplicate, inverted
 //! and non-manifold tets on purpose) through `--repair`, the operators, the spectrum, the
-//! heat method, the heat field and every thickness estimator. A panic, a NaN in an output
-//! returned as a success, or a hang fails.
+//! heat method, the heat field, trajectories (streamline and edge walk) and the Eulerian
+//! estimator. A panic, a NaN in an output returned as a success, or a hang fails.
 use libfuzzer_sys::arbitrary::{self, Arbitrary};
 use libfuzzer_sys::fuzz_target;
 use spdeshape_fem::{assemble_tet, FemParams};
