@@ -209,7 +209,9 @@ pub struct Spectrum {
     pub vectors: Mat<f64>,
 }
 
-/// What the eigensolver did.
+/// What the eigensolver did. On a mesh of several connected components (each solved
+/// alone), `sigma`, `block`, `basis` and `factor` describe the largest component's solve;
+/// counts, times and residuals cover all of them.
 #[derive(Clone, Debug, Default)]
 pub struct EigenInfo {
     /// `"lanczos"` or `"dense"`.
