@@ -25,7 +25,7 @@ fn tet_mesh(path: &Path) -> Result<TetMesh> {
 fn repaired_tet(path: &Path, repair: &RepairArgs) -> Result<(TetMesh, Repaired)> {
     let (data, repaired) = repair.apply(Data::Tet(tet_mesh(path)?))?;
     let Data::Tet(mesh) = data else {
-        unreachable!("a tet mesh repairs into a tet mesh")
+        bail!("{}: the repaired mesh is not a tet mesh", path.display());
     };
     Ok((mesh, repaired))
 }

@@ -496,7 +496,9 @@ impl Analysis {
             })?;
         // D sits on the diagonal of each supernode's leading block (unit L below it).
         let SymbolicCholeskyRaw::Supernodal(sn) = self.symbolic.raw() else {
-            unreachable!("supernodal factorization is forced")
+            return Err(SpectrumError::Factorization(
+                "the inertia count needs a supernodal analysis".into(),
+            ));
         };
         let ldlt = faer::sparse::linalg::cholesky::supernodal::SupernodalLdltRef::new(sn, &values);
         for k in 0..sn.n_supernodes() {
