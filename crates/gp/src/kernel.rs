@@ -1,0 +1,282 @@
+//! Covariance functions of feature vectors as differentiable candle functions of their
+//! hyperparameters (docs/math.md §14.2).
+//!
+//! Inputs are row matrices: `x` is `n × d`, `z` is `m × d`, `f64`. [`Kernel::cross`] returns
+//! the `n × m` matrix `k(xᵢ, zⱼ)`, [`Kernel::diag`] the `n` values `k(xᵢ, xᵢ)`. Positive
+//! hyperparameters are stored through softplus (`θ = log(1 + eʳ)`, `r` the raw variable), as
+//! GPyTorch does.
+//!
+//! * RBF (ARD): `σ² exp(−½ Σ_p (x_p − z_p)² / ℓ_p²)`.
+//! * Matérn (ARD, ν ∈ {½, 3/2, 5/2}) of `r = ‖(x − z)/ℓ‖`: `σ² e^{−r}`,
+//!   `σ² (1 + √3 r) e^{−√3 r}`, `σ² (1 + √5 r + 5r²/3) e^{−√5 r}` (SPEC §8.4).
+//! * GAC (SPEC §7.6, our reconstruction of the thesis's GAC-GP layer): an anchor-based
+//!   feature map `K(x, x') = s² Σ_m T(x, c_m) W_m T(c_m, x')`, with
+//!   `T(x, c) = (1/4π) Σ_{n=1}^{10} e^{−k_n ρ} cos(k_n ρ + α_n)`, `ρ = ‖x − c‖/ℓ` and
+//!   `W_m = Σ_{m'} |T(c_m, c_{m'})|`. PSD by construction, rank at most the number of anchors.
+//!   Anchors are fixed k-means centres of the training inputs or the layer's inducing points.
+
+use crate::param::{inverse_softplus, softplus, Named};
+use crate::GpError;
+use candle_core::{DType, Device, Tensor, Var};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// The number of terms of the GAC base function `T` (the thesis's "ten mixtures").
+pub const GAC_TERMS: usize = 10;
+
+/// Which covariance function, as written in a layer description (`rbf`, `matern52`, `gac`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum KernelName {
+    /// Squared exponential with one lengthscale per input dimension.
+    Rbf,
+    /// Matérn ν = 1/2 (exponential), ARD.
+    Matern12,
+    /// Matérn ν = 3/2, ARD.
+    Matern32,
+    /// Matérn ν = 5/2, ARD.
+    Matern52,
+    /// The GAC kernel of SPEC §7.6 with its anchors at the layer's inducing points.
+    Gac,
+}
+
+impl KernelName {
+    /// Parses `rbf`, `matern12`, `matern32`, `matern52` (or `matern`) and `gac`.
+    pub fn parse(s: &str) -> Option<Self> {
+        Some(match s {
+            "rbf" => Self::Rbf,
+            "matern12" => Self::Matern12,
+            "matern32" => Self::Matern32,
+            "matern52" | "matern" => Self::Matern52,
+            "gac" => Self::Gac,
+            _ => return None,
+        })
+    }
+
+    /// The name [`KernelName::parse`] reads.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Rbf => "rbf",
+            Self::Matern12 => "matern12",
+            Self::Matern32 => "matern32",
+            Self::Matern52 => "matern52",
+            Self::Gac => "gac",
+        }
+    }
+}
+
+/// A covariance function with its trainable hyperparameters.
+pub struct Kernel {
+    name: KernelName,
+    /// Raw (pre-softplus) signal variance, shape `[1]`.
+    raw_variance: Var,
+    /// Raw lengthscales: `[d]` for RBF and Matérn (ARD), `[1]` for GAC.
+    raw_lengthscale: Var,
+    /// GAC only: raw wave numbers `k_n` (`[10]`, softplus) and phases `α_n` (`[10]`, clipped to
+    /// `[0, π/2]` when used).
+    gac: Option<(Var, Var)>,
+}
+
+impl Kernel {
+    /// A kernel on `dim`-dimensional inputs with all lengthscales `lengthscale` and signal
+    /// variance `variance`. GAC starts from `k_n = √(0.2 π n)` and `α_n` evenly spaced on
+    /// `[0, π/2]` (SPEC §7.6).
+    pub fn new(
+        name: KernelName,
+        dim: usize,
+        lengthscale: f64,
+        variance: f64,
+        device: &Device,
+    ) -> Result<Self, GpError> {
+        if !(lengthscale > 0.0 && lengthscale.is_finite()) {
+            return Err(GpError::Parameter(format!(
+                "the initial lengthscale must be positive and finite, got {lengthscale}"
+            )));
+        }
+        if !(variance > 0.0 && variance.is_finite()) {
+            return Err(GpError::Parameter(format!(
+                "the initial signal variance must be positive and finite, got {variance}"
+            )));
+        }
+        let nl = if name == KernelName::Gac { 1 } else { dim };
+        let raw_lengthscale = Var::from_vec(vec![inverse_softplus(lengthscale); nl], nl, device)?;
+        let raw_variance = Var::from_vec(vec![inverse_softplus(variance)], 1, device)?;
+        let gac = if name == KernelName::Gac {
+            let k: Vec<f64> = (1..=GAC_TERMS)
+                .map(|n| inverse_softplus((0.2 * PI * n as f64).sqrt()))
+                .collect();
+            let a: Vec<f64> = (0..GAC_TERMS)
+                .map(|n| 0.5 * PI * n as f64 / (GAC_TERMS - 1) as f64)
+                .collect();
+            Some((
+                Var::from_vec(k, GAC_TERMS, device)?,
+                Var::from_vec(a, GAC_TERMS, device)?,
+            ))
+        } else {
+            None
+        };
+        Ok(Self {
+            name,
+            raw_variance,
+            raw_lengthscale,
+            gac,
+        })
+    }
+
+    /// Which covariance function this is.
+    pub fn name(&self) -> KernelName {
+        self.name
+    }
+
+    /// The signal variance `σ²` (GAC: `s²`).
+    pub fn variance(&self) -> Result<Tensor, GpError> {
+        Ok(softplus(self.raw_variance.as_tensor())?)
+    }
+
+    /// The lengthscales, `[d]` (ARD) or `[1]` (GAC).
+    pub fn lengthscale(&self) -> Result<Tensor, GpError> {
+        Ok(softplus(self.raw_lengthscale.as_tensor())?)
+    }
+
+    /// The `n × m` covariance between the rows of `x` and of `z`. `anchors` (`c × d`) are the
+    /// GAC kernel's anchors and are ignored by the others.
+    pub fn cross(&self, x: &Tensor, z: &Tensor, anchors: &Tensor) -> Result<Tensor, GpError> {
+        let var = self.variance()?;
+        Ok(match self.name {
+            KernelName::Gac => {
+                let (fx, w) = self.gac_features(x, anchors)?;
+                let fz = self.gac_features_with(z, anchors, &w)?;
+                fx.matmul(&fz.t()?)?.broadcast_mul(&var)?
+            }
+            _ => {
+                let ell = self.lengthscale()?.unsqueeze(0)?;
+                let d2 = sq_dist(&x.broadcast_div(&ell)?, &z.broadcast_div(&ell)?)?;
+                self.stationary(&d2)?.broadcast_mul(&var)?
+            }
+        })
+    }
+
+    /// `k(xᵢ, xᵢ)` for the `n` rows of `x`.
+    pub fn diag(&self, x: &Tensor, anchors: &Tensor) -> Result<Tensor, GpError> {
+        let var = self.variance()?;
+        Ok(match self.name {
+            KernelName::Gac => {
+                let (fx, _) = self.gac_features(x, anchors)?;
+                fx.sqr()?.sum(1)?.broadcast_mul(&var)?
+            }
+            _ => var.broadcast_as(x.dim(0)?)?.contiguous()?,
+        })
+    }
+
+    /// The stationary profile of RBF and Matérn as a function of the scaled squared distance.
+    fn stationary(&self, d2: &Tensor) -> candle_core::Result<Tensor> {
+        match self.name {
+            KernelName::Rbf => (d2 * -0.5)?.exp(),
+            KernelName::Matern12 => distance(d2)?.neg()?.exp(),
+            KernelName::Matern32 => {
+                let r = (distance(d2)? * 3f64.sqrt())?;
+                (&r + 1.0)? * r.neg()?.exp()?
+            }
+            KernelName::Matern52 => {
+                let r = (distance(d2)? * 5f64.sqrt())?;
+                ((&r + 1.0)? + (r.sqr()? / 3.0)?)? * r.neg()?.exp()?
+            }
+            KernelName::Gac => unreachable!("GAC is not stationary in this sense"),
+        }
+    }
+
+    /// The GAC base function `T(x, c)` for the rows of `x` against the anchors, `n × c`.
+    fn gac_base(&self, x: &Tensor, anchors: &Tensor) -> Result<Tensor, GpError> {
+        let (raw_k, raw_a) = self.gac.as_ref().expect("GAC parameters");
+        let k = softplus(raw_k.as_tensor())?.reshape((1, 1, GAC_TERMS))?;
+        let a = raw_a
+            .as_tensor()
+            .clamp(0.0, 0.5 * PI)?
+            .reshape((1, 1, GAC_TERMS))?;
+        let rho = distance(&sq_dist(x, anchors)?)?.broadcast_div(&self.lengthscale()?)?;
+        let kr = rho.unsqueeze(2)?.broadcast_mul(&k)?;
+        let t = (kr.neg()?.exp()? * kr.broadcast_add(&a)?.cos()?)?.sum(2)?;
+        Ok((t / (4.0 * PI))?)
+    }
+
+    /// The GAC feature map `T(x, C) ⊙ √W`, `n × c`, and `√W`.
+    fn gac_features(&self, x: &Tensor, anchors: &Tensor) -> Result<(Tensor, Tensor), GpError> {
+        let tcc = self.gac_base(anchors, anchors)?;
+        let w = tcc.abs()?.sum(1)?.sqrt()?.unsqueeze(0)?;
+        let f = self.gac_features_with(x, anchors, &w)?;
+        Ok((f, w))
+    }
+
+    fn gac_features_with(
+        &self,
+        x: &Tensor,
+        anchors: &Tensor,
+        sqrt_w: &Tensor,
+    ) -> Result<Tensor, GpError> {
+        Ok(self.gac_base(x, anchors)?.broadcast_mul(sqrt_w)?)
+    }
+}
+
+impl Named for Kernel {
+    fn named(&self, prefix: &str, out: &mut Vec<(String, Var)>) {
+        out.push((format!("{prefix}variance"), self.raw_variance.clone()));
+        out.push((format!("{prefix}lengthscale"), self.raw_lengthscale.clone()));
+        if let Some((k, a)) = &self.gac {
+            out.push((format!("{prefix}gac_k"), k.clone()));
+            out.push((format!("{prefix}gac_alpha"), a.clone()));
+        }
+    }
+}
+
+/// Squared Euclidean distances between the rows of `x` (`n × d`) and `z` (`m × d`), `n × m`,
+/// clamped at zero (the expansion `‖x‖² + ‖z‖² − 2 x·z` can round below it).
+pub fn sq_dist(x: &Tensor, z: &Tensor) -> candle_core::Result<Tensor> {
+    let nx = x.sqr()?.sum_keepdim(1)?;
+    let nz = z.sqr()?.sum_keepdim(1)?.t()?;
+    let xz = x.matmul(&z.t()?)?;
+    nx.broadcast_add(&nz)?.broadcast_sub(&(xz * 2.0)?)?.maximum(0.0)
+}
+
+/// `√d²` with `d²` clamped below at 1e-30 first, so that the gradient at coincident points is
+/// zero instead of `0 · ∞` (GPyTorch does the same).
+fn distance(d2: &Tensor) -> candle_core::Result<Tensor> {
+    d2.maximum(1e-30)?.sqrt()
+}
+
+/// The median of the pairwise Euclidean distances between the rows of `x` (`n × d`, at most
+/// the first 2,000 rows are used), the initial lengthscale of every kernel here. A set whose
+/// points all coincide gives 1.
+pub fn median_distance(x: &[f64], d: usize) -> f64 {
+    let n = if d == 0 { 0 } else { (x.len() / d).min(2000) };
+    let mut all = Vec::with_capacity(n * n.saturating_sub(1) / 2);
+    for i in 0..n {
+        for j in i + 1..n {
+            let s: f64 = (0..d).map(|p| (x[i * d + p] - x[j * d + p]).powi(2)).sum();
+            all.push(s.sqrt());
+        }
+    }
+    if all.is_empty() {
+        return 1.0;
+    }
+    let mid = all.len() / 2;
+    let (_, m, _) = all.select_nth_unstable_by(mid, |a, b| a.total_cmp(b));
+    if *m > 0.0 && m.is_finite() {
+        *m
+    } else {
+        1.0
+    }
+}
+
+/// Evaluates `k(x, z)` into a row-major vector (for the closed-form references and tests).
+pub fn cross_values(
+    kernel: &Kernel,
+    x: &Tensor,
+    z: &Tensor,
+    anchors: &Tensor,
+) -> Result<Vec<f64>, GpError> {
+    Ok(kernel
+        .cross(x, z, anchors)?
+        .flatten_all()?
+        .to_dtype(DType::F64)?
+        .to_vec1::<f64>()?)
+}
