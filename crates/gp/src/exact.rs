@@ -25,7 +25,11 @@ fn llt(a: &Mat<f64>, what: &str) -> Result<Mat<f64>, GpError> {
 }
 
 fn solve_lower(l: &Mat<f64>, b: &mut Mat<f64>) {
-    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l.as_ref(), b.as_mut(), Par::Seq);
+    faer::linalg::triangular_solve::solve_lower_triangular_in_place(
+        l.as_ref(),
+        b.as_mut(),
+        Par::Seq,
+    );
 }
 
 fn solve_upper_t(l: &Mat<f64>, b: &mut Mat<f64>) {
@@ -76,8 +80,7 @@ pub fn exact_posterior(
     let quad: f64 = (0..n).map(|i| alpha[(i, 0)].powi(2)).sum();
     solve_upper_t(&l, &mut alpha);
     let logdet: f64 = (0..n).map(|i| l[(i, i)].ln()).sum();
-    let log_marginal =
-        -0.5 * quad - logdet - 0.5 * n as f64 * (2.0 * std::f64::consts::PI).ln();
+    let log_marginal = -0.5 * quad - logdet - 0.5 * n as f64 * (2.0 * std::f64::consts::PI).ln();
     let ks = mat(kxs, n, s);
     let mean = (0..s)
         .map(|j| (0..n).map(|i| ks[(i, j)] * alpha[(i, 0)]).sum())
@@ -146,13 +149,14 @@ pub fn optimal_q(
     let mut w = ay.clone();
     solve_lower(&ll, &mut w);
     let quad = (yy - noise * (0..m).map(|i| w[(i, 0)].powi(2)).sum::<f64>()) / noise;
-    let logdet =
-        n as f64 * noise.ln() + 2.0 * (0..m).map(|i| ll[(i, i)].ln()).sum::<f64>();
+    let logdet = n as f64 * noise.ln() + 2.0 * (0..m).map(|i| ll[(i, i)].ln()).sum::<f64>();
     let qdiag: f64 = (0..n)
         .map(|j| (0..m).map(|i| a[(i, j)].powi(2)).sum::<f64>())
         .sum();
     let trace = kxx_diag.iter().sum::<f64>() - qdiag;
-    let elbo = -0.5 * quad - 0.5 * logdet - 0.5 * n as f64 * (2.0 * std::f64::consts::PI).ln()
+    let elbo = -0.5 * quad
+        - 0.5 * logdet
+        - 0.5 * n as f64 * (2.0 * std::f64::consts::PI).ln()
         - trace / (2.0 * noise);
     let mut s = vec![0.0; m * m];
     for i in 0..m {

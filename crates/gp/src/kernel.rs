@@ -123,6 +123,42 @@ impl Kernel {
         })
     }
 
+    /// Sets the signal variance and every lengthscale.
+    pub fn set(&self, lengthscale: f64, variance: f64) -> Result<(), GpError> {
+        let n = self.raw_lengthscale.as_tensor().dims()[0];
+        let dev = self.raw_lengthscale.as_tensor().device().clone();
+        self.raw_lengthscale.set(&Tensor::from_vec(
+            vec![inverse_softplus(lengthscale); n],
+            n,
+            &dev,
+        )?)?;
+        self.raw_variance.set(&Tensor::from_vec(
+            vec![inverse_softplus(variance)],
+            1,
+            &dev,
+        )?)?;
+        Ok(())
+    }
+
+    /// GAC only: sets the wave numbers `k_n` and phases `α_n` (10 each).
+    pub fn set_gac(&self, k: &[f64], alpha: &[f64]) -> Result<(), GpError> {
+        let Some((rk, ra)) = &self.gac else {
+            return Err(GpError::Parameter(
+                "only the GAC kernel has wave numbers".into(),
+            ));
+        };
+        if k.len() != GAC_TERMS || alpha.len() != GAC_TERMS {
+            return Err(GpError::Parameter(format!(
+                "the GAC kernel has {GAC_TERMS} terms"
+            )));
+        }
+        let dev = rk.as_tensor().device().clone();
+        let kr: Vec<f64> = k.iter().map(|&v| inverse_softplus(v)).collect();
+        rk.set(&Tensor::from_vec(kr, GAC_TERMS, &dev)?)?;
+        ra.set(&Tensor::from_vec(alpha.to_vec(), GAC_TERMS, &dev)?)?;
+        Ok(())
+    }
+
     /// Which covariance function this is.
     pub fn name(&self) -> KernelName {
         self.name
@@ -150,7 +186,12 @@ impl Kernel {
             }
             _ => {
                 let ell = self.lengthscale()?.unsqueeze(0)?;
-                let d2 = sq_dist(&x.broadcast_div(&ell)?, &z.broadcast_div(&ell)?)?;
+                let xs = x.broadcast_div(&ell)?;
+                let d2 = if x.id() == z.id() {
+                    sq_dist(&xs, &xs)?
+                } else {
+                    sq_dist(&xs, &z.broadcast_div(&ell)?)?
+                };
                 self.stationary(&d2)?.broadcast_mul(&var)?
             }
         })
@@ -229,12 +270,24 @@ impl Named for Kernel {
 }
 
 /// Squared Euclidean distances between the rows of `x` (`n × d`) and `z` (`m × d`), `n × m`,
-/// clamped at zero (the expansion `‖x‖² + ‖z‖² − 2 x·z` can round below it).
+/// clamped at zero (the expansion `‖x‖² + ‖z‖² − 2 x·z` can round below it). When `x` and `z`
+/// are the same tensor the diagonal is exactly zero: the expansion leaves rounding noise of
+/// order `ε‖x‖²` there, which `√` would turn into `√ε‖x‖` and into noisy gradients.
 pub fn sq_dist(x: &Tensor, z: &Tensor) -> candle_core::Result<Tensor> {
     let nx = x.sqr()?.sum_keepdim(1)?;
     let nz = z.sqr()?.sum_keepdim(1)?.t()?;
     let xz = x.matmul(&z.t()?)?;
-    nx.broadcast_add(&nz)?.broadcast_sub(&(xz * 2.0)?)?.maximum(0.0)
+    let d2 = nx
+        .broadcast_add(&nz)?
+        .broadcast_sub(&(xz * 2.0)?)?
+        .maximum(0.0)?;
+    if x.id() == z.id() {
+        let n = x.dim(0)?;
+        let off = (Tensor::eye(n, d2.dtype(), d2.device())?.neg()? + 1.0)?;
+        d2 * off
+    } else {
+        Ok(d2)
+    }
 }
 
 /// `√d²` with `d²` clamped below at 1e-30 first, so that the gradient at coincident points is

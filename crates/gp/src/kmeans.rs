@@ -18,11 +18,16 @@ pub fn kmeans(x: &[f64], d: usize, m: usize, seed: u64) -> Vec<f64> {
         return vec![0.0; m * d];
     }
     if m >= n {
-        return (0..m).flat_map(|i| x[(i % n) * d..(i % n + 1) * d].to_vec()).collect();
+        return (0..m)
+            .flat_map(|i| x[(i % n) * d..(i % n + 1) * d].to_vec())
+            .collect();
     }
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let picks = sample(&mut rng, n, m).into_vec();
-    let mut c: Vec<f64> = picks.iter().flat_map(|&i| x[i * d..(i + 1) * d].to_vec()).collect();
+    let mut c: Vec<f64> = picks
+        .iter()
+        .flat_map(|&i| x[i * d..(i + 1) * d].to_vec())
+        .collect();
     let mut assign = vec![usize::MAX; n];
     for _ in 0..100 {
         let mut changed = false;
@@ -30,7 +35,11 @@ pub fn kmeans(x: &[f64], d: usize, m: usize, seed: u64) -> Vec<f64> {
             let p = &x[i * d..(i + 1) * d];
             let mut best = (f64::INFINITY, 0);
             for j in 0..m {
-                let s: f64 = p.iter().zip(&c[j * d..(j + 1) * d]).map(|(a, b)| (a - b).powi(2)).sum();
+                let s: f64 = p
+                    .iter()
+                    .zip(&c[j * d..(j + 1) * d])
+                    .map(|(a, b)| (a - b).powi(2))
+                    .sum();
                 if s < best.0 {
                     best = (s, j);
                 }

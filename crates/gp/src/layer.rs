@@ -176,7 +176,11 @@ impl Layer {
         let z = self.z.as_tensor();
         let kzz = self.kernel.cross(z, z, z)?;
         let m = self.num_inducing();
-        let scale = diagonal(&kzz)?.mean_all()?.to_scalar::<f64>()?.abs().max(1e-300);
+        let scale = diagonal(&kzz)?
+            .mean_all()?
+            .to_scalar::<f64>()?
+            .abs()
+            .max(1e-300);
         let eye = Tensor::eye(m, DType::F64, z.device())?;
         let mut jitter = self.jitter;
         for attempt in 0..5 {

@@ -75,9 +75,9 @@ impl CustomOp1 for Cholesky {
             );
         }
         let m = to_mat(a, n, n);
-        let llt = m.llt(Side::Lower).map_err(|_| {
-            candle_core::Error::Msg(format!("{NOT_POSITIVE_DEFINITE} ({n} × {n})"))
-        })?;
+        let llt = m
+            .llt(Side::Lower)
+            .map_err(|_| candle_core::Error::Msg(format!("{NOT_POSITIVE_DEFINITE} ({n} × {n})")))?;
         let lf = llt.L();
         let mut out = vec![0.0; n * n];
         for i in 0..n {
@@ -133,7 +133,9 @@ impl CustomOp2 for TriSolve {
             d => candle_core::bail!("{name}: the right-hand side must be a matrix, got {d:?}"),
         };
         if bn != n {
-            candle_core::bail!("{name}: the factor is {n} × {n} but the right-hand side has {bn} rows");
+            candle_core::bail!(
+                "{name}: the factor is {n} × {n} but the right-hand side has {bn} rows"
+            );
         }
         let lm = to_mat(contiguous_f64(s1, l1, name)?, n, n);
         let mut b = to_mat(contiguous_f64(s2, l2, name)?, n, k);
@@ -212,7 +214,9 @@ mod tests {
     use rand_chacha::ChaCha8Rng;
 
     fn random(n: usize, k: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
-        (0..n * k).map(|_| rng.random::<f64>() * 2.0 - 1.0).collect()
+        (0..n * k)
+            .map(|_| rng.random::<f64>() * 2.0 - 1.0)
+            .collect()
     }
 
     /// A random SPD matrix `G Gᵀ + n I` as a row-major vector.
@@ -318,7 +322,12 @@ mod tests {
                 } else {
                     lv.as_tensor().matmul(&x).unwrap()
                 };
-                let r = (lx - bv.as_tensor()).unwrap().abs().unwrap().sum_all().unwrap();
+                let r = (lx - bv.as_tensor())
+                    .unwrap()
+                    .abs()
+                    .unwrap()
+                    .sum_all()
+                    .unwrap();
                 assert!(scalar(&r) < 1e-10);
                 let grads = f(lv.as_tensor(), bv.as_tensor()).backward().unwrap();
                 let gl = grads.get(lv.as_tensor()).unwrap().flatten_all().unwrap();

@@ -233,7 +233,9 @@ fn projection(h: &[f64], n: usize, d_in: usize, d_out: usize) -> Result<Vec<f64>
     for j in 0..d_out.min(v.ncols()) {
         // Sign-fix each direction (largest entry positive) so the model does not depend on
         // the SVD's sign choice.
-        let big = (0..d_in).map(|i| v[(i, j)]).fold(0.0f64, |b, x| if x.abs() > b.abs() { x } else { b });
+        let big = (0..d_in)
+            .map(|i| v[(i, j)])
+            .fold(0.0f64, |b, x| if x.abs() > b.abs() { x } else { b });
         let sign = if big < 0.0 { -1.0 } else { 1.0 };
         for i in 0..d_in {
             p[i * d_out + j] = sign * v[(i, j)];
@@ -263,10 +265,14 @@ impl DeepGp {
     pub fn build(spec: ModelSpec, x: &[f64], d: usize) -> Result<Self, GpError> {
         let n = check_inputs(x, d, "training inputs")?;
         if spec.layers.is_empty() {
-            return Err(GpError::Parameter("a model needs at least one layer".into()));
+            return Err(GpError::Parameter(
+                "a model needs at least one layer".into(),
+            ));
         }
         if spec.inducing == 0 {
-            return Err(GpError::Parameter("a model needs at least one inducing point".into()));
+            return Err(GpError::Parameter(
+                "a model needs at least one inducing point".into(),
+            ));
         }
         let device = Device::Cpu;
         let outputs = match spec.task {
@@ -276,7 +282,11 @@ impl DeepGp {
         if outputs == 0 || matches!(spec.task, Task::Classification { classes: 1, .. }) {
             return Err(GpError::Parameter(format!(
                 "a model needs at least {} outputs",
-                if matches!(spec.task, Task::Classification { .. }) { 2 } else { 1 }
+                if matches!(spec.task, Task::Classification { .. }) {
+                    2
+                } else {
+                    1
+                }
             )));
         }
         let last = spec.layers.len() - 1;
@@ -308,7 +318,16 @@ impl DeepGp {
                     1e-5,
                 )
             };
-            layers.push(Layer::new(kernel, z.clone(), m, d_in, d_out, mean.clone(), scale, &device)?);
+            layers.push(Layer::new(
+                kernel,
+                z.clone(),
+                m,
+                d_in,
+                d_out,
+                mean.clone(),
+                scale,
+                &device,
+            )?);
             if l < last {
                 if let Mean::Linear { values, .. } = &mean {
                     h = matmul(&h, n, d_in, values, d_out);
@@ -336,7 +355,11 @@ impl DeepGp {
                     None
                 } else {
                     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed ^ 0x6d69_78);
-                    Some(Var::from_tensor(&normal(&[classes, width], &mut rng, &device)?)?)
+                    Some(Var::from_tensor(&normal(
+                        &[classes, width],
+                        &mut rng,
+                        &device,
+                    )?)?)
                 };
                 Likelihood::Softmax {
                     classes,
@@ -390,7 +413,11 @@ impl DeepGp {
     }
 
     fn tensor(&self, x: &[f64], n: usize) -> Result<Tensor, GpError> {
-        Ok(Tensor::from_vec(x.to_vec(), (n, self.input_dim), &self.device)?)
+        Ok(Tensor::from_vec(
+            x.to_vec(),
+            (n, self.input_dim),
+            &self.device,
+        )?)
     }
 
     /// The last layer's marginals at `S` samples of each row of `x` (`B × d`): `S·B × D_L`
@@ -401,7 +428,11 @@ impl DeepGp {
         samples: usize,
         rng: &mut ChaCha8Rng,
     ) -> Result<(Tensor, Tensor), GpError> {
-        let mut f = if samples == 1 { x.clone() } else { x.repeat((samples, 1))? };
+        let mut f = if samples == 1 {
+            x.clone()
+        } else {
+            x.repeat((samples, 1))?
+        };
         let last = self.layers.len() - 1;
         for (l, layer) in self.layers.iter().enumerate() {
             let marg = layer.marginals(&f)?;
@@ -452,7 +483,11 @@ impl DeepGp {
     ) -> Result<Tensor, GpError> {
         let b = x.dim(0)?;
         let (mean, var) = self.propagate(x, samples, rng)?;
-        let yy = if samples == 1 { y.clone() } else { y.repeat((samples, 1))? };
+        let yy = if samples == 1 {
+            y.clone()
+        } else {
+            y.repeat((samples, 1))?
+        };
         let ell = self.likelihood.expected_log_lik(&mean, &var, &yy, rng)?;
         let mut kl = Tensor::zeros((), DType::F64, &self.device)?;
         for layer in &self.layers {
@@ -474,7 +509,9 @@ impl DeepGp {
         let xt = self.tensor(x, n)?;
         let yt = self.targets_tensor(y, n)?;
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        Ok(self.elbo(&xt, &yt, n, samples.max(1), &mut rng)?.to_scalar::<f64>()?)
+        Ok(self
+            .elbo(&xt, &yt, n, samples.max(1), &mut rng)?
+            .to_scalar::<f64>()?)
     }
 
     /// Trains every parameter by Adam on the negative ELBO. `progress(epoch, elbo per row)` is
@@ -570,9 +607,12 @@ impl DeepGp {
                     out_b.extend(total.flatten_all()?.to_vec1::<f64>()?);
                 }
                 Likelihood::Softmax { classes, .. } => {
-                    let p = self
-                        .likelihood
-                        .class_probs(&mean, &var, likelihood_samples.max(1), &mut rng)?;
+                    let p = self.likelihood.class_probs(
+                        &mean,
+                        &var,
+                        likelihood_samples.max(1),
+                        &mut rng,
+                    )?;
                     let p = p.reshape((s, b, *classes))?.mean(0)?;
                     out_a.extend(p.flatten_all()?.to_vec1::<f64>()?);
                 }

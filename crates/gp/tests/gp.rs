@@ -1,0 +1,359 @@
+//! Sparse and deep GPs against closed forms: the exact GP posterior and log marginal
+//! likelihood, the collapsed sparse bound, PSD and gradient checks of the kernels.
+
+use candle_core::{Device, Tensor, Var};
+use faer::{Mat, Side};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use spdeshape_gp::exact::{exact_posterior, optimal_q};
+use spdeshape_gp::kernel::cross_values;
+use spdeshape_gp::{
+    DeepGp, Kernel, KernelName, LayerSpec, ModelSpec, Prediction, Targets, Task, TrainOptions,
+};
+
+fn regression_data(n: usize, seed: u64) -> (Vec<f64>, Vec<f64>) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let x: Vec<f64> = (0..n).map(|i| 5.0 * i as f64 / (n - 1) as f64).collect();
+    let y = x
+        .iter()
+        .map(|&t| t.sin() + 0.1 * (rng.random::<f64>() - 0.5))
+        .collect();
+    (x, y)
+}
+
+fn one_layer(kernel: KernelName, inducing: usize, noise: f64) -> ModelSpec {
+    ModelSpec {
+        layers: vec![LayerSpec {
+            kernel,
+            width: None,
+        }],
+        inducing,
+        task: Task::Regression { outputs: 1, noise },
+        seed: 1,
+    }
+}
+
+/// Sets the optimal q(v) of the only layer and returns (K_ZZ with jitter, optimal q).
+fn set_optimal(
+    model: &mut DeepGp,
+    x: &[f64],
+    y: &[f64],
+    noise: f64,
+) -> spdeshape_gp::exact::OptimalQ {
+    let dev = Device::Cpu;
+    let layer = &model.layers()[0];
+    let z = layer.inducing().clone();
+    let m = layer.num_inducing();
+    let xt = Tensor::from_vec(x.to_vec(), (x.len(), 1), &dev).unwrap();
+    let mut kzz = cross_values(layer.kernel(), &z, &z, &z).unwrap();
+    let mean_diag = (0..m).map(|i| kzz[i * m + i]).sum::<f64>() / m as f64;
+    for i in 0..m {
+        kzz[i * m + i] += layer.jitter() * mean_diag;
+    }
+    let kzx = cross_values(layer.kernel(), &z, &xt, &z).unwrap();
+    let kdiag = layer
+        .kernel()
+        .diag(&xt, &z)
+        .unwrap()
+        .to_vec1::<f64>()
+        .unwrap();
+    let q = optimal_q(&kzz, &kzx, &kdiag, y, noise).unwrap();
+    layer
+        .set_variational(q.mean.clone(), q.sqrt.clone())
+        .unwrap();
+    q
+}
+
+#[test]
+fn svgp_with_inducing_points_at_the_inputs_is_the_exact_gp() {
+    let dev = Device::Cpu;
+    let n = 25;
+    let noise = 0.01;
+    let (x, y) = regression_data(n, 5);
+    let test: Vec<f64> = (0..40).map(|i| -0.5 + 6.0 * i as f64 / 39.0).collect();
+    for kernel in [KernelName::Rbf, KernelName::Matern52] {
+        let mut model = DeepGp::build(one_layer(kernel, n, noise), &x, 1).unwrap();
+        model.layers_mut()[0].set_jitter(1e-11);
+        model.layers()[0].kernel().set(0.7, 1.3).unwrap();
+        let q = set_optimal(&mut model, &x, &y, noise);
+        let xt = Tensor::from_vec(x.clone(), (n, 1), &dev).unwrap();
+        let st = Tensor::from_vec(test.clone(), (test.len(), 1), &dev).unwrap();
+        let k = model.layers()[0].kernel();
+        let kxx = cross_values(k, &xt, &xt, &xt).unwrap();
+        let kxs = cross_values(k, &xt, &st, &xt).unwrap();
+        let kss = k.diag(&st, &xt).unwrap().to_vec1::<f64>().unwrap();
+        let exact = exact_posterior(&kxx, &kxs, &kss, &y, noise).unwrap();
+        let Prediction::Real { mean, var } = model.predict(&test, 1, 1, 0).unwrap() else {
+            panic!("a regression model predicts real values");
+        };
+        for j in 0..test.len() {
+            assert!(
+                (mean[j] - exact.mean[j]).abs() < 1e-6,
+                "{kernel:?} mean at {}: {} vs exact {}",
+                test[j],
+                mean[j],
+                exact.mean[j]
+            );
+            let ev = exact.var[j] + noise;
+            assert!(
+                (var[j] - ev).abs() < 1e-6 * ev.max(1.0),
+                "{kernel:?} variance at {}: {} vs exact {ev}",
+                test[j],
+                var[j]
+            );
+        }
+        // The ELBO at the optimum is the collapsed bound, and with Z = X the exact evidence.
+        let elbo = model.elbo_value(&x, &Targets::Real(&y), 1, 0).unwrap();
+        assert!(
+            (elbo - q.elbo).abs() < 1e-8 * q.elbo.abs().max(1.0),
+            "{elbo} vs {}",
+            q.elbo
+        );
+        assert!(
+            (elbo - exact.log_marginal).abs() < 1e-6 * exact.log_marginal.abs().max(1.0),
+            "ELBO {elbo} vs log p(y) {}",
+            exact.log_marginal
+        );
+        // Fewer inducing points: a strict lower bound.
+        let mut sparse = DeepGp::build(one_layer(kernel, 6, noise), &x, 1).unwrap();
+        sparse.layers()[0].kernel().set(0.7, 1.3).unwrap();
+        let qs = set_optimal(&mut sparse, &x, &y, noise);
+        let e6 = sparse.elbo_value(&x, &Targets::Real(&y), 1, 0).unwrap();
+        assert!((e6 - qs.elbo).abs() < 1e-8 * qs.elbo.abs().max(1.0));
+        assert!(
+            e6 < exact.log_marginal - 1e-3,
+            "{e6} vs {}",
+            exact.log_marginal
+        );
+    }
+}
+
+#[test]
+fn dsvi_training_of_one_layer_reaches_the_optimal_sparse_bound() {
+    let n = 60;
+    let noise = 0.01;
+    let (x, y) = regression_data(n, 9);
+    let mut model = DeepGp::build(one_layer(KernelName::Rbf, 12, noise), &x, 1).unwrap();
+    let opts = TrainOptions {
+        epochs: 3000,
+        batch_size: n,
+        lr: 0.03,
+        samples: 1,
+        seed: 3,
+        lr_drop: Some((2000, 0.003)),
+    };
+    let history = model
+        .train(&x, &Targets::Real(&y), &opts, &mut |_, _| {})
+        .unwrap();
+    assert_eq!(history.elbo.len(), 3000);
+    let trained = model.elbo_value(&x, &Targets::Real(&y), 1, 0).unwrap();
+    // The trained hyperparameters with the closed-form q: the DSVI q must be at that optimum.
+    let noise_now = model.likelihood().noise().unwrap().unwrap();
+    let q = set_optimal(&mut model, &x, &y, noise_now);
+    assert!(
+        trained <= q.elbo + 1e-9 * q.elbo.abs(),
+        "{trained} above the optimum {}",
+        q.elbo
+    );
+    assert!(
+        q.elbo - trained < 1e-3 * q.elbo.abs().max(1.0),
+        "trained ELBO {trained}, optimum {}",
+        q.elbo
+    );
+    // Training improved on the start.
+    assert!(history.elbo[2999] > history.elbo[0] + 1.0);
+}
+
+fn sym_eigen_min_max(k: &[f64], n: usize) -> (f64, f64) {
+    let m = Mat::<f64>::from_fn(n, n, |i, j| 0.5 * (k[i * n + j] + k[j * n + i]));
+    let e = m.self_adjoint_eigen(Side::Lower).unwrap();
+    let s = e.S().column_vector();
+    let v: Vec<f64> = (0..n).map(|i| s[i]).collect();
+    (
+        v.iter().cloned().fold(f64::INFINITY, f64::min),
+        v.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+    )
+}
+
+/// The GAC kernel by the formula of SPEC §7.6, written out with loops.
+fn gac_by_hand(
+    x: &[f64],
+    y: &[f64],
+    c: &[f64],
+    d: usize,
+    ell: f64,
+    k: &[f64],
+    a: &[f64],
+    s2: f64,
+) -> f64 {
+    let t = |p: &[f64], q: &[f64]| {
+        let r = p
+            .iter()
+            .zip(q)
+            .map(|(u, v)| (u - v).powi(2))
+            .sum::<f64>()
+            .sqrt()
+            / ell;
+        (0..10)
+            .map(|n| (-k[n] * r).exp() * (k[n] * r + a[n]).cos())
+            .sum::<f64>()
+            / (4.0 * std::f64::consts::PI)
+    };
+    let nc = c.len() / d;
+    let mut sum = 0.0;
+    for m in 0..nc {
+        let cm = &c[m * d..(m + 1) * d];
+        let w: f64 = (0..nc).map(|j| t(cm, &c[j * d..(j + 1) * d]).abs()).sum();
+        sum += t(x, cm) * w * t(cm, y);
+    }
+    s2 * sum
+}
+
+#[test]
+fn the_gac_kernel_is_psd_matches_its_formula_and_passes_finite_differences() {
+    let dev = Device::Cpu;
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let (n, d, c) = (40, 5, 12);
+    let x: Vec<f64> = (0..n * d)
+        .map(|_| rng.random::<f64>() * 2.0 - 1.0)
+        .collect();
+    // Anchors apart from the inputs: like Matérn ½, T has a kink at ρ = 0, where finite
+    // differences do not converge to a gradient.
+    let anchors: Vec<f64> = (0..c * d)
+        .map(|_| rng.random::<f64>() * 2.0 - 1.0)
+        .collect();
+    let kernel = Kernel::new(KernelName::Gac, d, 0.6, 1.7, &dev).unwrap();
+    let k: Vec<f64> = (1..=10)
+        .map(|i| (0.2 * std::f64::consts::PI * i as f64).sqrt() * 1.1)
+        .collect();
+    let a: Vec<f64> = (0..10).map(|i| 0.1 + 0.13 * i as f64).collect();
+    kernel.set_gac(&k, &a).unwrap();
+    let xt = Tensor::from_vec(x.clone(), (n, d), &dev).unwrap();
+    let ct = Tensor::from_vec(anchors.clone(), (c, d), &dev).unwrap();
+    let kv = cross_values(&kernel, &xt, &xt, &ct).unwrap();
+    let (lo, hi) = sym_eigen_min_max(&kv, n);
+    assert!(lo > -1e-12 * hi, "smallest eigenvalue {lo}, largest {hi}");
+    for (i, j) in [(0, 0), (3, 17), (39, 5)] {
+        let by_hand = gac_by_hand(
+            &x[i * d..(i + 1) * d],
+            &x[j * d..(j + 1) * d],
+            &anchors,
+            d,
+            0.6,
+            &k,
+            &a,
+            1.7,
+        );
+        assert!(
+            (kv[i * n + j] - by_hand).abs() < 1e-12 * by_hand.abs().max(1e-6),
+            "{} vs {by_hand}",
+            kv[i * n + j]
+        );
+    }
+    let diag = kernel.diag(&xt, &ct).unwrap().to_vec1::<f64>().unwrap();
+    for i in 0..n {
+        assert!((diag[i] - kv[i * n + i]).abs() < 1e-12 * diag[i].abs().max(1e-9));
+    }
+    check_gradients(&kernel, &x, n, d, &anchors, c);
+}
+
+/// Central differences of f = Σ W ⊙ k(X, X) in every raw hyperparameter and in the inputs.
+fn check_gradients(kernel: &Kernel, x: &[f64], n: usize, d: usize, anchors: &[f64], c: usize) {
+    use spdeshape_gp::param::Named;
+    let dev = Device::Cpu;
+    let mut rng = ChaCha8Rng::seed_from_u64(12);
+    let w = Tensor::from_vec(
+        (0..n * n)
+            .map(|_| rng.random::<f64>() - 0.5)
+            .collect::<Vec<_>>(),
+        (n, n),
+        &dev,
+    )
+    .unwrap();
+    let ct = Tensor::from_vec(anchors.to_vec(), (c, d), &dev).unwrap();
+    let xv = Var::from_vec(x.to_vec(), (n, d), &dev).unwrap();
+    let f = |xx: &Tensor| {
+        (kernel.cross(xx, xx, &ct).unwrap() * &w)
+            .unwrap()
+            .sum_all()
+            .unwrap()
+    };
+    let mut vars = Vec::new();
+    kernel.named("", &mut vars);
+    let grads = f(xv.as_tensor()).backward().unwrap();
+    vars.push(("x".into(), xv.clone()));
+    for (name, var) in &vars {
+        let g = grads
+            .get(var.as_tensor())
+            .unwrap()
+            .flatten_all()
+            .unwrap()
+            .to_vec1::<f64>()
+            .unwrap();
+        let v0 = var
+            .as_tensor()
+            .flatten_all()
+            .unwrap()
+            .to_vec1::<f64>()
+            .unwrap();
+        let dims = var.as_tensor().dims().to_vec();
+        let dir: Vec<f64> = (0..v0.len()).map(|_| rng.random::<f64>() - 0.5).collect();
+        let h = 1e-6;
+        let at = |s: f64| {
+            let v: Vec<f64> = v0.iter().zip(&dir).map(|(a, b)| a + s * b).collect();
+            var.set(&Tensor::from_vec(v, dims.clone(), &dev).unwrap())
+                .unwrap();
+            f(xv.as_tensor()).to_scalar::<f64>().unwrap()
+        };
+        let fd = (at(h) - at(-h)) / (2.0 * h);
+        at(0.0);
+        let an: f64 = g.iter().zip(&dir).map(|(a, b)| a * b).sum();
+        assert!(
+            (fd - an).abs() <= 1e-6 * an.abs().max(1e-4),
+            "{:?} {name}: finite difference {fd}, analytic {an}",
+            kernel.name()
+        );
+    }
+}
+
+#[test]
+fn rbf_and_matern_gradients_pass_finite_differences_and_matern_matches_its_closed_form() {
+    let dev = Device::Cpu;
+    let mut rng = ChaCha8Rng::seed_from_u64(13);
+    let (n, d) = (15, 3);
+    let x: Vec<f64> = (0..n * d)
+        .map(|_| rng.random::<f64>() * 2.0 - 1.0)
+        .collect();
+    for name in [
+        KernelName::Rbf,
+        KernelName::Matern12,
+        KernelName::Matern32,
+        KernelName::Matern52,
+    ] {
+        let kernel = Kernel::new(name, d, 0.8, 1.4, &dev).unwrap();
+        check_gradients(&kernel, &x, n, d, &x[..d], 1);
+        let xt = Tensor::from_vec(x.clone(), (n, d), &dev).unwrap();
+        let kv = cross_values(&kernel, &xt, &xt, &xt).unwrap();
+        let r = x[..d]
+            .iter()
+            .zip(&x[d..2 * d])
+            .map(|(a, b)| (a - b).powi(2))
+            .sum::<f64>()
+            .sqrt()
+            / 0.8;
+        let expect = 1.4
+            * match name {
+                KernelName::Rbf => (-0.5 * r * r).exp(),
+                KernelName::Matern12 => (-r).exp(),
+                KernelName::Matern32 => (1.0 + 3f64.sqrt() * r) * (-(3f64.sqrt()) * r).exp(),
+                _ => (1.0 + 5f64.sqrt() * r + 5.0 * r * r / 3.0) * (-(5f64.sqrt()) * r).exp(),
+            };
+        assert!(
+            (kv[1] - expect).abs() < 1e-12,
+            "{name:?}: {} vs {expect}",
+            kv[1]
+        );
+        let (lo, hi) = sym_eigen_min_max(&kv, n);
+        assert!(lo > -1e-12 * hi);
+    }
+}
