@@ -357,3 +357,143 @@ fn rbf_and_matern_gradients_pass_finite_differences_and_matern_matches_its_close
         assert!(lo > -1e-12 * hi);
     }
 }
+
+fn step_data(n: usize, seed: u64) -> (Vec<f64>, Vec<f64>) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    // An even grid that straddles the step: x = −1 + (2i + 1)/n.
+    let x: Vec<f64> = (0..n)
+        .map(|i| -1.0 + (2 * i + 1) as f64 / n as f64)
+        .collect();
+    let y = x
+        .iter()
+        .map(|&t| if t > 0.0 { 1.0 } else { -1.0 } + 0.02 * (rng.random::<f64>() - 0.5))
+        .collect();
+    (x, y)
+}
+
+fn rmse_on_step(model: &DeepGp, test: &[f64]) -> f64 {
+    let Prediction::Real { mean, .. } = model.predict(test, 50, 1, 7).unwrap() else {
+        panic!("regression");
+    };
+    let s: f64 = test
+        .iter()
+        .zip(&mean)
+        .map(|(&t, &m)| (m - if t > 0.0 { 1.0 } else { -1.0 }).powi(2))
+        .sum();
+    (s / test.len() as f64).sqrt()
+}
+
+#[test]
+fn a_two_layer_deep_gp_fits_a_step_that_one_rbf_gp_cannot() {
+    let test: Vec<f64> = (0..400).map(|i| -0.995 + 1.99 * i as f64 / 399.0).collect();
+    let opts = TrainOptions {
+        epochs: 800,
+        batch_size: 120,
+        lr: 0.03,
+        samples: 2,
+        seed: 5,
+        lr_drop: Some((600, 0.005)),
+    };
+    let mut ratios = Vec::new();
+    for noise_seed in [21, 22, 23] {
+        let (x, y) = step_data(120, noise_seed);
+        let mut rbf = DeepGp::build(one_layer(KernelName::Rbf, 20, 0.01), &x, 1).unwrap();
+        rbf.train(&x, &Targets::Real(&y), &opts, &mut |_, _| {})
+            .unwrap();
+        let deep_spec = ModelSpec {
+            layers: vec![
+                LayerSpec {
+                    kernel: KernelName::Rbf,
+                    width: Some(1),
+                },
+                LayerSpec {
+                    kernel: KernelName::Rbf,
+                    width: None,
+                },
+            ],
+            ..one_layer(KernelName::Rbf, 20, 0.01)
+        };
+        let mut deep = DeepGp::build(deep_spec, &x, 1).unwrap();
+        deep.train(&x, &Targets::Real(&y), &opts, &mut |_, _| {})
+            .unwrap();
+        let (e1, e2) = (rmse_on_step(&rbf, &test), rmse_on_step(&deep, &test));
+        eprintln!("step, noise seed {noise_seed}: RMSE one RBF layer {e1:.4}, two layers {e2:.4}");
+        assert!(e2 < 0.85 * e1, "two layers {e2}, one layer {e1}");
+        ratios.push(e2 / e1);
+    }
+    // Measured: 0.32, 0.69, 0.42 (mean 0.48).
+    let mean = ratios.iter().sum::<f64>() / 3.0;
+    assert!(mean < 0.6, "mean RMSE ratio two layers / one layer {mean}");
+}
+
+/// Three classes of points in 8 dimensions: noisy rings of different radii (not linearly
+/// separable).
+fn rings(n_per: usize, seed: u64) -> (Vec<f64>, Vec<usize>) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let d = 8;
+    let (mut x, mut y) = (Vec::new(), Vec::new());
+    for c in 0..3 {
+        for _ in 0..n_per {
+            let v: Vec<f64> = (0..d).map(|_| rng.random::<f64>() - 0.5).collect();
+            let norm = v.iter().map(|a| a * a).sum::<f64>().sqrt();
+            let r = 1.0 + c as f64 + 0.3 * (rng.random::<f64>() - 0.5);
+            x.extend(v.iter().map(|a| a / norm * r));
+            y.push(c);
+        }
+    }
+    (x, y)
+}
+
+#[test]
+fn gac_classifiers_separate_three_rings_and_a_model_file_predicts_the_same() {
+    let (x, y) = rings(40, 31);
+    let (xt, yt) = rings(30, 32);
+    let opts = TrainOptions {
+        epochs: 150,
+        batch_size: 60,
+        lr: 0.02,
+        samples: 1,
+        seed: 2,
+        lr_drop: None,
+    };
+    for layers in ["gac", "gac:4,rbf"] {
+        let spec = ModelSpec {
+            layers: spdeshape_gp::parse_layers(layers).unwrap(),
+            inducing: 16,
+            task: Task::Classification {
+                classes: 3,
+                likelihood_samples: 8,
+            },
+            seed: 4,
+        };
+        let mut model = DeepGp::build(spec.clone(), &x, 8).unwrap();
+        let h = model
+            .train(&x, &Targets::Classes(&y), &opts, &mut |_, _| {})
+            .unwrap();
+        assert!(h.elbo.last().unwrap() > &h.elbo[0]);
+        let Prediction::Classes { labels, probs } = model.predict(&xt, 20, 8, 1).unwrap() else {
+            panic!("a classifier predicts classes");
+        };
+        let acc = labels.iter().zip(&yt).filter(|(a, b)| a == b).count() as f64 / yt.len() as f64;
+        eprintln!("{layers}: test accuracy {acc:.3} (chance 0.333)");
+        assert!(acc > 0.8, "{layers}: accuracy {acc}");
+        for row in probs.chunks(3) {
+            assert!((row.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+        }
+        // The same seed gives the same model; a file gives the same predictions.
+        let mut again = DeepGp::build(spec, &x, 8).unwrap();
+        again
+            .train(&x, &Targets::Classes(&y), &opts, &mut |_, _| {})
+            .unwrap();
+        let file = serde_json::to_string(&model.to_file().unwrap()).unwrap();
+        assert_eq!(
+            file,
+            serde_json::to_string(&again.to_file().unwrap()).unwrap()
+        );
+        let back = DeepGp::from_file(&serde_json::from_str(&file).unwrap()).unwrap();
+        let Prediction::Classes { probs: p2, .. } = back.predict(&xt, 20, 8, 1).unwrap() else {
+            panic!("a classifier predicts classes");
+        };
+        assert_eq!(probs, p2);
+    }
+}
