@@ -336,55 +336,12 @@ pub fn ac(a: AcArgs, quiet: bool) -> Result<()> {
     repaired.write(&a.output, quiet)
 }
 
-/// Draws the curves into a PNG (written to a temporary file, then renamed into place).
+/// Draws the AC curves into a PNG (written to a temporary file, then renamed into place).
 fn plot(path: &Path, title: &str, curves: &[(String, Vec<f64>)]) -> Result<()> {
-    use plotters::prelude::*;
-    crate::plot::write_png(path, (900, 600), |root| {
-        let err = crate::plot::err(path);
-        let n = curves.iter().map(|c| c.1.len()).max().unwrap_or(1).max(2);
-        let (lo, hi) = curves
-            .iter()
-            .flat_map(|c| c.1.iter().copied().filter(|x| x.is_finite()))
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
-                (a.min(x), b.max(x))
-            });
-        let (lo, hi) = if lo < hi { (lo, hi) } else { (0.0, 1.0) };
-        let mut chart = ChartBuilder::on(root)
-            .caption(
-                format!("Accumulated curvature: {title}"),
-                ("sans-serif", 20),
-            )
-            .margin(15)
-            .x_label_area_size(40)
-            .y_label_area_size(60)
-            .build_cartesian_2d(1f64..n as f64, lo..hi + 0.02 * (hi - lo))
-            .map_err(|e| err(&e))?;
-        chart
-            .configure_mesh()
-            .x_desc("landmarks")
-            .y_desc("AC = ln sum(|z GC| + |z MC|)")
-            .draw()
-            .map_err(|e| err(&e))?;
-        for (i, (name, c)) in curves.iter().enumerate() {
-            let color = Palette99::pick(i).to_rgba();
-            chart
-                .draw_series(LineSeries::new(
-                    c.iter().enumerate().map(|(k, &y)| ((k + 1) as f64, y)),
-                    color.stroke_width(2),
-                ))
-                .map_err(|e| err(&e))?
-                .label(name.as_str())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-                });
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::LowerRight)
-            .draw()
-            .map_err(|e| err(&e))?;
-        Ok(())
-    })
+    crate::plot::curves(
+        path,
+        &format!("Accumulated curvature: {title}"),
+        ("landmarks", "AC = ln sum(|z GC| + |z MC|)"),
+        curves,
+    )
 }

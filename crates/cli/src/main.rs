@@ -12,6 +12,7 @@ mod cohort;
 mod convert;
 mod describe;
 mod gm;
+mod gp;
 mod info;
 mod lmk;
 mod plot;
@@ -108,6 +109,12 @@ enum Command {
         #[command(subcommand)]
         what: cohort::CohortCommand,
     },
+    /// Gaussian processes on feature tables: deep GPs by doubly stochastic variational
+    /// inference with GAC, RBF and Matérn layers (train, predict, cross-validate).
+    Gp {
+        #[command(subcommand)]
+        what: gp::GpCommand,
+    },
     /// Simulated data with a known answer.
     Simulate {
         #[command(subcommand)]
@@ -154,6 +161,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Render(a) => render::run(a, quiet),
         Command::View(a) => render::view(a, quiet),
         Command::Cohort { what } => cohort::run(what, quiet),
+        Command::Gp { what } => gp::run(what, quiet),
         Command::Simulate { what } => cohort::simulate(what, quiet),
         Command::Bench { what } => bench::run(what),
         Command::Formats => {

@@ -300,7 +300,7 @@ fn distance(d2: &Tensor) -> candle_core::Result<Tensor> {
 /// the first 2,000 rows are used), the initial lengthscale of every kernel here. A set whose
 /// points all coincide gives 1.
 pub fn median_distance(x: &[f64], d: usize) -> f64 {
-    let n = if d == 0 { 0 } else { (x.len() / d).min(2000) };
+    let n = x.len().checked_div(d).unwrap_or(0).min(2000);
     let mut all = Vec::with_capacity(n * n.saturating_sub(1) / 2);
     for i in 0..n {
         for j in i + 1..n {

@@ -13,7 +13,7 @@ use rand_chacha::ChaCha8Rng;
 /// `m` centres of the `n × d` row-major points `x`, row-major `m × d`. With `m ≥ n` the points
 /// themselves are returned (then repeated cyclically up to `m`).
 pub fn kmeans(x: &[f64], d: usize, m: usize, seed: u64) -> Vec<f64> {
-    let n = if d == 0 { 0 } else { x.len() / d };
+    let n = x.len().checked_div(d).unwrap_or(0);
     if n == 0 || m == 0 {
         return vec![0.0; m * d];
     }

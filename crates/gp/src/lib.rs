@@ -9,12 +9,15 @@
 //!   predictions, model files.
 //! * [`likelihood`]: Gaussian and Monte-Carlo softmax likelihoods.
 //! * [`exact`]: closed-form references (exact GP regression, the optimal sparse `q(u)`).
+//! * [`fit`]: a trained model with its standardization and class names, and k-fold
+//!   cross-validation.
 //!
 //! Arrays cross the API as row-major `f64` slices: inputs `n × d` (rows are samples).
 //! Every random draw comes from a ChaCha8 generator seeded by the caller, so the same seed
 //! gives the same model.
 
 pub mod exact;
+pub mod fit;
 pub mod kernel;
 pub mod kmeans;
 pub mod layer;
@@ -23,6 +26,7 @@ pub mod linalg;
 pub mod model;
 pub mod param;
 
+pub use fit::{cross_validate, CvReport, CvSettings, Standardize, Trained, TrainedFile};
 pub use kernel::{Kernel, KernelName};
 pub use layer::{Layer, Mean};
 pub use likelihood::Likelihood;

@@ -354,7 +354,7 @@ impl DeepGp {
                 let mixing = if width == classes {
                     None
                 } else {
-                    let mut rng = ChaCha8Rng::seed_from_u64(spec.seed ^ 0x6d69_78);
+                    let mut rng = ChaCha8Rng::seed_from_u64(spec.seed ^ 0x006d_6978);
                     Some(Var::from_tensor(&normal(
                         &[classes, width],
                         &mut rng,

@@ -176,6 +176,7 @@ fn sym_eigen_min_max(k: &[f64], n: usize) -> (f64, f64) {
 }
 
 /// The GAC kernel by the formula of SPEC §7.6, written out with loops.
+#[allow(clippy::too_many_arguments)]
 fn gac_by_hand(
     x: &[f64],
     y: &[f64],

@@ -283,6 +283,23 @@ pub fn stratified_folds(
     stratified: bool,
     seed: u64,
 ) -> Result<Vec<usize>, LearnError> {
+    // Positives are class 0 so that they are dealt first.
+    let classes: Vec<usize> = y.iter().map(|&t| usize::from(!t)).collect();
+    stratified_folds_classes(&classes, k, stratified, seed)
+}
+
+/// Fold ids (`0..k`) for class labels `y` (any number of classes): as [`stratified_folds`],
+/// the classes dealt in increasing order of their label, each continuing where the previous
+/// stopped. For two classes, `y[i] = 0` for positives, this is [`stratified_folds`].
+///
+/// # Errors
+/// [`LearnError::Parameter`] for `k < 2` or more folds than samples.
+pub fn stratified_folds_classes(
+    y: &[usize],
+    k: usize,
+    stratified: bool,
+    seed: u64,
+) -> Result<Vec<usize>, LearnError> {
     let n = y.len();
     if k < 2 || k > n {
         return Err(LearnError::Parameter(format!(
@@ -293,10 +310,11 @@ pub fn stratified_folds(
     let mut fold = vec![0usize; n];
     let mut next = 0usize;
     let groups: Vec<Vec<usize>> = if stratified {
-        vec![
-            (0..n).filter(|&i| y[i]).collect(),
-            (0..n).filter(|&i| !y[i]).collect(),
-        ]
+        let top = y.iter().copied().max().unwrap_or(0);
+        (0..=top)
+            .map(|c| (0..n).filter(|&i| y[i] == c).collect::<Vec<_>>())
+            .filter(|g| !g.is_empty())
+            .collect()
     } else {
         vec![(0..n).collect()]
     };

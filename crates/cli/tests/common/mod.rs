@@ -3,6 +3,7 @@
 
 use std::process::{Command, Output};
 
+#[allow(unused_imports)] // not every test file reads fixtures
 pub use spdeshape_testkit::data;
 
 /// Runs the `spdeshape` binary.

@@ -1,0 +1,503 @@
+//! `spdeshape gp train|predict|cv`: deep GPs (DSVI, GAC layers) on feature tables.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{bail, Context, Result};
+use clap::{Args, Subcommand, ValueEnum};
+use spdeshape_gp::{
+    cross_validate, parse_layers, CvSettings, ModelSpec, Prediction, Targets, Task, TrainOptions,
+    Trained, TrainedFile,
+};
+use spdeshape_io::{Data, ReadOptions};
+use spdeshape_mesh::FieldValues;
+
+use crate::spectrum::progress_bar;
+
+/// The `gp` subcommands.
+#[derive(Subcommand)]
+pub enum GpCommand {
+    /// Train a deep GP (doubly stochastic variational inference) on a feature table and write
+    /// the model (JSON: architecture, every parameter, the standardization, class names and
+    /// the ELBO per epoch).
+    Train(TrainArgs),
+    /// Predict with a trained model: OUT.tsv with one row per sample (the class and its
+    /// probabilities, or the mean and variance).
+    Predict(PredictArgs),
+    /// k-fold cross-validation of a deep-GP classifier: accuracy per repetition, mean and
+    /// standard deviation, pooled confusion matrix and class recalls.
+    Cv(CvArgs),
+}
+
+/// What the labels are.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum TaskArg {
+    /// Class names (any text), softmax likelihood.
+    Classify,
+    /// Real numbers, Gaussian likelihood.
+    Regress,
+}
+
+/// The model family.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ModelArg {
+    /// A deep GP of `--layers` (one layer: the sparse variational GP).
+    Dgp,
+}
+
+/// Model and training options shared by `gp train` and `gp cv`.
+#[derive(Args, Clone)]
+pub struct ModelArgs {
+    /// Labels: a text file with one label per line, in the order of the feature rows
+    /// (blank lines and lines starting with # are skipped).
+    #[arg(long)]
+    labels: PathBuf,
+    /// Classification (labels are class names) or regression (labels are numbers).
+    #[arg(long, value_enum, default_value_t = TaskArg::Classify)]
+    task: TaskArg,
+    /// The model family.
+    #[arg(long, value_enum, default_value_t = ModelArg::Dgp)]
+    model: ModelArg,
+    /// Layers from input to output, comma-separated, each KERNEL or KERNEL:WIDTH (kernels
+    /// rbf, matern12, matern32, matern52, gac). The thesis's 1GAC is `gac`, 1GAC(10)+1RBF
+    /// is `gac:10,rbf`. The last layer has one output per class unless a width is given
+    /// (then softmax mixing weights map it to the classes).
+    #[arg(long, default_value = "gac")]
+    layers: String,
+    /// Inducing points per layer (k-means of the training rows).
+    #[arg(long, default_value_t = 50)]
+    inducing: usize,
+    /// Passes over the training rows.
+    #[arg(long, default_value_t = 100)]
+    epochs: usize,
+    /// Minibatch size.
+    #[arg(long, default_value_t = 256)]
+    batch_size: usize,
+    /// Adam's learning rate.
+    #[arg(long, default_value_t = 0.01)]
+    lr: f64,
+    /// EPOCH:LR: the learning rate from that epoch on (the thesis: 200:1e-4 after 1e-3).
+    #[arg(long)]
+    lr_drop: Option<String>,
+    /// Samples through the layers per row in training.
+    #[arg(long, default_value_t = 1)]
+    samples: usize,
+    /// Monte-Carlo draws of the softmax likelihood per sample in training.
+    #[arg(long, default_value_t = 10)]
+    likelihood_samples: usize,
+    /// Initial noise variance (regression).
+    #[arg(long, default_value_t = 0.01)]
+    noise: f64,
+    /// Standardize each feature on the training rows (mean 0, standard deviation 1).
+    #[arg(long, default_value_t = true, action = clap::ArgAction::Set)]
+    standardize: bool,
+    /// Seed of k-means, the minibatch order and every draw.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+}
+
+/// Options of `spdeshape gp train`.
+#[derive(Args)]
+pub struct TrainArgs {
+    /// Features: .npy (samples by features) or .tsv (a header, then one row per sample);
+    /// every column of every field, in order.
+    features: PathBuf,
+    #[command(flatten)]
+    model: ModelArgs,
+    /// The model file (.json).
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Also draw the training curve (ELBO per row against the epoch) as a PNG.
+    #[arg(long)]
+    curve: Option<PathBuf>,
+}
+
+/// Options of `spdeshape gp predict`.
+#[derive(Args)]
+pub struct PredictArgs {
+    /// A model file from `gp train`.
+    model: PathBuf,
+    /// Features with the model's number of columns.
+    features: PathBuf,
+    /// The predictions (.tsv).
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Samples through the layers per row.
+    #[arg(long, default_value_t = 100)]
+    samples: usize,
+    /// Draws of the softmax likelihood per sample.
+    #[arg(long, default_value_t = 16)]
+    likelihood_samples: usize,
+    /// Seed of the draws.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+}
+
+/// Options of `spdeshape gp cv`.
+#[derive(Args)]
+pub struct CvArgs {
+    /// Features (as `gp train`).
+    features: PathBuf,
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Folds.
+    #[arg(long, default_value_t = 10)]
+    folds: usize,
+    /// Repetitions with different fold assignments (fold seed `--cv-seed + r`).
+    #[arg(long, default_value_t = 1)]
+    repeats: usize,
+    /// Seed of the fold assignment.
+    #[arg(long, default_value_t = 0)]
+    cv_seed: u64,
+    /// Stratified folds (each class spread evenly).
+    #[arg(long, default_value_t = true, action = clap::ArgAction::Set)]
+    stratified: bool,
+    /// Samples through the layers per test row.
+    #[arg(long, default_value_t = 100)]
+    predict_samples: usize,
+    /// Also write the report as JSON.
+    #[arg(short, long)]
+    output: Option<PathBuf>,
+}
+
+/// Runs a `gp` subcommand.
+pub fn run(cmd: GpCommand, quiet: bool) -> Result<()> {
+    match cmd {
+        GpCommand::Train(a) => train(a, quiet),
+        GpCommand::Predict(a) => predict(a, quiet),
+        GpCommand::Cv(a) => cv(a, quiet),
+    }
+}
+
+/// A feature table: every column of every field of a fields file, row-major.
+pub fn read_features(path: &Path) -> Result<(Vec<f64>, usize, usize)> {
+    let loaded = spdeshape_io::read(path, &ReadOptions::default())?;
+    let Data::Fields(fields) = loaded.data else {
+        bail!(
+            "{}: features must be a table (.npy or .tsv), but the file holds a {}",
+            path.display(),
+            loaded.data.kind_name()
+        );
+    };
+    let n = fields.rows();
+    let mut cols: Vec<(String, usize, &[f64])> = Vec::new();
+    for f in fields.iter() {
+        match &f.values {
+            FieldValues::Scalar(v) => cols.push((f.name.clone(), 1, v)),
+            FieldValues::Vector { dim, data } => cols.push((f.name.clone(), *dim, data)),
+        }
+    }
+    let d: usize = cols.iter().map(|c| c.1).sum();
+    if n == 0 || d == 0 {
+        bail!("{}: the feature table is empty", path.display());
+    }
+    let mut x = Vec::with_capacity(n * d);
+    for i in 0..n {
+        for (_, dim, v) in &cols {
+            x.extend_from_slice(&v[i * dim..(i + 1) * dim]);
+        }
+    }
+    if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+        bail!(
+            "{}: row {} column {} is {}; remove or impute it",
+            path.display(),
+            k / d,
+            k % d,
+            x[k]
+        );
+    }
+    Ok((x, n, d))
+}
+
+/// The labels of a text file, one per line.
+fn read_labels(path: &Path) -> Result<Vec<(usize, String)>> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read the labels {}", path.display()))?;
+    Ok(text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim().to_string()))
+        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'))
+        .collect())
+}
+
+/// Class names sorted (numerically when all are numbers) and each row's class.
+fn classes(labels: &[(usize, String)]) -> (Vec<String>, Vec<usize>) {
+    let mut names: Vec<String> = labels.iter().map(|l| l.1.clone()).collect();
+    names.sort();
+    names.dedup();
+    if names.iter().all(|s| s.parse::<f64>().is_ok()) {
+        names.sort_by(|a, b| {
+            a.parse::<f64>()
+                .unwrap_or(0.0)
+                .total_cmp(&b.parse::<f64>().unwrap_or(0.0))
+        });
+    }
+    let y = labels
+        .iter()
+        .map(|l| names.iter().position(|n| n == &l.1).unwrap_or(0))
+        .collect();
+    (names, y)
+}
+
+struct Problem {
+    spec: ModelSpec,
+    training: TrainOptions,
+    names: Vec<String>,
+    classes: Vec<usize>,
+    values: Vec<f64>,
+}
+
+fn problem(m: &ModelArgs, n: usize, features: &Path) -> Result<Problem> {
+    let labels = read_labels(&m.labels)?;
+    if labels.len() != n {
+        bail!(
+            "{} has {} labels but {} has {n} rows; give one label per row",
+            m.labels.display(),
+            labels.len(),
+            features.display()
+        );
+    }
+    let layers = parse_layers(&m.layers).context("--layers")?;
+    let lr_drop = match &m.lr_drop {
+        None => None,
+        Some(s) => {
+            let (e, l) = s
+                .split_once(':')
+                .context("--lr-drop takes EPOCH:LR, e.g. 200:1e-4")?;
+            Some((
+                e.trim()
+                    .parse()
+                    .context("--lr-drop: the epoch is not a whole number")?,
+                l.trim()
+                    .parse()
+                    .context("--lr-drop: the learning rate is not a number")?,
+            ))
+        }
+    };
+    let training = TrainOptions {
+        epochs: m.epochs,
+        batch_size: m.batch_size,
+        lr: m.lr,
+        lr_drop,
+        samples: m.samples,
+        seed: m.seed,
+    };
+    let (task, names, classes, values) = match m.task {
+        TaskArg::Classify => {
+            let (names, y) = classes(&labels);
+            if names.len() < 2 {
+                bail!(
+                    "{}: classification needs at least two classes",
+                    m.labels.display()
+                );
+            }
+            (
+                Task::Classification {
+                    classes: names.len(),
+                    likelihood_samples: m.likelihood_samples,
+                },
+                names,
+                y,
+                Vec::new(),
+            )
+        }
+        TaskArg::Regress => {
+            let mut v = Vec::with_capacity(n);
+            for (line, l) in &labels {
+                v.push(
+                    l.parse::<f64>()
+                        .ok()
+                        .filter(|x| x.is_finite())
+                        .with_context(|| {
+                            format!(
+                                "{} line {line}: `{l}` is not a finite number",
+                                m.labels.display()
+                            )
+                        })?,
+                );
+            }
+            (
+                Task::Regression {
+                    outputs: 1,
+                    noise: m.noise,
+                },
+                Vec::new(),
+                Vec::new(),
+                v,
+            )
+        }
+    };
+    let ModelArg::Dgp = m.model;
+    Ok(Problem {
+        spec: ModelSpec {
+            layers,
+            inducing: m.inducing,
+            task,
+            seed: m.seed,
+        },
+        training,
+        names,
+        classes,
+        values,
+    })
+}
+
+fn train(a: TrainArgs, quiet: bool) -> Result<()> {
+    let (x, n, d) = read_features(&a.features)?;
+    let p = problem(&a.model, n, &a.features)?;
+    let targets = if p.names.is_empty() {
+        Targets::Real(&p.values)
+    } else {
+        Targets::Classes(&p.classes)
+    };
+    let pb = progress_bar(quiet, p.training.epochs as u64, "training");
+    let trained = Trained::fit(
+        p.spec,
+        &x,
+        d,
+        &targets,
+        p.names,
+        a.model.standardize,
+        &p.training,
+        &mut |epoch, elbo| {
+            pb.set_position(epoch as u64 + 1);
+            pb.set_message(format!("training, ELBO/row {elbo:.4}"));
+        },
+    )?;
+    pb.finish_and_clear();
+    let file = trained.to_file()?;
+    spdeshape_io::write_bytes(&a.output, &serde_json::to_vec_pretty(&file)?)?;
+    if let Some(curve) = &a.curve {
+        if let Err(e) = crate::plot::curves(
+            curve,
+            &format!("Training: {} on {} rows", a.model.layers, n),
+            ("epoch", "ELBO per row"),
+            &[("ELBO".to_string(), trained.elbo.clone())],
+        ) {
+            // No partial output: the model goes too.
+            let _ = std::fs::remove_file(&a.output);
+            return Err(e);
+        }
+    }
+    if !quiet {
+        let last = trained.elbo.last().copied().unwrap_or(f64::NAN);
+        println!(
+            "trained {} ({} layers, {} inducing points) on {n} rows of {d} features for {} epochs: final ELBO per row {last:.6}",
+            a.model.layers,
+            trained.model.layers().len(),
+            a.model.inducing,
+            a.model.epochs
+        );
+        println!("wrote {}", a.output.display());
+    }
+    Ok(())
+}
+
+fn predict(a: PredictArgs, quiet: bool) -> Result<()> {
+    let bytes = std::fs::read(&a.model)
+        .with_context(|| format!("cannot read the model {}", a.model.display()))?;
+    let file: TrainedFile = serde_json::from_slice(&bytes).with_context(|| {
+        format!(
+            "{} is not a model file of `spdeshape gp train`",
+            a.model.display()
+        )
+    })?;
+    let trained = Trained::from_file(&file).with_context(|| format!("{}", a.model.display()))?;
+    let (x, n, d) = read_features(&a.features)?;
+    if d != trained.model.input_dim() {
+        bail!(
+            "{} has {d} feature columns but the model {} takes {}",
+            a.features.display(),
+            a.model.display(),
+            trained.model.input_dim()
+        );
+    }
+    let pred = trained.predict(&x, a.samples, a.likelihood_samples, a.seed)?;
+    let mut out = String::new();
+    match &pred {
+        Prediction::Classes { probs, labels } => {
+            let c = trained.labels.len();
+            out.push_str("row\tlabel");
+            for name in &trained.labels {
+                out.push_str(&format!("\tp_{name}"));
+            }
+            out.push('\n');
+            for i in 0..n {
+                out.push_str(&format!("{i}\t{}", trained.labels[labels[i]]));
+                for j in 0..c {
+                    out.push_str(&format!("\t{}", probs[i * c + j]));
+                }
+                out.push('\n');
+            }
+        }
+        Prediction::Real { mean, var } => {
+            out.push_str("row\tmean\tvariance\n");
+            for i in 0..n {
+                out.push_str(&format!("{i}\t{}\t{}\n", mean[i], var[i]));
+            }
+        }
+    }
+    spdeshape_io::write_bytes(&a.output, out.as_bytes())?;
+    if !quiet {
+        println!("wrote {} predictions to {}", n, a.output.display());
+    }
+    Ok(())
+}
+
+fn cv(a: CvArgs, quiet: bool) -> Result<()> {
+    let (x, n, d) = read_features(&a.features)?;
+    let p = problem(&a.model, n, &a.features)?;
+    if p.names.is_empty() {
+        bail!("gp cv cross-validates classifiers; use --task classify");
+    }
+    let settings = CvSettings {
+        folds: a.folds,
+        repeats: a.repeats,
+        seed: a.cv_seed,
+        stratified: a.stratified,
+        predict_samples: a.predict_samples,
+        predict_likelihood_samples: 16,
+        standardize: a.model.standardize,
+    };
+    let pb = progress_bar(quiet, (a.folds * a.repeats) as u64, "folds");
+    let report = cross_validate(
+        &p.spec,
+        &x,
+        d,
+        &p.classes,
+        &p.names,
+        &p.training,
+        &settings,
+        &mut |done, _| pb.set_position(done as u64),
+    )?;
+    pb.finish_and_clear();
+    if let Some(o) = &a.output {
+        spdeshape_io::write_bytes(o, &serde_json::to_vec_pretty(&report)?)?;
+    }
+    if !quiet {
+        println!(
+            "{}-fold CV x {} of {} ({} rows, {} classes): accuracy {:.4} ± {:.4}",
+            a.folds,
+            a.repeats,
+            a.model.layers,
+            n,
+            p.names.len(),
+            report.mean,
+            report.std
+        );
+        println!("class\trecall\tpredicted as: {}", p.names.join("\t"));
+        for (t, row) in report.confusion.iter().enumerate() {
+            let cells: Vec<String> = row.iter().map(|c| c.to_string()).collect();
+            println!(
+                "{}\t{:.4}\t{}",
+                p.names[t],
+                report.recall[t],
+                cells.join("\t")
+            );
+        }
+        if let Some(o) = &a.output {
+            println!("wrote {}", o.display());
+        }
+    }
+    Ok(())
+}

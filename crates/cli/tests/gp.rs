@@ -1,0 +1,222 @@
+//! `spdeshape gp train|predict|cv` end to end on a feature table with a known answer.
+use std::path::Path;
+
+mod common;
+use common::{err, ok, run};
+
+/// Three classes of 8-feature rows on spheres of radii 1, 2 and 3 (noisy): not linearly
+/// separable, easy for a GP on the norm. A TSV table and a label file.
+fn rings(dir: &Path, per: usize, seed: u64) -> (std::path::PathBuf, std::path::PathBuf) {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut table: String = (0..8)
+        .map(|j| format!("f{j}"))
+        .collect::<Vec<_>>()
+        .join("\t");
+    table.push('\n');
+    let mut labels = String::from("# class of each row\n");
+    for (c, name) in ["alpha", "beta", "gamma"].iter().enumerate() {
+        for _ in 0..per {
+            let v: Vec<f64> = (0..8).map(|_| rng.random::<f64>() - 0.5).collect();
+            let norm = v.iter().map(|a| a * a).sum::<f64>().sqrt();
+            let r = 1.0 + c as f64 + 0.3 * (rng.random::<f64>() - 0.5);
+            let row: Vec<String> = v.iter().map(|a| format!("{:.6}", a / norm * r)).collect();
+            table.push_str(&row.join("\t"));
+            table.push('\n');
+            labels.push_str(name);
+            labels.push('\n');
+        }
+    }
+    let (x, y) = (
+        dir.join(format!("x{seed}.tsv")),
+        dir.join(format!("y{seed}.txt")),
+    );
+    std::fs::write(&x, table).unwrap();
+    std::fs::write(&y, labels).unwrap();
+    (x, y)
+}
+
+#[test]
+fn train_predict_and_cross_validate_a_deep_gp_classifier() {
+    let dir = tempfile::tempdir().unwrap();
+    let (x, y) = rings(dir.path(), 40, 1);
+    let (xt, yt) = rings(dir.path(), 20, 2);
+    let model = dir.path().join("model.json");
+    let curve = dir.path().join("curve.png");
+    let out = ok(&run(&[
+        &"gp",
+        &"train",
+        &x,
+        &"--labels",
+        &y,
+        &"--layers",
+        &"gac:4,rbf",
+        &"--inducing",
+        &"16",
+        &"--epochs",
+        &"150",
+        &"--batch-size",
+        &"60",
+        &"--lr",
+        &"0.02",
+        &"-o",
+        &model,
+        &"--curve",
+        &curve,
+    ]));
+    assert!(out.contains("120 rows of 8 features"), "{out}");
+    let png = std::fs::read(&curve).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+    let file: serde_json::Value = serde_json::from_slice(&std::fs::read(&model).unwrap()).unwrap();
+    assert_eq!(
+        file["labels"],
+        serde_json::json!(["alpha", "beta", "gamma"])
+    );
+    let elbo = file["elbo"].as_array().unwrap();
+    assert_eq!(elbo.len(), 150);
+    assert!(elbo[149].as_f64().unwrap() > elbo[0].as_f64().unwrap());
+    // Predictions on held-out rows.
+    let pred = dir.path().join("pred.tsv");
+    ok(&run(&[
+        &"gp",
+        &"predict",
+        &model,
+        &xt,
+        &"-o",
+        &pred,
+        &"--samples",
+        &"30",
+    ]));
+    let text = std::fs::read_to_string(&pred).unwrap();
+    let truth: Vec<String> = std::fs::read_to_string(&yt)
+        .unwrap()
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(String::from)
+        .collect();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "row\tlabel\tp_alpha\tp_beta\tp_gamma"
+    );
+    let mut right = 0;
+    for (i, l) in lines.enumerate() {
+        let f: Vec<&str> = l.split('\t').collect();
+        let p: f64 = f[2..].iter().map(|v| v.parse::<f64>().unwrap()).sum();
+        assert!((p - 1.0).abs() < 1e-9);
+        right += usize::from(f[1] == truth[i]);
+    }
+    assert!(
+        right as f64 / truth.len() as f64 > 0.8,
+        "{right} of {} right",
+        truth.len()
+    );
+    // The same seed gives the same model file.
+    let again = dir.path().join("again.json");
+    ok(&run(&[
+        &"gp",
+        &"train",
+        &x,
+        &"--labels",
+        &y,
+        &"--layers",
+        &"gac:4,rbf",
+        &"--inducing",
+        &"16",
+        &"--epochs",
+        &"150",
+        &"--batch-size",
+        &"60",
+        &"--lr",
+        &"0.02",
+        &"-o",
+        &again,
+        &"-q",
+    ]));
+    assert_eq!(
+        std::fs::read(&model).unwrap(),
+        std::fs::read(&again).unwrap()
+    );
+    // Cross-validation, with the report as JSON.
+    let report = dir.path().join("cv.json");
+    let out = ok(&run(&[
+        &"gp",
+        &"cv",
+        &x,
+        &"--labels",
+        &y,
+        &"--inducing",
+        &"12",
+        &"--epochs",
+        &"100",
+        &"--batch-size",
+        &"60",
+        &"--lr",
+        &"0.02",
+        &"--folds",
+        &"4",
+        &"--predict-samples",
+        &"10",
+        &"-o",
+        &report,
+    ]));
+    assert!(out.contains("4-fold CV"), "{out}");
+    let r: serde_json::Value = serde_json::from_slice(&std::fs::read(&report).unwrap()).unwrap();
+    assert!(r["mean"].as_f64().unwrap() > 0.8, "{r}");
+    let pooled: u64 = r["confusion"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|row| row.as_array().unwrap().iter().map(|c| c.as_u64().unwrap()))
+        .sum();
+    assert_eq!(pooled, 120);
+}
+
+#[test]
+fn gp_errors_are_one_line_and_leave_no_model() {
+    let dir = tempfile::tempdir().unwrap();
+    let (x, _) = rings(dir.path(), 10, 3);
+    let short = dir.path().join("short.txt");
+    std::fs::write(&short, "a\nb\n").unwrap();
+    let model = dir.path().join("m.json");
+    let e = err(&run(&[
+        &"gp",
+        &"train",
+        &x,
+        &"--labels",
+        &short,
+        &"-o",
+        &model,
+    ]));
+    assert!(e.contains("2 labels") && e.contains("30 rows"), "{e}");
+    assert!(!model.exists());
+    let labels = dir.path().join("y3.txt");
+    let e = err(&run(&[
+        &"gp",
+        &"train",
+        &x,
+        &"--labels",
+        &labels,
+        &"--layers",
+        &"gac:10,foo",
+        &"-o",
+        &model,
+    ]));
+    assert!(e.contains("unknown kernel `foo`"), "{e}");
+    let e = err(&run(&[
+        &"gp",
+        &"train",
+        &x,
+        &"--labels",
+        &labels,
+        &"--task",
+        &"regress",
+        &"-o",
+        &model,
+    ]));
+    assert!(e.contains("`alpha` is not a finite number"), "{e}");
+    assert!(!model.exists());
+    let e = err(&run(&[&"gp", &"predict", &x, &x, &"-o", &model]));
+    assert!(e.contains("not a model file"), "{e}");
+    assert!(!model.exists());
+}
