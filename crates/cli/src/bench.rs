@@ -29,6 +29,10 @@ pub enum BenchCommand {
     /// A 1600x1200 picture of a surface (default pycortex S1's pial) and its viewer page:
     /// render and PNG times, page size, time to open in headless Chromium.
     Render(crate::render::BenchRenderArgs),
+    /// A two-layer deep GP (GAC(10)+RBF, 64 inducing points) on 2,000 x 100 synthetic
+    /// features: time per epoch and test accuracy (scripts/bench-gp-peers.sh runs GPyTorch
+    /// on the same data).
+    Gp(crate::gp::BenchGpArgs),
 }
 
 /// Runs one benchmark.
@@ -42,5 +46,6 @@ pub fn run(what: BenchCommand) -> Result<()> {
         BenchCommand::Classify(a) => crate::cohort::bench_classify(a),
         BenchCommand::Cohort(a) => crate::cohort::bench_cohort(a),
         BenchCommand::Render(a) => crate::render::bench(a),
+        BenchCommand::Gp(a) => crate::gp::bench(a),
     }
 }

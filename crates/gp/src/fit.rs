@@ -59,6 +59,8 @@ pub struct Trained {
     pub training: TrainOptions,
     /// ELBO per row after each epoch.
     pub elbo: Vec<f64>,
+    /// Wall-clock seconds of each epoch.
+    pub seconds: Vec<f64>,
 }
 
 /// The file of a [`Trained`] model (JSON).
@@ -107,6 +109,7 @@ impl Trained {
             labels,
             training: training.clone(),
             elbo: history.elbo,
+            seconds: history.seconds,
         })
     }
 
@@ -170,6 +173,7 @@ impl Trained {
             labels: file.labels.clone(),
             training: file.training.clone(),
             elbo: file.elbo.clone(),
+            seconds: Vec::new(),
         })
     }
 }

@@ -197,6 +197,27 @@ impl Kernel {
         })
     }
 
+    /// `k(z, x)` (`m × n`) and `k(xᵢ, xᵢ)` (`n`) together: the GAC feature map of `x` is
+    /// computed once for both.
+    pub fn cross_t_and_diag(
+        &self,
+        z: &Tensor,
+        x: &Tensor,
+        anchors: &Tensor,
+    ) -> Result<(Tensor, Tensor), GpError> {
+        match self.name {
+            KernelName::Gac => {
+                let var = self.variance()?;
+                let (fz, w) = self.gac_features(z, anchors)?;
+                let fx = self.gac_features_with(x, anchors, &w)?;
+                let kzx = fz.matmul(&fx.t()?)?.broadcast_mul(&var)?;
+                let diag = fx.sqr()?.sum(1)?.broadcast_mul(&var)?;
+                Ok((kzx, diag))
+            }
+            _ => Ok((self.cross(z, x, anchors)?, self.diag(x, anchors)?)),
+        }
+    }
+
     /// `k(xᵢ, xᵢ)` for the `n` rows of `x`.
     pub fn diag(&self, x: &Tensor, anchors: &Tensor) -> Result<Tensor, GpError> {
         let var = self.variance()?;
@@ -229,15 +250,10 @@ impl Kernel {
     /// The GAC base function `T(x, c)` for the rows of `x` against the anchors, `n × c`.
     fn gac_base(&self, x: &Tensor, anchors: &Tensor) -> Result<Tensor, GpError> {
         let (raw_k, raw_a) = self.gac.as_ref().expect("GAC parameters");
-        let k = softplus(raw_k.as_tensor())?.reshape((1, 1, GAC_TERMS))?;
-        let a = raw_a
-            .as_tensor()
-            .clamp(0.0, 0.5 * PI)?
-            .reshape((1, 1, GAC_TERMS))?;
+        let k = softplus(raw_k.as_tensor())?;
+        let a = raw_a.as_tensor().clamp(0.0, 0.5 * PI)?;
         let rho = distance(&sq_dist(x, anchors)?)?.broadcast_div(&self.lengthscale()?)?;
-        let kr = rho.unsqueeze(2)?.broadcast_mul(&k)?;
-        let t = (kr.neg()?.exp()? * kr.broadcast_add(&a)?.cos()?)?.sum(2)?;
-        Ok((t / (4.0 * PI))?)
+        Ok(crate::gac::gac_base(&rho, &k, &a)?)
     }
 
     /// The GAC feature map `T(x, C) ⊙ √W`, `n × c`, and `√W`.
@@ -301,15 +317,21 @@ fn distance(d2: &Tensor) -> candle_core::Result<Tensor> {
 /// points all coincide gives 1.
 pub fn median_distance(x: &[f64], d: usize) -> f64 {
     let n = x.len().checked_div(d).unwrap_or(0).min(2000);
-    let mut all = Vec::with_capacity(n * n.saturating_sub(1) / 2);
+    if n < 2 {
+        return 1.0;
+    }
+    // ‖xᵢ − xⱼ‖² = ‖xᵢ‖² + ‖xⱼ‖² − 2 xᵢ·xⱼ with the Gram matrix by faer's matrix product,
+    // after centring (which leaves distances alone and keeps the expansion accurate).
+    let mean: Vec<f64> = (0..d)
+        .map(|p| (0..n).map(|i| x[i * d + p]).sum::<f64>() / n as f64)
+        .collect();
+    let m = faer::Mat::<f64>::from_fn(n, d, |i, p| x[i * d + p] - mean[p]);
+    let g = &m * m.transpose();
+    let mut all = Vec::with_capacity(n * (n - 1) / 2);
     for i in 0..n {
         for j in i + 1..n {
-            let s: f64 = (0..d).map(|p| (x[i * d + p] - x[j * d + p]).powi(2)).sum();
-            all.push(s.sqrt());
+            all.push((g[(i, i)] + g[(j, j)] - 2.0 * g[(i, j)]).max(0.0).sqrt());
         }
-    }
-    if all.is_empty() {
-        return 1.0;
     }
     let mid = all.len() / 2;
     let (_, m, _) = all.select_nth_unstable_by(mid, |a, b| a.total_cmp(b));

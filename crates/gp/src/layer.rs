@@ -214,16 +214,19 @@ impl Layer {
     /// The marginals `q(f(x))` at a `B × d_in` batch given `L_Z` from [`Layer::chol_kzz`].
     pub fn marginals_with(&self, f: &Tensor, lz: &Tensor) -> Result<Marginals, GpError> {
         let z = self.z.as_tensor();
-        let kzx = self.kernel.cross(z, f, z)?;
+        let (kzx, kdiag) = self.kernel.cross_t_and_diag(z, f, z)?;
         let a = solve_lower(lz, &kzx)?;
         let mean = (self.prior_mean(f)? + a.t()?.matmul(self.q_mu.as_tensor())?)?;
         let m = self.num_inducing();
-        let tril = Tensor::tril2(m, DType::F64, z.device())?.unsqueeze(0)?;
-        let s = self.q_sqrt.as_tensor().broadcast_mul(&tril)?;
-        // (S_jᵀ A): d_out × M × B.
-        let sta = s.transpose(1, 2)?.broadcast_matmul(&a.unsqueeze(0)?)?;
-        let explained = sta.sqr()?.sum(1)?.t()?; // B × d_out
-        let kdiag = self.kernel.diag(f, z)?;
+        let tril = Tensor::tril2(m, DType::F64, z.device())?;
+        // Σ_m (S_jᵀ A)_m², one output at a time: M × B blocks rather than one
+        // d_out × M × B tensor (whose allocation costs more than its arithmetic).
+        let mut cols = Vec::with_capacity(self.d_out);
+        for j in 0..self.d_out {
+            let s = (self.q_sqrt.as_tensor().get(j)? * &tril)?;
+            cols.push(s.t()?.matmul(&a)?.sqr()?.sum(0)?);
+        }
+        let explained = Tensor::stack(&cols, 1)?; // B × d_out
         let reduced = (kdiag - a.sqr()?.sum(0)?)?.unsqueeze(1)?;
         let var = explained.broadcast_add(&reduced)?.maximum(1e-12)?;
         Ok(Marginals { mean, var })

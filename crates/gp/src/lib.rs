@@ -18,6 +18,7 @@
 
 pub mod exact;
 pub mod fit;
+pub mod gac;
 pub mod kernel;
 pub mod kmeans;
 pub mod layer;
