@@ -15,6 +15,7 @@ pub mod manifest;
 pub mod qc;
 pub mod report;
 pub mod run;
+pub mod shapes;
 pub mod simulate;
 
 pub use classify::{classify, thickness_t, ClassifyReport, ClassifySettings, ResultRow};

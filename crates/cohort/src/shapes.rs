@@ -1,0 +1,314 @@
+//! A labelled shape set with a known answer, for the GP classifiers (docs/math.md §14.7): the
+//! classes are template surfaces, the instances seeded near-isometric deformations of them,
+//! and the features SIWKS at GAC-GP (PPD) landmarks, as the thesis's chapter 6 (SPEC §9.4,
+//! §11.2).
+//!
+//! Instance `i` of a template (centroid `c`, bounding-box diagonal `D`, mean edge `e`):
+//! 1. bending: each vertex is rotated about an axis `w` through `c` by the angle
+//!    `β ((x − c)·u)/D`, `u ⟂ w` random unit vectors and `β ~ U(−bend, bend)`: a smooth field of
+//!    rotations, close to isometric for small `β`;
+//! 2. stretching by `1 + ε_j`, `ε_j ~ U(−stretch, stretch)`, along the axes of a random frame;
+//! 3. a random rotation (uniform), uniform scale `e^{U(−ln 2, ln 2)}` and translation by up to
+//!    `D` per axis;
+//! 4. vertex jitter: `N(0, (jitter · e)²)` per coordinate.
+//!
+//! Then, per instance: the `eigenpairs` smallest Laplace-Beltrami pairs (consistent mass),
+//! SIWKS (`λ_K^{−1}` normalization for surfaces, `energies` energies), PPD landmarks, and the
+//! `m × energies` matrix of SIWKS rows at the first `m` landmarks as `concat` (the rows in
+//! landmark order) and `pca_axes` (order-invariant) feature vectors.
+
+use crate::CohortError;
+use faer::Mat;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use spdeshape_learn::features::{shape_feature, Mode};
+use spdeshape_mesh::{Point, TriMesh};
+
+/// How the set is made.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ShapeSetSettings {
+    /// Instances per template.
+    pub instances: usize,
+    /// Landmark counts: one feature table per count and mode.
+    pub landmarks: Vec<usize>,
+    /// Non-null eigenpairs (SPEC §9.4: 30).
+    pub eigenpairs: usize,
+    /// SIWKS energies (Aubry's default 100).
+    pub energies: usize,
+    /// Largest bending angle `β` (radians across the diagonal).
+    pub bend: f64,
+    /// Largest relative stretch.
+    pub stretch: f64,
+    /// Vertex jitter, relative to the mean edge length.
+    pub jitter: f64,
+    /// Seed of every deformation.
+    pub seed: u64,
+}
+
+impl Default for ShapeSetSettings {
+    fn default() -> Self {
+        Self {
+            instances: 10,
+            landmarks: vec![10, 20],
+            eigenpairs: 30,
+            energies: 100,
+            bend: 0.4,
+            stretch: 0.05,
+            jitter: 0.02,
+            seed: 0,
+        }
+    }
+}
+
+/// One feature table of the set: rows are instances, in the order of [`ShapeSet::labels`].
+#[derive(Clone, Debug)]
+pub struct FeatureTable {
+    /// Landmarks used.
+    pub landmarks: usize,
+    /// `concat` or `pca_axes`.
+    pub mode: Mode,
+    /// Features per row.
+    pub cols: usize,
+    /// `rows × cols`, row-major.
+    pub values: Vec<f64>,
+}
+
+/// The labelled set.
+#[derive(Clone, Debug)]
+pub struct ShapeSet {
+    /// Template names (the classes), in class order.
+    pub classes: Vec<String>,
+    /// The class of each instance.
+    pub labels: Vec<usize>,
+    /// One table per landmark count and mode.
+    pub tables: Vec<FeatureTable>,
+}
+
+fn sub(a: Point, b: Point) -> Point {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+fn dot(a: Point, b: Point) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+fn cross(a: Point, b: Point) -> Point {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+fn unit(a: Point) -> Point {
+    let n = dot(a, a).sqrt();
+    [a[0] / n, a[1] / n, a[2] / n]
+}
+
+fn normal3(rng: &mut ChaCha8Rng) -> Point {
+    use rand_distr::StandardNormal;
+    [
+        rng.sample(StandardNormal),
+        rng.sample(StandardNormal),
+        rng.sample(StandardNormal),
+    ]
+}
+
+/// Rodrigues: `x` rotated by `angle` about the unit axis `w`.
+fn rotate(x: Point, w: Point, angle: f64) -> Point {
+    let (s, c) = angle.sin_cos();
+    let wx = cross(w, x);
+    let wd = dot(w, x) * (1.0 - c);
+    [
+        x[0] * c + wx[0] * s + w[0] * wd,
+        x[1] * c + wx[1] * s + w[1] * wd,
+        x[2] * c + wx[2] * s + w[2] * wd,
+    ]
+}
+
+/// A random orthonormal frame (rows), uniform over rotations.
+fn frame(rng: &mut ChaCha8Rng) -> [Point; 3] {
+    let a = unit(normal3(rng));
+    let mut b = normal3(rng);
+    let p = dot(a, b);
+    b = unit([b[0] - p * a[0], b[1] - p * a[1], b[2] - p * a[2]]);
+    [a, b, cross(a, b)]
+}
+
+/// Instance `seed` of `mesh` (the module's four steps), same faces and vertex order.
+pub fn deform(mesh: &TriMesh, s: &ShapeSetSettings, seed: u64) -> Result<TriMesh, CohortError> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let v = mesh.vertices();
+    let n = v.len() as f64;
+    let c = v.iter().fold([0.0; 3], |a, p| {
+        [a[0] + p[0] / n, a[1] + p[1] / n, a[2] + p[2] / n]
+    });
+    let (lo, hi) = v
+        .iter()
+        .fold(([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]), |(l, h), p| {
+            (
+                [l[0].min(p[0]), l[1].min(p[1]), l[2].min(p[2])],
+                [h[0].max(p[0]), h[1].max(p[1]), h[2].max(p[2])],
+            )
+        });
+    let diag = dot(sub(hi, lo), sub(hi, lo)).sqrt();
+    let mut edge = 0.0;
+    for f in mesh.faces() {
+        for k in 0..3 {
+            let d = sub(v[f[k] as usize], v[f[(k + 1) % 3] as usize]);
+            edge += dot(d, d).sqrt();
+        }
+    }
+    edge /= (3 * mesh.faces().len()).max(1) as f64;
+    let [u, w, _] = frame(&mut rng);
+    let beta = s.bend * (2.0 * rng.random::<f64>() - 1.0);
+    let st = frame(&mut rng);
+    let eps: Vec<f64> = (0..3)
+        .map(|_| s.stretch * (2.0 * rng.random::<f64>() - 1.0))
+        .collect();
+    let rot = frame(&mut rng);
+    let scale = (std::f64::consts::LN_2 * (2.0 * rng.random::<f64>() - 1.0)).exp();
+    let shift: Vec<f64> = (0..3)
+        .map(|_| diag * (2.0 * rng.random::<f64>() - 1.0))
+        .collect();
+    let mut out = Vec::with_capacity(v.len());
+    for &p in v {
+        let x = sub(p, c);
+        let x = rotate(x, w, beta * dot(x, u) / diag);
+        // Stretch in the frame `st`: x = Σ_j (1 + ε_j)(x·e_j) e_j.
+        let mut y = [0.0; 3];
+        for j in 0..3 {
+            let a = (1.0 + eps[j]) * dot(x, st[j]);
+            for t in 0..3 {
+                y[t] += a * st[j][t];
+            }
+        }
+        let r = [dot(rot[0], y), dot(rot[1], y), dot(rot[2], y)];
+        let j = normal3(&mut rng);
+        out.push([
+            scale * r[0] + shift[0] + s.jitter * edge * scale * j[0],
+            scale * r[1] + shift[1] + s.jitter * edge * scale * j[1],
+            scale * r[2] + shift[2] + s.jitter * edge * scale * j[2],
+        ]);
+    }
+    TriMesh::new(out, mesh.faces().to_vec()).map_err(|e| {
+        CohortError::Setting(format!(
+            "a deformed instance is not a valid mesh ({e}); lower the jitter"
+        ))
+    })
+}
+
+/// The SIWKS rows at the first landmarks of one instance, for each landmark count:
+/// `(count, m × energies matrix)`.
+fn instance_features(
+    mesh: &TriMesh,
+    s: &ShapeSetSettings,
+) -> Result<Vec<(usize, Mat<f64>)>, CohortError> {
+    let setting = |e: String| CohortError::Setting(e);
+    let ops = spdeshape_fem::assemble_tri(mesh, &Default::default())
+        .map_err(|e| setting(e.to_string()))?;
+    let ep = spdeshape_spectrum::EigenParams {
+        k: s.eigenpairs,
+        ..Default::default()
+    };
+    let (spec, _) = spdeshape_spectrum::smallest_eigenpairs(&ops, &ep, &mut |_, _| {})
+        .map_err(|e| setting(e.to_string()))?;
+    let w = spdeshape_descriptors::siwks(
+        &spec,
+        2,
+        ops.info.measure,
+        spdeshape_descriptors::SiwksNorm::LambdaPow,
+        &spdeshape_descriptors::WksParams {
+            n_energies: s.energies,
+            ..Default::default()
+        },
+    )
+    .map_err(|e| setting(e.to_string()))?;
+    let most = s.landmarks.iter().copied().max().unwrap_or(0);
+    let lm = spdeshape_landmarks::select(
+        spdeshape_mesh::ShapeRef::Tri(mesh),
+        &spdeshape_landmarks::KernelSpec::new(spdeshape_landmarks::Method::Ppd),
+        &spdeshape_landmarks::GreedyParams {
+            count: most,
+            ..Default::default()
+        },
+    )
+    .map_err(|e| setting(e.to_string()))?;
+    let order = &lm.selection.landmarks;
+    let p = w.values.ncols();
+    Ok(s.landmarks
+        .iter()
+        .map(|&m| {
+            let m = m.min(order.len());
+            (
+                m,
+                Mat::from_fn(m, p, |i, j| w.values[(order[i] as usize, j)]),
+            )
+        })
+        .collect())
+}
+
+/// Builds the set from named templates; `progress(done, total)` after each instance.
+pub fn shape_set(
+    templates: &[(String, TriMesh)],
+    s: &ShapeSetSettings,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<ShapeSet, CohortError> {
+    if templates.len() < 2 || s.instances == 0 || s.landmarks.is_empty() {
+        return Err(CohortError::Setting(
+            "a shape set needs at least two templates, one instance and one landmark count".into(),
+        ));
+    }
+    if s.landmarks.iter().any(|&m| m < 2) {
+        return Err(CohortError::Setting(
+            "pca_axes needs at least 2 landmarks".into(),
+        ));
+    }
+    let modes = [Mode::Concat, Mode::PcaAxes];
+    let mut tables: Vec<FeatureTable> = s
+        .landmarks
+        .iter()
+        .flat_map(|&m| {
+            modes.iter().map(move |&mode| FeatureTable {
+                landmarks: m,
+                mode,
+                cols: 0,
+                values: Vec::new(),
+            })
+        })
+        .collect();
+    let mut labels = Vec::new();
+    let total = templates.len() * s.instances;
+    for (c, (name, mesh)) in templates.iter().enumerate() {
+        for i in 0..s.instances {
+            let seed = s
+                .seed
+                .wrapping_mul(1_000_003)
+                .wrapping_add((c * 100_000 + i) as u64);
+            let inst = deform(mesh, s, seed)?;
+            let feats = instance_features(&inst, s)
+                .map_err(|e| CohortError::Setting(format!("template {name}, instance {i}: {e}")))?;
+            for (k, (m, f)) in feats.iter().enumerate() {
+                for (t, &mode) in modes.iter().enumerate() {
+                    let v = shape_feature(f.as_ref(), mode)?;
+                    let table = &mut tables[k * modes.len() + t];
+                    if table.values.is_empty() {
+                        table.cols = v.len();
+                    } else if table.cols != v.len() {
+                        return Err(CohortError::Setting(format!(
+                            "template {name}, instance {i}: {} features at {m} landmarks, {} before (a template with fewer vertices than landmarks?)",
+                            v.len(),
+                            table.cols
+                        )));
+                    }
+                    table.values.extend(v);
+                }
+            }
+            labels.push(c);
+            progress(labels.len(), total);
+        }
+    }
+    Ok(ShapeSet {
+        classes: templates.iter().map(|t| t.0.clone()).collect(),
+        labels,
+        tables,
+    })
+}

@@ -1,0 +1,128 @@
+//! The labelled shape set (templates × seeded near-isometric deformations) and the GP
+//! classifiers of the thesis's Table 8 on it: every architecture far above chance, and the
+//! results table (accuracy ± std over fold seeds, per architecture and landmark count).
+
+use spdeshape_cohort::shapes::{deform, shape_set, ShapeSetSettings};
+use spdeshape_gp::{cross_validate, parse_layers, CvSettings, ModelSpec, Task, TrainOptions};
+use spdeshape_io::{read, Data};
+use spdeshape_learn::features::Mode;
+use spdeshape_mesh::TriMesh;
+use spdeshape_testkit::data;
+
+fn surface(path: &str) -> TriMesh {
+    match read(&data(path), &Default::default()).unwrap().data {
+        Data::Tri(m) => m,
+        _ => panic!("{path} is a surface"),
+    }
+}
+
+fn templates() -> Vec<(String, TriMesh)> {
+    [
+        ("blobby", "cgal/blobby.off"),
+        ("cow", "cgal/cow.off"),
+        ("cheese", "cgal/cheese.off"),
+        ("pial", "fsaverage5/pial_left.gii.gz"),
+    ]
+    .iter()
+    .map(|(n, p)| (n.to_string(), surface(p)))
+    .collect()
+}
+
+#[test]
+fn deformations_are_near_isometric_and_seeded() {
+    let cow = surface("cgal/cow.off");
+    let s = ShapeSetSettings {
+        jitter: 0.0,
+        ..Default::default()
+    };
+    let a = deform(&cow, &s, 1).unwrap();
+    assert_eq!(a.vertices(), deform(&cow, &s, 1).unwrap().vertices());
+    assert_ne!(a.vertices(), deform(&cow, &s, 2).unwrap().vertices());
+    // Edge lengths change by the global scale and at most a few percent more (bending and
+    // stretching), never by folding.
+    let len = |m: &TriMesh, f: &[u32; 3], k: usize| {
+        let (p, q) = (
+            m.vertices()[f[k] as usize],
+            m.vertices()[f[(k + 1) % 3] as usize],
+        );
+        ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+    };
+    let ratios: Vec<f64> = cow
+        .faces()
+        .iter()
+        .flat_map(|f| (0..3).map(move |k| (f, k)))
+        .map(|(f, k)| len(&a, f, k) / len(&cow, f, k))
+        .collect();
+    let mut sorted = ratios.clone();
+    sorted.sort_by(f64::total_cmp);
+    let median = sorted[sorted.len() / 2];
+    for r in &ratios {
+        assert!(
+            (r / median - 1.0).abs() < 0.2,
+            "edge ratio {r}, median {median}"
+        );
+    }
+}
+
+#[test]
+fn every_gp_architecture_classifies_the_shape_set_far_above_chance() {
+    let s = ShapeSetSettings {
+        instances: 6,
+        landmarks: vec![10, 20],
+        ..Default::default()
+    };
+    let t0 = std::time::Instant::now();
+    let set = shape_set(&templates(), &s, &mut |_, _| {}).unwrap();
+    eprintln!("shape set: {:.1} s", t0.elapsed().as_secs_f64());
+    assert_eq!(set.labels.len(), 24);
+    let cv = CvSettings {
+        folds: 3,
+        repeats: 2,
+        predict_samples: 20,
+        ..Default::default()
+    };
+    let training = TrainOptions {
+        epochs: 60,
+        batch_size: 16,
+        lr: 0.05,
+        ..Default::default()
+    };
+    let mut table = vec![
+        "architecture\tlandmarks\tfeatures\taccuracy (mean ± std over 2 fold seeds)".to_string(),
+    ];
+    for t in set.tables.iter().filter(|t| t.mode == Mode::PcaAxes) {
+        for layers in ["rbf", "gac", "gac:10,rbf", "gac:10,gac"] {
+            let spec = ModelSpec {
+                layers: parse_layers(layers).unwrap(),
+                inducing: 16,
+                task: Task::Classification {
+                    classes: 4,
+                    likelihood_samples: 8,
+                },
+                seed: 0,
+            };
+            let r = cross_validate(
+                &spec,
+                &t.values,
+                t.cols,
+                &set.labels,
+                &set.classes,
+                &training,
+                &cv,
+                &mut |_, _| {},
+            )
+            .unwrap();
+            table.push(format!(
+                "{layers}\t{}\tpca_axes ({})\t{:.3} ± {:.3}",
+                t.landmarks, t.cols, r.mean, r.std
+            ));
+            assert!(
+                r.mean >= 0.75,
+                "{layers} at {} landmarks: {:.3} (chance 0.25)",
+                t.landmarks,
+                r.mean
+            );
+        }
+    }
+    eprintln!("{}", table.join("\n"));
+}
