@@ -84,6 +84,8 @@ class Layer(DeepGPLayer):
         with torch.no_grad():
             dist.variational_mean.zero_()
             dist.chol_variational_covar.copy_(q_scale * torch.eye(m, dtype=torch.float64).expand(d_out, m, m))
+            # Keep this start: otherwise the strategy resets q to the prior on its first call.
+            strat.variational_params_initialized.fill_(1)
         if kernel == "gac":
             base = GAC(lambda: self.variational_strategy.inducing_points)
         else:
@@ -139,6 +141,7 @@ def main():
     ap.add_argument("--lr", type=float, default=0.01)
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--curve", action="store_true", help="print the ELBO per row after each epoch")
     a = ap.parse_args()
     if a.threads:
         torch.set_num_threads(a.threads)
@@ -180,6 +183,8 @@ def main():
             total += -loss.item() * len(idx) / len(xs)
         times.append(time.perf_counter() - t0)
         elbo = total
+        if a.curve:
+            print(f"epoch {epoch + 1}: ELBO per row {elbo:.4f}", flush=True)
     t0 = time.perf_counter()
     model.eval()
     with torch.no_grad(), gpytorch.settings.num_likelihood_samples(100):

@@ -543,6 +543,9 @@ pub struct BenchGpArgs {
     /// for the GPyTorch run of scripts/bench-gp-peers.sh.
     #[arg(long)]
     write_data: Option<PathBuf>,
+    /// Print the ELBO per row after each epoch.
+    #[arg(long)]
+    curve: bool,
 }
 
 /// Four classes from the signs of two of five latent coordinates `z ~ N(0, I)`, seen through
@@ -627,7 +630,11 @@ pub fn bench(a: BenchGpArgs) -> Result<()> {
         names,
         true,
         &training,
-        &mut |_, _| {},
+        &mut |epoch, elbo| {
+            if a.curve {
+                println!("epoch {}: ELBO per row {elbo:.4}", epoch + 1);
+            }
+        },
     )?;
     let total = start.elapsed().as_secs_f64();
     let t = std::time::Instant::now();

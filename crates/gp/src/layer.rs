@@ -176,15 +176,13 @@ impl Layer {
         let z = self.z.as_tensor();
         let kzz = self.kernel.cross(z, z, z)?;
         let m = self.num_inducing();
-        let scale = diagonal(&kzz)?
-            .mean_all()?
-            .to_scalar::<f64>()?
-            .abs()
-            .max(1e-300);
+        // The jitter scales with the mean diagonal as a tensor, so that its dependence on the
+        // hyperparameters is differentiated too.
+        let scale = diagonal(&kzz)?.mean_all()?.abs()?.maximum(1e-300)?;
         let eye = Tensor::eye(m, DType::F64, z.device())?;
         let mut jitter = self.jitter;
         for attempt in 0..5 {
-            let a = (&kzz + (&eye * (jitter * scale))?)?;
+            let a = (&kzz + eye.broadcast_mul(&(&scale * jitter)?)?)?;
             match cholesky(&a) {
                 Ok(l) => return Ok(l),
                 Err(e) if attempt < 4 && e.to_string().contains(NOT_POSITIVE_DEFINITE) => {

@@ -497,6 +497,23 @@ impl DeepGp {
         Ok(((ell * scale)? - kl)?)
     }
 
+    /// The ELBO of the whole training set `x` (`n × d`) with `samples` samples and draws
+    /// seeded by `seed`, as a tensor (differentiable in every variable of
+    /// [`DeepGp::named_vars`]).
+    pub fn elbo_tensor(
+        &self,
+        x: &[f64],
+        y: &Targets,
+        samples: usize,
+        seed: u64,
+    ) -> Result<Tensor, GpError> {
+        let n = check_inputs(x, self.input_dim, "inputs")?;
+        let xt = self.tensor(x, n)?;
+        let yt = self.targets_tensor(y, n)?;
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        self.elbo(&xt, &yt, n, samples.max(1), &mut rng)
+    }
+
     /// The ELBO of the whole training set `x` (`n × d`) with `samples` samples, as a number.
     pub fn elbo_value(
         &self,
@@ -505,13 +522,7 @@ impl DeepGp {
         samples: usize,
         seed: u64,
     ) -> Result<f64, GpError> {
-        let n = check_inputs(x, self.input_dim, "inputs")?;
-        let xt = self.tensor(x, n)?;
-        let yt = self.targets_tensor(y, n)?;
-        let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        Ok(self
-            .elbo(&xt, &yt, n, samples.max(1), &mut rng)?
-            .to_scalar::<f64>()?)
+        Ok(self.elbo_tensor(x, y, samples, seed)?.to_scalar::<f64>()?)
     }
 
     /// Trains every parameter by Adam on the negative ELBO. `progress(epoch, elbo per row)` is

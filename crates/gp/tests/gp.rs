@@ -498,3 +498,70 @@ fn gac_classifiers_separate_three_rings_and_a_model_file_predicts_the_same() {
         assert_eq!(probs, p2);
     }
 }
+
+#[test]
+fn the_deep_gp_elbo_gradient_passes_finite_differences_in_every_parameter() {
+    let (x, y) = rings(8, 41);
+    for layers in ["gac:3,rbf", "rbf:2,gac:3"] {
+        let spec = ModelSpec {
+            layers: spdeshape_gp::parse_layers(layers).unwrap(),
+            inducing: 6,
+            task: Task::Classification {
+                classes: 3,
+                likelihood_samples: 4,
+            },
+            seed: 3,
+        };
+        let model = DeepGp::build(spec, &x, 8).unwrap();
+        // Move off the initial values (q_sqrt 1e-5 I, zero means) so that every term counts.
+        let opts = TrainOptions {
+            epochs: 5,
+            batch_size: 24,
+            lr: 0.05,
+            samples: 2,
+            seed: 1,
+            lr_drop: None,
+        };
+        let mut model = model;
+        model
+            .train(&x, &Targets::Classes(&y), &opts, &mut |_, _| {})
+            .unwrap();
+        let f = |m: &DeepGp| m.elbo_value(&x, &Targets::Classes(&y), 3, 9).unwrap();
+        let grads = model
+            .elbo_tensor(&x, &Targets::Classes(&y), 3, 9)
+            .unwrap()
+            .backward()
+            .unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        for (name, var) in model.named_vars() {
+            let Some(g) = grads.get(var.as_tensor()) else {
+                panic!("{layers}: no gradient for {name}");
+            };
+            let g = g.flatten_all().unwrap().to_vec1::<f64>().unwrap();
+            let v0 = var
+                .as_tensor()
+                .flatten_all()
+                .unwrap()
+                .to_vec1::<f64>()
+                .unwrap();
+            let dims = var.as_tensor().dims().to_vec();
+            let dir: Vec<f64> = (0..v0.len()).map(|_| rng.random::<f64>() - 0.5).collect();
+            let at = |s: f64| {
+                let v: Vec<f64> = v0.iter().zip(&dir).map(|(a, b)| a + s * b).collect();
+                var.set(&Tensor::from_vec(v, dims.clone(), &Device::Cpu).unwrap())
+                    .unwrap();
+                f(&model)
+            };
+            // Richardson-extrapolated central differences (error O(h⁴)): the inner layers'
+            // variances sit near their 1e-12 floor, where √ makes the ELBO stiff.
+            let d = |h: f64| (at(h) - at(-h)) / (2.0 * h);
+            let fd = (4.0 * d(5e-6) - d(1e-5)) / 3.0;
+            at(0.0);
+            let an: f64 = g.iter().zip(&dir).map(|(a, b)| a * b).sum();
+            assert!(
+                (fd - an).abs() <= 1e-5 * an.abs().max(1e-2),
+                "{layers} {name}: finite difference {fd}, analytic {an}"
+            );
+        }
+    }
+}
