@@ -38,6 +38,50 @@ pub enum SimulateCommand {
     /// (pial moved towards white). Writes the surfaces, manifest.tsv (for `cohort run`),
     /// region.npy (the true thinning weights) and simulate.json.
     Cohort(SimulateArgs),
+    /// A labelled shape set for classifiers: each template surface is a class, its
+    /// instances seeded near-isometric deformations (bending, stretching, rigid motion and
+    /// scale, vertex jitter); features are SIWKS at PPD landmarks. Writes labels.txt and, per
+    /// landmark count L, features_L{L}_concat.npy and features_L{L}_pca_axes.npy (rows in
+    /// the order of labels.txt), and shapes.json (the settings).
+    Shapes(SimulateShapesArgs),
+}
+
+#[derive(Args)]
+pub struct SimulateShapesArgs {
+    /// Template surfaces, each a class named after its file (or NAME=PATH).
+    #[arg(required = true, num_args = 2..)]
+    templates: Vec<String>,
+    /// Output folder.
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Instances per template.
+    #[arg(long, default_value_t = 10)]
+    instances: usize,
+    /// Landmark counts (one feature table per count and mode).
+    #[arg(long, value_delimiter = ',', default_value = "10,20")]
+    landmarks: Vec<usize>,
+    /// Non-null eigenpairs of each instance.
+    #[arg(long, default_value_t = 30)]
+    eigenpairs: usize,
+    /// SIWKS energies.
+    #[arg(long, default_value_t = 100)]
+    energies: usize,
+    /// Largest bending angle across the diagonal (radians).
+    #[arg(long, default_value_t = 0.4)]
+    bend: f64,
+    /// Largest relative stretch.
+    #[arg(long, default_value_t = 0.05)]
+    stretch: f64,
+    /// Vertex jitter relative to the mean edge length.
+    #[arg(long, default_value_t = 0.02)]
+    jitter: f64,
+    /// Seed of the deformations.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Also sample this many points uniformly from each instance's surface: points.npy
+    /// (instances by 3 x points: x, y, z of each point in turn).
+    #[arg(long, default_value_t = 0)]
+    points: usize,
 }
 
 #[derive(Args)]
@@ -486,7 +530,10 @@ fn plot_report(path: &Path, r: &ClassifyReport) -> Result<()> {
 
 /// `spdeshape simulate ...`.
 pub fn simulate(cmd: SimulateCommand, quiet: bool) -> Result<()> {
-    let SimulateCommand::Cohort(a) = cmd;
+    let a = match cmd {
+        SimulateCommand::Cohort(a) => a,
+        SimulateCommand::Shapes(a) => return simulate_shapes(a, quiet),
+    };
     let mut s = SimulateSettings::new(a.pial, a.white, a.output);
     s.groups = a.groups;
     s.per_group = a.per_group;
@@ -672,5 +719,113 @@ pub fn bench_cohort(a: BenchCohortArgs) -> Result<()> {
         summary.rows.iter().filter(|r| r.status == "done").count(),
         t_all.elapsed().as_secs_f64()
     );
+    Ok(())
+}
+
+/// `spdeshape simulate shapes`.
+fn simulate_shapes(a: SimulateShapesArgs, quiet: bool) -> Result<()> {
+    use spdeshape_cohort::shapes::{shape_set, ShapeSetSettings};
+    use spdeshape_io::{Data, ReadOptions};
+    let mut templates = Vec::new();
+    for t in &a.templates {
+        let (name, path) = match t.split_once('=') {
+            Some((n, p)) => (n.to_string(), PathBuf::from(p)),
+            None => {
+                let p = PathBuf::from(t);
+                let stem = p
+                    .file_name()
+                    .map(|f| {
+                        f.to_string_lossy()
+                            .split('.')
+                            .next()
+                            .unwrap_or("")
+                            .to_string()
+                    })
+                    .unwrap_or_default();
+                (stem, p)
+            }
+        };
+        let loaded = spdeshape_io::read(&path, &ReadOptions::default())?;
+        let Data::Tri(m) = loaded.data else {
+            bail!(
+                "{}: a template must be a triangle surface, not a {}",
+                path.display(),
+                loaded.data.kind_name()
+            );
+        };
+        if templates.iter().any(|(n, _): &(String, _)| n == &name) {
+            bail!("two templates are named {name}; name them NAME=PATH");
+        }
+        templates.push((name, m));
+    }
+    let s = ShapeSetSettings {
+        instances: a.instances,
+        landmarks: a.landmarks.clone(),
+        eigenpairs: a.eigenpairs,
+        energies: a.energies,
+        bend: a.bend,
+        stretch: a.stretch,
+        jitter: a.jitter,
+        seed: a.seed,
+        points: a.points,
+    };
+    let pb =
+        crate::spectrum::progress_bar(quiet, (templates.len() * a.instances) as u64, "instances");
+    let set = shape_set(&templates, &s, &mut |done, _| pb.set_position(done as u64))?;
+    pb.finish_and_clear();
+    let mut files: Vec<(PathBuf, Vec<u8>)> = Vec::new();
+    let labels: String = set
+        .labels
+        .iter()
+        .map(|&c| format!("{}\n", set.classes[c]))
+        .collect();
+    files.push((a.output.join("labels.txt"), labels.into_bytes()));
+    for t in &set.tables {
+        let mut fs = spdeshape_mesh::Fields::new(set.labels.len(), false);
+        fs.insert(spdeshape_mesh::Field::vector(
+            "features",
+            t.cols,
+            t.values.clone(),
+        ))?;
+        let path = a
+            .output
+            .join(format!("features_L{}_{}.npy", t.landmarks, t.mode.name()));
+        let encoded = spdeshape_io::files_of(&path, &Data::Fields(fs), &Default::default())?;
+        files.extend(encoded);
+    }
+    if a.points > 0 {
+        let mut fs = spdeshape_mesh::Fields::new(set.labels.len(), false);
+        fs.insert(spdeshape_mesh::Field::vector(
+            "points",
+            3 * a.points,
+            set.clouds.clone(),
+        ))?;
+        let path = a.output.join("points.npy");
+        files.extend(spdeshape_io::files_of(
+            &path,
+            &Data::Fields(fs),
+            &Default::default(),
+        )?);
+    }
+    files.push((
+        a.output.join("shapes.json"),
+        serde_json::to_vec_pretty(&serde_json::json!({
+            "classes": set.classes,
+            "settings": s,
+            "templates": a.templates,
+        }))?,
+    ));
+    std::fs::create_dir_all(&a.output)
+        .with_context(|| format!("cannot create {}", a.output.display()))?;
+    spdeshape_io::write_all(&files)?;
+    if !quiet {
+        println!(
+            "{} instances of {} classes; {} feature tables in {}",
+            set.labels.len(),
+            set.classes.len(),
+            set.tables.len(),
+            a.output.display()
+        );
+    }
     Ok(())
 }

@@ -220,3 +220,99 @@ fn gp_errors_are_one_line_and_leave_no_model() {
     assert!(e.contains("not a model file"), "{e}");
     assert!(!model.exists());
 }
+
+#[test]
+fn simulate_shapes_writes_a_labelled_feature_set_that_gp_trains_on() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("shapes");
+    let blobby = common::data("cgal/blobby.off");
+    let cow = common::data("cgal/cow.off");
+    let said = ok(&run(&[
+        &"simulate",
+        &"shapes",
+        &blobby,
+        &cow,
+        &"-o",
+        &out,
+        &"--instances",
+        &"4",
+        &"--landmarks",
+        &"6",
+        &"--eigenpairs",
+        &"12",
+        &"--energies",
+        &"20",
+        &"--points",
+        &"50",
+    ]));
+    assert!(said.contains("8 instances of 2 classes"), "{said}");
+    let points = std::fs::read(out.join("points.npy")).unwrap();
+    // 8 clouds of 50 points as <f8 after a header padded to a multiple of 64 bytes.
+    assert!(points.len() > 8 * 150 * 8 && (points.len() - 8 * 150 * 8) % 64 == 0);
+    let labels = std::fs::read_to_string(out.join("labels.txt")).unwrap();
+    assert_eq!(
+        labels.lines().collect::<Vec<_>>(),
+        ["blobby"; 4]
+            .iter()
+            .chain(["cow"; 4].iter())
+            .copied()
+            .collect::<Vec<_>>()
+    );
+    for mode in ["concat", "pca_axes"] {
+        assert!(out.join(format!("features_L6_{mode}.npy")).exists());
+    }
+    let model = dir.path().join("m.json");
+    ok(&run(&[
+        &"gp",
+        &"train",
+        &out.join("features_L6_pca_axes.npy"),
+        &"--labels",
+        &out.join("labels.txt"),
+        &"--inducing",
+        &"8",
+        &"--epochs",
+        &"30",
+        &"--batch-size",
+        &"8",
+        &"--lr",
+        &"0.05",
+        &"-o",
+        &model,
+        &"-q",
+    ]));
+    // The same seed gives the same set.
+    let again = dir.path().join("again");
+    ok(&run(&[
+        &"simulate",
+        &"shapes",
+        &blobby,
+        &cow,
+        &"-o",
+        &again,
+        &"--instances",
+        &"4",
+        &"--landmarks",
+        &"6",
+        &"--eigenpairs",
+        &"12",
+        &"--energies",
+        &"20",
+        &"-q",
+    ]));
+    assert_eq!(
+        std::fs::read(out.join("features_L6_concat.npy")).unwrap(),
+        std::fs::read(again.join("features_L6_concat.npy")).unwrap()
+    );
+    // A template that is not a surface: one line, nothing written.
+    let bad = dir.path().join("bad");
+    let e = err(&run(&[
+        &"simulate",
+        &"shapes",
+        &blobby,
+        &common::data("cgal_tet/sphere_demo.mesh"),
+        &"-o",
+        &bad,
+    ]));
+    assert!(e.contains("triangle surface"), "{e}");
+    assert!(!bad.exists());
+}

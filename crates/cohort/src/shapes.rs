@@ -44,6 +44,9 @@ pub struct ShapeSetSettings {
     pub jitter: f64,
     /// Seed of every deformation.
     pub seed: u64,
+    /// Points sampled from each instance's surface for point-cloud models (0: none).
+    #[serde(default)]
+    pub points: usize,
 }
 
 impl Default for ShapeSetSettings {
@@ -57,6 +60,7 @@ impl Default for ShapeSetSettings {
             stretch: 0.05,
             jitter: 0.02,
             seed: 0,
+            points: 0,
         }
     }
 }
@@ -83,6 +87,37 @@ pub struct ShapeSet {
     pub labels: Vec<usize>,
     /// One table per landmark count and mode.
     pub tables: Vec<FeatureTable>,
+    /// `instances × points × 3` points sampled uniformly (by area) from each instance's
+    /// surface, row-major; empty when `points` is 0.
+    pub clouds: Vec<f64>,
+}
+
+/// `count` points uniformly distributed (by area) on the surface, from the generator `rng`:
+/// a face with probability proportional to its area, then a uniform point in it
+/// (`√r₁` barycentric trick).
+pub fn sample_surface(mesh: &TriMesh, count: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
+    let v = mesh.vertices();
+    let mut cum = Vec::with_capacity(mesh.faces().len());
+    let mut total = 0.0;
+    for f in mesh.faces() {
+        let (a, b, c) = (v[f[0] as usize], v[f[1] as usize], v[f[2] as usize]);
+        let n = cross(sub(b, a), sub(c, a));
+        total += 0.5 * dot(n, n).sqrt();
+        cum.push(total);
+    }
+    let mut out = Vec::with_capacity(3 * count);
+    for _ in 0..count {
+        let t = rng.random::<f64>() * total;
+        let i = cum.partition_point(|&x| x < t).min(cum.len() - 1);
+        let f = mesh.faces()[i];
+        let (a, b, c) = (v[f[0] as usize], v[f[1] as usize], v[f[2] as usize]);
+        let (r1, r2) = (rng.random::<f64>().sqrt(), rng.random::<f64>());
+        let (wa, wb, wc) = (1.0 - r1, r1 * (1.0 - r2), r1 * r2);
+        for k in 0..3 {
+            out.push(wa * a[k] + wb * b[k] + wc * c[k]);
+        }
+    }
+    out
 }
 
 fn sub(a: Point, b: Point) -> Point {
@@ -276,6 +311,7 @@ pub fn shape_set(
         })
         .collect();
     let mut labels = Vec::new();
+    let mut clouds = Vec::new();
     let total = templates.len() * s.instances;
     for (c, (name, mesh)) in templates.iter().enumerate() {
         for i in 0..s.instances {
@@ -284,6 +320,10 @@ pub fn shape_set(
                 .wrapping_mul(1_000_003)
                 .wrapping_add((c * 100_000 + i) as u64);
             let inst = deform(mesh, s, seed)?;
+            if s.points > 0 {
+                let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x706f_696e);
+                clouds.extend(sample_surface(&inst, s.points, &mut rng));
+            }
             let feats = instance_features(&inst, s)
                 .map_err(|e| CohortError::Setting(format!("template {name}, instance {i}: {e}")))?;
             for (k, (m, f)) in feats.iter().enumerate() {
@@ -310,5 +350,6 @@ pub fn shape_set(
         classes: templates.iter().map(|t| t.0.clone()).collect(),
         labels,
         tables,
+        clouds,
     })
 }

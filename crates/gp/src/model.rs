@@ -445,7 +445,7 @@ impl DeepGp {
         unreachable!("the loop returns at the last layer")
     }
 
-    fn targets_tensor(&self, y: &Targets, n: usize) -> Result<Tensor, GpError> {
+    pub(crate) fn targets_tensor(&self, y: &Targets, n: usize) -> Result<Tensor, GpError> {
         match (y, &self.spec.task) {
             (Targets::Real(v), Task::Regression { outputs, .. }) => {
                 if v.len() != n * outputs {
