@@ -36,19 +36,16 @@ fn rings(dir: &Path, per: usize, seed: u64) -> (std::path::PathBuf, std::path::P
     (x, y)
 }
 
-#[test]
-fn train_predict_and_cross_validate_a_deep_gp_classifier() {
-    let dir = tempfile::tempdir().unwrap();
-    let (x, y) = rings(dir.path(), 40, 1);
-    let (xt, yt) = rings(dir.path(), 20, 2);
-    let model = dir.path().join("model.json");
-    let curve = dir.path().join("curve.png");
-    let out = ok(&run(&[
+/// `gp train X --labels Y` with the test's model and training settings, output `out`.
+type Arg<'a> = &'a dyn AsRef<std::ffi::OsStr>;
+
+fn train_args<'a>(x: Arg<'a>, y: Arg<'a>, out: Arg<'a>) -> Vec<Arg<'a>> {
+    vec![
         &"gp",
         &"train",
-        &x,
+        x,
         &"--labels",
-        &y,
+        y,
         &"--layers",
         &"gac:4,rbf",
         &"--inducing",
@@ -60,10 +57,20 @@ fn train_predict_and_cross_validate_a_deep_gp_classifier() {
         &"--lr",
         &"0.02",
         &"-o",
-        &model,
-        &"--curve",
-        &curve,
-    ]));
+        out,
+    ]
+}
+
+#[test]
+fn train_predict_and_cross_validate_a_deep_gp_classifier() {
+    let dir = tempfile::tempdir().unwrap();
+    let (x, y) = rings(dir.path(), 40, 1);
+    let (xt, yt) = rings(dir.path(), 20, 2);
+    let model = dir.path().join("model.json");
+    let curve = dir.path().join("curve.png");
+    let mut args = train_args(&x, &y, &model);
+    args.extend([&"--curve" as Arg, &curve]);
+    let out = ok(&run(&args));
     assert!(out.contains("120 rows of 8 features"), "{out}");
     let png = std::fs::read(&curve).unwrap();
     assert_eq!(&png[1..4], b"PNG");
@@ -113,26 +120,9 @@ fn train_predict_and_cross_validate_a_deep_gp_classifier() {
     );
     // The same seed gives the same model file.
     let again = dir.path().join("again.json");
-    ok(&run(&[
-        &"gp",
-        &"train",
-        &x,
-        &"--labels",
-        &y,
-        &"--layers",
-        &"gac:4,rbf",
-        &"--inducing",
-        &"16",
-        &"--epochs",
-        &"150",
-        &"--batch-size",
-        &"60",
-        &"--lr",
-        &"0.02",
-        &"-o",
-        &again,
-        &"-q",
-    ]));
+    let mut args = train_args(&x, &y, &again);
+    args.push(&"-q");
+    ok(&run(&args));
     assert_eq!(
         std::fs::read(&model).unwrap(),
         std::fs::read(&again).unwrap()

@@ -14,7 +14,6 @@
 //! summed against the incoming gradient. Work is split into fixed chunks whose partial sums
 //! are added in order, so the result does not depend on the thread count's scheduling.
 
-use candle_core::backend::BackendStorage;
 use candle_core::{CpuStorage, CustomOp3, Layout, Shape, Tensor};
 use rayon::prelude::*;
 use std::f64::consts::PI;
@@ -24,13 +23,7 @@ pub const TERMS: usize = 10;
 const CHUNK: usize = 4096;
 
 fn slice<'a>(s: &'a CpuStorage, l: &Layout, what: &str) -> candle_core::Result<&'a [f64]> {
-    let CpuStorage::F64(v) = s else {
-        candle_core::bail!("gac_base: {what} must be f64, not {:?}", s.dtype());
-    };
-    let Some((a, b)) = l.contiguous_offsets() else {
-        candle_core::bail!("gac_base: {what} must be contiguous");
-    };
-    Ok(&v[a..b])
+    crate::linalg::contiguous_f64(s, l, &format!("gac_base: {what}"))
 }
 
 struct GacBase;

@@ -22,7 +22,12 @@ use faer::{Mat, Par, Side};
 /// can tell it from other errors and retry with more jitter.
 pub const NOT_POSITIVE_DEFINITE: &str = "matrix is not positive definite";
 
-fn contiguous_f64<'a>(s: &'a CpuStorage, l: &Layout, op: &str) -> candle_core::Result<&'a [f64]> {
+/// The `f64` values of a contiguous CPU tensor; `op` names the operation in the error.
+pub(crate) fn contiguous_f64<'a>(
+    s: &'a CpuStorage,
+    l: &Layout,
+    op: &str,
+) -> candle_core::Result<&'a [f64]> {
     let CpuStorage::F64(v) = s else {
         candle_core::bail!("{op}: the matrix must be f64, not {:?}", s.dtype());
     };
