@@ -1,6 +1,7 @@
 //! The labelled shape set (templates × seeded near-isometric deformations) and the GP
 //! classifiers of the thesis's Table 8 on it: every architecture far above chance, and the
-//! results table (accuracy ± std over fold seeds, per architecture and landmark count).
+//! results table (accuracy ± std over fold seeds, per architecture and landmark count); NN +
+//! GP on point clouds sampled from the same instances.
 
 use spdeshape_cohort::shapes::{deform, shape_set, ShapeSetSettings};
 use spdeshape_gp::{cross_validate, parse_layers, CvSettings, ModelSpec, Task, TrainOptions};
@@ -125,4 +126,75 @@ fn every_gp_architecture_classifies_the_shape_set_far_above_chance() {
         }
     }
     eprintln!("{}", table.join("\n"));
+}
+
+#[test]
+fn a_point_network_with_a_gac_gp_layer_classifies_sampled_clouds() {
+    use spdeshape_gp::{NnGp, Prediction};
+    let s = ShapeSetSettings {
+        instances: 6,
+        landmarks: vec![2],
+        eigenpairs: 4,
+        energies: 4,
+        points: 128,
+        ..Default::default()
+    };
+    let set = shape_set(&templates(), &s, &mut |_, _| {}).unwrap();
+    let per = 3 * s.points;
+    // Train on the first 4 instances of each class, test on the other 2.
+    let (mut xtr, mut ytr, mut xte, mut yte) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    for (i, &c) in set.labels.iter().enumerate() {
+        let cloud = &set.clouds[i * per..(i + 1) * per];
+        if i % 6 < 4 {
+            xtr.extend_from_slice(cloud);
+            ytr.push(c);
+        } else {
+            xte.extend_from_slice(cloud);
+            yte.push(c);
+        }
+    }
+    let spec = ModelSpec {
+        layers: parse_layers("gac").unwrap(),
+        inducing: 16,
+        task: Task::Classification {
+            classes: 4,
+            likelihood_samples: 8,
+        },
+        seed: 1,
+    };
+    let mut accs = Vec::new();
+    for seed in [1, 2] {
+        let mut model = NnGp::build(
+            ModelSpec {
+                seed,
+                ..spec.clone()
+            },
+            &xtr,
+            s.points,
+            32,
+            16,
+        )
+        .unwrap();
+        let opts = TrainOptions {
+            epochs: 200,
+            batch_size: 16,
+            lr: 0.03,
+            seed,
+            ..Default::default()
+        };
+        let curve = model.train(&xtr, &ytr, &opts, &mut |_, _| {}).unwrap();
+        assert!(
+            curve[199] > curve[0] + 0.5,
+            "ELBO per row {:.3} -> {:.3}",
+            curve[0],
+            curve[199]
+        );
+        let Prediction::Classes { labels, .. } = model.predict(&xte, 20, 8, 0).unwrap() else {
+            panic!("classes");
+        };
+        let acc = labels.iter().zip(&yte).filter(|(a, b)| a == b).count() as f64 / yte.len() as f64;
+        accs.push(acc);
+    }
+    eprintln!("NN + 1GAC on 128-point clouds, 4 classes, 16 train / 8 test: accuracy {accs:?} (chance 0.25)");
+    assert!(accs.iter().all(|&a| a >= 0.75), "{accs:?}");
 }

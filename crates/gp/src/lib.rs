@@ -8,6 +8,8 @@
 //!   stochastic variational inference (one layer is the SVGP), Adam training on minibatches,
 //!   predictions, model files.
 //! * [`likelihood`]: Gaussian and Monte-Carlo softmax likelihoods.
+//! * [`nn`]: NN + GP, a point-set network (shared perceptron, max pooling) feeding GP layers,
+//!   trained jointly.
 //! * [`exact`]: closed-form references (exact GP regression, the optimal sparse `q(u)`).
 //! * [`fit`]: a trained model with its standardization and class names, and k-fold
 //!   cross-validation.
@@ -25,6 +27,7 @@ pub mod layer;
 pub mod likelihood;
 pub mod linalg;
 pub mod model;
+pub mod nn;
 pub mod param;
 
 pub use fit::{cross_validate, CvReport, CvSettings, Standardize, Trained, TrainedFile};
@@ -35,6 +38,7 @@ pub use model::{
     parse_layers, DeepGp, History, LayerSpec, ModelFile, ModelSpec, Prediction, Targets, Task,
     TrainOptions,
 };
+pub use nn::{NnGp, PointNet};
 
 /// What can go wrong in this crate.
 #[derive(Debug, thiserror::Error)]

@@ -90,7 +90,7 @@ pub struct Adam {
     vars: Vec<Var>,
     m: Vec<Tensor>,
     v: Vec<Tensor>,
-    step: i32,
+    t: i32,
     /// The learning rate (may be changed between steps, as the thesis's schedule does).
     pub lr: f64,
     beta1: f64,
@@ -110,7 +110,7 @@ impl Adam {
             vars,
             m,
             v,
-            step: 0,
+            t: 0,
             lr,
             beta1: 0.9,
             beta2: 0.999,
@@ -120,10 +120,15 @@ impl Adam {
 
     /// One step of gradient *descent* on `loss`.
     pub fn minimize(&mut self, loss: &Tensor) -> candle_core::Result<()> {
-        let grads = loss.backward()?;
-        self.step += 1;
-        let c1 = 1.0 - self.beta1.powi(self.step);
-        let c2 = 1.0 - self.beta2.powi(self.step);
+        self.step(&loss.backward()?)
+    }
+
+    /// One descent step with gradients already computed (several optimizers can share one
+    /// backward pass).
+    pub fn step(&mut self, grads: &candle_core::backprop::GradStore) -> candle_core::Result<()> {
+        self.t += 1;
+        let c1 = 1.0 - self.beta1.powi(self.t);
+        let c2 = 1.0 - self.beta2.powi(self.t);
         for (i, var) in self.vars.iter().enumerate() {
             let Some(g) = grads.get(var.as_tensor()) else {
                 continue;

@@ -1,0 +1,282 @@
+//! NN + GP (SPEC §9.5, the thesis's Table 9 pattern): a small permutation-invariant point-set
+//! network whose features feed GAC-GP layers, trained jointly on the ELBO (docs/math.md §14.8).
+//!
+//! The network is PointNet's core (Qi et al. 2017) without its input transforms: a shared
+//! two-layer perceptron applied to every point, `h = relu(relu(p W₁ + b₁) W₂ + b₂)`, then the
+//! maximum over the points of each shape, so the feature does not depend on the order of the
+//! points. Clouds are `P` points in 3-D; each is centred, turned to its principal axes (each
+//! signed by its third moment) and scaled to unit RMS radius first, so that rigid motion and
+//! scale do not change the input.
+
+use crate::likelihood::normal;
+use crate::model::{DeepGp, ModelSpec, Prediction, Targets, TrainOptions};
+use crate::param::{Adam, Named};
+use crate::GpError;
+use candle_core::{DType, Device, Tensor, Var};
+use rand::seq::SliceRandom;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+/// The shared perceptron and max pooling.
+pub struct PointNet {
+    w1: Var,
+    b1: Var,
+    w2: Var,
+    b2: Var,
+}
+
+impl PointNet {
+    /// Widths `hidden` and `features`; He-normal weights from `seed`, zero biases.
+    pub fn new(
+        hidden: usize,
+        features: usize,
+        seed: u64,
+        device: &Device,
+    ) -> Result<Self, GpError> {
+        if hidden == 0 || features == 0 {
+            return Err(GpError::Parameter(
+                "the point network needs positive widths".into(),
+            ));
+        }
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let w1 = (normal(&[3, hidden], &mut rng, device)? * (2.0f64 / 3.0).sqrt())?;
+        let w2 = (normal(&[hidden, features], &mut rng, device)? * (2.0 / hidden as f64).sqrt())?;
+        Ok(Self {
+            w1: Var::from_tensor(&w1)?,
+            b1: Var::zeros(hidden, DType::F64, device)?,
+            w2: Var::from_tensor(&w2)?,
+            b2: Var::zeros(features, DType::F64, device)?,
+        })
+    }
+
+    /// Features of `B` clouds (`B × P × 3`): `B × features`.
+    pub fn forward(&self, clouds: &Tensor) -> Result<Tensor, GpError> {
+        let h = clouds
+            .broadcast_matmul(self.w1.as_tensor())?
+            .broadcast_add(self.b1.as_tensor())?
+            .relu()?;
+        let h = h
+            .broadcast_matmul(self.w2.as_tensor())?
+            .broadcast_add(self.b2.as_tensor())?
+            .relu()?;
+        Ok(h.max(1)?)
+    }
+}
+
+impl Named for PointNet {
+    fn named(&self, prefix: &str, out: &mut Vec<(String, Var)>) {
+        for (n, v) in [
+            ("w1", &self.w1),
+            ("b1", &self.b1),
+            ("w2", &self.w2),
+            ("b2", &self.b2),
+        ] {
+            out.push((format!("{prefix}{n}"), v.clone()));
+        }
+    }
+}
+
+/// Centres each of the `n` clouds of `p` points (`n × p × 3`, row-major), expresses it in its
+/// principal axes (largest variance first, each axis signed so the third moment is positive)
+/// and scales it to unit RMS radius.
+pub fn normalize_clouds(clouds: &[f64], p: usize) -> Result<Vec<f64>, GpError> {
+    if p == 0 || clouds.len() % (3 * p) != 0 || clouds.is_empty() {
+        return Err(GpError::Parameter(format!(
+            "{} values are not clouds of {p} points in 3-D",
+            clouds.len()
+        )));
+    }
+    let mut out = clouds.to_vec();
+    for (s, c) in out.chunks_mut(3 * p).enumerate() {
+        if let Some(i) = c.iter().position(|v| !v.is_finite()) {
+            return Err(GpError::Parameter(format!(
+                "cloud {s}, point {}: coordinate {} is not finite",
+                i / 3,
+                c[i]
+            )));
+        }
+        let mut m = [0.0; 3];
+        for q in c.chunks(3) {
+            for k in 0..3 {
+                m[k] += q[k] / p as f64;
+            }
+        }
+        let mut r2 = 0.0;
+        for q in c.chunks_mut(3) {
+            for k in 0..3 {
+                q[k] -= m[k];
+                r2 += q[k] * q[k] / p as f64;
+            }
+        }
+        let r = r2.sqrt();
+        if !(r > 0.0) {
+            return Err(GpError::Parameter(format!(
+                "cloud {s}: all its points coincide"
+            )));
+        }
+        // Principal axes, largest variance first, each signed so that its third moment is
+        // positive: the coordinates then do not depend on the cloud's orientation (for clouds
+        // with distinct variances and skewed axes).
+        let cov = faer::Mat::<f64>::from_fn(3, 3, |i, j| {
+            c.chunks(3).map(|q| q[i] * q[j]).sum::<f64>() / p as f64
+        });
+        let eig = cov.self_adjoint_eigen(faer::Side::Lower).map_err(|_| {
+            GpError::Numerical(format!(
+                "cloud {s}: the eigenvalues of its covariance did not converge"
+            ))
+        })?;
+        let u = eig.U();
+        let mut axes = [[0.0; 3]; 3];
+        for (a, axis) in axes.iter_mut().enumerate() {
+            let col = 2 - a; // faer sorts ascending
+            let third: f64 = c
+                .chunks(3)
+                .map(|q| (0..3).map(|k| q[k] * u[(k, col)]).sum::<f64>().powi(3))
+                .sum();
+            let sign = if third < 0.0 { -1.0 } else { 1.0 };
+            for k in 0..3 {
+                axis[k] = sign * u[(k, col)];
+            }
+        }
+        for q in c.chunks_mut(3) {
+            let x = [q[0], q[1], q[2]];
+            for (a, axis) in axes.iter().enumerate() {
+                q[a] = (axis[0] * x[0] + axis[1] * x[1] + axis[2] * x[2]) / r;
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// A point-set network followed by GP layers.
+pub struct NnGp {
+    net: PointNet,
+    gp: DeepGp,
+    points: usize,
+    device: Device,
+}
+
+impl NnGp {
+    /// Builds the network (`hidden`, `features` widths, seed `spec.seed`) and the GP layers on
+    /// the initial features of the `n × points × 3` training clouds.
+    pub fn build(
+        spec: ModelSpec,
+        clouds: &[f64],
+        points: usize,
+        hidden: usize,
+        features: usize,
+    ) -> Result<Self, GpError> {
+        let device = Device::Cpu;
+        let c = normalize_clouds(clouds, points)?;
+        let n = c.len() / (3 * points);
+        let net = PointNet::new(hidden, features, spec.seed ^ 0x6e6e, &device)?;
+        let f = net.forward(&Tensor::from_vec(c, (n, points, 3), &device)?)?;
+        let fv = f.flatten_all()?.to_vec1::<f64>()?;
+        let gp = DeepGp::build(spec, &fv, features)?;
+        Ok(Self {
+            net,
+            gp,
+            points,
+            device,
+        })
+    }
+
+    /// The GP layers.
+    pub fn gp(&self) -> &DeepGp {
+        &self.gp
+    }
+
+    fn clouds(&self, clouds: &[f64]) -> Result<(Tensor, usize), GpError> {
+        let c = normalize_clouds(clouds, self.points)?;
+        let n = c.len() / (3 * self.points);
+        Ok((Tensor::from_vec(c, (n, self.points, 3), &self.device)?, n))
+    }
+
+    /// Trains the network and the GP layers jointly (Adam on the negative ELBO);
+    /// `progress(epoch, elbo per row)` after each epoch. Returns the ELBO per row per epoch.
+    pub fn train(
+        &mut self,
+        clouds: &[f64],
+        labels: &[usize],
+        opts: &TrainOptions,
+        progress: &mut dyn FnMut(usize, f64),
+    ) -> Result<Vec<f64>, GpError> {
+        let (ct, n) = self.clouds(clouds)?;
+        if labels.len() != n {
+            return Err(GpError::Parameter(format!(
+                "{} labels for {n} clouds",
+                labels.len()
+            )));
+        }
+        let yt = self.gp.targets_tensor(&Targets::Classes(labels), n)?;
+        let vars: Vec<Var> = self.gp.named_vars().into_iter().map(|(_, v)| v).collect();
+        let mut net = Vec::new();
+        self.net.named("", &mut net);
+        let net: Vec<Var> = net.into_iter().map(|(_, v)| v).collect();
+        // The GP layers alone first (a quarter of the epochs, the network fixed), then both, the
+        // network at a tenth of the learning rate: trained jointly from the start, the
+        // network pulls every feature onto the inducing points (where the predictive
+        // variance is least) before the GP has learnt anything, and the features collapse.
+        let warmup = opts.epochs / 4;
+        let mut adam = Adam::new(vars, opts.lr)?;
+        let mut adam_net = Adam::new(net, 0.1 * opts.lr)?;
+        let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
+        let mut order: Vec<u32> = (0..n as u32).collect();
+        let mut curve = Vec::new();
+        for epoch in 0..opts.epochs {
+            if let Some((at, lr)) = opts.lr_drop {
+                if epoch >= at {
+                    adam.lr = lr;
+                    adam_net.lr = 0.1 * lr;
+                }
+            }
+            order.shuffle(&mut rng);
+            let (mut total, mut batches) = (0.0, 0);
+            for chunk in order.chunks(opts.batch_size.clamp(1, n)) {
+                let idx = Tensor::from_slice(chunk, chunk.len(), &self.device)?;
+                let f = self.net.forward(&ct.index_select(&idx, 0)?)?;
+                let elbo = self.gp.elbo(
+                    &f,
+                    &yt.index_select(&idx, 0)?,
+                    n,
+                    opts.samples.max(1),
+                    &mut rng,
+                )?;
+                let v = elbo.to_scalar::<f64>()?;
+                if !v.is_finite() {
+                    return Err(GpError::Numerical(format!(
+                        "the ELBO became {v} in epoch {}; lower the learning rate",
+                        epoch + 1
+                    )));
+                }
+                let loss = elbo.neg()?;
+                if epoch < warmup {
+                    adam.minimize(&loss)?;
+                } else {
+                    let grads = loss.backward()?;
+                    adam.step(&grads)?;
+                    adam_net.step(&grads)?;
+                }
+                total += v / n as f64;
+                batches += 1;
+            }
+            let e = total / batches as f64;
+            curve.push(e);
+            progress(epoch, e);
+        }
+        Ok(curve)
+    }
+
+    /// Class predictions for `n × points × 3` clouds.
+    pub fn predict(
+        &self,
+        clouds: &[f64],
+        samples: usize,
+        likelihood_samples: usize,
+        seed: u64,
+    ) -> Result<Prediction, GpError> {
+        let (ct, _) = self.clouds(clouds)?;
+        let f = self.net.forward(&ct)?.flatten_all()?.to_vec1::<f64>()?;
+        self.gp.predict(&f, samples, likelihood_samples, seed)
+    }
+}
