@@ -211,19 +211,15 @@ fn gp_errors_are_one_line_and_leave_no_model() {
     assert!(!model.exists());
 }
 
-#[test]
-fn simulate_shapes_writes_a_labelled_feature_set_that_gp_trains_on() {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("shapes");
-    let blobby = common::data("cgal/blobby.off");
-    let cow = common::data("cgal/cow.off");
-    let said = ok(&run(&[
+/// `simulate shapes A B -o OUT` with the test's small settings.
+fn shapes_args<'a>(a: Arg<'a>, b: Arg<'a>, out: Arg<'a>) -> Vec<Arg<'a>> {
+    vec![
         &"simulate",
         &"shapes",
-        &blobby,
-        &cow,
+        a,
+        b,
         &"-o",
-        &out,
+        out,
         &"--instances",
         &"4",
         &"--landmarks",
@@ -232,9 +228,18 @@ fn simulate_shapes_writes_a_labelled_feature_set_that_gp_trains_on() {
         &"12",
         &"--energies",
         &"20",
-        &"--points",
-        &"50",
-    ]));
+    ]
+}
+
+#[test]
+fn simulate_shapes_writes_a_labelled_feature_set_that_gp_trains_on() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("shapes");
+    let blobby = common::data("cgal/blobby.off");
+    let cow = common::data("cgal/cow.off");
+    let mut args = shapes_args(&blobby, &cow, &out);
+    args.extend([&"--points" as Arg, &"50"]);
+    let said = ok(&run(&args));
     assert!(said.contains("8 instances of 2 classes"), "{said}");
     let points = std::fs::read(out.join("points.npy")).unwrap();
     // 8 clouds of 50 points as <f8 after a header padded to a multiple of 64 bytes.
@@ -272,23 +277,9 @@ fn simulate_shapes_writes_a_labelled_feature_set_that_gp_trains_on() {
     ]));
     // The same seed gives the same set.
     let again = dir.path().join("again");
-    ok(&run(&[
-        &"simulate",
-        &"shapes",
-        &blobby,
-        &cow,
-        &"-o",
-        &again,
-        &"--instances",
-        &"4",
-        &"--landmarks",
-        &"6",
-        &"--eigenpairs",
-        &"12",
-        &"--energies",
-        &"20",
-        &"-q",
-    ]));
+    let mut args = shapes_args(&blobby, &cow, &again);
+    args.push(&"-q");
+    ok(&run(&args));
     assert_eq!(
         std::fs::read(out.join("features_L6_concat.npy")).unwrap(),
         std::fs::read(again.join("features_L6_concat.npy")).unwrap()
