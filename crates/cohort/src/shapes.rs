@@ -94,7 +94,7 @@ pub struct ShapeSet {
 
 /// `count` points uniformly distributed (by area) on the surface, from the generator `rng`:
 /// a face with probability proportional to its area, then a uniform point in it
-/// (`√r₁` barycentric trick).
+/// (`√r₁` barycentric trick). A surface without area gives no points.
 pub fn sample_surface(mesh: &TriMesh, count: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
     let v = mesh.vertices();
     let mut cum = Vec::with_capacity(mesh.faces().len());
@@ -106,6 +106,9 @@ pub fn sample_surface(mesh: &TriMesh, count: usize, rng: &mut ChaCha8Rng) -> Vec
         cum.push(total);
     }
     let mut out = Vec::with_capacity(3 * count);
+    if cum.is_empty() || !(total > 0.0) {
+        return out;
+    }
     for _ in 0..count {
         let t = rng.random::<f64>() * total;
         let i = cum.partition_point(|&x| x < t).min(cum.len() - 1);
@@ -172,6 +175,11 @@ fn frame(rng: &mut ChaCha8Rng) -> [Point; 3] {
 pub fn deform(mesh: &TriMesh, s: &ShapeSetSettings, seed: u64) -> Result<TriMesh, CohortError> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let v = mesh.vertices();
+    if mesh.faces().is_empty() {
+        return Err(CohortError::Setting(
+            "a template needs at least one triangle".into(),
+        ));
+    }
     let n = v.len() as f64;
     let c = v.iter().fold([0.0; 3], |a, p| {
         [a[0] + p[0] / n, a[1] + p[1] / n, a[2] + p[2] / n]
@@ -185,6 +193,11 @@ pub fn deform(mesh: &TriMesh, s: &ShapeSetSettings, seed: u64) -> Result<TriMesh
             )
         });
     let diag = dot(sub(hi, lo), sub(hi, lo)).sqrt();
+    if !(diag > 0.0 && diag.is_finite()) {
+        return Err(CohortError::Setting(
+            "a template's vertices all coincide".into(),
+        ));
+    }
     let mut edge = 0.0;
     for f in mesh.faces() {
         for k in 0..3 {
@@ -319,10 +332,17 @@ pub fn shape_set(
                 .seed
                 .wrapping_mul(1_000_003)
                 .wrapping_add((c * 100_000 + i) as u64);
-            let inst = deform(mesh, s, seed)?;
+            let inst = deform(mesh, s, seed)
+                .map_err(|e| CohortError::Setting(format!("template {name}: {e}")))?;
             if s.points > 0 {
                 let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x706f_696e);
-                clouds.extend(sample_surface(&inst, s.points, &mut rng));
+                let cloud = sample_surface(&inst, s.points, &mut rng);
+                if cloud.is_empty() {
+                    return Err(CohortError::Setting(format!(
+                        "template {name}: its surface has no area to sample points from"
+                    )));
+                }
+                clouds.extend(cloud);
             }
             let feats = instance_features(&inst, s)
                 .map_err(|e| CohortError::Setting(format!("template {name}, instance {i}: {e}")))?;

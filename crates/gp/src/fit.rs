@@ -302,7 +302,9 @@ pub fn cross_validate(
                 opts.seed,
             )?
             else {
-                unreachable!("a classification model predicts classes");
+                return Err(GpError::Parameter(
+                    "cross-validation needs a classification model".into(),
+                ));
             };
             for (k, &i) in te.iter().enumerate() {
                 confusion[y[i]][pred[k]] += 1;

@@ -243,13 +243,20 @@ impl Kernel {
                 let r = (distance(d2)? * 5f64.sqrt())?;
                 ((&r + 1.0)? + (r.sqr()? / 3.0)?)? * r.neg()?.exp()?
             }
-            KernelName::Gac => unreachable!("GAC is not stationary in this sense"),
+            KernelName::Gac => Err(candle_core::Error::Msg(
+                "the GAC kernel has no stationary profile".into(),
+            )),
         }
     }
 
     /// The GAC base function `T(x, c)` for the rows of `x` against the anchors, `n × c`.
     fn gac_base(&self, x: &Tensor, anchors: &Tensor) -> Result<Tensor, GpError> {
-        let (raw_k, raw_a) = self.gac.as_ref().expect("GAC parameters");
+        let Some((raw_k, raw_a)) = self.gac.as_ref() else {
+            return Err(GpError::Parameter(format!(
+                "the {} kernel has no GAC wave numbers",
+                self.name.as_str()
+            )));
+        };
         let k = softplus(raw_k.as_tensor())?;
         let a = raw_a.as_tensor().clamp(0.0, 0.5 * PI)?;
         let rho = distance(&sq_dist(x, anchors)?)?.broadcast_div(&self.lengthscale()?)?;

@@ -13,7 +13,7 @@
 //!
 //! and `KL[q(V) ‖ N(0, I)] = ½ Σ_j (‖S_j‖²_F + ‖m_j‖² − M − 2 Σ_m log |S_j,mm|)`.
 
-use crate::kernel::{Kernel, KernelName};
+use crate::kernel::Kernel;
 use crate::linalg::{cholesky, diagonal, solve_lower, NOT_POSITIVE_DEFINITE};
 use crate::param::Named;
 use crate::GpError;
@@ -181,12 +181,14 @@ impl Layer {
         let scale = diagonal(&kzz)?.mean_all()?.abs()?.maximum(1e-300)?;
         let eye = Tensor::eye(m, DType::F64, z.device())?;
         let mut jitter = self.jitter;
-        for attempt in 0..5 {
+        let mut attempt = 0;
+        loop {
             let a = (&kzz + eye.broadcast_mul(&(&scale * jitter)?)?)?;
             match cholesky(&a) {
                 Ok(l) => return Ok(l),
                 Err(e) if attempt < 4 && e.to_string().contains(NOT_POSITIVE_DEFINITE) => {
                     jitter *= 10.0;
+                    attempt += 1;
                 }
                 Err(e) => {
                     return Err(GpError::NotPositiveDefinite(format!(
@@ -197,7 +199,6 @@ impl Layer {
                 }
             }
         }
-        unreachable!("the loop returns")
     }
 
     /// The prior mean at a `B × d_in` batch, `B × d_out`.
@@ -205,7 +206,12 @@ impl Layer {
         Ok(match &self.mean {
             Mean::Zero => Tensor::zeros((f.dim(0)?, self.d_out), DType::F64, f.device())?,
             Mean::Identity => f.clone(),
-            Mean::Linear { .. } => f.matmul(self.mean_matrix.as_ref().expect("projection"))?,
+            Mean::Linear { .. } => {
+                let p = self.mean_matrix.as_ref().ok_or_else(|| {
+                    GpError::Parameter("a linear mean without its projection".into())
+                })?;
+                f.matmul(p)?
+            }
         })
     }
 
@@ -249,11 +255,6 @@ impl Layer {
         let mahal = self.q_mu.as_tensor().sqr()?.sum_all()?;
         let kl = (((trace + mahal)? - (m * self.d_out) as f64)? - (logdet * 2.0)?)?;
         Ok((kl * 0.5)?)
-    }
-
-    /// The name of the layer's kernel.
-    pub fn kernel_name(&self) -> KernelName {
-        self.kernel.name()
     }
 }
 

@@ -77,41 +77,17 @@ impl Likelihood {
                 let count = mean.elem_count() as f64;
                 Ok((per.sum_all()?.neg()? - (log_norm * count)?.sum_all()?)?)
             }
-            Self::Softmax { samples, .. } => {
-                let lp = self.log_probs(mean, var, *samples, rng)?; // T × R × C
+            Self::Softmax {
+                samples, mixing, ..
+            } => {
+                let lp = log_probs(mixing.as_ref(), mean, var, *samples, rng)?; // T × R × C
                 let picked = lp.broadcast_mul(&y.unsqueeze(0)?)?.sum_all()?;
                 Ok((picked / *samples as f64)?)
             }
         }
     }
 
-    /// `log softmax(W f)` for `t` draws of `f ~ N(mean, var)`: `t × R × C`.
-    fn log_probs(
-        &self,
-        mean: &Tensor,
-        var: &Tensor,
-        t: usize,
-        rng: &mut impl Rng,
-    ) -> Result<Tensor, GpError> {
-        let Self::Softmax { mixing, .. } = self else {
-            unreachable!("log_probs is only called for softmax");
-        };
-        let (r, d) = mean.dims2()?;
-        let eps = normal(&[t, r, d], rng, mean.device())?;
-        let f = eps
-            .broadcast_mul(&var.sqrt()?.unsqueeze(0)?)?
-            .broadcast_add(&mean.unsqueeze(0)?)?;
-        let logits = match mixing {
-            Some(w) => f.broadcast_matmul(&w.as_tensor().t()?.unsqueeze(0)?)?,
-            None => f,
-        };
-        let mx = logits.max_keepdim(2)?.detach();
-        let shifted = logits.broadcast_sub(&mx)?;
-        let lse = shifted.exp()?.sum_keepdim(2)?.log()?;
-        Ok(shifted.broadcast_sub(&lse)?)
-    }
-
-    /// Class probabilities averaged over `t` draws, `R × C`.
+    /// Class probabilities averaged over `t` draws, `R × C` (softmax only).
     pub fn class_probs(
         &self,
         mean: &Tensor,
@@ -119,16 +95,39 @@ impl Likelihood {
         t: usize,
         rng: &mut impl Rng,
     ) -> Result<Tensor, GpError> {
-        Ok(self.log_probs(mean, var, t, rng)?.exp()?.mean(0)?)
+        let Self::Softmax { mixing, .. } = self else {
+            return Err(GpError::Parameter(
+                "a Gaussian likelihood has no class probabilities".into(),
+            ));
+        };
+        Ok(log_probs(mixing.as_ref(), mean, var, t, rng)?
+            .exp()?
+            .mean(0)?)
     }
+}
 
-    /// Number of classes of a softmax likelihood.
-    pub fn classes(&self) -> Option<usize> {
-        match self {
-            Self::Softmax { classes, .. } => Some(*classes),
-            Self::Gaussian { .. } => None,
-        }
-    }
+/// `log softmax(W f)` for `t` draws of `f ~ N(mean, var)` (`W = I` without mixing):
+/// `t × R × C`.
+fn log_probs(
+    mixing: Option<&Var>,
+    mean: &Tensor,
+    var: &Tensor,
+    t: usize,
+    rng: &mut impl Rng,
+) -> Result<Tensor, GpError> {
+    let (r, d) = mean.dims2()?;
+    let eps = normal(&[t, r, d], rng, mean.device())?;
+    let f = eps
+        .broadcast_mul(&var.sqrt()?.unsqueeze(0)?)?
+        .broadcast_add(&mean.unsqueeze(0)?)?;
+    let logits = match mixing {
+        Some(w) => f.broadcast_matmul(&w.as_tensor().t()?.unsqueeze(0)?)?,
+        None => f,
+    };
+    let mx = logits.max_keepdim(2)?.detach();
+    let shifted = logits.broadcast_sub(&mx)?;
+    let lse = shifted.exp()?.sum_keepdim(2)?.log()?;
+    Ok(shifted.broadcast_sub(&lse)?)
 }
 
 impl Named for Likelihood {

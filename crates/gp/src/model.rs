@@ -27,6 +27,10 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
+/// The most samples through the layers per row (training or prediction): each multiplies the
+/// rows every layer works on.
+pub const MAX_SAMPLES: usize = 10_000;
+
 /// One layer of an architecture: its kernel and, for inner layers, its width.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct LayerSpec {
@@ -428,21 +432,28 @@ impl DeepGp {
         samples: usize,
         rng: &mut ChaCha8Rng,
     ) -> Result<(Tensor, Tensor), GpError> {
+        if samples == 0 || samples > MAX_SAMPLES {
+            return Err(GpError::Parameter(format!(
+                "{samples} samples through the layers; use 1 to {MAX_SAMPLES}"
+            )));
+        }
         let mut f = if samples == 1 {
             x.clone()
         } else {
             x.repeat((samples, 1))?
         };
-        let last = self.layers.len() - 1;
-        for (l, layer) in self.layers.iter().enumerate() {
+        let Some((top, inner)) = self.layers.split_last() else {
+            return Err(GpError::Parameter(
+                "a model needs at least one layer".into(),
+            ));
+        };
+        for layer in inner {
             let marg = layer.marginals(&f)?;
-            if l == last {
-                return Ok((marg.mean, marg.var));
-            }
             let eps = normal(marg.mean.dims(), rng, &self.device)?;
             f = (marg.mean + (eps * marg.var.sqrt()?)?)?;
         }
-        unreachable!("the loop returns at the last layer")
+        let marg = top.marginals(&f)?;
+        Ok((marg.mean, marg.var))
     }
 
     pub(crate) fn targets_tensor(&self, y: &Targets, n: usize) -> Result<Tensor, GpError> {
@@ -681,20 +692,50 @@ impl DeepGp {
                 file.jitters.len()
             )));
         }
+        if spec.layers.is_empty() {
+            return Err(GpError::Model("the model has no layers".into()));
+        }
+        // Every size is checked against the stored values before anything is allocated, so
+        // that a damaged file cannot ask for more memory than its own size.
+        let shape = |name: &str| -> Result<&[usize], GpError> {
+            let p = file
+                .params
+                .iter()
+                .find(|p| p.name == name)
+                .ok_or_else(|| GpError::Model(format!("the model file has no `{name}`")))?;
+            if p.values.len() != p.shape.iter().product::<usize>() {
+                return Err(GpError::Model(format!(
+                    "`{name}` has {} values for the shape {:?}",
+                    p.values.len(),
+                    p.shape
+                )));
+            }
+            Ok(&p.shape)
+        };
         let device = Device::Cpu;
         let m = spec.inducing;
         let mut d_in = file.input_dim;
         let mut layers = Vec::new();
         let last = spec.layers.len() - 1;
         for (l, ls) in spec.layers.iter().enumerate() {
-            let z = file
-                .params
-                .iter()
-                .find(|p| p.name == format!("layer{l}.q_mu"))
-                .ok_or_else(|| GpError::Model(format!("layer {l} has no `q_mu`")))?;
-            let d_out = *z.shape.get(1).ok_or_else(|| {
-                GpError::Model(format!("layer {l}'s `q_mu` has the shape {:?}", z.shape))
-            })?;
+            if shape(&format!("layer{l}.inducing"))? != [m, d_in] {
+                return Err(GpError::Model(format!(
+                    "layer {l}'s inducing points are not {m} × {d_in}, as the architecture says"
+                )));
+            }
+            let d_out = match shape(&format!("layer{l}.q_mu"))? {
+                [rows, d] if *rows == m => *d,
+                s => {
+                    return Err(GpError::Model(format!(
+                        "layer {l}'s `q_mu` has the shape {s:?}, not {m} × outputs"
+                    )))
+                }
+            };
+            if shape(&format!("layer{l}.q_sqrt"))? != [d_out, m, m] {
+                return Err(GpError::Model(format!(
+                    "layer {l}'s `q_sqrt` is not {d_out} × {m} × {m}"
+                )));
+            }
             let kernel = Kernel::new(ls.kernel, d_in, 1.0, 1.0, &device)?;
             let mut layer = Layer::new(
                 kernel,
@@ -720,13 +761,19 @@ impl DeepGp {
                 likelihood_samples,
             } => {
                 let width = layers[last].d_out();
+                let mixing = if width == classes {
+                    None
+                } else {
+                    if shape("likelihood.mixing")? != [classes, width] {
+                        return Err(GpError::Model(format!(
+                            "the mixing weights are not {classes} × {width}"
+                        )));
+                    }
+                    Some(Var::zeros((classes, width), DType::F64, &device)?)
+                };
                 Likelihood::Softmax {
                     classes,
-                    mixing: if width == classes {
-                        None
-                    } else {
-                        Some(Var::zeros((classes, width), DType::F64, &device)?)
-                    },
+                    mixing,
                     samples: likelihood_samples.max(1),
                 }
             }

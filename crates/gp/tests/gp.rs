@@ -565,3 +565,64 @@ fn the_deep_gp_elbo_gradient_passes_finite_differences_in_every_parameter() {
         }
     }
 }
+
+#[test]
+fn damaged_model_files_and_absurd_sample_counts_are_errors() {
+    let (x, y) = rings(5, 51);
+    let spec = ModelSpec {
+        layers: spdeshape_gp::parse_layers("gac:2,rbf").unwrap(),
+        inducing: 4,
+        task: Task::Classification {
+            classes: 3,
+            likelihood_samples: 2,
+        },
+        seed: 1,
+    };
+    let model = DeepGp::build(spec, &x, 8).unwrap();
+    let good = model.to_file().unwrap();
+    // No layers.
+    let mut f = good.clone();
+    f.spec.layers.clear();
+    f.means.clear();
+    f.jitters.clear();
+    let e = DeepGp::from_file(&f).err().unwrap().to_string();
+    assert!(e.contains("no layers"), "{e}");
+    // An inducing count the stored values do not have: refused before allocating.
+    let mut f = good.clone();
+    f.spec.inducing = usize::MAX / 16;
+    let e = DeepGp::from_file(&f).err().unwrap().to_string();
+    assert!(e.contains("inducing points are not"), "{e}");
+    // A parameter with fewer values than its shape.
+    let mut f = good.clone();
+    let p = f
+        .params
+        .iter_mut()
+        .find(|p| p.name == "layer1.q_sqrt")
+        .unwrap();
+    p.values.pop();
+    let e = DeepGp::from_file(&f).err().unwrap().to_string();
+    assert!(e.contains("layer1.q_sqrt"), "{e}");
+    assert!(DeepGp::from_file(&good).is_ok());
+    // Samples beyond the limit.
+    let e = model
+        .predict(&x, spdeshape_gp::model::MAX_SAMPLES + 1, 1, 0)
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(e.contains("samples through the layers"), "{e}");
+    let opts = TrainOptions {
+        epochs: 1,
+        batch_size: 5,
+        lr: 0.01,
+        samples: 20_000,
+        seed: 0,
+        lr_drop: None,
+    };
+    let mut m2 = DeepGp::from_file(&good).unwrap();
+    let e = m2
+        .train(&x, &Targets::Classes(&y), &opts, &mut |_, _| {})
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(e.contains("20000 samples"), "{e}");
+}
