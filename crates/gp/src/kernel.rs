@@ -181,7 +181,11 @@ impl Kernel {
         Ok(match self.name {
             KernelName::Gac => {
                 let (fx, w) = self.gac_features(x, anchors)?;
-                let fz = self.gac_features_with(z, anchors, &w)?;
+                let fz = if z.id() == x.id() {
+                    fx.clone()
+                } else {
+                    self.gac_features_with(z, anchors, &w)?
+                };
                 fx.matmul(&fz.t()?)?.broadcast_mul(&var)?
             }
             _ => {
@@ -267,6 +271,10 @@ impl Kernel {
     fn gac_features(&self, x: &Tensor, anchors: &Tensor) -> Result<(Tensor, Tensor), GpError> {
         let tcc = self.gac_base(anchors, anchors)?;
         let w = tcc.abs()?.sum(1)?.sqrt()?.unsqueeze(0)?;
+        if x.id() == anchors.id() {
+            // The features of the anchors themselves: T(C, C) is already at hand.
+            return Ok((tcc.broadcast_mul(&w)?, w));
+        }
         let f = self.gac_features_with(x, anchors, &w)?;
         Ok((f, w))
     }
