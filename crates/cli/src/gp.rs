@@ -5,8 +5,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use spdeshape_gp::{
-    cross_validate, parse_layers, CvSettings, ModelSpec, Prediction, Targets, Task, TrainOptions,
-    Trained, TrainedFile,
+    cross_validate, parse_layers, CvSettings, KernelName, ModelSpec, NetworkSpec, Prediction,
+    Targets, Task, TrainOptions, Trained, TrainedFile,
 };
 use spdeshape_io::{Data, ReadOptions};
 use spdeshape_mesh::FieldValues;
@@ -42,6 +42,10 @@ pub enum TaskArg {
 pub enum ModelArg {
     /// A deep GP of `--layers` (one layer: the sparse variational GP).
     Dgp,
+    /// NN + GP: rows are point clouds (x, y, z of each point in turn, as `simulate shapes
+    /// --points` writes), a point network (shared perceptron `3 → --hidden → --net-features`,
+    /// max pooling) feeds the GP layers of `--layers`, trained jointly. Classification only.
+    NnGp,
 }
 
 /// Model and training options shared by `gp train` and `gp cv`.
@@ -58,9 +62,11 @@ pub struct ModelArgs {
     #[arg(long, value_enum, default_value_t = ModelArg::Dgp)]
     model: ModelArg,
     /// Layers from input to output, comma-separated, each KERNEL or KERNEL:WIDTH (kernels
-    /// rbf, matern12, matern32, matern52, gac). The thesis's 1GAC is `gac`, 1GAC(10)+1RBF
-    /// is `gac:10,rbf`. The last layer has one output per class unless a width is given
-    /// (then softmax mixing weights map it to the classes).
+    /// rbf, matern12, matern32, matern52, gac, sm (spectral mixture of 4 components) or smQ
+    /// (Q components), and gac-plain, the plain GAC base kernel with its eigenvalue clamp, for
+    /// ablations only). The thesis's 1GAC is `gac`, 1GAC(10)+1RBF is `gac:10,rbf`. The last
+    /// layer has one output per class unless a width is given (then softmax mixing weights
+    /// map it to the classes).
     #[arg(long, default_value = "gac")]
     layers: String,
     /// Inducing points per layer (k-means of the training rows).
@@ -87,12 +93,19 @@ pub struct ModelArgs {
     /// Initial noise variance (regression).
     #[arg(long, default_value_t = 0.01)]
     noise: f64,
-    /// Standardize each feature on the training rows (mean 0, standard deviation 1).
+    /// Standardize each feature on the training rows (mean 0, standard deviation 1; not
+    /// with nn-gp, whose clouds are centred, turned to their principal axes and scaled).
     #[arg(long, default_value_t = true, action = clap::ArgAction::Set)]
     standardize: bool,
     /// Seed of k-means, the minibatch order and every draw.
     #[arg(long, default_value_t = 0)]
     seed: u64,
+    /// NN + GP: width of the point network's first layer.
+    #[arg(long, default_value_t = 32)]
+    hidden: usize,
+    /// NN + GP: features the point network gives the GP layers.
+    #[arg(long, default_value_t = 16)]
+    net_features: usize,
 }
 
 /// Options of `spdeshape gp train`.
@@ -241,13 +254,14 @@ fn classes(labels: &[(usize, String)]) -> (Vec<String>, Vec<usize>) {
 
 struct Problem {
     spec: ModelSpec,
+    network: Option<NetworkSpec>,
     training: TrainOptions,
     names: Vec<String>,
     classes: Vec<usize>,
     values: Vec<f64>,
 }
 
-fn problem(m: &ModelArgs, n: usize, features: &Path) -> Result<Problem> {
+fn problem(m: &ModelArgs, n: usize, d: usize, features: &Path) -> Result<Problem> {
     let labels = read_labels(&m.labels)?;
     if labels.len() != n {
         bail!(
@@ -256,6 +270,9 @@ fn problem(m: &ModelArgs, n: usize, features: &Path) -> Result<Problem> {
             labels.len(),
             features.display()
         );
+    }
+    if m.model == ModelArg::NnGp && m.task == TaskArg::Regress {
+        bail!("--model nn-gp classifies clouds; use --task classify");
     }
     let layers = parse_layers(&m.layers).context("--layers")?;
     let lr_drop = match &m.lr_drop {
@@ -327,8 +344,27 @@ fn problem(m: &ModelArgs, n: usize, features: &Path) -> Result<Problem> {
             )
         }
     };
-    let ModelArg::Dgp = m.model;
+    let network = match m.model {
+        ModelArg::Dgp => None,
+        ModelArg::NnGp => {
+            if d % 3 != 0 {
+                bail!(
+                    "{}: rows of {d} values are not point clouds (x, y, z of each point: a multiple of 3), as --model nn-gp needs",
+                    features.display()
+                );
+            }
+            if m.hidden == 0 || m.net_features == 0 {
+                bail!("--hidden and --net-features must be positive");
+            }
+            Some(NetworkSpec {
+                points: d / 3,
+                hidden: m.hidden,
+                features: m.net_features,
+            })
+        }
+    };
     Ok(Problem {
+        network,
         spec: ModelSpec {
             layers,
             inducing: m.inducing,
@@ -344,26 +380,38 @@ fn problem(m: &ModelArgs, n: usize, features: &Path) -> Result<Problem> {
 
 fn train(a: TrainArgs, quiet: bool) -> Result<()> {
     let (x, n, d) = read_features(&a.features)?;
-    let p = problem(&a.model, n, &a.features)?;
+    let p = problem(&a.model, n, d, &a.features)?;
     let targets = if p.names.is_empty() {
         Targets::Real(&p.values)
     } else {
         Targets::Classes(&p.classes)
     };
     let pb = progress_bar(quiet, p.training.epochs as u64, "training");
-    let trained = Trained::fit(
-        p.spec,
-        &x,
-        d,
-        &targets,
-        p.names,
-        a.model.standardize,
-        &p.training,
-        &mut |epoch, elbo| {
-            pb.set_position(epoch as u64 + 1);
-            pb.set_message(format!("training, ELBO/row {elbo:.4}"));
-        },
-    )?;
+    let mut progress = |epoch: usize, elbo: f64| {
+        pb.set_position(epoch as u64 + 1);
+        pb.set_message(format!("training, ELBO/row {elbo:.4}"));
+    };
+    let trained = match p.network {
+        Some(net) => Trained::fit_clouds(
+            p.spec,
+            net,
+            &x,
+            &p.classes,
+            p.names,
+            &p.training,
+            &mut progress,
+        )?,
+        None => Trained::fit(
+            p.spec,
+            &x,
+            d,
+            &targets,
+            p.names,
+            a.model.standardize,
+            &p.training,
+            &mut progress,
+        )?,
+    };
     pb.finish_and_clear();
     let file = trained.to_file()?;
     spdeshape_io::write_bytes(&a.output, &serde_json::to_vec_pretty(&file)?)?;
@@ -388,6 +436,15 @@ fn train(a: TrainArgs, quiet: bool) -> Result<()> {
             a.model.inducing,
             a.model.epochs
         );
+        for (l, layer) in trained.model.layers().iter().enumerate() {
+            if layer.kernel().name() == KernelName::GacPlain {
+                println!(
+                    "layer {}: gac-plain is not PSD; its eigenvalue clamp added {:.3e} to K_ZZ's diagonal at the last step",
+                    l + 1,
+                    layer.clamp()
+                );
+            }
+        }
         println!("wrote {}", a.output.display());
     }
     Ok(())
@@ -404,12 +461,17 @@ fn predict(a: PredictArgs, quiet: bool) -> Result<()> {
     })?;
     let trained = Trained::from_file(&file).with_context(|| format!("{}", a.model.display()))?;
     let (x, n, d) = read_features(&a.features)?;
-    if d != trained.model.input_dim() {
+    if d != trained.input_dim() {
         bail!(
-            "{} has {d} feature columns but the model {} takes {}",
+            "{} has {d} feature columns but the model {} takes {}{}",
             a.features.display(),
             a.model.display(),
-            trained.model.input_dim()
+            trained.input_dim(),
+            if trained.network.is_some() {
+                " (clouds of x, y, z per point)"
+            } else {
+                ""
+            }
         );
     }
     let pred = trained.predict(&x, a.samples, a.likelihood_samples, a.seed)?;
@@ -446,7 +508,7 @@ fn predict(a: PredictArgs, quiet: bool) -> Result<()> {
 
 fn cv(a: CvArgs, quiet: bool) -> Result<()> {
     let (x, n, d) = read_features(&a.features)?;
-    let p = problem(&a.model, n, &a.features)?;
+    let p = problem(&a.model, n, d, &a.features)?;
     if p.names.is_empty() {
         bail!("gp cv cross-validates classifiers; use --task classify");
     }
@@ -458,6 +520,7 @@ fn cv(a: CvArgs, quiet: bool) -> Result<()> {
         predict_samples: a.predict_samples,
         predict_likelihood_samples: 16,
         standardize: a.model.standardize,
+        network: p.network,
     };
     let pb = progress_bar(quiet, (a.folds * a.repeats) as u64, "folds");
     let report = cross_validate(

@@ -275,6 +275,80 @@ fn simulate_shapes_writes_a_labelled_feature_set_that_gp_trains_on() {
         &model,
         &"-q",
     ]));
+    // NN + GP on the sampled clouds: train, predict, and a table that is not clouds refused.
+    let nn = dir.path().join("nn.json");
+    let said = ok(&run(&[
+        &"gp",
+        &"train",
+        &out.join("points.npy"),
+        &"--labels",
+        &out.join("labels.txt"),
+        &"--model",
+        &"nn-gp",
+        &"--layers",
+        &"gac",
+        &"--inducing",
+        &"4",
+        &"--hidden",
+        &"8",
+        &"--net-features",
+        &"4",
+        &"--epochs",
+        &"8",
+        &"--batch-size",
+        &"4",
+        &"-o",
+        &nn,
+    ]));
+    assert!(said.contains("final ELBO per row"), "{said}");
+    let model_json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(&nn).unwrap()).unwrap();
+    assert_eq!(model_json["network"]["spec"]["points"], 50);
+    assert_eq!(model_json["network"]["spec"]["features"], 4);
+    let pred = dir.path().join("nn.tsv");
+    ok(&run(&[
+        &"gp",
+        &"predict",
+        &nn,
+        &out.join("points.npy"),
+        &"--samples",
+        &"4",
+        &"-o",
+        &pred,
+        &"-q",
+    ]));
+    let rows: Vec<String> = std::fs::read_to_string(&pred)
+        .unwrap()
+        .lines()
+        .map(String::from)
+        .collect();
+    assert_eq!(rows[0], "row\tlabel\tp_blobby\tp_cow");
+    assert_eq!(rows.len(), 9);
+    let bad_pred = dir.path().join("bad.tsv");
+    let e = err(&run(&[
+        &"gp",
+        &"predict",
+        &nn,
+        &out.join("features_L6_pca_axes.npy"),
+        &"-o",
+        &bad_pred,
+    ]));
+    assert!(e.contains("takes 150 (clouds of x, y, z per point)"), "{e}");
+    assert!(!bad_pred.exists());
+    let e = err(&run(&[
+        &"gp",
+        &"train",
+        &out.join("points.npy"),
+        &"--labels",
+        &out.join("labels.txt"),
+        &"--model",
+        &"nn-gp",
+        &"--task",
+        &"regress",
+        &"-o",
+        &dir.path().join("r.json"),
+    ]));
+    assert!(e.contains("classifies clouds"), "{e}");
     // The same seed gives the same set.
     let again = dir.path().join("again");
     let mut args = shapes_args(&blobby, &cow, &again);

@@ -3,6 +3,7 @@
 //! cross-validation with pooled confusion matrices (`gp cv`).
 
 use crate::model::{DeepGp, ModelFile, ModelSpec, Prediction, Targets, Task, TrainOptions};
+use crate::nn::{NetworkFile, NetworkSpec, NnGp, PointNet};
 use crate::GpError;
 use serde::{Deserialize, Serialize};
 
@@ -49,8 +50,12 @@ impl Standardize {
 
 /// A trained model, its preprocessing and the names of its classes.
 pub struct Trained {
-    /// The model (on standardized inputs when `standardize` is set).
+    /// The model (on standardized inputs when `standardize` is set, on the network's
+    /// features when `network` is).
     pub model: DeepGp,
+    /// NN + GP: the point network before the GP layers and its shape (inputs are then clouds,
+    /// `3P` values per row).
+    pub network: Option<(NetworkSpec, PointNet)>,
     /// Input standardization fitted on the training rows.
     pub standardize: Option<Standardize>,
     /// Class names in class order (classification), empty for regression.
@@ -80,6 +85,9 @@ pub struct TrainedFile {
     /// ELBO per row after each epoch.
     #[serde(default)]
     pub elbo: Vec<f64>,
+    /// NN + GP: the point network.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub network: Option<NetworkFile>,
 }
 
 impl Trained {
@@ -105,6 +113,7 @@ impl Trained {
         let history = model.train(&xs, y, training, progress)?;
         Ok(Self {
             model,
+            network: None,
             standardize: st,
             labels,
             training: training.clone(),
@@ -113,7 +122,49 @@ impl Trained {
         })
     }
 
-    /// Predictions at `n × d` rows (standardized as in training).
+    /// Trains an NN + GP classifier (the point network `net`, then the GP layers of `spec`)
+    /// on `n` clouds of `net.points` points (`n × 3P` values) with classes `y`, jointly as
+    /// [`NnGp::train`] does. `progress(epoch, elbo)` after each epoch.
+    #[allow(clippy::too_many_arguments)]
+    pub fn fit_clouds(
+        spec: ModelSpec,
+        net: NetworkSpec,
+        clouds: &[f64],
+        y: &[usize],
+        labels: Vec<String>,
+        training: &TrainOptions,
+        progress: &mut dyn FnMut(usize, f64),
+    ) -> Result<Self, GpError> {
+        let mut model = NnGp::build(spec, clouds, net.points, net.hidden, net.features)?;
+        let mut seconds = Vec::with_capacity(training.epochs);
+        let mut last = std::time::Instant::now();
+        let elbo = model.train(clouds, y, training, &mut |e, v| {
+            seconds.push(last.elapsed().as_secs_f64());
+            last = std::time::Instant::now();
+            progress(e, v);
+        })?;
+        let (net_params, gp, _) = model.into_parts();
+        Ok(Self {
+            model: gp,
+            network: Some((net, net_params)),
+            standardize: None,
+            labels,
+            training: training.clone(),
+            elbo,
+            seconds,
+        })
+    }
+
+    /// Values per input row: the model's features, or `3P` for an NN + GP model's clouds.
+    pub fn input_dim(&self) -> usize {
+        match &self.network {
+            Some((spec, _)) => 3 * spec.points,
+            None => self.model.input_dim(),
+        }
+    }
+
+    /// Predictions at `n × d` rows (standardized as in training), or at `n` clouds of an
+    /// NN + GP model.
     pub fn predict(
         &self,
         x: &[f64],
@@ -121,6 +172,10 @@ impl Trained {
         likelihood_samples: usize,
         seed: u64,
     ) -> Result<Prediction, GpError> {
+        if let Some((spec, net)) = &self.network {
+            let f = net.features_of(x, spec.points)?;
+            return self.model.predict(&f, samples, likelihood_samples, seed);
+        }
         let d = self.model.input_dim();
         if d == 0 || x.len() % d != 0 {
             return Err(GpError::Parameter(format!(
@@ -143,12 +198,34 @@ impl Trained {
             labels: self.labels.clone(),
             training: self.training.clone(),
             elbo: self.elbo.clone(),
+            network: match &self.network {
+                Some((spec, net)) => Some(net.to_file(spec.points)?),
+                None => None,
+            },
         })
     }
 
     /// From file contents.
     pub fn from_file(file: &TrainedFile) -> Result<Self, GpError> {
         let model = DeepGp::from_file(&file.model)?;
+        let network = match &file.network {
+            Some(nf) => {
+                if nf.spec.features != model.input_dim() {
+                    return Err(GpError::Model(format!(
+                        "the network gives {} features but the GP layers take {}",
+                        nf.spec.features,
+                        model.input_dim()
+                    )));
+                }
+                if file.standardize.is_some() {
+                    return Err(GpError::Model(
+                        "an NN + GP model has no input standardization".into(),
+                    ));
+                }
+                Some((nf.spec, PointNet::from_file(nf)?))
+            }
+            None => None,
+        };
         if let Some(s) = &file.standardize {
             if s.mean.len() != model.input_dim() || s.scale.len() != model.input_dim() {
                 return Err(GpError::Model(format!(
@@ -169,6 +246,7 @@ impl Trained {
         }
         Ok(Self {
             model,
+            network,
             standardize: file.standardize.clone(),
             labels: file.labels.clone(),
             training: file.training.clone(),
@@ -193,8 +271,11 @@ pub struct CvSettings {
     pub predict_samples: usize,
     /// Likelihood draws per sample at prediction (16, the DKL example's test value).
     pub predict_likelihood_samples: usize,
-    /// Standardize features on each training split.
+    /// Standardize features on each training split (not with `network`).
     pub standardize: bool,
+    /// NN + GP: rows are clouds and each fold trains this network with the GP layers.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub network: Option<NetworkSpec>,
 }
 
 impl Default for CvSettings {
@@ -207,6 +288,7 @@ impl Default for CvSettings {
             predict_samples: 100,
             predict_likelihood_samples: 16,
             standardize: true,
+            network: None,
         }
     }
 }
@@ -261,6 +343,14 @@ pub fn cross_validate(
             x.len()
         )));
     }
+    if let Some(net) = settings.network {
+        if d != 3 * net.points {
+            return Err(GpError::Parameter(format!(
+                "rows of {d} values are not clouds of {} points (3 × points values each)",
+                net.points
+            )));
+        }
+    }
     let mut confusion = vec![vec![0usize; c]; c];
     let mut accuracy = Vec::new();
     let total = settings.folds * settings.repeats;
@@ -285,16 +375,27 @@ pub fn cross_validate(
             let ytr: Vec<usize> = tr.iter().map(|&i| y[i]).collect();
             let mut opts = training.clone();
             opts.seed = training.seed.wrapping_add((r * settings.folds + f) as u64);
-            let trained = Trained::fit(
-                spec.clone(),
-                &rows(&tr),
-                d,
-                &Targets::Classes(&ytr),
-                labels.to_vec(),
-                settings.standardize,
-                &opts,
-                &mut |_, _| {},
-            )?;
+            let trained = match settings.network {
+                Some(net) => Trained::fit_clouds(
+                    spec.clone(),
+                    net,
+                    &rows(&tr),
+                    &ytr,
+                    labels.to_vec(),
+                    &opts,
+                    &mut |_, _| {},
+                )?,
+                None => Trained::fit(
+                    spec.clone(),
+                    &rows(&tr),
+                    d,
+                    &Targets::Classes(&ytr),
+                    labels.to_vec(),
+                    settings.standardize,
+                    &opts,
+                    &mut |_, _| {},
+                )?,
+            };
             let Prediction::Classes { labels: pred, .. } = trained.predict(
                 &rows(&te),
                 settings.predict_samples,

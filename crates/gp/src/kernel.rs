@@ -14,17 +14,36 @@
 //!   `T(x, c) = (1/4π) Σ_{n=1}^{10} e^{−k_n ρ} cos(k_n ρ + α_n)`, `ρ = ‖x − c‖/ℓ` and
 //!   `W_m = Σ_{m'} |T(c_m, c_{m'})|`. PSD by construction, rank at most the number of anchors.
 //!   Anchors are fixed k-means centres of the training inputs or the layer's inducing points.
+//! * Plain GAC (`gac-plain`, ablations only, SPEC §7.6): the base function itself as a
+//!   covariance, `K(x, x') = s² T(x, x')` with `ρ = ‖x − x'‖/ℓ`. It is not PSD; the layer clamps
+//!   `K_ZZ` by adding `|λ_min|` to its diagonal (the clamp of SPEC §8) and reports it.
+//! * Spectral mixture (`smQ`, Wilson & Adams 2013, their eq. 12) with `Q` components:
+//!   `σ² Σ_q w_q exp(−½ Σ_p (x_p − z_p)²/ℓ_qp²) cos(2π (x − z)·μ_q)` with mixture weights
+//!   `w = softmax(raw)` (so `k(x, x) = σ²`), lengthscales `ℓ_qp = 1/(2π √v_qp)` of the spectral
+//!   Gaussians' variances `v_qp`, and frequencies `μ_q ∈ Rᵈ`. Component 0 starts at `μ = 0`
+//!   (an RBF); component `q ≥ 1` starts at `μ_q ~ N(0, (q / (2π ℓ₀))² I)` from a fixed seed,
+//!   so that `2π (x − z)·μ_q` has a spread of about `q` radians at the initial lengthscale
+//!   `ℓ₀`. GPyTorch's `SpectralMixtureKernel` multiplies one mixture per input dimension
+//!   instead, which costs `d` times more on feature vectors and is a different kernel.
 
 use crate::param::{inverse_softplus, softplus, Named};
 use crate::GpError;
-use candle_core::{DType, Device, Tensor, Var};
+use candle_core::{DType, Device, Shape, Tensor, Var};
+use rand::{Rng, SeedableRng};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// The number of terms of the GAC base function `T` (the thesis's "ten mixtures").
 pub const GAC_TERMS: usize = 10;
 
-/// Which covariance function, as written in a layer description (`rbf`, `matern52`, `gac`).
+/// The number of spectral mixture components of `sm` without a count.
+pub const SM_COMPONENTS: usize = 4;
+
+/// The most spectral mixture components a layer description may ask for.
+pub const MAX_SM_COMPONENTS: usize = 64;
+
+/// Which covariance function, as written in a layer description (`rbf`, `matern52`, `gac`,
+/// `gac-plain`, `sm`, `sm8`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum KernelName {
@@ -38,10 +57,20 @@ pub enum KernelName {
     Matern52,
     /// The GAC kernel of SPEC §7.6 with its anchors at the layer's inducing points.
     Gac,
+    /// The plain GAC base function `s² T(x, x')` (not PSD; ablations only, with the
+    /// eigenvalue clamp of `K_ZZ`, SPEC §7.6).
+    GacPlain,
+    /// The spectral mixture kernel with this many components.
+    SpectralMixture {
+        /// Number of Gaussian components of the spectral density (1 to [`MAX_SM_COMPONENTS`]).
+        components: usize,
+    },
 }
 
 impl KernelName {
-    /// Parses `rbf`, `matern12`, `matern32`, `matern52` (or `matern`) and `gac`.
+    /// Parses `rbf`, `matern12`, `matern32`, `matern52` (or `matern`), `gac`, `gac-plain`,
+    /// `sm` ([`SM_COMPONENTS`] components) and `smQ` (`Q` components, 1 to
+    /// [`MAX_SM_COMPONENTS`]).
     pub fn parse(s: &str) -> Option<Self> {
         Some(match s {
             "rbf" => Self::Rbf,
@@ -49,18 +78,38 @@ impl KernelName {
             "matern32" => Self::Matern32,
             "matern52" | "matern" => Self::Matern52,
             "gac" => Self::Gac,
-            _ => return None,
+            "gac-plain" | "gac_plain" => Self::GacPlain,
+            "sm" => Self::SpectralMixture {
+                components: SM_COMPONENTS,
+            },
+            _ => {
+                let q: usize = s.strip_prefix("sm")?.parse().ok()?;
+                if !(1..=MAX_SM_COMPONENTS).contains(&q) {
+                    return None;
+                }
+                Self::SpectralMixture { components: q }
+            }
         })
     }
 
-    /// The name [`KernelName::parse`] reads.
-    pub fn as_str(self) -> &'static str {
+    /// Whether the covariance is built from the GAC base function (and has its wave numbers
+    /// and phases).
+    pub fn is_gac(self) -> bool {
+        matches!(self, Self::Gac | Self::GacPlain)
+    }
+}
+
+/// The name [`KernelName::parse`] reads (`sm4` for four components).
+impl std::fmt::Display for KernelName {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Self::Rbf => "rbf",
-            Self::Matern12 => "matern12",
-            Self::Matern32 => "matern32",
-            Self::Matern52 => "matern52",
-            Self::Gac => "gac",
+            Self::Rbf => f.write_str("rbf"),
+            Self::Matern12 => f.write_str("matern12"),
+            Self::Matern32 => f.write_str("matern32"),
+            Self::Matern52 => f.write_str("matern52"),
+            Self::Gac => f.write_str("gac"),
+            Self::GacPlain => f.write_str("gac-plain"),
+            Self::SpectralMixture { components } => write!(f, "sm{components}"),
         }
     }
 }
@@ -70,11 +119,15 @@ pub struct Kernel {
     name: KernelName,
     /// Raw (pre-softplus) signal variance, shape `[1]`.
     raw_variance: Var,
-    /// Raw lengthscales: `[d]` for RBF and Matérn (ARD), `[1]` for GAC.
+    /// Raw lengthscales: `[d]` for RBF and Matérn (ARD), `[1]` for GAC, `[Q, d]` for the
+    /// spectral mixture.
     raw_lengthscale: Var,
     /// GAC only: raw wave numbers `k_n` (`[10]`, softplus) and phases `α_n` (`[10]`, clipped to
     /// `[0, π/2]` when used).
     gac: Option<(Var, Var)>,
+    /// Spectral mixture only: raw mixture weights (`[Q]`, softmax) and frequencies `μ`
+    /// (`[Q, d]`).
+    sm: Option<(Var, Var)>,
 }
 
 impl Kernel {
@@ -98,10 +151,42 @@ impl Kernel {
                 "the initial signal variance must be positive and finite, got {variance}"
             )));
         }
-        let nl = if name == KernelName::Gac { 1 } else { dim };
-        let raw_lengthscale = Var::from_vec(vec![inverse_softplus(lengthscale); nl], nl, device)?;
+        let shape = match name {
+            KernelName::Gac | KernelName::GacPlain => Shape::from_dims(&[1]),
+            KernelName::SpectralMixture { components } => {
+                if !(1..=MAX_SM_COMPONENTS).contains(&components) {
+                    return Err(GpError::Parameter(format!(
+                        "a spectral mixture has 1 to {MAX_SM_COMPONENTS} components, not {components}"
+                    )));
+                }
+                Shape::from_dims(&[components, dim])
+            }
+            _ => Shape::from_dims(&[dim]),
+        };
+        let raw_lengthscale = Var::from_vec(
+            vec![inverse_softplus(lengthscale); shape.elem_count()],
+            shape,
+            device,
+        )?;
         let raw_variance = Var::from_vec(vec![inverse_softplus(variance)], 1, device)?;
-        let gac = if name == KernelName::Gac {
+        let sm = if let KernelName::SpectralMixture { components } = name {
+            // A fixed seed: the same kernel description always starts at the same frequencies.
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0x5eed_5ec7);
+            let mut mu = vec![0.0; components * dim];
+            for q in 1..components {
+                let spread = q as f64 / (2.0 * PI * lengthscale);
+                for v in &mut mu[q * dim..(q + 1) * dim] {
+                    *v = spread * rng.sample::<f64, _>(rand_distr::StandardNormal);
+                }
+            }
+            Some((
+                Var::from_vec(vec![0.0; components], components, device)?,
+                Var::from_vec(mu, (components, dim), device)?,
+            ))
+        } else {
+            None
+        };
+        let gac = if name.is_gac() {
             let k: Vec<f64> = (1..=GAC_TERMS)
                 .map(|n| inverse_softplus((0.2 * PI * n as f64).sqrt()))
                 .collect();
@@ -120,16 +205,17 @@ impl Kernel {
             raw_variance,
             raw_lengthscale,
             gac,
+            sm,
         })
     }
 
     /// Sets the signal variance and every lengthscale.
     pub fn set(&self, lengthscale: f64, variance: f64) -> Result<(), GpError> {
-        let n = self.raw_lengthscale.as_tensor().dims()[0];
+        let shape = self.raw_lengthscale.as_tensor().shape().clone();
         let dev = self.raw_lengthscale.as_tensor().device().clone();
         self.raw_lengthscale.set(&Tensor::from_vec(
-            vec![inverse_softplus(lengthscale); n],
-            n,
+            vec![inverse_softplus(lengthscale); shape.elem_count()],
+            shape,
             &dev,
         )?)?;
         self.raw_variance.set(&Tensor::from_vec(
@@ -140,7 +226,34 @@ impl Kernel {
         Ok(())
     }
 
-    /// GAC only: sets the wave numbers `k_n` and phases `α_n` (10 each).
+    /// Spectral mixture only: sets the raw mixture weights (`Q`, before the softmax), the
+    /// frequencies `μ` (`Q × d`, row-major) and the lengthscales `ℓ` (`Q × d`).
+    pub fn set_sm(&self, raw_weights: &[f64], mu: &[f64], ell: &[f64]) -> Result<(), GpError> {
+        let Some((rw, rm)) = &self.sm else {
+            return Err(GpError::Parameter(
+                "only the spectral mixture kernel has mixture weights".into(),
+            ));
+        };
+        let dims = rm.as_tensor().dims().to_vec();
+        if raw_weights.len() != dims[0] || mu.len() != dims[0] * dims[1] || ell.len() != mu.len() {
+            return Err(GpError::Parameter(format!(
+                "a spectral mixture of {} components on {} inputs needs {} weights and {} frequencies and lengthscales",
+                dims[0],
+                dims[1],
+                dims[0],
+                dims[0] * dims[1]
+            )));
+        }
+        let dev = rm.as_tensor().device().clone();
+        rw.set(&Tensor::from_vec(raw_weights.to_vec(), dims[0], &dev)?)?;
+        rm.set(&Tensor::from_vec(mu.to_vec(), dims.clone(), &dev)?)?;
+        let raw: Vec<f64> = ell.iter().map(|&v| inverse_softplus(v)).collect();
+        self.raw_lengthscale
+            .set(&Tensor::from_vec(raw, dims, &dev)?)?;
+        Ok(())
+    }
+
+    /// GAC and plain GAC only: sets the wave numbers `k_n` and phases `α_n` (10 each).
     pub fn set_gac(&self, k: &[f64], alpha: &[f64]) -> Result<(), GpError> {
         let Some((rk, ra)) = &self.gac else {
             return Err(GpError::Parameter(
@@ -169,7 +282,7 @@ impl Kernel {
         Ok(softplus(self.raw_variance.as_tensor())?)
     }
 
-    /// The lengthscales, `[d]` (ARD) or `[1]` (GAC).
+    /// The lengthscales, `[d]` (ARD), `[1]` (GAC) or `[Q, d]` (spectral mixture).
     pub fn lengthscale(&self) -> Result<Tensor, GpError> {
         Ok(softplus(self.raw_lengthscale.as_tensor())?)
     }
@@ -188,6 +301,8 @@ impl Kernel {
                 };
                 fx.matmul(&fz.t()?)?.broadcast_mul(&var)?
             }
+            KernelName::GacPlain => self.gac_base(x, z)?.broadcast_mul(&var)?,
+            KernelName::SpectralMixture { .. } => self.sm_cross(x, z)?.broadcast_mul(&var)?,
             _ => {
                 let ell = self.lengthscale()?.unsqueeze(0)?;
                 let xs = x.broadcast_div(&ell)?;
@@ -230,6 +345,12 @@ impl Kernel {
                 let (fx, _) = self.gac_features(x, anchors)?;
                 fx.sqr()?.sum(1)?.broadcast_mul(&var)?
             }
+            KernelName::GacPlain => {
+                let (k, a) = self.gac_parameters()?;
+                let zero = Tensor::zeros((1, 1), DType::F64, x.device())?;
+                let t0 = crate::gac::gac_base(&zero, &k, &a)?.reshape(1)?;
+                (t0 * var)?.broadcast_as(x.dim(0)?)?.contiguous()?
+            }
             _ => var.broadcast_as(x.dim(0)?)?.contiguous()?,
         })
     }
@@ -247,22 +368,67 @@ impl Kernel {
                 let r = (distance(d2)? * 5f64.sqrt())?;
                 ((&r + 1.0)? + (r.sqr()? / 3.0)?)? * r.neg()?.exp()?
             }
-            KernelName::Gac => Err(candle_core::Error::Msg(
-                "the GAC kernel has no stationary profile".into(),
-            )),
+            _ => Err(candle_core::Error::Msg(format!(
+                "the {} kernel has no radial profile",
+                self.name
+            ))),
         }
+    }
+
+    /// `Σ_q w_q exp(−½ ‖(x − z)/ℓ_q‖²) cos(2π (x − z)·μ_q)`, `n × m`, one component at a time
+    /// (each needs only `n × m` temporaries).
+    fn sm_cross(&self, x: &Tensor, z: &Tensor) -> Result<Tensor, GpError> {
+        let Some((raw_w, mu)) = self.sm.as_ref() else {
+            return Err(GpError::Parameter(format!(
+                "the {} kernel has no mixture weights",
+                self.name
+            )));
+        };
+        let raw = raw_w.as_tensor();
+        let e = raw.broadcast_sub(&raw.max_keepdim(0)?.detach())?.exp()?;
+        let w = e.broadcast_div(&e.sum_keepdim(0)?)?;
+        let ell = self.lengthscale()?;
+        let same = x.id() == z.id();
+        let mut total: Option<Tensor> = None;
+        for q in 0..raw.dim(0)? {
+            let lq = ell.get(q)?.unsqueeze(0)?;
+            let xs = x.broadcast_div(&lq)?;
+            let d2 = if same {
+                sq_dist(&xs, &xs)?
+            } else {
+                sq_dist(&xs, &z.broadcast_div(&lq)?)?
+            };
+            let mq = mu.as_tensor().get(q)?.unsqueeze(1)?;
+            let px = x.matmul(&mq)?;
+            let pz = if same { px.clone() } else { z.matmul(&mq)? };
+            let phase = (px.broadcast_sub(&pz.t()?)? * (2.0 * PI))?;
+            let term =
+                ((d2 * -0.5)?.exp()? * phase.cos()?)?.broadcast_mul(&w.get(q)?.reshape((1, 1))?)?;
+            total = Some(match total {
+                None => term,
+                Some(t) => (t + term)?,
+            });
+        }
+        total.ok_or_else(|| GpError::Parameter("a spectral mixture without components".into()))
+    }
+
+    /// The wave numbers `k_n` (softplus) and phases `α_n` (clipped to `[0, π/2]`).
+    fn gac_parameters(&self) -> Result<(Tensor, Tensor), GpError> {
+        let Some((raw_k, raw_a)) = self.gac.as_ref() else {
+            return Err(GpError::Parameter(format!(
+                "the {} kernel has no GAC wave numbers",
+                self.name
+            )));
+        };
+        Ok((
+            softplus(raw_k.as_tensor())?,
+            raw_a.as_tensor().clamp(0.0, 0.5 * PI)?,
+        ))
     }
 
     /// The GAC base function `T(x, c)` for the rows of `x` against the anchors, `n × c`.
     fn gac_base(&self, x: &Tensor, anchors: &Tensor) -> Result<Tensor, GpError> {
-        let Some((raw_k, raw_a)) = self.gac.as_ref() else {
-            return Err(GpError::Parameter(format!(
-                "the {} kernel has no GAC wave numbers",
-                self.name.as_str()
-            )));
-        };
-        let k = softplus(raw_k.as_tensor())?;
-        let a = raw_a.as_tensor().clamp(0.0, 0.5 * PI)?;
+        let (k, a) = self.gac_parameters()?;
         let rho = distance(&sq_dist(x, anchors)?)?.broadcast_div(&self.lengthscale()?)?;
         Ok(crate::gac::gac_base(&rho, &k, &a)?)
     }
@@ -296,6 +462,10 @@ impl Named for Kernel {
         if let Some((k, a)) = &self.gac {
             out.push((format!("{prefix}gac_k"), k.clone()));
             out.push((format!("{prefix}gac_alpha"), a.clone()));
+        }
+        if let Some((w, mu)) = &self.sm {
+            out.push((format!("{prefix}sm_weights"), w.clone()));
+            out.push((format!("{prefix}sm_frequencies"), mu.clone()));
         }
     }
 }

@@ -12,8 +12,14 @@
 //! ```
 //!
 //! and `KL[q(V) ‖ N(0, I)] = ½ Σ_j (‖S_j‖²_F + ‖m_j‖² − M − 2 Σ_m log |S_j,mm|)`.
+//!
+//! The plain GAC base kernel (an ablation, SPEC §7.6) is not PSD. Its layer clamps: when
+//! `λ_min(K_ZZ) < 0` it adds `c = |λ_min|` to the diagonal before the jitter, which makes the
+//! layer's prior `k + c δ` (a nugget, also added to `k(f, f)`); `c` is a constant of each
+//! step (its dependence on the hyperparameters is not differentiated) and the last one is
+//! reported by [`Layer::clamp`].
 
-use crate::kernel::Kernel;
+use crate::kernel::{Kernel, KernelName};
 use crate::linalg::{cholesky, diagonal, solve_lower, NOT_POSITIVE_DEFINITE};
 use crate::param::Named;
 use crate::GpError;
@@ -53,6 +59,8 @@ pub struct Layer {
     mean_matrix: Option<Tensor>,
     d_out: usize,
     jitter: f64,
+    /// The last eigenvalue clamp `c` (f64 bits; plain GAC only, otherwise 0).
+    clamp: std::sync::atomic::AtomicU64,
 }
 
 /// The marginals of a layer at a batch of inputs.
@@ -118,6 +126,7 @@ impl Layer {
             mean_matrix,
             d_out,
             jitter: JITTER,
+            clamp: std::sync::atomic::AtomicU64::new(0),
         })
     }
 
@@ -171,11 +180,40 @@ impl Layer {
         Ok(())
     }
 
-    /// `L_Z` with `L_Z L_Zᵀ = K_ZZ + jitter·I`.
-    pub fn chol_kzz(&self) -> Result<Tensor, GpError> {
+    /// The eigenvalue clamp `c ≥ 0` added to `K_ZZ`'s diagonal at the last evaluation (the
+    /// plain GAC ablation only; 0 for every PSD kernel).
+    pub fn clamp(&self) -> f64 {
+        f64::from_bits(self.clamp.load(std::sync::atomic::Ordering::Relaxed))
+    }
+
+    /// `L_Z` with `L_Z L_Zᵀ = K_ZZ + (c + jitter)·I` and the eigenvalue clamp `c` (see the
+    /// module's documentation; 0 unless the kernel is the plain GAC base function).
+    pub fn chol_kzz(&self) -> Result<(Tensor, f64), GpError> {
         let z = self.z.as_tensor();
         let kzz = self.kernel.cross(z, z, z)?;
         let m = self.num_inducing();
+        let clamp = if self.kernel.name() == KernelName::GacPlain {
+            let v = kzz.detach().to_vec2::<f64>()?;
+            let a = faer::Mat::<f64>::from_fn(m, m, |i, j| 0.5 * (v[i][j] + v[j][i]));
+            let eig = a.self_adjoint_eigen(faer::Side::Lower).map_err(|e| {
+                GpError::NotPositiveDefinite(format!(
+                    "the eigenvalues of the {m} × {m} plain GAC inducing covariance: {e:?}"
+                ))
+            })?;
+            let s = eig.S().column_vector();
+            let lo = (0..m).map(|i| s[i]).fold(f64::INFINITY, f64::min);
+            if lo.is_finite() {
+                (-lo).max(0.0)
+            } else {
+                return Err(GpError::NotPositiveDefinite(format!(
+                    "the {m} × {m} plain GAC inducing covariance is not finite"
+                )));
+            }
+        } else {
+            0.0
+        };
+        self.clamp
+            .store(clamp.to_bits(), std::sync::atomic::Ordering::Relaxed);
         // The jitter scales with the mean diagonal as a tensor, so that its dependence on the
         // hyperparameters is differentiated too.
         let scale = diagonal(&kzz)?.mean_all()?.abs()?.maximum(1e-300)?;
@@ -183,9 +221,9 @@ impl Layer {
         let mut jitter = self.jitter;
         let mut attempt = 0;
         loop {
-            let a = (&kzz + eye.broadcast_mul(&(&scale * jitter)?)?)?;
+            let a = (&kzz + eye.broadcast_mul(&((&scale * jitter)? + clamp)?)?)?;
             match cholesky(&a) {
-                Ok(l) => return Ok(l),
+                Ok(l) => return Ok((l, clamp)),
                 Err(e) if attempt < 4 && e.to_string().contains(NOT_POSITIVE_DEFINITE) => {
                     jitter *= 10.0;
                     attempt += 1;
@@ -194,7 +232,7 @@ impl Layer {
                     return Err(GpError::NotPositiveDefinite(format!(
                         "the {m} × {m} inducing covariance of a {} layer stays singular with a jitter of {jitter:e} × its mean diagonal ({e}); \
                          the inducing points may coincide: use fewer or spread them",
-                        self.kernel.name().as_str()
+                        self.kernel.name()
                     )))
                 }
             }
@@ -215,10 +253,17 @@ impl Layer {
         })
     }
 
-    /// The marginals `q(f(x))` at a `B × d_in` batch given `L_Z` from [`Layer::chol_kzz`].
-    pub fn marginals_with(&self, f: &Tensor, lz: &Tensor) -> Result<Marginals, GpError> {
+    /// The marginals `q(f(x))` at a `B × d_in` batch given `L_Z` and the clamp `c` from
+    /// [`Layer::chol_kzz`].
+    pub fn marginals_with(
+        &self,
+        f: &Tensor,
+        lz: &Tensor,
+        clamp: f64,
+    ) -> Result<Marginals, GpError> {
         let z = self.z.as_tensor();
         let (kzx, kdiag) = self.kernel.cross_t_and_diag(z, f, z)?;
+        let kdiag = if clamp > 0.0 { (kdiag + clamp)? } else { kdiag };
         let a = solve_lower(lz, &kzx)?;
         let mean = (self.prior_mean(f)? + a.t()?.matmul(self.q_mu.as_tensor())?)?;
         let m = self.num_inducing();
@@ -238,8 +283,8 @@ impl Layer {
 
     /// The marginals at a `B × d_in` batch.
     pub fn marginals(&self, f: &Tensor) -> Result<Marginals, GpError> {
-        let lz = self.chol_kzz()?;
-        self.marginals_with(f, &lz)
+        let (lz, clamp) = self.chol_kzz()?;
+        self.marginals_with(f, &lz, clamp)
     }
 
     /// `KL[q(V) ‖ p(V)]` with the whitened prior `N(0, I)`, a scalar tensor.

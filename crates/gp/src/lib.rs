@@ -2,8 +2,8 @@
 //!
 //! * [`linalg`]: Cholesky factorization and triangular solves as candle operations with their
 //!   backward passes, in `f64`.
-//! * [`kernel`]: RBF and Matérn (ARD) and the GAC kernel, differentiable in their
-//!   hyperparameters.
+//! * [`kernel`]: RBF and Matérn (ARD), spectral mixture, the GAC kernel and (for ablations)
+//!   the plain GAC base kernel, differentiable in their hyperparameters.
 //! * [`layer`]: the whitened sparse variational GP layer; [`model`]: deep GPs by doubly
 //!   stochastic variational inference (one layer is the SVGP), Adam training on minibatches,
 //!   predictions, model files.
@@ -38,7 +38,7 @@ pub use model::{
     parse_layers, DeepGp, History, LayerSpec, ModelFile, ModelSpec, Prediction, Targets, Task,
     TrainOptions,
 };
-pub use nn::{NnGp, PointNet};
+pub use nn::{NetworkFile, NetworkSpec, NnGp, PointNet};
 
 /// What can go wrong in this crate.
 #[derive(Debug, thiserror::Error)]

@@ -61,8 +61,9 @@ pub fn parse_layers(s: &str) -> Result<Vec<LayerSpec>, GpError> {
         };
         let kernel = KernelName::parse(name).ok_or_else(|| {
             GpError::Parameter(format!(
-                "layer {} of `{s}`: unknown kernel `{name}` (rbf, matern12, matern32, matern52, gac)",
-                i + 1
+                "layer {} of `{s}`: unknown kernel `{name}` (rbf, matern12, matern32, matern52, gac, gac-plain, sm, sm1 to sm{})",
+                i + 1,
+                crate::kernel::MAX_SM_COMPONENTS
             ))
         })?;
         out.push(LayerSpec { kernel, width });

@@ -10,12 +10,33 @@
 
 use crate::likelihood::normal;
 use crate::model::{DeepGp, ModelSpec, Prediction, Targets, TrainOptions};
-use crate::param::{Adam, Named};
+use crate::param::{restore, store, Adam, Named, StoredParam};
 use crate::GpError;
 use candle_core::{DType, Device, Tensor, Var};
 use rand::seq::SliceRandom;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+/// The shape of an NN + GP model's network: points per cloud and the perceptron's widths.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct NetworkSpec {
+    /// Points per cloud (`P`); a cloud is `3P` values, `x, y, z` of each point in turn.
+    pub points: usize,
+    /// Width of the perceptron's first layer.
+    pub hidden: usize,
+    /// Width of its second layer: the features the GP layers see.
+    pub features: usize,
+}
+
+/// A network in a model file: its shape and its parameters.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct NetworkFile {
+    /// The shape.
+    pub spec: NetworkSpec,
+    /// `w1` (`3 × hidden`), `b1`, `w2` (`hidden × features`), `b2`.
+    pub params: Vec<StoredParam>,
+}
 
 /// The shared perceptron and max pooling.
 pub struct PointNet {
@@ -47,6 +68,67 @@ impl PointNet {
             w2: Var::from_tensor(&w2)?,
             b2: Var::zeros(features, DType::F64, device)?,
         })
+    }
+
+    /// The parameters of a network of shape `spec`, checked against it (each stored shape
+    /// and value count) before anything is allocated.
+    pub fn from_file(file: &NetworkFile) -> Result<Self, GpError> {
+        let NetworkSpec {
+            points,
+            hidden,
+            features,
+        } = file.spec;
+        if points == 0 || hidden == 0 || features == 0 {
+            return Err(GpError::Model(format!(
+                "the network has {points} points, {hidden} hidden and {features} feature widths; all must be positive"
+            )));
+        }
+        for (name, shape) in [
+            ("w1", vec![3, hidden]),
+            ("b1", vec![hidden]),
+            ("w2", vec![hidden, features]),
+            ("b2", vec![features]),
+        ] {
+            let Some(p) = file.params.iter().find(|p| p.name == name) else {
+                return Err(GpError::Model(format!("the network has no `{name}`")));
+            };
+            if p.shape != shape || p.values.len() != shape.iter().product::<usize>() {
+                return Err(GpError::Model(format!(
+                    "the network's `{name}` has the shape {:?} and {} values, not {shape:?} for {hidden} hidden and {features} features",
+                    p.shape,
+                    p.values.len()
+                )));
+            }
+        }
+        let net = Self::new(hidden, features, 0, &Device::Cpu)?;
+        let mut vars = Vec::new();
+        net.named("", &mut vars);
+        restore(&vars, &file.params).map_err(GpError::Model)?;
+        Ok(net)
+    }
+
+    /// The parameters for a model file.
+    pub fn to_file(&self, points: usize) -> Result<NetworkFile, GpError> {
+        let mut vars = Vec::new();
+        self.named("", &mut vars);
+        let dims = self.w2.as_tensor().dims();
+        Ok(NetworkFile {
+            spec: NetworkSpec {
+                points,
+                hidden: dims[0],
+                features: dims[1],
+            },
+            params: store(&vars)?,
+        })
+    }
+
+    /// Features of normalized clouds (`n × P × 3` values, see [`normalize_clouds`]),
+    /// `n × features`, row-major.
+    pub fn features_of(&self, clouds: &[f64], points: usize) -> Result<Vec<f64>, GpError> {
+        let c = normalize_clouds(clouds, points)?;
+        let n = c.len() / (3 * points);
+        let t = Tensor::from_vec(c, (n, points, 3), self.w1.as_tensor().device())?;
+        Ok(self.forward(&t)?.flatten_all()?.to_vec1::<f64>()?)
     }
 
     /// Features of `B` clouds (`B × P × 3`): `B × features`.
@@ -184,6 +266,11 @@ impl NnGp {
     /// The GP layers.
     pub fn gp(&self) -> &DeepGp {
         &self.gp
+    }
+
+    /// The network, the GP layers and the points per cloud.
+    pub fn into_parts(self) -> (PointNet, DeepGp, usize) {
+        (self.net, self.gp, self.points)
     }
 
     fn clouds(&self, clouds: &[f64]) -> Result<(Tensor, usize), GpError> {

@@ -71,7 +71,11 @@ fn svgp_with_inducing_points_at_the_inputs_is_the_exact_gp() {
     let noise = 0.01;
     let (x, y) = regression_data(n, 5);
     let test: Vec<f64> = (0..40).map(|i| -0.5 + 6.0 * i as f64 / 39.0).collect();
-    for kernel in [KernelName::Rbf, KernelName::Matern52] {
+    for kernel in [
+        KernelName::Rbf,
+        KernelName::Matern52,
+        KernelName::SpectralMixture { components: 2 },
+    ] {
         let mut model = DeepGp::build(one_layer(kernel, n, noise), &x, 1).unwrap();
         model.layers_mut()[0].set_jitter(1e-11);
         model.layers()[0].kernel().set(0.7, 1.3).unwrap();
@@ -502,7 +506,7 @@ fn gac_classifiers_separate_three_rings_and_a_model_file_predicts_the_same() {
 #[test]
 fn the_deep_gp_elbo_gradient_passes_finite_differences_in_every_parameter() {
     let (x, y) = rings(8, 41);
-    for layers in ["gac:3,rbf", "rbf:2,gac:3"] {
+    for layers in ["gac:3,rbf", "rbf:2,gac:3", "sm2:2,matern32"] {
         let spec = ModelSpec {
             layers: spdeshape_gp::parse_layers(layers).unwrap(),
             inducing: 6,
