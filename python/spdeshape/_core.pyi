@@ -157,6 +157,14 @@ def cohort_classify(
     pooling: str = "concat",
     field: Optional[str] = None,
 ) -> Dict[str, Any]: ...
+def cohort_features(
+    outdir: str,
+    groups: List[str],
+    features: List[str] = ...,
+    landmarks: List[int] = ...,
+    mode: str = "pca_axes",
+    field: Optional[str] = None,
+) -> Dict[str, Any]: ...
 def simulate_cohort(
     pial: str, white: str, outdir: str, groups: List[str] = ..., per_group: int = 20, effect: float = 0.3, seed: int = 0
 ) -> str: ...

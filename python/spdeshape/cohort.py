@@ -9,7 +9,7 @@ from typing import Any, Dict, Optional, Sequence
 from . import _core
 from .mesh import PathLike
 
-__all__ = ["cohort_run", "cohort_summary", "cohort_classify", "simulate_cohort"]
+__all__ = ["cohort_run", "cohort_summary", "cohort_classify", "cohort_features", "simulate_cohort"]
 
 
 def cohort_run(
@@ -76,6 +76,28 @@ def cohort_classify(
     return _core.cohort_classify(
         os.fspath(outdir), list(groups), list(features), list(landmarks), list(classifiers), mode,
         folds, repeats, seed, standardize, pca, tune, pooling, field,
+    )
+
+
+def cohort_features(
+    outdir: PathLike,
+    groups: Sequence[str],
+    *,
+    features: Sequence[str] = ("siwks",),
+    landmarks: Sequence[int] = (200,),
+    mode: str = "pca_axes",
+    field: Optional[str] = None,
+) -> Dict[str, Any]:
+    """The feature tables ``cohort_classify`` evaluates, for other learners: the finished
+    subjects of ``groups`` (in the order of ``cohort.json``) by their features.
+
+    Returns:
+        ``{"ids": [...], "labels": [...], "tables": {"siwks_L200": array, ...}}``: each row's
+        subject id and group, and one ``subjects × features`` float64 array per feature kind
+        and landmark count.
+    """
+    return _core.cohort_features(
+        os.fspath(outdir), list(groups), list(features), list(landmarks), mode, field
     )
 
 

@@ -100,3 +100,14 @@ def test_a_simulated_cohort_runs_and_its_effect_is_found(tmp_path, data):
     assert row["acc"][0] >= 0.75
     with pytest.raises(sd.Error, match="XX"):
         sd.cohort_classify(out, ["AD", "XX"], features=["thickness"], landmarks=[0])
+    # the same features as arrays, for any other learner
+    t = sd.cohort_features(out, ["AD", "CU"], features=["thickness"], landmarks=[0, 10])
+    assert t["ids"] == [r["id"] for r in s["rows"]]
+    assert t["labels"] == ["AD"] * 4 + ["CU"] * 4
+    assert t["tables"]["thickness_L0"].shape == (8, 10242)
+    assert t["tables"]["thickness_L10"].shape == (8, 10)
+    # thinner in the AD group where the simulation thinned it
+    full = t["tables"]["thickness_L0"]
+    region = np.load(tmp_path / "sim" / "region.npy")
+    w = region > 0.5
+    assert full[:4, w].mean() < 0.9 * full[4:, w].mean()

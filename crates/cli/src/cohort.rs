@@ -28,6 +28,35 @@ pub enum CohortCommand {
     /// Classify the finished subjects of a cohort folder by repeated stratified k-fold CV and
     /// write REPORT.tsv, REPORT.json and REPORT.png (ROC curves; accuracy against landmarks).
     Classify(ClassifyArgs),
+    /// Write the feature tables `cohort classify` evaluates, for other learners (`gp train`,
+    /// `gp cv`, your own): OUT/features_KIND_L{N}.npy (subjects by features, one per feature
+    /// kind and landmark count), OUT/labels.txt (each row's group) and OUT/subjects.txt (each
+    /// row's subject id), rows in the order of cohort.json.
+    Features(FeaturesArgs),
+}
+
+#[derive(Args)]
+pub struct FeaturesArgs {
+    /// Cohort folder (with cohort.json).
+    dir: PathBuf,
+    /// Feature kinds, comma-separated.
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "siwks")]
+    features: Vec<FeatureArg>,
+    /// Landmark counts, comma-separated (thickness: template vertices, 0 = all; thfs: unused).
+    #[arg(long, value_delimiter = ',', default_value = "200")]
+    landmarks: Vec<usize>,
+    /// Groups by label, comma-separated: the finished subjects of these groups are the rows.
+    #[arg(long, value_delimiter = ',', required = true)]
+    groups: Vec<String>,
+    /// How a landmark matrix becomes one vector.
+    #[arg(long, value_enum, default_value = "pca-axes")]
+    mode: ModeArg,
+    /// For `--features field`: a per-vertex file in every subject folder (e.g. curv.shape.gii).
+    #[arg(long)]
+    field: Option<String>,
+    /// Output folder.
+    #[arg(short, long)]
+    output: PathBuf,
 }
 
 /// `spdeshape simulate ...`.
@@ -267,6 +296,7 @@ pub fn run(cmd: CohortCommand, quiet: bool) -> Result<()> {
             report_status(&s, &a.output, quiet)
         }
         CohortCommand::Classify(a) => classify_cmd(a, quiet),
+        CohortCommand::Features(a) => features_cmd(a, quiet),
     }
 }
 
@@ -349,6 +379,58 @@ fn report_status(s: &spdeshape_cohort::CohortSummary, dir: &Path, quiet: bool) -
     }
     if !quiet {
         println!("{} subjects done; {}", s.rows.len(), table.display());
+    }
+    Ok(())
+}
+
+fn features_cmd(a: FeaturesArgs, quiet: bool) -> Result<()> {
+    let mut s = ClassifySettings::new(
+        a.features.iter().map(|&f| f.into()).collect(),
+        a.groups.clone(),
+    );
+    s.landmarks = a.landmarks.clone();
+    s.mode = a.mode.into();
+    s.field = a.field.clone();
+    let t = spdeshape_cohort::feature_tables(&a.dir, &s)?;
+    let mut files: Vec<(PathBuf, Vec<u8>)> = Vec::new();
+    let rows = t.ids.len();
+    for table in &t.tables {
+        let (n, d) = (table.x.nrows(), table.x.ncols());
+        let values: Vec<f64> = (0..n)
+            .flat_map(|i| (0..d).map(move |j| (i, j)))
+            .map(|(i, j)| table.x[(i, j)])
+            .collect();
+        let mut fs = spdeshape_mesh::Fields::new(n, false);
+        fs.insert(spdeshape_mesh::Field::vector("features", d, values))?;
+        let path = a.output.join(format!(
+            "features_{}_L{}.npy",
+            table.kind.name(),
+            table.landmarks
+        ));
+        files.extend(spdeshape_io::files_of(
+            &path,
+            &spdeshape_io::Data::Fields(fs),
+            &Default::default(),
+        )?);
+    }
+    let labels: String = t
+        .labels
+        .iter()
+        .map(|&g| format!("{}\n", t.groups[g]))
+        .collect();
+    files.push((a.output.join("labels.txt"), labels.into_bytes()));
+    let ids: String = t.ids.iter().map(|id| format!("{id}\n")).collect();
+    files.push((a.output.join("subjects.txt"), ids.into_bytes()));
+    std::fs::create_dir_all(&a.output)
+        .with_context(|| format!("cannot create {}", a.output.display()))?;
+    spdeshape_io::write_all(&files)?;
+    if !quiet {
+        println!(
+            "{rows} subjects ({} excluded), {} feature tables in {}",
+            t.excluded.len(),
+            t.tables.len(),
+            a.output.display()
+        );
     }
     Ok(())
 }

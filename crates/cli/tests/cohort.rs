@@ -306,6 +306,83 @@ fn a_killed_run_resumes_to_the_same_results_without_redoing_finished_subjects() 
     let report = classify(&clean);
     assert_eq!(report, classify(&out));
     assert_eq!(report.lines().count(), 5, "{report}");
+    // The same tables exported for other learners, and a deep GP cross-validated on one.
+    let tables = d.path().join("tables");
+    let o = run(&[
+        "cohort",
+        "features",
+        clean.to_str().unwrap(),
+        "--features",
+        "thickness,siwks",
+        "--landmarks",
+        "0,10",
+        "--groups",
+        "AD,CU",
+        "-o",
+        tables.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let said = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        said.contains("4 subjects (0 excluded), 4 feature tables"),
+        "{said}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(tables.join("labels.txt")).unwrap(),
+        "AD\nAD\nCU\nCU\n"
+    );
+    assert_eq!(
+        std::fs::read_to_string(tables.join("subjects.txt")).unwrap(),
+        "AD01\nAD02\nCU01\nCU02\n"
+    );
+    for name in ["thickness_L0", "thickness_L10", "siwks_L0", "siwks_L10"] {
+        assert!(
+            tables.join(format!("features_{name}.npy")).is_file(),
+            "{name}"
+        );
+    }
+    let o = run(&[
+        "-q",
+        "gp",
+        "cv",
+        tables.join("features_thickness_L10.npy").to_str().unwrap(),
+        "--labels",
+        tables.join("labels.txt").to_str().unwrap(),
+        "--layers",
+        "rbf",
+        "--inducing",
+        "2",
+        "--folds",
+        "2",
+        "--epochs",
+        "5",
+        "-o",
+        d.path().join("gp.json").to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let gp: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(d.path().join("gp.json")).unwrap()).unwrap();
+    assert_eq!(gp["labels"], serde_json::json!(["AD", "CU"]));
+    // An unknown group: one line, no folder.
+    let bad = d.path().join("bad");
+    let o = run(&[
+        "cohort",
+        "features",
+        clean.to_str().unwrap(),
+        "--features",
+        "thickness",
+        "--groups",
+        "AD,XX",
+        "-o",
+        bad.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("group XX has 0 finished subjects"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!bad.exists());
 }
 
 fn snakemake() -> PathBuf {

@@ -168,13 +168,42 @@ fn members(summary: &CohortSummary, groups: &[String]) -> (Vec<Member>, Vec<(Str
     (keep, excluded)
 }
 
-/// Evaluates every (feature kind, landmark count, classifier) of `s` on the cohort folder
-/// `dir` (its `cohort.json` lists subjects, labels and status).
+/// One feature table of a cohort: every finished subject of the chosen groups, in the order
+/// of `cohort.json`.
+#[derive(Clone, Debug)]
+pub struct FeatureTable {
+    /// Feature kind.
+    pub kind: FeatureKind,
+    /// Landmarks (or template vertices; 0 = all; `thfs`: 0).
+    pub landmarks: usize,
+    /// `subjects × features`.
+    pub x: Mat<f64>,
+}
+
+/// The feature tables of a cohort folder with the subjects they describe.
+#[derive(Clone, Debug)]
+pub struct CohortTables {
+    /// Subject ids, one per table row.
+    pub ids: Vec<String>,
+    /// Each row's group (an index into `groups`).
+    pub labels: Vec<usize>,
+    /// The groups, as given.
+    pub groups: Vec<String>,
+    /// Subjects left out, with the reason.
+    pub excluded: Vec<(String, String)>,
+    /// One table per feature kind and landmark count, in that order.
+    pub tables: Vec<FeatureTable>,
+}
+
+/// The feature tables that [`classify`] evaluates: for each feature kind of `s` and each
+/// landmark count, the finished subjects of `s.groups` by their features (read from the
+/// subject folders under the folder given, not the one recorded). Only `features`,
+/// `landmarks`, `mode`, `groups` and `field` of `s` are used.
 ///
 /// # Errors
 /// Fewer than two groups, a group with fewer than 2 finished subjects, unreadable subject
-/// files, subjects not on a common template (thickness), learning errors.
-pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, CohortError> {
+/// files, subjects whose features differ in length (thickness not on a common template).
+pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, CohortError> {
     if s.groups.len() < 2 {
         return Err(CohortError::Setting(format!(
             "--groups needs at least two labels (got {:?}); name the positive (more impaired) group first, e.g. AD,CU",
@@ -198,7 +227,7 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
         .iter()
         .map(|m| crate::subject_dir(dir, &m.0))
         .collect();
-    let mut rows = Vec::new();
+    let mut tables = Vec::new();
     for &kind in &s.features {
         let counts: Vec<usize> = if kind == FeatureKind::Thfs {
             vec![0]
@@ -250,81 +279,117 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
                 )));
             }
             let x = Mat::<f64>::from_fn(feats.len(), len, |i, j| feats[i][j]);
-            let classifiers = if s.classifiers.is_empty() {
-                vec![if kind == FeatureKind::Thfs {
-                    Classifier::ADABOOST
-                } else {
-                    Classifier::LINEAR_SVM
-                }]
+            tables.push(FeatureTable {
+                kind,
+                landmarks: n_lm,
+                x,
+            });
+        }
+    }
+    Ok(CohortTables {
+        ids: members.into_iter().map(|m| m.0).collect(),
+        labels,
+        groups: s.groups.clone(),
+        excluded,
+        tables,
+    })
+}
+
+/// Evaluates every (feature kind, landmark count, classifier) of `s` on the cohort folder
+/// `dir` (its `cohort.json` lists subjects, labels and status).
+///
+/// # Errors
+/// Fewer than two groups, a group with fewer than 2 finished subjects, unreadable subject
+/// files, subjects not on a common template (thickness), learning errors.
+pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, CohortError> {
+    let CohortTables {
+        labels,
+        excluded,
+        tables,
+        ..
+    } = feature_tables(dir, s)?;
+    let mut rows = Vec::new();
+    for FeatureTable {
+        kind,
+        landmarks: n_lm,
+        x,
+    } in tables
+    {
+        let len = x.ncols();
+        let classifiers = if s.classifiers.is_empty() {
+            vec![if kind == FeatureKind::Thfs {
+                Classifier::ADABOOST
             } else {
-                s.classifiers.clone()
+                Classifier::LINEAR_SVM
+            }]
+        } else {
+            s.classifiers.clone()
+        };
+        for c in classifiers {
+            let recipe = Recipe {
+                grouped: (kind == FeatureKind::Thfs).then(|| GroupedParams {
+                    pooling: s.pooling,
+                    ..Default::default()
+                }),
+                standardize: s.standardize,
+                pca: s.pca,
+                classifier: c,
+                tune: s.tune.then(Tune::default),
             };
-            for c in classifiers {
-                let recipe = Recipe {
-                    grouped: (kind == FeatureKind::Thfs).then(|| GroupedParams {
-                        pooling: s.pooling,
-                        ..Default::default()
-                    }),
-                    standardize: s.standardize,
-                    pca: s.pca,
-                    classifier: c,
-                    tune: s.tune.then(Tune::default),
-                };
-                let (pairs, mean) = one_vs_one(x.as_ref(), &labels, &recipe, &s.cv)?;
-                let first_row = rows.len();
-                for p in &pairs {
-                    let r = &p.report;
-                    let ys: Vec<bool> = labels
-                        .iter()
-                        .filter(|&&l| l == p.positive || l == p.negative)
-                        .map(|&l| l == p.positive)
-                        .collect();
-                    rows.push(ResultRow {
-                        features: kind.name(),
-                        landmarks: n_lm,
-                        recipe: r.recipe.clone(),
-                        positive: s.groups[p.positive].clone(),
-                        negative: s.groups[p.negative].clone(),
-                        n: r.n,
-                        positives: r.positives,
-                        feature_len: len,
-                        acc: (r.mean.acc, r.std.acc),
-                        sen: (r.mean.sen, r.std.sen),
-                        spe: (r.mean.spe, r.std.spe),
-                        auc: (r.mean.auc, r.std.auc),
-                        matlab_sen_spe: r.mean.matlab(),
-                        pooled: [r.pooled.tp, r.pooled.fn_, r.pooled.tn, r.pooled.fp],
-                        roc: spdeshape_learn::roc(&ys, &r.repeats[0].scores),
-                    });
-                }
-                if pairs.len() > 1 {
-                    // The mean over the one-vs-one problems (SPEC §11.1, Table 6).
-                    let pooled = rows[first_row..].iter().fold([0; 4], |a, r| {
-                        [
-                            a[0] + r.pooled[0],
-                            a[1] + r.pooled[1],
-                            a[2] + r.pooled[2],
-                            a[3] + r.pooled[3],
-                        ]
-                    });
-                    rows.push(ResultRow {
-                        features: kind.name(),
-                        landmarks: n_lm,
-                        recipe: recipe.describe(),
-                        positive: "mean".into(),
-                        negative: format!("{} pairs", pairs.len()),
-                        n: labels.len(),
-                        positives: 0,
-                        feature_len: len,
-                        acc: (mean.acc, f64::NAN),
-                        sen: (mean.sen, f64::NAN),
-                        spe: (mean.spe, f64::NAN),
-                        auc: (mean.auc, f64::NAN),
-                        matlab_sen_spe: mean.matlab(),
-                        pooled,
-                        roc: Vec::new(),
-                    });
-                }
+            let (pairs, mean) = one_vs_one(x.as_ref(), &labels, &recipe, &s.cv)?;
+            let first_row = rows.len();
+            for p in &pairs {
+                let r = &p.report;
+                let ys: Vec<bool> = labels
+                    .iter()
+                    .filter(|&&l| l == p.positive || l == p.negative)
+                    .map(|&l| l == p.positive)
+                    .collect();
+                rows.push(ResultRow {
+                    features: kind.name(),
+                    landmarks: n_lm,
+                    recipe: r.recipe.clone(),
+                    positive: s.groups[p.positive].clone(),
+                    negative: s.groups[p.negative].clone(),
+                    n: r.n,
+                    positives: r.positives,
+                    feature_len: len,
+                    acc: (r.mean.acc, r.std.acc),
+                    sen: (r.mean.sen, r.std.sen),
+                    spe: (r.mean.spe, r.std.spe),
+                    auc: (r.mean.auc, r.std.auc),
+                    matlab_sen_spe: r.mean.matlab(),
+                    pooled: [r.pooled.tp, r.pooled.fn_, r.pooled.tn, r.pooled.fp],
+                    roc: spdeshape_learn::roc(&ys, &r.repeats[0].scores),
+                });
+            }
+            if pairs.len() > 1 {
+                // The mean over the one-vs-one problems (SPEC §11.1, Table 6).
+                let pooled = rows[first_row..].iter().fold([0; 4], |a, r| {
+                    [
+                        a[0] + r.pooled[0],
+                        a[1] + r.pooled[1],
+                        a[2] + r.pooled[2],
+                        a[3] + r.pooled[3],
+                    ]
+                });
+                rows.push(ResultRow {
+                    features: kind.name(),
+                    landmarks: n_lm,
+                    recipe: recipe.describe(),
+                    positive: "mean".into(),
+                    negative: format!("{} pairs", pairs.len()),
+                    n: labels.len(),
+                    positives: 0,
+                    feature_len: len,
+                    acc: (mean.acc, f64::NAN),
+                    sen: (mean.sen, f64::NAN),
+                    spe: (mean.spe, f64::NAN),
+                    auc: (mean.auc, f64::NAN),
+                    matlab_sen_spe: mean.matlab(),
+                    pooled,
+                    roc: Vec::new(),
+                });
             }
         }
     }

@@ -18,7 +18,10 @@ pub mod run;
 pub mod shapes;
 pub mod simulate;
 
-pub use classify::{classify, thickness_t, ClassifyReport, ClassifySettings, ResultRow};
+pub use classify::{
+    classify, feature_tables, thickness_t, ClassifyReport, ClassifySettings, CohortTables,
+    FeatureTable, ResultRow,
+};
 pub use features::FeatureKind;
 pub use manifest::{Manifest, Subject};
 pub use qc::Qc;

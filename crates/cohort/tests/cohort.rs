@@ -248,3 +248,77 @@ fn three_groups_give_every_pair_and_their_mean() {
     let mean = (r.rows[0].acc.0 + r.rows[1].acc.0 + r.rows[2].acc.0) / 3.0;
     assert!((r.rows[3].acc.0 - mean).abs() < 1e-12);
 }
+
+#[test]
+fn a_deep_gp_classifies_the_simulated_cohort_from_its_exported_feature_tables() {
+    use spdeshape_gp::{cross_validate, parse_layers, CvSettings, ModelSpec, Task, TrainOptions};
+    for (effect, name) in [(0.4, "strong"), (0.0, "none")] {
+        let d = tempfile::tempdir().unwrap();
+        let simd = d.path().join(name);
+        let manifest = sim(&simd, 20, effect);
+        let out = d.path().join("cohort");
+        let m = proxy_cohort(&simd, &manifest, &out);
+        let mut s = thickness_settings(5, 1);
+        s.landmarks = vec![200, 0];
+        let t = spdeshape_cohort::feature_tables(&out, &s).unwrap();
+        // Rows in the order of the cohort, one table per landmark count.
+        let ids: Vec<&str> = m.subjects.iter().map(|s| s.id.as_str()).collect();
+        assert_eq!(t.ids, ids);
+        assert_eq!(t.labels.iter().filter(|&&g| g == 0).count(), 20);
+        assert_eq!(
+            t.tables
+                .iter()
+                .map(|t| (t.landmarks, t.x.ncols()))
+                .collect::<Vec<_>>(),
+            [(200, 200), (0, 10242)]
+        );
+        let tab = &t.tables[0];
+        let (n, dim) = (tab.x.nrows(), tab.x.ncols());
+        let x: Vec<f64> = (0..n)
+            .flat_map(|i| (0..dim).map(move |j| (i, j)))
+            .map(|(i, j)| tab.x[(i, j)])
+            .collect();
+        let spec = ModelSpec {
+            layers: parse_layers("rbf").unwrap(),
+            inducing: 16,
+            task: Task::Classification {
+                classes: 2,
+                likelihood_samples: 8,
+            },
+            seed: 0,
+        };
+        let training = TrainOptions {
+            epochs: 100,
+            batch_size: 32,
+            lr: 0.03,
+            ..Default::default()
+        };
+        let cv = CvSettings {
+            folds: 5,
+            repeats: 2,
+            predict_samples: 20,
+            ..Default::default()
+        };
+        let r = cross_validate(
+            &spec,
+            &x,
+            dim,
+            &t.labels,
+            &t.groups,
+            &training,
+            &cv,
+            &mut |_, _| {},
+        )
+        .unwrap();
+        eprintln!(
+            "effect {effect}: GP accuracy {:.3} ± {:.3}, recalls {:?}",
+            r.mean, r.std, r.recall
+        );
+        let bound = 3.0 * (0.25f64 / 40.0).sqrt();
+        if effect > 0.0 {
+            assert!(r.mean >= 0.9, "{:.3}", r.mean);
+        } else {
+            assert!((r.mean - 0.5).abs() < bound, "{:.3}", r.mean);
+        }
+    }
+}

@@ -151,6 +151,46 @@ pub fn cohort_classify<'py>(
     json(py, &r)
 }
 
+/// The feature tables `cohort_classify` evaluates: a dict with `ids` and `labels` (each
+/// row's subject and group) and `tables`, one `subjects × features` array per
+/// `KIND_L{N}` (as `spdeshape cohort features` names its files).
+#[pyfunction]
+#[pyo3(signature = (outdir, groups, features=vec!["siwks".to_string()], landmarks=vec![200], mode="pca_axes", field=None))]
+pub fn cohort_features<'py>(
+    py: Python<'py>,
+    outdir: PathBuf,
+    groups: Vec<String>,
+    features: Vec<String>,
+    landmarks: Vec<usize>,
+    mode: &str,
+    field: Option<String>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let mut s = ClassifySettings::new(
+        features
+            .iter()
+            .map(|f| feature(f))
+            .collect::<PyResult<_>>()?,
+        groups,
+    );
+    s.landmarks = landmarks;
+    s.mode = mode_of(mode)?;
+    s.field = field;
+    let t = py.detach(|| spdeshape_cohort::feature_tables(&outdir, &s).py())?;
+    let out = pyo3::types::PyDict::new(py);
+    out.set_item("ids", &t.ids)?;
+    let labels: Vec<&str> = t.labels.iter().map(|&g| t.groups[g].as_str()).collect();
+    out.set_item("labels", labels)?;
+    let tables = pyo3::types::PyDict::new(py);
+    for table in &t.tables {
+        tables.set_item(
+            format!("{}_L{}", table.kind.name(), table.landmarks),
+            crate::convert::mat(py, table.x.as_ref())?,
+        )?;
+    }
+    out.set_item("tables", tables)?;
+    Ok(out.into_any())
+}
+
 /// Writes a simulated cohort (deformed copies of a template pair, the positive group thinned
 /// by `effect` in a region); returns the manifest's path.
 #[pyfunction]
