@@ -64,6 +64,15 @@ pub struct GmOptions {
     /// Distance a marked vertex moves along its normal per round (white in, pial out).
     #[arg(long, default_value_t = 0.5)]
     push: f64,
+    /// Escalation rounds of each kind when the push rounds leave defects: capped Taubin
+    /// smoothing of the faces still involved, then moving folds towards the other surface
+    /// (0: none).
+    #[arg(long, default_value_t = 4)]
+    escalate: usize,
+    /// The most an escalation step moves a vertex from where it started (mm for FreeSurfer
+    /// input).
+    #[arg(long, default_value_t = 1.0)]
+    max_move: f64,
     /// Seconds TetGen may run before it is stopped.
     #[arg(long, default_value_t = 1800.0)]
     time_limit: f64,
@@ -84,6 +93,8 @@ impl GmOptions {
             radius_edge: self.radius_edge,
             rounds: self.rounds,
             push: self.push,
+            escalate: self.escalate,
+            max_move: self.max_move,
             time_limit: self.time_limit,
             tetgen: self.tetgen.clone(),
         }
@@ -105,6 +116,16 @@ pub struct BenchGmArgs {
     /// Decimate to this many faces per surface first.
     #[arg(long)]
     faces: Option<usize>,
+    /// The stress corpus instead: every hemisphere found (fsaverage5 left and right from
+    /// tests/data, pycortex S1 left from bench-data at full resolution and at 120k faces)
+    /// as it is and perturbed (jitter along the normals, folds pushed through each other,
+    /// nearly coincident sheets); per case the rounds, escalation steps, moves, time and
+    /// success.
+    #[arg(long)]
+    corpus: bool,
+    /// With --corpus: only the cases whose name contains this text.
+    #[arg(long)]
+    only: Option<String>,
 }
 
 /// `spdeshape gm-mesh`.
@@ -146,6 +167,9 @@ pub fn run(a: GmMeshArgs, quiet: bool) -> Result<()> {
 
 /// `spdeshape bench gm-mesh`: one meshing run with each stage's time.
 pub fn bench(a: BenchGmArgs) -> Result<()> {
+    if a.corpus {
+        return corpus(&a);
+    }
     let (pial, white, max_volume, faces): (&Path, &Path, f64, Option<usize>) =
         (&a.pial, &a.white, a.max_volume, a.faces);
     let tet = GmSettings::default().tetgen()?;
@@ -208,5 +232,187 @@ pub fn bench(a: BenchGmArgs) -> Result<()> {
         mesh.n_tets(),
         r.volume
     );
+    Ok(())
+}
+
+/// The stress corpus's cases: (name, pial, white, decimate to, perturbation, seed).
+type Case = (
+    String,
+    PathBuf,
+    PathBuf,
+    Option<usize>,
+    Option<spdeshape_meshgen::stress::Perturbation>,
+    u64,
+);
+
+fn corpus_cases(a: &BenchGmArgs) -> Vec<Case> {
+    use spdeshape_meshgen::stress::{Perturbation, Surfaces};
+    let mut bases: Vec<(String, PathBuf, PathBuf, Option<usize>)> = Vec::new();
+    for side in ["left", "right"] {
+        bases.push((
+            format!("fsaverage5 {side}"),
+            PathBuf::from(format!("tests/data/fsaverage5/pial_{side}.gii.gz")),
+            PathBuf::from(format!("tests/data/fsaverage5/white_{side}.gii.gz")),
+            None,
+        ));
+    }
+    if a.pial.exists() && a.white.exists() {
+        bases.push(("S1 left".into(), a.pial.clone(), a.white.clone(), None));
+        bases.push((
+            "S1 left 120k".into(),
+            a.pial.clone(),
+            a.white.clone(),
+            Some(120_000),
+        ));
+        // The right hemisphere beside the default left one, when it is there.
+        let right = |p: &Path| {
+            let name = p.file_name()?.to_str()?.replace("_lh", "_rh");
+            Some(p.with_file_name(name)).filter(|q| q.exists() && q.as_path() != p)
+        };
+        if let (Some(p), Some(w)) = (right(&a.pial), right(&a.white)) {
+            bases.push(("S1 right".into(), p, w, None));
+        }
+    }
+    let kinds: Vec<(&str, Option<Perturbation>)> = vec![
+        ("as is", None),
+        (
+            "jitter pial 0.2-0.5",
+            Some(Perturbation::Jitter {
+                patches: 20,
+                radius: 10.0,
+                amplitude: (0.2, 0.5),
+                surfaces: Surfaces::Pial,
+            }),
+        ),
+        (
+            "jitter both 0.2-0.5",
+            Some(Perturbation::Jitter {
+                patches: 20,
+                radius: 10.0,
+                amplitude: (0.2, 0.5),
+                surfaces: Surfaces::Both,
+            }),
+        ),
+        (
+            "folds 2 mm",
+            Some(Perturbation::Fold {
+                patches: 10,
+                radius: 8.0,
+                height: 2.0,
+            }),
+        ),
+        (
+            "sheets 0.05 mm",
+            Some(Perturbation::Sheets {
+                patches: 10,
+                radius: 8.0,
+                gap: 0.05,
+            }),
+        ),
+    ];
+    let mut out = Vec::new();
+    for (i, (b, p, w, f)) in bases.iter().enumerate() {
+        for (k, (kind, pert)) in kinds.iter().enumerate() {
+            // The seed depends on the case alone, not on which cases run.
+            let seed = 1000 + (i * kinds.len() + k) as u64;
+            out.push((
+                format!("{b}, {kind}"),
+                p.clone(),
+                w.clone(),
+                *f,
+                pert.clone(),
+                seed,
+            ));
+        }
+    }
+    match &a.only {
+        Some(t) => out
+            .into_iter()
+            .filter(|c| c.0.contains(t.as_str()))
+            .collect(),
+        None => out,
+    }
+}
+
+/// `bench gm-mesh --corpus`.
+fn corpus(a: &BenchGmArgs) -> Result<()> {
+    use spdeshape_meshgen::{stress, SurfacePair};
+    let tet = GmSettings::default().tetgen()?;
+    let params = GmParams {
+        tet: TetParams {
+            max_volume: (a.max_volume > 0.0).then_some(a.max_volume),
+            ..TetParams::default()
+        },
+        ..GmParams::default()
+    };
+    let cases = corpus_cases(a);
+    println!("{} cases; repair {:?}", cases.len(), params.repair);
+    let (mut ok, mut all) = (0, 0);
+    for (name, pial, white, faces, pert, seed) in &cases {
+        all += 1;
+        let (p, w) = (read_surface(pial)?, read_surface(white)?);
+        let (p, w) = match pert {
+            None => (p, w),
+            Some(pert) => {
+                let pair = SurfacePair::new(&p, &w)?;
+                let cortex = pair.auto_cortex(pair.default_wall_tol());
+                let q = stress::perturb(&pair, &cortex, pert, *seed);
+                (
+                    spdeshape_mesh::TriMesh::new(q.pial, q.faces.clone())?,
+                    spdeshape_mesh::TriMesh::new(q.white, q.faces)?,
+                )
+            }
+        };
+        let params = GmParams {
+            target_faces: *faces,
+            ..params.clone()
+        };
+        let t = std::time::Instant::now();
+        let res = spdeshape_meshgen::generate(
+            &p,
+            &w,
+            &CortexMask::Auto { wall_tol: None },
+            &params,
+            &tet,
+            &mut |_| {},
+        );
+        let secs = t.elapsed().as_secs_f64();
+        match res {
+            Ok((mesh, r)) => {
+                ok += 1;
+                let steps =
+                    |s: spdeshape_meshgen::Step| r.rounds.iter().filter(|x| x.step == s).count();
+                let mv = |m: &spdeshape_meshgen::MoveStats| {
+                    format!(
+                        "{} moved, >0.5/1/2 mm {}/{}/{}, p99 {:.2}, max {:.2}",
+                        m.moved, m.over[0], m.over[1], m.over[2], m.p99, m.max
+                    )
+                };
+                let near = format!(
+                    "{}: pial-pial {}, white-white {}, pial-white {}, band {}",
+                    r.near_contacts.pairs,
+                    r.near_contacts.pial_pial,
+                    r.near_contacts.white_white,
+                    r.near_contacts.pial_white,
+                    r.near_contacts.band
+                );
+                println!(
+                    "{name}: ok in {secs:.1} s; {} defects; rounds push {} smooth {} towards {}; near contacts {}; tetgen runs {}; pial {}; white {}; {} tets",
+                    r.defects_initial.pairs,
+                    steps(spdeshape_meshgen::Step::Push),
+                    steps(spdeshape_meshgen::Step::Smooth),
+                    steps(spdeshape_meshgen::Step::Towards),
+                    near,
+
+                    r.tet_attempts.len(),
+                    mv(&r.pial_moves),
+                    mv(&r.white_moves),
+                    mesh.n_tets()
+                );
+            }
+            Err(e) => println!("{name}: FAILED in {secs:.1} s: {e}"),
+        }
+    }
+    println!("{ok} of {all} cases meshed");
     Ok(())
 }

@@ -58,13 +58,29 @@ impl Bvh {
     /// Builds the tree over `faces` (indices into `vertices`), splitting at the median
     /// centroid along the longest axis.
     pub fn new(vertices: &[Point], faces: &[[u32; 3]]) -> Self {
+        Self::with_margins(vertices, faces, |_| 0.0)
+    }
+
+    /// The tree with each face's box grown by `margin(face)` on every side: pairs of faces
+    /// closer than the sum of their margins have overlapping boxes.
+    pub fn with_margins(
+        vertices: &[Point],
+        faces: &[[u32; 3]],
+        margin: impl Fn(usize) -> f64,
+    ) -> Self {
         let boxes: Vec<Aabb> = faces
             .iter()
-            .map(|f| {
+            .enumerate()
+            .map(|(i, f)| {
                 let mut b = Aabb::empty();
                 for &v in f {
                     let p = vertices[v as usize];
                     b.grow(&Aabb { lo: p, hi: p });
+                }
+                let m = margin(i);
+                for k in 0..3 {
+                    b.lo[k] -= m;
+                    b.hi[k] += m;
                 }
                 b
             })

@@ -2,7 +2,7 @@
 
 use crate::bvh::Bvh;
 use crate::predicates::triangles_intersect;
-use spdeshape_mesh::Point;
+use spdeshape_mesh::{vec3, Point};
 
 /// Every pair `(f, g)`, `f < g`, of faces that intersect other than through shared vertices
 /// (shared by index), sorted. Exact (see [`crate::predicates`]). `faces` index `vertices`.
@@ -29,6 +29,145 @@ pub fn self_intersections(vertices: &[Point], faces: &[[u32; 3]]) -> Vec<(u32, u
         };
         triangles_intersect(p(fa), p(fb), &shared[..k])
     })
+}
+
+/// Every pair `(f, g)`, `f < g`, of faces that share no vertex and do not intersect but
+/// come closer than `ratio` times the mean edge length of the two faces (a near contact that
+/// an exact intersection test passes but a tetrahedralizer may not), sorted.
+pub fn near_contacts(vertices: &[Point], faces: &[[u32; 3]], ratio: f64) -> Vec<(u32, u32)> {
+    let p = |v: u32| &vertices[v as usize];
+    let mean_edge: Vec<f64> = faces
+        .iter()
+        .map(|f| {
+            (vec3::dist(p(f[0]), p(f[1]))
+                + vec3::dist(p(f[1]), p(f[2]))
+                + vec3::dist(p(f[2]), p(f[0])))
+                / 3.0
+        })
+        .collect();
+    // Boxes grown by half of each face's separation: two faces closer than the mean of
+    // their separations have overlapping boxes.
+    let bvh = Bvh::with_margins(vertices, faces, |i| 0.5 * ratio * mean_edge[i]);
+    bvh.self_pairs(|a, b| {
+        let (fa, fb) = (&faces[a as usize], &faces[b as usize]);
+        if fa.iter().any(|v| fb.contains(v)) {
+            return false;
+        }
+        let limit = ratio * 0.5 * (mean_edge[a as usize] + mean_edge[b as usize]);
+        let ta = [*p(fa[0]), *p(fa[1]), *p(fa[2])];
+        let tb = [*p(fb[0]), *p(fb[1]), *p(fb[2])];
+        let d = triangle_distance(&ta, &tb);
+        d < limit && !triangles_intersect([&ta[0], &ta[1], &ta[2]], [&tb[0], &tb[1], &tb[2]], &[])
+    })
+}
+
+/// The distance between two triangles that do not intersect: the least of the distances of
+/// each one's corners to the other and of each pair of edges (for intersecting triangles it
+/// can exceed 0). Closest points after Ericson, Real-Time Collision Detection, 5.1.5 and
+/// 5.1.9.
+pub fn triangle_distance(a: &[Point; 3], b: &[Point; 3]) -> f64 {
+    let mut d = f64::INFINITY;
+    for k in 0..3 {
+        d = d.min(vec3::dist(&a[k], &closest_on_triangle(&a[k], b)));
+        d = d.min(vec3::dist(&b[k], &closest_on_triangle(&b[k], a)));
+        for l in 0..3 {
+            d = d.min(segment_distance(
+                &a[k],
+                &a[(k + 1) % 3],
+                &b[l],
+                &b[(l + 1) % 3],
+            ));
+        }
+    }
+    d
+}
+
+/// The point of triangle `t` closest to `p` (Ericson 5.1.5, by Voronoi regions).
+fn closest_on_triangle(p: &Point, t: &[Point; 3]) -> Point {
+    let [a, b, c] = t;
+    let ab = vec3::sub(b, a);
+    let ac = vec3::sub(c, a);
+    let ap = vec3::sub(p, a);
+    let (d1, d2) = (vec3::dot(&ab, &ap), vec3::dot(&ac, &ap));
+    if d1 <= 0.0 && d2 <= 0.0 {
+        return *a;
+    }
+    let bp = vec3::sub(p, b);
+    let (d3, d4) = (vec3::dot(&ab, &bp), vec3::dot(&ac, &bp));
+    if d3 >= 0.0 && d4 <= d3 {
+        return *b;
+    }
+    let at = |u: &Point, s: f64, v: &Point| [u[0] + s * v[0], u[1] + s * v[1], u[2] + s * v[2]];
+    let vc = d1 * d4 - d3 * d2;
+    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
+        return at(a, d1 / (d1 - d3), &ab);
+    }
+    let cp = vec3::sub(p, c);
+    let (d5, d6) = (vec3::dot(&ab, &cp), vec3::dot(&ac, &cp));
+    if d6 >= 0.0 && d5 <= d6 {
+        return *c;
+    }
+    let vb = d5 * d2 - d1 * d6;
+    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
+        return at(a, d2 / (d2 - d6), &ac);
+    }
+    let va = d3 * d6 - d5 * d4;
+    if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
+        return at(b, (d4 - d3) / ((d4 - d3) + (d5 - d6)), &vec3::sub(c, b));
+    }
+    let denom = va + vb + vc;
+    if denom == 0.0 {
+        // A degenerate triangle: the nearest of its corners.
+        return *[a, b, c]
+            .into_iter()
+            .min_by(|x, y| vec3::dist(p, x).total_cmp(&vec3::dist(p, y)))
+            .unwrap_or(a);
+    }
+    let (v, w) = (vb / denom, vc / denom);
+    [
+        a[0] + ab[0] * v + ac[0] * w,
+        a[1] + ab[1] * v + ac[1] * w,
+        a[2] + ab[2] * v + ac[2] * w,
+    ]
+}
+
+/// The distance between segments `p1 q1` and `p2 q2` (Ericson 5.1.9).
+fn segment_distance(p1: &Point, q1: &Point, p2: &Point, q2: &Point) -> f64 {
+    let d1 = vec3::sub(q1, p1);
+    let d2 = vec3::sub(q2, p2);
+    let r = vec3::sub(p1, p2);
+    let (a, e, f) = (vec3::dot(&d1, &d1), vec3::dot(&d2, &d2), vec3::dot(&d2, &r));
+    let eps = 1e-300;
+    let (s, t) = if a <= eps && e <= eps {
+        (0.0, 0.0)
+    } else if a <= eps {
+        (0.0, (f / e).clamp(0.0, 1.0))
+    } else {
+        let c = vec3::dot(&d1, &r);
+        if e <= eps {
+            ((-c / a).clamp(0.0, 1.0), 0.0)
+        } else {
+            let b = vec3::dot(&d1, &d2);
+            let denom = a * e - b * b;
+            let mut s = if denom > 0.0 {
+                ((b * f - c * e) / denom).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let mut t = (b * s + f) / e;
+            if t < 0.0 {
+                t = 0.0;
+                s = (-c / a).clamp(0.0, 1.0);
+            } else if t > 1.0 {
+                t = 1.0;
+                s = ((b - c) / a).clamp(0.0, 1.0);
+            }
+            (s, t)
+        }
+    };
+    let c1 = [p1[0] + d1[0] * s, p1[1] + d1[1] * s, p1[2] + d1[2] * s];
+    let c2 = [p2[0] + d2[0] * t, p2[1] + d2[1] * t, p2[2] + d2[2] * t];
+    vec3::dist(&c1, &c2)
 }
 
 #[cfg(test)]

@@ -27,11 +27,12 @@ pub mod pair;
 pub mod predicates;
 pub mod repair;
 pub mod shell;
+pub mod stress;
 pub mod tetra;
 
 pub use error::MeshgenError;
 pub use pair::{Side, SurfacePair};
-pub use repair::{DefectCounts, RepairParams, RoundReport};
+pub use repair::{DefectCounts, MoveStats, RepairParams, RoundReport, Step};
 pub use shell::Shell;
 pub use tetra::{Plc, TetParams, Tetrahedralization, Tetrahedralizer};
 
@@ -105,12 +106,23 @@ pub struct GmReport {
     pub defects_initial: DefectCounts,
     /// One entry per repair round.
     pub rounds: Vec<RoundReport>,
+    /// Near contacts of the repaired shell: non-adjacent faces closer than 0.05 of their mean
+    /// edge length that do not intersect (counted, not moved).
+    pub near_contacts: DefectCounts,
     /// Pial vertices moved by the repair, and the largest move.
     pub pial_moved: (usize, f64),
     /// White vertices moved by the repair, and the largest move.
     pub white_moved: (usize, f64),
+    /// How far the repair moved the pial vertices: counts over 0.5, 1 and 2 mm, 99th
+    /// percentile, largest.
+    pub pial_moves: repair::MoveStats,
+    /// The same for the white vertices.
+    pub white_moves: repair::MoveStats,
     /// The tetrahedralizer used.
     pub tetrahedralizer: String,
+    /// Each run of the tetrahedralizer: its radius-edge bound, seconds, and the error of a
+    /// failed run (a later run with a looser bound follows it).
+    pub tet_attempts: Vec<TetAttempt>,
     /// Its settings.
     pub tet_params: TetParams,
     /// Output vertices.
@@ -128,6 +140,23 @@ pub struct GmReport {
     /// Anything a user should know.
     pub warnings: Vec<String>,
 }
+
+/// One run of the tetrahedralizer in [`generate`].
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct TetAttempt {
+    /// The radius-edge bound of the run.
+    pub radius_edge: f64,
+    /// Seconds it took.
+    pub seconds: f64,
+    /// Why it failed (its message, or the check that its output did not pass); `None` for
+    /// the run whose mesh is the result.
+    pub error: Option<String>,
+}
+
+/// The radius-edge bounds tried after the requested one fails: TetGen's quality refinement
+/// is where it aborts on nearly degenerate input (its `flip41` assertion), and a looser bound
+/// refines less.
+pub const RETRY_RADIUS_EDGE: [f64; 2] = [1.5, 2.0];
 
 /// Makes the gray-matter tet mesh of a pial and white surface pair.
 ///
@@ -159,6 +188,15 @@ pub fn generate(
     };
     progress("checking the surfaces");
     let mut pair = SurfacePair::new(pial, white)?;
+    let (vp, vw) = (
+        pair::signed_volume(&pair.pial, &pair.faces),
+        pair::signed_volume(&pair.white, &pair.faces),
+    );
+    if vw > vp {
+        return Err(MeshgenError::Mismatch(format!(
+            "the white surface encloses more volume ({vw:.6e}) than the pial surface ({vp:.6e}): are the pial and white surfaces swapped?"
+        )));
+    }
     let (input_vertices, input_faces) = (pair.n_vertices(), pair.faces.len());
     let (cortex, source) = match mask {
         CortexMask::Auto { wall_tol } => {
@@ -254,10 +292,74 @@ pub fn generate(
         holes,
     };
     progress("tetrahedralizing");
-    let raw = tetrahedralizer.tetrahedralize(&plc, &params.tet)?;
+    // The requested bound, then looser ones while the tetrahedralizer fails (an abort, a
+    // time-out, an output that fails the checks); parameter errors are not retried.
+    let mut bounds = vec![params.tet.radius_edge];
+    bounds.extend(
+        RETRY_RADIUS_EDGE
+            .iter()
+            .copied()
+            .filter(|&b| b > params.tet.radius_edge),
+    );
+    let mut tet_attempts = Vec::new();
+    let mut result = None;
+    for (k, &radius_edge) in bounds.iter().enumerate() {
+        let tp = TetParams {
+            radius_edge,
+            ..params.tet.clone()
+        };
+        let t = Instant::now();
+        let out = tetrahedralizer
+            .tetrahedralize(&plc, &tp)
+            .and_then(|raw| tetra::check(&plc, raw, tp.preserve_boundary));
+        let secs = t.elapsed().as_secs_f64();
+        match out {
+            Ok(c) => {
+                tet_attempts.push(TetAttempt {
+                    radius_edge,
+                    seconds: secs,
+                    error: None,
+                });
+                result = Some(c);
+                break;
+            }
+            Err(e @ MeshgenError::Parameter(_)) => return Err(e),
+            Err(e) if k + 1 == bounds.len() => {
+                let e = match e {
+                    MeshgenError::Tetrahedralize(m) => m,
+                    other => other.to_string(),
+                };
+                let tried: Vec<String> = tet_attempts
+                    .iter()
+                    .map(|a: &TetAttempt| format!("{}", a.radius_edge))
+                    .chain(std::iter::once(format!("{radius_edge}")))
+                    .collect();
+                return Err(MeshgenError::Tetrahedralize(format!(
+                    "{e} (tried radius-edge bounds {}; the surface may have nearly touching faces: raise --rounds or fix the surfaces)",
+                    tried.join(", ")
+                )));
+            }
+            Err(e) => {
+                progress("tetrahedralizing again with a looser quality bound");
+                warnings.push(format!(
+                    "the tetrahedralization with radius-edge bound {radius_edge} failed ({e}); retried with {}",
+                    bounds[k + 1]
+                ));
+                tet_attempts.push(TetAttempt {
+                    radius_edge,
+                    seconds: secs,
+                    error: Some(e.to_string()),
+                });
+            }
+        }
+    }
+    let Some(checked) = result else {
+        return Err(MeshgenError::Tetrahedralize(
+            "no tetrahedralization was attempted".into(),
+        ));
+    };
     lap("tetrahedralize", &mut seconds);
     progress("checking the tetrahedra");
-    let checked = tetra::check(&plc, raw, params.tet.preserve_boundary)?;
     let nv = checked.points.len();
     let ns = shell.n_vertices();
     let mut surf = vec![0.0; nv];
@@ -353,7 +455,11 @@ pub fn generate(
         rounds: outcome.rounds,
         pial_moved: count_max(&outcome.pial_moved),
         white_moved: count_max(&outcome.white_moved),
+        near_contacts: outcome.near_left.clone(),
+        pial_moves: repair::MoveStats::of(&outcome.pial_moved),
+        white_moves: repair::MoveStats::of(&outcome.white_moved),
         tetrahedralizer: tetrahedralizer.name(),
+        tet_attempts,
         tet_params: params.tet.clone(),
         vertices: nv,
         steiner_points: nv - ns,

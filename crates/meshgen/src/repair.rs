@@ -18,6 +18,14 @@ pub struct RepairParams {
     pub rings: usize,
     /// Laplacian smoothing passes over the moved vertices after each push (step 1/2).
     pub smooth: usize,
+    /// Escalation rounds of each kind after the push rounds leave defects (docs/math.md
+    /// §12): first capped Taubin smoothing of the faces still involved and their rings, then
+    /// moving the offending vertices towards the other surface. 0 turns escalation off.
+    pub escalate: usize,
+    /// The most an escalation step may move a vertex away from where it started (surface
+    /// units; 1 mm, below the cortex's thickness scale). Vertices the push rounds already
+    /// moved further are not moved further by smoothing.
+    pub max_move: f64,
 }
 
 impl Default for RepairParams {
@@ -27,8 +35,26 @@ impl Default for RepairParams {
             push: 0.5,
             rings: 1,
             smooth: 5,
+            escalate: 4,
+            max_move: 1.0,
         }
     }
+}
+
+/// The escalation steps, in the order they are tried.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Step {
+    /// A push round (white inwards, pial outwards, or towards the other surface for a
+    /// self-intersection; then Laplacian smoothing).
+    Push,
+    /// Taubin smoothing (λ = 0.5, μ = −0.53, 10 passes) of the involved vertices and two
+    /// rings, each vertex kept within `max_move` of where it started.
+    Smooth,
+    /// The vertices of a self-intersecting fold moved a quarter of the way to their
+    /// counterpart on the other surface (pial folds inwards, white blades outwards), one ring
+    /// half as far; crossings pushed apart by half the push.
+    Towards,
 }
 
 /// Defects found by one detection pass, by kind of face pair.
@@ -51,6 +77,8 @@ pub struct DefectCounts {
 /// What one repair round did.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct RoundReport {
+    /// Which step the round ran.
+    pub step: Step,
     /// Defects found at the start of the round.
     pub found: DefectCounts,
     /// Pial vertices moved in this round.
@@ -78,6 +106,27 @@ pub struct DefectMap {
 pub fn detect(pair: &SurfacePair, shell: &Shell) -> (Vec<(u32, u32)>, DefectCounts, DefectMap) {
     let pos = shell.positions(pair);
     let hits = self_intersections(&pos, &shell.faces);
+    let (c, map) = classify(pair, shell, &hits);
+    (hits, c, map)
+}
+
+/// The near contacts of `shell` (non-adjacent faces closer than [`NEAR`] times their mean
+/// edge, not intersecting), counted and marked as [`detect`] does intersections.
+pub fn detect_near(
+    pair: &SurfacePair,
+    shell: &Shell,
+) -> (Vec<(u32, u32)>, DefectCounts, DefectMap) {
+    let pos = shell.positions(pair);
+    let hits = crate::intersect::near_contacts(&pos, &shell.faces, NEAR);
+    let (c, map) = classify(pair, shell, &hits);
+    (hits, c, map)
+}
+
+/// The separation below which two non-adjacent shell faces are a near contact, relative to
+/// their mean edge length: an exact intersection test passes them; the report counts them.
+pub const NEAR: f64 = 0.05;
+
+fn classify(pair: &SurfacePair, shell: &Shell, hits: &[(u32, u32)]) -> (DefectCounts, DefectMap) {
     let n = pair.n_vertices();
     let mut map = DefectMap {
         pial: vec![0; n],
@@ -89,7 +138,7 @@ pub fn detect(pair: &SurfacePair, shell: &Shell) -> (Vec<(u32, u32)>, DefectCoun
         pairs: hits.len(),
         ..Default::default()
     };
-    for &(f, g) in &hits {
+    for &(f, g) in hits {
         let (lf, lg) = (shell.labels[f as usize], shell.labels[g as usize]);
         if lf == BAND || lg == BAND {
             c.band += 1;
@@ -126,7 +175,40 @@ pub fn detect(pair: &SurfacePair, shell: &Shell) -> (Vec<(u32, u32)>, DefectCoun
         .chain(&map.white)
         .filter(|&&k| k > 0)
         .count();
-    (hits, c, map)
+    (c, map)
+}
+
+/// Summary statistics of how far the vertices of one surface moved.
+#[derive(Clone, Debug, Default, serde::Serialize)]
+pub struct MoveStats {
+    /// Vertices that moved at all.
+    pub moved: usize,
+    /// Vertices that moved more than 0.5, 1 and 2 surface units (mm).
+    pub over: [usize; 3],
+    /// The 99th percentile of the moves of the vertices that moved.
+    pub p99: f64,
+    /// The largest move.
+    pub max: f64,
+}
+
+impl MoveStats {
+    /// The statistics of per-vertex moves.
+    pub fn of(moves: &[f64]) -> Self {
+        let mut m: Vec<f64> = moves.iter().copied().filter(|&d| d > 0.0).collect();
+        m.sort_by(f64::total_cmp);
+        let over = [0.5, 1.0, 2.0].map(|t| m.iter().filter(|&&d| d > t).count());
+        let p99 = if m.is_empty() {
+            0.0
+        } else {
+            m[((m.len() - 1) as f64 * 0.99).round() as usize]
+        };
+        MoveStats {
+            moved: m.len(),
+            over,
+            p99,
+            max: m.last().copied().unwrap_or(0.0),
+        }
+    }
 }
 
 /// The outcome of [`repair`].
@@ -136,6 +218,9 @@ pub struct RepairOutcome {
     pub rounds: Vec<RoundReport>,
     /// Defects left after the last round (zero when repaired).
     pub remaining: DefectCounts,
+    /// Near contacts of the repaired shell (non-adjacent faces closer than [`NEAR`] times
+    /// their mean edge length), counted for the report; zero when defects remain.
+    pub near_left: DefectCounts,
     /// The remaining pairs, as shell face indices.
     pub remaining_pairs: Vec<(u32, u32)>,
     /// How far each pial vertex ended up from where it started (`#V`).
@@ -222,6 +307,7 @@ pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> R
             smooth(x, &adj, &ids, params.smooth);
         }
         rounds.push(RoundReport {
+            step: Step::Push,
             found: found.clone(),
             pial_moved: moved[0],
             white_moved: moved[1],
@@ -231,16 +317,190 @@ pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> R
         found = d.1;
         map = d.2;
     }
+    for step in [Step::Smooth, Step::Towards] {
+        for _ in 0..params.escalate {
+            if hits.is_empty() {
+                break;
+            }
+            let moved = escalate(
+                pair,
+                (&start_p, &start_w),
+                &adj,
+                &in_shell,
+                &map,
+                step,
+                params,
+            );
+            rounds.push(RoundReport {
+                step,
+                found: found.clone(),
+                pial_moved: moved[0],
+                white_moved: moved[1],
+            });
+            let d = detect(pair, shell);
+            hits = d.0;
+            found = d.1;
+            map = d.2;
+        }
+    }
+    // Near contacts are counted, not moved: a separation step on them (moving their
+    // vertices apart) was tried on a jittered pycortex S1 and created intersections, and
+    // TetGen's failure there was not at them (docs/math.md §12).
+    let near_left = if hits.is_empty() {
+        detect_near(pair, shell).1
+    } else {
+        DefectCounts::default()
+    };
     let dist = |a: &[Point], b: &[Point]| -> Vec<f64> {
         a.iter().zip(b).map(|(p, q)| vec3::dist(p, q)).collect()
     };
     RepairOutcome {
         rounds,
+        near_left,
         remaining: found,
         remaining_pairs: hits,
         pial_moved: dist(&pair.pial, &start_p),
         white_moved: dist(&pair.white, &start_w),
         initial,
+    }
+}
+
+/// The marked vertices of one surface grown by `rings` rings (shell vertices only), with the
+/// ring each was reached in (0 = marked).
+fn grown(marks: &[u32], adj: &[Vec<u32>], in_shell: &[bool], rings: usize) -> Vec<(usize, usize)> {
+    let n = marks.len();
+    let mut level: Vec<Option<usize>> = marks.iter().map(|&m| (m > 0).then_some(0)).collect();
+    for r in 1..=rings {
+        let grow: Vec<usize> = (0..n)
+            .filter(|&v| {
+                level[v].is_none() && adj[v].iter().any(|&u| level[u as usize] == Some(r - 1))
+            })
+            .collect();
+        for v in grow {
+            level[v] = Some(r);
+        }
+    }
+    (0..n)
+        .filter(|&v| in_shell[v])
+        .filter_map(|v| level[v].map(|l| (v, l)))
+        .collect()
+}
+
+/// One escalation round of `step` on both surfaces; the vertices moved per surface.
+fn escalate(
+    pair: &mut SurfacePair,
+    start: (&[Point], &[Point]),
+    adj: &[Vec<u32>],
+    in_shell: &[bool],
+    map: &DefectMap,
+    step: Step,
+    params: &RepairParams,
+) -> [usize; 2] {
+    let mut moved = [0usize; 2];
+    for (k, side) in [Side::Pial, Side::White].into_iter().enumerate() {
+        let (marks, votes, origin) = match side {
+            Side::Pial => (&map.pial, &map.pial_vote, start.0),
+            Side::White => (&map.white, &map.white_vote, start.1),
+        };
+        match step {
+            Step::Smooth => {
+                let set = grown(marks, adj, in_shell, 2);
+                let ids: Vec<usize> = set.iter().map(|&(v, _)| v).collect();
+                if ids.is_empty() {
+                    continue;
+                }
+                let x = match side {
+                    Side::Pial => &mut pair.pial,
+                    Side::White => &mut pair.white,
+                };
+                let before: Vec<Point> = ids.iter().map(|&v| x[v]).collect();
+                taubin(x, adj, &ids, 10);
+                for (i, &v) in ids.iter().enumerate() {
+                    // Within max_move of the start, or no further than it already was.
+                    let limit = params.max_move.max(vec3::dist(&before[i], &origin[v]));
+                    let d = vec3::sub(&x[v], &origin[v]);
+                    let l = vec3::norm(&d);
+                    if l > limit {
+                        for c in 0..3 {
+                            x[v][c] = origin[v][c] + d[c] * limit / l;
+                        }
+                    }
+                }
+                moved[k] = ids.len();
+            }
+            Step::Towards => {
+                let set = grown(marks, adj, in_shell, 1);
+                // A vertex's direction: its own votes, or for a ring vertex its marked
+                // neighbours'.
+                let vote = |v: usize| -> i32 {
+                    if marks[v] > 0 {
+                        votes[v]
+                    } else {
+                        adj[v].iter().map(|&u| votes[u as usize]).sum()
+                    }
+                };
+                let normals = match side {
+                    Side::Pial => vertex_normals(&pair.pial, &pair.faces),
+                    Side::White => vertex_normals(&pair.white, &pair.faces),
+                };
+                let mut count = 0;
+                for &(v, ring) in &set {
+                    let weight = if ring == 0 { 1.0 } else { 0.5 };
+                    let own = match side {
+                        Side::Pial => vote(v) < 0,
+                        Side::White => vote(v) > 0,
+                    };
+                    let (p, w) = (pair.pial[v], pair.white[v]);
+                    let (x, other, out) = match side {
+                        Side::Pial => (&mut pair.pial[v], w, 1.0),
+                        Side::White => (&mut pair.white[v], p, -1.0),
+                    };
+                    if own {
+                        // A fold of this surface: a quarter of the way to the other one.
+                        for c in 0..3 {
+                            x[c] += 0.25 * weight * (other[c] - x[c]);
+                        }
+                    } else {
+                        // A crossing: apart, half the push.
+                        for c in 0..3 {
+                            x[c] += out * 0.5 * weight * params.push * normals[v][c];
+                        }
+                    }
+                    count += 1;
+                }
+                moved[k] = count;
+            }
+            Step::Push => {}
+        }
+    }
+    moved
+}
+
+/// Taubin's λ|μ smoothing (λ = 0.5, μ = −0.53): shrinks far less than Laplacian smoothing.
+fn taubin(x: &mut [Point], adj: &[Vec<u32>], ids: &[usize], passes: usize) {
+    for _ in 0..passes {
+        for f in [0.5, -0.53] {
+            let next: Vec<Point> = ids
+                .iter()
+                .map(|&v| {
+                    let nb = &adj[v];
+                    if nb.is_empty() {
+                        return x[v];
+                    }
+                    let mut m = [0.0; 3];
+                    for &u in nb {
+                        for c in 0..3 {
+                            m[c] += x[u as usize][c];
+                        }
+                    }
+                    let k = nb.len() as f64;
+                    [0, 1, 2].map(|c| x[v][c] + f * (m[c] / k - x[v][c]))
+                })
+                .collect();
+            for (&v, p) in ids.iter().zip(next) {
+                x[v] = p;
+            }
+        }
     }
 }
 

@@ -31,6 +31,10 @@ pub struct GmSettings {
     pub rounds: usize,
     /// Distance a marked vertex moves along its normal per round (0.5).
     pub push: f64,
+    /// Escalation rounds of each kind when the push rounds leave defects (4; 0: none).
+    pub escalate: usize,
+    /// The most an escalation step moves a vertex from where it started (1.0).
+    pub max_move: f64,
     /// Seconds TetGen may run (1800).
     pub time_limit: f64,
     /// TetGen executable; `None`: `$SPDESHAPE_TETGEN`, else `tetgen` on the `PATH`.
@@ -47,6 +51,8 @@ impl Default for GmSettings {
             radius_edge: 1.2,
             rounds: 3,
             push: 0.5,
+            escalate: 4,
+            max_move: 1.0,
             time_limit: 1800.0,
             tetgen: None,
         }
@@ -70,7 +76,8 @@ impl GmSettings {
     /// The meshing parameters.
     ///
     /// # Errors
-    /// [`PipelineError::Setting`] for a push that is not a finite distance `>= 0`.
+    /// [`PipelineError::Setting`] for a push or a move cap that is not a finite distance
+    /// `>= 0`.
     pub fn params(&self) -> Result<GmParams, PipelineError> {
         if !(self.push.is_finite() && self.push >= 0.0) {
             return Err(PipelineError::Setting(format!(
@@ -78,11 +85,19 @@ impl GmSettings {
                 self.push
             )));
         }
+        if !(self.max_move.is_finite() && self.max_move >= 0.0) {
+            return Err(PipelineError::Setting(format!(
+                "the largest escalation move must be a finite distance >= 0, got {}",
+                self.max_move
+            )));
+        }
         Ok(GmParams {
             target_faces: self.faces,
             repair: RepairParams {
                 rounds: self.rounds,
                 push: self.push,
+                escalate: self.escalate,
+                max_move: self.max_move,
                 ..RepairParams::default()
             },
             tet: TetParams {

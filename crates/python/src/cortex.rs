@@ -244,6 +244,7 @@ pub fn gm_mesh<'py>(
         push,
         time_limit,
         tetgen,
+        ..GmSettings::default()
     };
     let (mesh, report) = py.detach(|| {
         let pb = progress::spinner(progress, "gray-matter mesh");

@@ -181,6 +181,7 @@ fn a_dent_pushed_through_the_pial_surface_is_repaired() {
     let none = GmParams {
         repair: RepairParams {
             rounds: 0,
+            escalate: 0,
             ..RepairParams::default()
         },
         ..params(1e-3)
@@ -371,4 +372,173 @@ fn bad_input_gives_clear_errors() {
     )
     .unwrap_err();
     assert!(e.to_string().contains("wrote no mesh"), "{e}");
+}
+
+/// The pair with a perturbation of the stress corpus (docs/math.md §12) applied.
+fn perturbed(
+    pial: &TriMesh,
+    white: &TriMesh,
+    what: &spdeshape_meshgen::stress::Perturbation,
+    seed: u64,
+) -> (TriMesh, TriMesh) {
+    let pair = spdeshape_meshgen::SurfacePair::new(pial, white).unwrap();
+    let cortex = pair.auto_cortex(pair.default_wall_tol());
+    let q = spdeshape_meshgen::stress::perturb(&pair, &cortex, what, seed);
+    // Seeded, and the medial wall stays where it was.
+    let again = spdeshape_meshgen::stress::perturb(&pair, &cortex, what, seed);
+    assert_eq!(q.pial, again.pial);
+    for v in 0..pair.n_vertices() {
+        if !cortex[v] {
+            assert_eq!((q.pial[v], q.white[v]), (pair.pial[v], pair.white[v]));
+        }
+    }
+    (with_vertices(pial, q.pial), with_vertices(white, q.white))
+}
+
+#[test]
+fn folds_pushed_through_each_other_are_repaired_by_the_escalation_alone() {
+    use spdeshape_meshgen::stress::Perturbation;
+    use spdeshape_meshgen::Step;
+    let pial = fixture("fsaverage5/pial_left.gii.gz");
+    let white = fixture("fsaverage5/white_left.gii.gz");
+    let fold = Perturbation::Fold {
+        patches: 10,
+        radius: 8.0,
+        height: 2.0,
+    };
+    let (p, w) = perturbed(&pial, &white, &fold, 7);
+    // No push rounds: only the escalation steps work on the defects.
+    let esc = GmParams {
+        repair: RepairParams {
+            rounds: 0,
+            ..RepairParams::default()
+        },
+        ..params(8.0)
+    };
+    let (mesh, rep) = run(&p, &w, &esc).unwrap();
+    let steps: Vec<Step> = rep.rounds.iter().map(|r| r.step).collect();
+    eprintln!(
+        "{} defects; steps {steps:?}; pial moves {:?}",
+        rep.defects_initial.pairs, rep.pial_moves
+    );
+    assert!(
+        rep.defects_initial.pial_pial > 10,
+        "{:?}",
+        rep.defects_initial
+    );
+    assert!(!steps.is_empty() && steps.iter().all(|s| *s != Step::Push));
+    // Smoothing first, folds towards the other surface after.
+    let first_towards = steps
+        .iter()
+        .position(|s| *s == Step::Towards)
+        .unwrap_or(steps.len());
+    assert!(steps[first_towards..].iter().all(|s| *s == Step::Towards));
+    check_mesh(&mesh, &rep, &p, &w);
+    // The report's statistics are those of the `moved` field.
+    let surf = field(&mesh, "source_surface", false);
+    let moved = field(&mesh, "moved", false);
+    let pial_moves: Vec<f64> = (0..mesh.n_vertices())
+        .filter(|&i| surf[i] == 1.0)
+        .map(|i| moved[i])
+        .collect();
+    let stats = spdeshape_meshgen::MoveStats::of(&pial_moves);
+    assert_eq!(stats.moved, rep.pial_moves.moved);
+    assert_eq!(stats.over, rep.pial_moves.over);
+    assert_eq!(stats.max, rep.pial_moves.max);
+    // Smoothing alone keeps every move within max_move.
+    if steps.iter().all(|s| *s == Step::Smooth) {
+        assert!(rep.pial_moves.max <= 1.0 + 1e-12 && rep.white_moves.max <= 1.0 + 1e-12);
+    }
+    // Without escalation or push rounds the same surfaces are refused.
+    let none = GmParams {
+        repair: RepairParams {
+            rounds: 0,
+            escalate: 0,
+            ..RepairParams::default()
+        },
+        ..params(8.0)
+    };
+    let e = run(&p, &w, &none).unwrap_err();
+    assert!(matches!(e, MeshgenError::Unrepaired { .. }), "{e}");
+}
+
+/// TetGen behind a switch: the first `fail` calls fail as an abort would.
+struct Flaky {
+    fail: usize,
+    calls: std::cell::Cell<usize>,
+}
+
+impl spdeshape_meshgen::Tetrahedralizer for Flaky {
+    fn name(&self) -> String {
+        "flaky TetGen".into()
+    }
+    fn tetrahedralize(
+        &self,
+        plc: &spdeshape_meshgen::Plc,
+        params: &TetParams,
+    ) -> Result<spdeshape_meshgen::Tetrahedralization, MeshgenError> {
+        let k = self.calls.get();
+        self.calls.set(k + 1);
+        if k < self.fail {
+            return Err(MeshgenError::Tetrahedralize(format!(
+                "simulated abort {k} at radius-edge {}",
+                params.radius_edge
+            )));
+        }
+        TetgenExe::default().tetrahedralize(plc, params)
+    }
+}
+
+#[test]
+fn a_failed_tetrahedralization_is_retried_with_looser_bounds_and_reported() {
+    let pial = fixture("fsaverage5/pial_left.gii.gz");
+    let white = fixture("fsaverage5/white_left.gii.gz");
+    let flaky = Flaky {
+        fail: 1,
+        calls: std::cell::Cell::new(0),
+    };
+    let (mesh, rep) = generate(
+        &pial,
+        &white,
+        &CortexMask::default(),
+        &params(8.0),
+        &flaky,
+        &mut |_| {},
+    )
+    .unwrap();
+    check_mesh(&mesh, &rep, &pial, &white);
+    let bounds: Vec<f64> = rep.tet_attempts.iter().map(|a| a.radius_edge).collect();
+    assert_eq!(bounds, [1.2, 1.5]);
+    assert!(rep.tet_attempts[0]
+        .error
+        .as_deref()
+        .unwrap()
+        .contains("simulated abort 0"));
+    assert!(rep.tet_attempts[1].error.is_none());
+    assert!(
+        rep.warnings.iter().any(|w| w.contains("retried with 1.5")),
+        "{:?}",
+        rep.warnings
+    );
+    // Every bound fails: one error naming them all.
+    let hopeless = Flaky {
+        fail: usize::MAX,
+        calls: std::cell::Cell::new(0),
+    };
+    let e = generate(
+        &pial,
+        &white,
+        &CortexMask::default(),
+        &params(8.0),
+        &hopeless,
+        &mut |_| {},
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("tried radius-edge bounds 1.2, 1.5, 2"), "{e}");
+    assert!(e.contains("simulated abort 2"), "{e}");
+    assert_eq!(hopeless.calls.get(), 3);
+    // Swapped surfaces: white outside pial everywhere is refused before any work.
+    let e = run(&white, &pial, &params(8.0)).unwrap_err().to_string();
+    assert!(e.contains("swapped"), "{e}");
 }
