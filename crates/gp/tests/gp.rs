@@ -1,10 +1,11 @@
 //! Sparse and deep GPs against closed forms: the exact GP posterior and log marginal
 //! likelihood, the collapsed sparse bound, PSD and gradient checks of the kernels.
 
-use candle_core::{Device, Tensor, Var};
-use faer::{Mat, Side};
+use candle_core::{Device, Tensor};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+mod common;
+use common::{check_gradients, rings, sym_eigen_min_max};
 use spdeshape_gp::exact::{exact_posterior, optimal_q};
 use spdeshape_gp::kernel::cross_values;
 use spdeshape_gp::{
@@ -168,17 +169,6 @@ fn dsvi_training_of_one_layer_reaches_the_optimal_sparse_bound() {
     assert!(history.elbo[2999] > history.elbo[0] + 1.0);
 }
 
-fn sym_eigen_min_max(k: &[f64], n: usize) -> (f64, f64) {
-    let m = Mat::<f64>::from_fn(n, n, |i, j| 0.5 * (k[i * n + j] + k[j * n + i]));
-    let e = m.self_adjoint_eigen(Side::Lower).unwrap();
-    let s = e.S().column_vector();
-    let v: Vec<f64> = (0..n).map(|i| s[i]).collect();
-    (
-        v.iter().cloned().fold(f64::INFINITY, f64::min),
-        v.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
-    )
-}
-
 /// The GAC kernel by the formula of SPEC §7.6, written out with loops.
 #[allow(clippy::too_many_arguments)]
 fn gac_by_hand(
@@ -260,65 +250,6 @@ fn the_gac_kernel_is_psd_matches_its_formula_and_passes_finite_differences() {
         assert!((diag[i] - kv[i * n + i]).abs() < 1e-12 * diag[i].abs().max(1e-9));
     }
     check_gradients(&kernel, &x, n, d, &anchors, c);
-}
-
-/// Central differences of f = Σ W ⊙ k(X, X) in every raw hyperparameter and in the inputs.
-fn check_gradients(kernel: &Kernel, x: &[f64], n: usize, d: usize, anchors: &[f64], c: usize) {
-    use spdeshape_gp::param::Named;
-    let dev = Device::Cpu;
-    let mut rng = ChaCha8Rng::seed_from_u64(12);
-    let w = Tensor::from_vec(
-        (0..n * n)
-            .map(|_| rng.random::<f64>() - 0.5)
-            .collect::<Vec<_>>(),
-        (n, n),
-        &dev,
-    )
-    .unwrap();
-    let ct = Tensor::from_vec(anchors.to_vec(), (c, d), &dev).unwrap();
-    let xv = Var::from_vec(x.to_vec(), (n, d), &dev).unwrap();
-    let f = |xx: &Tensor| {
-        (kernel.cross(xx, xx, &ct).unwrap() * &w)
-            .unwrap()
-            .sum_all()
-            .unwrap()
-    };
-    let mut vars = Vec::new();
-    kernel.named("", &mut vars);
-    let grads = f(xv.as_tensor()).backward().unwrap();
-    vars.push(("x".into(), xv.clone()));
-    for (name, var) in &vars {
-        let g = grads
-            .get(var.as_tensor())
-            .unwrap()
-            .flatten_all()
-            .unwrap()
-            .to_vec1::<f64>()
-            .unwrap();
-        let v0 = var
-            .as_tensor()
-            .flatten_all()
-            .unwrap()
-            .to_vec1::<f64>()
-            .unwrap();
-        let dims = var.as_tensor().dims().to_vec();
-        let dir: Vec<f64> = (0..v0.len()).map(|_| rng.random::<f64>() - 0.5).collect();
-        let h = 1e-6;
-        let at = |s: f64| {
-            let v: Vec<f64> = v0.iter().zip(&dir).map(|(a, b)| a + s * b).collect();
-            var.set(&Tensor::from_vec(v, dims.clone(), &dev).unwrap())
-                .unwrap();
-            f(xv.as_tensor()).to_scalar::<f64>().unwrap()
-        };
-        let fd = (at(h) - at(-h)) / (2.0 * h);
-        at(0.0);
-        let an: f64 = g.iter().zip(&dir).map(|(a, b)| a * b).sum();
-        assert!(
-            (fd - an).abs() <= 1e-6 * an.abs().max(1e-4),
-            "{:?} {name}: finite difference {fd}, analytic {an}",
-            kernel.name()
-        );
-    }
 }
 
 #[test]
@@ -429,24 +360,6 @@ fn a_two_layer_deep_gp_fits_a_step_that_one_rbf_gp_cannot() {
     // Measured: 0.32, 0.69, 0.42 (mean 0.48).
     let mean = ratios.iter().sum::<f64>() / 3.0;
     assert!(mean < 0.6, "mean RMSE ratio two layers / one layer {mean}");
-}
-
-/// Three classes of points in 8 dimensions: noisy rings of different radii (not linearly
-/// separable).
-fn rings(n_per: usize, seed: u64) -> (Vec<f64>, Vec<usize>) {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let d = 8;
-    let (mut x, mut y) = (Vec::new(), Vec::new());
-    for c in 0..3 {
-        for _ in 0..n_per {
-            let v: Vec<f64> = (0..d).map(|_| rng.random::<f64>() - 0.5).collect();
-            let norm = v.iter().map(|a| a * a).sum::<f64>().sqrt();
-            let r = 1.0 + c as f64 + 0.3 * (rng.random::<f64>() - 0.5);
-            x.extend(v.iter().map(|a| a / norm * r));
-            y.push(c);
-        }
-    }
-    (x, y)
 }
 
 #[test]

@@ -1,83 +1,20 @@
 //! The spectral mixture kernel and the plain GAC ablation against their formulas, and NN + GP
 //! model files and cross-validation on clouds of known classes.
 
-use candle_core::{Device, Tensor, Var};
-use faer::{Mat, Side};
+mod common;
+use candle_core::{Device, Tensor};
+use common::{check_gradients, eigenvalues, rings};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use spdeshape_gp::kernel::cross_values;
-use spdeshape_gp::param::Named;
 use spdeshape_gp::{
     cross_validate, parse_layers, CvSettings, DeepGp, Kernel, KernelName, ModelSpec, NetworkSpec,
     Prediction, Targets, Task, TrainOptions, Trained, TrainedFile,
 };
 use std::f64::consts::PI;
 
-fn eigenvalues(k: &[f64], n: usize) -> Vec<f64> {
-    let m = Mat::<f64>::from_fn(n, n, |i, j| 0.5 * (k[i * n + j] + k[j * n + i]));
-    let e = m.self_adjoint_eigen(Side::Lower).unwrap();
-    let s = e.S().column_vector();
-    (0..n).map(|i| s[i]).collect()
-}
-
 fn uniform(n: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
     (0..n).map(|_| rng.random::<f64>() * 2.0 - 1.0).collect()
-}
-
-/// Central differences of `Σ W ⊙ k(X, X)` in every raw hyperparameter and in the inputs.
-fn check_gradients(kernel: &Kernel, x: &[f64], n: usize, d: usize) {
-    let dev = Device::Cpu;
-    let mut rng = ChaCha8Rng::seed_from_u64(12);
-    let w = Tensor::from_vec(
-        (0..n * n)
-            .map(|_| rng.random::<f64>() - 0.5)
-            .collect::<Vec<_>>(),
-        (n, n),
-        &dev,
-    )
-    .unwrap();
-    let xv = Var::from_vec(x.to_vec(), (n, d), &dev).unwrap();
-    let f = |xx: &Tensor| {
-        (kernel.cross(xx, xx, xx).unwrap() * &w)
-            .unwrap()
-            .sum_all()
-            .unwrap()
-    };
-    let mut vars = Vec::new();
-    kernel.named("", &mut vars);
-    let grads = f(xv.as_tensor()).backward().unwrap();
-    vars.push(("x".into(), xv.clone()));
-    for (name, var) in &vars {
-        let g = grads
-            .get(var.as_tensor())
-            .unwrap_or_else(|| panic!("{name}: no gradient"))
-            .flatten_all()
-            .unwrap()
-            .to_vec1::<f64>()
-            .unwrap();
-        let v0 = var
-            .as_tensor()
-            .flatten_all()
-            .unwrap()
-            .to_vec1::<f64>()
-            .unwrap();
-        let dims = var.as_tensor().dims().to_vec();
-        let dir: Vec<f64> = (0..v0.len()).map(|_| rng.random::<f64>() - 0.5).collect();
-        let at = |s: f64| {
-            let v: Vec<f64> = v0.iter().zip(&dir).map(|(a, b)| a + s * b).collect();
-            var.set(&Tensor::from_vec(v, dims.clone(), &dev).unwrap())
-                .unwrap();
-            f(xv.as_tensor()).to_scalar::<f64>().unwrap()
-        };
-        let fd = (at(1e-6) - at(-1e-6)) / 2e-6;
-        at(0.0);
-        let an: f64 = g.iter().zip(&dir).map(|(a, b)| a * b).sum();
-        assert!(
-            (fd - an).abs() <= 1e-6 * an.abs().max(1e-4),
-            "{} {name}: finite difference {fd}, analytic {an}",
-            kernel.name()
-        );
-    }
 }
 
 #[test]
@@ -127,7 +64,7 @@ fn the_spectral_mixture_kernel_is_wilson_and_adams_eq_12_psd_and_differentiable(
     let ev = eigenvalues(&kv, n);
     let (lo, hi) = (ev[0], ev[n - 1]);
     assert!(lo > -1e-12 * hi, "smallest eigenvalue {lo}, largest {hi}");
-    check_gradients(&kernel, &x, n, d);
+    check_gradients(&kernel, &x, n, d, &x[..d], 1);
     // One component at zero frequency is the RBF kernel.
     let sm1 = Kernel::new(
         KernelName::SpectralMixture { components: 1 },
@@ -250,22 +187,6 @@ fn plain_by_hand(p: &[f64], q: &[f64], ell: f64, s2: f64) -> f64 {
         })
         .sum::<f64>()
         / (4.0 * PI)
-}
-
-/// Three classes of points in 8 dimensions: noisy spheres of radii 1, 2, 3.
-fn rings(n_per: usize, seed: u64) -> (Vec<f64>, Vec<usize>) {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let (mut x, mut y) = (Vec::new(), Vec::new());
-    for c in 0..3 {
-        for _ in 0..n_per {
-            let v: Vec<f64> = (0..8).map(|_| rng.random::<f64>() - 0.5).collect();
-            let norm = v.iter().map(|a| a * a).sum::<f64>().sqrt();
-            let r = 1.0 + c as f64 + 0.3 * (rng.random::<f64>() - 0.5);
-            x.extend(v.iter().map(|a| a / norm * r));
-            y.push(c);
-        }
-    }
-    (x, y)
 }
 
 #[test]

@@ -476,59 +476,48 @@ fn escalate(
     moved
 }
 
+/// The mean of the neighbours of each vertex of `ids` (`None` for a vertex without any).
+fn neighbour_means(x: &[Point], adj: &[Vec<u32>], ids: &[usize]) -> Vec<Option<Point>> {
+    ids.iter()
+        .map(|&v| {
+            let nb = &adj[v];
+            if nb.is_empty() {
+                return None;
+            }
+            let mut m = [0.0; 3];
+            for &u in nb {
+                for c in 0..3 {
+                    m[c] += x[u as usize][c];
+                }
+            }
+            let k = nb.len() as f64;
+            Some([m[0] / k, m[1] / k, m[2] / k])
+        })
+        .collect()
+}
+
 /// Taubin's λ|μ smoothing (λ = 0.5, μ = −0.53): shrinks far less than Laplacian smoothing.
 fn taubin(x: &mut [Point], adj: &[Vec<u32>], ids: &[usize], passes: usize) {
     for _ in 0..passes {
         for f in [0.5, -0.53] {
-            let next: Vec<Point> = ids
-                .iter()
-                .map(|&v| {
-                    let nb = &adj[v];
-                    if nb.is_empty() {
-                        return x[v];
-                    }
-                    let mut m = [0.0; 3];
-                    for &u in nb {
-                        for c in 0..3 {
-                            m[c] += x[u as usize][c];
-                        }
-                    }
-                    let k = nb.len() as f64;
-                    [0, 1, 2].map(|c| x[v][c] + f * (m[c] / k - x[v][c]))
-                })
-                .collect();
-            for (&v, p) in ids.iter().zip(next) {
-                x[v] = p;
+            let means = neighbour_means(x, adj, ids);
+            for (&v, m) in ids.iter().zip(means) {
+                if let Some(m) = m {
+                    x[v] = [0, 1, 2].map(|c| x[v][c] + f * (m[c] - x[v][c]));
+                }
             }
         }
     }
 }
 
+/// `passes` of `x ← (x + mean of neighbours) / 2` over `ids`, the others fixed.
 fn smooth(x: &mut [Point], adj: &[Vec<u32>], ids: &[usize], passes: usize) {
     for _ in 0..passes {
-        let next: Vec<Point> = ids
-            .iter()
-            .map(|&v| {
-                let nb = &adj[v];
-                if nb.is_empty() {
-                    return x[v];
-                }
-                let mut m = [0.0; 3];
-                for &u in nb {
-                    for c in 0..3 {
-                        m[c] += x[u as usize][c];
-                    }
-                }
-                let k = nb.len() as f64;
-                [
-                    0.5 * (x[v][0] + m[0] / k),
-                    0.5 * (x[v][1] + m[1] / k),
-                    0.5 * (x[v][2] + m[2] / k),
-                ]
-            })
-            .collect();
-        for (&v, p) in ids.iter().zip(next) {
-            x[v] = p;
+        let means = neighbour_means(x, adj, ids);
+        for (&v, m) in ids.iter().zip(means) {
+            if let Some(m) = m {
+                x[v] = [0, 1, 2].map(|c| 0.5 * (x[v][c] + m[c]));
+            }
         }
     }
 }

@@ -88,6 +88,27 @@ fn feature(name: &str) -> PyResult<FeatureKind> {
     })
 }
 
+/// The settings that choose a cohort's feature tables (features, landmarks, mode, field).
+fn table_settings(
+    groups: Vec<String>,
+    features: &[String],
+    landmarks: Vec<usize>,
+    mode: &str,
+    field: Option<String>,
+) -> PyResult<ClassifySettings> {
+    let mut s = ClassifySettings::new(
+        features
+            .iter()
+            .map(|f| feature(f))
+            .collect::<PyResult<_>>()?,
+        groups,
+    );
+    s.landmarks = landmarks;
+    s.mode = mode_of(mode)?;
+    s.field = field;
+    Ok(s)
+}
+
 /// Classifies the subjects of a cohort folder by group: the report (every feature, landmark
 /// count and classifier; mean ± std of ACC, SEN, SPE, AUC) as a dict.
 #[pyfunction]
@@ -110,19 +131,11 @@ pub fn cohort_classify<'py>(
     pooling: &str,
     field: Option<String>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let mut s = ClassifySettings::new(
-        features
-            .iter()
-            .map(|f| feature(f))
-            .collect::<PyResult<_>>()?,
-        groups,
-    );
-    s.landmarks = landmarks;
+    let mut s = table_settings(groups, &features, landmarks, mode, field)?;
     s.classifiers = classifiers
         .iter()
         .map(|c| classifier(c, 1.0, None, 100))
         .collect::<PyResult<_>>()?;
-    s.mode = mode_of(mode)?;
     s.cv = CvParams {
         folds,
         repeats,
@@ -141,7 +154,6 @@ pub fn cohort_classify<'py>(
             )))
         }
     };
-    s.field = field;
     let r = py.detach(|| {
         let r = classify(&outdir, &s).py()?;
         let summary = spdeshape_cohort::CohortSummary::read(&outdir).py()?;
@@ -165,16 +177,7 @@ pub fn cohort_features<'py>(
     mode: &str,
     field: Option<String>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let mut s = ClassifySettings::new(
-        features
-            .iter()
-            .map(|f| feature(f))
-            .collect::<PyResult<_>>()?,
-        groups,
-    );
-    s.landmarks = landmarks;
-    s.mode = mode_of(mode)?;
-    s.field = field;
+    let s = table_settings(groups, &features, landmarks, mode, field)?;
     let t = py.detach(|| spdeshape_cohort::feature_tables(&outdir, &s).py())?;
     let out = pyo3::types::PyDict::new(py);
     out.set_item("ids", &t.ids)?;
