@@ -62,7 +62,8 @@ pub struct ModelArgs {
     #[arg(long, value_enum, default_value_t = ModelArg::Dgp)]
     model: ModelArg,
     /// Layers from input to output, comma-separated, each KERNEL or KERNEL:WIDTH (kernels
-    /// rbf, matern12, matern32, matern52, gac, sm (spectral mixture of 4 components) or smQ
+    /// rbf, matern12, matern32, matern52, gac, gac-kmeans (64 fixed k-means anchors instead
+    /// of the inducing points), sm (spectral mixture of 4 components) or smQ
     /// (Q components), and gac-plain, the plain GAC base kernel with its eigenvalue clamp, for
     /// ablations only). The thesis's 1GAC is `gac`, 1GAC(10)+1RBF is `gac:10,rbf`. The last
     /// layer has one output per class unless a width is given (then softmax mixing weights

@@ -57,6 +57,9 @@ pub enum KernelName {
     Matern52,
     /// The GAC kernel of SPEC §7.6 with its anchors at the layer's inducing points.
     Gac,
+    /// The GAC kernel with fixed anchors: `C = 64` k-means centres of the layer's training
+    /// inputs (SPEC §7.6's other choice; fewer when there are fewer rows).
+    GacKmeans,
     /// The plain GAC base function `s² T(x, x')` (not PSD; ablations only, with the
     /// eigenvalue clamp of `K_ZZ`, SPEC §7.6).
     GacPlain,
@@ -68,7 +71,8 @@ pub enum KernelName {
 }
 
 impl KernelName {
-    /// Parses `rbf`, `matern12`, `matern32`, `matern52` (or `matern`), `gac`, `gac-plain`,
+    /// Parses `rbf`, `matern12`, `matern32`, `matern52` (or `matern`), `gac`, `gac-kmeans`,
+    /// `gac-plain`,
     /// `sm` ([`SM_COMPONENTS`] components) and `smQ` (`Q` components, 1 to
     /// [`MAX_SM_COMPONENTS`]).
     pub fn parse(s: &str) -> Option<Self> {
@@ -78,6 +82,7 @@ impl KernelName {
             "matern32" => Self::Matern32,
             "matern52" | "matern" => Self::Matern52,
             "gac" => Self::Gac,
+            "gac-kmeans" | "gac_kmeans" => Self::GacKmeans,
             "gac-plain" | "gac_plain" => Self::GacPlain,
             "sm" => Self::SpectralMixture {
                 components: SM_COMPONENTS,
@@ -95,7 +100,7 @@ impl KernelName {
     /// Whether the covariance is built from the GAC base function (and has its wave numbers
     /// and phases).
     pub fn is_gac(self) -> bool {
-        matches!(self, Self::Gac | Self::GacPlain)
+        matches!(self, Self::Gac | Self::GacKmeans | Self::GacPlain)
     }
 }
 
@@ -108,6 +113,7 @@ impl std::fmt::Display for KernelName {
             Self::Matern32 => f.write_str("matern32"),
             Self::Matern52 => f.write_str("matern52"),
             Self::Gac => f.write_str("gac"),
+            Self::GacKmeans => f.write_str("gac-kmeans"),
             Self::GacPlain => f.write_str("gac-plain"),
             Self::SpectralMixture { components } => write!(f, "sm{components}"),
         }
@@ -152,7 +158,9 @@ impl Kernel {
             )));
         }
         let shape = match name {
-            KernelName::Gac | KernelName::GacPlain => Shape::from_dims(&[1]),
+            KernelName::Gac | KernelName::GacKmeans | KernelName::GacPlain => {
+                Shape::from_dims(&[1])
+            }
             KernelName::SpectralMixture { components } => {
                 if !(1..=MAX_SM_COMPONENTS).contains(&components) {
                     return Err(GpError::Parameter(format!(
@@ -292,7 +300,7 @@ impl Kernel {
     pub fn cross(&self, x: &Tensor, z: &Tensor, anchors: &Tensor) -> Result<Tensor, GpError> {
         let var = self.variance()?;
         Ok(match self.name {
-            KernelName::Gac => {
+            KernelName::Gac | KernelName::GacKmeans => {
                 let (fx, w) = self.gac_features(x, anchors)?;
                 let fz = if z.id() == x.id() {
                     fx.clone()
@@ -325,7 +333,7 @@ impl Kernel {
         anchors: &Tensor,
     ) -> Result<(Tensor, Tensor), GpError> {
         match self.name {
-            KernelName::Gac => {
+            KernelName::Gac | KernelName::GacKmeans => {
                 let var = self.variance()?;
                 let (fz, w) = self.gac_features(z, anchors)?;
                 let fx = self.gac_features_with(x, anchors, &w)?;
@@ -341,7 +349,7 @@ impl Kernel {
     pub fn diag(&self, x: &Tensor, anchors: &Tensor) -> Result<Tensor, GpError> {
         let var = self.variance()?;
         Ok(match self.name {
-            KernelName::Gac => {
+            KernelName::Gac | KernelName::GacKmeans => {
                 let (fx, _) = self.gac_features(x, anchors)?;
                 fx.sqr()?.sum(1)?.broadcast_mul(&var)?
             }

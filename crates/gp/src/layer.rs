@@ -61,6 +61,8 @@ pub struct Layer {
     jitter: f64,
     /// The last eigenvalue clamp `c` (f64 bits; plain GAC only, otherwise 0).
     clamp: std::sync::atomic::AtomicU64,
+    /// Fixed GAC anchors (`C × d_in`; `gac-kmeans`), else the inducing points are the anchors.
+    anchors: Option<Tensor>,
 }
 
 /// The marginals of a layer at a batch of inputs.
@@ -127,7 +129,27 @@ impl Layer {
             d_out,
             jitter: JITTER,
             clamp: std::sync::atomic::AtomicU64::new(0),
+            anchors: None,
         })
+    }
+
+    /// Fixes the GAC anchors at `c` (`rows × d_in`, row-major) instead of the inducing points.
+    pub fn set_anchors(&mut self, c: Vec<f64>) -> Result<(), GpError> {
+        let d = self.d_in();
+        if c.is_empty() || c.len() % d != 0 || c.iter().any(|v| !v.is_finite()) {
+            return Err(GpError::Parameter(format!(
+                "{} anchor values are not finite rows of {d} inputs",
+                c.len()
+            )));
+        }
+        let rows = c.len() / d;
+        self.anchors = Some(Tensor::from_vec(c, (rows, d), self.z.as_tensor().device())?);
+        Ok(())
+    }
+
+    /// The fixed GAC anchors (`C × d_in`), if any.
+    pub fn anchors(&self) -> Option<&Tensor> {
+        self.anchors.as_ref()
     }
 
     /// Sets the relative jitter added to `K_ZZ` (default [`JITTER`]).
@@ -190,7 +212,9 @@ impl Layer {
     /// module's documentation; 0 unless the kernel is the plain GAC base function).
     pub fn chol_kzz(&self) -> Result<(Tensor, f64), GpError> {
         let z = self.z.as_tensor();
-        let kzz = self.kernel.cross(z, z, z)?;
+        let kzz = self
+            .kernel
+            .cross(z, z, self.anchors.as_ref().unwrap_or(z))?;
         let m = self.num_inducing();
         let clamp = if self.kernel.name() == KernelName::GacPlain {
             let v = kzz.detach().to_vec2::<f64>()?;
@@ -262,7 +286,9 @@ impl Layer {
         clamp: f64,
     ) -> Result<Marginals, GpError> {
         let z = self.z.as_tensor();
-        let (kzx, kdiag) = self.kernel.cross_t_and_diag(z, f, z)?;
+        let (kzx, kdiag) =
+            self.kernel
+                .cross_t_and_diag(z, f, self.anchors.as_ref().unwrap_or(z))?;
         let kdiag = if clamp > 0.0 { (kdiag + clamp)? } else { kdiag };
         let a = solve_lower(lz, &kzx)?;
         let mean = (self.prior_mean(f)? + a.t()?.matmul(self.q_mu.as_tensor())?)?;

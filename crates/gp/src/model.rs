@@ -61,7 +61,7 @@ pub fn parse_layers(s: &str) -> Result<Vec<LayerSpec>, GpError> {
         };
         let kernel = KernelName::parse(name).ok_or_else(|| {
             GpError::Parameter(format!(
-                "layer {} of `{s}`: unknown kernel `{name}` (rbf, matern12, matern32, matern52, gac, gac-plain, sm, sm1 to sm{})",
+                "layer {} of `{s}`: unknown kernel `{name}` (rbf, matern12, matern32, matern52, gac, gac-kmeans, gac-plain, sm, sm1 to sm{})",
                 i + 1,
                 crate::kernel::MAX_SM_COMPONENTS
             ))
@@ -198,6 +198,9 @@ pub struct ModelFile {
     pub jitters: Vec<f64>,
     /// Every trainable value.
     pub params: Vec<StoredParam>,
+    /// Each layer's fixed GAC anchors (`gac-kmeans`; row-major, `C × d_in`), else `None`.
+    #[serde(default)]
+    pub anchors: Vec<Option<Vec<f64>>>,
 }
 
 fn check_inputs(x: &[f64], d: usize, what: &str) -> Result<usize, GpError> {
@@ -308,6 +311,9 @@ impl DeepGp {
             };
             let ell = median_distance(&h, d_in);
             let kernel = Kernel::new(ls.kernel, d_in, ell, 1.0, &device)?;
+            // gac-kmeans: anchors fixed at C = 64 k-means centres of this layer's inputs.
+            let anchors = (ls.kernel == KernelName::GacKmeans)
+                .then(|| kmeans(&h, d_in, 64.min(n), spec.seed ^ (0xa5 + l as u64)));
             let (mean, scale) = if l == last {
                 (Mean::Zero, 1.0)
             } else if d_out == d_in {
@@ -323,7 +329,7 @@ impl DeepGp {
                     1e-5,
                 )
             };
-            layers.push(Layer::new(
+            let mut layer = Layer::new(
                 kernel,
                 z.clone(),
                 m,
@@ -332,7 +338,11 @@ impl DeepGp {
                 mean.clone(),
                 scale,
                 &device,
-            )?);
+            )?;
+            if let Some(c) = anchors {
+                layer.set_anchors(c)?;
+            }
+            layers.push(layer);
             if l < last {
                 if let Mean::Linear { values, .. } = &mean {
                     h = matmul(&h, n, d_in, values, d_out);
@@ -672,6 +682,14 @@ impl DeepGp {
             input_dim: self.input_dim,
             means: self.layers.iter().map(|l| l.mean().clone()).collect(),
             jitters: self.layers.iter().map(|l| l.jitter()).collect(),
+            anchors: self
+                .layers
+                .iter()
+                .map(|l| match l.anchors() {
+                    Some(a) => a.flatten_all()?.to_vec1::<f64>().map(Some),
+                    None => Ok(None),
+                })
+                .collect::<Result<_, _>>()?,
             params: store(&self.named_vars())?,
         })
     }
@@ -750,6 +768,20 @@ impl DeepGp {
             )
             .map_err(|e| GpError::Model(format!("layer {l}: {e}")))?;
             layer.set_jitter(file.jitters[l]);
+            match (
+                ls.kernel == KernelName::GacKmeans,
+                file.anchors.get(l).cloned().flatten(),
+            ) {
+                (true, Some(c)) => layer
+                    .set_anchors(c)
+                    .map_err(|e| GpError::Model(format!("layer {l}'s anchors: {e}")))?,
+                (true, None) => {
+                    return Err(GpError::Model(format!(
+                        "layer {l} is gac-kmeans but the file has no anchors for it"
+                    )))
+                }
+                (false, _) => {}
+            }
             layers.push(layer);
             if l < last {
                 d_in = d_out;

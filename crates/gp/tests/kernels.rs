@@ -460,3 +460,69 @@ fn nn_gp_model_files_predict_the_same_and_cross_validation_runs_on_clouds() {
     .to_string();
     assert!(e.contains("not clouds of 64 points"), "{e}");
 }
+
+#[test]
+fn gac_with_fixed_k_means_anchors_learns_keeps_its_anchors_and_round_trips() {
+    let (x, y) = rings(40, 61);
+    let (xt, yt) = rings(30, 62);
+    let spec = ModelSpec {
+        layers: parse_layers("gac-kmeans").unwrap(),
+        inducing: 16,
+        task: Task::Classification {
+            classes: 3,
+            likelihood_samples: 8,
+        },
+        seed: 4,
+    };
+    let mut model = DeepGp::build(spec, &x, 8).unwrap();
+    let before = model.layers()[0]
+        .anchors()
+        .unwrap()
+        .flatten_all()
+        .unwrap()
+        .to_vec1::<f64>()
+        .unwrap();
+    // 64 centres of the 120 training rows, not the 16 inducing points.
+    assert_eq!(before.len(), 64 * 8);
+    let opts = TrainOptions {
+        epochs: 150,
+        batch_size: 60,
+        lr: 0.02,
+        samples: 1,
+        seed: 2,
+        lr_drop: None,
+    };
+    model
+        .train(&x, &Targets::Classes(&y), &opts, &mut |_, _| {})
+        .unwrap();
+    let after = model.layers()[0]
+        .anchors()
+        .unwrap()
+        .flatten_all()
+        .unwrap()
+        .to_vec1::<f64>()
+        .unwrap();
+    assert_eq!(before, after, "fixed anchors moved in training");
+    let Prediction::Classes { labels, probs } = model.predict(&xt, 20, 8, 1).unwrap() else {
+        panic!("classes");
+    };
+    let acc = labels.iter().zip(&yt).filter(|(a, b)| a == b).count() as f64 / yt.len() as f64;
+    eprintln!("gac-kmeans on rings: accuracy {acc:.3}");
+    assert!(acc > 0.8, "accuracy {acc} (chance 0.333)");
+    let file = model.to_file().unwrap();
+    let back =
+        DeepGp::from_file(&serde_json::from_str(&serde_json::to_string(&file).unwrap()).unwrap())
+            .unwrap();
+    let Prediction::Classes { probs: p2, .. } = back.predict(&xt, 20, 8, 1).unwrap() else {
+        panic!("classes");
+    };
+    assert_eq!(probs, p2);
+    let mut bad = file.clone();
+    bad.anchors[0] = None;
+    let e = DeepGp::from_file(&bad).err().unwrap().to_string();
+    assert!(e.contains("no anchors"), "{e}");
+    let mut bad = file;
+    bad.anchors[0].as_mut().unwrap().pop();
+    let e = DeepGp::from_file(&bad).err().unwrap().to_string();
+    assert!(e.contains("anchor values"), "{e}");
+}
