@@ -383,6 +383,30 @@ fn report_status(s: &spdeshape_cohort::CohortSummary, dir: &Path, quiet: bool) -
     Ok(())
 }
 
+/// The encoded file of a table of `values.len() / dim` rows by `dim` columns (one vector field
+/// `name`), for [`write_folder`].
+pub fn table_files(
+    path: &Path,
+    name: &str,
+    dim: usize,
+    values: Vec<f64>,
+) -> Result<Vec<(PathBuf, Vec<u8>)>> {
+    let mut fs = spdeshape_mesh::Fields::new(values.len() / dim.max(1), false);
+    fs.insert(spdeshape_mesh::Field::vector(name, dim, values))?;
+    Ok(spdeshape_io::files_of(
+        path,
+        &spdeshape_io::Data::Fields(fs),
+        &Default::default(),
+    )?)
+}
+
+/// Creates `dir` and writes every file into it, all renamed into place together.
+pub fn write_folder(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    spdeshape_io::write_all(files)?;
+    Ok(())
+}
+
 fn features_cmd(a: FeaturesArgs, quiet: bool) -> Result<()> {
     let mut s = ClassifySettings::new(
         a.features.iter().map(|&f| f.into()).collect(),
@@ -400,18 +424,12 @@ fn features_cmd(a: FeaturesArgs, quiet: bool) -> Result<()> {
             .flat_map(|i| (0..d).map(move |j| (i, j)))
             .map(|(i, j)| table.x[(i, j)])
             .collect();
-        let mut fs = spdeshape_mesh::Fields::new(n, false);
-        fs.insert(spdeshape_mesh::Field::vector("features", d, values))?;
         let path = a.output.join(format!(
             "features_{}_L{}.npy",
             table.kind.name(),
             table.landmarks
         ));
-        files.extend(spdeshape_io::files_of(
-            &path,
-            &spdeshape_io::Data::Fields(fs),
-            &Default::default(),
-        )?);
+        files.extend(table_files(&path, "features", d, values)?);
     }
     let labels: String = t
         .labels
@@ -421,9 +439,7 @@ fn features_cmd(a: FeaturesArgs, quiet: bool) -> Result<()> {
     files.push((a.output.join("labels.txt"), labels.into_bytes()));
     let ids: String = t.ids.iter().map(|id| format!("{id}\n")).collect();
     files.push((a.output.join("subjects.txt"), ids.into_bytes()));
-    std::fs::create_dir_all(&a.output)
-        .with_context(|| format!("cannot create {}", a.output.display()))?;
-    spdeshape_io::write_all(&files)?;
+    write_folder(&a.output, &files)?;
     if !quiet {
         println!(
             "{rows} subjects ({} excluded), {} feature tables in {}",
@@ -863,30 +879,17 @@ fn simulate_shapes(a: SimulateShapesArgs, quiet: bool) -> Result<()> {
         .collect();
     files.push((a.output.join("labels.txt"), labels.into_bytes()));
     for t in &set.tables {
-        let mut fs = spdeshape_mesh::Fields::new(set.labels.len(), false);
-        fs.insert(spdeshape_mesh::Field::vector(
-            "features",
-            t.cols,
-            t.values.clone(),
-        ))?;
         let path = a
             .output
             .join(format!("features_L{}_{}.npy", t.landmarks, t.mode.name()));
-        let encoded = spdeshape_io::files_of(&path, &Data::Fields(fs), &Default::default())?;
-        files.extend(encoded);
+        files.extend(table_files(&path, "features", t.cols, t.values.clone())?);
     }
     if a.points > 0 {
-        let mut fs = spdeshape_mesh::Fields::new(set.labels.len(), false);
-        fs.insert(spdeshape_mesh::Field::vector(
+        files.extend(table_files(
+            &a.output.join("points.npy"),
             "points",
             3 * a.points,
             set.clouds.clone(),
-        ))?;
-        let path = a.output.join("points.npy");
-        files.extend(spdeshape_io::files_of(
-            &path,
-            &Data::Fields(fs),
-            &Default::default(),
         )?);
     }
     files.push((
@@ -897,9 +900,7 @@ fn simulate_shapes(a: SimulateShapesArgs, quiet: bool) -> Result<()> {
             "templates": a.templates,
         }))?,
     ));
-    std::fs::create_dir_all(&a.output)
-        .with_context(|| format!("cannot create {}", a.output.display()))?;
-    spdeshape_io::write_all(&files)?;
+    write_folder(&a.output, &files)?;
     if !quiet {
         println!(
             "{} instances of {} classes; {} feature tables in {}",

@@ -343,6 +343,10 @@ fn corpus(a: &BenchGmArgs) -> Result<()> {
             max_volume: (a.max_volume > 0.0).then_some(a.max_volume),
             ..TetParams::default()
         },
+        repair: spdeshape_meshgen::RepairParams {
+            count_near: true,
+            ..Default::default()
+        },
         ..GmParams::default()
     };
     let cases = corpus_cases(a);

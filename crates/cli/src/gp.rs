@@ -647,18 +647,14 @@ pub fn bench(a: BenchGpArgs) -> Result<()> {
     let (xt, yt) = bench_data(a.test, d, a.seed + 1, &mix);
     let names: Vec<String> = (0..4).map(|c| c.to_string()).collect();
     if let Some(dir) = &a.write_data {
-        std::fs::create_dir_all(dir)?;
+        let mut files = Vec::new();
         for (name, rows, labels) in [("train", &x, &y), ("test", &xt, &yt)] {
-            let mut fs = spdeshape_mesh::Fields::new(labels.len(), false);
-            fs.insert(spdeshape_mesh::Field::vector("x", d, rows.clone()))?;
-            spdeshape_io::write(
-                &dir.join(format!("x_{name}.npy")),
-                &Data::Fields(fs),
-                &Default::default(),
-            )?;
+            let path = dir.join(format!("x_{name}.npy"));
+            files.extend(crate::cohort::table_files(&path, "x", d, rows.clone())?);
             let text: String = labels.iter().map(|c| format!("{c}\n")).collect();
-            spdeshape_io::write_bytes(&dir.join(format!("y_{name}.txt")), text.as_bytes())?;
+            files.push((dir.join(format!("y_{name}.txt")), text.into_bytes()));
         }
+        crate::cohort::write_folder(dir, &files)?;
     }
     println!(
         "data: {} train / {} test rows x {d} features, 4 classes (seed {})",

@@ -63,13 +63,13 @@ pub fn near_contacts(vertices: &[Point], faces: &[[u32; 3]], ratio: f64) -> Vec<
 
 /// The distance between two triangles that do not intersect: the least of the distances of
 /// each one's corners to the other and of each pair of edges (for intersecting triangles it
-/// can exceed 0). Closest points after Ericson, Real-Time Collision Detection, 5.1.5 and
-/// 5.1.9.
+/// can exceed 0). Point-triangle distances by [`vec3::point_triangle`], segment distances
+/// after Ericson, Real-Time Collision Detection, 5.1.9.
 pub fn triangle_distance(a: &[Point; 3], b: &[Point; 3]) -> f64 {
     let mut d = f64::INFINITY;
     for k in 0..3 {
-        d = d.min(vec3::dist(&a[k], &closest_on_triangle(&a[k], b)));
-        d = d.min(vec3::dist(&b[k], &closest_on_triangle(&b[k], a)));
+        d = d.min(vec3::point_triangle(&a[k], &b[0], &b[1], &b[2]));
+        d = d.min(vec3::point_triangle(&b[k], &a[0], &a[1], &a[2]));
         for l in 0..3 {
             d = d.min(segment_distance(
                 &a[k],
@@ -80,55 +80,6 @@ pub fn triangle_distance(a: &[Point; 3], b: &[Point; 3]) -> f64 {
         }
     }
     d
-}
-
-/// The point of triangle `t` closest to `p` (Ericson 5.1.5, by Voronoi regions).
-fn closest_on_triangle(p: &Point, t: &[Point; 3]) -> Point {
-    let [a, b, c] = t;
-    let ab = vec3::sub(b, a);
-    let ac = vec3::sub(c, a);
-    let ap = vec3::sub(p, a);
-    let (d1, d2) = (vec3::dot(&ab, &ap), vec3::dot(&ac, &ap));
-    if d1 <= 0.0 && d2 <= 0.0 {
-        return *a;
-    }
-    let bp = vec3::sub(p, b);
-    let (d3, d4) = (vec3::dot(&ab, &bp), vec3::dot(&ac, &bp));
-    if d3 >= 0.0 && d4 <= d3 {
-        return *b;
-    }
-    let at = |u: &Point, s: f64, v: &Point| [u[0] + s * v[0], u[1] + s * v[1], u[2] + s * v[2]];
-    let vc = d1 * d4 - d3 * d2;
-    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
-        return at(a, d1 / (d1 - d3), &ab);
-    }
-    let cp = vec3::sub(p, c);
-    let (d5, d6) = (vec3::dot(&ab, &cp), vec3::dot(&ac, &cp));
-    if d6 >= 0.0 && d5 <= d6 {
-        return *c;
-    }
-    let vb = d5 * d2 - d1 * d6;
-    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
-        return at(a, d2 / (d2 - d6), &ac);
-    }
-    let va = d3 * d6 - d5 * d4;
-    if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
-        return at(b, (d4 - d3) / ((d4 - d3) + (d5 - d6)), &vec3::sub(c, b));
-    }
-    let denom = va + vb + vc;
-    if denom == 0.0 {
-        // A degenerate triangle: the nearest of its corners.
-        return *[a, b, c]
-            .into_iter()
-            .min_by(|x, y| vec3::dist(p, x).total_cmp(&vec3::dist(p, y)))
-            .unwrap_or(a);
-    }
-    let (v, w) = (vb / denom, vc / denom);
-    [
-        a[0] + ab[0] * v + ac[0] * w,
-        a[1] + ab[1] * v + ac[1] * w,
-        a[2] + ab[2] * v + ac[2] * w,
-    ]
 }
 
 /// The distance between segments `p1 q1` and `p2 q2` (Ericson 5.1.9).

@@ -107,7 +107,7 @@ pub struct GmReport {
     /// One entry per repair round.
     pub rounds: Vec<RoundReport>,
     /// Near contacts of the repaired shell: non-adjacent faces closer than 0.05 of their mean
-    /// edge length that do not intersect (counted, not moved).
+    /// edge length that do not intersect (counted with `RepairParams::count_near`, not moved).
     pub near_contacts: DefectCounts,
     /// Pial vertices moved by the repair, and the largest move.
     pub pial_moved: (usize, f64),
@@ -301,9 +301,10 @@ pub fn generate(
             .copied()
             .filter(|&b| b > params.tet.radius_edge),
     );
-    let mut tet_attempts = Vec::new();
-    let mut result = None;
-    for (k, &radius_edge) in bounds.iter().enumerate() {
+    let mut tet_attempts: Vec<TetAttempt> = Vec::new();
+    let mut k = 0;
+    let checked = loop {
+        let radius_edge = bounds[k];
         let tp = TetParams {
             radius_edge,
             ..params.tet.clone()
@@ -312,50 +313,40 @@ pub fn generate(
         let out = tetrahedralizer
             .tetrahedralize(&plc, &tp)
             .and_then(|raw| tetra::check(&plc, raw, tp.preserve_boundary));
-        let secs = t.elapsed().as_secs_f64();
-        match out {
+        let seconds = t.elapsed().as_secs_f64();
+        let e = match out {
             Ok(c) => {
                 tet_attempts.push(TetAttempt {
                     radius_edge,
-                    seconds: secs,
+                    seconds,
                     error: None,
                 });
-                result = Some(c);
-                break;
+                break c;
             }
             Err(e @ MeshgenError::Parameter(_)) => return Err(e),
-            Err(e) if k + 1 == bounds.len() => {
-                let e = match e {
-                    MeshgenError::Tetrahedralize(m) => m,
-                    other => other.to_string(),
-                };
-                let tried: Vec<String> = tet_attempts
-                    .iter()
-                    .map(|a: &TetAttempt| format!("{}", a.radius_edge))
-                    .chain(std::iter::once(format!("{radius_edge}")))
-                    .collect();
-                return Err(MeshgenError::Tetrahedralize(format!(
-                    "{e} (tried radius-edge bounds {}; the surface may have nearly touching faces: raise --rounds or fix the surfaces)",
-                    tried.join(", ")
-                )));
-            }
-            Err(e) => {
-                progress("tetrahedralizing again with a looser quality bound");
-                warnings.push(format!(
-                    "the tetrahedralization with radius-edge bound {radius_edge} failed ({e}); retried with {}",
-                    bounds[k + 1]
-                ));
-                tet_attempts.push(TetAttempt {
-                    radius_edge,
-                    seconds: secs,
-                    error: Some(e.to_string()),
-                });
-            }
+            Err(MeshgenError::Tetrahedralize(m)) => m,
+            Err(other) => other.to_string(),
+        };
+        tet_attempts.push(TetAttempt {
+            radius_edge,
+            seconds,
+            error: Some(e.clone()),
+        });
+        k += 1;
+        if k == bounds.len() {
+            let tried: Vec<String> = tet_attempts
+                .iter()
+                .map(|a| a.radius_edge.to_string())
+                .collect();
+            return Err(MeshgenError::Tetrahedralize(format!(
+                "{e} (tried radius-edge bounds {}; the surface has no intersecting faces but the tetrahedralizer cannot recover it as it is: smooth or remesh the surfaces)",
+                tried.join(", ")
+            )));
         }
-    }
-    let Some(checked) = result else {
-        return Err(MeshgenError::Tetrahedralize(
-            "no tetrahedralization was attempted".into(),
+        progress("tetrahedralizing again with a looser quality bound");
+        warnings.push(format!(
+            "the tetrahedralization with radius-edge bound {radius_edge} failed ({e}); retried with {}",
+            bounds[k]
         ));
     };
     lap("tetrahedralize", &mut seconds);

@@ -26,6 +26,9 @@ pub struct RepairParams {
     /// units; 1 mm, below the cortex's thickness scale). Vertices the push rounds already
     /// moved further are not moved further by smoothing.
     pub max_move: f64,
+    /// Also count the near contacts of the repaired shell for the report (a diagnostic:
+    /// about 0.2 s on a 120k-face pair; `bench gm-mesh --corpus` turns it on).
+    pub count_near: bool,
 }
 
 impl Default for RepairParams {
@@ -37,6 +40,7 @@ impl Default for RepairParams {
             smooth: 5,
             escalate: 4,
             max_move: 1.0,
+            count_near: false,
         }
     }
 }
@@ -219,7 +223,8 @@ pub struct RepairOutcome {
     /// Defects left after the last round (zero when repaired).
     pub remaining: DefectCounts,
     /// Near contacts of the repaired shell (non-adjacent faces closer than [`NEAR`] times
-    /// their mean edge length), counted for the report; zero when defects remain.
+    /// their mean edge length), counted for the report with `count_near`; zero otherwise and
+    /// when defects remain.
     pub near_left: DefectCounts,
     /// The remaining pairs, as shell face indices.
     pub remaining_pairs: Vec<(u32, u32)>,
@@ -263,9 +268,9 @@ pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> R
             } else {
                 (&map.white, &map.white_vote)
             };
-            let mut set: Vec<bool> = marks.iter().map(|&m| m > 0).collect();
+            let level = ring_levels(marks, &adj, params.rings);
             // Direction per vertex (+1 along the outward normal): the sign of its votes;
-            // a ring vertex takes the sign of its marked neighbours' total.
+            // a ring vertex takes the sign of the total of the ring inside it.
             let mut dir: Vec<f64> = votes
                 .iter()
                 .map(|&v| match v.signum() {
@@ -273,23 +278,21 @@ pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> R
                     s => s as f64,
                 })
                 .collect();
-            for _ in 0..params.rings {
+            for r in 1..=params.rings {
                 let grow: Vec<(usize, f64)> = (0..n)
-                    .filter(|&v| !set[v] && adj[v].iter().any(|&u| set[u as usize]))
+                    .filter(|&v| level[v] == Some(r))
                     .map(|v| {
                         let t: f64 = adj[v].iter().map(|&u| dir[u as usize]).sum();
                         (v, t.signum())
                     })
                     .collect();
                 for (v, d) in grow {
-                    set[v] = true;
                     dir[v] = d;
                 }
             }
-            for v in 0..n {
-                set[v] &= in_shell[v];
-            }
-            let ids: Vec<usize> = (0..n).filter(|&v| set[v]).collect();
+            let ids: Vec<usize> = (0..n)
+                .filter(|&v| level[v].is_some() && in_shell[v])
+                .collect();
             if ids.is_empty() {
                 continue;
             }
@@ -312,41 +315,38 @@ pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> R
             pial_moved: moved[0],
             white_moved: moved[1],
         });
-        let d = detect(pair, shell);
-        hits = d.0;
-        found = d.1;
-        map = d.2;
+        (hits, found, map) = detect(pair, shell);
     }
     for step in [Step::Smooth, Step::Towards] {
         for _ in 0..params.escalate {
             if hits.is_empty() {
                 break;
             }
-            let moved = escalate(
-                pair,
-                (&start_p, &start_w),
-                &adj,
-                &in_shell,
-                &map,
-                step,
+            let ctx = Escalation {
+                start: (&start_p, &start_w),
+                adj: &adj,
+                in_shell: &in_shell,
+                map: &map,
                 params,
-            );
+            };
+            let moved = if step == Step::Smooth {
+                ctx.smooth(pair)
+            } else {
+                ctx.towards(pair)
+            };
             rounds.push(RoundReport {
                 step,
                 found: found.clone(),
                 pial_moved: moved[0],
                 white_moved: moved[1],
             });
-            let d = detect(pair, shell);
-            hits = d.0;
-            found = d.1;
-            map = d.2;
+            (hits, found, map) = detect(pair, shell);
         }
     }
     // Near contacts are counted, not moved: a separation step on them (moving their
     // vertices apart) was tried on a jittered pycortex S1 and created intersections, and
     // TetGen's failure there was not at them (docs/math.md §12).
-    let near_left = if hits.is_empty() {
+    let near_left = if hits.is_empty() && params.count_near {
         detect_near(pair, shell).1
     } else {
         DefectCounts::default()
@@ -365,9 +365,9 @@ pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> R
     }
 }
 
-/// The marked vertices of one surface grown by `rings` rings (shell vertices only), with the
-/// ring each was reached in (0 = marked).
-fn grown(marks: &[u32], adj: &[Vec<u32>], in_shell: &[bool], rings: usize) -> Vec<(usize, usize)> {
+/// For each vertex, the ring around the marked vertices it lies in (0 = marked, up to
+/// `rings`), or `None` beyond.
+fn ring_levels(marks: &[u32], adj: &[Vec<u32>], rings: usize) -> Vec<Option<usize>> {
     let n = marks.len();
     let mut level: Vec<Option<usize>> = marks.iter().map(|&m| (m > 0).then_some(0)).collect();
     for r in 1..=rings {
@@ -380,100 +380,110 @@ fn grown(marks: &[u32], adj: &[Vec<u32>], in_shell: &[bool], rings: usize) -> Ve
             level[v] = Some(r);
         }
     }
-    (0..n)
-        .filter(|&v| in_shell[v])
-        .filter_map(|v| level[v].map(|l| (v, l)))
-        .collect()
+    level
 }
 
-/// One escalation round of `step` on both surfaces; the vertices moved per surface.
-fn escalate(
-    pair: &mut SurfacePair,
-    start: (&[Point], &[Point]),
-    adj: &[Vec<u32>],
-    in_shell: &[bool],
-    map: &DefectMap,
-    step: Step,
-    params: &RepairParams,
-) -> [usize; 2] {
-    let mut moved = [0usize; 2];
-    for (k, side) in [Side::Pial, Side::White].into_iter().enumerate() {
-        let (marks, votes, origin) = match side {
-            Side::Pial => (&map.pial, &map.pial_vote, start.0),
-            Side::White => (&map.white, &map.white_vote, start.1),
-        };
-        match step {
-            Step::Smooth => {
-                let set = grown(marks, adj, in_shell, 2);
-                let ids: Vec<usize> = set.iter().map(|&(v, _)| v).collect();
-                if ids.is_empty() {
-                    continue;
-                }
-                let x = match side {
-                    Side::Pial => &mut pair.pial,
-                    Side::White => &mut pair.white,
-                };
-                let before: Vec<Point> = ids.iter().map(|&v| x[v]).collect();
-                taubin(x, adj, &ids, 10);
-                for (i, &v) in ids.iter().enumerate() {
-                    // Within max_move of the start, or no further than it already was.
-                    let limit = params.max_move.max(vec3::dist(&before[i], &origin[v]));
-                    let d = vec3::sub(&x[v], &origin[v]);
-                    let l = vec3::norm(&d);
-                    if l > limit {
-                        for c in 0..3 {
-                            x[v][c] = origin[v][c] + d[c] * limit / l;
-                        }
-                    }
-                }
-                moved[k] = ids.len();
-            }
-            Step::Towards => {
-                let set = grown(marks, adj, in_shell, 1);
-                // A vertex's direction: its own votes, or for a ring vertex its marked
-                // neighbours'.
-                let vote = |v: usize| -> i32 {
-                    if marks[v] > 0 {
-                        votes[v]
-                    } else {
-                        adj[v].iter().map(|&u| votes[u as usize]).sum()
-                    }
-                };
-                let normals = match side {
-                    Side::Pial => vertex_normals(&pair.pial, &pair.faces),
-                    Side::White => vertex_normals(&pair.white, &pair.faces),
-                };
-                let mut count = 0;
-                for &(v, ring) in &set {
-                    let weight = if ring == 0 { 1.0 } else { 0.5 };
-                    let own = match side {
-                        Side::Pial => vote(v) < 0,
-                        Side::White => vote(v) > 0,
-                    };
-                    let (p, w) = (pair.pial[v], pair.white[v]);
-                    let (x, other, out) = match side {
-                        Side::Pial => (&mut pair.pial[v], w, 1.0),
-                        Side::White => (&mut pair.white[v], p, -1.0),
-                    };
-                    if own {
-                        // A fold of this surface: a quarter of the way to the other one.
-                        for c in 0..3 {
-                            x[c] += 0.25 * weight * (other[c] - x[c]);
-                        }
-                    } else {
-                        // A crossing: apart, half the push.
-                        for c in 0..3 {
-                            x[c] += out * 0.5 * weight * params.push * normals[v][c];
-                        }
-                    }
-                    count += 1;
-                }
-                moved[k] = count;
-            }
-            Step::Push => {}
+/// What an escalation round works from: the start positions, the triangulation, the defect
+/// marks of the last detection.
+struct Escalation<'a> {
+    start: (&'a [Point], &'a [Point]),
+    adj: &'a [Vec<u32>],
+    in_shell: &'a [bool],
+    map: &'a DefectMap,
+    params: &'a RepairParams,
+}
+
+impl Escalation<'_> {
+    /// The marks, votes and start positions of one surface.
+    fn side(&self, side: Side) -> (&[u32], &[i32], &[Point]) {
+        match side {
+            Side::Pial => (&self.map.pial, &self.map.pial_vote, self.start.0),
+            Side::White => (&self.map.white, &self.map.white_vote, self.start.1),
         }
     }
-    moved
+
+    /// Shell vertices within `rings` rings of the marks, with their ring.
+    fn set(&self, marks: &[u32], rings: usize) -> Vec<(usize, usize)> {
+        ring_levels(marks, self.adj, rings)
+            .into_iter()
+            .enumerate()
+            .filter(|&(v, _)| self.in_shell[v])
+            .filter_map(|(v, l)| l.map(|l| (v, l)))
+            .collect()
+    }
+
+    /// [`Step::Smooth`] on both surfaces; the vertices moved per surface.
+    fn smooth(&self, pair: &mut SurfacePair) -> [usize; 2] {
+        let mut moved = [0usize; 2];
+        for (k, side) in [Side::Pial, Side::White].into_iter().enumerate() {
+            let (marks, _, origin) = self.side(side);
+            let ids: Vec<usize> = self.set(marks, 2).into_iter().map(|(v, _)| v).collect();
+            let x = match side {
+                Side::Pial => &mut pair.pial,
+                Side::White => &mut pair.white,
+            };
+            let before: Vec<Point> = ids.iter().map(|&v| x[v]).collect();
+            taubin(x, self.adj, &ids, 10);
+            for (i, &v) in ids.iter().enumerate() {
+                // Within max_move of the start, or no further than it already was.
+                let limit = self.params.max_move.max(vec3::dist(&before[i], &origin[v]));
+                let d = vec3::sub(&x[v], &origin[v]);
+                let l = vec3::norm(&d);
+                if l > limit {
+                    for c in 0..3 {
+                        x[v][c] = origin[v][c] + d[c] * limit / l;
+                    }
+                }
+            }
+            moved[k] = ids.len();
+        }
+        moved
+    }
+
+    /// [`Step::Towards`] on both surfaces; the vertices moved per surface.
+    fn towards(&self, pair: &mut SurfacePair) -> [usize; 2] {
+        let mut moved = [0usize; 2];
+        for (k, side) in [Side::Pial, Side::White].into_iter().enumerate() {
+            let (marks, votes, _) = self.side(side);
+            let set = self.set(marks, 1);
+            // A vertex's direction: its own votes, or for a ring vertex its marked
+            // neighbours'.
+            let vote = |v: usize| -> i32 {
+                if marks[v] > 0 {
+                    votes[v]
+                } else {
+                    self.adj[v].iter().map(|&u| votes[u as usize]).sum()
+                }
+            };
+            let normals = match side {
+                Side::Pial => vertex_normals(&pair.pial, &pair.faces),
+                Side::White => vertex_normals(&pair.white, &pair.faces),
+            };
+            for &(v, ring) in &set {
+                let weight = if ring == 0 { 1.0 } else { 0.5 };
+                let (own, out) = match side {
+                    Side::Pial => (vote(v) < 0, 1.0),
+                    Side::White => (vote(v) > 0, -1.0),
+                };
+                let (p, w) = (pair.pial[v], pair.white[v]);
+                let (x, other) = match side {
+                    Side::Pial => (&mut pair.pial[v], w),
+                    Side::White => (&mut pair.white[v], p),
+                };
+                for c in 0..3 {
+                    x[c] += if own {
+                        // A fold of this surface: a quarter of the way to the other one.
+                        0.25 * weight * (other[c] - x[c])
+                    } else {
+                        // A crossing: apart, half the push.
+                        out * 0.5 * weight * self.params.push * normals[v][c]
+                    };
+                }
+            }
+            moved[k] = set.len();
+        }
+        moved
+    }
 }
 
 /// The mean of the neighbours of each vertex of `ids` (`None` for a vertex without any).

@@ -93,54 +93,7 @@ impl Soup {
     }
 }
 
-/// Distance from `p` to triangle `a b c` (closest-point regions, Ericson 2005 §5.1.5).
-pub fn point_triangle(p: &Point, a: &Point, b: &Point, c: &Point) -> f64 {
-    let ab = vec3::sub(b, a);
-    let ac = vec3::sub(c, a);
-    let ap = vec3::sub(p, a);
-    let d1 = vec3::dot(&ab, &ap);
-    let d2 = vec3::dot(&ac, &ap);
-    if d1 <= 0.0 && d2 <= 0.0 {
-        return vec3::dist(p, a);
-    }
-    let bp = vec3::sub(p, b);
-    let d3 = vec3::dot(&ab, &bp);
-    let d4 = vec3::dot(&ac, &bp);
-    if d3 >= 0.0 && d4 <= d3 {
-        return vec3::dist(p, b);
-    }
-    let vc = d1 * d4 - d3 * d2;
-    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
-        let v = d1 / (d1 - d3);
-        return vec3::dist(p, &[a[0] + v * ab[0], a[1] + v * ab[1], a[2] + v * ab[2]]);
-    }
-    let cp = vec3::sub(p, c);
-    let d5 = vec3::dot(&ab, &cp);
-    let d6 = vec3::dot(&ac, &cp);
-    if d6 >= 0.0 && d5 <= d6 {
-        return vec3::dist(p, c);
-    }
-    let vb = d5 * d2 - d1 * d6;
-    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
-        let w = d2 / (d2 - d6);
-        return vec3::dist(p, &[a[0] + w * ac[0], a[1] + w * ac[1], a[2] + w * ac[2]]);
-    }
-    let va = d3 * d6 - d5 * d4;
-    if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
-        let w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-        let bc = vec3::sub(c, b);
-        return vec3::dist(p, &[b[0] + w * bc[0], b[1] + w * bc[1], b[2] + w * bc[2]]);
-    }
-    let denom = 1.0 / (va + vb + vc);
-    let v = vb * denom;
-    let w = vc * denom;
-    let q = [
-        a[0] + ab[0] * v + ac[0] * w,
-        a[1] + ab[1] * v + ac[1] * w,
-        a[2] + ab[2] * v + ac[2] * w,
-    ];
-    vec3::dist(p, &q)
-}
+pub use spdeshape_mesh::vec3::point_triangle;
 
 /// The boundary triangles of one side of a gray-matter mesh (all three corners on it).
 pub fn side_faces(gm: &GrayMatter<'_>, side: Label) -> Vec<[u32; 3]> {
