@@ -69,11 +69,11 @@ pub struct GmOptions {
     /// (0: none).
     #[arg(long, default_value_t = 4)]
     escalate: usize,
-    /// The most an escalation step moves a vertex from where it started (mm for FreeSurfer
-    /// input).
-    #[arg(long, default_value_t = 1.0)]
+    /// The most a push round or a smoothing step moves a vertex from where it started (mm
+    /// for FreeSurfer input; moving a fold towards the other surface may go further).
+    #[arg(long, default_value_t = 2.0)]
     max_move: f64,
-    /// Seconds TetGen may run before it is stopped.
+    /// Seconds TetGen may run before it is stopped, its retries included.
     #[arg(long, default_value_t = 1800.0)]
     time_limit: f64,
     /// TetGen executable (default: $SPDESHAPE_TETGEN, else `tetgen` on the PATH; Debian:
@@ -147,10 +147,11 @@ pub fn run(a: GmMeshArgs, quiet: bool) -> Result<()> {
     write_gray_matter(mesh, &report, &a.output, &rpath)?;
     if !quiet {
         println!(
-            "{}: {} vertices ({} added inside), {} tets, volume {:.6}; {} repair rounds, {} pial and {} white vertices moved; report {}",
+            "{}: {} vertices ({} added, {} of them on the surface), {} tets, volume {:.6}; {} repair rounds, {} pial and {} white vertices moved; report {}",
             a.output.display(),
             report.vertices,
             report.steiner_points,
+            report.boundary_steiner_points,
             report.tets,
             report.volume,
             report.rounds.len(),
@@ -384,8 +385,19 @@ fn corpus(a: &BenchGmArgs) -> Result<()> {
         match res {
             Ok((mesh, r)) => {
                 ok += 1;
-                let steps =
-                    |s: spdeshape_meshgen::Step| r.rounds.iter().filter(|x| x.step == s).count();
+                // Rounds of a step, and how many of them were undone (no progress).
+                let steps = |s: spdeshape_meshgen::Step| {
+                    let of: Vec<bool> = r
+                        .rounds
+                        .iter()
+                        .filter(|x| x.step == s)
+                        .map(|x| x.kept)
+                        .collect();
+                    match of.iter().filter(|&&k| !k).count() {
+                        0 => of.len().to_string(),
+                        u => format!("{} ({u} undone)", of.len()),
+                    }
+                };
                 let mv = |m: &spdeshape_meshgen::MoveStats| {
                     format!(
                         "{} moved, >0.5/1/2 mm {}/{}/{}, p99 {:.2}, max {:.2}",
@@ -401,14 +413,18 @@ fn corpus(a: &BenchGmArgs) -> Result<()> {
                     r.near_contacts.band
                 );
                 println!(
-                    "{name}: ok in {secs:.1} s; {} defects; rounds push {} smooth {} towards {}; near contacts {}; tetgen runs {}; pial {}; white {}; {} tets",
+                    "{name}: ok in {secs:.1} s; {} defects; rounds push {} smooth {} towards {}; near contacts {}; tetgen runs {}{}; pial {}; white {}; {} tets",
                     r.defects_initial.pairs,
                     steps(spdeshape_meshgen::Step::Push),
                     steps(spdeshape_meshgen::Step::Smooth),
                     steps(spdeshape_meshgen::Step::Towards),
                     near,
-
                     r.tet_attempts.len(),
+                    if r.boundary_steiner_points > 0 {
+                        format!(" ({} points added on the surface)", r.boundary_steiner_points)
+                    } else {
+                        String::new()
+                    },
                     mv(&r.pial_moves),
                     mv(&r.white_moves),
                     mesh.n_tets()

@@ -36,7 +36,7 @@ pub use repair::{DefectCounts, MoveStats, RepairParams, RoundReport, Step};
 pub use shell::Shell;
 pub use tetra::{Plc, TetParams, Tetrahedralization, Tetrahedralizer};
 
-use spdeshape_mesh::{Field, TetMesh, TriMesh};
+use spdeshape_mesh::{Field, TetMesh, TriMesh, TET_FACES};
 use std::time::Instant;
 
 /// Where the cortex mask comes from.
@@ -127,8 +127,12 @@ pub struct GmReport {
     pub tet_params: TetParams,
     /// Output vertices.
     pub vertices: usize,
-    /// Of which added inside by the tetrahedralizer.
+    /// Of which added by the tetrahedralizer (inside, and on the surface when the boundary
+    /// could not be kept).
     pub steiner_points: usize,
+    /// Of the added points, those on the surface (0 unless every run that keeps the boundary
+    /// failed; they lie in the surface's triangles, which they split).
+    pub boundary_steiner_points: usize,
     /// Output tets.
     pub tets: usize,
     /// Boundary faces by label: pial, white, band.
@@ -146,6 +150,10 @@ pub struct GmReport {
 pub struct TetAttempt {
     /// The radius-edge bound of the run.
     pub radius_edge: f64,
+    /// Whether the run kept the boundary triangles as they are (TetGen `-Y`).
+    pub preserve_boundary: bool,
+    /// Its Steiner-point suppression level ([`TetParams::suppress_level`]).
+    pub suppress_level: u8,
     /// Seconds it took.
     pub seconds: f64,
     /// Why it failed (its message, or the check that its output did not pass); `None` for
@@ -155,14 +163,21 @@ pub struct TetAttempt {
 
 /// The radius-edge bounds tried after the requested one fails: TetGen's quality refinement
 /// is where it aborts on nearly degenerate input (its `flip41` assertion), and a looser bound
-/// refines less.
+/// refines less. Before them the requested bound is retried at [`RETRY_SUPPRESS_LEVEL`]
+/// (TetGen's boundary recovery, where it also aborts, then takes another path), and after
+/// them once more with points allowed on the surface (TetGen without `-Y`, which can split
+/// segments and facets to recover the boundary).
 pub const RETRY_RADIUS_EDGE: [f64; 2] = [1.5, 2.0];
+
+/// The Steiner-point suppression level of the first retry ([`TetParams::suppress_level`]).
+pub const RETRY_SUPPRESS_LEVEL: u8 = 4;
 
 /// Makes the gray-matter tet mesh of a pial and white surface pair.
 ///
-/// Output point fields: `source_surface` (1 pial, 2 white, 0 added inside),
+/// Output point fields: `source_surface` (1 pial, 2 white, 0 added inside; a point the
+/// tetrahedralizer added on the surface takes the surface it lies on, 0 inside a band face),
 /// `source_vertex` (index in the input surfaces, -1 for added points), `boundary` (0 inside,
-/// 1 pial, 2 white, 3 on a medial-band loop), `moved` (distance the repair moved the
+/// 1 pial, 2 white, 3 on a medial-band loop or face), `moved` (distance the repair moved the
 /// vertex), `defects` (intersecting face pairs touching the vertex before any repair). Tet fields: `region` (1, gray matter) and `face_labels` (4 per tet, face `i`
 /// opposite corner `i` as in [`spdeshape_mesh::TET_FACES`]: 0 inside, 1 pial, 2 white,
 /// 3 medial band). Metadata `spdeshape:input_vertices` holds the input surfaces' vertex
@@ -294,19 +309,36 @@ pub fn generate(
     progress("tetrahedralizing");
     // The requested bound, then looser ones while the tetrahedralizer fails (an abort, a
     // time-out, an output that fails the checks); parameter errors are not retried.
-    let mut bounds = vec![params.tet.radius_edge];
-    bounds.extend(
+    // (radius-edge bound, boundary kept, suppression level)
+    let (r0, keep, level) = (
+        params.tet.radius_edge,
+        params.tet.preserve_boundary,
+        params.tet.suppress_level,
+    );
+    let mut runs = vec![(r0, keep, level)];
+    if keep && level != RETRY_SUPPRESS_LEVEL {
+        runs.push((r0, true, RETRY_SUPPRESS_LEVEL));
+    }
+    runs.extend(
         RETRY_RADIUS_EDGE
             .iter()
-            .copied()
-            .filter(|&b| b > params.tet.radius_edge),
+            .filter(|&&b| b > r0)
+            .map(|&b| (b, keep, level)),
     );
+    if keep {
+        runs.push((r0, false, level));
+    }
     let mut tet_attempts: Vec<TetAttempt> = Vec::new();
     let mut k = 0;
+    // The time limit is for all runs together: a retry gets what is left.
+    let budget = Instant::now();
     let checked = loop {
-        let radius_edge = bounds[k];
+        let (radius_edge, preserve_boundary, suppress_level) = runs[k];
         let tp = TetParams {
             radius_edge,
+            preserve_boundary,
+            suppress_level,
+            time_limit: (params.tet.time_limit - budget.elapsed().as_secs_f64()).max(0.0),
             ..params.tet.clone()
         };
         let t = Instant::now();
@@ -318,6 +350,8 @@ pub fn generate(
             Ok(c) => {
                 tet_attempts.push(TetAttempt {
                     radius_edge,
+                    preserve_boundary,
+                    suppress_level,
                     seconds,
                     error: None,
                 });
@@ -329,24 +363,39 @@ pub fn generate(
         };
         tet_attempts.push(TetAttempt {
             radius_edge,
+            preserve_boundary,
+            suppress_level,
             seconds,
             error: Some(e.clone()),
         });
         k += 1;
-        if k == bounds.len() {
+        if budget.elapsed().as_secs_f64() >= params.tet.time_limit {
+            k = runs.len();
+        }
+        let run = |(b, p, l): (f64, bool, u8)| match (p, l) {
+            (false, _) => format!("radius-edge bound {b} with points allowed on the surface"),
+            (true, 2) => format!("radius-edge bound {b}"),
+            (true, l) => format!("radius-edge bound {b} at suppression level {l}"),
+        };
+        if k == runs.len() {
             let tried: Vec<String> = tet_attempts
                 .iter()
-                .map(|a| a.radius_edge.to_string())
+                .map(|a| run((a.radius_edge, a.preserve_boundary, a.suppress_level)))
                 .collect();
             return Err(MeshgenError::Tetrahedralize(format!(
-                "{e} (tried radius-edge bounds {}; the surface has no intersecting faces but the tetrahedralizer cannot recover it as it is: smooth or remesh the surfaces)",
-                tried.join(", ")
+                "{e} (tried {}; the surface has no intersecting faces but the tetrahedralizer cannot recover it as it is: smooth or remesh the surfaces)",
+                tried.join("; ")
             )));
         }
-        progress("tetrahedralizing again with a looser quality bound");
+        progress(match runs[k] {
+            (_, false, _) => "tetrahedralizing again with points allowed on the surface",
+            (b, _, _) if b > radius_edge => "tetrahedralizing again with a looser quality bound",
+            _ => "tetrahedralizing again with another boundary recovery",
+        });
         warnings.push(format!(
-            "the tetrahedralization with radius-edge bound {radius_edge} failed ({e}); retried with {}",
-            bounds[k]
+            "the tetrahedralization with {} failed ({e}); retried with {}",
+            run(runs[k - 1]),
+            run(runs[k])
         ));
     };
     lap("tetrahedralize", &mut seconds);
@@ -379,6 +428,52 @@ pub fn generate(
                 boundary[v as usize] = shell::BAND as f64;
             }
         }
+    }
+    // Points the tetrahedralizer added on the surface: the labels of the boundary faces
+    // around them (a bit per label), then the surface they lie on.
+    let mut on = vec![0u8; nv - ns];
+    for (tet, fl) in checked.tets.iter().zip(&checked.face_labels) {
+        for (i, &l) in fl.iter().enumerate() {
+            if l > 0 {
+                for c in TET_FACES[i] {
+                    let v = tet[c] as usize;
+                    if v >= ns {
+                        on[v - ns] |= 1 << l;
+                    }
+                }
+            }
+        }
+    }
+    let (pial_bit, white_bit, band_bit) = (1u8 << 1, 1u8 << 2, 1u8 << shell::BAND);
+    for (j, &bits) in on.iter().enumerate() {
+        if bits == 0 {
+            continue;
+        }
+        let v = ns + j;
+        if bits & pial_bit != 0 && bits & white_bit != 0 {
+            return Err(MeshgenError::Tetrahedralize(format!(
+                "added point {v} at {:?} lies on both the pial and the white surface",
+                checked.points[v]
+            )));
+        }
+        surf[v] = if bits & pial_bit != 0 {
+            1.0
+        } else if bits & white_bit != 0 {
+            2.0
+        } else {
+            0.0
+        };
+        boundary[v] = if bits & band_bit != 0 {
+            shell::BAND as f64
+        } else {
+            surf[v]
+        };
+    }
+    let boundary_steiner_points = on.iter().filter(|&&b| b != 0).count();
+    if boundary_steiner_points > 0 {
+        warnings.push(format!(
+            "the tetrahedralizer added {boundary_steiner_points} points on the surface (in its triangles, which they split; they take the label of the surface they lie on and belong to no input vertex)"
+        ));
     }
     let mut boundary_faces = [0usize; 3];
     for fl in &checked.face_labels {
@@ -454,6 +549,7 @@ pub fn generate(
         tet_params: params.tet.clone(),
         vertices: nv,
         steiner_points: nv - ns,
+        boundary_steiner_points,
         tets: ntets,
         boundary_faces,
         volume,

@@ -22,9 +22,11 @@ pub struct RepairParams {
     /// §12): first capped Taubin smoothing of the faces still involved and their rings, then
     /// moving the offending vertices towards the other surface. 0 turns escalation off.
     pub escalate: usize,
-    /// The most an escalation step may move a vertex away from where it started (surface
-    /// units; 1 mm, below the cortex's thickness scale). Vertices the push rounds already
-    /// moved further are not moved further by smoothing.
+    /// The most a push round or a smoothing step may move a vertex away from where it
+    /// started (surface units; 2 mm, below the cortex's mean thickness of about 2.5 mm):
+    /// after each such step a vertex further away is put back on the sphere of this radius
+    /// around its start. Only [`Step::Towards`] on a fold may move further (it is bounded
+    /// by the distance to the other surface instead).
     pub max_move: f64,
     /// Also count the near contacts of the repaired shell for the report (a diagnostic:
     /// about 0.2 s on a 120k-face pair; `bench gm-mesh --corpus` turns it on).
@@ -39,7 +41,7 @@ impl Default for RepairParams {
             rings: 1,
             smooth: 5,
             escalate: 4,
-            max_move: 1.0,
+            max_move: 2.0,
             count_near: false,
         }
     }
@@ -89,6 +91,11 @@ pub struct RoundReport {
     pub pial_moved: usize,
     /// White vertices moved in this round.
     pub white_moved: usize,
+    /// Whether the round's moves were kept. Each escalation step runs all its rounds and
+    /// then goes back to the state with the fewest intersecting pairs it has seen (the one
+    /// it started from included): the rounds after that state are undone. Push rounds are
+    /// always kept.
+    pub kept: bool,
 }
 
 /// Per-vertex defect marks of one detection pass (`#V` each).
@@ -308,16 +315,35 @@ pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> R
                 }
             }
             smooth(x, &adj, &ids, params.smooth);
+            let origin = if side == Side::Pial {
+                &start_p
+            } else {
+                &start_w
+            };
+            for &v in &ids {
+                clamp_move(&mut x[v], &origin[v], params.max_move);
+            }
         }
         rounds.push(RoundReport {
             step: Step::Push,
             found: found.clone(),
             pial_moved: moved[0],
             white_moved: moved[1],
+            kept: true,
         });
         (hits, found, map) = detect(pair, shell);
     }
     for step in [Step::Smooth, Step::Towards] {
+        if hits.is_empty() || params.escalate == 0 {
+            break;
+        }
+        // The best state of this step (its start included): the positions, what detection
+        // found there, and the number of rounds that led to it.
+        let mut best = (
+            (pair.pial.clone(), pair.white.clone()),
+            (hits.clone(), found.clone(), map.clone()),
+            rounds.len(),
+        );
         for _ in 0..params.escalate {
             if hits.is_empty() {
                 break;
@@ -339,8 +365,25 @@ pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> R
                 found: found.clone(),
                 pial_moved: moved[0],
                 white_moved: moved[1],
+                kept: true,
             });
             (hits, found, map) = detect(pair, shell);
+            if found.pairs < best.1 .1.pairs {
+                best = (
+                    (pair.pial.clone(), pair.white.clone()),
+                    (hits.clone(), found.clone(), map.clone()),
+                    rounds.len(),
+                );
+            }
+        }
+        // Back to the best state: smoothing a sulcus can press its banks into each other
+        // (pycortex S1 right: 6 pairs became 8, 24, then 34 over four smoothing rounds).
+        if rounds.len() > best.2 {
+            (pair.pial, pair.white) = best.0;
+            (hits, found, map) = best.1;
+            for r in &mut rounds[best.2..] {
+                r.kept = false;
+            }
         }
     }
     // Near contacts are counted, not moved: a separation step on them (moving their
@@ -427,13 +470,7 @@ impl Escalation<'_> {
             for (i, &v) in ids.iter().enumerate() {
                 // Within max_move of the start, or no further than it already was.
                 let limit = self.params.max_move.max(vec3::dist(&before[i], &origin[v]));
-                let d = vec3::sub(&x[v], &origin[v]);
-                let l = vec3::norm(&d);
-                if l > limit {
-                    for c in 0..3 {
-                        x[v][c] = origin[v][c] + d[c] * limit / l;
-                    }
-                }
+                clamp_move(&mut x[v], &origin[v], limit);
             }
             moved[k] = ids.len();
         }
@@ -483,6 +520,17 @@ impl Escalation<'_> {
             moved[k] = set.len();
         }
         moved
+    }
+}
+
+/// Puts `x` back on the sphere of radius `limit` around `origin` when it is further away.
+fn clamp_move(x: &mut Point, origin: &Point, limit: f64) {
+    let d = vec3::sub(x, origin);
+    let l = vec3::norm(&d);
+    if l > limit {
+        // A hair inside, so that rounding never reports a move above the cap.
+        let f = limit * (1.0 - 1e-12) / l;
+        *x = [0, 1, 2].map(|c| origin[c] + d[c] * f);
     }
 }
 

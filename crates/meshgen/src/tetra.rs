@@ -29,7 +29,13 @@ pub struct TetParams {
     pub max_volume: Option<f64>,
     /// Keep every boundary triangle as it is: no points added on the surface (TetGen `-Y`).
     pub preserve_boundary: bool,
-    /// Seconds the tetrahedralizer may run before it is stopped.
+    /// With `preserve_boundary`, TetGen's Steiner-point suppression level (the `n` of
+    /// `-Y/n`; TetGen's default 2). Its boundary recovery takes another path at another
+    /// level: on a pycortex S1 surface where `-pYzQ` aborts in `recoverfacebyflips`, `-pY/4zQ`
+    /// and `-pY/0zQ` succeed (docs/math.md §12).
+    pub suppress_level: u8,
+    /// Seconds the tetrahedralizer may run before it is stopped ([`crate::generate`]: all
+    /// its runs together, retries included).
     pub time_limit: f64,
 }
 
@@ -39,6 +45,7 @@ impl Default for TetParams {
             radius_edge: 1.2,
             max_volume: Some(0.8),
             preserve_boundary: true,
+            suppress_level: 2,
             time_limit: 1800.0,
         }
     }
@@ -52,6 +59,9 @@ pub struct Tetrahedralization {
     pub points: Vec<Point>,
     /// Tetrahedra on `points`.
     pub tets: Vec<[u32; 4]>,
+    /// The boundary triangles on `points` with the marker of the PLC triangle each lies in,
+    /// when the boundary was not preserved (the tool split PLC triangles); empty otherwise.
+    pub boundary: Vec<([u32; 3], u8)>,
 }
 
 /// Something that fills a [`Plc`] with tetrahedra.
@@ -88,8 +98,9 @@ pub struct CheckedTets {
 /// Checks a tetrahedralization against its PLC: the PLC points come back first and
 /// unchanged (to 1e-12 of the bounding box; they are then set bitwise to the input), no tet
 /// is inverted or flat (exact orientation), the boundary faces of the tets are exactly the
-/// PLC triangles (when `preserve_boundary`), and the tet volume equals the enclosed volume
-/// (relative 1e-9).
+/// PLC triangles (when `preserve_boundary`; otherwise exactly the tool's
+/// [`Tetrahedralization::boundary`], whose area per marker must equal the PLC's, relative
+/// 1e-9), and the tet volume equals the enclosed volume (relative 1e-9).
 ///
 /// # Errors
 /// [`MeshgenError::Tetrahedralize`] naming the first point, tet or face at fault.
@@ -100,7 +111,17 @@ pub fn check(
 ) -> Result<CheckedTets, MeshgenError> {
     let bad = |s: String| MeshgenError::Tetrahedralize(s);
     let np = plc.points.len();
-    let Tetrahedralization { mut points, tets } = out;
+    let Tetrahedralization {
+        mut points,
+        tets,
+        boundary: tool_boundary,
+    } = out;
+    if !preserve_boundary && tool_boundary.is_empty() {
+        return Err(bad(
+            "the tetrahedralizer added points on the surface but did not say which boundary triangle each piece lies in"
+                .into(),
+        ));
+    }
     if tets.is_empty() {
         return Err(bad(
             "no tetrahedra came back (TetGen returns none for a self-intersecting or open surface)"
@@ -153,12 +174,26 @@ pub fn check(
         }
     }
     all.par_sort_unstable();
-    let mut want: Vec<([u32; 3], u8)> = plc
-        .faces
-        .iter()
-        .zip(&plc.markers)
-        .map(|(f, &m)| (key(f[0], f[1], f[2]), m))
-        .collect();
+    let mut want: Vec<([u32; 3], u8)> = if preserve_boundary {
+        plc.faces
+            .iter()
+            .zip(&plc.markers)
+            .map(|(f, &m)| (key(f[0], f[1], f[2]), m))
+            .collect()
+    } else {
+        if let Some((f, _)) = tool_boundary
+            .iter()
+            .find(|(f, _)| f.iter().any(|&v| v >= n))
+        {
+            return Err(bad(format!(
+                "the tetrahedralizer's boundary triangle {f:?} refers to a point beyond its {n}"
+            )));
+        }
+        tool_boundary
+            .iter()
+            .map(|&(f, m)| (key(f[0], f[1], f[2]), m))
+            .collect()
+    };
     want.par_sort_unstable();
     let mut face_labels = vec![[0u8; 4]; tets.len()];
     let mut boundary = 0usize;
@@ -185,7 +220,11 @@ pub fn check(
                         "boundary face {k:?} of tet {t} is not a surface triangle: the boundary was not preserved"
                     )))
                 }
-                Err(_) => {}
+                Err(_) => {
+                    return Err(bad(format!(
+                        "boundary face {k:?} of tet {t} is not among the tetrahedralizer's boundary triangles"
+                    )))
+                }
             }
         }
         i = j;
@@ -195,6 +234,32 @@ pub fn check(
             "the tets have {boundary} boundary faces for {} surface triangles",
             plc.faces.len()
         )));
+    }
+    if !preserve_boundary {
+        // Split triangles cover their PLC triangle: the area per marker is unchanged.
+        let area = |p: &[Point], f: &[u32; 3]| {
+            let c = f.map(|v| &p[v as usize]);
+            0.5 * vec3::norm(&vec3::cross(&vec3::sub(c[1], c[0]), &vec3::sub(c[2], c[0])))
+        };
+        let mut per = [[0.0f64; 2]; 256];
+        for (f, &m) in plc.faces.iter().zip(&plc.markers) {
+            per[m as usize][0] += area(&plc.points, f);
+        }
+        for fl in face_labels.iter().zip(&tets) {
+            for (i, &l) in fl.0.iter().enumerate() {
+                if l > 0 {
+                    let c = TET_FACES[i].map(|k| fl.1[k]);
+                    per[l as usize][1] += area(&points, &c);
+                }
+            }
+        }
+        for (m, [want, got]) in per.iter().enumerate() {
+            if (want - got).abs() > 1e-9 * want.max(*got) {
+                return Err(bad(format!(
+                    "the boundary triangles with marker {m} cover {got} but the surface's cover {want}: the tetrahedralizer moved the boundary"
+                )));
+            }
+        }
     }
     let volume: f64 = tets
         .iter()

@@ -33,9 +33,9 @@ pub struct GmSettings {
     pub push: f64,
     /// Escalation rounds of each kind when the push rounds leave defects (4; 0: none).
     pub escalate: usize,
-    /// The most an escalation step moves a vertex from where it started (1.0).
+    /// The most a push round or a smoothing step moves a vertex from where it started (2.0).
     pub max_move: f64,
-    /// Seconds TetGen may run (1800).
+    /// Seconds TetGen may run, its retries included (1800).
     pub time_limit: f64,
     /// TetGen executable; `None`: `$SPDESHAPE_TETGEN`, else `tetgen` on the `PATH`.
     pub tetgen: Option<PathBuf>,
@@ -52,7 +52,7 @@ impl Default for GmSettings {
             rounds: 3,
             push: 0.5,
             escalate: 4,
-            max_move: 1.0,
+            max_move: 2.0,
             time_limit: 1800.0,
             tetgen: None,
         }
@@ -103,8 +103,8 @@ impl GmSettings {
             tet: TetParams {
                 radius_edge: self.radius_edge,
                 max_volume: self.max_volume.filter(|&v| v > 0.0),
-                preserve_boundary: true,
                 time_limit: self.time_limit,
+                ..TetParams::default()
             },
         })
     }

@@ -73,13 +73,22 @@ fn check_mesh(mesh: &TetMesh, rep: &GmReport, pial: &TriMesh, white: &TriMesh) {
     let moved = field(mesh, "moved", false);
     let boundary = field(mesh, "boundary", false);
     let mut n_surface = 0;
+    let mut added_on_surface = 0;
     for i in 0..mesh.n_vertices() {
         let s = surf[i] as u8;
-        if s == 0 {
-            assert_eq!(src[i], -1.0);
-            assert_eq!(boundary[i], 0.0);
+        if src[i] == -1.0 {
+            // Added by the tetrahedralizer: inside, or on the surface (then labelled with
+            // the surface it lies on, or 0 inside a band face).
+            if boundary[i] != 0.0 {
+                added_on_surface += 1;
+                assert!(boundary[i] == s as f64 || boundary[i] == 3.0, "point {i}");
+            } else {
+                assert_eq!(s, 0, "point {i}");
+            }
+            assert_eq!(moved[i], 0.0);
             continue;
         }
+        assert!(s == 1 || s == 2, "point {i}");
         n_surface += 1;
         let v = src[i] as usize;
         let orig = if s == 1 {
@@ -96,6 +105,7 @@ fn check_mesh(mesh: &TetMesh, rep: &GmReport, pial: &TriMesh, white: &TriMesh) {
         assert!(boundary[i] == s as f64 || boundary[i] == 3.0);
     }
     assert_eq!(n_surface, rep.shell_vertices);
+    assert_eq!(added_on_surface, rep.boundary_steiner_points);
     // Per-vertex defect marks: each intersecting pair marks the 6 corners of its faces.
     let marks: f64 = field(mesh, "defects", false).iter().sum();
     assert_eq!(marks as usize, 6 * rep.defects_initial.pairs);
@@ -105,7 +115,11 @@ fn check_mesh(mesh: &TetMesh, rep: &GmReport, pial: &TriMesh, white: &TriMesh) {
     let n_boundary: usize = topo.boundary.triangles.len();
     let labelled = labels.iter().filter(|&&l| l > 0.0).count();
     assert_eq!(n_boundary, labelled);
-    assert_eq!(labelled, rep.shell_faces.iter().sum::<usize>());
+    if rep.boundary_steiner_points == 0 {
+        assert_eq!(labelled, rep.shell_faces.iter().sum::<usize>());
+    } else {
+        assert!(labelled > rep.shell_faces.iter().sum::<usize>());
+    }
     for (t, tet) in mesh.tets().iter().enumerate() {
         for (k, fc) in spdeshape_mesh::TET_FACES.iter().enumerate() {
             let l = labels[4 * t + k];
@@ -446,8 +460,9 @@ fn folds_pushed_through_each_other_are_repaired_by_the_escalation_alone() {
     assert_eq!(stats.over, rep.pial_moves.over);
     assert_eq!(stats.max, rep.pial_moves.max);
     // Smoothing alone keeps every move within max_move.
+    let cap = RepairParams::default().max_move;
     if steps.iter().all(|s| *s == Step::Smooth) {
-        assert!(rep.pial_moves.max <= 1.0 + 1e-12 && rep.white_moves.max <= 1.0 + 1e-12);
+        assert!(rep.pial_moves.max <= cap + 1e-12 && rep.white_moves.max <= cap + 1e-12);
     }
     // Without escalation or push rounds the same surfaces are refused.
     let none = GmParams {
@@ -462,9 +477,12 @@ fn folds_pushed_through_each_other_are_repaired_by_the_escalation_alone() {
     assert!(matches!(e, MeshgenError::Unrepaired { .. }), "{e}");
 }
 
-/// TetGen behind a switch: the first `fail` calls fail as an abort would.
+/// TetGen behind a switch: the first `fail` calls fail as an abort would, and with
+/// `keeping` every call that keeps the boundary (as TetGen's boundary recovery under `-Y`
+/// aborts on some real hemispheres).
 struct Flaky {
     fail: usize,
+    keeping: bool,
     calls: std::cell::Cell<usize>,
 }
 
@@ -479,7 +497,7 @@ impl spdeshape_meshgen::Tetrahedralizer for Flaky {
     ) -> Result<spdeshape_meshgen::Tetrahedralization, MeshgenError> {
         let k = self.calls.get();
         self.calls.set(k + 1);
-        if k < self.fail {
+        if k < self.fail || (self.keeping && params.preserve_boundary) {
             return Err(MeshgenError::Tetrahedralize(format!(
                 "simulated abort {k} at radius-edge {}",
                 params.radius_edge
@@ -495,6 +513,7 @@ fn a_failed_tetrahedralization_is_retried_with_looser_bounds_and_reported() {
     let white = fixture("fsaverage5/white_left.gii.gz");
     let flaky = Flaky {
         fail: 1,
+        keeping: false,
         calls: std::cell::Cell::new(0),
     };
     let (mesh, rep) = generate(
@@ -507,8 +526,12 @@ fn a_failed_tetrahedralization_is_retried_with_looser_bounds_and_reported() {
     )
     .unwrap();
     check_mesh(&mesh, &rep, &pial, &white);
-    let bounds: Vec<f64> = rep.tet_attempts.iter().map(|a| a.radius_edge).collect();
-    assert_eq!(bounds, [1.2, 1.5]);
+    let runs: Vec<(f64, u8)> = rep
+        .tet_attempts
+        .iter()
+        .map(|a| (a.radius_edge, a.suppress_level))
+        .collect();
+    assert_eq!(runs, [(1.2, 2), (1.2, 4)]);
     assert!(rep.tet_attempts[0]
         .error
         .as_deref()
@@ -516,13 +539,16 @@ fn a_failed_tetrahedralization_is_retried_with_looser_bounds_and_reported() {
         .contains("simulated abort 0"));
     assert!(rep.tet_attempts[1].error.is_none());
     assert!(
-        rep.warnings.iter().any(|w| w.contains("retried with 1.5")),
+        rep.warnings
+            .iter()
+            .any(|w| w.contains("retried with radius-edge bound 1.2 at suppression level 4")),
         "{:?}",
         rep.warnings
     );
     // Every bound fails: one error naming them all.
     let hopeless = Flaky {
         fail: usize::MAX,
+        keeping: false,
         calls: std::cell::Cell::new(0),
     };
     let e = generate(
@@ -535,10 +561,113 @@ fn a_failed_tetrahedralization_is_retried_with_looser_bounds_and_reported() {
     )
     .unwrap_err()
     .to_string();
-    assert!(e.contains("tried radius-edge bounds 1.2, 1.5, 2"), "{e}");
-    assert!(e.contains("simulated abort 2"), "{e}");
-    assert_eq!(hopeless.calls.get(), 3);
+    assert!(
+        e.contains("tried radius-edge bound 1.2; radius-edge bound 1.2 at suppression level 4; radius-edge bound 1.5; radius-edge bound 2; radius-edge bound 1.2 with points allowed on the surface"),
+        "{e}"
+    );
+    assert!(e.contains("simulated abort 4"), "{e}");
+    assert_eq!(hopeless.calls.get(), 5);
     // Swapped surfaces: white outside pial everywhere is refused before any work.
     let e = run(&white, &pial, &params(8.0)).unwrap_err().to_string();
     assert!(e.contains("swapped"), "{e}");
+}
+
+#[test]
+fn when_the_boundary_cannot_be_kept_points_are_added_on_it_and_labelled() {
+    let pial = fixture("fsaverage5/pial_left.gii.gz");
+    let white = fixture("fsaverage5/white_left.gii.gz");
+    let (kept, kept_rep) = run(&pial, &white, &params(8.0)).unwrap();
+    assert_eq!(kept_rep.boundary_steiner_points, 0);
+    let no_recovery = Flaky {
+        fail: 0,
+        keeping: true,
+        calls: std::cell::Cell::new(0),
+    };
+    let (mesh, rep) = generate(
+        &pial,
+        &white,
+        &CortexMask::default(),
+        &params(8.0),
+        &no_recovery,
+        &mut |_| {},
+    )
+    .unwrap();
+    let runs: Vec<(f64, bool, u8, bool)> = rep
+        .tet_attempts
+        .iter()
+        .map(|a| {
+            (
+                a.radius_edge,
+                a.preserve_boundary,
+                a.suppress_level,
+                a.error.is_none(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        runs,
+        [
+            (1.2, true, 2, false),
+            (1.2, true, 4, false),
+            (1.5, true, 2, false),
+            (2.0, true, 2, false),
+            (1.2, false, 2, true)
+        ]
+    );
+    assert!(
+        rep.warnings
+            .iter()
+            .any(|w| w.contains("with points allowed on the surface")),
+        "{:?}",
+        rep.warnings
+    );
+    check_mesh(&mesh, &rep, &pial, &white);
+    // TetGen's quality refinement splits boundary triangles once it may.
+    assert!(rep.boundary_steiner_points > 0);
+    // The same region: the volume of the mesh that kept its boundary.
+    assert!((rep.volume - kept_rep.volume).abs() <= 1e-9 * kept_rep.volume);
+    // Every added surface point lies in a triangle of the surface it is labelled with.
+    let surf = field(&mesh, "source_surface", false);
+    let src = field(&mesh, "source_vertex", false);
+    let boundary = field(&mesh, "boundary", false);
+    let scale = spdeshape_mesh::bounding_box(pial.vertices())
+        .unwrap()
+        .diagonal();
+    for i in 0..mesh.n_vertices() {
+        if src[i] != -1.0 || boundary[i] == 0.0 || boundary[i] == 3.0 {
+            continue;
+        }
+        let s = if surf[i] == 1.0 { &pial } else { &white };
+        let x = mesh.vertices()[i];
+        let d = s
+            .faces()
+            .iter()
+            .filter(|f| {
+                (0..3).all(|c| {
+                    let lo = f
+                        .iter()
+                        .map(|&v| s.vertices()[v as usize][c])
+                        .fold(f64::INFINITY, f64::min);
+                    let hi = f
+                        .iter()
+                        .map(|&v| s.vertices()[v as usize][c])
+                        .fold(f64::NEG_INFINITY, f64::max);
+                    x[c] >= lo - 1e-6 * scale && x[c] <= hi + 1e-6 * scale
+                })
+            })
+            .map(|f| {
+                let t = f.map(|v| s.vertices()[v as usize]);
+                spdeshape_mesh::vec3::point_triangle(&x, &t[0], &t[1], &t[2])
+            })
+            .fold(f64::INFINITY, f64::min);
+        assert!(d <= 1e-9 * scale, "added point {i} is {d} off its surface");
+    }
+    // The heat problem reads the labels: every pial and white vertex, added ones included.
+    let gm = spdeshape_thickness::GrayMatter::new(&mesh).unwrap();
+    let on_pial = gm.vertices_of(spdeshape_thickness::Label::Pial).len();
+    let kept_pial = spdeshape_thickness::GrayMatter::new(&kept)
+        .unwrap()
+        .vertices_of(spdeshape_thickness::Label::Pial)
+        .len();
+    assert!(on_pial > kept_pial, "{on_pial} vs {kept_pial}");
 }
