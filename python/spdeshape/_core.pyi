@@ -73,6 +73,8 @@ def gm_mesh(
     radius_edge: float = 1.2,
     rounds: int = 3,
     push: float = 0.5,
+    escalate: int = 8,
+    max_move: float = 2.0,
     time_limit: float = 1800.0,
     tetgen: Optional[str] = None,
     progress: bool = False,

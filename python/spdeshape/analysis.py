@@ -332,6 +332,8 @@ def gm_mesh(
     radius_edge: float = 1.2,
     rounds: int = 3,
     push: float = 0.5,
+    escalate: int = 8,
+    max_move: float = 2.0,
     time_limit: float = 1800.0,
     tetgen: Optional[PathLike] = None,
     progress: bool = False,
@@ -342,6 +344,9 @@ def gm_mesh(
 
     ``mask`` is None (the medial wall is where pial and white coincide within ``wall_tol``),
     a path (FreeSurfer ``.label`` or a per-vertex file) or a boolean array (True = cortex).
+    The settings are those of ``spdeshape gm-mesh`` (docs/reference.md): ``rounds`` push
+    rounds of ``push``, then up to ``escalate`` rounds of each escalation step, no push or
+    smoothing moving a vertex more than ``max_move`` from where it started.
 
     Returns:
         the tet mesh (point fields ``source_surface``, ``source_vertex``, ``boundary``) and
@@ -353,7 +358,20 @@ def gm_mesh(
         mask = os.fspath(mask)
     tg = None if tetgen is None else os.fspath(tetgen)
     d, report = _core.gm_mesh(
-        p, w, mask, wall_tol, faces, max_volume, radius_edge, rounds, push, time_limit, tg, progress
+        p,
+        w,
+        mask,
+        wall_tol,
+        faces,
+        max_volume,
+        radius_edge,
+        rounds,
+        push,
+        escalate,
+        max_move,
+        time_limit,
+        tg,
+        progress,
     )
     return Mesh._from_dict(d), report
 

@@ -67,7 +67,7 @@ pub struct GmOptions {
     /// Escalation rounds of each kind when the push rounds leave defects: capped Taubin
     /// smoothing of the faces still involved, then moving folds towards the other surface
     /// (0: none).
-    #[arg(long, default_value_t = 4)]
+    #[arg(long, default_value_t = 8)]
     escalate: usize,
     /// The most a push round or a smoothing step moves a vertex from where it started (mm
     /// for FreeSurfer input; moving a fold towards the other surface may go further).

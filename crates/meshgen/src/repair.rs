@@ -40,7 +40,7 @@ impl Default for RepairParams {
             push: 0.5,
             rings: 1,
             smooth: 5,
-            escalate: 4,
+            escalate: 8,
             max_move: 2.0,
             count_near: false,
         }

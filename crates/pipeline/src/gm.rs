@@ -31,7 +31,7 @@ pub struct GmSettings {
     pub rounds: usize,
     /// Distance a marked vertex moves along its normal per round (0.5).
     pub push: f64,
-    /// Escalation rounds of each kind when the push rounds leave defects (4; 0: none).
+    /// Escalation rounds of each kind when the push rounds leave defects (8; 0: none).
     pub escalate: usize,
     /// The most a push round or a smoothing step moves a vertex from where it started (2.0).
     pub max_move: f64,
@@ -51,7 +51,7 @@ impl Default for GmSettings {
             radius_edge: 1.2,
             rounds: 3,
             push: 0.5,
-            escalate: 4,
+            escalate: 8,
             max_move: 2.0,
             time_limit: 1800.0,
             tetgen: None,

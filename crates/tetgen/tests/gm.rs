@@ -447,6 +447,17 @@ fn folds_pushed_through_each_other_are_repaired_by_the_escalation_alone() {
         .position(|s| *s == Step::Towards)
         .unwrap_or(steps.len());
     assert!(steps[first_towards..].iter().all(|s| *s == Step::Towards));
+    // Each step keeps a prefix of its rounds (the way to its best state), undoes the rest.
+    for step in [Step::Smooth, Step::Towards] {
+        let kept: Vec<bool> = rep
+            .rounds
+            .iter()
+            .filter(|r| r.step == step)
+            .map(|r| r.kept)
+            .collect();
+        assert!(kept.windows(2).all(|w| w[0] || !w[1]), "{step:?}: {kept:?}");
+    }
+    assert!(rep.rounds.iter().any(|r| r.kept));
     check_mesh(&mesh, &rep, &p, &w);
     // The report's statistics are those of the `moved` field.
     let surf = field(&mesh, "source_surface", false);
