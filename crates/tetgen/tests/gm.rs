@@ -634,6 +634,10 @@ fn when_the_boundary_cannot_be_kept_points_are_added_on_it_and_labelled() {
     );
     check_mesh(&mesh, &rep, &pial, &white);
     // TetGen's quality refinement splits boundary triangles once it may.
+    eprintln!(
+        "{} points added on the surface, {} in all, to {} shell vertices",
+        rep.boundary_steiner_points, rep.steiner_points, rep.shell_vertices
+    );
     assert!(rep.boundary_steiner_points > 0);
     // The same region: the volume of the mesh that kept its boundary.
     assert!((rep.volume - kept_rep.volume).abs() <= 1e-9 * kept_rep.volume);
