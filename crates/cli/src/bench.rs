@@ -33,6 +33,10 @@ pub enum BenchCommand {
     /// features: time per epoch and test accuracy (scripts/bench-gp-peers.sh runs GPyTorch
     /// on the same data).
     Gp(crate::gp::BenchGpArgs),
+    /// The one-subject pipeline (default: pycortex S1 left at 120,000 faces, then at full
+    /// resolution): seconds per stage (gm-mesh split into decimation, TetGen and the rest),
+    /// total and peak memory; `--runs` for median and spread.
+    Subject(crate::subject::BenchSubjectArgs),
 }
 
 /// Runs one benchmark.
@@ -47,5 +51,6 @@ pub fn run(what: BenchCommand) -> Result<()> {
         BenchCommand::Cohort(a) => crate::cohort::bench_cohort(a),
         BenchCommand::Render(a) => crate::render::bench(a),
         BenchCommand::Gp(a) => crate::gp::bench(a),
+        BenchCommand::Subject(a) => crate::subject::bench(a),
     }
 }

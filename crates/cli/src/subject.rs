@@ -74,3 +74,148 @@ pub fn run(a: SubjectArgs, quiet: bool) -> Result<()> {
     }
     Ok(())
 }
+
+/// Options of `spdeshape bench subject`.
+#[derive(Args)]
+pub struct BenchSubjectArgs {
+    /// Pial surface.
+    #[arg(long, default_value = "bench-data/pycortex_S1/pia_lh.gii")]
+    pial: PathBuf,
+    /// White surface.
+    #[arg(long, default_value = "bench-data/pycortex_S1/wm_lh.gii")]
+    white: PathBuf,
+    /// Sizes to run, as faces per surface after decimation (0: full resolution, no
+    /// decimation). Default: the thesis's 120,000, then full resolution.
+    #[arg(long, value_delimiter = ',', default_values_t = [120_000usize, 0])]
+    faces: Vec<usize>,
+    /// Runs of each size (median and spread printed when more than one).
+    #[arg(long, default_value_t = 1)]
+    runs: usize,
+}
+
+/// One run of `bench subject`: seconds per row of the table, peak memory.
+struct SubjectRun {
+    rows: Vec<(String, f64)>,
+    total: f64,
+    peak_mib: Option<f64>,
+    vertices: usize,
+    tets: usize,
+}
+
+/// Resets this process's peak resident memory (Linux 4.0+: writing 5 to
+/// `/proc/self/clear_refs`), so that `VmHWM` is the peak of what follows.
+fn reset_peak() -> bool {
+    std::fs::write("/proc/self/clear_refs", "5").is_ok()
+}
+
+fn subject_once(a: &BenchSubjectArgs, faces: usize) -> Result<SubjectRun> {
+    let dir = tempfile::tempdir()?;
+    let mut s = SubjectSettings::new(a.pial.clone(), a.white.clone(), dir.path().join("s"));
+    s.gm.faces = (faces > 0).then_some(faces);
+    let peak_ok = reset_peak();
+    let summary = run_subject(&s, &mut |_| {})?;
+    let peak_mib = if peak_ok {
+        crate::spectrum::peak_mib()
+    } else {
+        None
+    };
+    // The gm-mesh stage split as the table does: decimation, TetGen, the rest.
+    let report: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(&s.outputs().gm_report)?)?;
+    let gm_seconds: Vec<(String, f64)> = report["seconds"]
+        .as_array()
+        .map(|v| {
+            v.iter()
+                .filter_map(|p| Some((p[0].as_str()?.to_string(), p[1].as_f64()?)))
+                .collect()
+        })
+        .unwrap_or_default();
+    let part = |name: &str| {
+        gm_seconds
+            .iter()
+            .filter(|(n, _)| n == name)
+            .map(|(_, t)| t)
+            .fold(0.0, |a, b| a + b)
+    };
+    let mut rows = Vec::new();
+    for r in &summary.stages {
+        let t = r.seconds.unwrap_or(0.0);
+        if r.stage == "gm-mesh" {
+            let (dec, tet) = (part("decimate"), part("tetrahedralize"));
+            if faces > 0 {
+                rows.push(("gm-mesh: decimation".to_string(), dec));
+            }
+            rows.push(("gm-mesh: TetGen".to_string(), tet));
+            rows.push(("gm-mesh: rest".to_string(), (t - dec - tet).max(0.0)));
+        } else {
+            rows.push((r.stage.to_string(), t));
+        }
+    }
+    let count = |k: &str| report[k].as_u64().unwrap_or(0) as usize;
+    Ok(SubjectRun {
+        rows,
+        total: summary.seconds,
+        peak_mib,
+        vertices: count("vertices"),
+        tets: count("tets"),
+    })
+}
+
+/// `spdeshape bench subject`: the one-subject pipeline, from the surfaces to the
+/// landmarks, at each size; seconds per stage (gm-mesh split into decimation, TetGen and
+/// the rest), total and peak memory.
+pub fn bench(a: BenchSubjectArgs) -> Result<()> {
+    anyhow::ensure!(a.runs > 0, "--runs must be at least 1");
+    for &faces in &a.faces {
+        let size = if faces > 0 {
+            format!("--faces {faces}")
+        } else {
+            "full resolution".to_string()
+        };
+        let mut runs = Vec::new();
+        for k in 0..a.runs {
+            let r = subject_once(&a, faces)?;
+            println!(
+                "{} + {} ({size}), run {}: {} vertices, {} tets, {:.2} s, peak {}",
+                a.pial.display(),
+                a.white.display(),
+                k + 1,
+                r.vertices,
+                r.tets,
+                r.total,
+                r.peak_mib
+                    .map_or("unknown".to_string(), |m| format!("{m:.0} MiB"))
+            );
+            runs.push(r);
+        }
+        println!("| stage ({size}) | median s | min-max s |");
+        println!("|---|---|---|");
+        let stats = |v: &mut Vec<f64>| {
+            v.sort_by(f64::total_cmp);
+            let n = v.len();
+            let med = if n % 2 == 1 {
+                v[n / 2]
+            } else {
+                0.5 * (v[n / 2 - 1] + v[n / 2])
+            };
+            (med, v[0], v[n - 1])
+        };
+        for (i, (name, _)) in runs[0].rows.iter().enumerate() {
+            let mut v: Vec<f64> = runs
+                .iter()
+                .filter_map(|r| r.rows.get(i).map(|x| x.1))
+                .collect();
+            let (m, lo, hi) = stats(&mut v);
+            println!("| {name} | {m:.2} | {lo:.2}-{hi:.2} |");
+        }
+        let mut v: Vec<f64> = runs.iter().map(|r| r.total).collect();
+        let (m, lo, hi) = stats(&mut v);
+        println!("| total | {m:.2} | {lo:.2}-{hi:.2} |");
+        let mut p: Vec<f64> = runs.iter().filter_map(|r| r.peak_mib).collect();
+        if !p.is_empty() {
+            let (m, lo, hi) = stats(&mut p);
+            println!("| peak memory, MiB | {m:.0} | {lo:.0}-{hi:.0} |");
+        }
+    }
+    Ok(())
+}

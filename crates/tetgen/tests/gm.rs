@@ -518,24 +518,31 @@ impl spdeshape_meshgen::Tetrahedralizer for Flaky {
     }
 }
 
-#[test]
-fn a_failed_tetrahedralization_is_retried_with_looser_bounds_and_reported() {
+/// fsaverage5 left meshed through a [`Flaky`] TetGen; also the number of calls it took.
+fn flaky_run(fail: usize, keeping: bool) -> (Result<(TetMesh, GmReport), MeshgenError>, usize) {
     let pial = fixture("fsaverage5/pial_left.gii.gz");
     let white = fixture("fsaverage5/white_left.gii.gz");
     let flaky = Flaky {
-        fail: 1,
-        keeping: false,
+        fail,
+        keeping,
         calls: std::cell::Cell::new(0),
     };
-    let (mesh, rep) = generate(
+    let out = generate(
         &pial,
         &white,
         &CortexMask::default(),
         &params(8.0),
         &flaky,
         &mut |_| {},
-    )
-    .unwrap();
+    );
+    (out, flaky.calls.get())
+}
+
+#[test]
+fn a_failed_tetrahedralization_is_retried_with_looser_bounds_and_reported() {
+    let pial = fixture("fsaverage5/pial_left.gii.gz");
+    let white = fixture("fsaverage5/white_left.gii.gz");
+    let (mesh, rep) = flaky_run(1, false).0.unwrap();
     check_mesh(&mesh, &rep, &pial, &white);
     let runs: Vec<(f64, u8)> = rep
         .tet_attempts
@@ -557,27 +564,14 @@ fn a_failed_tetrahedralization_is_retried_with_looser_bounds_and_reported() {
         rep.warnings
     );
     // Every bound fails: one error naming them all.
-    let hopeless = Flaky {
-        fail: usize::MAX,
-        keeping: false,
-        calls: std::cell::Cell::new(0),
-    };
-    let e = generate(
-        &pial,
-        &white,
-        &CortexMask::default(),
-        &params(8.0),
-        &hopeless,
-        &mut |_| {},
-    )
-    .unwrap_err()
-    .to_string();
+    let (out, calls) = flaky_run(usize::MAX, false);
+    let e = out.unwrap_err().to_string();
     assert!(
         e.contains("tried radius-edge bound 1.2; radius-edge bound 1.2 at suppression level 4; radius-edge bound 1.5; radius-edge bound 2; radius-edge bound 1.2 with points allowed on the surface"),
         "{e}"
     );
     assert!(e.contains("simulated abort 4"), "{e}");
-    assert_eq!(hopeless.calls.get(), 5);
+    assert_eq!(calls, 5);
     // Swapped surfaces: white outside pial everywhere is refused before any work.
     let e = run(&white, &pial, &params(8.0)).unwrap_err().to_string();
     assert!(e.contains("swapped"), "{e}");
@@ -589,20 +583,8 @@ fn when_the_boundary_cannot_be_kept_points_are_added_on_it_and_labelled() {
     let white = fixture("fsaverage5/white_left.gii.gz");
     let (kept, kept_rep) = run(&pial, &white, &params(8.0)).unwrap();
     assert_eq!(kept_rep.boundary_steiner_points, 0);
-    let no_recovery = Flaky {
-        fail: 0,
-        keeping: true,
-        calls: std::cell::Cell::new(0),
-    };
-    let (mesh, rep) = generate(
-        &pial,
-        &white,
-        &CortexMask::default(),
-        &params(8.0),
-        &no_recovery,
-        &mut |_| {},
-    )
-    .unwrap();
+    // Every run that keeps the boundary fails.
+    let (mesh, rep) = flaky_run(0, true).0.unwrap();
     let runs: Vec<(f64, bool, u8, bool)> = rep
         .tet_attempts
         .iter()
