@@ -83,7 +83,7 @@ pub fn point_triangle(p: &Point, a: &Point, b: &Point, c: &Point) -> f64 {
 
 /// Area of triangle `(a, b, c)`: `|(b - a) x (c - a)| / 2`.
 #[inline]
-pub(crate) fn triangle_area(a: &Point, b: &Point, c: &Point) -> f64 {
+pub fn triangle_area(a: &Point, b: &Point, c: &Point) -> f64 {
     0.5 * norm(&cross(&sub(b, a), &sub(c, a)))
 }
 

@@ -43,7 +43,7 @@ pub use geometry::{bounding_box, BoundingBox};
 
 /// Vector helpers on [`Point`]s.
 pub mod vec3 {
-    pub use crate::geometry::{cross, dist, dot, norm, point_triangle, sub};
+    pub use crate::geometry::{cross, dist, dot, norm, point_triangle, sub, triangle_area};
 }
 pub use points::PointCloud;
 pub use tet::{BoundaryComponent, BoundarySurface, TetMesh, TetTopology, TET_FACES};

@@ -465,12 +465,11 @@ impl Escalation<'_> {
                 Side::Pial => &mut pair.pial,
                 Side::White => &mut pair.white,
             };
-            let before: Vec<Point> = ids.iter().map(|&v| x[v]).collect();
             taubin(x, self.adj, &ids, 10);
-            for (i, &v) in ids.iter().enumerate() {
-                // Within max_move of the start, or no further than it already was.
-                let limit = self.params.max_move.max(vec3::dist(&before[i], &origin[v]));
-                clamp_move(&mut x[v], &origin[v], limit);
+            // The push rounds kept every vertex within max_move too, so this never pulls
+            // back a move they made.
+            for &v in &ids {
+                clamp_move(&mut x[v], &origin[v], self.params.max_move);
             }
             moved[k] = ids.len();
         }

@@ -239,7 +239,7 @@ pub fn check(
         // Split triangles cover their PLC triangle: the area per marker is unchanged.
         let area = |p: &[Point], f: &[u32; 3]| {
             let c = f.map(|v| &p[v as usize]);
-            0.5 * vec3::norm(&vec3::cross(&vec3::sub(c[1], c[0]), &vec3::sub(c[2], c[0])))
+            vec3::triangle_area(c[0], c[1], c[2])
         };
         let mut per = [[0.0f64; 2]; 256];
         for (f, &m) in plc.faces.iter().zip(&plc.markers) {

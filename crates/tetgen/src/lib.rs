@@ -248,12 +248,13 @@ pub fn parse_face(bytes: &[u8], points: usize) -> Result<Vec<([u32; 3], u8)>, St
 
 impl TetgenExe {
     /// Runs TetGen with `switches` on `input` in `dir` until `deadline`, its output in
-    /// `dir/tetgen.log`.
+    /// `dir/tetgen.log`; the mesh it writes must be `dir/<output>.node` and `.ele`.
     fn run(
         &self,
         dir: &Path,
         switches: &str,
         input: &str,
+        output: &str,
         deadline: Instant,
         time_limit: f64,
     ) -> Result<(), MeshgenError> {
@@ -307,15 +308,10 @@ impl TetgenExe {
                 }
             )));
         }
-        let stem = input.strip_suffix(".poly").unwrap_or(input);
-        let next = match stem.rsplit_once('.') {
-            Some((base, k)) => format!("{base}.{}", k.parse::<u32>().unwrap_or(0) + 1),
-            None => format!("{stem}.1"),
-        };
         for ext in ["node", "ele"] {
-            if !dir.join(format!("{next}.{ext}")).exists() {
+            if !dir.join(format!("{output}.{ext}")).exists() {
                 return Err(err(format!(
-                    "TetGen {switches} wrote no mesh ({next}.{ext} is missing): {tail}"
+                    "TetGen {switches} wrote no mesh ({output}.{ext} is missing): {tail}"
                 )));
             }
         }
@@ -346,10 +342,12 @@ impl Tetrahedralizer for TetgenExe {
         write_poly(plc, &poly).map_err(|e| err(format!("cannot write {}: {e}", poly.display())))?;
         let deadline = Instant::now() + Duration::from_secs_f64(params.time_limit.max(0.0));
         let ele = if params.preserve_boundary {
+            let (input, output) = ("gm.poly", "gm.1");
             self.run(
                 dir.path(),
                 &switches,
-                "gm.poly",
+                input,
+                output,
                 deadline,
                 params.time_limit,
             )?;
@@ -362,14 +360,15 @@ impl Tetrahedralizer for TetgenExe {
             // most surface triangles of a cortex: 16 times the points on fsaverage5. `-M`: no
             // merging of coplanar facets (which flips the edges between them and so moves the
             // boundary: 1.5e-8 of the volume on fsaverage5).
-            self.run(dir.path(), "-pMzQ", "gm.poly", deadline, params.time_limit)?;
+            let t = params.time_limit;
+            self.run(dir.path(), "-pMzQ", "gm.poly", "gm.1", deadline, t)?;
             let keep = Self::switches(&TetParams {
                 preserve_boundary: true,
                 suppress_level: 2,
                 ..params.clone()
             })?;
             let refine = format!("-r{}M", &keep[2..]);
-            self.run(dir.path(), &refine, "gm.1", deadline, params.time_limit)?;
+            self.run(dir.path(), &refine, "gm.1", "gm.2", deadline, t)?;
             dir.path().join("gm.2.ele")
         };
         read_output(&ele, !params.preserve_boundary)
