@@ -334,6 +334,7 @@ def gm_mesh(
     push: float = 0.5,
     escalate: int = 8,
     max_move: float = 2.0,
+    remesh: int = 4,
     time_limit: float = 1800.0,
     tetgen: Optional[PathLike] = None,
     progress: bool = False,
@@ -346,7 +347,9 @@ def gm_mesh(
     a path (FreeSurfer ``.label`` or a per-vertex file) or a boolean array (True = cortex).
     The settings are those of ``spdeshape gm-mesh`` (docs/reference.md): ``rounds`` push
     rounds of ``push``, then up to ``escalate`` rounds of each escalation step, no push or
-    smoothing moving a vertex more than ``max_move`` from where it started.
+    smoothing moving a vertex more than ``max_move`` from where it started, and last up to
+    ``remesh`` rounds of local remeshing (edge collapses of the smallest triangles still
+    involved, on both surfaces; the vertices taken out are in ``report["remeshed"]``).
 
     Returns:
         the tet mesh (point fields ``source_surface``, ``source_vertex``, ``boundary``) and
@@ -369,6 +372,7 @@ def gm_mesh(
         push,
         escalate,
         max_move,
+        remesh,
         time_limit,
         tg,
         progress,

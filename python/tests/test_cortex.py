@@ -111,3 +111,22 @@ def test_a_simulated_cohort_runs_and_its_effect_is_found(tmp_path, data):
     region = np.load(tmp_path / "sim" / "region.npy")
     w = region > 0.5
     assert full[:4, w].mean() < 0.9 * full[4:, w].mean()
+
+
+def test_a_spike_the_moves_may_not_touch_is_remeshed_and_reported(data):
+    d = data / "fsaverage5"
+    pial, white = sd.read(d / "pial_left.gii.gz"), sd.read(d / "white_left.gii.gz")
+    # Pial vertex 5000 moved past a neighbour along their edge: its fan folds over.
+    u = 5000
+    v = next(int(w) for f in pial.faces if u in f for w in f if w != u)
+    x = pial.vertices.copy()
+    x[u] = x[v] + 0.6 * (x[v] - x[u])
+    spiked = sd.Mesh(x, pial.faces)
+    with pytest.raises(sd.MeshingError, match="remesh"):
+        sd.gm_mesh(spiked, white, rounds=0, escalate=0, remesh=0)
+    gm, report = sd.gm_mesh(spiked, white, rounds=0, escalate=0)
+    removed = [c["removed"] for c in report["remeshed"]]
+    assert 1 <= len(removed) <= 2 and set(removed) <= {u, v}
+    assert [r["step"] for r in report["rounds"]][0] == "remesh"
+    assert not np.isin(removed, gm.point_fields["source_vertex"]).any()
+    assert any("local remeshing" in w for w in report["warnings"])

@@ -73,6 +73,11 @@ pub struct GmOptions {
     /// for FreeSurfer input; moving a fold towards the other surface may go further).
     #[arg(long, default_value_t = 2.0)]
     max_move: f64,
+    /// Rounds of local remeshing when the moves leave defects: an edge of each smallest
+    /// triangle still involved is collapsed on both surfaces (the vertices taken out are
+    /// listed in the report), then the repair runs again (0: none).
+    #[arg(long, default_value_t = 4)]
+    remesh: usize,
     /// Seconds TetGen may run before it is stopped, its retries included.
     #[arg(long, default_value_t = 1800.0)]
     time_limit: f64,
@@ -95,6 +100,7 @@ impl GmOptions {
             push: self.push,
             escalate: self.escalate,
             max_move: self.max_move,
+            remesh: self.remesh,
             time_limit: self.time_limit,
             tetgen: self.tetgen.clone(),
         }
@@ -119,8 +125,8 @@ pub struct BenchGmArgs {
     /// The stress corpus instead: every hemisphere found (fsaverage5 left and right from
     /// tests/data, pycortex S1 left from bench-data at full resolution and at 120k faces)
     /// as it is and perturbed (jitter along the normals, folds pushed through each other,
-    /// nearly coincident sheets); per case the rounds, escalation steps, moves, time and
-    /// success.
+    /// nearly coincident sheets, pial vertices moved past a neighbour); per case the
+    /// rounds, escalation and remeshing steps, moves, time and success.
     #[arg(long)]
     corpus: bool,
     /// With --corpus: only the cases whose name contains this text.
@@ -310,12 +316,24 @@ fn corpus_cases(a: &BenchGmArgs) -> Vec<Case> {
                 gap: 0.05,
             }),
         ),
+        (
+            "spikes",
+            Some(Perturbation::Spikes {
+                count: 50,
+                past: 0.6,
+            }),
+        ),
     ];
     let mut out = Vec::new();
     for (i, (b, p, w, f)) in bases.iter().enumerate() {
         for (k, (kind, pert)) in kinds.iter().enumerate() {
-            // The seed depends on the case alone, not on which cases run.
-            let seed = 1000 + (i * kinds.len() + k) as u64;
+            // The seed depends on the case alone, not on which cases run (the first five
+            // kinds keep the seeds they had before the spikes were added).
+            let seed = if k < 5 {
+                1000 + (i * 5 + k) as u64
+            } else {
+                2000 + (i * kinds.len() + k) as u64
+            };
             out.push((
                 format!("{b}, {kind}"),
                 p.clone(),
@@ -413,11 +431,13 @@ fn corpus(a: &BenchGmArgs) -> Result<()> {
                     r.near_contacts.band
                 );
                 println!(
-                    "{name}: ok in {secs:.1} s; {} defects; rounds push {} smooth {} towards {}; near contacts {}; tetgen runs {}{}; pial {}; white {}; {} tets",
+                    "{name}: ok in {secs:.1} s; {} defects; rounds push {} smooth {} towards {} remesh {} ({} vertices out); near contacts {}; tetgen runs {}{}; pial {}; white {}; {} tets",
                     r.defects_initial.pairs,
                     steps(spdeshape_meshgen::Step::Push),
                     steps(spdeshape_meshgen::Step::Smooth),
                     steps(spdeshape_meshgen::Step::Towards),
+                    steps(spdeshape_meshgen::Step::Remesh),
+                    r.remeshed.len(),
                     near,
                     r.tet_attempts.len(),
                     if r.boundary_steiner_points > 0 {

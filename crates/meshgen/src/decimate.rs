@@ -194,9 +194,9 @@ fn shared_of(a: &[u32; 3], b: &[u32; 3]) -> Vec<(usize, usize)> {
 
 /// Smallest allowed triangle quality `4√3·area / Σ edge²` (1 for equilateral) after a
 /// collapse, on either surface, unless the triangle was already worse.
-const MIN_QUALITY: f64 = 0.1;
+pub(crate) const MIN_QUALITY: f64 = 0.1;
 
-fn quality(a: &Point, b: &Point, c: &Point) -> (Point, f64) {
+pub(crate) fn quality(a: &Point, b: &Point, c: &Point) -> (Point, f64) {
     let n = vec3::cross(&vec3::sub(b, a), &vec3::sub(c, a));
     let s = vec3::dot(&vec3::sub(b, a), &vec3::sub(b, a))
         + vec3::dot(&vec3::sub(c, b), &vec3::sub(c, b))

@@ -18,7 +18,7 @@ pub enum MeshgenError {
     #[error("cortex mask: {0}")]
     Mask(String),
     /// Defects remained after every repair round.
-    #[error("{remaining} intersecting face pairs remain after {rounds} repair rounds (push, smoothing and fold rounds; first at {first}); raise --rounds or --escalate, or fix the surfaces before meshing")]
+    #[error("{remaining} intersecting face pairs remain after {rounds} repair rounds (push, smoothing, fold and remeshing rounds; first at {first}); raise --rounds, --escalate or --remesh, or fix the surfaces before meshing")]
     Unrepaired {
         /// Intersecting face pairs left.
         remaining: usize,

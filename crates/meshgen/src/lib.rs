@@ -25,6 +25,7 @@ mod error;
 pub mod intersect;
 pub mod pair;
 pub mod predicates;
+pub mod remesh;
 pub mod repair;
 pub mod shell;
 pub mod stress;
@@ -106,6 +107,10 @@ pub struct GmReport {
     pub defects_initial: DefectCounts,
     /// One entry per repair round.
     pub rounds: Vec<RoundReport>,
+    /// The collapses of local remeshing ([`Step::Remesh`]), in order: input vertex
+    /// `removed` was taken out of both surfaces and its triangles re-fanned at `into`
+    /// (empty unless the moves left defects).
+    pub remeshed: Vec<remesh::Collapse>,
     /// Near contacts of the repaired shell: non-adjacent faces closer than 0.05 of their mean
     /// edge length that do not intersect (counted with `RepairParams::count_near`, not moved).
     pub near_contacts: DefectCounts,
@@ -257,10 +262,69 @@ pub fn generate(
         lap("decimate", &mut seconds);
     }
     progress("cutting the medial wall");
-    let shell = Shell::build(&pair, &cortex)?;
+    let mut shell = Shell::build(&pair, &cortex)?;
     let n_cortex = cortex.iter().filter(|&&c| c).count();
     let in_shell_cortex = shell.n_vertices() / 2;
     let unpinched = n_cortex - in_shell_cortex - shell.dropped_cortex.len();
+    lap("cut and stitch", &mut seconds);
+    progress("finding and repairing intersections");
+    // Moves are measured from here (decimation keeps every surviving vertex where it was).
+    let start = (pair.pial.clone(), pair.white.clone());
+    let mut outcome = repair::repair(&mut pair, &shell, &params.repair);
+    let mut remeshed = Vec::new();
+    for _ in 0..params.repair.remesh {
+        if outcome.remaining.pairs == 0 {
+            break;
+        }
+        // The surface triangles of each remaining pair, on surface vertices.
+        let involved: Vec<Vec<[u32; 3]>> = outcome
+            .remaining_pairs
+            .iter()
+            .map(|&(f, g)| {
+                [f, g]
+                    .into_iter()
+                    .filter(|&f| shell.labels[f as usize] != shell::BAND)
+                    .map(|f| shell.faces[f as usize].map(|v| shell.source[v as usize].1))
+                    .collect()
+            })
+            .collect();
+        progress("remeshing around what is left");
+        let done = remesh::collapse_involved(&mut pair, &mut cortex, &involved);
+        if done.is_empty() {
+            break;
+        }
+        shell = Shell::build(&pair, &cortex)?;
+        let next = repair::repair_from(&mut pair, &shell, &params.repair, (&start.0, &start.1));
+        let mut rounds = std::mem::take(&mut outcome.rounds);
+        rounds.push(RoundReport {
+            step: Step::Remesh,
+            found: outcome.remaining.clone(),
+            pial_moved: 0,
+            white_moved: 0,
+            removed: done.len(),
+            kept: true,
+        });
+        rounds.extend(next.rounds);
+        outcome = repair::RepairOutcome {
+            rounds,
+            initial: outcome.initial,
+            ..next
+        };
+        remeshed.extend(done);
+    }
+    lap("repair", &mut seconds);
+    if !remeshed.is_empty() {
+        let list: Vec<String> = remeshed
+            .iter()
+            .take(10)
+            .map(|c| format!("{} into {}", c.removed, c.into))
+            .collect();
+        warnings.push(format!(
+            "local remeshing took {} vertices out of both surfaces to remove intersections the moves could not (first: {}; all in the report's remeshed list; the mesh has no point for them)",
+            remeshed.len(),
+            list.join(", ")
+        ));
+    }
     if !shell.dropped_cortex.is_empty() {
         let list: Vec<String> = shell
             .dropped_cortex
@@ -274,10 +338,6 @@ pub fn generate(
             list.join(", ")
         ));
     }
-    lap("cut and stitch", &mut seconds);
-    progress("finding and repairing intersections");
-    let outcome = repair::repair(&mut pair, &shell, &params.repair);
-    lap("repair", &mut seconds);
     if outcome.remaining.pairs > 0 {
         let (f, g) = outcome.remaining_pairs[0];
         let name = |face: u32| {
@@ -539,6 +599,7 @@ pub fn generate(
             .map(|r| r.found.clone())
             .unwrap_or_default(),
         rounds: outcome.rounds,
+        remeshed,
         pial_moved: count_max(&outcome.pial_moved),
         white_moved: count_max(&outcome.white_moved),
         near_contacts: outcome.near_left.clone(),

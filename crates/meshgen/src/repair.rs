@@ -28,6 +28,12 @@ pub struct RepairParams {
     /// around its start. Only [`Step::Towards`] on a fold may move further (it is bounded
     /// by the distance to the other surface instead).
     pub max_move: f64,
+    /// Rounds of local remeshing ([`Step::Remesh`], docs/math.md §12) when the push
+    /// rounds and the escalation leave defects: each collapses an edge of every smallest
+    /// triangle still involved (on both surfaces alike, [`crate::remesh::collapse_involved`])
+    /// and runs the whole repair again on the new triangulation, moves still measured from
+    /// the input positions and capped by `max_move`. 0 turns it off.
+    pub remesh: usize,
     /// Also count the near contacts of the repaired shell for the report (a diagnostic:
     /// about 0.2 s on a 120k-face pair; `bench gm-mesh --corpus` turns it on).
     pub count_near: bool,
@@ -42,6 +48,7 @@ impl Default for RepairParams {
             smooth: 5,
             escalate: 8,
             max_move: 2.0,
+            remesh: 4,
             count_near: false,
         }
     }
@@ -61,6 +68,9 @@ pub enum Step {
     /// counterpart on the other surface (pial folds inwards, white blades outwards), one ring
     /// half as far; crossings pushed apart by half the push.
     Towards,
+    /// Local remeshing: one edge of each smallest triangle still involved collapsed on
+    /// both surfaces (the removed vertices are reported), then the repair from its start.
+    Remesh,
 }
 
 /// Defects found by one detection pass, by kind of face pair.
@@ -91,6 +101,8 @@ pub struct RoundReport {
     pub pial_moved: usize,
     /// White vertices moved in this round.
     pub white_moved: usize,
+    /// Vertices taken out of both surfaces in this round ([`Step::Remesh`]; 0 otherwise).
+    pub removed: usize,
     /// Whether the round's moves were kept. Each escalation step runs all its rounds and
     /// then goes back to the state with the fewest intersecting pairs it has seen (the one
     /// it started from included): the rounds after that state are undone. Push rounds are
@@ -253,9 +265,21 @@ pub struct RepairOutcome {
 /// both kinds moves by the sign of its votes. Each moved neighbourhood is then smoothed (`smooth` passes of
 /// `x <- x + (mean of neighbours - x) / 2`, neighbours outside the set fixed).
 pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> RepairOutcome {
+    let start = (pair.pial.clone(), pair.white.clone());
+    repair_from(pair, shell, params, (&start.0, &start.1))
+}
+
+/// [`repair`] with the moves measured from, and capped around, `start` (pial and white
+/// positions, `#V` each) instead of the pair's current positions: the repair again after
+/// a [`Step::Remesh`], whose moves add to those before it.
+pub fn repair_from(
+    pair: &mut SurfacePair,
+    shell: &Shell,
+    params: &RepairParams,
+    start: (&[Point], &[Point]),
+) -> RepairOutcome {
     let n = pair.n_vertices();
-    let start_p = pair.pial.clone();
-    let start_w = pair.white.clone();
+    let (start_p, start_w) = start;
     let adj = adjacency(n, &pair.faces);
     let mut in_shell = vec![false; n];
     for &(_, v) in &shell.source {
@@ -315,11 +339,7 @@ pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> R
                 }
             }
             smooth(x, &adj, &ids, params.smooth);
-            let origin = if side == Side::Pial {
-                &start_p
-            } else {
-                &start_w
-            };
+            let origin = if side == Side::Pial { start_p } else { start_w };
             for &v in &ids {
                 clamp_move(&mut x[v], &origin[v], params.max_move);
             }
@@ -329,6 +349,7 @@ pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> R
             found: found.clone(),
             pial_moved: moved[0],
             white_moved: moved[1],
+            removed: 0,
             kept: true,
         });
         (hits, found, map) = detect(pair, shell);
@@ -349,7 +370,7 @@ pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> R
                 break;
             }
             let ctx = Escalation {
-                start: (&start_p, &start_w),
+                start: (start_p, start_w),
                 adj: &adj,
                 in_shell: &in_shell,
                 map: &map,
@@ -365,6 +386,7 @@ pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> R
                 found: found.clone(),
                 pial_moved: moved[0],
                 white_moved: moved[1],
+                removed: 0,
                 kept: true,
             });
             (hits, found, map) = detect(pair, shell);
@@ -402,8 +424,8 @@ pub fn repair(pair: &mut SurfacePair, shell: &Shell, params: &RepairParams) -> R
         near_left,
         remaining: found,
         remaining_pairs: hits,
-        pial_moved: dist(&pair.pial, &start_p),
-        white_moved: dist(&pair.white, &start_w),
+        pial_moved: dist(&pair.pial, start_p),
+        white_moved: dist(&pair.white, start_w),
         initial,
     }
 }

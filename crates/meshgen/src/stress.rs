@@ -14,6 +14,11 @@
 //!   the two banks are pushed through each other.
 //! * [`Perturbation::Sheets`]: pial pulled onto the white surface, `pial ← white + g (pial −
 //!   white)/‖pial − white‖` where `w > 1/2`: sheets `g` apart (nearly coincident).
+//! * [`Perturbation::Spikes`]: single pial vertices `u` moved past a neighbour `v` along
+//!   their edge, `u ← v + s (v − u)`: `u`'s fan folds over `v`'s, a small knot of
+//!   intersecting faces around one edge (what a bad vertex of a reconstruction looks
+//!   like). Not patches: `count` vertices drawn from the cortex whose two rings are cortex
+//!   and meet no other spike's.
 
 use crate::pair::{vertex_normals, SurfacePair};
 use rand::{Rng, SeedableRng};
@@ -63,6 +68,13 @@ pub enum Perturbation {
         radius: f64,
         /// The distance left between the sheets.
         gap: f64,
+    },
+    /// Pial vertices moved past a neighbour.
+    Spikes {
+        /// Spikes (fewer when the cortex has no more room for disjoint ones).
+        count: usize,
+        /// How far past the neighbour, as a fraction `s` of their edge.
+        past: f64,
     },
 }
 
@@ -156,6 +168,39 @@ pub fn perturb(pair: &SurfacePair, cortex: &[bool], what: &Perturbation, seed: u
                         }
                     }
                 }
+            }
+        }
+        Perturbation::Spikes { count, past } => {
+            let adj = crate::repair::adjacency(pair.n_vertices(), &pair.faces);
+            let mut used = vec![false; pair.n_vertices()];
+            let ids: Vec<usize> = (0..pair.n_vertices()).filter(|&v| cortex[v]).collect();
+            let mut made = 0;
+            // Bounded draws: a cortex too small for `count` disjoint spikes gets fewer.
+            for _ in 0..20 * count {
+                if made == count || ids.is_empty() {
+                    break;
+                }
+                let u = ids[rng.random_range(0..ids.len())];
+                let two_rings: Vec<usize> = adj[u]
+                    .iter()
+                    .flat_map(|&w| {
+                        adj[w as usize]
+                            .iter()
+                            .map(|&x| x as usize)
+                            .chain([w as usize])
+                    })
+                    .collect();
+                if adj[u].is_empty() || two_rings.iter().any(|&w| used[w] || !cortex[w]) {
+                    continue;
+                }
+                let v = adj[u][rng.random_range(0..adj[u].len())] as usize;
+                let (pu, pv) = (pair.pial[u], pair.pial[v]);
+                out.pial[u] = [0, 1, 2].map(|c| pv[c] + past * (pv[c] - pu[c]));
+                used[u] = true;
+                for w in two_rings {
+                    used[w] = true;
+                }
+                made += 1;
             }
         }
     }

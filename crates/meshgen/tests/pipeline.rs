@@ -136,3 +136,120 @@ fn detector_agrees_with_brute_force_on_a_crumpled_sphere() {
     assert!(!slow.is_empty());
     assert_eq!(fast, slow);
 }
+
+#[test]
+fn remeshing_collapses_the_folded_spikes_on_both_surfaces_alike() {
+    use spdeshape_meshgen::remesh::collapse_involved;
+    use spdeshape_meshgen::stress::{perturb, Perturbation};
+    let before = sphere_pair(3, None);
+    let mut cortex = vec![true; before.n_vertices()];
+    let spikes = Perturbation::Spikes {
+        count: 4,
+        past: 0.6,
+    };
+    let mut pair = perturb(&before, &cortex, &spikes, 3);
+    let spiked = pair.clone();
+    // The spikes: the moved vertex, and the neighbour it was moved past.
+    let made: Vec<(u32, u32)> = (0..pair.n_vertices())
+        .filter(|&u| pair.pial[u] != before.pial[u])
+        .map(|u| {
+            let v = pair
+                .faces
+                .iter()
+                .flatten()
+                .copied()
+                .find(|&v| {
+                    let (a, b, c) = (before.pial[u], before.pial[v as usize], pair.pial[u]);
+                    v as usize != u
+                        && (0..3).all(|k| (c[k] - (b[k] + 0.6 * (b[k] - a[k]))).abs() < 1e-12)
+                })
+                .unwrap();
+            (u as u32, v)
+        })
+        .collect();
+    assert_eq!(made.len(), 4);
+    let shell = Shell::build(&pair, &cortex).unwrap();
+    let hits = self_intersections(&shell.positions(&pair), &shell.faces);
+    assert!(hits.len() >= 4, "{} pairs", hits.len());
+    // Rounds as gm-mesh runs them: collapse in each knot of what detection finds, detect again.
+    let mut done = Vec::new();
+    for _ in 0..4 {
+        let shell = Shell::build(&pair, &cortex).unwrap();
+        let hits = self_intersections(&shell.positions(&pair), &shell.faces);
+        if hits.is_empty() {
+            break;
+        }
+        let involved: Vec<Vec<[u32; 3]>> = hits
+            .iter()
+            .map(|&(f, g)| {
+                [f, g]
+                    .map(|f| shell.faces[f as usize].map(|v| shell.source[v as usize].1))
+                    .to_vec()
+            })
+            .collect();
+        let round = collapse_involved(&mut pair, &mut cortex, &involved);
+        // One collapse per knot: the spikes are apart, so at most one near each.
+        assert!(!round.is_empty() && round.len() <= made.len(), "{round:?}");
+        done.extend(round);
+    }
+    // One vertex taken out per spike, and it is one of the folded edge's two ends (both
+    // are in every triangle of its knot's fan): the rest of the sphere is untouched.
+    assert_eq!(done.len(), made.len(), "{done:?}");
+    for &(u, v) in &made {
+        let at: Vec<_> = done
+            .iter()
+            .filter(|c| c.removed == u || c.removed == v)
+            .collect();
+        assert_eq!(at.len(), 1, "spike {u}-{v}: {done:?}");
+    }
+    assert_eq!(pair.faces.len(), before.faces.len() - 2 * done.len());
+    for c in &done {
+        assert!(!cortex[c.removed as usize]);
+        assert!(pair.faces.iter().all(|f| !f.contains(&c.removed)));
+    }
+    // Collapses move no vertex.
+    assert_eq!((&pair.pial, &pair.white), (&spiked.pial, &spiked.white));
+    // Still one triangulation for both closed, oriented surfaces, positive volumes, and no
+    // intersection left.
+    let used: Vec<usize> = (0..pair.n_vertices()).filter(|&v| cortex[v]).collect();
+    let mut index = vec![u32::MAX; pair.n_vertices()];
+    for (i, &v) in used.iter().enumerate() {
+        index[v] = i as u32;
+    }
+    let faces: Vec<[u32; 3]> = pair
+        .faces
+        .iter()
+        .map(|f| f.map(|v| index[v as usize]))
+        .collect();
+    for x in [&pair.pial, &pair.white] {
+        let v: Vec<[f64; 3]> = used.iter().map(|&i| x[i]).collect();
+        let m = closed_and_oriented(v.clone(), faces.clone());
+        assert!(signed_volume(m.vertices(), m.faces()) > 0.0);
+        assert!(self_intersections(&v, &faces).is_empty());
+    }
+    let shell = Shell::build(&pair, &cortex).unwrap();
+    assert!(self_intersections(&shell.positions(&pair), &shell.faces).is_empty());
+    // Nothing involved, nothing done; and a vertex on the cortex border is never taken out.
+    let mut c2 = cortex.clone();
+    assert!(collapse_involved(&mut pair.clone(), &mut c2, &[]).is_empty());
+    let mut walled = sphere_pair(3, Some(0.8));
+    let mut wc = walled.auto_cortex(walled.default_wall_tol());
+    let border: Vec<Vec<[u32; 3]>> = walled
+        .faces
+        .iter()
+        .filter(|f| f.iter().any(|&v| wc[v as usize]) && f.iter().any(|&v| !wc[v as usize]))
+        .map(|f| vec![*f])
+        .collect();
+    assert!(!border.is_empty());
+    let wc0 = wc.clone();
+    for c in collapse_involved(&mut walled, &mut wc, &border) {
+        let ring: Vec<u32> = walled
+            .faces
+            .iter()
+            .filter(|f| f.contains(&c.into))
+            .flat_map(|f| *f)
+            .collect();
+        assert!(ring.iter().all(|&w| wc0[w as usize]), "{c:?}");
+        assert!(wc0[c.removed as usize]);
+    }
+}

@@ -35,6 +35,9 @@ pub struct GmSettings {
     pub escalate: usize,
     /// The most a push round or a smoothing step moves a vertex from where it started (2.0).
     pub max_move: f64,
+    /// Rounds of local remeshing when the moves leave defects (4; 0: none): collapses of
+    /// the smallest triangles still involved, on both surfaces, then the repair again.
+    pub remesh: usize,
     /// Seconds TetGen may run, its retries included (1800).
     pub time_limit: f64,
     /// TetGen executable; `None`: `$SPDESHAPE_TETGEN`, else `tetgen` on the `PATH`.
@@ -53,6 +56,7 @@ impl Default for GmSettings {
             push: 0.5,
             escalate: 8,
             max_move: 2.0,
+            remesh: 4,
             time_limit: 1800.0,
             tetgen: None,
         }
@@ -98,6 +102,7 @@ impl GmSettings {
                 push: self.push,
                 escalate: self.escalate,
                 max_move: self.max_move,
+                remesh: self.remesh,
                 ..RepairParams::default()
             },
             tet: TetParams {

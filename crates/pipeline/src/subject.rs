@@ -262,7 +262,8 @@ pub fn run_subject(
         "pial": fingerprint(&s.pial), "white": fingerprint(&s.white),
         "mask": s.gm.mask.as_deref().map(fingerprint), "faces": s.gm.faces,
         "max_volume": s.gm.max_volume, "radius_edge": s.gm.radius_edge, "rounds": s.gm.rounds,
-        "push": s.gm.push, "wall_tol": s.gm.wall_tol,
+        "push": s.gm.push, "wall_tol": s.gm.wall_tol, "escalate": s.gm.escalate,
+        "max_move": s.gm.max_move, "remesh": s.gm.remesh,
     });
     let mut fresh: Option<TetMesh> = None;
     if let Some(prev) = st.done("gm-mesh", &key, &[&out.gm, &out.gm_report]) {

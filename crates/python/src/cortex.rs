@@ -196,7 +196,7 @@ pub fn thfs<'py>(
 /// process). `mask` is None (automatic medial wall), a path (FreeSurfer `.label` or a
 /// per-vertex file) or a boolean array (true = cortex).
 #[pyfunction]
-#[pyo3(signature = (pial, white, mask=None, wall_tol=None, faces=None, max_volume=Some(0.8), radius_edge=1.2, rounds=3, push=0.5, escalate=8, max_move=2.0, time_limit=1800.0, tetgen=None, progress=false))]
+#[pyo3(signature = (pial, white, mask=None, wall_tol=None, faces=None, max_volume=Some(0.8), radius_edge=1.2, rounds=3, push=0.5, escalate=8, max_move=2.0, remesh=4, time_limit=1800.0, tetgen=None, progress=false))]
 #[allow(clippy::too_many_arguments)]
 pub fn gm_mesh<'py>(
     py: Python<'py>,
@@ -211,6 +211,7 @@ pub fn gm_mesh<'py>(
     push: f64,
     escalate: usize,
     max_move: f64,
+    remesh: usize,
     time_limit: f64,
     tetgen: Option<PathBuf>,
     progress: bool,
@@ -246,6 +247,7 @@ pub fn gm_mesh<'py>(
         push,
         escalate,
         max_move,
+        remesh,
         time_limit,
         tetgen,
     };

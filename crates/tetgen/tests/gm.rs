@@ -107,8 +107,13 @@ fn check_mesh(mesh: &TetMesh, rep: &GmReport, pial: &TriMesh, white: &TriMesh) {
     assert_eq!(n_surface, rep.shell_vertices);
     assert_eq!(added_on_surface, rep.boundary_steiner_points);
     // Per-vertex defect marks: each intersecting pair marks the 6 corners of its faces.
+    // (Vertices taken out by local remeshing take their marks with them.)
     let marks: f64 = field(mesh, "defects", false).iter().sum();
-    assert_eq!(marks as usize, 6 * rep.defects_initial.pairs);
+    if rep.remeshed.is_empty() {
+        assert_eq!(marks as usize, 6 * rep.defects_initial.pairs);
+    } else {
+        assert!(marks as usize <= 6 * rep.defects_initial.pairs);
+    }
     // Boundary faces: exactly the labelled ones; each labelled pial face has pial vertices.
     let labels = field(mesh, "face_labels", true);
     let topo = mesh.topology();
@@ -486,6 +491,85 @@ fn folds_pushed_through_each_other_are_repaired_by_the_escalation_alone() {
     };
     let e = run(&p, &w, &none).unwrap_err();
     assert!(matches!(e, MeshgenError::Unrepaired { .. }), "{e}");
+}
+
+#[test]
+fn spikes_the_moves_cannot_undo_are_remeshed_and_their_vertices_reported() {
+    use spdeshape_meshgen::stress::Perturbation;
+    use spdeshape_meshgen::Step;
+    let pial = fixture("fsaverage5/pial_left.gii.gz");
+    let white = fixture("fsaverage5/white_left.gii.gz");
+    let spikes = Perturbation::Spikes {
+        count: 12,
+        past: 0.6,
+    };
+    let (p, w) = perturbed(&pial, &white, &spikes, 11);
+    // No push rounds and no escalation: only the remeshing works on the defects.
+    let only = |remesh| GmParams {
+        repair: RepairParams {
+            rounds: 0,
+            escalate: 0,
+            remesh,
+            ..RepairParams::default()
+        },
+        ..params(8.0)
+    };
+    let e = run(&p, &w, &only(0)).unwrap_err();
+    assert!(matches!(e, MeshgenError::Unrepaired { .. }), "{e}");
+    let (mesh, rep) = run(&p, &w, &only(RepairParams::default().remesh)).unwrap();
+    eprintln!(
+        "{} defects; rounds {:?}; remeshed {:?}",
+        rep.defects_initial.pairs,
+        rep.rounds
+            .iter()
+            .map(|r| (r.step, r.found.pairs, r.removed))
+            .collect::<Vec<_>>(),
+        rep.remeshed
+    );
+    assert!(
+        rep.defects_initial.pial_pial >= 12,
+        "{:?}",
+        rep.defects_initial
+    );
+    assert!(rep.rounds.iter().all(|r| r.step == Step::Remesh));
+    let removed: usize = rep.rounds.iter().map(|r| r.removed).sum();
+    assert_eq!(removed, rep.remeshed.len());
+    // Local: every vertex taken out is a spike's or one of its neighbours, at most two per
+    // spike (one collapse per knot and round).
+    let spiked: Vec<usize> = (0..p.n_vertices())
+        .filter(|&v| p.vertices()[v] != pial.vertices()[v])
+        .collect();
+    assert!(!spiked.is_empty() && spiked.len() <= 12);
+    assert!(!rep.remeshed.is_empty() && rep.remeshed.len() <= 2 * spiked.len());
+    for c in &rep.remeshed {
+        let r = c.removed;
+        assert!(
+            spiked.iter().any(|&u| u as u32 == r
+                || p.faces()
+                    .iter()
+                    .any(|f| f.contains(&r) && f.contains(&(u as u32)))),
+            "{c:?} is not at a spike"
+        );
+    }
+    assert!(rep
+        .warnings
+        .iter()
+        .any(|w| w.contains("local remeshing took")));
+    // The vertices taken out are in neither surface of the mesh; every other shell vertex
+    // is, once per surface, and nothing moved (collapses keep positions).
+    let src = field(&mesh, "source_vertex", false);
+    let surf = field(&mesh, "source_surface", false);
+    for c in &rep.remeshed {
+        assert!(
+            (0..mesh.n_vertices()).all(|i| src[i] != c.removed as f64),
+            "{c:?}"
+        );
+    }
+    let pial_vertices = (0..mesh.n_vertices()).filter(|&i| surf[i] == 1.0).count();
+    let white_vertices = (0..mesh.n_vertices()).filter(|&i| surf[i] == 2.0).count();
+    assert_eq!(pial_vertices, white_vertices);
+    assert_eq!(rep.pial_moves.moved + rep.white_moves.moved, 0);
+    check_mesh(&mesh, &rep, &p, &w);
 }
 
 /// TetGen behind a switch: the first `fail` calls fail as an abort would, and with
