@@ -403,19 +403,7 @@ fn corpus(a: &BenchGmArgs) -> Result<()> {
         match res {
             Ok((mesh, r)) => {
                 ok += 1;
-                // Rounds of a step, and how many of them were undone (no progress).
-                let steps = |s: spdeshape_meshgen::Step| {
-                    let of: Vec<bool> = r
-                        .rounds
-                        .iter()
-                        .filter(|x| x.step == s)
-                        .map(|x| x.kept)
-                        .collect();
-                    match of.iter().filter(|&&k| !k).count() {
-                        0 => of.len().to_string(),
-                        u => format!("{} ({u} undone)", of.len()),
-                    }
-                };
+                let steps = |s| spdeshape_meshgen::repair::rounds_of(&r.rounds, s);
                 let mv = |m: &spdeshape_meshgen::MoveStats| {
                     format!(
                         "{} moved, >0.5/1/2 mm {}/{}/{}, p99 {:.2}, max {:.2}",

@@ -18,12 +18,14 @@ pub enum MeshgenError {
     #[error("cortex mask: {0}")]
     Mask(String),
     /// Defects remained after every repair round.
-    #[error("{remaining} intersecting face pairs remain after {rounds} repair rounds (push, smoothing, fold and remeshing rounds; first at {first}); raise --rounds, --escalate or --remesh, or fix the surfaces before meshing")]
+    #[error("{remaining} intersecting face pairs remain after {rounds} repair rounds ({steps}; first at {first}); raise --rounds, --escalate or --remesh, or fix the surfaces before meshing")]
     Unrepaired {
         /// Intersecting face pairs left.
         remaining: usize,
         /// Rounds run.
         rounds: usize,
+        /// The rounds by step ([`crate::repair::summary`]).
+        steps: String,
         /// Where the first remaining defect is.
         first: String,
     },

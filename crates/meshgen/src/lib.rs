@@ -340,21 +340,30 @@ pub fn generate(
     }
     if outcome.remaining.pairs > 0 {
         let (f, g) = outcome.remaining_pairs[0];
+        // A face by its surface and its input vertices (a band face joins both surfaces).
         let name = |face: u32| {
-            let v = shell.faces[face as usize][0];
-            let (s, i) = shell.source[v as usize];
-            format!(
-                "{} face of vertex {i}",
-                match shell.labels[face as usize] {
-                    shell::BAND => "medial band",
-                    _ if s == Side::Pial => "pial",
-                    _ => "white",
-                }
-            )
+            let vs = shell.faces[face as usize].map(|v| shell.source[v as usize]);
+            let side = |s: Side| if s == Side::Pial { "pial" } else { "white" };
+            if shell.labels[face as usize] == shell::BAND {
+                let list: Vec<String> = vs
+                    .iter()
+                    .map(|&(s, i)| format!("{i} ({})", side(s)))
+                    .collect();
+                format!("medial band face of vertices {}", list.join(", "))
+            } else {
+                format!(
+                    "{} face of vertices {}, {}, {}",
+                    side(vs[0].0),
+                    vs[0].1,
+                    vs[1].1,
+                    vs[2].1
+                )
+            }
         };
         return Err(MeshgenError::Unrepaired {
             remaining: outcome.remaining.pairs,
             rounds: outcome.rounds.len(),
+            steps: repair::summary(&outcome.rounds),
             first: format!("{} against {}", name(f), name(g)),
         });
     }

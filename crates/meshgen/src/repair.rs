@@ -110,6 +110,33 @@ pub struct RoundReport {
     pub kept: bool,
 }
 
+/// The rounds of one step in `rounds`: their count, with how many were undone ("8 (2
+/// undone)"), or "0".
+pub fn rounds_of(rounds: &[RoundReport], step: Step) -> String {
+    let of: Vec<bool> = rounds
+        .iter()
+        .filter(|x| x.step == step)
+        .map(|x| x.kept)
+        .collect();
+    match of.iter().filter(|&&k| !k).count() {
+        0 => of.len().to_string(),
+        u => format!("{} ({u} undone)", of.len()),
+    }
+}
+
+/// What the rounds did, step by step: "push 3, smoothing 8 (8 undone), fold 4, remesh 1
+/// (2 vertices out)".
+pub fn summary(rounds: &[RoundReport]) -> String {
+    let removed: usize = rounds.iter().map(|r| r.removed).sum();
+    format!(
+        "push {}, smoothing {}, fold {}, remesh {} ({removed} vertices out)",
+        rounds_of(rounds, Step::Push),
+        rounds_of(rounds, Step::Smooth),
+        rounds_of(rounds, Step::Towards),
+        rounds_of(rounds, Step::Remesh),
+    )
+}
+
 /// Per-vertex defect marks of one detection pass (`#V` each).
 #[derive(Clone, Debug)]
 pub struct DefectMap {

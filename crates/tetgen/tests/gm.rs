@@ -516,6 +516,16 @@ fn spikes_the_moves_cannot_undo_are_remeshed_and_their_vertices_reported() {
     };
     let e = run(&p, &w, &only(0)).unwrap_err();
     assert!(matches!(e, MeshgenError::Unrepaired { .. }), "{e}");
+    // The error names the faces by their vertices, and what each step did.
+    let m = e.to_string();
+    assert!(
+        m.contains("pial face of vertices ") && m.contains(" against "),
+        "{m}"
+    );
+    assert!(
+        m.contains("push 0, smoothing 0, fold 0, remesh 0 (0 vertices out)"),
+        "{m}"
+    );
     let (mesh, rep) = run(&p, &w, &only(RepairParams::default().remesh)).unwrap();
     eprintln!(
         "{} defects; rounds {:?}; remeshed {:?}",
