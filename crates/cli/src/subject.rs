@@ -30,6 +30,11 @@ pub struct SubjectArgs {
     /// Landmark neighbours B.
     #[arg(long)]
     neighbours: Option<usize>,
+    /// Run the spectrum beside the heat field, thickness and landmarks instead of one stage
+    /// at a time (the same outputs; more peak memory: on 2 cores 41-48 % more for 0-6 % less
+    /// time, so it is for machines with more cores).
+    #[arg(long)]
+    overlap: bool,
     /// Output folder.
     #[arg(short, long)]
     output: PathBuf,
@@ -46,6 +51,7 @@ pub fn run(a: SubjectArgs, quiet: bool) -> Result<()> {
     s.eigenpairs = a.k;
     s.landmarks = a.landmarks;
     s.kernel = KernelSpec::new(a.method.into()).with_neighbours(a.neighbours);
+    s.concurrent = a.overlap;
     if !quiet {
         println!(
             "subject {} -> {}",
@@ -91,11 +97,19 @@ pub struct BenchSubjectArgs {
     /// Runs of each size (median and spread printed when more than one).
     #[arg(long, default_value_t = 1)]
     runs: usize,
+    /// Run the spectrum beside the heat field, thickness and landmarks (`subject
+    /// --overlap`); the seconds of the stages run side by side then include sharing the
+    /// cores, and a stage's peak is that of the whole overlapped part.
+    #[arg(long)]
+    overlap: bool,
 }
 
 /// One run of `bench subject`: seconds per row of the table, peak memory.
 struct SubjectRun {
     rows: Vec<(String, f64)>,
+    /// Per stage record, the peak resident memory since the record before (MiB): a stage's
+    /// own peak when the stages run one at a time.
+    peaks: Vec<(String, f64)>,
     total: f64,
     peak_mib: Option<f64>,
     vertices: usize,
@@ -112,10 +126,18 @@ fn subject_once(a: &BenchSubjectArgs, faces: usize) -> Result<SubjectRun> {
     let dir = tempfile::tempdir()?;
     let mut s = SubjectSettings::new(a.pial.clone(), a.white.clone(), dir.path().join("s"));
     s.gm.faces = (faces > 0).then_some(faces);
+    s.concurrent = a.overlap;
     let peak_ok = reset_peak();
-    let summary = run_subject(&s, &mut |_| {})?;
+    let mut peaks = Vec::new();
+    let summary = run_subject(&s, &mut |r| {
+        if let Some(m) = crate::spectrum::peak_mib().filter(|_| peak_ok) {
+            peaks.push((r.stage.to_string(), m));
+            reset_peak();
+        }
+    })?;
+    // The run's peak: the largest of the stages' and of what followed the last record.
     let peak_mib = if peak_ok {
-        crate::spectrum::peak_mib()
+        crate::spectrum::peak_mib().map(|last| peaks.iter().map(|p| p.1).fold(last, f64::max))
     } else {
         None
     };
@@ -154,6 +176,7 @@ fn subject_once(a: &BenchSubjectArgs, faces: usize) -> Result<SubjectRun> {
     let count = |k: &str| report[k].as_u64().unwrap_or(0) as usize;
     Ok(SubjectRun {
         rows,
+        peaks,
         total: summary.seconds,
         peak_mib,
         vertices: count("vertices"),
@@ -211,6 +234,14 @@ pub fn bench(a: BenchSubjectArgs) -> Result<()> {
         let mut v: Vec<f64> = runs.iter().map(|r| r.total).collect();
         let (m, lo, hi) = stats(&mut v);
         println!("| total | {m:.2} | {lo:.2}-{hi:.2} |");
+        for (i, (name, _)) in runs[0].peaks.iter().enumerate() {
+            let mut v: Vec<f64> = runs
+                .iter()
+                .filter_map(|r| r.peaks.get(i).map(|x| x.1))
+                .collect();
+            let (m, lo, hi) = stats(&mut v);
+            println!("| peak MiB until {name} was recorded | {m:.0} | {lo:.0}-{hi:.0} |");
+        }
         let mut p: Vec<f64> = runs.iter().filter_map(|r| r.peak_mib).collect();
         if !p.is_empty() {
             let (m, lo, hi) = stats(&mut p);

@@ -49,6 +49,12 @@ pub struct SubjectSettings {
     pub landmarks: usize,
     /// The landmark kernel (PPD with its defaults).
     pub kernel: KernelSpec,
+    /// Run the spectrum beside the heat field, thickness and landmarks (`true`) instead of
+    /// one stage at a time (`false`, the default). The outputs are the same. On 2 cores
+    /// (docs/benchmarks.md, "Subject pipeline") the overlap saved about 6 % of the time after
+    /// the mesh at 120k faces and nothing measurable at full resolution, for 41-48 % more
+    /// peak memory: it is for machines with more cores than the spectrum keeps busy.
+    pub concurrent: bool,
 }
 
 impl SubjectSettings {
@@ -64,6 +70,7 @@ impl SubjectSettings {
             siwks_energies: 100,
             landmarks: 200,
             kernel: KernelSpec::new(Method::Ppd),
+            concurrent: false,
         }
     }
 
@@ -229,6 +236,136 @@ fn write_fields(path: &Path, field: Field) -> Result<(), PipelineError> {
     Ok(())
 }
 
+/// A stage that ran beside another: its seconds, details and warnings, recorded later.
+struct Ran {
+    seconds: f64,
+    details: Value,
+    warnings: Vec<String>,
+}
+
+/// What the side beside the spectrum did: thickness (with the trajectories, which tHFS
+/// reuses) and landmarks, each `None` when done before.
+#[derive(Default)]
+struct OtherSide<'m> {
+    traced: Option<Traced<'m>>,
+    thickness: Option<Ran>,
+    landmarks: Option<Ran>,
+}
+
+/// The heat field and the streamlines from both surfaces, with the seconds they took.
+struct Traced<'m> {
+    gm: GrayMatter<'m>,
+    heat: spdeshape_thickness::HeatField,
+    pial: Vec<spdeshape_thickness::trace::Trajectory>,
+    white: Vec<spdeshape_thickness::trace::Trajectory>,
+    seconds: f64,
+}
+
+fn trace<'m>(mesh: &'m TetMesh, ops: &FemOperators) -> Result<Traced<'m>, PipelineError> {
+    let t = Instant::now();
+    let gm = GrayMatter::new(mesh).map_err(|e| PipelineError::from(e).in_stage("thickness"))?;
+    let heat = heat_field_with(&gm, &ops.stiffness)
+        .map_err(|e| PipelineError::from(e).in_stage("thickness"))?;
+    let pial = trace_all(&gm, &heat, Label::Pial, TraceMethod::Streamline);
+    let white = trace_all(&gm, &heat, Label::White, TraceMethod::Streamline);
+    Ok(Traced {
+        gm,
+        heat,
+        pial,
+        white,
+        seconds: t.elapsed().as_secs_f64(),
+    })
+}
+
+/// Stage 3: thickness per input vertex and the tet mesh with `heat` and `thickness`.
+fn write_thickness(
+    mesh: &TetMesh,
+    tr: &Traced<'_>,
+    out: &SubjectOutputs,
+) -> Result<Ran, PipelineError> {
+    let t = Instant::now();
+    let mut warnings = Vec::new();
+    let values: Vec<(u32, f64)> = tr
+        .pial
+        .iter()
+        .chain(tr.white.iter())
+        .map(|t| (t.start, t.length))
+        .collect();
+    let failed = values.iter().filter(|v| !v.1.is_finite()).count();
+    let fallback = tr
+        .pial
+        .iter()
+        .chain(tr.white.iter())
+        .filter(|t| t.outcome == spdeshape_thickness::trace::Outcome::Fallback)
+        .count();
+    if fallback > 0 {
+        warnings.push(format!("thickness: {fallback} streamlines failed and were replaced by the edge walk (point field trajectory_outcome = 1 in thickness.vtu)"));
+    }
+    if failed > 0 {
+        warnings.push(format!(
+            "thickness: {failed} trajectories failed both ways (NaN, left out of the per-vertex mean)"
+        ));
+    }
+    let per = tr.gm.per_input(&values);
+    write_fields(&out.thickness, Field::scalar("thickness", per.clone()))?;
+    crate::sidecar::write(
+        &out.thickness,
+        "subject",
+        &[
+            ("method", "streamline from both surfaces".into()),
+            ("fallback", "edge-walk (drop)".into()),
+            ("fallbacks", fallback.to_string()),
+            ("failed", failed.to_string()),
+        ],
+    )?;
+    let mut m: TetMesh = mesh.clone();
+    let mut tv = vec![f64::NAN; m.n_vertices()];
+    for &(v, x) in &values {
+        tv[v as usize] = x;
+    }
+    m.point_fields_mut()
+        .insert(Field::scalar("heat", tr.heat.h.clone()))?;
+    m.point_fields_mut()
+        .insert(Field::scalar("thickness", tv))?;
+    spdeshape_io::write(&out.thickness_mesh, &Data::Tet(m), &WriteOptions::default())?;
+    let cortex: Vec<f64> = per.iter().copied().filter(|&x| x > 0.0).collect();
+    let mean = cortex.iter().sum::<f64>() / cortex.len().max(1) as f64;
+    Ok(Ran {
+        seconds: tr.seconds + t.elapsed().as_secs_f64(),
+        details: json!({ "method": "streamline", "fallback_method": "edge-walk", "mean": mean,
+                         "fallback": fallback, "failed": failed }),
+        warnings,
+    })
+}
+
+/// Stage 6: the landmarks and the mesh with the saliency fields.
+fn select_landmarks(
+    mesh: &TetMesh,
+    s: &SubjectSettings,
+    out: &SubjectOutputs,
+) -> Result<Ran, PipelineError> {
+    let t = Instant::now();
+    let shape = spdeshape_mesh::ShapeRef::Tet(mesh);
+    let lm = spdeshape_landmarks::select(
+        shape,
+        &s.kernel,
+        &GreedyParams {
+            count: s.landmarks,
+            ..Default::default()
+        },
+    )
+    .map_err(|e| PipelineError::from(e).in_stage("landmarks"))?;
+    let warnings = lm.notes.iter().map(|n| format!("landmarks: {n}")).collect();
+    let data = landmark_fields(Data::Tet(mesh.clone()), &lm)?;
+    spdeshape_io::write(&out.saliency, &data, &WriteOptions::default())?;
+    write_selection(&out.landmarks, &lm.selection)?;
+    Ok(Ran {
+        seconds: t.elapsed().as_secs_f64(),
+        details: json!({ "method": s.kernel.method.name(), "count": lm.selection.landmarks.len() }),
+        warnings,
+    })
+}
+
 /// Runs the one-subject pipeline of `s`, skipping stages done before with the same key.
 /// `observer` hears each stage as it finishes or is skipped.
 ///
@@ -308,151 +445,159 @@ pub fn run_subject(
         Ok(ops_cell.get_or_init(|| o))
     };
 
-    // 2. Spectrum.
+    // After the mesh the stages form a graph (docs/reference.md, `subject`): the spectrum
+    // on one side, the heat field with thickness and the landmarks on the other, neither
+    // needing the other; tHFS and SIWKS need the spectrum (and tHFS the trajectories). With
+    // `s.concurrent` the two sides run side by side (the spectrum alone keeps about 1.4 of
+    // 2 cores busy), and each stage's output is the same as when run alone (the test
+    // `stages_side_by_side_write_the_same_files_as_one_at_a_time`). Records and warnings are
+    // kept in the stage order.
     let spec_files = [
         path_with(&out.spectrum, "tsv"),
         path_with(&out.spectrum, "npy"),
         path_with(&out.spectrum, "json"),
     ];
-    let key = json!({ "mesh": gm_key, "k": s.eigenpairs });
     let spec_refs: Vec<&Path> = spec_files.iter().map(|p| p.as_path()).collect();
-    let spec: Spectrum = if let Some(prev) = st.done("spectrum", &key, &spec_refs) {
-        st.skipped("spectrum", prev);
-        spdeshape_spectrum::read_spectrum(&out.spectrum, Some(MeshRef::Tet(&mesh)))
-            .map_err(|e| PipelineError::from(e).in_stage("spectrum"))?
-            .0
+    let key_s = json!({ "mesh": gm_key, "k": s.eigenpairs });
+    let prev_s = st.done("spectrum", &key_s, &spec_refs);
+    let key_t = json!({ "mesh": gm_key });
+    let prev_t = st.done("thickness", &key_t, &[&out.thickness, &out.thickness_mesh]);
+    let key_l = json!({ "mesh": gm_key, "method": s.kernel.method.name(), "n": s.landmarks,
+                        "kernel": format!("{:?}", s.kernel) });
+    let prev_l = st.done("landmarks", &key_l, &[&out.landmarks, &out.saliency]);
+    // Both sides read the operators: assembled once, before they start.
+    let shared_ops = if prev_s.is_none() || prev_t.is_none() {
+        Some(ops()?)
     } else {
+        None
+    };
+    let spectrum_side = || -> Result<(Spectrum, Option<Ran>), PipelineError> {
+        if prev_s.is_some() {
+            let spec = spdeshape_spectrum::read_spectrum(&out.spectrum, Some(MeshRef::Tet(&mesh)))
+                .map_err(|e| PipelineError::from(e).in_stage("spectrum"))?
+                .0;
+            return Ok((spec, None));
+        }
         let t = Instant::now();
-        let (spec, info) = eigenpairs_beyond_null(
-            ops()?,
-            s.eigenpairs,
-            &EigenParams::default(),
-            &mut |_, _| {},
-        )
-        .map_err(|e| PipelineError::from(e).in_stage("spectrum"))?;
+        let ops = shared_ops.expect("assembled when the spectrum runs");
+        let (spec, info) =
+            eigenpairs_beyond_null(ops, s.eigenpairs, &EigenParams::default(), &mut |_, _| {})
+                .map_err(|e| PipelineError::from(e).in_stage("spectrum"))?;
         let header = SpectrumHeader::new(MeshRef::Tet(&mesh), &FemParams::default(), &spec, &info);
         spdeshape_spectrum::write_spectrum(&out.spectrum, &spec, &info.residuals, &header)?;
+        let mut warnings = Vec::new();
         if info.zero_eigenvalues > 1 {
             warnings.push(format!(
                 "spectrum: {} zero eigenvalues: the mesh has that many pieces",
                 info.zero_eigenvalues
             ));
         }
-        st.ran(
-            "spectrum",
-            key,
-            t.elapsed().as_secs_f64(),
-            json!({ "non_null_eigenpairs": s.eigenpairs, "null_eigenpairs": info.zero_eigenvalues, "max_residual": info.max_residual, "lambda_max": spec.values.last() }),
-        )?;
-        spec
+        let details = json!({ "non_null_eigenpairs": s.eigenpairs, "null_eigenpairs": info.zero_eigenvalues, "max_residual": info.max_residual, "lambda_max": spec.values.last() });
+        let ran = Ran {
+            seconds: t.elapsed().as_secs_f64(),
+            details,
+            warnings,
+        };
+        Ok((spec, Some(ran)))
     };
+    let other_side = || -> Result<OtherSide<'_>, PipelineError> {
+        let mut side = OtherSide::default();
+        if prev_t.is_none() {
+            let traced = trace(&mesh, shared_ops.expect("assembled when thickness runs"))?;
+            side.thickness = Some(write_thickness(&mesh, &traced, &out)?);
+            side.traced = Some(traced);
+        }
+        if prev_l.is_none() {
+            side.landmarks = Some(select_landmarks(&mesh, s, &out)?);
+        }
+        Ok(side)
+    };
+    let (spec_res, other_res) = if s.concurrent {
+        std::thread::scope(|scope| {
+            let h = scope.spawn(spectrum_side);
+            let other = other_side();
+            let spec = h
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+            (spec, other)
+        })
+    } else {
+        (spectrum_side(), other_side())
+    };
+    // The other side's finished stages are recorded even when the spectrum failed, so a
+    // rerun does not redo them.
+    let record_other = |st: &mut Stages, other: &OtherSide| -> Result<(), PipelineError> {
+        if let Some(r) = &other.thickness {
+            st.ran("thickness", key_t.clone(), r.seconds, r.details.clone())?;
+        }
+        Ok(())
+    };
+    let (spec, spec_ran) = match (spec_res, &other_res) {
+        (Ok(x), _) => x,
+        (Err(e), Ok(other)) => {
+            record_other(&mut st, other)?;
+            if let Some(r) = &other.landmarks {
+                st.ran("landmarks", key_l.clone(), r.seconds, r.details.clone())?;
+            }
+            return Err(e);
+        }
+        (Err(e), Err(_)) => return Err(e),
+    };
+    match spec_ran {
+        None => st.skipped("spectrum", prev_s.clone().unwrap_or_default()),
+        Some(r) => {
+            warnings.extend(r.warnings);
+            st.ran("spectrum", key_s, r.seconds, r.details)?;
+        }
+    }
+    let mut other = other_res?;
+    match (&prev_t, &other.thickness) {
+        (Some(prev), _) => st.skipped("thickness", prev.clone()),
+        (None, Some(r)) => {
+            warnings.extend(r.warnings.iter().cloned());
+            st.ran("thickness", key_t.clone(), r.seconds, r.details.clone())?;
+        }
+        (None, None) => unreachable!("thickness runs when it is not done"),
+    }
     let spec_key = fingerprint(&spec_files[1]);
 
-    // 3. Heat field and thickness; 4. tHFS (both need the trajectories).
-    let key_t = json!({ "mesh": gm_key });
+    // 4. tHFS (the trajectories of the thickness stage, traced now if that stage was done).
     let key_f = json!({ "mesh": gm_key, "spectrum": spec_key, "steps": s.thfs_steps });
-    let prev_t = st.done("thickness", &key_t, &[&out.thickness, &out.thickness_mesh]);
-    let prev_f = st.done("thfs", &key_f, &[&out.thfs, &out.thfs_vector]);
-    let need_t = prev_t.is_none();
-    // The trajectories serve both stages; trace them only if one of them runs.
-    let traced = if prev_t.is_none() || prev_f.is_none() {
-        let t = Instant::now();
-        let gm =
-            GrayMatter::new(&mesh).map_err(|e| PipelineError::from(e).in_stage("thickness"))?;
-        let heat = heat_field_with(&gm, &ops()?.stiffness)
-            .map_err(|e| PipelineError::from(e).in_stage("thickness"))?;
-        let pial = trace_all(&gm, &heat, Label::Pial, TraceMethod::Streamline);
-        let white = trace_all(&gm, &heat, Label::White, TraceMethod::Streamline);
-        Some((gm, heat, pial, white, t.elapsed().as_secs_f64()))
+    if let Some(prev) = st.done("thfs", &key_f, &[&out.thfs, &out.thfs_vector]) {
+        st.skipped("thfs", prev);
     } else {
-        None
-    };
-    match (prev_t, &traced) {
-        (Some(prev), _) => st.skipped("thickness", prev),
-        (None, Some((gm, heat, pial, white, t_traj))) => {
-            let values: Vec<(u32, f64)> = pial
-                .iter()
-                .chain(white.iter())
-                .map(|t| (t.start, t.length))
-                .collect();
-            let failed = values.iter().filter(|v| !v.1.is_finite()).count();
-            let fallback = pial
-                .iter()
-                .chain(white.iter())
-                .filter(|t| t.outcome == spdeshape_thickness::trace::Outcome::Fallback)
-                .count();
-            if fallback > 0 {
-                warnings.push(format!("thickness: {fallback} streamlines failed and were replaced by the edge walk (point field trajectory_outcome = 1 in thickness.vtu)"));
-            }
-            if failed > 0 {
-                warnings.push(format!("thickness: {failed} trajectories failed both ways (NaN, left out of the per-vertex mean)"));
-            }
-            let per = gm.per_input(&values);
-            write_fields(&out.thickness, Field::scalar("thickness", per.clone()))?;
-            crate::sidecar::write(
-                &out.thickness,
-                "subject",
-                &[
-                    ("method", "streamline from both surfaces".into()),
-                    ("fallback", "edge-walk (drop)".into()),
-                    ("fallbacks", fallback.to_string()),
-                    ("failed", failed.to_string()),
-                ],
-            )?;
-            let mut m: TetMesh = mesh.clone();
-            let mut tv = vec![f64::NAN; m.n_vertices()];
-            for &(v, x) in &values {
-                tv[v as usize] = x;
-            }
-            m.point_fields_mut()
-                .insert(Field::scalar("heat", heat.h.clone()))?;
-            m.point_fields_mut()
-                .insert(Field::scalar("thickness", tv))?;
-            spdeshape_io::write(&out.thickness_mesh, &Data::Tet(m), &WriteOptions::default())?;
-            let cortex: Vec<f64> = per.iter().copied().filter(|&x| x > 0.0).collect();
-            let mean = cortex.iter().sum::<f64>() / cortex.len().max(1) as f64;
-            st.ran(
-                "thickness",
-                key_t,
-                *t_traj,
-                json!({ "method": "streamline", "fallback_method": "edge-walk", "mean": mean,
-                        "fallback": fallback, "failed": failed }),
-            )?;
-        }
-        (None, None) => unreachable!("traced when thickness is needed"),
+        let t = Instant::now();
+        let traced = match other.traced.take() {
+            Some(tr) => tr,
+            None => trace(&mesh, ops()?)?,
+        };
+        let params = spdeshape_thickness::thfs::ThfsParams {
+            steps: s.thfs_steps,
+            ..Default::default()
+        };
+        let (f, _) = spdeshape_thickness::thfs::thfs(&spec, &mesh, &traced.pial, &params)
+            .map_err(|e| PipelineError::from(e).in_stage("thfs"))?;
+        let v = spdeshape_thickness::thfs::vector_form(&f, 2)
+            .map_err(|e| PipelineError::from(e).in_stage("thfs"))?;
+        write_fields(&out.thfs, matrix_field("thfs", &f))?;
+        write_fields(&out.thfs_vector, Field::scalar("thfs_vector", v))?;
+        let set = [
+            ("mass", FemParams::default().mass.name().to_string()),
+            ("non_null_eigenpairs", s.eigenpairs.to_string()),
+            ("steps", s.thfs_steps.to_string()),
+            ("dt_factor", params.dt_factor.to_string()),
+            ("trajectories", "streamline from pial".to_string()),
+        ];
+        crate::sidecar::write(&out.thfs, "subject", &set)?;
+        crate::sidecar::write(&out.thfs_vector, "subject", &set)?;
+        st.ran(
+            "thfs",
+            key_f,
+            t.elapsed().as_secs_f64(),
+            json!({ "pairs": f.nrows(), "steps": f.ncols() }),
+        )?;
     }
-    match (prev_f, &traced) {
-        (Some(prev), _) => st.skipped("thfs", prev),
-        (None, Some((_, _, pial, _, t_traj))) => {
-            let t = Instant::now();
-            let params = spdeshape_thickness::thfs::ThfsParams {
-                steps: s.thfs_steps,
-                ..Default::default()
-            };
-            let (f, _) = spdeshape_thickness::thfs::thfs(&spec, &mesh, pial, &params)
-                .map_err(|e| PipelineError::from(e).in_stage("thfs"))?;
-            let v = spdeshape_thickness::thfs::vector_form(&f, 2)
-                .map_err(|e| PipelineError::from(e).in_stage("thfs"))?;
-            write_fields(&out.thfs, matrix_field("thfs", &f))?;
-            write_fields(&out.thfs_vector, Field::scalar("thfs_vector", v))?;
-            let set = [
-                ("mass", FemParams::default().mass.name().to_string()),
-                ("non_null_eigenpairs", s.eigenpairs.to_string()),
-                ("steps", s.thfs_steps.to_string()),
-                ("dt_factor", params.dt_factor.to_string()),
-                ("trajectories", "streamline from pial".to_string()),
-            ];
-            crate::sidecar::write(&out.thfs, "subject", &set)?;
-            crate::sidecar::write(&out.thfs_vector, "subject", &set)?;
-            st.ran(
-                "thfs",
-                key_f,
-                t.elapsed().as_secs_f64() + if need_t { 0.0 } else { *t_traj },
-                json!({ "pairs": f.nrows(), "steps": f.ncols() }),
-            )?;
-        }
-        (None, None) => unreachable!("traced when tHFS is needed"),
-    }
+    drop(other.traced.take());
 
     // 5. SIWKS.
     let key = json!({ "mesh": gm_key, "spectrum": spec_key, "energies": s.siwks_energies });
@@ -491,33 +636,14 @@ pub fn run_subject(
         )?;
     }
 
-    // 6. Landmarks.
-    let key = json!({ "mesh": gm_key, "method": s.kernel.method.name(), "n": s.landmarks,
-                      "kernel": format!("{:?}", s.kernel) });
-    if let Some(prev) = st.done("landmarks", &key, &[&out.landmarks, &out.saliency]) {
-        st.skipped("landmarks", prev);
-    } else {
-        let t = Instant::now();
-        let shape = spdeshape_mesh::ShapeRef::Tet(&mesh);
-        let lm = spdeshape_landmarks::select(
-            shape,
-            &s.kernel,
-            &GreedyParams {
-                count: s.landmarks,
-                ..Default::default()
-            },
-        )
-        .map_err(|e| PipelineError::from(e).in_stage("landmarks"))?;
-        warnings.extend(lm.notes.iter().map(|n| format!("landmarks: {n}")));
-        let data = landmark_fields(Data::Tet(mesh.clone()), &lm)?;
-        spdeshape_io::write(&out.saliency, &data, &WriteOptions::default())?;
-        write_selection(&out.landmarks, &lm.selection)?;
-        st.ran(
-            "landmarks",
-            key,
-            t.elapsed().as_secs_f64(),
-            json!({ "method": s.kernel.method.name(), "count": lm.selection.landmarks.len() }),
-        )?;
+    // 6. Landmarks (selected beside the spectrum above).
+    match (&prev_l, &other.landmarks) {
+        (Some(prev), _) => st.skipped("landmarks", prev.clone()),
+        (None, Some(r)) => {
+            warnings.extend(r.warnings.iter().cloned());
+            st.ran("landmarks", key_l, r.seconds, r.details.clone())?;
+        }
+        (None, None) => unreachable!("landmarks run when they are not done"),
     }
     let k = &s.kernel;
     let settings = json!({

@@ -145,3 +145,40 @@ fn bad_settings_and_missing_tetgen_fail_before_any_output() {
     );
     assert!(!s.outputs().gm.exists());
 }
+
+#[test]
+fn stages_side_by_side_write_the_same_files_as_one_at_a_time() {
+    let d = tempfile::tempdir().unwrap();
+    let mut side = settings(&d.path().join("side"));
+    side.concurrent = true;
+    let mut one = settings(&d.path().join("one"));
+    one.concurrent = false;
+    let mut heard = Vec::new();
+    let a = run_subject(&side, &mut |r| heard.push(r.stage)).unwrap();
+    let b = run_subject(&one, &mut |_| {}).unwrap();
+    let order = |s: &spdeshape_pipeline::Summary| -> Vec<&'static str> {
+        s.stages.iter().map(|r| r.stage).collect()
+    };
+    // The same records in the same order, heard in that order, the same warnings.
+    assert_eq!(order(&a), order(&b));
+    assert_eq!(heard, order(&a));
+    assert_eq!(a.warnings, b.warnings);
+    for f in [
+        "gm.vtu",
+        "spectrum.npy",
+        "spectrum.tsv",
+        "thickness.shape.gii",
+        "thickness.vtu",
+        "thfs.npy",
+        "thfs.vector.npy",
+        "siwks.npy",
+        "landmarks.tsv",
+        "saliency.vtu",
+    ] {
+        let (x, y) = (
+            std::fs::read(d.path().join("side").join(f)).unwrap(),
+            std::fs::read(d.path().join("one").join(f)).unwrap(),
+        );
+        assert!(x == y, "{f} differs");
+    }
+}
