@@ -11,6 +11,7 @@
 //! other one; exact test, faces found through a grid): decimating an intersection-free pair
 //! leaves it intersection-free.
 
+use crate::fans::Fans;
 use crate::pair::SurfacePair;
 use crate::predicates::triangles_intersect;
 use crate::MeshgenError;
@@ -226,19 +227,11 @@ pub fn decimate(
         )));
     }
     let n = pair.n_vertices();
-    let mut faces = pair.faces.clone();
-    let mut alive_face = vec![true; faces.len()];
-    let mut alive = vec![false; n];
-    let mut vf: Vec<Vec<u32>> = vec![Vec::new(); n];
-    for (i, f) in faces.iter().enumerate() {
-        for &v in f {
-            vf[v as usize].push(i as u32);
-            alive[v as usize] = true;
-        }
-    }
+    let mut fans = Fans::new(n, &pair.faces);
+    let mut alive: Vec<bool> = fans.vf.iter().map(|f| !f.is_empty()).collect();
     let xs = [&pair.pial, &pair.white];
     let mut q = [vec![Quadric::default(); n], vec![Quadric::default(); n]];
-    for f in &faces {
+    for f in &fans.faces {
         for s in 0..2 {
             let x = xs[s];
             let pq = Quadric::plane(&x[f[0] as usize], &x[f[1] as usize], &x[f[2] as usize]);
@@ -260,7 +253,7 @@ pub fn decimate(
             map: HashMap::default(),
         },
     ];
-    for (i, f) in faces.iter().enumerate() {
+    for (i, f) in fans.faces.iter().enumerate() {
         if all_cortex(f) {
             for s in 0..2 {
                 grids[s].insert(i as u32, tri(xs[s], f));
@@ -278,23 +271,13 @@ pub fn decimate(
         }
         c
     };
-    let neighbours = |vf: &[Vec<u32>], faces: &[[u32; 3]], v: usize| -> Vec<u32> {
-        let mut nb: Vec<u32> = vf[v]
-            .iter()
-            .flat_map(|&f| faces[f as usize])
-            .filter(|&w| w as usize != v)
-            .collect();
-        nb.sort_unstable();
-        nb.dedup();
-        nb
-    };
     let mut heap = BinaryHeap::new();
     let mut blocked = vec![false; n];
     for u in 0..n {
         if !alive[u] {
             continue;
         }
-        for v in neighbours(&vf, &faces, u) {
+        for v in fans.neighbours(u) {
             if cortex[u] == cortex[v as usize] {
                 heap.push(Candidate {
                     cost: cost(&q, u, v as usize),
@@ -305,7 +288,7 @@ pub fn decimate(
             }
         }
     }
-    let mut nfaces = faces.len();
+    let mut nfaces = fans.faces.len();
     let mut removed = 0usize;
     let mut max_cost: f64 = 0.0;
     while nfaces > target {
@@ -315,25 +298,21 @@ pub fn decimate(
             continue;
         }
         // Link condition: u and v share exactly the two vertices opposite their edge.
-        let nu = neighbours(&vf, &faces, u);
-        let nv = neighbours(&vf, &faces, v);
+        let nu = fans.neighbours(u);
+        let nv = fans.neighbours(v);
         if nu.binary_search(&(v as u32)).is_err() {
             continue;
         }
         let common = nu.iter().filter(|w| nv.binary_search(w).is_ok()).count();
-        let shared: Vec<u32> = vf[u]
-            .iter()
-            .copied()
-            .filter(|&f| faces[f as usize].contains(&(v as u32)))
-            .collect();
+        let shared = fans.shared(u, v);
         if common != 2 || shared.len() != 2 || nu.len() < 3 || nv.len() < 3 {
             blocked[u] = true;
             continue;
         }
         // No flipped or flattened triangle on either surface.
         let mut ok = true;
-        'faces: for &f in &vf[u] {
-            let t = faces[f as usize];
+        'faces: for &f in &fans.vf[u] {
+            let t = fans.faces[f as usize];
             if t.contains(&(v as u32)) {
                 continue;
             }
@@ -351,13 +330,13 @@ pub fn decimate(
         // No new intersection: each changed all-cortex face against the all-cortex faces
         // near it, on its own surface and on the other one.
         if ok {
-            let changed: Vec<(u32, [u32; 3])> = vf[u]
+            let changed: Vec<(u32, [u32; 3])> = fans.vf[u]
                 .iter()
-                .filter(|&&f| !faces[f as usize].contains(&(v as u32)))
+                .filter(|&&f| !fans.faces[f as usize].contains(&(v as u32)))
                 .map(|&f| {
                     (
                         f,
-                        faces[f as usize].map(|w| if w as usize == u { v as u32 } else { w }),
+                        fans.faces[f as usize].map(|w| if w as usize == u { v as u32 } else { w }),
                     )
                 })
                 .filter(|(_, m)| all_cortex(m))
@@ -367,7 +346,7 @@ pub fn decimate(
                     .iter()
                     .find(|(f, _)| *f == g)
                     .map(|(_, m)| *m)
-                    .unwrap_or(faces[g as usize])
+                    .unwrap_or(fans.faces[g as usize])
             };
             'check: for &(f, m) in &changed {
                 for s in 0..2 {
@@ -375,7 +354,7 @@ pub fn decimate(
                     for o in 0..2 {
                         grids[o].near(tm, &mut cand);
                         for &g in &cand {
-                            if !alive_face[g as usize] || shared.contains(&g) || (o == s && g == f)
+                            if !fans.alive[g as usize] || shared.contains(&g) || (o == s && g == f)
                             {
                                 continue;
                             }
@@ -412,23 +391,7 @@ pub fn decimate(
             blocked[u] = true;
             continue;
         }
-        // Collapse.
-        for &f in &shared {
-            alive_face[f as usize] = false;
-            for &w in &faces[f as usize] {
-                vf[w as usize].retain(|&g| g != f);
-            }
-        }
-        let moved: Vec<u32> = vf[u].clone();
-        for &f in &moved {
-            for w in faces[f as usize].iter_mut() {
-                if *w as usize == u {
-                    *w = v as u32;
-                }
-            }
-            vf[v].push(f);
-        }
-        vf[u].clear();
+        fans.collapse(u, v, &shared);
         alive[u] = false;
         for s in 0..2 {
             let qu = q[s][u];
@@ -441,7 +404,7 @@ pub fn decimate(
         // keep their cost, and those of ring vertices whose collapses were refused (their
         // neighbourhood has just changed) are offered again.
         stamp[v] += 1;
-        let ring = neighbours(&vf, &faces, v);
+        let ring = fans.neighbours(v);
         let push = |heap: &mut BinaryHeap<Candidate>, x: usize, y: usize, stamp: &[u32]| {
             if cortex[x] == cortex[y] {
                 heap.push(Candidate {
@@ -458,7 +421,7 @@ pub fn decimate(
             push(&mut heap, w, v, &stamp);
             if blocked[w] {
                 blocked[w] = false;
-                for x in neighbours(&vf, &faces, w) {
+                for x in fans.neighbours(w) {
                     if x as usize != v {
                         push(&mut heap, w, x as usize, &stamp);
                     }
@@ -467,13 +430,8 @@ pub fn decimate(
         }
         blocked[v] = false;
     }
-    let before = faces.len();
-    let kept: Vec<[u32; 3]> = faces
-        .iter()
-        .zip(&alive_face)
-        .filter(|(_, &a)| a)
-        .map(|(f, _)| *f)
-        .collect();
+    let before = fans.faces.len();
+    let kept = fans.into_faces();
     let mut c2 = cortex.to_vec();
     for v in 0..n {
         if !alive[v] {

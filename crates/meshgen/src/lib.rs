@@ -22,6 +22,7 @@
 mod bvh;
 pub mod decimate;
 mod error;
+mod fans;
 pub mod intersect;
 pub mod pair;
 pub mod predicates;

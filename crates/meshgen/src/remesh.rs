@@ -10,6 +10,7 @@
 //! (the decimation's convention), and is reported.
 
 use crate::decimate::{quality, MIN_QUALITY};
+use crate::fans::Fans;
 use crate::pair::SurfacePair;
 use spdeshape_mesh::vec3;
 
@@ -50,25 +51,7 @@ pub fn collapse_involved(
     cortex: &mut [bool],
     pairs: &[Vec<[u32; 3]>],
 ) -> Vec<Collapse> {
-    let n = pair.n_vertices();
-    let mut faces = pair.faces.clone();
-    let mut alive = vec![true; faces.len()];
-    let mut vf: Vec<Vec<u32>> = vec![Vec::new(); n];
-    for (i, f) in faces.iter().enumerate() {
-        for &v in f {
-            vf[v as usize].push(i as u32);
-        }
-    }
-    let neighbours = |vf: &[Vec<u32>], faces: &[[u32; 3]], v: usize| -> Vec<u32> {
-        let mut nb: Vec<u32> = vf[v]
-            .iter()
-            .flat_map(|&f| faces[f as usize])
-            .filter(|&w| w as usize != v)
-            .collect();
-        nb.sort_unstable();
-        nb.dedup();
-        nb
-    };
+    let mut fans = Fans::new(pair.n_vertices(), &pair.faces);
     let xs = [pair.pial.clone(), pair.white.clone()];
     let area = |t: &[u32; 3]| -> f64 {
         xs.iter()
@@ -139,7 +122,7 @@ pub fn collapse_involved(
             if !cortex[u] {
                 continue;
             }
-            let nu = neighbours(&vf, &faces, u);
+            let nu = fans.neighbours(u);
             if nu.iter().any(|&w| !cortex[w as usize]) {
                 continue;
             }
@@ -151,34 +134,32 @@ pub fn collapse_involved(
             });
             'ring: for v in ring {
                 let v = v as usize;
-                let nv = neighbours(&vf, &faces, v);
+                let nv = fans.neighbours(v);
                 let common = nu.iter().filter(|w| nv.binary_search(w).is_ok()).count();
-                let shared: Vec<u32> = vf[u]
-                    .iter()
-                    .copied()
-                    .filter(|&f| faces[f as usize].contains(&(v as u32)))
-                    .collect();
+                let shared = fans.shared(u, v);
                 // After the collapse v has nu + nv - 4 neighbours and each of the two
                 // vertices opposite the edge one fewer: all must keep at least three.
                 let opposite_ok = shared.iter().all(|&f| {
-                    faces[f as usize]
+                    fans.faces[f as usize]
                         .iter()
                         .filter(|&&w| w as usize != u && w as usize != v)
-                        .all(|&w| neighbours(&vf, &faces, w as usize).len() >= 4)
+                        .all(|&w| fans.neighbours(w as usize).len() >= 4)
                 });
                 if common != 2 || shared.len() != 2 || nu.len() + nv.len() < 7 || !opposite_ok {
                     continue;
                 }
-                let refanned: Vec<[u32; 3]> = vf[u]
+                let refanned: Vec<[u32; 3]> = fans.vf[u]
                     .iter()
                     .filter(|&&f| !shared.contains(&f))
-                    .map(|&f| faces[f as usize].map(|w| if w as usize == u { v as u32 } else { w }))
+                    .map(|&f| {
+                        fans.faces[f as usize].map(|w| if w as usize == u { v as u32 } else { w })
+                    })
                     .collect();
                 for x in &xs {
                     let p = |w: u32| &x[w as usize];
                     let mut ring = [0.0; 3];
-                    for &f in vf[u].iter().chain(&vf[v]) {
-                        let g = faces[f as usize];
+                    for &f in fans.vf[u].iter().chain(&fans.vf[v]) {
+                        let g = fans.faces[f as usize];
                         let nf =
                             vec3::cross(&vec3::sub(p(g[1]), p(g[0])), &vec3::sub(p(g[2]), p(g[0])));
                         ring = [0, 1, 2].map(|c| ring[c] + nf[c]);
@@ -190,22 +171,7 @@ pub fn collapse_involved(
                         }
                     }
                 }
-                // Collapse u into v.
-                for &f in &shared {
-                    alive[f as usize] = false;
-                    for &w in &faces[f as usize] {
-                        vf[w as usize].retain(|&g| g != f);
-                    }
-                }
-                let moved = std::mem::take(&mut vf[u]);
-                for &f in &moved {
-                    for w in faces[f as usize].iter_mut() {
-                        if *w as usize == u {
-                            *w = v as u32;
-                        }
-                    }
-                    vf[v].push(f);
-                }
+                fans.collapse(u, v, &shared);
                 cortex[u] = false;
                 done.push(Collapse {
                     removed: u as u32,
@@ -215,11 +181,6 @@ pub fn collapse_involved(
             }
         }
     }
-    pair.faces = faces
-        .into_iter()
-        .zip(alive)
-        .filter(|(_, a)| *a)
-        .map(|(f, _)| f)
-        .collect();
+    pair.faces = fans.into_faces();
     done
 }

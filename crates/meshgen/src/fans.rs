@@ -1,0 +1,80 @@
+//! A triangulation under half-edge collapses: the faces, which of them are left, and the
+//! faces around each vertex. Shared by the paired decimation and the local remeshing.
+
+/// Faces (`#F by 3`), their `alive` flags and each vertex's faces (`vf`, `#V` lists).
+pub(crate) struct Fans {
+    /// The faces, collapsed ones included (see `alive`).
+    pub faces: Vec<[u32; 3]>,
+    /// Whether each face is still in the triangulation.
+    pub alive: Vec<bool>,
+    /// The live faces around each vertex.
+    pub vf: Vec<Vec<u32>>,
+}
+
+impl Fans {
+    /// The fans of `faces` on `n` vertices.
+    pub fn new(n: usize, faces: &[[u32; 3]]) -> Self {
+        let mut vf: Vec<Vec<u32>> = vec![Vec::new(); n];
+        for (i, f) in faces.iter().enumerate() {
+            for &v in f {
+                vf[v as usize].push(i as u32);
+            }
+        }
+        Fans {
+            faces: faces.to_vec(),
+            alive: vec![true; faces.len()],
+            vf,
+        }
+    }
+
+    /// The neighbours of `v`, sorted.
+    pub fn neighbours(&self, v: usize) -> Vec<u32> {
+        let mut nb: Vec<u32> = self.vf[v]
+            .iter()
+            .flat_map(|&f| self.faces[f as usize])
+            .filter(|&w| w as usize != v)
+            .collect();
+        nb.sort_unstable();
+        nb.dedup();
+        nb
+    }
+
+    /// The faces around `u` that contain `v` (two across an interior edge).
+    pub fn shared(&self, u: usize, v: usize) -> Vec<u32> {
+        self.vf[u]
+            .iter()
+            .copied()
+            .filter(|&f| self.faces[f as usize].contains(&(v as u32)))
+            .collect()
+    }
+
+    /// The half-edge collapse `u -> v`: the `shared` faces go, `u`'s other faces take `v`
+    /// for `u`; `u` is left with no face.
+    pub fn collapse(&mut self, u: usize, v: usize, shared: &[u32]) {
+        for &f in shared {
+            self.alive[f as usize] = false;
+            for &w in &self.faces[f as usize] {
+                self.vf[w as usize].retain(|&g| g != f);
+            }
+        }
+        let moved = std::mem::take(&mut self.vf[u]);
+        for &f in &moved {
+            for w in self.faces[f as usize].iter_mut() {
+                if *w as usize == u {
+                    *w = v as u32;
+                }
+            }
+        }
+        self.vf[v].extend(moved);
+    }
+
+    /// The faces left, in their order.
+    pub fn into_faces(self) -> Vec<[u32; 3]> {
+        self.faces
+            .into_iter()
+            .zip(self.alive)
+            .filter(|(_, a)| *a)
+            .map(|(f, _)| f)
+            .collect()
+    }
+}
