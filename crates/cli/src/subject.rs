@@ -223,25 +223,23 @@ pub fn bench(a: BenchSubjectArgs) -> Result<()> {
             };
             (med, v[0], v[n - 1])
         };
-        for (i, (name, _)) in runs[0].rows.iter().enumerate() {
-            let mut v: Vec<f64> = runs
-                .iter()
-                .filter_map(|r| r.rows.get(i).map(|x| x.1))
-                .collect();
-            let (m, lo, hi) = stats(&mut v);
-            println!("| {name} | {m:.2} | {lo:.2}-{hi:.2} |");
-        }
+        // One table row per named figure of the first run: median and range over the runs.
+        let rows = |pick: fn(&SubjectRun) -> &[(String, f64)], label: &str, digits: usize| {
+            for (i, (name, _)) in pick(&runs[0]).iter().enumerate() {
+                let mut v: Vec<f64> = runs
+                    .iter()
+                    .filter_map(|r| pick(r).get(i).map(|x| x.1))
+                    .collect();
+                let (m, lo, hi) = stats(&mut v);
+                let name = label.replace("{}", name);
+                println!("| {name} | {m:.digits$} | {lo:.digits$}-{hi:.digits$} |");
+            }
+        };
+        rows(|r| &r.rows, "{}", 2);
         let mut v: Vec<f64> = runs.iter().map(|r| r.total).collect();
         let (m, lo, hi) = stats(&mut v);
         println!("| total | {m:.2} | {lo:.2}-{hi:.2} |");
-        for (i, (name, _)) in runs[0].peaks.iter().enumerate() {
-            let mut v: Vec<f64> = runs
-                .iter()
-                .filter_map(|r| r.peaks.get(i).map(|x| x.1))
-                .collect();
-            let (m, lo, hi) = stats(&mut v);
-            println!("| peak MiB until {name} was recorded | {m:.0} | {lo:.0}-{hi:.0} |");
-        }
+        rows(|r| &r.peaks, "peak MiB until {} was recorded", 0);
         let mut p: Vec<f64> = runs.iter().filter_map(|r| r.peak_mib).collect();
         if !p.is_empty() {
             let (m, lo, hi) = stats(&mut p);
