@@ -243,15 +243,6 @@ struct Ran {
     warnings: Vec<String>,
 }
 
-/// What the side beside the spectrum did: thickness (with the trajectories, which tHFS
-/// reuses) and landmarks, each `None` when done before.
-#[derive(Default)]
-struct OtherSide<'m> {
-    traced: Option<Traced<'m>>,
-    thickness: Option<Ran>,
-    landmarks: Option<Ran>,
-}
-
 /// The heat field and the streamlines from both surfaces, with the seconds they took.
 struct Traced<'m> {
     gm: GrayMatter<'m>,
@@ -500,48 +491,59 @@ pub fn run_subject(
         };
         Ok((spec, Some(ran)))
     };
-    let other_side = || -> Result<OtherSide<'_>, PipelineError> {
-        let mut side = OtherSide::default();
-        if prev_t.is_none() {
-            let traced = trace(&mesh, shared_ops.expect("assembled when thickness runs"))?;
-            side.thickness = Some(write_thickness(&mesh, &traced, &out)?);
-            side.traced = Some(traced);
+    let thickness_side = || -> Result<Option<(Traced<'_>, Ran)>, PipelineError> {
+        if prev_t.is_some() {
+            return Ok(None);
         }
-        if prev_l.is_none() {
-            side.landmarks = Some(select_landmarks(&mesh, s, &out)?);
-        }
-        Ok(side)
+        let traced = trace(&mesh, shared_ops.expect("assembled when thickness runs"))?;
+        let ran = write_thickness(&mesh, &traced, &out)?;
+        Ok(Some((traced, ran)))
     };
-    let (spec_res, other_res) = if s.concurrent {
+    let landmarks_side = || -> Result<Option<Ran>, PipelineError> {
+        match prev_l {
+            Some(_) => Ok(None),
+            None => select_landmarks(&mesh, s, &out).map(Some),
+        }
+    };
+    // One at a time: spectrum, thickness here, landmarks last (the stage order). Side by
+    // side: the landmarks are made here too, and recorded last.
+    let (spec_res, thick_res, early_landmarks) = if s.concurrent {
         std::thread::scope(|scope| {
             let h = scope.spawn(spectrum_side);
-            let other = other_side();
+            let thick = thickness_side();
+            let lm = landmarks_side();
             let spec = h
                 .join()
                 .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-            (spec, other)
+            (spec, thick, Some(lm))
         })
     } else {
-        (spectrum_side(), other_side())
+        let spec = spectrum_side()?;
+        (Ok(spec), thickness_side(), None)
     };
-    // The other side's finished stages are recorded even when the spectrum failed, so a
-    // rerun does not redo them.
-    let record_other = |st: &mut Stages, other: &OtherSide| -> Result<(), PipelineError> {
-        if let Some(r) = &other.thickness {
-            st.ran("thickness", key_t.clone(), r.seconds, r.details.clone())?;
-        }
-        Ok(())
-    };
-    let (spec, spec_ran) = match (spec_res, &other_res) {
-        (Ok(x), _) => x,
-        (Err(e), Ok(other)) => {
-            record_other(&mut st, other)?;
-            if let Some(r) = &other.landmarks {
-                st.ran("landmarks", key_l.clone(), r.seconds, r.details.clone())?;
+    // A stage that finished is recorded even when one beside it failed, so that a rerun
+    // does not redo it; the first failure in stage order is the error.
+    let record_landmarks =
+        |st: &mut Stages, lm: &Result<Option<Ran>, PipelineError>| match (&prev_l, lm) {
+            (_, Err(_)) => Ok(()),
+            (Some(prev), _) => {
+                st.skipped("landmarks", prev.clone());
+                Ok(())
+            }
+            (None, Ok(Some(r))) => st.ran("landmarks", key_l.clone(), r.seconds, r.details.clone()),
+            (None, Ok(None)) => unreachable!("landmarks run when they are not done"),
+        };
+    let (spec, spec_ran) = match spec_res {
+        Ok(x) => x,
+        Err(e) => {
+            if let Ok(Some((_, r))) = &thick_res {
+                st.ran("thickness", key_t.clone(), r.seconds, r.details.clone())?;
+            }
+            if let Some(lm) = &early_landmarks {
+                record_landmarks(&mut st, lm)?;
             }
             return Err(e);
         }
-        (Err(e), Err(_)) => return Err(e),
     };
     match spec_ran {
         None => st.skipped("spectrum", prev_s.clone().unwrap_or_default()),
@@ -550,15 +552,23 @@ pub fn run_subject(
             st.ran("spectrum", key_s, r.seconds, r.details)?;
         }
     }
-    let mut other = other_res?;
-    match (&prev_t, &other.thickness) {
-        (Some(prev), _) => st.skipped("thickness", prev.clone()),
-        (None, Some(r)) => {
-            warnings.extend(r.warnings.iter().cloned());
-            st.ran("thickness", key_t.clone(), r.seconds, r.details.clone())?;
+    let mut traced = match thick_res {
+        Err(e) => {
+            if let Some(lm) = &early_landmarks {
+                record_landmarks(&mut st, lm)?;
+            }
+            return Err(e);
         }
-        (None, None) => unreachable!("thickness runs when it is not done"),
-    }
+        Ok(None) => {
+            st.skipped("thickness", prev_t.clone().unwrap_or_default());
+            None
+        }
+        Ok(Some((tr, r))) => {
+            warnings.extend(r.warnings);
+            st.ran("thickness", key_t.clone(), r.seconds, r.details)?;
+            Some(tr)
+        }
+    };
     let spec_key = fingerprint(&spec_files[1]);
 
     // 4. tHFS (the trajectories of the thickness stage, traced now if that stage was done).
@@ -567,7 +577,7 @@ pub fn run_subject(
         st.skipped("thfs", prev);
     } else {
         let t = Instant::now();
-        let traced = match other.traced.take() {
+        let traced = match traced.take() {
             Some(tr) => tr,
             None => trace(&mesh, ops()?)?,
         };
@@ -597,7 +607,7 @@ pub fn run_subject(
             json!({ "pairs": f.nrows(), "steps": f.ncols() }),
         )?;
     }
-    drop(other.traced.take());
+    drop(traced);
 
     // 5. SIWKS.
     let key = json!({ "mesh": gm_key, "spectrum": spec_key, "energies": s.siwks_energies });
@@ -636,14 +646,14 @@ pub fn run_subject(
         )?;
     }
 
-    // 6. Landmarks (selected beside the spectrum above).
-    match (&prev_l, &other.landmarks) {
-        (Some(prev), _) => st.skipped("landmarks", prev.clone()),
-        (None, Some(r)) => {
-            warnings.extend(r.warnings.iter().cloned());
-            st.ran("landmarks", key_l, r.seconds, r.details.clone())?;
-        }
-        (None, None) => unreachable!("landmarks run when they are not done"),
+    // 6. Landmarks (already made when they ran beside the spectrum).
+    let lm = match early_landmarks {
+        Some(lm) => lm,
+        None => landmarks_side(),
+    };
+    record_landmarks(&mut st, &lm)?;
+    if let Some(r) = lm? {
+        warnings.extend(r.warnings);
     }
     let k = &s.kernel;
     let settings = json!({
