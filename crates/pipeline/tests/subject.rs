@@ -192,11 +192,18 @@ fn a_failing_stage_keeps_the_records_of_the_stages_that_finished_in_either_sched
         // W-GP weighs by surface curvature: on the gray-matter tet mesh it is refused.
         s.kernel = KernelSpec::new(Method::Wgp);
         let e = run_subject(&s, &mut |_| {}).unwrap_err().to_string();
-        assert!(e.contains("landmarks") && e.contains("triangle mesh"), "{e}");
+        assert!(
+            e.contains("landmarks") && e.contains("triangle mesh"),
+            "{e}"
+        );
         // Every other stage finished and was recorded: a rerun with a kernel that works
         // runs the landmarks alone.
         s.kernel = KernelSpec::new(Method::Ppd);
         let again = run_subject(&s, &mut |_| {}).unwrap();
-        assert_eq!(ran(&again.stages), ["landmarks"], "concurrent: {concurrent}");
+        assert_eq!(
+            ran(&again.stages),
+            ["landmarks"],
+            "concurrent: {concurrent}"
+        );
     }
 }
