@@ -303,12 +303,13 @@ pub fn decimate(
         if nu.binary_search(&(v as u32)).is_err() {
             continue;
         }
-        let common = nu.iter().filter(|w| nv.binary_search(w).is_ok()).count();
-        let shared = fans.shared(u, v);
-        if common != 2 || shared.len() != 2 || nu.len() < 3 || nv.len() < 3 {
+        let Some(shared) = fans
+            .link(u, v, &nu, &nv)
+            .filter(|_| nu.len() >= 3 && nv.len() >= 3)
+        else {
             blocked[u] = true;
             continue;
-        }
+        };
         // No flipped or flattened triangle on either surface.
         let mut ok = true;
         'faces: for &f in &fans.vf[u] {

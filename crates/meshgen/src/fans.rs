@@ -48,6 +48,15 @@ impl Fans {
             .collect()
     }
 
+    /// The link condition of the edge `u`-`v`, given both vertices' sorted neighbours:
+    /// they share exactly the two vertices opposite the edge and two faces. Those faces
+    /// when it holds (a collapse then keeps a closed surface a manifold), `None` otherwise.
+    pub fn link(&self, u: usize, v: usize, nu: &[u32], nv: &[u32]) -> Option<Vec<u32>> {
+        let common = nu.iter().filter(|w| nv.binary_search(w).is_ok()).count();
+        let shared = self.shared(u, v);
+        (common == 2 && shared.len() == 2).then_some(shared)
+    }
+
     /// The half-edge collapse `u -> v`: the `shared` faces go, `u`'s other faces take `v`
     /// for `u`; `u` is left with no face.
     pub fn collapse(&mut self, u: usize, v: usize, shared: &[u32]) {

@@ -271,7 +271,7 @@ pub fn generate(
     progress("finding and repairing intersections");
     // Moves are measured from here (decimation keeps every surviving vertex where it was).
     let start = (pair.pial.clone(), pair.white.clone());
-    let mut outcome = repair::repair(&mut pair, &shell, &params.repair);
+    let mut outcome = repair::repair_from(&mut pair, &shell, &params.repair, (&start.0, &start.1));
     let mut remeshed = Vec::new();
     for _ in 0..params.repair.remesh {
         if outcome.remaining.pairs == 0 {

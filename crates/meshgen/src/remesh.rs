@@ -52,7 +52,7 @@ pub fn collapse_involved(
     pairs: &[Vec<[u32; 3]>],
 ) -> Vec<Collapse> {
     let mut fans = Fans::new(pair.n_vertices(), &pair.faces);
-    let xs = [pair.pial.clone(), pair.white.clone()];
+    let xs = [&pair.pial, &pair.white];
     let area = |t: &[u32; 3]| -> f64 {
         xs.iter()
             .map(|x| vec3::triangle_area(&x[t[0] as usize], &x[t[1] as usize], &x[t[2] as usize]))
@@ -135,8 +135,9 @@ pub fn collapse_involved(
             'ring: for v in ring {
                 let v = v as usize;
                 let nv = fans.neighbours(v);
-                let common = nu.iter().filter(|w| nv.binary_search(w).is_ok()).count();
-                let shared = fans.shared(u, v);
+                let Some(shared) = fans.link(u, v, &nu, &nv) else {
+                    continue;
+                };
                 // After the collapse v has nu + nv - 4 neighbours and each of the two
                 // vertices opposite the edge one fewer: all must keep at least three.
                 let opposite_ok = shared.iter().all(|&f| {
@@ -145,7 +146,7 @@ pub fn collapse_involved(
                         .filter(|&&w| w as usize != u && w as usize != v)
                         .all(|&w| fans.neighbours(w as usize).len() >= 4)
                 });
-                if common != 2 || shared.len() != 2 || nu.len() + nv.len() < 7 || !opposite_ok {
+                if nu.len() + nv.len() < 7 || !opposite_ok {
                     continue;
                 }
                 let refanned: Vec<[u32; 3]> = fans.vf[u]
@@ -157,16 +158,16 @@ pub fn collapse_involved(
                     .collect();
                 for x in &xs {
                     let p = |w: u32| &x[w as usize];
-                    let mut ring = [0.0; 3];
+                    let mut normal = [0.0; 3];
                     for &f in fans.vf[u].iter().chain(&fans.vf[v]) {
                         let g = fans.faces[f as usize];
                         let nf =
                             vec3::cross(&vec3::sub(p(g[1]), p(g[0])), &vec3::sub(p(g[2]), p(g[0])));
-                        ring = [0, 1, 2].map(|c| ring[c] + nf[c]);
+                        normal = [0, 1, 2].map(|c| normal[c] + nf[c]);
                     }
                     for m in &refanned {
                         let (n1, q1) = quality(p(m[0]), p(m[1]), p(m[2]));
-                        if vec3::dot(&n1, &ring) <= 0.0 || q1 < MIN_QUALITY {
+                        if vec3::dot(&n1, &normal) <= 0.0 || q1 < MIN_QUALITY {
                             continue 'ring;
                         }
                     }
