@@ -17,7 +17,7 @@ use faer::linalg::matmul::matmul;
 use faer::reborrow::*;
 use faer::{Accum, Mat, MatMut, MatRef, Par, Side};
 
-use crate::factor::{gemm_tn, sym_spmm, Factorization};
+use crate::factor::{gemm_tn, pack, sym_spmm, sym_spmm_rows, unpack, Factorization, LANES};
 use crate::SpectrumError;
 
 /// What the iteration did.
@@ -61,11 +61,29 @@ pub(crate) struct Operator<'a> {
 }
 
 impl Operator<'_> {
-    /// `w = L⁻¹ Mp L⁻ᵀ x` (the solves parallelize internally over the elimination tree).
-    fn apply(&self, x: MatRef<'_, f64>, mut w: MatMut<'_, f64>) {
-        let mut t = x.to_owned();
-        self.factor.lt_solve(t.as_mut());
-        sym_spmm(self.mass, t.as_ref(), w.rb_mut());
+    /// `w = L⁻¹ Mp L⁻ᵀ x` (the solves parallelize internally over the elimination tree),
+    /// with `t` (the shape of `x`) as work space. A block of [`LANES`] columns stays in
+    /// row-major order from the first solve to the last (`rows`: two `n × LANES` work
+    /// vectors).
+    fn apply(
+        &self,
+        x: MatRef<'_, f64>,
+        mut t: MatMut<'_, f64>,
+        mut w: MatMut<'_, f64>,
+        rows: &mut [Vec<f64>; 2],
+    ) {
+        if x.ncols() == LANES && self.factor.rows_solves() {
+            let [a, b] = rows;
+            pack(x, 0, LANES, a);
+            self.factor.lt_solve_rows(a);
+            sym_spmm_rows(self.mass, a, LANES, b);
+            self.factor.l_solve_rows(b);
+            unpack(b, 0, LANES, w);
+            return;
+        }
+        t.copy_from(x);
+        self.factor.lt_solve(t.rb_mut());
+        sym_spmm(self.mass, t.rb(), w.rb_mut());
         self.factor.l_solve(w);
     }
 }
@@ -260,12 +278,20 @@ pub(crate) fn run(
         orth_bytes: 0.0,
     };
     let mut scale = 0.0f64;
-    loop {
+    // The operator's work arrays, made once for the whole run (docs/benchmarks.md: fresh
+    // `n × b` arrays per block cost more in page faults than the products on them).
+    let mut w = op.factor.take(n, b);
+    let mut t_work = op.factor.take(n, b);
+    let mut rows = [op.factor.take_vec(n * LANES), op.factor.take_vec(n * LANES)];
+    let result = loop {
         while cur + b <= m {
-            let x = v.as_ref().subcols(cur, b).to_owned();
-            let mut w = Mat::<f64>::zeros(n, b);
             let t = std::time::Instant::now();
-            op.apply(x.as_ref(), w.as_mut());
+            op.apply(
+                v.as_ref().subcols(cur, b),
+                t_work.as_mut(),
+                w.as_mut(),
+                &mut rows,
+            );
             out.t_apply += t.elapsed().as_secs_f64();
             out.block_applications += 1;
             let t = std::time::Instant::now();
@@ -351,7 +377,7 @@ pub(crate) fn run(
             out.y = y;
             out.converged = converged;
             out.t_ritz += t_ritz.elapsed().as_secs_f64();
-            return Ok(out);
+            break Ok(out);
         }
         // Thick restart: keep the best `keep` Ritz vectors, leaving room for a whole number
         // of blocks.
@@ -396,5 +422,8 @@ pub(crate) fn run(
         cur = keep;
         out.restarts += 1;
         out.t_ritz += t_ritz.elapsed().as_secs_f64();
-    }
+    };
+    op.factor.give([w, t_work]);
+    op.factor.give_vecs(rows);
+    result
 }

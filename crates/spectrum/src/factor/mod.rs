@@ -25,10 +25,13 @@ use crate::ordering::nested_dissection;
 use crate::SpectrumError;
 
 mod products;
+mod rows;
 mod single;
 mod solve;
 
-pub(crate) use products::{gemm_tn, sym_spmm};
+pub(crate) use products::{gemm_tn, sym_spmm, sym_spmm_rows};
+use rows::*;
+pub(crate) use rows::{pack, unpack, LANES};
 use single::*;
 use solve::*;
 
@@ -77,8 +80,90 @@ pub struct Factorization {
     symbolic: Arc<SymbolicCholesky<usize>>,
     values: Values,
     plan: Arc<SolvePlan>,
+    /// Copies of the right-hand sides the two-thread solves work on, kept between calls.
+    scratch: Scratch,
     /// Sizes and timings.
     pub info: FactorInfo,
+}
+
+/// Dense buffers kept for reuse. The eigensolve makes hundreds of solves of `n × 8`
+/// blocks, each needing three copies of its block; allocated afresh, every copy is new
+/// pages from the kernel (glibc serves arrays this large by `mmap`), and the page faults
+/// and zeroing took 18 % of a surface eigensolve (docs/benchmarks.md, "Where the time
+/// goes").
+#[derive(Default)]
+pub(crate) struct Scratch {
+    mats: std::sync::Mutex<Vec<Mat<f64>>>,
+    vecs: std::sync::Mutex<Vec<Vec<f64>>>,
+}
+
+impl Scratch {
+    /// Most buffers kept of each kind (the two-thread solves use three at once).
+    const KEEP: usize = 6;
+
+    /// An `nrows × ncols` matrix with unspecified contents (a kept one of that shape when
+    /// there is one).
+    pub(crate) fn take(&self, nrows: usize, ncols: usize) -> Mat<f64> {
+        let mut kept = self
+            .mats
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        match kept
+            .iter()
+            .position(|m| m.nrows() == nrows && m.ncols() == ncols)
+        {
+            Some(i) => kept.swap_remove(i),
+            None => Mat::zeros(nrows, ncols),
+        }
+    }
+
+    /// A vector of `len` entries with unspecified contents.
+    pub(crate) fn take_vec(&self, len: usize) -> Vec<f64> {
+        let mut kept = self
+            .vecs
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        match kept.iter().position(|v| v.len() == len) {
+            Some(i) => kept.swap_remove(i),
+            None => vec![0.0; len],
+        }
+    }
+
+    /// A copy of `x` in a kept vector.
+    pub(crate) fn vec_copy(&self, x: &[f64]) -> Vec<f64> {
+        let mut v = self.take_vec(x.len());
+        v.copy_from_slice(x);
+        v
+    }
+
+    /// Gives vectors back for reuse.
+    pub(crate) fn give_vecs(&self, bufs: impl IntoIterator<Item = Vec<f64>>) {
+        let mut kept = self
+            .vecs
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        kept.extend(bufs);
+        let extra = kept.len().saturating_sub(Self::KEEP);
+        kept.drain(..extra);
+    }
+
+    /// A copy of `x` in a kept buffer.
+    pub(crate) fn copy_of(&self, x: MatRef<'_, f64>) -> Mat<f64> {
+        let mut m = self.take(x.nrows(), x.ncols());
+        m.copy_from(x);
+        m
+    }
+
+    /// Gives buffers back for reuse (the oldest are dropped beyond [`Scratch::KEEP`]).
+    pub(crate) fn give(&self, bufs: impl IntoIterator<Item = Mat<f64>>) {
+        let mut kept = self
+            .mats
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        kept.extend(bufs);
+        let extra = kept.len().saturating_sub(Self::KEEP);
+        kept.drain(..extra);
+    }
 }
 
 /// The factor's entries in faer's supernodal layout.
@@ -395,6 +480,7 @@ impl Analysis {
                     symbolic: self.symbolic.clone(),
                     values,
                     plan: self.plan.clone(),
+                    scratch: Scratch::default(),
                     info: FactorInfo {
                         n: self.n(),
                         nnz_a: self.nnz_a(),
@@ -591,18 +677,24 @@ impl Factorization {
             x.copy_from(&c);
             return;
         }
+        if self.rows_solves() && x.ncols() >= ROWS_MIN {
+            self.by_row_blocks(x, Self::l_solve_rows);
+            return;
+        }
         let p = &self.plan;
         if !p.parallel {
             self.forward_on(&p.all, x, false);
             return;
         }
-        let orig = x.to_owned();
-        let (mut xa, mut xb) = (orig.clone(), orig.clone());
+        let s = &self.scratch;
+        let orig = s.copy_of(x.rb());
+        let (mut xa, mut xb) = (s.copy_of(x.rb()), s.copy_of(x.rb()));
         rayon::join(
             || self.forward_on(&p.bins[0], xa.as_mut(), false),
             || self.forward_on(&p.bins[1], xb.as_mut(), false),
         );
         merge(x.rb_mut(), &orig, &xa, &xb, &p.row_owner, p.chain_start);
+        s.give([orig, xa, xb]);
         self.forward_on(&p.chain, x, true);
     }
 
@@ -614,14 +706,18 @@ impl Factorization {
             x.copy_from(&c);
             return;
         }
+        if self.rows_solves() && x.ncols() >= ROWS_MIN {
+            self.by_row_blocks(x, Self::lt_solve_rows);
+            return;
+        }
         let p = &self.plan;
         if !p.parallel {
             self.backward_on(&p.all, x, false);
             return;
         }
         self.backward_on(&p.chain, x.rb_mut(), true);
-        let orig = x.to_owned();
-        let (mut xa, mut xb) = (orig.clone(), orig);
+        let s = &self.scratch;
+        let (mut xa, mut xb) = (s.copy_of(x.rb()), s.copy_of(x.rb()));
         rayon::join(
             || self.backward_on(&p.bins[0], xa.as_mut(), false),
             || self.backward_on(&p.bins[1], xb.as_mut(), false),
@@ -632,6 +728,123 @@ impl Factorization {
                 x[(i, j)] = if p.row_owner[i] == 0 { a[i] } else { b[i] };
             }
         }
+        s.give([xa, xb]);
+    }
+
+    /// Whether the row-major solves ([`Factorization::l_solve_rows`]) apply: the factor
+    /// is stored in `f64`.
+    pub(crate) fn rows_solves(&self) -> bool {
+        matches!(self.values, Values::Double(_))
+    }
+
+    /// `solve` on the columns of `x`, [`LANES`] at a time, each block copied to row-major
+    /// order and back (the last padded with zero lanes).
+    fn by_row_blocks(&self, mut x: MatMut<'_, f64>, solve: fn(&Self, &mut [f64])) {
+        let n = x.nrows();
+        let mut rows = self.scratch.take_vec(n * LANES);
+        for c0 in (0..x.ncols()).step_by(LANES) {
+            let w = LANES.min(x.ncols() - c0);
+            pack(x.rb(), c0, w, &mut rows);
+            solve(self, &mut rows);
+            unpack(&rows, c0, w, x.rb_mut());
+        }
+        self.scratch.give_vecs([rows]);
+    }
+
+    /// The `f64` factor's values.
+    fn double(&self) -> SupernodalLltRef<'_, usize, f64> {
+        match &self.values {
+            Values::Double(v) => SupernodalLltRef::new(self.raw(), v),
+            Values::Single(_) => unreachable!("the row-major solves need the f64 factor"),
+        }
+    }
+
+    /// In the permuted space, on a row-major block of [`LANES`] right-hand sides
+    /// (`n × LANES`, row `i` at `x[i·LANES..]`): `x ← L⁻¹ x`. The two independent subtrees
+    /// of the plan run side by side (the second on a copy whose chain rows are merged
+    /// back as `x + (x_b − x_before)`), then the chain above them. `f64` factors only
+    /// ([`Factorization::rows_solves`]).
+    pub(crate) fn l_solve_rows(&self, x: &mut [f64]) {
+        debug_assert_eq!(x.len(), self.n() * LANES);
+        let l = self.double();
+        let p = &self.plan;
+        if !p.parallel {
+            forward_rows(&l, &p.all, x, false);
+            return;
+        }
+        let s = &self.scratch;
+        let cs = p.chain_start * LANES;
+        let before = s.vec_copy(&x[cs..]);
+        let mut xb = s.vec_copy(x);
+        rayon::join(
+            || forward_rows(&l, &p.bins[0], x, false),
+            || forward_rows(&l, &p.bins[1], &mut xb, false),
+        );
+        for (i, (o, b)) in x[..cs]
+            .chunks_exact_mut(LANES)
+            .zip(xb[..cs].chunks_exact(LANES))
+            .enumerate()
+        {
+            if p.row_owner[i] == 1 {
+                o.copy_from_slice(b);
+            }
+        }
+        for ((o, b), a) in x[cs..].iter_mut().zip(&xb[cs..]).zip(&before) {
+            *o += b - a;
+        }
+        s.give_vecs([before, xb]);
+        forward_rows(&l, &p.chain, x, true);
+    }
+
+    /// `x ← L⁻ᵀ x` on a row-major block, as [`Factorization::l_solve_rows`]: the chain
+    /// first, then the two subtrees side by side (each writes only its own rows).
+    pub(crate) fn lt_solve_rows(&self, x: &mut [f64]) {
+        debug_assert_eq!(x.len(), self.n() * LANES);
+        let l = self.double();
+        let p = &self.plan;
+        if !p.parallel {
+            backward_rows(&l, &p.all, x, false);
+            return;
+        }
+        backward_rows(&l, &p.chain, x, true);
+        let s = &self.scratch;
+        let cs = p.chain_start * LANES;
+        let mut xb = s.vec_copy(x);
+        rayon::join(
+            || backward_rows(&l, &p.bins[0], x, false),
+            || backward_rows(&l, &p.bins[1], &mut xb, false),
+        );
+        for (i, (o, b)) in x[..cs]
+            .chunks_exact_mut(LANES)
+            .zip(xb[..cs].chunks_exact(LANES))
+            .enumerate()
+        {
+            if p.row_owner[i] == 1 {
+                o.copy_from_slice(b);
+            }
+        }
+        s.give_vecs([xb]);
+    }
+
+    /// Row-major work vectors from the kept buffers ([`Factorization::take`]).
+    pub(crate) fn take_vec(&self, len: usize) -> Vec<f64> {
+        self.scratch.take_vec(len)
+    }
+
+    /// Returns row-major work vectors for reuse.
+    pub(crate) fn give_vecs(&self, bufs: impl IntoIterator<Item = Vec<f64>>) {
+        self.scratch.give_vecs(bufs)
+    }
+
+    /// An `nrows × ncols` work array from this factorization's kept buffers (contents
+    /// unspecified); [`Factorization::give`] returns it.
+    pub(crate) fn take(&self, nrows: usize, ncols: usize) -> Mat<f64> {
+        self.scratch.take(nrows, ncols)
+    }
+
+    /// Returns work arrays for reuse by later solves.
+    pub(crate) fn give(&self, bufs: impl IntoIterator<Item = Mat<f64>>) {
+        self.scratch.give(bufs)
     }
     /// Old-to-new and new-to-old index maps.
     pub(crate) fn perms(&self) -> (&[usize], &[usize]) {
@@ -658,6 +871,10 @@ impl Factorization {
         out
     }
 }
+
+/// Fewest right-hand sides for the row-major solves: below it the zero lanes of the
+/// padding would cost more than the row-major layout gains.
+const ROWS_MIN: usize = 4;
 
 /// `Σ_j c_j²` over the columns of a supernodal factor (NaN for a simplicial one, which is
 /// never made here).

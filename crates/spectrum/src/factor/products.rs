@@ -11,7 +11,6 @@ use super::*;
 /// column `c`: rows split across threads without conflicts, and with `x` copied to
 /// row-major order each gathered row of `x` is one contiguous run of `r` values.
 pub(crate) fn sym_spmm(a: &SparseColMat<usize, f64>, x: MatRef<'_, f64>, mut y: MatMut<'_, f64>) {
-    use rayon::prelude::*;
     let (n, r) = (x.nrows(), x.ncols());
     debug_assert_eq!((a.nrows(), a.ncols()), (n, n));
     debug_assert_eq!((y.nrows(), y.ncols()), (n, r));
@@ -33,23 +32,8 @@ pub(crate) fn sym_spmm(a: &SparseColMat<usize, f64>, x: MatRef<'_, f64>, mut y: 
             }
         }
     }
-    let s = a.symbolic();
-    let (cp, ri, v) = (s.col_ptr(), s.row_idx(), a.val());
     let mut yr = vec![0.0; n * r];
-    const ROWS: usize = 2048;
-    yr.par_chunks_mut(ROWS * r)
-        .enumerate()
-        .for_each(|(ci, out)| {
-            for (i, acc) in out.chunks_exact_mut(r).enumerate() {
-                let c = ci * ROWS + i;
-                for p in cp[c]..cp[c + 1] {
-                    let (val, src) = (v[p], &xr[ri[p] * r..ri[p] * r + r]);
-                    for (a, b) in acc.iter_mut().zip(src) {
-                        *a += val * b;
-                    }
-                }
-            }
-        });
+    sym_spmm_rows(a, &xr, r, &mut yr);
     for j in 0..r {
         match y.rb_mut().col_mut(j).try_as_col_major_mut() {
             Some(col) => {
@@ -64,6 +48,34 @@ pub(crate) fn sym_spmm(a: &SparseColMat<usize, f64>, x: MatRef<'_, f64>, mut y: 
             }
         }
     }
+}
+
+/// [`sym_spmm`] on row-major blocks: `x` and `y` are `n × r` with row `i` at
+/// `[i·r .. (i + 1)·r]`; `y` is overwritten.
+pub(crate) fn sym_spmm_rows(a: &SparseColMat<usize, f64>, xr: &[f64], r: usize, yr: &mut [f64]) {
+    use rayon::prelude::*;
+    let n = a.nrows();
+    debug_assert_eq!((xr.len(), yr.len()), (n * r, n * r));
+    if r == 0 || n == 0 {
+        return;
+    }
+    let s = a.symbolic();
+    let (cp, ri, v) = (s.col_ptr(), s.row_idx(), a.val());
+    const ROWS: usize = 2048;
+    yr.par_chunks_mut(ROWS * r)
+        .enumerate()
+        .for_each(|(ci, out)| {
+            for (i, acc) in out.chunks_exact_mut(r).enumerate() {
+                acc.fill(0.0);
+                let c = ci * ROWS + i;
+                for p in cp[c]..cp[c + 1] {
+                    let (val, src) = (v[p], &xr[ri[p] * r..ri[p] * r + r]);
+                    for (a, b) in acc.iter_mut().zip(src) {
+                        *a += val * b;
+                    }
+                }
+            }
+        });
 }
 
 /// `c = aᵀ b` (dense).

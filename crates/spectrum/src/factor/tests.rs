@@ -22,6 +22,7 @@ fn single_precision_kernels_equal_double_kernels_on_the_same_factor() {
         symbolic: single.symbolic.clone(),
         values: Values::Double(v.iter().map(|&x| f64::from(x)).collect()),
         plan: single.plan.clone(),
+        scratch: Scratch::default(),
         info: single.info.clone(),
     };
     let n = a.nrows();
@@ -124,4 +125,44 @@ fn a_pivot_that_is_not_positive_names_the_vertex_in_the_callers_numbering() {
         !m.contains("NonPositivePivot") && !m.contains("sigma"),
         "{m}"
     );
+}
+
+#[test]
+fn row_major_solves_agree_with_one_column_at_a_time() {
+    // Blocks of 4, 8 and 11 columns go through the row-major kernels (8 lanes, the last
+    // block padded); one column at a time through faer's column kernels. Both must solve
+    // A x = b to rounding, in the two-thread plan and with every chain supernode on the
+    // wide kernels.
+    let m = spdeshape_mesh::shapes::kuhn_box([9, 8, 7], [1.0, 0.8, 0.6]);
+    let ops = spdeshape_fem::assemble_tet(&m, &Default::default()).unwrap();
+    let a = crate::combine(&ops.mass, &ops.stiffness, 1.0, 0.01).unwrap();
+    let f = Analysis::new(&a)
+        .unwrap()
+        .factor_many(&[&a], Par::rayon(0))
+        .unwrap()
+        .remove(0);
+    if rayon::current_num_threads() >= 2 {
+        assert!(f.plan.parallel && !f.plan.chain.is_empty());
+    }
+    let n = a.nrows();
+    for wide_min in [usize::MAX, 1] {
+        let saved = WIDE_MIN.swap(wide_min, std::sync::atomic::Ordering::Relaxed);
+        for r in [4, 8, 11] {
+            let b = Mat::<f64>::from_fn(n, r, |i, j| ((i * 13 + j * 7) % 17) as f64 - 8.0);
+            let x = f.solve(b.as_ref());
+            let scale = x.norm_max();
+            for j in 0..r {
+                let one = f.solve(b.as_ref().subcols(j, 1));
+                let d = (0..n)
+                    .map(|i| (one[(i, 0)] - x[(i, j)]).abs())
+                    .fold(0.0, f64::max);
+                assert!(d <= 1e-12 * scale, "column {j} of {r}: {d:e}");
+            }
+            let mut ax = Mat::<f64>::zeros(n, r);
+            sym_spmm(&a, x.as_ref(), ax.as_mut());
+            let res = (&ax - &b).norm_max() / b.norm_max();
+            assert!(res < 1e-12, "relative residual {res:e}");
+        }
+        WIDE_MIN.store(saved, std::sync::atomic::Ordering::Relaxed);
+    }
 }
