@@ -195,6 +195,37 @@ fn block_qr(
     r
 }
 
+/// `v[:, ..p] ← v y` in place for `y` of `v.ncols() × p` (`p <= v.ncols()`), by blocks of
+/// rows on two threads: a restart then needs `2 × ROWS × p` entries beside the basis
+/// instead of a second `n × p` array (125 MB at 156k vertices and `p = 100`, which set the
+/// eigensolve's peak memory).
+fn combine_in_place(v: MatMut<'_, f64>, y: MatRef<'_, f64>) {
+    const ROWS: usize = 2048;
+    let (m, p) = (v.ncols(), y.ncols());
+    debug_assert!(y.nrows() == m && p <= m);
+    let rows = |mut v: MatMut<'_, f64>| {
+        let mut tmp = Mat::<f64>::zeros(ROWS.min(v.nrows()), p);
+        let mut r0 = 0;
+        while r0 < v.nrows() {
+            let h = ROWS.min(v.nrows() - r0);
+            let mut t = tmp.as_mut().subrows_mut(0, h);
+            matmul(
+                t.rb_mut(),
+                Accum::Replace,
+                v.rb().subrows(r0, h),
+                y,
+                1.0,
+                Par::Seq,
+            );
+            v.rb_mut().submatrix_mut(r0, 0, h, p).copy_from(t.rb());
+            r0 += h;
+        }
+    };
+    let half = v.nrows() / 2;
+    let (a, b) = v.split_at_row_mut(half);
+    rayon::join(|| rows(a), || rows(b));
+}
+
 /// Parameters of the iteration.
 pub(crate) struct LanczosParams {
     pub k: usize,
@@ -387,16 +418,14 @@ pub(crate) fn run(
         for (c, &i) in order.iter().take(keep).enumerate() {
             ysel.as_mut().col_mut(c).copy_from(u.col(i));
         }
-        let mut vk = Mat::<f64>::zeros(n, keep);
-        matmul(
-            vk.as_mut(),
-            Accum::Replace,
-            v.as_ref().subcols(0, ms),
-            ysel.as_ref(),
-            1.0,
-            par,
-        );
-        let q = v.as_ref().subcols(ms, b).to_owned();
+        // V[:, ..keep] ← V[:, ..ms] Y_keep in place, then the next block beside it.
+        combine_in_place(v.as_mut().subcols_mut(0, ms), ysel.as_ref());
+        {
+            let (mut head, tail) = v.as_mut().split_at_col_mut(ms);
+            head.rb_mut()
+                .subcols_mut(keep, b)
+                .copy_from(tail.rb().subcols(0, b));
+        }
         // Coupling of the next block to the kept vectors: R (Eᵀ Y_keep).
         let mut coup = Mat::<f64>::zeros(b, keep);
         matmul(
@@ -407,8 +436,6 @@ pub(crate) fn run(
             1.0,
             par,
         );
-        v.as_mut().subcols_mut(0, keep).copy_from(vk.as_ref());
-        v.as_mut().subcols_mut(keep, b).copy_from(q.as_ref());
         h.fill(0.0);
         for (c, &i) in order.iter().take(keep).enumerate() {
             h[(c, c)] = s[i];

@@ -614,6 +614,21 @@ fn scaled(a: &SparseColMat<usize, f64>, s: f64) -> SparseColMat<usize, f64> {
     out
 }
 
+/// `K̂ = ks·K` and `M̂ = ms·M` without copying `K` and `M`.
+struct Pencil<'a> {
+    k: &'a SparseColMat<usize, f64>,
+    m: &'a SparseColMat<usize, f64>,
+    ks: f64,
+    ms: f64,
+}
+
+impl Pencil<'_> {
+    /// `a·M̂ + b·K̂` ([`combine`]).
+    fn combine(&self, a: f64, b: f64) -> Result<SparseColMat<usize, f64>, SpectrumError> {
+        combine(self.m, self.k, a * self.ms, b * self.ks)
+    }
+}
+
 /// The scale of a connected problem: `u = |Ω|^(−2/d)` (`|Ω| = 1ᵀM1`), the unit of its
 /// eigenvalues, and `c = |Ω|/#V`, the mean mass of a vertex.
 fn units(ops: &FemOperators) -> Result<(f64, f64), SpectrumError> {
@@ -641,9 +656,14 @@ fn connected(
 ) -> Result<(Spectrum, EigenInfo), SpectrumError> {
     let (n, k) = (ops.stiffness.nrows(), params.k);
     let (unit, c) = units(ops)?;
-    let khat = scaled(&ops.stiffness, 1.0 / (unit * c));
-    let mhat = scaled(&ops.mass, 1.0 / c);
-    let (kmat, mmat) = (&khat, &mhat);
+    // K̂ and M̂ as the caller's matrices with their scales (copies would add two
+    // matrices to the peak memory).
+    let pencil = Pencil {
+        k: &ops.stiffness,
+        m: &ops.mass,
+        ks: 1.0 / (unit * c),
+        ms: 1.0 / c,
+    };
     let sigma = params.sigma.map_or(-0.01, |s| s / unit);
     if !(sigma.is_finite() && sigma < 0.0) {
         return Err(SpectrumError::Parameter(format!(
@@ -681,8 +701,9 @@ fn connected(
     let result = if dense {
         info.method = "dense";
         info.converged = true;
-        let (_, vectors) = dense_eigenpairs(kmat, mmat, k)?;
-        finish(kmat, mmat, vectors, par)
+        let (khat, mhat) = (scaled(pencil.k, pencil.ks), scaled(pencil.m, pencil.ms));
+        let (_, vectors) = dense_eigenpairs(&khat, &mhat, k)?;
+        finish(&pencil, vectors, par)
     } else {
         info.method = "lanczos";
         if basis < k + 2 * block || basis % block != 0 || basis + block > n {
@@ -694,7 +715,7 @@ fn connected(
         }
         info.block = block;
         info.basis = basis;
-        let shifted = combine(mmat, kmat, -sigma, 1.0)?;
+        let shifted = pencil.combine(-sigma, 1.0)?;
         let analysis = Analysis::new(&shifted)?;
         let factor = analysis
             .factor_many(&[&shifted], par)
@@ -718,7 +739,8 @@ fn connected(
         info.factor = factor.info.clone();
         let t1 = Instant::now();
         let (perm, iperm) = factor.perms();
-        let mp = factor::permute(mmat, perm, iperm);
+        let mut mp = factor::permute(pencil.m, perm, iperm);
+        mp.val_mut().iter_mut().for_each(|v| *v *= pencil.ms);
         let op = lanczos::Operator {
             factor: &factor,
             mass: &mp,
@@ -772,7 +794,7 @@ fn connected(
             }
             info.converged = out.converged;
             let tf = Instant::now();
-            let r = finish(kmat, mmat, to_mesh_space(&factor, &out.y), par);
+            let r = finish(&pencil, to_mesh_space(&factor, &out.y), par);
             info.finish_seconds += tf.elapsed().as_secs_f64();
             // Null pairs are left out of the retry decision: their residual is measured
             // against the floor max(λ̂, 1) and stays at rounding level.
@@ -803,8 +825,7 @@ fn connected(
                 analysis: &analysis,
                 shifted: &shifted,
                 mass: &mp,
-                kmat,
-                mmat,
+                pencil: &pencil,
                 k,
                 block,
                 tol,
@@ -873,8 +894,7 @@ struct CertifyContext<'a> {
     /// `K − σM` and `P M Pᵀ`, to rebuild the shift-invert operator for a recovery.
     shifted: &'a SparseColMat<usize, f64>,
     mass: &'a SparseColMat<usize, f64>,
-    kmat: &'a SparseColMat<usize, f64>,
-    mmat: &'a SparseColMat<usize, f64>,
+    pencil: &'a Pencil<'a>,
     k: usize,
     block: usize,
     tol: f64,
@@ -922,7 +942,7 @@ fn certify(
     // move it a little and count again.
     let mut count = None;
     for _ in 0..3 {
-        let a = combine(c.mmat, c.kmat, -shift, 1.0)?;
+        let a = c.pencil.combine(-shift, 1.0)?;
         match c.analysis.inertia(&a, c.params.par) {
             Ok((inertia, _)) => {
                 count = Some(inertia.negative);
@@ -1002,7 +1022,7 @@ fn certify(
             .subcols_mut(pool.ncols(), want)
             .copy_from(out.y.as_ref());
         pool = grown;
-        r = finish(c.kmat, c.mmat, to_mesh_space(factor, &pool), c.params.par);
+        r = finish(c.pencil, to_mesh_space(factor, &pool), c.params.par);
     }
     let recovered = strictly_below(&r).saturating_sub(before);
     let computed = below(&r);
@@ -1055,12 +1075,7 @@ impl Finished {
 /// time, so that beside `phi` only `n × FINISH_CHUNK` arrays are held (the `n × k` arrays
 /// of `Mφ` and `Kφ` set the eigensolve's peak memory before: 5 of them, 320 MB for 50
 /// pairs on a 156k-vertex mesh).
-fn finish(
-    kmat: &SparseColMat<usize, f64>,
-    mmat: &SparseColMat<usize, f64>,
-    mut phi: Mat<f64>,
-    par: Par,
-) -> Finished {
+fn finish(pencil: &Pencil<'_>, mut phi: Mat<f64>, par: Par) -> Finished {
     let (n, k) = (phi.nrows(), phi.ncols());
     let w = FINISH_CHUNK.min(k.max(1));
     let mut mc = Mat::<f64>::zeros(n, w);
@@ -1072,14 +1087,20 @@ fn finish(
         let c1 = (c0 + w).min(k);
         let m = c1 - c0;
         let (mut mcv, mut kcv) = (mc.as_mut().subcols_mut(0, m), kc.as_mut().subcols_mut(0, m));
-        factor::sym_spmm(mmat, phi.as_ref().subcols(c0, m), mcv.rb_mut());
+        factor::sym_spmm(pencil.m, phi.as_ref().subcols(c0, m), mcv.rb_mut());
+        for col in mcv.rb_mut().col_iter_mut() {
+            col.iter_mut().for_each(|v| *v *= pencil.ms);
+        }
         for j in 0..m {
             let xm: f64 = phi.col(c0 + j).transpose() * mcv.rb().col(j);
             let s = 1.0 / xm.sqrt();
             phi.col_mut(c0 + j).iter_mut().for_each(|v| *v *= s);
             mcv.rb_mut().col_mut(j).iter_mut().for_each(|v| *v *= s);
         }
-        factor::sym_spmm(kmat, phi.as_ref().subcols(c0, m), kcv.rb_mut());
+        factor::sym_spmm(pencil.k, phi.as_ref().subcols(c0, m), kcv.rb_mut());
+        for col in kcv.rb_mut().col_iter_mut() {
+            col.iter_mut().for_each(|v| *v *= pencil.ks);
+        }
         for j in 0..m {
             let l: f64 = phi.col(c0 + j).transpose() * kcv.rb().col(j);
             let (kv, mv) = (kcv.rb().col(j), mcv.rb().col(j));

@@ -343,6 +343,28 @@ fn lanczos_agrees_with_a_dense_solve() {
                 d[i]
             );
         }
+        // The smallest basis allowed (k + 2·block) makes the iteration restart again and
+        // again: each thick restart rebuilds the basis in place, and must not lose a pair.
+        let (tight, info) = smallest_eigenpairs(
+            &ops,
+            &EigenParams {
+                k: 20,
+                basis: Some(40),
+                ..Default::default()
+            },
+            &mut |_, _| {},
+        )
+        .unwrap();
+        assert!(info.restarts >= 2, "{} restarts", info.restarts);
+        assert!(info.max_residual < 1e-8, "{:e}", info.max_residual);
+        for i in 0..20 {
+            assert!(
+                (tight.values[i] - d[i]).abs() < 1e-9 * d[i].max(1.0),
+                "{i}: {} (basis 40) vs dense {}",
+                tight.values[i],
+                d[i]
+            );
+        }
     }
 }
 
