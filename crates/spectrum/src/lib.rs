@@ -875,10 +875,40 @@ fn connected(
 /// `φ = Pᵀ L⁻ᵀ y` for Lanczos vectors `y` (`n by j`, the operator's space).
 fn to_mesh_space(factor: &Factorization, y: &Mat<f64>) -> Mat<f64> {
     let (n, j) = (y.nrows(), y.ncols());
-    let mut y = y.clone();
-    factor.lt_solve(y.as_mut());
     let iperm = factor.perms().1;
     let mut phi = Mat::<f64>::zeros(n, j);
+    if factor.rows_solves() {
+        // Blocks of LANES columns straight from y into row-major order and back out
+        // through the permutation: no copy of y.
+        let w = factor::LANES;
+        let mut rows = factor.take_vec(n * w);
+        for c0 in (0..j).step_by(w) {
+            let m = w.min(j - c0);
+            factor::pack(y.as_ref(), c0, m, &mut rows);
+            factor.lt_solve_rows(&mut rows);
+            // One row of the block (one cache line) per vertex, written to m columns.
+            let mut dst: Vec<&mut [f64]> = phi
+                .as_mut()
+                .subcols_mut(c0, m)
+                .col_iter_mut()
+                .map(|c| {
+                    c.try_as_col_major_mut()
+                        .expect("dense columns are contiguous")
+                        .as_slice_mut()
+                })
+                .collect();
+            for (old, &p) in iperm.iter().enumerate() {
+                let r = &rows[p * w..p * w + m];
+                for (d, &v) in dst.iter_mut().zip(r) {
+                    d[old] = v;
+                }
+            }
+        }
+        factor.give_vecs([rows]);
+        return phi;
+    }
+    let mut y = y.clone();
+    factor.lt_solve(y.as_mut());
     for c in 0..j {
         let (src, dst) = (y.col_as_slice(c), phi.col_as_slice_mut(c));
         for (d, &p) in dst.iter_mut().zip(iperm.iter()) {
@@ -1083,11 +1113,18 @@ fn finish(pencil: &Pencil<'_>, mut phi: Mat<f64>, par: Par) -> Finished {
     let mut lam = vec![0.0; k];
     let mut res = vec![0.0; k];
     let mut gram = Mat::<f64>::zeros(k, k);
+    let (mut xr, mut yr) = (Vec::new(), Vec::new());
     for c0 in (0..k).step_by(w) {
         let c1 = (c0 + w).min(k);
         let m = c1 - c0;
         let (mut mcv, mut kcv) = (mc.as_mut().subcols_mut(0, m), kc.as_mut().subcols_mut(0, m));
-        factor::sym_spmm(pencil.m, phi.as_ref().subcols(c0, m), mcv.rb_mut());
+        factor::sym_spmm_with(
+            pencil.m,
+            phi.as_ref().subcols(c0, m),
+            mcv.rb_mut(),
+            &mut xr,
+            &mut yr,
+        );
         for col in mcv.rb_mut().col_iter_mut() {
             col.iter_mut().for_each(|v| *v *= pencil.ms);
         }
@@ -1097,7 +1134,13 @@ fn finish(pencil: &Pencil<'_>, mut phi: Mat<f64>, par: Par) -> Finished {
             phi.col_mut(c0 + j).iter_mut().for_each(|v| *v *= s);
             mcv.rb_mut().col_mut(j).iter_mut().for_each(|v| *v *= s);
         }
-        factor::sym_spmm(pencil.k, phi.as_ref().subcols(c0, m), kcv.rb_mut());
+        factor::sym_spmm_with(
+            pencil.k,
+            phi.as_ref().subcols(c0, m),
+            kcv.rb_mut(),
+            &mut xr,
+            &mut yr,
+        );
         for col in kcv.rb_mut().col_iter_mut() {
             col.iter_mut().for_each(|v| *v *= pencil.ks);
         }

@@ -29,7 +29,7 @@ mod rows;
 mod single;
 mod solve;
 
-pub(crate) use products::{gemm_tn, sym_spmm, sym_spmm_rows};
+pub(crate) use products::{gemm_tn, sym_spmm, sym_spmm_rows, sym_spmm_with};
 use rows::*;
 pub(crate) use rows::{pack, unpack, LANES};
 use single::*;

@@ -10,14 +10,27 @@ use super::*;
 /// application). Since `A = Aᵀ`, row `c` of `y` is the gather `Σ_p A[p, c] x[p, :]` over
 /// column `c`: rows split across threads without conflicts, and with `x` copied to
 /// row-major order each gathered row of `x` is one contiguous run of `r` values.
-pub(crate) fn sym_spmm(a: &SparseColMat<usize, f64>, x: MatRef<'_, f64>, mut y: MatMut<'_, f64>) {
+pub(crate) fn sym_spmm(a: &SparseColMat<usize, f64>, x: MatRef<'_, f64>, y: MatMut<'_, f64>) {
+    sym_spmm_with(a, x, y, &mut Vec::new(), &mut Vec::new());
+}
+
+/// [`sym_spmm`] with its two row-major work arrays passed in (resized as needed), for
+/// callers that make many products.
+pub(crate) fn sym_spmm_with(
+    a: &SparseColMat<usize, f64>,
+    x: MatRef<'_, f64>,
+    mut y: MatMut<'_, f64>,
+    xr: &mut Vec<f64>,
+    yr: &mut Vec<f64>,
+) {
     let (n, r) = (x.nrows(), x.ncols());
     debug_assert_eq!((a.nrows(), a.ncols()), (n, n));
     debug_assert_eq!((y.nrows(), y.ncols()), (n, r));
     if r == 0 || n == 0 {
         return;
     }
-    let mut xr = vec![0.0; n * r];
+    xr.resize(n * r, 0.0);
+    yr.resize(n * r, 0.0);
     for j in 0..r {
         match x.col(j).try_as_col_major() {
             Some(col) => {
@@ -32,8 +45,7 @@ pub(crate) fn sym_spmm(a: &SparseColMat<usize, f64>, x: MatRef<'_, f64>, mut y: 
             }
         }
     }
-    let mut yr = vec![0.0; n * r];
-    sym_spmm_rows(a, &xr, r, &mut yr);
+    sym_spmm_rows(a, xr, r, yr);
     for j in 0..r {
         match y.rb_mut().col_mut(j).try_as_col_major_mut() {
             Some(col) => {
@@ -64,18 +76,31 @@ pub(crate) fn sym_spmm_rows(a: &SparseColMat<usize, f64>, xr: &[f64], r: usize, 
     const ROWS: usize = 2048;
     yr.par_chunks_mut(ROWS * r)
         .enumerate()
-        .for_each(|(ci, out)| {
-            for (i, acc) in out.chunks_exact_mut(r).enumerate() {
-                acc.fill(0.0);
-                let c = ci * ROWS + i;
-                for p in cp[c]..cp[c + 1] {
-                    let (val, src) = (v[p], &xr[ri[p] * r..ri[p] * r + r]);
-                    for (a, b) in acc.iter_mut().zip(src) {
-                        *a += val * b;
-                    }
-                }
+        .for_each(|(ci, out)| gather_rows(cp, ri, v, xr, r, ci * ROWS, out));
+}
+
+/// Rows `first..` of `y = A x` (row-major, `r` lanes) as gathers over the columns of the
+/// symmetric `A` (multiversioned: the lane loops vectorize with AVX2 or AVX-512).
+#[multiversion::multiversion(targets("x86_64+avx512f+avx512vl", "x86_64+avx2+fma"))]
+fn gather_rows(
+    cp: &[usize],
+    ri: &[usize],
+    v: &[f64],
+    xr: &[f64],
+    r: usize,
+    first: usize,
+    out: &mut [f64],
+) {
+    for (i, acc) in out.chunks_exact_mut(r).enumerate() {
+        acc.fill(0.0);
+        let c = first + i;
+        for p in cp[c]..cp[c + 1] {
+            let (val, src) = (v[p], &xr[ri[p] * r..ri[p] * r + r]);
+            for (a, b) in acc.iter_mut().zip(src) {
+                *a += val * b;
             }
-        });
+        }
+    }
 }
 
 /// `c = aᵀ b` (dense).
