@@ -490,3 +490,18 @@ value_enum!(
         Bottom = spdeshape_render::View::Bottom,
     }
 );
+
+/// Fails at once, before any work, when an output's directory does not exist (the
+/// outputs are written last, after minutes of solving): "the output directory ... does
+/// not exist; create it first".
+pub fn output_dir_exists(path: &std::path::Path) -> anyhow::Result<()> {
+    match path.parent() {
+        Some(dir) if !dir.as_os_str().is_empty() && !dir.is_dir() => anyhow::bail!(
+            "the output directory {} of {} does not exist; create it first (mkdir -p {})",
+            dir.display(),
+            path.display(),
+            dir.display()
+        ),
+        _ => Ok(()),
+    }
+}

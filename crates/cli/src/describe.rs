@@ -204,6 +204,7 @@ fn write_fields_with(
 
 /// `spdeshape describe`.
 pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
+    crate::args::output_dir_exists(&a.output)?;
     let mut loaded = spdeshape_io::read(&a.input, &ReadOptions::default())?;
     let repaired;
     (loaded.data, repaired) = a.repair.apply(loaded.data)?;

@@ -136,6 +136,7 @@ pub struct BenchGmArgs {
 
 /// `spdeshape gm-mesh`.
 pub fn run(a: GmMeshArgs, quiet: bool) -> Result<()> {
+    crate::args::output_dir_exists(&a.output)?;
     let settings = a.mesh.settings();
     let pb = if quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
         ProgressBar::hidden()

@@ -117,6 +117,10 @@ pub struct BenchSpectrumArgs {
 
 /// `spdeshape spectrum`.
 pub fn run(a: SpectrumArgs, quiet: bool) -> Result<()> {
+    crate::args::output_dir_exists(&a.output)?;
+    if let Some(f) = &a.fields {
+        crate::args::output_dir_exists(f)?;
+    }
     let fem = a.fem.params();
     let mass: MassKind = fem.mass;
     let mut loaded = spdeshape_io::read(&a.input, &ReadOptions::default())?;

@@ -379,6 +379,18 @@ fn spectrum_errors_are_clear() {
         &out,
     ]));
     assert!(e.contains("tetrahedral meshes only"), "{e}");
+    // A missing output directory is refused before the solve, naming it.
+    let missing = dir.path().join("no/such/dir/x");
+    let e = err(&run(&[
+        &"spectrum",
+        &data("cgal/bones.off"),
+        &"-o",
+        &missing,
+    ]));
+    assert!(
+        e.contains("output directory") && e.contains("no/such/dir") && e.contains("mkdir -p"),
+        "{e}"
+    );
     let e = err(&run(&[
         &"spectrum",
         &data("cgal/bones.off"),

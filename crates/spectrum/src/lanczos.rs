@@ -312,8 +312,17 @@ pub(crate) fn run(
     // The operator's work arrays, made once for the whole run (docs/benchmarks.md: fresh
     // `n × b` arrays per block cost more in page faults than the products on them).
     let mut w = op.factor.take(n, b);
-    let mut t_work = op.factor.take(n, b);
-    let mut rows = [op.factor.take_vec(n * LANES), op.factor.take_vec(n * LANES)];
+    let by_rows = b == LANES && op.factor.rows_solves();
+    let mut t_work = if by_rows {
+        Mat::new() // the row-major path needs no column-major copy
+    } else {
+        op.factor.take(n, b)
+    };
+    let mut rows = if by_rows {
+        [op.factor.take_vec(n * LANES), op.factor.take_vec(n * LANES)]
+    } else {
+        [Vec::new(), Vec::new()]
+    };
     let result = loop {
         while cur + b <= m {
             let t = std::time::Instant::now();
@@ -390,6 +399,10 @@ pub(crate) fn run(
         progress(done, k);
         let converged = done == k;
         if converged || out.restarts >= p.max_restarts {
+            // The work arrays go before the n × k Ritz vectors are made beside the basis:
+            // that moment sets the eigensolve's peak memory.
+            (w, t_work, rows) = (Mat::new(), Mat::new(), [Vec::new(), Vec::new()]);
+            op.factor.release_scratch();
             let mut ysel = Mat::<f64>::zeros(ms, k);
             for (c, &i) in order.iter().take(k).enumerate() {
                 ysel.as_mut().col_mut(c).copy_from(u.col(i));
@@ -450,7 +463,9 @@ pub(crate) fn run(
         out.restarts += 1;
         out.t_ritz += t_ritz.elapsed().as_secs_f64();
     };
-    op.factor.give([w, t_work]);
-    op.factor.give_vecs(rows);
+    op.factor
+        .give([w, t_work].into_iter().filter(|m| m.nrows() > 0));
+    op.factor
+        .give_vecs(rows.into_iter().filter(|v| !v.is_empty()));
     result
 }

@@ -736,6 +736,8 @@ fn connected(
                 }
             })?
             .remove(0);
+        // Rebuilt in the rare recovery that needs it: not held through the iteration.
+        drop(shifted);
         info.factor = factor.info.clone();
         let t1 = Instant::now();
         let (perm, iperm) = factor.perms();
@@ -823,7 +825,7 @@ fn connected(
             drop(factor);
             let ctx = CertifyContext {
                 analysis: &analysis,
-                shifted: &shifted,
+                sigma,
                 mass: &mp,
                 pencil: &pencil,
                 k,
@@ -921,8 +923,9 @@ fn to_mesh_space(factor: &Factorization, y: &Mat<f64>) -> Mat<f64> {
 /// What [`certify`] works with (normalised units).
 struct CertifyContext<'a> {
     analysis: &'a Analysis,
-    /// `K − σM` and `P M Pᵀ`, to rebuild the shift-invert operator for a recovery.
-    shifted: &'a SparseColMat<usize, f64>,
+    /// The shift `σ` (`K − σM` is rebuilt for a recovery) and `P M Pᵀ`, to rebuild the
+    /// shift-invert operator.
+    sigma: f64,
     mass: &'a SparseColMat<usize, f64>,
     pencil: &'a Pencil<'a>,
     k: usize,
@@ -991,7 +994,7 @@ fn certify(
     let factor = if below(&r) < count {
         Some(
             c.analysis
-                .factor_many(&[c.shifted], c.params.par)?
+                .factor_many(&[&c.pencil.combine(-c.sigma, 1.0)?], c.params.par)?
                 .remove(0),
         )
     } else {

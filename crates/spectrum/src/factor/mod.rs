@@ -136,6 +136,18 @@ impl Scratch {
         v
     }
 
+    /// Frees every kept buffer.
+    pub(crate) fn clear(&self) {
+        self.mats
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .clear();
+        self.vecs
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .clear();
+    }
+
     /// Gives vectors back for reuse.
     pub(crate) fn give_vecs(&self, bufs: impl IntoIterator<Item = Vec<f64>>) {
         let mut kept = self
@@ -271,8 +283,6 @@ pub struct Analysis {
     plan: Arc<SolvePlan>,
     /// Multiply-adds of a numeric factorization ([`Analysis::flops`]).
     flops: f64,
-    /// The input pattern (column pointers, row indices), to check factored matrices.
-    pattern: Arc<(Vec<usize>, Vec<usize>)>,
     /// The permuted pattern and, for each of its entries, the input entry it comes from:
     /// permuting a matrix of this pattern is then one gather of its values.
     permuted: Arc<SymbolicSparseColMat<usize>>,
@@ -349,10 +359,6 @@ impl Analysis {
             symbolic: Arc::new(symbolic),
             plan: Arc::new(plan),
             flops,
-            pattern: Arc::new((
-                a.symbolic().col_ptr().to_vec(),
-                a.symbolic().row_idx().to_vec(),
-            )),
             permuted: Arc::new(b.symbolic().to_owned().map_err(|_| {
                 SpectrumError::Factorization("cannot allocate the permuted pattern".into())
             })?),
@@ -380,7 +386,35 @@ impl Analysis {
 
     /// Non-zeros of the input pattern (both triangles).
     fn nnz_a(&self) -> usize {
-        self.pattern.1.len()
+        self.gather.len()
+    }
+
+    /// Whether `m` has the input pattern of this analysis (both triangles, in the
+    /// caller's numbering), checked through the permuted pattern and its gather map, so
+    /// that no copy of the input pattern is kept: column `perm[c]` of `m` must hold as
+    /// many entries as column `c` of the permuted pattern, and entry `q` there must come
+    /// from an entry of that column in row `perm[row(q)]`. The gather map is a bijection
+    /// (each input entry is gathered once), so this covers every entry of `m`.
+    fn has_pattern(&self, m: &SparseColMat<usize, f64>) -> bool {
+        let n = self.n();
+        let s = m.symbolic();
+        if m.nrows() != n || m.ncols() != n || s.col_nnz().is_some() {
+            return false;
+        }
+        let (cp, ri) = (s.col_ptr(), s.row_idx());
+        let (pcp, pri) = (self.permuted.col_ptr(), self.permuted.row_idx());
+        if ri.len() != self.gather.len() {
+            return false;
+        }
+        (0..n).all(|c| {
+            let old = self.perm[c];
+            let (lo, hi) = (cp[old], cp[old + 1]);
+            hi - lo == pcp[c + 1] - pcp[c]
+                && (pcp[c]..pcp[c + 1]).all(|q| {
+                    let p = self.gather[q];
+                    (lo..hi).contains(&p) && ri[p] == self.perm[pri[q]]
+                })
+        })
     }
 
     /// Numeric factorizations of `mats` (each with this pattern), **side by side**, each on
@@ -414,15 +448,7 @@ impl Analysis {
         par: Par,
         precision: Precision,
     ) -> Result<Vec<Factorization>, SpectrumError> {
-        let same = |m: &SparseColMat<usize, f64>| {
-            let s = m.symbolic();
-            m.nrows() == self.n()
-                && m.val().len() == self.nnz_a()
-                && s.col_nnz().is_none()
-                && s.col_ptr() == self.pattern.0.as_slice()
-                && s.row_idx() == self.pattern.1.as_slice()
-        };
-        if !mats.iter().all(|m| same(m)) {
+        if !mats.iter().all(|m| self.has_pattern(m)) {
             return Err(SpectrumError::Shape(
                 "matrices factored together need the sparsity pattern of the analysis".into(),
             ));
@@ -530,13 +556,7 @@ impl Analysis {
     ) -> Result<(Inertia, f64), SpectrumError> {
         use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
         let t = Instant::now();
-        let s = a.symbolic();
-        if !(a.nrows() == self.n()
-            && a.val().len() == self.nnz_a()
-            && s.col_nnz().is_none()
-            && s.col_ptr() == self.pattern.0.as_slice()
-            && s.row_idx() == self.pattern.1.as_slice())
-        {
+        if !self.has_pattern(a) {
             return Err(SpectrumError::Shape(
                 "the matrix of an inertia count needs the sparsity pattern of the analysis".into(),
             ));
@@ -829,6 +849,11 @@ impl Factorization {
     /// Row-major work vectors from the kept buffers ([`Factorization::take`]).
     pub(crate) fn take_vec(&self, len: usize) -> Vec<f64> {
         self.scratch.take_vec(len)
+    }
+
+    /// Frees the work arrays kept between solves (before a large allocation).
+    pub(crate) fn release_scratch(&self) {
+        self.scratch.clear()
     }
 
     /// Returns row-major work vectors for reuse.

@@ -166,3 +166,29 @@ fn row_major_solves_agree_with_one_column_at_a_time() {
         WIDE_MIN.store(saved, std::sync::atomic::Ordering::Relaxed);
     }
 }
+
+#[test]
+fn a_matrix_of_another_pattern_is_refused_even_with_as_many_entries() {
+    use faer::sparse::{SparseColMat, Triplet};
+    let build = |pairs: &[(usize, usize)], off: f64| {
+        let mut t: Vec<Triplet<usize, usize, f64>> =
+            (0..4).map(|i| Triplet::new(i, i, 4.0)).collect();
+        for &(i, j) in pairs {
+            t.push(Triplet::new(i, j, off));
+            t.push(Triplet::new(j, i, off));
+        }
+        SparseColMat::<usize, f64>::try_new_from_triplets(4, 4, &t).unwrap()
+    };
+    let a = build(&[(0, 1), (2, 3)], 1.0);
+    let same = build(&[(0, 1), (2, 3)], -0.5);
+    let other = build(&[(0, 2), (1, 3)], 1.0);
+    let an = Analysis::new(&a).unwrap();
+    assert!(an.has_pattern(&a) && an.has_pattern(&same));
+    assert!(!an.has_pattern(&other));
+    assert!(an.factor_many(&[&same], Par::Seq).is_ok());
+    let e = an.factor_many(&[&other], Par::Seq).err().expect("refused");
+    assert!(e.to_string().contains("sparsity pattern"), "{e}");
+    assert!(an.inertia(&other, Par::Seq).is_err());
+    let (inertia, _) = an.inertia(&same, Par::Seq).unwrap();
+    assert_eq!((inertia.negative, inertia.positive), (0, 4));
+}
