@@ -121,7 +121,7 @@ def worker(route, path, k, out):
 
 
 def run_child(cmd, env=None):
-    """Runs `cmd`; returns (wall seconds, peak RSS in MB)."""
+    """Runs `cmd`; returns (wall seconds, peak RSS in MiB: ru_maxrss is in KiB)."""
     with tempfile.TemporaryFile() as err:
         t0 = time.perf_counter()
         p = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=err)
@@ -203,7 +203,7 @@ def main():
                 values[r] = best[2]
             print(f"  {name} run {run + 1}: " + ", ".join(f"{r} {times[r][-1]:.2f} s" for r in todo), flush=True)
         print(f"\n## {name}: {nv} vertices, {len(e)} {'tets' if e.shape[1] == 4 else 'triangles'}")
-        print("| route | seconds, median (range) | peak MB | ours / route, median (range) | max rel. eigenvalue difference |")
+        print("| route | seconds, median (range) | peak MiB | ours / route, median (range) | max rel. eigenvalue difference |")
         print("|---|---|---|---|---|")
         ours = values.get("spdeshape")
         for r in todo:

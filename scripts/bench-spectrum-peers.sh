@@ -6,7 +6,7 @@
 # needs SuiteSparse 7, Debian 12 has 5.12).
 #
 #   cargo build --release
-#   bash scripts/bench-spectrum-peers.sh --cube 52 --mesh bench-data/gm_S1_120k.vtu --runs 3
+#   bash scripts/bench-spectrum-peers.sh --cube 52 --mesh bench-data/pycortex_S1/lh.gm120k.vtu --runs 3
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ ! -e /usr/include/suitesparse/cholmod.h ]; then
