@@ -800,15 +800,7 @@ impl Factorization {
             || forward_rows(&l, &p.bins[0], x, false),
             || forward_rows(&l, &p.bins[1], &mut xb, false),
         );
-        for (i, (o, b)) in x[..cs]
-            .chunks_exact_mut(LANES)
-            .zip(xb[..cs].chunks_exact(LANES))
-            .enumerate()
-        {
-            if p.row_owner[i] == 1 {
-                o.copy_from_slice(b);
-            }
-        }
+        second_bin_rows(x, &xb, &p.row_owner, cs);
         for ((o, b), a) in x[cs..].iter_mut().zip(&xb[cs..]).zip(&before) {
             *o += b - a;
         }
@@ -834,15 +826,7 @@ impl Factorization {
             || backward_rows(&l, &p.bins[0], x, false),
             || backward_rows(&l, &p.bins[1], &mut xb, false),
         );
-        for (i, (o, b)) in x[..cs]
-            .chunks_exact_mut(LANES)
-            .zip(xb[..cs].chunks_exact(LANES))
-            .enumerate()
-        {
-            if p.row_owner[i] == 1 {
-                o.copy_from_slice(b);
-            }
-        }
+        second_bin_rows(x, &xb, &p.row_owner, cs);
         s.give_vecs([xb]);
     }
 
@@ -894,6 +878,20 @@ impl Factorization {
             }
         }
         out
+    }
+}
+
+/// After the two subtrees ran side by side on `x` and on its copy `xb`: the rows of the
+/// second subtree (below the chain, row-major entries `..cs`) from `xb`.
+fn second_bin_rows(x: &mut [f64], xb: &[f64], owner: &[u8], cs: usize) {
+    for (i, (o, b)) in x[..cs]
+        .chunks_exact_mut(LANES)
+        .zip(xb[..cs].chunks_exact(LANES))
+        .enumerate()
+    {
+        if owner[i] == 1 {
+            o.copy_from_slice(b);
+        }
     }
 }
 
