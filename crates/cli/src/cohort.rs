@@ -452,6 +452,7 @@ fn features_cmd(a: FeaturesArgs, quiet: bool) -> Result<()> {
 }
 
 fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
+    crate::args::output_dir_exists(&a.output)?;
     let mut s = ClassifySettings::new(
         a.features.iter().map(|&f| f.into()).collect(),
         a.groups.clone(),

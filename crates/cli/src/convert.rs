@@ -28,6 +28,7 @@ pub struct ConvertArgs {
 }
 
 pub fn run(a: ConvertArgs, quiet: bool) -> Result<()> {
+    crate::args::output_dir_exists(&a.output)?;
     let mut loaded = spdeshape_io::read(&a.input, &a.read.options(Policy::Report))?;
     let repaired;
     (loaded.data, repaired) = a.repair.apply(loaded.data)?;

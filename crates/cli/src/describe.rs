@@ -278,6 +278,7 @@ pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
 
 /// `spdeshape geodesic`.
 pub fn geodesic(a: GeodesicArgs, quiet: bool) -> Result<()> {
+    crate::args::output_dir_exists(&a.output)?;
     let params = spdeshape_descriptors::GeodesicParams {
         m: a.time_factor,
         boundary: a.boundary.into(),

@@ -380,6 +380,10 @@ fn problem(m: &ModelArgs, n: usize, d: usize, features: &Path) -> Result<Problem
 }
 
 fn train(a: TrainArgs, quiet: bool) -> Result<()> {
+    crate::args::output_dir_exists(&a.output)?;
+    if let Some(c) = &a.curve {
+        crate::args::output_dir_exists(c)?;
+    }
     let (x, n, d) = read_features(&a.features)?;
     let p = problem(&a.model, n, d, &a.features)?;
     let targets = if p.names.is_empty() {
@@ -452,6 +456,7 @@ fn train(a: TrainArgs, quiet: bool) -> Result<()> {
 }
 
 fn predict(a: PredictArgs, quiet: bool) -> Result<()> {
+    crate::args::output_dir_exists(&a.output)?;
     let bytes = std::fs::read(&a.model)
         .with_context(|| format!("cannot read the model {}", a.model.display()))?;
     let file: TrainedFile = serde_json::from_slice(&bytes).with_context(|| {
@@ -508,6 +513,9 @@ fn predict(a: PredictArgs, quiet: bool) -> Result<()> {
 }
 
 fn cv(a: CvArgs, quiet: bool) -> Result<()> {
+    if let Some(o) = &a.output {
+        crate::args::output_dir_exists(o)?;
+    }
     let (x, n, d) = read_features(&a.features)?;
     let p = problem(&a.model, n, d, &a.features)?;
     if p.names.is_empty() {

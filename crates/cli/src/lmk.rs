@@ -138,6 +138,10 @@ pub struct BenchLandmarksArgs {
 
 /// `spdeshape landmarks`.
 pub fn landmarks(a: LandmarksArgs, quiet: bool) -> Result<()> {
+    crate::args::output_dir_exists(&a.output)?;
+    if let Some(f) = &a.fields {
+        crate::args::output_dir_exists(f)?;
+    }
     let mut loaded = spdeshape_io::read(&a.mesh, &ReadOptions::default())?;
     let repaired;
     (loaded.data, repaired) = a.repair.apply(loaded.data)?;
@@ -271,6 +275,10 @@ pub fn bench(a: BenchLandmarksArgs) -> Result<()> {
 /// `spdeshape ac`: the accumulated-curvature curve of each method's selection, with the
 /// greedy-by-curvature reference, as TSV and PNG.
 pub fn ac(a: AcArgs, quiet: bool) -> Result<()> {
+    crate::args::output_dir_exists(&a.output)?;
+    if let Some(t) = &a.table {
+        crate::args::output_dir_exists(t)?;
+    }
     use spdeshape_landmarks::saliency::{ac_curve, ac_reference, ac_score};
     let mut loaded = spdeshape_io::read(&a.mesh, &ReadOptions::default())?;
     let repaired;

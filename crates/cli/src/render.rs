@@ -209,6 +209,7 @@ fn plane(a: &RenderArgs, data: &Data) -> Result<Option<Plane>> {
 
 /// `spdeshape render`.
 pub fn run(a: RenderArgs, quiet: bool) -> Result<()> {
+    crate::args::output_dir_exists(&a.output)?;
     let (w, h) = a
         .size
         .split_once('x')
@@ -310,6 +311,7 @@ pub struct ViewArgs {
 
 /// `spdeshape view`.
 pub fn view(a: ViewArgs, quiet: bool) -> Result<()> {
+    crate::args::output_dir_exists(&a.output)?;
     let shown = load(&a.show)?;
     let title = a
         .show

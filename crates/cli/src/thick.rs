@@ -86,6 +86,10 @@ pub struct ThicknessArgs {
 
 /// `spdeshape thickness`.
 pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
+    crate::args::output_dir_exists(&a.output)?;
+    if let Some(f) = &a.fields {
+        crate::args::output_dir_exists(f)?;
+    }
     let method = method_of(a.method, a.score);
     let from = sides(a.from);
     if !(a.cap > 0.0) {
@@ -265,6 +269,10 @@ pub struct BenchThicknessArgs {
 
 /// `spdeshape thfs`.
 pub fn thfs_cmd(a: ThfsArgs, quiet: bool) -> Result<()> {
+    crate::args::output_dir_exists(&a.output)?;
+    if let Some(v) = &a.vector {
+        crate::args::output_dir_exists(v)?;
+    }
     let method: Method = a.method.into();
     let (mesh, repaired) = repaired_tet(&a.mesh, &a.repair)?;
     let gm = GrayMatter::new(&mesh).with_context(|| a.mesh.display().to_string())?;

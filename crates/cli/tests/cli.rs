@@ -407,6 +407,88 @@ fn spectrum_errors_are_clear() {
 }
 
 #[test]
+fn every_writing_command_refuses_a_missing_output_directory_before_any_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let m = |name: &str| dir.path().join("no/such/dir").join(name);
+    let tri = || data("cgal/bones.off");
+    let tet = || data("cgal_tet/sphere_demo.mesh");
+    let missing = dir.path().join("missing.tsv");
+    let d = dir.path();
+    let cases: Vec<Vec<std::ffi::OsString>> = [
+        vec!["convert".into(), tri(), m("x.ply")],
+        vec!["landmarks".into(), tri(), "-o".into(), m("x.tsv")],
+        vec!["ac".into(), tri(), "-o".into(), m("x.png")],
+        vec!["thickness".into(), tet(), "-o".into(), m("x.vtu")],
+        vec!["thfs".into(), tet(), "-o".into(), m("x.vtu")],
+        vec!["render".into(), tri(), "-o".into(), m("x.png")],
+        vec![
+            "geodesic".into(),
+            tri(),
+            "--source".into(),
+            "0".into(),
+            "-o".into(),
+            m("x.vtu"),
+        ],
+        vec!["view".into(), tri(), "-o".into(), m("x.html")],
+        vec![
+            "gp".into(),
+            "train".into(),
+            missing.clone(),
+            "--labels".into(),
+            missing.clone(),
+            "-o".into(),
+            m("x.json"),
+        ],
+        vec![
+            "gp".into(),
+            "cv".into(),
+            missing.clone(),
+            "--labels".into(),
+            missing.clone(),
+            "-o".into(),
+            m("x.json"),
+        ],
+        vec![
+            "gp".into(),
+            "predict".into(),
+            missing.clone(),
+            missing.clone(),
+            "-o".into(),
+            m("x.tsv"),
+        ],
+        vec![
+            "cohort".into(),
+            "classify".into(),
+            d.into(),
+            "--groups".into(),
+            "AD,CN".into(),
+            "-o".into(),
+            m("r"),
+        ],
+    ]
+    .into_iter()
+    .map(|c| {
+        c.into_iter()
+            .map(|a: std::path::PathBuf| a.into_os_string())
+            .collect()
+    })
+    .collect();
+    for case in &cases {
+        let args: Vec<&dyn AsRef<std::ffi::OsStr>> = case.iter().map(|a| a as _).collect();
+        let e = err(&run(&args));
+        // The directory is named, with the fix, and the message comes from the check, not from
+        // a reader of an input (every input of the gp and cohort cases is missing too).
+        assert!(
+            e.contains("output directory") && e.contains("no/such/dir") && e.contains("mkdir -p"),
+            "{:?}: {e}",
+            case
+        );
+    }
+    assert!(!dir.path().join("no").exists());
+    no_output(dir.path());
+}
+
+#[test]
 fn describe_and_geodesic_write_fields() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("d.vtu");
