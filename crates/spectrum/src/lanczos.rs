@@ -24,8 +24,8 @@ use crate::SpectrumError;
 #[derive(Clone, Debug)]
 pub(crate) struct LanczosOut {
     pub theta: Vec<f64>,
-    /// `n by k` Ritz vectors of `A` (permuted space).
-    pub y: Mat<f64>,
+    /// `n by k` Ritz vectors of `A` (permuted space), in the basis's own storage.
+    pub y: Columns,
     pub restarts: usize,
     pub block_applications: usize,
     pub converged: bool,
@@ -44,6 +44,57 @@ pub(crate) struct LanczosOut {
     pub orth_bytes: f64,
 }
 
+/// `nrows × ncols` column-major values in a plain `Vec`: the Krylov basis, and the Ritz
+/// vectors formed in its first columns. faer's `Mat` cannot hand back the columns it no
+/// longer needs; a `Vec` shrinks in place (`realloc` of a large block is `mremap` on Linux),
+/// so the `n × k` Ritz vectors need no second array beside the `n × m` basis (57 MiB at the
+/// eigensolve's peak on the 52³ cube, docs/benchmarks.md).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Columns {
+    data: Vec<f64>,
+    nrows: usize,
+    ncols: usize,
+}
+
+impl Columns {
+    /// Zeros (`calloc`: pages are touched only as columns are written).
+    pub fn zeros(nrows: usize, ncols: usize) -> Self {
+        Self {
+            data: vec![0.0; nrows * ncols],
+            nrows,
+            ncols,
+        }
+    }
+
+    pub fn nrows(&self) -> usize {
+        self.nrows
+    }
+
+    pub fn ncols(&self) -> usize {
+        self.ncols
+    }
+
+    pub fn as_ref(&self) -> MatRef<'_, f64> {
+        MatRef::from_column_major_slice(&self.data, self.nrows, self.ncols)
+    }
+
+    pub fn as_mut(&mut self) -> MatMut<'_, f64> {
+        MatMut::from_column_major_slice_mut(&mut self.data, self.nrows, self.ncols)
+    }
+
+    /// Column `j` as a slice.
+    fn col_mut(&mut self, j: usize) -> &mut [f64] {
+        &mut self.data[j * self.nrows..(j + 1) * self.nrows]
+    }
+
+    /// Keeps the first `ncols` columns and gives the memory of the others back.
+    pub fn truncate_cols(&mut self, ncols: usize) {
+        self.ncols = self.ncols.min(ncols);
+        self.data.truncate(self.nrows * self.ncols);
+        self.data.shrink_to_fit();
+    }
+}
+
 /// The seeded generator of start vectors (ChaCha8, as everywhere in spdeshape).
 pub(crate) type Rng = rand_chacha::ChaCha8Rng;
 
@@ -56,7 +107,7 @@ fn uniform(rng: &mut Rng) -> f64 {
 pub(crate) struct Operator<'a> {
     pub factor: &'a Factorization,
     /// `P M Pᵀ` (symmetric, both triangles).
-    pub mass: &'a faer::sparse::SparseColMat<usize, f64>,
+    pub mass: faer::sparse::SparseColMatRef<'a, usize, f64>,
     pub par: Par,
 }
 
@@ -275,11 +326,11 @@ pub(crate) fn run(
     let k = p.k;
     let par = op.par;
     let mut rng = <Rng as rand::SeedableRng>::seed_from_u64(p.seed);
-    let mut v = Mat::<f64>::zeros(n, m + b);
+    let mut v = Columns::zeros(n, m + b);
     let mut h = Mat::<f64>::zeros(m + b, m + b);
     for j in 0..b {
-        for i in 0..n {
-            v[(i, j)] = uniform(&mut rng);
+        for x in v.col_mut(j) {
+            *x = uniform(&mut rng);
         }
     }
     deflate(locked, v.as_mut().subcols_mut(0, b), par);
@@ -296,7 +347,7 @@ pub(crate) fn run(
     let mut cur = 0usize; // columns whose images are in H
     let mut out = LanczosOut {
         theta: Vec::new(),
-        y: Mat::zeros(0, 0),
+        y: Columns::default(),
         restarts: 0,
         block_applications: 0,
         converged: false,
@@ -407,18 +458,12 @@ pub(crate) fn run(
             for (c, &i) in order.iter().take(k).enumerate() {
                 ysel.as_mut().col_mut(c).copy_from(u.col(i));
             }
-            let mut y = Mat::<f64>::zeros(n, k);
-            matmul(
-                y.as_mut(),
-                Accum::Replace,
-                v.as_ref().subcols(0, ms),
-                ysel.as_ref(),
-                1.0,
-                par,
-            );
+            // V[:, ..k] ← V[:, ..ms] Y_k in place; the rest of the basis goes back.
+            combine_in_place(v.as_mut().subcols_mut(0, ms), ysel.as_ref());
+            v.truncate_cols(k);
             out.theta = order.iter().take(k).map(|&i| s[i]).collect();
             out.next_theta = order.get(k).map_or(0.0, |&i| s[i]);
-            out.y = y;
+            out.y = v;
             out.converged = converged;
             out.t_ritz += t_ritz.elapsed().as_secs_f64();
             break Ok(out);

@@ -715,6 +715,8 @@ fn connected(
         }
         info.block = block;
         info.basis = basis;
+        // What reading and assembly freed goes back before the factor is allocated.
+        memory::trim();
         let shifted = pencil.combine(-sigma, 1.0)?;
         let analysis = Analysis::new(&shifted)?;
         let factor = analysis
@@ -738,14 +740,30 @@ fn connected(
             .remove(0);
         // Rebuilt in the rare recovery that needs it: not held through the iteration.
         drop(shifted);
+        // ... and what the ordering and the analysis freed (with the shifted matrix, 112 MiB
+        // on the 52³ cube) before the basis is (docs/benchmarks.md).
+        memory::trim();
         info.factor = factor.info.clone();
         let t1 = Instant::now();
         let (perm, iperm) = factor.perms();
-        let mut mp = factor::permute(pencil.m, perm, iperm);
-        mp.val_mut().iter_mut().for_each(|v| *v *= pencil.ms);
+        // P M̂ Pᵀ: on the analysis's pattern when M has that of K − σM (P1 elements: K and
+        // M share one pattern), its values alone; a copy of the pattern otherwise.
+        let (mp_values, mp_owned);
+        let mp = match analysis.permuted_values(pencil.m, pencil.ms) {
+            Some(v) => {
+                mp_values = v;
+                faer::sparse::SparseColMatRef::new(analysis.permuted_pattern(), &mp_values)
+            }
+            None => {
+                let mut m = factor::permute(pencil.m, perm, iperm);
+                m.val_mut().iter_mut().for_each(|v| *v *= pencil.ms);
+                mp_owned = m;
+                mp_owned.as_ref()
+            }
+        };
         let op = lanczos::Operator {
             factor: &factor,
-            mass: &mp,
+            mass: mp,
             par,
         };
         let excluded = match &params.exclude {
@@ -759,7 +777,7 @@ fn connected(
                     }
                 }
                 let mut y = Mat::<f64>::zeros(n, j);
-                factor::sym_spmm(&mp, px.as_ref(), y.as_mut());
+                factor::sym_spmm(mp, px.as_ref(), y.as_mut());
                 factor.l_solve(y.as_mut());
                 lanczos::orthonormalize(y, par)
             }
@@ -776,7 +794,7 @@ fn connected(
         // A tighter pass that does not converge (rounding sets a floor) leaves the last
         // converged result standing.
         let mut tol = params.tol;
-        let mut last: Option<(Finished, Mat<f64>, f64)> = None;
+        let mut last: Option<(Finished, lanczos::Columns, f64)> = None;
         let (r, y, next_theta) = loop {
             let lp = lanczos::LanczosParams {
                 k,
@@ -796,7 +814,7 @@ fn connected(
             }
             info.converged = out.converged;
             let tf = Instant::now();
-            let r = finish(&pencil, to_mesh_space(&factor, &out.y), par);
+            let r = finish(&pencil, to_mesh_space(&factor, out.y.as_ref()), par);
             info.finish_seconds += tf.elapsed().as_secs_f64();
             // Null pairs are left out of the retry decision: their residual is measured
             // against the floor max(λ̂, 1) and stays at rounding level.
@@ -826,7 +844,7 @@ fn connected(
             let ctx = CertifyContext {
                 analysis: &analysis,
                 sigma,
-                mass: &mp,
+                mass: mp,
                 pencil: &pencil,
                 k,
                 block,
@@ -875,7 +893,7 @@ fn connected(
 }
 
 /// `φ = Pᵀ L⁻ᵀ y` for Lanczos vectors `y` (`n by j`, the operator's space).
-fn to_mesh_space(factor: &Factorization, y: &Mat<f64>) -> Mat<f64> {
+fn to_mesh_space(factor: &Factorization, y: faer::MatRef<'_, f64>) -> Mat<f64> {
     let (n, j) = (y.nrows(), y.ncols());
     let iperm = factor.perms().1;
     let mut phi = Mat::<f64>::zeros(n, j);
@@ -886,7 +904,7 @@ fn to_mesh_space(factor: &Factorization, y: &Mat<f64>) -> Mat<f64> {
         let mut rows = factor.take_vec(n * w);
         for c0 in (0..j).step_by(w) {
             let m = w.min(j - c0);
-            factor::pack(y.as_ref(), c0, m, &mut rows);
+            factor::pack(y, c0, m, &mut rows);
             factor.lt_solve_rows(&mut rows);
             // One row of the block (one cache line) per vertex, written to m columns.
             let mut dst: Vec<&mut [f64]> = phi
@@ -909,7 +927,7 @@ fn to_mesh_space(factor: &Factorization, y: &Mat<f64>) -> Mat<f64> {
         factor.give_vecs([rows]);
         return phi;
     }
-    let mut y = y.clone();
+    let mut y = y.to_owned();
     factor.lt_solve(y.as_mut());
     for c in 0..j {
         let (src, dst) = (y.col_as_slice(c), phi.col_as_slice_mut(c));
@@ -926,7 +944,7 @@ struct CertifyContext<'a> {
     /// The shift `σ` (`K − σM` is rebuilt for a recovery) and `P M Pᵀ`, to rebuild the
     /// shift-invert operator.
     sigma: f64,
-    mass: &'a SparseColMat<usize, f64>,
+    mass: faer::sparse::SparseColMatRef<'a, usize, f64>,
     pencil: &'a Pencil<'a>,
     k: usize,
     block: usize,
@@ -951,7 +969,7 @@ const RECOVERY_ROUNDS: usize = 4;
 fn certify(
     c: &CertifyContext<'_>,
     r: Finished,
-    y: Mat<f64>,
+    y: lanczos::Columns,
     upper: f64,
     info: &mut EigenInfo,
 ) -> Result<(Finished, Certificate), SpectrumError> {
@@ -1045,7 +1063,7 @@ fn certify(
                 below(&r)
             )));
         }
-        let mut grown = Mat::<f64>::zeros(pool.nrows(), pool.ncols() + want);
+        let mut grown = lanczos::Columns::zeros(pool.nrows(), pool.ncols() + want);
         grown
             .as_mut()
             .subcols_mut(0, pool.ncols())
@@ -1055,7 +1073,7 @@ fn certify(
             .subcols_mut(pool.ncols(), want)
             .copy_from(out.y.as_ref());
         pool = grown;
-        r = finish(c.pencil, to_mesh_space(factor, &pool), c.params.par);
+        r = finish(c.pencil, to_mesh_space(factor, pool.as_ref()), c.params.par);
     }
     let recovered = strictly_below(&r).saturating_sub(before);
     let computed = below(&r);
@@ -1122,7 +1140,7 @@ fn finish(pencil: &Pencil<'_>, mut phi: Mat<f64>, par: Par) -> Finished {
         let m = c1 - c0;
         let (mut mcv, mut kcv) = (mc.as_mut().subcols_mut(0, m), kc.as_mut().subcols_mut(0, m));
         factor::sym_spmm_with(
-            pencil.m,
+            pencil.m.as_ref(),
             phi.as_ref().subcols(c0, m),
             mcv.rb_mut(),
             &mut xr,
@@ -1138,7 +1156,7 @@ fn finish(pencil: &Pencil<'_>, mut phi: Mat<f64>, par: Par) -> Finished {
             mcv.rb_mut().col_mut(j).iter_mut().for_each(|v| *v *= s);
         }
         factor::sym_spmm_with(
-            pencil.k,
+            pencil.k.as_ref(),
             phi.as_ref().subcols(c0, m),
             kcv.rb_mut(),
             &mut xr,
@@ -1209,7 +1227,7 @@ fn finish(pencil: &Pencil<'_>, mut phi: Mat<f64>, par: Par) -> Finished {
 }
 
 /// Columns per block of [`finish`]'s sparse products.
-const FINISH_CHUNK: usize = 16;
+const FINISH_CHUNK: usize = 8;
 
 /// Dense generalized eigenproblem (small meshes, and the independent check in tests):
 /// `M = L Lᵀ`, eigen of `L⁻¹ K L⁻ᵀ`, `φ = L⁻ᵀ y`.

@@ -144,6 +144,27 @@ pub fn bytes_of(count: u128, size: u128) -> u64 {
     (count.saturating_mul(size)).min(u64::MAX as u128) as u64
 }
 
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
+extern "C" {
+    fn malloc_trim(pad: usize) -> i32;
+}
+
+/// Hands freed heap memory back to the system (glibc's `malloc_trim`; elsewhere nothing).
+///
+/// glibc keeps freed blocks below its mmap threshold in the heap, and raises that
+/// threshold (up to 32 MiB) each time a larger block is freed: after reading a mesh the
+/// tens-of-megabyte matrices of an analysis live in the heap, and what they leave when freed
+/// stays resident beside the factor and the Krylov basis allocated next unless it is
+/// trimmed. A trim costs a walk of the heap's free lists (under a millisecond here).
+pub(crate) fn trim() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    #[allow(unsafe_code)]
+    // SAFETY: malloc_trim takes no pointer and only releases free pages of the heap.
+    unsafe {
+        malloc_trim(0);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -7,8 +7,9 @@
 //! 94.2M, seeds 89.1M-90.2M). A coordinate nested dissection took 0.03 s for 92.4M on the
 //! cube but 66.8M against METIS's 14.3M on a folded gray-matter mesh (pycortex S1, 156k
 //! vertices), so METIS stays the only ordering. No maintained Rust crate
-//! exposes `METIS_NodeND` safely, so this module is the one place with `unsafe`: a single
-//! FFI call on buffers whose sizes are checked right before it.
+//! exposes `METIS_NodeND` safely, so this module holds `unsafe`: a single FFI call on
+//! buffers whose sizes are checked right before it (the crate's other one is glibc's
+//! `malloc_trim` in `memory.rs`).
 use faer::sparse::SparseColMat;
 
 use crate::SpectrumError;

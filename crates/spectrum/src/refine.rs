@@ -330,7 +330,7 @@ impl RefinedSolver {
                 loop {
                     let mut ap = vec![0.0; n];
                     crate::factor::sym_spmm(
-                        &self.a,
+                        self.a.as_ref(),
                         MatRef::from_column_major_slice(&p, n, 1),
                         faer::MatMut::from_column_major_slice_mut(&mut ap, n, 1),
                     );

@@ -328,9 +328,16 @@ fn scaling_rigid_motion_and_permutation() {
 #[test]
 fn lanczos_agrees_with_a_dense_solve() {
     // 729 vertices: the Lanczos path, checked against the dense generalized eigensolver.
+    // The lumped mass (diagonal) has another pattern than K − σM: the operator then keeps a
+    // permuted copy of M instead of sharing the analysis's pattern.
+    let lumped = FemParams {
+        mass: spdeshape_fem::MassKind::Lumped,
+        ..Default::default()
+    };
     for ops in [
         tet_ops(&shapes::kuhn_box([8, 8, 8], [1.0, 0.8, 1.3])),
         tri_ops(&shapes::icosphere(3, 1.0)),
+        assemble_tet(&shapes::kuhn_box([8, 8, 8], [1.0, 0.8, 1.3]), &lumped).unwrap(),
     ] {
         let (s, info) = solve(&ops, 20);
         assert_eq!(info.method, "lanczos");

@@ -18,7 +18,7 @@ use faer::sparse::linalg::cholesky::{
     CholeskySymbolicParams, SymbolicCholesky, SymbolicCholeskyRaw, SymmetricOrdering,
 };
 use faer::sparse::linalg::SupernodalThreshold;
-use faer::sparse::{SparseColMat, SymbolicSparseColMat};
+use faer::sparse::{SparseColMat, SparseColMatRef, SymbolicSparseColMat};
 use faer::{Accum, Mat, MatMut, MatRef, Par, Side};
 
 use crate::ordering::nested_dissection;
@@ -395,6 +395,22 @@ impl Analysis {
     /// many entries as column `c` of the permuted pattern, and entry `q` there must come
     /// from an entry of that column in row `perm[row(q)]`. The gather map is a bijection
     /// (each input entry is gathered once), so this covers every entry of `m`.
+    /// `s · P m Pᵀ` on the analysis's own permuted pattern (no copy of it), when `m` has that
+    /// pattern: the values only, for [`SparseColMatRef::new`] with [`Self::permuted_pattern`].
+    /// `None` for a matrix of another pattern.
+    pub(crate) fn permuted_values(&self, m: &SparseColMat<usize, f64>, s: f64) -> Option<Vec<f64>> {
+        if !self.has_pattern(m) {
+            return None;
+        }
+        let v = m.val();
+        Some(self.gather.iter().map(|&p| s * v[p]).collect())
+    }
+
+    /// The pattern of `P a Pᵀ` for the analysed `a` (both triangles).
+    pub(crate) fn permuted_pattern(&self) -> faer::sparse::SymbolicSparseColMatRef<'_, usize> {
+        (*self.permuted).as_ref()
+    }
+
     fn has_pattern(&self, m: &SparseColMat<usize, f64>) -> bool {
         let n = self.n();
         let s = m.symbolic();
@@ -469,21 +485,21 @@ impl Analysis {
         let inner = if side_by_side { Par::Seq } else { par };
         let one = |m: &&SparseColMat<usize, f64>| {
             let t = Instant::now();
-            // Permuting is one gather, straight into the precision of the factorization.
-            let pattern = (*self.permuted).clone();
+            // Permuting is one gather, straight into the precision of the factorization, on
+            // the analysis's own pattern (no copy of it).
             let v = m.val();
+            let pattern = self.permuted_pattern();
             match precision {
                 Precision::Double => {
-                    let pm =
-                        SparseColMat::new(pattern, self.gather.iter().map(|&p| v[p]).collect());
-                    numeric(&self.symbolic, &pm, &self.perm, inner, 0.0f64, false)
+                    let vals: Vec<f64> = self.gather.iter().map(|&p| v[p]).collect();
+                    let pm = SparseColMatRef::new(pattern, &vals);
+                    numeric(&self.symbolic, pm, &self.perm, inner, 0.0f64, false)
                         .map(Values::Double)
                 }
                 Precision::Single => {
-                    let vals = self.gather.iter().map(|&p| v[p] as f32).collect();
-                    let pm = SparseColMat::new(pattern, vals);
-                    numeric(&self.symbolic, &pm, &self.perm, inner, 0.0f32, true)
-                        .map(Values::Single)
+                    let vals: Vec<f32> = self.gather.iter().map(|&p| v[p] as f32).collect();
+                    let pm = SparseColMatRef::new(pattern, &vals);
+                    numeric(&self.symbolic, pm, &self.perm, inner, 0.0f32, true).map(Values::Single)
                 }
             }
             .map(|v| (v, t.elapsed().as_secs_f64()))
@@ -566,10 +582,8 @@ impl Analysis {
             &format!("an LDLᵀ factor of {len} nonzeros (the inertia count)"),
             crate::memory::bytes_of(len as u128, 8),
         )?;
-        let pm = SparseColMat::new(
-            (*self.permuted).clone(),
-            self.gather.iter().map(|&p| a.val()[p]).collect(),
-        );
+        let vals: Vec<f64> = self.gather.iter().map(|&p| a.val()[p]).collect();
+        let pm = SparseColMatRef::new(self.permuted_pattern(), &vals);
         let mut values = Vec::new();
         values.try_reserve_exact(len).map_err(|_| {
             SpectrumError::Factorization(format!("cannot allocate {len} factor entries"))
@@ -583,23 +597,24 @@ impl Analysis {
             SpectrumError::Factorization("cannot allocate the factorization workspace".into())
         })?;
         let mut inertia = Inertia::default();
-        self.symbolic
-            .factorize_numeric_ldlt(
+        on_own_threads(par, || {
+            self.symbolic.factorize_numeric_ldlt(
                 &mut values,
-                pm.as_ref(),
+                pm,
                 Side::Lower,
                 LdltRegularization::default(),
                 par,
                 MemStack::new(&mut mem),
                 Default::default(),
             )
-            .map_err(|e| {
-                let faer::linalg::cholesky::ldlt::factor::LdltError::ZeroPivot { index } = e;
-                SpectrumError::Factorization(format!(
-                    "the LDLᵀ elimination met a zero pivot at vertex {}",
-                    self.perm.get(index).copied().unwrap_or(index)
-                ))
-            })?;
+        })
+        .map_err(|e| {
+            let faer::linalg::cholesky::ldlt::factor::LdltError::ZeroPivot { index } = e;
+            SpectrumError::Factorization(format!(
+                "the LDLᵀ elimination met a zero pivot at vertex {}",
+                self.perm.get(index).copied().unwrap_or(index)
+            ))
+        })?;
         // D sits on the diagonal of each supernode's leading block (unit L below it).
         let SymbolicCholeskyRaw::Supernodal(sn) = self.symbolic.raw() else {
             return Err(SpectrumError::Factorization(
@@ -918,9 +933,30 @@ fn supernodal_flops(symbolic: &SymbolicCholesky<usize>) -> f64 {
 
 /// faer's supernodal numeric LLᵀ of the permuted matrix `b`, in the precision of `T`
 /// (`zero` fills the factor first; `single` says the values are `f32`, for the error).
+/// Runs `f` (a numeric factorization) on threads that end with it: a pool of its own for
+/// `Par::Rayon(n)`, one scoped thread for `Par::Seq`.
+///
+/// faer's dense kernels (the `private-gemm-x86` backend of its matrix products) give every
+/// thread that runs a product a packing buffer of twice the L3 cache (33.5 MB with a 16 MiB
+/// L3), kept for the thread's life; the large supernodal updates of a factorization fill it.
+/// On the threads of the global pool that memory would stay resident through the
+/// eigensolver beside the factor and the Krylov basis (about 100 MB on three threads,
+/// docs/benchmarks.md); on threads that end here it goes back to the system. Starting a pool
+/// costs well under a millisecond; if one cannot be started, `f` runs where it is.
+pub(crate) fn on_own_threads<R: Send>(par: Par, f: impl FnOnce() -> R + Send) -> R {
+    let threads = match par {
+        Par::Seq => 1,
+        Par::Rayon(n) => n.get(),
+    };
+    match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
+        Ok(pool) => pool.install(f),
+        Err(_) => f(),
+    }
+}
+
 fn numeric<T: faer::traits::ComplexField + Copy>(
     symbolic: &SymbolicCholesky<usize>,
-    b: &SparseColMat<usize, T>,
+    b: SparseColMatRef<'_, usize, T>,
     perm: &[usize],
     par: Par,
     zero: T,
@@ -937,26 +973,27 @@ fn numeric<T: faer::traits::ComplexField + Copy>(
             .map_err(|_| {
                 SpectrumError::Factorization("cannot allocate the factorization workspace".into())
             })?;
-    symbolic
-        .factorize_numeric_llt(
+    on_own_threads(par, || {
+        symbolic.factorize_numeric_llt(
             &mut values,
-            b.as_ref(),
+            b,
             Side::Lower,
             LltRegularization::default(),
             par,
             MemStack::new(&mut mem),
             Default::default(),
         )
-        .map_err(|e| {
-            let faer::linalg::solvers::LltError::NonPositivePivot { index } = e;
-            // `perm[new] = old`: the failing pivot's row in the matrix's own numbering
-            SpectrumError::NonPositivePivot {
-                matrix: "the matrix".into(),
-                vertex: perm.get(index).copied().unwrap_or(index),
-                single,
-                hint: String::new(),
-            }
-        })?;
+    })
+    .map_err(|e| {
+        let faer::linalg::solvers::LltError::NonPositivePivot { index } = e;
+        // `perm[new] = old`: the failing pivot's row in the matrix's own numbering
+        SpectrumError::NonPositivePivot {
+            matrix: "the matrix".into(),
+            vertex: perm.get(index).copied().unwrap_or(index),
+            single,
+            hint: String::new(),
+        }
+    })?;
     Ok(values)
 }
 

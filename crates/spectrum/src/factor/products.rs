@@ -10,14 +10,14 @@ use super::*;
 /// application). Since `A = Aᵀ`, row `c` of `y` is the gather `Σ_p A[p, c] x[p, :]` over
 /// column `c`: rows split across threads without conflicts, and with `x` copied to
 /// row-major order each gathered row of `x` is one contiguous run of `r` values.
-pub(crate) fn sym_spmm(a: &SparseColMat<usize, f64>, x: MatRef<'_, f64>, y: MatMut<'_, f64>) {
+pub(crate) fn sym_spmm(a: SparseColMatRef<'_, usize, f64>, x: MatRef<'_, f64>, y: MatMut<'_, f64>) {
     sym_spmm_with(a, x, y, &mut Vec::new(), &mut Vec::new());
 }
 
 /// [`sym_spmm`] with its two row-major work arrays passed in (resized as needed), for
 /// callers that make many products.
 pub(crate) fn sym_spmm_with(
-    a: &SparseColMat<usize, f64>,
+    a: SparseColMatRef<'_, usize, f64>,
     x: MatRef<'_, f64>,
     mut y: MatMut<'_, f64>,
     xr: &mut Vec<f64>,
@@ -64,7 +64,12 @@ pub(crate) fn sym_spmm_with(
 
 /// [`sym_spmm`] on row-major blocks: `x` and `y` are `n × r` with row `i` at
 /// `[i·r .. (i + 1)·r]`; `y` is overwritten.
-pub(crate) fn sym_spmm_rows(a: &SparseColMat<usize, f64>, xr: &[f64], r: usize, yr: &mut [f64]) {
+pub(crate) fn sym_spmm_rows(
+    a: SparseColMatRef<'_, usize, f64>,
+    xr: &[f64],
+    r: usize,
+    yr: &mut [f64],
+) {
     use rayon::prelude::*;
     let n = a.nrows();
     debug_assert_eq!((xr.len(), yr.len()), (n * r, n * r));

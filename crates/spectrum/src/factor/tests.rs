@@ -42,7 +42,7 @@ fn single_precision_kernels_equal_double_kernels_on_the_same_factor() {
     assert!((&w2 - &x2).norm_max() <= 1e-13 * scale);
     // And both solve A x = b to f32 accuracy.
     let mut ax = Mat::<f64>::zeros(n, 3);
-    sym_spmm(&a, x1.as_ref(), ax.as_mut());
+    sym_spmm(a.as_ref(), x1.as_ref(), ax.as_mut());
     let res = (&ax - &b).norm_max() / b.norm_max();
     assert!(res < 1e-4 && res > 1e-12, "relative residual {res:e}");
 }
@@ -76,7 +76,7 @@ fn symmetric_product_equals_faers_general_one() {
                     Par::Seq,
                 );
                 let mut got = Mat::<f64>::zeros(n, r);
-                sym_spmm(&a, input, got.as_mut());
+                sym_spmm(a.as_ref(), input, got.as_mut());
                 let scale = want.norm_max().max(1.0);
                 assert!((&got - &want).norm_max() <= 1e-13 * scale);
             }
@@ -159,7 +159,7 @@ fn row_major_solves_agree_with_one_column_at_a_time() {
                 assert!(d <= 1e-12 * scale, "column {j} of {r}: {d:e}");
             }
             let mut ax = Mat::<f64>::zeros(n, r);
-            sym_spmm(&a, x.as_ref(), ax.as_mut());
+            sym_spmm(a.as_ref(), x.as_ref(), ax.as_mut());
             let res = (&ax - &b).norm_max() / b.norm_max();
             assert!(res < 1e-12, "relative residual {res:e}");
         }
