@@ -414,6 +414,18 @@ fn every_writing_command_refuses_a_missing_output_directory_before_any_work() {
     let tet = || data("cgal_tet/sphere_demo.mesh");
     let missing = dir.path().join("missing.tsv");
     let d = dir.path();
+    // gp train and gp cv take the same options.
+    let gp_model = |what: &str| -> Vec<std::path::PathBuf> {
+        vec![
+            "gp".into(),
+            what.into(),
+            missing.clone(),
+            "--labels".into(),
+            missing.clone(),
+            "-o".into(),
+            m("x.json"),
+        ]
+    };
     let cases: Vec<Vec<std::ffi::OsString>> = [
         vec!["convert".into(), tri(), m("x.ply")],
         vec!["landmarks".into(), tri(), "-o".into(), m("x.tsv")],
@@ -430,24 +442,8 @@ fn every_writing_command_refuses_a_missing_output_directory_before_any_work() {
             m("x.vtu"),
         ],
         vec!["view".into(), tri(), "-o".into(), m("x.html")],
-        vec![
-            "gp".into(),
-            "train".into(),
-            missing.clone(),
-            "--labels".into(),
-            missing.clone(),
-            "-o".into(),
-            m("x.json"),
-        ],
-        vec![
-            "gp".into(),
-            "cv".into(),
-            missing.clone(),
-            "--labels".into(),
-            missing.clone(),
-            "-o".into(),
-            m("x.json"),
-        ],
+        gp_model("train"),
+        gp_model("cv"),
         vec![
             "gp".into(),
             "predict".into(),
