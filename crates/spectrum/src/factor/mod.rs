@@ -933,22 +933,31 @@ fn supernodal_flops(symbolic: &SymbolicCholesky<usize>) -> f64 {
 
 /// faer's supernodal numeric LLᵀ of the permuted matrix `b`, in the precision of `T`
 /// (`zero` fills the factor first; `single` says the values are `f32`, for the error).
-/// Runs `f` (a numeric factorization) on threads that end with it: a pool of its own for
-/// `Par::Rayon(n)`, one scoped thread for `Par::Seq`.
+/// Runs `f` (a numeric factorization with `par`) on a thread pool of its own that ends
+/// with it, when `par` is parallel and the caller is not itself a rayon worker; in place
+/// otherwise.
 ///
 /// faer's dense kernels (the `private-gemm-x86` backend of its matrix products) give every
 /// thread that runs a product a packing buffer of twice the L3 cache (33.5 MB with a 16 MiB
-/// L3), kept for the thread's life; the large supernodal updates of a factorization fill it.
-/// On the threads of the global pool that memory would stay resident through the
-/// eigensolver beside the factor and the Krylov basis (about 100 MB on three threads,
-/// docs/benchmarks.md); on threads that end here it goes back to the system. Starting a pool
-/// costs well under a millisecond; if one cannot be started, `f` runs where it is.
+/// L3), kept for the thread's life; the large supernodal updates of a factorization fill
+/// them. On the global pool's threads that memory would stay resident through the
+/// eigensolver beside the factor and the Krylov basis (10 MiB at the peak on the 52³ cube,
+/// docs/benchmarks.md); on threads that end here it goes back to the system. A rayon
+/// worker (nested parallelism: factorizations side by side, one per vertex) runs `f` in
+/// place: a worker waiting on another pool steals work from its own, and would nest one
+/// factorization in another. Starting a pool costs well under a millisecond; if one cannot
+/// be started, `f` runs in place.
 pub(crate) fn on_own_threads<R: Send>(par: Par, f: impl FnOnce() -> R + Send) -> R {
-    let threads = match par {
-        Par::Seq => 1,
-        Par::Rayon(n) => n.get(),
+    let Par::Rayon(threads) = par else {
+        return f();
     };
-    match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
+    if rayon::current_thread_index().is_some() {
+        return f();
+    }
+    match rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.get())
+        .build()
+    {
         Ok(pool) => pool.install(f),
         Err(_) => f(),
     }
