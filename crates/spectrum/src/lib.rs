@@ -715,8 +715,6 @@ fn connected(
         }
         info.block = block;
         info.basis = basis;
-        // What reading and assembly freed goes back before the factor is allocated.
-        memory::trim();
         let shifted = pencil.combine(-sigma, 1.0)?;
         let analysis = Analysis::new(&shifted)?;
         let factor = analysis
@@ -740,8 +738,8 @@ fn connected(
             .remove(0);
         // Rebuilt in the rare recovery that needs it: not held through the iteration.
         drop(shifted);
-        // ... and what the ordering and the analysis freed (with the shifted matrix, 112 MiB
-        // on the 52³ cube) before the basis is (docs/benchmarks.md).
+        // What the ordering, the analysis and the shifted matrix freed goes back before the
+        // basis is allocated (112 MiB on the 52³ cube, docs/benchmarks.md).
         memory::trim();
         info.factor = factor.info.clone();
         let t1 = Instant::now();

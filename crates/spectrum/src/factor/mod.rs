@@ -389,12 +389,6 @@ impl Analysis {
         self.gather.len()
     }
 
-    /// Whether `m` has the input pattern of this analysis (both triangles, in the
-    /// caller's numbering), checked through the permuted pattern and its gather map, so
-    /// that no copy of the input pattern is kept: column `perm[c]` of `m` must hold as
-    /// many entries as column `c` of the permuted pattern, and entry `q` there must come
-    /// from an entry of that column in row `perm[row(q)]`. The gather map is a bijection
-    /// (each input entry is gathered once), so this covers every entry of `m`.
     /// `s · P m Pᵀ` on the analysis's own permuted pattern (no copy of it), when `m` has that
     /// pattern: the values only, for [`SparseColMatRef::new`] with [`Self::permuted_pattern`].
     /// `None` for a matrix of another pattern.
@@ -402,8 +396,14 @@ impl Analysis {
         if !self.has_pattern(m) {
             return None;
         }
+        Some(self.gather_values(m, |x| s * x))
+    }
+
+    /// The values of `m` (of this pattern) in the order of the permuted pattern, through `f`
+    /// (a scale, or a cast to the factor's precision): one gather.
+    fn gather_values<T>(&self, m: &SparseColMat<usize, f64>, f: impl Fn(f64) -> T) -> Vec<T> {
         let v = m.val();
-        Some(self.gather.iter().map(|&p| s * v[p]).collect())
+        self.gather.iter().map(|&p| f(v[p])).collect()
     }
 
     /// The pattern of `P a Pᵀ` for the analysed `a` (both triangles).
@@ -411,6 +411,12 @@ impl Analysis {
         (*self.permuted).as_ref()
     }
 
+    /// Whether `m` has the input pattern of this analysis (both triangles, in the
+    /// caller's numbering), checked through the permuted pattern and its gather map, so
+    /// that no copy of the input pattern is kept: column `perm[c]` of `m` must hold as
+    /// many entries as column `c` of the permuted pattern, and entry `q` there must come
+    /// from an entry of that column in row `perm[row(q)]`. The gather map is a bijection
+    /// (each input entry is gathered once), so this covers every entry of `m`.
     fn has_pattern(&self, m: &SparseColMat<usize, f64>) -> bool {
         let n = self.n();
         let s = m.symbolic();
@@ -487,17 +493,16 @@ impl Analysis {
             let t = Instant::now();
             // Permuting is one gather, straight into the precision of the factorization, on
             // the analysis's own pattern (no copy of it).
-            let v = m.val();
             let pattern = self.permuted_pattern();
             match precision {
                 Precision::Double => {
-                    let vals: Vec<f64> = self.gather.iter().map(|&p| v[p]).collect();
+                    let vals = self.gather_values(m, |x| x);
                     let pm = SparseColMatRef::new(pattern, &vals);
                     numeric(&self.symbolic, pm, &self.perm, inner, 0.0f64, false)
                         .map(Values::Double)
                 }
                 Precision::Single => {
-                    let vals: Vec<f32> = self.gather.iter().map(|&p| v[p] as f32).collect();
+                    let vals = self.gather_values(m, |x| x as f32);
                     let pm = SparseColMatRef::new(pattern, &vals);
                     numeric(&self.symbolic, pm, &self.perm, inner, 0.0f32, true).map(Values::Single)
                 }
@@ -582,7 +587,7 @@ impl Analysis {
             &format!("an LDLᵀ factor of {len} nonzeros (the inertia count)"),
             crate::memory::bytes_of(len as u128, 8),
         )?;
-        let vals: Vec<f64> = self.gather.iter().map(|&p| a.val()[p]).collect();
+        let vals = self.gather_values(a, |x| x);
         let pm = SparseColMatRef::new(self.permuted_pattern(), &vals);
         let mut values = Vec::new();
         values.try_reserve_exact(len).map_err(|_| {
@@ -931,8 +936,6 @@ fn supernodal_flops(symbolic: &SymbolicCholesky<usize>) -> f64 {
     }
 }
 
-/// faer's supernodal numeric LLᵀ of the permuted matrix `b`, in the precision of `T`
-/// (`zero` fills the factor first; `single` says the values are `f32`, for the error).
 /// Runs `f` (a numeric factorization with `par`) on a thread pool of its own that ends
 /// with it, when `par` is parallel and the caller is not itself a rayon worker; in place
 /// otherwise.
@@ -963,6 +966,8 @@ pub(crate) fn on_own_threads<R: Send>(par: Par, f: impl FnOnce() -> R + Send) ->
     }
 }
 
+/// faer's supernodal numeric LLᵀ of the permuted matrix `b`, in the precision of `T`
+/// (`zero` fills the factor first; `single` says the values are `f32`, for the error).
 fn numeric<T: faer::traits::ComplexField + Copy>(
     symbolic: &SymbolicCholesky<usize>,
     b: SparseColMatRef<'_, usize, T>,
