@@ -29,7 +29,14 @@ from .analysis import (
     thickness,
     wks,
 )
-from .cohort import cohort_classify, cohort_features, cohort_run, cohort_summary, simulate_cohort
+from .cohort import (
+    cohort_classify,
+    cohort_features,
+    cohort_manifest,
+    cohort_run,
+    cohort_summary,
+    simulate_cohort,
+)
 from .errors import Error, FileError, MeshError, MeshingError, ParameterError, SolverError
 from .learn import ShapeDescriptor, cross_validate, fit_scores, pca, shape_feature
 from .picture import render, view

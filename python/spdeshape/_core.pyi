@@ -49,7 +49,13 @@ def geodesic(
 def curvatures(mesh: Any) -> Dict[str, F64]: ...
 def heat_field(mesh: Any) -> Dict[str, F64]: ...
 def thickness(
-    mesh: Any, method: str = "streamline", score: str = "drop", sides: str = "both", cap: float = 5.0
+    mesh: Any,
+    method: str = "streamline",
+    score: str = "drop",
+    sides: str = "both",
+    cap: float = 5.0,
+    pial: Optional[Any] = None,
+    white: Optional[Any] = None,
 ) -> Dict[str, Any]: ...
 def thfs(
     mesh: Any,
@@ -158,6 +164,11 @@ def cohort_classify(
     tune: bool = False,
     pooling: str = "concat",
     field: Optional[str] = None,
+    template: Optional[str] = None,
+    template_mask: Optional[str] = None,
+    resample: str = "barycentric",
+    fwhm: float = 0.0,
+    covariates: List[str] = ...,
 ) -> Dict[str, Any]: ...
 def cohort_features(
     outdir: str,
@@ -166,7 +177,18 @@ def cohort_features(
     landmarks: List[int] = ...,
     mode: str = "pca_axes",
     field: Optional[str] = None,
+    template: Optional[str] = None,
+    template_mask: Optional[str] = None,
+    resample: str = "barycentric",
+    fwhm: float = 0.0,
 ) -> Dict[str, Any]: ...
+def cohort_manifest(
+    subjects_dir: str,
+    output: str,
+    subjects: Optional[List[str]] = None,
+    hemi: str = "lh",
+    labels: Optional[str] = None,
+) -> List[Tuple[str, str]]: ...
 def simulate_cohort(
     pial: str, white: str, outdir: str, groups: List[str] = ..., per_group: int = 20, effect: float = 0.3, seed: int = 0
 ) -> str: ...

@@ -248,6 +248,8 @@ def thickness(
     score: str = "drop",
     sides: str = "both",
     cap: float = 5.0,
+    pial: Optional[Any] = None,
+    white: Optional[Any] = None,
 ) -> Dict[str, Any]:
     """Cortical thickness of a gray-matter tet mesh.
 
@@ -259,11 +261,14 @@ def thickness(
 
     Returns:
         a dict: ``per_vertex (n,)`` (NaN off the starts), ``per_input`` (one value per vertex
-        of the input surfaces, the mean of the pial and white starts; None without a
-        ``source_vertex`` field), ``outcome (n,)`` (0 traced, 1 fallback, 2 failed, NaN),
-        ``end (n, 3)`` trajectory ends, ``fallback`` and ``failed`` counts, ``heat (n,)``.
+        of the input surfaces, the mean of the pial and white starts, NaN on the medial
+        wall; None without a ``source_vertex`` field), ``located`` (input vertices that the
+        decimation removed, located on the mesh and interpolated there from ``pial`` and
+        ``white``, the input surfaces' ``(input vertices, 3)`` positions, which a decimated
+        mesh needs), ``outcome (n,)`` (0 traced, 1 fallback, 2 failed, NaN), ``end (n, 3)``
+        trajectory ends, ``fallback`` and ``failed`` counts, ``heat (n,)``.
     """
-    return _core.thickness(mesh, method, score, sides, cap)
+    return _core.thickness(mesh, method, score, sides, cap, pial, white)
 
 
 def thfs(

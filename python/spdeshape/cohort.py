@@ -4,12 +4,15 @@ simulate a cohort with a known effect (the manifest and folders of docs/cohorts.
 from __future__ import annotations
 
 import os
-from typing import Any, Dict, Optional, Sequence
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from . import _core
 from .mesh import PathLike
 
-__all__ = ["cohort_run", "cohort_summary", "cohort_classify", "cohort_features", "simulate_cohort"]
+__all__ = [
+    "cohort_run", "cohort_summary", "cohort_classify", "cohort_features", "cohort_manifest",
+    "simulate_cohort",
+]
 
 
 def cohort_run(
@@ -63,11 +66,24 @@ def cohort_classify(
     tune: bool = False,
     pooling: str = "concat",
     field: Optional[str] = None,
+    template: Optional[PathLike] = None,
+    template_mask: Optional[PathLike] = None,
+    resample: str = "barycentric",
+    fwhm: float = 0.0,
+    covariates: Sequence[str] = (),
 ) -> Dict[str, Any]:
     """Classifies the finished subjects of a cohort folder by their ``label``: ``groups``
     names the positive group first (``["AD", "CU"]``; three or more: every pair). Features
     ``thfs``, ``thickness``, ``field``, ``siwks``, ``wks``, ``sihks``; classifiers
     ``linear-svm``, ``rbf-svm``, ``adaboost`` (empty: the thesis's per feature).
+
+    Per-vertex features (``thickness``, ``field``) of subjects with their own meshes are
+    resampled through each subject's ``sphere`` onto ``template`` (a sphere file with
+    ``template_mask`` for its cortex, or a FreeSurfer subject folder such as
+    ``$SUBJECTS_DIR/fsaverage``) by ``resample`` (``"barycentric"`` or ``"nearest"``) and
+    smoothed there at ``fwhm`` mm; without a template every subject must have the same vertex
+    count. ``covariates`` (manifest columns) are regressed out of the features inside each
+    training fold.
 
     Returns:
         the report of ``spdeshape cohort classify``: one row per feature, landmark count and
@@ -76,6 +92,7 @@ def cohort_classify(
     return _core.cohort_classify(
         os.fspath(outdir), list(groups), list(features), list(landmarks), list(classifiers), mode,
         folds, repeats, seed, standardize, pca, tune, pooling, field,
+        _path(template), _path(template_mask), resample, fwhm, list(covariates),
     )
 
 
@@ -87,9 +104,14 @@ def cohort_features(
     landmarks: Sequence[int] = (200,),
     mode: str = "pca_axes",
     field: Optional[str] = None,
+    template: Optional[PathLike] = None,
+    template_mask: Optional[PathLike] = None,
+    resample: str = "barycentric",
+    fwhm: float = 0.0,
 ) -> Dict[str, Any]:
     """The feature tables ``cohort_classify`` evaluates, for other learners: the finished
-    subjects of ``groups`` (in the order of ``cohort.json``) by their features.
+    subjects of ``groups`` (in the order of ``cohort.json``) by their features, per-vertex
+    ones on ``template`` as in ``cohort_classify``.
 
     Returns:
         ``{"ids": [...], "labels": [...], "tables": {"siwks_L200": array, ...}}``: each row's
@@ -97,8 +119,36 @@ def cohort_features(
         and landmark count.
     """
     return _core.cohort_features(
-        os.fspath(outdir), list(groups), list(features), list(landmarks), mode, field
+        os.fspath(outdir), list(groups), list(features), list(landmarks), mode, field,
+        _path(template), _path(template_mask), resample, fwhm,
     )
+
+
+def cohort_manifest(
+    subjects_dir: PathLike,
+    output: PathLike,
+    *,
+    subjects: Optional[Sequence[str]] = None,
+    hemi: str = "lh",
+    labels: Optional[PathLike] = None,
+) -> List[Tuple[str, str]]:
+    """Writes a cohort manifest (for ``cohort_run``) from a FreeSurfer ``SUBJECTS_DIR``:
+    per subject and hemisphere (``"lh"``, ``"rh"`` or ``"both"``) its ``surf/?h.pial``,
+    ``?h.white``, ``?h.sphere.reg`` and ``label/?h.cortex.label``, with the ``label`` and
+    covariate columns of ``labels`` (a TSV with ``id`` and ``label``).
+
+    Returns:
+        the subject folders left out (no labels row, or a template such as fsaverage), as
+        ``(id, reason)`` pairs.
+    """
+    return _core.cohort_manifest(
+        os.fspath(subjects_dir), os.fspath(output),
+        None if subjects is None else list(subjects), hemi, _path(labels),
+    )
+
+
+def _path(p: Optional[PathLike]) -> Optional[str]:
+    return None if p is None else os.fspath(p)
 
 
 def simulate_cohort(

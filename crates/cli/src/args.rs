@@ -200,6 +200,16 @@ value_enum!(
 );
 
 value_enum!(
+    /// How per-vertex values move from a subject's sphere onto the template.
+    ResampleArg => spdeshape_cohort::Resample {
+        /// Barycentric interpolation in the subject's spherical triangle.
+        Barycentric = spdeshape_cohort::Resample::Barycentric,
+        /// The nearest subject vertex on the sphere (mri_surf2surf --mapmethod nnf).
+        Nearest = spdeshape_cohort::Resample::Nearest,
+    }
+);
+
+value_enum!(
     /// The mass matrix.
     MassArg => spdeshape_fem::MassKind {
         /// Galerkin P1 mass.

@@ -11,7 +11,7 @@ use spdeshape_cohort::{
 };
 use spdeshape_learn::{Classifier, CvParams};
 
-use crate::args::{ClassifierArg, FeatureArg, ModeArg, PoolingArg};
+use crate::args::{ClassifierArg, FeatureArg, ModeArg, PoolingArg, ResampleArg};
 
 /// `spdeshape cohort ...`.
 #[derive(Subcommand)]
@@ -28,11 +28,84 @@ pub enum CohortCommand {
     /// Classify the finished subjects of a cohort folder by repeated stratified k-fold CV and
     /// write REPORT.tsv, REPORT.json and REPORT.png (ROC curves; accuracy against landmarks).
     Classify(ClassifyArgs),
+    /// Write a manifest for `cohort run` from a FreeSurfer SUBJECTS_DIR: per subject and
+    /// hemisphere surf/?h.pial (or ?h.pial.T1), ?h.white, ?h.sphere.reg (the sphere column)
+    /// and label/?h.cortex.label (the mask), with the labels table's label and covariate
+    /// columns. Subject folders without a labels row (fsaverage among them) are left out and
+    /// named on stderr.
+    Manifest(ManifestArgs),
     /// Write the feature tables `cohort classify` evaluates, for other learners (`gp train`,
     /// `gp cv`, your own): OUT/features_KIND_L{N}.npy (subjects by features, one per feature
     /// kind and landmark count), OUT/labels.txt (each row's group) and OUT/subjects.txt (each
     /// row's subject id), rows in the order of cohort.json.
     Features(FeaturesArgs),
+}
+
+#[derive(Args)]
+pub struct ManifestArgs {
+    /// The FreeSurfer SUBJECTS_DIR.
+    #[arg(long)]
+    subjects_dir: PathBuf,
+    /// Only these subjects, comma-separated (default: every subject folder with a labels
+    /// row, or without --labels every subject folder but fsaverage*).
+    #[arg(long, value_delimiter = ',')]
+    subjects: Vec<String>,
+    /// Hemispheres: one row per subject, or two (`both`: a subject's features join them).
+    #[arg(long, value_enum, default_value = "lh")]
+    hemi: HemiArg,
+    /// Labels table (TSV): `id`, `label` and any other columns (age, sex, site, ...), which
+    /// become the manifest's covariate columns.
+    #[arg(long)]
+    labels: Option<PathBuf>,
+    /// The manifest to write.
+    #[arg(short, long)]
+    output: PathBuf,
+}
+
+/// Hemispheres of `cohort manifest`.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum HemiArg {
+    /// Left.
+    Lh,
+    /// Right.
+    Rh,
+    /// Both, two rows per subject.
+    Both,
+}
+
+/// How per-vertex features of subjects with their own meshes are compared.
+#[derive(Args)]
+pub struct TemplateArgs {
+    /// The template per-vertex features are resampled onto through each subject's sphere: a
+    /// sphere file (fsaverage's surf/lh.sphere.reg, an fs_LR sphere, a subject's own) or a
+    /// FreeSurfer subject folder such as $SUBJECTS_DIR/fsaverage. Without it, subjects must
+    /// share one triangulation and vertices are paired by index.
+    #[arg(long)]
+    template: Option<PathBuf>,
+    /// The template's cortex (a .label or per-vertex file), with a sphere file.
+    #[arg(long, requires = "template")]
+    template_mask: Option<PathBuf>,
+    /// How values move onto the template.
+    #[arg(long, value_enum, default_value = "barycentric")]
+    resample: ResampleArg,
+    /// Smooth on the template surface by the heat equation, FWHM in mm (0: none), as
+    /// FreeSurfer's qcache does.
+    #[arg(long, default_value_t = 0.0, value_name = "MM")]
+    fwhm: f64,
+}
+
+impl TemplateArgs {
+    fn apply(&self, s: &mut ClassifySettings) {
+        s.template = self
+            .template
+            .as_ref()
+            .map(|p| spdeshape_cohort::TemplateSource {
+                path: p.clone(),
+                mask: self.template_mask.clone(),
+            });
+        s.resample = self.resample.into();
+        s.fwhm = self.fwhm;
+    }
 }
 
 #[derive(Args)]
@@ -54,6 +127,8 @@ pub struct FeaturesArgs {
     /// For `--features field`: a per-vertex file in every subject folder (e.g. curv.shape.gii).
     #[arg(long)]
     field: Option<String>,
+    #[command(flatten)]
+    template: TemplateArgs,
     /// Output folder.
     #[arg(short, long)]
     output: PathBuf,
@@ -185,6 +260,12 @@ pub struct ClassifyArgs {
     /// For `--features field`: a per-vertex file in every subject folder (e.g. curv.shape.gii).
     #[arg(long)]
     field: Option<String>,
+    #[command(flatten)]
+    template: TemplateArgs,
+    /// Manifest columns regressed out of every feature inside each training fold
+    /// (comma-separated; numeric as they are, others one-hot).
+    #[arg(long, value_delimiter = ',')]
+    covariates: Vec<String>,
     /// Report base name: writes BASE.tsv, BASE.json, BASE.png.
     #[arg(short, long)]
     output: PathBuf,
@@ -228,6 +309,21 @@ pub struct SimulateArgs {
     /// Seed.
     #[arg(long, default_value_t = 0)]
     seed: u64,
+    /// Give every subject a triangulation of its own (a decimated vertex subset of the
+    /// template, in an order of its own) and write a FreeSurfer SUBJECTS_DIR
+    /// (OUT/subjects/ID/surf/?h.pial, ?h.white, ?h.sphere.reg, label/?h.cortex.label), the
+    /// labels table OUT/labels.tsv and the template folder OUT/template; needs --sphere.
+    #[arg(long, requires = "sphere")]
+    native: bool,
+    /// The template's registered sphere (vertex-corresponding to --pial), for --native.
+    #[arg(long)]
+    sphere: Option<PathBuf>,
+    /// Hemisphere of the --native files.
+    #[arg(long, default_value = "lh")]
+    hemi: String,
+    /// Fraction of the template's triangles each --native subject keeps: LOW,HIGH.
+    #[arg(long, value_delimiter = ',', num_args = 2, default_values_t = [0.6, 0.9])]
+    keep: Vec<f64>,
 }
 
 /// Runs each subject as `spdeshape subject` in a child process: a crash, an abort or a kill
@@ -297,6 +393,7 @@ pub fn run(cmd: CohortCommand, quiet: bool) -> Result<()> {
         }
         CohortCommand::Classify(a) => classify_cmd(a, quiet),
         CohortCommand::Features(a) => features_cmd(a, quiet),
+        CohortCommand::Manifest(a) => manifest_cmd(a, quiet),
     }
 }
 
@@ -407,6 +504,35 @@ pub fn write_folder(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<()> {
     Ok(())
 }
 
+fn manifest_cmd(a: ManifestArgs, quiet: bool) -> Result<()> {
+    crate::args::output_dir_exists(&a.output)?;
+    let hemis: &[&str] = match a.hemi {
+        HemiArg::Lh => &["lh"],
+        HemiArg::Rh => &["rh"],
+        HemiArg::Both => &["lh", "rh"],
+    };
+    let only = (!a.subjects.is_empty()).then_some(a.subjects.as_slice());
+    let m = spdeshape_cohort::freesurfer::manifest_from_subjects_dir(
+        &a.subjects_dir,
+        only,
+        hemis,
+        a.labels.as_deref(),
+    )?;
+    spdeshape_io::write_bytes(&a.output, m.text.as_bytes())?;
+    if !quiet {
+        for (id, why) in &m.left_out {
+            eprintln!("left out {id}: {why}");
+        }
+        println!(
+            "{}: {} subjects, {} rows",
+            a.output.display(),
+            m.subjects,
+            m.rows
+        );
+    }
+    Ok(())
+}
+
 fn features_cmd(a: FeaturesArgs, quiet: bool) -> Result<()> {
     let mut s = ClassifySettings::new(
         a.features.iter().map(|&f| f.into()).collect(),
@@ -415,6 +541,7 @@ fn features_cmd(a: FeaturesArgs, quiet: bool) -> Result<()> {
     s.landmarks = a.landmarks.clone();
     s.mode = a.mode.into();
     s.field = a.field.clone();
+    a.template.apply(&mut s);
     let t = spdeshape_cohort::feature_tables(&a.dir, &s)?;
     let mut files: Vec<(PathBuf, Vec<u8>)> = Vec::new();
     let rows = t.ids.len();
@@ -471,6 +598,8 @@ fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
     s.tune = a.tune;
     s.pooling = a.pooling.into();
     s.field = a.field.clone();
+    a.template.apply(&mut s);
+    s.covariates = a.covariates.clone();
     let report = classify(&a.dir, &s)?;
     report.write(&a.output)?;
     let summary = spdeshape_cohort::CohortSummary::read(&a.dir)?;
@@ -484,11 +613,30 @@ fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
         a.dir.join("report.html"),
     ];
     if s.features.contains(&FeatureKind::Thickness) {
-        let t = thickness_t(&a.dir, &a.groups[0], &a.groups[1])?;
+        let t = thickness_t(&a.dir, &s, &a.groups[0], &a.groups[1])?;
         let path = spdeshape_spectrum::store::path_with(&a.output, "thickness_t.npy");
         let mut fs = spdeshape_mesh::Fields::new(t.len(), false);
         fs.insert(spdeshape_mesh::Field::scalar("thickness_t", t))?;
         spdeshape_io::write(&path, &spdeshape_io::Data::Fields(fs), &Default::default())?;
+        spdeshape_pipeline::sidecar::write(
+            &path,
+            "cohort classify",
+            &[
+                (
+                    "vertices",
+                    report.settings["correspondence"]
+                        .as_str()
+                        .unwrap_or_default()
+                        .to_string(),
+                ),
+                ("statistic", "Welch t, first group minus second".into()),
+                (
+                    "medial_wall",
+                    "NaN (and every vertex that is NaN in some subject)".into(),
+                ),
+            ],
+        )?;
+        written.push(spdeshape_pipeline::sidecar::path_of(&path));
         written.push(path);
     }
     if !quiet {
@@ -643,11 +791,24 @@ pub fn simulate(cmd: SimulateCommand, quiet: bool) -> Result<()> {
     s.amplitude = a.amplitude;
     s.wavelength = a.wavelength;
     s.seed = a.seed;
+    if a.native {
+        let mut n = spdeshape_cohort::simulate::Native::new(a.sphere.clone().unwrap_or_default());
+        n.hemi = a.hemi.clone();
+        n.keep = (a.keep[0], a.keep[1]);
+        s.native = Some(n);
+    } else if a.sphere.is_some() {
+        bail!("--sphere is for --native cohorts");
+    }
     let m = simulate_cohort(&s)?;
     if !quiet {
         println!(
-            "{} subjects; manifest {}",
+            "{} subjects; {} {}",
             s.per_group * s.groups.len(),
+            if a.native {
+                "SUBJECTS_DIR subjects/, template template/, labels"
+            } else {
+                "manifest"
+            },
             m.display()
         );
     }

@@ -8,7 +8,7 @@ use clap::Args;
 use spdeshape_landmarks::KernelSpec;
 use spdeshape_pipeline::{run_subject, SubjectSettings};
 
-use crate::args::MethodArg;
+use crate::args::{MassArg, MethodArg};
 use crate::gm::{GmOptions, SurfacePair};
 
 /// Options of `spdeshape subject`.
@@ -21,6 +21,10 @@ pub struct SubjectArgs {
     /// Non-null eigenpairs (the null one comes with them).
     #[arg(short, default_value_t = 50)]
     k: usize,
+    /// Mass matrix of the spectrum, tHFS and SIWKS (the thesis's Tables 2-3 also use the
+    /// lumped one; the thesis-* ones reproduce its formulas).
+    #[arg(long, value_enum, default_value = "consistent")]
+    mass: MassArg,
     /// Landmarks.
     #[arg(long, default_value_t = 200)]
     landmarks: usize,
@@ -49,6 +53,7 @@ pub fn run(a: SubjectArgs, quiet: bool) -> Result<()> {
     );
     s.gm = a.mesh.settings();
     s.eigenpairs = a.k;
+    s.mass = a.mass.into();
     s.landmarks = a.landmarks;
     s.kernel = KernelSpec::new(a.method.into()).with_neighbours(a.neighbours);
     s.concurrent = a.overlap;

@@ -82,6 +82,14 @@ pub struct ThicknessArgs {
     /// Also write the mesh with the fields (with a per-vertex output).
     #[arg(long)]
     fields: Option<PathBuf>,
+    /// The input pial surface the mesh was made from: with `--white`, gives the input
+    /// vertices that the decimation removed their value (located on the mesh and
+    /// interpolated, docs/math.md §2.5). Needed for a per-input output of a decimated mesh.
+    #[arg(long, requires = "white")]
+    pial: Option<PathBuf>,
+    /// The input white surface the mesh was made from (with `--pial`).
+    #[arg(long, requires = "pial")]
+    white: Option<PathBuf>,
 }
 
 /// `spdeshape thickness`.
@@ -154,7 +162,24 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
                 a.mesh.display()
             );
         }
-        let per = th.per_input_vertex(&gm, method, a.cap);
+        let surfaces = match (&a.pial, &a.white) {
+            (Some(p), Some(w)) => Some((
+                spdeshape_pipeline::read_surface(p)?,
+                spdeshape_pipeline::read_surface(w)?,
+            )),
+            _ => None,
+        };
+        let inputs = surfaces
+            .as_ref()
+            .map(|(p, w)| spdeshape_thickness::InputSurfaces {
+                pial: p.vertices(),
+                white: w.vertices(),
+            });
+        let per_input = th
+            .per_input_vertex(&gm, method, a.cap, inputs)
+            .with_context(|| a.mesh.display().to_string())?;
+        let (located, medial) = (per_input.located, per_input.medial);
+        let per = per_input.values;
         let mut fs = Fields::new(per.len(), true);
         fs.insert(Field::scalar("thickness", per))?;
         // Where the file holds more than one array (GIFTI, TSV), the estimator behind each
@@ -185,8 +210,11 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
             ("from", format!("{:?}", a.from)),
             (
                 "per_input_vertex",
-                "mean of the pial and white starts".to_string(),
+                "mean of the pial and white starts; input vertices without a mesh vertex located on the mesh's surfaces and interpolated (docs/math.md §2.5)".to_string(),
             ),
+            ("located", located.to_string()),
+            ("medial_wall", "NaN".to_string()),
+            ("medial_wall_vertices", medial.to_string()),
         ];
         match a.method {
             ThicknessMethodArg::EdgeWalk => settings.push(("score", format!("{:?}", a.score))),

@@ -11,8 +11,9 @@ use spdeshape_learn::{
 
 use spdeshape_spectrum::store::path_with;
 
-use crate::features::{read_thickness, subject_features, template_vertices, FeatureKind};
+use crate::features::{read_field, subject_features, template_vertices, FeatureKind};
 use crate::run::CohortSummary;
+use crate::template::{subject_sphere, Resample, Resampler, Template};
 use crate::CohortError;
 
 /// Settings of [`classify`].
@@ -43,6 +44,32 @@ pub struct ClassifySettings {
     pub pooling: Pooling,
     /// The per-vertex file of [`FeatureKind::Field`] in each subject folder.
     pub field: Option<String>,
+    /// The template that per-vertex features are compared on (docs/cohorts.md): each
+    /// subject's values are resampled from its `sphere` onto the template's vertices.
+    /// `None`: subjects must share one triangulation (the same vertex count), and vertices
+    /// are paired by index.
+    pub template: Option<TemplateSource>,
+    /// How values move onto the template (barycentric).
+    pub resample: Resample,
+    /// Smoothing on the template surface before classification or statistics, as a FWHM in
+    /// the template's millimetres (0: none; needs `template`).
+    pub fwhm: f64,
+    /// Implicit Euler steps of the smoothing (10).
+    pub smoothing_steps: usize,
+    /// Manifest columns regressed out of every feature inside each training fold (numeric
+    /// columns as they are, other columns one-hot encoded).
+    pub covariates: Vec<String>,
+}
+
+/// Where the template comes from: a sphere file with an optional cortex `mask`, or a
+/// FreeSurfer subject folder such as `$SUBJECTS_DIR/fsaverage` (its `surf/?h.sphere.reg`,
+/// `label/?h.cortex.label` and `surf/?h.white` serve each hemisphere).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TemplateSource {
+    /// Sphere file or subject folder.
+    pub path: std::path::PathBuf,
+    /// Cortex label or per-vertex file of the template (with a sphere file).
+    pub mask: Option<std::path::PathBuf>,
 }
 
 impl ClassifySettings {
@@ -61,6 +88,11 @@ impl ClassifySettings {
             tune: false,
             pooling: Pooling::Concat,
             field: None,
+            template: None,
+            resample: Resample::Barycentric,
+            fwhm: 0.0,
+            smoothing_steps: 10,
+            covariates: Vec::new(),
         }
     }
 }
@@ -141,20 +173,61 @@ impl ClassifyReport {
     }
 }
 
-/// A subject id and its group index.
-type Member = (String, usize);
+/// One sample of the classification: a subject, its group and its finished rows (one per
+/// hemisphere, in the order lh, rh).
+#[derive(Clone, Debug)]
+struct Sample {
+    subject: String,
+    group: usize,
+    /// `(hemi, row id)`.
+    rows: Vec<(String, String)>,
+    /// The manifest's other columns (of its first row).
+    extra: Vec<(String, String)>,
+}
 
-/// The finished subjects of `summary` in `groups`: (ids, group index), and the excluded ones.
-fn members(summary: &CohortSummary, groups: &[String]) -> (Vec<Member>, Vec<(String, String)>) {
-    let mut keep = Vec::new();
+/// The samples of `summary` in `groups` (rows joined by subject), and the excluded ones.
+fn samples(
+    summary: &CohortSummary,
+    groups: &[String],
+) -> Result<(Vec<Sample>, Vec<(String, String)>), CohortError> {
+    let mut keep: Vec<Sample> = Vec::new();
     let mut excluded = Vec::new();
+    let mut failed: Vec<String> = Vec::new();
     for r in &summary.rows {
+        let subject = if r.subject.is_empty() {
+            &r.id
+        } else {
+            &r.subject
+        };
         let g = r
             .label
             .as_ref()
             .and_then(|l| groups.iter().position(|g| g == l));
         match (r.status.as_str(), g) {
-            ("done", Some(g)) => keep.push((r.id.clone(), g)),
+            ("done", Some(g)) => match keep.iter_mut().find(|s| &s.subject == subject) {
+                Some(s) if s.group != g => {
+                    return Err(CohortError::Setting(format!(
+                        "subject {subject} has rows labelled {} and {}; the rows of one subject must share its label",
+                        groups[s.group], groups[g]
+                    )))
+                }
+                Some(s) => {
+                    if s.rows.iter().any(|(h, _)| h == &r.hemi) {
+                        return Err(CohortError::Setting(format!(
+                            "subject {subject} has two {} rows ({} and {}); give each hemisphere one row",
+                            r.hemi, s.rows[0].1, r.id
+                        )));
+                    }
+                    s.rows.push((r.hemi.clone(), r.id.clone()));
+                    s.rows.sort();
+                }
+                None => keep.push(Sample {
+                    subject: subject.clone(),
+                    group: g,
+                    rows: vec![(r.hemi.clone(), r.id.clone())],
+                    extra: r.extra.clone(),
+                }),
+            },
             ("done", None) => excluded.push((
                 r.id.clone(),
                 format!(
@@ -162,10 +235,228 @@ fn members(summary: &CohortSummary, groups: &[String]) -> (Vec<Member>, Vec<(Str
                     r.label.clone().unwrap_or_default()
                 ),
             )),
-            (s, _) => excluded.push((r.id.clone(), format!("status {s}"))),
+            (st, _) => {
+                excluded.push((r.id.clone(), format!("status {st}")));
+                failed.push(subject.clone());
+            }
         }
     }
-    (keep, excluded)
+    // A subject with a hemisphere that did not finish is left out whole.
+    let hemis: Vec<String> = {
+        let mut h: Vec<String> = keep
+            .iter()
+            .flat_map(|s| s.rows.iter().map(|r| r.0.clone()))
+            .collect();
+        h.sort();
+        h.dedup();
+        h
+    };
+    keep.retain(|s| {
+        let whole = s.rows.len() == hemis.len() && !failed.contains(&s.subject);
+        if !whole {
+            excluded.push((
+                s.subject.clone(),
+                format!(
+                    "has finished rows for {} of the hemispheres {}",
+                    s.rows
+                        .iter()
+                        .map(|r| r.0.as_str())
+                        .collect::<Vec<_>>()
+                        .join(","),
+                    hemis.join(",")
+                ),
+            ));
+        }
+        whole
+    });
+    Ok((keep, excluded))
+}
+
+/// How subjects' vertices were put in correspondence, for reports.
+fn pairing(s: &ClassifySettings) -> String {
+    match &s.template {
+        Some(t) => format!(
+            "resampled from each subject's sphere onto the template {} ({}){}",
+            t.path.display(),
+            s.resample.name(),
+            if s.fwhm > 0.0 {
+                format!(", smoothed at FWHM {} mm", s.fwhm)
+            } else {
+                String::new()
+            }
+        ),
+        None => {
+            "paired by index (every subject has the same vertex count: one shared triangulation)"
+                .into()
+        }
+    }
+}
+
+/// Per-vertex values of one hemisphere of every sample on common vertices.
+struct VertexTable {
+    /// Per sample, one value per common vertex (NaN on the medial wall).
+    values: Vec<Vec<f64>>,
+    /// Positions of the common vertices for choosing template vertices (the template
+    /// surface, or the first subject's pial surface for a shared triangulation).
+    points: Vec<spdeshape_mesh::Point>,
+    /// Cortex of the common vertices.
+    cortex: Vec<bool>,
+}
+
+/// The per-vertex file `name` of hemisphere `hemi` of every sample, on the template of `s`
+/// (resampled through each subject's sphere and smoothed) or, without one, paired by index.
+fn vertex_table(
+    dir: &Path,
+    summary: &CohortSummary,
+    samples: &[Sample],
+    hemi: &str,
+    name: &str,
+    s: &ClassifySettings,
+) -> Result<VertexTable, CohortError> {
+    let row_id = |sm: &Sample| -> String {
+        sm.rows
+            .iter()
+            .find(|r| r.0 == hemi)
+            .map(|r| r.1.clone())
+            .unwrap_or_default()
+    };
+    let manifest = || crate::Manifest::read(&summary.manifest);
+    let in_manifest = |m: &crate::Manifest, id: &str| -> Result<crate::Subject, CohortError> {
+        m.subjects
+            .iter()
+            .find(|x| x.id == id)
+            .cloned()
+            .ok_or_else(|| {
+                CohortError::Setting(format!(
+                    "subject {id} is not in {}",
+                    summary.manifest.display()
+                ))
+            })
+    };
+    let raw: Vec<Vec<f64>> = samples
+        .iter()
+        .map(|sm| read_field(&crate::subject_dir(dir, &row_id(sm)), name))
+        .collect::<Result<_, _>>()?;
+    let Some(src) = &s.template else {
+        let n = raw[0].len();
+        if let Some((i, v)) = raw.iter().enumerate().find(|(_, v)| v.len() != n) {
+            return Err(CohortError::Setting(format!(
+                "the subjects' meshes differ ({} of {} has {} vertices, {} of {} has {n}) and no template was given; pass --template (a sphere such as $SUBJECTS_DIR/fsaverage/surf/{hemi}.sphere.reg, or the fsaverage folder) so that every subject is resampled through its own sphere (the manifest's sphere column, which `cohort manifest` writes)",
+                name,
+                row_id(&samples[i]),
+                v.len(),
+                name,
+                row_id(&samples[0])
+            )));
+        }
+        if s.fwhm > 0.0 {
+            return Err(CohortError::Setting(
+                "--fwhm smooths on the template surface: pass --template as well".into(),
+            ));
+        }
+        let m = manifest()?;
+        let first = in_manifest(&m, &row_id(&samples[0]))?;
+        let pial = spdeshape_pipeline::read_surface(&first.pial)?;
+        if pial.n_vertices() != n {
+            return Err(CohortError::Setting(format!(
+                "{} has {} vertices but the subject's {name} has {n}",
+                first.pial.display(),
+                pial.n_vertices(),
+            )));
+        }
+        let cortex = (0..n)
+            .map(|i| raw.iter().all(|v| v[i].is_finite()))
+            .collect();
+        return Ok(VertexTable {
+            values: raw,
+            points: pial.vertices().to_vec(),
+            cortex,
+        });
+    };
+    let template = Template::read(&src.path, src.mask.as_deref(), hemi)?;
+    let m = manifest()?;
+    let mut values = Vec::with_capacity(samples.len());
+    for (sm, v) in samples.iter().zip(raw) {
+        let sub = in_manifest(&m, &row_id(sm))?;
+        let sphere = sub.sphere.as_ref().ok_or_else(|| {
+            CohortError::Setting(format!(
+                "subject {} has no sphere in {} (the column sphere: its surf/{hemi}.sphere.reg); `cohort manifest --subjects-dir` writes it",
+                sub.id,
+                summary.manifest.display()
+            ))
+        })?;
+        let pial = spdeshape_pipeline::read_surface(&sub.pial)?;
+        let locator = subject_sphere(sphere, &sub.pial, pial.n_vertices())?;
+        let r = Resampler::new(&locator, template.sphere.vertices(), s.resample);
+        let mut t = r.apply(&v, &crate::subject_dir(dir, &sub.id).join(name))?;
+        for (x, &c) in t.iter_mut().zip(&template.cortex) {
+            if !c {
+                *x = f64::NAN;
+            }
+        }
+        values.push(t);
+    }
+    template.smooth(&mut values, s.fwhm, s.smoothing_steps)?;
+    Ok(VertexTable {
+        values,
+        points: template.surface.vertices().to_vec(),
+        cortex: template.cortex.clone(),
+    })
+}
+
+/// The hemispheres of the samples, in order.
+fn hemispheres(samples: &[Sample]) -> Vec<String> {
+    samples
+        .first()
+        .map(|s| s.rows.iter().map(|r| r.0.clone()).collect())
+        .unwrap_or_default()
+}
+
+/// The covariate columns `names` of the samples: numeric columns as they are, others one-hot
+/// (a column per level but the first, levels sorted); `(matrix, column names)`.
+fn covariate_matrix(
+    samples: &[Sample],
+    names: &[String],
+) -> Result<(Mat<f64>, Vec<String>), CohortError> {
+    let mut cols: Vec<(String, Vec<f64>)> = Vec::new();
+    for name in names {
+        let vals: Vec<&str> = samples
+            .iter()
+            .map(|sm| {
+                sm.extra
+                    .iter()
+                    .find(|(k, _)| k == name)
+                    .map(|(_, v)| v.as_str())
+                    .filter(|v| !v.is_empty())
+                    .ok_or_else(|| {
+                        CohortError::Setting(format!(
+                            "subject {} has no value in the manifest column {name:?} named by --covariates",
+                            sm.subject
+                        ))
+                    })
+            })
+            .collect::<Result<_, _>>()?;
+        let nums: Option<Vec<f64>> = vals
+            .iter()
+            .map(|v| v.parse::<f64>().ok().filter(|x| x.is_finite()))
+            .collect();
+        match nums {
+            Some(x) => cols.push((name.clone(), x)),
+            None => {
+                let mut levels: Vec<&str> = vals.clone();
+                levels.sort_unstable();
+                levels.dedup();
+                for l in levels.iter().skip(1) {
+                    cols.push((
+                        format!("{name}={l}"),
+                        vals.iter().map(|v| f64::from(u8::from(v == l))).collect(),
+                    ));
+                }
+            }
+        }
+    }
+    let m = Mat::from_fn(samples.len(), cols.len(), |i, j| cols[j].1[i]);
+    Ok((m, cols.into_iter().map(|c| c.0).collect()))
 }
 
 /// One feature table of a cohort: every finished subject of the chosen groups, in the order
@@ -176,14 +467,17 @@ pub struct FeatureTable {
     pub kind: FeatureKind,
     /// Landmarks (or template vertices; 0 = all; `thfs`: 0).
     pub landmarks: usize,
-    /// `subjects × features`.
+    /// `subjects × features` (the hemispheres of a subject one after the other, lh first).
     pub x: Mat<f64>,
+    /// Per-vertex features: vertices left out because they are NaN (the medial wall) in
+    /// some subject.
+    pub dropped: usize,
 }
 
 /// The feature tables of a cohort folder with the subjects they describe.
 #[derive(Clone, Debug)]
 pub struct CohortTables {
-    /// Subject ids, one per table row.
+    /// Subject ids, one per table row (the manifest's `subject` column, else the row id).
     pub ids: Vec<String>,
     /// Each row's group (an index into `groups`).
     pub labels: Vec<usize>,
@@ -193,16 +487,26 @@ pub struct CohortTables {
     pub excluded: Vec<(String, String)>,
     /// One table per feature kind and landmark count, in that order.
     pub tables: Vec<FeatureTable>,
+    /// The covariates of [`ClassifySettings::covariates`], one row per subject (one-hot
+    /// columns for categorical ones), with their column names.
+    pub covariates: (Mat<f64>, Vec<String>),
+    /// How per-vertex features were put in correspondence.
+    pub pairing: String,
 }
 
 /// The feature tables that [`classify`] evaluates: for each feature kind of `s` and each
 /// landmark count, the finished subjects of `s.groups` by their features (read from the
-/// subject folders under the folder given, not the one recorded). Only `features`,
-/// `landmarks`, `mode`, `groups` and `field` of `s` are used.
+/// subject folders under the folder given, not the one recorded). Per-vertex features
+/// (thickness, fields) are on the template of `s` (resampled through each subject's sphere,
+/// smoothed at `s.fwhm`), or paired by index when the subjects share one triangulation;
+/// template vertices for a landmark count are chosen on the template surface (or the shared
+/// triangulation), and vertices that are NaN in any subject are left out. The rows of one
+/// subject (its hemispheres) are joined.
 ///
 /// # Errors
 /// Fewer than two groups, a group with fewer than 2 finished subjects, unreadable subject
-/// files, subjects whose features differ in length (thickness not on a common template).
+/// files, subjects whose meshes differ without a template, a subject without a sphere, a
+/// sphere of another size than its pial surface, a missing covariate.
 pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, CohortError> {
     if s.groups.len() < 2 {
         return Err(CohortError::Setting(format!(
@@ -211,9 +515,9 @@ pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, 
         )));
     }
     let summary = CohortSummary::read(dir)?;
-    let (members, excluded) = members(&summary, &s.groups);
+    let (samples, excluded) = samples(&summary, &s.groups)?;
     for (gi, g) in s.groups.iter().enumerate() {
-        let n = members.iter().filter(|m| m.1 == gi).count();
+        let n = samples.iter().filter(|m| m.group == gi).count();
         if n < 2 {
             return Err(CohortError::Setting(format!(
                 "group {g} has {n} finished subjects in {}; classification needs at least 2 per group (check the label column and cohort.tsv)",
@@ -221,12 +525,9 @@ pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, 
             )));
         }
     }
-    let labels: Vec<usize> = members.iter().map(|m| m.1).collect();
-    // The folder given, not the one recorded: the cohort may have moved or been run elsewhere.
-    let dirs: Vec<std::path::PathBuf> = members
-        .iter()
-        .map(|m| crate::subject_dir(dir, &m.0))
-        .collect();
+    let covariates = covariate_matrix(&samples, &s.covariates)?;
+    let labels: Vec<usize> = samples.iter().map(|m| m.group).collect();
+    let hemis = hemispheres(&samples);
     let mut tables = Vec::new();
     for &kind in &s.features {
         let counts: Vec<usize> = if kind == FeatureKind::Thfs {
@@ -234,48 +535,74 @@ pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, 
         } else {
             s.landmarks.clone()
         };
-        // Each subject's files are read once for all landmark counts; the template (a
-        // farthest-point order, whose prefixes are the smaller samples) is made once.
         let on_template = matches!(kind, FeatureKind::Thickness | FeatureKind::Field);
-        let longest = counts.iter().copied().max().unwrap_or(0);
-        let template = if on_template && longest > 0 {
-            Some(thickness_template(
-                &summary,
-                &dirs[0],
-                &members[0].0,
-                longest,
-            )?)
-        } else {
-            None
-        };
-        let per_subject: Vec<Vec<Vec<f64>>> = dirs
-            .iter()
-            .map(|d| {
-                subject_features(
-                    d,
-                    kind,
-                    &counts,
-                    s.mode,
-                    template.as_deref(),
-                    s.field.as_deref(),
-                )
-            })
-            .collect::<Result<_, _>>()?;
+        // Per count, per sample, the joined feature vector; per count the vertices dropped.
+        let mut joined: Vec<Vec<Vec<f64>>> = vec![vec![Vec::new(); samples.len()]; counts.len()];
+        let mut dropped = vec![0usize; counts.len()];
+        for hemi in &hemis {
+            if on_template {
+                let name = match (kind, s.field.as_deref()) {
+                    (FeatureKind::Thickness, _) => "thickness.shape.gii",
+                    (_, Some(f)) => f,
+                    (_, None) => {
+                        return Err(CohortError::Setting(
+                            "the field feature needs the name of a per-vertex file in the subject folders (--field)".into(),
+                        ))
+                    }
+                };
+                let vt = vertex_table(dir, &summary, &samples, hemi, name, s)?;
+                // Template vertices: a farthest-point order on the template surface, whose
+                // prefixes are the smaller samples (label-free, so choosing them before
+                // cross-validation leaks nothing).
+                let longest = counts.iter().copied().max().unwrap_or(0);
+                let order = template_vertices(&vt.points, &vt.cortex, longest);
+                for (ci, &n) in counts.iter().enumerate() {
+                    let cand: Vec<usize> = if n == 0 {
+                        (0..vt.points.len()).filter(|&i| vt.cortex[i]).collect()
+                    } else {
+                        order[..n.min(order.len())].to_vec()
+                    };
+                    let keep: Vec<usize> = cand
+                        .iter()
+                        .copied()
+                        .filter(|&i| vt.values.iter().all(|v| v[i].is_finite()))
+                        .collect();
+                    dropped[ci] += cand.len() - keep.len();
+                    for (si, v) in vt.values.iter().enumerate() {
+                        joined[ci][si].extend(keep.iter().map(|&i| v[i]));
+                    }
+                }
+            } else {
+                for (si, sm) in samples.iter().enumerate() {
+                    let id = &sm
+                        .rows
+                        .iter()
+                        .find(|r| &r.0 == hemi)
+                        .expect("every hemisphere")
+                        .1;
+                    let f = subject_features(&crate::subject_dir(dir, id), kind, &counts, s.mode)?;
+                    for (ci, v) in f.into_iter().enumerate() {
+                        joined[ci][si].extend(v);
+                    }
+                }
+            }
+        }
         for (ci, &n_lm) in counts.iter().enumerate() {
-            let feats: Vec<&Vec<f64>> = per_subject.iter().map(|f| &f[ci]).collect();
+            let feats = &joined[ci];
             let len = feats[0].len();
             if let Some((i, f)) = feats.iter().enumerate().find(|(_, f)| f.len() != len) {
                 return Err(CohortError::Setting(format!(
-                    "{} features of subject {} have length {} but those of {} have {len}; {}",
+                    "{} features of subject {} have length {} but those of {} have {len}; recompute the subjects with the same settings",
                     kind.name(),
-                    members[i].0,
+                    samples[i].subject,
                     f.len(),
-                    members[0].0,
-                    if on_template {
-                        "per-vertex features need subjects on a common template (resample to fsaverage first)"
-                    } else {
-                        "recompute the subjects with the same settings"
-                    }
+                    samples[0].subject,
+                )));
+            }
+            if len == 0 {
+                return Err(CohortError::Setting(format!(
+                    "no {} feature is left: every vertex is NaN (medial wall) in some subject; check the masks and the template's cortex",
+                    kind.name()
                 )));
             }
             let x = Mat::<f64>::from_fn(feats.len(), len, |i, j| feats[i][j]);
@@ -283,15 +610,18 @@ pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, 
                 kind,
                 landmarks: n_lm,
                 x,
+                dropped: dropped[ci],
             });
         }
     }
     Ok(CohortTables {
-        ids: members.into_iter().map(|m| m.0).collect(),
+        ids: samples.into_iter().map(|m| m.subject).collect(),
         labels,
         groups: s.groups.clone(),
         excluded,
         tables,
+        covariates,
+        pairing: pairing(s),
     })
 }
 
@@ -306,16 +636,35 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
         labels,
         excluded,
         tables,
+        covariates: (cov, cov_names),
+        pairing,
         ..
     } = feature_tables(dir, s)?;
     let mut rows = Vec::new();
+    let mut dropped_vertices = Vec::new();
     for FeatureTable {
         kind,
         landmarks: n_lm,
         x,
+        dropped,
     } in tables
     {
         let len = x.ncols();
+        dropped_vertices.push(
+            serde_json::json!({ "features": kind.name(), "landmarks": n_lm, "dropped": dropped }),
+        );
+        // Covariates go after the features; the recipe regresses them out inside the folds.
+        let x = if cov.ncols() > 0 {
+            Mat::<f64>::from_fn(x.nrows(), len + cov.ncols(), |i, j| {
+                if j < len {
+                    x[(i, j)]
+                } else {
+                    cov[(i, j - len)]
+                }
+            })
+        } else {
+            x
+        };
         let classifiers = if s.classifiers.is_empty() {
             vec![if kind == FeatureKind::Thfs {
                 Classifier::ADABOOST
@@ -327,6 +676,7 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
         };
         for c in classifiers {
             let recipe = Recipe {
+                covariates: cov.ncols(),
                 grouped: (kind == FeatureKind::Thfs).then(|| GroupedParams {
                     pooling: s.pooling,
                     ..Default::default()
@@ -400,7 +750,12 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
         "positive_class": "the first group of each pair; SEN is its recall, SPE the other group's",
         "matlab_convention": "matlab_sen_spe swaps them (classperf's first label, the control group labelled 0, positive)",
         "fitted_inside_folds": "grouped tHFS dictionary, scaling, PCA, hyperparameters",
-        "landmarks_for_thickness": "template vertices by farthest-point sampling on the first finished subject's pial surface (label-free); 0 = all vertices",
+        "landmarks_for_thickness": "template vertices by farthest-point sampling on the template surface (or, for subjects sharing one triangulation, the first subject's pial surface) over the cortex (label-free); 0 = all cortex vertices",
+        "correspondence": pairing,
+        "dropped_vertices": dropped_vertices,
+        "covariates": cov_names,
+        "covariate_rule": "regressed out of every feature on the training rows of each fold (least squares with an intercept), the fitted regression applied to the test rows",
+        "fwhm": s.fwhm,
     });
     Ok(ClassifyReport {
         rows,
@@ -409,74 +764,53 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
     })
 }
 
-/// `n` template vertices for thickness: farthest-point sampling on the pial surface of the
-/// first finished subject (its manifest path) over its cortex (thickness > 0).
-fn thickness_template(
-    summary: &CohortSummary,
-    dir: &Path,
-    id: &str,
-    n: usize,
-) -> Result<Vec<usize>, CohortError> {
-    let manifest = crate::Manifest::read(&summary.manifest)?;
-    let subj = manifest
-        .subjects
-        .iter()
-        .find(|s| s.id == id)
-        .ok_or_else(|| {
-            CohortError::Setting(format!(
-                "subject {id} is not in {}",
-                summary.manifest.display()
-            ))
-        })?;
-    let pial = spdeshape_pipeline::read_surface(&subj.pial)?;
-    let t = read_thickness(dir)?;
-    if t.len() != pial.n_vertices() {
-        return Err(CohortError::Setting(format!(
-            "{} has {} vertices but the subject's thickness has {}",
-            subj.pial.display(),
-            pial.n_vertices(),
-            t.len()
-        )));
-    }
-    let cortex: Vec<bool> = t.iter().map(|&x| x > 0.0).collect();
-    Ok(template_vertices(pial.vertices(), &cortex, n))
-}
-
 /// Per-vertex Welch t statistic of thickness between two groups (`positive` minus
-/// `negative`) over the finished subjects of the cohort folder `dir`; NaN where both groups
-/// have zero variance. Negative values: thinner in the positive group.
+/// `negative`) over the finished subjects of the cohort folder `dir`, on the template of `s`
+/// (its vertices, in its order; with `s.template` unset, subjects sharing one triangulation,
+/// paired by index). NaN where a subject is NaN (the medial wall) or both groups have zero
+/// variance. Negative values: thinner in the positive group. With both hemispheres, the
+/// values of lh then rh.
 ///
 /// # Errors
-/// As [`classify`] for reading; subjects not on a common template.
-pub fn thickness_t(dir: &Path, positive: &str, negative: &str) -> Result<Vec<f64>, CohortError> {
+/// As [`feature_tables`].
+pub fn thickness_t(
+    dir: &Path,
+    s: &ClassifySettings,
+    positive: &str,
+    negative: &str,
+) -> Result<Vec<f64>, CohortError> {
     let summary = CohortSummary::read(dir)?;
     let groups = [positive.to_string(), negative.to_string()];
-    let (members, _) = members(&summary, &groups);
-    let mut data: [Vec<Vec<f64>>; 2] = [Vec::new(), Vec::new()];
-    for (id, g) in &members {
-        data[*g].push(read_thickness(&crate::subject_dir(dir, id))?);
-    }
-    let n = data[0].first().or(data[1].first()).map_or(0, |v| v.len());
-    if data.iter().flatten().any(|v| v.len() != n) || data.iter().any(|d| d.len() < 2) {
+    let (samples, _) = samples(&summary, &groups)?;
+    if (0..2).any(|g| samples.iter().filter(|m| m.group == g).count() < 2) {
         return Err(CohortError::Setting(
-            "a thickness t-map needs at least 2 finished subjects per group on a common template"
-                .into(),
+            "a thickness t-map needs at least 2 finished subjects per group".into(),
         ));
     }
-    Ok((0..n)
-        .map(|v| {
-            let stat = |d: &Vec<Vec<f64>>| {
-                let m = d.iter().map(|s| s[v]).sum::<f64>() / d.len() as f64;
-                let var = d.iter().map(|s| (s[v] - m).powi(2)).sum::<f64>() / (d.len() - 1) as f64;
+    let mut out = Vec::new();
+    for hemi in hemispheres(&samples) {
+        let vt = vertex_table(dir, &summary, &samples, &hemi, "thickness.shape.gii", s)?;
+        let n = vt.points.len();
+        out.extend((0..n).map(|v| {
+            let stat = |g: usize| {
+                let d: Vec<f64> = samples
+                    .iter()
+                    .zip(&vt.values)
+                    .filter(|(m, _)| m.group == g)
+                    .map(|(_, x)| x[v])
+                    .collect();
+                let m = d.iter().sum::<f64>() / d.len() as f64;
+                let var = d.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (d.len() - 1) as f64;
                 (m, var / d.len() as f64)
             };
-            let ((m1, s1), (m2, s2)) = (stat(&data[0]), stat(&data[1]));
+            let ((m1, s1), (m2, s2)) = (stat(0), stat(1));
             let se = (s1 + s2).sqrt();
             if se > 0.0 {
                 (m1 - m2) / se
             } else {
                 f64::NAN
             }
-        })
-        .collect())
+        }));
+    }
+    Ok(out)
 }

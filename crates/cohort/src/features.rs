@@ -6,10 +6,11 @@
 //!   matrix, made one vector by [`shape_feature`] (`pca_axes` by default).
 //! * `wks`, `sihks`: computed from the stored spectrum at the first `N` landmarks (WKS with 100
 //!   energies and SIHKS with its defaults, docs/math.md §4), then as `siwks`.
-//! * `thickness`: `thickness.shape.gii` on the input surface, which must be a common template
-//!   (the same vertex count and correspondence for all subjects, as FreeSurfer's resampled
-//!   surfaces and simulated cohorts are): all cortex vertices, or `N` template vertices chosen
-//!   by farthest-point sampling (see [`template_vertices`]).
+//! * `thickness`: `thickness.shape.gii` on the input surface, resampled onto a template
+//!   through each subject's registered sphere ([`crate::template`]), or paired by index when
+//!   every subject has the same triangulation: all cortex vertices, or `N` template vertices
+//!   chosen by farthest-point sampling on the template surface (see [`template_vertices`]).
+//!   These are made by [`crate::feature_tables`], which sees all subjects at once.
 //! * `field`: the same for any per-vertex file the subject folders hold (curvature, a
 //!   thickness of another method, ...).
 use std::path::Path;
@@ -88,15 +89,6 @@ pub fn read_landmarks(dir: &Path) -> Result<Vec<usize>, CohortError> {
     )?)
 }
 
-/// Per-vertex thickness of the subject's input surface (`thickness.shape.gii`; 0 on the
-/// medial wall).
-///
-/// # Errors
-/// An unreadable file.
-pub fn read_thickness(dir: &Path) -> Result<Vec<f64>, CohortError> {
-    read_field(dir, "thickness.shape.gii")
-}
-
 /// The first column of the per-vertex file `name` (any fields format) in `dir`.
 ///
 /// # Errors
@@ -124,19 +116,18 @@ fn first(dir: &Path, lm: &[usize], n: usize, rows: usize) -> Result<Vec<usize>, 
 }
 
 /// The feature vectors of the subject folder `dir`, one per landmark count in `counts`, from
-/// one read of its files. A count is `N` for the landmark features (0: all vertices, the
-/// "Global" baseline) and for thickness and fields the first `N` of `template` (0: all
-/// vertices); `field` is the file of [`FeatureKind::Field`].
+/// one read of its files, for the features of one subject alone (`thfs` and the landmark
+/// features; a count is `N` landmarks, 0 all vertices, the "Global" baseline). Per-vertex
+/// features need every subject at once: [`crate::feature_tables`].
 ///
 /// # Errors
-/// Missing or unreadable files, too few landmarks, a landmark outside the mesh.
+/// Missing or unreadable files, too few landmarks, a landmark outside the mesh, a
+/// per-vertex kind.
 pub fn subject_features(
     dir: &Path,
     kind: FeatureKind,
     counts: &[usize],
     mode: Mode,
-    template: Option<&[usize]>,
-    field: Option<&str>,
 ) -> Result<Vec<Vec<f64>>, CohortError> {
     let at = |m: &Mat<f64>, rows: &[usize], what: &Path| -> Result<Mat<f64>, CohortError> {
         if let Some(&bad) = rows.iter().find(|&&r| r >= m.nrows()) {
@@ -161,27 +152,10 @@ pub fn subject_features(
                 .collect();
             Ok(counts.iter().map(|_| v.clone()).collect())
         }
-        FeatureKind::Thickness | FeatureKind::Field => {
-            let t = match (kind, field) {
-                (FeatureKind::Thickness, _) => read_thickness(dir)?,
-                (_, Some(f)) => read_field(dir, f)?,
-                (_, None) => {
-                    return Err(CohortError::Setting(
-                        "the field feature needs the name of a per-vertex file in the subject folders (--field)".into(),
-                    ))
-                }
-            };
-            Ok(counts
-                .iter()
-                .map(|&n| match template {
-                    Some(v) if n > 0 => v[..n.min(v.len())]
-                        .iter()
-                        .map(|&i| t.get(i).copied().unwrap_or(f64::NAN))
-                        .collect(),
-                    _ => t.clone(),
-                })
-                .collect())
-        }
+        FeatureKind::Thickness | FeatureKind::Field => Err(CohortError::Setting(format!(
+            "{} is a per-vertex feature: it needs every subject at once, on a template (feature_tables)",
+            kind.name()
+        ))),
         FeatureKind::Siwks => {
             let p = dir.join("siwks.npy");
             let all = read_matrix(&p)?;

@@ -11,16 +11,18 @@ use std::path::PathBuf;
 
 pub mod classify;
 pub mod features;
+pub mod freesurfer;
 pub mod manifest;
 pub mod qc;
 pub mod report;
 pub mod run;
 pub mod shapes;
 pub mod simulate;
+pub mod template;
 
 pub use classify::{
     classify, feature_tables, thickness_t, ClassifyReport, ClassifySettings, CohortTables,
-    FeatureTable, ResultRow,
+    FeatureTable, ResultRow, TemplateSource,
 };
 pub use features::FeatureKind;
 pub use manifest::{Manifest, Subject};
@@ -29,6 +31,7 @@ pub use run::{
     run_cohort, subject_dir, summarize, CohortRow, CohortSummary, Event, InProcess, SubjectRunner,
 };
 pub use simulate::{read_region, simulate_cohort, SimulateSettings};
+pub use template::{Resample, Resampler, SphereLocator, Template};
 
 /// Why a cohort step failed. Subject failures are not errors of the cohort: they are
 /// recorded in its summary.

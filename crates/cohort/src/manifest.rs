@@ -1,7 +1,11 @@
 //! The cohort manifest: a tab-separated table with a header row, one subject per row.
 //!
-//! Required columns `id`, `pial`, `white`; optional `mask` and `label`; any other column is
-//! kept and copied into the cohort summary. Relative paths are relative to the manifest's
+//! Required columns `id`, `pial`, `white`; optional `mask`, `sphere` (the subject's
+//! registered sphere, FreeSurfer `surf/?h.sphere.reg`, through which `--template` resamples
+//! its per-vertex values), `hemi` (`lh` or `rh`, default `lh`; which hemisphere of a template
+//! folder serves it), `subject` (the subject a row belongs to, when a subject has one row per
+//! hemisphere; default its id) and `label`; any other column is kept (covariates such as age
+//! or sex) and copied into the cohort summary. Relative paths are relative to the manifest's
 //! folder. Ids are unique and made of letters, digits, `-`, `_` and `.` (they name folders).
 //! Blank lines and lines starting with `#` are skipped.
 use std::path::{Path, PathBuf};
@@ -19,6 +23,13 @@ pub struct Subject {
     pub white: PathBuf,
     /// Cortex mask, if given.
     pub mask: Option<PathBuf>,
+    /// The registered sphere (`?h.sphere.reg`), if given.
+    pub sphere: Option<PathBuf>,
+    /// Hemisphere (`lh` or `rh`; `lh` when the column is absent).
+    pub hemi: String,
+    /// The subject the row belongs to (its id when the column is absent): rows of one
+    /// subject (its two hemispheres) join their features.
+    pub subject: String,
     /// Group label (e.g. `AD`, `CU`), if given.
     pub label: Option<String>,
     /// Every other column, in manifest order.
@@ -86,8 +97,9 @@ impl Manifest {
             ));
         };
         let (cm, cl) = (find("mask"), find("label"));
+        let (cs, ch, cj) = (find("sphere"), find("hemi"), find("subject"));
         let extra_idx: Vec<usize> = (0..cols.len())
-            .filter(|&i| ![Some(ci), Some(cp), Some(cw), cm, cl].contains(&Some(i)))
+            .filter(|&i| ![Some(ci), Some(cp), Some(cw), cm, cl, cs, ch, cj].contains(&Some(i)))
             .collect();
         let resolve = |s: &str| {
             let p = Path::new(s);
@@ -134,11 +146,21 @@ impl Manifest {
                 }
             }
             let opt = |c: Option<usize>| c.map(|c| f[c]).filter(|v| !v.is_empty());
+            let hemi = opt(ch).unwrap_or("lh");
+            if hemi != "lh" && hemi != "rh" {
+                return Err(err(
+                    ln,
+                    format!("subject {id} has hemi {hemi:?}; it must be lh or rh"),
+                ));
+            }
             subjects.push(Subject {
                 id: id.to_string(),
                 pial: resolve(f[cp]),
                 white: resolve(f[cw]),
                 mask: opt(cm).map(resolve),
+                sphere: opt(cs).map(resolve),
+                hemi: hemi.to_string(),
+                subject: opt(cj).unwrap_or(id).to_string(),
                 label: opt(cl).map(str::to_string),
                 extra: extra_idx
                     .iter()

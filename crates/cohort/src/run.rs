@@ -99,6 +99,13 @@ pub struct CohortRow {
     pub id: String,
     /// Group label from the manifest.
     pub label: Option<String>,
+    /// The subject the row belongs to (the manifest's `subject` column, else the id): the
+    /// rows of one subject (its hemispheres) join their features.
+    #[serde(default)]
+    pub subject: String,
+    /// Hemisphere (`lh` or `rh`).
+    #[serde(default = "default_hemi")]
+    pub hemi: String,
     /// `done`, `failed` or `missing` (never run).
     pub status: String,
     /// Seconds of its last run.
@@ -109,6 +116,10 @@ pub struct CohortRow {
     pub qc: Qc,
     /// The manifest's other columns.
     pub extra: Vec<(String, String)>,
+}
+
+fn default_hemi() -> String {
+    "lh".into()
 }
 
 /// The cohort summary, also written as `DIR/cohort.tsv` and `DIR/cohort.json`.
@@ -296,6 +307,8 @@ pub fn summarize(manifest: &Manifest, outdir: &Path) -> Result<CohortSummary, Co
             CohortRow {
                 id: s.id.clone(),
                 label: s.label.clone(),
+                subject: s.subject.clone(),
+                hemi: s.hemi.clone(),
                 status: status.into(),
                 seconds,
                 error,

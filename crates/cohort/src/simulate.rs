@@ -16,6 +16,23 @@
 //! Outputs in the folder: `ID.pial.gii`, `ID.white.gii`, `manifest.tsv` (`id`, `pial`,
 //! `white`, `label`, `effect` = `e_s`), `region.npy` (`w`, the true answer) and
 //! `simulate.json` (the settings).
+//!
+//! With [`SimulateSettings::native`] every subject gets a triangulation of its own, as real
+//! FreeSurfer subjects have (docs/cohorts.md, "A test cohort that is not circular"):
+//! 3. Re-triangulation: the subject's pial/white pair is decimated by paired half-edge
+//!    collapses (the gray-matter mesher's, [`spdeshape_meshgen::decimate`]) to a fraction
+//!    `u_s ~ U(keep)` of the template's triangles, which keeps a vertex subset of its own
+//!    (a different vertex count per subject, chosen by its own deformed geometry), and the
+//!    kept vertices are put in a random order of their own, so that vertex `i` of two
+//!    subjects are unrelated places.
+//! 4. Registration: the subject's `?h.sphere.reg` is the template's sphere at the kept
+//!    vertices (an exact registration) with the subject's triangles.
+//!
+//!    The output is a FreeSurfer SUBJECTS_DIR, `DIR/subjects/ID/surf/{pial,white,sphere.reg}`
+//!    and `DIR/subjects/ID/label/cortex.label` (prefixed by the hemisphere), a labels table
+//!    `DIR/labels.tsv` (`id`, `label`, `effect`, `age`: a covariate drawn independently of
+//!    the group), and the template folder `DIR/template/` (`surf/?h.sphere.reg`,
+//!    `surf/?h.white`, `label/?h.cortex.label`) on whose vertices `region.npy` is.
 use std::path::{Path, PathBuf};
 
 use rand::{Rng, SeedableRng};
@@ -53,6 +70,30 @@ pub struct SimulateSettings {
     pub wavelength: f64,
     /// Seed (0).
     pub seed: u64,
+    /// Subjects with triangulations of their own, in a FreeSurfer layout (module docs).
+    pub native: Option<Native>,
+}
+
+/// Settings of a native simulated cohort (each subject its own triangulation).
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Native {
+    /// The template's registered sphere (vertex-corresponding to the template pial surface).
+    pub sphere: PathBuf,
+    /// Hemisphere name of the files (`lh`).
+    pub hemi: String,
+    /// Range of the fraction of the template's triangles each subject keeps (0.6 to 0.9).
+    pub keep: (f64, f64),
+}
+
+impl Native {
+    /// The defaults for a template sphere.
+    pub fn new(sphere: PathBuf) -> Self {
+        Native {
+            sphere,
+            hemi: "lh".into(),
+            keep: (0.6, 0.9),
+        }
+    }
 }
 
 impl SimulateSettings {
@@ -71,6 +112,7 @@ impl SimulateSettings {
             amplitude: 1.5,
             wavelength: 80.0,
             seed: 0,
+            native: None,
         }
     }
 }
@@ -147,8 +189,13 @@ pub fn simulate_cohort(s: &SimulateSettings) -> Result<PathBuf, CohortError> {
         })
         .collect();
     std::fs::create_dir_all(&s.outdir).map_err(|e| crate::file_err(&s.outdir, e))?;
+    let native = match &s.native {
+        Some(nat) => Some(NativeTemplate::write(s, nat, &pial, &white)?),
+        None => None,
+    };
     let mut rng = ChaCha8Rng::seed_from_u64(s.seed);
     let mut manifest = String::from("id\tpial\twhite\tlabel\teffect\n");
+    let mut labels = String::from("id\tlabel\teffect\tage\n");
     let k_omega = 2.0 * std::f64::consts::PI / s.wavelength;
     for (gi, g) in s.groups.iter().enumerate() {
         for j in 0..s.per_group {
@@ -182,6 +229,13 @@ pub fn simulate_cohort(s: &SimulateSettings) -> Result<PathBuf, CohortError> {
                 })
                 .collect();
             let wv: Vec<[f64; 3]> = (0..n).map(|i| warp(w[i])).collect();
+            if let Some(t) = &native {
+                let u = rng.random_range(t.keep.0..=t.keep.1);
+                let age = rng.random_range(55.0..85.0);
+                t.subject(s, &id, pv, wv, u, &mut rng)?;
+                labels.push_str(&format!("{id}\t{g}\t{e:.6}\t{age:.1}\n"));
+                continue;
+            }
             for (suffix, v) in [("pial", pv), ("white", wv)] {
                 let m = TriMesh::new(v, pial.faces().to_vec())
                     .map_err(|e| CohortError::Setting(format!("simulated {id} {suffix}: {e}")))?;
@@ -207,9 +261,163 @@ pub fn simulate_cohort(s: &SimulateSettings) -> Result<PathBuf, CohortError> {
         &s.outdir.join("simulate.json"),
         &serde_json::to_vec_pretty(&meta).unwrap_or_default(),
     )?;
+    if native.is_some() {
+        let lpath = s.outdir.join("labels.tsv");
+        crate::write_atomic(&lpath, labels.as_bytes())?;
+        return Ok(lpath);
+    }
     let mpath = s.outdir.join("manifest.tsv");
     crate::write_atomic(&mpath, manifest.as_bytes())?;
     Ok(mpath)
+}
+
+/// The template of a native cohort: its sphere, cortex and faces.
+struct NativeTemplate {
+    sphere: Vec<[f64; 3]>,
+    cortex: Vec<bool>,
+    faces: Vec<[u32; 3]>,
+    hemi: String,
+    keep: (f64, f64),
+}
+
+impl NativeTemplate {
+    /// Checks the sphere and writes the template folder `DIR/template`.
+    fn write(
+        s: &SimulateSettings,
+        nat: &Native,
+        pial: &TriMesh,
+        white: &TriMesh,
+    ) -> Result<Self, CohortError> {
+        if !(0.0 < nat.keep.0 && nat.keep.0 <= nat.keep.1 && nat.keep.1 <= 1.0) {
+            return Err(CohortError::Setting(format!(
+                "the kept fraction of triangles must satisfy 0 < low <= high <= 1, got {:?}",
+                nat.keep
+            )));
+        }
+        if nat.hemi != "lh" && nat.hemi != "rh" {
+            return Err(CohortError::Setting(format!(
+                "the hemisphere must be lh or rh, got {:?}",
+                nat.hemi
+            )));
+        }
+        let sphere = spdeshape_pipeline::read_surface(&nat.sphere)?;
+        if sphere.n_vertices() != pial.n_vertices() || sphere.faces() != pial.faces() {
+            return Err(CohortError::File {
+                path: nat.sphere.clone(),
+                message: format!(
+                    "the sphere must have the template pial surface's {} vertices and triangles ({} has {})",
+                    pial.n_vertices(),
+                    s.pial.display(),
+                    sphere.n_vertices()
+                ),
+            });
+        }
+        let pair = spdeshape_meshgen::SurfacePair::new(pial, white)
+            .map_err(|e| CohortError::Setting(format!("the template pair: {e}")))?;
+        let cortex = pair.auto_cortex(pair.default_wall_tol());
+        let dir = s.outdir.join("template");
+        let h = &nat.hemi;
+        for d in ["surf", "label"] {
+            std::fs::create_dir_all(dir.join(d)).map_err(|e| crate::file_err(&dir.join(d), e))?;
+        }
+        spdeshape_io::write(
+            &dir.join("surf").join(format!("{h}.sphere.reg")),
+            &Data::Tri(sphere.clone()),
+            &WriteOptions::default(),
+        )?;
+        spdeshape_io::write(
+            &dir.join("surf").join(format!("{h}.white")),
+            &Data::Tri(white.clone()),
+            &WriteOptions::default(),
+        )?;
+        let cv: Vec<u32> = (0..cortex.len() as u32)
+            .filter(|&i| cortex[i as usize])
+            .collect();
+        let cp: Vec<[f64; 3]> = cv.iter().map(|&i| white.vertices()[i as usize]).collect();
+        spdeshape_io::write_label(
+            &dir.join("label").join(format!("{h}.cortex.label")),
+            &cv,
+            &cp,
+            "template",
+        )?;
+        Ok(NativeTemplate {
+            sphere: sphere.vertices().to_vec(),
+            cortex,
+            faces: pial.faces().to_vec(),
+            hemi: h.clone(),
+            keep: nat.keep,
+        })
+    }
+
+    /// Writes subject `id` from its template-vertex pial `pv` and white `wv`, re-triangulated
+    /// to the fraction `u` of the faces, its kept vertices shuffled by `rng`.
+    fn subject(
+        &self,
+        s: &SimulateSettings,
+        id: &str,
+        pv: Vec<[f64; 3]>,
+        wv: Vec<[f64; 3]>,
+        u: f64,
+        rng: &mut ChaCha8Rng,
+    ) -> Result<(), CohortError> {
+        let err = |e: &dyn std::fmt::Display| CohortError::Setting(format!("simulated {id}: {e}"));
+        let p = TriMesh::new(pv, self.faces.clone()).map_err(|e| err(&e))?;
+        let w = TriMesh::new(wv, self.faces.clone()).map_err(|e| err(&e))?;
+        let pair = spdeshape_meshgen::SurfacePair::new(&p, &w).map_err(|e| err(&e))?;
+        let target = ((self.faces.len() as f64) * u).round() as usize;
+        let (dec, cortex, _) = spdeshape_meshgen::decimate::decimate(&pair, &self.cortex, target)
+            .map_err(|e| err(&e))?;
+        let mut used = vec![false; dec.pial.len()];
+        for f in &dec.faces {
+            for &v in f {
+                used[v as usize] = true;
+            }
+        }
+        let mut kept: Vec<usize> = (0..used.len()).filter(|&i| used[i]).collect();
+        // A random order of the subject's own (Fisher-Yates).
+        for i in (1..kept.len()).rev() {
+            let j = rng.random_range(0..=i);
+            kept.swap(i, j);
+        }
+        let mut new = vec![u32::MAX; used.len()];
+        for (k, &v) in kept.iter().enumerate() {
+            new[v] = k as u32;
+        }
+        let faces: Vec<[u32; 3]> = dec
+            .faces
+            .iter()
+            .map(|f| f.map(|v| new[v as usize]))
+            .collect();
+        let at = |x: &[[f64; 3]]| kept.iter().map(|&v| x[v]).collect::<Vec<_>>();
+        let dir = s.outdir.join("subjects").join(id);
+        for d in ["surf", "label"] {
+            std::fs::create_dir_all(dir.join(d)).map_err(|e| crate::file_err(&dir.join(d), e))?;
+        }
+        let h = &self.hemi;
+        for (name, x) in [
+            ("pial", at(&dec.pial)),
+            ("white", at(&dec.white)),
+            ("sphere.reg", at(&self.sphere)),
+        ] {
+            let m = TriMesh::new(x, faces.clone()).map_err(|e| err(&e))?;
+            spdeshape_io::write(
+                &dir.join("surf").join(format!("{h}.{name}")),
+                &Data::Tri(m),
+                &WriteOptions::default(),
+            )?;
+        }
+        let cv: Vec<u32> = (0..kept.len() as u32)
+            .filter(|&k| cortex[kept[k as usize]])
+            .collect();
+        let cp: Vec<[f64; 3]> = cv.iter().map(|&k| dec.white[kept[k as usize]]).collect();
+        spdeshape_io::write_label(
+            &dir.join("label").join(format!("{h}.cortex.label")),
+            &cv,
+            &cp,
+            id,
+        )?;
+        Ok(())
+    }
 }
 
 /// The region weights `w` a simulated cohort in `dir` was thinned with (`region.npy`).

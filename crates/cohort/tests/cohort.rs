@@ -131,7 +131,7 @@ fn simulated_cohort_through_the_pipeline_finds_the_thinned_region_and_resumes() 
         assert_eq!(r.extra[0].0, "effect");
     }
     // The thickness t-map (AD minus CU) is most negative inside the thinned region.
-    let t = thickness_t(&out, "AD", "CU").unwrap();
+    let t = thickness_t(&out, &thickness_settings(4, 2), "AD", "CU").unwrap();
     let w = read_region(&simd).unwrap();
     let mut order: Vec<usize> = (0..t.len()).filter(|&v| t[v].is_finite()).collect();
     order.sort_by(|&a, &b| t[a].total_cmp(&t[b]));

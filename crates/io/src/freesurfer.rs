@@ -275,6 +275,26 @@ pub(crate) fn write_curv(data: &Data) -> Result<Vec<u8>> {
     Ok(out)
 }
 
+/// A FreeSurfer ASCII label of `vertices` at `positions` (one per vertex), value 0, as
+/// `mri_label2label` and `recon-all` write `lh.cortex.label`.
+pub(crate) fn label_bytes(
+    vertices: &[u32],
+    positions: &[spdeshape_mesh::Point],
+    subject: &str,
+) -> Vec<u8> {
+    let mut s = format!(
+        "#!ascii label  , from subject {subject} vox2ras=TkReg\n{}\n",
+        vertices.len()
+    );
+    for (&v, p) in vertices.iter().zip(positions) {
+        s.push_str(&format!(
+            "{v}  {:.3}  {:.3}  {:.3} 0.0000000000\n",
+            p[0], p[1], p[2]
+        ));
+    }
+    s.into_bytes()
+}
+
 /// Parses a FreeSurfer ASCII label (`#!ascii label ...`, a count line, then one
 /// `vertex x y z value` line per vertex): the 0-based vertex indices, in file order.
 pub(crate) fn parse_label(bytes: &[u8]) -> Result<Vec<u32>> {

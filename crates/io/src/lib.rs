@@ -226,6 +226,20 @@ pub fn read_label(path: &Path) -> Result<Vec<u32>> {
     parse_label(&bytes).map_err(|e| e.with_path(path))
 }
 
+/// Writes a FreeSurfer ASCII label (what [`read_label`] reads): `vertices` (0-based) with
+/// their `positions`, value 0, the header naming `subject`; atomically.
+///
+/// # Errors
+/// Write errors.
+pub fn write_label(
+    path: &Path,
+    vertices: &[u32],
+    positions: &[spdeshape_mesh::Point],
+    subject: &str,
+) -> Result<()> {
+    write_bytes(path, &freesurfer::label_bytes(vertices, positions, subject))
+}
+
 /// [`read_label`] on bytes in memory.
 ///
 /// # Errors

@@ -34,6 +34,12 @@ impl Default for Tune {
 /// The steps fitted on a training set, in the order they apply.
 #[derive(Clone, Debug)]
 pub struct Recipe {
+    /// The last `covariates` columns of the rows are covariates, not features (numeric;
+    /// categorical ones one-hot encoded): the first step regresses every feature column on
+    /// an intercept and them by least squares on the training rows (the minimum-norm
+    /// solution when they are collinear), and replaces the features of all rows by their
+    /// residuals under those training coefficients; the covariate columns are then dropped.
+    pub covariates: usize,
     /// The grouped tHFS (rows are subject tHFS vectors): dictionary learned on the training
     /// rows, all rows coded under it.
     pub grouped: Option<GroupedParams>,
@@ -55,6 +61,7 @@ impl Recipe {
     /// A recipe of the classifier alone.
     pub fn new(classifier: Classifier) -> Self {
         Recipe {
+            covariates: 0,
             grouped: None,
             standardize: false,
             pca: None,
@@ -66,6 +73,12 @@ impl Recipe {
     /// One line for reports.
     pub fn describe(&self) -> String {
         let mut s = Vec::new();
+        if self.covariates > 0 {
+            s.push(format!(
+                "residualize({} covariate columns)",
+                self.covariates
+            ));
+        }
         if self.grouped.is_some() {
             s.push("grouped-thfs".to_string());
         }
@@ -87,6 +100,13 @@ impl Recipe {
     /// # Errors
     /// The steps' own errors ([`LearnError`]).
     pub fn fit(&self, x: MatRef<'_, f64>, y: &[bool], seed: u64) -> Result<Fitted, LearnError> {
+        let residual = if self.covariates > 0 {
+            Some(Residualize::fit(x, self.covariates)?)
+        } else {
+            None
+        };
+        let x_own = residual.as_ref().map(|r| r.apply(x)).transpose()?;
+        let x = x_own.as_ref().map_or(x, |m| m.as_ref());
         let grouped = match &self.grouped {
             Some(g) => Some(GroupedModel::fit(x, g)?),
             None => None,
@@ -120,12 +140,86 @@ impl Recipe {
         };
         let model = classifier.fit(cur.as_ref(), y)?;
         Ok(Fitted {
+            residual,
             grouped,
             scale,
             pca: pca_step,
             classifier,
             model,
         })
+    }
+}
+
+/// The covariate regression of [`Recipe::covariates`]: `B = Z⁺ X` on the training rows,
+/// `Z = [1, C]`.
+#[derive(Clone, Debug)]
+struct Residualize {
+    /// Covariate columns at the end of the rows.
+    c: usize,
+    /// `(c + 1) by p` coefficients (intercept first).
+    b: Mat<f64>,
+}
+
+impl Residualize {
+    fn fit(x: MatRef<'_, f64>, c: usize) -> Result<Self, LearnError> {
+        let (n, cols) = (x.nrows(), x.ncols());
+        if c >= cols {
+            return Err(LearnError::Parameter(format!(
+                "{c} covariate columns leave no feature in rows of {cols} columns"
+            )));
+        }
+        let p = cols - c;
+        let z = Mat::<f64>::from_fn(
+            n,
+            c + 1,
+            |i, j| if j == 0 { 1.0 } else { x[(i, p + j - 1)] },
+        );
+        let svd = z.thin_svd().map_err(|_| {
+            LearnError::Numerical(format!(
+                "the SVD of the {n} by {} covariate matrix did not converge",
+                c + 1
+            ))
+        })?;
+        let (u, sv, v) = (svd.U(), svd.S().column_vector(), svd.V());
+        let r = sv.nrows();
+        let smax = (0..r).map(|k| sv[k]).fold(0.0f64, f64::max);
+        let tol = smax * (n.max(c + 1) as f64) * f64::EPSILON;
+        // B = V Σ⁺ Uᵀ X over the features.
+        let mut utx = Mat::<f64>::zeros(r, p);
+        for k in 0..r {
+            if sv[k] > tol {
+                for j in 0..p {
+                    let mut acc = 0.0;
+                    for i in 0..n {
+                        acc += u[(i, k)] * x[(i, j)];
+                    }
+                    utx[(k, j)] = acc / sv[k];
+                }
+            }
+        }
+        let b = Mat::<f64>::from_fn(c + 1, p, |a, j| {
+            (0..r).map(|k| v[(a, k)] * utx[(k, j)]).sum()
+        });
+        Ok(Residualize { c, b })
+    }
+
+    fn apply(&self, x: MatRef<'_, f64>) -> Result<Mat<f64>, LearnError> {
+        let p = self.b.ncols();
+        if x.ncols() != p + self.c {
+            return Err(LearnError::Parameter(format!(
+                "the model was fitted on {} features and {} covariates, these rows have {} columns",
+                p,
+                self.c,
+                x.ncols()
+            )));
+        }
+        Ok(Mat::from_fn(x.nrows(), p, |i, j| {
+            let fit = self.b[(0, j)]
+                + (0..self.c)
+                    .map(|k| self.b[(k + 1, j)] * x[(i, p + k)])
+                    .sum::<f64>();
+            x[(i, j)] - fit
+        }))
     }
 }
 
@@ -164,6 +258,7 @@ impl Scale {
 /// A recipe fitted on one training set.
 #[derive(Clone, Debug)]
 pub struct Fitted {
+    residual: Option<Residualize>,
     grouped: Option<GroupedModel>,
     scale: Option<Scale>,
     pca: Option<(Pca, usize)>,
@@ -178,6 +273,8 @@ impl Fitted {
     /// # Errors
     /// [`LearnError::Parameter`] when `x` has another column count than the training data.
     pub fn scores(&self, x: MatRef<'_, f64>) -> Result<Vec<f64>, LearnError> {
+        let x_own = self.residual.as_ref().map(|r| r.apply(x)).transpose()?;
+        let x = x_own.as_ref().map_or(x, |m| m.as_ref());
         let mut cur = match &self.grouped {
             Some(g) => g.transform(x)?,
             None => x.to_owned(),

@@ -168,3 +168,68 @@ impl<'a> IntoIterator for &'a Fields {
         self.items.iter()
     }
 }
+
+/// A vertex set as the text of a metadata value: ascending, comma-separated ranges
+/// `a-b` (inclusive) or single indices, e.g. `0-1023,1100,1102-2000`; empty for none.
+/// Used for per-input-vertex masks that a mesh carries in its metadata (the gray-matter
+/// mesh's `spdeshape:input_cortex`).
+pub fn encode_ranges(set: &[bool]) -> String {
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < set.len() {
+        if !set[i] {
+            i += 1;
+            continue;
+        }
+        let a = i;
+        while i + 1 < set.len() && set[i + 1] {
+            i += 1;
+        }
+        out.push(if a == i {
+            a.to_string()
+        } else {
+            format!("{a}-{i}")
+        });
+        i += 1;
+    }
+    out.join(",")
+}
+
+/// The inverse of [`encode_ranges`] for a set of `n` vertices.
+///
+/// # Errors
+/// A piece that is not an index or a range, or an index `>= n`, as a message naming it.
+pub fn decode_ranges(text: &str, n: usize) -> Result<Vec<bool>, String> {
+    let mut set = vec![false; n];
+    for piece in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+        let (a, b) = match piece.split_once('-') {
+            Some((a, b)) => (a.trim().parse::<usize>(), b.trim().parse::<usize>()),
+            None => (piece.parse::<usize>(), piece.parse::<usize>()),
+        };
+        let (Ok(a), Ok(b)) = (a, b) else {
+            return Err(format!("{piece:?} is not an index or a range a-b"));
+        };
+        if a > b || b >= n {
+            return Err(format!("range {piece} is empty or outside 0..{n}"));
+        }
+        set[a..=b].iter_mut().for_each(|x| *x = true);
+    }
+    Ok(set)
+}
+
+#[cfg(test)]
+mod range_tests {
+    use super::*;
+
+    #[test]
+    fn ranges_round_trip_and_refuse_what_is_outside() {
+        let set = [true, true, false, true, false, false, true, true, true];
+        let t = encode_ranges(&set);
+        assert_eq!(t, "0-1,3,6-8");
+        assert_eq!(decode_ranges(&t, 9).unwrap(), set);
+        assert_eq!(encode_ranges(&[false; 4]), "");
+        assert_eq!(decode_ranges("", 4).unwrap(), [false; 4]);
+        assert!(decode_ranges("3-9", 9).unwrap_err().contains("outside"));
+        assert!(decode_ranges("a", 9).unwrap_err().contains("not an index"));
+    }
+}

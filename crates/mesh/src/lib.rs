@@ -38,12 +38,14 @@ mod topology;
 mod tri;
 
 pub use error::MeshError;
-pub use fields::{Field, FieldValues, Fields, Metadata};
+pub use fields::{decode_ranges, encode_ranges, Field, FieldValues, Fields, Metadata};
 pub use geometry::{bounding_box, BoundingBox};
 
 /// Vector helpers on [`Point`]s.
 pub mod vec3 {
-    pub use crate::geometry::{cross, dist, dot, norm, point_triangle, sub, triangle_area};
+    pub use crate::geometry::{
+        closest_on_triangle, cross, dist, dot, norm, point_triangle, sub, triangle_area,
+    };
 }
 pub use points::PointCloud;
 pub use tet::{BoundaryComponent, BoundarySurface, TetMesh, TetTopology, TET_FACES};

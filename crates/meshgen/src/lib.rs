@@ -247,6 +247,7 @@ pub fn generate(
     let mut cortex = cortex;
     // Mask counts are of the input (decimation then takes removed vertices out).
     let input_cortex = cortex.iter().filter(|&&c| c).count();
+    let input_cortex_set = spdeshape_mesh::encode_ranges(&cortex);
     let mut decimation = None;
     if let Some(target) = params.target_faces {
         progress("decimating");
@@ -568,6 +569,10 @@ pub fn generate(
     );
     mesh.metadata
         .insert("spdeshape:mesh".into(), "gray-matter".into());
+    // The input cortex (the mask before decimation): which input vertices must get a value
+    // (docs/math.md §2.5), whether or not the mesh kept them.
+    mesh.metadata
+        .insert("spdeshape:input_cortex".into(), input_cortex_set);
     let pf = mesh.point_fields_mut();
     pf.insert(Field::scalar("source_surface", surf).integer())?;
     pf.insert(Field::scalar("source_vertex", srcv).integer())?;

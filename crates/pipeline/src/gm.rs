@@ -163,7 +163,18 @@ pub fn read_tet(path: &Path) -> Result<TetMesh, PipelineError> {
 /// # Errors
 /// [`PipelineError::Input`] for an index out of range or a file of another length.
 pub fn read_mask(path: &Path, n: usize) -> Result<CortexMask, PipelineError> {
-    let name = path.display().to_string();
+    Ok(CortexMask::Given(
+        read_cortex(path, n)?,
+        path.display().to_string(),
+    ))
+}
+
+/// The cortex of `n` vertices (`true` = cortex) from a FreeSurfer label or a per-vertex
+/// file, as [`read_mask`].
+///
+/// # Errors
+/// As [`read_mask`].
+pub fn read_cortex(path: &Path, n: usize) -> Result<Vec<bool>, PipelineError> {
     let input = |message: String| PipelineError::Input {
         path: path.into(),
         message,
@@ -200,7 +211,7 @@ pub fn read_mask(path: &Path, n: usize) -> Result<CortexMask, PipelineError> {
         }
         f.values.as_slice().iter().map(|&x| x != 0.0).collect()
     };
-    Ok(CortexMask::Given(m, name))
+    Ok(m)
 }
 
 /// The gray-matter mesh of the surfaces in `pial` and `white`. TetGen is located before

@@ -22,7 +22,9 @@ pub mod subject;
 pub mod thickness;
 
 pub use error::PipelineError;
-pub use gm::{gray_matter, gray_matter_of, read_mask, read_surface, read_tet, GmSettings};
+pub use gm::{
+    gray_matter, gray_matter_of, read_cortex, read_mask, read_surface, read_tet, GmSettings,
+};
 pub use landmarks::{landmark_fields, read_selection, write_selection};
 pub use subject::{run_subject, StageRecord, SubjectOutputs, SubjectSettings, Summary};
 pub use thickness::{Thickness, ThicknessMethod};

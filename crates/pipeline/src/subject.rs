@@ -41,6 +41,10 @@ pub struct SubjectSettings {
     pub gm: GmSettings,
     /// Non-null eigenpairs of the spectrum (50); the null ones are stored before them.
     pub eigenpairs: usize,
+    /// The mass matrix of the spectrum, the tHFS and the SIWKS (consistent; the thesis's
+    /// Tables 2-3 also report the lumped mass). The heat field and thickness use the
+    /// stiffness alone and do not depend on it.
+    pub mass: spdeshape_fem::MassKind,
     /// tHFS times (25).
     pub thfs_steps: usize,
     /// SIWKS energies (100).
@@ -66,6 +70,7 @@ impl SubjectSettings {
             outdir,
             gm: GmSettings::default(),
             eigenpairs: 50,
+            mass: spdeshape_fem::MassKind::Consistent,
             thfs_steps: 25,
             siwks_energies: 100,
             landmarks: 200,
@@ -103,7 +108,7 @@ pub struct SubjectOutputs {
     pub gm_report: PathBuf,
     /// Spectrum base name: `spectrum.tsv`, `spectrum.npy`, `spectrum.json`.
     pub spectrum: PathBuf,
-    /// Thickness per input-surface vertex (0 on the medial wall).
+    /// Thickness per input-surface vertex (NaN on the medial wall; docs/math.md §2.5).
     pub thickness: PathBuf,
     /// The tet mesh with `heat` and `thickness` point fields.
     pub thickness_mesh: PathBuf,
@@ -272,6 +277,7 @@ fn trace<'m>(mesh: &'m TetMesh, ops: &FemOperators) -> Result<Traced<'m>, Pipeli
 fn write_thickness(
     mesh: &TetMesh,
     tr: &Traced<'_>,
+    s: &SubjectSettings,
     out: &SubjectOutputs,
 ) -> Result<Ran, PipelineError> {
     let t = Instant::now();
@@ -297,7 +303,27 @@ fn write_thickness(
             "thickness: {failed} trajectories failed both ways (NaN, left out of the per-vertex mean)"
         ));
     }
-    let per = tr.gm.per_input(&values);
+    // Input vertices that the decimation removed are located on the mesh from the input
+    // surfaces (read only when there are such vertices).
+    let surfaces = if tr.gm.missing_cortex().is_empty() {
+        None
+    } else {
+        Some((
+            crate::gm::read_surface(&s.pial)?,
+            crate::gm::read_surface(&s.white)?,
+        ))
+    };
+    let inputs = surfaces
+        .as_ref()
+        .map(|(p, w)| spdeshape_thickness::InputSurfaces {
+            pial: p.vertices(),
+            white: w.vertices(),
+        });
+    let per_input = tr
+        .gm
+        .per_input_located(&values, inputs)
+        .map_err(|e| PipelineError::from(e).in_stage("thickness"))?;
+    let per = per_input.values;
     write_fields(&out.thickness, Field::scalar("thickness", per.clone()))?;
     crate::sidecar::write(
         &out.thickness,
@@ -307,6 +333,13 @@ fn write_thickness(
             ("fallback", "edge-walk (drop)".into()),
             ("fallbacks", fallback.to_string()),
             ("failed", failed.to_string()),
+            ("medial_wall", "NaN".into()),
+            ("medial_wall_vertices", per_input.medial.to_string()),
+            ("located", per_input.located.to_string()),
+            (
+                "located_rule",
+                "input vertices without a mesh vertex: located on the mesh's pial and white triangles (closest point) and interpolated there (docs/math.md §2.5)".into(),
+            ),
         ],
     )?;
     let mut m: TetMesh = mesh.clone();
@@ -319,12 +352,13 @@ fn write_thickness(
     m.point_fields_mut()
         .insert(Field::scalar("thickness", tv))?;
     spdeshape_io::write(&out.thickness_mesh, &Data::Tet(m), &WriteOptions::default())?;
-    let cortex: Vec<f64> = per.iter().copied().filter(|&x| x > 0.0).collect();
+    let cortex: Vec<f64> = per.iter().copied().filter(|x| x.is_finite()).collect();
     let mean = cortex.iter().sum::<f64>() / cortex.len().max(1) as f64;
     Ok(Ran {
         seconds: tr.seconds + t.elapsed().as_secs_f64(),
         details: json!({ "method": "streamline", "fallback_method": "edge-walk", "mean": mean,
-                         "fallback": fallback, "failed": failed }),
+                         "fallback": fallback, "failed": failed, "located": per_input.located,
+                         "medial_wall": per_input.medial }),
         warnings,
     })
 }
@@ -426,13 +460,17 @@ pub fn run_subject(
         None => read_tet(&out.gm)?,
     };
 
+    let fem_params = FemParams {
+        mass: s.mass,
+        ..FemParams::default()
+    };
     // The operators are assembled on first need: a rerun whose stages are all done skips it.
     let ops_cell: OnceCell<FemOperators> = OnceCell::new();
     let ops = || -> Result<&FemOperators, PipelineError> {
         if let Some(o) = ops_cell.get() {
             return Ok(o);
         }
-        let o = spdeshape_fem::assemble_tet(&mesh, &FemParams::default())?;
+        let o = spdeshape_fem::assemble_tet(&mesh, &fem_params)?;
         Ok(ops_cell.get_or_init(|| o))
     };
 
@@ -449,7 +487,7 @@ pub fn run_subject(
         path_with(&out.spectrum, "json"),
     ];
     let spec_refs: Vec<&Path> = spec_files.iter().map(|p| p.as_path()).collect();
-    let key_s = json!({ "mesh": gm_key, "k": s.eigenpairs });
+    let key_s = json!({ "mesh": gm_key, "k": s.eigenpairs, "mass": fem_params.mass.name() });
     let prev_s = st.done("spectrum", &key_s, &spec_refs);
     let key_t = json!({ "mesh": gm_key });
     let prev_t = st.done("thickness", &key_t, &[&out.thickness, &out.thickness_mesh]);
@@ -474,7 +512,7 @@ pub fn run_subject(
         let (spec, info) =
             eigenpairs_beyond_null(ops, s.eigenpairs, &EigenParams::default(), &mut |_, _| {})
                 .map_err(|e| PipelineError::from(e).in_stage("spectrum"))?;
-        let header = SpectrumHeader::new(MeshRef::Tet(&mesh), &FemParams::default(), &spec, &info);
+        let header = SpectrumHeader::new(MeshRef::Tet(&mesh), &fem_params, &spec, &info);
         spdeshape_spectrum::write_spectrum(&out.spectrum, &spec, &info.residuals, &header)?;
         let mut warnings = Vec::new();
         if info.zero_eigenvalues > 1 {
@@ -496,7 +534,7 @@ pub fn run_subject(
             return Ok(None);
         }
         let traced = trace(&mesh, shared_ops.expect("assembled when thickness runs"))?;
-        let ran = write_thickness(&mesh, &traced, &out)?;
+        let ran = write_thickness(&mesh, &traced, s, &out)?;
         Ok(Some((traced, ran)))
     };
     let landmarks_side = || -> Result<Option<Ran>, PipelineError> {
@@ -592,7 +630,7 @@ pub fn run_subject(
         write_fields(&out.thfs, matrix_field("thfs", &f))?;
         write_fields(&out.thfs_vector, Field::scalar("thfs_vector", v))?;
         let set = [
-            ("mass", FemParams::default().mass.name().to_string()),
+            ("mass", fem_params.mass.name().to_string()),
             ("non_null_eigenpairs", s.eigenpairs.to_string()),
             ("steps", s.thfs_steps.to_string()),
             ("dt_factor", params.dt_factor.to_string()),
@@ -632,7 +670,7 @@ pub fn run_subject(
             &out.siwks,
             "subject",
             &[
-                ("mass", FemParams::default().mass.name().to_string()),
+                ("mass", fem_params.mass.name().to_string()),
                 ("non_null_eigenpairs", s.eigenpairs.to_string()),
                 ("siwks_norm", "lambda_K^(-d/2)".into()),
                 ("energies", s.siwks_energies.to_string()),
@@ -658,8 +696,8 @@ pub fn run_subject(
     let k = &s.kernel;
     let settings = json!({
         "gm_mesh": serde_json::to_value(&s.gm).unwrap_or(Value::Null),
-        "mass": FemParams::default().mass.name(),
-        "stiffness_scale": FemParams::default().stiffness_scale,
+        "mass": fem_params.mass.name(),
+        "stiffness_scale": fem_params.stiffness_scale,
         "non_null_eigenpairs": s.eigenpairs,
         "thfs_steps": s.thfs_steps,
         "trajectories": "streamline, edge-walk fallback",

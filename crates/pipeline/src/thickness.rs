@@ -1,9 +1,9 @@
 //! Cortical thickness of a gray-matter tet mesh by any of the four estimators, in one call
 //! shared by `spdeshape thickness` and the Python package (docs/math.md §2).
-use spdeshape_thickness::closest::{capped_mean, closest_point};
+use spdeshape_thickness::closest::closest_point;
 use spdeshape_thickness::eulerian::eulerian;
 use spdeshape_thickness::trace::{trace_all, Method, Outcome, Score};
-use spdeshape_thickness::{GrayMatter, HeatField, Label};
+use spdeshape_thickness::{GrayMatter, HeatField, InputSurfaces, Label, PerInput};
 
 use crate::PipelineError;
 
@@ -117,18 +117,28 @@ impl Thickness {
     }
 
     /// One value per vertex of the input surfaces (`gm.input_vertices` of them): the mean of
-    /// the pial and white starts of each input vertex; for the closest-point baseline the
-    /// mean capped at `cap` (FreeSurfer's rule). 0 on the medial wall.
+    /// the pial and white starts of each input vertex, a cortex vertex that the decimation
+    /// removed located on the mesh's surfaces from its `inputs` positions and interpolated
+    /// there ([`GrayMatter::per_input_located`], docs/math.md §2.5); for the closest-point
+    /// baseline the mean capped at `cap` (FreeSurfer's rule). NaN on the medial wall.
+    ///
+    /// # Errors
+    /// [`PipelineError::Thickness`] when cortex vertices have no copy in the mesh and no
+    /// input surfaces are given, or those have another vertex count.
     pub fn per_input_vertex(
         &self,
         gm: &GrayMatter<'_>,
         method: ThicknessMethod,
         cap: f64,
-    ) -> Vec<f64> {
+        inputs: Option<InputSurfaces<'_>>,
+    ) -> Result<PerInput, PipelineError> {
+        let mut p = gm.per_input_located(&self.values, inputs)?;
         if method == ThicknessMethod::ClosestPoint {
-            capped_mean(gm, &self.values, cap)
-        } else {
-            gm.per_input(&self.values)
+            p.values
+                .iter_mut()
+                .filter(|x| !x.is_nan())
+                .for_each(|x| *x = x.min(cap));
         }
+        Ok(p)
     }
 }

@@ -88,13 +88,19 @@ fn feature(name: &str) -> PyResult<FeatureKind> {
     })
 }
 
-/// The settings that choose a cohort's feature tables (features, landmarks, mode, field).
+/// How per-vertex features are compared: the template (a sphere file or a FreeSurfer subject
+/// folder), its cortex mask, the resampling (`"barycentric"` or `"nearest"`) and the FWHM.
+type Correspondence = (Option<PathBuf>, Option<PathBuf>, String, f64);
+
+/// The settings that choose a cohort's feature tables (features, landmarks, mode, field,
+/// correspondence).
 fn table_settings(
     groups: Vec<String>,
     features: &[String],
     landmarks: Vec<usize>,
     mode: &str,
     field: Option<String>,
+    (template, template_mask, resample, fwhm): Correspondence,
 ) -> PyResult<ClassifySettings> {
     let mut s = ClassifySettings::new(
         features
@@ -106,13 +112,63 @@ fn table_settings(
     s.landmarks = landmarks;
     s.mode = mode_of(mode)?;
     s.field = field;
+    if template_mask.is_some() && template.is_none() {
+        return Err(parameter("template_mask needs template"));
+    }
+    s.template = template.map(|path| spdeshape_cohort::TemplateSource {
+        path,
+        mask: template_mask,
+    });
+    s.resample = match resample.as_str() {
+        "barycentric" => spdeshape_cohort::Resample::Barycentric,
+        "nearest" => spdeshape_cohort::Resample::Nearest,
+        o => {
+            return Err(parameter(format!(
+                "resample {o:?} is not \"barycentric\" or \"nearest\""
+            )))
+        }
+    };
+    s.fwhm = fwhm;
     Ok(s)
+}
+
+/// Writes a cohort manifest from a FreeSurfer SUBJECTS_DIR (`hemi` `"lh"`, `"rh"` or
+/// `"both"`; `labels` a TSV with `id`, `label` and covariate columns) to `output`; returns
+/// the subject folders left out with the reason, as `(id, reason)` pairs.
+#[pyfunction]
+#[pyo3(signature = (subjects_dir, output, subjects=None, hemi="lh", labels=None))]
+pub fn cohort_manifest(
+    subjects_dir: PathBuf,
+    output: PathBuf,
+    subjects: Option<Vec<String>>,
+    hemi: &str,
+    labels: Option<PathBuf>,
+) -> PyResult<Vec<(String, String)>> {
+    let hemis: &[&str] = match hemi {
+        "lh" => &["lh"],
+        "rh" => &["rh"],
+        "both" => &["lh", "rh"],
+        o => {
+            return Err(parameter(format!(
+                "hemi {o:?} is not \"lh\", \"rh\" or \"both\""
+            )))
+        }
+    };
+    let m = spdeshape_cohort::freesurfer::manifest_from_subjects_dir(
+        &subjects_dir,
+        subjects.as_deref(),
+        hemis,
+        labels.as_deref(),
+    )
+    .py()?;
+    spdeshape_io::write_bytes(&output, m.text.as_bytes()).py()?;
+    Ok(m.left_out)
 }
 
 /// Classifies the subjects of a cohort folder by group: the report (every feature, landmark
 /// count and classifier; mean ± std of ACC, SEN, SPE, AUC) as a dict.
 #[pyfunction]
-#[pyo3(signature = (outdir, groups, features=vec!["thfs".to_string()], landmarks=vec![200], classifiers=Vec::new(), mode="pca_axes", folds=10, repeats=10, seed=0, standardize=false, pca=None, tune=false, pooling="concat", field=None))]
+#[pyo3(signature = (outdir, groups, features=vec!["thfs".to_string()], landmarks=vec![200], classifiers=Vec::new(), mode="pca_axes", folds=10, repeats=10, seed=0, standardize=false, pca=None, tune=false, pooling="concat", field=None, template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0, covariates=Vec::new()))]
 #[allow(clippy::too_many_arguments)]
 pub fn cohort_classify<'py>(
     py: Python<'py>,
@@ -130,8 +186,21 @@ pub fn cohort_classify<'py>(
     tune: bool,
     pooling: &str,
     field: Option<String>,
+    template: Option<PathBuf>,
+    template_mask: Option<PathBuf>,
+    resample: String,
+    fwhm: f64,
+    covariates: Vec<String>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let mut s = table_settings(groups, &features, landmarks, mode, field)?;
+    let mut s = table_settings(
+        groups,
+        &features,
+        landmarks,
+        mode,
+        field,
+        (template, template_mask, resample, fwhm),
+    )?;
+    s.covariates = covariates;
     s.classifiers = classifiers
         .iter()
         .map(|c| classifier(c, 1.0, None, 100))
@@ -167,7 +236,8 @@ pub fn cohort_classify<'py>(
 /// row's subject and group) and `tables`, one `subjects × features` array per
 /// `KIND_L{N}` (as `spdeshape cohort features` names its files).
 #[pyfunction]
-#[pyo3(signature = (outdir, groups, features=vec!["siwks".to_string()], landmarks=vec![200], mode="pca_axes", field=None))]
+#[pyo3(signature = (outdir, groups, features=vec!["siwks".to_string()], landmarks=vec![200], mode="pca_axes", field=None, template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0))]
+#[allow(clippy::too_many_arguments)]
 pub fn cohort_features<'py>(
     py: Python<'py>,
     outdir: PathBuf,
@@ -176,8 +246,19 @@ pub fn cohort_features<'py>(
     landmarks: Vec<usize>,
     mode: &str,
     field: Option<String>,
+    template: Option<PathBuf>,
+    template_mask: Option<PathBuf>,
+    resample: String,
+    fwhm: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let s = table_settings(groups, &features, landmarks, mode, field)?;
+    let s = table_settings(
+        groups,
+        &features,
+        landmarks,
+        mode,
+        field,
+        (template, template_mask, resample, fwhm),
+    )?;
     let t = py.detach(|| spdeshape_cohort::feature_tables(&outdir, &s).py())?;
     let out = pyo3::types::PyDict::new(py);
     out.set_item("ids", &t.ids)?;

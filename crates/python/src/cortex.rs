@@ -16,7 +16,7 @@ use spdeshape_thickness::thfs::{thfs as thfs_of, vector_form, ThfsParams};
 use spdeshape_thickness::trace::{trace_all, Method, Score};
 use spdeshape_thickness::{heat_field as heat_of, GrayMatter, Label};
 
-use crate::convert::{array2, data_dict, json, mat, tet_mesh, tri_mesh};
+use crate::convert::{array2, data_dict, json, mat, points, tet_mesh, tri_mesh};
 use crate::error::{parameter, IntoPy};
 use crate::progress;
 use crate::spectral::fem_params;
@@ -65,9 +65,13 @@ pub fn heat_field<'py>(py: Python<'py>, mesh: &Bound<'py, PyAny>) -> PyResult<Bo
 }
 
 /// Thickness of a gray-matter mesh: a dict with `per_vertex` (n,), `per_input` (input
-/// vertices,) or None, `outcome` (n,), `end` (n, 3), `fallback`, `failed`, `heat` (n,).
+/// vertices,; NaN on the medial wall) or None, `located` (input vertices without a mesh
+/// vertex, interpolated at their place on the mesh from `pial` and `white`, the input
+/// surfaces' (input vertices, 3) positions), `outcome` (n,), `end` (n, 3), `fallback`,
+/// `failed`, `heat` (n,).
 #[pyfunction]
-#[pyo3(signature = (mesh, method="streamline", score="drop", sides="both", cap=5.0))]
+#[pyo3(signature = (mesh, method="streamline", score="drop", sides="both", cap=5.0, pial=None, white=None))]
+#[allow(clippy::too_many_arguments)]
 pub fn thickness<'py>(
     py: Python<'py>,
     mesh: &Bound<'py, PyAny>,
@@ -75,7 +79,18 @@ pub fn thickness<'py>(
     score: &str,
     sides: &str,
     cap: f64,
+    pial: Option<&Bound<'py, PyAny>>,
+    white: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let surfaces = match (pial, white) {
+        (Some(p), Some(w)) => Some((points(p, "pial")?, points(w, "white")?)),
+        (None, None) => None,
+        _ => {
+            return Err(parameter(
+                "pial and white go together: give both input surfaces' positions or neither",
+            ))
+        }
+    };
     let method = match method {
         "streamline" => ThicknessMethod::Streamline,
         "edge-walk" => ThicknessMethod::EdgeWalk(self::score(score)?),
@@ -97,7 +112,14 @@ pub fn thickness<'py>(
         let gm = GrayMatter::new(&m).py()?;
         let heat = heat_of(&gm).py()?;
         let t = spdeshape_pipeline::thickness::thickness(&gm, &heat, method, &from).py()?;
-        let per_input = (gm.input_vertices > 0).then(|| t.per_input_vertex(&gm, method, cap));
+        let inputs = surfaces
+            .as_ref()
+            .map(|(p, w)| spdeshape_thickness::InputSurfaces { pial: p, white: w });
+        let per_input = if gm.input_vertices > 0 {
+            Some(t.per_input_vertex(&gm, method, cap, inputs).py()?)
+        } else {
+            None
+        };
         let mut outcome = vec![f64::NAN; n];
         let mut ends = vec![[f64::NAN; 3]; n];
         for &(v, o) in &t.outcomes {
@@ -113,7 +135,11 @@ pub fn thickness<'py>(
         "per_vertex",
         PyArray1::from_vec(py, t.per_mesh_vertex(n, method, cap)),
     )?;
-    d.set_item("per_input", per_input.map(|p| PyArray1::from_vec(py, p)))?;
+    d.set_item("located", per_input.as_ref().map_or(0, |p| p.located))?;
+    d.set_item(
+        "per_input",
+        per_input.map(|p| PyArray1::from_vec(py, p.values)),
+    )?;
     d.set_item("outcome", PyArray1::from_vec(py, outcome))?;
     d.set_item("end", points_array(py, &ends)?)?;
     d.set_item("fallback", t.fallback)?;

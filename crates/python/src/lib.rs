@@ -47,6 +47,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(cohort::cohort_summary, m)?)?;
     m.add_function(wrap_pyfunction!(cohort::cohort_classify, m)?)?;
     m.add_function(wrap_pyfunction!(cohort::cohort_features, m)?)?;
+    m.add_function(wrap_pyfunction!(cohort::cohort_manifest, m)?)?;
     m.add_function(wrap_pyfunction!(cohort::simulate_cohort, m)?)?;
     m.add_function(wrap_pyfunction!(picture::render, m)?)?;
     m.add_function(wrap_pyfunction!(picture::view, m)?)?;

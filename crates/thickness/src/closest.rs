@@ -58,11 +58,17 @@ impl Soup {
         })
     }
 
-    /// Distance from `q` to the closest point of the soup. Exact: candidate triangles are
-    /// those around the nearest vertices, and the candidate set grows until the farthest
-    /// vertex examined is beyond the best distance plus the longest edge (no triangle
-    /// further away can be closer).
+    /// Distance from `q` to the closest point of the soup (see [`Soup::closest`]).
     pub fn distance(&self, q: &Point) -> f64 {
+        self.closest(q).distance
+    }
+
+    /// The closest point of the soup to `q`: its face, barycentric coordinates on that
+    /// face's corners and the distance. Exact: candidate triangles are those around the
+    /// nearest vertices, and the candidate set grows until the farthest vertex examined is
+    /// beyond the best distance plus the longest edge (no triangle further away can be
+    /// closer). Ties go to the face met first (nearest vertex first, then face order).
+    pub fn closest(&self, q: &Point) -> Closest {
         let mut k = 16usize;
         loop {
             let near = self
@@ -70,27 +76,49 @@ impl Soup {
                 .query(q)
                 .nearest_n::<SquaredEuclidean<f64>>(NonZero::new(k).expect("k > 0"))
                 .execute();
-            let mut best = f64::INFINITY;
+            let mut best = Closest {
+                face: [0; 3],
+                weights: [1.0, 0.0, 0.0],
+                distance: f64::INFINITY,
+            };
             let mut far: f64 = 0.0;
             for nn in &near {
                 far = far.max(nn.distance.sqrt());
                 for &f in &self.vertex_faces[self.ids[nn.item as usize] as usize] {
                     let t = self.faces[f as usize];
-                    let d = point_triangle(
+                    let (p, w) = vec3::closest_on_triangle(
                         q,
                         &self.vertices[t[0] as usize],
                         &self.vertices[t[1] as usize],
                         &self.vertices[t[2] as usize],
                     );
-                    best = best.min(d);
+                    let d = vec3::dist(q, &p);
+                    if d < best.distance {
+                        best = Closest {
+                            face: t,
+                            weights: w,
+                            distance: d,
+                        };
+                    }
                 }
             }
-            if far >= best + self.max_edge || k >= self.ids.len() {
+            if far >= best.distance + self.max_edge || k >= self.ids.len() {
                 return best;
             }
             k *= 4;
         }
     }
+}
+
+/// The answer of [`Soup::closest`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Closest {
+    /// The face's three vertices.
+    pub face: [u32; 3],
+    /// Barycentric coordinates of the closest point on `face` (non-negative, sum 1).
+    pub weights: [f64; 3],
+    /// Distance from the query.
+    pub distance: f64,
 }
 
 pub use spdeshape_mesh::vec3::point_triangle;
@@ -136,7 +164,7 @@ pub fn closest_point(
 /// The FreeSurfer-style thickness per input-surface vertex (docs/math.md §2):
 /// `min(cap, ½[dist(w_v, Pial) + dist(p_v, White)])`, the cap applied to the mean of the
 /// two directions (as `mris_thickness` truncates the thickness), not to each direction;
-/// 0 where the vertex has no copy in the mesh (the medial wall).
+/// NaN where the vertex has no copy in the mesh (the medial wall).
 ///
 /// # Errors
 /// As [`closest_point`]; [`ThicknessError::Parameter`] for a cap that is not positive.
@@ -157,6 +185,6 @@ pub fn closest_point_thickness(gm: &GrayMatter<'_>, cap: f64) -> Result<Vec<f64>
 pub fn capped_mean(gm: &GrayMatter<'_>, values: &[(u32, f64)], cap: f64) -> Vec<f64> {
     gm.per_input(values)
         .into_iter()
-        .map(|x| x.min(cap))
+        .map(|x| if x.is_nan() { x } else { x.min(cap) })
         .collect()
 }

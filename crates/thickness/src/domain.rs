@@ -24,6 +24,10 @@ pub struct GrayMatter<'a> {
     /// Vertex count of the input surfaces (metadata `spdeshape:input_vertices`, else one
     /// more than the largest `source_vertex`).
     pub input_vertices: usize,
+    /// Per input-surface vertex, whether it is cortex (metadata `spdeshape:input_cortex`,
+    /// the mask before decimation); `None` for meshes that do not say, where the input
+    /// vertices with a copy in the mesh are taken as the cortex.
+    pub input_cortex: Option<Vec<bool>>,
     /// Per tet, the tet across face `i` (opposite corner `i`, [`TET_FACES`] order), or
     /// `u32::MAX` on the boundary.
     pub neighbours: Vec<[u32; 4]>,
@@ -82,6 +86,14 @@ impl<'a> GrayMatter<'a> {
                     .max()
                     .map_or(0, |m| (m + 1).max(0) as usize)
             });
+        if let Some(text) = mesh.metadata.get("spdeshape:input_cortex") {
+            g.input_cortex = Some(spdeshape_mesh::decode_ranges(text, g.input_vertices).map_err(|e| {
+                ThicknessError::Labels(format!(
+                    "the mesh's metadata spdeshape:input_cortex does not fit its {} input vertices: {e}; remake the mesh with `spdeshape gm-mesh`",
+                    g.input_vertices
+                ))
+            })?);
+        }
         Ok(g)
     }
 
@@ -142,6 +154,7 @@ impl<'a> GrayMatter<'a> {
             labels,
             source: vec![-1; n],
             input_vertices: 0,
+            input_cortex: None,
             neighbours,
             vertex_tets: mesh.vertex_tets(),
             mean_edge,
@@ -151,7 +164,8 @@ impl<'a> GrayMatter<'a> {
 
     /// Per input-surface vertex (`input_vertices` values): the mean of the values given for
     /// the mesh vertices that come from it (its pial and its white copy), NaN values
-    /// skipped; 0 where there is none (the medial wall, as FreeSurfer writes it).
+    /// skipped; NaN where there is none (the medial wall, and input vertices that the
+    /// decimation removed: [`GrayMatter::per_input_located`] gives those their value).
     pub fn per_input(&self, values: &[(u32, f64)]) -> Vec<f64> {
         let mut sum = vec![0.0; self.input_vertices];
         let mut count = vec![0u32; self.input_vertices];
@@ -164,7 +178,7 @@ impl<'a> GrayMatter<'a> {
         }
         sum.iter()
             .zip(&count)
-            .map(|(&s, &c)| if c > 0 { s / c as f64 } else { 0.0 })
+            .map(|(&s, &c)| if c > 0 { s / c as f64 } else { f64::NAN })
             .collect()
     }
 

@@ -20,9 +20,11 @@ mod domain;
 mod error;
 pub mod eulerian;
 mod heat;
+mod inputs;
 pub mod thfs;
 pub mod trace;
 
 pub use domain::{GrayMatter, Label};
 pub use error::ThicknessError;
 pub use heat::{heat_field, heat_field_with, HeatField};
+pub use inputs::{InputSurfaces, PerInput};
