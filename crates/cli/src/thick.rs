@@ -210,7 +210,7 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
             ("from", format!("{:?}", a.from)),
             (
                 "per_input_vertex",
-                "mean of the pial and white starts; input vertices without a mesh vertex located on the mesh's surfaces and interpolated (docs/math.md §2.5)".to_string(),
+                "mean of the pial and white starts; input vertices without a mesh vertex located on the mesh's surfaces and interpolated there (docs/math.md §2.5)".to_string(),
             ),
             ("located", located.to_string()),
             ("medial_wall", "NaN".to_string()),

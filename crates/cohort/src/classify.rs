@@ -54,7 +54,8 @@ pub struct ClassifySettings {
     /// Smoothing on the template surface before classification or statistics, as a FWHM in
     /// the template's millimetres (0: none; needs `template`).
     pub fwhm: f64,
-    /// Implicit Euler steps of the smoothing (10).
+    /// Implicit Euler steps of the smoothing (50: the kernel's FWHM within 2 % of the
+    /// Gaussian's, docs/math.md §11.3).
     pub smoothing_steps: usize,
     /// Manifest columns regressed out of every feature inside each training fold (numeric
     /// columns as they are, other columns one-hot encoded).
@@ -91,7 +92,7 @@ impl ClassifySettings {
             template: None,
             resample: Resample::Barycentric,
             fwhm: 0.0,
-            smoothing_steps: 10,
+            smoothing_steps: 50,
             covariates: Vec::new(),
         }
     }

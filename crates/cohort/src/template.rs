@@ -66,6 +66,22 @@ pub struct Location {
     pub inside: bool,
 }
 
+/// How far outside a triangle (in barycentric weight) a point still counts as inside it:
+/// rounding of points on an edge or a vertex.
+const INSIDE_TOL: f64 = 1e-12;
+
+/// `loc` with its weights clamped to `>= 0` and renormalized.
+fn clamped(mut loc: Location) -> Location {
+    let w = loc.weights.map(|x| x.max(0.0));
+    let s = w[0] + w[1] + w[2];
+    loc.weights = if s > 0.0 {
+        w.map(|x| x / s)
+    } else {
+        [1.0, 0.0, 0.0]
+    };
+    loc
+}
+
 /// Point location on a registered sphere (module docs).
 pub struct SphereLocator {
     points: Vec<Point>,
@@ -166,15 +182,17 @@ impl SphereLocator {
                             Location {
                                 face: t,
                                 weights: w,
-                                inside: worst >= 0.0,
+                                // A point on an edge or a vertex may come out a rounding
+                                // error outside.
+                                inside: worst >= -INSIDE_TOL,
                             },
                         ));
                     }
                 }
             }
-            if let Some((s, loc)) = best {
-                if s >= 0.0 {
-                    return loc;
+            if let Some((_, loc)) = best {
+                if loc.inside {
+                    return clamped(loc);
                 }
             }
             if k >= self.points.len() || k >= 512 {
@@ -183,16 +201,7 @@ impl SphereLocator {
             k = (k * 4).min(self.points.len());
         }
         match best {
-            Some((_, mut loc)) => {
-                let w = loc.weights.map(|x| x.max(0.0));
-                let s = w[0] + w[1] + w[2];
-                loc.weights = if s > 0.0 {
-                    w.map(|x| x / s)
-                } else {
-                    [1.0, 0.0, 0.0]
-                };
-                loc
-            }
+            Some((_, loc)) => clamped(loc),
             None => {
                 let v = self.nearest(&q);
                 Location {

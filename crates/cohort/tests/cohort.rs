@@ -322,3 +322,192 @@ fn a_deep_gp_classifies_the_simulated_cohort_from_its_exported_feature_tables() 
         }
     }
 }
+
+/// A native simulated cohort (each subject its own triangulation, in a FreeSurfer
+/// SUBJECTS_DIR) through `cohort manifest`, the pipeline with decimation on, and the
+/// template: our own thickness, resampled through each subject's sphere.
+fn native_cohort(dir: &Path, per_group: usize, effect: f64) -> (std::path::PathBuf, Manifest) {
+    let simd = dir.join("sim");
+    let mut s = SimulateSettings::new(
+        data("fsaverage5/pial_left.gii.gz"),
+        data("fsaverage5/white_left.gii.gz"),
+        simd.clone(),
+    );
+    s.per_group = per_group;
+    s.effect = effect;
+    s.native = Some(spdeshape_cohort::simulate::Native::new(data(
+        "fsaverage5/sphere_left.gii.gz",
+    )));
+    let labels = simulate_cohort(&s).unwrap();
+    let m = spdeshape_cohort::freesurfer::manifest_from_subjects_dir(
+        &simd.join("subjects"),
+        None,
+        &["lh"],
+        Some(&labels),
+    )
+    .unwrap();
+    assert_eq!((m.subjects, m.rows), (2 * per_group, 2 * per_group));
+    let mpath = dir.join("cohort.tsv");
+    std::fs::write(&mpath, &m.text).unwrap();
+    let manifest = Manifest::read(&mpath).unwrap();
+    // Every subject has a vertex count of its own.
+    let counts: std::collections::BTreeSet<usize> = manifest
+        .subjects
+        .iter()
+        .map(|s| {
+            spdeshape_pipeline::read_surface(&s.pial)
+                .unwrap()
+                .n_vertices()
+        })
+        .collect();
+    assert!(counts.len() > per_group, "{counts:?}");
+    let mut template = SubjectSettings::new("".into(), "".into(), "".into());
+    template.gm.faces = Some(8000);
+    template.gm.max_volume = Some(20.0);
+    template.eigenpairs = 12;
+    template.landmarks = 20;
+    let out = dir.join("study");
+    let summary = run_cohort(&manifest, &out, &InProcess { template }, 2, &|_| {}).unwrap();
+    assert!(
+        summary.unfinished().is_empty(),
+        "{:?}",
+        summary.unfinished()
+    );
+    (simd, manifest)
+}
+
+#[test]
+fn a_native_cohort_is_compared_on_the_template_with_our_own_thickness() {
+    let d = tempfile::tempdir().unwrap();
+    let (simd, manifest) = native_cohort(d.path(), 8, 0.35);
+    let out = d.path().join("study");
+    // Every cortex vertex of every subject has a finite positive thickness, the medial wall
+    // (and only it) is NaN.
+    for s in &manifest.subjects {
+        let t = spdeshape_cohort::features::read_field(
+            &spdeshape_cohort::subject_dir(&out, &s.id),
+            "thickness.shape.gii",
+        )
+        .unwrap();
+        let cortex = spdeshape_pipeline::read_cortex(s.mask.as_ref().unwrap(), t.len()).unwrap();
+        for (v, (&x, &c)) in t.iter().zip(&cortex).enumerate() {
+            assert_eq!(x.is_nan(), !c, "subject {} vertex {v}: {x}", s.id);
+            assert!(!c || x > 0.0, "subject {} vertex {v}: {x}", s.id);
+        }
+    }
+    // Without a template, vertex i of two subjects is no common place: refused.
+    let e = classify(&out, &thickness_settings(4, 2))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("pass --template"), "{e}");
+    let mut s = thickness_settings(4, 2);
+    s.template = Some(spdeshape_cohort::TemplateSource {
+        path: simd.join("template"),
+        mask: None,
+    });
+    let r = classify(&out, &s).unwrap();
+    assert!(r.rows[0].acc.0 >= 0.85, "{:?}", r.rows[0]);
+    assert!(
+        r.settings["correspondence"]
+            .as_str()
+            .unwrap()
+            .contains("template"),
+        "{}",
+        r.settings
+    );
+    // The t-map is on the template's vertices; its most negative vertices lie in the
+    // thinned region (region.npy is on the template's vertices too).
+    let t = thickness_t(&out, &s, "AD", "CU").unwrap();
+    let w = read_region(&simd).unwrap();
+    assert_eq!(t.len(), w.len());
+    let mut order: Vec<usize> = (0..t.len()).filter(|&v| t[v].is_finite()).collect();
+    order.sort_by(|&a, &b| t[a].total_cmp(&t[b]));
+    let inside = order[..100].iter().filter(|&&v| w[v] > 0.1).count();
+    assert!(
+        inside >= 80,
+        "{inside} of the 100 most negative t in the region"
+    );
+    // Nearest-vertex resampling and smoothing find it as well.
+    s.resample = spdeshape_cohort::Resample::Nearest;
+    s.fwhm = 10.0;
+    let r = classify(&out, &s).unwrap();
+    assert!(r.rows[0].acc.0 >= 0.85, "{:?}", r.rows[0]);
+}
+
+#[test]
+fn a_native_cohort_without_an_effect_is_at_chance() {
+    let d = tempfile::tempdir().unwrap();
+    let (simd, _) = native_cohort(d.path(), 8, 0.0);
+    let mut s = thickness_settings(4, 5);
+    s.template = Some(spdeshape_cohort::TemplateSource {
+        path: simd.join("template"),
+        mask: None,
+    });
+    let r = classify(&d.path().join("study"), &s).unwrap();
+    // 3 binomial standard deviations of one repetition's accuracy over 16 subjects.
+    let bound = 3.0 * (0.25f64 / 16.0).sqrt();
+    assert!((r.rows[0].acc.0 - 0.5).abs() < bound, "{:?}", r.rows[0]);
+}
+
+#[test]
+fn a_covariate_regressed_out_inside_the_folds_removes_what_it_alone_explains() {
+    use spdeshape_testkit::Rng;
+    let d = tempfile::tempdir().unwrap();
+    let simd = d.path().join("sim");
+    let manifest = sim(&simd, 15, 0.0);
+    // An age column associated with the group (AD older), nothing else told apart.
+    let text = std::fs::read_to_string(&manifest).unwrap();
+    let mut lines = text.lines();
+    let mut with_age = format!("{}\tage\n", lines.next().unwrap());
+    let mut ages = Vec::new();
+    for (i, l) in lines.enumerate() {
+        let age = if l.contains("\tAD\t") { 72.0 } else { 60.0 } + (i % 15) as f64 * 0.8;
+        ages.push(age);
+        with_age.push_str(&format!("{l}\t{age}\n"));
+    }
+    let m2 = simd.join("manifest_age.tsv");
+    std::fs::write(&m2, with_age).unwrap();
+    let out = d.path().join("cohort");
+    let m = proxy_cohort(&simd, &m2, &out);
+    // Each subject's thickness: its own pial-white distance, thinned with age alone, plus
+    // noise of its own.
+    let mut rng = spdeshape_testkit::rng(7);
+    for (s, age) in m.subjects.iter().zip(&ages) {
+        let dir = spdeshape_cohort::subject_dir(&out, &s.id);
+        let t = spdeshape_cohort::features::read_field(&dir, "thickness.shape.gii").unwrap();
+        let t: Vec<f64> = t
+            .iter()
+            .map(|x| x - 0.01 * (age - 66.0) + 0.05 * (rng.random::<f64>() - 0.5))
+            .collect();
+        let mut fs = spdeshape_mesh::Fields::new(t.len(), false);
+        fs.insert(spdeshape_mesh::Field::scalar("thickness", t))
+            .unwrap();
+        spdeshape_io::write(
+            &dir.join("thickness.shape.gii"),
+            &spdeshape_io::Data::Fields(fs),
+            &Default::default(),
+        )
+        .unwrap();
+    }
+    let mut s = thickness_settings(5, 4);
+    s.landmarks = vec![500];
+    let without = classify(&out, &s).unwrap();
+    s.covariates = vec!["age".into()];
+    let with = classify(&out, &s).unwrap();
+    eprintln!(
+        "ACC without the covariate {:?}, with it {:?}",
+        without.rows[0].acc, with.rows[0].acc
+    );
+    let bound = 3.0 * (0.25f64 / 30.0).sqrt();
+    assert!(without.rows[0].acc.0 >= 0.9, "{:?}", without.rows[0]);
+    assert!(
+        (with.rows[0].acc.0 - 0.5).abs() < bound,
+        "{:?}",
+        with.rows[0]
+    );
+    assert_eq!(with.settings["covariates"][0], "age");
+    // A categorical covariate is one-hot encoded; a missing one is an error naming it.
+    s.covariates = vec!["sex".into()];
+    let e = classify(&out, &s).unwrap_err().to_string();
+    assert!(e.contains("\"sex\""), "{e}");
+}

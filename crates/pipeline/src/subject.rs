@@ -321,7 +321,7 @@ fn write_thickness(
         });
     let per_input = tr
         .gm
-        .per_input_located(&values, inputs)
+        .per_input_located(&values, inputs, spdeshape_thickness::Locate::Interpolate)
         .map_err(|e| PipelineError::from(e).in_stage("thickness"))?;
     let per = per_input.values;
     write_fields(&out.thickness, Field::scalar("thickness", per.clone()))?;
@@ -426,6 +426,9 @@ pub fn run_subject(
         "max_volume": s.gm.max_volume, "radius_edge": s.gm.radius_edge, "rounds": s.gm.rounds,
         "push": s.gm.push, "wall_tol": s.gm.wall_tol, "escalate": s.gm.escalate,
         "max_move": s.gm.max_move, "remesh": s.gm.remesh,
+        // 2: the mesh records the input cortex (spdeshape:input_cortex) that the thickness
+        // of every input vertex needs; folders made before are meshed again.
+        "layout": 2,
     });
     let mut fresh: Option<TetMesh> = None;
     if let Some(prev) = st.done("gm-mesh", &key, &[&out.gm, &out.gm_report]) {
@@ -489,7 +492,8 @@ pub fn run_subject(
     let spec_refs: Vec<&Path> = spec_files.iter().map(|p| p.as_path()).collect();
     let key_s = json!({ "mesh": gm_key, "k": s.eigenpairs, "mass": fem_params.mass.name() });
     let prev_s = st.done("spectrum", &key_s, &spec_refs);
-    let key_t = json!({ "mesh": gm_key });
+    // "per_input" 2: every cortex input vertex located and valued, NaN on the medial wall.
+    let key_t = json!({ "mesh": gm_key, "per_input": 2 });
     let prev_t = st.done("thickness", &key_t, &[&out.thickness, &out.thickness_mesh]);
     let key_l = json!({ "mesh": gm_key, "method": s.kernel.method.name(), "n": s.landmarks,
                         "kernel": format!("{:?}", s.kernel) });

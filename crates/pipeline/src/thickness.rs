@@ -3,7 +3,7 @@
 use spdeshape_thickness::closest::closest_point;
 use spdeshape_thickness::eulerian::eulerian;
 use spdeshape_thickness::trace::{trace_all, Method, Outcome, Score};
-use spdeshape_thickness::{GrayMatter, HeatField, InputSurfaces, Label, PerInput};
+use spdeshape_thickness::{GrayMatter, HeatField, InputSurfaces, Label, Locate, PerInput};
 
 use crate::PipelineError;
 
@@ -119,8 +119,10 @@ impl Thickness {
     /// One value per vertex of the input surfaces (`gm.input_vertices` of them): the mean of
     /// the pial and white starts of each input vertex, a cortex vertex that the decimation
     /// removed located on the mesh's surfaces from its `inputs` positions and interpolated
-    /// there ([`GrayMatter::per_input_located`], docs/math.md §2.5); for the closest-point
-    /// baseline the mean capped at `cap` (FreeSurfer's rule). NaN on the medial wall.
+    /// there ([`GrayMatter::per_input_located`] with [`Locate::Interpolate`], docs/math.md
+    /// §2.5);
+    /// for the closest-point baseline the mean capped at `cap` (FreeSurfer's rule). NaN on
+    /// the medial wall.
     ///
     /// # Errors
     /// [`PipelineError::Thickness`] when cortex vertices have no copy in the mesh and no
@@ -132,7 +134,7 @@ impl Thickness {
         cap: f64,
         inputs: Option<InputSurfaces<'_>>,
     ) -> Result<PerInput, PipelineError> {
-        let mut p = gm.per_input_located(&self.values, inputs)?;
+        let mut p = gm.per_input_located(&self.values, inputs, Locate::Interpolate)?;
         if method == ThicknessMethod::ClosestPoint {
             p.values
                 .iter_mut()

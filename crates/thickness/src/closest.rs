@@ -77,6 +77,7 @@ impl Soup {
                 .nearest_n::<SquaredEuclidean<f64>>(NonZero::new(k).expect("k > 0"))
                 .execute();
             let mut best = Closest {
+                index: 0,
                 face: [0; 3],
                 weights: [1.0, 0.0, 0.0],
                 distance: f64::INFINITY,
@@ -95,6 +96,7 @@ impl Soup {
                     let d = vec3::dist(q, &p);
                     if d < best.distance {
                         best = Closest {
+                            index: f,
                             face: t,
                             weights: w,
                             distance: d,
@@ -113,6 +115,8 @@ impl Soup {
 /// The answer of [`Soup::closest`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Closest {
+    /// The face's index in the soup.
+    pub index: u32,
     /// The face's three vertices.
     pub face: [u32; 3],
     /// Barycentric coordinates of the closest point on `face` (non-negative, sum 1).
@@ -125,16 +129,22 @@ pub use spdeshape_mesh::vec3::point_triangle;
 
 /// The boundary triangles of one side of a gray-matter mesh (all three corners on it).
 pub fn side_faces(gm: &GrayMatter<'_>, side: Label) -> Vec<[u32; 3]> {
+    side_faces_of_tets(gm, side).0
+}
+
+/// [`side_faces`] and, for each, the tet it bounds.
+pub fn side_faces_of_tets(gm: &GrayMatter<'_>, side: Label) -> (Vec<[u32; 3]>, Vec<u32>) {
     let tets = gm.mesh.tets();
-    let mut out = Vec::new();
+    let (mut faces, mut of) = (Vec::new(), Vec::new());
     for (t, nb) in gm.neighbours.iter().enumerate() {
         for i in 0..4 {
             if nb[i] == u32::MAX && gm.face_label(t, i) == side {
-                out.push(TET_FACES[i].map(|c| tets[t][c]));
+                faces.push(TET_FACES[i].map(|c| tets[t][c]));
+                of.push(t as u32);
             }
         }
     }
-    out
+    (faces, of)
 }
 
 /// Per vertex of `from`: the distance to the other surface (capped at `cap`), as

@@ -27,4 +27,4 @@ pub mod trace;
 pub use domain::{GrayMatter, Label};
 pub use error::ThicknessError;
 pub use heat::{heat_field, heat_field_with, HeatField};
-pub use inputs::{InputSurfaces, PerInput};
+pub use inputs::{InputSurfaces, Locate, PerInput};

@@ -293,6 +293,27 @@ fn add(x: &Point, d: &Point, s: f64) -> Point {
     [x[0] + s * d[0], x[1] + s * d[1], x[2] + s * d[2]]
 }
 
+/// The length of the streamline from the point `x` of a boundary face of tet `t` on side
+/// `from` (pial descends to white, white ascends to pial) to the other surface: thickness
+/// at a place of the surface that is no mesh vertex (docs/math.md §2.5), by the same RK4
+/// streamline as from a vertex, started along the direction field at `x`. `None` when the
+/// path is lost or the field vanishes there.
+pub fn streamline_from_point(
+    gm: &GrayMatter<'_>,
+    heat: &HeatField,
+    t: usize,
+    x: &Point,
+    from: Label,
+) -> Option<f64> {
+    let (target, sign) = if from == Label::Pial {
+        (Label::White, -1.0)
+    } else {
+        (Label::Pial, 1.0)
+    };
+    let d0 = direction(gm, heat, t, x, sign)?;
+    follow(gm, heat, u32::MAX, t, *x, d0, target, sign).map(|tr| tr.length)
+}
+
 fn streamline(gm: &GrayMatter<'_>, heat: &HeatField, s: usize) -> Option<Trajectory> {
     let (target, sign) = target_of(gm, s);
     let v = gm.mesh.vertices();
@@ -342,6 +363,24 @@ fn streamline(gm: &GrayMatter<'_>, heat: &HeatField, s: usize) -> Option<Traject
             return None;
         }
     }
+    follow(gm, heat, s as u32, t, x, d0, target, sign)
+}
+
+/// The RK4 streamline from `x` in tet `t`, first along `d0`, to the `target` surface
+/// (`sign` −1 descends the heat, +1 ascends); `start` names the start vertex in the result.
+#[allow(clippy::too_many_arguments)]
+fn follow(
+    gm: &GrayMatter<'_>,
+    heat: &HeatField,
+    start: u32,
+    t: usize,
+    x: Point,
+    d0: Point,
+    target: Label,
+    sign: f64,
+) -> Option<Trajectory> {
+    let step = 0.1 * gm.mean_edge;
+    let mut t = t;
     let mut x = x;
     let mut length = 0.0;
     // The outward normal of a boundary face (not the target) the path last ran into: the
@@ -420,7 +459,7 @@ fn streamline(gm: &GrayMatter<'_>, heat: &HeatField, s: usize) -> Option<Traject
                 let sum: f64 = b.iter().map(|z| z.max(0.0)).sum();
                 let b = b.map(|z| z.max(0.0) / sum);
                 return Some(Trajectory {
-                    start: s as u32,
+                    start,
                     length,
                     end: p,
                     end_tet: tet as u32,
