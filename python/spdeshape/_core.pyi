@@ -99,6 +99,7 @@ def subject(
     max_volume: Optional[float] = 0.8,
     tetgen: Optional[str] = None,
     progress: bool = False,
+    mass: str = "consistent",
 ) -> Dict[str, Any]: ...
 def landmarks(
     mesh: Any,
@@ -190,7 +191,16 @@ def cohort_manifest(
     labels: Optional[str] = None,
 ) -> List[Tuple[str, str]]: ...
 def simulate_cohort(
-    pial: str, white: str, outdir: str, groups: List[str] = ..., per_group: int = 20, effect: float = 0.3, seed: int = 0
+    pial: str,
+    white: str,
+    outdir: str,
+    groups: List[str] = ...,
+    per_group: int = 20,
+    effect: float = 0.3,
+    seed: int = 0,
+    sphere: Optional[str] = None,
+    hemi: str = "lh",
+    keep: Tuple[float, float] = ...,
 ) -> str: ...
 def render(
     mesh: Any,

@@ -400,10 +400,13 @@ def subject(
     max_volume: Optional[float] = 0.8,
     tetgen: Optional[PathLike] = None,
     progress: bool = False,
+    mass: str = "consistent",
 ) -> Dict[str, Any]:
     """The whole one-subject pipeline of ``spdeshape subject`` into ``outdir`` (gray-matter
     mesh, spectrum, heat field and thickness, tHFS, SIWKS, landmarks); resumable: stages
-    done before with the same settings are skipped.
+    done before with the same settings are skipped. ``mass`` is the spectrum's (and so the
+    tHFS's and SIWKS's) mass matrix: ``"consistent"``, ``"lumped"`` (the thesis's Tables
+    2-3 report both), ``"thesis-eq4.5"`` or ``"thesis-eq4.14"``.
 
     Returns:
         the summary (also written as ``outdir/summary.json``): stages, settings, warnings.
@@ -412,4 +415,5 @@ def subject(
     return _core.subject(
         f(pial), f(white), f(outdir), eigenpairs, thfs_steps, siwks_energies, landmarks, method,
         None if mask is None else f(mask), faces, max_volume, None if tetgen is None else f(tetgen), progress,
+        mass,
     )

@@ -114,9 +114,12 @@ def cohort_features(
     ones on ``template`` as in ``cohort_classify``.
 
     Returns:
-        ``{"ids": [...], "labels": [...], "tables": {"siwks_L200": array, ...}}``: each row's
-        subject id and group, and one ``subjects × features`` float64 array per feature kind
-        and landmark count.
+        ``{"ids": [...], "labels": [...], "tables": {"siwks_L200": array, ...},
+        "vertices": {"thickness_L0": [...], ...}, "pairing": str}``: each row's subject id
+        and group, one ``subjects × features`` float64 array per feature kind and landmark
+        count, for per-vertex tables the template vertex of each column (the medial wall and
+        vertices NaN in some subject are left out), and how vertices were put in
+        correspondence.
     """
     return _core.cohort_features(
         os.fspath(outdir), list(groups), list(features), list(landmarks), mode, field,
@@ -160,12 +163,23 @@ def simulate_cohort(
     per_group: int = 20,
     effect: float = 0.3,
     seed: int = 0,
+    sphere: Optional[PathLike] = None,
+    hemi: str = "lh",
+    keep: Tuple[float, float] = (0.6, 0.9),
 ) -> str:
     """Writes a simulated cohort of ``per_group`` subjects per group, smooth random
     deformations of a template pair, the first group thinned by ``effect`` in a region;
-    returns the manifest's path."""
+    returns the manifest's path.
+
+    With ``sphere`` (the template's registered sphere) every subject is re-triangulated to a
+    fraction in ``keep`` of the template's triangles, its vertices in an order of its own,
+    and written as a FreeSurfer subject under ``outdir/subjects`` (``surf/{hemi}.pial``,
+    ``.white``, ``.sphere.reg``, ``label/{hemi}.cortex.label``), with the template folder
+    ``outdir/template``; the labels table's path (``outdir/labels.tsv``) is returned, for
+    ``cohort_manifest``."""
     return os.fspath(
         _core.simulate_cohort(
-            os.fspath(pial), os.fspath(white), os.fspath(outdir), list(groups), per_group, effect, seed
+            os.fspath(pial), os.fspath(white), os.fspath(outdir), list(groups), per_group, effect, seed,
+            _path(sphere), hemi, tuple(keep),
         )
     )

@@ -104,13 +104,47 @@ def test_a_simulated_cohort_runs_and_its_effect_is_found(tmp_path, data):
     t = sd.cohort_features(out, ["AD", "CU"], features=["thickness"], landmarks=[0, 10])
     assert t["ids"] == [r["id"] for r in s["rows"]]
     assert t["labels"] == ["AD"] * 4 + ["CU"] * 4
-    assert t["tables"]["thickness_L0"].shape == (8, 10242)
+    # every cortex vertex (the medial wall is NaN and left out), the columns named
+    cols = np.array(t["vertices"]["thickness_L0"])
+    assert 9000 < t["tables"]["thickness_L0"].shape[1] == cols.size < 10242
     assert t["tables"]["thickness_L10"].shape == (8, 10)
+    assert "paired by index" in t["pairing"]
     # thinner in the AD group where the simulation thinned it
     full = t["tables"]["thickness_L0"]
     region = np.load(tmp_path / "sim" / "region.npy")
-    w = region > 0.5
+    w = region[cols] > 0.5
     assert full[:4, w].mean() < 0.9 * full[4:, w].mean()
+
+
+def test_a_native_cohort_from_its_subjects_dir_is_compared_on_the_template(tmp_path, data):
+    d = data / "fsaverage5"
+    labels = sd.simulate_cohort(
+        d / "pial_left.gii.gz", d / "white_left.gii.gz", tmp_path / "sim", per_group=4,
+        effect=0.4, sphere=d / "sphere_left.gii.gz",
+    )
+    manifest = tmp_path / "cohort.tsv"
+    left_out = sd.cohort_manifest(tmp_path / "sim" / "subjects", manifest, labels=labels)
+    assert left_out == []
+    out = tmp_path / "out"
+    s = sd.cohort_run(manifest, out, jobs=2, eigenpairs=10, landmarks=20, faces=8000, max_volume=20.0)
+    assert [r["status"] for r in s["rows"]] == ["done"] * 8
+    # every subject has a mesh of its own: vertex i of two subjects is no common place
+    with pytest.raises(sd.Error, match="template"):
+        sd.cohort_classify(out, ["AD", "CU"], features=["thickness"], landmarks=[0])
+    template = tmp_path / "sim" / "template"
+    t = sd.cohort_features(out, ["AD", "CU"], features=["thickness"], landmarks=[0], template=template)
+    assert "template" in t["pairing"]
+    cols = np.array(t["vertices"]["thickness_L0"])
+    full = t["tables"]["thickness_L0"]
+    region = np.load(tmp_path / "sim" / "region.npy")
+    w = region[cols] > 0.5
+    assert full[:4, w].mean() < 0.9 * full[4:, w].mean()
+    r = sd.cohort_classify(
+        out, ["AD", "CU"], features=["thickness"], landmarks=[0], folds=4, repeats=2,
+        template=template, fwhm=5.0, covariates=["age"],
+    )
+    assert r["rows"][0]["acc"][0] >= 0.75
+    assert r["settings"]["covariates"] == ["age"]
 
 
 def test_a_spike_the_moves_may_not_touch_is_remeshed_and_reported(data):

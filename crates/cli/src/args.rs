@@ -412,9 +412,10 @@ value_enum!(
     FeatureArg => spdeshape_cohort::FeatureKind {
         /// The tHFS vector form, coded by the grouped tHFS.
         Thfs = spdeshape_cohort::FeatureKind::Thfs,
-        /// Thickness on the common template.
+        /// Thickness per input vertex, on the --template's vertices (or paired by index
+        /// when every subject has one shared triangulation).
         Thickness = spdeshape_cohort::FeatureKind::Thickness,
-        /// The per-vertex file named by --field, on the common template.
+        /// The per-vertex file named by --field, on the template like thickness.
         Field = spdeshape_cohort::FeatureKind::Field,
         /// SIWKS at the landmarks.
         Siwks = spdeshape_cohort::FeatureKind::Siwks,

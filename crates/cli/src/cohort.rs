@@ -37,7 +37,8 @@ pub enum CohortCommand {
     /// Write the feature tables `cohort classify` evaluates, for other learners (`gp train`,
     /// `gp cv`, your own): OUT/features_KIND_L{N}.npy (subjects by features, one per feature
     /// kind and landmark count), OUT/labels.txt (each row's group) and OUT/subjects.txt (each
-    /// row's subject id), rows in the order of cohort.json.
+    /// row's subject id), rows in the order of cohort.json; for per-vertex features
+    /// OUT/vertices_KIND_L{N}.txt, the template vertex of each column.
     Features(FeaturesArgs),
 }
 
@@ -557,6 +558,17 @@ fn features_cmd(a: FeaturesArgs, quiet: bool) -> Result<()> {
             table.landmarks
         ));
         files.extend(table_files(&path, "features", d, values)?);
+        if !table.vertices.is_empty() {
+            let list: String = table.vertices.iter().map(|v| format!("{v}\n")).collect();
+            files.push((
+                a.output.join(format!(
+                    "vertices_{}_L{}.txt",
+                    table.kind.name(),
+                    table.landmarks
+                )),
+                list.into_bytes(),
+            ));
+        }
     }
     let labels: String = t
         .labels

@@ -70,7 +70,8 @@ enum Command {
     /// field (pial 1, white 0): streamlines (default), the thesis's edge walk, the Eulerian
     /// lengths of Yezzi and Prince, or the FreeSurfer-style closest-point baseline. A .gii, curv (lh.thickness), .npy or .tsv
     /// output gets one value per input-surface vertex (mean of its pial and white starts;
-    /// 0 on the medial wall); a mesh output (.vtu) gets the mesh with point fields heat,
+    /// vertices the decimation removed located on the mesh and interpolated, which needs
+    /// --pial and --white; NaN on the medial wall); a mesh output (.vtu) gets the mesh with point fields heat,
     /// thickness_METHOD and trajectory_end and tet fields heat_gradient and heat_flux.
     Thickness(thick::ThicknessArgs),
     /// The tetrahedral heat-flow signature: the heat kernel between each pial vertex and

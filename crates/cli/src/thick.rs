@@ -84,7 +84,9 @@ pub struct ThicknessArgs {
     fields: Option<PathBuf>,
     /// The input pial surface the mesh was made from: with `--white`, gives the input
     /// vertices that the decimation removed their value (located on the mesh and
-    /// interpolated, docs/math.md §2.5). Needed for a per-input output of a decimated mesh.
+    /// interpolated, docs/math.md §2.5). Default: the files the mesh records (gm-mesh
+    /// writes them), needed for a per-input output when the mesh does not keep every
+    /// cortex vertex.
     #[arg(long, requires = "white")]
     pial: Option<PathBuf>,
     /// The input white surface the mesh was made from (with `--pial`).
@@ -162,13 +164,13 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
                 a.mesh.display()
             );
         }
-        let surfaces = match (&a.pial, &a.white) {
-            (Some(p), Some(w)) => Some((
-                spdeshape_pipeline::read_surface(p)?,
-                spdeshape_pipeline::read_surface(w)?,
-            )),
-            _ => None,
-        };
+        let surfaces = spdeshape_pipeline::input_surfaces(
+            &a.mesh,
+            &mesh,
+            !gm.missing_cortex().is_empty(),
+            a.pial.as_deref(),
+            a.white.as_deref(),
+        )?;
         let inputs = surfaces
             .as_ref()
             .map(|(p, w)| spdeshape_thickness::InputSurfaces {

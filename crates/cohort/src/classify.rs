@@ -473,6 +473,9 @@ pub struct FeatureTable {
     /// Per-vertex features: vertices left out because they are NaN (the medial wall) in
     /// some subject.
     pub dropped: usize,
+    /// Per-vertex features: the template vertex of each column (with two hemispheres, rh
+    /// vertices numbered after the lh ones); empty for the other features.
+    pub vertices: Vec<usize>,
 }
 
 /// The feature tables of a cohort folder with the subjects they describe.
@@ -540,6 +543,8 @@ pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, 
         // Per count, per sample, the joined feature vector; per count the vertices dropped.
         let mut joined: Vec<Vec<Vec<f64>>> = vec![vec![Vec::new(); samples.len()]; counts.len()];
         let mut dropped = vec![0usize; counts.len()];
+        let mut columns: Vec<Vec<usize>> = vec![Vec::new(); counts.len()];
+        let mut offset = 0;
         for hemi in &hemis {
             if on_template {
                 let name = match (kind, s.field.as_deref()) {
@@ -572,7 +577,9 @@ pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, 
                     for (si, v) in vt.values.iter().enumerate() {
                         joined[ci][si].extend(keep.iter().map(|&i| v[i]));
                     }
+                    columns[ci].extend(keep.iter().map(|&i| offset + i));
                 }
+                offset += vt.points.len();
             } else {
                 for (si, sm) in samples.iter().enumerate() {
                     let id = &sm
@@ -612,6 +619,7 @@ pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, 
                 landmarks: n_lm,
                 x,
                 dropped: dropped[ci],
+                vertices: std::mem::take(&mut columns[ci]),
             });
         }
     }
@@ -631,7 +639,8 @@ pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, 
 ///
 /// # Errors
 /// Fewer than two groups, a group with fewer than 2 finished subjects, unreadable subject
-/// files, subjects not on a common template (thickness), learning errors.
+/// files, subjects whose meshes differ without a template (per-vertex features), learning
+/// errors.
 pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, CohortError> {
     let CohortTables {
         labels,
@@ -648,6 +657,7 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
         landmarks: n_lm,
         x,
         dropped,
+        ..
     } in tables
     {
         let len = x.ncols();

@@ -28,10 +28,11 @@ use crate::CohortError;
 pub enum FeatureKind {
     /// The tHFS vector form (grouped tHFS in the recipe).
     Thfs,
-    /// Thickness on the common template.
+    /// Thickness per input vertex, resampled onto the template through each subject's
+    /// sphere (or paired by index for subjects sharing one triangulation).
     Thickness,
     /// Any per-vertex file of the subject folders (named by `ClassifySettings::field`) on the
-    /// common template, like thickness.
+    /// template, like thickness.
     Field,
     /// SIWKS at landmarks.
     Siwks,

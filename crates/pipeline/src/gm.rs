@@ -236,12 +236,62 @@ pub fn gray_matter(
             wall_tol: settings.wall_tol,
         },
     };
-    spdeshape_meshgen::generate(&p, &w, &cortex, &params, &tet, progress).map_err(|e| {
-        PipelineError::Input {
+    let (mut mesh, report) = spdeshape_meshgen::generate(&p, &w, &cortex, &params, &tet, progress)
+        .map_err(|e| PipelineError::Input {
             path: pial.into(),
             message: format!("gray-matter mesh with {}: {e}", white.display()),
-        }
-    })
+        })?;
+    // Where the input surfaces are, for locating the input vertices the mesh does not keep
+    // (docs/math.md §2.5) when the thickness is measured later from the mesh alone.
+    for (key, path) in [
+        ("spdeshape:input_pial", pial),
+        ("spdeshape:input_white", white),
+    ] {
+        let abs = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+        mesh.metadata.insert(key.into(), abs.display().to_string());
+    }
+    Ok((mesh, report))
+}
+
+/// The input surfaces of the gray-matter mesh `mesh` for locating the input vertices it does
+/// not keep: `pial` and `white` when given, else the files the mesh records
+/// (`spdeshape:input_pial`, `spdeshape:input_white`, which `gm-mesh` and `subject` write);
+/// `None` when the mesh keeps every cortex input vertex and none is given.
+///
+/// # Errors
+/// An unreadable surface; a decimated mesh whose input surfaces are neither given nor
+/// recorded ([`PipelineError::Input`] naming the mesh and how to give them).
+pub fn input_surfaces(
+    mesh_path: &Path,
+    mesh: &TetMesh,
+    needed: bool,
+    pial: Option<&Path>,
+    white: Option<&Path>,
+) -> Result<Option<(TriMesh, TriMesh)>, PipelineError> {
+    let recorded = |key: &str| mesh.metadata.get(key).map(PathBuf::from);
+    let (p, w) = match (pial, white) {
+        (Some(p), Some(w)) => (p.to_path_buf(), w.to_path_buf()),
+        _ if !needed => return Ok(None),
+        _ => match (recorded("spdeshape:input_pial"), recorded("spdeshape:input_white")) {
+            (Some(p), Some(w)) if p.exists() && w.exists() => (p, w),
+            (Some(p), Some(_)) => {
+                return Err(PipelineError::Input {
+                    path: mesh_path.into(),
+                    message: format!(
+                        "the mesh does not keep every cortex vertex of its input surfaces, and the surfaces it was made from ({} and its white surface) are not there any more; give them with --pial and --white",
+                        p.display()
+                    ),
+                })
+            }
+            _ => {
+                return Err(PipelineError::Input {
+                    path: mesh_path.into(),
+                    message: "the mesh does not keep every cortex vertex of its input surfaces and does not say which files they were; give them with --pial and --white, or write the mesh with its fields (.vtu) instead".into(),
+                })
+            }
+        },
+    };
+    Ok(Some((read_surface(&p)?, read_surface(&w)?)))
 }
 
 /// [`gray_matter`] of surfaces already in memory (the Python package's entry), with the

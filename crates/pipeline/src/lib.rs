@@ -23,7 +23,8 @@ pub mod thickness;
 
 pub use error::PipelineError;
 pub use gm::{
-    gray_matter, gray_matter_of, read_cortex, read_mask, read_surface, read_tet, GmSettings,
+    gray_matter, gray_matter_of, input_surfaces, read_cortex, read_mask, read_surface, read_tet,
+    GmSettings,
 };
 pub use landmarks::{landmark_fields, read_selection, write_selection};
 pub use subject::{run_subject, StageRecord, SubjectOutputs, SubjectSettings, Summary};

@@ -233,8 +233,9 @@ pub fn cohort_classify<'py>(
 }
 
 /// The feature tables `cohort_classify` evaluates: a dict with `ids` and `labels` (each
-/// row's subject and group) and `tables`, one `subjects × features` array per
-/// `KIND_L{N}` (as `spdeshape cohort features` names its files).
+/// row's subject and group), `tables`, one `subjects × features` array per `KIND_L{N}` (as
+/// `spdeshape cohort features` names its files), `vertices` (per per-vertex table, the
+/// template vertex of each column) and `pairing` (how vertices were put in correspondence).
 #[pyfunction]
 #[pyo3(signature = (outdir, groups, features=vec!["siwks".to_string()], landmarks=vec![200], mode="pca_axes", field=None, template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0))]
 #[allow(clippy::too_many_arguments)]
@@ -265,20 +266,27 @@ pub fn cohort_features<'py>(
     let labels: Vec<&str> = t.labels.iter().map(|&g| t.groups[g].as_str()).collect();
     out.set_item("labels", labels)?;
     let tables = pyo3::types::PyDict::new(py);
+    let vertices = pyo3::types::PyDict::new(py);
     for table in &t.tables {
-        tables.set_item(
-            format!("{}_L{}", table.kind.name(), table.landmarks),
-            crate::convert::mat(py, table.x.as_ref())?,
-        )?;
+        let key = format!("{}_L{}", table.kind.name(), table.landmarks);
+        tables.set_item(&key, crate::convert::mat(py, table.x.as_ref())?)?;
+        if !table.vertices.is_empty() {
+            vertices.set_item(&key, &table.vertices)?;
+        }
     }
     out.set_item("tables", tables)?;
+    out.set_item("vertices", vertices)?;
+    out.set_item("pairing", &t.pairing)?;
     Ok(out.into_any())
 }
 
 /// Writes a simulated cohort (deformed copies of a template pair, the positive group thinned
-/// by `effect` in a region); returns the manifest's path.
+/// by `effect` in a region); returns the manifest's path. With `sphere` (the template's
+/// registered sphere) every subject gets a triangulation of its own in a FreeSurfer
+/// SUBJECTS_DIR (`outdir/subjects`), the template folder is `outdir/template`, and the
+/// labels table's path is returned.
 #[pyfunction]
-#[pyo3(signature = (pial, white, outdir, groups=vec!["AD".to_string(), "CU".to_string()], per_group=20, effect=0.3, seed=0))]
+#[pyo3(signature = (pial, white, outdir, groups=vec!["AD".to_string(), "CU".to_string()], per_group=20, effect=0.3, seed=0, sphere=None, hemi="lh".to_string(), keep=(0.6, 0.9)))]
 #[allow(clippy::too_many_arguments)]
 pub fn simulate_cohort(
     py: Python<'_>,
@@ -289,11 +297,15 @@ pub fn simulate_cohort(
     per_group: usize,
     effect: f64,
     seed: u64,
+    sphere: Option<PathBuf>,
+    hemi: String,
+    keep: (f64, f64),
 ) -> PyResult<PathBuf> {
     let mut s = spdeshape_cohort::SimulateSettings::new(pial, white, outdir);
     s.groups = groups;
     s.per_group = per_group;
     s.effect = effect;
     s.seed = seed;
+    s.native = sphere.map(|sphere| spdeshape_cohort::simulate::Native { sphere, hemi, keep });
     py.detach(|| spdeshape_cohort::simulate_cohort(&s).py())
 }

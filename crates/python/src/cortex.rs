@@ -308,7 +308,7 @@ pub fn subject_settings(
 
 /// The whole subject pipeline into `outdir` (resumable); the summary as a dict.
 #[pyfunction]
-#[pyo3(signature = (pial, white, outdir, eigenpairs=50, thfs_steps=25, siwks_energies=100, landmarks=200, method="ppd", mask=None, faces=None, max_volume=Some(0.8), tetgen=None, progress=false))]
+#[pyo3(signature = (pial, white, outdir, eigenpairs=50, thfs_steps=25, siwks_energies=100, landmarks=200, method="ppd", mask=None, faces=None, max_volume=Some(0.8), tetgen=None, progress=false, mass="consistent"))]
 #[allow(clippy::too_many_arguments)]
 pub fn subject<'py>(
     py: Python<'py>,
@@ -325,6 +325,7 @@ pub fn subject<'py>(
     max_volume: Option<f64>,
     tetgen: Option<PathBuf>,
     progress: bool,
+    mass: &str,
 ) -> PyResult<Bound<'py, PyAny>> {
     let mut s = subject_settings(
         SubjectSettings::new(pial, white, outdir),
@@ -333,6 +334,7 @@ pub fn subject<'py>(
         (faces, max_volume, tetgen),
     )?;
     s.gm.mask = mask;
+    s.mass = fem_params(mass, 1.0)?.mass;
     let summary = py.detach(|| {
         let pb = progress::spinner(progress, "subject");
         let r = run_subject(&s, &mut |rec| pb.set_message(rec.stage.to_string())).py();
