@@ -472,3 +472,124 @@ fn the_snakemake_workflow_runs_locally_and_dry_runs_on_slurm() {
     assert!(text.contains("slurm_partition=your_partition"), "{text}");
     assert!(!d.path().join("slurm").join("cohort.tsv").exists());
 }
+
+/// The walk-through of docs/cohorts.md on a native simulated cohort: `simulate cohort
+/// --native`, `cohort manifest`, `cohort run` with decimation, `cohort classify --template`.
+#[test]
+fn a_freesurfer_subjects_dir_goes_through_manifest_run_and_classify_on_a_template() {
+    let d = tempfile::tempdir().unwrap();
+    let sim = d.path().join("sim");
+    let s = |p: &Path| p.to_str().unwrap().to_string();
+    let o = run(&[
+        "-q",
+        "simulate",
+        "cohort",
+        "--pial",
+        &s(&data("fsaverage5/pial_left.gii.gz")),
+        "--white",
+        &s(&data("fsaverage5/white_left.gii.gz")),
+        "--sphere",
+        &s(&data("fsaverage5/sphere_left.gii.gz")),
+        "--native",
+        "--per-group",
+        "3",
+        "--effect",
+        "0.4",
+        "-o",
+        &s(&sim),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // FreeSurfer's template folder beside the subjects is left out and named.
+    std::fs::create_dir_all(sim.join("subjects/fsaverage/surf")).unwrap();
+    let manifest = d.path().join("cohort.tsv");
+    let mf = |labels: &Path, out: &Path| {
+        run(&[
+            "cohort",
+            "manifest",
+            "--subjects-dir",
+            &s(&sim.join("subjects")),
+            "--labels",
+            &s(labels),
+            "-o",
+            &s(out),
+        ])
+    };
+    let o = mf(&sim.join("labels.tsv"), &manifest);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("left out fsaverage"), "{}", stderr(&o));
+    // A subject with a missing file: one line naming it and the file, and no manifest.
+    std::fs::rename(
+        sim.join("subjects/CU02/label/lh.cortex.label"),
+        sim.join("cortex.label"),
+    )
+    .unwrap();
+    let bad = d.path().join("bad.tsv");
+    let o = mf(&sim.join("labels.tsv"), &bad);
+    assert_eq!(o.status.code(), Some(1));
+    let e = stderr(&o);
+    assert_eq!(e.trim().lines().count(), 1, "{e}");
+    assert!(e.contains("CU02") && e.contains("lh.cortex.label"), "{e}");
+    assert!(!bad.exists());
+    std::fs::rename(
+        sim.join("cortex.label"),
+        sim.join("subjects/CU02/label/lh.cortex.label"),
+    )
+    .unwrap();
+    let out = d.path().join("study");
+    let o = Command::new(exe())
+        .args(["-q", "cohort", "run"])
+        .arg(&manifest)
+        .arg("-o")
+        .arg(&out)
+        .args(["--jobs", "2", "--", "--faces", "8000"])
+        .args(SUBJECT_OPTIONS)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    // Without a template: one line saying to pass one, and no report file.
+    let base = out.join("report");
+    let classify = |extra: &[&str]| {
+        let mut args = vec![
+            "-q",
+            "cohort",
+            "classify",
+            out.to_str().unwrap(),
+            "--features",
+            "thickness",
+            "--landmarks",
+            "0",
+            "--groups",
+            "AD,CU",
+            "--folds",
+            "3",
+            "--repeats",
+            "1",
+            "-o",
+            base.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        run(&args)
+    };
+    let page = std::fs::read(out.join("report.html")).unwrap();
+    let o = classify(&[]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("--template"), "{}", stderr(&o));
+    assert_eq!(stderr(&o).trim().lines().count(), 1, "{}", stderr(&o));
+    for ext in ["tsv", "json", "png", "thickness_t.npy"] {
+        assert!(!out.join(format!("report.{ext}")).exists(), "{ext}");
+    }
+    assert_eq!(page, std::fs::read(out.join("report.html")).unwrap());
+    let template = sim.join("template");
+    let o = classify(&["--template", template.to_str().unwrap(), "--fwhm", "5"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let t = spdeshape_io::read(&out.join("report.thickness_t.npy"), &Default::default()).unwrap();
+    assert_eq!(
+        t.data.point_fields().iter().next().unwrap().values.rows(),
+        10242
+    );
+    let side = std::fs::read_to_string(out.join("report.thickness_t.settings.json")).unwrap();
+    assert!(
+        side.contains("template") && side.contains("FWHM 5"),
+        "{side}"
+    );
+}

@@ -440,6 +440,84 @@ mod thickness {
         assert!(e.contains("tet mesh"), "{e}");
         assert!(!d.path().join("x.npy").exists());
     }
+
+    /// A decimated mesh's per-input output: every cortex vertex valued, the medial wall NaN;
+    /// the input surfaces come from the mesh's record, or from --pial and --white when the
+    /// files moved.
+    #[test]
+    fn a_decimated_mesh_values_every_cortex_vertex_from_its_input_surfaces() {
+        let d = tempfile::tempdir().unwrap();
+        let (p0, w0) = (
+            data("fsaverage5/pial_left.gii.gz"),
+            data("fsaverage5/white_left.gii.gz"),
+        );
+        let (p, w) = (
+            d.path().join("lh.pial.gii.gz"),
+            d.path().join("lh.white.gii.gz"),
+        );
+        std::fs::copy(&p0, &p).unwrap();
+        std::fs::copy(&w0, &w).unwrap();
+        let gm = d.path().join("gm.vtu");
+        let o = run(&[
+            &"gm-mesh",
+            &"--pial",
+            &p,
+            &"--white",
+            &w,
+            &"--faces",
+            &"10240",
+            &"--max-volume",
+            &"20",
+            &"-o",
+            &gm,
+            &"-q",
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let out = d.path().join("t.shape.gii");
+        let o = run(&[&"thickness", &gm, &"-o", &out, &"-q"]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let t = gii(&out);
+        // NaN marks the medial wall (the input cortex the mesh records) and nothing else,
+        // not the 5,000 vertices the decimation removed.
+        let mesh = match spdeshape_io::read(&gm, &Default::default()).unwrap().data {
+            spdeshape_io::Data::Tet(m) => m,
+            other => panic!("{}", other.kind_name()),
+        };
+        let cortex =
+            spdeshape_mesh::decode_ranges(&mesh.metadata["spdeshape:input_cortex"], t.len())
+                .unwrap();
+        for (v, (x, c)) in t.iter().zip(&cortex).enumerate() {
+            assert_eq!(x.is_nan(), !c, "vertex {v}");
+            assert!(!c || *x > 0.0, "vertex {v}: {x}");
+        }
+        let nan = t.iter().filter(|x| x.is_nan()).count();
+        assert!(nan > 0 && nan < 1000, "{nan}");
+        let side: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(d.path().join("t.settings.json")).unwrap())
+                .unwrap();
+        assert_eq!(side["medial_wall"], "NaN");
+        assert!(
+            side["located"].as_str().unwrap().parse::<usize>().unwrap() > 4000,
+            "{side}"
+        );
+        // The inputs moved: one line saying to give them, then they are given.
+        std::fs::rename(&p, d.path().join("moved.pial.gii.gz")).unwrap();
+        let e = err(&run(&[&"thickness", &gm, &"-o", &out, &"-q"]));
+        assert!(e.contains("--pial") && e.contains("gm.vtu"), "{e}");
+        let o = run(&[
+            &"thickness",
+            &gm,
+            &"--pial",
+            &d.path().join("moved.pial.gii.gz"),
+            &"--white",
+            &w,
+            &"-o",
+            &out,
+            &"-q",
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        assert_eq!(gii(&out).iter().filter(|x| x.is_nan()).count(), nan);
+    }
 }
 
 #[test]

@@ -511,3 +511,83 @@ fn a_covariate_regressed_out_inside_the_folds_removes_what_it_alone_explains() {
     let e = classify(&out, &s).unwrap_err().to_string();
     assert!(e.contains("\"sex\""), "{e}");
 }
+
+#[test]
+fn both_hemispheres_of_a_subject_are_one_sample_with_joined_features() {
+    let d = tempfile::tempdir().unwrap();
+    let simd = d.path().join("sim");
+    let mut labels = None;
+    for (side, hemi) in [("left", "lh"), ("right", "rh")] {
+        let mut s = SimulateSettings::new(
+            data(&format!("fsaverage5/pial_{side}.gii.gz")),
+            data(&format!("fsaverage5/white_{side}.gii.gz")),
+            simd.clone(),
+        );
+        s.per_group = 3;
+        s.effect = 0.4;
+        let mut n = spdeshape_cohort::simulate::Native::new(data(&format!(
+            "fsaverage5/sphere_{side}.gii.gz"
+        )));
+        n.hemi = hemi.into();
+        s.native = Some(n);
+        labels = Some(simulate_cohort(&s).unwrap());
+    }
+    let m = spdeshape_cohort::freesurfer::manifest_from_subjects_dir(
+        &simd.join("subjects"),
+        None,
+        &["lh", "rh"],
+        labels.as_deref(),
+    )
+    .unwrap();
+    assert_eq!((m.subjects, m.rows), (6, 12));
+    let mpath = d.path().join("cohort.tsv");
+    std::fs::write(&mpath, &m.text).unwrap();
+    let manifest = Manifest::read(&mpath).unwrap();
+    let mut template = SubjectSettings::new("".into(), "".into(), "".into());
+    template.gm.faces = Some(8000);
+    template.gm.max_volume = Some(20.0);
+    template.eigenpairs = 8;
+    template.landmarks = 10;
+    let out = d.path().join("study");
+    let summary = run_cohort(&manifest, &out, &InProcess { template }, 2, &|_| {}).unwrap();
+    assert!(
+        summary.unfinished().is_empty(),
+        "{:?}",
+        summary.unfinished()
+    );
+    let mut s = thickness_settings(3, 1);
+    s.features = vec![FeatureKind::Thickness, FeatureKind::Siwks];
+    s.landmarks = vec![10];
+    s.template = Some(spdeshape_cohort::TemplateSource {
+        path: simd.join("template"),
+        mask: None,
+    });
+    let t = spdeshape_cohort::feature_tables(&out, &s).unwrap();
+    assert_eq!(t.ids, ["AD01", "AD02", "AD03", "CU01", "CU02", "CU03"]);
+    // 10 template vertices per hemisphere (less any NaN in a subject), rh numbered after lh.
+    let th = &t.tables[0];
+    assert_eq!(th.x.nrows(), 6);
+    assert_eq!(
+        th.x.ncols() + th.dropped,
+        20,
+        "{} columns, {} dropped",
+        th.x.ncols(),
+        th.dropped
+    );
+    assert!(th.vertices.iter().any(|&v| v < 10242) && th.vertices.iter().any(|&v| v >= 10242));
+    // SIWKS at 10 landmarks of each hemisphere, each made one vector, then joined.
+    let one = spdeshape_cohort::features::subject_features(
+        &spdeshape_cohort::subject_dir(&out, "AD01.lh"),
+        FeatureKind::Siwks,
+        &[10],
+        spdeshape_learn::Mode::PcaAxes,
+    )
+    .unwrap();
+    assert_eq!(t.tables[1].x.ncols(), 2 * one[0].len());
+    for (j, x) in one[0].iter().enumerate() {
+        assert_eq!(t.tables[1].x[(0, j)], *x);
+    }
+    // The t-map covers both templates: lh then rh.
+    let tmap = thickness_t(&out, &s, "AD", "CU").unwrap();
+    assert_eq!(tmap.len(), 2 * 10242);
+}
