@@ -778,6 +778,45 @@ mod tests {
     use super::*;
 
     #[test]
+    fn covariates_are_regressed_out_with_the_training_rows_coefficients() {
+        // Features: 2 + 3 age − sex (exact) and a column with no covariate part; covariates
+        // age and a one-hot sex, the second collinear with the intercept on a subset.
+        let age = [60.0, 65.0, 70.0, 75.0, 80.0, 62.0, 71.0];
+        let sex = [0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0];
+        let x = Mat::<f64>::from_fn(7, 4, |i, j| match j {
+            0 => 2.0 + 3.0 * age[i] - sex[i],
+            1 => (i as f64).powi(2),
+            2 => age[i],
+            _ => sex[i],
+        });
+        let train = x.subrows(0, 5);
+        let r = Residualize::fit(train, 2).unwrap();
+        let out = r.apply(x.as_ref()).unwrap();
+        assert_eq!(out.ncols(), 2);
+        for i in 0..7 {
+            // Test rows 5 and 6 too: the training fit applied to them.
+            assert!(out[(i, 0)].abs() < 1e-9, "row {i}: {}", out[(i, 0)]);
+        }
+        // The second column's residuals are orthogonal to [1, age, sex] on the training rows.
+        for k in 0..3 {
+            let dot: f64 = (0..5)
+                .map(|i| out[(i, 1)] * [1.0, age[i], sex[i]][k])
+                .sum();
+            assert!(dot.abs() < 1e-8, "{k}: {dot}");
+        }
+        // A covariate constant on the training rows (all one sex) is harmless.
+        let same = Mat::<f64>::from_fn(3, 3, |i, j| match j {
+            0 => age[i],
+            1 => age[i],
+            _ => 1.0,
+        });
+        let r = Residualize::fit(same.as_ref(), 2).unwrap();
+        let out = r.apply(same.as_ref()).unwrap();
+        assert!((0..3).all(|i| out[(i, 0)].abs() < 1e-9));
+        assert!(Residualize::fit(x.as_ref(), 4).is_err());
+    }
+
+    #[test]
     fn folds_are_stratified_balanced_and_seeded() {
         let y: Vec<bool> = (0..23).map(|i| i < 9).collect();
         let f = stratified_folds(&y, 5, true, 3).unwrap();
