@@ -170,6 +170,7 @@ def cohort_classify(
     resample: str = "barycentric",
     fwhm: float = 0.0,
     covariates: List[str] = ...,
+    descriptors_at: str = "landmarks",
 ) -> Dict[str, Any]: ...
 def cohort_features(
     outdir: str,
@@ -182,6 +183,7 @@ def cohort_features(
     template_mask: Optional[str] = None,
     resample: str = "barycentric",
     fwhm: float = 0.0,
+    descriptors_at: str = "landmarks",
 ) -> Dict[str, Any]: ...
 def cohort_manifest(
     subjects_dir: str,

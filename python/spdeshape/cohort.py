@@ -71,6 +71,7 @@ def cohort_classify(
     resample: str = "barycentric",
     fwhm: float = 0.0,
     covariates: Sequence[str] = (),
+    descriptors_at: str = "landmarks",
 ) -> Dict[str, Any]:
     """Classifies the finished subjects of a cohort folder by their ``label``: ``groups``
     names the positive group first (``["AD", "CU"]``; three or more: every pair). Features
@@ -83,7 +84,9 @@ def cohort_classify(
     ``$SUBJECTS_DIR/fsaverage``) by ``resample`` (``"barycentric"`` or ``"nearest"``) and
     smoothed there at ``fwhm`` mm; without a template every subject must have the same vertex
     count. ``covariates`` (manifest columns) are regressed out of the features inside each
-    training fold.
+    training fold. ``descriptors_at="template"`` samples ``siwks``, ``wks`` and ``sihks`` at
+    ``landmarks`` template vertices (the same places in every subject) instead of each
+    subject's own landmarks.
 
     Returns:
         the report of ``spdeshape cohort classify``: one row per feature, landmark count and
@@ -92,7 +95,7 @@ def cohort_classify(
     return _core.cohort_classify(
         os.fspath(outdir), list(groups), list(features), list(landmarks), list(classifiers), mode,
         folds, repeats, seed, standardize, pca, tune, pooling, field,
-        _path(template), _path(template_mask), resample, fwhm, list(covariates),
+        _path(template), _path(template_mask), resample, fwhm, list(covariates), descriptors_at,
     )
 
 
@@ -108,6 +111,7 @@ def cohort_features(
     template_mask: Optional[PathLike] = None,
     resample: str = "barycentric",
     fwhm: float = 0.0,
+    descriptors_at: str = "landmarks",
 ) -> Dict[str, Any]:
     """The feature tables ``cohort_classify`` evaluates, for other learners: the finished
     subjects of ``groups`` (in the order of ``cohort.json``) by their features, per-vertex
@@ -123,7 +127,7 @@ def cohort_features(
     """
     return _core.cohort_features(
         os.fspath(outdir), list(groups), list(features), list(landmarks), mode, field,
-        _path(template), _path(template_mask), resample, fwhm,
+        _path(template), _path(template_mask), resample, fwhm, descriptors_at,
     )
 
 

@@ -210,6 +210,16 @@ value_enum!(
 );
 
 value_enum!(
+    /// Where descriptor features are sampled.
+    SitesArg => spdeshape_cohort::Sites {
+        /// Each subject's own landmarks.
+        Landmarks = spdeshape_cohort::Sites::Landmarks,
+        /// Template vertices, through each subject's sphere.
+        Template = spdeshape_cohort::Sites::Template,
+    }
+);
+
+value_enum!(
     /// The mass matrix.
     MassArg => spdeshape_fem::MassKind {
         /// Galerkin P1 mass.

@@ -11,7 +11,7 @@ use spdeshape_cohort::{
 };
 use spdeshape_learn::{Classifier, CvParams};
 
-use crate::args::{ClassifierArg, FeatureArg, ModeArg, PoolingArg, ResampleArg};
+use crate::args::{ClassifierArg, FeatureArg, ModeArg, PoolingArg, ResampleArg, SitesArg};
 
 /// `spdeshape cohort ...`.
 #[derive(Subcommand)]
@@ -93,6 +93,11 @@ pub struct TemplateArgs {
     /// FreeSurfer's qcache does.
     #[arg(long, default_value_t = 0.0, value_name = "MM")]
     fwhm: f64,
+    /// Where siwks, wks and sihks are sampled: each subject's own landmarks, or --landmarks
+    /// N template vertices (the same places in every subject; use --mode concat to keep
+    /// them in order).
+    #[arg(long, value_enum, default_value = "landmarks")]
+    descriptors_at: SitesArg,
 }
 
 impl TemplateArgs {
@@ -106,6 +111,7 @@ impl TemplateArgs {
             });
         s.resample = self.resample.into();
         s.fwhm = self.fwhm;
+        s.descriptors_at = self.descriptors_at.into();
     }
 }
 

@@ -60,6 +60,32 @@ pub struct ClassifySettings {
     /// Manifest columns regressed out of every feature inside each training fold (numeric
     /// columns as they are, other columns one-hot encoded).
     pub covariates: Vec<String>,
+    /// Where the descriptor features (`siwks`, `wks`, `sihks`) are sampled: at each
+    /// subject's own landmarks (the default, the thesis's), or at common template vertices
+    /// (through each subject's sphere, docs/cohorts.md).
+    pub descriptors_at: Sites,
+}
+
+/// Where descriptor features are sampled.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub enum Sites {
+    /// Each subject's own first `N` landmarks (no correspondence needed; `--mode` makes
+    /// the landmark rows one order-invariant vector).
+    #[default]
+    Landmarks,
+    /// `N` template vertices (farthest-point order on the template surface), each
+    /// subject's descriptor resampled there; row `k` of every subject is the same place.
+    Template,
+}
+
+impl Sites {
+    /// The name on the command line and in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Sites::Landmarks => "landmarks",
+            Sites::Template => "template",
+        }
+    }
 }
 
 /// Where the template comes from: a sphere file with an optional cortex `mask`, or a
@@ -94,6 +120,7 @@ impl ClassifySettings {
             fwhm: 0.0,
             smoothing_steps: 50,
             covariates: Vec::new(),
+            descriptors_at: Sites::Landmarks,
         }
     }
 }
@@ -405,6 +432,161 @@ fn vertex_table(
     })
 }
 
+/// The descriptor `kind` of hemisphere `hemi` of every sample at the first `max(counts)`
+/// template vertices (a farthest-point order on the template surface over its cortex; for
+/// subjects sharing one triangulation, on the first one's pial surface): per sample an
+/// `N by E` matrix whose row `k` is the same template vertex in every subject (NaN where it
+/// falls on a subject's medial wall), and the template vertices. Each template vertex takes
+/// the subject's input vertices through the sphere (`s.resample`), each input vertex its
+/// gray-matter mesh vertices (its copies, or where the decimation removed it its place on
+/// the mesh: `GrayMatter::input_weights`), so the descriptor is read at mesh vertices only.
+fn descriptor_table(
+    dir: &Path,
+    summary: &CohortSummary,
+    samples: &[Sample],
+    hemi: &str,
+    kind: FeatureKind,
+    counts: &[usize],
+    s: &ClassifySettings,
+) -> Result<(Vec<Mat<f64>>, Vec<usize>), CohortError> {
+    if counts.contains(&0) {
+        return Err(CohortError::Setting(format!(
+            "{} at template vertices needs a number of them (--landmarks N, not 0: every vertex would make a feature of #V by energies values)",
+            kind.name()
+        )));
+    }
+    let longest = counts.iter().copied().max().unwrap_or(0);
+    let manifest = crate::Manifest::read(&summary.manifest)?;
+    let subject = |sm: &Sample| -> Result<crate::Subject, CohortError> {
+        let id = &sm
+            .rows
+            .iter()
+            .find(|r| r.0 == hemi)
+            .expect("every hemisphere")
+            .1;
+        manifest
+            .subjects
+            .iter()
+            .find(|x| &x.id == id)
+            .cloned()
+            .ok_or_else(|| {
+                CohortError::Setting(format!(
+                    "subject {id} is not in {}",
+                    summary.manifest.display()
+                ))
+            })
+    };
+    let template = match &s.template {
+        Some(src) => Some(Template::read(&src.path, src.mask.as_deref(), hemi)?),
+        None => None,
+    };
+    let first_pial = match &template {
+        Some(_) => None,
+        None => Some(spdeshape_pipeline::read_surface(
+            &subject(&samples[0])?.pial,
+        )?),
+    };
+    let (points, cortex) = match (&template, &first_pial) {
+        (Some(t), _) => (t.surface.vertices(), t.cortex.clone()),
+        (None, Some(p)) => (p.vertices(), vec![true; p.n_vertices()]),
+        _ => unreachable!("a template or a first subject"),
+    };
+    let order = template_vertices(points, &cortex, longest);
+    let mut mats = Vec::with_capacity(samples.len());
+    for sm in samples {
+        let sub = subject(sm)?;
+        let sdir = crate::subject_dir(dir, &sub.id);
+        let pial = spdeshape_pipeline::read_surface(&sub.pial)?;
+        // Per template vertex, the subject's input vertices and weights.
+        let rows: Vec<Vec<(usize, f64)>> = match &template {
+            Some(t) => {
+                let sphere = sub.sphere.as_ref().ok_or_else(|| {
+                    CohortError::Setting(format!(
+                        "subject {} has no sphere in {} (the column sphere); `cohort manifest --subjects-dir` writes it",
+                        sub.id,
+                        summary.manifest.display()
+                    ))
+                })?;
+                let locator = subject_sphere(sphere, &sub.pial, pial.n_vertices())?;
+                let at: Vec<spdeshape_mesh::Point> =
+                    order.iter().map(|&v| t.sphere.vertices()[v]).collect();
+                Resampler::new(&locator, &at, s.resample)
+                    .rows
+                    .iter()
+                    .map(|r| {
+                        r.iter()
+                            .filter(|x| x.1 > 0.0)
+                            .map(|&(v, w)| (v as usize, w))
+                            .collect()
+                    })
+                    .collect()
+            }
+            None => {
+                if pial.n_vertices() != points.len() {
+                    return Err(CohortError::Setting(format!(
+                        "the subjects' meshes differ ({} has {} vertices, the first subject {}) and no template was given; pass --template so that every subject is resampled through its own sphere",
+                        sub.pial.display(),
+                        pial.n_vertices(),
+                        points.len()
+                    )));
+                }
+                order.iter().map(|&v| vec![(v, 1.0)]).collect()
+            }
+        };
+        let mut inputs: Vec<usize> = rows.iter().flatten().map(|x| x.0).collect();
+        inputs.sort_unstable();
+        inputs.dedup();
+        let gm_path = sdir.join("gm.vtu");
+        let mesh = spdeshape_pipeline::read_tet(&gm_path)?;
+        let gm = spdeshape_thickness::GrayMatter::new(&mesh)
+            .map_err(|e| CohortError::Pipeline(e.into()))?;
+        let surfaces = spdeshape_pipeline::input_surfaces(
+            &gm_path,
+            &mesh,
+            !gm.missing_cortex().is_empty(),
+            Some(&sub.pial),
+            Some(&sub.white),
+        )?;
+        let weights = gm
+            .input_weights(
+                &inputs,
+                surfaces
+                    .as_ref()
+                    .map(|(p, w)| spdeshape_thickness::InputSurfaces {
+                        pial: p.vertices(),
+                        white: w.vertices(),
+                    }),
+            )
+            .map_err(|e| CohortError::Pipeline(e.into()))?;
+        let mut mesh_rows: Vec<usize> = weights.iter().flatten().map(|x| x.0 as usize).collect();
+        mesh_rows.sort_unstable();
+        mesh_rows.dedup();
+        let d = crate::features::descriptor_rows(&sdir, kind, Some(&mesh_rows))?;
+        let row_of = |g: u32| mesh_rows.binary_search(&(g as usize)).expect("a row of it");
+        let input_of = |i: usize| inputs.binary_search(&i).expect("an input of it");
+        let e = d.ncols();
+        let mut m = Mat::<f64>::zeros(order.len(), e);
+        for (k, r) in rows.iter().enumerate() {
+            for &(i, wi) in r {
+                let ws = &weights[input_of(i)];
+                if ws.is_empty() {
+                    // The medial wall of the subject.
+                    (0..e).for_each(|j| m[(k, j)] = f64::NAN);
+                    continue;
+                }
+                for &(g, wg) in ws {
+                    let rg = row_of(g);
+                    for j in 0..e {
+                        m[(k, j)] += wi * wg * d[(rg, j)];
+                    }
+                }
+            }
+        }
+        mats.push(m);
+    }
+    Ok((mats, order))
+}
+
 /// The hemispheres of the samples, in order.
 fn hemispheres(samples: &[Sample]) -> Vec<String> {
     samples
@@ -580,6 +762,23 @@ pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, 
                     columns[ci].extend(keep.iter().map(|&i| offset + i));
                 }
                 offset += vt.points.len();
+            } else if kind.uses_landmarks() && s.descriptors_at == Sites::Template {
+                let (mats, _) = descriptor_table(dir, &summary, &samples, hemi, kind, &counts, s)?;
+                for (ci, &n) in counts.iter().enumerate() {
+                    let rows = n.min(mats[0].nrows());
+                    let finite =
+                        |m: &Mat<f64>, k: usize| (0..m.ncols()).all(|j| m[(k, j)].is_finite());
+                    let keep: Vec<usize> = (0..rows)
+                        .filter(|&k| mats.iter().all(|m| finite(m, k)))
+                        .collect();
+                    dropped[ci] += rows - keep.len();
+                    for (si, m) in mats.iter().enumerate() {
+                        let sub =
+                            Mat::<f64>::from_fn(keep.len(), m.ncols(), |i, j| m[(keep[i], j)]);
+                        joined[ci][si]
+                            .extend(spdeshape_learn::shape_feature(sub.as_ref(), s.mode)?);
+                    }
+                }
             } else {
                 for (si, sm) in samples.iter().enumerate() {
                     let id = &sm
@@ -767,6 +966,7 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
         "covariates": cov_names,
         "covariate_rule": "regressed out of every feature on the training rows of each fold (least squares with an intercept), the fitted regression applied to the test rows",
         "fwhm": s.fwhm,
+        "descriptors_at": s.descriptors_at.name(),
     });
     Ok(ClassifyReport {
         rows,

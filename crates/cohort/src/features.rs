@@ -130,15 +130,6 @@ pub fn subject_features(
     counts: &[usize],
     mode: Mode,
 ) -> Result<Vec<Vec<f64>>, CohortError> {
-    let at = |m: &Mat<f64>, rows: &[usize], what: &Path| -> Result<Mat<f64>, CohortError> {
-        if let Some(&bad) = rows.iter().find(|&&r| r >= m.nrows()) {
-            return Err(CohortError::File {
-                path: what.into(),
-                message: format!("landmark vertex {bad} is outside its {} rows; was the subject recomputed without its landmarks?", m.nrows()),
-            });
-        }
-        Ok(Mat::from_fn(rows.len(), m.ncols(), |i, j| m[(rows[i], j)]))
-    };
     let lm = if kind.uses_landmarks() && counts.iter().any(|&n| n > 0) {
         read_landmarks(dir)?
     } else {
@@ -157,34 +148,77 @@ pub fn subject_features(
             "{} is a per-vertex feature: it needs every subject at once, on a template (feature_tables)",
             kind.name()
         ))),
-        FeatureKind::Siwks => {
-            let p = dir.join("siwks.npy");
-            let all = read_matrix(&p)?;
+        FeatureKind::Siwks | FeatureKind::Wks | FeatureKind::Sihks => {
+            // The descriptor once, on every vertex a count needs: all of them if one count
+            // is 0, else the longest landmark prefix; each count then takes its rows.
+            let all = counts.contains(&0);
+            let longest = counts.iter().copied().max().unwrap_or(0);
+            let d = if all {
+                descriptor_rows(dir, kind, None)?
+            } else {
+                // `first` with a count above 0 does not look at the row count.
+                descriptor_rows(dir, kind, Some(&first(dir, &lm, longest, 0)?))?
+            };
+            let nv = d.nrows();
             counts
                 .iter()
                 .map(|&n| {
-                    let m = at(&all, &first(dir, &lm, n, all.nrows())?, &p)?;
+                    let r: Vec<usize> = match (n, all) {
+                        (0, _) => (0..d.nrows()).collect(),
+                        // Rows of `d` are vertices when all were computed, else the prefix.
+                        (n, true) => first(dir, &lm, n, nv)?,
+                        (n, false) => (0..n).collect(),
+                    };
+                    let m = Mat::from_fn(r.len(), d.ncols(), |i, j| d[(r[i], j)]);
                     Ok(shape_feature(m.as_ref(), mode)?)
                 })
                 .collect()
+        }
+    }
+}
+
+/// The descriptor `kind` (`siwks` from `siwks.npy`; `wks` with 100 energies or `sihks`
+/// with its defaults from the stored spectrum, docs/math.md §4) of the subject folder `dir`
+/// at the gray-matter mesh vertices `rows` (all with `None`): `rows.len() by E`.
+///
+/// # Errors
+/// Missing or unreadable files, a row outside the mesh, a kind that is no descriptor.
+pub fn descriptor_rows(
+    dir: &Path,
+    kind: FeatureKind,
+    rows: Option<&[usize]>,
+) -> Result<Mat<f64>, CohortError> {
+    let at = |m: &Mat<f64>, what: &Path| -> Result<Mat<f64>, CohortError> {
+        let Some(rows) = rows else {
+            return Ok(m.to_owned());
+        };
+        if let Some(&bad) = rows.iter().find(|&&r| r >= m.nrows()) {
+            return Err(CohortError::File {
+                path: what.into(),
+                message: format!("vertex {bad} is outside its {} rows; was the subject recomputed without its landmarks?", m.nrows()),
+            });
+        }
+        Ok(Mat::from_fn(rows.len(), m.ncols(), |i, j| m[(rows[i], j)]))
+    };
+    match kind {
+        FeatureKind::Siwks => {
+            let p = dir.join("siwks.npy");
+            let m = read_matrix(&p)?;
+            match rows {
+                None => Ok(m),
+                Some(_) => at(&m, &p),
+            }
         }
         FeatureKind::Wks | FeatureKind::Sihks => {
             let base = dir.join("spectrum");
             let (spec, _) = spdeshape_spectrum::read_spectrum(&base, None)
                 .map_err(|e| CohortError::Setting(e.to_string()))?;
-            // The descriptor once, on every vertex a count needs: all of them if one count
-            // is 0, else the longest landmark prefix; each count then takes its rows.
-            let nv = spec.vectors.nrows();
-            let all = counts.contains(&0);
-            let longest = counts.iter().copied().max().unwrap_or(0);
-            let rows = if all {
-                (0..nv).collect()
-            } else {
-                first(dir, &lm, longest, nv)?
-            };
-            let sub = Spectrum {
-                values: spec.values,
-                vectors: at(&spec.vectors, &rows, &base)?,
+            let sub = match rows {
+                None => spec,
+                Some(_) => Spectrum {
+                    vectors: at(&spec.vectors, &base)?,
+                    values: spec.values,
+                },
             };
             let d = if kind == FeatureKind::Wks {
                 wks(
@@ -198,20 +232,12 @@ pub fn subject_features(
                 sihks(&sub, &SihksParams::default())
             }
             .map_err(|e| CohortError::Setting(format!("{}: {e}", base.display())))?;
-            counts
-                .iter()
-                .map(|&n| {
-                    let r: Vec<usize> = match (n, all) {
-                        (0, _) => (0..d.values.nrows()).collect(),
-                        // Rows of `d` are vertices when all were computed, else the prefix.
-                        (n, true) => first(dir, &lm, n, nv)?,
-                        (n, false) => (0..n).collect(),
-                    };
-                    let m = at(&d.values, &r, &base)?;
-                    Ok(shape_feature(m.as_ref(), mode)?)
-                })
-                .collect()
+            Ok(d.values)
         }
+        other => Err(CohortError::Setting(format!(
+            "{} is not a descriptor",
+            other.name()
+        ))),
     }
 }
 

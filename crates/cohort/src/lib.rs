@@ -22,7 +22,7 @@ pub mod template;
 
 pub use classify::{
     classify, feature_tables, thickness_t, ClassifyReport, ClassifySettings, CohortTables,
-    FeatureTable, ResultRow, TemplateSource,
+    FeatureTable, ResultRow, Sites, TemplateSource,
 };
 pub use features::FeatureKind;
 pub use manifest::{Manifest, Subject};

@@ -407,6 +407,7 @@ fn a_native_cohort_is_compared_on_the_template_with_our_own_thickness() {
     });
     let r = classify(&out, &s).unwrap();
     assert!(r.rows[0].acc.0 >= 0.85, "{:?}", r.rows[0]);
+    let acc_barycentric = r.rows[0].acc;
     assert!(
         r.settings["correspondence"]
             .as_str()
@@ -432,6 +433,49 @@ fn a_native_cohort_is_compared_on_the_template_with_our_own_thickness() {
     s.fwhm = 10.0;
     let r = classify(&out, &s).unwrap();
     assert!(r.rows[0].acc.0 >= 0.85, "{:?}", r.rows[0]);
+    eprintln!("native cohort: thickness ACC {acc_barycentric:?} (barycentric), nearest + FWHM 10: {:?}; {inside} of the 100 most negative t in the region", r.rows[0].acc);
+    // SIWKS at template vertices: row k is the same place in every subject, so two
+    // subjects' descriptors agree better at the same template vertex than at different ones
+    // (each subject's mesh, numbering and deformation are its own).
+    let mut s = thickness_settings(4, 2);
+    s.features = vec![FeatureKind::Siwks];
+    s.landmarks = vec![20];
+    s.mode = spdeshape_learn::Mode::Concat;
+    s.descriptors_at = spdeshape_cohort::Sites::Template;
+    s.template = Some(spdeshape_cohort::TemplateSource {
+        path: simd.join("template"),
+        mask: None,
+    });
+    let t = spdeshape_cohort::feature_tables(&out, &s).unwrap();
+    let x = &t.tables[0].x;
+    let rows = 20 - t.tables[0].dropped;
+    assert!(
+        rows >= 18 && x.ncols() == rows * 100,
+        "{} columns",
+        x.ncols()
+    );
+    let dist = |a: usize, ka: usize, b: usize, kb: usize| {
+        (0..100)
+            .map(|e| (x[(a, ka * 100 + e)] - x[(b, kb * 100 + e)]).powi(2))
+            .sum::<f64>()
+            .sqrt()
+    };
+    let (mut same, mut other) = (0.0, 0.0);
+    let n = x.nrows();
+    for a in 0..n {
+        for b in 0..n {
+            if a != b {
+                for k in 0..rows {
+                    same += dist(a, k, b, k);
+                    other += dist(a, k, b, (k + 1) % rows);
+                }
+            }
+        }
+    }
+    eprintln!(
+        "SIWKS across subjects: same template vertex {same:.3}, neighbouring entries {other:.3}"
+    );
+    assert!(same < 0.5 * other, "{same} against {other}");
 }
 
 #[test]

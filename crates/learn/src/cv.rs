@@ -799,9 +799,7 @@ mod tests {
         }
         // The second column's residuals are orthogonal to [1, age, sex] on the training rows.
         for k in 0..3 {
-            let dot: f64 = (0..5)
-                .map(|i| out[(i, 1)] * [1.0, age[i], sex[i]][k])
-                .sum();
+            let dot: f64 = (0..5).map(|i| out[(i, 1)] * [1.0, age[i], sex[i]][k]).sum();
             assert!(dot.abs() < 1e-8, "{k}: {dot}");
         }
         // A covariate constant on the training rows (all one sex) is harmless.

@@ -90,7 +90,7 @@ fn feature(name: &str) -> PyResult<FeatureKind> {
 
 /// How per-vertex features are compared: the template (a sphere file or a FreeSurfer subject
 /// folder), its cortex mask, the resampling (`"barycentric"` or `"nearest"`) and the FWHM.
-type Correspondence = (Option<PathBuf>, Option<PathBuf>, String, f64);
+type Correspondence = (Option<PathBuf>, Option<PathBuf>, String, f64, String);
 
 /// The settings that choose a cohort's feature tables (features, landmarks, mode, field,
 /// correspondence).
@@ -100,7 +100,7 @@ fn table_settings(
     landmarks: Vec<usize>,
     mode: &str,
     field: Option<String>,
-    (template, template_mask, resample, fwhm): Correspondence,
+    (template, template_mask, resample, fwhm, descriptors_at): Correspondence,
 ) -> PyResult<ClassifySettings> {
     let mut s = ClassifySettings::new(
         features
@@ -129,6 +129,15 @@ fn table_settings(
         }
     };
     s.fwhm = fwhm;
+    s.descriptors_at = match descriptors_at.as_str() {
+        "landmarks" => spdeshape_cohort::Sites::Landmarks,
+        "template" => spdeshape_cohort::Sites::Template,
+        o => {
+            return Err(parameter(format!(
+                "descriptors_at {o:?} is not \"landmarks\" or \"template\""
+            )))
+        }
+    };
     Ok(s)
 }
 
@@ -168,7 +177,7 @@ pub fn cohort_manifest(
 /// Classifies the subjects of a cohort folder by group: the report (every feature, landmark
 /// count and classifier; mean ± std of ACC, SEN, SPE, AUC) as a dict.
 #[pyfunction]
-#[pyo3(signature = (outdir, groups, features=vec!["thfs".to_string()], landmarks=vec![200], classifiers=Vec::new(), mode="pca_axes", folds=10, repeats=10, seed=0, standardize=false, pca=None, tune=false, pooling="concat", field=None, template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0, covariates=Vec::new()))]
+#[pyo3(signature = (outdir, groups, features=vec!["thfs".to_string()], landmarks=vec![200], classifiers=Vec::new(), mode="pca_axes", folds=10, repeats=10, seed=0, standardize=false, pca=None, tune=false, pooling="concat", field=None, template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0, covariates=Vec::new(), descriptors_at="landmarks".to_string()))]
 #[allow(clippy::too_many_arguments)]
 pub fn cohort_classify<'py>(
     py: Python<'py>,
@@ -191,6 +200,7 @@ pub fn cohort_classify<'py>(
     resample: String,
     fwhm: f64,
     covariates: Vec<String>,
+    descriptors_at: String,
 ) -> PyResult<Bound<'py, PyAny>> {
     let mut s = table_settings(
         groups,
@@ -198,7 +208,7 @@ pub fn cohort_classify<'py>(
         landmarks,
         mode,
         field,
-        (template, template_mask, resample, fwhm),
+        (template, template_mask, resample, fwhm, descriptors_at),
     )?;
     s.covariates = covariates;
     s.classifiers = classifiers
@@ -237,7 +247,7 @@ pub fn cohort_classify<'py>(
 /// `spdeshape cohort features` names its files), `vertices` (per per-vertex table, the
 /// template vertex of each column) and `pairing` (how vertices were put in correspondence).
 #[pyfunction]
-#[pyo3(signature = (outdir, groups, features=vec!["siwks".to_string()], landmarks=vec![200], mode="pca_axes", field=None, template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0))]
+#[pyo3(signature = (outdir, groups, features=vec!["siwks".to_string()], landmarks=vec![200], mode="pca_axes", field=None, template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0, descriptors_at="landmarks".to_string()))]
 #[allow(clippy::too_many_arguments)]
 pub fn cohort_features<'py>(
     py: Python<'py>,
@@ -251,6 +261,7 @@ pub fn cohort_features<'py>(
     template_mask: Option<PathBuf>,
     resample: String,
     fwhm: f64,
+    descriptors_at: String,
 ) -> PyResult<Bound<'py, PyAny>> {
     let s = table_settings(
         groups,
@@ -258,7 +269,7 @@ pub fn cohort_features<'py>(
         landmarks,
         mode,
         field,
-        (template, template_mask, resample, fwhm),
+        (template, template_mask, resample, fwhm, descriptors_at),
     )?;
     let t = py.detach(|| spdeshape_cohort::feature_tables(&outdir, &s).py())?;
     let out = pyo3::types::PyDict::new(py);

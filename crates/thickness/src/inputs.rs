@@ -14,7 +14,7 @@
 use rayon::prelude::*;
 use spdeshape_mesh::Point;
 
-use crate::closest::{side_faces_of_tets, Soup};
+use crate::closest::{side_faces_of_tets, Closest, Soup};
 use crate::{GrayMatter, HeatField, Label, ThicknessError};
 
 /// How a located input vertex gets its value (module docs).
@@ -112,34 +112,17 @@ impl GrayMatter<'_> {
                 medial,
             });
         }
-        let Some(inputs) = inputs else {
-            return Err(ThicknessError::Parameter(format!(
-                "{} cortex vertices of the input surfaces (first: {}) have no vertex in the mesh (the decimation, the remeshing or the cut of the medial wall removed them); give the input pial and white surfaces so they are located on the mesh (`thickness --pial P --white W`; in Python `pial=` and `white=`), or write the mesh with its fields (.vtu) instead",
-                missing.len(),
-                missing[0]
-            )));
-        };
-        for (name, s) in [("pial", inputs.pial), ("white", inputs.white)] {
-            if s.len() != self.input_vertices {
-                return Err(ThicknessError::Parameter(format!(
-                    "the input {name} surface has {} vertices but the mesh was made from surfaces of {}; give the surfaces it was made from",
-                    s.len(),
-                    self.input_vertices
-                )));
-            }
-        }
+        let inputs = self.checked_inputs(inputs, &missing)?;
         let mut per_mesh = vec![f64::NAN; self.mesh.n_vertices()];
         for &(v, x) in values {
             per_mesh[v as usize] = x;
         }
         // Per located vertex: its value on one side and whether it was interpolated.
         let side = |label: Label, at: &[Point]| -> Result<Vec<(f64, bool)>, ThicknessError> {
-            let (faces, tets) = side_faces_of_tets(self, label);
-            let soup = Soup::new(self.mesh.vertices().to_vec(), faces)?;
-            Ok(missing
+            let places = self.locate(label, at, &missing)?;
+            Ok(places
                 .par_iter()
-                .map(|&i| {
-                    let c = soup.closest(&at[i]);
+                .map(|(c, t)| {
                     if let Locate::Trace(heat) = how {
                         let v = self.mesh.vertices();
                         let p = [0, 1, 2].map(|k| {
@@ -147,9 +130,8 @@ impl GrayMatter<'_> {
                                 .map(|j| c.weights[j] * v[c.face[j] as usize][k])
                                 .sum::<f64>()
                         });
-                        let t = tets[c.index as usize] as usize;
                         if let Some(l) =
-                            crate::trace::streamline_from_point(self, heat, t, &p, label)
+                            crate::trace::streamline_from_point(self, heat, *t as usize, &p, label)
                         {
                             if l.is_finite() {
                                 return (l, false);
@@ -188,5 +170,114 @@ impl GrayMatter<'_> {
             interpolated,
             medial,
         })
+    }
+
+    /// `inputs`, checked to be the mesh's input surfaces; an error naming the first of
+    /// `missing` when they are needed and not given.
+    fn checked_inputs<'i>(
+        &self,
+        inputs: Option<InputSurfaces<'i>>,
+        missing: &[usize],
+    ) -> Result<InputSurfaces<'i>, ThicknessError> {
+        let Some(inputs) = inputs else {
+            return Err(ThicknessError::Parameter(format!(
+                "{} cortex vertices of the input surfaces (first: {}) have no vertex in the mesh (the decimation, the remeshing or the cut of the medial wall removed them); give the input pial and white surfaces so they are located on the mesh (`thickness --pial P --white W`; in Python `pial=` and `white=`), or write the mesh with its fields (.vtu) instead",
+                missing.len(),
+                missing[0]
+            )));
+        };
+        for (name, s) in [("pial", inputs.pial), ("white", inputs.white)] {
+            if s.len() != self.input_vertices {
+                return Err(ThicknessError::Parameter(format!(
+                    "the input {name} surface has {} vertices but the mesh was made from surfaces of {}; give the surfaces it was made from",
+                    s.len(),
+                    self.input_vertices
+                )));
+            }
+        }
+        Ok(inputs)
+    }
+
+    /// The places of the input vertices `which` (positions `at`) on the mesh's `label`
+    /// boundary triangles: the closest point and the tet the triangle bounds.
+    fn locate(
+        &self,
+        label: Label,
+        at: &[Point],
+        which: &[usize],
+    ) -> Result<Vec<(Closest, u32)>, ThicknessError> {
+        let (faces, tets) = side_faces_of_tets(self, label);
+        let soup = Soup::new(self.mesh.vertices().to_vec(), faces)?;
+        Ok(which
+            .par_iter()
+            .map(|&i| {
+                let c = soup.closest(&at[i]);
+                (c, tets[c.index as usize])
+            })
+            .collect())
+    }
+
+    /// For each input vertex of `which`, the mesh vertices and weights (summing to 1) that
+    /// make its value from a per-mesh-vertex field, by the rule of
+    /// [`GrayMatter::per_input_located`] with [`Locate::Interpolate`]: its copies, equally;
+    /// a removed cortex vertex half from the corners of its place on the pial side and half
+    /// from those on the white side; empty on the medial wall. For fields that every mesh
+    /// vertex has (descriptors, eigenvectors), so no corner is left out.
+    ///
+    /// # Errors
+    /// As [`GrayMatter::per_input_located`]; an index of `which` beyond the input vertices.
+    pub fn input_weights(
+        &self,
+        which: &[usize],
+        inputs: Option<InputSurfaces<'_>>,
+    ) -> Result<Vec<Vec<(u32, f64)>>, ThicknessError> {
+        if let Some(&bad) = which.iter().find(|&&i| i >= self.input_vertices) {
+            return Err(ThicknessError::Parameter(format!(
+                "input vertex {bad} is beyond the mesh's {} input vertices",
+                self.input_vertices
+            )));
+        }
+        let cortex = self.cortex();
+        let mut copies: Vec<Vec<u32>> = vec![Vec::new(); self.input_vertices];
+        for (v, &s) in self.source.iter().enumerate() {
+            if s >= 0 && (s as usize) < copies.len() {
+                copies[s as usize].push(v as u32);
+            }
+        }
+        let missing: Vec<usize> = which
+            .iter()
+            .copied()
+            .filter(|&i| cortex[i] && copies[i].is_empty())
+            .collect();
+        let mut placed: std::collections::HashMap<usize, Vec<(u32, f64)>> = Default::default();
+        if !missing.is_empty() {
+            let inputs = self.checked_inputs(inputs, &missing)?;
+            let p = self.locate(Label::Pial, inputs.pial, &missing)?;
+            let w = self.locate(Label::White, inputs.white, &missing)?;
+            for (k, &i) in missing.iter().enumerate() {
+                let mut ws = Vec::with_capacity(6);
+                for (c, _) in [&p[k], &w[k]] {
+                    for j in 0..3 {
+                        if c.weights[j] > 0.0 {
+                            ws.push((c.face[j], 0.5 * c.weights[j]));
+                        }
+                    }
+                }
+                placed.insert(i, ws);
+            }
+        }
+        Ok(which
+            .iter()
+            .map(|&i| {
+                if !cortex[i] {
+                    Vec::new()
+                } else if let Some(ws) = placed.get(&i) {
+                    ws.clone()
+                } else {
+                    let k = copies[i].len() as f64;
+                    copies[i].iter().map(|&v| (v, 1.0 / k)).collect()
+                }
+            })
+            .collect())
     }
 }
