@@ -912,6 +912,14 @@ pub struct BenchCohortArgs {
     /// Cohort folder (kept; default: a temporary folder).
     #[arg(short, long)]
     output: Option<PathBuf>,
+    /// Subjects with triangulations of their own (`simulate cohort --native`), through
+    /// `cohort manifest` and compared on the template through their spheres; needs
+    /// --sphere.
+    #[arg(long)]
+    native: bool,
+    /// The template's registered sphere, for --native.
+    #[arg(long, default_value = "tests/data/fsaverage5/sphere_left.gii.gz")]
+    sphere: PathBuf,
     /// Options for every subject after `--` (default: the subject defaults).
     #[arg(last = true)]
     subject_options: Vec<String>,
@@ -926,8 +934,30 @@ pub fn bench_cohort(a: BenchCohortArgs) -> Result<()> {
     let mut s = SimulateSettings::new(a.pial.clone(), a.white.clone(), dir.join("sim"));
     s.per_group = a.per_group;
     s.effect = a.effect;
-    let manifest = Manifest::read(&simulate_cohort(&s)?)?;
+    if a.native {
+        s.native = Some(spdeshape_cohort::simulate::Native::new(a.sphere.clone()));
+    }
+    let written = simulate_cohort(&s)?;
     let t_sim = t_all.elapsed().as_secs_f64();
+    let t = std::time::Instant::now();
+    let manifest = if a.native {
+        let m = spdeshape_cohort::freesurfer::manifest_from_subjects_dir(
+            &dir.join("sim").join("subjects"),
+            None,
+            &["lh"],
+            Some(&written),
+        )?;
+        let path = dir.join("cohort.tsv");
+        spdeshape_io::write_bytes(&path, m.text.as_bytes())?;
+        Manifest::read(&path)?
+    } else {
+        Manifest::read(&written)?
+    };
+    let t_manifest = t.elapsed().as_secs_f64();
+    let template = a.native.then(|| spdeshape_cohort::TemplateSource {
+        path: dir.join("sim").join("template"),
+        mask: None,
+    });
     let runner = ChildProcess {
         exe: std::env::current_exe().context("cannot find the spdeshape executable")?,
         options: a.subject_options.clone(),
@@ -937,7 +967,7 @@ pub fn bench_cohort(a: BenchCohortArgs) -> Result<()> {
     let summary = run_cohort(&manifest, &out, &runner, a.jobs, &|_| {})?;
     let t_run = t.elapsed().as_secs_f64();
     println!(
-        "{} subjects from {} ({} vertices per surface), --jobs {}, subject options [{}]",
+        "{} subjects from {} ({} vertices per surface{}), --jobs {}, subject options [{}]",
         summary.rows.len(),
         a.pial.display(),
         summary
@@ -945,16 +975,22 @@ pub fn bench_cohort(a: BenchCohortArgs) -> Result<()> {
             .first()
             .and_then(|_| spdeshape_pipeline::read_surface(&a.pial).ok())
             .map_or(0, |m| m.n_vertices()),
+        if a.native {
+            "; each subject re-triangulated, its own vertex count"
+        } else {
+            ""
+        },
         a.jobs,
         a.subject_options.join(" ")
     );
-    println!("\n| subject | status | seconds | vertices | tets |\n|---|---|---|---|---|");
-    for r in &summary.rows {
+    println!("\n| subject | status | seconds | input vertices | vertices | tets |\n|---|---|---|---|---|---|");
+    for (r, m) in summary.rows.iter().zip(&manifest.subjects) {
         println!(
-            "| {} | {} | {:.1} | {} | {} |",
+            "| {} | {} | {:.1} | {} | {} | {} |",
             r.id,
             r.status,
             r.seconds,
+            spdeshape_pipeline::read_surface(&m.pial).map_or(0, |p| p.n_vertices()),
             r.qc.vertices.unwrap_or(0),
             r.qc.tets.unwrap_or(0)
         );
@@ -963,12 +999,16 @@ pub fn bench_cohort(a: BenchCohortArgs) -> Result<()> {
     let mean = times.iter().sum::<f64>() / times.len().max(1) as f64;
     let t = std::time::Instant::now();
     let groups = vec!["AD".to_string(), "CU".to_string()];
-    let table = |features: Vec<FeatureKind>, landmarks: Vec<usize>| -> Result<ClassifyReport> {
+    let settings = |features: Vec<FeatureKind>, landmarks: Vec<usize>| {
         let mut cs = ClassifySettings::new(features, groups.clone());
         cs.landmarks = landmarks;
-        Ok(classify(&out, &cs)?)
+        cs.template = template.clone();
+        cs
     };
-    let tables = [
+    let table = |features: Vec<FeatureKind>, landmarks: Vec<usize>| -> Result<ClassifyReport> {
+        Ok(classify(&out, &settings(features, landmarks))?)
+    };
+    let mut tables = vec![
         (
             "Tables 2-3 in form: tHFS (grouped, AdaBoost) and thickness (linear SVM, all vertices)",
             table(vec![FeatureKind::Thfs, FeatureKind::Thickness], vec![0])?,
@@ -982,7 +1022,24 @@ pub fn bench_cohort(a: BenchCohortArgs) -> Result<()> {
             table(vec![FeatureKind::Wks], vec![0, 50, 100, 200])?,
         ),
     ];
+    if a.native {
+        let mut cs = settings(vec![FeatureKind::Siwks], vec![100, 200]);
+        cs.descriptors_at = spdeshape_cohort::Sites::Template;
+        cs.mode = spdeshape_learn::Mode::Concat;
+        tables.push((
+            "SIWKS at template vertices (linear SVM, concat)",
+            classify(&out, &cs)?,
+        ));
+    }
     let t_classify = t.elapsed().as_secs_f64();
+    let t = std::time::Instant::now();
+    let tmap = thickness_t(
+        &out,
+        &settings(vec![FeatureKind::Thickness], vec![0]),
+        "AD",
+        "CU",
+    )?;
+    let t_tmap = t.elapsed().as_secs_f64();
     for (title, rep) in &tables {
         println!("\n{title}\n\n| features | landmarks | ACC | SEN (AD) | SPE (CU) | AUC |\n|---|---|---|---|---|---|");
         for r in &rep.rows {
@@ -993,8 +1050,11 @@ pub fn bench_cohort(a: BenchCohortArgs) -> Result<()> {
         }
     }
     println!(
-        "\nsimulate {t_sim:.1} s; cohort run {t_run:.1} s ({mean:.1} s per subject, {} done); cohort classify (3 tables, 10 x 10-fold) {t_classify:.1} s; total {:.1} s",
+        "\nsimulate {t_sim:.1} s; manifest {t_manifest:.2} s; cohort run {t_run:.1} s ({mean:.1} s per subject, {} done); cohort classify ({} tables, 10 x 10-fold) {t_classify:.1} s; thickness t-map ({} vertices, {}) {t_tmap:.2} s; total {:.1} s",
         summary.rows.iter().filter(|r| r.status == "done").count(),
+        tables.len(),
+        tmap.len(),
+        if a.native { "resampled through the spheres" } else { "paired by index" },
         t_all.elapsed().as_secs_f64()
     );
     Ok(())

@@ -213,6 +213,43 @@ struct Sample {
     extra: Vec<(String, String)>,
 }
 
+impl Sample {
+    /// The id of its row of hemisphere `hemi` (every sample has every hemisphere).
+    fn row(&self, hemi: &str) -> &str {
+        self.rows
+            .iter()
+            .find(|r| r.0 == hemi)
+            .map_or("", |r| r.1.as_str())
+    }
+}
+
+/// The manifest row `id` of the cohort's manifest `m` (read from `path`).
+fn manifest_row(m: &crate::Manifest, path: &Path, id: &str) -> Result<crate::Subject, CohortError> {
+    m.subjects
+        .iter()
+        .find(|x| x.id == id)
+        .cloned()
+        .ok_or_else(|| CohortError::Setting(format!("subject {id} is not in {}", path.display())))
+}
+
+/// The sphere locator of manifest row `sub` (its `sphere` column, checked against its pial
+/// surface) and its pial surface.
+fn sphere_of(
+    sub: &crate::Subject,
+    manifest: &Path,
+    hemi: &str,
+) -> Result<(crate::SphereLocator, spdeshape_mesh::TriMesh), CohortError> {
+    let sphere = sub.sphere.as_ref().ok_or_else(|| {
+        CohortError::Setting(format!(
+            "subject {} has no sphere in {} (the column sphere: its surf/{hemi}.sphere.reg); `cohort manifest --subjects-dir` writes it",
+            sub.id,
+            manifest.display()
+        ))
+    })?;
+    let pial = spdeshape_pipeline::read_surface(&sub.pial)?;
+    Ok((subject_sphere(sphere, &sub.pial, pial.n_vertices())?, pial))
+}
+
 /// The samples of `summary` in `groups` (rows joined by subject), and the excluded ones.
 fn samples(
     summary: &CohortSummary,
@@ -341,29 +378,10 @@ fn vertex_table(
     name: &str,
     s: &ClassifySettings,
 ) -> Result<VertexTable, CohortError> {
-    let row_id = |sm: &Sample| -> String {
-        sm.rows
-            .iter()
-            .find(|r| r.0 == hemi)
-            .map(|r| r.1.clone())
-            .unwrap_or_default()
-    };
     let manifest = || crate::Manifest::read(&summary.manifest);
-    let in_manifest = |m: &crate::Manifest, id: &str| -> Result<crate::Subject, CohortError> {
-        m.subjects
-            .iter()
-            .find(|x| x.id == id)
-            .cloned()
-            .ok_or_else(|| {
-                CohortError::Setting(format!(
-                    "subject {id} is not in {}",
-                    summary.manifest.display()
-                ))
-            })
-    };
     let raw: Vec<Vec<f64>> = samples
         .iter()
-        .map(|sm| read_field(&crate::subject_dir(dir, &row_id(sm)), name))
+        .map(|sm| read_field(&crate::subject_dir(dir, sm.row(hemi)), name))
         .collect::<Result<_, _>>()?;
     let Some(src) = &s.template else {
         let n = raw[0].len();
@@ -371,10 +389,10 @@ fn vertex_table(
             return Err(CohortError::Setting(format!(
                 "the subjects' meshes differ ({} of {} has {} vertices, {} of {} has {n}) and no template was given; pass --template (a sphere such as $SUBJECTS_DIR/fsaverage/surf/{hemi}.sphere.reg, or the fsaverage folder) so that every subject is resampled through its own sphere (the manifest's sphere column, which `cohort manifest` writes)",
                 name,
-                row_id(&samples[i]),
+                samples[i].row(hemi),
                 v.len(),
                 name,
-                row_id(&samples[0])
+                samples[0].row(hemi)
             )));
         }
         if s.fwhm > 0.0 {
@@ -383,7 +401,7 @@ fn vertex_table(
             ));
         }
         let m = manifest()?;
-        let first = in_manifest(&m, &row_id(&samples[0]))?;
+        let first = manifest_row(&m, &summary.manifest, samples[0].row(hemi))?;
         let pial = spdeshape_pipeline::read_surface(&first.pial)?;
         if pial.n_vertices() != n {
             return Err(CohortError::Setting(format!(
@@ -405,16 +423,8 @@ fn vertex_table(
     let m = manifest()?;
     let mut values = Vec::with_capacity(samples.len());
     for (sm, v) in samples.iter().zip(raw) {
-        let sub = in_manifest(&m, &row_id(sm))?;
-        let sphere = sub.sphere.as_ref().ok_or_else(|| {
-            CohortError::Setting(format!(
-                "subject {} has no sphere in {} (the column sphere: its surf/{hemi}.sphere.reg); `cohort manifest --subjects-dir` writes it",
-                sub.id,
-                summary.manifest.display()
-            ))
-        })?;
-        let pial = spdeshape_pipeline::read_surface(&sub.pial)?;
-        let locator = subject_sphere(sphere, &sub.pial, pial.n_vertices())?;
+        let sub = manifest_row(&m, &summary.manifest, sm.row(hemi))?;
+        let (locator, _) = sphere_of(&sub, &summary.manifest, hemi)?;
         let r = Resampler::new(&locator, template.sphere.vertices(), s.resample);
         let mut t = r.apply(&v, &crate::subject_dir(dir, &sub.id).join(name))?;
         for (x, &c) in t.iter_mut().zip(&template.cortex) {
@@ -457,25 +467,7 @@ fn descriptor_table(
     }
     let longest = counts.iter().copied().max().unwrap_or(0);
     let manifest = crate::Manifest::read(&summary.manifest)?;
-    let subject = |sm: &Sample| -> Result<crate::Subject, CohortError> {
-        let id = &sm
-            .rows
-            .iter()
-            .find(|r| r.0 == hemi)
-            .expect("every hemisphere")
-            .1;
-        manifest
-            .subjects
-            .iter()
-            .find(|x| &x.id == id)
-            .cloned()
-            .ok_or_else(|| {
-                CohortError::Setting(format!(
-                    "subject {id} is not in {}",
-                    summary.manifest.display()
-                ))
-            })
-    };
+    let subject = |sm: &Sample| manifest_row(&manifest, &summary.manifest, sm.row(hemi));
     let template = match &s.template {
         Some(src) => Some(Template::read(&src.path, src.mask.as_deref(), hemi)?),
         None => None,
@@ -496,18 +488,10 @@ fn descriptor_table(
     for sm in samples {
         let sub = subject(sm)?;
         let sdir = crate::subject_dir(dir, &sub.id);
-        let pial = spdeshape_pipeline::read_surface(&sub.pial)?;
         // Per template vertex, the subject's input vertices and weights.
         let rows: Vec<Vec<(usize, f64)>> = match &template {
             Some(t) => {
-                let sphere = sub.sphere.as_ref().ok_or_else(|| {
-                    CohortError::Setting(format!(
-                        "subject {} has no sphere in {} (the column sphere); `cohort manifest --subjects-dir` writes it",
-                        sub.id,
-                        summary.manifest.display()
-                    ))
-                })?;
-                let locator = subject_sphere(sphere, &sub.pial, pial.n_vertices())?;
+                let (locator, _) = sphere_of(&sub, &summary.manifest, hemi)?;
                 let at: Vec<spdeshape_mesh::Point> =
                     order.iter().map(|&v| t.sphere.vertices()[v]).collect();
                 Resampler::new(&locator, &at, s.resample)
@@ -522,6 +506,7 @@ fn descriptor_table(
                     .collect()
             }
             None => {
+                let pial = spdeshape_pipeline::read_surface(&sub.pial)?;
                 if pial.n_vertices() != points.len() {
                     return Err(CohortError::Setting(format!(
                         "the subjects' meshes differ ({} has {} vertices, the first subject {}) and no template was given; pass --template so that every subject is resampled through its own sphere",
@@ -781,13 +766,12 @@ pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, 
                 }
             } else {
                 for (si, sm) in samples.iter().enumerate() {
-                    let id = &sm
-                        .rows
-                        .iter()
-                        .find(|r| &r.0 == hemi)
-                        .expect("every hemisphere")
-                        .1;
-                    let f = subject_features(&crate::subject_dir(dir, id), kind, &counts, s.mode)?;
+                    let f = subject_features(
+                        &crate::subject_dir(dir, sm.row(hemi)),
+                        kind,
+                        &counts,
+                        s.mode,
+                    )?;
                     for (ci, v) in f.into_iter().enumerate() {
                         joined[ci][si].extend(v);
                     }

@@ -34,11 +34,7 @@ fn read_labels(path: &Path) -> Result<Labels, CohortError> {
         message,
     };
     let text = std::fs::read_to_string(path).map_err(|e| err(0, format!("cannot read it: {e}")))?;
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim_end_matches('\r')))
-        .filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
+    let mut lines = crate::manifest::table_lines(&text);
     let (hl, header) = lines.next().ok_or_else(|| {
         err(
             0,

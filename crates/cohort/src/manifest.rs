@@ -74,11 +74,7 @@ impl Manifest {
             message,
         };
         let base = path.parent().unwrap_or(Path::new("."));
-        let mut lines = text
-            .lines()
-            .enumerate()
-            .map(|(i, l)| (i + 1, l.trim_end_matches('\r')))
-            .filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
+        let mut lines = table_lines(text);
         let (hline, header) = lines.next().ok_or_else(|| {
             err(
                 0,
@@ -177,6 +173,15 @@ impl Manifest {
             subjects,
         })
     }
+}
+
+/// The lines of a tab-separated table with their 1-based numbers, blank lines and `#`
+/// comments skipped, a Windows line end taken off.
+pub(crate) fn table_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
+    text.lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim_end_matches('\r')))
+        .filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'))
 }
 
 #[cfg(test)]
