@@ -250,11 +250,14 @@ fn sphere_of(
     Ok((subject_sphere(sphere, &sub.pial, pial.n_vertices())?, pial))
 }
 
+/// A subject or row left out, with the reason.
+type Excluded = (String, String);
+
 /// The samples of `summary` in `groups` (rows joined by subject), and the excluded ones.
 fn samples(
     summary: &CohortSummary,
     groups: &[String],
-) -> Result<(Vec<Sample>, Vec<(String, String)>), CohortError> {
+) -> Result<(Vec<Sample>, Vec<Excluded>), CohortError> {
     let mut keep: Vec<Sample> = Vec::new();
     let mut excluded = Vec::new();
     let mut failed: Vec<String> = Vec::new();

@@ -148,7 +148,7 @@ impl SphereLocator {
             .map(|n| n.item)
             .min()
             .unwrap_or(near[0].item);
-        best as u32
+        best
     }
 
     /// The triangle the ray from the centre through `q` crosses (module docs).
