@@ -34,6 +34,7 @@ from .cohort import (
     cohort_features,
     cohort_manifest,
     cohort_run,
+    cohort_stats,
     cohort_summary,
     simulate_cohort,
 )

@@ -185,6 +185,26 @@ def cohort_features(
     fwhm: float = 0.0,
     descriptors_at: str = "landmarks",
 ) -> Dict[str, Any]: ...
+def cohort_stats(
+    outdir: str,
+    groups: List[str],
+    feature: str = "thickness",
+    field: Optional[str] = None,
+    covariates: List[str] = ...,
+    template: Optional[str] = None,
+    template_mask: Optional[str] = None,
+    resample: str = "barycentric",
+    fwhm: float = 0.0,
+    permutations: int = 5000,
+    seed: int = 0,
+    cluster_threshold: float = 0.001,
+    tfce_extent: str = "area",
+    tfce_h: float = 2.0,
+    tfce_e: float = 1.0,
+    tfce_steps: int = 100,
+    blocks: Optional[str] = None,
+    output: Optional[str] = None,
+) -> Dict[str, Any]: ...
 def cohort_manifest(
     subjects_dir: str,
     output: str,

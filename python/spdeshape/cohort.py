@@ -11,7 +11,7 @@ from .mesh import PathLike
 
 __all__ = [
     "cohort_run", "cohort_summary", "cohort_classify", "cohort_features", "cohort_manifest",
-    "simulate_cohort",
+    "cohort_stats", "simulate_cohort",
 ]
 
 
@@ -151,6 +151,46 @@ def cohort_manifest(
     return _core.cohort_manifest(
         os.fspath(subjects_dir), os.fspath(output),
         None if subjects is None else list(subjects), hemi, _path(labels),
+    )
+
+
+def cohort_stats(
+    outdir: PathLike,
+    groups: Sequence[str],
+    *,
+    feature: str = "thickness",
+    field: Optional[str] = None,
+    covariates: Sequence[str] = (),
+    template: Optional[PathLike] = None,
+    template_mask: Optional[PathLike] = None,
+    resample: str = "barycentric",
+    fwhm: float = 0.0,
+    permutations: int = 5000,
+    seed: int = 0,
+    cluster_threshold: float = 0.001,
+    tfce_extent: str = "area",
+    tfce_h: float = 2.0,
+    tfce_e: float = 1.0,
+    tfce_steps: int = 100,
+    blocks: Optional[str] = None,
+    output: Optional[PathLike] = None,
+) -> Dict[str, Any]:
+    """Where the groups differ (``spdeshape cohort stats``): a GLM at every template vertex
+    (the feature against an intercept, ``covariates`` and the group contrast, the first of
+    ``groups`` minus the second) with Freedman-Lane permutation inference.
+
+    Returns:
+        ``t``, ``p``, ``p_fwe`` (max-|t| FWE), ``tfce``, ``tfce_p_fwe``, ``d`` (Cohen's d):
+        arrays over the template's vertices (lh then rh), NaN off the analysis;
+        ``clusters`` at the two-sided ``cluster_threshold``, ``df``, ``permutations``,
+        ``exhaustive``, ``cluster_t``, ``tfce_dh`` (the integration step), ``maxima`` (per
+        permutation: max |t|, max |TFCE|, max cluster mass), ``columns``, ``pairing``. With
+        ``output`` the command's files are written too.
+    """
+    return _core.cohort_stats(
+        os.fspath(outdir), list(groups), feature, field, list(covariates), _path(template),
+        _path(template_mask), resample, fwhm, permutations, seed, cluster_threshold,
+        tfce_extent, tfce_h, tfce_e, tfce_steps, blocks, _path(output),
     )
 
 

@@ -28,6 +28,12 @@ pub enum CohortCommand {
     /// Classify the finished subjects of a cohort folder by repeated stratified k-fold CV and
     /// write REPORT.tsv, REPORT.json and REPORT.png (ROC curves; accuracy against landmarks).
     Classify(ClassifyArgs),
+    /// Where the groups differ: a GLM at every template vertex (the feature against an
+    /// intercept, the covariates and the group contrast, first group minus second), t,
+    /// parametric p and Cohen's d, with Freedman-Lane permutation inference: FWE p by the
+    /// maximum |t|, TFCE and its FWE p, and cluster-mass FWE. Writes BASE.{t,p,p_fwe,tfce,
+    /// tfce_p_fwe,d}.shape.gii (NaN on the medial wall), BASE.clusters.tsv and BASE.json.
+    Stats(StatsArgs),
     /// Write a manifest for `cohort run` from a FreeSurfer SUBJECTS_DIR: per subject and
     /// hemisphere surf/?h.pial (or ?h.pial.T1), ?h.white, ?h.sphere.reg (the sphere column)
     /// and label/?h.cortex.label (the mask), with the labels table's label and covariate
@@ -40,6 +46,64 @@ pub enum CohortCommand {
     /// row's subject id), rows in the order of cohort.json; for per-vertex features
     /// OUT/vertices_KIND_L{N}.txt, the template vertex of each column.
     Features(FeaturesArgs),
+}
+
+#[derive(Args)]
+pub struct StatsArgs {
+    /// Cohort folder (with cohort.json).
+    dir: PathBuf,
+    /// The per-vertex feature.
+    #[arg(long, value_enum, default_value = "thickness")]
+    features: FeatureArg,
+    /// For `--features field`: a per-vertex file in every subject folder.
+    #[arg(long)]
+    field: Option<String>,
+    /// The two groups; the contrast is the first minus the second.
+    #[arg(long, value_delimiter = ',', required = true)]
+    groups: Vec<String>,
+    /// Manifest columns in the model (comma-separated; numeric as they are, others one-hot).
+    #[arg(long, value_delimiter = ',')]
+    covariates: Vec<String>,
+    #[command(flatten)]
+    template: TemplateArgs,
+    /// Permutations, the unpermuted one included (all distinct ones when there are fewer).
+    #[arg(long, default_value_t = 5000)]
+    permutations: usize,
+    /// Seed of the permutations.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Cluster-forming threshold as a two-sided parametric p at the model's degrees of
+    /// freedom.
+    #[arg(long, default_value_t = 0.001, value_name = "P")]
+    cluster_threshold: f64,
+    /// TFCE extent: the area of the connected set (mm²) or its vertex count (MNE's).
+    #[arg(long, value_enum, default_value = "area")]
+    tfce_extent: TfceExtentArg,
+    /// TFCE height power H.
+    #[arg(long, default_value_t = 2.0)]
+    tfce_h: f64,
+    /// TFCE extent power E.
+    #[arg(long, default_value_t = 1.0)]
+    tfce_e: f64,
+    /// TFCE integration steps: dh = max |t| / STEPS.
+    #[arg(long, default_value_t = 100)]
+    tfce_steps: usize,
+    /// A manifest column of exchangeability blocks (permutations stay inside them), e.g.
+    /// site.
+    #[arg(long)]
+    blocks: Option<String>,
+    /// Output base name.
+    #[arg(short, long)]
+    output: PathBuf,
+}
+
+/// TFCE extent measures.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum TfceExtentArg {
+    /// Sum of vertex areas.
+    Area,
+    /// Vertex count.
+    Count,
 }
 
 #[derive(Args)]
@@ -93,6 +157,11 @@ pub struct TemplateArgs {
     /// FreeSurfer's qcache does.
     #[arg(long, default_value_t = 0.0, value_name = "MM")]
     fwhm: f64,
+}
+
+/// Where descriptor features are sampled.
+#[derive(Args)]
+pub struct SitesArgs {
     /// Where siwks, wks and sihks are sampled: each subject's own landmarks, or --landmarks
     /// N template vertices (the same places in every subject; use --mode concat to keep
     /// them in order).
@@ -111,7 +180,6 @@ impl TemplateArgs {
             });
         s.resample = self.resample.into();
         s.fwhm = self.fwhm;
-        s.descriptors_at = self.descriptors_at.into();
     }
 }
 
@@ -136,6 +204,8 @@ pub struct FeaturesArgs {
     field: Option<String>,
     #[command(flatten)]
     template: TemplateArgs,
+    #[command(flatten)]
+    sites: SitesArgs,
     /// Output folder.
     #[arg(short, long)]
     output: PathBuf,
@@ -269,6 +339,8 @@ pub struct ClassifyArgs {
     field: Option<String>,
     #[command(flatten)]
     template: TemplateArgs,
+    #[command(flatten)]
+    sites: SitesArgs,
     /// Manifest columns regressed out of every feature inside each training fold
     /// (comma-separated; numeric as they are, others one-hot).
     #[arg(long, value_delimiter = ',')]
@@ -401,6 +473,7 @@ pub fn run(cmd: CohortCommand, quiet: bool) -> Result<()> {
         CohortCommand::Classify(a) => classify_cmd(a, quiet),
         CohortCommand::Features(a) => features_cmd(a, quiet),
         CohortCommand::Manifest(a) => manifest_cmd(a, quiet),
+        CohortCommand::Stats(a) => stats_cmd(a, quiet),
     }
 }
 
@@ -511,6 +584,53 @@ pub fn write_folder(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<()> {
     Ok(())
 }
 
+fn stats_cmd(a: StatsArgs, quiet: bool) -> Result<()> {
+    crate::args::output_dir_exists(&a.output)?;
+    let mut s = spdeshape_cohort::StatsSettings::new(a.features.into(), a.groups.clone());
+    s.field = a.field.clone();
+    s.covariates = a.covariates.clone();
+    let mut cs = ClassifySettings::new(Vec::new(), Vec::new());
+    a.template.apply(&mut cs);
+    (s.template, s.resample, s.fwhm) = (cs.template, cs.resample, cs.fwhm);
+    s.blocks = a.blocks.clone();
+    s.inference = spdeshape_stats::InferenceSettings {
+        permutations: a.permutations,
+        seed: a.seed,
+        cluster_p: a.cluster_threshold,
+        tfce_h: a.tfce_h,
+        tfce_e: a.tfce_e,
+        tfce_steps: a.tfce_steps,
+        tfce_extent: match a.tfce_extent {
+            TfceExtentArg::Area => spdeshape_stats::Extent::Area,
+            TfceExtentArg::Count => spdeshape_stats::Extent::Count,
+        },
+    };
+    let pb = crate::spectrum::progress_bar(quiet, a.permutations as u64, "permutations");
+    let r = spdeshape_cohort::group_stats(&a.dir, &s, &|_| pb.inc(1))?;
+    pb.finish_and_clear();
+    let written = spdeshape_cohort::write_stats(&a.output, &s, &r)?;
+    if !quiet {
+        let inf = &r.inference;
+        let sig = |p: &[f64]| p.iter().filter(|&&x| x < 0.05).count();
+        println!(
+            "{} vertices, {} + {} subjects, df {}; {} permutations{}; FWE p < 0.05: {} vertices by max |t|, {} by TFCE; {} clusters at |t| > {:.3}, {} with FWE p < 0.05",
+            r.analysed,
+            r.group_sizes.0,
+            r.group_sizes.1,
+            inf.maps.df,
+            inf.permutations,
+            if inf.exhaustive { " (all distinct ones)" } else { "" },
+            sig(&inf.p_fwe),
+            sig(&inf.tfce_p_fwe),
+            inf.clusters.len(),
+            inf.cluster_t,
+            inf.clusters.iter().filter(|c| c.p_fwe < 0.05).count()
+        );
+        println!("{} files, e.g. {}", written.len(), written[0].display());
+    }
+    Ok(())
+}
+
 fn manifest_cmd(a: ManifestArgs, quiet: bool) -> Result<()> {
     crate::args::output_dir_exists(&a.output)?;
     let hemis: &[&str] = match a.hemi {
@@ -549,6 +669,7 @@ fn features_cmd(a: FeaturesArgs, quiet: bool) -> Result<()> {
     s.mode = a.mode.into();
     s.field = a.field.clone();
     a.template.apply(&mut s);
+    s.descriptors_at = a.sites.descriptors_at.into();
     let t = spdeshape_cohort::feature_tables(&a.dir, &s)?;
     let mut files: Vec<(PathBuf, Vec<u8>)> = Vec::new();
     let rows = t.ids.len();
@@ -617,6 +738,7 @@ fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
     s.pooling = a.pooling.into();
     s.field = a.field.clone();
     a.template.apply(&mut s);
+    s.descriptors_at = a.sites.descriptors_at.into();
     s.covariates = a.covariates.clone();
     let report = classify(&a.dir, &s)?;
     report.write(&a.output)?;

@@ -204,13 +204,13 @@ impl ClassifyReport {
 /// One sample of the classification: a subject, its group and its finished rows (one per
 /// hemisphere, in the order lh, rh).
 #[derive(Clone, Debug)]
-struct Sample {
-    subject: String,
-    group: usize,
+pub(crate) struct Sample {
+    pub(crate) subject: String,
+    pub(crate) group: usize,
     /// `(hemi, row id)`.
-    rows: Vec<(String, String)>,
+    pub(crate) rows: Vec<(String, String)>,
     /// The manifest's other columns (of its first row).
-    extra: Vec<(String, String)>,
+    pub(crate) extra: Vec<(String, String)>,
 }
 
 impl Sample {
@@ -254,7 +254,7 @@ fn sphere_of(
 type Excluded = (String, String);
 
 /// The samples of `summary` in `groups` (rows joined by subject), and the excluded ones.
-fn samples(
+pub(crate) fn samples(
     summary: &CohortSummary,
     groups: &[String],
 ) -> Result<(Vec<Sample>, Vec<Excluded>), CohortError> {
@@ -341,7 +341,7 @@ fn samples(
 }
 
 /// How subjects' vertices were put in correspondence, for reports.
-fn pairing(s: &ClassifySettings) -> String {
+pub(crate) fn pairing_of(s: &ClassifySettings) -> String {
     match &s.template {
         Some(t) => format!(
             "resampled from each subject's sphere onto the template {} ({}){}",
@@ -361,19 +361,21 @@ fn pairing(s: &ClassifySettings) -> String {
 }
 
 /// Per-vertex values of one hemisphere of every sample on common vertices.
-struct VertexTable {
+pub(crate) struct VertexTable {
     /// Per sample, one value per common vertex (NaN on the medial wall).
-    values: Vec<Vec<f64>>,
+    pub(crate) values: Vec<Vec<f64>>,
     /// Positions of the common vertices for choosing template vertices (the template
     /// surface, or the first subject's pial surface for a shared triangulation).
-    points: Vec<spdeshape_mesh::Point>,
+    pub(crate) points: Vec<spdeshape_mesh::Point>,
+    /// The triangles of that surface.
+    pub(crate) faces: Vec<[u32; 3]>,
     /// Cortex of the common vertices.
-    cortex: Vec<bool>,
+    pub(crate) cortex: Vec<bool>,
 }
 
 /// The per-vertex file `name` of hemisphere `hemi` of every sample, on the template of `s`
 /// (resampled through each subject's sphere and smoothed) or, without one, paired by index.
-fn vertex_table(
+pub(crate) fn vertex_table(
     dir: &Path,
     summary: &CohortSummary,
     samples: &[Sample],
@@ -419,6 +421,7 @@ fn vertex_table(
         return Ok(VertexTable {
             values: raw,
             points: pial.vertices().to_vec(),
+            faces: pial.faces().to_vec(),
             cortex,
         });
     };
@@ -441,6 +444,7 @@ fn vertex_table(
     Ok(VertexTable {
         values,
         points: template.surface.vertices().to_vec(),
+        faces: template.surface.faces().to_vec(),
         cortex: template.cortex.clone(),
     })
 }
@@ -576,7 +580,7 @@ fn descriptor_table(
 }
 
 /// The hemispheres of the samples, in order.
-fn hemispheres(samples: &[Sample]) -> Vec<String> {
+pub(crate) fn hemispheres(samples: &[Sample]) -> Vec<String> {
     samples
         .first()
         .map(|s| s.rows.iter().map(|r| r.0.clone()).collect())
@@ -585,7 +589,7 @@ fn hemispheres(samples: &[Sample]) -> Vec<String> {
 
 /// The covariate columns `names` of the samples: numeric columns as they are, others one-hot
 /// (a column per level but the first, levels sorted); `(matrix, column names)`.
-fn covariate_matrix(
+pub(crate) fn covariate_matrix(
     samples: &[Sample],
     names: &[String],
 ) -> Result<(Mat<f64>, Vec<String>), CohortError> {
@@ -816,7 +820,7 @@ pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, 
         excluded,
         tables,
         covariates,
-        pairing: pairing(s),
+        pairing: pairing_of(s),
     })
 }
 

@@ -18,6 +18,7 @@ pub mod report;
 pub mod run;
 pub mod shapes;
 pub mod simulate;
+pub mod stats;
 pub mod template;
 
 pub use classify::{
@@ -31,6 +32,7 @@ pub use run::{
     run_cohort, subject_dir, summarize, CohortRow, CohortSummary, Event, InProcess, SubjectRunner,
 };
 pub use simulate::{read_region, simulate_cohort, SimulateSettings};
+pub use stats::{group_stats, write_stats, StatsResult, StatsSettings};
 pub use template::{Resample, Resampler, SphereLocator, Template};
 
 /// Why a cohort step failed. Subject failures are not errors of the cohort: they are

@@ -476,6 +476,58 @@ fn a_native_cohort_is_compared_on_the_template_with_our_own_thickness() {
         "SIWKS across subjects: same template vertex {same:.3}, neighbouring entries {other:.3}"
     );
     assert!(same < 0.5 * other, "{same} against {other}");
+    // Where do the groups differ: the FWE-significant vertices lie in the thinned region,
+    // and TFCE finds at least as many as the maximum |t|.
+    let mut st = spdeshape_cohort::StatsSettings::new(
+        FeatureKind::Thickness,
+        vec!["AD".into(), "CU".into()],
+    );
+    st.template = Some(spdeshape_cohort::TemplateSource {
+        path: simd.join("template"),
+        mask: None,
+    });
+    st.covariates = vec!["age".into()];
+    st.inference.permutations = 500;
+    let r = spdeshape_cohort::group_stats(&out, &st, &|_| {}).unwrap();
+    let inf = &r.inference;
+    assert_eq!((inf.permutations, inf.exhaustive), (500, false));
+    // The thinned region: where the simulation's weight is not 0 (it is cut below 0.01).
+    let precision = |p: &[f64]| {
+        let sig: Vec<usize> = (0..p.len()).filter(|&v| p[v] < 0.05).collect();
+        let inside = sig.iter().filter(|&&v| w[v] > 0.0).count();
+        (sig.len(), inside as f64 / sig.len().max(1) as f64)
+    };
+    let (n_t, prec_t) = precision(&inf.p_fwe);
+    let (n_tfce, prec_tfce) = precision(&inf.tfce_p_fwe);
+    eprintln!("FWE p < 0.05: max-t {n_t} vertices (precision {prec_t:.3}), TFCE {n_tfce} (precision {prec_tfce:.3}); {} clusters", inf.clusters.len());
+    assert!(n_t > 0 && prec_t >= 0.9, "{n_t} {prec_t}");
+    assert!(n_tfce >= n_t && prec_tfce >= 0.9, "{n_tfce} {prec_tfce}");
+    // The thinning makes AD thinner: negative t at the significant vertices.
+    assert!((0..w.len())
+        .filter(|&v| inf.p_fwe[v] < 0.05)
+        .all(|v| inf.maps.t[v] < 0.0));
+    let c = inf
+        .clusters
+        .iter()
+        .find(|c| c.p_fwe < 0.05)
+        .expect("a significant cluster");
+    assert_eq!(c.sign, -1);
+    assert!(
+        w[c.peak as usize] > 0.1,
+        "peak {} outside the region",
+        c.peak
+    );
+    let base = d.path().join("stats");
+    let files = spdeshape_cohort::write_stats(&base, &st, &r).unwrap();
+    assert!(files
+        .iter()
+        .any(|f| f.ends_with("stats.tfce_p_fwe.shape.gii")));
+    let t = spdeshape_cohort::features::read_field(d.path(), "stats.t.shape.gii").unwrap();
+    assert_eq!(t.len(), 10242);
+    assert_eq!(
+        t.iter().filter(|x| x.is_nan()).count(),
+        inf.maps.t.iter().filter(|x| x.is_nan()).count()
+    );
 }
 
 #[test]

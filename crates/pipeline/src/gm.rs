@@ -278,7 +278,7 @@ pub fn input_surfaces(
                 return Err(PipelineError::Input {
                     path: mesh_path.into(),
                     message: format!(
-                        "the mesh does not keep every cortex vertex of its input surfaces, and the surfaces it was made from ({} and its white surface) are not there any more; give them with --pial and --white",
+                        "the mesh does not keep every cortex vertex of its input surfaces, and the surfaces it was made from ({} and its white surface) are not there any more; give them with --pial and --white (in Python pial= and white=)",
                         p.display()
                     ),
                 })
@@ -286,7 +286,7 @@ pub fn input_surfaces(
             _ => {
                 return Err(PipelineError::Input {
                     path: mesh_path.into(),
-                    message: "the mesh does not keep every cortex vertex of its input surfaces and does not say which files they were; give them with --pial and --white, or write the mesh with its fields (.vtu) instead".into(),
+                    message: "the mesh does not keep every cortex vertex of its input surfaces and does not say which files they were; give them with --pial and --white (in Python pial= and white=), or write the mesh with its fields (.vtu) instead".into(),
                 })
             }
         },

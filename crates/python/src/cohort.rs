@@ -320,3 +320,93 @@ pub fn simulate_cohort(
     s.native = sphere.map(|sphere| spdeshape_cohort::simulate::Native { sphere, hemi, keep });
     py.detach(|| spdeshape_cohort::simulate_cohort(&s).py())
 }
+
+/// Where the groups differ (`spdeshape cohort stats`): a dict with the maps `t`, `p`,
+/// `p_fwe`, `tfce`, `tfce_p_fwe`, `d` (arrays over the template's vertices, lh then rh, NaN
+/// off the analysis), `clusters` (peak, peak t, size, area, mass, FWE p), `df`,
+/// `permutations`, `exhaustive`, `cluster_t`, `tfce_dh`, `maxima` (per permutation: max |t|,
+/// max |TFCE|, max cluster mass); with `output`, the files of the command as well.
+#[pyfunction]
+#[pyo3(signature = (outdir, groups, feature="thickness", field=None, covariates=Vec::new(), template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0, permutations=5000, seed=0, cluster_threshold=0.001, tfce_extent="area", tfce_h=2.0, tfce_e=1.0, tfce_steps=100, blocks=None, output=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn cohort_stats<'py>(
+    py: Python<'py>,
+    outdir: PathBuf,
+    groups: Vec<String>,
+    feature: &str,
+    field: Option<String>,
+    covariates: Vec<String>,
+    template: Option<PathBuf>,
+    template_mask: Option<PathBuf>,
+    resample: String,
+    fwhm: f64,
+    permutations: usize,
+    seed: u64,
+    cluster_threshold: f64,
+    tfce_extent: &str,
+    tfce_h: f64,
+    tfce_e: f64,
+    tfce_steps: usize,
+    blocks: Option<String>,
+    output: Option<PathBuf>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let c = table_settings(
+        groups.clone(),
+        &[feature.to_string()],
+        vec![0],
+        "pca_axes",
+        field.clone(),
+        (template, template_mask, resample, fwhm, "landmarks".into()),
+    )?;
+    let mut s = spdeshape_cohort::StatsSettings::new(c.features[0], groups);
+    s.field = field;
+    s.covariates = covariates;
+    (s.template, s.resample, s.fwhm) = (c.template, c.resample, c.fwhm);
+    s.blocks = blocks;
+    s.inference = spdeshape_stats::InferenceSettings {
+        permutations,
+        seed,
+        cluster_p: cluster_threshold,
+        tfce_h,
+        tfce_e,
+        tfce_steps,
+        tfce_extent: match tfce_extent {
+            "area" => spdeshape_stats::Extent::Area,
+            "count" => spdeshape_stats::Extent::Count,
+            o => {
+                return Err(parameter(format!(
+                    "tfce_extent {o:?} is not \"area\" or \"count\""
+                )))
+            }
+        },
+    };
+    let r = py.detach(|| {
+        let r = spdeshape_cohort::group_stats(&outdir, &s, &|_| {}).py()?;
+        if let Some(base) = &output {
+            spdeshape_cohort::write_stats(base, &s, &r).py()?;
+        }
+        PyResult::Ok(r)
+    })?;
+    let inf = &r.inference;
+    let d = pyo3::types::PyDict::new(py);
+    for (k, v) in [
+        ("t", &inf.maps.t),
+        ("p", &inf.maps.p),
+        ("p_fwe", &inf.p_fwe),
+        ("tfce", &inf.tfce),
+        ("tfce_p_fwe", &inf.tfce_p_fwe),
+        ("d", &inf.maps.d),
+    ] {
+        d.set_item(k, numpy::PyArray1::from_vec(py, v.clone()))?;
+    }
+    d.set_item("clusters", json(py, &inf.clusters)?)?;
+    d.set_item("df", inf.maps.df)?;
+    d.set_item("permutations", inf.permutations)?;
+    d.set_item("exhaustive", inf.exhaustive)?;
+    d.set_item("cluster_t", inf.cluster_t)?;
+    d.set_item("tfce_dh", inf.tfce_dh)?;
+    d.set_item("maxima", inf.maxima.clone())?;
+    d.set_item("columns", r.columns.clone())?;
+    d.set_item("pairing", r.pairing.clone())?;
+    Ok(d.into_any())
+}

@@ -112,9 +112,26 @@ pub fn thickness<'py>(
         let gm = GrayMatter::new(&m).py()?;
         let heat = heat_of(&gm).py()?;
         let t = spdeshape_pipeline::thickness::thickness(&gm, &heat, method, &from).py()?;
-        let inputs = surfaces
-            .as_ref()
-            .map(|(p, w)| spdeshape_thickness::InputSurfaces { pial: p, white: w });
+        // Not given: the files the mesh records, when it needs them.
+        let recorded = match &surfaces {
+            Some(_) => None,
+            None => spdeshape_pipeline::input_surfaces(
+                std::path::Path::new("the gray-matter mesh"),
+                &m,
+                !gm.missing_cortex().is_empty(),
+                None,
+                None,
+            )
+            .py()?,
+        };
+        let inputs = match (&surfaces, &recorded) {
+            (Some((p, w)), _) => Some(spdeshape_thickness::InputSurfaces { pial: p, white: w }),
+            (None, Some((p, w))) => Some(spdeshape_thickness::InputSurfaces {
+                pial: p.vertices(),
+                white: w.vertices(),
+            }),
+            (None, None) => None,
+        };
         let per_input = if gm.input_vertices > 0 {
             Some(t.per_input_vertex(&gm, method, cap, inputs).py()?)
         } else {
@@ -286,6 +303,15 @@ pub fn gm_mesh<'py>(
         pb.finish_and_clear();
         r
     })?;
+    let mut mesh = mesh;
+    // Surfaces given as paths are recorded, so `thickness` can locate the input vertices
+    // the mesh does not keep without being given them again (docs/math.md §2.5).
+    if let (Ok(pp), Ok(wp)) = (pial.extract::<PathBuf>(), white.extract::<PathBuf>()) {
+        for (key, path) in [("spdeshape:input_pial", pp), ("spdeshape:input_white", wp)] {
+            let abs = std::path::absolute(&path).unwrap_or(path);
+            mesh.metadata.insert(key.into(), abs.display().to_string());
+        }
+    }
     let d = data_dict(py, &Data::Tet(mesh))?;
     Ok((d, json(py, &report)?).into_pyobject(py)?.into_any())
 }

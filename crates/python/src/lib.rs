@@ -48,6 +48,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(cohort::cohort_classify, m)?)?;
     m.add_function(wrap_pyfunction!(cohort::cohort_features, m)?)?;
     m.add_function(wrap_pyfunction!(cohort::cohort_manifest, m)?)?;
+    m.add_function(wrap_pyfunction!(cohort::cohort_stats, m)?)?;
     m.add_function(wrap_pyfunction!(cohort::simulate_cohort, m)?)?;
     m.add_function(wrap_pyfunction!(picture::render, m)?)?;
     m.add_function(wrap_pyfunction!(picture::view, m)?)?;

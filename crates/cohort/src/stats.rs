@@ -1,0 +1,341 @@
+//! Where do the groups differ: vertex-wise GLM with permutation inference on the template
+//! (docs/cohorts.md "Where do the groups differ?", docs/math.md §15). The features come as in
+//! [`crate::feature_tables`] (per-vertex thickness or a field, resampled onto the template
+//! through each subject's sphere and smoothed), the statistics from `spdeshape-stats`.
+use std::path::{Path, PathBuf};
+
+use faer::Mat;
+use spdeshape_stats::{permutation_inference, Design, Graph, Inference, InferenceSettings};
+
+use crate::classify::{
+    covariate_matrix, hemispheres, samples, vertex_table, ClassifySettings, TemplateSource,
+};
+use crate::features::FeatureKind;
+use crate::run::CohortSummary;
+use crate::{CohortError, Resample};
+
+/// Settings of [`group_stats`]. [`StatsSettings::new`] gives the documented defaults.
+#[derive(Clone, Debug)]
+pub struct StatsSettings {
+    /// `thickness` or `field`.
+    pub feature: FeatureKind,
+    /// The per-vertex file of [`FeatureKind::Field`].
+    pub field: Option<String>,
+    /// The two groups: the contrast is the first minus the second.
+    pub groups: Vec<String>,
+    /// Manifest columns in the model (numeric as they are, others one-hot).
+    pub covariates: Vec<String>,
+    /// The template (as `cohort classify --template`); `None` for subjects sharing one
+    /// triangulation.
+    pub template: Option<TemplateSource>,
+    /// Resampling onto the template.
+    pub resample: Resample,
+    /// Smoothing FWHM in mm on the template (0).
+    pub fwhm: f64,
+    /// A manifest column whose values are exchangeability blocks (permutations stay inside
+    /// them), e.g. `site`.
+    pub blocks: Option<String>,
+    /// Permutations, TFCE and clusters.
+    pub inference: InferenceSettings,
+}
+
+impl StatsSettings {
+    /// The defaults for a feature and two groups.
+    pub fn new(feature: FeatureKind, groups: Vec<String>) -> Self {
+        StatsSettings {
+            feature,
+            field: None,
+            groups,
+            covariates: Vec::new(),
+            template: None,
+            resample: Resample::Barycentric,
+            fwhm: 0.0,
+            blocks: None,
+            inference: InferenceSettings::default(),
+        }
+    }
+}
+
+/// One hemisphere's share of the result.
+#[derive(Clone, Debug)]
+pub struct HemiMaps {
+    /// `lh` or `rh`.
+    pub hemi: String,
+    /// Template vertices.
+    pub vertices: usize,
+    /// Offset of its vertices in the joint numbering of [`StatsResult::inference`].
+    pub offset: usize,
+}
+
+/// What [`group_stats`] found.
+#[derive(Clone, Debug)]
+pub struct StatsResult {
+    /// The joint analysis of all hemispheres (maps on the template vertices, lh then rh).
+    pub inference: Inference,
+    /// The hemispheres, in order.
+    pub hemis: Vec<HemiMaps>,
+    /// Subjects per group.
+    pub group_sizes: (usize, usize),
+    /// The design's column names.
+    pub columns: Vec<String>,
+    /// How vertices were put in correspondence.
+    pub pairing: String,
+    /// Vertices in the analysis (cortex, finite in every subject).
+    pub analysed: usize,
+    /// Subjects left out, with the reason.
+    pub excluded: Vec<(String, String)>,
+    /// The template surface files per hemisphere (for pictures), when there is a template.
+    pub surfaces: Vec<PathBuf>,
+}
+
+/// The vertex-wise GLM of `s.feature` between `s.groups` over the finished subjects of the
+/// cohort folder `dir`, with permutation inference (module docs); `progress` hears the
+/// permutations done. Both hemispheres, when the cohort has them, are one analysis (the FWE
+/// correction is over all vertices).
+///
+/// # Errors
+/// Not exactly two groups, fewer than 2 subjects in a group, a design of deficient rank, and
+/// the errors of [`crate::feature_tables`] for reading the features.
+pub fn group_stats(
+    dir: &Path,
+    s: &StatsSettings,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<StatsResult, CohortError> {
+    if s.groups.len() != 2 {
+        return Err(CohortError::Setting(format!(
+            "cohort stats compares two groups (got {:?}); name the first (the contrast's positive side) first, e.g. AD,CU",
+            s.groups
+        )));
+    }
+    let name = match (s.feature, s.field.as_deref()) {
+        (FeatureKind::Thickness, _) => "thickness.shape.gii".to_string(),
+        (FeatureKind::Field, Some(f)) => f.to_string(),
+        (FeatureKind::Field, None) => {
+            return Err(CohortError::Setting(
+                "the field feature needs the name of a per-vertex file in the subject folders (--field)".into(),
+            ))
+        }
+        (k, _) => {
+            return Err(CohortError::Setting(format!(
+                "cohort stats maps per-vertex features (thickness, field), not {}",
+                k.name()
+            )))
+        }
+    };
+    let summary = CohortSummary::read(dir)?;
+    let (samples, excluded) = samples(&summary, &s.groups)?;
+    for (gi, g) in s.groups.iter().enumerate() {
+        let n = samples.iter().filter(|m| m.group == gi).count();
+        if n < 2 {
+            return Err(CohortError::Setting(format!(
+                "group {g} has {n} finished subjects in {}; the statistics need at least 2 per group",
+                dir.display()
+            )));
+        }
+    }
+    let mut cs = ClassifySettings::new(vec![s.feature], s.groups.clone());
+    cs.template = s.template.clone();
+    cs.resample = s.resample;
+    cs.fwhm = s.fwhm;
+    cs.field = s.field.clone();
+    let (cov, cov_names) = covariate_matrix(&samples, &s.covariates)?;
+    let first: Vec<bool> = samples.iter().map(|m| m.group == 0).collect();
+    let design = Design::new(&first, cov.as_ref(), &cov_names)
+        .map_err(|e| CohortError::Setting(e.to_string()))?;
+    let blocks: Option<Vec<usize>> = match &s.blocks {
+        None => None,
+        Some(col) => {
+            let mut labels: Vec<String> = Vec::new();
+            let mut ids = Vec::new();
+            for m in &samples {
+                let v = m
+                    .extra
+                    .iter()
+                    .find(|(k, _)| k == col)
+                    .map(|(_, v)| v.clone())
+                    .filter(|v| !v.is_empty())
+                    .ok_or_else(|| {
+                        CohortError::Setting(format!(
+                            "subject {} has no value in the manifest column {col:?} named by --blocks",
+                            m.subject
+                        ))
+                    })?;
+                let id = match labels.iter().position(|l| *l == v) {
+                    Some(i) => i,
+                    None => {
+                        labels.push(v);
+                        labels.len() - 1
+                    }
+                };
+                ids.push(id);
+            }
+            Some(ids)
+        }
+    };
+    // Every hemisphere on its template, joined into one surface.
+    let mut values: Vec<Vec<f64>> = vec![Vec::new(); samples.len()];
+    let (mut points, mut faces, mut live) = (Vec::new(), Vec::new(), Vec::new());
+    let mut hemis = Vec::new();
+    let mut surfaces = Vec::new();
+    for hemi in hemispheres(&samples) {
+        let vt = vertex_table(dir, &summary, &samples, &hemi, &name, &cs)?;
+        let offset = points.len();
+        for (acc, v) in values.iter_mut().zip(&vt.values) {
+            acc.extend_from_slice(v);
+        }
+        faces.extend(vt.faces.iter().map(|f| f.map(|v| v + offset as u32)));
+        live.extend(
+            (0..vt.points.len())
+                .map(|i| vt.cortex[i] && vt.values.iter().all(|v| v[i].is_finite())),
+        );
+        points.extend_from_slice(&vt.points);
+        hemis.push(HemiMaps {
+            hemi: hemi.clone(),
+            vertices: vt.points.len(),
+            offset,
+        });
+        if let Some(t) = &s.template {
+            surfaces.push(crate::Template::read(&t.path, t.mask.as_deref(), &hemi)?.surface_path);
+        }
+    }
+    let graph =
+        Graph::new(&points, &faces, &live).map_err(|e| CohortError::Setting(e.to_string()))?;
+    let y = Mat::<f64>::from_fn(samples.len(), points.len(), |i, v| values[i][v]);
+    let inference = permutation_inference(
+        &design,
+        y.as_ref(),
+        &graph,
+        blocks.as_deref(),
+        &s.inference,
+        progress,
+    )
+    .map_err(|e| CohortError::Setting(e.to_string()))?;
+    Ok(StatsResult {
+        inference,
+        hemis,
+        group_sizes: design.group_sizes,
+        columns: design.names.clone(),
+        pairing: crate::classify::pairing_of(&cs),
+        analysed: live.iter().filter(|&&l| l).count(),
+        excluded,
+        surfaces,
+    })
+}
+
+/// Writes the maps of `r` as `BASE.MAP.shape.gii` (one hemisphere) or
+/// `BASE.HEMI.MAP.shape.gii` (two), each with its `.settings.json` saying what it holds,
+/// `BASE.clusters.tsv` and `BASE.json`; all renamed into place together. Returns the paths.
+///
+/// # Errors
+/// Write errors.
+pub fn write_stats(
+    base: &Path,
+    s: &StatsSettings,
+    r: &StatsResult,
+) -> Result<Vec<PathBuf>, CohortError> {
+    let inf = &r.inference;
+    let maps: [(&str, &Vec<f64>, &str); 6] = [
+        (
+            "t",
+            &inf.maps.t,
+            "t of the group contrast (first group minus second), GLM at every vertex",
+        ),
+        ("p", &inf.maps.p, "two-sided parametric p of t"),
+        (
+            "p_fwe",
+            &inf.p_fwe,
+            "FWE-corrected p of |t| by the permutation distribution of the maximum |t|",
+        ),
+        ("tfce", &inf.tfce, "signed TFCE of t"),
+        (
+            "tfce_p_fwe",
+            &inf.tfce_p_fwe,
+            "FWE-corrected p of |TFCE| by the permutation distribution of the maximum |TFCE|",
+        ),
+        ("d", &inf.maps.d, "Cohen's d: t sqrt(1/n1 + 1/n2)"),
+    ];
+    let with = |b: &Path, ext: &str| -> PathBuf {
+        let mut s = b.as_os_str().to_owned();
+        s.push(format!(".{ext}"));
+        PathBuf::from(s)
+    };
+    let mut files: Vec<(PathBuf, Vec<u8>)> = Vec::new();
+    for h in &r.hemis {
+        let prefix = if r.hemis.len() > 1 {
+            with(base, &h.hemi)
+        } else {
+            base.to_path_buf()
+        };
+        for (name, vals, what) in &maps {
+            let path = with(&prefix, &format!("{name}.shape.gii"));
+            let part = vals[h.offset..h.offset + h.vertices].to_vec();
+            let mut fs = spdeshape_mesh::Fields::new(part.len(), true);
+            fs.insert(spdeshape_mesh::Field::scalar(*name, part))
+                .map_err(|e| CohortError::Setting(e.to_string()))?;
+            files.extend(spdeshape_io::files_of(
+                &path,
+                &spdeshape_io::Data::Fields(fs),
+                &Default::default(),
+            )?);
+            let side = serde_json::json!({
+                "made_by": "spdeshape cohort stats",
+                "spdeshape:map": name, "spdeshape:holds": what,
+                "spdeshape:medial_wall": "NaN (and vertices NaN in any subject)",
+                "spdeshape:vertices": r.pairing, "spdeshape:hemi": h.hemi,
+                "spdeshape:groups": s.groups, "spdeshape:covariates": s.covariates,
+                "spdeshape:permutations": inf.permutations,
+            });
+            files.push((
+                spdeshape_pipeline::sidecar::path_of(&path),
+                serde_json::to_vec_pretty(&side).map_err(|e| crate::file_err(&path, e))?,
+            ));
+        }
+    }
+    let mut tsv = String::from(
+        "cluster\tsign\themi\tpeak_vertex\tpeak_t\tsize_vertices\tarea_mm2\tmass\tp_fwe\n",
+    );
+    for (i, c) in inf.clusters.iter().enumerate() {
+        let h = r
+            .hemis
+            .iter()
+            .rev()
+            .find(|h| c.peak as usize >= h.offset)
+            .expect("a hemisphere");
+        tsv.push_str(&format!(
+            "{}\t{}\t{}\t{}\t{:.6}\t{}\t{:.4}\t{:.6}\t{:.6}\n",
+            i + 1,
+            if c.sign > 0 { "+" } else { "-" },
+            h.hemi,
+            c.peak as usize - h.offset,
+            c.peak_t,
+            c.size,
+            c.area,
+            c.mass,
+            c.p_fwe
+        ));
+    }
+    files.push((with(base, "clusters.tsv"), tsv.into_bytes()));
+    let json = serde_json::json!({
+        "feature": s.feature.name(), "field": s.field, "groups": s.groups,
+        "group_sizes": [r.group_sizes.0, r.group_sizes.1],
+        "design_columns": r.columns, "covariates": s.covariates, "blocks": s.blocks,
+        "contrast": "the group column (1 for the first group): first group minus second",
+        "model": "GLM at every vertex: feature ~ intercept + covariates + group; t, two-sided parametric p, Cohen's d",
+        "permutation_scheme": "Freedman-Lane (Winkler et al. 2014): reduced-model residuals permuted, refitted against the full model",
+        "df": inf.maps.df, "vertices_analysed": r.analysed,
+        "correspondence": r.pairing, "fwhm": s.fwhm, "resample": s.resample.name(),
+        "settings": s.inference, "tfce_dh": inf.tfce_dh, "cluster_forming_t": inf.cluster_t,
+        "cluster_mass": "sum of |t| over the cluster's vertices",
+        "permutations": inf.permutations, "exhaustive": inf.exhaustive, "distinct_permutations": inf.distinct,
+        "clusters": inf.clusters, "excluded": r.excluded,
+        "hemispheres": r.hemis.iter().map(|h| serde_json::json!({"hemi": h.hemi, "vertices": h.vertices})).collect::<Vec<_>>(),
+        "maxima_columns": ["max |t|", "max |TFCE|", "max cluster mass"],
+        "maxima": inf.maxima,
+    });
+    files.push((
+        with(base, "json"),
+        serde_json::to_vec_pretty(&json).map_err(|e| crate::file_err(base, e))?,
+    ));
+    spdeshape_io::write_all(&files)?;
+    Ok(files.into_iter().map(|f| f.0).collect())
+}
