@@ -382,7 +382,13 @@ def gm_mesh(
         tg,
         progress,
     )
-    return Mesh._from_dict(d), report
+    mesh = Mesh._from_dict(d)
+    # Surfaces given as files are recorded, so that ``thickness`` can locate the input
+    # vertices the mesh does not keep without being given them again (docs/math.md §2.5).
+    if isinstance(pial, (str, os.PathLike)) and isinstance(white, (str, os.PathLike)):
+        mesh.metadata["spdeshape:input_pial"] = os.path.abspath(os.fspath(pial))
+        mesh.metadata["spdeshape:input_white"] = os.path.abspath(os.fspath(white))
+    return mesh, report
 
 
 def subject(

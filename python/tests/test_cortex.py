@@ -2,6 +2,7 @@
 pipeline, on the fsaverage5 hemisphere (TetGen needed)."""
 
 import json
+import os
 
 import numpy as np
 import pytest
@@ -114,6 +115,50 @@ def test_a_simulated_cohort_runs_and_its_effect_is_found(tmp_path, data):
     region = np.load(tmp_path / "sim" / "region.npy")
     w = region[cols] > 0.5
     assert full[:4, w].mean() < 0.9 * full[4:, w].mean()
+    check_stats_against_numpy_and_mne(out, full, cols, manifest)
+
+
+def check_stats_against_numpy_and_mne(out, y, cols, manifest):
+    """cohort_stats against an ordinary least squares fit by numpy and scipy, and its TFCE
+    against MNE-Python's on the same surface graph, H, E and step."""
+    import scipy.sparse
+    import scipy.stats
+    from mne.stats.cluster_level import _find_clusters
+
+    r = sd.cohort_stats(out, ["AD", "CU"], covariates=["effect"], permutations=50, tfce_extent="count")
+    rows = [line.split("\t") for line in open(manifest).read().splitlines()]
+    header, rows = rows[0], rows[1:]
+    effect = np.array([float(row[header.index("effect")]) for row in rows])
+    group = np.array([row[header.index("label")] == "AD" for row in rows], float)
+    x = np.column_stack([np.ones(len(rows)), effect, group])
+    assert r["columns"] == ["intercept", "effect", "group"]
+    beta, rss, rank, _ = np.linalg.lstsq(x, y, rcond=None)
+    df = len(rows) - rank
+    sigma2 = rss / df
+    c = np.array([0.0, 0.0, 1.0])
+    var = c @ np.linalg.inv(x.T @ x) @ c
+    t = beta[2] / np.sqrt(sigma2 * var)
+    p = 2 * scipy.stats.t.sf(np.abs(t), df)
+    assert r["df"] == df
+    np.testing.assert_allclose(r["t"][cols], t, rtol=1e-10, atol=1e-12)
+    np.testing.assert_allclose(r["p"][cols], p, rtol=1e-10, atol=1e-300)
+    # TFCE: the analysis's graph is the first subject's pial triangles on the vertices kept.
+    pial_path = rows[0][header.index("pial")]
+    pial = sd.read(os.path.join(os.path.dirname(manifest), pial_path))
+    faces = pial.faces
+    n = len(pial.vertices)
+    edges = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
+    adj = scipy.sparse.coo_array((np.ones(len(edges)), (edges[:, 0], edges[:, 1])), shape=(n, n))
+    adj = ((adj + adj.T) > 0).astype(float).tocsr()[cols][:, cols].tocoo()
+    tt = r["t"][cols]
+    dh = r["tfce_dh"]
+    for sign in (1, -1):
+        _, mne_scores = _find_clusters(
+            sign * tt, dict(start=dh, step=dh, h_power=2.0, e_power=1.0), tail=1, adjacency=adj
+        )
+        ours = sign * r["tfce"][cols]
+        on = sign * tt > 0
+        np.testing.assert_allclose(ours[on], mne_scores[on], rtol=1e-9, atol=1e-9)
 
 
 def test_a_native_cohort_from_its_subjects_dir_is_compared_on_the_template(tmp_path, data):

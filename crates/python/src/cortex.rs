@@ -303,15 +303,6 @@ pub fn gm_mesh<'py>(
         pb.finish_and_clear();
         r
     })?;
-    let mut mesh = mesh;
-    // Surfaces given as paths are recorded, so `thickness` can locate the input vertices
-    // the mesh does not keep without being given them again (docs/math.md §2.5).
-    if let (Ok(pp), Ok(wp)) = (pial.extract::<PathBuf>(), white.extract::<PathBuf>()) {
-        for (key, path) in [("spdeshape:input_pial", pp), ("spdeshape:input_white", wp)] {
-            let abs = std::path::absolute(&path).unwrap_or(path);
-            mesh.metadata.insert(key.into(), abs.display().to_string());
-        }
-    }
     let d = data_dict(py, &Data::Tet(mesh))?;
     Ok((d, json(py, &report)?).into_pyobject(py)?.into_any())
 }
