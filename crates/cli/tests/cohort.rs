@@ -592,4 +592,84 @@ fn a_freesurfer_subjects_dir_goes_through_manifest_run_and_classify_on_a_templat
         side.contains("template") && side.contains("FWHM 5"),
         "{side}"
     );
+    // Where the groups differ, with age in the model: the maps on the template and the
+    // cluster table.
+    let stats = out.join("stats");
+    let o = run(&[
+        "-q",
+        "cohort",
+        "stats",
+        out.to_str().unwrap(),
+        "--groups",
+        "AD,CU",
+        "--covariates",
+        "age",
+        "--template",
+        template.to_str().unwrap(),
+        "--permutations",
+        "100",
+        "-o",
+        stats.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for map in ["t", "p", "p_fwe", "tfce", "tfce_p_fwe", "d"] {
+        let f = out.join(format!("stats.{map}.shape.gii"));
+        let v = spdeshape_io::read(&f, &Default::default()).unwrap();
+        assert_eq!(
+            v.data.point_fields().iter().next().unwrap().values.rows(),
+            10242,
+            "{map}"
+        );
+        let side = std::fs::read_to_string(out.join(format!("stats.{map}.settings.json"))).unwrap();
+        assert!(
+            side.contains("spdeshape:holds") && side.contains("NaN"),
+            "{side}"
+        );
+    }
+    let tsv = std::fs::read_to_string(out.join("stats.clusters.tsv")).unwrap();
+    assert!(tsv.starts_with("cluster\tsign\themi\tpeak_vertex"), "{tsv}");
+    let json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("stats.json")).unwrap()).unwrap();
+    // Every subject's design row is its own (ages differ): 6! = 720 distinct permutations.
+    assert_eq!(
+        (json["permutations"].as_u64(), json["exhaustive"].as_bool()),
+        (Some(100), Some(false))
+    );
+    assert_eq!(json["distinct_permutations"], "720");
+    assert_eq!(json["design_columns"][1], "age");
+    // Without covariates, 3 + 3 subjects have C(6, 3) = 20 distinct relabellings, fewer
+    // than asked: all of them are run.
+    let o = run(&[
+        "-q",
+        "cohort",
+        "stats",
+        out.to_str().unwrap(),
+        "--groups",
+        "AD,CU",
+        "--template",
+        template.to_str().unwrap(),
+        "-o",
+        stats.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("stats.json")).unwrap()).unwrap();
+    assert_eq!(
+        (json["permutations"].as_u64(), json["exhaustive"].as_bool()),
+        (Some(20), Some(true))
+    );
+    // One group only: one line, no files.
+    let o = run(&[
+        "-q",
+        "cohort",
+        "stats",
+        out.to_str().unwrap(),
+        "--groups",
+        "AD",
+        "-o",
+        out.join("bad").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("two groups"), "{}", stderr(&o));
+    assert!(!out.join("bad.json").exists());
 }
