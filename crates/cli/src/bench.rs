@@ -37,6 +37,11 @@ pub enum BenchCommand {
     /// resolution): seconds per stage (gm-mesh split into decimation, TetGen and the rest),
     /// total and peak memory; `--runs` for median and spread.
     Subject(crate::subject::BenchSubjectArgs),
+    /// Vertex-wise group statistics: the GLM with 2 covariates and Freedman-Lane
+    /// permutations with max-|t|, TFCE and cluster mass on smooth noise with a regional
+    /// effect (default 40 subjects on a 40,962-vertex icosphere, 5,000 permutations);
+    /// `--peer DIR` writes the data for scripts/bench-stats-peers.py (MNE-Python's TFCE).
+    Stats(crate::cohort::BenchStatsArgs),
 }
 
 /// Runs one benchmark.
@@ -52,5 +57,6 @@ pub fn run(what: BenchCommand) -> Result<()> {
         BenchCommand::Render(a) => crate::render::bench(a),
         BenchCommand::Gp(a) => crate::gp::bench(a),
         BenchCommand::Subject(a) => crate::subject::bench(a),
+        BenchCommand::Stats(a) => crate::cohort::bench_stats(a),
     }
 }

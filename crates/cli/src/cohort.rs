@@ -1274,3 +1274,116 @@ fn simulate_shapes(a: SimulateShapesArgs, quiet: bool) -> Result<()> {
     }
     Ok(())
 }
+
+#[derive(Args)]
+pub struct BenchStatsArgs {
+    /// Icosphere level of the surface (6: 40,962 vertices; 5: 10,242).
+    #[arg(long, default_value_t = 6)]
+    level: usize,
+    /// Subjects (half in each group).
+    #[arg(long, default_value_t = 40)]
+    subjects: usize,
+    /// Covariates in the model (random, driving the data).
+    #[arg(long, default_value_t = 2)]
+    covariates: usize,
+    /// Permutations.
+    #[arg(long, default_value_t = 5000)]
+    permutations: usize,
+    /// Also write the data (y.npy, faces.npy, design.npy) to this folder for
+    /// scripts/bench-stats-peers.py, and time the two-group model without covariates
+    /// there too (MNE's test has none).
+    #[arg(long)]
+    peer: Option<PathBuf>,
+}
+
+/// `spdeshape bench stats`: smooth noise on an icosphere of radius 100 mm (white noise
+/// averaged over vertex neighbourhoods 8 times) plus a group effect in a cap, through
+/// `permutation_inference`.
+pub fn bench_stats(a: BenchStatsArgs) -> Result<()> {
+    use rand::{Rng, SeedableRng};
+    use spdeshape_stats::{permutation_inference, Design, Graph, InferenceSettings};
+    let t0 = std::time::Instant::now();
+    let sphere = spdeshape_mesh::shapes::icosphere(a.level, 100.0);
+    let nv = sphere.n_vertices();
+    let graph = Graph::new(sphere.vertices(), sphere.faces(), &vec![true; nv])?;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
+    let mut normal = || {
+        let u: f64 = rng.random_range(f64::EPSILON..1.0);
+        let v: f64 = rng.random_range(0.0..1.0);
+        (-2.0 * u.ln()).sqrt() * (2.0 * std::f64::consts::PI * v).cos()
+    };
+    let n = a.subjects;
+    let first: Vec<bool> = (0..n).map(|i| i < n / 2).collect();
+    let cov = faer::Mat::<f64>::from_fn(n, a.covariates, |_, _| normal());
+    let mut y = faer::Mat::<f64>::zeros(n, nv);
+    for i in 0..n {
+        let mut x: Vec<f64> = (0..nv).map(|_| normal()).collect();
+        for _ in 0..8 {
+            x = (0..nv)
+                .map(|v| {
+                    let nb = graph.of(v);
+                    (x[v] + nb.iter().map(|&u| x[u as usize]).sum::<f64>()) / (1 + nb.len()) as f64
+                })
+                .collect();
+        }
+        for v in 0..nv {
+            let p = sphere.vertices()[v];
+            let cap = if p[2] > 80.0 && first[i] { -0.15 } else { 0.0 };
+            let c: f64 = (0..a.covariates).map(|k| 0.05 * cov[(i, k)]).sum();
+            y[(i, v)] = 2.5 + cap + c + x[v];
+        }
+    }
+    let t_data = t0.elapsed().as_secs_f64();
+    let names: Vec<String> = (0..a.covariates).map(|k| format!("c{k}")).collect();
+    let run = |cov: faer::MatRef<'_, f64>, names: &[String]| -> Result<(f64, spdeshape_stats::Inference)> {
+        let d = Design::new(&first, cov, names)?;
+        let s = InferenceSettings {
+            permutations: a.permutations,
+            tfce_extent: spdeshape_stats::Extent::Count,
+            ..Default::default()
+        };
+        let t = std::time::Instant::now();
+        let r = permutation_inference(&d, y.as_ref(), &graph, None, &s, &|_| {})?;
+        Ok((t.elapsed().as_secs_f64(), r))
+    };
+    let (secs, r) = run(cov.as_ref(), &names)?;
+    let sig = |p: &[f64]| p.iter().filter(|&&x| x < 0.05).count();
+    println!(
+        "{nv} vertices x {n} subjects, {} covariates, {} permutations (TFCE H = 2, E = 1, 100 steps, vertex-count extent; cluster mass at p < 0.001), {} threads",
+        a.covariates,
+        r.permutations,
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    );
+    println!(
+        "spdeshape: {secs:.2} s ({:.2} ms per permutation); FWE p < 0.05: {} vertices by max |t|, {} by TFCE; data {t_data:.1} s",
+        1e3 * secs / r.permutations as f64,
+        sig(&r.p_fwe),
+        sig(&r.tfce_p_fwe)
+    );
+    if let Some(dir) = &a.peer {
+        std::fs::create_dir_all(dir)?;
+        let none = faer::Mat::<f64>::zeros(n, 0);
+        let (secs0, r0) = run(none.as_ref(), &[])?;
+        println!(
+            "spdeshape, two groups without covariates (the peer's model): {secs0:.2} s ({:.2} ms per permutation)",
+            1e3 * secs0 / r0.permutations as f64
+        );
+        let write = |name: &str, rows: usize, cols: usize, v: Vec<f64>| -> Result<()> {
+            let mut fs = spdeshape_mesh::Fields::new(rows, true);
+            fs.insert(spdeshape_mesh::Field::vector(name, cols, v))?;
+            spdeshape_io::write(&dir.join(format!("{name}.npy")), &spdeshape_io::Data::Fields(fs), &Default::default())?;
+            Ok(())
+        };
+        write("y", n, nv, (0..n).flat_map(|i| (0..nv).map(move |v| (i, v))).map(|(i, v)| y[(i, v)]).collect())?;
+        write(
+            "faces",
+            sphere.faces().len(),
+            3,
+            sphere.faces().iter().flatten().map(|&v| v as f64).collect(),
+        )?;
+        write("group", n, 1, first.iter().map(|&f| f64::from(u8::from(f))).collect())?;
+        write("tfce0", nv, 1, r0.tfce.clone())?;
+        println!("data for the peer in {} (tfce0.npy: our TFCE of the observed t without covariates, dh {})", dir.display(), r0.tfce_dh);
+    }
+    Ok(())
+}
