@@ -171,6 +171,7 @@ def cohort_classify(
     fwhm: float = 0.0,
     covariates: List[str] = ...,
     descriptors_at: str = "landmarks",
+    annot: Optional[str] = None,
 ) -> Dict[str, Any]: ...
 def cohort_features(
     outdir: str,
@@ -184,6 +185,7 @@ def cohort_features(
     resample: str = "barycentric",
     fwhm: float = 0.0,
     descriptors_at: str = "landmarks",
+    annot: Optional[str] = None,
 ) -> Dict[str, Any]: ...
 def cohort_stats(
     outdir: str,
@@ -204,6 +206,7 @@ def cohort_stats(
     tfce_steps: int = 100,
     blocks: Optional[str] = None,
     output: Optional[str] = None,
+    annot: Optional[str] = None,
 ) -> Dict[str, Any]: ...
 def cohort_manifest(
     subjects_dir: str,

@@ -72,6 +72,7 @@ def cohort_classify(
     fwhm: float = 0.0,
     covariates: Sequence[str] = (),
     descriptors_at: str = "landmarks",
+    annot: Optional[PathLike] = None,
 ) -> Dict[str, Any]:
     """Classifies the finished subjects of a cohort folder by their ``label``: ``groups``
     names the positive group first (``["AD", "CU"]``; three or more: every pair). Features
@@ -86,7 +87,8 @@ def cohort_classify(
     count. ``covariates`` (manifest columns) are regressed out of the features inside each
     training fold. ``descriptors_at="template"`` samples ``siwks``, ``wks`` and ``sihks`` at
     ``landmarks`` template vertices (the same places in every subject) instead of each
-    subject's own landmarks.
+    subject's own landmarks. ``features=["regions"]`` with ``annot`` (an annotation on the
+    template) gives the mean thickness per region (FreeSurfer's aparcstats).
 
     Returns:
         the report of ``spdeshape cohort classify``: one row per feature, landmark count and
@@ -96,6 +98,7 @@ def cohort_classify(
         os.fspath(outdir), list(groups), list(features), list(landmarks), list(classifiers), mode,
         folds, repeats, seed, standardize, pca, tune, pooling, field,
         _path(template), _path(template_mask), resample, fwhm, list(covariates), descriptors_at,
+        _path(annot),
     )
 
 
@@ -112,6 +115,7 @@ def cohort_features(
     resample: str = "barycentric",
     fwhm: float = 0.0,
     descriptors_at: str = "landmarks",
+    annot: Optional[PathLike] = None,
 ) -> Dict[str, Any]:
     """The feature tables ``cohort_classify`` evaluates, for other learners: the finished
     subjects of ``groups`` (in the order of ``cohort.json``) by their features, per-vertex
@@ -127,7 +131,7 @@ def cohort_features(
     """
     return _core.cohort_features(
         os.fspath(outdir), list(groups), list(features), list(landmarks), mode, field,
-        _path(template), _path(template_mask), resample, fwhm, descriptors_at,
+        _path(template), _path(template_mask), resample, fwhm, descriptors_at, _path(annot),
     )
 
 
@@ -174,6 +178,7 @@ def cohort_stats(
     tfce_steps: int = 100,
     blocks: Optional[str] = None,
     output: Optional[PathLike] = None,
+    annot: Optional[PathLike] = None,
 ) -> Dict[str, Any]:
     """Where the groups differ (``spdeshape cohort stats``): a GLM at every template vertex
     (the feature against an intercept, ``covariates`` and the group contrast, the first of
@@ -190,7 +195,7 @@ def cohort_stats(
     return _core.cohort_stats(
         os.fspath(outdir), list(groups), feature, field, list(covariates), _path(template),
         _path(template_mask), resample, fwhm, permutations, seed, cluster_threshold,
-        tfce_extent, tfce_h, tfce_e, tfce_steps, blocks, _path(output),
+        tfce_extent, tfce_h, tfce_e, tfce_steps, blocks, _path(output), _path(annot),
     )
 
 

@@ -43,4 +43,29 @@ elif kind == "npy":
     a = np.load(path)
     out["dtype"] = str(a.dtype)
     out["values"] = a.tolist()
+elif kind == "write-annot":
+    # nibabel writes an annotation (new format) of 12 vertices in 3 regions and one vertex
+    # in none; the labels and names it reads back are printed for the comparison.
+    import numpy as np
+    from nibabel.freesurfer import read_annot, write_annot
+    labels = np.array([0, 0, 1, 1, 2, 2, 2, -1, 0, 1, 2, 0], dtype=np.int32)
+    ctab = np.array([[25, 5, 25, 0], [220, 20, 10, 0], [20, 30, 140, 0]], dtype=np.int32)
+    write_annot(path, labels, ctab, [b"bankssts", b"caudalanteriorcingulate", b"cuneus"])
+    back, _, names = read_annot(path)
+    out["labels"] = back.tolist()
+    out["names"] = [n.decode() for n in names]
+elif kind == "write-label-gii":
+    # nibabel writes a GIFTI label file: key 0 "???" (no region), keys 3 and 7 named.
+    import numpy as np
+    import nibabel as nib
+    table = nib.gifti.GiftiLabelTable()
+    for key, name, rgba in [(0, "???", (0, 0, 0, 0)), (3, "precentral", (0.2, 0.4, 0.6, 1)), (7, "insula", (1, 0.8, 0, 1))]:
+        lab = nib.gifti.GiftiLabel(key, *rgba)
+        lab.label = name
+        table.labels.append(lab)
+    keys = np.array([3, 3, 7, 0, 7, 3], dtype=np.int32)
+    img = nib.gifti.GiftiImage(labeltable=table)
+    img.add_gifti_data_array(nib.gifti.GiftiDataArray(keys, intent="NIFTI_INTENT_LABEL", datatype="NIFTI_TYPE_INT32"))
+    nib.save(img, path)
+    out["keys"] = keys.tolist()
 print(json.dumps(out))

@@ -427,6 +427,8 @@ value_enum!(
         Thickness = spdeshape_cohort::FeatureKind::Thickness,
         /// The per-vertex file named by --field, on the template like thickness.
         Field = spdeshape_cohort::FeatureKind::Field,
+        /// Mean thickness per region of --annot on the template (FreeSurfer's aparcstats).
+        Regions = spdeshape_cohort::FeatureKind::Regions,
         /// SIWKS at the landmarks.
         Siwks = spdeshape_cohort::FeatureKind::Siwks,
         /// WKS at the landmarks.

@@ -66,6 +66,8 @@ pub struct StatsArgs {
     covariates: Vec<String>,
     #[command(flatten)]
     template: TemplateArgs,
+    #[command(flatten)]
+    annot: AnnotArgs,
     /// Permutations, the unpermuted one included (all distinct ones when there are fewer).
     #[arg(long, default_value_t = 5000)]
     permutations: usize,
@@ -159,6 +161,16 @@ pub struct TemplateArgs {
     fwhm: f64,
 }
 
+/// An annotation on the template.
+#[derive(Args)]
+pub struct AnnotArgs {
+    /// An annotation on the template's vertices (fsaverage's label/lh.aparc.annot, or a
+    /// GIFTI label file): the regions of `--features regions` and the region of each
+    /// cluster's peak; with two hemispheres a name holding `lh.` is read with `rh.` too.
+    #[arg(long)]
+    annot: Option<PathBuf>,
+}
+
 /// Where descriptor features are sampled.
 #[derive(Args)]
 pub struct SitesArgs {
@@ -206,6 +218,8 @@ pub struct FeaturesArgs {
     template: TemplateArgs,
     #[command(flatten)]
     sites: SitesArgs,
+    #[command(flatten)]
+    annot: AnnotArgs,
     /// Output folder.
     #[arg(short, long)]
     output: PathBuf,
@@ -341,6 +355,8 @@ pub struct ClassifyArgs {
     template: TemplateArgs,
     #[command(flatten)]
     sites: SitesArgs,
+    #[command(flatten)]
+    annot: AnnotArgs,
     /// Manifest columns regressed out of every feature inside each training fold
     /// (comma-separated; numeric as they are, others one-hot).
     #[arg(long, value_delimiter = ',')]
@@ -593,6 +609,7 @@ fn stats_cmd(a: StatsArgs, quiet: bool) -> Result<()> {
     a.template.apply(&mut cs);
     (s.template, s.resample, s.fwhm) = (cs.template, cs.resample, cs.fwhm);
     s.blocks = a.blocks.clone();
+    s.annot = a.annot.annot.clone();
     s.inference = spdeshape_stats::InferenceSettings {
         permutations: a.permutations,
         seed: a.seed,
@@ -670,6 +687,7 @@ fn features_cmd(a: FeaturesArgs, quiet: bool) -> Result<()> {
     s.field = a.field.clone();
     a.template.apply(&mut s);
     s.descriptors_at = a.sites.descriptors_at.into();
+    s.annot = a.annot.annot.clone();
     let t = spdeshape_cohort::feature_tables(&a.dir, &s)?;
     let mut files: Vec<(PathBuf, Vec<u8>)> = Vec::new();
     let rows = t.ids.len();
@@ -739,6 +757,7 @@ fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
     s.field = a.field.clone();
     a.template.apply(&mut s);
     s.descriptors_at = a.sites.descriptors_at.into();
+    s.annot = a.annot.annot.clone();
     s.covariates = a.covariates.clone();
     let report = classify(&a.dir, &s)?;
     report.write(&a.output)?;
@@ -1335,7 +1354,9 @@ pub fn bench_stats(a: BenchStatsArgs) -> Result<()> {
     }
     let t_data = t0.elapsed().as_secs_f64();
     let names: Vec<String> = (0..a.covariates).map(|k| format!("c{k}")).collect();
-    let run = |cov: faer::MatRef<'_, f64>, names: &[String]| -> Result<(f64, spdeshape_stats::Inference)> {
+    let run = |cov: faer::MatRef<'_, f64>,
+               names: &[String]|
+     -> Result<(f64, spdeshape_stats::Inference)> {
         let d = Design::new(&first, cov, names)?;
         let s = InferenceSettings {
             permutations: a.permutations,
@@ -1371,17 +1392,34 @@ pub fn bench_stats(a: BenchStatsArgs) -> Result<()> {
         let write = |name: &str, rows: usize, cols: usize, v: Vec<f64>| -> Result<()> {
             let mut fs = spdeshape_mesh::Fields::new(rows, true);
             fs.insert(spdeshape_mesh::Field::vector(name, cols, v))?;
-            spdeshape_io::write(&dir.join(format!("{name}.npy")), &spdeshape_io::Data::Fields(fs), &Default::default())?;
+            spdeshape_io::write(
+                &dir.join(format!("{name}.npy")),
+                &spdeshape_io::Data::Fields(fs),
+                &Default::default(),
+            )?;
             Ok(())
         };
-        write("y", n, nv, (0..n).flat_map(|i| (0..nv).map(move |v| (i, v))).map(|(i, v)| y[(i, v)]).collect())?;
+        write(
+            "y",
+            n,
+            nv,
+            (0..n)
+                .flat_map(|i| (0..nv).map(move |v| (i, v)))
+                .map(|(i, v)| y[(i, v)])
+                .collect(),
+        )?;
         write(
             "faces",
             sphere.faces().len(),
             3,
             sphere.faces().iter().flatten().map(|&v| v as f64).collect(),
         )?;
-        write("group", n, 1, first.iter().map(|&f| f64::from(u8::from(f))).collect())?;
+        write(
+            "group",
+            n,
+            1,
+            first.iter().map(|&f| f64::from(u8::from(f))).collect(),
+        )?;
         write("tfce0", nv, 1, r0.tfce.clone())?;
         println!("data for the peer in {} (tfce0.npy: our TFCE of the observed t without covariates, dh {})", dir.display(), r0.tfce_dh);
     }

@@ -316,3 +316,43 @@ fn numpy_reads_our_npy() {
         "thickness",
     );
 }
+
+#[test]
+fn we_read_the_annotations_nibabel_writes() {
+    let d = tempfile::tempdir().unwrap();
+    let path = d.path().join("lh.test.annot");
+    let v = check("write-annot", &path);
+    let a = spdeshape_io::read_annot(&path).unwrap();
+    let want: Vec<i32> = v["labels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_i64().unwrap() as i32)
+        .collect();
+    assert_eq!(a.labels, want);
+    let names: Vec<&str> = v["names"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_str().unwrap())
+        .collect();
+    assert_eq!(a.names, names);
+    // A truncated file is an error with its byte offset, not a panic.
+    let bytes = std::fs::read(&path).unwrap();
+    let e = spdeshape_io::parse_annot(&bytes[..bytes.len() - 5])
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("byte"), "{e}");
+}
+
+#[test]
+fn we_read_the_gifti_label_files_nibabel_writes() {
+    let d = tempfile::tempdir().unwrap();
+    let path = d.path().join("lh.test.label.gii");
+    check("write-label-gii", &path);
+    let a = spdeshape_io::read_annot(&path).unwrap();
+    assert_eq!(a.names, ["???", "precentral", "insula"]);
+    // keys [3, 3, 7, 0, 7, 3]: key 0 is FreeSurfer's no-region entry.
+    assert_eq!(a.labels, [1, 1, 2, -1, 2, 1]);
+    assert_eq!(a.colors[1][..3], [51, 102, 153]);
+}

@@ -60,6 +60,10 @@ pub struct ClassifySettings {
     /// Manifest columns regressed out of every feature inside each training fold (numeric
     /// columns as they are, other columns one-hot encoded).
     pub covariates: Vec<String>,
+    /// The annotation of [`FeatureKind::Regions`] on the template's vertices (a FreeSurfer
+    /// `.annot` or a GIFTI label file; with two hemispheres, a name holding `lh.` is read
+    /// with `rh.` for the right one).
+    pub annot: Option<std::path::PathBuf>,
     /// Where the descriptor features (`siwks`, `wks`, `sihks`) are sampled: at each
     /// subject's own landmarks (the default, the thesis's), or at common template vertices
     /// (through each subject's sphere, docs/cohorts.md).
@@ -120,6 +124,7 @@ impl ClassifySettings {
             fwhm: 0.0,
             smoothing_steps: 50,
             covariates: Vec::new(),
+            annot: None,
             descriptors_at: Sites::Landmarks,
         }
     }
@@ -579,6 +584,70 @@ fn descriptor_table(
     Ok((mats, order))
 }
 
+/// The annotation for hemisphere `hemi` from `path` (a name holding `lh.` read with `rh.`
+/// for the right hemisphere when there are two), checked to have `n` vertices.
+pub(crate) fn annot_for(
+    path: Option<&Path>,
+    hemi: &str,
+    n: usize,
+    hemis: usize,
+) -> Result<spdeshape_io::Annotation, CohortError> {
+    let path = path.ok_or_else(|| {
+        CohortError::Setting(
+            "region features and region names need an annotation on the template (--annot lh.aparc.annot)".into(),
+        )
+    })?;
+    let path = if hemis > 1 && hemi == "rh" {
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().replacen("lh.", "rh.", 1))
+            .unwrap_or_default();
+        path.with_file_name(name)
+    } else {
+        path.to_path_buf()
+    };
+    let a = spdeshape_io::read_annot(&path)?;
+    if a.labels.len() != n {
+        return Err(CohortError::File {
+            path,
+            message: format!(
+                "the annotation has {} vertices but the template has {n}; give the template's own annotation (e.g. $SUBJECTS_DIR/fsaverage/label/{hemi}.aparc.annot)",
+                a.labels.len()
+            ),
+        });
+    }
+    Ok(a)
+}
+
+/// Per sample, the mean of each region's finite values (NaN for a region without one), and
+/// the region names (the annotation's regions that label some cortex vertex, in table
+/// order).
+fn region_means(vt: &VertexTable, a: &spdeshape_io::Annotation) -> (Vec<Vec<f64>>, Vec<String>) {
+    let regions: Vec<usize> = (0..a.names.len())
+        .filter(|&r| (0..a.labels.len()).any(|v| vt.cortex[v] && a.labels[v] == r as i32))
+        .collect();
+    let means = vt
+        .values
+        .iter()
+        .map(|vals| {
+            regions
+                .iter()
+                .map(|&r| {
+                    let (s, c) = (0..vals.len())
+                        .filter(|&v| vt.cortex[v] && a.labels[v] == r as i32 && vals[v].is_finite())
+                        .fold((0.0, 0usize), |(s, c), v| (s + vals[v], c + 1));
+                    if c > 0 {
+                        s / c as f64
+                    } else {
+                        f64::NAN
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    (means, regions.iter().map(|&r| a.names[r].clone()).collect())
+}
+
 /// The hemispheres of the samples, in order.
 pub(crate) fn hemispheres(samples: &[Sample]) -> Vec<String> {
     samples
@@ -714,6 +783,32 @@ pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, 
             s.landmarks.clone()
         };
         let on_template = matches!(kind, FeatureKind::Thickness | FeatureKind::Field);
+        if kind == FeatureKind::Regions {
+            let mut per: Vec<Vec<f64>> = vec![Vec::new(); samples.len()];
+            let mut names_all = Vec::new();
+            for hemi in &hemis {
+                let vt = vertex_table(dir, &summary, &samples, hemi, "thickness.shape.gii", s)?;
+                let a = annot_for(s.annot.as_deref(), hemi, vt.points.len(), hemis.len())?;
+                let (means, names) = region_means(&vt, &a);
+                for (p, m) in per.iter_mut().zip(means) {
+                    p.extend(m);
+                }
+                names_all.extend(names.into_iter().map(|n| format!("{hemi}.{n}")));
+            }
+            // Regions NaN in a subject (no vertex of it in the analysis) are left out.
+            let keep: Vec<usize> = (0..names_all.len())
+                .filter(|&j| per.iter().all(|p| p[j].is_finite()))
+                .collect();
+            let x = Mat::<f64>::from_fn(per.len(), keep.len(), |i, j| per[i][keep[j]]);
+            tables.push(FeatureTable {
+                kind,
+                landmarks: 0,
+                x,
+                dropped: names_all.len() - keep.len(),
+                vertices: Vec::new(),
+            });
+            continue;
+        }
         // Per count, per sample, the joined feature vector; per count the vertices dropped.
         let mut joined: Vec<Vec<Vec<f64>>> = vec![vec![Vec::new(); samples.len()]; counts.len()];
         let mut dropped = vec![0usize; counts.len()];

@@ -34,6 +34,9 @@ pub enum FeatureKind {
     /// Any per-vertex file of the subject folders (named by `ClassifySettings::field`) on the
     /// template, like thickness.
     Field,
+    /// Mean thickness per region of an annotation (`--annot lh.aparc.annot`), on the
+    /// template: FreeSurfer's aparcstats baseline.
+    Regions,
     /// SIWKS at landmarks.
     Siwks,
     /// WKS at landmarks.
@@ -49,6 +52,7 @@ impl FeatureKind {
             FeatureKind::Thfs => "thfs",
             FeatureKind::Thickness => "thickness",
             FeatureKind::Field => "field",
+            FeatureKind::Regions => "regions",
             FeatureKind::Siwks => "siwks",
             FeatureKind::Wks => "wks",
             FeatureKind::Sihks => "sihks",
@@ -144,7 +148,7 @@ pub fn subject_features(
                 .collect();
             Ok(counts.iter().map(|_| v.clone()).collect())
         }
-        FeatureKind::Thickness | FeatureKind::Field => Err(CohortError::Setting(format!(
+        FeatureKind::Thickness | FeatureKind::Field | FeatureKind::Regions => Err(CohortError::Setting(format!(
             "{} is a per-vertex feature: it needs every subject at once, on a template (feature_tables)",
             kind.name()
         ))),

@@ -37,6 +37,9 @@ pub struct StatsSettings {
     pub blocks: Option<String>,
     /// Permutations, TFCE and clusters.
     pub inference: InferenceSettings,
+    /// An annotation on the template for the region of each cluster's peak (as
+    /// `ClassifySettings::annot`).
+    pub annot: Option<PathBuf>,
 }
 
 impl StatsSettings {
@@ -52,6 +55,7 @@ impl StatsSettings {
             fwhm: 0.0,
             blocks: None,
             inference: InferenceSettings::default(),
+            annot: None,
         }
     }
 }
@@ -291,18 +295,29 @@ pub fn write_stats(
             ));
         }
     }
+    let annots = match &s.annot {
+        Some(a) => Some(
+            r.hemis
+                .iter()
+                .map(|h| crate::classify::annot_for(Some(a), &h.hemi, h.vertices, r.hemis.len()))
+                .collect::<Result<Vec<_>, _>>()?,
+        ),
+        None => None,
+    };
     let mut tsv = String::from(
-        "cluster\tsign\themi\tpeak_vertex\tpeak_t\tsize_vertices\tarea_mm2\tmass\tp_fwe\n",
+        "cluster\tsign\themi\tpeak_vertex\tpeak_t\tsize_vertices\tarea_mm2\tmass\tp_fwe",
     );
+    tsv.push_str(if annots.is_some() { "\tregion\n" } else { "\n" });
     for (i, c) in inf.clusters.iter().enumerate() {
-        let h = r
+        let (hi, h) = r
             .hemis
             .iter()
+            .enumerate()
             .rev()
-            .find(|h| c.peak as usize >= h.offset)
+            .find(|(_, h)| c.peak as usize >= h.offset)
             .expect("a hemisphere");
         tsv.push_str(&format!(
-            "{}\t{}\t{}\t{}\t{:.6}\t{}\t{:.4}\t{:.6}\t{:.6}\n",
+            "{}\t{}\t{}\t{}\t{:.6}\t{}\t{:.4}\t{:.6}\t{:.6}",
             i + 1,
             if c.sign > 0 { "+" } else { "-" },
             h.hemi,
@@ -313,10 +328,20 @@ pub fn write_stats(
             c.mass,
             c.p_fwe
         ));
+        if let Some(a) = &annots {
+            let l = a[hi].labels[c.peak as usize - h.offset];
+            tsv.push('\t');
+            tsv.push_str(if l >= 0 {
+                a[hi].names[l as usize].as_str()
+            } else {
+                "none"
+            });
+        }
+        tsv.push('\n');
     }
     files.push((with(base, "clusters.tsv"), tsv.into_bytes()));
     let json = serde_json::json!({
-        "feature": s.feature.name(), "field": s.field, "groups": s.groups,
+        "feature": s.feature.name(), "field": s.field, "groups": s.groups, "annot": s.annot,
         "group_sizes": [r.group_sizes.0, r.group_sizes.1],
         "design_columns": r.columns, "covariates": s.covariates, "blocks": s.blocks,
         "contrast": "the group column (1 for the first group): first group minus second",

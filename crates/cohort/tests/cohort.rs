@@ -528,6 +528,87 @@ fn a_native_cohort_is_compared_on_the_template_with_our_own_thickness() {
         t.iter().filter(|x| x.is_nan()).count(),
         inf.maps.t.iter().filter(|x| x.is_nan()).count()
     );
+    // An annotation of the template in FreeSurfer's format (written here byte by byte, new
+    // colour-table format): "thinned" where the simulation thinned, "rest" elsewhere.
+    let annot = d.path().join("lh.sim.annot");
+    std::fs::write(
+        &annot,
+        annot_bytes(&w.iter().map(|&x| x > 0.1).collect::<Vec<_>>()),
+    )
+    .unwrap();
+    let a = spdeshape_io::read_annot(&annot).unwrap();
+    assert_eq!(a.names, ["rest", "thinned"]);
+    st.annot = Some(annot.clone());
+    let files = spdeshape_cohort::write_stats(&base, &st, &r).unwrap();
+    let tsv = std::fs::read_to_string(
+        files
+            .iter()
+            .find(|f| f.ends_with("stats.clusters.tsv"))
+            .unwrap(),
+    )
+    .unwrap();
+    let first = tsv
+        .lines()
+        .find(|l| l.contains("\t-\t"))
+        .expect("a negative cluster");
+    let sig = tsv
+        .lines()
+        .skip(1)
+        .find(|l| l.split('\t').nth(8).unwrap().parse::<f64>().unwrap() < 0.05)
+        .expect("a significant cluster");
+    assert!(tsv.lines().next().unwrap().ends_with("\tregion"), "{tsv}");
+    assert!(sig.ends_with("\tthinned"), "{first}\n{tsv}");
+    // Region features: the mean thickness of the two regions separates the groups.
+    let mut rs = thickness_settings(4, 2);
+    rs.features = vec![FeatureKind::Regions];
+    rs.annot = Some(annot);
+    rs.template = st.template.clone();
+    let rr = classify(&out, &rs).unwrap();
+    assert_eq!(
+        (rr.rows[0].features, rr.rows[0].feature_len),
+        ("regions", 2)
+    );
+    assert!(rr.rows[0].acc.0 >= 0.85, "{:?}", rr.rows[0]);
+}
+
+/// A FreeSurfer annotation (new colour-table format, big-endian) of two regions, `rest`
+/// (colour 10, 20, 30) and `thinned` (200, 20, 20), by `inside`.
+fn annot_bytes(inside: &[bool]) -> Vec<u8> {
+    let mut b = Vec::new();
+    let i32be = |b: &mut Vec<u8>, x: i32| b.extend_from_slice(&x.to_be_bytes());
+    let colour = |r: i32, g: i32, bl: i32| r + 256 * g + 65536 * bl;
+    i32be(&mut b, inside.len() as i32);
+    for (v, &x) in inside.iter().enumerate() {
+        i32be(&mut b, v as i32);
+        i32be(
+            &mut b,
+            if x {
+                colour(200, 20, 20)
+            } else {
+                colour(10, 20, 30)
+            },
+        );
+    }
+    i32be(&mut b, 1);
+    i32be(&mut b, -2);
+    i32be(&mut b, 2);
+    let name = b"sim.ctab\0";
+    i32be(&mut b, name.len() as i32);
+    b.extend_from_slice(name);
+    i32be(&mut b, 2);
+    for (idx, n, c) in [
+        (0, &b"rest\0"[..], [10, 20, 30]),
+        (1, &b"thinned\0"[..], [200, 20, 20]),
+    ] {
+        i32be(&mut b, idx);
+        i32be(&mut b, n.len() as i32);
+        b.extend_from_slice(n);
+        for x in c {
+            i32be(&mut b, x);
+        }
+        i32be(&mut b, 0);
+    }
+    b
 }
 
 #[test]

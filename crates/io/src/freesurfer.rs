@@ -377,3 +377,160 @@ mod label_tests {
         assert!(parse_label(bad).unwrap_err().to_string().contains("line 3"));
     }
 }
+
+/// A FreeSurfer annotation (`lh.aparc.annot`): per vertex an index into `names` (`-1`: no
+/// region), and each region's name and colour.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Annotation {
+    /// Per vertex (in vertex order), the region index or -1.
+    pub labels: Vec<i32>,
+    /// Region names, in colour-table order.
+    pub names: Vec<String>,
+    /// Region colours `[r, g, b, transparency]`.
+    pub colors: Vec<[i32; 4]>,
+}
+
+/// Parses a FreeSurfer `.annot` (big-endian: the vertex count, `(vertex, value)` pairs, a
+/// colour-table flag, then an old-format table (entry count, name, `(name, r, g, b, t)` per
+/// entry) or a new-format one (`-2`, the largest index, name, entry count, `(index, name, r,
+/// g, b, t)` per entry)). A vertex's value is its region's packed colour
+/// `r + 256 g + 65536 b`; values matching no entry, and 0, are no region (-1), as nibabel
+/// reads them.
+pub(crate) fn parse_annot(bytes: &[u8]) -> Result<Annotation> {
+    let mut c = Bytes::new(bytes);
+    let nv = read_i32(&mut c, E, "the vertex count")?;
+    if nv < 0 {
+        return Err(Error::byte(
+            0,
+            ErrorKind::Syntax {
+                expected: "a non-negative vertex count".into(),
+                found: nv.to_string(),
+            },
+        ));
+    }
+    c.check_count(nv as u64, 8, "vertex entries")?;
+    let mut pairs = Vec::with_capacity(nv as usize);
+    for _ in 0..nv {
+        let at = c.pos();
+        let v = read_i32(&mut c, E, "a vertex number")?;
+        let x = read_i32(&mut c, E, "an annotation value")?;
+        if v < 0 || v >= nv {
+            return Err(Error::byte(
+                at as u64,
+                ErrorKind::Syntax {
+                    expected: format!("a vertex number below the count {nv}"),
+                    found: v.to_string(),
+                },
+            ));
+        }
+        pairs.push((v as usize, x));
+    }
+    let flag_at = c.pos();
+    if read_i32(&mut c, E, "the colour-table flag")? == 0 {
+        return Err(Error::byte(
+            flag_at as u64,
+            ErrorKind::Syntax {
+                expected: "a colour table (flag 1): the region names are in it".into(),
+                found: "no colour table".into(),
+            },
+        ));
+    }
+    let string = |c: &mut Bytes<'_>, what: &str| -> Result<String> {
+        let at = c.pos();
+        let len = read_i32(c, E, what)?;
+        if len < 0 {
+            return Err(Error::byte(
+                at as u64,
+                ErrorKind::Syntax {
+                    expected: format!("a non-negative length of {what}"),
+                    found: len.to_string(),
+                },
+            ));
+        }
+        c.check_count(len as u64, 1, what)?;
+        let b = c.take(len as usize, what)?;
+        Ok(String::from_utf8_lossy(b)
+            .trim_end_matches('\0')
+            .to_string())
+    };
+    let version_at = c.pos();
+    let n_or_version = read_i32(&mut c, E, "the colour-table entry count or version")?;
+    let mut entries: Vec<(usize, String, [i32; 4])> = Vec::new();
+    let rgbt = |c: &mut Bytes<'_>| -> Result<[i32; 4]> {
+        Ok([
+            read_i32(c, E, "a red value")?,
+            read_i32(c, E, "a green value")?,
+            read_i32(c, E, "a blue value")?,
+            read_i32(c, E, "a transparency")?,
+        ])
+    };
+    let size = if n_or_version > 0 {
+        let n = n_or_version;
+        string(&mut c, "the colour table's file name")?;
+        c.check_count(n as u64, 20, "colour-table entries")?;
+        for i in 0..n as usize {
+            let name = string(&mut c, "a region name")?;
+            entries.push((i, name, rgbt(&mut c)?));
+        }
+        n as usize
+    } else if n_or_version == -2 {
+        let at = c.pos();
+        let max = read_i32(&mut c, E, "the largest region index")?;
+        string(&mut c, "the colour table's file name")?;
+        let n = read_i32(&mut c, E, "the colour-table entry count")?;
+        if max < 0 || n < 0 {
+            return Err(Error::byte(
+                at as u64,
+                ErrorKind::Syntax {
+                    expected: "non-negative table sizes".into(),
+                    found: format!("largest index {max}, {n} entries"),
+                },
+            ));
+        }
+        c.check_count(n as u64, 24, "colour-table entries")?;
+        for _ in 0..n {
+            let at = c.pos();
+            let idx = read_i32(&mut c, E, "a region index")?;
+            if idx < 0 || idx >= max {
+                return Err(Error::byte(
+                    at as u64,
+                    ErrorKind::Syntax {
+                        expected: format!("a region index below {max}"),
+                        found: idx.to_string(),
+                    },
+                ));
+            }
+            let name = string(&mut c, "a region name")?;
+            entries.push((idx as usize, name, rgbt(&mut c)?));
+        }
+        max as usize
+    } else {
+        return Err(Error::byte(
+            version_at as u64,
+            ErrorKind::Syntax {
+                expected: "a colour-table entry count, or -2 for the new format".into(),
+                found: n_or_version.to_string(),
+            },
+        ));
+    };
+    let mut names = vec![String::new(); size];
+    let mut colors = vec![[0; 4]; size];
+    let mut by_value: std::collections::HashMap<i32, i32> = Default::default();
+    for (i, name, col) in entries {
+        let packed = col[0] + col[1] * 256 + col[2] * 65536;
+        by_value.entry(packed).or_insert(i as i32);
+        names[i] = name;
+        colors[i] = col;
+    }
+    let mut labels = vec![-1i32; nv as usize];
+    for (v, x) in pairs {
+        if x != 0 {
+            labels[v] = by_value.get(&x).copied().unwrap_or(-1);
+        }
+    }
+    Ok(Annotation {
+        labels,
+        names,
+        colors,
+    })
+}

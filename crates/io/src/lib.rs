@@ -50,6 +50,7 @@ use std::path::{Path, PathBuf};
 
 pub use error::{Error, ErrorKind, Location, Result};
 pub use format::Format;
+pub use freesurfer::Annotation;
 use spdeshape_mesh::{
     BuildInfo, BuildOptions, Field, Fields, Metadata, Point, PointCloud, TetMesh, TriMesh,
 };
@@ -238,6 +239,33 @@ pub fn write_label(
     subject: &str,
 ) -> Result<()> {
     write_bytes(path, &freesurfer::label_bytes(vertices, positions, subject))
+}
+
+/// Reads a FreeSurfer annotation (`lh.aparc.annot`) or a GIFTI label file
+/// (`lh.aparc.label.gii`, by its name): per vertex its region (an index into the names, -1
+/// for none) and the regions' names and colours.
+///
+/// # Errors
+/// An [`Error`] with the file and byte offset: a truncated file, a count larger than the
+/// bytes left, a vertex number out of range, no colour table.
+pub fn read_annot(path: &Path) -> Result<Annotation> {
+    let bytes = std::fs::read(path).map_err(|e| Error::io(e).with_path(path))?;
+    let gifti = path
+        .file_name()
+        .is_some_and(|n| n.to_string_lossy().to_ascii_lowercase().ends_with(".gii"));
+    if gifti {
+        gifti::parse_labels(&bytes, Some(path)).map_err(|e| e.with_path(path))
+    } else {
+        parse_annot(&bytes).map_err(|e| e.with_path(path))
+    }
+}
+
+/// [`read_annot`] on bytes in memory (what the fuzz target calls).
+///
+/// # Errors
+/// As [`read_annot`], without the path.
+pub fn parse_annot(bytes: &[u8]) -> Result<Annotation> {
+    freesurfer::parse_annot(bytes)
 }
 
 /// [`read_label`] on bytes in memory.

@@ -75,6 +75,7 @@ fn feature(name: &str) -> PyResult<FeatureKind> {
         FeatureKind::Thfs,
         FeatureKind::Thickness,
         FeatureKind::Field,
+        FeatureKind::Regions,
         FeatureKind::Siwks,
         FeatureKind::Wks,
         FeatureKind::Sihks,
@@ -83,14 +84,21 @@ fn feature(name: &str) -> PyResult<FeatureKind> {
     .find(|f| f.name() == name)
     .ok_or_else(|| {
         parameter(format!(
-            "feature {name:?} is not one of thfs, thickness, field, siwks, wks, sihks"
+            "feature {name:?} is not one of thfs, thickness, field, regions, siwks, wks, sihks"
         ))
     })
 }
 
 /// How per-vertex features are compared: the template (a sphere file or a FreeSurfer subject
 /// folder), its cortex mask, the resampling (`"barycentric"` or `"nearest"`) and the FWHM.
-type Correspondence = (Option<PathBuf>, Option<PathBuf>, String, f64, String);
+type Correspondence = (
+    Option<PathBuf>,
+    Option<PathBuf>,
+    String,
+    f64,
+    String,
+    Option<PathBuf>,
+);
 
 /// The settings that choose a cohort's feature tables (features, landmarks, mode, field,
 /// correspondence).
@@ -100,7 +108,7 @@ fn table_settings(
     landmarks: Vec<usize>,
     mode: &str,
     field: Option<String>,
-    (template, template_mask, resample, fwhm, descriptors_at): Correspondence,
+    (template, template_mask, resample, fwhm, descriptors_at, annot): Correspondence,
 ) -> PyResult<ClassifySettings> {
     let mut s = ClassifySettings::new(
         features
@@ -129,6 +137,7 @@ fn table_settings(
         }
     };
     s.fwhm = fwhm;
+    s.annot = annot;
     s.descriptors_at = match descriptors_at.as_str() {
         "landmarks" => spdeshape_cohort::Sites::Landmarks,
         "template" => spdeshape_cohort::Sites::Template,
@@ -177,7 +186,7 @@ pub fn cohort_manifest(
 /// Classifies the subjects of a cohort folder by group: the report (every feature, landmark
 /// count and classifier; mean ± std of ACC, SEN, SPE, AUC) as a dict.
 #[pyfunction]
-#[pyo3(signature = (outdir, groups, features=vec!["thfs".to_string()], landmarks=vec![200], classifiers=Vec::new(), mode="pca_axes", folds=10, repeats=10, seed=0, standardize=false, pca=None, tune=false, pooling="concat", field=None, template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0, covariates=Vec::new(), descriptors_at="landmarks".to_string()))]
+#[pyo3(signature = (outdir, groups, features=vec!["thfs".to_string()], landmarks=vec![200], classifiers=Vec::new(), mode="pca_axes", folds=10, repeats=10, seed=0, standardize=false, pca=None, tune=false, pooling="concat", field=None, template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0, covariates=Vec::new(), descriptors_at="landmarks".to_string(), annot=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn cohort_classify<'py>(
     py: Python<'py>,
@@ -201,6 +210,7 @@ pub fn cohort_classify<'py>(
     fwhm: f64,
     covariates: Vec<String>,
     descriptors_at: String,
+    annot: Option<PathBuf>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let mut s = table_settings(
         groups,
@@ -208,7 +218,14 @@ pub fn cohort_classify<'py>(
         landmarks,
         mode,
         field,
-        (template, template_mask, resample, fwhm, descriptors_at),
+        (
+            template,
+            template_mask,
+            resample,
+            fwhm,
+            descriptors_at,
+            annot,
+        ),
     )?;
     s.covariates = covariates;
     s.classifiers = classifiers
@@ -247,7 +264,7 @@ pub fn cohort_classify<'py>(
 /// `spdeshape cohort features` names its files), `vertices` (per per-vertex table, the
 /// template vertex of each column) and `pairing` (how vertices were put in correspondence).
 #[pyfunction]
-#[pyo3(signature = (outdir, groups, features=vec!["siwks".to_string()], landmarks=vec![200], mode="pca_axes", field=None, template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0, descriptors_at="landmarks".to_string()))]
+#[pyo3(signature = (outdir, groups, features=vec!["siwks".to_string()], landmarks=vec![200], mode="pca_axes", field=None, template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0, descriptors_at="landmarks".to_string(), annot=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn cohort_features<'py>(
     py: Python<'py>,
@@ -262,6 +279,7 @@ pub fn cohort_features<'py>(
     resample: String,
     fwhm: f64,
     descriptors_at: String,
+    annot: Option<PathBuf>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let s = table_settings(
         groups,
@@ -269,7 +287,14 @@ pub fn cohort_features<'py>(
         landmarks,
         mode,
         field,
-        (template, template_mask, resample, fwhm, descriptors_at),
+        (
+            template,
+            template_mask,
+            resample,
+            fwhm,
+            descriptors_at,
+            annot,
+        ),
     )?;
     let t = py.detach(|| spdeshape_cohort::feature_tables(&outdir, &s).py())?;
     let out = pyo3::types::PyDict::new(py);
@@ -327,7 +352,7 @@ pub fn simulate_cohort(
 /// `permutations`, `exhaustive`, `cluster_t`, `tfce_dh`, `maxima` (per permutation: max |t|,
 /// max |TFCE|, max cluster mass); with `output`, the files of the command as well.
 #[pyfunction]
-#[pyo3(signature = (outdir, groups, feature="thickness", field=None, covariates=Vec::new(), template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0, permutations=5000, seed=0, cluster_threshold=0.001, tfce_extent="area", tfce_h=2.0, tfce_e=1.0, tfce_steps=100, blocks=None, output=None))]
+#[pyo3(signature = (outdir, groups, feature="thickness", field=None, covariates=Vec::new(), template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0, permutations=5000, seed=0, cluster_threshold=0.001, tfce_extent="area", tfce_h=2.0, tfce_e=1.0, tfce_steps=100, blocks=None, output=None, annot=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn cohort_stats<'py>(
     py: Python<'py>,
@@ -349,6 +374,7 @@ pub fn cohort_stats<'py>(
     tfce_steps: usize,
     blocks: Option<String>,
     output: Option<PathBuf>,
+    annot: Option<PathBuf>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let c = table_settings(
         groups.clone(),
@@ -356,13 +382,21 @@ pub fn cohort_stats<'py>(
         vec![0],
         "pca_axes",
         field.clone(),
-        (template, template_mask, resample, fwhm, "landmarks".into()),
+        (
+            template,
+            template_mask,
+            resample,
+            fwhm,
+            "landmarks".into(),
+            annot.clone(),
+        ),
     )?;
     let mut s = spdeshape_cohort::StatsSettings::new(c.features[0], groups);
     s.field = field;
     s.covariates = covariates;
     (s.template, s.resample, s.fwhm) = (c.template, c.resample, c.fwhm);
     s.blocks = blocks;
+    s.annot = annot;
     s.inference = spdeshape_stats::InferenceSettings {
         permutations,
         seed,

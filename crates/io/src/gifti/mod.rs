@@ -452,3 +452,68 @@ const VOLUME: [&str; 3] = ["VolGeomWidth", "VolGeomHeight", "VolGeomDepth"];
 
 mod write;
 pub(crate) use write::write;
+
+/// The label table and the first `NIFTI_INTENT_LABEL` array of a GIFTI label file
+/// (`lh.aparc.label.gii`), as an annotation: per vertex the index of its key's label in the
+/// table (`-1` for keys not in it, and for key 0 when the table names it `???` or `Unknown`,
+/// FreeSurfer's no-region entry), the labels' names and colours (0-255, transparency
+/// `255 − alpha`).
+pub(crate) fn parse_labels(
+    bytes: &[u8],
+    path: Option<&Path>,
+) -> Result<crate::freesurfer::Annotation> {
+    let root = parse_xml(bytes)?;
+    let table = root
+        .child("LabelTable")
+        .ok_or_else(|| Error::syntax(root.loc(), "a <LabelTable> (a GIFTI label file)", "none"))?;
+    let mut keys = Vec::new();
+    let mut names = Vec::new();
+    let mut colors = Vec::new();
+    for l in table.children_named("Label") {
+        let key: i64 = l
+            .attr("Key")
+            .and_then(|k| k.trim().parse().ok())
+            .ok_or_else(|| Error::syntax(l.loc(), "a Label with an integer Key", "none"))?;
+        let c = |k: &str| {
+            l.attr(k)
+                .and_then(|v| v.trim().parse::<f64>().ok())
+                .map_or(0, |v| (v * 255.0).round() as i32)
+        };
+        keys.push(key);
+        names.push(l.text.trim().to_string());
+        colors.push([c("Red"), c("Green"), c("Blue"), 255 - c("Alpha")]);
+    }
+    let array = root
+        .children_named("DataArray")
+        .find(|n| n.attr("Intent") == Some("NIFTI_INTENT_LABEL"))
+        .ok_or_else(|| {
+            Error::syntax(
+                root.loc(),
+                "a DataArray with Intent NIFTI_INTENT_LABEL",
+                "none",
+            )
+        })?;
+    let a = read_array(array, path)?;
+    let labels = a
+        .values
+        .iter()
+        .map(|&v| {
+            let k = v as i64;
+            match keys.iter().position(|&x| x == k) {
+                Some(i)
+                    if k == 0
+                        && (names[i] == "???" || names[i].eq_ignore_ascii_case("unknown")) =>
+                {
+                    -1
+                }
+                Some(i) => i as i32,
+                None => -1,
+            }
+        })
+        .collect();
+    Ok(crate::freesurfer::Annotation {
+        labels,
+        names,
+        colors,
+    })
+}
