@@ -625,7 +625,7 @@ fn stats_cmd(a: StatsArgs, quiet: bool) -> Result<()> {
     let pb = crate::spectrum::progress_bar(quiet, a.permutations as u64, "permutations");
     let r = spdeshape_cohort::group_stats(&a.dir, &s, &|_| pb.inc(1))?;
     pb.finish_and_clear();
-    let written = spdeshape_cohort::write_stats(&a.output, &s, &r)?;
+    let written = spdeshape_cohort::write_stats(&a.output, &s, &r, Some(&a.dir))?;
     if !quiet {
         let inf = &r.inference;
         let sig = |p: &[f64]| p.iter().filter(|&&x| x < 0.05).count();

@@ -1,5 +1,8 @@
 //! `DIR/report.html` of a cohort folder: the per-subject QC table (with a link to each
-//! subject's own report) and, after classification, the results table.
+//! subject's own report), then the sections the cohort steps left: the classification
+//! results (`cohort classify`) and the group maps with their clusters (`cohort stats`).
+//! Each step keeps its section in `DIR/.report/` and the page is put together from all of
+//! them, so a later step does not take an earlier one's results off the page.
 use std::path::Path;
 
 use spdeshape_pipeline::report::{escape, STYLE};
@@ -17,7 +20,22 @@ fn pm(v: &(f64, f64)) -> String {
     }
 }
 
-/// Writes `dir/report.html` from `summary`, with `classification` when given.
+/// The sections the steps keep, in page order.
+const SECTIONS: [&str; 2] = ["classification", "stats"];
+
+/// Keeps the HTML `section` (one of the page's sections: `classification`, `stats`) for
+/// `dir/report.html`.
+///
+/// # Errors
+/// [`CohortError::File`] when it cannot be written.
+pub fn keep_section(dir: &Path, section: &str, html: &str) -> Result<(), CohortError> {
+    let folder = dir.join(".report");
+    std::fs::create_dir_all(&folder).map_err(|e| crate::file_err(&folder, e))?;
+    write_atomic(&folder.join(format!("{section}.html")), html.as_bytes())
+}
+
+/// Writes `dir/report.html` from `summary`, with `classification` when given (kept as the
+/// page's classification section), and every section kept before.
 ///
 /// # Errors
 /// [`CohortError::File`] when the page cannot be written.
@@ -26,6 +44,9 @@ pub fn write_cohort_report(
     summary: &CohortSummary,
     classification: Option<&ClassifyReport>,
 ) -> Result<(), CohortError> {
+    if let Some(c) = classification {
+        keep_section(dir, "classification", &classification_html(c))?;
+    }
     let done = summary.rows.iter().filter(|r| r.status == "done").count();
     let mut h = format!(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>spdeshape cohort</title>\n<style>{STYLE}</style></head><body>\n<h1>Cohort</h1>\n<p>manifest {}<br>{} subjects, {done} done, {} not</p>\n<h2>Subjects</h2>\n<table><tr><th>id</th><th>label</th><th>status</th><th>seconds</th>",
@@ -61,7 +82,21 @@ pub fn write_cohort_report(
         ));
     }
     h.push_str("</table>\n");
-    if let Some(c) = classification {
+    for section in SECTIONS {
+        if let Ok(part) =
+            std::fs::read_to_string(dir.join(".report").join(format!("{section}.html")))
+        {
+            h.push_str(&part);
+        }
+    }
+    h.push_str("</body></html>\n");
+    write_atomic(&dir.join("report.html"), h.as_bytes())
+}
+
+/// The classification section.
+fn classification_html(c: &ClassifyReport) -> String {
+    let mut h = String::new();
+    {
         h.push_str("<h2>Classification</h2>\n<table><tr><th>features</th><th>landmarks</th><th>classifier</th><th>positive</th><th>negative</th><th>n</th><th>ACC</th><th>SEN</th><th>SPE</th><th>AUC</th></tr>\n");
         for r in &c.rows {
             h.push_str(&format!(
@@ -91,6 +126,5 @@ pub fn write_cohort_report(
             escape(&c.settings.to_string())
         ));
     }
-    h.push_str("</body></html>\n");
-    write_atomic(&dir.join("report.html"), h.as_bytes())
+    h
 }

@@ -13,6 +13,7 @@ use crate::classify::{
 use crate::features::FeatureKind;
 use crate::run::CohortSummary;
 use crate::{CohortError, Resample};
+use spdeshape_pipeline::report::escape;
 
 /// Settings of [`group_stats`]. [`StatsSettings::new`] gives the documented defaults.
 #[derive(Clone, Debug)]
@@ -69,6 +70,11 @@ pub struct HemiMaps {
     pub vertices: usize,
     /// Offset of its vertices in the joint numbering of [`StatsResult::inference`].
     pub offset: usize,
+    /// The surface the maps are drawn on (the template surface, or the first subject's pial
+    /// surface for a shared triangulation): positions and triangles.
+    pub points: Vec<spdeshape_mesh::Point>,
+    /// Its triangles.
+    pub faces: Vec<[u32; 3]>,
 }
 
 /// What [`group_stats`] found.
@@ -88,8 +94,6 @@ pub struct StatsResult {
     pub analysed: usize,
     /// Subjects left out, with the reason.
     pub excluded: Vec<(String, String)>,
-    /// The template surface files per hemisphere (for pictures), when there is a template.
-    pub surfaces: Vec<PathBuf>,
 }
 
 /// The vertex-wise GLM of `s.feature` between `s.groups` over the finished subjects of the
@@ -180,7 +184,6 @@ pub fn group_stats(
     let mut values: Vec<Vec<f64>> = vec![Vec::new(); samples.len()];
     let (mut points, mut faces, mut live) = (Vec::new(), Vec::new(), Vec::new());
     let mut hemis = Vec::new();
-    let mut surfaces = Vec::new();
     for hemi in hemispheres(&samples) {
         let vt = vertex_table(dir, &summary, &samples, &hemi, &name, &cs)?;
         let offset = points.len();
@@ -197,10 +200,9 @@ pub fn group_stats(
             hemi: hemi.clone(),
             vertices: vt.points.len(),
             offset,
+            points: vt.points.clone(),
+            faces: vt.faces.clone(),
         });
-        if let Some(t) = &s.template {
-            surfaces.push(crate::Template::read(&t.path, t.mask.as_deref(), &hemi)?.surface_path);
-        }
     }
     let graph =
         Graph::new(&points, &faces, &live).map_err(|e| CohortError::Setting(e.to_string()))?;
@@ -222,20 +224,22 @@ pub fn group_stats(
         pairing: crate::classify::pairing_of(&cs),
         analysed: live.iter().filter(|&&l| l).count(),
         excluded,
-        surfaces,
     })
 }
 
 /// Writes the maps of `r` as `BASE.MAP.shape.gii` (one hemisphere) or
 /// `BASE.HEMI.MAP.shape.gii` (two), each with its `.settings.json` saying what it holds,
-/// `BASE.clusters.tsv` and `BASE.json`; all renamed into place together. Returns the paths.
+/// `BASE.clusters.tsv`, `BASE.json` and `BASE.png` ([`stats_picture`]); all renamed into
+/// place together. With `cohort`, the cohort folder's `report.html` gains the picture and the
+/// cluster table. Returns the paths.
 ///
 /// # Errors
-/// Write errors.
+/// Write errors, an annotation of another size than the template.
 pub fn write_stats(
     base: &Path,
     s: &StatsSettings,
     r: &StatsResult,
+    cohort: Option<&Path>,
 ) -> Result<Vec<PathBuf>, CohortError> {
     let inf = &r.inference;
     let maps: [(&str, &Vec<f64>, &str); 6] = [
@@ -339,7 +343,7 @@ pub fn write_stats(
         }
         tsv.push('\n');
     }
-    files.push((with(base, "clusters.tsv"), tsv.into_bytes()));
+    files.push((with(base, "clusters.tsv"), tsv.clone().into_bytes()));
     let json = serde_json::json!({
         "feature": s.feature.name(), "field": s.field, "groups": s.groups, "annot": s.annot,
         "group_sizes": [r.group_sizes.0, r.group_sizes.1],
@@ -361,6 +365,116 @@ pub fn write_stats(
         with(base, "json"),
         serde_json::to_vec_pretty(&json).map_err(|e| crate::file_err(base, e))?,
     ));
+    let png = stats_picture(r)?;
+    files.push((with(base, "png"), png.clone()));
     spdeshape_io::write_all(&files)?;
+    if let Some(dir) = cohort {
+        let mut h = format!(
+            "<h2>Where the groups differ: {} minus {}</h2>\n<p>{} at {} vertices, {} + {} subjects, covariates [{}], {} permutations{} (Freedman-Lane); maps in <code>{}.*</code>.</p>\n<img alt=\"t where FWE p < 0.05\" src=\"data:image/png;base64,{}\">\n",
+            escape(&s.groups[0]),
+            escape(&s.groups[1]),
+            escape(s.feature.name()),
+            r.analysed,
+            r.group_sizes.0,
+            r.group_sizes.1,
+            escape(&s.covariates.join(", ")),
+            inf.permutations,
+            if inf.exhaustive { " (all distinct ones)" } else { "" },
+            escape(&base.display().to_string()),
+            base64_encode(&png)
+        );
+        h.push_str("<table><tr><th>cluster</th><th>sign</th><th>hemi</th><th>peak vertex</th><th>peak t</th><th>vertices</th><th>mm²</th><th>mass</th><th>FWE p</th>");
+        if annots.is_some() {
+            h.push_str("<th>region</th>");
+        }
+        h.push_str("</tr>\n");
+        for line in tsv.lines().skip(1) {
+            h.push_str("<tr>");
+            for c in line.split('\t') {
+                h.push_str(&format!("<td>{}</td>", escape(c)));
+            }
+            h.push_str("</tr>\n");
+        }
+        h.push_str("</table>\n");
+        crate::report::keep_section(dir, "stats", &h)?;
+        let summary = CohortSummary::read(dir)?;
+        crate::report::write_cohort_report(dir, &summary, None)?;
+    }
     Ok(files.into_iter().map(|f| f.0).collect())
+}
+
+/// The picture of `r`: per hemisphere its lateral and medial views of t where the FWE p of
+/// the maximum |t| is below 0.05 (grey elsewhere), on a diverging colour map symmetric about
+/// 0; hemispheres one under the other. PNG bytes.
+///
+/// # Errors
+/// A rendering error.
+pub fn stats_picture(r: &StatsResult) -> Result<Vec<u8>, CohortError> {
+    let inf = &r.inference;
+    let (w, h) = (800u32, 600u32);
+    let sig: Vec<f64> = inf
+        .maps
+        .t
+        .iter()
+        .zip(&inf.p_fwe)
+        .map(|(&t, &p)| if p < 0.05 { t } else { f64::NAN })
+        .collect();
+    let max = sig
+        .iter()
+        .filter(|x| x.is_finite())
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    let mut rgb = vec![255u8; (2 * w * h * r.hemis.len() as u32 * 3) as usize];
+    let err = |e: spdeshape_render::RenderError| CohortError::Setting(format!("the picture: {e}"));
+    for (k, hm) in r.hemis.iter().enumerate() {
+        let values = sig[hm.offset..hm.offset + hm.vertices].to_vec();
+        let any = values.iter().any(|x| x.is_finite());
+        let scene = spdeshape_render::Scene {
+            vertices: hm.points.clone(),
+            triangles: hm.faces.clone(),
+            values: if any { values } else { Vec::new() },
+            cut: None,
+            section_start: 0,
+        };
+        for (j, view) in [
+            spdeshape_render::View::Lateral,
+            spdeshape_render::View::Medial,
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let settings = spdeshape_render::RenderSettings {
+                width: w,
+                height: h,
+                view: Some(view),
+                colormap: spdeshape_render::Colormap::Coolwarm,
+                range: any.then_some((-max, max)),
+                field_name: Some(format!("{} t, FWE p < 0.05", hm.hemi)),
+                ..Default::default()
+            };
+            let f = spdeshape_render::render(&scene, &settings)
+                .map_err(err)?
+                .frame;
+            // Tile (row k, column j) of a 2-wide grid.
+            for y in 0..h as usize {
+                let src = &f.rgb[y * w as usize * 3..(y + 1) * w as usize * 3];
+                let row = k * h as usize + y;
+                let start = (row * 2 * w as usize + j * w as usize) * 3;
+                rgb[start..start + w as usize * 3].copy_from_slice(src);
+            }
+        }
+    }
+    let frame = spdeshape_render::Frame {
+        width: 2 * w,
+        height: h * r.hemis.len() as u32,
+        rgb,
+        depth: Vec::new(),
+        value: Vec::new(),
+    };
+    spdeshape_render::encode_png(&frame).map_err(err)
+}
+
+/// Standard base64 with padding (for the picture inside the report page).
+fn base64_encode(bytes: &[u8]) -> String {
+    use base64::Engine;
+    base64::engine::general_purpose::STANDARD.encode(bytes)
 }

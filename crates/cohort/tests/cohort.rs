@@ -518,10 +518,15 @@ fn a_native_cohort_is_compared_on_the_template_with_our_own_thickness() {
         c.peak
     );
     let base = d.path().join("stats");
-    let files = spdeshape_cohort::write_stats(&base, &st, &r).unwrap();
+    let files = spdeshape_cohort::write_stats(&base, &st, &r, Some(&out)).unwrap();
     assert!(files
         .iter()
         .any(|f| f.ends_with("stats.tfce_p_fwe.shape.gii")));
+    let png = std::fs::read(d.path().join("stats.png")).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+    let page = std::fs::read_to_string(out.join("report.html")).unwrap();
+    assert!(page.contains("Where the groups differ") && page.contains("data:image/png;base64,"));
+    assert!(page.contains("<td>-</td>"), "the cluster table");
     let t = spdeshape_cohort::features::read_field(d.path(), "stats.t.shape.gii").unwrap();
     assert_eq!(t.len(), 10242);
     assert_eq!(
@@ -539,7 +544,7 @@ fn a_native_cohort_is_compared_on_the_template_with_our_own_thickness() {
     let a = spdeshape_io::read_annot(&annot).unwrap();
     assert_eq!(a.names, ["rest", "thinned"]);
     st.annot = Some(annot.clone());
-    let files = spdeshape_cohort::write_stats(&base, &st, &r).unwrap();
+    let files = spdeshape_cohort::write_stats(&base, &st, &r, Some(&out)).unwrap();
     let tsv = std::fs::read_to_string(
         files
             .iter()

@@ -417,7 +417,7 @@ pub fn cohort_stats<'py>(
     let r = py.detach(|| {
         let r = spdeshape_cohort::group_stats(&outdir, &s, &|_| {}).py()?;
         if let Some(base) = &output {
-            spdeshape_cohort::write_stats(base, &s, &r).py()?;
+            spdeshape_cohort::write_stats(base, &s, &r, Some(&outdir)).py()?;
         }
         PyResult::Ok(r)
     })?;

@@ -204,6 +204,17 @@ pub fn permutation_inference(
             },
         )
         .collect();
+    let tf_obs = tfce(&obs.t, &full_graph, &tp);
+    // The first permutation is the identity: its maxima are the observed ones, taken from
+    // the observed maps themselves so that every observed value counts itself (the p of a
+    // value is never below 1 / permutations, whatever the rounding of the shortcut).
+    let mut maxima = maxima;
+    let mut seen = Vec::new();
+    maxima[0] = [
+        obs.t.iter().fold(0.0f64, |m, x| m.max(x.abs())),
+        tf_obs.iter().fold(0.0f64, |m, x| m.max(x.abs())),
+        max_cluster_mass(&obs.t, &full_graph, cluster_t, &mut seen),
+    ];
     let count = maxima.len() as f64;
     let fwe = |vals: &[f64], which: usize| -> Vec<f64> {
         let mut m: Vec<f64> = maxima.iter().map(|x| x[which]).collect();
@@ -213,13 +224,13 @@ pub fn permutation_inference(
                 if x.is_nan() {
                     return f64::NAN;
                 }
-                // Maxima >= |x|: those after the first below it.
-                let below = m.partition_point(|&y| y < x.abs() * (1.0 - 1e-12));
+                // Maxima >= |x| (to a relative 1e-9: a cluster's mass summed in another
+                // order is the same mass).
+                let below = m.partition_point(|&y| y < x.abs() * (1.0 - 1e-9));
                 (m.len() - below) as f64 / count
             })
             .collect()
     };
-    let tf_obs = tfce(&obs.t, &full_graph, &tp);
     let p_fwe = scatter(&fwe(&obs.t, 0));
     let tfce_p = scatter(&fwe(&tf_obs, 1));
     let raw = clusters(&obs.t, &full_graph, cluster_t);
