@@ -207,6 +207,7 @@ def cohort_stats(
     blocks: Optional[str] = None,
     output: Optional[str] = None,
     annot: Optional[str] = None,
+    column: int = 0,
 ) -> Dict[str, Any]: ...
 def cohort_manifest(
     subjects_dir: str,

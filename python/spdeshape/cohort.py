@@ -179,6 +179,7 @@ def cohort_stats(
     blocks: Optional[str] = None,
     output: Optional[PathLike] = None,
     annot: Optional[PathLike] = None,
+    column: int = 0,
 ) -> Dict[str, Any]:
     """Where the groups differ (``spdeshape cohort stats``): a GLM at every template vertex
     (the feature against an intercept, ``covariates`` and the group contrast, the first of
@@ -195,7 +196,7 @@ def cohort_stats(
     return _core.cohort_stats(
         os.fspath(outdir), list(groups), feature, field, list(covariates), _path(template),
         _path(template_mask), resample, fwhm, permutations, seed, cluster_threshold,
-        tfce_extent, tfce_h, tfce_e, tfce_steps, blocks, _path(output), _path(annot),
+        tfce_extent, tfce_h, tfce_e, tfce_steps, blocks, _path(output), _path(annot), column,
     )
 
 

@@ -58,6 +58,10 @@ pub struct StatsArgs {
     /// For `--features field`: a per-vertex file in every subject folder.
     #[arg(long)]
     field: Option<String>,
+    /// For `--features siwks|wks|sihks`: the descriptor's column (energy or frequency,
+    /// 0-based) mapped at every template vertex.
+    #[arg(long, default_value_t = 0)]
+    column: usize,
     /// The two groups; the contrast is the first minus the second.
     #[arg(long, value_delimiter = ',', required = true)]
     groups: Vec<String>,
@@ -604,6 +608,7 @@ fn stats_cmd(a: StatsArgs, quiet: bool) -> Result<()> {
     crate::args::output_dir_exists(&a.output)?;
     let mut s = spdeshape_cohort::StatsSettings::new(a.features.into(), a.groups.clone());
     s.field = a.field.clone();
+    s.column = a.column;
     s.covariates = a.covariates.clone();
     let mut cs = ClassifySettings::new(Vec::new(), Vec::new());
     a.template.apply(&mut cs);

@@ -454,30 +454,23 @@ pub(crate) fn vertex_table(
     })
 }
 
-/// The descriptor `kind` of hemisphere `hemi` of every sample at the first `max(counts)`
-/// template vertices (a farthest-point order on the template surface over its cortex; for
+/// The descriptor `kind` of hemisphere `hemi` of every sample at the first `longest`
+/// template vertices (every cortex vertex, ascending, with `None`) (a farthest-point order on the template surface over its cortex; for
 /// subjects sharing one triangulation, on the first one's pial surface): per sample an
 /// `N by E` matrix whose row `k` is the same template vertex in every subject (NaN where it
 /// falls on a subject's medial wall), and the template vertices. Each template vertex takes
 /// the subject's input vertices through the sphere (`s.resample`), each input vertex its
 /// gray-matter mesh vertices (its copies, or where the decimation removed it its place on
 /// the mesh: `GrayMatter::input_weights`), so the descriptor is read at mesh vertices only.
-fn descriptor_table(
+pub(crate) fn descriptor_table(
     dir: &Path,
     summary: &CohortSummary,
     samples: &[Sample],
     hemi: &str,
     kind: FeatureKind,
-    counts: &[usize],
+    longest: Option<usize>,
     s: &ClassifySettings,
 ) -> Result<(Vec<Mat<f64>>, Vec<usize>), CohortError> {
-    if counts.contains(&0) {
-        return Err(CohortError::Setting(format!(
-            "{} at template vertices needs a number of them (--landmarks N, not 0: every vertex would make a feature of #V by energies values)",
-            kind.name()
-        )));
-    }
-    let longest = counts.iter().copied().max().unwrap_or(0);
     let manifest = crate::Manifest::read(&summary.manifest)?;
     let subject = |sm: &Sample| manifest_row(&manifest, &summary.manifest, sm.row(hemi));
     let template = match &s.template {
@@ -495,7 +488,10 @@ fn descriptor_table(
         (None, Some(p)) => (p.vertices(), vec![true; p.n_vertices()]),
         _ => unreachable!("a template or a first subject"),
     };
-    let order = template_vertices(points, &cortex, longest);
+    let order = match longest {
+        Some(n) => template_vertices(points, &cortex, n),
+        None => (0..points.len()).filter(|&v| cortex[v]).collect(),
+    };
     let mut mats = Vec::with_capacity(samples.len());
     for sm in samples {
         let sub = subject(sm)?;
@@ -646,6 +642,75 @@ fn region_means(vt: &VertexTable, a: &spdeshape_io::Annotation) -> (Vec<Vec<f64>
         })
         .collect();
     (means, regions.iter().map(|&r| a.names[r].clone()).collect())
+}
+
+/// Column `column` of the descriptor `kind` (an energy of SIWKS or WKS, a frequency of
+/// SIHKS) of hemisphere `hemi` at every cortex vertex of the template, as a vertex table
+/// (smoothed on the template at `s.fwhm` like thickness): the per-vertex descriptor maps of
+/// `cohort stats`.
+pub(crate) fn descriptor_vertex_table(
+    dir: &Path,
+    summary: &CohortSummary,
+    samples: &[Sample],
+    hemi: &str,
+    kind: FeatureKind,
+    column: usize,
+    s: &ClassifySettings,
+) -> Result<VertexTable, CohortError> {
+    let (mats, order) = descriptor_table(dir, summary, samples, hemi, kind, None, s)?;
+    if let Some(m) = mats.iter().find(|m| column >= m.ncols()) {
+        return Err(CohortError::Setting(format!(
+            "{} has {} columns; --column {column} is beyond them",
+            kind.name(),
+            m.ncols()
+        )));
+    }
+    let (points, faces, cortex, template) = match &s.template {
+        Some(src) => {
+            let t = Template::read(&src.path, src.mask.as_deref(), hemi)?;
+            (
+                t.surface.vertices().to_vec(),
+                t.surface.faces().to_vec(),
+                t.cortex.clone(),
+                Some(t),
+            )
+        }
+        None => {
+            let manifest = crate::Manifest::read(&summary.manifest)?;
+            let first = manifest_row(&manifest, &summary.manifest, samples[0].row(hemi))?;
+            let p = spdeshape_pipeline::read_surface(&first.pial)?;
+            let n = p.n_vertices();
+            (
+                p.vertices().to_vec(),
+                p.faces().to_vec(),
+                vec![true; n],
+                None,
+            )
+        }
+    };
+    let mut values: Vec<Vec<f64>> = mats
+        .iter()
+        .map(|m| {
+            let mut v = vec![f64::NAN; points.len()];
+            for (k, &t) in order.iter().enumerate() {
+                v[t] = m[(k, column)];
+            }
+            v
+        })
+        .collect();
+    if let Some(t) = &template {
+        t.smooth(&mut values, s.fwhm, s.smoothing_steps)?;
+    } else if s.fwhm > 0.0 {
+        return Err(CohortError::Setting(
+            "--fwhm smooths on the template surface: pass --template as well".into(),
+        ));
+    }
+    Ok(VertexTable {
+        values,
+        points,
+        faces,
+        cortex,
+    })
 }
 
 /// The hemispheres of the samples, in order.
@@ -850,7 +915,15 @@ pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, 
                 }
                 offset += vt.points.len();
             } else if kind.uses_landmarks() && s.descriptors_at == Sites::Template {
-                let (mats, _) = descriptor_table(dir, &summary, &samples, hemi, kind, &counts, s)?;
+                if counts.contains(&0) {
+                    return Err(CohortError::Setting(format!(
+                        "{} at template vertices needs a number of them (--landmarks N, not 0: every vertex would make a feature of #V by energies values)",
+                        kind.name()
+                    )));
+                }
+                let longest = counts.iter().copied().max().unwrap_or(0);
+                let (mats, _) =
+                    descriptor_table(dir, &summary, &samples, hemi, kind, Some(longest), s)?;
                 for (ci, &n) in counts.iter().enumerate() {
                     let rows = n.min(mats[0].nrows());
                     let finite =

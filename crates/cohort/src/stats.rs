@@ -22,6 +22,9 @@ pub struct StatsSettings {
     pub feature: FeatureKind,
     /// The per-vertex file of [`FeatureKind::Field`].
     pub field: Option<String>,
+    /// For a descriptor feature (`siwks`, `wks`, `sihks`), which of its columns (energies
+    /// or frequencies, 0-based) is mapped at every template vertex (0).
+    pub column: usize,
     /// The two groups: the contrast is the first minus the second.
     pub groups: Vec<String>,
     /// Manifest columns in the model (numeric as they are, others one-hot).
@@ -49,6 +52,7 @@ impl StatsSettings {
         StatsSettings {
             feature,
             field: None,
+            column: 0,
             groups,
             covariates: Vec::new(),
             template: None,
@@ -123,9 +127,10 @@ pub fn group_stats(
                 "the field feature needs the name of a per-vertex file in the subject folders (--field)".into(),
             ))
         }
+        (k, _) if k.uses_landmarks() => String::new(),
         (k, _) => {
             return Err(CohortError::Setting(format!(
-                "cohort stats maps per-vertex features (thickness, field), not {}",
+                "cohort stats maps per-vertex features (thickness, field, siwks, wks, sihks), not {}",
                 k.name()
             )))
         }
@@ -185,7 +190,13 @@ pub fn group_stats(
     let (mut points, mut faces, mut live) = (Vec::new(), Vec::new(), Vec::new());
     let mut hemis = Vec::new();
     for hemi in hemispheres(&samples) {
-        let vt = vertex_table(dir, &summary, &samples, &hemi, &name, &cs)?;
+        let vt = if s.feature.uses_landmarks() {
+            crate::classify::descriptor_vertex_table(
+                dir, &summary, &samples, &hemi, s.feature, s.column, &cs,
+            )?
+        } else {
+            vertex_table(dir, &summary, &samples, &hemi, &name, &cs)?
+        };
         let offset = points.len();
         for (acc, v) in values.iter_mut().zip(&vt.values) {
             acc.extend_from_slice(v);
@@ -345,7 +356,7 @@ pub fn write_stats(
     }
     files.push((with(base, "clusters.tsv"), tsv.clone().into_bytes()));
     let json = serde_json::json!({
-        "feature": s.feature.name(), "field": s.field, "groups": s.groups, "annot": s.annot,
+        "feature": s.feature.name(), "field": s.field, "column": s.column, "groups": s.groups, "annot": s.annot,
         "group_sizes": [r.group_sizes.0, r.group_sizes.1],
         "design_columns": r.columns, "covariates": s.covariates, "blocks": s.blocks,
         "contrast": "the group column (1 for the first group): first group minus second",

@@ -563,6 +563,18 @@ fn a_native_cohort_is_compared_on_the_template_with_our_own_thickness() {
         .expect("a significant cluster");
     assert!(tsv.lines().next().unwrap().ends_with("\tregion"), "{tsv}");
     assert!(sig.ends_with("\tthinned"), "{first}\n{tsv}");
+    // A descriptor at every template vertex: SIWKS at its 50th energy, mapped.
+    let mut ds = st.clone();
+    ds.feature = FeatureKind::Siwks;
+    ds.column = 50;
+    ds.inference.permutations = 50;
+    ds.annot = None;
+    let dr = spdeshape_cohort::group_stats(&out, &ds, &|_| {}).unwrap();
+    let finite = dr.inference.maps.t.iter().filter(|x| x.is_finite()).count();
+    assert!(
+        finite > 9000 && dr.inference.maps.t.len() == 10242,
+        "{finite}"
+    );
     // Region features: the mean thickness of the two regions separates the groups.
     let mut rs = thickness_settings(4, 2);
     rs.features = vec![FeatureKind::Regions];

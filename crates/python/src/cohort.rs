@@ -352,7 +352,7 @@ pub fn simulate_cohort(
 /// `permutations`, `exhaustive`, `cluster_t`, `tfce_dh`, `maxima` (per permutation: max |t|,
 /// max |TFCE|, max cluster mass); with `output`, the files of the command as well.
 #[pyfunction]
-#[pyo3(signature = (outdir, groups, feature="thickness", field=None, covariates=Vec::new(), template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0, permutations=5000, seed=0, cluster_threshold=0.001, tfce_extent="area", tfce_h=2.0, tfce_e=1.0, tfce_steps=100, blocks=None, output=None, annot=None))]
+#[pyo3(signature = (outdir, groups, feature="thickness", field=None, covariates=Vec::new(), template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0, permutations=5000, seed=0, cluster_threshold=0.001, tfce_extent="area", tfce_h=2.0, tfce_e=1.0, tfce_steps=100, blocks=None, output=None, annot=None, column=0))]
 #[allow(clippy::too_many_arguments)]
 pub fn cohort_stats<'py>(
     py: Python<'py>,
@@ -375,6 +375,7 @@ pub fn cohort_stats<'py>(
     blocks: Option<String>,
     output: Option<PathBuf>,
     annot: Option<PathBuf>,
+    column: usize,
 ) -> PyResult<Bound<'py, PyAny>> {
     let c = table_settings(
         groups.clone(),
@@ -397,6 +398,7 @@ pub fn cohort_stats<'py>(
     (s.template, s.resample, s.fwhm) = (c.template, c.resample, c.fwhm);
     s.blocks = blocks;
     s.annot = annot;
+    s.column = column;
     s.inference = spdeshape_stats::InferenceSettings {
         permutations,
         seed,
