@@ -345,6 +345,27 @@ pub(crate) fn samples(
     Ok((keep, excluded))
 }
 
+/// The cohort summary of `dir`, its samples in `groups` and the excluded ones; an error
+/// naming the step (`what`) when a group has fewer than 2 finished subjects.
+pub(crate) fn finished_samples(
+    dir: &Path,
+    groups: &[String],
+    what: &str,
+) -> Result<(CohortSummary, Vec<Sample>, Vec<Excluded>), CohortError> {
+    let summary = CohortSummary::read(dir)?;
+    let (samples, excluded) = samples(&summary, groups)?;
+    for (gi, g) in groups.iter().enumerate() {
+        let n = samples.iter().filter(|m| m.group == gi).count();
+        if n < 2 {
+            return Err(CohortError::Setting(format!(
+                "group {g} has {n} finished subjects in {}; {what} needs at least 2 per group (check the label column and cohort.tsv)",
+                dir.display()
+            )));
+        }
+    }
+    Ok((summary, samples, excluded))
+}
+
 /// How subjects' vertices were put in correspondence, for reports.
 pub(crate) fn pairing_of(s: &ClassifySettings) -> String {
     match &s.template {
@@ -826,17 +847,7 @@ pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, 
             s.groups
         )));
     }
-    let summary = CohortSummary::read(dir)?;
-    let (samples, excluded) = samples(&summary, &s.groups)?;
-    for (gi, g) in s.groups.iter().enumerate() {
-        let n = samples.iter().filter(|m| m.group == gi).count();
-        if n < 2 {
-            return Err(CohortError::Setting(format!(
-                "group {g} has {n} finished subjects in {}; classification needs at least 2 per group (check the label column and cohort.tsv)",
-                dir.display()
-            )));
-        }
-    }
+    let (summary, samples, excluded) = finished_samples(dir, &s.groups, "classification")?;
     let covariates = covariate_matrix(&samples, &s.covariates)?;
     let labels: Vec<usize> = samples.iter().map(|m| m.group).collect();
     let hemis = hemispheres(&samples);

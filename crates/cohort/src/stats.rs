@@ -8,7 +8,7 @@ use faer::Mat;
 use spdeshape_stats::{permutation_inference, Design, Graph, Inference, InferenceSettings};
 
 use crate::classify::{
-    covariate_matrix, hemispheres, samples, vertex_table, ClassifySettings, TemplateSource,
+    covariate_matrix, hemispheres, vertex_table, ClassifySettings, TemplateSource,
 };
 use crate::features::FeatureKind;
 use crate::run::CohortSummary;
@@ -135,17 +135,8 @@ pub fn group_stats(
             )))
         }
     };
-    let summary = CohortSummary::read(dir)?;
-    let (samples, excluded) = samples(&summary, &s.groups)?;
-    for (gi, g) in s.groups.iter().enumerate() {
-        let n = samples.iter().filter(|m| m.group == gi).count();
-        if n < 2 {
-            return Err(CohortError::Setting(format!(
-                "group {g} has {n} finished subjects in {}; the statistics need at least 2 per group",
-                dir.display()
-            )));
-        }
-    }
+    let (summary, samples, excluded) =
+        crate::classify::finished_samples(dir, &s.groups, "cohort stats")?;
     let mut cs = ClassifySettings::new(vec![s.feature], s.groups.clone());
     cs.template = s.template.clone();
     cs.resample = s.resample;
