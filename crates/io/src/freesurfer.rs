@@ -503,7 +503,9 @@ pub(crate) fn parse_annot(bytes: &[u8]) -> Result<Annotation> {
             let name = string(&mut c, "a region name")?;
             entries.push((idx as usize, name, rgbt(&mut c)?));
         }
-        max as usize
+        // The table as long as its largest entry (the header's `max` is not bounded by
+        // the bytes, so it sizes nothing).
+        entries.iter().map(|e| e.0 + 1).max().unwrap_or(0)
     } else {
         return Err(Error::byte(
             version_at as u64,
@@ -515,9 +517,10 @@ pub(crate) fn parse_annot(bytes: &[u8]) -> Result<Annotation> {
     };
     let mut names = vec![String::new(); size];
     let mut colors = vec![[0; 4]; size];
-    let mut by_value: std::collections::HashMap<i32, i32> = Default::default();
+    let mut by_value: std::collections::HashMap<i64, i32> = Default::default();
     for (i, name, col) in entries {
-        let packed = col[0] + col[1] * 256 + col[2] * 65536;
+        // In i64: a malformed colour must not overflow.
+        let packed = i64::from(col[0]) + i64::from(col[1]) * 256 + i64::from(col[2]) * 65536;
         by_value.entry(packed).or_insert(i as i32);
         names[i] = name;
         colors[i] = col;
@@ -525,7 +528,7 @@ pub(crate) fn parse_annot(bytes: &[u8]) -> Result<Annotation> {
     let mut labels = vec![-1i32; nv as usize];
     for (v, x) in pairs {
         if x != 0 {
-            labels[v] = by_value.get(&x).copied().unwrap_or(-1);
+            labels[v] = by_value.get(&i64::from(x)).copied().unwrap_or(-1);
         }
     }
     Ok(Annotation {
@@ -533,4 +536,27 @@ pub(crate) fn parse_annot(bytes: &[u8]) -> Result<Annotation> {
         names,
         colors,
     })
+}
+
+#[cfg(test)]
+mod annot_tests {
+    use super::*;
+
+    fn be(v: &[i32]) -> Vec<u8> {
+        v.iter().flat_map(|x| x.to_be_bytes()).collect()
+    }
+
+    #[test]
+    fn a_malformed_colour_table_is_read_or_refused_without_overflow_or_huge_tables() {
+        // 1 vertex of value 5; new-format table claiming 2^31 - 1 regions with one entry
+        // whose colour overflows 32 bits when packed.
+        let mut b = be(&[1, 0, 5, 1, -2, i32::MAX, 0, 1, 0, 1]);
+        b.push(b'x');
+        b.extend(be(&[i32::MAX, i32::MAX, i32::MAX, 0]));
+        let a = parse_annot(&b).unwrap();
+        assert_eq!((a.names.len(), a.labels.as_slice()), (1, &[-1][..]));
+        // A count beyond the bytes is an error before any allocation.
+        let e = parse_annot(&be(&[1, 0, 5, 1, 1_000_000_000, 0])).unwrap_err();
+        assert!(e.to_string().contains("byte"), "{e}");
+    }
 }
