@@ -379,7 +379,8 @@ mod label_tests {
 }
 
 /// A FreeSurfer annotation (`lh.aparc.annot`): per vertex an index into `names` (`-1`: no
-/// region), and each region's name and colour.
+/// region), and each region's name and colour, the regions in the order of their
+/// colour-table indices (unused indices of a sparse table take no place).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Annotation {
     /// Per vertex (in vertex order), the region index or -1.
@@ -503,9 +504,7 @@ pub(crate) fn parse_annot(bytes: &[u8]) -> Result<Annotation> {
             let name = string(&mut c, "a region name")?;
             entries.push((idx as usize, name, rgbt(&mut c)?));
         }
-        // The table as long as its largest entry (the header's `max` is not bounded by
-        // the bytes, so it sizes nothing).
-        entries.iter().map(|e| e.0 + 1).max().unwrap_or(0)
+        n as usize
     } else {
         return Err(Error::byte(
             version_at as u64,
@@ -515,15 +514,20 @@ pub(crate) fn parse_annot(bytes: &[u8]) -> Result<Annotation> {
             },
         ));
     };
-    let mut names = vec![String::new(); size];
-    let mut colors = vec![[0; 4]; size];
+    // The entries in index order, one position each: the header's largest index is not
+    // bounded by the bytes, so it sizes nothing (indices may be sparse).
+    debug_assert!(entries.len() <= size);
+    entries.sort_by_key(|e| e.0);
+    entries.dedup_by_key(|e| e.0);
+    let mut names = Vec::with_capacity(entries.len());
+    let mut colors = Vec::with_capacity(entries.len());
     let mut by_value: std::collections::HashMap<i64, i32> = Default::default();
-    for (i, name, col) in entries {
+    for (pos, (_, name, col)) in entries.into_iter().enumerate() {
         // In i64: a malformed colour must not overflow.
         let packed = i64::from(col[0]) + i64::from(col[1]) * 256 + i64::from(col[2]) * 65536;
-        by_value.entry(packed).or_insert(i as i32);
-        names[i] = name;
-        colors[i] = col;
+        by_value.entry(packed).or_insert(pos as i32);
+        names.push(name);
+        colors.push(col);
     }
     let mut labels = vec![-1i32; nv as usize];
     for (v, x) in pairs {
@@ -555,6 +559,12 @@ mod annot_tests {
         b.extend(be(&[i32::MAX, i32::MAX, i32::MAX, 0]));
         let a = parse_annot(&b).unwrap();
         assert_eq!((a.names.len(), a.labels.as_slice()), (1, &[-1][..]));
+        // A sparse table: one entry at index 134,217,746 of a table said to hold 805 million.
+        let mut b = be(&[0, 1, -2, 0x3000_0000, 0, 1, 0x0800_0012, 1]);
+        b.push(b'y');
+        b.extend(be(&[1, 2, 3, 0]));
+        let a = parse_annot(&b).unwrap();
+        assert_eq!(a.names, ["y"]);
         // A count beyond the bytes is an error before any allocation.
         let e = parse_annot(&be(&[1, 0, 5, 1, 1_000_000_000, 0])).unwrap_err();
         assert!(e.to_string().contains("byte"), "{e}");
