@@ -382,14 +382,21 @@ fn a_native_cohort_is_compared_on_the_template_with_our_own_thickness() {
     let (simd, manifest) = native_cohort(d.path(), 8, 0.35);
     let out = d.path().join("study");
     // Every cortex vertex of every subject has a finite positive thickness, the medial wall
-    // (and only it) is NaN.
+    // (and only it) is NaN: the label's cortex less the few border vertices the mesh's cut
+    // left out, which the mesh records.
     for s in &manifest.subjects {
-        let t = spdeshape_cohort::features::read_field(
-            &spdeshape_cohort::subject_dir(&out, &s.id),
-            "thickness.shape.gii",
-        )
-        .unwrap();
-        let cortex = spdeshape_pipeline::read_cortex(s.mask.as_ref().unwrap(), t.len()).unwrap();
+        let sdir = spdeshape_cohort::subject_dir(&out, &s.id);
+        let t = spdeshape_cohort::features::read_field(&sdir, "thickness.shape.gii").unwrap();
+        let label = spdeshape_pipeline::read_cortex(s.mask.as_ref().unwrap(), t.len()).unwrap();
+        let mesh = spdeshape_pipeline::read_tet(&sdir.join("gm.vtu")).unwrap();
+        let cortex =
+            spdeshape_mesh::decode_ranges(&mesh.metadata["spdeshape:input_cortex"], t.len())
+                .unwrap();
+        let cut = (0..t.len()).filter(|&v| label[v] && !cortex[v]).count();
+        assert!(
+            (0..t.len()).all(|v| !cortex[v] || label[v]) && cut < 20,
+            "{cut}"
+        );
         for (v, (&x, &c)) in t.iter().zip(&cortex).enumerate() {
             assert_eq!(x.is_nan(), !c, "subject {} vertex {v}: {x}", s.id);
             assert!(!c || x > 0.0, "subject {} vertex {v}: {x}", s.id);

@@ -247,7 +247,7 @@ pub fn generate(
     let mut cortex = cortex;
     // Mask counts are of the input (decimation then takes removed vertices out).
     let input_cortex = cortex.iter().filter(|&&c| c).count();
-    let input_cortex_set = spdeshape_mesh::encode_ranges(&cortex);
+    let input_mask = cortex.clone();
     let mut decimation = None;
     if let Some(target) = params.target_faces {
         progress("decimating");
@@ -560,6 +560,24 @@ pub fn generate(
         .iter()
         .flat_map(|l| l.iter().map(|&x| x as f64))
         .collect();
+    // The input cortex the mesh stands for: the mask, less the vertices the cut of the
+    // medial wall left out although the decimation kept them (pinched borders, warned about
+    // above); a vertex the decimation or the remeshing removed stays cortex, to be located
+    // on the mesh (docs/math.md §2.5).
+    let mut in_shell = vec![false; input_vertices];
+    for &(_, v) in &shell.source {
+        in_shell[v as usize] = true;
+    }
+    let mut alive = vec![false; input_vertices];
+    for f in &pair.faces {
+        for &v in f {
+            alive[v as usize] = true;
+        }
+    }
+    let mesh_cortex: Vec<bool> = (0..input_vertices)
+        .map(|i| input_mask[i] && (in_shell[i] || !alive[i]))
+        .collect();
+    let input_cortex_set = spdeshape_mesh::encode_ranges(&mesh_cortex);
     let (volume, points, tets) = (checked.volume, checked.points, checked.tets);
     let mut mesh = TetMesh::new(points, tets)?;
     // What later steps need to map results back to the input surfaces.

@@ -69,22 +69,24 @@ fn per_input(faces: Option<usize>) -> PerInput {
 #[test]
 fn every_cortex_vertex_of_a_decimated_mesh_gets_a_thickness_close_to_the_full_one() {
     let (full, cortex, kept_full, located_full, _) = per_input(None);
-    // Even undecimated, the cut of the medial wall may leave out a few cortex vertices
-    // (pinched borders); they are located like the decimated ones.
-    assert!(located_full < 10, "{located_full}");
+    // Undecimated, the mesh keeps every cortex vertex (those the cut leaves out of a pinched
+    // border count as medial wall).
+    assert_eq!(located_full, 0);
     let (half, cortex_h, kept, located, traced) = per_input(Some(10_240));
-    assert_eq!(
-        cortex, cortex_h,
-        "the input cortex does not depend on the decimation"
-    );
+    // The cortex is the mask less the few border vertices each mesh's cut leaves out, so
+    // the two meshes' differ only there.
+    let differ = (0..cortex.len())
+        .filter(|&v| cortex[v] != cortex_h[v])
+        .count();
+    assert!(differ * 100 < cortex.len(), "{differ} vertices differ");
     let n = full.len();
     assert!(located > n / 3, "{located} of {n} located");
     for v in 0..n {
         // NaN marks the medial wall and nothing else.
-        assert_eq!(half[v].is_nan(), !cortex[v], "vertex {v}: {}", half[v]);
-        assert!(!cortex[v] || half[v] > 0.0, "vertex {v}: {}", half[v]);
+        assert_eq!(half[v].is_nan(), !cortex_h[v], "vertex {v}: {}", half[v]);
+        assert!(!cortex_h[v] || half[v] > 0.0, "vertex {v}: {}", half[v]);
         assert_eq!(full[v].is_nan(), !cortex[v], "vertex {v}");
-        assert!(kept_full[v] || !cortex[v] || located_full > 0);
+        assert!(kept_full[v] || !cortex[v]);
     }
     // Against the undecimated mesh, the mean absolute difference over the vertices both
     // meshes kept (the decimation's own change of the geometry) and over the located ones.
@@ -96,8 +98,8 @@ fn every_cortex_vertex_of_a_decimated_mesh_gets_a_thickness_close_to_the_full_on
         (d.iter().sum::<f64>() / d.len() as f64, d.len())
     };
     let (mad_kept, nk) = mad(&half, &|v| kept[v]);
-    let (mad_located, nl) = mad(&half, &|v| cortex[v] && !kept[v]);
-    let (mad_traced, _) = mad(&traced, &|v| cortex[v] && !kept[v]);
+    let (mad_located, nl) = mad(&half, &|v| cortex_h[v] && !kept[v]);
+    let (mad_traced, _) = mad(&traced, &|v| cortex_h[v] && !kept[v]);
     // The scale of what interpolation can do: how much the full thickness changes from a
     // located vertex to its neighbours on the input surface (taking a neighbour's value).
     let ps = read_surface(&data("fsaverage5/pial_left.gii.gz")).unwrap();
@@ -109,7 +111,7 @@ fn every_cortex_vertex_of_a_decimated_mesh_gets_a_thickness_close_to_the_full_on
         }
     }
     let d: Vec<f64> = (0..n)
-        .filter(|&v| cortex[v] && !kept[v] && full[v].is_finite())
+        .filter(|&v| cortex_h[v] && !kept[v] && full[v].is_finite())
         .flat_map(|v| {
             let full = &full;
             nb[v]
