@@ -181,7 +181,7 @@ impl GrayMatter<'_> {
     ) -> Result<InputSurfaces<'i>, ThicknessError> {
         let Some(inputs) = inputs else {
             return Err(ThicknessError::Parameter(format!(
-                "{} cortex vertices of the input surfaces (first: {}) have no vertex in the mesh (the decimation, the remeshing or the cut of the medial wall removed them); give the input pial and white surfaces so they are located on the mesh (`thickness --pial P --white W`; in Python `pial=` and `white=`), or write the mesh with its fields (.vtu) instead",
+                "{} cortex vertices of the input surfaces (first: {}) have no vertex in the mesh (the decimation or the remeshing removed them); give the input pial and white surfaces so they are located on the mesh (`thickness --pial P --white W`; in Python `pial=` and `white=`), or write the mesh with its fields (.vtu) instead",
                 missing.len(),
                 missing[0]
             )));
