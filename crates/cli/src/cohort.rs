@@ -1375,7 +1375,7 @@ pub fn bench_stats(a: BenchStatsArgs) -> Result<()> {
     let (secs, r) = run(cov.as_ref(), &names)?;
     let sig = |p: &[f64]| p.iter().filter(|&&x| x < 0.05).count();
     println!(
-        "{nv} vertices x {n} subjects, {} covariates, {} permutations (TFCE H = 2, E = 1, 100 steps, vertex-count extent; cluster mass at p < 0.001), {} threads",
+        "{nv} vertices x {n} subjects, {} covariates, {} permutations (TFCE H = 2, E = 1, 100 steps, vertex-count extent; cluster mass at p < 0.001), {} threads; linear algebra: faer's own kernels (no BLAS)",
         a.covariates,
         r.permutations,
         std::thread::available_parallelism().map_or(1, |n| n.get())

@@ -64,17 +64,7 @@ fn read_labels(path: &Path) -> Result<Labels, CohortError> {
     let others: Vec<usize> = (0..cols.len()).filter(|&i| i != ci && i != cl).collect();
     let mut rows: Vec<(String, String, Vec<String>)> = Vec::new();
     for (ln, line) in lines {
-        let f: Vec<&str> = line.split('\t').map(str::trim).collect();
-        if f.len() != cols.len() {
-            return Err(err(
-                ln,
-                format!(
-                    "has {} tab-separated fields but the header has {}",
-                    f.len(),
-                    cols.len()
-                ),
-            ));
-        }
+        let f = crate::manifest::table_row(line, cols.len()).map_err(|m| err(ln, m))?;
         if rows.iter().any(|r| r.0 == f[ci]) {
             return Err(err(ln, format!("id {} appears twice", f[ci])));
         }
@@ -188,12 +178,7 @@ pub fn manifest_from_subjects_dir(
             }
             None => (String::new(), Vec::new()),
         };
-        if id.is_empty()
-            || id.starts_with('.')
-            || !id
-                .chars()
-                .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c))
-        {
+        if !crate::manifest::valid_id(id) {
             return Err(CohortError::Setting(format!(
                 "subject folder {id:?} cannot be a cohort id (letters, digits, '-', '_' and '.', not starting with '.'); rename it or leave it out with --subjects"
             )));

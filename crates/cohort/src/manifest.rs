@@ -107,24 +107,9 @@ impl Manifest {
         };
         let mut subjects: Vec<Subject> = Vec::new();
         for (ln, line) in lines {
-            let f: Vec<&str> = line.split('\t').map(str::trim).collect();
-            if f.len() != cols.len() {
-                return Err(err(
-                    ln,
-                    format!(
-                        "has {} tab-separated fields but the header has {}",
-                        f.len(),
-                        cols.len()
-                    ),
-                ));
-            }
+            let f = table_row(line, cols.len()).map_err(|m| err(ln, m))?;
             let id = f[ci];
-            if id.is_empty()
-                || id.starts_with('.')
-                || !id
-                    .chars()
-                    .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c))
-            {
+            if !valid_id(id) {
                 return Err(err(
                     ln,
                     format!("id {id:?} must be non-empty, not start with '.', and use only letters, digits, '-', '_' and '.'"),
@@ -173,6 +158,29 @@ impl Manifest {
             subjects,
         })
     }
+}
+
+/// The trimmed tab-separated fields of a table row of `n` columns; a message when the count
+/// differs.
+pub(crate) fn table_row(line: &str, n: usize) -> Result<Vec<&str>, String> {
+    let f: Vec<&str> = line.split('\t').map(str::trim).collect();
+    if f.len() != n {
+        return Err(format!(
+            "has {} tab-separated fields but the header has {n}",
+            f.len()
+        ));
+    }
+    Ok(f)
+}
+
+/// Whether `id` can name a subject folder: non-empty, not starting with `.`, letters,
+/// digits, `-`, `_` and `.` only.
+pub(crate) fn valid_id(id: &str) -> bool {
+    !id.is_empty()
+        && !id.starts_with('.')
+        && id
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c))
 }
 
 /// The lines of a tab-separated table with their 1-based numbers, blank lines and `#`

@@ -442,21 +442,6 @@ impl Template {
     }
 }
 
-/// `y = A x` for a sparse `A` (both triangles stored) and the columns of `x`.
-fn mat_vec(a: &faer::sparse::SparseColMat<usize, f64>, x: &faer::Mat<f64>) -> faer::Mat<f64> {
-    let (cp, ri, v) = (a.symbolic().col_ptr(), a.symbolic().row_idx(), a.val());
-    let mut y = faer::Mat::<f64>::zeros(x.nrows(), x.ncols());
-    for c in 0..x.ncols() {
-        for j in 0..a.ncols() {
-            let xj = x[(j, c)];
-            for p in cp[j]..cp[j + 1] {
-                y[(ri[p], c)] += v[p] * xj;
-            }
-        }
-    }
-    y
-}
-
 /// The heat-equation smoothing of [`Template::smooth`] of the columns `values` on `surface`
 /// restricted to the vertices `live`; NaN elsewhere.
 fn smooth_heat(
@@ -527,7 +512,7 @@ fn smooth_heat(
     let mut u =
         faer::Mat::<f64>::from_fn(live_idx.len(), values.len(), |r, c| values[c][live_idx[r]]);
     for _ in 0..steps {
-        let mut rhs = mat_vec(&ops.mass, &u);
+        let mut rhs = &ops.mass * &u;
         for &j in &isolated {
             for c in 0..u.ncols() {
                 rhs[(j, c)] = u[(j, c)];
