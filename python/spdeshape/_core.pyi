@@ -120,7 +120,7 @@ def shape_feature(f: F64, mode: str = "pca_axes") -> F64: ...
 def cross_validate(
     x: F64,
     y: Any,
-    classifier: str = "linear-svm",
+    classifier: str = "svm",
     c: float = 1.0,
     gamma: Optional[float] = None,
     rounds: int = 100,
@@ -133,7 +133,7 @@ def cross_validate(
     stratified: bool = True,
 ) -> Dict[str, Any]: ...
 def fit_scores(
-    x: F64, y: Any, x_test: F64, classifier: str = "linear-svm", c: float = 1.0, gamma: Optional[float] = None, rounds: int = 100
+    x: F64, y: Any, x_test: F64, classifier: str = "svm", c: float = 1.0, gamma: Optional[float] = None, rounds: int = 100
 ) -> F64: ...
 def cohort_run(
     manifest: str,
@@ -172,6 +172,12 @@ def cohort_classify(
     covariates: List[str] = ...,
     descriptors_at: str = "landmarks",
     annot: Optional[str] = None,
+    layers: Optional[str] = None,
+    inducing: Optional[int] = None,
+    epochs: Optional[int] = None,
+    batch_size: Optional[int] = None,
+    lr: Optional[float] = None,
+    predict_samples: Optional[int] = None,
 ) -> Dict[str, Any]: ...
 def cohort_features(
     outdir: str,

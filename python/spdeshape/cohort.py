@@ -73,11 +73,20 @@ def cohort_classify(
     covariates: Sequence[str] = (),
     descriptors_at: str = "landmarks",
     annot: Optional[PathLike] = None,
+    layers: Optional[str] = None,
+    inducing: Optional[int] = None,
+    epochs: Optional[int] = None,
+    batch_size: Optional[int] = None,
+    lr: Optional[float] = None,
+    predict_samples: Optional[int] = None,
 ) -> Dict[str, Any]:
     """Classifies the finished subjects of a cohort folder by their ``label``: ``groups``
     names the positive group first (``["AD", "CU"]``; three or more: every pair). Features
     ``thfs``, ``thickness``, ``field``, ``siwks``, ``wks``, ``sihks``; classifiers
-    ``linear-svm``, ``rbf-svm``, ``adaboost`` (empty: the thesis's per feature).
+    ``svm``, ``svm-rbf``, ``adaboost``, ``adaboost-error``, ``dgp`` (empty: the thesis's per
+    feature), the names of ``spdeshape cohort classify --classifier``. ``dgp`` is the deep GP
+    of ``layers`` (``"gac"``, ``"gac:10,rbf"``, ...), ``inducing``, ``epochs``, ``batch_size``,
+    ``lr`` and ``predict_samples``; ``None`` takes the library's default (as the CLI's).
 
     Per-vertex features (``thickness``, ``field``) of subjects with their own meshes are
     resampled through each subject's ``sphere`` onto ``template`` (a sphere file with
@@ -98,7 +107,7 @@ def cohort_classify(
         os.fspath(outdir), list(groups), list(features), list(landmarks), list(classifiers), mode,
         folds, repeats, seed, standardize, pca, tune, pooling, field,
         _path(template), _path(template_mask), resample, fwhm, list(covariates), descriptors_at,
-        _path(annot),
+        _path(annot), layers, inducing, epochs, batch_size, lr, predict_samples,
     )
 
 

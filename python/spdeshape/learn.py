@@ -42,7 +42,7 @@ def shape_feature(f: Any, mode: str = "pca_axes") -> np.ndarray:
 def cross_validate(
     x: Any,
     y: Any,
-    classifier: str = "linear-svm",
+    classifier: str = "svm",
     *,
     c: float = 1.0,
     gamma: Optional[float] = None,
@@ -56,7 +56,8 @@ def cross_validate(
     stratified: bool = True,
 ) -> Dict[str, Any]:
     """Repeated stratified k-fold cross-validation of a binary classifier
-    (``"linear-svm"``, ``"rbf-svm"`` or ``"adaboost"`` with decision stumps); every fitted
+    (``"svm"`` (linear), ``"svm-rbf"``, ``"adaboost"`` or ``"adaboost-error"`` with decision
+    stumps: the names of ``spdeshape cohort classify --classifier``); every fitted
     step (standardization, PCA, tuning of C/γ or the rounds by inner CV) is fitted inside
     the training folds. ``y`` true (or 1) marks the positive class.
 
@@ -74,7 +75,7 @@ def fit_scores(
     x: Any,
     y: Any,
     x_test: Any,
-    classifier: str = "linear-svm",
+    classifier: str = "svm",
     *,
     c: float = 1.0,
     gamma: Optional[float] = None,

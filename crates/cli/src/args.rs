@@ -24,6 +24,32 @@ impl ValueEnum for FormatArg {
     }
 }
 
+/// A library enum on the command line: a newtype whose values (`ALL`), names (`name`) and
+/// help (`help`) are the library type's own, so that the command line, Python, the file names
+/// and the docs spell every value one way.
+macro_rules! library_enum {
+    ($(#[$m:meta])* $arg:ident => $lib:ty) => {
+        $(#[$m])*
+        #[derive(Copy, Clone, Debug, PartialEq, Eq)]
+        pub struct $arg(pub $lib);
+        impl ValueEnum for $arg {
+            fn value_variants<'a>() -> &'a [Self] {
+                static ALL: std::sync::LazyLock<Vec<$arg>> =
+                    std::sync::LazyLock::new(|| <$lib>::ALL.iter().map(|&v| $arg(v)).collect());
+                &ALL
+            }
+            fn to_possible_value(&self) -> Option<PossibleValue> {
+                Some(PossibleValue::new(self.0.name()).help(self.0.help()))
+            }
+        }
+    };
+}
+
+library_enum!(
+    /// A classifier (`spdeshape_cohort::ClassifierName`).
+    ClassifierNameArg => spdeshape_cohort::ClassifierName
+);
+
 /// How to read input files.
 #[derive(Args, Clone, Debug)]
 pub struct ReadArgs {
@@ -435,28 +461,6 @@ value_enum!(
         Wks = spdeshape_cohort::FeatureKind::Wks,
         /// SIHKS at the landmarks.
         Sihks = spdeshape_cohort::FeatureKind::Sihks,
-    }
-);
-
-value_enum!(
-    /// A classifier of `cohort classify`.
-    ClassifierArg => spdeshape_learn::Classifier {
-        /// Linear SVM, C = 1 (the thesis's, MATLAB fitcsvm's defaults).
-        Svm = spdeshape_learn::Classifier::LINEAR_SVM,
-        /// RBF SVM, C = 1, gamma = 1 / (p Var X).
-        SvmRbf = spdeshape_learn::Classifier::Svm {
-            kernel: spdeshape_learn::SvmKernel::Rbf { gamma: None },
-            c: 1.0,
-        },
-        /// AdaBoost, 100 decision stumps split by Gini impurity (MATLAB's and scikit-learn's
-        /// default), learning rate 1.
-        Adaboost = spdeshape_learn::Classifier::ADABOOST,
-        /// AdaBoost with stumps of least weighted error (the textbook weak learner).
-        AdaboostError = spdeshape_learn::Classifier::AdaBoost {
-            rounds: 100,
-            learning_rate: 1.0,
-            split: spdeshape_learn::Split::Error,
-        },
     }
 );
 

@@ -11,7 +11,7 @@ use spdeshape_cohort::{
 };
 use spdeshape_learn::{Classifier, CvParams};
 
-use crate::args::{ClassifierArg, FeatureArg, ModeArg, PoolingArg, ResampleArg, SitesArg};
+use crate::args::{ClassifierNameArg, FeatureArg, ModeArg, PoolingArg, ResampleArg, SitesArg};
 
 /// `spdeshape cohort ...`.
 #[derive(Subcommand)]
@@ -320,7 +320,9 @@ pub struct ClassifyArgs {
     landmarks: Vec<usize>,
     /// Classifiers, comma-separated; default: adaboost for thfs, svm for the others.
     #[arg(long, value_enum, value_delimiter = ',')]
-    classifier: Vec<ClassifierArg>,
+    classifier: Vec<ClassifierNameArg>,
+    #[command(flatten)]
+    gp: crate::gp::DgpArgs,
     /// Groups by label, comma-separated; the first of each pair is the positive class (name the
     /// more impaired group first). Three or more: every pair, one-vs-one.
     #[arg(long, value_delimiter = ',', required = true)]
@@ -747,7 +749,8 @@ fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
         a.groups.clone(),
     );
     s.landmarks = a.landmarks.clone();
-    s.classifiers = a.classifier.iter().map(|&c| c.into()).collect();
+    s.classifiers = a.classifier.iter().map(|c| c.0).collect();
+    a.gp.apply(&mut s.gp)?;
     s.mode = a.mode.into();
     s.cv = CvParams {
         folds: a.folds,

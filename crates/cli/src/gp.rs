@@ -5,10 +5,11 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use spdeshape_gp::{
-    cross_validate, parse_layers, CvSettings, KernelName, ModelSpec, NetworkSpec, Prediction,
-    Targets, Task, TrainOptions, Trained, TrainedFile,
+    parse_layers, GpClassifier, KernelName, ModelSpec, NetworkSpec, Prediction, Targets, Task,
+    TrainOptions, Trained, TrainedFile,
 };
 use spdeshape_io::{Data, ReadOptions};
+use spdeshape_learn::{cross_validate_classes, CvParams};
 use spdeshape_mesh::FieldValues;
 
 use crate::spectrum::progress_bar;
@@ -23,8 +24,10 @@ pub enum GpCommand {
     /// Predict with a trained model: OUT.tsv with one row per sample (the class and its
     /// probabilities, or the mean and variance).
     Predict(PredictArgs),
-    /// k-fold cross-validation of a deep-GP classifier: accuracy per repetition, mean and
-    /// standard deviation, pooled confusion matrix and class recalls.
+    /// k-fold cross-validation of a deep-GP classifier, in the same cross-validation as
+    /// `cohort classify`: accuracy and AUC (macro one-vs-rest with more than two classes;
+    /// SEN and SPE with two, the first class positive) per repetition, mean and standard
+    /// deviation, pooled confusion matrix and class recalls.
     Cv(CvArgs),
 }
 
@@ -107,6 +110,43 @@ pub struct ModelArgs {
     /// NN + GP: features the point network gives the GP layers.
     #[arg(long, default_value_t = 16)]
     net_features: usize,
+}
+
+/// The deep GP of `cohort classify --classifier dgp` (defaults: `GpClassifier::default()`).
+#[derive(Args, Clone)]
+pub struct DgpArgs {
+    /// With --classifier dgp: the GP layers from input to output, as `gp train --layers`
+    /// (the thesis's 1GAC is `gac`, 1GAC(10)+1RBF is `gac:10,rbf`).
+    #[arg(long, default_value_t = spdeshape_gp::format_layers(&GpClassifier::default().spec.layers))]
+    layers: String,
+    /// With --classifier dgp: inducing points per layer.
+    #[arg(long, default_value_t = GpClassifier::default().spec.inducing)]
+    inducing: usize,
+    /// With --classifier dgp: passes over the training rows of each fold.
+    #[arg(long, default_value_t = GpClassifier::default().training.epochs)]
+    epochs: usize,
+    /// With --classifier dgp: minibatch size.
+    #[arg(long, default_value_t = GpClassifier::default().training.batch_size)]
+    batch_size: usize,
+    /// With --classifier dgp: Adam's learning rate.
+    #[arg(long, default_value_t = GpClassifier::default().training.lr)]
+    lr: f64,
+    /// With --classifier dgp: samples through the layers per row at prediction.
+    #[arg(long, default_value_t = GpClassifier::default().predict_samples)]
+    predict_samples: usize,
+}
+
+impl DgpArgs {
+    /// Sets `gp` from the options.
+    pub fn apply(&self, gp: &mut GpClassifier) -> Result<()> {
+        gp.spec.layers = parse_layers(&self.layers).context("--layers")?;
+        gp.spec.inducing = self.inducing;
+        gp.training.epochs = self.epochs;
+        gp.training.batch_size = self.batch_size;
+        gp.training.lr = self.lr;
+        gp.predict_samples = self.predict_samples;
+        Ok(())
+    }
 }
 
 /// Options of `spdeshape gp train`.
@@ -521,51 +561,64 @@ fn cv(a: CvArgs, quiet: bool) -> Result<()> {
     if p.names.is_empty() {
         bail!("gp cv cross-validates classifiers; use --task classify");
     }
-    let settings = CvSettings {
+    let gp = GpClassifier {
+        standardize: a.model.standardize,
+        network: p.network,
+        predict_samples: a.predict_samples,
+        ..GpClassifier::new(p.spec, p.training)
+    };
+    let cv = CvParams {
         folds: a.folds,
         repeats: a.repeats,
         seed: a.cv_seed,
         stratified: a.stratified,
-        predict_samples: a.predict_samples,
-        predict_likelihood_samples: 16,
-        standardize: a.model.standardize,
-        network: p.network,
     };
     let pb = progress_bar(quiet, (a.folds * a.repeats) as u64, "folds");
-    let report = cross_validate(
-        &p.spec,
-        &x,
-        d,
+    let rows = faer::Mat::from_fn(n, d, |i, j| x[i * d + j]);
+    let report = cross_validate_classes(
+        rows.as_ref(),
         &p.classes,
-        &p.names,
-        &p.training,
-        &settings,
-        &mut |done, _| pb.set_position(done as u64),
+        p.names.len(),
+        &gp,
+        &cv,
+        &|done, _| pb.set_position(done as u64),
     )?;
     pb.finish_and_clear();
     if let Some(o) = &a.output {
-        spdeshape_io::write_bytes(o, &serde_json::to_vec_pretty(&report)?)?;
+        let mut json = serde_json::to_value(&report)?;
+        json["labels"] = serde_json::to_value(&p.names)?;
+        json["estimator"] = serde_json::to_value(&gp)?;
+        spdeshape_io::write_bytes(o, &serde_json::to_vec_pretty(&json)?)?;
     }
     if !quiet {
         println!(
-            "{}-fold CV x {} of {} ({} rows, {} classes): accuracy {:.4} ± {:.4}",
+            "{}-fold CV x {} of {} ({} rows, {} classes): accuracy {:.4} ± {:.4}, AUC {:.4} ± {:.4}{}",
             a.folds,
             a.repeats,
             a.model.layers,
             n,
             p.names.len(),
-            report.mean,
-            report.std
+            report.mean.acc,
+            report.std.acc,
+            report.mean.auc,
+            report.std.auc,
+            if p.names.len() > 2 {
+                " (macro one-vs-rest)"
+            } else {
+                ""
+            }
         );
-        println!("class\trecall\tpredicted as: {}", p.names.join("\t"));
-        for (t, row) in report.confusion.iter().enumerate() {
-            let cells: Vec<String> = row.iter().map(|c| c.to_string()).collect();
+        if p.names.len() == 2 {
             println!(
-                "{}\t{:.4}\t{}",
-                p.names[t],
-                report.recall[t],
-                cells.join("\t")
+                "{} positive: SEN {:.4}, SPE {:.4}",
+                p.names[0], report.mean.sen, report.mean.spe
             );
+        }
+        println!("class\trecall\tpredicted as: {}", p.names.join("\t"));
+        for (t, row) in report.pooled_matrix.iter().enumerate() {
+            let cells: Vec<String> = row.iter().map(|c| c.to_string()).collect();
+            let recall = row[t] as f64 / row.iter().sum::<usize>().max(1) as f64;
+            println!("{}\t{recall:.4}\t{}", p.names[t], cells.join("\t"));
         }
         if let Some(o) = &a.output {
             println!("wrote {}", o.display());

@@ -325,7 +325,7 @@ pub fn view(a: ViewArgs, quiet: bool) -> Result<()> {
         _ => unreachable!("checked by load"),
     }
     .with_context(|| a.show.mesh.display().to_string())?;
-    spdeshape_render::write_atomic(&a.output, page.as_bytes())?;
+    spdeshape_io::write_bytes(&a.output, page.as_bytes())?;
     if !quiet {
         println!(
             "{}: viewer of {} ({:.1} MB, {} fields{})",

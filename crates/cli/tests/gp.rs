@@ -150,10 +150,13 @@ fn train_predict_and_cross_validate_a_deep_gp_classifier() {
         &"-o",
         &report,
     ]));
-    assert!(out.contains("4-fold CV"), "{out}");
+    assert!(out.contains("4-fold CV") && out.contains("AUC"), "{out}");
     let r: serde_json::Value = serde_json::from_slice(&std::fs::read(&report).unwrap()).unwrap();
-    assert!(r["mean"].as_f64().unwrap() > 0.8, "{r}");
-    let pooled: u64 = r["confusion"]
+    // The common report: ACC and AUC of the out-of-fold class probabilities.
+    assert!(r["mean"]["acc"].as_f64().unwrap() > 0.8, "{r}");
+    assert!(r["mean"]["auc"].as_f64().unwrap() > 0.8, "{r}");
+    assert_eq!(r["labels"].as_array().unwrap().len() as u64, r["classes"]);
+    let pooled: u64 = r["pooled_matrix"]
         .as_array()
         .unwrap()
         .iter()

@@ -4,9 +4,13 @@
 //! recalls, the MATLAB-default swapped figures, the pooled confusion matrix and the ROC curve.
 use std::path::Path;
 
+use std::sync::Arc;
+
 use faer::Mat;
+use spdeshape_gp::GpClassifier;
 use spdeshape_learn::{
-    one_vs_one, Classifier, CvParams, GroupedParams, Mode, Pooling, Recipe, Tune,
+    one_vs_one, Classifier, CvParams, GroupedParams, Learner, Mode, Pooling, Recipe, Split,
+    SvmKernel, Tune,
 };
 
 use spdeshape_spectrum::store::path_with;
@@ -26,7 +30,10 @@ pub struct ClassifySettings {
     pub landmarks: Vec<usize>,
     /// Classifiers; empty means the thesis's per feature: AdaBoost for `thfs` (Tables 2-3),
     /// the linear SVM otherwise (Tables 4-6).
-    pub classifiers: Vec<Classifier>,
+    pub classifiers: Vec<ClassifierName>,
+    /// The deep GP of [`ClassifierName::Dgp`] (its layers, inducing points and training;
+    /// the thesis's GP rows of Tables 7-8 are the layers `gac` and `gac:10,rbf`).
+    pub gp: GpClassifier,
     /// How a landmark matrix becomes a vector (`pca_axes`).
     pub mode: Mode,
     /// The groups, by label: with two, the first is the positive class (name the more
@@ -70,6 +77,109 @@ pub struct ClassifySettings {
     pub descriptors_at: Sites,
 }
 
+/// A classifier by name: one spelling for the command line, Python and reports.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum ClassifierName {
+    /// Linear SVM, `C = 1` (the thesis's, MATLAB `fitcsvm`'s defaults).
+    Svm,
+    /// RBF SVM, `C = 1`, `γ = 1 / (p Var X)`.
+    SvmRbf,
+    /// AdaBoost, 100 decision stumps split by Gini impurity (MATLAB's and scikit-learn's
+    /// default), learning rate 1.
+    Adaboost,
+    /// AdaBoost with stumps of least weighted error (the textbook weak learner).
+    AdaboostError,
+    /// The deep GP of [`ClassifySettings::gp`] (docs/math.md §9), standardized features.
+    Dgp,
+}
+
+impl ClassifierName {
+    /// Every classifier, in the order of the documentation.
+    pub const ALL: [ClassifierName; 5] = [
+        ClassifierName::Svm,
+        ClassifierName::SvmRbf,
+        ClassifierName::Adaboost,
+        ClassifierName::AdaboostError,
+        ClassifierName::Dgp,
+    ];
+
+    /// The name: `svm`, `svm-rbf`, `adaboost`, `adaboost-error`, `dgp`.
+    pub fn name(self) -> &'static str {
+        match self {
+            ClassifierName::Svm => "svm",
+            ClassifierName::SvmRbf => "svm-rbf",
+            ClassifierName::Adaboost => "adaboost",
+            ClassifierName::AdaboostError => "adaboost-error",
+            ClassifierName::Dgp => "dgp",
+        }
+    }
+
+    /// One line of help.
+    pub fn help(self) -> &'static str {
+        match self {
+            ClassifierName::Svm => "Linear SVM, C = 1 (the thesis's, MATLAB fitcsvm's defaults)",
+            ClassifierName::SvmRbf => "RBF SVM, C = 1, gamma = 1 / (p Var X)",
+            ClassifierName::Adaboost => {
+                "AdaBoost, 100 decision stumps split by Gini impurity (MATLAB's and scikit-learn's default), learning rate 1"
+            }
+            ClassifierName::AdaboostError => {
+                "AdaBoost with stumps of least weighted error (the textbook weak learner)"
+            }
+            ClassifierName::Dgp => {
+                "The deep GP of --layers (DSVI, standardized features; the thesis's GP rows of Tables 7-8)"
+            }
+        }
+    }
+
+    /// The SVM or AdaBoost it names (`None` for the deep GP).
+    pub fn classifier(self) -> Option<Classifier> {
+        match self {
+            ClassifierName::Svm => Some(Classifier::LINEAR_SVM),
+            ClassifierName::SvmRbf => Some(Classifier::Svm {
+                kernel: SvmKernel::Rbf { gamma: None },
+                c: 1.0,
+            }),
+            ClassifierName::Adaboost => Some(Classifier::ADABOOST),
+            ClassifierName::AdaboostError => Some(Classifier::AdaBoost {
+                rounds: 100,
+                learning_rate: 1.0,
+                split: Split::Error,
+            }),
+            ClassifierName::Dgp => None,
+        }
+    }
+
+    /// The last step of a recipe: the classifier, or the deep GP `gp`.
+    pub fn learner(self, gp: &GpClassifier) -> Learner {
+        match self.classifier() {
+            Some(c) => Learner::Classifier(c),
+            None => Learner::Estimator(Arc::new(gp.clone())),
+        }
+    }
+}
+
+impl std::fmt::Display for ClassifierName {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for ClassifierName {
+    type Err = CohortError;
+    fn from_str(s: &str) -> Result<Self, CohortError> {
+        ClassifierName::ALL
+            .into_iter()
+            .find(|c| c.name() == s)
+            .ok_or_else(|| {
+                let all: Vec<&str> = ClassifierName::ALL.iter().map(|c| c.name()).collect();
+                CohortError::Setting(format!(
+                    "unknown classifier `{s}`; the classifiers are {}",
+                    all.join(", ")
+                ))
+            })
+    }
+}
+
 /// Where descriptor features are sampled.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
 pub enum Sites {
@@ -111,6 +221,7 @@ impl ClassifySettings {
             features,
             landmarks: vec![200],
             classifiers: Vec::new(),
+            gp: GpClassifier::default(),
             mode: Mode::PcaAxes,
             groups,
             cv: CvParams::default(),
@@ -198,11 +309,8 @@ impl ClassifyReport {
     /// # Errors
     /// Write errors.
     pub fn write(&self, base: &Path) -> Result<(), CohortError> {
-        crate::write_atomic(&path_with(base, "tsv"), self.tsv().as_bytes())?;
-        crate::write_atomic(
-            &path_with(base, "json"),
-            &serde_json::to_vec_pretty(self).unwrap_or_default(),
-        )
+        spdeshape_io::write_bytes(&path_with(base, "tsv"), self.tsv().as_bytes())?;
+        crate::write_json(&path_with(base, "json"), self)
     }
 }
 
@@ -1047,14 +1155,15 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
         };
         let classifiers = if s.classifiers.is_empty() {
             vec![if kind == FeatureKind::Thfs {
-                Classifier::ADABOOST
+                ClassifierName::Adaboost
             } else {
-                Classifier::LINEAR_SVM
+                ClassifierName::Svm
             }]
         } else {
             s.classifiers.clone()
         };
-        for c in classifiers {
+        for name in classifiers {
+            let c = name.learner(&s.gp);
             let recipe = Recipe {
                 covariates: cov.ncols(),
                 grouped: (kind == FeatureKind::Thfs).then(|| GroupedParams {
@@ -1088,8 +1197,8 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
                     sen: (r.mean.sen, r.std.sen),
                     spe: (r.mean.spe, r.std.spe),
                     auc: (r.mean.auc, r.std.auc),
-                    matlab_sen_spe: r.mean.matlab(),
-                    pooled: [r.pooled.tp, r.pooled.fn_, r.pooled.tn, r.pooled.fp],
+                    matlab_sen_spe: r.mean.other_class_positive(),
+                    pooled: r.pooled.map_or([0; 4], |p| [p.tp, p.fn_, p.tn, p.fp]),
                     roc: spdeshape_learn::roc(&ys, &r.repeats[0].scores),
                 });
             }
@@ -1116,14 +1225,14 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
                     sen: (mean.sen, f64::NAN),
                     spe: (mean.spe, f64::NAN),
                     auc: (mean.auc, f64::NAN),
-                    matlab_sen_spe: mean.matlab(),
+                    matlab_sen_spe: mean.other_class_positive(),
                     pooled,
                     roc: Vec::new(),
                 });
             }
         }
     }
-    let settings = serde_json::json!({
+    let mut settings = serde_json::json!({
         "folds": s.cv.folds, "repeats": s.cv.repeats, "seed": s.cv.seed, "stratified": s.cv.stratified,
         "mode": s.mode.name(), "groups": s.groups, "standardize": s.standardize, "tune": s.tune,
         "pooling": format!("{:?}", s.pooling), "field": s.field, "pca": s.pca,
@@ -1138,6 +1247,10 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
         "fwhm": s.fwhm,
         "descriptors_at": s.descriptors_at.name(),
     });
+    if s.classifiers.contains(&ClassifierName::Dgp) {
+        settings["gp"] = serde_json::to_value(&s.gp)
+            .map_err(|e| CohortError::Setting(format!("the GP settings: {e}")))?;
+    }
     Ok(ClassifyReport {
         rows,
         excluded,

@@ -22,8 +22,8 @@ pub mod stats;
 pub mod template;
 
 pub use classify::{
-    classify, feature_tables, thickness_t, ClassifyReport, ClassifySettings, CohortTables,
-    FeatureTable, ResultRow, Sites, TemplateSource,
+    classify, feature_tables, thickness_t, ClassifierName, ClassifyReport, ClassifySettings,
+    CohortTables, FeatureTable, ResultRow, Sites, TemplateSource,
 };
 pub use features::FeatureKind;
 pub use manifest::{Manifest, Subject};
@@ -79,8 +79,13 @@ pub(crate) fn file_err(path: &std::path::Path, e: impl std::fmt::Display) -> Coh
     }
 }
 
-/// Writes `bytes` to `path` through a temporary file in the same folder and a rename, so a
-/// reader never sees a partial file.
-pub(crate) fn write_atomic(path: &std::path::Path, bytes: &[u8]) -> Result<(), CohortError> {
-    Ok(spdeshape_io::write_bytes(path, bytes)?)
+/// `value` as pretty JSON, written atomically ([`spdeshape_io::write_bytes`]); a value that
+/// cannot be encoded is an error naming `path`, never an empty file.
+pub(crate) fn write_json<T: serde::Serialize + ?Sized>(
+    path: &std::path::Path,
+    value: &T,
+) -> Result<(), CohortError> {
+    let bytes = serde_json::to_vec_pretty(value)
+        .map_err(|e| file_err(path, format!("cannot encode the JSON: {e}")))?;
+    Ok(spdeshape_io::write_bytes(path, &bytes)?)
 }

@@ -10,7 +10,7 @@ use spdeshape_pipeline::report::{escape, STYLE};
 use crate::classify::ClassifyReport;
 use crate::qc::Qc;
 use crate::run::CohortSummary;
-use crate::{write_atomic, CohortError};
+use crate::CohortError;
 
 fn pm(v: &(f64, f64)) -> String {
     if v.1.is_nan() {
@@ -31,7 +31,10 @@ const SECTIONS: [&str; 2] = ["classification", "stats"];
 pub fn keep_section(dir: &Path, section: &str, html: &str) -> Result<(), CohortError> {
     let folder = dir.join(".report");
     std::fs::create_dir_all(&folder).map_err(|e| crate::file_err(&folder, e))?;
-    write_atomic(&folder.join(format!("{section}.html")), html.as_bytes())
+    Ok(spdeshape_io::write_bytes(
+        &folder.join(format!("{section}.html")),
+        html.as_bytes(),
+    )?)
 }
 
 /// Writes `dir/report.html` from `summary`, with `classification` when given (kept as the
@@ -90,7 +93,10 @@ pub fn write_cohort_report(
         }
     }
     h.push_str("</body></html>\n");
-    write_atomic(&dir.join("report.html"), h.as_bytes())
+    Ok(spdeshape_io::write_bytes(
+        &dir.join("report.html"),
+        h.as_bytes(),
+    )?)
 }
 
 /// The classification section.

@@ -16,7 +16,7 @@ use spdeshape_pipeline::{run_subject, SubjectSettings};
 
 use crate::manifest::{Manifest, Subject};
 use crate::qc::{subject_qc, Qc};
-use crate::{file_err, write_atomic, CohortError};
+use crate::{file_err, CohortError};
 
 /// Runs one subject. Implementations: [`InProcess`] (the library pipeline in this process) and
 /// the command-line tool's child-process runner (a crash or kill of one subject cannot take
@@ -211,7 +211,7 @@ pub fn run_cohort(
             .map_err(|e| file_err(&d, format!("cannot create the cohort folder: {e}")))?;
     }
     // Fail now, not after hours of work, if the folder is not writable.
-    write_atomic(&outdir.join("status").join(".writable"), b"")?;
+    spdeshape_io::write_bytes(&outdir.join("status").join(".writable"), b"")?;
     let settings = runner.settings();
     let next = AtomicUsize::new(0);
     let first_error: Mutex<Option<CohortError>> = Mutex::new(None);
@@ -258,8 +258,8 @@ pub fn run_cohort(
             settings: settings.clone(),
             inputs: inp,
         };
-        let bytes = serde_json::to_vec_pretty(&st).unwrap_or_default();
-        if let Err(e) = write_atomic(&status_path(outdir, &s.id), &bytes) {
+        let path = status_path(outdir, &s.id);
+        if let Err(e) = crate::write_json(&path, &st) {
             first_error
                 .lock()
                 .unwrap_or_else(|p| p.into_inner())
@@ -327,10 +327,7 @@ pub fn summarize(manifest: &Manifest, outdir: &Path) -> Result<CohortSummary, Co
         outdir: std::path::absolute(outdir).unwrap_or_else(|_| outdir.to_path_buf()),
         rows,
     };
-    write_atomic(
-        &outdir.join("cohort.json"),
-        &serde_json::to_vec_pretty(&summary).unwrap_or_default(),
-    )?;
+    crate::write_json(&outdir.join("cohort.json"), &summary)?;
     crate::report::write_cohort_report(outdir, &summary, None)?;
     let mut tsv = String::from("id\tlabel\tstatus\tseconds\terror");
     for c in Qc::COLUMNS
@@ -355,7 +352,7 @@ pub fn summarize(manifest: &Manifest, outdir: &Path) -> Result<CohortSummary, Co
         tsv.push_str(&cells.join("\t"));
         tsv.push('\n');
     }
-    write_atomic(&outdir.join("cohort.tsv"), tsv.as_bytes())?;
+    spdeshape_io::write_bytes(&outdir.join("cohort.tsv"), tsv.as_bytes())?;
     Ok(summary)
 }
 

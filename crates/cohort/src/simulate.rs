@@ -255,19 +255,18 @@ pub fn simulate_cohort(s: &SimulateSettings) -> Result<PathBuf, CohortError> {
         &Data::Fields(fs),
         &WriteOptions::default(),
     )?;
-    let mut meta = serde_json::to_value(s).unwrap_or_default();
+    let meta_path = s.outdir.join("simulate.json");
+    let mut meta = serde_json::to_value(s)
+        .map_err(|e| crate::file_err(&meta_path, format!("cannot encode the settings: {e}")))?;
     meta["center_vertex"] = c.into();
-    crate::write_atomic(
-        &s.outdir.join("simulate.json"),
-        &serde_json::to_vec_pretty(&meta).unwrap_or_default(),
-    )?;
+    crate::write_json(&meta_path, &meta)?;
     if native.is_some() {
         let lpath = s.outdir.join("labels.tsv");
-        crate::write_atomic(&lpath, labels.as_bytes())?;
+        spdeshape_io::write_bytes(&lpath, labels.as_bytes())?;
         return Ok(lpath);
     }
     let mpath = s.outdir.join("manifest.tsv");
-    crate::write_atomic(&mpath, manifest.as_bytes())?;
+    spdeshape_io::write_bytes(&mpath, manifest.as_bytes())?;
     Ok(mpath)
 }
 

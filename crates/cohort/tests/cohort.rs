@@ -250,18 +250,19 @@ fn three_groups_give_every_pair_and_their_mean() {
 }
 
 #[test]
-fn a_deep_gp_classifies_the_simulated_cohort_from_its_exported_feature_tables() {
-    use spdeshape_gp::{cross_validate, parse_layers, CvSettings, ModelSpec, Task, TrainOptions};
+fn cohort_classify_runs_a_deep_gp_in_the_same_cross_validation_as_the_svm() {
+    use spdeshape_cohort::ClassifierName;
+    use spdeshape_gp::{parse_layers, TrainOptions};
     for (effect, name) in [(0.4, "strong"), (0.0, "none")] {
         let d = tempfile::tempdir().unwrap();
         let simd = d.path().join(name);
         let manifest = sim(&simd, 20, effect);
         let out = d.path().join("cohort");
         let m = proxy_cohort(&simd, &manifest, &out);
-        let mut s = thickness_settings(5, 1);
+        let mut s = thickness_settings(5, 2);
         s.landmarks = vec![200, 0];
+        // The exported tables: rows in the order of the cohort, one per landmark count.
         let t = spdeshape_cohort::feature_tables(&out, &s).unwrap();
-        // Rows in the order of the cohort, one table per landmark count.
         let ids: Vec<&str> = m.subjects.iter().map(|s| s.id.as_str()).collect();
         assert_eq!(t.ids, ids);
         assert_eq!(t.labels.iter().filter(|&&g| g == 0).count(), 20);
@@ -272,53 +273,46 @@ fn a_deep_gp_classifies_the_simulated_cohort_from_its_exported_feature_tables() 
                 .collect::<Vec<_>>(),
             [(200, 200), (0, 10242)]
         );
-        let tab = &t.tables[0];
-        let (n, dim) = (tab.x.nrows(), tab.x.ncols());
-        let x: Vec<f64> = (0..n)
-            .flat_map(|i| (0..dim).map(move |j| (i, j)))
-            .map(|(i, j)| tab.x[(i, j)])
-            .collect();
-        let spec = ModelSpec {
-            layers: parse_layers("rbf").unwrap(),
-            inducing: 16,
-            task: Task::Classification {
-                classes: 2,
-                likelihood_samples: 8,
-            },
-            seed: 0,
-        };
-        let training = TrainOptions {
+        // `--classifier dgp,svm --layers rbf` at 200 template vertices.
+        s.landmarks = vec![200];
+        s.classifiers = vec![ClassifierName::Dgp, ClassifierName::Svm];
+        s.gp.spec.layers = parse_layers("rbf").unwrap();
+        s.gp.spec.inducing = 16;
+        s.gp.training = TrainOptions {
             epochs: 100,
             batch_size: 32,
             lr: 0.03,
             ..Default::default()
         };
-        let cv = CvSettings {
-            folds: 5,
-            repeats: 2,
-            predict_samples: 20,
-            ..Default::default()
-        };
-        let r = cross_validate(
-            &spec,
-            &x,
-            dim,
-            &t.labels,
-            &t.groups,
-            &training,
-            &cv,
-            &mut |_, _| {},
-        )
-        .unwrap();
+        s.gp.predict_samples = 20;
+        let r = classify(&out, &s).unwrap();
+        assert_eq!(r.rows.len(), 2);
+        let (gp, svm) = (&r.rows[0], &r.rows[1]);
+        assert!(
+            gp.recipe.starts_with("standardize + dgp(layers rbf"),
+            "{}",
+            gp.recipe
+        );
+        assert_eq!((gp.n, gp.positives, gp.positive.as_str()), (40, 20, "AD"));
+        // Same folds, same samples: the pooled matrices count every sample once per repeat.
+        assert_eq!(gp.pooled.iter().sum::<usize>(), 80);
+        assert_eq!(gp.pooled[0] + gp.pooled[1], 40);
+        assert!(!gp.roc.is_empty() && gp.auc.0.is_finite());
+        assert!(r.settings["gp"]["spec"]["inducing"] == 16, "{}", r.settings);
         eprintln!(
-            "effect {effect}: GP accuracy {:.3} ± {:.3}, recalls {:?}",
-            r.mean, r.std, r.recall
+            "effect {effect}: GP ACC {:.3} AUC {:.3}, SVM ACC {:.3} AUC {:.3}",
+            gp.acc.0, gp.auc.0, svm.acc.0, svm.auc.0
         );
         let bound = 3.0 * (0.25f64 / 40.0).sqrt();
         if effect > 0.0 {
-            assert!(r.mean >= 0.9, "{:.3}", r.mean);
+            assert!(
+                gp.acc.0 >= 0.9 && gp.auc.0 >= 0.9,
+                "{:?} {:?}",
+                gp.acc,
+                gp.auc
+            );
         } else {
-            assert!((r.mean - 0.5).abs() < bound, "{:.3}", r.mean);
+            assert!((gp.acc.0 - 0.5).abs() < bound, "{:.3}", gp.acc.0);
         }
     }
 }

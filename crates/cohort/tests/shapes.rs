@@ -4,9 +4,10 @@
 //! GP on point clouds sampled from the same instances.
 
 use spdeshape_cohort::shapes::{deform, shape_set, ShapeSetSettings};
-use spdeshape_gp::{cross_validate, parse_layers, CvSettings, ModelSpec, Task, TrainOptions};
+use spdeshape_gp::{parse_layers, GpClassifier, ModelSpec, Task, TrainOptions};
 use spdeshape_io::{read, Data};
 use spdeshape_learn::features::Mode;
+use spdeshape_learn::{cross_validate_classes, CvParams};
 use spdeshape_mesh::TriMesh;
 use spdeshape_testkit::data;
 
@@ -76,10 +77,9 @@ fn every_gp_architecture_classifies_the_shape_set_far_above_chance() {
     let set = shape_set(&templates(), &s, &mut |_, _| {}).unwrap();
     eprintln!("shape set: {:.1} s", t0.elapsed().as_secs_f64());
     assert_eq!(set.labels.len(), 24);
-    let cv = CvSettings {
+    let cv = CvParams {
         folds: 3,
         repeats: 2,
-        predict_samples: 20,
         ..Default::default()
     };
     let training = TrainOptions {
@@ -102,26 +102,31 @@ fn every_gp_architecture_classifies_the_shape_set_far_above_chance() {
                 },
                 seed: 0,
             };
-            let r = cross_validate(
-                &spec,
-                &t.values,
-                t.cols,
+            let gp = GpClassifier {
+                predict_samples: 20,
+                ..GpClassifier::new(spec, training.clone())
+            };
+            let x = faer::Mat::from_fn(t.values.len() / t.cols, t.cols, |i, j| {
+                t.values[i * t.cols + j]
+            });
+            let r = cross_validate_classes(
+                x.as_ref(),
                 &set.labels,
-                &set.classes,
-                &training,
+                set.classes.len(),
+                &gp,
                 &cv,
-                &mut |_, _| {},
+                &|_, _| {},
             )
             .unwrap();
             table.push(format!(
                 "{layers}\t{}\tpca_axes ({})\t{:.3} ± {:.3}",
-                t.landmarks, t.cols, r.mean, r.std
+                t.landmarks, t.cols, r.mean.acc, r.std.acc
             ));
             assert!(
-                r.mean >= 0.75,
+                r.mean.acc >= 0.75,
                 "{layers} at {} landmarks: {:.3} (chance 0.25)",
                 t.landmarks,
-                r.mean
+                r.mean.acc
             );
         }
     }

@@ -1,6 +1,9 @@
 //! Whole tasks on feature tables: a trained model with its input standardization and class
-//! names (what `spdeshape gp train` writes and `gp predict` reads), and k-fold
-//! cross-validation with pooled confusion matrices (`gp cv`).
+//! names (what `spdeshape gp train` writes and `gp predict` reads), and the GP classifier as
+//! an estimator of the common cross-validation (`gp cv`, `cohort classify --classifier dgp`).
+
+use faer::{Mat, MatRef};
+use spdeshape_learn::{Estimator, LearnError, Predictor};
 
 use crate::model::{DeepGp, ModelFile, ModelSpec, Prediction, Targets, Task, TrainOptions};
 use crate::nn::{NetworkFile, NetworkSpec, NnGp, PointNet};
@@ -256,193 +259,196 @@ impl Trained {
     }
 }
 
-/// Cross-validation settings.
+/// A deep-GP classifier (or, with `network`, an NN + GP one) as an [`Estimator`], so that it
+/// goes through the same cross-validation, metrics and reports as the SVM and AdaBoost
+/// (`spdeshape_learn::cross_validate_classes`). Each fit builds the model of `spec` for the
+/// classes it is given, on standardized training rows (not with `network`), trains with
+/// `training` (its seed offset by the fit's seed), and scores rows by the predicted class
+/// probabilities (`n by classes`; with two, the decision value is `p₀ − p₁`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct CvSettings {
-    /// Folds (10).
-    pub folds: usize,
-    /// Repetitions; repetition `r` uses the fold seed `seed + r` (1).
-    pub repeats: usize,
-    /// Fold seed (0).
-    pub seed: u64,
-    /// Stratified folds (true).
-    pub stratified: bool,
-    /// Samples through the layers at prediction (SPEC §9.1: 100).
+pub struct GpClassifier {
+    /// The architecture; its task's class count is set by each fit.
+    pub spec: ModelSpec,
+    /// Training settings.
+    pub training: TrainOptions,
+    /// Standardize features on the training rows (true; not with `network`).
+    pub standardize: bool,
+    /// NN + GP: rows are clouds and each fit trains this network with the GP layers.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub network: Option<NetworkSpec>,
+    /// Samples through the layers at prediction (docs/math.md §9.1: 100).
     pub predict_samples: usize,
     /// Likelihood draws per sample at prediction (16, the DKL example's test value).
     pub predict_likelihood_samples: usize,
-    /// Standardize features on each training split (not with `network`).
-    pub standardize: bool,
-    /// NN + GP: rows are clouds and each fold trains this network with the GP layers.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub network: Option<NetworkSpec>,
 }
 
-impl Default for CvSettings {
+impl Default for GpClassifier {
+    /// One GAC layer (the thesis's 1GAC) of 50 inducing points, softmax with 10 likelihood
+    /// draws in training, [`TrainOptions::default`], as [`GpClassifier::new`].
     fn default() -> Self {
-        Self {
-            folds: 10,
-            repeats: 1,
+        let spec = ModelSpec {
+            layers: vec![crate::model::LayerSpec {
+                kernel: crate::KernelName::Gac,
+                width: None,
+            }],
+            inducing: 50,
+            task: Task::Classification {
+                classes: 2,
+                likelihood_samples: 10,
+            },
             seed: 0,
-            stratified: true,
-            predict_samples: 100,
-            predict_likelihood_samples: 16,
+        };
+        GpClassifier::new(spec, TrainOptions::default())
+    }
+}
+
+impl GpClassifier {
+    /// A classifier of architecture `spec` trained with `training`, standardized inputs, 100
+    /// prediction samples of 16 likelihood draws each.
+    pub fn new(spec: ModelSpec, training: TrainOptions) -> Self {
+        Self {
+            spec,
+            training,
             standardize: true,
             network: None,
+            predict_samples: 100,
+            predict_likelihood_samples: 16,
         }
     }
-}
 
-/// What cross-validation of a classifier measured.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct CvReport {
-    /// Class names in class order.
-    pub labels: Vec<String>,
-    /// The settings.
-    pub settings: CvSettings,
-    /// Accuracy of each repetition (predictions pooled over its folds).
-    pub accuracy: Vec<f64>,
-    /// Mean of `accuracy`.
-    pub mean: f64,
-    /// Sample standard deviation of `accuracy` (0 for one repetition).
-    pub std: f64,
-    /// Confusion matrix pooled over every fold and repetition: `confusion[true][predicted]`.
-    pub confusion: Vec<Vec<usize>>,
-    /// Recall of each class from `confusion` (for two classes: sensitivity and specificity).
-    pub recall: Vec<f64>,
-    /// Wall-clock seconds.
-    pub seconds: f64,
-}
-
-/// k-fold cross-validation of a classifier of architecture `spec` on `n × d` rows with
-/// labels `y` (`0..classes`). Folds from [`spdeshape_learn::cv::stratified_folds_classes`];
-/// each fold trains with `training` (its seed offset by the fold) on standardized training
-/// rows. `progress(done, total)` after each fold.
-#[allow(clippy::too_many_arguments)]
-pub fn cross_validate(
-    spec: &ModelSpec,
-    x: &[f64],
-    d: usize,
-    y: &[usize],
-    labels: &[String],
-    training: &TrainOptions,
-    settings: &CvSettings,
-    progress: &mut dyn FnMut(usize, usize),
-) -> Result<CvReport, GpError> {
-    let start = std::time::Instant::now();
-    let c = labels.len();
-    if !matches!(spec.task, Task::Classification { classes, .. } if classes == c) {
-        return Err(GpError::Parameter(format!(
-            "cross-validation needs a classification model of {c} classes"
-        )));
-    }
-    let n = y.len();
-    if d == 0 || x.len() != n * d {
-        return Err(GpError::Parameter(format!(
-            "{} feature values for {n} labelled rows of {d} features",
-            x.len()
-        )));
-    }
-    if let Some(net) = settings.network {
-        if d != 3 * net.points {
-            return Err(GpError::Parameter(format!(
-                "rows of {d} values are not clouds of {} points (3 × points values each)",
-                net.points
-            )));
-        }
-    }
-    let mut confusion = vec![vec![0usize; c]; c];
-    let mut accuracy = Vec::new();
-    let total = settings.folds * settings.repeats;
-    let mut done = 0;
-    for r in 0..settings.repeats {
-        let folds = spdeshape_learn::cv::stratified_folds_classes(
-            y,
-            settings.folds,
-            settings.stratified,
-            settings.seed + r as u64,
-        )
-        .map_err(|e| GpError::Parameter(e.to_string()))?;
-        let mut correct = 0usize;
-        for f in 0..settings.folds {
-            let tr: Vec<usize> = (0..n).filter(|&i| folds[i] != f).collect();
-            let te: Vec<usize> = (0..n).filter(|&i| folds[i] == f).collect();
-            let rows = |idx: &[usize]| -> Vec<f64> {
-                idx.iter()
-                    .flat_map(|&i| x[i * d..(i + 1) * d].to_vec())
-                    .collect()
-            };
-            let ytr: Vec<usize> = tr.iter().map(|&i| y[i]).collect();
-            let mut opts = training.clone();
-            opts.seed = training.seed.wrapping_add((r * settings.folds + f) as u64);
-            let trained = match settings.network {
-                Some(net) => Trained::fit_clouds(
-                    spec.clone(),
-                    net,
-                    &rows(&tr),
-                    &ytr,
-                    labels.to_vec(),
-                    &opts,
-                    &mut |_, _| {},
-                )?,
-                None => Trained::fit(
-                    spec.clone(),
-                    &rows(&tr),
-                    d,
-                    &Targets::Classes(&ytr),
-                    labels.to_vec(),
-                    settings.standardize,
-                    &opts,
-                    &mut |_, _| {},
-                )?,
-            };
-            let Prediction::Classes { labels: pred, .. } = trained.predict(
-                &rows(&te),
-                settings.predict_samples,
-                settings.predict_likelihood_samples,
-                opts.seed,
-            )?
-            else {
+    fn fit_rows(
+        &self,
+        x: MatRef<'_, f64>,
+        y: &[usize],
+        classes: usize,
+        seed: u64,
+    ) -> Result<FittedGp, GpError> {
+        let (n, d) = (x.nrows(), x.ncols());
+        let rows: Vec<f64> = (0..n)
+            .flat_map(|i| (0..d).map(move |j| x[(i, j)]))
+            .collect();
+        let likelihood_samples = match self.spec.task {
+            Task::Classification {
+                likelihood_samples, ..
+            } => likelihood_samples,
+            Task::Regression { .. } => {
                 return Err(GpError::Parameter(
-                    "cross-validation needs a classification model".into(),
-                ));
-            };
-            for (k, &i) in te.iter().enumerate() {
-                confusion[y[i]][pred[k]] += 1;
-                correct += usize::from(y[i] == pred[k]);
+                    "a GP classifier needs a classification model (a softmax likelihood)".into(),
+                ))
             }
-            done += 1;
-            progress(done, total);
-        }
-        accuracy.push(correct as f64 / n as f64);
-    }
-    let mean = accuracy.iter().sum::<f64>() / accuracy.len().max(1) as f64;
-    let std = if accuracy.len() > 1 {
-        (accuracy.iter().map(|a| (a - mean).powi(2)).sum::<f64>() / (accuracy.len() - 1) as f64)
-            .sqrt()
-    } else {
-        0.0
-    };
-    let recall = confusion
-        .iter()
-        .enumerate()
-        .map(|(t, row)| {
-            let s: usize = row.iter().sum();
-            if s == 0 {
-                f64::NAN
-            } else {
-                row[t] as f64 / s as f64
+        };
+        let spec = ModelSpec {
+            task: Task::Classification {
+                classes,
+                likelihood_samples,
+            },
+            ..self.spec.clone()
+        };
+        let mut opts = self.training.clone();
+        opts.seed = self.training.seed.wrapping_add(seed);
+        let labels: Vec<String> = (0..classes).map(|c| c.to_string()).collect();
+        let trained = match self.network {
+            Some(net) => {
+                if d != 3 * net.points {
+                    return Err(GpError::Parameter(format!(
+                        "rows of {d} values are not clouds of {} points (3 × points values each)",
+                        net.points
+                    )));
+                }
+                Trained::fit_clouds(spec, net, &rows, y, labels, &opts, &mut |_, _| {})?
             }
+            None => Trained::fit(
+                spec,
+                &rows,
+                d,
+                &Targets::Classes(y),
+                labels,
+                self.standardize,
+                &opts,
+                &mut |_, _| {},
+            )?,
+        };
+        Ok(FittedGp {
+            trained,
+            samples: self.predict_samples,
+            likelihood_samples: self.predict_likelihood_samples,
+            seed: opts.seed,
+            describe: self.describe(),
         })
-        .collect();
-    Ok(CvReport {
-        labels: labels.to_vec(),
-        settings: settings.clone(),
-        accuracy,
-        mean,
-        std,
-        confusion,
-        recall,
-        seconds: start.elapsed().as_secs_f64(),
-    })
+    }
+}
+
+impl Estimator for GpClassifier {
+    fn describe(&self) -> String {
+        let layers = crate::model::format_layers(&self.spec.layers);
+        let mut s = match self.network {
+            Some(n) => format!(
+                "nn-gp(pointnet {}x{} features, layers {})",
+                n.hidden, n.features, layers
+            ),
+            None => format!("dgp(layers {layers})"),
+        };
+        s.push_str(&format!(
+            ", {} inducing, {} epochs",
+            self.spec.inducing, self.training.epochs
+        ));
+        if self.standardize && self.network.is_none() {
+            s = format!("standardize + {s}");
+        }
+        s
+    }
+
+    fn fit(
+        &self,
+        x: MatRef<'_, f64>,
+        y: &[usize],
+        classes: usize,
+        seed: u64,
+    ) -> Result<Box<dyn Predictor>, LearnError> {
+        Ok(Box::new(
+            self.fit_rows(x, y, classes, seed)
+                .map_err(|e| LearnError::Model(e.to_string()))?,
+        ))
+    }
+}
+
+/// A fitted [`GpClassifier`].
+struct FittedGp {
+    trained: Trained,
+    samples: usize,
+    likelihood_samples: usize,
+    seed: u64,
+    describe: String,
+}
+
+impl std::fmt::Debug for FittedGp {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("FittedGp")
+            .field("model", &self.describe)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Predictor for FittedGp {
+    fn scores(&self, x: MatRef<'_, f64>) -> Result<Mat<f64>, LearnError> {
+        let (n, d) = (x.nrows(), x.ncols());
+        let rows: Vec<f64> = (0..n)
+            .flat_map(|i| (0..d).map(move |j| x[(i, j)]))
+            .collect();
+        let pred = self
+            .trained
+            .predict(&rows, self.samples, self.likelihood_samples, self.seed)
+            .map_err(|e| LearnError::Model(e.to_string()))?;
+        let Prediction::Classes { probs, .. } = pred else {
+            return Err(LearnError::Model(
+                "a GP classifier predicted real values".into(),
+            ));
+        };
+        let c = self.trained.labels.len();
+        Ok(Mat::from_fn(n, c, |i, j| probs[i * c + j]))
+    }
+
+    fn describe(&self) -> String {
+        self.describe.clone()
+    }
 }

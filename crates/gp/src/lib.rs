@@ -30,13 +30,13 @@ pub mod model;
 pub mod nn;
 pub mod param;
 
-pub use fit::{cross_validate, CvReport, CvSettings, Standardize, Trained, TrainedFile};
+pub use fit::{GpClassifier, Standardize, Trained, TrainedFile};
 pub use kernel::{Kernel, KernelName};
 pub use layer::{Layer, Mean};
 pub use likelihood::Likelihood;
 pub use model::{
-    parse_layers, DeepGp, History, LayerSpec, ModelFile, ModelSpec, Prediction, Targets, Task,
-    TrainOptions,
+    format_layers, parse_layers, DeepGp, History, LayerSpec, ModelFile, ModelSpec, Prediction,
+    Targets, Task, TrainOptions,
 };
 pub use nn::{NetworkFile, NetworkSpec, NnGp, PointNet};
 

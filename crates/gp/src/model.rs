@@ -41,6 +41,22 @@ pub struct LayerSpec {
     pub width: Option<usize>,
 }
 
+impl std::fmt::Display for LayerSpec {
+    /// As [`parse_layers`] reads it: `kernel` or `kernel:width`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.width {
+            Some(w) => write!(f, "{}:{w}", self.kernel),
+            None => write!(f, "{}", self.kernel),
+        }
+    }
+}
+
+/// The text [`parse_layers`] reads for `layers`, e.g. `gac:10,rbf`.
+pub fn format_layers(layers: &[LayerSpec]) -> String {
+    let v: Vec<String> = layers.iter().map(|l| l.to_string()).collect();
+    v.join(",")
+}
+
 /// Parses an architecture such as `gac:10,rbf` (the thesis's 1GAC(10)+1RBF): comma-separated
 /// layers from the input to the output, each `kernel` or `kernel:width`.
 pub fn parse_layers(s: &str) -> Result<Vec<LayerSpec>, GpError> {

@@ -8,9 +8,10 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use spdeshape_gp::kernel::cross_values;
 use spdeshape_gp::{
-    cross_validate, parse_layers, CvSettings, DeepGp, Kernel, KernelName, ModelSpec, NetworkSpec,
-    Prediction, Targets, Task, TrainOptions, Trained, TrainedFile,
+    parse_layers, DeepGp, GpClassifier, Kernel, KernelName, ModelSpec, NetworkSpec, Prediction,
+    Targets, Task, TrainOptions, Trained, TrainedFile,
 };
+use spdeshape_learn::{cross_validate_classes, CvParams};
 use std::f64::consts::PI;
 
 fn uniform(n: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
@@ -424,36 +425,34 @@ fn nn_gp_model_files_predict_the_same_and_cross_validation_runs_on_clouds() {
     assert!(trained.predict(&xt[..3 * p - 3], 2, 2, 0).is_err());
 
     // Cross-validation with the network in every fold.
-    let cv = CvSettings {
+    // Cross-validation with the network in every fold, through the common CV.
+    let cv = CvParams {
         folds: 3,
         repeats: 1,
-        predict_samples: 10,
-        network: Some(net),
         ..Default::default()
     };
-    let report = cross_validate(
-        &spec,
-        &x,
-        3 * p,
+    let gp = GpClassifier {
+        network: Some(net),
+        predict_samples: 10,
+        ..GpClassifier::new(spec.clone(), TrainOptions { epochs: 80, ..opts })
+    };
+    let rows = |v: &[f64], d: usize| faer::Mat::from_fn(v.len() / d, d, |i, j| v[i * d + j]);
+    let report =
+        cross_validate_classes(rows(&x, 3 * p).as_ref(), &y, 3, &gp, &cv, &|_, _| {}).unwrap();
+    eprintln!("NN + GP 3-fold CV: {:.3}", report.mean.acc);
+    assert!(report.mean.acc >= 0.7, "{:.3}", report.mean.acc);
+    assert_eq!(report.pooled_matrix.iter().flatten().sum::<usize>(), 30);
+    // Three classes: the macro one-vs-rest AUC of the class probabilities, and no SEN/SPE.
+    assert!(report.mean.auc > 0.7, "{}", report.mean.auc);
+    assert!(report.mean.sen.is_nan() && report.mean.recall.len() == 3);
+    assert_eq!(report.repeats[0].class_scores.len(), 30 * 3);
+    let e = cross_validate_classes(
+        rows(&x[..30 * 3 * (p - 1)], 3 * (p - 1)).as_ref(),
         &y,
-        &names,
-        &TrainOptions { epochs: 80, ..opts },
+        3,
+        &gp,
         &cv,
-        &mut |_, _| {},
-    )
-    .unwrap();
-    eprintln!("NN + GP 3-fold CV: {:.3}", report.mean);
-    assert!(report.mean >= 0.7, "{:.3}", report.mean);
-    assert_eq!(report.confusion.iter().flatten().sum::<usize>(), 30);
-    let e = cross_validate(
-        &spec,
-        &x[..30 * 3 * (p - 1)],
-        3 * (p - 1),
-        &y,
-        &names,
-        &opts,
-        &cv,
-        &mut |_, _| {},
+        &|_, _| {},
     )
     .err()
     .unwrap()

@@ -6,14 +6,21 @@
 //! Conventions: `true` labels are the positive class. SEN is the positive class's recall
 //! `TP/(TP+FN)`, SPE the negative class's `TN/(TN+FP)`. MATLAB's `classperf` treats the first
 //! (smallest) label as positive; with the patients labelled 1 its "sensitivity" is our SPE and
-//! its "specificity" our SEN ([`Metrics::matlab`]).
+//! its "specificity" our SEN ([`Metrics::other_class_positive`]).
+//!
+//! Any [`Estimator`] is cross-validated the same way ([`cross_validate_classes`]); with more
+//! than two classes the report has the class recalls and the macro one-vs-rest AUC.
 use faer::{Mat, MatRef};
 use rand::seq::SliceRandom;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
+
 use crate::classify::{Classifier, Model, SvmKernel};
+use crate::estimator::{binary_scores, classes_of, decision, predicted, Estimator, Predictor};
 use crate::grouped::{GroupedModel, GroupedParams};
 use crate::pca::{pca, Pca};
 use crate::LearnError;
@@ -31,7 +38,34 @@ impl Default for Tune {
     }
 }
 
-/// The steps fitted on a training set, in the order they apply.
+/// The last step of a [`Recipe`]: a classifier of this crate, or any [`Estimator`] (the
+/// Gaussian-process classifiers of `spdeshape-gp`).
+#[derive(Clone, Debug)]
+pub enum Learner {
+    /// SVM or AdaBoost (two classes).
+    Classifier(Classifier),
+    /// Another estimator (any number of classes it handles).
+    Estimator(Arc<dyn Estimator>),
+}
+
+impl From<Classifier> for Learner {
+    fn from(c: Classifier) -> Self {
+        Learner::Classifier(c)
+    }
+}
+
+impl Learner {
+    /// One line for reports.
+    pub fn describe(&self) -> String {
+        match self {
+            Learner::Classifier(c) => c.describe(),
+            Learner::Estimator(e) => e.describe(),
+        }
+    }
+}
+
+/// The steps fitted on a training set, in the order they apply. A recipe is an
+/// [`Estimator`]: every step is fitted on the training rows only.
 #[derive(Clone, Debug)]
 pub struct Recipe {
     /// The last `covariates` columns of the rows are covariates, not features (numeric;
@@ -50,22 +84,23 @@ pub struct Recipe {
     /// training rows minus one).
     pub pca: Option<usize>,
     /// The classifier.
-    pub classifier: Classifier,
+    pub classifier: Learner,
     /// Choose the classifier's hyperparameters by inner CV: SVM `C ∈ {0.01, 0.1, 1, 10, 100}`
     /// (and for RBF `γ ∈ γ₀·{0.1, 1, 10}` with `γ₀` the data-scaled default); AdaBoost
     /// rounds `∈ {25, 50, 100, 200}`. The best inner accuracy wins; ties go to the first.
+    /// Only for [`Learner::Classifier`]; another estimator is fitted as it is.
     pub tune: Option<Tune>,
 }
 
 impl Recipe {
     /// A recipe of the classifier alone.
-    pub fn new(classifier: Classifier) -> Self {
+    pub fn new(classifier: impl Into<Learner>) -> Self {
         Recipe {
             covariates: 0,
             grouped: None,
             standardize: false,
             pca: None,
-            classifier,
+            classifier: classifier.into(),
             tune: None,
         }
     }
@@ -89,17 +124,39 @@ impl Recipe {
             s.push(format!("pca({k})"));
         }
         s.push(self.classifier.describe());
-        if let Some(t) = &self.tune {
+        if let (Some(t), Learner::Classifier(_)) = (&self.tune, &self.classifier) {
             s.push(format!("tuned by inner {}-fold CV", t.folds));
         }
         s.join(" + ")
     }
 
-    /// Fits every step on `x` (`n by p`), `y`.
+    /// Fits every step on `x` (`n by p`) with binary labels `y` (`true` positive).
     ///
     /// # Errors
     /// The steps' own errors ([`LearnError`]).
     pub fn fit(&self, x: MatRef<'_, f64>, y: &[bool], seed: u64) -> Result<Fitted, LearnError> {
+        self.fit_classes(x, &classes_of(y), 2, seed)
+    }
+
+    /// Fits every step on `x` (`n by p`) with classes `y` (`0..classes`; with a
+    /// [`Learner::Classifier`], two classes, class 0 positive).
+    ///
+    /// # Errors
+    /// [`LearnError::Parameter`] for more than two classes with an SVM or AdaBoost; the
+    /// steps' own errors.
+    pub fn fit_classes(
+        &self,
+        x: MatRef<'_, f64>,
+        y: &[usize],
+        classes: usize,
+        seed: u64,
+    ) -> Result<Fitted, LearnError> {
+        if matches!(self.classifier, Learner::Classifier(_)) && classes != 2 {
+            return Err(LearnError::Parameter(format!(
+                "{} separates two classes, not {classes}; compare the classes pair by pair (one-vs-one)",
+                self.classifier.describe()
+            )));
+        }
         let residual = if self.covariates > 0 {
             Some(Residualize::fit(x, self.covariates)?)
         } else {
@@ -134,17 +191,29 @@ impl Recipe {
             }
             None => None,
         };
-        let classifier = match &self.tune {
-            Some(t) => tune(cur.as_ref(), y, self.classifier, t, seed)?,
-            None => self.classifier,
+        let (chosen, model) = match &self.classifier {
+            Learner::Classifier(c) => {
+                let yb: Vec<bool> = y.iter().map(|&c| c == 0).collect();
+                let classifier = match &self.tune {
+                    Some(t) => tune(cur.as_ref(), &yb, *c, t, seed)?,
+                    None => *c,
+                };
+                (
+                    classifier.describe(),
+                    Last::Binary(classifier.fit(cur.as_ref(), &yb)?),
+                )
+            }
+            Learner::Estimator(e) => {
+                let p = e.fit(cur.as_ref(), y, classes, seed)?;
+                (p.describe(), Last::Other(p))
+            }
         };
-        let model = classifier.fit(cur.as_ref(), y)?;
         Ok(Fitted {
             residual,
             grouped,
             scale,
             pca: pca_step,
-            classifier,
+            chosen,
             model,
         })
     }
@@ -256,23 +325,78 @@ impl Scale {
 }
 
 /// A recipe fitted on one training set.
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct Fitted {
     residual: Option<Residualize>,
     grouped: Option<GroupedModel>,
     scale: Option<Scale>,
     pca: Option<(Pca, usize)>,
     /// The classifier with the hyperparameters used (the tuned ones when tuning).
-    pub classifier: Classifier,
-    model: Model,
+    chosen: String,
+    model: Last,
+}
+
+/// The fitted last step.
+#[derive(Debug)]
+enum Last {
+    Binary(Model),
+    Other(Box<dyn Predictor>),
+}
+
+impl Predictor for Fitted {
+    fn scores(&self, x: MatRef<'_, f64>) -> Result<Mat<f64>, LearnError> {
+        let cur = self.features(x)?;
+        match &self.model {
+            Last::Binary(m) => Ok(binary_scores(&m.scores(cur.as_ref()))),
+            Last::Other(p) => p.scores(cur.as_ref()),
+        }
+    }
+
+    fn describe(&self) -> String {
+        self.chosen.clone()
+    }
+}
+
+impl Estimator for Recipe {
+    fn describe(&self) -> String {
+        Recipe::describe(self)
+    }
+
+    fn fit(
+        &self,
+        x: MatRef<'_, f64>,
+        y: &[usize],
+        classes: usize,
+        seed: u64,
+    ) -> Result<Box<dyn Predictor>, LearnError> {
+        Ok(Box::new(self.fit_classes(x, y, classes, seed)?))
+    }
 }
 
 impl Fitted {
-    /// Scores of the rows of `x` (`>= 0` predicts positive).
+    /// Binary decision values of the rows of `x` (`>= 0` predicts positive).
     ///
     /// # Errors
-    /// [`LearnError::Parameter`] when `x` has another column count than the training data.
+    /// [`LearnError::Parameter`] when `x` has another column count than the training data,
+    /// or the recipe has more than two classes.
     pub fn scores(&self, x: MatRef<'_, f64>) -> Result<Vec<f64>, LearnError> {
+        let s = Predictor::scores(self, x)?;
+        if s.ncols() != 2 {
+            return Err(LearnError::Parameter(format!(
+                "binary scores of a model of {} classes; use its class scores",
+                s.ncols()
+            )));
+        }
+        Ok(decision(s.as_ref()))
+    }
+
+    /// The classifier with the hyperparameters used (the tuned ones when tuning).
+    pub fn chosen(&self) -> &str {
+        &self.chosen
+    }
+
+    /// The rows after every step before the classifier.
+    fn features(&self, x: MatRef<'_, f64>) -> Result<Mat<f64>, LearnError> {
         let x_own = self.residual.as_ref().map(|r| r.apply(x)).transpose()?;
         let x = x_own.as_ref().map_or(x, |m| m.as_ref());
         let mut cur = match &self.grouped {
@@ -292,7 +416,7 @@ impl Fitted {
         if let Some((p, k)) = &self.pca {
             cur = p.transform(cur.as_ref(), *k)?;
         }
-        Ok(self.model.scores(cur.as_ref()))
+        Ok(cur)
     }
 }
 
@@ -463,7 +587,7 @@ impl Default for CvParams {
     }
 }
 
-/// A confusion matrix (positive = `true`).
+/// A binary confusion matrix (positive = `true`, class 0).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
 pub struct Confusion {
     /// Positives predicted positive.
@@ -491,42 +615,113 @@ impl Confusion {
         }
         c
     }
-    fn add(&mut self, o: &Confusion) {
-        self.tp += o.tp;
-        self.fn_ += o.fn_;
-        self.tn += o.tn;
-        self.fp += o.fp;
+
+    /// From a two-class matrix `m[true class][predicted class]`, class 0 positive.
+    fn of_matrix(m: &[Vec<usize>]) -> Option<Self> {
+        (m.len() == 2).then(|| Confusion {
+            tp: m[0][0],
+            fn_: m[0][1],
+            fp: m[1][0],
+            tn: m[1][1],
+        })
     }
 }
 
-/// Rates of one evaluation.
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+/// Rates of one evaluation, for any number of classes.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
 pub struct Metrics {
-    /// `(TP + TN) / n`.
+    /// Correct predictions over all samples.
     pub acc: f64,
-    /// Positive-class recall `TP / (TP + FN)` (NaN with no positives).
+    /// Two classes: the positive class's recall `TP / (TP + FN)` (NaN with no positives, or
+    /// with more than two classes).
     pub sen: f64,
-    /// Negative-class recall `TN / (TN + FP)` (NaN with no negatives).
+    /// Two classes: the negative class's recall `TN / (TN + FP)` (NaN with no negatives, or
+    /// with more than two classes).
     pub spe: f64,
-    /// Area under the ROC curve of the out-of-fold scores (ties count ½).
+    /// Area under the ROC curve (ties count ½): of the decision value `s₀ − s₁` with two
+    /// classes; with more, the mean over classes of each class's one-vs-rest AUC of its own
+    /// score column (scikit-learn's `roc_auc_score(multi_class="ovr", average="macro")`).
     pub auc: f64,
+    /// Each class's recall, in class order (with two classes, `[sen, spe]`).
+    pub recall: Vec<f64>,
 }
 
 impl Metrics {
-    /// From a confusion matrix and the AUC.
+    /// From a binary confusion matrix and the AUC.
     pub fn new(c: &Confusion, auc: f64) -> Self {
         let n = (c.tp + c.fn_ + c.tn + c.fp) as f64;
+        let sen = c.tp as f64 / (c.tp + c.fn_) as f64;
+        let spe = c.tn as f64 / (c.tn + c.fp) as f64;
         Metrics {
             acc: (c.tp + c.tn) as f64 / n,
-            sen: c.tp as f64 / (c.tp + c.fn_) as f64,
-            spe: c.tn as f64 / (c.tn + c.fp) as f64,
+            sen,
+            spe,
             auc,
+            recall: vec![sen, spe],
         }
     }
-    /// MATLAB `classperf`'s default (first label positive, patients labelled 1):
-    /// `(sensitivity, specificity) = (SPE, SEN)` in our convention.
-    pub fn matlab(&self) -> (f64, f64) {
+
+    /// From a confusion matrix `m[true class][predicted class]` of any size and the AUC.
+    pub fn of_matrix(m: &[Vec<usize>], auc: f64) -> Self {
+        if let Some(c) = Confusion::of_matrix(m) {
+            return Metrics::new(&c, auc);
+        }
+        let n: usize = m.iter().flatten().sum();
+        let correct: usize = (0..m.len()).map(|k| m[k][k]).sum();
+        Metrics {
+            acc: correct as f64 / n as f64,
+            sen: f64::NAN,
+            spe: f64::NAN,
+            auc,
+            recall: (0..m.len())
+                .map(|k| m[k][k] as f64 / m[k].iter().sum::<usize>() as f64)
+                .collect(),
+        }
+    }
+
+    /// `(SEN, SPE)` with the other class positive: what MATLAB's `classperf` reports by
+    /// default (its first label positive) when the patients are labelled 1 and the controls
+    /// 0, as in the thesis's tables. In this crate's convention that is `(SPE, SEN)`.
+    pub fn other_class_positive(&self) -> (f64, f64) {
         (self.spe, self.sen)
+    }
+
+    /// Means and sample standard deviations (0 for one) of each rate over `all`.
+    fn mean_std(all: &[Metrics]) -> (Metrics, Metrics) {
+        let stat = |f: &dyn Fn(&Metrics) -> f64| {
+            let v: Vec<f64> = all.iter().map(f).collect();
+            let m = v.iter().sum::<f64>() / v.len() as f64;
+            let s = if v.len() > 1 {
+                (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64).sqrt()
+            } else {
+                0.0
+            };
+            (m, s)
+        };
+        let k = all.first().map_or(0, |m| m.recall.len());
+        let recall: Vec<(f64, f64)> = (0..k).map(|c| stat(&|m| m.recall[c])).collect();
+        let (acc, sen, spe, au) = (
+            stat(&|m| m.acc),
+            stat(&|m| m.sen),
+            stat(&|m| m.spe),
+            stat(&|m| m.auc),
+        );
+        (
+            Metrics {
+                acc: acc.0,
+                sen: sen.0,
+                spe: spe.0,
+                auc: au.0,
+                recall: recall.iter().map(|r| r.0).collect(),
+            },
+            Metrics {
+                acc: acc.1,
+                sen: sen.1,
+                spe: spe.1,
+                auc: au.1,
+                recall: recall.iter().map(|r| r.1).collect(),
+            },
+        )
     }
 }
 
@@ -555,6 +750,25 @@ pub fn auc(y: &[bool], s: &[f64]) -> f64 {
     (rp - np * (np + 1.0) / 2.0) / (np * nn)
 }
 
+/// The AUC of class scores `s` (`n by classes`) for classes `y`: with two classes the AUC of
+/// the decision value `s₀ − s₁` (class 0 positive); with more, the macro mean of each class's
+/// one-vs-rest AUC of its column.
+pub fn class_auc(y: &[usize], s: MatRef<'_, f64>) -> f64 {
+    if s.ncols() == 2 {
+        let yb: Vec<bool> = y.iter().map(|&c| c == 0).collect();
+        return auc(&yb, &decision(s));
+    }
+    let k = s.ncols();
+    (0..k)
+        .map(|c| {
+            let yb: Vec<bool> = y.iter().map(|&t| t == c).collect();
+            let col: Vec<f64> = (0..s.nrows()).map(|i| s[(i, c)]).collect();
+            auc(&yb, &col)
+        })
+        .sum::<f64>()
+        / k as f64
+}
+
 /// The ROC curve: `(false positive rate, true positive rate)` from `(0, 0)` to `(1, 1)`, one
 /// point per distinct score threshold, highest first.
 pub fn roc(y: &[bool], s: &[f64]) -> Vec<(f64, f64)> {
@@ -580,50 +794,78 @@ pub fn roc(y: &[bool], s: &[f64]) -> Vec<(f64, f64)> {
 /// One repetition of k-fold CV.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct Repeat {
-    /// Pooled over the folds.
-    pub confusion: Confusion,
+    /// Two classes: the confusion matrix pooled over the folds (`null` with more classes).
+    pub confusion: Option<Confusion>,
+    /// The confusion matrix pooled over the folds, `matrix[true class][predicted class]`.
+    pub matrix: Vec<Vec<usize>>,
     /// Its rates.
     pub metrics: Metrics,
-    /// Out-of-fold score of every sample.
+    /// Two classes: the out-of-fold decision value of every sample (`>= 0` positive);
+    /// empty with more classes.
     pub scores: Vec<f64>,
+    /// More than two classes: the out-of-fold class scores, `n by classes` row-major.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub class_scores: Vec<f64>,
     /// The classifier each fold used (the tuned one when tuning).
     pub chosen: Vec<String>,
 }
 
-/// Repeated k-fold CV of one recipe.
+/// Repeated k-fold CV of one estimator.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct CvReport {
-    /// The recipe, described.
+    /// The estimator, described.
     pub recipe: String,
-    /// Samples, positives.
+    /// Samples.
     pub n: usize,
-    /// Positive samples.
+    /// Samples of class 0 (the positive class with two classes).
     pub positives: usize,
+    /// Classes.
+    pub classes: usize,
     /// Every repetition.
     pub repeats: Vec<Repeat>,
     /// Mean over repetitions.
     pub mean: Metrics,
     /// Sample standard deviation over repetitions (0 for one).
     pub std: Metrics,
-    /// The confusion matrices of all repetitions summed.
-    pub pooled: Confusion,
+    /// Two classes: the confusion matrices of all repetitions summed (`null` otherwise).
+    pub pooled: Option<Confusion>,
+    /// The confusion matrices of all repetitions summed, `[true class][predicted class]`.
+    pub pooled_matrix: Vec<Vec<usize>>,
 }
 
-/// A fold's test rows, their scores and the classifier used.
-type FoldResult = Result<(Vec<usize>, Vec<f64>, String), LearnError>;
+/// A fold's test rows, their class scores (`test rows by classes`) and the classifier used.
+type FoldResult = Result<(Vec<usize>, Mat<f64>, String), LearnError>;
 
-/// Repeated (stratified) k-fold CV of `recipe` on the rows of `x` (`n by p`) with labels `y`:
-/// each fold's steps fitted on the other folds only; folds run in parallel, results in fold
-/// order (deterministic for a seed).
+/// Repeated (stratified) k-fold CV of `estimator` on the rows of `x` (`n by p`) with binary
+/// labels `y` (`true` positive): [`cross_validate_classes`] with `true` as class 0.
 ///
 /// # Errors
-/// [`LearnError::Parameter`] for a class with fewer than 2 samples or bad settings; the
-/// steps' errors.
+/// As [`cross_validate_classes`].
 pub fn cross_validate(
     x: MatRef<'_, f64>,
     y: &[bool],
-    recipe: &Recipe,
+    estimator: &dyn Estimator,
     cv: &CvParams,
+) -> Result<CvReport, LearnError> {
+    cross_validate_classes(x, &classes_of(y), 2, estimator, cv, &|_, _| {})
+}
+
+/// Repeated (stratified) k-fold CV of `estimator` on the rows of `x` (`n by p`) with classes
+/// `y` (`0..classes`): each fold's estimator fitted on the other folds only, with the seed
+/// `(cv.seed + r)·31 + f` for fold `f` of repetition `r`, whose folds come from
+/// [`stratified_folds_classes`] with the seed `cv.seed + r`. Folds run in parallel, results in
+/// fold order (deterministic for a seed). `progress(done, total)` after each fold.
+///
+/// # Errors
+/// [`LearnError::Parameter`] for a class with fewer than 2 samples or bad settings; the
+/// estimator's errors.
+pub fn cross_validate_classes(
+    x: MatRef<'_, f64>,
+    y: &[usize],
+    classes: usize,
+    estimator: &dyn Estimator,
+    cv: &CvParams,
+    progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<CvReport, LearnError> {
     let n = y.len();
     if x.nrows() != n {
@@ -632,94 +874,122 @@ pub fn cross_validate(
             x.nrows()
         )));
     }
-    let positives = y.iter().filter(|&&b| b).count();
-    if positives < 2 || n - positives < 2 {
+    if classes < 2 || y.iter().any(|&c| c >= classes) {
         return Err(LearnError::Parameter(format!(
-            "cross-validation needs at least 2 samples of each class ({positives} positive, {} negative)",
-            n - positives
+            "labels must be classes 0..{classes} of at least two classes"
         )));
+    }
+    let counts: Vec<usize> = (0..classes)
+        .map(|c| y.iter().filter(|&&t| t == c).count())
+        .collect();
+    if counts.iter().any(|&c| c < 2) {
+        return Err(LearnError::Parameter(if classes == 2 {
+            format!(
+                "cross-validation needs at least 2 samples of each class ({} positive, {} negative)",
+                counts[0], counts[1]
+            )
+        } else {
+            format!("cross-validation needs at least 2 samples of each class (counts {counts:?})")
+        }));
     }
     if cv.repeats == 0 {
         return Err(LearnError::Parameter(
             "cross-validation needs at least 1 repetition".into(),
         ));
     }
+    let total = cv.repeats * cv.folds;
+    let done = AtomicUsize::new(0);
     let mut repeats = Vec::with_capacity(cv.repeats);
     for r in 0..cv.repeats {
         let seed = cv.seed.wrapping_add(r as u64);
-        let folds = stratified_folds(y, cv.folds, cv.stratified, seed)?;
+        let folds = stratified_folds_classes(y, cv.folds, cv.stratified, seed)?;
         let per_fold: Vec<FoldResult> = (0..cv.folds)
             .into_par_iter()
             .map(|f| {
                 let (tr, te) = split(&folds, f);
                 if te.is_empty() {
-                    return Ok((te, Vec::new(), String::new()));
+                    return Ok((te, Mat::zeros(0, classes), String::new()));
                 }
-                let fit = recipe.fit(
+                let fit = estimator.fit(
                     rows(x, &tr).as_ref(),
                     &pick(y, &tr),
+                    classes,
                     seed.wrapping_mul(31).wrapping_add(f as u64),
                 )?;
                 let s = fit.scores(rows(x, &te).as_ref())?;
-                Ok((te, s, fit.classifier.describe()))
+                if s.nrows() != te.len() || s.ncols() != classes {
+                    return Err(LearnError::Parameter(format!(
+                        "{} gave {} by {} scores for {} rows of {classes} classes",
+                        estimator.describe(),
+                        s.nrows(),
+                        s.ncols(),
+                        te.len()
+                    )));
+                }
+                progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
+                Ok((te, s, fit.describe()))
             })
             .collect();
-        let mut scores = vec![f64::NAN; n];
+        let mut all = Mat::<f64>::from_fn(n, classes, |_, _| f64::NAN);
         let mut chosen = Vec::with_capacity(cv.folds);
         for res in per_fold {
             let (te, s, c) = res?;
-            for (i, v) in te.into_iter().zip(s) {
-                scores[i] = v;
+            for (k, i) in te.into_iter().enumerate() {
+                for j in 0..classes {
+                    all[(i, j)] = s[(k, j)];
+                }
             }
             chosen.push(c);
         }
-        let confusion = Confusion::from_scores(y, &scores);
-        let metrics = Metrics::new(&confusion, auc(y, &scores));
+        let mut matrix = vec![vec![0usize; classes]; classes];
+        for (i, p) in predicted(all.as_ref()).into_iter().enumerate() {
+            matrix[y[i]][p] += 1;
+        }
+        let metrics = Metrics::of_matrix(&matrix, class_auc(y, all.as_ref()));
+        let (scores, class_scores) = if classes == 2 {
+            (decision(all.as_ref()), Vec::new())
+        } else {
+            (
+                Vec::new(),
+                (0..n)
+                    .flat_map(|i| (0..classes).map(move |j| (i, j)))
+                    .map(|(i, j)| all[(i, j)])
+                    .collect(),
+            )
+        };
         repeats.push(Repeat {
-            confusion,
+            confusion: Confusion::of_matrix(&matrix),
+            matrix,
             metrics,
             scores,
+            class_scores,
             chosen,
         });
     }
-    let stat = |f: &dyn Fn(&Metrics) -> f64| {
-        let v: Vec<f64> = repeats.iter().map(|r| f(&r.metrics)).collect();
-        let m = v.iter().sum::<f64>() / v.len() as f64;
-        let s = if v.len() > 1 {
-            (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64).sqrt()
-        } else {
-            0.0
-        };
-        (m, s)
-    };
-    let (acc, sen, spe, au) = (
-        stat(&|m| m.acc),
-        stat(&|m| m.sen),
-        stat(&|m| m.spe),
-        stat(&|m| m.auc),
+    let (mean, std) = Metrics::mean_std(
+        &repeats
+            .iter()
+            .map(|r| r.metrics.clone())
+            .collect::<Vec<_>>(),
     );
-    let mut pooled = Confusion::default();
+    let mut pooled_matrix = vec![vec![0usize; classes]; classes];
     for r in &repeats {
-        pooled.add(&r.confusion);
+        for (a, row) in r.matrix.iter().enumerate() {
+            for (b, v) in row.iter().enumerate() {
+                pooled_matrix[a][b] += v;
+            }
+        }
     }
     Ok(CvReport {
-        recipe: recipe.describe(),
+        recipe: estimator.describe(),
         n,
-        positives,
-        mean: Metrics {
-            acc: acc.0,
-            sen: sen.0,
-            spe: spe.0,
-            auc: au.0,
-        },
-        std: Metrics {
-            acc: acc.1,
-            sen: sen.1,
-            spe: spe.1,
-            auc: au.1,
-        },
+        positives: counts[0],
+        classes,
+        mean,
+        std,
         repeats,
-        pooled,
+        pooled: Confusion::of_matrix(&pooled_matrix),
+        pooled_matrix,
     })
 }
 
@@ -734,17 +1004,17 @@ pub struct PairReport {
     pub report: CvReport,
 }
 
-/// All `C(K, 2)` one-vs-one problems over the classes `0..K` of `labels` (SPEC §11.1, the pose
-/// problems): for each pair `p < q`, the samples of those two classes with `p` positive, cross-
-/// validated as [`cross_validate`]. Returns the pairs in order `(0,1), (0,2), …` and their mean
-/// metrics.
+/// All `C(K, 2)` one-vs-one problems over the classes `0..K` of `labels` (docs/math.md §11.1,
+/// the pose problems): for each pair `p < q`, the samples of those two classes with `p`
+/// positive, cross-validated as [`cross_validate`]. Returns the pairs in order `(0,1), (0,2),
+/// …` and their mean metrics.
 ///
 /// # Errors
 /// As [`cross_validate`], for any pair.
 pub fn one_vs_one(
     x: MatRef<'_, f64>,
     labels: &[usize],
-    recipe: &Recipe,
+    estimator: &dyn Estimator,
     cv: &CvParams,
 ) -> Result<(Vec<PairReport>, Metrics), LearnError> {
     let k = labels.iter().copied().max().map_or(0, |m| m + 1);
@@ -755,7 +1025,7 @@ pub fn one_vs_one(
                 .filter(|&i| labels[i] == p || labels[i] == q)
                 .collect();
             let y: Vec<bool> = idx.iter().map(|&i| labels[i] == p).collect();
-            let report = cross_validate(rows(x, &idx).as_ref(), &y, recipe, cv)?;
+            let report = cross_validate(rows(x, &idx).as_ref(), &y, estimator, cv)?;
             out.push(PairReport {
                 positive: p,
                 negative: q,
@@ -769,6 +1039,9 @@ pub fn one_vs_one(
         sen: out.iter().map(|r| r.report.mean.sen).sum::<f64>() / m,
         spe: out.iter().map(|r| r.report.mean.spe).sum::<f64>() / m,
         auc: out.iter().map(|r| r.report.mean.auc).sum::<f64>() / m,
+        recall: (0..2)
+            .map(|c| out.iter().map(|r| r.report.mean.recall[c]).sum::<f64>() / m)
+            .collect(),
     };
     Ok((out, mean))
 }
@@ -880,6 +1153,6 @@ mod tests {
         };
         let m = Metrics::new(&c, 0.5);
         assert_eq!((m.acc, m.sen, m.spe), (0.7, 0.8, 0.6));
-        assert_eq!(m.matlab(), (0.6, 0.8));
+        assert_eq!(m.other_class_positive(), (0.6, 0.8));
     }
 }

@@ -1,7 +1,7 @@
 //! Learning on shape features (docs/math.md §3, §11): PCA by an exact thin SVD ([`pca`]),
 //! per-shape feature vectors from per-landmark matrices ([`features`]), SVM and AdaBoost
 //! ([`classify`]), cross-validated evaluation with every step fitted inside the training folds
-//! ([`cv`]), stochastic coordinate coding ([`scc`]) and the grouped tHFS built on it
+//! ([`cv`]) of any [`Estimator`] ([`estimator`]), stochastic coordinate coding ([`scc`]) and the grouped tHFS built on it
 //! ([`grouped`]).
 //!
 //! Arrays: samples are rows (`n by p` faer matrices); binary labels are `bool` with `true`
@@ -9,6 +9,7 @@
 
 pub mod classify;
 pub mod cv;
+pub mod estimator;
 pub mod features;
 pub mod grouped;
 pub mod pca;
@@ -16,8 +17,10 @@ pub mod scc;
 
 pub use classify::{Classifier, Model, Split, SvmKernel};
 pub use cv::{
-    auc, cross_validate, one_vs_one, roc, Confusion, CvParams, CvReport, Metrics, Recipe, Tune,
+    auc, class_auc, cross_validate, cross_validate_classes, one_vs_one, roc, Confusion, CvParams,
+    CvReport, Fitted, Learner, Metrics, Recipe, Repeat, Tune,
 };
+pub use estimator::{Estimator, Predictor};
 pub use features::{shape_feature, Mode};
 pub use grouped::{GroupedModel, GroupedParams, Pooling};
 pub use pca::{pca, Pca};
@@ -33,4 +36,7 @@ pub enum LearnError {
     /// A numerical step failed (a decomposition did not converge, the solver failed).
     #[error("numerical failure: {0}")]
     Numerical(String),
+    /// An estimator from another crate (a Gaussian-process classifier) failed: its message.
+    #[error("{0}")]
+    Model(String),
 }

@@ -46,7 +46,7 @@ fn a_strong_effect_is_found_by_every_classifier() {
         assert!(r.mean.auc >= 0.95, "{}: {:?}", c.describe(), r.mean);
         assert_eq!(r.positives, 20);
         // The pooled matrix counts every sample once per repetition.
-        let p = r.pooled;
+        let p = r.pooled.unwrap();
         assert_eq!(p.tp + p.fn_ + p.tn + p.fp, 3 * 60);
         assert_eq!(p.tp + p.fn_, 3 * 20);
     }
@@ -124,6 +124,7 @@ fn results_are_a_function_of_the_seed() {
     let b = cross_validate(x.as_ref(), &y, &recipe, &quick()).unwrap();
     assert_eq!(a.repeats[0].scores, b.repeats[0].scores);
     assert_eq!(a.pooled, b.pooled);
+    assert_eq!(a.pooled_matrix, b.pooled_matrix);
     let c = cross_validate(x.as_ref(), &y, &recipe, &CvParams { seed: 9, ..quick() }).unwrap();
     assert_ne!(a.repeats[0].scores, c.repeats[0].scores);
     // Repetitions use different folds: their scores differ.
@@ -166,6 +167,143 @@ fn too_few_samples_of_a_class_is_a_clear_error() {
     .unwrap_err();
     assert!(
         e.to_string().contains("at least 2 samples of each class"),
+        "{e}"
+    );
+}
+
+/// A nearest-centroid classifier of any class count: an estimator from outside the crate.
+#[derive(Debug)]
+struct Centroids;
+
+#[derive(Debug)]
+struct FittedCentroids(Vec<Vec<f64>>);
+
+impl spdeshape_learn::Estimator for Centroids {
+    fn describe(&self) -> String {
+        "nearest centroid".into()
+    }
+    fn fit(
+        &self,
+        x: faer::MatRef<'_, f64>,
+        y: &[usize],
+        classes: usize,
+        _seed: u64,
+    ) -> Result<Box<dyn spdeshape_learn::Predictor>, spdeshape_learn::LearnError> {
+        let c = (0..classes)
+            .map(|k| {
+                let idx: Vec<usize> = (0..y.len()).filter(|&i| y[i] == k).collect();
+                (0..x.ncols())
+                    .map(|j| idx.iter().map(|&i| x[(i, j)]).sum::<f64>() / idx.len() as f64)
+                    .collect()
+            })
+            .collect();
+        Ok(Box::new(FittedCentroids(c)))
+    }
+}
+
+impl spdeshape_learn::Predictor for FittedCentroids {
+    fn scores(&self, x: faer::MatRef<'_, f64>) -> Result<Mat<f64>, spdeshape_learn::LearnError> {
+        Ok(Mat::from_fn(x.nrows(), self.0.len(), |i, k| {
+            -(0..x.ncols())
+                .map(|j| (x[(i, j)] - self.0[k][j]).powi(2))
+                .sum::<f64>()
+        }))
+    }
+    fn describe(&self) -> String {
+        "nearest centroid".into()
+    }
+}
+
+#[test]
+fn any_estimator_of_any_class_count_goes_through_the_same_cross_validation() {
+    use spdeshape_learn::{cross_validate_classes, Learner};
+    use std::sync::Arc;
+    // Three classes, each shifted along its own feature, with overlap.
+    let mut r = spdeshape_testkit::rng(5);
+    let y: Vec<usize> = (0..45).map(|i| i % 3).collect();
+    let x = Mat::from_fn(45, 4, |i, j| {
+        r.random_range(-1.0..1.0) + if j == y[i] { 1.2 } else { 0.0 }
+    });
+    let recipe = Recipe {
+        standardize: true,
+        ..Recipe::new(Learner::Estimator(Arc::new(Centroids)))
+    };
+    assert_eq!(recipe.describe(), "standardize + nearest centroid");
+    let cv = CvParams {
+        folds: 5,
+        repeats: 2,
+        ..Default::default()
+    };
+    let calls = std::sync::atomic::AtomicUsize::new(0);
+    let rep = cross_validate_classes(x.as_ref(), &y, 3, &recipe, &cv, &|_, total| {
+        assert_eq!(total, 10);
+        calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    })
+    .unwrap();
+    assert_eq!(calls.into_inner(), 10);
+    assert_eq!((rep.classes, rep.pooled, rep.positives), (3, None, 15));
+    for rp in &rep.repeats {
+        // Accuracy and recalls are the matrix's; the AUC is the mean over classes of the
+        // Mann-Whitney probability that a sample of the class outscores one of another on
+        // the class's own column, counted pair by pair.
+        let m = &rp.matrix;
+        assert_eq!(m.iter().flatten().sum::<usize>(), 45);
+        let diag: usize = (0..3).map(|k| m[k][k]).sum();
+        assert_eq!(rp.metrics.acc, diag as f64 / 45.0);
+        for k in 0..3 {
+            assert_eq!(rp.metrics.recall[k], m[k][k] as f64 / 15.0);
+        }
+        assert!(rp.metrics.sen.is_nan() && rp.scores.is_empty());
+        let s = |i: usize, k: usize| rp.class_scores[i * 3 + k];
+        let mut auc = 0.0;
+        for k in 0..3 {
+            let (mut wins, mut pairs) = (0.0, 0.0);
+            for i in (0..45).filter(|&i| y[i] == k) {
+                for j in (0..45).filter(|&j| y[j] != k) {
+                    pairs += 1.0;
+                    wins += if s(i, k) > s(j, k) {
+                        1.0
+                    } else if s(i, k) == s(j, k) {
+                        0.5
+                    } else {
+                        0.0
+                    };
+                }
+            }
+            auc += wins / pairs / 3.0;
+        }
+        assert!(
+            (rp.metrics.auc - auc).abs() < 1e-12,
+            "{} {auc}",
+            rp.metrics.auc
+        );
+        assert!(rp.metrics.acc > 0.6, "{}", rp.metrics.acc);
+    }
+    // Two classes through the same path: the binary metrics, positive = class 0, and the
+    // decision value s₀ − s₁.
+    let y2: Vec<bool> = y.iter().map(|&c| c == 0).collect();
+    let rep2 = cross_validate(x.as_ref(), &y2, &recipe, &cv).unwrap();
+    let p = rep2.pooled.unwrap();
+    assert_eq!((p.tp + p.fn_, rep2.positives), (2 * 15, 15));
+    assert_eq!(rep2.mean.recall, vec![rep2.mean.sen, rep2.mean.spe]);
+    let first = &rep2.repeats[0];
+    assert_eq!(
+        spdeshape_learn::Confusion::from_scores(&y2, &first.scores),
+        first.confusion.unwrap()
+    );
+    // An SVM separates two classes only, and says so.
+    let e = cross_validate_classes(
+        x.as_ref(),
+        &y,
+        3,
+        &Recipe::new(Classifier::LINEAR_SVM),
+        &cv,
+        &|_, _| {},
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("two classes, not 3") && e.contains("one-vs-one"),
         "{e}"
     );
 }

@@ -350,7 +350,7 @@ pub fn write_subject_report(
         ));
     }
     h.push_str("</body></html>\n");
-    spdeshape_render::write_atomic(path, h.as_bytes()).map_err(|e| crate::error::file_err(path, e))
+    spdeshape_io::write_bytes(path, h.as_bytes()).map_err(|e| crate::error::file_err(path, e))
 }
 
 /// The page style shared by the subject and cohort reports.

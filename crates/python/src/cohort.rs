@@ -5,7 +5,8 @@ use std::path::PathBuf;
 use pyo3::prelude::*;
 
 use spdeshape_cohort::{
-    classify, run_cohort, summarize, ClassifySettings, FeatureKind, InProcess, Manifest,
+    classify, run_cohort, summarize, ClassifierName, ClassifySettings, FeatureKind, InProcess,
+    Manifest,
 };
 use spdeshape_learn::{CvParams, Pooling};
 use spdeshape_pipeline::SubjectSettings;
@@ -13,7 +14,7 @@ use spdeshape_pipeline::SubjectSettings;
 use crate::convert::json;
 use crate::error::{parameter, IntoPy};
 use crate::progress;
-use crate::shape::{classifier, mode_of};
+use crate::shape::mode_of;
 
 /// Runs every subject of the manifest into `outdir` (`jobs` at a time, finished subjects
 /// skipped) with the subject pipeline's settings; the cohort summary as a dict.
@@ -186,7 +187,7 @@ pub fn cohort_manifest(
 /// Classifies the subjects of a cohort folder by group: the report (every feature, landmark
 /// count and classifier; mean ± std of ACC, SEN, SPE, AUC) as a dict.
 #[pyfunction]
-#[pyo3(signature = (outdir, groups, features=vec!["thfs".to_string()], landmarks=vec![200], classifiers=Vec::new(), mode="pca_axes", folds=10, repeats=10, seed=0, standardize=false, pca=None, tune=false, pooling="concat", field=None, template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0, covariates=Vec::new(), descriptors_at="landmarks".to_string(), annot=None))]
+#[pyo3(signature = (outdir, groups, features=vec!["thfs".to_string()], landmarks=vec![200], classifiers=Vec::new(), mode="pca_axes", folds=10, repeats=10, seed=0, standardize=false, pca=None, tune=false, pooling="concat", field=None, template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0, covariates=Vec::new(), descriptors_at="landmarks".to_string(), annot=None, layers=None, inducing=None, epochs=None, batch_size=None, lr=None, predict_samples=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn cohort_classify<'py>(
     py: Python<'py>,
@@ -211,6 +212,12 @@ pub fn cohort_classify<'py>(
     covariates: Vec<String>,
     descriptors_at: String,
     annot: Option<PathBuf>,
+    layers: Option<String>,
+    inducing: Option<usize>,
+    epochs: Option<usize>,
+    batch_size: Option<usize>,
+    lr: Option<f64>,
+    predict_samples: Option<usize>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let mut s = table_settings(
         groups,
@@ -230,8 +237,18 @@ pub fn cohort_classify<'py>(
     s.covariates = covariates;
     s.classifiers = classifiers
         .iter()
-        .map(|c| classifier(c, 1.0, None, 100))
+        .map(|c| c.parse::<ClassifierName>().py())
         .collect::<PyResult<_>>()?;
+    // The deep GP of `dgp`: the library's defaults where an argument is None.
+    if let Some(l) = layers {
+        s.gp.spec.layers = spdeshape_gp::parse_layers(&l).py()?;
+    }
+    let g = &mut s.gp;
+    g.spec.inducing = inducing.unwrap_or(g.spec.inducing);
+    g.training.epochs = epochs.unwrap_or(g.training.epochs);
+    g.training.batch_size = batch_size.unwrap_or(g.training.batch_size);
+    g.training.lr = lr.unwrap_or(g.training.lr);
+    g.predict_samples = predict_samples.unwrap_or(g.predict_samples);
     s.cv = CvParams {
         folds,
         repeats,

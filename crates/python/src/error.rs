@@ -150,6 +150,17 @@ impl Classify for LearnError {
     }
 }
 
+impl Classify for spdeshape_gp::GpError {
+    fn kind(&self) -> Kind {
+        match self {
+            spdeshape_gp::GpError::Parameter(_) | spdeshape_gp::GpError::Model(_) => {
+                Kind::Parameter
+            }
+            _ => Kind::Solver,
+        }
+    }
+}
+
 impl Classify for spdeshape_meshgen::MeshgenError {
     fn kind(&self) -> Kind {
         match self {

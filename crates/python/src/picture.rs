@@ -113,6 +113,6 @@ pub fn view(
         }
     }
     .py()?;
-    py.detach(|| spdeshape_render::write_atomic(&output, page.as_bytes()).py())?;
+    py.detach(|| spdeshape_io::write_bytes(&output, page.as_bytes()).py())?;
     Ok(())
 }

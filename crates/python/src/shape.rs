@@ -4,10 +4,11 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
+use spdeshape_cohort::ClassifierName;
 use spdeshape_landmarks::{select, GreedyParams, KernelSpec, Method, PpdVariant, WgpWeight};
 use spdeshape_learn::{
     cross_validate as cv_of, pca as pca_of, shape_feature as feature_of, Classifier, CvParams,
-    Mode, Recipe, Split, SvmKernel, Tune,
+    Mode, Recipe, SvmKernel, Tune,
 };
 
 use crate::convert::{json, mat, mat_in, mesh_of};
@@ -154,24 +155,29 @@ pub fn shape_feature<'py>(
     Ok(PyArray1::from_vec(py, v).into_any())
 }
 
-/// The classifier named by the Python arguments.
+/// The classifier named by the Python arguments: a name of
+/// `spdeshape_cohort::ClassifierName` (the command line's), with `c`, `gamma` and `rounds`.
 pub fn classifier(name: &str, c: f64, gamma: Option<f64>, rounds: usize) -> PyResult<Classifier> {
-    match name {
-        "linear-svm" => Ok(Classifier::Svm {
-            kernel: SvmKernel::Linear,
+    let named = name.parse::<ClassifierName>().py()?;
+    match named.classifier() {
+        Some(Classifier::Svm { kernel, .. }) => Ok(Classifier::Svm {
+            kernel: match kernel {
+                SvmKernel::Rbf { .. } => SvmKernel::Rbf { gamma },
+                k => k,
+            },
             c,
         }),
-        "rbf-svm" => Ok(Classifier::Svm {
-            kernel: SvmKernel::Rbf { gamma },
-            c,
-        }),
-        "adaboost" => Ok(Classifier::AdaBoost {
+        Some(Classifier::AdaBoost {
+            learning_rate,
+            split,
+            ..
+        }) => Ok(Classifier::AdaBoost {
             rounds,
-            learning_rate: 1.0,
-            split: Split::Gini,
+            learning_rate,
+            split,
         }),
-        o => Err(parameter(format!(
-            "classifier {o:?} is not \"linear-svm\", \"rbf-svm\" or \"adaboost\""
+        None => Err(parameter(format!(
+            "classifier {name:?} is a deep GP: use cohort_classify(classifiers=[\"dgp\"]) or the gp command"
         ))),
     }
 }
@@ -189,7 +195,7 @@ fn labels(y: &Bound<'_, PyAny>) -> PyResult<Vec<bool>> {
 /// Repeated stratified k-fold cross-validation: the report as a dict (per-repeat metrics,
 /// mean and std of ACC, SEN, SPE and AUC, the pooled confusion matrix, out-of-fold scores).
 #[pyfunction]
-#[pyo3(signature = (x, y, classifier="linear-svm", c=1.0, gamma=None, rounds=100, standardize=false, pca=None, tune=false, folds=10, repeats=10, seed=0, stratified=true))]
+#[pyo3(signature = (x, y, classifier="svm", c=1.0, gamma=None, rounds=100, standardize=false, pca=None, tune=false, folds=10, repeats=10, seed=0, stratified=true))]
 #[allow(clippy::too_many_arguments)]
 pub fn cross_validate<'py>(
     py: Python<'py>,
@@ -228,7 +234,7 @@ pub fn cross_validate<'py>(
 /// Fits a classifier on `(x, y)` and returns the scores of `x_test` (positive: the
 /// positive class).
 #[pyfunction]
-#[pyo3(signature = (x, y, x_test, classifier="linear-svm", c=1.0, gamma=None, rounds=100))]
+#[pyo3(signature = (x, y, x_test, classifier="svm", c=1.0, gamma=None, rounds=100))]
 #[allow(clippy::too_many_arguments)]
 pub fn fit_scores<'py>(
     py: Python<'py>,

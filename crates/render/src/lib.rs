@@ -581,17 +581,11 @@ pub fn encode_png(frame: &Frame) -> Result<Vec<u8>, RenderError> {
     Ok(out)
 }
 
-/// Writes `bytes` to `path` through a temporary file in the same folder, renamed into
-/// place ([`spdeshape_io::write_bytes`]): no partial file is ever left, even when the
-/// process is interrupted.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), RenderError> {
-    spdeshape_io::write_bytes(path, bytes).map_err(|e| RenderError::File {
+/// Writes the frame as a PNG file, atomically ([`spdeshape_io::write_bytes`]: through a
+/// temporary file in the same folder, renamed into place).
+pub fn write_png(path: &Path, frame: &Frame) -> Result<(), RenderError> {
+    spdeshape_io::write_bytes(path, &encode_png(frame)?).map_err(|e| RenderError::File {
         path: path.to_path_buf(),
         message: e.kind.to_string(),
     })
-}
-
-/// Writes the frame as a PNG file, atomically.
-pub fn write_png(path: &Path, frame: &Frame) -> Result<(), RenderError> {
-    write_atomic(path, &encode_png(frame)?)
 }
