@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The peer of `spdeshape bench classify`: scikit-learn's SVC (libsvm, linear kernel, C = 1)
+"""The peer of `spdeshape-bench classify`: scikit-learn's SVC (libsvm, linear kernel, C = 1)
 and AdaBoost (100 decision stumps, learning rate 1) under the same repeated stratified
 k-fold CV on data of the same kind (uniform noise in [-1, 1], every second subject shifted
 by 0.3 in the first 1% of the features), folds run on 2 processes.

@@ -1,12 +1,12 @@
-"""GPyTorch's deep GP on the data of `spdeshape bench gp --write-data DIR`.
+"""GPyTorch's deep GP on the data of `spdeshape-bench gp --write-data DIR`.
 
 The same model as spdeshape's `gac:10,rbf` (docs/benchmarks.md, "Deep GPs"): a hidden layer of
-10 GPs sharing one GAC kernel (SPEC §7.6, anchors at the layer's inducing points) and a fixed
+10 GPs sharing one GAC kernel (docs/math.md §14.2, anchors at the layer's inducing points) and a fixed
 linear mean (the top 10 right singular vectors of the standardized training inputs, sign-fixed),
 then a last layer of 4 GPs sharing one ARD RBF kernel with zero mean; 64 inducing points per
 layer initialized by k-means (Lloyd from random training rows), whitened Cholesky variational
 distributions (hidden 1e-5 I, last I), softmax likelihood without mixing, DeepApproximateMLL of
-VariationalELBO, Adam, float64. The settings of GPyTorch's DeepGP example (SPEC §9.3): batch
+VariationalELBO, Adam, float64. The settings of GPyTorch's DeepGP example: batch
 1024, lr 0.01, 10 likelihood samples, which a GPyTorch deep GP also uses as the samples through
 the layers.
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `spdeshape bench gp` and GPyTorch's deep GP on the same data, alternating, in one run
+# `spdeshape-bench gp` and GPyTorch's deep GP on the same data, alternating, in one run
 # (scripts/bench-gp-peers.py says how the GPyTorch model matches ours). Creates the virtual
 # environment target/gpytorch on first use (torch from PyPI pulls its CUDA libraries, about
 # 3 GB; torch imports and runs on the CPU with them).
@@ -23,14 +23,14 @@ fi
 target/gpytorch/bin/python -m pip install --quiet --disable-pip-version-check \
   numpy==2.4.6 torch==2.15.0 gpytorch==1.15.2
 data=$(mktemp -d)
-bin=target/release/spdeshape
+bin=target/release/spdeshape-bench
 log=$(mktemp)
 trap 'rm -rf "$data" "$log"' EXIT
 # Run r uses seed r - 1 for the data and both models' initialization and minibatches.
 for r in $(seq 1 "$runs"); do
   seed=$((r - 1))
   echo "== run $r (seed $seed): spdeshape" | tee -a "$log"
-  "$bin" bench gp --epochs "$epochs" --seed "$seed" --write-data "$data" | tee -a "$log"
+  "$bin" gp --epochs "$epochs" --seed "$seed" --write-data "$data" | tee -a "$log"
   echo "== run $r (seed $seed): GPyTorch" | tee -a "$log"
   target/gpytorch/bin/python -W ignore scripts/bench-gp-peers.py "$data" --epochs "$epochs" \
     --seed "$seed" | tee -a "$log"

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The cost of calling spdeshape from Python, beside LaPy on the same mesh in the same run.
 
-    python scripts/bench-python.py [MESH] [-k 50] [--repeats 3] [--spdeshape target/release/spdeshape]
+    python scripts/bench-python.py [MESH] [-k 50] [--repeats 3] [--spdeshape target/release/spdeshape-bench]
 
 MESH defaults to bench-data/pycortex_S1/pia_lh.gii (152,893 vertices; scripts/fetch-data.sh).
 Install the package in release mode first (`pip install .`) and LaPy (`pip install lapy`).
@@ -10,7 +10,7 @@ Prints, per repetition and as medians: the wall time of `spdeshape.eigenpairs` i
 the Rust time inside it (assembly and eigensolve, `info["rust_seconds"]`), the overhead of
 the call (wall minus Rust: reading the arrays, building the mesh, returning numpy) and its
 share of the Rust time, and LaPy's `Solver(mesh).eigs(k)` on the same mesh. With
-`--spdeshape`, also the binary's own `bench spectrum` on the file, for the time without
+`--spdeshape`, also `spdeshape-bench spectrum` on the file, for the time without
 Python at all.
 """
 
@@ -29,7 +29,7 @@ p = argparse.ArgumentParser()
 p.add_argument("mesh", nargs="?", default="bench-data/pycortex_S1/pia_lh.gii")
 p.add_argument("-k", type=int, default=50, help="eigenpairs, the null one included (as LaPy counts)")
 p.add_argument("--repeats", type=int, default=3)
-p.add_argument("--spdeshape", help="the spdeshape binary, to run `bench spectrum` on the file too")
+p.add_argument("--spdeshape", help="the spdeshape-bench binary, to run `spdeshape-bench spectrum` on the file too")
 p.add_argument("--no-lapy", action="store_true")
 a = p.parse_args()
 
@@ -70,10 +70,10 @@ if not a.no_lapy:
 
 if a.spdeshape:
     out = subprocess.run(
-        [a.spdeshape, "bench", "spectrum", "--no-cube", "--surface", a.mesh, "-k", str(a.k - 1)],
+        [a.spdeshape, "spectrum", "--no-cube", "--surface", a.mesh, "-k", str(a.k - 1)],
         check=True, capture_output=True, text=True,
     ).stdout
-    print("spdeshape bench spectrum (no Python):")
+    print("spdeshape-bench spectrum (no Python):")
     for line in out.splitlines():
         if "total" in line or "assembly" in line or "vertices" in line:
             print("  " + line.strip())

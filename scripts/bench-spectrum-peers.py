@@ -35,7 +35,7 @@ import time
 
 def kuhn_cube(n):
     """The unit cube of n^3 cells, each split into the 6 Kuhn tets around its main diagonal:
-    the mesh of `spdeshape bench spectrum` (vertex (i, j, k) is i + (n+1)(j + (n+1)k))."""
+    the mesh of `spdeshape-bench spectrum` (vertex (i, j, k) is i + (n+1)(j + (n+1)k))."""
     import numpy as np
 
     s = n + 1

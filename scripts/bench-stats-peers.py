@@ -1,6 +1,6 @@
-"""The peer of `spdeshape bench stats`: MNE-Python's TFCE permutation test on the same data.
+"""The peer of `spdeshape-bench stats`: MNE-Python's TFCE permutation test on the same data.
 
-    ./target/release/spdeshape bench stats --peer target/bench-stats
+    ./target/release/spdeshape-bench stats --peer target/bench-stats
     target/pyenv/bin/python scripts/bench-stats-peers.py target/bench-stats --dh DH --permutations 50
 
 reads y.npy (subjects x vertices), faces.npy and group.npy that the benchmark wrote, runs

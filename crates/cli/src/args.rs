@@ -283,16 +283,9 @@ value_enum!(
     }
 );
 
-value_enum!(
-    /// Factorization precision of the heat method.
-    PrecisionArg => spdeshape_descriptors::GeodesicPrecision {
-        /// Mixed where the factorization is dominated by large dense blocks.
-        Auto = spdeshape_descriptors::GeodesicPrecision::Auto,
-        /// `f32` factors refined to an `f64` componentwise backward error of 1e-14.
-        Mixed = spdeshape_descriptors::GeodesicPrecision::Mixed,
-        /// `f64` factors.
-        Double = spdeshape_descriptors::GeodesicPrecision::Double,
-    }
+library_enum!(
+    /// Factorization precision of the heat method (`spdeshape_descriptors::GeodesicPrecision`).
+    PrecisionArg => spdeshape_descriptors::GeodesicPrecision
 );
 
 value_enum!(

@@ -1,21 +1,16 @@
 //! `spdeshape describe`, `spdeshape geodesic` and `spdeshape bench descriptors`.
 use std::path::{Path, PathBuf};
-use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use spdeshape_descriptors::{
-    curvatures, hks_normalized, sihks, siwks, siwks_distance_map, wks, Descriptor, HeatGeodesics,
-    HksNorm, SihksParams, SiwksNorm, WksParams,
+    curvatures, hks_normalized, sihks, siwks, wks, Descriptor, HksNorm, SihksParams, SiwksNorm,
+    WksParams,
 };
-use spdeshape_fem::FemParams;
 use spdeshape_io::{Data, Format, ReadOptions, WriteOptions};
-use spdeshape_mesh::{shapes, Field, Fields};
-use spdeshape_spectrum::{eigenpairs_beyond_null, EigenParams};
+use spdeshape_mesh::{Field, Fields};
 
 use crate::args::{BoundaryArg, FemArgs, HksNormArg, PrecisionArg, RepairArgs, SiwksNormArg};
-
-use crate::spectrum::operators;
 
 /// Options of `spdeshape describe`.
 #[derive(Args)]
@@ -96,51 +91,6 @@ pub struct GeodesicArgs {
     output: PathBuf,
 }
 
-/// Options of `spdeshape bench descriptors`.
-#[derive(Args)]
-pub struct BenchDescriptorsArgs {
-    /// Cubes per side of the Kuhn cube (52 gives 148,877 vertices).
-    #[arg(long, default_value_t = 52)]
-    cells: usize,
-    /// Mesh for SIWKS and the distance map (default: the cube).
-    #[arg(long)]
-    surface: Option<PathBuf>,
-    /// Non-null eigenpairs.
-    #[arg(short, default_value_t = 50)]
-    k: usize,
-    /// SIWKS energies.
-    #[arg(long, default_value_t = 100)]
-    energies: usize,
-    /// Neighbours of the distance map.
-    #[arg(long, default_value_t = 20)]
-    knn: usize,
-    /// Further geodesic sources to time.
-    #[arg(long, default_value_t = 5)]
-    sources: usize,
-    /// Geodesic factorization precision (see `geodesic --precision`).
-    #[arg(long, value_enum, default_value = "auto")]
-    precision: PrecisionArg,
-    /// Only the geodesics (skip the spectrum, SIWKS and the distance map).
-    #[arg(long)]
-    geodesics_only: bool,
-    /// Mesh for the geodesics (default: the cube).
-    #[arg(long)]
-    geodesic_mesh: Option<PathBuf>,
-}
-
-/// `spdeshape bench descriptors`.
-pub fn bench(a: BenchDescriptorsArgs) -> Result<()> {
-    if !a.geodesics_only {
-        bench_siwks(a.cells, a.surface.as_deref(), a.k, a.energies, a.knn)?;
-    }
-    bench_geodesics(
-        a.cells,
-        a.geodesic_mesh.as_deref(),
-        a.sources,
-        a.precision.into(),
-    )
-}
-
 fn field(name: &str, d: &Descriptor) -> Field {
     spdeshape_spectrum::store::matrix_field(name, &d.values)
 }
@@ -210,8 +160,11 @@ pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
     (loaded.data, repaired) = a.repair.apply(loaded.data)?;
     let norm: SiwksNorm = a.siwks_norm.into();
     let all = !(a.hks || a.sihks || a.wks || a.siwks || a.curvature);
-    let ops =
-        operators(&loaded.data, &a.fem.params()).with_context(|| a.input.display().to_string())?;
+    let ops = spdeshape_pipeline::operators(
+        &loaded.data,
+        &a.input.display().to_string(),
+        &a.fem.params(),
+    )?;
     let mut out = Vec::new();
     if all || a.hks || a.sihks || a.wks || a.siwks {
         let spec = crate::spectrum::eigenpairs_with_progress(&ops, a.k, quiet)
@@ -253,7 +206,7 @@ pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
         let surface = match &loaded.data {
             Data::Tri(m) => m.clone(),
             Data::Tet(m) => m.boundary_mesh()?,
-            _ => unreachable!("operators() accepted the mesh"),
+            _ => unreachable!("spdeshape_pipeline::operators accepted the mesh"),
         };
         let c = curvatures(&surface);
         out.push(Field::scalar("gaussian_curvature", c.gaussian));
@@ -282,7 +235,7 @@ pub fn geodesic(a: GeodesicArgs, quiet: bool) -> Result<()> {
     let params = spdeshape_descriptors::GeodesicParams {
         m: a.time_factor,
         boundary: a.boundary.into(),
-        precision: a.precision.into(),
+        precision: a.precision.0,
     };
     let mut loaded = spdeshape_io::read(&a.mesh, &ReadOptions::default())?;
     let repaired;
@@ -292,153 +245,11 @@ pub fn geodesic(a: GeodesicArgs, quiet: bool) -> Result<()> {
         .iter()
         .map(|&s| repaired.vertex(s))
         .collect::<Result<Vec<_>>>()?;
-    let g = heat_geodesics(&loaded.data, &a.mesh.display().to_string(), &params)?;
+    let g =
+        spdeshape_pipeline::heat_geodesics(&loaded.data, &a.mesh.display().to_string(), &params)?;
     let d = g
         .distance(&sources)
         .with_context(|| a.mesh.display().to_string())?;
     write_fields(&loaded.data, vec![Field::scalar("distance", d)], &a.output)?;
     repaired.write(&a.output, quiet)
-}
-
-/// The heat-method solver for a triangle or tet mesh read from `name`.
-fn heat_geodesics(
-    data: &Data,
-    name: &str,
-    params: &spdeshape_descriptors::GeodesicParams,
-) -> Result<HeatGeodesics> {
-    Ok(match data {
-        Data::Tri(mesh) => HeatGeodesics::for_tri_with(mesh, params)?,
-        Data::Tet(mesh) => HeatGeodesics::for_tet_with(mesh, params)?,
-        other => bail!(
-            "geodesic distances need a triangle or tetrahedral mesh, but {name} holds a {}",
-            other.kind_name()
-        ),
-    })
-}
-
-/// The mesh at `path` with its name, or the `cells`³ Kuhn cube (benchmarks).
-fn mesh_or_cube(path: Option<&Path>, cells: usize) -> Result<(String, Data)> {
-    Ok(match path {
-        Some(p) => (
-            p.display().to_string(),
-            spdeshape_io::read(p, &ReadOptions::default())?.data,
-        ),
-        None => (
-            format!("the Kuhn cube {cells}^3"),
-            Data::Tet(shapes::kuhn_box([cells; 3], [1.0; 3])),
-        ),
-    })
-}
-
-/// `spdeshape bench descriptors`, first part: SIWKS and the distance map on a surface (or
-/// the cube's vertices) from a `k`-pair spectrum.
-fn bench_siwks(
-    cells: usize,
-    surface: Option<&Path>,
-    k: usize,
-    energies: usize,
-    knn: usize,
-) -> Result<()> {
-    let (name, data) = mesh_or_cube(surface, cells)?;
-    let ops = operators(&data, &FemParams::default())?;
-    let t = Instant::now();
-    let (spec, _) = eigenpairs_beyond_null(&ops, k, &EigenParams::default(), &mut |_, _| {})?;
-    let t_spec = t.elapsed().as_secs_f64();
-    let pts = data.vertices().unwrap_or(&[]).to_vec();
-    println!(
-        "{name}: {} vertices, spectrum of {k} pairs in {t_spec:.2} s (not counted below)",
-        pts.len()
-    );
-    let t = Instant::now();
-    let w = siwks(
-        &spec,
-        ops.info.dim,
-        ops.info.measure,
-        SiwksNorm::LambdaPow,
-        &WksParams {
-            n_energies: energies,
-            ..Default::default()
-        },
-    )?;
-    println!(
-        "  SIWKS, {energies} energies      {:.3} s",
-        t.elapsed().as_secs_f64()
-    );
-    let t = Instant::now();
-    let s = siwks_distance_map(&pts, &w, knn)?;
-    println!(
-        "  distance map, k = {knn}      {:.3} s   ({} non-zeros)",
-        t.elapsed().as_secs_f64(),
-        s.val().len()
-    );
-    Ok(())
-}
-
-/// `spdeshape bench descriptors`, second part: heat-method geodesics on the Kuhn cube.
-fn bench_geodesics(
-    cells: usize,
-    mesh: Option<&Path>,
-    sources: usize,
-    precision: spdeshape_descriptors::GeodesicPrecision,
-) -> Result<()> {
-    let (name, data) = mesh_or_cube(mesh, cells)?;
-    let params = spdeshape_descriptors::GeodesicParams {
-        precision,
-        ..Default::default()
-    };
-    let t = Instant::now();
-    let g = heat_geodesics(&data, &name, &params)?;
-    let setup = t.elapsed().as_secs_f64();
-    let n = data.vertices().map_or(0, <[_]>::len);
-    let t = Instant::now();
-    let (_, info) = g.distance_with_info(&[0])?;
-    let first = t.elapsed().as_secs_f64();
-    let [fh, _] = g.factor_infos();
-    println!(
-        "  heat geodesics on {name} ({n} vertices), {precision:?} precision: factors in {:?}",
-        fh.precision
-    );
-    println!("    assembly + factorizations {setup:.3} s");
-    let [fh, fp] = g.factor_infos();
-    println!(
-        "      {:.3e} multiply-adds per factorization, {:.0} per factor entry (auto picks f32 from {})",
-        fh.flops,
-        fh.flops / fh.nnz_l as f64,
-        spdeshape_descriptors::MIXED_MIN_DENSITY
-    );
-    println!(
-        "      ordering {:.3} s, symbolic {:.3} s, numeric heat {:.3} s and Poisson {:.3} s side by side, nnz(L) {}",
-        fh.ordering_seconds, fh.symbolic_seconds, fh.numeric_seconds, fp.numeric_seconds, fh.nnz_l
-    );
-    println!(
-        "    first source              {first:.3} s   (setup + first: {:.3} s)",
-        setup + first
-    );
-    let show = |name: &str, r: &spdeshape_spectrum::RefineInfo| {
-        println!(
-            "      {name}: {} factor applications, componentwise backward error {:.1e}{}",
-            r.solves,
-            r.backward_error,
-            if r.fell_back {
-                ", fell back to f64"
-            } else {
-                ""
-            }
-        );
-    };
-    show("heat step   ", &info.heat);
-    show("Poisson step", &info.poisson);
-    let t = Instant::now();
-    for s in 1..=sources {
-        let _ = g.distance(&[(s * 7919) % n])?;
-    }
-    println!(
-        "    each further source       {:.3} s   (mean of {sources}; f64 fallbacks {:?})",
-        t.elapsed().as_secs_f64() / sources.max(1) as f64,
-        g.fallbacks()
-    );
-    if let Some(mib) = crate::spectrum::peak_mib() {
-        println!("    peak memory               {:.2} GB", mib / 1024.0);
-    }
-    Ok(())
 }

@@ -7,19 +7,18 @@ use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 
 mod args;
-mod bench;
 mod cohort;
 mod convert;
 mod describe;
 mod gm;
 mod gp;
 mod info;
-mod lmk;
+mod landmarks;
 mod plot;
 mod render;
 mod spectrum;
 mod subject;
-mod thick;
+mod thickness;
 
 /// Shape analysis by solving PDEs on triangle surfaces, tetrahedral volumes and point clouds.
 #[derive(Parser)]
@@ -73,12 +72,12 @@ enum Command {
     /// vertices the decimation removed located on the mesh and interpolated, which needs
     /// --pial and --white; NaN on the medial wall); a mesh output (.vtu) gets the mesh with point fields heat,
     /// thickness_METHOD and trajectory_end and tet fields heat_gradient and heat_flux.
-    Thickness(thick::ThicknessArgs),
+    Thickness(thickness::ThicknessArgs),
     /// The tetrahedral heat-flow signature: the heat kernel between each pial vertex and
     /// the end of its trajectory on the white surface at STEPS times t_s = t0 + s*dt,
     /// dt = dt_factor/lambda_max (docs/math.md). Writes #pairs by steps (.npy); --vector
     /// writes the first 2 principal axes (2 x steps values).
-    Thfs(thick::ThfsArgs),
+    Thfs(thickness::ThfsArgs),
     /// Gaussian-process landmarks by maximal posterior variance (pivoted Cholesky) with a
     /// feature-map kernel K = Psi^T diag(w) Psi: ppd (periodic potential diffusion), mgp
     /// (SIWKS distance map and heat-flow entropy; gray-matter tet meshes), hk and wgp (Gao
@@ -86,11 +85,11 @@ enum Command {
     /// matern, and saliency (mesh saliency, Lee et al. 2005: the most salient vertices, no
     /// update). Writes OUT.tsv (order, vertex, variance); --fields writes the mesh with
     /// saliency (posterior variance), prior_variance, landmark_order.
-    Landmarks(lmk::LandmarksArgs),
+    Landmarks(landmarks::LandmarksArgs),
     /// The accumulated-curvature (AC) curve of each method's landmarks on a surface, with
     /// the greedy-by-curvature reference ("max"): AC_k = ln sum_{j<=k} (|z GC| + |z MC|).
     /// Writes a PNG plot and a TSV table (default: the PNG name with .tsv).
-    Ac(lmk::AcArgs),
+    Ac(landmarks::AcArgs),
     /// The one-subject pipeline: gray-matter mesh, spectrum, heat field and thickness,
     /// tHFS, SIWKS and landmarks, all under OUTDIR, with summary.json (what ran, how long,
     /// every warning). A stage whose outputs exist with the same settings and inputs is not
@@ -121,11 +120,6 @@ enum Command {
         #[command(subcommand)]
         what: cohort::SimulateCommand,
     },
-    /// Benchmarks (not tests): print timings and figures.
-    Bench {
-        #[command(subcommand)]
-        what: bench::BenchCommand,
-    },
     /// List the formats spdeshape reads and writes.
     Formats,
 }
@@ -154,17 +148,16 @@ fn run(cli: Cli) -> Result<()> {
         Command::Describe(a) => describe::run(a, quiet),
         Command::Geodesic(a) => describe::geodesic(a, quiet),
         Command::GmMesh(a) => gm::run(a, quiet),
-        Command::Thickness(a) => thick::thickness(a, quiet),
-        Command::Thfs(a) => thick::thfs_cmd(a, quiet),
-        Command::Landmarks(a) => lmk::landmarks(a, quiet),
-        Command::Ac(a) => lmk::ac(a, quiet),
+        Command::Thickness(a) => thickness::thickness(a, quiet),
+        Command::Thfs(a) => thickness::thfs_cmd(a, quiet),
+        Command::Landmarks(a) => landmarks::landmarks(a, quiet),
+        Command::Ac(a) => landmarks::ac(a, quiet),
         Command::Subject(a) => subject::run(a, quiet),
         Command::Render(a) => render::run(a, quiet),
         Command::View(a) => render::view(a, quiet),
         Command::Cohort { what } => cohort::run(what, quiet),
         Command::Gp { what } => gp::run(what, quiet),
         Command::Simulate { what } => cohort::simulate(what, quiet),
-        Command::Bench { what } => bench::run(what),
         Command::Formats => {
             print!("{}", spdeshape_io::Format::table());
             Ok(())

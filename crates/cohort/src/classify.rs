@@ -1,7 +1,8 @@
 //! The cohort classification report (docs/cohorts.md): for each feature kind, landmark
 //! count and classifier, repeated stratified k-fold CV of the finished subjects of the chosen
-//! groups (SPEC §11.1 conventions), one row of ACC/SEN/SPE/AUC (mean ± std), both class
+//! groups (docs/math.md §11 conventions), one row of ACC/SEN/SPE/AUC (mean ± std), both class
 //! recalls, the MATLAB-default swapped figures, the pooled confusion matrix and the ROC curve.
+use spdeshape_pipeline::SubjectOutputs;
 use std::path::Path;
 
 use std::sync::Arc;
@@ -16,7 +17,7 @@ use spdeshape_learn::{
 use spdeshape_spectrum::store::path_with;
 
 use crate::features::{read_field, subject_features, template_vertices, FeatureKind};
-use crate::run::CohortSummary;
+use crate::summary::CohortSummary;
 use crate::template::{subject_sphere, Resample, Resampler, Template};
 use crate::CohortError;
 
@@ -658,7 +659,7 @@ pub(crate) fn descriptor_table(
         let mut inputs: Vec<usize> = rows.iter().flatten().map(|x| x.0).collect();
         inputs.sort_unstable();
         inputs.dedup();
-        let gm_path = sdir.join("gm.vtu");
+        let gm_path = SubjectOutputs::in_folder(&sdir).gm;
         let mesh = spdeshape_pipeline::read_tet(&gm_path)?;
         let gm = spdeshape_thickness::GrayMatter::new(&mesh)
             .map_err(|e| CohortError::Pipeline(e.into()))?;
@@ -971,7 +972,14 @@ pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, 
             let mut per: Vec<Vec<f64>> = vec![Vec::new(); samples.len()];
             let mut names_all = Vec::new();
             for hemi in &hemis {
-                let vt = vertex_table(dir, &summary, &samples, hemi, "thickness.shape.gii", s)?;
+                let vt = vertex_table(
+                    dir,
+                    &summary,
+                    &samples,
+                    hemi,
+                    spdeshape_pipeline::layout::THICKNESS,
+                    s,
+                )?;
                 let a = annot_for(s.annot.as_deref(), hemi, vt.points.len(), hemis.len())?;
                 let (means, names) = region_means(&vt, &a);
                 for (p, m) in per.iter_mut().zip(means) {
@@ -1001,7 +1009,7 @@ pub fn feature_tables(dir: &Path, s: &ClassifySettings) -> Result<CohortTables, 
         for hemi in &hemis {
             if on_template {
                 let name = match (kind, s.field.as_deref()) {
-                    (FeatureKind::Thickness, _) => "thickness.shape.gii",
+                    (FeatureKind::Thickness, _) => spdeshape_pipeline::layout::THICKNESS,
                     (_, Some(f)) => f,
                     (_, None) => {
                         return Err(CohortError::Setting(
@@ -1203,7 +1211,7 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
                 });
             }
             if pairs.len() > 1 {
-                // The mean over the one-vs-one problems (SPEC §11.1, Table 6).
+                // The mean over the one-vs-one problems (docs/math.md §11, Table 6).
                 let pooled = rows[first_row..].iter().fold([0; 4], |a, r| {
                     [
                         a[0] + r.pooled[0],
@@ -1283,7 +1291,14 @@ pub fn thickness_t(
     }
     let mut out = Vec::new();
     for hemi in hemispheres(&samples) {
-        let vt = vertex_table(dir, &summary, &samples, &hemi, "thickness.shape.gii", s)?;
+        let vt = vertex_table(
+            dir,
+            &summary,
+            &samples,
+            &hemi,
+            spdeshape_pipeline::layout::THICKNESS,
+            s,
+        )?;
         let n = vt.points.len();
         out.extend((0..n).map(|v| {
             let stat = |g: usize| {

@@ -13,6 +13,7 @@
 //!   These are made by [`crate::feature_tables`], which sees all subjects at once.
 //! * `field`: the same for any per-vertex file the subject folders hold (curvature, a
 //!   thickness of another method, ...).
+use spdeshape_pipeline::SubjectOutputs;
 use std::path::Path;
 
 use faer::Mat;
@@ -89,7 +90,7 @@ fn read_matrix(path: &Path) -> Result<Mat<f64>, CohortError> {
 /// index (each is checked against the subject's rows where they are used).
 pub fn read_landmarks(dir: &Path) -> Result<Vec<usize>, CohortError> {
     Ok(spdeshape_pipeline::read_selection(
-        &dir.join("landmarks.tsv"),
+        &SubjectOutputs::in_folder(dir).landmarks,
         usize::MAX,
     )?)
 }
@@ -112,7 +113,7 @@ fn first(dir: &Path, lm: &[usize], n: usize, rows: usize) -> Result<Vec<usize>, 
     if lm.len() < n {
         return Err(CohortError::Setting(format!(
             "{} holds {} landmarks but {n} were asked for; ask for at most {} or rerun the subjects with more (`subject --landmarks`)",
-            dir.join("landmarks.tsv").display(),
+            SubjectOutputs::in_folder(dir).landmarks.display(),
             lm.len(),
             lm.len()
         )));
@@ -141,7 +142,7 @@ pub fn subject_features(
     };
     match kind {
         FeatureKind::Thfs => {
-            let m = read_matrix(&dir.join("thfs.vector.npy"))?;
+            let m = read_matrix(&SubjectOutputs::in_folder(dir).thfs_vector)?;
             let v: Vec<f64> = (0..m.nrows())
                 .flat_map(|i| (0..m.ncols()).map(move |j| (i, j)))
                 .map(|(i, j)| m[(i, j)])
@@ -206,7 +207,7 @@ pub fn descriptor_rows(
     };
     match kind {
         FeatureKind::Siwks => {
-            let p = dir.join("siwks.npy");
+            let p = SubjectOutputs::in_folder(dir).siwks;
             let m = read_matrix(&p)?;
             match rows {
                 None => Ok(m),
@@ -214,7 +215,7 @@ pub fn descriptor_rows(
             }
         }
         FeatureKind::Wks | FeatureKind::Sihks => {
-            let base = dir.join("spectrum");
+            let base = SubjectOutputs::in_folder(dir).spectrum;
             let (spec, _) = spdeshape_spectrum::read_spectrum(&base, None)
                 .map_err(|e| CohortError::Setting(e.to_string()))?;
             let sub = match rows {

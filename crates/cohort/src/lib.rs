@@ -19,6 +19,7 @@ pub mod run;
 pub mod shapes;
 pub mod simulate;
 pub mod stats;
+pub mod summary;
 pub mod template;
 
 pub use classify::{
@@ -28,11 +29,10 @@ pub use classify::{
 pub use features::FeatureKind;
 pub use manifest::{Manifest, Subject};
 pub use qc::Qc;
-pub use run::{
-    run_cohort, subject_dir, summarize, CohortRow, CohortSummary, Event, InProcess, SubjectRunner,
-};
+pub use run::{run_cohort, summarize, ChildProcess, Event, InProcess, SubjectRunner};
 pub use simulate::{read_region, simulate_cohort, SimulateSettings};
 pub use stats::{group_stats, write_stats, StatsResult, StatsSettings};
+pub use summary::{subject_dir, CohortRow, CohortSummary};
 pub use template::{Resample, Resampler, SphereLocator, Template};
 
 /// Why a cohort step failed. Subject failures are not errors of the cohort: they are

@@ -1,5 +1,6 @@
 //! QC figures of a finished subject, read from its folder: what the meshing repaired, the
 //! mesh quality, the eigen residuals and the thickness range.
+use spdeshape_pipeline::SubjectOutputs;
 use std::path::Path;
 
 use serde_json::Value;
@@ -71,7 +72,7 @@ fn json(path: &Path) -> Option<Value> {
 /// `thickness.shape.gii` hold); missing files leave their figures `None`.
 pub fn subject_qc(dir: &Path) -> Qc {
     let mut q = Qc::default();
-    if let Some(gm) = json(&dir.join("gm.json")) {
+    if let Some(gm) = json(&SubjectOutputs::in_folder(dir).gm_report) {
         q.vertices = gm["vertices"].as_u64();
         q.tets = gm["tets"].as_u64();
         q.defects = gm["defects_initial"]["pairs"].as_u64();
@@ -87,7 +88,7 @@ pub fn subject_qc(dir: &Path) -> Qc {
             (a, b) => a.or(b),
         };
     }
-    if let Some(sum) = json(&dir.join("summary.json")) {
+    if let Some(sum) = json(&SubjectOutputs::in_folder(dir).summary) {
         for st in sum["stages"].as_array().into_iter().flatten() {
             match st["stage"].as_str() {
                 Some("gm-mesh") => q.min_quality = st["details"]["min_quality"].as_f64(),
@@ -96,7 +97,10 @@ pub fn subject_qc(dir: &Path) -> Qc {
             }
         }
     }
-    if let Ok(l) = spdeshape_io::read(&dir.join("thickness.shape.gii"), &Default::default()) {
+    if let Ok(l) = spdeshape_io::read(
+        &SubjectOutputs::in_folder(dir).thickness,
+        &Default::default(),
+    ) {
         if let Some(f) = l.data.point_fields().get("thickness") {
             // The medial wall holds 0; NaN marks failed trajectories.
             let c: Vec<f64> = f

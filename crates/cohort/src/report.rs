@@ -9,7 +9,7 @@ use spdeshape_pipeline::report::{escape, STYLE};
 
 use crate::classify::ClassifyReport;
 use crate::qc::Qc;
-use crate::run::CohortSummary;
+use crate::summary::CohortSummary;
 use crate::CohortError;
 
 fn pm(v: &(f64, f64)) -> String {

@@ -12,15 +12,16 @@ use std::sync::Mutex;
 use std::time::{Instant, UNIX_EPOCH};
 
 use serde::{Deserialize, Serialize};
-use spdeshape_pipeline::{run_subject, SubjectSettings};
+use spdeshape_pipeline::{run_subject, SubjectOutputs, SubjectSettings};
 
 use crate::manifest::{Manifest, Subject};
 use crate::qc::{subject_qc, Qc};
+use crate::summary::{subject_dir, CohortRow, CohortSummary};
 use crate::{file_err, CohortError};
 
 /// Runs one subject. Implementations: [`InProcess`] (the library pipeline in this process) and
-/// the command-line tool's child-process runner (a crash or kill of one subject cannot take
-/// the cohort down).
+/// [`ChildProcess`] (`spdeshape subject` in a child process, so that a crash or kill of one
+/// subject cannot take the cohort down).
 pub trait SubjectRunner: Sync {
     /// Runs `subject` into `outdir`; the error is one line.
     ///
@@ -61,6 +62,66 @@ impl SubjectRunner for InProcess {
     }
 }
 
+/// Runs each subject as `spdeshape subject` in a child process: a crash, an abort or a kill
+/// (out of memory) of one subject is that subject's failure, not the cohort's. The error is
+/// the child's last line of standard error, or the signal that killed it.
+#[derive(Clone, Debug)]
+pub struct ChildProcess {
+    /// The `spdeshape` executable.
+    pub exe: PathBuf,
+    /// Options after `spdeshape subject --pial P --white W [--mask M] -o DIR`.
+    pub options: Vec<String>,
+}
+
+impl SubjectRunner for ChildProcess {
+    fn run(&self, s: &Subject, outdir: &Path) -> Result<(), String> {
+        let mut c = std::process::Command::new(&self.exe);
+        c.arg("--quiet")
+            .arg("subject")
+            .arg("--pial")
+            .arg(&s.pial)
+            .arg("--white")
+            .arg(&s.white);
+        if let Some(m) = &s.mask {
+            c.arg("--mask").arg(m);
+        }
+        c.arg("-o").arg(outdir).args(&self.options);
+        let out = c
+            .stdin(std::process::Stdio::null())
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::piped())
+            .output()
+            .map_err(|e| format!("cannot start {}: {e}", self.exe.display()))?;
+        if out.status.success() {
+            return Ok(());
+        }
+        let text = String::from_utf8_lossy(&out.stderr);
+        let last = text
+            .lines()
+            .rev()
+            .find(|l| !l.trim().is_empty())
+            .map(|l| l.trim().trim_start_matches("error: ").to_string());
+        #[cfg(unix)]
+        {
+            use std::os::unix::process::ExitStatusExt;
+            if let Some(sig) = out.status.signal() {
+                return Err(format!(
+                    "the subject process was killed by signal {sig}{}",
+                    if sig == 9 {
+                        " (out of memory, or killed by hand)"
+                    } else {
+                        ""
+                    }
+                ));
+            }
+        }
+        Err(last.unwrap_or_else(|| format!("the subject process exited with {}", out.status)))
+    }
+    fn settings(&self) -> String {
+        self.options.join(" ")
+    }
+}
+
 /// What the runner reports as it goes.
 #[derive(Clone, Debug)]
 pub enum Event<'a> {
@@ -90,76 +151,6 @@ struct Status {
     error: Option<String>,
     settings: String,
     inputs: Vec<(String, u64, u64)>,
-}
-
-/// One subject in the cohort summary.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct CohortRow {
-    /// Id.
-    pub id: String,
-    /// Group label from the manifest.
-    pub label: Option<String>,
-    /// The subject the row belongs to (the manifest's `subject` column, else the id): the
-    /// rows of one subject (its hemispheres) join their features.
-    #[serde(default)]
-    pub subject: String,
-    /// Hemisphere (`lh` or `rh`).
-    #[serde(default = "default_hemi")]
-    pub hemi: String,
-    /// `done`, `failed` or `missing` (never run).
-    pub status: String,
-    /// Seconds of its last run.
-    pub seconds: f64,
-    /// The error of a failed subject.
-    pub error: Option<String>,
-    /// QC figures of a finished subject.
-    pub qc: Qc,
-    /// The manifest's other columns.
-    pub extra: Vec<(String, String)>,
-}
-
-fn default_hemi() -> String {
-    "lh".into()
-}
-
-/// The cohort summary, also written as `DIR/cohort.tsv` and `DIR/cohort.json`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct CohortSummary {
-    /// The manifest.
-    pub manifest: PathBuf,
-    /// The cohort folder when the summary was written.
-    pub outdir: PathBuf,
-    /// One row per manifest subject, in manifest order.
-    pub rows: Vec<CohortRow>,
-}
-
-impl CohortSummary {
-    /// Subjects that did not finish (failed or never run).
-    pub fn unfinished(&self) -> Vec<&CohortRow> {
-        self.rows.iter().filter(|r| r.status != "done").collect()
-    }
-    /// Reads `DIR/cohort.json`.
-    ///
-    /// # Errors
-    /// [`CohortError::File`] if it is missing or not a cohort summary.
-    pub fn read(outdir: &Path) -> Result<Self, CohortError> {
-        let p = outdir.join("cohort.json");
-        let bytes = std::fs::read(&p).map_err(|e| {
-            file_err(
-                &p,
-                format!(
-                    "{e}; run `spdeshape cohort run` (or `cohort summarize`) on this folder first"
-                ),
-            )
-        })?;
-        serde_json::from_slice(&bytes)
-            .map_err(|e| file_err(&p, format!("not a cohort summary: {e}")))
-    }
-}
-
-/// `DIR/subjects/ID`.
-pub fn subject_dir(outdir: &Path, id: &str) -> PathBuf {
-    outdir.join("subjects").join(id)
 }
 
 fn status_path(outdir: &Path, id: &str) -> PathBuf {
@@ -224,7 +215,7 @@ pub fn run_cohort(
         let inp = inputs(s);
         let done = read_status(outdir, &s.id)
             .is_some_and(|st| st.status == "done" && st.settings == settings && st.inputs == inp)
-            && dir.join("summary.json").is_file();
+            && SubjectOutputs::in_folder(&dir).is_finished();
         if done {
             observer(&Event::Done {
                 id: &s.id,
@@ -297,7 +288,7 @@ pub fn summarize(manifest: &Manifest, outdir: &Path) -> Result<CohortSummary, Co
         .map(|s| {
             let dir = subject_dir(outdir, &s.id);
             let st = read_status(outdir, &s.id);
-            let finished = dir.join("summary.json").is_file();
+            let finished = SubjectOutputs::in_folder(&dir).is_finished();
             let (status, seconds, error) = match st {
                 Some(st) if st.status == "failed" => ("failed", st.seconds, st.error),
                 Some(st) if finished => ("done", st.seconds, None),
@@ -357,7 +348,7 @@ pub fn summarize(manifest: &Manifest, outdir: &Path) -> Result<CohortSummary, Co
 }
 
 fn summary_seconds(dir: &Path) -> f64 {
-    std::fs::read(dir.join("summary.json"))
+    std::fs::read(SubjectOutputs::in_folder(dir).summary)
         .ok()
         .and_then(|b| serde_json::from_slice::<serde_json::Value>(&b).ok())
         .and_then(|v| v["seconds"].as_f64())

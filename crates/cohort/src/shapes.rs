@@ -1,6 +1,6 @@
 //! A labelled shape set with a known answer, for the GP classifiers (docs/math.md §14.7): the
 //! classes are template surfaces, the instances seeded near-isometric deformations of them,
-//! and the features SIWKS at GAC-GP (PPD) landmarks, as the thesis's chapter 6 (SPEC §9.4,
+//! and the features SIWKS at GAC-GP (PPD) landmarks, as the thesis's chapter 6 (docs/math.md §14.5,
 //! §11.2).
 //!
 //! Instance `i` of a template (centroid `c`, bounding-box diagonal `D`, mean edge `e`):
@@ -32,7 +32,7 @@ pub struct ShapeSetSettings {
     pub instances: usize,
     /// Landmark counts: one feature table per count and mode.
     pub landmarks: Vec<usize>,
-    /// Non-null eigenpairs (SPEC §9.4: 30).
+    /// Non-null eigenpairs (docs/math.md §14.5: 30).
     pub eigenpairs: usize,
     /// SIWKS energies (Aubry's default 100).
     pub energies: usize,

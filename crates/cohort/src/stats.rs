@@ -11,7 +11,7 @@ use crate::classify::{
     covariate_matrix, hemispheres, vertex_table, ClassifySettings, TemplateSource,
 };
 use crate::features::FeatureKind;
-use crate::run::CohortSummary;
+use crate::summary::CohortSummary;
 use crate::{CohortError, Resample};
 use spdeshape_pipeline::report::escape;
 
@@ -120,7 +120,7 @@ pub fn group_stats(
         )));
     }
     let name = match (s.feature, s.field.as_deref()) {
-        (FeatureKind::Thickness, _) => "thickness.shape.gii".to_string(),
+        (FeatureKind::Thickness, _) => spdeshape_pipeline::layout::THICKNESS.to_string(),
         (FeatureKind::Field, Some(f)) => f.to_string(),
         (FeatureKind::Field, None) => {
             return Err(CohortError::Setting(

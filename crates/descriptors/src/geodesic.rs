@@ -78,6 +78,53 @@ pub enum GeodesicPrecision {
     Double,
 }
 
+impl GeodesicPrecision {
+    /// Every value, in the order of the documentation.
+    pub const ALL: [GeodesicPrecision; 3] = [
+        GeodesicPrecision::Auto,
+        GeodesicPrecision::Mixed,
+        GeodesicPrecision::Double,
+    ];
+
+    /// The name on the command line and in Python: `auto`, `mixed`, `double`.
+    pub fn name(self) -> &'static str {
+        match self {
+            GeodesicPrecision::Auto => "auto",
+            GeodesicPrecision::Mixed => "mixed",
+            GeodesicPrecision::Double => "double",
+        }
+    }
+
+    /// One line of help.
+    pub fn help(self) -> &'static str {
+        match self {
+            GeodesicPrecision::Auto => {
+                "Mixed where the factorization is dominated by large dense blocks"
+            }
+            GeodesicPrecision::Mixed => {
+                "`f32` factors refined to an `f64` componentwise backward error of 1e-14"
+            }
+            GeodesicPrecision::Double => "`f64` factors",
+        }
+    }
+}
+
+impl std::fmt::Display for GeodesicPrecision {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for GeodesicPrecision {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        GeodesicPrecision::ALL
+            .into_iter()
+            .find(|p| p.name() == s)
+            .ok_or_else(|| format!("unknown precision `{s}`: auto, mixed or double"))
+    }
+}
+
 /// Operation count per factor entry from which [`GeodesicPrecision::Auto`] chooses mixed
 /// precision: where `f32` pays, the dense supernodes dominate. 52³ Kuhn cube: 1,550
 /// (`f32` numeric 2.3-2.6 s against 4.4-5.0 s for `f64`, side by side); pycortex S1 gray

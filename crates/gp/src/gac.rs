@@ -1,4 +1,4 @@
-//! The GAC base function `T(ρ) = (1/4π) Σ_{n=1}^{10} e^{−k_n ρ} cos(k_n ρ + α_n)` (SPEC §7.6)
+//! The GAC base function `T(ρ) = (1/4π) Σ_{n=1}^{10} e^{−k_n ρ} cos(k_n ρ + α_n)` (docs/math.md §14.2)
 //! as one fused candle operation with its backward pass.
 //!
 //! Written by hand because the composed form materializes `rows × anchors × 10` tensors (and

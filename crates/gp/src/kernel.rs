@@ -8,15 +8,15 @@
 //!
 //! * RBF (ARD): `σ² exp(−½ Σ_p (x_p − z_p)² / ℓ_p²)`.
 //! * Matérn (ARD, ν ∈ {½, 3/2, 5/2}) of `r = ‖(x − z)/ℓ‖`: `σ² e^{−r}`,
-//!   `σ² (1 + √3 r) e^{−√3 r}`, `σ² (1 + √5 r + 5r²/3) e^{−√5 r}` (SPEC §8.4).
-//! * GAC (SPEC §7.6, our reconstruction of the thesis's GAC-GP layer): an anchor-based
+//!   `σ² (1 + √3 r) e^{−√3 r}`, `σ² (1 + √5 r + 5r²/3) e^{−√5 r}` (docs/math.md §14.2).
+//! * GAC (docs/math.md §14.2, our reconstruction of the thesis's GAC-GP layer): an anchor-based
 //!   feature map `K(x, x') = s² Σ_m T(x, c_m) W_m T(c_m, x')`, with
 //!   `T(x, c) = (1/4π) Σ_{n=1}^{10} e^{−k_n ρ} cos(k_n ρ + α_n)`, `ρ = ‖x − c‖/ℓ` and
 //!   `W_m = Σ_{m'} |T(c_m, c_{m'})|`. PSD by construction, rank at most the number of anchors.
 //!   Anchors are fixed k-means centres of the training inputs or the layer's inducing points.
-//! * Plain GAC (`gac-plain`, ablations only, SPEC §7.6): the base function itself as a
+//! * Plain GAC (`gac-plain`, ablations only, docs/math.md §14.2): the base function itself as a
 //!   covariance, `K(x, x') = s² T(x, x')` with `ρ = ‖x − x'‖/ℓ`. It is not PSD; the layer clamps
-//!   `K_ZZ` by adding `|λ_min|` to its diagonal (the clamp of SPEC §8) and reports it.
+//!   `K_ZZ` by adding `|λ_min|` to its diagonal (the clamp of docs/math.md §14.2) and reports it.
 //! * Spectral mixture (`smQ`, Wilson & Adams 2013, their eq. 12) with `Q` components:
 //!   `σ² Σ_q w_q exp(−½ Σ_p (x_p − z_p)²/ℓ_qp²) cos(2π (x − z)·μ_q)` with mixture weights
 //!   `w = softmax(raw)` (so `k(x, x) = σ²`), lengthscales `ℓ_qp = 1/(2π √v_qp)` of the spectral
@@ -55,13 +55,13 @@ pub enum KernelName {
     Matern32,
     /// Matérn ν = 5/2, ARD.
     Matern52,
-    /// The GAC kernel of SPEC §7.6 with its anchors at the layer's inducing points.
+    /// The GAC kernel of docs/math.md §14.2 with its anchors at the layer's inducing points.
     Gac,
     /// The GAC kernel with fixed anchors: `C = 64` k-means centres of the layer's training
-    /// inputs (SPEC §7.6's other choice; fewer when there are fewer rows).
+    /// inputs (docs/math.md §14.2's other choice; fewer when there are fewer rows).
     GacKmeans,
     /// The plain GAC base function `s² T(x, x')` (not PSD; ablations only, with the
-    /// eigenvalue clamp of `K_ZZ`, SPEC §7.6).
+    /// eigenvalue clamp of `K_ZZ`, docs/math.md §14.2).
     GacPlain,
     /// The spectral mixture kernel with this many components.
     SpectralMixture {
@@ -139,7 +139,7 @@ pub struct Kernel {
 impl Kernel {
     /// A kernel on `dim`-dimensional inputs with all lengthscales `lengthscale` and signal
     /// variance `variance`. GAC starts from `k_n = √(0.2 π n)` and `α_n` evenly spaced on
-    /// `[0, π/2]` (SPEC §7.6).
+    /// `[0, π/2]` (docs/math.md §14.2).
     pub fn new(
         name: KernelName,
         dim: usize,

@@ -1,4 +1,4 @@
-//! k-means for inducing-point and anchor initialization (SPEC §9.1: `kmeans2(X, M,
+//! k-means for inducing-point and anchor initialization (docs/math.md §14.5: `kmeans2(X, M,
 //! minit='points')`): the initial centres are `M` distinct training rows drawn with the given
 //! seed, then Lloyd iterations until no assignment changes (at most 100). An emptied cluster
 //! keeps its previous centre, as SciPy's `kmeans2` does by default (`missing='warn'`).

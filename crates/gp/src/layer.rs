@@ -1,4 +1,4 @@
-//! One whitened sparse variational GP layer (SPEC §9.1; docs/math.md §14.3).
+//! One whitened sparse variational GP layer (docs/math.md §14.3).
 //!
 //! A layer maps inputs `f ∈ R^{d_in}` to `d_out` independent GPs that share one kernel `k` and
 //! `M` inducing inputs `Z` (`M × d_in`). Whitened: `U = L_Z V` with `L_Z L_Zᵀ = K_ZZ + jitter·I`
@@ -13,7 +13,7 @@
 //!
 //! and `KL[q(V) ‖ N(0, I)] = ½ Σ_j (‖S_j‖²_F + ‖m_j‖² − M − 2 Σ_m log |S_j,mm|)`.
 //!
-//! The plain GAC base kernel (an ablation, SPEC §7.6) is not PSD. Its layer clamps: when
+//! The plain GAC base kernel (an ablation, docs/math.md §14.2) is not PSD. Its layer clamps: when
 //! `λ_min(K_ZZ) < 0` it adds `c = |λ_min|` to the diagonal before the jitter, which makes the
 //! layer's prior `k + c δ` (a nugget, also added to `k(f, f)`); `c` is a constant of each
 //! step (its dependence on the hyperparameters is not differentiated) and the last one is
@@ -76,7 +76,7 @@ pub struct Marginals {
 impl Layer {
     /// A layer with inducing inputs `z` (`m × d_in`, row-major), `d_out` outputs, the
     /// variational mean at zero and `S_j = q_sqrt_scale · I` (1e-5 for inner layers, 1 for the
-    /// last, SPEC §9.1).
+    /// last, docs/math.md §14.5).
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         kernel: Kernel,

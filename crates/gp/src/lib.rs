@@ -1,4 +1,4 @@
-//! Gaussian processes on shape features (thesis chapter 6; SPEC §7.6, §9; docs/math.md §14).
+//! Gaussian processes on shape features (thesis chapter 6; docs/math.md §14).
 //!
 //! * [`linalg`]: Cholesky factorization and triangular solves as candle operations with their
 //!   backward passes, in `f64`.

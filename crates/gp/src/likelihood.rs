@@ -1,4 +1,4 @@
-//! Likelihoods of the last layer's outputs and their variational expectations (SPEC §9.2).
+//! Likelihoods of the last layer's outputs and their variational expectations (docs/math.md §14.5).
 //!
 //! * Gaussian, noise variance `σ²` (softplus):
 //!   `E_{N(f|μ,v)}[log N(y | f, σ²)] = −½ log(2πσ²) − ((y − μ)² + v) / (2σ²)`, in closed form.

@@ -1,4 +1,4 @@
-//! Deep GPs by doubly stochastic variational inference (Salimbeni & Deisenroth 2017; SPEC §9.1;
+//! Deep GPs by doubly stochastic variational inference (Salimbeni & Deisenroth 2017; docs/math.md §14.5;
 //! docs/math.md §14.5). One layer is the sparse variational GP.
 //!
 //! For a minibatch `B` of the `N` training rows and `S` samples, every row is pushed through
@@ -111,7 +111,7 @@ pub enum Task {
 pub struct ModelSpec {
     /// Layers from the input to the output.
     pub layers: Vec<LayerSpec>,
-    /// Inducing points per layer (SPEC §9.4: 50 in Table 7, 64 in Table 9).
+    /// Inducing points per layer (docs/math.md §14.5: 50 in Table 7, 64 in Table 9).
     pub inducing: usize,
     /// The task and its likelihood.
     pub task: Task,
@@ -137,7 +137,7 @@ pub struct DeepGp {
     device: Device,
 }
 
-/// Training settings (SPEC §9.1 and §9.4 for the thesis's values).
+/// Training settings (docs/math.md §14.5 and §9.4 for the thesis's values).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TrainOptions {
     /// Passes over the training set.
@@ -285,7 +285,7 @@ fn matmul(a: &[f64], n: usize, k: usize, b: &[f64], m: usize) -> Vec<f64> {
 
 impl DeepGp {
     /// Builds a model for `n × d` row-major training inputs `x` (inducing points by k-means,
-    /// lengthscales at the median pairwise distance of each layer's inputs, SPEC §7.6 / §9.1).
+    /// lengthscales at the median pairwise distance of each layer's inputs, docs/math.md §14.2, §14.5).
     pub fn build(spec: ModelSpec, x: &[f64], d: usize) -> Result<Self, GpError> {
         let n = check_inputs(x, d, "training inputs")?;
         if spec.layers.is_empty() {
@@ -622,7 +622,7 @@ impl DeepGp {
         Ok(history)
     }
 
-    /// Predictions at `n × d` rows with `samples` samples through the layers (SPEC §9.1: 100
+    /// Predictions at `n × d` rows with `samples` samples through the layers (docs/math.md §14.5: 100
     /// at test); classification draws `likelihood_samples` per sample from the last layer.
     pub fn predict(
         &self,

@@ -1,4 +1,4 @@
-//! NN + GP (SPEC §9.5, the thesis's Table 9 pattern): a small permutation-invariant point-set
+//! NN + GP (docs/math.md §14.8, the thesis's Table 9 pattern): a small permutation-invariant point-set
 //! network whose features feed GAC-GP layers, trained jointly on the ELBO (docs/math.md §14.8).
 //!
 //! The network is PointNet's core (Qi et al. 2017) without its input transforms: a shared

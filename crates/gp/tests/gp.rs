@@ -169,7 +169,7 @@ fn dsvi_training_of_one_layer_reaches_the_optimal_sparse_bound() {
     assert!(history.elbo[2999] > history.elbo[0] + 1.0);
 }
 
-/// The GAC kernel by the formula of SPEC §7.6, written out with loops.
+/// The GAC kernel by the formula of docs/math.md §14.2, written out with loops.
 #[allow(clippy::too_many_arguments)]
 fn gac_by_hand(
     x: &[f64],

@@ -171,7 +171,7 @@ fn a_spectral_mixture_gp_extrapolates_a_period_that_an_rbf_gp_cannot() {
     );
 }
 
-/// `s² T(x, x')` with `T` of SPEC §7.6, written out.
+/// `s² T(x, x')` with `T` of docs/math.md §14.2, written out.
 fn plain_by_hand(p: &[f64], q: &[f64], ell: f64, s2: f64) -> f64 {
     let r = p
         .iter()
@@ -219,7 +219,7 @@ fn the_plain_gac_kernel_is_the_base_function_not_psd_and_its_layer_clamps() {
             kv[i * n + i]
         );
     }
-    // Not PSD: the reason for the clamp (SPEC §7.6).
+    // Not PSD: the reason for the clamp (docs/math.md §14.2).
     let lo = eigenvalues(&kv, n)[0];
     assert!(lo < -1e-3, "smallest eigenvalue {lo}: expected indefinite");
 

@@ -410,6 +410,32 @@ pub fn write_all(files: &[(PathBuf, Vec<u8>)]) -> Result<()> {
     write_atomic(files)
 }
 
+/// The files of a table of `values.len() / dim` rows by `dim` columns, one vector field
+/// `name`, in the format of `path` (`.npy`, `.tsv`, ...), for [`write_all`].
+///
+/// # Errors
+/// A `values` length that is not a multiple of `dim`; as [`files_of`].
+pub fn table_files(
+    path: &Path,
+    name: &str,
+    dim: usize,
+    values: Vec<f64>,
+) -> Result<Vec<(PathBuf, Vec<u8>)>> {
+    let mut fs = spdeshape_mesh::Fields::new(values.len() / dim.max(1), false);
+    fs.insert(spdeshape_mesh::Field::vector(name, dim, values))
+        .map_err(|e| Error::from(e).with_path(path))?;
+    files_of(path, &Data::Fields(fs), &WriteOptions::default())
+}
+
+/// Creates `dir` and writes every file of `files` into place together ([`write_all`]).
+///
+/// # Errors
+/// I/O errors, naming the folder or the file.
+pub fn write_folder(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(e).with_path(dir))?;
+    write_all(files)
+}
+
 /// Writes raw bytes (a JSON report, say) atomically, like [`write`].
 ///
 /// # Errors

@@ -13,10 +13,11 @@ use std::f64::consts::PI;
 /// A radial base function `f(r)` for `T_vu = f(r_vu)`.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Base {
-    /// PPD variant A (the authors' MICCAI 2020 code; docs/math.md §7, the default):
+    /// PPD variant A, five damped waves (the authors' MICCAI 2020 code; docs/math.md §7, the
+    /// default):
     /// `(1/4π) Σ_{n=1}^{5} e^{−k_n r} cos(k_n r + α_n)`, `k_n = √(0.2πn)`,
     /// `α_n = linspace(0, π/2, 5)`.
-    PpdCode,
+    PpdFiveWaves,
     /// PPD variant B (the thesis's Eq. 5.30/5.31 read literally): `ω_n = √(0.2πn)`, rate
     /// `√(ω_n/2)`, phase `ω_n t_n`, `t_n = linspace(0, π/2, N)`, mean over `n`.
     PpdThesis {
@@ -73,7 +74,7 @@ impl Base {
     /// `f(r)`.
     pub fn eval(&self, r: f64) -> f64 {
         match self {
-            Base::PpdCode => {
+            Base::PpdFiveWaves => {
                 (1..=5)
                     .map(|n| {
                         let k = k_code(n);
@@ -136,12 +137,17 @@ pub enum Weight {
     SignedMean,
 }
 
-/// `K = T W T` with `T_vu = f(r_vu)` on the union neighbour graph, zero diagonal (PPD and
-/// the baselines in feature-map mode, docs/math.md §7, §8).
+/// The neighbour-graph feature map `K = T W T` with `T_vu = f(r_vu)` on the union
+/// neighbour graph, zero diagonal (PPD and the baselines in feature-map mode, docs/math.md
+/// §7, §8; the thesis's `TWT` form).
 ///
 /// # Errors
 /// [`LandmarkError::Parameter`] when the neighbour lists do not fit `n`.
-pub fn twt(nb: &Neighbours, base: &Base, weight: Weight) -> Result<FeatureMap, LandmarkError> {
+pub fn neighbour_map(
+    nb: &Neighbours,
+    base: &Base,
+    weight: Weight,
+) -> Result<FeatureMap, LandmarkError> {
     let n = nb.union.len();
     let rows: Vec<Vec<(u32, f64)>> = nb
         .union
@@ -162,14 +168,14 @@ pub fn twt(nb: &Neighbours, base: &Base, weight: Weight) -> Result<FeatureMap, L
     FeatureMap::new(n, rows, w)
 }
 
-/// Gao et al.'s heat-kernel map `K = Φ diag(ω) Φ` (docs/math.md §6a):
+/// The heat-kernel feature map of Gao et al. (2019), `K = Φ diag(ω) Φ` (docs/math.md §6a):
 /// `Φ_ij = exp(−‖x_i − x_j‖²/ε)` for `j ∈ KNN(i) ∪ {i}`, then `Φ ← (Φ + Φᵀ)/2`;
 /// `ω = area · weight`. HK-GP uses `weight = 1`; W-GP the curvature weight
 /// ([`curvature_weight`]).
 ///
 /// # Errors
 /// [`LandmarkError::Parameter`] for mismatched lengths or `ε <= 0`.
-pub fn gao(
+pub fn heat_kernel_map(
     nb: &Neighbours,
     points: &[Point],
     eps: f64,

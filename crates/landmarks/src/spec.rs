@@ -6,8 +6,8 @@
 //! a `KernelSpec`.
 
 use crate::kernels::{
-    curvature_weight, gao, mgp, normalize, normalize_points, surface_variation, twt, Base, Direct,
-    Neighbours, Weight,
+    curvature_weight, heat_kernel_map, mgp, neighbour_map, normalize, normalize_points,
+    surface_variation, Base, Direct, Neighbours, Weight,
 };
 use crate::{greedy, GreedyParams, Kernel, LandmarkError, Selection};
 use spdeshape_mesh::{MeshRef, Point, ShapeRef, TetMesh, TriMesh};
@@ -306,7 +306,7 @@ pub fn build_kernel(shape: ShapeRef<'_>, spec: &KernelSpec) -> Result<BuiltKerne
     let rbar = nb.mean_distance();
     let base = match method {
         Method::Ppd => Some(match spec.ppd_variant {
-            PpdVariant::Code => Base::PpdCode,
+            PpdVariant::Code => Base::PpdFiveWaves,
             PpdVariant::Thesis => Base::PpdThesis { frequencies: 5 },
             PpdVariant::Physical => Base::PpdPhysical { r_min: 0.5 * rbar },
         }),
@@ -329,7 +329,7 @@ pub fn build_kernel(shape: ShapeRef<'_>, spec: &KernelSpec) -> Result<BuiltKerne
             }
             Box::new(k)
         } else {
-            Box::new(twt(&nb, &base, spec.weight)?)
+            Box::new(neighbour_map(&nb, &base, spec.weight)?)
         };
         return Ok(BuiltKernel { kernel, notes });
     }
@@ -346,7 +346,7 @@ pub fn build_kernel(shape: ShapeRef<'_>, spec: &KernelSpec) -> Result<BuiltKerne
         scale * e.iter().sum::<f64>() / e.len().max(1) as f64 / 5.0
     };
     let kernel: Box<dyn Kernel> = match method {
-        Method::Hk => Box::new(gao(&nb, &pts, eps, area)?),
+        Method::Hk => Box::new(heat_kernel_map(&nb, &pts, eps, area)?),
         Method::Wgp => {
             let ShapeRef::Tri(m) = shape else {
                 return Err(param(
@@ -370,7 +370,7 @@ pub fn build_kernel(shape: ShapeRef<'_>, spec: &KernelSpec) -> Result<BuiltKerne
                     area.iter().zip(&c).map(|(a, c)| a * c / total).collect()
                 }
             };
-            Box::new(gao(&nb, &pts, eps, omega)?)
+            Box::new(heat_kernel_map(&nb, &pts, eps, omega)?)
         }
         Method::Mgp => {
             let ShapeRef::Tet(m) = shape else {
@@ -578,7 +578,7 @@ mod tests {
 
     #[test]
     fn select_matches_the_kernel_built_by_hand() {
-        // The spec's PPD on a tet box equals twt() on the same 20-neighbour graph.
+        // The spec's PPD on a tet box equals neighbour_map() on the same 20-neighbour graph.
         let m = shapes::kuhn_box([4, 4, 4], [1.0; 3]);
         let spec = KernelSpec::new(Method::Ppd).with_neighbours(Some(20));
         let params = GreedyParams {
@@ -587,7 +587,7 @@ mod tests {
         };
         let lm = select(ShapeRef::Tet(&m), &spec, &params).unwrap();
         let nb = Neighbours::knn(m.vertices(), 20).unwrap();
-        let k = twt(&nb, &Base::PpdCode, Weight::AbsRowSum).unwrap();
+        let k = neighbour_map(&nb, &Base::PpdFiveWaves, Weight::AbsRowSum).unwrap();
         let by_hand = greedy(&k, &params).unwrap();
         assert_eq!(lm.selection.landmarks, by_hand.landmarks);
         assert_eq!(lm.prior.unwrap(), k.diag());

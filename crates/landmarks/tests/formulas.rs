@@ -4,7 +4,7 @@
 //! dense form.
 use std::f64::consts::PI;
 
-use spdeshape_landmarks::kernels::{gao, mgp, twt, Base, Neighbours, Weight};
+use spdeshape_landmarks::kernels::{heat_kernel_map, mgp, neighbour_map, Base, Neighbours, Weight};
 
 fn close(a: f64, b: f64, what: &str) {
     assert!(
@@ -34,7 +34,7 @@ fn base_functions_follow_their_formulas() {
         assert!((k - want).abs() < 5e-4, "k_{n} = {k}");
     }
     for r in [0.0, 0.3, 1.7] {
-        close(Base::PpdCode.eval(r), ppd_a(r), "PPD A");
+        close(Base::PpdFiveWaves.eval(r), ppd_a(r), "PPD A");
         // Variant B: ω_n = √(0.2πn), rate √(ω_n/2), phase ω_n t_n with t_n the same five
         // phases, mean over n.
         let phases = [0.0, PI / 8.0, PI / 4.0, 3.0 * PI / 8.0, PI / 2.0];
@@ -143,7 +143,7 @@ fn twt_is_t_w_t_on_the_union_graph_with_absolute_row_sums() {
     }
     let w: Vec<f64> = t.iter().map(|r| r.iter().map(|x| x.abs()).sum()).collect();
     let want = adb(&t, &w, &t);
-    let k = twt(&nb, &Base::PpdCode, Weight::AbsRowSum).unwrap();
+    let k = neighbour_map(&nb, &Base::PpdFiveWaves, Weight::AbsRowSum).unwrap();
     let got = dense_of(&k);
     for i in 0..4 {
         for j in 0..4 {
@@ -153,7 +153,7 @@ fn twt_is_t_w_t_on_the_union_graph_with_absolute_row_sums() {
     // The code's signed mean: W_v = mean of v's own directed row (one entry here).
     let w2: Vec<f64> = [1.0, 1.0, 1.5, 1.5].iter().map(|&r| f(r)).collect();
     let want = adb(&t, &w2, &t);
-    let got = dense_of(&twt(&nb, &Base::PpdCode, Weight::SignedMean).unwrap());
+    let got = dense_of(&neighbour_map(&nb, &Base::PpdFiveWaves, Weight::SignedMean).unwrap());
     for i in 0..4 {
         for j in 0..4 {
             close(got[i][j], want[i][j], &format!("signed K[{i}][{j}]"));
@@ -177,7 +177,7 @@ fn gao_kernel_is_phi_omega_phi_with_the_symmetrized_heat_map() {
     }
     let omega = vec![0.5, 1.0, 2.0, 0.25];
     let want = adb(&phi, &omega, &phi);
-    let got = dense_of(&gao(&nb, &pts, eps, omega).unwrap());
+    let got = dense_of(&heat_kernel_map(&nb, &pts, eps, omega).unwrap());
     for i in 0..4 {
         for j in 0..4 {
             close(got[i][j], want[i][j], &format!("K[{i}][{j}]"));

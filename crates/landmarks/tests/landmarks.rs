@@ -4,7 +4,7 @@
 
 use faer::Mat;
 use spdeshape_landmarks::kernels::{
-    curvature_weight, gao, mgp, normalize, twt, Base, Neighbours, Weight,
+    curvature_weight, heat_kernel_map, mgp, neighbour_map, normalize, Base, Neighbours, Weight,
 };
 use spdeshape_landmarks::{dense_greedy, greedy, FeatureMap, GreedyParams, Kernel};
 use spdeshape_mesh::{shapes::icosphere, Point, TriMesh};
@@ -41,7 +41,7 @@ fn kernels(m: &TriMesh) -> Vec<(&'static str, FeatureMap)> {
     let rbar = nb.mean_distance();
     let mut out = vec![];
     for (name, base) in [
-        ("ppd", Base::PpdCode),
+        ("ppd", Base::PpdFiveWaves),
         ("ppd-thesis", Base::PpdThesis { frequencies: 5 }),
         ("ppd-physical", Base::PpdPhysical { r_min: 0.5 * rbar }),
         ("rbf", Base::Rbf { ell: rbar }),
@@ -49,17 +49,17 @@ fn kernels(m: &TriMesh) -> Vec<(&'static str, FeatureMap)> {
         ("periodic", Base::Periodic),
         ("sm", Base::SpectralMixture { r_bar: rbar }),
     ] {
-        out.push((name, twt(&nb, &base, Weight::AbsRowSum).unwrap()));
+        out.push((name, neighbour_map(&nb, &base, Weight::AbsRowSum).unwrap()));
     }
     let scaled = TriMesh::new(pts.clone(), m.faces().to_vec()).unwrap();
     let area = vertex_areas(&scaled);
     let edges = scaled.edge_lengths();
     let eps = edges.iter().sum::<f64>() / edges.len() as f64 / 5.0;
-    out.push(("hk", gao(&nb, &pts, eps, area.clone()).unwrap()));
+    out.push(("hk", heat_kernel_map(&nb, &pts, eps, area.clone()).unwrap()));
     let c = spdeshape_descriptors::curvatures(&scaled);
     let w = curvature_weight(&area, &c.gaussian, &c.mean);
     let omega: Vec<f64> = area.iter().zip(&w).map(|(a, w)| a * w).collect();
-    out.push(("wgp", gao(&nb, &pts, eps, omega).unwrap()));
+    out.push(("wgp", heat_kernel_map(&nb, &pts, eps, omega).unwrap()));
     // M-GP on a synthetic descriptor: rows of a Canberra-like map and a positive entropy.
     let s_rows: Vec<Vec<(u32, f64)>> = nb
         .union
@@ -134,14 +134,14 @@ fn every_feature_map_is_psd_but_the_ppd_base_is_not() {
     let mut t = vec![vec![0.0; n]; n];
     for (i, l) in nb.union.iter().enumerate() {
         for &(j, r) in l {
-            t[i][j as usize] = Base::PpdCode.eval(r);
+            t[i][j as usize] = Base::PpdFiveWaves.eval(r);
         }
     }
     let (lo, hi) = min_max_eig(&t);
     eprintln!("PPD base T: eigenvalues in [{lo:.4}, {hi:.4}]");
     assert!(lo < -1e-3 * hi, "T should be indefinite: {lo} {hi}");
     // With the code's signed-mean weight K = TWT need not be PSD; with |T| row sums it is.
-    let k = twt(&nb, &Base::PpdCode, Weight::SignedMean).unwrap();
+    let k = neighbour_map(&nb, &Base::PpdFiveWaves, Weight::SignedMean).unwrap();
     assert_eq!(k.n(), n);
 }
 
@@ -152,7 +152,7 @@ fn selection_is_deterministic_and_invariant_to_rigid_motion() {
         let mut p = pts;
         normalize(&mut p, m.total_area(), 2);
         let nb = Neighbours::knn(&p, 12).unwrap();
-        let k = twt(&nb, &Base::PpdCode, Weight::AbsRowSum).unwrap();
+        let k = neighbour_map(&nb, &Base::PpdFiveWaves, Weight::AbsRowSum).unwrap();
         greedy(
             &k,
             &GreedyParams {
@@ -224,7 +224,7 @@ fn point_clouds_need_no_connectivity() {
         other => panic!("{}", other.kind_name()),
     };
     let nb = Neighbours::knn(&pts, 20).unwrap();
-    let k = twt(&nb, &Base::PpdCode, Weight::AbsRowSum).unwrap();
+    let k = neighbour_map(&nb, &Base::PpdFiveWaves, Weight::AbsRowSum).unwrap();
     let sel = greedy(
         &k,
         &GreedyParams {
@@ -389,7 +389,7 @@ fn geodesic_balls_follow_the_surface_not_the_air() {
         assert!(d >= 0.75 * de, "{d} < {de}");
     }
     // The kernels accept them.
-    let kk = twt(&g, &Base::PpdCode, Weight::AbsRowSum).unwrap();
+    let kk = neighbour_map(&g, &Base::PpdFiveWaves, Weight::AbsRowSum).unwrap();
     let sel = greedy(
         &kk,
         &GreedyParams {
@@ -511,7 +511,7 @@ fn excluded_points_are_never_chosen_and_the_rest_is_the_greedy_of_the_submatrix(
     let mut pts = m.vertices().to_vec();
     normalize(&mut pts, m.total_area(), 2);
     let nb = Neighbours::knn(&pts, 12).unwrap();
-    let k = twt(&nb, &Base::PpdCode, Weight::AbsRowSum).unwrap();
+    let k = neighbour_map(&nb, &Base::PpdFiveWaves, Weight::AbsRowSum).unwrap();
     let dense = k.dense();
     let n = dense.len();
     let exclude: Vec<bool> = (0..n).map(|i| i % 3 == 0).collect();

@@ -1,5 +1,5 @@
 //! Binary classifiers (docs/math.md §11.1): SVM (linear or RBF, linfa-svm's SMO) and
-//! AdaBoost with decision stumps (SPEC §3.4 defaults).
+//! AdaBoost with decision stumps (docs/math.md §11 defaults).
 //!
 //! Labels are `bool`: `true` is the positive class. Every fitted model gives a real score per
 //! sample; a score `>= 0` predicts the positive class, and larger scores are more positive (the
@@ -55,7 +55,7 @@ impl Classifier {
         kernel: SvmKernel::Linear,
         c: 1.0,
     };
-    /// SPEC §3.4's AdaBoost: 100 stumps, learning rate 1.
+    /// docs/math.md §11's AdaBoost: 100 stumps, learning rate 1.
     pub const ADABOOST: Classifier = Classifier::AdaBoost {
         rounds: 100,
         learning_rate: 1.0,

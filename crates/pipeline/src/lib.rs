@@ -8,6 +8,8 @@
 //!   each stage with a record so that a rerun skips what is done, and a [`Summary`].
 //! * [`thickness`]: thickness by any of the four estimators ([`ThicknessMethod`]).
 //! * [`landmarks`]: the landmark table and fields that `landmarks` and `subject` write.
+//! * [`layout`]: a subject folder's files ([`SubjectOutputs`]) and its [`Summary`].
+//! * [`operators`]: the operators and the geodesic solver of whatever mesh a file holds.
 //! * [`report`]: the subject's `report.html` (stages, warnings, pictures).
 //! * [`sidecar`]: the settings beside a fields-only output (`thfs.npy` → `thfs.settings.json`).
 //!
@@ -16,6 +18,8 @@
 mod error;
 pub mod gm;
 pub mod landmarks;
+pub mod layout;
+pub mod operators;
 pub mod report;
 pub mod sidecar;
 pub mod subject;
@@ -27,5 +31,7 @@ pub use gm::{
     GmSettings,
 };
 pub use landmarks::{landmark_fields, read_selection, write_selection};
-pub use subject::{run_subject, StageRecord, SubjectOutputs, SubjectSettings, Summary};
+pub use layout::{StageRecord, SubjectOutputs, Summary};
+pub use operators::{heat_geodesics, operators};
+pub use subject::{run_subject, SubjectSettings};
 pub use thickness::{Thickness, ThicknessMethod};

@@ -11,7 +11,7 @@ use spdeshape_landmarks::saliency::{ac_curve, ac_reference, ac_score};
 use spdeshape_mesh::{FieldValues, Fields, TetMesh, TriMesh};
 use spdeshape_render::{render, Frame, Plane, RenderSettings, Scene, View};
 
-use crate::subject::{SubjectOutputs, Summary};
+use crate::layout::{SubjectOutputs, Summary};
 use crate::PipelineError;
 
 const W: u32 = 800;

@@ -12,7 +12,6 @@ use std::cell::OnceCell;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use serde::Serialize;
 use serde_json::{json, Value};
 use spdeshape_fem::{FemOperators, FemParams};
 use spdeshape_io::{Data, WriteOptions};
@@ -26,6 +25,7 @@ use spdeshape_thickness::{heat_field_with, GrayMatter, Label};
 use crate::error::file_err;
 use crate::gm::{gray_matter, read_tet, write_gray_matter, GmSettings};
 use crate::landmarks::{landmark_fields, write_selection};
+use crate::layout::{StageRecord, SubjectOutputs, Summary};
 use crate::PipelineError;
 
 /// Settings of [`run_subject`]. [`SubjectSettings::new`] gives the documented defaults.
@@ -79,90 +79,10 @@ impl SubjectSettings {
         }
     }
 
-    /// The files every stage writes, in the output folder.
+    /// The files every stage writes, in the output folder ([`SubjectOutputs::in_folder`]).
     pub fn outputs(&self) -> SubjectOutputs {
-        let o = |n: &str| self.outdir.join(n);
-        SubjectOutputs {
-            gm: o("gm.vtu"),
-            gm_report: o("gm.json"),
-            spectrum: o("spectrum"),
-            thickness: o("thickness.shape.gii"),
-            thickness_mesh: o("thickness.vtu"),
-            thfs: o("thfs.npy"),
-            thfs_vector: o("thfs.vector.npy"),
-            siwks: o("siwks.npy"),
-            landmarks: o("landmarks.tsv"),
-            saliency: o("saliency.vtu"),
-            summary: o("summary.json"),
-            report: o("report.html"),
-        }
+        SubjectOutputs::in_folder(&self.outdir)
     }
-}
-
-/// Where [`run_subject`] writes.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct SubjectOutputs {
-    /// Gray-matter tet mesh with its labels.
-    pub gm: PathBuf,
-    /// Meshing report.
-    pub gm_report: PathBuf,
-    /// Spectrum base name: `spectrum.tsv`, `spectrum.npy`, `spectrum.json`.
-    pub spectrum: PathBuf,
-    /// Thickness per input-surface vertex (NaN on the medial wall; docs/math.md §2.5).
-    pub thickness: PathBuf,
-    /// The tet mesh with `heat` and `thickness` point fields.
-    pub thickness_mesh: PathBuf,
-    /// tHFS, pairs by steps.
-    pub thfs: PathBuf,
-    /// tHFS vector form (2 principal axes).
-    pub thfs_vector: PathBuf,
-    /// SIWKS, vertices by energies.
-    pub siwks: PathBuf,
-    /// Landmarks: order, vertex, variance.
-    pub landmarks: PathBuf,
-    /// The mesh with the saliency fields.
-    pub saliency: PathBuf,
-    /// The summary.
-    pub summary: PathBuf,
-    /// The report page (stages, warnings, pictures), redrawn when a stage ran.
-    pub report: PathBuf,
-}
-
-/// One stage in the summary.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct StageRecord {
-    /// Stage name.
-    pub stage: &'static str,
-    /// Whether it ran now (`false`: done before with the same key, skipped).
-    pub ran: bool,
-    /// `"ran"` or `"skipped (done before)"`.
-    pub status: &'static str,
-    /// Seconds it took, when it ran.
-    pub seconds: Option<f64>,
-    /// What it reported (counts, residuals, means).
-    pub details: Value,
-}
-
-/// What [`run_subject`] did (also written as `summary.json`).
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Summary {
-    /// Pial input.
-    pub pial: PathBuf,
-    /// White input.
-    pub white: PathBuf,
-    /// Output folder.
-    pub outdir: PathBuf,
-    /// The stages in order.
-    pub stages: Vec<StageRecord>,
-    /// Every setting the outputs depend on: the mesh settings, the operators (mass,
-    /// stiffness scale), the non-null eigenpairs K, the tHFS steps, the SIWKS normalization
-    /// and energies, the landmark kernel (method, neighbourhood size B, PPD variant, weight
-    /// rule, normalization, direct and geodesic modes).
-    pub settings: Value,
-    /// Seconds in all.
-    pub seconds: f64,
-    /// Every warning, prefixed by its stage.
-    pub warnings: Vec<String>,
 }
 
 /// The key part of an input file: its path, size and modification time.

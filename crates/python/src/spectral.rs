@@ -12,7 +12,7 @@ use spdeshape_descriptors::{
     wks as wks_of, Descriptor, GeodesicParams, GeodesicPrecision, HeatBoundary, HeatGeodesics,
     HksNorm, SihksParams, SiwksNorm, WksParams,
 };
-use spdeshape_fem::{assemble_tet, assemble_tri, FemOperators, FemParams, MassKind};
+use spdeshape_fem::{FemOperators, FemParams, MassKind};
 use spdeshape_io::Data;
 use spdeshape_spectrum::{smallest_eigenpairs, EigenParams, Spectrum};
 
@@ -41,14 +41,7 @@ pub fn fem_params(mass: &str, stiffness_scale: f64) -> PyResult<FemParams> {
 
 /// The operators of a triangle or tet mesh.
 pub fn assemble(data: &Data, params: &FemParams) -> PyResult<FemOperators> {
-    match data {
-        Data::Tri(m) => assemble_tri(m, params).py(),
-        Data::Tet(m) => assemble_tet(m, params).py(),
-        other => Err(parameter(format!(
-            "the operators need a triangle or tetrahedral mesh, got a {}",
-            other.kind_name()
-        ))),
-    }
+    spdeshape_pipeline::operators(data, "the mesh", params).py()
 }
 
 /// A sparse matrix as the `(data, indices, indptr)` of `scipy.sparse.csc_matrix`.

@@ -59,6 +59,14 @@ fn parse_meminfo(s: &str) -> Option<u64> {
     kib.checked_mul(1024)
 }
 
+/// Peak resident memory of this process (Linux `VmHWM`), in MiB; `None` elsewhere.
+pub fn peak_mib() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = s.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb / 1024.0)
+}
+
 /// `bytes` as a short human size (`1.5 GiB`).
 pub fn human(bytes: u64) -> String {
     let b = bytes as f64;

@@ -1,7 +1,7 @@
 //! The crate dependency rules of ARCHITECTURE.md, read from `cargo metadata`, so that they
 //! cannot drift: data flow one way (mesh, operators, spectrum, descriptors, landmarks,
-//! learning, cohort), the front ends (the `spdeshape` binary and the Python module) are
-//! depended on by nobody, and the crates made for one job stay in the crate that owns it.
+//! learning, cohort), the front ends (the `spdeshape` binary, the Python module and the
+//! benchmark binary) are depended on by nobody, and the crates made for one job stay in the crate that owns it.
 use std::collections::{BTreeMap, BTreeSet};
 
 /// Each workspace crate and the workspace crates it may depend on (normal dependencies).
@@ -11,10 +11,22 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("spdeshape-io", &["spdeshape-mesh"]),
     ("spdeshape-fem", &["spdeshape-mesh"]),
     ("spdeshape-meshgen", &["spdeshape-mesh"]),
-    ("spdeshape-tetgen", &["spdeshape-mesh", "spdeshape-io", "spdeshape-meshgen"]),
-    ("spdeshape-spectrum", &["spdeshape-mesh", "spdeshape-io", "spdeshape-fem"]),
-    ("spdeshape-descriptors", &["spdeshape-mesh", "spdeshape-fem", "spdeshape-spectrum"]),
-    ("spdeshape-thickness", &["spdeshape-mesh", "spdeshape-fem", "spdeshape-spectrum"]),
+    (
+        "spdeshape-tetgen",
+        &["spdeshape-mesh", "spdeshape-io", "spdeshape-meshgen"],
+    ),
+    (
+        "spdeshape-spectrum",
+        &["spdeshape-mesh", "spdeshape-io", "spdeshape-fem"],
+    ),
+    (
+        "spdeshape-descriptors",
+        &["spdeshape-mesh", "spdeshape-fem", "spdeshape-spectrum"],
+    ),
+    (
+        "spdeshape-thickness",
+        &["spdeshape-mesh", "spdeshape-fem", "spdeshape-spectrum"],
+    ),
     (
         "spdeshape-landmarks",
         &[
@@ -64,14 +76,15 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ),
 ];
 
-/// The front ends: they may use any library crate, and no crate uses them.
-const FRONT_ENDS: &[&str] = &["spdeshape", "spdeshape-python"];
+/// The front ends (and the benchmark binary): they may use any library crate, and no crate
+/// uses them.
+const FRONT_ENDS: &[&str] = &["spdeshape", "spdeshape-python", "spdeshape-bench"];
 
 /// External crates made for one job, and the workspace crates that may use them.
 const OWNERS: &[(&str, &[&str])] = &[
     // Binaries only: errors with context, arguments, signals.
-    ("anyhow", &["spdeshape"]),
-    ("clap", &["spdeshape"]),
+    ("anyhow", &["spdeshape", "spdeshape-bench"]),
+    ("clap", &["spdeshape", "spdeshape-bench"]),
     ("signal-hook", &["spdeshape"]),
     // Progress on a terminal: the front ends.
     ("indicatif", &["spdeshape", "spdeshape-python"]),
@@ -87,7 +100,10 @@ const OWNERS: &[(&str, &[&str])] = &[
     ("png", &["spdeshape-render"]),
     // Charts: the renderer, and the report and plot code not yet moved into it (issue:
     // reports as a layer over data).
-    ("plotters", &["spdeshape-render", "spdeshape-pipeline", "spdeshape"]),
+    (
+        "plotters",
+        &["spdeshape-render", "spdeshape-pipeline", "spdeshape"],
+    ),
 ];
 
 struct Package {
@@ -101,7 +117,13 @@ fn metadata() -> BTreeMap<String, Package> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
     let out = std::process::Command::new(cargo)
-        .args(["metadata", "--format-version", "1", "--no-deps", "--offline"])
+        .args([
+            "metadata",
+            "--format-version",
+            "1",
+            "--no-deps",
+            "--offline",
+        ])
         .current_dir(root)
         .output()
         .expect("cargo metadata runs");

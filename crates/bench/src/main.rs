@@ -1,22 +1,43 @@
-//! `spdeshape bench ...`: benchmarks that print timings (never run by the tests).
+//! `spdeshape-bench`: the benchmarks, apart from the user's binary. Each prints the figures
+//! its goal asks for (docs/benchmarks.md); none is run by the tests, and this is the only
+//! crate that times things.
+use std::process::ExitCode;
 
 use anyhow::Result;
-use clap::Subcommand;
+use clap::{Parser, Subcommand};
+
+mod cohort;
+mod descriptors;
+mod gm;
+mod gp;
+mod landmarks;
+mod render;
+mod spectrum;
+mod subject;
+mod thickness;
+
+/// Benchmarks of spdeshape: times, memory and results of each part, for docs/benchmarks.md.
+#[derive(Parser)]
+#[command(name = "spdeshape-bench", version)]
+struct Cli {
+    #[command(subcommand)]
+    what: BenchCommand,
+}
 
 /// What to benchmark.
 #[derive(Subcommand)]
-pub enum BenchCommand {
+enum BenchCommand {
     /// SIWKS and the SIWKS distance map from a 50-pair spectrum (on --surface, or the cube),
     /// and heat-method geodesics on the Kuhn cube (setup, first and further sources).
-    Descriptors(crate::describe::BenchDescriptorsArgs),
+    Descriptors(crate::descriptors::BenchDescriptorsArgs),
     /// Spectrum of the Kuhn cube (cells^3 cubes, 6 tets each) and of optional surfaces:
     /// assembly, ordering, factorization and eigensolve times, peak memory, max residual.
     Spectrum(crate::spectrum::BenchSpectrumArgs),
     /// PPD landmarks on a gray-matter tet mesh and on a 15k-vertex surface, with the time
     /// per step at 1, 100, 1000 and 5000 landmarks.
-    Landmarks(crate::lmk::BenchLandmarksArgs),
+    Landmarks(crate::landmarks::BenchLandmarksArgs),
     /// Heat field and trajectories from every boundary vertex of a gray-matter mesh.
-    Thickness(crate::thick::BenchThicknessArgs),
+    Thickness(crate::thickness::BenchThicknessArgs),
     /// Gray-matter meshing of a pial/white pair (default: pycortex S1 left from
     /// scripts/fetch-data.sh): time of each stage, defects per round, counts.
     GmMesh(crate::gm::BenchGmArgs),
@@ -44,13 +65,35 @@ pub enum BenchCommand {
     Stats(crate::cohort::BenchStatsArgs),
 }
 
+fn main() -> ExitCode {
+    match run(Cli::parse().what) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// The `spdeshape` executable beside this one (cargo builds both into one folder).
+fn spdeshape_exe() -> Result<std::path::PathBuf> {
+    let me = std::env::current_exe()?;
+    let exe = me.with_file_name(format!("spdeshape{}", std::env::consts::EXE_SUFFIX));
+    anyhow::ensure!(
+        exe.is_file(),
+        "{} is missing: build the command-line tool too (cargo build --release -p spdeshape)",
+        exe.display()
+    );
+    Ok(exe)
+}
+
 /// Runs one benchmark.
-pub fn run(what: BenchCommand) -> Result<()> {
+fn run(what: BenchCommand) -> Result<()> {
     match what {
-        BenchCommand::Descriptors(a) => crate::describe::bench(a),
+        BenchCommand::Descriptors(a) => descriptors::bench(a),
         BenchCommand::Spectrum(a) => crate::spectrum::bench(a),
-        BenchCommand::Landmarks(a) => crate::lmk::bench(a),
-        BenchCommand::Thickness(a) => crate::thick::bench(a),
+        BenchCommand::Landmarks(a) => crate::landmarks::bench(a),
+        BenchCommand::Thickness(a) => crate::thickness::bench(a),
         BenchCommand::GmMesh(a) => crate::gm::bench(a),
         BenchCommand::Classify(a) => crate::cohort::bench_classify(a),
         BenchCommand::Cohort(a) => crate::cohort::bench_cohort(a),
