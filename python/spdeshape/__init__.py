@@ -39,7 +39,16 @@ from .cohort import (
     simulate_cohort,
 )
 from .errors import Error, FileError, MeshError, MeshingError, ParameterError, SolverError
-from .learn import ShapeDescriptor, cross_validate, fit_scores, pca, shape_feature
+from .learn import (
+    ShapeDescriptor,
+    cross_validate,
+    fit_scores,
+    gp_cross_validate,
+    gp_predict,
+    gp_train,
+    pca,
+    shape_feature,
+)
 from .picture import render, view
 from .mesh import (
     Mesh,

@@ -135,6 +135,34 @@ def cross_validate(
 def fit_scores(
     x: F64, y: Any, x_test: F64, classifier: str = "svm", c: float = 1.0, gamma: Optional[float] = None, rounds: int = 100
 ) -> F64: ...
+def gp_cross_validate(
+    x: F64,
+    labels: List[Any],
+    layers: Optional[str] = None,
+    inducing: Optional[int] = None,
+    epochs: Optional[int] = None,
+    batch_size: Optional[int] = None,
+    lr: Optional[float] = None,
+    standardize: bool = True,
+    predict_samples: Optional[int] = None,
+    seed: int = 0,
+    folds: int = 10,
+    repeats: int = 1,
+    cv_seed: int = 0,
+    stratified: bool = True,
+) -> Dict[str, Any]: ...
+def gp_train(
+    x: F64,
+    labels: List[Any],
+    layers: Optional[str] = None,
+    inducing: Optional[int] = None,
+    epochs: Optional[int] = None,
+    batch_size: Optional[int] = None,
+    lr: Optional[float] = None,
+    standardize: bool = True,
+    seed: int = 0,
+) -> str: ...
+def gp_predict(model: str, x: F64, samples: int = 100, likelihood_samples: int = 16, seed: int = 0) -> Tuple[List[str], F64]: ...
 def cohort_run(
     manifest: str,
     outdir: str,
@@ -240,7 +268,7 @@ def render(
     field_name: Optional[str] = None,
     units: Optional[str] = None,
     landmarks: Optional[List[int]] = None,
-    view: str = "lateral",
+    view: Optional[str] = None,
     camera: Optional[Tuple[float, float]] = None,
     cut: Optional[Tuple[Tuple[float, float, float], Tuple[float, float, float]]] = None,
     section_only: bool = False,

@@ -54,7 +54,7 @@ def cohort_classify(
     outdir: PathLike,
     groups: Sequence[str],
     *,
-    features: Sequence[str] = ("thfs",),
+    features: Sequence[str] = ("siwks",),
     landmarks: Sequence[int] = (200,),
     classifiers: Sequence[str] = (),
     mode: str = "pca_axes",

@@ -12,7 +12,10 @@ from .analysis import eigenpairs, hks, landmarks, sihks, siwks, wks
 from .errors import ParameterError
 from .mesh import Mesh
 
-__all__ = ["pca", "shape_feature", "cross_validate", "fit_scores", "ShapeDescriptor"]
+__all__ = [
+    "pca", "shape_feature", "cross_validate", "fit_scores", "gp_cross_validate", "gp_train", "gp_predict",
+    "ShapeDescriptor",
+]
 
 
 def _x(x: Any) -> np.ndarray:
@@ -69,6 +72,65 @@ def cross_validate(
     return _core.cross_validate(
         _x(x), np.asarray(y), classifier, c, gamma, rounds, standardize, pca, tune, folds, repeats, seed, stratified
     )
+
+
+def gp_cross_validate(
+    x: Any,
+    labels: Any,
+    *,
+    layers: Optional[str] = None,
+    inducing: Optional[int] = None,
+    epochs: Optional[int] = None,
+    batch_size: Optional[int] = None,
+    lr: Optional[float] = None,
+    standardize: bool = True,
+    predict_samples: Optional[int] = None,
+    seed: int = 0,
+    folds: int = 10,
+    repeats: int = 1,
+    cv_seed: int = 0,
+    stratified: bool = True,
+) -> Dict[str, Any]:
+    """k-fold cross-validation of a deep-GP classifier (``spdeshape gp cv``), in the same
+    cross-validation as ``cross_validate`` and ``cohort_classify``: ``layers`` as
+    ``"gac"`` (the thesis's 1GAC) or ``"gac:10,rbf"``; ``None`` takes the library's default,
+    as the command line's. ``labels`` are any values, one per row; classes are their sorted
+    names (numerically when all are numbers).
+
+    Returns:
+        the report: ``mean`` and ``std`` of ``acc``, ``recall``, ``auc`` (and ``sen``,
+        ``spe`` with two classes, the first class positive), ``pooled_matrix``, each
+        repetition's confusion and out-of-fold scores, the class ``labels``.
+    """
+    return _core.gp_cross_validate(
+        _x(x), list(labels), layers, inducing, epochs, batch_size, lr, standardize, predict_samples,
+        seed, folds, repeats, cv_seed, stratified,
+    )
+
+
+def gp_train(
+    x: Any,
+    labels: Any,
+    *,
+    layers: Optional[str] = None,
+    inducing: Optional[int] = None,
+    epochs: Optional[int] = None,
+    batch_size: Optional[int] = None,
+    lr: Optional[float] = None,
+    standardize: bool = True,
+    seed: int = 0,
+) -> str:
+    """Trains a deep-GP classifier (``spdeshape gp train``) and returns the model file's
+    JSON text, which ``gp_predict`` and ``spdeshape gp predict`` read."""
+    return _core.gp_train(_x(x), list(labels), layers, inducing, epochs, batch_size, lr, standardize, seed)
+
+
+def gp_predict(
+    model: str, x: Any, *, samples: int = 100, likelihood_samples: int = 16, seed: int = 0
+) -> Tuple[List[str], np.ndarray]:
+    """Each row's predicted label and the ``(n, classes)`` class probabilities of a model
+    from ``gp_train`` (``spdeshape gp predict``)."""
+    return _core.gp_predict(model, _x(x), samples, likelihood_samples, seed)
 
 
 def fit_scores(

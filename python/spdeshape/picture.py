@@ -21,7 +21,7 @@ def render(
     *,
     units: Optional[str] = None,
     landmarks: Optional[Sequence[int]] = None,
-    view: str = "lateral",
+    view: Optional[str] = None,
     camera: Optional[Tuple[float, float]] = None,
     cut: Optional[Tuple[Sequence[float], Sequence[float]]] = None,
     section_only: bool = False,
@@ -33,8 +33,9 @@ def render(
     """A picture of a triangle mesh, or a tet mesh's boundary or cut, without a GPU.
 
     ``field`` is the name of a point field of the mesh or an ``(n,)`` array (NaN drawn
-    grey); ``view`` ``lateral``, ``medial``, ``front``, ``back``, ``top`` or ``bottom``
-    (RAS), or ``camera=(azimuth, elevation)`` in degrees; ``cut=(point, normal)`` cuts a
+    grey); ``view`` ``lateral`` (the default; a cut is seen facing it), ``medial``,
+    ``front``, ``back``, ``top`` or ``bottom`` (RAS), or ``camera=(azimuth, elevation)`` in
+    degrees; ``cut=(point, normal)`` cuts a
     tet mesh by a plane (the field interpolated on the section, seen facing it);
     ``landmarks`` vertex indices drawn as spheres, red first to yellow last.
 

@@ -111,3 +111,27 @@ def test_the_transformer_in_a_scikit_learn_pipeline(data):
     scores = cross_val_score(pipe, np.array(meshes, dtype=object), y, cv=3)
     assert scores.mean() == 1.0
     assert pipe.get_params()["shapedescriptor__k"] == 20
+
+
+def test_deep_gp_cross_validation_training_and_prediction():
+    # Two Gaussian blobs in 5 dimensions and a third class far from both: a GP separates them.
+    rng = np.random.default_rng(3)
+    centres = np.array([[0.0] * 5, [3.0] + [0.0] * 4, [0.0, 3.0, 0.0, 0.0, 0.0]])
+    y = np.repeat(["a", "b", "c"], 20)
+    x = centres[np.repeat([0, 1, 2], 20)] + 0.5 * rng.standard_normal((60, 5))
+    r = sd.gp_cross_validate(x, y, layers="rbf", inducing=12, epochs=60, batch_size=30, lr=0.05, folds=3, predict_samples=10)
+    assert r["labels"] == ["a", "b", "c"] and r["classes"] == 3
+    assert r["mean"]["acc"] > 0.85, r["mean"]
+    assert r["mean"]["auc"] > 0.9, r["mean"]
+    assert sum(map(sum, r["pooled_matrix"])) == 60
+    # Two classes: SEN/SPE with the first class positive, and the same CV as cross_validate.
+    two = y != "c"
+    r2 = sd.gp_cross_validate(x[two], y[two], layers="rbf", inducing=12, epochs=60, batch_size=30, lr=0.05, folds=4, predict_samples=10)
+    assert r2["mean"]["recall"] == [r2["mean"]["sen"], r2["mean"]["spe"]]
+    model = sd.gp_train(x, y, layers="rbf", inducing=12, epochs=60, batch_size=30, lr=0.05)
+    labels, probs = sd.gp_predict(model, x, samples=10)
+    assert probs.shape == (60, 3)
+    assert np.allclose(probs.sum(axis=1), 1.0)
+    assert np.mean(np.array(labels) == y) > 0.9
+    with pytest.raises(sd.ParameterError):
+        sd.gp_predict("{}", x)

@@ -32,14 +32,24 @@ macro_rules! library_enum {
         $(#[$m])*
         #[derive(Copy, Clone, Debug, PartialEq, Eq)]
         pub struct $arg(pub $lib);
-        impl ValueEnum for $arg {
+        impl clap::ValueEnum for $arg {
             fn value_variants<'a>() -> &'a [Self] {
-                static ALL: std::sync::LazyLock<Vec<$arg>> =
-                    std::sync::LazyLock::new(|| <$lib>::ALL.iter().map(|&v| $arg(v)).collect());
+                static ALL: std::sync::LazyLock<Vec<$arg>> = std::sync::LazyLock::new(|| {
+                    <$lib as spdeshape_names::Named>::ALL
+                        .iter()
+                        .map(|&v| $arg(v))
+                        .collect()
+                });
                 &ALL
             }
-            fn to_possible_value(&self) -> Option<PossibleValue> {
-                Some(PossibleValue::new(self.0.name()).help(self.0.help()))
+            fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+                use spdeshape_names::Named;
+                Some(clap::builder::PossibleValue::new(self.0.name()).help(self.0.help()))
+            }
+        }
+        impl From<$arg> for $lib {
+            fn from(a: $arg) -> Self {
+                a.0
             }
         }
     };
@@ -211,76 +221,34 @@ macro_rules! value_enum {
     };
 }
 
-value_enum!(
+library_enum!(
     /// Text or binary output.
-    EncodingArg => spdeshape_io::Encoding {
-        /// The format's usual encoding.
-        Default = spdeshape_io::Encoding::Default,
-        /// Text.
-        Ascii = spdeshape_io::Encoding::Ascii,
-        /// Binary, little-endian.
-        Binary = spdeshape_io::Encoding::Binary,
-        /// Binary, big-endian (PLY).
-        BigEndian = spdeshape_io::Encoding::BinaryBigEndian,
-    }
+    EncodingArg => spdeshape_io::Encoding
 );
 
-value_enum!(
+library_enum!(
     /// How per-vertex values move from a subject's sphere onto the template.
-    ResampleArg => spdeshape_cohort::Resample {
-        /// Barycentric interpolation in the subject's spherical triangle.
-        Barycentric = spdeshape_cohort::Resample::Barycentric,
-        /// The nearest subject vertex on the sphere (mri_surf2surf --mapmethod nnf).
-        Nearest = spdeshape_cohort::Resample::Nearest,
-    }
+    ResampleArg => spdeshape_cohort::Resample
 );
 
-value_enum!(
+library_enum!(
     /// Where descriptor features are sampled.
-    SitesArg => spdeshape_cohort::Sites {
-        /// Each subject's own landmarks.
-        Landmarks = spdeshape_cohort::Sites::Landmarks,
-        /// Template vertices, through each subject's sphere.
-        Template = spdeshape_cohort::Sites::Template,
-    }
+    SitesArg => spdeshape_cohort::Sites
 );
 
-value_enum!(
+library_enum!(
     /// The mass matrix.
-    MassArg => spdeshape_fem::MassKind {
-        /// Galerkin P1 mass.
-        Consistent = spdeshape_fem::MassKind::Consistent,
-        /// Row sums on the diagonal.
-        Lumped = spdeshape_fem::MassKind::Lumped,
-        /// The thesis's Eq. 4.5 (tets only; for reproducing the thesis).
-        #[value(name = "thesis-eq4.5")]
-        ThesisEq45 = spdeshape_fem::MassKind::ThesisEq4_5,
-        /// The thesis's Eq. 4.14 (tets only; for reproducing the thesis).
-        #[value(name = "thesis-eq4.14")]
-        ThesisEq414 = spdeshape_fem::MassKind::ThesisEq4_14,
-    }
+    MassArg => spdeshape_fem::MassKind
 );
 
-value_enum!(
+library_enum!(
     /// SIWKS normalization.
-    SiwksNormArg => spdeshape_descriptors::SiwksNorm {
-        /// `λ_K^(−d/2)`: scale invariant in any dimension (default).
-        Lambda = spdeshape_descriptors::SiwksNorm::LambdaPow,
-        /// The measure `|Ω|`.
-        Volume = spdeshape_descriptors::SiwksNorm::Volume,
-        /// The thesis's `1/λ_K` (scale invariant on surfaces only).
-        Thesis = spdeshape_descriptors::SiwksNorm::Thesis,
-    }
+    SiwksNormArg => spdeshape_descriptors::SiwksNorm
 );
 
-value_enum!(
+library_enum!(
     /// Heat-step boundary condition of the heat method.
-    BoundaryArg => spdeshape_descriptors::HeatBoundary {
-        /// Neumann (default).
-        Neumann = spdeshape_descriptors::HeatBoundary::Neumann,
-        /// Mean of the Neumann and Dirichlet solutions (Crane et al.).
-        Average = spdeshape_descriptors::HeatBoundary::Average,
-    }
+    BoundaryArg => spdeshape_descriptors::HeatBoundary
 );
 
 library_enum!(
@@ -288,16 +256,9 @@ library_enum!(
     PrecisionArg => spdeshape_descriptors::GeodesicPrecision
 );
 
-value_enum!(
+library_enum!(
     /// Edge-walk score.
-    ScoreArg => spdeshape_thickness::trace::Score {
-        /// `h_m − h_n` (the thesis).
-        Drop = spdeshape_thickness::trace::Score::Drop,
-        /// `(h_m − h_n) / length`.
-        Gradient = spdeshape_thickness::trace::Score::Gradient,
-        /// `w_mn (h_m − h_n)`, the cotangent-weighted flux through the edge.
-        Flux = spdeshape_thickness::trace::Score::Flux,
-    }
+    ScoreArg => spdeshape_thickness::trace::Score
 );
 
 /// How thickness is measured.
@@ -342,54 +303,19 @@ pub enum SideArg {
     White,
 }
 
-value_enum!(
+library_enum!(
     /// Landmark method.
-    MethodArg => spdeshape_landmarks::Method {
-        /// Periodic potential diffusion (default).
-        Ppd = spdeshape_landmarks::Method::Ppd,
-        /// SIWKS distance map and heat-flow entropy (gray-matter tet meshes).
-        Mgp = spdeshape_landmarks::Method::Mgp,
-        /// Gao et al.'s heat-kernel map.
-        Hk = spdeshape_landmarks::Method::Hk,
-        /// The spectral heat kernel from 300 non-null eigenpairs (triangle or tet meshes).
-        HkSpectral = spdeshape_landmarks::Method::HkSpectral,
-        /// Gao et al.'s curvature-weighted map (surfaces).
-        Wgp = spdeshape_landmarks::Method::Wgp,
-        /// Spectral mixture baseline.
-        Sm = spdeshape_landmarks::Method::Sm,
-        /// Periodic baseline.
-        Periodic = spdeshape_landmarks::Method::Periodic,
-        /// RBF baseline.
-        Rbf = spdeshape_landmarks::Method::Rbf,
-        /// Matérn 5/2 baseline.
-        Matern = spdeshape_landmarks::Method::Matern,
-        /// Matérn 3/2 baseline.
-        Matern32 = spdeshape_landmarks::Method::Matern32,
-        /// Mesh saliency (Lee et al. 2005), no GP.
-        Saliency = spdeshape_landmarks::Method::Saliency,
-    }
+    MethodArg => spdeshape_landmarks::Method
 );
 
-value_enum!(
+library_enum!(
     /// PPD base function.
-    PpdVariantArg => spdeshape_landmarks::PpdVariant {
-        /// The authors' MICCAI 2020 code (default).
-        Code = spdeshape_landmarks::PpdVariant::Code,
-        /// The thesis's Eq. 5.30 read literally.
-        Thesis = spdeshape_landmarks::PpdVariant::Thesis,
-        /// Physically consistent.
-        Physical = spdeshape_landmarks::PpdVariant::Physical,
-    }
+    PpdVariantArg => spdeshape_landmarks::PpdVariant
 );
 
-value_enum!(
+library_enum!(
     /// The weight `W` of `K = T W T`.
-    WeightArg => spdeshape_landmarks::kernels::Weight {
-        /// Row sums of `|T|` (PSD; default).
-        Abs = spdeshape_landmarks::kernels::Weight::AbsRowSum,
-        /// The signed mean of the directed row (the authors' code).
-        SignedMean = spdeshape_landmarks::kernels::Weight::SignedMean,
-    }
+    WeightArg => spdeshape_landmarks::kernels::Weight
 );
 
 /// HKS normalization.
@@ -403,14 +329,9 @@ pub enum HksNormArg {
     Mass,
 }
 
-value_enum!(
+library_enum!(
     /// The W-GP weight.
-    WgpWeightArg => spdeshape_landmarks::WgpWeight {
-        /// Half Gaussian, half mean curvature (the paper; default).
-        Curvature = spdeshape_landmarks::WgpWeight::Curvature,
-        /// Surface variation over 10 neighbours (the released code).
-        SurfaceVariation = spdeshape_landmarks::WgpWeight::SurfaceVariation,
-    }
+    WgpWeightArg => spdeshape_landmarks::WgpWeight
 );
 
 /// The operators' options shared by `spectrum`, `describe`, `thfs` and `landmarks`.
@@ -436,61 +357,24 @@ impl FemArgs {
     }
 }
 
-value_enum!(
+library_enum!(
     /// A per-subject feature of `cohort classify`.
-    FeatureArg => spdeshape_cohort::FeatureKind {
-        /// The tHFS vector form, coded by the grouped tHFS.
-        Thfs = spdeshape_cohort::FeatureKind::Thfs,
-        /// Thickness per input vertex, on the --template's vertices (or paired by index
-        /// when every subject has one shared triangulation).
-        Thickness = spdeshape_cohort::FeatureKind::Thickness,
-        /// The per-vertex file named by --field, on the template like thickness.
-        Field = spdeshape_cohort::FeatureKind::Field,
-        /// Mean thickness per region of --annot on the template (FreeSurfer's aparcstats).
-        Regions = spdeshape_cohort::FeatureKind::Regions,
-        /// SIWKS at the landmarks.
-        Siwks = spdeshape_cohort::FeatureKind::Siwks,
-        /// WKS at the landmarks.
-        Wks = spdeshape_cohort::FeatureKind::Wks,
-        /// SIHKS at the landmarks.
-        Sihks = spdeshape_cohort::FeatureKind::Sihks,
-    }
+    FeatureArg => spdeshape_cohort::FeatureKind
 );
 
-value_enum!(
+library_enum!(
     /// How a landmark matrix becomes one vector.
-    ModeArg => spdeshape_learn::Mode {
-        /// Principal axes, sign-fixed, flattened.
-        PcaAxes = spdeshape_learn::Mode::PcaAxes,
-        /// The covariance's scaled upper triangle.
-        PcaCov = spdeshape_learn::Mode::PcaCov,
-        /// The rows in landmark order.
-        Concat = spdeshape_learn::Mode::Concat,
-    }
+    ModeArg => spdeshape_learn::Mode
 );
 
-value_enum!(
+library_enum!(
     /// Pooling of the grouped-tHFS codes.
-    PoolingArg => spdeshape_learn::Pooling {
-        /// The segment codes concatenated.
-        Concat = spdeshape_learn::Pooling::Concat,
-        /// The largest |code| per atom.
-        Max = spdeshape_learn::Pooling::Max,
-    }
+    PoolingArg => spdeshape_learn::Pooling
 );
 
-value_enum!(
+library_enum!(
     /// A colour map.
-    ColormapArg => spdeshape_render::Colormap {
-        /// Perceptually uniform, dark blue to yellow.
-        Viridis = spdeshape_render::Colormap::Viridis,
-        /// Perceptually uniform, black to light yellow.
-        Magma = spdeshape_render::Colormap::Magma,
-        /// Diverging blue-grey-red, for signed fields.
-        Coolwarm = spdeshape_render::Colormap::Coolwarm,
-        /// Black to white.
-        Gray = spdeshape_render::Colormap::Gray,
-    }
+    ColormapArg => spdeshape_render::Colormap
 );
 
 value_enum!(

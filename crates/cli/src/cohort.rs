@@ -1,12 +1,13 @@
 //! `spdeshape cohort run|summarize|classify` and `spdeshape simulate cohort`: options and
 //! printing; the work is in `spdeshape-cohort`.
+use spdeshape_names::Named;
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
 use spdeshape_cohort::{
-    classify, run_cohort, simulate_cohort, summarize, thickness_t, ClassifyReport,
-    ClassifySettings, Event, FeatureKind, Manifest, SimulateSettings,
+    classify, run_cohort, simulate_cohort, summarize, thickness_t, ClassifySettings, Event,
+    FeatureKind, Manifest, SimulateSettings,
 };
 use spdeshape_learn::CvParams;
 
@@ -102,14 +103,10 @@ pub struct StatsArgs {
     output: PathBuf,
 }
 
-/// TFCE extent measures.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum TfceExtentArg {
-    /// Sum of vertex areas.
-    Area,
-    /// Vertex count.
-    Count,
-}
+library_enum!(
+    /// TFCE extent measures (`spdeshape_stats::Extent`).
+    TfceExtentArg => spdeshape_stats::Extent
+);
 
 #[derive(Args)]
 pub struct ManifestArgs {
@@ -212,7 +209,7 @@ pub struct FeaturesArgs {
     #[arg(long, value_delimiter = ',', required = true)]
     groups: Vec<String>,
     /// How a landmark matrix becomes one vector.
-    #[arg(long, value_enum, default_value = "pca-axes")]
+    #[arg(long, value_enum, default_value = "pca_axes")]
     mode: ModeArg,
     /// For `--features field`: a per-vertex file in every subject folder (e.g. curv.shape.gii).
     #[arg(long)]
@@ -339,7 +336,7 @@ pub struct ClassifyArgs {
     #[arg(long)]
     no_stratify: bool,
     /// How a landmark matrix becomes one vector.
-    #[arg(long, value_enum, default_value = "pca-axes")]
+    #[arg(long, value_enum, default_value = "pca_axes")]
     mode: ModeArg,
     /// z-score the features (inside the training folds).
     #[arg(long)]
@@ -496,6 +493,9 @@ fn run_cmd(a: RunArgs, quiet: bool) -> Result<()> {
 }
 
 fn report_status(s: &spdeshape_cohort::CohortSummary, dir: &Path, quiet: bool) -> Result<()> {
+    for w in &s.warnings {
+        eprintln!("warning: {w}");
+    }
     let bad = s.unfinished();
     let table = dir.join("cohort.tsv");
     if !bad.is_empty() {
@@ -543,15 +543,18 @@ fn stats_cmd(a: StatsArgs, quiet: bool) -> Result<()> {
         tfce_h: a.tfce_h,
         tfce_e: a.tfce_e,
         tfce_steps: a.tfce_steps,
-        tfce_extent: match a.tfce_extent {
-            TfceExtentArg::Area => spdeshape_stats::Extent::Area,
-            TfceExtentArg::Count => spdeshape_stats::Extent::Count,
-        },
+        tfce_extent: a.tfce_extent.0,
     };
     let pb = crate::spectrum::progress_bar(quiet, a.permutations as u64, "permutations");
     let r = spdeshape_cohort::group_stats(&a.dir, &s, &|_| pb.inc(1))?;
     pb.finish_and_clear();
-    let written = spdeshape_cohort::write_stats(&a.output, &s, &r, Some(&a.dir))?;
+    let spdeshape_cohort::Written {
+        files: written,
+        warnings,
+    } = spdeshape_cohort::write_stats(&a.output, &s, &r, Some(&a.dir))?;
+    for w in &warnings {
+        eprintln!("warning: {w}");
+    }
     if !quiet {
         let inf = &r.inference;
         let sig = |p: &[f64]| p.iter().filter(|&&x| x < 0.05).count();
@@ -688,14 +691,14 @@ fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
     s.covariates = a.covariates.clone();
     let report = classify(&a.dir, &s)?;
     report.write(&a.output)?;
-    let summary = spdeshape_cohort::CohortSummary::read(&a.dir)?;
-    spdeshape_cohort::report::write_cohort_report(&a.dir, &summary, Some(&report))?;
-    let png = spdeshape_spectrum::store::path_with(&a.output, "png");
-    plot_report(&png, &report)?;
+    // The page is a view of the written report: a failure to redraw it is a warning.
+    if let Err(e) = spdeshape_cohort::report::refresh(&a.dir, Some(&report)) {
+        eprintln!("warning: report.html was not updated: {e}");
+    }
     let mut written = vec![
         spdeshape_spectrum::store::path_with(&a.output, "tsv"),
         spdeshape_spectrum::store::path_with(&a.output, "json"),
-        png,
+        spdeshape_spectrum::store::path_with(&a.output, "png"),
         a.dir.join("report.html"),
     ];
     if s.features.contains(&FeatureKind::Thickness) {
@@ -748,117 +751,6 @@ fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
         println!("{}", names.join(", "));
     }
     Ok(())
-}
-
-/// Left: the ROC curve of each row (first repetition). Right: accuracy (mean ± std) against
-/// the landmark count, one line per feature kind, classifier and pair.
-fn plot_report(path: &Path, r: &ClassifyReport) -> Result<()> {
-    use plotters::prelude::*;
-    crate::plot::write_png(path, (1400, 600), |root| {
-        let err = crate::plot::err(path);
-        let (left, right) = root.split_horizontally(700);
-        let mut roc = ChartBuilder::on(&left)
-            .caption(
-                "ROC (first repetition, out-of-fold scores)",
-                ("sans-serif", 18),
-            )
-            .margin(15)
-            .x_label_area_size(40)
-            .y_label_area_size(50)
-            .build_cartesian_2d(0f64..1f64, 0f64..1f64)
-            .map_err(|e| err(&e))?;
-        roc.configure_mesh()
-            .x_desc("false positive rate")
-            .y_desc("true positive rate")
-            .draw()
-            .map_err(|e| err(&e))?;
-        roc.draw_series(LineSeries::new([(0.0, 0.0), (1.0, 1.0)], BLACK.mix(0.3)))
-            .map_err(|e| err(&e))?;
-        for (i, row) in r.rows.iter().enumerate() {
-            let color = Palette99::pick(i).to_rgba();
-            roc.draw_series(LineSeries::new(
-                row.roc.iter().copied(),
-                color.stroke_width(2),
-            ))
-            .map_err(|e| err(&e))?
-            .label(format!(
-                "{} {} {}-{} AUC {:.2}",
-                row.features, row.landmarks, row.positive, row.negative, row.auc.0
-            ))
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-            });
-        }
-        roc.configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::LowerRight)
-            .draw()
-            .map_err(|e| err(&e))?;
-        let lmax = r.rows.iter().map(|x| x.landmarks).max().unwrap_or(1).max(1) as f64;
-        let mut acc = ChartBuilder::on(&right)
-            .caption(
-                "Accuracy against landmarks (mean ± std over repetitions)",
-                ("sans-serif", 18),
-            )
-            .margin(15)
-            .x_label_area_size(40)
-            .y_label_area_size(50)
-            .build_cartesian_2d(0f64..lmax * 1.05, 0f64..1.02f64)
-            .map_err(|e| err(&e))?;
-        acc.configure_mesh()
-            .x_desc("landmarks (0 = all vertices)")
-            .y_desc("accuracy")
-            .draw()
-            .map_err(|e| err(&e))?;
-        let mut keys: Vec<(String, String)> = Vec::new();
-        for row in &r.rows {
-            let k = (
-                row.features.to_string(),
-                format!("{} {}-{}", row.recipe, row.positive, row.negative),
-            );
-            if !keys.contains(&k) {
-                keys.push(k);
-            }
-        }
-        for (i, k) in keys.iter().enumerate() {
-            let color = Palette99::pick(i).to_rgba();
-            let pts: Vec<(f64, f64, f64)> = r
-                .rows
-                .iter()
-                .filter(|row| {
-                    row.features == k.0
-                        && format!("{} {}-{}", row.recipe, row.positive, row.negative) == k.1
-                })
-                .map(|row| (row.landmarks as f64, row.acc.0, row.acc.1))
-                .collect();
-            acc.draw_series(LineSeries::new(
-                pts.iter().map(|p| (p.0, p.1)),
-                color.stroke_width(2),
-            ))
-            .map_err(|e| err(&e))?
-            .label(format!("{}: {}", k.0, k.1))
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-            });
-            acc.draw_series(pts.iter().map(|p| {
-                ErrorBar::new_vertical(p.0, p.1 - p.2, p.1, p.1 + p.2, color.stroke_width(1), 8)
-            }))
-            .map_err(|e| err(&e))?;
-            acc.draw_series(
-                pts.iter()
-                    .map(|p| Circle::new((p.0, p.1), 4, color.filled())),
-            )
-            .map_err(|e| err(&e))?;
-        }
-        acc.configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::LowerRight)
-            .draw()
-            .map_err(|e| err(&e))?;
-        Ok(())
-    })
 }
 
 /// `spdeshape simulate ...`.

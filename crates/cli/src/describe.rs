@@ -1,4 +1,5 @@
 //! `spdeshape describe`, `spdeshape geodesic` and `spdeshape bench descriptors`.
+use spdeshape_names::Named;
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};

@@ -274,23 +274,11 @@ fn read_labels(path: &Path) -> Result<Vec<(usize, String)>> {
         .collect())
 }
 
-/// Class names sorted (numerically when all are numbers) and each row's class.
+/// Class names sorted (numerically when all are numbers) and each row's class
+/// ([`spdeshape_gp::class_indices`]).
 fn classes(labels: &[(usize, String)]) -> (Vec<String>, Vec<usize>) {
-    let mut names: Vec<String> = labels.iter().map(|l| l.1.clone()).collect();
-    names.sort();
-    names.dedup();
-    if names.iter().all(|s| s.parse::<f64>().is_ok()) {
-        names.sort_by(|a, b| {
-            a.parse::<f64>()
-                .unwrap_or(0.0)
-                .total_cmp(&b.parse::<f64>().unwrap_or(0.0))
-        });
-    }
-    let y = labels
-        .iter()
-        .map(|l| names.iter().position(|n| n == &l.1).unwrap_or(0))
-        .collect();
-    (names, y)
+    let names: Vec<String> = labels.iter().map(|l| l.1.clone()).collect();
+    spdeshape_gp::class_indices(&names)
 }
 
 struct Problem {
@@ -459,19 +447,17 @@ fn train(a: TrainArgs, quiet: bool) -> Result<()> {
     };
     pb.finish_and_clear();
     let file = trained.to_file()?;
-    spdeshape_io::write_bytes(&a.output, &serde_json::to_vec_pretty(&file)?)?;
+    // The model and its curve are written together, or neither.
+    let mut files = vec![(a.output.clone(), serde_json::to_vec_pretty(&file)?)];
     if let Some(curve) = &a.curve {
-        if let Err(e) = crate::plot::curves(
-            curve,
+        let frame = spdeshape_render::chart::curves(
             &format!("Training: {} on {} rows", a.model.layers, n),
             ("epoch", "ELBO per row"),
             &[("ELBO".to_string(), trained.elbo.clone())],
-        ) {
-            // No partial output: the model goes too.
-            let _ = std::fs::remove_file(&a.output);
-            return Err(e);
-        }
+        )?;
+        files.push((curve.clone(), spdeshape_render::encode_png(&frame)?));
     }
+    spdeshape_io::write_all(&files)?;
     if !quiet {
         let last = trained.elbo.last().copied().unwrap_or(f64::NAN);
         println!(

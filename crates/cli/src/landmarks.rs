@@ -1,6 +1,7 @@
 //! `spdeshape landmarks`, `spdeshape ac` and `spdeshape bench landmarks`: options parsed
 //! into a [`KernelSpec`]; the work is `spdeshape_landmarks::select`.
 
+use spdeshape_names::Named;
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
@@ -261,10 +262,10 @@ pub fn ac(a: AcArgs, quiet: bool) -> Result<()> {
 
 /// Draws the AC curves into a PNG (written to a temporary file, then renamed into place).
 fn plot(path: &Path, title: &str, curves: &[(String, Vec<f64>)]) -> Result<()> {
-    crate::plot::curves(
-        path,
+    let frame = spdeshape_render::chart::curves(
         &format!("Accumulated curvature: {title}"),
         ("landmarks", "AC = ln sum(|z GC| + |z MC|)"),
         curves,
-    )
+    )?;
+    Ok(spdeshape_render::write_png(path, &frame)?)
 }

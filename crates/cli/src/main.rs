@@ -6,6 +6,7 @@ use std::process::ExitCode;
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 
+#[macro_use]
 mod args;
 mod cohort;
 mod convert;
@@ -14,7 +15,6 @@ mod gm;
 mod gp;
 mod info;
 mod landmarks;
-mod plot;
 mod render;
 mod spectrum;
 mod subject;
@@ -71,7 +71,8 @@ enum Command {
     /// output gets one value per input-surface vertex (mean of its pial and white starts;
     /// vertices the decimation removed located on the mesh and interpolated, which needs
     /// --pial and --white; NaN on the medial wall); a mesh output (.vtu) gets the mesh with point fields heat,
-    /// thickness_METHOD and trajectory_end and tet fields heat_gradient and heat_flux.
+    /// thickness, trajectory_end and trajectory_outcome and tet
+    /// fields heat_gradient and heat_flux.
     Thickness(thickness::ThicknessArgs),
     /// The tetrahedral heat-flow signature: the heat kernel between each pial vertex and
     /// the end of its trajectory on the white surface at STEPS times t_s = t0 + s*dt,

@@ -1,4 +1,5 @@
 //! `spdeshape spectrum` and `spdeshape bench spectrum`.
+use spdeshape_names::Named;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 

@@ -1,5 +1,6 @@
 //! `spdeshape thickness`, `spdeshape thfs` and `spdeshape bench thickness`.
 
+use spdeshape_names::Named;
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
@@ -112,48 +113,18 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
     let th = spdeshape_pipeline::thickness::thickness(&gm, &heat, method, &from)?;
     let Thickness {
         values,
-        ends,
         outcomes,
         fallback,
         failed,
+        ..
     } = &th;
     let (fallback, failed) = (*fallback, *failed);
     pb.finish_and_clear();
-    let mut mesh_out = None;
-    if a.fields.is_some() || !per_input_format(&a.output) {
-        let mut m = mesh.clone();
-        // The mesh field is one direction per vertex; the cap applies to it as such.
-        let t = th.per_mesh_vertex(m.n_vertices(), method, a.cap);
-        let pf = m.point_fields_mut();
-        pf.insert(Field::scalar("heat", heat.h.clone()))?;
-        pf.insert(Field::scalar(format!("thickness_{}", method.name()), t))?;
-        if !ends.is_empty() {
-            let mut e = vec![f64::NAN; 3 * m.n_vertices()];
-            for &(v, p) in ends {
-                e[3 * v as usize..3 * v as usize + 3].copy_from_slice(&p);
-            }
-            m.point_fields_mut()
-                .insert(Field::vector("trajectory_end", 3, e))?;
-            let mut o = vec![f64::NAN; m.n_vertices()];
-            for &(v, oc) in outcomes {
-                o[v as usize] = oc.code();
-            }
-            m.point_fields_mut()
-                .insert(Field::scalar("trajectory_outcome", o))?;
-        }
-        let cf = m.cell_fields_mut();
-        cf.insert(Field::vector(
-            "heat_gradient",
-            3,
-            heat.tet_gradient.iter().flatten().copied().collect(),
-        ))?;
-        cf.insert(Field::vector(
-            "heat_flux",
-            3,
-            heat.flux().iter().flatten().copied().collect(),
-        ))?;
-        mesh_out = Some(m);
-    }
+    let mesh_out = if a.fields.is_some() || !per_input_format(&a.output) {
+        Some(th.mesh_with_fields(&mesh, &heat, method, a.cap, true)?)
+    } else {
+        None
+    };
     // Write the per-input file and the mesh file; the mesh goes last so a failure in the
     // first leaves neither.
     if per_input_format(&a.output) {

@@ -55,6 +55,13 @@ fn cohort_run(manifest: &Path, out: &Path, jobs: usize) -> Command {
 
 #[test]
 fn failing_subjects_are_recorded_the_rest_finish_and_the_exit_says_so() {
+    if spdeshape_testkit::tetgen(
+        "failing_subjects_are_recorded_the_rest_finish_and_the_exit_says_so",
+    )
+    .is_none()
+    {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     let truncated = d.path().join("truncated.gii");
     let full = std::fs::read(data("fsaverage5/pial_right.gii.gz")).unwrap();
@@ -116,6 +123,11 @@ fn failing_subjects_are_recorded_the_rest_finish_and_the_exit_says_so() {
 
 #[test]
 fn bad_options_and_an_unwritable_folder_fail_before_any_work() {
+    if spdeshape_testkit::tetgen("bad_options_and_an_unwritable_folder_fail_before_any_work")
+        .is_none()
+    {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     let manifest = d.path().join("m.tsv");
     std::fs::write(&manifest, "id\tpial\twhite\ns1\tp.gii\tw.gii\n").unwrap();
@@ -198,6 +210,13 @@ fn files(dir: &Path) -> Vec<(String, Vec<u8>)> {
 #[cfg(unix)]
 #[test]
 fn a_killed_run_resumes_to_the_same_results_without_redoing_finished_subjects() {
+    if spdeshape_testkit::tetgen(
+        "a_killed_run_resumes_to_the_same_results_without_redoing_finished_subjects",
+    )
+    .is_none()
+    {
+        return;
+    }
     use std::os::unix::process::CommandExt;
     let d = tempfile::tempdir().unwrap();
     let manifest = simulate(&d.path().join("sim"), 2);
@@ -400,6 +419,11 @@ fn snakemake() -> PathBuf {
 
 #[test]
 fn the_snakemake_workflow_runs_locally_and_dry_runs_on_slurm() {
+    if spdeshape_testkit::tetgen("the_snakemake_workflow_runs_locally_and_dry_runs_on_slurm")
+        .is_none()
+    {
+        return;
+    }
     let smk = snakemake();
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let d = tempfile::tempdir().unwrap();
@@ -477,6 +501,13 @@ fn the_snakemake_workflow_runs_locally_and_dry_runs_on_slurm() {
 /// --native`, `cohort manifest`, `cohort run` with decimation, `cohort classify --template`.
 #[test]
 fn a_freesurfer_subjects_dir_goes_through_manifest_run_and_classify_on_a_template() {
+    if spdeshape_testkit::tetgen(
+        "a_freesurfer_subjects_dir_goes_through_manifest_run_and_classify_on_a_template",
+    )
+    .is_none()
+    {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     let sim = d.path().join("sim");
     let s = |p: &Path| p.to_str().unwrap().to_string();

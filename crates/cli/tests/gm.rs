@@ -74,6 +74,9 @@ mod with_tetgen {
 
     #[test]
     fn fsaverage5_right_writes_the_mesh_and_the_report() {
+        if spdeshape_testkit::tetgen("fsaverage5_right_writes_the_mesh_and_the_report").is_none() {
+            return;
+        }
         let d = tempfile::tempdir().unwrap();
         let out = d.path().join("rh.gm.vtu");
         let o = gm(&[], &out);
@@ -110,6 +113,9 @@ mod with_tetgen {
 
     #[test]
     fn a_label_mask_and_a_per_vertex_mask_are_used() {
+        if spdeshape_testkit::tetgen("a_label_mask_and_a_per_vertex_mask_are_used").is_none() {
+            return;
+        }
         let d = tempfile::tempdir().unwrap();
         // Cortex = every vertex where pial and white differ at all (the exact wall).
         let load = |p: &str| match read(&data(p), &ReadOptions::default()).unwrap().data {
@@ -175,6 +181,9 @@ mod with_tetgen {
 
     #[test]
     fn bad_input_fails_with_one_line_and_no_output() {
+        if spdeshape_testkit::tetgen("bad_input_fails_with_one_line_and_no_output").is_none() {
+            return;
+        }
         let d = tempfile::tempdir().unwrap();
         let outdir = d.path().join("out");
         std::fs::create_dir(&outdir).unwrap();
@@ -254,6 +263,9 @@ mod thickness {
     /// method must reach r >= 0.85.
     #[test]
     fn fsaverage5_thickness_against_freesurfer() {
+        if spdeshape_testkit::tetgen("fsaverage5_thickness_against_freesurfer").is_none() {
+            return;
+        }
         let d = tempfile::tempdir().unwrap();
         for h in ["left", "right"] {
             let gm = d.path().join(format!("{h}.gm.vtu"));
@@ -324,7 +336,7 @@ mod thickness {
             // streamline, 1 the edge-walk fallback, 2 failed; interior vertices NaN.
             let oc = m.point_fields().get("trajectory_outcome").unwrap();
             let oc = oc.values.as_slice();
-            let th = m.point_fields().get("thickness_streamline").unwrap();
+            let th = m.point_fields().get("thickness").unwrap();
             let th = th.values.as_slice();
             for (i, (&o, &t)) in oc.iter().zip(th).enumerate() {
                 assert_eq!(o.is_nan(), t.is_nan() && o.is_nan(), "vertex {i}");
@@ -341,6 +353,9 @@ mod thickness {
 
     #[test]
     fn thfs_writes_the_matrix_and_the_vector() {
+        if spdeshape_testkit::tetgen("thfs_writes_the_matrix_and_the_vector").is_none() {
+            return;
+        }
         let d = tempfile::tempdir().unwrap();
         let gm = d.path().join("gm.vtu");
         let o = run(&[
@@ -446,6 +461,13 @@ mod thickness {
     /// files moved.
     #[test]
     fn a_decimated_mesh_values_every_cortex_vertex_from_its_input_surfaces() {
+        if spdeshape_testkit::tetgen(
+            "a_decimated_mesh_values_every_cortex_vertex_from_its_input_surfaces",
+        )
+        .is_none()
+        {
+            return;
+        }
         let d = tempfile::tempdir().unwrap();
         let (p0, w0) = (
             data("fsaverage5/pial_left.gii.gz"),
@@ -522,6 +544,9 @@ mod thickness {
 
 #[test]
 fn subject_pipeline_runs_once_and_skips_what_is_done() {
+    if spdeshape_testkit::tetgen("subject_pipeline_runs_once_and_skips_what_is_done").is_none() {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     let out = d.path().join("lh");
     let args = |k: &'static str| -> Vec<std::ffi::OsString> {

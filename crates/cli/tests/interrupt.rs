@@ -109,6 +109,11 @@ fn an_interrupted_solve_leaves_nothing_and_an_old_output_untouched() {
 
 #[test]
 fn an_interrupted_tetgen_is_stopped_and_its_folder_removed() {
+    if spdeshape_testkit::tetgen("an_interrupted_tetgen_is_stopped_and_its_folder_removed")
+        .is_none()
+    {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     // A stand-in for TetGen that records its pid and waits: the signal reaches spdeshape
     // while its child runs.

@@ -13,15 +13,7 @@ use spdeshape_io::{read, write, Data, ReadOptions, WriteOptions};
 use spdeshape_mesh::Field;
 
 fn chromium() -> PathBuf {
-    if let Ok(p) = std::env::var("SPDESHAPE_CHROMIUM") {
-        return PathBuf::from(p);
-    }
-    let found = std::env::var_os("PATH")
-        .into_iter()
-        .flat_map(|p| std::env::split_paths(&p).collect::<Vec<_>>())
-        .map(|d| d.join("chromium"))
-        .find(|p| p.exists());
-    found.expect("no Chromium for the viewer test: `apt-get install chromium` (bash .ci/run does) or set SPDESHAPE_CHROMIUM")
+    spdeshape_testkit::chromium("the viewer test").expect("checked at the start of the test")
 }
 
 fn browser(page: &Path, hash: &str, extra: &[&str]) -> std::process::Output {
@@ -67,6 +59,13 @@ fn screenshot(page: &Path, hash: &str, to: &Path) -> (u32, u32, Vec<u8>) {
 
 #[test]
 fn the_viewer_loads_in_a_browser_and_switching_the_field_changes_the_picture() {
+    if spdeshape_testkit::chromium(
+        "the_viewer_loads_in_a_browser_and_switching_the_field_changes_the_picture",
+    )
+    .is_none()
+    {
+        return;
+    }
     let dir = tempfile::tempdir().unwrap();
     let pial = common::data("fsaverage5/pial_left.gii.gz");
     let Data::Tri(mut m) = read(&pial, &ReadOptions::default()).unwrap().data else {

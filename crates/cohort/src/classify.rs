@@ -2,6 +2,7 @@
 //! count and classifier, repeated stratified k-fold CV of the finished subjects of the chosen
 //! groups (docs/math.md §11 conventions), one row of ACC/SEN/SPE/AUC (mean ± std), both class
 //! recalls, the MATLAB-default swapped figures, the pooled confusion matrix and the ROC curve.
+use spdeshape_names::Named;
 use spdeshape_pipeline::SubjectOutputs;
 use std::path::Path;
 
@@ -94,44 +95,15 @@ pub enum ClassifierName {
     Dgp,
 }
 
+spdeshape_names::named!(ClassifierName, "classifier" {
+    ClassifierName::Svm => "svm": "Linear SVM, C = 1 (the thesis's, MATLAB fitcsvm's defaults)",
+    ClassifierName::SvmRbf => "svm-rbf": "RBF SVM, C = 1, gamma = 1 / (p Var X)",
+    ClassifierName::Adaboost => "adaboost": "AdaBoost, 100 decision stumps split by Gini impurity (MATLAB's and scikit-learn's default), learning rate 1",
+    ClassifierName::AdaboostError => "adaboost-error": "AdaBoost with stumps of least weighted error (the textbook weak learner)",
+    ClassifierName::Dgp => "dgp": "The deep GP of --layers (DSVI, standardized features; the thesis's GP rows of Tables 7-8)",
+});
+
 impl ClassifierName {
-    /// Every classifier, in the order of the documentation.
-    pub const ALL: [ClassifierName; 5] = [
-        ClassifierName::Svm,
-        ClassifierName::SvmRbf,
-        ClassifierName::Adaboost,
-        ClassifierName::AdaboostError,
-        ClassifierName::Dgp,
-    ];
-
-    /// The name: `svm`, `svm-rbf`, `adaboost`, `adaboost-error`, `dgp`.
-    pub fn name(self) -> &'static str {
-        match self {
-            ClassifierName::Svm => "svm",
-            ClassifierName::SvmRbf => "svm-rbf",
-            ClassifierName::Adaboost => "adaboost",
-            ClassifierName::AdaboostError => "adaboost-error",
-            ClassifierName::Dgp => "dgp",
-        }
-    }
-
-    /// One line of help.
-    pub fn help(self) -> &'static str {
-        match self {
-            ClassifierName::Svm => "Linear SVM, C = 1 (the thesis's, MATLAB fitcsvm's defaults)",
-            ClassifierName::SvmRbf => "RBF SVM, C = 1, gamma = 1 / (p Var X)",
-            ClassifierName::Adaboost => {
-                "AdaBoost, 100 decision stumps split by Gini impurity (MATLAB's and scikit-learn's default), learning rate 1"
-            }
-            ClassifierName::AdaboostError => {
-                "AdaBoost with stumps of least weighted error (the textbook weak learner)"
-            }
-            ClassifierName::Dgp => {
-                "The deep GP of --layers (DSVI, standardized features; the thesis's GP rows of Tables 7-8)"
-            }
-        }
-    }
-
     /// The SVM or AdaBoost it names (`None` for the deep GP).
     pub fn classifier(self) -> Option<Classifier> {
         match self {
@@ -159,28 +131,6 @@ impl ClassifierName {
     }
 }
 
-impl std::fmt::Display for ClassifierName {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl std::str::FromStr for ClassifierName {
-    type Err = CohortError;
-    fn from_str(s: &str) -> Result<Self, CohortError> {
-        ClassifierName::ALL
-            .into_iter()
-            .find(|c| c.name() == s)
-            .ok_or_else(|| {
-                let all: Vec<&str> = ClassifierName::ALL.iter().map(|c| c.name()).collect();
-                CohortError::Setting(format!(
-                    "unknown classifier `{s}`; the classifiers are {}",
-                    all.join(", ")
-                ))
-            })
-    }
-}
-
 /// Where descriptor features are sampled.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
 pub enum Sites {
@@ -193,15 +143,12 @@ pub enum Sites {
     Template,
 }
 
-impl Sites {
-    /// The name on the command line and in reports.
-    pub fn name(self) -> &'static str {
-        match self {
-            Sites::Landmarks => "landmarks",
-            Sites::Template => "template",
-        }
-    }
-}
+spdeshape_names::named!(Sites, "descriptor sites" {
+    Sites::Landmarks => "landmarks": "Each subject's own landmarks",
+    Sites::Template => "template": "Template vertices, through each subject's sphere",
+});
+
+impl Sites {}
 
 /// Where the template comes from: a sphere file with an optional cortex `mask`, or a
 /// FreeSurfer subject folder such as `$SUBJECTS_DIR/fsaverage` (its `surf/?h.sphere.reg`,
@@ -305,13 +252,71 @@ impl ClassifyReport {
         s
     }
 
-    /// Writes `BASE.tsv` and `BASE.json`.
+    /// The picture (1400 × 600): the ROC curve of each row (first repetition), and the
+    /// accuracy (mean ± std) against the landmark count, one line per feature kind,
+    /// classifier and pair.
     ///
     /// # Errors
-    /// Write errors.
+    /// [`CohortError::Setting`] when the chart cannot be drawn.
+    pub fn picture(&self) -> Result<spdeshape_render::Frame, CohortError> {
+        let rocs: Vec<(String, Vec<(f64, f64)>)> = self
+            .rows
+            .iter()
+            .map(|row| {
+                (
+                    format!(
+                        "{} {} {}-{} AUC {:.2}",
+                        row.features, row.landmarks, row.positive, row.negative, row.auc.0
+                    ),
+                    row.roc.clone(),
+                )
+            })
+            .collect();
+        let key = |row: &ResultRow| {
+            (
+                row.features.to_string(),
+                format!("{} {}-{}", row.recipe, row.positive, row.negative),
+            )
+        };
+        let mut keys: Vec<(String, String)> = Vec::new();
+        for row in &self.rows {
+            if !keys.contains(&key(row)) {
+                keys.push(key(row));
+            }
+        }
+        let accuracy: Vec<spdeshape_render::chart::AccuracyLine> = keys
+            .iter()
+            .map(|k| {
+                (
+                    format!("{}: {}", k.0, k.1),
+                    self.rows
+                        .iter()
+                        .filter(|row| key(row) == *k)
+                        .map(|row| (row.landmarks as f64, row.acc.0, row.acc.1))
+                        .collect(),
+                )
+            })
+            .collect();
+        spdeshape_render::chart::classification(&rocs, &accuracy)
+            .map_err(|e| CohortError::Setting(format!("the classification picture: {e}")))
+    }
+
+    /// Writes `BASE.tsv`, `BASE.json` and the picture `BASE.png`, all or none.
+    ///
+    /// # Errors
+    /// Write errors; the picture's.
     pub fn write(&self, base: &Path) -> Result<(), CohortError> {
-        spdeshape_io::write_bytes(&path_with(base, "tsv"), self.tsv().as_bytes())?;
-        crate::write_json(&path_with(base, "json"), self)
+        let json = serde_json::to_vec_pretty(self).map_err(|e| {
+            crate::file_err(&path_with(base, "json"), format!("cannot encode: {e}"))
+        })?;
+        let png = spdeshape_render::encode_png(&self.picture()?)
+            .map_err(|e| crate::file_err(&path_with(base, "png"), e))?;
+        spdeshape_io::write_all(&[
+            (path_with(base, "tsv"), self.tsv().into_bytes()),
+            (path_with(base, "json"), json),
+            (path_with(base, "png"), png),
+        ])?;
+        Ok(())
     }
 }
 

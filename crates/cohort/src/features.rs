@@ -13,6 +13,7 @@
 //!   These are made by [`crate::feature_tables`], which sees all subjects at once.
 //! * `field`: the same for any per-vertex file the subject folders hold (curvature, a
 //!   thickness of another method, ...).
+use spdeshape_names::Named;
 use spdeshape_pipeline::SubjectOutputs;
 use std::path::Path;
 
@@ -46,19 +47,17 @@ pub enum FeatureKind {
     Sihks,
 }
 
+spdeshape_names::named!(FeatureKind, "feature kind" {
+    FeatureKind::Thfs => "thfs": "The tHFS vector form, coded by the grouped tHFS",
+    FeatureKind::Thickness => "thickness": "Thickness per input vertex, on the --template's vertices (or paired by index when every subject has one shared triangulation)",
+    FeatureKind::Field => "field": "The per-vertex file named by --field, on the template like thickness",
+    FeatureKind::Regions => "regions": "Mean thickness per region of --annot on the template (FreeSurfer's aparcstats)",
+    FeatureKind::Siwks => "siwks": "SIWKS at the landmarks",
+    FeatureKind::Wks => "wks": "WKS at the landmarks",
+    FeatureKind::Sihks => "sihks": "SIHKS at the landmarks",
+});
+
 impl FeatureKind {
-    /// The name in reports and on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            FeatureKind::Thfs => "thfs",
-            FeatureKind::Thickness => "thickness",
-            FeatureKind::Field => "field",
-            FeatureKind::Regions => "regions",
-            FeatureKind::Siwks => "siwks",
-            FeatureKind::Wks => "wks",
-            FeatureKind::Sihks => "sihks",
-        }
-    }
     /// Whether the feature is sampled at the subject's own landmarks.
     pub fn uses_landmarks(self) -> bool {
         matches!(

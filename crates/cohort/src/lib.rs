@@ -31,7 +31,7 @@ pub use manifest::{Manifest, Subject};
 pub use qc::Qc;
 pub use run::{run_cohort, summarize, ChildProcess, Event, InProcess, SubjectRunner};
 pub use simulate::{read_region, simulate_cohort, SimulateSettings};
-pub use stats::{group_stats, write_stats, StatsResult, StatsSettings};
+pub use stats::{group_stats, write_stats, StatsResult, StatsSettings, Written};
 pub use summary::{subject_dir, CohortRow, CohortSummary};
 pub use template::{Resample, Resampler, SphereLocator, Template};
 

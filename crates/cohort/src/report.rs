@@ -37,6 +37,17 @@ pub fn keep_section(dir: &Path, section: &str, html: &str) -> Result<(), CohortE
     )?)
 }
 
+/// Rewrites `dir/report.html` from the folder's `cohort.json` and every kept section (and
+/// `classification` when given). Callers treat a failure as a warning: the page is a view of
+/// results already written.
+///
+/// # Errors
+/// The summary cannot be read, or the page cannot be written.
+pub fn refresh(dir: &Path, classification: Option<&ClassifyReport>) -> Result<(), CohortError> {
+    let summary = CohortSummary::read(dir)?;
+    write_cohort_report(dir, &summary, classification)
+}
+
 /// Writes `dir/report.html` from `summary`, with `classification` when given (kept as the
 /// page's classification section), and every section kept before.
 ///

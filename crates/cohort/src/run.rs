@@ -312,14 +312,21 @@ pub fn summarize(manifest: &Manifest, outdir: &Path) -> Result<CohortSummary, Co
             }
         })
         .collect();
-    let summary = CohortSummary {
+    let mut summary = CohortSummary {
         // Absolute, so the summary is usable from any working directory.
         manifest: std::path::absolute(&manifest.path).unwrap_or_else(|_| manifest.path.clone()),
         outdir: std::path::absolute(outdir).unwrap_or_else(|_| outdir.to_path_buf()),
         rows,
+        warnings: Vec::new(),
     };
+    // The page is a view of what is written: a failure to draw it is a warning, as for a
+    // subject's report (docs/cohorts.md).
+    if let Err(e) = crate::report::write_cohort_report(outdir, &summary, None) {
+        summary
+            .warnings
+            .push(format!("report.html was not updated: {e}"));
+    }
     crate::write_json(&outdir.join("cohort.json"), &summary)?;
-    crate::report::write_cohort_report(outdir, &summary, None)?;
     let mut tsv = String::from("id\tlabel\tstatus\tseconds\terror");
     for c in Qc::COLUMNS
         .iter()

@@ -2,6 +2,7 @@
 //! (docs/cohorts.md "Where do the groups differ?", docs/math.md §15). The features come as in
 //! [`crate::feature_tables`] (per-vertex thickness or a field, resampled onto the template
 //! through each subject's sphere and smoothed), the statistics from `spdeshape-stats`.
+use spdeshape_names::Named;
 use std::path::{Path, PathBuf};
 
 use faer::Mat;
@@ -11,7 +12,6 @@ use crate::classify::{
     covariate_matrix, hemispheres, vertex_table, ClassifySettings, TemplateSource,
 };
 use crate::features::FeatureKind;
-use crate::summary::CohortSummary;
 use crate::{CohortError, Resample};
 use spdeshape_pipeline::report::escape;
 
@@ -229,11 +229,20 @@ pub fn group_stats(
     })
 }
 
+/// What [`write_stats`] wrote.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Written {
+    /// The files, maps first.
+    pub files: Vec<PathBuf>,
+    /// What went wrong without failing (the cohort page that could not be redrawn).
+    pub warnings: Vec<String>,
+}
+
 /// Writes the maps of `r` as `BASE.MAP.shape.gii` (one hemisphere) or
 /// `BASE.HEMI.MAP.shape.gii` (two), each with its `.settings.json` saying what it holds,
 /// `BASE.clusters.tsv`, `BASE.json` and `BASE.png` ([`stats_picture`]); all renamed into
 /// place together. With `cohort`, the cohort folder's `report.html` gains the picture and the
-/// cluster table. Returns the paths.
+/// cluster table (a page that cannot be redrawn is a warning). Returns the paths.
 ///
 /// # Errors
 /// Write errors, an annotation of another size than the template.
@@ -242,7 +251,8 @@ pub fn write_stats(
     s: &StatsSettings,
     r: &StatsResult,
     cohort: Option<&Path>,
-) -> Result<Vec<PathBuf>, CohortError> {
+) -> Result<Written, CohortError> {
+    let mut warnings = Vec::new();
     let inf = &r.inference;
     let maps: [(&str, &Vec<f64>, &str); 6] = [
         (
@@ -398,11 +408,17 @@ pub fn write_stats(
             h.push_str("</tr>\n");
         }
         h.push_str("</table>\n");
-        crate::report::keep_section(dir, "stats", &h)?;
-        let summary = CohortSummary::read(dir)?;
-        crate::report::write_cohort_report(dir, &summary, None)?;
+        // The page is a view: a failure to draw it is a warning (docs/cohorts.md).
+        if let Err(e) = crate::report::keep_section(dir, "stats", &h)
+            .and_then(|_| crate::report::refresh(dir, None))
+        {
+            warnings.push(format!("report.html was not updated: {e}"));
+        }
     }
-    Ok(files.into_iter().map(|f| f.0).collect())
+    Ok(Written {
+        files: files.into_iter().map(|f| f.0).collect(),
+        warnings,
+    })
 }
 
 /// The picture of `r`: per hemisphere its lateral and medial views of t where the FWE p of

@@ -47,6 +47,9 @@ pub struct CohortSummary {
     pub outdir: PathBuf,
     /// One row per manifest subject, in manifest order.
     pub rows: Vec<CohortRow>,
+    /// What went wrong without failing the step (a report page that could not be drawn).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
 }
 
 impl CohortSummary {

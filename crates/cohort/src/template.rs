@@ -35,15 +35,12 @@ pub enum Resample {
     Nearest,
 }
 
-impl Resample {
-    /// The name on the command line and in reports.
-    pub fn name(self) -> &'static str {
-        match self {
-            Resample::Barycentric => "barycentric",
-            Resample::Nearest => "nearest",
-        }
-    }
-}
+spdeshape_names::named!(Resample, "resampling" {
+    Resample::Barycentric => "barycentric": "Barycentric interpolation in the subject's spherical triangle",
+    Resample::Nearest => "nearest": "The nearest subject vertex on the sphere (mri_surf2surf --mapmethod nnf)",
+});
+
+impl Resample {}
 
 fn unit(p: &Point) -> Option<Point> {
     let n = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();

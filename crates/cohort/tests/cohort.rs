@@ -97,6 +97,13 @@ fn a_strong_thinning_is_classified_and_no_effect_is_at_chance() {
 
 #[test]
 fn simulated_cohort_through_the_pipeline_finds_the_thinned_region_and_resumes() {
+    if spdeshape_testkit::tetgen(
+        "simulated_cohort_through_the_pipeline_finds_the_thinned_region_and_resumes",
+    )
+    .is_none()
+    {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     let simd = d.path().join("sim");
     let manifest = Manifest::read(&sim(&simd, 4, 0.5)).unwrap();
@@ -157,6 +164,9 @@ fn simulated_cohort_through_the_pipeline_finds_the_thinned_region_and_resumes() 
 
 #[test]
 fn a_bad_subject_is_recorded_and_the_others_finish() {
+    if spdeshape_testkit::tetgen("a_bad_subject_is_recorded_and_the_others_finish").is_none() {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     let bad = d.path().join("bad.gii");
     std::fs::write(&bad, b"<?xml version=\"1.0\"?><GIFTI").unwrap();
@@ -372,6 +382,13 @@ fn native_cohort(dir: &Path, per_group: usize, effect: f64) -> (std::path::PathB
 
 #[test]
 fn a_native_cohort_is_compared_on_the_template_with_our_own_thickness() {
+    if spdeshape_testkit::tetgen(
+        "a_native_cohort_is_compared_on_the_template_with_our_own_thickness",
+    )
+    .is_none()
+    {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     let (simd, manifest) = native_cohort(d.path(), 8, 0.35);
     let out = d.path().join("study");
@@ -519,7 +536,9 @@ fn a_native_cohort_is_compared_on_the_template_with_our_own_thickness() {
         c.peak
     );
     let base = d.path().join("stats");
-    let files = spdeshape_cohort::write_stats(&base, &st, &r, Some(&out)).unwrap();
+    let files = spdeshape_cohort::write_stats(&base, &st, &r, Some(&out))
+        .unwrap()
+        .files;
     assert!(files
         .iter()
         .any(|f| f.ends_with("stats.tfce_p_fwe.shape.gii")));
@@ -545,7 +564,9 @@ fn a_native_cohort_is_compared_on_the_template_with_our_own_thickness() {
     let a = spdeshape_io::read_annot(&annot).unwrap();
     assert_eq!(a.names, ["rest", "thinned"]);
     st.annot = Some(annot.clone());
-    let files = spdeshape_cohort::write_stats(&base, &st, &r, Some(&out)).unwrap();
+    let files = spdeshape_cohort::write_stats(&base, &st, &r, Some(&out))
+        .unwrap()
+        .files;
     let tsv = std::fs::read_to_string(
         files
             .iter()
@@ -631,6 +652,9 @@ fn annot_bytes(inside: &[bool]) -> Vec<u8> {
 
 #[test]
 fn a_native_cohort_without_an_effect_is_at_chance() {
+    if spdeshape_testkit::tetgen("a_native_cohort_without_an_effect_is_at_chance").is_none() {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     let (simd, _) = native_cohort(d.path(), 8, 0.0);
     let mut s = thickness_settings(4, 5);
@@ -709,6 +733,13 @@ fn a_covariate_regressed_out_inside_the_folds_removes_what_it_alone_explains() {
 
 #[test]
 fn both_hemispheres_of_a_subject_are_one_sample_with_joined_features() {
+    if spdeshape_testkit::tetgen(
+        "both_hemispheres_of_a_subject_are_one_sample_with_joined_features",
+    )
+    .is_none()
+    {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     let simd = d.path().join("sim");
     let mut labels = None;

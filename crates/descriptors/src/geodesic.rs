@@ -78,52 +78,11 @@ pub enum GeodesicPrecision {
     Double,
 }
 
-impl GeodesicPrecision {
-    /// Every value, in the order of the documentation.
-    pub const ALL: [GeodesicPrecision; 3] = [
-        GeodesicPrecision::Auto,
-        GeodesicPrecision::Mixed,
-        GeodesicPrecision::Double,
-    ];
-
-    /// The name on the command line and in Python: `auto`, `mixed`, `double`.
-    pub fn name(self) -> &'static str {
-        match self {
-            GeodesicPrecision::Auto => "auto",
-            GeodesicPrecision::Mixed => "mixed",
-            GeodesicPrecision::Double => "double",
-        }
-    }
-
-    /// One line of help.
-    pub fn help(self) -> &'static str {
-        match self {
-            GeodesicPrecision::Auto => {
-                "Mixed where the factorization is dominated by large dense blocks"
-            }
-            GeodesicPrecision::Mixed => {
-                "`f32` factors refined to an `f64` componentwise backward error of 1e-14"
-            }
-            GeodesicPrecision::Double => "`f64` factors",
-        }
-    }
-}
-
-impl std::fmt::Display for GeodesicPrecision {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl std::str::FromStr for GeodesicPrecision {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
-        GeodesicPrecision::ALL
-            .into_iter()
-            .find(|p| p.name() == s)
-            .ok_or_else(|| format!("unknown precision `{s}`: auto, mixed or double"))
-    }
-}
+spdeshape_names::named!(GeodesicPrecision, "geodesic precision" {
+    GeodesicPrecision::Auto => "auto": "Mixed where the factorization is dominated by large dense blocks",
+    GeodesicPrecision::Mixed => "mixed": "`f32` factors refined to an `f64` componentwise backward error of 1e-14",
+    GeodesicPrecision::Double => "double": "`f64` factors",
+});
 
 /// Operation count per factor entry from which [`GeodesicPrecision::Auto`] chooses mixed
 /// precision: where `f32` pays, the dense supernodes dominate. 52³ Kuhn cube: 1,550
@@ -178,6 +137,11 @@ pub enum HeatBoundary {
     /// and so does it for sources on the boundary (there `u_D = 0`).
     Average,
 }
+
+spdeshape_names::named!(HeatBoundary, "heat boundary condition" {
+    HeatBoundary::Neumann => "neumann": "Neumann (default)",
+    HeatBoundary::Average => "average": "Mean of the Neumann and Dirichlet solutions (Crane et al.)",
+});
 
 fn lumped() -> FemParams {
     FemParams {

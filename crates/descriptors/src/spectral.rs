@@ -235,6 +235,12 @@ pub enum SiwksNorm {
     Thesis,
 }
 
+spdeshape_names::named!(SiwksNorm, "SIWKS normalization" {
+    SiwksNorm::LambdaPow => "lambda": "`λ_K^(−d/2)`: scale invariant in any dimension (default)",
+    SiwksNorm::Volume => "volume": "The measure `|Ω|`",
+    SiwksNorm::Thesis => "thesis": "The thesis's `1/λ_K` (scale invariant on surfaces only)",
+});
+
 /// Wave-kernel parameters (docs/math.md §4 decision).
 #[derive(Clone, Debug, PartialEq)]
 pub struct WksParams {

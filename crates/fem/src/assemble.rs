@@ -2,6 +2,7 @@ use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use rayon::prelude::*;
 use spdeshape_mesh::vec3::{cross, dot, sub};
 use spdeshape_mesh::{Point, TetMesh, TriMesh};
+use spdeshape_names::Named;
 
 use crate::FemError;
 
@@ -25,27 +26,14 @@ pub enum MassKind {
     ThesisEq4_14,
 }
 
+spdeshape_names::named!(MassKind, "mass matrix" {
+    MassKind::Consistent => "consistent": "Galerkin P1 mass",
+    MassKind::Lumped => "lumped": "Row sums on the diagonal",
+    MassKind::ThesisEq4_5 => "thesis-eq4.5": "The thesis's Eq. 4.5 (tets only; for reproducing the thesis)",
+    MassKind::ThesisEq4_14 => "thesis-eq4.14": "The thesis's Eq. 4.14 (tets only; for reproducing the thesis)",
+});
+
 impl MassKind {
-    /// Name as used on the command line.
-    pub fn name(&self) -> &'static str {
-        match self {
-            MassKind::Consistent => "consistent",
-            MassKind::Lumped => "lumped",
-            MassKind::ThesisEq4_5 => "thesis-eq4.5",
-            MassKind::ThesisEq4_14 => "thesis-eq4.14",
-        }
-    }
-    /// Parses a command-line name.
-    pub fn from_name(s: &str) -> Option<Self> {
-        [
-            MassKind::Consistent,
-            MassKind::Lumped,
-            MassKind::ThesisEq4_5,
-            MassKind::ThesisEq4_14,
-        ]
-        .into_iter()
-        .find(|m| m.name() == s)
-    }
     /// (diagonal, off-diagonal) entries of the element mass matrix per unit measure.
     fn element(self, dim: usize) -> (f64, f64) {
         match (self, dim) {

@@ -259,6 +259,27 @@ impl Trained {
     }
 }
 
+/// The classes of text labels: the distinct names sorted (numerically when every one is a
+/// number, as `1, 2, 10`), and each label's class index. `gp train`, `gp cv` and Python's GP
+/// functions order classes this way, so class `k` means the same everywhere.
+pub fn class_indices(labels: &[String]) -> (Vec<String>, Vec<usize>) {
+    let mut names: Vec<String> = labels.to_vec();
+    names.sort();
+    names.dedup();
+    if names.iter().all(|s| s.parse::<f64>().is_ok()) {
+        names.sort_by(|a, b| {
+            a.parse::<f64>()
+                .unwrap_or(0.0)
+                .total_cmp(&b.parse::<f64>().unwrap_or(0.0))
+        });
+    }
+    let y = labels
+        .iter()
+        .map(|l| names.iter().position(|n| n == l).unwrap_or(0))
+        .collect();
+    (names, y)
+}
+
 /// A deep-GP classifier (or, with `network`, an NN + GP one) as an [`Estimator`], so that it
 /// goes through the same cross-validation, metrics and reports as the SVM and AdaBoost
 /// (`spdeshape_learn::cross_validate_classes`). Each fit builds the model of `spec` for the

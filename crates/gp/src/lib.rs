@@ -30,7 +30,7 @@ pub mod model;
 pub mod nn;
 pub mod param;
 
-pub use fit::{GpClassifier, Standardize, Trained, TrainedFile};
+pub use fit::{class_indices, GpClassifier, Standardize, Trained, TrainedFile};
 pub use kernel::{Kernel, KernelName};
 pub use layer::{Layer, Mean};
 pub use likelihood::Likelihood;

@@ -183,6 +183,13 @@ pub enum Encoding {
     BinaryBigEndian,
 }
 
+spdeshape_names::named!(Encoding, "encoding" {
+    Encoding::Default => "default": "The format's usual encoding",
+    Encoding::Ascii => "ascii": "Text",
+    Encoding::Binary => "binary": "Binary, little-endian",
+    Encoding::BinaryBigEndian => "big-endian": "Binary, big-endian (PLY)",
+});
+
 /// How to write.
 #[derive(Clone, Debug, Default)]
 pub struct WriteOptions {

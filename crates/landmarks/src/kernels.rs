@@ -3,9 +3,10 @@
 //! Neighbourhoods are Euclidean k-nearest neighbours (self excluded, ties by index) made
 //! symmetric by union, as docs/math.md §7 decides; distances are Euclidean.
 
-pub use crate::direct::Direct;
+mod direct;
 pub use crate::neighbours::{MeshRef, Neighbours};
 use crate::{FeatureMap, LandmarkError};
+pub use direct::Direct;
 use rayon::prelude::*;
 use spdeshape_mesh::Point;
 use std::f64::consts::PI;
@@ -136,6 +137,11 @@ pub enum Weight {
     /// K is not PSD where it goes negative).
     SignedMean,
 }
+
+spdeshape_names::named!(Weight, "PPD weight" {
+    Weight::AbsRowSum => "abs": "Row sums of `|T|` (PSD; default)",
+    Weight::SignedMean => "signed-mean": "The signed mean of the directed row (the authors' code)",
+});
 
 /// The neighbour-graph feature map `K = T W T` with `T_vu = f(r_vu)` on the union
 /// neighbour graph, zero diagonal (PPD and the baselines in feature-map mode, docs/math.md

@@ -13,7 +13,6 @@
 //! * [`saliency`]: mesh saliency (the classical baseline) and the accumulated-curvature
 //!   (AC) curve that compares selections.
 
-mod direct;
 mod engine;
 mod error;
 mod feature;

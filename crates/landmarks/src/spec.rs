@@ -40,44 +40,21 @@ pub enum Method {
     Saliency,
 }
 
+spdeshape_names::named!(Method, "landmark method" {
+    Method::Ppd => "ppd": "Periodic potential diffusion (default)",
+    Method::Mgp => "mgp": "SIWKS distance map and heat-flow entropy (gray-matter tet meshes)",
+    Method::Hk => "hk": "Gao et al.'s heat-kernel map",
+    Method::HkSpectral => "hk-spectral": "The spectral heat kernel from 300 non-null eigenpairs (triangle or tet meshes)",
+    Method::Wgp => "wgp": "Gao et al.'s curvature-weighted map (surfaces)",
+    Method::Sm => "sm": "Spectral mixture baseline",
+    Method::Periodic => "periodic": "Periodic baseline",
+    Method::Rbf => "rbf": "RBF baseline",
+    Method::Matern => "matern": "Matérn 5/2 baseline",
+    Method::Matern32 => "matern32": "Matérn 3/2 baseline",
+    Method::Saliency => "saliency": "Mesh saliency (Lee et al. 2005), no GP",
+});
+
 impl Method {
-    /// Every method, in the order the documentation lists them.
-    pub const ALL: [Method; 11] = [
-        Method::Ppd,
-        Method::Mgp,
-        Method::Hk,
-        Method::HkSpectral,
-        Method::Wgp,
-        Method::Sm,
-        Method::Periodic,
-        Method::Rbf,
-        Method::Matern,
-        Method::Matern32,
-        Method::Saliency,
-    ];
-
-    /// The method's name on the command line and in files (`ppd`, `mgp`, ...).
-    pub fn name(&self) -> &'static str {
-        match self {
-            Method::Ppd => "ppd",
-            Method::Mgp => "mgp",
-            Method::Hk => "hk",
-            Method::HkSpectral => "hk-spectral",
-            Method::Wgp => "wgp",
-            Method::Sm => "sm",
-            Method::Periodic => "periodic",
-            Method::Rbf => "rbf",
-            Method::Matern => "matern",
-            Method::Matern32 => "matern32",
-            Method::Saliency => "saliency",
-        }
-    }
-
-    /// The method of a name (exact, lower case).
-    pub fn from_name(name: &str) -> Option<Method> {
-        Method::ALL.into_iter().find(|m| m.name() == name)
-    }
-
     /// The default neighbourhood size `B`: 100 for HK-GP and 500 for W-GP (Gao et al.'s
     /// settings), 50 otherwise (the authors' PPD code).
     pub fn default_neighbours(&self) -> usize {
@@ -97,12 +74,6 @@ impl Method {
     }
 }
 
-impl std::fmt::Display for Method {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
 /// The PPD base function (docs/math.md, "PPD variants").
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum PpdVariant {
@@ -115,6 +86,12 @@ pub enum PpdVariant {
     Physical,
 }
 
+spdeshape_names::named!(PpdVariant, "PPD variant" {
+    PpdVariant::Code => "code": "The authors' MICCAI 2020 code (default)",
+    PpdVariant::Thesis => "thesis": "The thesis's Eq. 5.30 read literally",
+    PpdVariant::Physical => "physical": "Physically consistent",
+});
+
 /// The W-GP weight (docs/math.md §6).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum WgpWeight {
@@ -124,6 +101,11 @@ pub enum WgpWeight {
     /// The released code's surface variation over 10 neighbours, `a_v c_v / Σ_u c_u`.
     SurfaceVariation,
 }
+
+spdeshape_names::named!(WgpWeight, "W-GP weight" {
+    WgpWeight::Curvature => "curvature": "Half Gaussian, half mean curvature (the paper; default)",
+    WgpWeight::SurfaceVariation => "surface-variation": "Surface variation over 10 neighbours (the released code)",
+});
 
 /// How to build a landmark kernel. [`KernelSpec::new`] gives the documented defaults.
 #[derive(Clone, Debug, PartialEq)]
@@ -540,13 +522,14 @@ pub fn select(
 mod tests {
     use super::*;
     use spdeshape_mesh::shapes;
+    use spdeshape_names::Named;
 
     #[test]
     fn names_defaults_and_refusals() {
-        for m in Method::ALL {
-            assert_eq!(Method::from_name(m.name()), Some(m));
+        for &m in Method::ALL {
+            assert_eq!(m.name().parse::<Method>(), Ok(m));
         }
-        assert_eq!(Method::from_name("PPD"), None);
+        assert!("PPD".parse::<Method>().is_err());
         assert_eq!(Method::Hk.default_neighbours(), 100);
         assert_eq!(Method::Wgp.default_neighbours(), 500);
         assert_eq!(Method::Ppd.default_neighbours(), 50);

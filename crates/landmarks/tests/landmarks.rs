@@ -8,6 +8,7 @@ use spdeshape_landmarks::kernels::{
 };
 use spdeshape_landmarks::{dense_greedy, greedy, FeatureMap, GreedyParams, Kernel};
 use spdeshape_mesh::{shapes::icosphere, Point, TriMesh};
+use spdeshape_names::Named;
 
 /// An icosphere with a deterministic bump field, so no two vertices tie.
 fn surface() -> TriMesh {
@@ -594,7 +595,7 @@ fn every_method_picks_the_same_landmarks_from_1e_minus_6_to_1e6() {
         *m.point_fields_mut() = round.point_fields().clone();
         m
     };
-    for method in Method::ALL {
+    for &method in Method::ALL {
         let pick = |s: f64| {
             let spec = KernelSpec::new(method);
             let tri = scaled(&unit, s);

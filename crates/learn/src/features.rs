@@ -11,6 +11,7 @@
 //! * [`Mode::Concat`]: the rows in landmark order (`m·p` values; order-dependent, the deep-GP
 //!   input).
 use faer::{Mat, MatRef};
+use spdeshape_names::Named;
 
 use crate::pca::pca;
 use crate::LearnError;
@@ -26,16 +27,13 @@ pub enum Mode {
     Concat,
 }
 
-impl Mode {
-    /// The name used in files and on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Mode::PcaAxes => "pca_axes",
-            Mode::PcaCov => "pca_cov",
-            Mode::Concat => "concat",
-        }
-    }
-}
+spdeshape_names::named!(Mode, "landmark-matrix mode" {
+    Mode::PcaAxes => "pca_axes": "Principal axes, sign-fixed, flattened",
+    Mode::PcaCov => "pca_cov": "The covariance's scaled upper triangle",
+    Mode::Concat => "concat": "The rows in landmark order",
+});
+
+impl Mode {}
 
 /// The feature vector of one shape's `m by p` matrix `f` (see the module docs for lengths).
 ///

@@ -14,6 +14,11 @@ pub enum Pooling {
     Max,
 }
 
+spdeshape_names::named!(Pooling, "pooling" {
+    Pooling::Concat => "concat": "The segment codes concatenated",
+    Pooling::Max => "max": "The largest |code| per atom",
+});
+
 /// Settings of the grouped tHFS (docs/math.md §3).
 #[derive(Clone, Debug)]
 pub struct GroupedParams {

@@ -5,7 +5,6 @@
 use std::path::Path;
 
 use base64::Engine;
-use plotters::prelude::*;
 use spdeshape_io::{Data, ReadOptions};
 use spdeshape_landmarks::saliency::{ac_curve, ac_reference, ac_score};
 use spdeshape_mesh::{FieldValues, Fields, TetMesh, TriMesh};
@@ -37,77 +36,6 @@ pub fn figure(frame: &Frame, caption: &str) -> Result<String, PipelineError> {
         base64::engine::general_purpose::STANDARD.encode(png),
         c = escape(caption)
     ))
-}
-
-/// A named curve of a chart, in one colour.
-pub type Curve = (String, RGBColor, Vec<(f64, f64)>);
-
-/// A line chart of `curves` (`(name, colour, points)`) into a `W × H` frame.
-pub fn chart(
-    title: &str,
-    x_label: &str,
-    y_label: &str,
-    curves: &[Curve],
-) -> Result<Frame, PipelineError> {
-    spdeshape_render::register_font();
-    let mut frame = Frame::new(W, H);
-    let pts = curves
-        .iter()
-        .flat_map(|c| c.2.iter())
-        .filter(|p| p.0.is_finite() && p.1.is_finite());
-    let (mut x0, mut x1, mut y0, mut y1) = (
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-    );
-    for p in pts {
-        (x0, x1, y0, y1) = (x0.min(p.0), x1.max(p.0), y0.min(p.1), y1.max(p.1));
-    }
-    if !(x0 < x1) {
-        (x0, x1) = (x0.min(0.0), x0.max(0.0) + 1.0);
-    }
-    if !(y0 < y1) {
-        (y0, y1) = (y0.min(0.0) - 1.0, y0.max(0.0) + 1.0);
-    }
-    let pad = 0.05 * (y1 - y0);
-    {
-        let e = |e: &dyn std::fmt::Display| perr(title, e);
-        let root = BitMapBackend::with_buffer(&mut frame.rgb, (W, H)).into_drawing_area();
-        let mut c = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 20))
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(70)
-            .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
-            .map_err(|x| e(&x))?;
-        c.configure_mesh()
-            .x_desc(x_label)
-            .y_desc(y_label)
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()
-            .map_err(|x| e(&x))?;
-        for (name, colour, p) in curves {
-            let col = *colour;
-            c.draw_series(LineSeries::new(
-                p.iter()
-                    .copied()
-                    .filter(|q| q.0.is_finite() && q.1.is_finite()),
-                col.stroke_width(2),
-            ))
-            .map_err(|x| e(&x))?
-            .label(name.as_str())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], col.stroke_width(2)));
-        }
-        c.configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::LowerRight)
-            .draw()
-            .map_err(|x| e(&x))?;
-        root.present().map_err(|x| e(&x))?;
-    }
-    Ok(frame)
 }
 
 /// A scalar point field's values (borrowed: the meshes here are large).
@@ -224,9 +152,9 @@ fn thfs_figure(path: &Path) -> Result<String, PipelineError> {
     let (rows, cols) = (f.values.rows(), f.values.dim());
     let v = f.values.as_slice();
     let mut curves = vec![
-        ("10 %".to_string(), RGBColor(120, 160, 220), Vec::new()),
-        ("median".to_string(), RGBColor(20, 60, 160), Vec::new()),
-        ("90 %".to_string(), RGBColor(120, 160, 220), Vec::new()),
+        ("10 %".to_string(), [120, 160, 220], Vec::new()),
+        ("median".to_string(), [20, 60, 160], Vec::new()),
+        ("90 %".to_string(), [120, 160, 220], Vec::new()),
     ];
     for s in 0..cols {
         let mut col: Vec<f64> = (0..rows)
@@ -244,12 +172,13 @@ fn thfs_figure(path: &Path) -> Result<String, PipelineError> {
             ));
         }
     }
-    let frame = chart(
+    let frame = spdeshape_render::chart::lines(
         "tHFS over the trajectories",
         "time step s",
         "F(p, s)",
         &curves,
-    )?;
+    )
+    .map_err(|e| perr("the tHFS curves", e))?;
     figure(
         &frame,
         &format!("tHFS of {rows} pial trajectories at {cols} times: median and 10-90 % band"),
@@ -289,16 +218,18 @@ fn ac_figure(gm: &TetMesh, pial: &TriMesh, lm: &[usize]) -> Result<String, Pipel
     let curves = vec![
         (
             "max (by curvature)".to_string(),
-            RGBColor(150, 150, 150),
+            [150, 150, 150],
             pts(ac_curve(&score, &ac_reference(&score, on_pial.len()))),
         ),
         (
             "landmarks".to_string(),
-            RGBColor(200, 30, 30),
+            [200, 30, 30],
             pts(ac_curve(&score, &on_pial)),
         ),
     ];
-    let frame = chart("accumulated curvature", "landmarks k", "AC_k", &curves)?;
+    let frame =
+        spdeshape_render::chart::lines("accumulated curvature", "landmarks k", "AC_k", &curves)
+            .map_err(|e| perr("the AC curve", e))?;
     figure(
         &frame,
         &format!("AC curve of the {} landmarks on the pial surface (of {}), with the greedy-by-curvature reference", on_pial.len(), lm.len()),

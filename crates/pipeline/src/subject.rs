@@ -8,6 +8,7 @@
 //! `summary.json` (what ran, how long, every warning) at the end and returns the same
 //! [`Summary`].
 
+use spdeshape_names::Named;
 use std::cell::OnceCell;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -202,19 +203,11 @@ fn write_thickness(
 ) -> Result<Ran, PipelineError> {
     let t = Instant::now();
     let mut warnings = Vec::new();
-    let values: Vec<(u32, f64)> = tr
-        .pial
-        .iter()
-        .chain(tr.white.iter())
-        .map(|t| (t.start, t.length))
-        .collect();
-    let failed = values.iter().filter(|v| !v.1.is_finite()).count();
-    let fallback = tr
-        .pial
-        .iter()
-        .chain(tr.white.iter())
-        .filter(|t| t.outcome == spdeshape_thickness::trace::Outcome::Fallback)
-        .count();
+    let th = crate::Thickness::of_trajectories(tr.pial.iter().chain(tr.white.iter()));
+    let method = crate::ThicknessMethod::Streamline;
+    // Failed both ways: no finite length (a fallback that failed too).
+    let failed = th.values.iter().filter(|v| !v.1.is_finite()).count();
+    let fallback = th.fallback;
     if fallback > 0 {
         warnings.push(format!("thickness: {fallback} streamlines failed and were replaced by the edge walk (point field trajectory_outcome = 1 in thickness.vtu)"));
     }
@@ -239,10 +232,9 @@ fn write_thickness(
             pial: p.vertices(),
             white: w.vertices(),
         });
-    let per_input = tr
-        .gm
-        .per_input_located(&values, inputs, spdeshape_thickness::Locate::Interpolate)
-        .map_err(|e| PipelineError::from(e).in_stage("thickness"))?;
+    let per_input = th
+        .per_input_vertex(&tr.gm, method, f64::INFINITY, inputs)
+        .map_err(|e| e.in_stage("thickness"))?;
     let per = per_input.values;
     write_fields(&out.thickness, Field::scalar("thickness", per.clone()))?;
     crate::sidecar::write(
@@ -262,15 +254,7 @@ fn write_thickness(
             ),
         ],
     )?;
-    let mut m: TetMesh = mesh.clone();
-    let mut tv = vec![f64::NAN; m.n_vertices()];
-    for &(v, x) in &values {
-        tv[v as usize] = x;
-    }
-    m.point_fields_mut()
-        .insert(Field::scalar("heat", tr.heat.h.clone()))?;
-    m.point_fields_mut()
-        .insert(Field::scalar("thickness", tv))?;
+    let m = th.mesh_with_fields(mesh, &tr.heat, method, f64::INFINITY, false)?;
     spdeshape_io::write(&out.thickness_mesh, &Data::Tet(m), &WriteOptions::default())?;
     let cortex: Vec<f64> = per.iter().copied().filter(|x| x.is_finite()).collect();
     let mean = cortex.iter().sum::<f64>() / cortex.len().max(1) as f64;

@@ -2,7 +2,7 @@
 //! shared by `spdeshape thickness` and the Python package (docs/math.md §2).
 use spdeshape_thickness::closest::closest_point;
 use spdeshape_thickness::eulerian::eulerian;
-use spdeshape_thickness::trace::{trace_all, Method, Outcome, Score};
+use spdeshape_thickness::trace::{trace_all, Method, Outcome, Score, Trajectory};
 use spdeshape_thickness::{GrayMatter, HeatField, InputSurfaces, Label, Locate, PerInput};
 
 use crate::PipelineError;
@@ -71,18 +71,11 @@ pub fn thickness(
 ) -> Result<Thickness, PipelineError> {
     let mut out = Thickness::default();
     if let Some(m) = method.trajectory() {
-        for &side in from {
-            for t in trace_all(gm, heat, side, m) {
-                match t.outcome {
-                    Outcome::Fallback => out.fallback += 1,
-                    Outcome::Failed => out.failed += 1,
-                    Outcome::Ok => {}
-                }
-                out.values.push((t.start, t.length));
-                out.ends.push((t.start, t.end));
-                out.outcomes.push((t.start, t.outcome));
-            }
-        }
+        let traced: Vec<Trajectory> = from
+            .iter()
+            .flat_map(|&side| trace_all(gm, heat, side, m))
+            .collect();
+        return Ok(Thickness::of_trajectories(&traced));
     } else if method == ThicknessMethod::Eulerian {
         let e = eulerian(gm, heat);
         for &side in from {
@@ -102,6 +95,76 @@ pub fn thickness(
 }
 
 impl Thickness {
+    /// The thickness of traced trajectories, in their order: each one's length, end point
+    /// and outcome, and the counts of fallbacks and failures.
+    pub fn of_trajectories<'a>(traced: impl IntoIterator<Item = &'a Trajectory>) -> Thickness {
+        let mut out = Thickness::default();
+        for t in traced {
+            match t.outcome {
+                Outcome::Fallback => out.fallback += 1,
+                Outcome::Failed => out.failed += 1,
+                Outcome::Ok => {}
+            }
+            out.values.push((t.start, t.length));
+            out.ends.push((t.start, t.end));
+            out.outcomes.push((t.start, t.outcome));
+        }
+        out
+    }
+
+    /// `mesh` with the thickness as point fields: `heat`, `thickness` (one value per mesh
+    /// vertex, [`Thickness::per_mesh_vertex`]) and, for the traced methods,
+    /// `trajectory_end` (3 per vertex) and `trajectory_outcome`
+    /// ([`Outcome::code`]; NaN where nothing started); with `cells`, also the cell fields
+    /// `heat_gradient` and `heat_flux` (3 per tet). The one assembly of `spdeshape thickness`
+    /// and the subject pipeline.
+    ///
+    /// # Errors
+    /// [`PipelineError::Mesh`] when a field does not fit the mesh.
+    pub fn mesh_with_fields(
+        &self,
+        mesh: &spdeshape_mesh::TetMesh,
+        heat: &HeatField,
+        method: ThicknessMethod,
+        cap: f64,
+        cells: bool,
+    ) -> Result<spdeshape_mesh::TetMesh, PipelineError> {
+        use spdeshape_mesh::Field;
+        let mut m = mesh.clone();
+        let n = m.n_vertices();
+        // The mesh field is one direction per vertex; the cap applies to it as such.
+        let t = self.per_mesh_vertex(n, method, cap);
+        let pf = m.point_fields_mut();
+        pf.insert(Field::scalar("heat", heat.h.clone()))?;
+        pf.insert(Field::scalar("thickness", t))?;
+        if !self.ends.is_empty() {
+            let mut e = vec![f64::NAN; 3 * n];
+            for &(v, p) in &self.ends {
+                e[3 * v as usize..3 * v as usize + 3].copy_from_slice(&p);
+            }
+            pf.insert(Field::vector("trajectory_end", 3, e))?;
+            let mut o = vec![f64::NAN; n];
+            for &(v, oc) in &self.outcomes {
+                o[v as usize] = oc.code();
+            }
+            pf.insert(Field::scalar("trajectory_outcome", o))?;
+        }
+        if cells {
+            let cf = m.cell_fields_mut();
+            cf.insert(Field::vector(
+                "heat_gradient",
+                3,
+                heat.tet_gradient.iter().flatten().copied().collect(),
+            ))?;
+            cf.insert(Field::vector(
+                "heat_flux",
+                3,
+                heat.flux().iter().flatten().copied().collect(),
+            ))?;
+        }
+        Ok(m)
+    }
+
     /// One value per mesh vertex (`n` of them), NaN where nothing was measured; the
     /// closest-point distances capped at `cap` one direction at a time.
     pub fn per_mesh_vertex(&self, n: usize, method: ThicknessMethod, cap: f64) -> Vec<f64> {

@@ -23,6 +23,11 @@ fn ran(stages: &[StageRecord]) -> Vec<&'static str> {
 
 #[test]
 fn run_subject_resumes_and_reruns_only_what_a_change_affects() {
+    if spdeshape_testkit::tetgen("run_subject_resumes_and_reruns_only_what_a_change_affects")
+        .is_none()
+    {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     let out = d.path().join("rh");
     let s = settings(&out);
@@ -148,6 +153,11 @@ fn bad_settings_and_missing_tetgen_fail_before_any_output() {
 
 #[test]
 fn stages_side_by_side_write_the_same_files_as_one_at_a_time() {
+    if spdeshape_testkit::tetgen("stages_side_by_side_write_the_same_files_as_one_at_a_time")
+        .is_none()
+    {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     let mut side = settings(&d.path().join("side"));
     side.concurrent = true;
@@ -185,6 +195,13 @@ fn stages_side_by_side_write_the_same_files_as_one_at_a_time() {
 
 #[test]
 fn a_failing_stage_keeps_the_records_of_the_stages_that_finished_in_either_schedule() {
+    if spdeshape_testkit::tetgen(
+        "a_failing_stage_keeps_the_records_of_the_stages_that_finished_in_either_schedule",
+    )
+    .is_none()
+    {
+        return;
+    }
     for concurrent in [false, true] {
         let d = tempfile::tempdir().unwrap();
         let mut s = settings(&d.path().join("rh"));

@@ -68,6 +68,13 @@ fn per_input(faces: Option<usize>) -> PerInput {
 
 #[test]
 fn every_cortex_vertex_of_a_decimated_mesh_gets_a_thickness_close_to_the_full_one() {
+    if spdeshape_testkit::tetgen(
+        "every_cortex_vertex_of_a_decimated_mesh_gets_a_thickness_close_to_the_full_one",
+    )
+    .is_none()
+    {
+        return;
+    }
     let (full, cortex, kept_full, located_full, _) = per_input(None);
     // Undecimated, the mesh keeps every cortex vertex (those the cut leaves out of a pinched
     // border count as medial wall).

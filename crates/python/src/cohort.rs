@@ -1,5 +1,6 @@
 //! Whole cohorts: run every subject of a manifest in this process, summarize, classify
 //! (docs/cohorts.md).
+use spdeshape_names::Named;
 use std::path::PathBuf;
 
 use pyo3::prelude::*;
@@ -71,23 +72,15 @@ pub fn cohort_summary<'py>(
     json(py, &s)
 }
 
+/// A Python `UserWarning` with `message`.
+fn warn(py: Python<'_>, message: &str) -> PyResult<()> {
+    let cat = py.get_type::<pyo3::exceptions::PyUserWarning>();
+    let msg = std::ffi::CString::new(message.replace('\0', " ")).unwrap_or_default();
+    PyErr::warn(py, &cat, &msg, 1)
+}
+
 fn feature(name: &str) -> PyResult<FeatureKind> {
-    [
-        FeatureKind::Thfs,
-        FeatureKind::Thickness,
-        FeatureKind::Field,
-        FeatureKind::Regions,
-        FeatureKind::Siwks,
-        FeatureKind::Wks,
-        FeatureKind::Sihks,
-    ]
-    .into_iter()
-    .find(|f| f.name() == name)
-    .ok_or_else(|| {
-        parameter(format!(
-            "feature {name:?} is not one of thfs, thickness, field, regions, siwks, wks, sihks"
-        ))
-    })
+    name.parse::<FeatureKind>().py()
 }
 
 /// How per-vertex features are compared: the template (a sphere file or a FreeSurfer subject
@@ -128,26 +121,16 @@ fn table_settings(
         path,
         mask: template_mask,
     });
-    s.resample = match resample.as_str() {
-        "barycentric" => spdeshape_cohort::Resample::Barycentric,
-        "nearest" => spdeshape_cohort::Resample::Nearest,
-        o => {
-            return Err(parameter(format!(
-                "resample {o:?} is not \"barycentric\" or \"nearest\""
-            )))
-        }
-    };
+    s.resample = resample
+        .as_str()
+        .parse::<spdeshape_cohort::Resample>()
+        .py()?;
     s.fwhm = fwhm;
     s.annot = annot;
-    s.descriptors_at = match descriptors_at.as_str() {
-        "landmarks" => spdeshape_cohort::Sites::Landmarks,
-        "template" => spdeshape_cohort::Sites::Template,
-        o => {
-            return Err(parameter(format!(
-                "descriptors_at {o:?} is not \"landmarks\" or \"template\""
-            )))
-        }
-    };
+    s.descriptors_at = descriptors_at
+        .as_str()
+        .parse::<spdeshape_cohort::Sites>()
+        .py()?;
     Ok(s)
 }
 
@@ -187,7 +170,7 @@ pub fn cohort_manifest(
 /// Classifies the subjects of a cohort folder by group: the report (every feature, landmark
 /// count and classifier; mean ± std of ACC, SEN, SPE, AUC) as a dict.
 #[pyfunction]
-#[pyo3(signature = (outdir, groups, features=vec!["thfs".to_string()], landmarks=vec![200], classifiers=Vec::new(), mode="pca_axes", folds=10, repeats=10, seed=0, standardize=false, pca=None, tune=false, pooling="concat", field=None, template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0, covariates=Vec::new(), descriptors_at="landmarks".to_string(), annot=None, layers=None, inducing=None, epochs=None, batch_size=None, lr=None, predict_samples=None))]
+#[pyo3(signature = (outdir, groups, features=vec!["siwks".to_string()], landmarks=vec![200], classifiers=Vec::new(), mode="pca_axes", folds=10, repeats=10, seed=0, standardize=false, pca=None, tune=false, pooling="concat", field=None, template=None, template_mask=None, resample="barycentric".to_string(), fwhm=0.0, covariates=Vec::new(), descriptors_at="landmarks".to_string(), annot=None, layers=None, inducing=None, epochs=None, batch_size=None, lr=None, predict_samples=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn cohort_classify<'py>(
     py: Python<'py>,
@@ -258,21 +241,17 @@ pub fn cohort_classify<'py>(
     s.standardize = standardize;
     s.pca = pca;
     s.tune = tune;
-    s.pooling = match pooling {
-        "concat" => Pooling::Concat,
-        "max" => Pooling::Max,
-        o => {
-            return Err(parameter(format!(
-                "pooling {o:?} is not \"concat\" or \"max\""
-            )))
-        }
-    };
+    s.pooling = pooling.parse::<Pooling>().py()?;
     let r = py.detach(|| {
         let r = classify(&outdir, &s).py()?;
-        let summary = spdeshape_cohort::CohortSummary::read(&outdir).py()?;
-        spdeshape_cohort::report::write_cohort_report(&outdir, &summary, Some(&r)).py()?;
-        PyResult::Ok(r)
+        // The page is a view of the report: a failure to redraw it is a warning.
+        let page = spdeshape_cohort::report::refresh(&outdir, Some(&r)).err();
+        PyResult::Ok((r, page))
     })?;
+    let (r, page) = r;
+    if let Some(e) = page {
+        warn(py, &format!("report.html was not updated: {e}"))?;
+    }
     json(py, &r)
 }
 
@@ -423,23 +402,24 @@ pub fn cohort_stats<'py>(
         tfce_h,
         tfce_e,
         tfce_steps,
-        tfce_extent: match tfce_extent {
-            "area" => spdeshape_stats::Extent::Area,
-            "count" => spdeshape_stats::Extent::Count,
-            o => {
-                return Err(parameter(format!(
-                    "tfce_extent {o:?} is not \"area\" or \"count\""
-                )))
-            }
-        },
+        tfce_extent: tfce_extent.parse::<spdeshape_stats::Extent>().py()?,
     };
     let r = py.detach(|| {
         let r = spdeshape_cohort::group_stats(&outdir, &s, &|_| {}).py()?;
-        if let Some(base) = &output {
-            spdeshape_cohort::write_stats(base, &s, &r, Some(&outdir)).py()?;
-        }
-        PyResult::Ok(r)
+        let warnings = match &output {
+            Some(base) => {
+                spdeshape_cohort::write_stats(base, &s, &r, Some(&outdir))
+                    .py()?
+                    .warnings
+            }
+            None => Vec::new(),
+        };
+        PyResult::Ok((r, warnings))
     })?;
+    let (r, warnings) = r;
+    for w in &warnings {
+        warn(py, w)?;
+    }
     let inf = &r.inference;
     let d = pyo3::types::PyDict::new(py);
     for (k, v) in [

@@ -22,14 +22,7 @@ use crate::progress;
 use crate::spectral::fem_params;
 
 fn score(name: &str) -> PyResult<Score> {
-    match name {
-        "drop" => Ok(Score::Drop),
-        "gradient" => Ok(Score::Gradient),
-        "flux" => Ok(Score::Flux),
-        other => Err(parameter(format!(
-            "score {other:?} is not one of \"drop\", \"gradient\", \"flux\""
-        ))),
-    }
+    name.parse::<Score>().py()
 }
 
 fn sides(name: &str) -> PyResult<Vec<Label>> {
@@ -315,8 +308,7 @@ pub fn subject_settings(
     method: &str,
     gm: (Option<usize>, Option<f64>, Option<PathBuf>),
 ) -> PyResult<SubjectSettings> {
-    let m = spdeshape_landmarks::Method::from_name(method)
-        .ok_or_else(|| parameter(format!("{method:?} is not a landmark method")))?;
+    let m = method.parse::<spdeshape_landmarks::Method>().py()?;
     (s.eigenpairs, s.thfs_steps, s.siwks_energies, s.landmarks) = counts;
     s.kernel = spdeshape_landmarks::KernelSpec::new(m);
     (s.gm.faces, s.gm.max_volume, s.gm.tetgen) = gm;

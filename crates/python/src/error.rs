@@ -150,6 +150,12 @@ impl Classify for LearnError {
     }
 }
 
+impl Classify for spdeshape_names::UnknownName {
+    fn kind(&self) -> Kind {
+        Kind::Parameter
+    }
+}
+
 impl Classify for spdeshape_gp::GpError {
     fn kind(&self) -> Kind {
         match self {

@@ -9,6 +9,7 @@ mod cohort;
 mod convert;
 mod cortex;
 mod error;
+mod gp;
 mod io;
 mod picture;
 mod progress;
@@ -50,6 +51,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(cohort::cohort_manifest, m)?)?;
     m.add_function(wrap_pyfunction!(cohort::cohort_stats, m)?)?;
     m.add_function(wrap_pyfunction!(cohort::simulate_cohort, m)?)?;
+    m.add_function(wrap_pyfunction!(gp::gp_cross_validate, m)?)?;
+    m.add_function(wrap_pyfunction!(gp::gp_train, m)?)?;
+    m.add_function(wrap_pyfunction!(gp::gp_predict, m)?)?;
     m.add_function(wrap_pyfunction!(picture::render, m)?)?;
     m.add_function(wrap_pyfunction!(picture::view, m)?)?;
     Ok(())

@@ -13,7 +13,7 @@ use crate::error::{parameter, IntoPy};
 
 /// The picture as a `(height, width, 3) uint8` array; written as PNG to `output` too when given.
 #[pyfunction]
-#[pyo3(signature = (mesh, values=None, field_name=None, units=None, landmarks=None, view="lateral", camera=None, cut=None, section_only=false, colormap="viridis", range=None, size=(1600, 1200), output=None))]
+#[pyo3(signature = (mesh, values=None, field_name=None, units=None, landmarks=None, view=None, camera=None, cut=None, section_only=false, colormap="viridis", range=None, size=(1600, 1200), output=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn render<'py>(
     py: Python<'py>,
@@ -22,7 +22,7 @@ pub fn render<'py>(
     field_name: Option<String>,
     units: Option<String>,
     landmarks: Option<Vec<i64>>,
-    view: &str,
+    view: Option<&str>,
     camera: Option<(f64, f64)>,
     cut: Option<([f64; 3], [f64; 3])>,
     section_only: bool,
@@ -33,22 +33,18 @@ pub fn render<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let data = mesh_of(mesh)?;
     let v = values.map(|v| vector(v, "values")).transpose()?;
-    let map = Colormap::ALL
-        .into_iter()
-        .find(|m| m.name() == colormap)
-        .ok_or_else(|| {
-            parameter(format!(
-                "colormap {colormap:?} is not viridis, magma, coolwarm or gray"
-            ))
-        })?;
+    let map = colormap.parse::<Colormap>().py()?;
     let view = match camera {
         Some((azimuth, elevation)) => Some(View::Angles { azimuth, elevation }),
-        None if cut.is_some() && view == "lateral" => None,
-        None => Some(View::from_name(view).ok_or_else(|| {
-            parameter(format!(
-                "view {view:?} is not lateral, medial, front, back, top or bottom"
-            ))
-        })?),
+        // No view: the renderer's default (lateral, or facing the cut), as the CLI's.
+        None => match view {
+            None => None,
+            Some(view) => Some(View::from_name(view).ok_or_else(|| {
+                parameter(format!(
+                    "view {view:?} is not lateral, medial, front, back, top or bottom"
+                ))
+            })?),
+        },
     };
     let plane = cut.map(|(point, normal)| Plane { point, normal });
     let verts = data.vertices().map(|v| v.to_vec()).unwrap_or_default();

@@ -35,45 +35,17 @@ pub fn landmarks<'py>(
     drop: f64,
     mass: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let m = Method::from_name(method).ok_or_else(|| {
-        parameter(format!(
-            "method {method:?} is not one of {}",
-            Method::ALL.map(|m| m.name()).join(", ")
-        ))
-    })?;
+    let m = method.parse::<Method>().py()?;
     let spec = KernelSpec {
         neighbours,
-        ppd_variant: match ppd_variant {
-            "code" => PpdVariant::Code,
-            "thesis" => PpdVariant::Thesis,
-            "physical" => PpdVariant::Physical,
-            o => {
-                return Err(parameter(format!(
-                    "ppd_variant {o:?} is not \"code\", \"thesis\" or \"physical\""
-                )))
-            }
-        },
-        weight: match weight {
-            "abs" => spdeshape_landmarks::kernels::Weight::AbsRowSum,
-            "signed-mean" => spdeshape_landmarks::kernels::Weight::SignedMean,
-            o => {
-                return Err(parameter(format!(
-                    "weight {o:?} is not \"abs\" or \"signed-mean\""
-                )))
-            }
-        },
+        ppd_variant: ppd_variant.parse::<PpdVariant>().py()?,
+        weight: weight
+            .parse::<spdeshape_landmarks::kernels::Weight>()
+            .py()?,
         normalize,
         direct,
         geodesic,
-        wgp_weight: match wgp_weight {
-            "curvature" => WgpWeight::Curvature,
-            "surface-variation" => WgpWeight::SurfaceVariation,
-            o => {
-                return Err(parameter(format!(
-                    "wgp_weight {o:?} is not \"curvature\" or \"surface-variation\""
-                )))
-            }
-        },
+        wgp_weight: wgp_weight.parse::<WgpWeight>().py()?,
         mgp_fem: fem_params(mass, 1.0)?,
         ..KernelSpec::new(m)
     };
@@ -131,14 +103,7 @@ pub fn pca<'py>(py: Python<'py>, x: &Bound<'py, PyAny>) -> PyResult<Bound<'py, P
 
 /// The per-shape feature mode of a name.
 pub fn mode_of(name: &str) -> PyResult<Mode> {
-    match name {
-        "pca_axes" => Ok(Mode::PcaAxes),
-        "pca_cov" => Ok(Mode::PcaCov),
-        "concat" => Ok(Mode::Concat),
-        o => Err(parameter(format!(
-            "mode {o:?} is not \"pca_axes\", \"pca_cov\" or \"concat\""
-        ))),
-    }
+    name.parse::<Mode>().py()
 }
 
 /// One shape's feature vector from its `(landmarks, descriptor)` matrix.

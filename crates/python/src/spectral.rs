@@ -22,11 +22,7 @@ use crate::progress;
 
 /// The FEM parameters named by Python arguments.
 pub fn fem_params(mass: &str, stiffness_scale: f64) -> PyResult<FemParams> {
-    let mass = MassKind::from_name(mass).ok_or_else(|| {
-        parameter(format!(
-            "mass {mass:?} is not one of \"consistent\", \"lumped\", \"thesis-eq4.5\", \"thesis-eq4.14\""
-        ))
-    })?;
+    let mass = mass.parse::<MassKind>().py()?;
     if !(stiffness_scale > 0.0 && stiffness_scale.is_finite()) {
         return Err(parameter(format!(
             "stiffness_scale must be positive, got {stiffness_scale}"
@@ -255,16 +251,7 @@ pub fn siwks<'py>(
     variance: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
     let spec = spectrum(evals, evecs)?;
-    let norm = match norm {
-        "lambda" => SiwksNorm::LambdaPow,
-        "volume" => SiwksNorm::Volume,
-        "thesis" => SiwksNorm::Thesis,
-        other => {
-            return Err(parameter(format!(
-                "norm {other:?} is not one of \"lambda\", \"volume\", \"thesis\""
-            )))
-        }
-    };
+    let norm = norm.parse::<SiwksNorm>().py()?;
     if norm == SiwksNorm::Volume && !(total_mass > 0.0) {
         return Err(parameter(
             "norm=\"volume\" needs the total mass (area or volume) of the mesh, positive",
@@ -316,25 +303,8 @@ pub fn geodesic<'py>(
     }
     let params = GeodesicParams {
         m: time_factor,
-        boundary: match boundary {
-            "neumann" => HeatBoundary::Neumann,
-            "average" => HeatBoundary::Average,
-            other => {
-                return Err(parameter(format!(
-                    "boundary {other:?} is not \"neumann\" or \"average\""
-                )))
-            }
-        },
-        precision: match precision {
-            "auto" => GeodesicPrecision::Auto,
-            "mixed" => GeodesicPrecision::Mixed,
-            "double" => GeodesicPrecision::Double,
-            other => {
-                return Err(parameter(format!(
-                    "precision {other:?} is not \"auto\", \"mixed\" or \"double\""
-                )))
-            }
-        },
+        boundary: boundary.parse::<HeatBoundary>().py()?,
+        precision: precision.parse::<GeodesicPrecision>().py()?,
     };
     let d = py.detach(|| {
         let g = match &data {

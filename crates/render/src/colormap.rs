@@ -16,6 +16,13 @@ pub enum Colormap {
     Gray,
 }
 
+spdeshape_names::named!(Colormap, "colour map" {
+    Colormap::Viridis => "viridis": "Perceptually uniform, dark blue to yellow",
+    Colormap::Magma => "magma": "Perceptually uniform, black to light yellow",
+    Colormap::Coolwarm => "coolwarm": "Diverging blue-grey-red, for signed fields",
+    Colormap::Gray => "gray": "Black to white",
+});
+
 const VIRIDIS: [[u8; 3]; 9] = [
     [0x44, 0x01, 0x54],
     [0x47, 0x2c, 0x7a],
@@ -48,24 +55,6 @@ const COOLWARM: [[u8; 3]; 5] = [
 const GRAY: [[u8; 3]; 2] = [[0, 0, 0], [255, 255, 255]];
 
 impl Colormap {
-    /// Every map, in the order the documentation lists them.
-    pub const ALL: [Colormap; 4] = [
-        Colormap::Viridis,
-        Colormap::Magma,
-        Colormap::Coolwarm,
-        Colormap::Gray,
-    ];
-
-    /// The name on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Colormap::Viridis => "viridis",
-            Colormap::Magma => "magma",
-            Colormap::Coolwarm => "coolwarm",
-            Colormap::Gray => "gray",
-        }
-    }
-
     fn anchors(self) -> &'static [[u8; 3]] {
         match self {
             Colormap::Viridis => &VIRIDIS,
@@ -104,10 +93,11 @@ pub fn to8(x: f32) -> u8 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use spdeshape_names::Named;
 
     #[test]
     fn ends_are_the_anchors_and_the_maps_are_continuous() {
-        for m in Colormap::ALL {
+        for &m in Colormap::ALL {
             let a = m.anchors();
             assert_eq!(m.rgb8(0.0), a[0]);
             assert_eq!(m.rgb8(1.0), a[a.len() - 1]);

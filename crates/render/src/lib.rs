@@ -17,6 +17,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use spdeshape_mesh::{Point, TetMesh, TriMesh};
 
+pub mod chart;
 pub mod colormap;
 pub mod cut;
 pub mod html;

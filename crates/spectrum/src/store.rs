@@ -12,6 +12,7 @@
 //! The TSV and the NPY stay plain tables for numpy, pandas and MATLAB; the header is a
 //! separate file so they need no comment syntax.
 
+use spdeshape_names::Named;
 use std::path::{Path, PathBuf};
 
 use faer::Mat;

@@ -27,6 +27,11 @@ pub enum Extent {
     Count,
 }
 
+spdeshape_names::named!(Extent, "TFCE extent" {
+    Extent::Area => "area": "The sum of a cluster's vertex areas (mm²)",
+    Extent::Count => "count": "Its number of vertices (as MNE-Python counts)",
+});
+
 /// TFCE settings.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct TfceParams {

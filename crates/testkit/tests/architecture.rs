@@ -6,6 +6,7 @@ use std::collections::{BTreeMap, BTreeSet};
 
 /// Each workspace crate and the workspace crates it may depend on (normal dependencies).
 const ALLOWED: &[(&str, &[&str])] = &[
+    ("spdeshape-names", &[]),
     ("spdeshape-mesh", &[]),
     ("spdeshape-testkit", &[]),
     ("spdeshape-io", &["spdeshape-mesh"]),
@@ -98,12 +99,8 @@ const OWNERS: &[(&str, &[&str])] = &[
     ("robust", &["spdeshape-meshgen"]),
     ("quick-xml", &["spdeshape-io"]),
     ("png", &["spdeshape-render"]),
-    // Charts: the renderer, and the report and plot code not yet moved into it (issue:
-    // reports as a layer over data).
-    (
-        "plotters",
-        &["spdeshape-render", "spdeshape-pipeline", "spdeshape"],
-    ),
+    // Charts and pictures: the renderer draws them all (`render::chart`).
+    ("plotters", &["spdeshape-render"]),
 ];
 
 struct Package {
@@ -173,7 +170,12 @@ fn crates_depend_only_on_the_crates_before_them_in_the_data_flow() {
             }
             continue;
         };
-        for d in p.deps.iter().filter(|d| m.contains_key(*d)) {
+        // Every crate may use the option names.
+        for d in p
+            .deps
+            .iter()
+            .filter(|d| m.contains_key(*d) && d.as_str() != "spdeshape-names")
+        {
             if !ok.contains(&d.as_str()) {
                 broken.push(format!("{name} depends on {d}, which is not before it"));
             }
@@ -206,10 +208,119 @@ fn single_purpose_crates_stay_in_the_crate_that_owns_their_job() {
     // Every library crate has its own error enum, by thiserror (ARCHITECTURE.md).
     for (name, p) in &m {
         let library = !FRONT_ENDS.contains(&name.as_str())
-            && !matches!(name.as_str(), "spdeshape-testkit" | "spdeshape-tetgen");
+            && !matches!(
+                name.as_str(),
+                "spdeshape-testkit" | "spdeshape-tetgen" | "spdeshape-names"
+            );
         if library && !p.deps.contains("thiserror") {
             broken.push(format!("{name} is a library without thiserror"));
         }
     }
     assert!(broken.is_empty(), "{}", broken.join("\n"));
+}
+
+/// The top-level modules of a crate's `src` and, for each, the other top-level modules its
+/// files name as `crate::module` (in `use crate::{...}` lists too). The crate root (`lib.rs`,
+/// `main.rs`) only declares and re-exports, so it is left out.
+fn module_graph(src: &std::path::Path) -> BTreeMap<String, BTreeSet<String>> {
+    fn files(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
+        for e in std::fs::read_dir(dir).unwrap().flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                files(&p, out);
+            } else if p.extension().is_some_and(|x| x == "rs") {
+                out.push(p);
+            }
+        }
+    }
+    let mut all = Vec::new();
+    files(src, &mut all);
+    let top = |p: &std::path::Path| -> Option<String> {
+        let rel = p.strip_prefix(src).ok()?;
+        let first = rel.components().next()?.as_os_str().to_str()?.to_string();
+        let name = first.trim_end_matches(".rs").to_string();
+        (name != "lib" && name != "main").then_some(name)
+    };
+    let modules: BTreeSet<String> = all.iter().filter_map(|p| top(p)).collect();
+    let mut g: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for p in &all {
+        let Some(m) = top(p) else { continue };
+        let text = std::fs::read_to_string(p).unwrap();
+        // Code only: the part before an inline test module is what the crate builds.
+        let code = text.split("#[cfg(test)]").next().unwrap_or("");
+        let mut names = BTreeSet::new();
+        for (i, _) in code.match_indices("crate::") {
+            let rest = &code[i + 7..];
+            if let Some(list) = rest.strip_prefix('{') {
+                let list = &list[..list.find('}').unwrap_or(0)];
+                for item in list.split(',') {
+                    names.insert(item.trim().split("::").next().unwrap_or("").to_string());
+                }
+            } else {
+                let name: String = rest
+                    .chars()
+                    .take_while(|c| c.is_alphanumeric() || *c == '_')
+                    .collect();
+                names.insert(name);
+            }
+        }
+        let e = g.entry(m.clone()).or_default();
+        for n in names {
+            if modules.contains(&n) && n != m {
+                e.insert(n);
+            }
+        }
+    }
+    g
+}
+
+#[test]
+fn no_crate_has_an_import_cycle_between_its_modules() {
+    let root = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/.."));
+    let mut cycles = Vec::new();
+    for e in std::fs::read_dir(root).unwrap().flatten() {
+        let src = e.path().join("src");
+        if !src.is_dir() {
+            continue;
+        }
+        let g = module_graph(&src);
+        // Depth-first search; a back edge closes a cycle.
+        fn visit(
+            m: &str,
+            g: &BTreeMap<String, BTreeSet<String>>,
+            state: &mut BTreeMap<String, u8>,
+            path: &mut Vec<String>,
+            out: &mut Vec<String>,
+        ) {
+            state.insert(m.to_string(), 1);
+            path.push(m.to_string());
+            for n in g.get(m).into_iter().flatten() {
+                match state.get(n.as_str()).copied().unwrap_or(0) {
+                    0 => visit(n, g, state, path, out),
+                    1 => {
+                        let at = path.iter().position(|p| p == n).unwrap_or(0);
+                        out.push(format!("{} -> {n}", path[at..].join(" -> ")));
+                    }
+                    _ => {}
+                }
+            }
+            path.pop();
+            state.insert(m.to_string(), 2);
+        }
+        let mut state = BTreeMap::new();
+        let mut found = Vec::new();
+        for m in g.keys() {
+            if state.get(m.as_str()).copied().unwrap_or(0) == 0 {
+                visit(m, &g, &mut state, &mut Vec::new(), &mut found);
+            }
+        }
+        for c in found {
+            cycles.push(format!("{}: {c}", e.file_name().to_string_lossy()));
+        }
+    }
+    assert!(
+        cycles.is_empty(),
+        "module import cycles:\n{}",
+        cycles.join("\n")
+    );
 }

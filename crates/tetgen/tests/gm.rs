@@ -139,6 +139,9 @@ fn check_mesh(mesh: &TetMesh, rep: &GmReport, pial: &TriMesh, white: &TriMesh) {
 
 #[test]
 fn nested_spheres_fill_the_exact_shell_volume() {
+    if spdeshape_testkit::tetgen("nested_spheres_fill_the_exact_shell_volume").is_none() {
+        return;
+    }
     let s = icosphere(3, 1.0);
     let (pial, white) = (scaled(&s, 1.0), scaled(&s, 0.5));
     let (mesh, rep) = run(&pial, &white, &params(1e-3)).unwrap();
@@ -164,6 +167,9 @@ fn nested_spheres_fill_the_exact_shell_volume() {
 
 #[test]
 fn a_dent_pushed_through_the_pial_surface_is_repaired() {
+    if spdeshape_testkit::tetgen("a_dent_pushed_through_the_pial_surface_is_repaired").is_none() {
+        return;
+    }
     let s = icosphere(3, 1.0);
     let pial = s.clone();
     // White at r = 0.6, with a cap of vertices pushed out to r = 1.08: through the pial.
@@ -212,6 +218,9 @@ fn a_dent_pushed_through_the_pial_surface_is_repaired() {
 
 #[test]
 fn touching_surfaces_are_cut_and_stitched_with_a_band() {
+    if spdeshape_testkit::tetgen("touching_surfaces_are_cut_and_stitched_with_a_band").is_none() {
+        return;
+    }
     let s = icosphere(3, 1.0);
     let pial = s.clone();
     // White = pial on a cap (a medial wall), r = 0.6 elsewhere, blended in between.
@@ -262,6 +271,9 @@ fn fixture(p: &str) -> TriMesh {
 
 #[test]
 fn fsaverage5_both_hemispheres() {
+    if spdeshape_testkit::tetgen("fsaverage5_both_hemispheres").is_none() {
+        return;
+    }
     for h in ["left", "right"] {
         let pial = fixture(&format!("fsaverage5/pial_{h}.gii.gz"));
         let white = fixture(&format!("fsaverage5/white_{h}.gii.gz"));
@@ -294,6 +306,9 @@ fn fsaverage5_both_hemispheres() {
 
 #[test]
 fn decimated_fsaverage5_keeps_the_correspondence() {
+    if spdeshape_testkit::tetgen("decimated_fsaverage5_keeps_the_correspondence").is_none() {
+        return;
+    }
     let pial = fixture("fsaverage5/pial_left.gii.gz");
     let white = fixture("fsaverage5/white_left.gii.gz");
     let p = GmParams {
@@ -309,6 +324,9 @@ fn decimated_fsaverage5_keeps_the_correspondence() {
 
 #[test]
 fn bad_input_gives_clear_errors() {
+    if spdeshape_testkit::tetgen("bad_input_gives_clear_errors").is_none() {
+        return;
+    }
     let s = icosphere(2, 1.0);
     let small = icosphere(1, 0.5);
     let e = run(&s, &small, &params(1e-2)).unwrap_err();
@@ -416,6 +434,13 @@ fn perturbed(
 
 #[test]
 fn folds_pushed_through_each_other_are_repaired_by_the_escalation_alone() {
+    if spdeshape_testkit::tetgen(
+        "folds_pushed_through_each_other_are_repaired_by_the_escalation_alone",
+    )
+    .is_none()
+    {
+        return;
+    }
     use spdeshape_meshgen::stress::Perturbation;
     use spdeshape_meshgen::Step;
     let pial = fixture("fsaverage5/pial_left.gii.gz");
@@ -495,6 +520,13 @@ fn folds_pushed_through_each_other_are_repaired_by_the_escalation_alone() {
 
 #[test]
 fn spikes_the_moves_cannot_undo_are_remeshed_and_their_vertices_reported() {
+    if spdeshape_testkit::tetgen(
+        "spikes_the_moves_cannot_undo_are_remeshed_and_their_vertices_reported",
+    )
+    .is_none()
+    {
+        return;
+    }
     use spdeshape_meshgen::stress::Perturbation;
     use spdeshape_meshgen::Step;
     let pial = fixture("fsaverage5/pial_left.gii.gz");
@@ -634,6 +666,13 @@ fn flaky_run(fail: usize, keeping: bool) -> (Result<(TetMesh, GmReport), Meshgen
 
 #[test]
 fn a_failed_tetrahedralization_is_retried_with_looser_bounds_and_reported() {
+    if spdeshape_testkit::tetgen(
+        "a_failed_tetrahedralization_is_retried_with_looser_bounds_and_reported",
+    )
+    .is_none()
+    {
+        return;
+    }
     let pial = fixture("fsaverage5/pial_left.gii.gz");
     let white = fixture("fsaverage5/white_left.gii.gz");
     let (mesh, rep) = flaky_run(1, false).0.unwrap();
@@ -673,6 +712,13 @@ fn a_failed_tetrahedralization_is_retried_with_looser_bounds_and_reported() {
 
 #[test]
 fn when_the_boundary_cannot_be_kept_points_are_added_on_it_and_labelled() {
+    if spdeshape_testkit::tetgen(
+        "when_the_boundary_cannot_be_kept_points_are_added_on_it_and_labelled",
+    )
+    .is_none()
+    {
+        return;
+    }
     let pial = fixture("fsaverage5/pial_left.gii.gz");
     let white = fixture("fsaverage5/white_left.gii.gz");
     let (kept, kept_rep) = run(&pial, &white, &params(8.0)).unwrap();

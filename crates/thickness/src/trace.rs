@@ -30,6 +30,12 @@ pub enum Score {
     Flux,
 }
 
+spdeshape_names::named!(Score, "edge-walk score" {
+    Score::Drop => "drop": "`h_m − h_n` (the thesis)",
+    Score::Gradient => "gradient": "`(h_m − h_n) / length`",
+    Score::Flux => "flux": "`w_mn (h_m − h_n)`, the cotangent-weighted flux through the edge",
+});
+
 /// The cotangent weight `w_mn = −K_mn = −Σ_{t ∋ m,n} V_t ∇λ_m·∇λ_n` of the edge `mn` (0
 /// when `m` and `n` share no tet): the score of [`Score::Flux`].
 pub fn cotangent_weight(gm: &GrayMatter<'_>, m: usize, n: usize) -> f64 {

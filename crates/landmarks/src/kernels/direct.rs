@@ -4,7 +4,7 @@
 //! (this matrix is standard: no mass matrix, no shift-invert, which `spdeshape-spectrum`'s
 //! eigensolver is not built for), and the shift is then *certified*: a sparse Cholesky
 //! factorization of `K + shift·I` must succeed, which proves it positive definite.
-use crate::kernels::{Base, Neighbours};
+use super::{Base, Neighbours};
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 
 /// A kernel evaluated directly, `K_ij = f(r_ij)` on the union neighbour graph and
