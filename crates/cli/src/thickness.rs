@@ -143,10 +143,7 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
         )?;
         let inputs = surfaces
             .as_ref()
-            .map(|(p, w)| spdeshape_thickness::InputSurfaces {
-                pial: p.vertices(),
-                white: w.vertices(),
-            });
+            .map(|(p, w)| spdeshape_thickness::InputSurfaces::of(p, w));
         let per_input = th
             .per_input_vertex(&gm, method, a.cap, inputs)
             .with_context(|| a.mesh.display().to_string())?;

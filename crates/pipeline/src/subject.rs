@@ -228,10 +228,7 @@ fn write_thickness(
     };
     let inputs = surfaces
         .as_ref()
-        .map(|(p, w)| spdeshape_thickness::InputSurfaces {
-            pial: p.vertices(),
-            white: w.vertices(),
-        });
+        .map(|(p, w)| spdeshape_thickness::InputSurfaces::of(p, w));
     let per_input = th
         .per_input_vertex(&tr.gm, method, f64::INFINITY, inputs)
         .map_err(|e| e.in_stage("thickness"))?;

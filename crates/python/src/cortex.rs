@@ -119,10 +119,7 @@ pub fn thickness<'py>(
         };
         let inputs = match (&surfaces, &recorded) {
             (Some((p, w)), _) => Some(spdeshape_thickness::InputSurfaces { pial: p, white: w }),
-            (None, Some((p, w))) => Some(spdeshape_thickness::InputSurfaces {
-                pial: p.vertices(),
-                white: w.vertices(),
-            }),
+            (None, Some((p, w))) => Some(spdeshape_thickness::InputSurfaces::of(p, w)),
             (None, None) => None,
         };
         let per_input = if gm.input_vertices > 0 {

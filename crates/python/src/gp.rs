@@ -22,6 +22,28 @@ fn label_texts(y: &Bound<'_, PyAny>) -> PyResult<Vec<String>> {
     items.iter().map(|v| Ok(v.str()?.to_string())).collect()
 }
 
+/// The rows, the class names and each row's class, checked: one label per row, two classes
+/// at least.
+fn problem(
+    x: &Bound<'_, PyAny>,
+    labels: &Bound<'_, PyAny>,
+) -> PyResult<(faer::Mat<f64>, Vec<String>, Vec<usize>)> {
+    let x = mat_in(x, "x")?;
+    let texts = label_texts(labels)?;
+    if texts.len() != x.nrows() {
+        return Err(parameter(format!(
+            "{} labels for {} rows of x",
+            texts.len(),
+            x.nrows()
+        )));
+    }
+    let (names, y) = class_indices(&texts);
+    if names.len() < 2 {
+        return Err(parameter("classification needs at least two classes"));
+    }
+    Ok((x, names, y))
+}
+
 /// The GP classifier of the Python arguments, on the library's defaults.
 #[allow(clippy::too_many_arguments)]
 fn classifier(
@@ -88,16 +110,7 @@ pub fn gp_cross_validate<'py>(
     cv_seed: u64,
     stratified: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let x = mat_in(x, "x")?;
-    let texts = label_texts(labels)?;
-    if texts.len() != x.nrows() {
-        return Err(parameter(format!(
-            "{} labels for {} rows of x",
-            texts.len(),
-            x.nrows()
-        )));
-    }
-    let (names, y) = class_indices(&texts);
+    let (x, names, y) = problem(x, labels)?;
     let gp = classifier(
         names.len(),
         layers,
@@ -141,19 +154,7 @@ pub fn gp_train(
     standardize: bool,
     seed: u64,
 ) -> PyResult<String> {
-    let x = mat_in(x, "x")?;
-    let texts = label_texts(labels)?;
-    if texts.len() != x.nrows() {
-        return Err(parameter(format!(
-            "{} labels for {} rows of x",
-            texts.len(),
-            x.nrows()
-        )));
-    }
-    let (names, y) = class_indices(&texts);
-    if names.len() < 2 {
-        return Err(parameter("classification needs at least two classes"));
-    }
+    let (x, names, y) = problem(x, labels)?;
     let g = classifier(
         names.len(),
         layers,

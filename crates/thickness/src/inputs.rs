@@ -35,6 +35,16 @@ pub struct InputSurfaces<'a> {
     pub white: &'a [Point],
 }
 
+impl<'a> InputSurfaces<'a> {
+    /// The vertex positions of a pial and a white surface.
+    pub fn of(pial: &'a spdeshape_mesh::TriMesh, white: &'a spdeshape_mesh::TriMesh) -> Self {
+        InputSurfaces {
+            pial: pial.vertices(),
+            white: white.vertices(),
+        }
+    }
+}
+
 /// Values per input-surface vertex.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PerInput {
