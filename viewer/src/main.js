@@ -6,17 +6,10 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
-// The anchors of crates/render/src/colormap.rs.
-const MAPS = {
-  viridis: ['440154', '472c7a', '3b518b', '2c718e', '21908d', '27ad81', '5cc863', 'aadc32', 'fde725'],
-  magma: ['000004', '1c1044', '4f127b', '812581', 'b5367a', 'e55064', 'fb8761', 'fec287', 'fcfdbf'],
-  coolwarm: ['3b4cc0', '7b9ff9', 'dddddd', 'f49a7b', 'b40426'],
-  gray: ['000000', 'ffffff'],
-};
-const ANCHORS = Object.fromEntries(
-  Object.entries(MAPS).map(([k, v]) => [k, v.map((h) => [0, 2, 4].map((i) => parseInt(h.slice(i, i + 2), 16) / 255))]),
-);
-const NO_VALUE = 0.78;
+// The colour maps (sRGB anchors, 0..255) and the grey of missing values come with the page,
+// from crates/render/src/colormap.rs and raster.rs: one copy, the renderer's.
+let ANCHORS = {};
+let NO_VALUE = 0.78;
 
 function colour(map, t, out, o) {
   const a = ANCHORS[map];
@@ -48,6 +41,10 @@ const status = (s) => {
 
 function main() {
   const data = JSON.parse($('spdeshape-data').textContent);
+  ANCHORS = Object.fromEntries(
+    Object.entries(data.colormaps).map(([k, v]) => [k, v.map((c) => c.map((x) => x / 255))]),
+  );
+  NO_VALUE = data.no_value;
   const pos = decode(data.vertices, Float32Array);
   const tris = decode(data.triangles, Uint32Array);
   const tets = data.tets ? decode(data.tets, Uint32Array) : null;
@@ -110,7 +107,7 @@ function main() {
   fields.forEach((f, i) => fieldSel.add(new Option(f.name, String(i))));
   if (!fields.length) fieldSel.add(new Option('(no field)', '-1'));
   const mapSel = $('colormap');
-  Object.keys(MAPS).forEach((m) => mapSel.add(new Option(m, m)));
+  Object.keys(ANCHORS).forEach((m) => mapSel.add(new Option(m, m)));
 
   function value(i) {
     return state.field < 0 ? NaN : fields[state.field].values[i];
@@ -287,7 +284,7 @@ function main() {
       cut();
     }
     const m = h.get('colormap');
-    if (m && MAPS[m]) {
+    if (m && ANCHORS[m]) {
       state.map = m;
       mapSel.value = m;
       recolour();

@@ -55,7 +55,8 @@ const COOLWARM: [[u8; 3]; 5] = [
 const GRAY: [[u8; 3]; 2] = [[0, 0, 0], [255, 255, 255]];
 
 impl Colormap {
-    fn anchors(self) -> &'static [[u8; 3]] {
+    /// The sRGB anchors (0..255) the map interpolates between, from `t = 0` to `t = 1`.
+    pub fn anchors(self) -> &'static [[u8; 3]] {
         match self {
             Colormap::Viridis => &VIRIDIS,
             Colormap::Magma => &MAGMA,

@@ -166,6 +166,12 @@ pub fn viewer_html(v: &ViewerInput<'_>) -> Result<String, RenderError> {
         "tets": v.tets.map(|t| b64(t.iter().flatten(), |&i: &u32| i.to_le_bytes())),
         "fields": fields,
         "landmarks": v.landmarks,
+        // The renderer's colour maps and missing-value grey: the script has no copy.
+        "colormaps": <crate::colormap::Colormap as spdeshape_names::Named>::ALL
+            .iter()
+            .map(|&m| (spdeshape_names::Named::name(m).to_string(), serde_json::json!(m.anchors())))
+            .collect::<serde_json::Map<String, serde_json::Value>>(),
+        "no_value": crate::raster::NO_VALUE,
     });
     // `</` cannot close the data element once escaped as `<\/` (still valid JSON).
     let json = data.to_string().replace("</", "<\\/");
