@@ -618,41 +618,8 @@ fn features_cmd(a: FeaturesArgs, quiet: bool) -> Result<()> {
     s.descriptors_at = a.sites.descriptors_at.into();
     s.annot = a.annot.annot.clone();
     let t = spdeshape_cohort::feature_tables(&a.dir, &s)?;
-    let mut files: Vec<(PathBuf, Vec<u8>)> = Vec::new();
     let rows = t.ids.len();
-    for table in &t.tables {
-        let (n, d) = (table.x.nrows(), table.x.ncols());
-        let values: Vec<f64> = (0..n)
-            .flat_map(|i| (0..d).map(move |j| (i, j)))
-            .map(|(i, j)| table.x[(i, j)])
-            .collect();
-        let path = a.output.join(format!(
-            "features_{}_L{}.npy",
-            table.kind.name(),
-            table.landmarks
-        ));
-        files.extend(spdeshape_io::table_files(&path, "features", d, values)?);
-        if !table.vertices.is_empty() {
-            let list: String = table.vertices.iter().map(|v| format!("{v}\n")).collect();
-            files.push((
-                a.output.join(format!(
-                    "vertices_{}_L{}.txt",
-                    table.kind.name(),
-                    table.landmarks
-                )),
-                list.into_bytes(),
-            ));
-        }
-    }
-    let labels: String = t
-        .labels
-        .iter()
-        .map(|&g| format!("{}\n", t.groups[g]))
-        .collect();
-    files.push((a.output.join("labels.txt"), labels.into_bytes()));
-    let ids: String = t.ids.iter().map(|id| format!("{id}\n")).collect();
-    files.push((a.output.join("subjects.txt"), ids.into_bytes()));
-    spdeshape_io::write_folder(&a.output, &files)?;
+    t.write(&a.output)?;
     if !quiet {
         println!(
             "{rows} subjects ({} excluded), {} feature tables in {}",

@@ -8,9 +8,7 @@ use spdeshape_gp::{
     parse_layers, GpClassifier, KernelName, ModelSpec, NetworkSpec, Prediction, Targets, Task,
     TrainOptions, Trained, TrainedFile,
 };
-use spdeshape_io::{Data, ReadOptions};
 use spdeshape_learn::{cross_validate_classes, CvParams};
-use spdeshape_mesh::FieldValues;
 
 use crate::spectrum::progress_bar;
 
@@ -222,58 +220,6 @@ pub fn run(cmd: GpCommand, quiet: bool) -> Result<()> {
     }
 }
 
-/// A feature table: every column of every field of a fields file, row-major.
-pub fn read_features(path: &Path) -> Result<(Vec<f64>, usize, usize)> {
-    let loaded = spdeshape_io::read(path, &ReadOptions::default())?;
-    let Data::Fields(fields) = loaded.data else {
-        bail!(
-            "{}: features must be a table (.npy or .tsv), but the file holds a {}",
-            path.display(),
-            loaded.data.kind_name()
-        );
-    };
-    let n = fields.rows();
-    let mut cols: Vec<(String, usize, &[f64])> = Vec::new();
-    for f in fields.iter() {
-        match &f.values {
-            FieldValues::Scalar(v) => cols.push((f.name.clone(), 1, v)),
-            FieldValues::Vector { dim, data } => cols.push((f.name.clone(), *dim, data)),
-        }
-    }
-    let d: usize = cols.iter().map(|c| c.1).sum();
-    if n == 0 || d == 0 {
-        bail!("{}: the feature table is empty", path.display());
-    }
-    let mut x = Vec::with_capacity(n * d);
-    for i in 0..n {
-        for (_, dim, v) in &cols {
-            x.extend_from_slice(&v[i * dim..(i + 1) * dim]);
-        }
-    }
-    if let Some(k) = x.iter().position(|v| !v.is_finite()) {
-        bail!(
-            "{}: row {} column {} is {}; remove or impute it",
-            path.display(),
-            k / d,
-            k % d,
-            x[k]
-        );
-    }
-    Ok((x, n, d))
-}
-
-/// The labels of a text file, one per line.
-fn read_labels(path: &Path) -> Result<Vec<(usize, String)>> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read the labels {}", path.display()))?;
-    Ok(text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim().to_string()))
-        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'))
-        .collect())
-}
-
 /// Class names sorted (numerically when all are numbers) and each row's class
 /// ([`spdeshape_gp::class_indices`]).
 fn classes(labels: &[(usize, String)]) -> (Vec<String>, Vec<usize>) {
@@ -291,7 +237,7 @@ struct Problem {
 }
 
 fn problem(m: &ModelArgs, n: usize, d: usize, features: &Path) -> Result<Problem> {
-    let labels = read_labels(&m.labels)?;
+    let labels = spdeshape_io::read_labels(&m.labels)?;
     if labels.len() != n {
         bail!(
             "{} has {} labels but {} has {n} rows; give one label per row",
@@ -412,7 +358,7 @@ fn train(a: TrainArgs, quiet: bool) -> Result<()> {
     if let Some(c) = &a.curve {
         crate::args::output_dir_exists(c)?;
     }
-    let (x, n, d) = read_features(&a.features)?;
+    let (x, n, d) = spdeshape_io::read_table(&a.features)?;
     let p = problem(&a.model, n, d, &a.features)?;
     let targets = if p.names.is_empty() {
         Targets::Real(&p.values)
@@ -492,7 +438,7 @@ fn predict(a: PredictArgs, quiet: bool) -> Result<()> {
         )
     })?;
     let trained = Trained::from_file(&file).with_context(|| format!("{}", a.model.display()))?;
-    let (x, n, d) = read_features(&a.features)?;
+    let (x, n, d) = spdeshape_io::read_table(&a.features)?;
     if d != trained.input_dim() {
         bail!(
             "{} has {d} feature columns but the model {} takes {}{}",
@@ -542,7 +488,7 @@ fn cv(a: CvArgs, quiet: bool) -> Result<()> {
     if let Some(o) = &a.output {
         crate::args::output_dir_exists(o)?;
     }
-    let (x, n, d) = read_features(&a.features)?;
+    let (x, n, d) = spdeshape_io::read_table(&a.features)?;
     let p = problem(&a.model, n, d, &a.features)?;
     if p.names.is_empty() {
         bail!("gp cv cross-validates classifiers; use --task classify");

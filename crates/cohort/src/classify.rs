@@ -941,6 +941,44 @@ pub struct CohortTables {
     pub pairing: String,
 }
 
+impl CohortTables {
+    /// Writes the tables into the folder `dir` (created), all files renamed into place
+    /// together (docs/cohorts.md, `cohort features`): `features_KIND_L{N}.npy` (rows by
+    /// features), for per-vertex tables `vertices_KIND_L{N}.txt` (the template vertex of each
+    /// column), `labels.txt` (each row's group) and `subjects.txt` (each row's id). Returns
+    /// the paths.
+    ///
+    /// # Errors
+    /// The folder or a file cannot be written.
+    pub fn write(&self, dir: &Path) -> Result<Vec<std::path::PathBuf>, CohortError> {
+        let mut files: Vec<(std::path::PathBuf, Vec<u8>)> = Vec::new();
+        for table in &self.tables {
+            let (n, d) = (table.x.nrows(), table.x.ncols());
+            let values: Vec<f64> = (0..n)
+                .flat_map(|i| (0..d).map(move |j| (i, j)))
+                .map(|(i, j)| table.x[(i, j)])
+                .collect();
+            let stem = format!("{}_L{}", table.kind.name(), table.landmarks);
+            let path = dir.join(format!("features_{stem}.npy"));
+            files.extend(spdeshape_io::table_files(&path, "features", d, values)?);
+            if !table.vertices.is_empty() {
+                let list: String = table.vertices.iter().map(|v| format!("{v}\n")).collect();
+                files.push((dir.join(format!("vertices_{stem}.txt")), list.into_bytes()));
+            }
+        }
+        let labels: String = self
+            .labels
+            .iter()
+            .map(|&g| format!("{}\n", self.groups[g]))
+            .collect();
+        files.push((dir.join("labels.txt"), labels.into_bytes()));
+        let ids: String = self.ids.iter().map(|id| format!("{id}\n")).collect();
+        files.push((dir.join("subjects.txt"), ids.into_bytes()));
+        spdeshape_io::write_folder(dir, &files)?;
+        Ok(files.into_iter().map(|f| f.0).collect())
+    }
+}
+
 /// The feature tables that [`classify`] evaluates: for each feature kind of `s` and each
 /// landmark count, the finished subjects of `s.groups` by their features (read from the
 /// subject folders under the folder given, not the one recorded). Per-vertex features

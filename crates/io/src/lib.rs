@@ -434,6 +434,67 @@ pub fn table_files(
     files_of(path, &Data::Fields(fs), &WriteOptions::default())
 }
 
+/// A feature table of a fields file (`.npy`, `.tsv`, ...): every column of every field in
+/// order, as `(values, rows, columns)` with the values row-major (`rows × columns`), as
+/// [`table_files`] writes them and `gp train`/`gp cv` read them.
+///
+/// # Errors
+/// The file holds a mesh or no values, or a value is not finite (the error names its row
+/// and column).
+pub fn read_table(path: &Path) -> Result<(Vec<f64>, usize, usize)> {
+    let loaded = read(path, &ReadOptions::default())?;
+    let Data::Fields(fields) = loaded.data else {
+        return Err(Error::unsupported(format!(
+            "features must be a table (.npy or .tsv), but the file holds a {}",
+            loaded.data.kind_name()
+        ))
+        .with_path(path));
+    };
+    let n = fields.rows();
+    let cols: Vec<(usize, &[f64])> = fields
+        .iter()
+        .map(|f| match &f.values {
+            spdeshape_mesh::FieldValues::Scalar(v) => (1, v.as_slice()),
+            spdeshape_mesh::FieldValues::Vector { dim, data } => (*dim, data.as_slice()),
+        })
+        .collect();
+    let d: usize = cols.iter().map(|c| c.0).sum();
+    if n == 0 || d == 0 {
+        return Err(Error::unsupported("the feature table is empty").with_path(path));
+    }
+    let mut x = Vec::with_capacity(n * d);
+    for i in 0..n {
+        for (dim, v) in &cols {
+            x.extend_from_slice(&v[i * dim..(i + 1) * dim]);
+        }
+    }
+    if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+        return Err(Error::unsupported(format!(
+            "row {} column {} is {}; remove or impute it",
+            k / d,
+            k % d,
+            x[k]
+        ))
+        .with_path(path));
+    }
+    Ok((x, n, d))
+}
+
+/// The labels of a text file, one per line: `(line number, label)`, blank lines and lines
+/// starting with `#` left out, each label trimmed.
+///
+/// # Errors
+/// The file cannot be read.
+pub fn read_labels(path: &Path) -> Result<Vec<(usize, String)>> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(e).with_path(path))?;
+    Ok(text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim().to_string()))
+        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'))
+        .collect())
+}
+
 /// Creates `dir` and writes every file of `files` into place together ([`write_all`]).
 ///
 /// # Errors
