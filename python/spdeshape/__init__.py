@@ -55,6 +55,7 @@ from .mesh import (
     from_gifti,
     from_lapy,
     from_trimesh,
+    info,
     read,
     repair,
     set_max_memory,

@@ -15,6 +15,7 @@ from .errors import MeshError, ParameterError
 __all__ = [
     "Mesh",
     "read",
+    "info",
     "repair",
     "set_max_memory",
     "write",
@@ -178,6 +179,16 @@ def read(path: PathLike) -> Union[Mesh, Fields]:
     if d["kind"] == "fields":
         return dict(d["point_fields"])
     return Mesh._from_dict(d)
+
+
+def info(path: PathLike) -> Dict[str, Any]:
+    """What a file holds, as ``spdeshape info --json`` reports it: ``kind``, ``format``,
+    ``vertices``, ``triangles`` or ``tetrahedra``, ``bounding_box``, ``area`` or
+    ``volume``, ``topology`` (components, Euler characteristic, boundary loops,
+    non-manifold and inconsistent elements), degenerate and inverted elements (counts and
+    the first ids), the point and element fields (size, range), ``metadata`` and ``notes``.
+    A mesh with defects is described, not refused."""
+    return _core.info(os.fspath(path))
 
 
 def repair(mesh: Mesh, weld_tolerance: float = 1e-9, orient: bool = True) -> Tuple[Mesh, Dict[str, Any]]:

@@ -182,3 +182,18 @@ def test_repair_refuses_a_point_cloud_and_a_bad_tolerance():
     box = sd.Mesh(tm.vertices, faces=tm.faces)
     with pytest.raises(sd.MeshError, match="weld tolerance"):
         sd.repair(box, weld_tolerance=-1.0)
+
+
+def test_info_describes_a_file_as_the_command_line_does(tmp_path):
+    # A surface with a hole and an unused vertex: described, not refused.
+    v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0], [5, 5, 5]], dtype=float)
+    f = np.array([[0, 1, 2], [1, 3, 2]])
+    p = tmp_path / "m.off"
+    p.write_text("OFF\n5 2 0\n" + "".join(f"{a} {b} {c}\n" for a, b, c in v) + "".join(f"3 {a} {b} {c}\n" for a, b, c in f))
+    r = sd.info(p)
+    assert (r["kind"], r["format"], r["vertices"], r["triangles"]) == ("triangle mesh", "off", 5, 2)
+    assert r["area"] == pytest.approx(1.0)
+    t = r["topology"]
+    assert (t["components"], t["unreferenced_vertices"], t["closed"]) == (1, 1, False)
+    assert t["boundary_loops"] == [4]
+    assert r["bounding_box"] == [[0, 0, 0], [5, 5, 5]]

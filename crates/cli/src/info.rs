@@ -1,12 +1,12 @@
 //! The `info` report: what a file holds, measured by the mesh crate.
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use serde::Serialize;
-use spdeshape_io::{Data, Loaded};
-use spdeshape_mesh::{Fields, Policy};
+use spdeshape_io::Data;
+use spdeshape_mesh::Policy;
+use spdeshape_pipeline::info::{FileInfo, LIST};
 
 use crate::args::{ReadArgs, RepairArgs};
 
@@ -40,7 +40,7 @@ pub fn run(a: InfoArgs) -> Result<()> {
     let mut reports = Vec::new();
     for f in &a.files {
         let loaded = spdeshape_io::read(f, &opts)?;
-        let mut report = Report::new(f, &loaded);
+        let mut report = FileInfo::new(f, &loaded);
         if a.repair && matches!(loaded.data, Data::Tri(_) | Data::Tet(_)) {
             let repair = RepairArgs {
                 repair: true,
@@ -66,205 +66,13 @@ pub fn run(a: InfoArgs) -> Result<()> {
     Ok(())
 }
 
-/// How many element ids to list for each kind of defect.
-const LIST: usize = 10;
-
-#[derive(Serialize)]
-pub struct FieldInfo {
-    name: String,
-    components: usize,
-    integer: bool,
-    min: Option<f64>,
-    max: Option<f64>,
+/// The printed form of a [`FileInfo`].
+trait Print {
+    fn print(&self, o: &mut impl Write) -> std::io::Result<()>;
 }
 
-#[derive(Serialize, Default)]
-pub struct Topology {
-    components: usize,
-    unreferenced_vertices: usize,
-    euler_characteristic: i64,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    genus: Option<i64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    closed: Option<bool>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    boundary_edges: Option<usize>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    boundary_loops: Option<Vec<usize>>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    non_manifold_edges: Option<usize>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    non_manifold_vertices: Option<usize>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    consistently_oriented: Option<bool>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    inconsistent_edges: Option<usize>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    boundary_triangles: Option<usize>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    boundary_vertices: Option<usize>,
-    /// Enclosed volume of each boundary piece (positive: outer, negative: cavity).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    boundary_components: Option<Vec<f64>>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    non_manifold_faces: Option<usize>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    inconsistent_faces: Option<usize>,
-}
-
-#[derive(Serialize)]
-pub struct Report {
-    file: String,
-    format: String,
-    kind: &'static str,
-    vertices: usize,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    triangles: Option<usize>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    tetrahedra: Option<usize>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    bounding_box: Option<[[f64; 3]; 2]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    area: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    volume: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    topology: Option<Topology>,
-    degenerate_elements: usize,
-    degenerate_first: Vec<usize>,
-    inverted_tetrahedra: usize,
-    inverted_first: Vec<usize>,
-    point_fields: Vec<FieldInfo>,
-    element_fields: Vec<FieldInfo>,
-    metadata: std::collections::BTreeMap<String, String>,
-    notes: Vec<String>,
-    /// With `--repair`: what it would change, one line per kind (nothing is written).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    repair: Option<Vec<String>>,
-}
-
-fn fields(f: &Fields) -> Vec<FieldInfo> {
-    f.iter()
-        .map(|x| {
-            let v = x
-                .values
-                .as_slice()
-                .iter()
-                .copied()
-                .filter(|v| v.is_finite());
-            let (min, max) = v.fold((None, None), |(lo, hi): (Option<f64>, Option<f64>), y| {
-                (
-                    Some(lo.map_or(y, |l| l.min(y))),
-                    Some(hi.map_or(y, |h| h.max(y))),
-                )
-            });
-            FieldInfo {
-                name: x.name.clone(),
-                components: x.values.dim(),
-                integer: x.integer,
-                min,
-                max,
-            }
-        })
-        .collect()
-}
-
-impl Report {
-    pub fn new(path: &Path, loaded: &Loaded) -> Self {
-        let info = &loaded.info;
-        let mut r = Report {
-            file: path.display().to_string(),
-            format: info
-                .format
-                .map(|f| f.name().to_string())
-                .unwrap_or_default(),
-            kind: loaded.data.kind_name(),
-            vertices: loaded.data.vertices().map(|v| v.len()).unwrap_or(0),
-            triangles: None,
-            tetrahedra: None,
-            bounding_box: None,
-            area: None,
-            volume: None,
-            topology: None,
-            degenerate_elements: info.build.degenerate.len(),
-            degenerate_first: info.build.degenerate.iter().take(LIST).copied().collect(),
-            inverted_tetrahedra: info.build.inverted.len(),
-            inverted_first: info.build.inverted.iter().take(LIST).copied().collect(),
-            point_fields: fields(loaded.data.point_fields()),
-            element_fields: Vec::new(),
-            metadata: loaded.data.metadata().cloned().unwrap_or_default(),
-            notes: info.notes.clone(),
-            repair: None,
-        };
-        let bbox = |b: Option<spdeshape_mesh::BoundingBox>| b.map(|b| [b.min, b.max]);
-        match &loaded.data {
-            Data::Tri(m) => {
-                let t = m.topology();
-                r.triangles = Some(m.n_faces());
-                r.bounding_box = bbox(m.bounding_box());
-                r.area = Some(m.total_area());
-                r.element_fields = fields(m.face_fields());
-                r.topology = Some(Topology {
-                    components: t.components.count,
-                    unreferenced_vertices: t.components.unreferenced,
-                    euler_characteristic: t.euler_characteristic,
-                    genus: t.genus(),
-                    closed: Some(t.is_closed()),
-                    boundary_edges: Some(t.boundary_halfedges.len()),
-                    boundary_loops: Some(t.boundary_loops.iter().map(|l| l.len()).collect()),
-                    non_manifold_edges: Some(t.non_manifold_edges.len()),
-                    non_manifold_vertices: Some(t.non_manifold_vertices.len()),
-                    consistently_oriented: Some(t.is_consistently_oriented()),
-                    inconsistent_edges: Some(t.inconsistent_edges.len()),
-                    ..Default::default()
-                });
-            }
-            Data::Tet(m) => {
-                let t = m.topology();
-                // Manifoldness of the boundary surface (pinched boundaries show up here).
-                let b = spdeshape_mesh::TriMesh::new(
-                    m.vertices().to_vec(),
-                    t.boundary.triangles.clone(),
-                )
-                .map(|s| s.topology())
-                .ok();
-                r.tetrahedra = Some(m.n_tets());
-                r.bounding_box = bbox(m.bounding_box());
-                r.volume = Some(m.total_volume());
-                r.element_fields = fields(m.cell_fields());
-                r.topology = Some(Topology {
-                    components: t.components.count,
-                    unreferenced_vertices: t.components.unreferenced,
-                    euler_characteristic: t.euler_characteristic,
-                    boundary_loops: Some(
-                        t.boundary_loops(m.n_vertices())
-                            .iter()
-                            .map(|l| l.len())
-                            .collect(),
-                    ),
-                    non_manifold_edges: b.as_ref().map(|b| b.non_manifold_edges.len()),
-                    non_manifold_vertices: b.as_ref().map(|b| b.non_manifold_vertices.len()),
-                    boundary_triangles: Some(t.boundary.triangles.len()),
-                    boundary_vertices: Some(t.boundary.vertices.len()),
-                    boundary_components: Some(
-                        t.boundary
-                            .components
-                            .iter()
-                            .map(|c| c.enclosed_volume)
-                            .collect(),
-                    ),
-                    non_manifold_faces: Some(t.non_manifold_faces.len()),
-                    inconsistent_faces: Some(t.inconsistent_faces.len()),
-                    ..Default::default()
-                });
-            }
-            Data::Points(p) => r.bounding_box = bbox(p.bounding_box()),
-            Data::Fields(f) => r.vertices = f.rows(),
-        }
-        r
-    }
-
-    pub fn print(&self, o: &mut impl Write) -> std::io::Result<()> {
+impl Print for FileInfo {
+    fn print(&self, o: &mut impl Write) -> std::io::Result<()> {
         writeln!(o, "{}", self.file)?;
         writeln!(o, "  format        {}", self.format)?;
         writeln!(o, "  kind          {}", self.kind)?;

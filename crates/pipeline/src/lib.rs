@@ -8,6 +8,7 @@
 //!   each stage with a record so that a rerun skips what is done, and a [`Summary`].
 //! * [`thickness`]: thickness by any of the four estimators ([`ThicknessMethod`]).
 //! * [`landmarks`]: the landmark table and fields that `landmarks` and `subject` write.
+//! * [`info`]: what a file holds ([`info::FileInfo`], `spdeshape info`).
 //! * [`layout`]: a subject folder's files ([`SubjectOutputs`]) and its [`Summary`].
 //! * [`operators`]: the operators and the geodesic solver of whatever mesh a file holds.
 //! * [`report`]: the subject's `report.html` (stages, warnings, pictures).
@@ -17,6 +18,7 @@
 
 mod error;
 pub mod gm;
+pub mod info;
 pub mod landmarks;
 pub mod layout;
 pub mod operators;

@@ -20,6 +20,19 @@ pub fn read<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyDict>>
     Ok(d)
 }
 
+/// What a file holds (`spdeshape info --json`): counts, size, topology and defects, fields,
+/// metadata and the reader's notes, as a dict. A mesh with defects is described, not
+/// refused.
+#[pyfunction]
+pub fn info<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyAny>> {
+    let opts = ReadOptions {
+        build: spdeshape_mesh::BuildOptions::with_policy(spdeshape_mesh::Policy::Report),
+        ..ReadOptions::default()
+    };
+    let loaded = py.detach(|| spdeshape_io::read(&path, &opts).py())?;
+    crate::convert::json(py, &spdeshape_pipeline::info::FileInfo::new(&path, &loaded))
+}
+
 /// Repairs a mesh (`spdeshape --repair`, `spdeshape_mesh::repair`): the repaired mesh's
 /// dict and a report: `vertex_map` (input vertex → output vertex, -1 for dropped), the
 /// welds, dropped elements and vertices, flipped elements and orientation conflicts, and

@@ -23,6 +23,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(io::read, m)?)?;
     m.add_function(wrap_pyfunction!(io::write, m)?)?;
     m.add_function(wrap_pyfunction!(io::repair, m)?)?;
+    m.add_function(wrap_pyfunction!(io::info, m)?)?;
     m.add_function(wrap_pyfunction!(io::set_max_memory, m)?)?;
     m.add_function(wrap_pyfunction!(io::write_fields, m)?)?;
     m.add_function(wrap_pyfunction!(spectral::operators, m)?)?;
