@@ -13,6 +13,7 @@ crates of spdeshape (the GIL is released while it runs); the reference is docs/p
 
 from ._core import __version__
 from .analysis import (
+    ac_curves,
     curvatures,
     eigenpairs,
     geodesic,

@@ -102,6 +102,7 @@ def subject(
     progress: bool = False,
     mass: str = "consistent",
 ) -> Dict[str, Any]: ...
+def ac_curves(mesh: Any, methods: List[str] = ..., n: int = 200, neighbours: Optional[int] = None) -> Dict[str, F64]: ...
 def landmarks(
     mesh: Any,
     method: str = "ppd",

@@ -13,6 +13,7 @@ from .errors import ParameterError
 from .mesh import Mesh, PathLike, read
 
 __all__ = [
+    "ac_curves",
     "operators",
     "eigenpairs",
     "hks",
@@ -291,6 +292,18 @@ def thfs(
         ``(pairs,)``, and the vector form (PCA axes of ``F``, flattened) when ``vector``.
     """
     return _core.thfs(mesh, k, steps, t0, dt_factor, trajectories, mass, stiffness_scale, vector, progress)
+
+
+def ac_curves(
+    mesh: Mesh,
+    methods: Sequence[str] = ("ppd", "wgp", "hk", "sm", "periodic", "saliency"),
+    n: int = 200,
+    neighbours: Optional[int] = None,
+) -> Dict[str, np.ndarray]:
+    """The accumulated-curvature curves of ``spdeshape ac`` on a triangle mesh: the
+    reference ``"max (by curvature)"`` and each method's ``n`` landmarks, as
+    ``AC_k = ln Σ_{j<=k} (|z GC| + |z MC|)`` of the ``k`` first (docs/math.md §8)."""
+    return _core.ac_curves(_mesh(mesh, "mesh"), list(methods), n, neighbours)
 
 
 def landmarks(

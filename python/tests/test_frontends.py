@@ -28,6 +28,7 @@ PAIRS = {
     "geodesic": "geodesic",
     "render": "render",
     "eigenpairs": "spectrum",
+    "ac_curves": "ac",
     "gp_cross_validate": "gp cv",
     "gp_train": "gp train",
     "gp_predict": "gp predict",

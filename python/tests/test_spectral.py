@@ -189,3 +189,17 @@ def test_a_memory_limit_refuses_an_absurd_request_at_once():
         sd.set_max_memory(None)
     values, _ = sd.eigenpairs(m, 3)
     assert len(values) == 3  # k pairs, the null one included
+
+
+def test_ac_curves_are_bounded_by_the_curvature_ordering(cow):
+    # The reference takes the vertices by decreasing score, so its partial sums bound every
+    # other selection's from above, landmark by landmark.
+    c = sd.ac_curves(cow, methods=["ppd", "saliency"], n=40)
+    assert list(c) == ["max (by curvature)", "ppd", "saliency"]
+    top = c["max (by curvature)"]
+    assert all(len(v) == 40 for v in c.values())
+    for name in ("ppd", "saliency"):
+        assert np.all(c[name] <= top + 1e-12), name
+        assert np.all(np.diff(c[name]) >= 0)
+    with pytest.raises(sd.ParameterError):
+        sd.ac_curves(cow, methods=["no-such-method"])

@@ -195,7 +195,6 @@ pub fn ac(a: AcArgs, quiet: bool) -> Result<()> {
     if let Some(t) = &a.table {
         crate::args::output_dir_exists(t)?;
     }
-    use spdeshape_landmarks::saliency::{ac_curve, ac_reference, ac_score};
     let mut loaded = spdeshape_io::read(&a.mesh, &ReadOptions::default())?;
     let repaired;
     (loaded.data, repaired) = a.repair.apply(loaded.data)?;
@@ -205,28 +204,9 @@ pub fn ac(a: AcArgs, quiet: bool) -> Result<()> {
             a.mesh.display()
         );
     };
-    let score = ac_score(mesh);
-    let count = a.n.min(mesh.n_vertices());
-    let mut curves: Vec<(String, Vec<f64>)> = vec![(
-        "max (by curvature)".into(),
-        ac_curve(&score, &ac_reference(&score, count)),
-    )];
-    for &method in &a.methods {
-        let method: Method = method.into();
-        let lm = select(
-            spdeshape_mesh::ShapeRef::Tri(mesh),
-            &KernelSpec::new(method).with_neighbours(a.neighbours),
-            &GreedyParams {
-                count,
-                ..Default::default()
-            },
-        )
-        .with_context(|| format!("{} with {method}", a.mesh.display()))?;
-        curves.push((
-            method.name().to_string(),
-            ac_curve(&score, &lm.selection.landmarks),
-        ));
-    }
+    let methods: Vec<Method> = a.methods.iter().map(|&m| m.into()).collect();
+    let curves = spdeshape_landmarks::saliency::ac_curves(mesh, &methods, a.n, a.neighbours)
+        .with_context(|| a.mesh.display().to_string())?;
     // Table: k, then one column per curve.
     let rows = curves.iter().map(|c| c.1.len()).max().unwrap_or(0);
     let mut fs = Fields::new(rows, false);

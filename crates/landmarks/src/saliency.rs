@@ -207,6 +207,43 @@ pub fn ac_reference(score: &[f64], count: usize) -> Vec<u32> {
     saliency_landmarks(score, count)
 }
 
+/// The AC curves of `spdeshape ac` (docs/math.md §8): first the reference `"max (by
+/// curvature)"`, then each method's selection of `count` landmarks (capped at the vertex
+/// count) with its default kernel and `neighbours` when given; each curve is
+/// [`ac_curve`] of the selection, named by the method.
+///
+/// # Errors
+/// A selection's errors ([`crate::select`]).
+pub fn ac_curves(
+    mesh: &TriMesh,
+    methods: &[crate::Method],
+    count: usize,
+    neighbours: Option<usize>,
+) -> Result<Vec<(String, Vec<f64>)>, LandmarkError> {
+    use spdeshape_names::Named;
+    let score = ac_score(mesh);
+    let count = count.min(mesh.n_vertices());
+    let mut curves = vec![(
+        "max (by curvature)".to_string(),
+        ac_curve(&score, &ac_reference(&score, count)),
+    )];
+    for &method in methods {
+        let lm = crate::select(
+            spdeshape_mesh::ShapeRef::Tri(mesh),
+            &crate::KernelSpec::new(method).with_neighbours(neighbours),
+            &crate::GreedyParams {
+                count,
+                ..Default::default()
+            },
+        )?;
+        curves.push((
+            method.name().to_string(),
+            ac_curve(&score, &lm.selection.landmarks),
+        ));
+    }
+    Ok(curves)
+}
+
 /// The mean distance from each landmark to its nearest other landmark (how well a
 /// selection scatters), or 0 for fewer than two.
 pub fn mean_spacing(mesh: &TriMesh, landmarks: &[u32]) -> f64 {

@@ -41,6 +41,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(cortex::gm_mesh, m)?)?;
     m.add_function(wrap_pyfunction!(cortex::subject, m)?)?;
     m.add_function(wrap_pyfunction!(shape::landmarks, m)?)?;
+    m.add_function(wrap_pyfunction!(shape::ac_curves, m)?)?;
     m.add_function(wrap_pyfunction!(shape::pca, m)?)?;
     m.add_function(wrap_pyfunction!(shape::shape_feature, m)?)?;
     m.add_function(wrap_pyfunction!(shape::cross_validate, m)?)?;

@@ -120,6 +120,31 @@ pub fn shape_feature<'py>(
     Ok(PyArray1::from_vec(py, v).into_any())
 }
 
+/// The accumulated-curvature curves of `spdeshape ac` (docs/math.md §8): a dict from the
+/// curve's name (`"max (by curvature)"`, then each method's) to its `(n,)` curve.
+#[pyfunction]
+#[pyo3(signature = (mesh, methods=vec!["ppd".to_string(), "wgp".to_string(), "hk".to_string(), "sm".to_string(), "periodic".to_string(), "saliency".to_string()], n=200, neighbours=None))]
+pub fn ac_curves<'py>(
+    py: Python<'py>,
+    mesh: &Bound<'py, PyAny>,
+    methods: Vec<String>,
+    n: usize,
+    neighbours: Option<usize>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let m = crate::convert::tri_mesh(mesh, "mesh")?;
+    let methods: Vec<Method> = methods
+        .iter()
+        .map(|s| s.parse::<Method>().py())
+        .collect::<PyResult<_>>()?;
+    let curves =
+        py.detach(|| spdeshape_landmarks::saliency::ac_curves(&m, &methods, n, neighbours).py())?;
+    let d = PyDict::new(py);
+    for (name, c) in curves {
+        d.set_item(name, PyArray1::from_vec(py, c))?;
+    }
+    Ok(d)
+}
+
 /// The classifier named by the Python arguments: a name of
 /// `spdeshape_cohort::ClassifierName` (the command line's), with `c`, `gamma` and `rounds`.
 pub fn classifier(name: &str, c: f64, gamma: Option<f64>, rounds: usize) -> PyResult<Classifier> {
