@@ -292,16 +292,10 @@ impl From<TrajectoryArg> for spdeshape_thickness::trace::Method {
     }
 }
 
-/// Which surface trajectories start from.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
-pub enum SideArg {
-    /// Pial and white.
-    Both,
-    /// Pial only.
-    Pial,
-    /// White only.
-    White,
-}
+library_enum!(
+    /// Which surface trajectories start from (`spdeshape_pipeline::Sides`).
+    SideArg => spdeshape_pipeline::Sides
+);
 
 library_enum!(
     /// Landmark method.

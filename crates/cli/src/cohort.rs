@@ -129,16 +129,10 @@ pub struct ManifestArgs {
     output: PathBuf,
 }
 
-/// Hemispheres of `cohort manifest`.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum HemiArg {
-    /// Left.
-    Lh,
-    /// Right.
-    Rh,
-    /// Both, two rows per subject.
-    Both,
-}
+library_enum!(
+    /// Hemispheres of `cohort manifest` (`spdeshape_cohort::freesurfer::Hemis`).
+    HemiArg => spdeshape_cohort::freesurfer::Hemis
+);
 
 /// How per-vertex features of subjects with their own meshes are compared.
 #[derive(Args)]
@@ -579,11 +573,7 @@ fn stats_cmd(a: StatsArgs, quiet: bool) -> Result<()> {
 
 fn manifest_cmd(a: ManifestArgs, quiet: bool) -> Result<()> {
     crate::args::output_dir_exists(&a.output)?;
-    let hemis: &[&str] = match a.hemi {
-        HemiArg::Lh => &["lh"],
-        HemiArg::Rh => &["rh"],
-        HemiArg::Both => &["lh", "rh"],
-    };
+    let hemis = a.hemi.0.prefixes();
     let only = (!a.subjects.is_empty()).then_some(a.subjects.as_slice());
     let m = spdeshape_cohort::freesurfer::manifest_from_subjects_dir(
         &a.subjects_dir,

@@ -48,14 +48,6 @@ fn method_of(method: ThicknessMethodArg, score: ScoreArg) -> ThicknessMethod {
     }
 }
 
-fn sides(from: SideArg) -> Vec<Label> {
-    match from {
-        SideArg::Both => vec![Label::Pial, Label::White],
-        SideArg::Pial => vec![Label::Pial],
-        SideArg::White => vec![Label::White],
-    }
-}
-
 /// Options of `spdeshape thickness`.
 #[derive(Args)]
 pub struct ThicknessArgs {
@@ -101,7 +93,7 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
         crate::args::output_dir_exists(f)?;
     }
     let method = method_of(a.method, a.score);
-    let from = sides(a.from);
+    let from = a.from.0.labels();
     if !(a.cap > 0.0) {
         bail!("--cap must be positive, got {}", a.cap);
     }
@@ -176,7 +168,7 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
         spdeshape_io::write(&a.output, &Data::Fields(fs), &WriteOptions::default())?;
         let mut settings = vec![
             ("method", method.name().to_string()),
-            ("from", format!("{:?}", a.from)),
+            ("from", format!("{:?}", a.from.0)),
             (
                 "per_input_vertex",
                 "mean of the pial and white starts; input vertices without a mesh vertex located on the mesh's surfaces and interpolated there (docs/math.md §2.5)".to_string(),

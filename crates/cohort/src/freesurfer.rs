@@ -109,6 +109,36 @@ fn subject_files(dir: &Path, id: &str, hemi: &str) -> Result<[PathBuf; 4], Cohor
     Ok(files)
 }
 
+/// Which hemispheres a manifest holds: one row per subject, or two (`both`: a subject's
+/// rows join their features).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Hemis {
+    /// The left hemisphere (`lh`).
+    #[default]
+    Lh,
+    /// The right hemisphere (`rh`).
+    Rh,
+    /// Both, two rows per subject.
+    Both,
+}
+
+spdeshape_names::named!(Hemis, "hemisphere choice" {
+    Hemis::Lh => "lh": "Left",
+    Hemis::Rh => "rh": "Right",
+    Hemis::Both => "both": "Both, two rows per subject",
+});
+
+impl Hemis {
+    /// The hemisphere prefixes, in row order.
+    pub fn prefixes(self) -> &'static [&'static str] {
+        match self {
+            Hemis::Lh => &["lh"],
+            Hemis::Rh => &["rh"],
+            Hemis::Both => &["lh", "rh"],
+        }
+    }
+}
+
 /// The manifest of the subjects of the FreeSurfer folder `subjects_dir` (module docs):
 /// `only` those subjects (else every folder with a labels row, or without `labels` every
 /// folder with a `surf` folder but FreeSurfer's `fsaverage*` templates), one row per

@@ -36,4 +36,4 @@ pub use landmarks::{landmark_fields, read_selection, write_selection};
 pub use layout::{StageRecord, SubjectOutputs, Summary};
 pub use operators::{heat_geodesics, operators};
 pub use subject::{run_subject, SubjectSettings};
-pub use thickness::{Thickness, ThicknessMethod};
+pub use thickness::{Sides, Thickness, ThicknessMethod};

@@ -57,6 +57,35 @@ pub struct Thickness {
     pub failed: usize,
 }
 
+/// The surfaces trajectories start from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Sides {
+    /// Pial and white (each input vertex the mean of its two starts).
+    #[default]
+    Both,
+    /// Pial only.
+    Pial,
+    /// White only.
+    White,
+}
+
+spdeshape_names::named!(Sides, "starting side" {
+    Sides::Both => "both": "Pial and white",
+    Sides::Pial => "pial": "Pial only",
+    Sides::White => "white": "White only",
+});
+
+impl Sides {
+    /// The labels of the starting surfaces, pial first.
+    pub fn labels(self) -> Vec<Label> {
+        match self {
+            Sides::Both => vec![Label::Pial, Label::White],
+            Sides::Pial => vec![Label::Pial],
+            Sides::White => vec![Label::White],
+        }
+    }
+}
+
 /// Thickness of `gm` by `method` from the vertices of each side in `from` (pial starts
 /// descend to white, white starts ascend to pial). `heat` is the Dirichlet heat field of
 /// `gm` (unused by the closest-point baseline).

@@ -146,16 +146,10 @@ pub fn cohort_manifest(
     hemi: &str,
     labels: Option<PathBuf>,
 ) -> PyResult<Vec<(String, String)>> {
-    let hemis: &[&str] = match hemi {
-        "lh" => &["lh"],
-        "rh" => &["rh"],
-        "both" => &["lh", "rh"],
-        o => {
-            return Err(parameter(format!(
-                "hemi {o:?} is not \"lh\", \"rh\" or \"both\""
-            )))
-        }
-    };
+    let hemis = hemi
+        .parse::<spdeshape_cohort::freesurfer::Hemis>()
+        .py()?
+        .prefixes();
     let m = spdeshape_cohort::freesurfer::manifest_from_subjects_dir(
         &subjects_dir,
         subjects.as_deref(),

@@ -26,14 +26,7 @@ fn score(name: &str) -> PyResult<Score> {
 }
 
 fn sides(name: &str) -> PyResult<Vec<Label>> {
-    match name {
-        "both" => Ok(vec![Label::Pial, Label::White]),
-        "pial" => Ok(vec![Label::Pial]),
-        "white" => Ok(vec![Label::White]),
-        other => Err(parameter(format!(
-            "sides {other:?} is not one of \"both\", \"pial\", \"white\""
-        ))),
-    }
+    Ok(name.parse::<spdeshape_pipeline::Sides>().py()?.labels())
 }
 
 fn points_array<'py>(py: Python<'py>, p: &[[f64; 3]]) -> PyResult<Bound<'py, PyAny>> {
