@@ -52,7 +52,7 @@ fuzz_target!(|input: Input| {
     if let Ok(ops) = assemble_tri(&mesh, &FemParams::default()) {
         let k = 2.min(mesh.n_vertices().saturating_sub(2)).max(1);
         if let Ok((s, info)) =
-            spdeshape_spectrum::eigenpairs_beyond_null(&ops, k, &Default::default(), &mut |_, _| {})
+            spdeshape_spectrum::eigenpairs(&ops, &spdeshape_spectrum::EigenRequest::beyond_null(k), &mut |_, _| {})
         {
             assert!(s.values.iter().all(|l| l.is_finite()), "{:?}", s.values);
             assert!(info.residuals.iter().all(|r| r.is_finite()));

@@ -58,7 +58,7 @@ fuzz_target!(|input: Input| {
     }
     if let Ok(ops) = assemble_tet(&mesh, &FemParams::default()) {
         if let Ok((s, _)) =
-            spdeshape_spectrum::eigenpairs_beyond_null(&ops, 1, &Default::default(), &mut |_, _| {})
+            spdeshape_spectrum::eigenpairs(&ops, &spdeshape_spectrum::EigenRequest::beyond_null(1), &mut |_, _| {})
         {
             assert!(s.values.iter().all(|l| l.is_finite()), "{:?}", s.values);
         }

@@ -5,7 +5,7 @@ use spdeshape_descriptors::{siwks, siwks_distance_map, SiwksNorm, WksParams};
 use spdeshape_fem::FemParams;
 use spdeshape_io::{Data, ReadOptions};
 use spdeshape_mesh::shapes;
-use spdeshape_spectrum::{eigenpairs_beyond_null, EigenParams};
+use spdeshape_spectrum::{eigenpairs, EigenRequest};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -75,7 +75,7 @@ fn bench_siwks(
     let (name, data) = mesh_or_cube(surface, cells)?;
     let ops = spdeshape_pipeline::operators(&data, &name, &FemParams::default())?;
     let t = Instant::now();
-    let (spec, _) = eigenpairs_beyond_null(&ops, k, &EigenParams::default(), &mut |_, _| {})?;
+    let (spec, _) = eigenpairs(&ops, &EigenRequest::beyond_null(k), &mut |_, _| {})?;
     let t_spec = t.elapsed().as_secs_f64();
     let pts = data.vertices().unwrap_or(&[]).to_vec();
     println!(
@@ -147,7 +147,7 @@ fn bench_geodesics(
         "    first source              {first:.3} s   (setup + first: {:.3} s)",
         setup + first
     );
-    let show = |name: &str, r: &spdeshape_spectrum::RefineInfo| {
+    let show = |name: &str, r: &spdeshape_sparse::RefineInfo| {
         println!(
             "      {name}: {} factor applications, componentwise backward error {:.1e}{}",
             r.solves,
@@ -170,7 +170,7 @@ fn bench_geodesics(
         t.elapsed().as_secs_f64() / sources.max(1) as f64,
         g.fallbacks()
     );
-    if let Some(mib) = spdeshape_spectrum::memory::peak_mib() {
+    if let Some(mib) = spdeshape_sparse::memory::peak_mib() {
         println!("    peak memory               {:.2} GB", mib / 1024.0);
     }
     Ok(())

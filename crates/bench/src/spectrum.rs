@@ -4,7 +4,7 @@ use clap::Args;
 use spdeshape_fem::{assemble_tet, FemParams};
 use spdeshape_io::ReadOptions;
 use spdeshape_mesh::{shapes, TetMesh};
-use spdeshape_spectrum::{eigenpairs_beyond_null, EigenInfo, EigenParams};
+use spdeshape_spectrum::{eigenpairs, EigenReport, EigenRequest, Pairs};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -106,7 +106,7 @@ fn report(
     elements: usize,
     assembly: f64,
     k: usize,
-    info: &EigenInfo,
+    info: &EigenReport,
     total: f64,
     values: &[f64],
     limits: &Limits,
@@ -116,68 +116,78 @@ fn report(
     println!("  elements            {elements}");
     println!(
         "  eigenpairs          {k} (method {}, block {}, basis {})",
-        info.method, info.block, info.basis
+        info.diagnostics.method, info.diagnostics.block, info.diagnostics.basis
     );
     println!("  assembly            {assembly:.3} s");
     println!(
         "  ordering (METIS)    {:.3} s",
-        info.factor.ordering_seconds
+        info.profile.factor.ordering_seconds
     );
     println!(
         "  symbolic            {:.3} s",
-        info.factor.symbolic_seconds
+        info.profile.factor.symbolic_seconds
     );
     println!(
         "  factorization       {:.3} s   nnz(L) = {}",
-        info.factor.numeric_seconds, info.factor.nnz_l
+        info.profile.factor.numeric_seconds, info.profile.factor.nnz_l
     );
     println!(
         "  eigensolve          {:.3} s   ({} restarts, {} block applications, {} vector solves)",
-        info.eigensolve_seconds, info.restarts, info.block_applications, info.solves
+        info.profile.eigensolve_seconds,
+        info.diagnostics.restarts,
+        info.profile.block_applications,
+        info.profile.solves
     );
     println!(
         "    of which solves   {:.3} s, reorthogonalization {:.3} s, in-block QR {:.3} s, Rayleigh-Ritz and restarts {:.3} s, residuals {:.3} s ({} pass(es))",
-        info.apply_seconds,
-        info.orthogonalize_seconds,
-        info.qr_seconds,
-        info.ritz_seconds,
-        info.finish_seconds,
-        info.passes
+        info.profile.apply_seconds,
+        info.profile.orthogonalize_seconds,
+        info.profile.qr_seconds,
+        info.profile.ritz_seconds,
+        info.profile.finish_seconds,
+        info.diagnostics.passes
     );
     // What bounds the two largest parts: the solves stream the factor (forward and
     // backward, 8 bytes an entry) once per block; the reorthogonalization's products
     // stream the basis and do 4 n c b flops a pass.
     let gb = 1e9;
-    let moved = 2.0 * 8.0 * info.factor.nnz_l as f64 * info.block_applications as f64;
-    if info.apply_seconds > 0.0 {
+    let moved =
+        2.0 * 8.0 * info.profile.factor.nnz_l as f64 * info.profile.block_applications as f64;
+    if info.profile.apply_seconds > 0.0 {
         println!(
             "  solves vs memory    {:.1} GB of factor in {:.3} s = {:.1} GB/s; the machine reads {:.1} GB/s: bound {:.3} s ({:.0}% of it reached)",
             moved / gb,
-            info.apply_seconds,
-            moved / gb / info.apply_seconds,
+            info.profile.apply_seconds,
+            moved / gb / info.profile.apply_seconds,
             limits.bandwidth / gb,
             moved / limits.bandwidth,
-            100.0 * moved / limits.bandwidth / info.apply_seconds
+            100.0 * moved / limits.bandwidth / info.profile.apply_seconds
         );
     }
-    if info.orthogonalize_seconds > 0.0 {
-        let bound = (info.orthogonalize_flops / limits.flops)
-            .max(info.orthogonalize_bytes / limits.bandwidth);
+    if info.profile.orthogonalize_seconds > 0.0 {
+        let bound = (info.profile.orthogonalize_flops / limits.flops)
+            .max(info.profile.orthogonalize_bytes / limits.bandwidth);
         println!(
             "  reorth. vs machine  {:.1} GFlop and {:.1} GB of basis in {:.3} s = {:.1} GFlop/s; the machine does {:.1} GFlop/s: bound {:.3} s ({:.0}% of it reached)",
-            info.orthogonalize_flops / gb,
-            info.orthogonalize_bytes / gb,
-            info.orthogonalize_seconds,
-            info.orthogonalize_flops / gb / info.orthogonalize_seconds,
+            info.profile.orthogonalize_flops / gb,
+            info.profile.orthogonalize_bytes / gb,
+            info.profile.orthogonalize_seconds,
+            info.profile.orthogonalize_flops / gb / info.profile.orthogonalize_seconds,
             limits.flops / gb,
             bound,
-            100.0 * bound / info.orthogonalize_seconds
+            100.0 * bound / info.profile.orthogonalize_seconds
         );
     }
     println!("  total (wall)        {total:.3} s");
-    println!("  max residual        {:.2e}", info.max_residual);
-    println!("  M-orthonormality    {:.2e}", info.orthonormality_error);
-    if let Some(c) = info.certificates.first() {
+    println!(
+        "  max residual        {:.2e}",
+        info.diagnostics.max_residual
+    );
+    println!(
+        "  M-orthonormality    {:.2e}",
+        info.diagnostics.orthonormality_error
+    );
+    if let Some(c) = info.diagnostics.certificates.first() {
         println!(
             "  certificate         {:.3} s   {} eigenvalues below {:.6e}, {} computed{} ({:.0}% of the total)",
             c.seconds,
@@ -188,7 +198,7 @@ fn report(
             100.0 * c.seconds / total.max(1e-12)
         );
     }
-    if let Some(p) = spdeshape_spectrum::memory::peak_mib() {
+    if let Some(p) = spdeshape_sparse::memory::peak_mib() {
         println!("  peak memory         {p:.0} MiB (process high-water mark so far)");
     }
     let shown: Vec<String> = values.iter().take(6).map(|v| format!("{v:.6}")).collect();
@@ -209,7 +219,8 @@ pub fn bench(a: BenchSpectrumArgs) -> Result<()> {
         tol,
         certify,
     } = a;
-    let mut params = EigenParams {
+    let mut params = EigenRequest {
+        pairs: Pairs::BeyondNull(k),
         block,
         basis,
         certify,
@@ -232,7 +243,7 @@ pub fn bench(a: BenchSpectrumArgs) -> Result<()> {
         let t0 = Instant::now();
         let ops = assemble_tet(&mesh, &FemParams::default())?;
         let assembly = t0.elapsed().as_secs_f64();
-        let (spec, info) = eigenpairs_beyond_null(&ops, k, &params, &mut |_, _| {})?;
+        let (spec, info) = eigenpairs(&ops, &params, &mut |_, _| {})?;
         let total = t0.elapsed().as_secs_f64();
         report(
             &format!("{name} (mesh built in {t_mesh:.2} s)"),
@@ -275,7 +286,7 @@ pub fn bench(a: BenchSpectrumArgs) -> Result<()> {
             &FemParams::default(),
         )?;
         let assembly = t0.elapsed().as_secs_f64();
-        let (spec, info) = eigenpairs_beyond_null(&ops, k, &params, &mut |_, _| {})?;
+        let (spec, info) = eigenpairs(&ops, &params, &mut |_, _| {})?;
         let total = t0.elapsed().as_secs_f64();
         let n = loaded.data.vertices().map(|v| v.len()).unwrap_or(0);
         report(

@@ -53,14 +53,14 @@ fn subject_once(a: &BenchSubjectArgs, faces: usize) -> Result<SubjectRun> {
     let peak_ok = reset_peak();
     let mut peaks = Vec::new();
     let summary = run_subject(&s, &mut |r| {
-        if let Some(m) = spdeshape_spectrum::memory::peak_mib().filter(|_| peak_ok) {
+        if let Some(m) = spdeshape_sparse::memory::peak_mib().filter(|_| peak_ok) {
             peaks.push((r.stage.to_string(), m));
             reset_peak();
         }
     })?;
     // The run's peak: the largest of the stages' and of what followed the last record.
     let peak_mib = if peak_ok {
-        spdeshape_spectrum::memory::peak_mib()
+        spdeshape_sparse::memory::peak_mib()
             .map(|last| peaks.iter().map(|p| p.1).fold(last, f64::max))
     } else {
         None

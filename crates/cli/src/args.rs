@@ -105,7 +105,7 @@ pub struct RepairArgs {
 }
 
 /// What [`RepairArgs::apply`] did, to be written beside the output once it exists.
-pub struct Repaired(Option<(spdeshape_mesh::repair::RepairReport, &'static str)>);
+pub struct Repaired(Option<spdeshape_pipeline::repair::Repair>);
 
 impl RepairArgs {
     /// Repairs `data` when `--repair` was given; other data is returned unchanged. What
@@ -115,29 +115,15 @@ impl RepairArgs {
     /// # Errors
     /// `--repair` on data that is not a mesh; repair failures.
     pub fn apply(&self, data: Data) -> anyhow::Result<(Data, Repaired)> {
-        use spdeshape_mesh::repair::{repair_tet, repair_tri, RepairOptions};
         if !self.repair {
             return Ok((data, Repaired(None)));
         }
-        let options = RepairOptions {
+        let options = spdeshape_mesh::repair::RepairOptions {
             weld_tolerance: self.weld_tolerance,
             orient: true,
         };
-        let (data, report, element) = match data {
-            Data::Tri(m) => {
-                let (r, rep) = repair_tri(&m, &options)?;
-                (Data::Tri(r), rep, "triangle")
-            }
-            Data::Tet(m) => {
-                let (r, rep) = repair_tet(&m, &options)?;
-                (Data::Tet(r), rep, "tetrahedron")
-            }
-            other => anyhow::bail!(
-                "--repair works on triangle and tet meshes; this input is a {}",
-                other.kind_name()
-            ),
-        };
-        Ok((data, Repaired(Some((report, element)))))
+        let (data, r) = spdeshape_pipeline::repair::repair(data, &options)?;
+        Ok((data, Repaired(Some(r))))
     }
 }
 
@@ -146,7 +132,7 @@ impl Repaired {
     pub fn summary(&self) -> Vec<String> {
         self.0
             .as_ref()
-            .map(|(r, e)| r.summary(e))
+            .map(|r| r.report.summary(r.element))
             .unwrap_or_default()
     }
 
@@ -155,42 +141,24 @@ impl Repaired {
     /// # Errors
     /// `v` was dropped by the repair, or is out of range.
     pub fn vertex(&self, v: usize) -> anyhow::Result<usize> {
-        let Some((report, _)) = &self.0 else {
-            return Ok(v);
-        };
-        match report.vertex_map.get(v) {
-            Some(Some(j)) => Ok(*j as usize),
-            Some(None) => anyhow::bail!(
-                "vertex {v} was dropped by --repair (no kept element uses it); choose another vertex"
-            ),
-            None => anyhow::bail!(
-                "vertex {v} is out of range: the mesh has {} vertices",
-                report.vertex_map.len()
-            ),
+        match &self.0 {
+            None => Ok(v),
+            Some(r) => Ok(r.vertex(v)?),
         }
     }
 
-    /// Writes `OUT.vertex_map.tsv` and `OUT.repair.tsv` beside `out` (its extension
-    /// replaced), atomically, and prints one line per kind of change unless `quiet`;
-    /// nothing without `--repair`.
+    /// Writes the repair's tables beside `out` and prints one line per kind of change
+    /// unless `quiet`; nothing without `--repair`.
     ///
     /// # Errors
     /// I/O errors, naming the file.
     pub fn write(&self, out: &std::path::Path, quiet: bool) -> anyhow::Result<()> {
-        let Some((report, element)) = &self.0 else {
+        let Some(r) = &self.0 else {
             return Ok(());
         };
-        let stem = out.with_extension("");
-        let name = |suffix: &str| {
-            let mut s = stem.clone().into_os_string();
-            s.push(suffix);
-            std::path::PathBuf::from(s)
-        };
-        let (map, changes) = (name(".vertex_map.tsv"), name(".repair.tsv"));
-        spdeshape_io::write_bytes(&map, report.vertex_map_tsv().as_bytes())?;
-        spdeshape_io::write_bytes(&changes, report.to_tsv(element).as_bytes())?;
+        let (map, changes) = r.write_beside(out)?;
         if !quiet {
-            let lines = report.summary(element);
+            let lines = r.report.summary(r.element);
             if lines.is_empty() {
                 eprintln!("repair: nothing to repair");
             }
@@ -205,20 +173,6 @@ impl Repaired {
         }
         Ok(())
     }
-}
-
-/// Declares a `ValueEnum` that maps one to one onto a library enum.
-macro_rules! value_enum {
-    ($(#[$m:meta])* $name:ident => $target:ty { $($(#[$vm:meta])* $v:ident = $t:expr),+ $(,)? }) => {
-        $(#[$m])*
-        #[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
-        pub enum $name { $($(#[$vm])* $v),+ }
-        impl From<$name> for $target {
-            fn from(a: $name) -> Self {
-                match a { $($name::$v => $t),+ }
-            }
-        }
-    };
 }
 
 library_enum!(
@@ -261,36 +215,15 @@ library_enum!(
     ScoreArg => spdeshape_thickness::trace::Score
 );
 
-/// How thickness is measured.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
-pub enum ThicknessMethodArg {
-    /// RK4 streamlines of the heat gradient (falls back to the edge walk).
-    Streamline,
-    /// The thesis's edge walk.
-    EdgeWalk,
-    /// The FreeSurfer-style closest-point baseline.
-    ClosestPoint,
-    /// Yezzi and Prince's Eulerian lengths L0 + L1 on the same heat field (no tracing).
-    Eulerian,
-}
+library_enum!(
+    /// How thickness is measured.
+    ThicknessMethodArg => spdeshape_pipeline::ThicknessEstimator
+);
 
-/// How trajectories are traced (tHFS).
-#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
-pub enum TrajectoryArg {
-    /// RK4 streamlines of the heat gradient.
-    Streamline,
-    /// The thesis's edge walk (drop score).
-    EdgeWalk,
-}
-
-impl From<TrajectoryArg> for spdeshape_thickness::trace::Method {
-    fn from(a: TrajectoryArg) -> Self {
-        match a {
-            TrajectoryArg::Streamline => Self::Streamline,
-            TrajectoryArg::EdgeWalk => Self::EdgeWalk(spdeshape_thickness::trace::Score::Drop),
-        }
-    }
-}
+library_enum!(
+    /// How trajectories are traced (tHFS).
+    TrajectoryArg => spdeshape_thickness::trace::TrajectoryKind
+);
 
 library_enum!(
     /// Which surface trajectories start from (`spdeshape_pipeline::Sides`).
@@ -312,16 +245,10 @@ library_enum!(
     WeightArg => spdeshape_landmarks::kernels::Weight
 );
 
-/// HKS normalization.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
-pub enum HksNormArg {
-    /// As it is.
-    None,
-    /// Divided by the heat trace (the paper's scaled HKS).
-    Trace,
-    /// Divided by the mass-weighted total (the authors' ComputeHKS.m).
-    Mass,
-}
+library_enum!(
+    /// HKS normalization.
+    HksNormArg => spdeshape_descriptors::HksNormName
+);
 
 library_enum!(
     /// The W-GP weight.
@@ -371,22 +298,9 @@ library_enum!(
     ColormapArg => spdeshape_render::Colormap
 );
 
-value_enum!(
+library_enum!(
     /// A named view (RAS coordinates).
-    ViewArg => spdeshape_render::View {
-        /// From outside the hemisphere (the side of the mesh's centroid).
-        Lateral = spdeshape_render::View::Lateral,
-        /// From the midline.
-        Medial = spdeshape_render::View::Medial,
-        /// From anterior (+y).
-        Front = spdeshape_render::View::Front,
-        /// From posterior (-y).
-        Back = spdeshape_render::View::Back,
-        /// From above (+z), anterior up.
-        Top = spdeshape_render::View::Top,
-        /// From below (-z), anterior up.
-        Bottom = spdeshape_render::View::Bottom,
-    }
+    ViewArg => spdeshape_render::ViewName
 );
 
 /// Fails at once, before any work, when an output's directory does not exist (the

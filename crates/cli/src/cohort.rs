@@ -6,8 +6,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
 use spdeshape_cohort::{
-    classify, run_cohort, simulate_cohort, summarize, thickness_t, ClassifySettings, Event,
-    FeatureKind, Manifest, SimulateSettings,
+    classify, run_cohort, simulate_cohort, summarize, ClassifySettings, Event, Manifest,
+    SimulateSettings,
 };
 use spdeshape_learn::CvParams;
 
@@ -647,44 +647,15 @@ fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
     s.annot = a.annot.annot.clone();
     s.covariates = a.covariates.clone();
     let report = classify(&a.dir, &s)?;
-    report.write(&a.output)?;
+    let mut written = report.write(&a.output)?;
     // The page is a view of the written report: a failure to redraw it is a warning.
-    if let Err(e) = spdeshape_cohort::report::refresh(&a.dir, Some(&report)) {
-        eprintln!("warning: report.html was not updated: {e}");
+    match spdeshape_cohort::report::refresh(&a.dir, Some(&report)) {
+        Ok(()) => written.push(a.dir.join("report.html")),
+        Err(e) => eprintln!("warning: report.html was not updated: {e}"),
     }
-    let mut written = vec![
-        spdeshape_spectrum::store::path_with(&a.output, "tsv"),
-        spdeshape_spectrum::store::path_with(&a.output, "json"),
-        spdeshape_spectrum::store::path_with(&a.output, "png"),
-        a.dir.join("report.html"),
-    ];
-    if s.features.contains(&FeatureKind::Thickness) {
-        let t = thickness_t(&a.dir, &s, &a.groups[0], &a.groups[1])?;
-        let path = spdeshape_spectrum::store::path_with(&a.output, "thickness_t.npy");
-        let mut fs = spdeshape_mesh::Fields::new(t.len(), false);
-        fs.insert(spdeshape_mesh::Field::scalar("thickness_t", t))?;
-        spdeshape_io::write(&path, &spdeshape_io::Data::Fields(fs), &Default::default())?;
-        spdeshape_pipeline::sidecar::write(
-            &path,
-            "cohort classify",
-            &[
-                (
-                    "vertices",
-                    report.settings["correspondence"]
-                        .as_str()
-                        .unwrap_or_default()
-                        .to_string(),
-                ),
-                ("statistic", "Welch t, first group minus second".into()),
-                (
-                    "medial_wall",
-                    "NaN (and every vertex that is NaN in some subject)".into(),
-                ),
-            ],
-        )?;
-        written.push(spdeshape_pipeline::sidecar::path_of(&path));
-        written.push(path);
-    }
+    written.extend(spdeshape_cohort::write_thickness_t(
+        &a.dir, &s, &report, &a.output,
+    )?);
     if !quiet {
         for r in &report.rows {
             println!(

@@ -1,15 +1,15 @@
 //! `spdeshape describe`, `spdeshape geodesic` and `spdeshape bench descriptors`.
 use spdeshape_names::Named;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result};
 use clap::Args;
 use spdeshape_descriptors::{
     curvatures, hks_normalized, sihks, siwks, wks, Descriptor, HksNorm, SihksParams, SiwksNorm,
     WksParams,
 };
-use spdeshape_io::{Data, Format, ReadOptions, WriteOptions};
-use spdeshape_mesh::{Field, Fields};
+use spdeshape_io::{Data, ReadOptions};
+use spdeshape_mesh::Field;
 
 use crate::args::{BoundaryArg, FemArgs, HksNormArg, PrecisionArg, RepairArgs, SiwksNormArg};
 
@@ -96,63 +96,6 @@ fn field(name: &str, d: &Descriptor) -> Field {
     spdeshape_spectrum::store::matrix_field(name, &d.values)
 }
 
-/// Fields-only outputs (`.npy`, `.tsv`, GIFTI shape files, FreeSurfer curv) get only the
-/// fields; every other format gets the mesh with the fields.
-fn fields_only(path: &Path) -> bool {
-    let name = path
-        .file_name()
-        .and_then(|n| n.to_str())
-        .unwrap_or("")
-        .to_ascii_lowercase();
-    matches!(
-        Format::from_path(path),
-        Some(Format::Npy | Format::Tsv | Format::FreeSurferCurv)
-    ) || name.ends_with(".shape.gii")
-        || name.ends_with(".func.gii")
-}
-
-/// Writes the new fields: alone to a fields-only format, else with the mesh, whose metadata
-/// then records `settings` as `spdeshape:KEY` entries (what the fields depend on).
-fn write_fields(data: &Data, new: Vec<Field>, out: &Path) -> Result<()> {
-    write_fields_with(data, new, out, &[])
-}
-
-fn write_fields_with(
-    data: &Data,
-    new: Vec<Field>,
-    out: &Path,
-    settings: &[(&str, String)],
-) -> Result<()> {
-    if fields_only(out) {
-        let rows = new.first().map(|f| f.values.rows()).unwrap_or(0);
-        let mut fs = Fields::new(rows, true);
-        for f in new {
-            fs.insert(f)?;
-        }
-        spdeshape_io::write(out, &Data::Fields(fs), &WriteOptions::default())?;
-        if !settings.is_empty() {
-            spdeshape_pipeline::sidecar::write(out, "describe", settings)?;
-        }
-    } else {
-        let mut d = data.clone();
-        let fs = match &mut d {
-            Data::Tri(m) => m.point_fields_mut(),
-            Data::Tet(m) => m.point_fields_mut(),
-            _ => bail!("descriptors need a triangle or tetrahedral mesh"),
-        };
-        for f in new {
-            fs.insert(f)?;
-        }
-        if let Some(md) = d.metadata_mut() {
-            for (k, v) in settings {
-                md.insert(format!("spdeshape:{k}"), v.clone());
-            }
-        }
-        spdeshape_io::write(out, &d, &WriteOptions::default())?;
-    }
-    Ok(())
-}
-
 /// `spdeshape describe`.
 pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
     crate::args::output_dir_exists(&a.output)?;
@@ -183,11 +126,7 @@ pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
             variance: a.wks_variance,
         };
         if all || a.hks {
-            let norm = match a.hks_norm {
-                HksNormArg::None => HksNorm::None,
-                HksNormArg::Trace => HksNorm::HeatTrace,
-                HksNormArg::Mass => HksNorm::Mass(spdeshape_fem::row_sums(&ops.mass)),
-            };
+            let norm = HksNorm::of(a.hks_norm.0, || spdeshape_fem::row_sums(&ops.mass));
             out.push(field("hks", &hks_normalized(&spec, a.times, &norm)?));
         }
         if all || a.sihks {
@@ -224,9 +163,15 @@ pub fn run(a: DescribeArgs, quiet: bool) -> Result<()> {
         ("energies", a.energies.to_string()),
         ("wks_variance", a.wks_variance.to_string()),
         ("times", a.times.to_string()),
-        ("hks_norm", format!("{:?}", a.hks_norm)),
+        ("hks_norm", format!("{:?}", a.hks_norm.0)),
     ];
-    write_fields_with(&loaded.data, out, &a.output, &settings)?;
+    spdeshape_pipeline::sidecar::write_mesh_fields(
+        &loaded.data,
+        out,
+        &a.output,
+        "describe",
+        &settings,
+    )?;
     repaired.write(&a.output, quiet)
 }
 
@@ -251,6 +196,12 @@ pub fn geodesic(a: GeodesicArgs, quiet: bool) -> Result<()> {
     let d = g
         .distance(&sources)
         .with_context(|| a.mesh.display().to_string())?;
-    write_fields(&loaded.data, vec![Field::scalar("distance", d)], &a.output)?;
+    spdeshape_pipeline::sidecar::write_mesh_fields(
+        &loaded.data,
+        vec![Field::scalar("distance", d)],
+        &a.output,
+        "geodesic",
+        &[],
+    )?;
     repaired.write(&a.output, quiet)
 }

@@ -3,9 +3,9 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
-use clap::{Args, Subcommand, ValueEnum};
+use clap::{Args, Subcommand};
 use spdeshape_gp::{
-    parse_layers, GpClassifier, KernelName, ModelSpec, NetworkSpec, Prediction, Targets, Task,
+    parse_layers, parse_lr_drop, GpClassifier, KernelName, Problem, ProblemSettings, Targets,
     TrainOptions, Trained, TrainedFile,
 };
 use spdeshape_learn::{cross_validate_classes, CvParams};
@@ -29,25 +29,15 @@ pub enum GpCommand {
     Cv(CvArgs),
 }
 
-/// What the labels are.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum TaskArg {
-    /// Class names (any text), softmax likelihood.
-    Classify,
-    /// Real numbers, Gaussian likelihood.
-    Regress,
-}
+library_enum!(
+    /// What the labels are.
+    TaskArg => spdeshape_gp::TaskKind
+);
 
-/// The model family.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum ModelArg {
-    /// A deep GP of `--layers` (one layer: the sparse variational GP).
-    Dgp,
-    /// NN + GP: rows are point clouds (x, y, z of each point in turn, as `simulate shapes
-    /// --points` writes), a point network (shared perceptron `3 → --hidden → --net-features`,
-    /// max pooling) feeds the GP layers of `--layers`, trained jointly. Classification only.
-    NnGp,
-}
+library_enum!(
+    /// The model family.
+    ModelArg => spdeshape_gp::ModelKind
+);
 
 /// Model and training options shared by `gp train` and `gp cv`.
 #[derive(Args, Clone)]
@@ -57,10 +47,10 @@ pub struct ModelArgs {
     #[arg(long)]
     labels: PathBuf,
     /// Classification (labels are class names) or regression (labels are numbers).
-    #[arg(long, value_enum, default_value_t = TaskArg::Classify)]
+    #[arg(long, value_enum, default_value_t = TaskArg(ProblemSettings::default().task))]
     task: TaskArg,
     /// The model family.
-    #[arg(long, value_enum, default_value_t = ModelArg::Dgp)]
+    #[arg(long, value_enum, default_value_t = ModelArg(ProblemSettings::default().model))]
     model: ModelArg,
     /// Layers from input to output, comma-separated, each KERNEL or KERNEL:WIDTH (kernels
     /// rbf, matern12, matern32, matern52, gac, gac-kmeans (64 fixed k-means anchors instead
@@ -69,44 +59,44 @@ pub struct ModelArgs {
     /// ablations only). The thesis's 1GAC is `gac`, 1GAC(10)+1RBF is `gac:10,rbf`. The last
     /// layer has one output per class unless a width is given (then softmax mixing weights
     /// map it to the classes).
-    #[arg(long, default_value = "gac")]
+    #[arg(long, default_value_t = spdeshape_gp::format_layers(&ProblemSettings::default().layers))]
     layers: String,
     /// Inducing points per layer (k-means of the training rows).
-    #[arg(long, default_value_t = 50)]
+    #[arg(long, default_value_t = ProblemSettings::default().inducing)]
     inducing: usize,
     /// Passes over the training rows.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = ProblemSettings::default().training.epochs)]
     epochs: usize,
     /// Minibatch size.
-    #[arg(long, default_value_t = 256)]
+    #[arg(long, default_value_t = ProblemSettings::default().training.batch_size)]
     batch_size: usize,
     /// Adam's learning rate.
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, default_value_t = ProblemSettings::default().training.lr)]
     lr: f64,
     /// EPOCH:LR: the learning rate from that epoch on (the thesis: 200:1e-4 after 1e-3).
     #[arg(long)]
     lr_drop: Option<String>,
     /// Samples through the layers per row in training.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = ProblemSettings::default().training.samples)]
     samples: usize,
     /// Monte-Carlo draws of the softmax likelihood per sample in training.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = ProblemSettings::default().likelihood_samples)]
     likelihood_samples: usize,
     /// Initial noise variance (regression).
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, default_value_t = ProblemSettings::default().noise)]
     noise: f64,
     /// Standardize each feature on the training rows (mean 0, standard deviation 1; not
     /// with nn-gp, whose clouds are centred, turned to their principal axes and scaled).
     #[arg(long, default_value_t = true, action = clap::ArgAction::Set)]
     standardize: bool,
     /// Seed of k-means, the minibatch order and every draw.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = ProblemSettings::default().seed)]
     seed: u64,
     /// NN + GP: width of the point network's first layer.
-    #[arg(long, default_value_t = 32)]
+    #[arg(long, default_value_t = ProblemSettings::default().hidden)]
     hidden: usize,
     /// NN + GP: features the point network gives the GP layers.
-    #[arg(long, default_value_t = 16)]
+    #[arg(long, default_value_t = ProblemSettings::default().net_features)]
     net_features: usize,
 }
 
@@ -220,137 +210,35 @@ pub fn run(cmd: GpCommand, quiet: bool) -> Result<()> {
     }
 }
 
-/// Class names sorted (numerically when all are numbers) and each row's class
-/// ([`spdeshape_gp::class_indices`]).
-fn classes(labels: &[(usize, String)]) -> (Vec<String>, Vec<usize>) {
-    let names: Vec<String> = labels.iter().map(|l| l.1.clone()).collect();
-    spdeshape_gp::class_indices(&names)
-}
-
-struct Problem {
-    spec: ModelSpec,
-    network: Option<NetworkSpec>,
-    training: TrainOptions,
-    names: Vec<String>,
-    classes: Vec<usize>,
-    values: Vec<f64>,
-}
-
+/// The checked problem of the model options on a table of `n` rows of `d` features.
 fn problem(m: &ModelArgs, n: usize, d: usize, features: &Path) -> Result<Problem> {
     let labels = spdeshape_io::read_labels(&m.labels)?;
-    if labels.len() != n {
-        bail!(
-            "{} has {} labels but {} has {n} rows; give one label per row",
-            m.labels.display(),
-            labels.len(),
-            features.display()
-        );
-    }
-    if m.model == ModelArg::NnGp && m.task == TaskArg::Regress {
-        bail!("--model nn-gp classifies clouds; use --task classify");
-    }
-    let layers = parse_layers(&m.layers).context("--layers")?;
-    let lr_drop = match &m.lr_drop {
-        None => None,
-        Some(s) => {
-            let (e, l) = s
-                .split_once(':')
-                .context("--lr-drop takes EPOCH:LR, e.g. 200:1e-4")?;
-            Some((
-                e.trim()
-                    .parse()
-                    .context("--lr-drop: the epoch is not a whole number")?,
-                l.trim()
-                    .parse()
-                    .context("--lr-drop: the learning rate is not a number")?,
-            ))
-        }
-    };
-    let training = TrainOptions {
-        epochs: m.epochs,
-        batch_size: m.batch_size,
-        lr: m.lr,
-        lr_drop,
-        samples: m.samples,
-        seed: m.seed,
-    };
-    let (task, names, classes, values) = match m.task {
-        TaskArg::Classify => {
-            let (names, y) = classes(&labels);
-            if names.len() < 2 {
-                bail!(
-                    "{}: classification needs at least two classes",
-                    m.labels.display()
-                );
-            }
-            (
-                Task::Classification {
-                    classes: names.len(),
-                    likelihood_samples: m.likelihood_samples,
-                },
-                names,
-                y,
-                Vec::new(),
-            )
-        }
-        TaskArg::Regress => {
-            let mut v = Vec::with_capacity(n);
-            for (line, l) in &labels {
-                v.push(
-                    l.parse::<f64>()
-                        .ok()
-                        .filter(|x| x.is_finite())
-                        .with_context(|| {
-                            format!(
-                                "{} line {line}: `{l}` is not a finite number",
-                                m.labels.display()
-                            )
-                        })?,
-                );
-            }
-            (
-                Task::Regression {
-                    outputs: 1,
-                    noise: m.noise,
-                },
-                Vec::new(),
-                Vec::new(),
-                v,
-            )
-        }
-    };
-    let network = match m.model {
-        ModelArg::Dgp => None,
-        ModelArg::NnGp => {
-            if d % 3 != 0 {
-                bail!(
-                    "{}: rows of {d} values are not point clouds (x, y, z of each point: a multiple of 3), as --model nn-gp needs",
-                    features.display()
-                );
-            }
-            if m.hidden == 0 || m.net_features == 0 {
-                bail!("--hidden and --net-features must be positive");
-            }
-            Some(NetworkSpec {
-                points: d / 3,
-                hidden: m.hidden,
-                features: m.net_features,
-            })
-        }
-    };
-    Ok(Problem {
-        network,
-        spec: ModelSpec {
-            layers,
-            inducing: m.inducing,
-            task,
+    let settings = ProblemSettings {
+        task: m.task.0,
+        model: m.model.0,
+        layers: parse_layers(&m.layers).context("--layers")?,
+        inducing: m.inducing,
+        training: TrainOptions {
+            epochs: m.epochs,
+            batch_size: m.batch_size,
+            lr: m.lr,
+            lr_drop: m.lr_drop.as_deref().map(parse_lr_drop).transpose()?,
+            samples: m.samples,
             seed: m.seed,
         },
-        training,
-        names,
-        classes,
-        values,
-    })
+        likelihood_samples: m.likelihood_samples,
+        noise: m.noise,
+        hidden: m.hidden,
+        net_features: m.net_features,
+        seed: m.seed,
+    };
+    Ok(settings.problem(
+        &labels,
+        n,
+        d,
+        &m.labels.display().to_string(),
+        &features.display().to_string(),
+    )?)
 }
 
 fn train(a: TrainArgs, quiet: bool) -> Result<()> {
@@ -453,30 +341,7 @@ fn predict(a: PredictArgs, quiet: bool) -> Result<()> {
         );
     }
     let pred = trained.predict(&x, a.samples, a.likelihood_samples, a.seed)?;
-    let mut out = String::new();
-    match &pred {
-        Prediction::Classes { probs, labels } => {
-            let c = trained.labels.len();
-            out.push_str("row\tlabel");
-            for name in &trained.labels {
-                out.push_str(&format!("\tp_{name}"));
-            }
-            out.push('\n');
-            for i in 0..n {
-                out.push_str(&format!("{i}\t{}", trained.labels[labels[i]]));
-                for j in 0..c {
-                    out.push_str(&format!("\t{}", probs[i * c + j]));
-                }
-                out.push('\n');
-            }
-        }
-        Prediction::Real { mean, var } => {
-            out.push_str("row\tmean\tvariance\n");
-            for i in 0..n {
-                out.push_str(&format!("{i}\t{}\t{}\n", mean[i], var[i]));
-            }
-        }
-    }
+    let out = pred.tsv(&trained.labels);
     spdeshape_io::write_bytes(&a.output, out.as_bytes())?;
     if !quiet {
         println!("wrote {} predictions to {}", n, a.output.display());

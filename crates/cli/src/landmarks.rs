@@ -1,14 +1,12 @@
 //! `spdeshape landmarks`, `spdeshape ac` and `spdeshape bench landmarks`: options parsed
 //! into a [`KernelSpec`]; the work is `spdeshape_landmarks::select`.
 
-use spdeshape_names::Named;
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use spdeshape_io::{Data, ReadOptions, WriteOptions};
 use spdeshape_landmarks::{select, GreedyParams, KernelSpec, Method};
-use spdeshape_mesh::{Field, Fields};
 use spdeshape_pipeline::{landmark_fields, write_selection};
 
 use crate::args::{FemArgs, MethodArg, PpdVariantArg, RepairArgs, WeightArg, WgpWeightArg};
@@ -147,21 +145,8 @@ pub fn landmarks(a: LandmarksArgs, quiet: bool) -> Result<()> {
     }
     if let Some(f) = &a.fields {
         let mut d = landmark_fields(loaded.data.clone(), &lm)?;
-        if let Some(md) = d.metadata_mut() {
-            let b = spec.neighbours.unwrap_or(spec.method.default_neighbours());
-            for (k, v) in [
-                ("landmark_method", spec.method.name().to_string()),
-                ("neighbours", b.to_string()),
-                ("ppd_variant", format!("{:?}", spec.ppd_variant)),
-                ("weight", format!("{:?}", spec.weight)),
-                ("normalize", format!("{:?}", spec.normalize)),
-                ("direct", spec.direct.to_string()),
-                ("geodesic", spec.geodesic.to_string()),
-                ("drop", a.drop.to_string()),
-            ] {
-                md.insert(format!("spdeshape:{k}"), v);
-            }
-        }
+        let settings = spdeshape_pipeline::landmark_settings(&spec, a.drop);
+        spdeshape_pipeline::sidecar::record(&mut d, &settings);
         spdeshape_io::write(f, &d, &WriteOptions::default())?;
     }
     write_selection(&a.output, &lm.selection)?;
@@ -207,15 +192,7 @@ pub fn ac(a: AcArgs, quiet: bool) -> Result<()> {
     let methods: Vec<Method> = a.methods.iter().map(|&m| m.into()).collect();
     let curves = spdeshape_landmarks::saliency::ac_curves(mesh, &methods, a.n, a.neighbours)
         .with_context(|| a.mesh.display().to_string())?;
-    // Table: k, then one column per curve.
-    let rows = curves.iter().map(|c| c.1.len()).max().unwrap_or(0);
-    let mut fs = Fields::new(rows, false);
-    fs.insert(Field::scalar("k", (1..=rows).map(|k| k as f64).collect()).integer())?;
-    for (name, c) in &curves {
-        let mut v = c.clone();
-        v.resize(rows, f64::NAN);
-        fs.insert(Field::scalar(name.replace(' ', "_"), v))?;
-    }
+    let fs = spdeshape_landmarks::saliency::ac_table(&curves)?;
     let table = a
         .table
         .clone()

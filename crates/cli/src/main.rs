@@ -127,7 +127,7 @@ enum Command {
 
 fn run(cli: Cli) -> Result<()> {
     let quiet = cli.quiet;
-    use spdeshape_spectrum::memory;
+    use spdeshape_sparse::memory;
     if let Some(s) = &cli.max_memory {
         memory::set_limit(Some(memory::parse_size(s).context("--max-memory")?));
     }

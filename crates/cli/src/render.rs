@@ -1,11 +1,12 @@
 //! `spdeshape render` (a PNG of a mesh and a field) and `spdeshape view` (the HTML viewer).
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use spdeshape_io::{Data, ReadOptions};
+use spdeshape_io::Data;
 use spdeshape_mesh::Point;
-use spdeshape_render::{render, Colormap, Plane, RenderSettings, Scene, View};
+use spdeshape_pipeline::picture::{cut_plane, numbers, Shown};
+use spdeshape_render::{render, Colormap, RenderSettings, Scene, View};
 
 use crate::args::{ColormapArg, ViewArg};
 
@@ -72,139 +73,12 @@ pub struct RenderArgs {
 }
 
 /// The mesh, its fields and its landmarks, read and checked.
-pub struct Shown {
-    /// The mesh data (triangle or tet mesh) with the fields of --fields added.
-    pub data: Data,
-    /// Landmark vertices, in order.
-    pub landmarks: Vec<usize>,
-    /// The names of the fields --fields added, in its order.
-    pub extra: Vec<String>,
-}
-
-fn numbers(s: &str, n: usize, what: &str) -> Result<Vec<f64>> {
-    let v: Vec<f64> = s
-        .split(',')
-        .map(|x| x.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .with_context(|| format!("{what} {s:?}: expected {n} comma-separated numbers"))?;
-    if v.len() != n || v.iter().any(|x| !x.is_finite()) {
-        bail!("{what} {s:?}: expected {n} comma-separated finite numbers");
-    }
-    Ok(v)
-}
-
-/// Reads the mesh, adds the fields of `--fields`, reads the landmarks.
 pub fn load(a: &ShowArgs) -> Result<Shown> {
-    let mut data = spdeshape_io::read(&a.mesh, &ReadOptions::default())?.data;
-    let n = match &data {
-        Data::Tri(m) => m.n_vertices(),
-        Data::Tet(m) => m.n_vertices(),
-        other => bail!(
-            "{}: pictures need a triangle or tetrahedral mesh, the file holds a {}",
-            a.mesh.display(),
-            other.kind_name()
-        ),
-    };
-    let mut extra = Vec::new();
-    if let Some(f) = &a.fields {
-        let file = spdeshape_io::read(f, &ReadOptions::default())?.data;
-        let fields = file.point_fields();
-        if fields.is_empty() {
-            bail!("{}: holds no per-vertex field", f.display());
-        }
-        if fields.rows() != n {
-            bail!(
-                "{}: its fields have {} rows but {} has {n} vertices; give fields of this mesh",
-                f.display(),
-                fields.rows(),
-                a.mesh.display()
-            );
-        }
-        let own = data.point_fields_mut().context("checked above")?;
-        for field in fields.iter() {
-            own.remove(&field.name);
-            extra.push(field.name.clone());
-            own.insert(field.clone())
-                .with_context(|| format!("{}: field {:?}", f.display(), field.name))?;
-        }
-    }
-    let landmarks = match &a.landmarks {
-        Some(p) => spdeshape_pipeline::read_selection(p, n)?,
-        None => Vec::new(),
-    };
-    Ok(Shown {
-        data,
-        landmarks,
-        extra,
-    })
-}
-
-/// A scalar point field by name (a vector field's magnitude).
-pub fn scalar_field(data: &Data, name: &str, mesh: &Path) -> Result<Vec<f64>> {
-    let f = data.point_fields().get(name).with_context(|| {
-        let names: Vec<&str> = data
-            .point_fields()
-            .iter()
-            .map(|f| f.name.as_str())
-            .collect();
-        format!(
-            "{}: no point field {name:?}; the fields are: {}",
-            mesh.display(),
-            if names.is_empty() {
-                "none".to_string()
-            } else {
-                names.join(", ")
-            }
-        )
-    })?;
-    Ok(spdeshape_render::html::scalar_values(f))
-}
-
-fn plane(a: &RenderArgs, data: &Data) -> Result<Option<Plane>> {
-    if let Some(p) = &a.cut_plane {
-        let v = numbers(p, 6, "--cut-plane")?;
-        if v[3..].iter().all(|&x| x == 0.0) {
-            bail!("--cut-plane {p:?}: the normal is zero");
-        }
-        return Ok(Some(Plane {
-            point: [v[0], v[1], v[2]],
-            normal: [v[3], v[4], v[5]],
-        }));
-    }
-    let Some(c) = &a.cut else { return Ok(None) };
-    let (axis, value) = c
-        .split_once('=')
-        .with_context(|| format!("--cut {c:?}: write AXIS=VALUE, e.g. x=0.3 or z=50%"))?;
-    let k = match axis.trim() {
-        "x" => 0,
-        "y" => 1,
-        "z" => 2,
-        other => bail!("--cut {c:?}: the axis {other:?} is not x, y or z"),
-    };
-    let verts = data.vertices().context("checked by load")?;
-    let at = match value.trim().strip_suffix('%') {
-        Some(pct) => {
-            let f: f64 = pct
-                .trim()
-                .parse()
-                .with_context(|| format!("--cut {c:?}: bad percentage"))?;
-            let lo = verts.iter().map(|p| p[k]).fold(f64::INFINITY, f64::min);
-            let hi = verts.iter().map(|p| p[k]).fold(f64::NEG_INFINITY, f64::max);
-            lo + f / 100.0 * (hi - lo)
-        }
-        None => value
-            .trim()
-            .parse()
-            .with_context(|| format!("--cut {c:?}: bad value"))?,
-    };
-    if !at.is_finite() {
-        bail!("--cut {c:?}: the value is not finite");
-    }
-    let mut point = [0.0; 3];
-    point[k] = at;
-    let mut normal = [0.0; 3];
-    normal[k] = 1.0;
-    Ok(Some(Plane { point, normal }))
+    Ok(Shown::read(
+        &a.mesh,
+        a.fields.as_deref(),
+        a.landmarks.as_deref(),
+    )?)
 }
 
 /// `spdeshape render`.
@@ -230,16 +104,17 @@ pub fn run(a: RenderArgs, quiet: bool) -> Result<()> {
                 elevation: v[1],
             })
         }
-        (None, Some(v)) => Some(v.into()),
+        (None, Some(v)) => Some(v.0.into()),
         (None, None) => None,
     };
     let shown = load(&a.show)?;
     let name = a.field.clone().or_else(|| shown.extra.first().cloned());
     let values = match &name {
-        Some(n) => Some(scalar_field(&shown.data, n, &a.show.mesh)?),
+        Some(n) => Some(shown.scalar_field(n, &a.show.mesh)?),
         None => None,
     };
-    let cut = plane(&a, &shown.data)?;
+    let verts: &[Point] = shown.data.vertices().context("checked by load")?;
+    let cut = cut_plane(a.cut.as_deref(), a.cut_plane.as_deref(), verts)?;
     let scene = match &shown.data {
         Data::Tri(m) => {
             if cut.is_some() {
@@ -254,7 +129,6 @@ pub fn run(a: RenderArgs, quiet: bool) -> Result<()> {
         _ => unreachable!("checked by load"),
     }
     .with_context(|| a.show.mesh.display().to_string())?;
-    let verts: &[Point] = shown.data.vertices().context("checked by load")?;
     let s = RenderSettings {
         width: w,
         height: h,

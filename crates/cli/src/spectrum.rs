@@ -8,9 +8,8 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use spdeshape_fem::{FemOperators, MassKind};
 use spdeshape_io::{Data, ReadOptions, WriteOptions};
-use spdeshape_mesh::Field;
 use spdeshape_spectrum::{
-    eigenpairs_beyond_null, write_spectrum, EigenInfo, EigenParams, Spectrum, SpectrumHeader,
+    eigenpairs, write_spectrum, EigenRequest, Pairs, Spectrum, SpectrumHeader,
 };
 
 use crate::args::{FemArgs, RepairArgs};
@@ -19,7 +18,7 @@ use crate::args::{FemArgs, RepairArgs};
 /// solver settings, a progress bar on a terminal.
 pub fn eigenpairs_with_progress(ops: &FemOperators, k: usize, quiet: bool) -> Result<Spectrum> {
     let pb = progress_bar(quiet, k as u64, "eigenpairs");
-    let (spec, _) = eigenpairs_beyond_null(ops, k, &EigenParams::default(), &mut |done, _| {
+    let (spec, _) = eigenpairs(ops, &EigenRequest::beyond_null(k), &mut |done, _| {
         pb.set_position(done as u64)
     })?;
     pb.finish_and_clear();
@@ -83,15 +82,14 @@ pub fn run(a: SpectrumArgs, quiet: bool) -> Result<()> {
     (loaded.data, repaired) = a.repair.apply(loaded.data)?;
     let ops = spdeshape_pipeline::operators(&loaded.data, &a.input.display().to_string(), &fem)?;
     let pb = progress_bar(quiet, a.k as u64, "eigenpairs");
-    let params = EigenParams {
+    let params = EigenRequest {
+        pairs: Pairs::BeyondNull(a.k),
         sigma: a.sigma,
         certify: a.certify,
         ..Default::default()
     };
-    let (spec, info) = eigenpairs_beyond_null(&ops, a.k, &params, &mut |done, _| {
-        pb.set_position(done as u64)
-    })
-    .with_context(|| format!("{}", a.input.display()))?;
+    let (spec, info) = eigenpairs(&ops, &params, &mut |done, _| pb.set_position(done as u64))
+        .with_context(|| format!("{}", a.input.display()))?;
     pb.finish_and_clear();
     let base = spdeshape_spectrum::store::base_of(&a.output);
     let mesh = loaded
@@ -99,7 +97,7 @@ pub fn run(a: SpectrumArgs, quiet: bool) -> Result<()> {
         .mesh()
         .context("checked by spdeshape_pipeline::operators")?;
     let header = SpectrumHeader::new(mesh, &fem, &spec, &info);
-    write_spectrum(&base, &spec, &info.residuals, &header)?;
+    write_spectrum(&base, &spec, &info.diagnostics.residuals, &header)?;
     if let Some(f) = &a.fields {
         let mut data = loaded.data.clone();
         let fields = match &mut data {
@@ -107,12 +105,8 @@ pub fn run(a: SpectrumArgs, quiet: bool) -> Result<()> {
             Data::Tet(m) => m.point_fields_mut(),
             _ => unreachable!("checked by spdeshape_pipeline::operators"),
         };
-        let width = format!("{}", a.k.saturating_sub(1)).len();
-        for j in 0..spec.values.len() {
-            let col: Vec<f64> = (0..spec.vectors.nrows())
-                .map(|i| spec.vectors[(i, j)])
-                .collect();
-            fields.insert(Field::scalar(format!("phi_{j:0width$}"), col))?;
+        for field in spdeshape_spectrum::store::eigenvector_fields(&spec) {
+            fields.insert(field)?;
         }
         spdeshape_io::write(f, &data, &WriteOptions::default())?;
     }
@@ -126,41 +120,18 @@ pub fn run(a: SpectrumArgs, quiet: bool) -> Result<()> {
         }
         eprintln!(
             "{} non-null eigenpairs of {} ({} mass) and {} null one(s): first non-null lambda = {:.6e}, max residual {:.1e}, {} zero eigenvalue(s){}",
-            spec.values.len() - info.zero_eigenvalues.min(spec.values.len()),
+            spec.values.len() - info.diagnostics.zero_eigenvalues.min(spec.values.len()),
             a.input.display(),
             mass.name(),
-            info.zero_eigenvalues,
-            spec.values.get(info.zero_eigenvalues).copied().unwrap_or(f64::NAN),
-            info.max_residual,
-            info.zero_eigenvalues,
-            if info.zero_eigenvalues > 1 { " (the mesh has that many connected components)" } else { "" }
+            info.diagnostics.zero_eigenvalues,
+            spec.values.get(info.diagnostics.zero_eigenvalues).copied().unwrap_or(f64::NAN),
+            info.diagnostics.max_residual,
+            info.diagnostics.zero_eigenvalues,
+            if info.diagnostics.zero_eigenvalues > 1 { " (the mesh has that many connected components)" } else { "" }
         );
-        if let Some(line) = certificate_line(&info) {
+        if let Some(line) = info.diagnostics.certificate_summary() {
             eprintln!("{line}");
         }
     }
     repaired.write(&a.output, quiet)
-}
-
-/// One line on the inertia certificates of a solve, `None` when none was made.
-pub fn certificate_line(info: &EigenInfo) -> Option<String> {
-    let c = &info.certificates;
-    if c.is_empty() {
-        return None;
-    }
-    let (count, computed): (usize, usize) = c
-        .iter()
-        .fold((0, 0), |(a, b), x| (a + x.count, b + x.computed));
-    let recovered: usize = c.iter().map(|x| x.recovered).sum();
-    let seconds: f64 = c.iter().map(|x| x.seconds).sum();
-    let shift = if c.len() == 1 {
-        format!("below sigma' = {:.6e}", c[0].shift)
-    } else {
-        format!("below each of {} components' shifts", c.len())
-    };
-    Some(format!(
-        "certificate: {count} eigenvalues {shift} by Sylvester's law of inertia, {computed} computed there{}{} ({seconds:.2} s)",
-        if c.iter().all(|x| x.holds()) { ": none missed" } else { ": SOME MISSED" },
-        if recovered > 0 { format!("; {recovered} pair(s) the first iteration had missed were recovered") } else { String::new() }
-    ))
 }

@@ -6,8 +6,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use spdeshape_io::{Data, Format, WriteOptions};
-use spdeshape_mesh::{Field, Fields, TetMesh};
-use spdeshape_pipeline::{Thickness, ThicknessMethod};
+use spdeshape_mesh::{Field, TetMesh};
+use spdeshape_pipeline::{sidecar, Thickness, ThicknessMethod};
 use spdeshape_thickness::thfs::{thfs, vector_form, ThfsParams};
 use spdeshape_thickness::trace::{trace_all, Method, Trajectory};
 use spdeshape_thickness::{heat_field, GrayMatter, Label};
@@ -36,16 +36,6 @@ fn per_input_format(path: &Path) -> bool {
         Format::from_path(path),
         Some(Format::Npy | Format::Tsv | Format::FreeSurferCurv | Format::Gifti)
     )
-}
-
-/// The library's method for the method and score options.
-fn method_of(method: ThicknessMethodArg, score: ScoreArg) -> ThicknessMethod {
-    match method {
-        ThicknessMethodArg::Streamline => ThicknessMethod::Streamline,
-        ThicknessMethodArg::EdgeWalk => ThicknessMethod::EdgeWalk(score.into()),
-        ThicknessMethodArg::ClosestPoint => ThicknessMethod::ClosestPoint,
-        ThicknessMethodArg::Eulerian => ThicknessMethod::Eulerian,
-    }
 }
 
 /// Options of `spdeshape thickness`.
@@ -92,7 +82,7 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
     if let Some(f) = &a.fields {
         crate::args::output_dir_exists(f)?;
     }
-    let method = method_of(a.method, a.score);
+    let method = ThicknessMethod::new(a.method.0, a.score.0);
     let from = a.from.0.labels();
     if !(a.cap > 0.0) {
         bail!("--cap must be positive, got {}", a.cap);
@@ -105,7 +95,6 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
     let th = spdeshape_pipeline::thickness::thickness(&gm, &heat, method, &from)?;
     let Thickness {
         values,
-        outcomes,
         fallback,
         failed,
         ..
@@ -136,58 +125,21 @@ pub fn thickness(a: ThicknessArgs, quiet: bool) -> Result<()> {
         let inputs = surfaces
             .as_ref()
             .map(|(p, w)| spdeshape_thickness::InputSurfaces::of(p, w));
-        let per_input = th
-            .per_input_vertex(&gm, method, a.cap, inputs)
-            .with_context(|| a.mesh.display().to_string())?;
-        let (located, medial) = (per_input.located, per_input.medial);
-        let per = per_input.values;
-        let mut fs = Fields::new(per.len(), true);
-        fs.insert(Field::scalar("thickness", per))?;
         // Where the file holds more than one array (GIFTI, TSV), the estimator behind each
-        // value: the largest outcome code of the vertex's starts (0 the requested method,
-        // 1 a fallback, 2 a failure); NaN where nothing was traced.
+        // value too.
         let many = matches!(
             Format::from_path(&a.output),
             Some(Format::Gifti | Format::Tsv)
         );
-        if many && !outcomes.is_empty() {
-            let mut oc = vec![f64::NAN; gm.input_vertices];
-            for &(v, o) in outcomes {
-                let s = gm.source[v as usize];
-                if s >= 0 && (s as usize) < oc.len() {
-                    let c = &mut oc[s as usize];
-                    *c = if c.is_nan() {
-                        o.code()
-                    } else {
-                        c.max(o.code())
-                    };
-                }
-            }
-            fs.insert(Field::scalar("thickness_outcome", oc))?;
-        }
-        spdeshape_io::write(&a.output, &Data::Fields(fs), &WriteOptions::default())?;
-        let mut settings = vec![
-            ("method", method.name().to_string()),
-            ("from", format!("{:?}", a.from.0)),
-            (
-                "per_input_vertex",
-                "mean of the pial and white starts; input vertices without a mesh vertex located on the mesh's surfaces and interpolated there (docs/math.md §2.5)".to_string(),
-            ),
-            ("located", located.to_string()),
-            ("medial_wall", "NaN".to_string()),
-            ("medial_wall_vertices", medial.to_string()),
-        ];
-        match a.method {
-            ThicknessMethodArg::EdgeWalk => settings.push(("score", format!("{:?}", a.score))),
-            ThicknessMethodArg::Streamline => {
-                settings.push(("fallback", "edge-walk (drop)".into()));
-                settings.push(("fallbacks", fallback.to_string()));
-            }
-            ThicknessMethodArg::ClosestPoint => settings.push(("cap", a.cap.to_string())),
-            ThicknessMethodArg::Eulerian => settings.push(("fallbacks", fallback.to_string())),
-        }
-        settings.push(("failed", failed.to_string()));
-        spdeshape_pipeline::sidecar::write(&a.output, "thickness", &settings)?;
+        let file = th
+            .per_input_file(&gm, method, a.cap, a.from.0, inputs, many)
+            .with_context(|| a.mesh.display().to_string())?;
+        spdeshape_io::write(
+            &a.output,
+            &Data::Fields(file.fields),
+            &WriteOptions::default(),
+        )?;
+        sidecar::write(&a.output, "thickness", &file.settings)?;
     }
     if let Some(m) = mesh_out {
         let path = a.fields.as_ref().unwrap_or(&a.output);
@@ -254,7 +206,7 @@ pub fn thfs_cmd(a: ThfsArgs, quiet: bool) -> Result<()> {
     if let Some(v) = &a.vector {
         crate::args::output_dir_exists(v)?;
     }
-    let method: Method = a.method.into();
+    let method: Method = a.method.0.into();
     let (mesh, repaired) = repaired_tet(&a.mesh, &a.repair)?;
     let gm = GrayMatter::new(&mesh).with_context(|| a.mesh.display().to_string())?;
     let ops = spdeshape_fem::assemble_tet(&mesh, &a.fem.params())?;
@@ -273,9 +225,6 @@ pub fn thfs_cmd(a: ThfsArgs, quiet: bool) -> Result<()> {
         Some(_) => Some(vector_form(&f, 2)?),
         None => None,
     };
-    let mut fs = Fields::new(rows, true);
-    fs.insert(spdeshape_spectrum::store::matrix_field("thfs", &f))?;
-    spdeshape_io::write(&a.output, &Data::Fields(fs), &WriteOptions::default())?;
     let fem = a.fem.params();
     let settings = [
         ("mass", fem.mass.name().to_string()),
@@ -284,14 +233,13 @@ pub fn thfs_cmd(a: ThfsArgs, quiet: bool) -> Result<()> {
         ("steps", a.steps.to_string()),
         ("t0", a.t0.to_string()),
         ("dt_factor", a.dt_factor.to_string()),
-        ("trajectories", format!("{:?} from pial", a.method)),
+        ("trajectories", format!("{:?} from pial", a.method.0)),
     ];
-    spdeshape_pipeline::sidecar::write(&a.output, "thfs", &settings)?;
+    let thfs_field = spdeshape_spectrum::store::matrix_field("thfs", &f);
+    sidecar::write_fields(&a.output, vec![thfs_field], "thfs", &settings)?;
     if let (Some(p), Some(v)) = (&a.vector, vector) {
-        let mut fs = Fields::new(v.len(), true);
-        fs.insert(Field::scalar("thfs_vector", v))?;
-        spdeshape_io::write(p, &Data::Fields(fs), &WriteOptions::default())?;
-        spdeshape_pipeline::sidecar::write(p, "thfs --vector", &settings)?;
+        let v = Field::scalar("thfs_vector", v);
+        sidecar::write_fields(p, vec![v], "thfs --vector", &settings)?;
     }
     if !quiet {
         println!(

@@ -301,11 +301,12 @@ impl ClassifyReport {
             .map_err(|e| CohortError::Setting(format!("the classification picture: {e}")))
     }
 
-    /// Writes `BASE.tsv`, `BASE.json` and the picture `BASE.png`, all or none.
+    /// Writes `BASE.tsv`, `BASE.json` and the picture `BASE.png`, all or none, and returns
+    /// their paths.
     ///
     /// # Errors
     /// Write errors; the picture's.
-    pub fn write(&self, base: &Path) -> Result<(), CohortError> {
+    pub fn write(&self, base: &Path) -> Result<Vec<std::path::PathBuf>, CohortError> {
         let json = serde_json::to_vec_pretty(self).map_err(|e| {
             crate::file_err(&path_with(base, "json"), format!("cannot encode: {e}"))
         })?;
@@ -316,7 +317,10 @@ impl ClassifyReport {
             (path_with(base, "json"), json),
             (path_with(base, "png"), png),
         ])?;
-        Ok(())
+        Ok(["tsv", "json", "png"]
+            .iter()
+            .map(|e| path_with(base, e))
+            .collect())
     }
 }
 
@@ -1307,6 +1311,48 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
         excluded,
         settings,
     })
+}
+
+/// Writes `BASE.thickness_t.npy`, the [`thickness_t`] map of the report's first two
+/// groups, with its sidecar, and returns the two paths (sidecar first). Nothing is written
+/// unless `s.features` holds [`FeatureKind::Thickness`]; then the list is empty.
+///
+/// # Errors
+/// As [`thickness_t`]; a file that cannot be written.
+pub fn write_thickness_t(
+    dir: &Path,
+    s: &ClassifySettings,
+    report: &ClassifyReport,
+    base: &Path,
+) -> Result<Vec<std::path::PathBuf>, CohortError> {
+    if !s.features.contains(&FeatureKind::Thickness) {
+        return Ok(Vec::new());
+    }
+    let t = thickness_t(dir, s, &s.groups[0], &s.groups[1])?;
+    let path = path_with(base, "thickness_t.npy");
+    let mut fs = spdeshape_mesh::Fields::new(t.len(), false);
+    fs.insert(spdeshape_mesh::Field::scalar("thickness_t", t))
+        .map_err(|e| crate::file_err(&path, e))?;
+    spdeshape_io::write(&path, &spdeshape_io::Data::Fields(fs), &Default::default())?;
+    spdeshape_pipeline::sidecar::write(
+        &path,
+        "cohort classify",
+        &[
+            (
+                "vertices",
+                report.settings["correspondence"]
+                    .as_str()
+                    .unwrap_or_default()
+                    .to_string(),
+            ),
+            ("statistic", "Welch t, first group minus second".into()),
+            (
+                "medial_wall",
+                "NaN (and every vertex that is NaN in some subject)".into(),
+            ),
+        ],
+    )?;
+    Ok(vec![spdeshape_pipeline::sidecar::path_of(&path), path])
 }
 
 /// Per-vertex Welch t statistic of thickness between two groups (`positive` minus

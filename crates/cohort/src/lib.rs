@@ -23,8 +23,8 @@ pub mod summary;
 pub mod template;
 
 pub use classify::{
-    classify, feature_tables, thickness_t, ClassifierName, ClassifyReport, ClassifySettings,
-    CohortTables, FeatureTable, ResultRow, Sites, TemplateSource,
+    classify, feature_tables, thickness_t, write_thickness_t, ClassifierName, ClassifyReport,
+    ClassifySettings, CohortTables, FeatureTable, ResultRow, Sites, TemplateSource,
 };
 pub use features::FeatureKind;
 pub use manifest::{Manifest, Subject};

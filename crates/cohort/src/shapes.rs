@@ -253,11 +253,8 @@ fn instance_features(
     let setting = |e: String| CohortError::Setting(e);
     let ops = spdeshape_fem::assemble_tri(mesh, &Default::default())
         .map_err(|e| setting(e.to_string()))?;
-    let ep = spdeshape_spectrum::EigenParams {
-        k: s.eigenpairs,
-        ..Default::default()
-    };
-    let (spec, _) = spdeshape_spectrum::smallest_eigenpairs(&ops, &ep, &mut |_, _| {})
+    let ep = spdeshape_spectrum::EigenRequest::smallest(s.eigenpairs);
+    let (spec, _) = spdeshape_spectrum::eigenpairs(&ops, &ep, &mut |_, _| {})
         .map_err(|e| setting(e.to_string()))?;
     let w = spdeshape_descriptors::siwks(
         &spec,

@@ -489,7 +489,7 @@ fn smooth_heat(
         .collect();
     let isolated: Vec<usize> = (0..m_diag.len()).filter(|&j| m_diag[j] == 0.0).collect();
     let mut a =
-        spdeshape_spectrum::combine(&ops.mass, &ops.stiffness, 1.0, h).map_err(|e| err(&e))?;
+        spdeshape_sparse::combine(&ops.mass, &ops.stiffness, 1.0, h).map_err(|e| err(&e))?;
     if !isolated.is_empty() {
         let (cp, ri) = (
             a.symbolic().col_ptr().to_vec(),
@@ -504,7 +504,7 @@ fn smooth_heat(
             }
         }
     }
-    let f = spdeshape_spectrum::Factorization::new(&a, faer::Par::Seq).map_err(|e| err(&e))?;
+    let f = spdeshape_sparse::Factorization::new(&a, faer::Par::Seq).map_err(|e| err(&e))?;
     let live_idx: Vec<usize> = (0..n).filter(|&i| live[i]).collect();
     let mut u =
         faer::Mat::<f64>::from_fn(live_idx.len(), values.len(), |r, c| values[c][live_idx[r]]);

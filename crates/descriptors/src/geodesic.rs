@@ -7,7 +7,7 @@ use spdeshape_fem::{
 };
 use spdeshape_mesh::vec3::dot;
 use spdeshape_mesh::{Point, TetMesh, TriMesh};
-use spdeshape_spectrum::{
+use spdeshape_sparse::{
     DirichletSolver, Precision, RefineInfo, RefineParams, RefinedSolver, Refinement,
 };
 
@@ -320,16 +320,16 @@ impl HeatGeodesics {
         // runs while the other core assembles and gathers the elements, edge lengths (for
         // t) and components; then both numeric factorizations side by side.
         let (ordering, side) = rayon::join(
-            || spdeshape_spectrum::Ordering::of_graph(&adjacency.offsets, &adjacency.indices),
+            || spdeshape_sparse::Ordering::of_graph(&adjacency.offsets, &adjacency.indices),
             side,
         );
         let (ops, elements, edges, labels) = side?;
-        let analysis = spdeshape_spectrum::Analysis::with_ordering(&ops.stiffness, ordering?)?;
+        let analysis = spdeshape_sparse::Analysis::with_ordering(&ops.stiffness, ordering?)?;
         let mass_diag = diagonal(&ops.mass);
         // A vertex that only degenerate elements use has no mass: name it before the
         // factorization fails on it.
         if let Some(v) = mass_diag.iter().position(|&m| !(m > 0.0)) {
-            return Err(spdeshape_spectrum::SpectrumError::ZeroMass(v).into());
+            return Err(spdeshape_sparse::SparseError::ZeroMass(v).into());
         }
         let stiff_diag = diagonal(&ops.stiffness);
         let mut component = vec![usize::MAX; n];
@@ -383,7 +383,7 @@ impl HeatGeodesics {
         );
         // a_v M + b_v K, the weights constant per component (so the result is symmetric).
         let comb = |a: &dyn Fn(usize) -> f64, b: &dyn Fn(usize) -> f64| {
-            let mut out = spdeshape_spectrum::combine(&ops.mass, &ops.stiffness, 1.0, 1.0)?;
+            let mut out = spdeshape_sparse::combine(&ops.mass, &ops.stiffness, 1.0, 1.0)?;
             let sym = ops.stiffness.symbolic();
             let (kv, mv) = (ops.stiffness.val(), ops.mass.val());
             let vals = out.val_mut();
@@ -393,7 +393,7 @@ impl HeatGeodesics {
                     vals[p] = wa * mv[p] + wb * kv[p];
                 }
             }
-            Ok::<_, spdeshape_spectrum::SpectrumError>(out)
+            Ok::<_, spdeshape_sparse::SparseError>(out)
         };
         let heat_a = comb(&|_| 1.0, &|c| times[c])?;
         let poisson_a = comb(&|c| eps[c], &|_| 1.0)?;
@@ -490,7 +490,7 @@ impl HeatGeodesics {
 
     /// The factorizations of the heat step `(M_L + tK)` and of the Poisson step `(K + εM)`:
     /// sizes and timings (the ordering and symbolic analysis are counted in the first).
-    pub fn factor_infos(&self) -> [&spdeshape_spectrum::FactorInfo; 2] {
+    pub fn factor_infos(&self) -> [&spdeshape_sparse::FactorInfo; 2] {
         [self.heat.factor_info(), self.poisson.factor_info()]
     }
 

@@ -23,8 +23,8 @@ pub use geodesic::{
 };
 pub use neighbours::{heat_flow_entropy, knn_graph, siwks_distance_map, union_knn, KnnGraph};
 pub use spectral::{
-    hks, hks_normalized, sihks, siwks, wks, Descriptor, HksNorm, SihksParams, SiwksNorm, WksParams,
-    SIHKS_MAX_SAMPLES,
+    hks, hks_normalized, sihks, siwks, wks, Descriptor, HksNorm, HksNormName, SihksParams,
+    SiwksNorm, WksParams, SIHKS_MAX_SAMPLES,
 };
 
 /// Why a descriptor could not be computed.
@@ -42,5 +42,5 @@ pub enum DescriptorError {
     Fem(#[from] spdeshape_fem::FemError),
     /// A solve failed.
     #[error(transparent)]
-    Solve(#[from] spdeshape_spectrum::SpectrumError),
+    Solve(#[from] spdeshape_sparse::SparseError),
 }

@@ -36,9 +36,9 @@ pub fn knn_graph(points: &[Point], k: usize) -> Result<KnnGraph, DescriptorError
         )));
     }
     // The directed lists and their union (up to twice as long), 16 bytes an entry.
-    spdeshape_spectrum::memory::reserve(
+    spdeshape_sparse::memory::reserve(
         &format!("the {k}-nearest-neighbour lists of {n} points"),
-        spdeshape_spectrum::memory::bytes_of(n as u128 * k as u128, 48),
+        spdeshape_sparse::memory::bytes_of(n as u128 * k as u128, 48),
     )?;
     let tree: ImmutableKdTree<f64, 3> = ImmutableKdTree::new_from_slice(points).map_err(|e| {
         DescriptorError::Parameter(format!("cannot build the k-d tree of the {n} points: {e}"))

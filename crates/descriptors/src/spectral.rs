@@ -89,6 +89,36 @@ pub enum HksNorm {
     Mass(Vec<f64>),
 }
 
+/// The HKS normalizations by name ([`HksNorm`] without the masses).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum HksNormName {
+    /// As it is.
+    #[default]
+    None,
+    /// Divided by the heat trace (the paper's scaled HKS).
+    Trace,
+    /// Divided by the mass-weighted total (the authors' ComputeHKS.m).
+    Mass,
+}
+
+spdeshape_names::named!(HksNormName, "HKS normalization" {
+    HksNormName::None => "none": "As it is",
+    HksNormName::Trace => "trace": "Divided by the heat trace (the paper's scaled HKS)",
+    HksNormName::Mass => "mass": "Divided by the mass-weighted total (the authors' ComputeHKS.m)",
+});
+
+impl HksNorm {
+    /// The normalization `name`, with the lumped vertex `masses` it needs for
+    /// [`HksNormName::Mass`] (called only then).
+    pub fn of(name: HksNormName, masses: impl FnOnce() -> Vec<f64>) -> Self {
+        match name {
+            HksNormName::None => HksNorm::None,
+            HksNormName::Trace => HksNorm::HeatTrace,
+            HksNormName::Mass => HksNorm::Mass(masses()),
+        }
+    }
+}
+
 /// [`hks`] normalized by `norm` at each time.
 ///
 /// # Errors

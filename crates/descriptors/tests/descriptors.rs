@@ -11,7 +11,7 @@ use spdeshape_descriptors::{
 use spdeshape_fem::{assemble_tet, assemble_tri, FemOperators, FemParams};
 use spdeshape_io::{read, Data, ReadOptions};
 use spdeshape_mesh::{shapes, Point, TetMesh, TriMesh};
-use spdeshape_spectrum::{dense_eigenpairs, smallest_eigenpairs, EigenParams, Spectrum};
+use spdeshape_spectrum::{dense_eigenpairs, eigenpairs, EigenRequest, Spectrum};
 
 /// Default geodesic parameters with the boundary condition `b`.
 fn bc(b: HeatBoundary) -> spdeshape_descriptors::GeodesicParams {
@@ -22,16 +22,9 @@ fn bc(b: HeatBoundary) -> spdeshape_descriptors::GeodesicParams {
 }
 
 fn spectrum(ops: &FemOperators, k: usize) -> Spectrum {
-    smallest_eigenpairs(
-        ops,
-        &EigenParams {
-            k,
-            ..Default::default()
-        },
-        &mut |_, _| {},
-    )
-    .unwrap()
-    .0
+    eigenpairs(ops, &EigenRequest::smallest(k), &mut |_, _| {})
+        .unwrap()
+        .0
 }
 
 fn cow() -> TriMesh {
@@ -655,11 +648,11 @@ fn heat_method_mixed_precision_equals_double_precision() {
         assert_eq!(gm.fallbacks(), [0, 0]);
         assert_eq!(
             gm.factor_infos()[0].precision,
-            spdeshape_spectrum::Precision::Single
+            spdeshape_sparse::Precision::Single
         );
         assert_eq!(
             gd.factor_infos()[0].precision,
-            spdeshape_spectrum::Precision::Double
+            spdeshape_sparse::Precision::Double
         );
     }
     let (dm, dd) = (
@@ -703,7 +696,7 @@ fn heat_method_auto_precision_picks_f32_only_for_dense_factorizations() {
     // MIXED_MIN_DENSITY: a surface and a small box stay f64, a 30³ box (566 per entry)
     // goes mixed, and both give the same distances as the explicit choices.
     use spdeshape_descriptors::{GeodesicParams, GeodesicPrecision, MIXED_MIN_DENSITY};
-    use spdeshape_spectrum::Precision;
+    use spdeshape_sparse::Precision;
     let auto = GeodesicParams::default();
     assert_eq!(auto.precision, GeodesicPrecision::Auto);
     let sphere = HeatGeodesics::for_tri_with(&shapes::icosphere(4, 1.0), &auto).unwrap();

@@ -29,6 +29,7 @@ pub mod linalg;
 pub mod model;
 pub mod nn;
 pub mod param;
+pub mod problem;
 
 pub use fit::{class_indices, GpClassifier, Standardize, Trained, TrainedFile};
 pub use kernel::{Kernel, KernelName};
@@ -39,6 +40,7 @@ pub use model::{
     Targets, Task, TrainOptions,
 };
 pub use nn::{NetworkFile, NetworkSpec, NnGp, PointNet};
+pub use problem::{parse_lr_drop, ModelKind, Problem, ProblemSettings, TaskKind};
 
 /// What can go wrong in this crate.
 #[derive(Debug, thiserror::Error)]

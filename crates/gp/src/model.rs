@@ -197,6 +197,39 @@ pub enum Prediction {
     },
 }
 
+impl Prediction {
+    /// The predictions as a TSV table, one row per sample: `row`, `label` and `p_NAME` for
+    /// each class of `class_names` (classification), or `row`, `mean`, `variance` (one
+    /// regression output).
+    pub fn tsv(&self, class_names: &[String]) -> String {
+        let mut out = String::new();
+        match self {
+            Prediction::Classes { probs, labels } => {
+                let c = class_names.len();
+                out.push_str("row\tlabel");
+                for name in class_names {
+                    out.push_str(&format!("\tp_{name}"));
+                }
+                out.push('\n');
+                for (i, &l) in labels.iter().enumerate() {
+                    out.push_str(&format!("{i}\t{}", class_names[l]));
+                    for j in 0..c {
+                        out.push_str(&format!("\t{}", probs[i * c + j]));
+                    }
+                    out.push('\n');
+                }
+            }
+            Prediction::Real { mean, var } => {
+                out.push_str("row\tmean\tvariance\n");
+                for (i, (m, v)) in mean.iter().zip(var).enumerate() {
+                    out.push_str(&format!("{i}\t{m}\t{v}\n"));
+                }
+            }
+        }
+        out
+    }
+}
+
 /// A trained model as stored in a file.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct ModelFile {

@@ -207,6 +207,26 @@ pub fn ac_reference(score: &[f64], count: usize) -> Vec<u32> {
     saliency_landmarks(score, count)
 }
 
+/// AC curves ([`ac_curves`]) as one table: a `k` column (1, 2, ...) and one column per
+/// curve (its name with spaces as underscores), shorter curves padded with NaN.
+///
+/// # Errors
+/// Two curves whose names differ only in spaces and underscores.
+pub fn ac_table(
+    curves: &[(String, Vec<f64>)],
+) -> Result<spdeshape_mesh::Fields, spdeshape_mesh::MeshError> {
+    use spdeshape_mesh::{Field, Fields};
+    let rows = curves.iter().map(|c| c.1.len()).max().unwrap_or(0);
+    let mut fs = Fields::new(rows, false);
+    fs.insert(Field::scalar("k", (1..=rows).map(|k| k as f64).collect()).integer())?;
+    for (name, c) in curves {
+        let mut v = c.clone();
+        v.resize(rows, f64::NAN);
+        fs.insert(Field::scalar(name.replace(' ', "_"), v))?;
+    }
+    Ok(fs)
+}
+
 /// The AC curves of `spdeshape ac` (docs/math.md §8): first the reference `"max (by
 /// curvature)"`, then each method's selection of `count` landmarks (capped at the vertex
 /// count) with its default kernel and `neighbours` when given; each curve is

@@ -379,10 +379,9 @@ fn mgp_kernel(
     let ops = spdeshape_fem::assemble_tet(m, fem).map_err(|e| up(&e))?;
     let heat = spdeshape_thickness::heat_field_with(&gm, &ops.stiffness).map_err(|e| up(&e))?;
     let hfe = spdeshape_descriptors::heat_flow_entropy(&m.vertex_adjacency(), &heat.h)?;
-    let (spec, _) = spdeshape_spectrum::eigenpairs_beyond_null(
+    let (spec, _) = spdeshape_spectrum::eigenpairs(
         &ops,
-        k,
-        &spdeshape_spectrum::EigenParams::default(),
+        &spdeshape_spectrum::EigenRequest::beyond_null(k),
         &mut |_, _| {},
     )
     .map_err(|e| up(&e))?;
@@ -424,22 +423,21 @@ fn spectral_heat_kernel(
     let n = ops.stiffness.nrows();
     let k = spec
         .hk_eigenpairs
-        .min(n.saturating_sub(spdeshape_spectrum::pattern_components(&ops.stiffness)));
-    let (eig, _) = spdeshape_spectrum::eigenpairs_beyond_null(
+        .min(n.saturating_sub(spdeshape_sparse::pattern_components(&ops.stiffness)));
+    let (eig, _) = spdeshape_spectrum::eigenpairs(
         &ops,
-        k.max(1),
-        &spdeshape_spectrum::EigenParams::default(),
+        &spdeshape_spectrum::EigenRequest::beyond_null(k.max(1)),
         &mut |_, _| {},
     )
     .map_err(|e| up(&e))?;
     let lmax = eig.values.iter().copied().fold(0.0, f64::max);
     let t = spec.hk_time_factor * 4.0 * 10f64.ln() / lmax;
-    spdeshape_spectrum::memory::reserve(
+    spdeshape_sparse::memory::reserve(
         &format!(
             "the spectral heat kernel's {} dense rows of {n}",
             eig.values.len()
         ),
-        spdeshape_spectrum::memory::bytes_of(eig.values.len() as u128 * n as u128, 16),
+        spdeshape_sparse::memory::bytes_of(eig.values.len() as u128 * n as u128, 16),
     )
     .map_err(|e| up(&e))?;
     let rows: Vec<Vec<(u32, f64)>> = (0..eig.values.len())

@@ -252,12 +252,9 @@ fn spectral_heat_kernel_is_the_truncated_eigen_expansion() {
     // Independently: the same 16 pairs (1 null + 15), t = 4 ln 10 / λ_15.
     let ops =
         spdeshape_fem::assemble(MeshRef::Tri(&m), &spdeshape_fem::FemParams::default()).unwrap();
-    let (s, _) = spdeshape_spectrum::smallest_eigenpairs(
+    let (s, _) = spdeshape_spectrum::eigenpairs(
         &ops,
-        &spdeshape_spectrum::EigenParams {
-            k: 16,
-            ..Default::default()
-        },
+        &spdeshape_spectrum::EigenRequest::smallest(16),
         &mut |_, _| {},
     )
     .unwrap();

@@ -45,6 +45,9 @@ pub enum PipelineError {
     /// Eigenpairs, solves and spectrum files.
     #[error(transparent)]
     Spectrum(#[from] spdeshape_spectrum::SpectrumError),
+    /// A factorization, a linear solve or a memory estimate failed.
+    #[error(transparent)]
+    Sparse(#[from] spdeshape_sparse::SparseError),
     /// Descriptors.
     #[error(transparent)]
     Descriptor(#[from] spdeshape_descriptors::DescriptorError),

@@ -3,8 +3,9 @@
 use std::path::Path;
 
 use spdeshape_io::{Data, WriteOptions};
-use spdeshape_landmarks::{Landmarks, Selection};
+use spdeshape_landmarks::{KernelSpec, Landmarks, Selection};
 use spdeshape_mesh::{Field, Fields};
+use spdeshape_names::Named;
 
 use crate::PipelineError;
 
@@ -85,4 +86,22 @@ pub fn landmark_fields(mut data: Data, lm: &Landmarks) -> Result<Data, PipelineE
     }
     pf.insert(Field::scalar("landmark_order", order).integer())?;
     Ok(data)
+}
+
+/// What a selection depends on, as the `spdeshape:KEY` metadata of a landmark mesh
+/// (`landmarks --fields`): the method, the neighbours `B` (the method's default when not
+/// given), the PPD variant, the weight, the normalization, `direct`, `geodesic` and the
+/// greedy `drop`.
+pub fn landmark_settings(spec: &KernelSpec, drop: f64) -> Vec<(&'static str, String)> {
+    let b = spec.neighbours.unwrap_or(spec.method.default_neighbours());
+    vec![
+        ("landmark_method", spec.method.name().to_string()),
+        ("neighbours", b.to_string()),
+        ("ppd_variant", format!("{:?}", spec.ppd_variant)),
+        ("weight", format!("{:?}", spec.weight)),
+        ("normalize", format!("{:?}", spec.normalize)),
+        ("direct", spec.direct.to_string()),
+        ("geodesic", spec.geodesic.to_string()),
+        ("drop", drop.to_string()),
+    ]
 }

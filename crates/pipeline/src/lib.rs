@@ -22,6 +22,8 @@ pub mod info;
 pub mod landmarks;
 pub mod layout;
 pub mod operators;
+pub mod picture;
+pub mod repair;
 pub mod report;
 pub mod sidecar;
 pub mod subject;
@@ -32,8 +34,8 @@ pub use gm::{
     gray_matter, gray_matter_of, input_surfaces, read_cortex, read_mask, read_surface, read_tet,
     GmSettings,
 };
-pub use landmarks::{landmark_fields, read_selection, write_selection};
+pub use landmarks::{landmark_fields, landmark_settings, read_selection, write_selection};
 pub use layout::{StageRecord, SubjectOutputs, Summary};
 pub use operators::{heat_geodesics, operators};
 pub use subject::{run_subject, SubjectSettings};
-pub use thickness::{Sides, Thickness, ThicknessMethod};
+pub use thickness::{Sides, Thickness, ThicknessEstimator, ThicknessMethod};

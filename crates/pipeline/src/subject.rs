@@ -17,9 +17,9 @@ use serde_json::{json, Value};
 use spdeshape_fem::{FemOperators, FemParams};
 use spdeshape_io::{Data, WriteOptions};
 use spdeshape_landmarks::{GreedyParams, KernelSpec, Method};
-use spdeshape_mesh::{Field, Fields, MeshRef, TetMesh};
+use spdeshape_mesh::{Field, MeshRef, TetMesh};
 use spdeshape_spectrum::store::{matrix_field, path_with};
-use spdeshape_spectrum::{eigenpairs_beyond_null, EigenParams, Spectrum, SpectrumHeader};
+use spdeshape_spectrum::{eigenpairs, EigenRequest, Spectrum, SpectrumHeader};
 use spdeshape_thickness::trace::{trace_all, Method as TraceMethod};
 use spdeshape_thickness::{heat_field_with, GrayMatter, Label};
 
@@ -156,10 +156,7 @@ impl Stages<'_> {
 }
 
 fn write_fields(path: &Path, field: Field) -> Result<(), PipelineError> {
-    let mut fs = Fields::new(field.values.rows(), true);
-    fs.insert(field)?;
-    spdeshape_io::write(path, &Data::Fields(fs), &WriteOptions::default())?;
-    Ok(())
+    crate::sidecar::write_fields(path, vec![field], "subject", &[])
 }
 
 /// A stage that ran beside another: its seconds, details and warnings, recorded later.
@@ -414,19 +411,27 @@ pub fn run_subject(
         }
         let t = Instant::now();
         let ops = shared_ops.expect("assembled when the spectrum runs");
-        let (spec, info) =
-            eigenpairs_beyond_null(ops, s.eigenpairs, &EigenParams::default(), &mut |_, _| {})
-                .map_err(|e| PipelineError::from(e).in_stage("spectrum"))?;
+        let (spec, info) = eigenpairs(
+            ops,
+            &EigenRequest::beyond_null(s.eigenpairs),
+            &mut |_, _| {},
+        )
+        .map_err(|e| PipelineError::from(e).in_stage("spectrum"))?;
         let header = SpectrumHeader::new(MeshRef::Tet(&mesh), &fem_params, &spec, &info);
-        spdeshape_spectrum::write_spectrum(&out.spectrum, &spec, &info.residuals, &header)?;
+        spdeshape_spectrum::write_spectrum(
+            &out.spectrum,
+            &spec,
+            &info.diagnostics.residuals,
+            &header,
+        )?;
         let mut warnings = Vec::new();
-        if info.zero_eigenvalues > 1 {
+        if info.diagnostics.zero_eigenvalues > 1 {
             warnings.push(format!(
                 "spectrum: {} zero eigenvalues: the mesh has that many pieces",
-                info.zero_eigenvalues
+                info.diagnostics.zero_eigenvalues
             ));
         }
-        let details = json!({ "non_null_eigenpairs": s.eigenpairs, "null_eigenpairs": info.zero_eigenvalues, "max_residual": info.max_residual, "lambda_max": spec.values.last() });
+        let details = json!({ "non_null_eigenpairs": s.eigenpairs, "null_eigenpairs": info.diagnostics.zero_eigenvalues, "max_residual": info.diagnostics.max_residual, "lambda_max": spec.values.last() });
         let ran = Ran {
             seconds: t.elapsed().as_secs_f64(),
             details,

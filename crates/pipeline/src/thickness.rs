@@ -5,6 +5,8 @@ use spdeshape_thickness::eulerian::eulerian;
 use spdeshape_thickness::trace::{trace_all, Method, Outcome, Score, Trajectory};
 use spdeshape_thickness::{GrayMatter, HeatField, InputSurfaces, Label, Locate, PerInput};
 
+use spdeshape_mesh::{Field, Fields};
+
 use crate::PipelineError;
 
 /// How thickness is measured.
@@ -38,6 +40,39 @@ impl ThicknessMethod {
             ThicknessMethod::Streamline => Some(Method::Streamline),
             ThicknessMethod::EdgeWalk(s) => Some(Method::EdgeWalk(s)),
             ThicknessMethod::ClosestPoint | ThicknessMethod::Eulerian => None,
+        }
+    }
+}
+
+/// The four estimators by name ([`ThicknessMethod`] without the edge walk's score).
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
+pub enum ThicknessEstimator {
+    /// RK4 streamlines of the heat gradient (falls back to the edge walk).
+    #[default]
+    Streamline,
+    /// The thesis's edge walk.
+    EdgeWalk,
+    /// The FreeSurfer-style closest-point baseline.
+    ClosestPoint,
+    /// Yezzi and Prince's Eulerian lengths `L0 + L1` on the same heat field (no tracing).
+    Eulerian,
+}
+
+spdeshape_names::named!(ThicknessEstimator, "thickness method" {
+    ThicknessEstimator::Streamline => "streamline": "RK4 streamlines of the heat gradient (falls back to the edge walk)",
+    ThicknessEstimator::EdgeWalk => "edge-walk": "The thesis's edge walk",
+    ThicknessEstimator::ClosestPoint => "closest-point": "The FreeSurfer-style closest-point baseline",
+    ThicknessEstimator::Eulerian => "eulerian": "Yezzi and Prince's Eulerian lengths L0 + L1 on the same heat field (no tracing)",
+});
+
+impl ThicknessMethod {
+    /// The method of an estimator, the edge walk with `score`.
+    pub fn new(estimator: ThicknessEstimator, score: Score) -> Self {
+        match estimator {
+            ThicknessEstimator::Streamline => ThicknessMethod::Streamline,
+            ThicknessEstimator::EdgeWalk => ThicknessMethod::EdgeWalk(score),
+            ThicknessEstimator::ClosestPoint => ThicknessMethod::ClosestPoint,
+            ThicknessEstimator::Eulerian => ThicknessMethod::Eulerian,
         }
     }
 }
@@ -235,4 +270,74 @@ impl Thickness {
         }
         Ok(p)
     }
+
+    /// The per-input-vertex thickness file ([`Thickness::per_input_vertex`]) with what its
+    /// JSON sidecar records: `thickness`, and with `outcomes` (for formats that hold more
+    /// than one array) `thickness_outcome`, the largest [`Outcome::code`] of each input
+    /// vertex's starts (0 the requested method, 1 a fallback, 2 a failure; NaN where
+    /// nothing was traced). `from` is recorded as given.
+    ///
+    /// # Errors
+    /// As [`Thickness::per_input_vertex`].
+    pub fn per_input_file(
+        &self,
+        gm: &GrayMatter<'_>,
+        method: ThicknessMethod,
+        cap: f64,
+        from: Sides,
+        inputs: Option<InputSurfaces<'_>>,
+        outcomes: bool,
+    ) -> Result<PerInputFile, PipelineError> {
+        let per_input = self.per_input_vertex(gm, method, cap, inputs)?;
+        let (located, medial) = (per_input.located, per_input.medial);
+        let per = per_input.values;
+        let mut fields = Fields::new(per.len(), true);
+        fields.insert(Field::scalar("thickness", per))?;
+        if outcomes && !self.outcomes.is_empty() {
+            let mut oc = vec![f64::NAN; gm.input_vertices];
+            for &(v, o) in &self.outcomes {
+                let s = gm.source[v as usize];
+                if s >= 0 && (s as usize) < oc.len() {
+                    let c = &mut oc[s as usize];
+                    *c = if c.is_nan() {
+                        o.code()
+                    } else {
+                        c.max(o.code())
+                    };
+                }
+            }
+            fields.insert(Field::scalar("thickness_outcome", oc))?;
+        }
+        let mut settings = vec![
+            ("method", method.name().to_string()),
+            ("from", format!("{from:?}")),
+            (
+                "per_input_vertex",
+                "mean of the pial and white starts; input vertices without a mesh vertex located on the mesh's surfaces and interpolated there (docs/math.md §2.5)".to_string(),
+            ),
+            ("located", located.to_string()),
+            ("medial_wall", "NaN".to_string()),
+            ("medial_wall_vertices", medial.to_string()),
+        ];
+        match method {
+            ThicknessMethod::EdgeWalk(score) => settings.push(("score", format!("{score:?}"))),
+            ThicknessMethod::Streamline => {
+                settings.push(("fallback", "edge-walk (drop)".into()));
+                settings.push(("fallbacks", self.fallback.to_string()));
+            }
+            ThicknessMethod::ClosestPoint => settings.push(("cap", cap.to_string())),
+            ThicknessMethod::Eulerian => settings.push(("fallbacks", self.fallback.to_string())),
+        }
+        settings.push(("failed", self.failed.to_string()));
+        Ok(PerInputFile { fields, settings })
+    }
+}
+
+/// A per-input-vertex thickness file ([`Thickness::per_input_file`]).
+#[derive(Clone, Debug)]
+pub struct PerInputFile {
+    /// `thickness` (and `thickness_outcome`), one value per input vertex.
+    pub fields: Fields,
+    /// What the sidecar records ([`crate::sidecar::write`]).
+    pub settings: Vec<(&'static str, String)>,
 }

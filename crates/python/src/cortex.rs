@@ -11,7 +11,7 @@ use spdeshape_meshgen::CortexMask;
 use spdeshape_pipeline::{
     gray_matter_of, read_mask, run_subject, GmSettings, SubjectSettings, ThicknessMethod,
 };
-use spdeshape_spectrum::{eigenpairs_beyond_null, EigenParams};
+use spdeshape_spectrum::{eigenpairs, EigenRequest};
 use spdeshape_thickness::thfs::{thfs as thfs_of, vector_form, ThfsParams};
 use spdeshape_thickness::trace::{trace_all, Method, Score};
 use spdeshape_thickness::{heat_field as heat_of, GrayMatter, Label};
@@ -77,17 +77,12 @@ pub fn thickness<'py>(
             ))
         }
     };
-    let method = match method {
-        "streamline" => ThicknessMethod::Streamline,
-        "edge-walk" => ThicknessMethod::EdgeWalk(self::score(score)?),
-        "closest-point" => ThicknessMethod::ClosestPoint,
-        "eulerian" => ThicknessMethod::Eulerian,
-        other => {
-            return Err(parameter(format!(
-                "method {other:?} is not one of \"streamline\", \"edge-walk\", \"closest-point\", \"eulerian\""
-            )))
-        }
-    };
+    let method = ThicknessMethod::new(
+        method
+            .parse::<spdeshape_pipeline::ThicknessEstimator>()
+            .py()?,
+        self::score(score)?,
+    );
     let from = self::sides(sides)?;
     if !(cap > 0.0) {
         return Err(parameter(format!("cap must be positive, got {cap}")));
@@ -167,15 +162,10 @@ pub fn thfs<'py>(
     vector: bool,
     progress: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let method = match trajectories {
-        "streamline" => Method::Streamline,
-        "edge-walk" => Method::EdgeWalk(Score::Drop),
-        other => {
-            return Err(parameter(format!(
-                "trajectories {other:?} is not \"streamline\" or \"edge-walk\""
-            )))
-        }
-    };
+    let method: Method = trajectories
+        .parse::<spdeshape_thickness::trace::TrajectoryKind>()
+        .py()?
+        .into();
     let fem = fem_params(mass, stiffness_scale)?;
     let m = tet_mesh(mesh, "thfs")?;
     let params = ThfsParams {
@@ -190,7 +180,7 @@ pub fn thfs<'py>(
         let heat = spdeshape_thickness::heat_field_with(&gm, &ops.stiffness).py()?;
         let pairs = trace_all(&gm, &heat, Label::Pial, method);
         let pb = progress::bar(progress, k as u64, "eigenpairs");
-        let (spec, _) = eigenpairs_beyond_null(&ops, k, &EigenParams::default(), &mut |d, _| {
+        let (spec, _) = eigenpairs(&ops, &EigenRequest::beyond_null(k), &mut |d, _| {
             pb.set_position(d as u64)
         })
         .py()?;

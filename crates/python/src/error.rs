@@ -11,6 +11,7 @@ use spdeshape_fem::FemError;
 use spdeshape_landmarks::LandmarkError;
 use spdeshape_learn::LearnError;
 use spdeshape_pipeline::PipelineError;
+use spdeshape_sparse::SparseError;
 use spdeshape_spectrum::SpectrumError;
 use spdeshape_thickness::ThicknessError;
 
@@ -92,14 +93,25 @@ impl Classify for FemError {
     }
 }
 
+impl Classify for SparseError {
+    fn kind(&self) -> Kind {
+        match self {
+            SparseError::Parameter(_) | SparseError::Shape(_) | SparseError::Memory { .. } => {
+                Kind::Parameter
+            }
+            SparseError::ZeroMass(_) => Kind::Mesh,
+            _ => Kind::Solver,
+        }
+    }
+}
+
 impl Classify for SpectrumError {
     fn kind(&self) -> Kind {
         match self {
             SpectrumError::Parameter(_)
             | SpectrumError::TooManyEigenpairs { .. }
-            | SpectrumError::Shape(_)
-            | SpectrumError::Memory { .. } => Kind::Parameter,
-            SpectrumError::ZeroMass(_) => Kind::Mesh,
+            | SpectrumError::Shape(_) => Kind::Parameter,
+            SpectrumError::Sparse(e) => e.kind(),
             _ => Kind::Solver,
         }
     }
@@ -124,6 +136,7 @@ impl Classify for ThicknessError {
             ThicknessError::Parameter(_) => Kind::Parameter,
             ThicknessError::Fem(e) => e.kind(),
             ThicknessError::Spectrum(e) => e.kind(),
+            ThicknessError::Sparse(e) => e.kind(),
             // the enum is non-exhaustive
             _ => Kind::Solver,
         }
@@ -210,6 +223,7 @@ impl Classify for PipelineError {
             PipelineError::Mesh(e) => e.kind(),
             PipelineError::Fem(e) => e.kind(),
             PipelineError::Spectrum(e) => e.kind(),
+            PipelineError::Sparse(e) => e.kind(),
             PipelineError::Descriptor(e) => e.kind(),
             PipelineError::Thickness(e) => e.kind(),
             PipelineError::Landmark(e) => e.kind(),

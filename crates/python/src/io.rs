@@ -45,20 +45,14 @@ pub fn repair<'py>(
     weld_tolerance: f64,
     orient: bool,
 ) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyDict>)> {
-    use spdeshape_mesh::repair::{repair_tet, repair_tri, RepairOptions};
+    use spdeshape_mesh::repair::RepairOptions;
     let data = mesh_of(mesh)?;
     let options = RepairOptions {
         weld_tolerance,
         orient,
     };
-    let (data, report, element) = py
-        .detach(|| match data {
-            Data::Tri(m) => repair_tri(&m, &options).map(|(m, r)| (Data::Tri(m), r, "triangle")),
-            Data::Tet(m) => repair_tet(&m, &options).map(|(m, r)| (Data::Tet(m), r, "tetrahedron")),
-            _ => Err(spdeshape_mesh::MeshError::Repair(
-                "repair works on triangle and tet meshes, not point clouds".into(),
-            )),
-        })
+    let (data, spdeshape_pipeline::repair::Repair { report, element }) = py
+        .detach(|| spdeshape_pipeline::repair::repair(data, &options))
         .py()?;
     let r = PyDict::new(py);
     let map: Vec<i64> = report
@@ -106,11 +100,11 @@ pub fn set_max_memory(size: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
                 let t: String = s.extract().map_err(|_| {
                     parameter("the size must be a positive number of bytes or text such as \"8G\"")
                 })?;
-                Some(spdeshape_spectrum::memory::parse_size(&t).py()?)
+                Some(spdeshape_sparse::memory::parse_size(&t).py()?)
             }
         },
     };
-    spdeshape_spectrum::memory::set_limit(bytes);
+    spdeshape_sparse::memory::set_limit(bytes);
     Ok(())
 }
 

@@ -39,11 +39,7 @@ pub fn render<'py>(
         // No view: the renderer's default (lateral, or facing the cut), as the CLI's.
         None => match view {
             None => None,
-            Some(view) => Some(View::from_name(view).ok_or_else(|| {
-                parameter(format!(
-                    "view {view:?} is not lateral, medial, front, back, top or bottom"
-                ))
-            })?),
+            Some(view) => Some(view.parse::<spdeshape_render::ViewName>().py()?.into()),
         },
     };
     let plane = cut.map(|(point, normal)| Plane { point, normal });

@@ -10,11 +10,11 @@ use pyo3::types::PyDict;
 use spdeshape_descriptors::{
     curvatures as curv, hks_normalized, sihks as sihks_of, siwks as siwks_of, siwks_distance_map,
     wks as wks_of, Descriptor, GeodesicParams, GeodesicPrecision, HeatBoundary, HeatGeodesics,
-    HksNorm, SihksParams, SiwksNorm, WksParams,
+    HksNorm, HksNormName, SihksParams, SiwksNorm, WksParams,
 };
 use spdeshape_fem::{FemOperators, FemParams, MassKind};
 use spdeshape_io::Data;
-use spdeshape_spectrum::{smallest_eigenpairs, EigenParams, Spectrum};
+use spdeshape_spectrum::{EigenRequest, Pairs, Spectrum};
 
 use crate::convert::{fem_mesh, indices, mat, mat_in, points, tri_mesh, vector};
 use crate::error::{parameter, IntoPy};
@@ -99,14 +99,16 @@ pub fn eigenpairs<'py>(
         let t = Instant::now();
         let ops = assemble(&data, &params)?;
         let pb = progress::bar(progress, k as u64, "eigenpairs");
-        let ep = EigenParams {
-            k,
+        let ep = EigenRequest {
+            pairs: Pairs::Smallest(k),
             sigma,
             tol,
             seed,
-            ..EigenParams::default()
+            ..EigenRequest::default()
         };
-        let r = smallest_eigenpairs(&ops, &ep, &mut |done, _| pb.set_position(done as u64)).py();
+        let r =
+            spdeshape_spectrum::eigenpairs(&ops, &ep, &mut |done, _| pb.set_position(done as u64))
+                .py();
         pb.finish_and_clear();
         r.map(|(s, i)| (s, i, t.elapsed().as_secs_f64()))
     })?;
@@ -114,17 +116,23 @@ pub fn eigenpairs<'py>(
     let values = PyArray1::from_slice(py, &spec.values);
     let vectors = mat(py, spec.vectors.as_ref())?;
     let d = PyDict::new(py);
-    d.set_item("method", info.method)?;
-    d.set_item("sigma", info.sigma)?;
-    d.set_item("residuals", PyArray1::from_slice(py, &info.residuals))?;
-    d.set_item("max_residual", info.max_residual)?;
-    d.set_item("orthonormality_error", info.orthonormality_error)?;
-    d.set_item("zero_eigenvalues", info.zero_eigenvalues)?;
-    d.set_item("converged", info.converged)?;
-    d.set_item("restarts", info.restarts)?;
-    d.set_item("solves", info.solves)?;
+    d.set_item("method", info.diagnostics.method)?;
+    d.set_item("sigma", info.diagnostics.sigma)?;
+    d.set_item(
+        "residuals",
+        PyArray1::from_slice(py, &info.diagnostics.residuals),
+    )?;
+    d.set_item("max_residual", info.diagnostics.max_residual)?;
+    d.set_item(
+        "orthonormality_error",
+        info.diagnostics.orthonormality_error,
+    )?;
+    d.set_item("zero_eigenvalues", info.diagnostics.zero_eigenvalues)?;
+    d.set_item("converged", info.diagnostics.converged)?;
+    d.set_item("restarts", info.diagnostics.restarts)?;
+    d.set_item("solves", info.profile.solves)?;
     let certs = pyo3::types::PyList::empty(py);
-    for c in &info.certificates {
+    for c in &info.diagnostics.certificates {
         let e = PyDict::new(py);
         e.set_item("shift", c.shift)?;
         e.set_item("count", c.count)?;
@@ -179,15 +187,11 @@ pub fn hks<'py>(
     masses: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let spec = spectrum(evals, evecs)?;
-    let norm = match (norm, masses) {
-        ("none", _) => HksNorm::None,
-        ("trace", _) => HksNorm::HeatTrace,
-        ("mass", Some(m)) => HksNorm::Mass(vector(m, "masses")?),
-        ("mass", None) => return Err(parameter("norm=\"mass\" needs masses (the lumped vertex masses, e.g. operators(mesh)[1].sum(axis=0))")),
-        (other, _) => {
-            return Err(parameter(format!(
-                "norm {other:?} is not one of \"none\", \"trace\", \"mass\""
-            )))
+    let norm = match (norm.parse::<HksNormName>().py()?, masses) {
+        (HksNormName::Mass, None) => return Err(parameter("norm=\"mass\" needs masses (the lumped vertex masses, e.g. operators(mesh)[1].sum(axis=0))")),
+        (name, m) => {
+            let m = m.map(|m| vector(m, "masses")).transpose()?;
+            HksNorm::of(name, || m.unwrap_or_default())
         }
     };
     let d = py.detach(|| hks_normalized(&spec, times, &norm).py())?;

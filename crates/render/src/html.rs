@@ -3,9 +3,9 @@
 //! (`viewer/src/main.js` with three.js, bundled by `scripts/build-viewer.sh` into
 //! `assets/viewer.js`). Opening it needs no network and no server.
 use base64::Engine;
-use spdeshape_mesh::{Field, FieldValues, Fields, Point, TetMesh, TriMesh};
+use spdeshape_mesh::{FieldValues, Fields, Point, TetMesh, TriMesh};
 
-use crate::RenderError;
+use crate::{scalar_values, RenderError};
 
 const SCRIPT: &str = include_str!("../assets/viewer.js");
 const THREE_LICENSE: &str = include_str!("../assets/THREE_LICENSE");
@@ -26,17 +26,6 @@ pub struct ViewerInput<'a> {
     pub fields: Vec<(String, Vec<f64>)>,
     /// Landmark vertices, in order.
     pub landmarks: &'a [usize],
-}
-
-/// A field's values as one number per row: itself for a scalar, the magnitude for a vector.
-pub fn scalar_values(field: &Field) -> Vec<f64> {
-    match &field.values {
-        FieldValues::Scalar(v) => v.clone(),
-        FieldValues::Vector { dim, data } => data
-            .chunks(*dim)
-            .map(|c| c.iter().map(|x| x * x).sum::<f64>().sqrt())
-            .collect(),
-    }
 }
 
 /// Every point field by name, vectors as their magnitude (`NAME (magnitude)`).

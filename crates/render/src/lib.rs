@@ -20,6 +20,7 @@ use spdeshape_mesh::{Point, TetMesh, TriMesh};
 pub mod chart;
 pub mod colormap;
 pub mod cut;
+#[cfg(feature = "viewer")]
 pub mod html;
 pub mod raster;
 
@@ -97,18 +98,45 @@ impl View {
             },
         }
     }
+}
 
-    /// The name on the command line (`Angles` and `FacingCut` have none).
-    pub fn from_name(name: &str) -> Option<View> {
-        Some(match name {
-            "lateral" => View::Lateral,
-            "medial" => View::Medial,
-            "front" => View::Front,
-            "back" => View::Back,
-            "top" => View::Top,
-            "bottom" => View::Bottom,
-            _ => return None,
-        })
+/// The named views of [`View`] (`Angles` and `FacingCut` have no name).
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
+pub enum ViewName {
+    /// From outside the hemisphere.
+    #[default]
+    Lateral,
+    /// From the midline.
+    Medial,
+    /// From anterior (`+y`).
+    Front,
+    /// From posterior (`−y`).
+    Back,
+    /// From above (`+z`), anterior up.
+    Top,
+    /// From below (`−z`), anterior up.
+    Bottom,
+}
+
+spdeshape_names::named!(ViewName, "view" {
+    ViewName::Lateral => "lateral": "From outside the hemisphere (the side of the mesh's centroid)",
+    ViewName::Medial => "medial": "From the midline",
+    ViewName::Front => "front": "From anterior (+y)",
+    ViewName::Back => "back": "From posterior (-y)",
+    ViewName::Top => "top": "From above (+z), anterior up",
+    ViewName::Bottom => "bottom": "From below (-z), anterior up",
+});
+
+impl From<ViewName> for View {
+    fn from(v: ViewName) -> Self {
+        match v {
+            ViewName::Lateral => View::Lateral,
+            ViewName::Medial => View::Medial,
+            ViewName::Front => View::Front,
+            ViewName::Back => View::Back,
+            ViewName::Top => View::Top,
+            ViewName::Bottom => View::Bottom,
+        }
     }
 }
 
@@ -589,4 +617,15 @@ pub fn write_png(path: &Path, frame: &Frame) -> Result<(), RenderError> {
         path: path.to_path_buf(),
         message: e.kind.to_string(),
     })
+}
+
+/// A field's values as one number per row: itself for a scalar, the magnitude for a vector.
+pub fn scalar_values(field: &spdeshape_mesh::Field) -> Vec<f64> {
+    match &field.values {
+        spdeshape_mesh::FieldValues::Scalar(v) => v.clone(),
+        spdeshape_mesh::FieldValues::Vector { dim, data } => data
+            .chunks(*dim)
+            .map(|c| c.iter().map(|x| x * x).sum::<f64>().sqrt())
+            .collect(),
+    }
 }

@@ -17,8 +17,9 @@ use faer::linalg::matmul::matmul;
 use faer::reborrow::*;
 use faer::{Accum, Mat, MatMut, MatRef, Par, Side};
 
-use crate::factor::{gemm_tn, pack, sym_spmm, sym_spmm_rows, unpack, Factorization, LANES};
 use crate::SpectrumError;
+use spdeshape_sparse::products::{gemm_tn, sym_spmm, sym_spmm_rows};
+use spdeshape_sparse::{pack, unpack, Factorization, LANES};
 
 /// What the iteration did.
 #[derive(Clone, Debug)]

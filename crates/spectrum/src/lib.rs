@@ -1,39 +1,36 @@
-//! The smallest eigenpairs of `K φ = λ M φ` and the linear solves everything else needs.
+//! The smallest eigenpairs of `K φ = λ M φ` for the operators of `spdeshape-fem`, and
+//! the spectrum files.
 //!
-//! * [`smallest_eigenpairs`]: the `k` smallest eigenvalues `0 = λ_0 <= λ_1 <= ...` with
-//!   `M`-orthonormal eigenvectors (`Φᵀ M Φ = I`), by shift-invert thick-restart block
-//!   Lanczos on a METIS-ordered supernodal Cholesky factorization of `K − σM` (σ < 0).
-//!   Small problems (`n <= 400`) are solved densely. Every pair's residual
-//!   `‖Kφ − λMφ‖ / (max(λ, u) ‖Mφ‖)`, `u = |Ω|^(−2/d)` the unit of the eigenvalues (of
-//!   the pair's component), is reported in [`EigenInfo`]; it does not change when the mesh
-//!   is scaled. Each connected component is solved on its own, in its own units.
-//! * [`Factorization`]: a reusable sparse Cholesky (`A = Pᵀ L Lᵀ P`).
-//! * [`DirichletSolver`]: `K_II h_I = −K_IB h_B` for values given on a vertex set, one
-//!   factorization for any number of right-hand sides.
-//! * [`combine`]: `a M + b K` on the shared pattern, to factor with [`Factorization`] (the
-//!   heat method's `M_L + tK`).
+//! One front door: [`eigenpairs`] takes an [`EigenRequest`] (how many pairs, [`Pairs`], and
+//! the solver's settings) and returns the [`Spectrum`] (`0 = λ_0 <= λ_1 <= ...` with
+//! `M`-orthonormal eigenvectors, `Φᵀ M Φ = I`) and an [`EigenReport`]: the
+//! [`Diagnostics`] that say whether to trust the result (residuals, orthonormality, the
+//! inertia [`Certificate`]s) apart from the [`Profile`] that says where the time went.
+//!
+//! The solver is shift-invert thick-restart block Lanczos on a METIS-ordered supernodal
+//! Cholesky factorization of `K − σM` (σ < 0, `spdeshape-sparse`); small problems
+//! (`n <= 400`) are solved densely. Every pair's residual
+//! `‖Kφ − λMφ‖ / (max(λ, u) ‖Mφ‖)`, `u = |Ω|^(−2/d)` the unit of the eigenvalues (of the
+//! pair's component), does not change when the mesh is scaled. Each connected component is
+//! solved on its own, in its own units (docs/math.md §13).
+//!
+//! [`read_spectrum`] and [`write_spectrum`] keep a spectrum beside its mesh ([`store`]);
+//! [`dense_eigenpairs`] is the dense reference the tests check the solver against.
 //!
 //! Conventions follow `spdeshape-fem`: `K` symmetric PSD with `K·1 = 0`, `M` SPD.
 #![doc(html_no_source)]
 
-mod dirichlet;
-mod factor;
+mod dense;
+mod driver;
 mod lanczos;
-pub mod memory;
-mod ordering;
-mod refine;
-
-use std::time::Instant;
-
-pub use dirichlet::DirichletSolver;
-pub use factor::{Analysis, FactorInfo, Factorization, Inertia, Ordering, Precision};
-use faer::reborrow::*;
-use faer::sparse::SparseColMat;
-use faer::{Mat, Par, Side};
 pub mod store;
-pub use refine::{RefineInfo, RefineParams, RefinedSolver, Refinement};
+
+pub use dense::dense_eigenpairs;
 use spdeshape_fem::FemOperators;
+use spdeshape_sparse::{component_labels, memory, pattern_components, FactorInfo, SparseError};
 pub use store::{read_spectrum, write_spectrum, SpectrumHeader};
+
+use faer::{Mat, Par};
 
 /// Why a solve failed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -52,41 +49,10 @@ pub enum SpectrumError {
     /// A parameter out of range.
     #[error("invalid parameter: {0}")]
     Parameter(String),
-    /// A vertex with zero mass (no element uses it) makes `M` singular.
-    #[error("vertex {0} has zero mass (no element, or only degenerate ones, uses it); remove such vertices and elements before solving (`--repair` does)")]
-    ZeroMass(usize),
-    /// The matrix to factor is not positive definite.
-    #[error("{0}")]
-    NotPositiveDefinite(String),
-    /// The Cholesky factorization met a pivot that is not positive: `matrix` names the
-    /// matrix in the user's terms, `vertex` the row (in the caller's vertex numbering, see
-    /// [`SpectrumError::renumber`]), `hint` what to check ([`SpectrumError::in_matrix`]).
-    #[error("{matrix} is not positive definite: the elimination met a pivot that is not positive at vertex {vertex}{}{}", if *single { " (in f32)" } else { "" }, if hint.is_empty() { String::new() } else { format!("; {hint}") })]
-    NonPositivePivot {
-        /// The matrix, as the caller names it.
-        matrix: String,
-        /// The row whose pivot failed.
-        vertex: usize,
-        /// The factorization was in `f32`.
-        single: bool,
-        /// What to check.
-        hint: String,
-    },
-    /// An allocation would exceed the memory limit ([`memory::reserve`]).
-    #[error("{what} needs about {needed}, more than {by} ({limit}); ask for less, or raise the limit with --max-memory")]
-    Memory {
-        /// What was to be allocated.
-        what: String,
-        /// Its estimated size, human-readable.
-        needed: String,
-        /// The limit, human-readable.
-        limit: String,
-        /// Where the limit comes from.
-        by: &'static str,
-    },
-    /// Ordering or factorization failed (memory, sizes).
-    #[error("factorization failed: {0}")]
-    Factorization(String),
+    /// A factorization, an ordering or a memory estimate failed (zero mass, a pivot that
+    /// is not positive, the memory limit).
+    #[error(transparent)]
+    Sparse(#[from] SparseError),
     /// The iteration stopped before every pair converged.
     #[error("the eigensolver did not converge: {0}")]
     NoConvergence(String),
@@ -99,56 +65,33 @@ pub enum SpectrumError {
 }
 
 impl SpectrumError {
-    /// A not-positive-definite error as the failure of the caller's `matrix` (its name in
-    /// the user's terms, e.g. `K − σM`), with `hint` saying what to check; other errors
-    /// unchanged.
-    pub fn in_matrix(self, matrix: &str, hint: &str) -> Self {
+    /// A failed pivot's row renumbered through `rows` ([`SparseError::renumber`]); other
+    /// errors unchanged.
+    pub(crate) fn renumber(self, rows: &[usize]) -> Self {
         match self {
-            SpectrumError::NonPositivePivot { vertex, single, .. } => {
-                SpectrumError::NonPositivePivot {
-                    matrix: matrix.to_string(),
-                    vertex,
-                    single,
-                    hint: hint.to_string(),
-                }
-            }
+            SpectrumError::Sparse(e) => SpectrumError::Sparse(e.renumber(rows)),
             other => other,
         }
-    }
-
-    /// A failed pivot's row renumbered through `rows` (`rows[i]` is the caller's vertex of
-    /// row `i`, as for a submatrix); other errors unchanged.
-    pub fn renumber(self, rows: &[usize]) -> Self {
-        match self {
-            SpectrumError::NonPositivePivot {
-                matrix,
-                vertex,
-                single,
-                hint,
-            } => SpectrumError::NonPositivePivot {
-                vertex: rows.get(vertex).copied().unwrap_or(vertex),
-                matrix,
-                single,
-                hint,
-            },
-            other => other,
-        }
-    }
-
-    /// The factorization failed for want of positive definiteness (either variant).
-    pub fn is_not_positive_definite(&self) -> bool {
-        matches!(
-            self,
-            SpectrumError::NotPositiveDefinite(_) | SpectrumError::NonPositivePivot { .. }
-        )
     }
 }
 
-/// Eigensolver parameters. `Default` gives `k = 50`.
+/// How many eigenpairs to compute.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Pairs {
+    /// The `k` smallest, null pairs (`λ = 0`, one per connected component) included.
+    Smallest(usize),
+    /// The `n` smallest above the null pairs, with the null pairs before them: `n + c`
+    /// pairs for a mesh of `c` connected components ([`spdeshape_sparse::pattern_components`]
+    /// of `K`). This is what every `-k` of the command line counts (docs/math.md §0).
+    BeyondNull(usize),
+}
+
+/// What to compute and how: the count ([`Pairs`]) and the solver's settings. `Default` asks
+/// for 50 pairs beyond the null ones.
 #[derive(Clone, Debug, PartialEq)]
-pub struct EigenParams {
-    /// Number of eigenpairs (including `λ_0 = 0`).
-    pub k: usize,
+pub struct EigenRequest {
+    /// How many pairs.
+    pub pairs: Pairs,
     /// Shift; `None` = `−0.01 |Ω|^(−2/d)` (`|Ω| = 1ᵀM1`, `d` the mesh dimension), which is
     /// negative, scales like the eigenvalues and lies well below `λ_1` for ordinary shapes.
     pub sigma: Option<f64>,
@@ -182,10 +125,10 @@ pub struct EigenParams {
     pub exclude: Option<Mat<f64>>,
 }
 
-impl Default for EigenParams {
+impl Default for EigenRequest {
     fn default() -> Self {
-        EigenParams {
-            k: 50,
+        EigenRequest {
+            pairs: Pairs::BeyondNull(50),
             sigma: None,
             block: 0,
             basis: None,
@@ -200,6 +143,24 @@ impl Default for EigenParams {
     }
 }
 
+impl EigenRequest {
+    /// The default settings for the `k` smallest pairs, null pairs included.
+    pub fn smallest(k: usize) -> Self {
+        EigenRequest {
+            pairs: Pairs::Smallest(k),
+            ..Default::default()
+        }
+    }
+
+    /// The default settings for `n` pairs beyond the null ones ([`Pairs::BeyondNull`]).
+    pub fn beyond_null(n: usize) -> Self {
+        EigenRequest {
+            pairs: Pairs::BeyondNull(n),
+            ..Default::default()
+        }
+    }
+}
+
 /// Eigenpairs, ascending.
 #[derive(Clone, Debug)]
 pub struct Spectrum {
@@ -209,47 +170,35 @@ pub struct Spectrum {
     pub vectors: Mat<f64>,
 }
 
-/// What the eigensolver did. On a mesh of several connected components (each solved
-/// alone), `sigma`, `block`, `basis` and `factor` describe the largest component's solve;
-/// counts, times and residuals cover all of them.
+/// What the eigensolver did: whether to trust the result, and where the time went. On a
+/// mesh of several connected components (each solved alone), `sigma`, `block`, `basis` and
+/// `factor` describe the largest component's solve; counts, times and residuals cover all
+/// of them.
 #[derive(Clone, Debug, Default)]
-pub struct EigenInfo {
+pub struct EigenReport {
+    /// What was solved and how well.
+    pub diagnostics: Diagnostics,
+    /// Counts and timings.
+    pub profile: Profile,
+}
+
+/// Whether to trust a spectrum: the method and its settings, the residuals, the
+/// orthonormality and the inertia certificates.
+#[derive(Clone, Debug, Default)]
+pub struct Diagnostics {
     /// `"lanczos"` or `"dense"`.
     pub method: &'static str,
     /// The shift used.
     pub sigma: f64,
-    /// Block size and basis size.
+    /// Block size (vectors per operator application).
     pub block: usize,
     /// Basis size.
     pub basis: usize,
-    /// Factorization sizes and timings (Lanczos only).
-    pub factor: FactorInfo,
-    /// Seconds in the iteration and the final extraction.
-    pub eigensolve_seconds: f64,
     /// Thick restarts.
     pub restarts: usize,
     /// Lanczos passes: 1, plus one per tighter retry when the residuals missed
     /// `residual_target`.
     pub passes: usize,
-    /// Seconds applying the shift-inverted operator (triangular solves and `M` products).
-    pub apply_seconds: f64,
-    /// Seconds reorthogonalizing against the basis (block Gram–Schmidt).
-    pub orthogonalize_seconds: f64,
-    /// Seconds orthonormalizing inside each new block.
-    pub qr_seconds: f64,
-    /// Seconds in Rayleigh–Ritz steps, thick restarts and the Ritz vectors' extraction.
-    pub ritz_seconds: f64,
-    /// Floating-point operations of the full reorthogonalization passes (`4 n c b` per
-    /// pass against `c` basis vectors), and the bytes of basis they read (`16 n c`).
-    pub orthogonalize_flops: f64,
-    /// See [`EigenInfo::orthogonalize_flops`].
-    pub orthogonalize_bytes: f64,
-    /// Seconds mapping vectors back, Rayleigh quotients and residuals (`K φ`, `M φ`).
-    pub finish_seconds: f64,
-    /// Block operator applications.
-    pub block_applications: usize,
-    /// Single-vector solves done (`block_applications · block` + the final extraction).
-    pub solves: usize,
     /// `‖Kφ − λMφ‖ / (max(λ, u) ‖Mφ‖)` (`u = |Ω|^(−2/d)`) per pair.
     pub residuals: Vec<f64>,
     /// Largest of `residuals`.
@@ -265,18 +214,90 @@ pub struct EigenInfo {
     pub certificates: Vec<Certificate>,
 }
 
-impl EigenInfo {
+impl Diagnostics {
+    /// One line on the inertia certificates, `None` when none was made: the count below
+    /// the shift(s), the computed pairs there, whether any was missed, and the pairs the
+    /// recovery found.
+    pub fn certificate_summary(&self) -> Option<String> {
+        let c = &self.certificates;
+        if c.is_empty() {
+            return None;
+        }
+        let (count, computed): (usize, usize) = c
+            .iter()
+            .fold((0, 0), |(a, b), x| (a + x.count, b + x.computed));
+        let recovered: usize = c.iter().map(|x| x.recovered).sum();
+        let seconds: f64 = c.iter().map(|x| x.seconds).sum();
+        let shift = if c.len() == 1 {
+            format!("below sigma' = {:.6e}", c[0].shift)
+        } else {
+            format!("below each of {} components' shifts", c.len())
+        };
+        Some(format!(
+            "certificate: {count} eigenvalues {shift} by Sylvester's law of inertia, {computed} computed there{}{} ({seconds:.2} s)",
+            if c.iter().all(|x| x.holds()) { ": none missed" } else { ": SOME MISSED" },
+            if recovered > 0 { format!("; {recovered} pair(s) the first iteration had missed were recovered") } else { String::new() }
+        ))
+    }
+}
+
+/// Where the eigensolver's time went.
+#[derive(Clone, Debug, Default)]
+pub struct Profile {
+    /// Factorization sizes and timings (Lanczos only).
+    pub factor: FactorInfo,
+    /// Seconds in the iteration and the final extraction.
+    pub eigensolve_seconds: f64,
+    /// Seconds applying the shift-inverted operator (triangular solves and `M` products).
+    pub apply_seconds: f64,
+    /// Seconds reorthogonalizing against the basis (block Gram–Schmidt).
+    pub orthogonalize_seconds: f64,
+    /// Seconds orthonormalizing inside each new block.
+    pub qr_seconds: f64,
+    /// Seconds in Rayleigh–Ritz steps, thick restarts and the Ritz vectors' extraction.
+    pub ritz_seconds: f64,
+    /// Floating-point operations of the full reorthogonalization passes (`4 n c b` per
+    /// pass against `c` basis vectors).
+    pub orthogonalize_flops: f64,
+    /// Bytes of basis the reorthogonalization passes read (`16 n c`).
+    pub orthogonalize_bytes: f64,
+    /// Seconds mapping vectors back, Rayleigh quotients and residuals (`K φ`, `M φ`).
+    pub finish_seconds: f64,
+    /// Block operator applications.
+    pub block_applications: usize,
+    /// Single-vector solves done (`block_applications · block` + the final extraction).
+    pub solves: usize,
+}
+
+impl Profile {
+    /// Adds another solve's counts and timings (not its factorization).
+    pub(crate) fn add(&mut self, o: &Profile) {
+        self.eigensolve_seconds += o.eigensolve_seconds;
+        self.apply_seconds += o.apply_seconds;
+        self.orthogonalize_seconds += o.orthogonalize_seconds;
+        self.qr_seconds += o.qr_seconds;
+        self.ritz_seconds += o.ritz_seconds;
+        self.orthogonalize_flops += o.orthogonalize_flops;
+        self.orthogonalize_bytes += o.orthogonalize_bytes;
+        self.finish_seconds += o.finish_seconds;
+        self.block_applications += o.block_applications;
+        self.solves += o.solves;
+    }
+}
+
+impl EigenReport {
     /// Adds one Lanczos run's counts and timings (blocks of `block`, `k` pairs extracted).
-    fn add_run(&mut self, out: &lanczos::LanczosOut, block: usize, k: usize) {
-        self.restarts += out.restarts;
-        self.apply_seconds += out.t_apply;
-        self.orthogonalize_seconds += out.t_orth;
-        self.qr_seconds += out.t_qr;
-        self.ritz_seconds += out.t_ritz;
-        self.orthogonalize_flops += out.orth_flops;
-        self.orthogonalize_bytes += out.orth_bytes;
-        self.block_applications += out.block_applications;
-        self.solves += out.block_applications * block + k;
+    pub(crate) fn add_run(&mut self, out: &lanczos::LanczosOut, block: usize, k: usize) {
+        self.diagnostics.restarts += out.restarts;
+        let p = &mut self.profile;
+        p.apply_seconds += out.t_apply;
+        p.orthogonalize_seconds += out.t_orth;
+        p.qr_seconds += out.t_qr;
+        p.ritz_seconds += out.t_ritz;
+        p.orthogonalize_flops += out.orth_flops;
+        p.orthogonalize_bytes += out.orth_bytes;
+        p.block_applications += out.block_applications;
+        p.solves += out.block_applications * block + k;
     }
 }
 
@@ -309,278 +330,50 @@ impl Certificate {
     }
 }
 
-/// `a·M + b·K` on the shared pattern of the two matrices (as `spdeshape-fem` builds them).
+/// The eigenpairs a request asks for, with the report of the solve.
+/// `progress(converged, k)` is called as pairs converge (`k` the total count).
 ///
 /// # Errors
-/// [`SpectrumError::Shape`] when the two matrices differ in size or pattern.
-pub fn combine(
-    m: &SparseColMat<usize, f64>,
-    k: &SparseColMat<usize, f64>,
-    a: f64,
-    b: f64,
-) -> Result<SparseColMat<usize, f64>, SpectrumError> {
-    if m.symbolic().col_ptr() != k.symbolic().col_ptr()
-        || m.symbolic().row_idx() != k.symbolic().row_idx()
-    {
-        return Err(SpectrumError::Shape(
-            "K and M must share one sparsity pattern (build both with spdeshape-fem)".into(),
-        ));
-    }
-    let mut out = k.clone();
-    for (o, (x, y)) in out.val_mut().iter_mut().zip(m.val().iter().zip(k.val())) {
-        *o = a * x + b * y;
-    }
-    Ok(out)
-}
-
-/// Connected components of the graph of a sparse matrix's pattern (`i ~ j` when `A_ij` is
-/// stored): for an assembled stiffness matrix, the mesh's components, each of which has
-/// one null (constant) eigenpair.
-pub fn pattern_components(a: &SparseColMat<usize, f64>) -> usize {
-    component_labels(a).1
-}
-
-/// Each row's component of the pattern's graph, numbered `0..count` in order of their
-/// lowest row, and `count`.
-fn component_labels(a: &SparseColMat<usize, f64>) -> (Vec<usize>, usize) {
-    // Union-find with path halving: a dozen lines, no dependency for it.
-    let n = a.nrows();
-    let mut parent: Vec<usize> = (0..n).collect();
-    fn root(p: &mut [usize], mut i: usize) -> usize {
-        while p[i] != i {
-            p[i] = p[p[i]];
-            i = p[i];
-        }
-        i
-    }
-    let s = a.symbolic();
-    for j in 0..n {
-        for &i in &s.row_idx()[s.col_ptr()[j]..s.col_ptr()[j + 1]] {
-            let (ri, rj) = (root(&mut parent, i), root(&mut parent, j));
-            if ri != rj {
-                parent[ri.max(rj)] = ri.min(rj);
-            }
-        }
-    }
-    // Roots are the lowest row of their component, so labels follow first appearance.
-    let mut label = vec![usize::MAX; n];
-    let mut count = 0;
-    for i in 0..n {
-        let r = root(&mut parent, i);
-        if label[r] == usize::MAX {
-            label[r] = count;
-            count += 1;
-        }
-        label[i] = label[r];
-    }
-    (label, count)
-}
-
-/// Several components: each is solved on its own ([`connected`], in its own units, so
-/// parts of very different sizes are each solved at their own scale) and the pairs merged,
-/// null pairs first, then ascending. A component is first asked for its share of the `k`
-/// pairs by Weyl's law (the count below `Λ` grows like `|Ω_c| Λ^(d/2)`, so the share is its
-/// fraction of the measure, with a margin); while a component's largest computed
-/// eigenvalue is at or below the merged `k`-th one, more may hide there, and its count is
-/// doubled (up to its vertices). The merge is therefore exact: the result is the `k`
-/// smallest of the whole spectrum.
-fn by_component(
+/// [`SpectrumError::TooManyEigenpairs`] when more pairs than vertices are asked for;
+/// [`SpectrumError::Parameter`] for none, or for [`Pairs::BeyondNull`] beyond what the mesh's
+/// components leave; [`SparseError::ZeroMass`] for unreferenced vertices;
+/// [`SpectrumError::NoConvergence`] when the restarts run out (the message gives the
+/// residuals reached).
+pub fn eigenpairs(
     ops: &FemOperators,
-    labels: &[usize],
-    count: usize,
-    params: &EigenParams,
+    request: &EigenRequest,
     progress: &mut dyn FnMut(usize, usize),
-) -> Result<(Spectrum, EigenInfo), SpectrumError> {
-    let (n, k) = (labels.len(), params.k);
-    let mut members: Vec<Vec<usize>> = vec![Vec::new(); count];
-    for (v, &c) in labels.iter().enumerate() {
-        members[c].push(v);
-    }
-    let ms = ops.mass.symbolic();
-    let mut measure = vec![0.0f64; count];
-    for j in 0..n {
-        let col: f64 = ops.mass.val()[ms.col_ptr()[j]..ms.col_ptr()[j + 1]]
-            .iter()
-            .sum();
-        measure[labels[j]] += col;
-    }
-    let total: f64 = measure.iter().sum();
-    let mut want: Vec<usize> = (0..count)
-        .map(|c| {
-            let share = (1.25 * k as f64 * measure[c] / total).ceil() as usize;
-            (share + 3).min(members[c].len())
-        })
-        .collect();
-    let mut solved: Vec<Option<(Spectrum, EigenInfo, f64)>> = vec![None; count];
-    loop {
-        for c in 0..count {
-            if solved[c]
-                .as_ref()
-                .is_some_and(|s| s.0.values.len() == want[c])
-            {
-                continue;
-            }
-            let sub = spdeshape_fem::restrict(ops, &members[c])
-                .map_err(|e| SpectrumError::Shape(e.to_string()))?;
-            let p = EigenParams {
-                k: want[c],
-                ..params.clone()
-            };
-            let (spec, info) =
-                connected(&sub, &p, &mut |_, _| {}).map_err(|e| e.renumber(&members[c]))?;
-            let (unit, _) = units(&sub)?;
-            solved[c] = Some((spec, info, unit));
-            let done: usize = solved.iter().flatten().map(|s| s.0.values.len()).sum();
-            progress(done.min(k), k);
-        }
-        let merged = merge_order(&solved);
-        let cut = merged.get(k - 1).map_or(f64::INFINITY, |m| m.2);
-        let mut again = false;
-        for c in 0..count {
-            let Some((spec, _, _)) = &solved[c] else {
-                continue;
-            };
-            let largest = spec.values.last().copied().unwrap_or(f64::NEG_INFINITY);
-            if want[c] < members[c].len() && largest <= cut {
-                want[c] = (2 * want[c]).min(members[c].len());
-                again = true;
-            }
-        }
-        if !again {
-            let mut values = Vec::with_capacity(k);
-            let mut vectors = Mat::<f64>::zeros(n, k);
-            let mut info = EigenInfo {
-                converged: true,
-                method: "dense",
-                ..Default::default()
-            };
-            let largest = (0..count)
-                .max_by(|&a, &b| measure[a].total_cmp(&measure[b]))
-                .unwrap_or(0);
-            for (c, s) in solved.iter().enumerate() {
-                let Some((_, ci, _)) = s else { continue };
-                if ci.method == "lanczos" {
-                    info.method = "lanczos";
-                }
-                if c == largest {
-                    info.sigma = ci.sigma;
-                    info.block = ci.block;
-                    info.basis = ci.basis;
-                    info.factor = ci.factor.clone();
-                }
-                info.eigensolve_seconds += ci.eigensolve_seconds;
-                info.restarts += ci.restarts;
-                info.passes = info.passes.max(ci.passes);
-                info.apply_seconds += ci.apply_seconds;
-                info.orthogonalize_seconds += ci.orthogonalize_seconds;
-                info.qr_seconds += ci.qr_seconds;
-                info.ritz_seconds += ci.ritz_seconds;
-                info.orthogonalize_flops += ci.orthogonalize_flops;
-                info.orthogonalize_bytes += ci.orthogonalize_bytes;
-                info.finish_seconds += ci.finish_seconds;
-                info.block_applications += ci.block_applications;
-                info.solves += ci.solves;
-                info.orthonormality_error = info.orthonormality_error.max(ci.orthonormality_error);
-                info.certificates.extend(ci.certificates.iter().cloned());
-            }
-            for (col, &(null, c, value, i)) in merged.iter().take(k).enumerate() {
-                let Some((spec, ci, _)) = &solved[c] else {
-                    continue;
-                };
-                values.push(value);
-                info.residuals.push(ci.residuals[i]);
-                info.zero_eigenvalues += usize::from(null);
-                for (r, &v) in members[c].iter().enumerate() {
-                    vectors[(v, col)] = spec.vectors[(r, i)];
-                }
-            }
-            info.max_residual = info.residuals.iter().copied().fold(0.0, f64::max);
-            return Ok((Spectrum { values, vectors }, info));
-        }
-    }
-}
-
-/// Every computed pair as `(null, component, λ, index)`, null pairs (`|λ| <= 1e-6 u_c`, in
-/// their own component's units) first, then by eigenvalue, ties by component and index.
-fn merge_order(solved: &[Option<(Spectrum, EigenInfo, f64)>]) -> Vec<(bool, usize, f64, usize)> {
-    let mut all: Vec<(bool, usize, f64, usize)> = solved
-        .iter()
-        .enumerate()
-        .filter_map(|(c, s)| s.as_ref().map(|s| (c, s)))
-        .flat_map(|(c, (spec, _, unit))| {
-            spec.values
-                .iter()
-                .enumerate()
-                .map(move |(i, &l)| (l.abs() <= 1e-6 * unit, c, l, i))
-        })
-        .collect();
-    all.sort_by(|a, b| {
-        b.0.cmp(&a.0)
-            .then(a.2.total_cmp(&b.2))
-            .then(a.1.cmp(&b.1))
-            .then(a.3.cmp(&b.3))
-    });
-    all
-}
-
-/// The `non_null` smallest eigenpairs above the null ones, with the null pairs before
-/// them: solves for `non_null + c` pairs, `c` the [`pattern_components`] of `K` (one
-/// constant mode per connected component). This is what every `-k` of the command line
-/// counts (docs/math.md §0); `params.k` is ignored.
-///
-/// # Errors
-/// As [`smallest_eigenpairs`]; [`SpectrumError::Parameter`] for `non_null = 0`.
-pub fn eigenpairs_beyond_null(
-    ops: &FemOperators,
-    non_null: usize,
-    params: &EigenParams,
-    progress: &mut dyn FnMut(usize, usize),
-) -> Result<(Spectrum, EigenInfo), SpectrumError> {
-    if non_null == 0 {
-        return Err(SpectrumError::Parameter(
-            "at least one non-null eigenpair is needed".into(),
-        ));
-    }
-    let c = pattern_components(&ops.stiffness);
-    let n = ops.stiffness.nrows();
-    if non_null + c > n {
-        return Err(SpectrumError::Parameter(format!(
-            "{non_null} non-null eigenpairs were asked for but the mesh has only {n} vertices in {c} connected component(s); ask for at most {}",
-            n.saturating_sub(c)
-        )));
-    }
-    let p = EigenParams {
-        k: non_null + c,
-        ..params.clone()
-    };
-    smallest_eigenpairs(ops, &p, progress)
-}
-
-/// The `k` smallest eigenpairs of `K φ = λ M φ` for operators from `spdeshape-fem`.
-/// `progress(converged, k)` is called as pairs converge.
-///
-/// # Errors
-/// [`SpectrumError::TooManyEigenpairs`] when `k > #V`; [`SpectrumError::ZeroMass`] for
-/// unreferenced vertices; [`SpectrumError::NoConvergence`] when the restarts run out (the
-/// message gives the residuals reached).
-pub fn smallest_eigenpairs(
-    ops: &FemOperators,
-    params: &EigenParams,
-    progress: &mut dyn FnMut(usize, usize),
-) -> Result<(Spectrum, EigenInfo), SpectrumError> {
+) -> Result<(Spectrum, EigenReport), SpectrumError> {
     let (kmat, mmat) = (&ops.stiffness, &ops.mass);
     let n = kmat.nrows();
-    let k = params.k;
+    let k = match request.pairs {
+        Pairs::Smallest(k) => k,
+        Pairs::BeyondNull(non_null) => {
+            if non_null == 0 {
+                return Err(SpectrumError::Parameter(
+                    "at least one non-null eigenpair is needed".into(),
+                ));
+            }
+            let c = pattern_components(kmat);
+            if non_null + c > n {
+                return Err(SpectrumError::Parameter(format!(
+                    "{non_null} non-null eigenpairs were asked for but the mesh has only {n} vertices in {c} connected component(s); ask for at most {}",
+                    n.saturating_sub(c)
+                )));
+            }
+            non_null + c
+        }
+    };
     if k == 0 {
         return Err(SpectrumError::Parameter("k must be at least 1".into()));
     }
     if k > n {
         return Err(SpectrumError::TooManyEigenpairs { k, n });
     }
-    if !(params.tol > 0.0 && params.tol < 1.0) {
+    if !(request.tol > 0.0 && request.tol < 1.0) {
         return Err(SpectrumError::Parameter(format!(
             "tol must be in (0, 1), got {}",
-            params.tol
+            request.tol
         )));
     }
     // Zero mass rows come from vertices no element uses.
@@ -591,7 +384,7 @@ pub fn smallest_eigenpairs(
             .map(|p| mmat.val()[p])
             .unwrap_or(0.0);
         if diag <= 0.0 {
-            return Err(SpectrumError::ZeroMass(j));
+            return Err(SparseError::ZeroMass(j).into());
         }
     }
     // The eigenvectors alone, before anything else is spent on an absurd k.
@@ -601,690 +394,8 @@ pub fn smallest_eigenpairs(
     )?;
     let (labels, count) = component_labels(kmat);
     if count == 1 {
-        connected(ops, params, progress)
+        driver::connected(ops, request, k, progress)
     } else {
-        by_component(ops, &labels, count, params, progress)
+        driver::by_component(ops, &labels, count, request, k, progress)
     }
-}
-
-/// `a` with every stored value multiplied by `s`.
-fn scaled(a: &SparseColMat<usize, f64>, s: f64) -> SparseColMat<usize, f64> {
-    let mut out = a.clone();
-    out.val_mut().iter_mut().for_each(|v| *v *= s);
-    out
-}
-
-/// `K̂ = ks·K` and `M̂ = ms·M` without copying `K` and `M`.
-struct Pencil<'a> {
-    k: &'a SparseColMat<usize, f64>,
-    m: &'a SparseColMat<usize, f64>,
-    ks: f64,
-    ms: f64,
-}
-
-impl Pencil<'_> {
-    /// `a·M̂ + b·K̂` ([`combine`]).
-    fn combine(&self, a: f64, b: f64) -> Result<SparseColMat<usize, f64>, SpectrumError> {
-        combine(self.m, self.k, a * self.ms, b * self.ks)
-    }
-}
-
-/// The scale of a connected problem: `u = |Ω|^(−2/d)` (`|Ω| = 1ᵀM1`), the unit of its
-/// eigenvalues, and `c = |Ω|/#V`, the mean mass of a vertex.
-fn units(ops: &FemOperators) -> Result<(f64, f64), SpectrumError> {
-    let total: f64 = ops.mass.val().iter().sum();
-    let d = ops.info.dim.max(1) as f64;
-    let unit = total.abs().powf(-2.0 / d);
-    let c = total / ops.mass.nrows().max(1) as f64;
-    if !(unit.is_finite() && unit > 0.0 && c.is_finite() && c > 0.0) {
-        return Err(SpectrumError::Parameter(format!(
-            "the mesh's measure {total:e} is not a positive finite number; rescale the coordinates"
-        )));
-    }
-    Ok((unit, c))
-}
-
-/// One connected problem, solved in scale-normalised units (docs/math.md §13): the solver
-/// works on `M̂ = M/c` and `K̂ = K/(u c)` ([`units`]), whose eigenvalues `λ̂ = λ/u` and
-/// `M̂`-orthonormal vectors `φ̂ = √c φ` do not depend on the mesh's size; the shift, the
-/// tolerances and the null threshold are set in those units, and the results are mapped
-/// back before they are returned.
-fn connected(
-    ops: &FemOperators,
-    params: &EigenParams,
-    progress: &mut dyn FnMut(usize, usize),
-) -> Result<(Spectrum, EigenInfo), SpectrumError> {
-    let (n, k) = (ops.stiffness.nrows(), params.k);
-    let (unit, c) = units(ops)?;
-    // K̂ and M̂ as the caller's matrices with their scales (copies would add two
-    // matrices to the peak memory).
-    let pencil = Pencil {
-        k: &ops.stiffness,
-        m: &ops.mass,
-        ks: 1.0 / (unit * c),
-        ms: 1.0 / c,
-    };
-    let sigma = params.sigma.map_or(-0.01, |s| s / unit);
-    if !(sigma.is_finite() && sigma < 0.0) {
-        return Err(SpectrumError::Parameter(format!(
-            "sigma must be negative (K − σM must be positive definite), got {}",
-            sigma * unit
-        )));
-    }
-    let mut info = EigenInfo {
-        sigma: sigma * unit,
-        ..Default::default()
-    };
-    let par = params.par;
-    let block = if params.block == 0 { 8 } else { params.block };
-    let basis = params
-        .basis
-        .unwrap_or_else(|| (3 * k).min(2 * k + 100).max(k + 3 * block).div_ceil(block) * block);
-    // Small problems, and k so close to #V that no Krylov basis fits, are solved densely.
-    let dense = n <= 400 || (params.basis.is_none() && basis + block > n && n <= 5000);
-    if dense {
-        // K, M, their factor and the projected matrix with its eigenvectors.
-        memory::reserve(
-            &format!("the dense eigenproblem of {n} vertices"),
-            memory::bytes_of(5 * n as u128 * n as u128, 8),
-        )?;
-    } else {
-        // The basis with the next block, and five n × k arrays in the final extraction.
-        memory::reserve(
-            &format!("the Lanczos basis of {basis} vectors and {k} eigenvectors for {n} vertices"),
-            memory::bytes_of(
-                n as u128 * (basis as u128 + 2 * block as u128 + 5 * k as u128),
-                8,
-            ),
-        )?;
-    }
-    let result = if dense {
-        info.method = "dense";
-        info.converged = true;
-        let (khat, mhat) = (scaled(pencil.k, pencil.ks), scaled(pencil.m, pencil.ms));
-        let (_, vectors) = dense_eigenpairs(&khat, &mhat, k)?;
-        finish(&pencil, vectors, par)
-    } else {
-        info.method = "lanczos";
-        if basis < k + 2 * block || basis % block != 0 || basis + block > n {
-            return Err(SpectrumError::Parameter(format!(
-                "basis {basis} must be a multiple of the block {block}, at least k + 2·block = {} and at most #V − block = {}",
-                k + 2 * block,
-                n.saturating_sub(block)
-            )));
-        }
-        info.block = block;
-        info.basis = basis;
-        let shifted = pencil.combine(-sigma, 1.0)?;
-        let analysis = Analysis::new(&shifted)?;
-        let factor = analysis
-            .factor_many(&[&shifted], par)
-            .map_err(|e| {
-                if params.sigma.is_some() {
-                    e.in_matrix(
-                        &format!("K − σM with the given σ = {:.4e}", sigma * unit),
-                        "σ must be negative (below the smallest eigenvalue, 0)",
-                    )
-                } else {
-                    e.in_matrix(
-                        &format!(
-                            "K − σM (σ = {:.4e}, the default −0.01·|Ω|^(−2/d))",
-                            sigma * unit
-                        ),
-                        "look for degenerate or repeated elements at that vertex (`spdeshape info` lists them)",
-                    )
-                }
-            })?
-            .remove(0);
-        // Rebuilt in the rare recovery that needs it: not held through the iteration.
-        drop(shifted);
-        // What the ordering, the analysis and the shifted matrix freed goes back before the
-        // basis is allocated (112 MiB on the 52³ cube, docs/benchmarks.md).
-        memory::trim();
-        info.factor = factor.info.clone();
-        let t1 = Instant::now();
-        let (perm, iperm) = factor.perms();
-        // P M̂ Pᵀ: on the analysis's pattern when M has that of K − σM (P1 elements: K and
-        // M share one pattern), its values alone; a copy of the pattern otherwise.
-        let (mp_values, mp_owned);
-        let mp = match analysis.permuted_values(pencil.m, pencil.ms) {
-            Some(v) => {
-                mp_values = v;
-                faer::sparse::SparseColMatRef::new(analysis.permuted_pattern(), &mp_values)
-            }
-            None => {
-                let mut m = factor::permute(pencil.m, perm, iperm);
-                m.val_mut().iter_mut().for_each(|v| *v *= pencil.ms);
-                mp_owned = m;
-                mp_owned.as_ref()
-            }
-        };
-        let op = lanczos::Operator {
-            factor: &factor,
-            mass: mp,
-            par,
-        };
-        let excluded = match &params.exclude {
-            None => Mat::<f64>::zeros(n, 0),
-            Some(x) if x.nrows() == n && x.ncols() < n => {
-                let j = x.ncols();
-                let mut px = Mat::<f64>::zeros(n, j);
-                for c in 0..j {
-                    for (new, &old) in perm.iter().enumerate() {
-                        px[(new, c)] = x[(old, c)];
-                    }
-                }
-                let mut y = Mat::<f64>::zeros(n, j);
-                factor::sym_spmm(mp, px.as_ref(), y.as_mut());
-                factor.l_solve(y.as_mut());
-                lanczos::orthonormalize(y, par)
-            }
-            Some(x) => {
-                return Err(SpectrumError::Parameter(format!(
-                    "the excluded directions are {} by {}; they must be #V = {n} by fewer than #V",
-                    x.nrows(),
-                    x.ncols()
-                )))
-            }
-        };
-        // The operator tolerance bounds the generalized residual only up to the factor's
-        // conditioning; when the true residuals miss the target, iterate again tighter.
-        // A tighter pass that does not converge (rounding sets a floor) leaves the last
-        // converged result standing.
-        let mut tol = params.tol;
-        let mut last: Option<(Finished, lanczos::Columns, f64)> = None;
-        let (r, y, next_theta) = loop {
-            let lp = lanczos::LanczosParams {
-                k,
-                block,
-                basis,
-                tol,
-                max_restarts: params.max_restarts,
-                seed: params.seed,
-            };
-            let out = lanczos::run(&op, &lp, excluded.as_ref(), progress)?;
-            info.passes += 1;
-            info.add_run(&out, block, k);
-            if !out.converged {
-                if let Some(r) = last.take() {
-                    break r;
-                }
-            }
-            info.converged = out.converged;
-            let tf = Instant::now();
-            let r = finish(&pencil, to_mesh_space(&factor, out.y.as_ref()), par);
-            info.finish_seconds += tf.elapsed().as_secs_f64();
-            // Null pairs are left out of the retry decision: their residual is measured
-            // against the floor max(λ̂, 1) and stays at rounding level.
-            let worst = r
-                .values
-                .iter()
-                .zip(&r.residuals)
-                .filter(|(l, _)| l.abs() > 1e-6)
-                .map(|(_, x)| *x)
-                .fold(0.0, f64::max);
-            if worst <= params.residual_target || tol <= 1e-14 || !out.converged {
-                break (r, out.y, out.next_theta);
-            }
-            tol *= 1e-2;
-            last = Some((r, out.y, out.next_theta));
-        };
-        let r = if params.certify && info.converged {
-            let upper = if next_theta > 0.0 {
-                sigma + 1.0 / next_theta
-            } else {
-                f64::INFINITY
-            };
-            // The shift-invert factor goes before the count's factor is made (two factors
-            // of 90M entries at once doubled the peak on the 52³ cube); the recovery, rarely
-            // needed, makes it again.
-            drop(factor);
-            let ctx = CertifyContext {
-                analysis: &analysis,
-                sigma,
-                mass: mp,
-                pencil: &pencil,
-                k,
-                block,
-                tol,
-                params,
-            };
-            let (r, mut cert) = certify(&ctx, r, y, upper, &mut info)?;
-            cert.shift *= unit;
-            info.certificates.push(cert);
-            r
-        } else {
-            r
-        };
-        info.eigensolve_seconds = t1.elapsed().as_secs_f64();
-        r
-    };
-    let Finished {
-        values: mut vals,
-        vectors: mut out,
-        residuals,
-        max_residual,
-        orthonormality_error,
-    } = result;
-    info.residuals = residuals;
-    info.max_residual = max_residual;
-    info.orthonormality_error = orthonormality_error;
-    info.zero_eigenvalues = vals.iter().filter(|&&l| l.abs() <= 1e-6).count();
-    vals.iter_mut().for_each(|l| *l *= unit);
-    let back = 1.0 / c.sqrt();
-    for j in 0..k {
-        out.col_mut(j).iter_mut().for_each(|v| *v *= back);
-    }
-    if !info.converged {
-        return Err(SpectrumError::NoConvergence(format!(
-            "{} restarts; largest residual {:.2e}; raise max_restarts or the basis size",
-            info.restarts, info.max_residual
-        )));
-    }
-    Ok((
-        Spectrum {
-            values: vals,
-            vectors: out,
-        },
-        info,
-    ))
-}
-
-/// `φ = Pᵀ L⁻ᵀ y` for Lanczos vectors `y` (`n by j`, the operator's space).
-fn to_mesh_space(factor: &Factorization, y: faer::MatRef<'_, f64>) -> Mat<f64> {
-    let (n, j) = (y.nrows(), y.ncols());
-    let iperm = factor.perms().1;
-    let mut phi = Mat::<f64>::zeros(n, j);
-    if factor.rows_solves() {
-        // Blocks of LANES columns straight from y into row-major order and back out
-        // through the permutation: no copy of y.
-        let w = factor::LANES;
-        let mut rows = factor.take_vec(n * w);
-        for c0 in (0..j).step_by(w) {
-            let m = w.min(j - c0);
-            factor::pack(y, c0, m, &mut rows);
-            factor.lt_solve_rows(&mut rows);
-            // One row of the block (one cache line) per vertex, written to m columns.
-            let mut dst: Vec<&mut [f64]> = phi
-                .as_mut()
-                .subcols_mut(c0, m)
-                .col_iter_mut()
-                .map(|c| {
-                    c.try_as_col_major_mut()
-                        .expect("dense columns are contiguous")
-                        .as_slice_mut()
-                })
-                .collect();
-            for (old, &p) in iperm.iter().enumerate() {
-                let r = &rows[p * w..p * w + m];
-                for (d, &v) in dst.iter_mut().zip(r) {
-                    d[old] = v;
-                }
-            }
-        }
-        factor.give_vecs([rows]);
-        return phi;
-    }
-    let mut y = y.to_owned();
-    factor.lt_solve(y.as_mut());
-    for c in 0..j {
-        let (src, dst) = (y.col_as_slice(c), phi.col_as_slice_mut(c));
-        for (d, &p) in dst.iter_mut().zip(iperm.iter()) {
-            *d = src[p];
-        }
-    }
-    phi
-}
-
-/// What [`certify`] works with (normalised units).
-struct CertifyContext<'a> {
-    analysis: &'a Analysis,
-    /// The shift `σ` (`K − σM` is rebuilt for a recovery) and `P M Pᵀ`, to rebuild the
-    /// shift-invert operator.
-    sigma: f64,
-    mass: faer::sparse::SparseColMatRef<'a, usize, f64>,
-    pencil: &'a Pencil<'a>,
-    k: usize,
-    block: usize,
-    tol: f64,
-    params: &'a EigenParams,
-}
-
-/// Rounds of deflated Lanczos the recovery may run before it gives up.
-const RECOVERY_ROUNDS: usize = 4;
-
-/// The inertia certificate ([`Certificate`], docs/math.md §13) of the `k` pairs `r` found
-/// from Lanczos vectors `y`, with `upper` an upper bound of `λ_{k+1}` (all in normalised
-/// units), and their recovery when it fails.
-///
-/// The shift is `σ' = λ_k + (upper − λ_k)/2`, kept between `1e-8` and `1e-6` of `λ_k`
-/// above it: beyond rounding and the Lanczos error in `λ_k`, and below nearly every
-/// neighbour (an eigenvalue equal to `λ_k`, a multiple one across the `k`-th, is counted
-/// and found by the recovery, and is not a miss). When the count `ν` of eigenvalues below `σ'`
-/// exceeds the computed ones, the missed `ν − computed` are found by Lanczos deflated
-/// against every vector held (a fresh seeded start), the pool is re-finished, and the `k`
-/// smallest of it are returned; the count is then checked again against the pool.
-fn certify(
-    c: &CertifyContext<'_>,
-    r: Finished,
-    y: lanczos::Columns,
-    upper: f64,
-    info: &mut EigenInfo,
-) -> Result<(Finished, Certificate), SpectrumError> {
-    let t = Instant::now();
-    let k = c.k;
-    let lam_k = r.values[k - 1];
-    let scale = lam_k.abs().max(1.0);
-    // Just above λ_k: far beyond its rounding and Lanczos error (1e-10 relative), close
-    // enough that an unconverged neighbour rarely falls below it.
-    let mut shift = lam_k + (0.5 * (upper - lam_k)).clamp(1e-8 * scale, 1e-6 * scale);
-    // Eigenvalues that appear below λ_k (minus its error) after recovery were missed;
-    // ties with λ_k found by it (a multiple eigenvalue across the k-th) were not.
-    let strictly_below = |f: &Finished| {
-        f.values
-            .iter()
-            .filter(|&&l| l < lam_k - 1e-8 * scale)
-            .count()
-    };
-    let before = strictly_below(&r);
-    // A zero pivot means the shift sits on an eigenvalue (or a singular leading block):
-    // move it a little and count again.
-    let mut count = None;
-    for _ in 0..3 {
-        let a = c.pencil.combine(-shift, 1.0)?;
-        match c.analysis.inertia(&a, c.params.par) {
-            Ok((inertia, _)) => {
-                count = Some(inertia.negative);
-                break;
-            }
-            Err(SpectrumError::Factorization(_)) => shift += 1e-6 * shift.abs().max(1.0),
-            Err(e) => return Err(e),
-        }
-    }
-    let Some(count) = count else {
-        return Err(SpectrumError::Factorization(format!(
-            "the inertia count of K − σ'M met zero pivots at three shifts near {shift:.6e} (normalised units)"
-        )));
-    };
-    let below = |f: &Finished| f.values.iter().filter(|&&l| l < shift).count();
-    let factor = if below(&r) < count {
-        Some(
-            c.analysis
-                .factor_many(&[&c.pencil.combine(-c.sigma, 1.0)?], c.params.par)?
-                .remove(0),
-        )
-    } else {
-        None
-    };
-    let mut pool = y;
-    let mut r = r;
-    let mut round = 0;
-    while below(&r) < count {
-        if round == RECOVERY_ROUNDS {
-            return Err(SpectrumError::NoConvergence(format!(
-                "the inertia count (Sylvester's law) finds {count} eigenvalues below {:.6e}, the solver only {} after {RECOVERY_ROUNDS} rounds of deflated Lanczos; try another --seed or a larger basis",
-                shift, below(&r)
-            )));
-        }
-        round += 1;
-        let want = (count - below(&r)).min(pool.nrows() - pool.ncols());
-        let basis = (3 * want)
-            .min(2 * want + 100)
-            .max(want + 3 * c.block)
-            .div_ceil(c.block)
-            * c.block;
-        if want == 0 || basis + c.block + pool.ncols() > pool.nrows() {
-            break;
-        }
-        let lp = lanczos::LanczosParams {
-            k: want,
-            block: c.block,
-            basis,
-            tol: c.tol,
-            max_restarts: c.params.max_restarts,
-            seed: c
-                .params
-                .seed
-                .wrapping_add(0x9e37_79b9_7f4a_7c15u64.wrapping_mul(round as u64)),
-        };
-        let Some(factor) = &factor else { break };
-        let op = lanczos::Operator {
-            factor,
-            mass: c.mass,
-            par: c.params.par,
-        };
-        let out = lanczos::run(&op, &lp, pool.as_ref(), &mut |_, _| {})?;
-        info.add_run(&out, c.block, want);
-        if !out.converged {
-            return Err(SpectrumError::NoConvergence(format!(
-                "the inertia count finds {count} eigenvalues below {shift:.6e} (normalised units) but only {} were computed, and the deflated Lanczos that looks for the rest did not converge",
-                below(&r)
-            )));
-        }
-        let mut grown = lanczos::Columns::zeros(pool.nrows(), pool.ncols() + want);
-        grown
-            .as_mut()
-            .subcols_mut(0, pool.ncols())
-            .copy_from(pool.as_ref());
-        grown
-            .as_mut()
-            .subcols_mut(pool.ncols(), want)
-            .copy_from(out.y.as_ref());
-        pool = grown;
-        r = finish(c.pencil, to_mesh_space(factor, pool.as_ref()), c.params.par);
-    }
-    let recovered = strictly_below(&r).saturating_sub(before);
-    let computed = below(&r);
-    if computed > count {
-        return Err(SpectrumError::NoConvergence(format!(
-            "the inertia count (Sylvester's law) finds {count} eigenvalues below {shift:.6e} (normalised units) but {computed} were computed there: some computed pairs are not accurate; tighten --tol"
-        )));
-    }
-    let r = r.truncate(k);
-    Ok((
-        r,
-        Certificate {
-            shift,
-            count,
-            computed,
-            recovered,
-            seconds: t.elapsed().as_secs_f64(),
-        },
-    ))
-}
-
-struct Finished {
-    values: Vec<f64>,
-    vectors: Mat<f64>,
-    residuals: Vec<f64>,
-    max_residual: f64,
-    orthonormality_error: f64,
-}
-
-impl Finished {
-    /// The first `k` pairs (the smallest); the orthonormality error of the larger set
-    /// bounds theirs.
-    fn truncate(self, k: usize) -> Finished {
-        if self.values.len() <= k {
-            return self;
-        }
-        let residuals: Vec<f64> = self.residuals[..k].to_vec();
-        Finished {
-            values: self.values[..k].to_vec(),
-            vectors: self.vectors.subcols(0, k).to_owned(),
-            max_residual: residuals.iter().copied().fold(0.0, f64::max),
-            residuals,
-            orthonormality_error: self.orthonormality_error,
-        }
-    }
-}
-
-/// Rayleigh quotients, `M`-normalization, ascending order, residuals and the
-/// `M`-orthonormality error, with block sparse products on [`FINISH_CHUNK`] columns at a
-/// time, so that beside `phi` only `n × FINISH_CHUNK` arrays are held (the `n × k` arrays
-/// of `Mφ` and `Kφ` set the eigensolve's peak memory before: 5 of them, 320 MB for 50
-/// pairs on a 156k-vertex mesh).
-fn finish(pencil: &Pencil<'_>, mut phi: Mat<f64>, par: Par) -> Finished {
-    let (n, k) = (phi.nrows(), phi.ncols());
-    let w = FINISH_CHUNK.min(k.max(1));
-    let mut mc = Mat::<f64>::zeros(n, w);
-    let mut kc = Mat::<f64>::zeros(n, w);
-    let mut lam = vec![0.0; k];
-    let mut res = vec![0.0; k];
-    let mut gram = Mat::<f64>::zeros(k, k);
-    let (mut xr, mut yr) = (Vec::new(), Vec::new());
-    for c0 in (0..k).step_by(w) {
-        let c1 = (c0 + w).min(k);
-        let m = c1 - c0;
-        let (mut mcv, mut kcv) = (mc.as_mut().subcols_mut(0, m), kc.as_mut().subcols_mut(0, m));
-        factor::sym_spmm_with(
-            pencil.m.as_ref(),
-            phi.as_ref().subcols(c0, m),
-            mcv.rb_mut(),
-            &mut xr,
-            &mut yr,
-        );
-        for col in mcv.rb_mut().col_iter_mut() {
-            col.iter_mut().for_each(|v| *v *= pencil.ms);
-        }
-        for j in 0..m {
-            let xm: f64 = phi.col(c0 + j).transpose() * mcv.rb().col(j);
-            let s = 1.0 / xm.sqrt();
-            phi.col_mut(c0 + j).iter_mut().for_each(|v| *v *= s);
-            mcv.rb_mut().col_mut(j).iter_mut().for_each(|v| *v *= s);
-        }
-        factor::sym_spmm_with(
-            pencil.k.as_ref(),
-            phi.as_ref().subcols(c0, m),
-            kcv.rb_mut(),
-            &mut xr,
-            &mut yr,
-        );
-        for col in kcv.rb_mut().col_iter_mut() {
-            col.iter_mut().for_each(|v| *v *= pencil.ks);
-        }
-        for j in 0..m {
-            let l: f64 = phi.col(c0 + j).transpose() * kcv.rb().col(j);
-            let (kv, mv) = (kcv.rb().col(j), mcv.rb().col(j));
-            let r = (0..n)
-                .map(|i| (kv[i] - l * mv[i]).powi(2))
-                .sum::<f64>()
-                .sqrt();
-            lam[c0 + j] = l;
-            res[c0 + j] = r / (l.max(1.0) * mv.norm_l2());
-        }
-        // Columns c0..c1 of Φᵀ M Φ; the columns after them are normalized later, so
-        // their rows are filled from the symmetric entries when their turn comes.
-        let g = factor::gemm_tn(phi.as_ref().subcols(0, c1), mcv.rb(), par);
-        for i in 0..c1 {
-            for j in 0..m {
-                gram[(i, c0 + j)] = g[(i, j)];
-                gram[(c0 + j, i)] = g[(i, j)];
-            }
-        }
-    }
-    let mut err: f64 = 0.0;
-    for i in 0..k {
-        for j in 0..k {
-            err = err.max((gram[(i, j)] - if i == j { 1.0 } else { 0.0 }).abs());
-        }
-    }
-    let mut order: Vec<usize> = (0..k).collect();
-    order.sort_by(|&a, &b| lam[a].total_cmp(&lam[b]));
-    // Columns into ascending order in place: follow each cycle of the permutation.
-    let mut placed = vec![false; k];
-    for start in 0..k {
-        if placed[start] {
-            continue;
-        }
-        let mut dst = start;
-        loop {
-            placed[dst] = true;
-            let src = order[dst];
-            if src == start {
-                break;
-            }
-            for i in 0..n {
-                let t = phi[(i, dst)];
-                phi[(i, dst)] = phi[(i, src)];
-                phi[(i, src)] = t;
-            }
-            dst = src;
-        }
-    }
-    let values: Vec<f64> = order.iter().map(|&j| lam[j]).collect();
-    let residuals: Vec<f64> = order.iter().map(|&j| res[j]).collect();
-    let max_residual = residuals.iter().copied().fold(0.0, f64::max);
-    Finished {
-        values,
-        vectors: phi,
-        residuals,
-        max_residual,
-        orthonormality_error: err,
-    }
-}
-
-/// Columns per block of [`finish`]'s sparse products.
-const FINISH_CHUNK: usize = 8;
-
-/// Dense generalized eigenproblem (small meshes, and the independent check in tests):
-/// `M = L Lᵀ`, eigen of `L⁻¹ K L⁻ᵀ`, `φ = L⁻ᵀ y`.
-pub fn dense_eigenpairs(
-    kmat: &SparseColMat<usize, f64>,
-    mmat: &SparseColMat<usize, f64>,
-    k: usize,
-) -> Result<(Vec<f64>, Mat<f64>), SpectrumError> {
-    let n = kmat.nrows();
-    // Work at unit scale (mean diagonals 1): the dense eigensolver's accuracy was measured to
-    // degrade on meshes far from unit size (residuals 1e-7 at 1e-3 scale without this).
-    let mean_diag = |a: &SparseColMat<usize, f64>| {
-        let d = a.to_dense();
-        ((0..n).map(|i| d[(i, i)].abs()).sum::<f64>() / n as f64).max(f64::MIN_POSITIVE)
-    };
-    let (ks, ms) = (mean_diag(kmat), mean_diag(mmat));
-    let mut kd = kmat.to_dense();
-    let mut md = mmat.to_dense();
-    for j in 0..n {
-        for i in 0..n {
-            kd[(i, j)] /= ks;
-            md[(i, j)] /= ms;
-        }
-    }
-    let llt = md
-        .llt(Side::Lower)
-        .map_err(|_| {
-            SpectrumError::NotPositiveDefinite(
-                "the mass matrix is not positive definite; look for degenerate elements or unused vertices".into(),
-            )
-        })?;
-    let l = llt.L().to_owned();
-    let mut x = kd.clone();
-    faer::linalg::triangular_solve::solve_lower_triangular_in_place(
-        l.as_ref(),
-        x.as_mut(),
-        Par::Seq,
-    );
-    let mut c = x.transpose().to_owned();
-    faer::linalg::triangular_solve::solve_lower_triangular_in_place(
-        l.as_ref(),
-        c.as_mut(),
-        Par::Seq,
-    );
-    let eig = c.self_adjoint_eigen(Side::Lower).map_err(|_| {
-        SpectrumError::NoConvergence("the dense eigensolver did not converge".into())
-    })?;
-    let mut y = eig.U().subcols(0, k).to_owned();
-    faer::linalg::triangular_solve::solve_upper_triangular_in_place(
-        l.transpose(),
-        y.as_mut(),
-        Par::Seq,
-    );
-    let s = eig.S().column_vector();
-    let scale = 1.0 / ms.sqrt();
-    for j in 0..k {
-        for i in 0..n {
-            y[(i, j)] *= scale;
-        }
-    }
-    Ok(((0..k).map(|i| s[i] * ks / ms).collect(), y))
 }

@@ -21,7 +21,7 @@ use spdeshape_fem::FemParams;
 use spdeshape_io::{Data, ReadOptions, WriteOptions};
 use spdeshape_mesh::{Field, Fields, MeshRef};
 
-use crate::{EigenInfo, Spectrum, SpectrumError};
+use crate::{EigenReport, Spectrum, SpectrumError};
 
 /// The `format` value of every header.
 pub const FORMAT_NAME: &str = "spdeshape-spectrum";
@@ -59,20 +59,20 @@ pub struct SpectrumHeader {
 }
 
 impl SpectrumHeader {
-    /// The header of `spec`, computed on `mesh` with `fem` by a solve that reported `info`.
-    pub fn new(mesh: MeshRef<'_>, fem: &FemParams, spec: &Spectrum, info: &EigenInfo) -> Self {
+    /// The header of `spec`, computed on `mesh` with `fem` by a solve that reported `report`.
+    pub fn new(mesh: MeshRef<'_>, fem: &FemParams, spec: &Spectrum, report: &EigenReport) -> Self {
         SpectrumHeader {
             format: FORMAT_NAME.into(),
             version: FORMAT_VERSION,
             mass: fem.mass.name().into(),
             stiffness_scale: fem.stiffness_scale,
-            sigma: info.sigma,
+            sigma: report.diagnostics.sigma,
             k: spec.values.len(),
             vertices: spec.vectors.nrows(),
-            zero_eigenvalues: info.zero_eigenvalues,
-            max_residual: info.max_residual,
+            zero_eigenvalues: report.diagnostics.zero_eigenvalues,
+            max_residual: report.diagnostics.max_residual,
             mesh_fingerprint: mesh.fingerprint(),
-            certificates: info.certificates.clone(),
+            certificates: report.diagnostics.certificates.clone(),
         }
     }
 }
@@ -89,6 +89,21 @@ pub fn base_of(out: &Path) -> PathBuf {
         Some("tsv") | Some("npy") | Some("json") => out.with_extension(""),
         _ => out.to_path_buf(),
     }
+}
+
+/// The eigenvectors as per-vertex fields `phi_00`, `phi_01`, ... (zero-padded to the
+/// width of the largest index), one per pair.
+pub fn eigenvector_fields(spec: &Spectrum) -> Vec<Field> {
+    let k = spec.values.len();
+    let width = format!("{}", k.saturating_sub(1)).len();
+    (0..k)
+        .map(|j| {
+            let col: Vec<f64> = (0..spec.vectors.nrows())
+                .map(|i| spec.vectors[(i, j)])
+                .collect();
+            Field::scalar(format!("phi_{j:0width$}"), col)
+        })
+        .collect()
 }
 
 /// A dense `n by t` matrix as one per-vertex field (a scalar field when `t = 1`), rows
@@ -257,19 +272,12 @@ mod tests {
     fn round_trip_and_refusals() {
         let mesh = shapes::icosphere(1, 1.0);
         let ops = spdeshape_fem::assemble_tri(&mesh, &FemParams::default()).unwrap();
-        let (spec, info) = crate::smallest_eigenpairs(
-            &ops,
-            &crate::EigenParams {
-                k: 6,
-                ..Default::default()
-            },
-            &mut |_, _| {},
-        )
-        .unwrap();
+        let (spec, info) =
+            crate::eigenpairs(&ops, &crate::EigenRequest::smallest(6), &mut |_, _| {}).unwrap();
         let header = SpectrumHeader::new(MeshRef::Tri(&mesh), &FemParams::default(), &spec, &info);
         let d = tempfile::tempdir().unwrap();
         let base = d.path().join("s.spectrum");
-        write_spectrum(&base, &spec, &info.residuals, &header).unwrap();
+        write_spectrum(&base, &spec, &info.diagnostics.residuals, &header).unwrap();
         let (back, h) = read_spectrum(&base, Some(MeshRef::Tri(&mesh))).unwrap();
         assert_eq!(h, header);
         assert_eq!(back.values, spec.values);

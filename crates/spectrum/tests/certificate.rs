@@ -4,7 +4,8 @@
 use faer::Mat;
 use spdeshape_fem::{assemble_tet, FemOperators, FemParams};
 use spdeshape_mesh::shapes;
-use spdeshape_spectrum::{combine, dense_eigenpairs, smallest_eigenpairs, Analysis, EigenParams};
+use spdeshape_sparse::{combine, Analysis};
+use spdeshape_spectrum::{dense_eigenpairs, eigenpairs, EigenRequest};
 
 fn cube(n: usize) -> FemOperators {
     assemble_tet(&shapes::kuhn_box([n; 3], [1.0; 3]), &FemParams::default()).unwrap()
@@ -48,13 +49,13 @@ fn a_lanczos_pass_that_misses_a_multiple_eigenvalue_is_caught_and_recovered() {
     let k = 5;
     let pi2 = std::f64::consts::PI.powi(2);
     let solve = |certify: bool, exclude: Option<Mat<f64>>| {
-        let p = EigenParams {
-            k,
+        let p = EigenRequest {
+            pairs: spdeshape_spectrum::Pairs::Smallest(k),
             certify,
             exclude,
             ..Default::default()
         };
-        smallest_eigenpairs(&ops, &p, &mut |_, _| {}).unwrap()
+        eigenpairs(&ops, &p, &mut |_, _| {}).unwrap()
     };
     // From a random start: 0 and the three modes near π², certified.
     let (good, gi) = solve(true, None);
@@ -62,7 +63,7 @@ fn a_lanczos_pass_that_misses_a_multiple_eigenvalue_is_caught_and_recovered() {
     for l in &good.values[1..4] {
         assert!((l / pi2 - 1.0).abs() < 0.05, "{l} against π²");
     }
-    let c = &gi.certificates[0];
+    let c = &gi.diagnostics.certificates[0];
     assert!(c.holds() && c.recovered == 0, "{c:?}");
     assert!(c.shift > good.values[k - 1] && c.count >= k, "{c:?}");
 
@@ -71,18 +72,18 @@ fn a_lanczos_pass_that_misses_a_multiple_eigenvalue_is_caught_and_recovered() {
     // pair converged, and nothing in its own output shows the gap.
     let hidden = good.vectors.subcols(1, 3).to_owned();
     let (plain, pi) = solve(false, Some(hidden.clone()));
-    assert!(pi.certificates.is_empty());
+    assert!(pi.diagnostics.certificates.is_empty());
     assert!(
-        pi.converged && pi.max_residual < 1e-9,
+        pi.diagnostics.converged && pi.diagnostics.max_residual < 1e-9,
         "{}",
-        pi.max_residual
+        pi.diagnostics.max_residual
     );
     assert!(plain.values[1] > 1.5 * pi2, "{:?}", plain.values);
 
     // Certified: the inertia count below σ' exceeds what the pass computed, the deflated
     // recovery finds the three missed pairs, and the result is the true spectrum.
     let (fixed, fi) = solve(true, Some(hidden));
-    let c = &fi.certificates[0];
+    let c = &fi.diagnostics.certificates[0];
     assert!(c.holds(), "{c:?}");
     assert_eq!(c.recovered, 3, "{c:?}");
     for (a, b) in fixed.values.iter().zip(&good.values) {
@@ -93,5 +94,5 @@ fn a_lanczos_pass_that_misses_a_multiple_eigenvalue_is_caught_and_recovered() {
             good.values
         );
     }
-    assert!(fi.max_residual < 1e-9 && fi.orthonormality_error < 1e-9);
+    assert!(fi.diagnostics.max_residual < 1e-9 && fi.diagnostics.orthonormality_error < 1e-9);
 }

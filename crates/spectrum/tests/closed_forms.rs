@@ -6,31 +6,28 @@ use std::f64::consts::PI;
 use spdeshape_fem::{assemble_tet, assemble_tri, restrict, FemOperators, FemParams};
 use spdeshape_mesh::{shapes, Point, TetMesh, TriMesh};
 use spdeshape_spectrum::{
-    dense_eigenpairs, smallest_eigenpairs, EigenInfo, EigenParams, Spectrum, SpectrumError,
+    dense_eigenpairs, eigenpairs, EigenReport, EigenRequest, Spectrum, SpectrumError,
 };
 
-fn solve(ops: &FemOperators, k: usize) -> (Spectrum, EigenInfo) {
-    let (s, info) = smallest_eigenpairs(
-        ops,
-        &EigenParams {
-            k,
-            ..Default::default()
-        },
-        &mut |_, _| {},
-    )
-    .unwrap();
+fn solve(ops: &FemOperators, k: usize) -> (Spectrum, EigenReport) {
+    let (s, info) = eigenpairs(ops, &EigenRequest::smallest(k), &mut |_, _| {}).unwrap();
     // The residual ‖Kφ − λMφ‖ / (max(λ, u) ‖Mφ‖) is scale-free, null pairs included.
-    let worst = info.residuals.iter().copied().fold(0.0, f64::max);
+    let worst = info
+        .diagnostics
+        .residuals
+        .iter()
+        .copied()
+        .fold(0.0, f64::max);
     assert!(
         worst < 1e-8,
         "max residual {:e} ({:?})",
         worst,
-        info.residuals
+        info.diagnostics.residuals
     );
     assert!(
-        info.orthonormality_error < 1e-9,
+        info.diagnostics.orthonormality_error < 1e-9,
         "M-orthonormality {:e}",
-        info.orthonormality_error
+        info.diagnostics.orthonormality_error
     );
     (s, info)
 }
@@ -108,8 +105,8 @@ fn box_neumann_and_dirichlet() {
     // Neumann: the unit cube and a 1 x 1.5 x 2 box; Dirichlet on the unit cube.
     let cube = shapes::kuhn_box([12, 12, 12], [1.0; 3]);
     let (s, info) = solve(&tet_ops(&cube), 11);
-    assert_eq!(info.method, "lanczos");
-    assert_eq!(info.zero_eigenvalues, 1);
+    assert_eq!(info.diagnostics.method, "lanczos");
+    assert_eq!(info.diagnostics.zero_eigenvalues, 1);
     assert_close(
         &s.values,
         &box_modes(&[1.0; 3], 0, 11),
@@ -128,7 +125,7 @@ fn box_neumann_and_dirichlet() {
         solve(&d, k)
     };
     let (s, info) = dirichlet(16, 4);
-    assert_eq!(info.zero_eigenvalues, 0);
+    assert_eq!(info.diagnostics.zero_eigenvalues, 0);
     assert_close(
         &s.values,
         &box_modes(&[1.0; 3], 1, 4),
@@ -175,7 +172,7 @@ fn second_order_convergence_under_refinement() {
 fn unit_sphere_l_l_plus_1_with_multiplicity() {
     let s = shapes::icosphere(4, 1.0);
     let (sp, info) = solve(&tri_ops(&s), 36);
-    assert_eq!(info.zero_eigenvalues, 1);
+    assert_eq!(info.diagnostics.zero_eigenvalues, 1);
     let mut want = Vec::new();
     for l in 0..6 {
         for _ in 0..2 * l + 1 {
@@ -340,7 +337,7 @@ fn lanczos_agrees_with_a_dense_solve() {
         assemble_tet(&shapes::kuhn_box([8, 8, 8], [1.0, 0.8, 1.3]), &lumped).unwrap(),
     ] {
         let (s, info) = solve(&ops, 20);
-        assert_eq!(info.method, "lanczos");
+        assert_eq!(info.diagnostics.method, "lanczos");
         let (d, _) = dense_eigenpairs(&ops.stiffness, &ops.mass, 20).unwrap();
         for i in 0..20 {
             assert!(
@@ -352,18 +349,26 @@ fn lanczos_agrees_with_a_dense_solve() {
         }
         // The smallest basis allowed (k + 2·block) makes the iteration restart again and
         // again: each thick restart rebuilds the basis in place, and must not lose a pair.
-        let (tight, info) = smallest_eigenpairs(
+        let (tight, info) = eigenpairs(
             &ops,
-            &EigenParams {
-                k: 20,
+            &EigenRequest {
+                pairs: spdeshape_spectrum::Pairs::Smallest(20),
                 basis: Some(40),
                 ..Default::default()
             },
             &mut |_, _| {},
         )
         .unwrap();
-        assert!(info.restarts >= 2, "{} restarts", info.restarts);
-        assert!(info.max_residual < 1e-8, "{:e}", info.max_residual);
+        assert!(
+            info.diagnostics.restarts >= 2,
+            "{} restarts",
+            info.diagnostics.restarts
+        );
+        assert!(
+            info.diagnostics.max_residual < 1e-8,
+            "{:e}",
+            info.diagnostics.max_residual
+        );
         for i in 0..20 {
             assert!(
                 (tight.values[i] - d[i]).abs() < 1e-9 * d[i].max(1.0),
@@ -386,7 +391,7 @@ fn disconnected_meshes_and_bad_requests() {
     t.extend(a.tets().iter().map(|x| x.map(|i| i + off)));
     let two = TetMesh::new(v, t).unwrap();
     let (s, info) = solve(&tet_ops(&two), 6);
-    assert_eq!(info.zero_eigenvalues, 2);
+    assert_eq!(info.diagnostics.zero_eigenvalues, 2);
     // Each cube's pi^2 triple appears twice.
     assert!((s.values[2] / (PI * PI) - 1.0).abs() < 0.03);
     assert!(
@@ -395,40 +400,27 @@ fn disconnected_meshes_and_bad_requests() {
     // k close to #V: solved densely rather than refused.
     let mid = tri_ops(&shapes::icosphere(3, 1.0));
     let (s, info) = solve(&mid, 640);
-    assert_eq!((info.method, s.values.len()), ("dense", 640));
+    assert_eq!((info.diagnostics.method, s.values.len()), ("dense", 640));
     // Too many eigenpairs.
     let small = tri_ops(&shapes::icosphere(1, 1.0));
-    let e = smallest_eigenpairs(
-        &small,
-        &EigenParams {
-            k: 43,
-            ..Default::default()
-        },
-        &mut |_, _| {},
-    )
-    .unwrap_err();
+    let e = eigenpairs(&small, &EigenRequest::smallest(43), &mut |_, _| {}).unwrap_err();
     assert_eq!(e, SpectrumError::TooManyEigenpairs { k: 43, n: 42 });
     // A vertex no element uses.
     let s1 = shapes::icosphere(1, 1.0);
     let mut vv = s1.vertices().to_vec();
     vv.push([9.0, 9.0, 9.0]);
     let m = TriMesh::new(vv, s1.faces().to_vec()).unwrap();
-    let e = smallest_eigenpairs(
-        &tri_ops(&m),
-        &EigenParams {
-            k: 3,
-            ..Default::default()
-        },
-        &mut |_, _| {},
-    )
-    .unwrap_err();
-    assert_eq!(e, SpectrumError::ZeroMass(42));
+    let e = eigenpairs(&tri_ops(&m), &EigenRequest::smallest(3), &mut |_, _| {}).unwrap_err();
+    assert_eq!(
+        e,
+        SpectrumError::Sparse(spdeshape_sparse::SparseError::ZeroMass(42))
+    );
     // A positive shift is refused (K - sigma M must be positive definite).
     let big = tri_ops(&shapes::icosphere(3, 1.0));
-    let e = smallest_eigenpairs(
+    let e = eigenpairs(
         &big,
-        &EigenParams {
-            k: 3,
+        &EigenRequest {
+            pairs: spdeshape_spectrum::Pairs::Smallest(3),
             sigma: Some(0.5),
             ..Default::default()
         },
@@ -502,7 +494,7 @@ fn consistent_mass_bounds_from_above_and_lumped_mass_converges_at_second_order()
 
 #[test]
 fn k_counts_the_non_null_pairs_one_null_pair_per_component() {
-    use spdeshape_spectrum::{eigenpairs_beyond_null, pattern_components};
+    use spdeshape_sparse::pattern_components;
     // Two disjoint unit spheres: two null pairs, then λ = 2 six times (l = 1 on each).
     let a = shapes::icosphere(2, 1.0);
     let n = a.n_vertices() as u32;
@@ -514,14 +506,13 @@ fn k_counts_the_non_null_pairs_one_null_pair_per_component() {
     let ops = tri_ops(&two);
     assert_eq!(pattern_components(&ops.stiffness), 2);
     assert_eq!(pattern_components(&tri_ops(&a).stiffness), 1);
-    let (s, info) =
-        eigenpairs_beyond_null(&ops, 6, &EigenParams::default(), &mut |_, _| {}).unwrap();
+    let (s, info) = eigenpairs(&ops, &EigenRequest::beyond_null(6), &mut |_, _| {}).unwrap();
     assert_eq!(s.values.len(), 8);
-    assert_eq!(info.zero_eigenvalues, 2);
+    assert_eq!(info.diagnostics.zero_eigenvalues, 2);
     assert!(
         s.values[2..].iter().all(|&l| (l - 2.0).abs() < 0.05),
         "{:?}",
         s.values
     );
-    assert!(eigenpairs_beyond_null(&ops, 0, &EigenParams::default(), &mut |_, _| {}).is_err());
+    assert!(eigenpairs(&ops, &EigenRequest::beyond_null(0), &mut |_, _| {}).is_err());
 }

@@ -4,14 +4,14 @@
 //! spectrum as if it were alone, merged exactly.
 use spdeshape_fem::{assemble_tet, assemble_tri, FemOperators, FemParams};
 use spdeshape_mesh::{shapes, Point, TetMesh, TriMesh};
-use spdeshape_spectrum::{dense_eigenpairs, eigenpairs_beyond_null, EigenParams, Spectrum};
+use spdeshape_spectrum::{dense_eigenpairs, eigenpairs, EigenRequest, Spectrum};
 
 fn tri_ops(m: &TriMesh) -> FemOperators {
     assemble_tri(m, &FemParams::default()).unwrap()
 }
 
-fn solve(ops: &FemOperators, k: usize) -> (Spectrum, spdeshape_spectrum::EigenInfo) {
-    eigenpairs_beyond_null(ops, k, &EigenParams::default(), &mut |_, _| {}).unwrap()
+fn solve(ops: &FemOperators, k: usize) -> (Spectrum, spdeshape_spectrum::EigenReport) {
+    eigenpairs(ops, &EigenRequest::beyond_null(k), &mut |_, _| {}).unwrap()
 }
 
 fn scale(v: &[Point], s: f64) -> Vec<Point> {
@@ -34,17 +34,21 @@ fn every_power_of_ten_from_1e_minus_6_to_1e6_gives_the_same_tet_spectrum() {
     let unit = shapes::kuhn_box([7, 8, 9], [1.0, 1.3, 1.7]);
     let k = 8;
     let (s0, i0) = solve(&assemble_tet(&unit, &FemParams::default()).unwrap(), k);
-    assert!(i0.max_residual < 1e-9, "{}", i0.max_residual);
+    assert!(
+        i0.diagnostics.max_residual < 1e-9,
+        "{}",
+        i0.diagnostics.max_residual
+    );
     for e in [-6, -3, 3, 6] {
         let s = 10f64.powi(e);
         let m = TetMesh::new(scale(unit.vertices(), s), unit.tets().to_vec()).unwrap();
         let (sp, info) = solve(&assemble_tet(&m, &FemParams::default()).unwrap(), k);
         assert!(
-            info.max_residual < 1e-9,
+            info.diagnostics.max_residual < 1e-9,
             "scale {s:e}: {}",
-            info.max_residual
+            info.diagnostics.max_residual
         );
-        assert_eq!(info.zero_eigenvalues, 1, "scale {s:e}");
+        assert_eq!(info.diagnostics.zero_eigenvalues, 1, "scale {s:e}");
         for (i, (&a, &b)) in s0.values.iter().zip(&sp.values).enumerate().skip(1) {
             let rel = (b * s * s - a).abs() / a;
             assert!(
@@ -76,9 +80,9 @@ fn a_surface_at_every_scale_keeps_its_residuals() {
         let m = TriMesh::new(scale(unit.vertices(), s), unit.faces().to_vec()).unwrap();
         let (sp, info) = solve(&tri_ops(&m), 10);
         assert!(
-            info.max_residual < 1e-9,
+            info.diagnostics.max_residual < 1e-9,
             "scale {s:e}: {}",
-            info.max_residual
+            info.diagnostics.max_residual
         );
         for (&a, &b) in s0.values.iter().zip(&sp.values).skip(1) {
             assert!(
@@ -97,8 +101,12 @@ fn components_differing_in_size_by_1e4_are_each_solved_at_their_own_scale() {
     let two = union(&big, &small, 5.0);
     let (alone, _) = solve(&tri_ops(&big), 12);
     let (both, info) = solve(&tri_ops(&two), 12);
-    assert_eq!(info.zero_eigenvalues, 2);
-    assert!(info.max_residual < 1e-9, "{}", info.max_residual);
+    assert_eq!(info.diagnostics.zero_eigenvalues, 2);
+    assert!(
+        info.diagnostics.max_residual < 1e-9,
+        "{}",
+        info.diagnostics.max_residual
+    );
     // The small sphere's first non-null eigenvalue is ~2e8: all 12 come from the big one,
     // and are its eigenvalues alone.
     for (i, (&a, &b)) in alone.values[1..].iter().zip(&both.values[2..]).enumerate() {
@@ -121,7 +129,7 @@ fn interleaved_component_spectra_merge_to_the_whole_mesh_spectrum() {
     let two = union(&shapes::icosphere(3, 1.0), &shapes::icosphere(2, 0.6), 4.0);
     let ops = tri_ops(&two);
     let (both, info) = solve(&ops, 20);
-    assert_eq!(info.zero_eigenvalues, 2);
+    assert_eq!(info.diagnostics.zero_eigenvalues, 2);
     let (dense, _) = dense_eigenpairs(&ops.stiffness, &ops.mass, 22).unwrap();
     for (i, (&a, &b)) in dense.iter().zip(&both.values).enumerate().skip(2) {
         assert!((a - b).abs() < 1e-8 * a, "pair {i}: {b} vs dense {a}");

@@ -16,23 +16,41 @@ const ALLOWED: &[(&str, &[&str])] = &[
         "spdeshape-tetgen",
         &["spdeshape-mesh", "spdeshape-io", "spdeshape-meshgen"],
     ),
+    // The sparse solves know matrices only, not meshes.
+    ("spdeshape-sparse", &[]),
     (
         "spdeshape-spectrum",
-        &["spdeshape-mesh", "spdeshape-io", "spdeshape-fem"],
+        &[
+            "spdeshape-mesh",
+            "spdeshape-io",
+            "spdeshape-fem",
+            "spdeshape-sparse",
+        ],
     ),
     (
         "spdeshape-descriptors",
-        &["spdeshape-mesh", "spdeshape-fem", "spdeshape-spectrum"],
+        &[
+            "spdeshape-mesh",
+            "spdeshape-fem",
+            "spdeshape-sparse",
+            "spdeshape-spectrum",
+        ],
     ),
     (
         "spdeshape-thickness",
-        &["spdeshape-mesh", "spdeshape-fem", "spdeshape-spectrum"],
+        &[
+            "spdeshape-mesh",
+            "spdeshape-fem",
+            "spdeshape-sparse",
+            "spdeshape-spectrum",
+        ],
     ),
     (
         "spdeshape-landmarks",
         &[
             "spdeshape-mesh",
             "spdeshape-fem",
+            "spdeshape-sparse",
             "spdeshape-spectrum",
             "spdeshape-descriptors",
             "spdeshape-thickness",
@@ -50,6 +68,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "spdeshape-fem",
             "spdeshape-meshgen",
             "spdeshape-tetgen",
+            "spdeshape-sparse",
             "spdeshape-spectrum",
             "spdeshape-descriptors",
             "spdeshape-thickness",
@@ -64,6 +83,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "spdeshape-io",
             "spdeshape-fem",
             "spdeshape-meshgen",
+            "spdeshape-sparse",
             "spdeshape-spectrum",
             "spdeshape-descriptors",
             "spdeshape-thickness",
@@ -95,7 +115,9 @@ const OWNERS: &[(&str, &[&str])] = &[
     ("linfa", &["spdeshape-learn"]),
     ("linfa-svm", &["spdeshape-learn"]),
     ("statrs", &["spdeshape-stats"]),
-    ("metis-sys", &["spdeshape-spectrum"]),
+    // The ordering and the SIMD kernels of the factorization.
+    ("metis-sys", &["spdeshape-sparse"]),
+    ("multiversion", &["spdeshape-sparse"]),
     ("robust", &["spdeshape-meshgen"]),
     ("quick-xml", &["spdeshape-io"]),
     ("png", &["spdeshape-render"]),
@@ -106,6 +128,8 @@ const OWNERS: &[(&str, &[&str])] = &[
 struct Package {
     /// Normal (not dev or build) dependencies.
     deps: BTreeSet<String>,
+    /// `dependency/feature` for each feature a normal dependency is built with.
+    features: BTreeSet<String>,
     /// Dev-dependencies.
     dev: BTreeSet<String>,
 }
@@ -148,6 +172,20 @@ fn metadata() -> BTreeMap<String, Package> {
                 p["name"].as_str().unwrap().to_string(),
                 Package {
                     deps: of(None),
+                    features: p["dependencies"]
+                        .as_array()
+                        .unwrap()
+                        .iter()
+                        .filter(|d| d["kind"].is_null())
+                        .flat_map(|d| {
+                            let name = d["name"].as_str().unwrap().to_string();
+                            d["features"]
+                                .as_array()
+                                .into_iter()
+                                .flatten()
+                                .map(move |f| format!("{name}/{}", f.as_str().unwrap()))
+                        })
+                        .collect(),
                     dev: of(Some("dev")),
                 },
             )
@@ -203,6 +241,16 @@ fn single_purpose_crates_stay_in_the_crate_that_owns_their_job() {
             if p.deps.contains(*dep) && !owners.contains(&name.as_str()) {
                 broken.push(format!("{name} uses {dep}, which belongs to {owners:?}"));
             }
+        }
+    }
+    // The viewer's bundle is compiled only into the front ends that write viewer pages
+    // (and the binary does write them: the feature list is read).
+    assert!(m["spdeshape"].features.contains("spdeshape-render/viewer"));
+    for (name, p) in &m {
+        if p.features.contains("spdeshape-render/viewer") && !FRONT_ENDS.contains(&name.as_str()) {
+            broken.push(format!(
+                "{name} builds the HTML viewer, which only the front ends write"
+            ));
         }
     }
     // Every library crate has its own error enum, by thiserror (ARCHITECTURE.md).

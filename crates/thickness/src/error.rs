@@ -14,4 +14,7 @@ pub enum ThicknessError {
     /// A solve or eigensolve failed.
     #[error(transparent)]
     Spectrum(#[from] spdeshape_spectrum::SpectrumError),
+    /// A factorization, a linear solve or a memory estimate failed.
+    #[error(transparent)]
+    Sparse(#[from] spdeshape_sparse::SparseError),
 }

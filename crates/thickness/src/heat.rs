@@ -2,7 +2,7 @@ use crate::{GrayMatter, Label, ThicknessError};
 use faer::Par;
 use spdeshape_fem::{assemble_tet, tet_gradients, FemParams};
 use spdeshape_mesh::Point;
-use spdeshape_spectrum::DirichletSolver;
+use spdeshape_sparse::DirichletSolver;
 
 /// The steady heat field of a gray-matter mesh (docs/math.md §2).
 #[derive(Clone, Debug)]

@@ -30,6 +30,31 @@ pub enum Score {
     Flux,
 }
 
+/// How trajectories are traced, by name ([`Method`] without the edge walk's score, which
+/// is then the thesis's drop).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum TrajectoryKind {
+    /// RK4 streamlines of the heat gradient.
+    #[default]
+    Streamline,
+    /// The thesis's edge walk (drop score).
+    EdgeWalk,
+}
+
+spdeshape_names::named!(TrajectoryKind, "trajectory method" {
+    TrajectoryKind::Streamline => "streamline": "RK4 streamlines of the heat gradient",
+    TrajectoryKind::EdgeWalk => "edge-walk": "The thesis's edge walk (drop score)",
+});
+
+impl From<TrajectoryKind> for Method {
+    fn from(k: TrajectoryKind) -> Self {
+        match k {
+            TrajectoryKind::Streamline => Method::Streamline,
+            TrajectoryKind::EdgeWalk => Method::EdgeWalk(Score::Drop),
+        }
+    }
+}
+
 spdeshape_names::named!(Score, "edge-walk score" {
     Score::Drop => "drop": "`h_m − h_n` (the thesis)",
     Score::Gradient => "gradient": "`(h_m − h_n) / length`",

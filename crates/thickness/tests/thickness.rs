@@ -141,12 +141,9 @@ fn thfs_is_the_heat_kernel_between_trajectory_ends() {
     let heat = heat_field(&gm).unwrap();
     let pairs = trace_all(&gm, &heat, Label::Pial, Method::EdgeWalk(Score::Drop));
     let ops = spdeshape_fem::assemble_tet(&mesh, &Default::default()).unwrap();
-    let (spec, _) = spdeshape_spectrum::smallest_eigenpairs(
+    let (spec, _) = spdeshape_spectrum::eigenpairs(
         &ops,
-        &spdeshape_spectrum::EigenParams {
-            k: 20,
-            ..Default::default()
-        },
+        &spdeshape_spectrum::EigenRequest::smallest(20),
         &mut |_, _| {},
     )
     .unwrap();

@@ -37,7 +37,7 @@ struct Certifier {
     /// Positions of the diagonal entries in `values`.
     diagonal: Vec<usize>,
     eps: f64,
-    analysis: Option<Option<spdeshape_spectrum::Analysis>>,
+    analysis: Option<Option<spdeshape_sparse::Analysis>>,
 }
 
 impl Certifier {
@@ -74,7 +74,7 @@ impl Certifier {
         let mat = SparseColMat::new(self.pattern.clone(), v);
         let analysis = self
             .analysis
-            .get_or_insert_with(|| spdeshape_spectrum::Analysis::new(&mat).ok());
+            .get_or_insert_with(|| spdeshape_sparse::Analysis::new(&mat).ok());
         match analysis {
             Some(a) => a.factor_many(&[&mat], faer::Par::Seq).is_ok(),
             None => false,

@@ -22,16 +22,15 @@ use faer::sparse::{SparseColMat, SparseColMatRef, SymbolicSparseColMat};
 use faer::{Accum, Mat, MatMut, MatRef, Par, Side};
 
 use crate::ordering::nested_dissection;
-use crate::SpectrumError;
+use crate::SparseError;
 
-mod products;
+pub mod products;
 mod rows;
 mod single;
 mod solve;
 
-pub(crate) use products::{gemm_tn, sym_spmm, sym_spmm_rows, sym_spmm_with};
 use rows::*;
-pub(crate) use rows::{pack, unpack, LANES};
+pub use rows::{pack, unpack, LANES};
 use single::*;
 use solve::*;
 
@@ -103,7 +102,7 @@ impl Scratch {
 
     /// An `nrows × ncols` matrix with unspecified contents (a kept one of that shape when
     /// there is one).
-    pub(crate) fn take(&self, nrows: usize, ncols: usize) -> Mat<f64> {
+    pub fn take(&self, nrows: usize, ncols: usize) -> Mat<f64> {
         let mut kept = self
             .mats
             .lock()
@@ -118,7 +117,7 @@ impl Scratch {
     }
 
     /// A vector of `len` entries with unspecified contents.
-    pub(crate) fn take_vec(&self, len: usize) -> Vec<f64> {
+    pub fn take_vec(&self, len: usize) -> Vec<f64> {
         let mut kept = self
             .vecs
             .lock()
@@ -130,14 +129,14 @@ impl Scratch {
     }
 
     /// A copy of `x` in a kept vector.
-    pub(crate) fn vec_copy(&self, x: &[f64]) -> Vec<f64> {
+    pub fn vec_copy(&self, x: &[f64]) -> Vec<f64> {
         let mut v = self.take_vec(x.len());
         v.copy_from_slice(x);
         v
     }
 
     /// Frees every kept buffer.
-    pub(crate) fn clear(&self) {
+    pub fn clear(&self) {
         self.mats
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner)
@@ -149,7 +148,7 @@ impl Scratch {
     }
 
     /// Gives vectors back for reuse.
-    pub(crate) fn give_vecs(&self, bufs: impl IntoIterator<Item = Vec<f64>>) {
+    pub fn give_vecs(&self, bufs: impl IntoIterator<Item = Vec<f64>>) {
         let mut kept = self
             .vecs
             .lock()
@@ -160,14 +159,14 @@ impl Scratch {
     }
 
     /// A copy of `x` in a kept buffer.
-    pub(crate) fn copy_of(&self, x: MatRef<'_, f64>) -> Mat<f64> {
+    pub fn copy_of(&self, x: MatRef<'_, f64>) -> Mat<f64> {
         let mut m = self.take(x.nrows(), x.ncols());
         m.copy_from(x);
         m
     }
 
     /// Gives buffers back for reuse (the oldest are dropped beyond [`Scratch::KEEP`]).
-    pub(crate) fn give(&self, bufs: impl IntoIterator<Item = Mat<f64>>) {
+    pub fn give(&self, bufs: impl IntoIterator<Item = Mat<f64>>) {
         let mut kept = self
             .mats
             .lock()
@@ -217,7 +216,7 @@ fn permute_with_map(
 }
 
 /// `P A Pᵀ` (both triangles), given `perm[new] = old` and `iperm[old] = new`.
-pub(crate) fn permute(
+pub fn permute(
     a: &SparseColMat<usize, f64>,
     perm: &[usize],
     iperm: &[usize],
@@ -242,15 +241,15 @@ impl Ordering {
     /// the off-diagonal pattern of its FEM matrices).
     ///
     /// # Errors
-    /// [`SpectrumError::Shape`] for offsets that do not index `indices` or a neighbour out
-    /// of range; [`SpectrumError::Factorization`] when METIS fails.
-    pub fn of_graph(offsets: &[usize], indices: &[u32]) -> Result<Self, SpectrumError> {
+    /// [`SparseError::Shape`] for offsets that do not index `indices` or a neighbour out
+    /// of range; [`SparseError::Factorization`] when METIS fails.
+    pub fn of_graph(offsets: &[usize], indices: &[u32]) -> Result<Self, SparseError> {
         let n = offsets.len().saturating_sub(1);
         if offsets.first().is_some_and(|&o| o != 0)
             || offsets.windows(2).any(|w| w[0] > w[1])
             || offsets.last().is_some_and(|&o| o != indices.len())
         {
-            return Err(SpectrumError::Shape(
+            return Err(SparseError::Shape(
                 "graph offsets must rise from 0 to the number of neighbour entries".into(),
             ));
         }
@@ -295,8 +294,8 @@ impl Analysis {
     /// Orders and analyses the pattern of the symmetric `a` (both triangles; values unused).
     ///
     /// # Errors
-    /// [`SpectrumError::Factorization`] when METIS or faer fails.
-    pub fn new(a: &SparseColMat<usize, f64>) -> Result<Self, SpectrumError> {
+    /// [`SparseError::Factorization`] when METIS or faer fails.
+    pub fn new(a: &SparseColMat<usize, f64>) -> Result<Self, SparseError> {
         let t0 = Instant::now();
         let perm = nested_dissection(a)?;
         Self::with_ordering(a, Ordering::from_parts(perm, t0.elapsed().as_secs_f64()))
@@ -306,19 +305,19 @@ impl Analysis {
     /// mesh graph by [`Ordering::of_graph`] while the matrix was being assembled).
     ///
     /// # Errors
-    /// [`SpectrumError::Shape`] when the ordering is not a permutation of `0..n`;
-    /// [`SpectrumError::Factorization`] when faer fails.
+    /// [`SparseError::Shape`] when the ordering is not a permutation of `0..n`;
+    /// [`SparseError::Factorization`] when faer fails.
     pub fn with_ordering(
         a: &SparseColMat<usize, f64>,
         ordering: Ordering,
-    ) -> Result<Self, SpectrumError> {
+    ) -> Result<Self, SparseError> {
         let n = a.nrows();
         let Ordering {
             perm,
             seconds: ordering_seconds,
         } = ordering;
         if perm.len() != n {
-            return Err(SpectrumError::Shape(format!(
+            return Err(SparseError::Shape(format!(
                 "an ordering of {} vertices for a matrix of order {n}",
                 perm.len()
             )));
@@ -326,7 +325,7 @@ impl Analysis {
         let mut iperm = vec![usize::MAX; n];
         for (new, &old) in perm.iter().enumerate() {
             if old >= n || iperm[old] != usize::MAX {
-                return Err(SpectrumError::Shape(format!(
+                return Err(SparseError::Shape(format!(
                     "the ordering is not a permutation (entry {new} is {old})"
                 )));
             }
@@ -346,7 +345,7 @@ impl Analysis {
                 ..Default::default()
             },
         )
-        .map_err(|e| SpectrumError::Factorization(e.to_string()))?;
+        .map_err(|e| SparseError::Factorization(e.to_string()))?;
         let symbolic_seconds = t1.elapsed().as_secs_f64();
         let flops = supernodal_flops(&symbolic);
         let plan = match symbolic.raw() {
@@ -360,7 +359,7 @@ impl Analysis {
             plan: Arc::new(plan),
             flops,
             permuted: Arc::new(b.symbolic().to_owned().map_err(|_| {
-                SpectrumError::Factorization("cannot allocate the permuted pattern".into())
+                SparseError::Factorization("cannot allocate the permuted pattern".into())
             })?),
             gather: Arc::new(gather),
             ordering_seconds,
@@ -392,7 +391,7 @@ impl Analysis {
     /// `s · P m Pᵀ` on the analysis's own permuted pattern (no copy of it), when `m` has that
     /// pattern: the values only, for [`SparseColMatRef::new`] with [`Self::permuted_pattern`].
     /// `None` for a matrix of another pattern.
-    pub(crate) fn permuted_values(&self, m: &SparseColMat<usize, f64>, s: f64) -> Option<Vec<f64>> {
+    pub fn permuted_values(&self, m: &SparseColMat<usize, f64>, s: f64) -> Option<Vec<f64>> {
         if !self.has_pattern(m) {
             return None;
         }
@@ -407,7 +406,7 @@ impl Analysis {
     }
 
     /// The pattern of `P a Pᵀ` for the analysed `a` (both triangles).
-    pub(crate) fn permuted_pattern(&self) -> faer::sparse::SymbolicSparseColMatRef<'_, usize> {
+    pub fn permuted_pattern(&self) -> faer::sparse::SymbolicSparseColMatRef<'_, usize> {
         (*self.permuted).as_ref()
     }
 
@@ -448,13 +447,13 @@ impl Analysis {
     /// factorizations at once finish sooner than two parallel ones in turn.
     ///
     /// # Errors
-    /// [`SpectrumError::Shape`] for a matrix of another pattern size;
-    /// [`SpectrumError::NotPositiveDefinite`] when a pivot is not positive.
+    /// [`SparseError::Shape`] for a matrix of another pattern size;
+    /// [`SparseError::NotPositiveDefinite`] when a pivot is not positive.
     pub fn factor_many(
         &self,
         mats: &[&SparseColMat<usize, f64>],
         par: Par,
-    ) -> Result<Vec<Factorization>, SpectrumError> {
+    ) -> Result<Vec<Factorization>, SparseError> {
         self.factor_many_with(mats, par, Precision::Double)
     }
 
@@ -463,15 +462,15 @@ impl Analysis {
     /// # Errors
     /// As [`Analysis::factor_many`]; with `Single`, a matrix that is positive definite in
     /// `f64` can still fail in `f32` when its smallest eigenvalue is below `f32` rounding
-    /// of its entries ([`SpectrumError::NotPositiveDefinite`]).
+    /// of its entries ([`SparseError::NotPositiveDefinite`]).
     pub fn factor_many_with(
         &self,
         mats: &[&SparseColMat<usize, f64>],
         par: Par,
         precision: Precision,
-    ) -> Result<Vec<Factorization>, SpectrumError> {
+    ) -> Result<Vec<Factorization>, SparseError> {
         if !mats.iter().all(|m| self.has_pattern(m)) {
-            return Err(SpectrumError::Shape(
+            return Err(SparseError::Shape(
                 "matrices factored together need the sparsity pattern of the analysis".into(),
             ));
         }
@@ -509,7 +508,7 @@ impl Analysis {
             }
             .map(|v| (v, t.elapsed().as_secs_f64()))
         };
-        let results: Vec<Result<(Values, f64), SpectrumError>> = if side_by_side {
+        let results: Vec<Result<(Values, f64), SparseError>> = if side_by_side {
             use rayon::prelude::*;
             mats.par_iter().map(one).collect()
         } else {
@@ -566,19 +565,19 @@ impl Analysis {
     /// the shift.
     ///
     /// # Errors
-    /// [`SpectrumError::Factorization`] at a zero pivot (naming its row);
-    /// [`SpectrumError::Shape`] for a matrix of another pattern;
-    /// [`SpectrumError::Memory`] / [`SpectrumError::Factorization`] when the factor does
+    /// [`SparseError::Factorization`] at a zero pivot (naming its row);
+    /// [`SparseError::Shape`] for a matrix of another pattern;
+    /// [`SparseError::Memory`] / [`SparseError::Factorization`] when the factor does
     /// not fit.
     pub fn inertia(
         &self,
         a: &SparseColMat<usize, f64>,
         par: Par,
-    ) -> Result<(Inertia, f64), SpectrumError> {
+    ) -> Result<(Inertia, f64), SparseError> {
         use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
         let t = Instant::now();
         if !self.has_pattern(a) {
-            return Err(SpectrumError::Shape(
+            return Err(SparseError::Shape(
                 "the matrix of an inertia count needs the sparsity pattern of the analysis".into(),
             ));
         }
@@ -591,7 +590,7 @@ impl Analysis {
         let pm = SparseColMatRef::new(self.permuted_pattern(), &vals);
         let mut values = Vec::new();
         values.try_reserve_exact(len).map_err(|_| {
-            SpectrumError::Factorization(format!("cannot allocate {len} factor entries"))
+            SparseError::Factorization(format!("cannot allocate {len} factor entries"))
         })?;
         values.resize(len, 0.0f64);
         let mut mem = MemBuffer::try_new(
@@ -599,7 +598,7 @@ impl Analysis {
                 .factorize_numeric_ldlt_scratch::<f64>(par, Default::default()),
         )
         .map_err(|_| {
-            SpectrumError::Factorization("cannot allocate the factorization workspace".into())
+            SparseError::Factorization("cannot allocate the factorization workspace".into())
         })?;
         let mut inertia = Inertia::default();
         on_own_threads(par, || {
@@ -615,14 +614,14 @@ impl Analysis {
         })
         .map_err(|e| {
             let faer::linalg::cholesky::ldlt::factor::LdltError::ZeroPivot { index } = e;
-            SpectrumError::Factorization(format!(
+            SparseError::Factorization(format!(
                 "the LDLᵀ elimination met a zero pivot at vertex {}",
                 self.perm.get(index).copied().unwrap_or(index)
             ))
         })?;
         // D sits on the diagonal of each supernode's leading block (unit L below it).
         let SymbolicCholeskyRaw::Supernodal(sn) = self.symbolic.raw() else {
-            return Err(SpectrumError::Factorization(
+            return Err(SparseError::Factorization(
                 "the inertia count needs a supernodal analysis".into(),
             ));
         };
@@ -647,9 +646,9 @@ impl Factorization {
     /// Factors the symmetric positive definite `a` (both triangles stored).
     ///
     /// # Errors
-    /// [`SpectrumError::NotPositiveDefinite`] when a pivot is not positive;
-    /// [`SpectrumError::Factorization`] when faer fails (out of memory).
-    pub fn new(a: &SparseColMat<usize, f64>, par: Par) -> Result<Self, SpectrumError> {
+    /// [`SparseError::NotPositiveDefinite`] when a pivot is not positive;
+    /// [`SparseError::Factorization`] when faer fails (out of memory).
+    pub fn new(a: &SparseColMat<usize, f64>, par: Par) -> Result<Self, SparseError> {
         let mut v = Self::new_many(&[a], par)?;
         Ok(v.remove(0))
     }
@@ -658,14 +657,14 @@ impl Factorization {
     /// [`Analysis`], then [`Analysis::factor_many`].
     ///
     /// # Errors
-    /// [`SpectrumError::Shape`] for an empty list or a different pattern size; as
+    /// [`SparseError::Shape`] for an empty list or a different pattern size; as
     /// [`Factorization::new`].
     pub fn new_many(
         mats: &[&SparseColMat<usize, f64>],
         par: Par,
-    ) -> Result<Vec<Self>, SpectrumError> {
+    ) -> Result<Vec<Self>, SparseError> {
         let Some(a) = mats.first() else {
-            return Err(SpectrumError::Shape("no matrix to factor".into()));
+            return Err(SparseError::Shape("no matrix to factor".into()));
         };
         Analysis::new(a)?.factor_many(mats, par)
     }
@@ -709,7 +708,7 @@ impl Factorization {
     /// Each supernode is processed sequentially (faer's internal parallelism costs more than
     /// it gains on these many small supernodes, measured); the two largest independent
     /// subtrees of the elimination tree run on two threads instead.
-    pub(crate) fn l_solve(&self, mut x: MatMut<'_, f64>) {
+    pub fn l_solve(&self, mut x: MatMut<'_, f64>) {
         if x.row_stride() != 1 {
             // The kernels below index contiguous columns.
             let mut c = x.to_owned();
@@ -739,7 +738,7 @@ impl Factorization {
     }
 
     /// In the permuted space: `x <- L⁻ᵀ x` (backward substitution), parallel as above.
-    pub(crate) fn lt_solve(&self, mut x: MatMut<'_, f64>) {
+    pub fn lt_solve(&self, mut x: MatMut<'_, f64>) {
         if x.row_stride() != 1 {
             let mut c = x.to_owned();
             self.lt_solve(c.as_mut());
@@ -773,7 +772,7 @@ impl Factorization {
 
     /// Whether the row-major solves ([`Factorization::l_solve_rows`]) apply: the factor
     /// is stored in `f64`.
-    pub(crate) fn rows_solves(&self) -> bool {
+    pub fn rows_solves(&self) -> bool {
         matches!(self.values, Values::Double(_))
     }
 
@@ -804,7 +803,7 @@ impl Factorization {
     /// of the plan run side by side (the second on a copy whose chain rows are merged
     /// back as `x + (x_b − x_before)`), then the chain above them. `f64` factors only
     /// ([`Factorization::rows_solves`]).
-    pub(crate) fn l_solve_rows(&self, x: &mut [f64]) {
+    pub fn l_solve_rows(&self, x: &mut [f64]) {
         debug_assert_eq!(x.len(), self.n() * LANES);
         let l = self.double();
         let p = &self.plan;
@@ -830,7 +829,7 @@ impl Factorization {
 
     /// `x ← L⁻ᵀ x` on a row-major block, as [`Factorization::l_solve_rows`]: the chain
     /// first, then the two subtrees side by side (each writes only its own rows).
-    pub(crate) fn lt_solve_rows(&self, x: &mut [f64]) {
+    pub fn lt_solve_rows(&self, x: &mut [f64]) {
         debug_assert_eq!(x.len(), self.n() * LANES);
         let l = self.double();
         let p = &self.plan;
@@ -851,32 +850,32 @@ impl Factorization {
     }
 
     /// Row-major work vectors from the kept buffers ([`Factorization::take`]).
-    pub(crate) fn take_vec(&self, len: usize) -> Vec<f64> {
+    pub fn take_vec(&self, len: usize) -> Vec<f64> {
         self.scratch.take_vec(len)
     }
 
     /// Frees the work arrays kept between solves (before a large allocation).
-    pub(crate) fn release_scratch(&self) {
+    pub fn release_scratch(&self) {
         self.scratch.clear()
     }
 
     /// Returns row-major work vectors for reuse.
-    pub(crate) fn give_vecs(&self, bufs: impl IntoIterator<Item = Vec<f64>>) {
+    pub fn give_vecs(&self, bufs: impl IntoIterator<Item = Vec<f64>>) {
         self.scratch.give_vecs(bufs)
     }
 
     /// An `nrows × ncols` work array from this factorization's kept buffers (contents
     /// unspecified); [`Factorization::give`] returns it.
-    pub(crate) fn take(&self, nrows: usize, ncols: usize) -> Mat<f64> {
+    pub fn take(&self, nrows: usize, ncols: usize) -> Mat<f64> {
         self.scratch.take(nrows, ncols)
     }
 
     /// Returns work arrays for reuse by later solves.
-    pub(crate) fn give(&self, bufs: impl IntoIterator<Item = Mat<f64>>) {
+    pub fn give(&self, bufs: impl IntoIterator<Item = Mat<f64>>) {
         self.scratch.give(bufs)
     }
     /// Old-to-new and new-to-old index maps.
-    pub(crate) fn perms(&self) -> (&[usize], &[usize]) {
+    pub fn perms(&self) -> (&[usize], &[usize]) {
         (&self.perm, &self.iperm)
     }
 
@@ -975,17 +974,17 @@ fn numeric<T: faer::traits::ComplexField + Copy>(
     par: Par,
     zero: T,
     single: bool,
-) -> Result<Vec<T>, SpectrumError> {
+) -> Result<Vec<T>, SparseError> {
     let len = symbolic.len_val();
     let mut values = Vec::new();
-    values.try_reserve_exact(len).map_err(|_| {
-        SpectrumError::Factorization(format!("cannot allocate {len} factor entries"))
-    })?;
+    values
+        .try_reserve_exact(len)
+        .map_err(|_| SparseError::Factorization(format!("cannot allocate {len} factor entries")))?;
     values.resize(len, zero);
     let mut mem =
         MemBuffer::try_new(symbolic.factorize_numeric_llt_scratch::<T>(par, Default::default()))
             .map_err(|_| {
-                SpectrumError::Factorization("cannot allocate the factorization workspace".into())
+                SparseError::Factorization("cannot allocate the factorization workspace".into())
             })?;
     on_own_threads(par, || {
         symbolic.factorize_numeric_llt(
@@ -1001,7 +1000,7 @@ fn numeric<T: faer::traits::ComplexField + Copy>(
     .map_err(|e| {
         let faer::linalg::solvers::LltError::NonPositivePivot { index } = e;
         // `perm[new] = old`: the failing pivot's row in the matrix's own numbering
-        SpectrumError::NonPositivePivot {
+        SparseError::NonPositivePivot {
             matrix: "the matrix".into(),
             vertex: perm.get(index).copied().unwrap_or(index),
             single,

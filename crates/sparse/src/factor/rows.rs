@@ -15,7 +15,7 @@
 use super::*;
 
 /// Right-hand sides per row-major block: 8 `f64`, one cache line per row.
-pub(crate) const LANES: usize = 8;
+pub const LANES: usize = 8;
 
 /// `x_c ← x_c / L[c, c]`, then `x_i ← x_i − L[i, c] x_c` for the rows below `c`, for each
 /// column `c` of one supernode (columns `start..start + size`, rows below them `pat`).
@@ -204,7 +204,7 @@ pub(super) fn backward_rows(
 
 /// Columns `c0..c0 + w` of `x` (`w <= LANES`) into the row-major block `rows`, the lanes
 /// beyond `w` zero.
-pub(crate) fn pack(x: MatRef<'_, f64>, c0: usize, w: usize, rows: &mut [f64]) {
+pub fn pack(x: MatRef<'_, f64>, c0: usize, w: usize, rows: &mut [f64]) {
     let n = x.nrows();
     debug_assert_eq!(rows.len(), n * LANES);
     if w < LANES {
@@ -227,7 +227,7 @@ pub(crate) fn pack(x: MatRef<'_, f64>, c0: usize, w: usize, rows: &mut [f64]) {
 }
 
 /// The first `w` lanes of the row-major block `rows` into columns `c0..c0 + w` of `x`.
-pub(crate) fn unpack(rows: &[f64], c0: usize, w: usize, mut x: MatMut<'_, f64>) {
+pub fn unpack(rows: &[f64], c0: usize, w: usize, mut x: MatMut<'_, f64>) {
     for j in 0..w {
         match x.rb_mut().col_mut(c0 + j).try_as_col_major_mut() {
             Some(col) => {

@@ -10,13 +10,13 @@ use super::*;
 /// application). Since `A = Aᵀ`, row `c` of `y` is the gather `Σ_p A[p, c] x[p, :]` over
 /// column `c`: rows split across threads without conflicts, and with `x` copied to
 /// row-major order each gathered row of `x` is one contiguous run of `r` values.
-pub(crate) fn sym_spmm(a: SparseColMatRef<'_, usize, f64>, x: MatRef<'_, f64>, y: MatMut<'_, f64>) {
+pub fn sym_spmm(a: SparseColMatRef<'_, usize, f64>, x: MatRef<'_, f64>, y: MatMut<'_, f64>) {
     sym_spmm_with(a, x, y, &mut Vec::new(), &mut Vec::new());
 }
 
 /// [`sym_spmm`] with its two row-major work arrays passed in (resized as needed), for
 /// callers that make many products.
-pub(crate) fn sym_spmm_with(
+pub fn sym_spmm_with(
     a: SparseColMatRef<'_, usize, f64>,
     x: MatRef<'_, f64>,
     mut y: MatMut<'_, f64>,
@@ -64,12 +64,7 @@ pub(crate) fn sym_spmm_with(
 
 /// [`sym_spmm`] on row-major blocks: `x` and `y` are `n × r` with row `i` at
 /// `[i·r .. (i + 1)·r]`; `y` is overwritten.
-pub(crate) fn sym_spmm_rows(
-    a: SparseColMatRef<'_, usize, f64>,
-    xr: &[f64],
-    r: usize,
-    yr: &mut [f64],
-) {
+pub fn sym_spmm_rows(a: SparseColMatRef<'_, usize, f64>, xr: &[f64], r: usize, yr: &mut [f64]) {
     use rayon::prelude::*;
     let n = a.nrows();
     debug_assert_eq!((xr.len(), yr.len()), (n * r, n * r));
@@ -109,7 +104,7 @@ fn gather_rows(
 }
 
 /// `c = aᵀ b` (dense).
-pub(crate) fn gemm_tn(a: MatRef<'_, f64>, b: MatRef<'_, f64>, par: Par) -> Mat<f64> {
+pub fn gemm_tn(a: MatRef<'_, f64>, b: MatRef<'_, f64>, par: Par) -> Mat<f64> {
     let mut c = Mat::<f64>::zeros(a.ncols(), b.ncols());
     matmul(c.as_mut(), Accum::Replace, a.transpose(), b, 1.0, par);
     c

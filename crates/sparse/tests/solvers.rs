@@ -2,7 +2,7 @@
 use faer::Mat;
 use spdeshape_fem::{assemble_tet, FemParams};
 use spdeshape_mesh::shapes;
-use spdeshape_spectrum::{combine, DirichletSolver, Factorization, SpectrumError};
+use spdeshape_sparse::{combine, DirichletSolver, Factorization, SparseError};
 
 /// `a M + b K`, factored.
 fn shifted(ops: &spdeshape_fem::FemOperators, a: f64, b: f64, par: faer::Par) -> Factorization {
@@ -75,18 +75,18 @@ fn dirichlet_errors() {
     let ops = assemble_tet(&m, &FemParams::default()).unwrap();
     assert!(matches!(
         DirichletSolver::new(&ops.stiffness, &[], faer::Par::Seq),
-        Err(SpectrumError::Shape(_))
+        Err(SparseError::Shape(_))
     ));
     assert!(matches!(
         DirichletSolver::new(&ops.stiffness, &[0, 0], faer::Par::Seq),
-        Err(SpectrumError::Shape(_))
+        Err(SparseError::Shape(_))
     ));
     assert!(matches!(
         DirichletSolver::new(&ops.stiffness, &[999], faer::Par::Seq),
-        Err(SpectrumError::Shape(_))
+        Err(SparseError::Shape(_))
     ));
     let s = DirichletSolver::new(&ops.stiffness, &[0, 1], faer::Par::Seq).unwrap();
-    assert!(matches!(s.solve(&[1.0]), Err(SpectrumError::Shape(_))));
+    assert!(matches!(s.solve(&[1.0]), Err(SparseError::Shape(_))));
 }
 
 #[test]
@@ -176,8 +176,8 @@ fn solvers_factored_side_by_side_equal_separate_ones() {
     assert!(many[1].info.ordering_seconds == 0.0);
     assert_eq!(many[0].info.nnz_l, many[2].info.nnz_l);
     assert!(matches!(
-        spdeshape_spectrum::Factorization::new_many(&[], faer::Par::Seq),
-        Err(SpectrumError::Shape(_))
+        spdeshape_sparse::Factorization::new_many(&[], faer::Par::Seq),
+        Err(SparseError::Shape(_))
     ));
 }
 
@@ -213,9 +213,7 @@ fn max_rel(a: &[f64], b: &[f64]) -> f64 {
 
 #[test]
 fn single_precision_factor_refined_matches_double_to_relative_accuracy_in_the_far_field() {
-    use spdeshape_spectrum::{
-        combine, Analysis, Precision, RefineParams, RefinedSolver, Refinement,
-    };
+    use spdeshape_sparse::{combine, Analysis, Precision, RefineParams, RefinedSolver, Refinement};
     let (ops, t) = heat_and_poisson(14);
     let a = combine(&ops.mass, &ops.stiffness, 1.0, t).unwrap();
     let n = a.nrows();
@@ -283,9 +281,7 @@ fn single_precision_factor_refined_matches_double_to_relative_accuracy_in_the_fa
 
 #[test]
 fn deflated_cg_solves_the_poisson_step_with_a_shifted_single_precision_factor() {
-    use spdeshape_spectrum::{
-        combine, Analysis, Precision, RefineParams, RefinedSolver, Refinement,
-    };
+    use spdeshape_sparse::{combine, Analysis, Precision, RefineParams, RefinedSolver, Refinement};
     let (ops, _) = heat_and_poisson(12);
     let n = ops.stiffness.nrows();
     let diag = |a: &faer::sparse::SparseColMat<usize, f64>| -> Vec<f64> {
@@ -342,7 +338,7 @@ fn deflated_cg_solves_the_poisson_step_with_a_shifted_single_precision_factor() 
 
 #[test]
 fn graph_orderings_are_checked() {
-    use spdeshape_spectrum::{combine, Analysis, Ordering};
+    use spdeshape_sparse::{combine, Analysis, Ordering};
     let (ops, t) = heat_and_poisson(4);
     let a = combine(&ops.mass, &ops.stiffness, 1.0, t).unwrap();
     let n = a.nrows();
@@ -374,7 +370,7 @@ fn graph_orderings_are_checked() {
 fn concurrent_orderings_are_deterministic() {
     // METIS's random generator is process-wide; orderings computed on several threads at
     // once (as the per-vertex geodesic patches do) must still equal a lone one.
-    use spdeshape_spectrum::Ordering;
+    use spdeshape_sparse::Ordering;
     let (ops, _) = heat_and_poisson(13);
     let a = &ops.stiffness;
     let s = a.symbolic();
@@ -404,7 +400,7 @@ fn concurrent_orderings_are_deterministic() {
 fn factor_many_rejects_another_pattern_of_the_same_size() {
     // The analysis permutes values by a stored map, so a matrix with as many entries but a
     // different pattern must be refused, not factored with the wrong structure.
-    use spdeshape_spectrum::{combine, Analysis};
+    use spdeshape_sparse::{combine, Analysis};
     let (ops, t) = heat_and_poisson(4);
     let a = combine(&ops.mass, &ops.stiffness, 1.0, t).unwrap();
     let an = Analysis::new(&a).unwrap();
@@ -430,6 +426,6 @@ fn factor_many_rejects_another_pattern_of_the_same_size() {
     assert_eq!(b.val().len(), a.val().len());
     assert!(matches!(
         an.factor_many(&[&b], faer::Par::Seq),
-        Err(spdeshape_spectrum::SpectrumError::Shape(_))
+        Err(spdeshape_sparse::SparseError::Shape(_))
     ));
 }

@@ -14,7 +14,7 @@ use faer::sparse::SparseColMat;
 use faer::{MatRef, Par};
 use rayon::prelude::*;
 
-use crate::{Analysis, Factorization, SpectrumError};
+use crate::{Analysis, Factorization, SparseError};
 
 /// How the approximate factor is used.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -79,7 +79,7 @@ pub struct RefinedSolver {
     method: Refinement,
     analysis: Analysis,
     params: RefineParams,
-    exact: OnceLock<Result<Factorization, SpectrumError>>,
+    exact: OnceLock<Result<Factorization, SparseError>>,
     fallbacks: AtomicUsize,
     deflation: Option<Deflation>,
 }
@@ -97,16 +97,16 @@ impl RefinedSolver {
     /// `approx`, an approximate factorization on the same analysis.
     ///
     /// # Errors
-    /// [`SpectrumError::Shape`] when the sizes disagree.
+    /// [`SparseError::Shape`] when the sizes disagree.
     pub fn new(
         a: SparseColMat<usize, f64>,
         approx: Factorization,
         method: Refinement,
         analysis: Analysis,
         params: RefineParams,
-    ) -> Result<Self, SpectrumError> {
+    ) -> Result<Self, SparseError> {
         if a.nrows() != a.ncols() || a.nrows() != approx.n() || approx.n() != analysis.n() {
-            return Err(SpectrumError::Shape(format!(
+            return Err(SparseError::Shape(format!(
                 "refined solver: matrix {}x{}, factor {}, analysis {}",
                 a.nrows(),
                 a.ncols(),
@@ -139,15 +139,15 @@ impl RefinedSolver {
     /// `group[i]` is vertex `i`'s group (`usize::MAX`: none), `weight[i]` its `W_ii`.
     ///
     /// # Errors
-    /// [`SpectrumError::Shape`] for lengths other than `n`.
+    /// [`SparseError::Shape`] for lengths other than `n`.
     pub fn with_deflation(
         mut self,
         group: Vec<usize>,
         weight: Vec<f64>,
-    ) -> Result<Self, SpectrumError> {
+    ) -> Result<Self, SparseError> {
         let n = self.a.nrows();
         if group.len() != n || weight.len() != n {
-            return Err(SpectrumError::Shape(format!(
+            return Err(SparseError::Shape(format!(
                 "deflation needs {n} groups and weights, got {} and {}",
                 group.len(),
                 weight.len()
@@ -233,7 +233,7 @@ impl RefinedSolver {
         (rows.into_iter().map(|e| e.0).collect(), omega)
     }
 
-    fn fallback(&self, b: &[f64], solves: usize) -> Result<(Vec<f64>, RefineInfo), SpectrumError> {
+    fn fallback(&self, b: &[f64], solves: usize) -> Result<(Vec<f64>, RefineInfo), SparseError> {
         self.fallbacks.fetch_add(1, Ordering::Relaxed);
         let exact = self.exact.get_or_init(|| {
             self.analysis
@@ -258,17 +258,17 @@ impl RefinedSolver {
     /// Solves `A x = b` (`b` of length `n`).
     ///
     /// # Errors
-    /// [`SpectrumError::Shape`] for a wrong length; factorization errors of the fallback.
-    pub fn solve(&self, b: &[f64]) -> Result<(Vec<f64>, RefineInfo), SpectrumError> {
+    /// [`SparseError::Shape`] for a wrong length; factorization errors of the fallback.
+    pub fn solve(&self, b: &[f64]) -> Result<(Vec<f64>, RefineInfo), SparseError> {
         let n = self.a.nrows();
         if b.len() != n {
-            return Err(SpectrumError::Shape(format!(
+            return Err(SparseError::Shape(format!(
                 "right-hand side of length {} for a matrix of order {n}",
                 b.len()
             )));
         }
         if b.iter().any(|x| !x.is_finite()) {
-            return Err(SpectrumError::Parameter(
+            return Err(SparseError::Parameter(
                 "the right-hand side has a NaN or infinite entry".into(),
             ));
         }
@@ -329,7 +329,7 @@ impl RefinedSolver {
                 let mut since_best = 0;
                 loop {
                     let mut ap = vec![0.0; n];
-                    crate::factor::sym_spmm(
+                    crate::products::sym_spmm(
                         self.a.as_ref(),
                         MatRef::from_column_major_slice(&p, n, 1),
                         faer::MatMut::from_column_major_slice_mut(&mut ap, n, 1),

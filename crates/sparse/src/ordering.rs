@@ -12,10 +12,10 @@
 //! `malloc_trim` in `memory.rs`).
 use faer::sparse::SparseColMat;
 
-use crate::SpectrumError;
+use crate::SparseError;
 
 /// `perm[new] = old` for the symmetric matrix `a` (its off-diagonal pattern is the graph).
-pub(crate) fn nested_dissection(a: &SparseColMat<usize, f64>) -> Result<Vec<usize>, SpectrumError> {
+pub(crate) fn nested_dissection(a: &SparseColMat<usize, f64>) -> Result<Vec<usize>, SparseError> {
     let s = a.symbolic();
     let (cp, ri) = (s.col_ptr(), s.row_idx());
     graph_nested_dissection(a.nrows(), |j| {
@@ -31,12 +31,12 @@ pub(crate) fn nested_dissection(a: &SparseColMat<usize, f64>) -> Result<Vec<usiz
 pub(crate) fn graph_nested_dissection<I: Iterator<Item = usize>>(
     n: usize,
     neighbours: impl Fn(usize) -> I,
-) -> Result<Vec<usize>, SpectrumError> {
+) -> Result<Vec<usize>, SparseError> {
     if n == 0 {
         return Ok(Vec::new());
     }
     let too_big = || {
-        SpectrumError::Factorization(format!(
+        SparseError::Factorization(format!(
             "the graph of {n} vertices is too large for METIS's 32-bit indices"
         ))
     };
@@ -46,7 +46,7 @@ pub(crate) fn graph_nested_dissection<I: Iterator<Item = usize>>(
     for j in 0..n {
         for i in neighbours(j) {
             if i >= n {
-                return Err(SpectrumError::Shape(format!(
+                return Err(SparseError::Shape(format!(
                     "graph vertex {j} has neighbour {i}, beyond the {n} vertices"
                 )));
             }
@@ -92,7 +92,7 @@ pub(crate) fn graph_nested_dissection<I: Iterator<Item = usize>>(
         )
     };
     if status != metis_sys::rstatus_et_METIS_OK {
-        return Err(SpectrumError::Factorization(format!(
+        return Err(SparseError::Factorization(format!(
             "METIS_NodeND failed with status {status}"
         )));
     }
@@ -101,7 +101,7 @@ pub(crate) fn graph_nested_dissection<I: Iterator<Item = usize>>(
     let mut seen = vec![false; n];
     for &p in &out {
         if p >= n || seen[p] {
-            return Err(SpectrumError::Factorization(
+            return Err(SparseError::Factorization(
                 "METIS returned an invalid permutation".into(),
             ));
         }

@@ -1,5 +1,6 @@
 //! Unit tests of the factorization and its solves.
 use super::*;
+use crate::products::sym_spmm;
 
 #[test]
 fn single_precision_kernels_equal_double_kernels_on_the_same_factor() {
@@ -103,7 +104,7 @@ fn a_pivot_that_is_not_positive_names_the_vertex_in_the_callers_numbering() {
         .expect("not positive definite");
     assert!(e.is_not_positive_definite());
     match &e {
-        crate::SpectrumError::NonPositivePivot { vertex, single, .. } => {
+        crate::SparseError::NonPositivePivot { vertex, single, .. } => {
             assert_eq!((*vertex, *single), (2, false))
         }
         other => panic!("{other:?}"),

@@ -3,7 +3,7 @@
 //! A solver that is about to allocate something large (a Lanczos basis, eigenvectors for a
 //! large `k`, a dense problem, a Cholesky factor, neighbour lists) calls [`reserve`] with
 //! its estimate first. Above the limit ([`set_limit`], by default the memory the machine has
-//! available, `MemAvailable` in `/proc/meminfo`) it gets [`SpectrumError::Memory`] at once,
+//! available, `MemAvailable` in `/proc/meminfo`) it gets [`SparseError::Memory`] at once,
 //! instead of the allocator failing (or the kernel's OOM killer stopping the process) minutes
 //! later. An observer ([`set_observer`]) sees every estimate (the command line's
 //! `--verbose`). The limit is per estimate, not a running total: each is one allocation
@@ -11,7 +11,7 @@
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::RwLock;
 
-use crate::SpectrumError;
+use crate::SparseError;
 
 /// `0`: no explicit limit (the machine's available memory is used).
 static LIMIT: AtomicU64 = AtomicU64::new(0);
@@ -83,11 +83,11 @@ pub fn human(bytes: u64) -> String {
 /// an optional trailing `B` or `iB`), e.g. `512M`, `8G`, `1.5GiB`, `1000000`.
 ///
 /// # Errors
-/// [`SpectrumError::Parameter`] for anything else.
-pub fn parse_size(s: &str) -> Result<u64, SpectrumError> {
+/// [`SparseError::Parameter`] for anything else.
+pub fn parse_size(s: &str) -> Result<u64, SparseError> {
     let t = s.trim();
     let bad = || {
-        SpectrumError::Parameter(format!(
+        SparseError::Parameter(format!(
             "cannot read the size {s:?}: give a number of bytes with an optional K, M, G or T (e.g. 8G)"
         ))
     };
@@ -118,8 +118,8 @@ pub fn parse_size(s: &str) -> Result<u64, SpectrumError> {
 /// vectors") fits the limit, and tells the observer.
 ///
 /// # Errors
-/// [`SpectrumError::Memory`] above the limit.
-pub fn reserve(what: &str, bytes: u64) -> Result<(), SpectrumError> {
+/// [`SparseError::Memory`] above the limit.
+pub fn reserve(what: &str, bytes: u64) -> Result<(), SparseError> {
     let explicit = LIMIT.load(Ordering::Relaxed);
     let (limit, by) = if explicit > 0 {
         (Some(explicit), "--max-memory")
@@ -137,7 +137,7 @@ pub fn reserve(what: &str, bytes: u64) -> Result<(), SpectrumError> {
         }
     }
     match limit {
-        Some(l) if bytes > l => Err(SpectrumError::Memory {
+        Some(l) if bytes > l => Err(SparseError::Memory {
             what: what.to_string(),
             needed: human(bytes),
             limit: human(l),
@@ -164,7 +164,7 @@ extern "C" {
 /// tens-of-megabyte matrices of an analysis live in the heap, and what they leave when freed
 /// stays resident beside the factor and the Krylov basis allocated next unless it is
 /// trimmed. A trim costs a walk of the heap's free lists (under a millisecond here).
-pub(crate) fn trim() {
+pub fn trim() {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     #[allow(unsafe_code)]
     // SAFETY: malloc_trim takes no pointer and only releases free pages of the heap.

@@ -2,7 +2,7 @@
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use faer::{Mat, MatRef, Par};
 
-use crate::{Factorization, SpectrumError};
+use crate::{Factorization, SparseError};
 
 /// Solves `K_II h_I = −K_IB h_B` (docs/math.md §2, thesis Eqs. 4.2-4.3 corrected): the harmonic
 /// extension of values given on the vertex set `B`. The factorization of `K_II` is kept, so
@@ -21,31 +21,31 @@ impl DirichletSolver {
     /// Factors `K_II` for the fixed vertices `boundary` (any order, no repeats).
     ///
     /// # Errors
-    /// [`SpectrumError::Shape`] for out-of-range or repeated vertices, or no interior left;
-    /// [`SpectrumError::NotPositiveDefinite`] when some connected component has no fixed
+    /// [`SparseError::Shape`] for out-of-range or repeated vertices, or no interior left;
+    /// [`SparseError::NotPositiveDefinite`] when some connected component has no fixed
     /// vertex (its `K_II` block is singular).
     pub fn new(
         stiffness: &SparseColMat<usize, f64>,
         boundary: &[usize],
         par: Par,
-    ) -> Result<Self, SpectrumError> {
+    ) -> Result<Self, SparseError> {
         let n = stiffness.nrows();
         let mut pos = vec![0usize; n];
         for &b in boundary {
             if b >= n {
-                return Err(SpectrumError::Shape(format!(
+                return Err(SparseError::Shape(format!(
                     "fixed vertex {b} is out of range (the mesh has {n} vertices)"
                 )));
             }
             if pos[b] == usize::MAX {
-                return Err(SpectrumError::Shape(format!(
+                return Err(SparseError::Shape(format!(
                     "fixed vertex {b} is listed twice"
                 )));
             }
             pos[b] = usize::MAX;
         }
         if boundary.is_empty() {
-            return Err(SpectrumError::Shape(
+            return Err(SparseError::Shape(
                 "no fixed vertices: the Dirichlet problem needs at least one".into(),
             ));
         }
@@ -57,7 +57,7 @@ impl DirichletSolver {
             }
         }
         if interior.is_empty() {
-            return Err(SpectrumError::Shape(
+            return Err(SparseError::Shape(
                 "every vertex is fixed: nothing to solve".into(),
             ));
         }
@@ -104,10 +104,10 @@ impl DirichletSolver {
 
     /// Solves for several boundary data at once: `values` is `#B by r` (row `i` for
     /// `boundary()[i]`); returns `#V by r` with the fixed values in place.
-    pub fn solve_many(&self, values: MatRef<'_, f64>) -> Result<Mat<f64>, SpectrumError> {
+    pub fn solve_many(&self, values: MatRef<'_, f64>) -> Result<Mat<f64>, SparseError> {
         let nb = self.boundary.len();
         if values.nrows() != nb {
-            return Err(SpectrumError::Shape(format!(
+            return Err(SparseError::Shape(format!(
                 "{} boundary values given for {nb} fixed vertices",
                 values.nrows()
             )));
@@ -149,10 +149,10 @@ impl DirichletSolver {
     /// `A = M_L + tK` this is the Dirichlet heat step of the heat method (docs/math.md §10).
     ///
     /// # Errors
-    /// [`SpectrumError::Shape`] when `f` does not have `#V` entries.
-    pub fn solve_zero_boundary(&self, f: &[f64]) -> Result<Vec<f64>, SpectrumError> {
+    /// [`SparseError::Shape`] when `f` does not have `#V` entries.
+    pub fn solve_zero_boundary(&self, f: &[f64]) -> Result<Vec<f64>, SparseError> {
         if f.len() != self.n {
-            return Err(SpectrumError::Shape(format!(
+            return Err(SparseError::Shape(format!(
                 "right-hand side has {} entries, the mesh {} vertices",
                 f.len(),
                 self.n
@@ -168,7 +168,7 @@ impl DirichletSolver {
     }
 
     /// Solves for one boundary datum (`values[i]` at `boundary()[i]`); returns `#V` values.
-    pub fn solve(&self, values: &[f64]) -> Result<Vec<f64>, SpectrumError> {
+    pub fn solve(&self, values: &[f64]) -> Result<Vec<f64>, SparseError> {
         let m = Mat::<f64>::from_fn(values.len(), 1, |i, _| values[i]);
         let x = self.solve_many(m.as_ref())?;
         Ok((0..self.n).map(|i| x[(i, 0)]).collect())
