@@ -454,8 +454,8 @@ pub fn stats_picture(r: &StatsResult) -> Result<Vec<u8>, CohortError> {
             section_start: 0,
         };
         for (j, view) in [
-            spdeshape_render::View::Lateral,
-            spdeshape_render::View::Medial,
+            spdeshape_render::View::Named(spdeshape_render::ViewName::Lateral),
+            spdeshape_render::View::Named(spdeshape_render::ViewName::Medial),
         ]
         .into_iter()
         .enumerate()

@@ -226,22 +226,7 @@ impl TetMesh {
                 faces.push((sort3([t[fc[0]], t[fc[1]], t[fc[2]]]).0, ti as u32));
             }
         }
-        faces.sort_unstable();
-        let mut pairs = Vec::new();
-        let mut i = 0;
-        while i < faces.len() {
-            let mut j = i;
-            while j < faces.len() && faces[j].0 == faces[i].0 {
-                j += 1;
-            }
-            for a in i..j {
-                for b in a + 1..j {
-                    pairs.push((faces[a].1, faces[b].1));
-                }
-            }
-            i = j;
-        }
-        Adjacency::from_pairs(self.tets.len(), pairs.iter().copied())
+        Adjacency::of_shared_keys(self.tets.len(), faces)
     }
 
     /// The boundary surface as a triangle mesh over all of this mesh's vertices (so vertex

@@ -24,6 +24,28 @@ impl Adjacency {
         &self.indices[self.offsets[i]..self.offsets[i + 1]]
     }
 
+    /// Elements sharing a key (an edge of triangles, a face of tets), from `(key, element)`
+    /// for every side of every element: each element of a key is linked to the others of
+    /// it, `O(k²)` for a key held by `k` elements. `n` is the element count.
+    pub(crate) fn of_shared_keys<K: Ord + Copy>(n: usize, mut sides: Vec<(K, u32)>) -> Self {
+        sides.sort_unstable();
+        let mut pairs = Vec::new();
+        let mut i = 0;
+        while i < sides.len() {
+            let mut j = i;
+            while j < sides.len() && sides[j].0 == sides[i].0 {
+                j += 1;
+            }
+            for a in i..j {
+                for b in a + 1..j {
+                    pairs.push((sides[a].1, sides[b].1));
+                }
+            }
+            i = j;
+        }
+        Adjacency::from_pairs(n, pairs.iter().copied())
+    }
+
     /// Builds the symmetric adjacency of `n` items from undirected pairs (each pair given once
     /// or more; self pairs ignored).
     pub(crate) fn from_pairs(n: usize, pairs: impl Iterator<Item = (u32, u32)> + Clone) -> Self {

@@ -178,22 +178,7 @@ impl TriMesh {
                 half.push((edge_key(f[k], f[(k + 1) % 3]), fi as u32));
             }
         }
-        half.sort_unstable();
-        let mut pairs = Vec::new();
-        let mut i = 0;
-        while i < half.len() {
-            let mut j = i;
-            while j < half.len() && half[j].0 == half[i].0 {
-                j += 1;
-            }
-            for a in i..j {
-                for b in a + 1..j {
-                    pairs.push((half[a].1, half[b].1));
-                }
-            }
-            i = j;
-        }
-        Adjacency::from_pairs(self.faces.len(), pairs.iter().copied())
+        Adjacency::of_shared_keys(self.faces.len(), half)
     }
 
     /// All topological facts at once (one sort of the half-edges).

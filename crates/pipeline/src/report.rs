@@ -8,7 +8,7 @@ use base64::Engine;
 use spdeshape_io::{Data, ReadOptions};
 use spdeshape_landmarks::saliency::{ac_curve, ac_reference, ac_score};
 use spdeshape_mesh::{FieldValues, Fields, TetMesh, TriMesh};
-use spdeshape_render::{render, Frame, Plane, RenderSettings, Scene, View};
+use spdeshape_render::{render, Frame, Plane, RenderSettings, Scene, View, ViewName};
 
 use crate::layout::{SubjectOutputs, Summary};
 use crate::PipelineError;
@@ -116,7 +116,10 @@ fn pictures(
             )
         })
         .filter(|r| r.0 < r.1);
-    for (view, name) in [(View::Lateral, "lateral"), (View::Medial, "medial")] {
+    for (view, name) in [
+        (View::Named(ViewName::Lateral), "lateral"),
+        (View::Named(ViewName::Medial), "medial"),
+    ] {
         let mut st = settings("thickness", Some("mm"), Some(view));
         st.range = range;
         html.push_str(&draw(&scene, &st, &format!("thickness on the pial surface, {name} (grey: medial wall; colours span the 1st to 99th percentile)"))?);

@@ -48,21 +48,11 @@ pub enum RenderError {
 /// Where the camera looks from. Named views assume RAS coordinates; `Lateral` and
 /// `Medial` look from the side of the hemisphere's centroid (`x < 0`: a left hemisphere,
 /// seen from `−x` laterally).
-#[derive(Copy, Clone, Debug, PartialEq, Default)]
+#[derive(Copy, Clone, Debug, PartialEq)]
 pub enum View {
-    /// From outside the hemisphere (the default).
-    #[default]
-    Lateral,
-    /// From the midline.
-    Medial,
-    /// From anterior (`+y`).
-    Front,
-    /// From posterior (`−y`).
-    Back,
-    /// From above (`+z`), anterior up.
-    Top,
-    /// From below (`−z`), anterior up.
-    Bottom,
+    /// A named view ([`ViewName`]: lateral, the default, medial, front, back, top,
+    /// bottom).
+    Named(ViewName),
     /// From the direction `(cos e cos a, cos e sin a, sin e)`, azimuth `a` and elevation `e`
     /// in degrees, `z` up.
     Angles {
@@ -82,12 +72,12 @@ impl View {
         let side = if cx < 0.0 { -1.0 } else { 1.0 };
         let z = [0.0, 0.0, 1.0];
         match *self {
-            View::Lateral => ([side, 0.0, 0.0], z),
-            View::Medial => ([-side, 0.0, 0.0], z),
-            View::Front => ([0.0, 1.0, 0.0], z),
-            View::Back => ([0.0, -1.0, 0.0], z),
-            View::Top => ([0.0, 0.0, 1.0], [0.0, 1.0, 0.0]),
-            View::Bottom => ([0.0, 0.0, -1.0], [0.0, 1.0, 0.0]),
+            View::Named(ViewName::Lateral) => ([side, 0.0, 0.0], z),
+            View::Named(ViewName::Medial) => ([-side, 0.0, 0.0], z),
+            View::Named(ViewName::Front) => ([0.0, 1.0, 0.0], z),
+            View::Named(ViewName::Back) => ([0.0, -1.0, 0.0], z),
+            View::Named(ViewName::Top) => ([0.0, 0.0, 1.0], [0.0, 1.0, 0.0]),
+            View::Named(ViewName::Bottom) => ([0.0, 0.0, -1.0], [0.0, 1.0, 0.0]),
             View::Angles { azimuth, elevation } => {
                 let (a, e) = (azimuth.to_radians(), elevation.to_radians());
                 ([e.cos() * a.cos(), e.cos() * a.sin(), e.sin()], z)
@@ -103,7 +93,7 @@ impl View {
 /// The named views of [`View`] (`Angles` and `FacingCut` have no name).
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
 pub enum ViewName {
-    /// From outside the hemisphere.
+    /// From outside the hemisphere (the default).
     #[default]
     Lateral,
     /// From the midline.
@@ -129,14 +119,13 @@ spdeshape_names::named!(ViewName, "view" {
 
 impl From<ViewName> for View {
     fn from(v: ViewName) -> Self {
-        match v {
-            ViewName::Lateral => View::Lateral,
-            ViewName::Medial => View::Medial,
-            ViewName::Front => View::Front,
-            ViewName::Back => View::Back,
-            ViewName::Top => View::Top,
-            ViewName::Bottom => View::Bottom,
-        }
+        View::Named(v)
+    }
+}
+
+impl Default for View {
+    fn default() -> Self {
+        View::Named(ViewName::Lateral)
     }
 }
 
@@ -458,7 +447,7 @@ pub fn render(scene: &Scene, s: &RenderSettings) -> Result<Rendered, RenderError
     let view = s.view.unwrap_or(if scene.cut.is_some() {
         View::FacingCut
     } else {
-        View::Lateral
+        View::Named(ViewName::Lateral)
     });
     let (eye, up) = view.eye(cx, scene.cut.as_ref());
     let mut camera = Camera::fit(

@@ -1,7 +1,7 @@
 //! Pictures checked against what they must show: silhouettes of known area, the colours of
 //! known values, the section of a shell, landmarks where they project.
 use spdeshape_mesh::shapes::{icosphere, spherical_shell};
-use spdeshape_render::{render, Colormap, Plane, RenderSettings, Scene, View};
+use spdeshape_render::{render, Colormap, Plane, RenderSettings, Scene, View, ViewName};
 
 fn px(f: &spdeshape_render::Frame, x: u32, y: u32) -> [u8; 3] {
     let k = 3 * (y as usize * f.width as usize + x as usize);
@@ -31,7 +31,7 @@ fn sphere_by_z(view: View) -> (spdeshape_render::Rendered, RenderSettings) {
 
 #[test]
 fn a_unit_sphere_covers_pi_r_squared_and_shows_its_top_colour() {
-    let (r, _) = sphere_by_z(View::Front);
+    let (r, _) = sphere_by_z(View::Named(ViewName::Front));
     let f = &r.frame;
     let radius_px = r.camera.scale; // r = 1
     let expected = std::f64::consts::PI * radius_px * radius_px;
@@ -59,7 +59,7 @@ fn a_unit_sphere_covers_pi_r_squared_and_shows_its_top_colour() {
         "top pixel {c:?} is not the map's top colour {top:?}"
     );
     // seen from above, the pole faces the camera: exactly the map's top colour
-    let (r, _) = sphere_by_z(View::Top);
+    let (r, _) = sphere_by_z(View::Named(ViewName::Top));
     let (cx, cy) = (r.camera.cx as u32, r.camera.cy as u32);
     assert!(
         close(px(&r.frame, cx, cy), Colormap::Viridis.rgb8(1.0), 2),
@@ -70,7 +70,7 @@ fn a_unit_sphere_covers_pi_r_squared_and_shows_its_top_colour() {
 
 #[test]
 fn the_colour_bar_spans_the_map() {
-    let (r, _) = sphere_by_z(View::Front);
+    let (r, _) = sphere_by_z(View::Named(ViewName::Front));
     let (x0, y0, x1, y1) = r.colorbar.unwrap();
     let y = (y0 + y1) / 2;
     assert_eq!(px(&r.frame, x0, y), Colormap::Viridis.rgb8(0.0));
@@ -91,8 +91,8 @@ fn the_colour_bar_spans_the_map() {
 
 #[test]
 fn the_same_input_gives_the_same_bytes() {
-    let (a, _) = sphere_by_z(View::Lateral);
-    let (b, _) = sphere_by_z(View::Lateral);
+    let (a, _) = sphere_by_z(View::Named(ViewName::Lateral));
+    let (b, _) = sphere_by_z(View::Named(ViewName::Lateral));
     assert_eq!(
         spdeshape_render::encode_png(&a.frame).unwrap(),
         spdeshape_render::encode_png(&b.frame).unwrap()
@@ -113,7 +113,7 @@ fn a_cut_through_a_shell_is_an_annulus_with_the_heat_field_rising_outwards() {
     let s = RenderSettings {
         width: 900,
         height: 900,
-        view: Some(View::Top),
+        view: Some(View::Named(ViewName::Top)),
         field_name: Some("heat".into()),
         ..RenderSettings::default()
     };
@@ -160,7 +160,7 @@ fn landmarks_appear_where_they_project_and_hide_behind_the_surface() {
     let s = RenderSettings {
         width: 600,
         height: 600,
-        view: Some(View::Front),
+        view: Some(View::Named(ViewName::Front)),
         landmarks: vec![front, side, back],
         ..RenderSettings::default()
     };
