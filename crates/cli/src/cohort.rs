@@ -189,8 +189,9 @@ impl TemplateArgs {
     }
 }
 
+/// The feature tables' options, shared by `cohort features` and `cohort classify`.
 #[derive(Args)]
-pub struct FeaturesArgs {
+pub struct TableArgs {
     /// Cohort folder (with cohort.json).
     dir: PathBuf,
     /// Feature kinds, comma-separated.
@@ -199,9 +200,6 @@ pub struct FeaturesArgs {
     /// Landmark counts, comma-separated (thickness: template vertices, 0 = all; thfs: unused).
     #[arg(long, value_delimiter = ',', default_value = "200")]
     landmarks: Vec<usize>,
-    /// Groups by label, comma-separated: the finished subjects of these groups are the rows.
-    #[arg(long, value_delimiter = ',', required = true)]
-    groups: Vec<String>,
     /// How a landmark matrix becomes one vector.
     #[arg(long, value_enum, default_value = "pca_axes")]
     mode: ModeArg,
@@ -214,6 +212,32 @@ pub struct FeaturesArgs {
     sites: SitesArgs,
     #[command(flatten)]
     annot: AnnotArgs,
+}
+
+impl TableArgs {
+    /// The library's settings for these tables of `groups`.
+    fn settings(&self, groups: &[String]) -> ClassifySettings {
+        let mut s = ClassifySettings::new(
+            self.features.iter().map(|&f| f.into()).collect(),
+            groups.to_vec(),
+        );
+        s.landmarks = self.landmarks.clone();
+        s.mode = self.mode.into();
+        s.field = self.field.clone();
+        self.template.apply(&mut s);
+        s.descriptors_at = self.sites.descriptors_at.into();
+        s.annot = self.annot.annot.clone();
+        s
+    }
+}
+
+#[derive(Args)]
+pub struct FeaturesArgs {
+    #[command(flatten)]
+    tables: TableArgs,
+    /// Groups by label, comma-separated: the finished subjects of these groups are the rows.
+    #[arg(long, value_delimiter = ',', required = true)]
+    groups: Vec<String>,
     /// Output folder.
     #[arg(short, long)]
     output: PathBuf,
@@ -300,14 +324,8 @@ pub struct SummarizeArgs {
 
 #[derive(Args)]
 pub struct ClassifyArgs {
-    /// Cohort folder (with cohort.json).
-    dir: PathBuf,
-    /// Feature kinds, comma-separated.
-    #[arg(long, value_enum, value_delimiter = ',', default_value = "siwks")]
-    features: Vec<FeatureArg>,
-    /// Landmark counts, comma-separated (thickness: template vertices, 0 = all; thfs: unused).
-    #[arg(long, value_delimiter = ',', default_value = "200")]
-    landmarks: Vec<usize>,
+    #[command(flatten)]
+    tables: TableArgs,
     /// Classifiers, comma-separated; default: adaboost for thfs, svm for the others.
     #[arg(long, value_enum, value_delimiter = ',')]
     classifier: Vec<ClassifierNameArg>,
@@ -329,9 +347,6 @@ pub struct ClassifyArgs {
     /// Plain (MATLAB cvpartition-like) folds instead of stratified ones.
     #[arg(long)]
     no_stratify: bool,
-    /// How a landmark matrix becomes one vector.
-    #[arg(long, value_enum, default_value = "pca_axes")]
-    mode: ModeArg,
     /// z-score the features (inside the training folds).
     #[arg(long)]
     standardize: bool,
@@ -344,15 +359,6 @@ pub struct ClassifyArgs {
     /// Grouped-tHFS pooling: the segment codes concatenated, or the largest |code| per atom.
     #[arg(long, value_enum, default_value = "concat")]
     pooling: PoolingArg,
-    /// For `--features field`: a per-vertex file in every subject folder (e.g. curv.shape.gii).
-    #[arg(long)]
-    field: Option<String>,
-    #[command(flatten)]
-    template: TemplateArgs,
-    #[command(flatten)]
-    sites: SitesArgs,
-    #[command(flatten)]
-    annot: AnnotArgs,
     /// Manifest columns regressed out of every feature inside each training fold
     /// (comma-separated; numeric as they are, others one-hot).
     #[arg(long, value_delimiter = ',')]
@@ -597,17 +603,8 @@ fn manifest_cmd(a: ManifestArgs, quiet: bool) -> Result<()> {
 }
 
 fn features_cmd(a: FeaturesArgs, quiet: bool) -> Result<()> {
-    let mut s = ClassifySettings::new(
-        a.features.iter().map(|&f| f.into()).collect(),
-        a.groups.clone(),
-    );
-    s.landmarks = a.landmarks.clone();
-    s.mode = a.mode.into();
-    s.field = a.field.clone();
-    a.template.apply(&mut s);
-    s.descriptors_at = a.sites.descriptors_at.into();
-    s.annot = a.annot.annot.clone();
-    let t = spdeshape_cohort::feature_tables(&a.dir, &s)?;
+    let s = a.tables.settings(&a.groups);
+    let t = spdeshape_cohort::feature_tables(&a.tables.dir, &s)?;
     let rows = t.ids.len();
     t.write(&a.output)?;
     if !quiet {
@@ -623,14 +620,9 @@ fn features_cmd(a: FeaturesArgs, quiet: bool) -> Result<()> {
 
 fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
     crate::args::output_dir_exists(&a.output)?;
-    let mut s = ClassifySettings::new(
-        a.features.iter().map(|&f| f.into()).collect(),
-        a.groups.clone(),
-    );
-    s.landmarks = a.landmarks.clone();
+    let mut s = a.tables.settings(&a.groups);
     s.classifiers = a.classifier.iter().map(|c| c.0).collect();
     a.gp.apply(&mut s.gp)?;
-    s.mode = a.mode.into();
     s.cv = CvParams {
         folds: a.folds,
         repeats: a.repeats,
@@ -641,20 +633,19 @@ fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
     s.pca = a.pca;
     s.tune = a.tune;
     s.pooling = a.pooling.into();
-    s.field = a.field.clone();
-    a.template.apply(&mut s);
-    s.descriptors_at = a.sites.descriptors_at.into();
-    s.annot = a.annot.annot.clone();
     s.covariates = a.covariates.clone();
-    let report = classify(&a.dir, &s)?;
+    let report = classify(&a.tables.dir, &s)?;
     let mut written = report.write(&a.output)?;
     // The page is a view of the written report: a failure to redraw it is a warning.
-    match spdeshape_cohort::report::refresh(&a.dir, Some(&report)) {
-        Ok(()) => written.push(a.dir.join("report.html")),
+    match spdeshape_cohort::report::refresh(&a.tables.dir, Some(&report)) {
+        Ok(()) => written.push(a.tables.dir.join("report.html")),
         Err(e) => eprintln!("warning: report.html was not updated: {e}"),
     }
     written.extend(spdeshape_cohort::write_thickness_t(
-        &a.dir, &s, &report, &a.output,
+        &a.tables.dir,
+        &s,
+        &report,
+        &a.output,
     )?);
     if !quiet {
         for r in &report.rows {
