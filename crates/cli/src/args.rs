@@ -98,7 +98,7 @@ pub struct RepairArgs {
     #[arg(
         long,
         value_name = "FRACTION",
-        default_value_t = 1e-9,
+        default_value_t = spdeshape_mesh::repair::RepairOptions::default().weld_tolerance,
         requires = "repair"
     )]
     pub weld_tolerance: f64,

@@ -73,26 +73,26 @@ pub struct StatsArgs {
     #[command(flatten)]
     annot: AnnotArgs,
     /// Permutations, the unpermuted one included (all distinct ones when there are fewer).
-    #[arg(long, default_value_t = 5000)]
+    #[arg(long, default_value_t = spdeshape_stats::InferenceSettings::default().permutations)]
     permutations: usize,
     /// Seed of the permutations.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = spdeshape_stats::InferenceSettings::default().seed)]
     seed: u64,
     /// Cluster-forming threshold as a two-sided parametric p at the model's degrees of
     /// freedom.
-    #[arg(long, default_value_t = 0.001, value_name = "P")]
+    #[arg(long, default_value_t = spdeshape_stats::InferenceSettings::default().cluster_p, value_name = "P")]
     cluster_threshold: f64,
     /// TFCE extent: the area of the connected set (mm²) or its vertex count (MNE's).
     #[arg(long, value_enum, default_value = "area")]
     tfce_extent: TfceExtentArg,
     /// TFCE height power H.
-    #[arg(long, default_value_t = 2.0)]
+    #[arg(long, default_value_t = spdeshape_stats::InferenceSettings::default().tfce_h)]
     tfce_h: f64,
     /// TFCE extent power E.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = spdeshape_stats::InferenceSettings::default().tfce_e)]
     tfce_e: f64,
     /// TFCE integration steps: dh = max |t| / STEPS.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = spdeshape_stats::InferenceSettings::default().tfce_steps)]
     tfce_steps: usize,
     /// A manifest column of exchangeability blocks (permutations stay inside them), e.g.
     /// site.
@@ -268,32 +268,32 @@ pub struct SimulateShapesArgs {
     #[arg(short, long)]
     output: PathBuf,
     /// Instances per template.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = spdeshape_cohort::shapes::ShapeSetSettings::default().instances)]
     instances: usize,
     /// Landmark counts (one feature table per count and mode).
     #[arg(long, value_delimiter = ',', default_value = "10,20")]
     landmarks: Vec<usize>,
     /// Non-null eigenpairs of each instance.
-    #[arg(long, default_value_t = 30)]
+    #[arg(long, default_value_t = spdeshape_cohort::shapes::ShapeSetSettings::default().eigenpairs)]
     eigenpairs: usize,
     /// SIWKS energies.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = spdeshape_cohort::shapes::ShapeSetSettings::default().energies)]
     energies: usize,
     /// Largest bending angle across the diagonal (radians).
-    #[arg(long, default_value_t = 0.4)]
+    #[arg(long, default_value_t = spdeshape_cohort::shapes::ShapeSetSettings::default().bend)]
     bend: f64,
     /// Largest relative stretch.
-    #[arg(long, default_value_t = 0.05)]
+    #[arg(long, default_value_t = spdeshape_cohort::shapes::ShapeSetSettings::default().stretch)]
     stretch: f64,
     /// Vertex jitter relative to the mean edge length.
-    #[arg(long, default_value_t = 0.02)]
+    #[arg(long, default_value_t = spdeshape_cohort::shapes::ShapeSetSettings::default().jitter)]
     jitter: f64,
     /// Seed of the deformations.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = spdeshape_cohort::shapes::ShapeSetSettings::default().seed)]
     seed: u64,
     /// Also sample this many points uniformly from each instance's surface: points.npy
     /// (instances by 3 x points: x, y, z of each point in turn).
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = spdeshape_cohort::shapes::ShapeSetSettings::default().points)]
     points: usize,
 }
 
@@ -336,13 +336,13 @@ pub struct ClassifyArgs {
     #[arg(long, value_delimiter = ',', required = true)]
     groups: Vec<String>,
     /// Folds.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = CvParams::default().folds)]
     folds: usize,
     /// Repetitions of the k-fold CV (mean ± std over them).
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = CvParams::default().repeats)]
     repeats: usize,
     /// Seed of the fold assignment.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = CvParams::default().seed)]
     seed: u64,
     /// Plain (MATLAB cvpartition-like) folds instead of stratified ones.
     #[arg(long)]

@@ -44,11 +44,11 @@ pub struct DescribeArgs {
     #[arg(long, value_enum, default_value = "lambda")]
     siwks_norm: SiwksNormArg,
     /// Energies of WKS/SIWKS.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = spdeshape_descriptors::WksParams::default().n_energies)]
     energies: usize,
     /// WKS/SIWKS band width: sigma = WKS_VARIANCE times the energy step (6, the official
     /// code; the WKS paper says 7).
-    #[arg(long, default_value_t = 6.0)]
+    #[arg(long, default_value_t = spdeshape_descriptors::WksParams::default().variance)]
     wks_variance: f64,
     /// Times of HKS.
     #[arg(long, default_value_t = 100)]

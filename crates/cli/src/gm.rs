@@ -52,33 +52,33 @@ pub struct GmOptions {
     #[arg(long)]
     faces: Option<usize>,
     /// Maximum tet volume (mm^3 for FreeSurfer input); 0 for no bound.
-    #[arg(long, default_value_t = 0.8)]
+    #[arg(long, default_value_t = spdeshape_pipeline::GmSettings::default().max_volume.unwrap_or(0.0))]
     max_volume: f64,
     /// Radius-edge ratio bound of TetGen's quality refinement.
-    #[arg(long, default_value_t = 1.2)]
+    #[arg(long, default_value_t = spdeshape_pipeline::GmSettings::default().radius_edge)]
     radius_edge: f64,
     /// Repair rounds.
-    #[arg(long, default_value_t = 3)]
+    #[arg(long, default_value_t = spdeshape_pipeline::GmSettings::default().rounds)]
     rounds: usize,
     /// Distance a marked vertex moves along its normal per round (white in, pial out).
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = spdeshape_pipeline::GmSettings::default().push)]
     push: f64,
     /// Escalation rounds of each kind when the push rounds leave defects: capped Taubin
     /// smoothing of the faces still involved, then moving folds towards the other surface
     /// (0: none).
-    #[arg(long, default_value_t = 8)]
+    #[arg(long, default_value_t = spdeshape_pipeline::GmSettings::default().escalate)]
     escalate: usize,
     /// The most a push round or a smoothing step moves a vertex from where it started (mm
     /// for FreeSurfer input; moving a fold towards the other surface may go further).
-    #[arg(long, default_value_t = 2.0)]
+    #[arg(long, default_value_t = spdeshape_pipeline::GmSettings::default().max_move)]
     max_move: f64,
     /// Rounds of local remeshing when the moves leave defects: an edge of each smallest
     /// triangle still involved is collapsed on both surfaces (the vertices taken out are
     /// listed in the report), then the repair runs again (0: none).
-    #[arg(long, default_value_t = 4)]
+    #[arg(long, default_value_t = spdeshape_pipeline::GmSettings::default().remesh)]
     remesh: usize,
     /// Seconds TetGen may run before it is stopped, its retries included.
-    #[arg(long, default_value_t = 1800.0)]
+    #[arg(long, default_value_t = spdeshape_pipeline::GmSettings::default().time_limit)]
     time_limit: f64,
     /// TetGen executable (default: $SPDESHAPE_TETGEN, else `tetgen` on the PATH; Debian:
     /// `apt-get install tetgen`).

@@ -28,7 +28,7 @@ pub struct InfoArgs {
     #[arg(
         long,
         value_name = "FRACTION",
-        default_value_t = 1e-9,
+        default_value_t = spdeshape_mesh::repair::RepairOptions::default().weld_tolerance,
         requires = "repair"
     )]
     weld_tolerance: f64,

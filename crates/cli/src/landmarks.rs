@@ -55,7 +55,7 @@ pub struct LandmarksArgs {
     /// Drop new Cholesky entries below this fraction of the pivot. The default 1e-9
     /// keeps the dense greedy's order and variances (1e-10); 1e-4 keeps late steps
     /// nearly as fast as early ones (variances to about 1e-5 of the first in the tests).
-    #[arg(long, default_value_t = 1e-9)]
+    #[arg(long, default_value_t = spdeshape_landmarks::GreedyParams::default().drop)]
     drop: f64,
     /// Output table (.tsv).
     #[arg(short, long)]

@@ -179,13 +179,13 @@ pub struct ThfsArgs {
     #[arg(short, default_value_t = 50)]
     k: usize,
     /// Times.
-    #[arg(long, default_value_t = 25)]
+    #[arg(long, default_value_t = spdeshape_thickness::thfs::ThfsParams::default().steps)]
     steps: usize,
     /// First time t0.
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = spdeshape_thickness::thfs::ThfsParams::default().t0)]
     t0: f64,
     /// dt = dt_factor / lambda_max (the thesis: 2/0.8 = 2.5).
-    #[arg(long, default_value_t = 2.5)]
+    #[arg(long, default_value_t = spdeshape_thickness::thfs::ThfsParams::default().dt_factor)]
     dt_factor: f64,
     /// Trajectories.
     #[arg(long, value_enum, default_value = "streamline")]

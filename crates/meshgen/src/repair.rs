@@ -110,6 +110,21 @@ pub struct RoundReport {
     pub kept: bool,
 }
 
+impl RoundReport {
+    /// A kept round of `step` that moved `moved` (pial, white) vertices, with what detection
+    /// `found` at its start.
+    fn moving(step: Step, found: &DefectCounts, moved: [usize; 2]) -> Self {
+        RoundReport {
+            step,
+            found: found.clone(),
+            pial_moved: moved[0],
+            white_moved: moved[1],
+            removed: 0,
+            kept: true,
+        }
+    }
+}
+
 /// The rounds of one step in `rounds`: their count, with how many were undone ("8 (2
 /// undone)"), or "0".
 pub fn rounds_of(rounds: &[RoundReport], step: Step) -> String {
@@ -371,14 +386,7 @@ pub fn repair_from(
                 clamp_move(&mut x[v], &origin[v], params.max_move);
             }
         }
-        rounds.push(RoundReport {
-            step: Step::Push,
-            found: found.clone(),
-            pial_moved: moved[0],
-            white_moved: moved[1],
-            removed: 0,
-            kept: true,
-        });
+        rounds.push(RoundReport::moving(Step::Push, &found, moved));
         (hits, found, map) = detect(pair, shell);
     }
     for step in [Step::Smooth, Step::Towards] {
@@ -408,14 +416,7 @@ pub fn repair_from(
             } else {
                 ctx.towards(pair)
             };
-            rounds.push(RoundReport {
-                step,
-                found: found.clone(),
-                pial_moved: moved[0],
-                white_moved: moved[1],
-                removed: 0,
-                kept: true,
-            });
+            rounds.push(RoundReport::moving(step, &found, moved));
             (hits, found, map) = detect(pair, shell);
             if found.pairs < best.1 .1.pairs {
                 best = (
