@@ -259,7 +259,7 @@ library_enum!(
 #[derive(Args, Clone, Debug)]
 pub struct FemArgs {
     /// Mass matrix (the thesis-* ones: tets only, for reproducing the thesis).
-    #[arg(long, value_enum, default_value = "consistent")]
+    #[arg(long, value_enum, default_value_t = MassArg(spdeshape_fem::MassKind::default()))]
     pub mass: MassArg,
     /// Stiffness scale: 1 is the P1 constant; 0.5 reproduces the thesis's 1/12 (halves
     /// every eigenvalue).

@@ -147,7 +147,7 @@ pub struct TemplateArgs {
     #[arg(long, requires = "template")]
     template_mask: Option<PathBuf>,
     /// How values move onto the template.
-    #[arg(long, value_enum, default_value = "barycentric")]
+    #[arg(long, value_enum, default_value_t = ResampleArg(spdeshape_cohort::Resample::default()))]
     resample: ResampleArg,
     /// Smooth on the template surface by the heat equation, FWHM in mm (0: none), as
     /// FreeSurfer's qcache does.
@@ -171,7 +171,7 @@ pub struct SitesArgs {
     /// Where siwks, wks and sihks are sampled: each subject's own landmarks, or --landmarks
     /// N template vertices (the same places in every subject; use --mode concat to keep
     /// them in order).
-    #[arg(long, value_enum, default_value = "landmarks")]
+    #[arg(long, value_enum, default_value_t = SitesArg(spdeshape_cohort::Sites::default()))]
     descriptors_at: SitesArg,
 }
 

@@ -23,7 +23,7 @@ pub struct ConvertArgs {
     #[arg(long, value_name = "FORMAT", value_enum)]
     to: Option<FormatArg>,
     /// Text or binary output, for formats that have both.
-    #[arg(long, value_enum, default_value = "default")]
+    #[arg(long, value_enum, default_value_t = EncodingArg(spdeshape_io::Encoding::default()))]
     encoding: EncodingArg,
 }
 

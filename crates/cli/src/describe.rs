@@ -41,7 +41,7 @@ pub struct DescribeArgs {
     #[arg(long)]
     curvature: bool,
     /// SIWKS normalization.
-    #[arg(long, value_enum, default_value = "lambda")]
+    #[arg(long, value_enum, default_value_t = SiwksNormArg(spdeshape_descriptors::SiwksNorm::default()))]
     siwks_norm: SiwksNormArg,
     /// Energies of WKS/SIWKS.
     #[arg(long, default_value_t = spdeshape_descriptors::WksParams::default().n_energies)]
@@ -54,7 +54,7 @@ pub struct DescribeArgs {
     #[arg(long, default_value_t = 100)]
     times: usize,
     /// HKS normalization at each time: none, trace (the scaled HKS) or mass.
-    #[arg(long, value_enum, default_value = "none")]
+    #[arg(long, value_enum, default_value_t = HksNormArg(spdeshape_descriptors::HksNormName::default()))]
     hks_norm: HksNormArg,
     #[command(flatten)]
     fem: FemArgs,
@@ -79,13 +79,13 @@ pub struct GeodesicArgs {
     /// Heat-step boundary condition on meshes with boundary: neumann, or average (the
     /// mean of the Neumann and Dirichlet solutions, Crane et al.; more accurate near
     /// the boundary, one factorization more).
-    #[arg(long, value_enum, default_value = "neumann")]
+    #[arg(long, value_enum, default_value_t = BoundaryArg(spdeshape_descriptors::HeatBoundary::default()))]
     boundary: BoundaryArg,
     /// Factorization precision: mixed (f32 factors, every solve refined to an f64
     /// componentwise backward error of 1e-14; faster set-up on solid meshes), double
     /// (f64 factors; cheaper per source), or auto (mixed where the factorization is
     /// dominated by large dense blocks, as on solid 3D meshes).
-    #[arg(long, value_enum, default_value = "auto")]
+    #[arg(long, value_enum, default_value_t = PrecisionArg(spdeshape_descriptors::GeodesicPrecision::default()))]
     precision: PrecisionArg,
     /// Output file (mesh with a "distance" field, or .npy/.tsv/.shape.gii).
     #[arg(short, long)]

@@ -28,7 +28,7 @@ pub struct LandmarksArgs {
     #[arg(long)]
     neighbours: Option<usize>,
     /// PPD variant: code (the authors' MICCAI 2020 code), thesis (Eq. 5.30 literal), physical.
-    #[arg(long, value_enum, default_value = "code")]
+    #[arg(long, value_enum, default_value_t = PpdVariantArg(spdeshape_landmarks::PpdVariant::default()))]
     ppd_variant: PpdVariantArg,
     /// W of K = TWT: abs (row sums of |T|, PSD) or signed-mean (the code's).
     #[arg(long, value_enum, default_value = "abs")]
@@ -37,7 +37,7 @@ pub struct LandmarksArgs {
     #[command(flatten)]
     fem: FemArgs,
     /// W-GP weight: curvature (the paper) or surface-variation (the released code).
-    #[arg(long, value_enum, default_value = "curvature")]
+    #[arg(long, value_enum, default_value_t = WgpWeightArg(spdeshape_landmarks::WgpWeight::default()))]
     wgp_weight: WgpWeightArg,
     /// Centre and scale to unit area (surfaces), unit volume (tets) or the RMS radius of the
     /// unit-area sphere (point clouds); default: yes for surfaces, no otherwise.

@@ -59,7 +59,7 @@ pub struct RenderArgs {
     #[arg(long)]
     section_only: bool,
     /// Colour map.
-    #[arg(long, value_enum, default_value = "viridis")]
+    #[arg(long, value_enum, default_value_t = ColormapArg(spdeshape_render::Colormap::default()))]
     colormap: ColormapArg,
     /// Value range A,B of the colour map (default: the values drawn, min to max).
     #[arg(long, value_name = "A,B", allow_hyphen_values = true)]

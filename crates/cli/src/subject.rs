@@ -23,7 +23,7 @@ pub struct SubjectArgs {
     k: usize,
     /// Mass matrix of the spectrum, tHFS and SIWKS (the thesis's Tables 2-3 also use the
     /// lumped one; the thesis-* ones reproduce its formulas).
-    #[arg(long, value_enum, default_value = "consistent")]
+    #[arg(long, value_enum, default_value_t = MassArg(spdeshape_fem::MassKind::default()))]
     mass: MassArg,
     /// Landmarks.
     #[arg(long, default_value_t = 200)]

@@ -46,14 +46,14 @@ pub struct ThicknessArgs {
     #[command(flatten)]
     repair: RepairArgs,
     /// How to measure.
-    #[arg(long, value_enum, default_value = "streamline")]
+    #[arg(long, value_enum, default_value_t = ThicknessMethodArg(spdeshape_pipeline::ThicknessEstimator::default()))]
     method: ThicknessMethodArg,
     /// Edge-walk score: drop (h_m - h_n, the thesis), gradient ((h_m - h_n)/length) or
     /// flux (w_mn (h_m - h_n), w the cotangent weight).
     #[arg(long, value_enum, default_value = "drop")]
     score: ScoreArg,
     /// Start trajectories from both surfaces, or only pial or white.
-    #[arg(long, value_enum, default_value = "both")]
+    #[arg(long, value_enum, default_value_t = SideArg(spdeshape_pipeline::Sides::default()))]
     from: SideArg,
     /// Cap of the closest-point distances (FreeSurfer: 5 mm).
     #[arg(long, default_value_t = 5.0)]
@@ -188,7 +188,7 @@ pub struct ThfsArgs {
     #[arg(long, default_value_t = spdeshape_thickness::thfs::ThfsParams::default().dt_factor)]
     dt_factor: f64,
     /// Trajectories.
-    #[arg(long, value_enum, default_value = "streamline")]
+    #[arg(long, value_enum, default_value_t = TrajectoryArg(spdeshape_thickness::trace::TrajectoryKind::default()))]
     method: TrajectoryArg,
     #[command(flatten)]
     fem: FemArgs,
