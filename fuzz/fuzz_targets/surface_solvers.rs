@@ -55,7 +55,7 @@ fuzz_target!(|input: Input| {
             spdeshape_spectrum::eigenpairs(&ops, &spdeshape_spectrum::EigenRequest::beyond_null(k), &mut |_, _| {})
         {
             assert!(s.values.iter().all(|l| l.is_finite()), "{:?}", s.values);
-            assert!(info.residuals.iter().all(|r| r.is_finite()));
+            assert!(info.diagnostics.residuals.iter().all(|r| r.is_finite()));
         }
     }
     if let Ok(g) = spdeshape_descriptors::HeatGeodesics::for_tri(&mesh, 1.0) {
