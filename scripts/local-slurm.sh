@@ -1,0 +1,283 @@
+#!/usr/bin/env bash
+# A one-node Slurm cluster on this machine, to try the workflow's `slurm` profile before a
+# real cluster (docs/cohorts.md, "Running on a Slurm cluster").
+#
+#   scripts/local-slurm.sh up      install what is missing, write the configuration, start
+#                                  munged, MariaDB, slurmdbd, slurmctld and slurmd; returns
+#                                  once `sinfo` shows the node idle and `sacct` answers
+#   scripts/local-slurm.sh down    stop exactly the daemons `up` started (by their pid files)
+#   scripts/local-slurm.sh env     print the `export SLURM_CONF=...` line for this cluster
+#
+# All state (configuration, keys, the database, spool, logs, pid files) lives in one folder,
+# $LOCAL_SLURM_DIR (default /tmp/spdeshape-local-slurm). Two links outside it, made only
+# where nothing else is and removed by `down`, stand where Slurm 22.05 looks whatever its
+# configuration says: /etc/slurm/slurm.conf (job steps) and /run/munge/munge.socket.2
+# (connections to slurmdbd). Slurm's commands find the cluster through SLURM_CONF or that
+# link: `eval "$(scripts/local-slurm.sh env)"`.
+#
+# Needs root, or a user with sudo (the daemons run as root, as `SlurmUser=root`), and the
+# Debian 12 packages slurmctld, slurmd, slurmdbd, slurm-client, munge and mariadb-server
+# (installed by `up` when missing). Where cgroups are not available it uses
+# ProctrackType=proctrack/linuxproc and TaskPlugin=task/none; memory limits are enforced by
+# the job accounting poller (JobAcctGatherParams=OverMemoryKill).
+set -euo pipefail
+
+STATE=${LOCAL_SLURM_DIR:-/tmp/spdeshape-local-slurm}
+CLUSTER=spdeshape-local
+CTLD_PORT=${LOCAL_SLURM_PORT:-6817}
+D_PORT=$((CTLD_PORT + 1))
+DBD_PORT=$((CTLD_PORT + 2))
+DB_PORT=$((CTLD_PORT + 3))
+HOST=$(hostname -s)
+
+die() { echo "local-slurm: $*" >&2; exit 1; }
+say() { echo "local-slurm: $*" >&2; }
+
+if [ "$(id -u)" -eq 0 ]; then
+  SUDO=
+elif sudo -n true 2>/dev/null; then
+  SUDO=sudo
+else
+  die "the daemons run as root: run this as root, or as a user with passwordless sudo (sudo -n true failed)"
+fi
+
+conf() { echo "$STATE/etc/slurm.conf"; }
+
+write_config() {
+  local cpus mem
+  cpus=$(nproc)
+  # Leave 1 GiB to the system; RealMemory is in MB.
+  mem=$(( $(awk '/MemTotal/ {print int($2 / 1024)}' /proc/meminfo) - 1024 ))
+  $SUDO mkdir -p "$STATE"/{etc,munge,mysql,run,log,ctld,spool}
+  $SUDO chmod 700 "$STATE/munge"
+  $SUDO tee "$(conf)" >/dev/null <<EOF
+# Written by scripts/local-slurm.sh: a one-node cluster for trying spdeshape's workflow.
+ClusterName=$CLUSTER
+SlurmctldHost=$HOST(127.0.0.1)
+SlurmUser=root
+SlurmctldPort=$CTLD_PORT
+SlurmdPort=$D_PORT
+AuthType=auth/munge
+AuthInfo=socket=$STATE/munge/munge.socket
+CredType=cred/munge
+StateSaveLocation=$STATE/ctld
+SlurmdSpoolDir=$STATE/spool
+SlurmctldPidFile=$STATE/run/slurmctld.pid
+SlurmdPidFile=$STATE/run/slurmd.pid
+SlurmctldLogFile=$STATE/log/slurmctld.log
+SlurmdLogFile=$STATE/log/slurmd.log
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+MpiDefault=none
+ReturnToService=2
+JobAcctGatherType=jobacct_gather/linux
+JobAcctGatherFrequency=1
+JobAcctGatherParams=OverMemoryKill
+AccountingStorageType=accounting_storage/slurmdbd
+AccountingStorageHost=127.0.0.1
+AccountingStoragePort=$DBD_PORT
+SchedulerType=sched/backfill
+SelectType=select/cons_tres
+SelectTypeParameters=CR_Core_Memory
+NodeName=$HOST NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem State=UNKNOWN
+PartitionName=local Nodes=ALL Default=YES MaxTime=INFINITE State=UP
+EOF
+  $SUDO tee "$STATE/etc/slurmdbd.conf" >/dev/null <<EOF
+# Written by scripts/local-slurm.sh.
+AuthType=auth/munge
+AuthInfo=socket=$STATE/munge/munge.socket
+DbdHost=$HOST
+DbdAddr=127.0.0.1
+DbdPort=$DBD_PORT
+SlurmUser=root
+PidFile=$STATE/run/slurmdbd.pid
+LogFile=$STATE/log/slurmdbd.log
+StorageType=accounting_storage/mysql
+StorageHost=127.0.0.1
+StoragePort=$DB_PORT
+StorageUser=slurm
+StoragePass=local-slurm
+StorageLoc=slurm_acct_db
+EOF
+  $SUDO chmod 600 "$STATE/etc/slurmdbd.conf"
+  [ -s "$STATE/munge/munge.key" ] || $SUDO sh -c "dd if=/dev/urandom bs=1 count=1024 of='$STATE/munge/munge.key' 2>/dev/null"
+  $SUDO chmod 400 "$STATE/munge/munge.key"
+}
+
+install_missing() {
+  local missing=
+  for p in slurmctld slurmd slurmdbd slurm-client munge mariadb-server; do
+    dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"
+  done
+  if [ -n "$missing" ]; then
+    command -v apt-get >/dev/null || die "missing packages:$missing; install them (Debian 12: apt-get install$missing)"
+    say "installing$missing"
+    $SUDO apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends $missing >/dev/null
+  fi
+}
+
+alive() { [ -s "$1" ] && $SUDO kill -0 "$(cat "$1")" 2>/dev/null; }
+
+# Waits up to $2 seconds for the command $1 to succeed.
+wait_for() {
+  local i
+  for i in $(seq 1 "$(( $2 * 4 ))"); do
+    if eval "$1" >/dev/null 2>&1; then return 0; fi
+    sleep 0.25
+  done
+  return 1
+}
+
+db() { $SUDO mariadb --socket="$STATE/mysql/mysql.sock" -u root "$@"; }
+
+up() {
+  install_missing
+  write_config
+  export SLURM_CONF
+  SLURM_CONF=$(conf)
+  if ! alive "$STATE/run/munged.pid"; then
+    $SUDO munged --force --key-file="$STATE/munge/munge.key" \
+      --socket="$STATE/munge/munge.socket" --pid-file="$STATE/run/munged.pid" \
+      --log-file="$STATE/log/munged.log" --seed-file="$STATE/munge/munge.seed"
+  fi
+  wait_for "[ -S '$STATE/munge/munge.socket' ]" 10 || die "munged did not start; see $STATE/log/munged.log"
+  # Slurm 22.05's connections to slurmdbd (sacctmgr, sacct, slurmctld) use MUNGE's default
+  # socket whatever AuthInfo says: the one file outside $STATE is a link to ours there,
+  # made only when no other munged owns that path, and removed by `down`.
+  if [ ! -e /run/munge/munge.socket.2 ] || [ -L /run/munge/munge.socket.2 ]; then
+    $SUDO mkdir -p /run/munge
+    $SUDO ln -sfn "$STATE/munge/munge.socket" /run/munge/munge.socket.2
+    $SUDO touch "$STATE/run/munge-link"
+  else
+    say "a MUNGE daemon already owns /run/munge/munge.socket.2: its key must be $STATE/munge/munge.key for slurmdbd to accept this cluster"
+  fi
+  if [ ! -d "$STATE/mysql/mysql" ]; then
+    $SUDO mariadb-install-db --datadir="$STATE/mysql/data" --user=root --auth-root-authentication-method=socket \
+      >"$STATE/log/mariadb-install.log" 2>&1 || die "mariadb-install-db failed; see $STATE/log/mariadb-install.log"
+    $SUDO mkdir -p "$STATE/mysql/mysql"
+  fi
+  if ! alive "$STATE/run/mariadb.pid"; then
+    $SUDO sh -c "mariadbd --no-defaults --user=root --datadir='$STATE/mysql/data' \
+      --socket='$STATE/mysql/mysql.sock' --pid-file='$STATE/run/mariadb.pid' \
+      --bind-address=127.0.0.1 --port=$DB_PORT --log-error='$STATE/log/mariadb.log' \
+      --innodb-buffer-pool-size=64M >/dev/null 2>&1 &"
+  fi
+  wait_for "db -e 'select 1'" 60 || die "MariaDB did not start; see $STATE/log/mariadb.log"
+  db -e "CREATE DATABASE IF NOT EXISTS slurm_acct_db;
+         CREATE USER IF NOT EXISTS 'slurm'@'127.0.0.1' IDENTIFIED BY 'local-slurm';
+         GRANT ALL ON slurm_acct_db.* TO 'slurm'@'127.0.0.1';"
+  if ! alive "$STATE/run/slurmdbd.pid"; then
+    # slurmdbd reads slurmdbd.conf beside the slurm.conf that SLURM_CONF names.
+    $SUDO env SLURM_CONF="$SLURM_CONF" slurmdbd
+  fi
+  wait_for "sacctmgr -n show cluster" 60 || die "slurmdbd did not answer; see $STATE/log/slurmdbd.log"
+  sacctmgr -n -P show cluster format=cluster | grep -qx "$CLUSTER" || $SUDO env SLURM_CONF="$SLURM_CONF" sacctmgr -i add cluster "$CLUSTER" >/dev/null
+  # Job steps (srun inside a batch job, as Snakemake's jobs run) look for the configuration
+  # at Slurm's default path, not SLURM_CONF: link /etc/slurm/slurm.conf to ours when no other
+  # configuration is there; `down` removes the link.
+  if [ ! -e /etc/slurm/slurm.conf ] || [ -L /etc/slurm/slurm.conf ]; then
+    $SUDO mkdir -p /etc/slurm
+    $SUDO ln -sfn "$SLURM_CONF" /etc/slurm/slurm.conf
+    $SUDO touch "$STATE/run/conf-link"
+  else
+    say "/etc/slurm/slurm.conf belongs to another cluster: job steps will use it, not $SLURM_CONF"
+  fi
+  if ! alive "$STATE/run/slurmctld.pid"; then
+    $SUDO env SLURM_CONF="$SLURM_CONF" slurmctld -f "$SLURM_CONF"
+  fi
+  if ! alive "$STATE/run/slurmd.pid"; then
+    $SUDO env SLURM_CONF="$SLURM_CONF" slurmd -f "$SLURM_CONF"
+  fi
+  wait_for "sinfo -h -o %t | grep -qx idle" 60 \
+    || die "the node did not become idle: $(sinfo -h -o '%t %E' 2>&1); see $STATE/log/slurmctld.log and slurmd.log"
+  wait_for "sacct -n -X -S now-1hour" 30 || die "sacct does not answer; see $STATE/log/slurmdbd.log"
+  say "up: $(sinfo -h -o '%P %D %t %c CPUs %m MB') (state in $STATE)"
+  echo "export SLURM_CONF=$SLURM_CONF"
+}
+
+down() {
+  local name pid
+  for name in slurmd slurmctld slurmdbd mariadb munged; do
+    if alive "$STATE/run/$name.pid"; then
+      pid=$(cat "$STATE/run/$name.pid")
+      $SUDO kill "$pid"
+      wait_for "! $SUDO kill -0 $pid" 30 || $SUDO kill -9 "$pid" 2>/dev/null || true
+      say "stopped $name ($pid)"
+    fi
+    $SUDO rm -f "$STATE/run/$name.pid"
+  done
+  if [ -e "$STATE/run/conf-link" ]; then
+    $SUDO rm -f /etc/slurm/slurm.conf "$STATE/run/conf-link"
+  fi
+  if [ -e "$STATE/run/munge-link" ]; then
+    $SUDO rm -f /run/munge/munge.socket.2 "$STATE/run/munge-link"
+  fi
+}
+
+demo() {
+  local dir=${1:-}
+  [ -n "$dir" ] || die "usage: scripts/local-slurm.sh demo DIR"
+  local root exe smk c
+  root=$(cd "$(dirname "$0")/.." && pwd)
+  # SPDESHAPE, else the newest build of this checkout, else the one on the PATH.
+  exe=${SPDESHAPE:-$(ls -t "$root/target/release/spdeshape" "$root/target/debug/spdeshape" 2>/dev/null | head -1)}
+  [ -n "$exe" ] || exe=$(command -v spdeshape || true)
+  [ -n "$exe" ] && [ -x "$exe" ] || die "no spdeshape executable: build it (cargo build --release) or set SPDESHAPE"
+  smk=${SNAKEMAKE:-}
+  for c in "$root/target/pyenv/bin/snakemake" "$(command -v snakemake || true)"; do
+    [ -n "$smk" ] && break
+    [ -n "$c" ] && [ -x "$c" ] && smk=$c
+  done
+  [ -n "$smk" ] && [ -x "$smk" ] || die "no snakemake with the Slurm plugin: pip install snakemake snakemake-executor-plugin-slurm, or set SNAKEMAKE"
+  up >/dev/null
+  export SLURM_CONF
+  SLURM_CONF=$(conf)
+  mkdir -p "$dir"
+  dir=$(cd "$dir" && pwd)
+  "$exe" -q simulate cohort --pial "$root/tests/data/fsaverage5/pial_right.gii.gz" \
+    --white "$root/tests/data/fsaverage5/white_right.gii.gz" --per-group 2 --effect 0.4 -o "$dir/sim"
+  local since profile
+  since=$(date +%Y-%m-%dT%H:%M:%S)
+  for profile in slurm local; do
+    {
+      echo "manifest: $dir/sim/manifest.tsv"
+      echo "output: $dir/$profile"
+      echo "spdeshape: $exe"
+      echo 'subject_options: "--max-volume 20 -k 12 --landmarks 20"'
+      echo 'classify_options: "--features thickness --landmarks 0 --groups AD,CU --folds 2 --repeats 1"'
+      echo "subject_threads: 1"
+      echo "subject_mem_mb: 2000"
+      echo "subject_runtime: 10"
+    } >"$dir/$profile.yaml"
+    local extra=()
+    [ "$profile" = slurm ] && extra=(--default-resources slurm_account=root slurm_partition=local)
+    say "running the workflow through the $profile profile"
+    (cd "$dir" && "$smk" -s "$root/workflow/Snakefile" --configfile "$dir/$profile.yaml" \
+      --profile "$root/workflow/profiles/$profile" "${extra[@]}" --cores 2) \
+      >"$dir/$profile.log" 2>&1 || die "the $profile run failed; see $dir/$profile.log"
+  done
+  local jobs done_jobs
+  jobs=$(sacct -n -X -S "$since" -o jobname%60,state%20 | grep -c . || true)
+  done_jobs=$(sacct -n -X -S "$since" -o jobname%60,state%20 | grep -c COMPLETED || true)
+  sacct -X -S "$since" -o jobid,jobname%40,state,elapsed,maxrss
+  [ "$jobs" -eq 5 ] && [ "$done_jobs" -eq 5 ] \
+    || die "expected 5 completed Slurm jobs (4 subjects and the cohort), sacct lists $done_jobs completed of $jobs"
+  cmp "$dir/slurm/report.tsv" "$dir/local/report.tsv" || die "the Slurm and local runs' report.tsv differ"
+  local id f
+  for id in $(cut -f1 "$dir/sim/manifest.tsv" | tail -n +2); do
+    for f in spectrum.tsv thickness.shape.gii siwks.npy landmarks.tsv; do
+      cmp "$dir/slurm/subjects/$id/$f" "$dir/local/subjects/$id/$f" \
+        || die "subject $id: $f differs between the Slurm and the local run"
+    done
+  done
+  say "demo: 5 Slurm jobs completed, and the results equal the local profile's ($dir)"
+}
+
+case "${1:-}" in
+  up) up ;;
+  down) down ;;
+  env) echo "export SLURM_CONF=$(conf)" ;;
+  demo) demo "${2:-}" ;;
+  *) die "usage: scripts/local-slurm.sh up|down|env|demo DIR" ;;
+esac
