@@ -7,6 +7,10 @@
 #                                  once `sinfo` shows the node idle and `sacct` answers
 #   scripts/local-slurm.sh down    stop exactly the daemons `up` started (by their pid files)
 #   scripts/local-slurm.sh env     print the `export SLURM_CONF=...` line for this cluster
+#   scripts/local-slurm.sh demo DIR   simulate a 4-subject cohort into DIR, run the workflow
+#                                  through the `slurm` profile (one job per subject, then
+#                                  the cohort job) and through the `local` profile, and exit
+#                                  non-zero unless every job completed and the two agree
 #
 # All state (configuration, keys, the database, spool, logs, pid files) lives in one folder,
 # $LOCAL_SLURM_DIR (default /tmp/spdeshape-local-slurm). Two links outside it, made only
@@ -76,6 +80,8 @@ JobAcctGatherParams=OverMemoryKill
 AccountingStorageType=accounting_storage/slurmdbd
 AccountingStorageHost=127.0.0.1
 AccountingStoragePort=$DBD_PORT
+# Keep each job's comment (the Slurm plugin writes the rule and the subject id there) in sacct.
+AccountingStoreFlags=job_comment
 SchedulerType=sched/backfill
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core_Memory
@@ -215,16 +221,18 @@ down() {
   fi
 }
 
-demo() {
-  local dir=${1:-}
-  [ -n "$dir" ] || die "usage: scripts/local-slurm.sh demo DIR"
-  local root exe smk c
+# Finds spdeshape and snakemake, starts the cluster, simulates 4 subjects into $1/sim and
+# writes a workflow config $1/NAME.yaml per name given after it.
+prepare() {
+  local dir=$1
+  shift
   root=$(cd "$(dirname "$0")/.." && pwd)
   # SPDESHAPE, else the newest build of this checkout, else the one on the PATH.
   exe=${SPDESHAPE:-$(ls -t "$root/target/release/spdeshape" "$root/target/debug/spdeshape" 2>/dev/null | head -1)}
   [ -n "$exe" ] || exe=$(command -v spdeshape || true)
   [ -n "$exe" ] && [ -x "$exe" ] || die "no spdeshape executable: build it (cargo build --release) or set SPDESHAPE"
   smk=${SNAKEMAKE:-}
+  local c
   for c in "$root/target/pyenv/bin/snakemake" "$(command -v snakemake || true)"; do
     [ -n "$smk" ] && break
     [ -n "$c" ] && [ -x "$c" ] && smk=$c
@@ -234,44 +242,61 @@ demo() {
   export SLURM_CONF
   SLURM_CONF=$(conf)
   mkdir -p "$dir"
-  dir=$(cd "$dir" && pwd)
-  "$exe" -q simulate cohort --pial "$root/tests/data/fsaverage5/pial_right.gii.gz" \
-    --white "$root/tests/data/fsaverage5/white_right.gii.gz" --per-group 2 --effect 0.4 -o "$dir/sim"
-  local since profile
-  since=$(date +%Y-%m-%dT%H:%M:%S)
-  for profile in slurm local; do
+  DIR=$(cd "$dir" && pwd)
+  [ -s "$DIR/sim/manifest.tsv" ] || "$exe" -q simulate cohort --pial "$root/tests/data/fsaverage5/pial_right.gii.gz" \
+    --white "$root/tests/data/fsaverage5/white_right.gii.gz" --per-group 2 --effect 0.4 -o "$DIR/sim"
+  local name
+  for name in "$@"; do
     {
-      echo "manifest: $dir/sim/manifest.tsv"
-      echo "output: $dir/$profile"
+      echo "manifest: $DIR/sim/manifest.tsv"
+      echo "output: $DIR/$name"
       echo "spdeshape: $exe"
       echo 'subject_options: "--max-volume 20 -k 12 --landmarks 20"'
       echo 'classify_options: "--features thickness --landmarks 0 --groups AD,CU --folds 2 --repeats 1"'
       echo "subject_threads: 1"
       echo "subject_mem_mb: 2000"
       echo "subject_runtime: 10"
-    } >"$dir/$profile.yaml"
-    local extra=()
-    [ "$profile" = slurm ] && extra=(--default-resources slurm_account=root slurm_partition=local)
+    } >"$DIR/$name.yaml"
+  done
+}
+
+# Runs the workflow of config $1 through profile $2 (more snakemake options after them).
+workflow() {
+  local name=$1 profile=$2
+  shift 2
+  local extra=()
+  [ "$profile" = slurm ] && extra=(--default-resources slurm_account=root slurm_partition=local)
+  (cd "$DIR" && "$smk" -s "$root/workflow/Snakefile" --configfile "$DIR/$name.yaml" \
+    --profile "$root/workflow/profiles/$profile" "${extra[@]}" --cores 2 "$@")
+}
+
+# The Slurm jobs since $1: "JOBID STATE COMMENT" lines.
+jobs_since() { sacct -n -X -P -S "$1" -o jobid,state,comment | tr '|' ' '; }
+
+demo() {
+  [ -n "${1:-}" ] || die "usage: scripts/local-slurm.sh demo DIR"
+  prepare "$1" slurm local
+  local since profile
+  since=$(date +%Y-%m-%dT%H:%M:%S)
+  for profile in slurm local; do
     say "running the workflow through the $profile profile"
-    (cd "$dir" && "$smk" -s "$root/workflow/Snakefile" --configfile "$dir/$profile.yaml" \
-      --profile "$root/workflow/profiles/$profile" "${extra[@]}" --cores 2) \
-      >"$dir/$profile.log" 2>&1 || die "the $profile run failed; see $dir/$profile.log"
+    workflow "$profile" "$profile" >"$DIR/$profile.log" 2>&1 || die "the $profile run failed; see $DIR/$profile.log"
   done
   local jobs done_jobs
-  jobs=$(sacct -n -X -S "$since" -o jobname%60,state%20 | grep -c . || true)
-  done_jobs=$(sacct -n -X -S "$since" -o jobname%60,state%20 | grep -c COMPLETED || true)
-  sacct -X -S "$since" -o jobid,jobname%40,state,elapsed,maxrss
+  jobs=$(jobs_since "$since" | grep -c . || true)
+  done_jobs=$(jobs_since "$since" | grep -c " COMPLETED " || true)
+  sacct -X -S "$since" -o jobid,comment%40,state,elapsed
   [ "$jobs" -eq 5 ] && [ "$done_jobs" -eq 5 ] \
     || die "expected 5 completed Slurm jobs (4 subjects and the cohort), sacct lists $done_jobs completed of $jobs"
-  cmp "$dir/slurm/report.tsv" "$dir/local/report.tsv" || die "the Slurm and local runs' report.tsv differ"
+  cmp "$DIR/slurm/report.tsv" "$DIR/local/report.tsv" || die "the Slurm and local runs' report.tsv differ"
   local id f
-  for id in $(cut -f1 "$dir/sim/manifest.tsv" | tail -n +2); do
+  for id in $(cut -f1 "$DIR/sim/manifest.tsv" | tail -n +2); do
     for f in spectrum.tsv thickness.shape.gii siwks.npy landmarks.tsv; do
-      cmp "$dir/slurm/subjects/$id/$f" "$dir/local/subjects/$id/$f" \
+      cmp "$DIR/slurm/subjects/$id/$f" "$DIR/local/subjects/$id/$f" \
         || die "subject $id: $f differs between the Slurm and the local run"
     done
   done
-  say "demo: 5 Slurm jobs completed, and the results equal the local profile's ($dir)"
+  say "demo: 5 Slurm jobs completed, and the results equal the local profile's ($DIR)"
 }
 
 case "${1:-}" in
