@@ -90,7 +90,7 @@ pub struct ModelArgs {
     #[arg(long, default_value_t = true, action = clap::ArgAction::Set)]
     standardize: bool,
     /// Seed of k-means, the minibatch order and every draw.
-    #[arg(long, default_value_t = ProblemSettings::default().seed)]
+    #[arg(long, default_value_t = ProblemSettings::default().training.seed)]
     seed: u64,
     /// NN + GP: width of the point network's first layer.
     #[arg(long, default_value_t = ProblemSettings::default().hidden)]
@@ -230,7 +230,6 @@ fn problem(m: &ModelArgs, n: usize, d: usize, features: &Path) -> Result<Problem
         noise: m.noise,
         hidden: m.hidden,
         net_features: m.net_features,
-        seed: m.seed,
     };
     Ok(settings.problem(
         &labels,

@@ -45,7 +45,7 @@ pub struct ProblemSettings {
     pub layers: Vec<LayerSpec>,
     /// Inducing points per layer.
     pub inducing: usize,
-    /// Training options.
+    /// Training options; their seed also seeds k-means and the model's draws.
     pub training: TrainOptions,
     /// Monte-Carlo draws of the softmax likelihood per sample in training.
     pub likelihood_samples: usize,
@@ -55,8 +55,6 @@ pub struct ProblemSettings {
     pub hidden: usize,
     /// NN + GP: features the point network gives the GP layers.
     pub net_features: usize,
-    /// Seed of k-means and of the model's draws (also `training.seed`).
-    pub seed: u64,
 }
 
 impl Default for ProblemSettings {
@@ -71,7 +69,6 @@ impl Default for ProblemSettings {
             noise: 0.01,
             hidden: 32,
             net_features: 16,
-            seed: 0,
         }
     }
 }
@@ -179,12 +176,9 @@ impl ProblemSettings {
                 layers: self.layers.clone(),
                 inducing: self.inducing,
                 task,
-                seed: self.seed,
+                seed: self.training.seed,
             },
-            training: TrainOptions {
-                seed: self.seed,
-                ..self.training.clone()
-            },
+            training: self.training.clone(),
             names,
             classes,
             values,

@@ -27,7 +27,7 @@ pub mod store;
 
 pub use dense::dense_eigenpairs;
 use spdeshape_fem::FemOperators;
-use spdeshape_sparse::{component_labels, memory, pattern_components, FactorInfo, SparseError};
+use spdeshape_sparse::{component_labels, memory, FactorInfo, SparseError};
 pub use store::{read_spectrum, write_spectrum, SpectrumHeader};
 
 use faer::{Mat, Par};
@@ -346,6 +346,8 @@ pub fn eigenpairs(
 ) -> Result<(Spectrum, EigenReport), SpectrumError> {
     let (kmat, mmat) = (&ops.stiffness, &ops.mass);
     let n = kmat.nrows();
+    // The components once: they count the null pairs and split the solve.
+    let (labels, count) = component_labels(kmat);
     let k = match request.pairs {
         Pairs::Smallest(k) => k,
         Pairs::BeyondNull(non_null) => {
@@ -354,7 +356,7 @@ pub fn eigenpairs(
                     "at least one non-null eigenpair is needed".into(),
                 ));
             }
-            let c = pattern_components(kmat);
+            let c = count;
             if non_null + c > n {
                 return Err(SpectrumError::Parameter(format!(
                     "{non_null} non-null eigenpairs were asked for but the mesh has only {n} vertices in {c} connected component(s); ask for at most {}",
@@ -392,7 +394,6 @@ pub fn eigenpairs(
         &format!("{k} eigenvectors of {n} vertices"),
         memory::bytes_of(n as u128 * k as u128, 8),
     )?;
-    let (labels, count) = component_labels(kmat);
     if count == 1 {
         driver::connected(ops, request, k, progress)
     } else {
