@@ -6,8 +6,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
 use spdeshape_cohort::{
-    classify, run_cohort, simulate_cohort, summarize, ClassifySettings, Event, Manifest,
-    SimulateSettings,
+    classify, run_cohort, run_subjects, simulate_cohort, summarize, ClassifySettings, Event,
+    Manifest, SimulateSettings,
 };
 use spdeshape_learn::CvParams;
 
@@ -46,6 +46,49 @@ pub enum CohortCommand {
     /// row's subject id), rows in the order of cohort.json; for per-vertex features
     /// OUT/vertices_KIND_L{N}.txt, the template vertex of each column.
     Features(FeaturesArgs),
+    /// Estimate what each subject of a manifest will need from a scheduler, from its
+    /// surfaces and the subject options after `--` (the workflow's Slurm jobs ask for
+    /// this): a TSV on stdout with id, surface_vertices, tets (of the gray-matter mesh),
+    /// peak_mb, seconds (on 2 cores), mem_mb and runtime_min (what to request: the peak with
+    /// a quarter more; three times the time, at least 10 minutes) and error (a subject
+    /// whose surfaces cannot be read; its other cells are empty).
+    Resources(ResourcesArgs),
+}
+
+#[derive(Args)]
+pub struct ResourcesArgs {
+    /// The manifest.
+    manifest: PathBuf,
+    /// Cores each subject job gets (the time is scaled from 2).
+    #[arg(long, default_value_t = 2)]
+    threads: usize,
+    /// Options for every subject, after `--`, as `cohort run` takes them.
+    #[arg(last = true)]
+    subject_options: Vec<String>,
+}
+
+fn resources_cmd(a: ResourcesArgs) -> Result<()> {
+    let manifest = Manifest::read(&a.manifest)?;
+    let template = crate::subject::settings_of_options(&a.subject_options)?;
+    let mut out =
+        String::from("id\tsurface_vertices\ttets\tpeak_mb\tseconds\tmem_mb\truntime_min\terror\n");
+    for (id, r) in spdeshape_cohort::estimate_cohort(&manifest, &template) {
+        match r {
+            Ok(r) => out.push_str(&format!(
+                "{id}\t{}\t{}\t{}\t{:.0}\t{}\t{}\t\n",
+                r.surface_vertices,
+                r.tets,
+                (r.peak_bytes as f64 / 1e6).ceil(),
+                r.seconds,
+                r.request_mem_mb(),
+                r.request_runtime_min(a.threads)
+            )),
+            Err(e) => out.push_str(&format!("{id}\t\t\t\t\t\t\t{}\n", e.replace('\t', " "))),
+        }
+    }
+    use std::io::Write;
+    std::io::stdout().write_all(out.as_bytes())?;
+    Ok(())
 }
 
 #[derive(Args)]
@@ -307,6 +350,11 @@ pub struct RunArgs {
     /// Subjects run at the same time.
     #[arg(long, default_value_t = 1)]
     jobs: usize,
+    /// Run only these subjects (ids, comma-separated or repeated), as a workflow engine's
+    /// job does: their status records are written, the cohort summary is not, and the exit
+    /// status is non-zero if one of them failed.
+    #[arg(long, value_delimiter = ',')]
+    subject: Vec<String>,
     /// Options for every subject, after `--`, as `spdeshape subject` takes them (e.g.
     /// `-- --faces 120000 -k 50`); the surfaces, mask and folder come from the manifest.
     #[arg(last = true)]
@@ -435,43 +483,26 @@ pub fn run(cmd: CohortCommand, quiet: bool) -> Result<()> {
         CohortCommand::Classify(a) => classify_cmd(a, quiet),
         CohortCommand::Features(a) => features_cmd(a, quiet),
         CohortCommand::Manifest(a) => manifest_cmd(a, quiet),
+        CohortCommand::Resources(a) => resources_cmd(a),
         CohortCommand::Stats(a) => stats_cmd(a, quiet),
     }
 }
 
 fn run_cmd(a: RunArgs, quiet: bool) -> Result<()> {
     let manifest = Manifest::read(&a.manifest)?;
-    for o in &a.subject_options {
-        let name = o.split('=').next().unwrap_or(o);
-        if ["--pial", "--white", "--mask", "-o", "--output"].contains(&name) {
-            bail!("{o} comes from the manifest; leave it out of the subject options after --");
-        }
-    }
     // The subject options are checked once, before any subject runs.
-    let mut probe = vec![
-        "spdeshape",
-        "subject",
-        "--pial",
-        "p",
-        "--white",
-        "w",
-        "-o",
-        "o",
-    ];
-    probe.extend(a.subject_options.iter().map(String::as_str));
-    if let Err(e) = <crate::Cli as clap::Parser>::try_parse_from(&probe) {
-        bail!(
-            "subject options after --: {}",
-            crate::one_line(&e).trim_start_matches("error: ")
-        );
-    }
+    crate::subject::settings_of_options(&a.subject_options)?;
     let runner = spdeshape_cohort::ChildProcess {
         exe: std::env::current_exe().context("cannot find the spdeshape executable")?,
         options: a.subject_options.clone(),
     };
-    let n = manifest.subjects.len();
+    let n = if a.subject.is_empty() {
+        manifest.subjects.len()
+    } else {
+        a.subject.len()
+    };
     let pb = crate::spectrum::progress_bar(quiet, n as u64, "subjects");
-    let summary = run_cohort(&manifest, &a.output, &runner, a.jobs, &|e| match e {
+    let observer = |e: &Event| match e {
         Event::Start { id } => pb.set_message(format!("running {id}")),
         Event::Done {
             id,
@@ -487,9 +518,26 @@ fn run_cmd(a: RunArgs, quiet: bool) -> Result<()> {
             };
             pb.println(format!("  {id:<16} {what}"));
         }
-    })?;
+    };
+    if a.subject.is_empty() {
+        let summary = run_cohort(&manifest, &a.output, &runner, a.jobs, &observer)?;
+        pb.finish_and_clear();
+        return report_status(&summary, &a.output, quiet);
+    }
+    let runs = run_subjects(&manifest, &a.output, &runner, a.jobs, &a.subject, &observer)?;
     pb.finish_and_clear();
-    report_status(&summary, &a.output, quiet)
+    let failed: Vec<String> = runs
+        .iter()
+        .filter_map(|r| r.error.as_ref().map(|e| format!("{}: {e}", r.id)))
+        .collect();
+    if !failed.is_empty() {
+        bail!(
+            "subject {} (recorded in {})",
+            failed.join("; subject "),
+            a.output.join("status").display()
+        );
+    }
+    Ok(())
 }
 
 fn report_status(s: &spdeshape_cohort::CohortSummary, dir: &Path, quiet: bool) -> Result<()> {

@@ -44,19 +44,61 @@ pub struct SubjectArgs {
     output: PathBuf,
 }
 
+impl SubjectArgs {
+    /// The library settings these options ask for.
+    fn settings(&self) -> SubjectSettings {
+        let mut s = SubjectSettings::new(
+            self.surfaces.pial.clone(),
+            self.surfaces.white.clone(),
+            self.output.clone(),
+        );
+        s.gm = self.mesh.settings();
+        s.eigenpairs = self.k;
+        s.mass = self.mass.into();
+        s.landmarks = self.landmarks;
+        s.kernel = KernelSpec::new(self.method.into()).with_neighbours(self.neighbours);
+        s.concurrent = self.overlap;
+        s
+    }
+}
+
+/// `spdeshape subject`'s options alone, to read the options a cohort command passes on.
+#[derive(clap::Parser)]
+#[command(name = "spdeshape subject")]
+struct SubjectOnly {
+    #[command(flatten)]
+    a: SubjectArgs,
+}
+
+/// The settings of `spdeshape subject` with `options` (what follows `--` in `cohort run`
+/// and `cohort resources`), for any subject: the surfaces, mask and folder come from the
+/// manifest, so naming them is an error.
+///
+/// # Errors
+/// One line naming the option that is wrong.
+pub fn settings_of_options(options: &[String]) -> Result<SubjectSettings> {
+    for o in options {
+        let name = o.split('=').next().unwrap_or(o);
+        if ["--pial", "--white", "--mask", "-o", "--output"].contains(&name) {
+            anyhow::bail!(
+                "{o} comes from the manifest; leave it out of the subject options after --"
+            );
+        }
+    }
+    let mut probe = vec!["subject", "--pial", "p", "--white", "w", "-o", "o"];
+    probe.extend(options.iter().map(String::as_str));
+    match <SubjectOnly as clap::Parser>::try_parse_from(&probe) {
+        Ok(p) => Ok(p.a.settings()),
+        Err(e) => anyhow::bail!(
+            "subject options after --: {}",
+            crate::one_line(&e).trim_start_matches("error: ")
+        ),
+    }
+}
+
 /// `spdeshape subject`.
 pub fn run(a: SubjectArgs, quiet: bool) -> Result<()> {
-    let mut s = SubjectSettings::new(
-        a.surfaces.pial.clone(),
-        a.surfaces.white.clone(),
-        a.output.clone(),
-    );
-    s.gm = a.mesh.settings();
-    s.eigenpairs = a.k;
-    s.mass = a.mass.into();
-    s.landmarks = a.landmarks;
-    s.kernel = KernelSpec::new(a.method.into()).with_neighbours(a.neighbours);
-    s.concurrent = a.overlap;
+    let s = a.settings();
     if !quiet {
         println!(
             "subject {} -> {}",

@@ -469,6 +469,20 @@ fn the_snakemake_workflow_runs_locally_and_dry_runs_on_slurm() {
         "{report}"
     );
     assert!(out.join("report.png").is_file());
+    // The subject jobs ran `cohort run --subject`: each left its status record (what the
+    // cohort job's `cohort run` found done) and its log in its own folder.
+    for line in tsv.lines().skip(1) {
+        let id = line.split('\t').next().unwrap();
+        let status =
+            std::fs::read_to_string(out.join("status").join(format!("{id}.json"))).unwrap();
+        let status: serde_json::Value = serde_json::from_str(&status).unwrap();
+        assert_eq!(status["status"], "done", "{status}");
+        assert!(out
+            .join("subjects")
+            .join(id)
+            .join("logs/subject.log")
+            .is_file());
+    }
     // Nothing to redo.
     let o = snake("local", &[]);
     assert!(
@@ -494,6 +508,28 @@ fn the_snakemake_workflow_runs_locally_and_dry_runs_on_slurm() {
         "{text}"
     );
     assert!(text.contains("slurm_partition=your_partition"), "{text}");
+    // Each subject job asks for the memory `cohort resources` estimates for it, and for the
+    // cores of subject_threads.
+    let o = Command::new(exe())
+        .args(["cohort", "resources"])
+        .arg(&manifest)
+        .arg("--")
+        .args(SUBJECT_OPTIONS)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = String::from_utf8(o.stdout).unwrap();
+    let header: Vec<&str> = table.lines().next().unwrap().split('\t').collect();
+    let col = header.iter().position(|h| *h == "mem_mb").unwrap();
+    for row in table.lines().skip(1) {
+        let mem = row.split('\t').nth(col).unwrap();
+        assert!(mem.parse::<u64>().unwrap() > 0, "{table}");
+        assert!(
+            text.contains(&format!("mem_mb={mem},")),
+            "mem_mb={mem} not in\n{text}"
+        );
+    }
+    assert!(text.contains("cpus_per_task=2"), "{text}");
     assert!(!d.path().join("slurm").join("cohort.tsv").exists());
 }
 
@@ -703,4 +739,120 @@ fn a_freesurfer_subjects_dir_goes_through_manifest_run_and_classify_on_a_templat
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("two groups"), "{}", stderr(&o));
     assert!(!out.join("bad.json").exists());
+}
+
+/// The resident memory of process `pid` and all its descendants, bytes (Linux `/proc`), as
+/// Slurm's job accounting adds it up.
+fn tree_rss(pid: u32) -> u64 {
+    let rss = std::fs::read_to_string(format!("/proc/{pid}/status"))
+        .ok()
+        .and_then(|s| {
+            let l = s.lines().find(|l| l.starts_with("VmRSS:"))?.to_string();
+            l.split_whitespace().nth(1)?.parse::<u64>().ok()
+        })
+        .unwrap_or(0)
+        * 1024;
+    let children: u64 = std::fs::read_dir(format!("/proc/{pid}/task"))
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter_map(|t| std::fs::read_to_string(t.path().join("children")).ok())
+        .flat_map(|c| {
+            c.split_whitespace()
+                .filter_map(|p| p.parse::<u32>().ok())
+                .collect::<Vec<_>>()
+        })
+        .map(tree_rss)
+        .sum();
+    rss + children
+}
+
+/// Runs `cmd` and returns its exit success, wall seconds and peak resident memory of it and
+/// its children (TetGen among them), bytes, sampled every 10 ms.
+fn run_measured(cmd: &mut Command) -> (bool, f64, u64) {
+    let t = std::time::Instant::now();
+    let mut child = cmd
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let mut peak = 0;
+    loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            return (status.success(), t.elapsed().as_secs_f64(), peak);
+        }
+        peak = peak.max(tree_rss(child.id()));
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+}
+
+/// `cohort resources` asks for at least what a subject uses, and not absurdly more: on
+/// fsaverage5 with the defaults, a decimation and the small test options, the measured peak
+/// memory is below the estimated peak and above a quarter of it, and the measured time is
+/// within the time limit it requests.
+#[test]
+fn the_resource_estimate_covers_the_measured_peak_memory_and_time() {
+    if spdeshape_testkit::tetgen("the_resource_estimate_covers_the_measured_peak_memory_and_time")
+        .is_none()
+    {
+        return;
+    }
+    let d = tempfile::tempdir().unwrap();
+    let (pial, white) = (
+        data("fsaverage5/pial_right.gii.gz"),
+        data("fsaverage5/white_right.gii.gz"),
+    );
+    let manifest = d.path().join("m.tsv");
+    std::fs::write(
+        &manifest,
+        format!(
+            "id\tpial\twhite\nR\t{}\t{}\n",
+            pial.display(),
+            white.display()
+        ),
+    )
+    .unwrap();
+    let small: Vec<&str> = SUBJECT_OPTIONS.to_vec();
+    for (i, options) in [vec![], vec!["--faces", "8000"], small].iter().enumerate() {
+        let o = Command::new(exe())
+            .args(["cohort", "resources"])
+            .arg(&manifest)
+            .arg("--")
+            .args(options)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", stderr(&o));
+        let table = String::from_utf8(o.stdout).unwrap();
+        let mut lines = table.lines();
+        let header: Vec<&str> = lines.next().unwrap().split('\t').collect();
+        let row: Vec<&str> = lines.next().unwrap().split('\t').collect();
+        let cell = |name: &str| -> f64 {
+            row[header.iter().position(|h| *h == name).unwrap()]
+                .parse()
+                .unwrap()
+        };
+        let (ok, seconds, peak) = run_measured(
+            Command::new(exe())
+                .args(["--quiet", "subject", "--pial"])
+                .arg(&pial)
+                .arg("--white")
+                .arg(&white)
+                .arg("-o")
+                .arg(d.path().join(format!("run{i}")))
+                .args(options),
+        );
+        assert!(ok, "subject {options:?} failed");
+        let estimate = cell("peak_mb") * 1e6;
+        let peak = peak as f64;
+        assert!(
+            peak <= estimate && peak >= estimate / 4.0,
+            "{options:?}: measured peak {peak:.0} B against the estimate {estimate:.0} B\n{table}"
+        );
+        assert!(cell("mem_mb") * 1e6 >= estimate, "{table}");
+        assert!(
+            seconds <= cell("runtime_min") * 60.0,
+            "{options:?}: {seconds:.1} s against the limit of {} min",
+            cell("runtime_min")
+        );
+    }
 }

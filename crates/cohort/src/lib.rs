@@ -29,7 +29,10 @@ pub use classify::{
 pub use features::FeatureKind;
 pub use manifest::{Manifest, Subject};
 pub use qc::Qc;
-pub use run::{run_cohort, summarize, ChildProcess, Event, InProcess, SubjectRunner};
+pub use run::{
+    estimate_cohort, is_done, run_cohort, run_subjects, summarize, ChildProcess, Event, InProcess,
+    SubjectRun, SubjectRunner,
+};
 pub use simulate::{read_region, simulate_cohort, SimulateSettings};
 pub use stats::{group_stats, write_stats, StatsResult, StatsSettings, Written};
 pub use summary::{subject_dir, CohortRow, CohortSummary};

@@ -180,8 +180,8 @@ fn read_status(outdir: &Path, id: &str) -> Option<Status> {
     serde_json::from_slice(&std::fs::read(status_path(outdir, id)).ok()?).ok()
 }
 
-/// Runs every subject of `manifest` into `outdir` with `jobs` subjects at a time, then writes
-/// and returns the summary ([`summarize`]).
+/// Runs every subject of `manifest` into `outdir` with `jobs` subjects at a time
+/// ([`run_subjects`]), then writes and returns the summary ([`summarize`]).
 ///
 /// # Errors
 /// [`CohortError::File`] when the cohort folder cannot be created or written (before any
@@ -194,6 +194,65 @@ pub fn run_cohort(
     jobs: usize,
     observer: &(dyn Fn(&Event) + Sync),
 ) -> Result<CohortSummary, CohortError> {
+    run_subjects(manifest, outdir, runner, jobs, &[], observer)?;
+    summarize(manifest, outdir)
+}
+
+/// How one subject of [`run_subjects`] ended.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SubjectRun {
+    /// Its id.
+    pub id: String,
+    /// `None` when it is done (now, or skipped as done before); else its error, one line.
+    pub error: Option<String>,
+    /// Whether it was skipped as done before.
+    pub skipped: bool,
+}
+
+/// Whether subject `s` of a cohort in `outdir` is done for a runner with `settings`: its
+/// status record says done, with these settings and the inputs as they are now (size and
+/// modification time), and its folder holds `summary.json`. The one definition of a
+/// finished subject that [`run_subjects`] skips on (and so `cohort run`, and the workflow's
+/// rules, which run `cohort run`).
+pub fn is_done(outdir: &Path, s: &Subject, settings: &str) -> bool {
+    read_status(outdir, &s.id)
+        .is_some_and(|st| st.status == "done" && st.settings == settings && st.inputs == inputs(s))
+        && SubjectOutputs::in_folder(&subject_dir(outdir, &s.id)).is_finished()
+}
+
+/// Runs the subjects of `manifest` into `outdir/subjects/ID/` with `jobs` at a time, the
+/// subjects named in `only` (all when it is empty), writing each one's status record
+/// `outdir/status/ID.json`; a subject that [`is_done`] is skipped. Writes no summary, so
+/// that jobs running different subjects of one cohort at the same time (a workflow engine's)
+/// do not race on it. Returns one [`SubjectRun`] per subject run, in manifest order.
+///
+/// # Errors
+/// [`CohortError::Setting`] for `jobs == 0` or an id in `only` that the manifest does not
+/// have; [`CohortError::File`] when the cohort folder cannot be created or written (before
+/// any subject runs) or a status record cannot be written. Subject failures are not errors:
+/// they are in the returned list and the status records.
+pub fn run_subjects(
+    manifest: &Manifest,
+    outdir: &Path,
+    runner: &dyn SubjectRunner,
+    jobs: usize,
+    only: &[String],
+    observer: &(dyn Fn(&Event) + Sync),
+) -> Result<Vec<SubjectRun>, CohortError> {
+    if let Some(id) = only
+        .iter()
+        .find(|id| !manifest.subjects.iter().any(|s| &s.id == *id))
+    {
+        return Err(CohortError::Setting(format!(
+            "subject {id} is not in {} (check the id column)",
+            manifest.path.display()
+        )));
+    }
+    let chosen: Vec<&Subject> = manifest
+        .subjects
+        .iter()
+        .filter(|s| only.is_empty() || only.contains(&s.id))
+        .collect();
     if jobs == 0 {
         return Err(CohortError::Setting("--jobs must be at least 1".into()));
     }
@@ -205,18 +264,20 @@ pub fn run_cohort(
     spdeshape_io::write_bytes(&outdir.join("status").join(".writable"), b"")?;
     let settings = runner.settings();
     let next = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<SubjectRun>>> = Mutex::new(vec![None; chosen.len()]);
     let first_error: Mutex<Option<CohortError>> = Mutex::new(None);
     let work = || loop {
         let i = next.fetch_add(1, Ordering::SeqCst);
-        let Some(s) = manifest.subjects.get(i) else {
+        let Some(&s) = chosen.get(i) else {
             break;
         };
         let dir = subject_dir(outdir, &s.id);
-        let inp = inputs(s);
-        let done = read_status(outdir, &s.id)
-            .is_some_and(|st| st.status == "done" && st.settings == settings && st.inputs == inp)
-            && SubjectOutputs::in_folder(&dir).is_finished();
-        if done {
+        if is_done(outdir, s, &settings) {
+            results.lock().unwrap_or_else(|p| p.into_inner())[i] = Some(SubjectRun {
+                id: s.id.clone(),
+                error: None,
+                skipped: true,
+            });
             observer(&Event::Done {
                 id: &s.id,
                 ok: true,
@@ -247,8 +308,13 @@ pub fn run_cohort(
             seconds,
             error: res.as_ref().err().map(|e| e.replace('\n', " ")),
             settings: settings.clone(),
-            inputs: inp,
+            inputs: inputs(s),
         };
+        results.lock().unwrap_or_else(|p| p.into_inner())[i] = Some(SubjectRun {
+            id: s.id.clone(),
+            error: st.error.clone(),
+            skipped: false,
+        });
         let path = status_path(outdir, &s.id);
         if let Err(e) = crate::write_json(&path, &st) {
             first_error
@@ -264,14 +330,19 @@ pub fn run_cohort(
         });
     };
     std::thread::scope(|sc| {
-        for _ in 0..jobs.min(manifest.subjects.len()) {
+        for _ in 0..jobs.min(chosen.len()) {
             sc.spawn(work);
         }
     });
     if let Some(e) = first_error.into_inner().unwrap_or_else(|p| p.into_inner()) {
         return Err(e);
     }
-    summarize(manifest, outdir)
+    Ok(results
+        .into_inner()
+        .unwrap_or_else(|p| p.into_inner())
+        .into_iter()
+        .flatten()
+        .collect())
 }
 
 /// The cohort summary of `outdir` for `manifest`, from the status records and the subject
@@ -360,4 +431,27 @@ fn summary_seconds(dir: &Path) -> f64 {
         .and_then(|b| serde_json::from_slice::<serde_json::Value>(&b).ok())
         .and_then(|v| v["seconds"].as_f64())
         .unwrap_or(0.0)
+}
+
+/// The estimated needs ([`spdeshape_pipeline::estimate_resources`]) of every subject of
+/// `manifest` run with `template`'s settings (its surfaces and mask replaced by each
+/// subject's), in manifest order, the surfaces read in parallel; a subject whose surfaces
+/// cannot be read has its error (one line) in place of an estimate.
+pub fn estimate_cohort(
+    manifest: &Manifest,
+    template: &SubjectSettings,
+) -> Vec<(String, Result<spdeshape_pipeline::SubjectResources, String>)> {
+    use rayon::prelude::*;
+    manifest
+        .subjects
+        .par_iter()
+        .map(|subject| {
+            let mut s = template.clone();
+            s.pial = subject.pial.clone();
+            s.white = subject.white.clone();
+            s.gm.mask = subject.mask.clone();
+            let r = spdeshape_pipeline::estimate_resources(&s).map_err(|e| e.to_string());
+            (subject.id.clone(), r)
+        })
+        .collect()
 }

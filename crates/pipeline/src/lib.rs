@@ -25,6 +25,7 @@ pub mod operators;
 pub mod picture;
 pub mod repair;
 pub mod report;
+pub mod resources;
 pub mod sidecar;
 pub mod subject;
 pub mod thickness;
@@ -37,5 +38,6 @@ pub use gm::{
 pub use landmarks::{landmark_fields, landmark_settings, read_selection, write_selection};
 pub use layout::{StageRecord, SubjectOutputs, Summary};
 pub use operators::{heat_geodesics, operators};
+pub use resources::{estimate_resources, SubjectResources};
 pub use subject::{run_subject, SubjectSettings};
 pub use thickness::{Sides, Thickness, ThicknessEstimator, ThicknessMethod};
