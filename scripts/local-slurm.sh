@@ -238,6 +238,8 @@ prepare() {
     [ -n "$c" ] && [ -x "$c" ] && smk=$c
   done
   [ -n "$smk" ] && [ -x "$smk" ] || die "no snakemake with the Slurm plugin: pip install snakemake snakemake-executor-plugin-slurm, or set SNAKEMAKE"
+  py=$(dirname "$smk")/python
+  [ -x "$py" ] || py=python3
   up >/dev/null
   export SLURM_CONF
   SLURM_CONF=$(conf)
@@ -254,20 +256,37 @@ prepare() {
       echo 'subject_options: "--max-volume 20 -k 12 --landmarks 20"'
       echo 'classify_options: "--features thickness --landmarks 0 --groups AD,CU --folds 2 --repeats 1"'
       echo "subject_threads: 1"
-      echo "subject_mem_mb: 2000"
-      echo "subject_runtime: 10"
     } >"$DIR/$name.yaml"
   done
 }
 
-# Runs the workflow of config $1 through profile $2 (more snakemake options after them).
-workflow() {
+# Sets `cmd` to the Snakemake call for config $1 through profile $2 (more snakemake options
+# after them).
+workflow_cmd() {
   local name=$1 profile=$2
   shift 2
-  local extra=()
-  [ "$profile" = slurm ] && extra=(--default-resources slurm_account=root slurm_partition=local)
-  (cd "$DIR" && "$smk" -s "$root/workflow/Snakefile" --configfile "$DIR/$name.yaml" \
-    --profile "$root/workflow/profiles/$profile" "${extra[@]}" --cores 2 "$@")
+  cmd=("$smk" -s "$root/workflow/Snakefile" --configfile "$DIR/$name.yaml"
+    --profile "$root/workflow/profiles/$profile" --cores 2)
+  # The first status check after 5 s, not 40: these jobs take seconds.
+  [ "$profile" = slurm ] && cmd+=(--default-resources slurm_account=root slurm_partition=local
+    --slurm-init-seconds-before-status-checks 5)
+  cmd+=("$@")
+}
+
+# Runs the workflow of config $1 through profile $2 (more snakemake options after them).
+workflow() {
+  workflow_cmd "$@"
+  (cd "$DIR" && exec "${cmd[@]}")
+}
+
+# Starts the workflow of config $1 in the background, its output into $DIR/$1.log, its pid
+# in `smk_pid`; with job control on, so that it takes SIGINT as from a terminal.
+workflow_bg() {
+  workflow_cmd "$1" slurm
+  set -m
+  (cd "$DIR" && exec "${cmd[@]}") >>"$DIR/$1.log" 2>&1 &
+  smk_pid=$!
+  set +m
 }
 
 # The Slurm jobs since $1: "JOBID STATE COMMENT" lines.
@@ -299,10 +318,105 @@ demo() {
   say "demo: 5 Slurm jobs completed, and the results equal the local profile's ($DIR)"
 }
 
+# The id in a job's comment (rule_subject_wildcards_ID): "JOBID STATE ID" lines of the
+# subject jobs since $1.
+subject_jobs_since() { jobs_since "$1" | sed -n 's/ rule_subject_wildcards_\(.*\)$/ \1/p'; }
+
+# Waits up to $2 seconds for the file $1.
+wait_file() { wait_for "[ -e '$1' ]" "$2"; }
+
+# The three faults of a real cluster, each on the local one (docs/cohorts.md, "Running on a
+# Slurm cluster"):
+#   1. a subject job killed by scancel after its mesh stage is retried, and the rerun
+#      resumes (its summary says the mesh stage did not run again);
+#   2. a subject job over its memory limit fails, and Snakemake's error names the subject;
+#   3. a workflow interrupted (SIGINT) and started again submits only the subjects that had
+#      not completed, and the cohort job.
+faults() {
+  [ -n "${1:-}" ] || die "usage: scripts/local-slurm.sh faults DIR"
+  prepare "$1" cancel memory interrupt
+  rm -rf "$DIR/cancel" "$DIR/memory" "$DIR/interrupt" "$DIR"/{cancel,memory,interrupt}.log
+  local since id job ids first n
+  ids=$(cut -f1 "$DIR/sim/manifest.tsv" | tail -n +2)
+  first=$(echo "$ids" | head -1)
+  # 1. scancel. Heavier options after the mesh (more pairs) leave time to cancel the job
+  # between its mesh stage and its end.
+  sed -i 's/^subject_options: .*/subject_options: "--max-volume 20 -k 150 --landmarks 100"/' "$DIR/cancel.yaml"
+  since=$(date +%Y-%m-%dT%H:%M:%S)
+  say "fault 1: scancel of subject $first after its mesh stage"
+  local smk_pid
+  workflow_bg cancel
+  wait_file "$DIR/cancel/subjects/$first/gm.json" 300 || die "subject $first did not mesh; see $DIR/cancel.log"
+  # sacct has a job's comment once it ended; squeue has it while it runs.
+  job=$(squeue -h -t RUNNING -o '%i %k' | awk -v c="rule_subject_wildcards_$first" '$2 == c {print $1}' | head -1)
+  [ -n "$job" ] || die "no running job of subject $first in squeue"
+  scancel "$job"
+  wait "$smk_pid" || die "the workflow did not recover from the cancelled job $job; see $DIR/cancel.log"
+  subject_jobs_since "$since" | awk -v id="$first" '$NF == id' | sort -n >"$DIR/cancel.jobs"
+  grep -q "^$job CANCELLED" "$DIR/cancel.jobs" || die "job $job is not CANCELLED in sacct: $(cat "$DIR/cancel.jobs")"
+  grep -q " COMPLETED $first\$" "$DIR/cancel.jobs" || die "subject $first was not run again to completion: $(cat "$DIR/cancel.jobs")"
+  "$py" - "$DIR/cancel/subjects/$first/summary.json" <<'PY' || die "subject $first's rerun did not resume its mesh stage"
+import json, sys
+stages = {s["stage"]: s for s in json.load(open(sys.argv[1]))["stages"]}
+sys.exit(0 if stages["gm-mesh"]["ran"] is False and stages["spectrum"]["ran"] is True else 1)
+PY
+  say "fault 1: job $job CANCELLED, retried as $(awk '$2 == "COMPLETED" {print $1}' "$DIR/cancel.jobs"), the mesh stage resumed"
+  # 2. Over the memory limit: 40 MB, one attempt.
+  since=$(date +%Y-%m-%dT%H:%M:%S)
+  say "fault 2: subject $first with 40 MB"
+  if workflow memory slurm --retries 0 --config subject_mem_mb=40 -- "$DIR/memory/subjects/$first/summary.json" >"$DIR/memory.log" 2>&1; then
+    die "subject $first ran in 40 MB; see $DIR/memory.log"
+  fi
+  job=$(subject_jobs_since "$since" | awk -v id="$first" '$NF == id {print $1 " " $2}' | head -1)
+  case "$job" in
+    *" OUT_OF_MEMORY"|*" FAILED") ;;
+    *) die "the job of subject $first over its memory limit is '$job' in sacct" ;;
+  esac
+  grep -q "Error in rule subject" "$DIR/memory.log" && grep -q "id=$first" "$DIR/memory.log" \
+    || die "Snakemake's error does not name subject $first; see $DIR/memory.log"
+  local why
+  why=$(grep -hs "exceeded memory limit" "$DIR/.snakemake/slurm_logs/rule_subject/$first/${job%% *}.log" | head -1)
+  [ -n "$why" ] || die "the Slurm log of job ${job%% *} (named in Snakemake's error) does not say it exceeded its memory"
+  say "fault 2: job $job, reported by Snakemake as subject $first; its Slurm log: ${why#*error: }"
+  # 3. Interrupted once the first subject completed, then started again.
+  since=$(date +%Y-%m-%dT%H:%M:%S)
+  say "fault 3: interrupt after the first subject, then restart"
+  workflow_bg interrupt
+  wait_for "subject_jobs_since $since | grep -q ' COMPLETED '" 300 || die "no subject completed; see $DIR/interrupt.log"
+  kill -INT "$smk_pid"
+  wait "$smk_pid" || true
+  wait_for "! squeue -h | grep -q ." 60 || die "jobs still queued after the interrupt: $(squeue -h)"
+  # Finished as `cohort run` counts it (a job cancelled as it ended may have finished).
+  "$py" - "$DIR/interrupt" $ids >"$DIR/interrupt.done" <<'PY'
+import json, os, sys
+out = sys.argv[1]
+for i in sys.argv[2:]:
+    try:
+        st = json.load(open(os.path.join(out, "status", i + ".json")))["status"]
+    except OSError:
+        continue
+    if st == "done" and os.path.isfile(os.path.join(out, "subjects", i, "summary.json")):
+        print(i)
+PY
+  n=$(grep -c . "$DIR/interrupt.done" || true)
+  [ "$n" -ge 1 ] && [ "$n" -lt 4 ] || die "expected 1-3 subjects finished before the interrupt, found $n"
+  since=$(date +%Y-%m-%dT%H:%M:%S)
+  sleep 1
+  workflow interrupt slurm >>"$DIR/interrupt.log" 2>&1 || die "the restarted workflow failed; see $DIR/interrupt.log"
+  subject_jobs_since "$since" | awk '{print $NF}' | sort >"$DIR/interrupt.rerun"
+  echo "$ids" | sort | comm -23 - <(sort "$DIR/interrupt.done") >"$DIR/interrupt.expected"
+  cmp -s "$DIR/interrupt.rerun" "$DIR/interrupt.expected" \
+    || die "the restart submitted subjects [$(tr '\n' ' ' <"$DIR/interrupt.rerun")], expected the unfinished [$(tr '\n' ' ' <"$DIR/interrupt.expected")]"
+  [ "$(jobs_since "$since" | grep -c ' rule_cohort')" -eq 1 ] || die "the restart did not run the cohort job once"
+  say "fault 3: $n subjects finished before the interrupt; the restart submitted only [$(tr '\n' ' ' <"$DIR/interrupt.rerun")] and the cohort job"
+  say "faults: all three passed ($DIR)"
+}
+
 case "${1:-}" in
   up) up ;;
   down) down ;;
   env) echo "export SLURM_CONF=$(conf)" ;;
   demo) demo "${2:-}" ;;
-  *) die "usage: scripts/local-slurm.sh up|down|env|demo DIR" ;;
+  faults) faults "${2:-}" ;;
+  *) die "usage: scripts/local-slurm.sh up|down|env|demo DIR|faults DIR" ;;
 esac
