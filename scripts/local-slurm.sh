@@ -106,6 +106,11 @@ StoragePass=local-slurm
 StorageLoc=slurm_acct_db
 EOF
   $SUDO chmod 600 "$STATE/etc/slurmdbd.conf"
+  if [ -S /run/munge/munge.socket.2 ] && [ ! -L /run/munge/munge.socket.2 ] && $SUDO test -s /etc/munge/munge.key; then
+    # The system's munged (started by its package, say) owns MUNGE's default socket, which
+    # Slurm 22.05 uses for slurmdbd whatever AuthInfo says: share its key.
+    $SUDO install -m 400 /etc/munge/munge.key "$STATE/munge/munge.key"
+  fi
   [ -s "$STATE/munge/munge.key" ] || $SUDO sh -c "dd if=/dev/urandom bs=1 count=1024 of='$STATE/munge/munge.key' 2>/dev/null"
   $SUDO chmod 400 "$STATE/munge/munge.key"
 }
@@ -156,7 +161,7 @@ up() {
     $SUDO ln -sfn "$STATE/munge/munge.socket" /run/munge/munge.socket.2
     $SUDO touch "$STATE/run/munge-link"
   else
-    say "a MUNGE daemon already owns /run/munge/munge.socket.2: its key must be $STATE/munge/munge.key for slurmdbd to accept this cluster"
+    say "the system's MUNGE daemon owns /run/munge/munge.socket.2; this cluster shares its key (/etc/munge/munge.key)"
   fi
   if [ ! -d "$STATE/mysql/mysql" ]; then
     $SUDO mariadb-install-db --datadir="$STATE/mysql/data" --user=root --auth-root-authentication-method=socket \
