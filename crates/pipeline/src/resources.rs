@@ -19,7 +19,7 @@ use crate::gm::read_surface;
 use crate::{PipelineError, SubjectSettings};
 
 /// Tets per shell surface vertex: the mesh grows faster than its boundary as the boundary
-/// triangles shrink against the thickness (measured 3.4 on fsaverage5, 4.0 / 5.5 / 7.9 on
+/// triangles shrink against the thickness (measured 3.2 on fsaverage5, 3.9 / 5.4 / 7.7 on
 /// pycortex S1 at 40k / 120k faces / full resolution), so this is the largest, and a
 /// little more.
 pub const TETS_PER_BOUNDARY_VERTEX: f64 = 9.0;
@@ -43,8 +43,6 @@ pub struct SubjectResources {
     pub surface_vertices: usize,
     /// Shell surface vertices after the decimation (`B`, both surfaces).
     pub boundary_vertices: usize,
-    /// Shell volume (`V`, the units of the surfaces cubed).
-    pub shell_volume: f64,
     /// Estimated tets of the gray-matter mesh (`T`).
     pub tets: usize,
     /// Estimated peak resident memory of the whole run, bytes (TetGen's child process
@@ -71,23 +69,8 @@ impl SubjectResources {
     }
 }
 
-/// Signed volume enclosed by a closed triangle surface (divergence theorem:
-/// `Σ p₀ · (p₁ × p₂) / 6` over the faces); positive for outward-facing triangles.
-fn signed_volume(m: &spdeshape_mesh::TriMesh) -> f64 {
-    let v = m.vertices();
-    m.faces()
-        .iter()
-        .map(|f| {
-            let [a, b, c] = f.map(|i| v[i as usize]);
-            (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
-                + a[2] * (b[0] * c[1] - b[1] * c[0]))
-                / 6.0
-        })
-        .sum()
-}
-
 /// Estimates the needs of the subject of `s` (its pial and white surfaces, with its
-/// decimation target, volume bound and eigenpair count) by reading the two surfaces; see
+/// decimation target and eigenpair count) by reading the two surfaces; see
 /// the module's documentation for the model.
 ///
 /// # Errors
@@ -119,7 +102,6 @@ fn estimate_from(
     // A closed surface of F triangles has F/2 + 2 vertices (genus 0).
     let kept = s.gm.faces.map_or(faces, |f| f.min(faces));
     let boundary = 2 * (kept.div_ceil(2) + 2).min(pial.n_vertices());
-    let volume = (signed_volume(pial).abs() - signed_volume(white).abs()).abs();
     let removed = (2 * pial.n_vertices()).saturating_sub(boundary) as f64;
     let tets = TETS_PER_BOUNDARY_VERTEX * boundary as f64;
     let extra_pairs = s.eigenpairs.saturating_sub(50) as f64;
@@ -127,7 +109,6 @@ fn estimate_from(
     Ok(SubjectResources {
         surface_vertices: pial.n_vertices(),
         boundary_vertices: boundary,
-        shell_volume: volume,
         tets: tets.round() as usize,
         peak_bytes: peak.round() as u64,
         seconds: SECONDS_BASE + SECONDS_PER_TET * tets + SECONDS_PER_COLLAPSE * removed,
