@@ -39,6 +39,11 @@ library_enum!(
     ModelArg => spdeshape_gp::ModelKind
 );
 
+library_enum!(
+    /// The point network of NN + GP.
+    NetworkArg => spdeshape_gp::NetworkKind
+);
+
 /// Model and training options shared by `gp train` and `gp cv`.
 #[derive(Args, Clone)]
 pub struct ModelArgs {
@@ -92,7 +97,11 @@ pub struct ModelArgs {
     /// Seed of k-means, the minibatch order and every draw.
     #[arg(long, default_value_t = ProblemSettings::default().training.seed)]
     seed: u64,
-    /// NN + GP: width of the point network's first layer.
+    /// NN + GP: the point network.
+    #[arg(long, value_enum, default_value_t = NetworkArg(ProblemSettings::default().network))]
+    network: NetworkArg,
+    /// NN + GP: width of the point network's first layer (PointNet), its base width h
+    /// (PointNet++).
     #[arg(long, default_value_t = ProblemSettings::default().hidden)]
     hidden: usize,
     /// NN + GP: features the point network gives the GP layers.
@@ -228,6 +237,7 @@ fn problem(m: &ModelArgs, n: usize, d: usize, features: &Path) -> Result<Problem
         },
         likelihood_samples: m.likelihood_samples,
         noise: m.noise,
+        network: m.network.into(),
         hidden: m.hidden,
         net_features: m.net_features,
     };

@@ -327,6 +327,46 @@ fn simulate_shapes_writes_a_labelled_feature_set_that_gp_trains_on() {
         .collect();
     assert_eq!(rows[0], "row\tlabel\tp_blobby\tp_cow");
     assert_eq!(rows.len(), 9);
+    // The same with PointNet++ (`--network pointnet2`): its kind in the file, predictions.
+    let nn2 = dir.path().join("nn2.json");
+    ok(&run(&[
+        &"gp",
+        &"train",
+        &out.join("points.npy"),
+        &"--labels",
+        &out.join("labels.txt"),
+        &"--model",
+        &"nn-gp",
+        &"--network",
+        &"pointnet2",
+        &"--inducing",
+        &"4",
+        &"--hidden",
+        &"8",
+        &"--net-features",
+        &"4",
+        &"--epochs",
+        &"4",
+        &"--batch-size",
+        &"4",
+        &"-o",
+        &nn2,
+        &"-q",
+    ]));
+    let model_json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(&nn2).unwrap()).unwrap();
+    assert_eq!(model_json["network"]["spec"]["kind"], "pointnet2");
+    let pred2 = dir.path().join("nn2.tsv");
+    ok(&run(&[
+        &"gp",
+        &"predict",
+        &nn2,
+        &out.join("points.npy"),
+        &"-o",
+        &pred2,
+        &"-q",
+    ]));
+    assert_eq!(std::fs::read_to_string(&pred2).unwrap().lines().count(), 9);
     let bad_pred = dir.path().join("bad.tsv");
     let e = err(&run(&[
         &"gp",

@@ -175,9 +175,12 @@ fn a_point_network_with_a_gac_gp_layer_classifies_sampled_clouds() {
                 ..spec.clone()
             },
             &xtr,
-            s.points,
-            32,
-            16,
+            spdeshape_gp::NetworkSpec {
+                kind: Default::default(),
+                points: s.points,
+                hidden: 32,
+                features: 16,
+            },
         )
         .unwrap();
         let opts = TrainOptions {

@@ -6,7 +6,7 @@ use faer::{Mat, MatRef};
 use spdeshape_learn::{Estimator, LearnError, Predictor};
 
 use crate::model::{DeepGp, ModelFile, ModelSpec, Prediction, Targets, Task, TrainOptions};
-use crate::nn::{NetworkFile, NetworkSpec, NnGp, PointNet};
+use crate::nn::{Network, NetworkFile, NetworkSpec, NnGp};
 use crate::GpError;
 use serde::{Deserialize, Serialize};
 
@@ -58,7 +58,7 @@ pub struct Trained {
     pub model: DeepGp,
     /// NN + GP: the point network before the GP layers and its shape (inputs are then clouds,
     /// `3P` values per row).
-    pub network: Option<(NetworkSpec, PointNet)>,
+    pub network: Option<(NetworkSpec, Network)>,
     /// Input standardization fitted on the training rows.
     pub standardize: Option<Standardize>,
     /// Class names in class order (classification), empty for regression.
@@ -138,7 +138,7 @@ impl Trained {
         training: &TrainOptions,
         progress: &mut dyn FnMut(usize, f64),
     ) -> Result<Self, GpError> {
-        let mut model = NnGp::build(spec, clouds, net.points, net.hidden, net.features)?;
+        let mut model = NnGp::build(spec, clouds, net)?;
         let mut seconds = Vec::with_capacity(training.epochs);
         let mut last = std::time::Instant::now();
         let elbo = model.train(clouds, y, training, &mut |e, v| {
@@ -146,7 +146,7 @@ impl Trained {
             last = std::time::Instant::now();
             progress(e, v);
         })?;
-        let (net_params, gp, _) = model.into_parts();
+        let (net_params, _, gp) = model.into_parts();
         Ok(Self {
             model: gp,
             network: Some((net, net_params)),
@@ -202,7 +202,7 @@ impl Trained {
             training: self.training.clone(),
             elbo: self.elbo.clone(),
             network: match &self.network {
-                Some((spec, net)) => Some(net.to_file(spec.points)?),
+                Some((spec, net)) => Some(net.to_file(spec)?),
                 None => None,
             },
         })
@@ -225,7 +225,7 @@ impl Trained {
                         "an NN + GP model has no input standardization".into(),
                     ));
                 }
-                Some((nf.spec, PointNet::from_file(nf)?))
+                Some((nf.spec, Network::from_file(nf)?))
             }
             None => None,
         };

@@ -29,6 +29,7 @@ pub mod linalg;
 pub mod model;
 pub mod nn;
 pub mod param;
+pub mod pointnet2;
 pub mod problem;
 
 pub use fit::{class_indices, GpClassifier, Standardize, Trained, TrainedFile};
@@ -39,7 +40,8 @@ pub use model::{
     format_layers, parse_layers, DeepGp, History, LayerSpec, ModelFile, ModelSpec, Prediction,
     Targets, Task, TrainOptions,
 };
-pub use nn::{NetworkFile, NetworkSpec, NnGp, PointNet};
+pub use nn::{Network, NetworkFile, NetworkKind, NetworkSpec, NnGp, PointNet};
+pub use pointnet2::{ball_query, farthest_points, Groups, PointNet2};
 pub use problem::{parse_lr_drop, ModelKind, Problem, ProblemSettings, TaskKind};
 
 /// What can go wrong in this crate.

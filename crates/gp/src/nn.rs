@@ -11,6 +11,7 @@
 use crate::likelihood::normal;
 use crate::model::{DeepGp, ModelSpec, Prediction, Targets, TrainOptions};
 use crate::param::{restore, store, Adam, Named, StoredParam};
+use crate::pointnet2::{Groups, PointNet2};
 use crate::GpError;
 use candle_core::{DType, Device, Tensor, Var};
 use rand::seq::SliceRandom;
@@ -18,14 +19,35 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-/// The shape of an NN + GP model's network: points per cloud and the perceptron's widths.
+/// The point network of NN + GP.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum NetworkKind {
+    /// PointNet's core ([`PointNet`]): a shared two-layer perceptron on every point and the
+    /// maximum over the points.
+    #[default]
+    PointNet,
+    /// PointNet++ ([`PointNet2`]): two set-abstraction levels (farthest-point sampling, ball
+    /// query, a perceptron on local coordinates and a maximum per group) and a global one.
+    PointNet2,
+}
+
+spdeshape_names::named!(NetworkKind, "network" {
+    NetworkKind::PointNet => "pointnet": "PointNet's core: a shared perceptron `3 → --hidden → --net-features` on every point, then the maximum over the points",
+    NetworkKind::PointNet2 => "pointnet2": "PointNet++ (single-scale grouping, after Qi et al. 2017b, scaled down): two set-abstraction levels of P/2 and P/8 farthest-point centroids, ball queries of 16 points within 0.4 and 0.8 (units of the cloud's RMS radius), perceptrons [h/2, h] and [h, 2h] on local coordinates with a maximum per group, then a global perceptron [2h, F] (its last layer linear) and the maximum",
+});
+
+/// The shape of an NN + GP model's network: its kind, points per cloud and widths.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct NetworkSpec {
+    /// PointNet or PointNet++ (model files without it hold a PointNet).
+    #[serde(default)]
+    pub kind: NetworkKind,
     /// Points per cloud (`P`); a cloud is `3P` values, `x, y, z` of each point in turn.
     pub points: usize,
-    /// Width of the perceptron's first layer.
+    /// Width of the perceptron's first layer (PointNet), the base width `h` (PointNet++).
     pub hidden: usize,
-    /// Width of its second layer: the features the GP layers see.
+    /// Features the GP layers see.
     pub features: usize,
 }
 
@@ -34,8 +56,127 @@ pub struct NetworkSpec {
 pub struct NetworkFile {
     /// The shape.
     pub spec: NetworkSpec,
-    /// `w1` (`3 × hidden`), `b1`, `w2` (`hidden × features`), `b2`.
+    /// PointNet: `w1` (`3 × hidden`), `b1`, `w2` (`hidden × features`), `b2`. PointNet++:
+    /// [`PointNet2::shapes`].
     pub params: Vec<StoredParam>,
+}
+
+/// A point network of either kind.
+pub enum Network {
+    /// PointNet's core.
+    PointNet(PointNet),
+    /// PointNet++.
+    PointNet2(PointNet2),
+}
+
+impl Network {
+    /// The network of `spec` with He-normal weights from `seed`.
+    pub fn new(spec: &NetworkSpec, seed: u64, device: &Device) -> Result<Self, GpError> {
+        Ok(match spec.kind {
+            NetworkKind::PointNet => {
+                Network::PointNet(PointNet::new(spec.hidden, spec.features, seed, device)?)
+            }
+            NetworkKind::PointNet2 => {
+                Network::PointNet2(PointNet2::new(spec.hidden, spec.features, seed, device)?)
+            }
+        })
+    }
+
+    /// The network of a model file, each stored parameter's shape checked first.
+    pub fn from_file(file: &NetworkFile) -> Result<Self, GpError> {
+        match file.spec.kind {
+            NetworkKind::PointNet => Ok(Network::PointNet(PointNet::from_file(file)?)),
+            NetworkKind::PointNet2 => {
+                let NetworkSpec {
+                    points,
+                    hidden,
+                    features,
+                    ..
+                } = file.spec;
+                if points == 0 || hidden == 0 || features == 0 || hidden > 1 << 16 {
+                    return Err(GpError::Model(format!(
+                        "the network has {points} points, {hidden} hidden and {features} feature widths; all must be positive (hidden at most 65536)"
+                    )));
+                }
+                for (name, shape) in PointNet2::shapes(hidden, features) {
+                    let Some(p) = file.params.iter().find(|p| p.name == name) else {
+                        return Err(GpError::Model(format!("the network has no `{name}`")));
+                    };
+                    if p.shape != shape || p.values.len() != shape.iter().product::<usize>() {
+                        return Err(GpError::Model(format!(
+                            "the network's `{name}` has the shape {:?} and {} values, not {shape:?}",
+                            p.shape,
+                            p.values.len()
+                        )));
+                    }
+                }
+                let net = PointNet2::new(hidden, features, 0, &Device::Cpu)?;
+                let mut vars = Vec::new();
+                net.named("", &mut vars);
+                restore(&vars, &file.params).map_err(GpError::Model)?;
+                Ok(Network::PointNet2(net))
+            }
+        }
+    }
+
+    /// The parameters for a model file.
+    pub fn to_file(&self, spec: &NetworkSpec) -> Result<NetworkFile, GpError> {
+        match self {
+            Network::PointNet(n) => n.to_file(spec.points),
+            Network::PointNet2(n) => {
+                let mut vars = Vec::new();
+                n.named("", &mut vars);
+                Ok(NetworkFile {
+                    spec: *spec,
+                    params: store(&vars)?,
+                })
+            }
+        }
+    }
+
+    /// What the forward pass needs besides the points: PointNet++'s groups of each of the
+    /// normalized clouds (`n × P × 3`); nothing for PointNet.
+    pub fn groups_of(&self, normalized: &[f64], points: usize) -> Vec<Groups> {
+        match self {
+            Network::PointNet(_) => Vec::new(),
+            Network::PointNet2(_) => normalized
+                .chunks(3 * points)
+                .map(|c| {
+                    let x: Vec<[f64; 3]> = c.chunks(3).map(|q| [q[0], q[1], q[2]]).collect();
+                    Groups::of(&x)
+                })
+                .collect(),
+        }
+    }
+
+    /// Features of `B` normalized clouds (`B × P × 3`, with their [`Network::groups_of`]):
+    /// `B × features`.
+    pub fn forward(&self, clouds: &Tensor, groups: &[&Groups]) -> Result<Tensor, GpError> {
+        match self {
+            Network::PointNet(n) => n.forward(clouds),
+            Network::PointNet2(n) => n.forward(clouds, groups),
+        }
+    }
+
+    /// Features of clouds (`n × P × 3` values, normalized here by [`normalize_clouds`]),
+    /// `n × features`, row-major.
+    pub fn features_of(&self, clouds: &[f64], points: usize) -> Result<Vec<f64>, GpError> {
+        let c = normalize_clouds(clouds, points)?;
+        let n = c.len() / (3 * points);
+        let groups = self.groups_of(&c, points);
+        let g: Vec<&Groups> = groups.iter().collect();
+        let t = Tensor::from_vec(c, (n, points, 3), &Device::Cpu)?;
+        Ok(self.forward(&t, &g)?.flatten_all()?.to_vec1::<f64>()?)
+    }
+}
+
+impl Named for Network {
+    fn named(&self, prefix: &str, out: &mut Vec<(String, Var)>) {
+        match self {
+            Network::PointNet(n) => n.named(prefix, out),
+            Network::PointNet2(n) => n.named(prefix, out),
+        }
+    }
 }
 
 /// The shared perceptron and max pooling.
@@ -77,6 +218,7 @@ impl PointNet {
             points,
             hidden,
             features,
+            ..
         } = file.spec;
         if points == 0 || hidden == 0 || features == 0 {
             return Err(GpError::Model(format!(
@@ -114,6 +256,7 @@ impl PointNet {
         let dims = self.w2.as_tensor().dims();
         Ok(NetworkFile {
             spec: NetworkSpec {
+                kind: NetworkKind::PointNet,
                 points,
                 hidden: dims[0],
                 features: dims[1],
@@ -232,33 +375,29 @@ pub fn normalize_clouds(clouds: &[f64], p: usize) -> Result<Vec<f64>, GpError> {
 
 /// A point-set network followed by GP layers.
 pub struct NnGp {
-    net: PointNet,
+    net: Network,
+    spec: NetworkSpec,
     gp: DeepGp,
-    points: usize,
     device: Device,
 }
 
 impl NnGp {
-    /// Builds the network (`hidden`, `features` widths, seed `spec.seed`) and the GP layers on
-    /// the initial features of the `n × points × 3` training clouds.
-    pub fn build(
-        spec: ModelSpec,
-        clouds: &[f64],
-        points: usize,
-        hidden: usize,
-        features: usize,
-    ) -> Result<Self, GpError> {
+    /// Builds the network of `net` (seed `spec.seed`) and the GP layers on the initial
+    /// features of the `n × net.points × 3` training clouds.
+    pub fn build(spec: ModelSpec, clouds: &[f64], net: NetworkSpec) -> Result<Self, GpError> {
         let device = Device::Cpu;
-        let c = normalize_clouds(clouds, points)?;
-        let n = c.len() / (3 * points);
-        let net = PointNet::new(hidden, features, spec.seed ^ 0x6e6e, &device)?;
-        let f = net.forward(&Tensor::from_vec(c, (n, points, 3), &device)?)?;
+        let c = normalize_clouds(clouds, net.points)?;
+        let n = c.len() / (3 * net.points);
+        let network = Network::new(&net, spec.seed ^ 0x6e6e, &device)?;
+        let groups = network.groups_of(&c, net.points);
+        let g: Vec<&Groups> = groups.iter().collect();
+        let f = network.forward(&Tensor::from_vec(c, (n, net.points, 3), &device)?, &g)?;
         let fv = f.flatten_all()?.to_vec1::<f64>()?;
-        let gp = DeepGp::build(spec, &fv, features)?;
+        let gp = DeepGp::build(spec, &fv, net.features)?;
         Ok(Self {
-            net,
+            net: network,
+            spec: net,
             gp,
-            points,
             device,
         })
     }
@@ -268,15 +407,17 @@ impl NnGp {
         &self.gp
     }
 
-    /// The network, the GP layers and the points per cloud.
-    pub fn into_parts(self) -> (PointNet, DeepGp, usize) {
-        (self.net, self.gp, self.points)
+    /// The network, its shape and the GP layers.
+    pub fn into_parts(self) -> (Network, NetworkSpec, DeepGp) {
+        (self.net, self.spec, self.gp)
     }
 
-    fn clouds(&self, clouds: &[f64]) -> Result<(Tensor, usize), GpError> {
-        let c = normalize_clouds(clouds, self.points)?;
-        let n = c.len() / (3 * self.points);
-        Ok((Tensor::from_vec(c, (n, self.points, 3), &self.device)?, n))
+    fn clouds(&self, clouds: &[f64]) -> Result<(Tensor, Vec<Groups>, usize), GpError> {
+        let p = self.spec.points;
+        let c = normalize_clouds(clouds, p)?;
+        let n = c.len() / (3 * p);
+        let groups = self.net.groups_of(&c, p);
+        Ok((Tensor::from_vec(c, (n, p, 3), &self.device)?, groups, n))
     }
 
     /// Trains the network and the GP layers jointly (Adam on the negative ELBO);
@@ -288,7 +429,7 @@ impl NnGp {
         opts: &TrainOptions,
         progress: &mut dyn FnMut(usize, f64),
     ) -> Result<Vec<f64>, GpError> {
-        let (ct, n) = self.clouds(clouds)?;
+        let (ct, groups, n) = self.clouds(clouds)?;
         if labels.len() != n {
             return Err(GpError::Parameter(format!(
                 "{} labels for {n} clouds",
@@ -321,7 +462,11 @@ impl NnGp {
             let (mut total, mut batches) = (0.0, 0);
             for chunk in order.chunks(opts.batch_size.clamp(1, n)) {
                 let idx = Tensor::from_slice(chunk, chunk.len(), &self.device)?;
-                let f = self.net.forward(&ct.index_select(&idx, 0)?)?;
+                let g: Vec<&Groups> = match groups.is_empty() {
+                    true => Vec::new(),
+                    false => chunk.iter().map(|&i| &groups[i as usize]).collect(),
+                };
+                let f = self.net.forward(&ct.index_select(&idx, 0)?, &g)?;
                 let elbo = self.gp.elbo(
                     &f,
                     &yt.index_select(&idx, 0)?,
@@ -362,8 +507,9 @@ impl NnGp {
         likelihood_samples: usize,
         seed: u64,
     ) -> Result<Prediction, GpError> {
-        let (ct, _) = self.clouds(clouds)?;
-        let f = self.net.forward(&ct)?.flatten_all()?.to_vec1::<f64>()?;
+        let (ct, groups, _) = self.clouds(clouds)?;
+        let g: Vec<&Groups> = groups.iter().collect();
+        let f = self.net.forward(&ct, &g)?.flatten_all()?.to_vec1::<f64>()?;
         self.gp.predict(&f, samples, likelihood_samples, seed)
     }
 }

@@ -1,6 +1,8 @@
 //! A GP problem from a feature table and its labels: the task, the model family, the model
 //! and training settings, checked against the table's shape (`spdeshape gp train|cv`).
-use crate::{parse_layers, GpError, LayerSpec, ModelSpec, NetworkSpec, Task, TrainOptions};
+use crate::{
+    parse_layers, GpError, LayerSpec, ModelSpec, NetworkKind, NetworkSpec, Task, TrainOptions,
+};
 
 /// What the labels are.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -31,7 +33,7 @@ pub enum ModelKind {
 
 spdeshape_names::named!(ModelKind, "model" {
     ModelKind::Dgp => "dgp": "A deep GP of `--layers` (one layer: the sparse variational GP)",
-    ModelKind::NnGp => "nn-gp": "NN + GP: rows are point clouds (x, y, z of each point in turn, as `simulate shapes --points` writes), a point network (shared perceptron `3 → --hidden → --net-features`, max pooling) feeds the GP layers of `--layers`, trained jointly. Classification only",
+    ModelKind::NnGp => "nn-gp": "NN + GP: rows are point clouds (x, y, z of each point in turn, as `simulate shapes --points` writes), a point network (`--network`: PointNet's shared perceptron and maximum, or PointNet++) feeds the GP layers of `--layers`, trained jointly. Classification only",
 });
 
 /// Everything but the data: what [`ProblemSettings::problem`] checks and assembles.
@@ -51,6 +53,8 @@ pub struct ProblemSettings {
     pub likelihood_samples: usize,
     /// Initial noise variance (regression).
     pub noise: f64,
+    /// NN + GP: the point network (PointNet's core by default, or PointNet++).
+    pub network: NetworkKind,
     /// NN + GP: width of the point network's first layer.
     pub hidden: usize,
     /// NN + GP: features the point network gives the GP layers.
@@ -67,6 +71,7 @@ impl Default for ProblemSettings {
             training: TrainOptions::default(),
             likelihood_samples: 10,
             noise: 0.01,
+            network: NetworkKind::default(),
             hidden: 32,
             net_features: 16,
         }
@@ -164,6 +169,7 @@ impl ProblemSettings {
                     return bad("--hidden and --net-features must be positive".into());
                 }
                 Some(NetworkSpec {
+                    kind: self.network,
                     points: d / 3,
                     hidden: self.hidden,
                     features: self.net_features,

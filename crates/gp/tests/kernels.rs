@@ -374,6 +374,7 @@ fn nn_gp_model_files_predict_the_same_and_cross_validation_runs_on_clouds() {
         seed: 1,
     };
     let net = NetworkSpec {
+        kind: Default::default(),
         points: p,
         hidden: 32,
         features: 16,
