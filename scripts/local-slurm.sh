@@ -62,7 +62,7 @@ SlurmUser=root
 SlurmctldPort=$CTLD_PORT
 SlurmdPort=$D_PORT
 AuthType=auth/munge
-AuthInfo=socket=$STATE/munge/munge.socket
+AuthInfo=socket=$STATE/run/munge.socket
 CredType=cred/munge
 StateSaveLocation=$STATE/ctld
 SlurmdSpoolDir=$STATE/spool
@@ -91,7 +91,7 @@ EOF
   $SUDO tee "$STATE/etc/slurmdbd.conf" >/dev/null <<EOF
 # Written by scripts/local-slurm.sh.
 AuthType=auth/munge
-AuthInfo=socket=$STATE/munge/munge.socket
+AuthInfo=socket=$STATE/run/munge.socket
 DbdHost=$HOST
 DbdAddr=127.0.0.1
 DbdPort=$DBD_PORT
@@ -111,7 +111,7 @@ EOF
     # Slurm 22.05 uses for slurmdbd whatever AuthInfo says: share its key.
     $SUDO install -m 400 /etc/munge/munge.key "$STATE/munge/munge.key"
   fi
-  [ -s "$STATE/munge/munge.key" ] || $SUDO sh -c "dd if=/dev/urandom bs=1 count=1024 of='$STATE/munge/munge.key' 2>/dev/null"
+  $SUDO test -s "$STATE/munge/munge.key" || $SUDO sh -c "dd if=/dev/urandom bs=1 count=1024 of='$STATE/munge/munge.key' 2>/dev/null"
   $SUDO chmod 400 "$STATE/munge/munge.key"
 }
 
@@ -128,7 +128,7 @@ install_missing() {
   fi
 }
 
-alive() { [ -s "$1" ] && $SUDO kill -0 "$(cat "$1")" 2>/dev/null; }
+alive() { $SUDO test -s "$1" && $SUDO kill -0 "$($SUDO cat "$1")" 2>/dev/null; }
 
 # Waits up to $2 seconds for the command $1 to succeed.
 wait_for() {
@@ -149,23 +149,23 @@ up() {
   SLURM_CONF=$(conf)
   if ! alive "$STATE/run/munged.pid"; then
     $SUDO munged --force --key-file="$STATE/munge/munge.key" \
-      --socket="$STATE/munge/munge.socket" --pid-file="$STATE/run/munged.pid" \
+      --socket="$STATE/run/munge.socket" --pid-file="$STATE/run/munged.pid" \
       --log-file="$STATE/log/munged.log" --seed-file="$STATE/munge/munge.seed"
   fi
-  wait_for "[ -S '$STATE/munge/munge.socket' ]" 10 || die "munged did not start; see $STATE/log/munged.log"
+  wait_for "[ -S '$STATE/run/munge.socket' ]" 10 || die "munged did not start; see $STATE/log/munged.log"
   # Slurm 22.05's connections to slurmdbd (sacctmgr, sacct, slurmctld) use MUNGE's default
   # socket whatever AuthInfo says: the one file outside $STATE is a link to ours there,
   # made only when no other munged owns that path, and removed by `down`.
   if [ ! -e /run/munge/munge.socket.2 ] || [ -L /run/munge/munge.socket.2 ]; then
     $SUDO mkdir -p /run/munge
-    $SUDO ln -sfn "$STATE/munge/munge.socket" /run/munge/munge.socket.2
+    $SUDO ln -sfn "$STATE/run/munge.socket" /run/munge/munge.socket.2
     $SUDO touch "$STATE/run/munge-link"
   else
     say "the system's MUNGE daemon owns /run/munge/munge.socket.2; this cluster shares its key (/etc/munge/munge.key)"
   fi
   if [ ! -d "$STATE/mysql/mysql" ]; then
-    $SUDO mariadb-install-db --datadir="$STATE/mysql/data" --user=root --auth-root-authentication-method=socket \
-      >"$STATE/log/mariadb-install.log" 2>&1 || die "mariadb-install-db failed; see $STATE/log/mariadb-install.log"
+    $SUDO sh -c "mariadb-install-db --datadir='$STATE/mysql/data' --user=root --auth-root-authentication-method=socket \
+      >'$STATE/log/mariadb-install.log' 2>&1" || die "mariadb-install-db failed; see $STATE/log/mariadb-install.log"
     $SUDO mkdir -p "$STATE/mysql/mysql"
   fi
   if ! alive "$STATE/run/mariadb.pid"; then
@@ -211,7 +211,7 @@ down() {
   local name pid
   for name in slurmd slurmctld slurmdbd mariadb munged; do
     if alive "$STATE/run/$name.pid"; then
-      pid=$(cat "$STATE/run/$name.pid")
+      pid=$($SUDO cat "$STATE/run/$name.pid")
       $SUDO kill "$pid"
       wait_for "! $SUDO kill -0 $pid" 30 || $SUDO kill -9 "$pid" 2>/dev/null || true
       say "stopped $name ($pid)"
