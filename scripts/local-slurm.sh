@@ -261,6 +261,8 @@ prepare() {
       echo 'subject_options: "--max-volume 20 -k 12 --landmarks 20"'
       echo 'classify_options: "--features thickness --landmarks 0 --groups AD,CU --folds 2 --repeats 1"'
       echo "subject_threads: 1"
+      echo "cohort_mem_mb: 2000"
+      echo "cohort_runtime: 10"
     } >"$DIR/$name.yaml"
   done
 }

@@ -12,3 +12,6 @@ subject_threads: 2
 # resources`, the estimate from each subject's surfaces and subject_options.
 subject_mem_mb: 0
 subject_runtime: 0
+# Memory (MB) and time (minutes) of the cohort job (the summary and the classification).
+cohort_mem_mb: 16000
+cohort_runtime: 120

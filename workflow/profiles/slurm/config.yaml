@@ -18,12 +18,8 @@ retries: 2
 # forever. squeue keeps a finished job for MinJobAge (300 s by default); where it is under
 # 120 s the plugin falls back to sacct by itself.
 slurm-status-command: squeue
+# Every rule declares its memory, time and cores (workflow/config.yaml); these are the
+# account and partition of every job.
 default-resources:
   slurm_account: "your_account"
   slurm_partition: "your_partition"
-  mem_mb: 4000
-  runtime: 60
-set-resources:
-  cohort:
-    mem_mb: 16000
-    runtime: 120
