@@ -379,7 +379,8 @@ PY
     *" OUT_OF_MEMORY"|*" FAILED") ;;
     *) die "the job of subject $first over its memory limit is '$job' in sacct" ;;
   esac
-  grep -q "Error in rule subject" "$DIR/memory.log" && grep -q "id=$first" "$DIR/memory.log" \
+  # Snakemake's error block names the subject's output and log, under subjects/ID/.
+  sed -n '/Error in rule subject/,/external_jobid/p' "$DIR/memory.log" | grep -q "subjects/$first/summary.json" \
     || die "Snakemake's error does not name subject $first; see $DIR/memory.log"
   local why
   why=$(grep -hs "exceeded memory limit" "$DIR/.snakemake/slurm_logs/rule_subject/$first/${job%% *}.log" | head -1)
