@@ -328,6 +328,13 @@ pub struct SimulateShapesArgs {
     /// Largest relative stretch.
     #[arg(long, default_value_t = spdeshape_cohort::shapes::ShapeSetSettings::default().stretch)]
     stretch: f64,
+    /// Parts bent at a joint per instance, as poses bend limbs (each a piece beyond a joint
+    /// near the surface's extremities, turned rigidly, its joint solved as-rigid-as-possible).
+    #[arg(long, default_value_t = spdeshape_cohort::shapes::ShapeSetSettings::default().parts)]
+    parts: usize,
+    /// Largest angle of a part's bend (radians).
+    #[arg(long, default_value_t = spdeshape_cohort::shapes::ShapeSetSettings::default().part_bend)]
+    part_bend: f64,
     /// Vertex jitter relative to the mean edge length.
     #[arg(long, default_value_t = spdeshape_cohort::shapes::ShapeSetSettings::default().jitter)]
     jitter: f64,
@@ -806,6 +813,8 @@ fn simulate_shapes(a: SimulateShapesArgs, quiet: bool) -> Result<()> {
         jitter: a.jitter,
         seed: a.seed,
         points: a.points,
+        parts: a.parts,
+        part_bend: a.part_bend,
     };
     let pb =
         crate::spectrum::progress_bar(quiet, (templates.len() * a.instances) as u64, "instances");

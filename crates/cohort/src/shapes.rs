@@ -3,7 +3,8 @@
 //! and the features SIWKS at GAC-GP (PPD) landmarks, as the thesis's chapter 6 (docs/math.md §14.5,
 //! §11.2).
 //!
-//! Instance `i` of a template (centroid `c`, bounding-box diagonal `D`, mean edge `e`):
+//! Instance `i` of a template (centroid `c`, bounding-box diagonal `D`, mean edge `e`), after
+//! `parts` bends of parts at joints ([`bend_parts`], none by default):
 //! 1. bending: each vertex is rotated about an axis `w` through `c` by the angle
 //!    `β ((x − c)·u)/D`, `u ⟂ w` random unit vectors and `β ~ U(−bend, bend)`: a smooth field of
 //!    rotations, close to isometric for small `β`;
@@ -47,6 +48,16 @@ pub struct ShapeSetSettings {
     /// Points sampled from each instance's surface for point-cloud models (0: none).
     #[serde(default)]
     pub points: usize,
+    /// Parts bent at a joint per instance, as poses bend limbs (0: none; see [`bend_parts`]).
+    #[serde(default)]
+    pub parts: usize,
+    /// Largest angle of a part's bend (radians).
+    #[serde(default = "default_part_bend")]
+    pub part_bend: f64,
+}
+
+fn default_part_bend() -> f64 {
+    0.6
 }
 
 impl Default for ShapeSetSettings {
@@ -61,6 +72,8 @@ impl Default for ShapeSetSettings {
             jitter: 0.02,
             seed: 0,
             points: 0,
+            parts: 0,
+            part_bend: default_part_bend(),
         }
     }
 }
@@ -171,7 +184,203 @@ fn frame(rng: &mut ChaCha8Rng) -> [Point; 3] {
     [a, b, cross(a, b)]
 }
 
-/// Instance `seed` of `mesh` (the module's four steps), same faces and vertex order.
+/// The rotation nearest (in Frobenius norm) to `V Uᵀ` for the 3 × 3 `s = U Σ Vᵀ`, with a
+/// positive determinant: the local step of as-rigid-as-possible deformation.
+fn nearest_rotation(s: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    let m = Mat::<f64>::from_fn(3, 3, |i, j| s[i][j]);
+    let Ok(svd) = m.svd() else {
+        return [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    };
+    let (u, v) = (svd.U(), svd.V());
+    let r = |flip: f64| -> [[f64; 3]; 3] {
+        std::array::from_fn(|i| {
+            std::array::from_fn(|j| {
+                (0..3)
+                    .map(|k| v[(i, k)] * u[(j, k)] * if k == 2 { flip } else { 1.0 })
+                    .sum()
+            })
+        })
+    };
+    let r1 = r(1.0);
+    let det = r1[0][0] * (r1[1][1] * r1[2][2] - r1[1][2] * r1[2][1])
+        - r1[0][1] * (r1[1][0] * r1[2][2] - r1[1][2] * r1[2][0])
+        + r1[0][2] * (r1[1][0] * r1[2][1] - r1[1][1] * r1[2][0]);
+    if det < 0.0 {
+        r(-1.0)
+    } else {
+        r1
+    }
+}
+
+/// Bends `parts` parts of `mesh` (centroid `c`, diagonal `diag`) at joints, as a pose bends
+/// a limb, drawing from `rng`; returns the new vertex positions. Part `k`: a vertex `q`
+/// drawn among the tenth of the vertices farthest from `c`, the direction
+/// `d = (q − c)/|q − c|` and the joint `h = c + 0.75 (q − c)`. The part is the piece of the
+/// surface beyond the joint that holds `q`: the vertices reached from `q` through vertices
+/// with `t = (x − h)·d > −b`, `b = diag/12`; its vertices with `t ≥ b` turn rigidly about an
+/// axis `a ⟂ d` through `h` by `γ ~ U(−max_angle, max_angle)`, every vertex outside it stays,
+/// and its joint band `|t| < b` is solved as-rigid-as-possible (Sorkine and Alexa 2007:
+/// cotangent weights, 10 alternations of the best rotation per vertex and the Dirichlet
+/// solve with everything else fixed), from the rotation blended by a smoothstep across the
+/// band. Outside the bands lengths are kept exactly.
+///
+/// # Errors
+/// The stiffness assembly or the band's factorization failing (a degenerate template).
+pub fn bend_parts(
+    mesh: &TriMesh,
+    c: Point,
+    diag: f64,
+    parts: usize,
+    max_angle: f64,
+    rng: &mut ChaCha8Rng,
+) -> Result<Vec<Point>, CohortError> {
+    let fail = |e: String| CohortError::Setting(format!("bending a part: {e}"));
+    let mut x = mesh.vertices().to_vec();
+    let n = x.len();
+    let adj = mesh.vertex_adjacency();
+    let b = diag / 12.0;
+    let mut far: Vec<(f64, usize)> = x
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (dot(sub(*p, c), sub(*p, c)), i))
+        .collect();
+    far.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+    far.truncate((n / 10).max(1));
+    for _ in 0..parts {
+        let qi = far[rng.random_range(0..far.len())].1;
+        let angle = max_angle * (2.0 * rng.random::<f64>() - 1.0);
+        let g = normal3(rng);
+        let r = sub(x[qi], c);
+        let len = dot(r, r).sqrt();
+        let gd = dot(g, unit(r));
+        let d = unit(r);
+        let a = [g[0] - gd * d[0], g[1] - gd * d[1], g[2] - gd * d[2]];
+        if !(len > 0.0 && dot(a, a) > 0.0) {
+            continue;
+        }
+        let a = unit(a);
+        let h = [c[0] + 0.75 * r[0], c[1] + 0.75 * r[1], c[2] + 0.75 * r[2]];
+        // The rest shape of this bend is the shape after the bends before it.
+        let rest = x.clone();
+        let t: Vec<f64> = rest.iter().map(|p| dot(sub(*p, h), d)).collect();
+        let mut in_part = vec![false; n];
+        let mut stack = vec![qi];
+        in_part[qi] = true;
+        while let Some(i) = stack.pop() {
+            for &j in adj.neighbours(i) {
+                let j = j as usize;
+                if !in_part[j] && t[j] > -b {
+                    in_part[j] = true;
+                    stack.push(j);
+                }
+            }
+        }
+        let turn = |p: Point, frac: f64| -> Point {
+            let z = rotate(sub(p, h), a, angle * frac);
+            [h[0] + z[0], h[1] + z[1], h[2] + z[2]]
+        };
+        let mut fixed = Vec::new();
+        for i in 0..n {
+            if !in_part[i] {
+                fixed.push(i);
+                continue;
+            }
+            let u = ((t[i] + b) / (2.0 * b)).clamp(0.0, 1.0);
+            x[i] = turn(rest[i], u * u * (3.0 - 2.0 * u));
+            if t[i] >= b {
+                fixed.push(i);
+            }
+        }
+        if fixed.len() == n {
+            continue; // the part has no joint band
+        }
+        let current =
+            TriMesh::new(rest.clone(), mesh.faces().to_vec()).map_err(|e| fail(e.to_string()))?;
+        let ops = spdeshape_fem::assemble_tri(&current, &spdeshape_fem::FemParams::default())
+            .map_err(|e| fail(e.to_string()))?;
+        // Cotangent weights clamped at zero (obtuse pairs give negative ones, which let the
+        // alternation fold triangles): `L = D − W`, `W_ij = max(−K_ij, 0)`.
+        let kk = &ops.stiffness;
+        let (kcp, kri, kval) = (kk.symbolic().col_ptr(), kk.symbolic().row_idx(), kk.val());
+        let mut trip = Vec::new();
+        for j in 0..n {
+            let mut diag_sum = 0.0;
+            for p in kcp[j]..kcp[j + 1] {
+                let i = kri[p];
+                if i != j {
+                    let w = (-kval[p]).max(0.0);
+                    trip.push(faer::sparse::Triplet::new(i, j, -w));
+                    diag_sum += w;
+                }
+            }
+            trip.push(faer::sparse::Triplet::new(j, j, diag_sum.max(1e-12)));
+        }
+        let lap = faer::sparse::SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &trip)
+            .map_err(|e| fail(format!("{e:?}")))?;
+        let k = &lap;
+        let solver = spdeshape_sparse::DirichletSolver::new(k, &fixed, faer::Par::Seq)
+            .map_err(|e| fail(e.to_string()))?;
+        let sym = k.symbolic();
+        let (cp, ri, val) = (sym.col_ptr(), sym.row_idx(), k.val());
+        let fixed_values = Mat::<f64>::from_fn(fixed.len(), 3, |i, j| x[fixed[i]][j]);
+        let harmonic = solver
+            .solve_many(fixed_values.as_ref())
+            .map_err(|e| fail(e.to_string()))?;
+        let free: Vec<bool> = (0..n).map(|i| in_part[i] && t[i] < b).collect();
+        for _ in 0..10 {
+            // Local step: the best rotation of each vertex's edges (weights w_ij = −K_ij).
+            let rots: Vec<[[f64; 3]; 3]> = (0..n)
+                .map(|i| {
+                    let mut s = [[0.0; 3]; 3];
+                    for p in cp[i]..cp[i + 1] {
+                        let j = ri[p];
+                        if j == i {
+                            continue;
+                        }
+                        let w = -val[p];
+                        let (e, f) = (sub(rest[i], rest[j]), sub(x[i], x[j]));
+                        for (m, row) in s.iter_mut().enumerate() {
+                            for (l, v) in row.iter_mut().enumerate() {
+                                *v += w * e[m] * f[l];
+                            }
+                        }
+                    }
+                    nearest_rotation(&s)
+                })
+                .collect();
+            // Global step: K x = Σ_j w_ij (R_i + R_j)/2 (p_i − p_j), all but the band fixed.
+            let mut rhs = vec![vec![0.0; n]; 3];
+            for i in (0..n).filter(|&i| free[i]) {
+                for p in cp[i]..cp[i + 1] {
+                    let j = ri[p];
+                    if j == i {
+                        continue;
+                    }
+                    let w = -val[p] / 2.0;
+                    let e = sub(rest[i], rest[j]);
+                    for (m, col) in rhs.iter_mut().enumerate() {
+                        col[i] += w
+                            * (0..3)
+                                .map(|l| (rots[i][m][l] + rots[j][m][l]) * e[l])
+                                .sum::<f64>();
+                    }
+                }
+            }
+            for (m, col) in rhs.iter().enumerate() {
+                let y = solver
+                    .solve_zero_boundary(col)
+                    .map_err(|e| fail(e.to_string()))?;
+                for i in (0..n).filter(|&i| free[i]) {
+                    x[i][m] = harmonic[(i, m)] + y[i];
+                }
+            }
+        }
+    }
+    Ok(x)
+}
+
+/// Instance `seed` of `mesh` (the module's four steps, after the parts' bends of
+/// [`bend_parts`] when `s.parts > 0`), same faces and vertex order.
 pub fn deform(mesh: &TriMesh, s: &ShapeSetSettings, seed: u64) -> Result<TriMesh, CohortError> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let v = mesh.vertices();
@@ -217,6 +426,15 @@ pub fn deform(mesh: &TriMesh, s: &ShapeSetSettings, seed: u64) -> Result<TriMesh
     let shift: Vec<f64> = (0..3)
         .map(|_| diag * (2.0 * rng.random::<f64>() - 1.0))
         .collect();
+    // The parts draw from their own generator, so that sets without them stay as they were.
+    let bent: Vec<Point>;
+    let v = if s.parts > 0 {
+        let mut prng = ChaCha8Rng::seed_from_u64(seed ^ 0x7061_7274);
+        bent = bend_parts(mesh, c, diag, s.parts, s.part_bend, &mut prng)?;
+        &bent[..]
+    } else {
+        v
+    };
     let mut out = Vec::with_capacity(v.len());
     for &p in v {
         let x = sub(p, c);

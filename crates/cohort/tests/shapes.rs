@@ -66,6 +66,103 @@ fn deformations_are_near_isometric_and_seeded() {
     }
 }
 
+/// Parts bent at joints (`parts`, as-rigid-as-possible in the joints), on the cow with 5
+/// seeds: away from the joints the motion is rigid, so those edges keep their lengths (up
+/// to the instance's common scale) to 1e-9, and they are over two thirds of the edges; in
+/// the joints the median stretch is under 5 % and 90 % of the joint edges stretch less than
+/// 25 %; the bends move vertices by at least 2 % of the diagonal, and distances between
+/// vertices change, so no common similarity undoes them; and without parts the instance is
+/// exactly the one the set had before.
+#[test]
+fn bent_parts_keep_lengths_away_from_the_joints_and_are_not_a_global_motion() {
+    let cow = surface("cgal/cow.off");
+    let plain = ShapeSetSettings {
+        jitter: 0.0,
+        bend: 0.0,
+        stretch: 0.0,
+        ..Default::default()
+    };
+    let bent = ShapeSetSettings {
+        parts: 2,
+        ..plain.clone()
+    };
+    let d = |m: &TriMesh, i: usize, j: usize| {
+        let (p, q) = (m.vertices()[i], m.vertices()[j]);
+        ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+    };
+    let bb = cow.bounding_box().unwrap();
+    let diag = (0..3)
+        .map(|k| (bb.max[k] - bb.min[k]).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    for seed in [3, 4, 5, 6, 7] {
+        let (a, b) = (
+            deform(&cow, &plain, seed).unwrap(),
+            deform(&cow, &bent, seed).unwrap(),
+        );
+        assert_eq!(b.vertices(), deform(&cow, &bent, seed).unwrap().vertices());
+        // `a` is the template under the instance's similarity alone: its scale is every ratio.
+        let scale = d(&a, 0, 1) / d(&cow, 0, 1);
+        let (mut kept, mut stretch) = (0, Vec::new());
+        for f in cow.faces() {
+            for k in 0..3 {
+                let (i, j) = (f[k] as usize, f[(k + 1) % 3] as usize);
+                let r = (d(&b, i, j) / (scale * d(&cow, i, j)) - 1.0).abs();
+                if r < 1e-9 {
+                    kept += 1;
+                } else {
+                    stretch.push(r);
+                }
+            }
+        }
+        stretch.sort_by(f64::total_cmp);
+        let q = |f: f64| stretch[((stretch.len() - 1) as f64 * f) as usize];
+        eprintln!(
+            "seed {seed}: {kept} edges kept, {} in joints; stretch median {:.4}, p90 {:.4}, p99 {:.4}, largest {:.4}",
+            stretch.len(), q(0.5), q(0.9), q(0.99), q(1.0)
+        );
+        assert!(
+            kept > 2 * stretch.len(),
+            "{kept} edges kept, {} in joints",
+            stretch.len()
+        );
+        assert!(
+            q(0.5) < 0.05 && q(0.9) < 0.25,
+            "joint stretch median {}, p90 {}",
+            q(0.5),
+            q(0.9)
+        );
+        let moved = (0..cow.n_vertices())
+            .map(|i| {
+                let (p, q) = (a.vertices()[i], b.vertices()[i]);
+                ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+            })
+            .fold(0.0, f64::max);
+        eprintln!(
+            "  largest move {:.3} of the diagonal",
+            moved / (scale * diag)
+        );
+        assert!(moved > 0.02 * scale * diag, "the largest move is {moved}");
+        // Not a global motion: some distance between vertices changes by more than 1 %.
+        let n = cow.n_vertices();
+        let changed = (0..n)
+            .step_by(7)
+            .flat_map(|i| (0..n).step_by(5).map(move |j| (i, j)))
+            .filter(|&(i, j)| i != j)
+            .map(|(i, j)| (d(&b, i, j) / (scale * d(&cow, i, j)) - 1.0).abs())
+            .fold(0.0, f64::max);
+        assert!(changed > 0.01, "distances change by at most {changed}");
+    }
+    let zero = ShapeSetSettings {
+        parts: 0,
+        ..bent.clone()
+    };
+    assert_eq!(
+        deform(&cow, &zero, 3).unwrap().vertices(),
+        deform(&cow, &plain, 3).unwrap().vertices()
+    );
+}
+
 #[test]
 fn every_gp_architecture_classifies_the_shape_set_far_above_chance() {
     let s = ShapeSetSettings {
