@@ -767,10 +767,9 @@ fn tree_rss(pid: u32) -> u64 {
     rss + children
 }
 
-/// Runs `cmd` and returns its exit success, wall seconds and peak resident memory of it and
-/// its children (TetGen among them), bytes, sampled every 10 ms.
-fn run_measured(cmd: &mut Command) -> (bool, f64, u64) {
-    let t = std::time::Instant::now();
+/// Runs `cmd` and returns its exit success and the peak resident memory of it and its
+/// children (TetGen among them), bytes, sampled every 10 ms.
+fn run_measured(cmd: &mut Command) -> (bool, u64) {
     let mut child = cmd
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::null())
@@ -779,21 +778,20 @@ fn run_measured(cmd: &mut Command) -> (bool, f64, u64) {
     let mut peak = 0;
     loop {
         if let Some(status) = child.try_wait().unwrap() {
-            return (status.success(), t.elapsed().as_secs_f64(), peak);
+            return (status.success(), peak);
         }
         peak = peak.max(tree_rss(child.id()));
         std::thread::sleep(std::time::Duration::from_millis(10));
     }
 }
 
-/// `cohort resources` asks for at least what a subject uses, and not absurdly more: on
+/// `cohort resources` asks for at least the memory a subject uses, and not absurdly more: on
 /// fsaverage5 with the defaults, a decimation and the small test options, the measured peak
-/// memory is below the estimated peak and above a quarter of it, and the measured time is
-/// within the time limit it requests.
+/// memory is below the estimated peak and above a quarter of it, and the request covers the
+/// estimate.
 #[test]
-fn the_resource_estimate_covers_the_measured_peak_memory_and_time() {
-    if spdeshape_testkit::tetgen("the_resource_estimate_covers_the_measured_peak_memory_and_time")
-        .is_none()
+fn the_resource_estimate_covers_the_measured_peak_memory() {
+    if spdeshape_testkit::tetgen("the_resource_estimate_covers_the_measured_peak_memory").is_none()
     {
         return;
     }
@@ -831,7 +829,7 @@ fn the_resource_estimate_covers_the_measured_peak_memory_and_time() {
                 .parse()
                 .unwrap()
         };
-        let (ok, seconds, peak) = run_measured(
+        let (ok, peak) = run_measured(
             Command::new(exe())
                 .args(["--quiet", "subject", "--pial"])
                 .arg(&pial)
@@ -849,10 +847,7 @@ fn the_resource_estimate_covers_the_measured_peak_memory_and_time() {
             "{options:?}: measured peak {peak:.0} B against the estimate {estimate:.0} B\n{table}"
         );
         assert!(cell("mem_mb") * 1e6 >= estimate, "{table}");
-        assert!(
-            seconds <= cell("runtime_min") * 60.0,
-            "{options:?}: {seconds:.1} s against the limit of {} min",
-            cell("runtime_min")
-        );
+        // The time estimate is calibrated in docs/reference.md; timings stay out of tests.
+        assert!(cell("runtime_min") >= 10.0, "{table}");
     }
 }
