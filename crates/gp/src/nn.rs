@@ -61,6 +61,27 @@ pub struct NetworkFile {
     pub params: Vec<StoredParam>,
 }
 
+/// Checks that `file` stores each parameter of `shapes` (name and shape) with as many values
+/// as its shape holds, before any of it is allocated.
+fn check_stored(file: &NetworkFile, shapes: &[(String, Vec<usize>)]) -> Result<(), GpError> {
+    let NetworkSpec {
+        hidden, features, ..
+    } = file.spec;
+    for (name, shape) in shapes {
+        let Some(p) = file.params.iter().find(|p| &p.name == name) else {
+            return Err(GpError::Model(format!("the network has no `{name}`")));
+        };
+        if &p.shape != shape || p.values.len() != shape.iter().product::<usize>() {
+            return Err(GpError::Model(format!(
+                "the network's `{name}` has the shape {:?} and {} values, not {shape:?} for {hidden} hidden and {features} features",
+                p.shape,
+                p.values.len()
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// A point network of either kind.
 pub enum Network {
     /// PointNet's core.
@@ -98,18 +119,7 @@ impl Network {
                         "the network has {points} points, {hidden} hidden and {features} feature widths; all must be positive (hidden at most 65536)"
                     )));
                 }
-                for (name, shape) in PointNet2::shapes(hidden, features) {
-                    let Some(p) = file.params.iter().find(|p| p.name == name) else {
-                        return Err(GpError::Model(format!("the network has no `{name}`")));
-                    };
-                    if p.shape != shape || p.values.len() != shape.iter().product::<usize>() {
-                        return Err(GpError::Model(format!(
-                            "the network's `{name}` has the shape {:?} and {} values, not {shape:?}",
-                            p.shape,
-                            p.values.len()
-                        )));
-                    }
-                }
+                check_stored(file, &PointNet2::shapes(hidden, features))?;
                 let net = PointNet2::new(hidden, features, 0, &Device::Cpu)?;
                 let mut vars = Vec::new();
                 net.named("", &mut vars);
@@ -225,23 +235,15 @@ impl PointNet {
                 "the network has {points} points, {hidden} hidden and {features} feature widths; all must be positive"
             )));
         }
-        for (name, shape) in [
-            ("w1", vec![3, hidden]),
-            ("b1", vec![hidden]),
-            ("w2", vec![hidden, features]),
-            ("b2", vec![features]),
-        ] {
-            let Some(p) = file.params.iter().find(|p| p.name == name) else {
-                return Err(GpError::Model(format!("the network has no `{name}`")));
-            };
-            if p.shape != shape || p.values.len() != shape.iter().product::<usize>() {
-                return Err(GpError::Model(format!(
-                    "the network's `{name}` has the shape {:?} and {} values, not {shape:?} for {hidden} hidden and {features} features",
-                    p.shape,
-                    p.values.len()
-                )));
-            }
-        }
+        check_stored(
+            file,
+            &[
+                ("w1".into(), vec![3, hidden]),
+                ("b1".into(), vec![hidden]),
+                ("w2".into(), vec![hidden, features]),
+                ("b2".into(), vec![features]),
+            ],
+        )?;
         let net = Self::new(hidden, features, 0, &Device::Cpu)?;
         let mut vars = Vec::new();
         net.named("", &mut vars);
