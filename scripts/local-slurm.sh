@@ -362,12 +362,18 @@ faults() {
   subject_jobs_since "$since" | awk -v id="$first" '$NF == id' | sort -n >"$DIR/cancel.jobs"
   grep -q "^$job CANCELLED" "$DIR/cancel.jobs" || die "job $job is not CANCELLED in sacct: $(cat "$DIR/cancel.jobs")"
   grep -q " COMPLETED $first\$" "$DIR/cancel.jobs" || die "subject $first was not run again to completion: $(cat "$DIR/cancel.jobs")"
-  "$py" - "$DIR/cancel/subjects/$first/summary.json" <<'PY' || die "subject $first's rerun did not resume its mesh stage"
+  # The rerun's summary: the mesh stage, finished before the cancel, did not run again (the
+  # stages after it ran again unless the cancel came after them too).
+  local reran
+  reran=$("$py" - "$DIR/cancel/subjects/$first/summary.json" <<'PY'
 import json, sys
-stages = {s["stage"]: s for s in json.load(open(sys.argv[1]))["stages"]}
-sys.exit(0 if stages["gm-mesh"]["ran"] is False and stages["spectrum"]["ran"] is True else 1)
+stages = json.load(open(sys.argv[1]))["stages"]
+if next(s for s in stages if s["stage"] == "gm-mesh")["ran"]:
+    sys.exit(1)
+print(" ".join(s["stage"] for s in stages if s["ran"]) or "none")
 PY
-  say "fault 1: job $job CANCELLED, retried as $(awk '$2 == "COMPLETED" {print $1}' "$DIR/cancel.jobs"), the mesh stage resumed"
+) || die "subject $first's rerun ran its mesh stage again instead of resuming it"
+  say "fault 1: job $job CANCELLED, retried as $(awk '$2 == "COMPLETED" {print $1}' "$DIR/cancel.jobs"); the mesh stage resumed, the rerun ran: $reran"
   # 2. Over the memory limit: 40 MB, one attempt.
   since=$(date +%Y-%m-%dT%H:%M:%S)
   say "fault 2: subject $first with 40 MB"
