@@ -215,8 +215,13 @@ pub struct SubjectRun {
 /// finished subject that [`run_subjects`] skips on (and so `cohort run`, and the workflow's
 /// rules, which run `cohort run`).
 pub fn is_done(outdir: &Path, s: &Subject, settings: &str) -> bool {
+    done_with(outdir, s, settings, &inputs(s))
+}
+
+/// [`is_done`] with the inputs' sizes and times already read.
+fn done_with(outdir: &Path, s: &Subject, settings: &str, inp: &[(String, u64, u64)]) -> bool {
     read_status(outdir, &s.id)
-        .is_some_and(|st| st.status == "done" && st.settings == settings && st.inputs == inputs(s))
+        .is_some_and(|st| st.status == "done" && st.settings == settings && st.inputs == inp)
         && SubjectOutputs::in_folder(&subject_dir(outdir, &s.id)).is_finished()
 }
 
@@ -272,7 +277,9 @@ pub fn run_subjects(
             break;
         };
         let dir = subject_dir(outdir, &s.id);
-        if is_done(outdir, s, &settings) {
+        // The inputs as they were when the run began are what its record says it used.
+        let inp = inputs(s);
+        if done_with(outdir, s, &settings, &inp) {
             results.lock().unwrap_or_else(|p| p.into_inner())[i] = Some(SubjectRun {
                 id: s.id.clone(),
                 error: None,
@@ -308,7 +315,7 @@ pub fn run_subjects(
             seconds,
             error: res.as_ref().err().map(|e| e.replace('\n', " ")),
             settings: settings.clone(),
-            inputs: inputs(s),
+            inputs: inp,
         };
         results.lock().unwrap_or_else(|p| p.into_inner())[i] = Some(SubjectRun {
             id: s.id.clone(),
