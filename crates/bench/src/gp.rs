@@ -118,6 +118,7 @@ pub fn bench(a: BenchGpArgs) -> Result<()> {
         lr_drop: None,
         samples: a.samples,
         seed: a.seed,
+        ..Default::default()
     };
     let start = std::time::Instant::now();
     let trained = Trained::fit(

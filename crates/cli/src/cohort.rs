@@ -683,6 +683,7 @@ fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
         repeats: a.repeats,
         seed: a.seed,
         stratified: !a.no_stratify,
+        validation_folds: 0,
     };
     s.standardize = a.standardize;
     s.pca = a.pca;

@@ -234,6 +234,7 @@ fn problem(m: &ModelArgs, n: usize, d: usize, features: &Path) -> Result<Problem
             lr_drop: m.lr_drop.as_deref().map(parse_lr_drop).transpose()?,
             samples: m.samples,
             seed: m.seed,
+            ..Default::default()
         },
         likelihood_samples: m.likelihood_samples,
         noise: m.noise,
@@ -378,6 +379,7 @@ fn cv(a: CvArgs, quiet: bool) -> Result<()> {
         repeats: a.repeats,
         seed: a.cv_seed,
         stratified: a.stratified,
+        validation_folds: 0,
     };
     let pb = progress_bar(quiet, (a.folds * a.repeats) as u64, "folds");
     let rows = faer::Mat::from_fn(n, d, |i, j| x[i * d + j]);

@@ -5,7 +5,9 @@
 use faer::{Mat, MatRef};
 use spdeshape_learn::{Estimator, LearnError, Predictor};
 
-use crate::model::{DeepGp, ModelFile, ModelSpec, Prediction, Targets, Task, TrainOptions};
+use crate::model::{
+    DeepGp, ModelFile, ModelSpec, Prediction, Targets, Task, TrainOptions, Validation,
+};
 use crate::nn::{Network, NetworkFile, NetworkSpec, NnGp};
 use crate::GpError;
 use serde::{Deserialize, Serialize};
@@ -107,13 +109,38 @@ impl Trained {
         training: &TrainOptions,
         progress: &mut dyn FnMut(usize, f64),
     ) -> Result<Self, GpError> {
+        Self::fit_with(spec, x, d, y, labels, standardize, training, None, progress)
+    }
+
+    /// [`Trained::fit`] stopped early on `validation` (its rows standardized as the
+    /// training rows), as [`DeepGp::train_with`].
+    #[allow(clippy::too_many_arguments)]
+    pub fn fit_with(
+        spec: ModelSpec,
+        x: &[f64],
+        d: usize,
+        y: &Targets,
+        labels: Vec<String>,
+        standardize: bool,
+        training: &TrainOptions,
+        validation: Option<Validation<'_>>,
+        progress: &mut dyn FnMut(usize, f64),
+    ) -> Result<Self, GpError> {
         let st = standardize.then(|| Standardize::fit(x, d));
         let xs = match &st {
             Some(s) => s.apply(x),
             None => x.to_vec(),
         };
+        let vxs = match (&st, validation) {
+            (Some(s), Some(v)) => Some(s.apply(v.x)),
+            _ => None,
+        };
+        let validation = validation.map(|v| Validation {
+            x: vxs.as_deref().unwrap_or(v.x),
+            y: v.y,
+        });
         let mut model = DeepGp::build(spec, &xs, d)?;
-        let history = model.train(&xs, y, training, progress)?;
+        let history = model.train_with(&xs, y, training, validation, progress)?;
         Ok(Self {
             model,
             network: None,
@@ -138,14 +165,31 @@ impl Trained {
         training: &TrainOptions,
         progress: &mut dyn FnMut(usize, f64),
     ) -> Result<Self, GpError> {
+        Self::fit_clouds_with(spec, net, clouds, y, labels, training, None, progress)
+    }
+
+    /// [`Trained::fit_clouds`] stopped early on validation clouds, as [`NnGp::train_with`].
+    #[allow(clippy::too_many_arguments)]
+    pub fn fit_clouds_with(
+        spec: ModelSpec,
+        net: NetworkSpec,
+        clouds: &[f64],
+        y: &[usize],
+        labels: Vec<String>,
+        training: &TrainOptions,
+        validation: Option<Validation<'_>>,
+        progress: &mut dyn FnMut(usize, f64),
+    ) -> Result<Self, GpError> {
         let mut model = NnGp::build(spec, clouds, net)?;
         let mut seconds = Vec::with_capacity(training.epochs);
         let mut last = std::time::Instant::now();
-        let elbo = model.train(clouds, y, training, &mut |e, v| {
-            seconds.push(last.elapsed().as_secs_f64());
-            last = std::time::Instant::now();
-            progress(e, v);
-        })?;
+        let elbo = model
+            .train_with(clouds, y, training, validation, &mut |e, v| {
+                seconds.push(last.elapsed().as_secs_f64());
+                last = std::time::Instant::now();
+                progress(e, v);
+            })?
+            .elbo;
         let (net_params, _, gp) = model.into_parts();
         Ok(Self {
             model: gp,
@@ -343,11 +387,31 @@ impl GpClassifier {
         y: &[usize],
         classes: usize,
         seed: u64,
+        validation: Option<(MatRef<'_, f64>, &[usize])>,
     ) -> Result<FittedGp, GpError> {
         let (n, d) = (x.nrows(), x.ncols());
-        let rows: Vec<f64> = (0..n)
-            .flat_map(|i| (0..d).map(move |j| x[(i, j)]))
-            .collect();
+        let flat = |m: MatRef<'_, f64>| -> Vec<f64> {
+            (0..m.nrows())
+                .flat_map(|i| (0..m.ncols()).map(move |j| m[(i, j)]))
+                .collect()
+        };
+        let rows = flat(x);
+        debug_assert_eq!(rows.len(), n * d);
+        let vrows = validation.map(|(vx, _)| flat(vx));
+        let validation = validation.map(|(_, vy)| Validation {
+            x: vrows.as_deref().unwrap_or(&[]),
+            y: vy,
+        });
+        if let Some(v) = validation {
+            if v.x.len() != v.y.len() * d || v.y.iter().any(|&c| c >= classes) {
+                return Err(GpError::Parameter(format!(
+                    "{} validation values for {} rows of {d} features of {classes} classes",
+                    v.x.len(),
+                    v.y.len()
+                )));
+            }
+        }
+        let validation = validation.filter(|v| !v.y.is_empty());
         let likelihood_samples = match self.spec.task {
             Task::Classification {
                 likelihood_samples, ..
@@ -376,9 +440,18 @@ impl GpClassifier {
                         net.points
                     )));
                 }
-                Trained::fit_clouds(spec, net, &rows, y, labels, &opts, &mut |_, _| {})?
+                Trained::fit_clouds_with(
+                    spec,
+                    net,
+                    &rows,
+                    y,
+                    labels,
+                    &opts,
+                    validation,
+                    &mut |_, _| {},
+                )?
             }
-            None => Trained::fit(
+            None => Trained::fit_with(
                 spec,
                 &rows,
                 d,
@@ -386,6 +459,7 @@ impl GpClassifier {
                 labels,
                 self.standardize,
                 &opts,
+                validation,
                 &mut |_, _| {},
             )?,
         };
@@ -404,8 +478,11 @@ impl Estimator for GpClassifier {
         let layers = crate::model::format_layers(&self.spec.layers);
         let mut s = match self.network {
             Some(n) => format!(
-                "nn-gp(pointnet {}x{} features, layers {})",
-                n.hidden, n.features, layers
+                "nn-gp({} {}x{} features, layers {})",
+                spdeshape_names::Named::name(n.kind),
+                n.hidden,
+                n.features,
+                layers
             ),
             None => format!("dgp(layers {layers})"),
         };
@@ -427,7 +504,24 @@ impl Estimator for GpClassifier {
         seed: u64,
     ) -> Result<Box<dyn Predictor>, LearnError> {
         Ok(Box::new(
-            self.fit_rows(x, y, classes, seed)
+            self.fit_rows(x, y, classes, seed, None)
+                .map_err(|e| LearnError::Model(e.to_string()))?,
+        ))
+    }
+
+    /// Trained on `x`, stopped early on the validation rows `vx` (the epoch of the best
+    /// validation score kept, [`TrainOptions::patience`]).
+    fn fit_validated(
+        &self,
+        x: MatRef<'_, f64>,
+        y: &[usize],
+        classes: usize,
+        seed: u64,
+        vx: MatRef<'_, f64>,
+        vy: &[usize],
+    ) -> Result<Box<dyn Predictor>, LearnError> {
+        Ok(Box::new(
+            self.fit_rows(x, y, classes, seed, Some((vx, vy)))
                 .map_err(|e| LearnError::Model(e.to_string()))?,
         ))
     }

@@ -38,7 +38,7 @@ pub use layer::{Layer, Mean};
 pub use likelihood::Likelihood;
 pub use model::{
     format_layers, parse_layers, DeepGp, History, LayerSpec, ModelFile, ModelSpec, Prediction,
-    Targets, Task, TrainOptions,
+    Targets, Task, TrainOptions, Validation, VALIDATION_SAMPLES,
 };
 pub use nn::{Network, NetworkFile, NetworkKind, NetworkSpec, NnGp, PointNet};
 pub use pointnet2::{ball_query, farthest_points, Groups, PointNet2};

@@ -153,6 +153,96 @@ pub struct TrainOptions {
     pub samples: usize,
     /// Seed of the minibatch order and of every draw.
     pub seed: u64,
+    /// With validation rows (early stopping, docs/shapes.md "The split protocol"): stop
+    /// after this many epochs without a better validation score, and keep the parameters
+    /// of the best epoch (20). Unused without validation rows.
+    #[serde(default = "default_patience")]
+    pub patience: usize,
+}
+
+fn default_patience() -> usize {
+    20
+}
+
+/// Validation rows for early stopping: `m × d` inputs (row-major, as the training rows) and
+/// their classes. The score of an epoch is the mean log predictive probability of the true
+/// classes, `(1/m) Σ ln p(yᵢ | xᵢ)`, predicted with [`VALIDATION_SAMPLES`] samples through
+/// the layers and 16 likelihood draws each, from a fixed seed.
+#[derive(Clone, Copy, Debug)]
+pub struct Validation<'a> {
+    /// Inputs, row-major.
+    pub x: &'a [f64],
+    /// Classes.
+    pub y: &'a [usize],
+}
+
+/// Samples through the layers for a validation score.
+pub const VALIDATION_SAMPLES: usize = 10;
+
+impl Validation<'_> {
+    /// The mean log probability of the true classes under `prediction`.
+    pub(crate) fn score(&self, prediction: &Prediction) -> Result<f64, GpError> {
+        let Prediction::Classes { probs, .. } = prediction else {
+            return Err(GpError::Parameter(
+                "early stopping needs a classification model".into(),
+            ));
+        };
+        let c = probs.len() / self.y.len().max(1);
+        let m = self.y.len().max(1) as f64;
+        Ok(self
+            .y
+            .iter()
+            .enumerate()
+            .map(|(i, &k)| probs[i * c + k].max(1e-300).ln())
+            .sum::<f64>()
+            / m)
+    }
+}
+
+/// The best epoch so far of an early-stopped training: its score and its parameters.
+pub(crate) struct Best {
+    pub score: f64,
+    pub epoch: usize,
+    pub values: Vec<Tensor>,
+}
+
+impl Best {
+    pub(crate) fn new() -> Self {
+        Best {
+            score: f64::NEG_INFINITY,
+            epoch: 0,
+            values: Vec::new(),
+        }
+    }
+
+    /// Records epoch `epoch`'s `score`; returns whether training should stop (`patience`
+    /// epochs without improvement).
+    pub(crate) fn update(
+        &mut self,
+        epoch: usize,
+        score: f64,
+        vars: &[Var],
+        patience: usize,
+    ) -> Result<bool, GpError> {
+        if score > self.score {
+            self.score = score;
+            self.epoch = epoch;
+            self.values = vars
+                .iter()
+                .map(|v| v.as_tensor().copy())
+                .collect::<Result<_, _>>()?;
+            return Ok(false);
+        }
+        Ok(epoch - self.epoch >= patience.max(1))
+    }
+
+    /// Puts the best epoch's parameters back.
+    pub(crate) fn restore(&self, vars: &[Var]) -> Result<(), GpError> {
+        for (v, t) in vars.iter().zip(&self.values) {
+            v.set(t)?;
+        }
+        Ok(())
+    }
 }
 
 impl Default for TrainOptions {
@@ -164,6 +254,7 @@ impl Default for TrainOptions {
             lr_drop: None,
             samples: 1,
             seed: 0,
+            patience: default_patience(),
         }
     }
 }
@@ -175,6 +266,12 @@ pub struct History {
     pub elbo: Vec<f64>,
     /// Wall-clock seconds of each epoch.
     pub seconds: Vec<f64>,
+    /// With validation rows: each epoch's validation score ([`Validation`]).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub validation: Vec<f64>,
+    /// With validation rows: the epoch (from 0) whose parameters were kept.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub best_epoch: Option<usize>,
 }
 
 /// Predictions at test rows.
@@ -605,6 +702,20 @@ impl DeepGp {
         opts: &TrainOptions,
         progress: &mut dyn FnMut(usize, f64),
     ) -> Result<History, GpError> {
+        self.train_with(x, y, opts, None, progress)
+    }
+
+    /// [`DeepGp::train`], stopped early on `validation` when given: after each epoch the
+    /// validation score; training stops after [`TrainOptions::patience`] epochs without a
+    /// better one, and the parameters of the best epoch are kept.
+    pub fn train_with(
+        &mut self,
+        x: &[f64],
+        y: &Targets,
+        opts: &TrainOptions,
+        validation: Option<Validation<'_>>,
+        progress: &mut dyn FnMut(usize, f64),
+    ) -> Result<History, GpError> {
         let n = check_inputs(x, self.input_dim, "training inputs")?;
         let yt = self.targets_tensor(y, n)?;
         let xt = self.tensor(x, n)?;
@@ -615,7 +726,8 @@ impl DeepGp {
             )));
         }
         let vars: Vec<Var> = self.named_vars().into_iter().map(|(_, v)| v).collect();
-        let mut adam = Adam::new(vars, opts.lr)?;
+        let mut best = Best::new();
+        let mut adam = Adam::new(vars.clone(), opts.lr)?;
         let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
         let mut order: Vec<u32> = (0..n as u32).collect();
         let batch = opts.batch_size.min(n);
@@ -651,8 +763,25 @@ impl DeepGp {
             history.elbo.push(e);
             history.seconds.push(start.elapsed().as_secs_f64());
             progress(epoch, e);
+            if let Some(v) = validation {
+                let score = self.validation_score(v, opts)?;
+                history.validation.push(score);
+                if best.update(epoch, score, &vars, opts.patience)? {
+                    break;
+                }
+            }
+        }
+        if validation.is_some() && !best.values.is_empty() {
+            best.restore(&vars)?;
+            history.best_epoch = Some(best.epoch);
         }
         Ok(history)
+    }
+
+    /// The validation score of `v` ([`Validation`]) that [`DeepGp::train_with`] with `opts`
+    /// stops on: its predictions from the seed `opts.seed ^ 0x7661_6c69`.
+    pub fn validation_score(&self, v: Validation<'_>, opts: &TrainOptions) -> Result<f64, GpError> {
+        v.score(&self.predict(v.x, VALIDATION_SAMPLES, 16, opts.seed ^ 0x7661_6c69)?)
     }
 
     /// Predictions at `n × d` rows with `samples` samples through the layers (docs/math.md §14.5: 100

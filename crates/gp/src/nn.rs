@@ -9,7 +9,10 @@
 //! scale do not change the input.
 
 use crate::likelihood::normal;
-use crate::model::{DeepGp, ModelSpec, Prediction, Targets, TrainOptions};
+use crate::model::{
+    Best, DeepGp, History, ModelSpec, Prediction, Targets, TrainOptions, Validation,
+    VALIDATION_SAMPLES,
+};
 use crate::param::{restore, store, Adam, Named, StoredParam};
 use crate::pointnet2::{Groups, PointNet2};
 use crate::GpError;
@@ -431,6 +434,20 @@ impl NnGp {
         opts: &TrainOptions,
         progress: &mut dyn FnMut(usize, f64),
     ) -> Result<Vec<f64>, GpError> {
+        Ok(self.train_with(clouds, labels, opts, None, progress)?.elbo)
+    }
+
+    /// [`NnGp::train`], stopped early on the validation clouds when given, as
+    /// [`DeepGp::train_with`] (the network's parameters kept with the GP's). The history's
+    /// `seconds` are empty.
+    pub fn train_with(
+        &mut self,
+        clouds: &[f64],
+        labels: &[usize],
+        opts: &TrainOptions,
+        validation: Option<Validation<'_>>,
+        progress: &mut dyn FnMut(usize, f64),
+    ) -> Result<History, GpError> {
         let (ct, groups, n) = self.clouds(clouds)?;
         if labels.len() != n {
             return Err(GpError::Parameter(format!(
@@ -443,6 +460,9 @@ impl NnGp {
         let mut net = Vec::new();
         self.net.named("", &mut net);
         let net: Vec<Var> = net.into_iter().map(|(_, v)| v).collect();
+        let all: Vec<Var> = vars.iter().chain(&net).cloned().collect();
+        let mut best = Best::new();
+        let mut history = History::default();
         // The GP layers alone first (a quarter of the epochs, the network fixed), then both, the
         // network at a tenth of the learning rate: trained jointly from the start, the
         // network pulls every feature onto the inducing points (where the predictive
@@ -497,8 +517,27 @@ impl NnGp {
             let e = total / batches as f64;
             curve.push(e);
             progress(epoch, e);
+            if let Some(v) = validation {
+                let score = self.validation_score(v, opts)?;
+                history.validation.push(score);
+                // Not during the warm-up, whose fixed network is not the model being fitted.
+                if best.update(epoch, score, &all, opts.patience)? && epoch >= warmup {
+                    break;
+                }
+            }
         }
-        Ok(curve)
+        if validation.is_some() && !best.values.is_empty() {
+            best.restore(&all)?;
+            history.best_epoch = Some(best.epoch);
+        }
+        history.elbo = curve;
+        Ok(history)
+    }
+
+    /// The validation score of clouds `v` that [`NnGp::train_with`] stops on, as
+    /// [`DeepGp::validation_score`].
+    pub fn validation_score(&self, v: Validation<'_>, opts: &TrainOptions) -> Result<f64, GpError> {
+        v.score(&self.predict(v.x, VALIDATION_SAMPLES, 16, opts.seed ^ 0x7661_6c69)?)
     }
 
     /// Class predictions for `n × points × 3` clouds.

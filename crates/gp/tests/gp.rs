@@ -10,6 +10,7 @@ use spdeshape_gp::exact::{exact_posterior, optimal_q};
 use spdeshape_gp::kernel::cross_values;
 use spdeshape_gp::{
     DeepGp, Kernel, KernelName, LayerSpec, ModelSpec, Prediction, Targets, Task, TrainOptions,
+    Validation,
 };
 
 fn regression_data(n: usize, seed: u64) -> (Vec<f64>, Vec<f64>) {
@@ -146,6 +147,7 @@ fn dsvi_training_of_one_layer_reaches_the_optimal_sparse_bound() {
         samples: 1,
         seed: 3,
         lr_drop: Some((2000, 0.003)),
+        ..Default::default()
     };
     let history = model
         .train(&x, &Targets::Real(&y), &opts, &mut |_, _| {})
@@ -329,6 +331,7 @@ fn a_two_layer_deep_gp_fits_a_step_that_one_rbf_gp_cannot() {
         samples: 2,
         seed: 5,
         lr_drop: Some((600, 0.005)),
+        ..Default::default()
     };
     let mut ratios = Vec::new();
     for noise_seed in [21, 22, 23] {
@@ -373,6 +376,7 @@ fn gac_classifiers_separate_three_rings_and_a_model_file_predicts_the_same() {
         samples: 1,
         seed: 2,
         lr_drop: None,
+        ..Default::default()
     };
     for layers in ["gac", "gac:4,rbf"] {
         let spec = ModelSpec {
@@ -438,6 +442,7 @@ fn the_deep_gp_elbo_gradient_passes_finite_differences_in_every_parameter() {
             samples: 2,
             seed: 1,
             lr_drop: None,
+            ..Default::default()
         };
         let mut model = model;
         model
@@ -534,6 +539,7 @@ fn damaged_model_files_and_absurd_sample_counts_are_errors() {
         samples: 20_000,
         seed: 0,
         lr_drop: None,
+        ..Default::default()
     };
     let mut m2 = DeepGp::from_file(&good).unwrap();
     let e = m2
@@ -542,4 +548,68 @@ fn damaged_model_files_and_absurd_sample_counts_are_errors() {
         .unwrap()
         .to_string();
     assert!(e.contains("20000 samples"), "{e}");
+}
+
+#[test]
+fn early_stopping_keeps_the_best_validation_epoch_and_stops_after_the_patience() {
+    let (x, y) = rings(30, 41);
+    let (xv, yv) = rings(8, 42);
+    let opts = TrainOptions {
+        epochs: 400,
+        batch_size: 90,
+        lr: 0.03,
+        seed: 3,
+        patience: 15,
+        ..Default::default()
+    };
+    let spec = ModelSpec {
+        layers: spdeshape_gp::parse_layers("gac").unwrap(),
+        inducing: 12,
+        task: Task::Classification {
+            classes: 3,
+            likelihood_samples: 8,
+        },
+        seed: 5,
+    };
+    let v = Validation { x: &xv, y: &yv };
+    let mut model = DeepGp::build(spec.clone(), &x, 8).unwrap();
+    let h = model
+        .train_with(&x, &Targets::Classes(&y), &opts, Some(v), &mut |_, _| {})
+        .unwrap();
+    assert_eq!(h.validation.len(), h.elbo.len());
+    let best = h.best_epoch.expect("a validated run keeps a best epoch");
+    // The kept epoch is the first best validation score ...
+    let top = h
+        .validation
+        .iter()
+        .cloned()
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert_eq!(h.validation[best], top);
+    assert!(h.validation[..best].iter().all(|&s| s < top));
+    // ... training stopped `patience` epochs after it (or ran out of epochs) ...
+    assert!(
+        h.elbo.len() == opts.epochs || h.elbo.len() == best + opts.patience + 1,
+        "{} epochs, best {best}",
+        h.elbo.len()
+    );
+    eprintln!(
+        "early stopping: {} of {} epochs, best epoch {best}, validation {top:.4}",
+        h.elbo.len(),
+        opts.epochs
+    );
+    assert!(
+        h.elbo.len() < opts.epochs,
+        "the validation score never stopped improving"
+    );
+    // ... and the model holds that epoch's parameters: its score is the recorded one.
+    assert_eq!(model.validation_score(v, &opts).unwrap(), top);
+    // Without validation rows every epoch runs and nothing is recorded.
+    let mut plain = DeepGp::build(spec, &x, 8).unwrap();
+    let p = plain
+        .train(&x, &Targets::Classes(&y), &opts, &mut |_, _| {})
+        .unwrap();
+    assert_eq!(p.elbo.len(), opts.epochs);
+    assert!(p.validation.is_empty() && p.best_epoch.is_none());
+    // The stopped run's first epochs are the plain run's: validation does not change training.
+    assert_eq!(p.elbo[..h.elbo.len()], h.elbo[..]);
 }

@@ -121,6 +121,7 @@ fn a_spectral_mixture_gp_extrapolates_a_period_that_an_rbf_gp_cannot() {
         samples: 1,
         seed: 1,
         lr_drop: None,
+        ..Default::default()
     };
     let mut rmse = Vec::new();
     for kernel in [
@@ -284,6 +285,7 @@ fn the_plain_gac_kernel_is_the_base_function_not_psd_and_its_layer_clamps() {
         samples: 1,
         seed: 2,
         lr_drop: None,
+        ..Default::default()
     };
     model
         .train(&xr, &Targets::Classes(&yr), &opts, &mut |_, _| {})
@@ -386,6 +388,7 @@ fn nn_gp_model_files_predict_the_same_and_cross_validation_runs_on_clouds() {
         samples: 1,
         seed: 1,
         lr_drop: None,
+        ..Default::default()
     };
     let trained = Trained::fit_clouds(
         spec.clone(),
@@ -491,6 +494,7 @@ fn gac_with_fixed_k_means_anchors_learns_keeps_its_anchors_and_round_trips() {
         samples: 1,
         seed: 2,
         lr_drop: None,
+        ..Default::default()
     };
     model
         .train(&x, &Targets::Classes(&y), &opts, &mut |_, _| {})

@@ -293,6 +293,7 @@ fn pointnet2_with_a_gac_gp_layer_classifies_rotated_and_scaled_solids() {
                 samples: 1,
                 seed,
                 lr_drop: None,
+                ..Default::default()
             };
             let t = Trained::fit_clouds(
                 spec(seed),

@@ -151,6 +151,19 @@ impl Recipe {
         classes: usize,
         seed: u64,
     ) -> Result<Fitted, LearnError> {
+        self.fit_steps(x, y, classes, seed, None)
+    }
+
+    /// [`Recipe::fit_classes`], the validation rows (if any) passed through the fitted steps
+    /// to an [`Estimator`]'s [`Estimator::fit_validated`].
+    fn fit_steps(
+        &self,
+        x: MatRef<'_, f64>,
+        y: &[usize],
+        classes: usize,
+        seed: u64,
+        validation: Option<(MatRef<'_, f64>, &[usize])>,
+    ) -> Result<Fitted, LearnError> {
         if matches!(self.classifier, Learner::Classifier(_)) && classes != 2 {
             return Err(LearnError::Parameter(format!(
                 "{} separates two classes, not {classes}; compare the classes pair by pair (one-vs-one)",
@@ -204,7 +217,13 @@ impl Recipe {
                 )
             }
             Learner::Estimator(e) => {
-                let p = e.fit(cur.as_ref(), y, classes, seed)?;
+                let p = match validation {
+                    None => e.fit(cur.as_ref(), y, classes, seed)?,
+                    Some((vx, vy)) => {
+                        let vcur = apply_steps(&residual, &grouped, &scale, &pca_step, vx)?;
+                        e.fit_validated(cur.as_ref(), y, classes, seed, vcur.as_ref(), vy)?
+                    }
+                };
                 (p.describe(), Last::Other(p))
             }
         };
@@ -371,6 +390,24 @@ impl Estimator for Recipe {
     ) -> Result<Box<dyn Predictor>, LearnError> {
         Ok(Box::new(self.fit_classes(x, y, classes, seed)?))
     }
+
+    fn fit_validated(
+        &self,
+        x: MatRef<'_, f64>,
+        y: &[usize],
+        classes: usize,
+        seed: u64,
+        vx: MatRef<'_, f64>,
+        vy: &[usize],
+    ) -> Result<Box<dyn Predictor>, LearnError> {
+        Ok(Box::new(self.fit_steps(
+            x,
+            y,
+            classes,
+            seed,
+            Some((vx, vy)),
+        )?))
+    }
 }
 
 impl Fitted {
@@ -397,27 +434,38 @@ impl Fitted {
 
     /// The rows after every step before the classifier.
     fn features(&self, x: MatRef<'_, f64>) -> Result<Mat<f64>, LearnError> {
-        let x_own = self.residual.as_ref().map(|r| r.apply(x)).transpose()?;
-        let x = x_own.as_ref().map_or(x, |m| m.as_ref());
-        let mut cur = match &self.grouped {
-            Some(g) => g.transform(x)?,
-            None => x.to_owned(),
-        };
-        if let Some(s) = &self.scale {
-            if s.mean.len() != cur.ncols() {
-                return Err(LearnError::Parameter(format!(
-                    "the model was fitted on {} features, these rows have {}",
-                    s.mean.len(),
-                    cur.ncols()
-                )));
-            }
-            cur = s.apply(cur.as_ref());
-        }
-        if let Some((p, k)) = &self.pca {
-            cur = p.transform(cur.as_ref(), *k)?;
-        }
-        Ok(cur)
+        apply_steps(&self.residual, &self.grouped, &self.scale, &self.pca, x)
     }
+}
+
+/// The rows of `x` after the fitted steps before the classifier.
+fn apply_steps(
+    residual: &Option<Residualize>,
+    grouped: &Option<GroupedModel>,
+    scale: &Option<Scale>,
+    pca: &Option<(Pca, usize)>,
+    x: MatRef<'_, f64>,
+) -> Result<Mat<f64>, LearnError> {
+    let x_own = residual.as_ref().map(|r| r.apply(x)).transpose()?;
+    let x = x_own.as_ref().map_or(x, |m| m.as_ref());
+    let mut cur = match grouped {
+        Some(g) => g.transform(x)?,
+        None => x.to_owned(),
+    };
+    if let Some(s) = scale {
+        if s.mean.len() != cur.ncols() {
+            return Err(LearnError::Parameter(format!(
+                "the model was fitted on {} features, these rows have {}",
+                s.mean.len(),
+                cur.ncols()
+            )));
+        }
+        cur = s.apply(cur.as_ref());
+    }
+    if let Some((p, k)) = pca {
+        cur = p.transform(cur.as_ref(), *k)?;
+    }
+    Ok(cur)
 }
 
 fn tune(
@@ -555,6 +603,28 @@ fn split(folds: &[usize], f: usize) -> (Vec<usize>, Vec<usize>) {
     (tr, te)
 }
 
+/// Training, validation and test rows when fold `f` of `k` tests and the `v` folds after it
+/// validate.
+fn split_validated(
+    folds: &[usize],
+    f: usize,
+    k: usize,
+    v: usize,
+) -> (Vec<usize>, Vec<usize>, Vec<usize>) {
+    let is_val = |g: usize| (1..=v).any(|d| (f + d) % k == g);
+    let (mut tr, mut va, mut te) = (Vec::new(), Vec::new(), Vec::new());
+    for (i, &g) in folds.iter().enumerate() {
+        if g == f {
+            te.push(i);
+        } else if is_val(g) {
+            va.push(i);
+        } else {
+            tr.push(i);
+        }
+    }
+    (tr, va, te)
+}
+
 fn rows(x: MatRef<'_, f64>, idx: &[usize]) -> Mat<f64> {
     Mat::from_fn(idx.len(), x.ncols(), |i, j| x[(idx[i], j)])
 }
@@ -574,6 +644,46 @@ pub struct CvParams {
     pub seed: u64,
     /// Stratified folds (true; MATLAB's `cvpartition` is not).
     pub stratified: bool,
+    /// Validation folds (0): when testing fold `f`, folds `f+1, …, f+v` (mod `folds`) are the
+    /// validation rows, left out of training and given to the estimator
+    /// ([`Estimator::fit_validated`]) for early stopping; the rest train. The thesis's
+    /// 90/5/5 split is `folds = 20, validation_folds = 1` ([`CvParams::split`]).
+    pub validation_folds: usize,
+}
+
+impl CvParams {
+    /// The train/validation/test protocol of percentages `train/validation/test` (summing
+    /// to 100, `test` dividing 100 and `validation`): `100/test` folds, each the test set
+    /// once per repetition, with `validation/test` of the following folds as its validation
+    /// set (docs/shapes.md, "The split protocol").
+    ///
+    /// # Errors
+    /// [`LearnError::Parameter`] for percentages that do not make such folds.
+    pub fn split(
+        train: usize,
+        validation: usize,
+        test: usize,
+        repeats: usize,
+        seed: u64,
+    ) -> Result<Self, LearnError> {
+        if train + validation + test != 100
+            || test == 0
+            || train == 0
+            || 100 % test != 0
+            || validation % test != 0
+        {
+            return Err(LearnError::Parameter(format!(
+                "the split {train}/{validation}/{test} must be train/validation/test percentages summing to 100, with the test share dividing 100 and the validation share (e.g. 90/5/5 or 80/10/10)"
+            )));
+        }
+        Ok(CvParams {
+            folds: 100 / test,
+            repeats,
+            seed,
+            stratified: true,
+            validation_folds: validation / test,
+        })
+    }
 }
 
 impl Default for CvParams {
@@ -583,6 +693,7 @@ impl Default for CvParams {
             repeats: 10,
             seed: 0,
             stratified: true,
+            validation_folds: 0,
         }
     }
 }
@@ -897,6 +1008,12 @@ pub fn cross_validate_classes(
             "cross-validation needs at least 1 repetition".into(),
         ));
     }
+    if cv.validation_folds > 0 && cv.validation_folds + 2 > cv.folds {
+        return Err(LearnError::Parameter(format!(
+            "{} validation folds of {} leave no training fold",
+            cv.validation_folds, cv.folds
+        )));
+    }
     let total = cv.repeats * cv.folds;
     let done = AtomicUsize::new(0);
     let mut repeats = Vec::with_capacity(cv.repeats);
@@ -906,16 +1023,23 @@ pub fn cross_validate_classes(
         let per_fold: Vec<FoldResult> = (0..cv.folds)
             .into_par_iter()
             .map(|f| {
-                let (tr, te) = split(&folds, f);
+                let (tr, va, te) = split_validated(&folds, f, cv.folds, cv.validation_folds);
                 if te.is_empty() {
                     return Ok((te, Mat::zeros(0, classes), String::new()));
                 }
-                let fit = estimator.fit(
-                    rows(x, &tr).as_ref(),
-                    &pick(y, &tr),
-                    classes,
-                    seed.wrapping_mul(31).wrapping_add(f as u64),
-                )?;
+                let fold_seed = seed.wrapping_mul(31).wrapping_add(f as u64);
+                let fit = if cv.validation_folds == 0 {
+                    estimator.fit(rows(x, &tr).as_ref(), &pick(y, &tr), classes, fold_seed)?
+                } else {
+                    estimator.fit_validated(
+                        rows(x, &tr).as_ref(),
+                        &pick(y, &tr),
+                        classes,
+                        fold_seed,
+                        rows(x, &va).as_ref(),
+                        &pick(y, &va),
+                    )?
+                };
                 let s = fit.scores(rows(x, &te).as_ref())?;
                 if s.nrows() != te.len() || s.ncols() != classes {
                     return Err(LearnError::Parameter(format!(

@@ -34,6 +34,27 @@ pub trait Estimator: Debug + Send + Sync {
         classes: usize,
         seed: u64,
     ) -> Result<Box<dyn Predictor>, LearnError>;
+
+    /// [`Estimator::fit`] with validation rows `vx` (`m by p`) and their classes `vy`, held
+    /// out of training, for an estimator that stops its training early on them (the deep
+    /// GPs, docs/shapes.md "The split protocol"). The default ignores them: a method
+    /// without iterative training fits on the training rows alone, so that every method of
+    /// one protocol sees the same training rows.
+    ///
+    /// # Errors
+    /// As [`Estimator::fit`].
+    fn fit_validated(
+        &self,
+        x: MatRef<'_, f64>,
+        y: &[usize],
+        classes: usize,
+        seed: u64,
+        vx: MatRef<'_, f64>,
+        vy: &[usize],
+    ) -> Result<Box<dyn Predictor>, LearnError> {
+        let _ = (vx, vy);
+        self.fit(x, y, classes, seed)
+    }
 }
 
 /// A fitted estimator.

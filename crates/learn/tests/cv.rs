@@ -307,3 +307,114 @@ fn any_estimator_of_any_class_count_goes_through_the_same_cross_validation() {
         "{e}"
     );
 }
+
+/// An estimator that records, per fit, the row ids (column 0) it trained and validated on,
+/// and scores every row by nothing (a constant, the positive class).
+#[derive(Debug, Default)]
+struct Recorder {
+    seen: std::sync::Mutex<Vec<(Vec<usize>, Vec<usize>)>>,
+}
+
+#[derive(Debug)]
+struct Constant;
+
+impl spdeshape_learn::Predictor for Constant {
+    fn scores(&self, x: faer::MatRef<'_, f64>) -> Result<Mat<f64>, spdeshape_learn::LearnError> {
+        Ok(Mat::from_fn(
+            x.nrows(),
+            2,
+            |_, j| if j == 0 { 1.0 } else { 0.0 },
+        ))
+    }
+    fn describe(&self) -> String {
+        "constant".into()
+    }
+}
+
+impl spdeshape_learn::Estimator for Recorder {
+    fn describe(&self) -> String {
+        "recorder".into()
+    }
+    fn fit(
+        &self,
+        x: faer::MatRef<'_, f64>,
+        _y: &[usize],
+        _classes: usize,
+        _seed: u64,
+    ) -> Result<Box<dyn spdeshape_learn::Predictor>, spdeshape_learn::LearnError> {
+        let ids = (0..x.nrows()).map(|i| x[(i, 0)] as usize).collect();
+        self.seen.lock().unwrap().push((ids, Vec::new()));
+        Ok(Box::new(Constant))
+    }
+    fn fit_validated(
+        &self,
+        x: faer::MatRef<'_, f64>,
+        _y: &[usize],
+        _classes: usize,
+        _seed: u64,
+        vx: faer::MatRef<'_, f64>,
+        _vy: &[usize],
+    ) -> Result<Box<dyn spdeshape_learn::Predictor>, spdeshape_learn::LearnError> {
+        let ids = |m: faer::MatRef<'_, f64>| (0..m.nrows()).map(|i| m[(i, 0)] as usize).collect();
+        self.seen.lock().unwrap().push((ids(x), ids(vx)));
+        Ok(Box::new(Constant))
+    }
+}
+
+#[test]
+fn the_split_protocol_tests_each_row_once_and_validates_on_held_out_rows() {
+    // 40 rows (a quarter positive): 90/5/5 is 20 folds of 2 rows, one validation fold each.
+    let n = 40;
+    let x = Mat::from_fn(n, 2, |i, j| if j == 0 { i as f64 } else { 0.0 });
+    let y: Vec<bool> = (0..n).map(|i| i % 4 == 0).collect();
+    let cv = CvParams::split(90, 5, 5, 2, 7).unwrap();
+    assert_eq!((cv.folds, cv.validation_folds), (20, 1));
+    let rec = Recorder::default();
+    let r = cross_validate(x.as_ref(), &y, &rec, &cv).unwrap();
+    let seen = rec.seen.into_inner().unwrap();
+    assert_eq!(seen.len(), 2 * 20);
+    for (train, val) in &seen {
+        // 36 train, 2 validate, 2 test: the three disjoint, together every row.
+        assert_eq!((train.len(), val.len()), (36, 2));
+        let mut all: Vec<usize> = train.iter().chain(val).copied().collect();
+        all.sort();
+        all.dedup();
+        assert_eq!(all.len(), 38);
+    }
+    // Every row is tested once per repetition: the pooled confusion counts each row twice.
+    let p = r.pooled.unwrap();
+    assert_eq!(p.tp + p.fn_ + p.tn + p.fp, 2 * n);
+    // Each fold's validation rows are the next fold's test rows: over one repetition every
+    // row validates exactly once.
+    let mut validated = vec![0; n];
+    for (_, val) in &seen[..20] {
+        for &i in val {
+            validated[i] += 1;
+        }
+    }
+    assert!(validated.iter().all(|&c| c == 1), "{validated:?}");
+    // Shares that do not make folds are refused with the rule.
+    for (a, b, c) in [(90, 5, 6), (85, 12, 3), (80, 12, 8), (100, 0, 0)] {
+        let e = CvParams::split(a, b, c, 1, 0).unwrap_err().to_string();
+        assert!(e.contains("summing to 100"), "{e}");
+    }
+    // k-fold CV is the split without validation folds.
+    let rec = Recorder::default();
+    cross_validate(
+        x.as_ref(),
+        &y,
+        &rec,
+        &CvParams {
+            folds: 5,
+            repeats: 1,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!(rec
+        .seen
+        .into_inner()
+        .unwrap()
+        .iter()
+        .all(|(t, v)| t.len() == 32 && v.is_empty()));
+}

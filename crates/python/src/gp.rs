@@ -127,6 +127,7 @@ pub fn gp_cross_validate<'py>(
         repeats,
         seed: cv_seed,
         stratified,
+        validation_folds: 0,
     };
     let report = py.detach(|| {
         cross_validate_classes(x.as_ref(), &y, names.len(), &gp, &cv, &|_, _| {}).py()

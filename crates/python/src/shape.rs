@@ -216,6 +216,7 @@ pub fn cross_validate<'py>(
         repeats,
         seed,
         stratified,
+        validation_folds: 0,
     };
     let report = py.detach(|| cv_of(x.as_ref(), &y, &recipe, &params).py())?;
     json(py, &report)
