@@ -317,3 +317,8 @@ pub fn output_dir_exists(path: &std::path::Path) -> anyhow::Result<()> {
         _ => Ok(()),
     }
 }
+
+library_enum!(
+    /// A feature of `shapes classify`.
+    ShapeFeatureArg => spdeshape_cohort::ShapeFeature
+);

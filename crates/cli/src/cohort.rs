@@ -295,10 +295,12 @@ pub enum SimulateCommand {
     /// region.npy (the true thinning weights) and simulate.json.
     Cohort(SimulateArgs),
     /// A labelled shape set for classifiers: each template surface is a class, its
-    /// instances seeded near-isometric deformations (bending, stretching, rigid motion and
-    /// scale, vertex jitter); features are SIWKS at PPD landmarks. Writes labels.txt and, per
-    /// landmark count L, features_L{L}_concat.npy and features_L{L}_pca_axes.npy (rows in
-    /// the order of labels.txt), and shapes.json (the settings).
+    /// instances seeded near-isometric deformations (bending, stretching, parts bent at
+    /// joints, rigid motion and scale, vertex jitter). Writes the instances
+    /// (meshes/ID.ply) and their collection manifest shapes.tsv (for `shapes run`),
+    /// labels.txt, and, unless --meshes-only, per landmark count L the SIWKS-at-PPD-landmark
+    /// tables features_L{L}_concat.npy and features_L{L}_pca_axes.npy (rows in the order
+    /// of labels.txt), and shapes.json (the settings).
     Shapes(SimulateShapesArgs),
 }
 
@@ -345,6 +347,10 @@ pub struct SimulateShapesArgs {
     /// (instances by 3 x points: x, y, z of each point in turn).
     #[arg(long, default_value_t = spdeshape_cohort::shapes::ShapeSetSettings::default().points)]
     points: usize,
+    /// Only the instances, their manifest and labels: no feature tables (`shapes run`
+    /// computes the features).
+    #[arg(long)]
+    meshes_only: bool,
 }
 
 #[derive(Args)]
@@ -816,7 +822,15 @@ fn simulate_shapes(a: SimulateShapesArgs, quiet: bool) -> Result<()> {
         points: a.points,
         parts: a.parts,
         part_bend: a.part_bend,
+        features: !a.meshes_only,
     };
+    if let Some((name, _)) = templates.iter().find(|(n, _)| {
+        !n.chars()
+            .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c))
+            || n.is_empty()
+    }) {
+        bail!("template name {name:?} must use only letters, digits, '-', '_' and '.' (it names the instances); name it NAME=PATH");
+    }
     let pb =
         crate::spectrum::progress_bar(quiet, (templates.len() * a.instances) as u64, "instances");
     let set = shape_set(&templates, &s, &mut |done, _| pb.set_position(done as u64))?;
@@ -828,6 +842,25 @@ fn simulate_shapes(a: SimulateShapesArgs, quiet: bool) -> Result<()> {
         .map(|&c| format!("{}\n", set.classes[c]))
         .collect();
     files.push((a.output.join("labels.txt"), labels.into_bytes()));
+    // The instances and their collection manifest, for `shapes run`.
+    let mut manifest = String::from("id\tmesh\tlabel\tinstance\n");
+    let mut count = vec![0usize; set.classes.len()];
+    for (mesh, &c) in set.meshes.iter().zip(&set.labels) {
+        let id = format!("{}_{:03}", set.classes[c], count[c]);
+        count[c] += 1;
+        let rel = format!("meshes/{id}.ply");
+        files.extend(spdeshape_io::files_of(
+            &a.output.join(&rel),
+            &Data::Tri(mesh.clone()),
+            &spdeshape_io::WriteOptions::default(),
+        )?);
+        manifest.push_str(&format!(
+            "{id}\t{rel}\t{}\t{}\n",
+            set.classes[c],
+            count[c] - 1
+        ));
+    }
+    files.push((a.output.join("shapes.tsv"), manifest.into_bytes()));
     for t in &set.tables {
         let path = a
             .output

@@ -113,9 +113,11 @@ pub struct ModelArgs {
 #[derive(Args, Clone)]
 pub struct DgpArgs {
     /// With --classifier dgp: the GP layers from input to output, as `gp train --layers`
-    /// (the thesis's 1GAC is `gac`, 1GAC(10)+1RBF is `gac:10,rbf`).
-    #[arg(long, default_value_t = spdeshape_gp::format_layers(&GpClassifier::default().spec.layers))]
-    layers: String,
+    /// (the thesis's 1GAC is `gac`, 1GAC(10)+1RBF is `gac:10,rbf`). `shapes classify` takes
+    /// it repeated, each an architecture of its own (Table 8's).
+    #[arg(long, action = clap::ArgAction::Append,
+          default_values_t = [spdeshape_gp::format_layers(&GpClassifier::default().spec.layers)])]
+    layers: Vec<String>,
     /// With --classifier dgp: inducing points per layer.
     #[arg(long, default_value_t = GpClassifier::default().spec.inducing)]
     inducing: usize,
@@ -131,18 +133,41 @@ pub struct DgpArgs {
     /// With --classifier dgp: samples through the layers per row at prediction.
     #[arg(long, default_value_t = GpClassifier::default().predict_samples)]
     predict_samples: usize,
+    /// With --classifier dgp and --split: epochs without a better validation score before
+    /// training stops (the best epoch's parameters are kept).
+    #[arg(long, default_value_t = GpClassifier::default().training.patience)]
+    patience: usize,
 }
 
 impl DgpArgs {
-    /// Sets `gp` from the options.
+    /// Sets `gp` from the options (one architecture: a repeated --layers is an error).
     pub fn apply(&self, gp: &mut GpClassifier) -> Result<()> {
-        gp.spec.layers = parse_layers(&self.layers).context("--layers")?;
-        gp.spec.inducing = self.inducing;
-        gp.training.epochs = self.epochs;
-        gp.training.batch_size = self.batch_size;
-        gp.training.lr = self.lr;
-        gp.predict_samples = self.predict_samples;
+        if self.layers.len() > 1 {
+            bail!(
+                "--layers is given {} times; this command takes one architecture",
+                self.layers.len()
+            );
+        }
+        *gp = self.variants()?.remove(0);
         Ok(())
+    }
+
+    /// One classifier per --layers, each with the other options.
+    pub fn variants(&self) -> Result<Vec<GpClassifier>> {
+        self.layers
+            .iter()
+            .map(|l| {
+                let mut gp = GpClassifier::default();
+                gp.spec.layers = parse_layers(l).with_context(|| format!("--layers {l}"))?;
+                gp.spec.inducing = self.inducing;
+                gp.training.epochs = self.epochs;
+                gp.training.batch_size = self.batch_size;
+                gp.training.lr = self.lr;
+                gp.training.patience = self.patience;
+                gp.predict_samples = self.predict_samples;
+                Ok(gp)
+            })
+            .collect()
     }
 }
 

@@ -16,6 +16,7 @@ mod gp;
 mod info;
 mod landmarks;
 mod render;
+mod shapes;
 mod spectrum;
 mod subject;
 mod thickness;
@@ -105,6 +106,11 @@ enum Command {
     /// fields (selector, colour map, range), landmarks, a movable cutting plane for tet
     /// meshes, and picking (click a vertex: its index and values). three.js is bundled in.
     View(render::ViewArgs),
+    /// Shape collections: run every shape of a manifest, classify every pair of labels.
+    Shapes {
+        #[command(subcommand)]
+        what: shapes::ShapesCommand,
+    },
     /// Cohorts: run every subject of a manifest, summarize, classify.
     Cohort {
         #[command(subcommand)]
@@ -157,6 +163,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Render(a) => render::run(a, quiet),
         Command::View(a) => render::view(a, quiet),
         Command::Cohort { what } => cohort::run(what, quiet),
+        Command::Shapes { what } => shapes::run(what, quiet),
         Command::Gp { what } => gp::run(what, quiet),
         Command::Simulate { what } => cohort::simulate(what, quiet),
         Command::Formats => {

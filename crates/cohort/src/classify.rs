@@ -11,8 +11,8 @@ use std::sync::Arc;
 use faer::Mat;
 use spdeshape_gp::GpClassifier;
 use spdeshape_learn::{
-    one_vs_one, Classifier, CvParams, GroupedParams, Learner, Mode, Pooling, Recipe, Split,
-    SvmKernel, Tune,
+    one_vs_one, Classifier, CvParams, GroupedParams, Learner, Metrics, Mode, PairReport, Pooling,
+    Recipe, Split, SvmKernel, Tune,
 };
 
 use spdeshape_spectrum::store::path_with;
@@ -224,6 +224,74 @@ pub struct ResultRow {
     pub pooled: [usize; 4],
     /// ROC curve of the first repetition's out-of-fold scores.
     pub roc: Vec<(f64, f64)>,
+}
+
+impl ResultRow {
+    /// The row of one pair `p` of a one-vs-one evaluation of `kind` at `landmarks` with
+    /// `len` features; `labels` are the classes of all rows, `names` the pair's.
+    pub fn of_pair(
+        kind: &'static str,
+        landmarks: usize,
+        len: usize,
+        labels: &[usize],
+        p: &PairReport,
+        names: (&str, &str),
+    ) -> Self {
+        let r = &p.report;
+        let ys: Vec<bool> = labels
+            .iter()
+            .filter(|&&l| l == p.positive || l == p.negative)
+            .map(|&l| l == p.positive)
+            .collect();
+        ResultRow {
+            features: kind,
+            landmarks,
+            recipe: r.recipe.clone(),
+            positive: names.0.to_string(),
+            negative: names.1.to_string(),
+            n: r.n,
+            positives: r.positives,
+            feature_len: len,
+            acc: (r.mean.acc, r.std.acc),
+            sen: (r.mean.sen, r.std.sen),
+            spe: (r.mean.spe, r.std.spe),
+            auc: (r.mean.auc, r.std.auc),
+            matlab_sen_spe: r.mean.other_class_positive(),
+            pooled: r.pooled.map_or([0; 4], |p| [p.tp, p.fn_, p.tn, p.fp]),
+            roc: spdeshape_learn::roc(&ys, &r.repeats[0].scores),
+        }
+    }
+
+    /// The mean row over the one-vs-one problems `pairs` (docs/math.md §11, Table 6): the
+    /// mean metrics `mean`, the confusion matrices summed, `n` rows in all.
+    pub fn mean_of(pairs: &[ResultRow], mean: &Metrics, n: usize, recipe: &str) -> Self {
+        let pooled = pairs.iter().fold([0; 4], |a, r| {
+            [
+                a[0] + r.pooled[0],
+                a[1] + r.pooled[1],
+                a[2] + r.pooled[2],
+                a[3] + r.pooled[3],
+            ]
+        });
+        let first = &pairs[0];
+        ResultRow {
+            features: first.features,
+            landmarks: first.landmarks,
+            recipe: recipe.to_string(),
+            positive: "mean".into(),
+            negative: format!("{} pairs", pairs.len()),
+            n,
+            positives: 0,
+            feature_len: first.feature_len,
+            acc: (mean.acc, f64::NAN),
+            sen: (mean.sen, f64::NAN),
+            spe: (mean.spe, f64::NAN),
+            auc: (mean.auc, f64::NAN),
+            matlab_sen_spe: mean.other_class_positive(),
+            pooled,
+            roc: Vec::new(),
+        }
+    }
 }
 
 /// The whole report.
@@ -1233,57 +1301,19 @@ pub fn classify(dir: &Path, s: &ClassifySettings) -> Result<ClassifyReport, Coho
             let (pairs, mean) = one_vs_one(x.as_ref(), &labels, &recipe, &s.cv)?;
             let first_row = rows.len();
             for p in &pairs {
-                let r = &p.report;
-                let ys: Vec<bool> = labels
-                    .iter()
-                    .filter(|&&l| l == p.positive || l == p.negative)
-                    .map(|&l| l == p.positive)
-                    .collect();
-                rows.push(ResultRow {
-                    features: kind.name(),
-                    landmarks: n_lm,
-                    recipe: r.recipe.clone(),
-                    positive: s.groups[p.positive].clone(),
-                    negative: s.groups[p.negative].clone(),
-                    n: r.n,
-                    positives: r.positives,
-                    feature_len: len,
-                    acc: (r.mean.acc, r.std.acc),
-                    sen: (r.mean.sen, r.std.sen),
-                    spe: (r.mean.spe, r.std.spe),
-                    auc: (r.mean.auc, r.std.auc),
-                    matlab_sen_spe: r.mean.other_class_positive(),
-                    pooled: r.pooled.map_or([0; 4], |p| [p.tp, p.fn_, p.tn, p.fp]),
-                    roc: spdeshape_learn::roc(&ys, &r.repeats[0].scores),
-                });
+                rows.push(ResultRow::of_pair(
+                    kind.name(),
+                    n_lm,
+                    len,
+                    &labels,
+                    p,
+                    (&s.groups[p.positive], &s.groups[p.negative]),
+                ));
             }
             if pairs.len() > 1 {
-                // The mean over the one-vs-one problems (docs/math.md §11, Table 6).
-                let pooled = rows[first_row..].iter().fold([0; 4], |a, r| {
-                    [
-                        a[0] + r.pooled[0],
-                        a[1] + r.pooled[1],
-                        a[2] + r.pooled[2],
-                        a[3] + r.pooled[3],
-                    ]
-                });
-                rows.push(ResultRow {
-                    features: kind.name(),
-                    landmarks: n_lm,
-                    recipe: recipe.describe(),
-                    positive: "mean".into(),
-                    negative: format!("{} pairs", pairs.len()),
-                    n: labels.len(),
-                    positives: 0,
-                    feature_len: len,
-                    acc: (mean.acc, f64::NAN),
-                    sen: (mean.sen, f64::NAN),
-                    spe: (mean.spe, f64::NAN),
-                    auc: (mean.auc, f64::NAN),
-                    matlab_sen_spe: mean.other_class_positive(),
-                    pooled,
-                    roc: Vec::new(),
-                });
+                let mean =
+                    ResultRow::mean_of(&rows[first_row..], &mean, labels.len(), &recipe.describe());
+                rows.push(mean);
             }
         }
     }

@@ -67,7 +67,7 @@ impl FeatureKind {
     }
 }
 
-fn read_matrix(path: &Path) -> Result<Mat<f64>, CohortError> {
+pub(crate) fn read_matrix(path: &Path) -> Result<Mat<f64>, CohortError> {
     let data = spdeshape_io::read(path, &ReadOptions::default())?.data;
     let f = data
         .point_fields()

@@ -10,6 +10,7 @@
 use std::path::PathBuf;
 
 pub mod classify;
+pub mod collection;
 pub mod features;
 pub mod freesurfer;
 pub mod manifest;
@@ -25,6 +26,10 @@ pub mod template;
 pub use classify::{
     classify, feature_tables, thickness_t, write_thickness_t, ClassifierName, ClassifyReport,
     ClassifySettings, CohortTables, FeatureTable, ResultRow, Sites, TemplateSource,
+};
+pub use collection::{
+    classify_shapes, run_shapes, shape_dir, summarize_shapes, Pairs, Shape, ShapeFeature,
+    ShapeManifest, ShapesClassifySettings, ShapesSummary,
 };
 pub use features::FeatureKind;
 pub use manifest::{Manifest, Subject};

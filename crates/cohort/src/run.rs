@@ -158,9 +158,18 @@ fn status_path(outdir: &Path, id: &str) -> PathBuf {
 }
 
 fn inputs(s: &Subject) -> Vec<(String, u64, u64)> {
-    [Some(&s.pial), Some(&s.white), s.mask.as_ref()]
+    let paths: Vec<&Path> = [Some(&s.pial), Some(&s.white), s.mask.as_ref()]
         .into_iter()
         .flatten()
+        .map(|p| p.as_path())
+        .collect();
+    fingerprints(&paths)
+}
+
+/// Each input's path, size and modification time (0, 0 when it cannot be read).
+pub(crate) fn fingerprints(paths: &[&Path]) -> Vec<(String, u64, u64)> {
+    paths
+        .iter()
         .map(|p| {
             let (size, mtime) = std::fs::metadata(p)
                 .map(|m| {
@@ -220,9 +229,149 @@ pub fn is_done(outdir: &Path, s: &Subject, settings: &str) -> bool {
 
 /// [`is_done`] with the inputs' sizes and times already read.
 fn done_with(outdir: &Path, s: &Subject, settings: &str, inp: &[(String, u64, u64)]) -> bool {
-    read_status(outdir, &s.id)
-        .is_some_and(|st| st.status == "done" && st.settings == settings && st.inputs == inp)
+    status_done(outdir, &s.id, settings, inp)
         && SubjectOutputs::in_folder(&subject_dir(outdir, &s.id)).is_finished()
+}
+
+/// Whether the status record of `id` says done with these settings and inputs.
+pub(crate) fn status_done(
+    outdir: &Path,
+    id: &str,
+    settings: &str,
+    inp: &[(String, u64, u64)],
+) -> bool {
+    read_status(outdir, id)
+        .is_some_and(|st| st.status == "done" && st.settings == settings && st.inputs == inp)
+}
+
+/// One item of [`run_items`]: its id, its folder, and the inputs its record fingerprints.
+pub(crate) struct Item<'a> {
+    pub id: &'a str,
+    pub dir: PathBuf,
+    pub inputs: Vec<&'a Path>,
+}
+
+/// The runner shared by cohorts and shape collections (docs/cohorts.md, docs/shapes.md):
+/// the items `jobs` at a time, each skipped when its status record says done with
+/// `settings` and its inputs and `finished(dir)` holds, else run by `run(index, dir)`
+/// (a panic is its failure), its status record `outdir/status/ID.json` written after.
+pub(crate) fn run_items(
+    items: &[Item<'_>],
+    outdir: &Path,
+    settings: &str,
+    jobs: usize,
+    finished: &(dyn Fn(&Path) -> bool + Sync),
+    run: &(dyn Fn(usize, &Path) -> Result<(), String> + Sync),
+    observer: &(dyn Fn(&Event) + Sync),
+) -> Result<Vec<SubjectRun>, CohortError> {
+    if jobs == 0 {
+        return Err(CohortError::Setting("--jobs must be at least 1".into()));
+    }
+    let status = outdir.join("status");
+    std::fs::create_dir_all(&status)
+        .map_err(|e| file_err(&status, format!("cannot create the output folder: {e}")))?;
+    // Fail now, not after hours of work, if the folder is not writable.
+    spdeshape_io::write_bytes(&status.join(".writable"), b"")?;
+    let next = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<SubjectRun>>> = Mutex::new(vec![None; items.len()]);
+    let first_error: Mutex<Option<CohortError>> = Mutex::new(None);
+    let work = || loop {
+        let i = next.fetch_add(1, Ordering::SeqCst);
+        let Some(item) = items.get(i) else {
+            break;
+        };
+        let id = item.id;
+        let dir = &item.dir;
+        // The inputs as they were when the run began are what its record says it used.
+        let inp = fingerprints(&item.inputs);
+        if status_done(outdir, id, settings, &inp) && finished(dir) {
+            results.lock().unwrap_or_else(|p| p.into_inner())[i] = Some(SubjectRun {
+                id: id.to_string(),
+                error: None,
+                skipped: true,
+            });
+            observer(&Event::Done {
+                id,
+                ok: true,
+                skipped: true,
+                seconds: 0.0,
+            });
+            continue;
+        }
+        observer(&Event::Start { id });
+        let t = Instant::now();
+        let res = std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))
+            .and_then(|_| {
+                std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run(i, dir)))
+                    .unwrap_or_else(|p| {
+                        let msg = p
+                            .downcast_ref::<String>()
+                            .cloned()
+                            .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
+                            .unwrap_or_default();
+                        Err(format!("the pipeline panicked: {msg}"))
+                    })
+            });
+        let seconds = t.elapsed().as_secs_f64();
+        let st = Status {
+            id: id.to_string(),
+            status: if res.is_ok() { "done" } else { "failed" }.into(),
+            seconds,
+            error: res.as_ref().err().map(|e| e.replace('\n', " ")),
+            settings: settings.to_string(),
+            inputs: inp,
+        };
+        results.lock().unwrap_or_else(|p| p.into_inner())[i] = Some(SubjectRun {
+            id: id.to_string(),
+            error: st.error.clone(),
+            skipped: false,
+        });
+        let path = status_path(outdir, id);
+        if let Err(e) = crate::write_json(&path, &st) {
+            first_error
+                .lock()
+                .unwrap_or_else(|p| p.into_inner())
+                .get_or_insert(e);
+        }
+        observer(&Event::Done {
+            id,
+            ok: res.is_ok(),
+            skipped: false,
+            seconds,
+        });
+    };
+    std::thread::scope(|sc| {
+        for _ in 0..jobs.min(items.len()) {
+            sc.spawn(work);
+        }
+    });
+    if let Some(e) = first_error.into_inner().unwrap_or_else(|p| p.into_inner()) {
+        return Err(e);
+    }
+    Ok(results
+        .into_inner()
+        .unwrap_or_else(|p| p.into_inner())
+        .into_iter()
+        .flatten()
+        .collect())
+}
+
+/// The status, seconds and error a summary row shows for item `id` whose folder is
+/// `finished` or not: a failed record, a done one, a finished folder without a record
+/// (filled by hand or by another tool; `fallback_seconds`), or missing.
+pub(crate) fn row_status(
+    outdir: &Path,
+    id: &str,
+    finished: bool,
+    fallback_seconds: &dyn Fn() -> f64,
+) -> (&'static str, f64, Option<String>) {
+    match read_status(outdir, id) {
+        Some(st) if st.status == "failed" => ("failed", st.seconds, st.error),
+        Some(st) if finished => ("done", st.seconds, None),
+        None if finished => ("done", fallback_seconds(), None),
+        _ => ("missing", 0.0, None),
+    }
 }
 
 /// Runs the subjects of `manifest` into `outdir/subjects/ID/` with `jobs` at a time, the
@@ -258,98 +407,30 @@ pub fn run_subjects(
         .iter()
         .filter(|s| only.is_empty() || only.contains(&s.id))
         .collect();
-    if jobs == 0 {
-        return Err(CohortError::Setting("--jobs must be at least 1".into()));
-    }
-    for d in [outdir.join("subjects"), outdir.join("status")] {
-        std::fs::create_dir_all(&d)
-            .map_err(|e| file_err(&d, format!("cannot create the cohort folder: {e}")))?;
-    }
-    // Fail now, not after hours of work, if the folder is not writable.
-    spdeshape_io::write_bytes(&outdir.join("status").join(".writable"), b"")?;
-    let settings = runner.settings();
-    let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<SubjectRun>>> = Mutex::new(vec![None; chosen.len()]);
-    let first_error: Mutex<Option<CohortError>> = Mutex::new(None);
-    let work = || loop {
-        let i = next.fetch_add(1, Ordering::SeqCst);
-        let Some(&s) = chosen.get(i) else {
-            break;
-        };
-        let dir = subject_dir(outdir, &s.id);
-        // The inputs as they were when the run began are what its record says it used.
-        let inp = inputs(s);
-        if done_with(outdir, s, &settings, &inp) {
-            results.lock().unwrap_or_else(|p| p.into_inner())[i] = Some(SubjectRun {
-                id: s.id.clone(),
-                error: None,
-                skipped: true,
-            });
-            observer(&Event::Done {
-                id: &s.id,
-                ok: true,
-                skipped: true,
-                seconds: 0.0,
-            });
-            continue;
-        }
-        observer(&Event::Start { id: &s.id });
-        let t = Instant::now();
-        let res = std::fs::create_dir_all(&dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))
-            .and_then(|_| {
-                std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| runner.run(s, &dir)))
-                    .unwrap_or_else(|p| {
-                        let msg = p
-                            .downcast_ref::<String>()
-                            .cloned()
-                            .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
-                            .unwrap_or_default();
-                        Err(format!("the subject pipeline panicked: {msg}"))
-                    })
-            });
-        let seconds = t.elapsed().as_secs_f64();
-        let st = Status {
-            id: s.id.clone(),
-            status: if res.is_ok() { "done" } else { "failed" }.into(),
-            seconds,
-            error: res.as_ref().err().map(|e| e.replace('\n', " ")),
-            settings: settings.clone(),
-            inputs: inp,
-        };
-        results.lock().unwrap_or_else(|p| p.into_inner())[i] = Some(SubjectRun {
-            id: s.id.clone(),
-            error: st.error.clone(),
-            skipped: false,
-        });
-        let path = status_path(outdir, &s.id);
-        if let Err(e) = crate::write_json(&path, &st) {
-            first_error
-                .lock()
-                .unwrap_or_else(|p| p.into_inner())
-                .get_or_insert(e);
-        }
-        observer(&Event::Done {
+    let subjects = outdir.join("subjects");
+    std::fs::create_dir_all(&subjects)
+        .map_err(|e| file_err(&subjects, format!("cannot create the cohort folder: {e}")))?;
+    let items: Vec<Item> = chosen
+        .iter()
+        .map(|s| Item {
             id: &s.id,
-            ok: res.is_ok(),
-            skipped: false,
-            seconds,
-        });
-    };
-    std::thread::scope(|sc| {
-        for _ in 0..jobs.min(chosen.len()) {
-            sc.spawn(work);
-        }
-    });
-    if let Some(e) = first_error.into_inner().unwrap_or_else(|p| p.into_inner()) {
-        return Err(e);
-    }
-    Ok(results
-        .into_inner()
-        .unwrap_or_else(|p| p.into_inner())
-        .into_iter()
-        .flatten()
-        .collect())
+            dir: subject_dir(outdir, &s.id),
+            inputs: [Some(&s.pial), Some(&s.white), s.mask.as_ref()]
+                .into_iter()
+                .flatten()
+                .map(|p| p.as_path())
+                .collect(),
+        })
+        .collect();
+    run_items(
+        &items,
+        outdir,
+        &runner.settings(),
+        jobs,
+        &|dir| SubjectOutputs::in_folder(dir).is_finished(),
+        &|i, dir| runner.run(chosen[i], dir),
+        observer,
+    )
 }
 
 /// The cohort summary of `outdir` for `manifest`, from the status records and the subject
@@ -365,14 +446,9 @@ pub fn summarize(manifest: &Manifest, outdir: &Path) -> Result<CohortSummary, Co
         .iter()
         .map(|s| {
             let dir = subject_dir(outdir, &s.id);
-            let st = read_status(outdir, &s.id);
             let finished = SubjectOutputs::in_folder(&dir).is_finished();
-            let (status, seconds, error) = match st {
-                Some(st) if st.status == "failed" => ("failed", st.seconds, st.error),
-                Some(st) if finished => ("done", st.seconds, None),
-                None if finished => ("done", summary_seconds(&dir), None),
-                _ => ("missing", 0.0, None),
-            };
+            let (status, seconds, error) =
+                row_status(outdir, &s.id, finished, &|| summary_seconds(&dir));
             CohortRow {
                 id: s.id.clone(),
                 label: s.label.clone(),

@@ -54,6 +54,14 @@ pub struct ShapeSetSettings {
     /// Largest angle of a part's bend (radians).
     #[serde(default = "default_part_bend")]
     pub part_bend: f64,
+    /// Compute the feature tables (true); `false` makes the instances alone, for
+    /// `shapes run` (docs/shapes.md).
+    #[serde(default = "default_features")]
+    pub features: bool,
+}
+
+fn default_features() -> bool {
+    true
 }
 
 fn default_part_bend() -> f64 {
@@ -74,6 +82,7 @@ impl Default for ShapeSetSettings {
             points: 0,
             parts: 0,
             part_bend: default_part_bend(),
+            features: true,
         }
     }
 }
@@ -103,38 +112,11 @@ pub struct ShapeSet {
     /// `instances × points × 3` points sampled uniformly (by area) from each instance's
     /// surface, row-major; empty when `points` is 0.
     pub clouds: Vec<f64>,
+    /// The instances, in the order of [`ShapeSet::labels`].
+    pub meshes: Vec<TriMesh>,
 }
 
-/// `count` points uniformly distributed (by area) on the surface, from the generator `rng`:
-/// a face with probability proportional to its area, then a uniform point in it
-/// (`√r₁` barycentric trick). A surface without area gives no points.
-pub fn sample_surface(mesh: &TriMesh, count: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
-    let v = mesh.vertices();
-    let mut cum = Vec::with_capacity(mesh.faces().len());
-    let mut total = 0.0;
-    for f in mesh.faces() {
-        let (a, b, c) = (v[f[0] as usize], v[f[1] as usize], v[f[2] as usize]);
-        let n = cross(sub(b, a), sub(c, a));
-        total += 0.5 * dot(n, n).sqrt();
-        cum.push(total);
-    }
-    let mut out = Vec::with_capacity(3 * count);
-    if cum.is_empty() || !(total > 0.0) {
-        return out;
-    }
-    for _ in 0..count {
-        let t = rng.random::<f64>() * total;
-        let i = cum.partition_point(|&x| x < t).min(cum.len() - 1);
-        let f = mesh.faces()[i];
-        let (a, b, c) = (v[f[0] as usize], v[f[1] as usize], v[f[2] as usize]);
-        let (r1, r2) = (rng.random::<f64>().sqrt(), rng.random::<f64>());
-        let (wa, wb, wc) = (1.0 - r1, r1 * (1.0 - r2), r1 * r2);
-        for k in 0..3 {
-            out.push(wa * a[k] + wb * b[k] + wc * c[k]);
-        }
-    }
-    out
-}
+pub use spdeshape_pipeline::shape::sample_surface;
 
 fn sub(a: Point, b: Point) -> Point {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
@@ -515,12 +497,12 @@ pub fn shape_set(
     s: &ShapeSetSettings,
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<ShapeSet, CohortError> {
-    if templates.len() < 2 || s.instances == 0 || s.landmarks.is_empty() {
+    if templates.len() < 2 || s.instances == 0 || (s.features && s.landmarks.is_empty()) {
         return Err(CohortError::Setting(
             "a shape set needs at least two templates, one instance and one landmark count".into(),
         ));
     }
-    if s.landmarks.iter().any(|&m| m < 2) {
+    if s.features && s.landmarks.iter().any(|&m| m < 2) {
         return Err(CohortError::Setting(
             "pca_axes needs at least 2 landmarks".into(),
         ));
@@ -538,8 +520,12 @@ pub fn shape_set(
             })
         })
         .collect();
+    if !s.features {
+        tables.clear();
+    }
     let mut labels = Vec::new();
     let mut clouds = Vec::new();
+    let mut meshes = Vec::new();
     let total = templates.len() * s.instances;
     for (c, (name, mesh)) in templates.iter().enumerate() {
         for i in 0..s.instances {
@@ -559,8 +545,13 @@ pub fn shape_set(
                 }
                 clouds.extend(cloud);
             }
-            let feats = instance_features(&inst, s)
-                .map_err(|e| CohortError::Setting(format!("template {name}, instance {i}: {e}")))?;
+            let feats = if s.features {
+                instance_features(&inst, s).map_err(|e| {
+                    CohortError::Setting(format!("template {name}, instance {i}: {e}"))
+                })?
+            } else {
+                Vec::new()
+            };
             for (k, (m, f)) in feats.iter().enumerate() {
                 for (t, &mode) in modes.iter().enumerate() {
                     let v = shape_feature(f.as_ref(), mode)?;
@@ -578,6 +569,7 @@ pub fn shape_set(
                 }
             }
             labels.push(c);
+            meshes.push(inst);
             progress(labels.len(), total);
         }
     }
@@ -586,5 +578,6 @@ pub fn shape_set(
         labels,
         tables,
         clouds,
+        meshes,
     })
 }

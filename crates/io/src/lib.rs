@@ -495,12 +495,19 @@ pub fn read_labels(path: &Path) -> Result<Vec<(usize, String)>> {
         .collect())
 }
 
-/// Creates `dir` and writes every file of `files` into place together ([`write_all`]).
+/// Creates `dir` (and the subfolders of it the files name) and writes every file of `files`
+/// into place together ([`write_all`]).
 ///
 /// # Errors
 /// I/O errors, naming the folder or the file.
 pub fn write_folder(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<()> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(e).with_path(dir))?;
+    // Subfolders of `dir` the files go into.
+    for (p, _) in files {
+        if let Some(parent) = p.parent().filter(|q| q.starts_with(dir) && *q != dir) {
+            std::fs::create_dir_all(parent).map_err(|e| Error::io(e).with_path(parent))?;
+        }
+    }
     write_all(files)
 }
 

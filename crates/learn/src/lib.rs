@@ -18,7 +18,7 @@ pub mod scc;
 pub use classify::{Classifier, Model, Split, SvmKernel};
 pub use cv::{
     auc, class_auc, cross_validate, cross_validate_classes, one_vs_one, roc, Confusion, CvParams,
-    CvReport, Fitted, Learner, Metrics, Recipe, Repeat, Tune,
+    CvReport, Fitted, Learner, Metrics, PairReport, Recipe, Repeat, Tune,
 };
 pub use estimator::{Estimator, Predictor};
 pub use features::{shape_feature, Mode};

@@ -6,6 +6,8 @@
 //! * [`subject`]: the resumable one-subject pipeline ([`SubjectSettings`],
 //!   [`run_subject`]): mesh, spectrum, heat field and thickness, tHFS, SIWKS, landmarks,
 //!   each stage with a record so that a rerun skips what is done, and a [`Summary`].
+//! * [`shape`]: the resumable one-shape pipeline of a shape collection ([`ShapeSettings`],
+//!   [`run_shape`]): spectrum, SIWKS, WKS, SIHKS, landmarks and saliency, a point sample.
 //! * [`thickness`]: thickness by any of the four estimators ([`ThicknessMethod`]).
 //! * [`landmarks`]: the landmark table and fields that `landmarks` and `subject` write.
 //! * [`info`]: what a file holds ([`info::FileInfo`], `spdeshape info`).
@@ -26,6 +28,7 @@ pub mod picture;
 pub mod repair;
 pub mod report;
 pub mod resources;
+pub mod shape;
 pub mod sidecar;
 pub mod subject;
 pub mod thickness;
@@ -39,5 +42,6 @@ pub use landmarks::{landmark_fields, landmark_settings, read_selection, write_se
 pub use layout::{StageRecord, SubjectOutputs, Summary};
 pub use operators::{heat_geodesics, operators};
 pub use resources::{estimate_resources, SubjectResources};
+pub use shape::{run_shape, ShapeOutputs, ShapeSettings, ShapeSummary};
 pub use subject::{run_subject, SubjectSettings};
 pub use thickness::{Sides, Thickness, ThicknessEstimator, ThicknessMethod};

@@ -87,7 +87,7 @@ impl SubjectSettings {
 }
 
 /// The key part of an input file: its path, size and modification time.
-fn fingerprint(p: &Path) -> Value {
+pub(crate) fn fingerprint(p: &Path) -> Value {
     match std::fs::metadata(p) {
         Ok(m) => json!({
             "path": p.display().to_string(),
@@ -98,10 +98,10 @@ fn fingerprint(p: &Path) -> Value {
     }
 }
 
-struct Stages<'a> {
-    dir: PathBuf,
-    records: Vec<StageRecord>,
-    observer: &'a mut dyn FnMut(&StageRecord),
+pub(crate) struct Stages<'a> {
+    pub(crate) dir: PathBuf,
+    pub(crate) records: Vec<StageRecord>,
+    pub(crate) observer: &'a mut dyn FnMut(&StageRecord),
 }
 
 impl Stages<'_> {
@@ -111,14 +111,14 @@ impl Stages<'_> {
 
     /// The stored details of `name` when it is done: its record matches `key` and all
     /// `outputs` exist.
-    fn done(&self, name: &str, key: &Value, outputs: &[&Path]) -> Option<Value> {
+    pub(crate) fn done(&self, name: &str, key: &Value, outputs: &[&Path]) -> Option<Value> {
         let text = std::fs::read_to_string(self.record_path(name)).ok()?;
         let v = serde_json::from_str::<Value>(&text).ok()?;
         (v.get("key") == Some(key) && outputs.iter().all(|o| o.exists()))
             .then(|| v.get("extra").cloned().unwrap_or(Value::Null))
     }
 
-    fn skipped(&mut self, stage: &'static str, details: Value) {
+    pub(crate) fn skipped(&mut self, stage: &'static str, details: Value) {
         self.push(StageRecord {
             stage,
             status: "skipped (done before)",
@@ -128,7 +128,7 @@ impl Stages<'_> {
         });
     }
 
-    fn ran(
+    pub(crate) fn ran(
         &mut self,
         stage: &'static str,
         key: Value,
