@@ -51,6 +51,7 @@ from .learn import (
     shape_feature,
 )
 from .picture import render, view
+from .shapes import shapes_classify, shapes_run
 from .mesh import (
     Mesh,
     from_gifti,
@@ -73,5 +74,6 @@ from . import errors as _errors
 from . import learn as _learn
 from . import mesh as _mesh
 from . import picture as _picture
+from . import shapes as _shapes
 
-__all__ = ["__version__", *_mesh.__all__, *_analysis.__all__, *_learn.__all__, *_cohort.__all__, *_picture.__all__, *_errors.__all__]
+__all__ = ["__version__", *_mesh.__all__, *_analysis.__all__, *_learn.__all__, *_cohort.__all__, *_picture.__all__, *_shapes.__all__, *_errors.__all__]

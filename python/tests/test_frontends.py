@@ -19,6 +19,8 @@ PAIRS = {
     "cohort_stats": "cohort stats",
     "cohort_manifest": "cohort manifest",
     "cohort_run": "cohort run",
+    "shapes_run": "shapes run",
+    "shapes_classify": "shapes classify",
     "simulate_cohort": "simulate cohort",
     "subject": "subject",
     "gm_mesh": "gm-mesh",

@@ -6,6 +6,7 @@
 use pyo3::prelude::*;
 
 mod cohort;
+mod collection;
 mod convert;
 mod cortex;
 mod error;
@@ -47,6 +48,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(shape::cross_validate, m)?)?;
     m.add_function(wrap_pyfunction!(shape::fit_scores, m)?)?;
     m.add_function(wrap_pyfunction!(cohort::cohort_run, m)?)?;
+    m.add_function(wrap_pyfunction!(collection::shapes_run, m)?)?;
+    m.add_function(wrap_pyfunction!(collection::shapes_classify, m)?)?;
     m.add_function(wrap_pyfunction!(cohort::cohort_summary, m)?)?;
     m.add_function(wrap_pyfunction!(cohort::cohort_classify, m)?)?;
     m.add_function(wrap_pyfunction!(cohort::cohort_features, m)?)?;
