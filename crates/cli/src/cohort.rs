@@ -351,6 +351,11 @@ pub struct SimulateShapesArgs {
     /// computes the features).
     #[arg(long)]
     meshes_only: bool,
+    /// Make the classes P poses instead of the templates (needs --parts): pose p is one draw
+    /// of the part bends per template, every template gives --instances instances of every
+    /// pose (the templates play SHREC'14's subjects, the poses its classes).
+    #[arg(long, default_value_t = spdeshape_cohort::shapes::ShapeSetSettings::default().poses)]
+    poses: usize,
 }
 
 #[derive(Args)]
@@ -823,6 +828,7 @@ fn simulate_shapes(a: SimulateShapesArgs, quiet: bool) -> Result<()> {
         parts: a.parts,
         part_bend: a.part_bend,
         features: !a.meshes_only,
+        poses: a.poses,
     };
     if let Some((name, _)) = templates.iter().find(|(n, _)| {
         !n.chars()
@@ -843,11 +849,17 @@ fn simulate_shapes(a: SimulateShapesArgs, quiet: bool) -> Result<()> {
         .collect();
     files.push((a.output.join("labels.txt"), labels.into_bytes()));
     // The instances and their collection manifest, for `shapes run`.
-    let mut manifest = String::from("id\tmesh\tlabel\tinstance\n");
-    let mut count = vec![0usize; set.classes.len()];
-    for (mesh, &c) in set.meshes.iter().zip(&set.labels) {
-        let id = format!("{}_{:03}", set.classes[c], count[c]);
-        count[c] += 1;
+    let mut manifest = String::from("id\tmesh\tlabel\ttemplate\tinstance\n");
+    let mut count = std::collections::HashMap::new();
+    for ((mesh, &c), &t) in set.meshes.iter().zip(&set.labels).zip(&set.sources) {
+        let template = &templates[t].0;
+        let key = if a.poses > 0 {
+            format!("{}_{template}", set.classes[c])
+        } else {
+            set.classes[c].clone()
+        };
+        let k = count.entry(key.clone()).or_insert(0usize);
+        let id = format!("{key}_{k:03}");
         let rel = format!("meshes/{id}.ply");
         files.extend(spdeshape_io::files_of(
             &a.output.join(&rel),
@@ -855,10 +867,10 @@ fn simulate_shapes(a: SimulateShapesArgs, quiet: bool) -> Result<()> {
             &spdeshape_io::WriteOptions::default(),
         )?);
         manifest.push_str(&format!(
-            "{id}\t{rel}\t{}\t{}\n",
-            set.classes[c],
-            count[c] - 1
+            "{id}\t{rel}\t{}\t{template}\t{k}\n",
+            set.classes[c]
         ));
+        *k += 1;
     }
     files.push((a.output.join("shapes.tsv"), manifest.into_bytes()));
     for t in &set.tables {

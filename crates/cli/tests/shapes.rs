@@ -70,7 +70,7 @@ fn a_simulated_collection_runs_resumes_records_failures_and_classifies_in_tables
     ]));
     let manifest = sim.join("shapes.tsv");
     let m = tsv(&manifest);
-    assert_eq!(m[0], ["id", "mesh", "label", "instance"]);
+    assert_eq!(m[0], ["id", "mesh", "label", "template", "instance"]);
     assert_eq!(m.len(), 1 + 18);
     assert!(!sim.join("features_L10_concat.npy").exists());
 

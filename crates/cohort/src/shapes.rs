@@ -58,6 +58,13 @@ pub struct ShapeSetSettings {
     /// `shapes run` (docs/shapes.md).
     #[serde(default = "default_features")]
     pub features: bool,
+    /// Poses as the classes (0: the templates are the classes). With `P` poses, pose `p` is
+    /// one draw of the `parts` part bends per template (the same parts and angles in every
+    /// instance of that pose and template), and every template gives `instances` instances
+    /// of every pose, which differ by the other deformations: the templates play the
+    /// subjects of SHREC'14, the poses its classes (docs/shapes.md).
+    #[serde(default)]
+    pub poses: usize,
 }
 
 fn default_features() -> bool {
@@ -83,6 +90,7 @@ impl Default for ShapeSetSettings {
             parts: 0,
             part_bend: default_part_bend(),
             features: true,
+            poses: 0,
         }
     }
 }
@@ -114,6 +122,8 @@ pub struct ShapeSet {
     pub clouds: Vec<f64>,
     /// The instances, in the order of [`ShapeSet::labels`].
     pub meshes: Vec<TriMesh>,
+    /// The template of each instance (an index into the templates).
+    pub sources: Vec<usize>,
 }
 
 pub use spdeshape_pipeline::shape::sample_surface;
@@ -364,6 +374,16 @@ pub fn bend_parts(
 /// Instance `seed` of `mesh` (the module's four steps, after the parts' bends of
 /// [`bend_parts`] when `s.parts > 0`), same faces and vertex order.
 pub fn deform(mesh: &TriMesh, s: &ShapeSetSettings, seed: u64) -> Result<TriMesh, CohortError> {
+    deform_posed(mesh, s, seed, seed ^ 0x7061_7274)
+}
+
+/// [`deform`] with the part bends drawn from `part_seed` (one pose).
+fn deform_posed(
+    mesh: &TriMesh,
+    s: &ShapeSetSettings,
+    seed: u64,
+    part_seed: u64,
+) -> Result<TriMesh, CohortError> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let v = mesh.vertices();
     if mesh.faces().is_empty() {
@@ -411,7 +431,7 @@ pub fn deform(mesh: &TriMesh, s: &ShapeSetSettings, seed: u64) -> Result<TriMesh
     // The parts draw from their own generator, so that sets without them stay as they were.
     let bent: Vec<Point>;
     let v = if s.parts > 0 {
-        let mut prng = ChaCha8Rng::seed_from_u64(seed ^ 0x7061_7274);
+        let mut prng = ChaCha8Rng::seed_from_u64(part_seed);
         bent = bend_parts(mesh, c, diag, s.parts, s.part_bend, &mut prng)?;
         &bent[..]
     } else {
@@ -526,15 +546,31 @@ pub fn shape_set(
     let mut labels = Vec::new();
     let mut clouds = Vec::new();
     let mut meshes = Vec::new();
-    let total = templates.len() * s.instances;
+    if s.poses > 0 && s.parts == 0 {
+        return Err(CohortError::Setting(
+            "poses are part bends: give --parts (at least 1) with --poses".into(),
+        ));
+    }
+    let poses = s.poses.max(1);
+    let total = templates.len() * s.instances * poses;
+    let mut sources = Vec::new();
     for (c, (name, mesh)) in templates.iter().enumerate() {
-        for i in 0..s.instances {
+        for (p, i) in (0..poses).flat_map(|p| (0..s.instances).map(move |i| (p, i))) {
             let seed = s
                 .seed
                 .wrapping_mul(1_000_003)
-                .wrapping_add((c * 100_000 + i) as u64);
-            let inst = deform(mesh, s, seed)
-                .map_err(|e| CohortError::Setting(format!("template {name}: {e}")))?;
+                .wrapping_add((c * 100_000 + p * 1_000 + i) as u64);
+            let inst = if s.poses > 0 {
+                let pose_seed = s
+                    .seed
+                    .wrapping_mul(1_000_033)
+                    .wrapping_add((c * 1_000 + p) as u64)
+                    ^ 0x706f_7365;
+                deform_posed(mesh, s, seed, pose_seed)
+            } else {
+                deform(mesh, s, seed)
+            }
+            .map_err(|e| CohortError::Setting(format!("template {name}: {e}")))?;
             if s.points > 0 {
                 let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x706f_696e);
                 let cloud = sample_surface(&inst, s.points, &mut rng);
@@ -568,16 +604,22 @@ pub fn shape_set(
                     table.values.extend(v);
                 }
             }
-            labels.push(c);
+            labels.push(if s.poses > 0 { p } else { c });
+            sources.push(c);
             meshes.push(inst);
             progress(labels.len(), total);
         }
     }
     Ok(ShapeSet {
-        classes: templates.iter().map(|t| t.0.clone()).collect(),
+        classes: if s.poses > 0 {
+            (0..s.poses).map(|p| format!("pose{p}")).collect()
+        } else {
+            templates.iter().map(|t| t.0.clone()).collect()
+        },
         labels,
         tables,
         clouds,
         meshes,
+        sources,
     })
 }

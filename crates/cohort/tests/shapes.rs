@@ -303,3 +303,60 @@ fn a_point_network_with_a_gac_gp_layer_classifies_sampled_clouds() {
     eprintln!("NN + 1GAC on 128-point clouds, 4 classes, 16 train / 8 test: accuracy {accs:?} (chance 0.25)");
     assert!(accs.iter().all(|&a| a >= 0.75), "{accs:?}");
 }
+
+/// Poses as the classes: instances of one pose of one template share its part bends (with
+/// no other deformation than the rigid motion and scale, their edge lengths are one ratio),
+/// another pose of that template bends other parts (its edges differ beyond any one ratio),
+/// and every template gives every pose.
+#[test]
+fn instances_of_one_pose_share_its_bends_and_poses_differ() {
+    let s = ShapeSetSettings {
+        instances: 2,
+        bend: 0.0,
+        stretch: 0.0,
+        jitter: 0.0,
+        parts: 2,
+        poses: 3,
+        features: false,
+        ..Default::default()
+    };
+    let t: Vec<(String, TriMesh)> = templates().into_iter().take(2).collect();
+    let set = shape_set(&t, &s, &mut |_, _| {}).unwrap();
+    assert_eq!(set.classes, ["pose0", "pose1", "pose2"]);
+    assert_eq!(set.labels, [0, 0, 1, 1, 2, 2, 0, 0, 1, 1, 2, 2]);
+    assert_eq!(set.sources, [0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1]);
+    let lengths = |m: &TriMesh| -> Vec<f64> {
+        m.faces()
+            .iter()
+            .map(|f| {
+                let (p, q) = (m.vertices()[f[0] as usize], m.vertices()[f[1] as usize]);
+                ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+            })
+            .collect()
+    };
+    // The spread of the ratios of two instances' edge lengths around their median.
+    let spread = |a: &TriMesh, b: &TriMesh| -> f64 {
+        let r: Vec<f64> = lengths(a)
+            .iter()
+            .zip(lengths(b))
+            .map(|(x, y)| x / y)
+            .collect();
+        let mut s = r.clone();
+        s.sort_by(f64::total_cmp);
+        let m = s[s.len() / 2];
+        r.iter().map(|x| (x / m - 1.0).abs()).fold(0.0, f64::max)
+    };
+    for base in [0, 6] {
+        for p in 0..3 {
+            let (a, b) = (&set.meshes[base + 2 * p], &set.meshes[base + 2 * p + 1]);
+            assert!(spread(a, b) < 1e-9, "same pose {p}: {}", spread(a, b));
+        }
+        for (p, q) in [(0, 1), (0, 2), (1, 2)] {
+            let d = spread(&set.meshes[base + 2 * p], &set.meshes[base + 2 * q]);
+            assert!(d > 1e-3, "poses {p} and {q} of template {base}: {d}");
+        }
+    }
+    // Poses need parts to bend.
+    let e = shape_set(&t, &ShapeSetSettings { parts: 0, ..s }, &mut |_, _| {}).unwrap_err();
+    assert!(e.to_string().contains("--parts"), "{e}");
+}
