@@ -152,6 +152,8 @@ def gp_cross_validate(
     repeats: int = 1,
     cv_seed: int = 0,
     stratified: bool = True,
+    split: Optional[str] = None,
+    patience: Optional[int] = None,
 ) -> Dict[str, Any]: ...
 def gp_train(
     x: F64,

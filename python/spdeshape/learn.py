@@ -90,8 +90,12 @@ def gp_cross_validate(
     repeats: int = 1,
     cv_seed: int = 0,
     stratified: bool = True,
+    split: Optional[str] = None,
+    patience: Optional[int] = None,
 ) -> Dict[str, Any]:
-    """k-fold cross-validation of a deep-GP classifier (``spdeshape gp cv``), in the same
+    """k-fold cross-validation of a deep-GP classifier (``spdeshape gp cv``), or with
+    ``split="90/5/5"`` the thesis's train/validation/test protocol whose validation rows stop
+    training after ``patience`` epochs without improvement (docs/shapes.md), in the same
     cross-validation as ``cross_validate`` and ``cohort_classify``: ``layers`` as
     ``"gac"`` (the thesis's 1GAC) or ``"gac:10,rbf"``; ``None`` takes the library's default,
     as the command line's. ``labels`` are any values, one per row; classes are their sorted
@@ -104,7 +108,7 @@ def gp_cross_validate(
     """
     return _core.gp_cross_validate(
         _x(x), list(labels), layers, inducing, epochs, batch_size, lr, standardize, predict_samples,
-        seed, folds, repeats, cv_seed, stratified,
+        seed, folds, repeats, cv_seed, stratified, split, patience,
     )
 
 

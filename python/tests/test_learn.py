@@ -128,6 +128,13 @@ def test_deep_gp_cross_validation_training_and_prediction():
     two = y != "c"
     r2 = sd.gp_cross_validate(x[two], y[two], layers="rbf", inducing=12, epochs=60, batch_size=30, lr=0.05, folds=4, predict_samples=10)
     assert r2["mean"]["recall"] == [r2["mean"]["sen"], r2["mean"]["spe"]]
+    # The thesis's split protocol (80/10/10: 10 folds, training stopped on the next fold).
+    r3 = sd.gp_cross_validate(x, y, layers="rbf", inducing=12, epochs=60, batch_size=30, lr=0.05, split="80/10/10", patience=5, predict_samples=10)
+    assert sum(map(sum, r3["pooled_matrix"])) == 60
+    assert r3["estimator"]["training"]["patience"] == 5
+    assert r3["mean"]["acc"] > 0.85, r3["mean"]
+    with pytest.raises(sd.ParameterError):
+        sd.gp_cross_validate(x, y, split="90/5")
     model = sd.gp_train(x, y, layers="rbf", inducing=12, epochs=60, batch_size=30, lr=0.05)
     labels, probs = sd.gp_predict(model, x, samples=10)
     assert probs.shape == (60, 3)

@@ -216,8 +216,18 @@ pub struct CvArgs {
     #[command(flatten)]
     model: ModelArgs,
     /// Folds.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = 10, conflicts_with = "split")]
     folds: usize,
+    /// The thesis's protocol instead of k-fold CV: TRAIN/VALIDATION/TEST percentages (e.g.
+    /// 90/5/5): 100/TEST folds, each the test set once per repetition, the next
+    /// VALIDATION/TEST folds its validation set, on which training stops early
+    /// (docs/shapes.md, "The split protocol").
+    #[arg(long, value_name = "TRAIN/VAL/TEST")]
+    split: Option<String>,
+    /// With --split: epochs without a better validation score before training stops (the
+    /// best epoch's parameters are kept).
+    #[arg(long, default_value_t = GpClassifier::default().training.patience)]
+    patience: usize,
     /// Repetitions with different fold assignments (fold seed `--cv-seed + r`).
     #[arg(long, default_value_t = 1)]
     repeats: usize,
@@ -393,20 +403,30 @@ fn cv(a: CvArgs, quiet: bool) -> Result<()> {
     if p.names.is_empty() {
         bail!("gp cv cross-validates classifiers; use --task classify");
     }
+    let training = TrainOptions {
+        patience: a.patience,
+        ..p.training
+    };
     let gp = GpClassifier {
         standardize: a.model.standardize,
         network: p.network,
         predict_samples: a.predict_samples,
-        ..GpClassifier::new(p.spec, p.training)
+        ..GpClassifier::new(p.spec, training)
     };
-    let cv = CvParams {
-        folds: a.folds,
-        repeats: a.repeats,
-        seed: a.cv_seed,
-        stratified: a.stratified,
-        validation_folds: 0,
+    let cv = match &a.split {
+        Some(t) => CvParams {
+            stratified: a.stratified,
+            ..CvParams::parse_split(t, a.repeats, a.cv_seed).context("--split")?
+        },
+        None => CvParams {
+            folds: a.folds,
+            repeats: a.repeats,
+            seed: a.cv_seed,
+            stratified: a.stratified,
+            validation_folds: 0,
+        },
     };
-    let pb = progress_bar(quiet, (a.folds * a.repeats) as u64, "folds");
+    let pb = progress_bar(quiet, (cv.folds * cv.repeats) as u64, "folds");
     let rows = faer::Mat::from_fn(n, d, |i, j| x[i * d + j]);
     let report = cross_validate_classes(
         rows.as_ref(),
@@ -424,9 +444,12 @@ fn cv(a: CvArgs, quiet: bool) -> Result<()> {
         spdeshape_io::write_bytes(o, &serde_json::to_vec_pretty(&json)?)?;
     }
     if !quiet {
+        let protocol = match &a.split {
+            Some(t) => format!("{t} split ({} folds)", cv.folds),
+            None => format!("{}-fold CV", cv.folds),
+        };
         println!(
-            "{}-fold CV x {} of {} ({} rows, {} classes): accuracy {:.4} ± {:.4}, AUC {:.4} ± {:.4}{}",
-            a.folds,
+            "{protocol} x {} of {} ({} rows, {} classes): accuracy {:.4} ± {:.4}, AUC {:.4} ± {:.4}{}",
             a.repeats,
             a.model.layers,
             n,

@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use anyhow::{bail, Result};
+use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
 use spdeshape_cohort::{
     classify_shapes, run_shapes, summarize_shapes, Event, Pairs, ShapeManifest,
@@ -261,23 +261,10 @@ fn parse_pairs(text: &str) -> Result<Pairs> {
         .map(Pairs::These)
 }
 
-/// `TRAIN/VAL/TEST`.
-fn parse_split(text: &str, repeats: usize, seed: u64) -> Result<CvParams> {
-    let parts: Vec<usize> = text
-        .split('/')
-        .map(|p| p.trim().parse::<usize>())
-        .collect::<Result<_, _>>()
-        .map_err(|_| anyhow::anyhow!("--split {text}: write three whole percentages, TRAIN/VALIDATION/TEST (e.g. 90/5/5)"))?;
-    let [a, b, c] = parts[..] else {
-        bail!("--split {text}: write three whole percentages, TRAIN/VALIDATION/TEST (e.g. 90/5/5)");
-    };
-    CvParams::split(a, b, c, repeats, seed).map_err(|e| anyhow::anyhow!("--split: {e}"))
-}
-
 fn classify_cmd(a: ClassifyArgs, quiet: bool) -> Result<()> {
     crate::args::output_dir_exists(&a.output)?;
     let cv = match &a.split {
-        Some(t) => parse_split(t, a.repeats, a.seed)?,
+        Some(t) => CvParams::parse_split(t, a.repeats, a.seed).context("--split")?,
         None => CvParams {
             folds: a.folds,
             repeats: a.repeats,

@@ -163,6 +163,52 @@ fn train_predict_and_cross_validate_a_deep_gp_classifier() {
         .flat_map(|row| row.as_array().unwrap().iter().map(|c| c.as_u64().unwrap()))
         .sum();
     assert_eq!(pooled, 120);
+    // The thesis's split protocol: 80/10/10 is 10 folds, each row tested once, training
+    // stopped on the next fold.
+    let out = ok(&run(&[
+        &"gp",
+        &"cv",
+        &x,
+        &"--labels",
+        &y,
+        &"--inducing",
+        &"12",
+        &"--epochs",
+        &"100",
+        &"--batch-size",
+        &"60",
+        &"--lr",
+        &"0.02",
+        &"--split",
+        &"80/10/10",
+        &"--patience",
+        &"10",
+        &"--predict-samples",
+        &"10",
+        &"-o",
+        &report,
+    ]));
+    assert!(out.contains("80/10/10 split (10 folds)"), "{out}");
+    let r: serde_json::Value = serde_json::from_slice(&std::fs::read(&report).unwrap()).unwrap();
+    assert!(r["mean"]["acc"].as_f64().unwrap() > 0.8, "{r}");
+    assert_eq!(r["estimator"]["training"]["patience"], 10);
+    let pooled: u64 = r["pooled_matrix"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|row| row.as_array().unwrap().iter().map(|c| c.as_u64().unwrap()))
+        .sum();
+    assert_eq!(pooled, 120);
+    let e = err(&run(&[
+        &"gp",
+        &"cv",
+        &x,
+        &"--labels",
+        &y,
+        &"--split",
+        &"90/5",
+    ]));
+    assert!(e.contains("--split") && e.contains("90/5"), "{e}");
 }
 
 #[test]

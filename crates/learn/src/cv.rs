@@ -684,6 +684,29 @@ impl CvParams {
             validation_folds: validation / test,
         })
     }
+
+    /// [`CvParams::split`] of the text `TRAIN/VALIDATION/TEST` (e.g. `90/5/5`), as the
+    /// command line's `--split` and Python's `split=` take it.
+    ///
+    /// # Errors
+    /// [`LearnError::Parameter`] for text that is not three whole percentages, or
+    /// percentages that do not make such folds.
+    pub fn parse_split(text: &str, repeats: usize, seed: u64) -> Result<Self, LearnError> {
+        let bad = || {
+            LearnError::Parameter(format!(
+                "the split {text:?} must be three whole percentages TRAIN/VALIDATION/TEST (e.g. 90/5/5)"
+            ))
+        };
+        let parts: Vec<usize> = text
+            .split('/')
+            .map(|p| p.trim().parse::<usize>())
+            .collect::<Result<_, _>>()
+            .map_err(|_| bad())?;
+        let [train, validation, test] = parts[..] else {
+            return Err(bad());
+        };
+        Self::split(train, validation, test, repeats, seed)
+    }
 }
 
 impl Default for CvParams {

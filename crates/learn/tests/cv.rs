@@ -398,6 +398,20 @@ fn the_split_protocol_tests_each_row_once_and_validates_on_held_out_rows() {
         let e = CvParams::split(a, b, c, 1, 0).unwrap_err().to_string();
         assert!(e.contains("summing to 100"), "{e}");
     }
+    // The text form of the command line and Python.
+    let t = CvParams::parse_split(" 80/10/10", 3, 4).unwrap();
+    assert_eq!(
+        (t.folds, t.validation_folds, t.repeats, t.seed),
+        (10, 1, 3, 4)
+    );
+    for bad in ["90/5", "90/5/5/0", "a/b/c", "", "90/-5/15"] {
+        let e = CvParams::parse_split(bad, 1, 0).unwrap_err().to_string();
+        assert!(e.contains("three whole percentages"), "{bad}: {e}");
+    }
+    assert!(CvParams::parse_split("90/5/6", 1, 0)
+        .unwrap_err()
+        .to_string()
+        .contains("summing to 100"));
     // k-fold CV is the split without validation folds.
     let rec = Recorder::default();
     cross_validate(

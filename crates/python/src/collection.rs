@@ -122,23 +122,7 @@ pub fn shapes_classify<'py>(
         )
     };
     s.cv = match split {
-        Some(t) => {
-            let v: Vec<usize> = t
-                .split('/')
-                .map(|p| p.trim().parse::<usize>())
-                .collect::<Result<_, _>>()
-                .map_err(|_| {
-                    parameter(format!(
-                        "split {t:?}: write \"TRAIN/VAL/TEST\", e.g. \"90/5/5\""
-                    ))
-                })?;
-            let [a, b, c] = v[..] else {
-                return Err(parameter(format!(
-                    "split {t:?}: write \"TRAIN/VAL/TEST\", e.g. \"90/5/5\""
-                )));
-            };
-            CvParams::split(a, b, c, repeats, seed).py()?
-        }
+        Some(t) => CvParams::parse_split(&t, repeats, seed).py()?,
         None => CvParams {
             folds,
             repeats,

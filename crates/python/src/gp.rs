@@ -87,11 +87,12 @@ fn rows(x: &faer::Mat<f64>) -> Vec<f64> {
         .collect()
 }
 
-/// k-fold cross-validation of a deep-GP classifier, the common cross-validation of
-/// `gp cv` and `cohort classify`: the report as a dict (`mean`, `std` of ACC, the recalls,
+/// k-fold cross-validation of a deep-GP classifier (or, with `split` as `"90/5/5"`, the
+/// thesis's split protocol with early stopping after `patience` epochs), the common
+/// cross-validation of `gp cv` and `cohort classify`: the report as a dict (`mean`, `std` of ACC, the recalls,
 /// AUC; `pooled_matrix`; per repetition the out-of-fold scores) with the class `labels`.
 #[pyfunction]
-#[pyo3(signature = (x, labels, layers=None, inducing=None, epochs=None, batch_size=None, lr=None, standardize=true, predict_samples=None, seed=0, folds=10, repeats=1, cv_seed=0, stratified=true))]
+#[pyo3(signature = (x, labels, layers=None, inducing=None, epochs=None, batch_size=None, lr=None, standardize=true, predict_samples=None, seed=0, folds=10, repeats=1, cv_seed=0, stratified=true, split=None, patience=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn gp_cross_validate<'py>(
     py: Python<'py>,
@@ -109,9 +110,11 @@ pub fn gp_cross_validate<'py>(
     repeats: usize,
     cv_seed: u64,
     stratified: bool,
+    split: Option<&str>,
+    patience: Option<usize>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let (x, names, y) = problem(x, labels)?;
-    let gp = classifier(
+    let mut gp = classifier(
         names.len(),
         layers,
         inducing,
@@ -122,12 +125,19 @@ pub fn gp_cross_validate<'py>(
         predict_samples,
         seed,
     )?;
-    let cv = CvParams {
-        folds,
-        repeats,
-        seed: cv_seed,
-        stratified,
-        validation_folds: 0,
+    gp.training.patience = patience.unwrap_or(gp.training.patience);
+    let cv = match split {
+        Some(t) => CvParams {
+            stratified,
+            ..CvParams::parse_split(t, repeats, cv_seed).py()?
+        },
+        None => CvParams {
+            folds,
+            repeats,
+            seed: cv_seed,
+            stratified,
+            validation_folds: 0,
+        },
     };
     let report = py.detach(|| {
         cross_validate_classes(x.as_ref(), &y, names.len(), &gp, &cv, &|_, _| {}).py()
