@@ -31,6 +31,7 @@ pub mod nn;
 pub mod param;
 pub mod pointnet2;
 pub mod problem;
+pub mod setabs;
 
 pub use fit::{class_indices, GpClassifier, Standardize, Trained, TrainedFile};
 pub use kernel::{Kernel, KernelName};

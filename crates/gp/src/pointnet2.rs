@@ -33,6 +33,7 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::likelihood::normal;
 use crate::param::Named;
+use crate::setabs::{group_perceptron, pack, GroupPerceptron};
 use crate::GpError;
 
 /// Group size of both set-abstraction levels.
@@ -187,21 +188,36 @@ impl Mlp {
         Ok(Self { layers })
     }
 
-    fn forward(&self, x: &Tensor) -> Result<Tensor, GpError> {
-        self.forward_last(x, true)
-    }
-
-    /// `relu(x W + b)` layer after layer, the last one linear unless `relu_last`.
-    fn forward_last(&self, x: &Tensor, relu_last: bool) -> Result<Tensor, GpError> {
-        let mut h = x.clone();
-        let n = self.layers.len();
-        for (l, (w, b)) in self.layers.iter().enumerate() {
-            h = h.matmul(w.as_tensor())?.broadcast_add(b.as_tensor())?;
-            if relu_last || l + 1 < n {
-                h = h.relu()?;
-            }
-        }
-        Ok(h)
+    /// The perceptron on `groups × members` rows and the maximum over each group's members
+    /// (`groups × width`), the last layer followed by a ReLU when `relu_last`: one fused
+    /// operation ([`crate::setabs`]).
+    fn group_max(
+        &self,
+        x: &Tensor,
+        groups: usize,
+        members: usize,
+        relu_last: bool,
+    ) -> Result<Tensor, GpError> {
+        let [(w1, b1), (w2, b2)] = &self.layers[..] else {
+            return Err(GpError::Parameter(
+                "a set-abstraction perceptron has two layers".into(),
+            ));
+        };
+        let d = w1.as_tensor().dims();
+        let op = GroupPerceptron {
+            groups,
+            members,
+            widths: [d[0], d[1], w2.as_tensor().dims()[1]],
+            relu_last,
+            ..Default::default()
+        };
+        let p = pack(
+            w1.as_tensor(),
+            b1.as_tensor(),
+            w2.as_tensor(),
+            b2.as_tensor(),
+        )?;
+        Ok(group_perceptron(x, &p, op)?)
     }
 }
 
@@ -285,11 +301,7 @@ impl PointNet2 {
             }
         }
         let local = (x.index_select(&idx(mem1)?, 0)? - x.index_select(&idx(cen1_rep)?, 0)?)?;
-        let f1 = self
-            .sa1
-            .forward(&local)?
-            .reshape((b * m1, GROUP, ()))?
-            .max(1)?;
+        let f1 = self.sa1.group_max(&local, b * m1, GROUP, true)?;
         let y = x.index_select(&idx(cen1)?, 0)?; // (B·M1) × 3
                                                  // Level 2: members and centres as rows of level 1's (B·M1) centroids.
         let mut mem2 = Vec::with_capacity(b * m2 * GROUP);
@@ -305,17 +317,11 @@ impl PointNet2 {
         let mem2 = idx(mem2)?;
         let local = (y.index_select(&mem2, 0)? - y.index_select(&idx(cen2_rep)?, 0)?)?;
         let input = Tensor::cat(&[&local, &f1.index_select(&mem2, 0)?], 1)?;
-        let f2 = self
-            .sa2
-            .forward(&input)?
-            .reshape((b * m2, GROUP, ()))?
-            .max(1)?;
+        let f2 = self.sa2.group_max(&input, b * m2, GROUP, true)?;
         let z = y.index_select(&idx(cen2)?, 0)?; // (B·M2) × 3
                                                  // Global: every second-level centroid, its coordinates and features.
-        let g = self
-            .global
-            .forward_last(&Tensor::cat(&[&z, &f2], 1)?, false)?;
-        Ok(g.reshape((b, m2, ()))?.max(1)?)
+        self.global
+            .group_max(&Tensor::cat(&[&z, &f2], 1)?, b, m2, false)
     }
 }
 
