@@ -6,15 +6,23 @@
 #
 #   cargo build --release
 #   bash scripts/bench-gp-peers.sh --epochs 60 --runs 3   # run r uses seed r - 1
+#
+# With --nngp, NN + GP instead: `spdeshape-bench nngp` (PointNet++ and a GAC-GP layer on
+# 512-point clouds of a simulated collection) against PyTorch's PointNet++ and a GPyTorch
+# GAC-GP layer on the same clouds (scripts/bench-nngp-peers.py).
+#
+#   bash scripts/bench-gp-peers.sh --nngp --epochs 40 --runs 1
 set -euo pipefail
 cd "$(dirname "$0")/.."
 epochs=30
 runs=1
+nngp=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --epochs) epochs="$2"; shift 2 ;;
     --runs) runs="$2"; shift 2 ;;
-    *) echo "unknown option $1 (--epochs N, --runs N)" >&2; exit 2 ;;
+    --nngp) nngp=1; shift ;;
+    *) echo "unknown option $1 (--epochs N, --runs N, --nngp)" >&2; exit 2 ;;
   esac
 done
 if [ ! -x target/gpytorch/bin/python ]; then
@@ -30,10 +38,17 @@ trap 'rm -rf "$data" "$log"' EXIT
 for r in $(seq 1 "$runs"); do
   seed=$((r - 1))
   echo "== run $r (seed $seed): spdeshape" | tee -a "$log"
-  "$bin" gp --epochs "$epochs" --seed "$seed" --write-data "$data" | tee -a "$log"
-  echo "== run $r (seed $seed): GPyTorch" | tee -a "$log"
-  target/gpytorch/bin/python -W ignore scripts/bench-gp-peers.py "$data" --epochs "$epochs" \
-    --seed "$seed" | tee -a "$log"
+  if [ "$nngp" = 1 ]; then
+    "$bin" nngp --epochs "$epochs" --seed "$seed" --write-data "$data" | tee -a "$log"
+    echo "== run $r (seed $seed): GPyTorch" | tee -a "$log"
+    target/gpytorch/bin/python -W ignore scripts/bench-nngp-peers.py "$data" --epochs "$epochs" \
+      --seed "$seed" | tee -a "$log"
+  else
+    "$bin" gp --epochs "$epochs" --seed "$seed" --write-data "$data" | tee -a "$log"
+    echo "== run $r (seed $seed): GPyTorch" | tee -a "$log"
+    target/gpytorch/bin/python -W ignore scripts/bench-gp-peers.py "$data" --epochs "$epochs" \
+      --seed "$seed" | tee -a "$log"
+  fi
 done
 # Summary over the runs: median time per epoch, accuracy mean and spread, and the ratios.
 python3 - "$log" <<'PY'

@@ -142,19 +142,207 @@ pub fn bench(a: BenchGpArgs) -> Result<()> {
     };
     let predict_s = t.elapsed().as_secs_f64();
     let acc = labels.iter().zip(&yt).filter(|(p, t)| p == t).count() as f64 / yt.len() as f64;
-    let mut per = trained.seconds.clone();
-    let first = per.first().copied().unwrap_or(f64::NAN);
-    per.sort_by(f64::total_cmp);
-    let median = per.get(per.len() / 2).copied().unwrap_or(f64::NAN);
-    println!(
-        "time per epoch: median {median:.3} s (first {first:.3} s, min {:.3}, max {:.3}); training {total:.1} s; prediction of {} rows (100 samples) {predict_s:.2} s",
-        per.first().copied().unwrap_or(f64::NAN),
-        per.last().copied().unwrap_or(f64::NAN),
-        a.test
-    );
+    print_times(&trained.seconds, total, predict_s, a.test);
     println!(
         "test accuracy {acc:.4} (chance 0.25); final ELBO per row {:.4}",
         trained.elbo.last().copied().unwrap_or(f64::NAN)
     );
     Ok(())
+}
+
+/// Options of `spdeshape-bench nngp`.
+#[derive(Args)]
+pub struct BenchNnGpArgs {
+    /// Template surfaces (each a class; `simulate shapes`' near-isometric instances with
+    /// bent parts are sampled into clouds).
+    #[arg(long, num_args = 2.., default_values = [
+        "tests/data/cgal/blobby.off",
+        "tests/data/cgal/cow.off",
+        "tests/data/cgal/cheese.off",
+        "tests/data/cgal/bones.off",
+    ])]
+    templates: Vec<PathBuf>,
+    /// Instances per template; every fourth is a test cloud.
+    #[arg(long, default_value_t = 40)]
+    instances: usize,
+    /// Parts bent at a joint per instance.
+    #[arg(long, default_value_t = 2)]
+    parts: usize,
+    /// Points per cloud.
+    #[arg(long, default_value_t = 512)]
+    points: usize,
+    /// The point network (pointnet2 or pointnet).
+    #[arg(long, default_value = "pointnet2")]
+    network: String,
+    /// GP layers after the network (as `gp train --layers`).
+    #[arg(long, default_value = "gac")]
+    layers: String,
+    /// Inducing points per layer.
+    #[arg(long, default_value_t = 32)]
+    inducing: usize,
+    /// The network's base width.
+    #[arg(long, default_value_t = 32)]
+    hidden: usize,
+    /// Features the network gives the GP layers.
+    #[arg(long, default_value_t = 16)]
+    net_features: usize,
+    /// Epochs (the first quarter trains the GP layers alone, docs/math.md §14.8).
+    #[arg(long, default_value_t = 40)]
+    epochs: usize,
+    /// Minibatch size.
+    #[arg(long, default_value_t = 32)]
+    batch_size: usize,
+    /// Softmax likelihood draws.
+    #[arg(long, default_value_t = 10)]
+    likelihood_samples: usize,
+    /// Adam's learning rate (the network's is a tenth of it).
+    #[arg(long, default_value_t = 0.01)]
+    lr: f64,
+    /// Seed of the collection and the model.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Also write the normalized clouds (x_train.npy, y_train.txt, x_test.npy, y_test.txt)
+    /// to this folder, for the GPyTorch run of `scripts/bench-gp-peers.sh --nngp`.
+    #[arg(long)]
+    write_data: Option<PathBuf>,
+}
+
+/// `spdeshape-bench nngp`: NN + GP on clouds sampled from a simulated collection (real
+/// meshes, parts bent, rigid motion and scale): time per epoch and test accuracy.
+pub fn bench_nngp(a: BenchNnGpArgs) -> Result<()> {
+    use spdeshape_gp::{NetworkKind, NetworkSpec};
+    let kind = match a.network.as_str() {
+        "pointnet2" => NetworkKind::PointNet2,
+        "pointnet" => NetworkKind::PointNet,
+        other => bail!("--network {other}: pointnet2 or pointnet"),
+    };
+    let mut templates = Vec::new();
+    for path in &a.templates {
+        let name = path
+            .file_stem()
+            .map_or_else(|| "shape".into(), |s| s.to_string_lossy().into_owned());
+        let mesh = spdeshape_pipeline::read_surface(path)
+            .with_context(|| format!("template {}", path.display()))?;
+        templates.push((name, mesh));
+    }
+    let settings = spdeshape_cohort::shapes::ShapeSetSettings {
+        instances: a.instances,
+        parts: a.parts,
+        points: a.points,
+        features: false,
+        seed: a.seed,
+        ..Default::default()
+    };
+    let t = std::time::Instant::now();
+    let set = spdeshape_cohort::shapes::shape_set(&templates, &settings, &mut |_, _| {})?;
+    let t_set = t.elapsed().as_secs_f64();
+    let clouds = spdeshape_gp::nn::normalize_clouds(&set.clouds, a.points)?;
+    let row = 3 * a.points;
+    // Every fourth instance of each class is a test cloud.
+    let (mut x, mut y, mut xt, mut yt) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut seen = vec![0usize; set.classes.len()];
+    for (i, &c) in set.labels.iter().enumerate() {
+        let (to, labels) = if seen[c] % 4 == 3 {
+            (&mut xt, &mut yt)
+        } else {
+            (&mut x, &mut y)
+        };
+        to.extend_from_slice(&clouds[i * row..(i + 1) * row]);
+        labels.push(c);
+        seen[c] += 1;
+    }
+    if let Some(dir) = &a.write_data {
+        let mut files = Vec::new();
+        for (name, rows, labels) in [("train", &x, &y), ("test", &xt, &yt)] {
+            let path = dir.join(format!("x_{name}.npy"));
+            files.extend(spdeshape_io::table_files(&path, "x", row, rows.clone())?);
+            let text: String = labels.iter().map(|c| format!("{c}\n")).collect();
+            files.push((dir.join(format!("y_{name}.txt")), text.into_bytes()));
+        }
+        spdeshape_io::write_folder(dir, &files)?;
+    }
+    println!(
+        "data: {} train / {} test clouds of {} points, {} classes ({}; {} bent parts, seed {}), made in {t_set:.1} s",
+        y.len(),
+        yt.len(),
+        a.points,
+        set.classes.len(),
+        set.classes.join(", "),
+        a.parts,
+        a.seed
+    );
+    println!(
+        "model: {} (h = {}, F = {}) + {}, {} inducing points, batch {}, T = {} likelihood draws, Adam lr {} (network {}), {} epochs",
+        a.network,
+        a.hidden,
+        a.net_features,
+        a.layers,
+        a.inducing,
+        a.batch_size,
+        a.likelihood_samples,
+        a.lr,
+        0.1 * a.lr,
+        a.epochs
+    );
+    let spec = ModelSpec {
+        layers: parse_layers(&a.layers).context("--layers")?,
+        inducing: a.inducing,
+        task: Task::Classification {
+            classes: set.classes.len(),
+            likelihood_samples: a.likelihood_samples,
+        },
+        seed: a.seed,
+    };
+    let net = NetworkSpec {
+        kind,
+        points: a.points,
+        hidden: a.hidden,
+        features: a.net_features,
+    };
+    let training = TrainOptions {
+        epochs: a.epochs,
+        batch_size: a.batch_size,
+        lr: a.lr,
+        samples: 1,
+        seed: a.seed,
+        ..Default::default()
+    };
+    let start = std::time::Instant::now();
+    let trained = Trained::fit_clouds(
+        spec,
+        net,
+        &x,
+        &y,
+        set.classes.clone(),
+        &training,
+        &mut |_, _| {},
+    )?;
+    let total = start.elapsed().as_secs_f64();
+    let t = std::time::Instant::now();
+    let Prediction::Classes { labels, .. } = trained.predict(&xt, 100, 16, a.seed)? else {
+        bail!("a classifier predicts classes");
+    };
+    let predict_s = t.elapsed().as_secs_f64();
+    let acc = labels.iter().zip(&yt).filter(|(p, t)| p == t).count() as f64 / yt.len() as f64;
+    print_times(&trained.seconds, total, predict_s, yt.len());
+    println!(
+        "test accuracy {acc:.4} (chance {:.2}); final ELBO per row {:.4}",
+        1.0 / set.classes.len() as f64,
+        trained.elbo.last().copied().unwrap_or(f64::NAN)
+    );
+    Ok(())
+}
+
+/// The times line both GP benchmarks print (scripts/bench-gp-peers.sh reads it): the median,
+/// first, least and largest epoch, the training and the prediction.
+fn print_times(seconds: &[f64], total: f64, predict_s: f64, rows: usize) {
+    let first = seconds.first().copied().unwrap_or(f64::NAN);
+    let mut per = seconds.to_vec();
+    per.sort_by(f64::total_cmp);
+    let median = per.get(per.len() / 2).copied().unwrap_or(f64::NAN);
+    println!(
+        "time per epoch: median {median:.3} s (first {first:.3} s, min {:.3}, max {:.3}); training {total:.1} s; prediction of {rows} rows (100 samples) {predict_s:.2} s",
+        per.first().copied().unwrap_or(f64::NAN),
+        per.last().copied().unwrap_or(f64::NAN),
+    );
 }

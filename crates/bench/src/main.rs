@@ -54,6 +54,10 @@ enum BenchCommand {
     /// features: time per epoch and test accuracy (scripts/bench-gp-peers.sh runs GPyTorch
     /// on the same data).
     Gp(crate::gp::BenchGpArgs),
+    /// NN + GP (PointNet++ and a GAC-GP layer by default) on 512-point clouds of a simulated
+    /// collection of four real meshes with bent parts: time per epoch and test accuracy
+    /// (`scripts/bench-gp-peers.sh --nngp` runs PyTorch and GPyTorch on the same clouds).
+    Nngp(crate::gp::BenchNnGpArgs),
     /// The one-subject pipeline (default: pycortex S1 left at 120,000 faces, then at full
     /// resolution): seconds per stage (gm-mesh split into decimation, TetGen and the rest),
     /// total and peak memory; `--runs` for median and spread.
@@ -99,6 +103,7 @@ fn run(what: BenchCommand) -> Result<()> {
         BenchCommand::Cohort(a) => crate::cohort::bench_cohort(a),
         BenchCommand::Render(a) => crate::render::bench(a),
         BenchCommand::Gp(a) => crate::gp::bench(a),
+        BenchCommand::Nngp(a) => crate::gp::bench_nngp(a),
         BenchCommand::Subject(a) => crate::subject::bench(a),
         BenchCommand::Stats(a) => crate::cohort::bench_stats(a),
     }
