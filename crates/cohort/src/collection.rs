@@ -19,7 +19,7 @@ use spdeshape_pipeline::{run_shape, ShapeOutputs, ShapeSettings};
 
 use crate::classify::{ClassifierName, ClassifyReport, ResultRow};
 use crate::features::read_matrix;
-use crate::manifest::{table_lines, table_row, valid_id};
+use crate::manifest::Table;
 use crate::run::{row_status, run_items, Event, Item, SubjectRun};
 use crate::{file_err, CohortError};
 
@@ -56,12 +56,7 @@ impl ShapeManifest {
     /// [`CohortError::Manifest`] naming the file and line: no header, a missing column, a
     /// row of another column count, a bad or repeated id, an empty mesh or label.
     pub fn read(path: &Path) -> Result<Self, CohortError> {
-        let text = std::fs::read_to_string(path).map_err(|e| CohortError::Manifest {
-            path: path.into(),
-            line: 0,
-            message: format!("cannot read it: {e}"),
-        })?;
-        Self::parse(&text, path)
+        Self::parse(&Table::read_text(path)?, path)
     }
 
     /// Parses manifest text; relative paths resolve against `path`'s folder.
@@ -69,75 +64,32 @@ impl ShapeManifest {
     /// # Errors
     /// As [`ShapeManifest::read`].
     pub fn parse(text: &str, path: &Path) -> Result<Self, CohortError> {
-        let err = |line: usize, message: String| CohortError::Manifest {
-            path: path.into(),
-            line,
-            message,
+        let t = Table::parse(text, path, &["id", "mesh", "label"], "shapes")?;
+        let [ci, cm, cl] = t.required[..] else {
+            unreachable!("three required columns")
         };
-        let base = path.parent().unwrap_or(Path::new("."));
-        let mut lines = table_lines(text);
-        let (hline, header) = lines.next().ok_or_else(|| {
-            err(
-                0,
-                "is empty; it needs a header row with id, mesh and label".into(),
-            )
-        })?;
-        let cols: Vec<String> = header.split('\t').map(|c| c.trim().to_string()).collect();
-        let find = |name: &str| cols.iter().position(|c| c == name);
-        let (Some(ci), Some(cm), Some(cl)) = (find("id"), find("mesh"), find("label")) else {
-            return Err(err(
-                hline,
-                format!(
-                    "the header ({}) must name the columns id, mesh and label, separated by tabs",
-                    cols.join(", ")
-                ),
-            ));
-        };
-        let extra_idx: Vec<usize> = (0..cols.len())
-            .filter(|&i| ![ci, cm, cl].contains(&i))
-            .collect();
+        let extra_idx = t.others(&[Some(ci), Some(cm), Some(cl)]);
         let mut shapes: Vec<Shape> = Vec::new();
-        for (ln, line) in lines {
-            let f = table_row(line, cols.len()).map_err(|m| err(ln, m))?;
+        for (ln, f) in &t.rows {
             let id = f[ci];
-            if !valid_id(id) {
-                return Err(err(
-                    ln,
-                    format!("id {id:?} must be non-empty, not start with '.', and use only letters, digits, '-', '_' and '.'"),
-                ));
-            }
-            if shapes.iter().any(|s| s.id == id) {
-                return Err(err(
-                    ln,
-                    format!("id {id} appears twice; ids must be unique"),
-                ));
-            }
             for (name, c) in [("mesh", cm), ("label", cl)] {
                 if f[c].is_empty() {
-                    return Err(err(ln, format!("shape {id} has an empty {name}")));
+                    return Err(t.err(*ln, format!("shape {id} has an empty {name}")));
                 }
             }
-            let p = Path::new(f[cm]);
             shapes.push(Shape {
                 id: id.to_string(),
-                mesh: if p.is_absolute() {
-                    p.to_path_buf()
-                } else {
-                    base.join(p)
-                },
+                mesh: t.resolve(f[cm]),
                 label: f[cl].to_string(),
                 extra: extra_idx
                     .iter()
-                    .map(|&i| (cols[i].clone(), f[i].to_string()))
+                    .map(|&i| (t.cols[i].clone(), f[i].to_string()))
                     .collect(),
             });
         }
-        if shapes.is_empty() {
-            return Err(err(hline, "has a header but no shapes".into()));
-        }
         Ok(ShapeManifest {
             path: path.into(),
-            extra_columns: extra_idx.iter().map(|&i| cols[i].clone()).collect(),
+            extra_columns: extra_idx.iter().map(|&i| t.cols[i].clone()).collect(),
             shapes,
         })
     }

@@ -55,12 +55,7 @@ impl Manifest {
     /// column, a row with another column count, an empty or duplicate or unsafe id, an
     /// empty path.
     pub fn read(path: &Path) -> Result<Manifest, CohortError> {
-        let text = std::fs::read_to_string(path).map_err(|e| CohortError::Manifest {
-            path: path.into(),
-            line: 0,
-            message: format!("cannot read it: {e}"),
-        })?;
-        Self::parse(&text, path)
+        Self::parse(&Table::read_text(path)?, path)
     }
 
     /// Parses manifest text; relative paths resolve against `path`'s folder.
@@ -68,95 +63,171 @@ impl Manifest {
     /// # Errors
     /// As [`Manifest::read`].
     pub fn parse(text: &str, path: &Path) -> Result<Manifest, CohortError> {
-        let err = |line: usize, message: String| CohortError::Manifest {
-            path: path.into(),
-            line,
-            message,
+        let t = Table::parse(text, path, &["id", "pial", "white"], "subjects")?;
+        let [ci, cp, cw] = t.required[..] else {
+            unreachable!("three required columns")
         };
-        let base = path.parent().unwrap_or(Path::new("."));
-        let mut lines = table_lines(text);
-        let (hline, header) = lines.next().ok_or_else(|| {
-            err(
-                0,
-                "is empty; it needs a header row with id, pial and white".into(),
-            )
-        })?;
-        let cols: Vec<String> = header.split('\t').map(|c| c.trim().to_string()).collect();
-        let find = |name: &str| cols.iter().position(|c| c == name);
-        let (Some(ci), Some(cp), Some(cw)) = (find("id"), find("pial"), find("white")) else {
-            return Err(err(
-                hline,
-                format!(
-                    "the header ({}) must name the columns id, pial and white, separated by tabs",
-                    cols.join(", ")
-                ),
-            ));
-        };
-        let (cm, cl) = (find("mask"), find("label"));
-        let (cs, ch, cj) = (find("sphere"), find("hemi"), find("subject"));
-        let extra_idx: Vec<usize> = (0..cols.len())
-            .filter(|&i| ![Some(ci), Some(cp), Some(cw), cm, cl, cs, ch, cj].contains(&Some(i)))
-            .collect();
-        let resolve = |s: &str| {
-            let p = Path::new(s);
-            if p.is_absolute() {
-                p.to_path_buf()
-            } else {
-                base.join(p)
-            }
-        };
+        let (cm, cl) = (t.find("mask"), t.find("label"));
+        let (cs, ch, cj) = (t.find("sphere"), t.find("hemi"), t.find("subject"));
+        let extra_idx = t.others(&[Some(ci), Some(cp), Some(cw), cm, cl, cs, ch, cj]);
         let mut subjects: Vec<Subject> = Vec::new();
-        for (ln, line) in lines {
-            let f = table_row(line, cols.len()).map_err(|m| err(ln, m))?;
-            let id = f[ci];
-            if !valid_id(id) {
-                return Err(err(
-                    ln,
-                    format!("id {id:?} must be non-empty, not start with '.', and use only letters, digits, '-', '_' and '.'"),
-                ));
-            }
-            if subjects.iter().any(|s| s.id == id) {
-                return Err(err(
-                    ln,
-                    format!("id {id} appears twice; ids must be unique"),
-                ));
-            }
+        for (ln, f) in &t.rows {
+            let (ln, id) = (*ln, f[ci]);
             for (name, c) in [("pial", cp), ("white", cw)] {
                 if f[c].is_empty() {
-                    return Err(err(ln, format!("subject {id} has an empty {name} path")));
+                    return Err(t.err(ln, format!("subject {id} has an empty {name} path")));
                 }
             }
             let opt = |c: Option<usize>| c.map(|c| f[c]).filter(|v| !v.is_empty());
             let hemi = opt(ch).unwrap_or("lh");
             if hemi != "lh" && hemi != "rh" {
-                return Err(err(
+                return Err(t.err(
                     ln,
                     format!("subject {id} has hemi {hemi:?}; it must be lh or rh"),
                 ));
             }
             subjects.push(Subject {
                 id: id.to_string(),
-                pial: resolve(f[cp]),
-                white: resolve(f[cw]),
-                mask: opt(cm).map(resolve),
-                sphere: opt(cs).map(resolve),
+                pial: t.resolve(f[cp]),
+                white: t.resolve(f[cw]),
+                mask: opt(cm).map(|s| t.resolve(s)),
+                sphere: opt(cs).map(|s| t.resolve(s)),
                 hemi: hemi.to_string(),
                 subject: opt(cj).unwrap_or(id).to_string(),
                 label: opt(cl).map(str::to_string),
                 extra: extra_idx
                     .iter()
-                    .map(|&i| (cols[i].clone(), f[i].to_string()))
+                    .map(|&i| (t.cols[i].clone(), f[i].to_string()))
                     .collect(),
             });
         }
-        if subjects.is_empty() {
-            return Err(err(hline, "has a header but no subjects".into()));
-        }
         Ok(Manifest {
             path: path.into(),
-            extra_columns: extra_idx.iter().map(|&i| cols[i].clone()).collect(),
+            extra_columns: extra_idx.iter().map(|&i| t.cols[i].clone()).collect(),
             subjects,
         })
+    }
+}
+
+/// A manifest's table, checked: the header names every `required` column, each row has the
+/// header's count of fields, and each row's `id` is valid and unique. Errors name `path` and
+/// the line.
+pub(crate) struct Table<'a> {
+    /// Column names, trimmed.
+    pub cols: Vec<String>,
+    /// The index of each required column, in the order asked.
+    pub required: Vec<usize>,
+    /// Each row's line number and fields.
+    pub rows: Vec<(usize, Vec<&'a str>)>,
+    path: &'a Path,
+}
+
+impl<'a> Table<'a> {
+    /// Reads a manifest file's text.
+    pub fn read_text(path: &Path) -> Result<String, CohortError> {
+        std::fs::read_to_string(path).map_err(|e| CohortError::Manifest {
+            path: path.into(),
+            line: 0,
+            message: format!("cannot read it: {e}"),
+        })
+    }
+
+    /// Parses `text` (the file `path`), whose rows are `what` (`subjects`, `shapes`).
+    pub fn parse(
+        text: &'a str,
+        path: &'a Path,
+        required: &[&str],
+        what: &str,
+    ) -> Result<Self, CohortError> {
+        let err = |line: usize, message: String| CohortError::Manifest {
+            path: path.into(),
+            line,
+            message,
+        };
+        let names = match required.split_last() {
+            Some((last, [])) => last.to_string(),
+            Some((last, rest)) => format!("{} and {last}", rest.join(", ")),
+            None => String::new(),
+        };
+        let mut lines = table_lines(text);
+        let (hline, header) = lines
+            .next()
+            .ok_or_else(|| err(0, format!("is empty; it needs a header row with {names}")))?;
+        let cols: Vec<String> = header.split('\t').map(|c| c.trim().to_string()).collect();
+        let idx: Vec<usize> = required
+            .iter()
+            .filter_map(|name| cols.iter().position(|c| c == name))
+            .collect();
+        if idx.len() != required.len() {
+            return Err(err(
+                hline,
+                format!(
+                    "the header ({}) must name the columns {names}, separated by tabs",
+                    cols.join(", ")
+                ),
+            ));
+        }
+        let ci = cols.iter().position(|c| c == "id");
+        let mut rows: Vec<(usize, Vec<&str>)> = Vec::new();
+        for (ln, line) in lines {
+            let f = table_row(line, cols.len()).map_err(|m| err(ln, m))?;
+            if let Some(ci) = ci {
+                let id = f[ci];
+                if !valid_id(id) {
+                    return Err(err(
+                        ln,
+                        format!("id {id:?} must be non-empty, not start with '.', and use only letters, digits, '-', '_' and '.'"),
+                    ));
+                }
+                if rows.iter().any(|(_, r)| r[ci] == id) {
+                    return Err(err(
+                        ln,
+                        format!("id {id} appears twice; ids must be unique"),
+                    ));
+                }
+            }
+            rows.push((ln, f));
+        }
+        if rows.is_empty() {
+            return Err(err(hline, format!("has a header but no {what}")));
+        }
+        Ok(Table {
+            cols,
+            required: idx,
+            rows,
+            path,
+        })
+    }
+
+    /// A manifest error at `line`.
+    pub fn err(&self, line: usize, message: String) -> CohortError {
+        CohortError::Manifest {
+            path: self.path.into(),
+            line,
+            message,
+        }
+    }
+
+    /// The columns other than `taken`, in order.
+    pub fn others(&self, taken: &[Option<usize>]) -> Vec<usize> {
+        (0..self.cols.len())
+            .filter(|&i| !taken.contains(&Some(i)))
+            .collect()
+    }
+
+    /// `s` as a path: as it is when absolute, else relative to the manifest's folder.
+    pub fn resolve(&self, s: &str) -> PathBuf {
+        let p = Path::new(s);
+        if p.is_absolute() {
+            p.to_path_buf()
+        } else {
+            self.path.parent().unwrap_or(Path::new(".")).join(p)
+        }
+    }
+
+    /// The named column, if the header has it.
+    pub fn find(&self, name: &str) -> Option<usize> {
+        self.cols.iter().position(|c| c == name)
     }
 }
 
