@@ -35,7 +35,7 @@ def shapes_run(
     Returns:
         the collection summary (also ``outdir/shapes.json``): every shape's status, seconds,
         error, kind and vertex count. With every shape done, ``outdir/labels.txt`` and
-        ``outdir/points.npy`` are written for ``gp_cross_validate(model="nn-gp")``.
+        ``outdir/points.npy`` are written for ``spdeshape gp cv --model nn-gp``.
     """
     f = os.fspath
     return _core.shapes_run(
