@@ -15,6 +15,7 @@ Prints the time of each epoch, the median, the test accuracy and the final ELBO 
 
 import argparse
 import math
+import re
 import time
 
 import numpy as np
@@ -27,6 +28,18 @@ from gpytorch.means import Mean, ZeroMean
 from gpytorch.mlls import DeepApproximateMLL, VariationalELBO
 from gpytorch.models.deep_gps import DeepGP, DeepGPLayer
 from gpytorch.variational import CholeskyVariationalDistribution, VariationalStrategy
+
+
+def blas_info():
+    """Which BLAS each library of the peer runs: torch's own build (MKL in the PyPI wheel) and
+    numpy's (the OpenBLAS its wheel bundles); neither loads the system's libblas.so.3."""
+    torch_blas = ", ".join(re.findall(r"(?:BLAS|LAPACK)_INFO=\w+", torch.__config__.show())) or "not reported"
+    try:
+        b = np.show_config(mode="dicts")["Build Dependencies"]["blas"]
+        numpy_blas = f"{b.get('name')} {b.get('version', '')}".strip()
+    except Exception:  # an older numpy without mode="dicts"
+        numpy_blas = "not reported"
+    return f"torch BLAS: {torch_blas}; numpy BLAS: {numpy_blas}"
 
 
 def sq_dist(x, c):
@@ -168,7 +181,9 @@ def main():
     opt = torch.optim.Adam(model.parameters(), lr=a.lr)
     xs, ys = torch.as_tensor(x), torch.as_tensor(y)
     times, elbo = [], float("nan")
-    print(f"gpytorch {gpytorch.__version__}, torch {torch.__version__}, {torch.get_num_threads()} threads")
+    print(
+        f"gpytorch {gpytorch.__version__}, torch {torch.__version__}, {torch.get_num_threads()} threads; {blas_info()}"
+    )
     for epoch in range(a.epochs):
         t0 = time.perf_counter()
         perm = torch.randperm(len(xs))

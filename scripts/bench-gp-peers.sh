@@ -30,6 +30,8 @@ if [ ! -x target/gpytorch/bin/python ]; then
 fi
 target/gpytorch/bin/python -m pip install --quiet --disable-pip-version-check \
   numpy==2.4.6 torch==2.15.0 gpytorch==1.15.2
+# The system BLAS (what CHOLMOD or a system numpy would load); the peers print their own.
+echo "system libblas.so.3: $(readlink -f /usr/lib/x86_64-linux-gnu/libblas.so.3 2>/dev/null || echo none)"
 data=$(mktemp -d)
 bin=target/release/spdeshape-bench
 log=$(mktemp)

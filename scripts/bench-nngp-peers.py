@@ -24,7 +24,6 @@ import argparse
 import importlib.util
 import math
 import pathlib
-import re
 import time
 
 import numpy as np
@@ -163,10 +162,9 @@ def main():
     classes = int(y.max()) + 1
     xs = torch.as_tensor(x).reshape(len(x), -1, 3)
     xts = torch.as_tensor(xt).reshape(len(xt), -1, 3)
-    blas = re.findall(r"(?:BLAS|LAPACK)_INFO=\w+", torch.__config__.show())
     print(
         f"gpytorch {gpytorch.__version__}, torch {torch.__version__}, {torch.get_num_threads()} threads; "
-        f"BLAS: {', '.join(blas) or 'not reported'}"
+        f"{peers.blas_info()}"
     )
     t0 = time.perf_counter()
     g, gt = groups(xs), groups(xts)
