@@ -30,12 +30,22 @@ pub struct BenchGmArgs {
     /// With --corpus: only the cases whose name contains this text.
     #[arg(long)]
     only: Option<String>,
+    /// Only the paired decimation (to --faces, default 120,000), `--runs` times: seconds,
+    /// collapses and a fingerprint of the faces kept (equal fingerprints: the same mesh).
+    #[arg(long)]
+    decimation: bool,
+    /// Runs of --decimation.
+    #[arg(long, default_value_t = 3)]
+    runs: usize,
 }
 
 /// `spdeshape bench gm-mesh`: one meshing run with each stage's time.
 pub fn bench(a: BenchGmArgs) -> Result<()> {
     if a.corpus {
         return corpus(&a);
+    }
+    if a.decimation {
+        return decimation(&a);
     }
     let (pial, white, max_volume, faces): (&Path, &Path, f64, Option<usize>) =
         (&a.pial, &a.white, a.max_volume, a.faces);
@@ -98,6 +108,44 @@ pub fn bench(a: BenchGmArgs) -> Result<()> {
         r.steiner_points,
         mesh.n_tets(),
         r.volume
+    );
+    Ok(())
+}
+
+/// `bench gm-mesh --decimation`: the paired decimation alone, timed.
+fn decimation(a: &BenchGmArgs) -> Result<()> {
+    let target = a.faces.unwrap_or(120_000);
+    let (p, w) = (read_surface(&a.pial)?, read_surface(&a.white)?);
+    let pair = spdeshape_meshgen::SurfacePair::new(&p, &w)?;
+    let cortex = pair.auto_cortex(pair.default_wall_tol());
+    let mut times = Vec::new();
+    for run in 1..=a.runs.max(1) {
+        let t = std::time::Instant::now();
+        let (out, c2, rep) = spdeshape_meshgen::decimate::decimate(&pair, &cortex, target)?;
+        let s = t.elapsed().as_secs_f64();
+        // FNV-1a over the kept faces and the cortex mask: equal for equal meshes.
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        let words = out.faces.iter().flatten().copied();
+        let mask = c2.iter().map(|&c| c as u32);
+        for x in words.chain(mask) {
+            for b in x.to_le_bytes() {
+                h = (h ^ b as u64).wrapping_mul(0x100_0000_01b3);
+            }
+        }
+        println!(
+            "run {run}: {s:.3} s, {} collapses ({:.1} us each), {} -> {} faces, fingerprint {h:016x}",
+            rep.vertices_removed,
+            1e6 * s / rep.vertices_removed.max(1) as f64,
+            rep.faces_before,
+            rep.faces_after
+        );
+        times.push(s);
+    }
+    times.sort_by(f64::total_cmp);
+    println!(
+        "median {:.3} s over {} runs",
+        times[times.len() / 2],
+        times.len()
     );
     Ok(())
 }

@@ -15,9 +15,10 @@ use crate::fans::Fans;
 use crate::pair::SurfacePair;
 use crate::predicates::triangles_intersect;
 use crate::MeshgenError;
+use dary_heap::OctonaryHeap as BinaryHeap;
 use spdeshape_mesh::{vec3, Point};
 use std::cmp::Ordering;
-use std::collections::{BinaryHeap, HashMap};
+use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
 /// What decimation did.
@@ -100,12 +101,23 @@ impl Ord for Candidate {
     }
 }
 
-/// A uniform grid of face boxes, one per surface, updated as faces change: the
-/// neighbourhood query of the no-intersection test. Stale entries (a face that has since
-/// moved) are harmless: candidates are always tested at their current geometry.
+/// A uniform grid of face boxes, one per surface: the neighbourhood query of the
+/// no-intersection test. Each entry holds a live all-cortex face's box at its current
+/// geometry (a face is taken out of its old cells when it moves or goes), so a query reads
+/// the boxes without touching the faces, and a box met in several cells is tested once: in
+/// the first cell, per axis, of the overlap of its cell range and the query's.
 struct Grid {
     cell: f64,
-    map: HashMap<(i32, i32, i32), Vec<u32>, BuildHasherDefault<CellHasher>>,
+    map: HashMap<(i32, i32, i32), Vec<Entry>, BuildHasherDefault<CellHasher>>,
+}
+
+/// One face in one grid cell: its index, box and first cell.
+#[derive(Clone, Copy)]
+struct Entry {
+    face: u32,
+    first: [i32; 3],
+    lo: Point,
+    hi: Point,
 }
 
 /// A multiply-rotate hash for grid cells (std's SipHash costs more than the rest of the
@@ -130,63 +142,106 @@ impl Hasher for CellHasher {
     }
 }
 
-impl Grid {
-    fn cells(&self, t: [&Point; 3]) -> impl Iterator<Item = (i32, i32, i32)> {
-        let mut lo = [i32::MAX; 3];
-        let mut hi = [i32::MIN; 3];
-        for p in t {
-            for k in 0..3 {
-                let c = (p[k] / self.cell).floor() as i32;
-                lo[k] = lo[k].min(c);
-                hi[k] = hi[k].max(c);
-            }
+/// A triangle's box: (lower corner, upper corner).
+fn bbox(t: [&Point; 3]) -> (Point, Point) {
+    let mut lo = *t[0];
+    let mut hi = *t[0];
+    for p in &t[1..] {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
         }
-        (lo[0]..=hi[0]).flat_map(move |x| {
-            (lo[1]..=hi[1]).flat_map(move |y| (lo[2]..=hi[2]).map(move |z| (x, y, z)))
+    }
+    (lo, hi)
+}
+
+impl Grid {
+    /// The first and last cell of a box, per axis.
+    fn range(&self, lo: &Point, hi: &Point) -> ([i32; 3], [i32; 3]) {
+        let c = |x: f64| (x / self.cell).floor() as i32;
+        (
+            [c(lo[0]), c(lo[1]), c(lo[2])],
+            [c(hi[0]), c(hi[1]), c(hi[2])],
+        )
+    }
+    fn cells(a: [i32; 3], b: [i32; 3]) -> impl Iterator<Item = (i32, i32, i32)> {
+        (a[0]..=b[0]).flat_map(move |x| {
+            (a[1]..=b[1]).flat_map(move |y| (a[2]..=b[2]).map(move |z| (x, y, z)))
         })
     }
     fn insert(&mut self, f: u32, t: [&Point; 3]) {
-        let cells: Vec<_> = self.cells(t).collect();
-        for c in cells {
-            self.map.entry(c).or_default().push(f);
+        let (lo, hi) = bbox(t);
+        let (a, b) = self.range(&lo, &hi);
+        let e = Entry {
+            face: f,
+            first: a,
+            lo,
+            hi,
+        };
+        for c in Self::cells(a, b) {
+            self.map.entry(c).or_default().push(e);
         }
     }
-    fn near(&self, t: [&Point; 3], out: &mut Vec<u32>) {
-        out.clear();
-        for c in self.cells(t) {
-            if let Some(v) = self.map.get(&c) {
-                out.extend_from_slice(v);
+    /// Takes face `f`, whose box is that of `t`, out of its cells.
+    fn remove(&mut self, f: u32, t: [&Point; 3]) {
+        let (lo, hi) = bbox(t);
+        let (a, b) = self.range(&lo, &hi);
+        for c in Self::cells(a, b) {
+            if let Some(v) = self.map.get_mut(&c) {
+                if let Some(i) = v.iter().position(|e| e.face == f) {
+                    v.swap_remove(i);
+                }
             }
         }
-        out.sort_unstable();
-        out.dedup();
     }
+    /// The faces whose boxes overlap the box `(lo, hi)` (closed boxes), each once, in no
+    /// set order.
+    fn near(&self, (lo, hi): &(Point, Point), out: &mut Vec<Entry>) {
+        out.clear();
+        let (a, b) = self.range(lo, hi);
+        for c in Self::cells(a, b) {
+            let Some(v) = self.map.get(&c) else { continue };
+            let cc = [c.0, c.1, c.2];
+            for e in v {
+                if (0..3).all(|k| e.first[k].max(a[k]) == cc[k])
+                    && overlap(&(e.lo, e.hi), &(*lo, *hi))
+                {
+                    out.push(*e);
+                }
+            }
+        }
+    }
+}
+
+/// Whether two closed boxes overlap.
+fn overlap(a: &(Point, Point), b: &(Point, Point)) -> bool {
+    (0..3).all(|k| a.0[k] <= b.1[k] && b.0[k] <= a.1[k])
 }
 
 fn tri<'a>(x: &'a [Point], f: &[u32; 3]) -> [&'a Point; 3] {
     [&x[f[0] as usize], &x[f[1] as usize], &x[f[2] as usize]]
 }
 
-fn boxes_overlap(a: [&Point; 3], b: [&Point; 3]) -> bool {
-    (0..3).all(|k| {
-        let (alo, ahi) = (
-            a[0][k].min(a[1][k]).min(a[2][k]),
-            a[0][k].max(a[1][k]).max(a[2][k]),
-        );
-        let (blo, bhi) = (
-            b[0][k].min(b[1][k]).min(b[2][k]),
-            b[0][k].max(b[1][k]).max(b[2][k]),
-        );
-        alo <= bhi && blo <= ahi
-    })
+/// The vertices two faces share, as (position in `a`, position in `b`) pairs.
+#[derive(Default)]
+struct Shared {
+    pairs: [(usize, usize); 3],
+    len: usize,
 }
 
-fn shared_of(a: &[u32; 3], b: &[u32; 3]) -> Vec<(usize, usize)> {
-    let mut s = Vec::new();
+impl Shared {
+    fn as_slice(&self) -> &[(usize, usize)] {
+        &self.pairs[..self.len]
+    }
+}
+
+fn shared_of(a: &[u32; 3], b: &[u32; 3]) -> Shared {
+    let mut s = Shared::default();
     for i in 0..3 {
         for j in 0..3 {
-            if a[i] == b[j] {
-                s.push((i, j));
+            if a[i] == b[j] && s.len < 3 {
+                s.pairs[s.len] = (i, j);
+                s.len += 1;
             }
         }
     }
@@ -342,37 +397,49 @@ pub fn decimate(
                 })
                 .filter(|(_, m)| all_cortex(m))
                 .collect();
-            let current = |g: u32| -> [u32; 3] {
-                changed
-                    .iter()
-                    .find(|(f, _)| *f == g)
-                    .map(|(_, m)| *m)
-                    .unwrap_or(fans.faces[g as usize])
-            };
-            'check: for &(f, m) in &changed {
-                for s in 0..2 {
-                    let tm = tri(xs[s], &m);
-                    for o in 0..2 {
-                        grids[o].near(tm, &mut cand);
-                        for &g in &cand {
-                            if !fans.alive[g as usize] || shared.contains(&g) || (o == s && g == f)
+            // The changed faces are tested against each other directly (the grid holds
+            // them at their geometry before the collapse), and against every other face
+            // whose box overlaps theirs: one grid query per pair of surfaces, with the box
+            // around all of them.
+            'check: for s in 0..2 {
+                let boxes: Vec<(Point, Point)> =
+                    changed.iter().map(|(_, m)| bbox(tri(xs[s], m))).collect();
+                let Some(all) = boxes.iter().copied().reduce(|a, b| {
+                    (
+                        [a.0[0].min(b.0[0]), a.0[1].min(b.0[1]), a.0[2].min(b.0[2])],
+                        [a.1[0].max(b.1[0]), a.1[1].max(b.1[1]), a.1[2].max(b.1[2])],
+                    )
+                }) else {
+                    break;
+                };
+                for o in 0..2 {
+                    grids[o].near(&all, &mut cand);
+                    for (&(f, m), bm) in changed.iter().zip(&boxes) {
+                        let tm = tri(xs[s], &m);
+                        let test = |g: u32, gf: &[u32; 3]| {
+                            let sh = if o == s {
+                                shared_of(&m, gf)
+                            } else {
+                                Shared::default()
+                            };
+                            !(o == s && g == f)
+                                && triangles_intersect(tm, tri(xs[o], gf), sh.as_slice())
+                        };
+                        for &(g, gf) in &changed {
+                            if overlap(bm, &bbox(tri(xs[o], &gf))) && test(g, &gf) {
+                                ok = false;
+                                break 'check;
+                            }
+                        }
+                        for e in &cand {
+                            let g = e.face;
+                            if !overlap(bm, &(e.lo, e.hi))
+                                || shared.contains(&g)
+                                || changed.iter().any(|c| c.0 == g)
                             {
                                 continue;
                             }
-                            let gf = current(g);
-                            if !all_cortex(&gf) {
-                                continue;
-                            }
-                            let tg = tri(xs[o], &gf);
-                            if !boxes_overlap(tm, tg) {
-                                continue;
-                            }
-                            let sh = if o == s {
-                                shared_of(&m, &gf)
-                            } else {
-                                Vec::new()
-                            };
-                            if triangles_intersect(tm, tg, &sh) {
+                            if test(g, &fans.faces[g as usize]) {
                                 ok = false;
                                 break 'check;
                             }
@@ -383,7 +450,15 @@ pub fn decimate(
             if ok {
                 for (f, m) in &changed {
                     for s in 0..2 {
+                        grids[s].remove(*f, tri(xs[s], &fans.faces[*f as usize]));
                         grids[s].insert(*f, tri(xs[s], m));
+                    }
+                }
+                for &f in &shared {
+                    if all_cortex(&fans.faces[f as usize]) {
+                        for s in 0..2 {
+                            grids[s].remove(f, tri(xs[s], &fans.faces[f as usize]));
+                        }
                     }
                 }
             }

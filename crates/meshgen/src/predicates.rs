@@ -17,9 +17,36 @@ fn c3(p: &Point) -> Coord3D<f64> {
     }
 }
 
-/// Sign of `orient3d(a, b, c, d)`: +1, 0 or -1.
+/// Shewchuk's error bound of the plain `orient3d` determinant, `(7 + 56ε)ε` with
+/// `ε = 2⁻⁵³`: a determinant larger than this times its permanent has the exact sign.
+const O3D_ERRBOUND_A: f64 = (7.0 + 56.0 * f64::EPSILON / 2.0) * (f64::EPSILON / 2.0);
+
+/// Sign of `orient3d(a, b, c, d)`: +1, 0 or -1 (positive when `d` lies below the plane
+/// through `a b c`, seen with `a b c` counter-clockwise).
+///
+/// Shewchuk's static filter first (the determinant in floating point, certain when it
+/// exceeds `O3D_ERRBOUND_A` times its permanent), then `robust`'s adaptive exact
+/// predicate: the sign is always the exact one, and most calls (points not nearly
+/// coplanar) stop at the filter without the call and conversions.
 #[inline]
 pub fn orient(a: &Point, b: &Point, c: &Point, d: &Point) -> i8 {
+    let (adx, bdx, cdx) = (a[0] - d[0], b[0] - d[0], c[0] - d[0]);
+    let (ady, bdy, cdy) = (a[1] - d[1], b[1] - d[1], c[1] - d[1]);
+    let (adz, bdz, cdz) = (a[2] - d[2], b[2] - d[2], c[2] - d[2]);
+    let (bdxcdy, cdxbdy) = (bdx * cdy, cdx * bdy);
+    let (cdxady, adxcdy) = (cdx * ady, adx * cdy);
+    let (adxbdy, bdxady) = (adx * bdy, bdx * ady);
+    let det = adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
+    let permanent = (bdxcdy.abs() + cdxbdy.abs()) * adz.abs()
+        + (cdxady.abs() + adxcdy.abs()) * bdz.abs()
+        + (adxbdy.abs() + bdxady.abs()) * cdz.abs();
+    let bound = O3D_ERRBOUND_A * permanent;
+    if det > bound {
+        return 1;
+    }
+    if -det > bound {
+        return -1;
+    }
     let v = orient3d(c3(a), c3(b), c3(c), c3(d));
     if v > 0.0 {
         1
@@ -157,6 +184,15 @@ fn segment_meets_degenerate(a: &Point, b: &Point, t: [&Point; 3]) -> bool {
 pub fn triangles_intersect(t: [&Point; 3], u: [&Point; 3], shared: &[(usize, usize)]) -> bool {
     match shared.len() {
         0 => {
+            // Either triangle strictly on one side of the other's plane: apart (the common
+            // exit, three orientations instead of the edge tests' twelve).
+            let apart = |a: [&Point; 3], b: [&Point; 3]| {
+                let s = b.map(|p| orient(a[0], a[1], a[2], p));
+                (s[0] > 0 && s[1] > 0 && s[2] > 0) || (s[0] < 0 && s[1] < 0 && s[2] < 0)
+            };
+            if apart(t, u) || apart(u, t) {
+                return false;
+            }
             (0..3).any(|e| segment_meets_triangle(t[e], t[(e + 1) % 3], u))
                 || (0..3).any(|e| segment_meets_triangle(u[e], u[(e + 1) % 3], t))
         }
@@ -198,6 +234,58 @@ mod tests {
     }
     fn r(t: &[Point; 3]) -> [&Point; 3] {
         [&t[0], &t[1], &t[2]]
+    }
+
+    #[test]
+    fn the_filtered_orientation_is_the_exact_one() {
+        // Random points, points nearly on the plane (the filter's uncertain band) and exactly
+        // coplanar ones: the sign always equals the adaptive exact predicate's.
+        use rand::{Rng, SeedableRng};
+        let exact = |a: &Point, b: &Point, c: &Point, d: &Point| {
+            let v = orient3d(c3(a), c3(b), c3(c), c3(d));
+            (v > 0.0) as i8 - (v < 0.0) as i8
+        };
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        let mut p = || -> Point {
+            [
+                rng.random_range(-50.0..50.0),
+                rng.random_range(-50.0..50.0),
+                rng.random_range(-50.0..50.0),
+            ]
+        };
+        let (mut zeros, mut near) = (0, 0);
+        for k in 0..20_000 {
+            let (a, b, c) = (p(), p(), p());
+            let d = match k % 3 {
+                0 => p(),
+                _ => {
+                    let (s, t) = ((k % 7) as f64 / 7.0, (k % 11) as f64 / 11.0);
+                    let e = if k % 3 == 1 {
+                        1e-13 * (k % 5) as f64
+                    } else {
+                        0.0
+                    };
+                    let mut d = [0.0; 3];
+                    for i in 0..3 {
+                        d[i] = a[i] + s * (b[i] - a[i]) + t * (c[i] - a[i]) + e;
+                    }
+                    near += 1;
+                    d
+                }
+            };
+            let want = exact(&a, &b, &c, &d);
+            zeros += (want == 0) as usize;
+            assert_eq!(orient(&a, &b, &c, &d), want, "{a:?} {b:?} {c:?} {d:?}");
+        }
+        // Integer points on one plane are exactly coplanar.
+        for k in 0..1000 {
+            let q = |i: i32, j: i32| -> Point { [i as f64, j as f64, (3 * i - 2 * j + k) as f64] };
+            let (a, b, c, d) = (q(0, 0), q(k, 1), q(-1, k), q(k - 3, 2 * k));
+            assert_eq!(exact(&a, &b, &c, &d), 0);
+            assert_eq!(orient(&a, &b, &c, &d), 0);
+            zeros += 1;
+        }
+        assert!(zeros > 1000 && near > 10_000, "{zeros} {near}");
     }
 
     #[test]
