@@ -10,7 +10,8 @@
 //! any work is done.
 //!
 //! Switches: `-p` (a PLC), `-q<radius-edge>`, `-a<max volume>`, `-Y` (no point added on the
-//! surface, so the boundary stays the input triangles), `-z` (0-based), `-Q` (quiet). Without
+//! surface, so the boundary stays the input triangles), `-z` (0-based), `-Q` (quiet), and with
+//! `-Y` also `-F` (no `.face` and `.edge` output, which is then not read). Without
 //! `-Y` TetGen may split boundary triangles; their pieces come back from its `.face` file with
 //! the marker of the triangle they lie in.
 
@@ -342,10 +343,12 @@ impl Tetrahedralizer for TetgenExe {
         write_poly(plc, &poly).map_err(|e| err(format!("cannot write {}: {e}", poly.display())))?;
         let deadline = Instant::now() + Duration::from_secs_f64(params.time_limit.max(0.0));
         let ele = if params.preserve_boundary {
+            // `-F`: no `.face` and `.edge` files, which this path does not read (a third of
+            // what TetGen writes; the `.node` and `.ele` files are the same).
             let (input, output) = ("gm.poly", "gm.1");
             self.run(
                 dir.path(),
-                &switches,
+                &format!("{switches}F"),
                 input,
                 output,
                 deadline,

@@ -3,19 +3,46 @@
 //! the mean of its pial-to-white and white-to-pial distances, capped (5 mm by default).
 
 use crate::{GrayMatter, Label, ThicknessError};
-use kiddo::{ImmutableKdTree, SquaredEuclidean};
 use rayon::prelude::*;
 use spdeshape_mesh::{vec3, Point, TET_FACES};
-use std::num::NonZero;
 
-/// A triangle soup with exact closest-point queries.
+/// A triangle soup with exact closest-point queries: a bounding-box tree over its faces.
+///
+/// Written here rather than taken from a crate: the query is a branch-and-bound descent of
+/// 60 lines, while the geometry crates that have it (parry3d) add minutes of build for one
+/// function (docs/math.md §2.5 records the choice).
 pub struct Soup {
     vertices: Vec<Point>,
     faces: Vec<[u32; 3]>,
-    vertex_faces: Vec<Vec<u32>>,
-    tree: ImmutableKdTree<f64, 3>,
-    ids: Vec<u32>,
-    max_edge: f64,
+    /// The tree's nodes; node 0 is the root.
+    nodes: Vec<BoxNode>,
+    /// Face indices in leaf order: a leaf holds `order[start..start + count]`.
+    order: Vec<u32>,
+}
+
+/// A node of [`Soup`]'s tree: the box of its faces; a leaf (`count > 0`) holds `count`
+/// faces from `start` in the order, an inner node its children at `start` and `start + 1`.
+#[derive(Clone, Copy)]
+struct BoxNode {
+    lo: Point,
+    hi: Point,
+    start: u32,
+    count: u32,
+}
+
+/// Faces per leaf at most.
+const LEAF: usize = 4;
+
+impl BoxNode {
+    /// Squared distance from `q` to the box (0 inside).
+    fn distance2(&self, q: &Point) -> f64 {
+        let mut d = 0.0;
+        for k in 0..3 {
+            let e = (self.lo[k] - q[k]).max(0.0).max(q[k] - self.hi[k]);
+            d += e * e;
+        }
+        d
+    }
 }
 
 impl Soup {
@@ -24,37 +51,81 @@ impl Soup {
     /// # Errors
     /// [`ThicknessError::Labels`] for a soup without faces.
     pub fn new(vertices: Vec<Point>, faces: Vec<[u32; 3]>) -> Result<Self, ThicknessError> {
-        let mut vertex_faces = vec![Vec::new(); vertices.len()];
-        let mut max_edge: f64 = 0.0;
-        for (i, f) in faces.iter().enumerate() {
-            for k in 0..3 {
-                vertex_faces[f[k] as usize].push(i as u32);
-                max_edge = max_edge.max(vec3::dist(
-                    &vertices[f[k] as usize],
-                    &vertices[f[(k + 1) % 3] as usize],
-                ));
-            }
-        }
-        // Only vertices of the soup go into the tree (others would answer queries).
-        let ids: Vec<u32> = (0..vertices.len() as u32)
-            .filter(|&i| !vertex_faces[i as usize].is_empty())
-            .collect();
-        if ids.is_empty() {
+        if faces.is_empty() {
             return Err(ThicknessError::Labels(
                 "a surface of the gray-matter mesh has no boundary triangle".into(),
             ));
         }
-        let pts: Vec<Point> = ids.iter().map(|&i| vertices[i as usize]).collect();
-        let tree = ImmutableKdTree::new_from_slice(&pts).map_err(|e| {
-            ThicknessError::Parameter(format!("cannot build the k-d tree of the surface: {e}"))
-        })?;
+        let bounds = |f: &[u32; 3]| {
+            let (mut lo, mut hi) = (vertices[f[0] as usize], vertices[f[0] as usize]);
+            for &v in &f[1..] {
+                let p = vertices[v as usize];
+                for k in 0..3 {
+                    lo[k] = lo[k].min(p[k]);
+                    hi[k] = hi[k].max(p[k]);
+                }
+            }
+            (lo, hi)
+        };
+        let boxes: Vec<(Point, Point)> = faces.iter().map(bounds).collect();
+        let centre = |f: u32| {
+            let (lo, hi) = boxes[f as usize];
+            [lo[0] + hi[0], lo[1] + hi[1], lo[2] + hi[2]]
+        };
+        let mut order: Vec<u32> = (0..faces.len() as u32).collect();
+        let mut nodes = vec![BoxNode {
+            lo: [0.0; 3],
+            hi: [0.0; 3],
+            start: 0,
+            count: 0,
+        }];
+        // Top-down median splits along the longest axis of the box centres.
+        let mut todo = vec![(0usize, 0usize, faces.len())];
+        while let Some((node, start, end)) = todo.pop() {
+            let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+            let (mut clo, mut chi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+            for &f in &order[start..end] {
+                let (l, h) = boxes[f as usize];
+                let c = centre(f);
+                for k in 0..3 {
+                    lo[k] = lo[k].min(l[k]);
+                    hi[k] = hi[k].max(h[k]);
+                    clo[k] = clo[k].min(c[k]);
+                    chi[k] = chi[k].max(c[k]);
+                }
+            }
+            nodes[node].lo = lo;
+            nodes[node].hi = hi;
+            if end - start <= LEAF {
+                nodes[node].start = start as u32;
+                nodes[node].count = (end - start) as u32;
+                continue;
+            }
+            let axis = (0..3)
+                .max_by(|&a, &b| (chi[a] - clo[a]).total_cmp(&(chi[b] - clo[b])))
+                .unwrap_or(0);
+            let mid = start + (end - start) / 2;
+            order[start..end].select_nth_unstable_by(mid - start, |&a, &b| {
+                centre(a)[axis].total_cmp(&centre(b)[axis]).then(a.cmp(&b))
+            });
+            let left = nodes.len();
+            nodes[node].start = left as u32;
+            for _ in 0..2 {
+                nodes.push(BoxNode {
+                    lo: [0.0; 3],
+                    hi: [0.0; 3],
+                    start: 0,
+                    count: 0,
+                });
+            }
+            todo.push((left, start, mid));
+            todo.push((left + 1, mid, end));
+        }
         Ok(Soup {
             vertices,
             faces,
-            vertex_faces,
-            tree,
-            ids,
-            max_edge,
+            nodes,
+            order,
         })
     }
 
@@ -64,28 +135,28 @@ impl Soup {
     }
 
     /// The closest point of the soup to `q`: its face, barycentric coordinates on that
-    /// face's corners and the distance. Exact: candidate triangles are those around the
-    /// nearest vertices, and the candidate set grows until the farthest vertex examined is
-    /// beyond the best distance plus the longest edge (no triangle further away can be
-    /// closer). Ties go to the face met first (nearest vertex first, then face order).
+    /// face's corners and the distance. Exact: the tree is descended nearer box first, and
+    /// a box is left out only when it is farther than the best distance found (with a
+    /// relative margin of 1e-12 for the rounding of the two distances). Of faces at the
+    /// same distance, the one with the lowest index.
     pub fn closest(&self, q: &Point) -> Closest {
-        let mut k = 16usize;
-        loop {
-            let near = self
-                .tree
-                .query(q)
-                .nearest_n::<SquaredEuclidean<f64>>(NonZero::new(k).expect("k > 0"))
-                .execute();
-            let mut best = Closest {
-                index: 0,
-                face: [0; 3],
-                weights: [1.0, 0.0, 0.0],
-                distance: f64::INFINITY,
-            };
-            let mut far: f64 = 0.0;
-            for nn in &near {
-                far = far.max(nn.distance.sqrt());
-                for &f in &self.vertex_faces[self.ids[nn.item as usize] as usize] {
+        let mut best = Closest {
+            index: 0,
+            face: [0; 3],
+            weights: [1.0, 0.0, 0.0],
+            distance: f64::INFINITY,
+        };
+        let mut stack: Vec<(u32, f64)> = Vec::with_capacity(64);
+        stack.push((0, self.nodes[0].distance2(q)));
+        while let Some((n, d2)) = stack.pop() {
+            let limit = best.distance * best.distance * (1.0 + 1e-12);
+            if d2 > limit {
+                continue;
+            }
+            let node = self.nodes[n as usize];
+            if node.count > 0 {
+                let (s, c) = (node.start as usize, node.count as usize);
+                for &f in &self.order[s..s + c] {
                     let t = self.faces[f as usize];
                     let (p, w) = vec3::closest_on_triangle(
                         q,
@@ -94,7 +165,7 @@ impl Soup {
                         &self.vertices[t[2] as usize],
                     );
                     let d = vec3::dist(q, &p);
-                    if d < best.distance {
+                    if d < best.distance || (d == best.distance && f < best.index) {
                         best = Closest {
                             index: f,
                             face: t,
@@ -103,12 +174,23 @@ impl Soup {
                         };
                     }
                 }
+            } else {
+                let (a, b) = (node.start, node.start + 1);
+                let (da, db) = (
+                    self.nodes[a as usize].distance2(q),
+                    self.nodes[b as usize].distance2(q),
+                );
+                // The nearer child is popped first.
+                if da <= db {
+                    stack.push((b, db));
+                    stack.push((a, da));
+                } else {
+                    stack.push((a, da));
+                    stack.push((b, db));
+                }
             }
-            if far >= best.distance + self.max_edge || k >= self.ids.len() {
-                return best;
-            }
-            k *= 4;
         }
+        best
     }
 }
 
