@@ -168,7 +168,18 @@ def main():
     print("gmsh %s (%s); TetGen from gm-mesh's report" % ((ver.stdout + ver.stderr).strip(), a.gmsh))
     size_max = (6 * np.sqrt(2) * a.max_volume) ** (1 / 3)
     print("Mesh.MeshSizeMax = %.4f (regular tet of volume %g)" % (size_max, a.max_volume))
-    rows = []
+    cols = ["case", "mesher", "seconds", "status", "boundary", "vertices", "tets", "min dihedral (deg)",
+            "min mean ratio", "mean mean ratio", "lambda change (largest / median)"]
+    print("| " + " | ".join(cols) + " |")
+    print("|" + "---|" * len(cols))
+
+    def emit(r):
+        cells = []
+        for c in cols:
+            v = r.get(c, "-")
+            cells.append("%.3g" % v if isinstance(v, float) else str(v))
+        print("| " + " | ".join(cells) + " |", flush=True)
+
     for name in a.case or list(CASES):
         pial, white, faces = CASES[name]
         if not os.path.exists(pial):
@@ -186,18 +197,22 @@ def main():
         tet_s = sum(s for n, s in rep["seconds"] if n == "tetrahedralize")
         pts, tf, marks = read_poly(os.path.join(kept, "gm.poly"))
         tp, tt = read_tetgen(kept)
-        row = dict(case=name, mesher="TetGen -pq1.2a%gYzQ" % a.max_volume, seconds=tet_s, status=0,
+        row = dict(case=name, mesher="TetGen -pq1.2a%gYzQF" % a.max_volume, seconds=tet_s, status=0,
                    boundary="kept", vertices=len(tp), tets=len(tt), **quality(tp, tt))
-        rows.append(row)
+        emit(row)
         lam_t = spectrum(a.spdeshape, os.path.join(work, "gm.vtu"), os.path.join(work, "tetgen_spec"))
         write_msh(os.path.join(work, "shell.msh"), pts, tf, marks)
         for alg, opt, threads, label in [(10, 1, 2, "HXT, optimized"), (10, 0, 2, "HXT, no optimization"),
                                          (1, 1, 1, "Gmsh Delaunay")]:
             s, code, steiner, out, log = gmsh_run(a.gmsh, work, alg, opt, threads, size_max, a.time_limit)
             row = dict(case=name, mesher="gmsh %s (-nt %d)" % (label, threads), seconds=s, status=code,
-                       boundary="kept" if steiner == 0 else "%d Steiner points" % steiner)
+                       boundary="-" if steiner == 0 else "%d Steiner-point messages" % steiner)
             if out:
                 tags, gp, gt = read_msh(out)
+                if len(gt) == 0:
+                    row["status"] = "%s, no tets written" % code
+                    emit(row)
+                    continue
                 # Gmsh writes 16 significant digits: the surface points come back to 1e-12 of the
                 # box (then they are set to the input's), and the tets' boundary faces must be
                 # exactly the surface triangles.
@@ -208,28 +223,19 @@ def main():
                 if same:
                     gp[: len(pts)] = pts
                 row.update(vertices=len(gp), tets=len(gt), **quality(gp, gt))
-                if same and steiner == 0:
+                row["boundary"] = "kept" if same else "changed"
+                if steiner:
+                    row["boundary"] += " (%d Steiner-point messages)" % steiner
+                if same:
                     import meshio
                     vtu = os.path.join(work, "gmsh_%d_%d.vtu" % (alg, opt))
                     meshio.write(vtu, meshio.Mesh(gp, [("tetra", gt)]))
                     lam_g = spectrum(a.spdeshape, vtu, os.path.join(work, "gmsh_spec_%d_%d" % (alg, opt)))
                     rel = np.abs(lam_g - lam_t) / lam_t
                     row["lambda change (largest / median)"] = "%.2e / %.2e" % (rel.max(), np.median(rel))
-                else:
-                    row["boundary"] += "" if same else ", surface changed"
-            rows.append(row)
+            emit(row)
         shutil.rmtree(kept, ignore_errors=True)
         shutil.rmtree(work, ignore_errors=True)
-    cols = ["case", "mesher", "seconds", "status", "boundary", "vertices", "tets", "min dihedral (deg)",
-            "min mean ratio", "mean mean ratio", "lambda change (largest / median)"]
-    print("| " + " | ".join(cols) + " |")
-    print("|" + "---|" * len(cols))
-    for r in rows:
-        cells = []
-        for c in cols:
-            v = r.get(c, "-")
-            cells.append("%.3g" % v if isinstance(v, float) else str(v))
-        print("| " + " | ".join(cells) + " |")
     sys.stdout.flush()
 
 

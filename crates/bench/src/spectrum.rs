@@ -14,7 +14,7 @@ pub struct BenchSpectrumArgs {
     /// Cubes per side (52 gives 148,877 vertices and 843,648 tets).
     #[arg(long, default_value_t = 52)]
     cells: usize,
-    /// Non-null eigenpairs.
+    /// Non-null eigenpairs (0 with --surface: only the read and the assembly, timed).
     #[arg(short, default_value_t = 50)]
     k: usize,
     /// Mesh files to run too (e.g. bench-data/pycortex_S1/pia_lh.gii).
@@ -278,7 +278,9 @@ pub fn bench(a: BenchSpectrumArgs) -> Result<()> {
         println!("  exact               0, 4.332959 (x3: the square of a'_11 = 2.081576, the first zero of j_1')");
     }
     for s in &surfaces {
+        let t_read = Instant::now();
         let loaded = spdeshape_io::read(s, &ReadOptions::default())?;
+        let read = t_read.elapsed().as_secs_f64();
         let t0 = Instant::now();
         let ops = spdeshape_pipeline::operators(
             &loaded.data,
@@ -286,6 +288,33 @@ pub fn bench(a: BenchSpectrumArgs) -> Result<()> {
             &FemParams::default(),
         )?;
         let assembly = t0.elapsed().as_secs_f64();
+        // Against memory: the read streams the file's bytes (the decoded arrays are smaller
+        // than its text); the assembly reads the points and elements and writes both
+        // matrices (values and row indices, 16 bytes an entry, twice).
+        let bytes = std::fs::metadata(s)?.len() as f64;
+        let (nv, ne) = (
+            loaded.data.vertices().map_or(0, |v| v.len()),
+            ops.info.n_elements,
+        );
+        let moved = 24.0 * nv as f64
+            + 16.0 * ne as f64
+            + 16.0 * (ops.stiffness.compute_nnz() + ops.mass.compute_nnz()) as f64;
+        println!(
+            "{}: read {:.3} s for {:.1} MB: bound {:.4} s at {:.1} GB/s ({:.0}x it); assembly {:.3} s for {:.1} MB moved: bound {:.4} s ({:.0}x it)",
+            s.display(),
+            read,
+            bytes / 1e6,
+            bytes / limits.bandwidth,
+            limits.bandwidth / 1e9,
+            read / (bytes / limits.bandwidth),
+            assembly,
+            moved / 1e6,
+            moved / limits.bandwidth,
+            assembly / (moved / limits.bandwidth)
+        );
+        if k == 0 {
+            continue;
+        }
         let (spec, info) = eigenpairs(&ops, &params, &mut |_, _| {})?;
         let total = t0.elapsed().as_secs_f64();
         let n = loaded.data.vertices().map(|v| v.len()).unwrap_or(0);

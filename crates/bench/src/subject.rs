@@ -87,13 +87,16 @@ fn subject_once(a: &BenchSubjectArgs, faces: usize) -> Result<SubjectRun> {
     })
 }
 
+/// Named figures of one run, in table order.
+type Rows = Vec<(String, f64)>;
+
 /// The table's rows of one finished subject folder: each stage's seconds, the gm-mesh stage
 /// split (from its report) into decimation, TetGen and the rest; and the mesh's counts.
 fn rows_of(
     gm_report: &std::path::Path,
     stages: &[(String, Option<f64>)],
     faces: usize,
-) -> Result<(Vec<(String, f64)>, usize, usize)> {
+) -> Result<(Rows, usize, usize)> {
     let report: serde_json::Value = serde_json::from_slice(&std::fs::read(gm_report)?)?;
     let gm_seconds: Vec<(String, f64)> = report["seconds"]
         .as_array()

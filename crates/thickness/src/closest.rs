@@ -280,3 +280,72 @@ pub fn capped_mean(gm: &GrayMatter<'_>, values: &[(u32, f64)], cap: f64) -> Vec<
         .map(|x| if x.is_nan() { x } else { x.min(cap) })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_tree_finds_the_closest_face_of_a_brute_force_scan() {
+        // Triangles of mixed sizes (a few 10 times the rest, as after a decimation) and
+        // queries around and among them; a fixed linear congruential sequence.
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut vertices = Vec::new();
+        let mut faces = Vec::new();
+        for i in 0..2000u32 {
+            let c = [20.0 * next(), 20.0 * next(), 20.0 * next()];
+            let size = if i % 50 == 0 { 10.0 } else { 1.0 };
+            for _ in 0..3 {
+                vertices.push([
+                    c[0] + size * (next() - 0.5),
+                    c[1] + size * (next() - 0.5),
+                    c[2] + size * (next() - 0.5),
+                ]);
+            }
+            faces.push([3 * i, 3 * i + 1, 3 * i + 2]);
+        }
+        // Two faces sharing an edge: a query beyond the edge is at one distance from both.
+        let n = vertices.len() as u32;
+        vertices.extend([
+            [30.0, 0.0, 0.0],
+            [30.0, 1.0, 0.0],
+            [31.0, 0.0, 0.0],
+            [29.0, 0.0, 0.0],
+        ]);
+        faces.extend([[n + 3, n, n + 1], [n, n + 2, n + 1]]);
+        let soup = Soup::new(vertices.clone(), faces.clone()).unwrap();
+        let mut queries: Vec<Point> = (0..3000)
+            .map(|_| {
+                [
+                    24.0 * next() - 2.0,
+                    24.0 * next() - 2.0,
+                    24.0 * next() - 2.0,
+                ]
+            })
+            .collect();
+        queries.push([30.0, 0.5, 3.0]);
+        for q in &queries {
+            let got = soup.closest(q);
+            let (mut best, mut at) = (f64::INFINITY, 0u32);
+            for (f, t) in faces.iter().enumerate() {
+                let v = t.map(|i| vertices[i as usize]);
+                let d = vec3::dist(q, &vec3::closest_on_triangle(q, &v[0], &v[1], &v[2]).0);
+                if d < best {
+                    (best, at) = (d, f as u32);
+                }
+            }
+            assert_eq!(got.distance, best, "{q:?}");
+            assert_eq!(got.index, at, "{q:?}: the lowest face index of a tie");
+            assert_eq!(got.face, faces[at as usize]);
+            let w = got.weights;
+            assert!(w.iter().all(|&x| x >= 0.0) && (w.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+        }
+        assert_eq!(soup.closest(&[30.0, 0.5, 3.0]).index, 2000);
+    }
+}
