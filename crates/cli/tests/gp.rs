@@ -61,6 +61,37 @@ fn train_args<'a>(x: Arg<'a>, y: Arg<'a>, out: Arg<'a>) -> Vec<Arg<'a>> {
     ]
 }
 
+/// `gp cv` of the rings with the test's training settings and `protocol` (folds or split):
+/// what it printed and its JSON report.
+fn cross_validate(x: Arg, y: Arg, protocol: &[Arg], report: &Path) -> (String, serde_json::Value) {
+    let mut args: Vec<Arg> = vec![&"gp", &"cv", x, &"--labels", y];
+    args.extend_from_slice(&[
+        &"--inducing",
+        &"12",
+        &"--epochs",
+        &"100",
+        &"--batch-size",
+        &"60",
+        &"--lr",
+        &"0.02",
+    ]);
+    args.extend_from_slice(protocol);
+    args.extend_from_slice(&[&"--predict-samples", &"10", &"-o", &report]);
+    let out = ok(&run(&args));
+    let r = serde_json::from_slice(&std::fs::read(report).unwrap()).unwrap();
+    (out, r)
+}
+
+/// The sum of a CV report's pooled confusion matrix: every row tested once.
+fn pooled(r: &serde_json::Value) -> u64 {
+    r["pooled_matrix"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|row| row.as_array().unwrap().iter().map(|c| c.as_u64().unwrap()))
+        .sum()
+}
+
 #[test]
 fn train_predict_and_cross_validate_a_deep_gp_classifier() {
     let dir = tempfile::tempdir().unwrap();
@@ -129,76 +160,21 @@ fn train_predict_and_cross_validate_a_deep_gp_classifier() {
     );
     // Cross-validation, with the report as JSON.
     let report = dir.path().join("cv.json");
-    let out = ok(&run(&[
-        &"gp",
-        &"cv",
-        &x,
-        &"--labels",
-        &y,
-        &"--inducing",
-        &"12",
-        &"--epochs",
-        &"100",
-        &"--batch-size",
-        &"60",
-        &"--lr",
-        &"0.02",
-        &"--folds",
-        &"4",
-        &"--predict-samples",
-        &"10",
-        &"-o",
-        &report,
-    ]));
+    let (out, r) = cross_validate(&x, &y, &[&"--folds", &"4"], &report);
     assert!(out.contains("4-fold CV") && out.contains("AUC"), "{out}");
-    let r: serde_json::Value = serde_json::from_slice(&std::fs::read(&report).unwrap()).unwrap();
     // The common report: ACC and AUC of the out-of-fold class probabilities.
     assert!(r["mean"]["acc"].as_f64().unwrap() > 0.8, "{r}");
     assert!(r["mean"]["auc"].as_f64().unwrap() > 0.8, "{r}");
     assert_eq!(r["labels"].as_array().unwrap().len() as u64, r["classes"]);
-    let pooled: u64 = r["pooled_matrix"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .flat_map(|row| row.as_array().unwrap().iter().map(|c| c.as_u64().unwrap()))
-        .sum();
-    assert_eq!(pooled, 120);
+    assert_eq!(pooled(&r), 120);
     // The thesis's split protocol: 80/10/10 is 10 folds, each row tested once, training
     // stopped on the next fold.
-    let out = ok(&run(&[
-        &"gp",
-        &"cv",
-        &x,
-        &"--labels",
-        &y,
-        &"--inducing",
-        &"12",
-        &"--epochs",
-        &"100",
-        &"--batch-size",
-        &"60",
-        &"--lr",
-        &"0.02",
-        &"--split",
-        &"80/10/10",
-        &"--patience",
-        &"10",
-        &"--predict-samples",
-        &"10",
-        &"-o",
-        &report,
-    ]));
+    let protocol: [Arg; 4] = [&"--split", &"80/10/10", &"--patience", &"10"];
+    let (out, r) = cross_validate(&x, &y, &protocol, &report);
     assert!(out.contains("80/10/10 split (10 folds)"), "{out}");
-    let r: serde_json::Value = serde_json::from_slice(&std::fs::read(&report).unwrap()).unwrap();
     assert!(r["mean"]["acc"].as_f64().unwrap() > 0.8, "{r}");
     assert_eq!(r["estimator"]["training"]["patience"], 10);
-    let pooled: u64 = r["pooled_matrix"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .flat_map(|row| row.as_array().unwrap().iter().map(|c| c.as_u64().unwrap()))
-        .sum();
-    assert_eq!(pooled, 120);
+    assert_eq!(pooled(&r), 120);
     let e = err(&run(&[
         &"gp",
         &"cv",

@@ -56,7 +56,7 @@ impl ShapeManifest {
     /// [`CohortError::Manifest`] naming the file and line: no header, a missing column, a
     /// row of another column count, a bad or repeated id, an empty mesh or label.
     pub fn read(path: &Path) -> Result<Self, CohortError> {
-        Self::parse(&Table::read_text(path)?, path)
+        Self::parse(&crate::manifest::read_text(path)?, path)
     }
 
     /// Parses manifest text; relative paths resolve against `path`'s folder.
@@ -65,9 +65,7 @@ impl ShapeManifest {
     /// As [`ShapeManifest::read`].
     pub fn parse(text: &str, path: &Path) -> Result<Self, CohortError> {
         let t = Table::parse(text, path, &["id", "mesh", "label"], "shapes")?;
-        let [ci, cm, cl] = t.required[..] else {
-            unreachable!("three required columns")
-        };
+        let [ci, cm, cl] = t.required;
         let extra_idx = t.others(&[Some(ci), Some(cm), Some(cl)]);
         let mut shapes: Vec<Shape> = Vec::new();
         for (ln, f) in &t.rows {

@@ -55,7 +55,7 @@ impl Manifest {
     /// column, a row with another column count, an empty or duplicate or unsafe id, an
     /// empty path.
     pub fn read(path: &Path) -> Result<Manifest, CohortError> {
-        Self::parse(&Table::read_text(path)?, path)
+        Self::parse(&read_text(path)?, path)
     }
 
     /// Parses manifest text; relative paths resolve against `path`'s folder.
@@ -64,9 +64,7 @@ impl Manifest {
     /// As [`Manifest::read`].
     pub fn parse(text: &str, path: &Path) -> Result<Manifest, CohortError> {
         let t = Table::parse(text, path, &["id", "pial", "white"], "subjects")?;
-        let [ci, cp, cw] = t.required[..] else {
-            unreachable!("three required columns")
-        };
+        let [ci, cp, cw] = t.required;
         let (cm, cl) = (t.find("mask"), t.find("label"));
         let (cs, ch, cj) = (t.find("sphere"), t.find("hemi"), t.find("subject"));
         let extra_idx = t.others(&[Some(ci), Some(cp), Some(cw), cm, cl, cs, ch, cj]);
@@ -112,31 +110,31 @@ impl Manifest {
 /// A manifest's table, checked: the header names every `required` column, each row has the
 /// header's count of fields, and each row's `id` is valid and unique. Errors name `path` and
 /// the line.
-pub(crate) struct Table<'a> {
+pub(crate) struct Table<'a, const N: usize> {
     /// Column names, trimmed.
     pub cols: Vec<String>,
     /// The index of each required column, in the order asked.
-    pub required: Vec<usize>,
+    pub required: [usize; N],
     /// Each row's line number and fields.
     pub rows: Vec<(usize, Vec<&'a str>)>,
     path: &'a Path,
 }
 
-impl<'a> Table<'a> {
-    /// Reads a manifest file's text.
-    pub fn read_text(path: &Path) -> Result<String, CohortError> {
-        std::fs::read_to_string(path).map_err(|e| CohortError::Manifest {
-            path: path.into(),
-            line: 0,
-            message: format!("cannot read it: {e}"),
-        })
-    }
+/// Reads a manifest file's text.
+pub(crate) fn read_text(path: &Path) -> Result<String, CohortError> {
+    std::fs::read_to_string(path).map_err(|e| CohortError::Manifest {
+        path: path.into(),
+        line: 0,
+        message: format!("cannot read it: {e}"),
+    })
+}
 
+impl<'a, const N: usize> Table<'a, N> {
     /// Parses `text` (the file `path`), whose rows are `what` (`subjects`, `shapes`).
     pub fn parse(
         text: &'a str,
         path: &'a Path,
-        required: &[&str],
+        required: &[&str; N],
         what: &str,
     ) -> Result<Self, CohortError> {
         let err = |line: usize, message: String| CohortError::Manifest {
@@ -154,18 +152,17 @@ impl<'a> Table<'a> {
             .next()
             .ok_or_else(|| err(0, format!("is empty; it needs a header row with {names}")))?;
         let cols: Vec<String> = header.split('\t').map(|c| c.trim().to_string()).collect();
-        let idx: Vec<usize> = required
-            .iter()
-            .filter_map(|name| cols.iter().position(|c| c == name))
-            .collect();
-        if idx.len() != required.len() {
-            return Err(err(
-                hline,
-                format!(
-                    "the header ({}) must name the columns {names}, separated by tabs",
-                    cols.join(", ")
-                ),
-            ));
+        let mut idx = [0usize; N];
+        for (slot, name) in idx.iter_mut().zip(required) {
+            *slot = cols.iter().position(|c| c == name).ok_or_else(|| {
+                err(
+                    hline,
+                    format!(
+                        "the header ({}) must name the columns {names}, separated by tabs",
+                        cols.join(", ")
+                    ),
+                )
+            })?;
         }
         let ci = cols.iter().position(|c| c == "id");
         let mut rows: Vec<(usize, Vec<&str>)> = Vec::new();

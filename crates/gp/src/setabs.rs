@@ -80,6 +80,29 @@ fn slice<'a>(s: &'a CpuStorage, l: &Layout, what: &str) -> candle_core::Result<&
     crate::linalg::contiguous_f64(s, l, &format!("group_perceptron: {what}"))
 }
 
+/// `out = x W + b` (rows of `x` are `cin` wide, `W` is `cin × cout` row-major), then
+/// `max(·, 0)` when `relu`: faer's matrix product on one thread (the chunks are the
+/// parallel work).
+fn affine(x: &[f64], w: &[f64], b: &[f64], cin: usize, cout: usize, relu: bool, out: &mut [f64]) {
+    let r = x.len() / cin;
+    matmul(
+        MatMut::from_row_major_slice_mut(out, r, cout),
+        Accum::Replace,
+        MatRef::from_row_major_slice(x, r, cin),
+        MatRef::from_row_major_slice(w, cin, cout),
+        1.0,
+        Par::Seq,
+    );
+    for row in out.chunks_mut(cout) {
+        for (v, c) in row.iter_mut().zip(b) {
+            *v += c;
+            if relu {
+                *v = v.max(0.0);
+            }
+        }
+    }
+}
+
 impl GroupPerceptron {
     fn check(&self, x: usize, p: usize) -> candle_core::Result<()> {
         let [c0, _, _] = self.widths;
@@ -91,56 +114,26 @@ impl GroupPerceptron {
                 self.widths
             );
         }
-        if self.members == 0 {
-            candle_core::bail!("group_perceptron: groups need at least one member");
+        if self.members == 0 || self.widths.contains(&0) {
+            candle_core::bail!(
+                "group_perceptron: groups need at least one member and every width at least one channel"
+            );
         }
         Ok(())
     }
 
-    /// `H = relu(X W₁ + b₁)` of a chunk's `r` member rows `x` into `h` (`r × c₁`), by faer's
-    /// matrix product (one thread: the chunks are the parallel work).
+    /// `H = relu(X W₁ + b₁)` of a chunk's `r` member rows `x` into `h` (`r × c₁`).
     fn hidden(&self, x: &[f64], p: &[f64], h: &mut [f64]) {
         let [c0, c1, _] = self.widths;
         let o = offsets(self.widths);
-        let r = x.len() / c0;
-        let w1 = MatRef::from_row_major_slice(&p[o[0]..o[1]], c0, c1);
-        let xm = MatRef::from_row_major_slice(x, r, c0);
-        matmul(
-            MatMut::from_row_major_slice_mut(h, r, c1),
-            Accum::Replace,
-            xm,
-            w1,
-            1.0,
-            Par::Seq,
-        );
-        let b1 = &p[o[1]..o[2]];
-        for row in h.chunks_mut(c1) {
-            for (v, b) in row.iter_mut().zip(b1) {
-                *v = (*v + b).max(0.0);
-            }
-        }
+        affine(x, &p[o[0]..o[1]], &p[o[1]..o[2]], c0, c1, true, h);
     }
 
     /// `Z = H W₂ + b₂` into `z` (`r × c₂`).
     fn output(&self, h: &[f64], p: &[f64], z: &mut [f64]) {
         let [_, c1, c2] = self.widths;
         let o = offsets(self.widths);
-        let r = h.len() / c1;
-        let w2 = MatRef::from_row_major_slice(&p[o[2]..o[3]], c1, c2);
-        matmul(
-            MatMut::from_row_major_slice_mut(z, r, c2),
-            Accum::Replace,
-            MatRef::from_row_major_slice(h, r, c1),
-            w2,
-            1.0,
-            Par::Seq,
-        );
-        let b2 = &p[o[3]..o[4]];
-        for row in z.chunks_mut(c2) {
-            for (v, b) in row.iter_mut().zip(b2) {
-                *v += b;
-            }
-        }
+        affine(h, &p[o[2]..o[3]], &p[o[3]..o[4]], c1, c2, false, z);
     }
 
     /// Each group's maximum per channel and the member attaining it (the first).

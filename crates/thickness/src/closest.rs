@@ -49,12 +49,23 @@ impl Soup {
     /// A soup of `faces` on `vertices` (unused vertices are fine).
     ///
     /// # Errors
-    /// [`ThicknessError::Labels`] for a soup without faces.
+    /// [`ThicknessError::Labels`] for a soup without faces; [`ThicknessError::Parameter`]
+    /// for a face with a corner beyond the vertices.
     pub fn new(vertices: Vec<Point>, faces: Vec<[u32; 3]>) -> Result<Self, ThicknessError> {
         if faces.is_empty() {
             return Err(ThicknessError::Labels(
                 "a surface of the gray-matter mesh has no boundary triangle".into(),
             ));
+        }
+        if let Some((i, f)) = faces
+            .iter()
+            .enumerate()
+            .find(|(_, f)| f.iter().any(|&v| v as usize >= vertices.len()))
+        {
+            return Err(ThicknessError::Parameter(format!(
+                "triangle {i} of the soup ({f:?}) refers to a vertex beyond its {} vertices",
+                vertices.len()
+            )));
         }
         let bounds = |f: &[u32; 3]| {
             let (mut lo, mut hi) = (vertices[f[0] as usize], vertices[f[0] as usize]);
@@ -347,5 +358,7 @@ mod tests {
             assert!(w.iter().all(|&x| x >= 0.0) && (w.iter().sum::<f64>() - 1.0).abs() < 1e-12);
         }
         assert_eq!(soup.closest(&[30.0, 0.5, 3.0]).index, 2000);
+        let bad = Soup::new(vertices.clone(), vec![[0, 1, vertices.len() as u32]]);
+        assert!(matches!(bad, Err(ThicknessError::Parameter(_))));
     }
 }
