@@ -143,6 +143,24 @@ def median_distance(x):
     return float(np.median(d[np.triu_indices(len(x), 1)]))
 
 
+def evaluate(model, forward, yt, classes, times, elbo):
+    """Test accuracy of `forward()` (the model on the test rows, 100 likelihood samples) and
+    the lines scripts/bench-gp-peers.sh reads: time per epoch, accuracy, final ELBO."""
+    t0 = time.perf_counter()
+    model.eval()
+    with torch.no_grad(), gpytorch.settings.num_likelihood_samples(100):
+        probs = model.likelihood(forward()).probs
+        probs = probs.reshape(-1, len(yt), classes).mean(0)
+    acc = float((probs.argmax(-1).numpy() == yt).mean())
+    pred = time.perf_counter() - t0
+    st = sorted(times)
+    print(
+        f"time per epoch: median {st[len(st) // 2]:.3f} s (first {times[0]:.3f} s, min {st[0]:.3f}, max {st[-1]:.3f}); "
+        f"training {sum(times):.1f} s; prediction of {len(yt)} rows (100 samples) {pred:.2f} s"
+    )
+    print(f"test accuracy {acc:.4f} (chance {1 / classes:.2f}); final ELBO per row {elbo:.4f}")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("data")
@@ -200,19 +218,7 @@ def main():
         elbo = total
         if a.curve:
             print(f"epoch {epoch + 1}: ELBO per row {elbo:.4f}", flush=True)
-    t0 = time.perf_counter()
-    model.eval()
-    with torch.no_grad(), gpytorch.settings.num_likelihood_samples(100):
-        probs = model.likelihood(model(torch.as_tensor(xt))).probs
-        probs = probs.reshape(-1, len(xt), classes).mean(0)
-    acc = float((probs.argmax(-1).numpy() == yt).mean())
-    pred = time.perf_counter() - t0
-    st = sorted(times)
-    print(
-        f"time per epoch: median {st[len(st) // 2]:.3f} s (first {times[0]:.3f} s, min {st[0]:.3f}, max {st[-1]:.3f}); "
-        f"training {sum(times):.1f} s; prediction of {len(xt)} rows (100 samples) {pred:.2f} s"
-    )
-    print(f"test accuracy {acc:.4f} (chance {1 / classes:.2f}); final ELBO per row {elbo:.4f}")
+    evaluate(model, lambda: model(torch.as_tensor(xt)), yt, classes, times, elbo)
 
 
 if __name__ == "__main__":

@@ -203,19 +203,7 @@ def main():
             total += -loss.item() * len(idx) / len(xs)
         times.append(time.perf_counter() - t0)
         elbo = total
-    t0 = time.perf_counter()
-    model.eval()
-    with torch.no_grad(), gpytorch.settings.num_likelihood_samples(100):
-        probs = model.likelihood(model(xts, gt)).probs
-        probs = probs.reshape(-1, len(xt), classes).mean(0)
-    acc = float((probs.argmax(-1).numpy() == yt).mean())
-    pred = time.perf_counter() - t0
-    st = sorted(times)
-    print(
-        f"time per epoch: median {st[len(st) // 2]:.3f} s (first {times[0]:.3f} s, min {st[0]:.3f}, max {st[-1]:.3f}); "
-        f"training {sum(times):.1f} s; prediction of {len(xt)} rows (100 samples) {pred:.2f} s"
-    )
-    print(f"test accuracy {acc:.4f} (chance {1 / classes:.2f}); final ELBO per row {elbo:.4f}")
+    peers.evaluate(model, lambda: model(xts, gt), yt, classes, times, elbo)
 
 
 if __name__ == "__main__":
