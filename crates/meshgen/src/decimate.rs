@@ -14,12 +14,9 @@
 use crate::fans::Fans;
 use crate::pair::SurfacePair;
 use crate::predicates::triangles_intersect;
+use crate::queue::Queue;
 use crate::MeshgenError;
-use dary_heap::OctonaryHeap as BinaryHeap;
 use spdeshape_mesh::{vec3, Point};
-use std::cmp::Ordering;
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
 
 /// What decimation did.
 #[derive(Clone, Debug, serde::Serialize)]
@@ -75,73 +72,57 @@ impl Quadric {
     }
 }
 
-struct Candidate {
-    cost: f64,
-    u: u32,
-    v: u32,
-    stamp: (u32, u32),
-}
-impl PartialEq for Candidate {
-    fn eq(&self, o: &Self) -> bool {
-        self.cmp(o) == Ordering::Equal
-    }
-}
-impl Eq for Candidate {}
-impl PartialOrd for Candidate {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Candidate {
-    fn cmp(&self, o: &Self) -> Ordering {
-        // Min-heap on cost, ties by the lower (u, v).
-        o.cost
-            .total_cmp(&self.cost)
-            .then_with(|| (o.u, o.v).cmp(&(self.u, self.v)))
-    }
-}
-
 /// A uniform grid of face boxes, one per surface: the neighbourhood query of the
 /// no-intersection test. Each entry holds a live all-cortex face's box at its current
 /// geometry (a face is taken out of its old cells when it moves or goes), so a query reads
 /// the boxes without touching the faces, and a box met in several cells is tested once: in
-/// the first cell, per axis, of the overlap of its cell range and the query's.
+/// the first cell, per axis, of the overlap of its cell range and the query's. The cells
+/// are one dense array over the box of both surfaces (vertices never move in a half-edge
+/// collapse, so every face stays inside it); which faces a query returns does not depend
+/// on the cell size.
+#[derive(Clone)]
 struct Grid {
+    origin: Point,
     cell: f64,
-    map: HashMap<(i32, i32, i32), Vec<Entry>, BuildHasherDefault<CellHasher>>,
+    dims: [i32; 3],
+    cells: Vec<Vec<Entry>>,
 }
 
-/// One face in one grid cell: its index, box and first cell.
+/// One face in one grid cell: its box, rounded outward to `f32` (a query may return a
+/// face a little beyond its box, never miss one; the exact test decides), its index and
+/// its first cell. 36 bytes: the query streams through the cells' entries.
 #[derive(Clone, Copy)]
 struct Entry {
+    lo: [f32; 3],
+    hi: [f32; 3],
     face: u32,
-    first: [i32; 3],
-    lo: Point,
-    hi: Point,
+    first: [u16; 3],
 }
 
-/// A multiply-rotate hash for grid cells (std's SipHash costs more than the rest of the
-/// lookup; the keys are not attacker-controlled).
-#[derive(Default)]
-struct CellHasher(u64);
-
-impl Hasher for CellHasher {
-    fn finish(&self) -> u64 {
-        self.0
-    }
-    fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.write_u64(b as u64);
-        }
-    }
-    fn write_i32(&mut self, i: i32) {
-        self.write_u64(i as u32 as u64);
-    }
-    fn write_u64(&mut self, i: u64) {
-        self.0 = (self.0.rotate_left(5) ^ i).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+impl Entry {
+    fn overlaps(&self, (lo, hi): &(Point, Point)) -> bool {
+        (0..3).all(|k| self.lo[k] as f64 <= hi[k] && lo[k] <= self.hi[k] as f64)
     }
 }
 
+/// The largest `f32` at most `x` and the smallest at least `x` (`f32::next_down` and
+/// `next_up` are newer than the workspace's minimum Rust).
+fn f32_below(x: f64) -> f32 {
+    let y = x as f32;
+    if y as f64 > x {
+        -f32_step_up(-y)
+    } else {
+        y
+    }
+}
+fn f32_above(x: f64) -> f32 {
+    let y = x as f32;
+    if (y as f64) < x {
+        f32_step_up(y)
+    } else {
+        y
+    }
+}
 /// A triangle's box: (lower corner, upper corner).
 fn bbox(t: [&Point; 3]) -> (Point, Point) {
     let mut lo = *t[0];
@@ -155,41 +136,96 @@ fn bbox(t: [&Point; 3]) -> (Point, Point) {
     (lo, hi)
 }
 
+/// The next `f32` above a finite `y`.
+fn f32_step_up(y: f32) -> f32 {
+    if y == 0.0 {
+        f32::from_bits(1)
+    } else if y > 0.0 {
+        f32::from_bits(y.to_bits() + 1)
+    } else {
+        f32::from_bits(y.to_bits() - 1)
+    }
+}
+
 impl Grid {
+    /// An empty grid over the box of `points` with cells of about `cell` (larger when
+    /// that would make more than `max_cells` cells).
+    fn new(points: &[&[Point]], cell: f64, max_cells: usize) -> Grid {
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for p in points.iter().flat_map(|x| x.iter()) {
+            for k in 0..3 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        if !(lo[0] <= hi[0]) {
+            lo = [0.0; 3];
+            hi = [0.0; 3];
+        }
+        let count = |c: f64| {
+            (0..3)
+                .map(|k| ((hi[k] - lo[k]) / c).floor().min(1e6) + 1.0)
+                .product::<f64>()
+        };
+        let widest = |c: f64| (0..3).map(|k| (hi[k] - lo[k]) / c).fold(0.0, f64::max);
+        let mut cell = cell;
+        let max = max_cells.max(1) as f64;
+        while count(cell) > max || widest(cell) >= u16::MAX as f64 {
+            cell *= (count(cell) / max).cbrt().max(1.01);
+        }
+        let dims = [0, 1, 2].map(|k| ((hi[k] - lo[k]) / cell).floor() as i32 + 1);
+        let total = dims.iter().map(|&d| d as usize).product();
+        Grid {
+            origin: lo,
+            cell,
+            dims,
+            cells: vec![Vec::new(); total],
+        }
+    }
     /// The first and last cell of a box, per axis.
     fn range(&self, lo: &Point, hi: &Point) -> ([i32; 3], [i32; 3]) {
-        let c = |x: f64| (x / self.cell).floor() as i32;
+        let c = |x: f64, k: usize| {
+            (((x - self.origin[k]) / self.cell).floor() as i32).clamp(0, self.dims[k] - 1)
+        };
         (
-            [c(lo[0]), c(lo[1]), c(lo[2])],
-            [c(hi[0]), c(hi[1]), c(hi[2])],
+            [c(lo[0], 0), c(lo[1], 1), c(lo[2], 2)],
+            [c(hi[0], 0), c(hi[1], 1), c(hi[2], 2)],
         )
     }
-    fn cells(a: [i32; 3], b: [i32; 3]) -> impl Iterator<Item = (i32, i32, i32)> {
-        (a[0]..=b[0]).flat_map(move |x| {
-            (a[1]..=b[1]).flat_map(move |y| (a[2]..=b[2]).map(move |z| (x, y, z)))
-        })
+    fn index(&self, x: i32, y: i32, z: i32) -> usize {
+        ((x as usize * self.dims[1] as usize) + y as usize) * self.dims[2] as usize + z as usize
     }
     fn insert(&mut self, f: u32, t: [&Point; 3]) {
         let (lo, hi) = bbox(t);
         let (a, b) = self.range(&lo, &hi);
         let e = Entry {
+            lo: lo.map(f32_below),
+            hi: hi.map(f32_above),
             face: f,
-            first: a,
-            lo,
-            hi,
+            first: a.map(|i| i as u16),
         };
-        for c in Self::cells(a, b) {
-            self.map.entry(c).or_default().push(e);
+        for x in a[0]..=b[0] {
+            for y in a[1]..=b[1] {
+                for z in a[2]..=b[2] {
+                    let i = self.index(x, y, z);
+                    self.cells[i].push(e);
+                }
+            }
         }
     }
     /// Takes face `f`, whose box is that of `t`, out of its cells.
     fn remove(&mut self, f: u32, t: [&Point; 3]) {
         let (lo, hi) = bbox(t);
         let (a, b) = self.range(&lo, &hi);
-        for c in Self::cells(a, b) {
-            if let Some(v) = self.map.get_mut(&c) {
-                if let Some(i) = v.iter().position(|e| e.face == f) {
-                    v.swap_remove(i);
+        for x in a[0]..=b[0] {
+            for y in a[1]..=b[1] {
+                for z in a[2]..=b[2] {
+                    let i = self.index(x, y, z);
+                    let v = &mut self.cells[i];
+                    if let Some(j) = v.iter().position(|e| e.face == f) {
+                        v.swap_remove(j);
+                    }
                 }
             }
         }
@@ -199,14 +235,17 @@ impl Grid {
     fn near(&self, (lo, hi): &(Point, Point), out: &mut Vec<Entry>) {
         out.clear();
         let (a, b) = self.range(lo, hi);
-        for c in Self::cells(a, b) {
-            let Some(v) = self.map.get(&c) else { continue };
-            let cc = [c.0, c.1, c.2];
-            for e in v {
-                if (0..3).all(|k| e.first[k].max(a[k]) == cc[k])
-                    && overlap(&(e.lo, e.hi), &(*lo, *hi))
-                {
-                    out.push(*e);
+        for x in a[0]..=b[0] {
+            for y in a[1]..=b[1] {
+                for z in a[2]..=b[2] {
+                    let cc = [x, y, z];
+                    for e in &self.cells[self.index(x, y, z)] {
+                        if (0..3).all(|k| (e.first[k] as i32).max(a[k]) == cc[k])
+                            && e.overlaps(&(*lo, *hi))
+                        {
+                            out.push(*e);
+                        }
+                    }
                 }
             }
         }
@@ -298,16 +337,9 @@ pub fn decimate(
     // Grids of the all-cortex faces (the only ones that reach the mesh), cell = 2 mean edges.
     let all_cortex = |f: &[u32; 3]| f.iter().all(|&v| cortex[v as usize]);
     let cell = 2.0 * pair.mean_edge().max(f64::MIN_POSITIVE);
-    let mut grids = [
-        Grid {
-            cell,
-            map: HashMap::default(),
-        },
-        Grid {
-            cell,
-            map: HashMap::default(),
-        },
-    ];
+    // At most 8 cells per face: the cell size only changes how fast a query is.
+    let grid = Grid::new(&[&pair.pial, &pair.white], cell, 8 * fans.faces.len());
+    let mut grids = [grid.clone(), grid];
     for (i, f) in fans.faces.iter().enumerate() {
         if all_cortex(f) {
             for s in 0..2 {
@@ -315,8 +347,12 @@ pub fn decimate(
             }
         }
     }
+    // Buffers reused by every candidate: neighbours of u, v, a ring vertex and v after
+    // the collapse; the faces a collapse changes, their boxes and what the grid returns.
+    let (mut nu, mut nv, mut nw, mut ring) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut changed: Vec<(u32, [u32; 3])> = Vec::new();
+    let mut boxes: Vec<(Point, Point)> = Vec::new();
     let mut cand = Vec::new();
-    let mut stamp = vec![0u32; n];
     let cost = |q: &[Vec<Quadric>; 2], u: usize, v: usize| -> f64 {
         let mut c = 0.0;
         for s in 0..2 {
@@ -326,7 +362,7 @@ pub fn decimate(
         }
         c
     };
-    let mut heap = BinaryHeap::new();
+    let mut queue = Queue::new(n);
     let mut blocked = vec![false; n];
     for u in 0..n {
         if !alive[u] {
@@ -334,27 +370,25 @@ pub fn decimate(
         }
         for v in fans.neighbours(u) {
             if cortex[u] == cortex[v as usize] {
-                heap.push(Candidate {
-                    cost: cost(&q, u, v as usize),
-                    u: u as u32,
-                    v,
-                    stamp: (0, 0),
-                });
+                queue.set(u, v, cost(&q, u, v as usize));
             }
         }
+        queue.refresh(u);
     }
     let mut nfaces = fans.faces.len();
     let mut removed = 0usize;
     let mut max_cost: f64 = 0.0;
     while nfaces > target {
-        let Some(c) = heap.pop() else { break };
-        let (u, v) = (c.u as usize, c.v as usize);
-        if !alive[u] || !alive[v] || c.stamp != (stamp[u], stamp[v]) {
+        let Some((c_cost, u, v)) = queue.pop() else {
+            break;
+        };
+        let (u, v) = (u as usize, v as usize);
+        if !alive[u] || !alive[v] {
             continue;
         }
         // Link condition: u and v share exactly the two vertices opposite their edge.
-        let nu = fans.neighbours(u);
-        let nv = fans.neighbours(v);
+        fans.neighbours_into(u, &mut nu);
+        fans.neighbours_into(v, &mut nv);
         if nu.binary_search(&(v as u32)).is_err() {
             continue;
         }
@@ -386,24 +420,26 @@ pub fn decimate(
         // No new intersection: each changed all-cortex face against the all-cortex faces
         // near it, on its own surface and on the other one.
         if ok {
-            let changed: Vec<(u32, [u32; 3])> = fans.vf[u]
-                .iter()
-                .filter(|&&f| !fans.faces[f as usize].contains(&(v as u32)))
-                .map(|&f| {
-                    (
-                        f,
-                        fans.faces[f as usize].map(|w| if w as usize == u { v as u32 } else { w }),
-                    )
-                })
-                .filter(|(_, m)| all_cortex(m))
-                .collect();
+            changed.clear();
+            changed.extend(
+                fans.vf[u]
+                    .iter()
+                    .filter(|&&f| !fans.faces[f as usize].contains(&(v as u32)))
+                    .map(|&f| {
+                        let m =
+                            fans.faces[f as usize]
+                                .map(|w| if w as usize == u { v as u32 } else { w });
+                        (f, m)
+                    })
+                    .filter(|(_, m)| all_cortex(m)),
+            );
             // The changed faces are tested against each other directly (the grid holds
             // them at their geometry before the collapse), and against every other face
             // whose box overlaps theirs: one grid query per pair of surfaces, with the box
             // around all of them.
             'check: for s in 0..2 {
-                let boxes: Vec<(Point, Point)> =
-                    changed.iter().map(|(_, m)| bbox(tri(xs[s], m))).collect();
+                boxes.clear();
+                boxes.extend(changed.iter().map(|(_, m)| bbox(tri(xs[s], m))));
                 let Some(all) = boxes.iter().copied().reduce(|a, b| {
                     (
                         [a.0[0].min(b.0[0]), a.0[1].min(b.0[1]), a.0[2].min(b.0[2])],
@@ -433,7 +469,7 @@ pub fn decimate(
                         }
                         for e in &cand {
                             let g = e.face;
-                            if !overlap(bm, &(e.lo, e.hi))
+                            if !e.overlaps(bm)
                                 || shared.contains(&g)
                                 || changed.iter().any(|c| c.0 == g)
                             {
@@ -475,35 +511,33 @@ pub fn decimate(
         }
         nfaces -= 2;
         removed += 1;
-        max_cost = max_cost.max(c.cost);
-        // Only v's quadric changed: the candidates on v's edges are renewed; other edges
-        // keep their cost, and those of ring vertices whose collapses were refused (their
-        // neighbourhood has just changed) are offered again.
-        stamp[v] += 1;
-        let ring = fans.neighbours(v);
-        let push = |heap: &mut BinaryHeap<Candidate>, x: usize, y: usize, stamp: &[u32]| {
-            if cortex[x] == cortex[y] {
-                heap.push(Candidate {
-                    cost: cost(&q, x, y),
-                    u: x as u32,
-                    v: y as u32,
-                    stamp: (stamp[x], stamp[y]),
-                });
-            }
-        };
+        max_cost = max_cost.max(c_cost);
+        // Only v's quadric changed: the candidates on v's edges are renewed, u's go (and
+        // those into u); other edges keep their cost, and those of ring vertices whose
+        // collapses were refused (their neighbourhood has just changed) are offered again.
+        queue.clear(u);
+        queue.refresh(u);
+        queue.clear(v);
+        fans.neighbours_into(v, &mut ring);
         for &w in &ring {
             let w = w as usize;
-            push(&mut heap, v, w, &stamp);
-            push(&mut heap, w, v, &stamp);
+            queue.remove(w, u as u32);
+            if cortex[v] == cortex[w] {
+                queue.set(v, w as u32, cost(&q, v, w));
+                queue.set(w, v as u32, cost(&q, w, v));
+            }
             if blocked[w] {
                 blocked[w] = false;
-                for x in fans.neighbours(w) {
-                    if x as usize != v {
-                        push(&mut heap, w, x as usize, &stamp);
+                fans.neighbours_into(w, &mut nw);
+                for &x in &nw {
+                    if x as usize != v && cortex[w] == cortex[x as usize] {
+                        queue.set(w, x, cost(&q, w, x as usize));
                     }
                 }
             }
+            queue.refresh(w);
         }
+        queue.refresh(v);
         blocked[v] = false;
     }
     let before = fans.faces.len();
@@ -526,4 +560,87 @@ pub fn decimate(
         max_cost,
     };
     Ok((out, c2, rep))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn f32_bounds_enclose_the_f64_value() {
+        for x in [
+            0.0,
+            1e-45,
+            -1e-45,
+            0.1,
+            -0.1,
+            1.0 / 3.0,
+            -7.25,
+            1e30,
+            -3e-39,
+        ] {
+            let (lo, hi) = (f32_below(x), f32_above(x));
+            assert!(lo as f64 <= x && x <= hi as f64, "{x}");
+            assert!(hi as f64 - lo as f64 <= (x.abs() * 2e-7).max(3e-45), "{x}");
+        }
+    }
+
+    /// The grid returns every live face whose box overlaps the query, once, whatever the
+    /// cell size, after insertions and removals.
+    #[test]
+    fn the_grid_finds_each_overlapping_box_once() {
+        let mut s = 99u64;
+        let mut rnd = || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s % 10_000) as f64 / 1000.0
+        };
+        let pts: Vec<Point> = (0..300).map(|_| [rnd(), rnd(), rnd()]).collect();
+        let faces: Vec<[u32; 3]> = (0..200u32)
+            .map(|i| [i, (i * 7 + 1) % 300, (i * 13 + 2) % 300])
+            .collect();
+        for (cell, max_cells) in [(0.7, 1_000_000), (2.0, 1_000_000), (0.01, 50)] {
+            let mut g = Grid::new(&[&pts], cell, max_cells);
+            assert!(g.cells.len() <= max_cells.max(1));
+            let mut live = vec![false; faces.len()];
+            for (i, f) in faces.iter().enumerate() {
+                g.insert(i as u32, tri(&pts, f));
+                live[i] = true;
+            }
+            for i in (0..faces.len()).step_by(3) {
+                g.remove(i as u32, tri(&pts, &faces[i]));
+                live[i] = false;
+            }
+            let mut out = Vec::new();
+            for q in 0..60 {
+                let c = [rnd(), rnd(), rnd()];
+                let r = 0.3 * (q % 7) as f64;
+                let query = (
+                    [c[0] - r, c[1] - r, c[2] - r],
+                    [c[0] + r, c[1] + r, c[2] + r],
+                );
+                g.near(&query, &mut out);
+                let mut got: Vec<u32> = out.iter().map(|e| e.face).collect();
+                got.sort_unstable();
+                assert!(
+                    got.windows(2).all(|w| w[0] != w[1]),
+                    "a face returned twice"
+                );
+                let exact: Vec<u32> = (0..faces.len() as u32)
+                    .filter(|&i| live[i as usize])
+                    .filter(|&i| overlap(&bbox(tri(&pts, &faces[i as usize])), &query))
+                    .collect();
+                // Every overlapping face is found; any other one found is within f32
+                // rounding of the query, and live.
+                assert!(exact.iter().all(|i| got.binary_search(i).is_ok()));
+                for i in got {
+                    assert!(live[i as usize]);
+                    let (lo, hi) = bbox(tri(&pts, &faces[i as usize]));
+                    let grown = (lo.map(|x| x - 1e-5), hi.map(|x| x + 1e-5));
+                    assert!(overlap(&grown, &query));
+                }
+            }
+        }
+    }
 }

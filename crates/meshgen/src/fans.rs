@@ -29,32 +29,36 @@ impl Fans {
 
     /// The neighbours of `v`, sorted.
     pub fn neighbours(&self, v: usize) -> Vec<u32> {
-        let mut nb: Vec<u32> = self.vf[v]
-            .iter()
-            .flat_map(|&f| self.faces[f as usize])
-            .filter(|&w| w as usize != v)
-            .collect();
-        nb.sort_unstable();
-        nb.dedup();
+        let mut nb = Vec::new();
+        self.neighbours_into(v, &mut nb);
         nb
     }
 
-    /// The faces around `u` that contain `v` (two across an interior edge).
-    pub fn shared(&self, u: usize, v: usize) -> Vec<u32> {
-        self.vf[u]
-            .iter()
-            .copied()
-            .filter(|&f| self.faces[f as usize].contains(&(v as u32)))
-            .collect()
+    /// The neighbours of `v`, sorted, into `out` (its contents replaced).
+    pub fn neighbours_into(&self, v: usize, out: &mut Vec<u32>) {
+        out.clear();
+        out.extend(
+            self.vf[v]
+                .iter()
+                .flat_map(|&f| self.faces[f as usize])
+                .filter(|&w| w as usize != v),
+        );
+        out.sort_unstable();
+        out.dedup();
     }
 
     /// The link condition of the edge `u`-`v`, given both vertices' sorted neighbours:
     /// they share exactly the two vertices opposite the edge and two faces. Those faces
-    /// when it holds (a collapse then keeps a closed surface a manifold), `None` otherwise.
-    pub fn link(&self, u: usize, v: usize, nu: &[u32], nv: &[u32]) -> Option<Vec<u32>> {
+    /// (in `u`'s fan order) when it holds (a collapse then keeps a closed surface a
+    /// manifold), `None` otherwise.
+    pub fn link(&self, u: usize, v: usize, nu: &[u32], nv: &[u32]) -> Option<[u32; 2]> {
         let common = nu.iter().filter(|w| nv.binary_search(w).is_ok()).count();
-        let shared = self.shared(u, v);
-        (common == 2 && shared.len() == 2).then_some(shared)
+        let mut shared = self.vf[u]
+            .iter()
+            .copied()
+            .filter(|&f| self.faces[f as usize].contains(&(v as u32)));
+        let pair = [shared.next()?, shared.next()?];
+        (common == 2 && shared.next().is_none()).then_some(pair)
     }
 
     /// The half-edge collapse `u -> v`: the `shared` faces go, `u`'s other faces take `v`

@@ -26,6 +26,7 @@ mod fans;
 pub mod intersect;
 pub mod pair;
 pub mod predicates;
+mod queue;
 pub mod remesh;
 pub mod repair;
 pub mod shell;
