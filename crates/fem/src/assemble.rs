@@ -255,12 +255,24 @@ fn assemble_generic<const N: usize>(
     // Visit elements by their smallest vertex: consecutive elements then write to nearby
     // columns, which matters for meshes numbered without locality (TetGen's Steiner
     // points). The sum does not depend on the order beyond round-off.
-    let mut order: Vec<u32> = (0..elements.len() as u32).collect();
-    order.par_sort_unstable_by_key(|&e| {
-        let el = &elements[e as usize];
-        (el.iter().copied().min().unwrap_or(0), e)
-    });
-    let parts: Vec<Part> = order
+    // The keys (smallest vertex, element) are sorted as one u64 each, and the elements
+    // gathered in that order first: the sort and the loop below then read memory as a
+    // stream instead of missing the cache at each element (on a 645k-tet mesh those
+    // misses were a third of the assembly).
+    let mut order: Vec<u64> = elements
+        .par_iter()
+        .enumerate()
+        .map(|(e, el)| ((el.iter().copied().min().unwrap_or(0) as u64) << 32) | e as u64)
+        .collect();
+    order.par_sort_unstable();
+    let sorted: Vec<(u32, [u32; N])> = order
+        .par_iter()
+        .map(|&k| {
+            let e = k as u32;
+            (e, elements[e as usize])
+        })
+        .collect();
+    let parts: Vec<Part> = sorted
         .par_chunks(chunk.max(1))
         .map(|ids| {
             let mut p = Part {
@@ -269,8 +281,8 @@ fn assemble_generic<const N: usize>(
                 degenerate: Vec::new(),
                 measure: 0.0,
             };
-            for &e in ids {
-                let el = &elements[e as usize];
+            for (e, el) in ids {
+                let (e, el) = (*e, el);
                 let x: [&Point; N] = std::array::from_fn(|a| &vertices[el[a] as usize]);
                 let Some((ke, meas)) = element(x, params.tolerances.degenerate_relative) else {
                     p.degenerate.push(e as usize);

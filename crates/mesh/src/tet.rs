@@ -196,17 +196,7 @@ impl TetMesh {
     }
     /// Vertex adjacency through edges (CSR).
     pub fn vertex_adjacency(&self) -> Adjacency {
-        let pairs = self.tets.iter().flat_map(|t| {
-            [
-                (t[0], t[1]),
-                (t[0], t[2]),
-                (t[0], t[3]),
-                (t[1], t[2]),
-                (t[1], t[3]),
-                (t[2], t[3]),
-            ]
-        });
-        Adjacency::from_pairs(self.vertices.len(), pairs)
+        Adjacency::of_elements(self.vertices.len(), &self.tets)
     }
     /// Tets incident to each vertex (CSR).
     pub fn vertex_tets(&self) -> Adjacency {

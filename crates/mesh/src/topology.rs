@@ -46,6 +46,33 @@ impl Adjacency {
         Adjacency::from_pairs(n, pairs.iter().copied())
     }
 
+    /// The vertex adjacency of elements of `N` vertices on `n` vertices: two vertices are
+    /// neighbours when an element holds both (the same lists as [`Adjacency::from_pairs`]
+    /// of every element's vertex pairs). Each vertex's list is gathered from its elements
+    /// with a last-seen mark, so only the distinct neighbours are sorted (about 14 for a
+    /// tet mesh's vertex, against about 70 pairs with their repeats).
+    pub(crate) fn of_elements<const N: usize>(n: usize, elements: &[[u32; N]]) -> Self {
+        let ve = vertex_elements(n, elements);
+        let mut mark = vec![u32::MAX; n];
+        let mut offsets = Vec::with_capacity(n + 1);
+        offsets.push(0);
+        let mut indices = Vec::with_capacity(ve.indices.len());
+        for v in 0..n {
+            let start = indices.len();
+            for &e in ve.neighbours(v) {
+                for &w in &elements[e as usize] {
+                    if w as usize != v && mark[w as usize] != v as u32 {
+                        mark[w as usize] = v as u32;
+                        indices.push(w);
+                    }
+                }
+            }
+            indices[start..].sort_unstable();
+            offsets.push(indices.len());
+        }
+        Adjacency { offsets, indices }
+    }
+
     /// Builds the symmetric adjacency of `n` items from undirected pairs (each pair given once
     /// or more; self pairs ignored).
     pub(crate) fn from_pairs(n: usize, pairs: impl Iterator<Item = (u32, u32)> + Clone) -> Self {
@@ -220,4 +247,40 @@ pub(crate) fn vertex_elements<const N: usize>(n: usize, elements: &[[u32; N]]) -
         }
     }
     Adjacency { offsets, indices }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The element gather gives the lists of the pair construction, repeated and
+    /// degenerate elements and unused vertices included.
+    #[test]
+    fn the_element_gather_equals_the_pairs() {
+        let mut s = 7u64;
+        let mut rnd = |m: u32| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s % m as u64) as u32
+        };
+        let n = 60;
+        let mut tets: Vec<[u32; 4]> = (0..300).map(|_| [0; 4].map(|_| rnd(n - 5))).collect();
+        tets.push(tets[3]);
+        let pairs = tets.iter().flat_map(|t| {
+            [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)].map(|(a, b)| (t[a], t[b]))
+        });
+        assert_eq!(
+            Adjacency::of_elements(n as usize, &tets),
+            Adjacency::from_pairs(n as usize, pairs)
+        );
+        let tris: Vec<[u32; 3]> = tets.iter().map(|t| [t[0], t[1], t[2]]).collect();
+        let pairs = tris
+            .iter()
+            .flat_map(|f| [(f[0], f[1]), (f[1], f[2]), (f[2], f[0])]);
+        assert_eq!(
+            Adjacency::of_elements(n as usize, &tris),
+            Adjacency::from_pairs(n as usize, pairs)
+        );
+    }
 }

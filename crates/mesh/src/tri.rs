@@ -154,11 +154,7 @@ impl TriMesh {
     }
     /// Vertex adjacency through edges (CSR, `#V` lists).
     pub fn vertex_adjacency(&self) -> Adjacency {
-        let pairs = self
-            .faces
-            .iter()
-            .flat_map(|f| [(f[0], f[1]), (f[1], f[2]), (f[2], f[0])]);
-        Adjacency::from_pairs(self.vertices.len(), pairs)
+        Adjacency::of_elements(self.vertices.len(), &self.faces)
     }
     /// Faces incident to each vertex (CSR, `#V` lists).
     pub fn vertex_faces(&self) -> Adjacency {

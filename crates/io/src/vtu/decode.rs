@@ -144,11 +144,18 @@ impl Ctx<'_> {
     }
     /// Decodes inline base64 binary: header and data encoded apart (VTK's way) or together.
     pub(super) fn base64_block(&self, text: &[u8], want: usize, loc: Location) -> Result<Vec<u8>> {
-        let clean: Vec<u8> = text
-            .iter()
-            .copied()
-            .filter(|c| !c.is_ascii_whitespace())
-            .collect();
+        // Writers put whitespace around the base64 run, rarely inside it: a copy only then.
+        let trimmed = text.trim_ascii();
+        let clean: std::borrow::Cow<[u8]> = if trimmed.iter().any(|c| c.is_ascii_whitespace()) {
+            trimmed
+                .iter()
+                .copied()
+                .filter(|c| !c.is_ascii_whitespace())
+                .collect::<Vec<u8>>()
+                .into()
+        } else {
+            trimmed.into()
+        };
         if !self.zlib {
             let hlen = 4 * self.header_size().div_ceil(3);
             // Header and data encoded apart: the header's base64 is padded. (A tiny array
@@ -168,7 +175,7 @@ impl Ctx<'_> {
             {
                 let h = b64(&clean[..hlen], loc)?;
                 let n = self.read_uint(&mut Bytes::new(&h))?;
-                let data = b64(&clean[hlen..], loc)?;
+                let mut data = b64(&clean[hlen..], loc)?;
                 if (data.len() as u64) < n {
                     return Err(Error::at(
                         ErrorKind::Truncated {
@@ -177,7 +184,8 @@ impl Ctx<'_> {
                         loc,
                     ));
                 }
-                return Ok(data[..n as usize].to_vec());
+                data.truncate(n as usize);
+                return Ok(data);
             }
             let all = b64(&clean, loc)?;
             return self.raw_block(&mut Bytes::new(&all), want, loc);
