@@ -17,7 +17,10 @@ Printed per case and mesher: wall time, exit status, whether the surface triangl
 unchanged (Steiner points on the boundary change them), vertices, tets, the smallest
 dihedral angle and the smallest and mean mean-ratio quality (12 (3V)^(2/3) / sum of the
 squared edges: 1 for the regular tet). Where a Gmsh mesh keeps the surface, its 50 smallest
-non-null Laplace-Beltrami eigenvalues (`spdeshape spectrum`) are compared with TetGen's.
+non-null Laplace-Beltrami eigenvalues (`spdeshape spectrum`) are compared with TetGen's, and
+so is cortical thickness (`spdeshape thickness`, streamlines): the Gmsh mesh gets the labels
+of TetGen's mesh (`source_surface`, `source_vertex`) at the same surface points, and the
+mean over the pial and white vertices and the change at each of them are printed.
 
 Usage (scripts/bench-mesher-peers.sh installs gmsh from PyPI first):
   target/gmsh/bin/python scripts/bench-mesher-peers.py [--case NAME ...]
@@ -134,6 +137,40 @@ def spectrum(exe, mesh, out):
     return lam[1:]
 
 
+def thickness(exe, mesh, out):
+    """Thickness at each surface vertex of `mesh`, keyed by its coordinates, and the mean."""
+    import meshio
+    subprocess.run([exe, "thickness", "-q", "-o", out, mesh], check=True)
+    m = meshio.read(out)
+    side = m.point_data["source_surface"]
+    on = (side == 1) | (side == 2)
+    th = m.point_data["thickness"]
+    keyed = {tuple(p): t for p, t in zip(m.points[on], th[on])}
+    return keyed, float(np.nanmean(th[on]))
+
+
+def change(a, b):
+    """Largest, 99th percentile and median |b - a| at the vertices both have (by coordinates)."""
+    d = np.array([abs(b[k] - t) for k, t in a.items() if k in b])
+    return "%.2e / %.2e / %.2e (%d vertices)" % (np.nanmax(d), np.nanpercentile(d, 99), np.nanmedian(d), len(d))
+
+
+def labelled_copy(gm_vtu, gp, gt, out):
+    """Writes the Gmsh mesh (points gp, tets gt) with TetGen's mesh's source labels, matched
+    by exact coordinates (both keep the surface's points)."""
+    import meshio
+    m = meshio.read(gm_vtu)
+    lab = {tuple(p): (s, v) for p, s, v in zip(m.points, m.point_data["source_surface"],
+                                                 m.point_data["source_vertex"]) if s in (1, 2)}
+    side = np.zeros(len(gp))
+    src = np.full(len(gp), -1.0)
+    for i, p in enumerate(gp):
+        if tuple(p) in lab:
+            side[i], src[i] = lab[tuple(p)]
+    meshio.write(out, meshio.Mesh(gp, [("tetra", gt)], point_data={"source_surface": side,
+                                                                   "source_vertex": src}))
+
+
 def gmsh_run(gmsh, folder, alg, optimize, threads, size_max, limit):
     geo = os.path.join(folder, "mesh_%d_%d.geo" % (alg, optimize))
     out = os.path.join(folder, "out_%d_%d.msh" % (alg, optimize))
@@ -169,7 +206,8 @@ def main():
     size_max = (6 * np.sqrt(2) * a.max_volume) ** (1 / 3)
     print("Mesh.MeshSizeMax = %.4f (regular tet of volume %g)" % (size_max, a.max_volume))
     cols = ["case", "mesher", "seconds", "status", "boundary", "vertices", "tets", "min dihedral (deg)",
-            "min mean ratio", "mean mean ratio", "lambda change (largest / median)"]
+            "min mean ratio", "mean mean ratio", "lambda change (largest / median)",
+            "mean thickness (mm)", "thickness change, mm (largest / 99th percentile / median)"]
     print("| " + " | ".join(cols) + " |")
     print("|" + "---|" * len(cols))
 
@@ -177,7 +215,7 @@ def main():
         cells = []
         for c in cols:
             v = r.get(c, "-")
-            cells.append("%.3g" % v if isinstance(v, float) else str(v))
+            cells.append(("%.4f" if c.startswith("mean thickness") else "%.3g") % v if isinstance(v, float) else str(v))
         print("| " + " | ".join(cells) + " |", flush=True)
 
     for name in a.case or list(CASES):
@@ -197,11 +235,31 @@ def main():
         tet_s = sum(s for n, s in rep["seconds"] if n == "tetrahedralize")
         pts, tf, marks = read_poly(os.path.join(kept, "gm.poly"))
         tp, tt = read_tetgen(kept)
+        lam_t = spectrum(a.spdeshape, os.path.join(work, "gm.vtu"), os.path.join(work, "tetgen_spec"))
+        th_t, mean_t = thickness(a.spdeshape, os.path.join(work, "gm.vtu"), os.path.join(work, "tetgen_th.vtu"))
         row = dict(case=name, mesher="TetGen -pq1.2a%gYzQF" % a.max_volume, seconds=tet_s, status=0,
                    boundary="kept", vertices=len(tp), tets=len(tt), **quality(tp, tt))
+        row["mean thickness (mm)"] = mean_t
         emit(row)
-        lam_t = spectrum(a.spdeshape, os.path.join(work, "gm.vtu"), os.path.join(work, "tetgen_spec"))
         write_msh(os.path.join(work, "shell.msh"), pts, tf, marks)
+        # The yardstick: what TetGen's own looser quality bound (-q1.5) moves.
+        loose = os.path.join(work, "gm_q15.vtu")
+        t = time.perf_counter()
+        subprocess.run(cmd[:cmd.index("-o") + 1] + [loose] + cmd[cmd.index("-o") + 2:] + ["--radius-edge", "1.5"],
+                       capture_output=True, text=True, check=True)
+        rep15 = json.load(open(os.path.join(work, "gm_q15.json")))
+        row = dict(case=name, mesher="TetGen -pq1.5a%gYzQF" % a.max_volume, status=0, boundary="kept",
+                   seconds=sum(s for n, s in rep15["seconds"] if n == "tetrahedralize"))
+        import meshio
+        ml = meshio.read(loose)
+        row.update(vertices=len(ml.points), tets=len(ml.cells_dict["tetra"]),
+                   **quality(ml.points, ml.cells_dict["tetra"]))
+        lam_l = spectrum(a.spdeshape, loose, os.path.join(work, "q15_spec"))
+        rel = np.abs(lam_l - lam_t) / lam_t
+        row["lambda change (largest / median)"] = "%.2e / %.2e" % (rel.max(), np.median(rel))
+        th_l, row["mean thickness (mm)"] = thickness(a.spdeshape, loose, os.path.join(work, "q15_th.vtu"))
+        row["thickness change, mm (largest / 99th percentile / median)"] = change(th_t, th_l)
+        emit(row)
         for alg, opt, threads, label in [(10, 1, 2, "HXT, optimized"), (10, 0, 2, "HXT, no optimization"),
                                          (1, 1, 1, "Gmsh Delaunay")]:
             s, code, steiner, out, log = gmsh_run(a.gmsh, work, alg, opt, threads, size_max, a.time_limit)
@@ -227,12 +285,14 @@ def main():
                 if steiner:
                     row["boundary"] += " (%d Steiner-point messages)" % steiner
                 if same:
-                    import meshio
                     vtu = os.path.join(work, "gmsh_%d_%d.vtu" % (alg, opt))
-                    meshio.write(vtu, meshio.Mesh(gp, [("tetra", gt)]))
+                    labelled_copy(os.path.join(work, "gm.vtu"), gp, gt, vtu)
                     lam_g = spectrum(a.spdeshape, vtu, os.path.join(work, "gmsh_spec_%d_%d" % (alg, opt)))
                     rel = np.abs(lam_g - lam_t) / lam_t
                     row["lambda change (largest / median)"] = "%.2e / %.2e" % (rel.max(), np.median(rel))
+                    th_g, mean_g = thickness(a.spdeshape, vtu, os.path.join(work, "gmsh_th_%d_%d.vtu" % (alg, opt)))
+                    row["mean thickness (mm)"] = mean_g
+                    row["thickness change, mm (largest / 99th percentile / median)"] = change(th_t, th_g)
             emit(row)
         shutil.rmtree(kept, ignore_errors=True)
         shutil.rmtree(work, ignore_errors=True)
