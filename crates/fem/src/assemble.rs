@@ -255,45 +255,43 @@ fn assemble_generic<const N: usize>(
     // Visit elements by their smallest vertex: consecutive elements then write to nearby
     // columns, which matters for meshes numbered without locality (TetGen's Steiner
     // points). The sum does not depend on the order beyond round-off.
-    // The keys (smallest vertex, element) are sorted as one u64 each, and the elements
-    // gathered in that order first: the sort and the loop below then read memory as a
-    // stream instead of missing the cache at each element (on a 645k-tet mesh those
-    // misses were a third of the assembly).
+    // The keys (smallest vertex, element) are sorted as one u64 each, and each worker
+    // gathers its elements in blocks of 1024 before computing them: the sort and the loop
+    // then read memory as a stream instead of missing the cache at each element (on a
+    // 645k-tet mesh those misses were a third of the assembly), with 16 KiB of buffer.
     let mut order: Vec<u64> = elements
         .par_iter()
         .enumerate()
         .map(|(e, el)| ((el.iter().copied().min().unwrap_or(0) as u64) << 32) | e as u64)
         .collect();
     order.par_sort_unstable();
-    let sorted: Vec<(u32, [u32; N])> = order
-        .par_iter()
-        .map(|&k| {
-            let e = k as u32;
-            (e, elements[e as usize])
-        })
-        .collect();
-    let parts: Vec<Part> = sorted
+    let parts: Vec<Part> = order
         .par_chunks(chunk.max(1))
-        .map(|ids| {
+        .map(|keys| {
             let mut p = Part {
                 k: vec![0.0; nnz],
                 m: vec![0.0; nnz],
                 degenerate: Vec::new(),
                 measure: 0.0,
             };
-            for (e, el) in ids {
-                let (e, el) = (*e, el);
-                let x: [&Point; N] = std::array::from_fn(|a| &vertices[el[a] as usize]);
-                let Some((ke, meas)) = element(x, params.tolerances.degenerate_relative) else {
-                    p.degenerate.push(e as usize);
-                    continue;
-                };
-                p.measure += meas;
-                for a in 0..N {
-                    for b in 0..N {
-                        let pos = find(el[a] as usize, el[b] as usize);
-                        p.k[pos] += params.stiffness_scale * ke[a][b];
-                        p.m[pos] += meas * if a == b { md } else { mo };
+            let mut block: Vec<[u32; N]> = Vec::with_capacity(1024);
+            for ks in keys.chunks(1024) {
+                block.clear();
+                block.extend(ks.iter().map(|&k| elements[k as u32 as usize]));
+                for (&k, el) in ks.iter().zip(&block) {
+                    let e = k as u32;
+                    let x: [&Point; N] = std::array::from_fn(|a| &vertices[el[a] as usize]);
+                    let Some((ke, meas)) = element(x, params.tolerances.degenerate_relative) else {
+                        p.degenerate.push(e as usize);
+                        continue;
+                    };
+                    p.measure += meas;
+                    for a in 0..N {
+                        for b in 0..N {
+                            let pos = find(el[a] as usize, el[b] as usize);
+                            p.k[pos] += params.stiffness_scale * ke[a][b];
+                            p.m[pos] += meas * if a == b { md } else { mo };
+                        }
                     }
                 }
             }
