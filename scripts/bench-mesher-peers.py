@@ -36,6 +36,7 @@ import sys
 import tempfile
 import time
 
+import meshio
 import numpy as np
 
 CASES = {
@@ -139,7 +140,6 @@ def spectrum(exe, mesh, out):
 
 def thickness(exe, mesh, out):
     """Thickness at each surface vertex of `mesh`, keyed by its coordinates, and the mean."""
-    import meshio
     subprocess.run([exe, "thickness", "-q", "-o", out, mesh], check=True)
     m = meshio.read(out)
     side = m.point_data["source_surface"]
@@ -158,7 +158,6 @@ def change(a, b):
 def labelled_copy(gm_vtu, gp, gt, out):
     """Writes the Gmsh mesh (points gp, tets gt) with TetGen's mesh's source labels, matched
     by exact coordinates (both keep the surface's points)."""
-    import meshio
     m = meshio.read(gm_vtu)
     lab = {tuple(p): (s, v) for p, s, v in zip(m.points, m.point_data["source_surface"],
                                                  m.point_data["source_vertex"]) if s in (1, 2)}
@@ -225,11 +224,13 @@ def main():
             continue
         work = tempfile.mkdtemp(prefix="mesher-")
         env = dict(os.environ, SPDESHAPE_TETGEN_KEEP="1")
-        cmd = [a.spdeshape, "gm-mesh", "--pial", pial, "--white", white, "-o", os.path.join(work, "gm.vtu"),
-               "--max-volume", str(a.max_volume)]
-        if faces:
-            cmd += ["--faces", str(faces)]
-        r = subprocess.run(cmd, env=env, capture_output=True, text=True, check=True)
+
+        def gm_mesh(out, *extra, env=None):
+            cmd = [a.spdeshape, "gm-mesh", "--pial", pial, "--white", white, "-o", out,
+                   "--max-volume", str(a.max_volume), *extra] + (["--faces", str(faces)] if faces else [])
+            return subprocess.run(cmd, env=env, capture_output=True, text=True, check=True)
+
+        r = gm_mesh(os.path.join(work, "gm.vtu"), env=env)
         kept = re.search(r"TetGen folder kept: (\S+)", r.stderr).group(1)
         rep = json.load(open(os.path.join(work, "gm.json")))
         tet_s = sum(s for n, s in rep["seconds"] if n == "tetrahedralize")
@@ -244,13 +245,10 @@ def main():
         write_msh(os.path.join(work, "shell.msh"), pts, tf, marks)
         # The yardstick: what TetGen's own looser quality bound (-q1.5) moves.
         loose = os.path.join(work, "gm_q15.vtu")
-        t = time.perf_counter()
-        subprocess.run(cmd[:cmd.index("-o") + 1] + [loose] + cmd[cmd.index("-o") + 2:] + ["--radius-edge", "1.5"],
-                       capture_output=True, text=True, check=True)
+        gm_mesh(loose, "--radius-edge", "1.5")
         rep15 = json.load(open(os.path.join(work, "gm_q15.json")))
         row = dict(case=name, mesher="TetGen -pq1.5a%gYzQF" % a.max_volume, status=0, boundary="kept",
                    seconds=sum(s for n, s in rep15["seconds"] if n == "tetrahedralize"))
-        import meshio
         ml = meshio.read(loose)
         row.update(vertices=len(ml.points), tets=len(ml.cells_dict["tetra"]),
                    **quality(ml.points, ml.cells_dict["tetra"]))

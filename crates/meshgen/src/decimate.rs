@@ -16,7 +16,7 @@ use crate::pair::SurfacePair;
 use crate::predicates::triangles_intersect;
 use crate::queue::Queue;
 use crate::MeshgenError;
-use spdeshape_mesh::{vec3, Point};
+use spdeshape_mesh::{bounding_box, vec3, Point};
 
 /// What decimation did.
 #[derive(Clone, Debug, serde::Serialize)]
@@ -105,6 +105,19 @@ impl Entry {
     }
 }
 
+/// A triangle's box: (lower corner, upper corner).
+fn bbox(t: [&Point; 3]) -> (Point, Point) {
+    let mut lo = *t[0];
+    let mut hi = *t[0];
+    for p in &t[1..] {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    (lo, hi)
+}
+
 /// The largest `f32` at most `x` and the smallest at least `x` (`f32::next_down` and
 /// `next_up` are newer than the workspace's minimum Rust).
 fn f32_below(x: f64) -> f32 {
@@ -123,19 +136,6 @@ fn f32_above(x: f64) -> f32 {
         y
     }
 }
-/// A triangle's box: (lower corner, upper corner).
-fn bbox(t: [&Point; 3]) -> (Point, Point) {
-    let mut lo = *t[0];
-    let mut hi = *t[0];
-    for p in &t[1..] {
-        for k in 0..3 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-    }
-    (lo, hi)
-}
-
 /// The next `f32` above a finite `y`.
 fn f32_step_up(y: f32) -> f32 {
     if y == 0.0 {
@@ -151,17 +151,20 @@ impl Grid {
     /// An empty grid over the box of `points` with cells of about `cell` (larger when
     /// that would make more than `max_cells` cells).
     fn new(points: &[&[Point]], cell: f64, max_cells: usize) -> Grid {
-        let mut lo = [f64::INFINITY; 3];
-        let mut hi = [f64::NEG_INFINITY; 3];
-        for p in points.iter().flat_map(|x| x.iter()) {
+        let (mut lo, mut hi) = ([0.0; 3], [0.0; 3]);
+        for (i, b) in points.iter().filter_map(|x| bounding_box(x)).enumerate() {
             for k in 0..3 {
-                lo[k] = lo[k].min(p[k]);
-                hi[k] = hi[k].max(p[k]);
+                lo[k] = if i == 0 {
+                    b.min[k]
+                } else {
+                    lo[k].min(b.min[k])
+                };
+                hi[k] = if i == 0 {
+                    b.max[k]
+                } else {
+                    hi[k].max(b.max[k])
+                };
             }
-        }
-        if !(lo[0] <= hi[0]) {
-            lo = [0.0; 3];
-            hi = [0.0; 3];
         }
         let count = |c: f64| {
             (0..3)
@@ -347,12 +350,6 @@ pub fn decimate(
             }
         }
     }
-    // Buffers reused by every candidate: neighbours of u, v, a ring vertex and v after
-    // the collapse; the faces a collapse changes, their boxes and what the grid returns.
-    let (mut nu, mut nv, mut nw, mut ring) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    let mut changed: Vec<(u32, [u32; 3])> = Vec::new();
-    let mut boxes: Vec<(Point, Point)> = Vec::new();
-    let mut cand = Vec::new();
     let cost = |q: &[Vec<Quadric>; 2], u: usize, v: usize| -> f64 {
         let mut c = 0.0;
         for s in 0..2 {
@@ -362,13 +359,20 @@ pub fn decimate(
         }
         c
     };
+    // Buffers reused by every candidate: neighbours of u, v, a ring vertex and v after
+    // the collapse; the faces a collapse changes, their boxes and what the grid returns.
+    let (mut nu, mut nv, mut nw, mut ring) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut changed: Vec<(u32, [u32; 3])> = Vec::new();
+    let mut boxes: Vec<(Point, Point)> = Vec::new();
+    let mut cand = Vec::new();
     let mut queue = Queue::new(n);
     let mut blocked = vec![false; n];
     for u in 0..n {
         if !alive[u] {
             continue;
         }
-        for v in fans.neighbours(u) {
+        fans.neighbours_into(u, &mut nu);
+        for &v in &nu {
             if cortex[u] == cortex[v as usize] {
                 queue.set(u, v, cost(&q, u, v as usize));
             }
@@ -383,15 +387,13 @@ pub fn decimate(
             break;
         };
         let (u, v) = (u as usize, v as usize);
-        if !alive[u] || !alive[v] {
-            continue;
-        }
+        // The queue holds only live edges: a collapse clears u's candidates and those
+        // into u, and renews v's.
+        debug_assert!(alive[u] && alive[v]);
         // Link condition: u and v share exactly the two vertices opposite their edge.
         fans.neighbours_into(u, &mut nu);
         fans.neighbours_into(v, &mut nv);
-        if nu.binary_search(&(v as u32)).is_err() {
-            continue;
-        }
+        debug_assert!(nu.binary_search(&(v as u32)).is_ok());
         let Some(shared) = fans
             .link(u, v, &nu, &nv)
             .filter(|_| nu.len() >= 3 && nv.len() >= 3)
